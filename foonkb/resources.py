@@ -1,0 +1,28 @@
+"""Where the project's own files are: ``rules/*.dl`` and ``queries/**/*.sql``.
+
+They install inside the package (``foonkb.rules``, ``foonkb.queries``) and, in a source checkout,
+are the top-level folders of the repository.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from importlib.abc import Traversable
+
+
+def rules_dir() -> Traversable:
+    """The folder of the Datalog rules."""
+    return resources.files("foonkb.rules")
+
+
+def query_path(name: str) -> Traversable:
+    """A query file by its path under ``queries/``, e.g. ``facts/unit.facts.sql``."""
+    path = resources.files("foonkb.queries")
+    for part in name.split("/"):
+        path = path.joinpath(part)
+    return path
+
+
+def query_text(name: str) -> str:
+    """The SQL text of a query file under ``queries/``."""
+    return query_path(name).read_text(encoding="utf-8")

@@ -1,0 +1,32 @@
+"""The loader stage: FOON files → normalised relational facts in DuckDB.
+
+Installed as ``foonkb.loader``. Modules, in pipeline order:
+
+* :mod:`.model` — the object and unit records every parser produces;
+* :mod:`.foon_text` — the FOON text forms (simple, numbered, lab);
+* :mod:`.foon_json` — JSON subgraphs, kitchen and goal files (with line numbers for errors);
+* :mod:`.sidecars` — utensils and motion success rates;
+* :mod:`.normalise` — identity, deduplication and provenance;
+* :mod:`.store` — the DuckDB schema (``schema.sql``) and one-transaction writes;
+* :mod:`.facts` — Soufflé ``.facts`` export of the base relations;
+* :mod:`.load` — the whole load, as ``foonkb load`` runs it.
+"""
+
+from .facts import FACT_RELATIONS, export_facts
+from .load import Sidecars, load, read_knowledge_base
+from .normalise import KnowledgeBase, build_knowledge_base
+from .read import read_foon_paths
+from .store import BASE_TABLES, load_database
+
+__all__ = [
+    "BASE_TABLES",
+    "FACT_RELATIONS",
+    "KnowledgeBase",
+    "Sidecars",
+    "build_knowledge_base",
+    "export_facts",
+    "load",
+    "load_database",
+    "read_foon_paths",
+    "read_knowledge_base",
+]

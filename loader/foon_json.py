@@ -1,0 +1,143 @@
+"""JSON inputs: FOON subgraphs, kitchens and goals, with line numbers for every error.
+
+The standard ``json`` module forgets where values stood, so this module decodes with the
+pure-Python scanner and records the line of each object and array; shape errors then point to
+the line of the offending value.
+
+Shapes (``../shared/foon/``):
+
+* an object is ``{"label": str, "states": [str], "ingredients": [str], "container": str|null}``
+  (``states``, ``ingredients`` and ``container`` may be missing);
+* a subgraph is a list of ``{"input_nodes": [object], "motion_node": str, "output_nodes": [object]}``;
+* a kitchen or a goals file is a list of objects.
+"""
+
+from __future__ import annotations
+
+import json
+import json.decoder
+import json.scanner
+from pathlib import Path
+from typing import Any
+
+from foonkb.errors import InputError
+
+from .foon_text import read_text_file
+from .model import FoonObject, UnitOccurrence, normalise_name, split_motion
+
+
+class _Dict(dict):  # type: ignore[type-arg]
+    line = 0
+
+
+class _List(list):  # type: ignore[type-arg]
+    line = 0
+
+
+def _positioned_decoder() -> json.JSONDecoder:
+    decoder = json.JSONDecoder()
+
+    def parse_object(s_and_end, strict, scan_once, object_hook, object_pairs_hook, memo=None):  # type: ignore[no-untyped-def]
+        text, end = s_and_end
+        value, new_end = json.decoder.JSONObject(s_and_end, strict, scan_once, object_hook, object_pairs_hook, memo)
+        result = _Dict(value)
+        result.line = text.count("\n", 0, end) + 1
+        return result, new_end
+
+    def parse_array(s_and_end, scan_once):  # type: ignore[no-untyped-def]
+        text, end = s_and_end
+        value, new_end = json.decoder.JSONArray(s_and_end, scan_once)
+        result = _List(value)
+        result.line = text.count("\n", 0, end) + 1
+        return result, new_end
+
+    decoder.parse_object = parse_object  # type: ignore[attr-defined]
+    decoder.parse_array = parse_array  # type: ignore[attr-defined]
+    decoder.scan_once = json.scanner.py_make_scanner(decoder)  # type: ignore[attr-defined]
+    return decoder
+
+
+def load_json(path: Path) -> Any:
+    """Decode a JSON file; errors name the file and line."""
+    text = read_text_file(path)
+    try:
+        return _positioned_decoder().decode(text)
+    except json.JSONDecodeError as error:
+        raise InputError(path, error.lineno, f"invalid JSON: {error.msg}") from None
+
+
+def _line(value: Any, fallback: int) -> int:
+    return getattr(value, "line", fallback)
+
+
+def _string_list(value: Any, what: str, path: Path, line: int, unique: bool = True) -> tuple[str, ...]:
+    if value is None:
+        return ()
+    if not isinstance(value, list) or not all(isinstance(item, str) for item in value):
+        raise InputError(path, _line(value, line), f"{what} must be a list of strings")
+    names: list[str] = []
+    for item in value:
+        name = normalise_name(item)
+        if name and (not unique or name not in names):
+            names.append(name)
+    return tuple(names)
+
+
+def object_from_json(value: Any, path: Path, line: int) -> FoonObject:
+    """Read one ``{label, states, ingredients, container}`` object."""
+    if not isinstance(value, dict):
+        raise InputError(path, _line(value, line), f"expected an object with a label, found {type(value).__name__}")
+    at = _line(value, line)
+    label = value.get("label")
+    if not isinstance(label, str):
+        raise InputError(path, at, "object has no \"label\" string")
+    label = normalise_name(label)
+    if not label:
+        raise InputError(path, at, "empty object label")
+    unknown = set(value) - {"label", "states", "ingredients", "container"}
+    if unknown:
+        raise InputError(path, at, f"unknown object field(s): {', '.join(sorted(unknown))}")
+    container = value.get("container")
+    if container is not None and not isinstance(container, str):
+        raise InputError(path, at, "\"container\" must be a string or null")
+    container = normalise_name(container) if container is not None else None
+    return FoonObject(
+        label,
+        _string_list(value.get("states"), "\"states\"", path, at),
+        _string_list(value.get("ingredients"), "\"ingredients\"", path, at, unique=False),
+        container or None,
+    )
+
+
+def read_object_list(path: Path, what: str) -> list[tuple[FoonObject, int]]:
+    """A kitchen or goals file: a list of objects, each with the line it starts on."""
+    data = load_json(path)
+    if not isinstance(data, list):
+        raise InputError(path, _line(data, 1), f"a {what} file must be a JSON list of objects")
+    return [(object_from_json(item, path, data.line), _line(item, data.line)) for item in data]
+
+
+def parse_foon_json(path: Path) -> list[UnitOccurrence]:
+    """A JSON subgraph: a list of units with ``input_nodes``, ``motion_node``, ``output_nodes``."""
+    data = load_json(path)
+    if not isinstance(data, list):
+        raise InputError(path, _line(data, 1), "a JSON subgraph must be a list of functional units")
+    units = []
+    for item in data:
+        at = _line(item, data.line)
+        if not isinstance(item, dict):
+            raise InputError(path, at, "a functional unit must be a JSON object")
+        missing = {"input_nodes", "motion_node", "output_nodes"} - set(item)
+        if missing:
+            raise InputError(path, at, f"functional unit lacks {', '.join(sorted(missing))}")
+        if not isinstance(item["motion_node"], str) or not split_motion(item["motion_node"])[0]:
+            raise InputError(path, at, "\"motion_node\" must be a non-empty string")
+        motion, starred = split_motion(item["motion_node"])
+        sides = []
+        for side in ("input_nodes", "output_nodes"):
+            nodes = item[side]
+            if not isinstance(nodes, list):
+                raise InputError(path, _line(nodes, at), f"\"{side}\" must be a list of objects")
+            sides.append(tuple(object_from_json(node, path, at) for node in nodes))
+        units.append(UnitOccurrence(sides[0], motion, sides[1], str(path), at, starred=starred))
+    return units

@@ -1,0 +1,117 @@
+-- foonkb knowledge base schema: the base relations the loader writes.
+--
+-- Run by `foonkb load` inside the load's transaction; safe to read with any DuckDB client:
+--   duckdb foon.duckdb -c "select motion, count(*) from units group by all order by 2 desc"
+-- Ids are dense integers from 0. Object ids follow first appearance in the FOON (units in file
+-- order; inputs, then outputs); kitchen items and goals the FOON lacks come after them.
+-- Columns marked "-> table" hold that table's key (not declared as foreign keys, so a load can
+-- drop and refill tables freely).
+-- Derived relations (reachable, feasible, depth, ...) are written by `foonkb derive`, not here.
+
+-- Files the FOON was read from: one row per file.
+create table sources (
+    source_id   integer primary key,
+    path        varchar not null,      -- as given on the command line
+    form        varchar not null,      -- 'text' (simple, numbered or lab form) or 'json'
+    recipe      varchar not null,      -- file name without extension
+    urls        varchar[] not null     -- '# Source:' lines of the lab form
+);
+
+-- Distinct objects: label, container, and the flags the rules and queries need.
+create table objects (
+    object_id    integer primary key,
+    label        varchar not null,
+    container    varchar,              -- null when the object is in no container
+    is_bare_tool boolean not null,     -- no state, ingredient or container: never produced
+    in_foon      boolean not null      -- false for kitchen items and goals no unit mentions
+);
+
+-- The states of each object, in the order first written.
+create table object_states (
+    object_id integer not null,             -- -> objects
+    position  integer not null,
+    state     varchar not null,
+    primary key (object_id, position)
+);
+
+-- The ingredients of each object, in order; an ingredient may repeat (identity is a multiset).
+create table object_ingredients (
+    object_id  integer not null,             -- -> objects
+    position   integer not null,
+    ingredient varchar not null,
+    primary key (object_id, position)
+);
+
+-- Every motion the FOON uses or the motions file rates, with its success rate (null: unrated).
+create table motions (
+    motion       varchar primary key,
+    success_rate double
+);
+
+-- Distinct functional units, numbered in order of first appearance.
+create table units (
+    unit_id   integer primary key,
+    motion    varchar not null,             -- -> motions
+    n_inputs  integer not null,
+    n_outputs integer not null
+);
+
+-- Inputs of each unit with their position (0-based, as first written; each object once).
+create table unit_inputs (
+    unit_id   integer not null,             -- -> units
+    position  integer not null,
+    object_id integer not null,             -- -> objects
+    in_motion boolean,                 -- the lab form's flag, where the first occurrence has one
+    primary key (unit_id, position)
+);
+
+-- Outputs of each unit with their position.
+create table unit_outputs (
+    unit_id   integer not null,             -- -> units
+    position  integer not null,
+    object_id integer not null,             -- -> objects
+    in_motion boolean,
+    primary key (unit_id, position)
+);
+
+-- Provenance: every block of every file, duplicates of an earlier unit included.
+create table unit_sources (
+    unit_id      integer not null,             -- -> units
+    source_id    integer not null,             -- -> sources
+    line         integer not null,     -- first line of the block
+    block        integer not null,     -- ordinal of the block in its file, from 0
+    motion_tag   varchar,              -- lab motion id (the 54 of M54) or line number tag
+    motion_times varchar,              -- lab start and end times, TAB-separated, as written
+    starred      boolean not null      -- motion written with a star (pour*)
+);
+
+-- Labels of utensils (utensils.txt): used by the required-input rule.
+create table utensils (
+    label varchar primary key
+);
+
+-- Kitchen items, in file order; several items may name the same object.
+create table kitchen_items (
+    item_id   integer primary key,
+    object_id integer not null,             -- -> objects
+    in_foon   boolean not null,        -- false: the FOON never mentions this object
+    line      integer not null,
+    source    varchar not null
+);
+
+-- Goals, in file order.
+create table goals (
+    goal_id   integer primary key,
+    object_id integer not null,             -- -> objects
+    label     varchar not null,
+    in_foon   boolean not null,
+    line      integer not null,
+    source    varchar not null
+);
+
+-- Blocks skipped by `foonkb load --skip-bad-blocks`, so a load never hides what it left out.
+create table load_warnings (
+    path    varchar not null,
+    line    integer not null,
+    message varchar not null
+);

@@ -1,0 +1,42 @@
+"""The small files beside a FOON: utensils (one label a line) and motion success rates."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from foonkb.errors import InputError
+
+from .foon_text import read_text_file
+from .model import normalise_name
+
+
+def read_utensils(path: Path) -> list[str]:
+    """``utensils.txt``: one utensil label a line; blank lines and ``#`` comments skipped."""
+    labels: list[str] = []
+    for line in read_text_file(path).splitlines():
+        label = normalise_name(line)
+        if label and not label.startswith("#") and label not in labels:
+            labels.append(label)
+    return labels
+
+
+def read_motion_rates(path: Path) -> dict[str, float]:
+    """``motion.txt``: ``motion<TAB>success rate`` a line, the rate a number from 0 to 1."""
+    rates: dict[str, float] = {}
+    for number, line in enumerate(read_text_file(path).splitlines(), start=1):
+        if not line.strip() or line.lstrip().startswith("#"):
+            continue
+        fields = line.rstrip("\r").split("\t")
+        if len(fields) < 2:
+            raise InputError(path, number, "expected 'motion<TAB>success rate'")
+        motion = normalise_name(fields[0])
+        try:
+            rate = float(fields[1])
+        except ValueError:
+            raise InputError(path, number, f"success rate {fields[1].strip()!r} is not a number") from None
+        if not motion:
+            raise InputError(path, number, "empty motion label")
+        if not 0.0 <= rate <= 1.0:
+            raise InputError(path, number, f"success rate {rate} is outside 0..1")
+        rates.setdefault(motion, rate)
+    return rates

@@ -1,0 +1,2 @@
+-- utensil(label): labels listed in utensils.txt.
+select label from utensils order by label

@@ -1,0 +1,15 @@
+-- What a knowledge base holds: one row of counts.
+-- duckdb foon.duckdb < queries/stats.sql
+select
+    (select count(*) from units)                                   as units,
+    (select count(*) from unit_sources)                            as blocks_read,
+    (select count(*) from objects where in_foon)                   as objects,
+    (select count(distinct motion) from units)                     as motions,
+    (select count(*) from motions where success_rate is not null)  as motions_rated,
+    (select count(*) from sources)                                 as recipes,
+    (select count(*) from kitchen_items)                           as kitchen_items,
+    (select count(*) from kitchen_items where in_foon)             as kitchen_items_in_foon,
+    (select count(*) from goals)                                   as goals,
+    (select count(*) from goals where in_foon)                     as goals_in_foon,
+    (select count(*) from utensils)                                as utensils,
+    (select count(*) from load_warnings)                           as blocks_skipped

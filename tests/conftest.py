@@ -1,0 +1,53 @@
+"""Shared fixtures: where the shared corpus is, a CLI runner, loaded databases."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from foonkb.cli import main
+
+REPO = Path(__file__).resolve().parent.parent
+SHARED = REPO.parent / "shared"
+FOON = SHARED / "foon"
+VECTORS = SHARED / "datalog-vectors"
+DATA = REPO / "data"
+
+
+def need_shared() -> None:
+    if not FOON.is_dir():
+        pytest.skip(f"the shared corpus is not at {SHARED} (clone the repository beside shared/)")
+
+
+@pytest.fixture
+def run():
+    """Run the foonkb CLI in-process; returns the click Result."""
+    runner = CliRunner()
+
+    def invoke(*args: str):
+        return runner.invoke(main, [str(a) for a in args], catch_exceptions=False)
+
+    return invoke
+
+
+@pytest.fixture(scope="session")
+def universal_db(tmp_path_factory) -> Path:
+    """The universal FOON with its kitchen, goals, utensils and motions, loaded once."""
+    need_shared()
+    from foonkb.loader import load
+
+    path = tmp_path_factory.mktemp("universal") / "universal.duckdb"
+    load([FOON / "universal"], path)
+    return path
+
+
+@pytest.fixture(scope="session")
+def sample_db(tmp_path_factory) -> Path:
+    """The bundled data/ corpus, loaded once."""
+    from foonkb.loader import load
+
+    path = tmp_path_factory.mktemp("sample") / "sample.duckdb"
+    load([DATA], path)
+    return path

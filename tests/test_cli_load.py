@@ -1,0 +1,64 @@
+"""The load, facts and stats commands on the bundled sample corpus and on the universal FOON."""
+
+from __future__ import annotations
+
+import duckdb
+import pytest
+
+from conftest import DATA, FOON, VECTORS, need_shared
+from foonkb.loader import FACT_RELATIONS
+
+
+def test_sample_corpus_loads_all_forms(run, tmp_path):
+    db = tmp_path / "sample.duckdb"
+    result = run("load", DATA, "--db", db)
+    assert result.exit_code == 0, result.output
+    con = duckdb.connect(str(db), read_only=True)
+    forms = dict(con.execute("select form, count(*) from sources group by all").fetchall())
+    assert forms == {"text": 4, "json": 1}
+    assert con.execute("select count(*) from units").fetchall()[0][0] >= 15
+    # the seed's Fig. 1 unit is there, exactly as printed
+    fig1 = con.execute(
+        """
+        select count(*) from units u
+        where motion = 'cut'
+          and (select list(o.label order by o.label) from unit_inputs i join objects o using (object_id)
+               where i.unit_id = u.unit_id) = ['cutting board', 'knife', 'sweet potato']
+        """
+    ).fetchall()[0][0]
+    assert fig1 == 1
+    assert con.execute("select count(*) from goals where in_foon").fetchall()[0][0] == 5
+
+
+def test_stats_reports_counts(run, sample_db):
+    result = run("stats", "--db", sample_db)
+    assert result.exit_code == 0
+    lines = dict(line.rsplit(None, 1) for line in result.output.splitlines())
+    assert lines["units"] == "19" and lines["recipes"] == "5" and lines["goals in foon"] == "5"
+
+
+def test_facts_export_matches_the_vector_inputs(run, universal_db, tmp_path):
+    out = tmp_path / "facts"
+    result = run("facts", "--db", universal_db, "--out", out)
+    assert result.exit_code == 0
+    assert sorted(p.stem for p in out.glob("*.facts")) == sorted(FACT_RELATIONS)
+    kitchen = {int(x) for x in (out / "kitchen.facts").read_text().split()}
+    have = {int(x) for x in (VECTORS / "chain_universal_foon" / "have.facts").read_text().split()}
+    assert have <= kitchen and len(kitchen - have) == 1  # the kitchen item the FOON lacks
+    rows = [line.split("\t") for line in (out / "object.facts").read_text().splitlines()]
+    assert all(len(r) == 3 for r in rows) and len(rows) == 4306
+
+
+def test_reload_replaces_content(run, tmp_path):
+    need_shared()
+    db = tmp_path / "kb.duckdb"
+    assert run("load", DATA, "--db", db).exit_code == 0
+    assert run("load", FOON / "universal" / "FOON.txt", "--db", db).exit_code == 0
+    con = duckdb.connect(str(db), read_only=True)
+    assert con.execute("select count(*) from units").fetchall() == [(2376,)]
+
+
+@pytest.mark.parametrize("command", ["load", "facts", "stats"])
+def test_every_command_has_help(run, command):
+    result = run(command, "--help")
+    assert result.exit_code == 0 and "Usage:" in result.output
