@@ -1,0 +1,74 @@
+"""An embedded Soufflé: run Datalog programs in DuckDB, or on the real ``souffle`` binary.
+
+A library of its own (it runs any program of its Soufflé subset, not only foonkb's rules), in
+named stages:
+
+* :mod:`.parser` — source text → syntax tree (``souffle.lark`` grammar);
+* :mod:`.check` — declarations, arities, groundedness, stratification;
+* :mod:`.sql` — a rule body → a DuckDB ``SELECT``;
+* :mod:`.evaluate` — semi-naive fixpoint, stratum by stratum;
+* :mod:`.souffle_binary` — the real binary, same files in and out.
+
+``run(program, fact_dir, out_dir, engine="auto")`` is what ``foonkb datalog`` calls.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .check import CheckedProgram, check_program
+from .errors import DatalogError
+from .evaluate import Evaluator
+from .parser import parse_file, parse_program
+from .souffle_binary import run_souffle, souffle_path
+
+ENGINES = ("auto", "souffle", "duckdb")
+
+
+def compile_file(path: str | Path) -> CheckedProgram:
+    """Parse and check a ``.dl`` file."""
+    return check_program(parse_file(path))
+
+
+def choose_engine(engine: str) -> str:
+    """``auto`` is ``souffle`` when the binary is present, else ``duckdb``."""
+    if engine not in ENGINES:
+        raise DatalogError("--engine", None, f"unknown engine {engine!r} (choose from {', '.join(ENGINES)})")
+    if engine == "auto":
+        return "souffle" if souffle_path() else "duckdb"
+    return engine
+
+
+def run(
+    program: str | Path,
+    fact_dir: str | Path,
+    out_dir: str | Path,
+    engine: str = "auto",
+    jobs: int = 1,
+    compiled: bool = False,
+) -> str:
+    """Run ``program`` like ``souffle -F fact_dir -D out_dir``; returns the engine used."""
+    used = choose_engine(engine)
+    if used == "souffle":
+        run_souffle(Path(program), Path(fact_dir), Path(out_dir), jobs, compiled)
+        return used
+    evaluator = Evaluator(compile_file(program))
+    evaluator.load_fact_dir(fact_dir)
+    evaluator.run()
+    evaluator.write_outputs(out_dir)
+    return used
+
+
+__all__ = [
+    "ENGINES",
+    "CheckedProgram",
+    "DatalogError",
+    "Evaluator",
+    "check_program",
+    "choose_engine",
+    "compile_file",
+    "parse_file",
+    "parse_program",
+    "run",
+    "souffle_path",
+]

@@ -1,0 +1,214 @@
+"""Evaluation stage: run a checked program in DuckDB, stratum by stratum, semi-naively.
+
+Each relation is a table of its own in a private in-memory DuckDB connection. A non-recursive
+stratum runs each rule once. A recursive one runs every rule once on the full tables, then repeats
+only the semi-naive variants (one body atom of the stratum read from the previous round's delta)
+until no round adds a tuple. Each round is sent to DuckDB as one batch of statements. Subsumption
+(``<=``) removes dominated tuples after every round.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import duckdb
+import pyarrow as pa
+
+from . import ast
+from .check import CheckedProgram, Stratum
+from .errors import DatalogError
+from .sql import BodyCompiler, delta_table, new_table, semi_naive_variants, table
+
+SQL_TYPES = {"number": "bigint", "symbol": "varchar"}
+ARROW_TYPES = {"number": pa.int64(), "symbol": pa.string()}
+
+
+@dataclass
+class EvaluationStats:
+    """What a run did: rounds per recursive stratum and the wall time."""
+
+    rounds: dict[str, int] = field(default_factory=dict)
+    seconds: float = 0.0
+
+
+class Evaluator:
+    """Holds one program's relations in DuckDB; load inputs, :meth:`run`, then read relations."""
+
+    def __init__(self, checked: CheckedProgram) -> None:
+        self.checked = checked
+        self.program = checked.program
+        self.con = duckdb.connect()
+        self.compiler = BodyCompiler()
+        self.stats = EvaluationStats()
+        statements = []
+        for name, types in checked.column_types.items():
+            columns = ", ".join(f"c{i} {SQL_TYPES[t]}" for i, t in enumerate(types)) or "c0 boolean"
+            statements.append(f"create table {table(name)} ({columns})")
+        self.con.execute(";\n".join(statements))
+
+    # --- inputs ----------------------------------------------------------------------------
+    def load_rows(self, relation: str, rows: Sequence[Sequence[object]]) -> None:
+        """Add tuples to a relation (duplicates are dropped)."""
+        types = self.checked.column_types[relation]
+        columns = list(zip(*rows)) if rows else [[] for _ in types]
+        arrow = pa.table({f"c{i}": pa.array(list(col), type=ARROW_TYPES[t]) for i, (col, t) in enumerate(zip(columns, types))})
+        self.con.register("_rows", arrow)
+        self.con.execute(f"insert into {table(relation)} select distinct * from _rows except select * from {table(relation)}")
+        self.con.unregister("_rows")
+
+    def load_fact_dir(self, fact_dir: str | Path) -> None:
+        """Read every ``.input`` relation from ``<fact_dir>/<relation>.facts`` (TAB-separated)."""
+        for directive in self.program.io("input"):
+            options = dict(directive.options)
+            filename = str(options.pop("filename", f"{directive.relation}.facts"))
+            delimiter = str(options.pop("delimiter", "\t"))
+            options.pop("IO", None)
+            if options:
+                raise DatalogError(self.program.path, directive.line, f"unsupported .input option(s): {', '.join(options)}")
+            path = Path(fact_dir) / filename
+            self.load_rows(directive.relation, read_facts(path, self.checked.column_types[directive.relation], delimiter))
+
+    # --- evaluation ------------------------------------------------------------------------
+    def run(self) -> EvaluationStats:
+        started = time.perf_counter()
+        for stratum in self.checked.strata:
+            if not stratum.rules and not stratum.subsumptions:
+                continue
+            if stratum.recursive:
+                self._run_recursive(stratum)
+            else:
+                self._run_once(stratum)
+        self.stats.seconds = time.perf_counter() - started
+        return self.stats
+
+    def _selects(self, rule: ast.Rule, relation: str, variants: Iterable[dict[int, str]] | None = None) -> list[str]:
+        heads = [h for h in rule.heads if h.relation == relation]
+        if variants is None:
+            return [self.compiler.rule_select(rule, h) for h in heads]
+        return [self.compiler.rule_select(rule, h, v) for h in heads for v in variants]
+
+    def _subsume(self, relation: str, subsumptions: list[ast.Subsumption]) -> list[str]:
+        statements = []
+        for sub in subsumptions:
+            if sub.dominated.relation == relation:
+                dominated = self.compiler.subsumed_select(sub, table(relation))
+                statements.append(
+                    f"create or replace table {table(relation)} as select * from {table(relation)} except {dominated}"
+                )
+        return statements
+
+    def _run_once(self, stratum: Stratum) -> None:
+        statements = []
+        for relation in stratum.relations:
+            selects = [s for rule in stratum.rules for s in self._selects(rule, relation)]
+            if selects:
+                union = "\nunion\n".join(selects)
+                statements.append(
+                    f"insert into {table(relation)} select * from ({union}) except select * from {table(relation)}"
+                )
+            statements.extend(self._subsume(relation, stratum.subsumptions))
+        if statements:
+            self._execute(";\n".join(statements), stratum)
+
+    def _run_recursive(self, stratum: Stratum) -> None:
+        members = set(stratum.relations)
+        # Round 0: every rule on the full tables; everything is new.
+        self._run_once(stratum)
+        self._execute(
+            ";\n".join(f"create or replace temp table {delta_table(r)} as select * from {table(r)}" for r in stratum.relations),
+            stratum,
+        )
+        recursive_rules = [
+            rule for rule in stratum.rules if any(isinstance(l, ast.Atom) and l.relation in members for l in rule.body)
+        ]
+        round_sql = self._round_sql(stratum, recursive_rules, members)
+        rounds = 0
+        while True:
+            rounds += 1
+            added = self._execute(round_sql, stratum).fetchall()[0][0]
+            if not added:
+                break
+        self.stats.rounds[",".join(stratum.relations)] = rounds
+
+    def _round_sql(self, stratum: Stratum, rules: list[ast.Rule], members: set[str]) -> str:
+        """One semi-naive round as one batch: new tuples, insert, subsume, swap deltas, count."""
+        statements = []
+        for relation in stratum.relations:
+            selects = [s for rule in rules for s in self._selects(rule, relation, semi_naive_variants(rule, members))]
+            body = "\nunion\n".join(selects) if selects else f"select * from {table(relation)} where false"
+            statements.append(
+                f"create or replace temp table {new_table(relation)} as "
+                f"select * from ({body}) except select * from {table(relation)}"
+            )
+        for relation in stratum.relations:
+            statements.append(f"insert into {table(relation)} select * from {new_table(relation)}")
+            subsume = self._subsume(relation, stratum.subsumptions)
+            statements.extend(subsume)
+            if subsume:
+                statements.append(
+                    f"create or replace temp table {delta_table(relation)} as "
+                    f"select * from {new_table(relation)} intersect select * from {table(relation)}"
+                )
+            else:
+                statements.append(f"drop table {delta_table(relation)}")
+                statements.append(f"alter table {new_table(relation)} rename to {delta_table(relation).strip(chr(34))}")
+        counts = " + ".join(f"(select count(*) from {delta_table(r)})" for r in stratum.relations)
+        statements.append(f"select {counts}")
+        return ";\n".join(statements)
+
+    def _execute(self, sql: str, stratum: Stratum) -> duckdb.DuckDBPyConnection:
+        try:
+            return self.con.execute(sql)
+        except duckdb.Error as error:
+            relations = ", ".join(stratum.relations)
+            raise DatalogError(self.program.path, None, f"evaluating {{{relations}}} failed in DuckDB: {error}") from None
+
+    # --- outputs ---------------------------------------------------------------------------
+    def rows(self, relation: str) -> list[tuple]:  # type: ignore[type-arg]
+        """The tuples of a relation, sorted."""
+        return self.con.execute(f"select * from {table(relation)} order by all").fetchall()
+
+    def arrow(self, relation: str) -> pa.Table:
+        return self.con.sql(f"select * from {table(relation)}").to_arrow_table()
+
+    def write_outputs(self, out_dir: str | Path) -> dict[str, int]:
+        """Write each ``.output`` relation as ``<out_dir>/<relation>.csv``, TAB-separated, as Soufflé does."""
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        counts = {}
+        for directive in self.program.io("output"):
+            rows = self.rows(directive.relation)
+            filename = str(directive.options.get("filename", f"{directive.relation}.csv"))
+            text = "".join("\t".join(str(v) for v in row) + "\n" for row in rows)
+            (out / filename).write_text(text, encoding="utf-8")
+            counts[directive.relation] = len(rows)
+        return counts
+
+
+def read_facts(path: Path, types: list[str], delimiter: str = "\t") -> list[tuple]:  # type: ignore[type-arg]
+    """Tuples of a ``.facts`` file, numbers converted; errors name the file and line."""
+    from foonkb.loader.foon_text import read_text_file
+
+    if not path.is_file():
+        raise DatalogError(path, None, "cannot open fact file")
+    rows = []
+    for number, line in enumerate(read_text_file(path).split("\n"), start=1):
+        if not line:
+            continue
+        fields = line.rstrip("\r").split(delimiter)
+        if len(fields) != len(types):
+            raise DatalogError(path, number, f"expected {len(types)} column(s), found {len(fields)}")
+        row = []
+        for value, kind in zip(fields, types):
+            if kind == "number":
+                try:
+                    row.append(int(value, 0) if value.strip().startswith(("0x", "0b")) else int(value))
+                except ValueError:
+                    raise DatalogError(path, number, f"{value!r} is not a number") from None
+            else:
+                row.append(value)
+        rows.append(tuple(row))
+    return rows

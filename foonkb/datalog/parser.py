@@ -1,0 +1,185 @@
+"""Parse stage: Soufflé source text → :class:`~foonkb.datalog.ast.Program`.
+
+The grammar is ``souffle.lark`` (LALR). Syntax errors name the line and what was expected.
+"""
+
+from __future__ import annotations
+
+import functools
+from importlib import resources
+from pathlib import Path
+
+import lark
+from lark import Token, Transformer, v_args
+
+from . import ast
+from .errors import DatalogError
+
+
+@functools.cache
+def _parser() -> lark.Lark:
+    grammar = resources.files("foonkb.datalog").joinpath("souffle.lark").read_text(encoding="utf-8")
+    return lark.Lark(grammar, parser="lalr", propagate_positions=True, maybe_placeholders=False)
+
+
+def _unquote(token: str) -> str:
+    body = token[1:-1]
+    return body.encode("latin-1", "backslashreplace").decode("unicode_escape") if "\\" in body else body
+
+
+def _int(token: str) -> int:
+    return int(token, 0) if token.startswith(("0x", "0b")) else int(token)
+
+
+@v_args(meta=True)
+class _ToAst(Transformer):  # type: ignore[type-arg]
+    def __init__(self, path: str) -> None:
+        super().__init__()
+        self.program = ast.Program(path)
+
+    # --- items -----------------------------------------------------------------------------
+    def start(self, meta, items):  # type: ignore[no-untyped-def]
+        return self.program
+
+    def type_decl(self, meta, children):  # type: ignore[no-untyped-def]
+        name, base = (str(c) for c in children)
+        if name in self.program.types:
+            raise DatalogError(self.program.path, meta.line, f"type {name} is declared twice")
+        self.program.types[name] = (base, meta.line)
+
+    def attribute(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.Attribute(str(children[0]), str(children[1]))
+
+    def decl(self, meta, children):  # type: ignore[no-untyped-def]
+        name = str(children[0])
+        if name in self.program.declarations:
+            first = self.program.declarations[name].line
+            raise DatalogError(self.program.path, meta.line, f"relation {name} is declared twice (first at line {first})")
+        self.program.declarations[name] = ast.Declaration(name, tuple(children[1:]), meta.line)
+
+    def io_option(self, meta, children):  # type: ignore[no-untyped-def]
+        key, value = children
+        text = str(value)
+        return str(key), _unquote(text) if text.startswith('"') else text
+
+    def io_options(self, meta, children):  # type: ignore[no-untyped-def]
+        return dict(children)
+
+    def io_directive(self, meta, children):  # type: ignore[no-untyped-def]
+        kind = str(children[0]).lstrip(".")
+        options = children[-1] if isinstance(children[-1], dict) else {}
+        for name in children[1:]:
+            if isinstance(name, Token):
+                self.program.directives.append(ast.IODirective(kind, str(name), options, meta.line))
+
+    def plan(self, meta, children):  # type: ignore[no-untyped-def]
+        return None  # query plans are hints for Soufflé; DuckDB plans its own joins
+
+    def plan_version(self, meta, children):  # type: ignore[no-untyped-def]
+        return None
+
+    def clause(self, meta, children):  # type: ignore[no-untyped-def]
+        body = children[-1] if isinstance(children[-1], tuple) else ()
+        heads = tuple(c for c in children if isinstance(c, ast.Atom))
+        self.program.rules.append(ast.Rule(heads, body, meta.line))
+
+    def subsumption(self, meta, children):  # type: ignore[no-untyped-def]
+        dominated, dominating, body = children
+        self.program.subsumptions.append(ast.Subsumption(dominated, dominating, body, meta.line))
+
+    # --- bodies ----------------------------------------------------------------------------
+    def body(self, meta, children):  # type: ignore[no-untyped-def]
+        return tuple(children)
+
+    def atom(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.Atom(str(children[0]), tuple(children[1:]), meta.line, meta.column)
+
+    def negation(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.Negation(children[0])
+
+    def comparison(self, meta, children):  # type: ignore[no-untyped-def]
+        left, op, right = children
+        return ast.Comparison(str(op), left, right, meta.line)
+
+    def true_literal(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.BoolLiteral(True)
+
+    def false_literal(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.BoolLiteral(False)
+
+    # --- expressions -----------------------------------------------------------------------
+    def number(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.Const(_int(str(children[0])))
+
+    def string(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.Const(_unquote(str(children[0])))
+
+    def wildcard(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.Wildcard()
+
+    def variable(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.Var(str(children[0]))
+
+    def functor(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.Functor(str(children[0]), tuple(children[1:]), meta.line)
+
+    def neg(self, meta, children):  # type: ignore[no-untyped-def]
+        operand = children[0]
+        if isinstance(operand, ast.Const) and isinstance(operand.value, int):
+            return ast.Const(-operand.value)
+        return ast.Negate(operand)
+
+    def add(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.BinOp("+", *children)
+
+    def sub(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.BinOp("-", *children)
+
+    def mul(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.BinOp("*", *children)
+
+    def div(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.BinOp("/", *children)
+
+    def mod(self, meta, children):  # type: ignore[no-untyped-def]
+        return ast.BinOp("%", *children)
+
+    def aggregate(self, meta, children):  # type: ignore[no-untyped-def]
+        kind = str(children[0])
+        target = children[1] if len(children) == 3 else None
+        return ast.Aggregate(kind, target, children[-1], meta.line)
+
+    def aggregate_body(self, meta, children):  # type: ignore[no-untyped-def]
+        only = children[0]
+        return only if isinstance(only, tuple) else (only,)
+
+
+def parse_program(text: str, path: str = "<program>") -> ast.Program:
+    """Parse Soufflé source; raises DatalogError with the line of any syntax error."""
+    try:
+        tree = _parser().parse(text)
+    except lark.UnexpectedInput as error:
+        line = getattr(error, "line", None)
+        if isinstance(error, lark.UnexpectedToken):
+            found = "end of file" if error.token.type == "$END" else repr(str(error.token))
+            expected = ", ".join(sorted(error.accepts or error.expected))[:200]
+            message = f"syntax error: unexpected {found} (expected one of: {expected})"
+        elif isinstance(error, lark.UnexpectedCharacters):
+            message = f"syntax error: unexpected character {text[error.pos_in_stream]!r}"
+        else:
+            message = "syntax error: unexpected end of program"
+        raise DatalogError(path, line if isinstance(line, int) and line > 0 else None, message) from None
+    try:
+        return _ToAst(path).transform(tree)
+    except lark.exceptions.VisitError as error:
+        if isinstance(error.orig_exc, DatalogError):
+            raise error.orig_exc from None
+        raise
+
+
+def parse_file(path: str | Path) -> ast.Program:
+    """Parse a ``.dl`` file."""
+    from foonkb.loader.foon_text import read_text_file
+
+    path = Path(path)
+    return parse_program(read_text_file(path), path.name if path.parent == Path(".") else str(path))
