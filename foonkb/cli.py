@@ -136,5 +136,56 @@ def stats(db_path: str) -> None:
         click.echo(f"{name.replace('_', ' '):<{width}}  {value}")
 
 
+ENGINE_OPTION = click.option(
+    "--engine",
+    type=click.Choice(["auto", "souffle", "duckdb"]),
+    default="auto",
+    show_default=True,
+    help="souffle: the real binary ($FOONKB_SOUFFLE or on PATH); duckdb: the embedded engine; "
+    "auto: souffle when present, else duckdb.",
+)
+JOBS_OPTION = click.option("-j", "--jobs", type=click.IntRange(1), default=1, show_default=True, help="Soufflé threads.")
+
+
+@main.command()
+@click.argument("program", type=click.Path(dir_okay=False))
+@click.option("-F", "fact_dir", default=".", show_default=True, type=click.Path(file_okay=False), help="Folder of .facts files.")
+@click.option("-D", "out_dir", default=".", show_default=True, type=click.Path(file_okay=False), help="Folder for output .csv files.")
+@ENGINE_OPTION
+@JOBS_OPTION
+@click.option("--compiled", is_flag=True, help="With souffle: compile the program (-c) instead of interpreting it.")
+@reports_errors
+def datalog(program: str, fact_dir: str, out_dir: str, engine: str, jobs: int, compiled: bool) -> None:
+    """Run a Soufflé program like `souffle -F FACTS -D OUT PROGRAM`.
+
+    Reads each .input relation from FACTS/<relation>.facts (TAB-separated) and writes each
+    .output relation to OUT/<relation>.csv, with either engine, so switching engines changes no file.
+    """
+    from foonkb.datalog import run
+
+    started = time.perf_counter()
+    used = run(program, fact_dir, out_dir, engine=engine, jobs=jobs, compiled=compiled)
+    click.echo(f"engine: {used}; outputs in {out_dir} ({time.perf_counter() - started:.2f} s)", err=True)
+
+
+@main.command()
+@DB_OPTION
+@ENGINE_OPTION
+@JOBS_OPTION
+@reports_errors
+def derive(db_path: str, engine: str, jobs: int) -> None:
+    """Run rules/ on the knowledge base and store the derived relations as tables.
+
+    Adds reachable, feasible, depth, unit_depth, required, produces, stood_for, bare_tool,
+    blocked and missing to the database, ready for SQL.
+    """
+    from foonkb.derive import derive as run_derive
+
+    result = run_derive(db_path, engine=engine, jobs=jobs)
+    click.echo(f"engine: {result.engine}; derived in {result.seconds:.2f} s")
+    for relation, count in result.counts.items():
+        click.echo(f"  {relation:<12} {count}")
+
+
 if __name__ == "__main__":
     main()

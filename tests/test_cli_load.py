@@ -44,7 +44,7 @@ def test_facts_export_matches_the_vector_inputs(run, universal_db, tmp_path):
     assert sorted(p.stem for p in out.glob("*.facts")) == sorted(FACT_RELATIONS)
     kitchen = {int(x) for x in (out / "kitchen.facts").read_text().split()}
     have = {int(x) for x in (VECTORS / "chain_universal_foon" / "have.facts").read_text().split()}
-    assert have <= kitchen and len(kitchen - have) == 1  # the kitchen item the FOON lacks
+    assert kitchen == have  # the one kitchen item no unit or goal mentions is left out
     rows = [line.split("\t") for line in (out / "object.facts").read_text().splitlines()]
     assert all(len(r) == 3 for r in rows) and len(rows) == 4306
 
@@ -62,3 +62,27 @@ def test_reload_replaces_content(run, tmp_path):
 def test_every_command_has_help(run, command):
     result = run(command, "--help")
     assert result.exit_code == 0 and "Usage:" in result.output
+
+
+def test_derive_on_the_sample(run, sample_db, tmp_path):
+    import shutil
+
+    db = tmp_path / "s.duckdb"
+    shutil.copy(sample_db, db)
+    result = run("derive", "--db", db, "--engine", "duckdb")
+    assert result.exit_code == 0, result.output
+    con = duckdb.connect(str(db), read_only=True)
+    unreachable = con.execute(
+        "select label from goals where object_id not in (select o from reachable) order by label"
+    ).fetchall()
+    assert unreachable == [("lemonade",)]
+    missing = con.execute(
+        "select o.label from missing m join objects o on o.object_id = m.o"
+    ).fetchall()
+    assert missing == [("juicer",)]
+
+
+@pytest.mark.parametrize("command", ["datalog", "derive"])
+def test_datalog_commands_have_help(run, command):
+    result = run(command, "--help")
+    assert result.exit_code == 0 and "--engine" in result.output

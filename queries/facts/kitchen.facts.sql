@@ -1,2 +1,6 @@
--- kitchen(o): objects the kitchen has at the start.
-select distinct object_id from kitchen_items order by object_id
+-- kitchen(o): objects the kitchen has at the start. Items that neither the FOON nor a goal
+-- mentions can take part in nothing, and are left out (they stay in kitchen_items).
+select distinct k.object_id
+from kitchen_items k
+where k.in_foon or k.object_id in (select object_id from goals)
+order by k.object_id

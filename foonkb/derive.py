@@ -1,0 +1,96 @@
+"""Derive stage: run ``rules/reachability.dl`` over a loaded knowledge base, store the outputs.
+
+Every ``.output`` relation becomes a table of the same name in the knowledge base, with the
+column names of its ``.decl``; ``derivation`` records what was derived, by which engine, when.
+The whole store is one transaction. Queries (``queries/``) only read these tables.
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import pyarrow as pa
+
+from foonkb.database import open_database
+from foonkb.datalog import Evaluator, choose_engine, compile_file, run_souffle
+from foonkb.datalog.evaluate import ARROW_TYPES, read_facts
+from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_rows
+from foonkb.resources import rules_dir
+
+RULES_FILE = "reachability.dl"
+
+
+@dataclass(frozen=True)
+class Derivation:
+    engine: str
+    seconds: float
+    counts: dict[str, int]
+
+
+def rules_path() -> Path:
+    return Path(str(rules_dir().joinpath(RULES_FILE)))
+
+
+def _evaluate_embedded(con, checked) -> dict[str, pa.Table]:  # type: ignore[no-untyped-def]
+    evaluator = Evaluator(checked)
+    for directive in checked.program.io("input"):
+        evaluator.load_rows(directive.relation, fact_rows(con, directive.relation))
+    evaluator.run()
+    return {d.relation: evaluator.arrow(d.relation) for d in checked.program.io("output")}
+
+
+def _evaluate_souffle(con, checked, program: Path, jobs: int) -> dict[str, pa.Table]:  # type: ignore[no-untyped-def]
+    with tempfile.TemporaryDirectory(prefix="foonkb-souffle-") as tmp:
+        facts, out = Path(tmp) / "facts", Path(tmp) / "out"
+        export_facts(con, facts)
+        run_souffle(program, facts, out, jobs=jobs)
+        tables = {}
+        for directive in checked.program.io("output"):
+            types = checked.column_types[directive.relation]
+            rows = read_facts(out / f"{directive.relation}.csv", types)
+            columns = list(zip(*rows)) if rows else [[] for _ in types]
+            tables[directive.relation] = pa.table(
+                {f"c{i}": pa.array(list(c), type=ARROW_TYPES[t]) for i, (c, t) in enumerate(zip(columns, types))}
+            )
+        return tables
+
+
+def derive(db_path: str | Path, engine: str = "auto", jobs: int = 1) -> Derivation:
+    """Run the rules on the knowledge base in ``db_path`` and store the derived relations."""
+    program = rules_path()
+    checked = compile_file(program)
+    missing = {d.relation for d in checked.program.io("input")} - set(FACT_RELATIONS)
+    assert not missing, f"rules read relations the loader does not export: {missing}"
+    used = choose_engine(engine)
+    con = open_database(db_path, read_only=False)
+    started = time.perf_counter()
+    if used == "souffle":
+        tables = _evaluate_souffle(con, checked, program, jobs)
+    else:
+        tables = _evaluate_embedded(con, checked)
+    seconds = time.perf_counter() - started
+    con.execute("begin transaction")
+    try:
+        for relation, arrow in tables.items():
+            names = [a.name for a in checked.program.declarations[relation].attributes]
+            con.register("_derived", arrow.rename_columns(names))
+            con.execute(f'create or replace table "{relation}" as select * from _derived')
+            con.unregister("_derived")
+        con.execute(
+            "create or replace table derivation (relation varchar, rows bigint, engine varchar, "
+            "seconds double, derived_at timestamp)"
+        )
+        con.executemany(
+            "insert into derivation values (?, ?, ?, ?, current_timestamp)",
+            [(r, t.num_rows, used, seconds) for r, t in tables.items()],
+        )
+        con.execute("commit")
+    except BaseException:
+        con.execute("rollback")
+        raise
+    finally:
+        con.close()
+    return Derivation(used, seconds, {r: t.num_rows for r, t in tables.items()})

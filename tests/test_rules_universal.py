@@ -1,0 +1,93 @@
+"""rules/reachability.dl on the universal FOON: the issue's figures, stored by `foonkb derive`."""
+
+from __future__ import annotations
+
+import shutil
+
+import duckdb
+import pytest
+
+from conftest import VECTORS
+from foonkb.datalog import souffle_path
+
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture(scope="module")
+def derived(universal_db, tmp_path_factory):
+    db = tmp_path_factory.mktemp("derived") / "u.duckdb"
+    shutil.copy(universal_db, db)
+    from foonkb.derive import derive
+
+    result = derive(db, engine="duckdb")
+    assert result.engine == "duckdb"
+    return duckdb.connect(str(db), read_only=True)
+
+
+def scalar(con, sql, *params):
+    return con.execute(sql, list(params)).fetchall()[0][0]
+
+
+def test_reachable_and_feasible_counts(derived):
+    assert scalar(derived, "select count(*) from reachable") == 4191
+    assert scalar(derived, "select count(*) from feasible") == 2306
+
+
+def test_required_inputs_equal_the_vector_need_relation(derived):
+    need = {
+        tuple(int(v) for v in line.split("\t")[::2])
+        for line in (VECTORS / "chain_universal_foon" / "need.facts").read_text().splitlines()
+    }
+    assert set(derived.execute("select u, o from required").fetchall()) == need
+
+
+@pytest.mark.parametrize("label,depth", [("greek salad", 13), ("macaroni", 5), ("sweet potato", 3), ("ice", 1)])
+def test_goal_depths(derived, label, depth):
+    got = scalar(derived, "select d from goals g join depth on depth.o = g.object_id where g.label = ?", label)
+    assert got == depth
+
+
+def test_depth_is_one_per_reachable_object(derived):
+    assert scalar(derived, "select count(*) from depth") == 4191
+    assert scalar(derived, "select count(distinct o) from depth") == 4191
+    # a unit is one more than its deepest required input (spot-check the definition)
+    violations = scalar(
+        derived,
+        """
+        select count(*) from unit_depth ud
+        where ud.d <> 1 + coalesce((select max(dp.d) from required r join depth dp on dp.o = r.o
+                                    where r.u = ud.u), 0)
+        """,
+    )
+    assert violations == 0
+
+
+@pytest.mark.parametrize("label,size", [("whipped cream", 10), ("fried rice", 25)])
+def test_unreachable_goals_and_blocked_sets(derived, label, size):
+    goal = scalar(derived, "select object_id from goals where label = ?", label)
+    assert scalar(derived, "select count(*) from reachable where o = ?", goal) == 0
+    assert scalar(derived, "select count(*) from blocked where g = ?", goal) == size
+    assert scalar(derived, "select count(*) from blocked where g = ? and o = ?", goal, goal) == 1
+    assert scalar(derived, "select count(*) from missing where g = ?", goal) == 0  # they fail on cycles
+
+
+def test_only_two_goals_unreachable(derived):
+    assert scalar(derived, "select count(*) from goals where object_id not in (select o from reachable)") == 2
+
+
+def test_derivation_is_recorded(derived):
+    assert scalar(derived, "select count(distinct engine) from derivation") == 1
+
+
+@pytest.mark.skipif(souffle_path() is None, reason="the souffle binary is not installed here (not on PATH, FOONKB_SOUFFLE unset)")
+def test_souffle_and_embedded_agree_on_the_rules(universal_db, tmp_path):
+    from foonkb.database import open_database
+    from foonkb.datalog import run
+    from foonkb.loader import export_facts
+    from foonkb.derive import rules_path
+
+    export_facts(open_database(universal_db), tmp_path / "facts")
+    for engine in ("souffle", "duckdb"):
+        run(rules_path(), tmp_path / "facts", tmp_path / engine, engine=engine)
+    for csv in (tmp_path / "souffle").glob("*.csv"):
+        assert set(csv.read_text().splitlines()) == set((tmp_path / "duckdb" / csv.name).read_text().splitlines())
