@@ -14,6 +14,7 @@ Shapes (``../shared/foon/``):
 
 from __future__ import annotations
 
+import bisect
 import json
 import json.decoder
 import json.scanner
@@ -34,21 +35,23 @@ class _List(list):  # type: ignore[type-arg]
     line = 0
 
 
-def _positioned_decoder() -> json.JSONDecoder:
+def _positioned_decoder(text: str) -> json.JSONDecoder:
     decoder = json.JSONDecoder()
+    newlines = [i for i, char in enumerate(text) if char == "\n"]
+
+    def line_at(offset: int) -> int:
+        return bisect.bisect_left(newlines, offset) + 1
 
     def parse_object(s_and_end, strict, scan_once, object_hook, object_pairs_hook, memo=None):  # type: ignore[no-untyped-def]
-        text, end = s_and_end
         value, new_end = json.decoder.JSONObject(s_and_end, strict, scan_once, object_hook, object_pairs_hook, memo)
         result = _Dict(value)
-        result.line = text.count("\n", 0, end) + 1
+        result.line = line_at(s_and_end[1])
         return result, new_end
 
     def parse_array(s_and_end, scan_once):  # type: ignore[no-untyped-def]
-        text, end = s_and_end
         value, new_end = json.decoder.JSONArray(s_and_end, scan_once)
         result = _List(value)
-        result.line = text.count("\n", 0, end) + 1
+        result.line = line_at(s_and_end[1])
         return result, new_end
 
     decoder.parse_object = parse_object  # type: ignore[attr-defined]
@@ -61,7 +64,7 @@ def load_json(path: Path) -> Any:
     """Decode a JSON file; errors name the file and line."""
     text = read_text_file(path)
     try:
-        return _positioned_decoder().decode(text)
+        return _positioned_decoder(text).decode(text)
     except json.JSONDecodeError as error:
         raise InputError(path, error.lineno, f"invalid JSON: {error.msg}") from None
 

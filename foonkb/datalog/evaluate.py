@@ -20,7 +20,7 @@ import pyarrow as pa
 from . import ast
 from .check import CheckedProgram, Stratum
 from .errors import DatalogError
-from .sql import BodyCompiler, delta_table, new_table, semi_naive_variants, table
+from .sql import BodyCompiler, delta_table, semi_naive_variants, table
 
 SQL_TYPES = {"number": "bigint", "symbol": "varchar"}
 ARROW_TYPES = {"number": pa.int64(), "symbol": pa.string()}
@@ -72,8 +72,19 @@ class Evaluator:
             self.load_rows(directive.relation, read_facts(path, self.checked.column_types[directive.relation], delimiter))
 
     # --- evaluation ------------------------------------------------------------------------
-    def run(self) -> EvaluationStats:
+    def run(self, threads: int | None = None) -> EvaluationStats:
+        """Evaluate every stratum in order, in one transaction (statements inside one are cheaper).
+
+        ``threads`` defaults to 1 for inputs under 100,000 tuples: the many tiny statements of a
+        semi-naive loop then cost about half what they cost with DuckDB's thread pool.
+        """
         started = time.perf_counter()
+        if threads is None:
+            tuples = sum(self.con.execute(f"select count(*) from {table(r)}").fetchall()[0][0] for r in self.checked.column_types)
+            threads = 1 if tuples < 100_000 else 0
+        if threads:
+            self.con.execute(f"set threads = {int(threads)}")
+        self.con.execute("begin transaction")
         for stratum in self.checked.strata:
             if not stratum.rules and not stratum.subsumptions:
                 continue
@@ -81,6 +92,8 @@ class Evaluator:
                 self._run_recursive(stratum)
             else:
                 self._run_once(stratum)
+        self.con.execute("commit")
+        self.con.execute("reset threads")
         self.stats.seconds = time.perf_counter() - started
         return self.stats
 
@@ -90,15 +103,16 @@ class Evaluator:
             return [self.compiler.rule_select(rule, h) for h in heads]
         return [self.compiler.rule_select(rule, h, v) for h in heads for v in variants]
 
-    def _subsume(self, relation: str, subsumptions: list[ast.Subsumption]) -> list[str]:
-        statements = []
-        for sub in subsumptions:
-            if sub.dominated.relation == relation:
-                dominated = self.compiler.subsumed_select(sub, table(relation))
-                statements.append(
-                    f"create or replace table {table(relation)} as select * from {table(relation)} except {dominated}"
-                )
-        return statements
+    def _subsumptions(self, relation: str, stratum: Stratum) -> list[ast.Subsumption]:
+        return [sub for sub in stratum.subsumptions if sub.dominated.relation == relation]
+
+    def _subsume_all(self, relation: str, stratum: Stratum) -> list[str]:
+        """Drop every dominated tuple of the relation (after a whole-table evaluation)."""
+        return [
+            f"create or replace table {table(relation)} as select * from {table(relation)} "
+            f"except {self.compiler.subsumed_select(sub, table(relation), table(relation))}"
+            for sub in self._subsumptions(relation, stratum)
+        ]
 
     def _run_once(self, stratum: Stratum) -> None:
         statements = []
@@ -109,7 +123,7 @@ class Evaluator:
                 statements.append(
                     f"insert into {table(relation)} select * from ({union}) except select * from {table(relation)}"
                 )
-            statements.extend(self._subsume(relation, stratum.subsumptions))
+            statements.extend(self._subsume_all(relation, stratum))
         if statements:
             self._execute(";\n".join(statements), stratum)
 
@@ -118,44 +132,53 @@ class Evaluator:
         # Round 0: every rule on the full tables; everything is new.
         self._run_once(stratum)
         self._execute(
-            ";\n".join(f"create or replace temp table {delta_table(r)} as select * from {table(r)}" for r in stratum.relations),
+            ";\n".join(
+                f"create or replace temp table {delta_table(r, 0)} as select * from {table(r)}" for r in stratum.relations
+            ),
             stratum,
         )
         recursive_rules = [
             rule for rule in stratum.rules if any(isinstance(l, ast.Atom) and l.relation in members for l in rule.body)
         ]
-        round_sql = self._round_sql(stratum, recursive_rules, members)
+        # Rounds read the deltas of one parity and write those of the other, alternately.
+        round_sql = [self._round_sql(stratum, recursive_rules, members, parity) for parity in (0, 1)]
         rounds = 0
         while True:
+            added = self._execute(round_sql[rounds % 2], stratum).fetchall()[0][0]
             rounds += 1
-            added = self._execute(round_sql, stratum).fetchall()[0][0]
             if not added:
                 break
         self.stats.rounds[",".join(stratum.relations)] = rounds
 
-    def _round_sql(self, stratum: Stratum, rules: list[ast.Rule], members: set[str]) -> str:
-        """One semi-naive round as one batch: new tuples, insert, subsume, swap deltas, count."""
+    def _round_sql(self, stratum: Stratum, rules: list[ast.Rule], members: set[str], parity: int) -> str:
+        """One semi-naive round as one batch: new tuples into the other deltas, subsume, insert, count.
+
+        With subsumption, a new tuple is kept only if no tuple of the relation or of the round
+        dominates it, and the old tuples a new one dominates are deleted; nothing else is compared.
+        """
         statements = []
         for relation in stratum.relations:
-            selects = [s for rule in rules for s in self._selects(rule, relation, semi_naive_variants(rule, members))]
-            body = "\nunion\n".join(selects) if selects else f"select * from {table(relation)} where false"
+            out = delta_table(relation, 1 - parity)
+            variants = [
+                s for rule in rules for s in self._selects(rule, relation, semi_naive_variants(rule, members, parity))
+            ]
+            body = "\nunion\n".join(variants) if variants else f"select * from {table(relation)} where false"
             statements.append(
-                f"create or replace temp table {new_table(relation)} as "
-                f"select * from ({body}) except select * from {table(relation)}"
+                f"create or replace temp table {out} as select * from ({body}) except select * from {table(relation)}"
             )
         for relation in stratum.relations:
-            statements.append(f"insert into {table(relation)} select * from {new_table(relation)}")
-            subsume = self._subsume(relation, stratum.subsumptions)
-            statements.extend(subsume)
-            if subsume:
+            out = delta_table(relation, 1 - parity)
+            for sub in self._subsumptions(relation, stratum):
                 statements.append(
-                    f"create or replace temp table {delta_table(relation)} as "
-                    f"select * from {new_table(relation)} intersect select * from {table(relation)}"
+                    f"create or replace temp table {out} as select * from {out} "
+                    f"except {self.compiler.subsumed_select(sub, out, table(relation))} "
+                    f"except {self.compiler.subsumed_select(sub, out, out)}"
                 )
-            else:
-                statements.append(f"drop table {delta_table(relation)}")
-                statements.append(f"alter table {new_table(relation)} rename to {delta_table(relation).strip(chr(34))}")
-        counts = " + ".join(f"(select count(*) from {delta_table(r)})" for r in stratum.relations)
+                dominated = self.compiler.subsumed_select(sub, table(relation), out)
+                match = " and ".join(f"{table(relation)}.c{i} = _gone.c{i}" for i in range(len(sub.dominated.args)))
+                statements.append(f"delete from {table(relation)} using ({dominated}) as _gone where {match}")
+            statements.append(f"insert into {table(relation)} select * from {out}")
+        counts = " + ".join(f"(select count(*) from {delta_table(r, 1 - parity)})" for r in stratum.relations)
         statements.append(f"select {counts}")
         return ";\n".join(statements)
 

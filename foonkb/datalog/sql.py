@@ -24,12 +24,9 @@ def table(relation: str) -> str:
     return f'"r_{relation}"'
 
 
-def delta_table(relation: str) -> str:
-    return f'"d_{relation}"'
-
-
-def new_table(relation: str) -> str:
-    return f'"n_{relation}"'
+def delta_table(relation: str, parity: int = 0) -> str:
+    """The delta of ``relation``; rounds alternate between two tables, so none is renamed."""
+    return f'"d{parity}_{relation}"'
 
 
 def literal(value: int | str) -> str:
@@ -173,25 +170,26 @@ class BodyCompiler:
         columns = ", ".join(f"{self.expression(arg, scope)} as c{i}" for i, arg in enumerate(head.args))
         return f"select distinct {columns or 'true as c0'}{self._from_where(scope)}"
 
-    def subsumed_select(self, sub: ast.Subsumption, source: str) -> str:
-        """The tuples of ``source`` that ``sub`` says another tuple dominates."""
+    def subsumed_select(self, sub: ast.Subsumption, dominated_source: str, dominating_source: str) -> str:
+        """The tuples of ``dominated_source`` that ``sub`` says a different tuple of
+        ``dominating_source`` dominates."""
         atoms = (
             ast.Atom(sub.dominated.relation, sub.dominated.args, sub.line),
             ast.Atom(sub.dominating.relation, sub.dominating.args, sub.line),
         )
-        scope = self.body(atoms + sub.body, {}, {0: source, 1: source})
+        scope = self.body(atoms + sub.body, {}, {0: dominated_source, 1: dominating_source})
         first, second = (item.rsplit(" as ", 1)[1] for item in scope.from_items[:2])
         arity = len(sub.dominated.args)
         same = " and ".join(f"{first}.c{i} = {second}.c{i}" for i in range(arity))
         scope.conditions.append(f"not ({same})")
-        columns = ", ".join(f"{first}.c{i}" for i in range(arity))
+        columns = ", ".join(f"{first}.c{i} as c{i}" for i in range(arity))
         return f"select distinct {columns}{self._from_where(scope)}"
 
 
-def semi_naive_variants(rule: ast.Rule, stratum: set[str]) -> list[dict[int, str]]:
+def semi_naive_variants(rule: ast.Rule, stratum: set[str], parity: int = 0) -> list[dict[int, str]]:
     """For each body atom of a relation in ``stratum``: read that atom from its delta table."""
     return [
-        {index: delta_table(lit.relation)}
+        {index: delta_table(lit.relation, parity)}
         for index, lit in enumerate(rule.body)
         if isinstance(lit, ast.Atom) and lit.relation in stratum
     ]
