@@ -14,6 +14,8 @@ from pathlib import Path
 import duckdb
 import pyarrow as pa
 
+from foonkb.errors import InputError
+
 from .normalise import KnowledgeBase
 
 BASE_TABLES = (
@@ -136,8 +138,6 @@ def load_database(kb: KnowledgeBase, db_path: str | Path) -> None:
     try:
         con = duckdb.connect(str(path))
     except duckdb.Error as error:
-        from foonkb.errors import InputError
-
         raise InputError(path, None, f"cannot open database: {error}") from None
     try:
         con.execute("begin transaction")

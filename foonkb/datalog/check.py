@@ -20,7 +20,7 @@ from . import ast
 from .errors import DatalogError
 
 BASE_TYPES = {"number": "number", "unsigned": "number", "symbol": "symbol"}
-FUNCTORS = {"min": None, "max": None, "cat": "symbol", "strlen": "number", "to_number": "number", "to_string": "symbol"}
+FUNCTORS = frozenset({"min", "max", "cat", "strlen", "to_number", "to_string"})
 
 
 @dataclass
