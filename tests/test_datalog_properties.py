@@ -1,0 +1,47 @@
+"""Property tests: the embedded engine against plain-Python answers on random graphs."""
+
+from __future__ import annotations
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from foonkb.datalog import Evaluator, check_program, parse_program
+
+PROGRAM = """
+.decl edge(x:number, y:number)
+.decl node(n:number)
+.decl path(x:number, y:number)
+.decl unreached(n:number)
+.decl out_degree(n:number, d:number)
+node(x) :- edge(x, _).
+node(y) :- edge(_, y).
+path(x, y) :- edge(x, y).
+path(x, z) :- path(x, y), edge(y, z).
+unreached(n) :- node(n), !path(0, n).
+out_degree(n, d) :- node(n), d = count : { edge(n, _) }.
+"""
+
+CHECKED = check_program(parse_program(PROGRAM))
+edges = st.sets(st.tuples(st.integers(0, 7), st.integers(0, 7)), max_size=20)
+
+
+def closure(pairs: set[tuple[int, int]]) -> set[tuple[int, int]]:
+    result = set(pairs)
+    while True:
+        more = {(a, d) for a, b in result for c, d in pairs if b == c} - result
+        if not more:
+            return result
+        result |= more
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(edges)
+def test_recursion_negation_and_count_match_python(pairs):
+    evaluator = Evaluator(CHECKED)
+    evaluator.load_rows("edge", sorted(pairs))
+    evaluator.run()
+    nodes = {n for pair in pairs for n in pair}
+    paths = closure(pairs)
+    assert set(evaluator.rows("path")) == paths
+    assert set(evaluator.rows("unreached")) == {(n,) for n in nodes if (0, n) not in paths}
+    assert set(evaluator.rows("out_degree")) == {(n, sum(1 for a, _ in pairs if a == n)) for n in nodes}
