@@ -86,12 +86,11 @@ def load(
     in one transaction: on any error the file is left exactly as it was.
     """
     from foonkb.loader import Sidecars, load as load_files
-    from foonkb.loader.load import find_sidecars
 
     started = time.perf_counter()
     given = Sidecars(*(Path(p) if p else None for p in (kitchen, goals, utensils, motions)))
-    sidecars = find_sidecars(paths, given)
-    kb = load_files(paths, db_path, sidecars, skip_bad_blocks=skip_bad_blocks, progress=True)
+    result = load_files(paths, db_path, given, skip_bad_blocks=skip_bad_blocks, progress=True)
+    kb, sidecars = result.kb, result.sidecars
     for source in kb.sources:
         for warning in source.skipped:
             click.echo(f"foonkb: warning: skipped block: {warning}", err=True)

@@ -16,7 +16,7 @@ import pyarrow as pa
 
 from foonkb.database import open_database
 from foonkb.datalog import Evaluator, choose_engine, compile_file, run_souffle
-from foonkb.datalog.evaluate import ARROW_TYPES, read_facts
+from foonkb.datalog.evaluate import read_facts, rows_to_arrow
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_rows
 from foonkb.resources import rules_dir
 
@@ -50,11 +50,7 @@ def _evaluate_souffle(con, checked, program: Path, jobs: int) -> dict[str, pa.Ta
         tables = {}
         for directive in checked.program.io("output"):
             types = checked.column_types[directive.relation]
-            rows = read_facts(out / f"{directive.relation}.csv", types)
-            columns = list(zip(*rows)) if rows else [[] for _ in types]
-            tables[directive.relation] = pa.table(
-                {f"c{i}": pa.array(list(c), type=ARROW_TYPES[t]) for i, (c, t) in enumerate(zip(columns, types))}
-            )
+            tables[directive.relation] = rows_to_arrow(read_facts(out / f"{directive.relation}.csv", types), types)
         return tables
 
 

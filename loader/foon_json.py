@@ -23,7 +23,7 @@ from typing import Any
 
 from foonkb.errors import InputError
 
-from .foon_text import read_text_file
+from foonkb.textfile import read_text_file
 from .model import FoonObject, UnitOccurrence, normalise_name, split_motion
 
 

@@ -22,7 +22,6 @@ from __future__ import annotations
 import re
 from collections.abc import Iterator
 from dataclasses import dataclass
-from pathlib import Path
 
 from foonkb.errors import InputError
 
@@ -239,21 +238,3 @@ def source_comments(text: str) -> list[str]:
         if line.startswith("#") and line[1:].strip().lower().startswith("source:"):
             found.append(line[1:].strip()[len("source:") :].strip())
     return found
-
-
-def read_text_file(path: Path) -> str:
-    """Read a file as UTF-8, or raise an InputError naming the first undecodable line."""
-    try:
-        data = path.read_bytes()
-    except FileNotFoundError:
-        raise InputError(path, None, "no such file") from None
-    except IsADirectoryError:
-        raise InputError(path, None, "is a directory, expected a file") from None
-    except OSError as error:
-        raise InputError(path, None, f"cannot read: {error.strerror}") from None
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as error:
-        line = data.count(b"\n", 0, error.start) + 1
-        raise InputError(path, line, f"not UTF-8 (byte 0x{data[error.start]:02x})") from None
-    return text.removeprefix("\ufeff")

@@ -67,13 +67,21 @@ def read_knowledge_base(
     )
 
 
+@dataclass(frozen=True)
+class LoadResult:
+    """What a load stored, and the side files it took (given or found in the folders)."""
+
+    kb: KnowledgeBase
+    sidecars: Sidecars
+
+
 def load(
     paths: Sequence[str | Path],
     db_path: str | Path,
     sidecars: Sidecars = Sidecars(),
     skip_bad_blocks: bool = False,
     progress: bool = False,
-) -> KnowledgeBase:
+) -> LoadResult:
     """Read ``paths`` (files or folders) into one universal FOON and store it in ``db_path``.
 
     Everything is parsed before the database is opened, so a bad file changes nothing.
@@ -81,4 +89,4 @@ def load(
     sidecars = find_sidecars(paths, sidecars)
     kb = read_knowledge_base(paths, sidecars, skip_bad_blocks, progress)
     load_database(kb, db_path)
-    return kb
+    return LoadResult(kb, sidecars)

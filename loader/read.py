@@ -11,7 +11,9 @@ from tqdm import tqdm
 from foonkb.errors import InputError
 
 from .foon_json import parse_foon_json
-from .foon_text import BadBlockError, parse_foon_text, read_text_file, source_comments
+from foonkb.textfile import read_text_file
+
+from .foon_text import BadBlockError, parse_foon_text, source_comments
 from .model import UnitOccurrence
 
 FOON_SUFFIXES = (".txt", ".foon", ".json")

@@ -6,7 +6,7 @@ from pathlib import Path
 
 from foonkb.errors import InputError
 
-from .foon_text import read_text_file
+from foonkb.textfile import read_text_file
 from .model import normalise_name
 
 

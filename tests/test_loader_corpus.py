@@ -50,8 +50,7 @@ def test_all_lab_files_load_and_merge():
     assert len(kb.sources) == 111
     skipped = [str(e) for s in kb.sources for e in s.skipped]
     assert skipped == [f"{FOON / 'foon-111' / '0083-pastel-fried_savory_pastry.txt'}:517: block has no motion (M line)"]
-    per_file = sum(len({(u.motion, frozenset(map(id, u.inputs))) for u in s.units}) > 0 for s in kb.sources)
-    assert per_file == 111
+    assert all(source.units for source in kb.sources)  # every file contributes units
     # merging shares units: fewer distinct units than blocks read
     assert len(kb.units) < len(kb.occurrences)
     assert any(s.urls for s in kb.sources)  # '# Source:' lines kept

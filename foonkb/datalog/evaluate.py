@@ -17,6 +17,8 @@ from pathlib import Path
 import duckdb
 import pyarrow as pa
 
+from foonkb.textfile import read_text_file
+
 from . import ast
 from .check import CheckedProgram, Stratum
 from .errors import DatalogError
@@ -52,10 +54,7 @@ class Evaluator:
     # --- inputs ----------------------------------------------------------------------------
     def load_rows(self, relation: str, rows: Sequence[Sequence[object]]) -> None:
         """Add tuples to a relation (duplicates are dropped)."""
-        types = self.checked.column_types[relation]
-        columns = list(zip(*rows)) if rows else [[] for _ in types]
-        arrow = pa.table({f"c{i}": pa.array(list(col), type=ARROW_TYPES[t]) for i, (col, t) in enumerate(zip(columns, types))})
-        self.con.register("_rows", arrow)
+        self.con.register("_rows", rows_to_arrow(rows, self.checked.column_types[relation]))
         self.con.execute(f"insert into {table(relation)} select distinct * from _rows except select * from {table(relation)}")
         self.con.unregister("_rows")
 
@@ -211,10 +210,14 @@ class Evaluator:
         return counts
 
 
+def rows_to_arrow(rows: Sequence[Sequence[object]], types: list[str]) -> pa.Table:
+    """Tuples of a relation as an Arrow table with columns ``c0, c1, ...`` of the relation's types."""
+    columns = list(zip(*rows)) if rows else [[] for _ in types]
+    return pa.table({f"c{i}": pa.array(list(col), type=ARROW_TYPES[t]) for i, (col, t) in enumerate(zip(columns, types))})
+
+
 def read_facts(path: Path, types: list[str], delimiter: str = "\t") -> list[tuple]:  # type: ignore[type-arg]
     """Tuples of a ``.facts`` file, numbers converted; errors name the file and line."""
-    from foonkb.loader.foon_text import read_text_file
-
     if not path.is_file():
         raise DatalogError(path, None, "cannot open fact file")
     rows = []

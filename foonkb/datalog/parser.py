@@ -12,6 +12,8 @@ from pathlib import Path
 import lark
 from lark import Token, Transformer, v_args
 
+from foonkb.textfile import read_text_file
+
 from . import ast
 from .errors import DatalogError
 
@@ -179,7 +181,5 @@ def parse_program(text: str, path: str = "<program>") -> ast.Program:
 
 def parse_file(path: str | Path) -> ast.Program:
     """Parse a ``.dl`` file."""
-    from foonkb.loader.foon_text import read_text_file
-
     path = Path(path)
     return parse_program(read_text_file(path), path.name if path.parent == Path(".") else str(path))

@@ -1,0 +1,25 @@
+"""Reading input text files the same way in every stage: UTF-8, or an error naming the line."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from foonkb.errors import InputError
+
+
+def read_text_file(path: Path) -> str:
+    """Read a file as UTF-8, or raise an InputError naming the first undecodable line."""
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise InputError(path, None, "no such file") from None
+    except IsADirectoryError:
+        raise InputError(path, None, "is a directory, expected a file") from None
+    except OSError as error:
+        raise InputError(path, None, f"cannot read: {error.strerror}") from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        line = data.count(b"\n", 0, error.start) + 1
+        raise InputError(path, line, f"not UTF-8 (byte 0x{data[error.start]:02x})") from None
+    return text.removeprefix("\ufeff")
