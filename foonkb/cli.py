@@ -30,8 +30,12 @@ def reports_errors(command: F) -> F:
         except FoonkbError as error:
             click.echo(f"foonkb: {error}", err=True)
             sys.exit(1)
+        except BrokenPipeError:
+            sys.stderr.close()  # the reader went away (`| head`): nothing to report
+            sys.exit(1)
         except OSError as error:
-            click.echo(f"foonkb: {error.filename or ''}: {error.strerror}", err=True)
+            where = f"{error.filename}: " if error.filename else ""
+            click.echo(f"foonkb: {where}{error.strerror or error}", err=True)
             sys.exit(1)
 
     return wrapper  # type: ignore[return-value]

@@ -86,3 +86,15 @@ def test_derive_on_the_sample(run, sample_db, tmp_path):
 def test_datalog_commands_have_help(run, command):
     result = run(command, "--help")
     assert result.exit_code == 0 and "--engine" in result.output
+
+
+def test_os_error_without_a_file_name_reads_cleanly(run, tmp_path, monkeypatch):
+    import foonkb.loader
+
+    def fail(*args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(foonkb.loader, "load", fail)
+    result = run("load", DATA, "--db", tmp_path / "x.duckdb")
+    assert result.exit_code == 1
+    assert result.stderr.strip() == "foonkb: No space left on device"
