@@ -19,11 +19,11 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from scaleup import write_scaled_foon  # noqa: E402
+from foonkb.loader import load
+from scaleup import write_scaled_foon
 
-from foonkb.datalog import souffle_path  # noqa: E402
-from foonkb.derive import derive  # noqa: E402
-from foonkb.loader import load  # noqa: E402
+from foonkb.datalog import souffle_path
+from foonkb.derive import derive
 
 
 def main() -> None:

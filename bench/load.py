@@ -17,9 +17,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from scaleup import write_scaled_foon  # noqa: E402
-
-from foonkb.loader import load  # noqa: E402
+from foonkb.loader import load
+from scaleup import write_scaled_foon
 
 
 def time_load(folder: Path, db: Path) -> float:

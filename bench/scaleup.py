@@ -17,6 +17,7 @@ from pathlib import Path
 from foonkb.loader.foon_json import read_object_list
 from foonkb.loader.model import FoonObject
 from foonkb.loader.read import read_foon_paths
+
 from foonkb.writers import foon_text
 
 

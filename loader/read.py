@@ -9,10 +9,9 @@ from pathlib import Path
 from tqdm import tqdm
 
 from foonkb.errors import InputError
-
-from .foon_json import parse_foon_json
 from foonkb.textfile import read_text_file
 
+from .foon_json import parse_foon_json
 from .foon_text import BadBlockError, parse_foon_text, source_comments
 from .model import UnitOccurrence
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from foonkb.errors import InputError
-
 from foonkb.textfile import read_text_file
+
 from .model import normalise_name
 
 

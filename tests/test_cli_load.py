@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import duckdb
 import pytest
-
 from conftest import DATA, FOON, VECTORS, need_shared
 from foonkb.loader import FACT_RELATIONS
 

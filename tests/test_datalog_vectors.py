@@ -10,8 +10,8 @@ import re
 from pathlib import Path
 
 import pytest
-
 from conftest import VECTORS
+
 from foonkb.datalog import DatalogError, run, souffle_path
 
 CASES = sorted(p.name for p in VECTORS.glob("*/") if (p / "program.dl").is_file()) if VECTORS.is_dir() else []

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import duckdb
 import pytest
-
 from conftest import FOON, VECTORS, need_shared
 from foonkb.loader import build_knowledge_base, read_foon_paths
 
