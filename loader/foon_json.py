@@ -22,8 +22,8 @@ from pathlib import Path
 from typing import Any
 
 from foonkb.errors import InputError
-
 from foonkb.textfile import read_text_file
+
 from .model import FoonObject, UnitOccurrence, normalise_name, split_motion
 
 
@@ -125,9 +125,31 @@ def parse_foon_json(path: Path) -> list[UnitOccurrence]:
     data = load_json(path)
     if not isinstance(data, list):
         raise InputError(path, _line(data, 1), "a JSON subgraph must be a list of functional units")
+    return _units_from_json(data, path)
+
+
+def parse_task_tree_json(path: Path) -> tuple[list[UnitOccurrence], FoonObject | None]:
+    """A task tree as ``foonkb plan --format json`` writes it, or a plain JSON subgraph.
+
+    The tree form is ``{"goal": object, "steps": [unit, ...], ...}``; each step is a unit as in a
+    subgraph (extra keys such as ``unit_id`` are ignored). Returns the units and the goal, if any.
+    """
+    data = load_json(path)
+    if isinstance(data, list):
+        return _units_from_json(data, path), None
+    if not isinstance(data, dict) or "steps" not in data:
+        raise InputError(path, _line(data, 1), 'a task tree must be a list of units or an object with "steps"')
+    steps = data["steps"]
+    if not isinstance(steps, list):
+        raise InputError(path, _line(steps, data.line), '"steps" must be a list of functional units')
+    goal = data.get("goal")
+    return _units_from_json(steps, path), None if goal is None else object_from_json(goal, path, data.line)
+
+
+def _units_from_json(data: list[Any], path: Path) -> list[UnitOccurrence]:
     units = []
     for item in data:
-        at = _line(item, data.line)
+        at = _line(item, _line(data, 1))
         if not isinstance(item, dict):
             raise InputError(path, at, "a functional unit must be a JSON object")
         missing = {"input_nodes", "motion_node", "output_nodes"} - set(item)
