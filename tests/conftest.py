@@ -51,3 +51,26 @@ def sample_db(tmp_path_factory) -> Path:
     path = tmp_path_factory.mktemp("sample") / "sample.duckdb"
     load([DATA], path)
     return path
+
+
+def _derived_copy(source: Path, tmp_path_factory, name: str) -> Path:
+    import shutil
+
+    from foonkb.derive import derive
+
+    path = tmp_path_factory.mktemp(name) / source.name
+    shutil.copy(source, path)
+    assert derive(path, engine="duckdb").engine == "duckdb"
+    return path
+
+
+@pytest.fixture(scope="session")
+def universal_derived_db(universal_db, tmp_path_factory) -> Path:
+    """The universal FOON after `foonkb derive` with the embedded engine (derived once)."""
+    return _derived_copy(universal_db, tmp_path_factory, "universal-derived")
+
+
+@pytest.fixture(scope="session")
+def sample_derived_db(sample_db, tmp_path_factory) -> Path:
+    """The bundled data/ corpus after `foonkb derive`."""
+    return _derived_copy(sample_db, tmp_path_factory, "sample-derived")

@@ -2,26 +2,20 @@
 
 from __future__ import annotations
 
-import shutil
-
 import duckdb
 import pytest
-
 from conftest import VECTORS
+
 from foonkb.datalog import souffle_path
 
 pytestmark = pytest.mark.slow
 
 
 @pytest.fixture(scope="module")
-def derived(universal_db, tmp_path_factory):
-    db = tmp_path_factory.mktemp("derived") / "u.duckdb"
-    shutil.copy(universal_db, db)
-    from foonkb.derive import derive
-
-    result = derive(db, engine="duckdb")
-    assert result.engine == "duckdb"
-    return duckdb.connect(str(db), read_only=True)
+def derived(universal_derived_db):
+    con = duckdb.connect(str(universal_derived_db), read_only=True)
+    yield con
+    con.close()
 
 
 def scalar(con, sql, *params):
@@ -81,9 +75,10 @@ def test_derivation_is_recorded(derived):
 
 @pytest.mark.skipif(souffle_path() is None, reason="the souffle binary is not installed here (not on PATH, FOONKB_SOUFFLE unset)")
 def test_souffle_and_embedded_agree_on_the_rules(universal_db, tmp_path):
+    from foonkb.loader import export_facts
+
     from foonkb.database import open_database
     from foonkb.datalog import run
-    from foonkb.loader import export_facts
     from foonkb.derive import rules_path
 
     export_facts(open_database(universal_db), tmp_path / "facts")
