@@ -89,7 +89,8 @@ def load(
     as the side files unless an option names others. The load replaces what the database held,
     in one transaction: on any error the file is left exactly as it was.
     """
-    from foonkb.loader import Sidecars, load as load_files
+    from foonkb.loader import Sidecars
+    from foonkb.loader import load as load_files
 
     started = time.perf_counter()
     given = Sidecars(*(Path(p) if p else None for p in (kitchen, goals, utensils, motions)))
@@ -188,6 +189,170 @@ def derive(db_path: str, engine: str, jobs: int) -> None:
     click.echo(f"engine: {result.engine}; derived in {result.seconds:.2f} s")
     for relation, count in result.counts.items():
         click.echo(f"  {relation:<12} {count}")
+
+
+def _write_atomically(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file, so a failure leaves nothing half-written."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    partial = path.with_name(path.name + ".partial")
+    partial.write_text(text, encoding="utf-8")
+    partial.replace(path)
+
+
+def _open_planner(db_path: str):  # type: ignore[no-untyped-def]
+    from foonkb.database import open_database
+    from foonkb.plan import Planner
+    from foonkb.validate import kitchen_from_database
+
+    con = open_database(db_path)
+    return Planner(con, db_path), kitchen_from_database(con)
+
+
+FORMATS = {"foon": ".txt", "json": ".json", "dot": ".dot"}
+
+
+def _answer_text(answer, output_format: str) -> str:  # type: ignore[no-untyped-def]
+    if output_format == "json":
+        return answer.json_text()
+    if output_format == "dot":
+        return answer.dot_text()
+    return answer.foon_text()
+
+
+def _slug(label: str) -> str:
+    import re
+
+    return re.sub(r"[^\w.-]+", "_", label, flags=re.UNICODE).strip("_") or "goal"
+
+
+@main.command()
+@click.argument("goal", required=False)
+@DB_OPTION
+@click.option(
+    "-s",
+    "--strategy",
+    "strategies",
+    multiple=True,
+    type=click.Choice(["idfs", "h1", "h2", "paper-idfs", "paper-h1", "paper-h2"]),
+    help="idfs (default): the shallowest tree; h1: highest motion success rate; h2: fewest inputs; "
+    "paper-*: the seed paper's searches exactly (trees may not replay). Repeat with --all.",
+)
+@click.option(
+    "-f", "--format", "output_format", type=click.Choice(list(FORMATS)), default="foon", show_default=True,
+    help="foon: the paper's output file format; json: steps, status and explanation; dot: Graphviz.",
+)
+@click.option("-o", "--output", type=click.Path(), help="Write to this file (with --all: this folder; default plans/).")
+@click.option("--all", "all_goals", is_flag=True, help="Plan every goal of the goals file, one file per goal and strategy.")
+@reports_errors
+def plan(
+    goal: str | None, db_path: str, strategies: tuple[str, ...], output_format: str, output: str | None, all_goals: bool
+) -> None:
+    """Plan a task tree for GOAL from the kitchen: can the robot make it, and how?
+
+    GOAL is a label from the goals file (or of a unique object in the FOON), or a JSON object such
+    as '{"label": "ice", "states": ["frozen"]}'. The tree is written in the order a robot can
+    follow and is replayed from the kitchen before it is called valid. A goal the kitchen cannot
+    reach gets no tree: the answer lists the blocked objects and the fewest kitchen additions that
+    would make it. Needs 'foonkb derive' to have run on the database. Exit status: 0 when a tree
+    (or nothing, for a goal already in the kitchen) was written, 1 when the goal cannot be made.
+    """
+    from foonkb.answer import CANNOT_BE_MADE, answer_many
+
+    if all_goals == (goal is not None):
+        raise click.UsageError("give either a GOAL or --all")
+    if not all_goals and len(strategies) > 1:
+        raise click.UsageError("give one --strategy for one goal (several only with --all)")
+    planner, kitchen = _open_planner(db_path)
+    if not all_goals:
+        assert goal is not None
+        (answer,) = answer_many(planner, [planner.find_goal(goal)], (strategies or ("idfs",))[0], kitchen)
+        click.echo(answer.summary(), err=True)
+        if answer.status == CANNOT_BE_MADE and output_format != "json":
+            click.echo("\n".join(answer.explanation()))
+            sys.exit(1)
+        text = _answer_text(answer, output_format)
+        if output:
+            _write_atomically(Path(output), text)
+            click.echo(f"wrote {output}", err=True)
+        else:
+            click.echo(text, nl=False)
+        if answer.status == CANNOT_BE_MADE:
+            sys.exit(1)
+        return
+    folder = Path(output or "plans")
+    goals = planner.goals()
+    if not goals:
+        raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
+    written = 0
+    for strategy in strategies or ("idfs", "h1", "h2", "paper-idfs", "paper-h1", "paper-h2"):
+        for answer in answer_many(planner, goals, strategy, kitchen):
+            click.echo(answer.summary())
+            if answer.status == CANNOT_BE_MADE and output_format != "json":
+                for line in answer.explanation()[-2:]:
+                    click.echo(f"    {line.strip()}")
+                continue
+            name = f"{_slug(answer.tree.goal.label)}.{strategy}{FORMATS[output_format]}"
+            _write_atomically(folder / name, _answer_text(answer, output_format))
+            written += 1
+    click.echo(f"wrote {written} file(s) to {folder}/")
+
+
+@main.command()
+@click.argument("tree", type=click.Path(dir_okay=False))
+@click.option("--db", "db_path", type=click.Path(dir_okay=False), help="Take the kitchen and utensils from this knowledge base.")
+@click.option("--kitchen", type=click.Path(dir_okay=False), help="Take the kitchen from this JSON file instead.")
+@click.option("--utensils", type=click.Path(dir_okay=False), help="Utensil labels (default: utensils.txt beside --kitchen).")
+@click.option("--goal", help="The goal to check for at the end: a JSON object, or (with --db) a goal label.")
+@reports_errors
+def validate(tree: str, db_path: str | None, kitchen: str | None, utensils: str | None, goal: str | None) -> None:
+    """Replay the task tree TREE from the kitchen, step by step.
+
+    TREE is FOON text (the paper's output format) or JSON (as 'foonkb plan --format json' writes
+    it, or a JSON subgraph). Reports the first step that needs an object neither the kitchen nor
+    an earlier step provides, or that every step runs and the goal is reached. This check shares
+    no code with the planner beyond the parser. Exit status 0: the tree replays; 1: it does not.
+    """
+    from foonkb import validate as check
+
+    if (db_path is None) == (kitchen is None):
+        raise click.UsageError("give either --db or --kitchen")
+    steps, goal_obj = check.read_tree(Path(tree))
+    if db_path is not None:
+        from foonkb.database import open_database
+
+        con = open_database(db_path)
+        start = check.kitchen_from_database(con)
+        if goal is not None:
+            goal_obj = check.goal_from_text(goal, con)
+    else:
+        assert kitchen is not None
+        start = check.kitchen_from_file(Path(kitchen), Path(utensils) if utensils else None)
+        if goal is not None:
+            goal_obj = check.goal_from_text(goal, None)
+    result = check.replay(steps, start, goal_obj)
+    for line in check.report(result, tree):
+        click.echo(line)
+    sys.exit(0 if result.ok else 1)
+
+
+@main.command("paper-table")
+@DB_OPTION
+@click.option("--goals", "limit", type=click.IntRange(1), help="Only the first N goals (the paper's tables: 5).")
+@reports_errors
+def paper_table(db_path: str, limit: int | None) -> None:
+    """Print the seed paper's Tables 1 and 2 from the data, then foonkb's strategies beside them.
+
+    Table 1 counts the lines of each paper-mode output file and Table 2 its units; both say
+    whether the tree replays from the kitchen. The last table plans the same goals under idfs,
+    h1 and h2. Needs 'foonkb derive' to have run on the database.
+    """
+    from foonkb.paper_table import paper_tables
+
+    planner, kitchen = _open_planner(db_path)
+    goals = planner.goals()[:limit]
+    if not goals:
+        raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
+    click.echo(paper_tables(planner, goals, kitchen), nl=False)
 
 
 if __name__ == "__main__":

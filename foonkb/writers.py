@@ -1,4 +1,4 @@
-"""Writing objects and units back out in the FOON text form (the paper's output file format).
+"""Writing objects and units back out: FOON text (the paper's output file format), JSON, Graphviz DOT.
 
 An object is ``O<TAB>label``, one ``S<TAB>state`` line per state, then ``S<TAB>contains<TAB>{a,b}``
 if it has ingredients and ``S<TAB>in<TAB>[c]`` if it has a container; a unit is its inputs, the
@@ -40,4 +40,73 @@ def foon_text(units: Iterable[tuple[Sequence[FoonObject], str, Sequence[FoonObje
     lines = ["//"]
     for inputs, motion, outputs in units:
         lines.extend(unit_lines(inputs, motion, outputs))
+    return "\n".join(lines) + "\n"
+
+
+def object_json(obj: FoonObject) -> dict[str, object]:
+    """An object in the JSON form of kitchens, goals and subgraphs."""
+    return {
+        "label": obj.label,
+        "states": list(obj.states),
+        "ingredients": list(obj.ingredients),
+        "container": obj.container,
+    }
+
+
+def unit_json(inputs: Sequence[FoonObject], motion: str, outputs: Sequence[FoonObject]) -> dict[str, object]:
+    """A unit in the JSON subgraph form (``input_nodes``, ``motion_node``, ``output_nodes``)."""
+    return {
+        "input_nodes": [object_json(o) for o in inputs],
+        "motion_node": motion,
+        "output_nodes": [object_json(o) for o in outputs],
+    }
+
+
+def _dot_string(text: str) -> str:
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+
+
+def _dot_object_label(obj: FoonObject) -> str:
+    lines = [obj.label]
+    if obj.states:
+        lines.append(", ".join(obj.states))
+    if obj.ingredients:
+        lines.append("{" + ", ".join(obj.ingredients) + "}")
+    if obj.container is not None:
+        lines.append(f"in [{obj.container}]")
+    return "\n".join(lines)
+
+
+def dot_graph(
+    units: Iterable[tuple[Sequence[FoonObject], str, Sequence[FoonObject]]], title: str = "task tree"
+) -> str:
+    """Graphviz DOT in FOON's drawing convention: objects are circles (one node per distinct
+    object), motions are boxes (one per unit), edges run from each input into the motion and from
+    the motion to each output."""
+    lines = [
+        f"digraph {_dot_string(title)} {{",
+        "    rankdir=TB;",
+        f"    label={_dot_string(title)}; labelloc=t;",
+        '    node [fontname="Helvetica", fontsize=10];',
+        '    edge [color="#555555"];',
+    ]
+    ids: dict[object, str] = {}
+
+    def node(obj: FoonObject) -> str:
+        if obj.key not in ids:
+            ids[obj.key] = f"o{len(ids)}"
+            lines.append(
+                f"    {ids[obj.key]} [shape=circle, style=filled, fillcolor=\"#c6e5b1\", "
+                f"label={_dot_string(_dot_object_label(obj))}];"
+            )
+        return ids[obj.key]
+
+    for number, (inputs, motion, outputs) in enumerate(units):
+        motion_id = f"m{number}"
+        lines.append(f"    {motion_id} [shape=box, style=filled, fillcolor=\"#f4b6b6\", label={_dot_string(motion)}];")
+        for obj in inputs:
+            lines.append(f"    {node(obj)} -> {motion_id};")
+        for obj in outputs:
+            lines.append(f"    {motion_id} -> {node(obj)};")
+    lines.append("}")
     return "\n".join(lines) + "\n"

@@ -1,0 +1,87 @@
+"""Plan benchmark: task trees after load and derive, at 1x and (optionally) 100x of the universal FOON.
+
+Prints, as medians of --repeat runs:
+* 1x: the time to plan all 25 goals under all six strategies, each tree replayed from the kitchen
+  (target under 1 s), with and without the kitchen-addition search for unreachable goals;
+* each further scale (bench/scaleup.py): the time to plan one goal (greek salad, idfs) on the
+  scaled network (target under 0.2 s at 100x, 237,600 units).
+
+    python bench/plan.py [--scales 1,100] [--repeat 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from foonkb.loader import load
+from scaleup import write_scaled_foon
+
+from foonkb.answer import answer_many
+from foonkb.database import open_database
+from foonkb.derive import derive
+from foonkb.plan import STRATEGIES, Planner
+from foonkb.validate import kitchen_from_database
+
+
+def plan_everything(db: Path, explain: bool) -> int:
+    """Open the database and answer every goal under every strategy; returns the trees made."""
+    con = open_database(db)
+    planner = Planner(con)
+    kitchen = kitchen_from_database(con)
+    goals = planner.goals()
+    made = sum(len(answer_many(planner, goals, s, kitchen, explain)) for s in STRATEGIES)
+    con.close()
+    return made
+
+
+def plan_one(db: Path, goal: str, strategy: str) -> int:
+    con = open_database(db)
+    planner = Planner(con)
+    (answer,) = answer_many(planner, [planner.find_goal(goal)], strategy, kitchen_from_database(con))
+    con.close()
+    return len(answer.tree.steps)
+
+
+def median_time(repeat: int, job) -> float:  # type: ignore[no-untyped-def]
+    times = []
+    for _ in range(repeat):
+        started = time.perf_counter()
+        job()
+        times.append(time.perf_counter() - started)
+    return statistics.median(times)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--shared", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared")
+    parser.add_argument("--scales", default="1")
+    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--goal", default="greek salad")
+    args = parser.parse_args()
+    universal = args.shared / "foon" / "universal"
+    with tempfile.TemporaryDirectory() as tmp:
+        for scale in (int(s) for s in args.scales.split(",")):
+            folder = universal if scale == 1 else write_scaled_foon(universal, scale, Path(tmp) / f"{scale}x")
+            db = Path(tmp) / f"{scale}x.duckdb"
+            load([folder], db)
+            derived = derive(db)
+            print(f"{scale:>4}x ({2376 * scale:>7,} units): derived with {derived.engine} in {derived.seconds:.2f} s")
+            if scale == 1:
+                full = median_time(args.repeat, lambda db=db: plan_everything(db, explain=True))
+                bare = median_time(args.repeat, lambda db=db: plan_everything(db, explain=False))
+                print(f"      25 goals x 6 strategies, replayed: median {full:.3f} s (target < 1 s); "
+                      f"{bare:.3f} s without the addition search")
+            one = median_time(args.repeat, lambda db=db: plan_one(db, args.goal, "idfs"))
+            print(f"      one goal ({args.goal}, idfs), replayed: median {one:.3f} s"
+                  + (" (target < 0.2 s at 100x)" if scale >= 100 else ""))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,144 @@
+"""The answer to "can the robot make this dish from this kitchen, and how?" for one goal.
+
+Puts the stages together: the planner's tree (:mod:`foonkb.plan`), its independent replay
+(:mod:`foonkb.validate`), and for a goal the kitchen cannot reach, the blocked objects and the
+fewest kitchen additions (:mod:`foonkb.additions`). A tree is called valid only when the replay
+runs every step in the order written and ends with the goal available.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from foonkb.additions import Additions, fewest_additions
+from foonkb.loader.model import FoonObject, UnitOccurrence
+from foonkb.plan import Goal, Planner, TaskTree, describe
+from foonkb.validate import Kitchen, Replay, replay
+from foonkb.writers import dot_graph, object_json, unit_json
+
+IN_KITCHEN = "in kitchen"
+VALID = "valid"
+DOES_NOT_REPLAY = "does not replay"
+CANNOT_BE_MADE = "cannot be made"
+
+
+@dataclass(frozen=True)
+class Answer:
+    tree: TaskTree
+    replay: Replay | None  # None when there is no tree to replay
+    additions: tuple[tuple[FoonObject, ...], ...]  # every smallest set of kitchen additions
+    additions_search: Additions | None
+
+    @property
+    def status(self) -> str:
+        if self.tree.in_kitchen:
+            return IN_KITCHEN
+        if self.replay is None:
+            return CANNOT_BE_MADE
+        return VALID if self.replay.ok else DOES_NOT_REPLAY
+
+    # ---- output forms --------------------------------------------------------------------
+
+    def summary(self) -> str:
+        """One line: goal, strategy, size and verdict."""
+        tree = self.tree
+        head = f"{tree.goal.label} [{tree.strategy}]"
+        if self.status == IN_KITCHEN:
+            return f"{head}: already in the kitchen; nothing to do"
+        if self.status == CANNOT_BE_MADE:
+            return f"{head}: cannot be made from this kitchen ({len(tree.blocked)} blocked objects)"
+        size = f"{len(tree.steps)} units, {tree.lines} lines"
+        if self.status == VALID:
+            return f"{head}: {size}; replays from the kitchen (checked)"
+        return f"{head}: {size}; DOES NOT REPLAY: {self.failure_text()}"
+
+    def failure_text(self) -> str:
+        assert self.replay is not None
+        failure = self.replay.failure
+        if failure is None:
+            return "the goal is not among the objects it makes"
+        lacking = "; ".join(describe(obj) for obj in failure.lacking)
+        order = "another order of the same steps would" if self.replay.any_order else "no order of its steps does"
+        return f"step {failure.step} ({failure.motion}) needs {lacking}, which no earlier step makes ({order})"
+
+    def explanation(self) -> list[str]:
+        """For a goal that cannot be made: the blocked objects and the fewest kitchen additions."""
+        tree = self.tree
+        lines = [f"{describe(tree.goal.obj)} cannot be made from this kitchen."]
+        lines.append(f"Blocked ({len(tree.blocked)} objects its trees would need, none reachable):")
+        lines.extend(f"  {describe(obj)}" for obj in tree.blocked)
+        search = self.additions_search
+        if self.additions:
+            count = len(self.additions[0])
+            what = "1 object" if count == 1 else f"{count} objects"
+            choice = "this" if len(self.additions) == 1 else f"any one of these {len(self.additions)}"
+            lines.append(f"Fewest kitchen additions that make it reachable ({what}); add {choice}:")
+            lines.extend("  " + " + ".join(describe(obj) for obj in group) for group in self.additions)
+            if search is not None and not search.complete:
+                lines.append(f"  (search stopped after {search.searched} sets; more sets of this size may exist)")
+        elif search is not None and not search.complete:
+            lines.append(f"No addition found within {search.searched} sets of blocked objects (search stopped).")
+        else:
+            lines.append("No set of blocked objects short of the goal itself makes it reachable.")
+        return lines
+
+    def foon_text(self) -> str:
+        return self.tree.text()
+
+    def json_text(self) -> str:
+        tree = self.tree
+        document: dict[str, object] = {
+            "goal": object_json(tree.goal.obj),
+            "strategy": tree.strategy,
+            "status": self.status,
+            "reachable": tree.reachable,
+            "depth": tree.depth,
+            "units": len(tree.steps),
+            "lines": tree.lines if tree.steps else 0,
+            "steps": [
+                {"step": number, "unit_id": step.unit_id, "depth": step.depth}
+                | unit_json(step.inputs, step.motion, step.outputs)
+                for number, step in enumerate(tree.steps, start=1)
+            ],
+        }
+        if self.status == DOES_NOT_REPLAY:
+            document["replay_failure"] = self.failure_text()
+        if not tree.reachable:
+            document["blocked"] = [object_json(obj) for obj in tree.blocked]
+            document["fewest_additions"] = [[object_json(obj) for obj in group] for group in self.additions]
+        return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
+
+    def dot_text(self) -> str:
+        title = f"{self.tree.goal.label} [{self.tree.strategy}]: {self.status}"
+        return dot_graph(((s.inputs, s.motion, s.outputs) for s in self.tree.steps), title)
+
+
+def as_occurrences(tree: TaskTree) -> list[UnitOccurrence]:
+    """The tree's steps as the parser's unit records, for the replay."""
+    return [
+        UnitOccurrence(step.inputs, step.motion, step.outputs, f"plan:{tree.strategy}", number)
+        for number, step in enumerate(tree.steps, start=1)
+    ]
+
+
+def answer(planner: Planner, goal: Goal, strategy: str, kitchen: Kitchen, explain: bool = True) -> Answer:
+    """Plan ``goal`` under ``strategy``, replay the tree from ``kitchen``, and explain a failure."""
+    return answer_many(planner, [goal], strategy, kitchen, explain)[0]
+
+
+def answer_many(
+    planner: Planner, goals: Sequence[Goal], strategy: str, kitchen: Kitchen, explain: bool = True
+) -> list[Answer]:
+    """:func:`answer` for several goals, planned with one query."""
+    answers = []
+    for tree in planner.plan_many(goals, strategy):
+        checked = replay(as_occurrences(tree), kitchen, tree.goal.obj) if tree.steps else None
+        groups: tuple[tuple[FoonObject, ...], ...] = ()
+        search = None
+        if not tree.reachable and explain:
+            search = fewest_additions(planner.con, tree.goal.object_id)
+            groups = tuple(tuple(planner.objects(ids).values()) for ids in search.sets)
+        answers.append(Answer(tree, checked, groups, search))
+    return answers

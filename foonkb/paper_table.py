@@ -1,0 +1,84 @@
+"""The seed paper's Tables 1 and 2, recomputed from the data, and the same goals under foonkb's strategies.
+
+Table 1 counts the lines of each paper-mode output file, Table 2 its units
+(``../shared/docs/reference-semantics.md``). A third table puts the default family (``idfs``,
+``h1``, ``h2``) beside them, with whether each tree replays from the kitchen (the independent check
+of :mod:`foonkb.validate`), so what the paper's trees get wrong is visible next to them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from foonkb.answer import CANNOT_BE_MADE, IN_KITCHEN, VALID, Answer, answer_many
+from foonkb.plan import DEFAULT_STRATEGIES, PAPER_STRATEGIES, Goal, Planner
+from foonkb.tables import markdown_table
+from foonkb.validate import Kitchen
+
+
+def all_answers(planner: Planner, goals: Sequence[Goal], kitchen: Kitchen) -> dict[str, list[Answer]]:
+    """Every goal under every strategy (paper ones first); no kitchen-addition search."""
+    return {
+        strategy: answer_many(planner, goals, strategy, kitchen, explain=False)
+        for strategy in PAPER_STRATEGIES + DEFAULT_STRATEGIES
+    }
+
+
+def _verdict(answer: Answer) -> str:
+    """yes; no (wrong order): another order of the same steps replays; no (no order): none does."""
+    if answer.status in (VALID, IN_KITCHEN, CANNOT_BE_MADE):
+        return {VALID: "yes", IN_KITCHEN: "in kitchen", CANNOT_BE_MADE: "cannot be made"}[answer.status]
+    assert answer.replay is not None
+    return "no (wrong order)" if answer.replay.any_order and answer.replay.goal_reached else "no (no order)"
+
+
+def paper_tables(planner: Planner, goals: Sequence[Goal], kitchen: Kitchen) -> str:
+    """Tables 1 and 2, then the comparison, as Markdown."""
+    answers = all_answers(planner, goals, kitchen)
+    names = [goal.label for goal in goals]
+    paper = [answers[s] for s in PAPER_STRATEGIES]
+    ours = [answers[s] for s in DEFAULT_STRATEGIES]
+    heads = ["IDFS", "H1", "H2"]
+    table1 = markdown_table(
+        ["goal"] + [f"{h} lines" for h in heads],
+        [[name] + [column[i].tree.lines for column in paper] for i, name in enumerate(names)],
+    )
+    table2 = markdown_table(
+        ["goal"] + [f"{h} units" for h in heads] + [f"{h} replays" for h in heads],
+        [
+            [name] + [len(column[i].tree.steps) for column in paper] + [_verdict(column[i]) for column in paper]
+            for i, name in enumerate(names)
+        ],
+    )
+    table3 = markdown_table(
+        ["goal"] + [f"{s} {what}" for s in DEFAULT_STRATEGIES for what in ("units", "lines", "replays")],
+        [
+            [name]
+            + [
+                value
+                for column in ours
+                for value in (
+                    len(column[i].tree.steps) if column[i].tree.steps else None,
+                    column[i].tree.lines if column[i].tree.steps else None,
+                    _verdict(column[i]),
+                )
+            ]
+            for i, name in enumerate(names)
+        ],
+    )
+    failing = {s: sum(a.status not in (VALID, IN_KITCHEN) for a in answers[s]) for s in PAPER_STRATEGIES}
+    summary = ", ".join(f"{s} {n}" for s, n in failing.items())
+    legend = (
+        "replays: yes, or no (wrong order: another order of the same units would replay), "
+        "or no (no order: the units feed each other in a cycle or need what none makes)\n"
+    )
+    return (
+        "Table 1: lines of the output file (paper-idfs, paper-h1, paper-h2)\n\n"
+        + table1
+        + "\nTable 2: functional units, and whether the tree replays from the kitchen\n\n"
+        + table2
+        + "\n" + legend
+        + f"\nPaper-mode trees of these {len(goals)} goals that do not replay: {summary}.\n"
+        + "\nfoonkb's strategies (only units whose inputs are shallower than what they make)\n\n"
+        + table3
+    )

@@ -1,0 +1,243 @@
+"""Plan stage: task trees for a goal, by the queries under ``queries/plan/``.
+
+Six strategies, each a candidates query (``queries/plan/candidates/<strategy>.sql``):
+
+* ``paper-idfs``, ``paper-h1``, ``paper-h2``: the seed paper's searches exactly
+  (``../shared/docs/reference-semantics.md``): every producer of an object is a candidate, so the
+  tree may ask for an object no earlier step made, or loop;
+* ``idfs``, ``h1``, ``h2`` (the default family): the same preferences among the feasible units that
+  make the object in the fewest rounds (the derived ``depth``), so each step needs only shallower
+  objects and the tree replays in depth order.
+
+``choice.sql`` keeps one unit per object; ``tree.sql`` closes over "chosen unit, then its required
+inputs" from the goal down to kitchen items. A goal the kitchen cannot reach gets no tree under the
+default family: :func:`foonkb.additions.fewest_additions` explains it instead.
+
+This module only assembles; it never checks its own trees. :mod:`foonkb.validate` does, and the
+CLI calls a tree valid only when that independent replay succeeds.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import duckdb
+
+from foonkb.errors import FoonkbError
+from foonkb.loader.model import FoonObject
+from foonkb.resources import query_text
+from foonkb.writers import foon_text
+
+DEFAULT_STRATEGIES = ("idfs", "h1", "h2")
+PAPER_STRATEGIES = ("paper-idfs", "paper-h1", "paper-h2")
+STRATEGIES = DEFAULT_STRATEGIES + PAPER_STRATEGIES
+
+# Relations of rules/reachability.dl the plan queries read.
+DERIVED_TABLES = ("required", "produces", "reachable", "depth", "unit_depth", "blocked")
+
+
+@dataclass(frozen=True)
+class Goal:
+    """A goal object of the knowledge base."""
+
+    object_id: int
+    obj: FoonObject
+
+    @property
+    def label(self) -> str:
+        return self.obj.label
+
+
+@dataclass(frozen=True)
+class Step:
+    """One functional unit of a task tree."""
+
+    unit_id: int
+    motion: str
+    inputs: tuple[FoonObject, ...]
+    outputs: tuple[FoonObject, ...]
+    depth: int | None  # the round it can run in at the earliest; None when not feasible
+
+
+@dataclass(frozen=True)
+class TaskTree:
+    """What a strategy answers for a goal: the steps in the order written, and where the goal stands.
+
+    ``steps`` is empty when the goal is in the kitchen, and under the default family when the goal
+    is unreachable (``reachable`` false); paper strategies return their tree regardless.
+    """
+
+    goal: Goal
+    strategy: str
+    steps: tuple[Step, ...]
+    in_kitchen: bool
+    reachable: bool
+    depth: int | None
+    blocked: tuple[FoonObject, ...] = field(default=())
+
+    @property
+    def has_tree(self) -> bool:
+        return bool(self.steps)
+
+    @property
+    def lines(self) -> int:
+        """Lines of the paper's output file for this tree (Table 1)."""
+        return len(self.text().splitlines())
+
+    def text(self) -> str:
+        """The tree in the paper's output file format."""
+        return foon_text((step.inputs, step.motion, step.outputs) for step in self.steps)
+
+
+def parse_goal_object(text: str) -> FoonObject:
+    """A goal given as a JSON object on the command line."""
+    from foonkb.loader.foon_json import object_from_json
+
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as error:
+        raise FoonkbError(f"goal: invalid JSON object: {error.msg}") from None
+    return object_from_json(value, Path("goal"), 1)
+
+
+class Planner:
+    """Task trees over one knowledge base, after ``foonkb derive``.
+
+    The connection may be read-only: the plan queries create only temporary views and tables.
+    """
+
+    def __init__(self, con: duckdb.DuckDBPyConnection, db_name: str = "the database") -> None:
+        tables = {row[0] for row in con.execute("select table_name from information_schema.tables").fetchall()}
+        absent = [t for t in DERIVED_TABLES if t not in tables]
+        if absent:
+            raise FoonkbError(
+                f"{db_name}: no derived relations ({', '.join(absent)}); run 'foonkb derive --db {db_name}' first"
+            )
+        self.con = con
+        self._strategy: str | None = None
+        self._objects: dict[int, FoonObject] = {}
+
+    # ---- goals ---------------------------------------------------------------------------
+
+    def goals(self) -> list[Goal]:
+        """The goals of the goals file, in file order."""
+        rows = self.con.execute(query_text("plan/goals.sql")).fetchall()
+        objects = self.objects(object_id for object_id, _ in rows)
+        return [Goal(object_id, objects[object_id]) for object_id, _ in rows]
+
+    def find_goal(self, text: str) -> Goal:
+        """A goal by label (a goal of the goals file, else a unique FOON object) or as a JSON object."""
+        if text.lstrip().startswith("{"):
+            obj = parse_goal_object(text)
+            rows = self.con.execute(
+                query_text("plan/find_object.sql"),
+                {
+                    "label": obj.label,
+                    "states": list(obj.states),
+                    "ingredients": list(obj.ingredients),
+                    "container": obj.container,
+                },
+            ).fetchall()
+            if not rows:
+                raise FoonkbError(f"goal: no object in the knowledge base is {describe(obj)}")
+            return Goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
+        label = text.strip().lower()
+        rows = self.con.execute(query_text("plan/find_goal.sql"), {"label": label}).fetchall()
+        if not rows:
+            known = ", ".join(sorted({g.label for g in self.goals()})) or "none"
+            raise FoonkbError(f"goal: nothing is labelled {label!r} (goals: {known})")
+        if len(rows) > 1:
+            found = self.objects([r[0] for r in rows])
+            choices = "; ".join(describe(found[r[0]]) for r in rows[:5])
+            more = f" and {len(rows) - 5} more" if len(rows) > 5 else ""
+            raise FoonkbError(
+                f"goal: {len(rows)} objects are labelled {label!r} ({choices}{more}); "
+                "give the goal as a JSON object with its states, ingredients and container"
+            )
+        return Goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
+
+    # ---- trees ---------------------------------------------------------------------------
+
+    def plan(self, goal: Goal, strategy: str) -> TaskTree:
+        """The task tree of ``goal`` under ``strategy``."""
+        return self.plan_many([goal], strategy)[0]
+
+    def plan_many(self, goals: Sequence[Goal], strategy: str) -> list[TaskTree]:
+        """The task trees of several goals under ``strategy``, with one query for all of them."""
+        if strategy not in STRATEGIES:
+            raise FoonkbError(f"unknown strategy {strategy!r}; choose one of {', '.join(STRATEGIES)}")
+        ids = [goal.object_id for goal in goals]
+        status = {
+            goal_id: (in_kitchen, reachable, depth)
+            for goal_id, in_kitchen, reachable, depth in self.con.execute(
+                query_text("plan/goal_status.sql"), {"goals": ids}
+            ).fetchall()
+        }
+        paper = strategy in PAPER_STRATEGIES
+        wanted = [i for i in dict.fromkeys(ids) if not status[i][0] and (status[i][1] or paper)]
+        units: dict[int, list[tuple[int, int | None]]] = {i: [] for i in ids}
+        if wanted:
+            self._use_strategy(strategy)
+            rows = self.con.execute(query_text("plan/tree.sql"), {"goals": wanted, "search_order": paper}).fetchall()
+            for goal_id, unit_id, _, unit_depth in rows:
+                units[goal_id].append((unit_id, unit_depth))
+        steps = self.steps([unit for tree in units.values() for unit in tree])
+        trees = []
+        for goal in goals:
+            in_kitchen, reachable, depth = status[goal.object_id]
+            blocked = () if reachable else tuple(self.objects(self.blocked_ids(goal)).values())
+            tree_steps = tuple(steps[unit_id] for unit_id, _ in units[goal.object_id])
+            trees.append(TaskTree(goal, strategy, tree_steps, in_kitchen, reachable, depth, blocked))
+        return trees
+
+    def blocked_ids(self, goal: Goal) -> list[int]:
+        rows = self.con.execute(query_text("plan/blocked_objects.sql"), {"goal": goal.object_id}).fetchall()
+        return [object_id for object_id, _ in rows]
+
+    def _use_strategy(self, strategy: str) -> None:
+        if self._strategy != strategy:
+            self.con.execute(query_text(f"plan/candidates/{strategy}.sql"))
+            self.con.execute(query_text("plan/choice.sql"))
+            self._strategy = strategy
+
+    # ---- objects and units ---------------------------------------------------------------
+
+    def steps(self, units: Sequence[tuple[int, int | None]]) -> dict[int, Step]:
+        """Steps for ``(unit id, depth)`` pairs, by unit id."""
+        depths = dict(units)
+        if not depths:
+            return {}
+        rows = self.con.execute(query_text("plan/units.sql"), {"units": list(depths)}).fetchall()
+        objects = self.objects(o for _, _, inputs, outputs in rows for o in inputs + outputs)
+        return {
+            unit_id: Step(
+                unit_id, motion, tuple(objects[o] for o in inputs), tuple(objects[o] for o in outputs), depths[unit_id]
+            )
+            for unit_id, motion, inputs, outputs in rows
+        }
+
+    def objects(self, ids: Iterable[int]) -> dict[int, FoonObject]:
+        """Objects by id, in the order asked (cached: objects never change under a planner)."""
+        wanted = list(dict.fromkeys(ids))
+        unknown = [i for i in wanted if i not in self._objects]
+        if unknown:
+            for object_id, label, states, ingredients, container in self.con.execute(
+                query_text("plan/objects.sql"), {"objects": unknown}
+            ).fetchall():
+                self._objects[object_id] = FoonObject(label, tuple(states), tuple(ingredients), container)
+        return {i: self._objects[i] for i in wanted}
+
+
+def describe(obj: FoonObject) -> str:
+    """One line for an object: ``mixing bowl (empty) containing {pudding} in [mixer]``."""
+    text = obj.label
+    if obj.states:
+        text += f" ({', '.join(obj.states)})"
+    if obj.ingredients:
+        text += f" containing {{{', '.join(obj.ingredients)}}}"
+    if obj.container:
+        text += f" in [{obj.container}]"
+    return text

@@ -1,0 +1,214 @@
+"""Validate stage: replay a task tree from the kitchen, step by step — the independent check.
+
+It shares nothing with the planner but the parsers (``foonkb.loader``): it reads the tree as a
+FOON file, reads the kitchen itself, and applies the semantics of
+``../shared/docs/reference-semantics.md`` on its own:
+
+* an object is available when the kitchen has it (same label, states, ingredients and container)
+  or an earlier step made it; a bare tool (no state, ingredient or container) is never made;
+* a step can run when every input it requires is available, where a utensil holding exactly one
+  ingredient is not required when another input is that ingredient inside that utensil (the
+  ingredient stands for it).
+
+The replay reports the first step that cannot run and what it lacks; whether some other order of
+the same steps would replay (if none does, the steps feed each other in a cycle or need something
+no step makes); and whether the goal, when given, is available at the end.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Collection, Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import duckdb
+
+from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
+
+
+class Kitchen:
+    """What a replay starts from: the kitchen's objects and the utensil labels."""
+
+    def __init__(self, objects: Iterable[FoonObject], utensils: Collection[str]) -> None:
+        self.objects = tuple(objects)
+        self.utensils = frozenset(utensils)
+        self.keys = frozenset(obj.key for obj in self.objects)
+
+
+@dataclass(frozen=True)
+class StepFailure:
+    """The first step that cannot run: its number (from 1), motion, where it was written, what it lacks."""
+
+    step: int
+    motion: str
+    line: int
+    lacking: tuple[FoonObject, ...]
+
+
+@dataclass(frozen=True)
+class Replay:
+    """The outcome of replaying a tree."""
+
+    steps: int
+    failure: StepFailure | None  # None: every step ran in the order written
+    any_order: bool  # some order of the same steps runs them all
+    goal: FoonObject | None
+    goal_reached: bool | None  # None when no goal was given
+
+    @property
+    def ok(self) -> bool:
+        """Every step runs in the order written and the goal (if given) is available at the end."""
+        return self.failure is None and self.goal_reached is not False
+
+
+def required_inputs(inputs: Sequence[FoonObject], utensils: Collection[str]) -> list[FoonObject]:
+    """The inputs a step needs: all of them but utensils stood for by the one ingredient inside."""
+    needed = []
+    for obj in inputs:
+        stood_for = (
+            obj.label in utensils
+            and len(obj.ingredients) == 1
+            and any(other.label == obj.ingredients[0] and other.container == obj.label for other in inputs)
+        )
+        if not stood_for:
+            needed.append(obj)
+    return needed
+
+
+def replay(steps: Sequence[UnitOccurrence], kitchen: Kitchen, goal: FoonObject | None = None) -> Replay:
+    """Run ``steps`` in order from ``kitchen``; see the module documentation for the semantics."""
+    start = kitchen.keys
+    needs = [required_inputs(step.inputs, kitchen.utensils) for step in steps]
+    makes = [[obj.key for obj in step.outputs if not obj.is_bare_tool] for step in steps]
+
+    available = set(start)
+    failure = None
+    for number, (step, need, made) in enumerate(zip(steps, needs, makes), start=1):
+        lacking = tuple(dict.fromkeys(obj for obj in need if obj.key not in available))
+        if lacking:
+            failure = StepFailure(number, step.motion, step.line, lacking)
+            break
+        available.update(made)
+
+    any_order = failure is None or _runs_in_some_order(needs, makes, set(start))
+    if failure is not None and any_order:
+        available = set(start)  # the goal check below is about the steps, not their order
+        for made in makes:
+            available.update(made)
+    goal_reached = None if goal is None else goal.key in available and (failure is None or any_order)
+    return Replay(len(steps), failure, any_order, goal, goal_reached)
+
+
+def _runs_in_some_order(needs: list[list[FoonObject]], makes: list[list[ObjectKey]], available: set[ObjectKey]) -> bool:
+    waiting = list(range(len(needs)))
+    while waiting:
+        runnable = [i for i in waiting if all(obj.key in available for obj in needs[i])]
+        if not runnable:
+            return False
+        for i in runnable:
+            available.update(makes[i])
+        waiting = [i for i in waiting if i not in runnable]
+    return True
+
+
+# ---- reading trees and kitchens ------------------------------------------------------------------
+
+
+def read_tree(path: str | Path) -> tuple[list[UnitOccurrence], FoonObject | None]:
+    """A task tree file: FOON text (the paper's output format) or JSON; the goal when the file names it."""
+    from foonkb.loader.foon_json import parse_task_tree_json
+    from foonkb.loader.read import read_foon_file
+
+    path = Path(path)
+    if path.suffix.lower() == ".json":
+        return parse_task_tree_json(path)
+    return list(read_foon_file(path).units), None
+
+
+def kitchen_from_file(kitchen: str | Path, utensils: str | Path | None = None) -> Kitchen:
+    """A kitchen file, and the utensils file given or lying beside it (``utensils.txt``)."""
+    from foonkb.loader.foon_json import read_object_list
+    from foonkb.loader.sidecars import read_utensils
+
+    kitchen = Path(kitchen)
+    if utensils is None and (kitchen.parent / "utensils.txt").is_file():
+        utensils = kitchen.parent / "utensils.txt"
+    labels = set(read_utensils(Path(utensils))) if utensils is not None else set()
+    return Kitchen((obj for obj, _ in read_object_list(kitchen, "kitchen")), labels)
+
+
+def kitchen_from_database(con: duckdb.DuckDBPyConnection) -> Kitchen:
+    """The kitchen and utensils a knowledge base was loaded with (its base tables only)."""
+    from foonkb.resources import query_text
+
+    kitchen = [
+        FoonObject(label, tuple(states), tuple(ingredients), container)
+        for label, states, ingredients, container in con.execute(query_text("validate/kitchen.sql")).fetchall()
+    ]
+    utensils = {label for (label,) in con.execute(query_text("validate/utensils.sql")).fetchall()}
+    return Kitchen(kitchen, utensils)
+
+
+def goal_from_text(text: str, con: duckdb.DuckDBPyConnection | None) -> FoonObject:
+    """``--goal``: a JSON object, or a label of the knowledge base's goals file."""
+    import json
+
+    from foonkb.errors import FoonkbError
+    from foonkb.loader.foon_json import object_from_json
+    from foonkb.resources import query_text
+
+    if text.lstrip().startswith("{"):
+        try:
+            value = json.loads(text)
+        except json.JSONDecodeError as error:
+            raise FoonkbError(f"--goal: invalid JSON object: {error.msg}") from None
+        return object_from_json(value, Path("--goal"), 1)
+    if con is None:
+        raise FoonkbError("--goal: without --db, give the goal as a JSON object")
+    label = text.strip().lower()
+    rows = con.execute(query_text("validate/goal.sql"), {"label": label}).fetchall()
+    if len(rows) != 1:
+        found = "no goal" if not rows else f"{len(rows)} goals"
+        raise FoonkbError(f"--goal: {found} labelled {label!r}; give the goal as a JSON object")
+    label, states, ingredients, container = rows[0]
+    return FoonObject(label, tuple(states), tuple(ingredients), container)
+
+
+def _describe(obj: FoonObject) -> str:
+    text = obj.label
+    if obj.states:
+        text += f" ({', '.join(obj.states)})"
+    if obj.ingredients:
+        text += f" containing {{{', '.join(obj.ingredients)}}}"
+    if obj.container:
+        text += f" in [{obj.container}]"
+    return text
+
+
+def report(result: Replay, tree: str) -> list[str]:
+    """What ``foonkb validate`` prints for a replay."""
+    lines = []
+    failure = result.failure
+    if failure is None:
+        lines.append(f"{tree}: all {result.steps} steps run in order from the kitchen")
+    else:
+        lines.append(
+            f"{tree}:{failure.line}: step {failure.step} of {result.steps} ({failure.motion}) cannot run: "
+            "it needs what neither the kitchen nor an earlier step provides:"
+        )
+        lines.extend(f"  {_describe(obj)}" for obj in failure.lacking)
+        lines.append(
+            "  another order of the same steps would run them all"
+            if result.any_order
+            else "  no order of these steps runs them all (they feed each other in a cycle, or need what no step makes)"
+        )
+    if result.goal is None:
+        lines.append("no goal given (use --goal, or a JSON tree that names one)")
+    elif result.goal_reached and failure is not None:
+        lines.append(f"goal reached only in another order: {_describe(result.goal)}")
+    elif result.goal_reached:
+        lines.append(f"goal reached: {_describe(result.goal)}")
+    else:
+        lines.append(f"goal NOT reached: {_describe(result.goal)}")
+    lines.append("replays" if result.ok else "does not replay")
+    return lines

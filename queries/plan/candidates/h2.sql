@@ -1,0 +1,10 @@
+-- Candidates under h2: as idfs (only units whose required inputs are all shallower than the
+-- object), preferring the fewest input objects.
+-- Defines the temporary view `candidates(object_id, unit_id, preference)`; lower is preferred.
+create or replace temp view candidates as
+select p.o as object_id, p.u as unit_id, un.n_inputs::double as preference
+from produces p
+join unit_depth ud on ud.u = p.u
+join depth d on d.o = p.o
+join units un on un.unit_id = p.u
+where ud.d <= d.d;

@@ -1,0 +1,124 @@
+"""`foonkb plan` and `paper-table` on the bundled data/ and on hand-made corpora with odd names."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from foonkb.loader import load
+
+from foonkb.derive import derive
+
+
+def motions_of(foon_text: str) -> list[str]:
+    return [line.split("\t")[1] for line in foon_text.splitlines() if line.startswith("M\t")]
+
+
+def test_plan_prints_a_tree_that_replays(run, sample_derived_db, tmp_path):
+    result = run("plan", "scrambled eggs", "--db", sample_derived_db)
+    assert result.exit_code == 0, result.output
+    assert "replays from the kitchen (checked)" in result.stderr
+    path = tmp_path / "eggs.txt"
+    path.write_text(result.stdout)
+    checked = run("validate", path, "--db", sample_derived_db, "--goal", "scrambled eggs")
+    assert checked.exit_code == 0, checked.output
+
+
+def test_h1_and_h2_choose_differently_on_the_sample(run, sample_derived_db):
+    h1 = motions_of(run("plan", "scrambled eggs", "--db", sample_derived_db, "-s", "h1").stdout)
+    h2 = motions_of(run("plan", "scrambled eggs", "--db", sample_derived_db, "-s", "h2").stdout)
+    # data/motion.txt: beat 0.85 beats whisk 0.6; stir with milk 0.9 beats scramble 0.4.
+    assert "beat" in h1 and "whisk" not in h1
+    assert "whisk" not in h2 or "beat" not in h2
+    assert h1 != h2
+
+
+def test_a_dish_the_kitchen_cannot_make_is_explained(run, sample_derived_db, tmp_path):
+    out = tmp_path / "lemonade.txt"
+    result = run("plan", "lemonade", "--db", sample_derived_db, "-o", out)
+    assert result.exit_code == 1
+    assert "cannot be made from this kitchen" in result.stdout
+    assert "Fewest kitchen additions that make it reachable (1 object); add this:\n  juicer\n" in result.stdout
+    assert not out.exists()
+    document = json.loads(run("plan", "lemonade", "--db", sample_derived_db, "-f", "json").stdout)
+    assert document["status"] == "cannot be made" and document["steps"] == []
+    assert document["fewest_additions"] == [[{"label": "juicer", "states": [], "ingredients": [], "container": None}]]
+
+
+def test_dot_draws_objects_as_circles_and_motions_as_boxes(run, sample_derived_db):
+    dot = run("plan", "tea", "--db", sample_derived_db, "-f", "dot").stdout
+    assert dot.startswith("digraph ")
+    motions = [line for line in dot.splitlines() if "shape=box" in line]
+    assert len(motions) == 3
+    assert any("shape=circle" in line and "tea" in line for line in dot.splitlines())
+    assert " -> m0;" in dot and "m0 -> " in dot
+
+
+def test_all_writes_one_file_per_goal_and_strategy(run, sample_derived_db, tmp_path):
+    result = run("plan", "--all", "--db", sample_derived_db, "-o", tmp_path / "plans")
+    assert result.exit_code == 0, result.output
+    files = {p.name for p in (tmp_path / "plans").iterdir()}
+    assert len(files) == 4 * 3 + 5 * 3  # lemonade has no tree under idfs, h1, h2
+    assert "lemonade.paper-h1.txt" in files and "lemonade.h1.txt" not in files
+    assert not any(name.endswith(".partial") for name in files)
+
+
+def test_goal_errors_are_one_line(run, sample_derived_db):
+    unknown = run("plan", "pancakes", "--db", sample_derived_db)
+    assert unknown.exit_code == 1
+    assert unknown.output.startswith("foonkb: goal: nothing is labelled 'pancakes' (goals: lemonade, salad,")
+    egg = run("plan", "egg", "--db", sample_derived_db)  # several FOON objects are eggs
+    assert egg.exit_code == 1 and "give the goal as a JSON object" in egg.output
+    assert run("plan", "tea", "--all", "--db", sample_derived_db).exit_code == 2
+    assert run("plan", "--db", sample_derived_db).exit_code == 2
+    bad_json = run("plan", '{"label": ', "--db", sample_derived_db)
+    assert bad_json.exit_code == 1 and "invalid JSON" in bad_json.output
+
+
+def test_paper_table_on_the_sample(run, sample_derived_db):
+    result = run("paper-table", "--db", sample_derived_db)
+    assert result.exit_code == 0
+    assert "Table 1" in result.output and "Table 2" in result.output
+    lemonade = [line for line in result.output.splitlines() if line.startswith("| lemonade")]
+    assert lemonade[-1].count("cannot be made") == 3
+
+
+ODD_LABELS = ['chef\'s "special" sauce', "crème brûlée, torched", "pão de queijo", "x'); drop table units; --"]
+
+
+@pytest.fixture(scope="module")
+def odd_db(tmp_path_factory):
+    """A corpus whose labels have quotes, commas, unicode, spaces and SQL in them."""
+    folder = tmp_path_factory.mktemp("odd")
+    blocks = []
+    kitchen = [{"label": "spoon"}]
+    goals = []
+    for number, label in enumerate(ODD_LABELS):
+        raw = {"label": f"raw {label}", "states": ["raw"], "container": "pot"}
+        kitchen.append(raw)
+        goals.append({"label": label, "states": ["done"], "container": "pot"})
+        blocks.append(f"O\traw {label}\nS\traw\nS\tin\t[pot]\nO\tspoon\nM\tstir {number}\nO\t{label}\nS\tdone\nS\tin\t[pot]\n//\n")
+    (folder / "odd.txt").write_text("//\n" + "".join(blocks), encoding="utf-8")
+    (folder / "kitchen.json").write_text(json.dumps(kitchen, ensure_ascii=False), encoding="utf-8")
+    (folder / "goal_nodes.json").write_text(json.dumps(goals, ensure_ascii=False), encoding="utf-8")
+    db = folder / "odd.duckdb"
+    load([folder], db)
+    derive(db, engine="duckdb")
+    return db
+
+
+@pytest.mark.parametrize("label", ODD_LABELS)
+def test_odd_goal_labels_plan_by_label_and_by_json(run, odd_db, label):
+    result = run("plan", label, "--db", odd_db)
+    assert result.exit_code == 0, result.output
+    assert f"O\t{label.lower()}\n" in result.stdout
+    as_json = json.dumps({"label": label, "states": ["done"], "container": "pot"}, ensure_ascii=False)
+    by_json = run("plan", as_json, "--db", odd_db, "-f", "json")
+    assert by_json.exit_code == 0, by_json.output
+    assert json.loads(by_json.stdout)["goal"]["label"] == label.lower()
+    assert run("plan", label + "'", "--db", odd_db).exit_code == 1  # no such goal, and no SQL error
+
+
+def test_the_units_table_survives_the_sql_in_a_label(run, odd_db):
+    result = run("stats", "--db", odd_db)
+    assert "units" in result.output and result.exit_code == 0

@@ -1,0 +1,112 @@
+"""`foonkb validate`: the independent replay, on small hand-written trees."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from foonkb.loader.model import FoonObject, UnitOccurrence
+
+from foonkb.validate import Kitchen, replay
+
+KITCHEN = [
+    {"label": "knife"},
+    {"label": "potato", "states": ["whole"], "container": "cutting board"},
+    {"label": "bowl", "ingredients": ["onion"]},
+    {"label": "onion", "states": ["chopped"], "container": "bowl"},
+]
+CUT = """//
+O\tpotato
+S\twhole
+S\tin\t[cutting board]
+O\tknife
+M\tslice
+O\tpotato
+S\tsliced
+S\tin\t[cutting board]
+O\tknife
+//
+"""
+FRY = """O\tpotato
+S\tsliced
+S\tin\t[cutting board]
+M\tfry
+O\tpotato
+S\tfried
+//
+"""
+
+
+@pytest.fixture
+def kitchen_file(tmp_path):
+    path = tmp_path / "kitchen.json"
+    path.write_text(json.dumps(KITCHEN))
+    (tmp_path / "utensils.txt").write_text("bowl\n")
+    return path
+
+
+def write(tmp_path, name, text):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def test_a_tree_in_order_replays_and_reaches_the_goal(run, tmp_path, kitchen_file):
+    tree = write(tmp_path, "t.txt", CUT + FRY)
+    result = run("validate", tree, "--kitchen", kitchen_file, "--goal", '{"label": "potato", "states": ["fried"]}')
+    assert result.exit_code == 0, result.output
+    assert "all 2 steps run" in result.output and "goal reached" in result.output
+
+
+def test_the_first_step_that_cannot_run_is_named_with_its_line(run, tmp_path, kitchen_file):
+    tree = write(tmp_path, "t.txt", "//\n" + FRY + CUT.removeprefix("//\n"))
+    result = run("validate", tree, "--kitchen", kitchen_file)
+    assert result.exit_code == 1
+    assert f"{tree}:2: step 1 of 2 (fry) cannot run" in result.output
+    assert "potato (sliced) in [cutting board]" in result.output
+    assert "another order of the same steps would run them all" in result.output
+
+
+def test_steps_that_feed_each_other_cannot_run_in_any_order(tmp_path):
+    a = FoonObject("dough", ("raw",))
+    b = FoonObject("dough", ("kneaded",))
+    steps = [UnitOccurrence((a,), "knead", (b,), "t", 1), UnitOccurrence((b,), "unknead", (a,), "t", 5)]
+    result = replay(steps, Kitchen([], []), b)
+    assert result.failure is not None and result.failure.step == 1
+    assert not result.any_order and result.goal_reached is False and not result.ok
+
+
+def test_a_bare_tool_is_never_made(tmp_path):
+    board = FoonObject("board", ("clean",))
+    knife = FoonObject("knife")
+    steps = [UnitOccurrence((board,), "wipe", (knife,), "t", 1), UnitOccurrence((knife,), "cut", (board,), "t", 4)]
+    result = replay(steps, Kitchen([board], []), None)
+    assert result.failure is not None and result.failure.step == 2 and result.failure.lacking == (knife,)
+
+
+def test_the_utensil_rule_lets_the_ingredient_stand_for_its_bowl(tmp_path):
+    onion_in_bowl = FoonObject("onion", ("chopped",), (), "bowl")
+    bowl = FoonObject("bowl", (), ("onion",))
+    pan = FoonObject("pan", (), ("onion",))
+    step = UnitOccurrence((bowl, onion_in_bowl), "pour", (FoonObject("onion", ("chopped",), (), "pan"),), "t", 1)
+    assert replay([step], Kitchen([onion_in_bowl], ["bowl"]), None).ok
+    assert not replay([step], Kitchen([onion_in_bowl], []), None).ok  # bowl is no utensil: required
+    other = UnitOccurrence((pan, onion_in_bowl), "pour", (), "t", 1)
+    assert not replay([other], Kitchen([onion_in_bowl], ["bowl", "pan"]), None).ok  # the onion is not in the pan
+
+
+def test_a_goal_not_made_is_reported(run, tmp_path, kitchen_file):
+    tree = write(tmp_path, "t.txt", CUT)
+    result = run("validate", tree, "--kitchen", kitchen_file, "--goal", '{"label": "potato", "states": ["fried"]}')
+    assert result.exit_code == 1
+    assert "goal NOT reached: potato (fried)" in result.output
+
+
+def test_bad_tree_files_are_one_line_errors(run, tmp_path, kitchen_file):
+    tree = write(tmp_path, "t.json", '{"steps": [{"input_nodes": []}]}')
+    result = run("validate", tree, "--kitchen", kitchen_file)
+    assert result.exit_code == 1
+    assert result.output.strip() == f"foonkb: {tree}:1: functional unit lacks motion_node, output_nodes"
+    assert run("validate", tree).exit_code == 2  # neither --db nor --kitchen
+    label_goal = run("validate", write(tmp_path, "c.txt", CUT), "--kitchen", kitchen_file, "--goal", "potato")
+    assert label_goal.exit_code == 1 and "give the goal as a JSON object" in label_goal.output
