@@ -191,11 +191,11 @@ def derive(db_path: str, engine: str, jobs: int) -> None:
         click.echo(f"  {relation:<12} {count}")
 
 
-def _write_atomically(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file, so a failure leaves nothing half-written."""
+def _write_atomically(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` through a temporary file, so a failure leaves nothing half-written."""
     path.parent.mkdir(parents=True, exist_ok=True)
     partial = path.with_name(path.name + ".partial")
-    partial.write_text(text, encoding="utf-8")
+    partial.write_bytes(data)
     partial.replace(path)
 
 
@@ -208,15 +208,19 @@ def _open_planner(db_path: str):  # type: ignore[no-untyped-def]
     return Planner(con, db_path), kitchen_from_database(con)
 
 
-FORMATS = {"foon": ".txt", "json": ".json", "dot": ".dot"}
+FORMATS = {"foon": ".txt", "json": ".json", "dot": ".dot", "svg": ".svg", "png": ".png"}
 
 
-def _answer_text(answer, output_format: str) -> str:  # type: ignore[no-untyped-def]
+def _answer_bytes(answer, output_format: str) -> bytes:  # type: ignore[no-untyped-def]
+    if output_format in ("svg", "png"):
+        from foonkb.render import render_dot
+
+        return render_dot(answer.dot_text(), output_format)
     if output_format == "json":
-        return answer.json_text()
+        return answer.json_text().encode("utf-8")
     if output_format == "dot":
-        return answer.dot_text()
-    return answer.foon_text()
+        return answer.dot_text().encode("utf-8")
+    return answer.foon_text().encode("utf-8")
 
 
 def _slug(label: str) -> str:
@@ -239,7 +243,8 @@ def _slug(label: str) -> str:
 )
 @click.option(
     "-f", "--format", "output_format", type=click.Choice(list(FORMATS)), default="foon", show_default=True,
-    help="foon: the paper's output file format; json: steps, status and explanation; dot: Graphviz.",
+    help="foon: the paper's output file format; json: steps, status and explanation; dot: Graphviz; "
+    "svg, png: drawn by Graphviz's dot program.",
 )
 @click.option("-o", "--output", type=click.Path(), help="Write to this file (with --all: this folder; default plans/).")
 @click.option("--all", "all_goals", is_flag=True, help="Plan every goal of the goals file, one file per goal and strategy.")
@@ -270,12 +275,14 @@ def plan(
         if answer.status == CANNOT_BE_MADE and output_format != "json":
             click.echo("\n".join(answer.explanation()))
             sys.exit(1)
-        text = _answer_text(answer, output_format)
+        if output_format == "png" and not output and sys.stdout.isatty():
+            raise click.UsageError("a PNG is not for the terminal: give -o FILE.png")
+        data = _answer_bytes(answer, output_format)
         if output:
-            _write_atomically(Path(output), text)
+            _write_atomically(Path(output), data)
             click.echo(f"wrote {output}", err=True)
         else:
-            click.echo(text, nl=False)
+            click.echo(data, nl=False)  # bytes go to the binary stream
         if answer.status == CANNOT_BE_MADE:
             sys.exit(1)
         return
@@ -292,7 +299,7 @@ def plan(
                     click.echo(f"    {line.strip()}")
                 continue
             name = f"{_slug(answer.tree.goal.label)}.{strategy}{FORMATS[output_format]}"
-            _write_atomically(folder / name, _answer_text(answer, output_format))
+            _write_atomically(folder / name, _answer_bytes(answer, output_format))
             written += 1
     click.echo(f"wrote {written} file(s) to {folder}/")
 
@@ -353,6 +360,77 @@ def paper_table(db_path: str, limit: int | None) -> None:
     if not goals:
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
     click.echo(paper_tables(planner, goals, kitchen), nl=False)
+
+
+def _script_text(path: str) -> tuple[str, str]:
+    """A query file by path, or else by its path under queries/ as installed with foonkb."""
+    from foonkb.resources import query_path
+    from foonkb.textfile import read_text_file
+
+    given = Path(path)
+    if given.is_file():
+        return path, read_text_file(given)
+    inside = query_path(path.removeprefix("queries/"))
+    if inside.is_file():
+        return path, inside.read_text(encoding="utf-8")
+    raise FoonkbError(f"{path}: no such query file (nor under foonkb's queries/)")
+
+
+@main.command()
+@click.argument("query", required=False)
+@DB_OPTION
+@click.option("-f", "--file", "files", multiple=True, type=click.Path(dir_okay=False),
+              help="Run this .sql file (repeatable: run in order on one connection, before QUERY).")
+@click.option("-p", "--param", "params", multiple=True, metavar="NAME=VALUE",
+              help="Bind $NAME (repeatable). VALUE is read as JSON when it parses (42, true, [1, 2]), else as text.")
+@click.option("--format", "output_format", type=click.Choice(["table", "csv", "json"]), default="table",
+              show_default=True, help="table: aligned, for people; csv or json: for pipes.")
+@click.option("--write", is_flag=True, help="Open the database for writing (default: read-only).")
+@reports_errors
+def sql(query: str | None, db_path: str, files: tuple[str, ...], params: tuple[str, ...], output_format: str, write: bool) -> None:
+    """Run SQL on the knowledge base and print the last statement's result.
+
+    \b
+    foonkb sql "select motion, count(*) n from units group by all order by n desc" --db foon.duckdb
+    foonkb sql -f queries/analytics/motion_frequency.sql --db foon.duckdb --format csv
+    foonkb sql -f queries/analytics/goal_reachability.sql --db foon.duckdb --param goal="greek salad"
+
+    Files under queries/ are found in the installed package too. The database is an ordinary
+    DuckDB file: 'duckdb foon.duckdb' or duckdb.connect("foon.duckdb") open it as well.
+    """
+    from foonkb.database import open_database
+    from foonkb.query import format_result, parse_param, run_script
+
+    if not files and query is None:
+        raise click.UsageError("give a QUERY or -f FILE")
+    scripts = [_script_text(path) for path in files] + ([("query", query)] if query is not None else [])
+    bound = dict(parse_param(p) for p in params)
+    con = open_database(db_path, read_only=not write)
+    result = run_script(con, scripts, bound)
+    con.close()
+    click.echo(format_result(result, output_format), nl=False)
+
+
+@main.command()
+@DB_OPTION
+@click.option("-o", "--output", "out_dir", default="report", show_default=True, type=click.Path(file_okay=False),
+              help="Folder for report.md and its PNG plots.")
+@reports_errors
+def report(db_path: str, out_dir: str) -> None:
+    """Run every analytics query and write a Markdown report with plots.
+
+    Tables: motion, object and state frequency, units per recipe, the most shared intermediate
+    objects, recipes per dish; after 'foonkb derive' also which goals the kitchen reaches, the
+    depth histogram, the kitchen items most trees need, and task tree sizes per goal and strategy.
+    Plots (PNG, matplotlib: pip install 'foonkb[report]'): motion frequency, depth histogram, tree sizes.
+    """
+    from foonkb.database import open_database
+    from foonkb.report import write_report
+
+    con = open_database(db_path)
+    path = write_report(con, db_path, out_dir, progress=lambda title: click.echo(f"  {title}", err=True))
+    con.close()
+    click.echo(f"wrote {path}")
 
 
 if __name__ == "__main__":

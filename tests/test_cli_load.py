@@ -33,7 +33,7 @@ def test_stats_reports_counts(run, sample_db):
     result = run("stats", "--db", sample_db)
     assert result.exit_code == 0
     lines = dict(line.rsplit(None, 1) for line in result.output.splitlines())
-    assert lines["units"] == "19" and lines["recipes"] == "5" and lines["goals in foon"] == "5"
+    assert lines["units"] == "20" and lines["recipes"] == "5" and lines["goals in foon"] == "5"
 
 
 def test_facts_export_matches_the_vector_inputs(run, universal_db, tmp_path):

@@ -2,7 +2,7 @@
 -- rules/reachability.dl), each with the blocked objects it makes and the blocked objects it
 -- needs. Every other required input of these units is reachable, so this small AND/OR graph is
 -- all a search for kitchen additions has to consider.
---   foonkb sql -f queries/plan/blocked.sql --param goal=42
+--   foonkb sql --db foon.duckdb -f queries/plan/blocked.sql --param goal=42
 with mine as (
     select b.o from blocked b where b.g = $goal
 ),

@@ -9,7 +9,8 @@
 --
 -- Parameters: $goals; $search_order (true: the paper's order, reverse choice order; false: an
 -- order a robot can follow, by unit depth, then unit id).
---   foonkb sql -f queries/plan/tree.sql --param goals='[42]' --param search_order=false   (after the two above)
+--   foonkb sql --db foon.duckdb -f queries/plan/candidates/h1.sql -f queries/plan/choice.sql \
+--       -f queries/plan/tree.sql --param goals='[42]' --param search_order=false
 with recursive reached(goal_id, object_id, path) using key (goal_id, object_id) as (
     select distinct goal_id, goal_id, []::integer[]
     from (select unnest($goals::integer[]) as goal_id)

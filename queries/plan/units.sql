@@ -1,6 +1,6 @@
 -- The units $units (a list of unit ids) with their motion and their input and output objects in
 -- written order: what a task tree writes out for each of its steps.
---   foonkb sql -f queries/plan/units.sql --param units='[0, 1]'
+--   foonkb sql --db foon.duckdb -f queries/plan/units.sql --param units='[0, 1]'
 with wanted as (
     select distinct unnest($units::integer[]) as unit_id
 ),

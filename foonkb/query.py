@@ -1,0 +1,108 @@
+"""Ad hoc SQL and query scripts over a knowledge base: what ``foonkb sql`` and ``foonkb report`` run.
+
+A script is one or more statements (``queries/**/*.sql``, or text given on the command line) run
+in order on one connection, so a script may create temporary views that the next one reads; the
+result is the last statement's. Named parameters (``$goal``) are bound, never pasted into the
+text: each statement gets exactly the parameters it names.
+"""
+
+from __future__ import annotations
+
+import csv
+import datetime
+import decimal
+import io
+import json
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import duckdb
+
+from foonkb.errors import FoonkbError
+from foonkb.tables import markdown_table
+
+
+@dataclass(frozen=True)
+class QueryResult:
+    columns: list[str]
+    rows: list[tuple[Any, ...]]
+
+
+def parse_param(text: str) -> tuple[str, Any]:
+    """``name=value``: the value as JSON when it parses (42, true, null, [1, 2], "42"), else a string."""
+    name, sep, value = text.partition("=")
+    name = name.strip().lstrip("$")
+    if not sep or not name.isidentifier():
+        raise FoonkbError(f"--param {text!r}: expected name=value")
+    try:
+        return name, json.loads(value)
+    except json.JSONDecodeError:
+        return name, value
+
+
+def run_script(
+    con: duckdb.DuckDBPyConnection, scripts: Sequence[tuple[str, str]], params: Mapping[str, Any]
+) -> QueryResult:
+    """Run each ``(name, sql)`` script in order; the result of the last statement that returns rows."""
+    used: set[str] = set()
+    result: QueryResult | None = None
+    for name, text in scripts:
+        try:
+            statements = con.extract_statements(text)
+        except duckdb.Error as error:
+            raise FoonkbError(f"{name}: {_first_line(error)}") from None
+        for statement in statements:
+            wanted = set(statement.named_parameters)
+            missing = wanted - set(params)
+            if missing:
+                raise FoonkbError(f"{name}: give --param for {', '.join(sorted('$' + m for m in missing))}")
+            used |= wanted
+            try:
+                cursor = con.execute(statement, {k: params[k] for k in wanted} if wanted else None)
+                if cursor.description is not None:
+                    columns = [d[0] for d in cursor.description]
+                    result = QueryResult(columns, cursor.fetchall())
+            except duckdb.Error as error:
+                raise FoonkbError(f"{name}: {_first_line(error)}") from None
+    unused = set(params) - used
+    if unused:
+        raise FoonkbError(f"no statement uses --param {', '.join(sorted(unused))}")
+    return result or QueryResult([], [])
+
+
+def _first_line(error: Exception) -> str:
+    return str(error).strip().splitlines()[0]
+
+
+def _plain(value: Any) -> Any:
+    """A value JSON can hold."""
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, decimal.Decimal):
+        return float(value)
+    if isinstance(value, (datetime.date, datetime.datetime, datetime.time, datetime.timedelta)):
+        return str(value)
+    if isinstance(value, (bytes, bytearray)):
+        return value.hex()
+    return value
+
+
+def format_result(result: QueryResult, output_format: str) -> str:
+    """``table`` (aligned, for people), ``csv`` or ``json`` (a list of objects, for pipes)."""
+    if output_format == "json":
+        records = [dict(zip(result.columns, map(_plain, row))) for row in result.rows]
+        return json.dumps(records, indent=2, ensure_ascii=False) + "\n"
+    if output_format == "csv":
+        buffer = io.StringIO()
+        writer = csv.writer(buffer, lineterminator="\n")
+        writer.writerow(result.columns)
+        for row in result.rows:
+            writer.writerow([json.dumps(_plain(v), ensure_ascii=False) if isinstance(v, (list, dict)) else v for v in row])
+        return buffer.getvalue()
+    if not result.columns:
+        return "(no result)\n"
+    rows = [[", ".join(map(str, v)) if isinstance(v, list) else v for v in row] for row in result.rows]
+    return markdown_table(result.columns, rows) + f"({len(result.rows)} row{'s' if len(result.rows) != 1 else ''})\n"

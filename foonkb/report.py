@@ -1,0 +1,179 @@
+"""``foonkb report``: every analytics query, as one Markdown report with PNG plots.
+
+Runs ``queries/analytics/*.sql`` (one question per file) and, when ``foonkb derive`` has run, the
+reachability questions and the task tree sizes of every goal under every strategy. Writes
+``report.md`` and its plots into one folder: motion frequency bars, a depth histogram of
+reachable objects, and tree sizes per goal and strategy. Plots need matplotlib (the ``report``
+extra); everything is written to a temporary folder first and moved into place at the end.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import duckdb
+
+from foonkb.errors import FoonkbError
+from foonkb.query import QueryResult, run_script
+from foonkb.resources import query_text
+from foonkb.tables import markdown_table
+
+TOP = 15  # rows of each table in the report (the query files give them all)
+
+
+@dataclass(frozen=True)
+class Section:
+    title: str
+    query: str  # under queries/analytics/
+    needs_derive: bool = False
+
+
+SECTIONS = (
+    Section("Motion frequency", "motion_frequency.sql"),
+    Section("Object frequency", "object_frequency.sql"),
+    Section("State frequency", "state_frequency.sql"),
+    Section("Units per recipe", "units_per_recipe.sql"),
+    Section("Most shared intermediate objects", "shared_intermediates.sql"),
+    Section("Recipes per dish", "recipes_per_dish.sql"),
+    Section("Goals the kitchen can reach", "goal_reachability.sql", needs_derive=True),
+    Section("Depth of reachable objects", "depth_histogram.sql", needs_derive=True),
+    Section("Kitchen items the most trees need", "kitchen_unlocks.sql", needs_derive=True),
+)
+
+
+def _pyplot():  # type: ignore[no-untyped-def]
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        raise FoonkbError("foonkb report draws its plots with matplotlib: pip install 'foonkb[report]'") from None
+    return plt
+
+
+def _header_comment(sql: str) -> str:
+    """The first paragraph of a query file's header comment: the question it answers."""
+    lines = []
+    for line in sql.splitlines():
+        if not line.startswith("--") or line.startswith("--   "):
+            break
+        lines.append(line[2:].strip())
+    return " ".join(lines)
+
+
+def _bar_chart(path: Path, labels: list[str], values: list[float], title: str, xlabel: str, horizontal: bool) -> None:
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(8, max(3, 0.3 * len(labels)) if horizontal else 4))
+    if horizontal:
+        ax.barh(labels[::-1], values[::-1], color="#4c72b0")
+        ax.set_xlabel(xlabel)
+    else:
+        ax.bar(labels, values, color="#4c72b0")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("objects")
+    ax.set_title(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _tree_size_chart(path: Path, goals: list[str], sizes: dict[str, list[int | None]]) -> None:
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(max(8, 0.5 * len(goals)), 4.5))
+    width = 0.8 / max(1, len(sizes))
+    for index, (strategy, values) in enumerate(sizes.items()):
+        positions = [g + index * width for g in range(len(goals))]
+        ax.bar(positions, [v or 0 for v in values], width=width, label=strategy)
+    ax.set_xticks([g + 0.4 - width / 2 for g in range(len(goals))])
+    ax.set_xticklabels(goals, rotation=60, ha="right", fontsize=8)
+    ax.set_ylabel("functional units")
+    ax.set_title("Task tree size per goal and strategy (0: no tree)")
+    ax.legend(fontsize=8, ncol=3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _table(result: QueryResult, limit: int = TOP) -> str:
+    shown = [[", ".join(map(str, v)) if isinstance(v, list) else v for v in row] for row in result.rows[:limit]]
+    more = f"\n({len(result.rows) - limit} more rows: run the query for all)\n" if len(result.rows) > limit else ""
+    return markdown_table(result.columns, shown) + more
+
+
+def write_report(
+    con: duckdb.DuckDBPyConnection, db_name: str, out_dir: str | Path, progress: Callable[[str], None] = lambda _: None
+) -> Path:
+    """Write ``report.md`` and its plots into ``out_dir``; returns the report's path."""
+    _pyplot()  # fail before any work when matplotlib is missing
+    tables = {row[0] for row in con.execute("select table_name from information_schema.tables").fetchall()}
+    derived = {"reachable", "depth", "blocked", "missing", "produces", "required", "unit_depth"} <= tables
+    out = Path(out_dir)
+    with tempfile.TemporaryDirectory(prefix="foonkb-report-") as tmp:
+        work = Path(tmp)
+        stats = run_script(con, [("stats.sql", query_text("stats.sql"))], {})
+        parts = [
+            f"# foonkb report: {Path(db_name).name}\n",
+            (
+                "Every table comes from a query file under `queries/`; rerun one with\n"
+                f"`foonkb sql --db {db_name} -f queries/analytics/FILE.sql`.\n"
+            ),
+            "## Overview\n",
+            markdown_table(["measure", "value"], [[c.replace("_", " "), v] for c, v in zip(stats.columns, stats.rows[0])]),
+        ]
+        if not derived:
+            parts.append(f"\nReachability sections are left out: run `foonkb derive --db {db_name}` first.\n")
+        for section in SECTIONS:
+            if section.needs_derive and not derived:
+                continue
+            progress(section.title)
+            sql = query_text(f"analytics/{section.query}")
+            result = run_script(con, [(section.query, sql)], {})
+            parts.append(f"\n## {section.title}\n\n{_header_comment(sql)} (`queries/analytics/{section.query}`)\n")
+            if section.query == "motion_frequency.sql" and result.rows:
+                top = result.rows[:20]
+                _bar_chart(work / "motion_frequency.png", [r[0] for r in top], [r[1] for r in top],
+                           "Motions by number of units (top 20)", "units", horizontal=True)
+                parts.append("\n![motion frequency](motion_frequency.png)\n")
+            if section.query == "depth_histogram.sql" and result.rows:
+                _bar_chart(work / "depth_histogram.png", [str(r[0]) for r in result.rows], [r[1] for r in result.rows],
+                           "Reachable objects by depth (rounds from the kitchen)", "depth", horizontal=False)
+                parts.append("\n![depth histogram](depth_histogram.png)\n")
+            parts.append("\n" + _table(result))
+        if derived:
+            progress("Task tree sizes")
+            parts.append(_tree_sizes(con, db_name, work))
+        (work / "report.md").write_text("\n".join(parts), encoding="utf-8")
+        out.mkdir(parents=True, exist_ok=True)
+        for produced in work.iterdir():
+            shutil.move(str(produced), out / produced.name)
+    return out / "report.md"
+
+
+def _tree_sizes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path) -> str:
+    from foonkb.paper_table import all_answers
+    from foonkb.plan import Planner
+    from foonkb.validate import kitchen_from_database
+
+    planner = Planner(con, db_name)
+    goals = planner.goals()
+    if not goals:
+        return "\n## Task tree sizes\n\nThe knowledge base has no goals.\n"
+    answers = all_answers(planner, goals, kitchen_from_database(con))
+    sizes = {s: [len(a.tree.steps) if a.tree.steps else None for a in column] for s, column in answers.items()}
+    replays = {s: [a.status for a in column] for s, column in answers.items()}
+    _tree_size_chart(work / "tree_sizes.png", [g.label for g in goals], sizes)
+    rows = [
+        [goal.label] + [f"{sizes[s][i] if sizes[s][i] is not None else '-'} ({replays[s][i]})" for s in sizes]
+        for i, goal in enumerate(goals)
+    ]
+    return (
+        "\n## Task tree sizes per goal and strategy\n\n"
+        "Functional units per tree, and whether the tree replays from the kitchen (`foonkb validate`'s "
+        "check); `-` where the strategy gives no tree.\n\n![tree sizes](tree_sizes.png)\n\n"
+        + markdown_table(["goal"] + list(sizes), rows)
+    )
