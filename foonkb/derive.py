@@ -2,7 +2,8 @@
 
 Every ``.output`` relation becomes a table of the same name in the knowledge base, with the
 column names of its ``.decl``; ``derivation`` records what was derived, by which engine, when.
-The whole store is one transaction. Queries (``queries/``) only read these tables.
+Last, the planner's per-strategy ``choice`` tables are computed from them
+(:func:`foonkb.plan.store_choices`). The whole store is one transaction. Queries (``queries/``) only read these tables.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from foonkb.database import open_database
 from foonkb.datalog import Evaluator, choose_engine, compile_file, run_souffle
 from foonkb.datalog.evaluate import read_facts, rows_to_arrow
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_rows
+from foonkb.plan import store_choices
 from foonkb.resources import rules_dir
 
 RULES_FILE = "reachability.dl"
@@ -83,6 +85,7 @@ def derive(db_path: str | Path, engine: str = "auto", jobs: int = 1) -> Derivati
             "insert into derivation values (?, ?, ?, ?, current_timestamp)",
             [(r, t.num_rows, used, seconds) for r, t in tables.items()],
         )
+        store_choices(con)
         con.execute("commit")
     except BaseException:
         con.execute("rollback")

@@ -9,8 +9,9 @@ Six strategies, each a candidates query (``queries/plan/candidates/<strategy>.sq
   make the object in the fewest rounds (the derived ``depth``), so each step needs only shallower
   objects and the tree replays in depth order.
 
-``choice.sql`` keeps one unit per object; ``tree.sql`` closes over "chosen unit, then its required
-inputs" from the goal down to kitchen items. A goal the kitchen cannot reach gets no tree under the
+``choice.sql`` keeps one unit per object and strategy (``foonkb derive`` stores it, through
+:func:`store_choices`); ``tree.sql`` closes over "chosen unit, then its required inputs" from the
+goal down to kitchen items. A goal the kitchen cannot reach gets no tree under the
 default family: :func:`foonkb.additions.fewest_additions` explains it instead.
 
 This module only assembles; it never checks its own trees. :mod:`foonkb.validate` does, and the
@@ -35,8 +36,20 @@ DEFAULT_STRATEGIES = ("idfs", "h1", "h2")
 PAPER_STRATEGIES = ("paper-idfs", "paper-h1", "paper-h2")
 STRATEGIES = DEFAULT_STRATEGIES + PAPER_STRATEGIES
 
-# Relations of rules/reachability.dl the plan queries read.
-DERIVED_TABLES = ("required", "produces", "reachable", "depth", "unit_depth", "blocked")
+# Relations of rules/reachability.dl the plan queries read, and the choice tables derive stores.
+DERIVED_TABLES = ("required", "produces", "reachable", "depth", "unit_depth", "blocked", "choice", "choice_input")
+
+
+def store_choices(con: duckdb.DuckDBPyConnection) -> None:
+    """Create the ``choice`` and ``choice_input`` tables of every strategy (``queries/plan/choice.sql``).
+
+    ``foonkb derive`` calls this, inside its transaction, after storing the rules' outputs: the
+    choices depend only on those, and planning one goal then reads them instead of recomputing
+    every object's choice (the difference between 0.3 s and 0.1 s on a 100x network).
+    """
+    for strategy in STRATEGIES:
+        con.execute(query_text(f"plan/candidates/{strategy}.sql"))
+    con.execute(query_text("plan/choice.sql"))
 
 
 @dataclass(frozen=True)
@@ -106,7 +119,7 @@ def parse_goal_object(text: str) -> FoonObject:
 class Planner:
     """Task trees over one knowledge base, after ``foonkb derive``.
 
-    The connection may be read-only: the plan queries create only temporary views and tables.
+    The connection may be read-only: the plan queries only read.
     """
 
     def __init__(self, con: duckdb.DuckDBPyConnection, db_name: str = "the database") -> None:
@@ -114,10 +127,9 @@ class Planner:
         absent = [t for t in DERIVED_TABLES if t not in tables]
         if absent:
             raise FoonkbError(
-                f"{db_name}: no derived relations ({', '.join(absent)}); run 'foonkb derive --db {db_name}' first"
+                f"{db_name}: not derived for planning (no {', '.join(absent)}); run 'foonkb derive --db {db_name}'"
             )
         self.con = con
-        self._strategy: str | None = None
         self._objects: dict[int, FoonObject] = {}
 
     # ---- goals ---------------------------------------------------------------------------
@@ -180,8 +192,9 @@ class Planner:
         wanted = [i for i in dict.fromkeys(ids) if not status[i][0] and (status[i][1] or paper)]
         units: dict[int, list[tuple[int, int | None]]] = {i: [] for i in ids}
         if wanted:
-            self._use_strategy(strategy)
-            rows = self.con.execute(query_text("plan/tree.sql"), {"goals": wanted, "search_order": paper}).fetchall()
+            rows = self.con.execute(
+                query_text("plan/tree.sql"), {"goals": wanted, "strategy": strategy, "search_order": paper}
+            ).fetchall()
             for goal_id, unit_id, _, unit_depth in rows:
                 units[goal_id].append((unit_id, unit_depth))
         steps = self.steps([unit for tree in units.values() for unit in tree])
@@ -196,12 +209,6 @@ class Planner:
     def blocked_ids(self, goal: Goal) -> list[int]:
         rows = self.con.execute(query_text("plan/blocked_objects.sql"), {"goal": goal.object_id}).fetchall()
         return [object_id for object_id, _ in rows]
-
-    def _use_strategy(self, strategy: str) -> None:
-        if self._strategy != strategy:
-            self.con.execute(query_text(f"plan/candidates/{strategy}.sql"))
-            self.con.execute(query_text("plan/choice.sql"))
-            self._strategy = strategy
 
     # ---- objects and units ---------------------------------------------------------------
 

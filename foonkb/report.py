@@ -111,7 +111,7 @@ def write_report(
     """Write ``report.md`` and its plots into ``out_dir``; returns the report's path."""
     _pyplot()  # fail before any work when matplotlib is missing
     tables = {row[0] for row in con.execute("select table_name from information_schema.tables").fetchall()}
-    derived = {"reachable", "depth", "blocked", "missing", "produces", "required", "unit_depth"} <= tables
+    derived = {"reachable", "depth", "blocked", "missing", "unit_depth", "choice", "choice_input"} <= tables
     out = Path(out_dir)
     with tempfile.TemporaryDirectory(prefix="foonkb-report-") as tmp:
         work = Path(tmp)

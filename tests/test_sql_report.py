@@ -40,15 +40,20 @@ def test_parameters_are_bound_not_pasted(run, sample_db):
     assert out == [{"m": 42, "xs": [1, 2]}]
 
 
-def test_scripts_run_in_order_on_one_connection(run, sample_derived_db):
-    """The plan queries themselves, from the CLI: candidates, choice, then the tree."""
+def test_the_planner_queries_run_from_the_cli(run, sample_derived_db):
     goal = json.loads(sql(run, sample_derived_db, "select object_id from goals where label = 'tea'", "--format", "json"))
     out = sql(
-        run, sample_derived_db,
-        "-f", "queries/plan/candidates/h1.sql", "-f", "queries/plan/choice.sql", "-f", "queries/plan/tree.sql",
-        "-p", f"goals=[{goal[0]['object_id']}]", "-p", "search_order=false", "--format", "json",
+        run, sample_derived_db, "-f", "queries/plan/tree.sql",
+        "-p", f"goals=[{goal[0]['object_id']}]", "-p", "strategy=h1", "-p", "search_order=false", "--format", "json",
     )
     assert len(json.loads(out)) == 3
+
+
+def test_scripts_run_in_order_on_one_connection(run, sample_derived_db):
+    """A script's temporary view is there for the next script and the query."""
+    out = sql(run, sample_derived_db, "-f", "queries/plan/candidates/h2.sql", "select count(*) as n from candidates_h2",
+              "--format", "json")
+    assert json.loads(out)[0]["n"] > 0
 
 
 def test_sql_errors_are_one_line(run, sample_db, tmp_path):

@@ -1,23 +1,15 @@
 -- Which kitchen items unlock the most: for each kitchen item, how many reachable objects need it in
--- their shallowest task tree (idfs: the first unit, by id, among those making the object in the
--- fewest rounds; its required inputs; recursively down to the kitchen). An item many trees need
--- is one the kitchen can least do without. Needs `foonkb derive`.
+-- their shallowest task tree (the `idfs` choice stored by `foonkb derive`: the first unit, by id,
+-- among those making the object in the fewest rounds; its required inputs; recursively down to
+-- the kitchen). An item many trees need is one the kitchen can least do without. Needs
+-- `foonkb derive`.
 --   foonkb sql --db foon.duckdb -f queries/analytics/kitchen_unlocks.sql
-with recursive choice as (
-    select distinct on (p.o) p.o as object_id, p.u as unit_id
-    from produces p
-    join unit_depth ud on ud.u = p.u
-    join depth d on d.o = p.o
-    where ud.d <= d.d and p.o not in (select object_id from kitchen_items)
-    order by p.o, p.u
-),
-needs(object_id, needed) as (
-    select c.object_id, r.o from choice c join required r on r.u = c.unit_id
+with recursive needs(object_id, needed) as (
+    select e.object_id, e.input_id from choice_input e where e.strategy = 'idfs'
     union
-    select n.object_id, r.o
+    select n.object_id, e.input_id
     from needs n
-    join choice c on c.object_id = n.needed
-    join required r on r.u = c.unit_id
+    join choice_input e on e.strategy = 'idfs' and e.object_id = n.needed
 )
 select
     o.label,

@@ -1,19 +1,30 @@
--- The choice: one unit per object from `candidates` (run a queries/plan/candidates/*.sql first):
--- the lowest preference, then the lowest unit id (the first in unit order) among equals. Kitchen
--- items get no choice: a search stops at them.
--- Defines the temporary tables `choice(object_id, unit_id)` and `choice_input(object_id,
--- position, input_id)`: the required inputs of each object's chosen unit, the edges tree.sql
--- closes over.
---   duckdb foon.duckdb -c ".read queries/plan/candidates/h1.sql" -c ".read queries/plan/choice.sql" \
---       -c "from choice limit 5"
-create or replace temp table choice as
-select distinct on (object_id) object_id, unit_id
-from candidates
+-- The choice of every strategy: one unit per object, from the candidates views (run the six
+-- queries/plan/candidates/*.sql first): the lowest preference, then the lowest unit id (the first
+-- in unit order) among equals. Kitchen items get no choice: a search stops at them.
+--
+-- Creates the tables `choice(strategy, object_id, unit_id)` and `choice_input(strategy,
+-- object_id, position, input_id)`: the required inputs of each object's chosen unit, the edges
+-- tree.sql closes over. `foonkb derive` runs this after the rules, so every knowledge base it
+-- derived holds them, ready for SQL:
+--   foonkb sql --db foon.duckdb "select * from choice where strategy = 'h1' limit 5"
+create or replace table choice as
+with all_candidates as (
+    select 'idfs' as strategy, * from candidates_idfs
+    union all select 'h1', * from candidates_h1
+    union all select 'h2', * from candidates_h2
+    union all select 'paper-idfs', * from candidates_paper_idfs
+    union all select 'paper-h1', * from candidates_paper_h1
+    union all select 'paper-h2', * from candidates_paper_h2
+)
+select distinct on (strategy, object_id) strategy, object_id, unit_id
+from all_candidates
 where object_id not in (select k.object_id from kitchen_items k)
-order by object_id, preference, unit_id;
+order by strategy, object_id, preference, unit_id;
 
-create or replace temp table choice_input as
-select c.object_id, i.position, r.o as input_id
+-- Sorted by strategy, so a query for one strategy skips the others' row groups.
+create or replace table choice_input as
+select c.strategy, c.object_id, i.position, r.o as input_id
 from choice c
 join required r on r.u = c.unit_id
-join unit_inputs i on i.unit_id = r.u and i.object_id = r.o;
+join unit_inputs i on i.unit_id = r.u and i.object_id = r.o
+order by c.strategy, c.object_id, i.position;

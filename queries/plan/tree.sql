@@ -1,23 +1,25 @@
--- The task trees of the goals $goals (a list of object ids) under `choice`
--- (queries/plan/choice.sql): for each goal, the closure over "chosen unit of this object, then
--- its required inputs", stopping at kitchen items (which have no choice).
+-- The task trees of the goals $goals (a list of object ids) under strategy $strategy, from the
+-- tables `choice` and `choice_input` (queries/plan/choice.sql, which `foonkb derive` runs): for
+-- each goal, the closure over "chosen unit of this object, then its required inputs", stopping at
+-- kitchen items (which have no choice).
 --
 -- The closure runs breadth-first and keeps, for each goal and object, the first path that reaches
 -- it (a list of input positions; shorter first, then lexicographic). That is the order in which the
 -- paper's queue search pops objects, so `choice_order` numbers each tree's units in the order that
 -- search chooses them (../shared/docs/reference-semantics.md, "The three searches").
 --
--- Parameters: $goals; $search_order (true: the paper's order, reverse choice order; false: an
--- order a robot can follow, by unit depth, then unit id).
---   foonkb sql --db foon.duckdb -f queries/plan/candidates/h1.sql -f queries/plan/choice.sql \
---       -f queries/plan/tree.sql --param goals='[42]' --param search_order=false
+-- Parameters: $goals; $strategy (idfs, h1, h2, paper-idfs, paper-h1, paper-h2); $search_order
+-- (true: the paper's order, reverse choice order; false: an order a robot can follow, by unit
+-- depth, then unit id).
+--   foonkb sql --db foon.duckdb -f queries/plan/tree.sql --param goals='[42]' --param strategy=h1 \
+--       --param search_order=false
 with recursive reached(goal_id, object_id, path) using key (goal_id, object_id) as (
     select distinct goal_id, goal_id, []::integer[]
     from (select unnest($goals::integer[]) as goal_id)
     union
     select reached.goal_id, e.input_id, min(reached.path || [e.position])
     from reached
-    join choice_input e on e.object_id = reached.object_id
+    join choice_input e on e.strategy = $strategy and e.object_id = reached.object_id
     left join recurring.reached seen on seen.goal_id = reached.goal_id and seen.object_id = e.input_id
     where seen.object_id is null or seen.path > reached.path || [e.position]
     group by reached.goal_id, e.input_id
@@ -25,7 +27,7 @@ with recursive reached(goal_id, object_id, path) using key (goal_id, object_id) 
 chosen as (
     select reached.goal_id, c.unit_id, min_by(reached.path, [len(reached.path)] || reached.path) as first_path
     from reached
-    join choice c on c.object_id = reached.object_id
+    join choice c on c.strategy = $strategy and c.object_id = reached.object_id
     group by reached.goal_id, c.unit_id
 ),
 numbered as (

@@ -1,7 +1,7 @@
 -- Candidates under h1: as idfs (only units whose required inputs are all shallower than the
 -- object), preferring the highest motion success rate (an unrated motion counts as 0).
--- Defines the temporary view `candidates(object_id, unit_id, preference)`; lower is preferred.
-create or replace temp view candidates as
+-- Defines the temporary view `candidates_h1(object_id, unit_id, preference)`; lower is preferred.
+create or replace temp view candidates_h1 as
 select p.o as object_id, p.u as unit_id, -coalesce(m.success_rate, 0.0) as preference
 from produces p
 join unit_depth ud on ud.u = p.u

@@ -1,8 +1,8 @@
 -- Candidates under idfs: the feasible units that make the object in the fewest rounds, i.e.
 -- whose required inputs are all shallower than the object (unit_depth = depth of the object,
 -- from `foonkb derive`). Choosing only these never loops, so the tree replays in depth order.
--- Defines the temporary view `candidates(object_id, unit_id, preference)`; lower is preferred.
-create or replace temp view candidates as
+-- Defines the temporary view `candidates_idfs(object_id, unit_id, preference)`; lower is preferred.
+create or replace temp view candidates_idfs as
 select p.o as object_id, p.u as unit_id, 0.0 as preference
 from produces p
 join unit_depth ud on ud.u = p.u

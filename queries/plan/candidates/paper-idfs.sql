@@ -1,8 +1,8 @@
 -- Candidates under paper-idfs: every unit that produces the object, all equally preferred, so
 -- the choice is the first producer in unit order (../shared/docs/reference-semantics.md: the
 -- paper's IDFS never used its depth bound, so it is this first-candidate search).
--- Defines the temporary view `candidates(object_id, unit_id, preference)`; lower is preferred.
---   duckdb foon.duckdb -c ".read queries/plan/candidates/paper-idfs.sql" -c "from candidates limit 5"
-create or replace temp view candidates as
+-- Defines the temporary view `candidates_paper_idfs(object_id, unit_id, preference)`; lower is preferred.
+--   foonkb sql --db foon.duckdb -f queries/plan/candidates/paper-idfs.sql "from candidates_paper_idfs limit 5"
+create or replace temp view candidates_paper_idfs as
 select p.o as object_id, p.u as unit_id, 0.0 as preference
 from produces p;
