@@ -18,7 +18,7 @@ import pyarrow as pa
 from foonkb.database import open_database
 from foonkb.datalog import Evaluator, choose_engine, compile_file, run_souffle
 from foonkb.datalog.evaluate import read_facts, rows_to_arrow
-from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_rows
+from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_table
 from foonkb.plan import store_choices
 from foonkb.resources import rules_dir
 
@@ -39,7 +39,7 @@ def rules_path() -> Path:
 def _evaluate_embedded(con, checked) -> dict[str, pa.Table]:  # type: ignore[no-untyped-def]
     evaluator = Evaluator(checked)
     for directive in checked.program.io("input"):
-        evaluator.load_rows(directive.relation, fact_rows(con, directive.relation))
+        evaluator.load_arrow(directive.relation, fact_table(con, directive.relation))
     evaluator.run()
     return {d.relation: evaluator.arrow(d.relation) for d in checked.program.io("output")}
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import duckdb
+import pyarrow as pa
 
 from foonkb.resources import query_path
 
@@ -28,6 +29,11 @@ FACT_RELATIONS = (
 def fact_rows(con: duckdb.DuckDBPyConnection, relation: str) -> list[tuple]:  # type: ignore[type-arg]
     """The tuples of one base relation, as its facts query returns them."""
     return con.sql(query_path(f"facts/{relation}.facts.sql").read_text(encoding="utf-8")).fetchall()
+
+
+def fact_table(con: duckdb.DuckDBPyConnection, relation: str) -> pa.Table:
+    """The tuples of one base relation as an Arrow table (columns in the relation's order)."""
+    return con.sql(query_path(f"facts/{relation}.facts.sql").read_text(encoding="utf-8")).to_arrow_table()
 
 
 def format_fact(row: tuple) -> str:  # type: ignore[type-arg]

@@ -45,3 +45,41 @@ def test_recursion_negation_and_count_match_python(pairs):
     assert set(evaluator.rows("path")) == paths
     assert set(evaluator.rows("unreached")) == {(n,) for n in nodes if (0, n) not in paths}
     assert set(evaluator.rows("out_degree")) == {(n, sum(1 for a, _ in pairs if a == n)) for n in nodes}
+
+
+SHORTEST = check_program(
+    parse_program(
+        """
+.decl edge(x:number, y:number, w:number)
+.decl dist(n:number, d:number)
+.decl longest(n:number, d:number)
+dist(0, 0).
+dist(y, d + w) :- dist(x, d), edge(x, y, w).
+dist(n, d1) <= dist(n, d2) :- d2 <= d1.
+longest(0, 0).
+longest(y, d + w) :- longest(x, d), edge(x, y, w), x < y.
+longest(n, d1) <= longest(n, d2) :- d1 < d2.
+"""
+    )
+)
+weighted = st.sets(st.tuples(st.integers(0, 6), st.integers(0, 6), st.integers(1, 5)), max_size=18)
+
+
+def relax(edges: set[tuple[int, int, int]], better, allowed=lambda x, y: True) -> set[tuple[int, int]]:
+    best = {0: 0}
+    for _ in range(len(edges) + 1):
+        for x, y, w in edges:
+            if x in best and allowed(x, y) and (y not in best or better(best[x] + w, best[y])):
+                best[y] = best[x] + w
+    return set(best.items())
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(weighted, st.booleans())
+def test_subsumption_keeps_the_best_value_either_way(edges, recursive_query):
+    """Least (``<=``) and greatest (``<``, larger wins) values, in one query or the statement loop."""
+    evaluator = Evaluator(SHORTEST, recursive_query=recursive_query)
+    evaluator.load_rows("edge", sorted(edges))
+    evaluator.run()
+    assert set(evaluator.rows("dist")) == relax(edges, lambda a, b: a < b)
+    assert set(evaluator.rows("longest")) == relax(edges, lambda a, b: a > b, lambda x, y: x < y)

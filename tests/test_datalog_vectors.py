@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 from conftest import VECTORS
 
-from foonkb.datalog import DatalogError, run, souffle_path
+from foonkb.datalog import DatalogError, Evaluator, compile_file, run, souffle_path
 
 CASES = sorted(p.name for p in VECTORS.glob("*/") if (p / "program.dl").is_file()) if VECTORS.is_dir() else []
 
@@ -51,6 +51,21 @@ def check_case(name: str, out: Path, engine: str) -> None:
 @pytest.mark.parametrize("name", CASES)
 def test_vector_on_embedded_engine(name, tmp_path):
     check_case(name, tmp_path, "duckdb")
+
+
+@pytest.mark.parametrize("recursive_query", [True, False], ids=["one-query", "statement-loop"])
+@pytest.mark.parametrize("name", CASES)
+def test_vector_on_both_embedded_strategies(name, recursive_query, tmp_path):
+    """The embedded engine's two ways to run a recursive stratum give Soufflé's answer."""
+    case = VECTORS / name
+    if int((case / "expected" / "exit_code.txt").read_text()) != 0:
+        pytest.skip("a rejected program: rejected before evaluation, the same either way")
+    evaluator = Evaluator(compile_file(case / "program.dl"), recursive_query=recursive_query)
+    evaluator.load_fact_dir(case)
+    evaluator.run()
+    evaluator.write_outputs(tmp_path)
+    for csv in sorted((case / "expected").glob("*.csv")):
+        assert rows(tmp_path / csv.name) == rows(csv), csv.name
 
 
 @pytest.mark.skipif(souffle_path() is None, reason="the souffle binary is not installed here (not on PATH, FOONKB_SOUFFLE unset)")

@@ -4,7 +4,8 @@ Each relation is a table of its own in a private in-memory DuckDB connection. A 
 stratum runs each rule once. A recursive one runs every rule once on the full tables, then repeats
 only the semi-naive variants (one body atom of the stratum read from the previous round's delta)
 until no round adds a tuple. Each round is sent to DuckDB as one batch of statements. Subsumption
-(``<=``) removes dominated tuples after every round.
+(``<=``) removes dominated tuples after every round. Where it can, a recursive stratum instead
+runs as one recursive DuckDB query, the rounds inside DuckDB (:mod:`.recursive_cte`).
 """
 
 from __future__ import annotations
@@ -22,9 +23,11 @@ from foonkb.textfile import read_text_file
 from . import ast
 from .check import CheckedProgram, Stratum
 from .errors import DatalogError
+from .recursive_cte import Layout, keyed_layout, store_statements, stratum_query
 from .sql import BodyCompiler, delta_table, semi_naive_variants, table
 
 SQL_TYPES = {"number": "bigint", "symbol": "varchar"}
+RECURSIVE_QUERY_LIMIT = 1_000_000
 ARROW_TYPES = {"number": pa.int64(), "symbol": pa.string()}
 
 
@@ -37,10 +40,19 @@ class EvaluationStats:
 
 
 class Evaluator:
-    """Holds one program's relations in DuckDB; load inputs, :meth:`run`, then read relations."""
+    """Holds one program's relations in DuckDB; load inputs, :meth:`run`, then read relations.
 
-    def __init__(self, checked: CheckedProgram) -> None:
+    ``recursive_query`` True evaluates each recursive stratum it can as one recursive DuckDB query
+    (:mod:`.recursive_cte`), False forces the statement-per-round loop everywhere; None (the
+    default) chooses by size: the query when the inputs hold under ``RECURSIVE_QUERY_LIMIT``
+    tuples. Each recursive-query round scans the whole relations so far, so it wins while they are
+    small and loses when they are large (measured on the universal FOON: 7x faster at 1x, 2x at
+    10x, 2x slower at 100x).
+    """
+
+    def __init__(self, checked: CheckedProgram, recursive_query: bool | None = None) -> None:
         self.checked = checked
+        self.recursive_query = recursive_query
         self.program = checked.program
         self.con = duckdb.connect()
         self.compiler = BodyCompiler()
@@ -54,7 +66,15 @@ class Evaluator:
     # --- inputs ----------------------------------------------------------------------------
     def load_rows(self, relation: str, rows: Sequence[Sequence[object]]) -> None:
         """Add tuples to a relation (duplicates are dropped)."""
-        self.con.register("_rows", rows_to_arrow(rows, self.checked.column_types[relation]))
+        self.load_arrow(relation, rows_to_arrow(rows, self.checked.column_types[relation]))
+
+    def load_arrow(self, relation: str, tuples: pa.Table) -> None:
+        """Add the rows of an Arrow table, its columns in the relation's order, cast to its types."""
+        types = self.checked.column_types[relation]
+        if tuples.num_columns != len(types):
+            raise DatalogError(self.program.path, None, f"{relation}: {tuples.num_columns} columns given, arity {len(types)}")
+        columns = [tuples.column(i).cast(ARROW_TYPES[t]) for i, t in enumerate(types)]
+        self.con.register("_rows", pa.table(columns, names=[f"c{i}" for i in range(len(types))]))
         self.con.execute(f"insert into {table(relation)} select distinct * from _rows except select * from {table(relation)}")
         self.con.unregister("_rows")
 
@@ -78,16 +98,22 @@ class Evaluator:
         semi-naive loop then cost about half what they cost with DuckDB's thread pool.
         """
         started = time.perf_counter()
+        tuples = self._tuple_count()
         if threads is None:
-            tuples = sum(self.con.execute(f"select count(*) from {table(r)}").fetchall()[0][0] for r in self.checked.column_types)
             threads = 1 if tuples < 100_000 else 0
+        recursive_query = self.recursive_query
+        if recursive_query is None:
+            recursive_query = tuples < RECURSIVE_QUERY_LIMIT
         if threads:
             self.con.execute(f"set threads = {int(threads)}")
         self.con.execute("begin transaction")
         for stratum in self.checked.strata:
             if not stratum.rules and not stratum.subsumptions:
                 continue
-            if stratum.recursive:
+            layout = keyed_layout(stratum, self.checked.column_types) if recursive_query else None
+            if stratum.recursive and layout is not None:
+                self._run_recursive_query(stratum, layout)
+            elif stratum.recursive:
                 self._run_recursive(stratum)
             else:
                 self._run_once(stratum)
@@ -95,6 +121,10 @@ class Evaluator:
         self.con.execute("reset threads")
         self.stats.seconds = time.perf_counter() - started
         return self.stats
+
+    def _tuple_count(self) -> int:
+        counts = " + ".join(f"(select count(*) from {table(r)})" for r in self.checked.column_types) or "0"
+        return int(self.con.execute(f"select {counts}").fetchall()[0][0])
 
     def _selects(self, rule: ast.Rule, relation: str, variants: Iterable[dict[int, str]] | None = None) -> list[str]:
         heads = [h for h in rule.heads if h.relation == relation]
@@ -125,6 +155,11 @@ class Evaluator:
             statements.extend(self._subsume_all(relation, stratum))
         if statements:
             self._execute(";\n".join(statements), stratum)
+
+    def _run_recursive_query(self, stratum: Stratum, layout: Layout) -> None:
+        self._execute(stratum_query(stratum, layout, self.compiler), stratum)
+        self._execute(";\n".join(store_statements(stratum, layout)), stratum)
+        self.stats.rounds[",".join(stratum.relations)] = -1  # inside DuckDB: not counted
 
     def _run_recursive(self, stratum: Stratum) -> None:
         members = set(stratum.relations)

@@ -164,11 +164,15 @@ class BodyCompiler:
         where = f" where {' and '.join(conditions)}" if conditions else ""
         return f"not exists (select 1 from {table(atom.relation)} as {alias}{where})"
 
-    def rule_select(self, rule: ast.Rule, head: ast.Atom, sources: dict[int, str] | None = None) -> str:
-        """``SELECT DISTINCT`` of the head's tuples that ``rule`` derives."""
+    def rule_select(
+        self, rule: ast.Rule, head: ast.Atom, sources: dict[int, str] | None = None, distinct: bool = True
+    ) -> str:
+        """``SELECT DISTINCT`` of the head's tuples that ``rule`` derives (``distinct=False``: the
+        caller removes duplicates itself)."""
         scope = self.body(rule.body, {}, sources or {})
         columns = ", ".join(f"{self.expression(arg, scope)} as c{i}" for i, arg in enumerate(head.args))
-        return f"select distinct {columns or 'true as c0'}{self._from_where(scope)}"
+        keyword = "select distinct" if distinct else "select"
+        return f"{keyword} {columns or 'true as c0'}{self._from_where(scope)}"
 
     def subsumed_select(self, sub: ast.Subsumption, dominated_source: str, dominating_source: str) -> str:
         """The tuples of ``dominated_source`` that ``sub`` says a different tuple of
