@@ -1,7 +1,9 @@
 """Derive benchmark: rules/reachability.dl per engine at 1x, 10x (and 100x) of the universal FOON.
 
-Loads each scale-up once (bench/scaleup.py), then times `derive` on the embedded engine, and on
-Soufflé where the binary is present (printing the ratio). Medians of --repeat runs.
+Loads each scale-up once (bench/scaleup.py), then times `derive` on the embedded engine both ways
+it runs a recursive stratum (one recursive DuckDB query, or a statement loop per semi-naive
+round; by default it picks by size), and on Soufflé where the binary is present (printing the
+ratio). Medians of --repeat runs, and each figure's growth against the 1x figure.
 Targets on a 2-core machine: embedded 1x under 0.3 s, 100x under 3 s, growing about linearly.
 
     python bench/derive.py [--scales 1,10,100] [--repeat 3]
@@ -19,11 +21,14 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from foonkb.loader import load
-from scaleup import write_scaled_foon
+from scaleup import write_scaled_foon  # noqa: E402
 
-from foonkb.datalog import souffle_path
-from foonkb.derive import derive
+from foonkb.datalog import souffle_path  # noqa: E402
+from foonkb.derive import derive  # noqa: E402
+from foonkb.loader import load  # noqa: E402
+
+# (label, engine, recursive_query)
+RUNS = [("duckdb/query", "duckdb", True), ("duckdb/loop", "duckdb", False), ("duckdb/auto", "duckdb", None)]
 
 
 def main() -> None:
@@ -32,8 +37,8 @@ def main() -> None:
     parser.add_argument("--scales", default="1,10")
     parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args()
-    engines = ["duckdb"] + (["souffle"] if souffle_path() else [])
-    if len(engines) == 1:
+    runs = RUNS + ([("souffle", "souffle", None)] if souffle_path() else [])
+    if not souffle_path():
         print("souffle: not installed here, embedded engine only")
     universal = args.shared / "foon" / "universal"
     base: dict[str, float] = {}
@@ -43,20 +48,24 @@ def main() -> None:
             loaded = Path(tmp) / f"{scale}x.duckdb"
             load([folder], loaded)
             medians = {}
-            for engine in engines:
+            for label, engine, recursive_query in runs:
                 times = []
                 for _ in range(args.repeat):
                     db = Path(tmp) / "run.duckdb"
                     shutil.copy(loaded, db)
                     started = time.perf_counter()
-                    derive(db, engine=engine)
+                    derive(db, engine=engine, recursive_query=recursive_query)
                     times.append(time.perf_counter() - started)
-                medians[engine] = statistics.median(times)
-                base.setdefault(engine, medians[engine])
-                growth = medians[engine] / base[engine]
-                print(f"{engine:<8} {scale:>4}x ({2376 * scale:>7,} units): median {medians[engine]:.2f} s, {growth:.1f}x the 1x time")
+                medians[label] = statistics.median(times)
+                base.setdefault(label, medians[label])
+                growth = medians[label] / base[label]
+                print(
+                    f"{label:<13} {scale:>4}x ({2376 * scale:>7,} units): median {medians[label]:.2f} s, "
+                    f"{growth:.1f}x the 1x time",
+                    flush=True,
+                )
             if "souffle" in medians:
-                print(f"         ratio duckdb/souffle at {scale}x: {medians['duckdb'] / medians['souffle']:.1f}")
+                print(f"              ratio duckdb/souffle at {scale}x: {medians['duckdb/auto'] / medians['souffle']:.1f}")
 
 
 if __name__ == "__main__":

@@ -13,12 +13,11 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-import pyarrow as pa
-
 from foonkb.database import open_database
 from foonkb.datalog import Evaluator, choose_engine, compile_file, run_souffle
 from foonkb.datalog.evaluate import read_facts, rows_to_arrow
-from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_table
+from foonkb.datalog.sql import table
+from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
 from foonkb.plan import store_choices
 from foonkb.resources import rules_dir
 
@@ -36,60 +35,71 @@ def rules_path() -> Path:
     return Path(str(rules_dir().joinpath(RULES_FILE)))
 
 
-def _evaluate_embedded(con, checked) -> dict[str, pa.Table]:  # type: ignore[no-untyped-def]
-    evaluator = Evaluator(checked)
+def _evaluate_embedded(con, checked, recursive_query: bool | None) -> dict[str, str]:  # type: ignore[no-untyped-def]
+    """Evaluate in the knowledge base's own connection (temporary tables): no data is copied out."""
+    evaluator = Evaluator(checked, recursive_query=recursive_query, con=con)
     for directive in checked.program.io("input"):
-        evaluator.load_arrow(directive.relation, fact_table(con, directive.relation))
+        evaluator.load_query(directive.relation, fact_query(directive.relation))
     evaluator.run()
-    return {d.relation: evaluator.arrow(d.relation) for d in checked.program.io("output")}
+    return {d.relation: table(d.relation) for d in checked.program.io("output")}
 
 
-def _evaluate_souffle(con, checked, program: Path, jobs: int) -> dict[str, pa.Table]:  # type: ignore[no-untyped-def]
+def _evaluate_souffle(con, checked, program: Path, jobs: int) -> dict[str, str]:  # type: ignore[no-untyped-def]
     with tempfile.TemporaryDirectory(prefix="foonkb-souffle-") as tmp:
         facts, out = Path(tmp) / "facts", Path(tmp) / "out"
         export_facts(con, facts)
         run_souffle(program, facts, out, jobs=jobs)
-        tables = {}
+        sources = {}
         for directive in checked.program.io("output"):
             types = checked.column_types[directive.relation]
-            tables[directive.relation] = rows_to_arrow(read_facts(out / f"{directive.relation}.csv", types), types)
-        return tables
+            name = f"_souffle_{directive.relation}"
+            con.register(name, rows_to_arrow(read_facts(out / f"{directive.relation}.csv", types), types))
+            sources[directive.relation] = f'"{name}"'
+        return sources
 
 
-def derive(db_path: str | Path, engine: str = "auto", jobs: int = 1) -> Derivation:
-    """Run the rules on the knowledge base in ``db_path`` and store the derived relations."""
+def derive(
+    db_path: str | Path, engine: str = "auto", jobs: int = 1, recursive_query: bool | None = None
+) -> Derivation:
+    """Run the rules on the knowledge base in ``db_path`` and store the derived relations.
+
+    ``recursive_query`` picks how the embedded engine runs recursive strata (see
+    :class:`foonkb.datalog.Evaluator`; None: by size).
+    """
     program = rules_path()
     checked = compile_file(program)
     missing = {d.relation for d in checked.program.io("input")} - set(FACT_RELATIONS)
     assert not missing, f"rules read relations the loader does not export: {missing}"
     used = choose_engine(engine)
     con = open_database(db_path, read_only=False)
-    started = time.perf_counter()
-    if used == "souffle":
-        tables = _evaluate_souffle(con, checked, program, jobs)
-    else:
-        tables = _evaluate_embedded(con, checked)
-    seconds = time.perf_counter() - started
-    con.execute("begin transaction")
     try:
-        for relation, arrow in tables.items():
-            names = [a.name for a in checked.program.declarations[relation].attributes]
-            con.register("_derived", arrow.rename_columns(names))
-            con.execute(f'create or replace table "{relation}" as select * from _derived')
-            con.unregister("_derived")
-        con.execute(
-            "create or replace table derivation (relation varchar, rows bigint, engine varchar, "
-            "seconds double, derived_at timestamp)"
-        )
-        con.executemany(
-            "insert into derivation values (?, ?, ?, ?, current_timestamp)",
-            [(r, t.num_rows, used, seconds) for r, t in tables.items()],
-        )
-        store_choices(con)
-        con.execute("commit")
-    except BaseException:
-        con.execute("rollback")
-        raise
+        started = time.perf_counter()
+        if used == "souffle":
+            sources = _evaluate_souffle(con, checked, program, jobs)
+        else:
+            sources = _evaluate_embedded(con, checked, recursive_query)
+        seconds = time.perf_counter() - started
+        con.execute("begin transaction")
+        try:
+            counts = {}
+            for relation, source in sources.items():
+                names = [a.name for a in checked.program.declarations[relation].attributes]
+                columns = ", ".join(f'c{i} as "{name}"' for i, name in enumerate(names))
+                con.execute(f'create or replace table "{relation}" as select {columns} from {source}')
+                counts[relation] = con.execute(f'select count(*) from "{relation}"').fetchall()[0][0]
+            con.execute(
+                "create or replace table derivation (relation varchar, rows bigint, engine varchar, "
+                "seconds double, derived_at timestamp)"
+            )
+            con.executemany(
+                "insert into derivation values (?, ?, ?, ?, current_timestamp)",
+                [(r, n, used, seconds) for r, n in counts.items()],
+            )
+            store_choices(con)
+            con.execute("commit")
+        except BaseException:
+            con.execute("rollback")
+            raise
     finally:
         con.close()
-    return Derivation(used, seconds, {r: t.num_rows for r, t in tables.items()})
+    return Derivation(used, seconds, counts)

@@ -9,7 +9,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import duckdb
-import pyarrow as pa
 
 from foonkb.resources import query_path
 
@@ -28,12 +27,12 @@ FACT_RELATIONS = (
 
 def fact_rows(con: duckdb.DuckDBPyConnection, relation: str) -> list[tuple]:  # type: ignore[type-arg]
     """The tuples of one base relation, as its facts query returns them."""
-    return con.sql(query_path(f"facts/{relation}.facts.sql").read_text(encoding="utf-8")).fetchall()
+    return con.sql(fact_query(relation)).fetchall()
 
 
-def fact_table(con: duckdb.DuckDBPyConnection, relation: str) -> pa.Table:
-    """The tuples of one base relation as an Arrow table (columns in the relation's order)."""
-    return con.sql(query_path(f"facts/{relation}.facts.sql").read_text(encoding="utf-8")).to_arrow_table()
+def fact_query(relation: str) -> str:
+    """The query giving the tuples of one base relation (``queries/facts/<relation>.facts.sql``)."""
+    return query_path(f"facts/{relation}.facts.sql").read_text(encoding="utf-8")
 
 
 def format_fact(row: tuple) -> str:  # type: ignore[type-arg]

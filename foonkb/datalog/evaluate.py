@@ -46,21 +46,28 @@ class Evaluator:
     (:mod:`.recursive_cte`), False forces the statement-per-round loop everywhere; None (the
     default) chooses by size: the query when the inputs hold under ``RECURSIVE_QUERY_LIMIT``
     tuples. Each recursive-query round scans the whole relations so far, so it wins while they are
-    small and loses when they are large (measured on the universal FOON: 7x faster at 1x, 2x at
-    10x, 2x slower at 100x).
+    small and loses when they are large (derive on the universal FOON, bench/derive.py: 1x 0.4 s
+    against 2.5 s, 10x 2.2 s against 4.9 s, 100x 31 s against 17 s).
     """
 
-    def __init__(self, checked: CheckedProgram, recursive_query: bool | None = None) -> None:
+    def __init__(
+        self,
+        checked: CheckedProgram,
+        recursive_query: bool | None = None,
+        con: duckdb.DuckDBPyConnection | None = None,
+    ) -> None:
         self.checked = checked
         self.recursive_query = recursive_query
         self.program = checked.program
-        self.con = duckdb.connect()
+        # Relations are temporary tables, so a caller's connection (``con``) can host them: its
+        # tables are then one query away and nothing is written to its database file.
+        self.con = con if con is not None else duckdb.connect()
         self.compiler = BodyCompiler()
         self.stats = EvaluationStats()
         statements = []
         for name, types in checked.column_types.items():
             columns = ", ".join(f"c{i} {SQL_TYPES[t]}" for i, t in enumerate(types)) or "c0 boolean"
-            statements.append(f"create table {table(name)} ({columns})")
+            statements.append(f"create or replace temp table {table(name)} ({columns})")
         self.con.execute(";\n".join(statements))
 
     # --- inputs ----------------------------------------------------------------------------
@@ -77,6 +84,11 @@ class Evaluator:
         self.con.register("_rows", pa.table(columns, names=[f"c{i}" for i in range(len(types))]))
         self.con.execute(f"insert into {table(relation)} select distinct * from _rows except select * from {table(relation)}")
         self.con.unregister("_rows")
+
+    def load_query(self, relation: str, select: str) -> None:
+        """Add the rows of a query on the host connection (its columns in the relation's order)."""
+        body = select.strip().rstrip(";")
+        self.con.execute(f"insert into {table(relation)} select distinct * from ({body}\n) except select * from {table(relation)}")
 
     def load_fact_dir(self, fact_dir: str | Path) -> None:
         """Read every ``.input`` relation from ``<fact_dir>/<relation>.facts`` (TAB-separated)."""
@@ -138,7 +150,7 @@ class Evaluator:
     def _subsume_all(self, relation: str, stratum: Stratum) -> list[str]:
         """Drop every dominated tuple of the relation (after a whole-table evaluation)."""
         return [
-            f"create or replace table {table(relation)} as select * from {table(relation)} "
+            f"create or replace temp table {table(relation)} as select * from {table(relation)} "
             f"except {self.compiler.subsumed_select(sub, table(relation), table(relation))}"
             for sub in self._subsumptions(relation, stratum)
         ]

@@ -20,8 +20,10 @@ from .errors import DatalogError
 
 @functools.cache
 def _parser() -> lark.Lark:
+    # Building the LALR tables takes longer than parsing our rules; cache=True keeps them in the
+    # temporary folder, keyed by the grammar's hash and lark's version, for the next process.
     grammar = resources.files("foonkb.datalog").joinpath("souffle.lark").read_text(encoding="utf-8")
-    return lark.Lark(grammar, parser="lalr", propagate_positions=True, maybe_placeholders=False)
+    return lark.Lark(grammar, parser="lalr", propagate_positions=True, maybe_placeholders=False, cache=True)
 
 
 def _unquote(token: str) -> str:

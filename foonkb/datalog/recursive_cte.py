@@ -169,6 +169,6 @@ def stratum_query(stratum: Stratum, layout: Layout, compiler: BodyCompiler) -> s
 def store_statements(stratum: Stratum, layout: Layout) -> list[str]:
     """Replace each relation's table by its tuples in ``_stratum``."""
     return [
-        f"create or replace table {table(r)} as select distinct * from {layout.decode(r, '_stratum')}"
+        f"create or replace temp table {table(r)} as select distinct * from {layout.decode(r, '_stratum')}"
         for r in stratum.relations
     ]
