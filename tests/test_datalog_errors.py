@@ -18,6 +18,7 @@ DECLS = ".decl e(x:number, y:number)\n.decl p(x:number)\n"
         (DECLS + "p(x) :- e(x, y), y = foo(x).\n", 3, "unsupported functor foo"),
         (DECLS + "p(x) :- e(y, _), !e(x, y).\n", 3, "ungrounded variable x"),
         (DECLS + "p(x) :- e(y, _), x > y.\n", 3, "ungrounded variable x"),
+        (DECLS + "p(x) :- e(x, _), n = count : { e(y, _), y < z }, n > 0.\n", 3, "ungrounded variable z"),
         (DECLS + "p(_) :- e(_, _).\n", 3, "underscore in the head"),
         (".decl f(x:float)\n", 1, "type float is not supported"),
         (DECLS + "p(x) :- e(x, _); e(_, x).\n", 3, "syntax error"),

@@ -83,3 +83,24 @@ def test_subsumption_keeps_the_best_value_either_way(edges, recursive_query):
     evaluator.run()
     assert set(evaluator.rows("dist")) == relax(edges, lambda a, b: a < b)
     assert set(evaluator.rows("longest")) == relax(edges, lambda a, b: a > b, lambda x, y: x < y)
+
+
+RANKS = check_program(
+    parse_program(
+        """
+.decl item(x:number)
+.decl rank(x:number, k:number)
+rank(x, k) :- item(x), k = count : { item(y), y < x }.
+"""
+    )
+)
+
+
+@given(st.sets(st.integers(-50, 50), max_size=25))
+@settings(max_examples=30, deadline=None)
+def test_an_aggregate_body_may_use_a_variable_the_rule_binds(items):
+    """``x`` is injected into the aggregate (Soufflé: grounded by the outer scope)."""
+    evaluator = Evaluator(RANKS)
+    evaluator.load_rows("item", [(x,) for x in sorted(items)])
+    evaluator.run()
+    assert set(evaluator.rows("rank")) == {(x, k) for k, x in enumerate(sorted(items))}

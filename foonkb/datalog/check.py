@@ -96,23 +96,24 @@ def _check_atom(program: ast.Program, atom: ast.Atom) -> None:
         )
 
 
-def _check_expr(program: ast.Program, expr: ast.Expr, line: int) -> None:
+def _check_expr(program: ast.Program, expr: ast.Expr, line: int, outer: frozenset[str] = frozenset()) -> None:
+    """``outer``: the variables the enclosing body grounds, which an aggregate's body may use."""
     if isinstance(expr, ast.Functor):
         if expr.name not in FUNCTORS:
             raise DatalogError(program.path, expr.line, f"unsupported functor {expr.name}")
         for arg in expr.args:
-            _check_expr(program, arg, line)
+            _check_expr(program, arg, line, outer)
     elif isinstance(expr, ast.BinOp):
-        _check_expr(program, expr.left, line)
-        _check_expr(program, expr.right, line)
+        _check_expr(program, expr.left, line, outer)
+        _check_expr(program, expr.right, line, outer)
     elif isinstance(expr, ast.Negate):
-        _check_expr(program, expr.operand, line)
+        _check_expr(program, expr.operand, line, outer)
     elif isinstance(expr, ast.Aggregate):
         if expr.kind == "mean":
             raise DatalogError(program.path, expr.line, "aggregate mean is not supported by the embedded engine")
-        _check_body(program, expr.body, set(), line)
+        _check_body(program, expr.body, set(outer), line)
         if expr.target is not None:
-            _check_expr(program, expr.target, line)
+            _check_expr(program, expr.target, line, outer)
 
 
 def bound_variables(literals: tuple[ast.Literal, ...], outer: set[str]) -> set[str]:
@@ -137,14 +138,17 @@ def _check_body(program: ast.Program, body: tuple[ast.Literal, ...], outer: set[
     for literal in body:
         if isinstance(literal, ast.Atom):
             _check_atom(program, literal)
-            for arg in literal.args:
-                _check_expr(program, arg, line)
         elif isinstance(literal, ast.Negation):
             _check_atom(program, literal.atom)
-        elif isinstance(literal, ast.Comparison):
-            _check_expr(program, literal.left, line)
-            _check_expr(program, literal.right, line)
     bound = bound_variables(body, outer)
+    grounded = frozenset(bound)
+    for literal in body:
+        if isinstance(literal, ast.Atom):
+            for arg in literal.args:
+                _check_expr(program, arg, line, grounded)
+        elif isinstance(literal, ast.Comparison):
+            _check_expr(program, literal.left, line, grounded)
+            _check_expr(program, literal.right, line, grounded)
     for literal in body:
         used: set[str] = set()
         if isinstance(literal, ast.Negation):

@@ -23,7 +23,8 @@ from foonkb.textfile import read_text_file
 from . import ast
 from .check import CheckedProgram, Stratum
 from .errors import DatalogError
-from .recursive_cte import Layout, keyed_layout, store_statements, stratum_query
+from .prejoin import prejoin
+from .recursive_cte import Layout, keyed_layout, keyed_subsumption, store_statements, stratum_query
 from .sql import BodyCompiler, delta_table, semi_naive_variants, table
 
 SQL_TYPES = {"number": "bigint", "symbol": "varchar"}
@@ -62,6 +63,7 @@ class Evaluator:
         # Relations are temporary tables, so a caller's connection (``con``) can host them: its
         # tables are then one query away and nothing is written to its database file.
         self.con = con if con is not None else duckdb.connect()
+        self._prejoin_tables = 0
         self.compiler = BodyCompiler()
         self.stats = EvaluationStats()
         statements = []
@@ -119,9 +121,10 @@ class Evaluator:
         if threads:
             self.con.execute(f"set threads = {int(threads)}")
         self.con.execute("begin transaction")
-        for stratum in self.checked.strata:
-            if not stratum.rules and not stratum.subsumptions:
+        for original in self.checked.strata:
+            if not original.rules and not original.subsumptions:
                 continue
+            stratum = self._prejoined(original) if original.recursive else original
             layout = keyed_layout(stratum, self.checked.column_types) if recursive_query else None
             if stratum.recursive and layout is not None:
                 self._run_recursive_query(stratum, layout)
@@ -134,6 +137,16 @@ class Evaluator:
         self.stats.seconds = time.perf_counter() - started
         return self.stats
 
+    def _prejoined(self, stratum: Stratum) -> Stratum:
+        """The stratum with the lower-strata parts of its recursive rules joined once (:mod:`.prejoin`)."""
+        pre = prejoin(stratum, self.compiler, self._prejoin_tables)
+        self._prejoin_tables += len(pre.tables)
+        if pre.tables:
+            self._execute(
+                ";\n".join(f"create or replace temp table {table(n)} as {q}" for n, q in pre.tables.items()), stratum
+            )
+        return pre.stratum
+
     def _tuple_count(self) -> int:
         counts = " + ".join(f"(select count(*) from {table(r)})" for r in self.checked.column_types) or "0"
         return int(self.con.execute(f"select {counts}").fetchall()[0][0])
@@ -143,6 +156,12 @@ class Evaluator:
         if variants is None:
             return [self.compiler.rule_select(rule, h) for h in heads]
         return [self.compiler.rule_select(rule, h, v) for h in heads for v in variants]
+
+    def _keyed(self, relation: str, stratum: Stratum) -> tuple[int, bool] | None:
+        """(value column, larger wins) when every subsumption of ``relation`` is of the keyed form."""
+        subs = self._subsumptions(relation, stratum)
+        forms = {keyed_subsumption(sub, self.checked.column_types[relation]) for sub in subs}
+        return forms.pop() if len(forms) == 1 and None not in forms else None
 
     def _subsumptions(self, relation: str, stratum: Stratum) -> list[ast.Subsumption]:
         return [sub for sub in stratum.subsumptions if sub.dominated.relation == relation]
@@ -199,30 +218,55 @@ class Evaluator:
     def _round_sql(self, stratum: Stratum, rules: list[ast.Rule], members: set[str], parity: int) -> str:
         """One semi-naive round as one batch: new tuples into the other deltas, subsume, insert, count.
 
-        With subsumption, a new tuple is kept only if no tuple of the relation or of the round
-        dominates it, and the old tuples a new one dominates are deleted; nothing else is compared.
+        A new tuple is kept only if the relation lacks it (an anti-join, so DuckDB may build its
+        hash table on the small new side). With a keyed subsumption (see :mod:`.recursive_cte`)
+        the round keeps the best new value per key that beats the stored one and deletes the
+        stored tuples of those keys; with any other, a new tuple is kept only if no tuple of the
+        relation or of the round dominates it, and the old tuples a new one dominates are deleted.
         """
         statements = []
+        keyed = {r: self._keyed(r, stratum) for r in stratum.relations}
         for relation in stratum.relations:
             out = delta_table(relation, 1 - parity)
             variants = [
                 s for rule in rules for s in self._selects(rule, relation, semi_naive_variants(rule, members, parity))
             ]
-            body = "\nunion\n".join(variants) if variants else f"select * from {table(relation)} where false"
+            body = "\nunion all\n".join(variants) if variants else f"select * from {table(relation)} where false"
+            arity = len(self.checked.column_types[relation])
+            if keyed[relation] is not None:
+                # Keyed subsumption: keep, per key, the best new value that beats the stored one.
+                value, larger_wins = keyed[relation]
+                key = [f"c{i}" for i in range(arity) if i != value]
+                best = f"{'max' if larger_wins else 'min'}(c{value}) as c{value}"
+                columns = ", ".join(best if i == value else f"c{i}" for i in range(arity))
+                beaten = f"old.c{value} {'>=' if larger_wins else '<='} new.c{value}"
+                match = " and ".join([f"old.{c} = new.{c}" for c in key] + [beaten])
+                grouping = f" group by {', '.join(key)}" if key else ""
+            else:
+                columns = "distinct *"
+                match = " and ".join(f"old.c{i} = new.c{i}" for i in range(arity))
+                grouping = ""
             statements.append(
-                f"create or replace temp table {out} as select * from ({body}) except select * from {table(relation)}"
+                f"create or replace temp table {out} as select {columns} from ({body}) as new "
+                f"where not exists (select 1 from {table(relation)} as old where {match}){grouping}"
             )
         for relation in stratum.relations:
             out = delta_table(relation, 1 - parity)
-            for sub in self._subsumptions(relation, stratum):
-                statements.append(
-                    f"create or replace temp table {out} as select * from {out} "
-                    f"except {self.compiler.subsumed_select(sub, out, table(relation))} "
-                    f"except {self.compiler.subsumed_select(sub, out, out)}"
-                )
-                dominated = self.compiler.subsumed_select(sub, table(relation), out)
-                match = " and ".join(f"{table(relation)}.c{i} = _gone.c{i}" for i in range(len(sub.dominated.args)))
-                statements.append(f"delete from {table(relation)} using ({dominated}) as _gone where {match}")
+            if keyed[relation] is not None:
+                value, _ = keyed[relation]
+                arity = len(self.checked.column_types[relation])
+                match = " and ".join(f"{table(relation)}.c{i} = _new.c{i}" for i in range(arity) if i != value)
+                statements.append(f"delete from {table(relation)} using {out} as _new where {match or 'true'}")
+            else:
+                for sub in self._subsumptions(relation, stratum):
+                    statements.append(
+                        f"create or replace temp table {out} as select * from {out} "
+                        f"except {self.compiler.subsumed_select(sub, out, table(relation))} "
+                        f"except {self.compiler.subsumed_select(sub, out, out)}"
+                    )
+                    dominated = self.compiler.subsumed_select(sub, table(relation), out)
+                    match = " and ".join(f"{table(relation)}.c{i} = _gone.c{i}" for i in range(len(sub.dominated.args)))
+                    statements.append(f"delete from {table(relation)} using ({dominated}) as _gone where {match}")
             statements.append(f"insert into {table(relation)} select * from {out}")
         counts = " + ".join(f"(select count(*) from {delta_table(r, 1 - parity)})" for r in stratum.relations)
         statements.append(f"select {counts}")

@@ -75,7 +75,7 @@ class Layout:
         return f"select {', '.join(f'{cell} as {name}' for cell, name in zip(cells, self.all_columns))} from ({select})"
 
 
-def _keyed(sub: ast.Subsumption, types: list[str]) -> tuple[int, bool] | None:
+def keyed_subsumption(sub: ast.Subsumption, types: list[str]) -> tuple[int, bool] | None:
     """(value column, larger wins) when ``sub`` is of the keyed form, else None."""
     low, high = sub.dominated.args, sub.dominating.args
     if len(sub.body) != 1 or not isinstance(sub.body[0], ast.Comparison):
@@ -105,7 +105,7 @@ def keyed_layout(stratum: Stratum, column_types: dict[str, list[str]]) -> Layout
     """The CTE layout of a stratum, or None when the stratum needs the statement loop."""
     subsumed: dict[str, tuple[int, bool]] = {}
     for sub in stratum.subsumptions:
-        keyed = _keyed(sub, column_types[sub.dominated.relation])
+        keyed = keyed_subsumption(sub, column_types[sub.dominated.relation])
         if keyed is None or subsumed.get(sub.dominated.relation, keyed) != keyed:
             return None
         subsumed[sub.dominated.relation] = keyed
