@@ -90,7 +90,9 @@ class Evaluator:
     def load_query(self, relation: str, select: str) -> None:
         """Add the rows of a query on the host connection (its columns in the relation's order)."""
         body = select.strip().rstrip(";")
-        self.con.execute(f"insert into {table(relation)} select distinct * from ({body}\n) except select * from {table(relation)}")
+        empty = not self.con.execute(f"select exists (select 1 from {table(relation)})").fetchall()[0][0]
+        known = "" if empty else f" except select * from {table(relation)}"
+        self.con.execute(f"insert into {table(relation)} select distinct * from ({body}\n){known}")
 
     def load_fact_dir(self, fact_dir: str | Path) -> None:
         """Read every ``.input`` relation from ``<fact_dir>/<relation>.facts`` (TAB-separated)."""
