@@ -3,7 +3,9 @@
 Loads each scale-up once (bench/scaleup.py), then times `derive` on the embedded engine both ways
 it runs a recursive stratum (one recursive DuckDB query, or a statement loop per semi-naive
 round; by default it picks by size), and on Soufflé where the binary is present (printing the
-ratio). Medians of --repeat runs, and each figure's growth against the 1x figure.
+ratio). Medians of --repeat runs of the evaluation (rules in, relations out) and of the whole call
+(which also stores the derived tables and the planner's choices), and each evaluation's growth
+against the 1x figure.
 Targets on a 2-core machine: embedded 1x under 0.3 s, 100x under 3 s, growing about linearly.
 
     python bench/derive.py [--scales 1,10,100] [--repeat 3]
@@ -49,19 +51,20 @@ def main() -> None:
             load([folder], loaded)
             medians = {}
             for label, engine, recursive_query in runs:
-                times = []
+                evaluation, whole = [], []
                 for _ in range(args.repeat):
                     db = Path(tmp) / "run.duckdb"
                     shutil.copy(loaded, db)
                     started = time.perf_counter()
-                    derive(db, engine=engine, recursive_query=recursive_query)
-                    times.append(time.perf_counter() - started)
-                medians[label] = statistics.median(times)
+                    result = derive(db, engine=engine, recursive_query=recursive_query)
+                    whole.append(time.perf_counter() - started)
+                    evaluation.append(result.seconds)
+                medians[label] = statistics.median(evaluation)
                 base.setdefault(label, medians[label])
                 growth = medians[label] / base[label]
                 print(
-                    f"{label:<13} {scale:>4}x ({2376 * scale:>7,} units): median {medians[label]:.2f} s, "
-                    f"{growth:.1f}x the 1x time",
+                    f"{label:<13} {scale:>4}x ({2376 * scale:>7,} units): evaluation median {medians[label]:.2f} s "
+                    f"({growth:.1f}x the 1x time); whole derive call {statistics.median(whole):.2f} s",
                     flush=True,
                 )
             if "souffle" in medians:

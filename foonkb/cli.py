@@ -53,9 +53,13 @@ def main() -> None:
 
     Typical session: load a FOON, derive what the kitchen reaches, plan a task tree.
 
+    \b
         foonkb load data/ --db foon.duckdb
-
-        foonkb stats --db foon.duckdb
+        foonkb derive --db foon.duckdb
+        foonkb plan "scrambled eggs" --db foon.duckdb
+        foonkb validate tree.txt --db foon.duckdb
+        foonkb sql "select * from goals" --db foon.duckdb
+        foonkb report --db foon.duckdb -o report/
     """
 
 
@@ -181,10 +185,12 @@ def derive(db_path: str, engine: str, jobs: int) -> None:
     """Run rules/ on the knowledge base and store the derived relations as tables.
 
     Adds reachable, feasible, depth, unit_depth, required, produces, stood_for, bare_tool,
-    blocked and missing to the database, ready for SQL.
+    blocked and missing to the database, ready for SQL, and the planner's per-strategy choice
+    tables (choice, choice_input). Replaces what an earlier derive stored, in one transaction.
     """
     from foonkb.derive import derive as run_derive
 
+    click.echo(f"deriving {db_path} ...", err=True)
     result = run_derive(db_path, engine=engine, jobs=jobs)
     click.echo(f"engine: {result.engine}; derived in {result.seconds:.2f} s")
     for relation, count in result.counts.items():

@@ -57,10 +57,14 @@ def test_reload_replaces_content(run, tmp_path):
     assert con.execute("select count(*) from units").fetchall() == [(2376,)]
 
 
-@pytest.mark.parametrize("command", ["load", "facts", "stats"])
-def test_every_command_has_help(run, command):
-    result = run(command, "--help")
-    assert result.exit_code == 0 and "Usage:" in result.output
+def test_every_command_has_help(run):
+    from foonkb.cli import main
+
+    assert set(main.commands) >= {"load", "facts", "stats", "datalog", "derive", "plan", "validate", "paper-table", "sql", "report"}
+    for command in main.commands:
+        result = run(command, "--help")
+        assert result.exit_code == 0 and "Usage:" in result.output, command
+        assert len(result.output.splitlines()) > 4, command  # a description, not only the usage line
 
 
 def test_derive_on_the_sample(run, sample_db, tmp_path):
