@@ -24,7 +24,13 @@ from . import ast
 from .check import CheckedProgram, Stratum
 from .errors import DatalogError
 from .prejoin import prejoin
-from .recursive_cte import Layout, keyed_layout, keyed_subsumption, store_statements, stratum_query
+from .recursive_cte import (
+    Layout,
+    keyed_layout,
+    keyed_subsumption,
+    store_statements,
+    stratum_query,
+)
 from .sql import BodyCompiler, delta_table, semi_naive_variants, table
 
 SQL_TYPES = {"number": "bigint", "symbol": "varchar"}
