@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from foonkb.additions import Additions, fewest_additions
 from foonkb.loader.model import FoonObject, UnitOccurrence
-from foonkb.plan import Goal, Planner, TaskTree, describe
+from foonkb.plan import Goal, Planner, TaskTree
 from foonkb.validate import Kitchen, Replay, replay
 from foonkb.writers import dot_graph, object_json, unit_json
 
@@ -59,23 +59,23 @@ class Answer:
         failure = self.replay.failure
         if failure is None:
             return "the goal is not among the objects it makes"
-        lacking = "; ".join(describe(obj) for obj in failure.lacking)
+        lacking = "; ".join(obj.describe() for obj in failure.lacking)
         order = "another order of the same steps would" if self.replay.any_order else "no order of its steps does"
         return f"step {failure.step} ({failure.motion}) needs {lacking}, which no earlier step makes ({order})"
 
     def explanation(self) -> list[str]:
         """For a goal that cannot be made: the blocked objects and the fewest kitchen additions."""
         tree = self.tree
-        lines = [f"{describe(tree.goal.obj)} cannot be made from this kitchen."]
+        lines = [f"{tree.goal.obj.describe()} cannot be made from this kitchen."]
         lines.append(f"Blocked ({len(tree.blocked)} objects its trees would need, none reachable):")
-        lines.extend(f"  {describe(obj)}" for obj in tree.blocked)
+        lines.extend(f"  {obj.describe()}" for obj in tree.blocked)
         search = self.additions_search
         if self.additions:
             count = len(self.additions[0])
             what = "1 object" if count == 1 else f"{count} objects"
             choice = "this" if len(self.additions) == 1 else f"any one of these {len(self.additions)}"
             lines.append(f"Fewest kitchen additions that make it reachable ({what}); add {choice}:")
-            lines.extend("  " + " + ".join(describe(obj) for obj in group) for group in self.additions)
+            lines.extend("  " + " + ".join(obj.describe() for obj in group) for group in self.additions)
             if search is not None and not search.complete:
                 lines.append(f"  (search stopped after {search.searched} sets; more sets of this size may exist)")
         elif search is not None and not search.complete:

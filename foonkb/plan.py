@@ -154,7 +154,7 @@ class Planner:
                 },
             ).fetchall()
             if not rows:
-                raise FoonkbError(f"goal: no object in the knowledge base is {describe(obj)}")
+                raise FoonkbError(f"goal: no object in the knowledge base is {obj.describe()}")
             return Goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
         label = text.strip().lower()
         rows = self.con.execute(query_text("plan/find_goal.sql"), {"label": label}).fetchall()
@@ -163,7 +163,7 @@ class Planner:
             raise FoonkbError(f"goal: nothing is labelled {label!r} (goals: {known})")
         if len(rows) > 1:
             found = self.objects([r[0] for r in rows])
-            choices = "; ".join(describe(found[r[0]]) for r in rows[:5])
+            choices = "; ".join(found[r[0]].describe() for r in rows[:5])
             more = f" and {len(rows) - 5} more" if len(rows) > 5 else ""
             raise FoonkbError(
                 f"goal: {len(rows)} objects are labelled {label!r} ({choices}{more}); "
@@ -236,15 +236,3 @@ class Planner:
             ).fetchall():
                 self._objects[object_id] = FoonObject(label, tuple(states), tuple(ingredients), container)
         return {i: self._objects[i] for i in wanted}
-
-
-def describe(obj: FoonObject) -> str:
-    """One line for an object: ``mixing bowl (empty) containing {pudding} in [mixer]``."""
-    text = obj.label
-    if obj.states:
-        text += f" ({', '.join(obj.states)})"
-    if obj.ingredients:
-        text += f" containing {{{', '.join(obj.ingredients)}}}"
-    if obj.container:
-        text += f" in [{obj.container}]"
-    return text

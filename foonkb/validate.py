@@ -174,17 +174,6 @@ def goal_from_text(text: str, con: duckdb.DuckDBPyConnection | None) -> FoonObje
     return FoonObject(label, tuple(states), tuple(ingredients), container)
 
 
-def _describe(obj: FoonObject) -> str:
-    text = obj.label
-    if obj.states:
-        text += f" ({', '.join(obj.states)})"
-    if obj.ingredients:
-        text += f" containing {{{', '.join(obj.ingredients)}}}"
-    if obj.container:
-        text += f" in [{obj.container}]"
-    return text
-
-
 def report(result: Replay, tree: str) -> list[str]:
     """What ``foonkb validate`` prints for a replay."""
     lines = []
@@ -196,7 +185,7 @@ def report(result: Replay, tree: str) -> list[str]:
             f"{tree}:{failure.line}: step {failure.step} of {result.steps} ({failure.motion}) cannot run: "
             "it needs what neither the kitchen nor an earlier step provides:"
         )
-        lines.extend(f"  {_describe(obj)}" for obj in failure.lacking)
+        lines.extend(f"  {obj.describe()}" for obj in failure.lacking)
         lines.append(
             "  another order of the same steps would run them all"
             if result.any_order
@@ -205,10 +194,10 @@ def report(result: Replay, tree: str) -> list[str]:
     if result.goal is None:
         lines.append("no goal given (use --goal, or a JSON tree that names one)")
     elif result.goal_reached and failure is not None:
-        lines.append(f"goal reached only in another order: {_describe(result.goal)}")
+        lines.append(f"goal reached only in another order: {result.goal.describe()}")
     elif result.goal_reached:
-        lines.append(f"goal reached: {_describe(result.goal)}")
+        lines.append(f"goal reached: {result.goal.describe()}")
     else:
-        lines.append(f"goal NOT reached: {_describe(result.goal)}")
+        lines.append(f"goal NOT reached: {result.goal.describe()}")
     lines.append("replays" if result.ok else "does not replay")
     return lines

@@ -43,6 +43,17 @@ class FoonObject:
         """The identity of the object: equal keys are the same object."""
         return (self.label, frozenset(self.states), tuple(sorted(self.ingredients)), self.container)
 
+    def describe(self) -> str:
+        """One line for people: ``mixing bowl (empty) containing {pudding} in [mixer]``."""
+        text = self.label
+        if self.states:
+            text += f" ({', '.join(self.states)})"
+        if self.ingredients:
+            text += f" containing {{{', '.join(self.ingredients)}}}"
+        if self.container:
+            text += f" in [{self.container}]"
+        return text
+
     @property
     def is_bare_tool(self) -> bool:
         """No state, no ingredient, no container (a ``knife``): never produced by a unit."""

@@ -10,7 +10,7 @@ import pytest
 from conftest import FOON
 
 from foonkb.answer import CANNOT_BE_MADE, DOES_NOT_REPLAY, VALID, answer_many
-from foonkb.plan import DEFAULT_STRATEGIES, PAPER_STRATEGIES, Planner, describe
+from foonkb.plan import DEFAULT_STRATEGIES, PAPER_STRATEGIES, Planner
 from foonkb.validate import kitchen_from_database
 
 pytestmark = pytest.mark.slow
@@ -103,7 +103,7 @@ def test_whipped_cream_is_explained_with_the_fewest_additions(answers):
     assert len(answer.tree.blocked) == 10
     assert answer.additions_search.complete
     assert {len(group) for group in answer.additions} == {1}
-    assert "mixing bowl containing {pudding} in [mixer]" in {describe(group[0]) for group in answer.additions}
+    assert "mixing bowl containing {pudding} in [mixer]" in {group[0].describe() for group in answer.additions}
 
 
 def test_the_addition_really_makes_whipped_cream_reachable(tmp_path):
