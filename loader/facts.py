@@ -26,8 +26,9 @@ FACT_RELATIONS = (
 
 
 def fact_rows(con: duckdb.DuckDBPyConnection, relation: str) -> list[tuple]:  # type: ignore[type-arg]
-    """The tuples of one base relation, as its facts query returns them."""
-    return con.sql(fact_query(relation)).fetchall()
+    """The tuples of one base relation, sorted (the queries leave order to the caller)."""
+    body = fact_query(relation).strip().rstrip(";")
+    return con.sql(f"select * from ({body}\n) order by all").fetchall()
 
 
 def fact_query(relation: str) -> str:

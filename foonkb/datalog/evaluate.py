@@ -96,8 +96,7 @@ class Evaluator:
     def load_query(self, relation: str, select: str) -> None:
         """Add the rows of a query on the host connection (its columns in the relation's order)."""
         body = select.strip().rstrip(";")
-        empty = not self.con.execute(f"select exists (select 1 from {table(relation)})").fetchall()[0][0]
-        known = "" if empty else f" except select * from {table(relation)}"
+        known = "" if self._is_empty(relation) else f" except select * from {table(relation)}"
         self.con.execute(f"insert into {table(relation)} select distinct * from ({body}\n){known}")
 
     def load_fact_dir(self, fact_dir: str | Path) -> None:
@@ -155,6 +154,10 @@ class Evaluator:
             )
         return pre.stratum
 
+    def _is_empty(self, relation: str) -> bool:
+        """Whether a relation holds no tuple yet (then new tuples need no comparison with it)."""
+        return not self.con.execute(f"select exists (select 1 from {table(relation)})").fetchall()[0][0]
+
     def _tuple_count(self) -> int:
         counts = " + ".join(f"(select count(*) from {table(r)})" for r in self.checked.column_types) or "0"
         return int(self.con.execute(f"select {counts}").fetchall()[0][0])
@@ -188,9 +191,8 @@ class Evaluator:
             selects = [s for rule in stratum.rules for s in self._selects(rule, relation)]
             if selects:
                 union = "\nunion\n".join(selects)
-                statements.append(
-                    f"insert into {table(relation)} select * from ({union}) except select * from {table(relation)}"
-                )
+                known = "" if self._is_empty(relation) else f" except select * from {table(relation)}"
+                statements.append(f"insert into {table(relation)} select * from ({union}){known}")
             statements.extend(self._subsume_all(relation, stratum))
         if statements:
             self._execute(";\n".join(statements), stratum)

@@ -1,2 +1,2 @@
 -- goal(o): the goal objects.
-select distinct object_id from goals order by object_id
+select distinct object_id from goals

@@ -3,4 +3,3 @@
 select distinct k.object_id
 from kitchen_items k
 where k.in_foon or k.object_id in (select object_id from goals)
-order by k.object_id

@@ -1,2 +1,2 @@
 -- object(o, label, container): every object; container '' when it has none.
-select object_id, label, coalesce(container, '') from objects order by object_id
+select object_id, label, coalesce(container, '') from objects

@@ -1,2 +1,2 @@
 -- object_state(o, state): the states of each object.
-select object_id, state from object_states order by object_id, position
+select object_id, state from object_states

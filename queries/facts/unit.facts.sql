@@ -1,2 +1,2 @@
 -- unit(u, motion, n_inputs): every distinct functional unit.
-select unit_id, motion, n_inputs from units order by unit_id
+select unit_id, motion, n_inputs from units

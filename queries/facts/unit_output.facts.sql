@@ -1,2 +1,2 @@
 -- unit_output(u, o): the outputs of each unit.
-select unit_id, object_id from unit_outputs order by unit_id, position
+select unit_id, object_id from unit_outputs

@@ -1,2 +1,2 @@
 -- utensil(label): labels listed in utensils.txt.
-select label from utensils order by label
+select label from utensils
