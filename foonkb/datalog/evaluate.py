@@ -53,8 +53,8 @@ class Evaluator:
     (:mod:`.recursive_cte`), False forces the statement-per-round loop everywhere; None (the
     default) chooses by size: the query when the inputs hold under ``RECURSIVE_QUERY_LIMIT``
     tuples. Each recursive-query round scans the whole relations so far, so it wins while they are
-    small and loses when they are large (derive on the universal FOON, bench/derive.py: 1x 0.4 s
-    against 2.5 s, 10x 2.2 s against 4.9 s, 100x 31 s against 17 s).
+    small and loses when they are large (evaluating rules/ on the universal FOON, bench/derive.py:
+    1x 0.25 s against 0.92 s, 10x 0.53 s against 1.47 s, 100x 4.19 s against 2.66 s).
     """
 
     def __init__(
