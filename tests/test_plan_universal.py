@@ -164,3 +164,18 @@ def test_plan_needs_derive_first(run, universal_db, tmp_path):
     result = run("plan", "ice", "--db", db)
     assert result.exit_code == 1
     assert "foonkb derive" in result.output
+
+
+def test_paper_table_command_prints_tables_1_and_2(run, universal_derived_db):
+    result = run("paper-table", "--db", universal_derived_db, "--goals", "5")
+    assert result.exit_code == 0, result.output
+    rows = {
+        line.split("|")[1].strip(): [c.strip() for c in line.split("|")[2:-1]]
+        for line in result.output.splitlines()
+        if line.startswith("| ") and not line.startswith("| goal")
+    }
+    table1 = result.output.split("Table 2")[0]
+    greek = next(line for line in table1.splitlines() if line.startswith("| greek salad"))
+    assert [c.strip() for c in greek.split("|")[2:5]] == ["378", "490", "380"]
+    assert rows["whipped cream"].count("cannot be made") == 3  # the last table: idfs, h1, h2
+    assert "Paper-mode trees of these 5 goals that do not replay" in result.output
