@@ -20,14 +20,13 @@ CLI calls a tree valid only when that independent replay succeeds.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import duckdb
 
 from foonkb.errors import FoonkbError
+from foonkb.loader.foon_json import parse_object_text
 from foonkb.loader.model import FoonObject
 from foonkb.resources import query_text
 from foonkb.writers import foon_text
@@ -92,10 +91,6 @@ class TaskTree:
     blocked: tuple[FoonObject, ...] = field(default=())
 
     @property
-    def has_tree(self) -> bool:
-        return bool(self.steps)
-
-    @property
     def lines(self) -> int:
         """Lines of the paper's output file for this tree (Table 1)."""
         return len(self.text().splitlines())
@@ -103,17 +98,6 @@ class TaskTree:
     def text(self) -> str:
         """The tree in the paper's output file format."""
         return foon_text((step.inputs, step.motion, step.outputs) for step in self.steps)
-
-
-def parse_goal_object(text: str) -> FoonObject:
-    """A goal given as a JSON object on the command line."""
-    from foonkb.loader.foon_json import object_from_json
-
-    try:
-        value = json.loads(text)
-    except json.JSONDecodeError as error:
-        raise FoonkbError(f"goal: invalid JSON object: {error.msg}") from None
-    return object_from_json(value, Path("goal"), 1)
 
 
 class Planner:
@@ -143,7 +127,7 @@ class Planner:
     def find_goal(self, text: str) -> Goal:
         """A goal by label (a goal of the goals file, else a unique FOON object) or as a JSON object."""
         if text.lstrip().startswith("{"):
-            obj = parse_goal_object(text)
+            obj = parse_object_text(text, "goal")
             rows = self.con.execute(
                 query_text("plan/find_object.sql"),
                 {

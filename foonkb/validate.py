@@ -151,18 +151,12 @@ def kitchen_from_database(con: duckdb.DuckDBPyConnection) -> Kitchen:
 
 def goal_from_text(text: str, con: duckdb.DuckDBPyConnection | None) -> FoonObject:
     """``--goal``: a JSON object, or a label of the knowledge base's goals file."""
-    import json
-
     from foonkb.errors import FoonkbError
-    from foonkb.loader.foon_json import object_from_json
+    from foonkb.loader.foon_json import parse_object_text
     from foonkb.resources import query_text
 
     if text.lstrip().startswith("{"):
-        try:
-            value = json.loads(text)
-        except json.JSONDecodeError as error:
-            raise FoonkbError(f"--goal: invalid JSON object: {error.msg}") from None
-        return object_from_json(value, Path("--goal"), 1)
+        return parse_object_text(text, "--goal")
     if con is None:
         raise FoonkbError("--goal: without --db, give the goal as a JSON object")
     label = text.strip().lower()

@@ -112,6 +112,15 @@ def object_from_json(value: Any, path: Path, line: int) -> FoonObject:
     )
 
 
+def parse_object_text(text: str, where: str) -> FoonObject:
+    """One object written as JSON on a command line (``where`` names the option in errors)."""
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as error:
+        raise InputError(where, None, f"invalid JSON object: {error.msg}") from None
+    return object_from_json(value, Path(where), 1)
+
+
 def read_object_list(path: Path, what: str) -> list[tuple[FoonObject, int]]:
     """A kitchen or goals file: a list of objects, each with the line it starts on."""
     data = load_json(path)
