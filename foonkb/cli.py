@@ -16,6 +16,7 @@ from typing import Any, TypeVar
 import click
 
 from foonkb.errors import FoonkbError
+from foonkb.plan import STRATEGIES
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -243,7 +244,7 @@ def _slug(label: str) -> str:
     "--strategy",
     "strategies",
     multiple=True,
-    type=click.Choice(["idfs", "h1", "h2", "paper-idfs", "paper-h1", "paper-h2"]),
+    type=click.Choice(STRATEGIES),
     help="idfs (default): the shallowest tree; h1: highest motion success rate; h2: fewest inputs; "
     "paper-*: the seed paper's searches exactly (trees may not replay). Repeat with --all.",
 )
@@ -297,7 +298,7 @@ def plan(
     if not goals:
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
     written = 0
-    for strategy in strategies or ("idfs", "h1", "h2", "paper-idfs", "paper-h1", "paper-h2"):
+    for strategy in strategies or STRATEGIES:
         for answer in answer_many(planner, goals, strategy, kitchen):
             click.echo(answer.summary())
             if answer.status == CANNOT_BE_MADE and output_format != "json":
