@@ -18,6 +18,7 @@ from pathlib import Path
 import duckdb
 
 from foonkb.errors import FoonkbError
+from foonkb.plan import DERIVED_TABLES
 from foonkb.query import QueryResult, run_script
 from foonkb.resources import query_text
 from foonkb.tables import markdown_table
@@ -111,7 +112,7 @@ def write_report(
     """Write ``report.md`` and its plots into ``out_dir``; returns the report's path."""
     _pyplot()  # fail before any work when matplotlib is missing
     tables = {row[0] for row in con.execute("select table_name from information_schema.tables").fetchall()}
-    derived = {"reachable", "depth", "blocked", "missing", "unit_depth", "choice", "choice_input"} <= tables
+    derived = {*DERIVED_TABLES, "missing"} <= tables
     out = Path(out_dir)
     with tempfile.TemporaryDirectory(prefix="foonkb-report-") as tmp:
         work = Path(tmp)
