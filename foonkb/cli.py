@@ -262,10 +262,10 @@ def plan(
     """Plan a task tree for GOAL from the kitchen: can the robot make it, and how?
 
     GOAL is a label from the goals file (or of a unique object in the FOON), or a JSON object such
-    as '{"label": "ice", "states": ["frozen"]}'. The tree is written in the order a robot can
-    follow and is replayed from the kitchen before it is called valid. A goal the kitchen cannot
-    reach gets no tree: the answer lists the blocked objects and the fewest kitchen additions that
-    would make it. Needs 'foonkb derive' to have run on the database. Exit status: 0 when a tree
+    as '{"label": "ice", "states": ["crushed", "frozen"], "container": "drinking glass"}'. The
+    tree is written in an order a robot can follow and is replayed from the kitchen before it is
+    called valid. A goal the kitchen cannot reach gets no tree: the answer lists the blocked
+    objects and the fewest kitchen additions that would make it. Needs 'foonkb derive' to have run on the database. Exit status: 0 when a tree
     (or nothing, for a goal already in the kitchen) was written, 1 when the goal cannot be made.
     """
     from foonkb.answer import CANNOT_BE_MADE, answer_many
