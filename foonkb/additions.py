@@ -6,9 +6,10 @@ AND/OR graph: each needs some blocked objects and makes others, and everything e
 already reachable. Adding a set of blocked objects to the kitchen makes the goal reachable exactly
 when forward chaining over that graph from the set reaches the goal.
 
-The search is exact: sets of 1, 2, ... blocked objects (the goal itself excluded, and objects no
-unit makes always included, since the kitchen must simply have them), stopping at the first size
-that works and listing every set of that size. It stops, and says so, after ``limit`` sets.
+The search is exact: sets of 1, 2, ... blocked objects (the goal itself excluded), stopping at the
+first size that works and listing every set of that size. An object no unit makes is not forced
+into every set: adding something it leads to can make it unnecessary. It stops, and says so,
+after ``limit`` sets.
 """
 
 from __future__ import annotations
@@ -43,8 +44,7 @@ def fewest_additions(con: duckdb.DuckDBPyConnection, goal: int, limit: int = 200
     ]
     if not objects:
         return Additions((), 0, True)  # not blocked: reachable already
-    required = tuple(o for o, has_producer in objects if not has_producer and o != goal)
-    optional = [o for o, has_producer in objects if has_producer and o != goal]
+    candidates = [o for o, _ in objects if o != goal]
 
     def reaches(added: frozenset[int]) -> bool:
         have = set(added)
@@ -58,13 +58,12 @@ def fewest_additions(con: duckdb.DuckDBPyConnection, goal: int, limit: int = 200
         return goal in have
 
     searched = 0
-    for size in range(len(optional) + 1):
+    for size in range(len(candidates) + 1):
         found = []
-        for extra in itertools.combinations(optional, size):
+        for chosen in itertools.combinations(candidates, size):
             searched += 1
             if searched > limit:
                 return Additions(tuple(found), searched - 1, False)
-            chosen = tuple(sorted(required + extra))
             if reaches(frozenset(chosen)):
                 found.append(chosen)
         if found:

@@ -38,11 +38,15 @@ def test_a_dish_the_kitchen_cannot_make_is_explained(run, sample_derived_db, tmp
     result = run("plan", "lemonade", "--db", sample_derived_db, "-o", out)
     assert result.exit_code == 1
     assert "cannot be made from this kitchen" in result.stdout
-    assert "Fewest kitchen additions that make it reachable (1 object); add this:\n  juicer\n" in result.stdout
+    assert (
+        "Fewest kitchen additions that make it reachable (1 object); add any one of these 2:\n"
+        "  juicer\n  lemon juice (liquid) in [juicer]\n"
+    ) in result.stdout
     assert not out.exists()
     document = json.loads(run("plan", "lemonade", "--db", sample_derived_db, "-f", "json").stdout)
     assert document["status"] == "cannot be made" and document["steps"] == []
-    assert document["fewest_additions"] == [[{"label": "juicer", "states": [], "ingredients": [], "container": None}]]
+    assert document["fewest_additions"][0] == [{"label": "juicer", "states": [], "ingredients": [], "container": None}]
+    assert len(document["fewest_additions"]) == 2
 
 
 def test_dot_draws_objects_as_circles_and_motions_as_boxes(run, sample_derived_db):

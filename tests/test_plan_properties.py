@@ -9,6 +9,7 @@ replay.
 from __future__ import annotations
 
 import json
+from itertools import combinations
 from pathlib import Path
 
 import duckdb
@@ -147,4 +148,22 @@ def test_planner_matches_the_reference_search(tmp_path_factory, foon, kitchen):
             assert answer.tree.reachable == (goal in reachable), (strategy, goal)
             if goal in reachable and goal not in kitchen:
                 assert answer.status == VALID, (strategy, goal, answer.summary())
+    # The fewest kitchen additions, checked by brute force over every unreachable object.
+    for goal, answer in zip(every_object, answer_many(planner, goals, "idfs", start)):
+        if goal in reachable:
+            continue
+        unreachable = [o for o in every_object if o not in reachable and o != goal]
+        as_pair = lambda obj: (obj.label, obj.states[0] if obj.states else "")  # noqa: E731
+        found = [frozenset(map(as_pair, group)) for group in answer.additions]
+        makes_goal = lambda added: goal in reachable_objects(units_in_order, kitchen | added)  # noqa: E731
+        assert all(makes_goal(group) for group in found), goal
+        smallest = next(
+            (n for n in range(len(unreachable) + 1) if any(makes_goal(set(c)) for c in combinations(unreachable, n))),
+            None,
+        )
+        if smallest is None:
+            assert not found
+        else:
+            assert {len(group) for group in found} == {smallest}, goal
+            assert set(found) == {frozenset(c) for c in combinations(unreachable, smallest) if makes_goal(set(c))}
     con.close()
