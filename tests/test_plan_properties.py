@@ -153,9 +153,11 @@ def test_planner_matches_the_reference_search(tmp_path_factory, foon, kitchen):
         if goal in reachable:
             continue
         unreachable = [o for o in every_object if o not in reachable and o != goal]
-        as_pair = lambda obj: (obj.label, obj.states[0] if obj.states else "")  # noqa: E731
-        found = [frozenset(map(as_pair, group)) for group in answer.additions]
-        makes_goal = lambda added: goal in reachable_objects(units_in_order, kitchen | added)  # noqa: E731
+        found = [frozenset((o.label, o.states[0] if o.states else "") for o in group) for group in answer.additions]
+
+        def makes_goal(added: set, goal=goal) -> bool:
+            return goal in reachable_objects(units_in_order, kitchen | added)
+
         assert all(makes_goal(group) for group in found), goal
         smallest = next(
             (n for n in range(len(unreachable) + 1) if any(makes_goal(set(c)) for c in combinations(unreachable, n))),
