@@ -86,3 +86,24 @@ def test_souffle_and_embedded_agree_on_the_rules(universal_db, tmp_path):
         run(rules_path(), tmp_path / "facts", tmp_path / engine, engine=engine)
     for csv in (tmp_path / "souffle").glob("*.csv"):
         assert set(csv.read_text().splitlines()) == set((tmp_path / "duckdb" / csv.name).read_text().splitlines())
+
+
+def test_both_embedded_strategies_agree_on_the_rules(universal_db, tmp_path):
+    """The one-query form (used at this size) and the statement loop (used at 100x) give the same relations."""
+    from foonkb.database import open_database
+    from foonkb.datalog import Evaluator, compile_file
+    from foonkb.derive import rules_path
+    from foonkb.loader.facts import fact_query
+
+    checked = compile_file(rules_path())
+    outputs = {}
+    for recursive_query in (True, False):
+        con = open_database(universal_db)
+        evaluator = Evaluator(checked, recursive_query=recursive_query, con=con)
+        for directive in checked.program.io("input"):
+            evaluator.load_query(directive.relation, fact_query(directive.relation))
+        evaluator.run()
+        outputs[recursive_query] = {d.relation: set(evaluator.rows(d.relation)) for d in checked.program.io("output")}
+        con.close()
+    assert outputs[True] == outputs[False]
+    assert len(outputs[True]["reachable"]) == 4191
