@@ -90,25 +90,25 @@ def replay(steps: Sequence[UnitOccurrence], kitchen: Kitchen, goal: FoonObject |
             break
         available.update(made)
 
-    any_order = failure is None or _runs_in_some_order(needs, makes, set(start))
-    if failure is not None and any_order:
-        available = set(start)  # the goal check below is about the steps, not their order
-        for made in makes:
-            available.update(made)
-    goal_reached = None if goal is None else goal.key in available and (failure is None or any_order)
-    return Replay(len(steps), failure, any_order, goal, goal_reached)
+    # What the steps make when they run, in the order written or, failing that, in any order.
+    final = available if failure is None else _run_in_some_order(needs, makes, set(start))
+    goal_reached = None if goal is None else final is not None and goal.key in final
+    return Replay(len(steps), failure, final is not None, goal, goal_reached)
 
 
-def _runs_in_some_order(needs: list[list[FoonObject]], makes: list[list[ObjectKey]], available: set[ObjectKey]) -> bool:
+def _run_in_some_order(
+    needs: list[list[FoonObject]], makes: list[list[ObjectKey]], available: set[ObjectKey]
+) -> set[ObjectKey] | None:
+    """Run whatever can run until every step has: what is then available, or None when some never can."""
     waiting = list(range(len(needs)))
     while waiting:
         runnable = [i for i in waiting if all(obj.key in available for obj in needs[i])]
         if not runnable:
-            return False
+            return None
         for i in runnable:
             available.update(makes[i])
         waiting = [i for i in waiting if i not in runnable]
-    return True
+    return available
 
 
 # ---- reading trees and kitchens ------------------------------------------------------------------
