@@ -18,8 +18,12 @@ def open_database(db_path: str | Path, read_only: bool = True) -> duckdb.DuckDBP
         con = duckdb.connect(str(path), read_only=read_only)
     except duckdb.Error as error:
         raise FoonkbError(f"{path}: cannot open as a DuckDB database ({error})") from None
-    tables = {row[0] for row in con.sql("select table_name from information_schema.tables").fetchall()}
-    if "units" not in tables:
+    if "units" not in table_names(con):
         con.close()
         raise FoonkbError(f"{path}: not a foonkb knowledge base (no 'units' table); load one with 'foonkb load'")
     return con
+
+
+def table_names(con: duckdb.DuckDBPyConnection) -> set[str]:
+    """The tables (and views) the connection sees, temporary ones included."""
+    return {row[0] for row in con.execute("select table_name from information_schema.tables").fetchall()}

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 
 import duckdb
 
+from foonkb.database import table_names
 from foonkb.errors import FoonkbError
 from foonkb.loader.foon_json import parse_object_text
 from foonkb.loader.model import FoonObject
@@ -107,7 +108,7 @@ class Planner:
     """
 
     def __init__(self, con: duckdb.DuckDBPyConnection, db_name: str = "the database") -> None:
-        tables = {row[0] for row in con.execute("select table_name from information_schema.tables").fetchall()}
+        tables = table_names(con)
         absent = [t for t in DERIVED_TABLES if t not in tables]
         if absent:
             raise FoonkbError(

@@ -90,6 +90,11 @@ def _plain(value: Any) -> Any:
     return value
 
 
+def display_rows(rows: Sequence[tuple[Any, ...]]) -> list[list[Any]]:
+    """Rows for a table people read: lists shown as comma-separated text."""
+    return [[", ".join(map(str, v)) if isinstance(v, list) else v for v in row] for row in rows]
+
+
 def format_result(result: QueryResult, output_format: str) -> str:
     """``table`` (aligned, for people), ``csv`` or ``json`` (a list of objects, for pipes)."""
     if output_format == "json":
@@ -104,5 +109,4 @@ def format_result(result: QueryResult, output_format: str) -> str:
         return buffer.getvalue()
     if not result.columns:
         return "(no result)\n"
-    rows = [[", ".join(map(str, v)) if isinstance(v, list) else v for v in row] for row in result.rows]
-    return markdown_table(result.columns, rows) + f"({len(result.rows)} row{'s' if len(result.rows) != 1 else ''})\n"
+    return markdown_table(result.columns, display_rows(result.rows)) + f"({len(result.rows)} row{'s' if len(result.rows) != 1 else ''})\n"

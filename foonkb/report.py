@@ -17,9 +17,10 @@ from pathlib import Path
 
 import duckdb
 
+from foonkb.database import table_names
 from foonkb.errors import FoonkbError
 from foonkb.plan import DERIVED_TABLES
-from foonkb.query import QueryResult, run_script
+from foonkb.query import QueryResult, display_rows, run_script
 from foonkb.resources import query_text
 from foonkb.tables import markdown_table
 
@@ -101,9 +102,8 @@ def _tree_size_chart(path: Path, goals: list[str], sizes: dict[str, list[int | N
 
 
 def _table(result: QueryResult, limit: int = TOP) -> str:
-    shown = [[", ".join(map(str, v)) if isinstance(v, list) else v for v in row] for row in result.rows[:limit]]
     more = f"\n({len(result.rows) - limit} more rows: run the query for all)\n" if len(result.rows) > limit else ""
-    return markdown_table(result.columns, shown) + more
+    return markdown_table(result.columns, display_rows(result.rows[:limit])) + more
 
 
 def write_report(
@@ -111,8 +111,7 @@ def write_report(
 ) -> Path:
     """Write ``report.md`` and its plots into ``out_dir``; returns the report's path."""
     _pyplot()  # fail before any work when matplotlib is missing
-    tables = {row[0] for row in con.execute("select table_name from information_schema.tables").fetchall()}
-    derived = {*DERIVED_TABLES, "missing"} <= tables
+    derived = {*DERIVED_TABLES, "missing"} <= table_names(con)
     out = Path(out_dir)
     with tempfile.TemporaryDirectory(prefix="foonkb-report-") as tmp:
         work = Path(tmp)
