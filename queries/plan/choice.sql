@@ -16,15 +16,16 @@ with all_candidates as (
     union all select 'paper-h1', * from candidates_paper_h1
     union all select 'paper-h2', * from candidates_paper_h2
 )
-select distinct on (strategy, object_id) strategy, object_id, unit_id
+select strategy, object_id, arg_min(unit_id, (preference, unit_id)) as unit_id
 from all_candidates
 where object_id not in (select k.object_id from kitchen_items k)
-order by strategy, object_id, preference, unit_id;
-
+group by strategy, object_id
 -- Sorted by strategy, so a query for one strategy skips the others' row groups.
+order by strategy;
+
 create or replace table choice_input as
 select c.strategy, c.object_id, i.position, r.o as input_id
 from choice c
 join required r on r.u = c.unit_id
 join unit_inputs i on i.unit_id = r.u and i.object_id = r.o
-order by c.strategy, c.object_id, i.position;
+order by c.strategy;
