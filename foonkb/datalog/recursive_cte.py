@@ -1,8 +1,8 @@
 """One recursive stratum as one DuckDB recursive query (``WITH RECURSIVE ... USING KEY``).
 
 The statement-per-round loop of :mod:`.evaluate` pays DuckDB's fixed cost per statement in every
-semi-naive round, and the AND-chain over a FOON needs over a hundred rounds. Here the whole
-fixpoint is a single query, so the rounds run inside DuckDB:
+semi-naive round, and depth over the universal FOON takes 45 rounds (150 with less careful
+rules). Here the whole fixpoint is a single query, so the rounds run inside DuckDB:
 
 * every relation of the stratum lives in one keyed CTE ``s``: a tag, one column per argument
   position and base type (``n0, n1, ...`` numbers, ``s0, ...`` symbols; unused ones are 0 or
