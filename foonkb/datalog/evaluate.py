@@ -54,7 +54,7 @@ class Evaluator:
     default) chooses by size: the query when the inputs hold under ``RECURSIVE_QUERY_LIMIT``
     tuples. Each recursive-query round scans the whole relations so far, so it wins while they are
     small and loses when they are large (evaluating rules/ on the universal FOON, bench/derive.py:
-    1x 0.25 s against 0.92 s, 10x 0.53 s against 1.47 s, 100x 4.19 s against 2.66 s).
+    1x 0.19 s against 0.73 s, 10x 0.58 s against 1.17 s, 100x 4.15 s against 2.42 s).
     """
 
     def __init__(
