@@ -62,8 +62,10 @@ def test_souffle_engine_without_binary_says_so(tmp_path, monkeypatch):
     monkeypatch.setenv("FOONKB_SOUFFLE", str(tmp_path / "no-such-souffle"))
     program = tmp_path / "p.dl"
     program.write_text(".decl e(x:number)\n.output e\n")
-    with pytest.raises(DatalogError, match="souffle binary is not installed"):
+    with pytest.raises(DatalogError, match="souffle binary is not installed") as caught:
         run(program, tmp_path, tmp_path / "out", engine="souffle")
+    assert str(caught.value).startswith("--engine souffle: ")  # about the option, not the program
+    assert not (tmp_path / "out").exists()
 
 
 def test_cli_datalog_reports_errors_in_one_line(tmp_path, run):

@@ -20,7 +20,7 @@ from .check import CheckedProgram, check_program
 from .errors import DatalogError
 from .evaluate import Evaluator
 from .parser import parse_file, parse_program
-from .souffle_binary import run_souffle, souffle_path
+from .souffle_binary import NO_SOUFFLE, run_souffle, souffle_path
 
 ENGINES = ("auto", "souffle", "duckdb")
 
@@ -36,6 +36,8 @@ def choose_engine(engine: str) -> str:
         raise DatalogError("--engine", None, f"unknown engine {engine!r} (choose from {', '.join(ENGINES)})")
     if engine == "auto":
         return "souffle" if souffle_path() else "duckdb"
+    if engine == "souffle" and souffle_path() is None:
+        raise DatalogError("--engine souffle", None, NO_SOUFFLE)
     return engine
 
 

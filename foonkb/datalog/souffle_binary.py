@@ -14,6 +14,9 @@ from pathlib import Path
 from .errors import DatalogError
 
 
+NO_SOUFFLE = "the souffle binary is not installed (set FOONKB_SOUFFLE or put it on PATH)"
+
+
 def souffle_path() -> str | None:
     """The Soufflé binary to use, or None when there is none."""
     named = os.environ.get("FOONKB_SOUFFLE")
@@ -26,7 +29,7 @@ def run_souffle(program: Path, fact_dir: Path, out_dir: Path, jobs: int = 1, com
     """``souffle -F fact_dir -D out_dir [-j N] [-c] program``; its errors become DatalogError."""
     binary = souffle_path()
     if binary is None:
-        raise DatalogError(program, None, "the souffle binary is not installed (set FOONKB_SOUFFLE or put it on PATH)")
+        raise DatalogError(program, None, NO_SOUFFLE)
     out_dir.mkdir(parents=True, exist_ok=True)
     command = [binary, "-F", str(fact_dir), "-D", str(out_dir), f"-j{jobs}"]
     if compiled:
