@@ -30,21 +30,16 @@ class Additions:
     searched: int  # how many sets were tried
     complete: bool  # False: the search stopped at the limit (``sets`` may then miss some ties)
 
-    @property
-    def size(self) -> int | None:
-        return len(self.sets[0]) if self.sets else None
-
 
 def fewest_additions(con: duckdb.DuckDBPyConnection, goal: int, limit: int = 200_000) -> Additions:
     """Search the smallest sets of objects to add to the kitchen so that ``goal`` becomes reachable."""
-    objects = con.execute(query_text("plan/blocked_objects.sql"), {"goal": goal}).fetchall()
     units = [
         (frozenset(needs), frozenset(makes))
         for _, makes, needs in con.execute(query_text("plan/blocked.sql"), {"goal": goal}).fetchall()
     ]
-    if not objects:
-        return Additions((), 0, True)  # not blocked: reachable already
-    candidates = [o for o, _ in objects if o != goal]
+    # Every blocked object but the goal is needed by a producer of a blocked object: that is how
+    # `blocked` closes backwards. (No units: the goal is reachable, or nothing makes it at all.)
+    candidates = sorted({o for needs, _ in units for o in needs} - {goal})
 
     def reaches(added: frozenset[int]) -> bool:
         have = set(added)

@@ -123,15 +123,11 @@ def as_occurrences(tree: TaskTree) -> list[UnitOccurrence]:
     ]
 
 
-def answer(planner: Planner, goal: Goal, strategy: str, kitchen: Kitchen, explain: bool = True) -> Answer:
-    """Plan ``goal`` under ``strategy``, replay the tree from ``kitchen``, and explain a failure."""
-    return answer_many(planner, [goal], strategy, kitchen, explain)[0]
-
-
 def answer_many(
     planner: Planner, goals: Sequence[Goal], strategy: str, kitchen: Kitchen, explain: bool = True
 ) -> list[Answer]:
-    """:func:`answer` for several goals, planned with one query."""
+    """Plan ``goals`` under ``strategy`` (one query for all), replay each tree from ``kitchen``,
+    and, with ``explain``, search the fewest kitchen additions for each goal it cannot reach."""
     answers = []
     for tree in planner.plan_many(goals, strategy):
         checked = replay(as_occurrences(tree), kitchen, tree.goal.obj) if tree.steps else None

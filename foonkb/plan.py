@@ -193,7 +193,7 @@ class Planner:
 
     def blocked_ids(self, goal: Goal) -> list[int]:
         rows = self.con.execute(query_text("plan/blocked_objects.sql"), {"goal": goal.object_id}).fetchall()
-        return [object_id for object_id, _ in rows]
+        return [object_id for (object_id,) in rows]
 
     # ---- objects and units ---------------------------------------------------------------
 

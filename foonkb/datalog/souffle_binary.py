@@ -13,7 +13,6 @@ from pathlib import Path
 
 from .errors import DatalogError
 
-
 NO_SOUFFLE = "the souffle binary is not installed (set FOONKB_SOUFFLE or put it on PATH)"
 
 

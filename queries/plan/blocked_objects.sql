@@ -1,7 +1,6 @@
--- The blocked objects of goal $goal (`blocked` from rules/reachability.dl), each with whether
--- some unit makes it (false: the kitchen must simply have it).
+-- The blocked objects of goal $goal (`blocked` from rules/reachability.dl).
 --   foonkb sql --db foon.duckdb -f queries/plan/blocked_objects.sql --param goal=42
-select b.o as object_id, exists (select 1 from produces p where p.o = b.o) as has_producer
+select b.o as object_id
 from blocked b
 where b.g = $goal
 order by b.o;
