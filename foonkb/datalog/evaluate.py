@@ -26,8 +26,8 @@ from .errors import DatalogError
 from .prejoin import prejoin
 from .recursive_cte import (
     Layout,
+    keyed_forms,
     keyed_layout,
-    keyed_subsumption,
     store_statements,
     stratum_query,
 )
@@ -90,14 +90,13 @@ class Evaluator:
             raise DatalogError(self.program.path, None, f"{relation}: {tuples.num_columns} columns given, arity {len(types)}")
         columns = [tuples.column(i).cast(ARROW_TYPES[t]) for i, t in enumerate(types)]
         self.con.register("_rows", pa.table(columns, names=[f"c{i}" for i in range(len(types))]))
-        self.con.execute(f"insert into {table(relation)} select distinct * from _rows except select * from {table(relation)}")
+        self.con.execute(self._insert_new(relation, "select distinct * from _rows"))
         self.con.unregister("_rows")
 
     def load_query(self, relation: str, select: str) -> None:
         """Add the rows of a query on the host connection (its columns in the relation's order)."""
         body = select.strip().rstrip(";")
-        known = "" if self._is_empty(relation) else f" except select * from {table(relation)}"
-        self.con.execute(f"insert into {table(relation)} select distinct * from ({body}\n){known}")
+        self.con.execute(self._insert_new(relation, f"select distinct * from ({body}\n)"))
 
     def load_fact_dir(self, fact_dir: str | Path) -> None:
         """Read every ``.input`` relation from ``<fact_dir>/<relation>.facts`` (TAB-separated)."""
@@ -154,9 +153,11 @@ class Evaluator:
             )
         return pre.stratum
 
-    def _is_empty(self, relation: str) -> bool:
-        """Whether a relation holds no tuple yet (then new tuples need no comparison with it)."""
-        return not self.con.execute(f"select exists (select 1 from {table(relation)})").fetchall()[0][0]
+    def _insert_new(self, relation: str, select: str) -> str:
+        """``INSERT`` of the tuples of ``select`` the relation lacks (no comparison while it is empty)."""
+        empty = not self.con.execute(f"select exists (select 1 from {table(relation)})").fetchall()[0][0]
+        known = "" if empty else f" except select * from {table(relation)}"
+        return f"insert into {table(relation)} {select}{known}"
 
     def _tuple_count(self) -> int:
         counts = " + ".join(f"(select count(*) from {table(r)})" for r in self.checked.column_types) or "0"
@@ -167,12 +168,6 @@ class Evaluator:
         if variants is None:
             return [self.compiler.rule_select(rule, h) for h in heads]
         return [self.compiler.rule_select(rule, h, v) for h in heads for v in variants]
-
-    def _keyed(self, relation: str, stratum: Stratum) -> tuple[int, bool] | None:
-        """(value column, larger wins) when every subsumption of ``relation`` is of the keyed form."""
-        subs = self._subsumptions(relation, stratum)
-        forms = {keyed_subsumption(sub, self.checked.column_types[relation]) for sub in subs}
-        return forms.pop() if len(forms) == 1 and None not in forms else None
 
     def _subsumptions(self, relation: str, stratum: Stratum) -> list[ast.Subsumption]:
         return [sub for sub in stratum.subsumptions if sub.dominated.relation == relation]
@@ -191,8 +186,7 @@ class Evaluator:
             selects = [s for rule in stratum.rules for s in self._selects(rule, relation)]
             if selects:
                 union = "\nunion\n".join(selects)
-                known = "" if self._is_empty(relation) else f" except select * from {table(relation)}"
-                statements.append(f"insert into {table(relation)} select * from ({union}){known}")
+                statements.append(self._insert_new(relation, f"select * from ({union})"))
             statements.extend(self._subsume_all(relation, stratum))
         if statements:
             self._execute(";\n".join(statements), stratum)
@@ -235,7 +229,7 @@ class Evaluator:
         relation or of the round dominates it, and the old tuples a new one dominates are deleted.
         """
         statements = []
-        keyed = {r: self._keyed(r, stratum) for r in stratum.relations}
+        keyed = keyed_forms(stratum, self.checked.column_types)
         for relation in stratum.relations:
             out = delta_table(relation, 1 - parity)
             variants = [
@@ -243,9 +237,10 @@ class Evaluator:
             ]
             body = "\nunion all\n".join(variants) if variants else f"select * from {table(relation)} where false"
             arity = len(self.checked.column_types[relation])
-            if keyed[relation] is not None:
+            form = keyed.get(relation)
+            if form is not None:
                 # Keyed subsumption: keep, per key, the best new value that beats the stored one.
-                value, larger_wins = keyed[relation]
+                value, larger_wins = form
                 key = [f"c{i}" for i in range(arity) if i != value]
                 best = f"{'max' if larger_wins else 'min'}(c{value}) as c{value}"
                 columns = ", ".join(best if i == value else f"c{i}" for i in range(arity))
@@ -262,8 +257,9 @@ class Evaluator:
             )
         for relation in stratum.relations:
             out = delta_table(relation, 1 - parity)
-            if keyed[relation] is not None:
-                value, _ = keyed[relation]
+            form = keyed.get(relation)
+            if form is not None:
+                value, _ = form
                 arity = len(self.checked.column_types[relation])
                 match = " and ".join(f"{table(relation)}.c{i} = _new.c{i}" for i in range(arity) if i != value)
                 statements.append(f"delete from {table(relation)} using {out} as _new where {match or 'true'}")

@@ -101,21 +101,28 @@ def keyed_subsumption(sub: ast.Subsumption, types: list[str]) -> tuple[int, bool
     return None
 
 
+def keyed_forms(stratum: Stratum, column_types: dict[str, list[str]]) -> dict[str, tuple[int, bool] | None]:
+    """For each relation of the stratum with subsumptions: (value column, larger wins) when they
+    are all of one keyed form, else None."""
+    forms: dict[str, set[tuple[int, bool] | None]] = {}
+    for sub in stratum.subsumptions:
+        relation = sub.dominated.relation
+        forms.setdefault(relation, set()).add(keyed_subsumption(sub, column_types[relation]))
+    return {r: next(iter(f)) if len(f) == 1 else None for r, f in forms.items()}
+
+
 def keyed_layout(stratum: Stratum, column_types: dict[str, list[str]]) -> Layout | None:
     """The CTE layout of a stratum, or None when the stratum needs the statement loop."""
-    subsumed: dict[str, tuple[int, bool]] = {}
-    for sub in stratum.subsumptions:
-        keyed = keyed_subsumption(sub, column_types[sub.dominated.relation])
-        if keyed is None or subsumed.get(sub.dominated.relation, keyed) != keyed:
-            return None
-        subsumed[sub.dominated.relation] = keyed
+    subsumed = keyed_forms(stratum, column_types)
+    if None in subsumed.values():
+        return None
     numbers = symbols = 0
     relations = {}
     for tag, relation in enumerate(stratum.relations):
         types = column_types[relation]
         if not types:
             return None
-        value, larger_wins = subsumed.get(relation, (None, False))
+        value, larger_wins = subsumed.get(relation) or (None, False)
         columns = []
         for i, kind in enumerate(types):
             columns.append(f"n{i}" if kind == "number" else f"s{i}")
