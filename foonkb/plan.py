@@ -20,6 +20,7 @@ CLI calls a tree valid only when that independent replay succeeds.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
@@ -91,7 +92,7 @@ class TaskTree:
     depth: int | None
     blocked: tuple[FoonObject, ...] = field(default=())
 
-    @property
+    @functools.cached_property
     def lines(self) -> int:
         """Lines of the paper's output file for this tree (Table 1)."""
         return len(self.text().splitlines())

@@ -28,21 +28,42 @@ TOP = 15  # rows of each table in the report (the query files give them all)
 
 
 @dataclass(frozen=True)
+class Plot:
+    """A bar chart of a section's first two columns."""
+
+    file: str
+    title: str
+    xlabel: str
+    horizontal: bool
+    top: int | None = None  # only the first rows
+
+
+@dataclass(frozen=True)
 class Section:
     title: str
     query: str  # under queries/analytics/
     needs_derive: bool = False
+    plot: Plot | None = None
 
 
 SECTIONS = (
-    Section("Motion frequency", "motion_frequency.sql"),
+    Section(
+        "Motion frequency",
+        "motion_frequency.sql",
+        plot=Plot("motion_frequency.png", "Motions by number of units (top 20)", "units", horizontal=True, top=20),
+    ),
     Section("Object frequency", "object_frequency.sql"),
     Section("State frequency", "state_frequency.sql"),
     Section("Units per recipe", "units_per_recipe.sql"),
     Section("Most shared intermediate objects", "shared_intermediates.sql"),
     Section("Recipes per dish", "recipes_per_dish.sql"),
     Section("Goals the kitchen can reach", "goal_reachability.sql", needs_derive=True),
-    Section("Depth of reachable objects", "depth_histogram.sql", needs_derive=True),
+    Section(
+        "Depth of reachable objects",
+        "depth_histogram.sql",
+        needs_derive=True,
+        plot=Plot("depth_histogram.png", "Reachable objects by depth (rounds from the kitchen)", "depth", horizontal=False),
+    ),
     Section("Kitchen items the most trees need", "kitchen_unlocks.sql", needs_derive=True),
 )
 
@@ -68,17 +89,18 @@ def _header_comment(sql: str) -> str:
     return " ".join(lines)
 
 
-def _bar_chart(path: Path, labels: list[str], values: list[float], title: str, xlabel: str, horizontal: bool) -> None:
+def _bar_chart(path: Path, plot: Plot, rows: list[tuple]) -> None:  # type: ignore[type-arg]
     plt = _pyplot()
-    fig, ax = plt.subplots(figsize=(8, max(3, 0.3 * len(labels)) if horizontal else 4))
-    if horizontal:
+    rows = rows[: plot.top] if plot.top else rows
+    labels, values = [str(r[0]) for r in rows], [r[1] for r in rows]
+    fig, ax = plt.subplots(figsize=(8, max(3, 0.3 * len(labels)) if plot.horizontal else 4))
+    if plot.horizontal:
         ax.barh(labels[::-1], values[::-1], color="#4c72b0")
-        ax.set_xlabel(xlabel)
     else:
         ax.bar(labels, values, color="#4c72b0")
-        ax.set_xlabel(xlabel)
         ax.set_ylabel("objects")
-    ax.set_title(title)
+    ax.set_xlabel(plot.xlabel)
+    ax.set_title(plot.title)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -134,15 +156,9 @@ def write_report(
             sql = query_text(f"analytics/{section.query}")
             result = run_script(con, [(section.query, sql)], {})
             parts.append(f"\n## {section.title}\n\n{_header_comment(sql)} (`queries/analytics/{section.query}`)\n")
-            if section.query == "motion_frequency.sql" and result.rows:
-                top = result.rows[:20]
-                _bar_chart(work / "motion_frequency.png", [r[0] for r in top], [r[1] for r in top],
-                           "Motions by number of units (top 20)", "units", horizontal=True)
-                parts.append("\n![motion frequency](motion_frequency.png)\n")
-            if section.query == "depth_histogram.sql" and result.rows:
-                _bar_chart(work / "depth_histogram.png", [str(r[0]) for r in result.rows], [r[1] for r in result.rows],
-                           "Reachable objects by depth (rounds from the kitchen)", "depth", horizontal=False)
-                parts.append("\n![depth histogram](depth_histogram.png)\n")
+            if section.plot is not None and result.rows:
+                _bar_chart(work / section.plot.file, section.plot, result.rows)
+                parts.append(f"\n![{section.title.lower()}]({section.plot.file})\n")
             parts.append("\n" + _table(result))
         if derived:
             progress("Task tree sizes")
