@@ -69,20 +69,23 @@ class Answer:
         lines = [f"{tree.goal.obj.describe()} cannot be made from this kitchen."]
         lines.append(f"Blocked ({len(tree.blocked)} objects its trees would need, none reachable):")
         lines.extend(f"  {obj.describe()}" for obj in tree.blocked)
+        return lines + self.additions_lines()
+
+    def additions_lines(self) -> list[str]:
+        """The fewest kitchen additions (every smallest set), or why there are none."""
         search = self.additions_search
         if self.additions:
             count = len(self.additions[0])
             what = "1 object" if count == 1 else f"{count} objects"
             choice = "this" if len(self.additions) == 1 else f"any one of these {len(self.additions)}"
-            lines.append(f"Fewest kitchen additions that make it reachable ({what}); add {choice}:")
+            lines = [f"Fewest kitchen additions that make it reachable ({what}); add {choice}:"]
             lines.extend("  " + " + ".join(obj.describe() for obj in group) for group in self.additions)
             if search is not None and not search.complete:
                 lines.append(f"  (search stopped after {search.searched} sets; more sets of this size may exist)")
-        elif search is not None and not search.complete:
-            lines.append(f"No addition found within {search.searched} sets of blocked objects (search stopped).")
-        else:
-            lines.append("No set of blocked objects short of the goal itself makes it reachable.")
-        return lines
+            return lines
+        if search is not None and not search.complete:
+            return [f"No addition found within {search.searched} sets of blocked objects (search stopped)."]
+        return ["No set of blocked objects short of the goal itself makes it reachable."]
 
     def foon_text(self) -> str:
         return self.tree.text()

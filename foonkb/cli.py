@@ -302,8 +302,8 @@ def plan(
         for answer in answer_many(planner, goals, strategy, kitchen):
             click.echo(answer.summary())
             if answer.status == CANNOT_BE_MADE and output_format != "json":
-                for line in answer.explanation()[-2:]:
-                    click.echo(f"    {line.strip()}")
+                for line in answer.additions_lines():
+                    click.echo(f"    {line}")
                 continue
             name = f"{_slug(answer.tree.goal.label)}.{strategy}{FORMATS[output_format]}"
             _write_atomically(folder / name, _answer_bytes(answer, output_format))

@@ -64,6 +64,9 @@ def test_all_writes_one_file_per_goal_and_strategy(run, sample_derived_db, tmp_p
     files = {p.name for p in (tmp_path / "plans").iterdir()}
     assert len(files) == 4 * 3 + 5 * 3  # lemonade has no tree under idfs, h1, h2
     assert "lemonade.paper-h1.txt" in files and "lemonade.h1.txt" not in files
+    # Every smallest set of additions is listed, not only the last one.
+    assert result.output.count("      lemon juice (liquid) in [juicer]\n") == 3  # idfs, h1, h2
+    assert result.output.count("      juicer\n") == 3
     assert not any(name.endswith(".partial") for name in files)
 
 
