@@ -400,7 +400,7 @@ def sql(query: str | None, db_path: str, files: tuple[str, ...], params: tuple[s
     \b
     foonkb sql "select motion, count(*) n from units group by all order by n desc" --db foon.duckdb
     foonkb sql -f queries/analytics/motion_frequency.sql --db foon.duckdb --format csv
-    foonkb sql -f queries/analytics/goal_reachability.sql --db foon.duckdb --param goal="greek salad"
+    foonkb sql -f queries/plan/find_goal.sql --db foon.duckdb --param label="greek salad"
 
     Files under queries/ are found in the installed package too. The database is an ordinary
     DuckDB file: 'duckdb foon.duckdb' or duckdb.connect("foon.duckdb") open it as well.

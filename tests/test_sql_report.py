@@ -148,3 +148,16 @@ def test_without_graphviz_the_error_says_how_to_install_it(run, sample_derived_d
     assert result.exit_code == 1
     assert "apt-get install graphviz" in result.output
     assert not (tmp_path / "t.svg").exists()
+
+
+def test_the_examples_in_sql_help_run(run, sample_derived_db):
+    """Each example line of `foonkb sql --help` runs as written (on the sample's database)."""
+    import shlex
+
+    examples = [line.strip() for line in run("sql", "--help").output.splitlines() if line.strip().startswith("foonkb sql ")]
+    assert len(examples) == 3
+    for example in examples:
+        args = shlex.split(example)[1:]
+        args[args.index("--db") + 1] = str(sample_derived_db)
+        result = run(*args)
+        assert result.exit_code == 0, (example, result.output)
