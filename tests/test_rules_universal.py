@@ -90,10 +90,11 @@ def test_souffle_and_embedded_agree_on_the_rules(universal_db, tmp_path):
 
 def test_both_embedded_strategies_agree_on_the_rules(universal_db, tmp_path):
     """The one-query form (used at this size) and the statement loop (used at 100x) give the same relations."""
+    from foonkb.loader.facts import fact_query
+
     from foonkb.database import open_database
     from foonkb.datalog import Evaluator, compile_file
     from foonkb.derive import rules_path
-    from foonkb.loader.facts import fact_query
 
     checked = compile_file(rules_path())
     outputs = {}
