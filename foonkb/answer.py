@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from foonkb.additions import Additions, fewest_additions
 from foonkb.loader.model import FoonObject, UnitOccurrence
+from foonkb.optimal import DEFAULT_TIME_LIMIT
 from foonkb.plan import Goal, Planner, TaskTree
 from foonkb.validate import Kitchen, Replay, replay
 from foonkb.writers import dot_graph, object_json, unit_json
@@ -22,6 +23,7 @@ IN_KITCHEN = "in kitchen"
 VALID = "valid"
 DOES_NOT_REPLAY = "does not replay"
 CANNOT_BE_MADE = "cannot be made"
+NOT_FOUND_IN_TIME = "no tree found in time"
 
 
 @dataclass(frozen=True)
@@ -35,6 +37,8 @@ class Answer:
     def status(self) -> str:
         if self.tree.in_kitchen:
             return IN_KITCHEN
+        if self.tree.optimum is not None and not self.tree.optimum.found:
+            return NOT_FOUND_IN_TIME
         if self.replay is None:
             return CANNOT_BE_MADE
         return VALID if self.replay.ok else DOES_NOT_REPLAY
@@ -49,7 +53,13 @@ class Answer:
             return f"{head}: already in the kitchen; nothing to do"
         if self.status == CANNOT_BE_MADE:
             return f"{head}: cannot be made from this kitchen ({len(tree.blocked)} blocked objects)"
-        size = f"{len(tree.steps)} units, {tree.lines} lines"
+        optimum = tree.optimum
+        if self.status == NOT_FOUND_IN_TIME:
+            assert optimum is not None
+            return f"{head}: {optimum.label} ({optimum.bound_text()}); raise --time-limit"
+        size = f"{len(tree.steps)} units, {tree.lines} lines, success probability {tree.success_probability:.3g}"
+        if optimum is not None:
+            size += f"; {optimum.label}" + ("" if optimum.proven else f" ({optimum.bound_text()})")
         if self.status == VALID:
             return f"{head}: {size}; replays from the kitchen (checked)"
         return f"{head}: {size}; DOES NOT REPLAY: {self.failure_text()}"
@@ -98,14 +108,20 @@ class Answer:
             "status": self.status,
             "reachable": tree.reachable,
             "depth": tree.depth,
+            "objective": tree.strategy if tree.optimum is not None else None,
+            "optimal": tree.optimum is not None and tree.optimum.found and tree.optimum.proven,
             "units": len(tree.steps),
             "lines": tree.lines if tree.steps else 0,
+            "success_probability": tree.success_probability if tree.steps else None,
+            "total_inputs": tree.total_inputs,
             "steps": [
-                {"step": number, "unit_id": step.unit_id, "depth": step.depth}
+                {"step": number, "unit_id": step.unit_id, "depth": step.depth, "success_rate": step.success_rate}
                 | unit_json(step.inputs, step.motion, step.outputs)
                 for number, step in enumerate(tree.steps, start=1)
             ],
         }
+        if tree.optimum is not None and not tree.optimum.proven:
+            document["bound"] = tree.optimum.bound_text()
         if self.status == DOES_NOT_REPLAY:
             document["replay_failure"] = self.failure_text()
         if not tree.reachable:
@@ -127,12 +143,18 @@ def as_occurrences(tree: TaskTree) -> list[UnitOccurrence]:
 
 
 def answer_many(
-    planner: Planner, goals: Sequence[Goal], strategy: str, kitchen: Kitchen, explain: bool = True
+    planner: Planner,
+    goals: Sequence[Goal],
+    strategy: str,
+    kitchen: Kitchen,
+    explain: bool = True,
+    time_limit: float = DEFAULT_TIME_LIMIT,
 ) -> list[Answer]:
     """Plan ``goals`` under ``strategy`` (one query for all), replay each tree from ``kitchen``,
-    and, with ``explain``, search the fewest kitchen additions for each goal it cannot reach."""
+    and, with ``explain``, search the fewest kitchen additions for each goal it cannot reach.
+    ``time_limit``: seconds per goal for the optimal strategies."""
     answers = []
-    for tree in planner.plan_many(goals, strategy):
+    for tree in planner.plan_many(goals, strategy, time_limit):
         checked = replay(as_occurrences(tree), kitchen, tree.goal.obj) if tree.steps else None
         groups: tuple[tuple[FoonObject, ...], ...] = ()
         search = None

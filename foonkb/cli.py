@@ -16,6 +16,7 @@ from typing import Any, TypeVar
 import click
 
 from foonkb.errors import FoonkbError
+from foonkb.optimal import DEFAULT_TIME_LIMIT
 from foonkb.plan import STRATEGIES
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -234,6 +235,19 @@ def _answer_bytes(answer, output_format: str) -> bytes:  # type: ignore[no-untyp
     return answer.foon_text().encode("utf-8")
 
 
+def _seconds(text: str, option: str) -> float:
+    """A positive, finite number of seconds, or a one-line error naming the option."""
+    import math
+
+    try:
+        seconds = float(text)
+    except ValueError:
+        raise FoonkbError(f"{option}: {text!r} is not a number of seconds") from None
+    if not (math.isfinite(seconds) and seconds > 0):
+        raise FoonkbError(f"{option}: give a positive number of seconds, not {text}")
+    return seconds
+
+
 def _slug(label: str) -> str:
     import re
 
@@ -250,6 +264,7 @@ def _slug(label: str) -> str:
     multiple=True,
     type=click.Choice(STRATEGIES),
     help="idfs (default): the shallowest tree; h1: highest motion success rate; h2: fewest inputs; "
+    "fewest-units, most-reliable, fewest-inputs: the provably best tree under that objective (clingo); "
     "paper-*: the seed paper's searches exactly (trees may not replay). Repeat with --all.",
 )
 @click.option(
@@ -259,20 +274,35 @@ def _slug(label: str) -> str:
 )
 @click.option("-o", "--output", type=click.Path(), help="Write to this file (with --all: this folder; default plans/).")
 @click.option("--all", "all_goals", is_flag=True, help="Plan every goal of the goals file, one file per goal and strategy.")
+@click.option(
+    "--time-limit", "time_limit_text", default=str(DEFAULT_TIME_LIMIT), show_default=True, metavar="SECONDS",
+    help="Optimal strategies: seconds per goal; past it, the best tree found is written, labelled "
+    "'best found, not proven optimal', with the solver's bound.",
+)
 @reports_errors
 def plan(
-    goal: str | None, db_path: str, strategies: tuple[str, ...], output_format: str, output: str | None, all_goals: bool
+    goal: str | None,
+    db_path: str,
+    strategies: tuple[str, ...],
+    output_format: str,
+    output: str | None,
+    all_goals: bool,
+    time_limit_text: str,
 ) -> None:
     """Plan a task tree for GOAL from the kitchen: can the robot make it, and how?
 
     GOAL is a label from the goals file (or of a unique object in the FOON), or a JSON object such
     as '{"label": "ice", "states": ["crushed", "frozen"], "container": "drinking glass"}'. The
     tree is written in an order a robot can follow and is replayed from the kitchen before it is
-    called valid. A goal the kitchen cannot reach gets no tree: the answer lists the blocked
-    objects and the fewest kitchen additions that would make it. Needs 'foonkb derive' to have run on the database. Exit status: 0 when a tree
-    (or nothing, for a goal already in the kitchen) was written, 1 when the goal cannot be made.
+    called valid. The optimal strategies say whether the tree is proven optimal. A goal the
+    kitchen cannot reach gets no tree: the answer lists the blocked objects and the fewest kitchen
+    additions that would make it. Needs 'foonkb derive' to have run on the database. Exit status:
+    0 when a tree (or nothing, for a goal already in the kitchen) was written, 1 when the goal
+    cannot be made or no tree was found within the time limit.
     """
-    from foonkb.answer import CANNOT_BE_MADE, answer_many
+    from foonkb.answer import CANNOT_BE_MADE, NOT_FOUND_IN_TIME, answer_many
+
+    time_limit = _seconds(time_limit_text, "--time-limit")
 
     if all_goals == (goal is not None):
         raise click.UsageError("give either a GOAL or --all")
@@ -281,8 +311,12 @@ def plan(
     planner, kitchen = _open_planner(db_path)
     if not all_goals:
         assert goal is not None
-        (answer,) = answer_many(planner, [planner.find_goal(goal)], (strategies or ("idfs",))[0], kitchen)
+        (answer,) = answer_many(
+            planner, [planner.find_goal(goal)], (strategies or ("idfs",))[0], kitchen, time_limit=time_limit
+        )
         click.echo(answer.summary(), err=True)
+        if answer.status == NOT_FOUND_IN_TIME:
+            sys.exit(1)
         if answer.status == CANNOT_BE_MADE and output_format != "json":
             click.echo("\n".join(answer.explanation()))
             sys.exit(1)
@@ -303,8 +337,10 @@ def plan(
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
     written = 0
     for strategy in strategies or STRATEGIES:
-        for answer in answer_many(planner, goals, strategy, kitchen):
+        for answer in answer_many(planner, goals, strategy, kitchen, time_limit=time_limit):
             click.echo(answer.summary())
+            if answer.status == NOT_FOUND_IN_TIME:
+                continue
             if answer.status == CANNOT_BE_MADE and output_format != "json":
                 for line in answer.additions_lines():
                     click.echo(f"    {line}")

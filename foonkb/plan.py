@@ -9,6 +9,10 @@ Six strategies, each a candidates query (``queries/plan/candidates/<strategy>.sq
   make the object in the fewest rounds (the derived ``depth``), so each step needs only shallower
   objects and the tree replays in depth order.
 
+Three more strategies are optimal, not greedy (:mod:`foonkb.optimal`): ``fewest-units``,
+``most-reliable`` and ``fewest-inputs`` ask clingo (``rules/optimal_tree.lp``) for the provably
+best tree over the goal's backward closure, and write it in rounds within the tree.
+
 ``choice.sql`` keeps one unit per object and strategy (``foonkb derive`` stores it, through
 :func:`store_choices`); ``tree.sql`` closes over "chosen unit, then its required inputs" from the
 goal down to kitchen items. A goal the kitchen cannot reach gets no tree under the
@@ -21,6 +25,7 @@ CLI calls a tree valid only when that independent replay succeeds.
 from __future__ import annotations
 
 import functools
+import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
@@ -30,12 +35,15 @@ from foonkb.database import table_names
 from foonkb.errors import FoonkbError
 from foonkb.loader.foon_json import parse_object_text
 from foonkb.loader.model import FoonObject
+from foonkb.optimal import DEFAULT_TIME_LIMIT, OBJECTIVES, Optimum, solve_many
 from foonkb.resources import query_text
 from foonkb.writers import foon_text
 
 DEFAULT_STRATEGIES = ("idfs", "h1", "h2")
 PAPER_STRATEGIES = ("paper-idfs", "paper-h1", "paper-h2")
-STRATEGIES = DEFAULT_STRATEGIES + PAPER_STRATEGIES
+GREEDY_STRATEGIES = DEFAULT_STRATEGIES + PAPER_STRATEGIES  # one choice per object (choice.sql)
+OPTIMAL_STRATEGIES = tuple(OBJECTIVES)  # one solve per goal (foonkb.optimal)
+STRATEGIES = DEFAULT_STRATEGIES + OPTIMAL_STRATEGIES + PAPER_STRATEGIES
 
 # Relations of rules/reachability.dl the plan queries read, and the choice tables derive stores.
 DERIVED_TABLES = ("required", "produces", "reachable", "depth", "unit_depth", "blocked", "choice", "choice_input")
@@ -48,7 +56,7 @@ def store_choices(con: duckdb.DuckDBPyConnection) -> None:
     choices depend only on those, and planning one goal then reads them instead of recomputing
     every object's choice (the difference between 0.3 s and 0.1 s on a 100x network).
     """
-    for strategy in STRATEGIES:
+    for strategy in GREEDY_STRATEGIES:
         con.execute(query_text(f"plan/candidates/{strategy}.sql"))
     con.execute(query_text("plan/choice.sql"))
 
@@ -74,6 +82,8 @@ class Step:
     inputs: tuple[FoonObject, ...]
     outputs: tuple[FoonObject, ...]
     depth: int | None  # the round it can run in at the earliest; None when not feasible
+    success_rate: float | None  # its motion's rate (motion.txt); None when unrated
+    n_inputs: int  # input objects as written
 
 
 @dataclass(frozen=True)
@@ -91,6 +101,17 @@ class TaskTree:
     reachable: bool
     depth: int | None
     blocked: tuple[FoonObject, ...] = field(default=())
+    optimum: Optimum | None = None  # what the solver proved, for the optimal strategies
+
+    @property
+    def success_probability(self) -> float:
+        """The product of the steps' motion success rates (an unrated motion counts 0; no steps: 1)."""
+        return math.prod((step.success_rate or 0.0) for step in self.steps)
+
+    @property
+    def total_inputs(self) -> int:
+        """Input objects over all steps, as written (the global form of H2's measure)."""
+        return sum(step.n_inputs for step in self.steps)
 
     @functools.cached_property
     def lines(self) -> int:
@@ -159,12 +180,17 @@ class Planner:
 
     # ---- trees ---------------------------------------------------------------------------
 
-    def plan(self, goal: Goal, strategy: str) -> TaskTree:
+    def plan(self, goal: Goal, strategy: str, time_limit: float = DEFAULT_TIME_LIMIT) -> TaskTree:
         """The task tree of ``goal`` under ``strategy``."""
-        return self.plan_many([goal], strategy)[0]
+        return self.plan_many([goal], strategy, time_limit)[0]
 
-    def plan_many(self, goals: Sequence[Goal], strategy: str) -> list[TaskTree]:
-        """The task trees of several goals under ``strategy``, with one query for all of them."""
+    def plan_many(
+        self, goals: Sequence[Goal], strategy: str, time_limit: float = DEFAULT_TIME_LIMIT
+    ) -> list[TaskTree]:
+        """The task trees of several goals under ``strategy``, with one query for all of them.
+
+        ``time_limit``: seconds per goal for the optimal strategies (the greedy ones ignore it).
+        """
         if strategy not in STRATEGIES:
             raise FoonkbError(f"unknown strategy {strategy!r}; choose one of {', '.join(STRATEGIES)}")
         ids = [goal.object_id for goal in goals]
@@ -176,20 +202,29 @@ class Planner:
         }
         paper = strategy in PAPER_STRATEGIES
         wanted = [i for i in dict.fromkeys(ids) if not status[i][0] and (status[i][1] or paper)]
-        units: dict[int, list[tuple[int, int | None]]] = {i: [] for i in ids}
-        if wanted:
+        units: dict[int, list[int]] = {i: [] for i in ids}
+        optima: dict[int, Optimum | None] = {}
+        if wanted and strategy in OPTIMAL_STRATEGIES:
+            optima = solve_many(self.con, wanted, strategy, time_limit)
+            for goal_id, optimum in optima.items():
+                units[goal_id] = list(optimum.unit_ids) if optimum is not None else []
+        elif wanted:
             rows = self.con.execute(
                 query_text("plan/tree.sql"), {"goals": wanted, "strategy": strategy, "search_order": paper}
             ).fetchall()
-            for goal_id, unit_id, _, unit_depth in rows:
-                units[goal_id].append((unit_id, unit_depth))
+            for goal_id, unit_id, _, _ in rows:
+                units[goal_id].append(unit_id)
         steps = self.steps([unit for tree in units.values() for unit in tree])
         trees = []
         for goal in goals:
             in_kitchen, reachable, depth = status[goal.object_id]
             blocked = () if reachable else tuple(self.objects(self.blocked_ids(goal)).values())
-            tree_steps = tuple(steps[unit_id] for unit_id, _ in units[goal.object_id])
-            trees.append(TaskTree(goal, strategy, tree_steps, in_kitchen, reachable, depth, blocked))
+            tree_steps = tuple(steps[unit_id] for unit_id in units[goal.object_id])
+            trees.append(
+                TaskTree(
+                    goal, strategy, tree_steps, in_kitchen, reachable, depth, blocked, optima.get(goal.object_id)
+                )
+            )
         return trees
 
     def blocked_ids(self, goal: Goal) -> list[int]:
@@ -198,18 +233,24 @@ class Planner:
 
     # ---- objects and units ---------------------------------------------------------------
 
-    def steps(self, units: Sequence[tuple[int, int | None]]) -> dict[int, Step]:
-        """Steps for ``(unit id, depth)`` pairs, by unit id."""
-        depths = dict(units)
-        if not depths:
+    def steps(self, units: Iterable[int]) -> dict[int, Step]:
+        """Steps for unit ids, by unit id."""
+        wanted = list(dict.fromkeys(units))
+        if not wanted:
             return {}
-        rows = self.con.execute(query_text("plan/units.sql"), {"units": list(depths)}).fetchall()
-        objects = self.objects(o for _, _, inputs, outputs in rows for o in inputs + outputs)
+        rows = self.con.execute(query_text("plan/units.sql"), {"units": wanted}).fetchall()
+        objects = self.objects(o for _, _, inputs, outputs, *_ in rows for o in inputs + outputs)
         return {
             unit_id: Step(
-                unit_id, motion, tuple(objects[o] for o in inputs), tuple(objects[o] for o in outputs), depths[unit_id]
+                unit_id,
+                motion,
+                tuple(objects[o] for o in inputs),
+                tuple(objects[o] for o in outputs),
+                depth,
+                rate,
+                n_inputs,
             )
-            for unit_id, motion, inputs, outputs in rows
+            for unit_id, motion, inputs, outputs, depth, rate, n_inputs in rows
         }
 
     def objects(self, ids: Iterable[int]) -> dict[int, FoonObject]:

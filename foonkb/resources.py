@@ -26,3 +26,8 @@ def query_path(name: str) -> Traversable:
 def query_text(name: str) -> str:
     """The SQL text of a query file under ``queries/``."""
     return query_path(name).read_text(encoding="utf-8")
+
+
+def rules_text(name: str) -> str:
+    """The text of a rules file under ``rules/`` (``.dl`` for Soufflé, ``.lp`` for clingo)."""
+    return rules_dir().joinpath(name).read_text(encoding="utf-8")

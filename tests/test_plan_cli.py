@@ -62,11 +62,12 @@ def test_all_writes_one_file_per_goal_and_strategy(run, sample_derived_db, tmp_p
     result = run("plan", "--all", "--db", sample_derived_db, "-o", tmp_path / "plans")
     assert result.exit_code == 0, result.output
     files = {p.name for p in (tmp_path / "plans").iterdir()}
-    assert len(files) == 4 * 3 + 5 * 3  # lemonade has no tree under idfs, h1, h2
+    # lemonade has no tree under idfs, h1, h2 and the three optimal strategies; paper ones write one
+    assert len(files) == 4 * 6 + 5 * 3
     assert "lemonade.paper-h1.txt" in files and "lemonade.h1.txt" not in files
     # Every smallest set of additions is listed, not only the last one.
-    assert result.output.count("      lemon juice (liquid) in [juicer]\n") == 3  # idfs, h1, h2
-    assert result.output.count("      juicer\n") == 3
+    assert result.output.count("      lemon juice (liquid) in [juicer]\n") == 6  # idfs, h1, h2 and the optimal three
+    assert result.output.count("      juicer\n") == 6
     assert not any(name.endswith(".partial") for name in files)
 
 
