@@ -103,15 +103,27 @@ def candidates(con: duckdb.DuckDBPyConnection, goals: Sequence[int]) -> dict[int
     found: dict[int, list[Candidate]] = {goal: [] for goal in goals}
     rows = con.execute(query_text("plan/optimal_candidates.sql"), {"goals": list(found)}).fetchall()
     for goal_id, unit_id, rate, n_inputs, makes, needs in rows:
-        found[goal_id].append(Candidate(unit_id, _exact_rate(rate), n_inputs, tuple(makes), tuple(needs)))
+        found[goal_id].append(Candidate(unit_id, exact_rate(rate), n_inputs, tuple(makes), tuple(needs)))
     return found
 
 
-def _exact_rate(rate: float | None) -> Fraction | None:
-    """The rate as the decimal motion.txt wrote (the shortest decimal that reads back as the double)."""
+def exact_rate(rate: float | None) -> Fraction | None:
+    """The rate as the decimal motion.txt wrote (the shortest decimal that reads back as the double);
+    None for no rate or 0."""
     if rate is None or rate <= 0:
         return None
     return Fraction(repr(rate))
+
+
+def exact_probability(rates: Sequence[float | None]) -> Fraction:
+    """The product of success rates, exactly: an unrated motion (None or 0) makes it 0."""
+    product = Fraction(1)
+    for rate in rates:
+        exact = exact_rate(rate)
+        if exact is None:
+            return Fraction(0)
+        product *= exact
+    return product
 
 
 def log_weight(rate: Fraction) -> int:
@@ -158,6 +170,10 @@ class _Solver:
         self.deadline = deadline
         self.proven = True
 
+    def out_of_time(self) -> bool:
+        """The deadline has passed (checked at each model, besides the timer that interrupts)."""
+        return time.perf_counter() >= self.deadline
+
     def run(self, parts: Sequence[tuple[str, Sequence[int]]], extra: str = "", enumerate_counts: bool = False) -> _Solve:
         clingo = _clingo()
         arguments = ["--opt-mode=ignore", "--models=0", "--project=project"] if enumerate_counts else ["--opt-mode=opt"]
@@ -173,12 +189,13 @@ class _Solver:
         best: list[object] = [None, ()]
         counts: list[tuple[int, ...]] = []
 
-        def on_model(model) -> None:  # type: ignore[no-untyped-def]
+        def on_model(model) -> bool:  # type: ignore[no-untyped-def]
             # Keep the symbols; decode only the last (best) model's: decoding costs more than solving.
             if enumerate_counts:
                 counts.append(model.symbols(shown=True))
             else:
                 best[:] = [model.symbols(shown=True), tuple(model.cost)]
+            return not self.out_of_time()  # False stops the search
 
         remaining = self.deadline - time.perf_counter()
         if remaining <= 0:
@@ -221,12 +238,12 @@ def _bound(objective: str, lower: tuple[int, ...] | None, steps: Sequence[Candid
     if not lower:
         return None
     if objective != "most-reliable":
-        return float(lower[0])
+        return float(lower[0]) if lower[0] > 0 else None  # 0 bounds nothing
     if any(s.rate is None for s in steps):
         if lower[0] > 0:
             return 0.0
         lower = lower[1:]
-    return math.exp(-lower[0] / SCALE) if lower else None
+    return math.exp(-lower[0] / SCALE) if lower and lower[0] > 0 else None  # 1 bounds nothing
 
 
 def solve_many(

@@ -25,7 +25,6 @@ CLI calls a tree valid only when that independent replay succeeds.
 from __future__ import annotations
 
 import functools
-import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
@@ -35,7 +34,7 @@ from foonkb.database import table_names
 from foonkb.errors import FoonkbError
 from foonkb.loader.foon_json import parse_object_text
 from foonkb.loader.model import FoonObject
-from foonkb.optimal import DEFAULT_TIME_LIMIT, OBJECTIVES, Optimum, solve_many
+from foonkb.optimal import DEFAULT_TIME_LIMIT, OBJECTIVES, Optimum, exact_probability, solve_many
 from foonkb.resources import query_text
 from foonkb.writers import foon_text
 
@@ -105,8 +104,9 @@ class TaskTree:
 
     @property
     def success_probability(self) -> float:
-        """The product of the steps' motion success rates (an unrated motion counts 0; no steps: 1)."""
-        return math.prod((step.success_rate or 0.0) for step in self.steps)
+        """The product of the steps' motion success rates (an unrated motion counts 0; no steps: 1),
+        computed exactly and rounded once, so equal sets of steps give equal figures in any order."""
+        return float(exact_probability([step.success_rate for step in self.steps]))
 
     @property
     def total_inputs(self) -> int:
