@@ -1,10 +1,12 @@
 """Plan benchmark: task trees after load and derive, at 1x and (optionally) 100x of the universal FOON.
 
 Prints, as medians of --repeat runs:
-* 1x: the time to plan all 25 goals under all six strategies, each tree replayed from the kitchen
-  (target under 1 s), with and without the kitchen-addition search for unreachable goals;
-* each further scale (bench/scaleup.py): the time to plan one goal (greek salad, idfs) on the
-  scaled network (target under 0.2 s at 100x, 237,600 units).
+* 1x: the time to plan all 25 goals under the six greedy strategies, each tree replayed from the
+  kitchen (target under 1 s), with and without the kitchen-addition search for unreachable goals;
+* 1x: the time to plan the 23 reachable goals under the three optimal strategies (clingo), each
+  tree replayed, and how many answers are proven optimal (target under 2 s, all proven);
+* each scale (bench/scaleup.py): the time to plan one goal (greek salad) on the scaled network,
+  under idfs (target under 0.2 s at 100x, 237,600 units) and fewest-units (target under 1 s).
 
     python bench/plan.py [--scales 1,100] [--repeat 5]
 """
@@ -26,19 +28,31 @@ from scaleup import write_scaled_foon
 from foonkb.answer import answer_many
 from foonkb.database import open_database
 from foonkb.derive import derive
-from foonkb.plan import STRATEGIES, Planner
+from foonkb.plan import GREEDY_STRATEGIES, OPTIMAL_STRATEGIES, Planner
 from foonkb.validate import kitchen_from_database
 
 
 def plan_everything(db: Path, explain: bool) -> int:
-    """Open the database and answer every goal under every strategy; returns the trees made."""
+    """Open the database and answer every goal under every greedy strategy; returns the trees made."""
     con = open_database(db)
     planner = Planner(con)
     kitchen = kitchen_from_database(con)
     goals = planner.goals()
-    made = sum(len(answer_many(planner, goals, s, kitchen, explain)) for s in STRATEGIES)
+    made = sum(len(answer_many(planner, goals, s, kitchen, explain)) for s in GREEDY_STRATEGIES)
     con.close()
     return made
+
+
+def plan_optimal(db: Path) -> tuple[int, int]:
+    """Answer the reachable goals under the optimal strategies; returns (answers, proven optimal)."""
+    con = open_database(db)
+    planner = Planner(con)
+    kitchen = kitchen_from_database(con)
+    goals = [g for g, tree in zip(planner.goals(), planner.plan_many(planner.goals(), "idfs")) if tree.reachable]
+    answers = [a for s in OPTIMAL_STRATEGIES for a in answer_many(planner, goals, s, kitchen, explain=False)]
+    con.close()
+    proven = sum(a.status == "valid" and a.tree.optimum is not None and a.tree.optimum.proven for a in answers)
+    return len(answers), proven
 
 
 def plan_one(db: Path, goal: str, strategy: str) -> int:
@@ -76,11 +90,16 @@ def main() -> None:
             if scale == 1:
                 full = median_time(args.repeat, lambda db=db: plan_everything(db, explain=True))
                 bare = median_time(args.repeat, lambda db=db: plan_everything(db, explain=False))
-                print(f"      25 goals x 6 strategies, replayed: median {full:.3f} s (target < 1 s); "
+                print(f"      25 goals x 6 greedy strategies, replayed: median {full:.3f} s (target < 1 s); "
                       f"{bare:.3f} s without the addition search")
-            one = median_time(args.repeat, lambda db=db: plan_one(db, args.goal, "idfs"))
-            print(f"      one goal ({args.goal}, idfs), replayed: median {one:.3f} s"
-                  + (" (target < 0.2 s at 100x)" if scale >= 100 else ""))
+                answers, proven = plan_optimal(db)
+                best = median_time(args.repeat, lambda db=db: plan_optimal(db))
+                print(f"      {answers // 3} reachable goals x 3 optimal strategies, replayed: median {best:.3f} s "
+                      f"(target < 2 s); {proven} of {answers} proven optimal")
+            for strategy, target in (("idfs", 0.2), ("fewest-units", 1.0)):
+                one = median_time(args.repeat, lambda db=db, s=strategy: plan_one(db, args.goal, s))
+                print(f"      one goal ({args.goal}, {strategy}), replayed: median {one:.3f} s"
+                      + (f" (target < {target:g} s at 100x)" if scale >= 100 else ""))
 
 
 if __name__ == "__main__":

@@ -3,7 +3,9 @@
 Table 1 counts the lines of each paper-mode output file, Table 2 its units
 (``../shared/docs/reference-semantics.md``). A third table puts the default family (``idfs``,
 ``h1``, ``h2``) beside them, with whether each tree replays from the kitchen (the independent check
-of :mod:`foonkb.validate`), so what the paper's trees get wrong is visible next to them.
+of :mod:`foonkb.validate`), so what the paper's trees get wrong is visible next to them. A fourth
+table puts the greedy strategies against the optimal ones (:mod:`foonkb.optimal`): units, success
+probability and input objects, and whether the optimum is proven.
 """
 
 from __future__ import annotations
@@ -11,17 +13,60 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from foonkb.answer import CANNOT_BE_MADE, IN_KITCHEN, VALID, Answer, answer_many
-from foonkb.plan import DEFAULT_STRATEGIES, PAPER_STRATEGIES, Goal, Planner
+from foonkb.plan import DEFAULT_STRATEGIES, OPTIMAL_STRATEGIES, PAPER_STRATEGIES, Goal, Planner
 from foonkb.tables import markdown_table
 from foonkb.validate import Kitchen
 
 
 def all_answers(planner: Planner, goals: Sequence[Goal], kitchen: Kitchen) -> dict[str, list[Answer]]:
-    """Every goal under every strategy (paper ones first); no kitchen-addition search."""
+    """Every goal under every strategy (paper ones first, optimal ones last); no kitchen-addition search."""
     return {
         strategy: answer_many(planner, goals, strategy, kitchen, explain=False)
-        for strategy in PAPER_STRATEGIES + DEFAULT_STRATEGIES
+        for strategy in PAPER_STRATEGIES + DEFAULT_STRATEGIES + OPTIMAL_STRATEGIES
     }
+
+
+# Each greedy strategy beside the objective it approximates: (greedy, optimal, measure).
+GREEDY_AGAINST_OPTIMAL = (
+    ("idfs", "fewest-units", "units"),
+    ("h1", "most-reliable", "success probability"),
+    ("h2", "fewest-inputs", "input objects"),
+)
+
+
+def measure(answer: Answer, what: str) -> float | int | None:
+    """A tree's units, success probability or input objects; None when there is no tree."""
+    tree = answer.tree
+    if not tree.steps:
+        return None
+    if what == "units":
+        return len(tree.steps)
+    if what == "success probability":
+        return tree.success_probability
+    return tree.total_inputs
+
+
+def _cell(value: float | int | None) -> str | int | None:
+    return f"{value:.3g}" if isinstance(value, float) else value
+
+
+def _proven(answers: dict[str, list[Answer]], index: int) -> str:
+    optima = [answers[s][index].tree.optimum for s in OPTIMAL_STRATEGIES]
+    if all(o is None for o in optima):
+        return "-"
+    return "yes" if all(o is None or (o.found and o.proven) for o in optima) else "no"
+
+
+def greedy_against_optimal(answers: dict[str, list[Answer]], names: Sequence[str]) -> str:
+    """Each goal's greedy trees against the optimal ones, as Markdown."""
+    heads = [f"{name} {what}" for greedy, best, what in GREEDY_AGAINST_OPTIMAL for name in (greedy, best)]
+    rows = [
+        [name]
+        + [_cell(measure(answers[s][i], what)) for greedy, best, what in GREEDY_AGAINST_OPTIMAL for s in (greedy, best)]
+        + [_proven(answers, i)]
+        for i, name in enumerate(names)
+    ]
+    return markdown_table(["goal"] + heads + ["optimum proven"], rows)
 
 
 def _verdict(answer: Answer) -> str:
@@ -81,4 +126,7 @@ def paper_tables(planner: Planner, goals: Sequence[Goal], kitchen: Kitchen) -> s
         + f"\nPaper-mode trees of these {len(goals)} goals that do not replay: {summary}.\n"
         + "\nfoonkb's strategies (only units whose inputs are shallower than what they make)\n\n"
         + table3
+        + "\nGreedy against optimal: each greedy strategy beside the objective it approximates "
+        "(fewest-units, most-reliable, fewest-inputs: the provably best tree, by clingo)\n\n"
+        + greedy_against_optimal(answers, names)
     )

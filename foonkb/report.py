@@ -123,6 +123,32 @@ def _tree_size_chart(path: Path, goals: list[str], sizes: dict[str, list[int | N
     plt.close(fig)
 
 
+def _optimal_chart(path: Path, goals: list[str], answers) -> None:  # type: ignore[no-untyped-def]
+    """Two panels per goal: idfs against fewest-units (units), h1 against most-reliable (probability)."""
+    from foonkb.paper_table import measure
+
+    plt = _pyplot()
+    fig, (units_ax, reliable_ax) = plt.subplots(2, 1, figsize=(max(8, 0.5 * len(goals)), 8), sharex=True)
+    positions = range(len(goals))
+    for ax, pairs, ylabel in (
+        (units_ax, (("idfs", "#dd8452"), ("fewest-units", "#4c72b0")), "functional units"),
+        (reliable_ax, (("h1", "#dd8452"), ("most-reliable", "#4c72b0")), "success probability (log)"),
+    ):
+        what = "units" if ax is units_ax else "success probability"
+        for offset, (strategy, colour) in zip((-0.2, 0.2), pairs):
+            values = [measure(a, what) or 0 for a in answers[strategy]]
+            ax.bar([p + offset for p in positions], values, width=0.4, label=strategy, color=colour)
+        ax.set_ylabel(ylabel)
+        ax.legend(fontsize=8)
+    reliable_ax.set_yscale("log")
+    reliable_ax.set_xticks(list(positions))
+    reliable_ax.set_xticklabels(goals, rotation=60, ha="right", fontsize=8)
+    units_ax.set_title("Greedy against optimal task trees per goal (no bar: no tree)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def _table(result: QueryResult, limit: int = TOP) -> str:
     more = f"\n({len(result.rows) - limit} more rows: run the query for all)\n" if len(result.rows) > limit else ""
     return markdown_table(result.columns, display_rows(result.rows[:limit])) + more
@@ -171,7 +197,7 @@ def write_report(
 
 
 def _tree_sizes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path) -> str:
-    from foonkb.paper_table import all_answers
+    from foonkb.paper_table import all_answers, greedy_against_optimal
     from foonkb.plan import Planner
     from foonkb.validate import kitchen_from_database
 
@@ -187,9 +213,16 @@ def _tree_sizes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path) -> str
         [goal.label] + [f"{sizes[s][i] if sizes[s][i] is not None else '-'} ({replays[s][i]})" for s in sizes]
         for i, goal in enumerate(goals)
     ]
+    _optimal_chart(work / "greedy_vs_optimal.png", [g.label for g in goals], answers)
     return (
         "\n## Task tree sizes per goal and strategy\n\n"
         "Functional units per tree, and whether the tree replays from the kitchen (`foonkb validate`'s "
         "check); `-` where the strategy gives no tree.\n\n![tree sizes](tree_sizes.png)\n\n"
         + markdown_table(["goal"] + list(sizes), rows)
+        + "\n## Greedy against optimal task trees\n\n"
+        "Each greedy strategy beside the objective it approximates: `idfs` against `fewest-units` "
+        "(units), `h1` against `most-reliable` (success probability, the product of the steps' motion "
+        "rates), `h2` against `fewest-inputs` (input objects over all steps). The optimal trees are "
+        "proven by clingo (`rules/optimal_tree.lp`).\n\n![greedy against optimal](greedy_vs_optimal.png)\n\n"
+        + greedy_against_optimal(answers, [g.label for g in goals])
     )

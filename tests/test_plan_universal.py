@@ -171,11 +171,15 @@ def test_paper_table_command_prints_tables_1_and_2(run, universal_derived_db):
     assert result.exit_code == 0, result.output
     rows = {
         line.split("|")[1].strip(): [c.strip() for c in line.split("|")[2:-1]]
-        for line in result.output.splitlines()
+        for line in result.output.split("Greedy against optimal")[0].splitlines()
         if line.startswith("| ") and not line.startswith("| goal")
     }
     table1 = result.output.split("Table 2")[0]
     greek = next(line for line in table1.splitlines() if line.startswith("| greek salad"))
     assert [c.strip() for c in greek.split("|")[2:5]] == ["378", "490", "380"]
-    assert rows["whipped cream"].count("cannot be made") == 3  # the last table: idfs, h1, h2
+    assert rows["whipped cream"].count("cannot be made") == 3  # the third table: idfs, h1, h2
     assert "Paper-mode trees of these 5 goals that do not replay" in result.output
+    # The last table: greedy against optimal (units, probability, inputs), every optimum proven.
+    last = result.output.split("Greedy against optimal")[1]
+    greek = next(line for line in last.splitlines() if line.startswith("| greek salad"))
+    assert [c.strip() for c in greek.split("|")[2:-1]] == ["30", "25", "1.11e-12", "1.83e-10", "92", "76", "yes"]
