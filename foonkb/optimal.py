@@ -177,7 +177,12 @@ class _Solver:
     def run(self, parts: Sequence[tuple[str, Sequence[int]]], extra: str = "", enumerate_counts: bool = False) -> _Solve:
         clingo = _clingo()
         arguments = ["--opt-mode=ignore", "--models=0", "--project=project"] if enumerate_counts else ["--opt-mode=opt"]
-        control = clingo.Control(arguments + ["--warn=none"])
+        messages: list[str] = []  # clingo's own messages, kept off stderr and put into the error
+
+        def logger(_code, message: str) -> None:  # type: ignore[no-untyped-def]
+            messages.append(" ".join(message.split()))
+
+        control = clingo.Control(arguments + ["--warn=none"], logger=logger)
         try:
             control.add("base", [], rules_text(PROGRAM))
             # The facts go in a block of their own: after the program's last #program line they
@@ -185,7 +190,8 @@ class _Solver:
             control.add("base", [], self.facts + extra)
             control.ground([("base", [])] + [(name, [clingo.Number(n) for n in args]) for name, args in parts])
         except RuntimeError as error:
-            raise FoonkbError(f"clingo failed on rules/{PROGRAM}: {error}") from None
+            detail = messages[0] if messages else str(error)
+            raise FoonkbError(f"clingo failed on rules/{PROGRAM}: {detail}") from None
         best: list[object] = [None, ()]
         counts: list[tuple[int, ...]] = []
 
@@ -207,6 +213,8 @@ class _Solver:
         timer.start()
         try:
             result = control.solve(on_model=on_model)
+        except RuntimeError as error:
+            raise FoonkbError(f"clingo failed solving rules/{PROGRAM}: {error}") from None
         finally:
             timer.cancel()
         finished = not result.interrupted

@@ -51,9 +51,10 @@ def _cell(value: float | int | None) -> str | int | None:
 
 
 def _proven(answers: dict[str, list[Answer]], index: int) -> str:
+    """yes, no, or why there is no optimum (the goal cannot be made, or is in the kitchen)."""
     optima = [answers[s][index].tree.optimum for s in OPTIMAL_STRATEGIES]
     if all(o is None for o in optima):
-        return "-"
+        return _verdict(answers[OPTIMAL_STRATEGIES[0]][index])
     return "yes" if all(o is None or (o.found and o.proven) for o in optima) else "no"
 
 

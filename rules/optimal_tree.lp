@@ -3,7 +3,9 @@
 % A tree is a set of steps (functional units) that some order runs from the kitchen, every step's
 % required inputs made first, and that makes the goal: exactly what foonkb validate checks.
 % Among those trees the solver finds the best under one objective and proves it optimal.
-%   clingo rules/optimal_tree.lp FACTS.lp          (foonkb plan -s fewest-units writes the facts)
+% foonkb plan -s fewest-units (most-reliable, fewest-inputs) runs it in-process; by hand:
+%   python -m clingo rules/optimal_tree.lp FACTS.lp
+% where FACTS.lp is what foonkb.optimal.facts_text() writes for one goal.
 %
 % Facts (foonkb writes them from queries/plan/optimal_candidates.sql, for one goal):
 %   goal(G)          the goal object G (not a kitchen item, and reachable).

@@ -159,3 +159,11 @@ def test_clingo_missing_is_one_line(run, universal_derived_db):
     assert result.exit_code == 1
     assert result.output.startswith("foonkb: the optimal strategies need the clingo solver")
     assert result.output.count("\n") == 1
+
+
+def test_clingo_failing_is_one_line_naming_it(run, sample_derived_db):
+    with mock.patch.object(optimal, "rules_text", lambda name: "use(U) :- .\n"):
+        result = run("plan", "tea", "--db", sample_derived_db, "-s", "fewest-units")
+    assert result.exit_code == 1
+    assert result.output.startswith("foonkb: clingo failed on rules/optimal_tree.lp: <block>:1:1-12: error: unsafe variables")
+    assert result.output.count("\n") == 1

@@ -88,7 +88,8 @@ def test_paper_table_on_the_sample(run, sample_derived_db):
     assert result.exit_code == 0
     assert "Table 1" in result.output and "Table 2" in result.output
     lemonade = [line for line in result.output.splitlines() if line.startswith("| lemonade")]
-    assert lemonade[-1].count("cannot be made") == 3
+    assert lemonade[-2].count("cannot be made") == 3  # foonkb's strategies: idfs, h1, h2
+    assert lemonade[-1].endswith("| cannot be made |")  # greedy against optimal: no optimum
 
 
 ODD_LABELS = ['chef\'s "special" sauce', "crème brûlée, torched", "pão de queijo", "x'); drop table units; --"]
