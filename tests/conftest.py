@@ -74,3 +74,13 @@ def universal_derived_db(universal_db, tmp_path_factory) -> Path:
 def sample_derived_db(sample_db, tmp_path_factory) -> Path:
     """The bundled data/ corpus after `foonkb derive`."""
     return _derived_copy(sample_db, tmp_path_factory, "sample-derived")
+
+
+@pytest.fixture(scope="module")
+def universal_con(universal_derived_db):
+    """A read-only connection to the derived universal FOON, one per test module."""
+    import duckdb
+
+    connection = duckdb.connect(str(universal_derived_db), read_only=True)
+    yield connection
+    connection.close()

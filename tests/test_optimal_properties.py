@@ -17,13 +17,14 @@ from pathlib import Path
 from unittest import mock
 
 import duckdb
+from foonkb.loader import load
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from test_plan_properties import distinct_units
 
 from foonkb import optimal
 from foonkb.answer import CANNOT_BE_MADE, VALID, answer_many
 from foonkb.derive import derive
-from foonkb.loader import load
 from foonkb.plan import OPTIMAL_STRATEGIES, Planner
 from foonkb.validate import kitchen_from_database
 
@@ -85,16 +86,6 @@ def foon_text(foon: list) -> str:
             lines += object_lines(obj)
         lines.append("//")
     return "\n".join(lines) + "\n"
-
-
-def distinct_units(foon: list) -> list:
-    seen, kept = set(), []
-    for inputs, motion, outputs in foon:
-        key = (motion, frozenset(inputs), frozenset(outputs))
-        if key not in seen:
-            seen.add(key)
-            kept.append((inputs, motion, outputs))
-    return kept
 
 
 def required(inputs) -> set:

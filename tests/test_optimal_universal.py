@@ -5,12 +5,16 @@ from __future__ import annotations
 import json
 from unittest import mock
 
-import duckdb
 import pytest
 
 from foonkb import optimal
 from foonkb.answer import CANNOT_BE_MADE, VALID, answer_many
-from foonkb.plan import DEFAULT_STRATEGIES, OPTIMAL_STRATEGIES, PAPER_STRATEGIES, Planner
+from foonkb.plan import (
+    DEFAULT_STRATEGIES,
+    OPTIMAL_STRATEGIES,
+    PAPER_STRATEGIES,
+    Planner,
+)
 from foonkb.validate import kitchen_from_database
 
 pytestmark = pytest.mark.slow
@@ -19,10 +23,8 @@ UNREACHABLE = {"whipped cream", "fried rice"}
 
 
 @pytest.fixture(scope="module")
-def con(universal_derived_db):
-    connection = duckdb.connect(str(universal_derived_db), read_only=True)
-    yield connection
-    connection.close()
+def con(universal_con):
+    return universal_con
 
 
 @pytest.fixture(scope="module")

@@ -27,10 +27,8 @@ UNREACHABLE = {"whipped cream", "fried rice"}
 
 
 @pytest.fixture(scope="module")
-def con(universal_derived_db):
-    connection = duckdb.connect(str(universal_derived_db), read_only=True)
-    yield connection
-    connection.close()
+def con(universal_con):
+    return universal_con
 
 
 @pytest.fixture(scope="module")
