@@ -4,15 +4,15 @@
 -- all a search for kitchen additions has to consider.
 --   foonkb sql --db foon.duckdb -f queries/plan/blocked.sql --param goal=42
 with mine as (
-    select b.o from blocked b where b.g = $goal
+    select b.object from blocked b where b.goal = $goal
 ),
 producers as (
-    select distinct p.u from produces p join mine on mine.o = p.o
+    select distinct p.unit from produces p join mine on mine.object = p.object
 )
 select
-    pr.u as unit_id,
-    (select list(p.o order by p.o) from produces p join mine on mine.o = p.o where p.u = pr.u) as makes,
-    coalesce((select list(r.o order by r.o) from required r join mine on mine.o = r.o where r.u = pr.u), [])
+    pr.unit as unit_id,
+    (select list(p.object order by p.object) from produces p join mine on mine.object = p.object where p.unit = pr.unit) as makes,
+    coalesce((select list(r.object order by r.object) from required r join mine on mine.object = r.object where r.unit = pr.unit), [])
         as needs
 from producers pr
-order by pr.u;
+order by pr.unit;

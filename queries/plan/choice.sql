@@ -24,8 +24,8 @@ group by strategy, object_id
 order by strategy;
 
 create or replace table choice_input as
-select c.strategy, c.object_id, i.position, r.o as input_id
+select c.strategy, c.object_id, i.position, r.object as input_id
 from choice c
-join required r on r.u = c.unit_id
-join unit_inputs i on i.unit_id = r.u and i.object_id = r.o
+join required r on r.unit = c.unit_id
+join unit_inputs i on i.unit_id = r.unit and i.object_id = r.object
 order by c.strategy;

@@ -11,26 +11,26 @@
 with recursive wanted(goal_id, object_id) as (
     select distinct goal_id, goal_id from (select unnest($goals::bigint[]) as goal_id)
     union
-    select w.goal_id, r.o
+    select w.goal_id, r.object
     from wanted w
-    join produces p on p.o = w.object_id
-    semi join unit_depth feasible on feasible.u = p.u
-    join required r on r.u = p.u
-    anti join kitchen_items k on k.object_id = r.o
+    join produces p on p.object = w.object_id
+    semi join unit_depth feasible on feasible.unit = p.unit
+    join required r on r.unit = p.unit
+    anti join kitchen_items k on k.object_id = r.object
 ),
 makes as (
-    select w.goal_id, p.u as unit_id, list(p.o order by p.o) as makes
+    select w.goal_id, p.unit as unit_id, list(p.object order by p.object) as makes
     from produces p
-    join wanted w on w.object_id = p.o
-    semi join unit_depth feasible on feasible.u = p.u
-    group by w.goal_id, p.u
+    join wanted w on w.object_id = p.object
+    semi join unit_depth feasible on feasible.unit = p.unit
+    group by w.goal_id, p.unit
 ),
 needs as (
-    select r.u as unit_id, list(r.o order by r.o) as needs
+    select r.unit as unit_id, list(r.object order by r.object) as needs
     from required r
-    semi join makes on makes.unit_id = r.u
-    anti join kitchen_items k on k.object_id = r.o
-    group by r.u
+    semi join makes on makes.unit_id = r.unit
+    anti join kitchen_items k on k.object_id = r.object
+    group by r.unit
 )
 select makes.goal_id, makes.unit_id, m.success_rate, un.n_inputs, makes.makes, coalesce(needs.needs, []) as needs
 from makes

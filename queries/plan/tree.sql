@@ -35,10 +35,10 @@ numbered as (
            row_number() over (partition by goal_id order by len(first_path), first_path) as choice_order
     from chosen
 )
-select n.goal_id, n.unit_id, n.choice_order, ud.d as unit_depth
+select n.goal_id, n.unit_id, n.choice_order, ud.rounds as unit_depth
 from numbered n
-left join unit_depth ud on ud.u = n.unit_id
+left join unit_depth ud on ud.unit = n.unit_id
 order by
     n.goal_id,
     case when $search_order then -n.choice_order end,
-    ud.d, n.unit_id;
+    ud.rounds, n.unit_id;

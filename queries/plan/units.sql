@@ -16,10 +16,10 @@ outputs as (
     from unit_outputs o join wanted using (unit_id) group by o.unit_id
 )
 select un.unit_id, un.motion, coalesce(inputs.inputs, []) as inputs, coalesce(outputs.outputs, []) as outputs,
-       ud.d as unit_depth, m.success_rate, un.n_inputs
+       ud.rounds as unit_depth, m.success_rate, un.n_inputs
 from units un
 join wanted using (unit_id)
 left join inputs using (unit_id)
 left join outputs using (unit_id)
-left join unit_depth ud on ud.u = un.unit_id
+left join unit_depth ud on ud.unit = un.unit_id
 left join motions m on m.motion = un.motion;
