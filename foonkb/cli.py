@@ -43,6 +43,16 @@ def reports_errors(command: F) -> F:
     return wrapper  # type: ignore[return-value]
 
 
+def _open(db_path: str, read_only: bool = True):  # type: ignore[no-untyped-def]
+    """Open the knowledge base for this command; it is closed when the command ends, however it
+    ends (in one process, a connection left open would block the next one to the same file)."""
+    from foonkb.database import open_database
+
+    con = open_database(db_path, read_only=read_only)
+    click.get_current_context().call_on_close(con.close)
+    return con
+
+
 DB_OPTION = click.option(
     "--db", "db_path", required=True, type=click.Path(dir_okay=False), help="The knowledge base (a DuckDB file)."
 )
@@ -78,6 +88,12 @@ def main() -> None:
     help="Leave out blocks with no motion or two motions (warned and recorded in load_warnings) "
     "instead of failing.",
 )
+@click.option(
+    "--append",
+    is_flag=True,
+    help="Merge PATHS into the knowledge base already in the database, as one load of all the files "
+    "together would; its side files are kept unless an option names others.",
+)
 @reports_errors
 def load(
     paths: tuple[str, ...],
@@ -87,27 +103,31 @@ def load(
     utensils: str | None,
     motions: str | None,
     skip_bad_blocks: bool,
+    append: bool,
 ) -> None:
     """Load FOON files or folders into one universal FOON in the database.
 
     PATHS are FOON files (.txt in the simple, numbered or lab form; .json subgraphs) or folders
     of them. In a folder, kitchen.json, goal_nodes.json, utensils.txt and motion.txt are taken
-    as the side files unless an option names others. The load replaces what the database held,
-    in one transaction: on any error the file is left exactly as it was.
+    as the side files unless an option names others. The load replaces foonkb's own tables (and
+    what 'foonkb derive' stored, so derive again before planning) and leaves every other table
+    and view in the file alone, in one transaction: on any error the file is left exactly as it
+    was. A new file is written in DuckDB 1.0's storage format, so any DuckDB 1.x client opens it.
     """
     from foonkb.loader import Sidecars
     from foonkb.loader import load as load_files
 
     started = time.perf_counter()
     given = Sidecars(*(Path(p) if p else None for p in (kitchen, goals, utensils, motions)))
-    result = load_files(paths, db_path, given, skip_bad_blocks=skip_bad_blocks, progress=True)
+    result = load_files(paths, db_path, given, skip_bad_blocks=skip_bad_blocks, progress=True, append=append)
     kb, sidecars = result.kb, result.sidecars
     for source in kb.sources:
         for warning in source.skipped:
             click.echo(f"foonkb: warning: skipped block: {warning}", err=True)
     elapsed = time.perf_counter() - started
+    added = f" ({len(kb.sources) - result.appended_to} added)" if append else ""
     click.echo(
-        f"loaded {len(kb.units)} units, {kb.foon_object_count} objects from {len(kb.sources)} file(s) "
+        f"loaded {len(kb.units)} units, {kb.foon_object_count} objects from {len(kb.sources)} file(s){added} "
         f"into {db_path} in {elapsed:.2f} s"
     )
     for role, path in sidecars.__dict__.items():
@@ -120,10 +140,9 @@ def load(
 @reports_errors
 def facts(db_path: str, out_dir: str) -> None:
     """Write the base relations as Soufflé .facts files (TAB-separated), the inputs of rules/."""
-    from foonkb.database import open_database
     from foonkb.loader import export_facts
 
-    con = open_database(db_path)
+    con = _open(db_path)
     counts = export_facts(con, out_dir)
     for relation, count in counts.items():
         click.echo(f"{relation}.facts\t{count}")
@@ -134,10 +153,9 @@ def facts(db_path: str, out_dir: str) -> None:
 @reports_errors
 def stats(db_path: str) -> None:
     """Counts of units, objects, motions, recipes and kitchen coverage."""
-    from foonkb.database import open_database
     from foonkb.resources import query_text
 
-    con = open_database(db_path)
+    con = _open(db_path)
     result = con.execute(query_text("stats.sql"))
     names = [column[0] for column in result.description]
     row = result.fetchall()[0]
@@ -212,11 +230,10 @@ def _write_atomically(path: Path, data: bytes) -> None:
 
 
 def _open_planner(db_path: str):  # type: ignore[no-untyped-def]
-    from foonkb.database import open_database
     from foonkb.plan import Planner
     from foonkb.validate import kitchen_from_database
 
-    con = open_database(db_path)
+    con = _open(db_path)
     return Planner(con, db_path), kitchen_from_database(con)
 
 
@@ -372,9 +389,7 @@ def validate(tree: str, db_path: str | None, kitchen: str | None, utensils: str 
         raise click.UsageError("give either --db or --kitchen")
     steps, goal_obj = check.read_tree(Path(tree))
     if db_path is not None:
-        from foonkb.database import open_database
-
-        con = open_database(db_path)
+        con = _open(db_path)
         start = check.kitchen_from_database(con)
         if goal is not None:
             goal_obj = check.goal_from_text(goal, con)
@@ -445,16 +460,14 @@ def sql(query: str | None, db_path: str, files: tuple[str, ...], params: tuple[s
     Files under queries/ are found in the installed package too. The database is an ordinary
     DuckDB file: 'duckdb foon.duckdb' or duckdb.connect("foon.duckdb") open it as well.
     """
-    from foonkb.database import open_database
     from foonkb.query import format_result, parse_param, run_script
 
     if not files and query is None:
         raise click.UsageError("give a QUERY or -f FILE")
     scripts = [_script_text(path) for path in files] + ([("query", query)] if query is not None else [])
     bound = dict(parse_param(p) for p in params)
-    con = open_database(db_path, read_only=not write)
+    con = _open(db_path, read_only=not write)
     result = run_script(con, scripts, bound)
-    con.close()
     click.echo(format_result(result, output_format), nl=False)
 
 
@@ -471,12 +484,10 @@ def report(db_path: str, out_dir: str) -> None:
     depth histogram, the kitchen items most trees need, and task tree sizes per goal and strategy.
     Plots (PNG, matplotlib: pip install 'foonkb[report]'): motion frequency, depth histogram, tree sizes.
     """
-    from foonkb.database import open_database
     from foonkb.report import write_report
 
-    con = open_database(db_path)
+    con = _open(db_path)
     path = write_report(con, db_path, out_dir, progress=lambda title: click.echo(f"  {title}", err=True))
-    con.close()
     click.echo(f"wrote {path}")
 
 

@@ -1,4 +1,10 @@
-"""Opening a knowledge base file, with errors a user can act on."""
+"""Opening and creating knowledge base files, with errors a user can act on.
+
+A file foonkb creates is written in DuckDB's storage format of version 1.0 (``STORAGE_VERSION``),
+so every DuckDB client from 1.0 on opens it (the DuckDB CLI, R, DBeaver, older Python clients), not
+only DuckDB 2.x. The version is fixed when a file is created; later connections need no setting,
+so a notebook's plain ``duckdb.connect(path)`` and foonkb's own share the file without conflict.
+"""
 
 from __future__ import annotations
 
@@ -22,6 +28,38 @@ def open_database(db_path: str | Path, read_only: bool = True) -> duckdb.DuckDBP
         con.close()
         raise FoonkbError(f"{path}: not a foonkb knowledge base (no 'units' table); load one with 'foonkb load'")
     return con
+
+
+STORAGE_VERSION = "v1.0.0"
+
+
+def create_database(db_path: str | Path) -> None:
+    """Create an empty DuckDB file readable by DuckDB 1.0 and newer (the caller checked it is absent)."""
+    try:
+        duckdb.connect(str(db_path), config={"storage_compatibility_version": STORAGE_VERSION}).close()
+    except duckdb.Error as error:
+        raise FoonkbError(f"{db_path}: cannot create the database ({one_line(error)})") from None
+
+
+def one_line(error: BaseException) -> str:
+    """A DuckDB error as one line: its first line, without the traceback DuckDB may add."""
+    text = str(error).strip()
+    return text.splitlines()[0] if text else type(error).__name__
+
+
+def storage_version(con: duckdb.DuckDBPyConnection) -> str | None:
+    """The storage version of the connection's database file (e.g. ``v1.0.0+``), if DuckDB tells."""
+    from foonkb.resources import query_text
+
+    rows = con.execute(query_text("catalog/storage_version.sql")).fetchall()
+    return rows[0][0] if rows and rows[0][0] else None
+
+
+def relations(con: duckdb.DuckDBPyConnection) -> dict[str, str]:
+    """The tables and views of the main schema, by name: 'BASE TABLE' or 'VIEW'."""
+    from foonkb.resources import query_text
+
+    return dict(con.execute(query_text("catalog/relations.sql")).fetchall())
 
 
 def table_names(con: duckdb.DuckDBPyConnection) -> set[str]:

@@ -13,13 +13,16 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from foonkb.database import open_database
+import duckdb
+
+from foonkb.database import one_line, open_database
 from foonkb.datalog import Evaluator, choose_engine, compile_file, run_souffle
 from foonkb.datalog.evaluate import read_facts, rows_to_arrow
 from foonkb.datalog.sql import table
+from foonkb.errors import FoonkbError
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
-from foonkb.plan import store_choices
-from foonkb.resources import rules_dir
+from foonkb.plan import CHOICE_TABLES, store_choices
+from foonkb.resources import query_text, rules_dir
 
 RULES_FILE = "reachability.dl"
 
@@ -66,40 +69,51 @@ def derive(
     ``recursive_query`` picks how the embedded engine runs recursive strata (see
     :class:`foonkb.datalog.Evaluator`; None: by size).
     """
+    con = open_database(db_path, read_only=False)
+    try:
+        return derive_into(con, engine, jobs, recursive_query)
+    finally:
+        con.close()
+
+
+def derive_into(
+    con: duckdb.DuckDBPyConnection, engine: str = "auto", jobs: int = 1, recursive_query: bool | None = None
+) -> Derivation:
+    """:func:`derive` on an open connection (the Python API's: a notebook may hold it)."""
     program = rules_path()
     checked = compile_file(program)
     missing = {d.relation for d in checked.program.io("input")} - set(FACT_RELATIONS)
     assert not missing, f"rules read relations the loader does not export: {missing}"
     used = choose_engine(engine)
-    con = open_database(db_path, read_only=False)
+    started = time.perf_counter()
+    if used == "souffle":
+        sources = _evaluate_souffle(con, checked, program, jobs)
+    else:
+        sources = _evaluate_embedded(con, checked, recursive_query)
+    seconds = time.perf_counter() - started
+    con.execute("begin transaction")
     try:
-        started = time.perf_counter()
-        if used == "souffle":
-            sources = _evaluate_souffle(con, checked, program, jobs)
-        else:
-            sources = _evaluate_embedded(con, checked, recursive_query)
-        seconds = time.perf_counter() - started
-        con.execute("begin transaction")
+        counts = {}
+        for relation, source in sources.items():
+            names = [a.name for a in checked.program.declarations[relation].attributes]
+            columns = ", ".join(f'c{i} as "{name}"' for i, name in enumerate(names))
+            con.execute(f'create or replace table "{relation}" as select {columns} from {source}')
+            counts[relation] = con.execute(f'select count(*) from "{relation}"').fetchall()[0][0]
+        store_choices(con)
+        # Every table derive stored, the choice tables included: a load drops exactly these.
+        choices = {t: con.execute(f'select count(*) from "{t}"').fetchall()[0][0] for t in CHOICE_TABLES}
+        con.execute(query_text("derive/derivation.sql"))
+        con.executemany(
+            query_text("derive/record.sql"),
+            [(r, n, used, seconds) for r, n in counts.items()] + [(t, n, "sql", None) for t, n in choices.items()],
+        )
+        con.execute("commit")
+    except BaseException as error:
         try:
-            counts = {}
-            for relation, source in sources.items():
-                names = [a.name for a in checked.program.declarations[relation].attributes]
-                columns = ", ".join(f'c{i} as "{name}"' for i, name in enumerate(names))
-                con.execute(f'create or replace table "{relation}" as select {columns} from {source}')
-                counts[relation] = con.execute(f'select count(*) from "{relation}"').fetchall()[0][0]
-            con.execute(
-                "create or replace table derivation (relation varchar, rows bigint, engine varchar, "
-                "seconds double, derived_at timestamp)"
-            )
-            con.executemany(
-                "insert into derivation values (?, ?, ?, ?, current_timestamp)",
-                [(r, n, used, seconds) for r, n in counts.items()],
-            )
-            store_choices(con)
-            con.execute("commit")
-        except BaseException:
             con.execute("rollback")
-            raise
-    finally:
-        con.close()
+        except duckdb.Error:
+            pass  # the failure ended the transaction already
+        if isinstance(error, duckdb.Error):
+            raise FoonkbError(f"derive: {one_line(error)}") from None
+        raise
     return Derivation(used, seconds, counts)

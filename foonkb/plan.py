@@ -34,7 +34,13 @@ from foonkb.database import table_names
 from foonkb.errors import FoonkbError
 from foonkb.loader.foon_json import parse_object_text
 from foonkb.loader.model import FoonObject
-from foonkb.optimal import DEFAULT_TIME_LIMIT, OBJECTIVES, Optimum, exact_probability, solve_many
+from foonkb.optimal import (
+    DEFAULT_TIME_LIMIT,
+    OBJECTIVES,
+    Optimum,
+    exact_probability,
+    solve_many,
+)
 from foonkb.resources import query_text
 from foonkb.writers import foon_text
 
@@ -45,7 +51,8 @@ OPTIMAL_STRATEGIES = tuple(OBJECTIVES)  # one solve per goal (foonkb.optimal)
 STRATEGIES = DEFAULT_STRATEGIES + OPTIMAL_STRATEGIES + PAPER_STRATEGIES
 
 # Relations of rules/reachability.dl the plan queries read, and the choice tables derive stores.
-DERIVED_TABLES = ("required", "produces", "reachable", "depth", "unit_depth", "blocked", "choice", "choice_input")
+CHOICE_TABLES = ("choice", "choice_input")
+DERIVED_TABLES = ("required", "produces", "reachable", "depth", "unit_depth", "blocked") + CHOICE_TABLES
 
 
 def store_choices(con: duckdb.DuckDBPyConnection) -> None:

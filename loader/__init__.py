@@ -13,7 +13,7 @@ Installed as ``foonkb.loader``. Modules, in pipeline order:
 """
 
 from .facts import FACT_RELATIONS, export_facts
-from .load import LoadResult, Sidecars, load, read_knowledge_base
+from .load import LoadResult, Sidecars, load, load_into, read_knowledge_base
 from .normalise import KnowledgeBase, build_knowledge_base
 from .read import read_foon_paths
 from .store import BASE_TABLES, load_database
@@ -27,6 +27,7 @@ __all__ = [
     "build_knowledge_base",
     "export_facts",
     "load",
+    "load_into",
     "load_database",
     "read_foon_paths",
     "read_knowledge_base",

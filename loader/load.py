@@ -6,11 +6,15 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+import duckdb
+
+from foonkb.database import open_database
+
 from .foon_json import read_object_list
 from .normalise import KnowledgeBase, build_knowledge_base
 from .read import read_foon_paths
 from .sidecars import read_motion_rates, read_utensils
-from .store import load_database
+from .store import Stored, load_database, read_back, store
 
 # Side files recognised by name in a folder given to `load`; they are not FOON files.
 SIDECAR_NAMES = {
@@ -73,6 +77,52 @@ class LoadResult:
 
     kb: KnowledgeBase
     sidecars: Sidecars
+    appended_to: int = 0  # with append: the source files the knowledge base held before
+
+
+def _sidecar_paths(sidecars: Sidecars) -> dict[str, str]:
+    return {role: str(path) for role, path in sidecars.__dict__.items() if path is not None}
+
+
+def build(
+    paths: Sequence[str | Path],
+    sidecars: Sidecars = Sidecars(),
+    skip_bad_blocks: bool = False,
+    progress: bool = False,
+    base: Stored | None = None,
+) -> LoadResult:
+    """Parse ``paths`` and normalise them, after the sources of ``base`` when appending.
+
+    Side files: the ones given; then, when appending, the ones the knowledge base was loaded with
+    (their content as stored); then the ones found in the folders among ``paths``. That is the
+    order one load of the old and the new paths together would take them in.
+    """
+    if base is None:
+        found = find_sidecars(paths, sidecars)
+        return LoadResult(read_knowledge_base(paths, found, skip_bad_blocks, progress), found)
+    kept = {role: Path(base.sidecars[role]) for role in base.sidecars if getattr(sidecars, role) is None}
+    found = find_sidecars(paths, Sidecars(**{**sidecars.__dict__, **kept}))
+    exclude = sidecar_files(found) | {
+        (Path(p) / name).resolve() for p in paths for names in SIDECAR_NAMES.values() for name in names
+    }
+    new_sources = read_foon_paths(paths, progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=exclude)
+
+    def take(role: str, stored, read):  # type: ignore[no-untyped-def]
+        if role in kept:
+            return stored
+        path = getattr(found, role)
+        return read(path) if path is not None else type(stored)()
+
+    kb = build_knowledge_base(
+        base.sources + new_sources,
+        kitchen=take("kitchen", base.kitchen, lambda p: read_object_list(p, "kitchen")),
+        goals=take("goals", base.goals, lambda p: read_object_list(p, "goals")),
+        utensils=take("utensils", base.utensils, read_utensils),
+        motion_rates=take("motions", base.motion_rates, read_motion_rates),
+        kitchen_path=base.kitchen_path if "kitchen" in kept else str(found.kitchen or ""),
+        goals_path=base.goals_path if "goals" in kept else str(found.goals or ""),
+    )
+    return LoadResult(kb, found, len(base.sources))
 
 
 def load(
@@ -81,12 +131,39 @@ def load(
     sidecars: Sidecars = Sidecars(),
     skip_bad_blocks: bool = False,
     progress: bool = False,
+    append: bool = False,
 ) -> LoadResult:
     """Read ``paths`` (files or folders) into one universal FOON and store it in ``db_path``.
 
-    Everything is parsed before the database is opened, so a bad file changes nothing.
+    Everything is parsed before the database is written, so a bad file changes nothing. With
+    ``append``, the files are merged into the knowledge base already in ``db_path`` (identity and
+    provenance exactly as one load of all the files together); without, they replace it. Either
+    way the tables ``foonkb derive`` stored are dropped with the old knowledge base, so planning
+    asks for a new derive.
     """
-    sidecars = find_sidecars(paths, sidecars)
-    kb = read_knowledge_base(paths, sidecars, skip_bad_blocks, progress)
-    load_database(kb, db_path)
-    return LoadResult(kb, sidecars)
+    if not append:
+        result = build(paths, sidecars, skip_bad_blocks, progress)
+        load_database(result.kb, db_path, _sidecar_paths(result.sidecars))
+        return result
+    con = open_database(db_path, read_only=False)
+    try:
+        result = build(paths, sidecars, skip_bad_blocks, progress, base=read_back(con))
+        store(con, result.kb, _sidecar_paths(result.sidecars), str(db_path))
+    finally:
+        con.close()
+    return result
+
+
+def load_into(
+    con: duckdb.DuckDBPyConnection,
+    paths: Sequence[str | Path],
+    sidecars: Sidecars = Sidecars(),
+    skip_bad_blocks: bool = False,
+    progress: bool = False,
+    append: bool = False,
+    where: str = "the database",
+) -> LoadResult:
+    """:func:`load` on an open connection (the Python API's: a notebook may hold it)."""
+    result = build(paths, sidecars, skip_bad_blocks, progress, base=read_back(con) if append else None)
+    store(con, result.kb, _sidecar_paths(result.sidecars), where)
+    return result

@@ -115,3 +115,10 @@ create table load_warnings (
     line    integer not null,
     message varchar not null
 );
+
+-- The side files the load took, by role (kitchen, goals, utensils, motions): what
+-- `foonkb load --append` keeps unless told otherwise.
+create table sidecars (
+    role varchar primary key,
+    path varchar not null
+);

@@ -1,22 +1,34 @@
-"""Write a knowledge base into a DuckDB file, in one transaction.
+"""Write a knowledge base into a DuckDB file, in one transaction, and read one back.
 
 The database is created from ``schema.sql``; every table is filled from Arrow columns in bulk.
-A load replaces what the file held before; if anything fails, the transaction rolls back and the
-file is left exactly as it was (a file that did not exist before is removed again).
+A load replaces foonkb's own tables and nothing else: the base tables of ``schema.sql`` and the
+tables ``foonkb derive`` stored (it lists them in ``derivation``), which describe the old
+knowledge base and so go with it. Every other table and view in the file is left alone. If
+anything fails, the transaction rolls back and the file is left exactly as it was (a file that did
+not exist before is removed again). A new file is created in DuckDB 1.0's storage format
+(:func:`foonkb.database.create_database`), so DuckDB 1.x clients open it.
+
+:func:`read_back` rebuilds the parsed records of a stored knowledge base, so that
+``load --append`` normalises old and new files together exactly as one load of all of them would.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable
+from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
 import duckdb
 import pyarrow as pa
 
-from foonkb.errors import InputError
+from foonkb.database import create_database, one_line, relations
+from foonkb.errors import FoonkbError, InputError
 
+from .foon_text import BadBlockError
+from .model import FoonObject, UnitOccurrence
 from .normalise import KnowledgeBase
+from .read import SourceFile
 
 BASE_TABLES = (
     "sources",
@@ -32,7 +44,9 @@ BASE_TABLES = (
     "kitchen_items",
     "goals",
     "load_warnings",
+    "sidecars",
 )
+DERIVATION_TABLE = "derivation"  # foonkb derive lists every table it stored here
 
 
 def schema_sql() -> str:
@@ -117,37 +131,151 @@ def _transpose(rows: Iterable[tuple], names: tuple[str, ...]) -> dict[str, list]
     return columns
 
 
-def write_tables(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase) -> None:
-    """Drop every foonkb table, create the schema and fill it (the caller owns the transaction)."""
-    existing = {row[0] for row in con.execute("select table_name from information_schema.tables").fetchall()}
-    for table in sorted(existing):
-        con.execute(f'drop table if exists "{table}" cascade')
+def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
+    """foonkb's own tables in the file: the base tables and what derive stored (``derivation``)."""
+    found = relations(con)
+    owned = [t for t in BASE_TABLES if t in found]
+    if found.get(DERIVATION_TABLE) == "BASE TABLE":
+        from foonkb.resources import query_text
+
+        derived = [r for (r,) in con.execute(query_text("catalog/derived_tables.sql")).fetchall()]
+        owned += [t for t in derived if t in found and t not in owned] + [DERIVATION_TABLE]
+    for table in owned:
+        if found[table] != "BASE TABLE":
+            raise FoonkbError(
+                f"the database has a {found[table].lower()} named {table!r}, which foonkb keeps as a table; "
+                "rename it, or load into another file"
+            )
+    return owned
+
+
+def write_tables(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: dict[str, str] | None = None) -> None:
+    """Replace foonkb's tables by ``kb`` (the caller owns the transaction); leave every other one."""
+    for table in owned_tables(con):
+        con.execute(f'drop table "{table}"')
     con.execute(schema_sql())
-    for table, columns in _columns(kb).items():
+    columns = _columns(kb)
+    roles = sorted((sidecars or {}).items())
+    columns["sidecars"] = _transpose(roles, ("role", "path"))
+    for table, values in columns.items():
         types = {f.name: f.type for f in con.sql(f'select * from "{table}" limit 0').to_arrow_table().schema}
-        arrow = pa.table({name: pa.array(values, type=types[name]) for name, values in columns.items()})
+        arrow = pa.table({name: pa.array(column, type=types[name]) for name, column in values.items()})
         con.register("_foonkb_rows", arrow)
         con.execute(f'insert into "{table}" select * from _foonkb_rows')
         con.unregister("_foonkb_rows")
 
 
-def load_database(kb: KnowledgeBase, db_path: str | Path) -> None:
+def store(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: dict[str, str], where: str) -> None:
+    """Replace foonkb's tables in the connection's database by ``kb``, all or nothing."""
+    con.execute("begin transaction")
+    try:
+        write_tables(con, kb, sidecars)
+        con.execute("commit")
+    except BaseException as error:
+        try:
+            con.execute("rollback")
+        except duckdb.Error:
+            pass  # the failure ended the transaction already
+        if isinstance(error, duckdb.Error):
+            raise FoonkbError(f"{where}: {one_line(error)}") from None
+        raise
+
+
+def load_database(kb: KnowledgeBase, db_path: str | Path, sidecars: dict[str, str] | None = None) -> None:
     """Replace the knowledge base held in ``db_path`` by ``kb``, all or nothing."""
     path = Path(db_path)
     existed = path.exists()
+    if not existed:
+        create_database(path)
     try:
         con = duckdb.connect(str(path))
     except duckdb.Error as error:
-        raise InputError(path, None, f"cannot open database: {error}") from None
+        raise InputError(path, None, f"cannot open database: {one_line(error)}") from None
     try:
-        con.execute("begin transaction")
-        write_tables(con, kb)
-        con.execute("commit")
+        store(con, kb, sidecars or {}, str(path))
     except BaseException:
-        con.execute("rollback")
         con.close()
         if not existed:
             path.unlink(missing_ok=True)
             Path(str(path) + ".wal").unlink(missing_ok=True)
         raise
     con.close()
+
+
+# ---- reading a stored knowledge base back ----------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Stored:
+    """The parsed records behind a stored knowledge base (what its load read)."""
+
+    sources: list[SourceFile]
+    kitchen: list[tuple[FoonObject, int]]
+    goals: list[tuple[FoonObject, int]]
+    kitchen_path: str
+    goals_path: str
+    utensils: list[str]
+    motion_rates: dict[str, float]
+    sidecars: dict[str, str]
+
+
+def read_back(con: duckdb.DuckDBPyConnection) -> Stored:
+    """Rebuild the sources, kitchen, goals and side files a knowledge base was loaded from.
+
+    Every occurrence is given its unit's objects in the unit's written order: normalising them
+    again gives the same objects, units and ids, because a duplicate occurrence brings no object
+    its first occurrence did not (identity is by sets).
+    """
+    from foonkb.resources import query_text
+
+    absent = [t for t in BASE_TABLES if t not in relations(con)]
+    if absent:
+        raise FoonkbError(f"not a foonkb knowledge base to append to (no {', '.join(absent)}); load it without --append")
+    objects = {
+        object_id: FoonObject(label, tuple(states), tuple(ingredients), container)
+        for object_id, label, states, ingredients, container in con.execute(query_text("append/objects.sql")).fetchall()
+    }
+    units = {
+        unit_id: (motion, inputs, outputs, input_flags, output_flags)
+        for unit_id, motion, inputs, outputs, input_flags, output_flags in con.execute(
+            query_text("append/units.sql")
+        ).fetchall()
+    }
+    warnings: dict[str, list[BadBlockError]] = {}
+    for path, line, message in con.execute(query_text("append/load_warnings.sql")).fetchall():
+        warnings.setdefault(path, []).append(BadBlockError(path, line or None, message))
+    sources = []
+    for path, form, recipe, urls, occurrences in con.execute(query_text("append/sources.sql")).fetchall():
+        records = []
+        for unit_id, line, motion_tag, motion_times, starred in occurrences:
+            motion, inputs, outputs, input_flags, output_flags = units[unit_id]
+            records.append(
+                UnitOccurrence(
+                    tuple(objects[o] for o in inputs),
+                    motion,
+                    tuple(objects[o] for o in outputs),
+                    path,
+                    line,
+                    motion_tag,
+                    motion_times,
+                    starred,
+                    tuple(_flag(f) for f in input_flags),
+                    tuple(_flag(f) for f in output_flags),
+                )
+            )
+        sources.append(SourceFile(path, form, recipe, tuple(urls), tuple(records), tuple(warnings.get(path, ()))))
+
+    def listed(name: str) -> tuple[list[tuple[FoonObject, int]], str]:
+        rows = con.execute(query_text(f"append/{name}.sql")).fetchall()
+        return [(objects[o], line) for o, line, _ in rows], (rows[0][2] if rows else "")
+
+    kitchen, kitchen_path = listed("kitchen_items")
+    goals, goals_path = listed("goals")
+    utensils = [label for (label,) in con.execute(query_text("append/utensils.sql")).fetchall()]
+    rates = dict(con.execute(query_text("append/motion_rates.sql")).fetchall())
+    sidecars = dict(con.execute(query_text("append/sidecars.sql")).fetchall())
+    return Stored(sources, kitchen, goals, kitchen_path, goals_path, utensils, rates, sidecars)
+
+
+def _flag(value: bool | None) -> int | None:
+    return None if value is None else int(value)

@@ -70,7 +70,12 @@ def test_only_two_goals_unreachable(derived):
 
 
 def test_derivation_is_recorded(derived):
-    assert scalar(derived, "select count(distinct engine) from derivation") == 1
+    # One engine for the rules' outputs; the planner's choice tables are listed as made by SQL.
+    assert scalar(derived, "select count(distinct engine) from derivation where engine <> 'sql'") == 1
+    assert derived.execute("select relation from derivation where engine = 'sql' order by 1").fetchall() == [
+        ("choice",), ("choice_input",)
+    ]
+    assert scalar(derived, "select count(*) from derivation") == 10 + 2  # every .output, and the choices
 
 
 @pytest.mark.skipif(souffle_path() is None, reason="the souffle binary is not installed here (not on PATH, FOONKB_SOUFFLE unset)")

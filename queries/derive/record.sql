@@ -1,0 +1,2 @@
+-- One row of `derivation` (queries/derive/derivation.sql): relation, rows, engine, seconds.
+insert into derivation values (?, ?, ?, ?, current_timestamp);
