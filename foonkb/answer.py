@@ -10,12 +10,15 @@ from __future__ import annotations
 
 import json
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
+
+import duckdb
 
 from foonkb.additions import Additions, fewest_additions
+from foonkb.errors import FoonkbError
 from foonkb.loader.model import FoonObject, UnitOccurrence
 from foonkb.optimal import DEFAULT_TIME_LIMIT
-from foonkb.plan import Goal, Planner, TaskTree
+from foonkb.plan import Goal, Planner, Step, TaskTree
 from foonkb.validate import Kitchen, Replay, replay
 from foonkb.writers import dot_graph, object_json, unit_json
 
@@ -28,10 +31,85 @@ NOT_FOUND_IN_TIME = "no tree found in time"
 
 @dataclass(frozen=True)
 class Answer:
+    """A goal's answer: the tree, its replay, and for a goal that cannot be made, what to add.
+
+    In a notebook it shows as Markdown (and as a drawing where Graphviz is installed);
+    :meth:`to_arrow` and :meth:`to_relation` give its steps as a table.
+    """
+
     tree: TaskTree
     replay: Replay | None  # None when there is no tree to replay
     additions: tuple[tuple[FoonObject, ...], ...]  # every smallest set of kitchen additions
     additions_search: Additions | None
+    connection: duckdb.DuckDBPyConnection | None = field(default=None, repr=False, compare=False)
+
+    def on(self, con: duckdb.DuckDBPyConnection) -> Answer:
+        """The same answer, tied to the connection :meth:`to_relation` makes its relation on."""
+        return replace(self, connection=con)
+
+    @property
+    def steps(self) -> tuple[Step, ...]:
+        """The units of the tree, in the order written (one a robot can follow)."""
+        return self.tree.steps
+
+    @property
+    def explanation(self) -> list[str]:
+        """Why the goal cannot be made and what to add (empty when it can be)."""
+        return self.explanation_lines() if self.status == CANNOT_BE_MADE else []
+
+    # ---- as a table ----------------------------------------------------------------------
+
+    def to_arrow(self):  # type: ignore[no-untyped-def]
+        """The steps as a pyarrow Table: step, unit_id, motion, depth, success_rate, n_inputs,
+        inputs and outputs (each object described in one line)."""
+        import pyarrow as pa
+
+        steps = self.tree.steps
+        return pa.table(
+            {
+                "step": pa.array(range(1, len(steps) + 1), pa.int32()),
+                "unit_id": pa.array([s.unit_id for s in steps], pa.int32()),
+                "motion": pa.array([s.motion for s in steps], pa.string()),
+                "depth": pa.array([s.depth for s in steps], pa.int64()),
+                "success_rate": pa.array([s.success_rate for s in steps], pa.float64()),
+                "n_inputs": pa.array([s.n_inputs for s in steps], pa.int32()),
+                "inputs": pa.array([[o.describe() for o in s.inputs] for s in steps], pa.list_(pa.string())),
+                "outputs": pa.array([[o.describe() for o in s.outputs] for s in steps], pa.list_(pa.string())),
+            }
+        )
+
+    def to_relation(self, name: str = "steps") -> duckdb.DuckDBPyRelation:
+        """The steps (:meth:`to_arrow`) as a DuckDB relation on the knowledge base's connection,
+        also registered as the view ``name`` there, so SQL can join them with ``units`` and the rest."""
+        if self.connection is None:
+            raise FoonkbError("to_relation: this answer has no connection; plan through foonkb.connect(...)")
+        self.connection.register(name, self.to_arrow())
+        return self.connection.view(name)
+
+    # ---- in a notebook -------------------------------------------------------------------
+
+    def _repr_markdown_(self) -> str:
+        from foonkb.tables import markdown_table
+
+        lines = [f"**{self.summary()}**", ""]
+        if self.status == CANNOT_BE_MADE:
+            return "\n".join(lines + [f"- {line.strip()}" for line in self.explanation_lines()[1:]]) + "\n"
+        rows = [
+            [n, s.unit_id, s.motion, "; ".join(o.describe() for o in s.inputs), "; ".join(o.describe() for o in s.outputs)]
+            for n, s in enumerate(self.tree.steps, start=1)
+        ]
+        return "\n".join(lines) + "\n" + markdown_table(["step", "unit", "motion", "inputs", "outputs"], rows)
+
+    def _repr_svg_(self) -> str | None:
+        """The tree drawn by Graphviz, or None (no drawing) where Graphviz is not installed."""
+        from foonkb.render import render_dot
+
+        if not self.tree.steps:
+            return None
+        try:
+            return render_dot(self.dot_text(), "svg").decode("utf-8")
+        except FoonkbError:
+            return None
 
     @property
     def status(self) -> str:
@@ -73,7 +151,7 @@ class Answer:
         order = "another order of the same steps would" if self.replay.any_order else "no order of its steps does"
         return f"step {failure.step} ({failure.motion}) needs {lacking}, which no earlier step makes ({order})"
 
-    def explanation(self) -> list[str]:
+    def explanation_lines(self) -> list[str]:
         """For a goal that cannot be made: the blocked objects and the fewest kitchen additions."""
         tree = self.tree
         lines = [f"{tree.goal.obj.describe()} cannot be made from this kitchen."]

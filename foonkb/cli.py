@@ -335,7 +335,7 @@ def plan(
         if answer.status == NOT_FOUND_IN_TIME:
             sys.exit(1)
         if answer.status == CANNOT_BE_MADE and output_format != "json":
-            click.echo("\n".join(answer.explanation()))
+            click.echo("\n".join(answer.explanation_lines()))
             sys.exit(1)
         if output_format == "png" and not output and sys.stdout.isatty():
             raise click.UsageError("a PNG is not for the terminal: give -o FILE.png")

@@ -1,0 +1,170 @@
+"""The Python API: a knowledge base you load, derive, plan and query from a notebook, with one import.
+
+    import foonkb
+
+    kb = foonkb.connect("universal.duckdb")          # a file (created if absent), or a DuckDB connection
+    kb.load("../shared/foon/universal")              # replaces foonkb's tables; append=True merges
+    kb.derive()                                      # rules/reachability.dl, stored as tables
+    answer = kb.plan("greek salad", strategy="fewest-units")
+    answer.status, answer.steps, answer.explanation  # 'valid', the units in order, why not (if not)
+    answer.to_relation("steps")                      # a DuckDB relation, and a view named steps
+    kb.sql("select s.step, u.motion, u.n_inputs from steps s join units u using (unit_id)")
+    kb.sql("select * from depth where rounds > $r", r=20).df()
+
+Everything runs on one DuckDB connection, the one you passed or the one :func:`connect` opened,
+so a notebook that holds it can load, derive and query the same file. Answers display as Markdown
+in Jupyter (and as SVG drawings where Graphviz is installed). The ``foonkb`` command is a thin layer
+over the same functions.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import duckdb
+
+from foonkb.answer import Answer, answer_many
+from foonkb.database import create_database, one_line
+from foonkb.errors import FoonkbError
+from foonkb.optimal import DEFAULT_TIME_LIMIT
+from foonkb.plan import Goal, Planner
+
+
+def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_only: bool = False) -> KnowledgeBase:
+    """A knowledge base in ``database``: a file path (created, readable by DuckDB 1.x, when it does
+    not exist), ``":memory:"``, or an open DuckDB connection (yours to close)."""
+    if isinstance(database, duckdb.DuckDBPyConnection):
+        return KnowledgeBase(database, "the connection", owns_connection=False)
+    name = str(database)
+    if name != ":memory:" and not Path(name).exists():
+        if read_only:
+            raise FoonkbError(f"{name}: no such database")
+        create_database(name)
+    try:
+        con = duckdb.connect(name, read_only=read_only)
+    except duckdb.Error as error:
+        raise FoonkbError(f"{name}: cannot open as a DuckDB database ({one_line(error)})") from None
+    return KnowledgeBase(con, name, owns_connection=True)
+
+
+class KnowledgeBase:
+    """A FOON knowledge base on one DuckDB connection. Make one with :func:`connect`."""
+
+    def __init__(self, con: duckdb.DuckDBPyConnection, name: str, owns_connection: bool) -> None:
+        self.con = con
+        self.name = name
+        self._owns_connection = owns_connection
+        self._planner: Planner | None = None
+
+    # ---- building it -----------------------------------------------------------------------
+
+    def load(
+        self,
+        *paths: str | Path,
+        kitchen: str | Path | None = None,
+        goals: str | Path | None = None,
+        utensils: str | Path | None = None,
+        motions: str | Path | None = None,
+        append: bool = False,
+        skip_bad_blocks: bool = False,
+        progress: bool = False,
+    ):  # type: ignore[no-untyped-def]
+        """Load FOON files or folders (``foonkb load``); returns what was loaded (``.kb``, ``.sidecars``)."""
+        from foonkb.loader import Sidecars, load_into
+
+        if not paths:
+            raise FoonkbError("load: give one or more FOON files or folders")
+        given = Sidecars(*(Path(p) if p is not None else None for p in (kitchen, goals, utensils, motions)))
+        self._planner = None
+        return load_into(self.con, paths, given, skip_bad_blocks, progress, append, where=self.name)
+
+    def derive(self, engine: str = "auto", jobs: int = 1):  # type: ignore[no-untyped-def]
+        """Run ``rules/reachability.dl`` and store the derived tables (``foonkb derive``)."""
+        from foonkb.derive import derive_into
+
+        self._planner = None
+        return derive_into(self.con, engine=engine, jobs=jobs)
+
+    # ---- asking it -------------------------------------------------------------------------
+
+    @property
+    def planner(self) -> Planner:
+        if self._planner is None:
+            self._planner = Planner(self.con, self.name)
+        return self._planner
+
+    def goals(self) -> list[Goal]:
+        """The goals of the goals file, in file order."""
+        return self.planner.goals()
+
+    def plan(
+        self,
+        goal: str | Goal,
+        strategy: str = "idfs",
+        time_limit: float = DEFAULT_TIME_LIMIT,
+        explain: bool = True,
+    ) -> Answer:
+        """The answer for one goal (a label, a JSON object, or a :class:`Goal`) under ``strategy``:
+        its status, steps (replayed from the kitchen), and for a goal that cannot be made, why."""
+        return self.plan_many([goal], strategy, time_limit, explain)[0]
+
+    def plan_many(
+        self,
+        goals: Sequence[str | Goal] | None = None,
+        strategy: str = "idfs",
+        time_limit: float = DEFAULT_TIME_LIMIT,
+        explain: bool = True,
+    ) -> list[Answer]:
+        """Answers for several goals (default: every goal of the goals file)."""
+        from foonkb.validate import kitchen_from_database
+
+        planner = self.planner
+        chosen = planner.goals() if goals is None else [g if isinstance(g, Goal) else planner.find_goal(g) for g in goals]
+        answers = answer_many(planner, chosen, strategy, kitchen_from_database(self.con), explain, time_limit)
+        return [answer.on(self.con) for answer in answers]
+
+    def sql(self, query: str, **params: Any) -> duckdb.DuckDBPyRelation:
+        """A DuckDB relation for ``query``, with its ``$name`` parameters bound from ``params``."""
+        try:
+            return self.con.sql(query, params=params or None)
+        except duckdb.Error as error:
+            raise FoonkbError(f"sql: {one_line(error)}") from None
+
+    def validate(self, tree: str | Path, goal: str | None = None):  # type: ignore[no-untyped-def]
+        """Replay a task tree file from this knowledge base's kitchen (``foonkb validate``)."""
+        from foonkb import validate as check
+
+        steps, goal_obj = check.read_tree(Path(tree))
+        if goal is not None:
+            goal_obj = check.goal_from_text(goal, self.con)
+        return check.replay(steps, check.kitchen_from_database(self.con), goal_obj)
+
+    # ---- housekeeping ----------------------------------------------------------------------
+
+    def close(self) -> None:
+        """Close the connection if :func:`connect` opened it (a connection you passed stays open)."""
+        if self._owns_connection:
+            self.con.close()
+
+    def __enter__(self) -> KnowledgeBase:
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        self.close()
+
+    def __repr__(self) -> str:
+        return f"<foonkb knowledge base {self.name}>"
+
+    def _repr_markdown_(self) -> str:
+        from foonkb.query import run_script
+        from foonkb.resources import query_text
+        from foonkb.tables import markdown_table
+
+        try:
+            stats = run_script(self.con, [("stats.sql", query_text("stats.sql"))], {})
+        except FoonkbError:
+            return f"**foonkb knowledge base** `{self.name}`: nothing loaded yet"
+        rows = [[c.replace("_", " "), v] for c, v in zip(stats.columns, stats.rows[0])]
+        return f"**foonkb knowledge base** `{self.name}`\n\n" + markdown_table(["measure", "value"], rows)

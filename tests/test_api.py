@@ -1,0 +1,97 @@
+"""The Python API as a notebook uses it: one import, one connection, relations back."""
+
+from __future__ import annotations
+
+import duckdb
+import pytest
+from conftest import DATA, FOON, need_shared
+
+
+def test_a_notebook_session_on_the_universal_foon(tmp_path):
+    need_shared()
+    import foonkb
+
+    kb = foonkb.connect(tmp_path / "universal.duckdb")
+    loaded = kb.load(FOON / "universal")
+    assert len(loaded.kb.units) == 2376
+    derived = kb.derive(engine="duckdb")
+    assert derived.counts["reachable"] == 4191
+    answer = kb.plan("greek salad", strategy="fewest-units")
+    assert answer.status == "valid" and len(answer.steps) == 25 and answer.explanation == []
+    steps = answer.to_relation("steps")
+    assert steps.columns[:3] == ["step", "unit_id", "motion"]
+    joined = kb.sql(
+        "select count(*), sum(u.n_inputs) from steps s join units u using (unit_id) where u.motion = s.motion"
+    ).fetchall()
+    assert joined == [(25, 76)]  # every step is a unit of the FOON; 76 inputs, as fewest-inputs proves
+    frame = kb.sql("select rounds, count(*) as objects from depth group by rounds order by rounds").fetchall()
+    in_kitchen = kb.sql("select count(distinct object_id) from kitchen_items where in_foon").fetchall()[0][0]
+    assert frame[0] == (0, in_kitchen) and sum(n for _, n in frame) == 4191
+    assert kb.sql("select label from goals where label = $label", label="ice").fetchall() == [("ice",)]
+    # Display in Jupyter: Markdown always, SVG only where Graphviz draws it.
+    assert answer._repr_markdown_().startswith("**greek salad [fewest-units]: 25 units")
+    header = next(line for line in answer._repr_markdown_().splitlines() if line.startswith("| step"))
+    assert [cell.strip() for cell in header.strip("|").split("|")] == ["step", "unit", "motion", "inputs", "outputs"]
+    assert answer._repr_markdown_().count("\n| ") == 2 + 25  # header, rule, one row per step
+    assert kb._repr_markdown_().startswith("**foonkb knowledge base**")
+    svg = answer._repr_svg_()
+    assert svg is None or svg.lstrip().startswith(("<?xml", "<svg"))
+    kb.close()
+
+
+def test_an_unreachable_goal_explains_itself(tmp_path):
+    import foonkb
+
+    with foonkb.connect(tmp_path / "sample.duckdb") as kb:
+        kb.load(DATA)
+        kb.derive()
+        answer = kb.plan("lemonade")
+        assert answer.status == "cannot be made" and answer.steps == ()
+        assert answer.explanation[0].startswith("lemonade")
+        assert "juicer" in "\n".join(answer.explanation)
+        assert "cannot be made" in answer._repr_markdown_() and answer._repr_svg_() is None
+
+
+def test_over_a_connection_the_notebook_already_holds(tmp_path):
+    """derive and plan run on the notebook's own connection, which stays open and sees the tables."""
+    import foonkb
+
+    path = tmp_path / "kb.duckdb"
+    foonkb.connect(path).close()  # a file foonkb creates: readable by DuckDB 1.x
+    con = duckdb.connect(str(path))
+    kb = foonkb.connect(con)
+    kb.load(DATA)
+    kb.derive()
+    assert kb.plan("tea").status == "valid"
+    assert con.execute("select count(*) from depth").fetchall()[0][0] > 0
+    kb.close()  # not ours to close
+    assert con.execute("select count(*) from units").fetchall() == [(20,)]
+    con.close()
+
+
+def test_appending_through_the_api_equals_one_load(tmp_path):
+    from test_load_ownership import split_sample, tables_of
+
+    import foonkb
+
+    first, second = split_sample(tmp_path)
+    with foonkb.connect(tmp_path / "appended.duckdb") as kb:
+        kb.load(first)
+        kb.load(second, append=True)
+    with foonkb.connect(tmp_path / "together.duckdb") as kb:
+        kb.load(first, second)
+    assert tables_of(tmp_path / "appended.duckdb") == tables_of(tmp_path / "together.duckdb")
+
+
+def test_errors_are_foonkb_errors(tmp_path):
+    import foonkb
+
+    with foonkb.connect(tmp_path / "kb.duckdb") as kb:
+        with pytest.raises(foonkb.FoonkbError, match="not derived for planning"):
+            kb.load(DATA) and kb.plan("tea")
+        with pytest.raises(foonkb.FoonkbError, match="^sql: "):
+            kb.sql("select * from no_such_table")
+        with pytest.raises(foonkb.FoonkbError, match="give one or more"):
+            kb.load()
+    with pytest.raises(foonkb.FoonkbError, match="no such database"):
+        foonkb.connect(tmp_path / "absent.duckdb", read_only=True)
