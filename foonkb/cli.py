@@ -459,15 +459,24 @@ def sql(query: str | None, db_path: str, files: tuple[str, ...], params: tuple[s
 
     Files under queries/ are found in the installed package too. The database is an ordinary
     DuckDB file: 'duckdb foon.duckdb' or duckdb.connect("foon.duckdb") open it as well.
+
+    Without --write nothing outside the result can change: the database is opened read-only and
+    the query gets no file, network or extension access (ATTACH, COPY ... TO, EXPORT, read_csv,
+    INSTALL and LOAD are refused) and cannot change settings. With --write the whole script runs
+    in one transaction: if any statement fails, nothing of it is kept.
     """
-    from foonkb.query import format_result, parse_param, run_script
+    from foonkb.query import format_result, parse_param, run_in_transaction, run_script, sandbox
 
     if not files and query is None:
         raise click.UsageError("give a QUERY or -f FILE")
     scripts = [_script_text(path) for path in files] + ([("query", query)] if query is not None else [])
     bound = dict(parse_param(p) for p in params)
     con = _open(db_path, read_only=not write)
-    result = run_script(con, scripts, bound)
+    if write:
+        result = run_in_transaction(con, scripts, bound)
+    else:
+        sandbox(con)
+        result = run_script(con, scripts, bound)
     click.echo(format_result(result, output_format), nl=False)
 
 

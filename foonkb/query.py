@@ -13,6 +13,8 @@ import datetime
 import decimal
 import io
 import json
+import math
+import uuid
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -39,6 +41,34 @@ def parse_param(text: str) -> tuple[str, Any]:
         return name, json.loads(value)
     except json.JSONDecodeError:
         return name, value
+
+
+def sandbox(con: duckdb.DuckDBPyConnection) -> None:
+    """Lock a read-only connection down (``queries/catalog/sandbox.sql``): no file, network or
+    extension access, and no setting can be changed back."""
+    from foonkb.resources import query_text
+
+    for statement in con.extract_statements(query_text("catalog/sandbox.sql")):
+        con.execute(statement)
+
+
+def run_in_transaction(
+    con: duckdb.DuckDBPyConnection, scripts: Sequence[tuple[str, str]], params: Mapping[str, Any]
+) -> QueryResult:
+    """:func:`run_script` as one transaction: a script that fails half way leaves nothing of itself."""
+    con.execute("begin transaction")
+    try:
+        result = run_script(con, scripts, params)
+        con.execute("commit")
+    except BaseException as error:
+        try:
+            con.execute("rollback")
+        except duckdb.Error:
+            pass  # the failure ended the transaction already
+        if isinstance(error, duckdb.Error):
+            raise FoonkbError(f"commit: {_first_line(error)}") from None
+        raise
+    return result
 
 
 def run_script(
@@ -76,7 +106,11 @@ def _first_line(error: Exception) -> str:
 
 
 def _plain(value: Any) -> Any:
-    """A value JSON can hold."""
+    """A value JSON can hold: UUIDs as text, NaN and infinities as null (JSON has neither)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, uuid.UUID):
+        return str(value)
     if isinstance(value, (list, tuple)):
         return [_plain(v) for v in value]
     if isinstance(value, dict):
@@ -99,7 +133,7 @@ def format_result(result: QueryResult, output_format: str) -> str:
     """``table`` (aligned, for people), ``csv`` or ``json`` (a list of objects, for pipes)."""
     if output_format == "json":
         records = [dict(zip(result.columns, map(_plain, row))) for row in result.rows]
-        return json.dumps(records, indent=2, ensure_ascii=False) + "\n"
+        return json.dumps(records, indent=2, ensure_ascii=False, allow_nan=False, default=str) + "\n"
     if output_format == "csv":
         buffer = io.StringIO()
         writer = csv.writer(buffer, lineterminator="\n")
