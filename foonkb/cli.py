@@ -15,11 +15,20 @@ from typing import Any, TypeVar
 
 import click
 
+from foonkb.database import CommittedDespiteInterrupt
 from foonkb.errors import FoonkbError
 from foonkb.optimal import DEFAULT_TIME_LIMIT
+from foonkb.outputs import OutputFolder, write_file
 from foonkb.plan import STRATEGIES
 
 F = TypeVar("F", bound=Callable[..., Any])
+
+
+def duckdb_interrupt() -> type[BaseException]:
+    """DuckDB's exception for a query stopped by Ctrl-C (foonkb.interrupts)."""
+    import duckdb
+
+    return duckdb.InterruptException
 
 
 def reports_errors(command: F) -> F:
@@ -32,6 +41,18 @@ def reports_errors(command: F) -> F:
         except FoonkbError as error:
             click.echo(f"foonkb: {error}", err=True)
             sys.exit(1)
+        except CommittedDespiteInterrupt:
+            # The work is on disk: say so, and exit as a command that did its work.
+            click.echo("foonkb: Ctrl-C came during the commit, which completed: the changes are saved", err=True)
+            sys.exit(0)
+        except (KeyboardInterrupt, duckdb_interrupt()):
+            click.echo("foonkb: interrupted (Ctrl-C); nothing was committed", err=True)
+            sys.exit(130)
+        except RuntimeError as error:
+            if str(error) != "Query interrupted":  # how DuckDB reports some queries Ctrl-C stopped
+                raise
+            click.echo("foonkb: interrupted (Ctrl-C); nothing was committed", err=True)
+            sys.exit(130)
         except BrokenPipeError:
             sys.stderr.close()  # the reader went away (`| head`): nothing to report
             sys.exit(1)
@@ -47,8 +68,9 @@ def _open(db_path: str, read_only: bool = True):  # type: ignore[no-untyped-def]
     """Open the knowledge base for this command; it is closed when the command ends, however it
     ends (in one process, a connection left open would block the next one to the same file)."""
     from foonkb.database import open_database
+    from foonkb.interrupts import watch
 
-    con = open_database(db_path, read_only=read_only)
+    con = watch(open_database(db_path, read_only=read_only))  # Ctrl-C stops its running query
     click.get_current_context().call_on_close(con.close)
     return con
 
@@ -143,7 +165,8 @@ def facts(db_path: str, out_dir: str) -> None:
     from foonkb.loader import export_facts
 
     con = _open(db_path)
-    counts = export_facts(con, out_dir)
+    with OutputFolder(out_dir, inputs=[db_path], option="--out") as out:
+        counts = export_facts(con, out.staging)
     for relation, count in counts.items():
         click.echo(f"{relation}.facts\t{count}")
 
@@ -173,6 +196,11 @@ ENGINE_OPTION = click.option(
     "auto: souffle when present, else duckdb.",
 )
 JOBS_OPTION = click.option("-j", "--jobs", type=click.IntRange(1), default=1, show_default=True, help="Soufflé threads.")
+DATALOG_TIME_LIMIT = click.option(
+    "--time-limit", "time_limit_text", metavar="SECONDS",
+    help="Stop the evaluation after this long, with an error, in case the program never terminates "
+    "(default: no limit; Ctrl-C stops it too).",
+)
 
 
 @main.command()
@@ -182,17 +210,29 @@ JOBS_OPTION = click.option("-j", "--jobs", type=click.IntRange(1), default=1, sh
 @ENGINE_OPTION
 @JOBS_OPTION
 @click.option("--compiled", is_flag=True, help="With souffle: compile the program (-c) instead of interpreting it.")
+@DATALOG_TIME_LIMIT
 @reports_errors
-def datalog(program: str, fact_dir: str, out_dir: str, engine: str, jobs: int, compiled: bool) -> None:
+def datalog(
+    program: str, fact_dir: str, out_dir: str, engine: str, jobs: int, compiled: bool, time_limit_text: str | None
+) -> None:
     """Run a Soufflé program like `souffle -F FACTS -D OUT PROGRAM`.
 
     Reads each .input relation from FACTS/<relation>.facts (TAB-separated) and writes each
     .output relation to OUT/<relation>.csv, with either engine, so switching engines changes no file.
     """
-    from foonkb.datalog import run
+    import duckdb
 
+    from foonkb.datalog import run
+    from foonkb.interrupts import watch
+
+    time_limit = _seconds(time_limit_text, "--time-limit") if time_limit_text is not None else None
     started = time.perf_counter()
-    used = run(program, fact_dir, out_dir, engine=engine, jobs=jobs, compiled=compiled)
+    inputs = [program, *Path(fact_dir).glob("*.facts")]
+    with OutputFolder(out_dir, inputs=inputs, option="-D") as out:
+        used = run(
+            program, fact_dir, out.staging, engine=engine, jobs=jobs, compiled=compiled,
+            time_limit=time_limit, con=watch(duckdb.connect()),
+        )
     click.echo(f"engine: {used}; outputs in {out_dir} ({time.perf_counter() - started:.2f} s)", err=True)
 
 
@@ -200,33 +240,23 @@ def datalog(program: str, fact_dir: str, out_dir: str, engine: str, jobs: int, c
 @DB_OPTION
 @ENGINE_OPTION
 @JOBS_OPTION
+@DATALOG_TIME_LIMIT
 @reports_errors
-def derive(db_path: str, engine: str, jobs: int) -> None:
+def derive(db_path: str, engine: str, jobs: int, time_limit_text: str | None) -> None:
     """Run rules/ on the knowledge base and store the derived relations as tables.
 
     Adds reachable, feasible, depth, unit_depth, required, produces, stood_for, bare_tool,
     blocked and missing to the database, ready for SQL, and the planner's per-strategy choice
     tables (choice, choice_input). Replaces what an earlier derive stored, in one transaction.
     """
-    from foonkb.derive import derive as run_derive
+    from foonkb.derive import derive_into
 
+    time_limit = _seconds(time_limit_text, "--time-limit") if time_limit_text is not None else None
     click.echo(f"deriving {db_path} ...", err=True)
-    result = run_derive(db_path, engine=engine, jobs=jobs)
+    result = derive_into(_open(db_path, read_only=False), engine=engine, jobs=jobs, time_limit=time_limit)
     click.echo(f"engine: {result.engine}; derived in {result.seconds:.2f} s")
     for relation, count in result.counts.items():
         click.echo(f"  {relation:<12} {count}")
-
-
-def _write_atomically(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file, so a failure leaves nothing half-written."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    partial = path.with_name(path.name + ".partial")
-    try:
-        partial.write_bytes(data)
-        partial.replace(path)
-    except BaseException:
-        partial.unlink(missing_ok=True)
-        raise
 
 
 def _open_planner(db_path: str):  # type: ignore[no-untyped-def]
@@ -263,6 +293,16 @@ def _seconds(text: str, option: str) -> float:
     if not (math.isfinite(seconds) and seconds > 0):
         raise FoonkbError(f"{option}: give a positive number of seconds, not {text}")
     return seconds
+
+
+def _file_names(goals) -> dict[int, str]:  # type: ignore[no-untyped-def]
+    """A file name stem per goal: its label made safe; goals whose labels give the same stem get
+    their object id added, so no file overwrites another's."""
+    stems = {goal.object_id: _slug(goal.label) for goal in goals}
+    taken = [stem for stem in stems.values()]
+    return {
+        object_id: stem if taken.count(stem) == 1 else f"{stem}-{object_id}" for object_id, stem in stems.items()
+    }
 
 
 def _slug(label: str) -> str:
@@ -341,7 +381,7 @@ def plan(
             raise click.UsageError("a PNG is not for the terminal: give -o FILE.png")
         data = _answer_bytes(answer, output_format)
         if output:
-            _write_atomically(Path(output), data)
+            write_file(output, data, inputs=[db_path])
             click.echo(f"wrote {output}", err=True)
         else:
             click.echo(data, nl=False)  # bytes go to the binary stream
@@ -352,19 +392,20 @@ def plan(
     goals = planner.goals()
     if not goals:
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
-    written = 0
-    for strategy in strategies or STRATEGIES:
-        for answer in answer_many(planner, goals, strategy, kitchen, time_limit=time_limit):
-            click.echo(answer.summary())
-            if answer.status == NOT_FOUND_IN_TIME:
-                continue
-            if answer.status == CANNOT_BE_MADE and output_format != "json":
-                for line in answer.additions_lines():
-                    click.echo(f"    {line}")
-                continue
-            name = f"{_slug(answer.tree.goal.label)}.{strategy}{FORMATS[output_format]}"
-            _write_atomically(folder / name, _answer_bytes(answer, output_format))
-            written += 1
+    names = _file_names(goals)
+    with OutputFolder(folder, inputs=[db_path]) as out:
+        for strategy in strategies or STRATEGIES:
+            for answer in answer_many(planner, goals, strategy, kitchen, time_limit=time_limit):
+                click.echo(answer.summary())
+                if answer.status == NOT_FOUND_IN_TIME:
+                    continue
+                if answer.status == CANNOT_BE_MADE and output_format != "json":
+                    for line in answer.additions_lines():
+                        click.echo(f"    {line}")
+                    continue
+                name = f"{names[answer.tree.goal.object_id]}.{strategy}{FORMATS[output_format]}"
+                (out.staging / name).write_bytes(_answer_bytes(answer, output_format))
+        written = len(out.names())
     click.echo(f"wrote {written} file(s) to {folder}/")
 
 
@@ -465,7 +506,13 @@ def sql(query: str | None, db_path: str, files: tuple[str, ...], params: tuple[s
     INSTALL and LOAD are refused) and cannot change settings. With --write the whole script runs
     in one transaction: if any statement fails, nothing of it is kept.
     """
-    from foonkb.query import format_result, parse_param, run_in_transaction, run_script, sandbox
+    from foonkb.query import (
+        format_result,
+        parse_param,
+        run_in_transaction,
+        run_script,
+        sandbox,
+    )
 
     if not files and query is None:
         raise click.UsageError("give a QUERY or -f FILE")

@@ -8,6 +8,8 @@ so a notebook's plain ``duckdb.connect(path)`` and foonkb's own share the file w
 
 from __future__ import annotations
 
+import signal
+import threading
 from pathlib import Path
 
 import duckdb
@@ -31,6 +33,30 @@ def open_database(db_path: str | Path, read_only: bool = True) -> duckdb.DuckDBP
 
 
 STORAGE_VERSION = "v1.0.0"
+
+
+class CommittedDespiteInterrupt(Exception):
+    """Ctrl-C arrived while a commit was under way; the commit completed (what is on disk is new)."""
+
+
+def _execute_commit(con: duckdb.DuckDBPyConnection) -> None:
+    con.execute("commit")
+
+
+def commit(con: duckdb.DuckDBPyConnection) -> None:
+    """COMMIT with Ctrl-C held until it returns, so the outcome is known: either the commit failed
+    (a DuckDB error, nothing changed) or it happened, and a Ctrl-C that came meanwhile is then
+    reported as :class:`CommittedDespiteInterrupt` instead of pretending the work was aborted."""
+    received: list[int] = []
+    held = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, lambda number, _frame: received.append(number)) if held else None
+    try:
+        _execute_commit(con)
+    finally:
+        if held:
+            signal.signal(signal.SIGINT, previous)
+    if received:
+        raise CommittedDespiteInterrupt()
 
 
 def create_database(db_path: str | Path) -> None:

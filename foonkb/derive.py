@@ -15,7 +15,7 @@ from pathlib import Path
 
 import duckdb
 
-from foonkb.database import one_line, open_database
+from foonkb.database import CommittedDespiteInterrupt, commit, one_line, open_database
 from foonkb.datalog import Evaluator, choose_engine, compile_file, run_souffle
 from foonkb.datalog.evaluate import read_facts, rows_to_arrow
 from foonkb.datalog.sql import table
@@ -38,20 +38,20 @@ def rules_path() -> Path:
     return Path(str(rules_dir().joinpath(RULES_FILE)))
 
 
-def _evaluate_embedded(con, checked, recursive_query: bool | None) -> dict[str, str]:  # type: ignore[no-untyped-def]
+def _evaluate_embedded(con, checked, recursive_query: bool | None, time_limit: float | None) -> dict[str, str]:  # type: ignore[no-untyped-def]
     """Evaluate in the knowledge base's own connection (temporary tables): no data is copied out."""
-    evaluator = Evaluator(checked, recursive_query=recursive_query, con=con)
+    evaluator = Evaluator(checked, recursive_query=recursive_query, con=con, time_limit=time_limit)
     for directive in checked.program.io("input"):
         evaluator.load_query(directive.relation, fact_query(directive.relation))
     evaluator.run()
     return {d.relation: table(d.relation) for d in checked.program.io("output")}
 
 
-def _evaluate_souffle(con, checked, program: Path, jobs: int) -> dict[str, str]:  # type: ignore[no-untyped-def]
+def _evaluate_souffle(con, checked, program: Path, jobs: int, time_limit: float | None) -> dict[str, str]:  # type: ignore[no-untyped-def]
     with tempfile.TemporaryDirectory(prefix="foonkb-souffle-") as tmp:
         facts, out = Path(tmp) / "facts", Path(tmp) / "out"
         export_facts(con, facts)
-        run_souffle(program, facts, out, jobs=jobs)
+        run_souffle(program, facts, out, jobs=jobs, time_limit=time_limit)
         sources = {}
         for directive in checked.program.io("output"):
             types = checked.column_types[directive.relation]
@@ -62,22 +62,31 @@ def _evaluate_souffle(con, checked, program: Path, jobs: int) -> dict[str, str]:
 
 
 def derive(
-    db_path: str | Path, engine: str = "auto", jobs: int = 1, recursive_query: bool | None = None
+    db_path: str | Path,
+    engine: str = "auto",
+    jobs: int = 1,
+    recursive_query: bool | None = None,
+    time_limit: float | None = None,
 ) -> Derivation:
     """Run the rules on the knowledge base in ``db_path`` and store the derived relations.
 
     ``recursive_query`` picks how the embedded engine runs recursive strata (see
-    :class:`foonkb.datalog.Evaluator`; None: by size).
+    :class:`foonkb.datalog.Evaluator`; None: by size). Past ``time_limit`` seconds the evaluation
+    stops with an error and nothing is stored.
     """
     con = open_database(db_path, read_only=False)
     try:
-        return derive_into(con, engine, jobs, recursive_query)
+        return derive_into(con, engine, jobs, recursive_query, time_limit)
     finally:
         con.close()
 
 
 def derive_into(
-    con: duckdb.DuckDBPyConnection, engine: str = "auto", jobs: int = 1, recursive_query: bool | None = None
+    con: duckdb.DuckDBPyConnection,
+    engine: str = "auto",
+    jobs: int = 1,
+    recursive_query: bool | None = None,
+    time_limit: float | None = None,
 ) -> Derivation:
     """:func:`derive` on an open connection (the Python API's: a notebook may hold it)."""
     program = rules_path()
@@ -87,9 +96,9 @@ def derive_into(
     used = choose_engine(engine)
     started = time.perf_counter()
     if used == "souffle":
-        sources = _evaluate_souffle(con, checked, program, jobs)
+        sources = _evaluate_souffle(con, checked, program, jobs, time_limit)
     else:
-        sources = _evaluate_embedded(con, checked, recursive_query)
+        sources = _evaluate_embedded(con, checked, recursive_query, time_limit)
     seconds = time.perf_counter() - started
     con.execute("begin transaction")
     try:
@@ -107,7 +116,9 @@ def derive_into(
             query_text("derive/record.sql"),
             [(r, n, used, seconds) for r, n in counts.items()] + [(t, n, "sql", None) for t, n in choices.items()],
         )
-        con.execute("commit")
+        commit(con)
+    except CommittedDespiteInterrupt:
+        raise
     except BaseException as error:
         try:
             con.execute("rollback")

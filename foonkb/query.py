@@ -48,6 +48,11 @@ def sandbox(con: duckdb.DuckDBPyConnection) -> None:
     extension access, and no setting can be changed back."""
     from foonkb.resources import query_text
 
+    external_access, locked = con.execute(query_text("catalog/sandbox_state.sql")).fetchall()[0]
+    if locked:
+        if external_access:  # somebody locked it open: refuse rather than run unconfined
+            raise FoonkbError("the database's configuration is locked with external access on; cannot sandbox the query")
+        return  # already locked down (an earlier query in this process)
     for statement in con.extract_statements(query_text("catalog/sandbox.sql")):
         con.execute(statement)
 
@@ -56,10 +61,14 @@ def run_in_transaction(
     con: duckdb.DuckDBPyConnection, scripts: Sequence[tuple[str, str]], params: Mapping[str, Any]
 ) -> QueryResult:
     """:func:`run_script` as one transaction: a script that fails half way leaves nothing of itself."""
+    from foonkb.database import CommittedDespiteInterrupt, commit
+
     con.execute("begin transaction")
     try:
         result = run_script(con, scripts, params)
-        con.execute("commit")
+        commit(con)
+    except CommittedDespiteInterrupt:
+        raise
     except BaseException as error:
         try:
             con.execute("rollback")

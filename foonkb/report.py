@@ -4,13 +4,12 @@ Runs ``queries/analytics/*.sql`` (one question per file) and, when ``foonkb deri
 reachability questions and the task tree sizes of every goal under every strategy. Writes
 ``report.md`` and its plots into one folder: motion frequency bars, a depth histogram of
 reachable objects, and tree sizes per goal and strategy. Plots need matplotlib (the ``report``
-extra); everything is written to a temporary folder first and moved into place at the end.
+extra); everything is written to a temporary sibling folder first and moved into place at the end
+(:class:`foonkb.outputs.OutputFolder`).
 """
 
 from __future__ import annotations
 
-import shutil
-import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,6 +18,7 @@ import duckdb
 
 from foonkb.database import table_names
 from foonkb.errors import FoonkbError
+from foonkb.outputs import OutputFolder
 from foonkb.plan import DERIVED_TABLES
 from foonkb.query import QueryResult, display_rows, run_script
 from foonkb.resources import query_text
@@ -161,8 +161,8 @@ def write_report(
     _pyplot()  # fail before any work when matplotlib is missing
     derived = {*DERIVED_TABLES, "missing"} <= table_names(con)
     out = Path(out_dir)
-    with tempfile.TemporaryDirectory(prefix="foonkb-report-") as tmp:
-        work = Path(tmp)
+    with OutputFolder(out, inputs=[db_name]) as staged:
+        work = staged.staging
         stats = run_script(con, [("stats.sql", query_text("stats.sql"))], {})
         parts = [
             f"# foonkb report: {Path(db_name).name}\n",
@@ -190,9 +190,6 @@ def write_report(
             progress("Task tree sizes")
             parts.append(_tree_sizes(con, db_name, work))
         (work / "report.md").write_text("\n".join(parts), encoding="utf-8")
-        out.mkdir(parents=True, exist_ok=True)
-        for produced in work.iterdir():
-            shutil.move(str(produced), out / produced.name)
     return out / "report.md"
 
 

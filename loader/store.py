@@ -22,7 +22,13 @@ from pathlib import Path
 import duckdb
 import pyarrow as pa
 
-from foonkb.database import create_database, one_line, relations
+from foonkb.database import (
+    CommittedDespiteInterrupt,
+    commit,
+    create_database,
+    one_line,
+    relations,
+)
 from foonkb.errors import FoonkbError, InputError
 
 from .foon_text import BadBlockError
@@ -170,7 +176,9 @@ def store(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: dict[str,
     con.execute("begin transaction")
     try:
         write_tables(con, kb, sidecars)
-        con.execute("commit")
+        commit(con)
+    except CommittedDespiteInterrupt:
+        raise
     except BaseException as error:
         try:
             con.execute("rollback")
@@ -193,6 +201,9 @@ def load_database(kb: KnowledgeBase, db_path: str | Path, sidecars: dict[str, st
         raise InputError(path, None, f"cannot open database: {one_line(error)}") from None
     try:
         store(con, kb, sidecars or {}, str(path))
+    except CommittedDespiteInterrupt:
+        con.close()
+        raise
     except BaseException:
         con.close()
         if not existed:

@@ -16,6 +16,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import duckdb
+
 from .check import CheckedProgram, check_program
 from .errors import DatalogError
 from .evaluate import Evaluator
@@ -48,13 +50,19 @@ def run(
     engine: str = "auto",
     jobs: int = 1,
     compiled: bool = False,
+    time_limit: float | None = None,
+    con: duckdb.DuckDBPyConnection | None = None,
 ) -> str:
-    """Run ``program`` like ``souffle -F fact_dir -D out_dir``; returns the engine used."""
+    """Run ``program`` like ``souffle -F fact_dir -D out_dir``; returns the engine used.
+
+    ``time_limit``: seconds before the embedded engine stops a program that does not terminate;
+    ``con``: the DuckDB connection it evaluates in (default: a new in-memory one).
+    """
     used = choose_engine(engine)
     if used == "souffle":
-        run_souffle(Path(program), Path(fact_dir), Path(out_dir), jobs, compiled)
+        run_souffle(Path(program), Path(fact_dir), Path(out_dir), jobs, compiled, time_limit)
         return used
-    evaluator = Evaluator(compile_file(program))
+    evaluator = Evaluator(compile_file(program), con=con, time_limit=time_limit)
     evaluator.load_fact_dir(fact_dir)
     evaluator.run()
     evaluator.write_outputs(out_dir)

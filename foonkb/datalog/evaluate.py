@@ -10,6 +10,7 @@ runs as one recursive DuckDB query, the rounds inside DuckDB (:mod:`.recursive_c
 
 from __future__ import annotations
 
+import threading
 import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -62,8 +63,12 @@ class Evaluator:
         checked: CheckedProgram,
         recursive_query: bool | None = None,
         con: duckdb.DuckDBPyConnection | None = None,
+        time_limit: float | None = None,
     ) -> None:
         self.checked = checked
+        # A program may never terminate (``n(x + 1) :- n(x).``): past ``time_limit`` seconds the
+        # running query is interrupted and :meth:`run` raises a DatalogError saying so.
+        self.time_limit = time_limit
         self.recursive_query = recursive_query
         self.program = checked.program
         # Relations are temporary tables, so a caller's connection (``con``) can host them: its
@@ -126,6 +131,43 @@ class Evaluator:
             recursive_query = tuples < RECURSIVE_QUERY_LIMIT
         if threads:
             self.con.execute(f"set threads = {int(threads)}")
+        timer = threading.Timer(self.time_limit, self._stop) if self.time_limit else None
+        self._stopped = False
+        if timer is not None:
+            timer.daemon = True
+            timer.start()
+        try:
+            try:
+                self._run_strata(recursive_query)
+            except RuntimeError as error:  # how DuckDB reports some interrupted queries
+                if str(error) != "Query interrupted":
+                    raise
+                raise duckdb.InterruptException(str(error)) from None
+        except duckdb.InterruptException:
+            try:
+                self.con.execute("rollback")
+            except duckdb.Error:
+                pass
+            if self._stopped:
+                raise DatalogError(
+                    self.program.path,
+                    None,
+                    f"evaluation stopped at the time limit of {self.time_limit:g} s: the program may never "
+                    "terminate (a rule that keeps making new values); raise --time-limit if it does",
+                ) from None
+            raise KeyboardInterrupt from None  # Ctrl-C reached DuckDB (foonkb.interrupts)
+        finally:
+            if timer is not None:
+                timer.cancel()
+        self.con.execute("reset threads")
+        self.stats.seconds = time.perf_counter() - started
+        return self.stats
+
+    def _stop(self) -> None:
+        self._stopped = True
+        self.con.interrupt()
+
+    def _run_strata(self, recursive_query: bool) -> None:
         self.con.execute("begin transaction")
         for original in self.checked.strata:
             if not original.rules and not original.subsumptions:
@@ -139,9 +181,6 @@ class Evaluator:
             else:
                 self._run_once(stratum)
         self.con.execute("commit")
-        self.con.execute("reset threads")
-        self.stats.seconds = time.perf_counter() - started
-        return self.stats
 
     def _prejoined(self, stratum: Stratum) -> Stratum:
         """The stratum with the lower-strata parts of its recursive rules joined once (:mod:`.prejoin`)."""
@@ -279,8 +318,16 @@ class Evaluator:
         return ";\n".join(statements)
 
     def _execute(self, sql: str, stratum: Stratum) -> duckdb.DuckDBPyConnection:
+        if getattr(self, "_stopped", False):  # the time limit passed between two statements
+            raise duckdb.InterruptException("stopped at the time limit")
         try:
             return self.con.execute(sql)
+        except duckdb.InterruptException:
+            raise
+        except RuntimeError as error:
+            if str(error) == "Query interrupted":
+                raise duckdb.InterruptException(str(error)) from None
+            raise
         except duckdb.Error as error:
             relations = ", ".join(stratum.relations)
             raise DatalogError(self.program.path, None, f"evaluating {{{relations}}} failed in DuckDB: {error}") from None

@@ -24,7 +24,9 @@ def souffle_path() -> str | None:
     return shutil.which("souffle")
 
 
-def run_souffle(program: Path, fact_dir: Path, out_dir: Path, jobs: int = 1, compiled: bool = False) -> None:
+def run_souffle(
+    program: Path, fact_dir: Path, out_dir: Path, jobs: int = 1, compiled: bool = False, time_limit: float | None = None
+) -> None:
     """``souffle -F fact_dir -D out_dir [-j N] [-c] program``; its errors become DatalogError."""
     binary = souffle_path()
     if binary is None:
@@ -34,7 +36,10 @@ def run_souffle(program: Path, fact_dir: Path, out_dir: Path, jobs: int = 1, com
     if compiled:
         command.append("-c")
     command.append(str(program))
-    result = subprocess.run(command, capture_output=True, text=True, check=False)
+    try:
+        result = subprocess.run(command, capture_output=True, text=True, check=False, timeout=time_limit)
+    except subprocess.TimeoutExpired:
+        raise DatalogError(program, None, f"souffle stopped at the time limit of {time_limit:g} s") from None
     if result.returncode != 0:
         message = (result.stderr or result.stdout).strip().splitlines()
         raise DatalogError(program, None, "souffle failed: " + (message[0] if message else f"exit {result.returncode}"))
