@@ -146,6 +146,13 @@ def load(
     for source in kb.sources:
         for warning in source.skipped:
             click.echo(f"foonkb: warning: skipped block: {warning}", err=True)
+    notes = sum(len(source.notes) for source in kb.sources)
+    if notes:
+        click.echo(
+            f"foonkb: note: {notes} unit(s) or output(s) worth a look (outputs that are bare tools the unit "
+            "did not take in, units that make nothing): select * from load_warnings where kind = 'note'",
+            err=True,
+        )
     elapsed = time.perf_counter() - started
     added = f" ({len(kb.sources) - result.appended_to} added)" if append else ""
     click.echo(
@@ -252,8 +259,9 @@ def derive(db_path: str, engine: str, jobs: int, time_limit_text: str | None) ->
     from foonkb.derive import derive_into
 
     time_limit = _seconds(time_limit_text, "--time-limit") if time_limit_text is not None else None
+    con = _open(db_path, read_only=False)
     click.echo(f"deriving {db_path} ...", err=True)
-    result = derive_into(_open(db_path, read_only=False), engine=engine, jobs=jobs, time_limit=time_limit)
+    result = derive_into(con, engine=engine, jobs=jobs, time_limit=time_limit)
     click.echo(f"engine: {result.engine}; derived in {result.seconds:.2f} s")
     for relation, count in result.counts.items():
         click.echo(f"  {relation:<12} {count}")

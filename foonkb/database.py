@@ -8,6 +8,7 @@ so a notebook's plain ``duckdb.connect(path)`` and foonkb's own share the file w
 
 from __future__ import annotations
 
+import functools
 import signal
 import threading
 from pathlib import Path
@@ -26,10 +27,44 @@ def open_database(db_path: str | Path, read_only: bool = True) -> duckdb.DuckDBP
         con = duckdb.connect(str(path), read_only=read_only)
     except duckdb.Error as error:
         raise FoonkbError(f"{path}: cannot open as a DuckDB database ({error})") from None
-    if "units" not in table_names(con):
+    problem = foreign_tables(con)
+    if problem:
         con.close()
-        raise FoonkbError(f"{path}: not a foonkb knowledge base (no 'units' table); load one with 'foonkb load'")
+        raise FoonkbError(f"{path}: not a foonkb knowledge base ({problem}); load one with 'foonkb load'")
     return con
+
+
+@functools.cache
+def _expected_columns() -> dict[str, list[str]]:
+    """The columns of each base table as ``loader/schema.sql`` creates them."""
+    from foonkb.loader.store import schema_sql
+    from foonkb.resources import query_text
+
+    con = duckdb.connect()
+    con.execute(schema_sql())
+    found = dict(con.execute(query_text("catalog/columns.sql")).fetchall())
+    con.close()
+    return found
+
+
+def foreign_tables(con: duckdb.DuckDBPyConnection) -> str | None:
+    """Why the connection's database is not a foonkb knowledge base, or None when it is one."""
+    from foonkb.resources import query_text
+
+    kinds = relations(con)
+    if "units" not in kinds:
+        return "no 'units' table"
+    columns = dict(con.execute(query_text("catalog/columns.sql")).fetchall())
+    for table, expected in _expected_columns().items():
+        if table not in kinds:
+            if table in ("sidecars",):  # added later: a knowledge base an older foonkb loaded lacks it
+                continue
+            return f"no {table!r} table"
+        if kinds[table] != "BASE TABLE":
+            return f"{table!r} is a {kinds[table].lower()}, not foonkb's table"
+        if columns.get(table) != expected:
+            return f"{table!r} has columns {', '.join(columns.get(table, []))}, not foonkb's {', '.join(expected)}"
+    return None
 
 
 STORAGE_VERSION = "v1.0.0"
@@ -47,11 +82,14 @@ def commit(con: duckdb.DuckDBPyConnection) -> None:
     """COMMIT with Ctrl-C held until it returns, so the outcome is known: either the commit failed
     (a DuckDB error, nothing changed) or it happened, and a Ctrl-C that came meanwhile is then
     reported as :class:`CommittedDespiteInterrupt` instead of pretending the work was aborted."""
+    from foonkb.interrupts import holding
+
     received: list[int] = []
     held = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGINT, lambda number, _frame: received.append(number)) if held else None
     try:
-        _execute_commit(con)
+        with holding():
+            _execute_commit(con)
     finally:
         if held:
             signal.signal(signal.SIGINT, previous)

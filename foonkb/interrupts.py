@@ -21,6 +21,21 @@ import duckdb
 _connections: list[duckdb.DuckDBPyConnection] = []
 _lock = threading.Lock()
 _started = False
+_holding = 0  # commits under way: a Ctrl-C then must not interrupt them (foonkb.database.commit)
+
+
+class holding:
+    """While a commit runs: Ctrl-C interrupts no query (the commit completes; see foonkb.database)."""
+
+    def __enter__(self) -> None:
+        global _holding
+        with _lock:
+            _holding += 1
+
+    def __exit__(self, *_: object) -> None:
+        global _holding
+        with _lock:
+            _holding -= 1
 
 
 def watch(con: duckdb.DuckDBPyConnection) -> duckdb.DuckDBPyConnection:
@@ -48,7 +63,7 @@ def _wait_for_signals(read_end: int) -> None:
         received = os.read(read_end, 512)
         if signal.SIGINT in received:
             with _lock:
-                targets = list(_connections)
+                targets = [] if _holding else list(_connections)
             for con in targets:
                 try:
                     con.interrupt()

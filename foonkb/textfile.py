@@ -8,8 +8,13 @@ from foonkb.errors import InputError
 
 
 def read_text_file(path: Path) -> str:
-    """Read a file as UTF-8, or raise an InputError naming the first undecodable line."""
+    """Read a file as UTF-8, or raise an InputError naming the first undecodable line.
+
+    Only regular files: a device or a pipe (``/dev/zero``) could be read forever.
+    """
     try:
+        if path.exists() and not path.is_dir() and not path.is_file():
+            raise InputError(path, None, "not a regular file (a device or a pipe); give a file")
         data = path.read_bytes()
     except FileNotFoundError:
         raise InputError(path, None, "no such file") from None

@@ -116,12 +116,16 @@ def _run_in_some_order(
 
 def read_tree(path: str | Path) -> tuple[list[UnitOccurrence], FoonObject | None]:
     """A task tree file: FOON text (the paper's output format) or JSON; the goal when the file names it."""
+    from foonkb.errors import InputError
     from foonkb.loader.foon_json import parse_task_tree_json
     from foonkb.loader.read import read_foon_file
 
     path = Path(path)
     if path.suffix.lower() == ".json":
-        return parse_task_tree_json(path)
+        steps, goal = parse_task_tree_json(path)
+        if not steps:  # an empty tree would "replay" trivially: say what it is instead
+            raise InputError(path, None, "holds no functional unit: there is nothing to replay")
+        return steps, goal
     return list(read_foon_file(path).units), None
 
 

@@ -24,7 +24,14 @@ from typing import Any
 from foonkb.errors import InputError
 from foonkb.textfile import read_text_file
 
-from .model import FoonObject, UnitOccurrence, normalise_name, split_motion
+from .model import (
+    FoonObject,
+    UnitOccurrence,
+    check_name,
+    check_object,
+    normalise_name,
+    split_motion,
+)
 
 
 class _Dict(dict):  # type: ignore[type-arg]
@@ -60,6 +67,9 @@ def _positioned_decoder(text: str) -> json.JSONDecoder:
     return decoder
 
 
+TOO_DEEP = "JSON nested too deeply (FOON objects are at most a few levels deep)"
+
+
 def load_json(path: Path) -> Any:
     """Decode a JSON file; errors name the file and line."""
     text = read_text_file(path)
@@ -67,6 +77,8 @@ def load_json(path: Path) -> Any:
         return _positioned_decoder(text).decode(text)
     except json.JSONDecodeError as error:
         raise InputError(path, error.lineno, f"invalid JSON: {error.msg}") from None
+    except RecursionError:
+        raise InputError(path, None, TOO_DEEP) from None
 
 
 def _line(value: Any, fallback: int) -> int:
@@ -104,12 +116,13 @@ def object_from_json(value: Any, path: Path, line: int) -> FoonObject:
     if container is not None and not isinstance(container, str):
         raise InputError(path, at, "\"container\" must be a string or null")
     container = normalise_name(container) if container is not None else None
-    return FoonObject(
+    obj = FoonObject(
         label,
         _string_list(value.get("states"), "\"states\"", path, at),
         _string_list(value.get("ingredients"), "\"ingredients\"", path, at, unique=False),
         container or None,
     )
+    return check_object(obj, str(path), at)
 
 
 def parse_object_text(text: str, where: str) -> FoonObject:
@@ -118,6 +131,8 @@ def parse_object_text(text: str, where: str) -> FoonObject:
         value = json.loads(text)
     except json.JSONDecodeError as error:
         raise InputError(where, None, f"invalid JSON object: {error.msg}") from None
+    except RecursionError:
+        raise InputError(where, None, TOO_DEEP) from None
     return object_from_json(value, Path(where), 1)
 
 
@@ -167,6 +182,7 @@ def _units_from_json(data: list[Any], path: Path) -> list[UnitOccurrence]:
         if not isinstance(item["motion_node"], str) or not split_motion(item["motion_node"])[0]:
             raise InputError(path, at, "\"motion_node\" must be a non-empty string")
         motion, starred = split_motion(item["motion_node"])
+        check_name(motion, "motion", str(path), at)
         sides = []
         for side in ("input_nodes", "output_nodes"):
             nodes = item[side]

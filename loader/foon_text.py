@@ -25,7 +25,14 @@ from dataclasses import dataclass
 
 from foonkb.errors import InputError
 
-from .model import FoonObject, UnitOccurrence, normalise_name, split_motion
+from .model import (
+    FoonObject,
+    UnitOccurrence,
+    check_name,
+    normalise_name,
+    shown,
+    split_motion,
+)
 
 _TAG = re.compile(r"^([OSM])(\d*)$")
 
@@ -48,8 +55,10 @@ class _Line:
 
 
 def _tokenize(text: str, path: str) -> Iterator[_Line]:
-    for number, raw in enumerate(text.splitlines(), start=1):
-        line = raw.rstrip("\r\n")
+    # Lines end at LF (CRLF too) only: str.splitlines would also split at U+2028, U+0085 or a form
+    # feed inside a line, and every later error would name the wrong line.
+    for number, raw in enumerate(text.split("\n"), start=1):
+        line = raw.rstrip("\r")
         if line.startswith("//"):
             yield _Line(number, "sep", None, [])
             continue
@@ -64,7 +73,7 @@ def _tokenize(text: str, path: str) -> Iterator[_Line]:
             fields.pop()  # a trailing TAB is not a field
         match = _TAG.match(fields[0].strip())
         if match is None:
-            raise InputError(path, number, f"unknown line tag {fields[0].strip()!r} (expected O, S, M, // or #)")
+            raise InputError(path, number, f"unknown line tag {shown(fields[0].strip())} (expected O, S, M, // or #)")
         if len(fields) < 2:
             raise InputError(path, number, f"{match.group(1)} line has no text after its tag")
         yield _Line(number, match.group(1), match.group(2) or None, fields[1:])
@@ -87,24 +96,30 @@ class _ObjectBuilder:
         if not relation and not argument:
             raise InputError(path, number, "empty state")
         if not argument:
+            check_name(relation, "state", path, number)
             self._add_unique(self.states, relation)
             return
         if argument.startswith("{"):
             if not argument.endswith("}"):
-                raise InputError(path, number, f"unterminated '{{' in {argument!r}")
+                raise InputError(path, number, f"unterminated '{{' in {shown(argument)}")
             # The last braced state wins, like the last bracketed one; a repeated ingredient
             # inside one list counts (see model.py).
             self.ingredients = [name for name in map(normalise_name, argument[1:-1].split(",")) if name]
+            for name in self.ingredients:
+                check_name(name, "ingredient", path, number)
             return
         if argument.startswith("["):
             if not argument.endswith("]"):
-                raise InputError(path, number, f"unterminated '[' in {argument!r}")
+                raise InputError(path, number, f"unterminated '[' in {shown(argument)}")
             name = normalise_name(argument[1:-1])
+            check_name(name, "container", path, number)
             if name:  # the last bracketed state wins, as in the lab's JSON export; `[]` is no container
                 self.container = name
             return
         _check_brackets(argument, path, number)
-        self._add_unique(self.states, normalise_name(f"{fields[0]} {argument}"))
+        state = normalise_name(f"{fields[0]} {argument}")
+        check_name(state, "state", path, number)
+        self._add_unique(self.states, state)
 
     @staticmethod
     def _add_unique(items: list[str], item: str) -> None:
@@ -118,13 +133,14 @@ class _ObjectBuilder:
 def _check_brackets(text: str, path: str, number: int) -> None:
     for opening, closing in (("{", "}"), ("[", "]")):
         if text.count(opening) > text.count(closing):
-            raise InputError(path, number, f"unterminated '{opening}' in {text.strip()!r}")
+            raise InputError(path, number, f"unterminated '{opening}' in {shown(text.strip())}")
 
 
 def _object_label(line: _Line, path: str) -> tuple[str, int | None]:
     label = normalise_name(line.fields[0])
     if not label:
         raise InputError(path, line.number, "empty object label")
+    check_name(label, "label", path, line.number)
     flag: int | None = None
     if len(line.fields) > 1 and line.fields[1].strip() in ("0", "1"):
         flag = int(line.fields[1].strip())
@@ -166,6 +182,7 @@ class _BlockBuilder:
             motion, self.starred = split_motion(line.fields[0])
             if not motion:
                 raise InputError(self.path, line.number, "empty motion label")
+            check_name(motion, "motion", self.path, line.number)
             self.motion, self.motion_line = motion, line.number
             self.motion_tag = line.tag_id
             times = [field.strip() for field in line.fields[1:] if field.strip()]
@@ -234,7 +251,8 @@ def parse_foon_text(
 def source_comments(text: str) -> list[str]:
     """The ``# Source:`` lines of a lab-form file (provenance of the whole recipe)."""
     found = []
-    for line in text.splitlines():
+    for line in text.split("\n"):
+        line = line.rstrip("\r")
         if line.startswith("#") and line[1:].strip().lower().startswith("source:"):
             found.append(line[1:].strip()[len("source:") :].strip())
     return found

@@ -11,9 +11,51 @@ writes ``lentil kofta`` once with ``paprika`` listed twice, as a distinct object
 
 from __future__ import annotations
 
+import unicodedata
 from dataclasses import dataclass, field
 
 ObjectKey = tuple[str, frozenset[str], tuple[str, ...], "str | None"]
+
+
+# What a name may not hold, whatever the input form, because FOON text could not carry it: the
+# text has one line per node and TAB-separated fields (so no control or line-separator character:
+# TAB, CR, LF, U+0085, U+2028, U+2029), writes an object's ingredients as {a,b} (so no comma in an
+# ingredient), and reads a state with an unclosed '{' or '[' as an error. Anything else, brackets
+# in a container, braces in an ingredient, balanced brackets in a state (`under [cooking pan]`, as
+# the universal FOON writes), reads back as written: tests/test_roundtrip_properties.py checks it.
+FORBIDDEN_IN = {"ingredient": ","}
+
+
+def check_name(text: str, what: str, path: str, line: int | None) -> None:
+    """An InputError (``FILE:LINE``) when ``text`` holds a character no FOON file can carry."""
+    from foonkb.errors import InputError
+
+    for char in text:
+        if unicodedata.category(char) in ("Cc", "Zl", "Zp"):
+            raise InputError(path, line, f"{what} {shown(text)} holds U+{ord(char):04X}, a control or line-separator character")
+        if char in FORBIDDEN_IN.get(what, ""):
+            raise InputError(path, line, f"{what} {shown(text)} holds {char!r}, which FOON text uses as a delimiter")
+    if what == "state":
+        for opening, closing in (("{", "}"), ("[", "]")):
+            if text.count(opening) > text.count(closing):
+                raise InputError(path, line, f"state {shown(text)} has an unclosed {opening!r}, which FOON text cannot read back")
+
+
+def check_object(obj: FoonObject, path: str, line: int | None) -> FoonObject:
+    """``obj``, once every name in it passed :func:`check_name`."""
+    check_name(obj.label, "label", path, line)
+    for state in obj.states:
+        check_name(state, "state", path, line)
+    for ingredient in obj.ingredients:
+        check_name(ingredient, "ingredient", path, line)
+    if obj.container is not None:
+        check_name(obj.container, "container", path, line)
+    return obj
+
+
+def shown(text: str, limit: int = 60) -> str:
+    """User text for an error message: quoted, and cut when long (a 10 MB line is not echoed)."""
+    return repr(text if len(text) <= limit else text[:limit] + "...")
 
 
 def normalise_name(text: str) -> str:

@@ -28,6 +28,7 @@ class SourceFile:
     urls: tuple[str, ...]
     units: tuple[UnitOccurrence, ...]
     skipped: tuple[BadBlockError, ...] = ()
+    notes: tuple[InputError, ...] = ()  # kept, but worth knowing (load_warnings, kind 'note')
 
 
 def expand_paths(paths: Iterable[str | Path], exclude: Set[Path] = frozenset()) -> list[Path]:
@@ -54,13 +55,48 @@ def expand_paths(paths: Iterable[str | Path], exclude: Set[Path] = frozenset()) 
 
 
 def read_foon_file(path: Path, skip_bad_blocks: bool = False) -> SourceFile:
-    """Parse one FOON file by its extension: ``.json`` subgraph, anything else FOON text."""
+    """Parse one FOON file by its extension: ``.json`` subgraph, anything else FOON text.
+
+    What no input form may hold, checked here for all of them: a file with no functional unit is
+    an error; a unit with no input objects (it would make something from nothing) is a bad block,
+    skipped with ``skip_bad_blocks``. Kept, as notes: a unit with no outputs (it makes nothing),
+    and an output that is a bare tool the unit did not take in (bare tools are never made, so the
+    kitchen must have it).
+    """
+    skipped: list[BadBlockError] = []
     if path.suffix.lower() == ".json":
-        return SourceFile(str(path), "json", path.stem, (), tuple(parse_foon_json(path)))
-    text = read_text_file(path)
-    skipped: list[BadBlockError] | None = [] if skip_bad_blocks else None
-    units = parse_foon_text(text, str(path), skipped)
-    return SourceFile(str(path), "text", path.stem, tuple(source_comments(text)), tuple(units), tuple(skipped or ()))
+        form, comments, parsed = "json", (), parse_foon_json(path)
+    else:
+        text = read_text_file(path)
+        form, comments = "text", tuple(source_comments(text))
+        parsed = parse_foon_text(text, str(path), skipped if skip_bad_blocks else None)
+    units, notes = [], []
+    for unit in parsed:
+        if not unit.inputs:
+            error = BadBlockError(str(path), unit.line, "unit has no input objects: it would make its outputs from nothing")
+            if not skip_bad_blocks:
+                raise error
+            skipped.append(error)
+            continue
+        units.append(unit)
+        notes.extend(unit_notes(unit, str(path)))
+    if not units:
+        detail = f" ({len(skipped)} block(s) skipped)" if skipped else ""
+        raise InputError(path, None, f"holds no functional unit{detail}; an empty FOON file is not a knowledge base")
+    return SourceFile(str(path), form, path.stem, comments, tuple(units), tuple(skipped), tuple(notes))
+
+
+def unit_notes(unit: UnitOccurrence, path: str) -> list[InputError]:
+    """What is worth knowing about a unit that is kept as it is."""
+    if not unit.outputs:
+        return [InputError(path, unit.line, f"unit ({unit.motion}) has no output objects: it makes nothing")]
+    had = {obj.key for obj in unit.inputs}
+    return [
+        InputError(path, unit.line, f"output {obj.label!r} is a bare tool (no state, ingredient or container) the "
+                   "unit did not take in: bare tools are never made, so the kitchen must have it")
+        for obj in unit.outputs
+        if obj.is_bare_tool and obj.key not in had
+    ]
 
 
 def read_foon_paths(

@@ -109,10 +109,13 @@ create table goals (
     source    varchar not null
 );
 
--- Blocks skipped by `foonkb load --skip-bad-blocks`, so a load never hides what it left out.
+-- What a load left out or wants you to know, so it never hides either: 'skipped block' (a
+-- block --skip-bad-blocks left out: no motion, two motions, no input objects) or 'note' (kept
+-- as written: a unit with no outputs, a bare tool among a unit's outputs that it did not take in).
 create table load_warnings (
     path    varchar not null,
     line    integer not null,
+    kind    varchar not null,
     message varchar not null
 );
 

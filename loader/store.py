@@ -122,8 +122,9 @@ def _columns(kb: KnowledgeBase) -> dict[str, dict[str, list]]:  # type: ignore[t
             ("goal_id", "object_id", "label", "in_foon", "line", "source"),
         ),
         "load_warnings": _transpose(
-            [(e.path, e.line or 0, e.message) for s in kb.sources for e in s.skipped],
-            ("path", "line", "message"),
+            [(e.path, e.line or 0, "skipped block", e.message) for s in kb.sources for e in s.skipped]
+            + [(e.path, e.line or 0, "note", e.message) for s in kb.sources for e in s.notes],
+            ("path", "line", "kind", "message"),
         ),
     }
 
@@ -253,8 +254,12 @@ def read_back(con: duckdb.DuckDBPyConnection) -> Stored:
         ).fetchall()
     }
     warnings: dict[str, list[BadBlockError]] = {}
-    for path, line, message in con.execute(query_text("append/load_warnings.sql")).fetchall():
-        warnings.setdefault(path, []).append(BadBlockError(path, line or None, message))
+    notes: dict[str, list[InputError]] = {}
+    for path, line, kind, message in con.execute(query_text("append/load_warnings.sql")).fetchall():
+        if kind == "note":
+            notes.setdefault(path, []).append(InputError(path, line or None, message))
+        else:
+            warnings.setdefault(path, []).append(BadBlockError(path, line or None, message))
     sources = []
     for path, form, recipe, urls, occurrences in con.execute(query_text("append/sources.sql")).fetchall():
         records = []
@@ -274,7 +279,11 @@ def read_back(con: duckdb.DuckDBPyConnection) -> Stored:
                     tuple(_flag(f) for f in output_flags),
                 )
             )
-        sources.append(SourceFile(path, form, recipe, tuple(urls), tuple(records), tuple(warnings.get(path, ()))))
+        sources.append(
+            SourceFile(
+                path, form, recipe, tuple(urls), tuple(records), tuple(warnings.get(path, ())), tuple(notes.get(path, ()))
+            )
+        )
 
     def listed(name: str) -> tuple[list[tuple[FoonObject, int]], str]:
         rows = con.execute(query_text(f"append/{name}.sql")).fetchall()

@@ -284,3 +284,145 @@ def test_a_full_disk_leaves_no_partial_output(run, universal_derived_db, small_d
     assert result.output.splitlines()[-1].startswith("foonkb: ") and "No space left on device" in result.output
     assert sorted(p.name for p in small_disk.iterdir()) == ["filler", "out"]  # no staging folder left
     assert sorted(p.name for p in (small_disk / "out").iterdir()) == ["notes.txt"]
+
+
+# ---- 5. text that would not survive its own round trip ---------------------------------------------
+
+
+def kitchen_folder(tmp_path: Path, foon: str | None = None, kitchen: list | None = None) -> Path:
+    folder = tmp_path / "kb"
+    folder.mkdir(exist_ok=True)
+    (folder / "FOON.txt").write_text(foon or "//\nO\twater\nS\tcold\nM\tboil\nO\twater\nS\thot\n//\n")
+    water = {"label": "water", "states": ["cold"], "ingredients": [], "container": None}
+    items = kitchen if kitchen is not None else [water]
+    (folder / "kitchen.json").write_text("[\n" + ",\n".join(json.dumps(item) for item in items) + "\n]\n")  # line 2, 3, ...
+    return folder
+
+
+@pytest.mark.parametrize(
+    "item, message",
+    [
+        ({"label": "tea\tbag", "states": [], "ingredients": [], "container": None}, "label 'tea\\tbag' holds U+0009"),
+        ({"label": "bowl", "states": ["hot\nwet"], "ingredients": [], "container": None}, "state 'hot\\nwet' holds U+000A"),
+        ({"label": "bowl", "states": [], "ingredients": ["salt, pepper"], "container": None}, "ingredient 'salt, pepper' holds ','"),
+        ({"label": "bowl", "states": ["under [pan"], "ingredients": [], "container": None}, "state 'under [pan' has an unclosed '['"),
+        ({"label": "egg", "states": [], "ingredients": [], "container": "pa\x0bn"}, "container 'pa\\x0bn' holds U+000B"),
+        ({"label": "egg\u2028white", "states": [], "ingredients": [], "container": None}, "holds U+2028"),
+    ],
+)
+def test_names_foon_text_cannot_carry_are_refused_at_load_with_file_and_line(run, tmp_path, item, message):
+    water = {"label": "water", "states": ["cold"], "ingredients": [], "container": None}
+    folder = kitchen_folder(tmp_path, kitchen=[water, item])
+    db = tmp_path / "kb.duckdb"
+    result = run("load", folder, "--db", db)
+    assert result.exit_code == 1 and result.output.count("\n") == 1
+    assert result.output.startswith(f"foonkb: {folder / 'kitchen.json'}:3: ") and message in result.output, result.output
+    assert not db.exists()
+
+
+# ---- 6. empty or meaningless input -----------------------------------------------------------------
+
+
+def test_an_empty_foon_file_is_an_error(run, tmp_path):
+    folder = kitchen_folder(tmp_path, foon="// nothing here\n")
+    result = run("load", folder, "--db", tmp_path / "kb.duckdb")
+    assert result.exit_code == 1
+    assert result.output == f"foonkb: {folder / 'FOON.txt'}: holds no functional unit; an empty FOON file is not a knowledge base\n"
+
+
+def test_a_unit_with_no_inputs_is_a_bad_block(run, tmp_path):
+    folder = kitchen_folder(tmp_path, foon="//\nO\twater\nS\tcold\nM\tboil\nO\twater\nS\thot\n//\nM\tconjure\nO\tgold\nS\tshiny\n//\n")
+    db = tmp_path / "kb.duckdb"
+    result = run("load", folder, "--db", db)
+    assert result.exit_code == 1
+    assert result.output == f"foonkb: {folder / 'FOON.txt'}:8: unit has no input objects: it would make its outputs from nothing\n"
+    skipped = run("load", folder, "--db", db, "--skip-bad-blocks")
+    assert skipped.exit_code == 0 and "skipped block" in skipped.output
+    con = duckdb.connect(str(db), read_only=True)
+    assert con.execute("select line, kind from load_warnings").fetchall() == [(8, "skipped block")]
+    assert con.execute("select count(*) from units").fetchall() == [(1,)]
+    con.close()
+
+
+def test_the_universal_foon_records_its_notes(run, universal_db):
+    con = duckdb.connect(str(universal_db), read_only=True)
+    rows = con.execute("select message from load_warnings where kind = 'note'").fetchall()
+    con.close()
+    makes_nothing = [m for (m,) in rows if m.endswith("has no output objects: it makes nothing")]
+    bare = [m for (m,) in rows if "is a bare tool" in m]
+    assert (len(makes_nothing), len(bare), len(rows)) == (1, 141, 142)
+
+
+def test_an_empty_tree_does_not_replay(run, sample_db, tmp_path):
+    (tmp_path / "empty.json").write_text('{"steps": []}\n')
+    result = run("validate", tmp_path / "empty.json", "--db", sample_db)
+    assert result.exit_code == 1
+    assert result.output == f"foonkb: {tmp_path / 'empty.json'}: holds no functional unit: there is nothing to replay\n"
+    (tmp_path / "empty.txt").write_text("//\n")
+    assert run("validate", tmp_path / "empty.txt", "--db", sample_db).exit_code == 1
+
+
+# ---- 8. tracebacks left ------------------------------------------------------------------------------
+
+
+def test_json_nested_too_deeply_is_one_line(run, tmp_path, sample_derived_db):
+    deep = "[" * 5000 + "]" * 5000
+    folder = kitchen_folder(tmp_path)
+    (folder / "kitchen.json").write_text(deep)
+    result = run("load", folder, "--db", tmp_path / "kb.duckdb")
+    assert result.exit_code == 1
+    assert result.output == f"foonkb: {folder / 'kitchen.json'}: JSON nested too deeply (FOON objects are at most a few levels deep)\n"
+    goal = '{"label": ' * 5000 + '"x"' + "}" * 5000
+    planned = run("plan", goal, "--db", sample_derived_db)
+    assert planned.exit_code == 1 and planned.output.count("\n") == 1 and "nested too deeply" in planned.output
+
+
+def test_loading_a_device_is_one_line(run, tmp_path):
+    result = run("load", "/dev/zero", "--db", tmp_path / "kb.duckdb")
+    assert result.exit_code == 1
+    assert result.output == "foonkb: /dev/zero: not a regular file (a device or a pipe); give a file\n"
+
+
+@pytest.mark.parametrize(
+    "setup, problem",
+    [
+        ("drop table units; create view units as select 1 as unit_id", "'units' is a view, not foonkb's table"),
+        ("drop table units; create table units (x integer)", "'units' has columns x INTEGER, not foonkb's"),
+    ],
+)
+def test_a_foreign_file_is_one_line_for_every_command(run, sample_derived_db, tmp_path, setup, problem):
+    db = tmp_path / "foreign.duckdb"
+    shutil.copy(sample_derived_db, db)
+    con = duckdb.connect(str(db))
+    for statement in setup.split(";"):
+        con.execute(statement)
+    con.close()
+    for command in (["plan", "tea"], ["derive"], ["stats"], ["sql", "select 1"], ["facts", "--out", str(tmp_path / "f")]):
+        result = run(*command, "--db", db)
+        assert result.exit_code == 1 and result.output.count("\n") == 1, (command, result.output)
+        assert problem in result.output, (command, result.output)
+
+
+# ---- 9. errors that point to the wrong line -----------------------------------------------------------
+
+
+@pytest.mark.parametrize("separator", ["\u2028", "\u0085", "\x0c", "\u2029"])
+def test_line_numbers_count_newlines_only(run, tmp_path, separator):
+    # Trailing, the separator is white space a name loses; the error after it names its own line.
+    foon = f"//\nO\twater\nS\tcold{separator}\nM\tboil\nO\twater\nS\thot\n//\nX\tbad tag\n"
+    folder = kitchen_folder(tmp_path, foon=foon)
+    result = run("load", folder, "--db", tmp_path / "kb.duckdb")
+    assert result.output == f"foonkb: {folder / 'FOON.txt'}:8: unknown line tag 'X' (expected O, S, M, // or #)\n"
+    # Inside a name it is refused, on its own line.
+    (folder / "FOON.txt").write_text(foon.replace(f"cold{separator}", f"co{separator}ld"))
+    result = run("load", folder, "--db", tmp_path / "kb.duckdb")
+    assert result.output.startswith(f"foonkb: {folder / 'FOON.txt'}:3: state "), result.output
+    assert f"holds U+{ord(separator):04X}" in result.output
+
+
+def test_a_huge_bad_line_is_not_echoed_whole(run, tmp_path):
+    foon = "//\nO\twater\nS\tcold\nM\tboil\nO\twater\nS\thot\n//\n" + "Q" * 10_000_000 + "\n"
+    folder = kitchen_folder(tmp_path, foon=foon)
+    result = run("load", folder, "--db", tmp_path / "kb.duckdb")
+    assert result.exit_code == 1 and len(result.output) < 300
+    assert result.output.startswith(f"foonkb: {folder / 'FOON.txt'}:8: unknown line tag 'QQQQ")

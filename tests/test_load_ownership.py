@@ -102,7 +102,9 @@ def test_append_of_the_lab_files_with_skipped_blocks_equals_one_load(run, tmp_pa
     assert run("load", second, "--db", appended, "--append", "--skip-bad-blocks").exit_code == 0
     tables = tables_of(together)
     assert tables_of(appended) == tables
-    assert len(tables["sources"]) == 111 and len(tables["load_warnings"]) == 1
+    kinds = [row[2] for row in tables["load_warnings"]]
+    assert len(tables["sources"]) == 111
+    assert (kinds.count("skipped block"), kinds.count("note")) == (1, 5)
 
 
 def test_append_after_derive_asks_for_derive_again(run, tmp_path):
