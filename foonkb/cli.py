@@ -290,6 +290,14 @@ def _answer_bytes(answer, output_format: str) -> bytes:  # type: ignore[no-untyp
     return answer.foon_text().encode("utf-8")
 
 
+def _should_replay_but_does_not(answer) -> bool:  # type: ignore[no-untyped-def]
+    """A tree of the default or optimal strategies that fails its replay: never right (paper trees may)."""
+    from foonkb.answer import DOES_NOT_REPLAY
+    from foonkb.plan import PAPER_STRATEGIES
+
+    return answer.status == DOES_NOT_REPLAY and answer.tree.strategy not in PAPER_STRATEGIES
+
+
 def _seconds(text: str, option: str) -> float:
     """A positive, finite number of seconds, or a one-line error naming the option."""
     import math
@@ -363,7 +371,8 @@ def plan(
     kitchen cannot reach gets no tree: the answer lists the blocked objects and the fewest kitchen
     additions that would make it. Needs 'foonkb derive' to have run on the database. Exit status:
     0 when a tree (or nothing, for a goal already in the kitchen) was written, 1 when the goal
-    cannot be made or no tree was found within the time limit.
+    cannot be made, no tree was found within the time limit, or a tree of a strategy other than
+    paper-* does not replay (it is then written all the same, for inspection).
     """
     from foonkb.answer import CANNOT_BE_MADE, NOT_FOUND_IN_TIME, answer_many
 
@@ -393,7 +402,7 @@ def plan(
             click.echo(f"wrote {output}", err=True)
         else:
             click.echo(data, nl=False)  # bytes go to the binary stream
-        if answer.status == CANNOT_BE_MADE:
+        if answer.status == CANNOT_BE_MADE or _should_replay_but_does_not(answer):
             sys.exit(1)
         return
     folder = Path(output or "plans")
@@ -401,6 +410,7 @@ def plan(
     if not goals:
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
     names = _file_names(goals)
+    failures = 0
     with OutputFolder(folder, inputs=[db_path]) as out:
         for strategy in strategies or STRATEGIES:
             for answer in answer_many(planner, goals, strategy, kitchen, time_limit=time_limit):
@@ -413,8 +423,13 @@ def plan(
                     continue
                 name = f"{names[answer.tree.goal.object_id]}.{strategy}{FORMATS[output_format]}"
                 (out.staging / name).write_bytes(_answer_bytes(answer, output_format))
+                if _should_replay_but_does_not(answer):
+                    failures += 1
         written = len(out.names())
     click.echo(f"wrote {written} file(s) to {folder}/")
+    if failures:
+        click.echo(f"foonkb: {failures} tree(s) of strategies whose trees must replay do not (see above)", err=True)
+        sys.exit(1)
 
 
 @main.command()

@@ -94,6 +94,7 @@ def derive_into(
     missing = {d.relation for d in checked.program.io("input")} - set(FACT_RELATIONS)
     assert not missing, f"rules read relations the loader does not export: {missing}"
     used = choose_engine(engine)
+    fingerprint = con.execute(query_text("derive/fingerprint.sql")).fetchall()[0][0]
     started = time.perf_counter()
     if used == "souffle":
         sources = _evaluate_souffle(con, checked, program, jobs, time_limit)
@@ -114,7 +115,8 @@ def derive_into(
         con.execute(query_text("derive/derivation.sql"))
         con.executemany(
             query_text("derive/record.sql"),
-            [(r, n, used, seconds) for r, n in counts.items()] + [(t, n, "sql", None) for t, n in choices.items()],
+            [(r, n, used, seconds, fingerprint) for r, n in counts.items()]
+            + [(t, n, "sql", None, fingerprint) for t, n in choices.items()],
         )
         commit(con)
     except CommittedDespiteInterrupt:

@@ -143,6 +143,12 @@ class Planner:
             raise FoonkbError(
                 f"{db_name}: not derived for planning (no {', '.join(absent)}); run 'foonkb derive --db {db_name}'"
             )
+        stored = con.execute(query_text("derive/stored_fingerprint.sql")).fetchall()[0][0] if "derivation" in tables else None
+        if stored is None or stored != con.execute(query_text("derive/fingerprint.sql")).fetchall()[0][0]:
+            raise FoonkbError(
+                f"{db_name}: the derived tables are stale (the base tables changed after 'foonkb derive', "
+                f"or it did not record what it ran on); run 'foonkb derive --db {db_name}' again"
+            )
         self.con = con
         self._objects: dict[int, FoonObject] = {}
 

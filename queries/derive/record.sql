@@ -1,2 +1,3 @@
--- One row of `derivation` (queries/derive/derivation.sql): relation, rows, engine, seconds.
-insert into derivation values (?, ?, ?, ?, current_timestamp);
+-- One row of `derivation` (queries/derive/derivation.sql): relation, rows, engine, seconds,
+-- base fingerprint.
+insert into derivation values (?, ?, ?, ?, current_timestamp, ?);
