@@ -25,6 +25,13 @@ class Unit:
     outputs: tuple[int, ...]
     input_flags: tuple[int | None, ...]
     output_flags: tuple[int | None, ...]
+    # As first written, repeats included (the universal FOON lists some inputs twice): what the
+    # FOON writer prints, so paper-mode files have the paper tool's lines. Identity and rules use
+    # the distinct ``inputs`` and ``outputs`` above.
+    written_inputs: tuple[int, ...] = ()
+    written_outputs: tuple[int, ...] = ()
+    written_input_flags: tuple[int | None, ...] = ()
+    written_output_flags: tuple[int | None, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)
@@ -87,6 +94,10 @@ def _distinct(ids: list[int], flags: Sequence[int | None]) -> tuple[tuple[int, .
     return tuple(seen), tuple(seen.values())
 
 
+def _padded(flags: Sequence[int | None], length: int) -> tuple[int | None, ...]:
+    return tuple(flags[i] if i < len(flags) else None for i in range(length))
+
+
 def build_knowledge_base(
     sources: Sequence[SourceFile],
     kitchen: Sequence[tuple[FoonObject, int]] = (),
@@ -101,13 +112,27 @@ def build_knowledge_base(
     unit_ids: dict[tuple[str, frozenset[int], frozenset[int]], int] = {}
     for source_id, source in enumerate(sources):
         for block, occurrence in enumerate(source.units):
-            inputs, input_flags = _distinct([kb.object_id(o) for o in occurrence.inputs], occurrence.input_flags)
-            outputs, output_flags = _distinct([kb.object_id(o) for o in occurrence.outputs], occurrence.output_flags)
+            written_inputs = tuple(kb.object_id(o) for o in occurrence.inputs)
+            written_outputs = tuple(kb.object_id(o) for o in occurrence.outputs)
+            inputs, input_flags = _distinct(list(written_inputs), occurrence.input_flags)
+            outputs, output_flags = _distinct(list(written_outputs), occurrence.output_flags)
             key = (occurrence.motion, frozenset(inputs), frozenset(outputs))
             unit_id = unit_ids.get(key)
             if unit_id is None:
                 unit_id = unit_ids[key] = len(kb.units)
-                kb.units.append(Unit(occurrence.motion, inputs, outputs, input_flags, output_flags))
+                kb.units.append(
+                    Unit(
+                        occurrence.motion,
+                        inputs,
+                        outputs,
+                        input_flags,
+                        output_flags,
+                        written_inputs,
+                        written_outputs,
+                        _padded(occurrence.input_flags, len(written_inputs)),
+                        _padded(occurrence.output_flags, len(written_outputs)),
+                    )
+                )
             kb.occurrences.append(
                 Occurrence(
                     unit_id,

@@ -74,6 +74,19 @@ create table unit_outputs (
     primary key (unit_id, position)
 );
 
+-- Each unit's objects exactly as its first occurrence wrote them, repeats and order included
+-- (the universal FOON lists some inputs twice): what the FOON writer prints, so a paper-mode
+-- output file has the lines the paper's tool wrote. unit_inputs and unit_outputs hold the same
+-- objects once each, which is what identity and the rules use.
+create table unit_written (
+    unit_id   integer not null,             -- -> units
+    side      varchar not null,             -- 'input' or 'output'
+    position  integer not null,             -- 0-based, as written
+    object_id integer not null,             -- -> objects
+    in_motion boolean,
+    primary key (unit_id, side, position)
+);
+
 -- Provenance: every block of every file, duplicates of an earlier unit included.
 create table unit_sources (
     unit_id      integer not null,             -- -> units

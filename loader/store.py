@@ -45,6 +45,7 @@ BASE_TABLES = (
     "units",
     "unit_inputs",
     "unit_outputs",
+    "unit_written",
     "unit_sources",
     "utensils",
     "kitchen_items",
@@ -102,6 +103,18 @@ def _columns(kb: KnowledgeBase) -> dict[str, dict[str, list]]:  # type: ignore[t
         ),
         "unit_inputs": side("inputs", "input_flags"),
         "unit_outputs": side("outputs", "output_flags"),
+        "unit_written": _transpose(
+            [
+                (u, side, p, o, None if f is None else bool(f))
+                for u, unit in enumerate(kb.units)
+                for side, objects, flags in (
+                    ("input", unit.written_inputs, unit.written_input_flags),
+                    ("output", unit.written_outputs, unit.written_output_flags),
+                )
+                for p, (o, f) in enumerate(zip(objects, flags))
+            ],
+            ("unit_id", "side", "position", "object_id", "in_motion"),
+        ),
         "unit_sources": _transpose(
             [
                 (o.unit_id, o.source_id, o.line, o.block, o.motion_tag, o.motion_times, o.starred)

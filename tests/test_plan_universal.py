@@ -181,3 +181,20 @@ def test_paper_table_command_prints_tables_1_and_2(run, universal_derived_db):
     last = result.output.split("Greedy against optimal")[1]
     greek = next(line for line in last.splitlines() if line.startswith("| greek salad"))
     assert [c.strip() for c in greek.split("|")[2:-1]] == ["30", "25", "1.11e-12", "1.83e-10", "92", "76", "yes"]
+
+
+def test_a_unit_that_lists_an_input_twice_is_written_as_the_paper_wrote_it(answers, con):
+    """Identity keeps each input once; the FOON writer prints each unit as first written, repeats
+    included, so the paper-mode file has the paper tool's 472 lines (470 with repeats dropped)."""
+    tree = by_goal(answers, "paper-h1")["macaroni and cheese"].tree
+    assert tree.lines == 472
+    repeated = con.execute(
+        "select count(*) from (select unit_id from unit_written where side = 'input' "
+        "group by unit_id having count(*) > count(distinct object_id))"
+    ).fetchall()[0][0]
+    assert repeated > 0
+    distinct = con.execute(
+        "select count(*) from unit_written w where side = 'input' "
+        "and not exists (select 1 from unit_inputs i where i.unit_id = w.unit_id and i.object_id = w.object_id)"
+    ).fetchall()[0][0]
+    assert distinct == 0  # the same objects as unit_inputs, only as written
