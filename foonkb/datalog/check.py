@@ -227,6 +227,52 @@ def _strongly_connected(nodes: list[str], edges: dict[str, set[str]]) -> list[li
     return components
 
 
+FUNCTOR_TYPES = {"cat": "symbol", "to_string": "symbol", "strlen": "number", "to_number": "number"}
+
+
+def _expr_type(expr: ast.Expr, variables: dict[str, str]) -> str | None:
+    """The base type an expression has, where it is known (None: a variable of unknown type)."""
+    if isinstance(expr, ast.Var):
+        return variables.get(expr.name)
+    if isinstance(expr, ast.Const):
+        return "symbol" if isinstance(expr.value, str) else "number"
+    if isinstance(expr, (ast.BinOp, ast.Negate, ast.Aggregate)):
+        return "number"
+    if isinstance(expr, ast.Functor):
+        if expr.name in FUNCTOR_TYPES:
+            return FUNCTOR_TYPES[expr.name]
+        known = {_expr_type(arg, variables) for arg in expr.args} - {None}
+        return known.pop() if len(known) == 1 else None  # min, max: the type of their arguments
+    return None
+
+
+def _check_types(program: ast.Program, rule: ast.Rule, column_types: dict[str, list[str]]) -> None:
+    """Soufflé's type rule, for the two base types: a variable bound in a number column is a number
+    (in a symbol column, a symbol), and every column it, a constant or an expression fills must be
+    of that type."""
+    variables: dict[str, str] = {}
+    for literal in rule.body:
+        if isinstance(literal, ast.Atom):
+            for arg, kind in zip(literal.args, column_types[literal.relation]):
+                if isinstance(arg, ast.Var):
+                    if variables.setdefault(arg.name, kind) != kind:
+                        raise DatalogError(
+                            program.path, rule.line, f"type error: variable {arg.name} is bound to both a number and a symbol"
+                        )
+    atoms = [literal for literal in rule.body if isinstance(literal, ast.Atom)]
+    atoms += [literal.atom for literal in rule.body if isinstance(literal, ast.Negation)]
+    for atom in atoms + list(rule.heads):
+        for position, (arg, kind) in enumerate(zip(atom.args, column_types[atom.relation])):
+            found = _expr_type(arg, variables)
+            if found is not None and found != kind:
+                what = f"variable {arg.name}" if isinstance(arg, ast.Var) else "the value"
+                raise DatalogError(
+                    program.path,
+                    rule.line,
+                    f"type error: {what} is a {found}, but column {position + 1} of {atom.relation} holds {kind}s",
+                )
+
+
 def check_program(program: ast.Program) -> CheckedProgram:
     """Check ``program`` and stratify it; raises DatalogError on the first problem."""
     column_types = {
@@ -237,6 +283,7 @@ def check_program(program: ast.Program) -> CheckedProgram:
             raise DatalogError(program.path, directive.line, f"undefined relation {directive.relation} in .{directive.kind}")
     for rule in program.rules:
         _check_rule(program, rule)
+        _check_types(program, rule, column_types)
     for sub in program.subsumptions:
         _check_atom(program, sub.dominated)
         _check_atom(program, sub.dominating)

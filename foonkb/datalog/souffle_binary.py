@@ -7,6 +7,7 @@ passes ``-c`` (Soufflé then needs a C++ compiler). Outputs are Soufflé's own `
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -41,5 +42,36 @@ def run_souffle(
     except subprocess.TimeoutExpired:
         raise DatalogError(program, None, f"souffle stopped at the time limit of {time_limit:g} s") from None
     if result.returncode != 0:
-        message = (result.stderr or result.stdout).strip().splitlines()
-        raise DatalogError(program, None, "souffle failed: " + (message[0] if message else f"exit {result.returncode}"))
+        raise souffle_error(result.stderr or result.stdout, program, result.returncode)
+
+
+_LOCATION = re.compile(r" in file (?P<file>.+?) at line (?P<line>\d+)$")
+_CARET = re.compile(r"^-*\^-*$")
+
+
+def souffle_error(text: str, program: Path, returncode: int = 1) -> DatalogError:
+    """Soufflé's error text as ``PROGRAM:LINE: message``, on one line.
+
+    Soufflé writes ``Error: <message> in file F at line N``, often followed by more lines, each
+    with a location, the source line and a caret line under it (``Unable to stratify relation(s)
+    {win}`` / ``Relation win in file program.dl at line 4`` / ... / ``has cyclic negation in file
+    program.dl at line 5``). The message keeps the first line and the further notes, each with its
+    line; the location is the last one given, the most specific (the negation, not the declaration).
+    """
+    lines = [line.rstrip() for line in text.strip().splitlines()]
+    if not lines:
+        return DatalogError(program, None, f"souffle failed with exit status {returncode} and no message")
+    parts: list[str] = []
+    where: int | None = None
+    for index, line in enumerate(lines):
+        following = lines[index + 1] if index + 1 < len(lines) else ""
+        if _CARET.match(line) or _CARET.match(following) or re.fullmatch(r"\d+ errors? generated.*", line):
+            continue  # a caret line, or the source line it marks, or the closing count
+        line = line.removeprefix("Error: ")
+        found = _LOCATION.search(line)
+        if found:
+            where = int(found.group("line"))
+            line = line[: found.start()] + ("" if not parts else f" (line {where})")
+        parts.append(line.strip())
+    message = parts[0] + (": " + " ".join(parts[1:]) if len(parts) > 1 else "")
+    return DatalogError(program, where, message)
