@@ -56,7 +56,6 @@ class KnowledgeBase:
         self.con = con
         self.name = name
         self._owns_connection = owns_connection
-        self._planner: Planner | None = None
 
     # ---- building it -----------------------------------------------------------------------
 
@@ -77,23 +76,21 @@ class KnowledgeBase:
         if not paths:
             raise FoonkbError("load: give one or more FOON files or folders")
         given = Sidecars(*(Path(p) if p is not None else None for p in (kitchen, goals, utensils, motions)))
-        self._planner = None
         return load_into(self.con, paths, given, skip_bad_blocks, progress, append, where=self.name)
 
     def derive(self, engine: str = "auto", jobs: int = 1):  # type: ignore[no-untyped-def]
         """Run ``rules/reachability.dl`` and store the derived tables (``foonkb derive``)."""
         from foonkb.derive import derive_into
 
-        self._planner = None
         return derive_into(self.con, engine=engine, jobs=jobs)
 
     # ---- asking it -------------------------------------------------------------------------
 
     @property
     def planner(self) -> Planner:
-        if self._planner is None:
-            self._planner = Planner(self.con, self.name)
-        return self._planner
+        """A planner over this connection, which checks the base tables still are what derive read
+        (the connection may have changed them: a full fingerprint, not only the stale mark)."""
+        return Planner(self.con, self.name, verify_base=True)
 
     def goals(self) -> list[Goal]:
         """The goals of the goals file, in file order."""

@@ -21,7 +21,7 @@ from foonkb.datalog.evaluate import read_facts, rows_to_arrow
 from foonkb.datalog.sql import table
 from foonkb.errors import FoonkbError
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
-from foonkb.plan import CHOICE_TABLES, store_choices
+from foonkb.plan import CHOICE_TABLES, base_fingerprint, store_choices
 from foonkb.resources import query_text, rules_dir
 
 RULES_FILE = "reachability.dl"
@@ -94,7 +94,7 @@ def derive_into(
     missing = {d.relation for d in checked.program.io("input")} - set(FACT_RELATIONS)
     assert not missing, f"rules read relations the loader does not export: {missing}"
     used = choose_engine(engine)
-    fingerprint = con.execute(query_text("derive/fingerprint.sql")).fetchall()[0][0]
+    fingerprint = base_fingerprint(con)
     started = time.perf_counter()
     if used == "souffle":
         sources = _evaluate_souffle(con, checked, program, jobs, time_limit)

@@ -130,21 +130,33 @@ class TaskTree:
         return foon_text((step.inputs, step.motion, step.outputs) for step in self.steps)
 
 
+def base_fingerprint(con: duckdb.DuckDBPyConnection) -> int:
+    """The fingerprint of the base tables derive and the planner read (queries/derive/fingerprint.sql)."""
+    return con.execute(query_text("derive/fingerprint.sql")).fetchall()[0][0]
+
+
 class Planner:
     """Task trees over one knowledge base, after ``foonkb derive``.
 
     The connection may be read-only: the plan queries only read.
     """
 
-    def __init__(self, con: duckdb.DuckDBPyConnection, db_name: str = "the database") -> None:
+    def __init__(
+        self, con: duckdb.DuckDBPyConnection, db_name: str = "the database", verify_base: bool = False
+    ) -> None:
+        """``verify_base``: recompute the fingerprint of the base tables and compare it with what
+        derive recorded (a full scan: for connections that may have written anything, such as a
+        notebook's); without it, only the stale mark ``foonkb sql --write`` sets is read."""
         tables = table_names(con)
         absent = [t for t in DERIVED_TABLES if t not in tables]
         if absent:
             raise FoonkbError(
                 f"{db_name}: not derived for planning (no {', '.join(absent)}); run 'foonkb derive --db {db_name}'"
             )
-        stored = con.execute(query_text("derive/stored_fingerprint.sql")).fetchall()[0][0] if "derivation" in tables else None
-        if stored is None or stored != con.execute(query_text("derive/fingerprint.sql")).fetchall()[0][0]:
+        stored, stale = (
+            con.execute(query_text("derive/stored_fingerprint.sql")).fetchall()[0] if "derivation" in tables else (None, None)
+        )
+        if stored is None or stale or (verify_base and stored != base_fingerprint(con)):
             raise FoonkbError(
                 f"{db_name}: the derived tables are stale (the base tables changed after 'foonkb derive', "
                 f"or it did not record what it ran on); run 'foonkb derive --db {db_name}' again"

@@ -66,6 +66,7 @@ def run_in_transaction(
     con.execute("begin transaction")
     try:
         result = run_script(con, scripts, params)
+        _mark_stale_derivation(con)
         commit(con)
     except CommittedDespiteInterrupt:
         raise
@@ -78,6 +79,24 @@ def run_in_transaction(
             raise FoonkbError(f"commit: {_first_line(error)}") from None
         raise
     return result
+
+
+def _mark_stale_derivation(con: duckdb.DuckDBPyConnection) -> None:
+    """When the script changed the base tables derive read, mark what it stored as stale, in the
+    same transaction, so planning asks for derive again instead of answering from old tables."""
+    from foonkb.database import table_names
+    from foonkb.plan import base_fingerprint
+    from foonkb.resources import query_text
+
+    if "derivation" not in table_names(con):
+        return
+    stored, _ = con.execute(query_text("derive/stored_fingerprint.sql")).fetchall()[0]
+    try:
+        current = base_fingerprint(con)
+    except duckdb.Error:  # a base table is gone: certainly stale
+        current = None
+    if stored is not None and stored != current:
+        con.execute(query_text("derive/mark_stale.sql"))
 
 
 def run_script(

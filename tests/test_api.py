@@ -95,3 +95,17 @@ def test_errors_are_foonkb_errors(tmp_path):
             kb.load()
     with pytest.raises(foonkb.FoonkbError, match="no such database"):
         foonkb.connect(tmp_path / "absent.duckdb", read_only=True)
+
+
+def test_a_change_through_the_notebooks_connection_makes_plans_ask_for_derive(tmp_path):
+    import foonkb
+
+    with foonkb.connect(tmp_path / "kb.duckdb") as kb:
+        kb.load(DATA)
+        kb.derive()
+        assert kb.plan("tea").status == "valid"
+        kb.sql("delete from kitchen_items where item_id = 0")
+        with pytest.raises(foonkb.FoonkbError, match="the derived tables are stale"):
+            kb.plan("tea")
+        kb.derive()
+        assert kb.plan("tea").status in ("valid", "cannot be made")

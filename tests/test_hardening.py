@@ -127,7 +127,12 @@ def interrupt_after(seconds: float, *args: str, cwd: Path | None = None) -> tupl
     time.sleep(seconds)
     sent = time.perf_counter()
     process.send_signal(signal.SIGINT)
-    _, err = process.communicate(timeout=60)
+    try:
+        _, err = process.communicate(timeout=30)
+    except subprocess.TimeoutExpired:  # it ignored Ctrl-C: stop it, or it runs on after the test
+        process.kill()
+        process.communicate()
+        raise AssertionError(f"foonkb {' '.join(args)} did not stop within 30 s of Ctrl-C") from None
     return process.returncode, err, time.perf_counter() - sent
 
 
