@@ -17,8 +17,8 @@ import duckdb
 from foonkb.additions import Additions, fewest_additions
 from foonkb.errors import FoonkbError
 from foonkb.loader.model import FoonObject, UnitOccurrence
-from foonkb.optimal import DEFAULT_TIME_LIMIT
 from foonkb.plan import Goal, Planner, Step, TaskTree
+from foonkb.strategies import DEFAULT_TIME_LIMIT
 from foonkb.validate import Kitchen, Replay, replay
 from foonkb.writers import dot_graph, object_json, unit_json
 

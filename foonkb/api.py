@@ -28,8 +28,8 @@ import duckdb
 from foonkb.answer import Answer, answer_many
 from foonkb.database import create_database, one_line
 from foonkb.errors import FoonkbError
-from foonkb.optimal import DEFAULT_TIME_LIMIT
 from foonkb.plan import Goal, Planner
+from foonkb.strategies import DEFAULT_TIME_LIMIT
 
 
 def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_only: bool = False) -> KnowledgeBase:

@@ -15,11 +15,9 @@ from typing import Any, TypeVar
 
 import click
 
-from foonkb.database import CommittedDespiteInterrupt
-from foonkb.errors import FoonkbError
-from foonkb.optimal import DEFAULT_TIME_LIMIT
+from foonkb.errors import CommittedDespiteInterrupt, FoonkbError
 from foonkb.outputs import OutputFolder, write_file
-from foonkb.plan import STRATEGIES
+from foonkb.strategies import DEFAULT_TIME_LIMIT, STRATEGIES
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -293,7 +291,7 @@ def _answer_bytes(answer, output_format: str) -> bytes:  # type: ignore[no-untyp
 def _should_replay_but_does_not(answer) -> bool:  # type: ignore[no-untyped-def]
     """A tree of the default or optimal strategies that fails its replay: never right (paper trees may)."""
     from foonkb.answer import DOES_NOT_REPLAY
-    from foonkb.plan import PAPER_STRATEGIES
+    from foonkb.strategies import PAPER_STRATEGIES
 
     return answer.status == DOES_NOT_REPLAY and answer.tree.strategy not in PAPER_STRATEGIES
 

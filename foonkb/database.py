@@ -15,7 +15,7 @@ from pathlib import Path
 
 import duckdb
 
-from foonkb.errors import FoonkbError
+from foonkb.errors import CommittedDespiteInterrupt, FoonkbError
 
 
 def open_database(db_path: str | Path, read_only: bool = True) -> duckdb.DuckDBPyConnection:
@@ -68,10 +68,6 @@ def foreign_tables(con: duckdb.DuckDBPyConnection) -> str | None:
 
 
 STORAGE_VERSION = "v1.0.0"
-
-
-class CommittedDespiteInterrupt(Exception):
-    """Ctrl-C arrived while a commit was under way; the commit completed (what is on disk is new)."""
 
 
 def _execute_commit(con: duckdb.DuckDBPyConnection) -> None:

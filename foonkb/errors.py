@@ -26,3 +26,7 @@ class InputError(FoonkbError):
     def __str__(self) -> str:
         where = self.path if self.line is None else f"{self.path}:{self.line}"
         return f"{where}: {self.message}"
+
+
+class CommittedDespiteInterrupt(Exception):
+    """Ctrl-C arrived while a commit was under way; the commit completed (what is on disk is new)."""

@@ -38,10 +38,10 @@ import duckdb
 
 from foonkb.errors import FoonkbError
 from foonkb.resources import query_text, rules_text
+from foonkb.strategies import DEFAULT_TIME_LIMIT
 
 OBJECTIVES = {"fewest-units": "fewest_units", "most-reliable": "most_reliable", "fewest-inputs": "fewest_inputs"}
 SCALE = 1_000_000  # log weights: round(-ln(p) * SCALE)
-DEFAULT_TIME_LIMIT = 10.0  # seconds, for all solves of one goal together
 PROGRAM = "optimal_tree.lp"
 
 

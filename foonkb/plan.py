@@ -34,21 +34,35 @@ from foonkb.database import table_names
 from foonkb.errors import FoonkbError
 from foonkb.loader.foon_json import parse_object_text
 from foonkb.loader.model import FoonObject
-from foonkb.optimal import (
-    DEFAULT_TIME_LIMIT,
-    OBJECTIVES,
-    Optimum,
-    exact_probability,
-    solve_many,
-)
+from foonkb.optimal import OBJECTIVES, Optimum, exact_probability, solve_many
 from foonkb.resources import query_text
+from foonkb.strategies import (
+    DEFAULT_STRATEGIES,
+    DEFAULT_TIME_LIMIT,
+    GREEDY_STRATEGIES,
+    OPTIMAL_STRATEGIES,
+    PAPER_STRATEGIES,
+    STRATEGIES,
+)
 from foonkb.writers import foon_text
 
-DEFAULT_STRATEGIES = ("idfs", "h1", "h2")
-PAPER_STRATEGIES = ("paper-idfs", "paper-h1", "paper-h2")
-GREEDY_STRATEGIES = DEFAULT_STRATEGIES + PAPER_STRATEGIES  # one choice per object (choice.sql)
-OPTIMAL_STRATEGIES = tuple(OBJECTIVES)  # one solve per goal (foonkb.optimal)
-STRATEGIES = DEFAULT_STRATEGIES + OPTIMAL_STRATEGIES + PAPER_STRATEGIES
+__all__ = [
+    "CHOICE_TABLES",
+    "DEFAULT_STRATEGIES",
+    "DEFAULT_TIME_LIMIT",
+    "DERIVED_TABLES",
+    "GREEDY_STRATEGIES",
+    "OPTIMAL_STRATEGIES",
+    "PAPER_STRATEGIES",
+    "STRATEGIES",
+    "Goal",
+    "Planner",
+    "Step",
+    "TaskTree",
+    "base_fingerprint",
+    "store_choices",
+]
+assert tuple(OBJECTIVES) == OPTIMAL_STRATEGIES
 
 # Relations of rules/reachability.dl the plan queries read, and the choice tables derive stores.
 CHOICE_TABLES = ("choice", "choice_input")

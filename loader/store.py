@@ -20,7 +20,6 @@ from importlib import resources
 from pathlib import Path
 
 import duckdb
-import pyarrow as pa
 
 from foonkb.database import (
     CommittedDespiteInterrupt,
@@ -174,6 +173,8 @@ def write_tables(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: di
     for table in owned_tables(con):
         con.execute(f'drop table "{table}"')
     con.execute(schema_sql())
+    import pyarrow as pa  # only a write needs it (the planner imports this package too)
+
     columns = _columns(kb)
     roles = sorted((sidecars or {}).items())
     columns["sidecars"] = _transpose(roles, ("role", "path"))

@@ -1,0 +1,50 @@
+"""Startup benchmark: how long the command takes from process start to exit.
+
+Prints medians of --repeat runs, each a new process, on the machine it runs on:
+* ``foonkb --help`` (target at most 0.15 s: heavy modules are imported only where a command needs them);
+* ``foonkb plan GOAL`` on a derived 1x knowledge base, the tree written to /dev/null (target at
+  most 0.3 s wall).
+
+    python bench/startup.py [--repeat 7] [--goal "greek salad"]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+FOONKB = Path(sys.executable).parent / "foonkb"
+
+
+def wall(command: list[str], repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        started = time.perf_counter()
+        subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+        times.append(time.perf_counter() - started)
+    return statistics.median(times)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--shared", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared")
+    parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--goal", default="greek salad")
+    args = parser.parse_args()
+    print(f"foonkb --help: median {wall([str(FOONKB), '--help'], args.repeat):.3f} s (target <= 0.15 s)")
+    with tempfile.TemporaryDirectory() as tmp:
+        db = Path(tmp) / "universal.duckdb"
+        subprocess.run([str(FOONKB), "load", str(args.shared / "foon" / "universal"), "--db", str(db)], check=True,
+                       capture_output=True)
+        subprocess.run([str(FOONKB), "derive", "--db", str(db)], check=True, capture_output=True)
+        plan = wall([str(FOONKB), "plan", args.goal, "--db", str(db)], args.repeat)
+        print(f"foonkb plan {args.goal!r} (1x, derived): median {plan:.3f} s wall (target <= 0.3 s)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,15 @@
+"""The planning strategies by name: the one list the planner, the solver and the CLI share.
+
+A light module (no DuckDB, no solver), so ``foonkb --help`` lists the strategies without loading
+the planner. What each strategy does lives in :mod:`foonkb.plan` (greedy: a candidates query in
+``queries/plan/candidates/``) and :mod:`foonkb.optimal` (optimal: ``rules/optimal_tree.lp``).
+"""
+
+from __future__ import annotations
+
+DEFAULT_STRATEGIES = ("idfs", "h1", "h2")  # greedy, among the shallowest producers: trees replay
+PAPER_STRATEGIES = ("paper-idfs", "paper-h1", "paper-h2")  # the seed paper's searches, exactly
+OPTIMAL_STRATEGIES = ("fewest-units", "most-reliable", "fewest-inputs")  # provably best trees (clingo)
+GREEDY_STRATEGIES = DEFAULT_STRATEGIES + PAPER_STRATEGIES  # one choice per object (choice.sql)
+STRATEGIES = DEFAULT_STRATEGIES + OPTIMAL_STRATEGIES + PAPER_STRATEGIES
+DEFAULT_TIME_LIMIT = 10.0  # seconds per goal for the optimal strategies
