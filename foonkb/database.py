@@ -9,6 +9,7 @@ so a notebook's plain ``duckdb.connect(path)`` and foonkb's own share the file w
 from __future__ import annotations
 
 import functools
+import re
 import signal
 import threading
 from pathlib import Path
@@ -36,15 +37,24 @@ def open_database(db_path: str | Path, read_only: bool = True) -> duckdb.DuckDBP
 
 @functools.cache
 def _expected_columns() -> dict[str, list[str]]:
-    """The columns of each base table as ``loader/schema.sql`` creates them."""
+    """The columns of each base table as ``loader/schema.sql`` declares them, as DuckDB's catalog
+    names them (``unit_id INTEGER``): read from the file's text, which keeps one column a line
+    (creating the schema in a scratch database to ask DuckDB costs a twentieth of a second)."""
     from foonkb.loader.store import schema_sql
-    from foonkb.resources import query_text
 
-    con = duckdb.connect()
-    con.execute(schema_sql())
-    found = dict(con.execute(query_text("catalog/columns.sql")).fetchall())
-    con.close()
-    return found
+    tables: dict[str, list[str]] = {}
+    current: list[str] | None = None
+    for line in schema_sql().splitlines():
+        code = line.split("--")[0].strip()
+        opened = re.match(r"create table (\w+) \($", code)
+        if opened:
+            current = tables.setdefault(opened.group(1), [])
+        elif code.startswith(")"):
+            current = None
+        elif current is not None and code and not code.startswith("primary key"):
+            name, kind = code.rstrip(",").split()[:2]
+            current.append(f"{name} {kind.upper()}")
+    return tables
 
 
 def foreign_tables(con: duckdb.DuckDBPyConnection) -> str | None:

@@ -6,8 +6,6 @@ from collections.abc import Iterable, Sequence, Set
 from dataclasses import dataclass
 from pathlib import Path
 
-from tqdm import tqdm
-
 from foonkb.errors import InputError
 from foonkb.textfile import read_text_file
 
@@ -109,5 +107,7 @@ def read_foon_paths(
     files = expand_paths(paths, exclude)
     if not files:
         raise InputError(", ".join(map(str, paths)), None, "no FOON files found (.txt, .foon or .json)")
+    from tqdm import tqdm  # only a load draws a bar (the planner imports this package too)
+
     bar = tqdm(files, desc="parsing", unit="file", delay=1.0, disable=not progress, leave=False)
     return [read_foon_file(path, skip_bad_blocks) for path in bar]
