@@ -107,7 +107,9 @@ def read_foon_paths(
     files = expand_paths(paths, exclude)
     if not files:
         raise InputError(", ".join(map(str, paths)), None, "no FOON files found (.txt, .foon or .json)")
-    from tqdm import tqdm  # only a load draws a bar (the planner imports this package too)
+    from tqdm import (
+        tqdm,  # only a load draws a bar (the planner imports this package too)
+    )
 
     bar = tqdm(files, desc="parsing", unit="file", delay=1.0, disable=not progress, leave=False)
     return [read_foon_file(path, skip_bad_blocks) for path in bar]
