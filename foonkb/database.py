@@ -8,10 +8,12 @@ so a notebook's plain ``duckdb.connect(path)`` and foonkb's own share the file w
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import re
 import signal
 import threading
+from collections.abc import Iterator
 from pathlib import Path
 
 import duckdb
@@ -101,6 +103,27 @@ def commit(con: duckdb.DuckDBPyConnection) -> None:
             signal.signal(signal.SIGINT, previous)
     if received:
         raise CommittedDespiteInterrupt()
+
+
+@contextlib.contextmanager
+def transaction(con: duckdb.DuckDBPyConnection, where: str) -> Iterator[None]:
+    """One transaction, all or nothing, reported truthfully: the block's work is committed with
+    :func:`commit` (Ctrl-C held); on any failure it is rolled back, and a DuckDB error (a full
+    disk at commit, say) becomes one line, ``WHERE: message``."""
+    con.execute("begin transaction")
+    try:
+        yield
+        commit(con)
+    except CommittedDespiteInterrupt:
+        raise  # the work is saved: not a failure to roll back
+    except BaseException as error:
+        try:
+            con.execute("rollback")
+        except duckdb.Error:
+            pass  # the failure ended the transaction already
+        if isinstance(error, duckdb.Error):
+            raise FoonkbError(f"{where}: {one_line(error)}") from None
+        raise
 
 
 def create_database(db_path: str | Path) -> None:

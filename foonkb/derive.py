@@ -15,11 +15,10 @@ from pathlib import Path
 
 import duckdb
 
-from foonkb.database import CommittedDespiteInterrupt, commit, one_line, open_database
+from foonkb.database import open_database, transaction
 from foonkb.datalog import Evaluator, choose_engine, compile_file, run_souffle
 from foonkb.datalog.evaluate import read_facts, rows_to_arrow
 from foonkb.datalog.sql import table
-from foonkb.errors import FoonkbError
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
 from foonkb.plan import CHOICE_TABLES, base_fingerprint, store_choices
 from foonkb.resources import query_text, rules_dir
@@ -101,8 +100,7 @@ def derive_into(
     else:
         sources = _evaluate_embedded(con, checked, recursive_query, time_limit)
     seconds = time.perf_counter() - started
-    con.execute("begin transaction")
-    try:
+    with transaction(con, "derive"):
         counts = {}
         for relation, source in sources.items():
             names = [a.name for a in checked.program.declarations[relation].attributes]
@@ -118,15 +116,4 @@ def derive_into(
             [(r, n, used, seconds, fingerprint) for r, n in counts.items()]
             + [(t, n, "sql", None, fingerprint) for t, n in choices.items()],
         )
-        commit(con)
-    except CommittedDespiteInterrupt:
-        raise
-    except BaseException as error:
-        try:
-            con.execute("rollback")
-        except duckdb.Error:
-            pass  # the failure ended the transaction already
-        if isinstance(error, duckdb.Error):
-            raise FoonkbError(f"derive: {one_line(error)}") from None
-        raise
     return Derivation(used, seconds, counts)

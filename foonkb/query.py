@@ -61,23 +61,11 @@ def run_in_transaction(
     con: duckdb.DuckDBPyConnection, scripts: Sequence[tuple[str, str]], params: Mapping[str, Any]
 ) -> QueryResult:
     """:func:`run_script` as one transaction: a script that fails half way leaves nothing of itself."""
-    from foonkb.database import CommittedDespiteInterrupt, commit
+    from foonkb.database import transaction
 
-    con.execute("begin transaction")
-    try:
+    with transaction(con, "commit"):
         result = run_script(con, scripts, params)
         _mark_stale_derivation(con)
-        commit(con)
-    except CommittedDespiteInterrupt:
-        raise
-    except BaseException as error:
-        try:
-            con.execute("rollback")
-        except duckdb.Error:
-            pass  # the failure ended the transaction already
-        if isinstance(error, duckdb.Error):
-            raise FoonkbError(f"commit: {_first_line(error)}") from None
-        raise
     return result
 
 

@@ -23,10 +23,10 @@ import duckdb
 
 from foonkb.database import (
     CommittedDespiteInterrupt,
-    commit,
     create_database,
     one_line,
     relations,
+    transaction,
 )
 from foonkb.errors import FoonkbError, InputError
 
@@ -188,20 +188,8 @@ def write_tables(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: di
 
 def store(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: dict[str, str], where: str) -> None:
     """Replace foonkb's tables in the connection's database by ``kb``, all or nothing."""
-    con.execute("begin transaction")
-    try:
+    with transaction(con, where):
         write_tables(con, kb, sidecars)
-        commit(con)
-    except CommittedDespiteInterrupt:
-        raise
-    except BaseException as error:
-        try:
-            con.execute("rollback")
-        except duckdb.Error:
-            pass  # the failure ended the transaction already
-        if isinstance(error, duckdb.Error):
-            raise FoonkbError(f"{where}: {one_line(error)}") from None
-        raise
 
 
 def load_database(kb: KnowledgeBase, db_path: str | Path, sidecars: dict[str, str] | None = None) -> None:

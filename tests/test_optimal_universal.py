@@ -96,6 +96,8 @@ def test_the_figures_the_readme_states(answers):
     assert (smaller, likelier) == (9, 11)
     assert sum(units("idfs", g) for g in reachable) == 464
     assert sum(units("fewest-units", g) for g in reachable) == 433
+    # "at most 229 units": the largest backward closure the solver gets (beef stroganoff).
+    assert max(answers["fewest-units"][g].tree.optimum.candidates for g in reachable) == 229
 
 
 def test_plan_json_reports_objective_optimality_probability_and_inputs(run, universal_derived_db):
