@@ -52,12 +52,6 @@ def watch(con: duckdb.DuckDBPyConnection) -> duckdb.DuckDBPyConnection:
     return con
 
 
-def forget(con: duckdb.DuckDBPyConnection) -> None:
-    with _lock:
-        if con in _connections:
-            _connections.remove(con)
-
-
 def _wait_for_signals(read_end: int) -> None:
     while True:
         received = os.read(read_end, 512)

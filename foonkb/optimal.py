@@ -27,6 +27,7 @@ within the time limit; otherwise the best tree found is returned with the solver
 
 from __future__ import annotations
 
+import functools
 import math
 import threading
 import time
@@ -38,9 +39,10 @@ import duckdb
 
 from foonkb.errors import FoonkbError
 from foonkb.resources import query_text, rules_text
-from foonkb.strategies import DEFAULT_TIME_LIMIT
+from foonkb.strategies import DEFAULT_TIME_LIMIT, OPTIMAL_STRATEGIES
 
-OBJECTIVES = {"fewest-units": "fewest_units", "most-reliable": "most_reliable", "fewest-inputs": "fewest_inputs"}
+# The objective of each optimal strategy, as the program names it (objective(fewest_units)).
+OBJECTIVES = {strategy: strategy.replace("-", "_") for strategy in OPTIMAL_STRATEGIES}
 SCALE = 1_000_000  # log weights: round(-ln(p) * SCALE)
 PROGRAM = "optimal_tree.lp"
 
@@ -153,13 +155,18 @@ def facts_text(goal: int, steps: Sequence[Candidate], objective: str) -> str:
 
 @dataclass
 class _Solve:
-    """One clingo call: its best model's units and costs, and whether the search was exhausted."""
+    """One clingo call: its best model's units, whether the search was exhausted, the solver's bound."""
 
     units: tuple[int, ...] | None
-    cost: tuple[int, ...]
     exhausted: bool
     bound: tuple[int, ...] | None
     models: list[tuple[int, ...]]  # every model's shown class counts, when enumerating
+
+
+@functools.cache
+def _program_text() -> str:
+    """``rules/optimal_tree.lp``, read once (every goal grounds it two or three times)."""
+    return rules_text(PROGRAM)
 
 
 class _Solver:
@@ -184,7 +191,7 @@ class _Solver:
 
         control = clingo.Control(arguments + ["--warn=none"], logger=logger)
         try:
-            control.add("base", [], rules_text(PROGRAM))
+            control.add("base", [], _program_text())
             # The facts go in a block of their own: after the program's last #program line they
             # would otherwise belong to that part.
             control.add("base", [], self.facts + extra)
@@ -192,7 +199,7 @@ class _Solver:
         except RuntimeError as error:
             detail = messages[0] if messages else str(error)
             raise FoonkbError(f"clingo failed on rules/{PROGRAM}: {detail}") from None
-        best: list[object] = [None, ()]
+        best: list[object] = [None]
         counts: list[tuple[int, ...]] = []
 
         def on_model(model) -> bool:  # type: ignore[no-untyped-def]
@@ -200,13 +207,13 @@ class _Solver:
             if enumerate_counts:
                 counts.append(model.symbols(shown=True))
             else:
-                best[:] = [model.symbols(shown=True), tuple(model.cost)]
+                best[0] = model.symbols(shown=True)
             return not self.out_of_time()  # False stops the search
 
         remaining = self.deadline - time.perf_counter()
         if remaining <= 0:
             self.proven = False
-            return _Solve(None, (), False, None, counts)
+            return _Solve(None, False, None, [])
         # A synchronous solve, interrupted by a timer at the deadline (clingo's async handle costs
         # a quarter of a second per call in its wait loop).
         timer = threading.Timer(remaining, control.interrupt)
@@ -230,10 +237,9 @@ class _Solver:
             for symbols in counts
         ]
         if result.unsatisfiable or best[0] is None:
-            return _Solve(None, (), exhausted, bound, vectors)
-        symbols, cost = best
-        units = tuple(sorted(s.arguments[0].number for s in symbols if s.match("use", 1)))  # type: ignore[union-attr]
-        return _Solve(units, cost, exhausted, bound, vectors)  # type: ignore[arg-type]
+            return _Solve(None, exhausted, bound, vectors)
+        units = tuple(sorted(s.arguments[0].number for s in best[0] if s.match("use", 1)))  # type: ignore[union-attr]
+        return _Solve(units, exhausted, bound, vectors)
 
 
 def _bound(objective: str, lower: tuple[int, ...] | None, steps: Sequence[Candidate]) -> float | None:

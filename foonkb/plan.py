@@ -34,7 +34,7 @@ from foonkb.database import table_names
 from foonkb.errors import FoonkbError
 from foonkb.loader.foon_json import parse_object_text
 from foonkb.loader.model import FoonObject
-from foonkb.optimal import OBJECTIVES, Optimum, exact_probability, solve_many
+from foonkb.optimal import Optimum, exact_probability, solve_many
 from foonkb.resources import query_text
 from foonkb.strategies import (
     DEFAULT_STRATEGIES,
@@ -62,7 +62,6 @@ __all__ = [
     "base_fingerprint",
     "store_choices",
 ]
-assert tuple(OBJECTIVES) == OPTIMAL_STRATEGIES
 
 # Relations of rules/reachability.dl the plan queries read, and the choice tables derive stores.
 CHOICE_TABLES = ("choice", "choice_input")

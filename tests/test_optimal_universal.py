@@ -166,7 +166,7 @@ def test_clingo_missing_is_one_line(run, universal_derived_db):
 
 
 def test_clingo_failing_is_one_line_naming_it(run, sample_derived_db):
-    with mock.patch.object(optimal, "rules_text", lambda name: "use(U) :- .\n"):
+    with mock.patch.object(optimal, "_program_text", lambda: "use(U) :- .\n"):
         result = run("plan", "tea", "--db", sample_derived_db, "-s", "fewest-units")
     assert result.exit_code == 1
     assert result.output.startswith("foonkb: clingo failed on rules/optimal_tree.lp: <block>:1:1-12: error: unsafe variables")
