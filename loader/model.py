@@ -11,7 +11,7 @@ writes ``lentil kofta`` once with ``paprika`` listed twice, as a distinct object
 
 from __future__ import annotations
 
-import unicodedata
+import re
 from dataclasses import dataclass, field
 
 ObjectKey = tuple[str, frozenset[str], tuple[str, ...], "str | None"]
@@ -26,14 +26,22 @@ ObjectKey = tuple[str, frozenset[str], tuple[str, ...], "str | None"]
 FORBIDDEN_IN = {"ingredient": ","}
 
 
+# Unicode's control characters (category Cc: U+0000-U+001F, U+007F-U+009F) and its line and
+# paragraph separators (Zl, Zp: U+2028, U+2029), as one pattern: checking every name of a large
+# FOON character by character would cost the loader a third of its time.
+_UNCARRIABLE = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029]")
+
+
 def check_name(text: str, what: str, path: str, line: int | None) -> None:
     """An InputError (``FILE:LINE``) when ``text`` holds a character no FOON file can carry."""
     from foonkb.errors import InputError
 
-    for char in text:
-        if unicodedata.category(char) in ("Cc", "Zl", "Zp"):
-            raise InputError(path, line, f"{what} {shown(text)} holds U+{ord(char):04X}, a control or line-separator character")
-        if char in FORBIDDEN_IN.get(what, ""):
+    found = _UNCARRIABLE.search(text)
+    if found:
+        char = found.group()
+        raise InputError(path, line, f"{what} {shown(text)} holds U+{ord(char):04X}, a control or line-separator character")
+    for char in FORBIDDEN_IN.get(what, ""):
+        if char in text:
             raise InputError(path, line, f"{what} {shown(text)} holds {char!r}, which FOON text uses as a delimiter")
     if what == "state":
         for opening, closing in (("{", "}"), ("[", "]")):

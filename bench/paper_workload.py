@@ -1,0 +1,60 @@
+"""The paper's own workload at 1x, as a user runs it: five separate commands.
+
+``foonkb load`` of the universal FOON, ``foonkb derive``, then ``foonkb plan --all`` under idfs, h1
+and h2 (75 trees, each replayed and written). Prints each command's wall time (medians of
+--repeat runs, each a new process), the part of it that is starting the process (the median of
+``foonkb --help``), and the total against issue 12's target of 0.7 s. The issue measured the
+paper's own tool at 2.2 s on this machine (preprocess plus 25 goals x 4 searches); that tool is not
+run here.
+
+    python bench/paper_workload.py [--repeat 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+FOONKB = Path(sys.executable).parent / "foonkb"
+
+
+def median_wall(command: list[str], repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        started = time.perf_counter()
+        subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+        times.append(time.perf_counter() - started)
+    return statistics.median(times)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--shared", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared")
+    parser.add_argument("--repeat", type=int, default=5)
+    args = parser.parse_args()
+    startup = median_wall([str(FOONKB), "--help"], args.repeat)
+    with tempfile.TemporaryDirectory() as tmp:
+        db, plans = Path(tmp) / "universal.duckdb", Path(tmp) / "plans"
+        commands = {
+            "load": [str(FOONKB), "load", str(args.shared / "foon" / "universal"), "--db", str(db)],
+            "derive": [str(FOONKB), "derive", "--db", str(db)],
+        }
+        for strategy in ("idfs", "h1", "h2"):
+            commands[f"plan --all -s {strategy}"] = [
+                str(FOONKB), "plan", "--all", "--db", str(db), "-s", strategy, "-o", str(plans)
+            ]
+        total = 0.0
+        for name, command in commands.items():
+            seconds = median_wall(command, args.repeat)
+            total += seconds
+            print(f"{name:<20} {seconds:6.3f} s (of which starting the process: about {startup:.3f} s)")
+    print(f"{'five commands':<20} {total:6.3f} s (target at most 0.7 s; the paper's tool: 2.2 s, as issue 12 measured it)")
+
+
+if __name__ == "__main__":
+    main()
