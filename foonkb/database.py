@@ -126,10 +126,15 @@ def transaction(con: duckdb.DuckDBPyConnection, where: str) -> Iterator[None]:
         raise
 
 
+def connect_new(db_path: str | Path) -> duckdb.DuckDBPyConnection:
+    """A connection to a new DuckDB file, readable by DuckDB 1.0 and newer (the caller checked it is absent)."""
+    return duckdb.connect(str(db_path), config={"storage_compatibility_version": STORAGE_VERSION})
+
+
 def create_database(db_path: str | Path) -> None:
     """Create an empty DuckDB file readable by DuckDB 1.0 and newer (the caller checked it is absent)."""
     try:
-        duckdb.connect(str(db_path), config={"storage_compatibility_version": STORAGE_VERSION}).close()
+        connect_new(db_path).close()
     except duckdb.Error as error:
         raise FoonkbError(f"{db_path}: cannot create the database ({one_line(error)})") from None
 

@@ -28,7 +28,6 @@ from foonkb.errors import InputError
 from .model import (
     FoonObject,
     UnitOccurrence,
-    check_name,
     normalise_name,
     shown,
     split_motion,
@@ -54,6 +53,10 @@ class _Line:
     fields: list[str]
 
 
+# The characters check_name refuses (loader/model.py) but TAB, which separates a line's fields.
+_UNCARRIABLE_IN_LINE = re.compile("[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029]")
+
+
 def _tokenize(text: str, path: str) -> Iterator[_Line]:
     # Lines end at LF (CRLF too) only: str.splitlines would also split at U+2028, U+0085 or a form
     # feed inside a line, and every later error would name the wrong line.
@@ -71,6 +74,17 @@ def _tokenize(text: str, path: str) -> Iterator[_Line]:
         fields = line.split("\t")
         while len(fields) > 2 and not fields[-1].strip():
             fields.pop()  # a trailing TAB is not a field
+        # One search per line, not one per name (every name of the line is in it); on a hit, the
+        # fields as names keep them (trimmed: white space at the ends is not part of a name).
+        if _UNCARRIABLE_IN_LINE.search(line):
+            for field in fields:
+                found = _UNCARRIABLE_IN_LINE.search(field.strip())
+                if found:
+                    what = {"O": "label", "S": "state", "M": "motion"}.get(fields[0].strip()[:1], "line")
+                    raise InputError(
+                        path, number, f"{what} {shown(field.strip())} holds U+{ord(found.group()):04X}, "
+                        "a control or line-separator character"
+                    )
         match = _TAG.match(fields[0].strip())
         if match is None:
             raise InputError(path, number, f"unknown line tag {shown(fields[0].strip())} (expected O, S, M, // or #)")
@@ -96,7 +110,6 @@ class _ObjectBuilder:
         if not relation and not argument:
             raise InputError(path, number, "empty state")
         if not argument:
-            check_name(relation, "state", path, number)
             self._add_unique(self.states, relation)
             return
         if argument.startswith("{"):
@@ -105,20 +118,16 @@ class _ObjectBuilder:
             # The last braced state wins, like the last bracketed one; a repeated ingredient
             # inside one list counts (see model.py).
             self.ingredients = [name for name in map(normalise_name, argument[1:-1].split(",")) if name]
-            for name in self.ingredients:
-                check_name(name, "ingredient", path, number)
             return
         if argument.startswith("["):
             if not argument.endswith("]"):
                 raise InputError(path, number, f"unterminated '[' in {shown(argument)}")
             name = normalise_name(argument[1:-1])
-            check_name(name, "container", path, number)
             if name:  # the last bracketed state wins, as in the lab's JSON export; `[]` is no container
                 self.container = name
             return
         _check_brackets(argument, path, number)
         state = normalise_name(f"{fields[0]} {argument}")
-        check_name(state, "state", path, number)
         self._add_unique(self.states, state)
 
     @staticmethod
@@ -140,7 +149,6 @@ def _object_label(line: _Line, path: str) -> tuple[str, int | None]:
     label = normalise_name(line.fields[0])
     if not label:
         raise InputError(path, line.number, "empty object label")
-    check_name(label, "label", path, line.number)
     flag: int | None = None
     if len(line.fields) > 1 and line.fields[1].strip() in ("0", "1"):
         flag = int(line.fields[1].strip())
@@ -182,7 +190,6 @@ class _BlockBuilder:
             motion, self.starred = split_motion(line.fields[0])
             if not motion:
                 raise InputError(self.path, line.number, "empty motion label")
-            check_name(motion, "motion", self.path, line.number)
             self.motion, self.motion_line = motion, line.number
             self.motion_tag = line.tag_id
             times = [field.strip() for field in line.fields[1:] if field.strip()]

@@ -23,7 +23,7 @@ import duckdb
 
 from foonkb.database import (
     CommittedDespiteInterrupt,
-    create_database,
+    connect_new,
     one_line,
     relations,
     transaction,
@@ -196,10 +196,10 @@ def load_database(kb: KnowledgeBase, db_path: str | Path, sidecars: dict[str, st
     """Replace the knowledge base held in ``db_path`` by ``kb``, all or nothing."""
     path = Path(db_path)
     existed = path.exists()
-    if not existed:
-        create_database(path)
     try:
-        con = duckdb.connect(str(path))
+        # A new file is created in DuckDB 1.0's format on this very connection (nothing else has
+        # the file open yet, so its configuration cannot clash with another's).
+        con = duckdb.connect(str(path)) if existed else connect_new(path)
     except duckdb.Error as error:
         raise InputError(path, None, f"cannot open database: {one_line(error)}") from None
     try:
