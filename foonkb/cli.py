@@ -144,6 +144,12 @@ def load(
     for source in kb.sources:
         for warning in source.skipped:
             click.echo(f"foonkb: warning: skipped block: {warning}", err=True)
+    if result.ignored:
+        click.echo(
+            "foonkb: note: left out lookup tables of approximate retrieval (not FOON units): "
+            + ", ".join(path.name for path in result.ignored),
+            err=True,
+        )
     notes = sum(len(source.notes) for source in kb.sources)
     if notes:
         click.echo(

@@ -25,6 +25,19 @@ SIDECAR_NAMES = {
 }
 
 
+# Files of approximate task tree retrieval (Sakib et al. 2022) that lie beside a FOON, as in
+# ../shared/foon/universal-2022/: lookup tables, not FOON units. A folder load leaves them out and
+# says so (LoadResult.ignored), instead of failing on them as FOON files.
+RETRIEVAL_TABLES = (
+    "default_ingredient_mapping.json",
+    "default_ingredients.txt",
+    "default_kitchen_item.json",
+    "dish_type.txt",
+    "object_state_map.json",
+    "recipe_category.json",
+)
+
+
 @dataclass(frozen=True)
 class Sidecars:
     """The kitchen, goals, utensils and motion-rate files of a load (any may be absent)."""
@@ -52,14 +65,22 @@ def sidecar_files(sidecars: Sidecars) -> set[Path]:
     return {p.resolve() for p in sidecars.__dict__.values() if p is not None}
 
 
+def retrieval_tables(paths: Sequence[str | Path]) -> list[Path]:
+    """The lookup tables of approximate retrieval in the folders among ``paths`` (left out of a load)."""
+    return [Path(p) / name for p in paths if Path(p).is_dir() for name in RETRIEVAL_TABLES if (Path(p) / name).is_file()]
+
+
+def _excluded(paths: Sequence[str | Path], sidecars: Sidecars) -> set[Path]:
+    """Files in the folders that are not FOON files: side files (found or given) and lookup tables."""
+    names = [name for names in SIDECAR_NAMES.values() for name in names] + list(RETRIEVAL_TABLES)
+    return sidecar_files(sidecars) | {(Path(p) / name).resolve() for p in paths for name in names}
+
+
 def read_knowledge_base(
     paths: Sequence[str | Path], sidecars: Sidecars, skip_bad_blocks: bool = False, progress: bool = False
 ) -> KnowledgeBase:
     """Parse and normalise everything; touches no database."""
-    exclude = sidecar_files(sidecars) | {
-        (Path(p) / name).resolve() for p in paths for names in SIDECAR_NAMES.values() for name in names
-    }
-    sources = read_foon_paths(paths, progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=exclude)
+    sources = read_foon_paths(paths, progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=_excluded(paths, sidecars))
     return build_knowledge_base(
         sources,
         kitchen=read_object_list(sidecars.kitchen, "kitchen") if sidecars.kitchen else (),
@@ -78,6 +99,7 @@ class LoadResult:
     kb: KnowledgeBase
     sidecars: Sidecars
     appended_to: int = 0  # with append: the source files the knowledge base held before
+    ignored: tuple[Path, ...] = ()  # lookup tables of approximate retrieval, left out (RETRIEVAL_TABLES)
 
 
 def _sidecar_paths(sidecars: Sidecars) -> dict[str, str]:
@@ -97,15 +119,13 @@ def build(
     (their content as stored); then the ones found in the folders among ``paths``. That is the
     order one load of the old and the new paths together would take them in.
     """
+    ignored = tuple(retrieval_tables(paths))
     if base is None:
         found = find_sidecars(paths, sidecars)
-        return LoadResult(read_knowledge_base(paths, found, skip_bad_blocks, progress), found)
+        return LoadResult(read_knowledge_base(paths, found, skip_bad_blocks, progress), found, 0, ignored)
     kept = {role: Path(base.sidecars[role]) for role in base.sidecars if getattr(sidecars, role) is None}
     found = find_sidecars(paths, Sidecars(**{**sidecars.__dict__, **kept}))
-    exclude = sidecar_files(found) | {
-        (Path(p) / name).resolve() for p in paths for names in SIDECAR_NAMES.values() for name in names
-    }
-    new_sources = read_foon_paths(paths, progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=exclude)
+    new_sources = read_foon_paths(paths, progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=_excluded(paths, found))
 
     def take(role: str, stored, read):  # type: ignore[no-untyped-def]
         if role in kept:
@@ -122,7 +142,7 @@ def build(
         kitchen_path=base.kitchen_path if "kitchen" in kept else str(found.kitchen or ""),
         goals_path=base.goals_path if "goals" in kept else str(found.goals or ""),
     )
-    return LoadResult(kb, found, len(base.sources))
+    return LoadResult(kb, found, len(base.sources), ignored)
 
 
 def load(

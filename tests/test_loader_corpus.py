@@ -118,3 +118,18 @@ def test_kitchen_and_goals_resolve(universal_db):
         "select o.in_foon from kitchen_items k join objects o using (object_id) where not k.in_foon"
     ).fetchall()
     assert missing == [(False,)]
+
+
+def test_the_2022_folder_loads_and_names_the_lookup_tables_it_leaves_out(run, tmp_path):
+    """universal-2022 holds the lookup tables of approximate retrieval beside its FOON: a folder
+    load leaves them out and says so, instead of failing on them as FOON files."""
+    need_shared()
+    db = tmp_path / "u22.duckdb"
+    result = run("load", FOON / "universal-2022", "--db", db)
+    assert result.exit_code == 0, result.output
+    note = next(line for line in result.output.splitlines() if "lookup tables of approximate retrieval" in line)
+    assert note.endswith(
+        "default_ingredient_mapping.json, default_ingredients.txt, default_kitchen_item.json, dish_type.txt, "
+        "object_state_map.json, recipe_category.json"
+    )
+    assert "loaded 2344 units" in result.output
