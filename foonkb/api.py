@@ -41,8 +41,10 @@ def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_
     if name != ":memory:" and not Path(name).exists():
         if read_only:
             raise FoonkbError(f"{name}: no such database")
-        create_database(name)
+        create_database(name)  # at DuckDB 1.0's storage version; the file keeps it
     try:
+        # A plain connection, not one with the storage setting: in one process, DuckDB refuses a
+        # second connection to a file under another configuration (a notebook's own, say).
         con = duckdb.connect(name, read_only=read_only)
     except duckdb.Error as error:
         raise FoonkbError(f"{name}: cannot open as a DuckDB database ({one_line(error)})") from None
