@@ -69,8 +69,6 @@ def foreign_tables(con: duckdb.DuckDBPyConnection) -> str | None:
     columns = dict(con.execute(query_text("catalog/columns.sql")).fetchall())
     for table, expected in _expected_columns().items():
         if table not in kinds:
-            if table in ("sidecars",):  # added later: a knowledge base an older foonkb loaded lacks it
-                continue
             return f"no {table!r} table"
         if kinds[table] != "BASE TABLE":
             return f"{table!r} is a {kinds[table].lower()}, not foonkb's table"

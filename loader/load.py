@@ -14,7 +14,7 @@ from .foon_json import read_object_list
 from .normalise import KnowledgeBase, build_knowledge_base
 from .read import read_foon_paths
 from .sidecars import read_motion_rates, read_utensils
-from .store import Stored, load_database, read_back, store
+from .store import NOTHING_STORED, Stored, load_database, read_back, store
 
 # Side files recognised by name in a folder given to `load`; they are not FOON files.
 SIDECAR_NAMES = {
@@ -80,16 +80,7 @@ def read_knowledge_base(
     paths: Sequence[str | Path], sidecars: Sidecars, skip_bad_blocks: bool = False, progress: bool = False
 ) -> KnowledgeBase:
     """Parse and normalise everything; touches no database."""
-    sources = read_foon_paths(paths, progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=_excluded(paths, sidecars))
-    return build_knowledge_base(
-        sources,
-        kitchen=read_object_list(sidecars.kitchen, "kitchen") if sidecars.kitchen else (),
-        goals=read_object_list(sidecars.goals, "goals") if sidecars.goals else (),
-        utensils=read_utensils(sidecars.utensils) if sidecars.utensils else (),
-        motion_rates=read_motion_rates(sidecars.motions) if sidecars.motions else {},
-        kitchen_path=str(sidecars.kitchen or ""),
-        goals_path=str(sidecars.goals or ""),
-    )
+    return build(paths, sidecars, skip_bad_blocks, progress).kb
 
 
 @dataclass(frozen=True)
@@ -119,10 +110,7 @@ def build(
     (their content as stored); then the ones found in the folders among ``paths``. That is the
     order one load of the old and the new paths together would take them in.
     """
-    ignored = tuple(retrieval_tables(paths))
-    if base is None:
-        found = find_sidecars(paths, sidecars)
-        return LoadResult(read_knowledge_base(paths, found, skip_bad_blocks, progress), found, 0, ignored)
+    base = base or NOTHING_STORED  # a fresh load appends to nothing
     kept = {role: Path(base.sidecars[role]) for role in base.sidecars if getattr(sidecars, role) is None}
     found = find_sidecars(paths, Sidecars(**{**sidecars.__dict__, **kept}))
     new_sources = read_foon_paths(paths, progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=_excluded(paths, found))
@@ -142,7 +130,7 @@ def build(
         kitchen_path=base.kitchen_path if "kitchen" in kept else str(found.kitchen or ""),
         goals_path=base.goals_path if "goals" in kept else str(found.goals or ""),
     )
-    return LoadResult(kb, found, len(base.sources), ignored)
+    return LoadResult(kb, found, len(base.sources), tuple(retrieval_tables(paths)))
 
 
 def load(
@@ -167,11 +155,9 @@ def load(
         return result
     con = open_database(db_path, read_only=False)
     try:
-        result = build(paths, sidecars, skip_bad_blocks, progress, base=read_back(con))
-        store(con, result.kb, _sidecar_paths(result.sidecars), str(db_path))
+        return load_into(con, paths, sidecars, skip_bad_blocks, progress, append=True, where=str(db_path))
     finally:
         con.close()
-    return result
 
 
 def load_into(

@@ -24,6 +24,7 @@ import duckdb
 from foonkb.database import (
     CommittedDespiteInterrupt,
     connect_new,
+    foreign_tables,
     one_line,
     relations,
     transaction,
@@ -60,7 +61,7 @@ def schema_sql() -> str:
     return resources.files("foonkb.loader").joinpath("schema.sql").read_text(encoding="utf-8")
 
 
-def _columns(kb: KnowledgeBase) -> dict[str, dict[str, list]]:  # type: ignore[type-arg]
+def _columns(kb: KnowledgeBase, sidecars: dict[str, str]) -> dict[str, dict[str, list]]:  # type: ignore[type-arg]
     """Every base table as a dict of columns, in schema order."""
     objects = kb.objects
     in_foon = [i < kb.foon_object_count for i in range(len(objects))]
@@ -138,6 +139,7 @@ def _columns(kb: KnowledgeBase) -> dict[str, dict[str, list]]:  # type: ignore[t
             + [(e.path, e.line or 0, "note", e.message) for s in kb.sources for e in s.notes],
             ("path", "line", "kind", "message"),
         ),
+        "sidecars": _transpose(sorted(sidecars.items()), ("role", "path")),
     }
 
 
@@ -175,10 +177,7 @@ def write_tables(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: di
     con.execute(schema_sql())
     import pyarrow as pa  # only a write needs it (the planner imports this package too)
 
-    columns = _columns(kb)
-    roles = sorted((sidecars or {}).items())
-    columns["sidecars"] = _transpose(roles, ("role", "path"))
-    for table, values in columns.items():
+    for table, values in _columns(kb, sidecars or {}).items():
         types = {f.name: f.type for f in con.sql(f'select * from "{table}" limit 0').to_arrow_table().schema}
         arrow = pa.table({name: pa.array(column, type=types[name]) for name, column in values.items()})
         con.register("_foonkb_rows", arrow)
@@ -233,6 +232,9 @@ class Stored:
     sidecars: dict[str, str]
 
 
+NOTHING_STORED = Stored([], [], [], "", "", [], {}, {})  # what a fresh load appends to
+
+
 def read_back(con: duckdb.DuckDBPyConnection) -> Stored:
     """Rebuild the sources, kitchen, goals and side files a knowledge base was loaded from.
 
@@ -242,9 +244,9 @@ def read_back(con: duckdb.DuckDBPyConnection) -> Stored:
     """
     from foonkb.resources import query_text
 
-    absent = [t for t in BASE_TABLES if t not in relations(con)]
-    if absent:
-        raise FoonkbError(f"not a foonkb knowledge base to append to (no {', '.join(absent)}); load it without --append")
+    problem = foreign_tables(con)
+    if problem:
+        raise FoonkbError(f"not a foonkb knowledge base to append to ({problem}); load it without --append")
     objects = {
         object_id: FoonObject(label, tuple(states), tuple(ingredients), container)
         for object_id, label, states, ingredients, container in con.execute(query_text("append/objects.sql")).fetchall()
