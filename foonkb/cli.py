@@ -22,11 +22,16 @@ from foonkb.strategies import DEFAULT_TIME_LIMIT, STRATEGIES
 F = TypeVar("F", bound=Callable[..., Any])
 
 
-def duckdb_interrupt() -> type[BaseException]:
-    """DuckDB's exception for a query stopped by Ctrl-C (foonkb.interrupts)."""
+def _is_interrupt(error: BaseException) -> bool:
+    """Ctrl-C, as Python raises it or as DuckDB reports a query it stopped (foonkb.interrupts):
+    an InterruptException, or for some queries a RuntimeError 'Query interrupted'."""
+    if isinstance(error, KeyboardInterrupt):
+        return True
     import duckdb
 
-    return duckdb.InterruptException
+    return isinstance(error, duckdb.InterruptException) or (
+        isinstance(error, RuntimeError) and str(error) == "Query interrupted"
+    )
 
 
 def reports_errors(command: F) -> F:
@@ -43,14 +48,6 @@ def reports_errors(command: F) -> F:
             # The work is on disk: say so, and exit as a command that did its work.
             click.echo("foonkb: Ctrl-C came during the commit, which completed: the changes are saved", err=True)
             sys.exit(0)
-        except (KeyboardInterrupt, duckdb_interrupt()):
-            click.echo("foonkb: interrupted (Ctrl-C); nothing was committed", err=True)
-            sys.exit(130)
-        except RuntimeError as error:
-            if str(error) != "Query interrupted":  # how DuckDB reports some queries Ctrl-C stopped
-                raise
-            click.echo("foonkb: interrupted (Ctrl-C); nothing was committed", err=True)
-            sys.exit(130)
         except BrokenPipeError:
             sys.stderr.close()  # the reader went away (`| head`): nothing to report
             sys.exit(1)
@@ -58,6 +55,11 @@ def reports_errors(command: F) -> F:
             where = f"{error.filename}: " if error.filename else ""
             click.echo(f"foonkb: {where}{error.strerror or error}", err=True)
             sys.exit(1)
+        except BaseException as error:  # last: anything else that is not Ctrl-C goes on as it was
+            if not _is_interrupt(error):
+                raise
+            click.echo("foonkb: interrupted (Ctrl-C); nothing was committed", err=True)
+            sys.exit(130)
 
     return wrapper  # type: ignore[return-value]
 

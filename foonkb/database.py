@@ -20,6 +20,8 @@ import duckdb
 
 from foonkb.errors import CommittedDespiteInterrupt, FoonkbError
 
+STORAGE_VERSION = "v1.0.0"  # what every file foonkb creates is written in (DuckDB 1.0 and newer read it)
+
 
 def open_database(db_path: str | Path, read_only: bool = True) -> duckdb.DuckDBPyConnection:
     """Connect to an existing foonkb database; a missing or foreign file is a FoonkbError."""
@@ -29,7 +31,7 @@ def open_database(db_path: str | Path, read_only: bool = True) -> duckdb.DuckDBP
     try:
         con = duckdb.connect(str(path), read_only=read_only)
     except duckdb.Error as error:
-        raise FoonkbError(f"{path}: cannot open as a DuckDB database ({error})") from None
+        raise FoonkbError(f"{path}: cannot open as a DuckDB database ({one_line(error)})") from None
     problem = foreign_tables(con)
     if problem:
         con.close()
@@ -75,9 +77,6 @@ def foreign_tables(con: duckdb.DuckDBPyConnection) -> str | None:
         if columns.get(table) != expected:
             return f"{table!r} has columns {', '.join(columns.get(table, []))}, not foonkb's {', '.join(expected)}"
     return None
-
-
-STORAGE_VERSION = "v1.0.0"
 
 
 def _execute_commit(con: duckdb.DuckDBPyConnection) -> None:

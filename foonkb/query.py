@@ -21,6 +21,7 @@ from typing import Any
 
 import duckdb
 
+from foonkb.database import one_line
 from foonkb.errors import FoonkbError
 from foonkb.tables import markdown_table
 
@@ -97,7 +98,7 @@ def run_script(
         try:
             statements = con.extract_statements(text)
         except duckdb.Error as error:
-            raise FoonkbError(f"{name}: {_first_line(error)}") from None
+            raise FoonkbError(f"{name}: {one_line(error)}") from None
         for statement in statements:
             wanted = set(statement.named_parameters)
             missing = wanted - set(params)
@@ -110,15 +111,11 @@ def run_script(
                     columns = [d[0] for d in cursor.description]
                     result = QueryResult(columns, cursor.fetchall())
             except duckdb.Error as error:
-                raise FoonkbError(f"{name}: {_first_line(error)}") from None
+                raise FoonkbError(f"{name}: {one_line(error)}") from None
     unused = set(params) - used
     if unused:
         raise FoonkbError(f"no statement uses --param {', '.join(sorted(unused))}")
     return result or QueryResult([], [])
-
-
-def _first_line(error: Exception) -> str:
-    return str(error).strip().splitlines()[0]
 
 
 def _plain(value: Any) -> Any:

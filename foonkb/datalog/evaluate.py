@@ -69,6 +69,7 @@ class Evaluator:
         # A program may never terminate (``n(x + 1) :- n(x).``): past ``time_limit`` seconds the
         # running query is interrupted and :meth:`run` raises a DatalogError saying so.
         self.time_limit = time_limit
+        self._stopped = False  # set by the timer when the time limit passes
         self.recursive_query = recursive_query
         self.program = checked.program
         # Relations are temporary tables, so a caller's connection (``con``) can host them: its
@@ -318,16 +319,12 @@ class Evaluator:
         return ";\n".join(statements)
 
     def _execute(self, sql: str, stratum: Stratum) -> duckdb.DuckDBPyConnection:
-        if getattr(self, "_stopped", False):  # the time limit passed between two statements
+        if self._stopped:  # the time limit passed between two statements
             raise duckdb.InterruptException("stopped at the time limit")
         try:
             return self.con.execute(sql)
         except duckdb.InterruptException:
-            raise
-        except RuntimeError as error:
-            if str(error) == "Query interrupted":
-                raise duckdb.InterruptException(str(error)) from None
-            raise
+            raise  # not a failure of the program: run() reports it (time limit or Ctrl-C)
         except duckdb.Error as error:
             relations = ", ".join(stratum.relations)
             raise DatalogError(self.program.path, None, f"evaluating {{{relations}}} failed in DuckDB: {error}") from None
