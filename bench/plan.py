@@ -28,7 +28,8 @@ from scaleup import write_scaled_foon
 from foonkb.answer import answer_many
 from foonkb.database import open_database
 from foonkb.derive import derive
-from foonkb.plan import GREEDY_STRATEGIES, OPTIMAL_STRATEGIES, Planner
+from foonkb.plan import Planner
+from foonkb.strategies import GREEDY_STRATEGIES, OPTIMAL_STRATEGIES
 from foonkb.validate import kitchen_from_database
 
 

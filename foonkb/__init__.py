@@ -39,7 +39,7 @@ def __getattr__(name: str) -> Any:
 
         return Answer
     if name == "STRATEGIES":
-        from foonkb.plan import STRATEGIES
+        from foonkb.strategies import STRATEGIES
 
         return STRATEGIES
     if name == "FoonkbError":

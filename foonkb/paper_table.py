@@ -13,13 +13,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from foonkb.answer import CANNOT_BE_MADE, IN_KITCHEN, VALID, Answer, answer_many
-from foonkb.plan import (
-    DEFAULT_STRATEGIES,
-    OPTIMAL_STRATEGIES,
-    PAPER_STRATEGIES,
-    Goal,
-    Planner,
-)
+from foonkb.plan import Goal, Planner
+from foonkb.strategies import DEFAULT_STRATEGIES, OPTIMAL_STRATEGIES, PAPER_STRATEGIES
 from foonkb.tables import markdown_table
 from foonkb.validate import Kitchen
 

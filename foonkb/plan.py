@@ -37,7 +37,6 @@ from foonkb.loader.model import FoonObject
 from foonkb.optimal import Optimum, exact_probability, solve_many
 from foonkb.resources import query_text
 from foonkb.strategies import (
-    DEFAULT_STRATEGIES,
     DEFAULT_TIME_LIMIT,
     GREEDY_STRATEGIES,
     OPTIMAL_STRATEGIES,
@@ -45,23 +44,6 @@ from foonkb.strategies import (
     STRATEGIES,
 )
 from foonkb.writers import foon_text
-
-__all__ = [
-    "CHOICE_TABLES",
-    "DEFAULT_STRATEGIES",
-    "DEFAULT_TIME_LIMIT",
-    "DERIVED_TABLES",
-    "GREEDY_STRATEGIES",
-    "OPTIMAL_STRATEGIES",
-    "PAPER_STRATEGIES",
-    "STRATEGIES",
-    "Goal",
-    "Planner",
-    "Step",
-    "TaskTree",
-    "base_fingerprint",
-    "store_choices",
-]
 
 # Relations of rules/reachability.dl the plan queries read, and the choice tables derive stores.
 CHOICE_TABLES = ("choice", "choice_input")
@@ -122,7 +104,7 @@ class TaskTree:
     blocked: tuple[FoonObject, ...] = field(default=())
     optimum: Optimum | None = None  # what the solver proved, for the optimal strategies
 
-    @property
+    @functools.cached_property
     def success_probability(self) -> float:
         """The product of the steps' motion success rates (an unrated motion counts 0; no steps: 1),
         computed exactly and rounded once, so equal sets of steps give equal figures in any order."""

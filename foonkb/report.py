@@ -125,20 +125,18 @@ def _tree_size_chart(path: Path, goals: list[str], sizes: dict[str, list[int | N
 
 def _optimal_chart(path: Path, goals: list[str], answers) -> None:  # type: ignore[no-untyped-def]
     """Two panels per goal: idfs against fewest-units (units), h1 against most-reliable (probability)."""
-    from foonkb.paper_table import measure
+    from foonkb.paper_table import GREEDY_AGAINST_OPTIMAL, measure
 
     plt = _pyplot()
     fig, (units_ax, reliable_ax) = plt.subplots(2, 1, figsize=(max(8, 0.5 * len(goals)), 8), sharex=True)
     positions = range(len(goals))
-    for ax, pairs, ylabel in (
-        (units_ax, (("idfs", "#dd8452"), ("fewest-units", "#4c72b0")), "functional units"),
-        (reliable_ax, (("h1", "#dd8452"), ("most-reliable", "#4c72b0")), "success probability (log)"),
-    ):
-        what = "units" if ax is units_ax else "success probability"
-        for offset, (strategy, colour) in zip((-0.2, 0.2), pairs):
+    # The first two pairings of paper-table's comparison: idfs against fewest-units (units), h1
+    # against most-reliable (success probability).
+    for ax, (greedy, best, what) in zip((units_ax, reliable_ax), GREEDY_AGAINST_OPTIMAL):
+        for offset, strategy, colour in ((-0.2, greedy, "#dd8452"), (0.2, best, "#4c72b0")):
             values = [measure(a, what) or 0 for a in answers[strategy]]
             ax.bar([p + offset for p in positions], values, width=0.4, label=strategy, color=colour)
-        ax.set_ylabel(ylabel)
+        ax.set_ylabel("functional units" if what == "units" else f"{what} (log)")
         ax.legend(fontsize=8)
     reliable_ax.set_yscale("log")
     reliable_ax.set_xticks(list(positions))

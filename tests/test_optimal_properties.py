@@ -25,7 +25,8 @@ from test_plan_properties import distinct_units
 from foonkb import optimal
 from foonkb.answer import CANNOT_BE_MADE, VALID, answer_many
 from foonkb.derive import derive
-from foonkb.plan import OPTIMAL_STRATEGIES, Planner
+from foonkb.plan import Planner
+from foonkb.strategies import OPTIMAL_STRATEGIES
 from foonkb.validate import kitchen_from_database
 
 # (label, state, ingredients, container); "bowl" is a utensil, "knife" a bare tool. The base

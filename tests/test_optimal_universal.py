@@ -9,12 +9,8 @@ import pytest
 
 from foonkb import optimal
 from foonkb.answer import CANNOT_BE_MADE, VALID, answer_many
-from foonkb.plan import (
-    DEFAULT_STRATEGIES,
-    OPTIMAL_STRATEGIES,
-    PAPER_STRATEGIES,
-    Planner,
-)
+from foonkb.plan import Planner
+from foonkb.strategies import DEFAULT_STRATEGIES, OPTIMAL_STRATEGIES, PAPER_STRATEGIES
 from foonkb.validate import kitchen_from_database
 
 pytestmark = pytest.mark.slow

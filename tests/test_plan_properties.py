@@ -19,7 +19,8 @@ from hypothesis import strategies as st
 
 from foonkb.answer import VALID, answer_many
 from foonkb.derive import derive
-from foonkb.plan import DEFAULT_STRATEGIES, PAPER_STRATEGIES, Planner
+from foonkb.plan import Planner
+from foonkb.strategies import DEFAULT_STRATEGIES, PAPER_STRATEGIES
 from foonkb.validate import kitchen_from_database
 
 LABELS = ["dough", "egg", "flour", "milk", "batter", "pan", "cake"]

@@ -10,7 +10,8 @@ import pytest
 from conftest import FOON
 
 from foonkb.answer import CANNOT_BE_MADE, DOES_NOT_REPLAY, VALID, answer_many
-from foonkb.plan import DEFAULT_STRATEGIES, PAPER_STRATEGIES, Planner
+from foonkb.plan import Planner
+from foonkb.strategies import DEFAULT_STRATEGIES, PAPER_STRATEGIES
 from foonkb.validate import kitchen_from_database
 
 pytestmark = pytest.mark.slow
