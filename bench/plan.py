@@ -14,16 +14,15 @@ Prints, as medians of --repeat runs:
 from __future__ import annotations
 
 import argparse
-import statistics
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from foonkb.loader import load
 from scaleup import write_scaled_foon
+from timing import median_seconds
 
 from foonkb.answer import answer_many
 from foonkb.database import open_database
@@ -64,15 +63,6 @@ def plan_one(db: Path, goal: str, strategy: str) -> int:
     return len(answer.tree.steps)
 
 
-def median_time(repeat: int, job) -> float:  # type: ignore[no-untyped-def]
-    times = []
-    for _ in range(repeat):
-        started = time.perf_counter()
-        job()
-        times.append(time.perf_counter() - started)
-    return statistics.median(times)
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--shared", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared")
@@ -89,16 +79,16 @@ def main() -> None:
             derived = derive(db)
             print(f"{scale:>4}x ({2376 * scale:>7,} units): derived with {derived.engine} in {derived.seconds:.2f} s")
             if scale == 1:
-                full = median_time(args.repeat, lambda db=db: plan_everything(db, explain=True))
-                bare = median_time(args.repeat, lambda db=db: plan_everything(db, explain=False))
+                full = median_seconds(lambda db=db: plan_everything(db, explain=True), args.repeat)
+                bare = median_seconds(lambda db=db: plan_everything(db, explain=False), args.repeat)
                 print(f"      25 goals x 6 greedy strategies, replayed: median {full:.3f} s (target < 1 s); "
                       f"{bare:.3f} s without the addition search")
                 answers, proven = plan_optimal(db)
-                best = median_time(args.repeat, lambda db=db: plan_optimal(db))
+                best = median_seconds(lambda db=db: plan_optimal(db), args.repeat)
                 print(f"      {answers // 3} reachable goals x 3 optimal strategies, replayed: median {best:.3f} s "
                       f"(target < 2 s); {proven} of {answers} proven optimal")
             for strategy, target in (("idfs", 0.2), ("fewest-units", 1.0)):
-                one = median_time(args.repeat, lambda db=db, s=strategy: plan_one(db, args.goal, s))
+                one = median_seconds(lambda db=db, s=strategy: plan_one(db, args.goal, s), args.repeat)
                 print(f"      one goal ({args.goal}, {strategy}), replayed: median {one:.3f} s"
                       + (f" (target < {target:g} s at 100x)" if scale >= 100 else ""))
 

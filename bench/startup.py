@@ -11,23 +11,16 @@ Prints medians of --repeat runs, each a new process, on the machine it runs on:
 from __future__ import annotations
 
 import argparse
-import statistics
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from timing import median_wall  # noqa: E402
+
 FOONKB = Path(sys.executable).parent / "foonkb"
-
-
-def wall(command: list[str], repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        started = time.perf_counter()
-        subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
-        times.append(time.perf_counter() - started)
-    return statistics.median(times)
 
 
 def main() -> None:
@@ -36,13 +29,13 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=7)
     parser.add_argument("--goal", default="greek salad")
     args = parser.parse_args()
-    print(f"foonkb --help: median {wall([str(FOONKB), '--help'], args.repeat):.3f} s (target <= 0.15 s)")
+    print(f"foonkb --help: median {median_wall([str(FOONKB), '--help'], args.repeat, check=True):.3f} s (target <= 0.15 s)")
     with tempfile.TemporaryDirectory() as tmp:
         db = Path(tmp) / "universal.duckdb"
         subprocess.run([str(FOONKB), "load", str(args.shared / "foon" / "universal"), "--db", str(db)], check=True,
                        capture_output=True)
         subprocess.run([str(FOONKB), "derive", "--db", str(db)], check=True, capture_output=True)
-        plan = wall([str(FOONKB), "plan", args.goal, "--db", str(db)], args.repeat)
+        plan = median_wall([str(FOONKB), "plan", args.goal, "--db", str(db)], args.repeat, check=True)
         print(f"foonkb plan {args.goal!r} (1x, derived): median {plan:.3f} s wall (target <= 0.3 s)")
 
 
