@@ -320,11 +320,11 @@ def _seconds(text: str, option: str) -> float:
 def _file_names(goals) -> dict[int, str]:  # type: ignore[no-untyped-def]
     """A file name stem per goal: its label made safe; goals whose labels give the same stem get
     their object id added, so no file overwrites another's."""
+    from collections import Counter
+
     stems = {goal.object_id: _slug(goal.label) for goal in goals}
-    taken = [stem for stem in stems.values()]
-    return {
-        object_id: stem if taken.count(stem) == 1 else f"{stem}-{object_id}" for object_id, stem in stems.items()
-    }
+    taken = Counter(stems.values())
+    return {object_id: stem if taken[stem] == 1 else f"{stem}-{object_id}" for object_id, stem in stems.items()}
 
 
 def _slug(label: str) -> str:
