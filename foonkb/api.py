@@ -68,6 +68,9 @@ class KnowledgeBase:
         goals: str | Path | None = None,
         utensils: str | Path | None = None,
         motions: str | Path | None = None,
+        dishes: str | Path | None = None,
+        default_ingredients: str | Path | None = None,
+        ingredient_mapping: str | Path | None = None,
         append: bool = False,
         skip_bad_blocks: bool = False,
         progress: bool = False,
@@ -77,7 +80,8 @@ class KnowledgeBase:
 
         if not paths:
             raise FoonkbError("load: give one or more FOON files or folders")
-        given = Sidecars(*(Path(p) if p is not None else None for p in (kitchen, goals, utensils, motions)))
+        named = (kitchen, goals, utensils, motions, dishes, default_ingredients, ingredient_mapping)
+        given = Sidecars(*(Path(p) if p is not None else None for p in named))
         return load_into(self.con, paths, given, skip_bad_blocks, progress, append, where=self.name)
 
     def derive(self, engine: str = "auto", jobs: int = 1):  # type: ignore[no-untyped-def]

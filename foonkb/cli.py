@@ -105,6 +105,21 @@ def main() -> None:
 @click.option("--utensils", type=click.Path(dir_okay=False), help="Utensil labels, one a line.")
 @click.option("--motions", type=click.Path(dir_okay=False), help="Motion success rates: motion<TAB>rate.")
 @click.option(
+    "--dishes",
+    type=click.Path(dir_okay=False),
+    help="Dish categories for 'foonkb adapt' (recipe_category.json: type names to dish objects).",
+)
+@click.option(
+    "--default-ingredients",
+    type=click.Path(dir_okay=False),
+    help="Ingredients an adapted dish keeps though a recipe does not list them, one a line.",
+)
+@click.option(
+    "--ingredient-mapping",
+    type=click.Path(dir_okay=False),
+    help='Fixed ingredient mappings for adapt (JSON: {"object,state": {"object", "state"}}).',
+)
+@click.option(
     "--skip-bad-blocks",
     is_flag=True,
     help="Leave out blocks with no motion or two motions (warned and recorded in load_warnings) "
@@ -124,6 +139,9 @@ def load(
     goals: str | None,
     utensils: str | None,
     motions: str | None,
+    dishes: str | None,
+    default_ingredients: str | None,
+    ingredient_mapping: str | None,
     skip_bad_blocks: bool,
     append: bool,
 ) -> None:
@@ -131,7 +149,9 @@ def load(
 
     PATHS are FOON files (.txt in the simple, numbered or lab form; .json subgraphs) or folders
     of them. In a folder, kitchen.json, goal_nodes.json, utensils.txt and motion.txt are taken
-    as the side files unless an option names others. The load replaces foonkb's own tables (and
+    as the side files, and recipe_category.json, default_ingredients.txt and
+    default_ingredient_mapping.json as the lookup tables of 'foonkb adapt', unless an option
+    names others. The load replaces foonkb's own tables (and
     what 'foonkb derive' stored, so derive again before planning) and leaves every other table
     and view in the file alone, in one transaction: on any error the file is left exactly as it
     was. A new file is written in DuckDB 1.0's storage format, so any DuckDB 1.x client opens it.
@@ -140,7 +160,8 @@ def load(
     from foonkb.loader import load as load_files
 
     started = time.perf_counter()
-    given = Sidecars(*(Path(p) if p else None for p in (kitchen, goals, utensils, motions)))
+    named = (kitchen, goals, utensils, motions, dishes, default_ingredients, ingredient_mapping)
+    given = Sidecars(*(Path(p) if p else None for p in named))
     result = load_files(paths, db_path, given, skip_bad_blocks=skip_bad_blocks, progress=True, append=append)
     kb, sidecars = result.kb, result.sidecars
     for source in kb.sources:
@@ -148,7 +169,7 @@ def load(
             click.echo(f"foonkb: warning: skipped block: {warning}", err=True)
     if result.ignored:
         click.echo(
-            "foonkb: note: left out lookup tables of approximate retrieval (not FOON units): "
+            "foonkb: note: left out files of approximate retrieval foonkb does not need (not FOON units): "
             + ", ".join(path.name for path in result.ignored),
             err=True,
         )
@@ -166,7 +187,8 @@ def load(
         f"into {db_path} in {elapsed:.2f} s"
     )
     for role, path in sidecars.__dict__.items():
-        click.echo(f"  {role}: {path if path else '(none)'}")
+        if path or role in ("kitchen", "goals", "utensils", "motions"):  # adapt's tables when there
+            click.echo(f"  {role.replace('_', ' ')}: {path if path else '(none)'}")
 
 
 @main.command()

@@ -98,8 +98,9 @@ def _string_list(value: Any, what: str, path: Path, line: int, unique: bool = Tr
     return tuple(names)
 
 
-def object_from_json(value: Any, path: Path, line: int) -> FoonObject:
-    """Read one ``{label, states, ingredients, container}`` object."""
+def object_from_json(value: Any, path: Path, line: int, ignored: frozenset[str] = frozenset()) -> FoonObject:
+    """Read one ``{label, states, ingredients, container}`` object; fields in ``ignored`` may stand
+    beside them (the ``id`` of a dish in ``recipe_category.json``, another tool's numbering)."""
     if not isinstance(value, dict):
         raise InputError(path, _line(value, line), f"expected an object with a label, found {type(value).__name__}")
     at = _line(value, line)
@@ -109,7 +110,7 @@ def object_from_json(value: Any, path: Path, line: int) -> FoonObject:
     label = normalise_name(label)
     if not label:
         raise InputError(path, at, "empty object label")
-    unknown = set(value) - {"label", "states", "ingredients", "container"}
+    unknown = set(value) - {"label", "states", "ingredients", "container"} - ignored
     if unknown:
         raise InputError(path, at, f"unknown object field(s): {', '.join(sorted(unknown))}")
     container = value.get("container")

@@ -13,7 +13,8 @@ from foonkb.database import open_database
 from .foon_json import read_object_list
 from .normalise import KnowledgeBase, build_knowledge_base
 from .read import read_foon_paths
-from .sidecars import read_motion_rates, read_utensils
+from .recipe_tables import read_dish_categories, read_ingredient_mappings
+from .sidecars import read_labels, read_motion_rates, read_utensils
 from .store import NOTHING_STORED, Stored, load_database, read_back, store
 
 # Side files recognised by name in a folder given to `load`; they are not FOON files.
@@ -22,30 +23,38 @@ SIDECAR_NAMES = {
     "goals": ("goal_nodes.json", "goals.json"),
     "utensils": ("utensils.txt",),
     "motions": ("motion.txt", "motions.txt"),
+    # The lookup tables of recipe adaptation (loader/recipe_tables.py), stored for `foonkb adapt`.
+    "dishes": ("recipe_category.json",),
+    "default_ingredients": ("default_ingredients.txt",),
+    "ingredient_mapping": ("default_ingredient_mapping.json",),
 }
 
 
-# Files of approximate task tree retrieval (Sakib et al. 2022) that lie beside a FOON, as in
-# ../shared/foon/universal-2022/: lookup tables, not FOON units. A folder load leaves them out and
-# says so (LoadResult.ignored), instead of failing on them as FOON files.
+# Other files of approximate task tree retrieval (Sakib et al. 2022) that lie beside a FOON, as in
+# ../shared/foon/universal-2022/, which foonkb does not need: dish_type.txt repeats the keys of
+# recipe_category.json, default_kitchen_item.json holds items kitchen.json already has, and
+# object_state_map.json lists the states each label has in the FOON, which the knowledge base
+# holds itself (object_states). A folder load leaves them out and says so (LoadResult.ignored),
+# instead of failing on them as FOON files.
 RETRIEVAL_TABLES = (
-    "default_ingredient_mapping.json",
-    "default_ingredients.txt",
     "default_kitchen_item.json",
     "dish_type.txt",
     "object_state_map.json",
-    "recipe_category.json",
 )
 
 
 @dataclass(frozen=True)
 class Sidecars:
-    """The kitchen, goals, utensils and motion-rate files of a load (any may be absent)."""
+    """The kitchen, goals, utensils and motion-rate files of a load, and the lookup tables of
+    recipe adaptation (any may be absent)."""
 
     kitchen: Path | None = None
     goals: Path | None = None
     utensils: Path | None = None
     motions: Path | None = None
+    dishes: Path | None = None
+    default_ingredients: Path | None = None
+    ingredient_mapping: Path | None = None
 
 
 def find_sidecars(paths: Sequence[str | Path], given: Sidecars) -> Sidecars:
@@ -129,6 +138,10 @@ def build(
         motion_rates=take("motions", base.motion_rates, read_motion_rates),
         kitchen_path=base.kitchen_path if "kitchen" in kept else str(found.kitchen or ""),
         goals_path=base.goals_path if "goals" in kept else str(found.goals or ""),
+        dish_categories=take("dishes", base.dish_categories, read_dish_categories),
+        dishes_path=base.dishes_path if "dishes" in kept else str(found.dishes or ""),
+        default_ingredients=take("default_ingredients", base.default_ingredients, read_labels),
+        ingredient_mappings=take("ingredient_mapping", base.ingredient_mappings, read_ingredient_mappings),
     )
     return LoadResult(kb, found, len(base.sources), tuple(retrieval_tables(paths)))
 

@@ -4,7 +4,7 @@ Objects are the same when label, state set, ingredient set and container are equ
 same when motion, input set and output set are equal (``../shared/docs/reference-semantics.md``).
 Duplicates are dropped and the first is kept, but every occurrence stays as provenance. Objects are
 numbered in order of first appearance (units in file order; inputs, then outputs), so ids match the
-paper's tool; kitchen items and goals that the FOON lacks get ids after every FOON object.
+paper's tool; kitchen items, goals and dishes that the FOON lacks get ids after every FOON object.
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 from .model import FoonObject, ObjectKey
 from .read import SourceFile
+from .recipe_tables import DishCategory, IngredientMapping
 
 
 @dataclass(frozen=True, slots=True)
@@ -69,6 +70,11 @@ class KnowledgeBase:
     goals: list[Listed] = field(default_factory=list)
     utensils: list[str] = field(default_factory=list)
     motion_rates: dict[str, float] = field(default_factory=dict)
+    # Recipe adaptation's lookup tables: each category's type names and dishes, the ingredients
+    # a dish keeps, the fixed ingredient mappings.
+    dish_categories: list[tuple[tuple[str, ...], list[Listed]]] = field(default_factory=list)
+    default_ingredients: list[str] = field(default_factory=list)
+    ingredient_mappings: list[IngredientMapping] = field(default_factory=list)
     _object_ids: dict[ObjectKey, int] = field(default_factory=dict, repr=False)
 
     def object_id(self, obj: FoonObject) -> int:
@@ -106,9 +112,19 @@ def build_knowledge_base(
     motion_rates: dict[str, float] | None = None,
     kitchen_path: str = "",
     goals_path: str = "",
+    dish_categories: Sequence[DishCategory] = (),
+    dishes_path: str = "",
+    default_ingredients: Sequence[str] = (),
+    ingredient_mappings: Sequence[IngredientMapping] = (),
 ) -> KnowledgeBase:
     """Merge parsed files into one universal FOON and attach the kitchen, goals and side files."""
-    kb = KnowledgeBase(sources=list(sources), utensils=list(utensils), motion_rates=dict(motion_rates or {}))
+    kb = KnowledgeBase(
+        sources=list(sources),
+        utensils=list(utensils),
+        motion_rates=dict(motion_rates or {}),
+        default_ingredients=list(default_ingredients),
+        ingredient_mappings=list(ingredient_mappings),
+    )
     unit_ids: dict[tuple[str, frozenset[int], frozenset[int]], int] = {}
     for source_id, source in enumerate(sources):
         for block, occurrence in enumerate(source.units):
@@ -147,4 +163,8 @@ def build_knowledge_base(
     kb.foon_object_count = len(kb.objects)
     kb.kitchen = [Listed(kb.object_id(obj), line, kitchen_path) for obj, line in kitchen]
     kb.goals = [Listed(kb.object_id(obj), line, goals_path) for obj, line in goals]
+    kb.dish_categories = [
+        (category.types, [Listed(kb.object_id(obj), line, dishes_path) for obj, line in category.dishes])
+        for category in dish_categories
+    ]
     return kb

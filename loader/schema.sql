@@ -3,7 +3,7 @@
 -- Run by `foonkb load` inside the load's transaction; safe to read with any DuckDB client:
 --   duckdb foon.duckdb -c "select motion, count(*) from units group by all order by 2 desc"
 -- Ids are dense integers from 0. Object ids follow first appearance in the FOON (units in file
--- order; inputs, then outputs); kitchen items and goals the FOON lacks come after them.
+-- order; inputs, then outputs); kitchen items, goals and dishes the FOON lacks come after them.
 -- Columns marked "-> table" hold that table's key (not declared as foreign keys, so a load can
 -- drop and refill tables freely).
 -- Derived relations (reachable, feasible, depth, ...) are written by `foonkb derive`, not here.
@@ -23,7 +23,7 @@ create table objects (
     label        varchar not null,
     container    varchar,              -- null when the object is in no container
     is_bare_tool boolean not null,     -- no state, ingredient or container: never produced
-    in_foon      boolean not null      -- false for kitchen items and goals no unit mentions
+    in_foon      boolean not null      -- false for kitchen items, goals and dishes no unit mentions
 );
 
 -- The states of each object, in the order first written.
@@ -132,7 +132,45 @@ create table load_warnings (
     message varchar not null
 );
 
--- The side files the load took, by role (kitchen, goals, utensils, motions): what
+-- Dish types of recipe adaptation (recipe_category.json): the names a recipe's "type" may take,
+-- by category, in the order the category's key gives them. A name may stand in several categories.
+create table dish_types (
+    category_id integer not null,
+    position    integer not null,
+    type        varchar not null,
+    primary key (category_id, position)
+);
+
+-- The known dishes of each category (recipe_category.json), in file order: the reference dishes
+-- `foonkb adapt` chooses among. A dish the FOON lacks gets an object of its own (in_foon false).
+create table dishes (
+    category_id integer not null,
+    position    integer not null,
+    object_id   integer not null,             -- -> objects
+    in_foon     boolean not null,
+    line        integer not null,
+    source      varchar not null,
+    primary key (category_id, position)
+);
+
+-- Ingredients an adapted dish keeps whether or not the recipe lists them (default_ingredients.txt).
+create table default_ingredients (
+    label varchar primary key
+);
+
+-- Fixed mappings of a recipe's (object, state) to the FOON's name for it
+-- (default_ingredient_mapping.json); to_state null: any state.
+create table ingredient_mapping (
+    object    varchar not null,
+    state     varchar not null,
+    to_object varchar not null,
+    to_state  varchar,
+    line      integer not null,
+    primary key (object, state)
+);
+
+-- The side files the load took, by role (kitchen, goals, utensils, motions, dishes, default
+-- ingredients, ingredient mapping): what
 -- `foonkb load --append` keeps unless told otherwise.
 create table sidecars (
     role varchar primary key,

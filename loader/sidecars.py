@@ -1,4 +1,4 @@
-"""The small files beside a FOON: utensils (one label a line) and motion success rates."""
+"""The small files beside a FOON: label lists (utensils, default ingredients) and motion success rates."""
 
 from __future__ import annotations
 
@@ -12,6 +12,12 @@ from .model import normalise_name
 
 def read_utensils(path: Path) -> list[str]:
     """``utensils.txt``: one utensil label a line; blank lines and ``#`` comments skipped."""
+    return read_labels(path)
+
+
+def read_labels(path: Path) -> list[str]:
+    """A list of labels, one a line (``utensils.txt``, ``default_ingredients.txt``), each once;
+    blank lines and ``#`` comments skipped."""
     labels: list[str] = []
     for line in read_text_file(path).splitlines():
         label = normalise_name(line)

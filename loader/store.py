@@ -15,7 +15,7 @@ not exist before is removed again). A new file is created in DuckDB 1.0's storag
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
@@ -35,6 +35,7 @@ from .foon_text import BadBlockError
 from .model import FoonObject, UnitOccurrence
 from .normalise import KnowledgeBase
 from .read import SourceFile
+from .recipe_tables import DishCategory, IngredientMapping
 
 BASE_TABLES = (
     "sources",
@@ -51,6 +52,10 @@ BASE_TABLES = (
     "kitchen_items",
     "goals",
     "load_warnings",
+    "dish_types",
+    "dishes",
+    "default_ingredients",
+    "ingredient_mapping",
     "sidecars",
 )
 DERIVATION_TABLE = "derivation"  # foonkb derive lists every table it stored here
@@ -138,6 +143,23 @@ def _columns(kb: KnowledgeBase, sidecars: dict[str, str]) -> dict[str, dict[str,
             [(e.path, e.line or 0, "skipped block", e.message) for s in kb.sources for e in s.skipped]
             + [(e.path, e.line or 0, "note", e.message) for s in kb.sources for e in s.notes],
             ("path", "line", "kind", "message"),
+        ),
+        "dish_types": _transpose(
+            [(c, p, name) for c, (types, _) in enumerate(kb.dish_categories) for p, name in enumerate(types)],
+            ("category_id", "position", "type"),
+        ),
+        "dishes": _transpose(
+            [
+                (c, p, d.object_id, in_foon[d.object_id], d.line, d.source)
+                for c, (_, dishes) in enumerate(kb.dish_categories)
+                for p, d in enumerate(dishes)
+            ],
+            ("category_id", "position", "object_id", "in_foon", "line", "source"),
+        ),
+        "default_ingredients": {"label": list(kb.default_ingredients)},
+        "ingredient_mapping": _transpose(
+            [(m.object, m.state, m.to_object, m.to_state, m.line) for m in kb.ingredient_mappings],
+            ("object", "state", "to_object", "to_state", "line"),
         ),
         "sidecars": _transpose(sorted(sidecars.items()), ("role", "path")),
     }
@@ -230,6 +252,10 @@ class Stored:
     utensils: list[str]
     motion_rates: dict[str, float]
     sidecars: dict[str, str]
+    dish_categories: list[DishCategory] = field(default_factory=list)
+    dishes_path: str = ""
+    default_ingredients: list[str] = field(default_factory=list)
+    ingredient_mappings: list[IngredientMapping] = field(default_factory=list)
 
 
 NOTHING_STORED = Stored([], [], [], "", "", [], {}, {})  # what a fresh load appends to
@@ -298,7 +324,26 @@ def read_back(con: duckdb.DuckDBPyConnection) -> Stored:
     utensils = [label for (label,) in con.execute(query_text("append/utensils.sql")).fetchall()]
     rates = dict(con.execute(query_text("append/motion_rates.sql")).fetchall())
     sidecars = dict(con.execute(query_text("append/sidecars.sql")).fetchall())
-    return Stored(sources, kitchen, goals, kitchen_path, goals_path, utensils, rates, sidecars)
+    categories = [
+        DishCategory(tuple(types), tuple((objects[d["object_id"]], d["line"]) for d in dishes), 0)
+        for types, dishes in con.execute(query_text("append/dish_categories.sql")).fetchall()
+    ]
+    defaults = [label for (label,) in con.execute(query_text("append/default_ingredients.sql")).fetchall()]
+    mappings = [IngredientMapping(*row) for row in con.execute(query_text("append/ingredient_mapping.sql")).fetchall()]
+    return Stored(
+        sources,
+        kitchen,
+        goals,
+        kitchen_path,
+        goals_path,
+        utensils,
+        rates,
+        sidecars,
+        categories,
+        sidecars.get("dishes", ""),
+        defaults,
+        mappings,
+    )
 
 
 def _flag(value: bool | None) -> int | None:

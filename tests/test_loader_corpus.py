@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import duckdb
 import pytest
 from conftest import FOON, VECTORS, need_shared
@@ -120,16 +122,33 @@ def test_kitchen_and_goals_resolve(universal_db):
     assert missing == [(False,)]
 
 
-def test_the_2022_folder_loads_and_names_the_lookup_tables_it_leaves_out(run, tmp_path):
+def test_the_2022_folder_stores_adapts_lookup_tables_and_names_the_files_it_leaves_out(run, tmp_path):
     """universal-2022 holds the lookup tables of approximate retrieval beside its FOON: a folder
-    load leaves them out and says so, instead of failing on them as FOON files."""
+    load stores the three adapt reads (every category and dish of recipe_category.json, found by
+    identity among the FOON's objects) and names the three it leaves out, instead of failing on
+    them as FOON files."""
     need_shared()
     db = tmp_path / "u22.duckdb"
     result = run("load", FOON / "universal-2022", "--db", db)
     assert result.exit_code == 0, result.output
-    note = next(line for line in result.output.splitlines() if "lookup tables of approximate retrieval" in line)
-    assert note.endswith(
-        "default_ingredient_mapping.json, default_ingredients.txt, default_kitchen_item.json, dish_type.txt, "
-        "object_state_map.json, recipe_category.json"
-    )
+    note = next(line for line in result.output.splitlines() if "foonkb does not need" in line)
+    assert note.endswith("default_kitchen_item.json, dish_type.txt, object_state_map.json")
     assert "loaded 2344 units" in result.output
+    categories = json.loads((FOON / "universal-2022" / "recipe_category.json").read_text())
+    con = duckdb.connect(str(db), read_only=True)
+    stored = con.execute(
+        "select list(type order by position) from dish_types group by category_id order by category_id"
+    ).fetchall()
+    assert [tuple(types) for (types,) in stored] == [tuple(key.split(",")) for key in categories]
+    dishes = con.execute(
+        "select d.category_id, o.label, o.in_foon from dishes d join objects o using (object_id) "
+        "order by d.category_id, d.position"
+    ).fetchall()
+    expected = [(c, dish["label"], True) for c, listed in enumerate(categories.values()) for dish in listed]
+    assert dishes == expected and len(expected) == 124
+    assert con.execute("select label from default_ingredients order by rowid").fetchall() == [
+        ("black pepper",), ("water",), ("butter",)
+    ]
+    assert con.execute("select object, state, to_object, to_state from ingredient_mapping").fetchall() == [
+        ("bean", "bean", "green bean", "whole")
+    ]
