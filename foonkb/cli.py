@@ -17,7 +17,12 @@ import click
 
 from foonkb.errors import CommittedDespiteInterrupt, FoonkbError
 from foonkb.outputs import OutputFolder, write_file
-from foonkb.strategies import DEFAULT_TIME_LIMIT, STRATEGIES
+from foonkb.strategies import (
+    DEFAULT_ADAPT_STRATEGY,
+    DEFAULT_THRESHOLD,
+    DEFAULT_TIME_LIMIT,
+    STRATEGIES,
+)
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -91,6 +96,7 @@ def main() -> None:
         foonkb load data/ --db foon.duckdb
         foonkb derive --db foon.duckdb
         foonkb plan "scrambled eggs" --db foon.duckdb
+        foonkb adapt recipe.json --db foon.duckdb
         foonkb validate tree.txt --db foon.duckdb
         foonkb sql "select * from goals" --db foon.duckdb
         foonkb report --db foon.duckdb -o report/
@@ -457,6 +463,144 @@ def plan(
     click.echo(f"wrote {written} file(s) to {folder}/")
     if failures:
         click.echo(f"foonkb: {failures} tree(s) of strategies whose trees must replay do not (see above)", err=True)
+        sys.exit(1)
+
+
+ADAPT_FORMATS = {"foon": ".txt", "json": ".json"}
+
+
+@main.command()
+@click.argument("recipes", nargs=-1, required=True, type=click.Path())
+@DB_OPTION
+@click.option(
+    "-s", "--strategy", type=click.Choice([s for s in STRATEGIES if not s.startswith("paper-")]),
+    default=DEFAULT_ADAPT_STRATEGY, show_default=True,
+    help="How the trees of the reference dish and of added ingredients are planned.",
+)
+@click.option(
+    "-f", "--format", "output_format", type=click.Choice(list(ADAPT_FORMATS)), default="foon", show_default=True,
+    help="foon: the adapted tree as a FOON file ('load --append' reads it), explained in # comments; "
+    "json: tree, reference dish, ingredient mapping and verdict.",
+)
+@click.option(
+    "-o", "--output", type=click.Path(),
+    help="One recipe: write to this file (default: standard output). Several, or a folder: write one "
+    "file per recipe, recipes.csv and summary.csv to this folder (default adapted/).",
+)
+@click.option(
+    "--threshold", default=str(DEFAULT_THRESHOLD), show_default=True, metavar="SIMILARITY",
+    help="Jaro-Winkler similarity (0-1] at which two labels that differ are taken as the same thing.",
+)
+@click.option(
+    "--time-limit", "time_limit_text", default=str(DEFAULT_TIME_LIMIT), show_default=True, metavar="SECONDS",
+    help="Optimal strategies: seconds per tree planned.",
+)
+@reports_errors
+def adapt(
+    recipes: tuple[str, ...],
+    db_path: str,
+    strategy: str,
+    output_format: str,
+    output: str | None,
+    threshold: str,
+    time_limit_text: str,
+) -> None:
+    """Adapt task trees to RECIPES the FOON has never seen, given as ingredient lists.
+
+    A recipe is a JSON file {"id", "type", "ingredients": [{"object", "state"}]}; a folder is
+    searched for them. For each, the dish of its type whose ingredients match the recipe's best is
+    the reference; its tree is planned, the recipe's ingredients are mapped onto it (in the tree,
+    a named substitute, added with the steps that make it, or missing), ingredients the recipe does
+    not list are dropped, and the adapted tree is replayed from the kitchen. Needs a knowledge
+    base loaded with its dish categories (recipe_category.json) and derived. Exit status: 0 when
+    every adapted tree replays from the kitchen, 1 otherwise (the trees are written all the same).
+    """
+    from foonkb.adapt import Adapter, adapt_recipes, recipe_paths
+
+    similarity = _similarity(threshold)
+    time_limit = _seconds(time_limit_text, "--time-limit")
+    files = recipe_paths(recipes)
+    many = len(files) > 1 or any(Path(r).is_dir() for r in recipes)
+    planner, kitchen = _open_planner(db_path)
+    adapter = Adapter(planner.con, planner, kitchen, strategy, similarity, time_limit)
+    adaptations = adapt_recipes(adapter, files, progress=many)
+    if not many:
+        (adaptation,) = adaptations
+        for line in _adaptation_lines(adaptation):
+            click.echo(line, err=True)
+        data = (adaptation.text() if output_format == "foon" else _adaptations_json([adaptation])).encode()
+        if output:
+            write_file(output, data, inputs=[db_path, *files])
+            click.echo(f"wrote {output}", err=True)
+        else:
+            click.echo(data, nl=False)
+        if not adaptation.replays:
+            sys.exit(1)
+        return
+    _write_adaptations(adaptations, Path(output or "adapted"), output_format, inputs=[db_path, *files])
+
+
+def _similarity(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise FoonkbError(f"--threshold: {text!r} is not a number") from None
+    if not 0 < value <= 1:
+        raise FoonkbError(f"--threshold: give a similarity above 0 and at most 1, not {text}")
+    return value
+
+
+def _adaptations_json(adaptations) -> str:  # type: ignore[no-untyped-def]
+    from foonkb.adapt import json_text
+
+    return json_text(adaptations)
+
+
+def _adaptation_lines(adaptation) -> list[str]:  # type: ignore[no-untyped-def]
+    dish = adaptation.dish
+    lines = [
+        f"recipe {adaptation.recipe.id} ({adaptation.recipe.type}): "
+        + (f"reference dish {dish.dish.describe()}, {dish.matched} ingredient(s) matched" if dish else "no dish")
+        + f"; {len(adaptation.steps)} step(s) ({adaptation.reference_steps} before adapting); {adaptation.verdict}"
+    ]
+    lines.extend(f"  {m.describe()}" for m in adaptation.mappings)
+    if adaptation.dropped:
+        lines.append(f"  dropped (not in the recipe): {', '.join(adaptation.dropped)}")
+    return lines
+
+
+def _write_adaptations(adaptations, folder: Path, output_format: str, inputs: list) -> None:  # type: ignore[no-untyped-def]
+    from foonkb.adapt import (
+        SUMMARY_COLUMNS,
+        recipe_table,
+        summarise,
+        summary_rows,
+        write_csv,
+    )
+    from foonkb.tables import markdown_table
+
+    summary = summarise(adaptations)
+    names: dict[str, int] = {}
+    with OutputFolder(folder, inputs=inputs) as out:
+        for adaptation in adaptations:
+            stem = _slug(adaptation.recipe.id)
+            names[stem] = names.get(stem, 0) + 1
+            if names[stem] > 1:
+                stem = f"{stem}-{names[stem]}"
+            data = adaptation.text() if output_format == "foon" else _adaptations_json([adaptation])
+            (out.staging / f"{stem}{ADAPT_FORMATS[output_format]}").write_text(data, encoding="utf-8")
+        write_csv(recipe_table(adaptations), out.staging / "recipes.csv")
+        write_csv((list(SUMMARY_COLUMNS), summary_rows(summary)), out.staging / "summary.csv")
+        written = len(out.names())
+    click.echo(markdown_table(SUMMARY_COLUMNS, summary_rows(summary)), nl=False)
+    click.echo(f"wrote {written} file(s) to {folder}/")
+    failing = [a for a in adaptations if not a.replays]
+    if failing:
+        click.echo(
+            f"foonkb: {len(failing)} of {len(adaptations)} adapted tree(s) do not replay from the kitchen "
+            "(see recipes.csv)",
+            err=True,
+        )
         sys.exit(1)
 
 

@@ -19,25 +19,43 @@ from pathlib import Path
 from foonkb.errors import FoonkbError
 
 
-def _same_file(a: Path, b: Path) -> bool:
-    if a.resolve() == b.resolve():
-        return True
-    try:
-        return a.exists() and b.exists() and os.path.samefile(a, b)
-    except OSError:
-        return False
+class _Inputs:
+    """A command's inputs (and their DuckDB WAL files), resolved once, so that checking a folder
+    of a thousand outputs against a thousand inputs costs a thousand lookups, not a million."""
+
+    def __init__(self, inputs: Iterable[str | Path]) -> None:
+        self.by_path: dict[Path, Path] = {}
+        self.by_inode: dict[tuple[int, int], Path] = {}
+        for given in inputs:
+            source = Path(given)
+            for protected in (source, Path(str(source) + ".wal")):
+                self.by_path.setdefault(protected.resolve(), source)
+                try:
+                    info = protected.stat()
+                except OSError:
+                    continue
+                self.by_inode.setdefault((info.st_dev, info.st_ino), source)
+
+    def refuse(self, destination: Path, option: str) -> None:
+        """A one-line error when ``destination`` is one of the inputs (the same path, or the same
+        file by another name: a link)."""
+        source = self.by_path.get(destination.resolve())
+        if source is None:
+            try:
+                info = destination.stat()
+            except OSError:
+                return
+            source = self.by_inode.get((info.st_dev, info.st_ino))
+        if source is not None:
+            raise FoonkbError(
+                f"{option} {destination}: that is {source}, an input of this command; "
+                "writing there would destroy it (choose another name)"
+            )
 
 
 def refuse_inputs(destination: Path, inputs: Iterable[str | Path], option: str = "-o") -> None:
     """A one-line error when ``destination`` is one of ``inputs`` (or one of their DuckDB WAL files)."""
-    for given in inputs:
-        source = Path(given)
-        for protected in (source, Path(str(source) + ".wal")):
-            if _same_file(destination, protected):
-                raise FoonkbError(
-                    f"{option} {destination}: that is {source}, an input of this command; "
-                    "writing there would destroy it (choose another name)"
-                )
+    _Inputs(inputs).refuse(destination, option)
 
 
 def write_file(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (), option: str = "-o") -> None:
@@ -71,7 +89,7 @@ class OutputFolder:
 
     def __init__(self, folder: str | Path, inputs: Iterable[str | Path] = (), option: str = "-o") -> None:
         self.folder = Path(folder)
-        self.inputs = list(inputs)
+        self.inputs = _Inputs(inputs)
         self.option = option
         if self.folder.exists() and not self.folder.is_dir():
             raise FoonkbError(f"{option} {self.folder}: exists and is not a folder")
@@ -96,7 +114,7 @@ class OutputFolder:
     def _move_in(self) -> None:
         staged = sorted(self.staging.iterdir())
         for path in staged:
-            refuse_inputs(self.folder / path.name, self.inputs, self.option)
+            self.inputs.refuse(self.folder / path.name, self.option)
         self.folder.mkdir(parents=True, exist_ok=True)
         for path in staged:  # a rename within one file system: each file is whole, or still staged
             os.replace(path, self.folder / path.name)

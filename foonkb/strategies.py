@@ -13,3 +13,8 @@ OPTIMAL_STRATEGIES = ("fewest-units", "most-reliable", "fewest-inputs")  # prova
 GREEDY_STRATEGIES = DEFAULT_STRATEGIES + PAPER_STRATEGIES  # one choice per object (choice.sql)
 STRATEGIES = DEFAULT_STRATEGIES + OPTIMAL_STRATEGIES + PAPER_STRATEGIES
 DEFAULT_TIME_LIMIT = 10.0  # seconds per goal for the optimal strategies
+
+# foonkb adapt: the strategy that plans the reference dish and the added ingredients, and the
+# Jaro-Winkler similarity at which two labels that differ are taken as the same thing.
+DEFAULT_ADAPT_STRATEGY = "fewest-units"
+DEFAULT_THRESHOLD = 0.9

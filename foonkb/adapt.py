@@ -1,0 +1,804 @@
+"""Adapt stage: a task tree for a recipe the FOON has never seen, given only its ingredients.
+
+A recipe is ``{"id", "type", "ingredients": [{"object", "state"}]}`` (the inputs of approximate
+task tree retrieval, Sakib et al. 2022). The stages, each a query or a plain function:
+
+1. **Reference dish** (``queries/adapt/dish_candidates.sql``): among the dishes of the recipe's
+   type (``dishes``, from ``recipe_category.json``), the one whose ingredients match the most
+   recipe ingredients; labels match exactly, as plurals, by last words (flour, wheat flour) or by
+   Jaro-Winkler similarity (``queries/adapt/setup.sql``). Every match is reported.
+2. **Its tree**: planned like any goal (:mod:`foonkb.plan`, by default ``fewest-units``).
+3. **Mapping**: each recipe ingredient is found in the tree (``label_matches.sql``), in the listed
+   state or not; else the object of the knowledge base that stands for it
+   (``ingredient_nodes.sql``: the listed state, else the closest), with the tree that makes it from
+   the kitchen (planned again); else it is *missing*, with the reason, never assumed.
+4. **Adaptation as data**: the dish's tree is rewritten forward, one object at a time, so that the
+   result still replays: an added ingredient is an input of the last mixing step on the dish's
+   line (the steps whose outputs end up in the dish) and joins the ingredient lists of that step's
+   outputs and of every later object that carries them; a dish ingredient the recipe does not
+   list (and ``default_ingredients`` does not keep) is dropped from every object the tree makes,
+   with the steps left with nothing to do. Only objects the tree itself makes are rewritten, and
+   every later use of one is rewritten the same way; what comes from the kitchen stays as it is.
+   Each step is marked ``unchanged``, ``adapted`` (with what changed) or ``added`` (a FOON unit
+   unchanged, brought in to make an added ingredient).
+5. **Verdict**: the steps are replayed by :func:`foonkb.validate.replay` from the kitchen
+   (``replays``); ``covers`` says every listed ingredient appears in the tree in the listed state
+   or as a named substitute; ``missing`` lists what could not be had.
+"""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import duckdb
+
+from foonkb.errors import FoonkbError, InputError
+from foonkb.loader.foon_json import _line, load_json
+from foonkb.loader.model import (
+    FoonObject,
+    ObjectKey,
+    UnitOccurrence,
+    check_name,
+    normalise_name,
+)
+from foonkb.plan import Goal, Planner, Step
+from foonkb.resources import query_text
+from foonkb.strategies import (
+    DEFAULT_ADAPT_STRATEGY,
+    DEFAULT_THRESHOLD,
+    DEFAULT_TIME_LIMIT,
+)
+from foonkb.validate import Kitchen, Replay, replay, required_inputs
+from foonkb.writers import object_json, unit_lines
+
+# Motions that put ingredients together: an added ingredient goes into the last such step on the
+# dish's line (the reference method's choice, ``mix``, widened to its synonyms in the FOON).
+MIXING_MOTIONS = ("mix", "stir", "whisk", "combine", "fold", "blend", "toss")
+
+# How a recipe ingredient is had in the adapted tree.
+IN_TREE = "in tree"  # the dish's tree has it in the listed state
+SUBSTITUTE = "substitute"  # the tree has it under another label, or in another state (named)
+ADDED = "added"  # a FOON object for it was added to the dish, with the steps that make it
+MISSING = "missing"  # nothing the kitchen can reach stands for it
+NOT_AN_INGREDIENT = "utensil"  # a utensil listed among the ingredients: not adapted
+UNNAMED = "unnamed"  # listed with an empty label (Recipe1M has three): nothing to look for
+LEFT_OUT = (NOT_AN_INGREDIENT, UNNAMED)  # listed, but not ingredients coverage can ask for
+# Label matches that find the ingredient under its own name (queries/adapt/setup.sql), not a
+# substitute: the same text, its plural, object and state read as one label (fish, sauce: fish
+# sauce), or a fixed mapping of the knowledge base's ingredient_mapping.
+OWN_NAME = ("exact", "plural", "compound", "fixed")
+
+
+# ---- recipes -------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Ingredient:
+    """One ingredient of a recipe, as listed (names normalised) and where."""
+
+    object: str
+    state: str | None
+    line: int
+
+
+@dataclass(frozen=True)
+class Recipe:
+    """A recipe given as an ingredient list."""
+
+    id: str
+    type: str
+    ingredients: tuple[Ingredient, ...]
+    path: str
+
+    @property
+    def distinct(self) -> list[Ingredient]:
+        """The ingredients, each (object, state) once, in the order first listed."""
+        seen: dict[tuple[str, str | None], Ingredient] = {}
+        for ingredient in self.ingredients:
+            seen.setdefault((ingredient.object, ingredient.state), ingredient)
+        return list(seen.values())
+
+
+def read_recipe(path: str | Path) -> Recipe:
+    """A recipe file; every error is one line naming the file (and line)."""
+    path = Path(path)
+    data = load_json(path)
+    if not isinstance(data, dict):
+        raise InputError(path, _line(data, 1), 'a recipe must be a JSON object {"id", "type", "ingredients"}')
+    at = _line(data, 1)
+    if "ingredients" not in data:
+        raise InputError(path, at, 'recipe has no "ingredients" list')
+    kind = data.get("type")
+    if not isinstance(kind, str) or not kind.strip():
+        raise InputError(path, at, 'recipe has no "type" string (a dish type, such as "salad")')
+    listed = data["ingredients"]
+    if not isinstance(listed, list):
+        raise InputError(path, _line(listed, at), '"ingredients" must be a list of {"object", "state"}')
+    if not listed:
+        raise InputError(path, _line(listed, at), "recipe lists no ingredients: there is nothing to adapt")
+    ingredients = []
+    for item in listed:
+        where = _line(item, _line(listed, at))
+        if not isinstance(item, dict) or not isinstance(item.get("object"), str):
+            raise InputError(path, where, 'an ingredient must be an object with an "object" label')
+        state = item.get("state")
+        if state is not None and not isinstance(state, str):
+            raise InputError(path, where, '"state" must be a string or null')
+        name, state = normalise_name(item["object"]), normalise_name(state) if state else None
+        check_name(name, "label", str(path), where)
+        if state is not None:
+            check_name(state, "state", str(path), where)
+        ingredients.append(Ingredient(name, state, where))
+    recipe_id = data.get("id", path.stem)
+    return Recipe(str(recipe_id), normalise_name(kind), tuple(ingredients), str(path))
+
+
+def recipe_paths(paths: Iterable[str | Path]) -> list[Path]:
+    """The recipe files among ``paths``: files as given, folders searched for ``*.json`` (sorted)."""
+    found: list[Path] = []
+    for path in map(Path, paths):
+        if path.is_dir():
+            files = sorted(p for p in path.rglob("*.json") if p.is_file())
+            if not files:
+                raise InputError(path, None, "holds no recipe (*.json) file")
+            found.extend(files)
+        elif path.exists():
+            found.append(path)
+        else:
+            raise InputError(path, None, "no such file or folder")
+    return list(dict.fromkeys(found))
+
+
+# ---- what an adaptation is -----------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class DishChoice:
+    """The reference dish and why: the recipe ingredients its ingredients match, and how."""
+
+    object_id: int
+    dish: FoonObject
+    matched: int
+    matches: tuple[dict[str, Any], ...]  # {ingredient, dish_ingredient, kind, score}
+    reachable: bool
+    candidates: int  # dishes of the type that were scored
+
+
+@dataclass(frozen=True)
+class Mapping:
+    """How one recipe ingredient is had in the adapted tree."""
+
+    ingredient: Ingredient
+    how: str  # IN_TREE, SUBSTITUTE, ADDED, MISSING, NOT_AN_INGREDIENT
+    object: FoonObject | None  # the object that stands for it (None: missing, or a utensil)
+    match: str | None  # label match: exact, plural, word, similar, or 'fixed' (ingredient_mapping)
+    score: float | None  # Jaro-Winkler similarity of the labels
+    state_listed: bool  # the object is in the listed state
+    note: str = ""
+
+    def describe(self) -> str:
+        listed = self.ingredient.object + (f" ({self.ingredient.state})" if self.ingredient.state else "")
+        listed = listed if self.ingredient.object else f"(no label){listed}"
+        if self.object is None:
+            return f"{listed}: {self.how}" + (f": {self.note}" if self.note else "")
+        how = f"{self.how}, {self.match} label" + ("" if self.state_listed else ", another state")
+        return f"{listed}: {how}: {self.object.describe()}" + (f" ({self.note})" if self.note else "")
+
+
+@dataclass(frozen=True)
+class AdaptedStep:
+    """One step of an adapted tree: a FOON unit, unchanged or with its objects rewritten."""
+
+    unit_id: int  # the FOON unit it is, or was adapted from
+    motion: str
+    inputs: tuple[FoonObject, ...]
+    outputs: tuple[FoonObject, ...]
+    change: str  # 'unchanged', 'adapted', or 'added' (a FOON unit brought in for an ingredient)
+    changes: tuple[str, ...] = ()  # what was changed, for 'adapted'
+
+
+@dataclass(frozen=True)
+class Adaptation:
+    """A recipe's adapted tree, the dish it came from, the mapping of its ingredients, the verdict."""
+
+    recipe: Recipe
+    strategy: str
+    dish: DishChoice | None
+    reference_steps: int  # steps of the dish's tree before adaptation
+    steps: tuple[AdaptedStep, ...]
+    goal: FoonObject | None  # the adapted dish
+    mappings: tuple[Mapping, ...]
+    dropped: tuple[str, ...]  # dish ingredients the recipe does not list, dropped
+    replay: Replay | None
+    problem: str = ""  # why there is no tree, when there is none
+
+    @property
+    def replays(self) -> bool:
+        """The steps run in order from the kitchen and end with the adapted dish."""
+        return self.replay is not None and self.replay.ok and bool(self.steps)
+
+    @property
+    def missing(self) -> list[Mapping]:
+        return [m for m in self.mappings if m.how == MISSING]
+
+    @property
+    def covers(self) -> bool:
+        """Every listed ingredient appears in the tree, in the listed state or as a named substitute."""
+        return self.replay is not None and not self.missing and all(self._appears(m) for m in self.mappings)
+
+    @property
+    def covers_as_listed(self) -> bool:
+        """Every listed ingredient appears under its own label (or plural) in the listed state."""
+        return self.covers and all(
+            m.how in LEFT_OUT or (m.state_listed and m.match in OWN_NAME)
+            for m in self.mappings
+        )
+
+    def _appears(self, mapping: Mapping) -> bool:
+        if mapping.how in LEFT_OUT:
+            return True
+        if mapping.object is None:
+            return False
+        wanted = mapping.object
+        return any(
+            obj.label == wanted.label and set(wanted.states) <= set(obj.states)
+            for step in self.steps
+            for obj in step.inputs + step.outputs
+        )
+
+    @property
+    def verdict(self) -> str:
+        if not self.steps:
+            return "no tree"
+        return ", ".join(
+            [
+                "replays" if self.replays else "does not replay",
+                "covers" if self.covers else "does not cover",
+            ]
+            + ([f"missing {len(self.missing)}"] if self.missing else [])
+        )
+
+    # ---- output -------------------------------------------------------------------------
+
+    def occurrences(self) -> list[UnitOccurrence]:
+        return [UnitOccurrence(s.inputs, s.motion, s.outputs, self.recipe.path, 0) for s in self.steps]
+
+    def text(self) -> str:
+        """The adapted tree as a FOON file (``load --append`` reads it), explained in # comments."""
+        lines = [f"# recipe {self.recipe.id} ({self.recipe.type}), adapted by foonkb ({self.strategy})"]
+        if self.dish is not None:
+            lines.append(f"# reference dish: {self.dish.dish.describe()} (object {self.dish.object_id})")
+        if self.goal is not None:
+            lines.append(f"# adapted dish: {self.goal.describe()}")
+        lines.extend(f"# ingredient {m.describe()}" for m in self.mappings)
+        if self.dropped:
+            lines.append(f"# dropped (not in the recipe): {', '.join(self.dropped)}")
+        lines.append(f"# verdict: {self.verdict}" + (f" ({self.problem})" if self.problem else ""))
+        lines.append("//")
+        for step in self.steps:
+            mark = f"unit {step.unit_id}, {step.change}" + (f": {'; '.join(step.changes)}" if step.changes else "")
+            lines.append(f"# {mark}")
+            lines.extend(unit_lines(step.inputs, step.motion, step.outputs))
+        return "\n".join(lines) + "\n"
+
+    def to_json(self) -> dict[str, Any]:
+        failure = self.replay.failure if self.replay is not None else None
+        return {
+            "recipe": self.recipe.id,
+            "type": self.recipe.type,
+            "path": self.recipe.path,
+            "strategy": self.strategy,
+            "dish": None
+            if self.dish is None
+            else {
+                "object_id": self.dish.object_id,
+                "object": object_json(self.dish.dish),
+                "matched": self.dish.matched,
+                "matches": list(self.dish.matches),
+                "reachable": self.dish.reachable,
+                "candidates": self.dish.candidates,
+            },
+            "goal": None if self.goal is None else object_json(self.goal),
+            "ingredients": [
+                {
+                    "object": m.ingredient.object,
+                    "state": m.ingredient.state,
+                    "how": m.how,
+                    "match": m.match,
+                    "score": m.score,
+                    "state_listed": m.state_listed,
+                    "stands_for_it": None if m.object is None else object_json(m.object),
+                    "note": m.note,
+                }
+                for m in self.mappings
+            ],
+            "dropped": list(self.dropped),
+            "reference_steps": self.reference_steps,
+            "steps": [
+                {
+                    "unit_id": s.unit_id,
+                    "change": s.change,
+                    "changes": list(s.changes),
+                    "input_nodes": [object_json(o) for o in s.inputs],
+                    "motion_node": s.motion,
+                    "output_nodes": [object_json(o) for o in s.outputs],
+                }
+                for s in self.steps
+            ],
+            "verdict": {
+                "replays": self.replays,
+                "covers": self.covers,
+                "covers_as_listed": self.covers_as_listed,
+                "missing": [m.ingredient.object + (f" ({m.ingredient.state})" if m.ingredient.state else "") for m in self.missing],
+                "first_failing_step": None if failure is None else failure.step,
+            },
+            "problem": self.problem,
+        }
+
+
+# ---- the adapter ---------------------------------------------------------------------------------
+
+
+@dataclass
+class _Work:
+    """One recipe on its way through :meth:`Adapter.adapt_many`."""
+
+    recipe: Recipe
+    wanted: list[Ingredient]  # named ingredients that are not utensils
+    named: dict[int, tuple[str, str | None]]  # id(ingredient) -> (label, state) after ingredient_mapping
+    dish: DishChoice | None = None
+    in_tree: dict[str, tuple[str, str, float]] = field(default_factory=dict)
+    lacking: list[tuple[Ingredient, str, str | None]] = field(default_factory=list)
+    mappings: list[Mapping] = field(default_factory=list)
+
+
+@dataclass
+class Adapter:
+    """Adapts recipes on one derived knowledge base. :meth:`adapt_many` asks each query once for
+    all the recipes and plans each dish and ingredient once, however many recipes share it."""
+
+    con: duckdb.DuckDBPyConnection
+    planner: Planner
+    kitchen: Kitchen
+    strategy: str = DEFAULT_ADAPT_STRATEGY
+    threshold: float = DEFAULT_THRESHOLD
+    time_limit: float = DEFAULT_TIME_LIMIT
+    _trees: dict[int, tuple[Step, ...] | None] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self.con.execute(query_text("adapt/setup.sql"))
+        self._types = {t for (t,) in self.con.execute("select distinct type from dish_types").fetchall()}
+        if not self._types:
+            raise FoonkbError(
+                "the knowledge base has no dish categories (dish_types is empty): load the FOON with its "
+                "recipe_category.json (in the folder, or --dishes FILE)"
+            )
+        self._defaults = {d for (d,) in self.con.execute("select label from default_ingredients").fetchall()}
+        self._fixed = {
+            (o, s): (t, ts)
+            for o, s, t, ts in self.con.execute("select object, state, to_object, to_state from ingredient_mapping").fetchall()
+        }
+
+    def trees(self, object_ids: Iterable[int]) -> dict[int, tuple[Step, ...] | None]:
+        """The planner's tree for each object (None when the kitchen cannot make it), cached."""
+        asked = list(dict.fromkeys(object_ids))
+        wanted = [i for i in asked if i not in self._trees]
+        if wanted:
+            objects = self.planner.objects(wanted)
+            for tree in self.planner.plan_many([Goal(i, objects[i]) for i in wanted], self.strategy, self.time_limit):
+                made = tree.in_kitchen or (tree.reachable and bool(tree.steps))
+                self._trees[tree.goal.object_id] = tree.steps if made else None
+        return {i: self._trees[i] for i in asked}
+
+    def adapt(self, recipe: Recipe) -> Adaptation:
+        """The adapted tree of ``recipe``, with its verdict."""
+        return self.adapt_many([recipe])[0]
+
+    def adapt_many(self, recipes: Sequence[Recipe], progress: bool = False) -> list[Adaptation]:
+        """The adapted trees of ``recipes``, in order. A recipe of a type no category names stops
+        the run before any work (one line naming its file)."""
+        for recipe in recipes:
+            if recipe.type not in self._types:
+                raise InputError(
+                    recipe.path, None, f"type {recipe.type!r} names no dish category of the knowledge base (dish_types)"
+                )
+        utensils = self.kitchen.utensils
+        work = []
+        for recipe in recipes:
+            wanted = [i for i in recipe.distinct if i.object and i.object not in utensils]
+            named = {id(i): self._fixed.get((i.object, i.state or ""), (i.object, i.state)) for i in wanted}
+            work.append(_Work(recipe, wanted, named))
+        self._choose_dishes(work)
+        references = self.trees(w.dish.object_id for w in work if w.dish is not None)
+        self._find_in_trees(work, references)
+        nodes = self._nodes(sorted({(label, state) for w in work for _, label, state in w.lacking}, key=str))
+        makeable = self.trees(n["object_id"] for n in nodes.values() if n["reachable"])
+        objects = self.planner.objects(
+            [n["object_id"] for n in nodes.values()] + [w.dish.object_id for w in work if w.dish is not None]
+        )
+        from tqdm import tqdm  # only a run over many recipes draws a bar
+
+        bar = tqdm(work, desc="adapting", unit="recipe", delay=1.0, disable=not progress, leave=False)
+        return [self._finish(w, references, nodes, makeable, objects) for w in bar]
+
+    # ---- the stages ----------------------------------------------------------------------
+
+    def _choose_dishes(self, work: list[_Work]) -> None:
+        rows = self.con.execute(
+            query_text("adapt/dish_candidates.sql"),
+            {
+                "recipes": [
+                    {"recipe": n, "type": w.recipe.type, "ingredients": [w.named[id(i)][0] for i in w.wanted]}
+                    for n, w in enumerate(work)
+                ],
+                "threshold": self.threshold,
+            },
+        ).fetchall()
+        dishes = self.planner.objects(row[1] for row in rows)
+        for n, object_id, matched, matches, reachable, _, candidates in rows:
+            work[n].dish = DishChoice(object_id, dishes[object_id], matched, tuple(matches), reachable, candidates)
+        for w in work:
+            if w.dish is None:
+                raise InputError(w.recipe.path, None, f"type {w.recipe.type!r} has no dishes in the knowledge base")
+
+    def _find_in_trees(self, work: list[_Work], references: dict[int, tuple[Step, ...] | None]) -> None:
+        """Each recipe ingredient's match among the labels of its dish's tree; what the tree lacks."""
+        utensils = self.kitchen.utensils
+        asked = []
+        objects_of: dict[int, list[FoonObject]] = {}
+        for n, w in enumerate(work):
+            assert w.dish is not None
+            reference = references[w.dish.object_id] or ()
+            tree_objects = [o for step in reference for o in step.inputs + step.outputs if o.label not in utensils]
+            objects_of[n] = tree_objects
+            labels = sorted({o.label for o in tree_objects} | {x for o in tree_objects for x in o.ingredients})
+            asked.append({"recipe": n, "wanted": [w.named[id(i)][0] for i in w.wanted], "known": labels})
+        rows = self.con.execute(
+            query_text("adapt/label_matches.sql"), {"pairs": asked, "threshold": self.threshold}
+        ).fetchall()
+        for n, wanted, known, kind, score in rows:
+            work[n].in_tree[wanted] = (known, kind, score)
+        for n, w in enumerate(work):
+            for ingredient in w.wanted:
+                label, state = w.named[id(ingredient)]
+                found = w.in_tree.get(label)
+                if found is None:
+                    w.lacking.append((ingredient, label, state))
+                    continue
+                tree_label, kind, score = found
+                stands = _in_state(objects_of[n], tree_label, state)
+                if stands is None:  # in the tree, not in the listed state
+                    w.lacking.append((ingredient, tree_label, state))
+                    continue
+                fixed = (label, state) != (ingredient.object, ingredient.state)
+                how = IN_TREE if kind in ("exact", "plural") or fixed else SUBSTITUTE
+                w.mappings.append(Mapping(ingredient, how, stands, "fixed" if fixed else kind, score, True))
+
+    def _finish(
+        self,
+        w: _Work,
+        references: dict[int, tuple[Step, ...] | None],
+        nodes: dict[tuple[str, str | None], dict[str, Any]],
+        makeable: dict[int, tuple[Step, ...] | None],
+        objects: dict[int, FoonObject],
+    ) -> Adaptation:
+        recipe, dish = w.recipe, w.dish
+        assert dish is not None
+        utensils = self.kitchen.utensils
+        listed = recipe.distinct
+        reference = references[dish.object_id]
+        if not reference:
+            problem = "the reference dish is in the kitchen already" if reference == () else "the kitchen cannot make the reference dish"
+            mappings = tuple(Mapping(i, MISSING, None, None, None, False, problem) for i in w.wanted)
+            return Adaptation(recipe, self.strategy, dish, 0, (), dish.dish, mappings, (), None, problem)
+        tree_objects = [o for step in reference for o in step.inputs + step.outputs if o.label not in utensils]
+        mappings = [
+            Mapping(i, NOT_AN_INGREDIENT if i.object else UNNAMED, None, None, None, False, "left out")
+            for i in listed
+            if not i.object or i.object in utensils
+        ] + list(w.mappings)
+        to_add: dict[ObjectKey, int] = {}  # objects to add to the dish, by key: their ids
+        for ingredient, label, state in w.lacking:
+            node = nodes.get((label, state))
+            found = w.in_tree.get(w.named[id(ingredient)][0])
+            usable = node is not None and node["reachable"] and makeable.get(node["object_id"]) is not None
+            if found is not None and not (usable and node["state_listed"]):
+                # The tree has it, not in the listed state, and nothing makes it so: the tree's own stands in.
+                tree_label, kind, score = found
+                stands = _in_state(tree_objects, tree_label, None)
+                mappings.append(Mapping(ingredient, SUBSTITUTE, stands, kind, score, False, "not in the listed state"))
+                continue
+            if not usable:
+                if node is None:
+                    reason = "no object of the knowledge base matches it"
+                else:
+                    obj = objects[node["object_id"]]
+                    reason = f"the kitchen cannot make {obj.describe()}" + ("" if node["reachable"] else " (not reachable)")
+                mappings.append(Mapping(ingredient, MISSING, None, None, None, False, reason))
+                continue
+            obj = objects[node["object_id"]]
+            fixed = w.named[id(ingredient)] != (ingredient.object, ingredient.state)
+            kind = "fixed" if fixed else node["kind"]
+            how = ADDED if kind in OWN_NAME else SUBSTITUTE
+            made_by = makeable[node["object_id"]] or ()
+            note = "added" if not made_by else f"added, with the {len(made_by)} step(s) that make it"
+            mappings.append(Mapping(ingredient, how, obj, kind, node["score"], bool(node["state_listed"]), note))
+            to_add.setdefault(obj.key, node["object_id"])
+
+        keep = {m.object.label for m in mappings if m.object is not None} | self._defaults | set(utensils)
+        keep |= {found[0] for found in w.in_tree.values()}
+        dropped = [x for x in dict.fromkeys(dish.dish.ingredients) if x not in keep and x != dish.dish.label]
+        prepared = [step for i in to_add.values() for step in (makeable[i] or ())]
+        additions = [objects[i] for i in to_add.values()]
+        steps, goal = rewrite(reference, dish.dish, prepared, additions, dropped, utensils)
+        result = replay(
+            [UnitOccurrence(s.inputs, s.motion, s.outputs, recipe.path, n) for n, s in enumerate(steps, 1)],
+            self.kitchen,
+            goal,
+        )
+        order = {id(i): n for n, i in enumerate(listed)}
+        mappings.sort(key=lambda m: order[id(m.ingredient)])
+        return Adaptation(recipe, self.strategy, dish, len(reference), steps, goal, tuple(mappings), tuple(dropped), result)
+
+    def _nodes(self, wanted: list[tuple[str, str | None]]) -> dict[tuple[str, str | None], dict[str, Any]]:
+        if not wanted:
+            return {}
+        rows = self.con.execute(
+            query_text("adapt/ingredient_nodes.sql"),
+            {"ingredients": [{"object": o, "state": s} for o, s in wanted], "threshold": self.threshold},
+        ).fetchall()
+        names = ("object_id", "kind", "score", "state_listed", "state_score", "in_kitchen", "reachable")
+        return {(w, s): dict(zip(names, rest)) for w, s, *rest in rows}
+
+
+def _in_state(objects: Sequence[FoonObject], label: str, state: str | None) -> FoonObject | None:
+    """The first object of the tree labelled ``label`` in ``state`` (any state when None)."""
+    for obj in objects:
+        if obj.label == label and (state is None or state in obj.states):
+            return obj
+    return None
+
+
+# ---- the rewrite ---------------------------------------------------------------------------------
+
+
+def _carries(output: FoonObject, given: FoonObject, utensils: frozenset[str]) -> bool:
+    """Whether a step's output carries one of its inputs on: holds all of its ingredients (a
+    mixture poured on), or is the same non-utensil thing in another state (batter, then baked batter)."""
+    if given.ingredients:
+        return not Counter(given.ingredients) - Counter(output.ingredients)
+    return given.label == output.label and given.label not in utensils and not given.is_bare_tool
+
+
+def _dish_line(steps: Sequence[Step], goal: FoonObject, utensils: frozenset[str]) -> tuple[set[ObjectKey], list[int]]:
+    """The objects that end up in the dish and the steps that make them (indexes), back from the goal."""
+    carriers = {goal.key}
+    on_line = []
+    for index in range(len(steps) - 1, -1, -1):
+        step = steps[index]
+        for output in step.outputs:
+            if output.key in carriers:
+                on_line.append(index)
+                carriers.update(i.key for i in step.inputs if _carries(output, i, utensils))
+    return carriers, sorted(set(on_line))
+
+
+def rewrite(
+    steps: Sequence[Step],
+    goal: FoonObject,
+    prepared: Sequence[Step],
+    additions: Sequence[FoonObject],
+    dropped: Sequence[str],
+    utensils: frozenset[str],
+) -> tuple[tuple[AdaptedStep, ...], FoonObject]:
+    """The dish's tree with ``additions`` mixed in and ``dropped`` ingredients taken out (see the
+    module documentation): the units that make the additions first, then the dish's own steps,
+    rewritten forward; returns the steps and the adapted dish."""
+    drop = set(dropped)
+    carriers, on_line = _dish_line(steps, goal, utensils)
+    mixing = [i for i in on_line if steps[i].motion in MIXING_MOTIONS]
+    anchor = (mixing or on_line or [len(steps) - 1])[-1]
+    rename: dict[ObjectKey, FoonObject | None] = {}  # what the tree makes, rewritten; None: dropped
+    added: dict[ObjectKey, set[str]] = {}  # labels added into a rewritten object
+    result: list[AdaptedStep] = [
+        AdaptedStep(s.unit_id, s.motion, s.inputs, s.outputs, "added") for s in prepared
+    ]
+    for index, step in enumerate(steps):
+        changes: list[str] = []
+        pairs: list[tuple[FoonObject, FoonObject]] = []  # (as written, as rewritten)
+        for given in step.inputs:
+            if given.key in rename:
+                now = rename[given.key]
+                if now is None:
+                    changes.append(f"no {given.describe()} (dropped)")
+                    continue
+            elif given.label in drop:
+                changes.append(f"no {given.describe()} (dropped)")
+                continue
+            else:
+                now = given
+            pairs.append((given, now))
+        # A utensil that only stood for the one ingredient inside it (validate.required_inputs) is
+        # not taken in when that ingredient is no longer: it may never have been made at all.
+        stood_for = {o.key for o in step.inputs} - {o.key for o in required_inputs(step.inputs, utensils)}
+        kept_inputs = [now for _, now in pairs]
+        still = {o.key for o in required_inputs(kept_inputs, utensils)}
+        pairs = [(given, now) for given, now in pairs if not (given.key in stood_for and now.key in still)]
+        inputs = [now for _, now in pairs]
+        new_labels: set[str] = set()
+        if index == anchor:
+            for obj in additions:
+                if obj.key not in {i.key for i in inputs}:
+                    inputs.append(obj)
+                    changes.append(f"added {obj.describe()}")
+            new_labels = {obj.label for obj in additions}
+        outputs: list[FoonObject] = []
+        for output in step.outputs:
+            if output.label in drop:
+                rename[output.key] = None
+                continue
+            adds = set(new_labels) if output.key in carriers else set()
+            for given, now in pairs:
+                if _carries(output, given, utensils):
+                    adds |= added.get(now.key, set())
+            kept = [x for x in output.ingredients if x not in drop]
+            kept += sorted(a for a in adds if a not in kept)
+            now = FoonObject(output.label, output.states, tuple(kept), output.container)
+            if output.ingredients and not kept:  # all it held was dropped: the vessel as it came in
+                same = [i for i in inputs if i.label == output.label]
+                now = same[0] if len(same) == 1 else None
+            if now is None or now.key != output.key:
+                rename[output.key] = now
+            if now is None:
+                continue
+            if adds:
+                added[now.key] = added.get(now.key, set()) | adds
+            outputs.append(now)
+        input_keys = {i.key for i in inputs}
+        if not outputs or all(o.key in input_keys for o in outputs):
+            continue  # nothing left to do: everything it would make is there already
+        unchanged = tuple(inputs) == step.inputs and tuple(outputs) == step.outputs
+        result.append(
+            AdaptedStep(
+                step.unit_id,
+                step.motion,
+                tuple(inputs),
+                tuple(outputs),
+                "unchanged" if unchanged else "adapted",
+                () if unchanged else tuple(changes or _output_changes(step.outputs, outputs)),
+            )
+        )
+    final_goal = rename.get(goal.key, goal) or goal
+    return _prune(result, final_goal), final_goal
+
+
+def _output_changes(before: Sequence[FoonObject], after: Sequence[FoonObject]) -> list[str]:
+    was = {o.key for o in before}
+    return [f"makes {o.describe()}" for o in after if o.key not in was]
+
+
+def _prune(steps: list[AdaptedStep], goal: FoonObject) -> tuple[AdaptedStep, ...]:
+    """Keep each step once (a repeat makes nothing new), and only the steps that make something a
+    later kept step takes in, or the dish."""
+    seen: set[tuple[str, frozenset[ObjectKey], frozenset[ObjectKey]]] = set()
+    once = []
+    for step in steps:
+        key = (step.motion, frozenset(o.key for o in step.inputs), frozenset(o.key for o in step.outputs))
+        if key not in seen:
+            seen.add(key)
+            once.append(step)
+    needed = {goal.key}
+    kept = []
+    for step in reversed(once):
+        if any(o.key in needed for o in step.outputs):
+            kept.append(step)
+            needed.update(o.key for o in step.inputs)
+    return tuple(reversed(kept))
+
+
+# ---- many recipes --------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class TypeSummary:
+    """One row of the summary table: a dish type's recipes and how their trees fared."""
+
+    type: str
+    recipes: int
+    trees: int
+    replaying: int
+    covering: int
+    replaying_and_covering: int
+    as_listed: int
+    median_steps: float | None
+
+
+def summarise(adaptations: Sequence[Adaptation]) -> list[TypeSummary]:
+    """Per type (and ``all``): recipes, trees, replaying, full coverage, median tree size."""
+    import statistics
+
+    rows = []
+    types = sorted({a.recipe.type for a in adaptations})
+    for kind in types + ["all"]:
+        group = [a for a in adaptations if kind in ("all", a.recipe.type)]
+        sizes = [len(a.steps) for a in group if a.steps]
+        rows.append(
+            TypeSummary(
+                kind,
+                len(group),
+                sum(1 for a in group if a.steps),
+                sum(1 for a in group if a.replays),
+                sum(1 for a in group if a.covers),
+                sum(1 for a in group if a.replays and a.covers),
+                sum(1 for a in group if a.replays and a.covers_as_listed),
+                statistics.median(sizes) if sizes else None,
+            )
+        )
+    return rows
+
+
+SUMMARY_COLUMNS = ("type", "recipes", "trees", "replaying", "covering", "replaying and covering", "as listed", "median steps")
+
+
+def summary_rows(summary: Sequence[TypeSummary]) -> list[list[object]]:
+    return [
+        [s.type, s.recipes, s.trees, s.replaying, s.covering, s.replaying_and_covering, s.as_listed, s.median_steps]
+        for s in summary
+    ]
+
+
+def recipe_table(adaptations: Sequence[Adaptation]) -> tuple[list[str], list[list[object]]]:
+    """One row per recipe: what ``recipes.csv`` holds."""
+    columns = [
+        "recipe", "type", "path", "dish_object_id", "dish", "matched", "steps", "reference_steps",
+        "replays", "covers", "covers_as_listed", "added", "substitutes", "missing", "dropped",
+    ]
+    rows = [
+        [
+            a.recipe.id,
+            a.recipe.type,
+            a.recipe.path,
+            a.dish.object_id if a.dish else None,
+            a.dish.dish.describe() if a.dish else None,
+            a.dish.matched if a.dish else None,
+            len(a.steps),
+            a.reference_steps,
+            a.replays,
+            a.covers,
+            a.covers_as_listed,
+            sum(1 for m in a.mappings if m.note.startswith("added")),
+            sum(1 for m in a.mappings if m.how == SUBSTITUTE),
+            "; ".join(m.ingredient.object for m in a.missing),
+            "; ".join(a.dropped),
+        ]
+        for a in adaptations
+    ]
+    return columns, rows
+
+
+def write_csv(table: tuple[Sequence[str], Sequence[Sequence[object]]], path: Path) -> None:
+    """A table as CSV, by DuckDB's writer (header, quoting as DuckDB does it)."""
+    import pyarrow as pa
+
+    columns, rows = table
+    arrow = pa.table({name: [row[i] for row in rows] for i, name in enumerate(columns)})
+    con = duckdb.connect()
+    try:
+        con.from_arrow(arrow).write_csv(str(path), header=True)
+    finally:
+        con.close()
+
+
+def json_text(adaptations: Sequence[Adaptation]) -> str:
+    data: Any = adaptations[0].to_json() if len(adaptations) == 1 else [a.to_json() for a in adaptations]
+    return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
+
+
+def adapt_recipes(adapter: Adapter, paths: Iterable[str | Path], progress: bool = False) -> list[Adaptation]:
+    """Read every recipe first (a bad file stops the run before any work), then adapt them all."""
+    return adapter.adapt_many([read_recipe(path) for path in recipe_paths(paths)], progress=progress)

@@ -1,0 +1,52 @@
+-- For each recipe ingredient the tree lacks, the object of the knowledge base that stands for it:
+-- among objects whose label matches (exact, compound, plural, word, similar) one the kitchen can
+-- reach, then
+-- the strongest label match, then one in the listed state, else the closest state (Jaro-Winkler),
+-- then one in the kitchen (no steps needed), then the fewest ingredients, then no container, then
+-- the fewest rounds, then the lowest id. An ingredient no label matches has no row; `reachable`
+-- false means no matching object can be made. Needs queries/adapt/setup.sql and `foonkb derive`.
+-- Parameters: $ingredients (list of {object, state}; state may be null), $threshold.
+with wanted as (
+    select distinct w.object, w.state, label_text(w.object) as text, label_key(w.object) as key,
+           label_text(w.state) as state_text
+    from (select unnest($ingredients::struct(object varchar, state varchar)[]) as w)
+), label_match as (
+    -- The label's match, or where the recipe split a name into object and state (fish, sauce),
+    -- the two read together (fish sauce) as one label: a 'compound' match, second only to exact.
+    select w.object, w.state, w.state_text, f.label,
+           case when f.text = w.text || ' ' || w.state_text then 'compound'
+                else match_kind(w.text, w.key, f.text, f.key, $threshold) end as kind,
+           round(jaro_winkler_similarity(w.key, f.key), 3) as score
+    from wanted w cross join label_forms f
+    where kind is not null
+), state_fit as (
+    -- How close each candidate's states come to the wanted state.
+    select m.object, m.state, o.object_id,
+           coalesce(bool_or(label_text(s.state) = m.state_text), false) or m.state is null as state_listed,
+           coalesce(max(jaro_winkler_similarity(label_text(s.state), m.state_text)), 0) as state_score
+    from label_match m
+    join objects o on o.label = m.label
+    left join object_states s on s.object_id = o.object_id
+    where not o.is_bare_tool
+    group by m.object, m.state, m.state_text, o.object_id
+), size as (
+    select object_id, count(*) as n_ingredients from object_ingredients group by object_id
+), candidate as (
+    select m.object as wanted, m.state as wanted_state, o.object_id, m.kind, m.score, d.rounds,
+           o.object_id in (select object_id from kitchen_items) as in_kitchen,
+           f.state_listed or m.kind = 'compound' as state_listed, f.state_score, coalesce(size.n_ingredients, 0) as n_ingredients, o.container
+    from label_match m
+    join objects o on o.label = m.label
+    join state_fit f on f.object = m.object and f.state is not distinct from m.state and f.object_id = o.object_id
+    left join depth d on d.object = o.object_id
+    left join size on size.object_id = o.object_id
+)
+select wanted, wanted_state, object_id, kind, score, state_listed, round(state_score, 3) as state_score,
+       in_kitchen, rounds is not null as reachable
+from candidate
+qualify row_number() over (
+    partition by wanted, wanted_state
+    order by rounds is not null desc, match_rank(kind) desc, score desc, state_listed desc, state_score desc,
+             in_kitchen desc, n_ingredients, container is not null, rounds, object_id
+) = 1
+order by wanted, wanted_state;

@@ -1,0 +1,20 @@
+-- Each wanted label's strongest match among known labels, for several requests at once (for
+-- `foonkb adapt`: each recipe's ingredients among the labels of its dish's task tree).
+-- Needs queries/adapt/setup.sql. Parameters: $pairs (list of {recipe: a number, wanted: labels,
+-- known: labels}), $threshold.
+with pair as (
+    select p.recipe, p.wanted, p.known
+    from (select unnest($pairs::struct(recipe integer, wanted varchar[], known varchar[])[]) as p)
+), wanted as (
+    select recipe, name as wanted, label_text(name) as text, label_key(name) as key
+    from (select distinct recipe, unnest(wanted) as name from pair)
+), known as (
+    select recipe, name as known, label_text(name) as text, label_key(name) as key
+    from (select distinct recipe, unnest(known) as name from pair)
+)
+select w.recipe, w.wanted, k.known, match_kind(w.text, w.key, k.text, k.key, $threshold) as kind,
+       round(jaro_winkler_similarity(w.key, k.key), 3) as score
+from wanted w join known k using (recipe)
+where kind is not null
+qualify row_number() over (partition by w.recipe, w.wanted order by match_rank(kind) desc, score desc, k.known) = 1
+order by w.recipe, w.wanted;

@@ -1,0 +1,48 @@
+-- Label matching for `foonkb adapt`: how a recipe's ingredient names meet the FOON's labels.
+-- Temporary macros and one temporary table the other queries of queries/adapt/ use (a read-only
+-- connection may create them); from the DuckDB CLI, read this first:
+--   duckdb foon.duckdb -c ".read queries/adapt/setup.sql" -c "select label_match('Tomatoes', 'tomato', 0.9)"
+
+-- A label as compared: lower case, '_' and '-' read as spaces, runs of spaces as one.
+create or replace temp macro label_text(x) as
+    trim(regexp_replace(regexp_replace(lower(x), '[_-]+', ' ', 'g'), '\s+', ' ', 'g'));
+
+-- The compared label with its last word made singular, by the English rules that cover food names:
+-- berries -> berry, tomatoes -> tomato, peaches -> peach, eggs -> egg; not grass, asparagus, couscous.
+create or replace temp macro label_key(x) as
+    case
+        when regexp_matches(label_text(x), 'ies$') then regexp_replace(label_text(x), 'ies$', 'y')
+        when regexp_matches(label_text(x), '(oes|ches|shes|xes|sses|zes)$') then regexp_replace(label_text(x), 'es$', '')
+        when regexp_matches(label_text(x), '[^su]s$') then regexp_replace(label_text(x), 's$', '')
+        else label_text(x)
+    end;
+
+-- How a label matches another, strongest first, from each one's label_text and label_key (the
+-- queries compute those once per distinct label); null when they do not match:
+--   exact    the same text once lower-cased, with '_' and '-' read as spaces;
+--   plural   the same singular (tomatoes, tomato; cookies, cookie);
+--   word     one is whole words of the other (flour, wheat flour; cocoa, cocoa powder);
+--   similar  Jaro-Winkler similarity of the singular forms at least `threshold` (cheddar, cheddar cheese).
+create or replace temp macro match_kind(a_text, a_key, b_text, b_key, threshold) as
+    case
+        when a_text = b_text then 'exact'
+        when a_key = b_key or a_text || 's' = b_text or b_text || 's' = a_text then 'plural'
+        when contains(' ' || a_key || ' ', ' ' || b_key || ' ') or contains(' ' || b_key || ' ', ' ' || a_key || ' ')
+            then 'word'
+        when jaro_winkler_similarity(a_key, b_key) >= threshold then 'similar'
+    end;
+
+-- The same for two labels as written: select label_match('Tomatoes', 'tomato', 0.9) gives 'plural'.
+create or replace temp macro label_match(a, b, threshold) as
+    match_kind(label_text(a), label_key(a), label_text(b), label_key(b), threshold);
+
+-- A kind as a number to sort by (5: exact ... 1: similar, 0: no match); 'compound' is an object
+-- and state read together as one label (fish, sauce: fish sauce), which ingredient_nodes.sql finds.
+create or replace temp macro match_rank(kind) as
+    case kind when 'exact' then 5 when 'compound' then 4 when 'plural' then 3 when 'word' then 2
+              when 'similar' then 1 else 0 end;
+
+-- Every label and ingredient name of the knowledge base with its text and key, computed once.
+create or replace temp table label_forms as
+select name as label, label_text(name) as text, label_key(name) as key
+from (select label as name from objects union select ingredient from object_ingredients);
