@@ -17,7 +17,8 @@ task tree retrieval, Sakib et al. 2022). The stages, each a query or a plain fun
    line (the steps whose outputs end up in the dish) and joins the ingredient lists of that step's
    outputs and of every later object that carries them; a dish ingredient the recipe does not
    list (and ``default_ingredients`` does not keep) is dropped from every object the tree makes,
-   with the steps left with nothing to do. Only objects the tree itself makes are rewritten, and
+   with the steps left with nothing to do, when the tree still replays without it (else kept,
+   and said so). Only objects the tree itself makes are rewritten, and
    every later use of one is rewritten the same way; what comes from the kitchen stays as it is.
    Each step is marked ``unchanged``, ``adapted`` (with what changed) or ``added`` (a FOON unit
    unchanged, brought in to make an added ingredient).
@@ -216,6 +217,7 @@ class Adaptation:
     dropped: tuple[str, ...]  # dish ingredients the recipe does not list, dropped
     replay: Replay | None
     problem: str = ""  # why there is no tree, when there is none
+    kept: tuple[str, ...] = ()  # dish ingredients the recipe does not list, kept: the tree needs them
 
     @property
     def replays(self) -> bool:
@@ -278,6 +280,8 @@ class Adaptation:
         lines.extend(f"# ingredient {m.describe()}" for m in self.mappings)
         if self.dropped:
             lines.append(f"# dropped (not in the recipe): {', '.join(self.dropped)}")
+        if self.kept:
+            lines.append(f"# kept though not in the recipe (the tree does not replay without): {', '.join(self.kept)}")
         lines.append(f"# verdict: {self.verdict}" + (f" ({self.problem})" if self.problem else ""))
         lines.append("//")
         for step in self.steps:
@@ -318,6 +322,7 @@ class Adaptation:
                 for m in self.mappings
             ],
             "dropped": list(self.dropped),
+            "kept": list(self.kept),
             "reference_steps": self.reference_steps,
             "steps": [
                 {
@@ -533,17 +538,31 @@ class Adapter:
         keep = {m.object.label for m in mappings if m.object is not None} | self._defaults | set(utensils)
         keep |= {found[0] for found in w.in_tree.values()}
         dropped = [x for x in dict.fromkeys(dish.dish.ingredients) if x not in keep and x != dish.dish.label]
+        if not to_add and len(dropped) == len(set(dish.dish.ingredients)):
+            dropped = []  # dropping them all, adding nothing, would leave no dish to make
         prepared = [step for i in to_add.values() for step in (makeable[i] or ())]
         additions = [objects[i] for i in to_add.values()]
-        steps, goal = rewrite(reference, dish.dish, prepared, additions, dropped, utensils)
-        result = replay(
-            [UnitOccurrence(s.inputs, s.motion, s.outputs, recipe.path, n) for n, s in enumerate(steps, 1)],
-            self.kitchen,
-            goal,
-        )
+        # Each unlisted ingredient is dropped only if the tree still replays without it (dropping
+        # bread from garlic bread can leave the baking with nothing to bake): the rest are kept.
+        accepted: list[str] = []
+        steps, goal = rewrite(reference, dish.dish, prepared, additions, accepted, utensils)
+        result = self._replay(steps, goal, recipe)
+        for label in dropped:
+            trial = rewrite(reference, dish.dish, prepared, additions, accepted + [label], utensils)
+            trial_result = self._replay(*trial, recipe)
+            if trial_result.ok and all(step.inputs for step in trial[0]):
+                accepted.append(label)
+                (steps, goal), result = trial, trial_result
+        kept = tuple(label for label in dropped if label not in accepted)
         order = {id(i): n for n, i in enumerate(listed)}
         mappings.sort(key=lambda m: order[id(m.ingredient)])
-        return Adaptation(recipe, self.strategy, dish, len(reference), steps, goal, tuple(mappings), tuple(dropped), result)
+        return Adaptation(
+            recipe, self.strategy, dish, len(reference), steps, goal, tuple(mappings), tuple(accepted), result, kept=kept
+        )
+
+    def _replay(self, steps: Sequence[AdaptedStep], goal: FoonObject, recipe: Recipe) -> Replay:
+        occurrences = [UnitOccurrence(s.inputs, s.motion, s.outputs, recipe.path, n) for n, s in enumerate(steps, 1)]
+        return replay(occurrences, self.kitchen, goal)
 
     def _nodes(self, wanted: list[tuple[str, str | None]]) -> dict[tuple[str, str | None], dict[str, Any]]:
         if not wanted:
@@ -625,10 +644,14 @@ def rewrite(
             pairs.append((given, now))
         # A utensil that only stood for the one ingredient inside it (validate.required_inputs) is
         # not taken in when that ingredient is no longer: it may never have been made at all.
+        # Removing one may leave another without the ingredient that stood for it: to a fixpoint.
         stood_for = {o.key for o in step.inputs} - {o.key for o in required_inputs(step.inputs, utensils)}
-        kept_inputs = [now for _, now in pairs]
-        still = {o.key for o in required_inputs(kept_inputs, utensils)}
-        pairs = [(given, now) for given, now in pairs if not (given.key in stood_for and now.key in still)]
+        while True:
+            still = {o.key for o in required_inputs([now for _, now in pairs], utensils)}
+            kept = [(given, now) for given, now in pairs if not (given.key in stood_for and now.key in still)]
+            if len(kept) == len(pairs):
+                break
+            pairs = kept
         inputs = [now for _, now in pairs]
         new_labels: set[str] = set()
         if index == anchor:
@@ -659,9 +682,11 @@ def rewrite(
             if adds:
                 added[now.key] = added.get(now.key, set()) | adds
             outputs.append(now)
-        input_keys = {i.key for i in inputs}
-        if not outputs or all(o.key in input_keys for o in outputs):
-            continue  # nothing left to do: everything it would make is there already
+        # Nothing left to do when everything it would make is an input it needs (so is there
+        # already); an input that is only stood for by the ingredient inside may never have been made.
+        needed_keys = {i.key for i in required_inputs(inputs, utensils)}
+        if not outputs or all(o.key in needed_keys for o in outputs):
+            continue
         unchanged = tuple(inputs) == step.inputs and tuple(outputs) == step.outputs
         result.append(
             AdaptedStep(

@@ -8,6 +8,7 @@
     answer = kb.plan("greek salad", strategy="fewest-units")
     answer.status, answer.steps, answer.explanation  # 'valid', the units in order, why not (if not)
     answer.to_relation("steps")                      # a DuckDB relation, and a view named steps
+    kb.adapt("recipe.json")                          # a recipe given as ingredients (needs dish categories)
     kb.sql("select s.step, u.motion, u.n_inputs from steps s join units u using (unit_id)")
     kb.sql("select * from depth where rounds > $r", r=20).df()
 
@@ -29,7 +30,11 @@ from foonkb.answer import Answer, answer_many
 from foonkb.database import create_database, one_line
 from foonkb.errors import FoonkbError
 from foonkb.plan import Goal, Planner
-from foonkb.strategies import DEFAULT_TIME_LIMIT
+from foonkb.strategies import (
+    DEFAULT_ADAPT_STRATEGY,
+    DEFAULT_THRESHOLD,
+    DEFAULT_TIME_LIMIT,
+)
 
 
 def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_only: bool = False) -> KnowledgeBase:
@@ -127,6 +132,22 @@ class KnowledgeBase:
         chosen = planner.goals() if goals is None else [g if isinstance(g, Goal) else planner.find_goal(g) for g in goals]
         answers = answer_many(planner, chosen, strategy, kitchen_from_database(self.con), explain, time_limit)
         return [answer.on(self.con) for answer in answers]
+
+    def adapt(
+        self,
+        *recipes: str | Path,
+        strategy: str = DEFAULT_ADAPT_STRATEGY,
+        threshold: float = DEFAULT_THRESHOLD,
+        time_limit: float = DEFAULT_TIME_LIMIT,
+    ):  # type: ignore[no-untyped-def]
+        """Adapted task trees for recipe files or folders (``foonkb adapt``): a list of
+        :class:`foonkb.adapt.Adaptation` (``.steps``, ``.mappings``, ``.replays``, ``.covers``,
+        ``.text()``); :func:`foonkb.adapt.summarise` makes the per-type table."""
+        from foonkb.adapt import Adapter, adapt_recipes
+        from foonkb.validate import kitchen_from_database
+
+        adapter = Adapter(self.con, self.planner, kitchen_from_database(self.con), strategy, threshold, time_limit)
+        return adapt_recipes(adapter, recipes)
 
     def sql(self, query: str, **params: Any) -> duckdb.DuckDBPyRelation:
         """A DuckDB relation for ``query``, with its ``$name`` parameters bound from ``params``."""

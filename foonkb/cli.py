@@ -566,6 +566,8 @@ def _adaptation_lines(adaptation) -> list[str]:  # type: ignore[no-untyped-def]
     lines.extend(f"  {m.describe()}" for m in adaptation.mappings)
     if adaptation.dropped:
         lines.append(f"  dropped (not in the recipe): {', '.join(adaptation.dropped)}")
+    if adaptation.kept:
+        lines.append(f"  kept though not in the recipe (the tree does not replay without): {', '.join(adaptation.kept)}")
     return lines
 
 

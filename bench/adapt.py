@@ -1,0 +1,71 @@
+"""Adapt benchmark: the 960 Recipe1M recipes of ../shared/foon/recipe1m/ on the universal FOON 2022.
+
+Prints the summary table (per dish type: recipes, trees, replaying, covering, median steps), how
+many recipes name an ingredient no label of the knowledge base matches (the ceiling of coverage
+without a word-vector model), and the median wall time of adapting all 960 in one process, trees
+planned afresh each run (target: under 60 s; at least 90% of recipes replaying and covering).
+
+    python bench/adapt.py [--repeat 3] [--strategy fewest-units]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from timing import median_seconds
+
+import foonkb
+from foonkb.adapt import (
+    MISSING,
+    SUMMARY_COLUMNS,
+    Adapter,
+    read_recipe,
+    recipe_paths,
+    summarise,
+    summary_rows,
+)
+from foonkb.plan import Planner
+from foonkb.tables import markdown_table
+from foonkb.validate import kitchen_from_database
+
+SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
+TYPES = ("bread", "cake", "drinks", "noodle", "omelette", "rice", "salad", "soup")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--strategy", default="fewest-units")
+    args = parser.parse_args()
+    recipes = [read_recipe(p) for p in recipe_paths(SHARED / "recipe1m" / t for t in TYPES)]
+    with tempfile.TemporaryDirectory() as tmp:
+        db = Path(tmp) / "u22.duckdb"
+        with foonkb.connect(db) as kb:
+            kb.load(SHARED / "universal-2022")
+            kb.derive()
+            con = kb.con
+            results = []
+
+            def run() -> None:
+                adapter = Adapter(con, Planner(con), kitchen_from_database(con), args.strategy)
+                results[:] = adapter.adapt_many(recipes)
+
+            seconds = median_seconds(run, args.repeat)
+    print(f"{len(recipes)} recipes, strategy {args.strategy}")
+    print(markdown_table(SUMMARY_COLUMNS, summary_rows(summarise(results))), end="")
+    unmatched = sum(
+        1 for a in results if any(m.how == MISSING and m.note.startswith("no object") for m in a.mappings)
+    )
+    good = sum(1 for a in results if a.replays and a.covers)
+    print(f"recipes naming an ingredient no label of the knowledge base matches: {unmatched} of {len(results)}")
+    print(f"replaying and covering: {good} of {len(results)} ({100 * good / len(results):.1f}%; target 90%)")
+    print(f"adapting all {len(results)}: {seconds:.2f} s (median of {args.repeat}; target 60 s)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,332 @@
+"""foonkb adapt on a hand-made knowledge base: each way a recipe ingredient can be had (in the
+tree, a plural, a substitute, an unknown state, added with its steps, missing), dropping, bad
+input, and the adapted tree learnt by `load --append` and planned like any other goal."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+import foonkb
+from foonkb.adapt import (
+    ADDED,
+    IN_TREE,
+    MISSING,
+    SUBSTITUTE,
+    Adapter,
+    Recipe,
+    read_recipe,
+)
+from foonkb.plan import Planner
+from foonkb.validate import kitchen_from_database, read_tree, replay
+
+FOON_TEXT = """//
+O	bowl
+S	empty
+O	egg
+S	whole
+M	crack
+O	bowl
+S	contains	{egg}
+O	egg
+S	cracked
+S	in	[bowl]
+//
+O	bowl
+S	contains	{egg}
+O	egg
+S	cracked
+S	in	[bowl]
+O	fork
+M	mix
+O	omelette mixture
+S	mixed
+S	contains	{egg}
+S	in	[bowl]
+//
+O	omelette mixture
+S	mixed
+S	contains	{egg}
+S	in	[bowl]
+O	salt
+S	granulated
+S	in	[shaker]
+M	sprinkle
+O	omelette mixture
+S	mixed
+S	contains	{egg,salt}
+S	in	[bowl]
+//
+O	omelette mixture
+S	mixed
+S	contains	{egg,salt}
+S	in	[bowl]
+O	pan
+S	hot
+M	cook
+O	omelette
+S	cooked
+S	contains	{egg,salt}
+S	in	[pan]
+//
+O	pan
+S	cold
+O	stove
+M	heat
+O	pan
+S	hot
+//
+O	tomato
+S	whole
+O	knife
+M	chop
+O	tomato
+S	chopped
+//
+O	cheese
+S	block
+O	grater
+M	grate
+O	cheese
+S	grated
+//
+O	truffle
+S	whole
+O	knife
+M	shave
+O	truffle
+S	shaved
+//
+"""
+
+KITCHEN = [
+    {"label": "bowl", "states": ["empty"], "ingredients": [], "container": None},
+    {"label": "egg", "states": ["whole"], "ingredients": [], "container": None},
+    {"label": "fork", "states": [], "ingredients": [], "container": None},
+    {"label": "salt", "states": ["granulated"], "ingredients": [], "container": "shaker"},
+    {"label": "pan", "states": ["cold"], "ingredients": [], "container": None},
+    {"label": "stove", "states": [], "ingredients": [], "container": None},
+    {"label": "tomato", "states": ["whole"], "ingredients": [], "container": None},
+    {"label": "knife", "states": [], "ingredients": [], "container": None},
+    {"label": "cheese", "states": ["block"], "ingredients": [], "container": None},
+    {"label": "grater", "states": [], "ingredients": [], "container": None},
+]
+OMELETTE = {"label": "omelette", "states": ["cooked"], "ingredients": ["egg", "salt"], "container": "pan"}
+
+
+@pytest.fixture(scope="module")
+def kitchen_folder(tmp_path_factory) -> Path:
+    folder = tmp_path_factory.mktemp("omelette")
+    (folder / "omelette.txt").write_text(FOON_TEXT)
+    (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
+    (folder / "utensils.txt").write_text("bowl\nfork\nshaker\npan\nstove\nknife\ngrater\n")
+    (folder / "recipe_category.json").write_text(json.dumps({"omelette,omelet,egg": [OMELETTE]}))
+    (folder / "default_ingredients.txt").write_text("butter\n")
+    (folder / "default_ingredient_mapping.json").write_text(
+        json.dumps({"hen egg,raw": {"object": "egg", "state": "whole"}})
+    )
+    return folder
+
+
+@pytest.fixture(scope="module")
+def kb_path(kitchen_folder, tmp_path_factory) -> Path:
+    path = tmp_path_factory.mktemp("kb") / "omelette.duckdb"
+    with foonkb.connect(path) as kb:
+        kb.load(kitchen_folder)
+        kb.derive()
+    return path
+
+
+@pytest.fixture(scope="module")
+def adapter(kb_path):
+    import duckdb
+
+    con = duckdb.connect(str(kb_path), read_only=True)
+    planner = Planner(con)
+    yield Adapter(con, planner, kitchen_from_database(con))
+    con.close()
+
+
+def recipe(*ingredients: tuple[str, str | None], kind: str = "omelette") -> Recipe:
+    from foonkb.adapt import Ingredient
+
+    return Recipe("r", kind, tuple(Ingredient(o, s, n) for n, (o, s) in enumerate(ingredients, 1)), "r.json")
+
+
+def hows(adaptation) -> dict[str, tuple[str, str | None, bool]]:
+    return {m.ingredient.object: (m.how, m.match, m.state_listed) for m in adaptation.mappings}
+
+
+def test_exact_ingredients_keep_the_dishs_tree_unchanged(adapter):
+    result = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated")))
+    assert result.dish is not None and result.dish.dish.label == "omelette" and result.dish.matched == 2
+    assert hows(result) == {"egg": (IN_TREE, "exact", True), "salt": (IN_TREE, "exact", True)}
+    assert [s.change for s in result.steps] == ["unchanged"] * 5 and result.dropped == ()
+    assert result.replays and result.covers and result.covers_as_listed
+    assert result.goal is not None and result.goal.ingredients == ("egg", "salt")
+
+
+def test_a_plural_matches_and_an_added_ingredient_comes_with_the_step_that_makes_it(adapter):
+    result = adapter.adapt(recipe(("eggs", "cracked"), ("tomatoes", "chopped")))
+    assert hows(result) == {"eggs": (IN_TREE, "plural", True), "tomatoes": (ADDED, "plural", True)}
+    # salt is not listed and not a default ingredient: dropped, and the sprinkle step with it.
+    assert result.dropped == ("salt",)
+    assert [s.motion for s in result.steps] == ["chop", "crack", "heat", "mix", "cook"]
+    assert [s.change for s in result.steps] == ["added", "unchanged", "unchanged", "adapted", "adapted"]
+    mix = result.steps[3]
+    assert "added tomato (chopped)" in mix.changes
+    assert result.goal is not None and result.goal.ingredients == ("egg", "tomato")
+    assert result.replays and result.covers and result.covers_as_listed
+
+
+def test_a_similar_label_is_a_named_substitute(adapter):
+    result = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("cheddar cheese", "grated")))
+    how, match, listed = hows(result)["cheddar cheese"]
+    assert (how, match, listed) == (SUBSTITUTE, "word", True)
+    stands = next(m.object for m in result.mappings if m.ingredient.object == "cheddar cheese")
+    assert stands is not None and stands.describe() == "cheese (grated)"
+    assert result.replays and result.covers and not result.covers_as_listed
+
+
+def test_an_unknown_state_takes_the_closest_the_foon_has(adapter):
+    result = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("tomato", "pureed")))
+    assert hows(result)["tomato"] == (ADDED, "exact", False)
+    assert result.replays and result.covers and not result.covers_as_listed
+
+
+def test_an_ingredient_nothing_makes_is_reported_missing_never_assumed(adapter):
+    result = adapter.adapt(recipe(("egg", "cracked"), ("truffle", "shaved"), ("saffron", "dried")))
+    by_label = {m.ingredient.object: m for m in result.mappings}
+    assert by_label["truffle"].how == MISSING and by_label["truffle"].note == (
+        "the kitchen cannot make truffle (shaved) (not reachable)"
+    )
+    assert by_label["saffron"].how == MISSING and by_label["saffron"].note == "no object of the knowledge base matches it"
+    assert not any(o.label in ("truffle", "saffron") for s in result.steps for o in s.inputs + s.outputs)
+    assert result.replays and not result.covers
+    assert [m.ingredient.object for m in result.missing] == ["truffle", "saffron"]
+
+
+def test_a_fixed_mapping_of_the_knowledge_base_names_the_foons_ingredient(adapter):
+    result = adapter.adapt(recipe(("hen egg", "raw"), ("salt", "granulated")))
+    assert hows(result)["hen egg"] == (IN_TREE, "fixed", True)
+
+
+def test_a_mutated_rewrite_is_caught_by_the_replay(adapter, monkeypatch):
+    """The verdict is the validator's: a rewrite that forgets to make an added ingredient (its
+    steps left out) gives a tree that does not replay, and the verdict says so."""
+    import foonkb.adapt as adapt
+
+    real = adapt.rewrite
+    monkeypatch.setattr(adapt, "rewrite", lambda steps, goal, prepared, *rest: real(steps, goal, [], *rest))
+    result = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("tomato", "chopped")))
+    assert not result.replays and result.replay is not None and result.replay.failure is not None
+
+
+# ---- the command -----------------------------------------------------------------------------
+
+
+def write_recipe(folder: Path, name: str, data: object) -> Path:
+    path = folder / name
+    path.write_text(json.dumps(data, indent=2))
+    return path
+
+
+def test_adapt_writes_a_tree_that_load_append_learns_and_plan_then_plans(run, kb_path, tmp_path):
+    import shutil
+
+    db = tmp_path / "kb.duckdb"
+    shutil.copy(kb_path, db)
+    path = write_recipe(
+        tmp_path,
+        "tomato-omelette.json",
+        {"id": "t1", "type": "omelet", "ingredients": [{"object": "egg", "state": "cracked"}, {"object": "tomato", "state": "chopped"}]},
+    )
+    tree = tmp_path / "t1.txt"
+    result = run("adapt", path, "--db", db, "-o", tree)
+    assert result.exit_code == 0, result.output
+    assert "replays, covers" in result.output
+    steps, _ = read_tree(tree)
+    con = foonkb.connect(db, read_only=True)
+    assert replay(steps, kitchen_from_database(con.con)).ok
+    con.close()
+    # Learnt: appended, derived again, and planned as a goal of its own.
+    assert run("load", "--append", tree, "--db", db).exit_code == 0
+    assert run("derive", "--db", db).exit_code == 0
+    goal = json.dumps({"label": "omelette", "states": ["cooked"], "ingredients": ["egg", "tomato"], "container": "pan"})
+    planned = run("plan", goal, "--db", db, "-s", "fewest-units")
+    assert planned.exit_code == 0, planned.output
+    assert "5 units" in planned.output and "replays from the kitchen" in planned.output
+    assert "M\tchop" in planned.stdout
+
+
+def test_json_output_explains_the_choice_the_mapping_and_the_verdict(run, kb_path, tmp_path):
+    path = write_recipe(tmp_path, "r.json", {"id": "r2", "type": "egg", "ingredients": [{"object": "Eggs", "state": "cracked"}]})
+    result = run("adapt", path, "--db", kb_path, "-f", "json")
+    assert result.exit_code == 0
+    data = json.loads(result.stdout)
+    assert data["dish"]["matches"] == [{"ingredient": "eggs", "dish_ingredient": "egg", "kind": "plural", "score": 1.0}]
+    assert data["ingredients"][0]["how"] == IN_TREE and data["dropped"] == ["salt"]
+    assert data["verdict"] == {
+        "replays": True, "covers": True, "covers_as_listed": True, "missing": [], "first_failing_step": None
+    }
+    assert [s["change"] for s in data["steps"]][-1] == "adapted"
+
+
+def test_a_folder_writes_one_file_per_recipe_and_the_summary(run, kb_path, tmp_path):
+    recipes = tmp_path / "recipes"
+    recipes.mkdir()
+    write_recipe(recipes, "a.json", {"id": "a", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}]})
+    write_recipe(recipes, "b.json", {"id": "b", "type": "omelette", "ingredients": [{"object": "truffle", "state": "shaved"}]})
+    out = tmp_path / "out"
+    result = run("adapt", recipes, "--db", kb_path, "-o", out)
+    assert result.exit_code == 0, result.output
+    assert sorted(p.name for p in out.iterdir()) == ["a.txt", "b.txt", "recipes.csv", "summary.csv"]
+    import duckdb
+
+    rows = duckdb.sql(f"select type, recipes, trees, replaying, covering from read_csv('{out / 'summary.csv'}')").fetchall()
+    assert rows == [("omelette", 2, 2, 2, 1), ("all", 2, 2, 2, 1)]
+
+
+@pytest.mark.parametrize(
+    ("data", "message"),
+    [
+        ({"id": "x", "type": "omelette"}, 'recipe has no "ingredients" list'),
+        ({"id": "x", "type": "pizza", "ingredients": [{"object": "egg", "state": "cracked"}]}, "type 'pizza' names no dish category"),
+        ({"id": "x", "type": "omelette", "ingredients": []}, "recipe lists no ingredients"),
+        ({"id": "x", "type": "omelette", "ingredients": ["egg"]}, 'an ingredient must be an object with an "object" label'),
+        ([1, 2], "a recipe must be a JSON object"),
+    ],
+)
+def test_bad_recipes_are_one_line_each(run, kb_path, tmp_path, data, message):
+    path = write_recipe(tmp_path, "bad.json", data)
+    result = run("adapt", path, "--db", kb_path)
+    assert result.exit_code == 1
+    assert result.output.count("\n") == 1 and result.output.startswith(f"foonkb: {path}")
+    assert message in result.output
+
+
+def test_a_knowledge_base_without_dish_categories_is_told_how_to_get_them(run, sample_db, tmp_path):
+    import shutil
+
+    from foonkb.derive import derive
+
+    db = tmp_path / "sample.duckdb"
+    shutil.copy(sample_db, db)
+    derive(db)
+    path = write_recipe(tmp_path, "r.json", {"id": "x", "type": "salad", "ingredients": [{"object": "lettuce", "state": "chopped"}]})
+    result = run("adapt", path, "--db", db)
+    assert result.exit_code == 1 and "no dish categories" in result.output and "--dishes" in result.output
+
+
+def test_read_recipe_keeps_an_unnamed_ingredient_as_listed(tmp_path):
+    path = write_recipe(tmp_path, "r.json", {"id": "x", "type": "omelette", "ingredients": [{"object": "", "state": "halved"}]})
+    assert read_recipe(path).ingredients[0].object == ""
+
+
+def test_the_api_adapts_like_the_command(kb_path, tmp_path):
+    path = write_recipe(tmp_path, "r.json", {"id": "r", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}]})
+    with foonkb.connect(kb_path, read_only=True) as kb:
+        (adaptation,) = kb.adapt(path)
+    assert adaptation.replays and adaptation.dish.dish.label == "omelette" and adaptation.dropped == ("salt",)
