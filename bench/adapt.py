@@ -56,11 +56,19 @@ def main() -> None:
                 results[:] = adapter.adapt_many(recipes)
 
             seconds = median_seconds(run, args.repeat)
+            labels = con.execute("select count(distinct label) from objects").fetchall()[0][0]
     print(f"{len(recipes)} recipes, strategy {args.strategy}")
     print(markdown_table(SUMMARY_COLUMNS, summary_rows(summarise(results))), end="")
     unmatched = sum(
         1 for a in results if any(m.how == MISSING and m.note.startswith("no object") for m in a.mappings)
     )
+    from collections import Counter
+
+    unknown = Counter(
+        m.ingredient.object for a in results for m in a.mappings if m.how == MISSING and m.note.startswith("no object")
+    )
+    print(f"labels in the knowledge base: {labels}; most frequent ingredients no label matches (recipes):")
+    print("  " + ", ".join(f"{label} {count}" for label, count in unknown.most_common(8)))
     good = sum(1 for a in results if a.replays and a.covers)
     print(f"recipes naming an ingredient no label of the knowledge base matches: {unmatched} of {len(results)}")
     print(f"replaying and covering: {good} of {len(results)} ({100 * good / len(results):.1f}%; target 90%)")

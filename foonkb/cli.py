@@ -728,19 +728,22 @@ def sql(query: str | None, db_path: str, files: tuple[str, ...], params: tuple[s
 @DB_OPTION
 @click.option("-o", "--output", "out_dir", default="report", show_default=True, type=click.Path(file_okay=False),
               help="Folder for report.md and its PNG plots.")
+@click.option("--recipes", multiple=True, type=click.Path(),
+              help="Recipe files or folders (ingredient lists) to adapt for a section of their own (repeatable).")
 @reports_errors
-def report(db_path: str, out_dir: str) -> None:
+def report(db_path: str, out_dir: str, recipes: tuple[str, ...]) -> None:
     """Run every analytics query and write a Markdown report with plots.
 
     Tables: motion, object and state frequency, units per recipe, the most shared intermediate
     objects, recipes per dish; after 'foonkb derive' also which goals the kitchen reaches, the
     depth histogram, the kitchen items most trees need, and task tree sizes per goal and strategy.
     Plots (PNG, matplotlib: pip install 'foonkb[report]'): motion frequency, depth histogram, tree sizes.
+    With --recipes, a section on adapting them (foonkb adapt): per type, trees that replay and cover.
     """
     from foonkb.report import write_report
 
     con = _open(db_path)
-    path = write_report(con, db_path, out_dir, progress=lambda title: click.echo(f"  {title}", err=True))
+    path = write_report(con, db_path, out_dir, progress=lambda title: click.echo(f"  {title}", err=True), recipes=recipes)
     click.echo(f"wrote {path}")
 
 

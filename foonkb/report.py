@@ -10,7 +10,7 @@ extra); everything is written to a temporary sibling folder first and moved into
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -153,9 +153,14 @@ def _table(result: QueryResult, limit: int = TOP) -> str:
 
 
 def write_report(
-    con: duckdb.DuckDBPyConnection, db_name: str, out_dir: str | Path, progress: Callable[[str], None] = lambda _: None
+    con: duckdb.DuckDBPyConnection,
+    db_name: str,
+    out_dir: str | Path,
+    progress: Callable[[str], None] = lambda _: None,
+    recipes: Sequence[str | Path] = (),
 ) -> Path:
-    """Write ``report.md`` and its plots into ``out_dir``; returns the report's path."""
+    """Write ``report.md`` and its plots into ``out_dir``; returns the report's path. ``recipes``
+    (files or folders of recipes given as ingredient lists) adds a section on adapting them."""
     _pyplot()  # fail before any work when matplotlib is missing
     derived = {*DERIVED_TABLES, "missing"} <= table_names(con)
     out = Path(out_dir)
@@ -187,6 +192,11 @@ def write_report(
         if derived:
             progress("Task tree sizes")
             parts.append(_tree_sizes(con, db_name, work))
+        if recipes:
+            if not derived:
+                raise FoonkbError(f"report --recipes: run 'foonkb derive --db {db_name}' first")
+            progress("Adapted recipes")
+            parts.append(_adapted_recipes(con, db_name, work, recipes))
         (work / "report.md").write_text("\n".join(parts), encoding="utf-8")
     return out / "report.md"
 
@@ -221,3 +231,45 @@ def _tree_sizes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path) -> str
         "proven by clingo (`rules/optimal_tree.lp`).\n\n![greedy against optimal](greedy_vs_optimal.png)\n\n"
         + greedy_against_optimal(answers, [g.label for g in goals])
     )
+
+
+def _adapted_recipes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path, recipes: Sequence[str | Path]) -> str:
+    from foonkb.adapt import (
+        SUMMARY_COLUMNS,
+        Adapter,
+        adapt_recipes,
+        summarise,
+        summary_rows,
+    )
+    from foonkb.plan import Planner
+    from foonkb.validate import kitchen_from_database
+
+    planner = Planner(con, db_name)
+    results = adapt_recipes(Adapter(con, planner, kitchen_from_database(con)), recipes)
+    summary = [row for row in summarise(results) if row.type != "all"]
+    _adaptation_chart(work / "adapted_recipes.png", summary)
+    return (
+        "\n## Adapted recipes\n\n"
+        f"{len(results)} recipes given as ingredient lists, each adapted from the most similar dish of its "
+        "type (`foonkb adapt`): trees that replay from the kitchen, and that also cover every listed "
+        "ingredient (in the listed state or as a named substitute).\n\n![adapted recipes](adapted_recipes.png)\n\n"
+        + markdown_table(SUMMARY_COLUMNS, summary_rows(summarise(results)))
+    )
+
+
+def _adaptation_chart(path: Path, summary) -> None:  # type: ignore[no-untyped-def]
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(max(6, 0.9 * len(summary)), 4))
+    types = [row.type for row in summary]
+    both = [row.replaying_and_covering for row in summary]
+    replay_only = [row.replaying - row.replaying_and_covering for row in summary]
+    neither = [row.recipes - row.replaying for row in summary]
+    ax.bar(types, both, label="replays and covers", color="#4c9a2a")
+    ax.bar(types, replay_only, bottom=both, label="replays, ingredients missing", color="#f2c14e")
+    ax.bar(types, neither, bottom=[a + b for a, b in zip(both, replay_only)], label="does not replay", color="#c0392b")
+    ax.set_ylabel("recipes")
+    ax.set_title("Adapted recipes per dish type")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

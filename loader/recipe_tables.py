@@ -22,7 +22,6 @@ from foonkb.errors import InputError
 from .foon_json import _line, load_json, object_from_json
 from .model import FoonObject, normalise_name
 
-
 # A dish may carry the object number of the tool that wrote the file; foonkb finds the object by
 # its identity (label, states, ingredients, container) instead.
 DISH_FIELDS = frozenset({"id"})

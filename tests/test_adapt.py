@@ -330,3 +330,18 @@ def test_the_api_adapts_like_the_command(kb_path, tmp_path):
     with foonkb.connect(kb_path, read_only=True) as kb:
         (adaptation,) = kb.adapt(path)
     assert adaptation.replays and adaptation.dish.dish.label == "omelette" and adaptation.dropped == ("salt",)
+
+
+def test_report_gets_a_section_on_adapted_recipes(run, kb_path, tmp_path):
+    pytest.importorskip("matplotlib", reason="the report's plots need matplotlib (pip install 'foonkb[report]')")
+    recipes = tmp_path / "recipes"
+    recipes.mkdir()
+    write_recipe(recipes, "a.json", {"id": "a", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}]})
+    write_recipe(recipes, "b.json", {"id": "b", "type": "omelette", "ingredients": [{"object": "truffle", "state": "shaved"}]})
+    out = tmp_path / "report"
+    result = run("report", "--db", kb_path, "-o", out, "--recipes", recipes)
+    assert result.exit_code == 0, result.output
+    text = (out / "report.md").read_text()
+    section = text[text.index("## Adapted recipes"):]
+    assert "| omelette |       2 |     2 |         2 |        1 |" in section
+    assert (out / "adapted_recipes.png").stat().st_size > 0
