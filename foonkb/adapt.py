@@ -267,9 +267,6 @@ class Adaptation:
 
     # ---- output -------------------------------------------------------------------------
 
-    def occurrences(self) -> list[UnitOccurrence]:
-        return [UnitOccurrence(s.inputs, s.motion, s.outputs, self.recipe.path, 0) for s in self.steps]
-
     def text(self) -> str:
         """The adapted tree as a FOON file (``load --append`` reads it), explained in # comments."""
         lines = [f"# recipe {self.recipe.id} ({self.recipe.type}), adapted by foonkb ({self.strategy})"]
