@@ -354,6 +354,7 @@ class _Work:
     wanted: list[Ingredient]  # named ingredients that are not utensils
     named: dict[int, tuple[str, str | None]]  # id(ingredient) -> (label, state) after ingredient_mapping
     dish: DishChoice | None = None
+    tree_objects: list[FoonObject] = field(default_factory=list)  # the dish's tree's, utensils left out
     in_tree: dict[str, tuple[str, str, float]] = field(default_factory=dict)
     lacking: list[tuple[Ingredient, str, str | None]] = field(default_factory=list)
     mappings: list[Mapping] = field(default_factory=list)
@@ -374,16 +375,18 @@ class Adapter:
 
     def __post_init__(self) -> None:
         self.con.execute(query_text("adapt/setup.sql"))
-        self._types = {t for (t,) in self.con.execute("select distinct type from dish_types").fetchall()}
+        # The lookup tables as load --append reads them back (queries/append/).
+        categories = self.con.execute(query_text("append/dish_categories.sql")).fetchall()
+        self._types = {t for types, _ in categories for t in types}
         if not self._types:
             raise FoonkbError(
                 "the knowledge base has no dish categories (dish_types is empty): load the FOON with its "
                 "recipe_category.json (in the folder, or --dishes FILE)"
             )
-        self._defaults = {d for (d,) in self.con.execute("select label from default_ingredients").fetchall()}
+        self._defaults = {d for (d,) in self.con.execute(query_text("append/default_ingredients.sql")).fetchall()}
         self._fixed = {
             (o, s): (t, ts)
-            for o, s, t, ts in self.con.execute("select object, state, to_object, to_state from ingredient_mapping").fetchall()
+            for o, s, t, ts, _line in self.con.execute(query_text("append/ingredient_mapping.sql")).fetchall()
         }
 
     def trees(self, object_ids: Iterable[int]) -> dict[int, tuple[Step, ...] | None]:
@@ -420,9 +423,7 @@ class Adapter:
         self._find_in_trees(work, references)
         nodes = self._nodes(sorted({(label, state) for w in work for _, label, state in w.lacking}, key=str))
         makeable = self.trees(n["object_id"] for n in nodes.values() if n["reachable"])
-        objects = self.planner.objects(
-            [n["object_id"] for n in nodes.values()] + [w.dish.object_id for w in work if w.dish is not None]
-        )
+        objects = self.planner.objects(n["object_id"] for n in nodes.values())
         from tqdm import tqdm  # only a run over many recipes draws a bar
 
         bar = tqdm(work, desc="adapting", unit="recipe", delay=1.0, disable=not progress, leave=False)
@@ -452,20 +453,18 @@ class Adapter:
         """Each recipe ingredient's match among the labels of its dish's tree; what the tree lacks."""
         utensils = self.kitchen.utensils
         asked = []
-        objects_of: dict[int, list[FoonObject]] = {}
         for n, w in enumerate(work):
             assert w.dish is not None
             reference = references[w.dish.object_id] or ()
-            tree_objects = [o for step in reference for o in step.inputs + step.outputs if o.label not in utensils]
-            objects_of[n] = tree_objects
-            labels = sorted({o.label for o in tree_objects} | {x for o in tree_objects for x in o.ingredients})
+            w.tree_objects = [o for step in reference for o in step.inputs + step.outputs if o.label not in utensils]
+            labels = sorted({o.label for o in w.tree_objects} | {x for o in w.tree_objects for x in o.ingredients})
             asked.append({"recipe": n, "wanted": [w.named[id(i)][0] for i in w.wanted], "known": labels})
         rows = self.con.execute(
             query_text("adapt/label_matches.sql"), {"pairs": asked, "threshold": self.threshold}
         ).fetchall()
         for n, wanted, known, kind, score in rows:
             work[n].in_tree[wanted] = (known, kind, score)
-        for n, w in enumerate(work):
+        for w in work:
             for ingredient in w.wanted:
                 label, state = w.named[id(ingredient)]
                 found = w.in_tree.get(label)
@@ -473,7 +472,7 @@ class Adapter:
                     w.lacking.append((ingredient, label, state))
                     continue
                 tree_label, kind, score = found
-                stands = _in_state(objects_of[n], tree_label, state)
+                stands = _in_state(w.tree_objects, tree_label, state)
                 if stands is None:  # in the tree, not in the listed state
                     w.lacking.append((ingredient, tree_label, state))
                     continue
@@ -498,7 +497,6 @@ class Adapter:
             problem = "the reference dish is in the kitchen already" if reference == () else "the kitchen cannot make the reference dish"
             mappings = tuple(Mapping(i, MISSING, None, None, None, False, problem) for i in w.wanted)
             return Adaptation(recipe, self.strategy, dish, 0, (), dish.dish, mappings, (), None, problem)
-        tree_objects = [o for step in reference for o in step.inputs + step.outputs if o.label not in utensils]
         mappings = [
             Mapping(i, NOT_AN_INGREDIENT if i.object else UNNAMED, None, None, None, False, "left out")
             for i in listed
@@ -512,7 +510,7 @@ class Adapter:
             if found is not None and not (usable and node["state_listed"]):
                 # The tree has it, not in the listed state, and nothing makes it so: the tree's own stands in.
                 tree_label, kind, score = found
-                stands = _in_state(tree_objects, tree_label, None)
+                stands = _in_state(w.tree_objects, tree_label, None)
                 mappings.append(Mapping(ingredient, SUBSTITUTE, stands, kind, score, False, "not in the listed state"))
                 continue
             if not usable:
