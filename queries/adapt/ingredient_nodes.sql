@@ -19,31 +19,29 @@ with wanted as (
            round(jaro_winkler_similarity(w.key, f.key), 3) as score
     from wanted w cross join label_forms f
     where kind is not null
-), state_fit as (
-    -- How close each candidate's states come to the wanted state.
-    select m.object, m.state, o.object_id,
-           coalesce(bool_or(label_text(s.state) = m.state_text), false) or m.state is null as state_listed,
+), size as (
+    select object_id, count(*) as n_ingredients from object_ingredients group by object_id
+), candidate as (
+    -- Each object with a matching label, and how close its states come to the wanted state.
+    select m.object as wanted, m.state as wanted_state, o.object_id, m.kind, m.score, o.container,
+           coalesce(bool_or(label_text(s.state) = m.state_text), false) or m.state is null or m.kind = 'compound'
+               as state_listed,
            coalesce(max(jaro_winkler_similarity(label_text(s.state), m.state_text)), 0) as state_score
     from label_match m
     join objects o on o.label = m.label
     left join object_states s on s.object_id = o.object_id
     where not o.is_bare_tool
-    group by m.object, m.state, m.state_text, o.object_id
-), size as (
-    select object_id, count(*) as n_ingredients from object_ingredients group by object_id
-), candidate as (
-    select m.object as wanted, m.state as wanted_state, o.object_id, m.kind, m.score, d.rounds,
-           o.object_id in (select object_id from kitchen_items) as in_kitchen,
-           f.state_listed or m.kind = 'compound' as state_listed, f.state_score, coalesce(size.n_ingredients, 0) as n_ingredients, o.container
-    from label_match m
-    join objects o on o.label = m.label
-    join state_fit f on f.object = m.object and f.state is not distinct from m.state and f.object_id = o.object_id
-    left join depth d on d.object = o.object_id
-    left join size on size.object_id = o.object_id
+    group by m.object, m.state, m.state_text, m.kind, m.score, o.object_id, o.container
+), placed as (
+    select c.*, d.rounds, c.object_id in (select object_id from kitchen_items) as in_kitchen,
+           coalesce(size.n_ingredients, 0) as n_ingredients
+    from candidate c
+    left join depth d on d.object = c.object_id
+    left join size on size.object_id = c.object_id
 )
 select wanted, wanted_state, object_id, kind, score, state_listed, round(state_score, 3) as state_score,
        in_kitchen, rounds is not null as reachable
-from candidate
+from placed
 qualify row_number() over (
     partition by wanted, wanted_state
     order by rounds is not null desc, match_rank(kind) desc, score desc, state_listed desc, state_score desc,
