@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from foonkb.errors import InputError
 
@@ -47,15 +48,26 @@ class IngredientMapping:
     line: int
 
 
-def read_dish_categories(path: Path) -> list[DishCategory]:
-    """``recipe_category.json``: an object from comma-separated type names to lists of dishes."""
+def _keyed_entries(path: Path, not_an_object: str) -> list[tuple[str, Any, int]]:
+    """A JSON object of comma-separated keys, as (key, value, line of the value) in file order;
+    ``not_an_object`` is the error when the file holds something else."""
     data = load_json(path)
     if not isinstance(data, dict):
-        raise InputError(path, _line(data, 1), 'a dish category file must be a JSON object {"type,type": [dishes]}')
+        raise InputError(path, _line(data, 1), not_an_object)
+    return [(key, value, _line(value, _line(data, 1))) for key, value in data.items()]
+
+
+def _key_names(key: str) -> list[str]:
+    return [normalise_name(part) for part in key.split(",")]
+
+
+def read_dish_categories(path: Path) -> list[DishCategory]:
+    """``recipe_category.json``: an object from comma-separated type names to lists of dishes."""
     categories = []
-    for key, dishes in data.items():
-        at = _line(dishes, _line(data, 1))
-        types = tuple(dict.fromkeys(name for name in (normalise_name(part) for part in key.split(",")) if name))
+    for key, dishes, at in _keyed_entries(
+        path, 'a dish category file must be a JSON object {"type,type": [dishes]}'
+    ):
+        types = tuple(dict.fromkeys(name for name in _key_names(key) if name))
         if not types:
             raise InputError(path, at, f"category {key!r} names no dish type")
         if not isinstance(dishes, list):
@@ -67,13 +79,11 @@ def read_dish_categories(path: Path) -> list[DishCategory]:
 
 def read_ingredient_mappings(path: Path) -> list[IngredientMapping]:
     """``default_ingredient_mapping.json``: ``{"object,state": {"object": ..., "state": ...}}``."""
-    data = load_json(path)
-    if not isinstance(data, dict):
-        raise InputError(path, _line(data, 1), 'an ingredient mapping file must be a JSON object {"object,state": {...}}')
     mappings = []
-    for key, target in data.items():
-        at = _line(target, _line(data, 1))
-        parts = [normalise_name(part) for part in key.split(",")]
+    for key, target, at in _keyed_entries(
+        path, 'an ingredient mapping file must be a JSON object {"object,state": {...}}'
+    ):
+        parts = _key_names(key)
         if len(parts) != 2 or not all(parts):
             raise InputError(path, at, f"key {key!r} must be 'object,state'")
         if not isinstance(target, dict) or not isinstance(target.get("object"), str) or not target["object"].strip():

@@ -150,3 +150,28 @@ def test_stats_on_missing_database(tmp_path, run):
 def test_sample_kitchen_is_valid_json_list():
     data = json.loads((DATA / "kitchen.json").read_text())
     assert isinstance(data, list) and all("label" in item for item in data)
+
+
+BAD_LOOKUP_TABLES = {
+    "categories not an object": ("recipe_category.json", "[1]", 1, "a dish category file must be a JSON object"),
+    "category not a list": ("recipe_category.json", '{\n"salad":\n {"label": "salad"}}', 3, "category 'salad' must be a list of dish objects"),
+    "category of no type": ("recipe_category.json", '{",": []}', 1, "category ',' names no dish type"),
+    "dish without label": ("recipe_category.json", '{"salad": [\n{"states": []}]}', 2, 'object has no "label" string'),
+    "mapping not an object": ("default_ingredient_mapping.json", '"x"', 1, "an ingredient mapping file must be a JSON object"),
+    "mapping key": ("default_ingredient_mapping.json", '{"bean": {"object": "green bean"}}', 1, "key 'bean' must be 'object,state'"),
+    "mapping target": ("default_ingredient_mapping.json", '{"bean,bean":\n{"state": "whole"}}', 2, "must be an object with an \"object\" label"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_LOOKUP_TABLES))
+def test_bad_lookup_tables_of_adapt_are_one_line_and_change_nothing(case, tmp_path, run, loaded_db):
+    """The lookup tables a folder load stores for `foonkb adapt` are input like any other: one
+    line FILE:LINE, exit 1, the knowledge base as it was."""
+    name, text, line, words = BAD_LOOKUP_TABLES[case]
+    folder = tmp_path / "foon"
+    folder.mkdir()
+    (folder / "tea.txt").write_text((DATA / "recipes" / "tea.txt").read_text())
+    (folder / name).write_text(text)
+    before = digest(loaded_db)
+    assert_one_line_error(run("load", folder, "--db", loaded_db), f"{folder / name}:{line}: {words}")
+    assert digest(loaded_db) == before
