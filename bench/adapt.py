@@ -17,18 +17,11 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+from foonkb.loader.recipes import read_recipe, recipe_paths
 from timing import median_seconds
 
 import foonkb
-from foonkb.adapt import (
-    MISSING,
-    SUMMARY_COLUMNS,
-    Adapter,
-    read_recipe,
-    recipe_paths,
-    summarise,
-    summary_rows,
-)
+from foonkb.adapt import MISSING, SUMMARY_COLUMNS, Adapter, summarise, summary_rows
 from foonkb.plan import Planner
 from foonkb.tables import markdown_table
 from foonkb.validate import kitchen_from_database

@@ -1,7 +1,8 @@
 """Adapt stage: a task tree for a recipe the FOON has never seen, given only its ingredients.
 
 A recipe is ``{"id", "type", "ingredients": [{"object", "state"}]}`` (the inputs of approximate
-task tree retrieval, Sakib et al. 2022). The stages, each a query or a plain function:
+task tree retrieval, Sakib et al. 2022), read by :mod:`foonkb.loader.recipes`. The stages, each a
+query or a plain function:
 
 1. **Reference dish** (``queries/adapt/dish_candidates.sql``): among the dishes of the recipe's
    type (``dishes``, from ``recipe_category.json``), the one whose ingredients match the most
@@ -39,14 +40,8 @@ from typing import Any
 import duckdb
 
 from foonkb.errors import FoonkbError, InputError
-from foonkb.loader.foon_json import _line, load_json
-from foonkb.loader.model import (
-    FoonObject,
-    ObjectKey,
-    UnitOccurrence,
-    check_name,
-    normalise_name,
-)
+from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
+from foonkb.loader.recipes import Ingredient, Recipe, read_recipe, recipe_paths
 from foonkb.plan import Goal, Planner, Step
 from foonkb.resources import query_text
 from foonkb.strategies import (
@@ -73,86 +68,6 @@ LEFT_OUT = (NOT_AN_INGREDIENT, UNNAMED)  # listed, but not ingredients coverage 
 # substitute: the same text, its plural, object and state read as one label (fish, sauce: fish
 # sauce), or a fixed mapping of the knowledge base's ingredient_mapping.
 OWN_NAME = ("exact", "plural", "compound", "fixed")
-
-
-# ---- recipes -------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class Ingredient:
-    """One ingredient of a recipe, as listed (names normalised) and where."""
-
-    object: str
-    state: str | None
-    line: int
-
-
-@dataclass(frozen=True)
-class Recipe:
-    """A recipe given as an ingredient list."""
-
-    id: str
-    type: str
-    ingredients: tuple[Ingredient, ...]
-    path: str
-
-    @property
-    def distinct(self) -> list[Ingredient]:
-        """The ingredients, each (object, state) once, in the order first listed."""
-        seen: dict[tuple[str, str | None], Ingredient] = {}
-        for ingredient in self.ingredients:
-            seen.setdefault((ingredient.object, ingredient.state), ingredient)
-        return list(seen.values())
-
-
-def read_recipe(path: str | Path) -> Recipe:
-    """A recipe file; every error is one line naming the file (and line)."""
-    path = Path(path)
-    data = load_json(path)
-    if not isinstance(data, dict):
-        raise InputError(path, _line(data, 1), 'a recipe must be a JSON object {"id", "type", "ingredients"}')
-    at = _line(data, 1)
-    if "ingredients" not in data:
-        raise InputError(path, at, 'recipe has no "ingredients" list')
-    kind = data.get("type")
-    if not isinstance(kind, str) or not kind.strip():
-        raise InputError(path, at, 'recipe has no "type" string (a dish type, such as "salad")')
-    listed = data["ingredients"]
-    if not isinstance(listed, list):
-        raise InputError(path, _line(listed, at), '"ingredients" must be a list of {"object", "state"}')
-    if not listed:
-        raise InputError(path, _line(listed, at), "recipe lists no ingredients: there is nothing to adapt")
-    ingredients = []
-    for item in listed:
-        where = _line(item, _line(listed, at))
-        if not isinstance(item, dict) or not isinstance(item.get("object"), str):
-            raise InputError(path, where, 'an ingredient must be an object with an "object" label')
-        state = item.get("state")
-        if state is not None and not isinstance(state, str):
-            raise InputError(path, where, '"state" must be a string or null')
-        name, state = normalise_name(item["object"]), normalise_name(state) if state else None
-        check_name(name, "label", str(path), where)
-        if state is not None:
-            check_name(state, "state", str(path), where)
-        ingredients.append(Ingredient(name, state, where))
-    recipe_id = data.get("id", path.stem)
-    return Recipe(str(recipe_id), normalise_name(kind), tuple(ingredients), str(path))
-
-
-def recipe_paths(paths: Iterable[str | Path]) -> list[Path]:
-    """The recipe files among ``paths``: files as given, folders searched for ``*.json`` (sorted)."""
-    found: list[Path] = []
-    for path in map(Path, paths):
-        if path.is_dir():
-            files = sorted(p for p in path.rglob("*.json") if p.is_file())
-            if not files:
-                raise InputError(path, None, "holds no recipe (*.json) file")
-            found.extend(files)
-        elif path.exists():
-            found.append(path)
-        else:
-            raise InputError(path, None, "no such file or folder")
-    return list(dict.fromkeys(found))
 
 
 # ---- what an adaptation is -----------------------------------------------------------------------
@@ -386,7 +301,7 @@ class Adapter:
         self._defaults = {d for (d,) in self.con.execute(query_text("append/default_ingredients.sql")).fetchall()}
         self._fixed = {
             (o, s): (t, ts)
-            for o, s, t, ts, _line in self.con.execute(query_text("append/ingredient_mapping.sql")).fetchall()
+            for o, s, t, ts, _at in self.con.execute(query_text("append/ingredient_mapping.sql")).fetchall()
         }
 
     def trees(self, object_ids: Iterable[int]) -> dict[int, tuple[Step, ...] | None]:

@@ -515,7 +515,8 @@ def adapt(
     base loaded with its dish categories (recipe_category.json) and derived. Exit status: 0 when
     every adapted tree replays from the kitchen, 1 otherwise (the trees are written all the same).
     """
-    from foonkb.adapt import Adapter, adapt_recipes, recipe_paths
+    from foonkb.adapt import Adapter, adapt_recipes
+    from foonkb.loader.recipes import recipe_paths
 
     similarity = _similarity(threshold)
     time_limit = _seconds(time_limit_text, "--time-limit")

@@ -6,6 +6,8 @@ Installed as ``foonkb.loader``. Modules, in pipeline order:
 * :mod:`.foon_text` — the FOON text forms (simple, numbered, lab);
 * :mod:`.foon_json` — JSON subgraphs, kitchen and goal files (with line numbers for errors);
 * :mod:`.sidecars` — utensils and motion success rates;
+* :mod:`.recipe_tables` — the lookup tables of recipe adaptation (dish categories, ...);
+* :mod:`.recipes` — recipes given as ingredient lists, the inputs of ``foonkb adapt``;
 * :mod:`.normalise` — identity, deduplication and provenance;
 * :mod:`.store` — the DuckDB schema (``schema.sql``) and one-transaction writes;
 * :mod:`.facts` — Soufflé ``.facts`` export of the base relations;

@@ -8,17 +8,10 @@ import json
 from pathlib import Path
 
 import pytest
+from foonkb.loader.recipes import Recipe, read_recipe
 
 import foonkb
-from foonkb.adapt import (
-    ADDED,
-    IN_TREE,
-    MISSING,
-    SUBSTITUTE,
-    Adapter,
-    Recipe,
-    read_recipe,
-)
+from foonkb.adapt import ADDED, IN_TREE, MISSING, SUBSTITUTE, Adapter
 from foonkb.plan import Planner
 from foonkb.validate import kitchen_from_database, read_tree, replay
 
@@ -150,7 +143,7 @@ def adapter(kb_path):
 
 
 def recipe(*ingredients: tuple[str, str | None], kind: str = "omelette") -> Recipe:
-    from foonkb.adapt import Ingredient
+    from foonkb.loader.recipes import Ingredient
 
     return Recipe("r", kind, tuple(Ingredient(o, s, n) for n, (o, s) in enumerate(ingredients, 1)), "r.json")
 

@@ -5,9 +5,10 @@ from __future__ import annotations
 
 import pytest
 from conftest import FOON, need_shared
+from foonkb.loader.recipes import read_recipe, recipe_paths
 
 import foonkb
-from foonkb.adapt import MISSING, Adapter, read_recipe, recipe_paths, summarise
+from foonkb.adapt import MISSING, Adapter, summarise
 from foonkb.plan import Planner
 from foonkb.validate import kitchen_from_database, read_tree, replay
 
