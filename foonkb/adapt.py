@@ -202,6 +202,10 @@ class Adaptation:
             lines.extend(unit_lines(step.inputs, step.motion, step.outputs))
         return "\n".join(lines) + "\n"
 
+    def written(self, output_format: str) -> str:
+        """The file ``foonkb adapt`` writes: ``foon`` (:meth:`text`) or ``json`` (:meth:`to_json`)."""
+        return self.text() if output_format == "foon" else json.dumps(self.to_json(), indent=2, ensure_ascii=False) + "\n"
+
     def to_json(self) -> dict[str, Any]:
         failure = self.replay.failure if self.replay is not None else None
         return {
@@ -727,11 +731,6 @@ def write_csv(table: tuple[Sequence[str], Sequence[Sequence[object]]], path: Pat
         con.from_arrow(arrow).write_csv(str(path), header=True)
     finally:
         con.close()
-
-
-def json_text(adaptations: Sequence[Adaptation]) -> str:
-    data: Any = adaptations[0].to_json() if len(adaptations) == 1 else [a.to_json() for a in adaptations]
-    return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
 
 
 def adapt_recipes(adapter: Adapter, paths: Iterable[str | Path], progress: bool = False) -> list[Adaptation]:

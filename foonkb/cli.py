@@ -529,7 +529,7 @@ def adapt(
         (adaptation,) = adaptations
         for line in _adaptation_lines(adaptation):
             click.echo(line, err=True)
-        data = (adaptation.text() if output_format == "foon" else _adaptations_json([adaptation])).encode()
+        data = adaptation.written(output_format).encode()
         if output:
             write_file(output, data, inputs=[db_path, *files])
             click.echo(f"wrote {output}", err=True)
@@ -549,12 +549,6 @@ def _similarity(text: str) -> float:
     if not 0 < value <= 1:
         raise FoonkbError(f"--threshold: give a similarity above 0 and at most 1, not {text}")
     return value
-
-
-def _adaptations_json(adaptations) -> str:  # type: ignore[no-untyped-def]
-    from foonkb.adapt import json_text
-
-    return json_text(adaptations)
 
 
 def _adaptation_lines(adaptation) -> list[str]:  # type: ignore[no-untyped-def]
@@ -590,7 +584,7 @@ def _write_adaptations(adaptations, folder: Path, output_format: str, inputs: li
             names[stem] = names.get(stem, 0) + 1
             if names[stem] > 1:
                 stem = f"{stem}-{names[stem]}"
-            data = adaptation.text() if output_format == "foon" else _adaptations_json([adaptation])
+            data = adaptation.written(output_format)
             (out.staging / f"{stem}{ADAPT_FORMATS[output_format]}").write_text(data, encoding="utf-8")
         write_csv(recipe_table(adaptations), out.staging / "recipes.csv")
         write_csv((list(SUMMARY_COLUMNS), summary_rows(summary)), out.staging / "summary.csv")
