@@ -246,14 +246,14 @@ def _adapted_recipes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path, r
 
     planner = Planner(con, db_name)
     results = adapt_recipes(Adapter(con, planner, kitchen_from_database(con)), recipes)
-    summary = [row for row in summarise(results) if row.type != "all"]
-    _adaptation_chart(work / "adapted_recipes.png", summary)
+    summary = summarise(results)
+    _adaptation_chart(work / "adapted_recipes.png", [row for row in summary if row.type != "all"])
     return (
         "\n## Adapted recipes\n\n"
         f"{len(results)} recipes given as ingredient lists, each adapted from the most similar dish of its "
         "type (`foonkb adapt`): trees that replay from the kitchen, and that also cover every listed "
         "ingredient (in the listed state or as a named substitute).\n\n![adapted recipes](adapted_recipes.png)\n\n"
-        + markdown_table(SUMMARY_COLUMNS, summary_rows(summarise(results)))
+        + markdown_table(SUMMARY_COLUMNS, summary_rows(summary))
     )
 
 
