@@ -80,7 +80,7 @@ class KnowledgeBase:
         skip_bad_blocks: bool = False,
         progress: bool = False,
     ):  # type: ignore[no-untyped-def]
-        """Load FOON files or folders (``foonkb load``); returns what was loaded (``.kb``, ``.sidecars``)."""
+        """Load FOON files or folders (``foonkb load``); returns a LoadResult (``.units``, ``.objects``, ``.files``, ``.notes``, ``.skipped``, ``.sidecars``)."""
         from foonkb.loader import Sidecars, load_into
 
         if not paths:

@@ -168,28 +168,28 @@ def load(
     started = time.perf_counter()
     named = (kitchen, goals, utensils, motions, dishes, default_ingredients, ingredient_mapping)
     given = Sidecars(*(Path(p) if p else None for p in named))
-    result = load_files(paths, db_path, given, skip_bad_blocks=skip_bad_blocks, progress=True, append=append)
-    kb, sidecars = result.kb, result.sidecars
-    for source in kb.sources:
-        for warning in source.skipped:
-            click.echo(f"foonkb: warning: skipped block: {warning}", err=True)
+    # Progress bars on a terminal only: in a log or a pipe they are noise.
+    progress = sys.stderr.isatty()
+    result = load_files(paths, db_path, given, skip_bad_blocks=skip_bad_blocks, progress=progress, append=append)
+    sidecars = result.sidecars
+    for warning in result.skipped:
+        click.echo(f"foonkb: warning: skipped block: {warning}", err=True)
     if result.ignored:
         click.echo(
             "foonkb: note: left out files of approximate retrieval foonkb does not need (not FOON units): "
             + ", ".join(path.name for path in result.ignored),
             err=True,
         )
-    notes = sum(len(source.notes) for source in kb.sources)
-    if notes:
+    if result.notes:
         click.echo(
-            f"foonkb: note: {notes} unit(s) or output(s) worth a look (outputs that are bare tools the unit "
+            f"foonkb: note: {result.notes} unit(s) or output(s) worth a look (outputs that are bare tools the unit "
             "did not take in, units that make nothing): select * from load_warnings where kind = 'note'",
             err=True,
         )
     elapsed = time.perf_counter() - started
-    added = f" ({len(kb.sources) - result.appended_to} added)" if append else ""
+    added = f" ({result.files - result.appended_to} added)" if append else ""
     click.echo(
-        f"loaded {len(kb.units)} units, {kb.foon_object_count} objects from {len(kb.sources)} file(s){added} "
+        f"loaded {result.units} units, {result.objects} objects from {result.files} file(s){added} "
         f"into {db_path} in {elapsed:.2f} s"
     )
     for role, path in sidecars.__dict__.items():

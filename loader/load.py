@@ -8,14 +8,30 @@ from pathlib import Path
 
 import duckdb
 
-from foonkb.database import open_database
+from foonkb.database import open_database, transaction
+from foonkb.errors import InputError
+from foonkb.resources import query_text
 
 from .foon_json import read_object_list
+from .model import FoonObject
 from .normalise import KnowledgeBase, build_knowledge_base
-from .read import read_foon_paths
-from .recipe_tables import read_dish_categories, read_ingredient_mappings
+from .read import read_foon_paths, stage_foon_paths
+from .recipe_tables import (
+    DishCategory,
+    IngredientMapping,
+    read_dish_categories,
+    read_ingredient_mappings,
+)
 from .sidecars import read_labels, read_motion_rates, read_utensils
-from .store import NOTHING_STORED, Stored, load_database, read_back, store
+from .stage import create_staging, drop_staging, stage_listed, stage_motion_rates, stage_sources
+from .store import (
+    NOTHING_STORED,
+    Stored,
+    new_or_existing,
+    read_back,
+    side_columns,
+    write_staged,
+)
 
 # Side files recognised by name in a folder given to `load`; they are not FOON files.
 SIDECAR_NAMES = {
@@ -88,15 +104,26 @@ def _excluded(paths: Sequence[str | Path], sidecars: Sidecars) -> set[Path]:
 def read_knowledge_base(
     paths: Sequence[str | Path], sidecars: Sidecars, skip_bad_blocks: bool = False, progress: bool = False
 ) -> KnowledgeBase:
-    """Parse and normalise everything; touches no database."""
-    return build(paths, sidecars, skip_bad_blocks, progress).kb
+    """Parse and normalise everything in Python; touches no database.
+
+    The reference the SQL loader is tested against (``tests/test_loader_sql.py``): the same
+    files give the same tables either way.
+    """
+    found = find_sidecars(paths, sidecars)
+    sources = read_foon_paths(paths, progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=_excluded(paths, found))
+    side = _read_side_files(found, {}, NOTHING_STORED)
+    return build_knowledge_base(sources, **side.__dict__)
 
 
 @dataclass(frozen=True)
 class LoadResult:
     """What a load stored, and the side files it took (given or found in the folders)."""
 
-    kb: KnowledgeBase
+    units: int  # distinct functional units
+    objects: int  # distinct objects of the FOON (kitchen items, goals and dishes it lacks are extra)
+    files: int  # source files, appended ones included
+    notes: int  # load_warnings of kind 'note'
+    skipped: tuple[InputError, ...]  # blocks --skip-bad-blocks left out
     sidecars: Sidecars
     appended_to: int = 0  # with append: the source files the knowledge base held before
     ignored: tuple[Path, ...] = ()  # lookup tables of approximate retrieval, left out (RETRIEVAL_TABLES)
@@ -106,23 +133,24 @@ def _sidecar_paths(sidecars: Sidecars) -> dict[str, str]:
     return {role: str(path) for role, path in sidecars.__dict__.items() if path is not None}
 
 
-def build(
-    paths: Sequence[str | Path],
-    sidecars: Sidecars = Sidecars(),
-    skip_bad_blocks: bool = False,
-    progress: bool = False,
-    base: Stored | None = None,
-) -> LoadResult:
-    """Parse ``paths`` and normalise them, after the sources of ``base`` when appending.
+@dataclass(frozen=True)
+class _SideFiles:
+    """What the side files hold, as build_knowledge_base takes it."""
 
-    Side files: the ones given; then, when appending, the ones the knowledge base was loaded with
-    (their content as stored); then the ones found in the folders among ``paths``. That is the
-    order one load of the old and the new paths together would take them in.
-    """
-    base = base or NOTHING_STORED  # a fresh load appends to nothing
-    kept = {role: Path(base.sidecars[role]) for role in base.sidecars if getattr(sidecars, role) is None}
-    found = find_sidecars(paths, Sidecars(**{**sidecars.__dict__, **kept}))
-    new_sources = read_foon_paths(paths, progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=_excluded(paths, found))
+    kitchen: list[tuple[FoonObject, int]]
+    goals: list[tuple[FoonObject, int]]
+    utensils: list[str]
+    motion_rates: dict[str, float]
+    kitchen_path: str
+    goals_path: str
+    dish_categories: list[DishCategory]
+    dishes_path: str
+    default_ingredients: list[str]
+    ingredient_mappings: list[IngredientMapping]
+
+
+def _read_side_files(found: Sidecars, kept: dict[str, Path], base: Stored) -> _SideFiles:
+    """Read the side files found; a role in ``kept`` keeps what ``base`` (the stored load) holds."""
 
     def take(role: str, stored, read):  # type: ignore[no-untyped-def]
         if role in kept:
@@ -130,20 +158,62 @@ def build(
         path = getattr(found, role)
         return read(path) if path is not None else type(stored)()
 
-    kb = build_knowledge_base(
-        base.sources + new_sources,
+    def path_of(role: str, stored: str) -> str:
+        return stored if role in kept else str(getattr(found, role) or "")
+
+    return _SideFiles(
         kitchen=take("kitchen", base.kitchen, lambda p: read_object_list(p, "kitchen")),
         goals=take("goals", base.goals, lambda p: read_object_list(p, "goals")),
         utensils=take("utensils", base.utensils, read_utensils),
         motion_rates=take("motions", base.motion_rates, read_motion_rates),
-        kitchen_path=base.kitchen_path if "kitchen" in kept else str(found.kitchen or ""),
-        goals_path=base.goals_path if "goals" in kept else str(found.goals or ""),
+        kitchen_path=path_of("kitchen", base.kitchen_path),
+        goals_path=path_of("goals", base.goals_path),
         dish_categories=take("dishes", base.dish_categories, read_dish_categories),
-        dishes_path=base.dishes_path if "dishes" in kept else str(found.dishes or ""),
+        dishes_path=path_of("dishes", base.dishes_path),
         default_ingredients=take("default_ingredients", base.default_ingredients, read_labels),
         ingredient_mappings=take("ingredient_mapping", base.ingredient_mappings, read_ingredient_mappings),
     )
-    return LoadResult(kb, found, len(base.sources), tuple(retrieval_tables(paths)))
+
+
+def _load_staged(
+    con: duckdb.DuckDBPyConnection,
+    paths: Sequence[str | Path],
+    sidecars: Sidecars,
+    skip_bad_blocks: bool,
+    progress: bool,
+    append: bool,
+) -> LoadResult:
+    """Stage, normalise and write, after the sources of the stored knowledge base when appending.
+
+    Side files: the ones given; then, when appending, the ones the knowledge base was loaded with
+    (their content as stored); then the ones found in the folders among ``paths``. That is the
+    order one load of the old and the new paths together would take them in. The caller owns the
+    transaction.
+    """
+    base = read_back(con) if append else NOTHING_STORED  # a fresh load appends to nothing
+    kept = {role: Path(base.sidecars[role]) for role in base.sidecars if getattr(sidecars, role) is None}
+    found = find_sidecars(paths, Sidecars(**{**sidecars.__dict__, **kept}))
+    create_staging(con)
+    stage_sources(con, list(enumerate(base.sources)))
+    stage_foon_paths(
+        con, paths, len(base.sources), progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=_excluded(paths, found)
+    )
+    side = _read_side_files(found, kept, base)
+    stage_listed(con, side.kitchen, side.goals, side.dish_categories, side.kitchen_path, side.goals_path, side.dishes_path)
+    stage_motion_rates(con, side.motion_rates)
+    categories = [(category.types, category.dishes) for category in side.dish_categories]
+    write_staged(
+        con,
+        side_columns(side.utensils, categories, side.default_ingredients, side.ingredient_mappings, _sidecar_paths(found)),
+        progress,
+    )
+    units, objects, files, notes = con.execute(query_text("load/counts.sql")).fetchone()  # type: ignore[misc]
+    skipped = tuple(
+        InputError(path, line or None, message)
+        for path, line, kind, message in con.execute(query_text("append/load_warnings.sql")).fetchall()
+        if kind == "skipped block"
+    )
+    return LoadResult(units, objects, files, notes, skipped, found, len(base.sources), tuple(retrieval_tables(paths)))
 
 
 def load(
@@ -156,21 +226,20 @@ def load(
 ) -> LoadResult:
     """Read ``paths`` (files or folders) into one universal FOON and store it in ``db_path``.
 
-    Everything is parsed before the database is written, so a bad file changes nothing. With
-    ``append``, the files are merged into the knowledge base already in ``db_path`` (identity and
-    provenance exactly as one load of all the files together); without, they replace it. Either
-    way the tables ``foonkb derive`` stored are dropped with the old knowledge base, so planning
-    asks for a new derive.
+    All in one transaction: a bad file changes nothing (a file that did not exist is removed
+    again). With ``append``, the files are merged into the knowledge base already in ``db_path``
+    (identity and provenance exactly as one load of all the files together); without, they
+    replace it. Either way the tables ``foonkb derive`` stored are dropped with the old knowledge
+    base, so planning asks for a new derive.
     """
-    if not append:
-        result = build(paths, sidecars, skip_bad_blocks, progress)
-        load_database(result.kb, db_path, _sidecar_paths(result.sidecars))
-        return result
-    con = open_database(db_path, read_only=False)
-    try:
-        return load_into(con, paths, sidecars, skip_bad_blocks, progress, append=True, where=str(db_path))
-    finally:
-        con.close()
+    if append:
+        con = open_database(db_path, read_only=False)
+        try:
+            return load_into(con, paths, sidecars, skip_bad_blocks, progress, append=True, where=str(db_path))
+        finally:
+            con.close()
+    with new_or_existing(db_path) as con:
+        return load_into(con, paths, sidecars, skip_bad_blocks, progress, where=str(db_path))
 
 
 def load_into(
@@ -183,6 +252,8 @@ def load_into(
     where: str = "the database",
 ) -> LoadResult:
     """:func:`load` on an open connection (the Python API's: a notebook may hold it)."""
-    result = build(paths, sidecars, skip_bad_blocks, progress, base=read_back(con) if append else None)
-    store(con, result.kb, _sidecar_paths(result.sidecars), where)
-    return result
+    try:
+        with transaction(con, where):
+            return _load_staged(con, paths, sidecars, skip_bad_blocks, progress, append)
+    finally:
+        drop_staging(con)

@@ -1,4 +1,11 @@
-"""Find and parse FOON files: files or folders in, unit occurrences and their sources out."""
+"""Find and parse FOON files: files or folders in, unit occurrences and their sources out.
+
+:func:`stage_foon_paths` is the loader's way: each text file that DuckDB reads as the Python parser
+does goes to the SQL parser (:mod:`.text_sql`), every other file (JSON, text beyond ASCII, text
+the SQL finds a problem in) to the Python parsers, and both write the same staging tables
+(:mod:`.stage`). :func:`read_foon_paths` parses everything in Python: the reference the SQL path
+is tested against, and what tools that want records (``bench/scaleup.py``) use.
+"""
 
 from __future__ import annotations
 
@@ -6,8 +13,10 @@ from collections.abc import Iterable, Sequence, Set
 from dataclasses import dataclass
 from pathlib import Path
 
+import duckdb
+
 from foonkb.errors import InputError
-from foonkb.textfile import read_text_file
+from foonkb.textfile import read_file_bytes, read_text_file
 
 from .foon_json import parse_foon_json
 from .foon_text import BadBlockError, parse_foon_text, source_comments
@@ -113,3 +122,51 @@ def read_foon_paths(
 
     bar = tqdm(files, desc="parsing", unit="file", delay=1.0, disable=not progress, leave=False)
     return [read_foon_file(path, skip_bad_blocks) for path in bar]
+
+
+def stage_foon_paths(
+    con: duckdb.DuckDBPyConnection,
+    paths: Sequence[str | Path],
+    first_source_id: int = 0,
+    progress: bool = False,
+    skip_bad_blocks: bool = False,
+    exclude: Set[Path] = frozenset(),
+) -> int:
+    """Parse every FOON file under ``paths`` into the staging tables, numbered from
+    ``first_source_id`` in path order; returns how many files there were.
+
+    Errors are the Python parser's, and the first bad file in path order is the one reported.
+    A progress bar (in bytes) appears when reading takes over a second.
+    """
+    from tqdm import tqdm
+
+    from .stage import stage_sources
+    from .text_sql import TextFile, sql_readable, stage_text_files
+
+    files = expand_paths(paths, exclude)
+    if not files:
+        raise InputError(", ".join(map(str, paths)), None, "no FOON files found (.txt, .foon or .json)")
+    sizes = {path: path.stat().st_size if path.is_file() else 0 for path in files}
+    by_sql: list[TextFile] = []
+    bar = tqdm(total=sum(sizes.values()), desc="reading", unit="B", unit_scale=True, delay=1.0, disable=not progress, leave=False)
+    with bar:
+        for source_id, path in enumerate(files, start=first_source_id):
+            if path.suffix.lower() == ".json":
+                continue
+            try:
+                data = read_file_bytes(path)
+            except InputError:
+                continue  # the Python parser reports it, in path order
+            if sql_readable(data):
+                by_sql.append(TextFile(source_id, str(path), path.stem, data.decode("ascii")))
+        bar.set_description("parsing")
+        handed_back = stage_text_files(con, by_sql) if by_sql else set()
+        in_sql = {file.source_id for file in by_sql} - handed_back
+        bar.update(sum(sizes[Path(file.path)] for file in by_sql if file.source_id in in_sql))
+        by_python = []
+        for source_id, path in enumerate(files, start=first_source_id):
+            if source_id not in in_sql:
+                by_python.append((source_id, read_foon_file(path, skip_bad_blocks)))
+                bar.update(sizes[path])
+    stage_sources(con, by_python)
+    return len(files)

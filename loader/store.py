@@ -14,7 +14,8 @@ not exist before is removed again). A new file is created in DuckDB 1.0's storag
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+import contextlib
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -127,7 +128,6 @@ def _columns(kb: KnowledgeBase, sidecars: dict[str, str]) -> dict[str, dict[str,
             ],
             ("unit_id", "source_id", "line", "block", "motion_tag", "motion_times", "starred"),
         ),
-        "utensils": {"label": list(kb.utensils)},
         "kitchen_items": _transpose(
             [(i, k.object_id, in_foon[k.object_id], k.line, k.source) for i, k in enumerate(kb.kitchen)],
             ("item_id", "object_id", "in_foon", "line", "source"),
@@ -144,10 +144,6 @@ def _columns(kb: KnowledgeBase, sidecars: dict[str, str]) -> dict[str, dict[str,
             + [(e.path, e.line or 0, "note", e.message) for s in kb.sources for e in s.notes],
             ("path", "line", "kind", "message"),
         ),
-        "dish_types": _transpose(
-            [(c, p, name) for c, (types, _) in enumerate(kb.dish_categories) for p, name in enumerate(types)],
-            ("category_id", "position", "type"),
-        ),
         "dishes": _transpose(
             [
                 (c, p, d.object_id, in_foon[d.object_id], d.line, d.source)
@@ -156,9 +152,28 @@ def _columns(kb: KnowledgeBase, sidecars: dict[str, str]) -> dict[str, dict[str,
             ],
             ("category_id", "position", "object_id", "in_foon", "line", "source"),
         ),
-        "default_ingredients": {"label": list(kb.default_ingredients)},
+        **side_columns(kb.utensils, kb.dish_categories, kb.default_ingredients, kb.ingredient_mappings, sidecars),
+    }
+
+
+def side_columns(
+    utensils: Sequence[str],
+    dish_categories: Sequence[tuple[Sequence[str], object]],
+    default_ingredients: Sequence[str],
+    ingredient_mappings: Sequence[IngredientMapping],
+    sidecars: dict[str, str],
+) -> dict[str, dict[str, list]]:  # type: ignore[type-arg]
+    """The base tables that hold no object ids: utensils, dish types, default ingredients,
+    ingredient mappings and the side files' paths. ``dish_categories`` are (types, dishes) pairs."""
+    return {
+        "utensils": {"label": list(utensils)},
+        "dish_types": _transpose(
+            [(c, p, name) for c, (types, _) in enumerate(dish_categories) for p, name in enumerate(types)],
+            ("category_id", "position", "type"),
+        ),
+        "default_ingredients": {"label": list(default_ingredients)},
         "ingredient_mapping": _transpose(
-            [(m.object, m.state, m.to_object, m.to_state, m.line) for m in kb.ingredient_mappings],
+            [(m.object, m.state, m.to_object, m.to_state, m.line) for m in ingredient_mappings],
             ("object", "state", "to_object", "to_state", "line"),
         ),
         "sidecars": _transpose(sorted(sidecars.items()), ("role", "path")),
@@ -194,12 +209,42 @@ def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
 
 def write_tables(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: dict[str, str] | None = None) -> None:
     """Replace foonkb's tables by ``kb`` (the caller owns the transaction); leave every other one."""
+    _replace_schema(con)
+    _insert_columns(con, _columns(kb, sidecars or {}))
+
+
+def write_staged(
+    con: duckdb.DuckDBPyConnection,
+    side_tables: dict[str, dict[str, list]],  # type: ignore[type-arg]
+    progress: bool = False,
+) -> None:
+    """Replace foonkb's tables by the staged load (:mod:`.stage`), normalised in SQL
+    (``queries/load/normalise.sql``, ``fill.sql``), and ``side_tables`` (:func:`side_columns`).
+    The caller owns the transaction; every table that is not foonkb's is left alone."""
+    from tqdm import tqdm
+
+    from foonkb.resources import query_text
+
+    with tqdm(total=2, desc="normalising", unit="step", delay=1.0, disable=not progress, leave=False) as bar:
+        con.execute(query_text("load/normalise.sql"))
+        bar.update()
+        bar.set_description("writing")
+        _replace_schema(con)
+        con.execute(query_text("load/fill.sql"))
+        _insert_columns(con, side_tables)
+        bar.update()
+
+
+def _replace_schema(con: duckdb.DuckDBPyConnection) -> None:
     for table in owned_tables(con):
         con.execute(f'drop table "{table}"')
     con.execute(schema_sql())
+
+
+def _insert_columns(con: duckdb.DuckDBPyConnection, tables: dict[str, dict[str, list]]) -> None:  # type: ignore[type-arg]
     import pyarrow as pa  # only a write needs it (the planner imports this package too)
 
-    for table, values in _columns(kb, sidecars or {}).items():
+    for table, values in tables.items():
         types = {f.name: f.type for f in con.sql(f'select * from "{table}" limit 0').to_arrow_table().schema}
         arrow = pa.table({name: pa.array(column, type=types[name]) for name, column in values.items()})
         con.register("_foonkb_rows", arrow)
@@ -215,6 +260,14 @@ def store(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: dict[str,
 
 def load_database(kb: KnowledgeBase, db_path: str | Path, sidecars: dict[str, str] | None = None) -> None:
     """Replace the knowledge base held in ``db_path`` by ``kb``, all or nothing."""
+    with new_or_existing(db_path) as con:
+        store(con, kb, sidecars or {}, str(db_path))
+
+
+@contextlib.contextmanager
+def new_or_existing(db_path: str | Path) -> Iterator[duckdb.DuckDBPyConnection]:
+    """A connection to ``db_path`` for one load; if the block fails, a file that did not exist
+    before is removed again (the load's transaction has undone the work in one that did)."""
     path = Path(db_path)
     existed = path.exists()
     try:
@@ -224,7 +277,7 @@ def load_database(kb: KnowledgeBase, db_path: str | Path, sidecars: dict[str, st
     except duckdb.Error as error:
         raise InputError(path, None, f"cannot open database: {one_line(error)}") from None
     try:
-        store(con, kb, sidecars or {}, str(path))
+        yield con
     except CommittedDespiteInterrupt:
         con.close()
         raise

@@ -13,7 +13,7 @@ def test_a_notebook_session_on_the_universal_foon(tmp_path):
 
     kb = foonkb.connect(tmp_path / "universal.duckdb")
     loaded = kb.load(FOON / "universal")
-    assert len(loaded.kb.units) == 2376
+    assert loaded.units == 2376
     derived = kb.derive(engine="duckdb")
     assert derived.counts["reachable"] == 4191
     answer = kb.plan("greek salad", strategy="fewest-units")

@@ -1,0 +1,119 @@
+"""Staging: every parsed unit occurrence into DuckDB temp tables, whichever parser read it.
+
+The SQL parser (:mod:`.text_sql`) writes its rows there itself; this module writes the records
+of the Python parsers (JSON subgraphs, text files the SQL leaves to Python, the sources of a
+knowledge base appended to) and the kitchen, goals and dishes. ``queries/load/normalise.sql``
+then gives objects and units their identity, and ``queries/load/fill.sql`` the base tables.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+import duckdb
+
+from foonkb.resources import query_text
+
+from .model import FoonObject
+from .read import SourceFile
+from .recipe_tables import DishCategory
+
+
+def create_staging(con: duckdb.DuckDBPyConnection) -> None:
+    """The empty staging tables (``queries/load/staging.sql``)."""
+    con.execute(query_text("load/staging.sql"))
+
+
+def drop_staging(con: duckdb.DuckDBPyConnection) -> None:
+    """Drop every temp table of a load (``queries/load/drop_staging.sql``)."""
+    con.execute(query_text("load/drop_staging.sql"))
+
+
+def _insert(con: duckdb.DuckDBPyConnection, table: str, columns: dict[str, list]) -> None:  # type: ignore[type-arg]
+    import pyarrow as pa
+
+    types = {f.name: f.type for f in con.sql(f'select * from "{table}" limit 0').to_arrow_table().schema}
+    arrow = pa.table({name: pa.array(values, type=types[name]) for name, values in columns.items()})
+    con.register("_foonkb_staged", arrow)
+    try:
+        con.execute(f'insert into "{table}" select * from _foonkb_staged')
+    finally:
+        con.unregister("_foonkb_staged")
+
+
+def _columns(names: str, rows: Iterable[tuple]) -> dict[str, list]:  # type: ignore[type-arg]
+    columns: dict[str, list] = {name: [] for name in names.split()}  # type: ignore[type-arg]
+    lists = list(columns.values())
+    for row in rows:
+        for column, value in zip(lists, row):
+            column.append(value)
+    return columns
+
+
+def stage_sources(con: duckdb.DuckDBPyConnection, sources: Sequence[tuple[int, SourceFile]]) -> None:
+    """Stage files the Python parsers read, each with its source id in the load."""
+    _insert(con, "staged_sources", _columns(
+        "source_id path form recipe urls",
+        ((i, s.path, s.form, s.recipe, list(s.urls)) for i, s in sources),
+    ))
+    _insert(con, "staged_units", _columns(
+        "source_id block line motion motion_tag motion_times starred",
+        (
+            (i, block, u.line, u.motion, u.motion_tag, u.motion_times, u.starred)
+            for i, s in sources
+            for block, u in enumerate(s.units)
+        ),
+    ))
+
+    def objects(i: int, block: int, side: str, objs: tuple[FoonObject, ...], flags: tuple[int | None, ...]):  # type: ignore[no-untyped-def]
+        for position, obj in enumerate(objs):
+            flag = flags[position] if position < len(flags) else None
+            yield (i, block, side, position, obj.label, list(obj.states), list(obj.ingredients), obj.container, flag)
+
+    _insert(con, "staged_objects", _columns(
+        "source_id block side position label states ingredients container flag",
+        (
+            row
+            for i, s in sources
+            for block, u in enumerate(s.units)
+            for side, objs, flags in (("input", u.inputs, u.input_flags), ("output", u.outputs, u.output_flags))
+            for row in objects(i, block, side, objs, flags)
+        ),
+    ))
+    _insert(con, "staged_warnings", _columns(
+        "source_id seq line kind message",
+        (
+            (i, seq, e.line or 0, kind, e.message)
+            for i, s in sources
+            for kind, errors in (("skipped block", s.skipped), ("note", s.notes))
+            for seq, e in enumerate(errors)
+        ),
+    ))
+
+
+def stage_listed(
+    con: duckdb.DuckDBPyConnection,
+    kitchen: Sequence[tuple[FoonObject, int]],
+    goals: Sequence[tuple[FoonObject, int]],
+    dish_categories: Sequence[DishCategory],
+    kitchen_path: str,
+    goals_path: str,
+    dishes_path: str,
+) -> None:
+    """Stage the kitchen items, goals and dishes, in that order (their objects' ids follow it)."""
+    rows = [("kitchen", seq, obj, line, kitchen_path, None, None) for seq, (obj, line) in enumerate(kitchen)]
+    rows += [("goals", seq, obj, line, goals_path, None, None) for seq, (obj, line) in enumerate(goals)]
+    dishes = [(c, p, obj, line) for c, category in enumerate(dish_categories) for p, (obj, line) in enumerate(category.dishes)]
+    rows += [("dishes", seq, obj, line, dishes_path, c, p) for seq, (c, p, obj, line) in enumerate(dishes)]
+    _insert(con, "staged_listed", _columns(
+        "list seq label states ingredients container line source category_id position",
+        (
+            (kind, seq, o.label, list(o.states), list(o.ingredients), o.container, line, source, c, p)
+            for kind, seq, o, line, source, c, p in rows
+        ),
+    ))
+
+
+def stage_motion_rates(con: duckdb.DuckDBPyConnection, rates: dict[str, float]) -> None:
+    """Stage the motion success rates (motions rated but never used are kept too)."""
+    _insert(con, "staged_motion_rates", _columns("motion success_rate", rates.items()))

@@ -1,0 +1,113 @@
+-- Identity, deduplication and provenance in SQL (../shared/docs/reference-semantics.md, Identity):
+-- from the staging tables (queries/load/staging.sql) to the temp tables the base tables are
+-- filled from (queries/load/fill.sql). The same numbering as the Python reference
+-- (loader/normalise.py): objects by first appearance (files in load order, blocks in file order,
+-- inputs, then outputs, in written order), units by first occurrence.
+
+-- Every written object with its identity: label, state set, ingredient multiset, container;
+-- appearance orders objects by file (load order), block, side (inputs first) and position.
+create or replace temp table keyed_objects as
+select source_id, block, side, position, flag, label, states, ingredients, container,
+       list_sort(list_distinct(states)) as state_set, list_sort(ingredients) as ingredient_bag,
+       {'source_id': source_id, 'block': block, 'output': side = 'output', 'position': position} as appearance
+from staged_objects;
+
+-- The distinct objects of the FOON, each as first written, numbered by first appearance.
+create or replace temp table foon_objects as
+with firsts as (
+    select label, state_set, ingredient_bag, container, min(appearance) as first,
+           arg_min(states, appearance) as states, arg_min(ingredients, appearance) as ingredients
+    from keyed_objects group by label, state_set, ingredient_bag, container
+)
+select (row_number() over (order by first) - 1)::integer as object_id, label, states, ingredients,
+       container, state_set, ingredient_bag
+from firsts;
+
+-- Each written object with its id.
+create or replace temp table written_objects as
+select k.source_id, k.block, k.side, k.position, k.flag, o.object_id
+from keyed_objects k
+join foon_objects o
+  on o.label = k.label and o.state_set = k.state_set and o.ingredient_bag = k.ingredient_bag
+ and o.container is not distinct from k.container;
+
+-- Kitchen items, goals and dishes: the FOON's object, or a new one numbered after every FOON
+-- object in list order (kitchen, goals, dishes).
+create or replace temp table listed_objects as
+with keyed as (
+    select list, seq, label, states, ingredients, container,
+           list_sort(list_distinct(states)) as state_set, list_sort(ingredients) as ingredient_bag,
+           case list when 'kitchen' then 0 when 'goals' then 1 else 2 end as list_order
+    from staged_listed
+),
+matched as (
+    select k.*, o.object_id
+    from keyed k left join foon_objects o
+      on o.label = k.label and o.state_set = k.state_set and o.ingredient_bag = k.ingredient_bag
+     and o.container is not distinct from k.container
+),
+new_objects as (
+    select label, state_set, ingredient_bag, container, arg_min(states, (list_order, seq)) as states,
+           arg_min(ingredients, (list_order, seq)) as ingredients, min((list_order, seq)) as first
+    from matched where object_id is null group by label, state_set, ingredient_bag, container
+),
+numbered as (
+    select *, ((select count(*) from foon_objects) + row_number() over (order by first) - 1)::integer as object_id
+    from new_objects
+)
+select m.list, m.seq, coalesce(m.object_id, n.object_id) as object_id
+from matched m left join numbered n
+  on m.object_id is null and n.label = m.label and n.state_set = m.state_set
+ and n.ingredient_bag = m.ingredient_bag and n.container is not distinct from m.container;
+
+-- Every object, FOON and listed: the objects table's rows with their states and ingredients.
+create or replace temp table all_objects as
+select object_id, label, states, ingredients, container, true as in_foon from foon_objects
+union all
+select object_id, label, states, ingredients, container, false
+from (
+    select n.object_id, any_value(s.label) as label, any_value(s.states) as states,
+           any_value(s.ingredients) as ingredients, any_value(s.container) as container
+    from listed_objects n join staged_listed s using (list, seq)
+    where n.object_id >= (select count(*) from foon_objects)
+    group by n.object_id
+);
+
+-- Each occurrence with its objects as written and as distinct (each object once, where first
+-- written, with the flag written there).
+create or replace temp table occurrences as
+with sides as (
+    select source_id, block,
+           list(object_id order by position) filter (side = 'input') as written_inputs,
+           list(flag order by position) filter (side = 'input') as written_input_flags,
+           list(object_id order by position) filter (side = 'output') as written_outputs,
+           list(flag order by position) filter (side = 'output') as written_output_flags
+    from written_objects group by source_id, block
+),
+complete as (
+    select u.source_id, u.block, u.line, u.motion, u.motion_tag, u.motion_times, u.starred,
+           coalesce(s.written_inputs, []) as written_inputs, coalesce(s.written_input_flags, []) as written_input_flags,
+           coalesce(s.written_outputs, []) as written_outputs, coalesce(s.written_output_flags, []) as written_output_flags
+    from staged_units u left join sides s using (source_id, block)
+)
+select *,
+       list_filter(written_inputs, lambda x, i: list_position(written_inputs, x) = i) as inputs,
+       list_filter(written_input_flags, lambda x, i: list_position(written_inputs, written_inputs[i]) = i) as input_flags,
+       list_filter(written_outputs, lambda x, i: list_position(written_outputs, x) = i) as outputs,
+       list_filter(written_output_flags, lambda x, i: list_position(written_outputs, written_outputs[i]) = i) as output_flags,
+       row_number() over (order by source_id, block) as seq
+from complete;
+
+-- Units: motion, input set and output set; numbered by first occurrence, recorded as first written.
+create or replace temp table occurrence_units as
+with keyed as (
+    select seq, motion, list_sort(inputs) as input_set, list_sort(outputs) as output_set from occurrences
+),
+firsts as (
+    select motion, input_set, output_set, min(seq) as first from keyed group by all
+),
+numbered as (
+    select *, (row_number() over (order by first) - 1)::integer as unit_id from firsts
+)
+select k.seq, n.unit_id, n.first = k.seq as is_first
+from keyed k join numbered n using (motion, input_set, output_set);

@@ -1,0 +1,200 @@
+-- FOON text parsed by DuckDB: the fast path of `foonkb load` (loader/text_sql.py).
+--
+-- Input: text_chunks(source_id, chunk, first_line, content), each file cut at separator lines
+-- into chunks numbered in file order (a chunk holds whole lines, without the LF after its last).
+-- The work is done on lists, block by block, rather than with window functions over every line:
+-- a block is small, and a window over millions of lines costs seconds. The loader sends only files
+-- whose bytes are printable ASCII, TAB and line ends (LF or CRLF); any other file is read by the
+-- Python parser (loader/foon_text.py), which this query reads exactly as: same lines, blocks,
+-- objects, states, ingredients, containers, flags, motions and times.
+-- Output, temp tables:
+--   text_blocks    one row per block, its lines as a list;
+--   text_nodes     one row per O, S or M line, with its block and fields;
+--   text_problems  files where some line or block is not a well-formed unit: the Python parser
+--                  reads them again and reports the first error as FILE:LINE (or skips the block);
+--   text_units     one row per block (unit occurrence);
+--   text_objects   one row per O line (the objects of each occurrence);
+--   text_urls      the '# Source:' lines of each file.
+
+-- The blocks: what lies between two lines starting with '//', as a list of lines (a trailing CR
+-- is not part of a line). Splitting LF || chunk at the separator lines gives pieces whose first
+-- element stands for the separator line (or, in the chunk's first piece, for the line before the
+-- chunk) and is blank; line0 is that line's number, so lines[i] is line line0 + i - 1.
+-- kinds[i] is the first character of line i: 'O', 'S' or 'M' for a node, '#' for a comment, ''
+-- for an empty line. Anything else (a tag after white space, a line of spaces) is left to the
+-- Python parser, which reads more layouts than this script needs to. objs[i] is the number of
+-- O lines up to line i, m the position of the first M line.
+create or replace temp table text_blocks as
+with split as (
+    select source_id, chunk, first_line, string_split_regex(chr(10) || content, '\n//[^\n]*') as pieces
+    from text_chunks
+),
+pieces as (
+    select source_id, chunk, first_line, unnest(range(len(pieces))) as piece, unnest(pieces) as text from split
+),
+lined as (
+    select source_id, chunk, first_line, piece,
+           string_split(replace(text, chr(13) || chr(10), chr(10)), chr(10)) as lines
+    from pieces
+),
+placed as (
+    select *,
+           first_line - 1 + coalesce(sum(len(lines)) over (
+               partition by chunk order by piece rows between unbounded preceding and 1 preceding), 0) as line0,
+           list_transform(lines, lambda x: left(x, 1)) as kinds
+    from lined
+)
+select source_id, chunk, piece, line0, lines, kinds,
+       list_transform(range(1, len(kinds) + 1), lambda i: len(list_filter(kinds[1:i], lambda c: c = 'O'))) as objs,
+       list_position(kinds, 'M') as m,
+       len(list_filter(kinds, lambda c: c = 'M')) as motions,
+       list_position(list_transform(kinds, lambda c: c in ('O', 'S', 'M')), true) as first_node,
+       len(list_filter(kinds, lambda c: c not in ('', '#', 'O', 'S', 'M'))) > 0 as irregular
+from placed;
+
+-- The node lines (O, S, M), with their block, their fields, and where they stand:
+-- idx in the block, obj the O lines up to them, m and obj_m the block's motion and its obj.
+create or replace temp table text_nodes as
+with exploded as (
+    select source_id, chunk, piece, line0, m, objs[m] as obj_m,
+           unnest(lines) as text, unnest(kinds) as kind, unnest(objs) as obj, unnest(range(1, len(lines) + 1)) as idx
+    from text_blocks where first_node is not null
+)
+select source_id, chunk, piece, (line0 + idx - 1)::integer as line, idx, kind, obj, m, obj_m,
+       string_split(text, chr(9)) as f,
+       regexp_full_match(split_part(text, chr(9), 1), '[OSM][0-9]*') and contains(text, chr(9)) as well_tagged
+from exploded where kind in ('O', 'S', 'M');
+
+-- More opening than closing braces, or brackets, in a text: the Python parser's "unterminated".
+create or replace temp macro unbalanced(text) as
+    length(text) - length(replace(text, '{', '')) > length(text) - length(replace(text, '}', ''))
+    or length(text) - length(replace(text, '[', '')) > length(text) - length(replace(text, ']', ''));
+
+-- Each S line read: a plain state, the ingredients ({a,b}) or the container ([bowl]), or a
+-- problem (the Python parser names it). Its owner is the block's obj-th O line.
+create or replace temp table text_states as
+with s as (
+    select source_id, chunk, piece, line, obj, idx, m, obj_m, f[2] as relation_raw,
+           lower(trim(f[2])) as relation, trim(coalesce(f[3], '')) as argument,
+           contains(f[2], '{') or contains(f[2], '[') or contains(f[3], '{') or contains(f[3], '[') as brackets
+    from text_nodes where kind = 'S' and well_tagged
+)
+select source_id, chunk, piece, line, obj,
+       case
+           when obj = 0 or (m is not null and idx > m and obj = obj_m) then 'no owner'
+           when brackets and (unbalanced(relation_raw) or (argument[1] not in ('{', '[') and unbalanced(argument)))
+               then 'unterminated'
+           when relation = '' and argument = '' then 'empty'
+           when argument = '' then 'state'
+           when argument[1] = '{' then case when argument[-1] = '}' then 'ingredients' else 'unterminated' end
+           when argument[1] = '[' then case when argument[-1] = ']' then 'container' else 'unterminated' end
+           else 'state'
+       end as reading,
+       case when argument = '' then relation else lower(trim(relation_raw || ' ' || argument)) end as state,
+       case when argument[1] = '{' then list_filter(
+           list_transform(string_split(argument[2:-2], ','), lambda x: lower(trim(x))), lambda x: x <> ''
+       ) end as ingredients,
+       case when argument[1] = '[' then lower(trim(argument[2:-2])) end as container
+from s;
+
+-- The files the Python parser must read: a line this script does not read, a bad tag, an empty label or motion, a block with no
+-- motion, two motions or no input, an S line with no object, a bad state, or no block at all.
+create or replace temp table text_problems as
+select source_id from text_blocks
+where irregular or (first_node is not null and (motions <> 1 or objs[m] = 0))
+union
+select source_id from text_nodes
+where not well_tagged
+   or (kind = 'O' and lower(trim(f[2])) = '')
+   or (kind = 'M' and regexp_replace(lower(trim(f[2])), '\s*\*$', '') = '')
+union
+select source_id from text_states where reading in ('no owner', 'unterminated', 'empty')
+union
+select source_id from text_chunks group by source_id
+having source_id not in (select source_id from text_blocks where first_node is not null);
+
+-- One row per block (unit occurrence) of the files read here: its ordinal in the file, first
+-- line, motion, and the lab form's motion id and times.
+create or replace temp table text_units as
+with b as (
+    select source_id, chunk, piece, line0 + first_node - 1 as line, string_split(lines[m], chr(9)) as f
+    from text_blocks
+    where first_node is not null and source_id not in (select source_id from text_problems)
+)
+select source_id, (row_number() over (partition by source_id order by chunk, piece) - 1)::integer as block,
+       chunk, piece, line::integer as line,
+       rtrim(regexp_replace(lower(trim(f[2])), '\*$', '')) as motion,
+       nullif(substr(trim(f[1]), 2), '') as motion_tag,
+       nullif(array_to_string(list_filter(list_transform(f[3:], lambda x: trim(x)), lambda x: x <> ''), chr(9)), '') as motion_times,
+       ends_with(lower(trim(f[2])), '*') as starred
+from b;
+
+-- One row per O line of the files read here: the objects of each occurrence, in written order.
+create or replace temp table text_objects as
+with o as (
+    select chunk, piece, obj, idx < m as is_input,
+           case when idx < m then obj - 1 else obj - obj_m - 1 end as position,
+           lower(trim(f[2])) as label,
+           case trim(f[3]) when '0' then 0 when '1' then 1 end as flag
+    from text_nodes
+    where kind = 'O' and source_id not in (select source_id from text_problems)
+),
+read as (
+    select chunk, piece, obj,
+           list(state order by line) filter (reading = 'state') as states,
+           arg_max(ingredients, line) filter (reading = 'ingredients') as ingredients,
+           arg_max(container, line) filter (reading = 'container' and container <> '') as container
+    from text_states group by chunk, piece, obj
+)
+select u.source_id, u.block, case when o.is_input then 'input' else 'output' end as side, o.position::integer as position,
+       o.label,
+       coalesce(list_filter(r.states, lambda x, i: list_position(r.states, x) = i), []) as states,
+       coalesce(r.ingredients, []) as ingredients, r.container, o.flag
+from o
+join text_units u using (chunk, piece)
+left join read r using (chunk, piece, obj);
+
+-- The '# Source:' lines of each file, in order.
+create or replace temp table text_urls as
+with comments as (
+    select source_id, chunk, piece, unnest(range(len(lines))) as idx, unnest(lines) as text from text_blocks
+),
+sources as (
+    select source_id, chunk, piece, idx, trim(text[2:], ' ' || chr(9)) as comment
+    from comments where starts_with(text, '#')
+)
+select source_id, list(trim(comment[8:], ' ' || chr(9)) order by chunk, piece, idx) as urls
+from sources where starts_with(lower(comment), 'source:')
+group by source_id;
+
+-- What the loader notes about a unit it keeps (loader/read.py, unit_notes): a unit with no
+-- outputs, an output that is a bare tool the unit did not take in. Labels are quoted as Python's
+-- repr quotes printable ASCII, so the messages are the Python parser's.
+create or replace temp table text_notes as
+with outputs as (
+    select source_id, block, count(*) filter (side = 'output') as n_outputs from text_objects group by all
+),
+no_outputs as (
+    select u.source_id, u.block, -1 as position, u.line,
+           'unit (' || u.motion || ') has no output objects: it makes nothing' as message
+    from text_units u left join outputs o using (source_id, block)
+    where coalesce(o.n_outputs, 0) = 0
+),
+bare_outputs as (
+    select o.source_id, o.block, o.position, u.line,
+           'output ' || case when contains(o.label, '''') and not contains(o.label, '"')
+                             then '"' || replace(o.label, '\', '\\') || '"'
+                             else '''' || replace(replace(o.label, '\', '\\'), '''', '\''') || '''' end
+           || ' is a bare tool (no state, ingredient or container) the unit did not take in: bare tools '
+           || 'are never made, so the kitchen must have it' as message
+    from text_objects o join text_units u using (source_id, block)
+    where o.side = 'output' and len(o.states) = 0 and len(o.ingredients) = 0 and o.container is null
+      and not exists (
+          select 1 from text_objects i
+          where i.source_id = o.source_id and i.block = o.block and i.side = 'input' and i.label = o.label
+            and len(i.states) = 0 and len(i.ingredients) = 0 and i.container is null
+      )
+)
+select source_id, (row_number() over (partition by source_id order by block, position))::integer as seq,
+       line, 'note' as kind, message
+from (select * from no_outputs union all select * from bare_outputs);
