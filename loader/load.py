@@ -23,7 +23,13 @@ from .recipe_tables import (
     read_ingredient_mappings,
 )
 from .sidecars import read_labels, read_motion_rates, read_utensils
-from .stage import create_staging, drop_staging, stage_listed, stage_motion_rates, stage_sources
+from .stage import (
+    create_staging,
+    drop_staging,
+    stage_listed,
+    stage_motion_rates,
+    stage_sources,
+)
 from .store import (
     NOTHING_STORED,
     Stored,
