@@ -101,7 +101,7 @@ def retrieval_tables(paths: Sequence[str | Path]) -> list[Path]:
     return [Path(p) / name for p in paths if Path(p).is_dir() for name in RETRIEVAL_TABLES if (Path(p) / name).is_file()]
 
 
-def _excluded(paths: Sequence[str | Path], sidecars: Sidecars) -> set[Path]:
+def not_foon_files(paths: Sequence[str | Path], sidecars: Sidecars) -> set[Path]:
     """Files in the folders that are not FOON files: side files (found or given) and lookup tables."""
     names = [name for names in SIDECAR_NAMES.values() for name in names] + list(RETRIEVAL_TABLES)
     return sidecar_files(sidecars) | {(Path(p) / name).resolve() for p in paths for name in names}
@@ -116,7 +116,7 @@ def read_knowledge_base(
     files give the same tables either way.
     """
     found = find_sidecars(paths, sidecars)
-    sources = read_foon_paths(paths, progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=_excluded(paths, found))
+    sources = read_foon_paths(paths, progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=not_foon_files(paths, found))
     side = _read_side_files(found, {}, NOTHING_STORED)
     return build_knowledge_base(sources, **side.__dict__)
 
@@ -202,7 +202,7 @@ def _load_staged(
     create_staging(con)
     stage_sources(con, list(enumerate(base.sources)))
     stage_foon_paths(
-        con, paths, len(base.sources), progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=_excluded(paths, found)
+        con, paths, len(base.sources), progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=not_foon_files(paths, found)
     )
     side = _read_side_files(found, kept, base)
     stage_listed(con, side.kitchen, side.goals, side.dish_categories, side.kitchen_path, side.goals_path, side.dishes_path)

@@ -16,8 +16,8 @@
 --   text_objects   one row per O line (the objects of each occurrence);
 --   text_urls      the '# Source:' lines of each file.
 
--- The blocks: what lies between two lines starting with '//', as a list of lines (a trailing CR
--- is not part of a line). Splitting LF || chunk at the separator lines gives pieces whose first
+-- The blocks: what lies between two lines starting with '//', as a list of lines (a CR before
+-- the LF is not part of a line; the loader sends no file with a CR elsewhere). Splitting LF || chunk at the separator lines gives pieces whose first
 -- element stands for the separator line (or, in the chunk's first piece, for the line before the
 -- chunk) and is blank; line0 is that line's number, so lines[i] is line line0 + i - 1.
 -- kinds[i] is the first character of line i: 'O', 'S' or 'M' for a node, '#' for a comment, ''
@@ -26,7 +26,8 @@
 -- O lines up to line i, m the position of the first M line.
 create or replace temp table text_blocks as
 with split as (
-    select source_id, chunk, first_line, string_split_regex(chr(10) || content, '\n//[^\n]*') as pieces
+    select source_id, chunk, first_line,
+           string_split_regex(chr(10) || replace(content, chr(13) || chr(10), chr(10)), '\n//[^\n]*') as pieces
     from text_chunks
 ),
 pieces as (
@@ -34,7 +35,7 @@ pieces as (
 ),
 lined as (
     select source_id, chunk, first_line, piece,
-           string_split(replace(text, chr(13) || chr(10), chr(10)), chr(10)) as lines
+           string_split(text, chr(10)) as lines
     from pieces
 ),
 placed as (
@@ -195,6 +196,6 @@ bare_outputs as (
             and len(i.states) = 0 and len(i.ingredients) = 0 and i.container is null
       )
 )
-select source_id, (row_number() over (partition by source_id order by block, position))::integer as seq,
+select source_id, (row_number() over (partition by source_id order by block, position) - 1)::integer as seq,
        line, 'note' as kind, message
 from (select * from no_outputs union all select * from bare_outputs);
