@@ -79,15 +79,18 @@ class KnowledgeBase:
         append: bool = False,
         skip_bad_blocks: bool = False,
         progress: bool = False,
+        memory_limit: str | None = None,
     ):  # type: ignore[no-untyped-def]
-        """Load FOON files or folders (``foonkb load``); returns a LoadResult (``.units``, ``.objects``, ``.files``, ``.notes``, ``.skipped``, ``.sidecars``)."""
+        """Load FOON files or folders (``foonkb load``); returns a LoadResult (``.units``,
+        ``.objects``, ``.files``, ``.notes``, ``.skipped``, ``.sidecars``). ``memory_limit`` ('3GB')
+        caps DuckDB's memory during the load, and is put back after."""
         from foonkb.loader import Sidecars, load_into
 
         if not paths:
             raise FoonkbError("load: give one or more FOON files or folders")
         named = (kitchen, goals, utensils, motions, dishes, default_ingredients, ingredient_mapping)
         given = Sidecars(*(Path(p) if p is not None else None for p in named))
-        return load_into(self.con, paths, given, skip_bad_blocks, progress, append, where=self.name)
+        return load_into(self.con, paths, given, skip_bad_blocks, progress, append, self.name, memory_limit)
 
     def derive(self, engine: str = "auto", jobs: int = 1):  # type: ignore[no-untyped-def]
         """Run ``rules/reachability.dl`` and store the derived tables (``foonkb derive``)."""

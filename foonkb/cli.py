@@ -137,6 +137,12 @@ def main() -> None:
     help="Merge PATHS into the knowledge base already in the database, as one load of all the files "
     "together would; its side files are kept unless an option names others.",
 )
+@click.option(
+    "--memory-limit",
+    metavar="SIZE",
+    help="Cap DuckDB's memory during the load (e.g. 3GB); past it DuckDB spills to DB.tmp beside the "
+    "database instead of growing. Default: DuckDB's own limit, 80% of RAM.",
+)
 @reports_errors
 def load(
     paths: tuple[str, ...],
@@ -150,6 +156,7 @@ def load(
     ingredient_mapping: str | None,
     skip_bad_blocks: bool,
     append: bool,
+    memory_limit: str | None,
 ) -> None:
     """Load FOON files or folders into one universal FOON in the database.
 
@@ -170,7 +177,9 @@ def load(
     given = Sidecars(*(Path(p) if p else None for p in named))
     # Progress bars on a terminal only: in a log or a pipe they are noise.
     progress = sys.stderr.isatty()
-    result = load_files(paths, db_path, given, skip_bad_blocks=skip_bad_blocks, progress=progress, append=append)
+    result = load_files(
+        paths, db_path, given, skip_bad_blocks=skip_bad_blocks, progress=progress, append=append, memory_limit=memory_limit
+    )
     sidecars = result.sidecars
     for warning in result.skipped:
         click.echo(f"foonkb: warning: skipped block: {warning}", err=True)

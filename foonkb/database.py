@@ -123,6 +123,30 @@ def transaction(con: duckdb.DuckDBPyConnection, where: str) -> Iterator[None]:
         raise
 
 
+@contextlib.contextmanager
+def memory_limit(con: duckdb.DuckDBPyConnection, limit: str | None) -> Iterator[None]:
+    """DuckDB's memory limit set to ``limit`` ('3GB') for the block, then put back as it was; None
+    leaves it alone. Past the limit DuckDB spills to disk rather than grow."""
+    if limit is None:
+        yield
+        return
+    from foonkb.resources import query_text
+
+    (before,) = con.execute(query_text("settings/memory_limit.sql")).fetchone()  # type: ignore[misc]
+    try:
+        con.execute(query_text("settings/set_memory_limit.sql"), [limit])
+    except duckdb.Error as error:
+        raise FoonkbError(f"memory limit {limit!r}: {one_line(error)} (give a size such as 3GB or 500MB)") from None
+    try:
+        yield
+    finally:
+        # Back to the default if it was the default (DuckDB prints the limit rounded, so setting
+        # the printed value again would not give it back exactly), else to the value printed.
+        con.execute(query_text("settings/reset_memory_limit.sql"))
+        if con.execute(query_text("settings/memory_limit.sql")).fetchone() != (before,):
+            con.execute(query_text("settings/set_memory_limit.sql"), [before])
+
+
 def connect_new(db_path: str | Path) -> duckdb.DuckDBPyConnection:
     """A connection to a new DuckDB file, readable by DuckDB 1.0 and newer (the caller checked it is absent)."""
     return duckdb.connect(str(db_path), config={"storage_compatibility_version": STORAGE_VERSION})

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import duckdb
 
+from foonkb.database import memory_limit as limit_memory
 from foonkb.database import open_database, transaction
 from foonkb.errors import InputError
 from foonkb.resources import query_text
@@ -229,6 +230,7 @@ def load(
     skip_bad_blocks: bool = False,
     progress: bool = False,
     append: bool = False,
+    memory_limit: str | None = None,
 ) -> LoadResult:
     """Read ``paths`` (files or folders) into one universal FOON and store it in ``db_path``.
 
@@ -236,16 +238,17 @@ def load(
     again). With ``append``, the files are merged into the knowledge base already in ``db_path``
     (identity and provenance exactly as one load of all the files together); without, they
     replace it. Either way the tables ``foonkb derive`` stored are dropped with the old knowledge
-    base, so planning asks for a new derive.
+    base, so planning asks for a new derive. ``memory_limit`` ('3GB') caps DuckDB's memory during
+    the load (it spills to disk past it); by default DuckDB's own limit holds (80% of RAM).
     """
     if append:
         con = open_database(db_path, read_only=False)
         try:
-            return load_into(con, paths, sidecars, skip_bad_blocks, progress, append=True, where=str(db_path))
+            return load_into(con, paths, sidecars, skip_bad_blocks, progress, True, str(db_path), memory_limit)
         finally:
             con.close()
     with new_or_existing(db_path) as con:
-        return load_into(con, paths, sidecars, skip_bad_blocks, progress, where=str(db_path))
+        return load_into(con, paths, sidecars, skip_bad_blocks, progress, False, str(db_path), memory_limit)
 
 
 def load_into(
@@ -256,10 +259,13 @@ def load_into(
     progress: bool = False,
     append: bool = False,
     where: str = "the database",
+    memory_limit: str | None = None,
 ) -> LoadResult:
-    """:func:`load` on an open connection (the Python API's: a notebook may hold it)."""
-    try:
-        with transaction(con, where):
-            return _load_staged(con, paths, sidecars, skip_bad_blocks, progress, append)
-    finally:
-        drop_staging(con)
+    """:func:`load` on an open connection (the Python API's: a notebook may hold it). The
+    connection keeps nothing of the load but its tables: no temp table, its memory limit as it was."""
+    with limit_memory(con, memory_limit):
+        try:
+            with transaction(con, where):
+                return _load_staged(con, paths, sidecars, skip_bad_blocks, progress, append)
+        finally:
+            drop_staging(con)

@@ -16,7 +16,7 @@ from pathlib import Path
 import duckdb
 
 from foonkb.errors import InputError
-from foonkb.textfile import read_file_bytes, read_text_file
+from foonkb.textfile import read_text_file
 
 from .foon_json import parse_foon_json
 from .foon_text import BadBlockError, parse_foon_text, source_comments
@@ -141,28 +141,21 @@ def stage_foon_paths(
     from tqdm import tqdm
 
     from .stage import stage_sources
-    from .text_sql import TextFile, sql_readable, stage_text_files
+    from .text_sql import TextFile, stage_text_files
 
     files = expand_paths(paths, exclude)
     if not files:
         raise InputError(", ".join(map(str, paths)), None, "no FOON files found (.txt, .foon or .json)")
     sizes = {path: path.stat().st_size if path.is_file() else 0 for path in files}
-    by_sql: list[TextFile] = []
-    bar = tqdm(total=sum(sizes.values()), desc="reading", unit="B", unit_scale=True, delay=1.0, disable=not progress, leave=False)
+    texts = [
+        TextFile(source_id, path, path.stem)
+        for source_id, path in enumerate(files, start=first_source_id)
+        if path.suffix.lower() != ".json"
+    ]
+    bar = tqdm(total=sum(sizes.values()), desc="parsing", unit="B", unit_scale=True, delay=1.0, disable=not progress, leave=False)
     with bar:
-        for source_id, path in enumerate(files, start=first_source_id):
-            if path.suffix.lower() == ".json":
-                continue
-            try:
-                data = read_file_bytes(path)
-            except InputError:
-                continue  # the Python parser reports it, in path order
-            if sql_readable(data):
-                by_sql.append(TextFile(source_id, str(path), path.stem, data.decode("ascii")))
-        bar.set_description("parsing")
-        handed_back = stage_text_files(con, by_sql) if by_sql else set()
-        in_sql = {file.source_id for file in by_sql} - handed_back
-        bar.update(sum(sizes[Path(file.path)] for file in by_sql if file.source_id in in_sql))
+        handed_back = stage_text_files(con, texts, progress=bar.update) if texts else set()
+        in_sql = {file.source_id for file in texts} - handed_back
         by_python = []
         for source_id, path in enumerate(files, start=first_source_id):
             if source_id not in in_sql:

@@ -227,6 +227,12 @@ def write_staged(
 
     with tqdm(total=2, desc="normalising", unit="step", delay=1.0, disable=not progress, leave=False) as bar:
         con.execute(query_text("load/normalise.sql"))
+        (collisions,) = con.execute(query_text("load/identity_collisions.sql")).fetchone()  # type: ignore[misc]
+        if collisions:
+            raise FoonkbError(
+                f"{collisions} object(s) share a 64-bit identity hash with a different object; the load "
+                "stopped rather than merge them (nothing was written). Please report this."
+            )
         bar.update()
         bar.set_description("writing")
         _replace_schema(con)

@@ -13,8 +13,11 @@ Python's, which DuckDB's match only on ASCII.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+import mmap
+import os
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
 import duckdb
 
@@ -26,77 +29,149 @@ from foonkb.resources import query_text
 # over a large file would take most of a second.)
 _SQL_READABLE_BYTES = bytes([9, 10, 13, *range(0x20, 0x7F)])
 
-CHUNK_CHARACTERS = 1 << 20  # files are cut into chunks of about 1 MB: no list grows huge, and chunks parse in parallel
+CHUNK_BYTES = 1 << 20  # files are cut into chunks of about 1 MB: no list grows huge, chunks parse in parallel
+BATCH_BYTES = 64 << 20  # and parsed 64 MB at a time, so a load's memory does not grow with its largest file
 
 
-def sql_readable(data: bytes) -> bool:
-    """Whether the SQL parser reads ``data`` exactly as the Python parser does."""
-    return not data.translate(None, _SQL_READABLE_BYTES) and data.count(b"\r") == data.count(b"\r\n")
+def sql_readable(data: bytes, followed_by_newline: bool = False) -> bool:
+    """Whether the SQL parser reads ``data`` exactly as the Python parser does (``data`` followed
+    by an LF, when it is a chunk cut before one)."""
+    if data.translate(None, _SQL_READABLE_BYTES):
+        return False
+    crlf = data.count(b"\r\n") + (1 if followed_by_newline and data.endswith(b"\r") else 0)
+    return data.count(b"\r") == crlf
 
 
 @dataclass(frozen=True, slots=True)
 class TextFile:
-    """A FOON text file for the SQL parser: its source id in the load, path, recipe name, text."""
+    """A FOON text file for the SQL parser: its source id in the load, its path, its recipe name."""
 
     source_id: int
-    path: str
+    path: Path
     recipe: str
-    text: str
 
 
-def _chunks(text: str, size: int = CHUNK_CHARACTERS) -> Iterator[tuple[int, str]]:
-    """``text`` as (first line number, chunk) pieces of about ``size`` characters: whole lines,
-    without the LF after the last one, each piece but the first starting at a separator line
-    (``//``), so that no block is cut."""
-    start, line = 0, 1
+def _chunks(data: bytes | mmap.mmap, size: int | None = None) -> Iterator[tuple[int, bytes, bool]]:
+    """``data`` as (first line number, chunk, whether an LF follows) pieces of about ``size``
+    bytes: whole lines without the LF after the last one, each piece but the first starting at
+    a separator line (``//``), so that no block is cut."""
+    size = size or CHUNK_BYTES
+    start, line, length = 0, 1, len(data)
     while True:
-        end = text.find("\n//", start + size) if start + size < len(text) else -1
+        end = data.find(b"\n//", start + size) if start + size < length else -1
         if end == -1:
-            yield line, text[start:]
+            yield line, data[start:], False
             return
-        piece = text[start:end]
-        yield line, piece
-        line += piece.count("\n") + 1
+        piece = data[start:end]
+        yield line, piece, True
+        line += piece.count(b"\n") + 1
         start = end + 1
 
 
-def stage_text_files(con: duckdb.DuckDBPyConnection, files: Sequence[TextFile]) -> set[int]:
+class _Batches:
+    """Chunks gathered into batches of about BATCH_BYTES, each parsed by one run of the script."""
+
+    def __init__(self, con: duckdb.DuckDBPyConnection, progress: Callable[[int], None]) -> None:
+        self.con = con
+        self.progress = progress
+        self.rows: dict[str, list] = {"source_id": [], "chunk": [], "first_line": [], "content": []}  # type: ignore[type-arg]
+        self.size = 0
+        self.chunks = 0
+        self.offsets: dict[int, tuple[int, int]] = {}  # source id: blocks and notes staged so far
+
+    def add(self, source_id: int, first_line: int, content: bytes) -> None:
+        for column, value in zip(self.rows.values(), (source_id, self.chunks, first_line, content.decode("ascii"))):
+            column.append(value)
+        self.chunks += 1
+        self.size += len(content)
+        if self.size >= BATCH_BYTES:
+            self.flush()
+
+    def flush(self) -> None:
+        if not self.rows["chunk"]:
+            return
+        import pyarrow as pa
+
+        chunks = pa.table(
+            {
+                "source_id": pa.array(self.rows["source_id"], pa.int32()),
+                "chunk": pa.array(self.rows["chunk"], pa.int32()),
+                "first_line": pa.array(self.rows["first_line"], pa.int64()),
+                "content": pa.array(self.rows["content"], pa.large_string()),
+            }
+        )
+        ids = sorted(set(self.rows["source_id"]))
+        offsets = pa.table(
+            {
+                "source_id": pa.array(ids, pa.int32()),
+                "blocks": pa.array([self.offsets.get(i, (0, 0))[0] for i in ids], pa.int32()),
+                "notes": pa.array([self.offsets.get(i, (0, 0))[1] for i in ids], pa.int32()),
+            }
+        )
+        for rows in self.rows.values():
+            rows.clear()
+        self.con.register("text_chunks", chunks)
+        self.con.register("text_offsets", offsets)
+        try:
+            self.con.execute(query_text("load/text_parse.sql"))
+            self.con.execute(query_text("load/text_stage.sql"))
+            for source_id, blocks, notes in self.con.execute(query_text("load/text_counts.sql")).fetchall():
+                before = self.offsets.get(source_id, (0, 0))
+                self.offsets[source_id] = (before[0] + blocks, before[1] + notes)
+            self.con.execute(query_text("load/text_drop.sql"))
+        finally:
+            self.con.unregister("text_chunks")
+            self.con.unregister("text_offsets")
+        self.progress(self.size)
+        self.size = 0
+
+
+def stage_text_files(
+    con: duckdb.DuckDBPyConnection, files: Sequence[TextFile], progress: Callable[[int], None] = lambda size: None
+) -> set[int]:
     """Parse ``files`` in SQL into the staging tables; return the source ids it leaves to Python.
 
     The staging tables must exist (:func:`foonkb.loader.stage.create_staging`). A file it hands
-    back has put nothing in them.
+    back has put nothing in them. ``progress`` is told how many bytes each batch parsed.
     """
     import pyarrow as pa
 
-    ids, firsts, contents = [], [], []
+    con.execute(query_text("load/text_begin.sql"))
+    batches = _Batches(con, progress)
+    unreadable: list[int] = []
     for file in files:
-        for first, chunk in _chunks(file.text):
-            ids.append(file.source_id)
-            firsts.append(first)
-            contents.append(chunk)
-    chunks = pa.table(
-        {
-            "source_id": pa.array(ids, pa.int32()),
-            "chunk": pa.array(range(len(ids)), pa.int32()),
-            "first_line": pa.array(firsts, pa.int64()),
-            "content": pa.array(contents, pa.large_string()),
-        }
-    )
+        # Mapped rather than read whole. A file that cannot be opened, or is empty, or is not a
+        # regular file (a pipe could block forever), is the Python parser's to report.
+        try:
+            if not file.path.is_file():
+                raise OSError
+            handle = file.path.open("rb")
+        except OSError:
+            unreadable.append(file.source_id)
+            continue
+        with handle:
+            if os.fstat(handle.fileno()).st_size == 0:
+                unreadable.append(file.source_id)
+                continue
+            with mmap.mmap(handle.fileno(), 0, access=mmap.ACCESS_READ) as mapped:
+                for first_line, content, followed in _chunks(mapped):
+                    if not sql_readable(content, followed):
+                        unreadable.append(file.source_id)
+                        break
+                    batches.add(file.source_id, first_line, content)
+    batches.flush()
     named = pa.table(
         {
             "source_id": pa.array([f.source_id for f in files], pa.int32()),
-            "path": pa.array([f.path for f in files], pa.string()),
+            "path": pa.array([str(f.path) for f in files], pa.string()),
             "recipe": pa.array([f.recipe for f in files], pa.string()),
+            "unreadable": pa.array([f.source_id in set(unreadable) for f in files], pa.bool_()),
         }
     )
-    con.register("text_chunks", chunks)
     con.register("text_files", named)
     try:
-        con.execute(query_text("load/text_parse.sql"))
-        con.execute(query_text("load/text_stage.sql"))
-        problems = {source_id for (source_id,) in con.execute(query_text("load/text_problems.sql")).fetchall()}
-        con.execute(query_text("load/text_drop.sql"))
+        con.execute(query_text("load/text_finish.sql"))
+        return {source_id for (source_id,) in con.execute(query_text("load/text_handed_back.sql")).fetchall()}
     finally:
-        con.unregister("text_chunks")
         con.unregister("text_files")
-    return problems
+        con.execute(query_text("load/text_end.sql"))

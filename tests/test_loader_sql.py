@@ -17,18 +17,22 @@ from pathlib import Path
 
 import duckdb
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
-
-from foonkb.errors import InputError
+from conftest import FOON, need_shared
 from foonkb.loader import BASE_TABLES, load
-from foonkb.loader.load import Sidecars, find_sidecars, not_foon_files, read_knowledge_base
+from foonkb.loader.load import (
+    Sidecars,
+    find_sidecars,
+    not_foon_files,
+    read_knowledge_base,
+)
 from foonkb.loader.read import expand_paths, read_foon_file
 from foonkb.loader.stage import create_staging, drop_staging, stage_sources
 from foonkb.loader.store import load_database
 from foonkb.loader.text_sql import TextFile, sql_readable, stage_text_files
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-from conftest import FOON, need_shared
+from foonkb.errors import InputError
 
 STAGED = ("staged_sources", "staged_units", "staged_objects", "staged_warnings")
 
@@ -98,7 +102,7 @@ def test_the_sql_parser_reads_every_text_file_but_the_bad_blocks():
     con = duckdb.connect()
     create_staging(con)
     handed_back = stage_text_files(
-        con, [TextFile(i, str(p), p.stem, p.read_text(encoding="ascii")) for i, p in enumerate(files)]
+        con, [TextFile(i, p, p.stem) for i, p in enumerate(files)]
     )
     assert {files[i].relative_to(FOON).as_posix() for i in handed_back} == BAD_BLOCK_FILES
     rejected = set()
@@ -112,6 +116,31 @@ def test_the_sql_parser_reads_every_text_file_but_the_bad_blocks():
     assert staged_files == len(files) - 3
 
 
+def test_small_chunks_and_batches_give_the_same_tables(tmp_path, monkeypatch):
+    """A large file is parsed in chunks and batches; numbering goes on across them."""
+    need_shared()
+    from foonkb.loader import text_sql
+
+    monkeypatch.setattr(text_sql, "CHUNK_BYTES", 200)
+    monkeypatch.setattr(text_sql, "BATCH_BYTES", 5_000)
+    paths = [FOON / "universal" / "FOON.txt", FOON / "foon-111" / "0001-whipped_cream.txt"]
+    load(paths, tmp_path / "sql.duckdb")
+    assert tables(tmp_path / "sql.duckdb") == reference_tables(paths, tmp_path / "python.duckdb", False)
+
+
+def test_a_problem_in_a_late_batch_hands_the_whole_file_back(tmp_path, monkeypatch):
+    need_shared()
+    from foonkb.loader import text_sql
+
+    monkeypatch.setattr(text_sql, "CHUNK_BYTES", 200)
+    monkeypatch.setattr(text_sql, "BATCH_BYTES", 5_000)
+    path = tmp_path / "late.txt"
+    path.write_text((FOON / "universal" / "FOON.txt").read_text() + "//\nO\tbowl\nM\tstir\nM\tpour\nO\tbowl\n")
+    handed_back, error, by_sql, _ = read_both_ways(path)
+    assert handed_back and error is not None and "second motion" in str(error)
+    assert all(not rows for rows in by_sql.values())
+
+
 # ---- any text: handed back, or read exactly as the Python parser reads it ---------------------
 
 
@@ -119,12 +148,12 @@ def staged_rows(con: duckdb.DuckDBPyConnection) -> dict[str, list[tuple]]:
     return {t: con.execute(f"select * from {t} order by all").fetchall() for t in STAGED}
 
 
-def read_both_ways(path: Path, text: str) -> tuple[bool, InputError | None, dict, dict]:
+def read_both_ways(path: Path) -> tuple[bool, InputError | None, dict, dict]:
     """Whether the SQL handed the file back, the Python parser's error, and both stagings."""
     by_sql, by_python = duckdb.connect(), duckdb.connect()
     create_staging(by_sql)
     create_staging(by_python)
-    handed_back = bool(stage_text_files(by_sql, [TextFile(0, str(path), path.stem, text)]))
+    handed_back = bool(stage_text_files(by_sql, [TextFile(0, path, path.stem)]))
     try:
         stage_sources(by_python, [(0, read_foon_file(path))])
         error = None
@@ -137,7 +166,7 @@ def assert_read_alike(path: Path, text: str) -> bool:
     """The property; returns whether the SQL parser read the file itself."""
     path.write_bytes(text.encode("ascii"))
     assert sql_readable(text.encode("ascii"))
-    handed_back, error, by_sql, by_python = read_both_ways(path, text)
+    handed_back, error, by_sql, by_python = read_both_ways(path)
     if error is not None:
         assert handed_back, f"the SQL parser accepted a file the Python parser rejects: {error}"
     if handed_back:
@@ -194,7 +223,7 @@ INVALID = {
 def test_ill_formed_text_is_handed_to_the_python_parser(case, tmp_path):
     path = tmp_path / "unit.txt"
     path.write_text(INVALID[case])
-    handed_back, error, by_sql, by_python = read_both_ways(path, INVALID[case])
+    handed_back, error, by_sql, by_python = read_both_ways(path)
     assert handed_back
     assert all(not rows for rows in by_sql.values())
     assert (error is None) == (case == "a tag after a space")
@@ -301,3 +330,22 @@ def test_a_load_leaves_no_temp_table_on_the_connection(tmp_path):
         assert temp == 0
         assert kb.con.execute("select count(*) from units").fetchone()[0] == 1
         drop_staging(kb.con)  # dropping again is harmless
+
+
+def test_a_memory_limit_holds_for_the_load_only(tmp_path, run):
+    """--memory-limit caps DuckDB during the load and is put back; a bad size is one line."""
+    from foonkb import FoonkbError, connect
+
+    path = tmp_path / "unit.txt"
+    path.write_text(VALID["simple form, braces, last container wins"])
+    with connect(tmp_path / "kb.duckdb") as kb:
+        (before,) = kb.con.execute("select current_setting('memory_limit')").fetchone()
+        kb.load(path, memory_limit="700MB")
+        assert kb.con.execute("select current_setting('memory_limit')").fetchone() == (before,)
+        with pytest.raises(FoonkbError, match="memory limit 'lots'"):
+            kb.load(path, memory_limit="lots")
+        assert kb.con.execute("select count(*) from units").fetchone() == (1,)
+    result = run("load", path, "--db", tmp_path / "cli.duckdb", "--memory-limit", "lots")
+    assert result.exit_code == 1
+    assert result.output.startswith("foonkb: memory limit 'lots': ") and result.output.count("\n") == 1
+    assert not (tmp_path / "cli.duckdb").exists()

@@ -17,10 +17,12 @@ drop table if exists first_occurrences;
 drop macro if exists unbalanced;
 -- The SQL parser's work tables, once their rows are staged.
 drop table if exists text_nodes;
-drop table if exists text_states;
 drop table if exists text_blocks;
 drop table if exists text_problems;
 drop table if exists text_units;
 drop table if exists text_objects;
 drop table if exists text_urls;
 drop table if exists text_notes;
+drop table if exists text_handed_back;
+drop table if exists text_url_rows;
+drop table if exists ordered_objects;

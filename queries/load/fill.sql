@@ -1,44 +1,52 @@
--- Fill the knowledge base's large base tables (loader/schema.sql, already created and empty in
--- the load's transaction) from the normalised temp tables of queries/load/normalise.sql, in the
--- order of their keys. The small side tables (kitchen, goals, utensils, ...) are written by
+-- Fill the knowledge base's base tables (loader/schema.sql, already created and empty in the
+-- load's transaction) from the normalised temp tables of queries/load/normalise.sql, in the
+-- order of their keys, as the Python reference writes them. The small side tables (kitchen, goals, utensils, ...) are written by
 -- loader/store.py.
 
 insert into sources select source_id, path, form, recipe, urls from staged_sources order by source_id;
 
+-- Each temp table is sorted once by its key; the inserts scan it in that order (DuckDB keeps a
+-- scan's order, preserve_insertion_order being on), so no insert sorts again.
+create or replace temp table ordered_objects as select * from all_objects order by object_id;
+
 insert into objects
 select object_id, label, container, len(states) = 0 and len(ingredients) = 0 and container is null, in_foon
-from all_objects order by object_id;
+from ordered_objects;
 
 insert into object_states
-select object_id, unnest(range(len(states)))::integer, unnest(states) from all_objects order by object_id;
+select object_id, unnest(range(len(states)))::integer, unnest(states) from ordered_objects;
 
 insert into object_ingredients
-select object_id, unnest(range(len(ingredients)))::integer, unnest(ingredients) from all_objects order by object_id;
+select object_id, unnest(range(len(ingredients)))::integer, unnest(ingredients) from ordered_objects;
 
 create or replace temp table first_occurrences as
-select n.unit_id, o.* from occurrences o join occurrence_units n using (seq) where n.is_first;
+select n.unit_id, o.* from occurrences o join occurrence_units n using (seq) where n.is_first order by n.unit_id;
 
 insert into units
-select unit_id, motion, len(inputs), len(outputs) from first_occurrences order by unit_id;
+select unit_id, motion, len(inputs), len(outputs) from first_occurrences;
 
 insert into unit_inputs
 select unit_id, unnest(range(len(inputs)))::integer, unnest(inputs), unnest(input_flags)::boolean
-from first_occurrences order by unit_id;
+from first_occurrences;
 
 insert into unit_outputs
 select unit_id, unnest(range(len(outputs)))::integer, unnest(outputs), unnest(output_flags)::boolean
-from first_occurrences order by unit_id;
+from first_occurrences;
 
+-- Each unit's inputs, then its outputs, as written.
 insert into unit_written
-select unit_id, side, position, object_id, in_motion from (
-    select unit_id, 'input' as side, unnest(range(len(written_inputs)))::integer as position,
-           unnest(written_inputs) as object_id, unnest(written_input_flags)::boolean as in_motion
+select unit_id, w.side, w.position, w.object_id, w.in_motion
+from (
+    select unit_id, unnest(list_concat(
+        list_transform(range(len(written_inputs)), lambda i: {
+            'side': 'input', 'position': i::integer, 'object_id': written_inputs[i + 1],
+            'in_motion': written_input_flags[i + 1]::boolean}),
+        list_transform(range(len(written_outputs)), lambda i: {
+            'side': 'output', 'position': i::integer, 'object_id': written_outputs[i + 1],
+            'in_motion': written_output_flags[i + 1]::boolean})
+    )) as w
     from first_occurrences
-    union all
-    select unit_id, 'output', unnest(range(len(written_outputs)))::integer,
-           unnest(written_outputs), unnest(written_output_flags)::boolean
-    from first_occurrences
-) order by unit_id, side, position;
+);
 
 insert into unit_sources
 select n.unit_id, o.source_id, o.line, o.block, o.motion_tag, o.motion_times, o.starred

@@ -4,32 +4,33 @@
 -- (loader/normalise.py): objects by first appearance (files in load order, blocks in file order,
 -- inputs, then outputs, in written order), units by first occurrence.
 
--- Every written object with its identity: label, state set, ingredient multiset, container;
--- appearance orders objects by file (load order), block, side (inputs first) and position.
+-- Every written object with its identity: label, state set, ingredient multiset, container, as
+-- one 64-bit hash (grouping and joining on it is several times faster than on the lists; a
+-- collision is caught below, not trusted). appearance orders objects by file (load order),
+-- block, side (inputs first) and position.
 create or replace temp table keyed_objects as
 select source_id, block, side, position, flag, label, states, ingredients, container,
-       list_sort(list_distinct(states)) as state_set, list_sort(ingredients) as ingredient_bag,
+       hash(label, list_sort(list_distinct(states)), list_sort(ingredients), container) as identity,
        {'source_id': source_id, 'block': block, 'output': side = 'output', 'position': position} as appearance
 from staged_objects;
 
 -- The distinct objects of the FOON, each as first written, numbered by first appearance.
 create or replace temp table foon_objects as
 with firsts as (
-    select label, state_set, ingredient_bag, container, min(appearance) as first,
-           arg_min(states, appearance) as states, arg_min(ingredients, appearance) as ingredients
-    from keyed_objects group by label, state_set, ingredient_bag, container
+    select identity, min(appearance) as first from keyed_objects group by identity
 )
-select (row_number() over (order by first) - 1)::integer as object_id, label, states, ingredients,
-       container, state_set, ingredient_bag
-from firsts;
+select (row_number() over (order by f.first) - 1)::integer as object_id, k.identity, k.label, k.states,
+       k.ingredients, k.container,
+       list_sort(list_distinct(k.states)) as state_set, list_sort(k.ingredients) as ingredient_bag
+from firsts f join keyed_objects k on k.identity = f.identity and k.appearance = f.first;
 
--- Each written object with its id.
+-- Each written object with its id, and whether it is the very object its hash names (false
+-- only for a hash collision: queries/load/identity_collisions.sql counts them).
 create or replace temp table written_objects as
-select k.source_id, k.block, k.side, k.position, k.flag, o.object_id
-from keyed_objects k
-join foon_objects o
-  on o.label = k.label and o.state_set = k.state_set and o.ingredient_bag = k.ingredient_bag
- and o.container is not distinct from k.container;
+select k.source_id, k.block, k.side, k.position, k.flag, o.object_id,
+       k.label = o.label and k.container is not distinct from o.container
+       and list_sort(list_distinct(k.states)) = o.state_set and list_sort(k.ingredients) = o.ingredient_bag as same
+from keyed_objects k join foon_objects o using (identity);
 
 -- Kitchen items, goals and dishes: the FOON's object, or a new one numbered after every FOON
 -- object in list order (kitchen, goals, dishes).
@@ -76,18 +77,19 @@ from (
 -- Each occurrence with its objects as written and as distinct (each object once, where first
 -- written, with the flag written there).
 create or replace temp table occurrences as
+-- (Lists are built unordered and sorted by position: an aggregate with ORDER BY costs more.)
 with sides as (
     select source_id, block,
-           list(object_id order by position) filter (side = 'input') as written_inputs,
-           list(flag order by position) filter (side = 'input') as written_input_flags,
-           list(object_id order by position) filter (side = 'output') as written_outputs,
-           list(flag order by position) filter (side = 'output') as written_output_flags
+           list_sort(list({'position': position, 'object_id': object_id, 'flag': flag}) filter (side = 'input')) as ins,
+           list_sort(list({'position': position, 'object_id': object_id, 'flag': flag}) filter (side = 'output')) as outs
     from written_objects group by source_id, block
 ),
 complete as (
     select u.source_id, u.block, u.line, u.motion, u.motion_tag, u.motion_times, u.starred,
-           coalesce(s.written_inputs, []) as written_inputs, coalesce(s.written_input_flags, []) as written_input_flags,
-           coalesce(s.written_outputs, []) as written_outputs, coalesce(s.written_output_flags, []) as written_output_flags
+           coalesce(list_transform(s.ins, lambda x: x.object_id), []) as written_inputs,
+           coalesce(list_transform(s.ins, lambda x: x.flag), []) as written_input_flags,
+           coalesce(list_transform(s.outs, lambda x: x.object_id), []) as written_outputs,
+           coalesce(list_transform(s.outs, lambda x: x.flag), []) as written_output_flags
     from staged_units u left join sides s using (source_id, block)
 )
 select *,

@@ -1,6 +1,5 @@
 -- The SQL parser's work tables, once their rows are staged.
 drop table if exists text_nodes;
-drop table if exists text_states;
 drop table if exists text_blocks;
 drop table if exists text_problems;
 drop table if exists text_units;

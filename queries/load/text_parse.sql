@@ -1,7 +1,9 @@
 -- FOON text parsed by DuckDB: the fast path of `foonkb load` (loader/text_sql.py).
 --
--- Input: text_chunks(source_id, chunk, first_line, content), each file cut at separator lines
--- into chunks numbered in file order (a chunk holds whole lines, without the LF after its last).
+-- Run once per batch of chunks (loader/text_sql.py). Input: text_chunks(source_id, chunk,
+-- first_line, content), files cut at separator lines into chunks numbered in file order (a chunk
+-- holds whole lines, without the LF after its last), and text_offsets(source_id, blocks, notes),
+-- what earlier batches staged of each file, where its numbering goes on.
 -- The work is done on lists, block by block, rather than with window functions over every line:
 -- a block is small, and a window over millions of lines costs seconds. The loader sends only files
 -- whose bytes are printable ASCII, TAB and line ends (LF or CRLF); any other file is read by the
@@ -9,12 +11,14 @@
 -- objects, states, ingredients, containers, flags, motions and times.
 -- Output, temp tables:
 --   text_blocks    one row per block, its lines as a list;
---   text_nodes     one row per O, S or M line, with its block and fields;
+--   text_nodes     one row per O, S or M line, with its block, read;
 --   text_problems  files where some line or block is not a well-formed unit: the Python parser
 --                  reads them again and reports the first error as FILE:LINE (or skips the block);
+--   text_notes     what the loader notes about units it keeps;
 --   text_units     one row per block (unit occurrence);
 --   text_objects   one row per O line (the objects of each occurrence);
 --   text_urls      the '# Source:' lines of each file.
+-- text_stage.sql moves them to the staging tables; text_drop.sql drops them.
 
 -- The blocks: what lies between two lines starting with '//', as a list of lines (a CR before
 -- the LF is not part of a line; the loader sends no file with a CR elsewhere). Splitting LF || chunk at the separator lines gives pieces whose first
@@ -53,66 +57,64 @@ select source_id, chunk, piece, line0, lines, kinds,
        len(list_filter(kinds, lambda c: c not in ('', '#', 'O', 'S', 'M'))) > 0 as irregular
 from placed;
 
--- The node lines (O, S, M), with their block, their fields, and where they stand:
--- idx in the block, obj the O lines up to them, m and obj_m the block's motion and its obj.
-create or replace temp table text_nodes as
-with exploded as (
-    select source_id, chunk, piece, line0, m, objs[m] as obj_m,
-           unnest(lines) as text, unnest(kinds) as kind, unnest(objs) as obj, unnest(range(1, len(lines) + 1)) as idx
-    from text_blocks where first_node is not null
-)
-select source_id, chunk, piece, (line0 + idx - 1)::integer as line, idx, kind, obj, m, obj_m,
-       string_split(text, chr(9)) as f,
-       regexp_full_match(split_part(text, chr(9), 1), '[OSM][0-9]*') and contains(text, chr(9)) as well_tagged
-from exploded where kind in ('O', 'S', 'M');
-
 -- More opening than closing braces, or brackets, in a text: the Python parser's "unterminated".
 create or replace temp macro unbalanced(text) as
     length(text) - length(replace(text, '{', '')) > length(text) - length(replace(text, '}', ''))
     or length(text) - length(replace(text, '[', '')) > length(text) - length(replace(text, ']', ''));
 
--- Each S line read: a plain state, the ingredients ({a,b}) or the container ([bowl]), or a
--- problem (the Python parser names it). Its owner is the block's obj-th O line.
-create or replace temp table text_states as
-with s as (
-    select source_id, chunk, piece, line, obj, idx, m, obj_m, f[2] as relation_raw,
-           lower(trim(f[2])) as relation, trim(coalesce(f[3], '')) as argument,
-           contains(f[2], '{') or contains(f[2], '[') or contains(f[3], '{') or contains(f[3], '[') as brackets
-    from text_nodes where kind = 'S' and well_tagged
+-- The node lines (O, S, M), read: where they stand (idx in the block, obj the O lines up to
+-- them, m and obj_m the block's motion line and its obj), and for an O line its label and flag,
+-- for an S line what it gives its object (obj, the block's obj-th O line): a plain state, the
+-- ingredients ({a,b}) or the container ([bowl]), or a problem the Python parser names.
+create or replace temp table text_nodes as
+with exploded as (
+    select source_id, chunk, piece, line0, m, objs[m] as obj_m,
+           unnest(lines) as text, unnest(kinds) as kind, unnest(objs) as obj, unnest(range(1, len(lines) + 1)) as idx
+    from text_blocks where first_node is not null
+),
+fields as (
+    select source_id, chunk, piece, (line0 + idx - 1)::integer as line, idx, kind, obj, m, obj_m,
+           regexp_full_match(split_part(text, chr(9), 1), '[OSM][0-9]*') and contains(text, chr(9)) as well_tagged,
+           split_part(text, chr(9), 2) as second, split_part(text, chr(9), 3) as third
+    from exploded where kind in ('O', 'S', 'M')
+),
+s as (
+    select *, lower(trim(second)) as name, trim(third) as argument,
+           contains(second, '{') or contains(second, '[') or contains(third, '{') or contains(third, '[') as brackets
+    from fields
 )
-select source_id, chunk, piece, line, obj,
+select source_id, chunk, piece, line, idx, kind, obj, m, obj_m, well_tagged, name,
+       case when kind = 'O' then case trim(third) when '0' then 0 when '1' then 1 end end as flag,
        case
+           when kind <> 'S' or not well_tagged then null
            when obj = 0 or (m is not null and idx > m and obj = obj_m) then 'no owner'
-           when brackets and (unbalanced(relation_raw) or (argument[1] not in ('{', '[') and unbalanced(argument)))
+           when brackets and (unbalanced(second) or (argument[1] not in ('{', '[') and unbalanced(argument)))
                then 'unterminated'
-           when relation = '' and argument = '' then 'empty'
+           when name = '' and argument = '' then 'empty'
            when argument = '' then 'state'
            when argument[1] = '{' then case when argument[-1] = '}' then 'ingredients' else 'unterminated' end
            when argument[1] = '[' then case when argument[-1] = ']' then 'container' else 'unterminated' end
            else 'state'
        end as reading,
-       case when argument = '' then relation else lower(trim(relation_raw || ' ' || argument)) end as state,
-       case when argument[1] = '{' then list_filter(
+       case when kind = 'S' then case when argument = '' then name else lower(trim(second || ' ' || argument)) end end as state,
+       case when kind = 'S' and argument[1] = '{' then list_filter(
            list_transform(string_split(argument[2:-2], ','), lambda x: lower(trim(x))), lambda x: x <> ''
        ) end as ingredients,
-       case when argument[1] = '[' then lower(trim(argument[2:-2])) end as container
+       case when kind = 'S' and argument[1] = '[' then lower(trim(argument[2:-2])) end as container
 from s;
 
--- The files the Python parser must read: a line this script does not read, a bad tag, an empty label or motion, a block with no
--- motion, two motions or no input, an S line with no object, a bad state, or no block at all.
+-- The files the Python parser must read: a line this script does not read, a bad tag, an empty
+-- label or motion, a block with no motion, two motions or no input, an S line with no object,
+-- a bad state (a file with no block at all is found after the last batch: text_finish.sql).
 create or replace temp table text_problems as
 select source_id from text_blocks
 where irregular or (first_node is not null and (motions <> 1 or objs[m] = 0))
 union
 select source_id from text_nodes
 where not well_tagged
-   or (kind = 'O' and lower(trim(f[2])) = '')
-   or (kind = 'M' and regexp_replace(lower(trim(f[2])), '\s*\*$', '') = '')
-union
-select source_id from text_states where reading in ('no owner', 'unterminated', 'empty')
-union
-select source_id from text_chunks group by source_id
-having source_id not in (select source_id from text_blocks where first_node is not null);
+   or (kind = 'O' and name = '')
+   or (kind = 'M' and regexp_replace(name, '\s*\*$', '') = '')
+   or reading in ('no owner', 'unterminated', 'empty');
 
 -- One row per block (unit occurrence) of the files read here: its ordinal in the file, first
 -- line, motion, and the lab form's motion id and times.
@@ -122,7 +124,9 @@ with b as (
     from text_blocks
     where first_node is not null and source_id not in (select source_id from text_problems)
 )
-select source_id, (row_number() over (partition by source_id order by chunk, piece) - 1)::integer as block,
+select source_id,
+       (coalesce((select blocks from text_offsets o where o.source_id = b.source_id), 0)
+        + row_number() over (partition by source_id order by chunk, piece) - 1)::integer as block,
        chunk, piece, line::integer as line,
        rtrim(regexp_replace(lower(trim(f[2])), '\*$', '')) as motion,
        nullif(substr(trim(f[1]), 2), '') as motion_tag,
@@ -131,42 +135,36 @@ select source_id, (row_number() over (partition by source_id order by chunk, pie
 from b;
 
 -- One row per O line of the files read here: the objects of each occurrence, in written order.
+-- An object's lines are its O line and the S lines after it (they share chunk, piece and obj).
 create or replace temp table text_objects as
-with o as (
-    select chunk, piece, obj, idx < m as is_input,
-           case when idx < m then obj - 1 else obj - obj_m - 1 end as position,
-           lower(trim(f[2])) as label,
-           case trim(f[3]) when '0' then 0 when '1' then 1 end as flag
-    from text_nodes
-    where kind = 'O' and source_id not in (select source_id from text_problems)
-),
-read as (
+with read as (
     select chunk, piece, obj,
-           list(state order by line) filter (reading = 'state') as states,
+           any_value(idx) filter (kind = 'O') as idx, any_value(m) as m, any_value(obj_m) as obj_m,
+           any_value(name) filter (kind = 'O') as label, any_value(flag) filter (kind = 'O') as flag,
+           list_transform(list_sort(list({'line': line, 'state': state}) filter (reading = 'state')), lambda x: x.state) as states,
            arg_max(ingredients, line) filter (reading = 'ingredients') as ingredients,
            arg_max(container, line) filter (reading = 'container' and container <> '') as container
-    from text_states group by chunk, piece, obj
+    from text_nodes
+    where kind in ('O', 'S') and obj > 0 and source_id not in (select source_id from text_problems)
+    group by chunk, piece, obj
 )
-select u.source_id, u.block, case when o.is_input then 'input' else 'output' end as side, o.position::integer as position,
-       o.label,
+select u.source_id, u.block, case when r.idx < r.m then 'input' else 'output' end as side,
+       (case when r.idx < r.m then r.obj - 1 else r.obj - r.obj_m - 1 end)::integer as position,
+       r.label,
        coalesce(list_filter(r.states, lambda x, i: list_position(r.states, x) = i), []) as states,
-       coalesce(r.ingredients, []) as ingredients, r.container, o.flag
-from o
-join text_units u using (chunk, piece)
-left join read r using (chunk, piece, obj);
+       coalesce(r.ingredients, []) as ingredients, r.container, r.flag
+from read r
+join text_units u using (chunk, piece);
 
--- The '# Source:' lines of each file, in order.
+-- The '# Source:' lines of each file, with where they stand (text_finish.sql puts them in order).
 create or replace temp table text_urls as
 with comments as (
-    select source_id, chunk, piece, unnest(range(len(lines))) as idx, unnest(lines) as text from text_blocks
-),
-sources as (
-    select source_id, chunk, piece, idx, trim(text[2:], ' ' || chr(9)) as comment
-    from comments where starts_with(text, '#')
+    select source_id, chunk, piece, unnest(range(len(lines)))::integer as idx, unnest(lines) as text
+    from text_blocks where list_contains(kinds, '#')
 )
-select source_id, list(trim(comment[8:], ' ' || chr(9)) order by chunk, piece, idx) as urls
-from sources where starts_with(lower(comment), 'source:')
-group by source_id;
+select source_id, chunk, piece, idx, trim(comment[8:], ' ' || chr(9)) as url
+from (select *, trim(text[2:], ' ' || chr(9)) as comment from comments where starts_with(text, '#'))
+where starts_with(lower(comment), 'source:');
 
 -- What the loader notes about a unit it keeps (loader/read.py, unit_notes): a unit with no
 -- outputs, an output that is a bare tool the unit did not take in. Labels are quoted as Python's
@@ -196,6 +194,8 @@ bare_outputs as (
             and len(i.states) = 0 and len(i.ingredients) = 0 and i.container is null
       )
 )
-select source_id, (row_number() over (partition by source_id order by block, position) - 1)::integer as seq,
+select source_id,
+       (coalesce((select notes from text_offsets o where o.source_id = n.source_id), 0)
+        + row_number() over (partition by source_id order by block, position) - 1)::integer as seq,
        line, 'note' as kind, message
-from (select * from no_outputs union all select * from bare_outputs);
+from (select * from no_outputs union all select * from bare_outputs) n;
