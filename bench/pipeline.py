@@ -6,7 +6,9 @@ each stage's wall time and peak RSS (from the kernel's accounting of that proces
 the end-to-end time against the targets of issue 12: one million units in at most 40 s and 4 GB,
 ten million in at most 8 minutes and 16 GB. A stage over its budget is named, with its figures.
 
-    python bench/pipeline.py [--scales 1,100,420] [--goal "greek salad"] [--keep DIR]
+    python bench/pipeline.py [--scales 1,100,420] [--goal "greek salad"] [--keep DIR] [--memory-limit 3GB]
+
+With --keep, a scaled FOON already in DIR (DIR/420x/FOON.txt) is used again rather than written.
 """
 
 from __future__ import annotations
@@ -47,18 +49,26 @@ def main() -> None:
     parser.add_argument("--scales", default="1,100,420")
     parser.add_argument("--goal", default="greek salad")
     parser.add_argument("--keep", type=Path, help="Write the scaled FOONs and databases here (default: a temporary folder).")
+    parser.add_argument("--memory-limit", help="Pass --memory-limit to load (DuckDB spills to disk past it).")
     args = parser.parse_args()
     universal = args.shared / "foon" / "universal"
     with tempfile.TemporaryDirectory() as scratch:
         work = args.keep or Path(scratch)
         work.mkdir(parents=True, exist_ok=True)
+        limit = ["--memory-limit", args.memory_limit] if args.memory_limit else []
+        if limit:
+            print(f"load with --memory-limit {args.memory_limit}")
         print(f"{'scale':>6} {'units':>10} | {'load':>14} | {'derive':>14} | {'plan 1 goal':>14} | end to end")
         for scale in (int(s) for s in args.scales.split(",")):
-            folder = universal if scale == 1 else write_scaled_foon(universal, scale, work / f"{scale}x")
+            folder = work / f"{scale}x"
+            if scale == 1:
+                folder = universal
+            elif not (folder / "FOON.txt").is_file():
+                write_scaled_foon(universal, scale, folder)
             db = work / f"{scale}x.duckdb"
             db.unlink(missing_ok=True)
             figures = {
-                "load": stage([str(FOONKB), "load", str(folder), "--db", str(db)]),
+                "load": stage([str(FOONKB), "load", str(folder), "--db", str(db)] + limit),
                 "derive": stage([str(FOONKB), "derive", "--db", str(db)]),
                 "plan": stage([str(FOONKB), "plan", args.goal, "--db", str(db)]),
             }

@@ -1,3 +1,6 @@
--- Written objects whose identity hash is another object's (queries/load/normalise.sql): a load
--- stops rather than merge two distinct objects. With 64-bit hashes this needs billions of objects.
-select count(*) from written_objects where not same;
+-- Identity hashes (queries/load/normalise.sql) that two distinct objects share: the second hash
+-- of their identity differs. A load stops rather than merge them; with 64-bit hashes this takes
+-- billions of objects, and both hashes colliding at once is beyond any corpus.
+select count(*) from (
+    select identity from keyed_objects group by identity having min(check_hash) <> max(check_hash)
+);

@@ -5,14 +5,20 @@
 -- inputs, then outputs, in written order), units by first occurrence.
 
 -- Every written object with its identity: label, state set, ingredient multiset, container, as
--- one 64-bit hash (grouping and joining on it is several times faster than on the lists; a
--- collision is caught below, not trusted). appearance orders objects by file (load order),
--- block, side (inputs first) and position.
+-- one 64-bit hash (grouping and joining on it is several times faster than on the lists), and a
+-- second hash of the same, taken in the other order, that tells a collision of the first apart
+-- (queries/load/identity_collisions.sql). appearance orders objects by file (load order),
+-- block, side (inputs first) and position, packed in one 128-bit integer.
 create or replace temp table keyed_objects as
+with keys as (
+    select *, list_sort(list_distinct(states)) as state_set, list_sort(ingredients) as ingredient_bag
+    from staged_objects
+)
 select source_id, block, side, position, flag, label, states, ingredients, container,
-       hash(label, list_sort(list_distinct(states)), list_sort(ingredients), container) as identity,
-       {'source_id': source_id, 'block': block, 'output': side = 'output', 'position': position} as appearance
-from staged_objects;
+       hash(label, state_set, ingredient_bag, container) as identity,
+       hash(container, ingredient_bag, state_set, label) as check_hash,
+       (source_id::hugeint << 96) + (block::hugeint << 33) + ((side = 'output')::hugeint << 32) + position as appearance
+from keys;
 
 -- The distinct objects of the FOON, each as first written, numbered by first appearance.
 create or replace temp table foon_objects as
@@ -22,14 +28,11 @@ with firsts as (
 select (row_number() over (order by f.first) - 1)::integer as object_id, k.identity, k.label, k.states,
        k.ingredients, k.container,
        list_sort(list_distinct(k.states)) as state_set, list_sort(k.ingredients) as ingredient_bag
-from firsts f join keyed_objects k on k.identity = f.identity and k.appearance = f.first;
+from firsts f join keyed_objects k on k.appearance = f.first;
 
--- Each written object with its id, and whether it is the very object its hash names (false
--- only for a hash collision: queries/load/identity_collisions.sql counts them).
+-- Each written object with its id.
 create or replace temp table written_objects as
-select k.source_id, k.block, k.side, k.position, k.flag, o.object_id,
-       k.label = o.label and k.container is not distinct from o.container
-       and list_sort(list_distinct(k.states)) = o.state_set and list_sort(k.ingredients) = o.ingredient_bag as same
+select k.source_id, k.block, k.side, k.position, k.flag, o.object_id
 from keyed_objects k join foon_objects o using (identity);
 
 -- Kitchen items, goals and dishes: the FOON's object, or a new one numbered after every FOON
