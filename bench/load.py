@@ -1,9 +1,12 @@
-"""Load benchmark: the universal FOON and a 100x synthetic scale-up, parse → normalise → store.
+"""Load benchmark: the universal FOON and its 10x and 100x scale-ups, parse → normalise → store.
 
-Prints the median of several runs for 1x, the time for 100x, and the ratio 100x/1x (linear growth
-means about 100). Target: the universal FOON in under 0.5 s.
+Prints the median wall time of ``repeat`` loads at each scale (copies whose intermediate objects
+are distinct per copy, bench/scaleup.py), the growth ratios 10x/1x and 100x/10x (linear growth:
+10), and the targets of issue 12: 100x in at most 4 s, each ratio at most 11. For comparison it
+also times the Python reference loader (``read_knowledge_base`` + ``load_database``, what
+``foonkb load`` ran before the SQL loader) once at 1x and 10x.
 
-    python bench/load.py [--shared ../shared] [--copies 100] [--repeat 5]
+    python bench/load.py [--shared ../shared] [--repeat 3] [--keep DIR]
 """
 
 from __future__ import annotations
@@ -17,8 +20,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from foonkb.loader import load
-from scaleup import write_scaled_foon
+from foonkb.loader import load  # noqa: E402
+from foonkb.loader.load import Sidecars, read_knowledge_base  # noqa: E402
+from foonkb.loader.store import load_database  # noqa: E402
+from scaleup import write_scaled_foon  # noqa: E402
 
 
 def time_load(folder: Path, db: Path) -> float:
@@ -28,22 +33,36 @@ def time_load(folder: Path, db: Path) -> float:
     return time.perf_counter() - started
 
 
+def time_reference(folder: Path, db: Path) -> float:
+    db.unlink(missing_ok=True)
+    started = time.perf_counter()
+    load_database(read_knowledge_base([folder], Sidecars()), db)
+    return time.perf_counter() - started
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--shared", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared")
-    parser.add_argument("--copies", type=int, default=100)
-    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--keep", type=Path, help="Scaled FOONs here (DIR/100x/FOON.txt), used again when present.")
     args = parser.parse_args()
     universal = args.shared / "foon" / "universal"
-    with tempfile.TemporaryDirectory() as tmp:
-        work = Path(tmp)
-        one = [time_load(universal, work / "1x.duckdb") for _ in range(args.repeat)]
-        scaled = write_scaled_foon(universal, args.copies, work / f"{args.copies}x")
-        big = [time_load(scaled, work / "big.duckdb") for _ in range(max(1, args.repeat // 2))]
-    m1, mb = statistics.median(one), statistics.median(big)
-    print(f"load 1x    (2,376 units): median {m1:.3f} s of {len(one)}  (target < 0.5 s)")
-    print(f"load {args.copies}x ({2376 * args.copies:,} units): median {mb:.3f} s of {len(big)}")
-    print(f"ratio {args.copies}x/1x: {mb / m1:.1f}  (linear: {args.copies})")
+    with tempfile.TemporaryDirectory() as scratch:
+        work = args.keep or Path(scratch)
+        medians = {}
+        for scale in (1, 10, 100):
+            folder = universal if scale == 1 else work / f"{scale}x"
+            if scale > 1 and not (folder / "FOON.txt").is_file():
+                write_scaled_foon(universal, scale, folder)
+            times = [time_load(folder, Path(scratch) / "kb.duckdb") for _ in range(args.repeat)]
+            medians[scale] = statistics.median(times)
+            print(f"load {scale:>3}x ({2376 * scale:>7,} units): median {medians[scale]:7.3f} s of {len(times)}", flush=True)
+            if scale < 100:
+                reference = time_reference(folder, Path(scratch) / "reference.duckdb")
+                print(f"     {'':>3}  Python reference loader, once: {reference:7.3f} s", flush=True)
+    print(f"ratio 10x/1x: {medians[10] / medians[1]:.1f}, 100x/10x: {medians[100] / medians[10]:.1f}  (target: at most 11 each)")
+    verdict = "met" if medians[100] <= 4.0 else "NOT met"
+    print(f"target 100x in at most 4 s: {verdict} ({medians[100]:.2f} s)")
 
 
 if __name__ == "__main__":

@@ -49,7 +49,7 @@ def main() -> None:
     parser.add_argument("--scales", default="1,100,420")
     parser.add_argument("--goal", default="greek salad")
     parser.add_argument("--keep", type=Path, help="Write the scaled FOONs and databases here (default: a temporary folder).")
-    parser.add_argument("--memory-limit", help="Pass --memory-limit to load (DuckDB spills to disk past it).")
+    parser.add_argument("--memory-limit", help="Pass --memory-limit to load and derive (DuckDB spills to disk past it).")
     args = parser.parse_args()
     universal = args.shared / "foon" / "universal"
     with tempfile.TemporaryDirectory() as scratch:
@@ -57,7 +57,7 @@ def main() -> None:
         work.mkdir(parents=True, exist_ok=True)
         limit = ["--memory-limit", args.memory_limit] if args.memory_limit else []
         if limit:
-            print(f"load with --memory-limit {args.memory_limit}")
+            print(f"load and derive with --memory-limit {args.memory_limit}")
         print(f"{'scale':>6} {'units':>10} | {'load':>14} | {'derive':>14} | {'plan 1 goal':>14} | end to end")
         for scale in (int(s) for s in args.scales.split(",")):
             folder = work / f"{scale}x"
@@ -69,7 +69,7 @@ def main() -> None:
             db.unlink(missing_ok=True)
             figures = {
                 "load": stage([str(FOONKB), "load", str(folder), "--db", str(db)] + limit),
-                "derive": stage([str(FOONKB), "derive", "--db", str(db)]),
+                "derive": stage([str(FOONKB), "derive", "--db", str(db)] + limit),
                 "plan": stage([str(FOONKB), "plan", args.goal, "--db", str(db)]),
             }
             total = sum(seconds for seconds, _, _ in figures.values())

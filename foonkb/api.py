@@ -92,11 +92,12 @@ class KnowledgeBase:
         given = Sidecars(*(Path(p) if p is not None else None for p in named))
         return load_into(self.con, paths, given, skip_bad_blocks, progress, append, self.name, memory_limit)
 
-    def derive(self, engine: str = "auto", jobs: int = 1):  # type: ignore[no-untyped-def]
-        """Run ``rules/reachability.dl`` and store the derived tables (``foonkb derive``)."""
+    def derive(self, engine: str = "auto", jobs: int = 1, memory_limit: str | None = None):  # type: ignore[no-untyped-def]
+        """Run ``rules/reachability.dl`` and store the derived tables (``foonkb derive``);
+        ``memory_limit`` ('12GB') caps DuckDB's memory while it runs."""
         from foonkb.derive import derive_into
 
-        return derive_into(self.con, engine=engine, jobs=jobs)
+        return derive_into(self.con, engine=engine, jobs=jobs, memory_limit=memory_limit)
 
     # ---- asking it -------------------------------------------------------------------------
 

@@ -83,6 +83,12 @@ def _open(db_path: str, read_only: bool = True):  # type: ignore[no-untyped-def]
 DB_OPTION = click.option(
     "--db", "db_path", required=True, type=click.Path(dir_okay=False), help="The knowledge base (a DuckDB file)."
 )
+MEMORY_LIMIT_OPTION = click.option(
+    "--memory-limit",
+    metavar="SIZE",
+    help="Cap DuckDB's memory for this command (e.g. 3GB); past it DuckDB spills to DB.tmp beside the "
+    "database instead of growing. Default: DuckDB's own limit, 80% of RAM.",
+)
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
@@ -137,12 +143,7 @@ def main() -> None:
     help="Merge PATHS into the knowledge base already in the database, as one load of all the files "
     "together would; its side files are kept unless an option names others.",
 )
-@click.option(
-    "--memory-limit",
-    metavar="SIZE",
-    help="Cap DuckDB's memory during the load (e.g. 3GB); past it DuckDB spills to DB.tmp beside the "
-    "database instead of growing. Default: DuckDB's own limit, 80% of RAM.",
-)
+@MEMORY_LIMIT_OPTION
 @reports_errors
 def load(
     paths: tuple[str, ...],
@@ -291,8 +292,9 @@ def datalog(
 @ENGINE_OPTION
 @JOBS_OPTION
 @DATALOG_TIME_LIMIT
+@MEMORY_LIMIT_OPTION
 @reports_errors
-def derive(db_path: str, engine: str, jobs: int, time_limit_text: str | None) -> None:
+def derive(db_path: str, engine: str, jobs: int, time_limit_text: str | None, memory_limit: str | None) -> None:
     """Run rules/ on the knowledge base and store the derived relations as tables.
 
     Adds reachable, feasible, depth, unit_depth, required, produces, stood_for, bare_tool,
@@ -304,7 +306,7 @@ def derive(db_path: str, engine: str, jobs: int, time_limit_text: str | None) ->
     time_limit = _seconds(time_limit_text, "--time-limit") if time_limit_text is not None else None
     con = _open(db_path, read_only=False)
     click.echo(f"deriving {db_path} ...", err=True)
-    result = derive_into(con, engine=engine, jobs=jobs, time_limit=time_limit)
+    result = derive_into(con, engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit)
     click.echo(f"engine: {result.engine}; derived in {result.seconds:.2f} s")
     for relation, count in result.counts.items():
         click.echo(f"  {relation:<12} {count}")

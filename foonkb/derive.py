@@ -15,6 +15,7 @@ from pathlib import Path
 
 import duckdb
 
+from foonkb.database import memory_limit as limit_memory
 from foonkb.database import open_database, transaction
 from foonkb.datalog import Evaluator, choose_engine, compile_file, run_souffle
 from foonkb.datalog.evaluate import read_facts, rows_to_arrow
@@ -86,8 +87,21 @@ def derive_into(
     jobs: int = 1,
     recursive_query: bool | None = None,
     time_limit: float | None = None,
+    memory_limit: str | None = None,
 ) -> Derivation:
-    """:func:`derive` on an open connection (the Python API's: a notebook may hold it)."""
+    """:func:`derive` on an open connection (the Python API's: a notebook may hold it).
+    ``memory_limit`` ('12GB') caps DuckDB's memory while it runs, and is put back after."""
+    with limit_memory(con, memory_limit):
+        return _derive_into(con, engine, jobs, recursive_query, time_limit)
+
+
+def _derive_into(
+    con: duckdb.DuckDBPyConnection,
+    engine: str,
+    jobs: int,
+    recursive_query: bool | None,
+    time_limit: float | None,
+) -> Derivation:
     program = rules_path()
     checked = compile_file(program)
     missing = {d.relation for d in checked.program.io("input")} - set(FACT_RELATIONS)

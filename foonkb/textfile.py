@@ -12,11 +12,6 @@ def read_text_file(path: Path) -> str:
 
     Only regular files: a device or a pipe (``/dev/zero``) could be read forever.
     """
-    return decode_text(path, read_file_bytes(path))
-
-
-def read_file_bytes(path: Path) -> bytes:
-    """The bytes of a regular file, or an InputError saying why it cannot be read."""
     try:
         if path.exists() and not path.is_dir() and not path.is_file():
             raise InputError(path, None, "not a regular file (a device or a pipe); give a file")
@@ -27,11 +22,6 @@ def read_file_bytes(path: Path) -> bytes:
         raise InputError(path, None, "is a directory, expected a file") from None
     except OSError as error:
         raise InputError(path, None, f"cannot read: {error.strerror}") from None
-    return data
-
-
-def decode_text(path: Path, data: bytes) -> str:
-    """``data`` read from ``path`` as UTF-8 without a byte-order mark, or an InputError naming the line."""
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as error:

@@ -29,8 +29,9 @@ def drop_staging(con: duckdb.DuckDBPyConnection) -> None:
     con.execute(query_text("load/drop_staging.sql"))
 
 
-def _insert(con: duckdb.DuckDBPyConnection, table: str, columns: dict[str, list]) -> None:  # type: ignore[type-arg]
-    import pyarrow as pa
+def insert_columns(con: duckdb.DuckDBPyConnection, table: str, columns: dict[str, list]) -> None:  # type: ignore[type-arg]
+    """Append ``columns`` (name: values, in the table's order) to ``table``, typed as the table is."""
+    import pyarrow as pa  # only a load needs it (the planner imports this package too)
 
     types = {f.name: f.type for f in con.sql(f'select * from "{table}" limit 0').to_arrow_table().schema}
     arrow = pa.table({name: pa.array(values, type=types[name]) for name, values in columns.items()})
@@ -52,11 +53,11 @@ def _columns(names: str, rows: Iterable[tuple]) -> dict[str, list]:  # type: ign
 
 def stage_sources(con: duckdb.DuckDBPyConnection, sources: Sequence[tuple[int, SourceFile]]) -> None:
     """Stage files the Python parsers read, each with its source id in the load."""
-    _insert(con, "staged_sources", _columns(
+    insert_columns(con, "staged_sources", _columns(
         "source_id path form recipe urls",
         ((i, s.path, s.form, s.recipe, list(s.urls)) for i, s in sources),
     ))
-    _insert(con, "staged_units", _columns(
+    insert_columns(con, "staged_units", _columns(
         "source_id block line motion motion_tag motion_times starred",
         (
             (i, block, u.line, u.motion, u.motion_tag, u.motion_times, u.starred)
@@ -70,7 +71,7 @@ def stage_sources(con: duckdb.DuckDBPyConnection, sources: Sequence[tuple[int, S
             flag = flags[position] if position < len(flags) else None
             yield (i, block, side, position, obj.label, list(obj.states), list(obj.ingredients), obj.container, flag)
 
-    _insert(con, "staged_objects", _columns(
+    insert_columns(con, "staged_objects", _columns(
         "source_id block side position label states ingredients container flag",
         (
             row
@@ -80,7 +81,7 @@ def stage_sources(con: duckdb.DuckDBPyConnection, sources: Sequence[tuple[int, S
             for row in objects(i, block, side, objs, flags)
         ),
     ))
-    _insert(con, "staged_warnings", _columns(
+    insert_columns(con, "staged_warnings", _columns(
         "source_id seq line kind message",
         (
             (i, seq, e.line or 0, kind, e.message)
@@ -105,7 +106,7 @@ def stage_listed(
     rows += [("goals", seq, obj, line, goals_path, None, None) for seq, (obj, line) in enumerate(goals)]
     dishes = [(c, p, obj, line) for c, category in enumerate(dish_categories) for p, (obj, line) in enumerate(category.dishes)]
     rows += [("dishes", seq, obj, line, dishes_path, c, p) for seq, (c, p, obj, line) in enumerate(dishes)]
-    _insert(con, "staged_listed", _columns(
+    insert_columns(con, "staged_listed", _columns(
         "list seq label states ingredients container line source category_id position",
         (
             (kind, seq, o.label, list(o.states), list(o.ingredients), o.container, line, source, c, p)
@@ -116,4 +117,4 @@ def stage_listed(
 
 def stage_motion_rates(con: duckdb.DuckDBPyConnection, rates: dict[str, float]) -> None:
     """Stage the motion success rates (motions rated but never used are kept too)."""
-    _insert(con, "staged_motion_rates", _columns("motion success_rate", rates.items()))
+    insert_columns(con, "staged_motion_rates", _columns("motion success_rate", rates.items()))

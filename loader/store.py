@@ -37,6 +37,7 @@ from .model import FoonObject, UnitOccurrence
 from .normalise import KnowledgeBase
 from .read import SourceFile
 from .recipe_tables import DishCategory, IngredientMapping
+from .stage import insert_columns
 
 BASE_TABLES = (
     "sources",
@@ -248,14 +249,8 @@ def _replace_schema(con: duckdb.DuckDBPyConnection) -> None:
 
 
 def _insert_columns(con: duckdb.DuckDBPyConnection, tables: dict[str, dict[str, list]]) -> None:  # type: ignore[type-arg]
-    import pyarrow as pa  # only a write needs it (the planner imports this package too)
-
     for table, values in tables.items():
-        types = {f.name: f.type for f in con.sql(f'select * from "{table}" limit 0').to_arrow_table().schema}
-        arrow = pa.table({name: pa.array(column, type=types[name]) for name, column in values.items()})
-        con.register("_foonkb_rows", arrow)
-        con.execute(f'insert into "{table}" select * from _foonkb_rows')
-        con.unregister("_foonkb_rows")
+        insert_columns(con, table, values)
 
 
 def store(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: dict[str, str], where: str) -> None:

@@ -13,11 +13,11 @@ Python's, which DuckDB's match only on ASCII.
 
 from __future__ import annotations
 
-import mmap
 import os
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import BinaryIO
 
 import duckdb
 
@@ -30,16 +30,12 @@ from foonkb.resources import query_text
 _SQL_READABLE_BYTES = bytes([9, 10, 13, *range(0x20, 0x7F)])
 
 CHUNK_BYTES = 1 << 20  # files are cut into chunks of about 1 MB: no list grows huge, chunks parse in parallel
-BATCH_BYTES = 64 << 20  # and parsed 64 MB at a time, so a load's memory does not grow with its largest file
+BATCH_BYTES = 64 << 20  # and parsed 64 MB at a time, so the text a load holds does not grow with its largest file
 
 
-def sql_readable(data: bytes, followed_by_newline: bool = False) -> bool:
-    """Whether the SQL parser reads ``data`` exactly as the Python parser does (``data`` followed
-    by an LF, when it is a chunk cut before one)."""
-    if data.translate(None, _SQL_READABLE_BYTES):
-        return False
-    crlf = data.count(b"\r\n") + (1 if followed_by_newline and data.endswith(b"\r") else 0)
-    return data.count(b"\r") == crlf
+def sql_readable(data: bytes) -> bool:
+    """Whether the SQL parser reads ``data`` exactly as the Python parser does."""
+    return not data.translate(None, _SQL_READABLE_BYTES) and data.count(b"\r") == data.count(b"\r\n")
 
 
 @dataclass(frozen=True, slots=True)
@@ -51,21 +47,25 @@ class TextFile:
     recipe: str
 
 
-def _chunks(data: bytes | mmap.mmap, size: int | None = None) -> Iterator[tuple[int, bytes, bool]]:
-    """``data`` as (first line number, chunk, whether an LF follows) pieces of about ``size``
-    bytes: whole lines without the LF after the last one, each piece but the first starting at
-    a separator line (``//``), so that no block is cut."""
+def _chunks(handle: BinaryIO, size: int | None = None) -> Iterator[tuple[int, bytes]]:
+    """A file as (first line number, chunk) pieces of about ``size`` bytes: whole lines without
+    the line end after the last one (LF, or the CRLF of a CRLF file), each piece but the first
+    starting at a separator line (``//``), so that no block is cut. Read block by block, not
+    mapped: the memory a load holds stays a batch, whatever the file's size."""
     size = size or CHUNK_BYTES
-    start, line, length = 0, 1, len(data)
+    buffer, line = b"", 1
     while True:
-        end = data.find(b"\n//", start + size) if start + size < length else -1
-        if end == -1:
-            yield line, data[start:], False
+        data = handle.read(size)
+        if not data:
+            yield line, buffer
             return
-        piece = data[start:end]
-        yield line, piece, True
-        line += piece.count(b"\n") + 1
-        start = end + 1
+        buffer += data
+        cut = buffer.rfind(b"\n//")
+        if cut < 0:
+            continue  # no separator yet: the block goes on
+        piece, buffer = buffer[:cut], buffer[cut + 1 :]
+        first, line = line, line + piece.count(b"\n") + 1
+        yield first, piece.removesuffix(b"\r")
 
 
 class _Batches:
@@ -140,8 +140,8 @@ def stage_text_files(
     batches = _Batches(con, progress)
     unreadable: list[int] = []
     for file in files:
-        # Mapped rather than read whole. A file that cannot be opened, or is empty, or is not a
-        # regular file (a pipe could block forever), is the Python parser's to report.
+        # A file that cannot be opened, or is empty, or is not a regular file (a pipe could block
+        # forever), is the Python parser's to report.
         try:
             if not file.path.is_file():
                 raise OSError
@@ -153,12 +153,11 @@ def stage_text_files(
             if os.fstat(handle.fileno()).st_size == 0:
                 unreadable.append(file.source_id)
                 continue
-            with mmap.mmap(handle.fileno(), 0, access=mmap.ACCESS_READ) as mapped:
-                for first_line, content, followed in _chunks(mapped):
-                    if not sql_readable(content, followed):
-                        unreadable.append(file.source_id)
-                        break
-                    batches.add(file.source_id, first_line, content)
+            for first_line, content in _chunks(handle):
+                if not sql_readable(content):
+                    unreadable.append(file.source_id)
+                    break
+                batches.add(file.source_id, first_line, content)
     batches.flush()
     named = pa.table(
         {

@@ -123,9 +123,12 @@ def test_small_chunks_and_batches_give_the_same_tables(tmp_path, monkeypatch):
 
     monkeypatch.setattr(text_sql, "CHUNK_BYTES", 200)
     monkeypatch.setattr(text_sql, "BATCH_BYTES", 5_000)
-    paths = [FOON / "universal" / "FOON.txt", FOON / "foon-111" / "0001-whipped_cream.txt"]
+    paths = [FOON / "universal" / "FOON.txt", FOON / "foon-111" / "0001-whipped_cream.txt"]  # LF, CRLF
     load(paths, tmp_path / "sql.duckdb")
     assert tables(tmp_path / "sql.duckdb") == reference_tables(paths, tmp_path / "python.duckdb", False)
+    con = duckdb.connect()
+    create_staging(con)
+    assert stage_text_files(con, [TextFile(i, p, p.stem) for i, p in enumerate(paths)]) == set()  # none handed back
 
 
 def test_a_problem_in_a_late_batch_hands_the_whole_file_back(tmp_path, monkeypatch):
