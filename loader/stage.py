@@ -25,8 +25,9 @@ def create_staging(con: duckdb.DuckDBPyConnection) -> None:
 
 
 def drop_staging(con: duckdb.DuckDBPyConnection) -> None:
-    """Drop every temp table of a load (``queries/load/drop_staging.sql``)."""
-    con.execute(query_text("load/drop_staging.sql"))
+    """Drop every temp table of a load, the SQL parser's included."""
+    for script in ("load/text_drop.sql", "load/text_end.sql", "load/drop_staging.sql"):
+        con.execute(query_text(script))
 
 
 def insert_columns(con: duckdb.DuckDBPyConnection, table: str, columns: dict[str, list]) -> None:  # type: ignore[type-arg]
