@@ -21,7 +21,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from foonkb.loader import load  # noqa: E402
-from foonkb.loader.load import Sidecars, read_knowledge_base  # noqa: E402
+from foonkb.loader.loading import Sidecars, read_knowledge_base  # noqa: E402
 from foonkb.loader.store import load_database  # noqa: E402
 from scaleup import write_scaled_foon  # noqa: E402
 

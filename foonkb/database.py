@@ -44,7 +44,7 @@ def _expected_columns() -> dict[str, list[str]]:
     """The columns of each base table as ``loader/schema.sql`` declares them, as DuckDB's catalog
     names them (``unit_id INTEGER``): read from the file's text, which keeps one column a line
     (creating the schema in a scratch database to ask DuckDB costs a twentieth of a second)."""
-    from foonkb.loader.store import schema_sql
+    from foonkb.resources import schema_sql
 
     tables: dict[str, list[str]] = {}
     current: list[str] | None = None

@@ -31,3 +31,8 @@ def query_text(name: str) -> str:
 def rules_text(name: str) -> str:
     """The text of a rules file under ``rules/`` (``.dl`` for Soufflé, ``.lp`` for clingo)."""
     return rules_dir().joinpath(name).read_text(encoding="utf-8")
+
+
+def schema_sql() -> str:
+    """The DDL of the base relations (``loader/schema.sql``, installed in ``foonkb.loader``)."""
+    return resources.files("foonkb.loader").joinpath("schema.sql").read_text(encoding="utf-8")

@@ -16,26 +16,35 @@ Installed as ``foonkb.loader``. Modules, in pipeline order:
   ``queries/load/normalise.sql`` does it for a load);
 * :mod:`.store` — the DuckDB schema (``schema.sql``) and one-transaction writes;
 * :mod:`.facts` — Soufflé ``.facts`` export of the base relations;
-* :mod:`.load` — the whole load, as ``foonkb load`` runs it.
+* :mod:`.loading` — the whole load, as ``foonkb load`` runs it.
 """
 
-from .facts import FACT_RELATIONS, export_facts
-from .load import LoadResult, Sidecars, load, load_into, read_knowledge_base
-from .normalise import KnowledgeBase, build_knowledge_base
-from .read import read_foon_paths
-from .store import BASE_TABLES, load_database
+from __future__ import annotations
 
-__all__ = [
-    "BASE_TABLES",
-    "FACT_RELATIONS",
-    "KnowledgeBase",
-    "LoadResult",
-    "Sidecars",
-    "build_knowledge_base",
-    "export_facts",
-    "load",
-    "load_into",
-    "load_database",
-    "read_foon_paths",
-    "read_knowledge_base",
-]
+import importlib
+from typing import Any
+
+# Where each public name lives. They are imported on first use, so that a command that needs only
+# the records (``foonkb plan`` reads foonkb.loader.model) does not import the whole loader.
+_PUBLIC = {
+    "BASE_TABLES": "store",
+    "FACT_RELATIONS": "facts",
+    "KnowledgeBase": "normalise",
+    "LoadResult": "loading",
+    "Sidecars": "loading",
+    "build_knowledge_base": "normalise",
+    "export_facts": "facts",
+    "load": "loading",
+    "load_into": "loading",
+    "load_database": "store",
+    "read_foon_paths": "read",
+    "read_knowledge_base": "loading",
+}
+
+__all__ = sorted(_PUBLIC)
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _PUBLIC:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(f".{_PUBLIC[name]}", __name__), name)

@@ -17,7 +17,6 @@ from __future__ import annotations
 import contextlib
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 
 import duckdb
@@ -31,6 +30,7 @@ from foonkb.database import (
     transaction,
 )
 from foonkb.errors import FoonkbError, InputError
+from foonkb.resources import schema_sql
 
 from .foon_text import BadBlockError
 from .model import FoonObject, UnitOccurrence
@@ -61,11 +61,6 @@ BASE_TABLES = (
     "sidecars",
 )
 DERIVATION_TABLE = "derivation"  # foonkb derive lists every table it stored here
-
-
-def schema_sql() -> str:
-    """The DDL of the base relations (``loader/schema.sql``)."""
-    return resources.files("foonkb.loader").joinpath("schema.sql").read_text(encoding="utf-8")
 
 
 def _columns(kb: KnowledgeBase, sidecars: dict[str, str]) -> dict[str, dict[str, list]]:  # type: ignore[type-arg]

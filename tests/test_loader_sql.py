@@ -19,7 +19,7 @@ import duckdb
 import pytest
 from conftest import FOON, need_shared
 from foonkb.loader import BASE_TABLES, load
-from foonkb.loader.load import (
+from foonkb.loader.loading import (
     Sidecars,
     find_sidecars,
     not_foon_files,
