@@ -155,11 +155,12 @@ def stage_foon_paths(
     bar = tqdm(total=sum(sizes.values()), desc="parsing", unit="B", unit_scale=True, delay=1.0, disable=not progress, leave=False)
     with bar:
         handed_back = stage_text_files(con, texts, progress=bar.update) if texts else set()
-        in_sql = {file.source_id for file in texts} - handed_back
+        sent = {file.source_id for file in texts}  # their bytes are counted as the SQL reads them
         by_python = []
         for source_id, path in enumerate(files, start=first_source_id):
-            if source_id not in in_sql:
+            if source_id not in sent or source_id in handed_back:
                 by_python.append((source_id, read_foon_file(path, skip_bad_blocks)))
-                bar.update(sizes[path])
+                if source_id not in sent:
+                    bar.update(sizes[path])
     stage_sources(con, by_python)
     return len(files)
