@@ -2,12 +2,12 @@
 --
 -- Run once per batch of chunks (loader/text_sql.py). Input: text_chunks(source_id, chunk,
 -- first_line, content), files cut at separator lines into chunks numbered in file order (a chunk
--- holds whole lines, without the LF after its last), and text_offsets(source_id, blocks, notes),
+-- holds whole lines, without the line end after its last), and text_offsets(source_id, blocks, notes),
 -- what earlier batches staged of each file, where its numbering goes on.
 -- The work is done on lists, block by block, rather than with window functions over every line:
 -- a block is small, and a window over millions of lines costs seconds. The loader sends only files
 -- whose bytes are printable ASCII, TAB and line ends (LF or CRLF); any other file is read by the
--- Python parser (loader/foon_text.py), which this query reads exactly as: same lines, blocks,
+-- Python parser (loader/foon_text.py), which this script reads exactly as: same lines, blocks,
 -- objects, states, ingredients, containers, flags, motions and times.
 -- Output, temp tables:
 --   text_blocks    one row per block, its lines as a list;
@@ -21,9 +21,10 @@
 -- text_stage.sql moves them to the staging tables; text_drop.sql drops them.
 
 -- The blocks: what lies between two lines starting with '//', as a list of lines (a CR before
--- the LF is not part of a line; the loader sends no file with a CR elsewhere). Splitting LF || chunk at the separator lines gives pieces whose first
--- element stands for the separator line (or, in the chunk's first piece, for the line before the
--- chunk) and is blank; line0 is that line's number, so lines[i] is line line0 + i - 1.
+-- the LF is not part of a line; the loader sends no file with a CR elsewhere). Splitting
+-- LF || chunk at the separator lines gives pieces whose first element stands for the separator
+-- line (or, in the chunk's first piece, for the line before the chunk) and is blank; line0 is
+-- that line's number, so lines[i] is line line0 + i - 1.
 -- kinds[i] is the first character of line i: 'O', 'S' or 'M' for a node, '#' for a comment, ''
 -- for an empty line. Anything else (a tag after white space, a line of spaces) is left to the
 -- Python parser, which reads more layouts than this script needs to. objs[i] is the number of
