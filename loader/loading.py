@@ -217,8 +217,7 @@ def _load_staged(
     units, objects, files, notes = con.execute(query_text("load/counts.sql")).fetchone()  # type: ignore[misc]
     skipped = tuple(
         InputError(path, line or None, message)
-        for path, line, kind, message in con.execute(query_text("append/load_warnings.sql")).fetchall()
-        if kind == "skipped block"
+        for path, line, message in con.execute(query_text("load/skipped_blocks.sql")).fetchall()
     )
     return LoadResult(units, objects, files, notes, skipped, found, len(base.sources), tuple(retrieval_tables(paths)))
 

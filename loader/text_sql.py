@@ -138,7 +138,7 @@ def stage_text_files(
 
     con.execute(query_text("load/text_begin.sql"))
     batches = _Batches(con, progress)
-    unreadable: list[int] = []
+    unreadable: set[int] = set()
     for file in files:
         # A file that cannot be opened, or is empty, or is not a regular file (a pipe could block
         # forever), is the Python parser's to report.
@@ -147,15 +147,15 @@ def stage_text_files(
                 raise OSError
             handle = file.path.open("rb")
         except OSError:
-            unreadable.append(file.source_id)
+            unreadable.add(file.source_id)
             continue
         with handle:
             if os.fstat(handle.fileno()).st_size == 0:
-                unreadable.append(file.source_id)
+                unreadable.add(file.source_id)
                 continue
             for first_line, content in _chunks(handle):
                 if not sql_readable(content):
-                    unreadable.append(file.source_id)
+                    unreadable.add(file.source_id)
                     break
                 batches.add(file.source_id, first_line, content)
     batches.flush()
@@ -164,7 +164,7 @@ def stage_text_files(
             "source_id": pa.array([f.source_id for f in files], pa.int32()),
             "path": pa.array([str(f.path) for f in files], pa.string()),
             "recipe": pa.array([f.recipe for f in files], pa.string()),
-            "unreadable": pa.array([f.source_id in set(unreadable) for f in files], pa.bool_()),
+            "unreadable": pa.array([f.source_id in unreadable for f in files], pa.bool_()),
         }
     )
     con.register("text_files", named)
