@@ -352,3 +352,23 @@ def test_a_memory_limit_holds_for_the_load_only(tmp_path, run):
     assert result.exit_code == 1
     assert result.output.startswith("foonkb: memory limit 'lots': ") and result.output.count("\n") == 1
     assert not (tmp_path / "cli.duckdb").exists()
+
+
+def test_listed_objects_the_foon_lacks_are_kept_as_first_listed(tmp_path):
+    """A kitchen item and a goal the FOON lacks, the same object with its states in other orders:
+    one new object, numbered after the FOON's, with the kitchen's order (the first listing)."""
+    import json
+
+    folder = tmp_path / "kb"
+    folder.mkdir()
+    (folder / "unit.txt").write_text("O\tbowl\nM\tstir\nO\tbowl\nS\tstirred\n")
+    bowl = {"label": "cup", "states": ["clean", "dry"], "ingredients": ["b", "a"], "container": None}
+    other = {**bowl, "states": ["dry", "clean"], "ingredients": ["a", "b"]}
+    (folder / "kitchen.json").write_text(json.dumps([{"label": "bowl", "states": []}, bowl]))
+    (folder / "goal_nodes.json").write_text(json.dumps([other, {"label": "bowl", "states": ["stirred"]}]))
+    load([folder], tmp_path / "sql.duckdb")
+    got = tables(tmp_path / "sql.duckdb")
+    assert got == reference_tables([folder], tmp_path / "python.duckdb", False)
+    assert [row[2] for row in got["object_states"] if row[0] == 2] == ["clean", "dry"]
+    assert [(row[1], row[2]) for row in got["kitchen_items"]] == [(0, True), (2, False)]
+    assert [(row[1], row[3]) for row in got["goals"]] == [(2, False), (1, True)]

@@ -1,6 +1,11 @@
--- Identity hashes (queries/load/normalise.sql) that two distinct objects share: the second hash
--- of their identity differs. A load stops rather than merge them; with 64-bit hashes this takes
--- billions of objects, and both hashes colliding at once is beyond any corpus.
-select count(*) from (
-    select identity from keyed_objects group by identity having min(check_hash) <> max(check_hash)
-);
+-- Identity hashes (queries/load/normalise.sql) that two distinct objects share, written or listed:
+-- the second hash of their identity differs. A load stops rather than merge them; with 64-bit
+-- hashes this takes billions of objects, and both hashes colliding at once is beyond any corpus.
+with known as (
+    select identity, check_hash from foon_objects
+    union all
+    select identity, check_hash from listed_new_objects
+)
+select (select count(*) from (
+            select identity from keyed_objects group by identity having min(check_hash) <> max(check_hash)))
+     + (select count(*) from listed_keyed l join known k using (identity) where l.check_hash <> k.check_hash);
