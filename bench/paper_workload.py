@@ -12,22 +12,17 @@ run here.
 
 from __future__ import annotations
 
-import argparse
 import sys
 import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from timing import median_wall  # noqa: E402
-
-FOONKB = Path(sys.executable).parent / "foonkb"
+from timing import FOONKB, command_arguments, median_wall  # noqa: E402
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--shared", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared")
-    parser.add_argument("--repeat", type=int, default=5)
+    parser = command_arguments(__doc__, 5)
     args = parser.parse_args()
     startup = median_wall([str(FOONKB), "--help"], args.repeat)
     with tempfile.TemporaryDirectory() as tmp:

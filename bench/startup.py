@@ -10,7 +10,6 @@ Prints medians of --repeat runs, each a new process, on the machine it runs on:
 
 from __future__ import annotations
 
-import argparse
 import subprocess
 import sys
 import tempfile
@@ -18,15 +17,11 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from timing import median_wall  # noqa: E402
-
-FOONKB = Path(sys.executable).parent / "foonkb"
+from timing import FOONKB, command_arguments, median_wall  # noqa: E402
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--shared", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared")
-    parser.add_argument("--repeat", type=int, default=7)
+    parser = command_arguments(__doc__, 7)
     parser.add_argument("--goal", default="greek salad")
     args = parser.parse_args()
     print(f"foonkb --help: median {median_wall([str(FOONKB), '--help'], args.repeat, check=True):.3f} s (target <= 0.15 s)")

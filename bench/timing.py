@@ -2,11 +2,24 @@
 
 from __future__ import annotations
 
+import argparse
 import statistics
 import subprocess
+import sys
 import time
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
+
+FOONKB = Path(sys.executable).parent / "foonkb"  # the command line, in the virtualenv running the benchmark
+
+
+def command_arguments(doc: str | None, repeat: int) -> argparse.ArgumentParser:
+    """The options every whole-command benchmark takes: where ``shared/`` is, how many runs."""
+    parser = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--shared", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared")
+    parser.add_argument("--repeat", type=int, default=repeat)
+    return parser
 
 
 def median_seconds(job: Callable[[], Any], repeat: int) -> float:

@@ -131,9 +131,9 @@ def stage_foon_paths(
     progress: bool = False,
     skip_bad_blocks: bool = False,
     exclude: Set[Path] = frozenset(),
-) -> int:
+) -> None:
     """Parse every FOON file under ``paths`` into the staging tables, numbered from
-    ``first_source_id`` in path order; returns how many files there were.
+    ``first_source_id`` in path order.
 
     Errors are the Python parser's, and the first bad file in path order is the one reported.
     A progress bar (in bytes) appears when reading takes over a second.
@@ -163,4 +163,3 @@ def stage_foon_paths(
                 if source_id not in sent:
                     bar.update(sizes[path])
     stage_sources(con, by_python)
-    return len(files)

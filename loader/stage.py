@@ -9,6 +9,7 @@ then gives objects and units their identity, and ``queries/load/fill.sql`` the b
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from typing import Any
 
 import duckdb
 
@@ -32,9 +33,22 @@ def drop_staging(con: duckdb.DuckDBPyConnection) -> None:
 
 def insert_columns(con: duckdb.DuckDBPyConnection, table: str, columns: dict[str, list]) -> None:  # type: ignore[type-arg]
     """Append ``columns`` (name: values, in the table's order) to ``table``, typed as the table is."""
+    _insert(con, table, columns, _column_types(con, table))
+
+
+def insert_rows(con: duckdb.DuckDBPyConnection, table: str, rows: Iterable[tuple]) -> None:  # type: ignore[type-arg]
+    """Append ``rows`` (tuples in the table's column order) to ``table``."""
+    types = _column_types(con, table)
+    _insert(con, table, transpose(rows, list(types)), types)
+
+
+def _column_types(con: duckdb.DuckDBPyConnection, table: str) -> dict[str, Any]:
+    return {f.name: f.type for f in con.sql(f'select * from "{table}" limit 0').to_arrow_table().schema}
+
+
+def _insert(con: duckdb.DuckDBPyConnection, table: str, columns: dict[str, list], types: dict[str, Any]) -> None:  # type: ignore[type-arg]
     import pyarrow as pa  # only a load needs it (the planner imports this package too)
 
-    types = {f.name: f.type for f in con.sql(f'select * from "{table}" limit 0').to_arrow_table().schema}
     arrow = pa.table({name: pa.array(values, type=types[name]) for name, values in columns.items()})
     con.register("_foonkb_staged", arrow)
     try:
@@ -43,8 +57,9 @@ def insert_columns(con: duckdb.DuckDBPyConnection, table: str, columns: dict[str
         con.unregister("_foonkb_staged")
 
 
-def _columns(names: str, rows: Iterable[tuple]) -> dict[str, list]:  # type: ignore[type-arg]
-    columns: dict[str, list] = {name: [] for name in names.split()}  # type: ignore[type-arg]
+def transpose(rows: Iterable[tuple], names: Sequence[str]) -> dict[str, list]:  # type: ignore[type-arg]
+    """Rows as columns: ``{name: [values]}``, for :func:`insert_columns`."""
+    columns: dict[str, list] = {name: [] for name in names}  # type: ignore[type-arg]
     lists = list(columns.values())
     for row in rows:
         for column, value in zip(lists, row):
@@ -54,26 +69,25 @@ def _columns(names: str, rows: Iterable[tuple]) -> dict[str, list]:  # type: ign
 
 def stage_sources(con: duckdb.DuckDBPyConnection, sources: Sequence[tuple[int, SourceFile]]) -> None:
     """Stage files the Python parsers read, each with its source id in the load."""
-    insert_columns(con, "staged_sources", _columns(
-        "source_id path form recipe urls",
-        ((i, s.path, s.form, s.recipe, list(s.urls)) for i, s in sources),
-    ))
-    insert_columns(con, "staged_units", _columns(
-        "source_id block line motion motion_tag motion_times starred",
+    insert_rows(con, "staged_sources", ((i, s.path, s.form, s.recipe, list(s.urls)) for i, s in sources))
+    insert_rows(
+        con,
+        "staged_units",
         (
             (i, block, u.line, u.motion, u.motion_tag, u.motion_times, u.starred)
             for i, s in sources
             for block, u in enumerate(s.units)
         ),
-    ))
+    )
 
     def objects(i: int, block: int, side: str, objs: tuple[FoonObject, ...], flags: tuple[int | None, ...]):  # type: ignore[no-untyped-def]
         for position, obj in enumerate(objs):
             flag = flags[position] if position < len(flags) else None
             yield (i, block, side, position, obj.label, list(obj.states), list(obj.ingredients), obj.container, flag)
 
-    insert_columns(con, "staged_objects", _columns(
-        "source_id block side position label states ingredients container flag",
+    insert_rows(
+        con,
+        "staged_objects",
         (
             row
             for i, s in sources
@@ -81,16 +95,17 @@ def stage_sources(con: duckdb.DuckDBPyConnection, sources: Sequence[tuple[int, S
             for side, objs, flags in (("input", u.inputs, u.input_flags), ("output", u.outputs, u.output_flags))
             for row in objects(i, block, side, objs, flags)
         ),
-    ))
-    insert_columns(con, "staged_warnings", _columns(
-        "source_id seq line kind message",
+    )
+    insert_rows(
+        con,
+        "staged_warnings",
         (
             (i, seq, e.line or 0, kind, e.message)
             for i, s in sources
             for kind, errors in (("skipped block", s.skipped), ("note", s.notes))
             for seq, e in enumerate(errors)
         ),
-    ))
+    )
 
 
 def stage_listed(
@@ -107,15 +122,16 @@ def stage_listed(
     rows += [("goals", seq, obj, line, goals_path, None, None) for seq, (obj, line) in enumerate(goals)]
     dishes = [(c, p, obj, line) for c, category in enumerate(dish_categories) for p, (obj, line) in enumerate(category.dishes)]
     rows += [("dishes", seq, obj, line, dishes_path, c, p) for seq, (c, p, obj, line) in enumerate(dishes)]
-    insert_columns(con, "staged_listed", _columns(
-        "list seq label states ingredients container line source category_id position",
+    insert_rows(
+        con,
+        "staged_listed",
         (
             (kind, seq, o.label, list(o.states), list(o.ingredients), o.container, line, source, c, p)
             for kind, seq, o, line, source, c, p in rows
         ),
-    ))
+    )
 
 
 def stage_motion_rates(con: duckdb.DuckDBPyConnection, rates: dict[str, float]) -> None:
     """Stage the motion success rates (motions rated but never used are kept too)."""
-    insert_columns(con, "staged_motion_rates", _columns("motion success_rate", rates.items()))
+    insert_rows(con, "staged_motion_rates", rates.items())

@@ -1,6 +1,8 @@
 """Write a knowledge base into a DuckDB file, in one transaction, and read one back.
 
-The database is created from ``schema.sql``; every table is filled from Arrow columns in bulk.
+The database is created from ``schema.sql``. A load fills it from the staging tables in SQL
+(:func:`write_staged`: ``queries/load/normalise.sql``, ``fill.sql``); the Python reference
+(:func:`write_tables`) from a :class:`KnowledgeBase`'s columns, through Arrow.
 A load replaces foonkb's own tables and nothing else: the base tables of ``schema.sql`` and the
 tables ``foonkb derive`` stored (it lists them in ``derivation``), which describe the old
 knowledge base and so go with it. Every other table and view in the file is left alone. If
@@ -15,7 +17,7 @@ not exist before is removed again). A new file is created in DuckDB 1.0's storag
 from __future__ import annotations
 
 import contextlib
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -30,14 +32,14 @@ from foonkb.database import (
     transaction,
 )
 from foonkb.errors import FoonkbError, InputError
-from foonkb.resources import schema_sql
+from foonkb.resources import query_text, schema_sql
 
 from .foon_text import BadBlockError
 from .model import FoonObject, UnitOccurrence
 from .normalise import KnowledgeBase
 from .read import SourceFile
 from .recipe_tables import DishCategory, IngredientMapping
-from .stage import insert_columns
+from .stage import insert_columns, transpose
 
 BASE_TABLES = (
     "sources",
@@ -76,10 +78,10 @@ def _columns(kb: KnowledgeBase, sidecars: dict[str, str]) -> dict[str, dict[str,
             for u, unit in enumerate(kb.units)
             for p, (o, f) in enumerate(zip(getattr(unit, attribute), getattr(unit, flags)))
         ]
-        return _transpose(rows, ("unit_id", "position", "object_id", "in_motion"))
+        return transpose(rows, ("unit_id", "position", "object_id", "in_motion"))
 
     return {
-        "sources": _transpose(
+        "sources": transpose(
             [(i, s.path, s.form, s.recipe, list(s.urls)) for i, s in enumerate(kb.sources)],
             ("source_id", "path", "form", "recipe", "urls"),
         ),
@@ -90,22 +92,22 @@ def _columns(kb: KnowledgeBase, sidecars: dict[str, str]) -> dict[str, dict[str,
             "is_bare_tool": [o.is_bare_tool for o in objects],
             "in_foon": in_foon,
         },
-        "object_states": _transpose(
+        "object_states": transpose(
             [(i, p, s) for i, o in enumerate(objects) for p, s in enumerate(o.states)],
             ("object_id", "position", "state"),
         ),
-        "object_ingredients": _transpose(
+        "object_ingredients": transpose(
             [(i, p, s) for i, o in enumerate(objects) for p, s in enumerate(o.ingredients)],
             ("object_id", "position", "ingredient"),
         ),
         "motions": {"motion": motions, "success_rate": [kb.motion_rates.get(m) for m in motions]},
-        "units": _transpose(
+        "units": transpose(
             [(i, u.motion, len(u.inputs), len(u.outputs)) for i, u in enumerate(kb.units)],
             ("unit_id", "motion", "n_inputs", "n_outputs"),
         ),
         "unit_inputs": side("inputs", "input_flags"),
         "unit_outputs": side("outputs", "output_flags"),
-        "unit_written": _transpose(
+        "unit_written": transpose(
             [
                 (u, side, p, o, None if f is None else bool(f))
                 for u, unit in enumerate(kb.units)
@@ -117,30 +119,30 @@ def _columns(kb: KnowledgeBase, sidecars: dict[str, str]) -> dict[str, dict[str,
             ],
             ("unit_id", "side", "position", "object_id", "in_motion"),
         ),
-        "unit_sources": _transpose(
+        "unit_sources": transpose(
             [
                 (o.unit_id, o.source_id, o.line, o.block, o.motion_tag, o.motion_times, o.starred)
                 for o in kb.occurrences
             ],
             ("unit_id", "source_id", "line", "block", "motion_tag", "motion_times", "starred"),
         ),
-        "kitchen_items": _transpose(
+        "kitchen_items": transpose(
             [(i, k.object_id, in_foon[k.object_id], k.line, k.source) for i, k in enumerate(kb.kitchen)],
             ("item_id", "object_id", "in_foon", "line", "source"),
         ),
-        "goals": _transpose(
+        "goals": transpose(
             [
                 (i, g.object_id, objects[g.object_id].label, in_foon[g.object_id], g.line, g.source)
                 for i, g in enumerate(kb.goals)
             ],
             ("goal_id", "object_id", "label", "in_foon", "line", "source"),
         ),
-        "load_warnings": _transpose(
+        "load_warnings": transpose(
             [(e.path, e.line or 0, "skipped block", e.message) for s in kb.sources for e in s.skipped]
             + [(e.path, e.line or 0, "note", e.message) for s in kb.sources for e in s.notes],
             ("path", "line", "kind", "message"),
         ),
-        "dishes": _transpose(
+        "dishes": transpose(
             [
                 (c, p, d.object_id, in_foon[d.object_id], d.line, d.source)
                 for c, (_, dishes) in enumerate(kb.dish_categories)
@@ -163,26 +165,17 @@ def side_columns(
     ingredient mappings and the side files' paths. ``dish_categories`` are (types, dishes) pairs."""
     return {
         "utensils": {"label": list(utensils)},
-        "dish_types": _transpose(
+        "dish_types": transpose(
             [(c, p, name) for c, (types, _) in enumerate(dish_categories) for p, name in enumerate(types)],
             ("category_id", "position", "type"),
         ),
         "default_ingredients": {"label": list(default_ingredients)},
-        "ingredient_mapping": _transpose(
+        "ingredient_mapping": transpose(
             [(m.object, m.state, m.to_object, m.to_state, m.line) for m in ingredient_mappings],
             ("object", "state", "to_object", "to_state", "line"),
         ),
-        "sidecars": _transpose(sorted(sidecars.items()), ("role", "path")),
+        "sidecars": transpose(sorted(sidecars.items()), ("role", "path")),
     }
-
-
-def _transpose(rows: Iterable[tuple], names: tuple[str, ...]) -> dict[str, list]:  # type: ignore[type-arg]
-    columns: dict[str, list] = {name: [] for name in names}  # type: ignore[type-arg]
-    lists = list(columns.values())
-    for row in rows:
-        for column, value in zip(lists, row):
-            column.append(value)
-    return columns
 
 
 def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
@@ -190,8 +183,6 @@ def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
     found = relations(con)
     owned = [t for t in BASE_TABLES if t in found]
     if found.get(DERIVATION_TABLE) == "BASE TABLE":
-        from foonkb.resources import query_text
-
         derived = [r for (r,) in con.execute(query_text("catalog/derived_tables.sql")).fetchall()]
         owned += [t for t in derived if t in found and t not in owned] + [DERIVATION_TABLE]
     for table in owned:
@@ -218,8 +209,6 @@ def write_staged(
     (``queries/load/normalise.sql``, ``fill.sql``), and ``side_tables`` (:func:`side_columns`).
     The caller owns the transaction; every table that is not foonkb's is left alone."""
     from tqdm import tqdm
-
-    from foonkb.resources import query_text
 
     with tqdm(total=2, desc="normalising", unit="step", delay=1.0, disable=not progress, leave=False) as bar:
         con.execute(query_text("load/normalise.sql"))
@@ -317,8 +306,6 @@ def read_back(con: duckdb.DuckDBPyConnection) -> Stored:
     again gives the same objects, units and ids, because a duplicate occurrence brings no object
     its first occurrence did not (identity is by sets).
     """
-    from foonkb.resources import query_text
-
     problem = foreign_tables(con)
     if problem:
         raise FoonkbError(f"not a foonkb knowledge base to append to ({problem}); load it without --append")
