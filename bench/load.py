@@ -4,7 +4,8 @@ Prints the median wall time of ``repeat`` loads at each scale (copies whose inte
 are distinct per copy, bench/scaleup.py), the growth ratios 10x/1x and 100x/10x (linear growth:
 10), and the targets of issue 12: 100x in at most 4 s, each ratio at most 11. For comparison it
 also times the Python reference loader (``read_knowledge_base`` + ``load_database``, what
-``foonkb load`` ran before the SQL loader) once at 1x and 10x.
+``foonkb load`` ran before the SQL loader) once at 1x and 10x, and ``load --append`` of the
+bundled sample (``data/``) onto each stored scale: the stored sources are staged again in SQL.
 
     python bench/load.py [--shared ../shared] [--repeat 3] [--keep DIR]
 """
@@ -25,11 +26,20 @@ from foonkb.loader.loading import Sidecars, read_knowledge_base  # noqa: E402
 from foonkb.loader.store import load_database  # noqa: E402
 from scaleup import write_scaled_foon  # noqa: E402
 
+SAMPLE = Path(__file__).resolve().parents[1] / "data"
+
 
 def time_load(folder: Path, db: Path) -> float:
     db.unlink(missing_ok=True)
     started = time.perf_counter()
     load([folder], db)
+    return time.perf_counter() - started
+
+
+def time_append(stored: Path, db: Path) -> float:
+    db.write_bytes(stored.read_bytes())
+    started = time.perf_counter()
+    load([SAMPLE], db, append=True)
     return time.perf_counter() - started
 
 
@@ -57,6 +67,8 @@ def main() -> None:
             times = [time_load(folder, Path(scratch) / "kb.duckdb") for _ in range(args.repeat)]
             medians[scale] = statistics.median(times)
             print(f"load {scale:>3}x ({2376 * scale:>7,} units): median {medians[scale]:7.3f} s of {len(times)}", flush=True)
+            appends = [time_append(Path(scratch) / "kb.duckdb", Path(scratch) / "appended.duckdb") for _ in range(args.repeat)]
+            print(f"     {'':>3}  load --append of data/ onto it: median {statistics.median(appends):7.3f} s", flush=True)
             if scale < 100:
                 reference = time_reference(folder, Path(scratch) / "reference.duckdb")
                 print(f"     {'':>3}  Python reference loader, once: {reference:7.3f} s", flush=True)

@@ -29,7 +29,6 @@ from .stage import (
     drop_staging,
     stage_listed,
     stage_motion_rates,
-    stage_sources,
 )
 from .store import (
     NOTHING_STORED,
@@ -37,6 +36,7 @@ from .store import (
     new_or_existing,
     read_back,
     side_columns,
+    stage_stored,
     write_staged,
 )
 
@@ -201,9 +201,10 @@ def _load_staged(
     kept = {role: Path(base.sidecars[role]) for role in base.sidecars if getattr(sidecars, role) is None}
     found = find_sidecars(paths, Sidecars(**{**sidecars.__dict__, **kept}))
     create_staging(con)
-    stage_sources(con, list(enumerate(base.sources)))
+    if append:
+        stage_stored(con)
     stage_foon_paths(
-        con, paths, len(base.sources), progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=not_foon_files(paths, found)
+        con, paths, base.source_count, progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=not_foon_files(paths, found)
     )
     side = _read_side_files(found, kept, base)
     stage_listed(con, side.kitchen, side.goals, side.dish_categories, side.kitchen_path, side.goals_path, side.dishes_path)
@@ -219,7 +220,7 @@ def _load_staged(
         InputError(path, line or None, message)
         for path, line, message in con.execute(query_text("load/skipped_blocks.sql")).fetchall()
     )
-    return LoadResult(units, objects, files, notes, skipped, found, len(base.sources), tuple(retrieval_tables(paths)))
+    return LoadResult(units, objects, files, notes, skipped, found, base.source_count, tuple(retrieval_tables(paths)))
 
 
 def load(

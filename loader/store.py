@@ -10,8 +10,9 @@ anything fails, the transaction rolls back and the file is left exactly as it wa
 not exist before is removed again). A new file is created in DuckDB 1.0's storage format
 (:func:`foonkb.database.create_database`), so DuckDB 1.x clients open it.
 
-:func:`read_back` rebuilds the parsed records of a stored knowledge base, so that
-``load --append`` normalises old and new files together exactly as one load of all of them would.
+:func:`stage_stored` stages the sources of a stored knowledge base in SQL and :func:`read_back`
+reads its kitchen, goals and side files, so that ``load --append`` normalises old and new files
+together exactly as one load of all of them would.
 """
 
 from __future__ import annotations
@@ -34,10 +35,8 @@ from foonkb.database import (
 from foonkb.errors import FoonkbError, InputError
 from foonkb.resources import query_text, schema_sql
 
-from .foon_text import BadBlockError
-from .model import FoonObject, UnitOccurrence
+from .model import FoonObject
 from .normalise import KnowledgeBase
-from .read import SourceFile
 from .recipe_tables import DishCategory, IngredientMapping
 from .stage import insert_columns, transpose
 
@@ -282,7 +281,7 @@ def new_or_existing(db_path: str | Path) -> Iterator[duckdb.DuckDBPyConnection]:
 class Stored:
     """The parsed records behind a stored knowledge base (what its load read)."""
 
-    sources: list[SourceFile]
+    source_count: int  # sources of the stored knowledge base: the new files' ids start here
     kitchen: list[tuple[FoonObject, int]]
     goals: list[tuple[FoonObject, int]]
     kitchen_path: str
@@ -296,60 +295,24 @@ class Stored:
     ingredient_mappings: list[IngredientMapping] = field(default_factory=list)
 
 
-NOTHING_STORED = Stored([], [], [], "", "", [], {}, {})  # what a fresh load appends to
+NOTHING_STORED = Stored(0, [], [], "", "", [], {}, {})  # what a fresh load appends to
 
 
 def read_back(con: duckdb.DuckDBPyConnection) -> Stored:
-    """Rebuild the sources, kitchen, goals and side files a knowledge base was loaded from.
+    """The kitchen, goals and side files a knowledge base was loaded from, and how many sources.
 
-    Every occurrence is given its unit's objects in the unit's written order: normalising them
-    again gives the same objects, units and ids, because a duplicate occurrence brings no object
-    its first occurrence did not (identity is by sets).
+    The sources themselves are not rebuilt here: :func:`stage_stored` stages them in SQL.
     """
     problem = foreign_tables(con)
     if problem:
         raise FoonkbError(f"not a foonkb knowledge base to append to ({problem}); load it without --append")
     objects = {
         object_id: FoonObject(label, tuple(states), tuple(ingredients), container)
-        for object_id, label, states, ingredients, container in con.execute(query_text("append/objects.sql")).fetchall()
-    }
-    units = {
-        unit_id: (motion, inputs, outputs, input_flags, output_flags)
-        for unit_id, motion, inputs, outputs, input_flags, output_flags in con.execute(
-            query_text("append/units.sql")
+        for object_id, label, states, ingredients, container in con.execute(
+            query_text("append/listed_objects.sql")
         ).fetchall()
     }
-    warnings: dict[str, list[BadBlockError]] = {}
-    notes: dict[str, list[InputError]] = {}
-    for path, line, kind, message in con.execute(query_text("append/load_warnings.sql")).fetchall():
-        if kind == "note":
-            notes.setdefault(path, []).append(InputError(path, line or None, message))
-        else:
-            warnings.setdefault(path, []).append(BadBlockError(path, line or None, message))
-    sources = []
-    for path, form, recipe, urls, occurrences in con.execute(query_text("append/sources.sql")).fetchall():
-        records = []
-        for unit_id, line, motion_tag, motion_times, starred in occurrences:
-            motion, inputs, outputs, input_flags, output_flags = units[unit_id]
-            records.append(
-                UnitOccurrence(
-                    tuple(objects[o] for o in inputs),
-                    motion,
-                    tuple(objects[o] for o in outputs),
-                    path,
-                    line,
-                    motion_tag,
-                    motion_times,
-                    starred,
-                    tuple(_flag(f) for f in input_flags),
-                    tuple(_flag(f) for f in output_flags),
-                )
-            )
-        sources.append(
-            SourceFile(
-                path, form, recipe, tuple(urls), tuple(records), tuple(warnings.get(path, ())), tuple(notes.get(path, ()))
-            )
-        )
+    (source_count,) = con.execute(query_text("append/source_count.sql")).fetchone()  # type: ignore[misc]
 
     def listed(name: str) -> tuple[list[tuple[FoonObject, int]], str]:
         rows = con.execute(query_text(f"append/{name}.sql")).fetchall()
@@ -367,7 +330,7 @@ def read_back(con: duckdb.DuckDBPyConnection) -> Stored:
     defaults = [label for (label,) in con.execute(query_text("append/default_ingredients.sql")).fetchall()]
     mappings = [IngredientMapping(*row) for row in con.execute(query_text("append/ingredient_mapping.sql")).fetchall()]
     return Stored(
-        sources,
+        source_count,
         kitchen,
         goals,
         kitchen_path,
@@ -382,5 +345,7 @@ def read_back(con: duckdb.DuckDBPyConnection) -> Stored:
     )
 
 
-def _flag(value: bool | None) -> int | None:
-    return None if value is None else int(value)
+def stage_stored(con: duckdb.DuckDBPyConnection) -> None:
+    """Stage the sources of the stored knowledge base (``queries/append/stage_stored.sql``):
+    every block with its unit's objects as first written, and the warnings of its load."""
+    con.execute(query_text("append/stage_stored.sql"))

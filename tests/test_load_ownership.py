@@ -107,6 +107,24 @@ def test_append_of_the_lab_files_with_skipped_blocks_equals_one_load(run, tmp_pa
     assert (kinds.count("skipped block"), kinds.count("note")) == (1, 5)
 
 
+def test_appending_every_form_in_turn_equals_one_load(run, tmp_path):
+    """Text subgraphs (two skipped blocks), then JSON subgraphs (no in-motion flags), then the
+    lab form (flags, times, urls): the stored sources are staged again by SQL at each append."""
+    need_shared()
+    folders = [FOON / "subgraphs" / "txt", FOON / "subgraphs" / "json", FOON / "foon-111"]
+    together, appended = tmp_path / "together.duckdb", tmp_path / "appended.duckdb"
+    assert run("load", *folders, "--db", together, "--skip-bad-blocks").exit_code == 0
+    assert run("load", folders[0], "--db", appended, "--skip-bad-blocks").exit_code == 0
+    for folder in folders[1:]:
+        result = run("load", folder, "--db", appended, "--append", "--skip-bad-blocks")
+        assert result.exit_code == 0, result.output
+    tables = tables_of(together)
+    assert tables_of(appended) == tables
+    assert {form for (_, _, form, _, _) in tables["sources"]} == {"text", "json"}
+    assert any(row[4] is not None for row in tables["unit_written"])  # the lab form's flags came through
+    assert sum(1 for row in tables["load_warnings"] if row[2] == "skipped block") == 3
+
+
 def test_append_after_derive_asks_for_derive_again(run, tmp_path):
     first, second = split_sample(tmp_path)
     db = tmp_path / "kb.duckdb"
