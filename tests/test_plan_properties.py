@@ -14,7 +14,7 @@ from pathlib import Path
 
 import duckdb
 from foonkb.loader import load
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from foonkb.answer import VALID, answer_many
@@ -114,6 +114,18 @@ def reachable_objects(foon: list, kitchen: set) -> set:
 
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(units, st.sets(objects, max_size=5))
+# Found by hypothesis: a cycle (the last unit makes 'dough raw', which leads back to it) reaches
+# 'flour raw' again by the path [0, 0, 0, 1], lexicographically before its first path [1]; the
+# search pops it first by [1], so the unit making it is chosen third, not fourth.
+@example(
+    foon=[
+        ([("dough", "")], "bake", [("flour", "raw")]),
+        ([("dough", "raw")], "bake", [("dough", "mixed")]),
+        ([("dough", "mixed")], "bake", [("egg", "raw")]),
+        ([("egg", "raw"), ("flour", "raw")], "bake", [("dough", "raw"), ("egg", "mixed")]),
+    ],
+    kitchen=set(),
+)
 def test_planner_matches_the_reference_search(tmp_path_factory, foon, kitchen):
     folder: Path = tmp_path_factory.mktemp("random")
     every_object = sorted({o for inputs, _, outputs in foon for o in inputs + outputs})

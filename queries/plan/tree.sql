@@ -4,7 +4,9 @@
 -- kitchen items (which have no choice).
 --
 -- The closure runs breadth-first and keeps, for each goal and object, the first path that reaches
--- it (a list of input positions; shorter first, then lexicographic). That is the order in which the
+-- it (a list of input positions; shorter first, then lexicographic: a cycle can reach an object
+-- again by a longer path that is lexicographically smaller, which must not win, so paths are
+-- compared with their length in front). That is the order in which the
 -- paper's queue search pops objects, so `choice_order` numbers each tree's units in the order that
 -- search chooses them (../shared/docs/reference-semantics.md, "The three searches").
 --
@@ -17,11 +19,13 @@ with recursive reached(goal_id, object_id, path) using key (goal_id, object_id) 
     select distinct goal_id, goal_id, []::integer[]
     from (select unnest($goals::integer[]) as goal_id)
     union
-    select reached.goal_id, e.input_id, min(reached.path || [e.position])
+    select reached.goal_id, e.input_id,
+           min_by(reached.path || [e.position], [len(reached.path) + 1] || reached.path || [e.position])
     from reached
     join choice_input e on e.strategy = $strategy and e.object_id = reached.object_id
     left join recurring.reached seen on seen.goal_id = reached.goal_id and seen.object_id = e.input_id
-    where seen.object_id is null or seen.path > reached.path || [e.position]
+    where seen.object_id is null
+       or [len(seen.path)] || seen.path > [len(reached.path) + 1] || reached.path || [e.position]
     group by reached.goal_id, e.input_id
 ),
 chosen as (
