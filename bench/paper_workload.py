@@ -3,7 +3,8 @@
 ``foonkb load`` of the universal FOON, ``foonkb derive``, then ``foonkb plan --all`` under idfs, h1
 and h2 (75 trees, each replayed and written). Prints each command's wall time (medians of
 --repeat runs, each a new process), the part of it that is starting the process (the median of
-``foonkb --help``), and the total against issue 12's target of 0.7 s. The issue measured the
+``foonkb --help``), the total against issue 12's target of 0.7 s, and the floor under any five
+commands: five processes that only import DuckDB and open the knowledge base. The issue measured the
 paper's own tool at 2.2 s on this machine (preprocess plus 25 goals x 4 searches); that tool is not
 run here.
 
@@ -40,7 +41,12 @@ def main() -> None:
             seconds = median_wall(command, args.repeat)
             total += seconds
             print(f"{name:<20} {seconds:6.3f} s (of which starting the process: about {startup:.3f} s)")
+        # What any five processes pay before foonkb does anything: start Python, import DuckDB, open
+        # the knowledge base (and close it).
+        opening = [sys.executable, "-c", "import duckdb, sys; duckdb.connect(sys.argv[1], read_only=True).close()", str(db)]
+        floor = median_wall(opening, args.repeat)
     print(f"{'five commands':<20} {total:6.3f} s (target at most 0.7 s; the paper's tool: 2.2 s, as issue 12 measured it)")
+    print(f"{'floor':<20} {5 * floor:6.3f} s: five processes that only import DuckDB and open the knowledge base ({floor:.3f} s each)")
 
 
 if __name__ == "__main__":

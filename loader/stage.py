@@ -9,7 +9,6 @@ then gives objects and units their identity, and ``queries/load/fill.sql`` the b
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from typing import Any
 
 import duckdb
 
@@ -42,19 +41,18 @@ def insert_rows(con: duckdb.DuckDBPyConnection, table: str, rows: Iterable[tuple
     _insert(con, table, transpose(rows, list(types)), types)
 
 
-def _column_types(con: duckdb.DuckDBPyConnection, table: str) -> dict[str, Any]:
-    return {f.name: f.type for f in con.sql(f'select * from "{table}" limit 0').to_arrow_table().schema}
+def _column_types(con: duckdb.DuckDBPyConnection, table: str) -> dict[str, str]:
+    relation = con.table(table)
+    return {name: str(kind) for name, kind in zip(relation.columns, relation.types)}
 
 
-def _insert(con: duckdb.DuckDBPyConnection, table: str, columns: dict[str, list], types: dict[str, Any]) -> None:  # type: ignore[type-arg]
-    import pyarrow as pa  # only a load needs it (the planner imports this package too)
-
-    arrow = pa.table({name: pa.array(values, type=types[name]) for name, values in columns.items()})
-    con.register("_foonkb_staged", arrow)
-    try:
-        con.execute(f'insert into "{table}" select * from _foonkb_staged')
-    finally:
-        con.unregister("_foonkb_staged")
+def _insert(con: duckdb.DuckDBPyConnection, table: str, columns: dict[str, list], types: dict[str, str]) -> None:  # type: ignore[type-arg]
+    # Each column goes to DuckDB as one bound list, unnested side by side (no pyarrow: a load
+    # that stages a few side-file rows should not pay for importing it). Only the table's own
+    # name and column types, from its catalog, are written into the statement.
+    unnests = ", ".join(f"unnest(${n}::{types[name]}[])" for n, name in enumerate(columns, 1))
+    names = ", ".join(f'"{name}"' for name in columns)
+    con.execute(f'insert into "{table}" ({names}) select {unnests}', list(columns.values()))
 
 
 def transpose(rows: Iterable[tuple], names: Sequence[str]) -> dict[str, list]:  # type: ignore[type-arg]

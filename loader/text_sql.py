@@ -90,38 +90,27 @@ class _Batches:
     def flush(self) -> None:
         if not self.rows["chunk"]:
             return
-        import pyarrow as pa
-
-        chunks = pa.table(
-            {
-                "source_id": pa.array(self.rows["source_id"], pa.int32()),
-                "chunk": pa.array(self.rows["chunk"], pa.int32()),
-                "first_line": pa.array(self.rows["first_line"], pa.int64()),
-                "content": pa.array(self.rows["content"], pa.large_string()),
-            }
-        )
         ids = sorted(set(self.rows["source_id"]))
-        offsets = pa.table(
-            {
-                "source_id": pa.array(ids, pa.int32()),
-                "blocks": pa.array([self.offsets.get(i, (0, 0))[0] for i in ids], pa.int32()),
-                "notes": pa.array([self.offsets.get(i, (0, 0))[1] for i in ids], pa.int32()),
-            }
-        )
+        offsets = {
+            "source_ids": ids,
+            "blocks": [self.offsets.get(i, (0, 0))[0] for i in ids],
+            "notes": [self.offsets.get(i, (0, 0))[1] for i in ids],
+        }
+        self.con.execute(query_text("load/text_batch.sql"), {
+            "source_ids": self.rows["source_id"],
+            "chunks": self.rows["chunk"],
+            "first_lines": self.rows["first_line"],
+            "contents": self.rows["content"],
+        })
         for rows in self.rows.values():
             rows.clear()
-        self.con.register("text_chunks", chunks)
-        self.con.register("text_offsets", offsets)
-        try:
-            self.con.execute(query_text("load/text_parse.sql"))
-            self.con.execute(query_text("load/text_stage.sql"))
-            for source_id, blocks, notes in self.con.execute(query_text("load/text_counts.sql")).fetchall():
-                before = self.offsets.get(source_id, (0, 0))
-                self.offsets[source_id] = (before[0] + blocks, before[1] + notes)
-            self.con.execute(query_text("load/text_drop.sql"))
-        finally:
-            self.con.unregister("text_chunks")
-            self.con.unregister("text_offsets")
+        self.con.execute(query_text("load/text_offsets.sql"), offsets)
+        self.con.execute(query_text("load/text_parse.sql"))
+        self.con.execute(query_text("load/text_stage.sql"))
+        for source_id, blocks, notes in self.con.execute(query_text("load/text_counts.sql")).fetchall():
+            before = self.offsets.get(source_id, (0, 0))
+            self.offsets[source_id] = (before[0] + blocks, before[1] + notes)
+        self.con.execute(query_text("load/text_drop.sql"))
         self.progress(self.size)
         self.size = 0
 
@@ -134,8 +123,6 @@ def stage_text_files(
     The staging tables must exist (:func:`foonkb.loader.stage.create_staging`). A file it hands
     back has put nothing in them. ``progress`` is told how many bytes each batch parsed.
     """
-    import pyarrow as pa
-
     con.execute(query_text("load/text_begin.sql"))
     batches = _Batches(con, progress)
     unreadable: set[int] = set()
@@ -159,18 +146,15 @@ def stage_text_files(
                     break
                 batches.add(file.source_id, first_line, content)
     batches.flush()
-    named = pa.table(
-        {
-            "source_id": pa.array([f.source_id for f in files], pa.int32()),
-            "path": pa.array([str(f.path) for f in files], pa.string()),
-            "recipe": pa.array([f.recipe for f in files], pa.string()),
-            "unreadable": pa.array([f.source_id in unreadable for f in files], pa.bool_()),
-        }
-    )
-    con.register("text_files", named)
+    files_sent = {
+        "source_ids": [f.source_id for f in files],
+        "paths": [str(f.path) for f in files],
+        "recipes": [f.recipe for f in files],
+        "unreadable": [f.source_id in unreadable for f in files],
+    }
     try:
+        con.execute(query_text("load/text_files.sql"), files_sent)
         con.execute(query_text("load/text_finish.sql"))
         return {source_id for (source_id,) in con.execute(query_text("load/text_handed_back.sql")).fetchall()}
     finally:
-        con.unregister("text_files")
         con.execute(query_text("load/text_end.sql"))

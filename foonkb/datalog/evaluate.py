@@ -15,9 +15,9 @@ import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import duckdb
-import pyarrow as pa
 
 from foonkb.textfile import read_text_file
 
@@ -34,9 +34,17 @@ from .recursive_cte import (
 )
 from .sql import BodyCompiler, delta_table, semi_naive_variants, table
 
+if TYPE_CHECKING:
+    import pyarrow as pa  # imported where facts come as Arrow: `derive` on a knowledge base never needs it
+
 SQL_TYPES = {"number": "bigint", "symbol": "varchar"}
 RECURSIVE_QUERY_LIMIT = 1_000_000
-ARROW_TYPES = {"number": pa.int64(), "symbol": pa.string()}
+
+
+def _arrow_type(column_type: str) -> pa.DataType:
+    import pyarrow as pa
+
+    return pa.int64() if column_type == "number" else pa.string()
 
 
 @dataclass
@@ -94,7 +102,9 @@ class Evaluator:
         types = self.checked.column_types[relation]
         if tuples.num_columns != len(types):
             raise DatalogError(self.program.path, None, f"{relation}: {tuples.num_columns} columns given, arity {len(types)}")
-        columns = [tuples.column(i).cast(ARROW_TYPES[t]) for i, t in enumerate(types)]
+        import pyarrow as pa
+
+        columns = [tuples.column(i).cast(_arrow_type(t)) for i, t in enumerate(types)]
         self.con.register("_rows", pa.table(columns, names=[f"c{i}" for i in range(len(types))]))
         self.con.execute(self._insert_new(relation, "select distinct * from _rows"))
         self.con.unregister("_rows")
@@ -353,8 +363,10 @@ class Evaluator:
 
 def rows_to_arrow(rows: Sequence[Sequence[object]], types: list[str]) -> pa.Table:
     """Tuples of a relation as an Arrow table with columns ``c0, c1, ...`` of the relation's types."""
+    import pyarrow as pa
+
     columns = list(zip(*rows)) if rows else [[] for _ in types]
-    return pa.table({f"c{i}": pa.array(list(col), type=ARROW_TYPES[t]) for i, (col, t) in enumerate(zip(columns, types))})
+    return pa.table({f"c{i}": pa.array(list(col), type=_arrow_type(t)) for i, (col, t) in enumerate(zip(columns, types))})
 
 
 def read_facts(path: Path, types: list[str], delimiter: str = "\t") -> list[tuple]:  # type: ignore[type-arg]

@@ -1,4 +1,4 @@
--- The SQL parser's work tables, once their rows are staged.
+-- The SQL parser's work tables (its batch's input included), once their rows are staged.
 drop table if exists text_nodes;
 drop table if exists text_blocks;
 drop table if exists text_problems;
@@ -6,3 +6,5 @@ drop table if exists text_units;
 drop table if exists text_objects;
 drop table if exists text_urls;
 drop table if exists text_notes;
+drop table if exists text_chunks;
+drop table if exists text_offsets;
