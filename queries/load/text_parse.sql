@@ -25,10 +25,12 @@
 -- LF || chunk at the separator lines gives pieces whose first element stands for the separator
 -- line (or, in the chunk's first piece, for the line before the chunk) and is blank; line0 is
 -- that line's number, so lines[i] is line line0 + i - 1.
--- kinds[i] is the first character of line i: 'O', 'S' or 'M' for a node, '#' for a comment, ''
--- for an empty line. Anything else (a tag after white space, a line of spaces) is left to the
--- Python parser, which reads more layouts than this script needs to. objs[i] is the number of
--- O lines up to line i, m the position of the first M line.
+-- kinds is a string of one character per line, its first: 'O', 'S' or 'M' for a node, '#' for a
+-- comment, chr(1) for an empty line (no file sent here has control characters). Any other
+-- (a tag after white space, a line of spaces) is left to the Python parser, which reads more
+-- layouts than this script needs to. objs[i] is the number of O lines up to line i, m the
+-- position of the first M line. (String functions on kinds cost far less than list functions on
+-- a list of kinds: counting O lines over list slices was half the time of this statement.)
 create or replace temp table text_blocks as
 with split as (
     select source_id, chunk, first_line,
@@ -47,15 +49,16 @@ placed as (
     select *,
            first_line - 1 + coalesce(sum(len(lines)) over (
                partition by chunk order by piece rows between unbounded preceding and 1 preceding), 0) as line0,
-           list_transform(lines, lambda x: left(x, 1)) as kinds
+           array_to_string(list_transform(lines, lambda x: if(x = '', chr(1), left(x, 1))), '') as kinds
     from lined
 )
 select source_id, chunk, piece, line0, lines, kinds,
-       list_transform(range(1, len(kinds) + 1), lambda i: len(list_filter(kinds[1:i], lambda c: c = 'O'))) as objs,
-       list_position(kinds, 'M') as m,
-       len(list_filter(kinds, lambda c: c = 'M')) as motions,
-       list_position(list_transform(kinds, lambda c: c in ('O', 'S', 'M')), true) as first_node,
-       len(list_filter(kinds, lambda c: c not in ('', '#', 'O', 'S', 'M'))) > 0 as irregular
+       list_transform(range(1, len(lines) + 1), lambda i: i - length(replace(left(kinds, i), 'O', ''))) as objs,
+       nullif(strpos(kinds, 'M'), 0) as m,
+       length(kinds) - length(replace(kinds, 'M', '')) as motions,
+       nullif(least(coalesce(nullif(strpos(kinds, 'O'), 0), 1 << 30), coalesce(nullif(strpos(kinds, 'S'), 0), 1 << 30),
+                    coalesce(nullif(strpos(kinds, 'M'), 0), 1 << 30)), 1 << 30) as first_node,
+       translate(kinds, chr(1) || '#OSM', '') <> '' as irregular
 from placed;
 
 -- More opening than closing braces, or brackets, in a text: the Python parser's "unterminated".
@@ -70,14 +73,15 @@ create or replace temp macro unbalanced(text) as
 create or replace temp table text_nodes as
 with exploded as (
     select source_id, chunk, piece, line0, m, objs[m] as obj_m,
-           unnest(lines) as text, unnest(kinds) as kind, unnest(objs) as obj, unnest(range(1, len(lines) + 1)) as idx
+           unnest(lines) as text, unnest(objs) as obj, unnest(range(1, len(lines) + 1)) as idx
     from text_blocks where first_node is not null
 ),
 fields as (
     select source_id, chunk, piece, (line0 + idx - 1)::integer as line, idx, kind, obj, m, obj_m,
-           regexp_full_match(split_part(text, chr(9), 1), '[OSM][0-9]*') and contains(text, chr(9)) as well_tagged,
-           split_part(text, chr(9), 2) as second, split_part(text, chr(9), 3) as third
-    from exploded where kind in ('O', 'S', 'M')
+           regexp_full_match(f[1], '[OSM][0-9]*') and len(f) > 1 as well_tagged,
+           coalesce(f[2], '') as second, coalesce(f[3], '') as third
+    from (select *, left(text, 1) as kind, string_split(text, chr(9)) as f from exploded)
+    where kind in ('O', 'S', 'M')
 ),
 s as (
     select *, lower(trim(second)) as name, trim(third) as argument,
@@ -161,7 +165,7 @@ join text_units u using (chunk, piece);
 create or replace temp table text_urls as
 with comments as (
     select source_id, chunk, piece, unnest(range(len(lines)))::integer as idx, unnest(lines) as text
-    from text_blocks where list_contains(kinds, '#')
+    from text_blocks where contains(kinds, '#')
 )
 select source_id, chunk, piece, idx, trim(comment[8:], ' ' || chr(9)) as url
 from (select *, trim(text[2:], ' ' || chr(9)) as comment from comments where starts_with(text, '#'))
