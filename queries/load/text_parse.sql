@@ -87,26 +87,32 @@ s as (
     select *, lower(trim(second)) as name, trim(third) as argument,
            contains(second, '{') or contains(second, '[') or contains(third, '{') or contains(third, '[') as brackets
     from fields
+),
+a as (
+    select *, starts_with(argument, '{') as braced, starts_with(argument, '[') as bracketed from s
 )
 select source_id, chunk, piece, line, idx, kind, obj, m, obj_m, well_tagged, name,
        case when kind = 'O' then case trim(third) when '0' then 0 when '1' then 1 end end as flag,
        case
            when kind <> 'S' or not well_tagged then null
            when obj = 0 or (m is not null and idx > m and obj = obj_m) then 'no owner'
-           when brackets and (unbalanced(second) or (argument[1] not in ('{', '[') and unbalanced(argument)))
+           when brackets and (unbalanced(second) or (not braced and not bracketed and unbalanced(argument)))
                then 'unterminated'
            when name = '' and argument = '' then 'empty'
            when argument = '' then 'state'
-           when argument[1] = '{' then case when argument[-1] = '}' then 'ingredients' else 'unterminated' end
-           when argument[1] = '[' then case when argument[-1] = ']' then 'container' else 'unterminated' end
+           when braced then case when ends_with(argument, '}') then 'ingredients' else 'unterminated' end
+           when bracketed then case when ends_with(argument, ']') then 'container' else 'unterminated' end
            else 'state'
        end as reading,
-       case when kind = 'S' then case when argument = '' then name else lower(trim(second || ' ' || argument)) end end as state,
-       case when kind = 'S' and argument[1] = '{' then list_filter(
+       -- (what a line in braces or brackets gives is not a state: left null)
+       case when kind = 'S' and not braced and not bracketed then
+           case when argument = '' then name else lower(trim(second || ' ' || argument)) end
+       end as state,
+       case when kind = 'S' and braced then list_filter(
            list_transform(string_split(argument[2:-2], ','), lambda x: lower(trim(x))), lambda x: x <> ''
        ) end as ingredients,
-       case when kind = 'S' and argument[1] = '[' then lower(trim(argument[2:-2])) end as container
-from s;
+       case when kind = 'S' and bracketed then lower(trim(argument[2:-2])) end as container
+from a;
 
 -- The files the Python parser must read: a line this script does not read, a bad tag, an empty
 -- label or motion, a block with no motion, two motions or no input, an S line with no object,
