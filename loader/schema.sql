@@ -5,7 +5,10 @@
 -- Ids are dense integers from 0. Object ids follow first appearance in the FOON (units in file
 -- order; inputs, then outputs); kitchen items, goals and dishes the FOON lacks come after them.
 -- Columns marked "-> table" hold that table's key (not declared as foreign keys, so a load can
--- drop and refill tables freely).
+-- drop and refill tables freely). The keys of the tables that grow with the FOON (objects, their
+-- states and ingredients, units and their objects) are marked "key" and not declared as primary
+-- keys: DuckDB would build and store an index for each, which nothing reads by, and which slows a
+-- large load and its commit; a test checks that they are unique.
 -- Derived relations (reachable, feasible, depth, ...) are written by `foonkb derive`, not here.
 
 -- Files the FOON was read from: one row per file.
@@ -19,7 +22,7 @@ create table sources (
 
 -- Distinct objects: label, container, and the flags the rules and queries need.
 create table objects (
-    object_id    integer primary key,
+    object_id    integer not null,     -- key
     label        varchar not null,
     container    varchar,              -- null when the object is in no container
     is_bare_tool boolean not null,     -- no state, ingredient or container: never produced
@@ -30,16 +33,16 @@ create table objects (
 create table object_states (
     object_id integer not null,             -- -> objects
     position  integer not null,
-    state     varchar not null,
-    primary key (object_id, position)
+    state     varchar not null
+    -- key: (object_id, position)
 );
 
 -- The ingredients of each object, in order; an ingredient may repeat (identity is a multiset).
 create table object_ingredients (
     object_id  integer not null,             -- -> objects
     position   integer not null,
-    ingredient varchar not null,
-    primary key (object_id, position)
+    ingredient varchar not null
+    -- key: (object_id, position)
 );
 
 -- Every motion the FOON uses or the motions file rates, with its success rate (null: unrated).
@@ -50,7 +53,7 @@ create table motions (
 
 -- Distinct functional units, numbered in order of first appearance.
 create table units (
-    unit_id   integer primary key,
+    unit_id   integer not null,     -- key
     motion    varchar not null,             -- -> motions
     n_inputs  integer not null,
     n_outputs integer not null
@@ -61,8 +64,8 @@ create table unit_inputs (
     unit_id   integer not null,             -- -> units
     position  integer not null,
     object_id integer not null,             -- -> objects
-    in_motion boolean,                 -- the lab form's flag, where the first occurrence has one
-    primary key (unit_id, position)
+    in_motion boolean                  -- the lab form's flag, where the first occurrence has one
+    -- key: (unit_id, position)
 );
 
 -- Outputs of each unit with their position.
@@ -70,8 +73,8 @@ create table unit_outputs (
     unit_id   integer not null,             -- -> units
     position  integer not null,
     object_id integer not null,             -- -> objects
-    in_motion boolean,
-    primary key (unit_id, position)
+    in_motion boolean
+    -- key: (unit_id, position)
 );
 
 -- Each unit's objects exactly as its first occurrence wrote them, repeats and order included
@@ -83,8 +86,8 @@ create table unit_written (
     side      varchar not null,             -- 'input' or 'output'
     position  integer not null,             -- 0-based, as written
     object_id integer not null,             -- -> objects
-    in_motion boolean,
-    primary key (unit_id, side, position)
+    in_motion boolean
+    -- key: (unit_id, side, position)
 );
 
 -- Provenance: every block of every file, duplicates of an earlier unit included.
@@ -96,6 +99,7 @@ create table unit_sources (
     motion_tag   varchar,              -- lab motion id (the 54 of M54) or line number tag
     motion_times varchar,              -- lab start and end times, TAB-separated, as written
     starred      boolean not null      -- motion written with a star (pour*)
+    -- key: (source_id, block)
 );
 
 -- Labels of utensils (utensils.txt): used by the required-input rule.
