@@ -60,6 +60,11 @@ def store_choices(con: duckdb.DuckDBPyConnection) -> None:
     for strategy in GREEDY_STRATEGIES:
         con.execute(query_text(f"plan/candidates/{strategy}.sql"))
     con.execute(query_text("plan/choice.sql"))
+    for strategy in sorted(GREEDY_STRATEGIES):
+        con.execute(query_text("plan/choice_of_strategy.sql"), {"strategy": strategy})
+    for strategy in sorted(GREEDY_STRATEGIES):
+        con.execute(query_text("plan/choice_inputs_of_strategy.sql"), {"strategy": strategy})
+    con.execute(query_text("plan/choice_end.sql"))
 
 
 @dataclass(frozen=True)

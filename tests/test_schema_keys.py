@@ -12,8 +12,8 @@ import re
 import duckdb
 import pytest
 from conftest import DATA, FOON, need_shared
-
 from foonkb.loader import load
+
 from foonkb.resources import schema_sql
 
 

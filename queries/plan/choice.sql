@@ -2,30 +2,29 @@
 -- queries/plan/candidates/*.sql first): the lowest preference, then the lowest unit id (the first
 -- in unit order) among equals. Kitchen items get no choice: a search stops at them.
 --
--- Creates the tables `choice(strategy, object_id, unit_id)` and `choice_input(strategy,
--- object_id, position, input_id)`: the required inputs of each object's chosen unit, the edges
--- tree.sql closes over. `foonkb derive` runs this after the rules, so every knowledge base it
--- derived holds them, ready for SQL:
+-- This script creates the empty tables `choice(strategy, object_id, unit_id)` and
+-- `choice_input(strategy, object_id, position, input_id)` (the required inputs of each object's
+-- chosen unit, the edges tree.sql closes over), and what filling them reads; then
+-- choice_of_strategy.sql and choice_inputs_of_strategy.sql fill them one strategy at a time, in
+-- strategy order, so each table is sorted by strategy (a query for one strategy skips the
+-- others' row groups), and no step groups or sorts all six strategies' rows at once (at a million
+-- units they are 7.7 and 20 million rows). `foonkb derive` runs them after the rules, so every
+-- knowledge base it derived holds them, ready for SQL:
 --   foonkb sql --db foon.duckdb "select * from choice where strategy = 'h1' limit 5"
-create or replace table choice as
-with all_candidates as (
-    select 'idfs' as strategy, * from candidates_idfs
-    union all select 'h1', * from candidates_h1
-    union all select 'h2', * from candidates_h2
-    union all select 'paper-idfs', * from candidates_paper_idfs
-    union all select 'paper-h1', * from candidates_paper_h1
-    union all select 'paper-h2', * from candidates_paper_h2
-)
-select strategy, object_id, arg_min(unit_id, (preference, unit_id)) as unit_id
-from all_candidates
-where object_id not in (select k.object_id from kitchen_items k)
-group by strategy, object_id
--- Sorted by strategy, so a query for one strategy skips the others' row groups.
-order by strategy;
+create or replace temp view all_candidates as
+select 'idfs' as strategy, * from candidates_idfs
+union all select 'h1', * from candidates_h1
+union all select 'h2', * from candidates_h2
+union all select 'paper-idfs', * from candidates_paper_idfs
+union all select 'paper-h1', * from candidates_paper_h1
+union all select 'paper-h2', * from candidates_paper_h2;
 
-create or replace table choice_input as
-select c.strategy, c.object_id, i.position, r.object as input_id
-from choice c
-join required r on r.unit = c.unit_id
-join unit_inputs i on i.unit_id = r.unit and i.object_id = r.object
-order by c.strategy;
+create or replace table choice (strategy varchar, object_id bigint, unit_id bigint);
+
+create or replace table choice_input (strategy varchar, object_id bigint, position integer, input_id bigint);
+
+-- The required inputs of every unit with their written position: what a chosen unit gives its object.
+create or replace temp table unit_required_inputs as
+select r.unit as unit_id, i.position, r.object as input_id
+from required r
+join unit_inputs i on i.unit_id = r.unit and i.object_id = r.object;
