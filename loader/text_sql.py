@@ -14,6 +14,8 @@ Python's, which DuckDB's match only on ASCII.
 from __future__ import annotations
 
 import os
+import queue
+import threading
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,7 +37,10 @@ BATCH_BYTES = 64 << 20  # and parsed 64 MB at a time, so the text a load holds d
 
 def sql_readable(data: bytes) -> bool:
     """Whether the SQL parser reads ``data`` exactly as the Python parser does."""
-    return not data.translate(None, _SQL_READABLE_BYTES) and data.count(b"\r") == data.count(b"\r\n")
+    if data.translate(None, _SQL_READABLE_BYTES):
+        return False
+    # Most files have no CR at all: finding none is a memchr, counting CRLF pairs is not.
+    return b"\r" not in data or data.count(b"\r") == data.count(b"\r\n")
 
 
 @dataclass(frozen=True, slots=True)
@@ -79,8 +84,8 @@ class _Batches:
         self.chunks = 0
         self.offsets: dict[int, tuple[int, int]] = {}  # source id: blocks and notes staged so far
 
-    def add(self, source_id: int, first_line: int, content: bytes) -> None:
-        for column, value in zip(self.rows.values(), (source_id, self.chunks, first_line, content.decode("ascii"))):
+    def add(self, source_id: int, first_line: int, content: str) -> None:
+        for column, value in zip(self.rows.values(), (source_id, self.chunks, first_line, content)):
             column.append(value)
         self.chunks += 1
         self.size += len(content)
@@ -115,6 +120,76 @@ class _Batches:
         self.size = 0
 
 
+def _read_chunks(files: Sequence[TextFile]) -> Iterator[tuple[int, int, str | None]]:
+    """(source id, first line, chunk) for every chunk of ``files`` the SQL reads, in order, and
+    (source id, 0, None) for a file it leaves to Python: one that cannot be opened, is empty or
+    not a regular file (a pipe could block forever), or has bytes the script does not read."""
+    for file in files:
+        try:
+            if not file.path.is_file():
+                raise OSError
+            handle = file.path.open("rb")
+        except OSError:
+            yield file.source_id, 0, None
+            continue
+        with handle:
+            if os.fstat(handle.fileno()).st_size == 0:
+                yield file.source_id, 0, None
+                continue
+            for first_line, content in _chunks(handle):
+                if not sql_readable(content):
+                    yield file.source_id, 0, None
+                    break
+                yield file.source_id, first_line, content.decode("ascii")
+
+
+_END = object()
+
+
+def _read_ahead(items: Iterator, depth: int) -> Iterator:  # type: ignore[type-arg]
+    """``items``, produced by a thread of their own up to ``depth`` ahead: reading and checking the
+    next chunks goes on while DuckDB (which lets go of Python's lock) parses a batch. An error in
+    the thread is raised here; leaving early (an error, Ctrl-C) stops the thread."""
+    ahead: queue.Queue = queue.Queue(maxsize=depth)  # type: ignore[type-arg]
+    stop = threading.Event()
+
+    def put(item: object) -> bool:
+        while not stop.is_set():
+            try:
+                ahead.put(item, timeout=0.05)
+                return True
+            except queue.Full:
+                continue
+        return False
+
+    def produce() -> None:
+        try:
+            for item in items:
+                if not put(item):
+                    return
+            put(_END)
+        except BaseException as error:  # handed to the consumer, which raises it
+            put(error)
+        finally:
+            close = getattr(items, "close", None)  # a generator's: its open file is closed
+            if close is not None:
+                close()
+
+    thread = threading.Thread(target=produce, name="foonkb-read-ahead", daemon=True)
+    thread.start()
+    try:
+        while True:
+            item = ahead.get()
+            if item is _END:
+                return
+            if isinstance(item, BaseException):
+                raise item
+            yield item
+    finally:
+        stop.set()
+        thread.join()
+
+
 def stage_text_files(
     con: duckdb.DuckDBPyConnection, files: Sequence[TextFile], progress: Callable[[int], None] = lambda size: None
 ) -> set[int]:
@@ -126,25 +201,11 @@ def stage_text_files(
     con.execute(query_text("load/text_begin.sql"))
     batches = _Batches(con, progress)
     unreadable: set[int] = set()
-    for file in files:
-        # A file that cannot be opened, or is empty, or is not a regular file (a pipe could block
-        # forever), is the Python parser's to report.
-        try:
-            if not file.path.is_file():
-                raise OSError
-            handle = file.path.open("rb")
-        except OSError:
-            unreadable.add(file.source_id)
-            continue
-        with handle:
-            if os.fstat(handle.fileno()).st_size == 0:
-                unreadable.add(file.source_id)
-                continue
-            for first_line, content in _chunks(handle):
-                if not sql_readable(content):
-                    unreadable.add(file.source_id)
-                    break
-                batches.add(file.source_id, first_line, content)
+    for source_id, first_line, content in _read_ahead(_read_chunks(files), depth=2 * BATCH_BYTES // CHUNK_BYTES):
+        if content is None:
+            unreadable.add(source_id)
+        elif source_id not in unreadable:
+            batches.add(source_id, first_line, content)
     batches.flush()
     files_sent = {
         "source_ids": [f.source_id for f in files],

@@ -372,3 +372,42 @@ def test_listed_objects_the_foon_lacks_are_kept_as_first_listed(tmp_path):
     assert [row[2] for row in got["object_states"] if row[0] == 2] == ["clean", "dry"]
     assert [(row[1], row[2]) for row in got["kitchen_items"]] == [(0, True), (2, False)]
     assert [(row[1], row[3]) for row in got["goals"]] == [(2, False), (1, True)]
+
+
+def test_read_ahead_gives_every_item_in_order_and_raises_the_thread_s_error():
+    from foonkb.loader.text_sql import _read_ahead
+
+    assert list(_read_ahead(iter(range(1000)), depth=3)) == list(range(1000))
+
+    def failing():
+        yield 1
+        raise OSError("disk gone")
+
+    got = []
+    with pytest.raises(OSError, match="disk gone"):
+        for item in _read_ahead(failing(), depth=2):
+            got.append(item)
+    assert got == [1]
+
+
+def test_leaving_the_read_ahead_early_stops_its_thread_and_closes_the_source():
+    import threading
+
+    from foonkb.loader.text_sql import _read_ahead
+
+    closed = []
+
+    def endless():
+        try:
+            n = 0
+            while True:
+                yield n
+                n += 1
+        finally:
+            closed.append(True)
+
+    for item in _read_ahead(endless(), depth=4):
+        if item == 10:
+            break
+    assert closed == [True]
+    assert not [t for t in threading.enumerate() if t.name == "foonkb-read-ahead"]
