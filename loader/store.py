@@ -279,7 +279,7 @@ def new_or_existing(db_path: str | Path) -> Iterator[duckdb.DuckDBPyConnection]:
 
 @dataclass(frozen=True)
 class Stored:
-    """The parsed records behind a stored knowledge base (what its load read)."""
+    """What ``load --append`` takes of a stored knowledge base besides its sources (staged in SQL)."""
 
     source_count: int  # sources of the stored knowledge base: the new files' ids start here
     kitchen: list[tuple[FoonObject, int]]
