@@ -306,6 +306,7 @@ def read_back(con: duckdb.DuckDBPyConnection) -> Stored:
     problem = foreign_tables(con)
     if problem:
         raise FoonkbError(f"not a foonkb knowledge base to append to ({problem}); load it without --append")
+    con.execute(query_text("append/stored_objects.sql"))
     objects = {
         object_id: FoonObject(label, tuple(states), tuple(ingredients), container)
         for object_id, label, states, ingredients, container in con.execute(
@@ -348,4 +349,5 @@ def read_back(con: duckdb.DuckDBPyConnection) -> Stored:
 def stage_stored(con: duckdb.DuckDBPyConnection) -> None:
     """Stage the sources of the stored knowledge base (``queries/append/stage_stored.sql``):
     every block with its unit's objects as first written, and the warnings of its load."""
+    con.execute(query_text("append/stored_objects.sql"))
     con.execute(query_text("append/stage_stored.sql"))

@@ -327,10 +327,13 @@ def test_a_load_leaves_no_temp_table_on_the_connection(tmp_path):
     bad.write_text(INVALID["two motions"])
     with connect(tmp_path / "kb.duckdb") as kb:
         kb.load(good)
+        kb.load(good, append=True)  # staged the stored sources through a temp view
         with pytest.raises(InputError):
             kb.load(bad)
         temp = kb.con.execute("select count(*) from duckdb_tables() where temporary").fetchone()[0]
         assert temp == 0
+        views = kb.con.execute("select count(*) from duckdb_views() where temporary and not internal").fetchone()[0]
+        assert views == 0
         assert kb.con.execute("select count(*) from units").fetchone()[0] == 1
         drop_staging(kb.con)  # dropping again is harmless
 

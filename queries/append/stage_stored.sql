@@ -4,7 +4,8 @@
 -- same objects, units and ids as one load of all the files together (a duplicate occurrence
 -- brings no object its first occurrence did not: identity is by sets). Done in SQL, so that
 -- appending to millions of units does not rebuild them as Python records.
--- Needs the staging tables (queries/load/staging.sql); source ids stay the stored ones.
+-- Needs the staging tables (queries/load/staging.sql) and queries/append/stored_objects.sql;
+-- source ids stay the stored ones.
 
 insert into staged_sources
 select source_id, path, form, recipe, urls from sources order by source_id;
@@ -15,19 +16,11 @@ from unit_sources us join units u using (unit_id)
 order by us.source_id, us.block;
 
 insert into staged_objects
-with states as (
-    select object_id, list(state order by position) as states from object_states group by object_id
-),
-ingredients as (
-    select object_id, list(ingredient order by position) as ingredients from object_ingredients group by object_id
-)
-select us.source_id, us.block, w.side, w.position, o.label,
-       coalesce(states.states, []), coalesce(ingredients.ingredients, []), o.container, w.in_motion::integer
+select us.source_id, us.block, w.side, w.position, o.label, o.states, o.ingredients, o.container,
+       w.in_motion::integer
 from unit_sources us
 join unit_written w using (unit_id)
-join objects o using (object_id)
-left join states using (object_id)
-left join ingredients using (object_id)
+join stored_objects o using (object_id)
 order by us.source_id, us.block, w.side, w.position;
 
 -- Warnings are stored by path, skipped blocks before notes, each kind in file order.

@@ -21,3 +21,4 @@ drop macro if exists unbalanced;
 drop macro if exists object_identity;
 drop macro if exists object_check;
 drop table if exists ordered_objects;
+drop view if exists stored_objects;
