@@ -255,6 +255,7 @@ FRAGMENTS = st.sampled_from(
         "O\tbowl", "O12\tBowl \t1", " O\tbowl", "O \tpan\t0", "O\t", "O\tit's", "O\tx\"y\\", "o\tcup",
         "S\tempty", "S\tcontains\t{a, B,}", "S\tin\t[bowl]", "S\ton\t[]", "S\t{}", "S\ton\t{x",
         "S\tunder [pan]", "S\twith\t[", "S\tx}", "S\t", "S3\tHot", "S\thot", "S\tin\t[ pan ]\t",
+        "S\tin\t[a]x", "S\tcontains\t{a}\t{b", "S\t\t{a}", "S\t \t", "S\tx\t{a}}", "S\t[x]", "S\tcontains\t{a,b",
         "M\tpour*", "M\t*", "M7\tstir\t0:12\t0:15", "M\tcut\t<1:10,1:11>", "M\tmix \t\t", "M",
         "//", "// end", "#x", "# Source:\thttp://x", "", "   ", "\t", "X\tbad",
     ]
@@ -268,6 +269,7 @@ STATE_LINES = st.sampled_from(
     [
         "S\tempty", "S\tcontains\t{a, B,}", "S\tin\t[bowl]", "S\ton\t[]", "S\t{}", "S\tunder [pan]", "S\tx}",
         "S3\tHot", "S\thot", "S\tin\t[ pan ]\t", "S\tcontains\t{}", "S\tempty\t\t", "S\tcut\tin half",
+        "S\ton\t[a]\t{b", "S\t\t{a}", "S\t[x]", "S\tx\t{a}}", "S\t  cut \t  in [half] ",
     ]
 )
 MOTION_LINES = st.sampled_from(

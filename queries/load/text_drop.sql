@@ -1,5 +1,4 @@
 -- The SQL parser's work tables (its batch's input included), once their rows are staged.
-drop table if exists text_nodes;
 drop table if exists text_blocks;
 drop table if exists text_problems;
 drop table if exists text_units;
