@@ -7,3 +7,4 @@ drop table if exists text_urls;
 drop table if exists text_notes;
 drop table if exists text_chunks;
 drop table if exists text_offsets;
+drop table if exists text_pieces;

@@ -12,8 +12,9 @@
 -- (loader/foon_text.py), which this script reads exactly as: same lines, blocks, objects, states,
 -- ingredients, containers, flags, motions and times.
 -- Output, temp tables:
---   text_blocks    one row per block: its text, its node lines (comments and empty lines left
---                  out), the line its first node is on;
+--   text_pieces    one row per block (what lies between separator lines): its text, its node
+--                  lines (comments and empty lines left out), its number of lines;
+--   text_blocks    the same, with the line its first node is on and its ordinal in the file;
 --   text_units     one row per block with node lines (unit occurrence): its ordinal in the file,
 --                  first line, motion, the lab form's motion id and times, its two sides' text;
 --   text_objects   one row per O line (the objects of each occurrence), read;
@@ -28,11 +29,11 @@
 -- a line; the loader sends no file with a CR elsewhere). Splitting LF || chunk at the separator
 -- lines gives pieces that each begin with the LF ending the separator line (in the chunk's first
 -- piece, the line before the chunk), so every line of a piece begins with LF; line0 is the
--- number of that first line. nodes is the piece without its comment ('#') and empty lines: what
+-- number of that first line (text_blocks). nodes is the piece without its comment ('#') and empty lines: what
 -- is left must be node lines, each beginning with O, S or M, or the Python parser reads the file
 -- (it reads more layouts, a tag after white space, than this script needs to). Cut at its LF M,
 -- a well-formed block gives two halves: the inputs and (after the motion line) the outputs.
-create or replace temp table text_blocks as
+create or replace temp table text_pieces as
 with split as (
     select source_id, chunk, first_line,
            string_split_regex(chr(10) || replace(content, chr(13) || chr(10), chr(10)), '\n//[^\n]*') as pieces
@@ -41,27 +42,36 @@ with split as (
 pieces as (
     select source_id, chunk, first_line, unnest(range(len(pieces))) as piece, unnest(pieces) as text from split
 ),
-counted as (
-    select *,
-           length(text) - length(replace(text, chr(10), '')) + 1 as n_lines,
-           contains(text, chr(10) || '#') or contains(text, chr(10) || chr(10)) or ends_with(text, chr(10)) as untidy
+tidied as (
+    select *, contains(text, chr(10) || '#') or contains(text, chr(10) || chr(10)) or ends_with(text, chr(10)) as untidy
     from pieces
-),
-placed as (
-    select source_id, chunk, piece, text, untidy,
+)
+select source_id, chunk, first_line, piece, text, untidy,
+       length(text) - length(replace(text, chr(10), '')) + 1 as n_lines,
+       case when untidy
+            then rtrim(regexp_replace(regexp_replace(text, '\n#[^\n]*', '', 'g'), '\n\n+', chr(10), 'g'), chr(10))
+            else text end as nodes
+from tidied;
+
+-- Where each piece stands: the number of its first line (line0), and for a block with node lines
+-- its ordinal among them in the file, from 0 (windows over narrow rows, joined back: a window
+-- over the pieces would sort their text too). Its text is kept only where it has comments.
+create or replace temp table text_blocks as
+with placed as (
+    select source_id, chunk, piece, nodes <> '' as has_nodes,
            first_line - 1 + coalesce(sum(n_lines) over (
                partition by chunk order by piece rows between unbounded preceding and 1 preceding), 0) as line0,
-           case when untidy
-                then rtrim(regexp_replace(regexp_replace(text, '\n#[^\n]*', '', 'g'), '\n\n+', chr(10), 'g'), chr(10))
-                else text end as nodes
-    from counted
+           sum((nodes <> '')::integer) over (
+               partition by source_id order by chunk, piece rows between unbounded preceding and current row) as ordinal
+    from text_pieces
 )
-select source_id, chunk, piece, text, untidy, nodes,
+select p.source_id, p.chunk, p.piece, case when p.untidy then p.text end as text, p.untidy, p.nodes,
+       case when b.has_nodes then (coalesce(o.blocks, 0) + b.ordinal - 1)::integer end as block,
        -- The first node line: after the separator line, and the comment and empty lines before it.
-       (line0 + case when untidy then length(regexp_extract(text, '^(\n(#[^\n]*)?)*'))
-                                      - length(replace(regexp_extract(text, '^(\n(#[^\n]*)?)*'), chr(10), ''))
-                     else 1 end)::integer as line
-from placed;
+       (b.line0 + case when p.untidy then length(regexp_extract(p.text, '^(\n(#[^\n]*)?)*'))
+                                          - length(replace(regexp_extract(p.text, '^(\n(#[^\n]*)?)*'), chr(10), ''))
+                       else 1 end)::integer as line
+from text_pieces p join placed b using (chunk, piece) left join text_offsets o on o.source_id = p.source_id;
 
 -- One row per block with node lines, numbered in its file: its motion line read (f, its fields),
 -- its inputs' and outputs' text, lower-cased (each object's lines begin with LF o), and whether
@@ -73,7 +83,7 @@ from placed;
 -- expression over the block's text costs a tenth of those checks).
 create or replace temp table text_units as
 with b as (
-    select source_id, chunk, piece, line, clean, not clean and regexp_matches(nodes, '\n[^OSM]') as irregular,
+    select source_id, block, chunk, piece, line, clean, not clean and regexp_matches(nodes, '\n[^OSM]') as irregular,
            string_split(nodes, chr(10) || 'M') as halves
     from (select *, regexp_full_match(nodes, '(\n[OM][0-9]*\t[^\n]*|\nS[0-9]*\t[^{}\[\]\t\n]*[^ {}\[\]\t\n][^{}\[\]\t\n]*(\t *(\{[^{}\[\]\t\n]*\}|\[[^{}\[\]\t\n]*\]|[^{}\[\]\t\n]*) *(\t[^\n]*)?)?)*') as clean from text_blocks where nodes <> '')
 ),
@@ -85,10 +95,7 @@ f as (
            string_split('M' || motion_line, chr(9)) as f
     from m
 )
-select source_id,
-       (coalesce((select blocks from text_offsets o where o.source_id = f.source_id), 0)
-        + row_number() over (partition by source_id order by chunk, piece) - 1)::integer as block,
-       chunk, piece, line, clean, lower(inputs) as inputs, lower(outputs) as outputs,
+select source_id, block, chunk, piece, line, clean, lower(inputs) as inputs, lower(outputs) as outputs,
        rtrim(regexp_replace(lower(trim(f[2])), '\*$', '')) as motion,
        nullif(substr(trim(f[1]), 2), '') as motion_tag,
        nullif(array_to_string(list_filter(list_transform(f[3:], lambda x: trim(x)), lambda x: x <> ''), chr(9)), '') as motion_times,
