@@ -124,6 +124,16 @@ def transaction(con: duckdb.DuckDBPyConnection, where: str) -> Iterator[None]:
 
 
 @contextlib.contextmanager
+def reported(where: str) -> Iterator[None]:
+    """A DuckDB error in the block (out of memory, a full disk) as one line, ``WHERE: message``,
+    for work outside :func:`transaction` (a load's staging, which touches temp tables only)."""
+    try:
+        yield
+    except duckdb.Error as error:
+        raise FoonkbError(f"{where}: {one_line(error)}") from None
+
+
+@contextlib.contextmanager
 def memory_limit(con: duckdb.DuckDBPyConnection, limit: str | None) -> Iterator[None]:
     """DuckDB's memory limit set to ``limit`` ('3GB') for the block, then put back as it was; None
     leaves it alone. Past the limit DuckDB spills to disk rather than grow."""

@@ -9,7 +9,7 @@ from pathlib import Path
 import duckdb
 
 from foonkb.database import memory_limit as limit_memory
-from foonkb.database import open_database, transaction
+from foonkb.database import open_database, reported, transaction
 from foonkb.errors import InputError
 from foonkb.resources import query_text
 
@@ -34,10 +34,11 @@ from .store import (
     NOTHING_STORED,
     Stored,
     new_or_existing,
+    normalise_staged,
     read_back,
     side_columns,
     stage_stored,
-    write_staged,
+    write_normalised,
 )
 
 # Side files recognised by name in a folder given to `load`; they are not FOON files.
@@ -182,21 +183,32 @@ def _read_side_files(found: Sidecars, kept: dict[str, Path], base: Stored) -> _S
     )
 
 
-def _load_staged(
+@dataclass(frozen=True)
+class _Staged:
+    """A load staged and normalised in temp tables, ready to be written."""
+
+    side_tables: dict[str, dict[str, list]]  # type: ignore[type-arg]
+    sidecars: Sidecars
+    appended_to: int
+
+
+def _stage(
     con: duckdb.DuckDBPyConnection,
     paths: Sequence[str | Path],
     sidecars: Sidecars,
     skip_bad_blocks: bool,
     progress: bool,
     append: bool,
-) -> LoadResult:
-    """Stage, normalise and write, after the sources of the stored knowledge base when appending.
+) -> _Staged:
+    """Stage and normalise, after the sources of the stored knowledge base when appending, into
+    temp tables only (the database is not written).
 
     Side files: the ones given; then, when appending, the ones the knowledge base was loaded with
     (their content as stored); then the ones found in the folders among ``paths``. That is the
-    order one load of the old and the new paths together would take them in. The caller owns the
-    transaction.
+    order one load of the old and the new paths together would take them in.
     """
+    from tqdm import tqdm
+
     base = read_back(con) if append else NOTHING_STORED  # a fresh load appends to nothing
     kept = {role: Path(base.sidecars[role]) for role in base.sidecars if getattr(sidecars, role) is None}
     found = find_sidecars(paths, Sidecars(**{**sidecars.__dict__, **kept}))
@@ -209,18 +221,21 @@ def _load_staged(
     side = _read_side_files(found, kept, base)
     stage_listed(con, side.kitchen, side.goals, side.dish_categories, side.kitchen_path, side.goals_path, side.dishes_path)
     stage_motion_rates(con, side.motion_rates)
+    with tqdm(desc="normalising", delay=1.0, disable=not progress, leave=False, bar_format="{desc}: {elapsed}"):
+        normalise_staged(con)
     categories = [(category.types, category.dishes) for category in side.dish_categories]
-    write_staged(
-        con,
-        side_columns(side.utensils, categories, side.default_ingredients, side.ingredient_mappings, _sidecar_paths(found)),
-        progress,
-    )
+    side_tables = side_columns(side.utensils, categories, side.default_ingredients, side.ingredient_mappings, _sidecar_paths(found))
+    return _Staged(side_tables, found, base.source_count)
+
+
+def _result(con: duckdb.DuckDBPyConnection, staged: _Staged, paths: Sequence[str | Path]) -> LoadResult:
+    """What the load stored, read back from the tables it wrote."""
     units, objects, files, notes = con.execute(query_text("load/counts.sql")).fetchone()  # type: ignore[misc]
     skipped = tuple(
         InputError(path, line or None, message)
         for path, line, message in con.execute(query_text("load/skipped_blocks.sql")).fetchall()
     )
-    return LoadResult(units, objects, files, notes, skipped, found, base.source_count, tuple(retrieval_tables(paths)))
+    return LoadResult(units, objects, files, notes, skipped, staged.sidecars, staged.appended_to, tuple(retrieval_tables(paths)))
 
 
 def load(
@@ -234,8 +249,8 @@ def load(
 ) -> LoadResult:
     """Read ``paths`` (files or folders) into one universal FOON and store it in ``db_path``.
 
-    All in one transaction: a bad file changes nothing (a file that did not exist is removed
-    again). With ``append``, the files are merged into the knowledge base already in ``db_path``
+    All or nothing: the files are staged in temp tables and the knowledge base is written in one
+    transaction, so a bad file changes nothing (a file that did not exist is removed again). With ``append``, the files are merged into the knowledge base already in ``db_path``
     (identity and provenance exactly as one load of all the files together); without, they
     replace it. Either way the tables ``foonkb derive`` stored are dropped with the old knowledge
     base, so planning asks for a new derive. ``memory_limit`` ('3GB') caps DuckDB's memory during
@@ -263,9 +278,19 @@ def load_into(
 ) -> LoadResult:
     """:func:`load` on an open connection (the Python API's: a notebook may hold it). The
     connection keeps nothing of the load but its tables: no temp table, its memory limit as it was."""
+    from tqdm import tqdm
+
     with limit_memory(con, memory_limit):
         try:
-            with transaction(con, where):
-                return _load_staged(con, paths, sidecars, skip_bad_blocks, progress, append)
+            # Staging and normalising fill temp tables only, each statement its own transaction, so
+            # that what a step drops (each batch of the parser's work tables) is freed at once:
+            # within one transaction DuckDB keeps every table dropped until the commit. The
+            # knowledge base is written in one transaction, all or nothing.
+            with reported(where):
+                staged = _stage(con, paths, sidecars, skip_bad_blocks, progress, append)
+            with tqdm(desc="writing", delay=1.0, disable=not progress, leave=False, bar_format="{desc}: {elapsed}"):
+                with transaction(con, where):
+                    write_normalised(con, staged.side_tables)
+            return _result(con, staged, paths)
         finally:
             drop_staging(con)

@@ -1,7 +1,8 @@
 """Write a knowledge base into a DuckDB file, in one transaction, and read one back.
 
 The database is created from ``schema.sql``. A load fills it from the staging tables in SQL
-(:func:`write_staged`: ``queries/load/normalise.sql``, ``fill.sql``); the Python reference
+(:func:`normalise_staged`, ``queries/load/normalise.sql``, then :func:`write_normalised`,
+``fill.sql``); the Python reference
 (:func:`write_tables`) from a :class:`KnowledgeBase`'s columns, through Arrow.
 A load replaces foonkb's own tables and nothing else: the base tables of ``schema.sql`` and the
 tables ``foonkb derive`` stored (it lists them in ``derivation``), which describe the old
@@ -199,30 +200,30 @@ def write_tables(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: di
     _insert_columns(con, _columns(kb, sidecars or {}))
 
 
-def write_staged(
+def normalise_staged(con: duckdb.DuckDBPyConnection) -> None:
+    """Identity, deduplication and provenance of the staged load (:mod:`.stage`) in SQL
+    (``queries/load/normalise.sql``), into temp tables only: it needs no transaction, and run
+    outside one, what it drops is freed at once. Stops, writing nothing, if two distinct objects
+    share an identity hash."""
+    con.execute(query_text("load/normalise.sql"))
+    (collisions,) = con.execute(query_text("load/identity_collisions.sql")).fetchone()  # type: ignore[misc]
+    if collisions:
+        raise FoonkbError(
+            f"{collisions} object(s) share a 64-bit identity hash with a different object; the load "
+            "stopped rather than merge them (nothing was written). Please report this."
+        )
+
+
+def write_normalised(
     con: duckdb.DuckDBPyConnection,
     side_tables: dict[str, dict[str, list]],  # type: ignore[type-arg]
-    progress: bool = False,
 ) -> None:
-    """Replace foonkb's tables by the staged load (:mod:`.stage`), normalised in SQL
-    (``queries/load/normalise.sql``, ``fill.sql``), and ``side_tables`` (:func:`side_columns`).
-    The caller owns the transaction; every table that is not foonkb's is left alone."""
-    from tqdm import tqdm
-
-    with tqdm(total=2, desc="normalising", unit="step", delay=1.0, disable=not progress, leave=False) as bar:
-        con.execute(query_text("load/normalise.sql"))
-        (collisions,) = con.execute(query_text("load/identity_collisions.sql")).fetchone()  # type: ignore[misc]
-        if collisions:
-            raise FoonkbError(
-                f"{collisions} object(s) share a 64-bit identity hash with a different object; the load "
-                "stopped rather than merge them (nothing was written). Please report this."
-            )
-        bar.update()
-        bar.set_description("writing")
-        _replace_schema(con)
-        con.execute(query_text("load/fill.sql"))
-        _insert_columns(con, side_tables)
-        bar.update()
+    """Replace foonkb's tables by the normalised load (:func:`normalise_staged`; ``fill.sql``)
+    and ``side_tables`` (:func:`side_columns`). The caller owns the transaction; every table that
+    is not foonkb's is left alone."""
+    _replace_schema(con)
+    con.execute(query_text("load/fill.sql"))
+    _insert_columns(con, side_tables)
 
 
 def _replace_schema(con: duckdb.DuckDBPyConnection) -> None:

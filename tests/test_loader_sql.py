@@ -336,8 +336,40 @@ def test_a_load_leaves_no_temp_table_on_the_connection(tmp_path):
         assert temp == 0
         views = kb.con.execute("select count(*) from duckdb_views() where temporary and not internal").fetchone()[0]
         assert views == 0
+        macros = kb.con.execute(
+            "select count(*) from duckdb_functions() where database_name = 'temp' and function_type like '%macro%'"
+        ).fetchone()[0]
+        assert macros == 0
         assert kb.con.execute("select count(*) from units").fetchone()[0] == 1
         drop_staging(kb.con)  # dropping again is harmless
+
+
+def test_objects_sharing_an_identity_hash_stop_the_load(tmp_path, monkeypatch):
+    """Two distinct objects whose 64-bit identity hashes collide (forced here: every object hashes
+    alike) are not merged: the load stops, says so, and writes nothing."""
+    from foonkb import FoonkbError
+    from foonkb.loader import store
+
+    real = store.query_text
+
+    def colliding(name: str) -> str:
+        text = real(name)
+        if name == "load/normalise.sql":
+            forced = "object_identity(label, states, ingredients, container) as\n    hash(0);"
+            text = text.replace(
+                "object_identity(label, states, ingredients, container) as\n"
+                "    hash(label, state_set(states), ingredient_bag(ingredients), container);",
+                forced,
+            )
+            assert forced in text
+        return text
+
+    monkeypatch.setattr(store, "query_text", colliding)
+    path = tmp_path / "unit.txt"
+    path.write_text("O\tbowl\nM\tstir\nO\tbowl\nS\tstirred\n")
+    with pytest.raises(FoonkbError, match=r"^1 object\(s\) share a 64-bit identity hash"):
+        load([path], tmp_path / "kb.duckdb")
+    assert not (tmp_path / "kb.duckdb").exists()
 
 
 def test_a_memory_limit_holds_for_the_load_only(tmp_path, run):

@@ -6,6 +6,5 @@ with known as (
     union all
     select identity, check_hash from listed_new_objects
 )
-select (select count(*) from (
-            select identity from keyed_objects group by identity having min(check_hash) <> max(check_hash)))
+select (select count(*) from foon_objects where collides)
      + (select count(*) from listed_keyed l join known k using (identity) where l.check_hash <> k.check_hash);

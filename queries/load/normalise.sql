@@ -7,29 +7,45 @@
 -- An object's identity: label, state set, ingredient multiset, container, as one 64-bit hash
 -- (grouping and joining on it is several times faster than on the lists), and a second hash of
 -- the same, taken in the other order, that tells a collision of the first apart
--- (queries/load/identity_collisions.sql).
+-- (queries/load/identity_collisions.sql). (A list of fewer than two is its own sorted set.)
+create or replace temp macro state_set(states) as
+    case when len(states) < 2 then states else list_sort(list_distinct(states)) end;
+create or replace temp macro ingredient_bag(ingredients) as
+    case when len(ingredients) < 2 then ingredients else list_sort(ingredients) end;
 create or replace temp macro object_identity(label, states, ingredients, container) as
-    hash(label, list_sort(list_distinct(states)), list_sort(ingredients), container);
+    hash(label, state_set(states), ingredient_bag(ingredients), container);
 create or replace temp macro object_check(label, states, ingredients, container) as
-    hash(container, list_sort(ingredients), list_sort(list_distinct(states)), label);
+    hash(container, ingredient_bag(ingredients), state_set(states), label);
 
--- Every written object with its identity; appearance orders objects by file (load order),
--- block, side (inputs first) and position, packed in one 128-bit integer.
+-- Every written object with its identity, without its lists (its staged row, staged, keeps them);
+-- appearance orders objects by file (load order), block, side (inputs first) and position,
+-- packed in one 128-bit integer.
 create or replace temp table keyed_objects as
-select source_id, block, side, position, flag, label, states, ingredients, container,
+select source_id, block, side, position, flag, rowid as staged,
        object_identity(label, states, ingredients, container) as identity,
        object_check(label, states, ingredients, container) as check_hash,
        (source_id::hugeint << 96) + (block::hugeint << 33) + ((side = 'output')::hugeint << 32) + position as appearance
 from staged_objects;
 
--- The distinct objects of the FOON, each as first written, numbered by first appearance.
+-- The distinct objects of the FOON, each as first written, numbered by first appearance;
+-- collides: objects of this identity have another second hash (a collision, counted by
+-- identity_collisions.sql).
 create or replace temp table foon_objects as
 with firsts as (
-    select identity, min(appearance) as first from keyed_objects group by identity
+    select identity, min(appearance) as first, min(check_hash) <> max(check_hash) as collides
+    from keyed_objects group by identity
+),
+placed as (
+    select f.*, k.check_hash, k.staged
+    from firsts f join keyed_objects k on k.appearance = f.first
 )
-select (row_number() over (order by f.first) - 1)::integer as object_id, k.identity, k.check_hash,
-       k.label, k.states, k.ingredients, k.container
-from firsts f join keyed_objects k on k.appearance = f.first;
+select (row_number() over (order by p.first) - 1)::integer as object_id, p.identity, p.check_hash, p.collides,
+       s.label, s.states, s.ingredients, s.container
+from placed p join staged_objects s on s.rowid = p.staged;
+
+-- The staged objects are read: their lists, the most a load holds, are freed now rather than at
+-- its end (the load normalises outside its write transaction, so a drop frees at once).
+drop table staged_objects;
 
 -- Each written object with its id.
 create or replace temp table written_objects as
@@ -91,7 +107,8 @@ select *,
        list_filter(written_input_flags, lambda x, i: list_position(written_inputs, written_inputs[i]) = i) as input_flags,
        list_filter(written_outputs, lambda x, i: list_position(written_outputs, x) = i) as outputs,
        list_filter(written_output_flags, lambda x, i: list_position(written_outputs, written_outputs[i]) = i) as output_flags,
-       row_number() over (order by source_id, block) as seq
+       -- (ordered by file and block: both packed in one integer, so that no sort is needed)
+       (source_id::bigint << 32) + block as seq
 from complete;
 
 -- Units: motion, input set and output set; numbered by first occurrence, recorded as first written.
