@@ -250,11 +250,12 @@ def load(
     """Read ``paths`` (files or folders) into one universal FOON and store it in ``db_path``.
 
     All or nothing: the files are staged in temp tables and the knowledge base is written in one
-    transaction, so a bad file changes nothing (a file that did not exist is removed again). With ``append``, the files are merged into the knowledge base already in ``db_path``
-    (identity and provenance exactly as one load of all the files together); without, they
-    replace it. Either way the tables ``foonkb derive`` stored are dropped with the old knowledge
-    base, so planning asks for a new derive. ``memory_limit`` ('3GB') caps DuckDB's memory during
-    the load (it spills to disk past it); by default DuckDB's own limit holds (80% of RAM).
+    transaction, so a bad file changes nothing (a file that did not exist is removed again). With
+    ``append``, the files are merged into the knowledge base already in ``db_path`` (identity and
+    provenance exactly as one load of all the files together); without, they replace it. Either
+    way the tables ``foonkb derive`` stored are dropped with the old knowledge base, so planning
+    asks for a new derive. ``memory_limit`` ('3GB') caps DuckDB's memory during the load (it
+    spills to disk past it); by default DuckDB's own limit holds (80% of RAM).
     """
     if append:
         con = open_database(db_path, read_only=False)
