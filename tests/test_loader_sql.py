@@ -347,8 +347,9 @@ def test_a_load_leaves_no_temp_table_on_the_connection(tmp_path):
 def test_objects_sharing_an_identity_hash_stop_the_load(tmp_path, monkeypatch):
     """Two distinct objects whose 64-bit identity hashes collide (forced here: every object hashes
     alike) are not merged: the load stops, says so, and writes nothing."""
-    from foonkb import FoonkbError
     from foonkb.loader import store
+
+    from foonkb import FoonkbError
 
     real = store.query_text
 

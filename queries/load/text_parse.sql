@@ -29,10 +29,11 @@
 -- a line; the loader sends no file with a CR elsewhere). Splitting LF || chunk at the separator
 -- lines gives pieces that each begin with the LF ending the separator line (in the chunk's first
 -- piece, the line before the chunk), so every line of a piece begins with LF; line0 is the
--- number of that first line (text_blocks). nodes is the piece without its comment ('#') and empty lines: what
--- is left must be node lines, each beginning with O, S or M, or the Python parser reads the file
--- (it reads more layouts, a tag after white space, than this script needs to). Cut at its LF M,
--- a well-formed block gives two halves: the inputs and (after the motion line) the outputs.
+-- number of that first line (text_blocks). nodes is the piece without its comment ('#') and
+-- empty lines: what is left must be node lines, each beginning with O, S or M, or the Python
+-- parser reads the file (it reads more layouts, a tag after white space, than this script needs
+-- to). Cut at its LF M, a well-formed block gives two halves: the inputs and (after the motion
+-- line) the outputs.
 create or replace temp table text_pieces as
 with split as (
     select source_id, chunk, first_line,
@@ -94,17 +95,21 @@ f as (
     select *, halves[1] as inputs, coalesce(halves[2][length(motion_line) + 1:], '') as outputs,
            string_split('M' || motion_line, chr(9)) as f
     from m
+),
+-- (written: the motion as written, trimmed and lower-cased, a star after it included)
+named as (
+    select *, lower(trim(f[2])) as written from f
 )
 select source_id, block, chunk, piece, line, clean, lower(inputs) as inputs, lower(outputs) as outputs,
-       rtrim(regexp_replace(lower(trim(f[2])), '\*$', '')) as motion,
+       rtrim(regexp_replace(written, '\*$', '')) as motion,
        nullif(substr(trim(f[1]), 2), '') as motion_tag,
        nullif(array_to_string(list_filter(list_transform(f[3:], lambda x: trim(x)), lambda x: x <> ''), chr(9)), '') as motion_times,
-       ends_with(lower(trim(f[2])), '*') as starred,
+       ends_with(written, '*') as starred,
        irregular or len(halves) <> 2 or not starts_with(inputs, chr(10) || 'O')
            or (outputs <> '' and not starts_with(outputs, chr(10) || 'O'))
            or not (regexp_full_match(f[1], 'M[0-9]*') and len(f) > 1)
-           or regexp_replace(lower(trim(f[2])), '\s*\*$', '') = '' as ill_formed
-from f;
+           or regexp_replace(written, '\s*\*$', '') = '' as ill_formed
+from named;
 
 -- More opening than closing braces, or brackets, in a text: the Python parser's "unterminated".
 create or replace temp macro unbalanced(text) as
@@ -161,7 +166,8 @@ kept as (
            list_filter(readings, lambda v: starts_with(v, chr(2)) and v <> chr(2))[-1][2:] as container,
            len(head) < 2 or trim(head[2]) = '' or case when clean then false else
                not regexp_full_match(head[1], '[0-9]*')
-               or list_bool_or(list_transform(s, lambda f: bad_state_line(f, trim(coalesce(f[3], ''))))) end as ill_formed
+               or coalesce(list_bool_or(list_transform(s, lambda f: bad_state_line(f, trim(coalesce(f[3], ''))))), false)
+           end as ill_formed
     from read
 )
 select source_id, block, side, position, label,
