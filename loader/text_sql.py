@@ -83,6 +83,7 @@ class _Batches:
         self.size = 0
         self.chunks = 0
         self.offsets: dict[int, tuple[int, int]] = {}  # source id: blocks and notes staged so far
+        self.handed_back: set[int] = set()  # files a batch found a problem in: their later chunks are not parsed
 
     def add(self, source_id: int, first_line: int, content: str) -> None:
         for column, value in zip(self.rows.values(), (source_id, self.chunks, first_line, content)):
@@ -115,6 +116,7 @@ class _Batches:
         for source_id, blocks, notes in self.con.execute(query_text("load/text_counts.sql")).fetchall():
             before = self.offsets.get(source_id, (0, 0))
             self.offsets[source_id] = (before[0] + blocks, before[1] + notes)
+        self.handed_back.update(source_id for (source_id,) in self.con.execute(query_text("load/text_handed_back.sql")).fetchall())
         self.con.execute(query_text("load/text_drop.sql"))
         self.progress(self.size)
         self.size = 0
@@ -204,6 +206,8 @@ def stage_text_files(
     for source_id, first_line, content in _read_ahead(_read_chunks(files), depth=2 * BATCH_BYTES // CHUNK_BYTES):
         if content is None:
             unreadable.add(source_id)
+        elif source_id in batches.handed_back:
+            progress(len(content))  # the Python parser reads the whole file again: the rest is not parsed here
         elif source_id not in unreadable:
             batches.add(source_id, first_line, content)
     batches.flush()

@@ -144,6 +144,42 @@ def test_a_problem_in_a_late_batch_hands_the_whole_file_back(tmp_path, monkeypat
     assert all(not rows for rows in by_sql.values())
 
 
+def test_a_file_handed_back_is_not_parsed_further(tmp_path, monkeypatch):
+    """Once a batch finds a problem in a file, its later chunks are skipped (the Python parser reads
+    the whole file again), yet counted as progress; the other files are parsed as ever."""
+    need_shared()
+    from foonkb.loader import text_sql
+
+    monkeypatch.setattr(text_sql, "CHUNK_BYTES", 200)
+    monkeypatch.setattr(text_sql, "BATCH_BYTES", 5_000)
+    added: list[tuple[int, bool]] = []  # (source id, whether a batch had already handed it back)
+    real_add = text_sql._Batches.add
+
+    def add(self, source_id, first_line, content):  # type: ignore[no-untyped-def]
+        added.append((source_id, source_id in getattr(self, "handed_back", ())))
+        real_add(self, source_id, first_line, content)
+
+    monkeypatch.setattr(text_sql._Batches, "add", add)
+    universal = (FOON / "universal" / "FOON.txt").read_text()
+    bad = tmp_path / "early.txt"
+    bad.write_text("O\tbowl\nM\tstir\nM\tpour\nO\tbowl\n" + universal)
+    good = tmp_path / "good.txt"
+    good.write_text(universal)
+    con = duckdb.connect()
+    create_staging(con)
+    reported: list[int] = []
+    handed_back = stage_text_files(con, [TextFile(0, bad, "early"), TextFile(1, good, "good")], reported.append)
+    assert handed_back == {0}
+    assert not any(already for _, already in added)
+    assert 0 < sum(1 for source_id, _ in added if source_id == 0) < len(universal) // 5_000
+    chunked = 0  # what progress counts of a file: its chunks (without the line end at each cut)
+    for path in (bad, good):
+        with path.open("rb") as handle:
+            chunked += sum(len(content) for _, content in text_sql._chunks(handle))
+    assert sum(reported) == chunked
+    assert con.execute("select count(*) from staged_units").fetchone() == (2376,)
+
+
 # ---- any text: handed back, or read exactly as the Python parser reads it ---------------------
 
 
