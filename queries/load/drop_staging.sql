@@ -22,6 +22,7 @@ drop macro if exists object_identity;
 drop macro if exists object_check;
 drop macro if exists state_set;
 drop macro if exists ingredient_bag;
+drop macro if exists appearance;
 drop macro if exists bad_state_line;
 drop macro if exists reading;
 drop table if exists ordered_objects;

@@ -17,31 +17,34 @@ create or replace temp macro object_identity(label, states, ingredients, contain
 create or replace temp macro object_check(label, states, ingredients, container) as
     hash(container, ingredient_bag(ingredients), state_set(states), label);
 
--- Every written object with its identity, without its lists (its staged row, staged, keeps them);
--- appearance orders objects by file (load order), block, side (inputs first) and position,
--- packed in one 128-bit integer.
+-- Where an object is written: it orders objects by file (load order), block, side (inputs
+-- first) and position, packed in one 128-bit integer.
+create or replace temp macro appearance(source_id, block, side, position) as
+    (source_id::hugeint << 96) + (block::hugeint << 33) + ((side = 'output')::hugeint << 32) + position;
+
+-- Every written object with its identity, without its lists (its staged row keeps them).
 create or replace temp table keyed_objects as
-select source_id, block, side, position, flag, rowid as staged,
+select source_id, block, side, position, flag,
        object_identity(label, states, ingredients, container) as identity,
        object_check(label, states, ingredients, container) as check_hash,
-       (source_id::hugeint << 96) + (block::hugeint << 33) + ((side = 'output')::hugeint << 32) + position as appearance
+       appearance(source_id, block, side, position) as appearance
 from staged_objects;
 
--- The distinct objects of the FOON, each as first written, numbered by first appearance;
--- collides: objects of this identity have another second hash (a collision, counted by
--- identity_collisions.sql).
+-- The distinct objects of the FOON, each as first written (its staged row found by its
+-- appearance, which is unique), numbered by first appearance; collides: objects of this identity
+-- have another second hash (a collision, counted by identity_collisions.sql).
 create or replace temp table foon_objects as
 with firsts as (
     select identity, min(appearance) as first, min(check_hash) <> max(check_hash) as collides
     from keyed_objects group by identity
 ),
 placed as (
-    select f.*, k.check_hash, k.staged
+    select f.*, k.check_hash
     from firsts f join keyed_objects k on k.appearance = f.first
 )
 select (row_number() over (order by p.first) - 1)::integer as object_id, p.identity, p.check_hash, p.collides,
        s.label, s.states, s.ingredients, s.container
-from placed p join staged_objects s on s.rowid = p.staged;
+from placed p join staged_objects s on appearance(s.source_id, s.block, s.side, s.position) = p.first;
 
 -- The staged objects are read: their lists, the most a load holds, are freed now rather than at
 -- its end (the load normalises outside its write transaction, so a drop frees at once).
