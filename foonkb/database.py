@@ -103,34 +103,33 @@ def commit(con: duckdb.DuckDBPyConnection) -> None:
 
 
 @contextlib.contextmanager
-def transaction(con: duckdb.DuckDBPyConnection, where: str) -> Iterator[None]:
-    """One transaction, all or nothing, reported truthfully: the block's work is committed with
-    :func:`commit` (Ctrl-C held); on any failure it is rolled back, and a DuckDB error (a full
-    disk at commit, say) becomes one line, ``WHERE: message``."""
-    con.execute("begin transaction")
-    try:
-        yield
-        commit(con)
-    except CommittedDespiteInterrupt:
-        raise  # the work is saved: not a failure to roll back
-    except BaseException as error:
-        try:
-            con.execute("rollback")
-        except duckdb.Error:
-            pass  # the failure ended the transaction already
-        if isinstance(error, duckdb.Error):
-            raise FoonkbError(f"{where}: {one_line(error)}") from None
-        raise
-
-
-@contextlib.contextmanager
 def reported(where: str) -> Iterator[None]:
-    """A DuckDB error in the block (out of memory, a full disk) as one line, ``WHERE: message``,
-    for work outside :func:`transaction` (a load's staging, which touches temp tables only)."""
+    """A DuckDB error in the block (out of memory, a full disk) as one line, ``WHERE: message``:
+    for a transaction's work and for work outside one (a load's staging, in temp tables only)."""
     try:
         yield
     except duckdb.Error as error:
         raise FoonkbError(f"{where}: {one_line(error)}") from None
+
+
+@contextlib.contextmanager
+def transaction(con: duckdb.DuckDBPyConnection, where: str) -> Iterator[None]:
+    """One transaction, all or nothing, reported truthfully: the block's work is committed with
+    :func:`commit` (Ctrl-C held); on any failure it is rolled back, and a DuckDB error (a full
+    disk at commit, say) becomes one line (:func:`reported`)."""
+    con.execute("begin transaction")
+    with reported(where):
+        try:
+            yield
+            commit(con)
+        except CommittedDespiteInterrupt:
+            raise  # the work is saved: not a failure to roll back
+        except BaseException:
+            try:
+                con.execute("rollback")
+            except duckdb.Error:
+                pass  # the failure ended the transaction already
+            raise
 
 
 @contextlib.contextmanager
