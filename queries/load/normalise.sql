@@ -35,16 +35,13 @@ from staged_objects;
 -- have another second hash (a collision, counted by identity_collisions.sql).
 create or replace temp table foon_objects as
 with firsts as (
-    select identity, min(appearance) as first, min(check_hash) <> max(check_hash) as collides
+    select identity, min(appearance) as first, arg_min(check_hash, appearance) as check_hash,
+           min(check_hash) <> max(check_hash) as collides
     from keyed_objects group by identity
-),
-placed as (
-    select f.*, k.check_hash
-    from firsts f join keyed_objects k on k.appearance = f.first
 )
-select (row_number() over (order by p.first) - 1)::integer as object_id, p.identity, p.check_hash, p.collides,
+select (row_number() over (order by f.first) - 1)::integer as object_id, f.identity, f.check_hash, f.collides,
        s.label, s.states, s.ingredients, s.container
-from placed p join staged_objects s on appearance(s.source_id, s.block, s.side, s.position) = p.first;
+from firsts f join staged_objects s on appearance(s.source_id, s.block, s.side, s.position) = f.first;
 
 -- The staged objects are read: their lists, the most a load holds, are freed now rather than at
 -- its end (the load normalises outside its write transaction, so a drop frees at once).
