@@ -183,6 +183,13 @@ def _read_side_files(found: Sidecars, kept: dict[str, Path], base: Stored) -> _S
     )
 
 
+def _step(description: str, progress: bool):  # type: ignore[no-untyped-def]
+    """A step of the load shown on a terminal by its name and elapsed time, once it takes a second."""
+    from tqdm import tqdm
+
+    return tqdm(desc=description, delay=1.0, disable=not progress, leave=False, bar_format="{desc}: {elapsed}")
+
+
 @dataclass(frozen=True)
 class _Staged:
     """A load staged and normalised in temp tables, ready to be written."""
@@ -207,8 +214,6 @@ def _stage(
     (their content as stored); then the ones found in the folders among ``paths``. That is the
     order one load of the old and the new paths together would take them in.
     """
-    from tqdm import tqdm
-
     base = read_back(con) if append else NOTHING_STORED  # a fresh load appends to nothing
     kept = {role: Path(base.sidecars[role]) for role in base.sidecars if getattr(sidecars, role) is None}
     found = find_sidecars(paths, Sidecars(**{**sidecars.__dict__, **kept}))
@@ -221,7 +226,7 @@ def _stage(
     side = _read_side_files(found, kept, base)
     stage_listed(con, side.kitchen, side.goals, side.dish_categories, side.kitchen_path, side.goals_path, side.dishes_path)
     stage_motion_rates(con, side.motion_rates)
-    with tqdm(desc="normalising", delay=1.0, disable=not progress, leave=False, bar_format="{desc}: {elapsed}"):
+    with _step("normalising", progress):
         normalise_staged(con)
     categories = [(category.types, category.dishes) for category in side.dish_categories]
     side_tables = side_columns(side.utensils, categories, side.default_ingredients, side.ingredient_mappings, _sidecar_paths(found))
@@ -279,8 +284,6 @@ def load_into(
 ) -> LoadResult:
     """:func:`load` on an open connection (the Python API's: a notebook may hold it). The
     connection keeps nothing of the load but its tables: no temp table, its memory limit as it was."""
-    from tqdm import tqdm
-
     with limit_memory(con, memory_limit):
         try:
             # Staging and normalising fill temp tables only, each statement its own transaction, so
@@ -289,9 +292,8 @@ def load_into(
             # knowledge base is written in one transaction, all or nothing.
             with reported(where):
                 staged = _stage(con, paths, sidecars, skip_bad_blocks, progress, append)
-            with tqdm(desc="writing", delay=1.0, disable=not progress, leave=False, bar_format="{desc}: {elapsed}"):
-                with transaction(con, where):
-                    write_normalised(con, staged.side_tables)
+            with _step("writing", progress), transaction(con, where):
+                write_normalised(con, staged.side_tables)
             return _result(con, staged, paths)
         finally:
             drop_staging(con)
