@@ -81,7 +81,8 @@ def stage_sources(con: duckdb.DuckDBPyConnection, sources: Sequence[tuple[int, S
     def objects(i: int, block: int, side: str, objs: tuple[FoonObject, ...], flags: tuple[int | None, ...]):  # type: ignore[no-untyped-def]
         for position, obj in enumerate(objs):
             flag = flags[position] if position < len(flags) else None
-            yield (i, block, side, position, obj.label, list(obj.states), list(obj.ingredients), obj.container, flag)
+            # (identity and its second hash: left to queries/load/normalise.sql)
+            yield (i, block, side, position, obj.label, list(obj.states), list(obj.ingredients), obj.container, flag, None, None)
 
     insert_rows(
         con,

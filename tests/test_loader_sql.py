@@ -184,7 +184,16 @@ def test_a_file_handed_back_is_not_parsed_further(tmp_path, monkeypatch):
 
 
 def staged_rows(con: duckdb.DuckDBPyConnection) -> dict[str, list[tuple]]:
-    return {t: con.execute(f"select * from {t} order by all").fetchall() for t in STAGED}
+    """The staging tables' rows; an object's identity hashes as normalising takes them: the ones
+    its stager computed (the SQL parser), else the ones normalise.sql computes from its lists."""
+    identities = (
+        "* exclude (identity, check_hash), coalesce(identity, object_identity(label, states, ingredients, container)),"
+        " coalesce(check_hash, object_check(label, states, ingredients, container))"
+    )
+    return {
+        t: con.execute(f"select {identities if t == 'staged_objects' else '*'} from {t} order by all").fetchall()
+        for t in STAGED
+    }
 
 
 def read_both_ways(path: Path) -> tuple[bool, InputError | None, dict, dict]:
@@ -383,15 +392,15 @@ def test_a_load_leaves_no_temp_table_on_the_connection(tmp_path):
 def test_objects_sharing_an_identity_hash_stop_the_load(tmp_path, monkeypatch):
     """Two distinct objects whose 64-bit identity hashes collide (forced here: every object hashes
     alike) are not merged: the load stops, says so, and writes nothing."""
-    from foonkb.loader import store
+    from foonkb.loader import stage
 
     from foonkb import FoonkbError
 
-    real = store.query_text
+    real = stage.query_text
 
     def colliding(name: str) -> str:
         text = real(name)
-        if name == "load/normalise.sql":
+        if name == "load/staging.sql":
             forced = "object_identity(label, states, ingredients, container) as\n    hash(0);"
             text = text.replace(
                 "object_identity(label, states, ingredients, container) as\n"
@@ -401,7 +410,7 @@ def test_objects_sharing_an_identity_hash_stop_the_load(tmp_path, monkeypatch):
             assert forced in text
         return text
 
-    monkeypatch.setattr(store, "query_text", colliding)
+    monkeypatch.setattr(stage, "query_text", colliding)
     path = tmp_path / "unit.txt"
     path.write_text("O\tbowl\nM\tstir\nO\tbowl\nS\tstirred\n")
     with pytest.raises(FoonkbError, match=r"^1 object\(s\) share a 64-bit identity hash"):

@@ -17,7 +17,7 @@ order by us.source_id, us.block;
 
 insert into staged_objects
 select us.source_id, us.block, w.side, w.position, o.label, o.states, o.ingredients, o.container,
-       w.in_motion::integer
+       w.in_motion::integer, null, null
 from unit_sources us
 join unit_written w using (unit_id)
 join stored_objects o using (object_id)

@@ -4,29 +4,19 @@
 -- (loader/normalise.py): objects by first appearance (files in load order, blocks in file order,
 -- inputs, then outputs, in written order), units by first occurrence.
 
--- An object's identity: label, state set, ingredient multiset, container, as one 64-bit hash
--- (grouping and joining on it is several times faster than on the lists), and a second hash of
--- the same, taken in the other order, that tells a collision of the first apart
--- (queries/load/identity_collisions.sql). (A list of fewer than two is its own sorted set.)
-create or replace temp macro state_set(states) as
-    case when len(states) < 2 then states else list_sort(list_distinct(states)) end;
-create or replace temp macro ingredient_bag(ingredients) as
-    case when len(ingredients) < 2 then ingredients else list_sort(ingredients) end;
-create or replace temp macro object_identity(label, states, ingredients, container) as
-    hash(label, state_set(states), ingredient_bag(ingredients), container);
-create or replace temp macro object_check(label, states, ingredients, container) as
-    hash(container, ingredient_bag(ingredients), state_set(states), label);
-
 -- Where an object is written: it orders objects by file (load order), block, side (inputs
 -- first) and position, packed in one 128-bit integer.
 create or replace temp macro appearance(source_id, block, side, position) as
     (source_id::hugeint << 96) + (block::hugeint << 33) + ((side = 'output')::hugeint << 32) + position;
 
--- Every written object with its identity, without its lists (its staged row keeps them).
+-- Every written object with its identity (object_identity and object_check, in
+-- queries/load/staging.sql: where the stager left them null), without its lists (its staged row
+-- keeps them). (CASE, not COALESCE: DuckDB hashes only the rows a CASE branch takes, but every
+-- argument of a COALESCE: 0.25 s against 0.07 s at 100x.)
 create or replace temp table keyed_objects as
 select source_id, block, side, position, flag,
-       object_identity(label, states, ingredients, container) as identity,
-       object_check(label, states, ingredients, container) as check_hash,
+       case when identity is null then object_identity(label, states, ingredients, container) else identity end as identity,
+       case when check_hash is null then object_check(label, states, ingredients, container) else check_hash end as check_hash,
        appearance(source_id, block, side, position) as appearance
 from staged_objects;
 

@@ -11,10 +11,13 @@ create or replace temp table staged_units (
     source_id integer, block integer, line integer, motion varchar,
     motion_tag varchar, motion_times varchar, starred boolean
 );
--- The objects of each occurrence, as written: side 'input' or 'output', position from 0.
+-- The objects of each occurrence, as written: side 'input' or 'output', position from 0; and
+-- their identity and second hash (below), where the stager computed them (the SQL parser does,
+-- once per distinct object text); queries/load/normalise.sql computes the ones left null.
 create or replace temp table staged_objects (
     source_id integer, block integer, side varchar, position integer, label varchar,
-    states varchar[], ingredients varchar[], container varchar, flag integer
+    states varchar[], ingredients varchar[], container varchar, flag integer,
+    identity ubigint, check_hash ubigint
 );
 -- What the parsers skipped or noted, per file in order ('skipped block' or 'note').
 create or replace temp table staged_warnings (
@@ -28,3 +31,17 @@ create or replace temp table staged_listed (
 );
 -- The motions file's success rates.
 create or replace temp table staged_motion_rates (motion varchar, success_rate double);
+
+-- An object's identity (../shared/docs/reference-semantics.md, Identity): label, state set,
+-- ingredient multiset, container, as one 64-bit hash (grouping and joining on it is several times
+-- faster than on the lists), and a second hash of the same, taken in the other order, that tells a
+-- collision of the first apart (queries/load/identity_collisions.sql). (A list of fewer than two
+-- is its own sorted set.)
+create or replace temp macro state_set(states) as
+    case when len(states) < 2 then states else list_sort(list_distinct(states)) end;
+create or replace temp macro ingredient_bag(ingredients) as
+    case when len(ingredients) < 2 then ingredients else list_sort(ingredients) end;
+create or replace temp macro object_identity(label, states, ingredients, container) as
+    hash(label, state_set(states), ingredient_bag(ingredients), container);
+create or replace temp macro object_check(label, states, ingredients, container) as
+    hash(container, ingredient_bag(ingredients), state_set(states), label);

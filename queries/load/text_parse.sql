@@ -17,7 +17,8 @@
 --   text_blocks    the same, with the line its first node is on and its ordinal in the file;
 --   text_units     one row per block with node lines (unit occurrence): its ordinal in the file,
 --                  first line, motion, the lab form's motion id and times, its two sides' text;
---   text_objects   one row per O line (the objects of each occurrence), read;
+--   text_objects   one row per O line (the objects of each occurrence), read, with its identity
+--                  hashes (object_identity and object_check, queries/load/staging.sql);
 --   text_problems  files where some line or block is not a well-formed unit: the Python parser
 --                  reads them again and reports the first error as FILE:LINE (or skips the block);
 --                  their rows in the tables above are not staged (text_finish.sql removes them);
@@ -139,19 +140,27 @@ create or replace temp macro reading(relation, argument) as
 -- (its O line, then its S lines as fields): the last braced argument gives the ingredients, the
 -- last bracketed one the container, any other S line a state (each once, where first written).
 -- An object whose lines are ill-formed (a bad tag, an empty label, a bad S line) is marked.
+-- Each distinct text is read once (a FOON writes the same object over and over: at 100x, 1.16
+-- million objects have 319,000 texts) and joined back to where it is written. What is read
+-- depends on the text alone: clean only spares the checks of S lines a clean block vouches for,
+-- so a text is checked unless some block it is written in is clean. Its identity hashes are
+-- taken here too, once per text.
 create or replace temp table text_objects as
-with written as (
+with written as materialized (
     select source_id, block, clean, 'input' as side, unnest(range(len(objects)))::integer as position, unnest(objects) as text
     from (select source_id, block, clean, string_split(inputs, chr(10) || 'o')[2:] as objects from text_units)
     union all
     select source_id, block, clean, 'output', unnest(range(len(objects)))::integer, unnest(objects)
     from (select source_id, block, clean, string_split(outputs, chr(10) || 'o')[2:] as objects from text_units)
 ),
+texts as (
+    select text, bool_or(clean) as clean from written group by text
+),
 lines as (
-    select source_id, block, clean, side, position, string_split(text, chr(10)) as lines from written
+    select text, clean, string_split(text, chr(10)) as lines from texts
 ),
 fields as (
-    select source_id, block, clean, side, position, string_split(lines[1], chr(9)) as head,
+    select text, clean, string_split(lines[1], chr(9)) as head,
            list_transform(lines[2:], lambda x: string_split(x, chr(9))) as s
     from lines
 ),
@@ -159,7 +168,7 @@ read as (
     select *, list_transform(s, lambda f: reading(f[2], trim(coalesce(f[3], '')))) as readings from fields
 ),
 kept as (
-    select source_id, block, side, position, trim(head[2]) as label,
+    select text, trim(head[2]) as label,
            case trim(head[3]) when '0' then 0 when '1' then 1 end as flag,
            list_filter(readings, lambda v: v >= ' ') as states,
            list_filter(readings, lambda v: starts_with(v, chr(1)))[-1] as braced,
@@ -169,13 +178,23 @@ kept as (
                or coalesce(list_bool_or(list_transform(s, lambda f: bad_state_line(f, trim(coalesce(f[3], ''))))), false)
            end as ill_formed
     from read
+),
+parsed as (
+    select text, label,
+           case when len(states) < 2 then states else list_filter(states, lambda x, i: list_position(states, x) = i) end as states,
+           coalesce(list_filter(list_transform(string_split(braced[3:-2], ','), lambda x: trim(x)), lambda x: x <> ''), [])
+               as ingredients,
+           container, flag, ill_formed
+    from kept
+),
+identified as materialized (
+    select *, object_identity(label, states, ingredients, container) as identity,
+           object_check(label, states, ingredients, container) as check_hash
+    from parsed
 )
-select source_id, block, side, position, label,
-       case when len(states) < 2 then states else list_filter(states, lambda x, i: list_position(states, x) = i) end as states,
-       coalesce(list_filter(list_transform(string_split(braced[3:-2], ','), lambda x: trim(x)), lambda x: x <> ''), [])
-           as ingredients,
-       container, flag, ill_formed
-from kept;
+select w.source_id, w.block, w.side, w.position, o.label, o.states, o.ingredients, o.container, o.flag, o.ill_formed,
+       o.identity, o.check_hash
+from written w join identified o using (text);
 
 -- The files the Python parser must read: one with an ill-formed block or object (a file with
 -- no block at all is found after the last batch: text_finish.sql).

@@ -4,7 +4,8 @@ insert into staged_units
 select source_id, block, line, motion, motion_tag, motion_times, starred from text_units;
 
 insert into staged_objects
-select source_id, block, side, position, label, states, ingredients, container, flag from text_objects;
+select source_id, block, side, position, label, states, ingredients, container, flag, identity, check_hash
+from text_objects;
 
 insert into staged_warnings select source_id, seq, line, kind, message from text_notes;
 
