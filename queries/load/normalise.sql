@@ -77,19 +77,21 @@ select object_id, label, states, ingredients, container, false from listed_new_o
 -- Each occurrence with its objects as written and as distinct (each object once, where first
 -- written, with the flag written there).
 create or replace temp table occurrences as
--- (Lists are built unordered and sorted by position: an aggregate with ORDER BY costs more.)
+-- (Lists are built unordered and sorted by position: an aggregate with ORDER BY costs more. Each
+-- written object is packed in one integer, position above object id above flag (0 or 1, 2 bits
+-- with NULL): sorting integers is cheaper than sorting structs, 0.26 s against 0.36 s at 100x.)
 with sides as (
     select source_id, block,
-           list_sort(list({'position': position, 'object_id': object_id, 'flag': flag}) filter (side = 'input')) as ins,
-           list_sort(list({'position': position, 'object_id': object_id, 'flag': flag}) filter (side = 'output')) as outs
+           list_sort(list((position::bigint << 34) | (object_id::bigint << 2) | coalesce(flag + 1, 0)) filter (side = 'input')) as ins,
+           list_sort(list((position::bigint << 34) | (object_id::bigint << 2) | coalesce(flag + 1, 0)) filter (side = 'output')) as outs
     from written_objects group by source_id, block
 ),
 complete as (
     select u.source_id, u.block, u.line, u.motion, u.motion_tag, u.motion_times, u.starred,
-           coalesce(list_transform(s.ins, lambda x: x.object_id), []) as written_inputs,
-           coalesce(list_transform(s.ins, lambda x: x.flag), []) as written_input_flags,
-           coalesce(list_transform(s.outs, lambda x: x.object_id), []) as written_outputs,
-           coalesce(list_transform(s.outs, lambda x: x.flag), []) as written_output_flags
+           coalesce(list_transform(s.ins, lambda x: ((x >> 2) & 4294967295)::integer), []) as written_inputs,
+           coalesce(list_transform(s.ins, lambda x: nullif(x & 3, 0)::integer - 1), []) as written_input_flags,
+           coalesce(list_transform(s.outs, lambda x: ((x >> 2) & 4294967295)::integer), []) as written_outputs,
+           coalesce(list_transform(s.outs, lambda x: nullif(x & 3, 0)::integer - 1), []) as written_output_flags
     from staged_units u left join sides s using (source_id, block)
 )
 select *,
