@@ -238,6 +238,12 @@ VALID = {
         "O1\tknife\n\n#a comment\nS1\tsharp\t\t\nO2\tbread\nM3\tslice*\t\nO4\tbread\nS5\tsliced\n//\n//\n"
         "O1\tcup\t2\nM1\t*pour\nO1\tcup\nS1\tfull"
     ),
+    # Each distinct object text is read once: here two texts of one object (its states in another
+    # order), each written twice, and one text written on both sides.
+    "one object in two texts, each written twice": (
+        "O\tpan\nS\thot\nS\tgreasy\nM\theat\nO\tpan\nS\tgreasy\nS\thot\n//\n"
+        "O\tpan\nS\tgreasy\nS\thot\nO\tpan\nS\thot\nS\tgreasy\nM\tmix\nO\tbowl\n"
+    ),
     "notes: no outputs, bare-tool outputs with quotes": (
         "O\tspoon\nM\tstir\n//\nO\tbowl\nS\tempty\nM\tstack\nO\tit's\nO\tsay \"hi\"\nO\tboth'\"\\\nO\tbowl\n"
     ),
@@ -264,6 +270,9 @@ INVALID = {
     "empty state": "O\tbowl\nS\t \nM\tstir\nO\tbowl\n",
     "no unit at all": "# nothing\n//\n",
     "a tag after a space": " O\tbowl\nM\tstir\nO\tbowl\n",  # valid, but read by Python only
+    # The object text is read once: clean in the first block, its lower-cased tag in the second
+    # is still found (the tag is checked on the block's own text).
+    "a lower-case tag on an object read clean elsewhere": "O\tbowl\nS\thot\nM\tstir\nO\tpan\n//\nO\tbowl\ns\thot\nM\tstir\nO\tpan\n",
 }
 
 
