@@ -1,6 +1,7 @@
--- Identity hashes (queries/load/normalise.sql) that two distinct objects share, written or listed:
--- the second hash of their identity differs. A load stops rather than merge them; with 64-bit
--- hashes this takes billions of objects, and both hashes colliding at once is beyond any corpus.
+-- Identity hashes (object_identity and object_check, queries/load/staging.sql) that two distinct
+-- objects share, written or listed: the second hash of their identity differs. A load stops
+-- rather than merge them; with 64-bit hashes this takes billions of objects, and both hashes
+-- colliding at once is beyond any corpus.
 with known as (
     select identity, check_hash from foon_objects
     union all

@@ -21,7 +21,7 @@
 --                  hashes (object_identity and object_check, queries/load/staging.sql);
 --   text_problems  files where some line or block is not a well-formed unit: the Python parser
 --                  reads them again and reports the first error as FILE:LINE (or skips the block);
---                  their rows in the tables above are not staged (text_finish.sql removes them);
+--                  their staged rows are removed after the last batch (text_finish.sql);
 --   text_notes     what the loader notes about units it keeps;
 --   text_urls      the '# Source:' lines of each file.
 -- text_stage.sql moves them to the staging tables; text_drop.sql drops them.
@@ -144,7 +144,8 @@ create or replace temp macro reading(relation, argument) as
 -- million objects have 319,000 texts) and joined back to where it is written. What is read
 -- depends on the text alone: clean only spares the checks of S lines a clean block vouches for,
 -- so a text is checked unless some block it is written in is clean. Its identity hashes are
--- taken here too, once per text.
+-- taken here too, once per text. (Both CTEs are materialized: written is read twice, and without
+-- it DuckDB moves the hashes above the join, to be taken once per written object.)
 create or replace temp table text_objects as
 with written as materialized (
     select source_id, block, clean, 'input' as side, unnest(range(len(objects)))::integer as position, unnest(objects) as text
