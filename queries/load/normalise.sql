@@ -28,10 +28,13 @@ with firsts as (
     select identity, min(appearance) as first, arg_min(check_hash, appearance) as check_hash,
            min(check_hash) <> max(check_hash) as collides
     from keyed_objects group by identity
+),
+-- (numbered before the lists are joined: a window over the wide rows sorts the lists too)
+numbered as (
+    select (row_number() over (order by first) - 1)::integer as object_id, * from firsts
 )
-select (row_number() over (order by f.first) - 1)::integer as object_id, f.identity, f.check_hash, f.collides,
-       s.label, s.states, s.ingredients, s.container
-from firsts f join staged_objects s on appearance(s.source_id, s.block, s.side, s.position) = f.first;
+select f.object_id, f.identity, f.check_hash, f.collides, s.label, s.states, s.ingredients, s.container
+from numbered f join staged_objects s on appearance(s.source_id, s.block, s.side, s.position) = f.first;
 
 -- The staged objects are read: their lists, the most a load holds, are freed now rather than at
 -- its end (the load normalises outside its write transaction, so a drop frees at once).
