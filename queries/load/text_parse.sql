@@ -57,15 +57,20 @@ from tidied;
 
 -- Where each piece stands: the number of its first line (line0), and for a block with node lines
 -- its ordinal among them in the file, from 0 (windows over narrow rows, joined back: a window
--- over the pieces would sort their text too). Its text is kept only where it has comments.
+-- over the pieces would sort their text too; whether a piece has node lines is taken before the
+-- windows, else its nodes go through them: 0.45 s against 0.63 s at 100x). Its text is kept only
+-- where it has comments.
 create or replace temp table text_blocks as
-with placed as (
-    select source_id, chunk, piece, nodes <> '' as has_nodes,
+with narrow as (
+    select source_id, chunk, piece, first_line, n_lines, nodes <> '' as has_nodes from text_pieces
+),
+placed as (
+    select source_id, chunk, piece, has_nodes,
            first_line - 1 + coalesce(sum(n_lines) over (
                partition by chunk order by piece rows between unbounded preceding and 1 preceding), 0) as line0,
-           sum((nodes <> '')::integer) over (
+           sum(has_nodes::integer) over (
                partition by source_id order by chunk, piece rows between unbounded preceding and current row) as ordinal
-    from text_pieces
+    from narrow
 )
 select p.source_id, p.chunk, p.piece, case when p.untidy then p.text end as text, p.untidy, p.nodes,
        case when b.has_nodes then (coalesce(o.blocks, 0) + b.ordinal - 1)::integer end as block,
