@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import contextlib
+import threading
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -183,11 +185,35 @@ def _read_side_files(found: Sidecars, kept: dict[str, Path], base: Stored) -> _S
     )
 
 
-def _step(description: str, progress: bool):  # type: ignore[no-untyped-def]
-    """A step of the load shown on a terminal by its name and elapsed time, once it takes a second."""
+STEP_DELAY = 1.0  # seconds before a step of the load is shown, and between its redraws
+
+
+@contextlib.contextmanager
+def _step(description: str, progress: bool) -> Iterator[None]:
+    """A step of the load shown on a terminal by its name and elapsed time, once it takes a second.
+
+    The step reports nothing while it runs (one SQL script), and tqdm draws a delayed bar only on
+    an update: a thread of its own redraws it every STEP_DELAY seconds (DuckDB lets go of
+    Python's lock while it works)."""
+    if not progress:
+        yield
+        return
     from tqdm import tqdm
 
-    return tqdm(desc=description, delay=1.0, disable=not progress, leave=False, bar_format="{desc}: {elapsed}")
+    done = threading.Event()
+    with tqdm(desc=description, delay=STEP_DELAY, leave=False, bar_format="{desc}: {elapsed}") as bar:
+
+        def redraw() -> None:
+            while not done.wait(STEP_DELAY):
+                bar.refresh()
+
+        ticker = threading.Thread(target=redraw, name="foonkb-step", daemon=True)
+        ticker.start()
+        try:
+            yield
+        finally:
+            done.set()
+            ticker.join()
 
 
 @dataclass(frozen=True)

@@ -101,3 +101,18 @@ def test_os_error_without_a_file_name_reads_cleanly(run, tmp_path, monkeypatch):
     result = run("load", DATA, "--db", tmp_path / "x.duckdb")
     assert result.exit_code == 1
     assert result.stderr.strip() == "foonkb: No space left on device"
+
+
+@pytest.mark.parametrize("progress", [True, False])
+def test_a_step_of_the_load_that_reports_nothing_is_shown_once_it_runs_long(progress, capsys, monkeypatch):
+    """Normalising and writing are one SQL script each, with nothing to count: their line (name
+    and elapsed time) must still appear once the step passes the delay, and only with progress."""
+    import time
+
+    from foonkb.loader import loading
+
+    monkeypatch.setattr(loading, "STEP_DELAY", 0.05)
+    with loading._step("normalising", progress):
+        time.sleep(0.5)
+    shown = capsys.readouterr().err
+    assert ("normalising: 00:00" in shown) is progress, shown
