@@ -25,5 +25,6 @@ drop macro if exists ingredient_bag;
 drop macro if exists appearance;
 drop macro if exists bad_state_line;
 drop macro if exists reading;
+drop macro if exists bare_tool;
 drop table if exists ordered_objects;
 drop view if exists stored_objects;

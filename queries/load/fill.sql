@@ -10,7 +10,7 @@ insert into sources select source_id, path, form, recipe, urls from staged_sourc
 create or replace temp table ordered_objects as select * from all_objects order by object_id;
 
 insert into objects
-select object_id, label, container, len(states) = 0 and len(ingredients) = 0 and container is null, in_foon
+select object_id, label, container, bare_tool(states, ingredients, container), in_foon
 from ordered_objects;
 
 insert into object_states

@@ -45,3 +45,8 @@ create or replace temp macro object_identity(label, states, ingredients, contain
     hash(label, state_set(states), ingredient_bag(ingredients), container);
 create or replace temp macro object_check(label, states, ingredients, container) as
     hash(container, ingredient_bag(ingredients), state_set(states), label);
+
+-- A bare tool: an object with no state, ingredient or container (objects.is_bare_tool; the
+-- SQL parser's notes). It is never made, so a kitchen must have it.
+create or replace temp macro bare_tool(states, ingredients, container) as
+    len(states) = 0 and len(ingredients) = 0 and container is null;

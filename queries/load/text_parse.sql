@@ -102,20 +102,23 @@ f as (
            string_split('M' || motion_line, chr(9)) as f
     from m
 ),
--- (written: the motion as written, trimmed and lower-cased, a star after it included)
+-- (written: the motion as written, trimmed and lower-cased, a star after it included; motion:
+-- without the star, and empty when nothing but a star was written, an ill-formed block)
 named as (
     select *, lower(trim(f[2])) as written from f
+),
+moved as (
+    select *, rtrim(regexp_replace(written, '\*$', '')) as motion from named
 )
-select source_id, block, chunk, piece, line, clean, lower(inputs) as inputs, lower(outputs) as outputs,
-       rtrim(regexp_replace(written, '\*$', '')) as motion,
+select source_id, block, chunk, piece, line, clean, lower(inputs) as inputs, lower(outputs) as outputs, motion,
        nullif(substr(trim(f[1]), 2), '') as motion_tag,
        nullif(array_to_string(list_filter(list_transform(f[3:], lambda x: trim(x)), lambda x: x <> ''), chr(9)), '') as motion_times,
        ends_with(written, '*') as starred,
        irregular or len(halves) <> 2 or not starts_with(inputs, chr(10) || 'O')
            or (outputs <> '' and not starts_with(outputs, chr(10) || 'O'))
            or not (regexp_full_match(f[1], 'M[0-9]*') and len(f) > 1)
-           or regexp_replace(written, '\s*\*$', '') = '' as ill_formed
-from named;
+           or motion = '' as ill_formed
+from moved;
 
 -- More opening than closing braces, or brackets, in a text: the Python parser's "unterminated".
 create or replace temp macro unbalanced(text) as
@@ -226,7 +229,7 @@ where starts_with(lower(comment), 'source:');
 create or replace temp table text_notes as
 with bare as (
     select source_id, block, side, position, label from text_objects
-    where len(states) = 0 and len(ingredients) = 0 and container is null
+    where bare_tool(states, ingredients, container)
 ),
 no_outputs as (
     select source_id, block, -1 as position, line,
