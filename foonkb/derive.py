@@ -17,7 +17,7 @@ import duckdb
 
 from foonkb.database import memory_limit as limit_memory
 from foonkb.database import open_database, transaction
-from foonkb.datalog import Evaluator, choose_engine, compile_file, run_souffle
+from foonkb.datalog import Evaluator, choose_engine, compile_file, output_files, run_souffle
 from foonkb.datalog.evaluate import read_facts, rows_to_arrow
 from foonkb.datalog.sql import table
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
@@ -51,7 +51,7 @@ def _evaluate_souffle(con, checked, program: Path, jobs: int, time_limit: float 
     with tempfile.TemporaryDirectory(prefix="foonkb-souffle-") as tmp:
         facts, out = Path(tmp) / "facts", Path(tmp) / "out"
         export_facts(con, facts)
-        run_souffle(program, facts, out, jobs=jobs, time_limit=time_limit)
+        run_souffle(program, facts, out, jobs=jobs, time_limit=time_limit, outputs=output_files(checked))
         sources = {}
         for directive in checked.program.io("output"):
             types = checked.column_types[directive.relation]

@@ -16,6 +16,21 @@ VECTORS = SHARED / "datalog-vectors"
 DATA = REPO / "data"
 
 
+def _souffle_missing() -> bool:
+    from foonkb.datalog import souffle_path
+
+    return souffle_path() is None
+
+
+NO_SOUFFLE = "the souffle binary is not installed here (not on PATH, FOONKB_SOUFFLE unset)"
+# Both engines, for the tests of every path that runs a Datalog program (derive, datalog, errors,
+# interrupts, time limits, full disks): the souffle case is skipped, saying so, without the binary.
+ENGINES = [
+    pytest.param("duckdb", id="duckdb"),
+    pytest.param("souffle", id="souffle", marks=pytest.mark.skipif(_souffle_missing(), reason=NO_SOUFFLE)),
+]
+
+
 def need_shared() -> None:
     if not FOON.is_dir():
         pytest.skip(f"the shared corpus is not at {SHARED} (clone the repository beside shared/)")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+from conftest import ENGINES
 
 from foonkb.datalog import DatalogError, check_program, parse_program, run
 
@@ -68,9 +69,12 @@ def test_souffle_engine_without_binary_says_so(tmp_path, monkeypatch):
     assert not (tmp_path / "out").exists()
 
 
-def test_cli_datalog_reports_errors_in_one_line(tmp_path, run):
+@pytest.mark.parametrize("engine", ENGINES)
+def test_cli_datalog_reports_errors_in_one_line(tmp_path, run, engine):
     program = tmp_path / "p.dl"
     program.write_text(".decl a(x:number)\n.input a\n.decl b(x:number, y:number)\nb(x, y) :- a(x).\n")
-    result = run("datalog", program, "-F", tmp_path, "-D", tmp_path / "out", "--engine", "duckdb")
-    assert result.exit_code == 1
-    assert result.stderr.strip() == f"foonkb: {program}:4: ungrounded variable y"
+    result = run("datalog", program, "-F", tmp_path, "-D", tmp_path / "out", "--engine", engine)
+    assert result.exit_code == 1 and result.stderr.count("\n") == 1
+    # Each engine words it its own way (Soufflé: "Ungrounded variable y"); both name the file and line.
+    assert result.stderr.lower().strip() == f"foonkb: {program}:4: ungrounded variable y".lower()
+    assert not (tmp_path / "out").exists()

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import duckdb
 import pytest
-from conftest import DATA, FOON, need_shared
+from conftest import DATA, ENGINES, FOON, need_shared
 
 
 def folder_digest(folder: Path) -> dict[str, str]:
@@ -202,9 +202,10 @@ def test_ctrl_c_during_a_long_query_is_one_line(sample_db):
 # ---- 3. a Datalog program that never ends -----------------------------------------------------------
 
 
-def test_a_program_that_never_ends_stops_on_ctrl_c_within_a_second(tmp_path):
+@pytest.mark.parametrize("engine", ENGINES)
+def test_a_program_that_never_ends_stops_on_ctrl_c_within_a_second(tmp_path, engine):
     (tmp_path / "forever.dl").write_text(FOREVER)
-    status, err, took = interrupt_after(2, "datalog", "forever.dl", "-F", ".", "-D", "out", cwd=tmp_path)
+    status, err, took = interrupt_after(2, "datalog", "forever.dl", "-F", ".", "-D", "out", "--engine", engine, cwd=tmp_path)
     assert (status, err) == (130, "foonkb: interrupted (Ctrl-C); nothing was committed\n")
     assert took < 1
     assert not (tmp_path / "out").exists()
@@ -222,12 +223,19 @@ def test_a_program_that_never_ends_stops_at_its_time_limit(tmp_path, one_query):
     assert time.perf_counter() - started < 3
 
 
-def test_datalog_and_derive_take_a_time_limit(run, tmp_path, sample_db):
+@pytest.mark.parametrize("engine", ENGINES)
+def test_datalog_and_derive_take_a_time_limit(run, tmp_path, sample_db, engine):
     (tmp_path / "forever.dl").write_text(FOREVER)
-    result = run("datalog", tmp_path / "forever.dl", "-F", tmp_path, "-D", tmp_path / "out", "--time-limit", "0.5")
+    started = time.perf_counter()
+    result = run(
+        "datalog", tmp_path / "forever.dl", "-F", tmp_path, "-D", tmp_path / "out", "--time-limit", "0.5", "--engine", engine
+    )
     assert result.exit_code == 1 and result.output.count("\n") == 1
     assert "stopped at the time limit of 0.5 s" in result.output
-    assert run("derive", "--db", sample_db, "--time-limit", "0").output.startswith("foonkb: --time-limit: ")
+    assert time.perf_counter() - started < 5
+    assert not (tmp_path / "out").exists() and [p.name for p in tmp_path.iterdir()] == ["forever.dl"]
+    result = run("derive", "--db", sample_db, "--time-limit", "0", "--engine", engine)
+    assert result.output.startswith("foonkb: --time-limit: ")
 
 
 # ---- 4. outputs that destroy inputs or lie about what they wrote --------------------------------------
@@ -272,7 +280,11 @@ def test_plan_all_names_files_uniquely_and_counts_what_is_on_disk(run, tmp_path)
         ["facts", "--db", "{db}", "--out", "{disk}/out"],
         ["report", "--db", "{db}", "-o", "{disk}/out"],
         ["plan", "--all", "--db", "{db}", "-o", "{disk}/out"],
-        ["datalog", "{rules}", "-F", "{facts}", "-D", "{disk}/out"],
+        ["datalog", "{rules}", "-F", "{facts}", "-D", "{disk}/out", "--engine", "duckdb"],
+        pytest.param(
+            ["datalog", "{rules}", "-F", "{facts}", "-D", "{disk}/out", "--engine", "souffle"],
+            marks=ENGINES[1].marks,
+        ),
     ],
 )
 def test_a_full_disk_leaves_no_partial_output(run, universal_derived_db, small_disk, tmp_path, command):

@@ -1,8 +1,10 @@
 """Every command of the README runs: its shell blocks in order, then its Python block.
 
-They run in a scratch folder laid out like a clone (``../shared`` beside it; ``.venv``, ``data/``,
-``queries/`` and ``rules/`` linked in), with the names the README uses, so a command that no longer
-works fails here. A command whose comment says ``(exit 1)`` must exit 1 (a dish that cannot be
+They run in a scratch folder laid out like a clone (``../shared`` beside it; ``data/``,
+``queries/``, ``rules/`` and ``bench/`` linked in), with the names the README uses, so a command that
+no longer works fails here. Its ``.venv/bin/`` holds the README's programs (``foonkb``, ``pip``,
+``pytest``) as links to those of the environment this suite runs in, whichever and
+wherever that is: not to a ``.venv`` of the developer's clone, which need not exist. A command whose comment says ``(exit 1)`` must exit 1 (a dish that cannot be
 made, a tree that does not replay); every other must exit 0. Two lines are not run as written:
 the install steps of the first two commands (``python3 -m venv .venv && .venv/bin/pip install``),
 which are what ``.ci/run`` itself runs before this suite (the rest of the first command runs here),
@@ -16,6 +18,7 @@ import re
 import shutil
 import subprocess
 import sys
+import sysconfig
 from pathlib import Path
 
 import pytest
@@ -51,9 +54,24 @@ def workdir(tmp_path_factory) -> Path:
     (root / "shared").symlink_to(SHARED)
     work = root / "clone"
     work.mkdir()
-    for name in (".venv", "data", "queries", "rules", "bench"):
+    for name in ("data", "queries", "rules", "bench"):
         (work / name).symlink_to(REPO / name)
+    link_environment(work / ".venv" / "bin")
     return work
+
+
+# The programs the README runs as .venv/bin/NAME.
+README_PROGRAMS = ("foonkb", "pip", "pytest")
+
+
+def link_environment(bin_dir: Path) -> None:
+    """``bin_dir/NAME`` for each README program, linked to this interpreter's environment."""
+    scripts = Path(sysconfig.get_path("scripts"))
+    bin_dir.mkdir(parents=True)
+    for name in README_PROGRAMS:
+        target = scripts / name
+        assert target.exists(), f"{target}: the environment running the tests has no {name}"
+        (bin_dir / name).symlink_to(target)
 
 
 def run_shell(command: str, cwd: Path) -> subprocess.CompletedProcess[str]:

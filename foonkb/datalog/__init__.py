@@ -32,6 +32,15 @@ def compile_file(path: str | Path) -> CheckedProgram:
     return check_program(parse_file(path))
 
 
+def output_files(checked: CheckedProgram) -> list[str]:
+    """The files the program's ``.output`` directives write, relative to the output folder."""
+    return [
+        str(d.options.get("filename", f"{d.relation}.csv"))
+        for d in checked.program.io("output")
+        if str(d.options.get("IO", "file")) == "file"
+    ]
+
+
 def choose_engine(engine: str) -> str:
     """``auto`` is ``souffle`` when the binary is present, else ``duckdb``."""
     if engine not in ENGINES:
@@ -60,7 +69,11 @@ def run(
     """
     used = choose_engine(engine)
     if used == "souffle":
-        run_souffle(Path(program), Path(fact_dir), Path(out_dir), jobs, compiled, time_limit)
+        try:
+            outputs: list[str] | None = output_files(compile_file(program))
+        except DatalogError:
+            outputs = None  # beyond the embedded engine's subset: Soufflé alone judges it
+        run_souffle(Path(program), Path(fact_dir), Path(out_dir), jobs, compiled, time_limit, outputs)
         return used
     evaluator = Evaluator(compile_file(program), con=con, time_limit=time_limit)
     evaluator.load_fact_dir(fact_dir)
@@ -77,6 +90,7 @@ __all__ = [
     "check_program",
     "choose_engine",
     "compile_file",
+    "output_files",
     "parse_file",
     "parse_program",
     "run",

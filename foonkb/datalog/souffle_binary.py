@@ -2,14 +2,24 @@
 
 The binary is ``$FOONKB_SOUFFLE`` or ``souffle`` on PATH. Interpreted by default; ``compiled=True``
 passes ``-c`` (Soufflé then needs a C++ compiler). Outputs are Soufflé's own ``.csv`` files.
+
+Soufflé does not check its writes: on a full disk it writes short files and exits 0. So when the
+caller names the files the program writes (``outputs``), Soufflé writes each one into a named pipe
+in a private temporary folder, and a thread of ours copies the bytes into ``out_dir``: every write
+is then Python's, and a failed one (``No space left on device``) is an error, not a short file.
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 import re
+import select
 import shutil
 import subprocess
+import tempfile
+import threading
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 from .errors import DatalogError
@@ -26,23 +36,135 @@ def souffle_path() -> str | None:
 
 
 def run_souffle(
-    program: Path, fact_dir: Path, out_dir: Path, jobs: int = 1, compiled: bool = False, time_limit: float | None = None
+    program: Path,
+    fact_dir: Path,
+    out_dir: Path,
+    jobs: int = 1,
+    compiled: bool = False,
+    time_limit: float | None = None,
+    outputs: Sequence[str] | None = None,
 ) -> None:
-    """``souffle -F fact_dir -D out_dir [-j N] [-c] program``; its errors become DatalogError."""
+    """``souffle -F fact_dir -D out_dir [-j N] [-c] program``; its errors become DatalogError.
+
+    ``outputs``: the file names (relative to ``out_dir``) of the program's ``.output`` relations.
+    Given, they reach ``out_dir`` through our own checked writes (see the module docs), and a
+    write that fails raises OSError naming the file; None lets Soufflé write into ``out_dir``
+    itself, unchecked.
+    """
     binary = souffle_path()
     if binary is None:
         raise DatalogError(program, None, NO_SOUFFLE)
     out_dir.mkdir(parents=True, exist_ok=True)
-    command = [binary, "-F", str(fact_dir), "-D", str(out_dir), f"-j{jobs}"]
-    if compiled:
-        command.append("-c")
-    command.append(str(program))
-    try:
-        result = subprocess.run(command, capture_output=True, text=True, check=False, timeout=time_limit)
-    except subprocess.TimeoutExpired:
-        raise DatalogError(program, None, f"souffle stopped at the time limit of {time_limit:g} s") from None
-    if result.returncode != 0:
-        raise souffle_error(result.stderr or result.stdout, program, result.returncode)
+    with _checked_outputs(out_dir, outputs) as (souffle_out, copies):
+        command = [binary, "-F", str(fact_dir), "-D", str(souffle_out), f"-j{jobs}"]
+        if compiled:
+            command.append("-c")
+        command.append(str(program))
+        try:
+            result = subprocess.run(command, capture_output=True, text=True, check=False, timeout=time_limit)
+        except subprocess.TimeoutExpired:
+            raise DatalogError(program, None, f"souffle stopped at the time limit of {time_limit:g} s") from None
+        if result.returncode != 0:
+            raise souffle_error(result.stderr or result.stdout, program, result.returncode)
+        copies.finish()
+
+
+class _Copies:
+    """One thread per output: it waits for Soufflé to open the pipe, and copies what Soufflé writes
+    into the real file, every write checked. A pipe Soufflé never opens makes no file."""
+
+    def __init__(self, pipes: Path, out_dir: Path, names: Sequence[str]) -> None:
+        self.pipes = pipes
+        self.errors: list[tuple[Path, OSError]] = []
+        self.stop = threading.Event()  # Soufflé has ended: a pipe not opened by now never will be
+        self.threads = []
+        for name in names:
+            pipe = pipes / name
+            os.mkfifo(pipe)
+            thread = threading.Thread(target=self._copy, args=(pipe, out_dir / name), daemon=True)
+            thread.start()
+            self.threads.append(thread)
+
+    def _copy(self, pipe: Path, destination: Path) -> None:
+        # Opened without waiting for a writer; Linux reports no hang-up on a pipe that never had
+        # one, so a poll that finds nothing means Soufflé has not opened it yet.
+        source = os.open(pipe, os.O_RDONLY | os.O_NONBLOCK)
+        target = None
+        failed = False
+        try:
+            poller = select.poll()
+            poller.register(source, select.POLLIN | select.POLLHUP)
+            opened = False
+            while True:
+                if not poller.poll(20):
+                    if self.stop.is_set() and not opened:
+                        return
+                    continue
+                if not opened:
+                    opened = True
+                    try:
+                        target = open(destination, "wb")
+                    except OSError as error:
+                        self.errors.append((destination, error))
+                        failed = True
+                try:
+                    chunk = os.read(source, 1 << 16)
+                except BlockingIOError:
+                    continue
+                if not chunk:
+                    break  # Soufflé closed it: the relation is whole
+                if target is not None and not failed:
+                    try:
+                        target.write(chunk)
+                    except OSError as error:
+                        # Go on draining the pipe, so that Soufflé is never left blocked.
+                        self.errors.append((destination, error))
+                        failed = True
+            if target is not None and not failed:
+                target.close()  # a write the buffer still held fails here
+                target = None
+        except OSError as error:
+            self.errors.append((destination, error))
+        finally:
+            os.close(source)
+            if target is not None:
+                with contextlib.suppress(OSError):
+                    target.close()
+
+    def release(self) -> None:
+        """Soufflé has ended: let every thread finish."""
+        self.stop.set()
+        for thread in self.threads:
+            thread.join()
+
+    def finish(self) -> None:
+        """After Soufflé succeeded: every copy complete, or the first failed write raised."""
+        self.release()
+        if self.errors:
+            destination, error = self.errors[0]
+            raise OSError(error.errno, error.strerror, str(destination))
+
+
+class _Unchecked:
+    def finish(self) -> None:
+        pass
+
+    def release(self) -> None:
+        pass
+
+
+@contextlib.contextmanager
+def _checked_outputs(out_dir: Path, names: Sequence[str] | None) -> Iterator[tuple[Path, _Copies | _Unchecked]]:
+    """The folder to give Soufflé as ``-D``, and what copies its outputs from there."""
+    if names is None or any(Path(name).is_absolute() or len(Path(name).parts) != 1 for name in names):
+        yield out_dir, _Unchecked()
+        return
+    with tempfile.TemporaryDirectory(prefix="foonkb-souffle-pipes-") as pipes:
+        copies = _Copies(Path(pipes), out_dir, sorted(set(names)))
+        try:
+            yield Path(pipes), copies
+        finally:
+            copies.release()
 
 
 _LOCATION = re.compile(r" in file (?P<file>.+?) at line (?P<line>\d+)$")
