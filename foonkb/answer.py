@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
+from fractions import Fraction
 
 import duckdb
 
@@ -18,7 +19,8 @@ from foonkb.additions import Additions, fewest_additions
 from foonkb.errors import FoonkbError
 from foonkb.loader.model import FoonObject, UnitOccurrence
 from foonkb.plan import Goal, Planner, Step, TaskTree
-from foonkb.strategies import DEFAULT_TIME_LIMIT
+from foonkb.optimal import HumanHelper
+from foonkb.strategies import DEFAULT_TIME_LIMIT, WITH_HUMAN
 from foonkb.validate import Kitchen, Replay, replay
 from foonkb.writers import dot_graph, object_json, unit_json
 
@@ -27,6 +29,10 @@ VALID = "valid"
 DOES_NOT_REPLAY = "does not replay"
 CANNOT_BE_MADE = "cannot be made"
 NOT_FOUND_IN_TIME = "no tree found in time"
+# With a helper: trees there are, but no plan: every tree has a step neither may do, or (most-reliable
+# --human-steps N) needs more than N steps by the human.
+NO_PLAN = "no plan with this helper"
+BELOW_THRESHOLD = "success threshold not met"  # with-human: by no plan, whoever does each step
 
 
 @dataclass(frozen=True)
@@ -60,8 +66,9 @@ class Answer:
     # ---- as a table ----------------------------------------------------------------------
 
     def to_arrow(self):  # type: ignore[no-untyped-def]
-        """The steps as a pyarrow Table: step, unit_id, motion, depth, success_rate, n_inputs,
-        inputs and outputs (each object described in one line)."""
+        """The steps as a pyarrow Table: step, unit_id, motion, depth, success_rate (of whoever
+        does the step), n_inputs, inputs and outputs (each object described in one line), and by
+        (robot, or human where planned with a human helper)."""
         import pyarrow as pa
 
         steps = self.tree.steps
@@ -75,6 +82,7 @@ class Answer:
                 "n_inputs": pa.array([s.n_inputs for s in steps], pa.int32()),
                 "inputs": pa.array([[o.describe() for o in s.inputs] for s in steps], pa.list_(pa.string())),
                 "outputs": pa.array([[o.describe() for o in s.outputs] for s in steps], pa.list_(pa.string())),
+                "by": pa.array([s.by for s in steps], pa.string()),
             }
         )
 
@@ -98,7 +106,12 @@ class Answer:
             [n, s.unit_id, s.motion, "; ".join(o.describe() for o in s.inputs), "; ".join(o.describe() for o in s.outputs)]
             for n, s in enumerate(self.tree.steps, start=1)
         ]
-        return "\n".join(lines) + "\n" + markdown_table(["step", "unit", "motion", "inputs", "outputs"], rows)
+        header = ["step", "unit", "motion", "inputs", "outputs"]
+        if self.tree.helper is not None:
+            header.insert(3, "by")
+            for row, step in zip(rows, self.tree.steps):
+                row.insert(3, step.by)
+        return "\n".join(lines) + "\n" + markdown_table(header, rows)
 
     def _repr_svg_(self) -> str | None:
         """The tree drawn by Graphviz, or None (no drawing) where Graphviz is not installed."""
@@ -116,9 +129,11 @@ class Answer:
         if self.tree.in_kitchen:
             return IN_KITCHEN
         if self.tree.optimum is not None and not self.tree.optimum.found:
-            return NOT_FOUND_IN_TIME
+            return NO_PLAN if self.tree.optimum.proven else NOT_FOUND_IN_TIME
         if self.replay is None:
             return CANNOT_BE_MADE
+        if self.replay.ok and self.tree.optimum is not None and not self.tree.optimum.meets_threshold:
+            return BELOW_THRESHOLD
         return VALID if self.replay.ok else DOES_NOT_REPLAY
 
     # ---- output forms --------------------------------------------------------------------
@@ -132,15 +147,38 @@ class Answer:
         if self.status == CANNOT_BE_MADE:
             return f"{head}: cannot be made from this kitchen ({len(tree.blocked)} blocked objects)"
         optimum = tree.optimum
+        if self.status == NO_PLAN:
+            assert optimum is not None
+            return f"{head}: {optimum.label} (a motion the robot has no rate for is the human's)"
         if self.status == NOT_FOUND_IN_TIME:
             assert optimum is not None
             return f"{head}: {optimum.label} ({optimum.bound_text()}); raise --time-limit"
         size = f"{len(tree.steps)} units, {tree.lines} lines, success probability {tree.success_probability:.3g}"
+        if tree.helper is not None:
+            size = f"{len(tree.steps)} units, {self.helper_text()}"
         if optimum is not None:
             size += f"; {optimum.label}" + ("" if optimum.proven else f" ({optimum.bound_text()})")
+        if self.status == BELOW_THRESHOLD:
+            assert tree.helper is not None
+            return (
+                f"{head}: no plan succeeds with probability {_fraction_text(tree.helper.success)} or more, whoever "
+                f"does each step; the most reliable: {size}; replays from the kitchen (checked)"
+            )
         if self.status == VALID:
             return f"{head}: {size}; replays from the kitchen (checked)"
         return f"{head}: {size}; DOES NOT REPLAY: {self.failure_text()}"
+
+    def helper_text(self) -> str:
+        """With a human helper: "19 of 25 steps by the human; success 0.531 (robot alone: at best 1.8e-10)"."""
+        tree = self.tree
+        optimum = tree.optimum
+        assert optimum is not None and tree.helper is not None
+        alone = optimum.robot_alone
+        robot = "not found in time" if alone is None else f"at best {float(alone):.3g}"
+        return (
+            f"{tree.human_steps} of {len(tree.steps)} steps by the human; success {tree.success_probability:.3g} "
+            f"(robot alone: {robot})"
+        )
 
     def failure_text(self) -> str:
         assert self.replay is not None
@@ -198,6 +236,23 @@ class Answer:
                 for number, step in enumerate(tree.steps, start=1)
             ],
         }
+        if tree.helper is not None:
+            assert tree.optimum is not None
+            document["human_steps"] = tree.human_steps
+            document["human_rate"] = float(tree.helper.rate)
+            if tree.helper.motions:
+                document["human_motion_rates"] = {m: float(r) for m, r in sorted(tree.helper.motions.items())}
+            if tree.strategy == WITH_HUMAN:
+                document["success_threshold"] = float(tree.helper.success)
+                document["meets_threshold"] = tree.optimum.meets_threshold
+            else:
+                document["max_human_steps"] = tree.helper.max_steps
+            alone = tree.optimum.robot_alone
+            document["robot_alone_success_probability"] = float(alone) if alone is not None else None
+            steps = document["steps"]
+            assert isinstance(steps, list)
+            for entry, step in zip(steps, tree.steps):
+                entry["by"] = step.by
         if tree.optimum is not None and not tree.optimum.proven:
             document["bound"] = tree.optimum.bound_text()
         if self.status == DOES_NOT_REPLAY:
@@ -209,7 +264,13 @@ class Answer:
 
     def dot_text(self) -> str:
         title = f"{self.tree.goal.label} [{self.tree.strategy}]: {self.status}"
-        return dot_graph(((s.inputs, s.motion, s.outputs) for s in self.tree.steps), title)
+        actors = [s.by for s in self.tree.steps] if self.tree.helper is not None else None
+        return dot_graph(((s.inputs, s.motion, s.outputs) for s in self.tree.steps), title, actors)
+
+
+def _fraction_text(value: Fraction) -> str:
+    """A rate or threshold for people: 1/2 -> 0.5."""
+    return f"{float(value):g}"
 
 
 def as_occurrences(tree: TaskTree) -> list[UnitOccurrence]:
@@ -227,12 +288,14 @@ def answer_many(
     kitchen: Kitchen,
     explain: bool = True,
     time_limit: float = DEFAULT_TIME_LIMIT,
+    helper: HumanHelper | None = None,
 ) -> list[Answer]:
     """Plan ``goals`` under ``strategy`` (one query for all), replay each tree from ``kitchen``,
     and, with ``explain``, search the fewest kitchen additions for each goal it cannot reach.
-    ``time_limit``: seconds per goal for the optimal strategies."""
+    ``time_limit``: seconds per goal for the optimal strategies; ``helper``: the human helper
+    (see :meth:`foonkb.plan.Planner.plan_many`)."""
     answers = []
-    for tree in planner.plan_many(goals, strategy, time_limit):
+    for tree in planner.plan_many(goals, strategy, time_limit, helper):
         checked = replay(as_occurrences(tree), kitchen, tree.goal.obj) if tree.steps else None
         groups: tuple[tuple[FoonObject, ...], ...] = ()
         search = None

@@ -117,10 +117,17 @@ class KnowledgeBase:
         strategy: str = "idfs",
         time_limit: float = DEFAULT_TIME_LIMIT,
         explain: bool = True,
+        **helper: Any,
     ) -> Answer:
         """The answer for one goal (a label, a JSON object, or a :class:`Goal`) under ``strategy``:
-        its status, steps (replayed from the kitchen), and for a goal that cannot be made, why."""
-        return self.plan_many([goal], strategy, time_limit, explain)[0]
+        its status, steps (replayed from the kitchen), and for a goal that cannot be made, why.
+
+        With a human helper: ``strategy="with-human", success=0.5`` (the fewest human steps for a
+        plan that succeeds with at least that probability) or ``strategy="most-reliable",
+        human_steps=N``; ``human_rate=1.0`` and ``human_motions`` (a motion.txt-style file, or a
+        dict of motion to rate) give the human's rates. Each step then says who does it
+        (``answer.steps[i].by``)."""
+        return self.plan_many([goal], strategy, time_limit, explain, **helper)[0]
 
     def plan_many(
         self,
@@ -128,13 +135,19 @@ class KnowledgeBase:
         strategy: str = "idfs",
         time_limit: float = DEFAULT_TIME_LIMIT,
         explain: bool = True,
+        **helper: Any,
     ) -> list[Answer]:
-        """Answers for several goals (default: every goal of the goals file)."""
+        """Answers for several goals (default: every goal of the goals file); ``helper`` as for :meth:`plan`."""
+        from foonkb.optimal import human_helper
         from foonkb.validate import kitchen_from_database
 
+        unknown = set(helper) - {"success", "human_rate", "human_motions", "human_steps"}
+        if unknown:
+            raise FoonkbError(f"plan: unknown option(s) {', '.join(sorted(unknown))}")
+        assistant = human_helper(strategy, **helper)
         planner = self.planner
         chosen = planner.goals() if goals is None else [g if isinstance(g, Goal) else planner.find_goal(g) for g in goals]
-        answers = answer_many(planner, chosen, strategy, kitchen_from_database(self.con), explain, time_limit)
+        answers = answer_many(planner, chosen, strategy, kitchen_from_database(self.con), explain, time_limit, assistant)
         return [answer.on(self.con) for answer in answers]
 
     def adapt(

@@ -22,6 +22,8 @@ from foonkb.strategies import (
     DEFAULT_THRESHOLD,
     DEFAULT_TIME_LIMIT,
     STRATEGIES,
+    TREE_STRATEGIES,
+    WITH_HUMAN,
 )
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -383,7 +385,26 @@ def _slug(label: str) -> str:
     type=click.Choice(STRATEGIES),
     help="idfs (default): the shallowest tree; h1: highest motion success rate; h2: fewest inputs; "
     "fewest-units, most-reliable, fewest-inputs: the provably best tree under that objective (clingo); "
+    "with-human: the fewest steps for a human helper such that the plan succeeds with probability "
+    "at least --success (clingo, tree and helper chosen together); "
     "paper-*: the seed paper's searches exactly (trees may not replay). Repeat with --all.",
+)
+@click.option(
+    "--success", "success_text", metavar="P",
+    help="with-human: the probability the whole plan must succeed with, 0 < P <= 1 (default 0.5); "
+    "a plan whose success is exactly P meets it.",
+)
+@click.option(
+    "--human-rate", "human_rate_text", metavar="H",
+    help="with-human, most-reliable --human-steps: the human's success rate at every motion, 0..1 (default 1).",
+)
+@click.option(
+    "--human-motions", type=click.Path(dir_okay=False),
+    help="The human's success rate per motion, in motion.txt's format (motions it leaves out: --human-rate; 0: not the human's).",
+)
+@click.option(
+    "--human-steps", type=click.IntRange(0), metavar="N",
+    help="most-reliable: the most reliable plan with at most N steps by a human helper.",
 )
 @click.option(
     "-f", "--format", "output_format", type=click.Choice(list(FORMATS)), default="foon", show_default=True,
@@ -406,6 +427,10 @@ def plan(
     output: str | None,
     all_goals: bool,
     time_limit_text: str,
+    success_text: str | None,
+    human_rate_text: str | None,
+    human_motions: str | None,
+    human_steps: int | None,
 ) -> None:
     """Plan a task tree for GOAL from the kitchen: can the robot make it, and how?
 
@@ -414,12 +439,15 @@ def plan(
     tree is written in an order a robot can follow and is replayed from the kitchen before it is
     called valid. The optimal strategies say whether the tree is proven optimal. A goal the
     kitchen cannot reach gets no tree: the answer lists the blocked objects and the fewest kitchen
-    additions that would make it. Needs 'foonkb derive' to have run on the database. Exit status:
-    0 when a tree (or nothing, for a goal already in the kitchen) was written, 1 when the goal
-    cannot be made, no tree was found within the time limit, or a tree of a strategy other than
-    paper-* does not replay (it is then written all the same, for inspection).
+    additions that would make it. With a human helper (with-human, or most-reliable and
+    --human-steps), each step is marked robot or human. Needs 'foonkb derive' to have run on the
+    database. Exit status: 0 when a tree (or nothing, for a goal already in the kitchen) was
+    written, 1 when the goal cannot be made, no tree was found within the time limit, a tree of a
+    strategy other than paper-* does not replay, or no plan meets --success whoever does each
+    step (with-human writes the most reliable plan then); the last two are written all the same,
+    for inspection.
     """
-    from foonkb.answer import CANNOT_BE_MADE, NOT_FOUND_IN_TIME, answer_many
+    from foonkb.answer import BELOW_THRESHOLD, CANNOT_BE_MADE, NO_PLAN, NOT_FOUND_IN_TIME, answer_many
 
     time_limit = _seconds(time_limit_text, "--time-limit")
 
@@ -427,14 +455,16 @@ def plan(
         raise click.UsageError("give either a GOAL or --all")
     if not all_goals and len(strategies) > 1:
         raise click.UsageError("give one --strategy for one goal (several only with --all)")
+    chosen = strategies or (("idfs",) if not all_goals else TREE_STRATEGIES)
+    helpers = _helpers(chosen, success_text, human_rate_text, human_motions, human_steps)
     planner, kitchen = _open_planner(db_path)
     if not all_goals:
         assert goal is not None
         (answer,) = answer_many(
-            planner, [planner.find_goal(goal)], (strategies or ("idfs",))[0], kitchen, time_limit=time_limit
+            planner, [planner.find_goal(goal)], chosen[0], kitchen, time_limit=time_limit, helper=helpers.get(chosen[0])
         )
         click.echo(answer.summary(), err=True)
-        if answer.status == NOT_FOUND_IN_TIME:
+        if answer.status in (NOT_FOUND_IN_TIME, NO_PLAN):
             sys.exit(1)
         if answer.status == CANNOT_BE_MADE and output_format != "json":
             click.echo("\n".join(answer.explanation_lines()))
@@ -447,7 +477,7 @@ def plan(
             click.echo(f"wrote {output}", err=True)
         else:
             click.echo(data, nl=False)  # bytes go to the binary stream
-        if answer.status == CANNOT_BE_MADE or _should_replay_but_does_not(answer):
+        if answer.status in (CANNOT_BE_MADE, BELOW_THRESHOLD) or _should_replay_but_does_not(answer):
             sys.exit(1)
         return
     folder = Path(output or "plans")
@@ -455,12 +485,13 @@ def plan(
     if not goals:
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
     names = _file_names(goals)
-    failures = 0
+    failures = short = 0
     with OutputFolder(folder, inputs=[db_path]) as out:
-        for strategy in strategies or STRATEGIES:
-            for answer in answer_many(planner, goals, strategy, kitchen, time_limit=time_limit):
+        for strategy in chosen:
+            for answer in answer_many(planner, goals, strategy, kitchen, time_limit=time_limit, helper=helpers.get(strategy)):
                 click.echo(answer.summary())
-                if answer.status == NOT_FOUND_IN_TIME:
+                if answer.status in (NOT_FOUND_IN_TIME, NO_PLAN):
+                    short += answer.status == NO_PLAN
                     continue
                 if answer.status == CANNOT_BE_MADE and output_format != "json":
                     for line in answer.additions_lines():
@@ -470,11 +501,41 @@ def plan(
                 (out.staging / name).write_bytes(_answer_bytes(answer, output_format))
                 if _should_replay_but_does_not(answer):
                     failures += 1
+                short += answer.status == BELOW_THRESHOLD
         written = len(out.names())
     click.echo(f"wrote {written} file(s) to {folder}/")
     if failures:
         click.echo(f"foonkb: {failures} tree(s) of strategies whose trees must replay do not (see above)", err=True)
+    if short:
+        click.echo(f"foonkb: {short} goal(s) have no plan within --success or --human-steps (see above)", err=True)
+    if failures or short:
         sys.exit(1)
+
+
+def _helpers(
+    strategies: tuple[str, ...],
+    success_text: str | None,
+    human_rate_text: str | None,
+    human_motions: str | None,
+    human_steps: int | None,
+) -> dict:  # type: ignore[type-arg]
+    """The human helper of each strategy that plans with one (with-human; most-reliable with
+    --human-steps), from the options; an option no chosen strategy uses is an error."""
+    from foonkb.optimal import human_helper
+
+    if success_text is not None and WITH_HUMAN not in strategies:
+        raise click.UsageError(f"--success is for -s {WITH_HUMAN}")
+    if human_steps is not None and "most-reliable" not in strategies:
+        raise click.UsageError("--human-steps is for -s most-reliable")
+    uses = WITH_HUMAN in strategies or human_steps is not None
+    if (human_rate_text is not None or human_motions is not None) and not uses:
+        raise click.UsageError(f"--human-rate and --human-motions are for -s {WITH_HUMAN} or -s most-reliable --human-steps N")
+    helpers = {}
+    if WITH_HUMAN in strategies:
+        helpers[WITH_HUMAN] = human_helper(WITH_HUMAN, success_text, human_rate_text, human_motions)
+    if human_steps is not None:
+        helpers["most-reliable"] = human_helper("most-reliable", None, human_rate_text, human_motions, human_steps)
+    return helpers
 
 
 ADAPT_FORMATS = {"foon": ".txt", "json": ".json"}

@@ -5,16 +5,21 @@ Table 1 counts the lines of each paper-mode output file, Table 2 its units
 ``h1``, ``h2``) beside them, with whether each tree replays from the kitchen (the independent check
 of :mod:`foonkb.validate`), so what the paper's trees get wrong is visible next to them. A fourth
 table puts the greedy strategies against the optimal ones (:mod:`foonkb.optimal`): units, success
-probability and input objects, and whether the optimum is proven.
+probability and input objects, and whether the optimum is proven. A fifth puts plans with a human
+helper (``with-human``, the human succeeding always) beside the lab's way to the same end, the
+greedy baseline: the most reliable tree, then its least reliable steps to the human until the plan
+succeeds with probability P, for P = 0.5 and 0.9.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from fractions import Fraction
 
 from foonkb.answer import CANNOT_BE_MADE, IN_KITCHEN, VALID, Answer, answer_many
-from foonkb.plan import Goal, Planner
-from foonkb.strategies import DEFAULT_STRATEGIES, OPTIMAL_STRATEGIES, PAPER_STRATEGIES
+from foonkb.optimal import HumanHelper, exact_rate
+from foonkb.plan import Goal, Planner, TaskTree
+from foonkb.strategies import DEFAULT_STRATEGIES, OPTIMAL_STRATEGIES, PAPER_STRATEGIES, WITH_HUMAN
 from foonkb.tables import markdown_table
 from foonkb.validate import Kitchen
 
@@ -25,6 +30,62 @@ def all_answers(planner: Planner, goals: Sequence[Goal], kitchen: Kitchen) -> di
         strategy: answer_many(planner, goals, strategy, kitchen, explain=False)
         for strategy in PAPER_STRATEGIES + DEFAULT_STRATEGIES + OPTIMAL_STRATEGIES
     }
+
+
+# The success thresholds of the human-helper table.
+HELPER_THRESHOLDS = (Fraction(1, 2), Fraction(9, 10))
+
+
+def helper_answers(
+    planner: Planner, goals: Sequence[Goal], kitchen: Kitchen, thresholds: Sequence[Fraction] = HELPER_THRESHOLDS
+) -> dict[Fraction, list[Answer]]:
+    """Every goal under with-human (the human's rate 1), for each threshold."""
+    return {
+        p: answer_many(planner, goals, WITH_HUMAN, kitchen, explain=False, helper=HumanHelper(success=p))
+        for p in thresholds
+    }
+
+
+def greedy_handover(tree: TaskTree, helper: HumanHelper) -> int | None:
+    """The greedy baseline: hand the tree's least reliable steps (unrated first, then by rate, then
+    unit id) to the human one by one until it succeeds with at least ``helper.success``; the number
+    handed over, or None when even every step by the human falls short (or there is no tree)."""
+    if not tree.steps:
+        return None
+    robot = [(exact_rate(step.success_rate) or Fraction(0), step.unit_id, step.motion) for step in tree.steps]
+    order = sorted(robot)
+    for handed in range(len(order) + 1):
+        probability = Fraction(1)
+        for n, (rate, _, motion) in enumerate(order):
+            probability *= (helper.rate_for(motion) or Fraction(0)) if n < handed else rate
+        if probability >= helper.success:
+            return handed
+    return None
+
+
+def helper_table(answers: dict[str, list[Answer]], helped: dict[Fraction, list[Answer]], names: Sequence[str]) -> str:
+    """Human steps per goal under with-human beside the greedy baseline (on the most reliable tree)."""
+    reliable = answers["most-reliable"]
+    heads, columns = [], []
+    for p, column in helped.items():
+        heads += [f"P={float(p):g} with-human", f"P={float(p):g} greedy", f"P={float(p):g} success"]
+        columns.append((p, column))
+    rows = []
+    for i, name in enumerate(names):
+        row: list[object] = [name]
+        for p, column in columns:
+            answer = column[i]
+            if answer.status != VALID:
+                row += [_verdict_helper(answer), None, None]
+                continue
+            greedy = greedy_handover(reliable[i].tree, HumanHelper(success=p))
+            row += [answer.tree.human_steps, greedy if greedy is not None else "not met", f"{answer.tree.success_probability:.3g}"]
+        rows.append(row)
+    return markdown_table(["goal"] + heads, rows)
+
+
+def _verdict_helper(answer: Answer) -> str:
+    return {IN_KITCHEN: "in kitchen", CANNOT_BE_MADE: "cannot be made"}.get(answer.status, answer.status)
 
 
 # Each greedy strategy beside the objective it approximates: (greedy, optimal, measure).
@@ -80,8 +141,9 @@ def _verdict(answer: Answer) -> str:
 
 
 def paper_tables(planner: Planner, goals: Sequence[Goal], kitchen: Kitchen) -> str:
-    """Tables 1 and 2, then the comparison, as Markdown."""
+    """Tables 1 and 2, then the comparisons, as Markdown."""
     answers = all_answers(planner, goals, kitchen)
+    helped = helper_answers(planner, goals, kitchen)
     names = [goal.label for goal in goals]
     paper = [answers[s] for s in PAPER_STRATEGIES]
     ours = [answers[s] for s in DEFAULT_STRATEGIES]
@@ -131,4 +193,9 @@ def paper_tables(planner: Planner, goals: Sequence[Goal], kitchen: Kitchen) -> s
         + "\nGreedy against optimal: each greedy strategy beside the objective it approximates "
         "(fewest-units, most-reliable, fewest-inputs: the provably best tree, by clingo)\n\n"
         + greedy_against_optimal(answers, names)
+        + "\nWith a human helper: the fewest steps a human (succeeding always) must take over so that the "
+        "plan succeeds with probability P (with-human: tree and helper chosen together, proven by clingo), "
+        "beside the greedy baseline (the most reliable tree, then its least reliable steps to the human "
+        "until P is met), and with-human's success\n\n"
+        + helper_table(answers, helped, names)
     )

@@ -11,7 +11,10 @@ Six strategies, each a candidates query (``queries/plan/candidates/<strategy>.sq
 
 Three more strategies are optimal, not greedy (:mod:`foonkb.optimal`): ``fewest-units``,
 ``most-reliable`` and ``fewest-inputs`` ask clingo (``rules/optimal_tree.lp``) for the provably
-best tree over the goal's backward closure, and write it in rounds within the tree.
+best tree over the goal's backward closure, and write it in rounds within the tree. With a human
+helper (:class:`foonkb.optimal.HumanHelper`), ``with-human`` (the fewest human steps for a plan
+that meets a success threshold) and ``most-reliable`` with a cap on human steps choose the tree and
+who does each step together; each step then says who does it (``Step.by``).
 
 ``choice.sql`` keeps one unit per object and strategy (``foonkb derive`` stores it, through
 :func:`store_choices`); ``tree.sql`` closes over "chosen unit, then its required inputs" from the
@@ -26,7 +29,7 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import duckdb
 
@@ -34,7 +37,7 @@ from foonkb.database import table_names
 from foonkb.errors import FoonkbError
 from foonkb.loader.foon_json import parse_object_text
 from foonkb.loader.model import FoonObject
-from foonkb.optimal import Optimum, exact_probability, solve_many
+from foonkb.optimal import HUMAN, ROBOT, HumanHelper, Optimum, exact_probability, solve_many
 from foonkb.resources import query_text
 from foonkb.strategies import (
     DEFAULT_TIME_LIMIT,
@@ -42,6 +45,7 @@ from foonkb.strategies import (
     OPTIMAL_STRATEGIES,
     PAPER_STRATEGIES,
     STRATEGIES,
+    WITH_HUMAN,
 )
 from foonkb.writers import foon_text
 
@@ -88,8 +92,9 @@ class Step:
     inputs: tuple[FoonObject, ...]
     outputs: tuple[FoonObject, ...]
     depth: int | None  # the round it can run in at the earliest; None when not feasible
-    success_rate: float | None  # its motion's rate (motion.txt); None when unrated
+    success_rate: float | None  # the rate of whoever does it (the robot's: motion.txt); None when unrated
     n_inputs: int  # input objects as written
+    by: str = ROBOT  # who does it: "robot", or "human" where planned with a human helper
 
 
 @dataclass(frozen=True)
@@ -116,6 +121,11 @@ class TaskTree:
         return float(exact_probability([step.success_rate for step in self.steps]))
 
     @property
+    def human_steps(self) -> int:
+        """Steps the human helper does (0 without one)."""
+        return sum(step.by == HUMAN for step in self.steps)
+
+    @property
     def total_inputs(self) -> int:
         """Input objects over all steps, as written (the global form of H2's measure)."""
         return sum(step.n_inputs for step in self.steps)
@@ -125,9 +135,25 @@ class TaskTree:
         """Lines of the paper's output file for this tree (Table 1)."""
         return len(self.text().splitlines())
 
+    @property
+    def helper(self) -> HumanHelper | None:
+        """The human helper the tree was planned with (None: the robot alone)."""
+        return self.optimum.helper if self.optimum is not None else None
+
     def text(self) -> str:
-        """The tree in the paper's output file format."""
-        return foon_text((step.inputs, step.motion, step.outputs) for step in self.steps)
+        """The tree in the paper's output file format; planned with a helper, each step opens with
+        a ``#`` line saying who does it."""
+        notes = None
+        if self.helper is not None:
+            notes = [
+                f"step {n}: by the {step.by} (success rate {_rate_text(step.success_rate)})"
+                for n, step in enumerate(self.steps, start=1)
+            ]
+        return foon_text(((step.inputs, step.motion, step.outputs) for step in self.steps), notes)
+
+
+def _rate_text(rate: float | None) -> str:
+    return "none" if rate is None else f"{rate:g}"
 
 
 def base_fingerprint(con: duckdb.DuckDBPyConnection) -> int:
@@ -205,19 +231,33 @@ class Planner:
 
     # ---- trees ---------------------------------------------------------------------------
 
-    def plan(self, goal: Goal, strategy: str, time_limit: float = DEFAULT_TIME_LIMIT) -> TaskTree:
+    def plan(
+        self, goal: Goal, strategy: str, time_limit: float = DEFAULT_TIME_LIMIT, helper: HumanHelper | None = None
+    ) -> TaskTree:
         """The task tree of ``goal`` under ``strategy``."""
-        return self.plan_many([goal], strategy, time_limit)[0]
+        return self.plan_many([goal], strategy, time_limit, helper)[0]
 
     def plan_many(
-        self, goals: Sequence[Goal], strategy: str, time_limit: float = DEFAULT_TIME_LIMIT
+        self,
+        goals: Sequence[Goal],
+        strategy: str,
+        time_limit: float = DEFAULT_TIME_LIMIT,
+        helper: HumanHelper | None = None,
     ) -> list[TaskTree]:
         """The task trees of several goals under ``strategy``, with one query for all of them.
 
         ``time_limit``: seconds per goal for the optimal strategies (the greedy ones ignore it).
+        ``helper``: the human helper of ``with-human`` (default: :class:`HumanHelper` ()) and of
+        ``most-reliable`` with ``helper.max_steps`` human steps at most.
         """
         if strategy not in STRATEGIES:
             raise FoonkbError(f"unknown strategy {strategy!r}; choose one of {', '.join(STRATEGIES)}")
+        if strategy == WITH_HUMAN and helper is None:
+            helper = HumanHelper()
+        if helper is not None and strategy != WITH_HUMAN and (strategy != "most-reliable" or helper.max_steps is None):
+            raise FoonkbError(
+                f"a human helper plans with {WITH_HUMAN}, or with most-reliable and a number of human steps; not {strategy}"
+            )
         ids = [goal.object_id for goal in goals]
         status = {
             goal_id: (in_kitchen, reachable, depth)
@@ -229,8 +269,8 @@ class Planner:
         wanted = [i for i in dict.fromkeys(ids) if not status[i][0] and (status[i][1] or paper)]
         units: dict[int, list[int]] = {i: [] for i in ids}
         optima: dict[int, Optimum | None] = {}
-        if wanted and strategy in OPTIMAL_STRATEGIES:
-            optima = solve_many(self.con, wanted, strategy, time_limit)
+        if wanted and (strategy in OPTIMAL_STRATEGIES or strategy == WITH_HUMAN):
+            optima = solve_many(self.con, wanted, strategy, time_limit, helper)
             for goal_id, optimum in optima.items():
                 units[goal_id] = list(optimum.unit_ids) if optimum is not None else []
         elif wanted:
@@ -244,11 +284,12 @@ class Planner:
         for goal in goals:
             in_kitchen, reachable, depth = status[goal.object_id]
             blocked = () if reachable else tuple(self.objects(self.blocked_ids(goal)).values())
+            optimum = optima.get(goal.object_id)
             tree_steps = tuple(steps[unit_id] for unit_id in units[goal.object_id])
+            if optimum is not None and optimum.helper is not None:
+                tree_steps = tuple(_by_human(step, optimum.helper) if step.unit_id in optimum.human_units else step for step in tree_steps)
             trees.append(
-                TaskTree(
-                    goal, strategy, tree_steps, in_kitchen, reachable, depth, blocked, optima.get(goal.object_id)
-                )
+                TaskTree(goal, strategy, tree_steps, in_kitchen, reachable, depth, blocked, optimum)
             )
         return trees
 
@@ -288,3 +329,9 @@ class Planner:
             ).fetchall():
                 self._objects[object_id] = FoonObject(label, tuple(states), tuple(ingredients), container)
         return {i: self._objects[i] for i in wanted}
+
+
+def _by_human(step: Step, helper: HumanHelper) -> Step:
+    """The step as the human does it, at the human's rate."""
+    rate = helper.rate_for(step.motion)
+    return replace(step, by=HUMAN, success_rate=float(rate) if rate is not None else None)

@@ -147,6 +147,33 @@ def _optimal_chart(path: Path, goals: list[str], answers) -> None:  # type: igno
     plt.close(fig)
 
 
+def _helper_chart(path: Path, goals: list[str], answers, helped) -> None:  # type: ignore[no-untyped-def]
+    """One panel per threshold: human steps under with-human against the greedy baseline."""
+    from foonkb.answer import VALID
+    from foonkb.optimal import HumanHelper
+    from foonkb.paper_table import greedy_handover
+
+    plt = _pyplot()
+    fig, axes = plt.subplots(len(helped), 1, figsize=(max(8, 0.5 * len(goals)), 4 * len(helped)), sharex=True)
+    positions = range(len(goals))
+    for ax, (threshold, column) in zip(axes, helped.items()):
+        joint = [a.tree.human_steps if a.status == VALID else 0 for a in column]
+        greedy = [
+            (greedy_handover(r.tree, HumanHelper(success=threshold)) or 0) if a.status == VALID else 0
+            for a, r in zip(column, answers["most-reliable"])
+        ]
+        ax.bar([p - 0.2 for p in positions], greedy, width=0.4, label="greedy baseline", color="#dd8452")
+        ax.bar([p + 0.2 for p in positions], joint, width=0.4, label="with-human (joint, proven)", color="#4c72b0")
+        ax.set_ylabel(f"human steps, P = {float(threshold):g}")
+        ax.legend(fontsize=8)
+    axes[-1].set_xticks(list(positions))
+    axes[-1].set_xticklabels(goals, rotation=60, ha="right", fontsize=8)
+    axes[0].set_title("Steps a human helper takes over so that the plan succeeds with probability P")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def _table(result: QueryResult, limit: int = TOP) -> str:
     more = f"\n({len(result.rows) - limit} more rows: run the query for all)\n" if len(result.rows) > limit else ""
     return markdown_table(result.columns, display_rows(result.rows[:limit])) + more
@@ -202,7 +229,7 @@ def write_report(
 
 
 def _tree_sizes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path) -> str:
-    from foonkb.paper_table import all_answers, greedy_against_optimal
+    from foonkb.paper_table import all_answers, greedy_against_optimal, helper_answers, helper_table
     from foonkb.plan import Planner
     from foonkb.validate import kitchen_from_database
 
@@ -219,6 +246,8 @@ def _tree_sizes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path) -> str
         for i, goal in enumerate(goals)
     ]
     _optimal_chart(work / "greedy_vs_optimal.png", [g.label for g in goals], answers)
+    helped = helper_answers(planner, goals, kitchen_from_database(con))
+    _helper_chart(work / "human_helper.png", [g.label for g in goals], answers, helped)
     return (
         "\n## Task tree sizes per goal and strategy\n\n"
         "Functional units per tree, and whether the tree replays from the kitchen (`foonkb validate`'s "
@@ -230,6 +259,12 @@ def _tree_sizes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path) -> str
         "rates), `h2` against `fewest-inputs` (input objects over all steps). The optimal trees are "
         "proven by clingo (`rules/optimal_tree.lp`).\n\n![greedy against optimal](greedy_vs_optimal.png)\n\n"
         + greedy_against_optimal(answers, [g.label for g in goals])
+        + "\n## Plans with a human helper\n\n"
+        "The fewest steps a human helper (succeeding always) takes over so that the whole plan succeeds "
+        "with probability P (`with-human`: tree and allocation chosen together and proven by clingo), "
+        "beside the greedy baseline: the most reliable tree, then its least reliable steps to the human "
+        "until P is met.\n\n![human helper](human_helper.png)\n\n"
+        + helper_table(answers, helped, [g.label for g in goals])
     )
 
 

@@ -11,7 +11,11 @@ DEFAULT_STRATEGIES = ("idfs", "h1", "h2")  # greedy, among the shallowest produc
 PAPER_STRATEGIES = ("paper-idfs", "paper-h1", "paper-h2")  # the seed paper's searches, exactly
 OPTIMAL_STRATEGIES = ("fewest-units", "most-reliable", "fewest-inputs")  # provably best trees (clingo)
 GREEDY_STRATEGIES = DEFAULT_STRATEGIES + PAPER_STRATEGIES  # one choice per object (choice.sql)
-STRATEGIES = DEFAULT_STRATEGIES + OPTIMAL_STRATEGIES + PAPER_STRATEGIES
+# With a human helper (clingo too): the fewest human steps for a plan that meets a success threshold.
+WITH_HUMAN = "with-human"
+HELPER_STRATEGIES = (WITH_HUMAN,)
+TREE_STRATEGIES = DEFAULT_STRATEGIES + OPTIMAL_STRATEGIES + PAPER_STRATEGIES  # plan --all's default
+STRATEGIES = TREE_STRATEGIES + HELPER_STRATEGIES
 DEFAULT_TIME_LIMIT = 10.0  # seconds per goal for the optimal strategies
 
 # foonkb adapt: the strategy that plans the reference dish and the added ingredients, and the

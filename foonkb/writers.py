@@ -35,10 +35,15 @@ def unit_lines(inputs: Sequence[FoonObject], motion: str, outputs: Sequence[Foon
     return lines
 
 
-def foon_text(units: Iterable[tuple[Sequence[FoonObject], str, Sequence[FoonObject]]]) -> str:
-    """A whole FOON file: a first ``//`` line, then each unit."""
+def foon_text(
+    units: Iterable[tuple[Sequence[FoonObject], str, Sequence[FoonObject]]], notes: Sequence[str] | None = None
+) -> str:
+    """A whole FOON file: a first ``//`` line, then each unit; ``notes``: one ``#`` comment line
+    per unit, written before it (FOON readers skip ``#`` lines)."""
     lines = ["//"]
-    for inputs, motion, outputs in units:
+    for number, (inputs, motion, outputs) in enumerate(units):
+        if notes is not None:
+            lines.append(f"# {notes[number]}")
         lines.extend(unit_lines(inputs, motion, outputs))
     return "\n".join(lines) + "\n"
 
@@ -77,12 +82,19 @@ def _dot_object_label(obj: FoonObject) -> str:
     return "\n".join(lines)
 
 
+# Motion boxes: the robot's steps (and every step without a helper) in FOON's red, the human's in blue.
+MOTION_COLOURS = {"robot": "#f4b6b6", "human": "#9ecae1"}
+
+
 def dot_graph(
-    units: Iterable[tuple[Sequence[FoonObject], str, Sequence[FoonObject]]], title: str = "task tree"
+    units: Iterable[tuple[Sequence[FoonObject], str, Sequence[FoonObject]]],
+    title: str = "task tree",
+    actors: Sequence[str] | None = None,
 ) -> str:
     """Graphviz DOT in FOON's drawing convention: objects are circles (one node per distinct
     object), motions are boxes (one per unit), edges run from each input into the motion and from
-    the motion to each output."""
+    the motion to each output. ``actors``: who does each unit ("robot" or "human"), where planned
+    with a human helper: the box is coloured and labelled by it."""
     lines = [
         f"digraph {_dot_string(title)} {{",
         "    rankdir=TB;",
@@ -103,7 +115,11 @@ def dot_graph(
 
     for number, (inputs, motion, outputs) in enumerate(units):
         motion_id = f"m{number}"
-        lines.append(f"    {motion_id} [shape=box, style=filled, fillcolor=\"#f4b6b6\", label={_dot_string(motion)}];")
+        actor = actors[number] if actors is not None else "robot"
+        label = motion if actors is None else f"{motion}\n({actor})"
+        lines.append(
+            f"    {motion_id} [shape=box, style=filled, fillcolor=\"{MOTION_COLOURS[actor]}\", label={_dot_string(label)}];"
+        )
         for obj in inputs:
             lines.append(f"    {node(obj)} -> {motion_id};")
         for obj in outputs:

@@ -88,8 +88,11 @@ def test_paper_table_on_the_sample(run, sample_derived_db):
     assert result.exit_code == 0
     assert "Table 1" in result.output and "Table 2" in result.output
     lemonade = [line for line in result.output.splitlines() if line.startswith("| lemonade")]
-    assert lemonade[-2].count("cannot be made") == 3  # foonkb's strategies: idfs, h1, h2
-    assert lemonade[-1].endswith("| cannot be made |")  # greedy against optimal: no optimum
+    assert lemonade[-3].count("cannot be made") == 3  # foonkb's strategies: idfs, h1, h2
+    assert lemonade[-2].endswith("| cannot be made |")  # greedy against optimal: no optimum
+    assert lemonade[-1].count("cannot be made") == 2  # with a human helper, at P = 0.5 and 0.9
+    tea = [line for line in result.output.splitlines() if line.startswith("| tea")][-1]
+    assert [cell.strip() for cell in tea.split("|")[2:-1]] == ["1", "1", "0.63", "2", "2", "0.9"]
 
 
 ODD_LABELS = ['chef\'s "special" sauce', "crème brûlée, torched", "pão de queijo", "x'); drop table units; --"]

@@ -118,9 +118,10 @@ def test_report_writes_markdown_and_plots(run, sample_derived_db, tmp_path):
     assert result.exit_code == 0, result.output
     report = (tmp_path / "report" / "report.md").read_text()
     for title in ("Motion frequency", "Recipes per dish", "Depth of reachable objects", "Task tree sizes",
-                  "Greedy against optimal task trees"):
+                  "Greedy against optimal task trees", "Plans with a human helper"):
         assert f"## {title}" in report
-    for picture in ("motion_frequency.png", "depth_histogram.png", "tree_sizes.png", "greedy_vs_optimal.png"):
+    for picture in ("motion_frequency.png", "depth_histogram.png", "tree_sizes.png", "greedy_vs_optimal.png",
+                    "human_helper.png"):
         assert f"]({picture})" in report
         assert (tmp_path / "report" / picture).read_bytes().startswith(PNG)
     assert "| lemonade" in report and "cannot be made" in report

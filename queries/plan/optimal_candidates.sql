@@ -5,8 +5,9 @@
 -- tree, so the solver's program stays as small as the goal's own part of the FOON.
 --
 -- One row per goal and candidate: its motion's success rate (null when motion.txt does not rate
--- it), its number of input objects as written (h2's measure), the closure's objects it makes, and
--- the objects it requires that the kitchen does not have (kitchen items are there from the start).
+-- it), its number of input objects as written (h2's measure), the closure's objects it makes,
+-- the objects it requires that the kitchen does not have (kitchen items are there from the start),
+-- and its motion (a human helper's rate is per motion).
 --   foonkb sql --db foon.duckdb -f queries/plan/optimal_candidates.sql --param goals='[42]'
 with recursive wanted(goal_id, object_id) as (
     select distinct goal_id, goal_id from (select unnest($goals::bigint[]) as goal_id)
@@ -32,7 +33,8 @@ needs as (
     anti join kitchen_items k on k.object_id = r.object
     group by r.unit
 )
-select makes.goal_id, makes.unit_id, m.success_rate, un.n_inputs, makes.makes, coalesce(needs.needs, []) as needs
+select makes.goal_id, makes.unit_id, m.success_rate, un.n_inputs, makes.makes, coalesce(needs.needs, []) as needs,
+    un.motion
 from makes
 join units un on un.unit_id = makes.unit_id
 left join motions m on m.motion = un.motion
