@@ -244,7 +244,7 @@ def log_weight(rate: Fraction) -> int:
 
 def rate_classes(steps: Sequence[Candidate], helper: bool = False) -> list[Fraction]:
     """The distinct rates of the candidates' actors, lowest first: class C of
-    ``rate_class(U, A, C)`` is the C-th."""
+    ``rated(U, A, W, C)`` is the C-th."""
     return sorted({rate for s in steps for _, rate in s.actors(helper) if rate is not None})
 
 
@@ -259,12 +259,12 @@ def facts_text(goal: int, steps: Sequence[Candidate], objective: str, helper: bo
         lines.extend(f"makes({u},{o})." for o in step.makes)
         lines.extend(f"needs({u},{o})." for o in step.needs)
         for actor, rate in step.actors(helper):
-            lines.append(f"actor({u},{actor}).")
             if rate is None:
                 lines.append(f"unrated({u},{actor}).")
             else:
-                lines.append(f"cost({u},{actor},{log_weight(rate)}). rate_class({u},{actor},{classes[rate]}).")
+                lines.append(f"rated({u},{actor},{log_weight(rate)},{classes[rate]}).")
     if helper:
+        lines.append("helper.")
         lines.extend(_swap_facts(steps))
     return "\n".join(lines) + "\n"
 
@@ -610,6 +610,9 @@ def _exact_recheck(
     return _Plan(again.units, again.human_units) if again.units is not None else chosen
 
 
+MOST_ROUNDED = 8  # unbeatable_by_rounding: the rounded steps past which it does not try
+
+
 def unbeatable_by_rounding(
     own: Sequence[Fraction], weight: int, margin: int, rates: Sequence[Fraction], budget: int = 2_000
 ) -> bool:
@@ -620,8 +623,12 @@ def unbeatable_by_rounding(
     with another weight (its order against A was then the rounding's, not the tie-breaks'). Steps
     at rate 1 weigh 0 and change neither, so only the counts of the other rates matter. Every count
     vector of those weights in that window is enumerated (at most ``budget`` partial vectors;
-    False when there are more): none such beats A, then A's product is the exact optimum.
+    False when there are more): none such beats A, then A's product is the exact optimum. With
+    more than ``MOST_ROUNDED`` rounded steps the window holds too many vectors to rule out: False
+    at once (on the universal FOON, answers of up to 6 such steps are ruled on, none of 9 or more).
     """
+    if sum(1 for rate in own if rate != 1) > MOST_ROUNDED:
+        return False
     classes = sorted((rate for rate in rates if rate != 1), key=log_weight, reverse=True)
     weights = [log_weight(rate) for rate in classes]
     if any(w <= 0 for w in weights):

@@ -17,13 +17,14 @@
 %   makes(U, O)      U produces O, an object of that closure (bare tools are never produced).
 %   needs(U, O)      U requires O (the utensil rule applied) and the kitchen does not have O.
 %   inputs(U, N)     U has N input objects as written (the paper's H2 counts these).
-%   actor(U, A)      A (robot or human) may do step U. Without a human helper every candidate has
-%                    actor(U, robot) alone; with one, the robot may do U only when motion.txt rates
-%                    U's motion above 0, and the human when the human's rate for it is above 0.
-%   cost(U, A, W)    A does U with success rate p > 0; W = round(-ln(p) * 1000000).
-%   unrated(U, A)    A's rate for U is unknown or 0: a tree where A does U succeeds with probability 0
-%                    (only the robot, without a helper: with one, such a step is the human's).
-%   rate_class(U, A, C)  A's rate for U is the C-th distinct rate (the exact re-check counts these).
+%   rated(U, A, W, C)  A (robot or human) may do step U, with success rate p > 0: W =
+%                    round(-ln(p) * 1000000), and p is the C-th distinct rate (the exact re-check
+%                    counts these). Without a human helper every candidate has the robot alone; with
+%                    one, the robot may do U only when motion.txt rates U's motion above 0, and the
+%                    human when the human's rate for it is above 0.
+%   unrated(U, A)    A may do U, but its rate is unknown or 0: a tree where A does U succeeds with
+%                    probability 0 (only the robot, without a helper: with one, such a step is the human's).
+%   helper           a human helper may do steps (without it, every step is the robot's).
 %   objective(X)     what to optimise: fewest_units, most_reliable, fewest_inputs or with_human.
 %   profile(U, P)    with a helper, both may do U, and (robot's rate, human's rate) at U is the P-th
 %                    distinct pair of rates.
@@ -46,8 +47,14 @@ ok(U) :- use(U), made(O) : needs(U, O).
 % made(O): some step that can run makes O.
 made(O) :- ok(U), makes(U, O).
 
-% by(U, A): actor A does step U; every step of the tree has exactly one actor who may do it.
-1 { by(U, A) : actor(U, A) } 1 :- use(U).
+% actor(U, A): A may do step U.
+actor(U, A) :- rated(U, A, _, _).
+actor(U, A) :- unrated(U, A).
+
+% by(U, A): actor A does step U; every step of the tree has exactly one actor who may do it: the
+% robot, its only actor, without a helper (helper: the facts give the human as an actor too).
+by(U, A) :- use(U), actor(U, A), not helper.
+1 { by(U, A) : actor(U, A) } 1 :- use(U), helper.
 
 % Never the best (see swap_gains and swap_ties): such plans are left out to spare the search. A
 % swap of tied steps that gives the robot the lower unit id wins the allocation's tie-break below.
@@ -62,9 +69,9 @@ made(O) :- ok(U), makes(U, O).
 % steps' rates, each its actor's) is 0 whatever the other steps are.
 zero :- by(U, A), unrated(U, A).
 
-% The answer: the steps of the tree, and who does each.
+% The answer: the steps of the tree, and those the human does (the robot does the others).
 #show use/1.
-#show by/2.
+#show by(U, human) : by(U, human).
 
 % ---- objectives ----------------------------------------------------------------------------
 % priority(X, M, P): under objective X, measure M is minimised at priority P (higher first).
@@ -87,7 +94,7 @@ priority(with_human, units, 2).
 #minimize { 1@P,U,units : use(U), objective(X), priority(X, units, P) }.
 #minimize { N@P,U,inputs : use(U), inputs(U, N), objective(X), priority(X, inputs, P) }.
 #minimize { 1@P,zero : zero, objective(X), priority(X, zero, P), not exact_probability }.
-#minimize { W@P,U,log : by(U, A), cost(U, A, W), not zero, objective(X), priority(X, log, P), not exact_probability }.
+#minimize { W@P,U,log : by(U, A), rated(U, A, W, _), not zero, objective(X), priority(X, log, P), not exact_probability }.
 #minimize { 1@P,U,humans : by(U, human), objective(X), priority(X, humans, P) }.
 
 % The last tie-breaks, below every objective: among equally good trees, the one that uses the
@@ -117,7 +124,7 @@ priority(with_human, units, 2).
 % threshold P: every tree whose exact probability is at least P passes (rounding moves a step's
 % weight by at most a half), and one that passes may still fall short of P: the exact test is foonkb's.
 :- zero.
-:- #sum { W,U : by(U, A), cost(U, A, W) } > k.
+:- #sum { W,U : by(U, A), rated(U, A, W, _) } > k.
 
 #program cap_humans(k).
 % cap_humans(k): the human does at most k steps.
@@ -125,7 +132,7 @@ priority(with_human, units, 2).
 
 #program counts.
 % class_count(C, N): the tree has N steps whose actor's rate is the C-th distinct rate.
-class_count(C, N) :- rate_class(_, _, C), N = #count { U : by(U, A), rate_class(U, A, C) }.
+class_count(C, N) :- rated(_, _, _, C), N = #count { U : by(U, A), rated(U, A, _, C) }.
 #show class_count/2.
 % Enumerate trees up to these counts: one answer per count vector, not per tree.
 #project class_count/2.
