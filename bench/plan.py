@@ -5,6 +5,8 @@ Prints, as medians of --repeat runs:
   kitchen (target under 1 s), with and without the kitchen-addition search for unreachable goals;
 * 1x: the time to plan the 23 reachable goals under the three optimal strategies (clingo), each
   tree replayed, and how many answers are proven optimal (target under 2 s, all proven);
+* 1x: the time to plan the 23 reachable goals with a human helper (with-human) at P = 0.5 and 0.9,
+  each plan replayed, how many are proven and the human steps in all (target under 3 s, all proven);
 * each scale (bench/scaleup.py): the time to plan one goal (greek salad) on the scaled network,
   under idfs (target under 0.2 s at 100x, 237,600 units) and fewest-units (target under 1 s).
 
@@ -16,6 +18,7 @@ from __future__ import annotations
 import argparse
 import sys
 import tempfile
+from fractions import Fraction
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -27,8 +30,9 @@ from timing import median_seconds
 from foonkb.answer import answer_many
 from foonkb.database import open_database
 from foonkb.derive import derive
+from foonkb.optimal import HumanHelper
 from foonkb.plan import Planner
-from foonkb.strategies import GREEDY_STRATEGIES, OPTIMAL_STRATEGIES
+from foonkb.strategies import GREEDY_STRATEGIES, OPTIMAL_STRATEGIES, WITH_HUMAN
 from foonkb.validate import kitchen_from_database
 
 
@@ -53,6 +57,22 @@ def plan_optimal(db: Path) -> tuple[int, int]:
     con.close()
     proven = sum(a.status == "valid" and a.tree.optimum is not None and a.tree.optimum.proven for a in answers)
     return len(answers), proven
+
+
+def plan_with_human(db: Path) -> tuple[int, int, int]:
+    """Answer the reachable goals under with-human at P = 0.5 and 0.9; returns (answers, proven, human steps)."""
+    con = open_database(db)
+    planner = Planner(con)
+    kitchen = kitchen_from_database(con)
+    goals = [g for g, tree in zip(planner.goals(), planner.plan_many(planner.goals(), "idfs")) if tree.reachable]
+    answers = [
+        a
+        for p in (Fraction(1, 2), Fraction(9, 10))
+        for a in answer_many(planner, goals, WITH_HUMAN, kitchen, explain=False, helper=HumanHelper(success=p))
+    ]
+    con.close()
+    proven = sum(a.status == "valid" and a.tree.optimum is not None and a.tree.optimum.proven for a in answers)
+    return len(answers), proven, sum(a.tree.human_steps for a in answers)
 
 
 def plan_one(db: Path, goal: str, strategy: str) -> int:
@@ -87,6 +107,10 @@ def main() -> None:
                 best = median_seconds(lambda db=db: plan_optimal(db), args.repeat)
                 print(f"      {answers // 3} reachable goals x 3 optimal strategies, replayed: median {best:.3f} s "
                       f"(target < 2 s); {proven} of {answers} proven optimal")
+                answers, proven, humans = plan_with_human(db)
+                helped = median_seconds(lambda db=db: plan_with_human(db), args.repeat)
+                print(f"      {answers // 2} reachable goals x with-human at P = 0.5 and 0.9, replayed: median "
+                      f"{helped:.3f} s (target < 3 s); {proven} of {answers} proven; {humans} human steps in all")
             for strategy, target in (("idfs", 0.2), ("fewest-units", 1.0)):
                 one = median_seconds(lambda db=db, s=strategy: plan_one(db, args.goal, s), args.repeat)
                 print(f"      one goal ({args.goal}, {strategy}), replayed: median {one:.3f} s"
