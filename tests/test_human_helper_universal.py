@@ -207,3 +207,23 @@ def test_plan_all_with_a_helper_writes_a_file_per_goal(run, universal_derived_db
     files = sorted(p.name for p in (tmp_path / "plans").iterdir())
     assert len(files) == 23 and all(f.endswith(".with-human.txt") for f in files)
     assert result.output.rstrip().endswith(f"wrote 23 file(s) to {tmp_path / 'plans'}/")
+
+
+def test_a_search_stopped_early_says_it_is_not_proven(run, universal_derived_db):
+    from unittest import mock
+
+    from foonkb import optimal
+
+    # Stop at the first plan found: it is written, labelled as not proven.
+    with mock.patch.object(optimal._Solver, "out_of_time", lambda self: True):
+        result = run("plan", "beef stroganoff", "--db", universal_derived_db, "-s", "with-human", "-f", "json")
+    assert result.exit_code == 0, result.output
+    document = json.loads(result.stdout)
+    assert document["optimal"] is False and document["status"] == "valid" and "bound" in document
+    assert "best found, not proven optimal" in result.stderr
+
+
+def test_no_plan_found_in_time_is_one_line_and_exit_1(run, universal_derived_db):
+    result = run("plan", "raman", "--db", universal_derived_db, "-s", "with-human", "--time-limit", "1e-9")
+    assert result.exit_code == 1
+    assert result.output == "raman [with-human]: no tree found within the time limit (the solver gave no bound); raise --time-limit\n"
