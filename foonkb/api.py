@@ -20,9 +20,13 @@ over the same functions.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import functools
+import json
+import os
+import threading
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import duckdb
 
@@ -42,7 +46,11 @@ def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_
     not exist), ``":memory:"``, or an open DuckDB connection (yours to close)."""
     if isinstance(database, duckdb.DuckDBPyConnection):
         return KnowledgeBase(database, "the connection", owns_connection=False)
-    name = str(database)
+    if not isinstance(database, (str, os.PathLike)) or not os.fspath(database):
+        raise FoonkbError(f"connect: give a file path, ':memory:' or a DuckDB connection, not {database!r}")
+    name = os.fspath(database)
+    if not isinstance(name, str):
+        raise FoonkbError(f"connect: give a file path as text, not {database!r}")
     if name != ":memory:" and not Path(name).exists():
         if read_only:
             raise FoonkbError(f"{name}: no such database")
@@ -56,16 +64,44 @@ def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_
     return KnowledgeBase(con, name, owns_connection=True)
 
 
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def _one_call_at_a_time(method: F) -> F:
+    """A method of the knowledge base: calls from several threads take turns (one DuckDB
+    connection runs one query at a time); after :meth:`KnowledgeBase.close`, or on a DuckDB error
+    (a table of foonkb's dropped by hand, say), a :class:`FoonkbError` in one line."""
+
+    @functools.wraps(method)
+    def wrapper(self: KnowledgeBase, *args: Any, **kwargs: Any) -> Any:
+        with self._lock:
+            if self._closed:
+                raise FoonkbError(f"{self.name}: this knowledge base is closed (connect again)")
+            try:
+                return method(self, *args, **kwargs)
+            except duckdb.Error as error:
+                if isinstance(error, duckdb.InterruptException):
+                    raise
+                raise FoonkbError(f"{method.__name__}: {self.name}: {one_line(error)}") from None
+
+    return wrapper  # type: ignore[return-value]
+
+
 class KnowledgeBase:
-    """A FOON knowledge base on one DuckDB connection. Make one with :func:`connect`."""
+    """A FOON knowledge base on one DuckDB connection. Make one with :func:`connect`.
+
+    Its methods may be called from several threads: they take turns on the connection."""
 
     def __init__(self, con: duckdb.DuckDBPyConnection, name: str, owns_connection: bool) -> None:
         self.con = con
         self.name = name
         self._owns_connection = owns_connection
+        self._lock = threading.RLock()
+        self._closed = False
 
     # ---- building it -----------------------------------------------------------------------
 
+    @_one_call_at_a_time
     def load(
         self,
         *paths: str | Path,
@@ -92,6 +128,7 @@ class KnowledgeBase:
         given = Sidecars(*(Path(p) if p is not None else None for p in named))
         return load_into(self.con, paths, given, skip_bad_blocks, progress, append, self.name, memory_limit)
 
+    @_one_call_at_a_time
     def derive(self, engine: str = "auto", jobs: int = 1, memory_limit: str | None = None):  # type: ignore[no-untyped-def]
         """Run ``rules/reachability.dl`` and store the derived tables (``foonkb derive``);
         ``memory_limit`` ('12GB') caps DuckDB's memory while it runs."""
@@ -107,10 +144,12 @@ class KnowledgeBase:
         (the connection may have changed them: a full fingerprint, not only the stale mark)."""
         return Planner(self.con, self.name, verify_base=True)
 
+    @_one_call_at_a_time
     def goals(self) -> list[Goal]:
         """The goals of the goals file, in file order."""
         return self.planner.goals()
 
+    @_one_call_at_a_time
     def plan(
         self,
         goal: str | Goal,
@@ -129,6 +168,7 @@ class KnowledgeBase:
         (``answer.steps[i].by``)."""
         return self.plan_many([goal], strategy, time_limit, explain, **helper)[0]
 
+    @_one_call_at_a_time
     def plan_many(
         self,
         goals: Sequence[str | Goal] | None = None,
@@ -146,10 +186,13 @@ class KnowledgeBase:
             raise FoonkbError(f"plan: unknown option(s) {', '.join(sorted(unknown))}")
         assistant = human_helper(strategy, **helper)
         planner = self.planner
-        chosen = planner.goals() if goals is None else [g if isinstance(g, Goal) else planner.find_goal(g) for g in goals]
+        if isinstance(goals, (str, dict, int, Goal)):
+            goals = [goals]  # one goal, not a sequence of them (a label's letters)
+        chosen = planner.goals() if goals is None else [_goal(planner, g) for g in goals]
         answers = answer_many(planner, chosen, strategy, kitchen_from_database(self.con), explain, time_limit, assistant)
         return [answer.on(self.con) for answer in answers]
 
+    @_one_call_at_a_time
     def adapt(
         self,
         *recipes: str | Path,
@@ -166,6 +209,7 @@ class KnowledgeBase:
         adapter = Adapter(self.con, self.planner, kitchen_from_database(self.con), strategy, threshold, time_limit)
         return adapt_recipes(adapter, recipes)
 
+    @_one_call_at_a_time
     def sql(self, query: str, **params: Any) -> duckdb.DuckDBPyRelation:
         """A DuckDB relation for ``query``, with its ``$name`` parameters bound from ``params``."""
         try:
@@ -173,6 +217,7 @@ class KnowledgeBase:
         except duckdb.Error as error:
             raise FoonkbError(f"sql: {one_line(error)}") from None
 
+    @_one_call_at_a_time
     def validate(self, tree: str | Path, goal: str | None = None):  # type: ignore[no-untyped-def]
         """Replay a task tree file from this knowledge base's kitchen (``foonkb validate``)."""
         from foonkb import validate as check
@@ -185,9 +230,12 @@ class KnowledgeBase:
     # ---- housekeeping ----------------------------------------------------------------------
 
     def close(self) -> None:
-        """Close the connection if :func:`connect` opened it (a connection you passed stays open)."""
-        if self._owns_connection:
-            self.con.close()
+        """Close the connection if :func:`connect` opened it (a connection you passed stays open);
+        the knowledge base is then closed either way."""
+        with self._lock:
+            if self._owns_connection and not self._closed:
+                self.con.close()
+            self._closed = True
 
     def __enter__(self) -> KnowledgeBase:
         return self
@@ -209,3 +257,17 @@ class KnowledgeBase:
             return f"**foonkb knowledge base** `{self.name}`: nothing loaded yet"
         rows = [[c.replace("_", " "), v] for c, v in zip(stats.columns, stats.rows[0])]
         return f"**foonkb knowledge base** `{self.name}`\n\n" + markdown_table(["measure", "value"], rows)
+
+
+def _goal(planner: Planner, goal: object) -> Goal:
+    """A goal as the API takes it: a :class:`Goal`, a label, a JSON object as text or as a dict,
+    or an object id."""
+    if isinstance(goal, Goal):
+        return goal
+    if isinstance(goal, str):
+        return planner.find_goal(goal)
+    if isinstance(goal, dict):
+        return planner.find_goal(json.dumps(goal))
+    if isinstance(goal, int) and not isinstance(goal, bool):
+        return planner.goal_by_id(goal)
+    raise FoonkbError(f"plan: a goal is a label, a JSON object (text or dict) or an object id, not {goal!r}")

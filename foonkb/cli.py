@@ -29,6 +29,12 @@ from foonkb.strategies import (
 F = TypeVar("F", bound=Callable[..., Any])
 
 
+def _is_duckdb_error(error: BaseException) -> bool:
+    """A DuckDB error other than Ctrl-C's (sys.modules: a command that never imported DuckDB has none)."""
+    duckdb = sys.modules.get("duckdb")
+    return duckdb is not None and isinstance(error, duckdb.Error) and not _is_interrupt(error)
+
+
 def _is_interrupt(error: BaseException) -> bool:
     """Ctrl-C, as Python raises it or as DuckDB reports a query it stopped (foonkb.interrupts):
     an InterruptException, or for some queries a RuntimeError 'Query interrupted'."""
@@ -63,6 +69,13 @@ def reports_errors(command: F) -> F:
             click.echo(f"foonkb: {where}{error.strerror or error}", err=True)
             sys.exit(1)
         except BaseException as error:  # last: anything else that is not Ctrl-C goes on as it was
+            if _is_duckdb_error(error):
+                # A query of foonkb's that DuckDB refused (a table of the knowledge base dropped
+                # or altered by hand, say): one line, not a traceback.
+                from foonkb.database import one_line
+
+                click.echo(f"foonkb: {one_line(error)}", err=True)
+                sys.exit(1)
             if not _is_interrupt(error):
                 raise
             click.echo("foonkb: interrupted (Ctrl-C); nothing was committed", err=True)
@@ -349,12 +362,17 @@ def _seconds(text: str, option: str) -> float:
     """A positive, finite number of seconds, or a one-line error naming the option."""
     import math
 
+    from foonkb.errors import time_limit_problem
+
     try:
         seconds = float(text)
     except ValueError:
         raise FoonkbError(f"{option}: {text!r} is not a number of seconds") from None
     if not (math.isfinite(seconds) and seconds > 0):
         raise FoonkbError(f"{option}: give a positive number of seconds, not {text}")
+    problem = time_limit_problem(seconds)
+    if problem is not None:
+        raise FoonkbError(f"{option}: {problem}")
     return seconds
 
 

@@ -16,10 +16,11 @@ from pathlib import Path
 import duckdb
 
 from foonkb.database import memory_limit as limit_memory
-from foonkb.database import open_database, transaction
+from foonkb.database import open_database, table_names, transaction
 from foonkb.datalog import Evaluator, choose_engine, compile_file, output_files, run_souffle
 from foonkb.datalog.evaluate import read_facts, rows_to_arrow
 from foonkb.datalog.sql import table
+from foonkb.errors import FoonkbError
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
 from foonkb.plan import CHOICE_TABLES, base_fingerprint, store_choices
 from foonkb.resources import query_text, rules_dir
@@ -102,6 +103,8 @@ def _derive_into(
     recursive_query: bool | None,
     time_limit: float | None,
 ) -> Derivation:
+    if "units" not in table_names(con):
+        raise FoonkbError("derive: no FOON is loaded here (no units table); run 'foonkb load' first")
     program = rules_path()
     checked = compile_file(program)
     missing = {d.relation for d in checked.program.io("input")} - set(FACT_RELATIONS)

@@ -30,3 +30,20 @@ class InputError(FoonkbError):
 
 class CommittedDespiteInterrupt(Exception):
     """Ctrl-C arrived while a commit was under way; the commit completed (what is on disk is new)."""
+
+
+# The longest wait Python's timers take (threading.TIMEOUT_MAX, about 292 years): a longer time
+# limit would kill the timer thread and silently lift the limit.
+LONGEST_TIME_LIMIT = 9_223_372_036.0
+
+
+def time_limit_problem(seconds: object) -> str | None:
+    """Why ``seconds`` is no time limit (None when it is one: a finite number above 0 and at most
+    :data:`LONGEST_TIME_LIMIT`)."""
+    import math
+
+    if isinstance(seconds, bool) or not isinstance(seconds, (int, float)) or not math.isfinite(seconds) or seconds <= 0:
+        return f"give a positive number of seconds, not {seconds!r}"
+    if seconds > LONGEST_TIME_LIMIT:
+        return f"give at most {LONGEST_TIME_LIMIT:.0f} seconds (about 292 years), not {seconds:g}"
+    return None

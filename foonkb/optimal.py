@@ -53,7 +53,7 @@ from pathlib import Path
 
 import duckdb
 
-from foonkb.errors import FoonkbError
+from foonkb.errors import FoonkbError, time_limit_problem
 from foonkb.resources import query_text, rules_text
 from foonkb.strategies import DEFAULT_TIME_LIMIT, OPTIMAL_STRATEGIES, WITH_HUMAN
 
@@ -438,8 +438,9 @@ def solve(
 
 
 def check_time_limit(seconds: float) -> None:
-    if not (isinstance(seconds, (int, float)) and math.isfinite(seconds) and seconds > 0):
-        raise FoonkbError(f"time limit: give a positive number of seconds, not {seconds!r}")
+    problem = time_limit_problem(seconds)
+    if problem is not None:
+        raise FoonkbError(f"time limit: {problem}")
 
 
 @dataclass(frozen=True)

@@ -198,6 +198,13 @@ class Planner:
         objects = self.objects(object_id for object_id, _ in rows)
         return [Goal(object_id, objects[object_id]) for object_id, _ in rows]
 
+    def goal_by_id(self, object_id: int) -> Goal:
+        """The object with id ``object_id`` as a goal."""
+        found = self.objects_if_any([object_id])
+        if object_id not in found:
+            raise FoonkbError(f"goal: no object has the id {object_id}")
+        return Goal(object_id, found[object_id])
+
     def find_goal(self, text: str) -> Goal:
         """A goal by label (a goal of the goals file, else a unique FOON object) or as a JSON object."""
         if text.lstrip().startswith("{"):
@@ -319,15 +326,25 @@ class Planner:
             for unit_id, motion, inputs, outputs, depth, rate, n_inputs in rows
         }
 
+    def objects_if_any(self, ids: Iterable[int]) -> dict[int, FoonObject]:
+        """The objects of ``ids`` that exist, by id."""
+        wanted = [i for i in dict.fromkeys(ids) if i not in self._objects]
+        if wanted:
+            self.objects_query(wanted)
+        return {i: self._objects[i] for i in dict.fromkeys(ids) if i in self._objects}
+
+    def objects_query(self, unknown: list[int]) -> None:
+        for object_id, label, states, ingredients, container in self.con.execute(
+            query_text("plan/objects.sql"), {"objects": unknown}
+        ).fetchall():
+            self._objects[object_id] = FoonObject(label, tuple(states), tuple(ingredients), container)
+
     def objects(self, ids: Iterable[int]) -> dict[int, FoonObject]:
         """Objects by id, in the order asked (cached: objects never change under a planner)."""
         wanted = list(dict.fromkeys(ids))
         unknown = [i for i in wanted if i not in self._objects]
         if unknown:
-            for object_id, label, states, ingredients, container in self.con.execute(
-                query_text("plan/objects.sql"), {"objects": unknown}
-            ).fetchall():
-                self._objects[object_id] = FoonObject(label, tuple(states), tuple(ingredients), container)
+            self.objects_query(unknown)
         return {i: self._objects[i] for i in wanted}
 
 

@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING
 
 import duckdb
 
+from foonkb.errors import time_limit_problem
 from foonkb.textfile import read_text_file
 
 from . import ast
@@ -76,6 +77,9 @@ class Evaluator:
         self.checked = checked
         # A program may never terminate (``n(x + 1) :- n(x).``): past ``time_limit`` seconds the
         # running query is interrupted and :meth:`run` raises a DatalogError saying so.
+        problem = time_limit_problem(time_limit) if time_limit is not None else None
+        if problem is not None:
+            raise DatalogError("--time-limit", None, problem)
         self.time_limit = time_limit
         self._stopped = False  # set by the timer when the time limit passes
         self.recursive_query = recursive_query

@@ -22,6 +22,8 @@ import threading
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 
+from foonkb.errors import time_limit_problem
+
 from .errors import DatalogError
 
 NO_SOUFFLE = "the souffle binary is not installed (set FOONKB_SOUFFLE or put it on PATH)"
@@ -54,6 +56,9 @@ def run_souffle(
     binary = souffle_path()
     if binary is None:
         raise DatalogError(program, None, NO_SOUFFLE)
+    problem = time_limit_problem(time_limit) if time_limit is not None else None
+    if problem is not None:
+        raise DatalogError("--time-limit", None, problem)
     out_dir.mkdir(parents=True, exist_ok=True)
     with _checked_outputs(out_dir, outputs) as (souffle_out, copies):
         command = [binary, "-F", str(fact_dir), "-D", str(souffle_out), f"-j{jobs}"]
