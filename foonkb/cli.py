@@ -78,6 +78,11 @@ def reports_errors(command: F) -> F:
                 sys.exit(1)
             if not _is_interrupt(error):
                 raise
+            from foonkb.termination import terminated
+
+            if terminated():
+                click.echo("foonkb: stopped (SIGTERM); nothing was committed", err=True)
+                sys.exit(143)
             click.echo("foonkb: interrupted (Ctrl-C); nothing was committed", err=True)
             sys.exit(130)
 
@@ -122,6 +127,9 @@ def main() -> None:
         foonkb sql "select * from goals" --db foon.duckdb
         foonkb report --db foon.duckdb -o report/
     """
+    from foonkb.termination import stop_on_sigterm
+
+    stop_on_sigterm()  # SIGTERM stops a command as Ctrl-C does: nothing half-written stays
 
 
 @main.command()
@@ -286,8 +294,7 @@ def datalog(
     Reads each .input relation from FACTS/<relation>.facts (TAB-separated) and writes each
     .output relation to OUT/<relation>.csv, with either engine, so switching engines changes no file.
     """
-    import duckdb
-
+    from foonkb.database import scratch_connection
     from foonkb.datalog import run
     from foonkb.interrupts import watch
 
@@ -297,7 +304,7 @@ def datalog(
     with OutputFolder(out_dir, inputs=inputs, option="-D") as out:
         used = run(
             program, fact_dir, out.staging, engine=engine, jobs=jobs, compiled=compiled,
-            time_limit=time_limit, con=watch(duckdb.connect()),
+            time_limit=time_limit, con=watch(scratch_connection()),
         )
     click.echo(f"engine: {used}; outputs in {out_dir} ({time.perf_counter() - started:.2f} s)", err=True)
 

@@ -193,3 +193,21 @@ def relations(con: duckdb.DuckDBPyConnection) -> dict[str, str]:
 def table_names(con: duckdb.DuckDBPyConnection) -> set[str]:
     """The tables (and views) the connection sees, temporary ones included."""
     return {row[0] for row in con.execute("select table_name from information_schema.tables").fetchall()}
+
+
+def private_temp_folder(prefix: str) -> str:
+    """A new folder under the system temp directory, removed when the process ends (however a
+    command ends: Ctrl-C and SIGTERM end it through sys.exit, which runs the removal)."""
+    import atexit
+    import shutil
+    import tempfile
+
+    folder = tempfile.mkdtemp(prefix=prefix)
+    atexit.register(shutil.rmtree, folder, True)
+    return folder
+
+
+def scratch_connection() -> duckdb.DuckDBPyConnection:
+    """An in-memory DuckDB whose spill files go to a private folder under the system temp directory
+    (DuckDB's own default is ``.tmp`` in the current directory, left behind when a process is killed)."""
+    return duckdb.connect(config={"temp_directory": private_temp_folder("foonkb-duckdb-")})

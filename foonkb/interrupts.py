@@ -6,6 +6,9 @@ The C-level handler does write the signal to a wakeup file descriptor at once; :
 sets one up with a daemon thread that reads it and calls ``interrupt()`` on every connection the
 command registered. DuckDB then stops the query, and the command reports one line.
 
+SIGTERM is handled the same way (:func:`foonkb.termination.stop_on_sigterm`): the query stops, and the command
+ends through the same clean-up as for Ctrl-C, with a message and exit status of its own.
+
 Only the ``foonkb`` command uses this (a notebook's kernel has its own wakeup descriptor, which
 must not be replaced). It must be started from the main thread.
 """
@@ -17,6 +20,8 @@ import signal
 import threading
 
 import duckdb
+
+from foonkb import termination
 
 _connections: list[duckdb.DuckDBPyConnection] = []
 _lock = threading.Lock()
@@ -55,7 +60,9 @@ def watch(con: duckdb.DuckDBPyConnection) -> duckdb.DuckDBPyConnection:
 def _wait_for_signals(read_end: int) -> None:
     while True:
         received = os.read(read_end, 512)
-        if signal.SIGINT in received:
+        if signal.SIGTERM in received:
+            termination.note_sigterm()
+        if signal.SIGINT in received or signal.SIGTERM in received:
             with _lock:
                 targets = [] if _holding else list(_connections)
             for con in targets:

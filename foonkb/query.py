@@ -37,16 +37,19 @@ def parse_param(text: str) -> tuple[str, Any]:
     name, sep, value = text.partition("=")
     name = name.strip().lstrip("$")
     if not sep or not name.isidentifier():
-        raise FoonkbError(f"--param {text!r}: expected name=value")
+        raise FoonkbError(f"--param {text[:80]!r}: expected name=value")
     try:
         return name, json.loads(value)
     except json.JSONDecodeError:
         return name, value
+    except RecursionError:
+        raise FoonkbError(f"--param {name}: the value is nested too deeply") from None
 
 
 def sandbox(con: duckdb.DuckDBPyConnection) -> None:
     """Lock a read-only connection down (``queries/catalog/sandbox.sql``): no file, network or
-    extension access, and no setting can be changed back."""
+    extension access, and no setting can be changed back; DuckDB's own temp directory, which
+    queries could still reach, is first moved to a private folder (``sandbox_temp.sql``)."""
     from foonkb.resources import query_text
 
     external_access, locked = con.execute(query_text("catalog/sandbox_state.sql")).fetchall()[0]
@@ -54,6 +57,9 @@ def sandbox(con: duckdb.DuckDBPyConnection) -> None:
         if external_access:  # somebody locked it open: refuse rather than run unconfined
             raise FoonkbError("the database's configuration is locked with external access on; cannot sandbox the query")
         return  # already locked down (an earlier query in this process)
+    from foonkb.database import private_temp_folder
+
+    con.execute(query_text("catalog/sandbox_temp.sql"), {"dir": private_temp_folder("foonkb-sql-")})
     for statement in con.extract_statements(query_text("catalog/sandbox.sql")):
         con.execute(statement)
 
@@ -64,6 +70,16 @@ def run_in_transaction(
     """:func:`run_script` as one transaction: a script that fails half way leaves nothing of itself."""
     from foonkb.database import transaction
 
+    for name, text in scripts:  # before anything runs: the script is one transaction already
+        try:
+            statements = con.extract_statements(text)
+        except duckdb.Error as error:
+            raise FoonkbError(f"{name}: {one_line(error)}") from None
+        if any(statement.type == duckdb.StatementType.TRANSACTION for statement in statements):
+            raise FoonkbError(
+                f"{name}: BEGIN, COMMIT, ROLLBACK and ABORT are refused with --write: the whole script "
+                "runs as one transaction, kept only when every statement succeeds"
+            )
     with transaction(con, "commit"):
         result = run_script(con, scripts, params)
         _mark_stale_derivation(con)

@@ -135,3 +135,73 @@ def test_a_table_dropped_by_hand_is_one_line_on_the_command_line(run, sample_der
     result = run("plan", "tea", "--db", db)
     assert result.exit_code == 1 and result.output.count("\n") == 1, result.output
     assert result.output.startswith("foonkb: ") and "unit_outputs" in result.output
+
+
+# ---- 1. the sandbox -------------------------------------------------------------------------------
+
+
+def test_read_only_sql_cannot_reach_files_through_the_databases_temp_folder(run, sample_db, tmp_path):
+    import shutil
+
+    db = tmp_path / "u.duckdb"
+    shutil.copy(sample_db, db)
+    secret = tmp_path / "secret"
+    secret.mkdir()
+    (secret / "passwd").write_text("root:x:0:0\n")
+    (tmp_path / "u.duckdb.tmp").symlink_to(secret)  # DB.tmp, DuckDB's default temp folder, a link anywhere
+    read = run("sql", f"select content from read_text('{tmp_path}/u.duckdb.tmp/passwd')", "--db", db)
+    assert read.exit_code == 1 and "root:x" not in read.output and "Permission Error" in read.output
+    write = run("sql", f"copy (select 1) to '{tmp_path}/u.duckdb.tmp/x.csv'", "--db", db)
+    assert write.exit_code == 1 and sorted(p.name for p in secret.iterdir()) == ["passwd"]
+
+
+def test_a_parameter_nested_too_deeply_is_one_line(run, sample_db):
+    result = run("sql", "select $v", "--db", sample_db, "--param", "v=" + "[" * 50_000 + "]" * 50_000)
+    assert result.exit_code == 1 and result.output == "foonkb: --param v: the value is nested too deeply\n"
+
+
+# ---- 2. --write scripts are all or nothing ----------------------------------------------------------
+
+
+@pytest.mark.parametrize("word", ["commit", "rollback", "abort", "begin transaction"])
+def test_a_write_script_with_a_transaction_statement_is_refused_before_it_runs(run, sample_derived_db, tmp_path, word):
+    import shutil
+
+    db = tmp_path / "kb.duckdb"
+    shutil.copy(sample_derived_db, db)
+    before = db.read_bytes()
+    script = f"delete from unit_inputs where unit_id = 0; {word}; select * from nope"
+    result = run("sql", script, "--db", db, "--write")
+    assert result.exit_code == 1 and result.output.count("\n") == 1
+    assert "BEGIN, COMMIT, ROLLBACK and ABORT are refused with --write" in result.output
+    assert db.read_bytes() == before
+    assert run("plan", "tea", "--db", db).exit_code == 0  # still derived from the tables it has
+
+
+# ---- 6. SIGTERM ---------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_sigterm_stops_like_ctrl_c_and_leaves_no_staging_folder_or_spill(tmp_path, engine):
+    import signal
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    foonkb = Path(sys.executable).parent / "foonkb"
+    (tmp_path / "forever.dl").write_text(FOREVER)
+    process = subprocess.Popen(
+        [str(foonkb), "datalog", "forever.dl", "-F", ".", "-D", "out", "--engine", engine],
+        cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )
+    time.sleep(2)
+    process.send_signal(signal.SIGTERM)
+    try:
+        _, err = process.communicate(timeout=30)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        process.communicate()
+        raise AssertionError("foonkb did not stop within 30 s of SIGTERM") from None
+    assert (process.returncode, err) == (143, "foonkb: stopped (SIGTERM); nothing was committed\n")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["forever.dl"]  # no .out.*.partial, no .tmp

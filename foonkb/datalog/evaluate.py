@@ -86,7 +86,11 @@ class Evaluator:
         self.program = checked.program
         # Relations are temporary tables, so a caller's connection (``con``) can host them: its
         # tables are then one query away and nothing is written to its database file.
-        self.con = con if con is not None else duckdb.connect()
+        if con is None:
+            from foonkb.database import scratch_connection
+
+            con = scratch_connection()
+        self.con = con
         self._prejoin_tables = 0
         self.compiler = BodyCompiler()
         self.stats = EvaluationStats()
