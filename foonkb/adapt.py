@@ -145,8 +145,14 @@ class Adaptation:
 
     @property
     def covers(self) -> bool:
-        """Every listed ingredient appears in the tree, in the listed state or as a named substitute."""
-        return self.replay is not None and not self.missing and all(self._appears(m) for m in self.mappings)
+        """Every listed ingredient appears in the tree, in the listed state or as a named substitute
+        (an ingredient listed without a name cannot be shown to appear: such a recipe does not cover)."""
+        return (
+            self.replay is not None
+            and not self.missing
+            and not any(m.how == UNNAMED for m in self.mappings)
+            and all(self._appears(m) for m in self.mappings)
+        )
 
     @property
     def covers_as_listed(self) -> bool:

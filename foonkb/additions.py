@@ -33,9 +33,10 @@ class Additions:
 
 def fewest_additions(con: duckdb.DuckDBPyConnection, goal: int, limit: int = 200_000) -> Additions:
     """Search the smallest sets of objects to add to the kitchen so that ``goal`` becomes reachable."""
+    blocked = [o for (o,) in con.execute(query_text("plan/blocked_objects.sql"), {"goal": goal}).fetchall()]
     units = [
         (frozenset(needs), frozenset(makes))
-        for _, makes, needs in con.execute(query_text("plan/blocked.sql"), {"goal": goal}).fetchall()
+        for _, makes, needs in con.execute(query_text("plan/blocked.sql"), {"blocked": blocked}).fetchall()
     ]
     # Every blocked object but the goal is needed by a producer of a blocked object: that is how
     # `blocked` closes backwards. (No units: the goal is reachable, or nothing makes it at all.)

@@ -225,7 +225,9 @@ class KnowledgeBase:
         steps, goal_obj = check.read_tree(Path(tree))
         if goal is not None:
             goal_obj = check.goal_from_text(goal, self.con)
-        return check.replay(steps, check.kitchen_from_database(self.con), goal_obj)
+        kitchen = check.kitchen_from_database(self.con)
+        check.check_replayable(steps, goal_obj, kitchen, tree)
+        return check.replay(steps, kitchen, goal_obj)
 
     # ---- housekeeping ----------------------------------------------------------------------
 

@@ -728,6 +728,7 @@ def validate(tree: str, db_path: str | None, kitchen: str | None, utensils: str 
         start = check.kitchen_from_file(Path(kitchen), Path(utensils) if utensils else None)
         if goal is not None:
             goal_obj = check.goal_from_text(goal, None)
+    check.check_replayable(steps, goal_obj, start, tree)
     result = check.replay(steps, start, goal_obj)
     for line in check.report(result, tree):
         click.echo(line)

@@ -40,7 +40,7 @@ def open_database(db_path: str | Path, read_only: bool = True) -> duckdb.DuckDBP
 
 
 @functools.cache
-def _expected_columns() -> dict[str, list[str]]:
+def expected_columns() -> dict[str, list[str]]:
     """The columns of each base table as ``loader/schema.sql`` declares them, as DuckDB's catalog
     names them (``unit_id INTEGER``): read from the file's text, which keeps one column a line
     (creating the schema in a scratch database to ask DuckDB costs a twentieth of a second)."""
@@ -69,7 +69,7 @@ def foreign_tables(con: duckdb.DuckDBPyConnection) -> str | None:
     if "units" not in kinds:
         return "no 'units' table"
     columns = dict(con.execute(query_text("catalog/columns.sql")).fetchall())
-    for table, expected in _expected_columns().items():
+    for table, expected in expected_columns().items():
         if table not in kinds:
             return f"no {table!r} table"
         if kinds[table] != "BASE TABLE":

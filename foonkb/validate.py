@@ -122,11 +122,26 @@ def read_tree(path: str | Path) -> tuple[list[UnitOccurrence], FoonObject | None
 
     path = Path(path)
     if path.suffix.lower() == ".json":
-        steps, goal = parse_task_tree_json(path)
-        if not steps:  # an empty tree would "replay" trivially: say what it is instead
-            raise InputError(path, None, "holds no functional unit: there is nothing to replay")
-        return steps, goal
+        return parse_task_tree_json(path)
+    from foonkb.loader.foon_text import parse_foon_text
+    from foonkb.textfile import read_text_file
+
+    if not parse_foon_text(read_text_file(path), str(path)):  # only // (a goal in the kitchen), # lines
+        return [], None
     return list(read_foon_file(path).units), None
+
+
+def check_replayable(steps: Sequence[UnitOccurrence], goal: FoonObject | None, kitchen: Kitchen, path: str | Path) -> None:
+    """An empty tree replays only for a goal the kitchen has (what ``plan`` writes then: ``//``);
+    otherwise it would "replay" trivially, so it is an error saying what it is."""
+    from foonkb.errors import InputError
+
+    if steps:
+        return
+    if goal is None:
+        raise InputError(path, None, "holds no functional unit: there is nothing to replay (and no goal is given)")
+    if goal.key not in kitchen.keys:
+        raise InputError(path, None, f"holds no functional unit, and the kitchen has no {goal.describe()}: there is nothing to replay")
 
 
 def kitchen_from_file(kitchen: str | Path, utensils: str | Path | None = None) -> Kitchen:

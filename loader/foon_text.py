@@ -28,6 +28,7 @@ from foonkb.errors import InputError
 from .model import (
     FoonObject,
     UnitOccurrence,
+    check_name,
     normalise_name,
     shown,
     split_motion,
@@ -190,6 +191,7 @@ class _BlockBuilder:
             motion, self.starred = split_motion(line.fields[0])
             if not motion:
                 raise InputError(self.path, line.number, "empty motion label")
+            check_name(motion, "motion", self.path, line.number)
             self.motion, self.motion_line = motion, line.number
             self.motion_tag = line.tag_id
             times = [field.strip() for field in line.fields[1:] if field.strip()]

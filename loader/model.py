@@ -43,6 +43,12 @@ def check_name(text: str, what: str, path: str, line: int | None) -> None:
     for char in FORBIDDEN_IN.get(what, ""):
         if char in text:
             raise InputError(path, line, f"{what} {shown(text)} holds {char!r}, which FOON text uses as a delimiter")
+    if what == "motion" and text.endswith("*"):
+        # One star marks a starred motion (pour*) and is not part of the name: a name that still
+        # ends with one (mix**) would be written back as mix* and read as mix.
+        raise InputError(
+            path, line, f"motion {shown(text)} ends with '*', which FOON text cannot carry (one '*' after a motion marks it starred)"
+        )
     if what == "state":
         for opening, closing in (("{", "}"), ("[", "]")):
             if text.count(opening) > text.count(closing):

@@ -28,6 +28,7 @@ import duckdb
 from foonkb.database import (
     CommittedDespiteInterrupt,
     connect_new,
+    expected_columns,
     foreign_tables,
     one_line,
     relations,
@@ -191,6 +192,18 @@ def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
                 f"the database has a {found[table].lower()} named {table!r}, which foonkb keeps as a table; "
                 "rename it, or load into another file"
             )
+    # A table named like one of foonkb's base tables but with other columns is a user's own table
+    # (sources(url, note), goals(quarter, target)): never dropped, refused.
+    expected = expected_columns()
+    base = [t for t in owned if t in expected]
+    if base:
+        columns = dict(con.execute(query_text("catalog/columns.sql")).fetchall())
+        for table in base:
+            if columns.get(table) != expected[table]:
+                raise FoonkbError(
+                    f"the database has a table named {table!r} that is not foonkb's (its columns: "
+                    f"{', '.join(columns.get(table) or [])}); rename it, or load into another file"
+                )
     return owned
 
 

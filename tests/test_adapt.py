@@ -318,6 +318,19 @@ def test_read_recipe_keeps_an_unnamed_ingredient_as_listed(tmp_path):
     assert read_recipe(path).ingredients[0].object == ""
 
 
+def test_an_ingredient_listed_without_a_name_is_not_counted_as_covered(kb_path, tmp_path):
+    """Issue 22: it was left out and the recipe still said it covers every listed ingredient."""
+    listed = [{"object": "egg", "state": "cracked"}, {"object": "salt", "state": None}]
+    path = write_recipe(tmp_path, "named.json", {"id": "n", "type": "omelette", "ingredients": listed})
+    unnamed = write_recipe(tmp_path, "unnamed.json", {"id": "u", "type": "omelette", "ingredients": listed + [{"object": "", "state": None}]})
+    with foonkb.connect(kb_path, read_only=True) as kb:
+        (named,) = kb.adapt(path)
+        (with_unnamed,) = kb.adapt(unnamed)
+    assert named.covers and named.replays
+    assert [m.how for m in with_unnamed.mappings][-1] == "unnamed"
+    assert with_unnamed.replays and not with_unnamed.covers
+
+
 def test_the_api_adapts_like_the_command(kb_path, tmp_path):
     path = write_recipe(tmp_path, "r.json", {"id": "r", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}]})
     with foonkb.connect(kb_path, read_only=True) as kb:

@@ -33,11 +33,12 @@ def test_the_summary_the_readme_states(adapted):
     rows = {row.type: row for row in summarise(results)}
     everything = rows["all"]
     assert (everything.recipes, everything.trees, everything.replaying) == (960, 960, 960)
-    assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (336, 336, 1)
+    # The three recipes listing an ingredient with no name (two salads, an omelette) do not cover.
+    assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (334, 334, 1)
     assert everything.median_steps == 17
     assert [(t, rows[t].recipes, rows[t].covering) for t in TYPES] == [
         ("bread", 120, 27), ("cake", 120, 10), ("drinks", 120, 30), ("noodle", 120, 52),
-        ("omelette", 120, 69), ("rice", 120, 59), ("salad", 120, 47), ("soup", 120, 42),
+        ("omelette", 120, 68), ("rice", 120, 59), ("salad", 120, 46), ("soup", 120, 42),
     ]
     unmatched = [a for a in results if any(m.how == MISSING and m.note.startswith("no object") for m in a.mappings)]
     assert len(unmatched) == 534
@@ -71,4 +72,5 @@ def test_coverage_is_what_the_tree_shows(adapted):
             for m in adaptation.mappings
             if m.how not in ("utensil", "unnamed")
         ]
-        assert adaptation.covers == all(shown)
+        unnamed = any(m.how == "unnamed" for m in adaptation.mappings)
+        assert adaptation.covers == (all(shown) and not unnamed)

@@ -374,7 +374,9 @@ def test_an_empty_tree_does_not_replay(run, sample_db, tmp_path):
     (tmp_path / "empty.json").write_text('{"steps": []}\n')
     result = run("validate", tmp_path / "empty.json", "--db", sample_db)
     assert result.exit_code == 1
-    assert result.output == f"foonkb: {tmp_path / 'empty.json'}: holds no functional unit: there is nothing to replay\n"
+    assert result.output == (
+        f"foonkb: {tmp_path / 'empty.json'}: holds no functional unit: there is nothing to replay (and no goal is given)\n"
+    )
     (tmp_path / "empty.txt").write_text("//\n")
     assert run("validate", tmp_path / "empty.txt", "--db", sample_db).exit_code == 1
 

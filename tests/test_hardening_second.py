@@ -205,3 +205,98 @@ def test_sigterm_stops_like_ctrl_c_and_leaves_no_staging_folder_or_spill(tmp_pat
         raise AssertionError("foonkb did not stop within 30 s of SIGTERM") from None
     assert (process.returncode, err) == (143, "foonkb: stopped (SIGTERM); nothing was committed\n")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["forever.dl"]  # no .out.*.partial, no .tmp
+
+
+# ---- 3. a user's tables ----------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("table,columns", [("sources", "url varchar, note varchar"), ("goals", "quarter integer, target varchar")])
+def test_load_refuses_to_drop_a_users_table_that_shares_a_name_with_one_of_foonkbs(run, tmp_path, table, columns):
+    import duckdb
+    from conftest import DATA
+
+    db = tmp_path / "mine.duckdb"
+    con = duckdb.connect(str(db))
+    con.execute(f"create table {table} ({columns})")
+    con.execute(f"insert into {table} values (1, 'mine')" if table == "goals" else f"insert into {table} values ('u', 'mine')")
+    con.close()
+    before = db.read_bytes()
+    result = run("load", DATA, "--db", db)
+    assert result.exit_code == 1 and result.output.count("\n") == 1, result.output
+    assert f"a table named {table!r} that is not foonkb's" in result.output
+    assert db.read_bytes() == before
+    con = duckdb.connect(str(db), read_only=True)
+    assert con.execute(f"select count(*) from {table}").fetchall() == [(1,)]
+    con.close()
+
+
+def test_a_knowledge_base_loaded_again_is_still_replaced(run, tmp_path):
+    from conftest import DATA
+
+    db = tmp_path / "kb.duckdb"
+    assert run("load", DATA, "--db", db).exit_code == 0
+    assert run("load", DATA / "recipes" / "tea.txt", "--db", db).exit_code == 0  # foonkb's own tables: replaced
+
+
+# ---- 8. round trips ---------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("written", ["mix**", "mix * *"])
+def test_a_motion_that_ends_with_a_star_after_its_star_is_refused_at_file_and_line(run, tmp_path, written):
+    import json
+
+    (tmp_path / "FOON.txt").write_text(f"//\nO\twater\nS\tcold\nM\t{written}\nO\twater\nS\thot\n//\n")
+    result = run("load", tmp_path / "FOON.txt", "--db", tmp_path / "kb.duckdb")
+    assert result.exit_code == 1 and result.output.count("\n") == 1
+    assert result.output.startswith(f"foonkb: {tmp_path / 'FOON.txt'}:4: motion ") and "ends with '*'" in result.output
+    assert not (tmp_path / "kb.duckdb").exists()
+    node = {"label": "water", "states": ["cold"], "ingredients": [], "container": None}
+    (tmp_path / "unit.json").write_text(json.dumps([{"input_nodes": [node], "motion_node": written, "output_nodes": [node]}]))
+    result = run("load", tmp_path / "unit.json", "--db", tmp_path / "kb.duckdb")
+    assert result.exit_code == 1 and "ends with '*'" in result.output and not (tmp_path / "kb.duckdb").exists()
+
+
+# ---- 9. degenerate answers ----------------------------------------------------------------------------
+
+
+def test_what_plan_writes_for_a_goal_in_the_kitchen_replays(run, sample_derived_db, tmp_path):
+    import json
+
+    sugar = '{"label": "sugar", "states": ["granulated"], "container": "bowl"}'
+    for form in ("foon", "json"):
+        out = tmp_path / f"sugar.{form}"
+        result = run("plan", sugar, "--db", sample_derived_db, "-f", form, "-o", out)
+        assert result.exit_code == 0 and "already in the kitchen" in result.output
+        goal = [] if form == "json" else ["--goal", sugar]  # the JSON names its goal
+        checked = run("validate", out, "--db", sample_derived_db, *goal)
+        assert checked.exit_code == 0, checked.output
+        assert checked.output.splitlines()[-2:] == ["goal reached: sugar (granulated) in [bowl]", "replays"]
+    # Without a goal the kitchen has, an empty tree still replays nothing.
+    tea = json.dumps({"label": "tea", "states": ["brewed"], "container": "mug"})
+    result = run("validate", tmp_path / "sugar.foon", "--db", sample_derived_db, "--goal", tea)
+    assert result.exit_code == 1 and "holds no functional unit, and the kitchen has no tea (brewed) in [mug]" in result.output
+
+
+@pytest.mark.slow
+def test_an_unreachable_object_that_is_no_goal_is_explained(universal_con):
+    from foonkb.plan import Planner
+
+    planner = Planner(universal_con)
+    # blocked_objects.sql, taken for any object, is the rules' blocked relation for every goal.
+    for goal in planner.goals():
+        stored = [o for (o,) in universal_con.execute("select object from blocked where goal = ? order by 1", [goal.object_id]).fetchall()]
+        assert planner.blocked_ids(goal) == stored, goal.label
+    from foonkb.answer import answer_many
+    from foonkb.validate import kitchen_from_database
+
+    pudding_mix = next(
+        planner.goal_by_id(o)
+        for (o,) in universal_con.execute(
+            "select o.object_id from objects o anti join reachable r on r.object = o.object_id "
+            "where o.label = 'pudding mix' order by 1"
+        ).fetchall()
+    )
+    assert pudding_mix.object_id not in {g.object_id for g in planner.goals()}
+    (answer,) = answer_many(planner, [pudding_mix], "idfs", kitchen_from_database(universal_con))
+    assert answer.status == "cannot be made" and len(answer.tree.blocked) == 2
+    assert answer.explanation[-2] == "Fewest kitchen additions that make it reachable (1 object); add this:"

@@ -103,7 +103,8 @@ f as (
     from m
 ),
 -- (written: the motion as written, trimmed and lower-cased, a star after it included; motion:
--- without the star, and empty when nothing but a star was written, an ill-formed block)
+-- without the star, and empty when nothing but a star was written, an ill-formed block, as is
+-- one whose motion still ends with a star: mix**)
 named as (
     select *, lower(trim(f[2])) as written from f
 ),
@@ -117,7 +118,7 @@ select source_id, block, chunk, piece, line, clean, lower(inputs) as inputs, low
        irregular or len(halves) <> 2 or not starts_with(inputs, chr(10) || 'O')
            or (outputs <> '' and not starts_with(outputs, chr(10) || 'O'))
            or not (regexp_full_match(f[1], 'M[0-9]*') and len(f) > 1)
-           or motion = '' as ill_formed
+           or motion = '' or ends_with(motion, '*') as ill_formed
 from moved;
 
 -- More opening than closing braces, or brackets, in a text: the Python parser's "unterminated".

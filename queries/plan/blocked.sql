@@ -1,10 +1,10 @@
--- Why goal $goal cannot be made: the producers of its blocked objects (`blocked` from
--- rules/reachability.dl), each with the blocked objects it makes and the blocked objects it
--- needs. Every other required input of these units is reachable, so this small AND/OR graph is
--- all a search for kitchen additions has to consider.
---   foonkb sql --db foon.duckdb -f queries/plan/blocked.sql --param goal=42
+-- Why an object cannot be made: the producers of its blocked objects $blocked (a list of object
+-- ids, as queries/plan/blocked_objects.sql gives them), each with the blocked objects it makes and
+-- the blocked objects it needs. Every other required input of these units is reachable, so this
+-- small AND/OR graph is all a search for kitchen additions has to consider.
+--   foonkb sql --db foon.duckdb -f queries/plan/blocked.sql --param blocked='[42, 43]'
 with mine as (
-    select b.object from blocked b where b.goal = $goal
+    select distinct unnest($blocked::integer[]) as object
 ),
 producers as (
     select distinct p.unit from produces p join mine on mine.object = p.object
