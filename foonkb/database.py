@@ -141,6 +141,8 @@ def memory_limit(con: duckdb.DuckDBPyConnection, limit: str | None) -> Iterator[
         return
     from foonkb.resources import query_text
 
+    if not isinstance(limit, str) or not _SIZE.fullmatch(limit):
+        raise FoonkbError(f"memory limit {limit!r}: give a size such as 3GB or 500MB")
     (before,) = con.execute(query_text("settings/memory_limit.sql")).fetchone()  # type: ignore[misc]
     try:
         con.execute(query_text("settings/set_memory_limit.sql"), [limit])
@@ -148,12 +150,29 @@ def memory_limit(con: duckdb.DuckDBPyConnection, limit: str | None) -> Iterator[
         raise FoonkbError(f"memory limit {limit!r}: {one_line(error)} (give a size such as 3GB or 500MB)") from None
     try:
         yield
-    finally:
-        # Back to the default if it was the default (DuckDB prints the limit rounded, so setting
-        # the printed value again would not give it back exactly), else to the value printed.
-        con.execute(query_text("settings/reset_memory_limit.sql"))
-        if con.execute(query_text("settings/memory_limit.sql")).fetchone() != (before,):
-            con.execute(query_text("settings/set_memory_limit.sql"), [before])
+    except BaseException:
+        # The block's own error is what to report: putting the limit back must not replace it
+        # (after an error inside a transaction DuckDB refuses every statement until a rollback).
+        with contextlib.suppress(duckdb.Error):
+            con.rollback()  # refused when no transaction is open: nothing to undo then
+        with contextlib.suppress(duckdb.Error):
+            _put_memory_limit_back(con, before)
+        raise
+    _put_memory_limit_back(con, before)
+
+
+# A memory size DuckDB takes: a number and a unit (3GB, 500 MiB, 2.5gb), or a share of RAM (80%).
+_SIZE = re.compile(r"\s*\d+(\.\d+)?\s*(%|b|bytes|[kmgt]i?b)?\s*", re.IGNORECASE)
+
+
+def _put_memory_limit_back(con: duckdb.DuckDBPyConnection, before: str) -> None:
+    """Back to the default if it was the default (DuckDB prints the limit rounded, so setting the
+    printed value again would not give it back exactly), else to the value printed."""
+    from foonkb.resources import query_text
+
+    con.execute(query_text("settings/reset_memory_limit.sql"))
+    if con.execute(query_text("settings/memory_limit.sql")).fetchone() != (before,):
+        con.execute(query_text("settings/set_memory_limit.sql"), [before])
 
 
 def connect_new(db_path: str | Path) -> duckdb.DuckDBPyConnection:

@@ -300,3 +300,39 @@ def test_an_unreachable_object_that_is_no_goal_is_explained(universal_con):
     (answer,) = answer_many(planner, [pudding_mix], "idfs", kitchen_from_database(universal_con))
     assert answer.status == "cannot be made" and len(answer.tree.blocked) == 2
     assert answer.explanation[-2] == "Fewest kitchen additions that make it reachable (1 object); add this:"
+
+
+# ---- 4. memory limits ---------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("value", ["-5GB", "lots", "5 parsecs", ""])
+def test_a_memory_limit_that_is_no_size_is_refused_in_one_line(run, sample_derived_db, value):
+    result = run("derive", "--db", sample_derived_db, "--memory-limit", value)
+    assert result.exit_code == 1 and result.output.endswith(f"foonkb: memory limit {value!r}: give a size such as 3GB or 500MB\n")
+
+
+@pytest.mark.slow
+def test_running_out_of_a_memory_limit_is_one_line_naming_the_rule_not_the_cleanup(run, universal_derived_db, tmp_path):
+    import shutil
+
+    db = tmp_path / "kb.duckdb"
+    shutil.copy(universal_derived_db, db)
+    before = db.read_bytes()
+    result = run("derive", "--db", db, "--memory-limit", "20MB", "--engine", "duckdb")
+    assert result.exit_code == 1
+    error = result.output.splitlines()[-1]
+    assert result.output.count("\n") == 2  # "deriving ...", then the error
+    assert "reachability.dl:" in error and "Out of Memory Error" in error and "raise --memory-limit" in error
+    assert "transaction is aborted" not in error and "SET memory_limit" not in error
+    assert db.read_bytes() == before
+
+
+# ---- 11. messages -------------------------------------------------------------------------------------
+
+
+def test_a_datalog_runtime_error_names_the_rule_line_without_duckdbs_sql_advice(run, tmp_path):
+    (tmp_path / "div.dl").write_text(".decl a(x:number)\na(1).\n.decl b(x:number)\nb(x / 0) :- a(x).\n.output b\n")
+    result = run("datalog", tmp_path / "div.dl", "-F", tmp_path, "-D", tmp_path / "out", "--engine", "duckdb")
+    assert result.exit_code == 1 and result.output.count("\n") == 1
+    assert result.output.startswith(f"foonkb: {tmp_path / 'div.dl'}:4: evaluating {{b}} failed in DuckDB: ")
+    assert "Division by zero" in result.output and "TRY(" not in result.output

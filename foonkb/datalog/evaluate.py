@@ -10,6 +10,7 @@ runs as one recursive DuckDB query, the rounds inside DuckDB (:mod:`.recursive_c
 
 from __future__ import annotations
 
+import re
 import threading
 import time
 from collections.abc import Iterable, Sequence
@@ -344,8 +345,16 @@ class Evaluator:
         except duckdb.InterruptException:
             raise  # not a failure of the program: run() reports it (time limit or Ctrl-C)
         except duckdb.Error as error:
+            from foonkb.database import one_line
+
             relations = ", ".join(stratum.relations)
-            raise DatalogError(self.program.path, None, f"evaluating {{{relations}}} failed in DuckDB: {error}") from None
+            # The first rule of the stratum names where to look; DuckDB's own advice (SET
+            # memory_limit=...) is left out: foonkb's commands take --memory-limit.
+            line = min((rule.line for rule in stratum.rules), default=None)
+            hint = " (raise --memory-limit, or give DuckDB more memory)" if isinstance(error, duckdb.OutOfMemoryException) else ""
+            # DuckDB's advice to SQL users (Use TRY(...), SET ...) does not apply to a Datalog program.
+            message = re.sub(r"\. (Use|SET|Consider) .*$", ".", one_line(error))
+            raise DatalogError(self.program.path, line, f"evaluating {{{relations}}} failed in DuckDB: {message}{hint}") from None
 
     # --- outputs ---------------------------------------------------------------------------
     def rows(self, relation: str) -> list[tuple]:  # type: ignore[type-arg]
