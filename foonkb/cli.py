@@ -384,19 +384,17 @@ def _seconds(text: str, option: str) -> float:
 
 
 def _file_names(goals) -> dict[int, str]:  # type: ignore[no-untyped-def]
-    """A file name stem per goal: its label made safe; goals whose labels give the same stem get
-    their object id added, so no file overwrites another's."""
+    """A file name stem per goal: its label made safe (and short enough for any file system);
+    goals whose labels give the same stem get their object id added, and a stem that still meets
+    another (a goal labelled ice_cream-2) a further suffix, so no file overwrites another's."""
     from collections import Counter
 
-    stems = {goal.object_id: _slug(goal.label) for goal in goals}
+    from foonkb.outputs import safe_stem, unique_stems
+
+    stems = {goal.object_id: safe_stem(goal.label, "goal") for goal in goals}
     taken = Counter(stems.values())
-    return {object_id: stem if taken[stem] == 1 else f"{stem}-{object_id}" for object_id, stem in stems.items()}
-
-
-def _slug(label: str) -> str:
-    import re
-
-    return re.sub(r"[^\w.-]+", "_", label, flags=re.UNICODE).strip("_") or "goal"
+    wanted = [stem if taken[stem] == 1 else f"{stem}-{object_id}" for object_id, stem in stems.items()]
+    return dict(zip(stems, unique_stems(wanted)))
 
 
 @main.command()
@@ -673,14 +671,12 @@ def _write_adaptations(adaptations, folder: Path, output_format: str, inputs: li
     )
     from foonkb.tables import markdown_table
 
+    from foonkb.outputs import safe_stem, unique_stems
+
     summary = summarise(adaptations)
-    names: dict[str, int] = {}
+    stems = unique_stems([safe_stem(a.recipe.id, "recipe") for a in adaptations])
     with OutputFolder(folder, inputs=inputs) as out:
-        for adaptation in adaptations:
-            stem = _slug(adaptation.recipe.id)
-            names[stem] = names.get(stem, 0) + 1
-            if names[stem] > 1:
-                stem = f"{stem}-{names[stem]}"
+        for adaptation, stem in zip(adaptations, stems):
             data = adaptation.written(output_format)
             (out.staging / f"{stem}{ADAPT_FORMATS[output_format]}").write_text(data, encoding="utf-8")
         write_csv(recipe_table(adaptations), out.staging / "recipes.csv")

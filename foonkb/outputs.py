@@ -11,9 +11,11 @@ refused before anything is written.
 from __future__ import annotations
 
 import os
+import re
 import shutil
+import stat
 import tempfile
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 from foonkb.errors import FoonkbError
@@ -59,22 +61,40 @@ def refuse_inputs(destination: Path, inputs: Iterable[str | Path], option: str =
 
 
 def write_file(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (), option: str = "-o") -> None:
-    """Write ``data`` to ``path`` through a temporary sibling, so a failure leaves nothing half-written."""
+    """Write ``data`` to ``path`` through a temporary sibling, so a failure leaves nothing half-written.
+
+    The file gets the mode an ordinary write would give it: an existing file keeps its own, a new
+    one 0666 less the umask. A link is written through (the link stays a link); a file without
+    write permission is refused, not replaced."""
     path = Path(path)
     refuse_inputs(path, inputs, option)
     if path.exists() and not path.is_file():  # /dev/stdout, a pipe: write to it, never rename over it
         with open(path, "wb") as handle:
             handle.write(data)
         return
-    path.parent.mkdir(parents=True, exist_ok=True)
-    descriptor, partial = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".partial")
+    target = path.resolve() if path.is_symlink() else path
+    if target.exists():
+        mode = stat.S_IMODE(target.stat().st_mode)
+        if not mode & 0o222:
+            raise FoonkbError(f"{option} {path}: the file is read-only; it was left as it is (choose another name)")
+    else:
+        mode = 0o666 & ~_umask()
+    target.parent.mkdir(parents=True, exist_ok=True)
+    descriptor, partial = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".partial")
     try:
         with os.fdopen(descriptor, "wb") as handle:
             handle.write(data)
-        os.replace(partial, path)
+        os.chmod(partial, mode)
+        os.replace(partial, target)
     except BaseException:
         Path(partial).unlink(missing_ok=True)
         raise
+
+
+def _umask() -> int:
+    current = os.umask(0)
+    os.umask(current)
+    return current
 
 
 class OutputFolder:
@@ -118,3 +138,30 @@ class OutputFolder:
         self.folder.mkdir(parents=True, exist_ok=True)
         for path in staged:  # a rename within one file system: each file is whole, or still staged
             os.replace(path, self.folder / path.name)
+
+
+# File name stems: at most this many bytes (file systems allow 255; a suffix and an extension follow).
+MAX_STEM_BYTES = 120
+
+
+def safe_stem(name: str, fallback: str) -> str:
+    """``name`` as a file name stem: characters other than letters, digits, '.', '-' and '_'
+    become '_', and it is cut to :data:`MAX_STEM_BYTES` bytes of UTF-8 (``fallback`` if nothing is left)."""
+    stem = re.sub(r"[^\w.-]+", "_", name, flags=re.UNICODE).strip("_")
+    stem = stem.encode("utf-8")[:MAX_STEM_BYTES].decode("utf-8", errors="ignore").rstrip("_")
+    return stem or fallback
+
+
+def unique_stems(stems: Sequence[str]) -> list[str]:
+    """``stems`` made unique, in order: a stem met again gets -2, -3, ..., never one that is
+    itself among ``stems`` (x, x and x-2 become x, x-3 and x-2), so no file overwrites another's."""
+    reserved = set(stems)
+    used: set[str] = set()
+    unique = []
+    for stem in stems:
+        chosen, n = stem, 2
+        while chosen in used or (chosen != stem and chosen in reserved):
+            chosen, n = f"{stem}-{n}", n + 1
+        used.add(chosen)
+        unique.append(chosen)
+    return unique

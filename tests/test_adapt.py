@@ -282,6 +282,19 @@ def test_a_folder_writes_one_file_per_recipe_and_the_summary(run, kb_path, tmp_p
     assert rows == [("omelette", 2, 2, 2, 1), ("all", 2, 2, 2, 1)]
 
 
+def test_recipe_ids_that_meet_as_file_names_get_files_of_their_own(run, kb_path, tmp_path):
+    """Issue 22: ids x, x and x-2 wrote x.txt, x-2.txt and x-2.txt again: a tree lost, exit 0."""
+    recipes = tmp_path / "recipes"
+    recipes.mkdir()
+    for name, recipe_id in (("one.json", "x"), ("two.json", "x"), ("three.json", "x-2")):
+        write_recipe(recipes, name, {"id": recipe_id, "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}]})
+    out = tmp_path / "out"
+    result = run("adapt", recipes, "--db", kb_path, "-o", out)
+    assert result.exit_code == 0, result.output
+    trees = sorted(p.name for p in out.iterdir() if p.suffix == ".txt")
+    assert len(trees) == 3 and "x-2.txt" in trees and "x.txt" in trees
+
+
 @pytest.mark.parametrize(
     ("data", "message"),
     [

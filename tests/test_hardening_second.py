@@ -336,3 +336,66 @@ def test_a_datalog_runtime_error_names_the_rule_line_without_duckdbs_sql_advice(
     assert result.exit_code == 1 and result.output.count("\n") == 1
     assert result.output.startswith(f"foonkb: {tmp_path / 'div.dl'}:4: evaluating {{b}} failed in DuckDB: ")
     assert "Division by zero" in result.output and "TRY(" not in result.output
+
+
+# ---- 7. outputs -----------------------------------------------------------------------------------------
+
+
+def test_a_single_file_output_gets_the_mode_an_ordinary_write_gives(run, sample_derived_db, tmp_path):
+    import os
+    import stat
+
+    previous = os.umask(0o022)
+    try:
+        new = tmp_path / "new.txt"
+        assert run("plan", "tea", "--db", sample_derived_db, "-o", new).exit_code == 0
+        assert stat.S_IMODE(new.stat().st_mode) == 0o644
+        kept = tmp_path / "kept.txt"
+        kept.write_text("old\n")
+        kept.chmod(0o640)
+        assert run("plan", "tea", "--db", sample_derived_db, "-o", kept).exit_code == 0
+        assert stat.S_IMODE(kept.stat().st_mode) == 0o640 and kept.read_text().startswith("//")
+    finally:
+        os.umask(previous)
+
+
+def test_a_read_only_destination_is_refused_and_a_link_is_written_through(run, sample_derived_db, tmp_path):
+    locked = tmp_path / "locked.txt"
+    locked.write_text("mine\n")
+    locked.chmod(0o444)
+    result = run("plan", "tea", "--db", sample_derived_db, "-o", locked)
+    assert result.exit_code == 1 and "the file is read-only; it was left as it is" in result.output
+    assert locked.read_text() == "mine\n"
+    target = tmp_path / "real.txt"
+    target.write_text("old\n")
+    link = tmp_path / "link.txt"
+    link.symlink_to(target)
+    assert run("plan", "tea", "--db", sample_derived_db, "-o", link).exit_code == 0
+    assert link.is_symlink() and target.read_text().startswith("//")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.txt", "locked.txt", "real.txt"]
+
+
+def test_plan_all_and_adapt_folders_never_overwrite_one_file_with_another(run, tmp_path):
+    import json
+
+    from foonkb.outputs import unique_stems
+
+    assert unique_stems(["x", "x", "x-2"]) == ["x", "x-3", "x-2"]
+    # Goals "ice cream" (twice: object ids added) and one labelled ice_cream-2, and a label of
+    # 400 bytes: every tree gets its own file, and none is refused for its name's length.
+    water = {"label": "water", "states": ["cold"], "ingredients": [], "container": None}
+    labels = ["ice cream", "ice cream", "ice_cream-2", "é" * 200]
+    folder = tmp_path / "kb"
+    folder.mkdir()
+    units = "".join(f"//\nO\twater\nS\tcold\nM\tfreeze\nO\t{label}\nS\tstate{n}\n" for n, label in enumerate(labels)) + "//\n"
+    (folder / "FOON.txt").write_text(units)
+    (folder / "kitchen.json").write_text(json.dumps([water]))
+    goals = [{"label": label, "states": [f"state{n}"], "ingredients": [], "container": None} for n, label in enumerate(labels)]
+    (folder / "goal_nodes.json").write_text(json.dumps(goals))
+    db = tmp_path / "kb.duckdb"
+    assert run("load", folder, "--db", db).exit_code == 0 and run("derive", "--db", db).exit_code == 0
+    result = run("plan", "--all", "--db", db, "-s", "idfs", "-o", tmp_path / "plans")
+    assert result.exit_code == 0, result.output
+    files = sorted(p.name for p in (tmp_path / "plans").iterdir())
+    assert len(files) == 4 and result.output.endswith(f"wrote 4 file(s) to {tmp_path / 'plans'}/\n")
+    assert all(len(f.encode()) < 255 for f in files)
