@@ -69,6 +69,11 @@ def reports_errors(command: F) -> F:
             click.echo(f"foonkb: {where}{error.strerror or error}", err=True)
             sys.exit(1)
         except BaseException as error:  # last: anything else that is not Ctrl-C goes on as it was
+            if isinstance(error, RuntimeError) and str(error).startswith("Symlink loop from "):
+                # pathlib's resolve() on a link that points back at itself, for any path given
+                where = str(error).removeprefix("Symlink loop from ").strip("'")
+                click.echo(f"foonkb: {where}: a loop of symbolic links; give a file or folder", err=True)
+                sys.exit(1)
             if _is_duckdb_error(error):
                 # A query of foonkb's that DuckDB refused (a table of the knowledge base dropped
                 # or altered by hand, say): one line, not a traceback.
@@ -757,7 +762,7 @@ def _script_text(path: str) -> tuple[str, str]:
     from foonkb.textfile import read_text_file
 
     given = Path(path)
-    if given.is_file():
+    if given.is_file() or given.exists() or given.is_symlink():  # a device, a pipe, a link loop: its own error
         return path, read_text_file(given)
     inside = query_path(path.removeprefix("queries/"))
     if inside.is_file():

@@ -117,6 +117,11 @@ def run_script(
             raise FoonkbError(f"{name}: {one_line(error)}") from None
         for statement in statements:
             wanted = set(statement.named_parameters)
+            if any(name.isdigit() for name in wanted):
+                raise FoonkbError(
+                    f"{name}: positional parameters (? or $1) cannot be given on the command line; "
+                    "name them ($goal) and give --param goal=VALUE"
+                )
             missing = wanted - set(params)
             if missing:
                 raise FoonkbError(f"{name}: give --param for {', '.join(sorted('$' + m for m in missing))}")

@@ -27,8 +27,11 @@ def read_labels(path: Path) -> list[str]:
 
 
 def read_motion_rates(path: Path) -> dict[str, float]:
-    """``motion.txt``: ``motion<TAB>success rate`` a line, the rate a number from 0 to 1."""
+    """``motion.txt``: ``motion<TAB>success rate`` a line, the rate a number from 0 to 1. A motion
+    rated twice with the same rate is fine; with two rates it is an error at the second line (which
+    one was meant cannot be guessed, and keeping the first silently hid the second)."""
     rates: dict[str, float] = {}
+    lines: dict[str, int] = {}
     for number, line in enumerate(read_text_file(path).splitlines(), start=1):
         if not line.strip() or line.lstrip().startswith("#"):
             continue
@@ -44,5 +47,10 @@ def read_motion_rates(path: Path) -> dict[str, float]:
             raise InputError(path, number, "empty motion label")
         if not 0.0 <= rate <= 1.0:
             raise InputError(path, number, f"success rate {rate} is outside 0..1")
+        if motion in rates and rates[motion] != rate:
+            raise InputError(
+                path, number, f"motion {motion!r} is rated {fields[1].strip()} here and {rates[motion]:g} at line {lines[motion]}"
+            )
         rates.setdefault(motion, rate)
+        lines.setdefault(motion, number)
     return rates

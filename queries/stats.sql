@@ -12,4 +12,5 @@ select
     (select count(*) from goals)                                   as goals,
     (select count(*) from goals where in_foon)                     as goals_in_foon,
     (select count(*) from utensils)                                as utensils,
-    (select count(*) from load_warnings)                           as blocks_skipped
+    (select count(*) from load_warnings where kind = 'skipped block') as blocks_skipped,
+    (select count(*) from load_warnings where kind = 'note')       as load_notes

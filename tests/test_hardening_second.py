@@ -399,3 +399,54 @@ def test_plan_all_and_adapt_folders_never_overwrite_one_file_with_another(run, t
     files = sorted(p.name for p in (tmp_path / "plans").iterdir())
     assert len(files) == 4 and result.output.endswith(f"wrote 4 file(s) to {tmp_path / 'plans'}/\n")
     assert all(len(f.encode()) < 255 for f in files)
+
+
+@pytest.mark.slow
+def test_stats_counts_skipped_blocks_and_notes_apart(run, universal_db, tmp_path):
+    from conftest import FOON
+
+    lines = dict(line.rsplit(None, 1) for line in run("stats", "--db", universal_db).output.splitlines())
+    assert (lines["blocks skipped"], lines["load notes"]) == ("0", "142")
+    db = tmp_path / "f111.duckdb"
+    assert run("load", FOON / "foon-111", "--db", db, "--skip-bad-blocks").exit_code == 0
+    lines = dict(line.rsplit(None, 1) for line in run("stats", "--db", db).output.splitlines())
+    assert (lines["blocks skipped"], lines["load notes"]) == ("1", "5")
+
+
+def test_a_motion_rated_twice_with_two_rates_is_an_error_at_the_second_line(run, tmp_path):
+    from conftest import DATA
+
+    motions = tmp_path / "motion.txt"
+    motions.write_text("mix\t0.5\nstir\t0.3\nmix\t0.5\nMix \t0.9\n")
+    result = run("load", DATA, "--db", tmp_path / "kb.duckdb", "--motions", motions)
+    assert result.exit_code == 1
+    assert result.output == f"foonkb: {motions}:4: motion 'mix' is rated 0.9 here and 0.5 at line 1\n"
+    assert not (tmp_path / "kb.duckdb").exists()
+
+
+@pytest.mark.parametrize("query", ["select ?", "select $1"])
+def test_a_positional_parameter_says_how_to_name_it(run, sample_db, query):
+    result = run("sql", query, "--db", sample_db)
+    assert result.exit_code == 1
+    assert result.output == (
+        "foonkb: query: positional parameters (? or $1) cannot be given on the command line; "
+        "name them ($goal) and give --param goal=VALUE\n"
+    )
+
+
+def test_special_files_and_link_loops_are_one_line_for_every_command(run, sample_db, tmp_path):
+    import os
+
+    (tmp_path / "loop1").symlink_to(tmp_path / "loop2")
+    (tmp_path / "loop2").symlink_to(tmp_path / "loop1")
+    os.mkfifo(tmp_path / "fifo")
+    for query_file, words in (("/dev/zero", "not a regular file"), (tmp_path / "fifo", "not a regular file"),
+                              (tmp_path / "loop1", "Too many levels of symbolic links")):
+        result = run("sql", "-f", query_file, "--db", sample_db)
+        assert result.exit_code == 1 and result.output.count("\n") == 1 and words in result.output, result.output
+    for command in (["load", tmp_path / "loop1", "--db", tmp_path / "kb.duckdb"],
+                    ["datalog", tmp_path / "loop1", "-F", tmp_path, "-D", tmp_path / "out"]):
+        result = run(*command)
+        assert result.exit_code == 1 and result.output.count("\n") == 1, result.output
+        assert "a loop of symbolic links" in result.output or "Too many levels of symbolic links" in result.output
+    assert not (tmp_path / "kb.duckdb").exists() and not (tmp_path / "out").exists()
