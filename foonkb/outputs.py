@@ -79,16 +79,33 @@ def write_file(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (),
             raise FoonkbError(f"{option} {path}: the file is read-only; it was left as it is (choose another name)")
     else:
         mode = 0o666 & ~_umask()
-    target.parent.mkdir(parents=True, exist_ok=True)
-    descriptor, partial = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".partial")
+    with _named(path):
+        target.parent.mkdir(parents=True, exist_ok=True)
+        descriptor, partial = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".partial")
     try:
-        with os.fdopen(descriptor, "wb") as handle:
-            handle.write(data)
-        os.chmod(partial, mode)
-        os.replace(partial, target)
+        with _named(path):
+            with os.fdopen(descriptor, "wb") as handle:
+                handle.write(data)
+            os.chmod(partial, mode)
+            os.replace(partial, target)
     except BaseException:
         Path(partial).unlink(missing_ok=True)
         raise
+
+
+class _named:
+    """An OSError in the block names ``path``, what the user gave, not a hidden staging name, nor
+    nothing at all (a failed write, on a full disk, carries no file name)."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+
+    def __enter__(self) -> None:
+        return None
+
+    def __exit__(self, kind: type[BaseException] | None, error: BaseException | None, _tb: object) -> None:
+        if isinstance(error, OSError) and not isinstance(error, (BrokenPipeError, InterruptedError)):
+            raise OSError(error.errno, error.strerror, str(self.path)) from None
 
 
 def _umask() -> int:
@@ -117,16 +134,21 @@ class OutputFolder:
 
     def __enter__(self) -> OutputFolder:
         parent = self.folder.resolve().parent
-        parent.mkdir(parents=True, exist_ok=True)
-        self.staging = Path(tempfile.mkdtemp(dir=parent, prefix=f".{self.folder.name or 'out'}.", suffix=".partial"))
+        with _named(self.folder):
+            parent.mkdir(parents=True, exist_ok=True)
+            self.staging = Path(tempfile.mkdtemp(dir=parent, prefix=f".{self.folder.name or 'out'}.", suffix=".partial"))
         return self
 
-    def __exit__(self, kind: type[BaseException] | None, *_: object) -> None:
+    def __exit__(self, kind: type[BaseException] | None, error: BaseException | None, _tb: object) -> None:
         try:
             if kind is None:
-                self._move_in()
+                with _named(self.folder):
+                    self._move_in()
         finally:
             shutil.rmtree(self.staging, ignore_errors=True)
+        # A write into the staging folder that failed (a full disk): name the folder the user gave.
+        if isinstance(error, OSError) and (error.filename is None or str(self.staging) in str(error.filename)):
+            raise OSError(error.errno, error.strerror, str(self.folder)) from None
 
     def names(self) -> list[str]:
         return sorted(p.name for p in self.staging.iterdir())

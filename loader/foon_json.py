@@ -98,11 +98,26 @@ def _string_list(value: Any, what: str, path: Path, line: int, unique: bool = Tr
     return tuple(names)
 
 
+def json_kind(value: Any) -> str:
+    """What a JSON value is, in JSON's words: an object, a list, a string, a number, true or false, null."""
+    if isinstance(value, dict):
+        return "an object"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, str):
+        return "a string"
+    if isinstance(value, bool):
+        return "true or false"
+    if isinstance(value, (int, float)):
+        return "a number"
+    return "null" if value is None else type(value).__name__
+
+
 def object_from_json(value: Any, path: Path, line: int, ignored: frozenset[str] = frozenset()) -> FoonObject:
     """Read one ``{label, states, ingredients, container}`` object; fields in ``ignored`` may stand
     beside them (the ``id`` of a dish in ``recipe_category.json``, another tool's numbering)."""
     if not isinstance(value, dict):
-        raise InputError(path, _line(value, line), f"expected an object with a label, found {type(value).__name__}")
+        raise InputError(path, _line(value, line), f"expected an object with a label, found {json_kind(value)}")
     at = _line(value, line)
     label = value.get("label")
     if not isinstance(label, str):

@@ -29,7 +29,8 @@ FORBIDDEN_IN = {"ingredient": ","}
 # Unicode's control characters (category Cc: U+0000-U+001F, U+007F-U+009F) and its line and
 # paragraph separators (Zl, Zp: U+2028, U+2029), as one pattern: checking every name of a large
 # FOON character by character would cost the loader a third of its time.
-_UNCARRIABLE = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029]")
+# Control and line-separator characters, and lone surrogates (JSON's "\udc80": no UTF-8 holds one).
+_UNCARRIABLE = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029\ud800-\udfff]")
 
 
 def check_name(text: str, what: str, path: str, line: int | None) -> None:
@@ -39,7 +40,8 @@ def check_name(text: str, what: str, path: str, line: int | None) -> None:
     found = _UNCARRIABLE.search(text)
     if found:
         char = found.group()
-        raise InputError(path, line, f"{what} {shown(text)} holds U+{ord(char):04X}, a control or line-separator character")
+        kind = "a lone surrogate, which no UTF-8 file can hold" if 0xD800 <= ord(char) <= 0xDFFF else "a control or line-separator character"
+        raise InputError(path, line, f"{what} {shown(text)} holds U+{ord(char):04X}, {kind}")
     for char in FORBIDDEN_IN.get(what, ""):
         if char in text:
             raise InputError(path, line, f"{what} {shown(text)} holds {char!r}, which FOON text uses as a delimiter")

@@ -299,6 +299,9 @@ def test_a_full_disk_leaves_no_partial_output(run, universal_derived_db, small_d
     result = run(*[part.format(**values) for part in command])
     assert result.exit_code == 1, result.output
     assert result.output.splitlines()[-1].startswith("foonkb: ") and "No space left on device" in result.output
+    if command[0] != "datalog" or command[-1] == "duckdb":
+        # The folder the user gave, not a hidden staging name, nor no name at all (issue 22).
+        assert result.output.splitlines()[-1] == f"foonkb: {small_disk / 'out'}: No space left on device", result.output
     assert sorted(p.name for p in small_disk.iterdir()) == ["filler", "out"]  # no staging folder left
     assert sorted(p.name for p in (small_disk / "out").iterdir()) == ["notes.txt"]
 

@@ -450,3 +450,37 @@ def test_special_files_and_link_loops_are_one_line_for_every_command(run, sample
         assert result.exit_code == 1 and result.output.count("\n") == 1, result.output
         assert "a loop of symbolic links" in result.output or "Too many levels of symbolic links" in result.output
     assert not (tmp_path / "kb.duckdb").exists() and not (tmp_path / "out").exists()
+
+
+def test_a_destination_on_a_read_only_file_system_is_named_as_given(run, sample_derived_db, tmp_path):
+    """Not its hidden staging sibling. A read-only tmpfs: root may write into any folder else."""
+    import subprocess
+
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    done = subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=64k", "tmpfs", str(locked)], capture_output=True, text=True)
+    if done.returncode != 0:
+        pytest.skip(f"cannot mount a read-only tmpfs here ({done.stderr.strip() or 'not permitted'}): needs root")
+    try:
+        result = run("plan", "tea", "--db", sample_derived_db, "-o", locked / "tea.txt")
+        assert result.exit_code == 1
+        assert result.output.splitlines()[-1] == f"foonkb: {locked / 'tea.txt'}: Read-only file system"
+        result = run("plan", "--all", "--db", sample_derived_db, "-s", "idfs", "-o", locked / "plans")
+        assert result.exit_code == 1 and result.output.splitlines()[-1] == f"foonkb: {locked / 'plans'}: Read-only file system"
+    finally:
+        subprocess.run(["umount", str(locked)], check=False)
+
+
+def test_json_names_what_it_found_in_json_words(run, tmp_path):
+    from conftest import DATA
+
+    folder = tmp_path / "kb"
+    folder.mkdir()
+    (folder / "tea.txt").write_text((DATA / "recipes" / "tea.txt").read_text())
+    (folder / "kitchen.json").write_text('[\n [{"label": "water"}]\n]\n')
+    result = run("load", folder, "--db", tmp_path / "kb.duckdb")
+    assert result.output == f"foonkb: {folder / 'kitchen.json'}:2: expected an object with a label, found a list\n"
+    (folder / "kitchen.json").write_text('[{"label": "wat\\udc80er", "states": []}]\n')
+    result = run("load", folder, "--db", tmp_path / "kb.duckdb")
+    assert result.exit_code == 1 and result.output.startswith(f"foonkb: {folder / 'kitchen.json'}:1: label ")
+    assert "a lone surrogate" in result.output and not (tmp_path / "kb.duckdb").exists()
