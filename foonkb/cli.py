@@ -29,6 +29,19 @@ from foonkb.strategies import (
 F = TypeVar("F", bound=Callable[..., Any])
 
 
+def _stopped(terminated: bool | None = None) -> None:
+    """Ctrl-C or SIGTERM stopped the command: say what is on disk, and exit accordingly."""
+    from foonkb.termination import terminated as by_sigterm
+
+    committed = "foonkb.database" in sys.modules and sys.modules["foonkb.database"].committed()
+    what = "stopped (SIGTERM)" if (by_sigterm() if terminated is None else terminated) else "interrupted (Ctrl-C)"
+    if committed:  # the changes were committed before the signal came: they are saved
+        click.echo(f"foonkb: {what} after the commit, which completed: the changes are saved", err=True)
+        sys.exit(0)
+    click.echo(f"foonkb: {what}; nothing was committed", err=True)
+    sys.exit(143 if what.startswith("stopped") else 130)
+
+
 def _is_duckdb_error(error: BaseException) -> bool:
     """A DuckDB error other than Ctrl-C's (sys.modules: a command that never imported DuckDB has none)."""
     duckdb = sys.modules.get("duckdb")
@@ -83,13 +96,7 @@ def reports_errors(command: F) -> F:
                 sys.exit(1)
             if not _is_interrupt(error):
                 raise
-            from foonkb.termination import terminated
-
-            if terminated():
-                click.echo("foonkb: stopped (SIGTERM); nothing was committed", err=True)
-                sys.exit(143)
-            click.echo("foonkb: interrupted (Ctrl-C); nothing was committed", err=True)
-            sys.exit(130)
+            _stopped()
 
     return wrapper  # type: ignore[return-value]
 
@@ -101,8 +108,20 @@ def _open(db_path: str, read_only: bool = True):  # type: ignore[no-untyped-def]
     from foonkb.interrupts import watch
 
     con = watch(open_database(db_path, read_only=read_only))  # Ctrl-C stops its running query
-    click.get_current_context().call_on_close(con.close)
+    click.get_current_context().call_on_close(lambda: _close(con))
     return con
+
+
+def _close(con) -> None:  # type: ignore[no-untyped-def]
+    """Close the command's connection with Ctrl-C held (it checkpoints the file): a Ctrl-C that came
+    meanwhile is reported by what is on disk, not as click's 'Aborted!'."""
+    import signal
+
+    from foonkb.database import close_holding_interrupts
+
+    received = close_holding_interrupts(con)
+    if received:
+        _stopped(terminated=signal.SIGTERM in received)
 
 
 DB_OPTION = click.option(

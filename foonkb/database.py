@@ -92,14 +92,45 @@ def commit(con: duckdb.DuckDBPyConnection) -> None:
     received: list[int] = []
     held = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGINT, lambda number, _frame: received.append(number)) if held else None
+    global _commits
     try:
         with holding():
             _execute_commit(con)
+            _commits += 1
     finally:
         if held:
             signal.signal(signal.SIGINT, previous)
     if received:
         raise CommittedDespiteInterrupt()
+
+
+_commits = 0  # commits of this process that completed
+
+
+def committed() -> bool:
+    """Whether this process has committed changes (a later Ctrl-C cannot undo them: say so)."""
+    return _commits > 0
+
+
+def commit_count() -> int:
+    """How many commits of this process have completed."""
+    return _commits
+
+
+def close_holding_interrupts(con: duckdb.DuckDBPyConnection) -> list[int]:
+    """Close ``con`` with Ctrl-C and SIGTERM held until it returns (closing checkpoints the file);
+    the signals that came meanwhile."""
+    if threading.current_thread() is not threading.main_thread():
+        con.close()
+        return []
+    received: list[int] = []
+    previous = {n: signal.signal(n, lambda number, _frame: received.append(number)) for n in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        con.close()
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+    return received
 
 
 @contextlib.contextmanager

@@ -27,6 +27,7 @@ import duckdb
 
 from foonkb.database import (
     CommittedDespiteInterrupt,
+    commit_count,
     connect_new,
     expected_columns,
     foreign_tables,
@@ -274,6 +275,7 @@ def new_or_existing(db_path: str | Path) -> Iterator[duckdb.DuckDBPyConnection]:
         con = duckdb.connect(str(path)) if existed else connect_new(path)
     except duckdb.Error as error:
         raise InputError(path, None, f"cannot open database: {one_line(error)}") from None
+    commits = commit_count()
     try:
         yield con
     except CommittedDespiteInterrupt:
@@ -281,7 +283,9 @@ def new_or_existing(db_path: str | Path) -> Iterator[duckdb.DuckDBPyConnection]:
         raise
     except BaseException:
         con.close()
-        if not existed:
+        # Removed only when nothing was committed to it: a Ctrl-C after the commit leaves the new
+        # knowledge base, and the command says it is saved.
+        if not existed and commit_count() == commits:
             path.unlink(missing_ok=True)
             Path(str(path) + ".wal").unlink(missing_ok=True)
         raise

@@ -484,3 +484,60 @@ def test_json_names_what_it_found_in_json_words(run, tmp_path):
     result = run("load", folder, "--db", tmp_path / "kb.duckdb")
     assert result.exit_code == 1 and result.output.startswith(f"foonkb: {folder / 'kitchen.json'}:1: label ")
     assert "a lone surrogate" in result.output and not (tmp_path / "kb.duckdb").exists()
+
+
+# ---- 4. what Ctrl-C says after a commit -------------------------------------------------------------
+
+
+def test_ctrl_c_right_after_a_loads_commit_says_the_changes_are_saved(run, tmp_path, monkeypatch):
+    import duckdb
+    from conftest import DATA
+
+    from foonkb import database
+
+    real = database.commit
+
+    def then_ctrl_c(con):
+        real(con)
+        raise KeyboardInterrupt  # as if Ctrl-C came the moment the commit returned
+
+    monkeypatch.setattr(database, "commit", then_ctrl_c)
+    monkeypatch.setattr(database, "_commits", 0)
+    db = tmp_path / "kb.duckdb"
+    result = run("load", DATA, "--db", db)
+    assert result.exit_code == 0, result.output
+    assert result.output.endswith("foonkb: interrupted (Ctrl-C) after the commit, which completed: the changes are saved\n")
+    con = duckdb.connect(str(db), read_only=True)
+    assert con.execute("select count(*) from units").fetchall() == [(20,)]  # what it says is on disk
+    con.close()
+
+
+def test_ctrl_c_while_the_database_closes_after_a_commit_is_no_aborted(run, sample_db, tmp_path, monkeypatch):
+    import os
+    import shutil
+    import signal
+
+    from foonkb import database
+
+    db = tmp_path / "kb.duckdb"
+    shutil.copy(sample_db, db)
+    real = database.close_holding_interrupts
+
+    def ctrl_c_during_close(con):
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        original = con.close
+
+        class Closing:
+            def close(self):
+                os.kill(os.getpid(), signal.SIGINT)  # arrives while the file is being closed
+                original()
+
+        return real(Closing())
+
+    monkeypatch.setattr(database, "close_holding_interrupts", ctrl_c_during_close)
+    monkeypatch.setattr(database, "_commits", 0)
+    result = run("derive", "--db", db)
+    assert "Aborted!" not in result.output
+    assert result.exit_code == 0 and result.output.endswith(
+        "foonkb: interrupted (Ctrl-C) after the commit, which completed: the changes are saved\n"
+    ), result.output
