@@ -273,6 +273,12 @@ def _check_types(program: ast.Program, rule: ast.Rule, column_types: dict[str, l
                 )
 
 
+# Atoms of a rule's own stratum the embedded engine takes in one recursive rule: semi-naive
+# evaluation writes one join per such atom, each of all the rule's atoms (k atoms: k joins of k),
+# and past a few dozen DuckDB's planning alone outgrows memory and any time limit.
+MOST_RECURSIVE_ATOMS = 64
+
+
 def check_program(program: ast.Program) -> CheckedProgram:
     """Check ``program`` and stratify it; raises DatalogError on the first problem."""
     column_types = {
@@ -320,8 +326,17 @@ def check_program(program: ast.Program) -> CheckedProgram:
             stratum = strata[component_of[head.relation]]
             if rule not in stratum.rules:
                 stratum.rules.append(rule)
-            if any(component_of[a.relation] == component_of[head.relation] for a, _ in _atoms_in(rule.body)):
+            own = sum(component_of[a.relation] == component_of[head.relation] for a, _ in _atoms_in(rule.body))
+            if own:
                 stratum.recursive = True
+            if own > MOST_RECURSIVE_ATOMS:
+                raise DatalogError(
+                    program.path,
+                    rule.line,
+                    f"a rule with {own} atoms of its own recursive relations is beyond the embedded engine "
+                    f"(at most {MOST_RECURSIVE_ATOMS}: semi-naive evaluation joins that many atoms that many "
+                    "times a round); split it into rules with fewer",
+                )
     for sub in program.subsumptions:
         strata[component_of[sub.dominated.relation]].subsumptions.append(sub)
     return CheckedProgram(program, column_types, strata)

@@ -173,7 +173,7 @@ class Evaluator:
                     self.program.path,
                     None,
                     f"evaluation stopped at the time limit of {self.time_limit:g} s: the program may never "
-                    "terminate (a rule that keeps making new values); raise --time-limit if it does",
+                    "terminate (a rule that keeps making new values), or only needs more time: raise --time-limit",
                 ) from None
             raise KeyboardInterrupt from None  # Ctrl-C reached DuckDB (foonkb.interrupts)
         finally:
@@ -219,8 +219,7 @@ class Evaluator:
         return f"insert into {table(relation)} {select}{known}"
 
     def _tuple_count(self) -> int:
-        counts = " + ".join(f"(select count(*) from {table(r)})" for r in self.checked.column_types) or "0"
-        return int(self.con.execute(f"select {counts}").fetchall()[0][0])
+        return int(self.con.execute(count_sum_sql([table(r) for r in self.checked.column_types])).fetchall()[0][0])
 
     def _selects(self, rule: ast.Rule, relation: str, variants: Iterable[dict[int, str]] | None = None) -> list[str]:
         heads = [h for h in rule.heads if h.relation == relation]
@@ -333,8 +332,7 @@ class Evaluator:
                     match = " and ".join(f"{table(relation)}.c{i} = _gone.c{i}" for i in range(len(sub.dominated.args)))
                     statements.append(f"delete from {table(relation)} using ({dominated}) as _gone where {match}")
             statements.append(f"insert into {table(relation)} select * from {out}")
-        counts = " + ".join(f"(select count(*) from {delta_table(r, 1 - parity)})" for r in stratum.relations)
-        statements.append(f"select {counts}")
+        statements.append(count_sum_sql([delta_table(r, 1 - parity) for r in stratum.relations]))
         return ";\n".join(statements)
 
     def _execute(self, sql: str, stratum: Stratum) -> duckdb.DuckDBPyConnection:
@@ -376,6 +374,24 @@ class Evaluator:
             (out / filename).write_text(text, encoding="utf-8")
             counts[directive.relation] = len(rows)
         return counts
+
+
+# Tables counted in one expression: DuckDB refuses expressions nested deeper than 1000 (a sum of
+# 2,000 counts is), so larger sets are summed in parts through a temp table.
+COUNTS_PER_SUM = 200
+
+
+def count_sum_sql(tables: Sequence[str]) -> str:
+    """SQL whose last statement gives the total number of rows of ``tables``."""
+    def part(chunk: Sequence[str]) -> str:
+        return " + ".join(f"(select count(*) from {t})" for t in chunk) or "0"
+
+    if len(tables) <= COUNTS_PER_SUM:
+        return f"select {part(tables)}"
+    chunks = [tables[i : i + COUNTS_PER_SUM] for i in range(0, len(tables), COUNTS_PER_SUM)]
+    statements = ["create or replace temp table _counts (n bigint)"]
+    statements += [f"insert into _counts select {part(chunk)}" for chunk in chunks]
+    return ";\n".join(statements + ["select sum(n) from _counts"])
 
 
 def rows_to_arrow(rows: Sequence[Sequence[object]], types: list[str]) -> pa.Table:
