@@ -335,7 +335,7 @@ class Adapter:
         for recipe in recipes:
             if recipe.type not in self._types:
                 raise InputError(
-                    recipe.path, None, f"type {recipe.type!r} names no dish category of the knowledge base (dish_types)"
+                    recipe.path, recipe.line, f"type {recipe.type!r} names no dish category of the knowledge base (dish_types)"
                 )
         utensils = self.kitchen.utensils
         work = []

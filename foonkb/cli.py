@@ -641,6 +641,8 @@ def adapt(
     time_limit = _seconds(time_limit_text, "--time-limit")
     files = recipe_paths(recipes)
     many = len(files) > 1 or any(Path(r).is_dir() for r in recipes)
+    if output_format == "json":
+        _refuse_json_among_recipes(Path(output or "adapted") if many else (Path(output) if output else None), recipes, many)
     planner, kitchen = _open_planner(db_path)
     adapter = Adapter(planner.con, planner, kitchen, strategy, similarity, time_limit)
     adaptations = adapt_recipes(adapter, files, progress=many)
@@ -658,6 +660,20 @@ def adapt(
             sys.exit(1)
         return
     _write_adaptations(adaptations, Path(output or "adapted"), output_format, inputs=[db_path, *files])
+
+
+def _refuse_json_among_recipes(destination: Path | None, recipes: tuple[str, ...], folder: bool) -> None:
+    """JSON trees written inside a recipe folder would be read as recipes by the next run there."""
+    if destination is None:
+        return
+    where = destination.resolve() if folder else destination.resolve().parent
+    for given in recipes:
+        source = Path(given).resolve()
+        if source.is_dir() and (where == source or source in where.parents):
+            raise FoonkbError(
+                f"-o {destination}: inside the recipe folder {given}, whose *.json files are read as recipes: "
+                "the next run would adapt these trees too (write them elsewhere)"
+            )
 
 
 def _similarity(text: str) -> float:

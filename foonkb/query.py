@@ -14,6 +14,7 @@ import decimal
 import io
 import json
 import math
+import re
 import uuid
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -114,7 +115,7 @@ def run_script(
         try:
             statements = con.extract_statements(text)
         except duckdb.Error as error:
-            raise FoonkbError(f"{name}: {one_line(error)}") from None
+            raise FoonkbError(f"{_where(name, error)}: {one_line(error)}") from None
         for statement in statements:
             wanted = set(statement.named_parameters)
             if any(name.isdigit() for name in wanted):
@@ -137,6 +138,12 @@ def run_script(
     if unused:
         raise FoonkbError(f"no statement uses --param {', '.join(sorted(unused))}")
     return result or QueryResult([], [])
+
+
+def _where(name: str, error: duckdb.Error) -> str:
+    """``NAME:LINE`` when DuckDB's parser says which line of the script it stopped at."""
+    found = re.search(r"^LINE (\d+):", str(error), flags=re.M)
+    return f"{name}:{found.group(1)}" if found else name
 
 
 def _plain(value: Any) -> Any:

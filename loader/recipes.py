@@ -32,6 +32,7 @@ class Recipe:
     type: str
     ingredients: tuple[Ingredient, ...]
     path: str
+    line: int | None = None  # where the recipe object opens in its file
 
     @property
     def distinct(self) -> list[Ingredient]:
@@ -73,7 +74,7 @@ def read_recipe(path: str | Path) -> Recipe:
             check_name(state, "state", str(path), where)
         ingredients.append(Ingredient(name, state, where))
     recipe_id = data.get("id", path.stem)
-    return Recipe(str(recipe_id), normalise_name(kind), tuple(ingredients), str(path))
+    return Recipe(str(recipe_id), normalise_name(kind), tuple(ingredients), str(path), at)
 
 
 def recipe_paths(paths: Iterable[str | Path]) -> list[Path]:

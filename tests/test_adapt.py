@@ -313,6 +313,26 @@ def test_bad_recipes_are_one_line_each(run, kb_path, tmp_path, data, message):
     assert message in result.output
 
 
+def test_a_type_no_category_names_is_an_error_at_the_recipes_line(run, kb_path, tmp_path):
+    path = tmp_path / "pizza.json"
+    path.write_text('\n{"id": "x", "type": "pizza",\n "ingredients": [{"object": "egg", "state": "cracked"}]}\n')
+    result = run("adapt", path, "--db", kb_path)
+    assert result.exit_code == 1 and result.output.startswith(f"foonkb: {path}:2: type 'pizza' names no dish category")
+
+
+def test_json_trees_are_not_written_into_a_recipe_folder(run, kb_path, tmp_path):
+    """The next run over the folder would read them as recipes (issue 22)."""
+    recipes = tmp_path / "recipes"
+    recipes.mkdir()
+    write_recipe(recipes, "a.json", {"id": "a", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}]})
+    for output in (recipes, recipes / "out"):
+        result = run("adapt", recipes, "--db", kb_path, "-f", "json", "-o", output)
+        assert result.exit_code == 1 and "inside the recipe folder" in result.output
+    assert sorted(p.name for p in recipes.iterdir()) == ["a.json"]
+    assert run("adapt", recipes, "--db", kb_path, "-f", "json", "-o", tmp_path / "trees").exit_code == 0
+    assert run("adapt", recipes, "--db", kb_path, "-o", recipes / "txt").exit_code == 0  # FOON text is never read as a recipe
+
+
 def test_a_knowledge_base_without_dish_categories_is_told_how_to_get_them(run, sample_db, tmp_path):
     import shutil
 

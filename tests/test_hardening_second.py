@@ -569,3 +569,17 @@ def test_a_recursive_rule_too_wide_for_semi_naive_evaluation_is_refused_at_its_l
     body = ", ".join(["a(1)"] * 64)
     (tmp_path / "wide.dl").write_text(f".decl a(x:number)\na(1).\na(1) :- {body}.\n.output a\n")
     assert run("datalog", tmp_path / "wide.dl", "-F", tmp_path, "-D", tmp_path / "out", "--engine", "duckdb").exit_code == 0
+
+
+def test_sql_parse_errors_name_the_line_of_the_script(run, sample_db, tmp_path):
+    (tmp_path / "bad.sql").write_text("select 1;\n\nselect frm where;\n")
+    result = run("sql", "-f", tmp_path / "bad.sql", "--db", sample_db)
+    assert result.exit_code == 1 and result.output.startswith(f"foonkb: {tmp_path / 'bad.sql'}:3: Parser Error: ")
+
+
+def test_a_symbol_its_csv_cannot_carry_is_refused_not_split(run, tmp_path):
+    (tmp_path / "tab.dl").write_text('.decl s(x:symbol)\ns("a\\tb").\n.output s\n')
+    result = run("datalog", tmp_path / "tab.dl", "-F", tmp_path, "-D", tmp_path / "out", "--engine", "duckdb")
+    assert result.exit_code == 1 and result.output.count("\n") == 1
+    assert result.output.startswith(f"foonkb: {tmp_path / 'tab.dl'}:3: s holds the symbol 'a\\tb'")
+    assert not (tmp_path / "out").exists()

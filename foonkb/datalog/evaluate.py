@@ -370,6 +370,14 @@ class Evaluator:
         for directive in self.program.io("output"):
             rows = self.rows(directive.relation)
             filename = str(directive.options.get("filename", f"{directive.relation}.csv"))
+            for row in rows:
+                for value in row:
+                    if isinstance(value, str) and ("\t" in value or "\n" in value or "\r" in value):
+                        raise DatalogError(
+                            self.program.path, directive.line,
+                            f"{directive.relation} holds the symbol {value[:60]!r}, whose TAB or line break "
+                            f"its TAB-separated {filename} cannot carry (it would read back as other columns or rows)",
+                        )
             text = "".join("\t".join(str(v) for v in row) + "\n" for row in rows)
             (out / filename).write_text(text, encoding="utf-8")
             counts[directive.relation] = len(rows)
