@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import contextlib
+import subprocess
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -29,6 +32,20 @@ ENGINES = [
     pytest.param("duckdb", id="duckdb"),
     pytest.param("souffle", id="souffle", marks=pytest.mark.skipif(_souffle_missing(), reason=NO_SOUFFLE)),
 ]
+
+
+@contextlib.contextmanager
+def mounted_tmpfs(mount: Path, options: str) -> Iterator[Path]:
+    """A tmpfs mounted at ``mount`` (``size=256k``, ``ro,size=64k``): a real full or read-only
+    file system. Needs the right to mount (root, as CI runs); the test skips, saying so, without."""
+    mount.mkdir(parents=True, exist_ok=True)
+    done = subprocess.run(["mount", "-t", "tmpfs", "-o", options, "tmpfs", str(mount)], capture_output=True, text=True)
+    if done.returncode != 0:
+        pytest.skip(f"cannot mount a tmpfs here ({done.stderr.strip() or 'not permitted'}): needs root")
+    try:
+        yield mount
+    finally:
+        subprocess.run(["umount", str(mount)], check=False)
 
 
 def need_shared() -> None:

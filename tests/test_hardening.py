@@ -17,7 +17,7 @@ from pathlib import Path
 
 import duckdb
 import pytest
-from conftest import DATA, ENGINES, FOON, need_shared
+from conftest import DATA, ENGINES, FOON, mounted_tmpfs, need_shared
 
 
 def folder_digest(folder: Path) -> dict[str, str]:
@@ -105,14 +105,9 @@ FOONKB = Path(sys.executable).parent / "foonkb"
 
 @pytest.fixture
 def small_disk(tmp_path):
-    """A 256 KiB tmpfs: a real full disk. Needs the right to mount (root, as CI runs)."""
-    mount = tmp_path / "disk"
-    mount.mkdir()
-    done = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=256k", "tmpfs", str(mount)], capture_output=True, text=True)
-    if done.returncode != 0:
-        pytest.skip(f"cannot mount a small tmpfs here ({done.stderr.strip() or 'not permitted'}): needs root")
-    yield mount
-    subprocess.run(["umount", str(mount)], check=False)
+    """A 256 KiB tmpfs: a real full disk."""
+    with mounted_tmpfs(tmp_path / "disk", "size=256k") as mount:
+        yield mount
 
 
 def fill(disk: Path, leave: int) -> None:

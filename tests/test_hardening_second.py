@@ -454,21 +454,14 @@ def test_special_files_and_link_loops_are_one_line_for_every_command(run, sample
 
 def test_a_destination_on_a_read_only_file_system_is_named_as_given(run, sample_derived_db, tmp_path):
     """Not its hidden staging sibling. A read-only tmpfs: root may write into any folder else."""
-    import subprocess
+    from conftest import mounted_tmpfs
 
-    locked = tmp_path / "locked"
-    locked.mkdir()
-    done = subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=64k", "tmpfs", str(locked)], capture_output=True, text=True)
-    if done.returncode != 0:
-        pytest.skip(f"cannot mount a read-only tmpfs here ({done.stderr.strip() or 'not permitted'}): needs root")
-    try:
+    with mounted_tmpfs(tmp_path / "locked", "ro,size=64k") as locked:
         result = run("plan", "tea", "--db", sample_derived_db, "-o", locked / "tea.txt")
         assert result.exit_code == 1
         assert result.output.splitlines()[-1] == f"foonkb: {locked / 'tea.txt'}: Read-only file system"
         result = run("plan", "--all", "--db", sample_derived_db, "-s", "idfs", "-o", locked / "plans")
         assert result.exit_code == 1 and result.output.splitlines()[-1] == f"foonkb: {locked / 'plans'}: Read-only file system"
-    finally:
-        subprocess.run(["umount", str(locked)], check=False)
 
 
 def test_json_names_what_it_found_in_json_words(run, tmp_path):

@@ -12,21 +12,18 @@ the human, proven, replaying.
 
 from __future__ import annotations
 
-import json
 from fractions import Fraction
 from itertools import combinations, product
 from pathlib import Path
 
 import duckdb
 import pytest
-from foonkb.loader import load
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from test_optimal_properties import BASE, INTERMEDIATES, RATES, UTENSILS, as_json, foon_text, units, valid_tree
+from test_optimal_properties import BASE, INTERMEDIATES, RATES, derived_knowledge_base, units, valid_tree
 from test_plan_properties import distinct_units
 
 from foonkb.answer import BELOW_THRESHOLD, CANNOT_BE_MADE, NO_PLAN, VALID, answer_many
-from foonkb.derive import derive
 from foonkb.optimal import HumanHelper
 from foonkb.plan import Planner
 from foonkb.validate import kitchen_from_database
@@ -136,17 +133,7 @@ def test_a_mutant_that_picks_the_tree_first_fails_the_brute_force_check(tmp_path
 def check_against_brute_force(folder: Path, foon, kitchen, default: str, own: dict, threshold_of, cap: int) -> None:
     """Load ``foon``, plan every goal under with-human (the threshold ``threshold_of`` picks among
     the plans' products) and most-reliable with at most ``cap`` human steps, and compare."""
-    folder.mkdir(parents=True, exist_ok=True)
-    every_object = sorted({o for inputs, _, outputs in foon for o in inputs + outputs}, key=repr)
-    (folder / "FOON.txt").write_text(foon_text(foon))
-    (folder / "kitchen.json").write_text(json.dumps([as_json(o) for o in sorted(kitchen, key=repr)]))
-    (folder / "goal_nodes.json").write_text(json.dumps([as_json(o) for o in every_object]))
-    (folder / "motion.txt").write_text("".join(f"{m}\t{r}\n" for m, r in RATES.items()))
-    (folder / "utensils.txt").write_text("\n".join(UTENSILS) + "\n")
-    db = folder / "random.duckdb"
-    load([folder], db)
-    derive(db, engine="duckdb")
-
+    db, _ = derived_knowledge_base(folder, foon, kitchen)
     human = {m: own.get(m, Fraction(default)) for m in MOTIONS}
     distinct = distinct_units(foon)
     index = {(m, frozenset(i), frozenset(o)): n for n, (i, m, o) in enumerate(distinct)}

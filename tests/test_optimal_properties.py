@@ -150,8 +150,10 @@ def test_optimal_strategies_match_brute_force(tmp_path_factory, foon, extra, sca
         check_against_brute_force(tmp_path_factory, foon, set(BASE) | set(extra))
 
 
-def check_against_brute_force(tmp_path_factory, foon: list, kitchen: set) -> None:
-    folder: Path = tmp_path_factory.mktemp("random-optimal")
+def derived_knowledge_base(folder: Path, foon: list, kitchen: set) -> tuple[Path, list]:
+    """``foon`` with ``kitchen``, every object a goal, RATES and UTENSILS, loaded and derived in
+    ``folder``: the database and every object of the FOON."""
+    folder.mkdir(parents=True, exist_ok=True)
     every_object = sorted({o for inputs, _, outputs in foon for o in inputs + outputs}, key=repr)
     (folder / "FOON.txt").write_text(foon_text(foon))
     (folder / "kitchen.json").write_text(json.dumps([as_json(o) for o in sorted(kitchen, key=repr)]))
@@ -161,6 +163,11 @@ def check_against_brute_force(tmp_path_factory, foon: list, kitchen: set) -> Non
     db = folder / "random.duckdb"
     load([folder], db)
     derive(db, engine="duckdb")
+    return db, every_object
+
+
+def check_against_brute_force(tmp_path_factory, foon: list, kitchen: set) -> None:
+    db, every_object = derived_knowledge_base(tmp_path_factory.mktemp("random-optimal"), foon, kitchen)
 
     distinct = distinct_units(foon)
     index = {(m, frozenset(i), frozenset(o)): n for n, (i, m, o) in enumerate(distinct)}

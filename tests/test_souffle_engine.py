@@ -10,13 +10,12 @@ from __future__ import annotations
 
 import os
 import shutil
-import subprocess
 import threading
 from pathlib import Path
 
 import duckdb
 import pytest
-from conftest import ENGINES, NO_SOUFFLE
+from conftest import ENGINES, NO_SOUFFLE, mounted_tmpfs
 
 from foonkb.datalog import souffle_path
 from foonkb.datalog.souffle_binary import _checked_outputs
@@ -52,14 +51,9 @@ def test_what_is_written_into_the_pipes_arrives_whole(tmp_path):
 
 @pytest.fixture
 def small_disk(tmp_path):
-    """A 64 KiB tmpfs. Needs the right to mount (root, as CI runs)."""
-    mount = tmp_path / "disk"
-    mount.mkdir()
-    done = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(mount)], capture_output=True, text=True)
-    if done.returncode != 0:
-        pytest.skip(f"cannot mount a small tmpfs here ({done.stderr.strip() or 'not permitted'}): needs root")
-    yield mount
-    subprocess.run(["umount", str(mount)], check=False)
+    """A 64 KiB tmpfs: a real full disk."""
+    with mounted_tmpfs(tmp_path / "disk", "size=64k") as mount:
+        yield mount
 
 
 def test_a_write_that_fails_is_an_error_naming_the_file(small_disk):
