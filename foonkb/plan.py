@@ -330,10 +330,10 @@ class Planner:
         """The objects of ``ids`` that exist, by id."""
         wanted = [i for i in dict.fromkeys(ids) if i not in self._objects]
         if wanted:
-            self.objects_query(wanted)
+            self._fetch_objects(wanted)
         return {i: self._objects[i] for i in dict.fromkeys(ids) if i in self._objects}
 
-    def objects_query(self, unknown: list[int]) -> None:
+    def _fetch_objects(self, unknown: list[int]) -> None:
         for object_id, label, states, ingredients, container in self.con.execute(
             query_text("plan/objects.sql"), {"objects": unknown}
         ).fetchall():
@@ -344,7 +344,7 @@ class Planner:
         wanted = list(dict.fromkeys(ids))
         unknown = [i for i in wanted if i not in self._objects]
         if unknown:
-            self.objects_query(unknown)
+            self._fetch_objects(unknown)
         return {i: self._objects[i] for i in wanted}
 
 

@@ -86,6 +86,12 @@ def test_derive_with_a_full_temporary_folder_is_one_line_or_done(run, sample_db,
     """The souffle engine passes facts and outputs through the temporary folder: full, derive fails
     in one line and the knowledge base is as it was. The embedded engine needs no temporary file
     for the sample, and derives."""
+    from foonkb.datalog import compile_file
+    from foonkb.derive import rules_path
+
+    # The Datalog parser (lark) keeps its tables in the temporary folder on first use: build it
+    # first, so that what the folder holds afterwards is derive's doing alone.
+    compile_file(rules_path())
     db = tmp_path / "kb.duckdb"
     shutil.copy(sample_db, db)
     before = db.read_bytes()

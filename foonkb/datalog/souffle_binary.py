@@ -79,7 +79,6 @@ class _Copies:
     into the real file, every write checked. A pipe Soufflé never opens makes no file."""
 
     def __init__(self, pipes: Path, out_dir: Path, names: Sequence[str]) -> None:
-        self.pipes = pipes
         self.errors: list[tuple[Path, OSError]] = []
         self.stop = threading.Event()  # Soufflé has ended: a pipe not opened by now never will be
         self.threads = []
@@ -151,10 +150,9 @@ class _Copies:
 
 
 class _Unchecked:
-    def finish(self) -> None:
-        pass
+    """Soufflé writes into the folder itself: nothing to wait for."""
 
-    def release(self) -> None:
+    def finish(self) -> None:
         pass
 
 
