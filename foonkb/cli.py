@@ -33,7 +33,7 @@ def _stopped(terminated: bool | None = None) -> None:
     """Ctrl-C or SIGTERM stopped the command: say what is on disk, and exit accordingly."""
     from foonkb.termination import terminated as by_sigterm
 
-    committed = "foonkb.database" in sys.modules and sys.modules["foonkb.database"].committed()
+    committed = "foonkb.database" in sys.modules and sys.modules["foonkb.database"].commit_count() > 0
     what = "stopped (SIGTERM)" if (by_sigterm() if terminated is None else terminated) else "interrupted (Ctrl-C)"
     if committed:  # the changes were committed before the signal came: they are saved
         click.echo(f"foonkb: {what} after the commit, which completed: the changes are saved", err=True)
@@ -709,9 +709,8 @@ def _write_adaptations(adaptations, folder: Path, output_format: str, inputs: li
         summary_rows,
         write_csv,
     )
-    from foonkb.tables import markdown_table
-
     from foonkb.outputs import safe_stem, unique_stems
+    from foonkb.tables import markdown_table
 
     summary = summarise(adaptations)
     stems = unique_stems([safe_stem(a.recipe.id, "recipe") for a in adaptations])
@@ -797,7 +796,7 @@ def _script_text(path: str) -> tuple[str, str]:
     from foonkb.textfile import read_text_file
 
     given = Path(path)
-    if given.is_file() or given.exists() or given.is_symlink():  # a device, a pipe, a link loop: its own error
+    if given.exists() or given.is_symlink():  # a file; a device, a pipe or a link loop: its own error
         return path, read_text_file(given)
     inside = query_path(path.removeprefix("queries/"))
     if inside.is_file():

@@ -107,13 +107,8 @@ def commit(con: duckdb.DuckDBPyConnection) -> None:
 _commits = 0  # commits of this process that completed
 
 
-def committed() -> bool:
-    """Whether this process has committed changes (a later Ctrl-C cannot undo them: say so)."""
-    return _commits > 0
-
-
 def commit_count() -> int:
-    """How many commits of this process have completed."""
+    """How many commits of this process have completed (after one, a Ctrl-C cannot undo its changes)."""
     return _commits
 
 

@@ -19,11 +19,13 @@ chooses the tree and the allocation together:
 * ``with-human``: the fewest human steps such that the plan succeeds with probability at least P
   (exactly: a product equal to P meets it); ties: highest success, then fewer units, then ids,
   then the allocation in which the robot does the lowest unit id where two differ. A first solve
-  (``fewest_humans`` under ``within(k)``, k the rounded threshold plus the rounding bound) gives a
-  lower bound h on the human steps: no plan with fewer can meet P. Then, for h, h + 1, ...: the
-  most reliable plan with at most that many human steps (exactly, as below); the first that meets
-  P is the answer. When even the first solve finds none, no allocation meets P, and the most
-  reliable plan with any number of human steps is returned, marked as short of P.
+  (``with_human`` under ``within(k)``, k the rounded threshold plus the rounding bound) finds the
+  fewest human steps h of any plan that could meet P (no plan with fewer meets it exactly) and the
+  most reliable such plan, which is re-checked exactly (below) among the plans of at most h human
+  steps; if rounding let it through short of P, the most reliable plan with at most h + 1, h + 2,
+  ... human steps is tried, and the first that meets P is the answer. When even the first solve
+  finds none, no allocation meets P, and the most reliable plan with any number of human steps is
+  returned, marked as short of P.
 * ``most-reliable`` with ``max_human_steps`` N: the most reliable plan with at most N human steps.
 
 Probabilities enter the solver as integer weights ``round(-ln(p) * SCALE)``. Rounding moves a
@@ -48,7 +50,6 @@ import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
-
 from pathlib import Path
 
 import duckdb
@@ -250,7 +251,7 @@ def rate_classes(steps: Sequence[Candidate], helper: bool = False) -> list[Fract
 
 def facts_text(goal: int, steps: Sequence[Candidate], objective: str, helper: bool = False) -> str:
     """The facts of ``rules/optimal_tree.lp`` for one goal (see the program's header); ``objective``
-    is a strategy name or ``fewest-humans``; ``helper``: the human may do steps too."""
+    is a strategy name or ``with-human``; ``helper``: the human may do steps too."""
     classes = {rate: index for index, rate in enumerate(rate_classes(steps, helper))}
     lines = [f"goal({goal}).", f"objective({objective.replace('-', '_')}).", f"candidates({len(steps)})."]
     for rank, step in enumerate(sorted(steps, key=lambda s: s.unit_id), start=1):
@@ -306,11 +307,10 @@ def _program_text() -> str:
 class _Solver:
     """The program and one goal's facts, solved under a shared deadline."""
 
-    def __init__(self, facts: str, deadline: float, opt_strategy: Sequence[str] = ()) -> None:
+    def __init__(self, facts: str, deadline: float) -> None:
         self.facts = facts
         self.deadline = deadline
         self.proven = True
-        self.opt_strategy = list(opt_strategy)  # clingo options for optimising solves
 
     def out_of_time(self) -> bool:
         """The deadline has passed (checked at each model, besides the timer that interrupts)."""
@@ -318,7 +318,7 @@ class _Solver:
 
     def run(self, parts: Sequence[tuple[str, Sequence[int]]], extra: str = "", enumerate_counts: bool = False) -> _Solve:
         clingo = _clingo()
-        arguments = ["--opt-mode=ignore", "--models=0", "--project=project"] if enumerate_counts else ["--opt-mode=opt", *self.opt_strategy]
+        arguments = ["--opt-mode=ignore", "--models=0", "--project=project"] if enumerate_counts else ["--opt-mode=opt"]
         messages: list[str] = []  # clingo's own messages, kept off stderr and put into the error
 
         def logger(_code, message: str) -> None:  # type: ignore[no-untyped-def]

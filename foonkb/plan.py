@@ -254,13 +254,12 @@ class Planner:
         """The task trees of several goals under ``strategy``, with one query for all of them.
 
         ``time_limit``: seconds per goal for the optimal strategies (the greedy ones ignore it).
-        ``helper``: the human helper of ``with-human`` (default: :class:`HumanHelper` ()) and of
+        ``helper``: the human helper of ``with-human`` (default, in :func:`foonkb.optimal.solve_many`:
+        :class:`HumanHelper` ()) and of
         ``most-reliable`` with ``helper.max_steps`` human steps at most.
         """
         if strategy not in STRATEGIES:
             raise FoonkbError(f"unknown strategy {strategy!r}; choose one of {', '.join(STRATEGIES)}")
-        if strategy == WITH_HUMAN and helper is None:
-            helper = HumanHelper()
         if helper is not None and strategy != WITH_HUMAN and (strategy != "most-reliable" or helper.max_steps is None):
             raise FoonkbError(
                 f"a human helper plans with {WITH_HUMAN}, or with most-reliable and a number of human steps; not {strategy}"

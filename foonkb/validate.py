@@ -17,6 +17,7 @@ no step makes); and whether the goal, when given, is available at the end.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Collection, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -116,19 +117,20 @@ def _run_in_some_order(
 
 def read_tree(path: str | Path) -> tuple[list[UnitOccurrence], FoonObject | None]:
     """A task tree file: FOON text (the paper's output format) or JSON; the goal when the file names it."""
-    from foonkb.errors import InputError
     from foonkb.loader.foon_json import parse_task_tree_json
     from foonkb.loader.read import read_foon_file
+    from foonkb.textfile import read_text_file
 
     path = Path(path)
     if path.suffix.lower() == ".json":
         return parse_task_tree_json(path)
-    from foonkb.loader.foon_text import parse_foon_text
-    from foonkb.textfile import read_text_file
-
-    if not parse_foon_text(read_text_file(path), str(path)):  # only // (a goal in the kitchen), # lines
+    if not _NODE_LINE.search(read_text_file(path)):  # only // (a goal in the kitchen), # and blank lines
         return [], None
     return list(read_foon_file(path).units), None
+
+
+# A line of a FOON text that is neither a separator, a comment nor blank: the tree holds something.
+_NODE_LINE = re.compile(r"^(?!//|#)[^\S\n]*\S", re.M)
 
 
 def check_replayable(steps: Sequence[UnitOccurrence], goal: FoonObject | None, kitchen: Kitchen, path: str | Path) -> None:
