@@ -55,6 +55,7 @@ class _Line:
 
 
 # The characters check_name refuses (loader/model.py) but TAB, which separates a line's fields.
+_DIGITS = re.compile("[0-9]*")
 _UNCARRIABLE_IN_LINE = re.compile("[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029]")
 
 
@@ -105,6 +106,11 @@ class _ObjectBuilder:
         self.container: str | None = None
 
     def add_state(self, fields: list[str], path: str, number: int) -> None:
+        if len(fields) > 2:
+            raise InputError(
+                path, number, f"S line has {len(fields)} fields after its tag, the third {shown(fields[2].strip())}: "
+                "a state line holds a state, or a relation and one argument ({ingredients} or [container])"
+            )
         relation = normalise_name(fields[0])
         argument = fields[1].strip() if len(fields) > 1 else ""
         _check_brackets(fields[0], path, number)
@@ -150,6 +156,15 @@ def _object_label(line: _Line, path: str) -> tuple[str, int | None]:
     label = normalise_name(line.fields[0])
     if not label:
         raise InputError(path, line.number, "empty object label")
+    # The lab's form writes an in-motion flag and a number after the label (O189<TAB>fudge<TAB>1<TAB>8):
+    # digits, if anything; a word there (O<TAB>onion<TAB>chopped) is a state put on the wrong line.
+    extra = [field.strip() for field in line.fields[1:]]
+    wrong = [field for field in extra if not _DIGITS.fullmatch(field)] or extra[2:]
+    if wrong:
+        raise InputError(
+            path, line.number, f"O line has {shown(wrong[0])} after its label: an O line holds a label, then "
+            "at most the lab's in-motion flag and one number, TAB-separated (a state goes on an S line)"
+        )
     flag: int | None = None
     if len(line.fields) > 1 and line.fields[1].strip() in ("0", "1"):
         flag = int(line.fields[1].strip())

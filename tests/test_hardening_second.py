@@ -576,3 +576,24 @@ def test_a_symbol_its_csv_cannot_carry_is_refused_not_split(run, tmp_path):
     assert result.exit_code == 1 and result.output.count("\n") == 1
     assert result.output.startswith(f"foonkb: {tmp_path / 'tab.dl'}:3: s holds the symbol 'a\\tb'")
     assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize(
+    "line, message",
+    [
+        ("O\tonion\tchopped", "O line has 'chopped' after its label"),
+        ("O12\tonion\t1\t8\t9", "O line has '9' after its label"),
+        ("S\tin\t[bowl]\thot", "S line has 3 fields after its tag, the third 'hot'"),
+    ],
+)
+def test_extra_fields_on_object_and_state_lines_are_refused_at_file_and_line(run, tmp_path, line, message):
+    # Whichever parser reads the file (the SQL one takes plain ASCII, Python the rest), a field
+    # neither reads is refused, not dropped; the lab's `O<id> label flag number` still loads.
+    for suffix in ("", " caf\u00e9"):  # plain ASCII and not
+        (tmp_path / "FOON.txt").write_text(f"//\nO\tknife{suffix}\n{line}\nM\tcut\nO\tonion\nS\tchopped\n//\n")
+        result = run("load", tmp_path / "FOON.txt", "--db", tmp_path / "kb.duckdb")
+        assert result.exit_code == 1 and result.output.count("\n") == 1, result.output
+        assert result.output.startswith(f"foonkb: {tmp_path / 'FOON.txt'}:3: {message}")
+        assert not (tmp_path / "kb.duckdb").exists()
+    (tmp_path / "lab.txt").write_text("//\nO189\tfudge\t1\t8\nS2\tin\t[pan]\t\nM1\tcut\t0:01\t0:02\nO189\tfudge\t0\t8\nS3\tsliced\n//\n")
+    assert run("load", tmp_path / "lab.txt", "--db", tmp_path / "kb.duckdb").exit_code == 0

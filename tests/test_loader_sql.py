@@ -269,6 +269,9 @@ INVALID = {
     "unterminated bracket in a state": "O\tbowl\nS\ton\ttop [x\nM\tstir\nO\tbowl\n",
     "empty state": "O\tbowl\nS\t \nM\tstir\nO\tbowl\n",
     "no unit at all": "# nothing\n//\n",
+    "a word after an object's label": "O\tbowl\tempty\nM\tstir\nO\tbowl\n",
+    "a fourth field on an O line": "O1\tbowl\t1\t8\t9\nM\tstir\nO\tbowl\n",
+    "a third field on an S line": "O\tbowl\nS\tin\t[pan]\thot\nM\tstir\nO\tbowl\n",
     "a tag after a space": " O\tbowl\nM\tstir\nO\tbowl\n",  # valid, but read by Python only
     # The object text is read once: clean in the first block, its lower-cased tag in the second
     # is still found (the tag is checked on the block's own text).
@@ -309,7 +312,8 @@ FRAGMENTS = st.sampled_from(
         "O\tbowl", "O12\tBowl \t1", " O\tbowl", "O \tpan\t0", "O\t", "O\tit's", "O\tx\"y\\", "o\tcup",
         "S\tempty", "S\tcontains\t{a, B,}", "S\tin\t[bowl]", "S\ton\t[]", "S\t{}", "S\ton\t{x",
         "S\tunder [pan]", "S\twith\t[", "S\tx}", "S\t", "S3\tHot", "S\thot", "S\tin\t[ pan ]\t",
-        "S\tin\t[a]x", "S\tcontains\t{a}\t{b", "S\t\t{a}", "S\t \t", "S\tx\t{a}}", "S\t[x]", "S\tcontains\t{a,b",
+        "S\tin\t[a]x", "S\tcontains\t{a}\t{b", "S\tin\t[a]\tb", "S\thot\t \t{x}",
+        "O\tonion\tchopped", "O1\tx\t1\t8", "O\tx\t1\t2\t3", "O\tx\t\t7", "O\tx\t1 \t8\t \t", "S\t\t{a}", "S\t \t", "S\tx\t{a}}", "S\t[x]", "S\tcontains\t{a,b",
         "M\tpour*", "M\t*", "M7\tstir\t0:12\t0:15", "M\tcut\t<1:10,1:11>", "M\tmix \t\t", "M",
         "//", "// end", "#x", "# Source:\thttp://x", "", "   ", "\t", "X\tbad",
     ]
@@ -317,13 +321,13 @@ FRAGMENTS = st.sampled_from(
 
 
 OBJECT_LINES = st.sampled_from(
-    ["O\tbowl", "O12\tBowl \t1", "O\tpan\t0", "O\tit's", "O\tx\"y\\", "O\tcup", "O\tbowl\t1\t", "O\tKnife"]
+    ["O\tbowl", "O12\tBowl \t1", "O\tpan\t0", "O\tit's", "O\tx\"y\\", "O\tcup", "O\tbowl\t1\t", "O\tKnife", "O189\tFudge\t1\t8", "O\tpan\t00\t "]
 )
 STATE_LINES = st.sampled_from(
     [
         "S\tempty", "S\tcontains\t{a, B,}", "S\tin\t[bowl]", "S\ton\t[]", "S\t{}", "S\tunder [pan]", "S\tx}",
         "S3\tHot", "S\thot", "S\tin\t[ pan ]\t", "S\tcontains\t{}", "S\tempty\t\t", "S\tcut\tin half",
-        "S\ton\t[a]\t{b", "S\t\t{a}", "S\t[x]", "S\tx\t{a}}", "S\t  cut \t  in [half] ",
+        "S\ton\t[a] \t ", "S\t\t{a}", "S\t[x]", "S\tx\t{a}}", "S\t  cut \t  in [half] ",
     ]
 )
 MOTION_LINES = st.sampled_from(

@@ -84,15 +84,16 @@ from text_pieces p join placed b using (chunk, piece) left join text_offsets o o
 -- its inputs' and outputs' text, lower-cased (each object's lines begin with LF o), and whether
 -- it is ill-formed: a line that is no node line, no motion or two, no O line before the motion or
 -- an S line before the first O line of a side, a bad M tag, an empty motion.
--- clean: every S line of the block is surely well-formed (its tag, a relation that is not blank,
--- no brace or bracket but around a whole argument), so that no object of it needs the S-line
--- checks below; a block that does not match is checked line by line (a check by regular
+-- clean: every O and S line of the block is surely well-formed (an O line: nothing but numbers
+-- after its label; an S line: its tag, a relation that is not blank, no brace or bracket but
+-- around a whole argument, no field after the argument), so that no object of it needs the
+-- line checks below; a block that does not match is checked line by line (a check by regular
 -- expression over the block's text costs a tenth of those checks).
 create or replace temp table text_units as
 with b as (
     select source_id, block, chunk, piece, line, clean, not clean and regexp_matches(nodes, '\n[^OSM]') as irregular,
            string_split(nodes, chr(10) || 'M') as halves
-    from (select *, regexp_full_match(nodes, '(\n[OM][0-9]*\t[^\n]*|\nS[0-9]*\t[^{}\[\]\t\n]*[^ {}\[\]\t\n][^{}\[\]\t\n]*(\t *(\{[^{}\[\]\t\n]*\}|\[[^{}\[\]\t\n]*\]|[^{}\[\]\t\n]*) *(\t[^\n]*)?)?)*') as clean from text_blocks where nodes <> '')
+    from (select *, regexp_full_match(nodes, '(\nO[0-9]*\t[^\t\n]*(\t *[0-9]* *){0,2}[\t ]*|\nM[0-9]*\t[^\n]*|\nS[0-9]*\t[^{}\[\]\t\n]*[^ {}\[\]\t\n][^{}\[\]\t\n]*(\t *(\{[^{}\[\]\t\n]*\}|\[[^{}\[\]\t\n]*\]|[^{}\[\]\t\n]*) *)?[\t ]*)*') as clean from text_blocks where nodes <> '')
 ),
 m as (
     select *, split_part(halves[2], chr(10), 1) as motion_line from b
@@ -127,9 +128,11 @@ create or replace temp macro unbalanced(text) as
     or length(text) - length(replace(text, '[', '')) > length(text) - length(replace(text, ']', ''));
 
 -- Whether an S line, as its fields s and its trimmed argument (third field), is one the Python
--- parser rejects: a bad tag, no text after it, a brace or bracket left open, an empty state.
+-- parser rejects: a bad tag, no text after it, a field after the argument that is not blank, a
+-- brace or bracket left open, an empty state.
 create or replace temp macro bad_state_line(s, argument) as
     not (regexp_full_match(s[1], 's[0-9]*') and len(s) > 1)
+    or coalesce(list_bool_or(list_transform(s[4:], lambda x: trim(x) <> '')), false)
     or (starts_with(argument, '{') and not ends_with(argument, '}'))
     or (starts_with(argument, '[') and not ends_with(argument, ']'))
     or (trim(s[2]) = '' and argument = '')
@@ -148,7 +151,8 @@ create or replace temp macro reading(relation, argument) as
 -- One row per O line: the objects of each occurrence, in written order, each read from its lines
 -- (its O line, then its S lines as fields): the last braced argument gives the ingredients, the
 -- last bracketed one the container, any other S line a state (each once, where first written).
--- An object whose lines are ill-formed (a bad tag, an empty label, a bad S line) is marked.
+-- An object whose lines are ill-formed (a bad tag, an empty label, a word after the label, a bad
+-- S line) is marked.
 -- Each distinct text is read once (a FOON writes the same object over and over: at 100x, 1.16
 -- million objects have 319,000 texts) and joined back to where it is written. What is read
 -- depends on the text alone: clean only spares the checks of S lines a clean block vouches for,
@@ -185,6 +189,9 @@ kept as (
            list_filter(readings, lambda v: starts_with(v, chr(2)) and v <> chr(2))[-1][2:] as container,
            len(head) < 2 or trim(head[2]) = '' or case when clean then false else
                not regexp_full_match(head[1], '[0-9]*')
+               -- after the label, numbers only (blank fields are nothing), and no fourth field
+               or not coalesce(list_bool_and(list_transform(head[3:4], lambda x: regexp_full_match(trim(x), '[0-9]*'))), true)
+               or coalesce(list_bool_or(list_transform(head[5:], lambda x: trim(x) <> '')), false)
                or coalesce(list_bool_or(list_transform(s, lambda f: bad_state_line(f, trim(coalesce(f[3], ''))))), false)
            end as ill_formed
     from read
