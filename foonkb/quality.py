@@ -1,0 +1,98 @@
+"""Quality of adapted task trees, measured from the trees themselves (issue 21).
+
+Replay says a tree runs; it does not say a cook would accept it. These measures read an
+:class:`foonkb.adapt.Adaptation` the way a reviewer reads the file it writes, with the reference
+dish's own tree beside it, and use nothing of how the adapter chose:
+
+* **foreign food**: food in the tree (an object's label, or a name in its ingredients; utensils
+  and containers are not food) that is neither a listed ingredient, nor what stands for one, nor
+  in the reference dish's tree, nor a default ingredient of the knowledge base, nor the dish;
+* **added steps**: for each object brought in for an ingredient, the steps of the tree marked
+  ``added`` that it needs (its backward closure among them): a detour is one of 5 or more;
+* **substitutes**: each listed ingredient had under another label, with the label that stands
+  for it and whether that label is a utensil;
+* **replays** and **covers**, as the adapter's validator-backed verdict says.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Collection, Iterable, Sequence
+from dataclasses import dataclass
+
+from foonkb.adapt import ADDED, SUBSTITUTE, Adaptation
+from foonkb.loader.model import FoonObject
+
+DETOUR_STEPS = 5  # an addition needing this many added steps or more is a detour
+
+
+@dataclass(frozen=True)
+class Quality:
+    """What a reviewer would say of one adapted tree."""
+
+    recipe: str
+    foreign: tuple[str, ...]  # food in the tree from nowhere the recipe or its dish accounts for
+    added_steps: dict[str, int]  # each addition's label -> the added steps it needs
+    substitutes: tuple[tuple[str, str, bool], ...]  # (listed, standing in, stand-in is a utensil)
+    replays: bool
+    covers: bool
+
+    @property
+    def longest_addition(self) -> int:
+        return max(self.added_steps.values(), default=0)
+
+    @property
+    def has_detour(self) -> bool:
+        return self.longest_addition >= DETOUR_STEPS
+
+
+def foods(objects: Iterable[FoonObject], not_food: Collection[str]) -> set[str]:
+    """The food names among ``objects``: labels and ingredient names that are no utensil."""
+    found = set()
+    for obj in objects:
+        if obj.label not in not_food:
+            found.add(obj.label)
+        found.update(name for name in obj.ingredients if name not in not_food)
+    return found
+
+
+def measure(
+    adaptation: Adaptation,
+    reference: Sequence[object],
+    not_food: Collection[str],
+    defaults: Collection[str],
+) -> Quality:
+    """The measures of one adaptation; ``reference`` is its dish's tree (steps with ``inputs`` and
+    ``outputs``), ``not_food`` the utensil and container labels, ``defaults`` the default ingredients."""
+    steps = adaptation.steps
+    in_tree = [o for s in steps for o in s.inputs + s.outputs]
+    reference_objects = [o for s in reference for o in s.inputs + s.outputs]  # type: ignore[attr-defined]
+    allowed = foods(reference_objects, not_food) | set(defaults)
+    for m in adaptation.mappings:
+        allowed.add(m.ingredient.object)
+        if m.object is not None:
+            allowed.add(m.object.label)
+    if adaptation.goal is not None:
+        allowed.add(adaptation.goal.label)
+    foreign = tuple(sorted(foods(in_tree, not_food) - allowed))
+
+    added_steps: dict[str, int] = {}
+    made_by = {o.key: n for n, s in enumerate(steps) if s.change == "added" for o in s.outputs}
+    for m in adaptation.mappings:
+        if m.object is None or m.how not in (ADDED, SUBSTITUTE) or m.object.key not in made_by:
+            continue
+        needed, todo = set(), [m.object.key]
+        while todo:
+            key = todo.pop()
+            index = made_by.get(key)
+            if index is None or index in needed:
+                continue
+            needed.add(index)
+            todo.extend(o.key for o in steps[index].inputs)
+        added_steps[m.object.label] = max(added_steps.get(m.object.label, 0), len(needed))
+
+    substitutes = tuple(
+        (m.ingredient.object, m.object.label, m.object.label in not_food)
+        for m in adaptation.mappings
+        if m.how == SUBSTITUTE and m.object is not None and m.object.label != m.ingredient.object
+    )
+    return Quality(adaptation.recipe.id, foreign, added_steps, substitutes, adaptation.replays, adaptation.covers)
