@@ -66,6 +66,8 @@ def main() -> None:
     print(f"substitute pairs: {len(pairs)} ({sum(pairs.values())} uses); utensils standing in: {sum(utensils.values())} (target 0)")
     for (listed, stand), count in pairs.most_common(args.pairs):
         print(f"  {listed} -> {stand}: {count}")
+    if utensils:
+        print("utensils standing in: " + ", ".join(f"{a} -> {b} {c}" for (a, b), c in utensils.most_common()))
     good = sum(q.replays and q.covers for q in qualities)
     print(f"replaying: {share(sum(q.replays for q in qualities), n)}; replaying and covering: {share(good, n)} (target 90%)")
     foreign = Counter(f for q in qualities for f in q.foreign)

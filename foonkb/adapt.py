@@ -40,12 +40,15 @@ from typing import Any
 import duckdb
 
 from foonkb.errors import FoonkbError, InputError
+from foonkb.lexicon import ensure_lexicon
 from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
 from foonkb.loader.recipes import Ingredient, Recipe, read_recipe, recipe_paths
 from foonkb.plan import Goal, Planner, Step
+from foonkb.query import run_script
 from foonkb.resources import query_text
 from foonkb.strategies import (
     DEFAULT_ADAPT_STRATEGY,
+    DEFAULT_MAX_ADDED_STEPS,
     DEFAULT_THRESHOLD,
     DEFAULT_TIME_LIMIT,
 )
@@ -54,6 +57,7 @@ from foonkb.writers import object_json, unit_lines
 
 # Motions that put ingredients together: an added ingredient goes into the last such step on the
 # dish's line (the reference method's choice, ``mix``, widened to its synonyms in the FOON).
+CANDIDATES = 5  # objects considered for one lacking ingredient (ingredient_nodes.sql), best first
 MIXING_MOTIONS = ("mix", "stir", "whisk", "combine", "fold", "blend", "toss")
 
 # How a recipe ingredient is had in the adapted tree.
@@ -96,6 +100,14 @@ class Mapping:
     score: float | None  # Jaro-Winkler similarity of the labels
     state_listed: bool  # the object is in the listed state
     note: str = ""
+    reason: str = ""  # why a substitute is one: WordNet's kinship (queries/adapt/kinship.sql)
+    form: str = ""  # for an added object: 'kitchen', or 'made in N steps' (its preparation)
+    named: str = ""  # the label that stands for it, when the object only holds it (a dressing of {oil})
+
+    @property
+    def standing_label(self) -> str | None:
+        """The label that stands for the ingredient: the object's, or the one inside it."""
+        return self.named or (self.object.label if self.object is not None else None)
 
     def describe(self) -> str:
         listed = self.ingredient.object + (f" ({self.ingredient.state})" if self.ingredient.state else "")
@@ -103,7 +115,8 @@ class Mapping:
         if self.object is None:
             return f"{listed}: {self.how}" + (f": {self.note}" if self.note else "")
         how = f"{self.how}, {self.match} label" + ("" if self.state_listed else ", another state")
-        return f"{listed}: {how}: {self.object.describe()}" + (f" ({self.note})" if self.note else "")
+        notes = "; ".join(x for x in (self.note, self.reason) if x)
+        return f"{listed}: {how}: {self.object.describe()}" + (f" ({notes})" if notes else "")
 
 
 @dataclass(frozen=True)
@@ -151,7 +164,7 @@ class Adaptation:
             self.replay is not None
             and not self.missing
             and not any(m.how == UNNAMED for m in self.mappings)
-            and all(self._appears(m) for m in self.mappings)
+            and all(_appears(m, self.steps) for m in self.mappings)
         )
 
     @property
@@ -162,17 +175,6 @@ class Adaptation:
             for m in self.mappings
         )
 
-    def _appears(self, mapping: Mapping) -> bool:
-        if mapping.how in LEFT_OUT:
-            return True
-        if mapping.object is None:
-            return False
-        wanted = mapping.object
-        return any(
-            obj.label == wanted.label and set(wanted.states) <= set(obj.states)
-            for step in self.steps
-            for obj in step.inputs + step.outputs
-        )
 
     @property
     def verdict(self) -> str:
@@ -240,6 +242,8 @@ class Adaptation:
                     "state_listed": m.state_listed,
                     "stands_for_it": None if m.object is None else object_json(m.object),
                     "note": m.note,
+                    "reason": m.reason,
+                    "form": m.form,
                 }
                 for m in self.mappings
             ],
@@ -280,7 +284,7 @@ class _Work:
     named: dict[int, tuple[str, str | None]]  # id(ingredient) -> (label, state) after ingredient_mapping
     dish: DishChoice | None = None
     tree_objects: list[FoonObject] = field(default_factory=list)  # the dish's tree's, utensils left out
-    in_tree: dict[str, tuple[str, str, float]] = field(default_factory=dict)
+    in_tree: dict[str, tuple[str, str, float, str]] = field(default_factory=dict)  # known, kind, score, reason
     lacking: list[tuple[Ingredient, str, str | None]] = field(default_factory=list)
     mappings: list[Mapping] = field(default_factory=list)
 
@@ -296,10 +300,13 @@ class Adapter:
     strategy: str = DEFAULT_ADAPT_STRATEGY
     threshold: float = DEFAULT_THRESHOLD
     time_limit: float = DEFAULT_TIME_LIMIT
+    max_added_steps: int = DEFAULT_MAX_ADDED_STEPS
     _trees: dict[int, tuple[Step, ...] | None] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
+        ensure_lexicon(self.con)
         self.con.execute(query_text("adapt/setup.sql"))
+        self._not_food = {label for (label,) in self.con.execute(query_text("adapt/not_food.sql")).fetchall()}
         # The lookup tables as load --append reads them back (queries/append/).
         categories = self.con.execute(query_text("append/dish_categories.sql")).fetchall()
         self._types = {t for types, _ in categories for t in types}
@@ -343,12 +350,15 @@ class Adapter:
             wanted = [i for i in recipe.distinct if i.object and i.object not in utensils]
             named = {id(i): self._fixed.get((i.object, i.state or ""), (i.object, i.state)) for i in wanted}
             work.append(_Work(recipe, wanted, named))
+        labels = sorted({w.named[id(i)][0] for w in work for i in w.wanted})
+        run_script(self.con, [("queries/adapt/kinship.sql", query_text("adapt/kinship.sql"))], {"wanted": labels})
         self._choose_dishes(work)
         references = self.trees(w.dish.object_id for w in work if w.dish is not None)
         self._find_in_trees(work, references)
         nodes = self._nodes(sorted({(label, state) for w in work for _, label, state in w.lacking}, key=str))
-        makeable = self.trees(n["object_id"] for n in nodes.values() if n["reachable"])
-        objects = self.planner.objects(n["object_id"] for n in nodes.values())
+        candidates = [c for found in nodes.values() for c in found]
+        makeable = self.trees(c["object_id"] for c in candidates if c["reachable"] and not c["in_kitchen"])
+        objects = self.planner.objects(c["object_id"] for c in candidates)
         from tqdm import tqdm  # only a run over many recipes draws a bar
 
         bar = tqdm(work, desc="adapting", unit="recipe", delay=1.0, disable=not progress, leave=False)
@@ -384,11 +394,9 @@ class Adapter:
             w.tree_objects = [o for step in reference for o in step.inputs + step.outputs if o.label not in utensils]
             labels = sorted({o.label for o in w.tree_objects} | {x for o in w.tree_objects for x in o.ingredients})
             asked.append({"recipe": n, "wanted": [w.named[id(i)][0] for i in w.wanted], "known": labels})
-        rows = self.con.execute(
-            query_text("adapt/label_matches.sql"), {"pairs": asked, "threshold": self.threshold}
-        ).fetchall()
-        for n, wanted, known, kind, score in rows:
-            work[n].in_tree[wanted] = (known, kind, score)
+        rows = self.con.execute(query_text("adapt/label_matches.sql"), {"pairs": asked}).fetchall()
+        for n, wanted, known, kind, score, reason in rows:
+            work[n].in_tree[wanted] = (known, kind, score, reason or "")
         for w in work:
             for ingredient in w.wanted:
                 label, state = w.named[id(ingredient)]
@@ -396,14 +404,14 @@ class Adapter:
                 if found is None:
                     w.lacking.append((ingredient, label, state))
                     continue
-                tree_label, kind, score = found
+                tree_label, kind, score, reason = found
                 stands = _in_state(w.tree_objects, tree_label, state)
                 if stands is None:  # in the tree, not in the listed state
                     w.lacking.append((ingredient, tree_label, state))
                     continue
                 fixed = (label, state) != (ingredient.object, ingredient.state)
                 how = IN_TREE if kind in ("exact", "plural") or fixed else SUBSTITUTE
-                w.mappings.append(Mapping(ingredient, how, stands, "fixed" if fixed else kind, score, True))
+                w.mappings.append(Mapping(ingredient, how, stands, "fixed" if fixed else kind, score, True, reason=reason))
 
     def _finish(
         self,
@@ -428,31 +436,34 @@ class Adapter:
             if not i.object or i.object in utensils
         ] + list(w.mappings)
         to_add: dict[ObjectKey, int] = {}  # objects to add to the dish, by key: their ids
+        # What a preparation may use besides utensils: the ingredient itself, the recipe's own
+        # ingredients and the default ones (never another dish's food).
+        own_food = {label for label, _ in w.named.values()} | self._defaults
         for ingredient, label, state in w.lacking:
-            node = nodes.get((label, state))
             found = w.in_tree.get(w.named[id(ingredient)][0])
-            usable = node is not None and node["reachable"] and makeable.get(node["object_id"]) is not None
-            if found is not None and not (usable and node["state_listed"]):
-                # The tree has it, not in the listed state, and nothing makes it so: the tree's own stands in.
-                tree_label, kind, score = found
+            chosen, refusals = self._form(nodes.get((label, state), []), objects, makeable, own_food)
+            if found is not None and (chosen is None or not chosen[0]["state_listed"]):
+                # The tree has it, not in the listed state, and nothing better is had: the tree's own stands in.
+                tree_label, kind, score, reason = found
                 stands = _in_state(w.tree_objects, tree_label, None)
-                mappings.append(Mapping(ingredient, SUBSTITUTE, stands, kind, score, False, "not in the listed state"))
+                inside = stands is not None and stands.label != tree_label  # only among some object's ingredients
+                how = IN_TREE if inside and kind in OWN_NAME else SUBSTITUTE
+                note = f"inside {stands.describe()}" if inside else "not in the listed state"  # type: ignore[union-attr]
+                mappings.append(Mapping(ingredient, how, stands, kind, score, False, note, reason, named=tree_label))
                 continue
-            if not usable:
-                if node is None:
-                    reason = "no object of the knowledge base matches it"
-                else:
-                    obj = objects[node["object_id"]]
-                    reason = f"the kitchen cannot make {obj.describe()}" + ("" if node["reachable"] else " (not reachable)")
+            if chosen is None:
+                reason = "; ".join(refusals) or "no object of the knowledge base is it or the same kind of food"
                 mappings.append(Mapping(ingredient, MISSING, None, None, None, False, reason))
                 continue
-            obj = objects[node["object_id"]]
+            node, obj, made_by = chosen
             fixed = w.named[id(ingredient)] != (ingredient.object, ingredient.state)
             kind = "fixed" if fixed else node["kind"]
             how = ADDED if kind in OWN_NAME else SUBSTITUTE
-            made_by = makeable[node["object_id"]] or ()
-            note = "added" if not made_by else f"added, with the {len(made_by)} step(s) that make it"
-            mappings.append(Mapping(ingredient, how, obj, kind, node["score"], bool(node["state_listed"]), note))
+            form = "kitchen" if not made_by else f"made in {len(made_by)} steps"
+            note = "added from the kitchen" if not made_by else f"added, with the {len(made_by)} step(s) that make it"
+            mappings.append(
+                Mapping(ingredient, how, obj, kind, node["score"], bool(node["state_listed"]), note, node["reason"] or "", form)
+            )
             to_add.setdefault(obj.key, node["object_id"])
 
         keep = {m.object.label for m in mappings if m.object is not None} | self._defaults | set(utensils)
@@ -460,7 +471,7 @@ class Adapter:
         dropped = [x for x in dict.fromkeys(dish.dish.ingredients) if x not in keep and x != dish.dish.label]
         if not to_add and len(dropped) == len(set(dish.dish.ingredients)):
             dropped = []  # dropping them all, adding nothing, would leave no dish to make
-        prepared = [step for i in to_add.values() for step in (makeable[i] or ())]
+        prepared = [step for i in to_add.values() for step in (makeable.get(i) or ())]
         additions = [objects[i] for i in to_add.values()]
         # Each unlisted ingredient is dropped only if the tree still replays without it (dropping
         # bread from garlic bread can leave the baking with nothing to bake): the rest are kept.
@@ -470,7 +481,9 @@ class Adapter:
         for label in dropped:
             trial = rewrite(reference, dish.dish, prepared, additions, accepted + [label], utensils)
             trial_result = self._replay(*trial, recipe)
-            if trial_result.ok and all(step.inputs for step in trial[0]):
+            # A drop must not take a listed ingredient with it (egg white and yolk made from the egg).
+            kept_all = all(_appears(m, trial[0]) for m in mappings if _appears(m, steps))
+            if trial_result.ok and kept_all and all(step.inputs for step in trial[0]):
                 accepted.append(label)
                 (steps, goal), result = trial, trial_result
         kept = tuple(label for label in dropped if label not in accepted)
@@ -480,27 +493,82 @@ class Adapter:
             recipe, self.strategy, dish, len(reference), steps, goal, tuple(mappings), tuple(accepted), result, kept=kept
         )
 
+    def _form(
+        self,
+        candidates: Sequence[dict[str, Any]],
+        objects: dict[int, FoonObject],
+        makeable: dict[int, tuple[Step, ...] | None],
+        own_food: set[str],
+    ) -> tuple[tuple[dict[str, Any], FoonObject, tuple[Step, ...]] | None, list[str]]:
+        """The first candidate in an acceptable form: the kitchen's own object, else one made in at
+        most ``max_added_steps`` steps from the ingredient itself, the recipe's own ingredients,
+        the default ones and utensils; with why each candidate before it was refused."""
+        refusals = []
+        for node in candidates:
+            obj = objects[node["object_id"]]
+            if not node["reachable"]:
+                refusals.append(f"the kitchen cannot make {obj.describe()} (not reachable)")
+                continue
+            if node["in_kitchen"]:
+                return (node, obj, ()), refusals
+            made_by = makeable.get(node["object_id"])
+            if not made_by:
+                refusals.append(f"the kitchen cannot make {obj.describe()}")
+                continue
+            if len(made_by) > self.max_added_steps:
+                refusals.append(f"{obj.describe()} takes {len(made_by)} steps (more than {self.max_added_steps})")
+                continue
+            other = sorted(
+                {x for step in made_by for o in step.inputs + step.outputs for x in (o.label, *o.ingredients)}
+                - self._not_food - own_food - {obj.label}
+            )
+            if other:
+                refusals.append(f"making {obj.describe()} takes other food: {', '.join(other)}")
+                continue
+            return (node, obj, made_by), refusals
+        return None, refusals
+
     def _replay(self, steps: Sequence[AdaptedStep], goal: FoonObject, recipe: Recipe) -> Replay:
         occurrences = [UnitOccurrence(s.inputs, s.motion, s.outputs, recipe.path, n) for n, s in enumerate(steps, 1)]
         return replay(occurrences, self.kitchen, goal)
 
-    def _nodes(self, wanted: list[tuple[str, str | None]]) -> dict[tuple[str, str | None], dict[str, Any]]:
+    def _nodes(self, wanted: list[tuple[str, str | None]]) -> dict[tuple[str, str | None], list[dict[str, Any]]]:
         if not wanted:
             return {}
         rows = self.con.execute(
             query_text("adapt/ingredient_nodes.sql"),
-            {"ingredients": [{"object": o, "state": s} for o, s in wanted], "threshold": self.threshold},
+            {"ingredients": [{"object": o, "state": s} for o, s in wanted], "candidates": CANDIDATES},
         ).fetchall()
-        names = ("object_id", "kind", "score", "state_listed", "state_score", "in_kitchen", "reachable")
-        return {(w, s): dict(zip(names, rest)) for w, s, *rest in rows}
+        names = ("object_id", "kind", "score", "state_listed", "state_score", "in_kitchen", "reachable", "reason", "choice")
+        found: dict[tuple[str, str | None], list[dict[str, Any]]] = {}
+        for w, s, *rest in rows:
+            found.setdefault((w, s), []).append(dict(zip(names, rest)))
+        return found
 
 
 def _in_state(objects: Sequence[FoonObject], label: str, state: str | None) -> FoonObject | None:
-    """The first object of the tree labelled ``label`` in ``state`` (any state when None)."""
+    """The first object of the tree labelled ``label`` in ``state``; in any state when None, else
+    the first that holds it among its ingredients (pepper in a dressing of {oil, pepper})."""
     for obj in objects:
         if obj.label == label and (state is None or state in obj.states):
             return obj
+    if state is None:
+        return next((obj for obj in objects if label in obj.ingredients), None)
     return None
+
+
+def _appears(mapping: Mapping, steps: Sequence[AdaptedStep]) -> bool:
+    """Whether what stands for a listed ingredient is in some step (its label, at least its states)."""
+    if mapping.how in LEFT_OUT:
+        return True
+    wanted = mapping.object
+    if wanted is None:
+        return False
+    return any(
+        obj.label == wanted.label and set(wanted.states) <= set(obj.states)
+        for step in steps
+        for obj in step.inputs + step.outputs
+    )
 
 
 # ---- the rewrite ---------------------------------------------------------------------------------

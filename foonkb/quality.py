@@ -91,8 +91,8 @@ def measure(
         added_steps[m.object.label] = max(added_steps.get(m.object.label, 0), len(needed))
 
     substitutes = tuple(
-        (m.ingredient.object, m.object.label, m.object.label in not_food)
+        (m.ingredient.object, m.standing_label, m.standing_label in not_food)
         for m in adaptation.mappings
-        if m.how == SUBSTITUTE and m.object is not None and m.object.label != m.ingredient.object
+        if m.how == SUBSTITUTE and m.standing_label is not None and m.standing_label != m.ingredient.object
     )
     return Quality(adaptation.recipe.id, foreign, added_steps, substitutes, adaptation.replays, adaptation.covers)

@@ -22,3 +22,6 @@ DEFAULT_TIME_LIMIT = 10.0  # seconds per goal for the optimal strategies
 # Jaro-Winkler similarity at which two labels that differ are taken as the same thing.
 DEFAULT_ADAPT_STRATEGY = "fewest-units"
 DEFAULT_THRESHOLD = 0.9
+# At most this many steps make an ingredient added to an adapted dish (adapt --max-added-steps):
+# 5 or more is a detour no cook takes for one ingredient (issue 21).
+DEFAULT_MAX_ADDED_STEPS = 4

@@ -92,6 +92,19 @@ M	shave
 O	truffle
 S	shaved
 //
+O	tomato
+S	chopped
+O	blender
+M	blend
+O	tomato sauce
+S	blended
+//
+O	vanilla wafer
+S	whole
+M	crush
+O	vanilla wafer
+S	crushed
+//
 """
 
 KITCHEN = [
@@ -105,6 +118,8 @@ KITCHEN = [
     {"label": "knife", "states": [], "ingredients": [], "container": None},
     {"label": "cheese", "states": ["block"], "ingredients": [], "container": None},
     {"label": "grater", "states": [], "ingredients": [], "container": None},
+    {"label": "blender", "states": [], "ingredients": [], "container": None},
+    {"label": "vanilla wafer", "states": ["whole"], "ingredients": [], "container": None},
 ]
 OMELETTE = {"label": "omelette", "states": ["cooked"], "ingredients": ["egg", "salt"], "container": "pan"}
 
@@ -114,7 +129,7 @@ def kitchen_folder(tmp_path_factory) -> Path:
     folder = tmp_path_factory.mktemp("omelette")
     (folder / "omelette.txt").write_text(FOON_TEXT)
     (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
-    (folder / "utensils.txt").write_text("bowl\nfork\nshaker\npan\nstove\nknife\ngrater\n")
+    (folder / "utensils.txt").write_text("bowl\nfork\nshaker\npan\nstove\nknife\ngrater\nblender\n")
     (folder / "recipe_category.json").write_text(json.dumps({"omelette,omelet,egg": [OMELETTE]}))
     (folder / "default_ingredients.txt").write_text("butter\n")
     (folder / "default_ingredient_mapping.json").write_text(
@@ -161,26 +176,58 @@ def test_exact_ingredients_keep_the_dishs_tree_unchanged(adapter):
     assert result.goal is not None and result.goal.ingredients == ("egg", "salt")
 
 
-def test_a_plural_matches_and_an_added_ingredient_comes_with_the_step_that_makes_it(adapter):
+def test_a_plural_matches_and_an_added_ingredient_is_the_kitchens_own(adapter):
+    # The kitchen's tomato (whole) comes before chopping one: the recipe's state is a preference.
     result = adapter.adapt(recipe(("eggs", "cracked"), ("tomatoes", "chopped")))
-    assert hows(result) == {"eggs": (IN_TREE, "plural", True), "tomatoes": (ADDED, "plural", True)}
+    assert hows(result) == {"eggs": (IN_TREE, "plural", True), "tomatoes": (ADDED, "plural", False)}
+    tomato = next(m for m in result.mappings if m.ingredient.object == "tomatoes")
+    assert (tomato.form, tomato.note) == ("kitchen", "added from the kitchen")
     # salt is not listed and not a default ingredient: dropped, and the sprinkle step with it.
     assert result.dropped == ("salt",)
-    assert [s.motion for s in result.steps] == ["chop", "crack", "heat", "mix", "cook"]
-    assert [s.change for s in result.steps] == ["added", "unchanged", "unchanged", "adapted", "adapted"]
-    mix = result.steps[3]
-    assert "added tomato (chopped)" in mix.changes
+    assert [s.motion for s in result.steps] == ["crack", "heat", "mix", "cook"]
+    assert [s.change for s in result.steps] == ["unchanged", "unchanged", "adapted", "adapted"]
+    assert "added tomato (whole)" in result.steps[2].changes
     assert result.goal is not None and result.goal.ingredients == ("egg", "tomato")
-    assert result.replays and result.covers and result.covers_as_listed
-
-
-def test_a_similar_label_is_a_named_substitute(adapter):
-    result = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("cheddar cheese", "grated")))
-    how, match, listed = hows(result)["cheddar cheese"]
-    assert (how, match, listed) == (SUBSTITUTE, "word", True)
-    stands = next(m.object for m in result.mappings if m.ingredient.object == "cheddar cheese")
-    assert stands is not None and stands.describe() == "cheese (grated)"
     assert result.replays and result.covers and not result.covers_as_listed
+
+
+def test_an_ingredient_the_kitchen_lacks_is_made_only_from_the_recipes_own_food(adapter):
+    # tomato sauce is made from chopped tomato: another food unless the recipe lists tomato.
+    alone = adapter.adapt(recipe(("egg", "cracked"), ("tomato sauce", "blended")))
+    sauce = next(m for m in alone.mappings if m.ingredient.object == "tomato sauce")
+    assert (sauce.how, sauce.note) == (MISSING, "making tomato sauce (blended) takes other food: tomato")
+    assert not any(o.label.startswith("tomato") for s in alone.steps for o in s.inputs + s.outputs)
+    listed = adapter.adapt(recipe(("egg", "cracked"), ("tomato", "whole"), ("tomato sauce", "blended")))
+    sauce = next(m for m in listed.mappings if m.ingredient.object == "tomato sauce")
+    assert (sauce.how, sauce.form, sauce.note) == (ADDED, "made in 2 steps", "added, with the 2 step(s) that make it")
+    assert [s.motion for s in listed.steps if s.change == "added"] == ["chop", "blend"]
+    assert listed.replays and listed.covers
+
+
+def test_an_ingredient_needing_more_steps_than_the_bound_is_missing(adapter):
+    bounded = Adapter(adapter.con, adapter.planner, adapter.kitchen, max_added_steps=1)
+    result = bounded.adapt(recipe(("egg", "cracked"), ("tomato", "whole"), ("tomato sauce", "blended")))
+    sauce = next(m for m in result.mappings if m.ingredient.object == "tomato sauce")
+    assert (sauce.how, sauce.note) == (MISSING, "tomato sauce (blended) takes 2 steps (more than 1)")
+
+
+def test_a_substitute_is_the_same_kind_of_food_with_its_reason(adapter):
+    result = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("cheddar cheese", "grated")))
+    cheddar = next(m for m in result.mappings if m.ingredient.object == "cheddar cheese")
+    assert (cheddar.how, cheddar.match, cheddar.state_listed) == (SUBSTITUTE, "kind", False)
+    assert cheddar.object is not None and cheddar.object.describe() == "cheese (block)"  # the kitchen's own
+    assert cheddar.reason == "cheese for cheddar cheese: cheddar cheese is a kind of cheese"
+    assert result.replays and result.covers and not result.covers_as_listed
+    assert "cheddar cheese is a kind of cheese" in result.text()
+    assert result.to_json()["ingredients"][2]["reason"] == cheddar.reason
+
+
+def test_a_label_only_spelled_alike_is_no_substitute(adapter):
+    # vanilla wafer is a cookie, not vanilla: the old string measures took it.
+    result = adapter.adapt(recipe(("egg", "cracked"), ("vanilla", "liquid")))
+    vanilla = next(m for m in result.mappings if m.ingredient.object == "vanilla")
+    assert (vanilla.how, vanilla.note) == (MISSING, "no object of the knowledge base is it or the same kind of food")
+    assert not any("vanilla" in o.label for s in result.steps for o in s.inputs + s.outputs)
 
 
 def test_an_unknown_state_takes_the_closest_the_foon_has(adapter):
@@ -193,9 +240,11 @@ def test_an_ingredient_nothing_makes_is_reported_missing_never_assumed(adapter):
     result = adapter.adapt(recipe(("egg", "cracked"), ("truffle", "shaved"), ("saffron", "dried")))
     by_label = {m.ingredient.object: m for m in result.mappings}
     assert by_label["truffle"].how == MISSING and by_label["truffle"].note == (
-        "the kitchen cannot make truffle (shaved) (not reachable)"
+        "the kitchen cannot make truffle (shaved) (not reachable); the kitchen cannot make truffle (whole) (not reachable)"
     )
-    assert by_label["saffron"].how == MISSING and by_label["saffron"].note == "no object of the knowledge base matches it"
+    assert by_label["saffron"].how == MISSING and by_label["saffron"].note == (
+        "no object of the knowledge base is it or the same kind of food"
+    )
     assert not any(o.label in ("truffle", "saffron") for s in result.steps for o in s.inputs + s.outputs)
     assert result.replays and not result.covers
     assert [m.ingredient.object for m in result.missing] == ["truffle", "saffron"]
@@ -213,7 +262,7 @@ def test_a_mutated_rewrite_is_caught_by_the_replay(adapter, monkeypatch):
 
     real = adapt.rewrite
     monkeypatch.setattr(adapt, "rewrite", lambda steps, goal, prepared, *rest: real(steps, goal, [], *rest))
-    result = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("tomato", "chopped")))
+    result = adapter.adapt(recipe(("egg", "cracked"), ("tomato", "whole"), ("tomato sauce", "blended")))
     assert not result.replays and result.replay is not None and result.replay.failure is not None
 
 
@@ -250,8 +299,8 @@ def test_adapt_writes_a_tree_that_load_append_learns_and_plan_then_plans(run, kb
     goal = json.dumps({"label": "omelette", "states": ["cooked"], "ingredients": ["egg", "tomato"], "container": "pan"})
     planned = run("plan", goal, "--db", db, "-s", "fewest-units")
     assert planned.exit_code == 0, planned.output
-    assert "5 units" in planned.output and "replays from the kitchen" in planned.output
-    assert "M\tchop" in planned.stdout
+    assert "4 units" in planned.output and "replays from the kitchen" in planned.output
+    assert "M\tmix" in planned.stdout and "M\tchop" not in planned.stdout  # the kitchen's tomato, whole
 
 
 def test_json_output_explains_the_choice_the_mapping_and_the_verdict(run, kb_path, tmp_path):

@@ -36,11 +36,22 @@ create or replace temp macro match_kind(a_text, a_key, b_text, b_key, threshold)
 create or replace temp macro label_match(a, b, threshold) as
     match_kind(label_text(a), label_key(a), label_text(b), label_key(b), threshold);
 
--- A kind as a number to sort by (5: exact ... 1: similar, 0: no match); 'compound' is an object
--- and state read together as one label (fish, sauce: fish sauce), which ingredient_nodes.sql finds.
+-- The matches that find an ingredient under its own name: exact or plural (match_kind's first
+-- two); null for any other. A substitute is a label of the same kind of food by WordNet
+-- (queries/adapt/kinship.sql), never one only spelled alike.
+create or replace temp macro own_name_kind(a_text, a_key, b_text, b_key) as
+    case
+        when a_text = b_text then 'exact'
+        when a_key = b_key or a_text || 's' = b_text or b_text || 's' = a_text then 'plural'
+    end;
+
+-- A kind as a number to sort by (7: exact ... 1: sibling, 0: no match); 'compound' is an object
+-- and state read together as one label (fish, sauce: fish sauce), which ingredient_nodes.sql
+-- finds; synonym, kind and sibling are WordNet's (kinship.sql); word and similar are match_kind's
+-- string measures, which dish_candidates.sql scores dishes by.
 create or replace temp macro match_rank(kind) as
-    case kind when 'exact' then 5 when 'compound' then 4 when 'plural' then 3 when 'word' then 2
-              when 'similar' then 1 else 0 end;
+    case kind when 'exact' then 7 when 'compound' then 6 when 'plural' then 5 when 'synonym' then 4
+              when 'kind' then 3 when 'word' then 2 when 'sibling' then 1 when 'similar' then 1 else 0 end;
 
 -- Every label and ingredient name of the knowledge base with its text and key, computed once.
 create or replace temp table label_forms as
