@@ -31,6 +31,7 @@ query or a plain function:
 from __future__ import annotations
 
 import json
+import re
 from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -309,7 +310,7 @@ class Adapter:
         self._not_food = {label for (label,) in self.con.execute(query_text("adapt/not_food.sql")).fetchall()}
         # The lookup tables as load --append reads them back (queries/append/).
         categories = self.con.execute(query_text("append/dish_categories.sql")).fetchall()
-        self._types = {t for types, _ in categories for t in types}
+        self._types = {type_text(t) for types, _ in categories for t in types}
         if not self._types:
             raise FoonkbError(
                 "the knowledge base has no dish categories (dish_types is empty): load the FOON with its "
@@ -320,6 +321,14 @@ class Adapter:
             (o, s): (t, ts)
             for o, s, t, ts, _at in self.con.execute(query_text("append/ingredient_mapping.sql")).fetchall()
         }
+
+    def check(self, recipe: Recipe) -> None:
+        """Refuse, at the recipe's line, a type no dish category names (``stir-fry`` names
+        ``stir_fry``: case, ``_`` and ``-`` do not count)."""
+        if type_text(recipe.type) not in self._types:
+            raise InputError(
+                recipe.path, recipe.line, f"type {recipe.type!r} names no dish category of the knowledge base (dish_types)"
+            )
 
     def trees(self, object_ids: Iterable[int]) -> dict[int, tuple[Step, ...] | None]:
         """The planner's tree for each object (None when the kitchen cannot make it), cached."""
@@ -340,10 +349,7 @@ class Adapter:
         """The adapted trees of ``recipes``, in order. A recipe of a type no category names stops
         the run before any work (one line naming its file)."""
         for recipe in recipes:
-            if recipe.type not in self._types:
-                raise InputError(
-                    recipe.path, recipe.line, f"type {recipe.type!r} names no dish category of the knowledge base (dish_types)"
-                )
+            self.check(recipe)
         utensils = self.kitchen.utensils
         work = []
         for recipe in recipes:
@@ -807,6 +813,31 @@ def write_csv(table: tuple[Sequence[str], Sequence[Sequence[object]]], path: Pat
         con.close()
 
 
-def adapt_recipes(adapter: Adapter, paths: Iterable[str | Path], progress: bool = False) -> list[Adaptation]:
-    """Read every recipe first (a bad file stops the run before any work), then adapt them all."""
-    return adapter.adapt_many([read_recipe(path) for path in recipe_paths(paths)], progress=progress)
+def type_text(name: str) -> str:
+    """A dish type as compared: lower case, ``_`` and ``-`` read as spaces (queries/adapt/setup.sql's label_text)."""
+    return re.sub(r"\s+", " ", re.sub(r"[_-]+", " ", name.lower())).strip()
+
+
+def adapt_recipes(
+    adapter: Adapter, paths: Iterable[str | Path], progress: bool = False, problems: list[InputError] | None = None
+) -> list[Adaptation]:
+    """Read every recipe first, then adapt them all. Without ``problems``, a bad file stops the
+    run before any work; with it, each bad recipe (unreadable, or of a type no category names) is
+    appended there and left out, and the others are adapted. A recipe read twice (the same id,
+    type and ingredients, in two files) is adapted once."""
+    recipes: list[Recipe] = []
+    seen: set[tuple[str, str, tuple[tuple[str, str | None], ...]]] = set()
+    for path in recipe_paths(paths):
+        try:
+            recipe = read_recipe(path)
+            adapter.check(recipe)
+        except InputError as error:
+            if problems is None:
+                raise
+            problems.append(error)
+            continue
+        key = (recipe.id, recipe.type, tuple((i.object, i.state) for i in recipe.ingredients))
+        if key not in seen:
+            seen.add(key)
+            recipes.append(recipe)
+    return adapter.adapt_many(recipes, progress=progress)

@@ -36,6 +36,7 @@ from foonkb.errors import FoonkbError
 from foonkb.plan import Goal, Planner
 from foonkb.strategies import (
     DEFAULT_ADAPT_STRATEGY,
+    DEFAULT_MAX_ADDED_STEPS,
     DEFAULT_THRESHOLD,
     DEFAULT_TIME_LIMIT,
 )
@@ -199,14 +200,20 @@ class KnowledgeBase:
         strategy: str = DEFAULT_ADAPT_STRATEGY,
         threshold: float = DEFAULT_THRESHOLD,
         time_limit: float = DEFAULT_TIME_LIMIT,
+        max_added_steps: int = DEFAULT_MAX_ADDED_STEPS,
     ):  # type: ignore[no-untyped-def]
         """Adapted task trees for recipe files or folders (``foonkb adapt``): a list of
-        :class:`foonkb.adapt.Adaptation` (``.steps``, ``.mappings``, ``.replays``, ``.covers``,
-        ``.text()``); :func:`foonkb.adapt.summarise` makes the per-type table."""
+        :class:`foonkb.adapt.Adaptation` (``.steps``, ``.mappings`` with each substitute's
+        ``.reason``, ``.replays``, ``.covers``, ``.text()``); :func:`foonkb.adapt.summarise` makes
+        the per-type table, :func:`foonkb.quality.measure` says whether a cook would accept a tree."""
         from foonkb.adapt import Adapter, adapt_recipes
         from foonkb.validate import kitchen_from_database
 
-        adapter = Adapter(self.con, self.planner, kitchen_from_database(self.con), strategy, threshold, time_limit)
+        if isinstance(max_added_steps, bool) or not isinstance(max_added_steps, int) or max_added_steps < 0:
+            raise FoonkbError(f"max_added_steps: give a whole number of steps, 0 or more, not {max_added_steps!r}")
+        adapter = Adapter(
+            self.con, self.planner, kitchen_from_database(self.con), strategy, threshold, time_limit, max_added_steps
+        )
         return adapt_recipes(adapter, recipes)
 
     @_one_call_at_a_time

@@ -335,8 +335,9 @@ def test_recipe_ids_that_meet_as_file_names_get_files_of_their_own(run, kb_path,
     """Issue 22: ids x, x and x-2 wrote x.txt, x-2.txt and x-2.txt again: a tree lost, exit 0."""
     recipes = tmp_path / "recipes"
     recipes.mkdir()
-    for name, recipe_id in (("one.json", "x"), ("two.json", "x"), ("three.json", "x-2")):
-        write_recipe(recipes, name, {"id": recipe_id, "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}]})
+    # (two recipes that share an id, not one read twice: their ingredients differ)
+    for name, recipe_id, state in (("one.json", "x", "cracked"), ("two.json", "x", "whole"), ("three.json", "x-2", "cracked")):
+        write_recipe(recipes, name, {"id": recipe_id, "type": "omelette", "ingredients": [{"object": "egg", "state": state}]})
     out = tmp_path / "out"
     result = run("adapt", recipes, "--db", kb_path, "-o", out)
     assert result.exit_code == 0, result.output
@@ -433,3 +434,65 @@ def test_report_gets_a_section_on_adapted_recipes(run, kb_path, tmp_path):
     section = text[text.index("## Adapted recipes"):]
     assert "| omelette |       2 |     2 |         2 |        1 |" in section
     assert (out / "adapted_recipes.png").stat().st_size > 0
+
+
+# ---- issue 21: folder runs, dish types, duplicates, the lexicon ---------------------------------
+
+
+def test_a_bad_recipe_in_a_folder_is_reported_and_the_others_are_written(run, kb_path, tmp_path):
+    recipes = tmp_path / "recipes"
+    recipes.mkdir()
+    write_recipe(recipes, "a.json", {"id": "a", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}]})
+    write_recipe(recipes, "b.json", {"id": "b", "type": "stir-fry", "ingredients": [{"object": "egg", "state": "cracked"}]})
+    (recipes / "c.json").write_text("{")
+    out = tmp_path / "out"
+    result = run("adapt", recipes, "--db", kb_path, "-o", out)
+    assert result.exit_code == 1
+    assert f"foonkb: {recipes / 'b.json'}:1: type 'stir-fry' names no dish category" in result.output
+    assert f"foonkb: {recipes / 'c.json'}" in result.output and "2 recipe file(s) left out" in result.output
+    assert sorted(p.name for p in out.iterdir()) == ["a.txt", "recipes.csv", "summary.csv"]
+
+
+def test_a_type_is_matched_whatever_its_case_dashes_and_underscores(adapter):
+    # The category key says "omelette"; a recipe may write it OMELETTE, or omel-ette with _ or -.
+    for written in ("OMELETTE", "Omelette"):
+        result = adapter.adapt(recipe(("egg", "cracked"), kind=written))
+        assert result.dish is not None and result.dish.dish.label == "omelette"
+    from foonkb.adapt import type_text
+
+    assert type_text("Stir-Fry") == type_text("stir_fry") == "stir fry"
+
+
+def test_the_same_recipe_in_two_files_is_adapted_once(run, kb_path, tmp_path):
+    recipes = tmp_path / "recipes"
+    (recipes / "x").mkdir(parents=True)
+    data = {"id": "a", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}]}
+    write_recipe(recipes, "a.json", data)
+    write_recipe(recipes / "x", "a.json", data)
+    write_recipe(recipes / "x", "b.json", {**data, "ingredients": [{"object": "egg", "state": "whole"}]})  # same id, another recipe
+    out = tmp_path / "out"
+    assert run("adapt", recipes, "--db", kb_path, "-o", out).exit_code == 0
+    import duckdb
+
+    assert duckdb.sql(f"select recipes from read_csv('{out / 'summary.csv'}') where type = 'all'").fetchall() == [(2,)]
+
+
+def test_the_lexicon_is_stored_for_sql_and_read_back_by_adapt(run, kb_path, tmp_path):
+    import shutil
+
+    db = tmp_path / "kb.duckdb"
+    shutil.copy(kb_path, db)
+    result = run("lexicon", "--db", db)
+    assert result.exit_code == 0, result.output
+    assert "lexicon_synsets    82115" in result.output and "lexicon_hypernyms  84427" in result.output
+    rows = run("sql", "select s.name from lexicon_lemmas l join lexicon_hypernyms h using (synset_id) "
+               "join lexicon_synsets s on s.synset_id = h.hypernym_id where l.lemma = 'honey' and l.sense = 1",
+               "--db", db, "--format", "csv")
+    assert rows.output.splitlines() == ["name", "sweetening"]
+    with foonkb.connect(db, read_only=True) as kb:
+        from foonkb.lexicon import stored
+
+        assert stored(kb.con)
+        (adapted,) = kb.adapt(write_recipe(tmp_path, "r.json", {"id": "r", "type": "omelette", "ingredients": [
+            {"object": "egg", "state": "cracked"}, {"object": "cheddar cheese", "state": "grated"}]}))
+        assert adapted.mappings[1].reason == "cheese for cheddar cheese: cheddar cheese is a kind of cheese"

@@ -10,7 +10,7 @@ with recipe as (
     from (select unnest($recipes::struct(recipe integer, type varchar, ingredients varchar[])[]) as r)
 ), dish as (
     select distinct recipe.recipe, d.object_id
-    from recipe join dish_types t on t.type = label_text(recipe.type) join dishes d using (category_id)
+    from recipe join dish_types t on label_text(t.type) = label_text(recipe.type) join dishes d using (category_id)
 ), wanted as (
     select recipe, name as ingredient, label_text(name) as text, label_key(name) as key
     from (select distinct recipe, unnest(ingredients) as name from recipe)
