@@ -8,7 +8,7 @@ from conftest import FOON, need_shared
 from foonkb.loader.recipes import read_recipe, recipe_paths
 
 import foonkb
-from foonkb.adapt import MISSING, Adapter, summarise
+from foonkb.adapt import MISSING, SUBSTITUTE, Adapter, summarise
 from foonkb.plan import Planner
 from foonkb.validate import kitchen_from_database, read_tree, replay
 
@@ -34,14 +34,41 @@ def test_the_summary_the_readme_states(adapted):
     everything = rows["all"]
     assert (everything.recipes, everything.trees, everything.replaying) == (960, 960, 960)
     # The three recipes listing an ingredient with no name (two salads, an omelette) do not cover.
-    assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (334, 334, 1)
-    assert everything.median_steps == 17
+    assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (470, 470, 1)
+    assert everything.median_steps == 14
     assert [(t, rows[t].recipes, rows[t].covering) for t in TYPES] == [
-        ("bread", 120, 27), ("cake", 120, 10), ("drinks", 120, 30), ("noodle", 120, 52),
-        ("omelette", 120, 68), ("rice", 120, 59), ("salad", 120, 46), ("soup", 120, 42),
+        ("bread", 120, 54), ("cake", 120, 40), ("drinks", 120, 42), ("noodle", 120, 78),
+        ("omelette", 120, 80), ("rice", 120, 59), ("salad", 120, 63), ("soup", 120, 54),
     ]
     unmatched = [a for a in results if any(m.how == MISSING and m.note.startswith("no object") for m in a.mappings)]
-    assert len(unmatched) == 534
+    assert len(unmatched) == 414
+
+
+def test_the_quality_the_readme_states(adapted):
+    """Issue 21's measures, from the trees: no food from nowhere, no detour, no utensil standing
+    in, every substitute with its WordNet reason."""
+    kb, results = adapted
+    from foonkb.quality import measure
+    from foonkb.resources import query_text
+
+    adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con))
+    not_food = {label for (label,) in kb.con.execute(query_text("adapt/not_food.sql")).fetchall()}
+    defaults = {label for (label,) in kb.con.execute(query_text("append/default_ingredients.sql")).fetchall()}
+    references = adapter.trees(a.dish.object_id for a in results)
+    qualities = [measure(a, references[a.dish.object_id] or (), not_food, defaults) for a in results]
+    assert sum(not q.foreign for q in qualities) == 956
+    assert sum(len(q.foreign) >= 3 for q in qualities) == 1
+    assert sum(not q.has_detour for q in qualities) == 960
+    assert max(q.longest_addition for q in qualities) <= 4  # --max-added-steps
+    assert not any(tool for q in qualities for _, _, tool in q.substitutes)
+    substitutes = [m for a in results for m in a.mappings if m.how == SUBSTITUTE and m.object is not None]
+    assert substitutes and all(m.reason or m.match in ("exact", "plural", "fixed", "compound") for m in substitutes)
+    pairs = {(m.ingredient.object, m.standing_label) for m in substitutes}
+    # What the string measures took, and a cook would not: none of it is left. (WordNet does call
+    # sour cream a kind of cream: the README names it among the limits.)
+    assert not pairs & {("vanilla", "vanilla wafer"), ("chicken", "chicken stock"), ("olive", "olive oil"),
+                        ("buttermilk", "butter"), ("salsa", "salad"), ("chickpea", "chicken"), ("chili", "chili sauce")}
+    assert sum(1 for m in substitutes if (m.ingredient.object, m.standing_label) == ("cream", "sour cream")) == 10
 
 
 def test_every_tree_called_replaying_replays_from_its_foon_text(adapted, tmp_path):
