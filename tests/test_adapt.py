@@ -496,3 +496,13 @@ def test_the_lexicon_is_stored_for_sql_and_read_back_by_adapt(run, kb_path, tmp_
         (adapted,) = kb.adapt(write_recipe(tmp_path, "r.json", {"id": "r", "type": "omelette", "ingredients": [
             {"object": "egg", "state": "cracked"}, {"object": "cheddar cheese", "state": "grated"}]}))
         assert adapted.mappings[1].reason == "cheese for cheddar cheese: cheddar cheese is a kind of cheese"
+
+
+def test_the_bound_on_added_steps_is_a_whole_number_of_steps(run, kb_path, tmp_path):
+    path = write_recipe(tmp_path, "r.json", {"id": "r", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}]})
+    with foonkb.connect(kb_path, read_only=True) as kb:
+        for wrong in (-1, 1.5, True):
+            with pytest.raises(foonkb.FoonkbError, match="max_added_steps: give a whole number"):
+                kb.adapt(path, max_added_steps=wrong)
+    result = run("adapt", path, "--db", kb_path, "--max-added-steps", "-1")
+    assert result.exit_code == 2 and "--max-added-steps" in result.output
