@@ -23,8 +23,7 @@ import foonkb
 from foonkb.adapt import Adapter
 from foonkb.loader.recipes import read_recipe, recipe_paths
 from foonkb.plan import Planner
-from foonkb.quality import DETOUR_STEPS, measure
-from foonkb.resources import query_text
+from foonkb.quality import DETOUR_STEPS, measure_all
 from foonkb.validate import kitchen_from_database
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
@@ -50,12 +49,7 @@ def main() -> None:
         adapter = Adapter(con, Planner(con), kitchen, args.strategy)
         results = adapter.adapt_many(recipes)
         seconds = time.perf_counter() - started
-        not_food = {label for (label,) in con.execute(query_text("adapt/not_food.sql")).fetchall()}
-        defaults = {label for (label,) in con.execute(query_text("append/default_ingredients.sql")).fetchall()}
-        references = adapter.trees(a.dish.object_id for a in results if a.dish is not None)
-        qualities = [
-            measure(a, references.get(a.dish.object_id) or () if a.dish else (), not_food, defaults) for a in results
-        ]
+        qualities = measure_all(adapter, results)
     n = len(qualities)
     print(f"{n} recipes, strategy {args.strategy}, adapted in {seconds:.2f} s (target: under 60 s)")
     print(f"no foreign food: {share(sum(not q.foreign for q in qualities), n)} (target 95%)")

@@ -33,7 +33,7 @@ from __future__ import annotations
 import json
 import re
 from collections import Counter
-from collections.abc import Iterable, Sequence
+from collections.abc import Collection, Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -307,7 +307,10 @@ class Adapter:
     def __post_init__(self) -> None:
         ensure_lexicon(self.con)
         self.con.execute(query_text("adapt/setup.sql"))
-        self._not_food = {label for (label,) in self.con.execute(query_text("adapt/not_food.sql")).fetchall()}
+        # Labels that are no food (utensils, containers WordNet knows no food by) and the default
+        # ingredients: what a preparation may use besides the recipe's own food (and what
+        # foonkb.quality leaves out of a tree's food).
+        self.not_food = frozenset(label for (label,) in self.con.execute(query_text("adapt/not_food.sql")).fetchall())
         # The lookup tables as load --append reads them back (queries/append/).
         categories = self.con.execute(query_text("append/dish_categories.sql")).fetchall()
         self._types = {type_text(t) for types, _ in categories for t in types}
@@ -316,7 +319,7 @@ class Adapter:
                 "the knowledge base has no dish categories (dish_types is empty): load the FOON with its "
                 "recipe_category.json (in the folder, or --dishes FILE)"
             )
-        self._defaults = {d for (d,) in self.con.execute(query_text("append/default_ingredients.sql")).fetchall()}
+        self.defaults = frozenset(d for (d,) in self.con.execute(query_text("append/default_ingredients.sql")).fetchall())
         self._fixed = {
             (o, s): (t, ts)
             for o, s, t, ts, _at in self.con.execute(query_text("append/ingredient_mapping.sql")).fetchall()
@@ -444,7 +447,7 @@ class Adapter:
         to_add: dict[ObjectKey, int] = {}  # objects to add to the dish, by key: their ids
         # What a preparation may use besides utensils: the ingredient itself, the recipe's own
         # ingredients and the default ones (never another dish's food).
-        own_food = {label for label, _ in w.named.values()} | self._defaults
+        own_food = {label for label, _ in w.named.values()} | self.defaults
         for ingredient, label, state in w.lacking:
             found = w.in_tree.get(w.named[id(ingredient)][0])
             chosen, refusals = self._form(nodes.get((label, state), []), objects, makeable, own_food)
@@ -472,7 +475,7 @@ class Adapter:
             )
             to_add.setdefault(obj.key, node["object_id"])
 
-        keep = {m.object.label for m in mappings if m.object is not None} | self._defaults | set(utensils)
+        keep = {m.object.label for m in mappings if m.object is not None} | self.defaults | set(utensils)
         keep |= {found[0] for found in w.in_tree.values()}
         dropped = [x for x in dict.fromkeys(dish.dish.ingredients) if x not in keep and x != dish.dish.label]
         if not to_add and len(dropped) == len(set(dish.dish.ingredients)):
@@ -484,14 +487,19 @@ class Adapter:
         accepted: list[str] = []
         steps, goal = rewrite(reference, dish.dish, prepared, additions, accepted, utensils)
         result = self._replay(steps, goal, recipe)
+        # A drop must not take a listed ingredient with it (egg white and yolk made from the egg).
+        present = [m for m in mappings if _appears(m, steps)]
         for label in dropped:
             trial = rewrite(reference, dish.dish, prepared, additions, accepted + [label], utensils)
             trial_result = self._replay(*trial, recipe)
-            # A drop must not take a listed ingredient with it (egg white and yolk made from the egg).
-            kept_all = all(_appears(m, trial[0]) for m in mappings if _appears(m, steps))
-            if trial_result.ok and kept_all and all(step.inputs for step in trial[0]):
+            if (
+                trial_result.ok
+                and all(step.inputs for step in trial[0])
+                and all(_appears(m, trial[0]) for m in present)
+            ):
                 accepted.append(label)
                 (steps, goal), result = trial, trial_result
+                present = [m for m in mappings if _appears(m, steps)]
         kept = tuple(label for label in dropped if label not in accepted)
         order = {id(i): n for n, i in enumerate(listed)}
         mappings.sort(key=lambda m: order[id(m.ingredient)])
@@ -524,10 +532,7 @@ class Adapter:
             if len(made_by) > self.max_added_steps:
                 refusals.append(f"{obj.describe()} takes {len(made_by)} steps (more than {self.max_added_steps})")
                 continue
-            other = sorted(
-                {x for step in made_by for o in step.inputs + step.outputs for x in (o.label, *o.ingredients)}
-                - self._not_food - own_food - {obj.label}
-            )
+            other = sorted(foods((o for step in made_by for o in step.inputs + step.outputs), self.not_food) - own_food - {obj.label})
             if other:
                 refusals.append(f"making {obj.describe()} takes other food: {', '.join(other)}")
                 continue
@@ -561,6 +566,16 @@ def _in_state(objects: Sequence[FoonObject], label: str, state: str | None) -> F
     if state is None:
         return next((obj for obj in objects if label in obj.ingredients), None)
     return None
+
+
+def foods(objects: Iterable[FoonObject], not_food: Collection[str]) -> set[str]:
+    """The food names among ``objects``: their labels and ingredient names that are no utensil."""
+    found = set()
+    for obj in objects:
+        if obj.label not in not_food:
+            found.add(obj.label)
+        found.update(name for name in obj.ingredients if name not in not_food)
+    return found
 
 
 def _appears(mapping: Mapping, steps: Sequence[AdaptedStep]) -> bool:

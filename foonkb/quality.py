@@ -16,11 +16,11 @@ dish's own tree beside it, and use nothing of how the adapter chose:
 
 from __future__ import annotations
 
-from collections.abc import Collection, Iterable, Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 
-from foonkb.adapt import ADDED, SUBSTITUTE, Adaptation
-from foonkb.loader.model import FoonObject
+from foonkb.adapt import ADDED, SUBSTITUTE, Adaptation, Adapter, foods
+from foonkb.plan import Step
 
 DETOUR_STEPS = 5  # an addition needing this many added steps or more is a detour
 
@@ -45,27 +45,26 @@ class Quality:
         return self.longest_addition >= DETOUR_STEPS
 
 
-def foods(objects: Iterable[FoonObject], not_food: Collection[str]) -> set[str]:
-    """The food names among ``objects``: labels and ingredient names that are no utensil."""
-    found = set()
-    for obj in objects:
-        if obj.label not in not_food:
-            found.add(obj.label)
-        found.update(name for name in obj.ingredients if name not in not_food)
-    return found
+def measure_all(adapter: Adapter, adaptations: Sequence[Adaptation]) -> list[Quality]:
+    """The measures of adaptations made by ``adapter``, each beside its dish's tree as planned."""
+    references = adapter.trees(a.dish.object_id for a in adaptations if a.dish is not None)
+    return [
+        measure(a, (references[a.dish.object_id] or ()) if a.dish else (), adapter.not_food, adapter.defaults)
+        for a in adaptations
+    ]
 
 
 def measure(
     adaptation: Adaptation,
-    reference: Sequence[object],
+    reference: Sequence[Step],
     not_food: Collection[str],
     defaults: Collection[str],
 ) -> Quality:
-    """The measures of one adaptation; ``reference`` is its dish's tree (steps with ``inputs`` and
-    ``outputs``), ``not_food`` the utensil and container labels, ``defaults`` the default ingredients."""
+    """The measures of one adaptation; ``reference`` is its dish's tree, ``not_food`` the labels
+    that are no food (queries/adapt/not_food.sql), ``defaults`` the default ingredients."""
     steps = adaptation.steps
     in_tree = [o for s in steps for o in s.inputs + s.outputs]
-    reference_objects = [o for s in reference for o in s.inputs + s.outputs]  # type: ignore[attr-defined]
+    reference_objects = [o for s in reference for o in s.inputs + s.outputs]
     allowed = foods(reference_objects, not_food) | set(defaults)
     for m in adaptation.mappings:
         allowed.add(m.ingredient.object)

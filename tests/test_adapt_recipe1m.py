@@ -48,14 +48,9 @@ def test_the_quality_the_readme_states(adapted):
     """Issue 21's measures, from the trees: no food from nowhere, no detour, no utensil standing
     in, every substitute with its WordNet reason."""
     kb, results = adapted
-    from foonkb.quality import measure
-    from foonkb.resources import query_text
+    from foonkb.quality import measure_all
 
-    adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con))
-    not_food = {label for (label,) in kb.con.execute(query_text("adapt/not_food.sql")).fetchall()}
-    defaults = {label for (label,) in kb.con.execute(query_text("append/default_ingredients.sql")).fetchall()}
-    references = adapter.trees(a.dish.object_id for a in results)
-    qualities = [measure(a, references[a.dish.object_id] or (), not_food, defaults) for a in results]
+    qualities = measure_all(Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con)), results)
     assert sum(not q.foreign for q in qualities) == 956
     assert sum(len(q.foreign) >= 3 for q in qualities) == 1
     assert sum(not q.has_detour for q in qualities) == 960
