@@ -95,11 +95,16 @@ class FoonObject:
     states: tuple[str, ...] = ()
     ingredients: tuple[str, ...] = ()
     container: str | None = None
+    # The identity, taken once: the planner and adapt's rewrite ask for it millions of times.
+    _key: ObjectKey = field(init=False, repr=False, compare=False, hash=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_key", (self.label, frozenset(self.states), tuple(sorted(self.ingredients)), self.container))
 
     @property
     def key(self) -> ObjectKey:
         """The identity of the object: equal keys are the same object."""
-        return (self.label, frozenset(self.states), tuple(sorted(self.ingredients)), self.container)
+        return self._key
 
     def describe(self) -> str:
         """One line for people: ``mixing bowl (empty) containing {pudding} in [mixer]``."""
