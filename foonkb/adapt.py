@@ -366,7 +366,11 @@ class Adapter:
         self._find_in_trees(work, references)
         nodes = self._nodes(sorted({(label, state) for w in work for _, label, state in w.lacking}, key=str))
         candidates = [c for found in nodes.values() for c in found]
-        makeable = self.trees(c["object_id"] for c in candidates if c["reachable"] and not c["in_kitchen"])
+        # A tree is at least as long as its object is deep: deeper ones are not planned at all.
+        makeable = self.trees(
+            c["object_id"] for c in candidates
+            if c["reachable"] and not c["in_kitchen"] and c["rounds"] <= self.max_added_steps
+        )
         objects = self.planner.objects(c["object_id"] for c in candidates)
         from tqdm import tqdm  # only a run over many recipes draws a bar
 
@@ -514,30 +518,47 @@ class Adapter:
         makeable: dict[int, tuple[Step, ...] | None],
         own_food: set[str],
     ) -> tuple[tuple[dict[str, Any], FoonObject, tuple[Step, ...]] | None, list[str]]:
-        """The first candidate in an acceptable form: the kitchen's own object, else one made in at
-        most ``max_added_steps`` steps from the ingredient itself, the recipe's own ingredients,
-        the default ones and utensils; with why each candidate before it was refused."""
+        """The cheapest acceptable form of a lacking ingredient, from ``candidates`` (best first):
+
+        1. in the listed state, under the best label match, had from the kitchen or made from the
+           ingredient alone (its own label, default ingredients, utensils) in at most
+           ``max_added_steps`` steps: a peeled apple, a chopped tomato;
+        2. else the first candidate the kitchen has (the recipe's state is only a preference), or
+           one made in at most ``max_added_steps`` steps from the ingredient, the recipe's own
+           ingredients, the default ones and utensils (never another dish's food).
+
+        Returns the choice (candidate, object, the steps that make it) and why each candidate of
+        the second round before it was refused."""
+        best = next((node["kind"] for node in candidates if node["reachable"]), None)
+        for node in candidates:
+            if node["reachable"] and node["state_listed"] and node["kind"] == best:
+                obj = objects[node["object_id"]]
+                made_by = () if node["in_kitchen"] else makeable.get(node["object_id"])
+                if made_by is not None and self._refusal(obj, made_by, {obj.label} | self.defaults) is None:
+                    return (node, obj, made_by), []
         refusals = []
         for node in candidates:
             obj = objects[node["object_id"]]
+            made_by = () if node["in_kitchen"] else makeable.get(node["object_id"])
             if not node["reachable"]:
                 refusals.append(f"the kitchen cannot make {obj.describe()} (not reachable)")
-                continue
-            if node["in_kitchen"]:
-                return (node, obj, ()), refusals
-            made_by = makeable.get(node["object_id"])
-            if not made_by:
+            elif not node["in_kitchen"] and node["rounds"] > self.max_added_steps:
+                refusals.append(f"{obj.describe()} takes at least {node['rounds']} steps (more than {self.max_added_steps})")
+            elif made_by is None:
                 refusals.append(f"the kitchen cannot make {obj.describe()}")
-                continue
-            if len(made_by) > self.max_added_steps:
-                refusals.append(f"{obj.describe()} takes {len(made_by)} steps (more than {self.max_added_steps})")
-                continue
-            other = sorted(foods((o for step in made_by for o in step.inputs + step.outputs), self.not_food) - own_food - {obj.label})
-            if other:
-                refusals.append(f"making {obj.describe()} takes other food: {', '.join(other)}")
-                continue
-            return (node, obj, made_by), refusals
+            elif (refusal := self._refusal(obj, made_by, own_food)) is not None:
+                refusals.append(refusal)
+            else:
+                return (node, obj, made_by), refusals
         return None, refusals
+
+    def _refusal(self, obj: FoonObject, made_by: Sequence[Step], allowed: set[str]) -> str | None:
+        """Why ``obj`` made by ``made_by`` is no acceptable addition (None: it is): too many steps,
+        or food besides ``allowed`` and the object itself. The kitchen's own (no steps) always is."""
+        if len(made_by) > self.max_added_steps:
+            return f"{obj.describe()} takes {len(made_by)} steps (more than {self.max_added_steps})"
+        other = sorted(foods((o for step in made_by for o in step.inputs + step.outputs), self.not_food) - allowed - {obj.label})
+        return f"making {obj.describe()} takes other food: {', '.join(other)}" if other else None
 
     def _replay(self, steps: Sequence[AdaptedStep], goal: FoonObject, recipe: Recipe) -> Replay:
         occurrences = [UnitOccurrence(s.inputs, s.motion, s.outputs, recipe.path, n) for n, s in enumerate(steps, 1)]
@@ -550,7 +571,7 @@ class Adapter:
             query_text("adapt/ingredient_nodes.sql"),
             {"ingredients": [{"object": o, "state": s} for o, s in wanted], "candidates": CANDIDATES},
         ).fetchall()
-        names = ("object_id", "kind", "score", "state_listed", "state_score", "in_kitchen", "reachable", "reason", "choice")
+        names = ("object_id", "kind", "score", "state_listed", "state_score", "in_kitchen", "reachable", "reason", "rounds", "choice")
         found: dict[tuple[str, str | None], list[dict[str, Any]]] = {}
         for w, s, *rest in rows:
             found.setdefault((w, s), []).append(dict(zip(names, rest)))

@@ -8,7 +8,8 @@ dish's own tree beside it, and use nothing of how the adapter chose:
   and containers are not food) that is neither a listed ingredient, nor what stands for one, nor
   in the reference dish's tree, nor a default ingredient of the knowledge base, nor the dish;
 * **added steps**: for each object brought in for an ingredient, the steps of the tree marked
-  ``added`` that it needs (its backward closure among them): a detour is one of 5 or more;
+  ``added`` that it needs (its backward closure among them, each object from the first step
+  that makes it): a detour is one of 5 or more;
 * **substitutes**: each listed ingredient had under another label, with the label that stands
   for it and whether that label is a utensil;
 * **replays** and **covers**, as the adapter's validator-backed verdict says.
@@ -20,6 +21,7 @@ from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 
 from foonkb.adapt import ADDED, SUBSTITUTE, Adaptation, Adapter, foods
+from foonkb.loader.model import ObjectKey
 from foonkb.plan import Step
 
 DETOUR_STEPS = 5  # an addition needing this many added steps or more is a detour
@@ -49,7 +51,7 @@ def measure_all(adapter: Adapter, adaptations: Sequence[Adaptation]) -> list[Qua
     """The measures of adaptations made by ``adapter``, each beside its dish's tree as planned."""
     references = adapter.trees(a.dish.object_id for a in adaptations if a.dish is not None)
     return [
-        measure(a, (references[a.dish.object_id] or ()) if a.dish else (), adapter.not_food, adapter.defaults)
+        measure(a, (references[a.dish.object_id] or ()) if a.dish else (), adapter.not_food, adapter.defaults, adapter.kitchen.keys)
         for a in adaptations
     ]
 
@@ -59,9 +61,11 @@ def measure(
     reference: Sequence[Step],
     not_food: Collection[str],
     defaults: Collection[str],
+    kitchen: Collection[ObjectKey] = frozenset(),
 ) -> Quality:
     """The measures of one adaptation; ``reference`` is its dish's tree, ``not_food`` the labels
-    that are no food (queries/adapt/not_food.sql), ``defaults`` the default ingredients."""
+    that are no food (queries/adapt/not_food.sql), ``defaults`` the default ingredients,
+    ``kitchen`` the keys of the kitchen's objects (had without a step)."""
     steps = adaptation.steps
     in_tree = [o for s in steps for o in s.inputs + s.outputs]
     reference_objects = [o for s in reference for o in s.inputs + s.outputs]
@@ -75,18 +79,25 @@ def measure(
     foreign = tuple(sorted(foods(in_tree, not_food) - allowed))
 
     added_steps: dict[str, int] = {}
-    made_by = {o.key: n for n, s in enumerate(steps) if s.change == "added" for o in s.outputs}
+    # Each object is had from the kitchen, else from the first added step that makes it; a step
+    # needs only what steps before it make (a knife a step hands back is no part of any making).
+    made_by: dict[ObjectKey, int] = {}
+    for n, step in enumerate(steps):
+        if step.change == "added":
+            for o in step.outputs:
+                if o.key not in kitchen:
+                    made_by.setdefault(o.key, n)
     for m in adaptation.mappings:
         if m.object is None or m.how not in (ADDED, SUBSTITUTE) or m.object.key not in made_by:
             continue
-        needed, todo = set(), [m.object.key]
+        needed, todo = set(), [(m.object.key, len(steps))]
         while todo:
-            key = todo.pop()
+            key, before = todo.pop()
             index = made_by.get(key)
-            if index is None or index in needed:
+            if index is None or index >= before or index in needed:
                 continue
             needed.add(index)
-            todo.extend(o.key for o in steps[index].inputs)
+            todo.extend((o.key, index) for o in steps[index].inputs)
         added_steps[m.object.label] = max(added_steps.get(m.object.label, 0), len(needed))
 
     substitutes = tuple(

@@ -176,19 +176,31 @@ def test_exact_ingredients_keep_the_dishs_tree_unchanged(adapter):
     assert result.goal is not None and result.goal.ingredients == ("egg", "salt")
 
 
-def test_a_plural_matches_and_an_added_ingredient_is_the_kitchens_own(adapter):
-    # The kitchen's tomato (whole) comes before chopping one: the recipe's state is a preference.
+def test_a_plural_matches_and_an_added_ingredient_comes_in_the_listed_state_when_cheap(adapter):
+    # A chopped tomato is one step from the kitchen's, with nothing but the tomato: it is chopped.
     result = adapter.adapt(recipe(("eggs", "cracked"), ("tomatoes", "chopped")))
-    assert hows(result) == {"eggs": (IN_TREE, "plural", True), "tomatoes": (ADDED, "plural", False)}
+    assert hows(result) == {"eggs": (IN_TREE, "plural", True), "tomatoes": (ADDED, "plural", True)}
     tomato = next(m for m in result.mappings if m.ingredient.object == "tomatoes")
-    assert (tomato.form, tomato.note) == ("kitchen", "added from the kitchen")
+    assert (tomato.form, tomato.note) == ("made in 1 steps", "added, with the 1 step(s) that make it")
     # salt is not listed and not a default ingredient: dropped, and the sprinkle step with it.
     assert result.dropped == ("salt",)
-    assert [s.motion for s in result.steps] == ["crack", "heat", "mix", "cook"]
-    assert [s.change for s in result.steps] == ["unchanged", "unchanged", "adapted", "adapted"]
-    assert "added tomato (whole)" in result.steps[2].changes
+    assert [s.motion for s in result.steps] == ["chop", "crack", "heat", "mix", "cook"]
+    assert [s.change for s in result.steps] == ["added", "unchanged", "unchanged", "adapted", "adapted"]
+    assert "added tomato (chopped)" in result.steps[3].changes
     assert result.goal is not None and result.goal.ingredients == ("egg", "tomato")
-    assert result.replays and result.covers and not result.covers_as_listed
+    assert result.replays and result.covers and result.covers_as_listed
+
+
+def test_the_kitchens_own_object_stands_in_when_the_listed_state_is_not_cheap(adapter):
+    # Nothing makes a pureed tomato; and with no step allowed, not even a chopped one: the
+    # kitchen's whole tomato is added as it is (the recipe's state is a preference).
+    for state, bound in (("pureed", 4), ("chopped", 0)):
+        bounded = Adapter(adapter.con, adapter.planner, adapter.kitchen, max_added_steps=bound)
+        result = bounded.adapt(recipe(("egg", "cracked"), ("tomato", state)))
+        tomato = next(m for m in result.mappings if m.ingredient.object == "tomato")
+        assert (tomato.how, tomato.state_listed, tomato.form) == (ADDED, False, "kitchen")
+        assert tomato.object is not None and tomato.object.describe() == "tomato (whole)"
+        assert "chop" not in [s.motion for s in result.steps] and result.replays and result.covers
 
 
 def test_an_ingredient_the_kitchen_lacks_is_made_only_from_the_recipes_own_food(adapter):
@@ -208,15 +220,17 @@ def test_an_ingredient_needing_more_steps_than_the_bound_is_missing(adapter):
     bounded = Adapter(adapter.con, adapter.planner, adapter.kitchen, max_added_steps=1)
     result = bounded.adapt(recipe(("egg", "cracked"), ("tomato", "whole"), ("tomato sauce", "blended")))
     sauce = next(m for m in result.mappings if m.ingredient.object == "tomato sauce")
-    assert (sauce.how, sauce.note) == (MISSING, "tomato sauce (blended) takes 2 steps (more than 1)")
+    # (a tree is at least as long as its object is deep: a deeper one is not even planned)
+    assert (sauce.how, sauce.note) == (MISSING, "tomato sauce (blended) takes at least 2 steps (more than 1)")
 
 
 def test_a_substitute_is_the_same_kind_of_food_with_its_reason(adapter):
     result = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("cheddar cheese", "grated")))
     cheddar = next(m for m in result.mappings if m.ingredient.object == "cheddar cheese")
-    assert (cheddar.how, cheddar.match, cheddar.state_listed) == (SUBSTITUTE, "kind", False)
-    assert cheddar.object is not None and cheddar.object.describe() == "cheese (block)"  # the kitchen's own
+    assert (cheddar.how, cheddar.match, cheddar.state_listed) == (SUBSTITUTE, "kind", True)
+    assert cheddar.object is not None and cheddar.object.describe() == "cheese (grated)"  # grated from the kitchen's block
     assert cheddar.reason == "cheese for cheddar cheese: cheddar cheese is a kind of cheese"
+    assert [s.motion for s in result.steps if s.change == "added"] == ["grate"]
     assert result.replays and result.covers and not result.covers_as_listed
     assert "cheddar cheese is a kind of cheese" in result.text()
     assert result.to_json()["ingredients"][2]["reason"] == cheddar.reason
@@ -299,8 +313,8 @@ def test_adapt_writes_a_tree_that_load_append_learns_and_plan_then_plans(run, kb
     goal = json.dumps({"label": "omelette", "states": ["cooked"], "ingredients": ["egg", "tomato"], "container": "pan"})
     planned = run("plan", goal, "--db", db, "-s", "fewest-units")
     assert planned.exit_code == 0, planned.output
-    assert "4 units" in planned.output and "replays from the kitchen" in planned.output
-    assert "M\tmix" in planned.stdout and "M\tchop" not in planned.stdout  # the kitchen's tomato, whole
+    assert "5 units" in planned.output and "replays from the kitchen" in planned.output
+    assert "M\tchop" in planned.stdout
 
 
 def test_json_output_explains_the_choice_the_mapping_and_the_verdict(run, kb_path, tmp_path):

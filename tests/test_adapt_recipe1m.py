@@ -34,10 +34,10 @@ def test_the_summary_the_readme_states(adapted):
     everything = rows["all"]
     assert (everything.recipes, everything.trees, everything.replaying) == (960, 960, 960)
     # The three recipes listing an ingredient with no name (two salads, an omelette) do not cover.
-    assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (470, 470, 1)
-    assert everything.median_steps == 14
+    assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (471, 471, 1)
+    assert everything.median_steps == 15
     assert [(t, rows[t].recipes, rows[t].covering) for t in TYPES] == [
-        ("bread", 120, 54), ("cake", 120, 40), ("drinks", 120, 42), ("noodle", 120, 78),
+        ("bread", 120, 54), ("cake", 120, 41), ("drinks", 120, 42), ("noodle", 120, 78),
         ("omelette", 120, 80), ("rice", 120, 59), ("salad", 120, 63), ("soup", 120, 54),
     ]
     unmatched = [a for a in results if any(m.how == MISSING and m.note.startswith("no object") for m in a.mappings)]
@@ -54,7 +54,8 @@ def test_the_quality_the_readme_states(adapted):
     assert sum(not q.foreign for q in qualities) == 956
     assert sum(len(q.foreign) >= 3 for q in qualities) == 1
     assert sum(not q.has_detour for q in qualities) == 960
-    assert max(q.longest_addition for q in qualities) <= 4  # --max-added-steps
+    # Each addition in at most 4 added steps (--max-added-steps), and some take all 4.
+    assert max(q.longest_addition for q in qualities) == 4
     assert not any(tool for q in qualities for _, _, tool in q.substitutes)
     substitutes = [m for a in results for m in a.mappings if m.how == SUBSTITUTE and m.object is not None]
     assert substitutes and all(m.reason or m.match in ("exact", "plural", "fixed", "compound") for m in substitutes)

@@ -2,8 +2,7 @@
 -- for it, best first (`choice` 1, 2, ...; at most $candidates): among objects whose label is its
 -- own name (exact, compound, plural) or of the same kind of food (kinship.sql: synonym, kind,
 -- sibling; never a utensil), ones the kitchen can reach, then the strongest label match, then one
--- in the kitchen (the kitchen's own object comes first: the recipe's state is a preference), then
--- one in the listed state, else the closest state (Jaro-Winkler), then the fewest ingredients,
+-- in the kitchen, then one in the listed state, else the closest state (Jaro-Winkler), then the fewest ingredients,
 -- then no container, then the fewest rounds, then the lowest id. An ingredient no label matches
 -- has no row; `reachable` false means no matching object can be made. The adapter takes the first
 -- in an acceptable form (foonkb/adapt.py). Needs queries/adapt/setup.sql, queries/adapt/kinship.sql
@@ -44,12 +43,19 @@ with wanted as (
     left join size on size.object_id = c.object_id
 )
 select wanted, wanted_state, object_id, kind, score, state_listed, round(state_score, 3) as state_score,
-       in_kitchen, rounds is not null as reachable, reason,
+       in_kitchen, rounds is not null as reachable, reason, rounds,
        row_number() over (
            partition by wanted, wanted_state
            order by rounds is not null desc, match_rank(kind) desc, in_kitchen desc, state_listed desc,
                     state_score desc, score desc, n_ingredients, container is not null, rounds, object_id
        ) as choice
 from placed
+-- The first $candidates, and the two best reachable ones in the listed state however many kitchen
+-- objects of the label come before them (the adapter prefers the listed state when it is cheap).
 qualify choice <= $candidates
+     or row_number() over (
+            partition by wanted, wanted_state
+            order by (state_listed and rounds is not null) desc, match_rank(kind) desc, in_kitchen desc,
+                     rounds, n_ingredients, object_id
+        ) <= 2
 order by wanted, wanted_state, choice;
