@@ -55,6 +55,7 @@ def main() -> None:
     print(f"no foreign food: {share(sum(not q.foreign for q in qualities), n)} (target 95%)")
     print(f"3 or more foreign foods: {share(sum(len(q.foreign) >= 3 for q in qualities), n)}")
     print(f"no addition of {DETOUR_STEPS} or more added steps: {share(sum(not q.has_detour for q in qualities), n)} (target 95%)")
+    print(f"an ingredient added at the tree's last step: {share(sum(q.added_last for q in qualities), n)}")
     pairs = Counter((listed, stand) for q in qualities for listed, stand, _ in q.substitutes)
     utensils = Counter((listed, stand) for q in qualities for listed, stand, tool in q.substitutes if tool)
     print(f"substitute pairs: {len(pairs)} ({sum(pairs.values())} uses); utensils standing in: {sum(utensils.values())} (target 0)")

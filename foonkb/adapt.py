@@ -56,10 +56,12 @@ from foonkb.strategies import (
 from foonkb.validate import Kitchen, Replay, replay, required_inputs
 from foonkb.writers import object_json, unit_lines
 
-# Motions that put ingredients together: an added ingredient goes into the last such step on the
-# dish's line (the reference method's choice, ``mix``, widened to its synonyms in the FOON).
 CANDIDATES = 5  # objects considered for one lacking ingredient (ingredient_nodes.sql), best first
-MIXING_MOTIONS = ("mix", "stir", "whisk", "combine", "fold", "blend", "toss")
+# Words of motions that put ingredients together: an added ingredient goes into the last step on
+# the dish's line whose motion has one (the reference method's choice, ``mix``, widened to its
+# synonyms in the FOON: ``cook and stir``, ``pour and mix``, ``beat`` too); on a line with none,
+# into its first step, never into the last one (milk poured on at ``slice``).
+MIXING_MOTIONS = ("mix", "stir", "whisk", "combine", "fold", "blend", "toss", "beat", "knead", "mash")
 
 # How a recipe ingredient is had in the adapted tree.
 IN_TREE = "in tree"  # the dish's tree has it in the listed state
@@ -650,8 +652,8 @@ def rewrite(
     rewritten forward; returns the steps and the adapted dish."""
     drop = set(dropped)
     carriers, on_line = _dish_line(steps, goal, utensils)
-    mixing = [i for i in on_line if steps[i].motion in MIXING_MOTIONS]
-    anchor = (mixing or on_line or [len(steps) - 1])[-1]
+    mixing = [i for i in on_line if set(steps[i].motion.split()) & set(MIXING_MOTIONS)]
+    anchor = mixing[-1] if mixing else on_line[0] if on_line else len(steps) - 1
     rename: dict[ObjectKey, FoonObject | None] = {}  # what the tree makes, rewritten; None: dropped
     added: dict[ObjectKey, set[str]] = {}  # labels added into a rewritten object
     result: list[AdaptedStep] = [

@@ -12,6 +12,8 @@ dish's own tree beside it, and use nothing of how the adapter chose:
   that makes it): a detour is one of 5 or more;
 * **substitutes**: each listed ingredient had under another label, with the label that stands
   for it and whether that label is a utensil;
+* **added last**: whether an ingredient is added into the tree's last step (plating, slicing:
+  rarely where a cook adds it);
 * **replays** and **covers**, as the adapter's validator-backed verdict says.
 """
 
@@ -37,6 +39,7 @@ class Quality:
     substitutes: tuple[tuple[str, str, bool], ...]  # (listed, standing in, stand-in is a utensil)
     replays: bool
     covers: bool
+    added_last: bool = False  # an ingredient is added at the tree's last step (served, sliced)
 
     @property
     def longest_addition(self) -> int:
@@ -105,4 +108,7 @@ def measure(
         for m in adaptation.mappings
         if m.how == SUBSTITUTE and m.standing_label is not None and m.standing_label != m.ingredient.object
     )
-    return Quality(adaptation.recipe.id, foreign, added_steps, substitutes, adaptation.replays, adaptation.covers)
+    added_last = bool(steps) and any(change.startswith("added ") for change in steps[-1].changes)
+    return Quality(
+        adaptation.recipe.id, foreign, added_steps, substitutes, adaptation.replays, adaptation.covers, added_last
+    )

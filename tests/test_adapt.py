@@ -520,3 +520,27 @@ def test_the_bound_on_added_steps_is_a_whole_number_of_steps(run, kb_path, tmp_p
                 kb.adapt(path, max_added_steps=wrong)
     result = run("adapt", path, "--db", kb_path, "--max-added-steps", "-1")
     assert result.exit_code == 2 and "--max-added-steps" in result.output
+
+
+@pytest.mark.parametrize(
+    ("middle", "where"),
+    [("cook and stir", "cook and stir"), ("beat", "beat"), ("cook", "pour")],  # no mixing word: the first step
+)
+def test_an_added_ingredient_goes_into_a_mixing_step_else_the_first_of_the_dishs_line(middle, where):
+    from foonkb.adapt import rewrite
+    from foonkb.loader.model import FoonObject as O
+    from foonkb.plan import Step
+
+    bowl, egg, pan = O("bowl", ("empty",)), O("egg", ("cracked",)), O("pan", ("hot",))
+    mixture = O("bowl", (), ("egg",))
+    cooked = O("omelette", ("cooked",), ("egg",), "pan")
+    sliced = O("omelette", ("sliced",), ("egg",), "plate")
+    steps = [
+        Step(1, "pour", (bowl, egg), (mixture,), 1, None, 2),
+        Step(2, middle, (mixture, pan), (cooked,), 2, None, 2),
+        Step(3, "slice", (cooked, O("knife")), (sliced,), 3, None, 2),
+    ]
+    milk = O("milk", ("liquid",))
+    adapted, goal = rewrite(steps, sliced, [], [milk], [], frozenset({"bowl", "pan", "knife", "plate"}))
+    (anchor,) = [s for s in adapted if f"added {milk.describe()}" in s.changes]
+    assert anchor.motion == where and "milk" in goal.ingredients  # never poured on at the slicing

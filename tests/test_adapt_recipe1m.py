@@ -57,6 +57,7 @@ def test_the_quality_the_readme_states(adapted):
     # Each addition in at most 4 added steps (--max-added-steps), and some take all 4.
     assert max(q.longest_addition for q in qualities) == 4
     assert not any(tool for q in qualities for _, _, tool in q.substitutes)
+    assert sum(q.added_last for q in qualities) == 146
     substitutes = [m for a in results for m in a.mappings if m.how == SUBSTITUTE and m.object is not None]
     assert substitutes and all(m.reason or m.match in ("exact", "plural", "fixed", "compound") for m in substitutes)
     pairs = {(m.ingredient.object, m.standing_label) for m in substitutes}
