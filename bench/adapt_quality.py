@@ -3,7 +3,8 @@
 On the 960 Recipe1M recipes of ../shared/foon/recipe1m/ and the universal FOON 2022, measured by
 foonkb.quality from the trees themselves (see that module): the share of trees with no foreign
 food, with no added ingredient needing 5 or more added steps, the substitute pairs (listed ->
-standing in, and how many are utensils), coverage and replay, and the wall time of all 960.
+standing in, and how many are utensils), coverage and replay, what the cook brings (and the
+trees with a step cloned by analogy), and the wall time of all 960.
 
     python bench/adapt_quality.py [--pairs 20] [--strategy fewest-units]
 """
@@ -66,6 +67,13 @@ def main() -> None:
     good = sum(q.replays and q.covers for q in qualities)
     print(f"replaying: {share(sum(q.replays for q in qualities), n)}; replaying and covering: {share(good, n)} (target 90%)")
     foreign = Counter(f for q in qualities for f in q.foreign)
+    brought = sum(q.brought > 0 for q in qualities)
+    ingredients = sum(1 for a in results for m in a.mappings if m.match == "brought")
+    alone = sum(q.replays and q.covers and not q.brought for q in qualities)
+    cloned = sum(any(s.changes and s.changes[0].startswith("cloned from unit") for s in a.steps) for a in results)
+    print(f"trees where the cook brings a listed ingredient the kitchen cannot have: {share(brought, n)} ({ingredients} ingredients)")
+    print(f"replaying and covering with the cook bringing nothing: {share(alone, n)}")
+    print(f"trees with a step cloned by analogy (rules/analogy.dl): {cloned}")
     print("most frequent foreign foods (trees): " + ", ".join(f"{f} {c}" for f, c in foreign.most_common(12)))
 
 

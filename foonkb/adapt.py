@@ -12,7 +12,11 @@ query or a plain function:
 3. **Mapping**: each recipe ingredient is found in the tree (``label_matches.sql``), in the listed
    state or not; else the object of the knowledge base that stands for it
    (``ingredient_nodes.sql``: the listed state, else the closest), with the tree that makes it from
-   the kitchen (planned again); else it is *missing*, with the reason, never assumed.
+   the kitchen (planned again); else the cook brings it (:mod:`foonkb.analogy`: prepared by the
+   FOON's own units, or by those of its nearest kind of food in WordNet, cloned by
+   ``rules/analogy.dl``), and the tree assumes the kitchen plus what the cook brings (``brought``);
+   else (nothing says how to handle it, or ``cook_brings`` is off) it is *missing*, with the
+   reason, never assumed.
 4. **Adaptation as data**: the dish's tree is rewritten forward, one object at a time, so that the
    result still replays: an added ingredient is an input of the last mixing step on the dish's
    line (the steps whose outputs end up in the dish) and joins the ingredient lists of that step's
@@ -40,6 +44,7 @@ from typing import Any
 
 import duckdb
 
+from foonkb.analogy import Analogies, brought_kitchen
 from foonkb.errors import FoonkbError, InputError
 from foonkb.lexicon import ensure_lexicon
 from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
@@ -70,7 +75,8 @@ ADDED = "added"  # a FOON object for it was added to the dish, with the steps th
 MISSING = "missing"  # nothing the kitchen can reach stands for it
 NOT_AN_INGREDIENT = "utensil"  # a utensil listed among the ingredients: not adapted
 UNNAMED = "unnamed"  # listed with an empty label (Recipe1M has three): nothing to look for
-LEFT_OUT = (NOT_AN_INGREDIENT, UNNAMED)  # listed, but not ingredients coverage can ask for
+LEFT_OUT = (NOT_AN_INGREDIENT, UNNAMED)
+BROUGHT = "brought by the cook"  # the form of an ingredient the kitchen cannot have (foonkb.analogy)  # listed, but not ingredients coverage can ask for
 # Label matches that find the ingredient under its own name (queries/adapt/setup.sql), not a
 # substitute: the same text, its plural, object and state read as one label (fish, sauce: fish
 # sauce), or a fixed mapping of the knowledge base's ingredient_mapping.
@@ -117,7 +123,8 @@ class Mapping:
         listed = listed if self.ingredient.object else f"(no label){listed}"
         if self.object is None:
             return f"{listed}: {self.how}" + (f": {self.note}" if self.note else "")
-        how = f"{self.how}, {self.match} label" + ("" if self.state_listed else ", another state")
+        how = f"{self.how}, {BROUGHT}" if self.match == "brought" else f"{self.how}, {self.match} label"
+        how += "" if self.state_listed else ", another state"
         notes = "; ".join(x for x in (self.note, self.reason) if x)
         return f"{listed}: {how}: {self.object.describe()}" + (f" ({notes})" if notes else "")
 
@@ -149,6 +156,7 @@ class Adaptation:
     replay: Replay | None
     problem: str = ""  # why there is no tree, when there is none
     kept: tuple[str, ...] = ()  # dish ingredients the recipe does not list, kept: the tree needs them
+    brought: tuple[FoonObject, ...] = ()  # listed ingredients the cook brings: the tree assumes the kitchen and these
 
     @property
     def replays(self) -> bool:
@@ -205,6 +213,12 @@ class Adaptation:
             lines.append(f"# dropped (not in the recipe): {', '.join(self.dropped)}")
         if self.kept:
             lines.append(f"# kept though not in the recipe (the tree does not replay without): {', '.join(self.kept)}")
+        if self.brought:
+            lines.append(
+                "# the cook brings (listed, and not to be had from the kitchen): "
+                + ", ".join(o.describe() for o in self.brought)
+            )
+            lines.append("# the tree assumes the knowledge base's kitchen and what the cook brings")
         lines.append(f"# verdict: {self.verdict}" + (f" ({self.problem})" if self.problem else ""))
         lines.append("//")
         for step in self.steps:
@@ -252,6 +266,7 @@ class Adaptation:
             ],
             "dropped": list(self.dropped),
             "kept": list(self.kept),
+            "brought": [object_json(o) for o in self.brought],
             "reference_steps": self.reference_steps,
             "steps": [
                 {
@@ -304,7 +319,11 @@ class Adapter:
     threshold: float = DEFAULT_THRESHOLD
     time_limit: float = DEFAULT_TIME_LIMIT
     max_added_steps: int = DEFAULT_MAX_ADDED_STEPS
+    # A listed ingredient the kitchen cannot have is brought by the cook (foonkb.analogy); False:
+    # it is missing, and the tree assumes the knowledge base's kitchen alone.
+    cook_brings: bool = True
     _trees: dict[int, tuple[Step, ...] | None] = field(default_factory=dict)
+    _analogies: Analogies | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         ensure_lexicon(self.con)
@@ -374,6 +393,9 @@ class Adapter:
             if c["reachable"] and not c["in_kitchen"] and c["rounds"] <= self.max_added_steps
         )
         objects = self.planner.objects(c["object_id"] for c in candidates)
+        # What the kitchen may lack for good: the cook brings it, prepared as its sibling is.
+        lacking = sorted({w.named[id(i)][0] for w in work for i, _, _ in w.lacking}) if self.cook_brings else []
+        self._analogies = Analogies(self.con, self.planner, self.kitchen, lacking, self.not_food, self.defaults)
         from tqdm import tqdm  # only a run over many recipes draws a bar
 
         bar = tqdm(work, desc="adapting", unit="recipe", delay=1.0, disable=not progress, leave=False)
@@ -450,7 +472,9 @@ class Adapter:
             for i in listed
             if not i.object or i.object in utensils
         ] + list(w.mappings)
-        to_add: dict[ObjectKey, int] = {}  # objects to add to the dish, by key: their ids
+        to_add: dict[ObjectKey, FoonObject] = {}  # objects to add to the dish, by key
+        prepared: list[AdaptedStep] = []  # the steps that make them, in order
+        brought: list[FoonObject] = []  # what the cook brings for ingredients the kitchen cannot have
         # What a preparation may use besides utensils: the ingredient itself, the recipe's own
         # ingredients and the default ones (never another dish's food).
         own_food = {label for label, _ in w.named.values()} | self.defaults
@@ -467,7 +491,27 @@ class Adapter:
                 mappings.append(Mapping(ingredient, how, stands, kind, score, False, note, reason, named=tree_label))
                 continue
             if chosen is None:
+                assert self._analogies is not None
+                by_analogy = self._analogies.form(w.named[id(ingredient)][0], w.named[id(ingredient)][1], self.max_added_steps)
+                if by_analogy is not None and self.cook_brings:
+                    sibling = by_analogy.sibling
+                    brought.extend(by_analogy.brought)
+                    prepared.extend(
+                        AdaptedStep(s.unit_id, s.motion, s.inputs, s.outputs, "added", _cloned(s.unit_id, sibling.known, sibling.new))
+                        for s in by_analogy.steps
+                    )
+                    to_add.setdefault(by_analogy.object.key, by_analogy.object)
+                    form = BROUGHT + (f", made in {len(by_analogy.steps)} step(s)" if by_analogy.steps else "")
+                    mappings.append(
+                        Mapping(
+                            ingredient, ADDED, by_analogy.object, "brought", None, by_analogy.state_listed,
+                            "; ".join([by_analogy.describe(), *refusals]), sibling.reason, form,
+                        )
+                    )
+                    continue
                 reason = "; ".join(refusals) or "no object of the knowledge base is it or the same kind of food"
+                if self.cook_brings and by_analogy is None:
+                    reason += "; neither the FOON nor a near kind of food in WordNet says how to handle it: not assumed brought"
                 mappings.append(Mapping(ingredient, MISSING, None, None, None, False, reason))
                 continue
             node, obj, made_by = chosen
@@ -479,25 +523,27 @@ class Adapter:
             mappings.append(
                 Mapping(ingredient, how, obj, kind, node["score"], bool(node["state_listed"]), note, node["reason"] or "", form)
             )
-            to_add.setdefault(obj.key, node["object_id"])
+            if obj.key not in to_add:
+                to_add[obj.key] = obj
+                prepared.extend(AdaptedStep(s.unit_id, s.motion, s.inputs, s.outputs, "added") for s in made_by)
 
         keep = {m.object.label for m in mappings if m.object is not None} | self.defaults | set(utensils)
         keep |= {found[0] for found in w.in_tree.values()}
         dropped = [x for x in dict.fromkeys(dish.dish.ingredients) if x not in keep and x != dish.dish.label]
         if not to_add and len(dropped) == len(set(dish.dish.ingredients)):
             dropped = []  # dropping them all, adding nothing, would leave no dish to make
-        prepared = [step for i in to_add.values() for step in (makeable.get(i) or ())]
-        additions = [objects[i] for i in to_add.values()]
+        additions = list(to_add.values())
+        kitchen = brought_kitchen(self.kitchen, brought)
         # Each unlisted ingredient is dropped only if the tree still replays without it (dropping
         # bread from garlic bread can leave the baking with nothing to bake): the rest are kept.
         accepted: list[str] = []
         steps, goal = rewrite(reference, dish.dish, prepared, additions, accepted, utensils)
-        result = self._replay(steps, goal, recipe)
+        result = self._replay(steps, goal, recipe, kitchen)
         # A drop must not take a listed ingredient with it (egg white and yolk made from the egg).
         present = [m for m in mappings if _appears(m, steps)]
         for label in dropped:
             trial = rewrite(reference, dish.dish, prepared, additions, accepted + [label], utensils)
-            trial_result = self._replay(*trial, recipe)
+            trial_result = self._replay(*trial, recipe, kitchen)
             if (
                 trial_result.ok
                 and all(step.inputs for step in trial[0])
@@ -510,7 +556,8 @@ class Adapter:
         order = {id(i): n for n, i in enumerate(listed)}
         mappings.sort(key=lambda m: order[id(m.ingredient)])
         return Adaptation(
-            recipe, self.strategy, dish, len(reference), steps, goal, tuple(mappings), tuple(accepted), result, kept=kept
+            recipe, self.strategy, dish, len(reference), steps, goal, tuple(mappings), tuple(accepted), result, kept=kept,
+            brought=tuple(dict.fromkeys(o for o in brought if o.key not in self.kitchen.keys)),
         )
 
     def _form(
@@ -562,9 +609,9 @@ class Adapter:
         other = sorted(foods((o for step in made_by for o in step.inputs + step.outputs), self.not_food) - allowed - {obj.label})
         return f"making {obj.describe()} takes other food: {', '.join(other)}" if other else None
 
-    def _replay(self, steps: Sequence[AdaptedStep], goal: FoonObject, recipe: Recipe) -> Replay:
+    def _replay(self, steps: Sequence[AdaptedStep], goal: FoonObject, recipe: Recipe, kitchen: Kitchen) -> Replay:
         occurrences = [UnitOccurrence(s.inputs, s.motion, s.outputs, recipe.path, n) for n, s in enumerate(steps, 1)]
-        return replay(occurrences, self.kitchen, goal)
+        return replay(occurrences, kitchen, goal)
 
     def _nodes(self, wanted: list[tuple[str, str | None]]) -> dict[tuple[str, str | None], list[dict[str, Any]]]:
         if not wanted:
@@ -578,6 +625,13 @@ class Adapter:
         for w, s, *rest in rows:
             found.setdefault((w, s), []).append(dict(zip(names, rest)))
         return found
+
+
+def _cloned(unit_id: int, known: str, new: str) -> tuple[str, ...]:
+    """What a cloned step says of its provenance (rules/analogy.dl's cloned_unit)."""
+    if known == new:
+        return (f"unit {unit_id} of the FOON, for what the cook brings",)
+    return (f"cloned from unit {unit_id}: {new} in the place of {known} (by analogy)",)
 
 
 def _in_state(objects: Sequence[FoonObject], label: str, state: str | None) -> FoonObject | None:
@@ -642,7 +696,7 @@ def _dish_line(steps: Sequence[Step], goal: FoonObject, utensils: frozenset[str]
 def rewrite(
     steps: Sequence[Step],
     goal: FoonObject,
-    prepared: Sequence[Step],
+    prepared: Sequence[AdaptedStep],
     additions: Sequence[FoonObject],
     dropped: Sequence[str],
     utensils: frozenset[str],
@@ -656,9 +710,7 @@ def rewrite(
     anchor = mixing[-1] if mixing else on_line[0] if on_line else len(steps) - 1
     rename: dict[ObjectKey, FoonObject | None] = {}  # what the tree makes, rewritten; None: dropped
     added: dict[ObjectKey, set[str]] = {}  # labels added into a rewritten object
-    result: list[AdaptedStep] = [
-        AdaptedStep(s.unit_id, s.motion, s.inputs, s.outputs, "added") for s in prepared
-    ]
+    result: list[AdaptedStep] = list(prepared)
     for index, step in enumerate(steps):
         changes: list[str] = []
         pairs: list[tuple[FoonObject, FoonObject]] = []  # (as written, as rewritten)

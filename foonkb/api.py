@@ -201,18 +201,22 @@ class KnowledgeBase:
         threshold: float = DEFAULT_THRESHOLD,
         time_limit: float = DEFAULT_TIME_LIMIT,
         max_added_steps: int = DEFAULT_MAX_ADDED_STEPS,
+        cook_brings: bool = True,
     ):  # type: ignore[no-untyped-def]
         """Adapted task trees for recipe files or folders (``foonkb adapt``): a list of
         :class:`foonkb.adapt.Adaptation` (``.steps``, ``.mappings`` with each substitute's
         ``.reason``, ``.replays``, ``.covers``, ``.text()``); :func:`foonkb.adapt.summarise` makes
-        the per-type table, :func:`foonkb.quality.measure` says whether a cook would accept a tree."""
+        the per-type table, :func:`foonkb.quality.measure` says whether a cook would accept a tree.
+        ``cook_brings=False`` (``--kitchen-only``): an ingredient the kitchen cannot have is missing,
+        never brought by the cook (``.brought``)."""
         from foonkb.adapt import Adapter, adapt_recipes
         from foonkb.validate import kitchen_from_database
 
         if isinstance(max_added_steps, bool) or not isinstance(max_added_steps, int) or max_added_steps < 0:
             raise FoonkbError(f"max_added_steps: give a whole number of steps, 0 or more, not {max_added_steps!r}")
         adapter = Adapter(
-            self.con, self.planner, kitchen_from_database(self.con), strategy, threshold, time_limit, max_added_steps
+            self.con, self.planner, kitchen_from_database(self.con), strategy, threshold, time_limit, max_added_steps,
+            cook_brings=bool(cook_brings),
         )
         return adapt_recipes(adapter, recipes)
 

@@ -640,6 +640,11 @@ ADAPT_FORMATS = {"foon": ".txt", "json": ".json"}
     "the recipe's own and the default ingredients.",
 )
 @click.option(
+    "--kitchen-only", is_flag=True,
+    help="Never assume the cook brings a listed ingredient the kitchen cannot have: it is missing. "
+    "By default the cook brings it, prepared as the FOON prepares it or its nearest kind of food.",
+)
+@click.option(
     "--time-limit", "time_limit_text", default=str(DEFAULT_TIME_LIMIT), show_default=True, metavar="SECONDS",
     help="Optimal strategies: seconds per tree planned.",
 )
@@ -652,6 +657,7 @@ def adapt(
     output: str | None,
     threshold: str,
     max_added_steps: int,
+    kitchen_only: bool,
     time_limit_text: str,
 ) -> None:
     """Adapt task trees to RECIPES the FOON has never seen, given as ingredient lists.
@@ -660,8 +666,9 @@ def adapt(
     searched for them. For each, the dish of its type whose ingredients match the recipe's best is
     the reference; its tree is planned, the recipe's ingredients are mapped onto it (in the tree,
     a substitute of the same kind of food with its reason, added from the kitchen or with the few
-    steps that make it, or missing), ingredients the recipe does
-    not list are dropped, and the adapted tree is replayed from the kitchen. Needs a knowledge
+    steps that make it, else brought by the cook and prepared by analogy, or missing), ingredients
+    the recipe does not list are dropped, and the adapted tree is replayed from the kitchen and
+    what the cook brings (listed in the output). Needs a knowledge
     base loaded with its dish categories (recipe_category.json) and derived. Exit status: 0 when
     every adapted tree replays from the kitchen, 1 otherwise (the trees are written all the same).
     """
@@ -675,7 +682,9 @@ def adapt(
     if output_format == "json":
         _refuse_json_among_recipes(Path(output or "adapted") if many else (Path(output) if output else None), recipes, many)
     planner, kitchen = _open_planner(db_path)
-    adapter = Adapter(planner.con, planner, kitchen, strategy, similarity, time_limit, max_added_steps)
+    adapter = Adapter(
+        planner.con, planner, kitchen, strategy, similarity, time_limit, max_added_steps, cook_brings=not kitchen_only
+    )
     problems: list[InputError] | None = [] if many else None
     adaptations = adapt_recipes(adapter, files, progress=many, problems=problems)
     for problem in problems or []:
@@ -735,6 +744,8 @@ def _adaptation_lines(adaptation) -> list[str]:  # type: ignore[no-untyped-def]
         lines.append(f"  dropped (not in the recipe): {', '.join(adaptation.dropped)}")
     if adaptation.kept:
         lines.append(f"  kept though not in the recipe (the tree does not replay without): {', '.join(adaptation.kept)}")
+    if adaptation.brought:
+        lines.append(f"  the cook brings (the tree assumes the kitchen and these): {', '.join(o.describe() for o in adaptation.brought)}")
     return lines
 
 

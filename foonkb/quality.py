@@ -40,6 +40,7 @@ class Quality:
     replays: bool
     covers: bool
     added_last: bool = False  # an ingredient is added at the tree's last step (served, sliced)
+    brought: int = 0  # listed ingredients the cook brings (foonkb.analogy): the kitchen lacks them
 
     @property
     def longest_addition(self) -> int:
@@ -110,5 +111,6 @@ def measure(
     )
     added_last = bool(steps) and any(change.startswith("added ") for change in steps[-1].changes)
     return Quality(
-        adaptation.recipe.id, foreign, added_steps, substitutes, adaptation.replays, adaptation.covers, added_last
+        adaptation.recipe.id, foreign, added_steps, substitutes, adaptation.replays, adaptation.covers, added_last,
+        len(adaptation.brought),
     )

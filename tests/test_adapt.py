@@ -12,6 +12,7 @@ from foonkb.loader.recipes import Recipe, read_recipe
 
 import foonkb
 from foonkb.adapt import ADDED, IN_TREE, MISSING, SUBSTITUTE, Adapter
+from foonkb.loader.model import FoonObject, UnitOccurrence
 from foonkb.plan import Planner
 from foonkb.validate import kitchen_from_database, read_tree, replay
 
@@ -157,6 +158,12 @@ def adapter(kb_path):
     con.close()
 
 
+@pytest.fixture(scope="module")
+def kitchen_only(adapter):
+    """An adapter that never assumes the cook brings anything (``adapt --kitchen-only``)."""
+    return Adapter(adapter.con, adapter.planner, adapter.kitchen, cook_brings=False)
+
+
 def recipe(*ingredients: tuple[str, str | None], kind: str = "omelette") -> Recipe:
     from foonkb.loader.recipes import Ingredient
 
@@ -203,12 +210,21 @@ def test_the_kitchens_own_object_stands_in_when_the_listed_state_is_not_cheap(ad
         assert "chop" not in [s.motion for s in result.steps] and result.replays and result.covers
 
 
-def test_an_ingredient_the_kitchen_lacks_is_made_only_from_the_recipes_own_food(adapter):
+def test_an_ingredient_the_kitchen_lacks_is_made_only_from_the_recipes_own_food(adapter, kitchen_only):
     # tomato sauce is made from chopped tomato: another food unless the recipe lists tomato.
-    alone = adapter.adapt(recipe(("egg", "cracked"), ("tomato sauce", "blended")))
+    # The kitchen alone cannot have it: it is missing, or the cook brings it as listed.
+    alone = kitchen_only.adapt(recipe(("egg", "cracked"), ("tomato sauce", "blended")))
     sauce = next(m for m in alone.mappings if m.ingredient.object == "tomato sauce")
     assert (sauce.how, sauce.note) == (MISSING, "making tomato sauce (blended) takes other food: tomato")
     assert not any(o.label.startswith("tomato") for s in alone.steps for o in s.inputs + s.outputs)
+    brought = adapter.adapt(recipe(("egg", "cracked"), ("tomato sauce", "blended")))
+    sauce = next(m for m in brought.mappings if m.ingredient.object == "tomato sauce")
+    assert (sauce.how, sauce.match, sauce.form) == (ADDED, "brought", "brought by the cook")
+    assert sauce.note == "the cook brings tomato sauce (blended); making tomato sauce (blended) takes other food: tomato"
+    assert sauce.reason == "tomato sauce: as the FOON knows tomato sauce"
+    assert [o.describe() for o in brought.brought] == ["tomato sauce (blended)"]
+    assert not any(o.label == "tomato" for s in brought.steps for o in s.inputs + s.outputs)
+    assert brought.replays and brought.covers
     listed = adapter.adapt(recipe(("egg", "cracked"), ("tomato", "whole"), ("tomato sauce", "blended")))
     sauce = next(m for m in listed.mappings if m.ingredient.object == "tomato sauce")
     assert (sauce.how, sauce.form, sauce.note) == (ADDED, "made in 2 steps", "added, with the 2 step(s) that make it")
@@ -217,7 +233,7 @@ def test_an_ingredient_the_kitchen_lacks_is_made_only_from_the_recipes_own_food(
 
 
 def test_an_ingredient_needing_more_steps_than_the_bound_is_missing(adapter):
-    bounded = Adapter(adapter.con, adapter.planner, adapter.kitchen, max_added_steps=1)
+    bounded = Adapter(adapter.con, adapter.planner, adapter.kitchen, max_added_steps=1, cook_brings=False)
     result = bounded.adapt(recipe(("egg", "cracked"), ("tomato", "whole"), ("tomato sauce", "blended")))
     sauce = next(m for m in result.mappings if m.ingredient.object == "tomato sauce")
     # (a tree is at least as long as its object is deep: a deeper one is not even planned)
@@ -236,12 +252,18 @@ def test_a_substitute_is_the_same_kind_of_food_with_its_reason(adapter):
     assert result.to_json()["ingredients"][2]["reason"] == cheddar.reason
 
 
-def test_a_label_only_spelled_alike_is_no_substitute(adapter):
+def test_a_label_only_spelled_alike_is_no_substitute(adapter, kitchen_only):
     # vanilla wafer is a cookie, not vanilla: the old string measures took it.
-    result = adapter.adapt(recipe(("egg", "cracked"), ("vanilla", "liquid")))
+    result = kitchen_only.adapt(recipe(("egg", "cracked"), ("vanilla", "liquid")))
     vanilla = next(m for m in result.mappings if m.ingredient.object == "vanilla")
     assert (vanilla.how, vanilla.note) == (MISSING, "no object of the knowledge base is it or the same kind of food")
     assert not any("vanilla" in o.label for s in result.steps for o in s.inputs + s.outputs)
+    # The cook brings vanilla itself, handled as WordNet's nearest food the FOON has: salt.
+    brought = adapter.adapt(recipe(("egg", "cracked"), ("vanilla", "liquid")))
+    vanilla = next(m for m in brought.mappings if m.ingredient.object == "vanilla")
+    assert (vanilla.how, vanilla.object) == (ADDED, FoonObject("vanilla", ("liquid",)))
+    assert vanilla.reason == "vanilla handled as salt: both kinds of flavorer in WordNet"
+    assert not any(o.label == "vanilla wafer" for s in brought.steps for o in s.inputs + s.outputs)
 
 
 def test_an_unknown_state_takes_the_closest_the_foon_has(adapter):
@@ -250,8 +272,8 @@ def test_an_unknown_state_takes_the_closest_the_foon_has(adapter):
     assert result.replays and result.covers and not result.covers_as_listed
 
 
-def test_an_ingredient_nothing_makes_is_reported_missing_never_assumed(adapter):
-    result = adapter.adapt(recipe(("egg", "cracked"), ("truffle", "shaved"), ("saffron", "dried")))
+def test_an_ingredient_nothing_makes_is_reported_missing_never_assumed(kitchen_only):
+    result = kitchen_only.adapt(recipe(("egg", "cracked"), ("truffle", "shaved"), ("saffron", "dried")))
     by_label = {m.ingredient.object: m for m in result.mappings}
     assert by_label["truffle"].how == MISSING and by_label["truffle"].note == (
         "the kitchen cannot make truffle (shaved) (not reachable); the kitchen cannot make truffle (whole) (not reachable)"
@@ -262,6 +284,61 @@ def test_an_ingredient_nothing_makes_is_reported_missing_never_assumed(adapter):
     assert not any(o.label in ("truffle", "saffron") for s in result.steps for o in s.inputs + s.outputs)
     assert result.replays and not result.covers
     assert [m.ingredient.object for m in result.missing] == ["truffle", "saffron"]
+
+
+def test_an_unknown_ingredient_is_brought_by_the_cook_and_prepared_as_its_nearest_kind(adapter, kitchen_only):
+    """Eggplant is no label of the FOON; WordNet's nearest food the FOON has is tomato (both
+    solanaceous vegetables): the cook brings eggplant as the kitchen holds tomato, and the FOON's
+    chopping of a tomato is cloned for it (rules/analogy.dl), its provenance in the step."""
+    result = adapter.adapt(recipe(("egg", "cracked"), ("eggplant", "chopped")))
+    eggplant = next(m for m in result.mappings if m.ingredient.object == "eggplant")
+    assert (eggplant.how, eggplant.match, eggplant.state_listed, eggplant.form) == (
+        ADDED, "brought", True, "brought by the cook, made in 1 step(s)"
+    )
+    assert eggplant.object == FoonObject("eggplant", ("chopped",))
+    assert eggplant.reason == "eggplant handled as tomato: both kinds of solanaceous vegetable in WordNet"
+    assert eggplant.note == "the cook brings eggplant (whole); made in 1 step(s) as the FOON makes tomato"
+    assert result.brought == (FoonObject("eggplant", ("whole",)),)
+    (cloned,) = [s for s in result.steps if s.change == "added"]
+    assert (cloned.unit_id, cloned.motion, cloned.changes) == (5, "chop", ("cloned from unit 5: eggplant in the place of tomato (by analogy)",))
+    assert [o.describe() for o in cloned.inputs + cloned.outputs] == ["eggplant (whole)", "knife", "eggplant (chopped)"]
+    assert result.replays and result.covers and not result.missing
+    assert result.goal is not None and result.goal.ingredients == ("egg", "eggplant")
+    # The tree assumes what the cook brings: from the kitchen alone it does not replay.
+    occurrences = [UnitOccurrence(s.inputs, s.motion, s.outputs, "r.json", n) for n, s in enumerate(result.steps, 1)]
+    alone = replay(occurrences, adapter.kitchen, result.goal)
+    assert not alone.ok and alone.failure is not None and alone.failure.motion == "chop"
+    assert "# the cook brings (listed, and not to be had from the kitchen): eggplant (whole)" in result.text()
+    assert result.to_json()["brought"] == [{"label": "eggplant", "states": ["whole"], "ingredients": [], "container": None}]
+    # Without a state the cook brings it as the kitchen holds tomato; --kitchen-only: missing.
+    whole = adapter.adapt(recipe(("egg", "cracked"), ("eggplant", None)))
+    assert [o.describe() for o in whole.brought] == ["eggplant (whole)"] and not [s for s in whole.steps if s.change == "added"]
+    assert hows(kitchen_only.adapt(recipe(("egg", "cracked"), ("eggplant", "chopped"))))["eggplant"] == (MISSING, None, False)
+
+
+def test_a_foon_ingredient_the_kitchen_lacks_is_brought_raw_and_prepared_by_the_foons_own_unit(adapter):
+    # No unit makes a whole truffle and the kitchen has none: the cook brings one, the FOON shaves it.
+    result = adapter.adapt(recipe(("egg", "cracked"), ("truffle", "shaved")))
+    truffle = next(m for m in result.mappings if m.ingredient.object == "truffle")
+    assert (truffle.how, truffle.object, truffle.reason) == (
+        ADDED, FoonObject("truffle", ("shaved",)), "truffle: as the FOON knows truffle"
+    )
+    assert result.brought == (FoonObject("truffle", ("whole",)),)
+    assert [(s.unit_id, s.motion, s.changes) for s in result.steps if s.change == "added"] == [
+        (7, "shave", ("unit 7 of the FOON, for what the cook brings",))
+    ]
+    assert result.replays and result.covers
+
+
+def test_what_nothing_tells_how_to_handle_is_missing_even_when_the_cook_brings(adapter):
+    result = adapter.adapt(recipe(("egg", "cracked"), ("quinoa", "cooked")))
+    assert [m.note for m in result.missing] == [
+        (
+            "no object of the knowledge base is it or the same kind of food; neither the FOON nor a near kind "
+            "of food in WordNet says how to handle it: not assumed brought"
+        )
+    ]
+    assert result.brought == () and result.replays and not result.covers
 
 
 def test_a_fixed_mapping_of_the_knowledge_base_names_the_foons_ingredient(adapter):
@@ -334,7 +411,7 @@ def test_a_folder_writes_one_file_per_recipe_and_the_summary(run, kb_path, tmp_p
     recipes = tmp_path / "recipes"
     recipes.mkdir()
     write_recipe(recipes, "a.json", {"id": "a", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}]})
-    write_recipe(recipes, "b.json", {"id": "b", "type": "omelette", "ingredients": [{"object": "truffle", "state": "shaved"}]})
+    write_recipe(recipes, "b.json", {"id": "b", "type": "omelette", "ingredients": [{"object": "quinoa", "state": "cooked"}]})
     out = tmp_path / "out"
     result = run("adapt", recipes, "--db", kb_path, "-o", out)
     assert result.exit_code == 0, result.output
@@ -440,7 +517,7 @@ def test_report_gets_a_section_on_adapted_recipes(run, kb_path, tmp_path):
     recipes = tmp_path / "recipes"
     recipes.mkdir()
     write_recipe(recipes, "a.json", {"id": "a", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}]})
-    write_recipe(recipes, "b.json", {"id": "b", "type": "omelette", "ingredients": [{"object": "truffle", "state": "shaved"}]})
+    write_recipe(recipes, "b.json", {"id": "b", "type": "omelette", "ingredients": [{"object": "quinoa", "state": "cooked"}]})
     out = tmp_path / "report"
     result = run("report", "--db", kb_path, "-o", out, "--recipes", recipes)
     assert result.exit_code == 0, result.output
@@ -544,3 +621,22 @@ def test_an_added_ingredient_goes_into_a_mixing_step_else_the_first_of_the_dishs
     adapted, goal = rewrite(steps, sliced, [], [milk], [], frozenset({"bowl", "pan", "knife", "plate"}))
     (anchor,) = [s for s in adapted if f"added {milk.describe()}" in s.changes]
     assert anchor.motion == where and "milk" in goal.ingredients  # never poured on at the slicing
+
+
+def test_the_command_says_what_the_cook_brings_and_kitchen_only_turns_it_off(run, kb_path, tmp_path):
+    path = write_recipe(
+        tmp_path, "r.json",
+        {"id": "r", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}, {"object": "eggplant", "state": "chopped"}]},
+    )
+    brought = run("adapt", path, "--db", kb_path)
+    assert brought.exit_code == 0, brought.output
+    assert "  the cook brings (the tree assumes the kitchen and these): eggplant (whole)" in brought.stderr
+    assert "# the cook brings (listed, and not to be had from the kitchen): eggplant (whole)" in brought.stdout
+    assert "O\teggplant" in brought.stdout
+    alone = run("adapt", path, "--db", kb_path, "--kitchen-only", "-f", "json")
+    assert alone.exit_code == 0, alone.output
+    data = json.loads(alone.stdout)
+    assert data["brought"] == [] and data["verdict"]["missing"] == ["eggplant (chopped)"]
+    with foonkb.connect(kb_path, read_only=True) as kb:
+        (api,) = kb.adapt(path, cook_brings=False)
+    assert api.brought == () and [m.ingredient.object for m in api.missing] == ["eggplant"]

@@ -9,6 +9,7 @@ from foonkb.loader.recipes import read_recipe, recipe_paths
 
 import foonkb
 from foonkb.adapt import MISSING, SUBSTITUTE, Adapter, summarise
+from foonkb.analogy import brought_kitchen
 from foonkb.plan import Planner
 from foonkb.validate import kitchen_from_database, read_tree, replay
 
@@ -34,14 +35,34 @@ def test_the_summary_the_readme_states(adapted):
     everything = rows["all"]
     assert (everything.recipes, everything.trees, everything.replaying) == (960, 960, 960)
     # The three recipes listing an ingredient with no name (two salads, an omelette) do not cover.
-    assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (471, 471, 1)
+    assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (683, 683, 1)
     assert everything.median_steps == 15
     assert [(t, rows[t].recipes, rows[t].covering) for t in TYPES] == [
-        ("bread", 120, 54), ("cake", 120, 41), ("drinks", 120, 42), ("noodle", 120, 78),
-        ("omelette", 120, 80), ("rice", 120, 59), ("salad", 120, 63), ("soup", 120, 54),
+        ("bread", 120, 78), ("cake", 120, 63), ("drinks", 120, 82), ("noodle", 120, 93),
+        ("omelette", 120, 101), ("rice", 120, 88), ("salad", 120, 90), ("soup", 120, 88),
     ]
     unmatched = [a for a in results if any(m.how == MISSING and m.note.startswith("no object") for m in a.mappings)]
-    assert len(unmatched) == 414
+    assert len(unmatched) == 207
+    assert sum(1 for a in results if a.missing) == 274
+
+
+def test_what_the_cook_brings_is_listed_and_nothing_else(adapted):
+    """313 trees assume the cook brings something (387 ingredients); each object brought is a
+    listed ingredient, under its own label, taken in by a step, and the 471 trees that cover without
+    bringing anything are the trees that covered before the cook brought anything."""
+    _, results = adapted
+    assert sum(1 for a in results if a.brought) == 313
+    assert sum(1 for a in results for m in a.mappings if m.match == "brought") == 387
+    assert sum(1 for a in results if a.replays and a.covers and not a.brought) == 471
+    for adaptation in results:
+        listed = {i.object for i in adaptation.recipe.ingredients}
+        brought = [m for m in adaptation.mappings if m.match == "brought"]
+        assert {o.label for o in adaptation.brought} <= listed, adaptation.recipe.path
+        assert all(m.object is not None and m.object.label == m.ingredient.object for m in brought)
+        in_steps = {o.key for s in adaptation.steps for o in s.inputs}
+        assert all(o.key in in_steps for o in adaptation.brought), adaptation.recipe.path
+    cloned = [a for a in results if any(s.changes and s.changes[0].startswith("cloned from unit") for s in a.steps)]
+    assert len(cloned) == 29
 
 
 def test_the_quality_the_readme_states(adapted):
@@ -57,7 +78,7 @@ def test_the_quality_the_readme_states(adapted):
     # Each addition in at most 4 added steps (--max-added-steps), and some take all 4.
     assert max(q.longest_addition for q in qualities) == 4
     assert not any(tool for q in qualities for _, _, tool in q.substitutes)
-    assert sum(q.added_last for q in qualities) == 146
+    assert sum(q.added_last for q in qualities) == 147
     substitutes = [m for a in results for m in a.mappings if m.how == SUBSTITUTE and m.object is not None]
     assert substitutes and all(m.reason or m.match in ("exact", "plural", "fixed", "compound") for m in substitutes)
     pairs = {(m.ingredient.object, m.standing_label) for m in substitutes}
@@ -70,7 +91,8 @@ def test_the_quality_the_readme_states(adapted):
 
 def test_every_tree_called_replaying_replays_from_its_foon_text(adapted, tmp_path):
     """The adapter's verdict, checked again on the file a user gets: parsed back by the loader's
-    reader and replayed by the validator, goal included."""
+    reader and replayed by the validator, goal included, from the kitchen and what the cook brings
+    (from the kitchen alone where the cook brings nothing)."""
     kb, results = adapted
     kitchen = kitchen_from_database(kb.con)
     checked = 0
@@ -80,7 +102,7 @@ def test_every_tree_called_replaying_replays_from_its_foon_text(adapted, tmp_pat
         path.write_text(adaptation.text(), encoding="utf-8")
         steps, _ = read_tree(path)
         assert len(steps) == len(adaptation.steps)
-        assert replay(steps, kitchen, adaptation.goal).ok, adaptation.recipe.path
+        assert replay(steps, brought_kitchen(kitchen, adaptation.brought), adaptation.goal).ok, adaptation.recipe.path
         checked += 1
     assert checked == 960
 
