@@ -1,6 +1,7 @@
 """rules/analogy.dl on a small example, by both engines: which units of a known sibling are its
 own preparations (and are cloned for the unknown ingredient), the forms the cook may bring it
-in, and the units with no food at all. The Soufflé case skips, saying so, without the binary."""
+in, and the units with no food at all; and WordNet's tables (foonkb.lexicon) under a Datalog
+program, as under SQL. The Soufflé cases skip, saying so, without the binary."""
 
 from __future__ import annotations
 
@@ -52,3 +53,64 @@ def test_the_analogy_rules_give_the_same_rows_on_both_engines(engine, tmp_path: 
         for relation in EXPECTED
     }
     assert got == EXPECTED
+
+
+LEXICON_PROGRAM = """
+// The is-a ancestors of some words' first senses, over WordNet's nouns as foonkb stores them.
+.decl lemma(lemma:symbol, synset:number, sense:number)
+.input lemma
+.decl hypernym(synset:number, parent:number)
+.input hypernym
+.decl synset(synset:number, name:symbol)
+.input synset
+.decl above(synset:number, parent:number)
+above(s, p) :- lemma(_, s, 1), hypernym(s, p).
+above(s, p) :- above(s, q), hypernym(q, p).
+.decl ancestor(lemma:symbol, name:symbol)
+ancestor(l, n) :- lemma(l, s, 1), above(s, p), synset(p, n).
+.output ancestor
+"""
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_the_lexicon_facts_answer_datalog_as_they_answer_sql(engine, tmp_path: Path):
+    """WordNet's tables (foonkb.lexicon), written out by DuckDB's own COPY, give a Datalog program
+    the same is-a ancestors as a recursive query over the tables themselves."""
+    import duckdb
+
+    from foonkb.lexicon import ensure_lexicon
+
+    con = duckdb.connect()
+    ensure_lexicon(con)
+    words = ["honey", "leek", "mango"]
+    facts, out = tmp_path / "facts", tmp_path / "out"
+    facts.mkdir()
+    copies = {
+        "lemma": "select lemma, synset_id, sense from lexicon_lemmas where list_contains($words, lemma)",
+        "hypernym": "select synset_id, hypernym_id from lexicon_hypernyms",
+        "synset": "select synset_id, name from lexicon_synsets",
+    }
+    for relation, query in copies.items():
+        con.execute(f"create temp table copy_{relation} as {query}", {"words": words} if "$words" in query else None)
+        con.execute(f"copy copy_{relation} to '{facts / (relation + '.facts')}' (format csv, delimiter '\t', header false)")
+    program = tmp_path / "ancestors.dl"
+    program.write_text(LEXICON_PROGRAM)
+    assert run(program, facts, out, engine=engine) == engine
+    datalog = sorted(tuple(line.split("\t")) for line in (out / "ancestor.csv").read_text().splitlines())
+    sql = con.execute(
+        """
+        with recursive above(synset_id, parent) as (
+            select h.synset_id, h.hypernym_id from lexicon_hypernyms h
+            join lexicon_lemmas l on l.synset_id = h.synset_id and l.sense = 1 and list_contains($words, l.lemma)
+            union
+            select a.synset_id, h.hypernym_id from above a join lexicon_hypernyms h on h.synset_id = a.parent
+        )
+        select distinct l.lemma, s.name from lexicon_lemmas l join above a using (synset_id)
+        join lexicon_synsets s on s.synset_id = a.parent
+        where l.sense = 1 and list_contains($words, l.lemma)
+        order by all
+        """,
+        {"words": words},
+    ).fetchall()
+    assert datalog == sql
+    assert ("honey", "sweetening") in datalog and ("leek", "alliaceous plant") in datalog and ("mango", "fruit tree") in datalog
