@@ -2,13 +2,18 @@
 -- WordNet knows no food by (bread holds butter, a cup holds nothing eaten). What foonkb.quality
 -- leaves out when it looks for food in a tree. Needs the lexicon tables (foonkb/lexicon.py) and
 -- queries/adapt/setup.sql (label_text, label_key). No parameters.
+with containers as (
+    select distinct container as label, label_text(container) as text, label_key(container) as key
+    from objects
+    where container is not null
+),
+food_lemmas as (
+    select distinct l.lemma
+    from lexicon_lemmas l join lexicon_synsets s using (synset_id)
+    where s.lexical_file in ('noun.food', 'noun.substance')
+)
 select label from utensils
 union
-select distinct container from objects
-where container is not null
-  and not exists (
-      select 1 from lexicon_lemmas l join lexicon_synsets s using (synset_id)
-      where l.lemma in (label_text(container), label_key(container))
-        and s.lexical_file in ('noun.food', 'noun.substance')
-  )
+select label from containers
+where text not in (select lemma from food_lemmas) and key not in (select lemma from food_lemmas)
 order by 1;
