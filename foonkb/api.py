@@ -157,6 +157,7 @@ class KnowledgeBase:
         strategy: str = "idfs",
         time_limit: float = DEFAULT_TIME_LIMIT,
         explain: bool = True,
+        level: int = 3,
         **helper: Any,
     ) -> Answer:
         """The answer for one goal (a label, a JSON object, or a :class:`Goal`) under ``strategy``:
@@ -166,8 +167,9 @@ class KnowledgeBase:
         plan that succeeds with at least that probability) or ``strategy="most-reliable",
         human_steps=N``; ``human_rate=1.0`` and ``human_motions`` (a motion.txt-style file, or a
         dict of motion to rate) give the human's rates. Each step then says who does it
-        (``answer.steps[i].by``)."""
-        return self.plan_many([goal], strategy, time_limit, explain, **helper)[0]
+        (``answer.steps[i].by``). ``level``: FOON's level of detail a label or JSON goal is matched
+        at (3 the whole object, 2 label and states, 1 the label: the best matching object)."""
+        return self.plan_many([goal], strategy, time_limit, explain, level, **helper)[0]
 
     @_one_call_at_a_time
     def plan_many(
@@ -176,6 +178,7 @@ class KnowledgeBase:
         strategy: str = "idfs",
         time_limit: float = DEFAULT_TIME_LIMIT,
         explain: bool = True,
+        level: int = 3,
         **helper: Any,
     ) -> list[Answer]:
         """Answers for several goals (default: every goal of the goals file); ``helper`` as for :meth:`plan`."""
@@ -189,7 +192,7 @@ class KnowledgeBase:
         planner = self.planner
         if isinstance(goals, (str, dict, int, Goal)):
             goals = [goals]  # one goal, not a sequence of them (a label's letters)
-        chosen = planner.goals() if goals is None else [_goal(planner, g) for g in goals]
+        chosen = planner.goals() if goals is None else [_goal(planner, g, level) for g in goals]
         answers = answer_many(planner, chosen, strategy, kitchen_from_database(self.con), explain, time_limit, assistant)
         return [answer.on(self.con) for answer in answers]
 
@@ -272,15 +275,15 @@ class KnowledgeBase:
         return f"**foonkb knowledge base** `{self.name}`\n\n" + markdown_table(["measure", "value"], rows)
 
 
-def _goal(planner: Planner, goal: object) -> Goal:
+def _goal(planner: Planner, goal: object, level: int = 3) -> Goal:
     """A goal as the API takes it: a :class:`Goal`, a label, a JSON object as text or as a dict,
     or an object id."""
     if isinstance(goal, Goal):
         return goal
     if isinstance(goal, str):
-        return planner.find_goal(goal)
+        return planner.find_goal(goal, level)
     if isinstance(goal, dict):
-        return planner.find_goal(json.dumps(goal))
+        return planner.find_goal(json.dumps(goal), level)
     if isinstance(goal, int) and not isinstance(goal, bool):
         return planner.goal_by_id(goal)
     raise FoonkbError(f"plan: a goal is a label, a JSON object (text or dict) or an object id, not {goal!r}")

@@ -22,6 +22,7 @@ from foonkb.strategies import (
     DEFAULT_MAX_ADDED_STEPS,
     DEFAULT_THRESHOLD,
     DEFAULT_TIME_LIMIT,
+    LEVELS,
     STRATEGIES,
     TREE_STRATEGIES,
     WITH_HUMAN,
@@ -484,6 +485,11 @@ def _file_names(goals) -> dict[int, str]:  # type: ignore[no-untyped-def]
 @click.option("-o", "--output", type=click.Path(), help="Write to this file (with --all: this folder; default plans/).")
 @click.option("--all", "all_goals", is_flag=True, help="Plan every goal of the goals file, one file per goal and strategy.")
 @click.option(
+    "--level", type=click.Choice(["1", "2", "3"]), default="3", show_default=True,
+    help="FOON's level of detail GOAL is matched at: 3 the whole object; 2 its label and states; 1 its "
+    "label. Below 3 the best matching object is planned (the kitchen's or a reachable one, the shallowest).",
+)
+@click.option(
     "--time-limit", "time_limit_text", default=str(DEFAULT_TIME_LIMIT), show_default=True, metavar="SECONDS",
     help="Optimal strategies: seconds per goal; past it, the best tree found is written, labelled "
     "'best found, not proven optimal', with the solver's bound.",
@@ -496,6 +502,7 @@ def plan(
     output_format: str,
     output: str | None,
     all_goals: bool,
+    level: str,
     time_limit_text: str,
     success_text: str | None,
     human_rate_text: str | None,
@@ -523,6 +530,8 @@ def plan(
 
     if all_goals == (goal is not None):
         raise click.UsageError("give either a GOAL or --all")
+    if all_goals and level != "3":
+        raise click.UsageError("--level matches one GOAL; --all plans the goals file's objects as they are")
     if not all_goals and len(strategies) > 1:
         raise click.UsageError("give one --strategy for one goal (several only with --all)")
     chosen = strategies or (("idfs",) if not all_goals else TREE_STRATEGIES)
@@ -530,9 +539,10 @@ def plan(
     planner, kitchen = _open_planner(db_path)
     if not all_goals:
         assert goal is not None
-        (answer,) = answer_many(
-            planner, [planner.find_goal(goal)], chosen[0], kitchen, time_limit=time_limit, helper=helpers.get(chosen[0])
-        )
+        found = planner.find_goal(goal, int(level))
+        if level != "3":
+            click.echo(f"goal at level {level} ({LEVELS[int(level)]}): {found.obj.describe()} (object {found.object_id})", err=True)
+        (answer,) = answer_many(planner, [found], chosen[0], kitchen, time_limit=time_limit, helper=helpers.get(chosen[0]))
         click.echo(answer.summary(), err=True)
         if answer.status in (NOT_FOUND_IN_TIME, NO_PLAN):
             sys.exit(1)

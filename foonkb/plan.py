@@ -41,7 +41,9 @@ from foonkb.optimal import HUMAN, ROBOT, HumanHelper, Optimum, exact_probability
 from foonkb.resources import query_text
 from foonkb.strategies import (
     DEFAULT_TIME_LIMIT,
+    FULL_DETAIL,
     GREEDY_STRATEGIES,
+    LEVELS,
     OPTIMAL_STRATEGIES,
     PAPER_STRATEGIES,
     STRATEGIES,
@@ -205,8 +207,29 @@ class Planner:
             raise FoonkbError(f"goal: no object has the id {object_id}")
         return Goal(object_id, found[object_id])
 
-    def find_goal(self, text: str) -> Goal:
-        """A goal by label (a goal of the goals file, else a unique FOON object) or as a JSON object."""
+    def find_goal(self, text: str, level: int = FULL_DETAIL) -> Goal:
+        """A goal by label (a goal of the goals file, else a unique FOON object) or as a JSON object.
+
+        ``level`` is FOON's level of detail the goal is matched at (:data:`LEVELS`): 3 the whole
+        object; 2 its label and states; 1 its label. Below 3 the best object that matches is taken
+        (one the kitchen has or can make, the shallowest), a label alone at level 1 too."""
+        if level not in LEVELS:
+            raise FoonkbError(f"level: one of {', '.join(map(str, LEVELS))} (FOON's levels of detail), not {level!r}")
+        if level < FULL_DETAIL and (level == 1 or text.lstrip().startswith("{")):
+            obj = parse_object_text(text, "goal") if text.lstrip().startswith("{") else FoonObject(text.strip().lower())
+            rows = self.con.execute(
+                query_text("plan/find_at_level.sql"),
+                {
+                    "label": obj.label,
+                    "states": list(obj.states),
+                    "ingredients": list(obj.ingredients),
+                    "container": obj.container,
+                    "level": level,
+                },
+            ).fetchall()
+            if not rows:
+                raise FoonkbError(f"goal: no object in the knowledge base is {obj.describe()} at level {level} ({LEVELS[level]})")
+            return Goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
         if text.lstrip().startswith("{"):
             obj = parse_object_text(text, "goal")
             rows = self.con.execute(

@@ -25,3 +25,7 @@ DEFAULT_THRESHOLD = 0.9
 # At most this many steps make an ingredient added to an adapted dish (adapt --max-added-steps):
 # 5 or more is a detour no cook takes for one ingredient (issue 21).
 DEFAULT_MAX_ADDED_STEPS = 4
+
+# FOON's levels of detail (FOON_API's): what of an object a goal is matched by (plan --level).
+LEVELS = {1: "the label", 2: "the label and states", 3: "the whole object"}
+FULL_DETAIL = 3
