@@ -57,6 +57,7 @@ from foonkb.strategies import (
     DEFAULT_MAX_ADDED_STEPS,
     DEFAULT_THRESHOLD,
     DEFAULT_TIME_LIMIT,
+    LEVELS,
 )
 from foonkb.validate import Kitchen, Replay, replay, required_inputs
 from foonkb.writers import object_json, unit_lines
@@ -156,6 +157,7 @@ class Adaptation:
     replay: Replay | None
     problem: str = ""  # why there is no tree, when there is none
     kept: tuple[str, ...] = ()  # dish ingredients the recipe does not list, kept: the tree needs them
+    level: int = 1  # FOON's level of detail the ingredients must be matched at to cover (adapt --level)
     brought: tuple[FoonObject, ...] = ()  # listed ingredients the cook brings: the tree assumes the kitchen and these
 
     @property
@@ -169,14 +171,30 @@ class Adaptation:
 
     @property
     def covers(self) -> bool:
-        """Every listed ingredient appears in the tree, in the listed state or as a named substitute
-        (an ingredient listed without a name cannot be shown to appear: such a recipe does not cover)."""
-        return (
-            self.replay is not None
-            and not self.missing
-            and not any(m.how == UNNAMED for m in self.mappings)
-            and all(_appears(m, self.steps) for m in self.mappings)
-        )
+        """Every listed ingredient appears in the tree, matched at the level of detail asked
+        (``level``; at 1, in the listed state or as a named substitute): an ingredient listed
+        without a name cannot be shown to appear, so such a recipe does not cover."""
+        return self.detail >= self.level
+
+    @property
+    def detail(self) -> int:
+        """FOON's most detailed level at which every listed ingredient appears in the tree (0: not
+        at any): 1 by its label or a justified substitute, in some state; 2 in the listed state
+        too; 3 as itself (its own label, or brought by the cook), in the listed state, an object
+        of its own rather than only inside another."""
+        if (
+            self.replay is None
+            or self.missing
+            or any(m.how == UNNAMED for m in self.mappings)
+            or not all(_appears(m, self.steps) for m in self.mappings)
+        ):
+            return 0
+        wanted = [m for m in self.mappings if m.how not in LEFT_OUT]
+        if not all(m.state_listed for m in wanted):
+            return 1
+        if not all(m.match in OWN_NAME + ("brought",) and not m.named for m in wanted):
+            return 2
+        return 3
 
     @property
     def covers_as_listed(self) -> bool:
@@ -191,11 +209,12 @@ class Adaptation:
     def verdict(self) -> str:
         if not self.steps:
             return "no tree"
+        if self.covers:
+            coverage = f"covers at level {self.detail} ({LEVELS[self.detail]})"
+        else:
+            coverage = "does not cover" + (f" at level {self.level} (covers at level {self.detail})" if self.detail else "")
         return ", ".join(
-            [
-                "replays" if self.replays else "does not replay",
-                "covers" if self.covers else "does not cover",
-            ]
+            ["replays" if self.replays else "does not replay", coverage]
             + ([f"missing {len(self.missing)}"] if self.missing else [])
         )
 
@@ -283,6 +302,8 @@ class Adaptation:
                 "replays": self.replays,
                 "covers": self.covers,
                 "covers_as_listed": self.covers_as_listed,
+                "level": self.detail,
+                "level_asked": self.level,
                 "missing": [m.ingredient.object + (f" ({m.ingredient.state})" if m.ingredient.state else "") for m in self.missing],
                 "first_failing_step": None if failure is None else failure.step,
             },
@@ -322,10 +343,14 @@ class Adapter:
     # A listed ingredient the kitchen cannot have is brought by the cook (foonkb.analogy); False:
     # it is missing, and the tree assumes the knowledge base's kitchen alone.
     cook_brings: bool = True
+    # FOON's level of detail a listed ingredient must be matched at for the tree to cover (LEVELS).
+    level: int = 1
     _trees: dict[int, tuple[Step, ...] | None] = field(default_factory=dict)
     _analogies: Analogies | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
+        if self.level not in LEVELS or isinstance(self.level, bool):
+            raise FoonkbError(f"level: one of {', '.join(map(str, LEVELS))} (FOON's levels of detail), not {self.level!r}")
         ensure_lexicon(self.con)
         self.con.execute(query_text("adapt/setup.sql"))
         # Labels that are no food (utensils, containers WordNet knows no food by) and the default
@@ -466,7 +491,7 @@ class Adapter:
         if not reference:
             problem = "the reference dish is in the kitchen already" if reference == () else "the kitchen cannot make the reference dish"
             mappings = tuple(Mapping(i, MISSING, None, None, None, False, problem) for i in w.wanted)
-            return Adaptation(recipe, self.strategy, dish, 0, (), dish.dish, mappings, (), None, problem)
+            return Adaptation(recipe, self.strategy, dish, 0, (), dish.dish, mappings, (), None, problem, level=self.level)
         mappings = [
             Mapping(i, NOT_AN_INGREDIENT if i.object else UNNAMED, None, None, None, False, "left out")
             for i in listed
@@ -557,6 +582,7 @@ class Adapter:
         mappings.sort(key=lambda m: order[id(m.ingredient)])
         return Adaptation(
             recipe, self.strategy, dish, len(reference), steps, goal, tuple(mappings), tuple(accepted), result, kept=kept,
+            level=self.level,
             brought=tuple(dict.fromkeys(o for o in brought if o.key not in self.kitchen.keys)),
         )
 

@@ -205,13 +205,15 @@ class KnowledgeBase:
         time_limit: float = DEFAULT_TIME_LIMIT,
         max_added_steps: int = DEFAULT_MAX_ADDED_STEPS,
         cook_brings: bool = True,
+        level: int = 1,
     ):  # type: ignore[no-untyped-def]
         """Adapted task trees for recipe files or folders (``foonkb adapt``): a list of
         :class:`foonkb.adapt.Adaptation` (``.steps``, ``.mappings`` with each substitute's
         ``.reason``, ``.replays``, ``.covers``, ``.text()``); :func:`foonkb.adapt.summarise` makes
         the per-type table, :func:`foonkb.quality.measure` says whether a cook would accept a tree.
         ``cook_brings=False`` (``--kitchen-only``): an ingredient the kitchen cannot have is missing,
-        never brought by the cook (``.brought``)."""
+        never brought by the cook (``.brought``). ``level`` (1, 2, 3): FOON's level of detail an
+        ingredient must be matched at for a tree to cover (``.detail`` is the level reached)."""
         from foonkb.adapt import Adapter, adapt_recipes
         from foonkb.validate import kitchen_from_database
 
@@ -219,7 +221,7 @@ class KnowledgeBase:
             raise FoonkbError(f"max_added_steps: give a whole number of steps, 0 or more, not {max_added_steps!r}")
         adapter = Adapter(
             self.con, self.planner, kitchen_from_database(self.con), strategy, threshold, time_limit, max_added_steps,
-            cook_brings=bool(cook_brings),
+            cook_brings=bool(cook_brings), level=level,
         )
         return adapt_recipes(adapter, recipes)
 

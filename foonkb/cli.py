@@ -655,6 +655,12 @@ ADAPT_FORMATS = {"foon": ".txt", "json": ".json"}
     "By default the cook brings it, prepared as the FOON prepares it or its nearest kind of food.",
 )
 @click.option(
+    "--level", type=click.Choice(["1", "2", "3"]), default="1", show_default=True,
+    help="FOON's level of detail an ingredient must be matched at for a tree to cover the recipe: 1 its "
+    "label (or a substitute of its kind) in any state; 2 in the listed state too; 3 as itself, in the "
+    "listed state. The verdict says the most detailed level each tree reaches.",
+)
+@click.option(
     "--time-limit", "time_limit_text", default=str(DEFAULT_TIME_LIMIT), show_default=True, metavar="SECONDS",
     help="Optimal strategies: seconds per tree planned.",
 )
@@ -668,6 +674,7 @@ def adapt(
     threshold: str,
     max_added_steps: int,
     kitchen_only: bool,
+    level: str,
     time_limit_text: str,
 ) -> None:
     """Adapt task trees to RECIPES the FOON has never seen, given as ingredient lists.
@@ -693,7 +700,8 @@ def adapt(
         _refuse_json_among_recipes(Path(output or "adapted") if many else (Path(output) if output else None), recipes, many)
     planner, kitchen = _open_planner(db_path)
     adapter = Adapter(
-        planner.con, planner, kitchen, strategy, similarity, time_limit, max_added_steps, cook_brings=not kitchen_only
+        planner.con, planner, kitchen, strategy, similarity, time_limit, max_added_steps,
+        cook_brings=not kitchen_only, level=int(level),
     )
     problems: list[InputError] | None = [] if many else None
     adaptations = adapt_recipes(adapter, files, progress=many, problems=problems)

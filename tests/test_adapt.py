@@ -402,7 +402,8 @@ def test_json_output_explains_the_choice_the_mapping_and_the_verdict(run, kb_pat
     assert data["dish"]["matches"] == [{"ingredient": "eggs", "dish_ingredient": "egg", "kind": "plural", "score": 1.0}]
     assert data["ingredients"][0]["how"] == IN_TREE and data["dropped"] == ["salt"]
     assert data["verdict"] == {
-        "replays": True, "covers": True, "covers_as_listed": True, "missing": [], "first_failing_step": None
+        "replays": True, "covers": True, "covers_as_listed": True, "level": 3, "level_asked": 1, "missing": [],
+        "first_failing_step": None,
     }
     assert [s["change"] for s in data["steps"]][-1] == "adapted"
 
@@ -640,3 +641,33 @@ def test_the_command_says_what_the_cook_brings_and_kitchen_only_turns_it_off(run
     with foonkb.connect(kb_path, read_only=True) as kb:
         (api,) = kb.adapt(path, cook_brings=False)
     assert api.brought == () and [m.ingredient.object for m in api.missing] == ["eggplant"]
+
+
+def test_coverage_is_judged_at_foons_levels_of_detail(adapter):
+    """Level 3: every ingredient as itself in the listed state; 2: the listed state, a substitute
+    of its kind allowed; 1: its label or kind in any state. The verdict names the level reached;
+    a tree covers only at or above the level asked (adapt --level)."""
+    exact = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated")))
+    kind = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("cheddar cheese", "grated")))
+    state = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("tomato", "pureed")))
+    assert [a.detail for a in (exact, kind, state)] == [3, 2, 1]
+    assert kind.verdict == "replays, covers at level 2 (the label and states)"
+    strict = Adapter(adapter.con, adapter.planner, adapter.kitchen, level=3)
+    judged = [strict.adapt(a.recipe) for a in (exact, kind, state)]
+    assert [a.covers for a in judged] == [True, False, False]
+    assert judged[1].verdict == "replays, does not cover at level 3 (covers at level 2)"
+    assert judged[1].steps == kind.steps  # the level judges the tree; it does not change it
+    assert Adapter(adapter.con, adapter.planner, adapter.kitchen, level=2).adapt(state.recipe).covers is False
+    with pytest.raises(foonkb.FoonkbError, match="level: one of 1, 2, 3"):
+        Adapter(adapter.con, adapter.planner, adapter.kitchen, level=4)
+
+
+def test_the_command_takes_the_level_asked(run, kb_path, tmp_path):
+    path = write_recipe(
+        tmp_path, "r.json",
+        {"id": "r", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}, {"object": "tomato", "state": "pureed"}]},
+    )
+    loose = json.loads(run("adapt", path, "--db", kb_path, "-f", "json").stdout)["verdict"]
+    strict = json.loads(run("adapt", path, "--db", kb_path, "-f", "json", "--level", "2").stdout)["verdict"]
+    assert (loose["covers"], loose["level"], loose["level_asked"]) == (True, 1, 1)
+    assert (strict["covers"], strict["level"], strict["level_asked"]) == (False, 1, 2)

@@ -3,6 +3,8 @@ states, and every tree called `replays` replayed again from its FOON text by the
 
 from __future__ import annotations
 
+from collections import Counter
+
 import pytest
 from conftest import FOON, need_shared
 from foonkb.loader.recipes import read_recipe, recipe_paths
@@ -63,6 +65,12 @@ def test_what_the_cook_brings_is_listed_and_nothing_else(adapted):
         assert all(o.key in in_steps for o in adaptation.brought), adaptation.recipe.path
     cloned = [a for a in results if any(s.changes and s.changes[0].startswith("cloned from unit") for s in a.steps)]
     assert len(cloned) == 29
+
+
+def test_the_levels_of_detail_the_trees_cover_at(adapted):
+    """Recipe1M's states are noisy: nearly every covering tree covers at level 1 only."""
+    _, results = adapted
+    assert Counter(a.detail for a in results) == {3: 5, 2: 1, 1: 677, 0: 277}
 
 
 def test_the_quality_the_readme_states(adapted):
