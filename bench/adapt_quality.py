@@ -12,6 +12,8 @@ trees with a step cloned by analogy), and the wall time of all 960.
 from __future__ import annotations
 
 import argparse
+import json
+import statistics
 import sys
 import tempfile
 import time
@@ -24,7 +26,8 @@ import foonkb
 from foonkb.adapt import Adapter
 from foonkb.loader.recipes import read_recipe, recipe_paths
 from foonkb.plan import Planner
-from foonkb.quality import DETOUR_STEPS, measure_all
+from foonkb.errors import FoonkbError
+from foonkb.quality import DETOUR_STEPS, covered_share, held_out, ingredient_recall, measure_all, motion_jaccard
 from foonkb.validate import kitchen_from_database
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
@@ -39,7 +42,15 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--pairs", type=int, default=20, help="how many substitute pairs to print")
     parser.add_argument("--strategy", default="fewest-units")
+    parser.add_argument("--leave-one-out-only", action="store_true", help="only the lab recipes held out, one by one")
+    parser.add_argument("--limit", type=int, help="hold out only the first N lab recipes")
     args = parser.parse_args()
+    if not args.leave_one_out_only:
+        recipe1m(args)
+    leave_one_out(args.strategy, args.limit)
+
+
+def recipe1m(args: argparse.Namespace) -> None:
     recipes = [read_recipe(p) for p in recipe_paths(SHARED / "recipe1m" / t for t in TYPES)]
     with tempfile.TemporaryDirectory() as tmp, foonkb.connect(Path(tmp) / "u22.duckdb") as kb:
         kb.load(SHARED / "universal-2022")
@@ -74,7 +85,76 @@ def main() -> None:
     print(f"trees where the cook brings a listed ingredient the kitchen cannot have: {share(brought, n)} ({ingredients} ingredients)")
     print(f"replaying and covering with the cook bringing nothing: {share(alone, n)}")
     print(f"trees with a step cloned by analogy (rules/analogy.dl): {cloned}")
+    levels = Counter(a.detail for a in results)
+    print("trees by the most detailed level of FOON they cover at: "
+          + ", ".join(f"{level} {levels[level]}" for level in (3, 2, 1)) + f", none {levels[0]}")
     print("most frequent foreign foods (trees): " + ", ".join(f"{f} {c}" for f, c in foreign.most_common(12)))
+
+
+def leave_one_out(strategy: str, limit: int | None) -> None:
+    """Each lab recipe of subgraphs/json held out: the others loaded (with universal-2022's
+    kitchen, utensils, categories and default ingredients), the recipe adapted back from its raw
+    ingredients and dish type, and compared with its true tree; the reference dish's own tree,
+    unadapted, is the baseline."""
+    folder, sidecars = SHARED / "subgraphs" / "json", SHARED / "universal-2022"
+    files = sorted(folder.glob("*.json"))
+    utensils = frozenset(line.strip() for line in (sidecars / "utensils.txt").read_text().splitlines() if line.strip())
+    categories = [
+        (key.split(","), [d["label"] for d in dishes])
+        for key, dishes in json.loads((sidecars / "recipe_category.json").read_text()).items()
+    ]
+    held = [(path, held_out(path, utensils, categories)) for path in files]
+    typed = [(path, h) for path, h in held if h is not None][:limit]
+    rows = []
+    started = time.perf_counter()
+    for path, h in typed:
+        with tempfile.TemporaryDirectory() as tmp, foonkb.connect(Path(tmp) / "kb.duckdb") as kb:
+            kb.load(
+                *(f for f in files if f != path),
+                kitchen=sidecars / "kitchen.json", utensils=sidecars / "utensils.txt",
+                dishes=sidecars / "recipe_category.json", default_ingredients=sidecars / "default_ingredients.txt",
+                ingredient_mapping=sidecars / "default_ingredient_mapping.json",
+            )
+            kb.derive()
+            adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), strategy)
+            try:
+                adapted = adapter.adapt(h.recipe)
+            except FoonkbError:  # no dish of its type left once it is held out
+                rows.append(None)
+                continue
+            reference = (adapter.trees([adapted.dish.object_id])[adapted.dish.object_id] or ()) if adapted.dish else ()
+            labels = [i.object for i in h.recipe.ingredients]
+            true_motions = [s.motion for s in h.steps]
+            rows.append({
+                "trees": bool(adapted.steps),
+                "recall": ingredient_recall(labels, (o for s in adapted.steps for o in s.inputs + s.outputs), adapter.not_food),
+                "covered": covered_share(adapted),
+                "jaccard": motion_jaccard([s.motion for s in adapted.steps], true_motions),
+                "steps": len(adapted.steps), "true_steps": len(h.steps),
+                "base_recall": ingredient_recall(labels, (o for s in reference for o in s.inputs + s.outputs), adapter.not_food),
+                "base_jaccard": motion_jaccard([s.motion for s in reference], true_motions),
+                "base_steps": len(reference),
+            })
+    seconds = time.perf_counter() - started
+    done = [r for r in rows if r is not None and r["trees"]]
+    untyped = sum(h is None for _, h in held)
+    print(f"leave-one-out on {len(files)} lab recipes of subgraphs/json: {untyped} name a dish no category lists; "
+          f"{len(typed)} held out one by one ({seconds:.0f} s)")
+    print(f"  trees: {len(done)} of {len(typed)} (target 100 of 110)")
+    if not done:
+        return
+    for name, key, base in (
+        ("ingredient recall (own label)", "recall", "base_recall"),
+        ("motion-multiset Jaccard", "jaccard", "base_jaccard"),
+    ):
+        print(f"  {name}: adapted {statistics.mean(r[key] for r in done):.3f}, reference dish unadapted "
+              f"{statistics.mean(r[base] for r in done):.3f} (mean over the {len(done)} trees)")
+    print(f"  ingredient recall (own label, justified substitute or brought): adapted "
+          f"{statistics.mean(r['covered'] for r in done):.3f}")
+    print(f"  steps: adapted median {statistics.median(r['steps'] for r in done)}, reference median "
+          f"{statistics.median(r['base_steps'] for r in done)}, true median {statistics.median(r['true_steps'] for r in done)}; "
+          f"mean |adapted - true| {statistics.mean(abs(r['steps'] - r['true_steps']) for r in done):.1f}")
+    print("  targets: motion Jaccard >= 0.40, ingredient recall >= 0.90")
 
 
 if __name__ == "__main__":

@@ -7,7 +7,8 @@ query or a plain function:
 1. **Reference dish** (``queries/adapt/dish_candidates.sql``): among the dishes of the recipe's
    type (``dishes``, from ``recipe_category.json``), the one whose ingredients match the most
    recipe ingredients; labels match exactly, as plurals, by last words (flour, wheat flour) or by
-   Jaro-Winkler similarity (``queries/adapt/setup.sql``). Every match is reported.
+   Jaro-Winkler similarity (``queries/adapt/setup.sql``). Every match is reported. When the
+   kitchen can make none of the type's dishes, the best dish of any type it can make (``other_type``).
 2. **Its tree**: planned like any goal (:mod:`foonkb.plan`, by default ``fewest-units``).
 3. **Mapping**: each recipe ingredient is found in the tree (``label_matches.sql``), in the listed
    state or not; else the object of the knowledge base that stands for it
@@ -97,7 +98,7 @@ class DishChoice:
     matches: tuple[dict[str, Any], ...]  # {ingredient, dish_ingredient, kind, score}
     reachable: bool
     candidates: int  # dishes of the type that were scored
-
+    other_type: bool = False  # none of the type's dishes can be made: the best of any type
 
 @dataclass(frozen=True)
 class Mapping:
@@ -186,7 +187,7 @@ class Adaptation:
             self.replay is None
             or self.missing
             or any(m.how == UNNAMED for m in self.mappings)
-            or not all(_appears(m, self.steps) for m in self.mappings)
+            or not all(appears(m, self.steps) for m in self.mappings)
         ):
             return 0
         wanted = [m for m in self.mappings if m.how not in LEFT_OUT]
@@ -225,6 +226,8 @@ class Adaptation:
         lines = [f"# recipe {self.recipe.id} ({self.recipe.type}), adapted by foonkb ({self.strategy})"]
         if self.dish is not None:
             lines.append(f"# reference dish: {self.dish.dish.describe()} (object {self.dish.object_id})")
+            if self.dish.other_type:
+                lines.append(f"# (the kitchen can make no dish of type {self.recipe.type}: the dish of any type matching the most ingredients)")
         if self.goal is not None:
             lines.append(f"# adapted dish: {self.goal.describe()}")
         lines.extend(f"# ingredient {m.describe()}" for m in self.mappings)
@@ -266,6 +269,7 @@ class Adaptation:
                 "matches": list(self.dish.matches),
                 "reachable": self.dish.reachable,
                 "candidates": self.dish.candidates,
+                "other_type": self.dish.other_type,
             },
             "goal": None if self.goal is None else object_json(self.goal),
             "ingredients": [
@@ -429,19 +433,28 @@ class Adapter:
     # ---- the stages ----------------------------------------------------------------------
 
     def _choose_dishes(self, work: list[_Work]) -> None:
-        rows = self.con.execute(
-            query_text("adapt/dish_candidates.sql"),
-            {
-                "recipes": [
-                    {"recipe": n, "type": w.recipe.type, "ingredients": [w.named[id(i)][0] for i in w.wanted]}
-                    for n, w in enumerate(work)
-                ],
-                "threshold": self.threshold,
-            },
-        ).fetchall()
-        dishes = self.planner.objects(row[1] for row in rows)
-        for n, object_id, matched, matches, reachable, _, candidates in rows:
-            work[n].dish = DishChoice(object_id, dishes[object_id], matched, tuple(matches), reachable, candidates)
+        def scored(numbers: Iterable[int], any_type: bool) -> list[tuple[Any, ...]]:
+            recipes = [
+                {"recipe": n, "type": work[n].recipe.type, "ingredients": [work[n].named[id(i)][0] for i in work[n].wanted]}
+                for n in numbers
+            ]
+            if not recipes:
+                return []
+            return self.con.execute(
+                query_text("adapt/dish_candidates.sql"),
+                {"recipes": recipes, "threshold": self.threshold, "any_type": any_type},
+            ).fetchall()
+
+        rows = scored(range(len(work)), False)
+        # A type none of whose dishes the kitchen can make: the dish of any type it can make that
+        # matches the most ingredients (one at least) is the reference, and the output says so.
+        wider = {row[0]: row for row in scored([row[0] for row in rows if not row[4]], True) if row[4] and row[2] > 0}
+        dishes = self.planner.objects([row[1] for row in rows] + [row[1] for row in wider.values()])
+        for row in rows:
+            n, object_id, matched, matches, reachable, _, candidates = wider.get(row[0], row)
+            work[n].dish = DishChoice(
+                object_id, dishes[object_id], matched, tuple(matches), reachable, candidates, other_type=row[0] in wider
+            )
         for w in work:
             if w.dish is None:
                 raise InputError(w.recipe.path, None, f"type {w.recipe.type!r} has no dishes in the knowledge base")
@@ -565,18 +578,18 @@ class Adapter:
         steps, goal = rewrite(reference, dish.dish, prepared, additions, accepted, utensils)
         result = self._replay(steps, goal, recipe, kitchen)
         # A drop must not take a listed ingredient with it (egg white and yolk made from the egg).
-        present = [m for m in mappings if _appears(m, steps)]
+        present = [m for m in mappings if appears(m, steps)]
         for label in dropped:
             trial = rewrite(reference, dish.dish, prepared, additions, accepted + [label], utensils)
             trial_result = self._replay(*trial, recipe, kitchen)
             if (
                 trial_result.ok
                 and all(step.inputs for step in trial[0])
-                and all(_appears(m, trial[0]) for m in present)
+                and all(appears(m, trial[0]) for m in present)
             ):
                 accepted.append(label)
                 (steps, goal), result = trial, trial_result
-                present = [m for m in mappings if _appears(m, steps)]
+                present = [m for m in mappings if appears(m, steps)]
         kept = tuple(label for label in dropped if label not in accepted)
         order = {id(i): n for n, i in enumerate(listed)}
         mappings.sort(key=lambda m: order[id(m.ingredient)])
@@ -681,7 +694,7 @@ def foods(objects: Iterable[FoonObject], not_food: Collection[str]) -> set[str]:
     return found
 
 
-def _appears(mapping: Mapping, steps: Sequence[AdaptedStep]) -> bool:
+def appears(mapping: Mapping, steps: Sequence[AdaptedStep]) -> bool:
     """Whether what stands for a listed ingredient is in some step (its label, at least its states)."""
     if mapping.how in LEFT_OUT:
         return True

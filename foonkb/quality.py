@@ -15,15 +15,22 @@ dish's own tree beside it, and use nothing of how the adapter chose:
 * **added last**: whether an ingredient is added into the tree's last step (plating, slicing:
   rarely where a cook adds it);
 * **replays** and **covers**, as the adapter's validator-backed verdict says.
+
+And for a lab recipe held out of the FOON and adapted back from its raw ingredients
+(:func:`held_out`): the :func:`ingredient_recall` of its ingredients in the adapted tree and the
+:func:`motion_jaccard` of the two trees' motions.
 """
 
 from __future__ import annotations
 
-from collections.abc import Collection, Sequence
+from collections import Counter
+from collections.abc import Collection, Iterable, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
-from foonkb.adapt import ADDED, SUBSTITUTE, Adaptation, Adapter, foods
-from foonkb.loader.model import ObjectKey
+from foonkb.adapt import ADDED, LEFT_OUT, SUBSTITUTE, Adaptation, Adapter, appears, foods
+from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
+from foonkb.loader.recipes import Recipe
 from foonkb.plan import Step
 
 DETOUR_STEPS = 5  # an addition needing this many added steps or more is a detour
@@ -114,3 +121,72 @@ def measure(
         adaptation.recipe.id, foreign, added_steps, substitutes, adaptation.replays, adaptation.covers, added_last,
         len(adaptation.brought),
     )
+
+
+# ---- leave-one-out reconstruction (issue 21, item 6) -------------------------------------------
+
+
+@dataclass(frozen=True)
+class HeldOut:
+    """A lab recipe held out of the FOON: its true tree, the dish it makes, its raw ingredients."""
+
+    recipe: Recipe  # the dish's type and the raw ingredients, as adapt takes them
+    steps: tuple[UnitOccurrence, ...]  # the true tree
+    dish: FoonObject
+
+
+def held_out(
+    path: str | Path, utensils: Collection[str], categories: Sequence[tuple[Sequence[str], Sequence[str]]]
+) -> HeldOut | None:
+    """The recipe a lab subgraph is, as Recipe1M would give it: its dish (of the objects made and
+    never taken in, not utensils, the one holding the most ingredients, the latest on a tie), the
+    dish's type (``categories`` as (names, dish labels), the first name of the first category
+    whose dishes include the dish's label, else whose names include it, its last word, or that
+    word's singular), and its raw ingredients (the food among inputs no unit makes, each label
+    once, with its first state). None when no category names the dish."""
+    from foonkb.loader.recipes import Ingredient
+    from foonkb.validate import read_tree
+
+    steps, _ = read_tree(path)
+    made = {o.key for s in steps for o in s.outputs}
+    taken = {o.key for s in steps for o in s.inputs}
+    ends = [
+        (len(o.ingredients), n, o) for n, s in enumerate(steps) for o in s.outputs
+        if o.key not in taken and o.label not in utensils
+    ]
+    if not ends:
+        return None
+    dish = max(ends, key=lambda e: (e[0], e[1]))[2]
+    last_word = dish.label.split()[-1]
+    words = {dish.label, last_word, last_word[:-1] if last_word.endswith("s") else last_word}
+    kind = next((names[0] for names, labels in categories if dish.label in labels), None)
+    kind = kind or next((names[0] for names, _ in categories if words & set(names)), None)
+    if kind is None:
+        return None
+    raw: dict[str, str | None] = {}
+    for step in steps:
+        for obj in step.inputs:
+            if obj.key not in made and obj.label not in utensils and not obj.is_bare_tool:
+                raw.setdefault(obj.label, obj.states[0] if obj.states else None)
+    ingredients = tuple(Ingredient(label, state, n) for n, (label, state) in enumerate(raw.items(), 1))
+    return HeldOut(Recipe(Path(path).stem, kind, ingredients, str(path)), tuple(steps), dish)
+
+
+def motion_jaccard(a: Iterable[str], b: Iterable[str]) -> float:
+    """Jaccard similarity of two multisets of motions: shared counts over combined counts."""
+    first, second = Counter(a), Counter(b)
+    union = sum((first | second).values())
+    return sum((first & second).values()) / union if union else 1.0
+
+
+def ingredient_recall(ingredients: Iterable[str], objects: Iterable[FoonObject], not_food: Collection[str]) -> float:
+    """The share of ``ingredients`` (labels) that are food of ``objects`` under their own label."""
+    wanted = set(ingredients)
+    return len(wanted & foods(objects, not_food)) / len(wanted) if wanted else 1.0
+
+
+def covered_share(adaptation: Adaptation) -> float:
+    """The share of the recipe's named ingredients that appear in the tree under their own label,
+    a justified substitute or what the cook brings (the adapter's mapping, checked on the steps)."""
+    wanted = [m for m in adaptation.mappings if m.how not in LEFT_OUT]
+    return sum(appears(m, adaptation.steps) for m in wanted) / len(wanted) if wanted else 1.0

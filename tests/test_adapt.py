@@ -123,6 +123,7 @@ KITCHEN = [
     {"label": "vanilla wafer", "states": ["whole"], "ingredients": [], "container": None},
 ]
 OMELETTE = {"label": "omelette", "states": ["cooked"], "ingredients": ["egg", "salt"], "container": "pan"}
+SOUFFLE = {"label": "souffle", "states": ["baked"], "ingredients": ["egg"], "container": "pan"}  # no unit makes it
 
 
 @pytest.fixture(scope="module")
@@ -131,7 +132,7 @@ def kitchen_folder(tmp_path_factory) -> Path:
     (folder / "omelette.txt").write_text(FOON_TEXT)
     (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
     (folder / "utensils.txt").write_text("bowl\nfork\nshaker\npan\nstove\nknife\ngrater\nblender\n")
-    (folder / "recipe_category.json").write_text(json.dumps({"omelette,omelet,egg": [OMELETTE]}))
+    (folder / "recipe_category.json").write_text(json.dumps({"omelette,omelet,egg": [OMELETTE], "souffle": [SOUFFLE]}))
     (folder / "default_ingredients.txt").write_text("butter\n")
     (folder / "default_ingredient_mapping.json").write_text(
         json.dumps({"hen egg,raw": {"object": "egg", "state": "whole"}})
@@ -671,3 +672,13 @@ def test_the_command_takes_the_level_asked(run, kb_path, tmp_path):
     strict = json.loads(run("adapt", path, "--db", kb_path, "-f", "json", "--level", "2").stdout)["verdict"]
     assert (loose["covers"], loose["level"], loose["level_asked"]) == (True, 1, 1)
     assert (strict["covers"], strict["level"], strict["level_asked"]) == (False, 1, 2)
+
+
+def test_a_type_whose_dishes_the_kitchen_cannot_make_takes_the_nearest_dish_of_any_type(adapter):
+    result = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), kind="souffle"))
+    assert result.dish is not None and result.dish.other_type and result.dish.dish.label == "omelette"
+    assert result.replays and result.covers
+    assert "# (the kitchen can make no dish of type souffle: the dish of any type matching the most ingredients)" in result.text()
+    assert result.to_json()["dish"]["other_type"] is True
+    same = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated")))
+    assert same.dish is not None and not same.dish.other_type

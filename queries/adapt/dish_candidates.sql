@@ -3,14 +3,17 @@
 -- The first row is the choice: a dish the kitchen can make (when there is one), then the most
 -- ingredients matched, then the stronger matches, then the fewest dish ingredients the recipe
 -- lacks, then the lowest id. Needs queries/adapt/setup.sql and `foonkb derive` (reachable).
--- Parameters: $recipes (list of {recipe: a number, type, ingredients: labels}), $threshold.
+-- Parameters: $recipes (list of {recipe: a number, type, ingredients: labels}), $threshold, and
+-- $any_type: score the dishes of every category instead (foonkb.adapt asks, for a recipe none of
+-- whose type's dishes the kitchen can make).
 -- One row per recipe: its choice, and how many dishes were scored.
 with recipe as (
     select r.recipe, r.type, r.ingredients
     from (select unnest($recipes::struct(recipe integer, type varchar, ingredients varchar[])[]) as r)
 ), dish as (
     select distinct recipe.recipe, d.object_id
-    from recipe join dish_types t on label_text(t.type) = label_text(recipe.type) join dishes d using (category_id)
+    from recipe join dish_types t on $any_type or label_text(t.type) = label_text(recipe.type)
+    join dishes d using (category_id)
 ), wanted as (
     select recipe, name as ingredient, label_text(name) as text, label_key(name) as key
     from (select distinct recipe, unnest(ingredients) as name from recipe)
