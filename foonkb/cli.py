@@ -805,8 +805,15 @@ def _write_adaptations(adaptations, folder: Path, output_format: str, inputs: li
 @click.option("--kitchen", type=click.Path(dir_okay=False), help="Take the kitchen from this JSON file instead.")
 @click.option("--utensils", type=click.Path(dir_okay=False), help="Utensil labels (default: utensils.txt beside --kitchen).")
 @click.option("--goal", help="The goal to check for at the end: a JSON object, or (with --db) a goal label.")
+@click.option(
+    "--bring", type=click.Path(dir_okay=False),
+    help="Objects the cook brings, added to the kitchen: 'foonkb adapt -f json' output (its \"brought\") "
+    "or a JSON list of objects.",
+)
 @reports_errors
-def validate(tree: str, db_path: str | None, kitchen: str | None, utensils: str | None, goal: str | None) -> None:
+def validate(
+    tree: str, db_path: str | None, kitchen: str | None, utensils: str | None, goal: str | None, bring: str | None
+) -> None:
     """Replay the task tree TREE from the kitchen, step by step.
 
     TREE is FOON text (the paper's output format) or JSON (as 'foonkb plan --format json' writes
@@ -829,6 +836,10 @@ def validate(tree: str, db_path: str | None, kitchen: str | None, utensils: str 
         start = check.kitchen_from_file(Path(kitchen), Path(utensils) if utensils else None)
         if goal is not None:
             goal_obj = check.goal_from_text(goal, None)
+    if bring is not None:
+        from foonkb.analogy import brought_kitchen
+
+        start = brought_kitchen(start, check.brought_objects(Path(bring)))
     check.check_replayable(steps, goal_obj, start, tree)
     result = check.replay(steps, start, goal_obj)
     for line in check.report(result, tree):

@@ -158,6 +158,21 @@ def kitchen_from_file(kitchen: str | Path, utensils: str | Path | None = None) -
     return Kitchen((obj for obj, _ in read_object_list(kitchen, "kitchen")), labels)
 
 
+def brought_objects(path: str | Path) -> list[FoonObject]:
+    """What the cook brings (``validate --bring``): ``foonkb adapt -f json``'s output (its
+    ``brought`` list) or a JSON list of objects; errors name the file and line."""
+    from foonkb.errors import InputError
+    from foonkb.loader.foon_json import json_kind, load_json, object_from_json
+
+    path = Path(path)
+    data = load_json(path)
+    if isinstance(data, dict) and "brought" in data:
+        data = data["brought"]
+    if not isinstance(data, list):
+        raise InputError(path, getattr(data, "line", 1), f"expected adapt's JSON or a list of objects, found {json_kind(data)}")
+    return [object_from_json(item, path, getattr(data, "line", 1)) for item in data]
+
+
 def kitchen_from_database(con: duckdb.DuckDBPyConnection) -> Kitchen:
     """The kitchen and utensils a knowledge base was loaded with (its base tables only)."""
     from foonkb.resources import query_text

@@ -682,3 +682,24 @@ def test_a_type_whose_dishes_the_kitchen_cannot_make_takes_the_nearest_dish_of_a
     assert result.to_json()["dish"]["other_type"] is True
     same = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated")))
     assert same.dish is not None and not same.dish.other_type
+
+
+def test_validate_replays_an_adapted_tree_with_what_the_cook_brings(run, kb_path, tmp_path):
+    path = write_recipe(
+        tmp_path, "r.json",
+        {"id": "r", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}, {"object": "eggplant", "state": "chopped"}]},
+    )
+    tree, answer = tmp_path / "tree.txt", tmp_path / "answer.json"
+    assert run("adapt", path, "--db", kb_path, "-o", tree).exit_code == 0
+    assert run("adapt", path, "--db", kb_path, "-f", "json", "-o", answer).exit_code == 0
+    alone = run("validate", tree, "--db", kb_path)
+    assert alone.exit_code == 1 and "step 1 of 5 (chop) cannot run" in alone.output and "eggplant (whole)" in alone.output
+    brought = run("validate", tree, "--db", kb_path, "--bring", answer)
+    assert brought.exit_code == 0 and "all 5 steps run in order from the kitchen" in brought.output
+    objects = tmp_path / "objects.json"
+    objects.write_text(json.dumps([{"label": "eggplant", "states": ["whole"]}]))
+    assert run("validate", tree, "--db", kb_path, "--bring", objects).exit_code == 0
+    bad = tmp_path / "bad.json"
+    bad.write_text('{\n  "brought": [\n    {"states": []}\n  ]\n}\n')
+    refused = run("validate", tree, "--db", kb_path, "--bring", bad)
+    assert refused.exit_code != 0 and f"{bad}:3:" in refused.output and "Traceback" not in refused.output
