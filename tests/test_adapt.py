@@ -106,6 +106,14 @@ M	crush
 O	vanilla wafer
 S	crushed
 //
+O	pine nut
+S	whole
+O	pan
+S	hot
+M	toast
+O	pine nut
+S	toasted
+//
 """
 
 KITCHEN = [
@@ -121,6 +129,7 @@ KITCHEN = [
     {"label": "grater", "states": [], "ingredients": [], "container": None},
     {"label": "blender", "states": [], "ingredients": [], "container": None},
     {"label": "vanilla wafer", "states": ["whole"], "ingredients": [], "container": None},
+    {"label": "pine nut", "states": ["whole"], "ingredients": [], "container": None},
 ]
 OMELETTE = {"label": "omelette", "states": ["cooked"], "ingredients": ["egg", "salt"], "container": "pan"}
 SOUFFLE = {"label": "souffle", "states": ["baked"], "ingredients": ["egg"], "container": "pan"}  # no unit makes it
@@ -703,3 +712,15 @@ def test_validate_replays_an_adapted_tree_with_what_the_cook_brings(run, kb_path
     bad.write_text('{\n  "brought": [\n    {"states": []}\n  ]\n}\n')
     refused = run("validate", tree, "--db", kb_path, "--bring", bad)
     assert refused.exit_code != 0 and f"{bad}:3:" in refused.output and "Traceback" not in refused.output
+
+
+def test_a_word_wordnet_knows_no_food_by_takes_a_label_it_is_the_last_word_of(adapter):
+    """'nut' is a plant's part to WordNet, with no food sense: a pine nut is a kind of nut (English
+    names the kind last). vanilla has a food sense of its own, so vanilla wafer never stands for it."""
+    result = adapter.adapt(recipe(("egg", "cracked"), ("nut", "toasted")))
+    nut = next(m for m in result.mappings if m.ingredient.object == "nut")
+    assert (nut.how, nut.match, nut.state_listed) == (SUBSTITUTE, "kind", True)
+    assert nut.object == FoonObject("pine nut", ("toasted",))
+    assert nut.reason == "pine nut for nut: pine nut is a kind of nut (the last word of its name; WordNet knows no food sense of nut)"
+    assert [s.motion for s in result.steps if s.change == "added"] == ["heat", "toast"]  # a hot pan first
+    assert result.replays and result.covers

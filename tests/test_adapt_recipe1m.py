@@ -37,25 +37,25 @@ def test_the_summary_the_readme_states(adapted):
     everything = rows["all"]
     assert (everything.recipes, everything.trees, everything.replaying) == (960, 960, 960)
     # The three recipes listing an ingredient with no name (two salads, an omelette) do not cover.
-    assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (683, 683, 1)
+    assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (788, 788, 1)
     assert everything.median_steps == 15
     assert [(t, rows[t].recipes, rows[t].covering) for t in TYPES] == [
-        ("bread", 120, 78), ("cake", 120, 63), ("drinks", 120, 82), ("noodle", 120, 93),
-        ("omelette", 120, 101), ("rice", 120, 88), ("salad", 120, 90), ("soup", 120, 88),
+        ("bread", 120, 105), ("cake", 120, 96), ("drinks", 120, 101), ("noodle", 120, 101),
+        ("omelette", 120, 103), ("rice", 120, 96), ("salad", 120, 94), ("soup", 120, 92),
     ]
     unmatched = [a for a in results if any(m.how == MISSING and m.note.startswith("no object") for m in a.mappings)]
-    assert len(unmatched) == 207
-    assert sum(1 for a in results if a.missing) == 274
+    assert len(unmatched) == 155
+    assert sum(1 for a in results if a.missing) == 169
 
 
 def test_what_the_cook_brings_is_listed_and_nothing_else(adapted):
     """313 trees assume the cook brings something (387 ingredients); each object brought is a
-    listed ingredient, under its own label, taken in by a step, and the 471 trees that cover without
-    bringing anything are the trees that covered before the cook brought anything."""
+    listed ingredient, under its own label, taken in by a step; 538 trees cover with the cook
+    bringing nothing."""
     _, results = adapted
     assert sum(1 for a in results if a.brought) == 313
     assert sum(1 for a in results for m in a.mappings if m.match == "brought") == 387
-    assert sum(1 for a in results if a.replays and a.covers and not a.brought) == 471
+    assert sum(1 for a in results if a.replays and a.covers and not a.brought) == 538
     for adaptation in results:
         listed = {i.object for i in adaptation.recipe.ingredients}
         brought = [m for m in adaptation.mappings if m.match == "brought"]
@@ -70,7 +70,7 @@ def test_what_the_cook_brings_is_listed_and_nothing_else(adapted):
 def test_the_levels_of_detail_the_trees_cover_at(adapted):
     """Recipe1M's states are noisy: nearly every covering tree covers at level 1 only."""
     _, results = adapted
-    assert Counter(a.detail for a in results) == {3: 5, 2: 1, 1: 677, 0: 277}
+    assert Counter(a.detail for a in results) == {3: 5, 2: 1, 1: 782, 0: 172}
 
 
 def test_the_quality_the_readme_states(adapted):
@@ -95,6 +95,10 @@ def test_the_quality_the_readme_states(adapted):
     assert not pairs & {("vanilla", "vanilla wafer"), ("chicken", "chicken stock"), ("olive", "olive oil"),
                         ("buttermilk", "butter"), ("salsa", "salad"), ("chickpea", "chicken"), ("chili", "chili sauce")}
     assert sum(1 for m in substitutes if (m.ingredient.object, m.standing_label) == ("cream", "sour cream")) == 10
+    # A word WordNet knows no food sense of takes a label it is the last word of, and only those.
+    headed = Counter((m.ingredient.object, m.standing_label) for m in substitutes if "the last word of its name" in m.reason)
+    assert headed == {("extract", "vanilla extract"): 52, ("seed", "sesame seed"): 50, ("nut", "pine nut"): 21,
+                      ("extract", "lemon extract"): 18}
 
 
 def test_every_tree_called_replaying_replays_from_its_foon_text(adapted, tmp_path):

@@ -11,6 +11,10 @@
 --   sibling  both are kinds of one narrow food that cooks swap kinds of (honey and sugar: both
 --            sweetenings; the list is `interchangeable` below): salsa is no substitute for
 --            alfredo sauce, nor butter for milk.
+--   kind     also, for a wanted word WordNet knows no food sense of (nut and seed are plants'
+--            parts to it, extract a solution), a label of several words it is the last word of:
+--            English names the kind last (a pine nut is a nut, vanilla extract an extract; vanilla
+--            wafer is a wafer, so it is never a kind of vanilla).
 -- A sense counts when it is in noun.food or noun.substance (noun.plant would make pepper the
 -- plant a synonym of black pepper); utensils have none.
 create or replace temp table kinship as
@@ -62,6 +66,17 @@ interchangeable as (
 wanted as (
     select distinct name as wanted from (select unnest($wanted::varchar[]) as name)
 ),
+headed_by as (
+    -- Known labels of several words whose last word is a wanted label with no food sense.
+    select w.wanted, b.label as known
+    from wanted w join labels a on a.label = w.wanted
+    join labels b on contains(b.text, ' ') and regexp_extract(b.key, '(\S+)$', 1) = a.key
+    where not contains(a.text, ' ')
+      and not exists (
+          select 1 from lexicon_lemmas l join lexicon_synsets s using (synset_id)
+          where s.lexical_file = 'noun.food' and l.lemma in (a.text, a.key)
+      )
+),
 related as (
     select w.wanted, k.label as known, 'synonym' as relation, a.synset_id as through, 3 as strength, 'same' as how
     from wanted w join own a on a.label = w.wanted join own k on k.synset_id = a.synset_id
@@ -75,14 +90,18 @@ related as (
     select w.wanted, k.label, 'sibling', a.synset_id, 1, 'sibling'
     from wanted w join parents a on a.label = w.wanted join parents k on k.synset_id = a.synset_id
     where a.synset_id in (select synset_id from interchangeable)
+    union all
+    select wanted, known, 'kind', null, 2, 'head' from headed_by
 )
-select r.wanted, r.known, r.relation, s.name as through,
+select r.wanted, r.known, r.relation, coalesce(s.name, r.wanted) as through,
        case r.how
            when 'same' then r.known || ' for ' || r.wanted || ': the same food (' || s.name || ': ' || s.gloss || ')'
            when 'narrower' then r.known || ' for ' || r.wanted || ': ' || r.known || ' is a kind of ' || r.wanted
            when 'broader' then r.known || ' for ' || r.wanted || ': ' || r.wanted || ' is a kind of ' || r.known
+           when 'head' then r.known || ' for ' || r.wanted || ': ' || r.known || ' is a kind of ' || r.wanted
+                || ' (the last word of its name; WordNet knows no food sense of ' || r.wanted || ')'
            else r.known || ' for ' || r.wanted || ': both kinds of ' || s.name
        end as reason
-from related r join lexicon_synsets s on s.synset_id = r.through
+from related r left join lexicon_synsets s on s.synset_id = r.through
 where r.wanted <> r.known
-qualify row_number() over (partition by r.wanted, r.known order by r.strength desc, s.synset_id) = 1;
+qualify row_number() over (partition by r.wanted, r.known order by r.strength desc, s.synset_id nulls last) = 1;
