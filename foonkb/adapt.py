@@ -35,6 +35,7 @@ query or a plain function:
 
 from __future__ import annotations
 
+import functools
 import json
 import re
 from collections import Counter
@@ -575,12 +576,13 @@ class Adapter:
         # Each unlisted ingredient is dropped only if the tree still replays without it (dropping
         # bread from garlic bread can leave the baking with nothing to bake): the rest are kept.
         accepted: list[str] = []
-        steps, goal = rewrite(reference, dish.dish, prepared, additions, accepted, utensils)
+        line = _dish_line(reference, dish.dish, utensils)
+        steps, goal = rewrite(reference, dish.dish, prepared, additions, accepted, utensils, line)
         result = self._replay(steps, goal, recipe, kitchen)
         # A drop must not take a listed ingredient with it (egg white and yolk made from the egg).
         present = [m for m in mappings if appears(m, steps)]
         for label in dropped:
-            trial = rewrite(reference, dish.dish, prepared, additions, accepted + [label], utensils)
+            trial = rewrite(reference, dish.dish, prepared, additions, accepted + [label], utensils, line)
             trial_result = self._replay(*trial, recipe, kitchen)
             if (
                 trial_result.ok
@@ -715,8 +717,15 @@ def _carries(output: FoonObject, given: FoonObject, utensils: frozenset[str]) ->
     """Whether a step's output carries one of its inputs on: holds all of its ingredients (a
     mixture poured on), or is the same non-utensil thing in another state (batter, then baked batter)."""
     if given.ingredients:
-        return not Counter(given.ingredients) - Counter(output.ingredients)
+        return _holds_all(output.ingredients, given.ingredients)
     return given.label == output.label and given.label not in utensils and not given.is_bare_tool
+
+
+@functools.lru_cache(maxsize=65536)
+def _holds_all(held: tuple[str, ...], wanted: tuple[str, ...]) -> bool:
+    """Whether the multiset ``held`` contains the multiset ``wanted`` (asked again and again by
+    every rewrite of a recipe: cached)."""
+    return not Counter(wanted) - Counter(held)
 
 
 def _dish_line(steps: Sequence[Step], goal: FoonObject, utensils: frozenset[str]) -> tuple[set[ObjectKey], list[int]]:
@@ -739,12 +748,14 @@ def rewrite(
     additions: Sequence[FoonObject],
     dropped: Sequence[str],
     utensils: frozenset[str],
+    line: tuple[set[ObjectKey], list[int]] | None = None,
 ) -> tuple[tuple[AdaptedStep, ...], FoonObject]:
     """The dish's tree with ``additions`` mixed in and ``dropped`` ingredients taken out (see the
     module documentation): the units that make the additions first, then the dish's own steps,
-    rewritten forward; returns the steps and the adapted dish."""
+    rewritten forward; returns the steps and the adapted dish. ``line``: the dish's line
+    (:func:`_dish_line`), when the caller rewrites the same tree several times."""
     drop = set(dropped)
-    carriers, on_line = _dish_line(steps, goal, utensils)
+    carriers, on_line = line if line is not None else _dish_line(steps, goal, utensils)
     mixing = [i for i in on_line if set(steps[i].motion.split()) & set(MIXING_MOTIONS)]
     anchor = mixing[-1] if mixing else on_line[0] if on_line else len(steps) - 1
     rename: dict[ObjectKey, FoonObject | None] = {}  # what the tree makes, rewritten; None: dropped

@@ -724,3 +724,15 @@ def test_a_word_wordnet_knows_no_food_by_takes_a_label_it_is_the_last_word_of(ad
     assert nut.reason == "pine nut for nut: pine nut is a kind of nut (the last word of its name; WordNet knows no food sense of nut)"
     assert [s.motion for s in result.steps if s.change == "added"] == ["heat", "toast"]  # a hot pan first
     assert result.replays and result.covers
+
+
+def test_a_food_nothing_of_the_foon_is_near_is_brought_as_listed(adapter):
+    # Cumin is food to WordNet (an edible seed), and no label of this FOON is near it: the cook
+    # brings it as listed, mixed in like any addition; nothing is cloned for it.
+    result = adapter.adapt(recipe(("egg", "cracked"), ("cumin", "ground")))
+    cumin = next(m for m in result.mappings if m.ingredient.object == "cumin")
+    assert (cumin.how, cumin.match, cumin.object) == (ADDED, "brought", FoonObject("cumin", ("ground",)))
+    assert cumin.reason == "cumin: a food to WordNet (a kind of edible seed), and nothing of the FOON near it"
+    assert result.brought == (FoonObject("cumin", ("ground",)),)
+    assert not [s for s in result.steps if s.change == "added"]
+    assert result.replays and result.covers

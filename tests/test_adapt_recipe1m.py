@@ -37,24 +37,24 @@ def test_the_summary_the_readme_states(adapted):
     everything = rows["all"]
     assert (everything.recipes, everything.trees, everything.replaying) == (960, 960, 960)
     # The three recipes listing an ingredient with no name (two salads, an omelette) do not cover.
-    assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (788, 788, 1)
+    assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (868, 868, 1)
     assert everything.median_steps == 15
     assert [(t, rows[t].recipes, rows[t].covering) for t in TYPES] == [
-        ("bread", 120, 105), ("cake", 120, 96), ("drinks", 120, 101), ("noodle", 120, 101),
-        ("omelette", 120, 103), ("rice", 120, 96), ("salad", 120, 94), ("soup", 120, 92),
+        ("bread", 120, 113), ("cake", 120, 113), ("drinks", 120, 109), ("noodle", 120, 103),
+        ("omelette", 120, 106), ("rice", 120, 111), ("salad", 120, 103), ("soup", 120, 110),
     ]
     unmatched = [a for a in results if any(m.how == MISSING and m.note.startswith("no object") for m in a.mappings)]
-    assert len(unmatched) == 155
-    assert sum(1 for a in results if a.missing) == 169
+    assert len(unmatched) == 89
+    assert sum(1 for a in results if a.missing) == 89
 
 
 def test_what_the_cook_brings_is_listed_and_nothing_else(adapted):
-    """313 trees assume the cook brings something (387 ingredients); each object brought is a
+    """365 trees assume the cook brings something (478 ingredients); each object brought is a
     listed ingredient, under its own label, taken in by a step; 538 trees cover with the cook
     bringing nothing."""
     _, results = adapted
-    assert sum(1 for a in results if a.brought) == 313
-    assert sum(1 for a in results for m in a.mappings if m.match == "brought") == 387
+    assert sum(1 for a in results if a.brought) == 365
+    assert sum(1 for a in results for m in a.mappings if m.match == "brought") == 478
     assert sum(1 for a in results if a.replays and a.covers and not a.brought) == 538
     for adaptation in results:
         listed = {i.object for i in adaptation.recipe.ingredients}
@@ -70,7 +70,7 @@ def test_what_the_cook_brings_is_listed_and_nothing_else(adapted):
 def test_the_levels_of_detail_the_trees_cover_at(adapted):
     """Recipe1M's states are noisy: nearly every covering tree covers at level 1 only."""
     _, results = adapted
-    assert Counter(a.detail for a in results) == {3: 5, 2: 1, 1: 782, 0: 172}
+    assert Counter(a.detail for a in results) == {3: 5, 2: 1, 1: 862, 0: 92}
 
 
 def test_the_quality_the_readme_states(adapted):

@@ -9,8 +9,9 @@
 -- Output: temp table analogy(wanted, known, relation, through, distance, reason): one row per
 -- wanted label that has one: `own` when the FOON has the label itself (only in forms the kitchen
 -- cannot make: anchovy inside a dressing), else `synonym` (a food sense in common) or `sibling`,
--- where distance counts the is-a steps from each up to the kind they share; ties go to the label
--- more objects of the FOON have (the better known way of handling it).
+-- where distance counts the is-a steps from each up to the kind they share (ties go to the label
+-- more objects of the FOON have: the better known way of handling it), else `food` (known to be
+-- food, with nothing of the FOON near it: known is the label itself, which no object has).
 -- Senses: each label's first food sense in WordNet's order (cake: patty before cake); a Recipe1M
 -- label cut by its singularising (molass, asparagu, watercres) is read with its s or es; a label
 -- WordNet does not know, of several words, by its last word.
@@ -72,12 +73,21 @@ found as (
     union all
     select p.wanted, p.known, case when p.distance = 0 then 'synonym' else 'sibling' end, s.name, p.distance
     from pairs p join lexicon_synsets s on s.synset_id = p.through
+    union all
+    -- Food to WordNet, and nothing of the FOON near it (cumin, an edible seed): the cook brings it
+    -- as listed, handled as nothing else.
+    select w.label, w.label, 'food', coalesce(min(k.name), min(s.name)), 1000
+    from sense_wanted w join lexicon_synsets s using (synset_id)
+    left join lexicon_hypernyms h using (synset_id) left join lexicon_synsets k on k.synset_id = h.hypernym_id
+    group by w.label
 )
 select f.wanted, f.known, f.relation, f.through, greatest(f.distance, 0) as distance,
        case f.relation
            when 'own' then f.wanted || ': as the FOON knows ' || f.known
            when 'synonym' then f.wanted || ' handled as ' || f.known || ': the same food in WordNet (' || f.through || ')'
+           when 'food' then f.wanted || ': a food to WordNet (a kind of ' || f.through || '), and nothing of the FOON near it'
            else f.wanted || ' handled as ' || f.known || ': both kinds of ' || f.through || ' in WordNet'
        end as reason
-from found f join uses u on u.label = f.known
-qualify row_number() over (partition by f.wanted order by f.distance, u.objects desc, f.known) = 1;
+from found f left join uses u on u.label = f.known
+where f.relation = 'food' or u.label is not null
+qualify row_number() over (partition by f.wanted order by f.distance, u.objects desc nulls last, f.known) = 1;
