@@ -78,8 +78,8 @@ ADDED = "added"  # a FOON object for it was added to the dish, with the steps th
 MISSING = "missing"  # nothing the kitchen can reach stands for it
 NOT_AN_INGREDIENT = "utensil"  # a utensil listed among the ingredients: not adapted
 UNNAMED = "unnamed"  # listed with an empty label (Recipe1M has three): nothing to look for
-LEFT_OUT = (NOT_AN_INGREDIENT, UNNAMED)
-BROUGHT = "brought by the cook"  # the form of an ingredient the kitchen cannot have (foonkb.analogy)  # listed, but not ingredients coverage can ask for
+LEFT_OUT = (NOT_AN_INGREDIENT, UNNAMED)  # listed, but not ingredients coverage can ask for
+BROUGHT = "brought by the cook"  # the form of an ingredient the kitchen cannot have (foonkb.analogy)
 # Label matches that find the ingredient under its own name (queries/adapt/setup.sql), not a
 # substitute: the same text, its plural, object and state read as one label (fish, sauce: fish
 # sauce), or a fixed mapping of the knowledge base's ingredient_mapping.
@@ -100,6 +100,7 @@ class DishChoice:
     reachable: bool
     candidates: int  # dishes of the type that were scored
     other_type: bool = False  # none of the type's dishes can be made: the best of any type
+
 
 @dataclass(frozen=True)
 class Mapping:
