@@ -162,6 +162,7 @@ class Adaptation:
     kept: tuple[str, ...] = ()  # dish ingredients the recipe does not list, kept: the tree needs them
     level: int = 1  # FOON's level of detail the ingredients must be matched at to cover (adapt --level)
     brought: tuple[FoonObject, ...] = ()  # listed ingredients the cook brings: the tree assumes the kitchen and these
+    kitchen: Kitchen | None = field(default=None, repr=False, compare=False)  # the knowledge base's (for the view)
 
     @property
     def replays(self) -> bool:
@@ -223,27 +224,33 @@ class Adaptation:
 
     # ---- output -------------------------------------------------------------------------
 
-    def text(self) -> str:
-        """The adapted tree as a FOON file (``load --append`` reads it), explained in # comments."""
-        lines = [f"# recipe {self.recipe.id} ({self.recipe.type}), adapted by foonkb ({self.strategy})"]
+    def header_lines(self) -> list[str]:
+        """What the adaptation is: recipe, reference dish, each ingredient's mapping, what was
+        dropped or kept, what the cook brings, the verdict (the FOON file's # header)."""
+        lines = [f"recipe {self.recipe.id} ({self.recipe.type}), adapted by foonkb ({self.strategy})"]
         if self.dish is not None:
-            lines.append(f"# reference dish: {self.dish.dish.describe()} (object {self.dish.object_id})")
+            lines.append(f"reference dish: {self.dish.dish.describe()} (object {self.dish.object_id})")
             if self.dish.other_type:
-                lines.append(f"# (the kitchen can make no dish of type {self.recipe.type}: the dish of any type matching the most ingredients)")
+                lines.append(f"(the kitchen can make no dish of type {self.recipe.type}: the dish of any type matching the most ingredients)")
         if self.goal is not None:
-            lines.append(f"# adapted dish: {self.goal.describe()}")
-        lines.extend(f"# ingredient {m.describe()}" for m in self.mappings)
+            lines.append(f"adapted dish: {self.goal.describe()}")
+        lines.extend(f"ingredient {m.describe()}" for m in self.mappings)
         if self.dropped:
-            lines.append(f"# dropped (not in the recipe): {', '.join(self.dropped)}")
+            lines.append(f"dropped (not in the recipe): {', '.join(self.dropped)}")
         if self.kept:
-            lines.append(f"# kept though not in the recipe (the tree does not replay without): {', '.join(self.kept)}")
+            lines.append(f"kept though not in the recipe (the tree does not replay without): {', '.join(self.kept)}")
         if self.brought:
             lines.append(
-                "# the cook brings (listed, and not to be had from the kitchen): "
+                "the cook brings (listed, and not to be had from the kitchen): "
                 + ", ".join(o.describe() for o in self.brought)
             )
-            lines.append("# the tree assumes the knowledge base's kitchen and what the cook brings")
-        lines.append(f"# verdict: {self.verdict}" + (f" ({self.problem})" if self.problem else ""))
+            lines.append("the tree assumes the knowledge base's kitchen and what the cook brings")
+        lines.append(f"verdict: {self.verdict}" + (f" ({self.problem})" if self.problem else ""))
+        return lines
+
+    def text(self) -> str:
+        """The adapted tree as a FOON file (``load --append`` reads it), explained in # comments."""
+        lines = [f"# {line}" for line in self.header_lines()]
         lines.append("//")
         for step in self.steps:
             mark = f"unit {step.unit_id}, {step.change}" + (f": {'; '.join(step.changes)}" if step.changes else "")
@@ -252,8 +259,20 @@ class Adaptation:
         return "\n".join(lines) + "\n"
 
     def written(self, output_format: str) -> str:
-        """The file ``foonkb adapt`` writes: ``foon`` (:meth:`text`) or ``json`` (:meth:`to_json`)."""
+        """The file ``foonkb adapt`` writes: ``foon`` (:meth:`text`), ``json`` (:meth:`to_json`)
+        or ``html`` (:meth:`html_text`)."""
+        if output_format == "html":
+            return self.html_text()
         return self.text() if output_format == "foon" else json.dumps(self.to_json(), indent=2, ensure_ascii=False) + "\n"
+
+    def html_text(self) -> str:
+        """The adapted tree as an interactive page (:mod:`foonkb.view`): adapted and added steps
+        marked, with what was changed; what the cook brings told apart from the kitchen's."""
+        from foonkb.view import ViewStep, tree_page
+
+        steps = [ViewStep(s.motion, s.inputs, s.outputs, s.unit_id, change=s.change, changes=s.changes) for s in self.steps]
+        title = f"recipe {self.recipe.id} ({self.recipe.type}) [{self.strategy}]"
+        return tree_page(title, self.header_lines(), steps, self.goal, self.kitchen, self.brought, name=self.strategy)
 
     def to_json(self) -> dict[str, Any]:
         failure = self.replay.failure if self.replay is not None else None
@@ -506,7 +525,9 @@ class Adapter:
         if not reference:
             problem = "the reference dish is in the kitchen already" if reference == () else "the kitchen cannot make the reference dish"
             mappings = tuple(Mapping(i, MISSING, None, None, None, False, problem) for i in w.wanted)
-            return Adaptation(recipe, self.strategy, dish, 0, (), dish.dish, mappings, (), None, problem, level=self.level)
+            return Adaptation(
+                recipe, self.strategy, dish, 0, (), dish.dish, mappings, (), None, problem, level=self.level, kitchen=self.kitchen
+            )
         mappings = [
             Mapping(i, NOT_AN_INGREDIENT if i.object else UNNAMED, None, None, None, False, "left out")
             for i in listed
@@ -600,6 +621,7 @@ class Adapter:
             recipe, self.strategy, dish, len(reference), steps, goal, tuple(mappings), tuple(accepted), result, kept=kept,
             level=self.level,
             brought=tuple(dict.fromkeys(o for o in brought if o.key not in self.kitchen.keys)),
+            kitchen=self.kitchen,
         )
 
     def _form(

@@ -8,21 +8,23 @@ runs every step in the order written and ends with the goal available.
 
 from __future__ import annotations
 
+import html
 import json
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from fractions import Fraction
+from pathlib import Path
 
 import duckdb
 
 from foonkb.additions import Additions, fewest_additions
 from foonkb.errors import FoonkbError
 from foonkb.loader.model import FoonObject, UnitOccurrence
-from foonkb.plan import Goal, Planner, Step, TaskTree
 from foonkb.optimal import HumanHelper
+from foonkb.plan import Goal, Planner, Step, TaskTree
 from foonkb.strategies import DEFAULT_TIME_LIMIT, WITH_HUMAN
 from foonkb.validate import Kitchen, Replay, replay
-from foonkb.writers import dot_graph, object_json, unit_json
+from foonkb.writers import object_json, unit_json
 
 IN_KITCHEN = "in kitchen"
 VALID = "valid"
@@ -39,8 +41,9 @@ BELOW_THRESHOLD = "success threshold not met"  # with-human: by no plan, whoever
 class Answer:
     """A goal's answer: the tree, its replay, and for a goal that cannot be made, what to add.
 
-    In a notebook it shows as Markdown (and as a drawing where Graphviz is installed);
-    :meth:`to_arrow` and :meth:`to_relation` give its steps as a table.
+    In a notebook it shows as HTML: the summary, the steps as a table and the interactive view
+    (:meth:`html_text`, in an iframe, needing no server or network); :meth:`draw` gives the
+    Graphviz drawing as SVG; :meth:`to_arrow` and :meth:`to_relation` give its steps as a table.
     """
 
     tree: TaskTree
@@ -48,6 +51,7 @@ class Answer:
     additions: tuple[tuple[FoonObject, ...], ...]  # every smallest set of kitchen additions
     additions_search: Additions | None
     connection: duckdb.DuckDBPyConnection | None = field(default=None, repr=False, compare=False)
+    kitchen: Kitchen | None = field(default=None, repr=False, compare=False)  # what the replay started from
 
     def on(self, con: duckdb.DuckDBPyConnection) -> Answer:
         """The same answer, tied to the connection :meth:`to_relation` makes its relation on."""
@@ -96,13 +100,8 @@ class Answer:
 
     # ---- in a notebook -------------------------------------------------------------------
 
-    def _repr_markdown_(self) -> str:
-        from foonkb.tables import markdown_table
-
-        lines = [f"**{self.summary()}**", ""]
-        if self.status == CANNOT_BE_MADE:
-            return "\n".join(lines + [f"- {line.strip()}" for line in self.explanation_lines()[1:]]) + "\n"
-        rows = [
+    def _table(self) -> tuple[list[str], list[list[object]]]:
+        rows: list[list[object]] = [
             [n, s.unit_id, s.motion, "; ".join(o.describe() for o in s.inputs), "; ".join(o.describe() for o in s.outputs)]
             for n, s in enumerate(self.tree.steps, start=1)
         ]
@@ -111,18 +110,57 @@ class Answer:
             header.insert(3, "by")
             for row, step in zip(rows, self.tree.steps):
                 row.insert(3, step.by)
-        return "\n".join(lines) + "\n" + markdown_table(header, rows)
+        return header, rows
 
-    def _repr_svg_(self) -> str | None:
-        """The tree drawn by Graphviz, or None (no drawing) where Graphviz is not installed."""
+    def _repr_markdown_(self) -> str:
+        from foonkb.tables import markdown_table
+
+        lines = [f"**{self.summary()}**", ""]
+        if self.status == CANNOT_BE_MADE:
+            return "\n".join(lines + [f"- {line.strip()}" for line in self.explanation_lines()[1:]]) + "\n"
+        return "\n".join(lines) + "\n" + markdown_table(*self._table())
+
+    def _repr_html_(self) -> str:
+        """The notebook's display: the summary, the interactive view of the tree (a
+        self-contained page in an iframe), then the steps as a table."""
+        from foonkb.view import embedded, html_table
+
+        parts = [f"<p><strong>{html.escape(self.summary())}</strong></p>"]
+        if self.status == CANNOT_BE_MADE:
+            items = "".join(f"<li>{html.escape(line.strip())}</li>" for line in self.explanation_lines()[1:])
+            return parts[0] + f"<ul>{items}</ul>"
+        if self.tree.steps:
+            parts.append(embedded(self.html_text()))
+        return "\n".join(parts + [html_table(*self._table())])
+
+    def draw(self) -> str:
+        """The tree drawn by Graphviz, as SVG text (FoonkbError where Graphviz is not installed)."""
         from foonkb.render import render_dot
 
-        if not self.tree.steps:
-            return None
-        try:
-            return render_dot(self.dot_text(), "svg").decode("utf-8")
-        except FoonkbError:
-            return None
+        return render_dot(self.dot_text(), "svg").decode("utf-8")
+
+    @property
+    def has_view(self) -> bool:
+        """A tree to look at: a page shows it (a goal in the kitchen: the empty tree)."""
+        return self.status not in (CANNOT_BE_MADE, NOT_FOUND_IN_TIME, NO_PLAN)
+
+    def view(self):  # type: ignore[no-untyped-def]
+        """The tree as one view of a page (:class:`foonkb.view.View`), named by its strategy."""
+        from foonkb.view import View, ViewStep, tree_data
+
+        tree = self.tree
+        steps = [
+            ViewStep(s.motion, s.inputs, s.outputs, s.unit_id, s.success_rate, s.by if tree.helper is not None else None)
+            for s in tree.steps
+        ]
+        summary = [self.summary()]
+        if self.status == CANNOT_BE_MADE:
+            summary += [line.strip() for line in self.explanation_lines()[1:]]
+        return View(tree.strategy, tuple(summary), tree_data(steps, tree.goal.obj, self.kitchen))
+
+    def html_text(self) -> str:
+        """The interactive view of the tree: one self-contained HTML page (:mod:`foonkb.view`)."""
+        return page_of([self])
 
     @property
     def status(self) -> str:
@@ -263,9 +301,43 @@ class Answer:
         return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
 
     def dot_text(self) -> str:
-        title = f"{self.tree.goal.label} [{self.tree.strategy}]: {self.status}"
-        actors = [s.by for s in self.tree.steps] if self.tree.helper is not None else None
-        return dot_graph(((s.inputs, s.motion, s.outputs) for s in self.tree.steps), title, actors)
+        """The static drawing's Graphviz DOT (:func:`foonkb.view.dot_text`): the page's kinds,
+        step numbers and depths, drawn by ``dot``."""
+        from foonkb.view import dot_text
+
+        return dot_text(self.view().data, f"{self.tree.goal.label} [{self.tree.strategy}]: {self.status}")
+
+
+def page_of(answers: Sequence[Answer]) -> str:
+    """One HTML page showing the trees of ``answers`` (one goal's, under several strategies)."""
+    from foonkb.view import page
+
+    goal = answers[0].tree.goal
+    title = goal.label if len(answers) > 1 else f"{goal.label} [{answers[0].tree.strategy}]"
+    return page(title, [answer.view() for answer in answers])
+
+
+def write_pages(
+    folder: Path, goals: Sequence[Goal], names: dict[int, str], answers: dict[int, list[Answer]], title: str
+) -> dict[tuple[int, str], str]:
+    """One HTML page per goal in ``folder`` with a view per strategy that gave a tree
+    (``plan --all -f html``, ``report``), and ``index.html`` linking each goal and strategy;
+    returns the link (``page.html#strategy``) of each (goal, strategy) that has one."""
+    from foonkb.view import IndexRow, index_page
+
+    rows, links = [], {}
+    for goal in goals:
+        shown = [a for a in answers[goal.object_id] if a.has_view]
+        file = f"{names[goal.object_id]}.html"
+        if shown:
+            (folder / file).write_text(page_of(shown), encoding="utf-8")
+        for answer in answers[goal.object_id]:
+            link = f"{file}#{answer.tree.strategy}" if answer.has_view else None
+            if link is not None:
+                links[(goal.object_id, answer.tree.strategy)] = link
+            rows.append(IndexRow(goal.obj.describe(), answer.tree.strategy, answer.status, len(answer.tree.steps), link))
+    (folder / "index.html").write_text(index_page(title, rows), encoding="utf-8")
+    return links
 
 
 def _fraction_text(value: Fraction) -> str:
@@ -302,5 +374,5 @@ def answer_many(
         if not tree.reachable and explain:
             search = fewest_additions(planner.con, tree.goal.object_id)
             groups = tuple(tuple(planner.objects(ids).values()) for ids in search.sets)
-        answers.append(Answer(tree, checked, groups, search))
+        answers.append(Answer(tree, checked, groups, search, kitchen=kitchen))
     return answers

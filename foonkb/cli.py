@@ -16,13 +16,14 @@ from typing import Any, TypeVar
 import click
 
 from foonkb.errors import CommittedDespiteInterrupt, FoonkbError, InputError
-from foonkb.outputs import OutputFolder, write_file
+from foonkb.outputs import OutputFolder, goal_file_names, write_file
 from foonkb.strategies import (
     DEFAULT_ADAPT_STRATEGY,
     DEFAULT_MAX_ADDED_STEPS,
     DEFAULT_THRESHOLD,
     DEFAULT_TIME_LIMIT,
     LEVELS,
+    NEIGHBOURHOOD_LIMIT,
     STRATEGIES,
     TREE_STRATEGIES,
     WITH_HUMAN,
@@ -390,7 +391,7 @@ def _open_planner(db_path: str):  # type: ignore[no-untyped-def]
     return Planner(con, db_path), kitchen_from_database(con)
 
 
-FORMATS = {"foon": ".txt", "json": ".json", "dot": ".dot", "svg": ".svg", "png": ".png"}
+FORMATS = {"foon": ".txt", "json": ".json", "dot": ".dot", "svg": ".svg", "png": ".png", "html": ".html"}
 
 
 def _answer_bytes(answer, output_format: str) -> bytes:  # type: ignore[no-untyped-def]
@@ -402,6 +403,8 @@ def _answer_bytes(answer, output_format: str) -> bytes:  # type: ignore[no-untyp
         return answer.json_text().encode("utf-8")
     if output_format == "dot":
         return answer.dot_text().encode("utf-8")
+    if output_format == "html":
+        return answer.html_text().encode("utf-8")
     return answer.foon_text().encode("utf-8")
 
 
@@ -429,20 +432,6 @@ def _seconds(text: str, option: str) -> float:
     if problem is not None:
         raise FoonkbError(f"{option}: {problem}")
     return seconds
-
-
-def _file_names(goals) -> dict[int, str]:  # type: ignore[no-untyped-def]
-    """A file name stem per goal: its label made safe (and short enough for any file system);
-    goals whose labels give the same stem get their object id added, and a stem that still meets
-    another (a goal labelled ice_cream-2) a further suffix, so no file overwrites another's."""
-    from collections import Counter
-
-    from foonkb.outputs import safe_stem, unique_stems
-
-    stems = {goal.object_id: safe_stem(goal.label, "goal") for goal in goals}
-    taken = Counter(stems.values())
-    wanted = [stem if taken[stem] == 1 else f"{stem}-{object_id}" for object_id, stem in stems.items()]
-    return dict(zip(stems, unique_stems(wanted)))
 
 
 @main.command()
@@ -480,10 +469,14 @@ def _file_names(goals) -> dict[int, str]:  # type: ignore[no-untyped-def]
 @click.option(
     "-f", "--format", "output_format", type=click.Choice(list(FORMATS)), default="foon", show_default=True,
     help="foon: the paper's output file format; json: steps, status and explanation; dot: Graphviz; "
-    "svg, png: drawn by Graphviz's dot program.",
+    "svg, png: drawn by Graphviz's dot program; html: an interactive page that needs no network "
+    "(with --all: one page per goal with every strategy, and index.html).",
 )
 @click.option("-o", "--output", type=click.Path(), help="Write to this file (with --all: this folder; default plans/).")
-@click.option("--all", "all_goals", is_flag=True, help="Plan every goal of the goals file, one file per goal and strategy.")
+@click.option(
+    "--all", "all_goals", is_flag=True,
+    help="Plan every goal of the goals file, one file per goal and strategy (html: per goal).",
+)
 @click.option(
     "--level", type=click.Choice(["1", "2", "3"]), default="3", show_default=True,
     help="FOON's level of detail GOAL is matched at: 3 the whole object; 2 its label and states; 1 its "
@@ -524,7 +517,13 @@ def plan(
     step (with-human writes the most reliable plan then); the last two are written all the same,
     for inspection.
     """
-    from foonkb.answer import BELOW_THRESHOLD, CANNOT_BE_MADE, NO_PLAN, NOT_FOUND_IN_TIME, answer_many
+    from foonkb.answer import (
+        BELOW_THRESHOLD,
+        CANNOT_BE_MADE,
+        NO_PLAN,
+        NOT_FOUND_IN_TIME,
+        answer_many,
+    )
 
     time_limit = _seconds(time_limit_text, "--time-limit")
 
@@ -564,12 +563,14 @@ def plan(
     goals = planner.goals()
     if not goals:
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
-    names = _file_names(goals)
+    names = goal_file_names(goals)
     failures = short = 0
+    pages: dict[int, list] = {goal.object_id: [] for goal in goals}  # type: ignore[type-arg]
     with OutputFolder(folder, inputs=[db_path]) as out:
         for strategy in chosen:
             for answer in answer_many(planner, goals, strategy, kitchen, time_limit=time_limit, helper=helpers.get(strategy)):
                 click.echo(answer.summary())
+                pages[answer.tree.goal.object_id].append(answer)
                 if answer.status in (NOT_FOUND_IN_TIME, NO_PLAN):
                     short += answer.status == NO_PLAN
                     continue
@@ -577,11 +578,16 @@ def plan(
                     for line in answer.additions_lines():
                         click.echo(f"    {line}")
                     continue
-                name = f"{names[answer.tree.goal.object_id]}.{strategy}{FORMATS[output_format]}"
-                (out.staging / name).write_bytes(_answer_bytes(answer, output_format))
+                if output_format != "html":
+                    name = f"{names[answer.tree.goal.object_id]}.{strategy}{FORMATS[output_format]}"
+                    (out.staging / name).write_bytes(_answer_bytes(answer, output_format))
                 if _should_replay_but_does_not(answer):
                     failures += 1
                 short += answer.status == BELOW_THRESHOLD
+        if output_format == "html":
+            from foonkb.answer import write_pages
+
+            write_pages(out.staging, goals, names, pages, f"foonkb task trees: {Path(db_path).name}")
         written = len(out.names())
     click.echo(f"wrote {written} file(s) to {folder}/")
     if failures:
@@ -618,7 +624,36 @@ def _helpers(
     return helpers
 
 
-ADAPT_FORMATS = {"foon": ".txt", "json": ".json"}
+@main.command()
+@click.argument("object_text", metavar="OBJECT")
+@DB_OPTION
+@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the page to this file (default: standard output).")
+@click.option(
+    "--limit", type=click.IntRange(1), default=NEIGHBOURHOOD_LIMIT, show_default=True,
+    help="At most this many units on the page, nearest first (the page says how many there are).",
+)
+@reports_errors
+def view(object_text: str, db_path: str, output: str | None, limit: int) -> None:
+    """Look at the corpus around OBJECT: an interactive HTML page of the units that make it and
+    use it, and the units that make their inputs and use their outputs (two levels out).
+
+    OBJECT is a label (of a goal, else of a unique FOON object), a JSON object as plan takes it,
+    or an object id. The page needs no network. Needs 'foonkb derive' to have run.
+    """
+    from foonkb.view import object_page
+
+    planner, kitchen = _open_planner(db_path)
+    focus = planner.goal_by_id(int(object_text)) if object_text.strip().isdigit() else planner.find_goal(object_text)
+    page, shown, total = object_page(planner, focus, kitchen, limit)
+    click.echo(f"{focus.obj.describe()} (object {focus.object_id}): {shown} of {total} unit(s) around it", err=True)
+    if output:
+        write_file(output, page.encode("utf-8"), inputs=[db_path])
+        click.echo(f"wrote {output}", err=True)
+    else:
+        click.echo(page, nl=False)
+
+
+ADAPT_FORMATS = {"foon": ".txt", "json": ".json", "html": ".html"}
 
 
 @main.command()
@@ -632,7 +667,8 @@ ADAPT_FORMATS = {"foon": ".txt", "json": ".json"}
 @click.option(
     "-f", "--format", "output_format", type=click.Choice(list(ADAPT_FORMATS)), default="foon", show_default=True,
     help="foon: the adapted tree as a FOON file ('load --append' reads it), explained in # comments; "
-    "json: tree, reference dish, ingredient mapping and verdict.",
+    "json: tree, reference dish, ingredient mapping and verdict; html: an interactive page of the tree "
+    "(a folder gets index.html too).",
 )
 @click.option(
     "-o", "--output", type=click.Path(),
@@ -784,6 +820,15 @@ def _write_adaptations(adaptations, folder: Path, output_format: str, inputs: li
         for adaptation, stem in zip(adaptations, stems):
             data = adaptation.written(output_format)
             (out.staging / f"{stem}{ADAPT_FORMATS[output_format]}").write_text(data, encoding="utf-8")
+        if output_format == "html":
+            from foonkb.view import IndexRow, index_page
+
+            rows = [
+                IndexRow(a.recipe.id, a.recipe.type, a.verdict, len(a.steps), f"{stem}.html")
+                for a, stem in zip(adaptations, stems)
+            ]
+            page = index_page(f"foonkb adapted recipes: {folder.name}", rows, ("recipe", "type", "verdict", "steps", "page"))
+            (out.staging / "index.html").write_text(page, encoding="utf-8")
         write_csv(recipe_table(adaptations), out.staging / "recipes.csv")
         write_csv((list(SUMMARY_COLUMNS), summary_rows(summary)), out.staging / "summary.csv")
         written = len(out.names())

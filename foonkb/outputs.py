@@ -187,3 +187,16 @@ def unique_stems(stems: Sequence[str]) -> list[str]:
         used.add(chosen)
         unique.append(chosen)
     return unique
+
+
+def goal_file_names(goals) -> dict[int, str]:  # type: ignore[no-untyped-def]
+    """A file name stem per goal (``plan --all``, ``report``): its label made safe (and short
+    enough for any file system); goals whose labels give the same stem get their object id added,
+    and a stem that still meets another (a goal labelled ice_cream-2) a further suffix, so no file
+    overwrites another's."""
+    from collections import Counter
+
+    stems = {goal.object_id: safe_stem(goal.label, "goal") for goal in goals}
+    taken = Counter(stems.values())
+    wanted = [stem if taken[stem] == 1 else f"{stem}-{object_id}" for object_id, stem in stems.items()]
+    return dict(zip(stems, unique_stems(wanted)))

@@ -228,8 +228,18 @@ def write_report(
     return out / "report.md"
 
 
+TREES = "trees"  # the report's folder of tree pages
+
+
 def _tree_sizes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path) -> str:
-    from foonkb.paper_table import all_answers, greedy_against_optimal, helper_answers, helper_table
+    from foonkb.answer import write_pages
+    from foonkb.outputs import goal_file_names
+    from foonkb.paper_table import (
+        all_answers,
+        greedy_against_optimal,
+        helper_answers,
+        helper_table,
+    )
     from foonkb.plan import Planner
     from foonkb.validate import kitchen_from_database
 
@@ -241,17 +251,26 @@ def _tree_sizes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path) -> str
     sizes = {s: [len(a.tree.steps) if a.tree.steps else None for a in column] for s, column in answers.items()}
     replays = {s: [a.status for a in column] for s, column in answers.items()}
     _tree_size_chart(work / "tree_sizes.png", [g.label for g in goals], sizes)
-    rows = [
-        [goal.label] + [f"{sizes[s][i] if sizes[s][i] is not None else '-'} ({replays[s][i]})" for s in sizes]
-        for i, goal in enumerate(goals)
-    ]
+    # Every tree as an interactive page: one per goal with a view per strategy (trees/index.html).
+    (work / TREES).mkdir()
+    per_goal = {goal.object_id: [column[i] for column in answers.values()] for i, goal in enumerate(goals)}
+    names = goal_file_names(goals)
+    links = write_pages(work / TREES, goals, names, per_goal, f"foonkb task trees: {Path(db_name).name}")
+
+    def cell(strategy: str, i: int) -> str:
+        size = f"{sizes[strategy][i] if sizes[strategy][i] is not None else '-'}"
+        link = links.get((goals[i].object_id, strategy))
+        return f"[{size}]({TREES}/{link}) ({replays[strategy][i]})" if link else f"{size} ({replays[strategy][i]})"
+
+    rows = [[goal.label] + [cell(s, i) for s in sizes] for i, goal in enumerate(goals)]
     _optimal_chart(work / "greedy_vs_optimal.png", [g.label for g in goals], answers)
     helped = helper_answers(planner, goals, kitchen_from_database(con))
     _helper_chart(work / "human_helper.png", [g.label for g in goals], answers, helped)
     return (
         "\n## Task tree sizes per goal and strategy\n\n"
         "Functional units per tree, and whether the tree replays from the kitchen (`foonkb validate`'s "
-        "check); `-` where the strategy gives no tree.\n\n![tree sizes](tree_sizes.png)\n\n"
+        "check); `-` where the strategy gives no tree. Each size links to the tree's interactive page "
+        f"([all trees]({TREES}/index.html)).\n\n![tree sizes](tree_sizes.png)\n\n"
         + markdown_table(["goal"] + list(sizes), rows)
         + "\n## Greedy against optimal task trees\n\n"
         "Each greedy strategy beside the objective it approximates: `idfs` against `fewest-units` "

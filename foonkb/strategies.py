@@ -29,3 +29,4 @@ DEFAULT_MAX_ADDED_STEPS = 4
 # FOON's levels of detail (FOON_API's): what of an object a goal is matched by (plan --level).
 LEVELS = {1: "the label", 2: "the label and states", 3: "the whole object"}
 FULL_DETAIL = 3
+NEIGHBOURHOOD_LIMIT = 200  # foonkb view: units on the page, nearest first

@@ -28,14 +28,23 @@ def test_a_notebook_session_on_the_universal_foon(tmp_path):
     in_kitchen = kb.sql("select count(distinct object_id) from kitchen_items where in_foon").fetchall()[0][0]
     assert frame[0] == (0, in_kitchen) and sum(n for _, n in frame) == 4191
     assert kb.sql("select label from goals where label = $label", label="ice").fetchall() == [("ice",)]
-    # Display in Jupyter: Markdown always, SVG only where Graphviz draws it.
+    # Display in Jupyter: HTML (the summary, the interactive view, the steps); Markdown for other frontends.
     assert answer._repr_markdown_().startswith("**greek salad [fewest-units]: 25 units")
     header = next(line for line in answer._repr_markdown_().splitlines() if line.startswith("| step"))
     assert [cell.strip() for cell in header.strip("|").split("|")] == ["step", "unit", "motion", "inputs", "outputs"]
     assert answer._repr_markdown_().count("\n| ") == 2 + 25  # header, rule, one row per step
     assert kb._repr_markdown_().startswith("**foonkb knowledge base**")
-    svg = answer._repr_svg_()
-    assert svg is None or svg.lstrip().startswith(("<?xml", "<svg"))
+    shown = answer._repr_html_()
+    assert shown.startswith("<p><strong>greek salad [fewest-units]: 25 units")
+    assert shown.count('<iframe class="foonkb-view" srcdoc="') == 1
+    assert shown.count("</tr>") == 1 + 25  # the table: header and one row per step
+    import shutil
+
+    if shutil.which("dot"):
+        assert answer.draw().lstrip().startswith(("<?xml", "<svg"))
+    else:
+        with pytest.raises(foonkb.FoonkbError, match="Graphviz"):
+            answer.draw()
     kb.close()
 
 
@@ -49,7 +58,8 @@ def test_an_unreachable_goal_explains_itself(tmp_path):
         assert answer.status == "cannot be made" and answer.steps == ()
         assert answer.explanation[0].startswith("lemonade")
         assert "juicer" in "\n".join(answer.explanation)
-        assert "cannot be made" in answer._repr_markdown_() and answer._repr_svg_() is None
+        assert "cannot be made" in answer._repr_markdown_()
+        assert "cannot be made" in answer._repr_html_() and "<iframe" not in answer._repr_html_()
 
 
 def test_over_a_connection_the_notebook_already_holds(tmp_path):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 
 import pytest
 from foonkb.loader import load
@@ -49,13 +50,16 @@ def test_a_dish_the_kitchen_cannot_make_is_explained(run, sample_derived_db, tmp
     assert len(document["fewest_additions"]) == 2
 
 
-def test_dot_draws_objects_as_circles_and_motions_as_boxes(run, sample_derived_db):
+def test_dot_draws_numbered_steps_and_the_goal_and_kitchen_items_marked(run, sample_derived_db):
     dot = run("plan", "tea", "--db", sample_derived_db, "-f", "dot").stdout
     assert dot.startswith("digraph ")
-    motions = [line for line in dot.splitlines() if "shape=box" in line]
-    assert len(motions) == 3
-    assert any("shape=circle" in line and "tea" in line for line in dot.splitlines())
-    assert " -> m0;" in dot and "m0 -> " in dot
+    steps = [line.split('"')[1] for line in dot.splitlines() if re.match(r"    s\d+ \[", line)]
+    assert steps == ["1. fill\\n0.70", "2. boil\\n0.60", "3. pour\\n0.90"]  # data/motion.txt's rates
+    goal = [line for line in dot.splitlines() if "peripheries=2" in line and "legend" not in line]
+    assert len(goal) == 1 and 'label="tea (brewed) in [mug]"' in goal[0]
+    kitchen = [line for line in dot.splitlines() if '#c6e5b1' in line and "legend" not in line]
+    assert len(kitchen) == 4  # water in the faucet, the stove, the mug with its tea bag and the tea bag
+    assert "shape=circle" not in dot and " -> s1;" in dot and "s1 -> " in dot
 
 
 def test_all_writes_one_file_per_goal_and_strategy(run, sample_derived_db, tmp_path):

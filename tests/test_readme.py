@@ -106,7 +106,9 @@ def test_every_shell_command_of_the_readme_runs(workdir):
     assert ran == len(commands) - 1
     # What the commands left, with the names the README uses.
     for made in ("foon.duckdb", "universal.duckdb", "foon111.duckdb", "greek_salad.json", "shared.csv",
-                 "report/report.md", "facts/unit.facts", "out/depth.csv", "plans/greek_salad.fewest-units.txt"):
+                 "report/report.md", "facts/unit.facts", "out/depth.csv", "plans/greek_salad.fewest-units.txt",
+                 "greek_salad.html", "pages/index.html", "pages/greek_salad.html", "salad.html", "around.html",
+                 "report/trees/index.html"):
         assert (workdir / made).exists(), made
 
 

@@ -1,0 +1,421 @@
+// foonkb's task-tree page: draws the views of <script id="foonkb-data"> (written by foonkb/view.py)
+// with Cytoscape.js and the dagre layout, and wires the panel: a view selector, details, collapse,
+// search, replay. Every text from the data is set with textContent, never as HTML.
+(function () {
+  "use strict";
+  const bundle = JSON.parse(document.getElementById("foonkb-data").textContent);
+  cytoscape.use(cytoscapeDagre);
+  let data = null;      // the view shown
+  let cy = null;        // its graph
+  let entries = null;   // node id -> object or step of data
+  let replayAt = null;  // the replay's step, null before the replay is used
+  let hiddenBy = null;  // collapsed step id -> the nodes it hides
+  let hideCount = null; // node id -> how many collapses hide it
+
+  // Labels wrapped at word boundaries; node boxes sized to them.
+  const LINE = 18;
+  const FONT_SIZE = 11;
+  const MIN_FONT_SIZE = 5; // px on the screen: smaller labels are not drawn
+  function wrap(text) {
+    const lines = [];
+    let line = "";
+    text.split(/\s+/).forEach(function (word) {
+      if (line && (line + " " + word).length > LINE) { lines.push(line); line = word; }
+      else { line = line ? line + " " + word : word; }
+    });
+    if (line) { lines.push(line); }
+    return lines;
+  }
+  function sized(lines, extra) {
+    const longest = Math.max.apply(null, lines.map(function (l) { return l.length; }));
+    return { label: lines.join("\n"), w: Math.max(56, longest * 6.6 + 16), h: lines.length * 14 + 12 + (extra || 0) };
+  }
+  function rateText(rate) { return rate === null || rate === undefined ? "" : rate.toFixed(2); }
+  function stepLines(s) {
+    // A tree's steps by their place in execution; a neighbourhood's units by their unit id.
+    const lines = wrap((data.replay ? s.number + ". " : "unit " + s.unit_id + ": ") + s.motion);
+    const info = [rateText(s.success_rate), s.by === "human" ? "human" : ""].filter(Boolean).join(" · ");
+    if (info) { lines.push(info); }
+    return lines;
+  }
+
+  function draw(index) {
+    const started = performance.now();
+    data = bundle.views[index];
+    entries = new Map();
+    data.objects.forEach(function (o) { entries.set(o.id, o); });
+    data.steps.forEach(function (s) { entries.set(s.id, s); });
+    replayAt = null;
+    hiddenBy = new Map();
+    hideCount = new Map();
+    if (cy !== null) { cy.destroy(); }
+    const elements = [];
+    // Set aside from the layout (see below): utensils, and outputs no step uses.
+    const aside = new Set();
+    data.objects.forEach(function (o) {
+      const left = !o.used_by.length && o.made_by.length && o.kind !== "goal" && o.kind !== "focus";
+      if (o.kind === "utensil" || left) { aside.add(o.id); }
+      const size = sized(wrap(o.short));
+      elements.push({ group: "nodes", data: { id: o.id, node: "object", kind: o.kind, label: size.label, w: size.w, h: size.h,
+        aside: aside.has(o.id) } });
+    });
+    data.steps.forEach(function (s) {
+      const size = sized(stepLines(s));
+      elements.push({ group: "nodes", data: { id: s.id, node: "step", actor: s.by || "robot", change: s.change || "",
+        label: size.label, w: size.w, h: size.h } });
+    });
+    data.edges.forEach(function (e, i) {
+      elements.push({ group: "edges", data: { id: "e" + i, source: e.source, target: e.target, utensil: e.utensil,
+        aside: aside.has(e.source) || aside.has(e.target) } });
+    });
+
+    const big = elements.length > 600;
+    cy = cytoscape({
+      container: document.getElementById("graph"),
+      elements: elements,
+      layout: { name: "preset" },
+      textureOnViewport: big,
+      hideEdgesOnViewport: big,
+      minZoom: 0.05,
+      maxZoom: 4,
+      style: [
+        { selector: "node", style: { "text-wrap": "wrap", "text-valign": "center", "text-halign": "center",
+          "font-size": FONT_SIZE, "width": "data(w)", "height": "data(h)", "border-width": 1, "border-color": "#555",
+          "min-zoomed-font-size": MIN_FONT_SIZE, "background-color": "#ffffff" } },
+        { selector: 'node[node = "object"]', style: { "shape": "round-rectangle" } },
+        { selector: 'node[kind = "goal"], node[kind = "focus"]', style: { "background-color": "#ffd54f", "border-width": 4,
+          "border-style": "double", "border-color": "#8d6e00", "font-weight": "bold" } },
+        { selector: 'node[kind = "kitchen"]', style: { "background-color": "#c6e5b1" } },
+        { selector: 'node[kind = "utensil"]', style: { "background-color": "#e0e0e0", "shape": "rectangle" } },
+        { selector: 'node[kind = "brought"]', style: { "background-color": "#d1c4e9" } },
+        { selector: 'node[kind = "lacking"]', style: { "background-color": "#ffcdd2", "border-width": 2, "border-style": "dashed",
+          "border-color": "#c62828" } },
+        { selector: 'node[node = "step"]', style: { "shape": "rectangle", "background-color": "#f4b6b6", "font-weight": "bold" } },
+        { selector: 'node[actor = "human"]', style: { "background-color": "#9ecae1" } },
+        { selector: 'node[change = "adapted"]', style: { "border-width": 3, "border-color": "#7b1fa2" } },
+        { selector: 'node[change = "added"]', style: { "border-width": 3, "border-style": "dashed", "border-color": "#ef6c00" } },
+        { selector: "edge", style: { "curve-style": "straight", "target-arrow-shape": "triangle", "width": 1.2, "line-color": "#888",
+          "target-arrow-color": "#888", "arrow-scale": 0.8 } },
+        { selector: "edge[?utensil]", style: { "line-style": "dashed", "line-color": "#c8c8c8", "target-arrow-color": "#c8c8c8" } },
+        { selector: "node:selected", style: { "overlay-color": "#1565c0", "overlay-opacity": 0.25, "overlay-padding": 5 } },
+        { selector: ".collapsed", style: { "border-width": 4, "border-style": "double", "border-color": "#000000" } },
+        { selector: ".faded", style: { "opacity": 0.2 } },
+        { selector: ".match", style: { "border-width": 4, "border-color": "#1565c0", "opacity": 1 } },
+        { selector: ".unavailable", style: { "opacity": 0.3 } },
+        { selector: ".available", style: { "border-width": 3, "border-color": "#2e7d32", "opacity": 1 } },
+        { selector: ".done", style: { "opacity": 0.6 } },
+        { selector: ".next", style: { "border-width": 4, "border-color": "#ef6c00", "opacity": 1 } },
+        { selector: ".blocked", style: { "border-width": 4, "border-color": "#c62828", "opacity": 1 } }
+      ]
+    });
+
+    const created = performance.now();
+    // Layers by dagre (the longest-path ranker: the fastest, and it puts each object just above
+    // the step that needs it), without the nodes that would pull the picture out of shape: a
+    // utensil used by ten steps sits beside the first, its other uses drawn dashed; an output no
+    // step uses (a bowl left empty) sits beside the step that makes it, not down at the goal.
+    cy.elements("[!aside]").layout({
+      name: "dagre", rankDir: "TB", ranker: "longest-path", nodeSep: 16, rankSep: 34, edgeSep: 6, animate: false, fit: false
+    }).run();
+    const laidOut = performance.now();
+    const stacked = new Map();
+    function besideOf(node, stepNumber, side) {
+      const step = cy.getElementById("s" + stepNumber);
+      const key = stepNumber * side;
+      const count = stacked.get(key) || 0;
+      stacked.set(key, count + 1);
+      const p = step.position();
+      const x = p.x + side * (step.width() / 2 + node.width() / 2 + 14);
+      node.position({ x: x, y: p.y - step.height() / 2 + node.height() / 2 + count * (node.height() + 6) });
+    }
+    aside.forEach(function (id) {
+      const o = entries.get(id);
+      const node = cy.getElementById(id);
+      if (o.used_by.length) { besideOf(node, Math.min.apply(null, o.used_by), -1); }
+      else if (o.made_by.length) { besideOf(node, Math.min.apply(null, o.made_by), 1); }
+    });
+    cy.fit(undefined, 30);
+    // Labels are drawn from the zoom at which their text is readable (the style's
+    // min-zoomed-font-size): a 100-unit tree fitted to the window starts without them, and
+    // measuring 300 labels it would not draw is a third of its loading time.
+    let labelled = false;
+    function labels() {
+      if (!labelled && cy.zoom() * FONT_SIZE >= MIN_FONT_SIZE) {
+        labelled = true;
+        cy.style().selector("node").style({ "label": "data(label)" }).update();
+        cy.off("zoom", labels);
+      }
+    }
+    labels();
+    if (!labelled) { cy.on("zoom", labels); }
+    cy.on("mouseover", "node", hover);
+    cy.on("mouseout", "node", function () { tooltip.hidden = true; });
+    cy.on("tap", "node", function (event) { select(event.target.id()); });
+    cy.on("dbltap", 'node[node = "step"]', function (event) { toggleCollapse(event.target); showDetails(event.target.id()); });
+    showPanel();
+    const placed = performance.now();
+    const shown = { cy: cy, data: data, view: index, replayTo: replayTo, select: select, show: show,
+      toggleCollapse: function (id) { toggleCollapse(cy.getElementById(id)); }, ready: false };
+    window.foonkbView = shown;
+    // Ready once the first frame is drawn on the canvas.
+    cy.one("render", function () {
+      const now = performance.now();
+      shown.timings = { create: created - started, layout: laidOut - created, place: placed - laidOut, render: now - placed };
+      shown.loadMs = now - started;
+      shown.sinceNavigation = now;
+      shown.ready = true;
+    });
+  }
+  document.getElementById("fit").addEventListener("click", function () { cy.fit(cy.nodes(":visible"), 30); });
+
+  // ---- the panel of a view: summary, legend, cleared search, replay and details ----
+  function showPanel() {
+    const summary = document.getElementById("summary");
+    summary.replaceChildren();
+    // A long account (an adapted recipe's ingredients) folds after its first lines.
+    const SHOWN = 3;
+    data.summary.slice(0, SHOWN).forEach(function (line) { summary.appendChild(element("p", line)); });
+    if (data.summary.length > SHOWN) {
+      const more = element("details");
+      more.appendChild(element("summary", (data.summary.length - SHOWN) + " more lines"));
+      data.summary.slice(SHOWN).forEach(function (line) { more.appendChild(element("p", line)); });
+      summary.appendChild(more);
+    }
+    const objectKinds = new Set(data.objects.map(function (o) { return o.kind; }));
+    const stepKinds = new Set();
+    data.steps.forEach(function (s) { stepKinds.add(s.by || "robot"); if (s.change === "adapted" || s.change === "added") { stepKinds.add(s.change); } });
+    const legend = document.getElementById("legend-list");
+    legend.replaceChildren();
+    bundle.kinds.forEach(function (k) {
+      if (!(k.step ? stepKinds : objectKinds).has(k.kind)) { return; }
+      const item = element("li");
+      item.appendChild(element("span", undefined, "swatch " + k.css));
+      item.appendChild(document.createTextNode(k.text));
+      item.dataset.kind = k.kind;
+      legend.appendChild(item);
+    });
+    searchBox.value = "";
+    searchStatus.textContent = "";
+    document.getElementById("replay").hidden = !data.replay;
+    const slider = document.getElementById("replay-slider");
+    slider.max = String(data.steps.length);
+    slider.value = "0";
+    const status = document.getElementById("replay-status");
+    status.textContent = "Step through the tree with the buttons or the slider.";
+    delete status.dataset.goalAvailable;
+    delete status.dataset.step;
+    details.replaceChildren(element("p", "Click a step or an object.", "hint"));
+  }
+
+  // ---- hover: the whole object ----
+  const tooltip = document.getElementById("tooltip");
+  function hover(event) {
+    const entry = entries.get(event.target.id());
+    tooltip.textContent = entry.node === "object" ? entry.text : entry.number + ". " + entry.motion + (entry.unit_id !== null ? " (unit " + entry.unit_id + ")" : "");
+    const where = event.originalEvent || { clientX: 0, clientY: 0 };
+    tooltip.style.left = (where.clientX + 14) + "px";
+    tooltip.style.top = (where.clientY + 14) + "px";
+    tooltip.hidden = false;
+  }
+
+  // ---- details of a clicked node ----
+  const details = document.getElementById("details-body");
+  function element(tag, text, className) {
+    const e = document.createElement(tag);
+    if (text !== undefined) { e.textContent = text; }
+    if (className) { e.className = className; }
+    return e;
+  }
+  function objectList(title, ids) {
+    const box = element("div");
+    box.appendChild(element("h3", title + " (" + ids.length + ")"));
+    const list = element("ul");
+    list.className = title.toLowerCase();
+    ids.forEach(function (id) {
+      const item = element("li");
+      const link = element("a", entries.get(id).text);
+      link.href = "#";
+      link.addEventListener("click", function (e) { e.preventDefault(); select(id); });
+      item.appendChild(link);
+      list.appendChild(item);
+    });
+    box.appendChild(list);
+    return box;
+  }
+  function stepNumbers(numbers) { return numbers.length ? numbers.join(", ") : "none"; }
+  function showDetails(id) {
+    const entry = entries.get(id);
+    details.replaceChildren();
+    if (entry.node === "step") {
+      details.appendChild(element("p", (data.replay ? "Step " + entry.number : "Unit " + entry.unit_id) + ": " + entry.motion, "title"));
+      if (entry.unit_id !== null) { details.appendChild(element("p", "FOON unit " + entry.unit_id + ", depth " + entry.depth)); }
+      if (entry.success_rate !== null) { details.appendChild(element("p", "success rate " + rateText(entry.success_rate))); }
+      if (entry.by) { details.appendChild(element("p", "done by the " + entry.by)); }
+      if (entry.change && entry.change !== "unchanged") { details.appendChild(element("p", entry.change + " step")); }
+      entry.changes.forEach(function (c) { details.appendChild(element("p", c, "hint")); });
+      details.appendChild(objectList("Inputs", entry.inputs));
+      details.appendChild(objectList("Outputs", entry.outputs));
+      const node = cy.getElementById(id);
+      const button = element("button", node.hasClass("collapsed") ? "Expand what feeds it" : "Collapse what feeds it");
+      button.id = "collapse";
+      button.addEventListener("click", function () { toggleCollapse(node); showDetails(id); });
+      details.appendChild(button);
+    } else {
+      details.appendChild(element("p", entry.text, "title"));
+      const kind = bundle.kinds.find(function (k) { return !k.step && k.kind === entry.kind; });
+      details.appendChild(element("p", "kind: " + (kind ? kind.text : entry.kind)));
+      details.appendChild(element("p", "label: " + entry.label));
+      details.appendChild(element("p", "states: " + (entry.states.length ? entry.states.join(", ") : "none")));
+      details.appendChild(element("p", "ingredients: " + (entry.ingredients.length ? entry.ingredients.join(", ") : "none")));
+      details.appendChild(element("p", "container: " + (entry.container || "none")));
+      details.appendChild(element("p", "made by step " + stepNumbers(entry.made_by)));
+      details.appendChild(element("p", "used by step " + stepNumbers(entry.used_by)));
+    }
+  }
+  function select(id) {
+    cy.elements().unselect();
+    const node = cy.getElementById(id);
+    node.select();
+    showDetails(id);
+  }
+
+  // ---- collapse and expand what feeds a step ----
+  // Hidden: the steps of its sub-tree (steps it depends on) none of whose outputs another step
+  // outside the sub-tree uses, and the objects only hidden steps and this one touch (its own
+  // outputs stay). A node hidden by two collapses comes back when both are expanded.
+  function touching(map, id) { return map.get(id) || []; }
+  function toggleCollapse(step) {
+    const id = step.id();
+    if (hiddenBy.has(id)) {
+      hiddenBy.get(id).forEach(function (n) {
+        const left = hideCount.get(n.id()) - 1;
+        hideCount.set(n.id(), left);
+        if (left === 0) { n.style("display", "element"); }
+      });
+      hiddenBy.delete(id);
+      step.removeClass("collapsed");
+      return;
+    }
+    const producers = new Map();
+    const consumers = new Map();
+    data.steps.forEach(function (s) {
+      s.inputs.forEach(function (o) { consumers.set(o, touching(consumers, o).concat([s.id])); });
+      s.outputs.forEach(function (o) { producers.set(o, touching(producers, o).concat([s.id])); });
+    });
+    const inside = new Set(step.predecessors('node[node = "step"]').map(function (n) { return n.id(); }));
+    const keep = new Set();
+    const queue = [];
+    function feeds(s) {
+      s.inputs.forEach(function (o) {
+        touching(producers, o).forEach(function (p) { if (inside.has(p) && !keep.has(p)) { keep.add(p); queue.push(p); } });
+      });
+    }
+    data.steps.forEach(function (s) { if (!inside.has(s.id) && s.id !== id) { feeds(s); } });
+    while (queue.length) { feeds(entries.get(queue.pop())); }
+    const gone = new Set([...inside].filter(function (s) { return !keep.has(s); }));
+    const own = new Set(entries.get(id).outputs);
+    const hiddenIds = [...gone];
+    data.objects.forEach(function (o) {
+      const around = touching(producers, o.id).concat(touching(consumers, o.id));
+      if (!own.has(o.id) && around.length && around.every(function (s) { return gone.has(s) || s === id; })) { hiddenIds.push(o.id); }
+    });
+    if (hiddenIds.length === 0) { return; }
+    const hidden = cy.collection(hiddenIds.map(function (h) { return cy.getElementById(h); }));
+    hidden.forEach(function (n) {
+      hideCount.set(n.id(), (hideCount.get(n.id()) || 0) + 1);
+      n.style("display", "none");
+    });
+    hiddenBy.set(id, hidden);
+    step.addClass("collapsed");
+  }
+
+  // ---- search ----
+  const searchBox = document.getElementById("search-box");
+  const searchStatus = document.getElementById("search-status");
+  function search() {
+    const query = searchBox.value.trim().toLowerCase();
+    cy.nodes().removeClass("match faded");
+    if (!query) { searchStatus.textContent = ""; return cy.collection(); }
+    const matches = cy.nodes('[node = "object"]').filter(function (n) { return entries.get(n.id()).text.toLowerCase().includes(query); });
+    cy.nodes().not(matches).addClass("faded");
+    matches.addClass("match");
+    searchStatus.textContent = matches.length === 1 ? "1 object matches" : matches.length + " objects match";
+    return matches;
+  }
+  searchBox.addEventListener("input", search);
+  searchBox.addEventListener("keydown", function (e) {
+    if (e.key === "Enter") { const m = search(); if (m.length) { cy.fit(m, 80); } }
+  });
+
+  // ---- replay: what is available after each step ----
+  // Each step needs data.steps[i].needs and makes .makes, the sets foonkb.validate.replay uses.
+  function replayState(k) {
+    const available = new Set(data.start);
+    let blocked = null;
+    for (let i = 0; i < k; i++) {
+      const s = data.steps[i];
+      const lacking = s.needs.filter(function (id) { return !available.has(id); });
+      if (lacking.length) { blocked = { step: s, lacking: lacking }; break; }
+      s.makes.forEach(function (id) { available.add(id); });
+    }
+    return { available: available, blocked: blocked };
+  }
+  function replayTo(k) {
+    const total = data.steps.length;
+    k = Math.max(0, Math.min(total, k));
+    replayAt = k;
+    const state = replayState(k);
+    const reached = state.blocked ? state.blocked.step.number - 1 : k;
+    cy.nodes().removeClass("available unavailable done next blocked");
+    cy.nodes('[node = "object"]').forEach(function (n) { n.addClass(state.available.has(n.id()) ? "available" : "unavailable"); });
+    data.steps.forEach(function (s) {
+      const node = cy.getElementById(s.id);
+      if (s.number <= reached) { node.addClass("done"); }
+      else if (state.blocked && s.number === state.blocked.step.number) { node.addClass("blocked"); }
+      else if (s.number === reached + 1) { node.addClass("next"); }
+    });
+    const slider = document.getElementById("replay-slider");
+    slider.value = String(k);
+    const status = document.getElementById("replay-status");
+    const goalThere = data.goal !== null && state.available.has(data.goal);
+    if (state.blocked) {
+      status.textContent = "Step " + state.blocked.step.number + " (" + state.blocked.step.motion + ") cannot run: it needs " +
+        state.blocked.lacking.map(function (id) { return entries.get(id).text; }).join("; ") + ", which no earlier step makes.";
+    } else if (k === 0) {
+      status.textContent = "Before the first step: " + state.available.size + " objects of the kitchen available.";
+    } else {
+      const s = data.steps[k - 1];
+      status.textContent = "After step " + k + " of " + total + " (" + s.motion + "): " + state.available.size +
+        " objects available" + (goalThere ? "; the goal is available." : ".");
+    }
+    status.dataset.goalAvailable = goalThere ? "yes" : "no";
+    status.dataset.step = String(k);
+  }
+  const slider = document.getElementById("replay-slider");
+  slider.addEventListener("input", function () { replayTo(Number(slider.value)); });
+  document.getElementById("replay-start").addEventListener("click", function () { replayTo(0); });
+  document.getElementById("replay-back").addEventListener("click", function () { replayTo((replayAt === null ? 1 : replayAt) - 1); });
+  document.getElementById("replay-next").addEventListener("click", function () { replayTo((replayAt === null ? 0 : replayAt) + 1); });
+  document.getElementById("replay-end").addEventListener("click", function () { replayTo(data.steps.length); });
+
+  // ---- which view: the selector, or the address's #name ----
+  const choose = document.getElementById("view-select");
+  function show(index) {
+    choose.value = String(index);
+    draw(index);
+  }
+  choose.addEventListener("change", function () {
+    const index = Number(choose.value);
+    history.replaceState(null, "", "#" + encodeURIComponent(bundle.views[index].name));
+    draw(index);
+  });
+  function fromAddress() {
+    const name = decodeURIComponent(location.hash.slice(1));
+    const index = bundle.views.findIndex(function (v) { return v.name === name; });
+    return index < 0 ? 0 : index;
+  }
+  window.addEventListener("hashchange", function () { show(fromAddress()); });
+  // For tests and scripts, window.foonkbView: the graph, the view's data, how long drawing took
+  // (loadMs, and its parts) and when it was drawn (sinceNavigation: ms since navigation started).
+  show(fromAddress());
+})();
