@@ -384,3 +384,49 @@ def test_an_adapted_tree_marks_its_adapted_and_added_steps(browser, run, kb_path
         assert opened.page.locator("#replay-status").get_attribute("data-goal-available") == "yes"
     finally:
         opened.close()
+
+
+def test_steps_planned_with_a_human_helper_say_who_does_them(browser, universal_derived_db, tmp_path):
+    import foonkb
+
+    with foonkb.connect(universal_derived_db, read_only=True) as kb:
+        answer = kb.plan("greek salad", strategy="with-human", success=0.5)
+    humans = [n for n, s in enumerate(answer.steps, start=1) if s.by == "human"]
+    assert answer.status == "valid" and 0 < len(humans) < len(answer.steps)
+    path = tmp_path / "helped.html"
+    path.write_text(answer.html_text(), encoding="utf-8")
+    opened = Opened(browser, path)
+    try:
+        assert opened.js("window.foonkbView.cy.nodes('[actor = \"human\"]').map(n => n.id())") == [f"s{n}" for n in humans]
+        assert "step (the human helper's)" in opened.page.locator("#legend-list li").all_inner_texts()
+        opened.click_node(f"s{humans[0]}")
+        assert "done by the human" in opened.page.locator("#details-body").inner_text()
+    finally:
+        opened.close()
+
+
+def test_clicking_an_object_shows_it_whole_with_the_steps_around_it(browser, greek_salad):
+    answer, path = greek_salad
+    opened = Opened(browser, path)
+    try:
+        goal = opened.js("window.foonkbView.data.goal")
+        opened.click_node(goal)
+        text = opened.page.locator("#details-body").inner_text()
+        assert text.splitlines()[0] == answer.tree.goal.obj.describe()
+        assert "kind: goal" in text and f"made by step {len(answer.steps)}" in text and "used by step none" in text
+    finally:
+        opened.close()
+
+
+def test_the_greek_salad_drawing_has_the_size_the_readme_states(greek_salad, tmp_path):
+    """README: the 30-unit tree draws 4595x2421 px (with Debian's Graphviz, as .ci/run installs it)."""
+    if shutil.which("dot") is None:
+        pytest.skip("Graphviz's dot is not installed (apt-get install graphviz; .ci/run installs it)")
+    from PIL import Image
+
+    from foonkb.render import render_dot
+
+    answer, _ = greek_salad
+    shot = tmp_path / "greek.png"
+    shot.write_bytes(render_dot(answer.dot_text(), "png"))
+    assert Image.open(shot).size == (4595, 2421)
