@@ -548,8 +548,8 @@ def plan(
         if answer.status == CANNOT_BE_MADE and output_format != "json":
             click.echo("\n".join(answer.explanation_lines()))
             sys.exit(1)
-        if output_format == "png" and not output and sys.stdout.isatty():
-            raise click.UsageError("a PNG is not for the terminal: give -o FILE.png")
+        if output_format in ("png", "html") and not output and sys.stdout.isatty():
+            raise click.UsageError(f"a {output_format.upper()} file is not for the terminal: give -o FILE.{output_format}")
         data = _answer_bytes(answer, output_format)
         if output:
             write_file(output, data, inputs=[db_path])
@@ -642,6 +642,8 @@ def view(object_text: str, db_path: str, output: str | None, limit: int) -> None
     """
     from foonkb.view import object_page
 
+    if not output and sys.stdout.isatty():
+        raise click.UsageError("an HTML page is not for the terminal: give -o FILE.html")
     planner, kitchen = _open_planner(db_path)
     focus = planner.goal_by_id(int(object_text)) if object_text.strip().isdigit() else planner.find_goal(object_text)
     page, shown, total = object_page(planner, focus, kitchen, limit)

@@ -430,3 +430,26 @@ def test_the_greek_salad_drawing_has_the_size_the_readme_states(greek_salad, tmp
     shot = tmp_path / "greek.png"
     shot.write_bytes(render_dot(answer.dot_text(), "png"))
     assert Image.open(shot).size == (4595, 2421)
+
+
+def test_a_page_is_not_written_to_a_terminal(sample_derived_db):
+    """plan -f html and view with no -o, standard output a terminal: refused, nothing printed."""
+    import pty
+    import select
+    import subprocess
+
+    foonkb_program = Path(sys.executable).parent / "foonkb"
+    for command in (["plan", "tea", "-f", "html"], ["view", "tea"]):
+        leader, follower = pty.openpty()
+        done = subprocess.run(
+            [str(foonkb_program), *command, "--db", str(sample_derived_db)], stdout=follower, stderr=subprocess.PIPE, text=True
+        )
+        os.close(follower)
+        ready, _, _ = select.select([leader], [], [], 0)
+        try:
+            printed = os.read(leader, 65536) if ready else b""
+        except OSError:  # the terminal was closed with nothing written to it
+            printed = b""
+        os.close(leader)
+        assert done.returncode == 2, done.stderr
+        assert "is not for the terminal: give -o FILE.html" in done.stderr and printed == b""
