@@ -9,6 +9,7 @@ computed here too, independently of foonkb.paper_table's.
 from __future__ import annotations
 
 import json
+import re
 from fractions import Fraction
 
 import pytest
@@ -136,7 +137,10 @@ def test_the_plan_as_text_json_and_drawing(run, universal_derived_db, tmp_path):
     assert f"{document['robot_alone_success_probability']:.3g}" == "1.83e-10"
 
     dot = run("plan", "greek salad", "--db", db, "-s", "with-human", "-f", "dot").stdout
-    assert dot.count('fillcolor="#9ecae1"') == 19 and dot.count("(human)") == 19
+    steps = [line for line in dot.splitlines() if re.match(r"    s\d+ \[", line)]
+    assert len(steps) == 25
+    helped = [line for line in steps if 'fillcolor="#9ecae1"' in line]  # the human's steps in blue
+    assert len(helped) == 19 and all("\\n1.00 human" in line for line in helped)
 
 
 def test_a_threshold_no_plan_meets_is_the_best_achievable_and_exit_1(run, universal_derived_db, tmp_path):
