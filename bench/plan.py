@@ -7,6 +7,9 @@ Prints, as medians of --repeat runs:
   tree replayed, and how many answers are proven optimal (target under 2 s, all proven);
 * 1x: the time to plan the 23 reachable goals with a human helper (with-human) at P = 0.5 and 0.9,
   each plan replayed, how many are proven and the human steps in all (target under 3 s, all proven);
+* 1x: per reachable goal, the solve time of clingo (fewest-units, most-reliable) beside Fast
+  Downward's on the goal's PDDL problem (pddl, pddl-costs: translator and A* with LM-cut, one run
+  each; where the planning extra is installed), and whether their optima agree;
 * each scale (bench/scaleup.py): the time to plan one goal (greek salad) on the scaled network,
   under idfs (target under 0.2 s at 100x, 237,600 units) and fewest-units (target under 1 s).
 
@@ -83,6 +86,35 @@ def plan_one(db: Path, goal: str, strategy: str) -> int:
     return len(answer.tree.steps)
 
 
+def solvers_side_by_side(db: Path) -> None:
+    """clingo's and Fast Downward's optima for every reachable goal, with each solver's time."""
+    try:
+        from foonkb.pddl import downward_driver
+
+        downward_driver()
+    except Exception as error:  # noqa: BLE001 (the extra is optional: say why and go on)
+        print(f"      Fast Downward: not run ({error})")
+        return
+    con = open_database(db)
+    planner = Planner(con, str(db))
+    goals = [g for g in planner.goals() if planner.plan_many([g], "idfs")[0].reachable]
+    trees = {s: planner.plan_many(goals, s) for s in ("fewest-units", "pddl", "most-reliable", "pddl-costs")}
+    print("      | goal | units (clingo, FD) | fewest-units s | pddl s | probability (clingo, FD) | most-reliable s | pddl-costs s |")
+    print("      |---|---|---|---|---|---|---|")
+    for i, goal in enumerate(goals):
+        t = {s: trees[s][i] for s in trees}
+        print(
+            f"      | {goal.label} | {len(t['fewest-units'].steps)}, {len(t['pddl'].steps)} "
+            f"| {t['fewest-units'].optimum.seconds:.3f} | {t['pddl'].optimum.seconds:.3f} "
+            f"| {t['most-reliable'].success_probability:.3g}, {t['pddl-costs'].success_probability:.3g} "
+            f"| {t['most-reliable'].optimum.seconds:.3f} | {t['pddl-costs'].optimum.seconds:.3f} |"
+        )
+    for strategy, answers in trees.items():
+        total = sum(t.optimum.seconds for t in answers)
+        print(f"      {strategy}: {total:.2f} s for {len(goals)} goals")
+    con.close()
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--shared", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared")
@@ -111,6 +143,7 @@ def main() -> None:
                 helped = median_seconds(lambda db=db: plan_with_human(db), args.repeat)
                 print(f"      {answers // 2} reachable goals x with-human at P = 0.5 and 0.9, replayed: median "
                       f"{helped:.3f} s (target < 3 s); {proven} of {answers} proven; {humans} human steps in all")
+                solvers_side_by_side(db)
             for strategy, target in (("idfs", 0.2), ("fewest-units", 1.0)):
                 one = median_seconds(lambda db=db, s=strategy: plan_one(db, args.goal, s), args.repeat)
                 print(f"      one goal ({args.goal}, {strategy}), replayed: median {one:.3f} s"

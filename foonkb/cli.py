@@ -24,6 +24,9 @@ from foonkb.strategies import (
     DEFAULT_TIME_LIMIT,
     LEVELS,
     NEIGHBOURHOOD_LIMIT,
+    PDDL,
+    PDDL_COSTS,
+    PDDL_STRATEGIES,
     STRATEGIES,
     TREE_STRATEGIES,
     WITH_HUMAN,
@@ -447,8 +450,11 @@ def _seconds(text: str, option: str) -> float:
     "fewest-units, most-reliable, fewest-inputs: the provably best tree under that objective (clingo); "
     "with-human: the fewest steps for a human helper such that the plan succeeds with probability "
     "at least --success (clingo, tree and helper chosen together); "
-    "paper-*: the seed paper's searches exactly (trees may not replay). Repeat with --all.",
+    "paper-*: the seed paper's searches exactly (trees may not replay); "
+    "pddl: the fewest units, by Fast Downward on the goal's PDDL problem (the planning extra), "
+    "pddl-costs (or pddl --costs): the most reliable, with costs from -log(success rate). Repeat with --all.",
 )
+@click.option("--costs", is_flag=True, help="With -s pddl: plan with action costs (the same as -s pddl-costs).")
 @click.option(
     "--success", "success_text", metavar="P",
     help="with-human: the probability the whole plan must succeed with, 0 < P <= 1 (default 0.5); "
@@ -485,13 +491,14 @@ def _seconds(text: str, option: str) -> float:
 @click.option(
     "--time-limit", "time_limit_text", default=str(DEFAULT_TIME_LIMIT), show_default=True, metavar="SECONDS",
     help="Optimal strategies: seconds per goal; past it, the best tree found is written, labelled "
-    "'best found, not proven optimal', with the solver's bound.",
+    "'best found, not proven optimal', with the solver's bound (pddl: none is written).",
 )
 @reports_errors
 def plan(
     goal: str | None,
     db_path: str,
     strategies: tuple[str, ...],
+    costs: bool,
     output_format: str,
     output: str | None,
     all_goals: bool,
@@ -533,6 +540,10 @@ def plan(
         raise click.UsageError("--level matches one GOAL; --all plans the goals file's objects as they are")
     if not all_goals and len(strategies) > 1:
         raise click.UsageError("give one --strategy for one goal (several only with --all)")
+    if costs:
+        if PDDL not in strategies:
+            raise click.UsageError("--costs is for -s pddl")
+        strategies = tuple(PDDL_COSTS if s == PDDL else s for s in strategies)
     chosen = strategies or (("idfs",) if not all_goals else TREE_STRATEGIES)
     helpers = _helpers(chosen, success_text, human_rate_text, human_motions, human_steps)
     planner, kitchen = _open_planner(db_path)
@@ -655,6 +666,48 @@ def view(object_text: str, db_path: str, output: str | None, limit: int) -> None
         click.echo(page, nl=False)
 
 
+@main.command()
+@click.argument("goal", required=False)
+@DB_OPTION
+@click.option("-o", "--output", type=click.Path(file_okay=False), help="Write domain.pddl and problem.pddl into this folder (default pddl/).")
+@click.option("--all", "all_goals", is_flag=True, help="Every goal of the goals file: one folder per goal inside the output folder.")
+@click.option(
+    "--costs", is_flag=True,
+    help="Action costs from the success rates: round(1000 * -ln(rate)), so a cheapest plan is a most reliable one.",
+)
+@reports_errors
+def pddl(goal: str | None, db_path: str, output: str | None, all_goals: bool, costs: bool) -> None:
+    """Write GOAL's planning problem as PDDL, for Fast Downward or any other PDDL planner.
+
+    domain.pddl has one action per functional unit of the goal's backward closure (preconditions:
+    the objects it requires; effects: the objects it makes; nothing is deleted) and a constant per
+    object; problem.pddl has the kitchen as the initial state and the goal object as the goal.
+    Comments name every unit and object. GOAL is given as plan takes it. Needs 'foonkb derive'.
+    """
+    from foonkb import pddl as pddl_problems
+    from foonkb.plan import Planner
+
+    if all_goals == (goal is not None):
+        raise click.UsageError("give either a GOAL or --all")
+    planner = Planner(_open(db_path), db_path)
+    folder = Path(output or "pddl")
+    goals = planner.goals() if all_goals else [planner.find_goal(goal)]  # type: ignore[arg-type]
+    if not goals:
+        raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
+    names = goal_file_names(goals)
+    with OutputFolder(folder, inputs=[db_path]) as out:
+        for found in goals:
+            problem = pddl_problems.goal_problem(planner, found, costs)
+            where = out.staging / names[found.object_id] if all_goals else out.staging
+            where.mkdir(exist_ok=True)
+            problem.write(where)
+            click.echo(
+                f"{found.obj.describe()} (object {found.object_id}): {len(problem.actions)} action(s), "
+                f"{len(problem.initial)} kitchen object(s) in the initial state", err=True,
+            )
+    click.echo(f"wrote {folder}/" + ("" if not all_goals else f" ({len(goals)} goal folders)"), err=True)
+
+
 ADAPT_FORMATS = {"foon": ".txt", "json": ".json", "html": ".html"}
 
 
@@ -662,7 +715,7 @@ ADAPT_FORMATS = {"foon": ".txt", "json": ".json", "html": ".html"}
 @click.argument("recipes", nargs=-1, required=True, type=click.Path())
 @DB_OPTION
 @click.option(
-    "-s", "--strategy", type=click.Choice([s for s in STRATEGIES if not s.startswith("paper-")]),
+    "-s", "--strategy", type=click.Choice([s for s in STRATEGIES if not s.startswith("paper-") and s not in PDDL_STRATEGIES]),
     default=DEFAULT_ADAPT_STRATEGY, show_default=True,
     help="How the trees of the reference dish and of added ingredients are planned.",
 )

@@ -37,7 +37,14 @@ from foonkb.database import table_names
 from foonkb.errors import FoonkbError
 from foonkb.loader.foon_json import parse_object_text
 from foonkb.loader.model import FoonObject
-from foonkb.optimal import HUMAN, ROBOT, HumanHelper, Optimum, exact_probability, solve_many
+from foonkb.optimal import (
+    HUMAN,
+    ROBOT,
+    HumanHelper,
+    Optimum,
+    exact_probability,
+    solve_many,
+)
 from foonkb.resources import query_text
 from foonkb.strategies import (
     DEFAULT_TIME_LIMIT,
@@ -46,6 +53,8 @@ from foonkb.strategies import (
     LEVELS,
     OPTIMAL_STRATEGIES,
     PAPER_STRATEGIES,
+    PDDL_COSTS,
+    PDDL_STRATEGIES,
     STRATEGIES,
     WITH_HUMAN,
 )
@@ -302,6 +311,10 @@ class Planner:
             optima = solve_many(self.con, wanted, strategy, time_limit, helper)
             for goal_id, optimum in optima.items():
                 units[goal_id] = list(optimum.unit_ids) if optimum is not None else []
+        elif wanted and strategy in PDDL_STRATEGIES:
+            optima = self._pddl_optima([g for g in goals if g.object_id in wanted], strategy, time_limit)
+            for goal_id, optimum in optima.items():
+                units[goal_id] = list(optimum.unit_ids)
         elif wanted:
             rows = self.con.execute(
                 query_text("plan/tree.sql"), {"goals": wanted, "strategy": strategy, "search_order": paper}
@@ -321,6 +334,18 @@ class Planner:
                 TaskTree(goal, strategy, tree_steps, in_kitchen, reachable, depth, blocked, optimum)
             )
         return trees
+
+    def _pddl_optima(self, goals: Sequence[Goal], strategy: str, time_limit: float) -> dict[int, Optimum]:
+        """Fast Downward's optimal plans (foonkb.pddl), as the solver's answers: the plan's order runs."""
+        from foonkb import pddl
+
+        optima = {}
+        unique = list({g.object_id: g for g in goals}.values())
+        for goal_id, (problem, solution) in pddl.solve_many(self, unique, strategy == PDDL_COSTS, time_limit).items():
+            optima[goal_id] = Optimum(
+                strategy, solution.unit_ids, solution.solvable is not None, None, len(problem.actions), solution.seconds
+            )
+        return optima
 
     def blocked_ids(self, goal: Goal) -> list[int]:
         rows = self.con.execute(query_text("plan/blocked_objects.sql"), {"goal": goal.object_id}).fetchall()

@@ -15,7 +15,12 @@ GREEDY_STRATEGIES = DEFAULT_STRATEGIES + PAPER_STRATEGIES  # one choice per obje
 WITH_HUMAN = "with-human"
 HELPER_STRATEGIES = (WITH_HUMAN,)
 TREE_STRATEGIES = DEFAULT_STRATEGIES + OPTIMAL_STRATEGIES + PAPER_STRATEGIES  # plan --all's default
-STRATEGIES = TREE_STRATEGIES + HELPER_STRATEGIES
+# Optimal plans by Fast Downward from the goal's PDDL problem (the planning extra): the fewest
+# actions, or with action costs from -log(success rate) the most reliable (plan -s pddl --costs).
+PDDL = "pddl"
+PDDL_COSTS = "pddl-costs"
+PDDL_STRATEGIES = (PDDL, PDDL_COSTS)
+STRATEGIES = TREE_STRATEGIES + HELPER_STRATEGIES + PDDL_STRATEGIES
 DEFAULT_TIME_LIMIT = 10.0  # seconds per goal for the optimal strategies
 
 # foonkb adapt: the strategy that plans the reference dish and the added ingredients, and the

@@ -108,7 +108,7 @@ def test_every_shell_command_of_the_readme_runs(workdir):
     for made in ("foon.duckdb", "universal.duckdb", "foon111.duckdb", "greek_salad.json", "shared.csv",
                  "report/report.md", "facts/unit.facts", "out/depth.csv", "plans/greek_salad.fewest-units.txt",
                  "greek_salad.html", "pages/index.html", "pages/greek_salad.html", "salad.html", "around.html",
-                 "report/trees/index.html"):
+                 "report/trees/index.html", "greek_salad_pddl/domain.pddl", "pddl/greek_salad/problem.pddl"):
         assert (workdir / made).exists(), made
 
 
