@@ -511,8 +511,9 @@ def plan(
 ) -> None:
     """Plan a task tree for GOAL from the kitchen: can the robot make it, and how?
 
-    GOAL is a label from the goals file (or of a unique object in the FOON), or a JSON object such
-    as '{"label": "ice", "states": ["crushed", "frozen"], "container": "drinking glass"}'. The
+    GOAL is a label from the goals file (or of a unique object in the FOON), an object id (841), or
+    a JSON object such as '{"label": "ice", "states": ["crushed", "frozen"], "container": "drinking
+    glass"}'. The
     tree is written in an order a robot can follow and is replayed from the kitchen before it is
     called valid. The optimal strategies say whether the tree is proven optimal. A goal the
     kitchen cannot reach gets no tree: the answer lists the blocked objects and the fewest kitchen
@@ -549,7 +550,7 @@ def plan(
     planner, kitchen = _open_planner(db_path)
     if not all_goals:
         assert goal is not None
-        found = planner.find_goal(goal, int(level))
+        found = planner.goal_by_id(int(goal)) if goal.strip().isdigit() else planner.find_goal(goal, int(level))
         if level != "3":
             click.echo(f"goal at level {level} ({LEVELS[int(level)]}): {found.obj.describe()} (object {found.object_id})", err=True)
         (answer,) = answer_many(planner, [found], chosen[0], kitchen, time_limit=time_limit, helper=helpers.get(chosen[0]))
@@ -691,7 +692,11 @@ def pddl(goal: str | None, db_path: str, output: str | None, all_goals: bool, co
         raise click.UsageError("give either a GOAL or --all")
     planner = Planner(_open(db_path), db_path)
     folder = Path(output or "pddl")
-    goals = planner.goals() if all_goals else [planner.find_goal(goal)]  # type: ignore[arg-type]
+    if all_goals:
+        goals = planner.goals()
+    else:
+        assert goal is not None
+        goals = [planner.goal_by_id(int(goal)) if goal.strip().isdigit() else planner.find_goal(goal)]
     if not goals:
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
     names = goal_file_names(goals)

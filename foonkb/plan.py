@@ -260,11 +260,11 @@ class Planner:
             raise FoonkbError(f"goal: nothing is labelled {label!r} (goals: {known})")
         if len(rows) > 1:
             found = self.objects([r[0] for r in rows])
-            choices = "; ".join(found[r[0]].describe() for r in rows[:5])
+            choices = "; ".join(f"object {r[0]}: {found[r[0]].describe()}" for r in rows[:5])
             more = f" and {len(rows) - 5} more" if len(rows) > 5 else ""
             raise FoonkbError(
                 f"goal: {len(rows)} objects are labelled {label!r} ({choices}{more}); "
-                "give the goal as a JSON object with its states, ingredients and container"
+                "give the goal by its object id, or as a JSON object with its states, ingredients and container"
             )
         return Goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
 

@@ -145,9 +145,9 @@ def test_append_to_nothing_is_one_line(run, tmp_path):
 
 
 def duckdb_cli() -> Path:
-    """The real DuckDB CLI of the PyPI package duckdb-cli (a test dependency), beside this Python."""
+    """The real DuckDB CLI of the PyPI package duckdb-cli (a dependency of foonkb), beside this Python."""
     path = Path(sys.executable).parent / "duckdb"
-    assert path.is_file(), "the test extra installs duckdb-cli: pip install -e '.[test]'"
+    assert path.is_file(), "foonkb installs duckdb-cli: pip install -e ."
     return path
 
 

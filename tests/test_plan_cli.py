@@ -80,7 +80,11 @@ def test_goal_errors_are_one_line(run, sample_derived_db):
     assert unknown.exit_code == 1
     assert unknown.output.startswith("foonkb: goal: nothing is labelled 'pancakes' (goals: lemonade, salad,")
     egg = run("plan", "egg", "--db", sample_derived_db)  # several FOON objects are eggs
-    assert egg.exit_code == 1 and "give the goal as a JSON object" in egg.output
+    assert egg.exit_code == 1 and "give the goal by its object id, or as a JSON object" in egg.output
+    ids = re.findall(r"object (\d+): egg", egg.output)
+    assert len(ids) >= 2  # each candidate with its id, which plan then takes
+    by_id = run("plan", ids[0], "--db", sample_derived_db, "-f", "json")
+    assert by_id.exit_code == 0 and json.loads(by_id.stdout)["goal"]["label"] == "egg"
     assert run("plan", "tea", "--all", "--db", sample_derived_db).exit_code == 2
     assert run("plan", "--db", sample_derived_db).exit_code == 2
     bad_json = run("plan", '{"label": ', "--db", sample_derived_db)

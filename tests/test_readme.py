@@ -3,7 +3,7 @@
 They run in a scratch folder laid out like a clone (``../shared`` beside it; ``data/``,
 ``queries/``, ``rules/`` and ``bench/`` linked in), with the names the README uses, so a command that
 no longer works fails here. Its ``.venv/bin/`` holds the README's programs (``foonkb``, ``pip``,
-``pytest``) as links to those of the environment this suite runs in, whichever and
+``pytest``, ``duckdb``) as links to those of the environment this suite runs in, whichever and
 wherever that is: not to a ``.venv`` of the developer's clone, which need not exist. A command whose comment says ``(exit 1)`` must exit 1 (a dish that cannot be
 made, a tree that does not replay); every other must exit 0. Two lines are not run as written:
 the install steps of the first two commands (``python3 -m venv .venv && .venv/bin/pip install``),
@@ -61,7 +61,7 @@ def workdir(tmp_path_factory) -> Path:
 
 
 # The programs the README runs as .venv/bin/NAME.
-README_PROGRAMS = ("foonkb", "pip", "pytest")
+README_PROGRAMS = ("foonkb", "pip", "pytest", "duckdb")
 
 
 def link_environment(bin_dir: Path) -> None:
