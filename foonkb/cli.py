@@ -411,6 +411,16 @@ def _answer_bytes(answer, output_format: str) -> bytes:  # type: ignore[no-untyp
     return answer.foon_text().encode("utf-8")
 
 
+def _write_or_print(output: str | None, data: bytes, inputs: list) -> None:  # type: ignore[type-arg]
+    """A command's one output: to the file ``-o`` names (written whole, never over an input), or
+    to standard output without ``-o`` or with ``-o -``."""
+    if output is None or output == "-":
+        click.echo(data, nl=False)  # bytes go to the binary stream
+        return
+    write_file(output, data, inputs=inputs)
+    click.echo(f"wrote {output}", err=True)
+
+
 def _should_replay_but_does_not(answer) -> bool:  # type: ignore[no-untyped-def]
     """A tree of the default or optimal strategies that fails its replay: never right (paper trees may)."""
     from foonkb.answer import DOES_NOT_REPLAY
@@ -478,7 +488,10 @@ def _seconds(text: str, option: str) -> float:
     "svg, png: drawn by Graphviz's dot program; html: an interactive page that needs no network "
     "(with --all: one page per goal with every strategy, and index.html).",
 )
-@click.option("-o", "--output", type=click.Path(), help="Write to this file (with --all: this folder; default plans/).")
+@click.option(
+    "-o", "--output", type=click.Path(),
+    help="Write to this file ('-': standard output, the default; with --all: this folder, default plans/).",
+)
 @click.option(
     "--all", "all_goals", is_flag=True,
     help="Plan every goal of the goals file, one file per goal and strategy (html: per goal).",
@@ -560,17 +573,14 @@ def plan(
         if answer.status == CANNOT_BE_MADE and output_format != "json":
             click.echo("\n".join(answer.explanation_lines()))
             sys.exit(1)
-        if output_format in ("png", "html") and not output and sys.stdout.isatty():
+        if output_format in ("png", "html") and output in (None, "-") and sys.stdout.isatty():
             raise click.UsageError(f"a {output_format.upper()} file is not for the terminal: give -o FILE.{output_format}")
-        data = _answer_bytes(answer, output_format)
-        if output:
-            write_file(output, data, inputs=[db_path])
-            click.echo(f"wrote {output}", err=True)
-        else:
-            click.echo(data, nl=False)  # bytes go to the binary stream
+        _write_or_print(output, _answer_bytes(answer, output_format), [db_path])
         if answer.status in (CANNOT_BE_MADE, BELOW_THRESHOLD) or _should_replay_but_does_not(answer):
             sys.exit(1)
         return
+    if output == "-":
+        raise click.UsageError("plan --all writes a folder of files: give -o FOLDER, not standard output")
     folder = Path(output or "plans")
     goals = planner.goals()
     if not goals:
@@ -639,7 +649,7 @@ def _helpers(
 @main.command()
 @click.argument("object_text", metavar="OBJECT")
 @DB_OPTION
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the page to this file (default: standard output).")
+@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the page to this file ('-' or none: standard output).")
 @click.option(
     "--limit", type=click.IntRange(1), default=NEIGHBOURHOOD_LIMIT, show_default=True,
     help="At most this many units on the page, nearest first (the page says how many there are).",
@@ -654,17 +664,13 @@ def view(object_text: str, db_path: str, output: str | None, limit: int) -> None
     """
     from foonkb.view import object_page
 
-    if not output and sys.stdout.isatty():
+    if output in (None, "-") and sys.stdout.isatty():
         raise click.UsageError("an HTML page is not for the terminal: give -o FILE.html")
     planner, kitchen = _open_planner(db_path)
     focus = planner.goal_by_id(int(object_text)) if object_text.strip().isdigit() else planner.find_goal(object_text)
     page, shown, total = object_page(planner, focus, kitchen, limit)
     click.echo(f"{focus.obj.describe()} (object {focus.object_id}): {shown} of {total} unit(s) around it", err=True)
-    if output:
-        write_file(output, page.encode("utf-8"), inputs=[db_path])
-        click.echo(f"wrote {output}", err=True)
-    else:
-        click.echo(page, nl=False)
+    _write_or_print(output, page.encode("utf-8"), [db_path])
 
 
 @main.command()
@@ -732,7 +738,7 @@ ADAPT_FORMATS = {"foon": ".txt", "json": ".json", "html": ".html"}
 )
 @click.option(
     "-o", "--output", type=click.Path(),
-    help="One recipe: write to this file (default: standard output). Several, or a folder: write one "
+    help="One recipe: write to this file ('-' or none: standard output). Several, or a folder: write one "
     "file per recipe, recipes.csv and summary.csv to this folder (default adapted/).",
 )
 @click.option(
@@ -792,6 +798,10 @@ def adapt(
     time_limit = _seconds(time_limit_text, "--time-limit")
     files = recipe_paths(recipes)
     many = len(files) > 1 or any(Path(r).is_dir() for r in recipes)
+    if many and output == "-":
+        raise click.UsageError("several recipes are written as a folder of files: give -o FOLDER, not standard output")
+    if output == "-":
+        output = None
     if output_format == "json":
         _refuse_json_among_recipes(Path(output or "adapted") if many else (Path(output) if output else None), recipes, many)
     planner, kitchen = _open_planner(db_path)
@@ -807,12 +817,7 @@ def adapt(
         (adaptation,) = adaptations
         for line in _adaptation_lines(adaptation):
             click.echo(line, err=True)
-        data = adaptation.written(output_format).encode()
-        if output:
-            write_file(output, data, inputs=[db_path, *files])
-            click.echo(f"wrote {output}", err=True)
-        else:
-            click.echo(data, nl=False)
+        _write_or_print(output, adaptation.written(output_format).encode(), [db_path, *files])
         if not adaptation.replays:
             sys.exit(1)
         return

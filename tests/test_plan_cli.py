@@ -142,3 +142,17 @@ def test_odd_goal_labels_plan_by_label_and_by_json(run, odd_db, label):
 def test_the_units_table_survives_the_sql_in_a_label(run, odd_db):
     result = run("stats", "--db", odd_db)
     assert "units" in result.output and result.exit_code == 0
+
+
+def test_dash_is_standard_output(run, sample_derived_db, tmp_path, monkeypatch):
+    """-o - writes to standard output, never a file named '-' (plan, view, adapt); a folder's
+    outputs cannot go there."""
+    monkeypatch.chdir(tmp_path)
+    to_stdout = run("plan", "tea", "-o", "-", "-f", "json", "--db", sample_derived_db)
+    assert to_stdout.exit_code == 0 and json.loads(to_stdout.stdout)["units"] == 3
+    assert to_stdout.stdout == run("plan", "tea", "-f", "json", "--db", sample_derived_db).stdout
+    page = run("view", "tea", "-o", "-", "--db", sample_derived_db)
+    assert page.exit_code == 0 and page.stdout.startswith("<!DOCTYPE html>")
+    refused = run("plan", "--all", "-o", "-", "--db", sample_derived_db)
+    assert refused.exit_code == 2 and "give -o FOLDER, not standard output" in refused.stderr
+    assert not (tmp_path / "-").exists()
