@@ -53,6 +53,10 @@ class Answer:
     connection: duckdb.DuckDBPyConnection | None = field(default=None, repr=False, compare=False)
     kitchen: Kitchen | None = field(default=None, repr=False, compare=False)  # what the replay started from
 
+    def __repr__(self) -> str:
+        """One line (the steps are ``answer.steps``; a notebook shows the whole answer as HTML)."""
+        return f"<foonkb answer: {self.summary()}>"
+
     def on(self, con: duckdb.DuckDBPyConnection) -> Answer:
         """The same answer, tied to the connection :meth:`to_relation` makes its relation on."""
         return replace(self, connection=con)

@@ -30,9 +30,16 @@ RULES_FILE = "reachability.dl"
 
 @dataclass(frozen=True)
 class Derivation:
+    """What derive stored: the engine, the seconds it took, the rows of each derived relation."""
+
     engine: str
     seconds: float
     counts: dict[str, int]
+
+    def __repr__(self) -> str:
+        """One line for a notebook: ``<derived by duckdb in 0.36 s: reachable 4191, ...>``."""
+        shown = ", ".join(f"{name} {rows}" for name, rows in self.counts.items())
+        return f"<derived by {self.engine} in {self.seconds:.2f} s: {shown}>"
 
 
 def rules_path() -> Path:

@@ -138,6 +138,11 @@ class LoadResult:
     appended_to: int = 0  # with append: the source files the knowledge base held before
     ignored: tuple[Path, ...] = ()  # lookup tables of approximate retrieval, left out (RETRIEVAL_TABLES)
 
+    def __repr__(self) -> str:
+        """One line for a notebook: ``<loaded 2376 units, 4305 objects from 1 file(s)>``."""
+        extra = f", {len(self.skipped)} block(s) skipped" if self.skipped else ""
+        return f"<loaded {self.units} units, {self.objects} objects from {self.files} file(s); {self.notes} note(s){extra}>"
+
 
 def _sidecar_paths(sidecars: Sidecars) -> dict[str, str]:
     return {role: str(path) for role, path in sidecars.__dict__.items() if path is not None}

@@ -119,3 +119,16 @@ def test_a_change_through_the_notebooks_connection_makes_plans_ask_for_derive(tm
             kb.plan("tea")
         kb.derive()
         assert kb.plan("tea").status in ("valid", "cannot be made")
+
+
+def test_a_notebook_sees_one_line_per_result():
+    """load, derive and plan results print as one line each, not as dataclass dumps."""
+    import foonkb
+
+    with foonkb.connect(":memory:") as kb:
+        assert repr(kb.load(DATA)) == "<loaded 20 units, 50 objects from 5 file(s); 0 note(s)>"
+        derived = repr(kb.derive())
+        assert derived.startswith("<derived by duckdb in ") and "reachable 46, depth 46" in derived and "\n" not in derived
+        assert repr(kb.plan("tea")) == (
+            "<foonkb answer: tea [idfs]: 3 units, 39 lines, success probability 0.378; replays from the kitchen (checked)>"
+        )
