@@ -494,8 +494,10 @@ def _seconds(text: str, option: str) -> float:
 )
 @click.option(
     "--all", "all_goals", is_flag=True,
-    help="Plan every goal of the goals file, one file per goal and strategy (html: per goal).",
+    help="Plan every goal of the goals file, one file per goal and strategy (html: per goal); a line "
+    "per goal and strategy on standard error.",
 )
+@click.option("-q", "--quiet", is_flag=True, help="With --all: no line per goal, only problems and the count of files.")
 @click.option(
     "--level", type=click.Choice(["1", "2", "3"]), default="3", show_default=True,
     help="FOON's level of detail GOAL is matched at: 3 the whole object; 2 its label and states; 1 its "
@@ -512,6 +514,7 @@ def plan(
     db_path: str,
     strategies: tuple[str, ...],
     costs: bool,
+    quiet: bool,
     output_format: str,
     output: str | None,
     all_goals: bool,
@@ -536,7 +539,9 @@ def plan(
     written, 1 when the goal cannot be made, no tree was found within the time limit, a tree of a
     strategy other than paper-* does not replay, or no plan meets --success whoever does each
     step (with-human writes the most reliable plan then); the last two are written all the same,
-    for inspection.
+    for inspection. With --all: 0 when every tree a strategy gave is written, 1 when one of a
+    strategy other than paper-* does not replay or a goal has no plan within --success or
+    --human-steps; a goal that cannot be made is reported, with what to add, and is no failure.
     """
     from foonkb.answer import (
         BELOW_THRESHOLD,
@@ -550,6 +555,8 @@ def plan(
 
     if all_goals == (goal is not None):
         raise click.UsageError("give either a GOAL or --all")
+    if quiet and not all_goals:
+        raise click.UsageError("--quiet is for --all (one goal prints one line)")
     if all_goals and level != "3":
         raise click.UsageError("--level matches one GOAL; --all plans the goals file's objects as they are")
     if not all_goals and len(strategies) > 1:
@@ -591,14 +598,15 @@ def plan(
     with OutputFolder(folder, inputs=[db_path]) as out:
         for strategy in chosen:
             for answer in answer_many(planner, goals, strategy, kitchen, time_limit=time_limit, helper=helpers.get(strategy)):
-                click.echo(answer.summary())
+                if not quiet:
+                    click.echo(answer.summary(), err=True)
                 pages[answer.tree.goal.object_id].append(answer)
                 if answer.status in (NOT_FOUND_IN_TIME, NO_PLAN):
                     short += answer.status == NO_PLAN
                     continue
                 if answer.status == CANNOT_BE_MADE and output_format != "json":
-                    for line in answer.additions_lines():
-                        click.echo(f"    {line}")
+                    for line in answer.additions_lines() if not quiet else []:
+                        click.echo(f"    {line}", err=True)
                     continue
                 if output_format != "html":
                     name = f"{names[answer.tree.goal.object_id]}.{strategy}{FORMATS[output_format]}"
@@ -611,7 +619,7 @@ def plan(
 
             write_pages(out.staging, goals, names, pages, f"foonkb task trees: {Path(db_path).name}")
         written = len(out.names())
-    click.echo(f"wrote {written} file(s) to {folder}/")
+    click.echo(f"wrote {written} file(s) to {folder}/", err=True)
     if failures:
         click.echo(f"foonkb: {failures} tree(s) of strategies whose trees must replay do not (see above)", err=True)
     if short:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import re
 
+import duckdb
 import pytest
 from foonkb.loader import load
 
@@ -156,3 +157,22 @@ def test_dash_is_standard_output(run, sample_derived_db, tmp_path, monkeypatch):
     refused = run("plan", "--all", "-o", "-", "--db", sample_derived_db)
     assert refused.exit_code == 2 and "give -o FOLDER, not standard output" in refused.stderr
     assert not (tmp_path / "-").exists()
+
+
+def test_plan_all_keeps_standard_output_for_data(sample_derived_db, tmp_path):
+    """--all: a line per goal and strategy on stderr, nothing on stdout; --quiet leaves the count."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    foonkb_program = Path(sys.executable).parent / "foonkb"
+    base = [str(foonkb_program), "plan", "--all", "-s", "idfs", "--db", str(sample_derived_db)]
+    loud = subprocess.run([*base, "-o", str(tmp_path / "a")], capture_output=True, text=True, check=False)
+    quiet = subprocess.run([*base, "-o", str(tmp_path / "b"), "--quiet"], capture_output=True, text=True, check=False)
+    assert loud.returncode == quiet.returncode == 0 and loud.stdout == quiet.stdout == ""
+    con = duckdb.connect(str(sample_derived_db), read_only=True)
+    goals = con.execute("select count(*) from goals").fetchone()[0]
+    con.close()
+    assert sum("[idfs]" in line for line in loud.stderr.splitlines()) == goals
+    assert quiet.stderr.splitlines()[-1].startswith("wrote ") and "[idfs]" not in quiet.stderr
+    assert sorted(p.name for p in (tmp_path / "a").iterdir()) == sorted(p.name for p in (tmp_path / "b").iterdir())
