@@ -277,15 +277,23 @@ def facts(db_path: str, out_dir: str) -> None:
 
 @main.command()
 @DB_OPTION
+@click.option(
+    "-f", "--format", "output_format", type=click.Choice(["table", "csv", "json"]), default="table", show_default=True,
+    help="table: a measure a line, for people; csv or json: the one row of queries/stats.sql, for pipes.",
+)
 @reports_errors
-def stats(db_path: str) -> None:
+def stats(db_path: str, output_format: str) -> None:
     """Counts of units, objects, motions, recipes and kitchen coverage."""
+    from foonkb.query import QueryResult, format_result
     from foonkb.resources import query_text
 
     con = _open(db_path)
     result = con.execute(query_text("stats.sql"))
     names = [column[0] for column in result.description]
     row = result.fetchall()[0]
+    if output_format != "table":
+        click.echo(format_result(QueryResult(names, [row]), output_format), nl=False)
+        return
     width = max(len(name) for name in names)
     for name, value in zip(names, row):
         click.echo(f"{name.replace('_', ' '):<{width}}  {value}")

@@ -176,3 +176,12 @@ def test_plan_all_keeps_standard_output_for_data(sample_derived_db, tmp_path):
     assert sum("[idfs]" in line for line in loud.stderr.splitlines()) == goals
     assert quiet.stderr.splitlines()[-1].startswith("wrote ") and "[idfs]" not in quiet.stderr
     assert sorted(p.name for p in (tmp_path / "a").iterdir()) == sorted(p.name for p in (tmp_path / "b").iterdir())
+
+
+def test_stats_as_json_and_csv_for_pipes(run, sample_derived_db):
+    table = run("stats", "--db", sample_derived_db).stdout
+    as_json = json.loads(run("stats", "--db", sample_derived_db, "--format", "json").stdout)
+    csv_lines = run("stats", "--db", sample_derived_db, "-f", "csv").stdout.splitlines()
+    assert len(as_json) == 1 and as_json[0]["units"] == 20 and as_json[0]["goals"] == 5
+    assert csv_lines[0].split(",") == list(as_json[0]) and csv_lines[1].split(",") == [str(v) for v in as_json[0].values()]
+    assert [line.split()[-1] for line in table.splitlines()] == [str(v) for v in as_json[0].values()]
