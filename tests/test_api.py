@@ -132,3 +132,22 @@ def test_a_notebook_sees_one_line_per_result():
         assert repr(kb.plan("tea")) == (
             "<foonkb answer: tea [idfs]: 3 units, 39 lines, success probability 0.378; replays from the kitchen (checked)>"
         )
+
+
+def test_relations_become_pandas_and_polars_frames(tmp_path):
+    """The notebook extra: kb.sql(...).df() and .pl() (pandas and polars; the test extra has them)."""
+    pytest.importorskip("pandas", reason="pandas is not installed (pip install -e '.[notebook]')")
+    pytest.importorskip("polars", reason="polars is not installed (pip install -e '.[notebook]')")
+    import foonkb
+
+    with foonkb.connect(":memory:") as kb:
+        kb.load(DATA)
+        kb.derive()
+        query = "select motion, count(*) as n from units group by motion order by n desc, motion"
+        rows = kb.sql(query).fetchall()
+        frame = kb.sql(query).df()
+        polar = kb.sql(query).pl()
+        assert list(frame.columns) == ["motion", "n"] and [tuple(r) for r in frame.itertuples(index=False)] == rows
+        assert polar.columns == ["motion", "n"] and polar.rows() == rows
+        steps = kb.plan("tea").to_relation("steps").df()
+        assert list(steps["motion"]) == ["fill", "boil", "pour"]
