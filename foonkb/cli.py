@@ -826,7 +826,7 @@ def adapt(
         cook_brings=not kitchen_only, level=int(level),
     )
     problems: list[InputError] | None = [] if many else None
-    adaptations = adapt_recipes(adapter, files, progress=many, problems=problems)
+    adaptations = adapt_recipes(adapter, files, progress=many and sys.stderr.isatty(), problems=problems)
     for problem in problems or []:
         click.echo(f"foonkb: {problem} (left out)", err=True)
     if not many:
