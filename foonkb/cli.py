@@ -936,9 +936,19 @@ def _write_adaptations(adaptations, folder: Path, output_format: str, inputs: li
     help="Objects the cook brings, added to the kitchen: 'foonkb adapt -f json' output (its \"brought\") "
     "or a JSON list of objects.",
 )
+@click.option(
+    "-f", "--format", "output_format", type=click.Choice(["text", "json"]), default="text", show_default=True,
+    help="text: the replay told for people; json: steps, replays, failure (step, motion, line, lacking), goal reached.",
+)
 @reports_errors
 def validate(
-    tree: str, db_path: str | None, kitchen: str | None, utensils: str | None, goal: str | None, bring: str | None
+    tree: str,
+    db_path: str | None,
+    kitchen: str | None,
+    utensils: str | None,
+    goal: str | None,
+    bring: str | None,
+    output_format: str,
 ) -> None:
     """Replay the task tree TREE from the kitchen, step by step.
 
@@ -968,8 +978,13 @@ def validate(
         start = brought_kitchen(start, check.brought_objects(Path(bring)))
     check.check_replayable(steps, goal_obj, start, tree)
     result = check.replay(steps, start, goal_obj)
-    for line in check.report(result, tree):
-        click.echo(line)
+    if output_format == "json":
+        import json
+
+        click.echo(json.dumps(check.report_json(result, tree), indent=2, ensure_ascii=False))
+    else:
+        for line in check.report(result, tree):
+            click.echo(line)
     sys.exit(0 if result.ok else 1)
 
 

@@ -204,6 +204,29 @@ def goal_from_text(text: str, con: duckdb.DuckDBPyConnection | None) -> FoonObje
     return FoonObject(label, tuple(states), tuple(ingredients), container)
 
 
+def report_json(result: Replay, tree: str) -> dict[str, object]:
+    """What ``foonkb validate --format json`` prints for a replay."""
+    from foonkb.writers import object_json
+
+    failure = result.failure
+    return {
+        "tree": tree,
+        "steps": result.steps,
+        "replays": result.ok,
+        "failure": None
+        if failure is None
+        else {
+            "step": failure.step,
+            "motion": failure.motion,
+            "line": failure.line,
+            "lacking": [object_json(o) for o in failure.lacking],
+        },
+        "any_order": result.any_order,
+        "goal": None if result.goal is None else object_json(result.goal),
+        "goal_reached": result.goal_reached,
+    }
+
+
 def report(result: Replay, tree: str) -> list[str]:
     """What ``foonkb validate`` prints for a replay."""
     lines = []

@@ -110,3 +110,21 @@ def test_bad_tree_files_are_one_line_errors(run, tmp_path, kitchen_file):
     assert run("validate", tree).exit_code == 2  # neither --db nor --kitchen
     label_goal = run("validate", write(tmp_path, "c.txt", CUT), "--kitchen", kitchen_file, "--goal", "potato")
     assert label_goal.exit_code == 1 and "give the goal as a JSON object" in label_goal.output
+
+
+def test_validate_as_json_says_where_and_what_is_lacking(run, sample_derived_db, tmp_path):
+    """validate -f json: the same replay as the text, for pipes (a paper tree that does not replay)."""
+    tree = tmp_path / "lemonade.txt"
+    assert run("plan", "lemonade", "-s", "paper-h2", "--db", sample_derived_db, "-o", tree).exit_code == 0  # paper trees may not replay
+    text = run("validate", tree, "--db", sample_derived_db, "--goal", "lemonade")
+    result = run("validate", tree, "--db", sample_derived_db, "--goal", "lemonade", "-f", "json")
+    assert result.exit_code == text.exit_code == 1
+    document = json.loads(result.stdout)
+    assert (document["steps"], document["replays"], document["any_order"], document["goal_reached"]) == (2, False, False, False)
+    failure = document["failure"]
+    assert (failure["step"], failure["motion"]) == (1, "squeeze") and [o["label"] for o in failure["lacking"]] == ["juicer"]
+    assert f"{tree}:{failure['line']}: step 1 of 2 (squeeze) cannot run" in text.stdout
+    ok = tmp_path / "tea.txt"
+    assert run("plan", "tea", "--db", sample_derived_db, "-o", ok).exit_code == 0
+    fine = json.loads(run("validate", ok, "--db", sample_derived_db, "--goal", "tea", "-f", "json").stdout)
+    assert fine["replays"] is True and fine["failure"] is None and fine["goal"]["label"] == "tea"
