@@ -953,7 +953,7 @@ def validate(
     """Replay the task tree TREE from the kitchen, step by step.
 
     TREE is FOON text (the paper's output format) or JSON (as 'foonkb plan --format json' writes
-    it, or a JSON subgraph). Reports the first step that needs an object neither the kitchen nor
+    it, or a JSON subgraph); '-' reads it from standard input. Reports the first step that needs an object neither the kitchen nor
     an earlier step provides, or that every step runs and the goal is reached. This check shares
     no code with the planner beyond the parser. Exit status 0: the tree replays; 1: it does not.
     """
@@ -961,7 +961,7 @@ def validate(
 
     if (db_path is None) == (kitchen is None):
         raise click.UsageError("give either --db or --kitchen")
-    steps, goal_obj = check.read_tree(Path(tree))
+    steps, goal_obj = _read_tree_from_stdin() if tree == "-" else check.read_tree(Path(tree))
     if db_path is not None:
         con = _open(db_path)
         start = check.kitchen_from_database(con)
@@ -986,6 +986,25 @@ def validate(
         for line in check.report(result, tree):
             click.echo(line)
     sys.exit(0 if result.ok else 1)
+
+
+def _read_tree_from_stdin():  # type: ignore[no-untyped-def]
+    """validate -: the tree from standard input (JSON when it opens with a brace, else FOON text),
+    its errors placed at ``-:LINE``."""
+    import tempfile
+
+    from foonkb import validate as check
+    from foonkb.errors import InputError
+
+    text = sys.stdin.read()
+    suffix = ".json" if text.lstrip().startswith(("{", "[")) else ".txt"
+    with tempfile.TemporaryDirectory(prefix="foonkb-stdin-") as folder:
+        path = Path(folder) / f"stdin{suffix}"
+        path.write_text(text, encoding="utf-8")
+        try:
+            return check.read_tree(path)
+        except InputError as error:
+            raise InputError("-", error.line, error.message) from None
 
 
 @main.command("paper-table")

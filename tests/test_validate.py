@@ -128,3 +128,19 @@ def test_validate_as_json_says_where_and_what_is_lacking(run, sample_derived_db,
     assert run("plan", "tea", "--db", sample_derived_db, "-o", ok).exit_code == 0
     fine = json.loads(run("validate", ok, "--db", sample_derived_db, "--goal", "tea", "-f", "json").stdout)
     assert fine["replays"] is True and fine["failure"] is None and fine["goal"]["label"] == "tea"
+
+
+def test_validate_reads_standard_input(run, sample_derived_db):
+    """plan ... | validate - : the tree from a pipe, JSON or FOON text; an error is placed at -:LINE."""
+    from click.testing import CliRunner
+
+    from foonkb.cli import main
+
+    runner = CliRunner()
+    for output_format in ("json", "foon"):
+        tree = run("plan", "tea", "-f", output_format, "--db", sample_derived_db).stdout
+        piped = runner.invoke(main, ["validate", "-", "--db", str(sample_derived_db), "--goal", "tea"], input=tree)
+        assert piped.exit_code == 0, piped.output
+        assert piped.stdout.splitlines()[0] == "-: all 3 steps run in order from the kitchen"
+    broken = runner.invoke(main, ["validate", "-", "--db", str(sample_derived_db)], input='{"steps": [{"input_nodes": []}]}')
+    assert broken.exit_code == 1 and broken.output.strip() == "foonkb: -:1: functional unit lacks motion_node, output_nodes"
