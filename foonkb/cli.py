@@ -1010,20 +1010,30 @@ def _read_tree_from_stdin():  # type: ignore[no-untyped-def]
 @main.command("paper-table")
 @DB_OPTION
 @click.option("--goals", "limit", type=click.IntRange(1), help="Only the first N goals (the paper's tables: 5).")
+@click.option(
+    "-f", "--format", "output_format", type=click.Choice(["table", "csv", "json"]), default="table", show_default=True,
+    help="table: the tables as Markdown; csv or json: a row per goal and strategy (goal, object_id, strategy, "
+    "units, lines, replays, success_probability) of the paper's and foonkb's greedy strategies.",
+)
 @reports_errors
-def paper_table(db_path: str, limit: int | None) -> None:
+def paper_table(db_path: str, limit: int | None, output_format: str) -> None:
     """Print the seed paper's Tables 1 and 2 from the data, then foonkb's strategies beside them.
 
     Table 1 counts the lines of each paper-mode output file and Table 2 its units; both say
     whether the tree replays from the kitchen. The last table plans the same goals under idfs,
     h1 and h2. Needs 'foonkb derive' to have run on the database.
     """
-    from foonkb.paper_table import paper_tables
+    from foonkb.paper_table import TABLE_COLUMNS, paper_table_rows, paper_tables
+    from foonkb.query import QueryResult, format_result
 
     planner, kitchen = _open_planner(db_path)
     goals = planner.goals()[:limit]
     if not goals:
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
+    if output_format != "table":
+        rows = paper_table_rows(planner, goals, kitchen)
+        click.echo(format_result(QueryResult(TABLE_COLUMNS, rows), output_format), nl=False)
+        return
     click.echo(paper_tables(planner, goals, kitchen), nl=False)
 
 

@@ -140,6 +140,25 @@ def _verdict(answer: Answer) -> str:
     return "no (wrong order)" if answer.replay.any_order and answer.replay.goal_reached else "no (no order)"
 
 
+TABLE_COLUMNS = ["goal", "object_id", "strategy", "units", "lines", "replays", "success_probability"]
+
+
+def paper_table_rows(planner: Planner, goals: Sequence[Goal], kitchen: Kitchen) -> list[tuple[object, ...]]:
+    """The figures of Tables 1 and 2 and of foonkb's strategies beside them, one row per goal and
+    strategy (:data:`TABLE_COLUMNS`; ``paper-table --format csv|json``): units and lines are null
+    where the strategy gives no tree, ``replays`` as the tables say it."""
+    rows = []
+    for strategy in PAPER_STRATEGIES + DEFAULT_STRATEGIES:
+        for goal, answer in zip(goals, answer_many(planner, goals, strategy, kitchen, explain=False)):
+            tree = answer.tree
+            made = bool(tree.steps)
+            rows.append((
+                goal.label, goal.object_id, strategy, len(tree.steps) if made else None, tree.lines if made else None,
+                _verdict(answer), tree.success_probability if made else None,
+            ))
+    return rows
+
+
 def paper_tables(planner: Planner, goals: Sequence[Goal], kitchen: Kitchen) -> str:
     """Tables 1 and 2, then the comparisons, as Markdown."""
     answers = all_answers(planner, goals, kitchen)

@@ -184,6 +184,22 @@ def test_paper_table_command_prints_tables_1_and_2(run, universal_derived_db):
     assert [c.strip() for c in greek.split("|")[2:-1]] == ["30", "25", "1.11e-12", "1.83e-10", "92", "76", "yes"]
 
 
+def test_paper_table_as_csv_and_json_has_the_tables_figures(run, universal_derived_db):
+    """paper-table -f csv|json: a row per goal and strategy with the figures Tables 1 and 2 print."""
+    import csv
+    import io
+
+    rows = json.loads(run("paper-table", "--db", universal_derived_db, "--goals", "5", "-f", "json").stdout)
+    assert len(rows) == 5 * 6  # the five goals under the paper's three searches and foonkb's three
+    greek = {r["strategy"]: r for r in rows if r["goal"] == "greek salad"}
+    assert [greek[s]["lines"] for s in ("paper-idfs", "paper-h1", "paper-h2")] == [378, 490, 380]
+    assert greek["paper-idfs"]["replays"] == "no (wrong order)" and greek["idfs"]["units"] == 30
+    whipped = [r for r in rows if r["goal"] == "whipped cream" and r["strategy"] in ("idfs", "h1", "h2")]
+    assert [(r["units"], r["replays"]) for r in whipped] == [(None, "cannot be made")] * 3
+    table = list(csv.DictReader(io.StringIO(run("paper-table", "--db", universal_derived_db, "--goals", "5", "-f", "csv").stdout)))
+    assert [(r["goal"], r["strategy"], r["lines"]) for r in table] == [(r["goal"], r["strategy"], str(r["lines"] or "")) for r in rows]
+
+
 def test_a_unit_that_lists_an_input_twice_is_written_as_the_paper_wrote_it(answers, con):
     """Identity keeps each input once; the FOON writer prints each unit as first written, repeats
     included, so the paper-mode file has the paper tool's 472 lines (470 with repeats dropped)."""
