@@ -116,3 +116,16 @@ def universal_con(universal_derived_db):
     connection = duckdb.connect(str(universal_derived_db), read_only=True)
     yield connection
     connection.close()
+
+
+# What makes a test slow here (pytest -m "not slow" leaves them out): the universal FOON loaded
+# and derived, a real browser, a notebook kernel, and hypothesis's many examples. Modules marked
+# by hand (pytestmark = pytest.mark.slow) stay so.
+SLOW_FIXTURES = {"universal_db", "universal_derived_db", "universal_con", "browser"}
+
+
+def pytest_collection_modifyitems(items) -> None:  # type: ignore[no-untyped-def]
+    for item in items:
+        hypothesis = getattr(getattr(item, "obj", None), "is_hypothesis_test", False)
+        if hypothesis or SLOW_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.slow)

@@ -15,6 +15,8 @@ from foonkb.analogy import brought_kitchen
 from foonkb.plan import Planner
 from foonkb.validate import kitchen_from_database, read_tree, replay
 
+pytestmark = pytest.mark.slow  # the 960 Recipe1M recipes on the universal FOON 2022
+
 TYPES = ("bread", "cake", "drinks", "noodle", "omelette", "rice", "salad", "soup")
 
 

@@ -539,6 +539,7 @@ def test_ctrl_c_while_the_database_closes_after_a_commit_is_no_aborted(run, samp
 # ---- 5. big programs --------------------------------------------------------------------------------
 
 
+@pytest.mark.slow  # 2,000 relations evaluated
 def test_a_program_of_two_thousand_relations_evaluates(tmp_path):
     """A sum of 2,000 counts was one expression, past DuckDB's depth limit: a ParserException."""
     from foonkb.datalog import run

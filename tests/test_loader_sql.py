@@ -69,6 +69,7 @@ def reference_tables(paths: list[Path], db: Path, skip: bool) -> dict[str, list[
     return tables(db)
 
 
+@pytest.mark.slow  # every folder of the shared corpus
 @pytest.mark.parametrize("folder", sorted(FOLDERS))
 def test_every_folder_gives_the_reference_tables(folder, tmp_path):
     need_shared()
@@ -81,6 +82,7 @@ def test_every_folder_gives_the_reference_tables(folder, tmp_path):
         assert got[table] == expected[table], table
 
 
+@pytest.mark.slow  # the whole corpus, or hundreds of generated files
 def test_the_whole_corpus_at_once_gives_the_reference_tables(tmp_path):
     """Identity across files and forms: every folder in one load."""
     need_shared()
@@ -116,6 +118,7 @@ def test_the_sql_parser_reads_every_text_file_but_the_bad_blocks():
     assert staged_files == len(files) - 3
 
 
+@pytest.mark.slow  # the whole corpus, or hundreds of generated files
 def test_small_chunks_and_batches_give_the_same_tables(tmp_path, monkeypatch):
     """A large file is parsed in chunks and batches; numbering goes on across them."""
     need_shared()
@@ -131,6 +134,7 @@ def test_small_chunks_and_batches_give_the_same_tables(tmp_path, monkeypatch):
     assert stage_text_files(con, [TextFile(i, p, p.stem) for i, p in enumerate(paths)]) == set()  # none handed back
 
 
+@pytest.mark.slow  # the whole corpus, or hundreds of generated files
 def test_a_problem_in_a_late_batch_hands_the_whole_file_back(tmp_path, monkeypatch):
     need_shared()
     from foonkb.loader import text_sql
@@ -144,6 +148,7 @@ def test_a_problem_in_a_late_batch_hands_the_whole_file_back(tmp_path, monkeypat
     assert all(not rows for rows in by_sql.values())
 
 
+@pytest.mark.slow  # the whole corpus, or hundreds of generated files
 def test_a_file_handed_back_is_not_parsed_further(tmp_path, monkeypatch):
     """Once a batch finds a problem in a file, its later chunks are skipped (the Python parser reads
     the whole file again), yet counted as progress; the other files are parsed as ever."""
@@ -364,6 +369,7 @@ def test_any_text_is_handed_back_or_read_exactly(tmp_path, text):
     assert_read_alike(tmp_path / "unit.txt", text)
 
 
+@pytest.mark.slow  # the whole corpus, or hundreds of generated files
 def test_the_generated_texts_are_mostly_read_by_sql(tmp_path):
     """The property above would hold vacuously if the SQL parser handed every text back."""
     read = []
