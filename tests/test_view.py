@@ -82,6 +82,12 @@ class Opened:
     def close(self) -> None:
         self.page.close()
 
+    def __enter__(self) -> Opened:  # noqa: PYI034 (a test helper)
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        self.close()
+
 
 def page_data(html_text: str) -> dict:
     """The JSON a page embeds (its views and kinds)."""
@@ -166,8 +172,7 @@ def greek_salad(universal_derived_db, tmp_path_factory):
 
 def test_a_page_loads_offline_with_one_node_per_unit_and_per_object(browser, greek_salad):
     answer, path = greek_salad
-    opened = Opened(browser, path)
-    try:
+    with Opened(browser, path) as opened:
         assert [c for c in opened.console if c[0] in ("error", "pageerror", "warning")] == []
         assert opened.requests == [opened.url]  # the page itself, nothing else
         distinct = {o.key for step in answer.steps for o in step.inputs + step.outputs}
@@ -177,14 +182,11 @@ def test_a_page_loads_offline_with_one_node_per_unit_and_per_object(browser, gre
         assert opened.count('[kind = "goal"]') == 1
         legend = opened.page.locator("#legend-list li").all_inner_texts()
         assert legend == ["goal", "kitchen item", "utensil", "made by a step", "step (the robot's)"]
-    finally:
-        opened.close()
 
 
 def test_clicking_a_step_shows_its_inputs_and_outputs(browser, greek_salad):
     answer, path = greek_salad
-    opened = Opened(browser, path)
-    try:
+    with Opened(browser, path) as opened:
         for number in (1, 17, 30):
             opened.click_node(f"s{number}")
             step = answer.steps[number - 1]
@@ -192,29 +194,24 @@ def test_clicking_a_step_shows_its_inputs_and_outputs(browser, greek_salad):
             assert details.locator("p.title").inner_text() == f"Step {number}: {step.motion}"
             assert details.locator("ul.inputs li").all_inner_texts() == [o.describe() for o in step.inputs]
             assert details.locator("ul.outputs li").all_inner_texts() == [o.describe() for o in step.outputs]
-    finally:
-        opened.close()
 
 
 def test_the_replay_control_steps_to_the_goal(browser, greek_salad):
     answer, path = greek_salad
-    opened = Opened(browser, path)
-    status = opened.page.locator("#replay-status")
-    try:
+    with Opened(browser, path) as opened:
+        status = opened.page.locator("#replay-status")
         for k in range(1, len(answer.steps) + 1):
             opened.page.click("#replay-next")
             assert status.get_attribute("data-step") == str(k)
             # the goal is made by the last step only
             assert status.get_attribute("data-goal-available") == ("yes" if k == len(answer.steps) else "no")
         assert status.inner_text().endswith("the goal is available.")
-        assert opened.count(".unavailable") == 0 or opened.count('.unavailable[kind = "goal"]') == 0
+        assert opened.count(".unavailable") == 0  # at the end everything of the tree is there
         opened.page.click("#replay-start")
         assert status.get_attribute("data-step") == "0"
         # Before the first step exactly the kitchen's objects (and utensils) are available.
         starting = opened.js("window.foonkbView.data.start.length")
         assert opened.count('.available[node = "object"]') == starting
-    finally:
-        opened.close()
 
 
 def test_a_tree_that_does_not_replay_stops_where_validate_does(browser, run, sample_derived_db, tmp_path):
@@ -225,8 +222,7 @@ def test_a_tree_that_does_not_replay_stops_where_validate_does(browser, run, sam
     assert answer.status == "does not replay"
     path = tmp_path / "lemonade.html"
     path.write_text(answer.html_text(), encoding="utf-8")
-    opened = Opened(browser, path)
-    try:
+    with Opened(browser, path) as opened:
         opened.page.click("#replay-end")
         failure = answer.replay.failure
         lacking = "; ".join(o.describe() for o in failure.lacking)
@@ -234,14 +230,11 @@ def test_a_tree_that_does_not_replay_stops_where_validate_does(browser, run, sam
             f"Step {failure.step} ({failure.motion}) cannot run: it needs {lacking}, which no earlier step makes."
         )
         assert opened.count('[kind = "lacking"]') == len(failure.lacking)
-    finally:
-        opened.close()
 
 
 def test_collapsing_the_last_step_leaves_it_and_its_outputs(browser, greek_salad):
     answer, path = greek_salad
-    opened = Opened(browser, path)
-    try:
+    with Opened(browser, path) as opened:
         total = opened.visible()
         last = f"s{len(answer.steps)}"
         opened.js("(id) => window.foonkbView.toggleCollapse(id)", last)
@@ -261,30 +254,24 @@ def test_collapsing_the_last_step_leaves_it_and_its_outputs(browser, greek_salad
         assert opened.page.locator("#collapse").inner_text() == "Expand what feeds it"
         opened.page.click("#collapse")
         assert opened.visible() == total
-    finally:
-        opened.close()
 
 
 def test_search_finds_objects_by_text(browser, greek_salad):
     answer, path = greek_salad
-    opened = Opened(browser, path)
-    try:
+    with Opened(browser, path) as opened:
         opened.page.fill("#search-box", "feta")
         distinct = {o.key: o for step in answer.steps for o in step.inputs + step.outputs}
         expected = sum("feta" in o.describe().lower() for o in distinct.values())
         assert expected > 0
         assert opened.page.locator("#search-status").inner_text() == f"{expected} objects match"
         assert opened.count(".match") == expected
-    finally:
-        opened.close()
 
 
 def test_a_screenshot_is_not_blank(browser, greek_salad, tmp_path):
     from PIL import Image
 
     _, path = greek_salad
-    opened = Opened(browser, path)
-    try:
+    with Opened(browser, path) as opened:
         shot = tmp_path / "graph.png"
         opened.page.locator("#graph").screenshot(path=str(shot))
         image = Image.open(shot).convert("RGB")
@@ -293,8 +280,6 @@ def test_a_screenshot_is_not_blank(browser, greek_salad, tmp_path):
         drawn = sum(p != background for p in pixels) / len(pixels)
         assert drawn > 0.02, f"only {drawn:.1%} of the graph is drawn"
         assert len(set(pixels)) > 20  # node colours, text and edges
-    finally:
-        opened.close()
 
 
 def test_a_100_unit_tree_is_drawn_in_under_two_seconds(browser, tmp_path):
@@ -327,8 +312,7 @@ def test_plan_all_html_writes_a_page_per_goal_and_an_index(browser, run, sample_
     assert "index.html" in pages and len(pages) == 1 + goals
     index = (out / "index.html").read_text()
     assert index.count("<tr><td>") == goals * 9  # every goal under the nine tree strategies
-    opened = Opened(browser, out / "scrambled_eggs.html", "#h1")
-    try:
+    with Opened(browser, out / "scrambled_eggs.html", "#h1") as opened:
         names = opened.page.locator("#view-select option").all_inner_texts()
         assert names == ["idfs", "h1", "h2", "fewest-units", "most-reliable", "fewest-inputs", "paper-idfs", "paper-h1", "paper-h2"]
         assert opened.js("window.foonkbView.data.name") == "h1"
@@ -336,8 +320,6 @@ def test_plan_all_html_writes_a_page_per_goal_and_an_index(browser, run, sample_
         assert opened.count('[node = "step"]') == h1["units"]
         opened.page.select_option("#view-select", "h2")
         assert opened.js("window.foonkbView.data.name") == "h2" and opened.page.url.endswith("#h2")
-    finally:
-        opened.close()
 
 
 def test_view_shows_the_units_around_an_object(browser, run, sample_derived_db, tmp_path):
@@ -354,12 +336,9 @@ def test_view_shows_the_units_around_an_object(browser, run, sample_derived_db, 
     data = page_data(path.read_text())["views"][0]
     assert len(data["steps"]) >= near > 0
     assert [o["kind"] for o in data["objects"]].count("focus") == 1
-    opened = Opened(browser, path)
-    try:
+    with Opened(browser, path) as opened:
         assert opened.page.locator("#replay").is_hidden()
         assert opened.count('[kind = "focus"]') == 1
-    finally:
-        opened.close()
 
 
 def test_an_adapted_tree_marks_its_adapted_and_added_steps(browser, run, kb_path, tmp_path):  # noqa: F811
@@ -376,14 +355,11 @@ def test_an_adapted_tree_marks_its_adapted_and_added_steps(browser, run, kb_path
     as_json = json.loads(run("adapt", recipe, "--db", db, "-f", "json").stdout)
     changes = [s["change"] for s in as_json["steps"]]
     assert "added" in changes or "adapted" in changes
-    opened = Opened(browser, path)
-    try:
+    with Opened(browser, path) as opened:
         assert opened.count('[change = "added"]') == changes.count("added")
         assert opened.count('[change = "adapted"]') == changes.count("adapted")
         opened.page.click("#replay-end")
         assert opened.page.locator("#replay-status").get_attribute("data-goal-available") == "yes"
-    finally:
-        opened.close()
 
 
 def test_steps_planned_with_a_human_helper_say_who_does_them(browser, universal_derived_db, tmp_path):
@@ -395,27 +371,21 @@ def test_steps_planned_with_a_human_helper_say_who_does_them(browser, universal_
     assert answer.status == "valid" and 0 < len(humans) < len(answer.steps)
     path = tmp_path / "helped.html"
     path.write_text(answer.html_text(), encoding="utf-8")
-    opened = Opened(browser, path)
-    try:
+    with Opened(browser, path) as opened:
         assert opened.js("window.foonkbView.cy.nodes('[actor = \"human\"]').map(n => n.id())") == [f"s{n}" for n in humans]
         assert "step (the human helper's)" in opened.page.locator("#legend-list li").all_inner_texts()
         opened.click_node(f"s{humans[0]}")
         assert "done by the human" in opened.page.locator("#details-body").inner_text()
-    finally:
-        opened.close()
 
 
 def test_clicking_an_object_shows_it_whole_with_the_steps_around_it(browser, greek_salad):
     answer, path = greek_salad
-    opened = Opened(browser, path)
-    try:
+    with Opened(browser, path) as opened:
         goal = opened.js("window.foonkbView.data.goal")
         opened.click_node(goal)
         text = opened.page.locator("#details-body").inner_text()
         assert text.splitlines()[0] == answer.tree.goal.obj.describe()
         assert "kind: goal" in text and f"made by step {len(answer.steps)}" in text and "used by step none" in text
-    finally:
-        opened.close()
 
 
 def test_the_greek_salad_drawing_has_the_size_the_readme_states(greek_salad, tmp_path):
@@ -442,7 +412,8 @@ def test_a_page_is_not_written_to_a_terminal(sample_derived_db):
     for command in (["plan", "tea", "-f", "html"], ["view", "tea"]):
         leader, follower = pty.openpty()
         done = subprocess.run(
-            [str(foonkb_program), *command, "--db", str(sample_derived_db)], stdout=follower, stderr=subprocess.PIPE, text=True
+            [str(foonkb_program), *command, "--db", str(sample_derived_db)], stdout=follower, stderr=subprocess.PIPE, text=True,
+            check=False,
         )
         os.close(follower)
         ready, _, _ = select.select([leader], [], [], 0)
