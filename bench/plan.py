@@ -97,7 +97,8 @@ def solvers_side_by_side(db: Path) -> None:
         return
     con = open_database(db)
     planner = Planner(con, str(db))
-    goals = [g for g in planner.goals() if planner.plan_many([g], "idfs")[0].reachable]
+    everything = planner.goals()
+    goals = [g for g, tree in zip(everything, planner.plan_many(everything, "idfs")) if tree.reachable]
     trees = {s: planner.plan_many(goals, s) for s in ("fewest-units", "pddl", "most-reliable", "pddl-costs")}
     print("      | goal | units (clingo, FD) | fewest-units s | pddl s | probability (clingo, FD) | most-reliable s | pddl-costs s |")
     print("      |---|---|---|---|---|---|---|")

@@ -419,6 +419,11 @@ def _answer_bytes(answer, output_format: str) -> bytes:  # type: ignore[no-untyp
     return answer.foon_text().encode("utf-8")
 
 
+def _goal_of(planner, text: str, level: int = 3):  # type: ignore[no-untyped-def]
+    """GOAL as plan, pddl and view take it: an object id (digits), else a label or JSON object."""
+    return planner.goal_by_id(int(text)) if text.strip().isdigit() else planner.find_goal(text, level)
+
+
 def _write_or_print(output: str | None, data: bytes, inputs: list) -> None:  # type: ignore[type-arg]
     """A command's one output: to the file ``-o`` names (written whole, never over an input), or
     to standard output without ``-o`` or with ``-o -``."""
@@ -578,7 +583,7 @@ def plan(
     planner, kitchen = _open_planner(db_path)
     if not all_goals:
         assert goal is not None
-        found = planner.goal_by_id(int(goal)) if goal.strip().isdigit() else planner.find_goal(goal, int(level))
+        found = _goal_of(planner, goal, int(level))
         if level != "3":
             click.echo(f"goal at level {level} ({LEVELS[int(level)]}): {found.obj.describe()} (object {found.object_id})", err=True)
         (answer,) = answer_many(planner, [found], chosen[0], kitchen, time_limit=time_limit, helper=helpers.get(chosen[0]))
@@ -683,7 +688,7 @@ def view(object_text: str, db_path: str, output: str | None, limit: int) -> None
     if output in (None, "-") and sys.stdout.isatty():
         raise click.UsageError("an HTML page is not for the terminal: give -o FILE.html")
     planner, kitchen = _open_planner(db_path)
-    focus = planner.goal_by_id(int(object_text)) if object_text.strip().isdigit() else planner.find_goal(object_text)
+    focus = _goal_of(planner, object_text)
     page, shown, total = object_page(planner, focus, kitchen, limit)
     click.echo(f"{focus.obj.describe()} (object {focus.object_id}): {shown} of {total} unit(s) around it", err=True)
     _write_or_print(output, page.encode("utf-8"), [db_path])
@@ -718,7 +723,7 @@ def pddl(goal: str | None, db_path: str, output: str | None, all_goals: bool, co
         goals = planner.goals()
     else:
         assert goal is not None
-        goals = [planner.goal_by_id(int(goal)) if goal.strip().isdigit() else planner.find_goal(goal)]
+        goals = [_goal_of(planner, goal)]
     if not goals:
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
     names = goal_file_names(goals)

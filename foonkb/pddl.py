@@ -131,8 +131,7 @@ def goal_problem(planner: Planner, goal: Goal, costs: bool = False) -> Problem:
     rows = planner.con.execute(query_text("pddl/closure.sql"), {"goal": goal.object_id}).fetchall()
     actions = tuple(Action(u, motion, rate, tuple(req or ()), tuple(made or ())) for u, motion, rate, req, made in rows)
     mentioned = {goal.object_id} | {o for a in actions for o in a.requires + a.makes}
-    kitchen = {o for (o,) in planner.con.execute(query_text("pddl/kitchen.sql")).fetchall()}
-    initial = tuple(sorted(o for o in mentioned if o in kitchen))
+    initial = tuple(o for (o,) in planner.con.execute(query_text("pddl/kitchen.sql"), {"objects": sorted(mentioned)}).fetchall())
     return Problem(_pddl_name(goal.label), goal.object_id, actions, initial, planner.objects(sorted(mentioned)), costs)
 
 

@@ -213,7 +213,11 @@ def page(title: str, views: Sequence[View]) -> str:
     if not views:
         raise ValueError("a page shows at least one view")
     bundle = {
-        "views": [{"name": v.name, "summary": list(v.summary)} | v.data for v in views],
+        "views": [
+            {"name": v.name, "summary": list(v.summary), "legend": [[kind, step] for kind, step, _ in legend_rows(v.data)]}
+            | v.data
+            for v in views
+        ],
         "kinds": [{"kind": k, "css": f"object-{k}", "text": t} for k, t in KINDS]
         + [{"kind": k, "css": f"step-{k}", "text": t, "step": True} for k, t in STEP_KINDS],
     }
@@ -420,6 +424,12 @@ DOT_OBJECT_STYLES = {
 DOT_STEP_FILL = {"robot": "#f4b6b6", "human": "#9ecae1"}
 DOT_STEP_CHANGE = {"adapted": ', color="#7b1fa2", penwidth=3', "added": ', color="#ef6c00", penwidth=3, style="filled,dashed"'}
 DOT_WIDTH = 26  # characters per line of a node's label
+
+
+def _dot_step_style(actor: str, change: str) -> str:
+    """A step box's Graphviz style: filled by who does it, edged by what adapt changed."""
+    edge = DOT_STEP_CHANGE.get(change, "")
+    return f'fillcolor="{DOT_STEP_FILL[actor]}"' + ("" if "style=" in edge else ', style="filled"') + edge
 DOT_LINES = 4  # lines of an object's label at most
 
 
@@ -445,6 +455,7 @@ def dot_text(data: dict[str, object], title: str) -> str:
     objects: list[dict] = data["objects"]  # type: ignore[assignment,type-arg]
     steps: list[dict] = data["steps"]  # type: ignore[assignment,type-arg]
     kinds = {o["id"]: o["kind"] for o in objects}
+    texts = {o["id"]: o["text"] for o in objects}
     lines = [
         f"digraph {_dot_quote(title)} {{",
         "    rankdir=TB; newrank=true; nodesep=0.2; ranksep=0.35;",
@@ -459,15 +470,12 @@ def dot_text(data: dict[str, object], title: str) -> str:
         head = f"{s['number']}. {s['motion']}" if data.get("replay") else f"unit {s['unit_id']}: {s['motion']}"
         info = " ".join(x for x in (f"{s['success_rate']:.2f}" if s["success_rate"] is not None else "", s["by"] or "") if x)
         label = _dot_label(head, 2) + (f"\n{info}" if info else "")
-        fill = DOT_STEP_FILL[s["by"] or "robot"]
-        change = DOT_STEP_CHANGE.get(s["change"] or "", "")
-        style = "" if "style=" in change else ', style="filled"'
-        lines.append(f"    {s['id']} [label={_dot_quote(label)}, fillcolor=\"{fill}\", fontname=\"Helvetica-Bold\"{style}{change}];")
+        style = _dot_step_style(s["by"] or "robot", s["change"] or "")
+        lines.append(f"    {s['id']} [label={_dot_quote(label)}, fontname=\"Helvetica-Bold\", {style}];")
         for o in s["inputs"]:
             if kinds[o] == "utensil":
                 copy = f"{o}_{s['id']}"
-                text = next(x["text"] for x in objects if x["id"] == o)
-                lines.append(f"    {copy} [label={_dot_quote(_dot_label(text))}, {DOT_OBJECT_STYLES['utensil']}];")
+                lines.append(f"    {copy} [label={_dot_quote(_dot_label(texts[o]))}, {DOT_OBJECT_STYLES['utensil']}];")
                 lines.append(f'    {copy} -> {s["id"]} [style=dashed, color="#aaaaaa"];')
             else:
                 lines.append(f"    {o} -> {s['id']};")
@@ -476,28 +484,28 @@ def dot_text(data: dict[str, object], title: str) -> str:
     for s in steps:
         by_depth.setdefault(s["depth"], []).append(s["id"])
     lines.extend(f"    {{ rank=same; {'; '.join(ids)}; }}" for _, ids in sorted(by_depth.items()) if len(ids) > 1)
-    used = [(css, text) for kind, css, text in _legend_rows(data)]
+    used = legend_rows(data)
     if used:
         lines.append('    subgraph cluster_legend { label="legend"; fontsize=10; color="#cccccc";')
-        for number, (css, text) in enumerate(used):
-            kind = css.split("-", 1)[1]
-            if css.startswith("object-"):
+        for number, (kind, step, text) in enumerate(used):
+            if not step:
                 style = DOT_OBJECT_STYLES[kind]
+            elif kind in DOT_STEP_FILL:
+                style = _dot_step_style(kind, "")
             else:
-                style = f'style="filled", fillcolor="{DOT_STEP_FILL.get(kind, DOT_STEP_FILL["robot"])}"{DOT_STEP_CHANGE.get(kind, "")}'
-                if "style=" in DOT_STEP_CHANGE.get(kind, ""):
-                    style = f'fillcolor="{DOT_STEP_FILL["robot"]}"{DOT_STEP_CHANGE[kind]}'
+                style = _dot_step_style("robot", kind)
             lines.append(f"        legend{number} [label={_dot_quote(text)}, {style}];")
         lines.append("    }")
     lines.append("}")
     return "\n".join(lines) + "\n"
 
 
-def _legend_rows(data: dict[str, object]) -> list[tuple[str, str, str]]:
-    """The kinds a page's data uses, in the legend's order: (kind, css class, text)."""
+def legend_rows(data: dict[str, object]) -> list[tuple[str, bool, str]]:
+    """The kinds a view's data uses, in the legend's order: (kind, a kind of step?, text). The
+    page's legend (view.js) and the drawing's are both these rows."""
     objects: list[dict] = data["objects"]  # type: ignore[assignment,type-arg]
     steps: list[dict] = data["steps"]  # type: ignore[assignment,type-arg]
     used_objects = {o["kind"] for o in objects}
     used_steps = {s["by"] or "robot" for s in steps} | {s["change"] for s in steps if s["change"] in ("adapted", "added")}
-    rows = [(kind, f"object-{kind}", text) for kind, text in KINDS if kind in used_objects]
-    return rows + [(kind, f"step-{kind}", text) for kind, text in STEP_KINDS if kind in used_steps]
+    rows = [(kind, False, text) for kind, text in KINDS if kind in used_objects]
+    return rows + [(kind, True, text) for kind, text in STEP_KINDS if kind in used_steps]

@@ -26,9 +26,9 @@
     if (line) { lines.push(line); }
     return lines;
   }
-  function sized(lines, extra) {
+  function sized(lines) {
     const longest = Math.max.apply(null, lines.map(function (l) { return l.length; }));
-    return { label: lines.join("\n"), w: Math.max(56, longest * 6.6 + 16), h: lines.length * 14 + 12 + (extra || 0) };
+    return { label: lines.join("\n"), w: Math.max(56, longest * 6.6 + 16), h: lines.length * 14 + 12 };
   }
   function rateText(rate) { return rate === null || rate === undefined ? "" : rate.toFixed(2); }
   function stepLines(s) {
@@ -181,13 +181,12 @@
       data.summary.slice(SHOWN).forEach(function (line) { more.appendChild(element("p", line)); });
       summary.appendChild(more);
     }
-    const objectKinds = new Set(data.objects.map(function (o) { return o.kind; }));
-    const stepKinds = new Set();
-    data.steps.forEach(function (s) { stepKinds.add(s.by || "robot"); if (s.change === "adapted" || s.change === "added") { stepKinds.add(s.change); } });
+    // The kinds this view uses, as foonkb/view.py's legend_rows found them (the drawing's legend too).
+    const used = new Set(data.legend.map(function (k) { return (k[1] ? "step-" : "object-") + k[0]; }));
     const legend = document.getElementById("legend-list");
     legend.replaceChildren();
     bundle.kinds.forEach(function (k) {
-      if (!(k.step ? stepKinds : objectKinds).has(k.kind)) { return; }
+      if (!used.has(k.css)) { return; }
       const item = element("li");
       item.appendChild(element("span", undefined, "swatch " + k.css));
       item.appendChild(document.createTextNode(k.text));
