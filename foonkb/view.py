@@ -284,27 +284,19 @@ def tree_page(
     return page(title, [View(name, tuple(summary), tree_data(steps, goal, kitchen, brought))])
 
 
+# tree_data's kinds as a neighbourhood names them: the object asked about, and objects that are
+# neither the kitchen's nor utensils (made, or needed and not made: no tree runs here).
+NEIGHBOURHOOD_KINDS = {"goal": "focus", "intermediate": "other", "lacking": "other", "brought": "other"}
+
+
 def neighbourhood_data(
     focus: FoonObject, units: Sequence[ViewStep], kitchen: Kitchen | None
 ) -> dict[str, object]:
     """The data of :func:`neighbourhood_page`: the units as steps (numbered in the order given,
     not an execution order, so no replay), the object asked about marked."""
-    data = tree_data(units, None, None)
-    keys = {o["id"]: o for o in data["objects"]}  # type: ignore[attr-defined]
-    kitchen_keys = kitchen.keys if kitchen is not None else frozenset()
-    utensils = kitchen.utensils if kitchen is not None else frozenset()
-    for step, entry in zip(units, data["steps"]):  # type: ignore[call-overload]
-        for obj, oid in zip(step.inputs + step.outputs, entry["inputs"] + entry["outputs"]):
-            o = keys[oid]
-            if obj.key == focus.key:
-                o["kind"] = "focus"
-            elif obj.label in utensils and not obj.ingredients:
-                o["kind"] = "utensil"
-            elif obj.key in kitchen_keys:
-                o["kind"] = "kitchen"
-            else:
-                o["kind"] = "other"
-    data["goal"] = next((o["id"] for o in data["objects"] if o["kind"] == "focus"), None)  # type: ignore[attr-defined]
+    data = tree_data(units, focus, kitchen)
+    for o in data["objects"]:  # type: ignore[attr-defined]
+        o["kind"] = NEIGHBOURHOOD_KINDS.get(o["kind"], o["kind"])
     data["start"] = []
     data["replay"] = False
     return data
