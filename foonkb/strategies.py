@@ -34,4 +34,4 @@ DEFAULT_MAX_ADDED_STEPS = 4
 # FOON's levels of detail (FOON_API's): what of an object a goal is matched by (plan --level).
 LEVELS = {1: "the label", 2: "the label and states", 3: "the whole object"}
 FULL_DETAIL = 3
-NEIGHBOURHOOD_LIMIT = 200  # foonkb view: units on the page, nearest first
+NEIGHBOURHOOD_LIMIT = 60  # foonkb view: units on the page, nearest first (200 around olive oil is a hairball)

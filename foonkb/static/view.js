@@ -39,6 +39,22 @@
     return lines;
   }
 
+  // Shelf packing: the tallest pieces first, rows about as wide as the pieces' area is square.
+  function packInRows(parts) {
+    const GAP = 40;
+    const boxes = parts.map(function (part) { return { part: part, box: part.boundingBox() }; });
+    boxes.sort(function (a, b) { return b.box.h - a.box.h; });
+    const area = boxes.reduce(function (sum, b) { return sum + (b.box.w + GAP) * (b.box.h + GAP); }, 0);
+    const width = Math.max(Math.sqrt(area) * 1.4, Math.max.apply(null, boxes.map(function (b) { return b.box.w; })));
+    let x = 0, y = 0, rowHeight = 0;
+    boxes.forEach(function (b) {
+      if (x > 0 && x + b.box.w > width) { x = 0; y += rowHeight + GAP; rowHeight = 0; }
+      b.part.nodes().shift({ x: x - b.box.x1, y: y - b.box.y1 });
+      x += b.box.w + GAP;
+      rowHeight = Math.max(rowHeight, b.box.h);
+    });
+  }
+
   function draw(index) {
     const started = performance.now();
     data = bundle.views[index];
@@ -114,9 +130,16 @@
     // the step that needs it), without the nodes that would pull the picture out of shape: a
     // utensil used by ten steps sits beside the first, its other uses drawn dashed; an output no
     // step uses (a bowl left empty) sits beside the step that makes it, not down at the goal.
-    cy.elements("[!aside]").layout({
-      name: "dagre", rankDir: "TB", ranker: "longest-path", nodeSep: 16, rankSep: 34, edgeSep: 6, animate: false, fit: false
-    }).run();
+    const DAGRE = { name: "dagre", rankDir: "TB", ranker: "longest-path", nodeSep: 16, rankSep: 34, edgeSep: 6, animate: false, fit: false };
+    const parts = cy.elements("[!aside]").components();
+    if (parts.length === 1) {
+      parts[0].layout(DAGRE).run();
+    } else {
+      // Separate pieces (a neighbourhood's units that share nothing but the object asked about's
+      // makers) are laid out each on its own and packed in rows, not strung out in one line.
+      parts.forEach(function (part) { part.layout(DAGRE).run(); });
+      packInRows(parts);
+    }
     const laidOut = performance.now();
     const stacked = new Map();
     function besideOf(node, stepNumber, side) {
