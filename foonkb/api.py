@@ -130,12 +130,44 @@ class KnowledgeBase:
         return load_into(self.con, paths, given, skip_bad_blocks, progress, append, self.name, memory_limit)
 
     @_one_call_at_a_time
-    def derive(self, engine: str = "auto", jobs: int = 1, memory_limit: str | None = None):  # type: ignore[no-untyped-def]
+    def derive(  # type: ignore[no-untyped-def]
+        self, engine: str = "auto", jobs: int = 1, memory_limit: str | None = None, rules: str | Path | Sequence[str | Path] = ()
+    ):
         """Run ``rules/reachability.dl`` and store the derived tables (``foonkb derive``);
-        ``memory_limit`` ('12GB') caps DuckDB's memory while it runs."""
+        ``memory_limit`` ('12GB') caps DuckDB's memory while it runs; ``rules``: your own ``.dl``
+        files or folders, run after it and stored with its tables (``derive --rules``)."""
         from foonkb.derive import derive_into
 
-        return derive_into(self.con, engine=engine, jobs=jobs, memory_limit=memory_limit)
+        return derive_into(self.con, engine=engine, jobs=jobs, memory_limit=memory_limit, rules=rules)
+
+    @_one_call_at_a_time
+    def datalog(
+        self, program: str | Path, engine: str = "auto", store: bool = False, time_limit: float | None = None, **inputs: Any
+    ) -> dict[str, duckdb.DuckDBPyRelation]:
+        """Run your own Datalog on the knowledge base: each output relation as a DuckDB relation.
+
+        ``program``: a ``.dl`` file, or the program's text. Its ``.input`` relations are read from
+        the tables and views of that name (``foonkb datalog --db``), or from ``inputs``: a keyword
+        per relation, holding rows (tuples), a DuckDB relation, or a pandas/polars/Arrow frame.
+        ``store=True`` also stores the outputs as tables (as ``datalog --db`` does).
+
+            kb.datalog("needs_knife.dl")["needs_knife"].df()
+            kb.datalog(text, goal=[(841,)])
+        """
+        from foonkb.kb_datalog import compile_program, evaluate, registered_inputs, store_outputs, writable
+
+        checked, text = compile_program(program)
+        if store:
+            writable(self.con, checked)
+        given = registered_inputs(self.con, checked, inputs)
+        try:
+            run = evaluate(self.con, checked, engine=engine, time_limit=time_limit, inputs=given, source_text=text)
+        finally:
+            for name in given.values():
+                self.con.unregister(name)
+        if store:
+            store_outputs(self.con, run, str(checked.program.path))
+        return {relation: self.con.sql(run.named_select(relation)) for relation in run.results}
 
     # ---- asking it -------------------------------------------------------------------------
 

@@ -10,17 +10,21 @@ from __future__ import annotations
 
 import tempfile
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import duckdb
 
 from foonkb.database import memory_limit as limit_memory
-from foonkb.database import open_database, table_names, transaction
+from foonkb.database import open_database, relations, table_names, transaction
 from foonkb.datalog import Evaluator, choose_engine, compile_file, output_files, run_souffle
 from foonkb.datalog.evaluate import read_facts, rows_to_arrow
 from foonkb.datalog.sql import table
 from foonkb.errors import FoonkbError
+from foonkb.datalog.check import CheckedProgram
+from foonkb.kb_datalog import OUTPUTS_TABLE, compile_program, evaluate, mark_outputs_stale
+from foonkb.loader.store import BASE_TABLES
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
 from foonkb.plan import CHOICE_TABLES, base_fingerprint, store_choices
 from foonkb.resources import query_text, rules_dir
@@ -40,6 +44,11 @@ class Derivation:
         """One line for a notebook: ``<derived by duckdb in 0.36 s: reachable 4191, ...>``."""
         shown = ", ".join(f"{name} {rows}" for name, rows in self.counts.items())
         return f"<derived by {self.engine} in {self.seconds:.2f} s: {shown}>"
+
+
+def sources_named(checked: CheckedProgram) -> list[str]:
+    """The tables derive stores from the rules: their ``.output`` relations."""
+    return [d.relation for d in checked.program.io("output")]
 
 
 def rules_path() -> Path:
@@ -69,12 +78,63 @@ def _evaluate_souffle(con, checked, program: Path, jobs: int, time_limit: float 
         return sources
 
 
+def user_rule_files(rules: str | Path | Sequence[str | Path]) -> list[Path]:
+    """The ``.dl`` files of ``--rules``: files as given, folders by their ``*.dl`` files in name order."""
+    given = [rules] if isinstance(rules, (str, Path)) else list(rules)
+    files: list[Path] = []
+    for item in map(Path, given):
+        if item.is_dir():
+            found = sorted(item.glob("*.dl"))
+            if not found:
+                raise FoonkbError(f"--rules {item}: the folder holds no .dl file")
+            files += found
+        elif item.is_file():
+            files.append(item)
+        else:
+            raise FoonkbError(f"--rules {item}: no such file or folder")
+    return files
+
+
+def _compile_user_rules(con: duckdb.DuckDBPyConnection, files: Sequence[Path], reserved: set[str]) -> list[tuple[Path, CheckedProgram, str]]:
+    """Every user program parsed and checked, and its outputs' names checked, before any evaluation.
+
+    ``reserved``: names no user rule may output (base tables, rules/ outputs, choice tables).
+    An existing table may be replaced only when an earlier derive stored it."""
+    found = {name.lower(): name for name in relations(con)}
+    earlier = {r.lower() for r in _derived_before(con)}
+    compiled, outputs = [], {}
+    for path in files:
+        checked, text = compile_program(path)
+        for directive in checked.program.io("output"):
+            key = directive.relation.lower()
+            where = f"{path}:{directive.line}"
+            if key in reserved:
+                raise FoonkbError(f"{where}: .output {directive.relation}: derive stores a table of that name itself; name the relation otherwise")
+            if key in outputs:
+                raise FoonkbError(f"{where}: .output {directive.relation}: {outputs[key]} outputs it too")
+            if key in found and key not in earlier:
+                raise FoonkbError(
+                    f"{where}: .output {directive.relation}: the knowledge base has a table or view "
+                    f"{found[key]} that derive did not store; it is left alone: name the relation otherwise"
+                )
+            outputs[key] = str(path)
+        compiled.append((path, checked, text))
+    return compiled
+
+
+def _derived_before(con: duckdb.DuckDBPyConnection) -> list[str]:
+    if relations(con).get("derivation") != "BASE TABLE":
+        return []
+    return [r for (r,) in con.execute(query_text("catalog/derived_tables.sql")).fetchall()]
+
+
 def derive(
     db_path: str | Path,
     engine: str = "auto",
     jobs: int = 1,
     recursive_query: bool | None = None,
     time_limit: float | None = None,
+    rules: str | Path | Sequence[str | Path] = (),
 ) -> Derivation:
     """Run the rules on the knowledge base in ``db_path`` and store the derived relations.
 
@@ -84,7 +144,7 @@ def derive(
     """
     con = open_database(db_path, read_only=False)
     try:
-        return derive_into(con, engine, jobs, recursive_query, time_limit)
+        return derive_into(con, engine, jobs, recursive_query, time_limit, rules=rules)
     finally:
         con.close()
 
@@ -96,11 +156,15 @@ def derive_into(
     recursive_query: bool | None = None,
     time_limit: float | None = None,
     memory_limit: str | None = None,
+    rules: str | Path | Sequence[str | Path] = (),
 ) -> Derivation:
     """:func:`derive` on an open connection (the Python API's: a notebook may hold it).
-    ``memory_limit`` ('12GB') caps DuckDB's memory while it runs, and is put back after."""
+    ``memory_limit`` ('12GB') caps DuckDB's memory while it runs, and is put back after.
+    ``rules``: a user's ``.dl`` files or folders, run after ``rules/`` on the tables it stored
+    (their ``.input`` relations read as ``foonkb datalog --db`` reads them) and stored with them:
+    listed in ``derivation``, replaced by the next derive, dropped by a load."""
     with limit_memory(con, memory_limit):
-        return _derive_into(con, engine, jobs, recursive_query, time_limit)
+        return _derive_into(con, engine, jobs, recursive_query, time_limit, user_rule_files(rules) if rules else [])
 
 
 def _derive_into(
@@ -109,6 +173,7 @@ def _derive_into(
     jobs: int,
     recursive_query: bool | None,
     time_limit: float | None,
+    user_rules: Sequence[Path] = (),
 ) -> Derivation:
     if "units" not in table_names(con):
         raise FoonkbError("derive: no FOON is loaded here (no units table); run 'foonkb load' first")
@@ -117,6 +182,9 @@ def _derive_into(
     missing = {d.relation for d in checked.program.io("input")} - set(FACT_RELATIONS)
     assert not missing, f"rules read relations the loader does not export: {missing}"
     used = choose_engine(engine)
+    reserved = {r.lower() for r in [*BASE_TABLES, *sources_named(checked), *CHOICE_TABLES, "derivation", OUTPUTS_TABLE]}
+    compiled = _compile_user_rules(con, user_rules, reserved)
+    before = _derived_before(con)
     fingerprint = base_fingerprint(con)
     started = time.perf_counter()
     if used == "souffle":
@@ -132,12 +200,22 @@ def _derive_into(
             con.execute(f'create or replace table "{relation}" as select {columns} from {source}')
             counts[relation] = con.execute(f'select count(*) from "{relation}"').fetchall()[0][0]
         store_choices(con)
+        mark_outputs_stale(con)  # a user's `datalog --db` outputs may have read the old tables
         # Every table derive stored, the choice tables included: a load drops exactly these.
         choices = {t: con.execute(f'select count(*) from "{t}"').fetchall()[0][0] for t in CHOICE_TABLES}
+        records = [(r, n, used, seconds, fingerprint) for r, n in counts.items()]
+        records += [(t, n, "sql", None, fingerprint) for t, n in choices.items()]
+        for path, user_checked, text in compiled:  # a later file reads what an earlier one stored
+            run = evaluate(con, user_checked, engine=used, jobs=jobs, time_limit=time_limit, source_text=text, in_transaction=True)
+            for relation in run.results:
+                con.execute(f'create or replace table main."{relation}" as {run.named_select(relation)}')
+                counts[relation] = run.counts[relation]
+                records.append((relation, run.counts[relation], run.engine, run.seconds, fingerprint))
+        # What an earlier derive --rules stored and this one did not: dropped, not left unlisted.
+        kept = {r.lower() for r, *_ in records}
+        for relation in before:
+            if relation.lower() not in kept and relation in relations(con):
+                con.execute(f'drop table main."{relation}"')
         con.execute(query_text("derive/derivation.sql"))
-        con.executemany(
-            query_text("derive/record.sql"),
-            [(r, n, used, seconds, fingerprint) for r, n in counts.items()]
-            + [(t, n, "sql", None, fingerprint) for t, n in choices.items()],
-        )
+        con.executemany(query_text("derive/record.sql"), records)
     return Derivation(used, seconds, counts)

@@ -241,9 +241,12 @@ def write_normalised(
 
 
 def _replace_schema(con: duckdb.DuckDBPyConnection) -> None:
+    from foonkb.kb_datalog import mark_outputs_stale
+
     for table in owned_tables(con):
         con.execute(f'drop table "{table}"')
     con.execute(schema_sql())
+    mark_outputs_stale(con)  # what a user's `datalog --db` computed came from the old tables
 
 
 def _insert_columns(con: duckdb.DuckDBPyConnection, tables: dict[str, dict[str, list]]) -> None:  # type: ignore[type-arg]

@@ -104,3 +104,66 @@ def test_an_aggregate_body_may_use_a_variable_the_rule_binds(items):
     evaluator.load_rows("item", [(x,) for x in sorted(items)])
     evaluator.run()
     assert set(evaluator.rows("rank")) == {(x, k) for k, x in enumerate(sorted(items))}
+
+
+def closure_program(form: str) -> str:
+    """A closure of ``edge`` in one of the three forms the bitset evaluation recognises, with a
+    second base rule (a symbol-keyed ``start`` set) so that ``S`` is not ``E``."""
+    recursive = {
+        "left": "t(x, z) :- t(x, y), edge(y, z).",
+        "right": "t(x, z) :- edge(x, y), t(y, z).",
+        "doubling": "t(x, z) :- t(x, y), t(y, z).",
+    }[form]
+    return f"""
+.decl edge(x:symbol, y:symbol)
+.decl start(x:symbol, y:symbol)
+.decl t(x:symbol, y:symbol)
+t(x, y) :- edge(x, y).
+t(x, y) :- start(x, y).
+{recursive}
+"""
+
+
+def expected_closure(form: str, edges: set[tuple[str, str]], start: set[tuple[str, str]]) -> set[tuple[str, str]]:
+    plus = closure(edges)
+    seed = edges | start
+    if form == "doubling":
+        return closure(seed)
+    if form == "left":  # S ∘ E*
+        return seed | {(x, z) for x, y in seed for a, z in plus if a == y}
+    return seed | {(x, z) for x, y in plus for a, z in seed if a == y}  # E* ∘ S
+
+
+symbol_pairs = st.sets(st.tuples(st.sampled_from("abcdefg"), st.sampled_from("abcdefg")), max_size=18)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.sampled_from(["left", "right", "doubling"]), symbol_pairs, symbol_pairs, st.booleans())
+def test_closures_on_bitsets_match_python_and_the_ordinary_loop(form, pairs, start, bitsets):
+    import foonkb.datalog.closure as closure_module
+
+    checked = check_program(parse_program(closure_program(form)))
+    limit = closure_module.MAX_NODES
+    closure_module.MAX_NODES = limit if bitsets else 0  # 0: too large for bitsets, the ordinary loop
+    try:
+        evaluator = Evaluator(checked)
+        evaluator.load_rows("edge", sorted(pairs))
+        evaluator.load_rows("start", sorted(start))
+        stats = evaluator.run()
+    finally:
+        closure_module.MAX_NODES = limit
+    assert set(evaluator.rows("t")) == expected_closure(form, pairs, start)
+    if bitsets and pairs:  # the bitset rounds are counted under the relation's own name
+        assert "t" in stats.rounds
+
+
+def test_a_closure_with_a_constant_or_extra_literal_is_not_taken_for_one():
+    from foonkb.datalog.closure import closure_form
+
+    for body in ("t(x, y), edge(y, z), x != z", "t(x, 1), edge(1, z)", "t(x, y), edge(z, y)", "t(x, x), edge(x, z)"):
+        checked = check_program(parse_program(
+            ".decl edge(x:number, y:number)\n.decl t(x:number, z:number)\n"
+            f"t(x, y) :- edge(x, y).\nt(x, z) :- {body}.\n"
+        ))
+        stratum = next(s for s in checked.strata if "t" in s.relations)
+        assert closure_form(stratum, checked.column_types) is None, body

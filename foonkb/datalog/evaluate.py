@@ -21,11 +21,12 @@ from typing import TYPE_CHECKING
 import duckdb
 
 from foonkb.errors import time_limit_problem
-from foonkb.textfile import read_text_file
 
 from . import ast
 from .check import CheckedProgram, Stratum
+from .closure import ClosureForm, closure_form, closure_statements, fits
 from .errors import DatalogError
+from .facts_io import SQL_TYPES, load_fact_file, read_fact_rows, uncarried_symbol, write_fact_file
 from .prejoin import prejoin
 from .recursive_cte import (
     Layout,
@@ -39,7 +40,6 @@ from .sql import BodyCompiler, delta_table, semi_naive_variants, table
 if TYPE_CHECKING:
     import pyarrow as pa  # imported where facts come as Arrow: `derive` on a knowledge base never needs it
 
-SQL_TYPES = {"number": "bigint", "symbol": "varchar"}
 RECURSIVE_QUERY_LIMIT = 1_000_000
 
 
@@ -74,8 +74,12 @@ class Evaluator:
         recursive_query: bool | None = None,
         con: duckdb.DuckDBPyConnection | None = None,
         time_limit: float | None = None,
+        in_transaction: bool = False,
     ) -> None:
         self.checked = checked
+        # ``in_transaction``: the caller's transaction is open on ``con`` (derive --rules): run
+        # inside it, and leave committing or rolling back to the caller.
+        self.in_transaction = in_transaction
         # A program may never terminate (``n(x + 1) :- n(x).``): past ``time_limit`` seconds the
         # running query is interrupted and :meth:`run` raises a DatalogError saying so.
         problem = time_limit_problem(time_limit) if time_limit is not None else None
@@ -93,6 +97,7 @@ class Evaluator:
             con = scratch_connection()
         self.con = con
         self._prejoin_tables = 0
+        self._scratch: list[str] = ["_stratum", "_counts"]  # tables of the evaluation's own, for drop()
         self.compiler = BodyCompiler()
         self.stats = EvaluationStats()
         statements = []
@@ -132,8 +137,8 @@ class Evaluator:
             options.pop("IO", None)
             if options:
                 raise DatalogError(self.program.path, directive.line, f"unsupported .input option(s): {', '.join(options)}")
-            path = Path(fact_dir) / filename
-            self.load_rows(directive.relation, read_facts(path, self.checked.column_types[directive.relation], delimiter))
+            types = self.checked.column_types[directive.relation]
+            load_fact_file(self.con, table(directive.relation), Path(fact_dir) / filename, types, delimiter)
 
     # --- evaluation ------------------------------------------------------------------------
     def run(self, threads: int | None = None) -> EvaluationStats:
@@ -165,7 +170,8 @@ class Evaluator:
                 raise duckdb.InterruptException(str(error)) from None
         except duckdb.InterruptException:
             try:
-                self.con.execute("rollback")
+                if not self.in_transaction:
+                    self.con.execute("rollback")
             except duckdb.Error:
                 pass
             if self._stopped:
@@ -188,9 +194,13 @@ class Evaluator:
         self.con.interrupt()
 
     def _run_strata(self, recursive_query: bool) -> None:
-        self.con.execute("begin transaction")
+        if not self.in_transaction:
+            self.con.execute("begin transaction")
         for original in self.checked.strata:
             if not original.rules and not original.subsumptions:
+                continue
+            form = closure_form(original, self.checked.column_types) if original.recursive else None
+            if form is not None and self._run_closure(original, form):
                 continue
             stratum = self._prejoined(original) if original.recursive else original
             layout = keyed_layout(stratum, self.checked.column_types) if recursive_query else None
@@ -200,12 +210,40 @@ class Evaluator:
                 self._run_recursive(stratum)
             else:
                 self._run_once(stratum)
-        self.con.execute("commit")
+        if not self.in_transaction:
+            self.con.execute("commit")
+
+    def _run_closure(self, stratum: Stratum, form: ClosureForm) -> bool:
+        """A transitive closure on bitsets (:mod:`.closure`); False, having stored only the base
+        rules' tuples, when it is too large for them (the caller then evaluates it as usual)."""
+        self._run_once(Stratum(stratum.relations, list(form.base_rules)))
+        sql = closure_statements(form, table(form.relation), table(form.edges) if form.edges else "")
+        self._execute(sql["setup"], stratum)
+        nodes, sources = self._execute(sql["size"], stratum).fetchall()[0]
+        if not fits(nodes, sources):
+            self._execute(sql["cleanup"], stratum)
+            return False
+        rounds = 0
+        if nodes:
+            self._execute(sql["start"].format(last=nodes - 1), stratum)
+            total = self._execute(sql["total"], stratum).fetchall()[0][0]
+            while True:
+                self._execute(sql["round"], stratum)
+                rounds += 1
+                grown = self._execute(sql["total"], stratum).fetchall()[0][0]
+                if grown == total:
+                    break
+                total = grown
+            self._execute(sql["finish"].format(n=nodes), stratum)
+        self._execute(sql["cleanup"], stratum)
+        self.stats.rounds[form.relation] = rounds
+        return True
 
     def _prejoined(self, stratum: Stratum) -> Stratum:
         """The stratum with the lower-strata parts of its recursive rules joined once (:mod:`.prejoin`)."""
         pre = prejoin(stratum, self.compiler, self._prejoin_tables)
         self._prejoin_tables += len(pre.tables)
+        self._scratch.extend(table(n) for n in pre.tables)
         if pre.tables:
             self._execute(
                 ";\n".join(f"create or replace temp table {table(n)} as {q}" for n, q in pre.tables.items()), stratum
@@ -354,6 +392,12 @@ class Evaluator:
             message = re.sub(r"\. (Use|SET|Consider) .*$", ".", one_line(error))
             raise DatalogError(self.program.path, line, f"evaluating {{{relations}}} failed in DuckDB: {message}{hint}") from None
 
+    def drop(self) -> None:
+        """Drop the program's tables from the connection (after its outputs were read)."""
+        relations = self.checked.column_types
+        names = [table(r) for r in relations] + [delta_table(r, p) for r in relations for p in (0, 1)] + self._scratch
+        self.con.execute(";\n".join(f"drop table if exists {n}" for n in names))
+
     # --- outputs ---------------------------------------------------------------------------
     def rows(self, relation: str) -> list[tuple]:  # type: ignore[type-arg]
         """The tuples of a relation, sorted."""
@@ -366,21 +410,22 @@ class Evaluator:
         """Write each ``.output`` relation as ``<out_dir>/<relation>.csv``, TAB-separated, as Soufflé does."""
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)
-        counts = {}
-        for directive in self.program.io("output"):
-            rows = self.rows(directive.relation)
+        directives = self.program.io("output")
+        for directive in directives:  # every check before the first file is written
+            types = self.checked.column_types[directive.relation]
             filename = str(directive.options.get("filename", f"{directive.relation}.csv"))
-            for row in rows:
-                for value in row:
-                    if isinstance(value, str) and ("\t" in value or "\n" in value or "\r" in value):
-                        raise DatalogError(
-                            self.program.path, directive.line,
-                            f"{directive.relation} holds the symbol {value[:60]!r}, whose TAB or line break "
-                            f"its TAB-separated {filename} cannot carry (it would read back as other columns or rows)",
-                        )
-            text = "".join("\t".join(str(v) for v in row) + "\n" for row in rows)
-            (out / filename).write_text(text, encoding="utf-8")
-            counts[directive.relation] = len(rows)
+            value = uncarried_symbol(self.con, f"select * from {table(directive.relation)}", types)
+            if value is not None:
+                raise DatalogError(
+                    self.program.path, directive.line,
+                    f"{directive.relation} holds the symbol {value[:60]!r}, whose TAB or line break "
+                    f"its TAB-separated {filename} cannot carry (it would read back as other columns or rows)",
+                )
+        counts = {}
+        for directive in directives:
+            types = self.checked.column_types[directive.relation]
+            filename = str(directive.options.get("filename", f"{directive.relation}.csv"))
+            counts[directive.relation] = write_fact_file(self.con, f"select * from {table(directive.relation)}", out / filename, types)
         return counts
 
 
@@ -411,24 +456,5 @@ def rows_to_arrow(rows: Sequence[Sequence[object]], types: list[str]) -> pa.Tabl
 
 
 def read_facts(path: Path, types: list[str], delimiter: str = "\t") -> list[tuple]:  # type: ignore[type-arg]
-    """Tuples of a ``.facts`` file, numbers converted; errors name the file and line."""
-    if not path.is_file():
-        raise DatalogError(path, None, "cannot open fact file")
-    rows = []
-    for number, line in enumerate(read_text_file(path).split("\n"), start=1):
-        if not line:
-            continue
-        fields = line.rstrip("\r").split(delimiter)
-        if len(fields) != len(types):
-            raise DatalogError(path, number, f"expected {len(types)} column(s), found {len(fields)}")
-        row = []
-        for value, kind in zip(fields, types):
-            if kind == "number":
-                try:
-                    row.append(int(value, 0) if value.strip().startswith(("0x", "0b")) else int(value))
-                except ValueError:
-                    raise DatalogError(path, number, f"{value!r} is not a number") from None
-            else:
-                row.append(value)
-        rows.append(tuple(row))
-    return rows
+    """Tuples of a ``.facts`` file (DuckDB's CSV reader, :mod:`.facts_io`); errors name the file and line."""
+    return read_fact_rows(path, types, delimiter)
