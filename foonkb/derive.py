@@ -19,7 +19,7 @@ import duckdb
 from foonkb.database import memory_limit as limit_memory
 from foonkb.database import open_database, relations, table_names, transaction
 from foonkb.datalog import Evaluator, choose_engine, compile_file, output_files, run_souffle
-from foonkb.datalog.evaluate import read_facts, rows_to_arrow
+from foonkb.datalog.facts_io import SQL_TYPES, load_fact_file
 from foonkb.datalog.sql import table
 from foonkb.errors import FoonkbError
 from foonkb.datalog.check import CheckedProgram
@@ -65,6 +65,7 @@ def _evaluate_embedded(con, checked, recursive_query: bool | None, time_limit: f
 
 
 def _evaluate_souffle(con, checked, program: Path, jobs: int, time_limit: float | None) -> dict[str, str]:  # type: ignore[no-untyped-def]
+    """Facts out by DuckDB's COPY (``foonkb facts``), outputs back by its CSV reader, into temp tables."""
     with tempfile.TemporaryDirectory(prefix="foonkb-souffle-") as tmp:
         facts, out = Path(tmp) / "facts", Path(tmp) / "out"
         export_facts(con, facts)
@@ -72,9 +73,11 @@ def _evaluate_souffle(con, checked, program: Path, jobs: int, time_limit: float 
         sources = {}
         for directive in checked.program.io("output"):
             types = checked.column_types[directive.relation]
-            name = f"_souffle_{directive.relation}"
-            con.register(name, rows_to_arrow(read_facts(out / f"{directive.relation}.csv", types), types))
-            sources[directive.relation] = f'"{name}"'
+            name = f'"_souffle_{directive.relation}"'
+            columns = ", ".join(f"c{i} {SQL_TYPES[t]}" for i, t in enumerate(types))
+            con.execute(f"create or replace temp table {name} ({columns})")
+            load_fact_file(con, name, out / f"{directive.relation}.csv", types)
+            sources[directive.relation] = name
         return sources
 
 

@@ -125,9 +125,17 @@ def write_fact_file(
         (count,) = con.execute(f"select count(*) from ({select})").fetchone()  # type: ignore[misc]
         file.write_text("()\n" if count else "", encoding="utf-8")
         return 1 if count else 0
-    con.execute(
-        f"copy (select * from ({select}) order by all) to {_string(str(file))} "
-        f"(format csv, delimiter {_string(delimiter)}, header false, quote '', escape '')"
-    )
+    try:
+        con.execute(
+            f"copy (select * from ({select}) order by all) to {_string(str(file))} "
+            f"(format csv, delimiter {_string(delimiter)}, header false, quote '', escape '')"
+        )
+    except duckdb.IOException as error:  # a full disk, say: an OSError as Python's own writes give
+        import os
+
+        number = re.search(r'"errno":"(\d+)"', str(error))
+        if number is None:
+            raise
+        raise OSError(int(number.group(1)), os.strerror(int(number.group(1))), str(file)) from None
     (count,) = con.execute(f"select count(*) from ({select})").fetchone()  # type: ignore[misc]
     return int(count)
