@@ -286,3 +286,56 @@ def test_each_question_gives_the_rows_of_its_sql_twin(run, questions_db, questio
         assert differ == 0
     finally:
         con.close()
+
+
+# ---- big programs ----------------------------------------------------------------------------------
+
+
+def wide_programs(tmp_path: Path) -> dict[str, Path]:
+    """A rule of 1,000 body atoms two ways: a chain through 1,000 relations, and one relation
+    1,000 times over one variable (every atom joined with every other: DuckDB's join-order search
+    took all 24 GB of memory on it)."""
+    chain = [f".decl e{i}(x:number, y:number)\ne{i}({i}, {i + 1})." for i in range(1000)]
+    chain += [".decl r(a:number, b:number)", "r(x0, x1000) :- " + ", ".join(f"e{i}(x{i}, x{i + 1})" for i in range(1000)) + ".", ".output r"]
+    same = [".decl e(x:number)", "e(1).", "e(2).", ".decl r(x:number)", "r(x) :- " + ", ".join(["e(x)"] * 1000) + ", x > 1.", ".output r"]
+    paths = {"chain": tmp_path / "chain.dl", "same": tmp_path / "same.dl"}
+    paths["chain"].write_text("\n".join(chain) + "\n")
+    paths["same"].write_text("\n".join(same) + "\n")
+    return paths
+
+
+@pytest.mark.slow  # 1,000 relations, and the same on Soufflé
+@pytest.mark.parametrize("engine", ENGINES)
+def test_rules_of_a_thousand_body_atoms_evaluate(run, tmp_path, engine):
+    expected = {"chain": "0\t1000\n", "same": "2\n"}
+    for name, path in wide_programs(tmp_path).items():
+        result = run("datalog", path, "-F", tmp_path, "-D", tmp_path / name, "--engine", engine)
+        assert result.exit_code == 0, result.output
+        assert (tmp_path / name / "r.csv").read_text() == expected[name]
+
+
+def test_wide_rules_become_chains_of_at_most_sixteen_atoms(tmp_path):
+    from foonkb.datalog import compile_file
+    from foonkb.datalog.wide import ATOMS_PER_STEP, split_wide_rules
+
+    checked = split_wide_rules(compile_file(wide_programs(tmp_path)["same"]))
+    widest = max(sum(isinstance(l, type(rule.heads[0])) for l in rule.body) for rule in checked.program.rules)
+    assert widest == ATOMS_PER_STEP + 1  # a step: the previous step's relation and 16 atoms
+    steps = [r for r in checked.column_types if r.startswith("_wide")]
+    assert len(steps) == -(-1000 // ATOMS_PER_STEP)
+    # Each step carries only the variables still needed: here x alone.
+    assert {len(checked.column_types[s]) for s in steps} == {1}
+
+
+def test_memory_limit_is_obeyed_and_reported_in_one_line(run, tmp_path):
+    (tmp_path / "n.facts").write_text("".join(f"{i}\n" for i in range(3000)))
+    (tmp_path / "cross.dl").write_text(
+        ".decl n(x:number)\n.input n\n.decl p(x:number, y:number)\np(x, y) :- n(x), n(y).\n.output p\n"
+    )
+    result = run("datalog", tmp_path / "cross.dl", "-F", tmp_path, "-D", tmp_path / "out", "--engine", "duckdb", "--memory-limit", "20MB")
+    assert result.exit_code == 1 and result.output.count("\n") == 1, result.output
+    assert result.output.startswith(f"foonkb: {tmp_path / 'cross.dl'}:4: evaluating {{p}} failed in DuckDB: Out of Memory Error")
+    assert result.output.endswith("(raise --memory-limit, or give DuckDB more memory)\n")
+    assert not (tmp_path / "out").exists()
+    assert run("datalog", tmp_path / "cross.dl", "-F", tmp_path, "-D", tmp_path / "out", "--engine", "duckdb").exit_code == 0
+    assert (tmp_path / "out" / "p.csv").read_text().count("\n") == 9_000_000

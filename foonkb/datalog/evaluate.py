@@ -35,6 +35,7 @@ from .recursive_cte import (
     store_statements,
     stratum_query,
 )
+from .wide import split_wide_rules
 from .sql import BodyCompiler, delta_table, semi_naive_variants, table
 
 if TYPE_CHECKING:
@@ -76,6 +77,7 @@ class Evaluator:
         time_limit: float | None = None,
         in_transaction: bool = False,
     ) -> None:
+        checked = split_wide_rules(checked)  # rules of hundreds of atoms as chains (:mod:`.wide`)
         self.checked = checked
         # ``in_transaction``: the caller's transaction is open on ``con`` (derive --rules): run
         # inside it, and leave committing or rolling back to the caller.
@@ -98,6 +100,9 @@ class Evaluator:
         self.con = con
         self._prejoin_tables = 0
         self._scratch: list[str] = ["_stratum", "_counts"]  # tables of the evaluation's own, for drop()
+        # Relations that may hold tuples (filled by an input or a rule): every other one is empty,
+        # which spares a query per relation (a program of 2,000 relations spent seconds asking).
+        self._filled: set[str] = set()
         self.compiler = BodyCompiler()
         self.stats = EvaluationStats()
         statements = []
@@ -139,6 +144,7 @@ class Evaluator:
                 raise DatalogError(self.program.path, directive.line, f"unsupported .input option(s): {', '.join(options)}")
             types = self.checked.column_types[directive.relation]
             load_fact_file(self.con, table(directive.relation), Path(fact_dir) / filename, types, delimiter)
+            self._filled.add(directive.relation)
 
     # --- evaluation ------------------------------------------------------------------------
     def run(self, threads: int | None = None) -> EvaluationStats:
@@ -199,6 +205,8 @@ class Evaluator:
         for original in self.checked.strata:
             if not original.rules and not original.subsumptions:
                 continue
+            if original.recursive:  # whichever way it runs, it may fill them (a rule's insert marks its own)
+                self._filled.update(original.relations)
             form = closure_form(original, self.checked.column_types) if original.recursive else None
             if form is not None and self._run_closure(original, form):
                 continue
@@ -252,12 +260,14 @@ class Evaluator:
 
     def _insert_new(self, relation: str, select: str) -> str:
         """``INSERT`` of the tuples of ``select`` the relation lacks (no comparison while it is empty)."""
-        empty = not self.con.execute(f"select exists (select 1 from {table(relation)})").fetchall()[0][0]
-        known = "" if empty else f" except select * from {table(relation)}"
+        known = f" except select * from {table(relation)}" if relation in self._filled else ""
+        self._filled.add(relation)
         return f"insert into {table(relation)} {select}{known}"
 
     def _tuple_count(self) -> int:
-        return int(self.con.execute(count_sum_sql([table(r) for r in self.checked.column_types])).fetchall()[0][0])
+        """How many tuples the inputs hold (only relations filled so far can hold any)."""
+        filled = [table(r) for r in self.checked.column_types if r in self._filled]
+        return int(self.con.execute(count_sum_sql(filled)).fetchall()[0][0]) if filled else 0
 
     def _selects(self, rule: ast.Rule, relation: str, variants: Iterable[dict[int, str]] | None = None) -> list[str]:
         heads = [h for h in rule.heads if h.relation == relation]
