@@ -179,7 +179,9 @@ def evaluate(
     if used == "souffle":
         results = _evaluate_souffle(con, checked, sources, jobs, time_limit, source_text)
     else:
-        evaluator = Evaluator(checked, con=con, time_limit=time_limit, in_transaction=in_transaction)
+        # The statement loop, not the one-query form: a user's program may make far more tuples than
+        # its inputs hold (same generation: 11 million from 11,600), where the query form is 4x slower.
+        evaluator = Evaluator(checked, recursive_query=False, con=con, time_limit=time_limit, in_transaction=in_transaction)
         for relation, select in sources.items():
             evaluator.load_query(relation, select)
         evaluator.run()

@@ -75,7 +75,8 @@ def run(
             outputs = None  # beyond the embedded engine's subset: Soufflé alone judges it
         run_souffle(Path(program), Path(fact_dir), Path(out_dir), jobs, compiled, time_limit, outputs)
         return used
-    evaluator = Evaluator(compile_file(program), con=con, time_limit=time_limit)
+    # The statement loop (see foonkb.kb_datalog.evaluate): outputs may dwarf the inputs.
+    evaluator = Evaluator(compile_file(program), recursive_query=False, con=con, time_limit=time_limit)
     evaluator.load_fact_dir(fact_dir)
     evaluator.run()
     evaluator.write_outputs(out_dir)

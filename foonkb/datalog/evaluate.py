@@ -42,6 +42,7 @@ if TYPE_CHECKING:
     import pyarrow as pa  # imported where facts come as Arrow: `derive` on a knowledge base never needs it
 
 RECURSIVE_QUERY_LIMIT = 1_000_000
+MANY_NEW_TUPLES = 100_000  # a round deriving more goes back to all threads (see Evaluator.run)
 
 
 def _arrow_type(column_type: str) -> pa.DataType:
@@ -89,6 +90,7 @@ class Evaluator:
             raise DatalogError("--time-limit", None, problem)
         self.time_limit = time_limit
         self._stopped = False  # set by the timer when the time limit passes
+        self._few_threads = False  # run() chose one thread for small inputs
         self.recursive_query = recursive_query
         self.program = checked.program
         # Relations are temporary tables, so a caller's connection (``con``) can host them: its
@@ -151,10 +153,13 @@ class Evaluator:
         """Evaluate every stratum in order, in one transaction (statements inside one are cheaper).
 
         ``threads`` defaults to 1 for inputs under 100,000 tuples: the many tiny statements of a
-        semi-naive loop then cost about half what they cost with DuckDB's thread pool.
+        semi-naive loop then cost about half what they cost with DuckDB's thread pool. Chosen so,
+        the loop goes back to all of DuckDB's threads once a round derives more than
+        ``MANY_NEW_TUPLES`` (a program whose small inputs make large outputs).
         """
         started = time.perf_counter()
         tuples = self._tuple_count()
+        self._few_threads = threads is None and tuples < 100_000
         if threads is None:
             threads = 1 if tuples < 100_000 else 0
         recursive_query = self.recursive_query
@@ -321,6 +326,9 @@ class Evaluator:
         while True:
             added = self._execute(round_sql[rounds % 2], stratum).fetchall()[0][0]
             rounds += 1
+            if self._few_threads and added > MANY_NEW_TUPLES:
+                self.con.execute("reset threads")
+                self._few_threads = False
             if not added:
                 break
         self.stats.rounds[",".join(stratum.relations)] = rounds
