@@ -665,6 +665,8 @@ def plan(
         strategies = tuple(PDDL_COSTS if s == PDDL else s for s in strategies)
     chosen = strategies or (("idfs",) if not all_goals else TREE_STRATEGIES)
     helpers = _helpers(chosen, success_text, human_rate_text, human_motions, human_steps)
+    if not all_goals and output not in (None, "-") and Path(output).is_dir():  # before any planning
+        raise click.UsageError(f"-o {output} is a folder: give a file name for one goal's tree (folders are for --all)")
     planner, kitchen = _open_planner(db_path)
     if not all_goals:
         assert goal is not None
@@ -1202,7 +1204,7 @@ def report(db_path: str, out_dir: str, recipes: tuple[str, ...]) -> None:
     Tables: motion, object and state frequency, units per recipe, the most shared intermediate
     objects, recipes per dish; after 'foonkb derive' also which goals the kitchen reaches, the
     depth histogram, the kitchen items most trees need, and task tree sizes per goal and strategy.
-    Plots (PNG, matplotlib: pip install 'foonkb[report]'): motion frequency, depth histogram, tree sizes.
+    Plots (PNG, matplotlib: from a clone, .venv/bin/pip install -e '.[report]'): motion frequency, depth histogram, tree sizes.
     With --recipes, a section on adapting them (foonkb adapt): per type, trees that replay and cover.
     """
     from foonkb.report import write_report

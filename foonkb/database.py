@@ -31,6 +31,12 @@ def open_database(db_path: str | Path, read_only: bool = True) -> duckdb.DuckDBP
     try:
         con = duckdb.connect(str(path), read_only=read_only)
     except duckdb.Error as error:
+        held = re.search(r"Conflicting lock is held in (.+?) \(PID (\d+)\)", str(error))
+        if held:
+            raise FoonkbError(
+                f"{path}: in use by another process ({held.group(1)}, PID {held.group(2)}), which holds it for "
+                "writing: close the database there (a notebook's kb.close()), then run this again"
+            ) from None
         raise FoonkbError(f"{path}: cannot open as a DuckDB database ({one_line(error)})") from None
     problem = foreign_tables(con)
     if problem:

@@ -57,6 +57,7 @@ SECTIONS = (
     Section("Units per recipe", "units_per_recipe.sql"),
     Section("Most shared intermediate objects", "shared_intermediates.sql"),
     Section("Recipes per dish", "recipes_per_dish.sql"),
+    Section("Names that look like typos", "label_lint.sql"),
     Section("Goals the kitchen can reach", "goal_reachability.sql", needs_derive=True),
     Section(
         "Depth of reachable objects",
@@ -75,7 +76,7 @@ def _pyplot():  # type: ignore[no-untyped-def]
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
-        raise FoonkbError("foonkb report draws its plots with matplotlib: pip install 'foonkb[report]'") from None
+        raise FoonkbError("foonkb report draws its plots with matplotlib: from a clone of foonkb, .venv/bin/pip install -e '.[report]'") from None
     return plt
 
 
