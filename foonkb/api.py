@@ -178,9 +178,13 @@ class KnowledgeBase:
         return Planner(self.con, self.name, verify_base=True)
 
     @_one_call_at_a_time
-    def goals(self) -> list[Goal]:
-        """The goals of the goals file, in file order."""
-        return self.planner.goals()
+    def goals(self) -> duckdb.DuckDBPyRelation:
+        """The goals of the goals file, in file order, as a DuckDB relation (``queries/api/goals.sql``:
+        goal_id, object_id, label, states, ingredients, container, in_foon); ``kb.plan(object_id)``
+        plans one."""
+        from foonkb.resources import query_text
+
+        return self.con.sql(query_text("api/goals.sql"))
 
     @_one_call_at_a_time
     def plan(

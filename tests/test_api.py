@@ -151,3 +151,21 @@ def test_relations_become_pandas_and_polars_frames(tmp_path):
         assert polar.columns == ["motion", "n"] and polar.rows() == rows
         steps = kb.plan("tea").to_relation("steps").df()
         assert list(steps["motion"]) == ["fill", "boil", "pour"]
+
+
+def test_goals_are_a_relation_whose_ids_plan(sample_derived_db):
+    import foonkb
+
+    kb = foonkb.connect(sample_derived_db, read_only=True)
+    try:
+        goals = kb.goals()
+        assert goals.columns == ["goal_id", "object_id", "label", "states", "ingredients", "container", "in_foon"]
+        rows = goals.fetchall()
+        expected = kb.sql("select goal_id, object_id, label from goals order by goal_id").fetchall()
+        assert [r[:3] for r in rows] == expected and rows
+        first = rows[0]
+        answer = kb.plan(first[1])
+        assert answer.tree.goal.object_id == first[1] and answer.tree.goal.obj.label == first[2]
+        assert list(answer.tree.goal.obj.states) == first[3]
+    finally:
+        kb.close()
