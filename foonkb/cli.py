@@ -1134,6 +1134,8 @@ def _script_text(path: str) -> tuple[str, str]:
     from foonkb.resources import query_path
     from foonkb.textfile import read_text_file
 
+    if path == "-":  # standard input, once
+        return "<stdin>", click.get_text_stream("stdin").read()
     given = Path(path)
     if given.exists() or given.is_symlink():  # a file; a device, a pipe or a link loop: its own error
         return path, read_text_file(given)
@@ -1147,7 +1149,7 @@ def _script_text(path: str) -> tuple[str, str]:
 @click.argument("query", required=False)
 @DB_OPTION
 @click.option("-f", "--file", "files", multiple=True, type=click.Path(dir_okay=False),
-              help="Run this .sql file (repeatable: run in order on one connection, before QUERY).")
+              help="Run this .sql file, - for standard input (repeatable: run in order on one connection, before QUERY).")
 @click.option("-p", "--param", "params", multiple=True, metavar="NAME=VALUE",
               help="Bind $NAME (repeatable). VALUE is read as JSON when it parses (42, true, [1, 2]), else as text.")
 @click.option("--format", "output_format", type=click.Choice(["table", "csv", "json"]), default="table",
@@ -1180,6 +1182,8 @@ def sql(query: str | None, db_path: str, files: tuple[str, ...], params: tuple[s
 
     if not files and query is None:
         raise click.UsageError("give a QUERY or -f FILE")
+    if files.count("-") > 1:
+        raise click.UsageError("-f - reads standard input, which can be read once")
     scripts = [_script_text(path) for path in files] + ([("query", query)] if query is not None else [])
     bound = dict(parse_param(p) for p in params)
     con = _open(db_path, read_only=not write)

@@ -69,3 +69,19 @@ def test_label_lint_on_a_small_table():
     con.execute("insert into object_ingredients values (4, 0, 'choocolate'), (5, 0, 'chocolate'), (6, 0, 'chocolate')")
     rows = con.execute(query_text("analytics/label_lint.sql")).fetchall()
     assert rows == [("choocolate", 1, "chocolate", 2)]
+
+
+def test_sql_reads_a_script_from_standard_input(sample_db):
+    from click.testing import CliRunner
+
+    from foonkb.cli import main
+
+    runner = CliRunner()
+    result = runner.invoke(main, ["sql", "-f", "-", "--db", str(sample_db), "--format", "csv"],
+                           input="select count(*) as n\nfrom units;\n")
+    con = duckdb.connect(str(sample_db), read_only=True)
+    (count,) = con.execute("select count(*) from units").fetchone()
+    con.close()
+    assert result.exit_code == 0 and result.output == f"n\n{count}\n"
+    twice = runner.invoke(main, ["sql", "-f", "-", "-f", "-", "--db", str(sample_db)], input="select 1")
+    assert twice.exit_code == 2 and "can be read once" in twice.output
