@@ -81,6 +81,21 @@ def _evaluate_souffle(con, checked, program: Path, jobs: int, time_limit: float 
         return sources
 
 
+def _comment_derived(con: duckdb.DuckDBPyConnection, counts: dict[str, int], user: list[tuple[str, str]]) -> None:
+    """``COMMENT ON`` the tables derive stored: the rules' comments above each ``.decl``, the
+    header of the SQL that makes the choice tables and ``derivation``, and for your own rules,
+    the file (:mod:`foonkb.comments`)."""
+    from foonkb import comments
+
+    comments.apply(con, comments.rules_comments(rules_path().read_text(encoding="utf-8"), counts))
+    choice = comments.header_comment(query_text("plan/choice.sql"))
+    for table_name in CHOICE_TABLES:
+        comments.comment_table(con, table_name, f"{choice} (foonkb derive)")
+    comments.comment_table(con, "derivation", comments.header_comment(query_text("derive/derivation.sql")))
+    for relation, path in user:
+        comments.comment_table(con, relation, f"made by foonkb derive --rules from {path}")
+
+
 def user_rule_files(rules: str | Path | Sequence[str | Path]) -> list[Path]:
     """The ``.dl`` files of ``--rules``: files as given, folders by their ``*.dl`` files in name order."""
     given = [rules] if isinstance(rules, (str, Path)) else list(rules)
@@ -221,4 +236,5 @@ def _derive_into(
                 con.execute(f'drop table main."{relation}"')
         con.execute(query_text("derive/derivation.sql"))
         con.executemany(query_text("derive/record.sql"), records)
+        _comment_derived(con, counts, [(r, str(p)) for p, c, _ in compiled for r in sources_named(c)])
     return Derivation(used, seconds, counts)

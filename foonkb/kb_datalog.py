@@ -29,6 +29,7 @@ from typing import Any
 
 import duckdb
 
+from foonkb.comments import comment_table, header_comment
 from foonkb.database import one_line, relations, transaction
 from foonkb.datalog import CheckedProgram, DatalogError, Evaluator, choose_engine, check_program, output_files
 from foonkb.datalog.facts_io import SQL_TYPES, load_fact_file, uncarried_symbol, write_fact_file
@@ -280,8 +281,10 @@ def store_outputs(con: duckdb.DuckDBPyConnection, run: DatalogRun, program: str)
     writable(con, run.checked)
     with transaction(con, "datalog --db"):
         con.execute(query_text("datalog/outputs.sql"))
+        comment_table(con, OUTPUTS_TABLE, header_comment(query_text("datalog/outputs.sql")))
         for relation in run.results:
             con.execute(f'create or replace table main."{relation}" as {run.named_select(relation)}')
+            comment_table(con, relation, f"made by foonkb datalog --db from {program}")
             for statement in con.extract_statements(query_text("datalog/record.sql")):
                 wanted = set(statement.named_parameters)
                 values = {"relation": relation, "program": program, "rows": run.counts[relation],

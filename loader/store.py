@@ -241,11 +241,14 @@ def write_normalised(
 
 
 def _replace_schema(con: duckdb.DuckDBPyConnection) -> None:
+    from foonkb.comments import apply as apply_comments
+    from foonkb.comments import schema_comments
     from foonkb.kb_datalog import mark_outputs_stale
 
     for table in owned_tables(con):
         con.execute(f'drop table "{table}"')
     con.execute(schema_sql())
+    apply_comments(con, schema_comments(schema_sql()))  # the schema inside the file (foonkb.comments)
     mark_outputs_stale(con)  # what a user's `datalog --db` computed came from the old tables
 
 

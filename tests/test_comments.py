@@ -1,0 +1,61 @@
+"""The schema inside the file: every table foonkb writes carries a COMMENT, and docs/schema.md is
+generated from them."""
+
+from __future__ import annotations
+
+import shutil
+
+import duckdb
+
+from conftest import REPO
+
+
+def comments(db) -> dict[str, str | None]:
+    con = duckdb.connect(str(db), read_only=True)
+    try:
+        return dict(con.execute("select table_name, comment from duckdb_tables() where schema_name = 'main'").fetchall())
+    finally:
+        con.close()
+
+
+def test_every_table_load_and_derive_write_has_a_comment(sample_derived_db):
+    from foonkb.loader.store import BASE_TABLES
+    from foonkb.plan import CHOICE_TABLES
+
+    found = comments(sample_derived_db)
+    expected = set(BASE_TABLES) | {"reachable", "feasible", "depth", "blocked", "missing", "derivation", *CHOICE_TABLES}
+    assert expected <= set(found)
+    assert [t for t, text in found.items() if not text] == []
+    assert found["units"] == "Distinct functional units, numbered in order of first appearance."
+    assert found["reachable"].startswith("reachable(object): the kitchen has it") and found["reachable"].endswith("(foonkb derive)")
+    con = duckdb.connect(str(sample_derived_db), read_only=True)
+    try:
+        column = dict(con.execute(
+            "select column_name, comment from duckdb_columns() where table_name = 'objects'"
+        ).fetchall())
+    finally:
+        con.close()
+    assert column["container"] == "null when the object is in no container" and column["object_id"] == "key"
+
+
+def test_user_outputs_say_what_made_them(run, sample_derived_db, tmp_path):
+    db = tmp_path / "kb.duckdb"
+    shutil.copy(sample_derived_db, db)
+    program = tmp_path / "g.dl"
+    program.write_text(".decl goal(o:number)\n.input goal\n.decl mine(o:number)\nmine(o) :- goal(o).\n.output mine\n")
+    assert run("datalog", program, "--db", db).exit_code == 0
+    rules = tmp_path / "r.dl"
+    rules.write_text(program.read_text().replace("mine", "derived_mine"))
+    assert run("derive", "--db", db, "--rules", rules).exit_code == 0
+    found = comments(db)
+    assert found["mine"] == f"made by foonkb datalog --db from {program}"
+    assert found["derived_mine"] == f"made by foonkb derive --rules from {rules}"
+    assert found["datalog_outputs"].startswith("What `foonkb datalog PROGRAM --db KB` stored")
+
+
+def test_docs_schema_md_is_what_the_comments_generate():
+    from foonkb.schema_doc import generated
+
+    assert (REPO / "docs" / "schema.md").read_text(encoding="utf-8") == generated(), (
+        "docs/schema.md is out of date: .venv/bin/python -m foonkb.schema_doc > docs/schema.md"
+    )
