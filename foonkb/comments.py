@@ -37,6 +37,12 @@ def schema_comments(schema: str) -> list[str]:
     inside: list[str] = []
     for line in schema.splitlines():
         stripped = line.strip()
+        view = re.match(r"create or replace view (\w+) as$", stripped)
+        if view and table is None:
+            if _joined(block):
+                statements.append(f"comment on view {view.group(1)} is {_string(_joined(block))}")
+            block = []
+            continue
         opened = re.match(r"create table (\w+) \($", stripped)
         if opened:
             table, inside = opened.group(1), []

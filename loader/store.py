@@ -180,6 +180,17 @@ def side_columns(
     }
 
 
+OBJECT_TEXT = "object_text"  # the view schema.sql creates (or replaces) on every load
+
+
+def _is_our_object_text(con: duckdb.DuckDBPyConnection, kind: str) -> bool:
+    """Whether the ``object_text`` relation is the view an earlier load made (by its definition)."""
+    if kind != "VIEW":
+        return False
+    row = con.execute(query_text("catalog/view_sql.sql"), {"name": OBJECT_TEXT}).fetchone()
+    return row is not None and "' containing {'" in str(row[0])
+
+
 def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
     """foonkb's own tables in the file: the base tables and what derive stored (``derivation``)."""
     found = relations(con)
@@ -187,6 +198,11 @@ def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
     if found.get(DERIVATION_TABLE) == "BASE TABLE":
         derived = [r for (r,) in con.execute(query_text("catalog/derived_tables.sql")).fetchall()]
         owned += [t for t in derived if t in found and t not in owned] + [DERIVATION_TABLE]
+    if OBJECT_TEXT in found and not _is_our_object_text(con, found[OBJECT_TEXT]):
+        raise FoonkbError(
+            f"the database has a {'view' if found[OBJECT_TEXT] == 'VIEW' else 'table'} named {OBJECT_TEXT!r} that is not foonkb's view of "
+            "readable objects; rename it, or load into another file"
+        )
     for table in owned:
         if found[table] != "BASE TABLE":
             raise FoonkbError(

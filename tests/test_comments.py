@@ -59,3 +59,43 @@ def test_docs_schema_md_is_what_the_comments_generate():
     assert (REPO / "docs" / "schema.md").read_text(encoding="utf-8") == generated(), (
         "docs/schema.md is out of date: .venv/bin/python -m foonkb.schema_doc > docs/schema.md"
     )
+
+
+def object_texts_match_describe(db) -> int:
+    """object_text against FoonObject.describe() for every object; returns how many."""
+    from foonkb.plan import Planner
+
+    con = duckdb.connect(str(db), read_only=True)
+    try:
+        texts = dict(con.execute("select object_id, text from object_text").fetchall())
+        assert len(texts) == con.execute("select count(*) from objects").fetchall()[0][0]
+        described = Planner(con, str(db)).objects(texts)
+        assert {i: o.describe() for i, o in described.items()} == texts
+        return len(texts)
+    finally:
+        con.close()
+
+
+def test_object_text_is_how_foonkb_prints_each_object(sample_derived_db):
+    assert object_texts_match_describe(sample_derived_db) == 51  # those the FOON lacks included
+
+
+def test_object_text_on_the_universal_foon(universal_derived_db):
+    assert object_texts_match_describe(universal_derived_db) == 4306
+
+
+def test_a_users_own_object_text_is_never_replaced(run, sample_db, tmp_path):
+    from conftest import DATA
+
+    db = tmp_path / "kb.duckdb"
+    shutil.copy(sample_db, db)
+    assert run("load", DATA, "--db", db).exit_code == 0  # foonkb's own view is replaced freely
+    assert run("sql", "--write", "drop view object_text; create table object_text(mine integer)", "--db", db).exit_code == 0
+    result = run("load", DATA, "--db", db)
+    assert result.exit_code == 1
+    assert "the database has a table named 'object_text' that is not foonkb's view of readable objects" in result.output
+    con = duckdb.connect(str(db), read_only=True)
+    try:
+        assert con.execute("select count(*) from object_text").fetchall() == [(0,)]
+    finally:
+        con.close()

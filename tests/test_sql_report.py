@@ -76,7 +76,10 @@ def test_every_analytics_script_says_what_it_answers_and_runs(run, sample_derive
     header = path.read_text().splitlines()[0]
     assert header.startswith("-- ") and ":" in header
     records = json.loads(sql(run, sample_derived_db, "-f", path, "--format", "json"))
-    assert records, path.name
+    if path.name == "label_lint.sql":  # the sample's names are clean: no typo found is the answer
+        assert records == []           # (tests/test_newcomer.py checks its 11 rows on the universal FOON)
+    else:
+        assert records, path.name
 
 
 def test_analytics_figures_agree_with_the_base_tables(run, sample_derived_db):

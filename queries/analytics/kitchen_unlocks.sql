@@ -12,12 +12,10 @@ with recursive needs(object_id, needed) as (
     join choice_input e on e.strategy = 'idfs' and e.object_id = n.needed
 )
 select
-    o.label,
-    coalesce((select string_agg(s.state, ', ' order by s.position) from object_states s where s.object_id = o.object_id), '') as states,
-    o.container,
+    t.text as kitchen_item,
     count(distinct n.object_id) as objects_needing_it
 from needs n
-join objects o on o.object_id = n.needed
+join object_text t on t.object_id = n.needed
 where n.needed in (select object_id from kitchen_items)
-group by o.object_id, o.label, o.container
-order by objects_needing_it desc, o.label, o.object_id;
+group by t.object_id, t.text
+order by objects_needing_it desc, t.text, t.object_id;

@@ -1,6 +1,7 @@
 -- The most shared intermediate objects: objects some recipe makes (an output of one of its units,
 -- bare tools excluded) that units of other recipes take as input. One row per object, with the
--- number of other recipes that use it and of recipes that make it (the first three named).
+-- number of other recipes that use it and of recipes that make it (the first three named). The
+-- object is its readable line (the object_text view).
 --   foonkb sql --db foon.duckdb -f queries/analytics/shared_intermediates.sql
 with made as (
     select distinct p.object_id, us.source_id
@@ -19,13 +20,11 @@ shared as (
     group by m.object_id
 )
 select
-    o.label,
-    coalesce((select string_agg(s.state, ', ' order by s.position) from object_states s where s.object_id = o.object_id), '') as states,
-    o.container,
+    t.text as object,
     sh.used_by_other_recipes,
-    (select count(*) from made m where m.object_id = o.object_id) as made_by_recipes,
+    (select count(*) from made m where m.object_id = t.object_id) as made_by_recipes,
     (select array_to_string(list_slice(list(distinct src.recipe order by src.recipe), 1, 3), ', ')
-       from made m join sources src using (source_id) where m.object_id = o.object_id) as made_by_first_three
+       from made m join sources src using (source_id) where m.object_id = t.object_id) as made_by_first_three
 from shared sh
-join objects o on o.object_id = sh.object_id
-order by sh.used_by_other_recipes desc, o.label, o.object_id;
+join object_text t on t.object_id = sh.object_id
+order by sh.used_by_other_recipes desc, t.text, t.object_id;
