@@ -262,6 +262,35 @@ def load(
 
 @main.command()
 @DB_OPTION
+@click.option("-f", "--format", "output_format", type=click.Choice(["foon", "json", "graphml"]), default="foon",
+              show_default=True, help="foon: FOON text; json: the JSON subgraph form (both load back); graphml: the graph.")
+@click.option("-o", "--output", metavar="FILE", help="Write here (whole or not at all); default or -: standard output.")
+@click.option("--goal", metavar="GOAL", help="Only GOAL's sub-network: the units that make it, those that make their "
+              "inputs, and so on to the kitchen (GOAL as plan takes it; needs derive).")
+@reports_errors
+def export(db_path: str, output_format: str, output: str | None, goal: str | None) -> None:
+    """Write the merged universal FOON (or a goal's sub-network) back out.
+
+    FOON text and the JSON subgraph form load back into the same units and objects; GraphML opens
+    in networkx, Gephi and Cytoscape (a node per object and per unit, edges input -> unit -> output).
+
+    \b
+        foonkb export --db foon.duckdb -o merged.txt
+        foonkb export --db foon.duckdb -f graphml --goal "greek salad" -o salad.graphml
+    """
+    from foonkb.export import export_text
+
+    con = _open(db_path)
+    object_id = None
+    if goal is not None:
+        planner, _ = _open_planner(db_path)
+        object_id = _goal_of(planner, goal).object_id
+    text = export_text(con, output_format, object_id)
+    _write_or_print(output, text.encode("utf-8"), [db_path])
+
+
+@main.command()
+@DB_OPTION
 @click.option("--out", "out_dir", required=True, type=click.Path(file_okay=False), help="Folder for the .facts files.")
 @reports_errors
 def facts(db_path: str, out_dir: str) -> None:
