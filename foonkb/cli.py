@@ -478,10 +478,15 @@ def derive(db_path: str, engine: str, jobs: int, time_limit_text: str | None, me
     from foonkb.derive import derive_into
 
     time_limit = _seconds(time_limit_text, "--time-limit") if time_limit_text is not None else None
+    started = time.perf_counter()
     con = _open(db_path, read_only=False)
     click.echo(f"deriving {db_path} ...", err=True)
-    result = derive_into(con, engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=user_rules)
-    click.echo(f"engine: {result.engine}; derived in {result.seconds:.2f} s")
+    # Stages on a terminal only (the progress policy: nothing is drawn into a redirected file).
+    stages = (lambda stage: click.echo(f"  {stage} ...", err=True)) if sys.stderr.isatty() else None
+    result = derive_into(
+        con, engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=user_rules, progress=stages
+    )
+    click.echo(f"engine: {result.engine}; evaluated in {result.seconds:.2f} s, stored in {time.perf_counter() - started:.2f} s in all")
     for relation, count in result.counts.items():
         click.echo(f"  {relation:<12} {count}")
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import tempfile
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -175,14 +175,16 @@ def derive_into(
     time_limit: float | None = None,
     memory_limit: str | None = None,
     rules: str | Path | Sequence[str | Path] = (),
+    progress: Callable[[str], None] | None = None,
 ) -> Derivation:
     """:func:`derive` on an open connection (the Python API's: a notebook may hold it).
     ``memory_limit`` ('12GB') caps DuckDB's memory while it runs, and is put back after.
     ``rules``: a user's ``.dl`` files or folders, run after ``rules/`` on the tables it stored
     (their ``.input`` relations read as ``foonkb datalog --db`` reads them) and stored with them:
-    listed in ``derivation``, replaced by the next derive, dropped by a load."""
+    listed in ``derivation``, replaced by the next derive, dropped by a load. ``progress`` is told
+    each stage as it starts (the command line shows them on a terminal)."""
     with limit_memory(con, memory_limit):
-        return _derive_into(con, engine, jobs, recursive_query, time_limit, user_rule_files(rules) if rules else [])
+        return _derive_into(con, engine, jobs, recursive_query, time_limit, user_rule_files(rules) if rules else [], progress)
 
 
 def _derive_into(
@@ -192,7 +194,9 @@ def _derive_into(
     recursive_query: bool | None,
     time_limit: float | None,
     user_rules: Sequence[Path] = (),
+    progress: Callable[[str], None] | None = None,
 ) -> Derivation:
+    say = progress or (lambda _stage: None)
     if "units" not in table_names(con):
         raise FoonkbError("derive: no FOON is loaded here (no units table); run 'foonkb load' first")
     program = rules_path()
@@ -205,11 +209,13 @@ def _derive_into(
     before = _derived_before(con)
     fingerprint = base_fingerprint(con)
     started = time.perf_counter()
+    say(f"evaluating {program.name} ({used})")
     if used == "souffle":
         sources = _evaluate_souffle(con, checked, program, jobs, time_limit)
     else:
         sources = _evaluate_embedded(con, checked, recursive_query, time_limit)
     seconds = time.perf_counter() - started
+    say("storing the derived tables")
     with transaction(con, "derive"):
         counts = {}
         for relation, source in sources.items():
@@ -217,6 +223,7 @@ def _derive_into(
             columns = ", ".join(f'c{i} as "{name}"' for i, name in enumerate(names))
             con.execute(f'create or replace table "{relation}" as select {columns} from {source}')
             counts[relation] = con.execute(f'select count(*) from "{relation}"').fetchall()[0][0]
+        say("the planner's choices for every strategy")
         store_choices(con)
         mark_outputs_stale(con)  # a user's `datalog --db` outputs may have read the old tables
         # Every table derive stored, the choice tables included: a load drops exactly these.
@@ -224,6 +231,7 @@ def _derive_into(
         records = [(r, n, used, seconds, fingerprint) for r, n in counts.items()]
         records += [(t, n, "sql", None, fingerprint) for t, n in choices.items()]
         for path, user_checked, text in compiled:  # a later file reads what an earlier one stored
+            say(f"your rules: {path}")
             run = evaluate(con, user_checked, engine=used, jobs=jobs, time_limit=time_limit, source_text=text, in_transaction=True)
             for relation in run.results:
                 con.execute(f'create or replace table main."{relation}" as {run.named_select(relation)}')

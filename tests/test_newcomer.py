@@ -85,3 +85,28 @@ def test_sql_reads_a_script_from_standard_input(sample_db):
     assert result.exit_code == 0 and result.output == f"n\n{count}\n"
     twice = runner.invoke(main, ["sql", "-f", "-", "-f", "-", "--db", str(sample_db)], input="select 1")
     assert twice.exit_code == 2 and "can be read once" in twice.output
+
+
+def test_derive_tells_each_stage_and_the_whole_time(run, sample_db, tmp_path):
+    import shutil
+
+    from foonkb.database import open_database
+    from foonkb.derive import derive_into
+
+    db = tmp_path / "kb.duckdb"
+    shutil.copy(sample_db, db)
+    rules = tmp_path / "mine.dl"
+    rules.write_text(".decl goal(o:number)\n.input goal\n.decl mine(o:number)\nmine(o) :- goal(o).\n.output mine\n")
+    stages: list[str] = []
+    con = open_database(db, read_only=False)
+    try:
+        derive_into(con, engine="duckdb", rules=[rules], progress=stages.append)
+    finally:
+        con.close()
+    assert stages == [
+        "evaluating reachability.dl (duckdb)", "storing the derived tables",
+        "the planner's choices for every strategy", f"your rules: {rules}",
+    ]
+    result = run("derive", "--db", db, "--engine", "duckdb")
+    first = result.output.splitlines()[1]  # (no stage lines: the test's stderr is not a terminal)
+    assert result.exit_code == 0 and first.startswith("engine: duckdb; evaluated in ") and first.endswith(" s in all")
