@@ -1176,6 +1176,8 @@ def _script_text(path: str) -> tuple[str, str]:
     inside = query_path(path.removeprefix("queries/"))
     if inside.is_file():
         return path, inside.read_text(encoding="utf-8")
+    if path in ("table", "csv", "json"):  # plan and adapt take -f as --format; sql takes it as --file
+        raise FoonkbError(f"{path}: no such query file; in sql, -f is --file: for the output format give --format {path}")
     raise FoonkbError(f"{path}: no such query file (nor under foonkb's queries/)")
 
 

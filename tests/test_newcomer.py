@@ -110,3 +110,10 @@ def test_derive_tells_each_stage_and_the_whole_time(run, sample_db, tmp_path):
     result = run("derive", "--db", db, "--engine", "duckdb")
     first = result.output.splitlines()[1]  # (no stage lines: the test's stderr is not a terminal)
     assert result.exit_code == 0 and first.startswith("engine: duckdb; evaluated in ") and first.endswith(" s in all")
+
+
+def test_sql_minus_f_json_points_at_format(run, sample_db, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # no file named json here
+    result = run("sql", "select 1", "--db", sample_db, "-f", "json")
+    assert result.exit_code == 1
+    assert result.output == "foonkb: json: no such query file; in sql, -f is --file: for the output format give --format json\n"
