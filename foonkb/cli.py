@@ -1169,7 +1169,7 @@ def _script_text(path: str) -> tuple[str, str]:
     from foonkb.textfile import read_text_file
 
     if path == "-":  # standard input, once
-        return "<stdin>", click.get_text_stream("stdin").read()
+        return "<stdin>", sys.stdin.read()
     given = Path(path)
     if given.exists() or given.is_symlink():  # a file; a device, a pipe or a link loop: its own error
         return path, read_text_file(given)
