@@ -89,9 +89,7 @@ def _fits(declared: str, column_type: str) -> bool:
     return column_type in (NUMBER_COLUMNS if declared == "number" else SYMBOL_COLUMNS)
 
 
-def _matched_select(
-    checked: CheckedProgram, relation: str, line: int, source: str, columns: list[tuple[str, str]], described: str
-) -> str:
+def _matched_select(checked: CheckedProgram, relation: str, source: str, columns: list[tuple[str, str]], described: str) -> str:
     """``SELECT c0, ...`` of ``source`` whose columns are ``columns``, matched to the declaration."""
     declaration = checked.program.declarations[relation]
     path = checked.program.path
@@ -141,16 +139,16 @@ def input_sources(
         if relation in given:
             source = given.pop(relation)
             columns = [(row[0], row[1]) for row in con.execute(f'describe "{source}"').fetchall()]
-            sources[relation] = _matched_select(checked, relation, directive.line, f'"{source}"', columns, f"the {relation} given")
+            sources[relation] = _matched_select(checked, relation, f'"{source}"', columns, f"the {relation} given")
         elif relation.lower() in found:
             name, kind = found[relation.lower()]
             described = f"{'view' if kind == 'VIEW' else 'table'} {name}"
-            sources[relation] = _matched_select(checked, relation, directive.line, f'main."{name}"', _columns(con, name), described)
+            sources[relation] = _matched_select(checked, relation, f'main."{name}"', _columns(con, name), described)
         elif relation in FACT_RELATIONS and "units" in found:
             body = fact_query(relation).strip().rstrip(";")
             query = f"({body}\n) as _facts"
             columns = [(row[0], row[1]) for row in con.execute(f"describe select * from {query}").fetchall()]
-            sources[relation] = _matched_select(checked, relation, directive.line, query, columns, f"the rules' base relation {relation}")
+            sources[relation] = _matched_select(checked, relation, query, columns, f"the rules' base relation {relation}")
         else:
             raise DatalogError(
                 path, directive.line,

@@ -16,7 +16,7 @@ import duckdb
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from foonkb.datalog.evaluate import read_facts
+from foonkb.datalog.facts_io import read_fact_rows as read_facts
 from foonkb.errors import InputError
 
 # Any character, and often one of those FOON text uses as delimiters or separators.

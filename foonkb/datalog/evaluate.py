@@ -26,7 +26,7 @@ from . import ast
 from .check import CheckedProgram, Stratum
 from .closure import ClosureForm, closure_form, closure_statements, fits
 from .errors import DatalogError
-from .facts_io import SQL_TYPES, load_fact_file, read_fact_rows, uncarried_symbol, write_fact_file
+from .facts_io import SQL_TYPES, load_fact_file, uncarried_symbol, write_fact_file
 from .prejoin import prejoin
 from .recursive_cte import (
     Layout,
@@ -471,8 +471,3 @@ def rows_to_arrow(rows: Sequence[Sequence[object]], types: list[str]) -> pa.Tabl
 
     columns = list(zip(*rows)) if rows else [[] for _ in types]
     return pa.table({f"c{i}": pa.array(list(col), type=_arrow_type(t)) for i, (col, t) in enumerate(zip(columns, types))})
-
-
-def read_facts(path: Path, types: list[str], delimiter: str = "\t") -> list[tuple]:  # type: ignore[type-arg]
-    """Tuples of a ``.facts`` file (DuckDB's CSV reader, :mod:`.facts_io`); errors name the file and line."""
-    return read_fact_rows(path, types, delimiter)

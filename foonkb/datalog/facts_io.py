@@ -40,7 +40,7 @@ def read_csv_sql(path: str | Path, types: Sequence[str], delimiter: str = "\t") 
     )
 
 
-def _csv_problem(error: duckdb.Error, path: Path, arity: int) -> DatalogError:
+def _csv_problem(error: duckdb.Error, path: Path) -> DatalogError:
     """DuckDB's CSV error as ``FILE:LINE: what``."""
     text = str(error)
     line_match = re.search(r"CSV Error on Line: (\d+)", text)
@@ -51,8 +51,6 @@ def _csv_problem(error: duckdb.Error, path: Path, arity: int) -> DatalogError:
         what = f"expected {found.group(1)} column(s), found {found.group(2)}"
     elif converted:
         what = f"{converted.group(1)!r} is not a number"
-    elif arity == 0:
-        what = "a nullary relation's file holds lines with values"
     else:
         from foonkb.database import one_line
 
@@ -80,7 +78,7 @@ def load_fact_file(
     except duckdb.InterruptException:
         raise
     except duckdb.Error as error:
-        raise _csv_problem(error, file, len(types)) from None
+        raise _csv_problem(error, file) from None
 
 
 def read_fact_rows(path: str | Path, types: Sequence[str], delimiter: str = "\t") -> list[tuple]:  # type: ignore[type-arg]
@@ -94,7 +92,7 @@ def read_fact_rows(path: str | Path, types: Sequence[str], delimiter: str = "\t"
     try:
         return con.execute(f"select * from {read_csv_sql(file, types, delimiter)}").fetchall()
     except duckdb.Error as error:
-        raise _csv_problem(error, file, len(types)) from None
+        raise _csv_problem(error, file) from None
     finally:
         con.close()
 
