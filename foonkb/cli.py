@@ -377,6 +377,7 @@ def datalog(
     the declared column names, in one transaction; only tables an earlier `datalog --db` made are
     replaced (listed in datalog_outputs, marked stale by a later load or derive).
 
+    \b
         foonkb datalog needs_knife.dl --db foon.duckdb
         foonkb datalog needs_knife.dl --db foon.duckdb --print --format csv
     """
@@ -473,6 +474,7 @@ def derive(db_path: str, engine: str, jobs: int, time_limit_text: str | None, me
     tables (choice, choice_input). Replaces what an earlier derive stored, in one transaction
     (tables an earlier --rules stored that this run does not are dropped).
 
+    \b
         foonkb derive --db foon.duckdb --rules my_rules/
     """
     from foonkb.derive import derive_into
