@@ -118,4 +118,7 @@ def test_the_python_block_of_the_readme_runs(workdir):
     assert done.returncode == 0, done.stderr[-2000:]
     lines = done.stdout.splitlines()
     assert lines[0] == "valid 25"
-    assert lines[-1].startswith("whipped cream (whipped, creamy) in [mixing bowl] cannot be made")
+    assert lines[3].startswith("whipped cream (whipped, creamy) in [mixing bowl] cannot be made")
+    assert lines[4].startswith("[(0, 734, 'whipped cream', ['whipped', 'creamy'], [], 'mixing bowl', True), (1, 841, 'greek salad'")
+    assert lines[5] == "[('beef stroganoff',), ('breakfast muffin',), ('carrot salad',)]"
+    assert len(lines) == 6
