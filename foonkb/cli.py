@@ -488,7 +488,7 @@ def derive(db_path: str, engine: str, jobs: int, time_limit_text: str | None, me
     result = derive_into(
         con, engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=user_rules, progress=stages
     )
-    click.echo(f"engine: {result.engine}; evaluated in {result.seconds:.2f} s, stored in {time.perf_counter() - started:.2f} s in all")
+    click.echo(f"engine: {result.engine}; evaluated in {result.seconds:.2f} s; {time.perf_counter() - started:.2f} s in all")
     for relation, count in result.counts.items():
         click.echo(f"  {relation:<12} {count}")
 
