@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable
-from pathlib import Path
 
 import duckdb
 
@@ -104,7 +103,3 @@ def comment_table(con: duckdb.DuckDBPyConnection, table: str, text: str) -> None
 def apply(con: duckdb.DuckDBPyConnection, statements: Iterable[str]) -> None:
     for statement in statements:
         con.execute(statement)
-
-
-def rules_text(path: Path) -> str:
-    return path.read_text(encoding="utf-8")

@@ -19,15 +19,15 @@ import duckdb
 from foonkb.database import memory_limit as limit_memory
 from foonkb.database import open_database, relations, table_names, transaction
 from foonkb.datalog import Evaluator, choose_engine, compile_file, output_files, run_souffle
-from foonkb.datalog.facts_io import SQL_TYPES, load_fact_file
+from foonkb.datalog.facts_io import read_outputs
 from foonkb.datalog.sql import table
 from foonkb.errors import FoonkbError
 from foonkb.datalog.check import CheckedProgram
-from foonkb.kb_datalog import OUTPUTS_TABLE, compile_program, evaluate, mark_outputs_stale
+from foonkb.kb_datalog import OUTPUTS_TABLE, compile_program, evaluate, mark_outputs_stale, write_table
 from foonkb.loader.store import BASE_TABLES
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
 from foonkb.plan import CHOICE_TABLES, base_fingerprint, store_choices
-from foonkb.resources import query_text, rules_dir
+from foonkb.resources import query_text, rules_dir, rules_text
 
 RULES_FILE = "reachability.dl"
 
@@ -70,15 +70,7 @@ def _evaluate_souffle(con, checked, program: Path, jobs: int, time_limit: float 
         facts, out = Path(tmp) / "facts", Path(tmp) / "out"
         export_facts(con, facts)
         run_souffle(program, facts, out, jobs=jobs, time_limit=time_limit, outputs=output_files(checked))
-        sources = {}
-        for directive in checked.program.io("output"):
-            types = checked.column_types[directive.relation]
-            name = f'"_souffle_{directive.relation}"'
-            columns = ", ".join(f"c{i} {SQL_TYPES[t]}" for i, t in enumerate(types))
-            con.execute(f"create or replace temp table {name} ({columns})")
-            load_fact_file(con, name, out / f"{directive.relation}.csv", types)
-            sources[directive.relation] = name
-        return sources
+        return read_outputs(con, checked.program, checked.column_types, out, "_souffle_")
 
 
 def _comment_derived(con: duckdb.DuckDBPyConnection, counts: dict[str, int], user: list[tuple[str, str]]) -> None:
@@ -87,7 +79,7 @@ def _comment_derived(con: duckdb.DuckDBPyConnection, counts: dict[str, int], use
     the file (:mod:`foonkb.comments`)."""
     from foonkb import comments
 
-    comments.apply(con, comments.rules_comments(rules_path().read_text(encoding="utf-8"), counts))
+    comments.apply(con, comments.rules_comments(rules_text(RULES_FILE), counts))
     choice = comments.header_comment(query_text("plan/choice.sql"))
     for table_name in CHOICE_TABLES:
         comments.comment_table(con, table_name, f"{choice} (foonkb derive)")
@@ -113,13 +105,15 @@ def user_rule_files(rules: str | Path | Sequence[str | Path]) -> list[Path]:
     return files
 
 
-def _compile_user_rules(con: duckdb.DuckDBPyConnection, files: Sequence[Path], reserved: set[str]) -> list[tuple[Path, CheckedProgram, str]]:
+def _compile_user_rules(
+    con: duckdb.DuckDBPyConnection, files: Sequence[Path], reserved: set[str], before: Sequence[str]
+) -> list[tuple[Path, CheckedProgram, str]]:
     """Every user program parsed and checked, and its outputs' names checked, before any evaluation.
 
     ``reserved``: names no user rule may output (base tables, rules/ outputs, choice tables).
-    An existing table may be replaced only when an earlier derive stored it."""
+    An existing table may be replaced only when an earlier derive stored it (``before``)."""
     found = {name.lower(): name for name in relations(con)}
-    earlier = {r.lower() for r in _derived_before(con)}
+    earlier = {r.lower() for r in before}
     compiled, outputs = [], {}
     for path in files:
         checked, text = compile_program(path)
@@ -205,8 +199,8 @@ def _derive_into(
     assert not missing, f"rules read relations the loader does not export: {missing}"
     used = choose_engine(engine)
     reserved = {r.lower() for r in [*BASE_TABLES, *sources_named(checked), *CHOICE_TABLES, "derivation", OUTPUTS_TABLE]}
-    compiled = _compile_user_rules(con, user_rules, reserved)
     before = _derived_before(con)
+    compiled = _compile_user_rules(con, user_rules, reserved, before)
     fingerprint = base_fingerprint(con)
     started = time.perf_counter()
     say(f"evaluating {program.name} ({used})")
@@ -234,13 +228,14 @@ def _derive_into(
             say(f"your rules: {path}")
             run = evaluate(con, user_checked, engine=used, jobs=jobs, time_limit=time_limit, source_text=text, in_transaction=True)
             for relation in run.results:
-                con.execute(f'create or replace table main."{relation}" as {run.named_select(relation)}')
+                write_table(con, run, relation)
                 counts[relation] = run.counts[relation]
                 records.append((relation, run.counts[relation], run.engine, run.seconds, fingerprint))
         # What an earlier derive --rules stored and this one did not: dropped, not left unlisted.
         kept = {r.lower() for r, *_ in records}
+        present = relations(con)
         for relation in before:
-            if relation.lower() not in kept and relation in relations(con):
+            if relation.lower() not in kept and relation in present:
                 con.execute(f'drop table main."{relation}"')
         con.execute(query_text("derive/derivation.sql"))
         con.executemany(query_text("derive/record.sql"), records)

@@ -22,7 +22,7 @@ from __future__ import annotations
 import itertools
 import tempfile
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -32,8 +32,8 @@ import duckdb
 from foonkb.comments import comment_table, header_comment
 from foonkb.database import one_line, relations, transaction
 from foonkb.datalog import CheckedProgram, DatalogError, Evaluator, choose_engine, check_program, output_files
-from foonkb.datalog.facts_io import SQL_TYPES, load_fact_file, uncarried_symbol, write_fact_file
-from foonkb.datalog.parser import parse_file, parse_program
+from foonkb.datalog.facts_io import SQL_TYPES, read_outputs, uncarried_symbol, write_fact_file
+from foonkb.datalog.parser import parse_program
 from foonkb.datalog.sql import table
 from foonkb.errors import FoonkbError
 from foonkb.loader.facts import FACT_RELATIONS, fact_query
@@ -77,7 +77,9 @@ def compile_program(program: str | Path) -> tuple[CheckedProgram, str]:
     if isinstance(program, Path) or (isinstance(program, str) and "\n" not in program and Path(program).is_file()):
         from foonkb.textfile import read_text_file
 
-        return check_program(parse_file(program)), read_text_file(Path(program))
+        path = Path(program)
+        text = read_text_file(path)
+        return check_program(parse_program(text, path.name if path.parent == Path(".") else str(path))), text
     return check_program(parse_program(str(program), "<program>")), str(program)
 
 
@@ -184,21 +186,21 @@ def evaluate(
         for relation, select in sources.items():
             evaluator.load_query(relation, select)
         evaluator.run()
-        results = _keep(con, checked, {d.relation: table(d.relation) for d in checked.program.io("output")})
+        results = _keep(con, {d.relation: table(d.relation) for d in checked.program.io("output")})
         evaluator.drop()
     seconds = time.perf_counter() - started
     counts = {r: int(con.execute(f"select count(*) from {t}").fetchall()[0][0]) for r, t in results.items()}
     return DatalogRun(used, seconds, results, counts, checked)
 
 
-def _keep(con: duckdb.DuckDBPyConnection, checked: CheckedProgram, tables: Mapping[str, str]) -> dict[str, str]:
-    """Copies of the output tables under names of their own, so a later run does not change them."""
+def _keep(con: duckdb.DuckDBPyConnection, tables: Mapping[str, str]) -> dict[str, str]:
+    """The output tables renamed to names of their own (no copy), so a later run does not change them."""
     run = next(_runs)
     kept = {}
     for relation, source in tables.items():
-        name = f'"datalog_{run}_{relation}"'
-        con.execute(f"create or replace temp table {name} as select * from {source}")
-        kept[relation] = name
+        name = f"datalog_{run}_{relation}"
+        con.execute(f'drop table if exists "{name}"; alter table {source} rename to "{name}"')
+        kept[relation] = f'"{name}"'
     return kept
 
 
@@ -235,17 +237,7 @@ def _evaluate_souffle(
                 )
             write_fact_file(con, sources[directive.relation], facts / filename, types, delimiter)
         run_souffle(source_path, facts, out, jobs=jobs, time_limit=time_limit, outputs=output_files(checked))
-        results = {}
-        run = next(_runs)
-        for directive in program.io("output"):
-            types = checked.column_types[directive.relation]
-            name = f'"datalog_{run}_{directive.relation}"'
-            columns = ", ".join(f"c{i} {SQL_TYPES[t]}" for i, t in enumerate(types)) or "c0 boolean"
-            con.execute(f"create or replace temp table {name} ({columns})")
-            filename = str(directive.options.get("filename", f"{directive.relation}.csv"))
-            load_fact_file(con, name, out / filename, types, str(directive.options.get("delimiter", "\t")))
-            results[directive.relation] = name
-        return results
+        return read_outputs(con, program, checked.column_types, out, f"datalog_{next(_runs)}_")
 
 
 def writable(con: duckdb.DuckDBPyConnection, checked: CheckedProgram) -> None:
@@ -274,6 +266,12 @@ def writable(con: duckdb.DuckDBPyConnection, checked: CheckedProgram) -> None:
             )
 
 
+def write_table(con: duckdb.DuckDBPyConnection, run: DatalogRun, relation: str) -> None:
+    """Replace the main-schema table ``relation`` by the run's tuples, with the declared column
+    names (the caller checked it may: :func:`writable`, or derive's own check)."""
+    con.execute(f'create or replace table main."{relation}" as {run.named_select(relation)}')
+
+
 def store_outputs(con: duckdb.DuckDBPyConnection, run: DatalogRun, program: str) -> dict[str, int]:
     """Write every output relation as a table with its declared column names, one transaction."""
     writable(con, run.checked)
@@ -281,7 +279,7 @@ def store_outputs(con: duckdb.DuckDBPyConnection, run: DatalogRun, program: str)
         con.execute(query_text("datalog/outputs.sql"))
         comment_table(con, OUTPUTS_TABLE, header_comment(query_text("datalog/outputs.sql")))
         for relation in run.results:
-            con.execute(f'create or replace table main."{relation}" as {run.named_select(relation)}')
+            write_table(con, run, relation)
             comment_table(con, relation, f"made by foonkb datalog --db from {program}")
             for statement in con.extract_statements(query_text("datalog/record.sql")):
                 wanted = set(statement.named_parameters)

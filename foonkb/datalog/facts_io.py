@@ -124,10 +124,10 @@ def write_fact_file(
         file.write_text("()\n" if count else "", encoding="utf-8")
         return 1 if count else 0
     try:
-        con.execute(
+        (count,) = con.execute(  # COPY answers with the number of rows it wrote
             f"copy (select * from ({select}) order by all) to {_string(str(file))} "
             f"(format csv, delimiter {_string(delimiter)}, header false, quote '', escape '')"
-        )
+        ).fetchone()  # type: ignore[misc]
     except duckdb.IOException as error:  # a full disk, say: an OSError as Python's own writes give
         import os
 
@@ -135,5 +135,21 @@ def write_fact_file(
         if number is None:
             raise
         raise OSError(int(number.group(1)), os.strerror(int(number.group(1))), str(file)) from None
-    (count,) = con.execute(f"select count(*) from ({select})").fetchone()  # type: ignore[misc]
     return int(count)
+
+
+def read_outputs(
+    con: duckdb.DuckDBPyConnection, program, column_types: dict[str, list[str]], out_dir: Path, prefix: str  # type: ignore[no-untyped-def]
+) -> dict[str, str]:
+    """Soufflé's ``.output`` files of ``program`` (an ast.Program) in ``out_dir``, each read into a
+    new temp table ``"<prefix><relation>"``; relation -> table."""
+    tables = {}
+    for directive in program.io("output"):
+        types = column_types[directive.relation]
+        name = f'"{prefix}{directive.relation}"'
+        columns = ", ".join(f"c{i} {SQL_TYPES[t]}" for i, t in enumerate(types)) or "c0 boolean"
+        con.execute(f"create or replace temp table {name} ({columns})")
+        filename = str(directive.options.get("filename", f"{directive.relation}.csv"))
+        load_fact_file(con, name, out_dir / filename, types, str(directive.options.get("delimiter", "\t")))
+        tables[directive.relation] = name
+    return tables
