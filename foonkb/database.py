@@ -42,6 +42,7 @@ def open_database(db_path: str | Path, read_only: bool = True) -> duckdb.DuckDBP
     if problem:
         con.close()
         raise FoonkbError(f"{path}: not a foonkb knowledge base ({problem}); load one with 'foonkb load'")
+    _readable_objects(con)
     return con
 
 
@@ -65,6 +66,15 @@ def expected_columns() -> dict[str, list[str]]:
             name, kind = code.rstrip(",").split()[:2]
             current.append(f"{name} {kind.upper()}")
     return tables
+
+
+def _readable_objects(con: duckdb.DuckDBPyConnection) -> None:
+    """A knowledge base loaded before the ``object_text`` view existed gets it as a temporary view
+    (read-only files too), so the analytics scripts that use it run on every knowledge base."""
+    from foonkb.resources import query_text
+
+    if "object_text" not in relations(con):
+        con.execute(query_text("load/object_text.sql").replace("create or replace view", "create or replace temp view", 1))
 
 
 def foreign_tables(con: duckdb.DuckDBPyConnection) -> str | None:

@@ -264,7 +264,9 @@ def _replace_schema(con: duckdb.DuckDBPyConnection) -> None:
     for table in owned_tables(con):
         con.execute(f'drop table "{table}"')
     con.execute(schema_sql())
-    apply_comments(con, schema_comments(schema_sql()))  # the schema inside the file (foonkb.comments)
+    con.execute(query_text("load/object_text.sql"))
+    # The schema inside the file (foonkb.comments): the tables' comments and the view's.
+    apply_comments(con, schema_comments(schema_sql()) + schema_comments(query_text("load/object_text.sql")))
     mark_outputs_stale(con)  # what a user's `datalog --db` computed came from the old tables
 
 

@@ -99,3 +99,25 @@ def test_a_users_own_object_text_is_never_replaced(run, sample_db, tmp_path):
         assert con.execute("select count(*) from object_text").fetchall() == [(0,)]
     finally:
         con.close()
+
+
+def test_a_knowledge_base_from_before_object_text_gets_it_when_opened(run, sample_derived_db, tmp_path):
+    import hashlib
+
+    db = tmp_path / "old.duckdb"
+    shutil.copy(sample_derived_db, db)
+    con = duckdb.connect(str(db))
+    con.execute("drop view object_text")  # as a load before the view existed left it
+    con.close()
+    before = hashlib.sha256(db.read_bytes()).hexdigest()
+    result = run("sql", "-f", "queries/analytics/shared_intermediates.sql", "--db", db, "--format", "csv")
+    assert result.exit_code == 0 and result.output.startswith("object,used_by_other_recipes")
+    assert len(result.output.splitlines()) > 1
+    assert hashlib.sha256(db.read_bytes()).hexdigest() == before  # a temporary view: the file is as it was
+    assert run("load", REPO / "data", "--db", db).exit_code == 0  # and a load makes the view for good
+    con = duckdb.connect(str(db), read_only=True)
+    try:
+        views = {r[0] for r in con.execute("select view_name from duckdb_views() where schema_name = 'main'").fetchall()}
+    finally:
+        con.close()
+    assert "object_text" in views
