@@ -27,8 +27,8 @@ from foonkb.adapt import Adapter
 from foonkb.loader.recipes import read_recipe, recipe_paths
 from foonkb.plan import Planner
 from foonkb.errors import FoonkbError
-from foonkb.quality import DETOUR_STEPS, covered_share, held_out, ingredient_recall, measure_all, motion_jaccard
-from foonkb.validate import kitchen_from_database
+from foonkb.quality import DETOUR_STEPS, covered_share, held_out, ingredient_recall, measure_all, motion_ceiling, motion_jaccard
+from foonkb.validate import kitchen_from_database, read_tree
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
 TYPES = ("bread", "cake", "drinks", "noodle", "omelette", "rice", "salad", "soup")
@@ -104,6 +104,7 @@ def leave_one_out(strategy: str, limit: int | None) -> None:
         for key, dishes in json.loads((sidecars / "recipe_category.json").read_text()).items()
     ]
     held = [(path, held_out(path, utensils, categories)) for path in files]
+    motions = {path: [s.motion for s in read_tree(path)[0]] for path in files}
     typed = [(path, h) for path, h in held if h is not None][:limit]
     rows = []
     started = time.perf_counter()
@@ -134,6 +135,7 @@ def leave_one_out(strategy: str, limit: int | None) -> None:
                 "base_recall": ingredient_recall(labels, (o for s in reference for o in s.inputs + s.outputs), adapter.not_food),
                 "base_jaccard": motion_jaccard([s.motion for s in reference], true_motions),
                 "base_steps": len(reference),
+                "ceiling": motion_ceiling(true_motions, (m for p, m in motions.items() if p != path)),
             })
     seconds = time.perf_counter() - started
     done = [r for r in rows if r is not None and r["trees"]]
@@ -149,6 +151,8 @@ def leave_one_out(strategy: str, limit: int | None) -> None:
     ):
         print(f"  {name}: adapted {statistics.mean(r[key] for r in done):.3f}, reference dish unadapted "
               f"{statistics.mean(r[base] for r in done):.3f} (mean over the {len(done)} trees)")
+    print(f"  motion-multiset Jaccard of the best single other lab tree, chosen knowing the true tree: "
+          f"{statistics.mean(r['ceiling'] for r in done):.3f} (what adapting one recipe could reach at most)")
     print(f"  ingredient recall (own label, justified substitute or brought): adapted "
           f"{statistics.mean(r['covered'] for r in done):.3f}")
     print(f"  steps: adapted median {statistics.median(r['steps'] for r in done)}, reference median "

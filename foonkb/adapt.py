@@ -350,6 +350,9 @@ class _Work:
     tree_objects: list[FoonObject] = field(default_factory=list)  # the dish's tree's, utensils left out
     in_tree: dict[str, tuple[str, str, float, str]] = field(default_factory=dict)  # known, kind, score, reason
     lacking: list[tuple[Ingredient, str, str | None]] = field(default_factory=list)
+    # id(ingredient) -> the tree's object of another kind that stands in if the ingredient itself
+    # cannot be had (from the kitchen or made in at most max_added_steps steps).
+    fallback: dict[int, Mapping] = field(default_factory=dict)
     mappings: list[Mapping] = field(default_factory=list)
 
 
@@ -502,10 +505,18 @@ class Adapter:
                     continue
                 tree_label, kind, score, reason = found
                 stands = _in_state(w.tree_objects, tree_label, state)
+                fixed = (label, state) != (ingredient.object, ingredient.state)
+                if kind not in OWN_NAME and not fixed:
+                    # Another kind in the tree stands in only when the ingredient itself cannot be
+                    # had: a cook with sugar on the shelf does not sweeten with the tree's maple
+                    # syrup. The ingredient is looked for under its own name first.
+                    w.lacking.append((ingredient, label, state))
+                    if stands is not None:
+                        w.fallback[id(ingredient)] = Mapping(ingredient, SUBSTITUTE, stands, kind, score, True, reason=reason)
+                    continue
                 if stands is None:  # in the tree, not in the listed state
                     w.lacking.append((ingredient, tree_label, state))
                     continue
-                fixed = (label, state) != (ingredient.object, ingredient.state)
                 how = IN_TREE if kind in ("exact", "plural") or fixed else SUBSTITUTE
                 w.mappings.append(Mapping(ingredient, how, stands, "fixed" if fixed else kind, score, True, reason=reason))
 
@@ -539,10 +550,18 @@ class Adapter:
         # What a preparation may use besides utensils: the ingredient itself, the recipe's own
         # ingredients and the default ones (never another dish's food).
         own_food = {label for label, _ in w.named.values()} | self.defaults
+        replaced: set[str] = set()  # the tree's labels of another kind the ingredient itself replaces
         for ingredient, label, state in w.lacking:
             found = w.in_tree.get(w.named[id(ingredient)][0])
             chosen, refusals = self._form(nodes.get((label, state), []), objects, makeable, own_food)
-            if found is not None and (chosen is None or not chosen[0]["state_listed"]):
+            own = chosen is not None and chosen[0]["kind"] in OWN_NAME
+            fallback = w.fallback.get(id(ingredient))
+            if found is not None and found[1] not in OWN_NAME and own:
+                replaced.add(found[0])  # the ingredient itself is had: the tree's other kind goes
+            elif fallback is not None:  # the tree's other kind, in the listed state
+                mappings.append(fallback)
+                continue
+            elif found is not None and (chosen is None or not chosen[0]["state_listed"]):
                 # The tree has it, not in the listed state, and nothing better is had: the tree's own stands in.
                 tree_label, kind, score, reason = found
                 stands = _in_state(w.tree_objects, tree_label, None)
@@ -589,7 +608,7 @@ class Adapter:
                 prepared.extend(AdaptedStep(s.unit_id, s.motion, s.inputs, s.outputs, "added") for s in made_by)
 
         keep = {m.object.label for m in mappings if m.object is not None} | self.defaults | set(utensils)
-        keep |= {found[0] for found in w.in_tree.values()}
+        keep |= {found[0] for found in w.in_tree.values()} - replaced
         dropped = [x for x in dict.fromkeys(dish.dish.ingredients) if x not in keep and x != dish.dish.label]
         if not to_add and len(dropped) == len(set(dish.dish.ingredients)):
             dropped = []  # dropping them all, adding nothing, would leave no dish to make
@@ -667,11 +686,15 @@ class Adapter:
 
     def _refusal(self, obj: FoonObject, made_by: Sequence[Step], allowed: set[str]) -> str | None:
         """Why ``obj`` made by ``made_by`` is no acceptable addition (None: it is): too many steps,
-        or food besides ``allowed`` and the object itself. The kitchen's own (no steps) always is."""
+        or food besides ``allowed`` and the object itself, in the steps or in the object (the
+        kitchen's broth holding chicken broth and flour is another dish's food)."""
         if len(made_by) > self.max_added_steps:
             return f"{obj.describe()} takes {len(made_by)} steps (more than {self.max_added_steps})"
         other = sorted(foods((o for step in made_by for o in step.inputs + step.outputs), self.not_food) - allowed - {obj.label})
-        return f"making {obj.describe()} takes other food: {', '.join(other)}" if other else None
+        if other:
+            return f"making {obj.describe()} takes other food: {', '.join(other)}"
+        held = sorted(foods([obj], self.not_food) - allowed - {obj.label})
+        return f"{obj.describe()} holds other food: {', '.join(held)}" if held else None
 
     def _replay(self, steps: Sequence[AdaptedStep], goal: FoonObject, recipe: Recipe, kitchen: Kitchen) -> Replay:
         occurrences = [UnitOccurrence(s.inputs, s.motion, s.outputs, recipe.path, n) for n, s in enumerate(steps, 1)]

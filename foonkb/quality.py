@@ -179,6 +179,14 @@ def motion_jaccard(a: Iterable[str], b: Iterable[str]) -> float:
     return sum((first & second).values()) / union if union else 1.0
 
 
+def motion_ceiling(true_motions: Iterable[str], others: Iterable[Iterable[str]]) -> float:
+    """The best motion-multiset Jaccard any one of ``others`` (whole trees' motions) reaches with
+    ``true_motions``, chosen knowing the true tree: what adapting a single other recipe could reach
+    at most, were its motions kept as they are."""
+    truth = list(true_motions)
+    return max((motion_jaccard(other, truth) for other in others), default=0.0)
+
+
 def ingredient_recall(ingredients: Iterable[str], objects: Iterable[FoonObject], not_food: Collection[str]) -> float:
     """The share of ``ingredients`` (labels) that are food of ``objects`` under their own label."""
     wanted = set(ingredients)

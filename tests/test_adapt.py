@@ -114,6 +114,14 @@ M	toast
 O	pine nut
 S	toasted
 //
+O	sea salt
+S	coarse
+S	in	[jar]
+O	knife
+M	crush
+O	sea salt
+S	granulated
+//
 """
 
 KITCHEN = [
@@ -130,6 +138,7 @@ KITCHEN = [
     {"label": "blender", "states": [], "ingredients": [], "container": None},
     {"label": "vanilla wafer", "states": ["whole"], "ingredients": [], "container": None},
     {"label": "pine nut", "states": ["whole"], "ingredients": [], "container": None},
+    {"label": "sea salt", "states": ["coarse"], "ingredients": [], "container": "jar"},
 ]
 OMELETTE = {"label": "omelette", "states": ["cooked"], "ingredients": ["egg", "salt"], "container": "pan"}
 SOUFFLE = {"label": "souffle", "states": ["baked"], "ingredients": ["egg"], "container": "pan"}  # no unit makes it
@@ -736,3 +745,39 @@ def test_a_food_nothing_of_the_foon_is_near_is_brought_as_listed(adapter):
     assert result.brought == (FoonObject("cumin", ("ground",)),)
     assert not [s for s in result.steps if s.change == "added"]
     assert result.replays and result.covers
+
+
+def test_another_kind_in_the_tree_stands_in_only_when_the_ingredient_itself_cannot_be_had(adapter):
+    """The tree sprinkles salt; the recipe lists sea salt, which the kitchen has (coarse, and one
+    crush from granulated): the sea salt itself goes in and the tree's salt, unlisted, is dropped.
+    Without a step allowed the kitchen's own coarse sea salt goes in, never the tree's salt."""
+    result = adapter.adapt(recipe(("egg", "cracked"), ("sea salt", "granulated")))
+    sea = next(m for m in result.mappings if m.ingredient.object == "sea salt")
+    assert (sea.how, sea.match, sea.state_listed, sea.form) == (ADDED, "exact", True, "made in 1 steps")
+    assert sea.object is not None and sea.object.describe() == "sea salt (granulated)"
+    assert result.dropped == ("salt",)
+    assert [s.motion for s in result.steps] == ["crush", "crack", "heat", "mix", "cook"]
+    assert result.goal is not None and result.goal.ingredients == ("egg", "sea salt")
+    assert result.replays and result.covers and result.covers_as_listed
+    bounded = Adapter(adapter.con, adapter.planner, adapter.kitchen, max_added_steps=0)
+    for state in ("granulated", "flaked"):  # flaked: a state nothing has, of salt or sea salt
+        other = bounded.adapt(recipe(("egg", "cracked"), ("sea salt", state)))
+        sea = next(m for m in other.mappings if m.ingredient.object == "sea salt")
+        assert (sea.how, sea.match, sea.form) == (ADDED, "exact", "kitchen")
+        assert sea.object is not None and sea.object.describe() == "sea salt (coarse) in [jar]"
+        assert not any(o.label == "salt" for s in other.steps for o in s.inputs + s.outputs)
+        assert other.replays and other.covers
+
+
+def test_a_match_under_its_own_name_is_an_object_of_that_name(adapter, kitchen_only):
+    """An ingredient said to be had under its own name (exact, plural) is an object of that
+    name: the tree's other kind in another state (salt, for sea salt flaked) is a substitute
+    when it stands in, never reported as the ingredient itself."""
+    for who in (adapter, kitchen_only):
+        for listed in (("sea salt", "flaked"), ("sea salt", "granulated"), ("cheddar cheese", "grated"), ("tomatoes", "chopped")):
+            result = who.adapt(recipe(("egg", "cracked"), listed))
+            for m in result.mappings:
+                if m.match in ("exact", "plural") and m.object is not None:
+                    name, label = m.ingredient.object, m.object.label
+                    assert name in (label, label + "s", label + "es"), (listed, m)
+

@@ -40,7 +40,7 @@ def test_the_summary_the_readme_states(adapted):
     assert (everything.recipes, everything.trees, everything.replaying) == (960, 960, 960)
     # The three recipes listing an ingredient with no name (two salads, an omelette) do not cover.
     assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (868, 868, 1)
-    assert everything.median_steps == 15
+    assert everything.median_steps == 13
     assert [(t, rows[t].recipes, rows[t].covering) for t in TYPES] == [
         ("bread", 120, 113), ("cake", 120, 113), ("drinks", 120, 109), ("noodle", 120, 103),
         ("omelette", 120, 106), ("rice", 120, 111), ("salad", 120, 103), ("soup", 120, 110),
@@ -51,12 +51,12 @@ def test_the_summary_the_readme_states(adapted):
 
 
 def test_what_the_cook_brings_is_listed_and_nothing_else(adapted):
-    """365 trees assume the cook brings something (478 ingredients); each object brought is a
+    """365 trees assume the cook brings something (479 ingredients); each object brought is a
     listed ingredient, under its own label, taken in by a step; 538 trees cover with the cook
     bringing nothing."""
     _, results = adapted
     assert sum(1 for a in results if a.brought) == 365
-    assert sum(1 for a in results for m in a.mappings if m.match == "brought") == 478
+    assert sum(1 for a in results for m in a.mappings if m.match == "brought") == 479
     assert sum(1 for a in results if a.replays and a.covers and not a.brought) == 538
     for adaptation in results:
         listed = {i.object for i in adaptation.recipe.ingredients}
@@ -82,21 +82,22 @@ def test_the_quality_the_readme_states(adapted):
     from foonkb.quality import measure_all
 
     qualities = measure_all(Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con)), results)
-    assert sum(not q.foreign for q in qualities) == 956
-    assert sum(len(q.foreign) >= 3 for q in qualities) == 1
+    assert sum(not q.foreign for q in qualities) == 960
+    assert sum(len(q.foreign) >= 3 for q in qualities) == 0
     assert sum(not q.has_detour for q in qualities) == 960
     # Each addition in at most 4 added steps (--max-added-steps), and some take all 4.
     assert max(q.longest_addition for q in qualities) == 4
     assert not any(tool for q in qualities for _, _, tool in q.substitutes)
-    assert sum(q.added_last for q in qualities) == 147
+    assert sum(q.added_last for q in qualities) == 148
     substitutes = [m for a in results for m in a.mappings if m.how == SUBSTITUTE and m.object is not None]
     assert substitutes and all(m.reason or m.match in ("exact", "plural", "fixed", "compound") for m in substitutes)
     pairs = {(m.ingredient.object, m.standing_label) for m in substitutes}
     # What the string measures took, and a cook would not: none of it is left. (WordNet does call
-    # sour cream a kind of cream: the README names it among the limits.)
+    # sour cream a kind of cream, the README names it among the limits; but the kitchen has cream
+    # itself, and another kind stands in only when the ingredient itself cannot be had.)
     assert not pairs & {("vanilla", "vanilla wafer"), ("chicken", "chicken stock"), ("olive", "olive oil"),
                         ("buttermilk", "butter"), ("salsa", "salad"), ("chickpea", "chicken"), ("chili", "chili sauce")}
-    assert sum(1 for m in substitutes if (m.ingredient.object, m.standing_label) == ("cream", "sour cream")) == 10
+    assert sum(1 for m in substitutes if (m.ingredient.object, m.standing_label) == ("cream", "sour cream")) == 0
     # A word WordNet knows no food sense of takes a label it is the last word of, and only those.
     headed = Counter((m.ingredient.object, m.standing_label) for m in substitutes if "the last word of its name" in m.reason)
     assert headed == {("extract", "vanilla extract"): 52, ("seed", "sesame seed"): 50, ("nut", "pine nut"): 21,
