@@ -21,7 +21,9 @@ query or a plain function:
 4. **Adaptation as data**: the dish's tree is rewritten forward, one object at a time, so that the
    result still replays: an added ingredient is an input of the last mixing step on the dish's
    line (the steps whose outputs end up in the dish) and joins the ingredient lists of that step's
-   outputs and of every later object that carries them; a dish ingredient the recipe does not
+   outputs and of every later object that carries them; where the knowledge base's units move
+   that food into a container (``transfers.sql``: salt sprinkled, olive oil poured), a step with
+   that motion first puts it into the vessel the mixing step works in, as the FOON's own recipes do; a dish ingredient the recipe does not
    list (and ``default_ingredients`` does not keep) is dropped from every object the tree makes,
    with the steps left with nothing to do, when the tree still replays without it (else kept,
    and said so). Only objects the tree itself makes are rewritten, and
@@ -87,6 +89,16 @@ OWN_NAME = ("exact", "plural", "compound", "fixed")
 
 
 # ---- what an adaptation is -----------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Transfer:
+    """How the FOON's units move a food into a container (``queries/adapt/transfers.sql``)."""
+
+    motion: str  # the motion most of them use
+    units: int  # how many units use it
+    unit_id: int  # the lowest of them, named as the step's source
+    destination: str  # where that unit puts it
 
 
 @dataclass(frozen=True)
@@ -375,6 +387,7 @@ class Adapter:
     level: int = 1
     _trees: dict[int, tuple[Step, ...] | None] = field(default_factory=dict)
     _analogies: Analogies | None = field(default=None, repr=False)
+    _transfers: dict[str, Transfer] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         if self.level not in LEVELS or isinstance(self.level, bool):
@@ -449,6 +462,14 @@ class Adapter:
         # What the kitchen may lack for good: the cook brings it, prepared as its sibling is.
         lacking = sorted({w.named[id(i)][0] for w in work for i, _, _ in w.lacking}) if self.cook_brings else []
         self._analogies = Analogies(self.con, self.planner, self.kitchen, lacking, self.not_food, self.defaults)
+        # How the FOON puts each food that may be added into a container (queries/adapt/transfers.sql).
+        addable = {label for w in work for label, _ in w.named.values()} | {o.label for o in objects.values()}
+        self._transfers = {
+            label: Transfer(motion, units, unit_id, destination)
+            for label, motion, units, unit_id, destination in self.con.execute(
+                query_text("adapt/transfers.sql"), {"labels": sorted(addable)}
+            ).fetchall()
+        }
         from tqdm import tqdm  # only a run over many recipes draws a bar
 
         bar = tqdm(work, desc="adapting", unit="recipe", delay=1.0, disable=not progress, leave=False)
@@ -618,12 +639,12 @@ class Adapter:
         # bread from garlic bread can leave the baking with nothing to bake): the rest are kept.
         accepted: list[str] = []
         line = _dish_line(reference, dish.dish, utensils)
-        steps, goal = rewrite(reference, dish.dish, prepared, additions, accepted, utensils, line)
+        steps, goal = rewrite(reference, dish.dish, prepared, additions, accepted, utensils, line, self._transfers)
         result = self._replay(steps, goal, recipe, kitchen)
         # A drop must not take a listed ingredient with it (egg white and yolk made from the egg).
         present = [m for m in mappings if appears(m, steps)]
         for label in dropped:
-            trial = rewrite(reference, dish.dish, prepared, additions, accepted + [label], utensils, line)
+            trial = rewrite(reference, dish.dish, prepared, additions, accepted + [label], utensils, line, self._transfers)
             trial_result = self._replay(*trial, recipe, kitchen)
             if (
                 trial_result.ok
@@ -795,6 +816,7 @@ def rewrite(
     dropped: Sequence[str],
     utensils: frozenset[str],
     line: tuple[set[ObjectKey], list[int]] | None = None,
+    transfers: dict[str, Transfer] | None = None,
 ) -> tuple[tuple[AdaptedStep, ...], FoonObject]:
     """The dish's tree with ``additions`` mixed in and ``dropped`` ingredients taken out (see the
     module documentation): the units that make the additions first, then the dish's own steps,
@@ -835,7 +857,20 @@ def rewrite(
         inputs = [now for _, now in pairs]
         new_labels: set[str] = set()
         if index == anchor:
+            # The vessel the mixing step works in: where what it makes for the dish is held.
+            vessels = [o.container for o in step.outputs if o.key in carriers and o.container]
             for obj in additions:
+                move = (transfers or {}).get(obj.label)
+                if move is not None and vessels and obj.container != vessels[0]:
+                    moved = FoonObject(obj.label, obj.states, obj.ingredients, vessels[0])
+                    result.append(
+                        AdaptedStep(
+                            move.unit_id, move.motion, (obj,), (moved,), "added",
+                            (f"puts {obj.describe()} into [{vessels[0]}], as {move.units} unit(s) of the FOON "
+                             f"{move.motion} {obj.label} into a container (unit {move.unit_id}: into [{move.destination}])",),
+                        )
+                    )
+                    obj = moved
                 if obj.key not in {i.key for i in inputs}:
                     inputs.append(obj)
                     changes.append(f"added {obj.describe()}")

@@ -122,6 +122,13 @@ M	crush
 O	sea salt
 S	granulated
 //
+O	tomato
+S	chopped
+M	pick-and-place
+O	tomato
+S	chopped
+S	in	[salad bowl]
+//
 """
 
 KITCHEN = [
@@ -210,9 +217,18 @@ def test_a_plural_matches_and_an_added_ingredient_comes_in_the_listed_state_when
     assert (tomato.form, tomato.note) == ("made in 1 steps", "added, with the 1 step(s) that make it")
     # salt is not listed and not a default ingredient: dropped, and the sprinkle step with it.
     assert result.dropped == ("salt",)
-    assert [s.motion for s in result.steps] == ["chop", "crack", "heat", "mix", "cook"]
-    assert [s.change for s in result.steps] == ["added", "unchanged", "unchanged", "adapted", "adapted"]
-    assert "added tomato (chopped)" in result.steps[3].changes
+    # The chopped tomato goes into the bowl the mixing works in as the FOON moves tomato: its only
+    # such unit picks and places it (into a salad bowl).
+    assert [s.motion for s in result.steps] == ["chop", "crack", "heat", "pick-and-place", "mix", "cook"]
+    assert [s.change for s in result.steps] == ["added", "unchanged", "unchanged", "added", "adapted", "adapted"]
+    assert result.steps[3].changes == (
+        "puts tomato (chopped) into [bowl], as 1 unit(s) of the FOON pick-and-place tomato into a container "
+        "(unit 12: into [salad bowl])",
+    )
+    assert (result.steps[3].inputs, result.steps[3].outputs) == (
+        (FoonObject("tomato", ("chopped",)),), (FoonObject("tomato", ("chopped",), (), "bowl"),)
+    )
+    assert "added tomato (chopped) in [bowl]" in result.steps[4].changes
     assert result.goal is not None and result.goal.ingredients == ("egg", "tomato")
     assert result.replays and result.covers and result.covers_as_listed
 
@@ -247,7 +263,7 @@ def test_an_ingredient_the_kitchen_lacks_is_made_only_from_the_recipes_own_food(
     listed = adapter.adapt(recipe(("egg", "cracked"), ("tomato", "whole"), ("tomato sauce", "blended")))
     sauce = next(m for m in listed.mappings if m.ingredient.object == "tomato sauce")
     assert (sauce.how, sauce.form, sauce.note) == (ADDED, "made in 2 steps", "added, with the 2 step(s) that make it")
-    assert [s.motion for s in listed.steps if s.change == "added"] == ["chop", "blend"]
+    assert [s.motion for s in listed.steps if s.change == "added"] == ["chop", "blend", "pick-and-place"]
     assert listed.replays and listed.covers
 
 
@@ -409,7 +425,7 @@ def test_adapt_writes_a_tree_that_load_append_learns_and_plan_then_plans(run, kb
     goal = json.dumps({"label": "omelette", "states": ["cooked"], "ingredients": ["egg", "tomato"], "container": "pan"})
     planned = run("plan", goal, "--db", db, "-s", "fewest-units")
     assert planned.exit_code == 0, planned.output
-    assert "5 units" in planned.output and "replays from the kitchen" in planned.output
+    assert "6 units" in planned.output and "replays from the kitchen" in planned.output
     assert "M\tchop" in planned.stdout
 
 
