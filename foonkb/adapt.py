@@ -1023,13 +1023,12 @@ def recipe_table(adaptations: Sequence[Adaptation]) -> tuple[list[str], list[lis
 
 def write_csv(table: tuple[Sequence[str], Sequence[Sequence[object]]], path: Path) -> None:
     """A table as CSV, by DuckDB's writer (header, quoting as DuckDB does it)."""
-    import pyarrow as pa
+    from foonkb.query import rows_relation
 
     columns, rows = table
-    arrow = pa.table({name: [row[i] for row in rows] for i, name in enumerate(columns)})
     con = duckdb.connect()
     try:
-        con.from_arrow(arrow).write_csv(str(path), header=True)
+        rows_relation(con, columns, rows).write_csv(str(path), header=True)
     finally:
         con.close()
 

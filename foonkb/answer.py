@@ -74,33 +74,42 @@ class Answer:
     # ---- as a table ----------------------------------------------------------------------
 
     def to_arrow(self):  # type: ignore[no-untyped-def]
-        """The steps as a pyarrow Table: step, unit_id, motion, depth, success_rate (of whoever
-        does the step), n_inputs, inputs and outputs (each object described in one line), and by
-        (robot, or human where planned with a human helper)."""
-        import pyarrow as pa
-
-        steps = self.tree.steps
-        return pa.table(
-            {
-                "step": pa.array(range(1, len(steps) + 1), pa.int32()),
-                "unit_id": pa.array([s.unit_id for s in steps], pa.int32()),
-                "motion": pa.array([s.motion for s in steps], pa.string()),
-                "depth": pa.array([s.depth for s in steps], pa.int64()),
-                "success_rate": pa.array([s.success_rate for s in steps], pa.float64()),
-                "n_inputs": pa.array([s.n_inputs for s in steps], pa.int32()),
-                "inputs": pa.array([[o.describe() for o in s.inputs] for s in steps], pa.list_(pa.string())),
-                "outputs": pa.array([[o.describe() for o in s.outputs] for s in steps], pa.list_(pa.string())),
-                "by": pa.array([s.by for s in steps], pa.string()),
-            }
-        )
+        """The steps (:meth:`to_relation`'s columns) as a pyarrow Table; needs pyarrow
+        (``pip install -e '.[notebook]'``), which nothing else of foonkb does."""
+        try:
+            import pyarrow  # noqa: F401
+        except ModuleNotFoundError:
+            raise FoonkbError("to_arrow needs pyarrow: pip install -e '.[notebook]' (to_relation needs nothing more)") from None
+        return self._steps_relation(self.connection or duckdb.connect()).to_arrow_table()
 
     def to_relation(self, name: str = "steps") -> duckdb.DuckDBPyRelation:
-        """The steps (:meth:`to_arrow`) as a DuckDB relation on the knowledge base's connection,
-        also registered as the view ``name`` there, so SQL can join them with ``units`` and the rest."""
+        """The steps as a DuckDB relation on the knowledge base's connection (step, unit_id, motion,
+        depth, success_rate of whoever does the step, n_inputs, inputs and outputs, each object
+        described in one line, and by: robot, or human where planned with a human helper), also
+        registered as the view ``name`` there, so SQL can join them with ``units`` and the rest."""
         if self.connection is None:
             raise FoonkbError("to_relation: this answer has no connection; plan through foonkb.connect(...)")
-        self.connection.register(name, self.to_arrow())
+        self.connection.register(name, self._steps_relation(self.connection))
         return self.connection.view(name)
+
+    def _steps_relation(self, con: duckdb.DuckDBPyConnection) -> duckdb.DuckDBPyRelation:
+        from foonkb.resources import query_text
+
+        steps = self.tree.steps
+        return con.sql(
+            query_text("api/answer_steps.sql"),
+            params={
+                "step": list(range(1, len(steps) + 1)),
+                "unit_id": [s.unit_id for s in steps],
+                "motion": [s.motion for s in steps],
+                "depth": [s.depth for s in steps],
+                "success_rate": [s.success_rate for s in steps],
+                "n_inputs": [s.n_inputs for s in steps],
+                "inputs": [[o.describe() for o in s.inputs] for s in steps],
+                "outputs": [[o.describe() for o in s.outputs] for s in steps],
+                "by": [s.by for s in steps],
+            },
+        )
 
     # ---- in a notebook -------------------------------------------------------------------
 

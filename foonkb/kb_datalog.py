@@ -298,23 +298,32 @@ def mark_outputs_stale(con: duckdb.DuckDBPyConnection) -> None:
 def registered_inputs(con: duckdb.DuckDBPyConnection, checked: CheckedProgram, given: Mapping[str, Any]) -> dict[str, str]:
     """The API's keyword inputs registered on ``con``: rows (tuples), a DuckDB relation, or
     anything ``con.register`` takes (pandas, polars, Arrow); relation -> registered name."""
-    from foonkb.datalog.evaluate import rows_to_arrow
+    from foonkb.datalog.evaluate import rows_select
 
     names = {}
     for relation, value in given.items():
         if relation not in checked.column_types:
             raise FoonkbError(f"datalog: the program declares no relation {relation!r}")
         name = f"_datalog_input_{relation}"
-        if isinstance(value, duckdb.DuckDBPyRelation):
-            value = value.to_arrow_table()
-        elif isinstance(value, (list, tuple, set, frozenset)):
-            types = checked.column_types[relation]
-            rows = [tuple(row) if isinstance(row, (list, tuple)) else (row,) for row in value]
-            value = rows_to_arrow(rows, types)
-            decl = checked.program.declarations[relation]
-            value = value.rename_columns([a.name for a in decl.attributes] or ["c0"])
         try:
-            con.register(name, value)
+            if isinstance(value, (list, tuple, set, frozenset)):
+                types = checked.column_types[relation]
+                rows = [tuple(row) if isinstance(row, (list, tuple)) else (row,) for row in value]
+                decl = checked.program.declarations[relation]
+                select, params = rows_select(rows, types, [a.name for a in decl.attributes])
+                value = con.sql(select, params=params)
+            try:
+                con.register(name, value)
+            except duckdb.InvalidInputException:
+                if not isinstance(value, duckdb.DuckDBPyRelation):
+                    raise
+                # A relation of another connection: copied over as Arrow (which needs pyarrow).
+                con.register(name, value.to_arrow_table())
+        except ModuleNotFoundError as error:
+            raise FoonkbError(
+                f"datalog: the {relation} given is a relation of another DuckDB connection; copying it needs "
+                f"{error.name} (pip install pyarrow), or pass a relation of the knowledge base's connection (kb.sql(...))"
+            ) from None
         except (duckdb.Error, TypeError, ValueError) as error:
             raise FoonkbError(f"datalog: the {relation} given cannot be read ({one_line(error)})") from None
         names[relation] = name

@@ -33,6 +33,15 @@ class QueryResult:
     rows: list[tuple[Any, ...]]
 
 
+def rows_relation(con: duckdb.DuckDBPyConnection, columns: Sequence[str], rows: Sequence[Sequence[Any]]) -> duckdb.DuckDBPyRelation:
+    """Rows held in Python as a DuckDB relation on ``con``: one bound list per column, unnested
+    side by side, each column's type DuckDB's reading of its values (what a writer reads without
+    Arrow)."""
+    names = [str(name).replace('"', '""') for name in columns]
+    select = ", ".join(f'unnest($c{i}) as "{name}"' for i, name in enumerate(names))
+    return con.sql(f"select {select}", params={f"c{i}": [row[i] for row in rows] for i in range(len(names))})
+
+
 def parse_param(text: str) -> tuple[str, Any]:
     """``name=value``: the value as JSON when it parses (42, true, null, [1, 2], "42"), else a string."""
     name, sep, value = text.partition("=")

@@ -16,7 +16,6 @@ import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import duckdb
 
@@ -38,17 +37,9 @@ from .recursive_cte import (
 from .wide import split_wide_rules
 from .sql import BodyCompiler, delta_table, semi_naive_variants, table
 
-if TYPE_CHECKING:
-    import pyarrow as pa  # imported where facts come as Arrow: `derive` on a knowledge base never needs it
 
 RECURSIVE_QUERY_LIMIT = 1_000_000
 MANY_NEW_TUPLES = 100_000  # a round deriving more goes back to all threads (see Evaluator.run)
-
-
-def _arrow_type(column_type: str) -> pa.DataType:
-    import pyarrow as pa
-
-    return pa.int64() if column_type == "number" else pa.string()
 
 
 @dataclass
@@ -116,19 +107,11 @@ class Evaluator:
     # --- inputs ----------------------------------------------------------------------------
     def load_rows(self, relation: str, rows: Sequence[Sequence[object]]) -> None:
         """Add tuples to a relation (duplicates are dropped)."""
-        self.load_arrow(relation, rows_to_arrow(rows, self.checked.column_types[relation]))
-
-    def load_arrow(self, relation: str, tuples: pa.Table) -> None:
-        """Add the rows of an Arrow table, its columns in the relation's order, cast to its types."""
-        types = self.checked.column_types[relation]
-        if tuples.num_columns != len(types):
-            raise DatalogError(self.program.path, None, f"{relation}: {tuples.num_columns} columns given, arity {len(types)}")
-        import pyarrow as pa
-
-        columns = [tuples.column(i).cast(_arrow_type(t)) for i, t in enumerate(types)]
-        self.con.register("_rows", pa.table(columns, names=[f"c{i}" for i in range(len(types))]))
-        self.con.execute(self._insert_new(relation, "select distinct * from _rows"))
-        self.con.unregister("_rows")
+        try:
+            select, params = rows_select(rows, self.checked.column_types[relation])
+        except ValueError as error:
+            raise DatalogError(self.program.path, None, f"{relation}: {error}") from None
+        self.con.execute(self._insert_new(relation, f"select distinct * from ({select})"), params)
 
     def load_query(self, relation: str, select: str) -> None:
         """Add the rows of a query on the host connection (its columns in the relation's order)."""
@@ -421,9 +404,6 @@ class Evaluator:
         """The tuples of a relation, sorted."""
         return self.con.execute(f"select * from {table(relation)} order by all").fetchall()
 
-    def arrow(self, relation: str) -> pa.Table:
-        return self.con.sql(f"select * from {table(relation)}").to_arrow_table()
-
     def write_outputs(self, out_dir: str | Path) -> dict[str, int]:
         """Write each ``.output`` relation as ``<out_dir>/<relation>.csv``, TAB-separated, as Soufflé does."""
         out = Path(out_dir)
@@ -465,9 +445,20 @@ def count_sum_sql(tables: Sequence[str]) -> str:
     return ";\n".join(statements + ["select sum(n) from _counts"])
 
 
-def rows_to_arrow(rows: Sequence[Sequence[object]], types: list[str]) -> pa.Table:
-    """Tuples of a relation as an Arrow table with columns ``c0, c1, ...`` of the relation's types."""
-    import pyarrow as pa
-
-    columns = list(zip(*rows)) if rows else [[] for _ in types]
-    return pa.table({f"c{i}": pa.array(list(col), type=_arrow_type(t)) for i, (col, t) in enumerate(zip(columns, types))})
+def rows_select(
+    rows: Sequence[Sequence[object]], types: Sequence[str], names: Sequence[str] | None = None
+) -> tuple[str, dict[str, object]]:
+    """A SELECT of ``rows`` (tuples of a relation of ``types``) and its parameters: one bound list
+    per column, unnested side by side (no Arrow needed), cast to the relation's types (a value
+    that does not fit is DuckDB's conversion error). Columns are named ``names`` (default
+    ``c0, c1, ...``); a nullary relation is one boolean column ``c0``, one row when ``rows`` has any.
+    A tuple of the wrong length is a ValueError."""
+    if not types:
+        return 'select true as "c0" limit $n', {"n": 1 if rows else 0}
+    for row in rows:
+        if len(row) != len(types):
+            raise ValueError(f"a tuple of {len(row)} value(s), arity {len(types)}: {tuple(row)!r}")
+    names = list(names) if names else [f"c{i}" for i in range(len(types))]
+    columns = list(zip(*rows)) if rows else [() for _ in types]
+    select = ", ".join(f'unnest($c{i}::{SQL_TYPES[t]}[]) as "{n}"' for i, (t, n) in enumerate(zip(types, names)))
+    return f"select {select}", {f"c{i}": list(column) for i, column in enumerate(columns)}
