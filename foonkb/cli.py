@@ -291,7 +291,7 @@ def export(db_path: str, output_format: str, output: str | None, goal: str | Non
 
 @main.command()
 @DB_OPTION
-@click.option("--out", "out_dir", required=True, type=click.Path(file_okay=False), help="Folder for the .facts files.")
+@click.option("-o", "--out", "out_dir", required=True, type=click.Path(file_okay=False), help="Folder for the .facts files.")
 @reports_errors
 def facts(db_path: str, out_dir: str) -> None:
     """Write the base relations as Soufflé .facts files (TAB-separated), the inputs of rules/."""
@@ -354,7 +354,7 @@ DATALOG_TIME_LIMIT = click.option(
     "views, .output relations are stored back as tables (or printed with --print).",
 )
 @click.option("--print", "print_outputs", is_flag=True, help="With --db: print the outputs instead of storing them.")
-@click.option("--format", "output_format", type=click.Choice(["table", "csv", "json"]), default="table", show_default=True,
+@click.option("-f", "--format", "output_format", type=click.Choice(["table", "csv", "json"]), default="table", show_default=True,
               help="With --print: how to print them (csv: one relation only).")
 @ENGINE_OPTION
 @JOBS_OPTION
@@ -1178,19 +1178,29 @@ def _script_text(path: str) -> tuple[str, str]:
     inside = query_path(path.removeprefix("queries/"))
     if inside.is_file():
         return path, inside.read_text(encoding="utf-8")
-    if path in ("table", "csv", "json"):  # plan and adapt take -f as --format; sql takes it as --file
-        raise FoonkbError(f"{path}: no such query file; in sql, -f is --file: for the output format give --format {path}")
     raise FoonkbError(f"{path}: no such query file (nor under foonkb's queries/)")
+
+
+class _TableFormat(click.Choice):
+    """sql's -f/--format, as every command's -f: a value that names a query file is told where
+    query files go (sql's -f used to be --file)."""
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
+        if isinstance(value, str) and value not in self.choices and (
+            value == "-" or value.lower().endswith(".sql") or Path(value).exists()
+        ):
+            self.fail(f"{value!r} is a query file: -f is --format, as in every foonkb command; give the file with --file {value}", param, ctx)
+        return super().convert(value, param, ctx)
 
 
 @main.command()
 @click.argument("query", required=False)
 @DB_OPTION
-@click.option("-f", "--file", "files", multiple=True, type=click.Path(dir_okay=False),
+@click.option("--file", "files", multiple=True, type=click.Path(dir_okay=False),
               help="Run this .sql file, - for standard input (repeatable: run in order on one connection, before QUERY).")
 @click.option("-p", "--param", "params", multiple=True, metavar="NAME=VALUE",
               help="Bind $NAME (repeatable). VALUE is read as JSON when it parses (42, true, [1, 2]), else as text.")
-@click.option("--format", "output_format", type=click.Choice(["table", "csv", "json"]), default="table",
+@click.option("-f", "--format", "output_format", type=_TableFormat(["table", "csv", "json"]), default="table",
               show_default=True, help="table: aligned, for people; csv or json: for pipes.")
 @click.option("--write", is_flag=True, help="Open the database for writing (default: read-only).")
 @reports_errors
@@ -1199,8 +1209,8 @@ def sql(query: str | None, db_path: str, files: tuple[str, ...], params: tuple[s
 
     \b
     foonkb sql "select motion, count(*) n from units group by all order by n desc" --db foon.duckdb
-    foonkb sql -f queries/analytics/motion_frequency.sql --db foon.duckdb --format csv
-    foonkb sql -f queries/plan/find_goal.sql --db foon.duckdb --param label="greek salad"
+    foonkb sql --file queries/analytics/motion_frequency.sql --db foon.duckdb -f csv
+    foonkb sql --file queries/plan/find_goal.sql --db foon.duckdb --param label="greek salad"
 
     Files under queries/ are found in the installed package too. The database is an ordinary
     DuckDB file: 'duckdb foon.duckdb' or duckdb.connect("foon.duckdb") open it as well.
@@ -1219,9 +1229,9 @@ def sql(query: str | None, db_path: str, files: tuple[str, ...], params: tuple[s
     )
 
     if not files and query is None:
-        raise click.UsageError("give a QUERY or -f FILE")
+        raise click.UsageError("give a QUERY or --file FILE")
     if files.count("-") > 1:
-        raise click.UsageError("-f - reads standard input, which can be read once")
+        raise click.UsageError("--file - reads standard input, which can be read once")
     scripts = [_script_text(path) for path in files] + ([("query", query)] if query is not None else [])
     bound = dict(parse_param(p) for p in params)
     con = _open(db_path, read_only=not write)

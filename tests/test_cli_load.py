@@ -46,6 +46,10 @@ def test_facts_export_matches_the_vector_inputs(run, universal_db, tmp_path):
     assert kitchen == have  # the one kitchen item no unit or goal mentions is left out
     rows = [line.split("\t") for line in (out / "object.facts").read_text().splitlines()]
     assert all(len(r) == 3 for r in rows) and len(rows) == 4306
+    # -o is --out, as -o names where the output goes in every command
+    short = tmp_path / "short"
+    assert run("facts", "--db", universal_db, "-o", short).exit_code == 0
+    assert {p.name: p.read_bytes() for p in short.iterdir()} == {p.name: p.read_bytes() for p in out.iterdir()}
 
 
 def test_reload_replaces_content(run, tmp_path):

@@ -110,7 +110,7 @@ def test_a_knowledge_base_from_before_object_text_gets_it_when_opened(run, sampl
     con.execute("drop view object_text")  # as a load before the view existed left it
     con.close()
     before = hashlib.sha256(db.read_bytes()).hexdigest()
-    result = run("sql", "-f", "queries/analytics/shared_intermediates.sql", "--db", db, "--format", "csv")
+    result = run("sql", "--file", "queries/analytics/shared_intermediates.sql", "--db", db, "--format", "csv")
     assert result.exit_code == 0 and result.output.startswith("object,used_by_other_recipes")
     assert len(result.output.splitlines()) > 1
     assert hashlib.sha256(db.read_bytes()).hexdigest() == before  # a temporary view: the file is as it was

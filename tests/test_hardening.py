@@ -66,7 +66,7 @@ def test_sql_without_write_changes_nothing_anywhere(run, kb_folder, query, monke
 def test_a_write_script_that_fails_half_way_leaves_nothing(run, kb_folder, tmp_path):
     script = tmp_path / "half.sql"
     script.write_text("create table my_notes (note varchar);\ninsert into my_notes values ('kept?');\nselect * from no_such_table;\n")
-    result = run("sql", "-f", script, "--db", kb_folder / "kb.duckdb", "--write")
+    result = run("sql", "--file", script, "--db", kb_folder / "kb.duckdb", "--write")
     assert result.exit_code == 1 and "no_such_table" in result.output
     con = duckdb.connect(str(kb_folder / "kb.duckdb"), read_only=True)
     tables = {name for (name,) in con.execute("select table_name from information_schema.tables").fetchall()}

@@ -442,7 +442,7 @@ def test_special_files_and_link_loops_are_one_line_for_every_command(run, sample
     os.mkfifo(tmp_path / "fifo")
     for query_file, words in (("/dev/zero", "not a regular file"), (tmp_path / "fifo", "not a regular file"),
                               (tmp_path / "loop1", "Too many levels of symbolic links")):
-        result = run("sql", "-f", query_file, "--db", sample_db)
+        result = run("sql", "--file", query_file, "--db", sample_db)
         assert result.exit_code == 1 and result.output.count("\n") == 1 and words in result.output, result.output
     for command in (["load", tmp_path / "loop1", "--db", tmp_path / "kb.duckdb"],
                     ["datalog", tmp_path / "loop1", "-F", tmp_path, "-D", tmp_path / "out"]):
@@ -567,7 +567,7 @@ def test_a_recursive_rule_too_wide_for_semi_naive_evaluation_is_refused_at_its_l
 
 def test_sql_parse_errors_name_the_line_of_the_script(run, sample_db, tmp_path):
     (tmp_path / "bad.sql").write_text("select 1;\n\nselect frm where;\n")
-    result = run("sql", "-f", tmp_path / "bad.sql", "--db", sample_db)
+    result = run("sql", "--file", tmp_path / "bad.sql", "--db", sample_db)
     assert result.exit_code == 1 and result.output.startswith(f"foonkb: {tmp_path / 'bad.sql'}:3: Parser Error: ")
 
 

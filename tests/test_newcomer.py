@@ -3,6 +3,8 @@ install hint, and a lint for labels that look like typos."""
 
 from __future__ import annotations
 
+import json
+
 import subprocess
 import sys
 import time
@@ -77,13 +79,13 @@ def test_sql_reads_a_script_from_standard_input(sample_db):
     from foonkb.cli import main
 
     runner = CliRunner()
-    result = runner.invoke(main, ["sql", "-f", "-", "--db", str(sample_db), "--format", "csv"],
+    result = runner.invoke(main, ["sql", "--file", "-", "--db", str(sample_db), "--format", "csv"],
                            input="select count(*) as n\nfrom units;\n")
     con = duckdb.connect(str(sample_db), read_only=True)
     (count,) = con.execute("select count(*) from units").fetchone()
     con.close()
     assert result.exit_code == 0 and result.output == f"n\n{count}\n"
-    twice = runner.invoke(main, ["sql", "-f", "-", "-f", "-", "--db", str(sample_db)], input="select 1")
+    twice = runner.invoke(main, ["sql", "--file", "-", "--file", "-", "--db", str(sample_db)], input="select 1")
     assert twice.exit_code == 2 and "can be read once" in twice.output
 
 
@@ -112,8 +114,13 @@ def test_derive_tells_each_stage_and_the_whole_time(run, sample_db, tmp_path):
     assert result.exit_code == 0 and first.startswith("engine: duckdb; evaluated in ") and first.endswith(" s in all")
 
 
-def test_sql_minus_f_json_points_at_format(run, sample_db, tmp_path, monkeypatch):
-    monkeypatch.chdir(tmp_path)  # no file named json here
-    result = run("sql", "select 1", "--db", sample_db, "-f", "json")
-    assert result.exit_code == 1
-    assert result.output == "foonkb: json: no such query file; in sql, -f is --file: for the output format give --format json\n"
+def test_sql_minus_f_is_format_as_everywhere_and_a_query_file_there_names_file(run, sample_db, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    result = run("sql", "select 1 as one", "--db", sample_db, "-f", "json")
+    assert result.exit_code == 0 and json.loads(result.stdout) == [{"one": 1}]
+    (tmp_path / "q.sql").write_text("select 2 as two")
+    for given in ("q.sql", "queries/analytics/motion_frequency.sql", "-"):
+        refused = run("sql", "--db", sample_db, "-f", given)
+        assert refused.exit_code == 2
+        assert f"'{given}' is a query file: -f is --format, as in every foonkb command; give the file with --file {given}" in refused.output
+    assert json.loads(run("sql", "--file", "q.sql", "--db", sample_db, "-f", "json").stdout) == [{"two": 2}]

@@ -43,7 +43,7 @@ def test_parameters_are_bound_not_pasted(run, sample_db):
 def test_the_planner_queries_run_from_the_cli(run, sample_derived_db):
     goal = json.loads(sql(run, sample_derived_db, "select object_id from goals where label = 'tea'", "--format", "json"))
     out = sql(
-        run, sample_derived_db, "-f", "queries/plan/tree.sql",
+        run, sample_derived_db, "--file", "queries/plan/tree.sql",
         "-p", f"goals=[{goal[0]['object_id']}]", "-p", "strategy=h1", "-p", "search_order=false", "--format", "json",
     )
     assert len(json.loads(out)) == 3
@@ -51,7 +51,7 @@ def test_the_planner_queries_run_from_the_cli(run, sample_derived_db):
 
 def test_scripts_run_in_order_on_one_connection(run, sample_derived_db):
     """A script's temporary view is there for the next script and the query."""
-    out = sql(run, sample_derived_db, "-f", "queries/plan/candidates/h2.sql", "select count(*) as n from candidates_h2",
+    out = sql(run, sample_derived_db, "--file", "queries/plan/candidates/h2.sql", "select count(*) as n from candidates_h2",
               "--format", "json")
     assert json.loads(out)[0]["n"] > 0
 
@@ -67,7 +67,7 @@ def test_sql_errors_are_one_line(run, sample_db, tmp_path):
     assert "give --param for $goal" in error("select $goal")
     assert "no statement uses --param extra" in error("select 1", "-p", "extra=1")
     assert "read-only" in error("create table t (x int)").lower()
-    assert "no such query file" in error("-f", str(tmp_path / "nothing.sql"))
+    assert "no such query file" in error("--file", str(tmp_path / "nothing.sql"))
     assert run("sql", "--db", sample_db).exit_code == 2
 
 
@@ -75,7 +75,7 @@ def test_sql_errors_are_one_line(run, sample_db, tmp_path):
 def test_every_analytics_script_says_what_it_answers_and_runs(run, sample_derived_db, path):
     header = path.read_text().splitlines()[0]
     assert header.startswith("-- ") and ":" in header
-    records = json.loads(sql(run, sample_derived_db, "-f", path, "--format", "json"))
+    records = json.loads(sql(run, sample_derived_db, "--file", path, "--format", "json"))
     if path.name == "label_lint.sql":  # the sample's names are clean: no typo found is the answer
         assert records == []           # (tests/test_newcomer.py checks its 11 rows on the universal FOON)
     else:
@@ -84,7 +84,7 @@ def test_every_analytics_script_says_what_it_answers_and_runs(run, sample_derive
 
 def test_analytics_figures_agree_with_the_base_tables(run, sample_derived_db):
     def records(name):
-        return json.loads(sql(run, sample_derived_db, "-f", f"queries/analytics/{name}.sql", "--format", "json"))
+        return json.loads(sql(run, sample_derived_db, "--file", f"queries/analytics/{name}.sql", "--format", "json"))
 
     con = duckdb.connect(str(sample_derived_db), read_only=True)
     count = lambda q: con.execute(q).fetchall()[0][0]
@@ -106,10 +106,10 @@ def test_shared_intermediates_on_the_lab_recipes(run, tmp_path):
     need_shared()
     db = tmp_path / "f111.duckdb"
     assert run("load", FOON / "foon-111", "--db", db, "--skip-bad-blocks").exit_code == 0
-    shared = json.loads(sql(run, db, "-f", "queries/analytics/shared_intermediates.sql", "--format", "json"))
+    shared = json.loads(sql(run, db, "--file", "queries/analytics/shared_intermediates.sql", "--format", "json"))
     assert shared and all(r["used_by_other_recipes"] >= 1 for r in shared)
     assert [r["used_by_other_recipes"] for r in shared] == sorted((r["used_by_other_recipes"] for r in shared), reverse=True)
-    dishes = {r["dish"]: r["recipes"] for r in json.loads(sql(run, db, "-f", "queries/analytics/recipes_per_dish.sql", "--format", "json"))}
+    dishes = {r["dish"]: r["recipes"] for r in json.loads(sql(run, db, "--file", "queries/analytics/recipes_per_dish.sql", "--format", "json"))}
     assert dishes["garlic bread"] >= 3 and dishes["salad"] >= 5
 
 

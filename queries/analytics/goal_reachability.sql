@@ -1,7 +1,7 @@
 -- For the loaded kitchen: which goals it can reach, in how many rounds (the derived depth), and,
 -- for those it cannot, how many objects block them and how many of those nothing makes.
 -- Needs `foonkb derive`.
---   foonkb sql --db foon.duckdb -f queries/analytics/goal_reachability.sql
+--   foonkb sql --db foon.duckdb --file queries/analytics/goal_reachability.sql
 select
     g.label,
     exists (select 1 from reachable r where r.object = g.object_id) as reachable,

@@ -3,7 +3,7 @@
 -- among those making the object in the fewest rounds; its required inputs; recursively down to
 -- the kitchen). An item many trees need is one the kitchen can least do without. Needs
 -- `foonkb derive`.
---   foonkb sql --db foon.duckdb -f queries/analytics/kitchen_unlocks.sql
+--   foonkb sql --db foon.duckdb --file queries/analytics/kitchen_unlocks.sql
 with recursive needs(object_id, needed) as (
     select e.object_id, e.input_id from choice_input e where e.strategy = 'idfs'
     union

@@ -3,7 +3,7 @@
 -- `drinking glass`. Each row: the suspect name, how many objects use it, the likely intended name
 -- and its count. Plurals (`egg`/`eggs`, but not `glas`/`glass`) are left out, and so are pairs of short different words
 -- (`batter`/`butter`): a short name counts only when it is the start of the other.
---   foonkb sql --db foon.duckdb -f queries/analytics/label_lint.sql
+--   foonkb sql --db foon.duckdb --file queries/analytics/label_lint.sql
 with uses as (
     select object_id, label as name from objects
     union select object_id, container from objects where container is not null

@@ -1,6 +1,6 @@
 -- Motion frequency: how many distinct units perform each motion, how many blocks of the files
 -- wrote it (duplicates included), in how many recipes, and its success rate (motion.txt).
---   foonkb sql --db foon.duckdb -f queries/analytics/motion_frequency.sql
+--   foonkb sql --db foon.duckdb --file queries/analytics/motion_frequency.sql
 select
     un.motion,
     count(distinct un.unit_id) as units,

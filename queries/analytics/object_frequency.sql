@@ -1,6 +1,6 @@
 -- Object frequency: per label, how many distinct objects carry it (in different states,
 -- ingredients or containers) and how many units take it as input and make it as output.
---   foonkb sql --db foon.duckdb -f queries/analytics/object_frequency.sql
+--   foonkb sql --db foon.duckdb --file queries/analytics/object_frequency.sql
 with uses as (
     select o.label,
            count(distinct i.unit_id) filter (where i.side = 'input') as input_of_units,

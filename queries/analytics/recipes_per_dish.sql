@@ -3,7 +3,7 @@
 -- output that is no bare tool), so three garlic bread recipes count as one dish with three
 -- recipes. Meant for corpora of one file per recipe (foon-111, subgraphs); a recipe whose last
 -- unit only switches the oven off shows as `oven`.
---   foonkb sql --db foon.duckdb -f queries/analytics/recipes_per_dish.sql
+--   foonkb sql --db foon.duckdb --file queries/analytics/recipes_per_dish.sql
 with last_block as (
     select source_id, max(block) as block from unit_sources group by source_id
 ),

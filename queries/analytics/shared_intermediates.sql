@@ -2,7 +2,7 @@
 -- bare tools excluded) that units of other recipes take as input. One row per object, with the
 -- number of other recipes that use it and of recipes that make it (the first three named). The
 -- object is its readable line (the object_text view).
---   foonkb sql --db foon.duckdb -f queries/analytics/shared_intermediates.sql
+--   foonkb sql --db foon.duckdb --file queries/analytics/shared_intermediates.sql
 with made as (
     select distinct p.object_id, us.source_id
     from unit_outputs p join unit_sources us using (unit_id) join objects o using (object_id)

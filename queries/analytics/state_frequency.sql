@@ -1,6 +1,6 @@
 -- State frequency: each state, how many objects are in it and how many units take or make one of
 -- those objects.
---   foonkb sql --db foon.duckdb -f queries/analytics/state_frequency.sql
+--   foonkb sql --db foon.duckdb --file queries/analytics/state_frequency.sql
 with state_objects as (
     select s.state, s.object_id from object_states s join objects o using (object_id) where o.in_foon
 )

@@ -1,6 +1,6 @@
 -- Units per recipe: for each file loaded, the blocks it wrote, the distinct units among them, and
 -- how many of those units no other file has (what this recipe adds to the universal FOON).
---   foonkb sql --db foon.duckdb -f queries/analytics/units_per_recipe.sql
+--   foonkb sql --db foon.duckdb --file queries/analytics/units_per_recipe.sql
 with per_unit as (
     select unit_id, count(distinct source_id) as files from unit_sources group by unit_id
 )

@@ -2,7 +2,7 @@
 -- goal's backward closure: the units that make it, the units that make their inputs, and so on,
 -- stopping at kitchen items. Per unit its motion, the motion's success rate (null: unrated) and
 -- its input and output object ids in position order. Reads the base tables only.
---   foonkb sql --db foon.duckdb -f queries/export/units.sql --param goal=null
+--   foonkb sql --db foon.duckdb --file queries/export/units.sql --param goal=null
 with recursive wanted(object_id) as (
     select $goal::integer where $goal is not null
     union

@@ -5,7 +5,7 @@
 -- success rate (null when motion.txt does not rate it), the objects it requires (`required`, the
 -- rules' relation: the replay's preconditions) and the objects it makes (`produces`: bare tools
 -- are never made). Needs `foonkb derive`.
---   foonkb sql --db foon.duckdb -f queries/pddl/closure.sql --param goal=841
+--   foonkb sql --db foon.duckdb --file queries/pddl/closure.sql --param goal=841
 with recursive wanted(object_id) as (
     select $goal::integer
     union

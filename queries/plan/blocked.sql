@@ -2,7 +2,7 @@
 -- ids, as queries/plan/blocked_objects.sql gives them), each with the blocked objects it makes and
 -- the blocked objects it needs. Every other required input of these units is reachable, so this
 -- small AND/OR graph is all a search for kitchen additions has to consider.
---   foonkb sql --db foon.duckdb -f queries/plan/blocked.sql --param blocked='[42, 43]'
+--   foonkb sql --db foon.duckdb --file queries/plan/blocked.sql --param blocked='[42, 43]'
 with mine as (
     select distinct unnest($blocked::integer[]) as object
 ),

@@ -3,7 +3,7 @@
 -- the goals only. An unreachable object is blocked; so is every unreachable object some producer
 -- of a blocked object requires. For a goal this is exactly blocked(goal, _) (a test compares them
 -- on the universal FOON); for a reachable object it is empty.
---   foonkb sql --db foon.duckdb -f queries/plan/blocked_objects.sql --param goal=42
+--   foonkb sql --db foon.duckdb --file queries/plan/blocked_objects.sql --param goal=42
 with recursive blocked_of(object_id) as (
     select $goal::integer where not exists (select 1 from reachable r where r.object = $goal)
     union

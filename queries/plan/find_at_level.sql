@@ -3,7 +3,7 @@
 -- first: the kitchen's or reachable ones before the rest, then the shallowest, then by id.
 -- Parameters: $label, $states (a list), $ingredients (a list, a multiset), $container (null for
 -- none), $level (1, 2 or 3).
---   foonkb sql --db foon.duckdb -f queries/plan/find_at_level.sql --param label=ice \
+--   foonkb sql --db foon.duckdb --file queries/plan/find_at_level.sql --param label=ice \
 --       --param states='["crushed"]' --param ingredients='[]' --param container=null --param level=2
 with candidates as (
     select o.object_id, o.container,

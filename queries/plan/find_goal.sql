@@ -1,7 +1,7 @@
 -- Objects a goal label can mean: the goals of the goals file with label $label, or, when no goal
 -- has it, the objects of the FOON with that label (the caller asks for a JSON object when there
 -- are several).
---   foonkb sql --db foon.duckdb -f queries/plan/find_goal.sql --param label="greek salad"
+--   foonkb sql --db foon.duckdb --file queries/plan/find_goal.sql --param label="greek salad"
 with from_goals as (
     select distinct g.object_id, 0 as rank from goals g where g.label = $label
 ),

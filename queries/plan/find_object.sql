@@ -1,6 +1,6 @@
 -- The object with exactly this identity: label $label, the set of states $states, the multiset of
 -- ingredients $ingredients and container $container (null for none); at most one row.
---   foonkb sql --db foon.duckdb -f queries/plan/find_object.sql --param label=ice --param states='["frozen"]' \
+--   foonkb sql --db foon.duckdb --file queries/plan/find_object.sql --param label=ice --param states='["frozen"]' \
 --       --param ingredients='[]' --param container=null
 select o.object_id
 from objects o

@@ -1,5 +1,5 @@
 -- Where each goal of $goals (a list of object ids) stands: in the kitchen, reachable, at what depth.
---   foonkb sql --db foon.duckdb -f queries/plan/goal_status.sql --param goals='[42]'
+--   foonkb sql --db foon.duckdb --file queries/plan/goal_status.sql --param goals='[42]'
 select
     g.goal_id,
     exists (select 1 from kitchen_items k where k.object_id = g.goal_id) as in_kitchen,

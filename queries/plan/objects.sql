@@ -1,5 +1,5 @@
 -- The objects $objects (a list of object ids) with their states and ingredients in written order.
---   foonkb sql --db foon.duckdb -f queries/plan/objects.sql --param objects='[0, 1]'
+--   foonkb sql --db foon.duckdb --file queries/plan/objects.sql --param objects='[0, 1]'
 with wanted as (
     select distinct unnest($objects::integer[]) as object_id
 ),

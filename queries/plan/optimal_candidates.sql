@@ -8,7 +8,7 @@
 -- it), its number of input objects as written (h2's measure), the closure's objects it makes,
 -- the objects it requires that the kitchen does not have (kitchen items are there from the start),
 -- and its motion (a human helper's rate is per motion).
---   foonkb sql --db foon.duckdb -f queries/plan/optimal_candidates.sql --param goals='[42]'
+--   foonkb sql --db foon.duckdb --file queries/plan/optimal_candidates.sql --param goals='[42]'
 with recursive wanted(goal_id, object_id) as (
     select distinct goal_id, goal_id from (select unnest($goals::bigint[]) as goal_id)
     union

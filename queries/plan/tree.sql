@@ -13,7 +13,7 @@
 -- Parameters: $goals; $strategy (idfs, h1, h2, paper-idfs, paper-h1, paper-h2); $search_order
 -- (true: the paper's order, reverse choice order; false: an order a robot can follow, by unit
 -- depth, then unit id).
---   foonkb sql --db foon.duckdb -f queries/plan/tree.sql --param goals='[42]' --param strategy=h1 \
+--   foonkb sql --db foon.duckdb --file queries/plan/tree.sql --param goals='[42]' --param strategy=h1 \
 --       --param search_order=false
 with recursive reached(goal_id, object_id, path) using key (goal_id, object_id) as (
     select distinct goal_id, goal_id, []::integer[]

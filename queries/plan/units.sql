@@ -4,7 +4,7 @@
 -- feasible), its motion's success rate (null when motion.txt does not rate it) and its number of
 -- input objects, so that trees of every strategy are measured alike (success probability, total
 -- inputs).
---   foonkb sql --db foon.duckdb -f queries/plan/units.sql --param units='[0, 1]'
+--   foonkb sql --db foon.duckdb --file queries/plan/units.sql --param units='[0, 1]'
 with wanted as (
     select distinct unnest($units::integer[]) as unit_id
 ),

@@ -1,5 +1,5 @@
 -- The goals labelled $label, as whole objects, for `foonkb validate --goal LABEL`.
---   foonkb sql --db foon.duckdb -f queries/validate/goal.sql --param label=ice
+--   foonkb sql --db foon.duckdb --file queries/validate/goal.sql --param label=ice
 select distinct
     o.label,
     coalesce((select list(s.state order by s.position) from object_states s where s.object_id = o.object_id), []) as states,

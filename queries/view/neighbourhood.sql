@@ -2,7 +2,7 @@
 -- (level 1), then the units that make an input of one of its makers and that use an output of
 -- one of its users (level 2: two levels out, upstream and downstream). At most $limit units,
 -- nearest first; `around` is how many there are in all.
---   foonkb sql --db foon.duckdb -f queries/view/neighbourhood.sql --param object=17 --param limit=200
+--   foonkb sql --db foon.duckdb --file queries/view/neighbourhood.sql --param object=17 --param limit=200
 with makes_it as (
     select distinct unit_id from unit_outputs where object_id = $object
 ),
