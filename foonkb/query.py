@@ -141,6 +141,11 @@ def run_script(
                 if cursor.description is not None:
                     columns = [d[0] for d in cursor.description]
                     result = QueryResult(columns, cursor.fetchall())
+            except duckdb.PermissionException as error:  # the sandbox (sql without --write)
+                raise FoonkbError(
+                    f"{name}: {one_line(error)}; without --write, sql reads and writes no file (read_parquet, "
+                    "COPY ... TO, ATTACH): give --write to allow it"
+                ) from None
             except duckdb.Error as error:
                 raise FoonkbError(f"{name}: {one_line(error)}") from None
     unused = set(params) - used

@@ -63,6 +63,14 @@ def test_sql_without_write_changes_nothing_anywhere(run, kb_folder, query, monke
     assert folder_digest(kb_folder) == before
 
 
+def test_reading_a_parquet_file_needs_write_and_says_so(run, kb_folder, tmp_path):
+    duckdb.sql(f"copy (select 1 as a) to '{tmp_path / 'x.parquet'}'")
+    refused = run("sql", f"select * from read_parquet('{tmp_path / 'x.parquet'}')", "--db", kb_folder / "kb.duckdb")
+    assert refused.exit_code == 1 and refused.output.endswith("give --write to allow it\n")
+    allowed = run("sql", f"select * from read_parquet('{tmp_path / 'x.parquet'}')", "--db", kb_folder / "kb.duckdb", "--write", "-f", "csv")
+    assert allowed.exit_code == 0 and allowed.stdout == "a\n1\n"
+
+
 def test_a_write_script_that_fails_half_way_leaves_nothing(run, kb_folder, tmp_path):
     script = tmp_path / "half.sql"
     script.write_text("create table my_notes (note varchar);\ninsert into my_notes values ('kept?');\nselect * from no_such_table;\n")
