@@ -27,6 +27,8 @@ CLI calls a tree valid only when that independent replay succeeds.
 
 from __future__ import annotations
 
+import json
+
 import functools
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
@@ -172,6 +174,22 @@ def base_fingerprint(con: duckdb.DuckDBPyConnection) -> int:
     return con.execute(query_text("derive/fingerprint.sql")).fetchall()[0][0]
 
 
+def _object_id_of(text: str) -> int | None:
+    """The id of a goal given as ``{"object_id": N}`` (a JSON object with that key alone), else None."""
+    if not text.lstrip().startswith("{"):
+        return None
+    try:
+        given = json.loads(text)
+    except ValueError:
+        return None
+    if isinstance(given, dict) and set(given) == {"object_id"}:
+        value = given["object_id"]
+        if isinstance(value, int) and not isinstance(value, bool):
+            return value
+        raise FoonkbError(f"goal: object_id is a whole number (an object of the knowledge base), not {value!r}")
+    return None
+
+
 class Planner:
     """Task trees over one knowledge base, after ``foonkb derive``.
 
@@ -224,6 +242,9 @@ class Planner:
         (one the kitchen has or can make, the shallowest), a label alone at level 1 too."""
         if level not in LEVELS:
             raise FoonkbError(f"level: one of {', '.join(map(str, LEVELS))} (FOON's levels of detail), not {level!r}")
+        by_id = _object_id_of(text)
+        if by_id is not None:  # {"object_id": 841}: the object with that id, as ``plan 841``
+            return self.goal_by_id(by_id)
         if level < FULL_DETAIL and (level == 1 or text.lstrip().startswith("{")):
             obj = parse_object_text(text, "goal") if text.lstrip().startswith("{") else FoonObject(text.strip().lower())
             rows = self.con.execute(

@@ -7,6 +7,8 @@ import re
 
 import duckdb
 import pytest
+
+import foonkb
 from foonkb.loader import load
 
 from foonkb.derive import derive
@@ -86,6 +88,14 @@ def test_goal_errors_are_one_line(run, sample_derived_db):
     assert len(ids) >= 2  # each candidate with its id, which plan then takes
     by_id = run("plan", ids[0], "--db", sample_derived_db, "-f", "json")
     assert by_id.exit_code == 0 and json.loads(by_id.stdout)["goal"]["label"] == "egg"
+    # {"object_id": N} is the same goal, on the command line and in the API
+    as_json = run("plan", json.dumps({"object_id": int(ids[0])}), "--db", sample_derived_db, "-f", "json")
+    assert as_json.exit_code == 0 and json.loads(as_json.stdout) == json.loads(by_id.stdout)
+    with foonkb.connect(sample_derived_db, read_only=True) as kb:
+        assert kb.plan({"object_id": int(ids[0])}).tree.goal.object_id == kb.plan(int(ids[0])).tree.goal.object_id == int(ids[0])
+    not_a_number = run("plan", '{"object_id": "egg"}', "--db", sample_derived_db)
+    assert not_a_number.exit_code == 1
+    assert not_a_number.output == "foonkb: goal: object_id is a whole number (an object of the knowledge base), not 'egg'\n"
     assert run("plan", "tea", "--all", "--db", sample_derived_db).exit_code == 2
     assert run("plan", "--db", sample_derived_db).exit_code == 2
     bad_json = run("plan", '{"label": ', "--db", sample_derived_db)
