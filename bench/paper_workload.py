@@ -9,6 +9,14 @@ paper's own tool at 2.2 s on this machine (preprocess plus 25 goals x 4 searches
 run here.
 
     python bench/paper_workload.py [--repeat 5]
+    python bench/paper_workload.py --one-process [--repeat 5]
+
+``--one-process`` (issue 28) runs the same work through the Python API in one process, as a
+notebook or a script does: import and connect, ``load`` of the universal FOON, ``derive``, and the
+75 paper-mode trees of ``plan_many`` (paper-idfs, paper-h1, paper-h2 over the 25 goals), each
+repeat a fresh interpreter; it prints the median of each stage and of the whole process. The
+paper's tool is not on this machine (no copy of it is stored here), so the ratio against it
+cannot be run: the issue measured it at 2.1-2.3 s here, for a target of at most 0.45 s.
 """
 
 from __future__ import annotations
@@ -22,9 +30,50 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from timing import FOONKB, command_arguments, median_wall  # noqa: E402
 
 
+ONE_PROCESS = """
+import json, sys, tempfile, time
+from pathlib import Path
+started = time.perf_counter()
+import foonkb
+from foonkb.strategies import PAPER_STRATEGIES
+stages = {}
+with tempfile.TemporaryDirectory() as tmp:
+    kb = foonkb.connect(Path(tmp) / "universal.duckdb")
+    stages["import and connect"] = time.perf_counter() - started
+    at = time.perf_counter(); kb.load(Path(sys.argv[1]) / "foon" / "universal"); stages["load"] = time.perf_counter() - at
+    at = time.perf_counter(); kb.derive(); stages["derive"] = time.perf_counter() - at
+    at = time.perf_counter()
+    trees = [a for s in PAPER_STRATEGIES for a in kb.plan_many(strategy=s)]
+    stages[f"{len(trees)} paper-mode plans"] = time.perf_counter() - at
+    at = time.perf_counter(); kb.close(); stages["close"] = time.perf_counter() - at
+stages["whole process"] = time.perf_counter() - started
+print(json.dumps(stages))
+"""
+
+
+def one_process(args) -> None:  # type: ignore[no-untyped-def]
+    """The workload through the API in one process, --repeat fresh interpreters: each stage's median."""
+    import json
+    import statistics
+    import subprocess
+
+    runs = [
+        json.loads(subprocess.run([sys.executable, "-c", ONE_PROCESS, str(args.shared)], capture_output=True, text=True, check=True).stdout)
+        for _ in range(args.repeat)
+    ]
+    for stage in runs[0]:
+        times = [run[stage] for run in runs]
+        print(f"{stage:<22} {statistics.median(times):6.3f} s (median of {len(times)}; {min(times):.3f}-{max(times):.3f})")
+    print("the paper's tool is not on this machine: issue 28 measured it at 2.1-2.3 s here; 5x faster is about 0.45 s")
+
+
 def main() -> None:
     parser = command_arguments(__doc__, 5)
+    parser.add_argument("--one-process", action="store_true", help="the workload through the API in one process (issue 28)")
     args = parser.parse_args()
+    if args.one_process:
+        one_process(args)
+        return
     startup = median_wall([str(FOONKB), "--help"], args.repeat)
     with tempfile.TemporaryDirectory() as tmp:
         db, plans = Path(tmp) / "universal.duckdb", Path(tmp) / "plans"
