@@ -180,7 +180,7 @@ def _object_id_of(text: str) -> int | None:
         return None
     try:
         given = json.loads(text)
-    except ValueError:
+    except (ValueError, RecursionError):  # the goal's own reader says what is wrong with it
         return None
     if isinstance(given, dict) and set(given) == {"object_id"}:
         value = given["object_id"]
