@@ -245,6 +245,7 @@ def test_the_kitchens_own_object_stands_in_when_the_listed_state_is_not_cheap(ad
         assert "chop" not in [s.motion for s in result.steps] and result.replays and result.covers
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_an_ingredient_the_kitchen_lacks_is_made_only_from_the_recipes_own_food(adapter, kitchen_only):
     # tomato sauce is made from chopped tomato: another food unless the recipe lists tomato.
     # The kitchen alone cannot have it: it is missing, or the cook brings it as listed.
@@ -401,6 +402,7 @@ def write_recipe(folder: Path, name: str, data: object) -> Path:
     return path
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_adapt_writes_a_tree_that_load_append_learns_and_plan_then_plans(run, kb_path, tmp_path):
     import shutil
 
@@ -429,6 +431,7 @@ def test_adapt_writes_a_tree_that_load_append_learns_and_plan_then_plans(run, kb
     assert "M\tchop" in planned.stdout
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_json_output_explains_the_choice_the_mapping_and_the_verdict(run, kb_path, tmp_path):
     path = write_recipe(tmp_path, "r.json", {"id": "r2", "type": "egg", "ingredients": [{"object": "Eggs", "state": "cracked"}]})
     result = run("adapt", path, "--db", kb_path, "-f", "json")
@@ -443,6 +446,7 @@ def test_json_output_explains_the_choice_the_mapping_and_the_verdict(run, kb_pat
     assert [s["change"] for s in data["steps"]][-1] == "adapted"
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_a_folder_writes_one_file_per_recipe_and_the_summary(run, kb_path, tmp_path):
     recipes = tmp_path / "recipes"
     recipes.mkdir()
@@ -458,6 +462,7 @@ def test_a_folder_writes_one_file_per_recipe_and_the_summary(run, kb_path, tmp_p
     assert rows == [("omelette", 2, 2, 2, 1), ("all", 2, 2, 2, 1)]
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_recipe_ids_that_meet_as_file_names_get_files_of_their_own(run, kb_path, tmp_path):
     """Issue 22: ids x, x and x-2 wrote x.txt, x-2.txt and x-2.txt again: a tree lost, exit 0."""
     recipes = tmp_path / "recipes"
@@ -490,6 +495,7 @@ def test_bad_recipes_are_one_line_each(run, kb_path, tmp_path, data, message):
     assert message in result.output
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_a_type_no_category_names_is_an_error_at_the_recipes_line(run, kb_path, tmp_path):
     path = tmp_path / "pizza.json"
     path.write_text('\n{"id": "x", "type": "pizza",\n "ingredients": [{"object": "egg", "state": "cracked"}]}\n')
@@ -497,6 +503,7 @@ def test_a_type_no_category_names_is_an_error_at_the_recipes_line(run, kb_path, 
     assert result.exit_code == 1 and result.output.startswith(f"foonkb: {path}:2: type 'pizza' names no dish category")
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_json_trees_are_not_written_into_a_recipe_folder(run, kb_path, tmp_path):
     """The next run over the folder would read them as recipes (issue 22)."""
     recipes = tmp_path / "recipes"
@@ -510,6 +517,7 @@ def test_json_trees_are_not_written_into_a_recipe_folder(run, kb_path, tmp_path)
     assert run("adapt", recipes, "--db", kb_path, "-o", recipes / "txt").exit_code == 0  # FOON text is never read as a recipe
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_a_knowledge_base_without_dish_categories_is_told_how_to_get_them(run, sample_db, tmp_path):
     import shutil
 
@@ -528,6 +536,7 @@ def test_read_recipe_keeps_an_unnamed_ingredient_as_listed(tmp_path):
     assert read_recipe(path).ingredients[0].object == ""
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_an_ingredient_listed_without_a_name_is_not_counted_as_covered(kb_path, tmp_path):
     """Issue 22: it was left out and the recipe still said it covers every listed ingredient."""
     listed = [{"object": "egg", "state": "cracked"}, {"object": "salt", "state": None}]
@@ -541,6 +550,7 @@ def test_an_ingredient_listed_without_a_name_is_not_counted_as_covered(kb_path, 
     assert with_unnamed.replays and not with_unnamed.covers
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_the_api_adapts_like_the_command(kb_path, tmp_path):
     path = write_recipe(tmp_path, "r.json", {"id": "r", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}]})
     with foonkb.connect(kb_path, read_only=True) as kb:
@@ -548,6 +558,7 @@ def test_the_api_adapts_like_the_command(kb_path, tmp_path):
     assert adaptation.replays and adaptation.dish.dish.label == "omelette" and adaptation.dropped == ("salt",)
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_report_gets_a_section_on_adapted_recipes(run, kb_path, tmp_path):
     pytest.importorskip("matplotlib", reason="the report's plots need matplotlib (pip install 'foonkb[report]')")
     recipes = tmp_path / "recipes"
@@ -566,6 +577,7 @@ def test_report_gets_a_section_on_adapted_recipes(run, kb_path, tmp_path):
 # ---- issue 21: folder runs, dish types, duplicates, the lexicon ---------------------------------
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_a_bad_recipe_in_a_folder_is_reported_and_the_others_are_written(run, kb_path, tmp_path):
     recipes = tmp_path / "recipes"
     recipes.mkdir()
@@ -590,6 +602,7 @@ def test_a_type_is_matched_whatever_its_case_dashes_and_underscores(adapter):
     assert type_text("Stir-Fry") == type_text("stir_fry") == "stir fry"
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_the_same_recipe_in_two_files_is_adapted_once(run, kb_path, tmp_path):
     recipes = tmp_path / "recipes"
     (recipes / "x").mkdir(parents=True)
@@ -604,6 +617,7 @@ def test_the_same_recipe_in_two_files_is_adapted_once(run, kb_path, tmp_path):
     assert duckdb.sql(f"select recipes from read_csv('{out / 'summary.csv'}') where type = 'all'").fetchall() == [(2,)]
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_the_lexicon_is_stored_for_sql_and_read_back_by_adapt(run, kb_path, tmp_path):
     import shutil
 
@@ -659,6 +673,7 @@ def test_an_added_ingredient_goes_into_a_mixing_step_else_the_first_of_the_dishs
     assert anchor.motion == where and "milk" in goal.ingredients  # never poured on at the slicing
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_the_command_says_what_the_cook_brings_and_kitchen_only_turns_it_off(run, kb_path, tmp_path):
     path = write_recipe(
         tmp_path, "r.json",
@@ -678,6 +693,7 @@ def test_the_command_says_what_the_cook_brings_and_kitchen_only_turns_it_off(run
     assert api.brought == () and [m.ingredient.object for m in api.missing] == ["eggplant"]
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_coverage_is_judged_at_foons_levels_of_detail(adapter):
     """Level 3: every ingredient as itself in the listed state; 2: the listed state, a substitute
     of its kind allowed; 1: its label or kind in any state. The verdict names the level reached;
@@ -697,6 +713,7 @@ def test_coverage_is_judged_at_foons_levels_of_detail(adapter):
         Adapter(adapter.con, adapter.planner, adapter.kitchen, level=4)
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_the_command_takes_the_level_asked(run, kb_path, tmp_path):
     path = write_recipe(
         tmp_path, "r.json",
@@ -718,6 +735,7 @@ def test_a_type_whose_dishes_the_kitchen_cannot_make_takes_the_nearest_dish_of_a
     assert same.dish is not None and not same.dish.other_type
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_validate_replays_an_adapted_tree_with_what_the_cook_brings(run, kb_path, tmp_path):
     path = write_recipe(
         tmp_path, "r.json",
@@ -763,6 +781,7 @@ def test_a_food_nothing_of_the_foon_is_near_is_brought_as_listed(adapter):
     assert result.replays and result.covers
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_another_kind_in_the_tree_stands_in_only_when_the_ingredient_itself_cannot_be_had(adapter):
     """The tree sprinkles salt; the recipe lists sea salt, which the kitchen has (coarse, and one
     crush from granulated): the sea salt itself goes in and the tree's salt, unlisted, is dropped.
@@ -785,6 +804,7 @@ def test_another_kind_in_the_tree_stands_in_only_when_the_ingredient_itself_cann
         assert other.replays and other.covers
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_a_match_under_its_own_name_is_an_object_of_that_name(adapter, kitchen_only):
     """An ingredient said to be had under its own name (exact, plural) is an object of that
     name: the tree's other kind in another state (salt, for sea salt flaked) is a substitute

@@ -73,6 +73,7 @@ ancestor(l, n) :- lemma(l, s, 1), above(s, p), synset(p, n).
 
 
 @pytest.mark.parametrize("engine", ENGINES)
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_the_lexicon_facts_answer_datalog_as_they_answer_sql(engine, tmp_path: Path):
     """WordNet's tables (foonkb.lexicon), written out by DuckDB's own COPY, give a Datalog program
     the same is-a ancestors as a recursive query over the tables themselves."""

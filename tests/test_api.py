@@ -7,6 +7,7 @@ import pytest
 from conftest import DATA, FOON, need_shared
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_a_notebook_session_on_the_universal_foon(tmp_path):
     need_shared()
     import foonkb
@@ -48,6 +49,7 @@ def test_a_notebook_session_on_the_universal_foon(tmp_path):
     kb.close()
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_an_unreachable_goal_explains_itself(tmp_path):
     import foonkb
 
@@ -62,6 +64,7 @@ def test_an_unreachable_goal_explains_itself(tmp_path):
         assert "cannot be made" in answer._repr_html_() and "<iframe" not in answer._repr_html_()
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_over_a_connection_the_notebook_already_holds(tmp_path):
     """derive and plan run on the notebook's own connection, which stays open and sees the tables."""
     import foonkb
@@ -79,6 +82,7 @@ def test_over_a_connection_the_notebook_already_holds(tmp_path):
     con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_appending_through_the_api_equals_one_load(tmp_path):
     from test_load_ownership import split_sample, tables_of
 
@@ -107,6 +111,7 @@ def test_errors_are_foonkb_errors(tmp_path):
         foonkb.connect(tmp_path / "absent.duckdb", read_only=True)
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_a_change_through_the_notebooks_connection_makes_plans_ask_for_derive(tmp_path):
     import foonkb
 
@@ -121,6 +126,7 @@ def test_a_change_through_the_notebooks_connection_makes_plans_ask_for_derive(tm
         assert kb.plan("tea").status in ("valid", "cannot be made")
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_a_notebook_sees_one_line_per_result():
     """load, derive and plan results print as one line each, not as dataclass dumps."""
     import foonkb
@@ -134,6 +140,7 @@ def test_a_notebook_sees_one_line_per_result():
         )
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_relations_become_pandas_and_polars_frames(tmp_path):
     """The notebook extra: kb.sql(...).df() and .pl() (pandas and polars; the test extra has them)."""
     pytest.importorskip("pandas", reason="pandas is not installed (pip install -e '.[notebook]')")

@@ -52,6 +52,7 @@ def test_facts_export_matches_the_vector_inputs(run, universal_db, tmp_path):
     assert {p.name: p.read_bytes() for p in short.iterdir()} == {p.name: p.read_bytes() for p in out.iterdir()}
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_reload_replaces_content(run, tmp_path):
     need_shared()
     db = tmp_path / "kb.duckdb"

@@ -6,6 +6,7 @@ from __future__ import annotations
 import shutil
 
 import duckdb
+import pytest
 
 from conftest import REPO
 
@@ -38,6 +39,7 @@ def test_every_table_load_and_derive_write_has_a_comment(sample_derived_db):
     assert column["container"] == "null when the object is in no container" and column["object_id"] == "key"
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_user_outputs_say_what_made_them(run, sample_derived_db, tmp_path):
     db = tmp_path / "kb.duckdb"
     shutil.copy(sample_derived_db, db)
@@ -53,6 +55,7 @@ def test_user_outputs_say_what_made_them(run, sample_derived_db, tmp_path):
     assert found["datalog_outputs"].startswith("What `foonkb datalog PROGRAM --db KB` stored")
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_docs_schema_md_is_what_the_comments_generate():
     from foonkb.schema_doc import generated
 
@@ -84,6 +87,7 @@ def test_object_text_on_the_universal_foon(universal_derived_db):
     assert object_texts_match_describe(universal_derived_db) == 4306
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_a_users_own_object_text_is_never_replaced(run, sample_db, tmp_path):
     from conftest import DATA
 

@@ -51,12 +51,14 @@ def check_case(name: str, out: Path, engine: str) -> None:
 
 
 @pytest.mark.parametrize("name", CASES)
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_vector_on_embedded_engine(name, tmp_path):
     check_case(name, tmp_path, "duckdb")
 
 
 @pytest.mark.parametrize("recursive_query", [True, False], ids=["one-query", "statement-loop"])
 @pytest.mark.parametrize("name", ACCEPTED)
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_vector_on_both_embedded_strategies(name, recursive_query, tmp_path):
     """The embedded engine's two ways to run a recursive stratum give Soufflé's answer (rejected
     programs are rejected before evaluation, the same either way: test_vector_on_embedded_engine)."""

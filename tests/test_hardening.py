@@ -182,6 +182,7 @@ def test_ctrl_c_during_the_commit_is_reported_as_committed(run, sample_db, tmp_p
     con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_loading_onto_a_full_disk_is_one_line_and_keeps_the_old_knowledge_base(run, small_disk):
     need_shared()
     db = small_disk / "kb.duckdb"
@@ -196,6 +197,7 @@ def test_loading_onto_a_full_disk_is_one_line_and_keeps_the_old_knowledge_base(r
     con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_ctrl_c_during_a_long_query_is_one_line(sample_db):
     status, err, took = interrupt_after(2, "sql", "select count(*) from range(1000000000000) a", "--db", str(sample_db))
     assert (status, err) == (130, "foonkb: interrupted (Ctrl-C); nothing was committed\n")
@@ -206,6 +208,7 @@ def test_ctrl_c_during_a_long_query_is_one_line(sample_db):
 
 
 @pytest.mark.parametrize("engine", ENGINES)
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_a_program_that_never_ends_stops_on_ctrl_c_within_a_second(tmp_path, engine):
     (tmp_path / "forever.dl").write_text(FOREVER)
     status, err, took = interrupt_after(2, "datalog", "forever.dl", "-F", ".", "-D", "out", "--engine", engine, cwd=tmp_path)
@@ -253,6 +256,7 @@ def test_plan_refuses_to_write_over_its_knowledge_base(run, kb_folder):
     assert db.read_bytes() == before
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_plan_all_names_files_uniquely_and_counts_what_is_on_disk(run, tmp_path):
     """Two goals labelled soup (hot and cold), both makeable: two files, not one written twice."""
     folder = tmp_path / "kb"
@@ -456,6 +460,7 @@ def test_a_huge_bad_line_is_not_echoed_whole(run, tmp_path):
 # ---- 7. stale derived tables -------------------------------------------------------------------------
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_plan_refuses_derived_tables_made_from_other_base_tables(run, sample_derived_db, tmp_path):
     db = tmp_path / "kb.duckdb"
     shutil.copy(sample_derived_db, db)

@@ -101,6 +101,7 @@ def test_api_errors_are_foonkb_errors_after_close_a_dropped_table_or_on_an_empty
             call()
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_threads_planning_on_one_knowledge_base_take_turns(kb):
     import threading
 
@@ -182,6 +183,7 @@ def test_a_write_script_with_a_transaction_statement_is_refused_before_it_runs(r
 
 
 @pytest.mark.parametrize("engine", ENGINES)
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_sigterm_stops_like_ctrl_c_and_leaves_no_staging_folder_or_spill(tmp_path, engine):
     import signal
     import subprocess
@@ -552,6 +554,7 @@ def test_a_program_of_two_thousand_relations_evaluates(tmp_path):
     assert (tmp_path / "out" / "r1999.csv").read_text() == "1\n"
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_a_recursive_rule_too_wide_for_semi_naive_evaluation_is_refused_at_its_line(run, tmp_path):
     """200 atoms of its own relation: 200 joins of 200 atoms a round, memory past 24 GB, no time limit."""
     body = ", ".join(["a(1)"] * 200)

@@ -102,6 +102,7 @@ def test_with_human_and_a_cap_on_human_steps_match_brute_force(tmp_path_factory,
     check_against_brute_force(tmp_path_factory.mktemp("random-helper"), foon, set(BASE) | set(extra), default, own, threshold, cap)
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_a_mutant_that_picks_the_tree_first_fails_the_brute_force_check(tmp_path, monkeypatch):
     """Tree first (the fewest units), then the fewest human steps for it: the lab's retrieval.
     One step at 0.25 makes the cake, or two at 0.9 (0.81): for P = 0.5 the single step needs the

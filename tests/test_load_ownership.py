@@ -23,6 +23,7 @@ def tables_of(db: Path) -> dict[str, list[tuple]]:
         con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_a_reload_keeps_user_tables_and_views(run, tmp_path):
     db = tmp_path / "kb.duckdb"
     assert run("load", DATA, "--db", db).exit_code == 0
@@ -76,6 +77,7 @@ def split_sample(tmp_path: Path) -> tuple[Path, Path]:
     return first, second
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_append_equals_one_load_of_all_files(run, tmp_path):
     first, second = split_sample(tmp_path)
     together, appended = tmp_path / "together.duckdb", tmp_path / "appended.duckdb"
@@ -88,6 +90,7 @@ def test_append_equals_one_load_of_all_files(run, tmp_path):
     assert len(tables_of(together)["units"]) == 20
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_append_of_the_lab_files_with_skipped_blocks_equals_one_load(run, tmp_path):
     need_shared()
     files = sorted((FOON / "foon-111").iterdir())
@@ -107,6 +110,7 @@ def test_append_of_the_lab_files_with_skipped_blocks_equals_one_load(run, tmp_pa
     assert (kinds.count("skipped block"), kinds.count("note")) == (1, 5)
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_appending_every_form_in_turn_equals_one_load(run, tmp_path):
     """Text subgraphs (two skipped blocks), then JSON subgraphs (no in-motion flags), then the
     lab form (flags, times, urls): the stored sources are staged again by SQL at each append."""
@@ -125,6 +129,7 @@ def test_appending_every_form_in_turn_equals_one_load(run, tmp_path):
     assert sum(1 for row in tables["load_warnings"] if row[2] == "skipped block") == 3
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_append_after_derive_asks_for_derive_again(run, tmp_path):
     first, second = split_sample(tmp_path)
     db = tmp_path / "kb.duckdb"
@@ -151,6 +156,7 @@ def duckdb_cli() -> Path:
     return path
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_the_duckdb_1x_cli_reads_a_derived_knowledge_base(run, tmp_path):
     db = tmp_path / "kb.duckdb"
     assert run("load", DATA, "--db", db).exit_code == 0
@@ -191,6 +197,7 @@ def test_loading_into_a_file_that_is_not_duckdb_is_one_line(run, tmp_path, bad):
     assert db.read_text() == bad
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_commands_in_one_process_close_what_they_open(run, tmp_path):
     """A notebook or a test runs commands in one process: a connection left open by plan would
     make the next derive fail to open the file."""

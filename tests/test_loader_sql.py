@@ -92,6 +92,7 @@ def test_the_whole_corpus_at_once_gives_the_reference_tables(tmp_path):
     assert tables(tmp_path / "sql.duckdb") == expected
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_the_sql_parser_reads_every_text_file_but_the_bad_blocks():
     need_shared()
     def foon_files(folder: Path) -> list[Path]:

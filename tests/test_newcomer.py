@@ -10,6 +10,7 @@ import sys
 import time
 
 import duckdb
+import pytest
 
 
 def test_a_database_in_use_says_so_and_by_which_process(run, sample_db, tmp_path):
@@ -89,6 +90,7 @@ def test_sql_reads_a_script_from_standard_input(sample_db):
     assert twice.exit_code == 2 and "can be read once" in twice.output
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_derive_tells_each_stage_and_the_whole_time(run, sample_db, tmp_path):
     import shutil
 

@@ -17,6 +17,7 @@ from pathlib import Path
 from unittest import mock
 
 import duckdb
+import pytest
 from foonkb.loader import load
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -214,6 +215,7 @@ def check_against_brute_force(tmp_path_factory, foon: list, kitchen: set) -> Non
     con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_rounding_cannot_change_the_reported_optimum(tmp_path):
     """One step at 0.5 against two at 0.70710679: the two succeed with 0.5000000126, exactly better,
     but their rounded weights (2 x 346574) exceed the one's (693147). Only the exact re-check gives

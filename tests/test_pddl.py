@@ -78,6 +78,7 @@ def test_the_domain_is_the_goals_closure_and_parses(run, sample_derived_db, tmp_
     assert "(increase (total-cost)" not in text and ":action-costs" not in text
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_costs_are_stated_and_parse_with_unified_planning(run, sample_derived_db, tmp_path):
     up = pytest.importorskip("unified_planning.io", reason=NO_PLANNER)
     out = tmp_path / "all"

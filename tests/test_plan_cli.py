@@ -169,6 +169,7 @@ def test_dash_is_standard_output(run, sample_derived_db, tmp_path, monkeypatch):
     assert not (tmp_path / "-").exists()
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_plan_all_keeps_standard_output_for_data(sample_derived_db, tmp_path):
     """--all: a line per goal and strategy on stderr, nothing on stdout; --quiet leaves the count."""
     import subprocess

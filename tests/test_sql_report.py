@@ -116,6 +116,7 @@ def test_shared_intermediates_on_the_lab_recipes(run, tmp_path):
 PNG = b"\x89PNG\r\n\x1a\n"
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_report_writes_markdown_and_plots(run, sample_derived_db, tmp_path):
     result = run("report", "--db", sample_derived_db, "-o", tmp_path / "report")
     assert result.exit_code == 0, result.output

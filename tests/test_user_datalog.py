@@ -146,6 +146,7 @@ def test_options_for_files_are_refused_with_db(run, kb, tmp_path):
     assert run("datalog", path, "--print").exit_code == 2  # --print needs --db
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_load_and_derive_mark_the_outputs_stale(run, kb, tmp_path):
     assert run("datalog", program(tmp_path, NAMED), "--db", kb).exit_code == 0
     assert rows(kb, "select stale from datalog_outputs") == [(False,)]
@@ -170,6 +171,7 @@ reachable_goal(g) :- goal(g), reachable(g).
 """
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_derive_rules_are_stored_with_the_derived_tables(run, kb, tmp_path):
     folder = tmp_path / "mine"
     folder.mkdir()
@@ -327,6 +329,7 @@ def test_wide_rules_become_chains_of_at_most_sixteen_atoms(tmp_path):
     assert {len(checked.column_types[s]) for s in steps} == {1}
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_memory_limit_is_obeyed_and_reported_in_one_line(run, tmp_path):
     (tmp_path / "n.facts").write_text("".join(f"{i}\n" for i in range(3000)))
     (tmp_path / "cross.dl").write_text(

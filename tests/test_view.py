@@ -402,6 +402,7 @@ def test_the_greek_salad_drawing_has_the_size_the_readme_states(greek_salad, tmp
     assert Image.open(shot).size == (4595, 2421)
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_a_page_is_not_written_to_a_terminal(sample_derived_db):
     """plan -f html and view with no -o, standard output a terminal: refused, nothing printed."""
     import pty

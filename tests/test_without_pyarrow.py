@@ -10,6 +10,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from test_adapt import kb_path, kitchen_folder  # noqa: F401 (the omelette knowledge base's fixtures)
 
 REPO = Path(__file__).resolve().parents[1]
@@ -62,6 +63,7 @@ print(json.dumps(answers))
 '''
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_the_main_work_needs_no_pyarrow(kb_path, tmp_path):  # noqa: F811
     script = SCRIPT.replace("REPO / ", f"Path({str(REPO)!r}) / ")
     done = subprocess.run(
