@@ -196,3 +196,20 @@ def test_stats_as_json_and_csv_for_pipes(run, sample_derived_db):
     assert len(as_json) == 1 and as_json[0]["units"] == 20 and as_json[0]["goals"] == 5
     assert csv_lines[0].split(",") == list(as_json[0]) and csv_lines[1].split(",") == [str(v) for v in as_json[0].values()]
     assert [line.split()[-1] for line in table.splitlines()] == [str(v) for v in as_json[0].values()]
+
+
+def test_the_readme_lists_every_key_of_plans_json(run, sample_derived_db):
+    """The README's list of plan -f json's keys is complete and holds nothing plan does not
+    write: a tree, a dish that cannot be made, a plan with a human helper (and the bound of an
+    optimum not proven, written where answer.py names it)."""
+    from conftest import REPO
+
+    text = (REPO / "README.md").read_text(encoding="utf-8")
+    listed = text[text.index("`json` (`{\"goal\""):text.index("so `validate` reads it back")]
+    documented = set(re.findall(r'"([a-z_]+)"', listed))
+    seen: set[str] = set()
+    for args in (("tea",), ("lemonade",), ("tea", "-s", "with-human", "--success", "0.01")):
+        document = json.loads(run("plan", *args, "--db", sample_derived_db, "-f", "json").stdout)
+        seen |= set(document) | {key for step in document["steps"] for key in step}
+    assert seen <= documented and documented - seen == {"bound"}
+    assert 'document["bound"]' in (REPO / "foonkb" / "answer.py").read_text()
