@@ -23,13 +23,13 @@ query or a plain function:
    line (the steps whose outputs end up in the dish) and joins the ingredient lists of that step's
    outputs and of every later object that carries them; where the knowledge base's units move
    that food into a container (``transfers.sql``: salt sprinkled, olive oil poured), a step with
-   that motion first puts it into the vessel the mixing step works in, as the FOON's own recipes do; a dish ingredient the recipe does not
-   list (and ``default_ingredients`` does not keep) is dropped from every object the tree makes,
-   with the steps left with nothing to do, when the tree still replays without it (else kept,
-   and said so). Only objects the tree itself makes are rewritten, and
-   every later use of one is rewritten the same way; what comes from the kitchen stays as it is.
-   Each step is marked ``unchanged``, ``adapted`` (with what changed) or ``added`` (a FOON unit
-   unchanged, brought in to make an added ingredient).
+   that motion first puts it into the vessel the mixing step works in, as the FOON's own recipes
+   do; a dish ingredient the recipe does not list (and ``default_ingredients`` does not keep) is
+   dropped from every object the tree makes, with the steps left with nothing to do, when the
+   tree still replays without it (else kept, and said so). Only objects the tree itself makes are
+   rewritten, and every later use of one is rewritten the same way; what comes from the kitchen
+   stays as it is. Each step is marked ``unchanged``, ``adapted`` (with what changed) or ``added``
+   (a FOON unit unchanged, brought in to make an added ingredient, or a transfer step).
 5. **Verdict**: the steps are replayed by :func:`foonkb.validate.replay` from the kitchen
    (``replays``); ``covers`` says every listed ingredient appears in the tree in the listed state
    or as a named substitute; ``missing`` lists what could not be had.
@@ -93,7 +93,7 @@ OWN_NAME = ("exact", "plural", "compound", "fixed")
 
 @dataclass(frozen=True)
 class Transfer:
-    """How the FOON's units move a food into a container (``queries/adapt/transfers.sql``)."""
+    """How the FOON's units move a food, in given states, into a container unchanged (``queries/adapt/transfers.sql``)."""
 
     motion: str  # the motion most of them use
     units: int  # how many units use it
@@ -387,7 +387,7 @@ class Adapter:
     level: int = 1
     _trees: dict[int, tuple[Step, ...] | None] = field(default_factory=dict)
     _analogies: Analogies | None = field(default=None, repr=False)
-    _transfers: dict[str, Transfer] = field(default_factory=dict, repr=False)
+    _transfers: dict[tuple[str, tuple[str, ...]], Transfer] = field(default_factory=dict, repr=False)  # (label, sorted states)
 
     def __post_init__(self) -> None:
         if self.level not in LEVELS or isinstance(self.level, bool):
@@ -462,12 +462,12 @@ class Adapter:
         # What the kitchen may lack for good: the cook brings it, prepared as its sibling is.
         lacking = sorted({w.named[id(i)][0] for w in work for i, _, _ in w.lacking}) if self.cook_brings else []
         self._analogies = Analogies(self.con, self.planner, self.kitchen, lacking, self.not_food, self.defaults)
-        # How the FOON puts each food that may be added into a container (queries/adapt/transfers.sql).
-        addable = {label for w in work for label, _ in w.named.values()} | {o.label for o in objects.values()}
+        # How the FOON moves each object that may be added into a container, as it is (queries/adapt/transfers.sql).
+        addable = sorted({(o.label, tuple(sorted(o.states))) for o in objects.values()})
         self._transfers = {
-            label: Transfer(motion, units, unit_id, destination)
-            for label, motion, units, unit_id, destination in self.con.execute(
-                query_text("adapt/transfers.sql"), {"labels": sorted(addable)}
+            (label, tuple(states)): Transfer(motion, units, unit_id, destination)
+            for label, states, motion, units, unit_id, destination in self.con.execute(
+                query_text("adapt/transfers.sql"), {"objects": [{"label": label, "states": list(states)} for label, states in addable]}
             ).fetchall()
         }
         from tqdm import tqdm  # only a run over many recipes draws a bar
@@ -816,7 +816,7 @@ def rewrite(
     dropped: Sequence[str],
     utensils: frozenset[str],
     line: tuple[set[ObjectKey], list[int]] | None = None,
-    transfers: dict[str, Transfer] | None = None,
+    transfers: dict[tuple[str, tuple[str, ...]], Transfer] | None = None,
 ) -> tuple[tuple[AdaptedStep, ...], FoonObject]:
     """The dish's tree with ``additions`` mixed in and ``dropped`` ingredients taken out (see the
     module documentation): the units that make the additions first, then the dish's own steps,
@@ -860,7 +860,7 @@ def rewrite(
             # The vessel the mixing step works in: where what it makes for the dish is held.
             vessels = [o.container for o in step.outputs if o.key in carriers and o.container]
             for obj in additions:
-                move = (transfers or {}).get(obj.label)
+                move = (transfers or {}).get((obj.label, tuple(sorted(obj.states))))
                 if move is not None and vessels and obj.container != vessels[0]:
                     moved = FoonObject(obj.label, obj.states, obj.ingredients, vessels[0])
                     result.append(

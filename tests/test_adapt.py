@@ -264,7 +264,8 @@ def test_an_ingredient_the_kitchen_lacks_is_made_only_from_the_recipes_own_food(
     listed = adapter.adapt(recipe(("egg", "cracked"), ("tomato", "whole"), ("tomato sauce", "blended")))
     sauce = next(m for m in listed.mappings if m.ingredient.object == "tomato sauce")
     assert (sauce.how, sauce.form, sauce.note) == (ADDED, "made in 2 steps", "added, with the 2 step(s) that make it")
-    assert [s.motion for s in listed.steps if s.change == "added"] == ["chop", "blend", "pick-and-place"]
+    # (the whole tomato goes in as it is: the FOON moves only chopped tomato into a bowl)
+    assert [s.motion for s in listed.steps if s.change == "added"] == ["chop", "blend"]
     assert listed.replays and listed.covers
 
 

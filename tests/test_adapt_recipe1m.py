@@ -40,7 +40,7 @@ def test_the_summary_the_readme_states(adapted):
     assert (everything.recipes, everything.trees, everything.replaying) == (960, 960, 960)
     # The three recipes listing an ingredient with no name (two salads, an omelette) do not cover.
     assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (868, 868, 1)
-    assert everything.median_steps == 18
+    assert everything.median_steps == 17
     assert [(t, rows[t].recipes, rows[t].covering) for t in TYPES] == [
         ("bread", 120, 113), ("cake", 120, 113), ("drinks", 120, 109), ("noodle", 120, 103),
         ("omelette", 120, 106), ("rice", 120, 111), ("salad", 120, 103), ("soup", 120, 110),
@@ -138,14 +138,19 @@ def test_coverage_is_what_the_tree_shows(adapted):
 
 
 def test_the_transfers_the_readme_names(adapted):
-    """How the universal FOON 2022 moves a food into a container (queries/adapt/transfers.sql),
-    as the README quotes it, and the step adapt writes from it."""
+    """How the universal FOON 2022 moves a food, in given states, into a container unchanged
+    (queries/adapt/transfers.sql), as the README quotes it, and the step adapt writes from it."""
     kb, results = adapted
     from foonkb.resources import query_text
 
-    rows = kb.con.execute(query_text("adapt/transfers.sql"), {"labels": ["salt", "olive oil", "bacon", "chive"]}).fetchall()
-    assert [(label, motion, units) for label, motion, units, _, _ in rows] == [
-        ("bacon", "pick-and-place", 9), ("chive", "pick-and-place", 3), ("olive oil", "pour", 15), ("salt", "sprinkle", 21),
+    objects = [{"label": "salt", "states": ["granulated"]}, {"label": "olive oil", "states": []},
+               {"label": "egg", "states": ["whole"]}, {"label": "chive", "states": ["whole", "leaf"]}]
+    rows = kb.con.execute(query_text("adapt/transfers.sql"), {"objects": objects}).fetchall()
+    assert [(label, states, motion, units) for label, states, motion, units, _, _ in rows] == [
+        ("chive", ["leaf", "whole"], "pick-and-place", 2), ("egg", ["whole"], "pick-and-place", 1),
+        ("olive oil", [], "pour", 4), ("salt", ["granulated"], "sprinkle", 21),
     ]
-    puts = [c for a in results for s in a.steps for c in s.changes if c.startswith("puts chive (leaf, whole) into [cooking pan]")]
-    assert puts and puts[0].startswith("puts chive (leaf, whole) into [cooking pan], as 3 unit(s) of the FOON pick-and-place chive")
+    puts = [(s.unit_id, c) for a in results for s in a.steps for c in s.changes if c.startswith("puts chive (leaf, whole) into [cooking pan]")]
+    assert puts and puts[0][1].startswith("puts chive (leaf, whole) into [cooking pan], as 2 unit(s) of the FOON pick-and-place chive")
+    assert puts[0][0] == rows[0][4] == 1103  # the step names the lowest of the units it follows
+    assert not any(c.startswith("puts egg (whole)") and " pour egg " in c for a in results for s in a.steps for c in s.changes)
