@@ -42,12 +42,9 @@ def exported_units(con: duckdb.DuckDBPyConnection, goal: int | None = None) -> t
     """The units to write (all, or the backward closure of the object ``goal``) and their objects."""
     rows = con.execute(query_text("export/units.sql"), {"goal": goal}).fetchall()
     units = [ExportedUnit(u, m, r, tuple(i), tuple(o)) for u, m, r, i, o in rows]
-    ids = sorted({i for unit in units for i in unit.inputs + unit.outputs})
-    objects = {
-        object_id: FoonObject(label, tuple(states), tuple(ingredients), container)
-        for object_id, label, states, ingredients, container in con.execute(query_text("plan/objects.sql"), {"objects": ids}).fetchall()
-    }
-    return units, objects
+    from foonkb.plan import read_objects
+
+    return units, read_objects(con, sorted({i for unit in units for i in unit.inputs + unit.outputs}))
 
 
 def export_text(con: duckdb.DuckDBPyConnection, output_format: str, goal: int | None = None) -> str:

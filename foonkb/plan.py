@@ -174,6 +174,14 @@ def base_fingerprint(con: duckdb.DuckDBPyConnection) -> int:
     return con.execute(query_text("derive/fingerprint.sql")).fetchall()[0][0]
 
 
+def read_objects(con: duckdb.DuckDBPyConnection, ids: Sequence[int]) -> dict[int, FoonObject]:
+    """The objects of ``ids`` that exist, by id, from the base tables (``queries/plan/objects.sql``)."""
+    return {
+        object_id: FoonObject(label, tuple(states), tuple(ingredients), container)
+        for object_id, label, states, ingredients, container in con.execute(query_text("plan/objects.sql"), {"objects": list(ids)}).fetchall()
+    }
+
+
 def _object_id_of(text: str) -> int | None:
     """The id of a goal given as ``{"object_id": N}`` (a JSON object with that key alone), else None."""
     if not text.lstrip().startswith("{"):
@@ -402,10 +410,7 @@ class Planner:
         return {i: self._objects[i] for i in dict.fromkeys(ids) if i in self._objects}
 
     def _fetch_objects(self, unknown: list[int]) -> None:
-        for object_id, label, states, ingredients, container in self.con.execute(
-            query_text("plan/objects.sql"), {"objects": unknown}
-        ).fetchall():
-            self._objects[object_id] = FoonObject(label, tuple(states), tuple(ingredients), container)
+        self._objects.update(read_objects(self.con, unknown))
 
     def objects(self, ids: Iterable[int]) -> dict[int, FoonObject]:
         """Objects by id, in the order asked (cached: objects never change under a planner)."""

@@ -16,7 +16,7 @@ import json
 import math
 import re
 import uuid
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -33,13 +33,30 @@ class QueryResult:
     rows: list[tuple[Any, ...]]
 
 
+def unnest_select(columns: Sequence[tuple[str, str | None]]) -> str:
+    """The select list of columns bound as one list each, unnested side by side (how foonkb hands
+    DuckDB rows from Python, with no pyarrow): ``unnest($1::TYPE[]) as "name", ...`` for
+    ``(name, TYPE)`` pairs in order, positional parameters from 1; a type of None is DuckDB's
+    reading of the values. Only names and types, never values, are written into the text."""
+    return ", ".join(
+        f'unnest(${n}{f"::{kind}[]" if kind else ""}) as "{name.replace(chr(34), chr(34) * 2)}"'
+        for n, (name, kind) in enumerate(columns, 1)
+    )
+
+
+def transpose(rows: Iterable[Sequence[Any]], width: int) -> list[list[Any]]:
+    """Rows as ``width`` columns of values, for :func:`unnest_select`'s parameters."""
+    columns: list[list[Any]] = [[] for _ in range(width)]
+    for row in rows:
+        for column, value in zip(columns, row):
+            column.append(value)
+    return columns
+
+
 def rows_relation(con: duckdb.DuckDBPyConnection, columns: Sequence[str], rows: Sequence[Sequence[Any]]) -> duckdb.DuckDBPyRelation:
-    """Rows held in Python as a DuckDB relation on ``con``: one bound list per column, unnested
-    side by side, each column's type DuckDB's reading of its values (what a writer reads without
-    Arrow)."""
-    names = [str(name).replace('"', '""') for name in columns]
-    select = ", ".join(f'unnest($c{i}) as "{name}"' for i, name in enumerate(names))
-    return con.sql(f"select {select}", params={f"c{i}": [row[i] for row in rows] for i in range(len(names))})
+    """Rows held in Python as a DuckDB relation on ``con``, each column typed as DuckDB reads its
+    values (what a writer reads without Arrow)."""
+    return con.sql(f"select {unnest_select([(name, None) for name in columns])}", params=transpose(rows, len(columns)))
 
 
 def parse_param(text: str) -> tuple[str, Any]:

@@ -12,6 +12,7 @@ from collections.abc import Iterable, Sequence
 
 import duckdb
 
+from foonkb.query import unnest_select
 from foonkb.resources import query_text
 
 from .model import FoonObject
@@ -47,12 +48,12 @@ def _column_types(con: duckdb.DuckDBPyConnection, table: str) -> dict[str, str]:
 
 
 def _insert(con: duckdb.DuckDBPyConnection, table: str, columns: dict[str, list], types: dict[str, str]) -> None:  # type: ignore[type-arg]
-    # Each column goes to DuckDB as one bound list, unnested side by side (no pyarrow: a load
-    # that stages a few side-file rows should not pay for importing it). Only the table's own
+    # Each column goes to DuckDB as one bound list (foonkb.query.unnest_select: no pyarrow, which
+    # a load that stages a few side-file rows should not pay for importing). Only the table's own
     # name and column types, from its catalog, are written into the statement.
-    unnests = ", ".join(f"unnest(${n}::{types[name]}[])" for n, name in enumerate(columns, 1))
     names = ", ".join(f'"{name}"' for name in columns)
-    con.execute(f'insert into "{table}" ({names}) select {unnests}', list(columns.values()))
+    select = unnest_select([(name, types[name]) for name in columns])
+    con.execute(f'insert into "{table}" ({names}) select {select}', list(columns.values()))
 
 
 def transpose(rows: Iterable[tuple], names: Sequence[str]) -> dict[str, list]:  # type: ignore[type-arg]

@@ -447,18 +447,19 @@ def count_sum_sql(tables: Sequence[str]) -> str:
 
 def rows_select(
     rows: Sequence[Sequence[object]], types: Sequence[str], names: Sequence[str] | None = None
-) -> tuple[str, dict[str, object]]:
-    """A SELECT of ``rows`` (tuples of a relation of ``types``) and its parameters: one bound list
-    per column, unnested side by side (no Arrow needed), cast to the relation's types (a value
-    that does not fit is DuckDB's conversion error). Columns are named ``names`` (default
-    ``c0, c1, ...``); a nullary relation is one boolean column ``c0``, one row when ``rows`` has any.
-    A tuple of the wrong length is a ValueError."""
+) -> tuple[str, list[object]]:
+    """A SELECT of ``rows`` (tuples of a relation of ``types``) and its parameters, cast to the
+    relation's types (:func:`foonkb.query.unnest_select`; a value that does not fit is DuckDB's
+    conversion error). Columns are named ``names`` (default ``c0, c1, ...``); a nullary relation is
+    one boolean column ``c0``, one row when ``rows`` has any. A tuple of the wrong length is a
+    ValueError."""
+    from foonkb.query import transpose, unnest_select
+
     if not types:
-        return 'select true as "c0" limit $n', {"n": 1 if rows else 0}
+        return 'select true as "c0" limit $1', [1 if rows else 0]
     for row in rows:
         if len(row) != len(types):
             raise ValueError(f"a tuple of {len(row)} value(s), arity {len(types)}: {tuple(row)!r}")
     names = list(names) if names else [f"c{i}" for i in range(len(types))]
-    columns = list(zip(*rows)) if rows else [() for _ in types]
-    select = ", ".join(f'unnest($c{i}::{SQL_TYPES[t]}[]) as "{n}"' for i, (t, n) in enumerate(zip(types, names)))
-    return f"select {select}", {f"c{i}": list(column) for i, column in enumerate(columns)}
+    select = unnest_select([(name, SQL_TYPES[t]) for name, t in zip(names, types)])
+    return f"select {select}", list(transpose(rows, len(types)))
