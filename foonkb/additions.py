@@ -1,6 +1,6 @@
 """Why a goal cannot be made, and the fewest kitchen additions that would make it.
 
-The rules' ``blocked(goal, object)`` closes backwards from an unreachable goal over every producer of an
+The rules' ``blocked(goal_object_id, object_id)`` closes backwards from an unreachable goal over every producer of an
 unreachable object, so the producers of blocked objects (``queries/plan/blocked.sql``) form a small
 AND/OR graph: each needs some blocked objects and makes others, and everything else it needs is
 already reachable. Adding a set of blocked objects to the kitchen makes the goal reachable exactly

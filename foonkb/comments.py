@@ -9,7 +9,7 @@ The texts are the comments already written where each table is defined, so there
   comment of the ``.sql`` file that creates them.
 
 DBeaver, ``describe``, ``duckdb_tables()`` and ``duckdb_columns()`` show them; ``docs/schema.md``
-is generated from them (``scripts/schema-doc``).
+is generated from them (``python -m foonkb.schema_doc``).
 """
 
 from __future__ import annotations

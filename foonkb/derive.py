@@ -30,6 +30,9 @@ from foonkb.plan import CHOICE_TABLES, base_fingerprint, store_choices
 from foonkb.resources import query_text, rules_dir, rules_text
 
 RULES_FILE = "reachability.dl"
+# The rules' numbers are ids and round counts, stored as the base tables' ids are (INTEGER), so
+# `join ... using (object_id)` joins derived and base tables alike; Soufflé's number is 32-bit too.
+_STORED_TYPES = {"number": "integer", "symbol": "varchar"}
 
 
 @dataclass(frozen=True)
@@ -214,7 +217,8 @@ def _derive_into(
         counts = {}
         for relation, source in sources.items():
             names = [a.name for a in checked.program.declarations[relation].attributes]
-            columns = ", ".join(f'c{i} as "{name}"' for i, name in enumerate(names))
+            types = [_STORED_TYPES[t] for t in checked.column_types[relation]]
+            columns = ", ".join(f'c{i}::{t} as "{name}"' for i, (name, t) in enumerate(zip(names, types)))
             con.execute(f'create or replace table "{relation}" as select {columns} from {source}')
             counts[relation] = con.execute(f'select count(*) from "{relation}"').fetchall()[0][0]
         say("the planner's choices for every strategy")

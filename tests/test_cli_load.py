@@ -81,11 +81,11 @@ def test_derive_on_the_sample(run, sample_db, tmp_path):
     assert result.exit_code == 0, result.output
     con = duckdb.connect(str(db), read_only=True)
     unreachable = con.execute(
-        "select label from goals where object_id not in (select object from reachable) order by label"
+        "select label from goals where object_id not in (select object_id from reachable) order by label"
     ).fetchall()
     assert unreachable == [("lemonade",)]
     missing = con.execute(
-        "select o.label from missing m join objects o on o.object_id = m.object"
+        "select o.label from missing m join objects o using (object_id)"
     ).fetchall()
     assert missing == [("juicer",)]
 

@@ -28,7 +28,7 @@ def test_every_table_load_and_derive_write_has_a_comment(sample_derived_db):
     assert expected <= set(found)
     assert [t for t, text in found.items() if not text] == []
     assert found["units"] == "Distinct functional units, numbered in order of first appearance."
-    assert found["reachable"].startswith("reachable(object): the kitchen has it") and found["reachable"].endswith("(foonkb derive)")
+    assert found["reachable"].startswith("reachable(object_id): the kitchen has it") and found["reachable"].endswith("(foonkb derive)")
     con = duckdb.connect(str(sample_derived_db), read_only=True)
     try:
         column = dict(con.execute(
@@ -37,6 +37,35 @@ def test_every_table_load_and_derive_write_has_a_comment(sample_derived_db):
     finally:
         con.close()
     assert column["container"] == "null when the object is in no container" and column["object_id"] == "key"
+
+
+def test_one_name_and_one_type_per_id_across_every_table(sample_derived_db):
+    """Issue 25: every id column is an INTEGER named for what it holds, so derived and base tables
+    join with `using (object_id)`; no table has a bare object/unit/goal column."""
+    con = duckdb.connect(str(sample_derived_db), read_only=True)
+    try:
+        columns = con.execute(
+            "select table_name, column_name, data_type from duckdb_columns() where schema_name = 'main' and not internal"
+        ).fetchall()
+        ids = {(t, c): kind for t, c, kind in columns if c.endswith("_id")}
+        assert {kind for kind in ids.values()} == {"INTEGER"}, ids
+        assert [(t, c) for t, c, _ in columns if c in ("object", "unit", "goal", "input_id")] == []
+        assert ("blocked", "goal_object_id") in ids and ("choice_input", "input_object_id") in ids
+        for table in ("reachable", "depth", "bare_tool", "blocked", "missing"):
+            assert (table, "object_id") in ids
+        for table in ("feasible", "unit_depth", "produces", "required", "stood_for"):
+            assert (table, "unit_id") in ids
+        # The join the issue found silently empty: the sample's lemonade is blocked on a juicer.
+        joined = con.execute(
+            "select g.label, o.label from missing m join goals g on g.object_id = m.goal_object_id "
+            "join objects o on o.object_id = m.object_id"
+        ).fetchall()
+        assert joined == [("lemonade", "juicer")]
+        assert con.execute("select count(*) from reachable join objects using (object_id)").fetchone() == (
+            con.execute("select count(*) from reachable").fetchone()
+        )
+    finally:
+        con.close()
 
 
 @pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')

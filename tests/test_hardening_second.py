@@ -286,7 +286,7 @@ def test_an_unreachable_object_that_is_no_goal_is_explained(universal_con):
     planner = Planner(universal_con)
     # blocked_objects.sql, taken for any object, is the rules' blocked relation for every goal.
     for goal in planner.goals():
-        stored = [o for (o,) in universal_con.execute("select object from blocked where goal = ? order by 1", [goal.object_id]).fetchall()]
+        stored = [o for (o,) in universal_con.execute("select object_id from blocked where goal_object_id = ? order by 1", [goal.object_id]).fetchall()]
         assert planner.blocked_ids(goal) == stored, goal.label
     from foonkb.answer import answer_many
     from foonkb.validate import kitchen_from_database
@@ -294,7 +294,7 @@ def test_an_unreachable_object_that_is_no_goal_is_explained(universal_con):
     pudding_mix = next(
         planner.goal_by_id(o)
         for (o,) in universal_con.execute(
-            "select o.object_id from objects o anti join reachable r on r.object = o.object_id "
+            "select o.object_id from objects o anti join reachable r using (object_id) "
             "where o.label = 'pudding mix' order by 1"
         ).fetchall()
     )

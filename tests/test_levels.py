@@ -17,8 +17,8 @@ from foonkb.plan import Planner
 def best_by_hand(con, ids: list[int]) -> int:
     """The object a loose level should pick among ``ids``, from the derived tables."""
     kitchen = {i for (i,) in con.execute("select object_id from kitchen_items").fetchall()}
-    reachable = {i for (i,) in con.execute("select object from reachable").fetchall()}
-    depth = dict(con.execute("select object, rounds from depth").fetchall())
+    reachable = {i for (i,) in con.execute("select object_id from reachable").fetchall()}
+    depth = dict(con.execute("select object_id, rounds from depth").fetchall())
 
     def rank(i: int) -> tuple:
         had = i in kitchen or i in reachable

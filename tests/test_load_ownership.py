@@ -165,7 +165,7 @@ def test_the_duckdb_1x_cli_reads_a_derived_knowledge_base(run, tmp_path):
     assert version.startswith("v1."), version
     out = subprocess.run(
         [duckdb_cli(), "-readonly", "-csv", str(db), "-c",
-         "select g.label, d.rounds from goals g join depth d on d.object = g.object_id order by g.label"],
+         "select g.label, d.rounds from goals g join depth d using (object_id) order by g.label"],
         capture_output=True, text=True,
     )
     assert out.returncode == 0, out.stderr

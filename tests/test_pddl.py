@@ -33,8 +33,8 @@ def required_and_made(db: Path, unit_ids: list[int]) -> dict[int, tuple[set[int]
     con = duckdb.connect(str(db), read_only=True)
     rows = {
         u: (
-            {o for (o,) in con.execute("select object from required where unit = $u", {"u": u}).fetchall()},
-            {o for (o,) in con.execute("select object from produces where unit = $u", {"u": u}).fetchall()},
+            {o for (o,) in con.execute("select object_id from required where unit_id = $u", {"u": u}).fetchall()},
+            {o for (o,) in con.execute("select object_id from produces where unit_id = $u", {"u": u}).fetchall()},
         )
         for u in unit_ids
     }

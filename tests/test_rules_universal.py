@@ -32,25 +32,25 @@ def test_required_inputs_equal_the_vector_need_relation(derived):
         tuple(int(v) for v in line.split("\t")[::2])
         for line in (VECTORS / "chain_universal_foon" / "need.facts").read_text().splitlines()
     }
-    assert set(derived.execute("select unit, object from required").fetchall()) == need
+    assert set(derived.execute("select unit_id, object_id from required").fetchall()) == need
 
 
 @pytest.mark.parametrize("label,depth", [("greek salad", 13), ("macaroni", 5), ("sweet potato", 3), ("ice", 1)])
 def test_goal_depths(derived, label, depth):
-    got = scalar(derived, "select rounds from goals g join depth on depth.object = g.object_id where g.label = ?", label)
+    got = scalar(derived, "select rounds from goals g join depth using (object_id) where g.label = ?", label)
     assert got == depth
 
 
 def test_depth_is_one_per_reachable_object(derived):
     assert scalar(derived, "select count(*) from depth") == 4191
-    assert scalar(derived, "select count(distinct object) from depth") == 4191
+    assert scalar(derived, "select count(distinct object_id) from depth") == 4191
     # a unit is one more than its deepest required input (spot-check the definition)
     violations = scalar(
         derived,
         """
         select count(*) from unit_depth ud
-        where ud.rounds <> 1 + coalesce((select max(dp.rounds) from required r join depth dp on dp.object = r.object
-                                         where r.unit = ud.unit), 0)
+        where ud.rounds <> 1 + coalesce((select max(dp.rounds) from required r join depth dp using (object_id)
+                                         where r.unit_id = ud.unit_id), 0)
         """,
     )
     assert violations == 0
@@ -59,14 +59,14 @@ def test_depth_is_one_per_reachable_object(derived):
 @pytest.mark.parametrize("label,size", [("whipped cream", 10), ("fried rice", 25)])
 def test_unreachable_goals_and_blocked_sets(derived, label, size):
     goal = scalar(derived, "select object_id from goals where label = ?", label)
-    assert scalar(derived, "select count(*) from reachable where object = ?", goal) == 0
-    assert scalar(derived, "select count(*) from blocked where goal = ?", goal) == size
-    assert scalar(derived, "select count(*) from blocked where goal = ? and object = ?", goal, goal) == 1
-    assert scalar(derived, "select count(*) from missing where goal = ?", goal) == 0  # they fail on cycles
+    assert scalar(derived, "select count(*) from reachable where object_id = ?", goal) == 0
+    assert scalar(derived, "select count(*) from blocked where goal_object_id = ?", goal) == size
+    assert scalar(derived, "select count(*) from blocked where goal_object_id = ? and object_id = ?", goal, goal) == 1
+    assert scalar(derived, "select count(*) from missing where goal_object_id = ?", goal) == 0  # they fail on cycles
 
 
 def test_only_two_goals_unreachable(derived):
-    assert scalar(derived, "select count(*) from goals where object_id not in (select object from reachable)") == 2
+    assert scalar(derived, "select count(*) from goals where object_id not in (select object_id from reachable)") == 2
 
 
 def test_derivation_is_recorded(derived):

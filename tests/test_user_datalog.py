@@ -181,7 +181,7 @@ def test_derive_rules_are_stored_with_the_derived_tables(run, kb, tmp_path):
             "n(k) :- k = count : { reachable_goal(_) }.\n.output n\n", "b.dl")
     result = run("derive", "--db", kb, "--rules", folder)
     assert result.exit_code == 0, result.output
-    expected = rows(kb, "select object from reachable where object in (select object_id from goals) order by 1")
+    expected = rows(kb, "select object_id from reachable where object_id in (select object_id from goals) order by 1")
     assert expected and rows(kb, "select * from reachable_goal order by 1") == expected
     assert rows(kb, "select * from n") == [(len(expected),)]
     listed = {r for (r,) in rows(kb, "select relation from derivation")}

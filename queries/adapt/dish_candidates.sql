@@ -46,10 +46,10 @@ select s.recipe,
        s.object_id,
        s.matched,
        coalesce(s.matches, []) as matches,
-       r.object is not null as reachable,
+       r.object_id is not null as reachable,
        coalesce(size.n_ingredients, 0) - s.matched as unlisted,
        count(*) over (partition by s.recipe) as candidates
-from scored s left join reachable r on r.object = s.object_id left join size using (object_id)
+from scored s left join reachable r on r.object_id = s.object_id left join size on size.object_id = s.object_id
 qualify row_number() over (
     partition by s.recipe order by reachable desc, s.matched desc, s.strength desc, unlisted, s.object_id
 ) = 1

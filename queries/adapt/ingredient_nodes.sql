@@ -39,7 +39,7 @@ with wanted as (
     select c.*, d.rounds, c.object_id in (select object_id from kitchen_items) as in_kitchen,
            coalesce(size.n_ingredients, 0) as n_ingredients
     from candidate c
-    left join depth d on d.object = c.object_id
+    left join depth d on d.object_id = c.object_id
     left join size on size.object_id = c.object_id
 )
 select wanted, wanted_state, object_id, kind, score, state_listed, round(state_score, 3) as state_score,

@@ -5,9 +5,9 @@
 -- `foonkb derive`.
 --   foonkb sql --db foon.duckdb --file queries/analytics/kitchen_unlocks.sql
 with recursive needs(object_id, needed) as (
-    select e.object_id, e.input_id from choice_input e where e.strategy = 'idfs'
+    select e.object_id, e.input_object_id from choice_input e where e.strategy = 'idfs'
     union
-    select n.object_id, e.input_id
+    select n.object_id, e.input_object_id
     from needs n
     join choice_input e on e.strategy = 'idfs' and e.object_id = n.needed
 )

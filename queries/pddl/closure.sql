@@ -9,18 +9,18 @@
 with recursive wanted(object_id) as (
     select $goal::integer
     union
-    select r.object
+    select r.object_id
     from wanted w
-    join produces p on p.object = w.object_id
-    join required r on r.unit = p.unit
-    anti join kitchen_items k on k.object_id = r.object
+    join produces p on p.object_id = w.object_id
+    join required r on r.unit_id = p.unit_id
+    anti join kitchen_items k on k.object_id = r.object_id
 ),
 closure as (
-    select distinct p.unit as unit_id from produces p semi join wanted w on w.object_id = p.object
+    select distinct p.unit_id from produces p semi join wanted w on w.object_id = p.object_id
 )
 select c.unit_id, un.motion, m.success_rate,
-    (select list(r.object order by r.object) from required r where r.unit = c.unit_id) as requires,
-    (select list(p.object order by p.object) from produces p where p.unit = c.unit_id) as makes
+    (select list(r.object_id order by r.object_id) from required r where r.unit_id = c.unit_id) as requires,
+    (select list(p.object_id order by p.object_id) from produces p where p.unit_id = c.unit_id) as makes
 from closure c
 join units un using (unit_id)
 left join motions m on m.motion = un.motion

@@ -4,15 +4,15 @@
 -- small AND/OR graph is all a search for kitchen additions has to consider.
 --   foonkb sql --db foon.duckdb --file queries/plan/blocked.sql --param blocked='[42, 43]'
 with mine as (
-    select distinct unnest($blocked::integer[]) as object
+    select distinct unnest($blocked::integer[]) as object_id
 ),
 producers as (
-    select distinct p.unit from produces p join mine on mine.object = p.object
+    select distinct p.unit_id from produces p join mine on mine.object_id = p.object_id
 )
 select
-    pr.unit as unit_id,
-    (select list(p.object order by p.object) from produces p join mine on mine.object = p.object where p.unit = pr.unit) as makes,
-    coalesce((select list(r.object order by r.object) from required r join mine on mine.object = r.object where r.unit = pr.unit), [])
+    pr.unit_id,
+    (select list(p.object_id order by p.object_id) from produces p join mine on mine.object_id = p.object_id where p.unit_id = pr.unit_id) as makes,
+    coalesce((select list(r.object_id order by r.object_id) from required r join mine on mine.object_id = r.object_id where r.unit_id = pr.unit_id), [])
         as needs
 from producers pr
-order by pr.unit;
+order by pr.unit_id;

@@ -3,7 +3,7 @@
 -- in unit order) among equals. Kitchen items get no choice: a search stops at them.
 --
 -- This script creates the empty tables `choice(strategy, object_id, unit_id)` and
--- `choice_input(strategy, object_id, position, input_id)` (the required inputs of each object's
+-- `choice_input(strategy, object_id, position, input_object_id)` (the required inputs of each object's
 -- chosen unit, the edges tree.sql closes over), and what filling them reads; then
 -- choice_of_strategy.sql and choice_inputs_of_strategy.sql fill them one strategy at a time, in
 -- strategy order, so each table is sorted by strategy (a query for one strategy skips the
@@ -19,12 +19,12 @@ union all select 'paper-idfs', * from candidates_paper_idfs
 union all select 'paper-h1', * from candidates_paper_h1
 union all select 'paper-h2', * from candidates_paper_h2;
 
-create or replace table choice (strategy varchar, object_id bigint, unit_id bigint);
+create or replace table choice (strategy varchar, object_id integer, unit_id integer);
 
-create or replace table choice_input (strategy varchar, object_id bigint, position integer, input_id bigint);
+create or replace table choice_input (strategy varchar, object_id integer, position integer, input_object_id integer);
 
 -- The required inputs of every unit with their written position: what a chosen unit gives its object.
 create or replace temp table unit_required_inputs as
-select r.unit as unit_id, i.position, r.object as input_id
+select r.unit_id, i.position, r.object_id as input_object_id
 from required r
-join unit_inputs i on i.unit_id = r.unit and i.object_id = r.object;
+join unit_inputs i using (unit_id, object_id);

@@ -17,8 +17,8 @@ with candidates as (
 matching as (
     select c.object_id,
            exists (select 1 from kitchen_items k where k.object_id = c.object_id) as in_kitchen,
-           exists (select 1 from reachable r where r.object = c.object_id) as reachable,
-           (select d.rounds from depth d where d.object = c.object_id) as depth
+           exists (select 1 from reachable r where r.object_id = c.object_id) as reachable,
+           (select d.rounds from depth d where d.object_id = c.object_id) as depth
     from candidates c
     where $level::integer = 1
        or ($level::integer >= 2 and c.states = list_sort(list_distinct($states::varchar[]))

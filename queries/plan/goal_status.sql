@@ -3,6 +3,6 @@
 select
     g.goal_id,
     exists (select 1 from kitchen_items k where k.object_id = g.goal_id) as in_kitchen,
-    exists (select 1 from reachable r where r.object = g.goal_id) as reachable,
-    (select d.rounds from depth d where d.object = g.goal_id) as depth
+    exists (select 1 from reachable r where r.object_id = g.goal_id) as reachable,
+    (select d.rounds from depth d where d.object_id = g.goal_id) as depth
 from (select distinct unnest($goals::integer[]) as goal_id) g;

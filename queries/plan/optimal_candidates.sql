@@ -12,26 +12,26 @@
 with recursive wanted(goal_id, object_id) as (
     select distinct goal_id, goal_id from (select unnest($goals::bigint[]) as goal_id)
     union
-    select w.goal_id, r.object
+    select w.goal_id, r.object_id
     from wanted w
-    join produces p on p.object = w.object_id
-    semi join unit_depth feasible on feasible.unit = p.unit
-    join required r on r.unit = p.unit
-    anti join kitchen_items k on k.object_id = r.object
+    join produces p on p.object_id = w.object_id
+    semi join unit_depth feasible on feasible.unit_id = p.unit_id
+    join required r on r.unit_id = p.unit_id
+    anti join kitchen_items k on k.object_id = r.object_id
 ),
 makes as (
-    select w.goal_id, p.unit as unit_id, list(p.object order by p.object) as makes
+    select w.goal_id, p.unit_id, list(p.object_id order by p.object_id) as makes
     from produces p
-    join wanted w on w.object_id = p.object
-    semi join unit_depth feasible on feasible.unit = p.unit
-    group by w.goal_id, p.unit
+    join wanted w on w.object_id = p.object_id
+    semi join unit_depth feasible on feasible.unit_id = p.unit_id
+    group by w.goal_id, p.unit_id
 ),
 needs as (
-    select r.unit as unit_id, list(r.object order by r.object) as needs
+    select r.unit_id, list(r.object_id order by r.object_id) as needs
     from required r
-    semi join makes on makes.unit_id = r.unit
-    anti join kitchen_items k on k.object_id = r.object
-    group by r.unit
+    semi join makes on makes.unit_id = r.unit_id
+    anti join kitchen_items k on k.object_id = r.object_id
+    group by r.unit_id
 )
 select makes.goal_id, makes.unit_id, m.success_rate, un.n_inputs, makes.makes, coalesce(needs.needs, []) as needs,
     un.motion

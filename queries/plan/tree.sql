@@ -19,14 +19,14 @@ with recursive reached(goal_id, object_id, path) using key (goal_id, object_id) 
     select distinct goal_id, goal_id, []::integer[]
     from (select unnest($goals::integer[]) as goal_id)
     union
-    select reached.goal_id, e.input_id,
+    select reached.goal_id, e.input_object_id,
            min_by(reached.path || [e.position], [len(reached.path) + 1] || reached.path || [e.position])
     from reached
     join choice_input e on e.strategy = $strategy and e.object_id = reached.object_id
-    left join recurring.reached seen on seen.goal_id = reached.goal_id and seen.object_id = e.input_id
+    left join recurring.reached seen on seen.goal_id = reached.goal_id and seen.object_id = e.input_object_id
     where seen.object_id is null
        or [len(seen.path)] || seen.path > [len(reached.path) + 1] || reached.path || [e.position]
-    group by reached.goal_id, e.input_id
+    group by reached.goal_id, e.input_object_id
 ),
 chosen as (
     select reached.goal_id, c.unit_id, min_by(reached.path, [len(reached.path)] || reached.path) as first_path
@@ -41,7 +41,7 @@ numbered as (
 )
 select n.goal_id, n.unit_id, n.choice_order, ud.rounds as unit_depth
 from numbered n
-left join unit_depth ud on ud.unit = n.unit_id
+left join unit_depth ud on ud.unit_id = n.unit_id
 order by
     n.goal_id,
     case when $search_order then -n.choice_order end,

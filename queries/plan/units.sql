@@ -18,5 +18,5 @@ from units un
 join wanted using (unit_id)
 left join written i on i.unit_id = un.unit_id and i.side = 'input'
 left join written o on o.unit_id = un.unit_id and o.side = 'output'
-left join unit_depth ud on ud.unit = un.unit_id
+left join unit_depth ud on ud.unit_id = un.unit_id
 left join motions m on m.motion = un.motion;

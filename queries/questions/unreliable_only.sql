@@ -6,7 +6,7 @@ with makers as (
     select o.object_id, u.motion, round(m.success_rate * 100) < 50 as below
     from unit_outputs o join units u on u.unit_id = o.unit_id left join motions m on m.motion = u.motion
 )
-select distinct mk.object_id as object, ob.label, mk.motion
+select distinct mk.object_id, ob.label, mk.motion
 from makers mk join objects ob on ob.object_id = mk.object_id
 where mk.object_id not in (select object_id from makers where below is not true)
-order by object, motion;
+order by object_id, motion;

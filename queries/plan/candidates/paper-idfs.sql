@@ -4,5 +4,5 @@
 -- Defines the temporary view `candidates_paper_idfs(object_id, unit_id, preference)`; lower is preferred.
 --   foonkb sql --db foon.duckdb --file queries/plan/candidates/paper-idfs.sql "from candidates_paper_idfs limit 5"
 create or replace temp view candidates_paper_idfs as
-select p.object as object_id, p.unit as unit_id, 0.0 as preference
+select p.object_id, p.unit_id, 0.0 as preference
 from produces p;
