@@ -216,6 +216,12 @@ class Planner:
             raise FoonkbError(
                 f"{db_name}: not derived for planning (no {', '.join(absent)}); run 'foonkb derive --db {db_name}'"
             )
+        outdated = [t for (t,) in con.execute(query_text("plan/outdated_derived.sql")).fetchall()]
+        if outdated:
+            raise FoonkbError(
+                f"{db_name}: an older foonkb derived it ({', '.join(outdated)} lack the columns planning reads: "
+                f"ids are object_id, unit_id, goal_object_id now); run 'foonkb derive --db {db_name}' again"
+            )
         stored, stale = (
             con.execute(query_text("derive/stored_fingerprint.sql")).fetchall()[0] if "derivation" in tables else (None, None)
         )

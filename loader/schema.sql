@@ -165,12 +165,12 @@ create table default_ingredients (
 -- Fixed mappings of a recipe's (object, state) to the FOON's name for it
 -- (default_ingredient_mapping.json); to_state null: any state.
 create table ingredient_mapping (
-    label     varchar not null,
+    object    varchar not null,
     state     varchar not null,
-    to_label  varchar not null,
+    to_object varchar not null,
     to_state  varchar,
     line      integer not null,
-    primary key (label, state)
+    primary key (object, state)
 );
 
 -- The side files the load took, by role (kitchen, goals, utensils, motions, dishes, default

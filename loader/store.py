@@ -174,7 +174,7 @@ def side_columns(
         "default_ingredients": {"label": list(default_ingredients)},
         "ingredient_mapping": transpose(
             [(m.object, m.state, m.to_object, m.to_state, m.line) for m in ingredient_mappings],
-            ("label", "state", "to_label", "to_state", "line"),
+            ("object", "state", "to_object", "to_state", "line"),
         ),
         "sidecars": transpose(sorted(sidecars.items()), ("role", "path")),
     }

@@ -49,7 +49,8 @@ def test_one_name_and_one_type_per_id_across_every_table(sample_derived_db):
         ).fetchall()
         ids = {(t, c): kind for t, c, kind in columns if c.endswith("_id")}
         assert {kind for kind in ids.values()} == {"INTEGER"}, ids
-        assert [(t, c) for t, c, _ in columns if c in ("object", "unit", "goal", "input_id")] == []
+        # ingredient_mapping's object is a label (the recipe's word), as the mapping file says
+        assert [(t, c) for t, c, kind in columns if c in ("object", "unit", "goal", "input_id") and kind != "VARCHAR"] == []
         assert ("blocked", "goal_object_id") in ids and ("choice_input", "input_object_id") in ids
         for table in ("reachable", "depth", "bare_tool", "blocked", "missing"):
             assert (table, "object_id") in ids
@@ -66,6 +67,24 @@ def test_one_name_and_one_type_per_id_across_every_table(sample_derived_db):
         )
     finally:
         con.close()
+
+
+def test_a_knowledge_base_an_older_foonkb_derived_asks_for_derive_again(run, sample_derived_db, tmp_path):
+    """Derived tables with the old column names (object, unit, goal) are named, not met by a Binder Error."""
+    db = tmp_path / "old.duckdb"
+    shutil.copy(sample_derived_db, db)
+    con = duckdb.connect(str(db))
+    con.execute("alter table reachable rename column object_id to object")
+    con.execute("alter table blocked rename column goal_object_id to goal")
+    con.close()
+    planned = run("plan", "tea", "--db", db)
+    assert planned.exit_code == 1
+    assert planned.output.strip() == (
+        f"foonkb: {db}: an older foonkb derived it (blocked, reachable lack the columns planning reads: "
+        f"ids are object_id, unit_id, goal_object_id now); run 'foonkb derive --db {db}' again"
+    )
+    assert run("derive", "--db", db).exit_code == 0
+    assert run("plan", "tea", "--db", db).exit_code == 0
 
 
 @pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')

@@ -149,6 +149,6 @@ def test_the_2022_folder_stores_adapts_lookup_tables_and_names_the_files_it_leav
     assert con.execute("select label from default_ingredients order by rowid").fetchall() == [
         ("black pepper",), ("water",), ("butter",)
     ]
-    assert con.execute("select label, state, to_label, to_state from ingredient_mapping").fetchall() == [
+    assert con.execute("select object, state, to_object, to_state from ingredient_mapping").fetchall() == [
         ("bean", "bean", "green bean", "whole")
     ]
