@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import os
 import threading
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
@@ -145,7 +146,8 @@ class LoadResult:
 
 
 def _sidecar_paths(sidecars: Sidecars) -> dict[str, str]:
-    return {role: str(path) for role, path in sidecars.__dict__.items() if path is not None}
+    """Each side file's path, absolute: the table says where it is from wherever it is read."""
+    return {role: os.path.abspath(path) for role, path in sidecars.__dict__.items() if path is not None}
 
 
 @dataclass(frozen=True)
@@ -174,7 +176,9 @@ def _read_side_files(found: Sidecars, kept: dict[str, Path], base: Stored) -> _S
         return read(path) if path is not None else type(stored)()
 
     def path_of(role: str, stored: str) -> str:
-        return stored if role in kept else str(getattr(found, role) or "")
+        """Where the file is, absolute (as ``sources.path``), or as stored when kept."""
+        path = getattr(found, role)
+        return stored if role in kept else (os.path.abspath(path) if path is not None else "")
 
     return _SideFiles(
         kitchen=take("kitchen", base.kitchen, lambda p: read_object_list(p, "kitchen")),

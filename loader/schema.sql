@@ -14,7 +14,7 @@
 -- Files the FOON was read from: one row per file.
 create table sources (
     source_id   integer primary key,
-    path        varchar not null,      -- as given on the command line
+    path        varchar not null,      -- absolute, as the load resolved the path it was given
     form        varchar not null,      -- 'text' (simple, numbered or lab form) or 'json'
     recipe      varchar not null,      -- file name without extension
     urls        varchar[] not null     -- '# Source:' lines of the lab form

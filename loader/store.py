@@ -19,6 +19,7 @@ together exactly as one load of all of them would.
 from __future__ import annotations
 
 import contextlib
+import os
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -84,7 +85,7 @@ def _columns(kb: KnowledgeBase, sidecars: dict[str, str]) -> dict[str, dict[str,
 
     return {
         "sources": transpose(
-            [(i, s.path, s.form, s.recipe, list(s.urls)) for i, s in enumerate(kb.sources)],
+            [(i, os.path.abspath(s.path), s.form, s.recipe, list(s.urls)) for i, s in enumerate(kb.sources)],
             ("source_id", "path", "form", "recipe", "urls"),
         ),
         "objects": {
@@ -140,8 +141,8 @@ def _columns(kb: KnowledgeBase, sidecars: dict[str, str]) -> dict[str, dict[str,
             ("goal_id", "object_id", "label", "in_foon", "line", "source"),
         ),
         "load_warnings": transpose(
-            [(e.path, e.line or 0, "skipped block", e.message) for s in kb.sources for e in s.skipped]
-            + [(e.path, e.line or 0, "note", e.message) for s in kb.sources for e in s.notes],
+            [(os.path.abspath(e.path), e.line or 0, "skipped block", e.message) for s in kb.sources for e in s.skipped]
+            + [(os.path.abspath(e.path), e.line or 0, "note", e.message) for s in kb.sources for e in s.notes],
             ("path", "line", "kind", "message"),
         ),
         "dishes": transpose(
@@ -252,8 +253,15 @@ def write_normalised(
     and ``side_tables`` (:func:`side_columns`). The caller owns the transaction; every table that
     is not foonkb's is left alone."""
     _replace_schema(con)
+    _absolute_source_paths(con)
     con.execute(query_text("load/fill.sql"))
     _insert_columns(con, side_tables)
+
+
+def _absolute_source_paths(con: duckdb.DuckDBPyConnection) -> None:
+    """The staged sources' paths, as given to the load, made absolute from where it runs."""
+    given = [path for (path,) in con.execute(query_text("load/staged_paths.sql")).fetchall()]
+    con.execute(query_text("load/absolute_paths.sql"), {"given": given, "absolute": [os.path.abspath(p) for p in given]})
 
 
 def _replace_schema(con: duckdb.DuckDBPyConnection) -> None:

@@ -29,6 +29,38 @@ def test_sample_corpus_loads_all_forms(run, tmp_path):
     assert con.execute("select count(*) from goals where in_foon").fetchall()[0][0] == 5
 
 
+def test_every_file_path_is_stored_absolute_whichever_folder_the_load_ran_in(run, tmp_path, monkeypatch):
+    """Issue 25: sources.path (and the side files' paths) mean the file from anywhere, not only
+    from where the load ran; an append from another folder keeps them so."""
+    import os
+    import shutil
+
+    shutil.copytree(DATA, tmp_path / "corpus")
+    (tmp_path / "elsewhere").mkdir()
+    shutil.move(tmp_path / "corpus" / "recipes" / "tea.txt", tmp_path / "elsewhere" / "tea.txt")
+    monkeypatch.chdir(tmp_path)
+    assert run("load", "corpus", "--db", "kb.duckdb").exit_code == 0
+    monkeypatch.chdir(tmp_path / "elsewhere")
+    assert run("load", "tea.txt", "--db", "../kb.duckdb", "--append").exit_code == 0
+    con = duckdb.connect(str(tmp_path / "kb.duckdb"), read_only=True)
+    try:
+        recipes = [p for (p,) in con.execute("select path from sources order by source_id").fetchall()]
+        expected = sorted(str(p) for p in (tmp_path / "corpus" / "recipes").iterdir())
+        assert recipes == expected + [str(tmp_path / "elsewhere" / "tea.txt")]
+        side = dict(con.execute("select role, path from sidecars").fetchall())
+        assert side == {
+            "goals": str(tmp_path / "corpus" / "goal_nodes.json"),
+            "kitchen": str(tmp_path / "corpus" / "kitchen.json"),
+            "motions": str(tmp_path / "corpus" / "motion.txt"),
+            "utensils": str(tmp_path / "corpus" / "utensils.txt"),
+        }
+        listed = con.execute("select distinct source from kitchen_items union select distinct source from goals").fetchall()
+        assert sorted(listed) == [(side["goals"],), (side["kitchen"],)]
+        assert all(os.path.isfile(p) for p in recipes + list(side.values()))
+    finally:
+        con.close()
+
+
 def test_stats_reports_counts(run, sample_db):
     result = run("stats", "--db", sample_db)
     assert result.exit_code == 0
