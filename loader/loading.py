@@ -2,10 +2,8 @@
 
 from __future__ import annotations
 
-import contextlib
 import os
-import threading
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -19,6 +17,7 @@ from foonkb.resources import query_text
 from .foon_json import read_object_list
 from .model import FoonObject
 from .normalise import KnowledgeBase, build_knowledge_base
+from .progress import step
 from .read import read_foon_paths, stage_foon_paths
 from .recipe_tables import (
     DishCategory,
@@ -194,37 +193,6 @@ def _read_side_files(found: Sidecars, kept: dict[str, Path], base: Stored) -> _S
     )
 
 
-STEP_DELAY = 1.0  # seconds before a step of the load is shown, and between its redraws
-
-
-@contextlib.contextmanager
-def _step(description: str, progress: bool) -> Iterator[None]:
-    """A step of the load shown on a terminal by its name and elapsed time, once it takes a second.
-
-    The step reports nothing while it runs (one SQL script), and tqdm draws a delayed bar only on
-    an update: a thread of its own redraws it every STEP_DELAY seconds (DuckDB lets go of
-    Python's lock while it works)."""
-    if not progress:
-        yield
-        return
-    from tqdm import tqdm
-
-    done = threading.Event()
-    with tqdm(desc=description, delay=STEP_DELAY, leave=False, bar_format="{desc}: {elapsed}") as bar:
-
-        def redraw() -> None:
-            while not done.wait(STEP_DELAY):
-                bar.refresh()
-
-        ticker = threading.Thread(target=redraw, name="foonkb-step", daemon=True)
-        ticker.start()
-        try:
-            yield
-        finally:
-            done.set()
-            ticker.join()
-
-
 @dataclass(frozen=True)
 class _Staged:
     """A load staged and normalised in temp tables, ready to be written."""
@@ -261,7 +229,7 @@ def _stage(
     side = _read_side_files(found, kept, base)
     stage_listed(con, side.kitchen, side.goals, side.dish_categories, side.kitchen_path, side.goals_path, side.dishes_path)
     stage_motion_rates(con, side.motion_rates)
-    with _step("normalising", progress):
+    with step("normalising", progress):
         normalise_staged(con)
     categories = [(category.types, category.dishes) for category in side.dish_categories]
     side_tables = side_columns(side.utensils, categories, side.default_ingredients, side.ingredient_mappings, _sidecar_paths(found))
@@ -327,7 +295,7 @@ def load_into(
             # knowledge base is written in one transaction, all or nothing.
             with reported(where):
                 staged = _stage(con, paths, sidecars, skip_bad_blocks, progress, append)
-            with _step("writing", progress), transaction(con, where):
+            with step("writing", progress), transaction(con, where):
                 write_normalised(con, staged.side_tables)
             return _result(con, staged, paths)
         finally:

@@ -116,12 +116,14 @@ def read_foon_paths(
     files = expand_paths(paths, exclude)
     if not files:
         raise InputError(", ".join(map(str, paths)), None, "no FOON files found (.txt, .foon or .json)")
-    from tqdm import (
-        tqdm,  # only a load draws a bar (the planner imports this package too)
-    )
+    from .progress import progress_bar, ticking
 
-    bar = tqdm(files, desc="parsing", unit="file", delay=1.0, disable=not progress, leave=False)
-    return [read_foon_file(path, skip_bad_blocks) for path in bar]
+    with ticking(progress_bar(progress, total=len(files), desc="parsing", unit="file")) as bar:
+        parsed = []
+        for path in files:
+            parsed.append(read_foon_file(path, skip_bad_blocks))
+            bar.update(1)
+    return parsed
 
 
 def stage_foon_paths(
@@ -138,8 +140,7 @@ def stage_foon_paths(
     Errors are the Python parser's, and the first bad file in path order is the one reported.
     A progress bar (in bytes) appears when reading takes over a second.
     """
-    from tqdm import tqdm
-
+    from .progress import progress_bar, ticking
     from .stage import stage_sources
     from .text_sql import TextFile, stage_text_files
 
@@ -152,8 +153,7 @@ def stage_foon_paths(
         for source_id, path in enumerate(files, start=first_source_id)
         if path.suffix.lower() != ".json"
     ]
-    bar = tqdm(total=sum(sizes.values()), desc="parsing", unit="B", unit_scale=True, delay=1.0, disable=not progress, leave=False)
-    with bar:
+    with ticking(progress_bar(progress, total=sum(sizes.values()), desc="parsing", unit="B", unit_scale=True)) as bar:
         handed_back = stage_text_files(con, texts, progress=bar.update) if texts else set()
         sent = {file.source_id for file in texts}  # their bytes are counted as the SQL reads them
         by_python = []

@@ -146,10 +146,37 @@ def test_a_step_of_the_load_that_reports_nothing_is_shown_once_it_runs_long(prog
     and elapsed time) must still appear once the step passes the delay, and only with progress."""
     import time
 
-    from foonkb.loader import loading
+    from foonkb.loader import progress as stages
 
-    monkeypatch.setattr(loading, "STEP_DELAY", 0.05)
-    with loading._step("normalising", progress):
+    monkeypatch.setattr(stages, "STEP_DELAY", 0.05)
+    with stages.step("normalising", progress):
         time.sleep(0.5)
     shown = capsys.readouterr().err
     assert ("normalising: 00:00" in shown) is progress, shown
+
+
+@pytest.mark.parametrize("progress", [True, False])
+def test_the_parsing_bar_appears_before_the_first_batch_is_parsed(progress, capsys, monkeypatch, tmp_path):
+    """Issue 25: a 200x load showed its first bar at 7 s, when the SQL parser's first 64 MB batch
+    was done; the bar now shows once the delay passes, at 0 bytes, and its clock runs."""
+    import time
+
+    import duckdb as db
+    from foonkb.loader import progress as stages
+    from foonkb.loader import read, text_sql
+    from foonkb.loader.stage import create_staging
+
+    parse = text_sql.stage_text_files
+
+    def slow_first_batch(con, files, progress):  # type: ignore[no-untyped-def]
+        time.sleep(0.5)  # the first batch, parsing: no update yet
+        return parse(con, files, progress)
+
+    monkeypatch.setattr(stages, "STEP_DELAY", 0.05)
+    monkeypatch.setattr(text_sql, "stage_text_files", slow_first_batch)
+    con = db.connect()
+    create_staging(con)
+    read.stage_foon_paths(con, [DATA / "recipes" / "tea.txt"], progress=progress)
+    shown = capsys.readouterr().err
+    assert ("parsing:   0%" in shown) is progress, shown
+    assert con.execute("select count(*) from staged_units").fetchone()[0] > 0
