@@ -17,7 +17,7 @@ from pathlib import Path
 
 import duckdb
 
-from foonkb.additions import Additions, fewest_additions
+from foonkb.additions import Additions
 from foonkb.errors import FoonkbError
 from foonkb.loader.model import FoonObject, UnitOccurrence
 from foonkb.optimal import HumanHelper
@@ -385,7 +385,7 @@ def answer_many(
         groups: tuple[tuple[FoonObject, ...], ...] = ()
         search = None
         if not tree.reachable and explain:
-            search = fewest_additions(planner.con, tree.goal.object_id)
+            search = planner.additions(tree.goal.object_id)
             groups = tuple(tuple(planner.objects(ids).values()) for ids in search.sets)
         answers.append(Answer(tree, checked, groups, search, kitchen=kitchen))
     return answers

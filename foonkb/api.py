@@ -99,6 +99,7 @@ class KnowledgeBase:
         self._owns_connection = owns_connection
         self._lock = threading.RLock()
         self._closed = False
+        self._warm: tuple[tuple[Any, ...], Planner] | None = None  # the planner of the last call, and what it read
 
     # ---- building it -----------------------------------------------------------------------
 
@@ -174,8 +175,24 @@ class KnowledgeBase:
     @property
     def planner(self) -> Planner:
         """A planner over this connection, which checks the base tables still are what derive read
-        (the connection may have changed them: a full fingerprint, not only the stale mark)."""
-        return Planner(self.con, self.name, verify_base=True)
+        (the connection may have changed them: a full fingerprint, not only the stale mark).
+
+        While the base tables and the derivation stay as they were, it is the same planner, with
+        what it read (objects, steps, the kitchen, blocked objects, fewest additions) kept warm
+        from one call to the next."""
+        from foonkb.database import table_names
+        from foonkb.plan import base_fingerprint
+        from foonkb.resources import query_text
+
+        if "derivation" not in table_names(self.con):
+            self._warm = None
+            return Planner(self.con, self.name, verify_base=True)  # says what is missing
+        fingerprint = base_fingerprint(self.con)
+        key = (fingerprint, *self.con.execute(query_text("api/derivation_key.sql")).fetchall()[0])
+        if self._warm is None or self._warm[0] != key:
+            self._warm = None
+            self._warm = (key, Planner(self.con, self.name, verify_base=True, fingerprint=fingerprint))
+        return self._warm[1]
 
     @_one_call_at_a_time
     def goals(self) -> duckdb.DuckDBPyRelation:
@@ -219,7 +236,6 @@ class KnowledgeBase:
     ) -> list[Answer]:
         """Answers for several goals (default: every goal of the goals file); ``helper`` as for :meth:`plan`."""
         from foonkb.optimal import human_helper
-        from foonkb.validate import kitchen_from_database
 
         unknown = set(helper) - {"success", "human_rate", "human_motions", "human_steps"}
         if unknown:
@@ -229,7 +245,7 @@ class KnowledgeBase:
         if isinstance(goals, (str, dict, int, Goal)):
             goals = [goals]  # one goal, not a sequence of them (a label's letters)
         chosen = planner.goals() if goals is None else [_goal(planner, g, level) for g in goals]
-        answers = answer_many(planner, chosen, strategy, kitchen_from_database(self.con), explain, time_limit, assistant)
+        answers = answer_many(planner, chosen, strategy, planner.kitchen(), explain, time_limit, assistant)
         return [answer.on(self.con) for answer in answers]
 
     @_one_call_at_a_time
@@ -251,12 +267,12 @@ class KnowledgeBase:
         never brought by the cook (``.brought``). ``level`` (1, 2, 3): FOON's level of detail an
         ingredient must be matched at for a tree to cover (``.detail`` is the level reached)."""
         from foonkb.adapt import Adapter, adapt_recipes
-        from foonkb.validate import kitchen_from_database
 
         if isinstance(max_added_steps, bool) or not isinstance(max_added_steps, int) or max_added_steps < 0:
             raise FoonkbError(f"max_added_steps: give a whole number of steps, 0 or more, not {max_added_steps!r}")
+        planner = self.planner
         adapter = Adapter(
-            self.con, self.planner, kitchen_from_database(self.con), strategy, threshold, time_limit, max_added_steps,
+            self.con, planner, planner.kitchen(), strategy, threshold, time_limit, max_added_steps,
             cook_brings=bool(cook_brings), level=level,
         )
         return adapt_recipes(adapter, recipes)

@@ -185,7 +185,7 @@ def memory_limit(con: duckdb.DuckDBPyConnection, limit: str | None) -> Iterator[
 
     if not isinstance(limit, str) or not _SIZE.fullmatch(limit):
         raise FoonkbError(f"memory limit {limit!r}: give a size such as 3GB or 500MB")
-    (before,) = con.execute(query_text("settings/memory_limit.sql")).fetchone()  # type: ignore[misc]
+    ((before,),) = con.execute(query_text("settings/memory_limit.sql")).fetchall()
     try:
         con.execute(query_text("settings/set_memory_limit.sql"), [limit])
     except duckdb.Error as error:
@@ -213,7 +213,7 @@ def _put_memory_limit_back(con: duckdb.DuckDBPyConnection, before: str) -> None:
     from foonkb.resources import query_text
 
     con.execute(query_text("settings/reset_memory_limit.sql"))
-    if con.execute(query_text("settings/memory_limit.sql")).fetchone() != (before,):
+    if con.execute(query_text("settings/memory_limit.sql")).fetchall() != [(before,)]:
         con.execute(query_text("settings/set_memory_limit.sql"), [before])
 
 

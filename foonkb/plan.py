@@ -35,6 +35,7 @@ from dataclasses import dataclass, field, replace
 
 import duckdb
 
+from foonkb.additions import Additions, fewest_additions
 from foonkb.database import table_names
 from foonkb.errors import FoonkbError
 from foonkb.loader.foon_json import parse_object_text
@@ -60,6 +61,7 @@ from foonkb.strategies import (
     STRATEGIES,
     WITH_HUMAN,
 )
+from foonkb.validate import Kitchen, kitchen_from_database
 from foonkb.writers import foon_text
 
 # Relations of rules/reachability.dl the plan queries read, and the choice tables derive stores.
@@ -205,11 +207,16 @@ class Planner:
     """
 
     def __init__(
-        self, con: duckdb.DuckDBPyConnection, db_name: str = "the database", verify_base: bool = False
+        self,
+        con: duckdb.DuckDBPyConnection,
+        db_name: str = "the database",
+        verify_base: bool = False,
+        fingerprint: int | None = None,
     ) -> None:
         """``verify_base``: recompute the fingerprint of the base tables and compare it with what
         derive recorded (a full scan: for connections that may have written anything, such as a
-        notebook's); without it, only the stale mark ``foonkb sql --write`` sets is read."""
+        notebook's); without it, only the stale mark ``foonkb sql --write`` sets is read.
+        ``fingerprint``: that fingerprint, when the caller has just computed it."""
         tables = table_names(con)
         absent = [t for t in DERIVED_TABLES if t not in tables]
         if absent:
@@ -225,21 +232,43 @@ class Planner:
         stored, stale = (
             con.execute(query_text("derive/stored_fingerprint.sql")).fetchall()[0] if "derivation" in tables else (None, None)
         )
-        if stored is None or stale or (verify_base and stored != base_fingerprint(con)):
+        current = (fingerprint if fingerprint is not None else base_fingerprint(con)) if verify_base else stored
+        if stored is None or stale or stored != current:
             raise FoonkbError(
                 f"{db_name}: the derived tables are stale (the base tables changed after 'foonkb derive', "
                 f"or it did not record what it ran on); run 'foonkb derive --db {db_name}' again"
             )
         self.con = con
+        # What a planner has read once, it keeps: it reads a derivation that does not change while
+        # it lives (a notebook's KnowledgeBase makes a new one when the tables change).
         self._objects: dict[int, FoonObject] = {}
+        self._steps: dict[int, Step] = {}
+        self._blocked: dict[int, list[int]] = {}
+        self._additions: dict[int, Additions] = {}
+        self._kitchen: Kitchen | None = None
+        self._goals: list[Goal] | None = None
 
     # ---- goals ---------------------------------------------------------------------------
 
     def goals(self) -> list[Goal]:
         """The goals of the goals file, in file order."""
-        rows = self.con.execute(query_text("plan/goals.sql")).fetchall()
-        objects = self.objects(object_id for object_id, _ in rows)
-        return [Goal(object_id, objects[object_id]) for object_id, _ in rows]
+        if self._goals is None:
+            rows = self.con.execute(query_text("plan/goals.sql")).fetchall()
+            objects = self.objects(object_id for object_id, _ in rows)
+            self._goals = [Goal(object_id, objects[object_id]) for object_id, _ in rows]
+        return list(self._goals)
+
+    def kitchen(self) -> Kitchen:
+        """The kitchen a replay starts from (:func:`foonkb.validate.kitchen_from_database`)."""
+        if self._kitchen is None:
+            self._kitchen = kitchen_from_database(self.con)
+        return self._kitchen
+
+    def additions(self, object_id: int) -> Additions:
+        """The fewest kitchen additions that make the object reachable (:func:`foonkb.additions.fewest_additions`)."""
+        if object_id not in self._additions:
+            self._additions[object_id] = fewest_additions(self.con, object_id)
+        return self._additions[object_id]
 
     def goal_by_id(self, object_id: int) -> Goal:
         """The object with id ``object_id`` as a goal."""
@@ -383,16 +412,22 @@ class Planner:
         return optima
 
     def blocked_ids(self, goal: Goal) -> list[int]:
-        rows = self.con.execute(query_text("plan/blocked_objects.sql"), {"goal": goal.object_id}).fetchall()
-        return [object_id for (object_id,) in rows]
+        if goal.object_id not in self._blocked:
+            rows = self.con.execute(query_text("plan/blocked_objects.sql"), {"goal": goal.object_id}).fetchall()
+            self._blocked[goal.object_id] = [object_id for (object_id,) in rows]
+        return list(self._blocked[goal.object_id])
 
     # ---- objects and units ---------------------------------------------------------------
 
     def steps(self, units: Iterable[int]) -> dict[int, Step]:
         """Steps for unit ids, by unit id."""
         wanted = list(dict.fromkeys(units))
-        if not wanted:
-            return {}
+        unknown = [u for u in wanted if u not in self._steps]
+        if unknown:
+            self._steps.update(self._read_steps(unknown))
+        return {u: self._steps[u] for u in wanted if u in self._steps}
+
+    def _read_steps(self, wanted: list[int]) -> dict[int, Step]:
         rows = self.con.execute(query_text("plan/units.sql"), {"units": wanted}).fetchall()
         objects = self.objects(o for _, _, inputs, outputs, *_ in rows for o in inputs + outputs)
         return {

@@ -1,11 +1,13 @@
 """Where the project's own files are: ``rules/*.dl`` and ``queries/**/*.sql``.
 
 They install inside the package (``foonkb.rules``, ``foonkb.queries``) and, in a source checkout,
-are the top-level folders of the repository.
+are the top-level folders of the repository. Their texts are read once per process: a planner
+asks for the same few queries on every call.
 """
 
 from __future__ import annotations
 
+import functools
 from importlib import resources
 from importlib.abc import Traversable
 
@@ -23,16 +25,19 @@ def query_path(name: str) -> Traversable:
     return path
 
 
+@functools.cache
 def query_text(name: str) -> str:
     """The SQL text of a query file under ``queries/``."""
     return query_path(name).read_text(encoding="utf-8")
 
 
+@functools.cache
 def rules_text(name: str) -> str:
     """The text of a rules file under ``rules/`` (``.dl`` for Soufflé, ``.lp`` for clingo)."""
     return rules_dir().joinpath(name).read_text(encoding="utf-8")
 
 
+@functools.cache
 def schema_sql() -> str:
     """The DDL of the base relations (``loader/schema.sql``, installed in ``foonkb.loader``)."""
     return resources.files("foonkb.loader").joinpath("schema.sql").read_text(encoding="utf-8")

@@ -238,7 +238,7 @@ def _stage(
 
 def _result(con: duckdb.DuckDBPyConnection, staged: _Staged, paths: Sequence[str | Path]) -> LoadResult:
     """What the load stored, read back from the tables it wrote."""
-    units, objects, files, notes = con.execute(query_text("load/counts.sql")).fetchone()  # type: ignore[misc]
+    ((units, objects, files, notes),) = con.execute(query_text("load/counts.sql")).fetchall()
     skipped = tuple(
         InputError(path, line or None, message)
         for path, line, message in con.execute(query_text("load/skipped_blocks.sql")).fetchall()

@@ -188,8 +188,8 @@ def _is_our_object_text(con: duckdb.DuckDBPyConnection, kind: str) -> bool:
     """Whether the ``object_text`` relation is the view an earlier load made (by its definition)."""
     if kind != "VIEW":
         return False
-    row = con.execute(query_text("catalog/view_sql.sql"), {"name": OBJECT_TEXT}).fetchone()
-    return row is not None and "' containing {'" in str(row[0])
+    rows = con.execute(query_text("catalog/view_sql.sql"), {"name": OBJECT_TEXT}).fetchall()
+    return bool(rows) and "' containing {'" in str(rows[0][0])
 
 
 def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
@@ -237,7 +237,7 @@ def normalise_staged(con: duckdb.DuckDBPyConnection) -> None:
     outside one, what it drops is freed at once. Stops, writing nothing, if two distinct objects
     share an identity hash."""
     con.execute(query_text("load/normalise.sql"))
-    (collisions,) = con.execute(query_text("load/identity_collisions.sql")).fetchone()  # type: ignore[misc]
+    ((collisions,),) = con.execute(query_text("load/identity_collisions.sql")).fetchall()
     if collisions:
         raise FoonkbError(
             f"{collisions} object(s) share a 64-bit identity hash with a different object; the load "
@@ -363,7 +363,7 @@ def read_back(con: duckdb.DuckDBPyConnection) -> Stored:
             query_text("append/listed_objects.sql")
         ).fetchall()
     }
-    (source_count,) = con.execute(query_text("append/source_count.sql")).fetchone()  # type: ignore[misc]
+    ((source_count,),) = con.execute(query_text("append/source_count.sql")).fetchall()
 
     def listed(name: str) -> tuple[list[tuple[FoonObject, int]], str]:
         rows = con.execute(query_text(f"append/{name}.sql")).fetchall()

@@ -176,3 +176,44 @@ def test_goals_are_a_relation_whose_ids_plan(sample_derived_db):
         assert list(answer.tree.goal.obj.states) == first[3]
     finally:
         kb.close()
+
+
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
+def test_the_planner_stays_warm_while_nothing_changes_and_not_after(tmp_path):
+    """Issue 28: one connection's planner, and what it read (objects, steps, the kitchen, fewest
+    additions), is kept from one call to the next; a changed kitchen and a new derive make a new one."""
+    import foonkb
+
+    with foonkb.connect(tmp_path / "kb.duckdb") as kb:
+        kb.load(DATA)
+        kb.derive()
+        first = {a.tree.goal.label: (a.status, str(a)) for a in kb.plan_many(strategy="idfs")}
+        planner = kb.planner
+        assert kb.planner is planner
+        again = {a.tree.goal.label: (a.status, str(a)) for a in kb.plan_many(strategy="idfs")}
+        assert again == first and first["lemonade"][0] == "cannot be made"
+        assert kb.planner is planner
+        juicer = kb.sql("select object_id from objects where label = 'juicer'").fetchall()[0][0]
+        kb.sql(
+            "insert into kitchen_items select max(item_id) + 1, $juicer, true, 0, 'test' from kitchen_items",
+            juicer=juicer,
+        )
+        kb.derive()
+        assert kb.planner is not planner
+        assert kb.plan("lemonade").status == "valid"
+        assert any(o.label == "juicer" for o in kb.planner.kitchen().objects)
+
+
+def test_sql_after_a_load_and_derive_with_a_memory_limit(tmp_path):
+    """DuckDB 2's fetchone() leaves its result open, and the next relation on the connection then
+    fails ('unfinished result from execute()'): the memory limit's check did that, so kb.sql broke
+    after kb.load(..., memory_limit=...)."""
+    import foonkb
+
+    with foonkb.connect(tmp_path / "kb.duckdb") as kb:
+        kb.load(DATA, memory_limit="1GB")
+        assert kb.sql("select count(*) from units").fetchall() == [(20,)]
+        kb.derive(memory_limit="1GB")
+        assert kb.sql("select count(*) from reachable").fetchall()[0][0] > 0
+        kb.plan("tea")
+        assert kb.sql("select count(*) from goals").fetchall() == [(5,)]

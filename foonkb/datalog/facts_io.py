@@ -107,10 +107,10 @@ def uncarried_symbol(con: duckdb.DuckDBPyConnection, select: str, types: Sequenc
         f"contains({c}, {_string(delimiter)}) or contains({c}, chr(10)) or contains({c}, chr(13))" for c in symbols
     )
     values = ", ".join(symbols)
-    row = con.execute(f"select list_value({values}) from ({select}) where {bad} limit 1").fetchone()
-    if row is None:
+    rows = con.execute(f"select list_value({values}) from ({select}) where {bad} limit 1").fetchall()
+    if not rows:
         return None
-    return next(v for v in row[0] if delimiter in v or "\n" in v or "\r" in v)
+    return next(v for v in rows[0][0] if delimiter in v or "\n" in v or "\r" in v)
 
 
 def write_fact_file(
@@ -120,14 +120,14 @@ def write_fact_file(
     The caller checks :func:`uncarried_symbol` first."""
     file = Path(path)
     if not types:  # nullary: Soufflé writes "()" for true and nothing for false
-        (count,) = con.execute(f"select count(*) from ({select})").fetchone()  # type: ignore[misc]
+        ((count,),) = con.execute(f"select count(*) from ({select})").fetchall()
         file.write_text("()\n" if count else "", encoding="utf-8")
         return 1 if count else 0
     try:
-        (count,) = con.execute(  # COPY answers with the number of rows it wrote
+        ((count,),) = con.execute(  # COPY answers with the number of rows it wrote
             f"copy (select * from ({select}) order by all) to {_string(str(file))} "
             f"(format csv, delimiter {_string(delimiter)}, header false, quote '', escape '')"
-        ).fetchone()  # type: ignore[misc]
+        ).fetchall()
     except duckdb.IOException as error:  # a full disk, say: an OSError as Python's own writes give
         import os
 
