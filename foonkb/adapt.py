@@ -25,8 +25,9 @@ query or a plain function:
    that food into a container (``transfers.sql``: salt sprinkled, olive oil poured), a step with
    that motion first puts it into the vessel the mixing step works in, as the FOON's own recipes
    do; a dish ingredient the recipe does not list (and ``default_ingredients`` does not keep) is
-   dropped from every object the tree makes, with the steps left with nothing to do, when the
-   tree still replays without it (else kept, and said so). Only objects the tree itself makes are
+   dropped from every object the tree makes, with the steps left with nothing to do (and those
+   left handling no food at all, unless a later step needs something only they make that the
+   kitchen lacks), when the tree still replays without it (else kept, and said so). Only objects the tree itself makes are
    rewritten, and every later use of one is rewritten the same way; what comes from the kitchen
    stays as it is. Each step is marked ``unchanged``, ``adapted`` (with what changed) or ``added``
    (a FOON unit unchanged, brought in to make an added ingredient, or a transfer step).
@@ -639,12 +640,17 @@ class Adapter:
         # bread from garlic bread can leave the baking with nothing to bake): the rest are kept.
         accepted: list[str] = []
         line = _dish_line(reference, dish.dish, utensils)
-        steps, goal = rewrite(reference, dish.dish, prepared, additions, accepted, utensils, line, self._transfers)
+        steps, goal = rewrite(
+            reference, dish.dish, prepared, additions, accepted, utensils, line, self._transfers, kitchen.keys, self.not_food
+        )
         result = self._replay(steps, goal, recipe, kitchen)
         # A drop must not take a listed ingredient with it (egg white and yolk made from the egg).
         present = [m for m in mappings if appears(m, steps)]
         for label in dropped:
-            trial = rewrite(reference, dish.dish, prepared, additions, accepted + [label], utensils, line, self._transfers)
+            trial = rewrite(
+                reference, dish.dish, prepared, additions, accepted + [label], utensils, line, self._transfers,
+                kitchen.keys, self.not_food,
+            )
             trial_result = self._replay(*trial, recipe, kitchen)
             if (
                 trial_result.ok
@@ -817,12 +823,21 @@ def rewrite(
     utensils: frozenset[str],
     line: tuple[set[ObjectKey], list[int]] | None = None,
     transfers: dict[tuple[str, tuple[str, ...]], Transfer] | None = None,
+    kitchen: Collection[ObjectKey] = frozenset(),
+    not_food: Collection[str] | None = None,
 ) -> tuple[tuple[AdaptedStep, ...], FoonObject]:
     """The dish's tree with ``additions`` mixed in and ``dropped`` ingredients taken out (see the
     module documentation): the units that make the additions first, then the dish's own steps,
     rewritten forward; returns the steps and the adapted dish. ``line``: the dish's line
-    (:func:`_dish_line`), when the caller rewrites the same tree several times."""
+    (:func:`_dish_line`), when the caller rewrites the same tree several times.
+
+    A step left with no food by the drops (it only moved what was dropped: pouring an empty bowl
+    into an empty processor) stays only for what a later step needs that ``kitchen`` (the keys of
+    the kitchen's objects) does not have; ``not_food`` names the labels that are no food
+    (default: ``utensils``)."""
     drop = set(dropped)
+    no_food = utensils if not_food is None else not_food
+    emptied: set[int] = set()  # id() of the steps the drops left with no food
     carriers, on_line = line if line is not None else _dish_line(steps, goal, utensils)
     mixing = [i for i in on_line if set(steps[i].motion.split()) & set(MIXING_MOTIONS)]
     anchor = mixing[-1] if mixing else on_line[0] if on_line else len(steps) - 1
@@ -903,18 +918,19 @@ def rewrite(
         if not outputs or all(o.key in needed_keys for o in outputs):
             continue
         unchanged = tuple(inputs) == step.inputs and tuple(outputs) == step.outputs
-        result.append(
-            AdaptedStep(
-                step.unit_id,
-                step.motion,
-                tuple(inputs),
-                tuple(outputs),
-                "unchanged" if unchanged else "adapted",
-                () if unchanged else tuple(changes or _output_changes(step.outputs, outputs)),
-            )
+        adapted = AdaptedStep(
+            step.unit_id,
+            step.motion,
+            tuple(inputs),
+            tuple(outputs),
+            "unchanged" if unchanged else "adapted",
+            () if unchanged else tuple(changes or _output_changes(step.outputs, outputs)),
         )
+        if not unchanged and not foods(inputs + outputs, no_food) and foods(step.inputs + step.outputs, no_food):
+            emptied.add(id(adapted))
+        result.append(adapted)
     final_goal = rename.get(goal.key, goal) or goal
-    return _prune(result, final_goal), final_goal
+    return _prune(result, final_goal, emptied, kitchen), final_goal
 
 
 def _output_changes(before: Sequence[FoonObject], after: Sequence[FoonObject]) -> list[str]:
@@ -922,9 +938,12 @@ def _output_changes(before: Sequence[FoonObject], after: Sequence[FoonObject]) -
     return [f"makes {o.describe()}" for o in after if o.key not in was]
 
 
-def _prune(steps: list[AdaptedStep], goal: FoonObject) -> tuple[AdaptedStep, ...]:
+def _prune(
+    steps: list[AdaptedStep], goal: FoonObject, emptied: Collection[int] = frozenset(), kitchen: Collection[ObjectKey] = frozenset()
+) -> tuple[AdaptedStep, ...]:
     """Keep each step once (a repeat makes nothing new), and only the steps that make something a
-    later kept step takes in, or the dish."""
+    later kept step takes in, or the dish; a step in ``emptied`` (by id: the drops left it with no
+    food) only for something of that the kitchen lacks."""
     seen: set[tuple[str, frozenset[ObjectKey], frozenset[ObjectKey]]] = set()
     once = []
     for step in steps:
@@ -935,7 +954,10 @@ def _prune(steps: list[AdaptedStep], goal: FoonObject) -> tuple[AdaptedStep, ...
     needed = {goal.key}
     kept = []
     for step in reversed(once):
-        if any(o.key in needed for o in step.outputs):
+        wanted = [o for o in step.outputs if o.key in needed]
+        if id(step) in emptied:
+            wanted = [o for o in wanted if o.key not in kitchen]
+        if wanted:
             kept.append(step)
             needed.update(o.key for o in step.inputs)
     return tuple(reversed(kept))

@@ -14,6 +14,8 @@ dish's own tree beside it, and use nothing of how the adapter chose:
   for it and whether that label is a utensil;
 * **added last**: whether an ingredient is added into the tree's last step (plating, slicing:
   rarely where a cook adds it);
+* **empty-handed steps**: steps a dropped ingredient left handling no food at all (pouring an
+  empty bowl into an empty processor): a cook skips them;
 * **replays** and **covers**, as the adapter's validator-backed verdict says.
 
 And for a lab recipe held out of the FOON and adapted back from its raw ingredients
@@ -48,6 +50,7 @@ class Quality:
     covers: bool
     added_last: bool = False  # an ingredient is added at the tree's last step (served, sliced)
     brought: int = 0  # listed ingredients the cook brings (foonkb.analogy): the kitchen lacks them
+    empty_handed: int = 0  # steps a drop left handling no food (only empty vessels and tools)
 
     @property
     def longest_addition(self) -> int:
@@ -117,9 +120,12 @@ def measure(
         if m.how == SUBSTITUTE and m.standing_label is not None and m.standing_label != m.ingredient.object
     )
     added_last = bool(steps) and any(change.startswith("added ") for change in steps[-1].changes)
+    empty_handed = sum(
+        1 for s in steps if any(c.endswith("(dropped)") for c in s.changes) and not foods(s.inputs + s.outputs, not_food)
+    )
     return Quality(
         adaptation.recipe.id, foreign, added_steps, substitutes, adaptation.replays, adaptation.covers, added_last,
-        len(adaptation.brought),
+        len(adaptation.brought), empty_handed,
     )
 
 

@@ -818,3 +818,37 @@ def test_a_match_under_its_own_name_is_an_object_of_that_name(adapter, kitchen_o
                     name, label = m.ingredient.object, m.object.label
                     assert name in (label, label + "s", label + "es"), (listed, m)
 
+
+
+@pytest.mark.parametrize("board_in_kitchen", [True, False])
+def test_a_step_the_drops_leave_with_no_food_goes_unless_the_kitchen_lacks_what_it_makes(board_in_kitchen):
+    """Garlic bread without its garlic: the step that moved the garlic off the board into the
+    processor bowl moves nothing (an empty bowl, an empty board); it goes when the kitchen has
+    the empty board the bread is then put on, and stays when only that step gives it."""
+    from foonkb.adapt import rewrite
+    from foonkb.loader.model import FoonObject as O
+    from foonkb.plan import Step
+
+    utensils = frozenset({"cutting board", "processor bowl", "knife", "tray"})
+    garlic = O("garlic", ("chopped",), (), "cutting board")
+    empty_bowl, empty_board = O("processor bowl", ("empty",)), O("cutting board", ("empty",))
+    bowl_of_garlic = O("processor bowl", (), ("garlic",))
+    bread = O("bread", ("whole",))
+    on_board = O("bread", ("whole",), (), "cutting board")
+    dish = O("garlic bread", ("baked",), ("bread", "garlic"), "tray")
+    steps = [
+        Step(1, "pick-and-place", (empty_bowl, garlic), (bowl_of_garlic, empty_board), 1, None, 2),
+        Step(2, "pick-and-place", (empty_board, bread), (on_board,), 2, None, 2),
+        Step(3, "pour", (bowl_of_garlic, on_board), (dish,), 3, None, 2),
+    ]
+    kitchen = {empty_bowl.key, garlic.key, bread.key} | ({empty_board.key} if board_in_kitchen else set())
+    adapted, goal = rewrite(steps, dish, [], [], ["garlic"], utensils, kitchen=kitchen, not_food=utensils)
+    assert goal.ingredients == ("bread",)
+    motions = [(s.unit_id, [o.describe() for o in s.inputs]) for s in adapted]
+    if board_in_kitchen:
+        assert [u for u, _ in motions] == [2, 3]
+    else:  # the board comes only from the first step: it stays, though it moves no food now
+        assert motions[0] == (1, ["processor bowl (empty)"]) and [u for u, _ in motions] == [1, 2, 3]
+    # Without the kitchen (the default), every step that makes something needed stays, as before.
+    kept, _ = rewrite(steps, dish, [], [], ["garlic"], utensils)
+    assert [s.unit_id for s in kept] == [1, 2, 3]
