@@ -876,8 +876,11 @@ def rewrite(
             vessels = [o.container for o in step.outputs if o.key in carriers and o.container]
             for obj in additions:
                 move = (transfers or {}).get((obj.label, tuple(sorted(obj.states))))
-                if move is not None and vessels and obj.container != vessels[0]:
-                    moved = FoonObject(obj.label, obj.states, obj.ingredients, vessels[0])
+                inside = FoonObject(obj.label, obj.states, obj.ingredients, vessels[0]) if vessels else None
+                if inside is not None and obj.container != inside.container and inside.key in kitchen:
+                    obj = inside  # the kitchen has it in that vessel already: no step puts it there
+                elif move is not None and inside is not None and obj.container != inside.container:
+                    moved = inside
                     result.append(
                         AdaptedStep(
                             move.unit_id, move.motion, (obj,), (moved,), "added",

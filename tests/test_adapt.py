@@ -852,3 +852,34 @@ def test_a_step_the_drops_leave_with_no_food_goes_unless_the_kitchen_lacks_what_
     # Without the kitchen (the default), every step that makes something needed stays, as before.
     kept, _ = rewrite(steps, dish, [], [], ["garlic"], utensils)
     assert [s.unit_id for s in kept] == [1, 2, 3]
+
+
+@pytest.mark.parametrize("in_kitchen", [True, False])
+def test_no_step_puts_an_addition_where_the_kitchen_already_has_it(in_kitchen):
+    """Milk is poured into the mixing bowl as the FOON pours it, unless the kitchen already holds
+    milk in a bowl: that milk goes in as it is, with no transfer step."""
+    from foonkb.adapt import Transfer, rewrite
+    from foonkb.loader.model import FoonObject as O
+    from foonkb.plan import Step
+
+    utensils = frozenset({"bowl", "pan"})
+    egg, empty = O("egg", ("cracked",)), O("bowl", ("empty",))
+    batter = O("batter", ("mixed",), ("egg",), "bowl")
+    cake = O("cake", ("baked",), ("egg",), "pan")
+    steps = [
+        Step(1, "mix", (empty, egg), (batter,), 1, None, 2),
+        Step(2, "bake", (batter, O("pan")), (cake,), 2, None, 2),
+    ]
+    milk = O("milk", ("liquid",), (), "carton")
+    in_bowl = O("milk", ("liquid",), (), "bowl")
+    pour = {("milk", ("liquid",)): Transfer("pour", 3, 77, "cup")}
+    kitchen = {egg.key, empty.key, milk.key} | ({in_bowl.key} if in_kitchen else set())
+    adapted, goal = rewrite(steps, cake, [], [milk], [], utensils, transfers=pour, kitchen=kitchen)
+    assert "milk" in goal.ingredients
+    (mix,) = [s for s in adapted if s.unit_id == 1]
+    assert in_bowl in mix.inputs and f"added {in_bowl.describe()}" in mix.changes
+    moves = [s for s in adapted if s.change == "added"]
+    if in_kitchen:
+        assert moves == []
+    else:
+        assert [(s.unit_id, s.motion, s.inputs, s.outputs) for s in moves] == [(77, "pour", (milk,), (in_bowl,))]

@@ -42,7 +42,7 @@ def test_the_summary_the_readme_states(adapted):
     assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (868, 868, 1)
     assert everything.median_steps == 17
     assert {t: rows[t].median_steps for t in TYPES} == {
-        "bread": 13, "cake": 20, "drinks": 11, "noodle": 20, "omelette": 15, "rice": 17, "salad": 16, "soup": 23,
+        "bread": 13, "cake": 20, "drinks": 11, "noodle": 20, "omelette": 15, "rice": 17, "salad": 15.5, "soup": 23,
     }
     assert [(t, rows[t].recipes, rows[t].covering) for t in TYPES] == [
         ("bread", 120, 113), ("cake", 120, 113), ("drinks", 120, 109), ("noodle", 120, 103),
@@ -159,3 +159,7 @@ def test_the_transfers_the_readme_names(adapted):
     assert puts and puts[0][1].startswith("puts chive (leaf, whole) into [cooking pan], as 2 unit(s) of the FOON pick-and-place chive")
     assert puts[0][0] == rows[0][4] == 1103  # the step names the lowest of the units it follows
     assert not any(c.startswith("puts egg (whole)") and " pour egg " in c for a in results for s in a.steps for c in s.changes)
+    # Where the kitchen holds the food in the vessel already (egg (whole) in [bowl]), no step puts it there.
+    transfers = [s for a in results for s in a.steps if s.change == "added" and s.changes and s.changes[0].startswith("puts ")]
+    assert len(transfers) == 3482
+    assert not any(s.changes[0].startswith("puts egg (whole) into [bowl]") for s in transfers)
