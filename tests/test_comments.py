@@ -11,6 +11,19 @@ import pytest
 from conftest import REPO
 
 
+def altered_copy(db, tmp_path, *statements: str):  # type: ignore[no-untyped-def]
+    """A copy of ``db`` with ``statements`` run on it, as an older foonkb would have left it."""
+    copy = tmp_path / "old.duckdb"
+    shutil.copy(db, copy)
+    con = duckdb.connect(str(copy))
+    try:
+        for statement in statements:
+            con.execute(statement)
+    finally:
+        con.close()
+    return copy
+
+
 def comments(db) -> dict[str, str | None]:
     con = duckdb.connect(str(db), read_only=True)
     try:
@@ -71,12 +84,11 @@ def test_one_name_and_one_type_per_id_across_every_table(sample_derived_db):
 
 def test_a_knowledge_base_an_older_foonkb_derived_asks_for_derive_again(run, sample_derived_db, tmp_path):
     """Derived tables with the old column names (object, unit, goal) are named, not met by a Binder Error."""
-    db = tmp_path / "old.duckdb"
-    shutil.copy(sample_derived_db, db)
-    con = duckdb.connect(str(db))
-    con.execute("alter table reachable rename column object_id to object")
-    con.execute("alter table blocked rename column goal_object_id to goal")
-    con.close()
+    db = altered_copy(
+        sample_derived_db, tmp_path,
+        "alter table reachable rename column object_id to object",
+        "alter table blocked rename column goal_object_id to goal",
+    )
     planned = run("plan", "tea", "--db", db)
     assert planned.exit_code == 1
     assert planned.output.strip() == (
@@ -156,11 +168,7 @@ def test_a_users_own_object_text_is_never_replaced(run, sample_db, tmp_path):
 def test_a_knowledge_base_from_before_object_text_gets_it_when_opened(run, sample_derived_db, tmp_path):
     import hashlib
 
-    db = tmp_path / "old.duckdb"
-    shutil.copy(sample_derived_db, db)
-    con = duckdb.connect(str(db))
-    con.execute("drop view object_text")  # as a load before the view existed left it
-    con.close()
+    db = altered_copy(sample_derived_db, tmp_path, "drop view object_text")  # as a load before the view existed left it
     before = hashlib.sha256(db.read_bytes()).hexdigest()
     result = run("sql", "--file", "queries/analytics/shared_intermediates.sql", "--db", db, "--format", "csv")
     assert result.exit_code == 0 and result.output.startswith("object,used_by_other_recipes")
