@@ -68,7 +68,7 @@ def recipe1m(args: argparse.Namespace) -> None:
     print(f"3 or more foreign foods: {share(sum(len(q.foreign) >= 3 for q in qualities), n)}")
     print(f"no addition of {DETOUR_STEPS} or more added steps: {share(sum(not q.has_detour for q in qualities), n)} (target 95%)")
     handed = [q.empty_handed for q in qualities if q.empty_handed]
-    print(f"steps a dropped ingredient left handling no food: {sum(handed)}, in {share(len(handed), n)} trees")
+    print(f"steps a dropped ingredient left doing nothing to food: {sum(handed)}, in {share(len(handed), n)} trees")
     print(f"an ingredient added at the tree's last step: {share(sum(q.added_last for q in qualities), n)}")
     pairs = Counter((listed, stand) for q in qualities for listed, stand, _ in q.substitutes)
     utensils = Counter((listed, stand) for q in qualities for listed, stand, tool in q.substitutes if tool)

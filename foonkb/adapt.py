@@ -831,10 +831,11 @@ def rewrite(
     rewritten forward; returns the steps and the adapted dish. ``line``: the dish's line
     (:func:`_dish_line`), when the caller rewrites the same tree several times.
 
-    A step left with no food by the drops (it only moved what was dropped: pouring an empty bowl
-    into an empty processor) stays only for what a later step needs that ``kitchen`` (the keys of
-    the kitchen's objects) does not have; ``not_food`` names the labels that are no food
-    (default: ``utensils``)."""
+    A step the drops left doing nothing to food (it only moved what was dropped: pouring an empty
+    bowl into an empty processor, or from the pot into a spoon of nothing) stays only for what a
+    later step needs that it does not merely pass through and ``kitchen`` (the keys of the
+    kitchen's objects) does not have; ``not_food`` names the labels that are no food (default:
+    ``utensils``)."""
     drop = set(dropped)
     no_food = utensils if not_food is None else not_food
     emptied: set[int] = set()  # id() of the steps the drops left with no food
@@ -929,7 +930,15 @@ def rewrite(
             "unchanged" if unchanged else "adapted",
             () if unchanged else tuple(changes or _output_changes(step.outputs, outputs)),
         )
-        if not unchanged and not foods(inputs + outputs, no_food) and foods(step.inputs + step.outputs, no_food):
+        # Emptied: a drop left it doing nothing to food (every food it gives back it took in as
+        # it is: a pot poured from into nothing), where it did something before.
+        taken = {i.key for i in inputs}
+        if (
+            not unchanged
+            and any(c.endswith("(dropped)") for c in changes)
+            and all(o.key in taken for o in outputs if foods([o], no_food))
+            and foods(step.inputs + step.outputs, no_food)
+        ):
             emptied.add(id(adapted))
         result.append(adapted)
     final_goal = rename.get(goal.key, goal) or goal
@@ -945,8 +954,8 @@ def _prune(
     steps: list[AdaptedStep], goal: FoonObject, emptied: Collection[int] = frozenset(), kitchen: Collection[ObjectKey] = frozenset()
 ) -> tuple[AdaptedStep, ...]:
     """Keep each step once (a repeat makes nothing new), and only the steps that make something a
-    later kept step takes in, or the dish; a step in ``emptied`` (by id: the drops left it with no
-    food) only for something of that the kitchen lacks."""
+    later kept step takes in, or the dish; a step in ``emptied`` (by id: the drops left it doing
+    nothing to food) only for something of that it does not pass through and the kitchen lacks."""
     seen: set[tuple[str, frozenset[ObjectKey], frozenset[ObjectKey]]] = set()
     once = []
     for step in steps:
@@ -958,8 +967,9 @@ def _prune(
     kept = []
     for step in reversed(once):
         wanted = [o for o in step.outputs if o.key in needed]
-        if id(step) in emptied:
-            wanted = [o for o in wanted if o.key not in kitchen]
+        if id(step) in emptied:  # what it passes through, or the kitchen has, is no reason to keep it
+            taken = {i.key for i in step.inputs}
+            wanted = [o for o in wanted if o.key not in kitchen and o.key not in taken]
         if wanted:
             kept.append(step)
             needed.update(o.key for o in step.inputs)

@@ -14,8 +14,9 @@ dish's own tree beside it, and use nothing of how the adapter chose:
   for it and whether that label is a utensil;
 * **added last**: whether an ingredient is added into the tree's last step (plating, slicing:
   rarely where a cook adds it);
-* **empty-handed steps**: steps a dropped ingredient left handling no food at all (pouring an
-  empty bowl into an empty processor): a cook skips them;
+* **empty-handed steps**: steps a dropped ingredient left doing nothing to food, every food they
+  give back taken in as it is (pouring an empty bowl into an empty processor, or from the pot into
+  a spoon of nothing): a cook skips them;
 * **replays** and **covers**, as the adapter's validator-backed verdict says.
 
 And for a lab recipe held out of the FOON and adapted back from its raw ingredients
@@ -50,7 +51,7 @@ class Quality:
     covers: bool
     added_last: bool = False  # an ingredient is added at the tree's last step (served, sliced)
     brought: int = 0  # listed ingredients the cook brings (foonkb.analogy): the kitchen lacks them
-    empty_handed: int = 0  # steps a drop left handling no food (only empty vessels and tools)
+    empty_handed: int = 0  # steps a drop left doing nothing to food (what food they give back, they took in)
 
     @property
     def longest_addition(self) -> int:
@@ -121,7 +122,10 @@ def measure(
     )
     added_last = bool(steps) and any(change.startswith("added ") for change in steps[-1].changes)
     empty_handed = sum(
-        1 for s in steps if any(c.endswith("(dropped)") for c in s.changes) and not foods(s.inputs + s.outputs, not_food)
+        1
+        for s in steps
+        if any(c.endswith("(dropped)") for c in s.changes)
+        and all(o.key in {i.key for i in s.inputs} for o in s.outputs if foods([o], not_food))
     )
     return Quality(
         adaptation.recipe.id, foreign, added_steps, substitutes, adaptation.replays, adaptation.covers, added_last,

@@ -883,3 +883,31 @@ def test_no_step_puts_an_addition_where_the_kitchen_already_has_it(in_kitchen):
         assert moves == []
     else:
         assert [(s.unit_id, s.motion, s.inputs, s.outputs) for s in moves] == [(77, "pour", (milk,), (in_bowl,))]
+
+
+def test_a_step_the_drops_leave_passing_the_pot_through_goes():
+    """Soup without its garlic: the step that poured the garlic from a spoon into the pot now gives
+    back the pot as it took it in, and an empty spoon: it does nothing to food, so it goes, and
+    the pot comes from the step before."""
+    from foonkb.adapt import rewrite
+    from foonkb.loader.model import FoonObject as O
+    from foonkb.plan import Step
+
+    utensils = frozenset({"pot", "spoon", "ladle", "bowl"})
+    onion = O("onion", ("chopped",))
+    pot = O("pot", ("hot", "empty"))
+    with_onion = O("pot", ("hot",), ("onion",))
+    garlic = O("garlic", ("paste",), (), "spoon")
+    with_garlic = O("pot", ("hot",), ("onion", "garlic"))
+    soup = O("soup", ("cooked",), ("onion", "garlic"), "pot")
+    served = O("soup", ("cooked",), ("onion", "garlic"), "bowl")
+    steps = [
+        Step(1, "pour", (pot, onion), (with_onion,), 1, None, 2),
+        Step(2, "pour", (with_onion, garlic), (with_garlic, O("spoon", ("empty",))), 2, None, 2),
+        Step(3, "cook", (with_garlic,), (soup,), 3, None, 1),
+        Step(4, "ladle", (soup, O("bowl", ("empty",)), O("ladle")), (served,), 4, None, 3),
+    ]
+    adapted, goal = rewrite(steps, served, [], [], ["garlic"], utensils, not_food=utensils)
+    assert goal.ingredients == ("onion",)
+    assert [s.unit_id for s in adapted] == [1, 3, 4]
+    assert adapted[1].inputs == (with_onion,)  # the pot as the first step left it

@@ -40,9 +40,9 @@ def test_the_summary_the_readme_states(adapted):
     assert (everything.recipes, everything.trees, everything.replaying) == (960, 960, 960)
     # The three recipes listing an ingredient with no name (two salads, an omelette) do not cover.
     assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (868, 868, 1)
-    assert everything.median_steps == 17
+    assert everything.median_steps == 16
     assert {t: rows[t].median_steps for t in TYPES} == {
-        "bread": 13, "cake": 20, "drinks": 11, "noodle": 20, "omelette": 15, "rice": 17, "salad": 15.5, "soup": 23,
+        "bread": 13, "cake": 18, "drinks": 11, "noodle": 19, "omelette": 15, "rice": 17, "salad": 15.5, "soup": 22,
     }
     assert [(t, rows[t].recipes, rows[t].covering) for t in TYPES] == [
         ("bread", 120, 113), ("cake", 120, 113), ("drinks", 120, 109), ("noodle", 120, 103),
@@ -92,7 +92,7 @@ def test_the_quality_the_readme_states(adapted):
     assert max(q.longest_addition for q in qualities) == 4
     assert not any(tool for q in qualities for _, _, tool in q.substitutes)
     assert sum(q.added_last for q in qualities) == 148
-    # No step is left moving only empty vessels after a drop (319 such steps, in 238 trees, before).
+    # No step a drop left doing nothing to food (994 such steps, in 475 trees, before they went).
     assert sum(q.empty_handed for q in qualities) == 0
     substitutes = [m for a in results for m in a.mappings if m.how == SUBSTITUTE and m.object is not None]
     assert substitutes and all(m.reason or m.match in ("exact", "plural", "fixed", "compound") for m in substitutes)
