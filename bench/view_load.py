@@ -5,7 +5,7 @@ For the universal FOON's greek salad (idfs, 30 units) and hand-made trees of 100
 median over --repeat fresh loads of: navigation to the first frame drawn on the canvas (what the
 page measures itself, ``window.foonkbView.sinceNavigation``), and the drawing's parts (building the
 graph, the dagre layout, placing utensils and leftovers, the first frame). Target: a 100-unit tree
-drawn in under 2 s (tests/test_view.py checks the best of three).
+drawn in under 2 s (measured here only: tests/test_view.py checks the page draws it whole).
 
     python bench/view_load.py [--repeat 5]
 """
