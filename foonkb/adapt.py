@@ -769,6 +769,13 @@ def foods(objects: Iterable[FoonObject], not_food: Collection[str]) -> set[str]:
     return found
 
 
+def passes_food_through(inputs: Sequence[FoonObject], outputs: Sequence[FoonObject], not_food: Collection[str]) -> bool:
+    """Whether a step does nothing to food: every food it gives back, it took in as it is (an
+    empty bowl poured into an empty processor, a pot poured from into an empty spoon)."""
+    taken = {i.key for i in inputs}
+    return all(o.key in taken for o in outputs if foods([o], not_food))
+
+
 def appears(mapping: Mapping, steps: Sequence[AdaptedStep]) -> bool:
     """Whether what stands for a listed ingredient is in some step (its label, at least its states)."""
     if mapping.how in LEFT_OUT:
@@ -838,7 +845,7 @@ def rewrite(
     ``utensils``)."""
     drop = set(dropped)
     no_food = utensils if not_food is None else not_food
-    emptied: set[int] = set()  # id() of the steps the drops left with no food
+    emptied: set[int] = set()  # id() of the steps the drops left doing nothing to food
     carriers, on_line = line if line is not None else _dish_line(steps, goal, utensils)
     mixing = [i for i in on_line if set(steps[i].motion.split()) & set(MIXING_MOTIONS)]
     anchor = mixing[-1] if mixing else on_line[0] if on_line else len(steps) - 1
@@ -847,15 +854,18 @@ def rewrite(
     result: list[AdaptedStep] = list(prepared)
     for index, step in enumerate(steps):
         changes: list[str] = []
+        lost = False  # a drop took one of its inputs
         pairs: list[tuple[FoonObject, FoonObject]] = []  # (as written, as rewritten)
         for given in step.inputs:
             if given.key in rename:
                 now = rename[given.key]
                 if now is None:
                     changes.append(f"no {given.describe()} (dropped)")
+                    lost = True
                     continue
             elif given.label in drop:
                 changes.append(f"no {given.describe()} (dropped)")
+                lost = True
                 continue
             else:
                 now = given
@@ -930,15 +940,8 @@ def rewrite(
             "unchanged" if unchanged else "adapted",
             () if unchanged else tuple(changes or _output_changes(step.outputs, outputs)),
         )
-        # Emptied: a drop left it doing nothing to food (every food it gives back it took in as
-        # it is: a pot poured from into nothing), where it did something before.
-        taken = {i.key for i in inputs}
-        if (
-            not unchanged
-            and any(c.endswith("(dropped)") for c in changes)
-            and all(o.key in taken for o in outputs if foods([o], no_food))
-            and foods(step.inputs + step.outputs, no_food)
-        ):
+        # Emptied: a drop left it doing nothing to food, where it handled food before.
+        if not unchanged and lost and passes_food_through(inputs, outputs, no_food) and foods(step.inputs + step.outputs, no_food):
             emptied.add(id(adapted))
         result.append(adapted)
     final_goal = rename.get(goal.key, goal) or goal

@@ -517,10 +517,9 @@ def lexicon(db_path: str) -> None:
 
 def _open_planner(db_path: str):  # type: ignore[no-untyped-def]
     from foonkb.plan import Planner
-    from foonkb.validate import kitchen_from_database
 
-    con = _open(db_path)
-    return Planner(con, db_path), kitchen_from_database(con)
+    planner = Planner(_open(db_path), db_path)
+    return planner, planner.kitchen()
 
 
 FORMATS = {"foon": ".txt", "json": ".json", "dot": ".dot", "svg": ".svg", "png": ".png", "html": ".html"}

@@ -19,7 +19,7 @@ import duckdb
 from foonkb.database import memory_limit as limit_memory
 from foonkb.database import open_database, relations, table_names, transaction
 from foonkb.datalog import Evaluator, choose_engine, compile_file, output_files, run_souffle
-from foonkb.datalog.facts_io import read_outputs
+from foonkb.datalog.facts_io import SQL_TYPES, read_outputs
 from foonkb.datalog.sql import table
 from foonkb.errors import FoonkbError
 from foonkb.datalog.check import CheckedProgram
@@ -32,7 +32,7 @@ from foonkb.resources import query_text, rules_dir, rules_text
 RULES_FILE = "reachability.dl"
 # The rules' numbers are ids and round counts, stored as the base tables' ids are (INTEGER), so
 # `join ... using (object_id)` joins derived and base tables alike; Soufflé's number is 32-bit too.
-_STORED_TYPES = {"number": "integer", "symbol": "varchar"}
+_STORED_TYPES = {**SQL_TYPES, "number": "integer"}
 
 
 @dataclass(frozen=True)

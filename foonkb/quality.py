@@ -31,7 +31,7 @@ from collections.abc import Collection, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from foonkb.adapt import ADDED, LEFT_OUT, SUBSTITUTE, Adaptation, Adapter, appears, foods
+from foonkb.adapt import ADDED, LEFT_OUT, SUBSTITUTE, Adaptation, Adapter, appears, foods, passes_food_through
 from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
 from foonkb.loader.recipes import Recipe
 from foonkb.plan import Step
@@ -124,8 +124,7 @@ def measure(
     empty_handed = sum(
         1
         for s in steps
-        if any(c.endswith("(dropped)") for c in s.changes)
-        and all(o.key in {i.key for i in s.inputs} for o in s.outputs if foods([o], not_food))
+        if any(c.endswith("(dropped)") for c in s.changes) and passes_food_through(s.inputs, s.outputs, not_food)
     )
     return Quality(
         adaptation.recipe.id, foreign, added_steps, substitutes, adaptation.replays, adaptation.covers, added_last,

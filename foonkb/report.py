@@ -242,13 +242,12 @@ def _tree_sizes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path) -> str
         helper_table,
     )
     from foonkb.plan import Planner
-    from foonkb.validate import kitchen_from_database
 
     planner = Planner(con, db_name)
     goals = planner.goals()
     if not goals:
         return "\n## Task tree sizes\n\nThe knowledge base has no goals.\n"
-    answers = all_answers(planner, goals, kitchen_from_database(con))
+    answers = all_answers(planner, goals, planner.kitchen())
     sizes = {s: [len(a.tree.steps) if a.tree.steps else None for a in column] for s, column in answers.items()}
     replays = {s: [a.status for a in column] for s, column in answers.items()}
     _tree_size_chart(work / "tree_sizes.png", [g.label for g in goals], sizes)
@@ -265,7 +264,7 @@ def _tree_sizes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path) -> str
 
     rows = [[goal.label] + [cell(s, i) for s in sizes] for i, goal in enumerate(goals)]
     _optimal_chart(work / "greedy_vs_optimal.png", [g.label for g in goals], answers)
-    helped = helper_answers(planner, goals, kitchen_from_database(con))
+    helped = helper_answers(planner, goals, planner.kitchen())
     _helper_chart(work / "human_helper.png", [g.label for g in goals], answers, helped)
     return (
         "\n## Task tree sizes per goal and strategy\n\n"
@@ -297,10 +296,9 @@ def _adapted_recipes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path, r
         summary_rows,
     )
     from foonkb.plan import Planner
-    from foonkb.validate import kitchen_from_database
 
     planner = Planner(con, db_name)
-    results = adapt_recipes(Adapter(con, planner, kitchen_from_database(con)), recipes)
+    results = adapt_recipes(Adapter(con, planner, planner.kitchen()), recipes)
     summary = summarise(results)
     _adaptation_chart(work / "adapted_recipes.png", [row for row in summary if row.type != "all"])
     return (
