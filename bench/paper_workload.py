@@ -5,18 +5,27 @@ and h2 (75 trees, each replayed and written). Prints each command's wall time (m
 --repeat runs, each a new process), the part of it that is starting the process (the median of
 ``foonkb --help``), the total against issue 12's target of 0.7 s, and the floor under any five
 commands: five processes that only import DuckDB and open the knowledge base. The issue measured the
-paper's own tool at 2.2 s on this machine (preprocess plus 25 goals x 4 searches); that tool is not
-run here.
+paper's own tool at 2.2 s on this machine (preprocess plus 25 goals x 4 searches); ``--one-process``
+runs it beside foonkb.
 
     python bench/paper_workload.py [--repeat 5]
-    python bench/paper_workload.py --one-process [--repeat 5]
 
 ``--one-process`` (issue 28) runs the same work through the Python API in one process, as a
 notebook or a script does: import and connect, ``load`` of the universal FOON, ``derive``, and the
 75 paper-mode trees of ``plan_many`` (paper-idfs, paper-h1, paper-h2 over the 25 goals), each
-repeat a fresh interpreter; it prints the median of each stage and of the whole process. The
-paper's tool is not on this machine (no copy of it is stored here), so the ratio against it
-cannot be run: the issue measured it at 2.1-2.3 s here, for a target of at most 0.45 s.
+repeat a fresh interpreter; it prints the median of each stage and of the whole process.
+
+Paired with it, in the same run, the paper's tool: ``preprocess.create_graph`` (FOON.txt -> FOON.pkl) then
+``search_Main.py`` (25 goals x 4 searches: BFS, IDFS and the greedy H1 and H2), as published in
+ryanstapf/FOONSearch, run on ``shared/foon/universal``'s files (the snapshot's FOON.txt, kitchen,
+goals, motion rates and utensils are byte for byte those). Its three Python files are read from
+``--paper-tool``: a checkout of that repository, or the git directory ``fetch
+github:ryanstapf/FOONSearch`` leaves (by default ``../.mirror/ryanstapf+FOONSearch/repo`` beside
+the project, when it is there); nothing of it is kept in this repository. foonkb and the tool run
+alternately, each repeat in fresh processes; the ratio is the median of the pairs' ratios.
+Without the tool, the foonkb figures alone are printed, and the line says why.
+
+    python bench/paper_workload.py --one-process [--repeat 5] [--paper-tool DIR]
 """
 
 from __future__ import annotations
@@ -51,25 +60,92 @@ print(json.dumps(stages))
 """
 
 
+PAPER_TOOL_FILES = ("FOON_class.py", "preprocess.py", "search_Main.py")
+PAPER_TOOL_DATA = ("FOON.txt", "goal_nodes.json", "kitchen.json", "motion.txt", "utensils.txt")
+DEFAULT_PAPER_TOOL = Path(__file__).resolve().parents[1].parent / ".mirror" / "ryanstapf+FOONSearch" / "repo"
+
+
+def paper_tool_sources(where: Path | None) -> dict[str, bytes] | None:
+    """The tool's Python files from a checkout or from a git directory (HEAD); None when absent."""
+    import subprocess
+
+    if where is None or not where.exists():
+        return None
+    if all((where / name).is_file() for name in PAPER_TOOL_FILES):
+        return {name: (where / name).read_bytes() for name in PAPER_TOOL_FILES}
+    sources = {}
+    for name in PAPER_TOOL_FILES:
+        shown = subprocess.run(["git", "--git-dir", str(where), "show", f"HEAD:{name}"], capture_output=True)
+        if shown.returncode != 0:
+            raise SystemExit(f"--paper-tool {where}: neither a checkout nor a git directory holding {name}")
+        sources[name] = shown.stdout
+    return sources
+
+
+def run_paper_tool(sources: dict[str, bytes], universal: Path) -> dict[str, float]:
+    """One run of the tool in a fresh folder: preprocess, then the 25 goals x 4 searches (wall s of each)."""
+    import shutil
+    import subprocess
+    import time
+
+    with tempfile.TemporaryDirectory(prefix="paper-tool-") as tmp:
+        for name, text in sources.items():
+            (Path(tmp) / name).write_bytes(text)
+        for name in PAPER_TOOL_DATA:
+            shutil.copyfile(universal / name, Path(tmp) / name)
+        seconds = {}
+        # preprocess.py only defines create_graph (the snapshot ships the FOON.pkl it made): call it.
+        for stage, command in (
+            ("preprocess", ["-c", "from preprocess import create_graph; create_graph('FOON.txt')"]),
+            ("searches", ["search_Main.py"]),
+        ):
+            started = time.perf_counter()
+            subprocess.run([sys.executable, *command], cwd=tmp, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, check=True)
+            seconds[stage] = time.perf_counter() - started
+        trees = len(list(Path(tmp).glob("output_*.txt")))
+        if trees != 100:
+            raise SystemExit(f"the paper's tool wrote {trees} task-tree files, not 25 goals x 4 searches = 100")
+        seconds["whole"] = seconds["preprocess"] + seconds["searches"]
+        return seconds
+
+
 def one_process(args) -> None:  # type: ignore[no-untyped-def]
-    """The workload through the API in one process, --repeat fresh interpreters: each stage's median."""
+    """The workload through the API in one process, --repeat fresh interpreters: each stage's median,
+    paired with the paper's tool when it is at hand."""
     import json
     import statistics
     import subprocess
 
-    runs = [
-        json.loads(subprocess.run([sys.executable, "-c", ONE_PROCESS, str(args.shared)], capture_output=True, text=True, check=True).stdout)
-        for _ in range(args.repeat)
-    ]
+    tool = paper_tool_sources(args.paper_tool)
+    runs, tool_runs = [], []
+    for _ in range(args.repeat):
+        runs.append(json.loads(subprocess.run(
+            [sys.executable, "-c", ONE_PROCESS, str(args.shared)], capture_output=True, text=True, check=True
+        ).stdout))
+        if tool is not None:
+            tool_runs.append(run_paper_tool(tool, args.shared / "foon" / "universal"))
     for stage in runs[0]:
         times = [run[stage] for run in runs]
-        print(f"{stage:<22} {statistics.median(times):6.3f} s (median of {len(times)}; {min(times):.3f}-{max(times):.3f})")
-    print("the paper's tool is not on this machine: issue 28 measured it at 2.1-2.3 s here; 5x faster is about 0.45 s")
+        print(f"{stage:<26} {statistics.median(times):6.3f} s (median of {len(times)}; {min(times):.3f}-{max(times):.3f})")
+    if tool is None:
+        print(f"the paper's tool: not run (no copy at {args.paper_tool}; fetch github:ryanstapf/FOONSearch and pass "
+              "--paper-tool); issue 28 measured it at 2.1-2.3 s here")
+        return
+    ratios = [paper["whole"] / run["whole process"] for run, paper in zip(runs, tool_runs)]
+    for stage, what in (("preprocess", "FOON.txt -> FOON.pkl"), ("searches", "25 goals x 4 searches"), ("whole", "both")):
+        times = [paper[stage] for paper in tool_runs]
+        label = f"paper's tool: {stage}"
+        print(f"{label:<26} {statistics.median(times):6.3f} s (median of {len(times)}; {min(times):.3f}-{max(times):.3f}): {what}")
+    print(f"{'ratio':<26} {statistics.median(ratios):6.2f}x faster than the paper's tool (median of the {len(ratios)} "
+          f"pairs; {min(ratios):.2f}-{max(ratios):.2f}); target at least 5x. Issue 28 measured the tool at 2.1-2.3 s: "
+          "5x that is about 0.45 s")
 
 
 def main() -> None:
     parser = command_arguments(__doc__, 5)
     parser.add_argument("--one-process", action="store_true", help="the workload through the API in one process (issue 28)")
+    parser.add_argument("--paper-tool", type=Path, default=DEFAULT_PAPER_TOOL,
+                        help="the paper's tool (ryanstapf/FOONSearch): a checkout or a fetched git directory")
     args = parser.parse_args()
     if args.one_process:
         one_process(args)

@@ -66,6 +66,11 @@ from foonkb.writers import foon_text
 
 # Relations of rules/reachability.dl the plan queries read, and the choice tables derive stores.
 CHOICE_TABLES = ("choice", "choice_input")
+# Below this many units, store_choices fills both choice tables for all six strategies in one
+# statement each: at 1x (2,376 units) 0.065 s against 0.106 s for twelve; at 100x the two ways
+# cost the same (2.1-2.2 s), and at a million units one group over every strategy's rows (7.7 and
+# 20 million) would hold them all at once, which the per-strategy statements never do.
+CHOICES_AT_ONCE_BELOW = 100_000
 DERIVED_TABLES = ("required", "produces", "reachable", "depth", "unit_depth", "blocked") + CHOICE_TABLES
 
 
@@ -79,10 +84,14 @@ def store_choices(con: duckdb.DuckDBPyConnection) -> None:
     for strategy in GREEDY_STRATEGIES:
         con.execute(query_text(f"plan/candidates/{strategy}.sql"))
     con.execute(query_text("plan/choice.sql"))
-    for strategy in sorted(GREEDY_STRATEGIES):
-        con.execute(query_text("plan/choice_of_strategy.sql"), {"strategy": strategy})
-    for strategy in sorted(GREEDY_STRATEGIES):
-        con.execute(query_text("plan/choice_inputs_of_strategy.sql"), {"strategy": strategy})
+    ((units,),) = con.execute(query_text("plan/unit_count.sql")).fetchall()
+    if units < CHOICES_AT_ONCE_BELOW:
+        con.execute(query_text("plan/choice_all_strategies.sql"))
+    else:
+        for strategy in sorted(GREEDY_STRATEGIES):
+            con.execute(query_text("plan/choice_of_strategy.sql"), {"strategy": strategy})
+        for strategy in sorted(GREEDY_STRATEGIES):
+            con.execute(query_text("plan/choice_inputs_of_strategy.sql"), {"strategy": strategy})
     con.execute(query_text("plan/choice_end.sql"))
 
 

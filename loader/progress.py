@@ -39,12 +39,30 @@ def ticking(bar: Any) -> Iterator[Any]:
             ticker.join()
 
 
+class _NoBar:
+    """What a load without ``progress`` counts on: nothing drawn, and tqdm not even imported (a
+    notebook's or a script's load spared its 17 ms of import)."""
+
+    disable = True
+
+    def update(self, n: float = 1) -> None:
+        """Count nothing."""
+
+    def __enter__(self) -> _NoBar:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        return None
+
+
 def progress_bar(progress: bool, **options: Any) -> Any:
     """A tqdm bar shown after STEP_DELAY seconds on a terminal only, cleared when done."""
+    if not progress:
+        return _NoBar()
     # imported here: only a load draws a bar, and the planner imports this package too
     from tqdm import tqdm
 
-    return tqdm(delay=STEP_DELAY, disable=not progress, leave=False, **options)
+    return tqdm(delay=STEP_DELAY, leave=False, **options)
 
 
 @contextlib.contextmanager

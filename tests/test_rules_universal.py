@@ -113,3 +113,33 @@ def test_both_embedded_strategies_agree_on_the_rules(universal_db, tmp_path):
         con.close()
     assert outputs[True] == outputs[False]
     assert len(outputs[True]["reachable"]) == 4191
+
+
+def test_the_choice_tables_are_the_same_filled_at_once_or_one_strategy_at_a_time(universal_derived_db, tmp_path, monkeypatch):
+    """store_choices fills the choice tables in one statement below CHOICES_AT_ONCE_BELOW units and
+    one strategy at a time above: both ways give the same rows, in strategy order."""
+    import shutil
+
+    import duckdb
+
+    import foonkb.plan
+    from foonkb.plan import store_choices
+
+    tables = {}
+    for way, below in (("at once", 10**9), ("per strategy", 0)):
+        copy = tmp_path / f"{way}.duckdb"
+        shutil.copy(universal_derived_db, copy)
+        monkeypatch.setattr(foonkb.plan, "CHOICES_AT_ONCE_BELOW", below)
+        with duckdb.connect(str(copy)) as con:
+            store_choices(con)
+            tables[way] = (
+                con.execute("select * from choice").fetchall(),
+                con.execute("select * from choice_input").fetchall(),
+            )
+    at_once, per_strategy = tables["at once"], tables["per strategy"]
+    assert len(at_once[0]) == 18_450 and len(at_once[1]) == 48_639
+    assert sorted(at_once[0]) == sorted(per_strategy[0]) and sorted(at_once[1]) == sorted(per_strategy[1])
+    # Sorted by strategy either way (a query for one strategy skips the others' row groups).
+    for rows in (*at_once, *per_strategy):
+        strategies = [row[0] for row in rows]
+        assert strategies == sorted(strategies)
