@@ -31,9 +31,8 @@ import duckdb
 
 from foonkb.comments import comment_table, header_comment
 from foonkb.database import one_line, relations, transaction
-from foonkb.datalog import CheckedProgram, DatalogError, Evaluator, choose_engine, check_program, output_files
+from foonkb.datalog import CheckedProgram, DatalogError, Evaluator, check_program, choose_engine, compile_file, output_files
 from foonkb.datalog.facts_io import SQL_TYPES, read_outputs, uncarried_symbol, write_fact_file
-from foonkb.datalog.parser import parse_program
 from foonkb.datalog.sql import table
 from foonkb.errors import FoonkbError
 from foonkb.loader.facts import FACT_RELATIONS, fact_query
@@ -78,8 +77,9 @@ def compile_program(program: str | Path) -> tuple[CheckedProgram, str]:
         from foonkb.textfile import read_text_file
 
         path = Path(program)
-        text = read_text_file(path)
-        return check_program(parse_program(text, path.name if path.parent == Path(".") else str(path))), text
+        return compile_file(path), read_text_file(path)
+    from foonkb.datalog.parser import parse_program
+
     return check_program(parse_program(str(program), "<program>")), str(program)
 
 

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import contextlib
+import os
 import subprocess
+import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -11,6 +13,10 @@ import pytest
 from click.testing import CliRunner
 
 from foonkb.cli import main
+
+# Compiled Datalog programs (foonkb.datalog.compiled) go to a folder of the test run's own, not the
+# user's cache; the commands the tests start inherit it. Set before foonkb compiles anything.
+os.environ.setdefault("FOONKB_CACHE_DIR", tempfile.mkdtemp(prefix="foonkb-test-cache-"))
 
 REPO = Path(__file__).resolve().parent.parent
 SHARED = REPO.parent / "shared"

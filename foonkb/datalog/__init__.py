@@ -4,6 +4,7 @@ A library of its own (it runs any program of its Soufflé subset, not only foonk
 named stages:
 
 * :mod:`.parser` — source text → syntax tree (``souffle.lark`` grammar);
+* :mod:`.compiled` — parsed and checked programs kept between processes;
 * :mod:`.check` — declarations, arities, groundedness, stratification;
 * :mod:`.sql` — a rule body → a DuckDB ``SELECT``;
 * :mod:`.evaluate` — semi-naive fixpoint, stratum by stratum;
@@ -14,22 +15,38 @@ named stages:
 
 from __future__ import annotations
 
+import importlib
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import duckdb
 
-from .check import CheckedProgram, check_program
+from .compiled import compile_file
 from .errors import DatalogError
-from .evaluate import Evaluator
-from .parser import parse_file, parse_program
 from .souffle_binary import NO_SOUFFLE, run_souffle, souffle_path
+
+if TYPE_CHECKING:
+    from .check import CheckedProgram, check_program
+    from .evaluate import Evaluator
+    from .parser import parse_file, parse_program
 
 ENGINES = ("auto", "souffle", "duckdb")
 
+# Imported when first asked for: a derive whose compiled rules are cached (:mod:`.compiled`) never
+# loads the parser and lark (0.04 s), and nothing here loads the evaluator before it runs.
+_LAZY = {
+    "CheckedProgram": "check",
+    "check_program": "check",
+    "Evaluator": "evaluate",
+    "parse_file": "parser",
+    "parse_program": "parser",
+}
 
-def compile_file(path: str | Path) -> CheckedProgram:
-    """Parse and check a ``.dl`` file."""
-    return check_program(parse_file(path))
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        return getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def output_files(checked: CheckedProgram) -> list[str]:
@@ -76,6 +93,8 @@ def run(
         run_souffle(Path(program), Path(fact_dir), Path(out_dir), jobs, compiled, time_limit, outputs)
         return used
     # The statement loop (see foonkb.kb_datalog.evaluate): outputs may dwarf the inputs.
+    from .evaluate import Evaluator
+
     evaluator = Evaluator(compile_file(program), recursive_query=False, con=con, time_limit=time_limit)
     evaluator.load_fact_dir(fact_dir)
     evaluator.run()

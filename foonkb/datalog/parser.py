@@ -15,7 +15,7 @@ from lark import Token, Transformer, v_args
 from foonkb.textfile import read_text_file
 
 from . import ast
-from .errors import DatalogError
+from .errors import DatalogError, program_name
 
 
 @functools.cache
@@ -184,4 +184,4 @@ def parse_program(text: str, path: str = "<program>") -> ast.Program:
 def parse_file(path: str | Path) -> ast.Program:
     """Parse a ``.dl`` file."""
     path = Path(path)
-    return parse_program(read_text_file(path), path.name if path.parent == Path(".") else str(path))
+    return parse_program(read_text_file(path), program_name(path))

@@ -1,0 +1,109 @@
+"""Compiled programs kept between processes, as Python keeps ``.pyc`` files.
+
+Parsing and checking ``rules/reachability.dl`` takes about 0.07 s, and importing the parser (lark)
+0.04 s more: a third of a derive at 1x in a fresh process. :func:`compile_file` keeps what
+:func:`~foonkb.datalog.check.check_program` made, pickled, in a private folder of the user's cache
+(``$FOONKB_CACHE_DIR``, else ``$XDG_CACHE_HOME/foonkb``, else ``~/.cache/foonkb``), under a key of
+the file's path as given (error messages name it), its text, and the text of every source file of
+this package: a changed program, or a changed foonkb, is compiled again. Only programs that
+compile are kept; one that does not is parsed each time, so its error is the parser's own.
+
+The folder is trusted only when it belongs to the user and nobody else may write to it (a pickle
+runs code when read); otherwise, or when the cache cannot be read or written (a read-only home),
+the program is compiled as if there were no cache. ``FOONKB_CACHE_DIR=`` (empty) turns it off.
+At most :data:`KEPT` programs are kept, the least recently used dropped first.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import os
+import pickle
+import tempfile
+from pathlib import Path
+
+from foonkb.textfile import read_text_file
+
+from .check import CheckedProgram
+from .errors import program_name
+
+KEPT = 64  # compiled programs kept in the cache folder
+
+
+def cache_folder() -> Path | None:
+    """Where compiled programs are kept, or None when the cache is turned off."""
+    given = os.environ.get("FOONKB_CACHE_DIR")
+    if given is not None:
+        return Path(given) if given else None
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "foonkb"
+
+
+@functools.cache
+def _compiler_fingerprint() -> bytes:
+    """The text of this package's sources: a foonkb that compiles differently keys differently."""
+    digest = hashlib.sha256()
+    package = Path(__file__).parent
+    for name in sorted(os.listdir(package)):
+        if name.endswith((".py", ".lark")):
+            digest.update(name.encode() + b"\0" + (package / name).read_bytes() + b"\0")
+    return digest.digest()
+
+
+def _trusted(folder: Path) -> bool:
+    """The folder exists (made if need be, private), is the user's, and only the user may write to it."""
+    try:
+        folder.mkdir(mode=0o700, parents=True, exist_ok=True)
+        status = folder.stat()
+    except OSError:
+        return False
+    owner_is_us = not hasattr(os, "getuid") or status.st_uid == os.getuid()
+    return owner_is_us and not status.st_mode & 0o022
+
+
+def compile_file(path: str | Path) -> CheckedProgram:
+    """Parse and check a ``.dl`` file, or take what an earlier process made of the same text."""
+    from .check import check_program
+
+    path = Path(path)
+    name = program_name(path)
+    text = read_text_file(path)
+    folder = cache_folder()
+    if folder is None or not _trusted(folder):
+        from .parser import parse_program
+
+        return check_program(parse_program(text, name))
+    key = hashlib.sha256(_compiler_fingerprint() + name.encode() + b"\0" + text.encode()).hexdigest()
+    kept = folder / f"{key}.pickle"
+    try:
+        with open(kept, "rb") as file:
+            checked = pickle.load(file)
+        if isinstance(checked, CheckedProgram):
+            os.utime(kept)  # recently used
+            return checked
+    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError, ValueError):
+        pass  # not kept yet, or unreadable: compile it
+    from .parser import parse_program
+
+    checked = check_program(parse_program(text, name))
+    _keep(folder, kept, checked)
+    return checked
+
+
+def _keep(folder: Path, kept: Path, checked: CheckedProgram) -> None:
+    """Write the compiled program whole (a temporary file renamed), then drop the least recently used."""
+    try:
+        descriptor, temporary = tempfile.mkstemp(dir=folder, prefix=".compiling-", suffix=".pickle")
+        try:
+            with os.fdopen(descriptor, "wb") as file:
+                pickle.dump(checked, file, protocol=pickle.HIGHEST_PROTOCOL)
+            os.replace(temporary, kept)
+        except BaseException:
+            os.unlink(temporary)
+            raise
+        programs = sorted(folder.glob("*.pickle"), key=lambda p: p.stat().st_mtime, reverse=True)
+        for old in programs[KEPT:]:
+            old.unlink(missing_ok=True)
+    except (OSError, pickle.PicklingError, RecursionError):
+        pass  # a cache that cannot be written is no cache
