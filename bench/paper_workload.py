@@ -75,7 +75,7 @@ def paper_tool_sources(where: Path | None) -> dict[str, bytes] | None:
         return {name: (where / name).read_bytes() for name in PAPER_TOOL_FILES}
     sources = {}
     for name in PAPER_TOOL_FILES:
-        shown = subprocess.run(["git", "--git-dir", str(where), "show", f"HEAD:{name}"], capture_output=True)
+        shown = subprocess.run(["git", "--git-dir", str(where), "show", f"HEAD:{name}"], capture_output=True, check=False)
         if shown.returncode != 0:
             raise SystemExit(f"--paper-tool {where}: neither a checkout nor a git directory holding {name}")
         sources[name] = shown.stdout

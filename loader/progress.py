@@ -13,7 +13,7 @@ from __future__ import annotations
 import contextlib
 import threading
 from collections.abc import Iterator
-from typing import Any
+from typing import Any, Self
 
 STEP_DELAY = 1.0  # seconds before a stage of the load is shown, and between its redraws
 
@@ -48,7 +48,7 @@ class _NoBar:
     def update(self, n: float = 1) -> None:
         """Count nothing."""
 
-    def __enter__(self) -> _NoBar:
+    def __enter__(self) -> Self:
         return self
 
     def __exit__(self, *exc: object) -> None:

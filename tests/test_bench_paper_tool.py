@@ -1,0 +1,64 @@
+"""bench/paper_workload.py's pairing with the paper's tool: its files are read from a checkout or a
+git directory, it runs in a folder of its own on shared/foon/universal's files, and a run that does
+not write the 25 x 4 task trees is refused rather than timed. A stand-in tool plays the paper's
+(the real one is not kept here: `fetch github:ryanstapf/FOONSearch` brings it)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+from conftest import FOON, REPO, need_shared
+
+sys.path.insert(0, str(REPO / "bench"))
+from paper_workload import PAPER_TOOL_DATA, paper_tool_sources, run_paper_tool
+
+STAND_IN = {
+    "FOON_class.py": "",
+    "preprocess.py": (
+        "def create_graph(foon_file='FOON.txt'):\n"
+        "    open('FOON.pkl', 'w').write(str(len(open(foon_file).read().split('//'))))\n"
+    ),
+    "search_Main.py": (
+        "import json\n"
+        "for name in {data!r}:\n"
+        "    open(name)\n"  # every data file is there
+        "goals = json.load(open('goal_nodes.json'))\n"
+        "for search in range({searches}):\n"
+        "    for goal in goals:\n"
+        "        open(f'output_{{search}}_{{goal[\"label\"]}}.txt', 'w').write(open('FOON.pkl').read())\n"
+    ),
+}
+
+
+def stand_in(folder, searches=4):
+    folder.mkdir()
+    for name, text in STAND_IN.items():
+        (folder / name).write_text(text.format(data=PAPER_TOOL_DATA, searches=searches))
+    return folder
+
+
+def test_the_tool_is_read_from_a_checkout_or_a_git_directory(tmp_path):
+    checkout = stand_in(tmp_path / "checkout")
+    from_checkout = paper_tool_sources(checkout)
+    assert set(from_checkout) == set(STAND_IN)
+    subprocess.run(["git", "init", "-q", str(checkout)], check=True)
+    subprocess.run(["git", "-C", str(checkout), "add", "."], check=True)
+    subprocess.run(
+        ["git", "-C", str(checkout), "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "-m", "tool"], check=True
+    )
+    assert paper_tool_sources(checkout / ".git") == from_checkout
+    assert paper_tool_sources(tmp_path / "absent") is None
+    (tmp_path / "other").mkdir()
+    with pytest.raises(SystemExit, match="neither a checkout nor a git directory"):
+        paper_tool_sources(tmp_path / "other")
+
+
+def test_a_run_is_timed_only_when_it_writes_the_hundred_trees(tmp_path):
+    need_shared()
+    seconds = run_paper_tool(paper_tool_sources(stand_in(tmp_path / "tool")), FOON / "universal")
+    assert set(seconds) == {"preprocess", "searches", "whole"}
+    assert seconds["whole"] == seconds["preprocess"] + seconds["searches"] > 0
+    with pytest.raises(SystemExit, match="wrote 75 task-tree files, not 25 goals x 4 searches = 100"):
+        run_paper_tool(paper_tool_sources(stand_in(tmp_path / "short", searches=3)), FOON / "universal")
