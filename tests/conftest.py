@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import atexit
 import contextlib
 import os
+import shutil
 import subprocess
 import tempfile
 from collections.abc import Iterator
@@ -16,7 +18,9 @@ from foonkb.cli import main
 
 # Compiled Datalog programs (foonkb.datalog.compiled) go to a folder of the test run's own, not the
 # user's cache; the commands the tests start inherit it. Set before foonkb compiles anything.
-os.environ.setdefault("FOONKB_CACHE_DIR", tempfile.mkdtemp(prefix="foonkb-test-cache-"))
+if "FOONKB_CACHE_DIR" not in os.environ:
+    os.environ["FOONKB_CACHE_DIR"] = tempfile.mkdtemp(prefix="foonkb-test-cache-")
+    atexit.register(shutil.rmtree, os.environ["FOONKB_CACHE_DIR"], True)
 
 REPO = Path(__file__).resolve().parent.parent
 SHARED = REPO.parent / "shared"
