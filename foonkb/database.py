@@ -253,7 +253,9 @@ def relations(con: duckdb.DuckDBPyConnection) -> dict[str, str]:
 
 def table_names(con: duckdb.DuckDBPyConnection) -> set[str]:
     """The tables (and views) the connection sees, temporary ones included."""
-    return {row[0] for row in con.execute("select table_name from information_schema.tables").fetchall()}
+    from foonkb.resources import query_text
+
+    return {row[0] for row in con.execute(query_text("catalog/all_relations.sql")).fetchall()}
 
 
 def private_temp_folder(prefix: str) -> str:
