@@ -135,19 +135,21 @@ class Evaluator:
     def run(self, threads: int | None = None) -> EvaluationStats:
         """Evaluate every stratum in order, in one transaction (statements inside one are cheaper).
 
-        ``threads`` defaults to 1 for inputs under 100,000 tuples: the many tiny statements of a
-        semi-naive loop then cost about half what they cost with DuckDB's thread pool. Chosen so,
-        the loop goes back to all of DuckDB's threads once a round derives more than
-        ``MANY_NEW_TUPLES`` (a program whose small inputs make large outputs).
+        ``threads`` defaults to 1 for inputs under 100,000 tuples evaluated by the statement loop:
+        its many tiny statements then cost about half what they cost with DuckDB's thread pool.
+        Chosen so, the loop goes back to all of DuckDB's threads once a round derives more than
+        ``MANY_NEW_TUPLES`` (a program whose small inputs make large outputs). Recursive strata
+        run as one recursive query keep all threads: rules/reachability.dl at 1x evaluates in
+        0.173 s with two against 0.192 s with one (medians of 9, alternately).
         """
         started = time.perf_counter()
         tuples = self._tuple_count()
-        self._few_threads = threads is None and tuples < 100_000
-        if threads is None:
-            threads = 1 if tuples < 100_000 else 0
         recursive_query = self.recursive_query
         if recursive_query is None:
             recursive_query = tuples < RECURSIVE_QUERY_LIMIT
+        self._few_threads = threads is None and tuples < 100_000 and not recursive_query
+        if threads is None:
+            threads = 1 if self._few_threads else 0
         if threads:
             self.con.execute(f"set threads = {int(threads)}")
         timer = threading.Timer(self.time_limit, self._stop) if self.time_limit else None
