@@ -49,6 +49,49 @@ def test_what_is_written_into_the_pipes_arrives_whole(tmp_path):
     assert not pipes.exists()
 
 
+def test_a_relation_written_while_the_copy_was_held_up_still_arrives(tmp_path, monkeypatch):
+    """The copy's thread looks at its pipe, finds nothing, and is held up (a loaded machine) while
+    Soufflé opens the pipe, writes the relation, closes it and exits; then it runs again. The
+    relation must still arrive: a copy that read "Soufflé has ended" only after its empty look gave
+    up on it, and the file was lost (a real Soufflé run lost reachable.csv so, exit 0)."""
+    import select as real_select
+
+    import foonkb.datalog.souffle_binary as souffle_binary
+
+    held = {}
+
+    class HeldUpPoller:
+        def __init__(self) -> None:
+            self.poller = real_select.poll()
+            self.looks = 0
+
+        def register(self, *args):  # type: ignore[no-untyped-def]
+            self.poller.register(*args)
+
+        def poll(self, timeout):  # type: ignore[no-untyped-def]
+            self.looks += 1
+            if self.looks == 1:  # an empty look, then held up until Soufflé has ended
+                while "copies" not in held:
+                    threading.Event().wait(0.01)
+                held["copies"].stop.wait()
+                return []
+            return self.poller.poll(timeout)
+
+    class Select:
+        POLLIN, POLLHUP = real_select.POLLIN, real_select.POLLHUP
+        poll = HeldUpPoller
+
+    monkeypatch.setattr(souffle_binary, "select", Select)
+    out = tmp_path / "out"
+    out.mkdir()
+    data = b"".join(b"%d\t%d\n" % (i, i + 1) for i in range(500))  # within one pipe buffer
+    with _checked_outputs(out, ["reachable.csv"]) as (pipes, copies):
+        held["copies"] = copies
+        write_as_souffle_would(pipes, "reachable.csv", data).join()  # opened, written, closed
+        copies.finish()  # Soufflé has exited
+    assert (out / "reachable.csv").read_bytes() == data
+
+
 @pytest.fixture
 def small_disk(tmp_path):
     """A 64 KiB tmpfs: a real full disk."""

@@ -100,8 +100,13 @@ class _Copies:
             poller.register(source, select.POLLIN | select.POLLHUP)
             opened = False
             while True:
-                if not poller.poll(20):
-                    if self.stop.is_set() and not opened:
+                # Whether Soufflé had ended is read before looking at the pipe: it ended after all
+                # it did to the pipe, so a look after that sees the pipe opened if it ever was.
+                # Read after an empty look instead, a copy whose thread was held up between the two
+                # while Soufflé opened, wrote, closed and exited gave up on a whole relation.
+                ended = self.stop.is_set()
+                if not poller.poll(0 if ended else 20):
+                    if ended and not opened:
                         return
                     continue
                 if not opened:
