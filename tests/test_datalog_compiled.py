@@ -48,7 +48,7 @@ def parses(monkeypatch):
 
 def test_a_kept_program_is_what_the_parser_makes_and_is_not_parsed_again(cache, parses):
     first = compile_file(rules_path())
-    assert len(parses) == 1 and len(list(cache.glob("*.pickle"))) == 1
+    assert len(parses) == 1 and len(list(cache.glob("*.foonkb-datalog"))) == 1
     again = compile_file(rules_path())
     assert len(parses) == 1  # read back, not parsed
     assert again == first and again.strata == first.strata and again.column_types == first.column_types
@@ -78,7 +78,7 @@ def test_a_changed_program_or_another_name_is_compiled_again(cache, parses, tmp_
 
 def test_an_unreadable_kept_program_is_compiled_again(cache, parses):
     compile_file(rules_path())
-    (kept,) = cache.glob("*.pickle")
+    (kept,) = cache.glob("*.foonkb-datalog")
     kept.write_bytes(b"not a pickle")
     assert compile_file(rules_path()).program.declarations
     assert len(parses) == 2
@@ -90,7 +90,7 @@ def test_a_program_with_an_error_is_never_kept(cache, parses, tmp_path):
     for _ in range(2):
         with pytest.raises(DatalogError, match="q"):
             compile_file(program)
-    assert len(parses) == 2 and not list(cache.glob("*.pickle"))
+    assert len(parses) == 2 and not list(cache.glob("*.foonkb-datalog"))
 
 
 def test_a_folder_others_may_write_to_is_not_used(cache, parses):
@@ -111,10 +111,15 @@ def test_an_empty_cache_dir_turns_the_cache_off(monkeypatch, parses, tmp_path):
 
 
 def test_the_folder_is_private_and_keeps_at_most_kept_programs(cache, tmp_path):
+    cache.mkdir(mode=0o700)
+    theirs = [cache / "notes.pickle", cache / f"{'0' * 64}.pickle", cache / "old.foonkb-datalog"]
+    for other in theirs:  # a folder given as the cache may hold other files: never the cache's to drop
+        other.write_text("someone else's")
     for n in range(KEPT + 3):
         program = tmp_path / f"p{n}.dl"
         program.write_text(PROGRAM.format(n=n))
         compile_file(program)
-    assert len(list(cache.glob("*.pickle"))) == KEPT
+    assert len([p for p in cache.glob("*.foonkb-datalog") if p not in theirs]) == KEPT
+    assert all(other.read_text() == "someone else's" for other in theirs)
     assert not list(cache.glob(".compiling-*"))  # every write was renamed into place
     assert cache.stat().st_mode & 0o777 == 0o700

@@ -11,7 +11,8 @@ compile are kept; one that does not is parsed each time, so its error is the par
 The folder is trusted only when it belongs to the user and nobody else may write to it (a pickle
 runs code when read); otherwise, or when the cache cannot be read or written (a read-only home),
 the program is compiled as if there were no cache. ``FOONKB_CACHE_DIR=`` (empty) turns it off.
-At most :data:`KEPT` programs are kept, the least recently used dropped first.
+At most :data:`KEPT` programs are kept, the least recently used dropped first; nothing in the
+folder but the files named as this module names them (``<key>.foonkb-datalog``) is ever removed.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ import functools
 import hashlib
 import os
 import pickle
+import re
 import tempfile
 from pathlib import Path
 
@@ -29,6 +31,8 @@ from .check import CheckedProgram
 from .errors import program_name
 
 KEPT = 64  # compiled programs kept in the cache folder
+SUFFIX = ".foonkb-datalog"  # a kept program is <64 hex digits of its key><SUFFIX>
+_KEPT_NAME = re.compile(r"[0-9a-f]{64}" + re.escape(SUFFIX))
 
 
 def cache_folder() -> Path | None:
@@ -75,7 +79,7 @@ def compile_file(path: str | Path) -> CheckedProgram:
 
         return check_program(parse_program(text, name))
     key = hashlib.sha256(_compiler_fingerprint() + name.encode() + b"\0" + text.encode()).hexdigest()
-    kept = folder / f"{key}.pickle"
+    kept = folder / f"{key}{SUFFIX}"
     try:
         with open(kept, "rb") as file:
             checked = pickle.load(file)
@@ -94,7 +98,7 @@ def compile_file(path: str | Path) -> CheckedProgram:
 def _keep(folder: Path, kept: Path, checked: CheckedProgram) -> None:
     """Write the compiled program whole (a temporary file renamed), then drop the least recently used."""
     try:
-        descriptor, temporary = tempfile.mkstemp(dir=folder, prefix=".compiling-", suffix=".pickle")
+        descriptor, temporary = tempfile.mkstemp(dir=folder, prefix=".compiling-", suffix=SUFFIX)
         try:
             with os.fdopen(descriptor, "wb") as file:
                 pickle.dump(checked, file, protocol=pickle.HIGHEST_PROTOCOL)
@@ -102,7 +106,11 @@ def _keep(folder: Path, kept: Path, checked: CheckedProgram) -> None:
         except BaseException:
             os.unlink(temporary)
             raise
-        programs = sorted(folder.glob("*.pickle"), key=lambda p: p.stat().st_mtime, reverse=True)
+        # Only files named as this module names them are dropped: a folder given as the cache may
+        # hold other files, and they are not the cache's to remove.
+        programs = sorted(
+            (p for p in folder.iterdir() if _KEPT_NAME.fullmatch(p.name)), key=lambda p: p.stat().st_mtime, reverse=True
+        )
         for old in programs[KEPT:]:
             old.unlink(missing_ok=True)
     except (OSError, pickle.PicklingError, RecursionError):
