@@ -70,6 +70,10 @@ def recipe1m(args: argparse.Namespace) -> None:
     handed = [q.empty_handed for q in qualities if q.empty_handed]
     print(f"steps a dropped ingredient left doing nothing to food: {sum(handed)}, in {share(len(handed), n)} trees")
     print(f"an ingredient added at the tree's last step: {share(sum(q.added_last for q in qualities), n)}")
+    at_heat = Counter(pair for q in qualities for pair in q.added_at_heat)
+    print(f"ingredients added at a step that heats without mixing, as no FOON unit of that motion takes them: "
+          f"{sum(at_heat.values())}, in {share(sum(bool(q.added_at_heat) for q in qualities), n)} trees; by motion: "
+          + ", ".join(f"{motion} {count}" for motion, count in Counter(m for (_, m), c in at_heat.items() for _ in range(c)).most_common()))
     pairs = Counter((listed, stand) for q in qualities for listed, stand, _ in q.substitutes)
     utensils = Counter((listed, stand) for q in qualities for listed, stand, tool in q.substitutes if tool)
     print(f"substitute pairs: {len(pairs)} ({sum(pairs.values())} uses); utensils standing in: {sum(utensils.values())} (target 0)")

@@ -20,7 +20,8 @@ query or a plain function:
    reason, never assumed.
 4. **Adaptation as data**: the dish's tree is rewritten forward, one object at a time, so that the
    result still replays: an added ingredient is an input of the last mixing step on the dish's
-   line (the steps whose outputs end up in the dish) and joins the ingredient lists of that step's
+   line (the steps whose outputs end up in the dish, followed back through what a step makes
+   another food from in its vessel: batter baked into cake) and joins the ingredient lists of that step's
    outputs and of every later object that carries them; where the knowledge base's units move
    that food into a container (``transfers.sql``: salt sprinkled, olive oil poured), a step with
    that motion first puts it into the vessel the mixing step works in, as the FOON's own recipes
@@ -801,6 +802,22 @@ def _carries(output: FoonObject, given: FoonObject, utensils: frozenset[str]) ->
     return given.label == output.label and given.label not in utensils and not given.is_bare_tool
 
 
+def _carried(output: FoonObject, inputs: Sequence[FoonObject], utensils: frozenset[str]) -> list[FoonObject]:
+    """The inputs a step's output carries on (:func:`_carries`); when it carries none, the food
+    inputs in the vessel it is in: what it was made from there (cake batter in the baking tray,
+    baked into apple cake in the baking tray: the cake holds the egg mixture's butter and sugar,
+    not the egg mixture, so it holds not all the batter's ingredients)."""
+    carried = [given for given in inputs if _carries(output, given, utensils)]
+    if carried or output.container is None or output.label in utensils:
+        return carried
+    return [
+        given
+        for given in inputs
+        if given.container == output.container and given.label not in utensils and not given.is_bare_tool
+        and (given.ingredients or given.states)
+    ]
+
+
 @functools.lru_cache(maxsize=65536)
 def _holds_all(held: tuple[str, ...], wanted: tuple[str, ...]) -> bool:
     """Whether the multiset ``held`` contains the multiset ``wanted`` (asked again and again by
@@ -817,7 +834,7 @@ def _dish_line(steps: Sequence[Step], goal: FoonObject, utensils: frozenset[str]
         for output in step.outputs:
             if output.key in carriers:
                 on_line.append(index)
-                carriers.update(i.key for i in step.inputs if _carries(output, i, utensils))
+                carriers.update(i.key for i in _carried(output, step.inputs, utensils))
     return carriers, sorted(set(on_line))
 
 
@@ -910,8 +927,9 @@ def rewrite(
                 rename[output.key] = None
                 continue
             adds = set(new_labels) if output.key in carriers else set()
+            carried = {given.key for given in _carried(output, [given for given, _ in pairs], utensils)}
             for given, now in pairs:
-                if _carries(output, given, utensils):
+                if given.key in carried:
                     adds |= added.get(now.key, set())
             kept = [x for x in output.ingredients if x not in drop]
             kept += sorted(a for a in adds if a not in kept)

@@ -17,6 +17,11 @@ dish's own tree beside it, and use nothing of how the adapter chose:
 * **empty-handed steps**: steps a dropped ingredient left doing nothing to food, every food they
   give back taken in as it is (pouring an empty bowl into an empty processor, or from the pot into
   a spoon of nothing): a cook skips them;
+* **added at the heat**: ingredients added at a step that heats without mixing (its motion has a
+  word of :data:`HEATING_WORDS` and none of ``MIXING_MOTIONS``: ``bake``, ``boil``, ``fry``,
+  not ``cook and stir``) that no unit of the FOON with that motion takes in
+  (``queries/adapt/motion_inputs.sql``): raw flour and yeast put onto the baking tray at
+  ``bake``, where the FOON's recipes put in only what was made before;
 * **replays** and **covers**, as the adapter's validator-backed verdict says.
 
 And for a lab recipe held out of the FOON and adapted back from its raw ingredients
@@ -31,12 +36,19 @@ from collections.abc import Collection, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from foonkb.adapt import ADDED, LEFT_OUT, SUBSTITUTE, Adaptation, Adapter, appears, foods, passes_food_through
+import duckdb
+
+from foonkb.adapt import ADDED, LEFT_OUT, MIXING_MOTIONS, SUBSTITUTE, Adaptation, Adapter, appears, foods, passes_food_through
 from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
 from foonkb.loader.recipes import Recipe
 from foonkb.plan import Step
+from foonkb.resources import query_text
 
 DETOUR_STEPS = 5  # an addition needing this many added steps or more is a detour
+# Words of motions that heat (the FOON's own: bake, boil, cook, fry, heat, toast, ...); a step
+# whose motion has one and no word of adapt.MIXING_MOTIONS heats without mixing.
+HEATING_WORDS = ("bake", "boil", "broil", "cook", "fry", "grill", "heat", "melt", "microwave", "poach", "roast",
+                 "saute", "sear", "simmer", "steam", "toast")
 
 
 @dataclass(frozen=True)
@@ -52,6 +64,7 @@ class Quality:
     added_last: bool = False  # an ingredient is added at the tree's last step (served, sliced)
     brought: int = 0  # listed ingredients the cook brings (foonkb.analogy): the kitchen lacks them
     empty_handed: int = 0  # steps a drop left doing nothing to food (what food they give back, they took in)
+    added_at_heat: tuple[tuple[str, str], ...] = ()  # (label, motion): added where it heats, as no FOON unit does
 
     @property
     def longest_addition(self) -> int:
@@ -65,10 +78,25 @@ class Quality:
 def measure_all(adapter: Adapter, adaptations: Sequence[Adaptation]) -> list[Quality]:
     """The measures of adaptations made by ``adapter``, each beside its dish's tree as planned."""
     references = adapter.trees(a.dish.object_id for a in adaptations if a.dish is not None)
+    taken_in = motion_inputs(adapter.con)
     return [
-        measure(a, (references[a.dish.object_id] or ()) if a.dish else (), adapter.not_food, adapter.defaults, adapter.kitchen.keys)
+        measure(
+            a, (references[a.dish.object_id] or ()) if a.dish else (), adapter.not_food, adapter.defaults,
+            adapter.kitchen.keys, taken_in,
+        )
         for a in adaptations
     ]
+
+
+def motion_inputs(con: duckdb.DuckDBPyConnection) -> frozenset[tuple[str, str]]:
+    """Every (label, motion) of the knowledge base: a unit of that motion takes that label in."""
+    return frozenset((label, motion) for label, motion in con.execute(query_text("adapt/motion_inputs.sql")).fetchall())
+
+
+def heats_without_mixing(motion: str) -> bool:
+    """Whether a step of ``motion`` heats (bake, boil, fry, ...) and mixes nothing (not cook and stir)."""
+    words = set(motion.split())
+    return bool(words & set(HEATING_WORDS)) and not words & set(MIXING_MOTIONS)
 
 
 def measure(
@@ -77,10 +105,12 @@ def measure(
     not_food: Collection[str],
     defaults: Collection[str],
     kitchen: Collection[ObjectKey] = frozenset(),
+    taken_in: Collection[tuple[str, str]] = frozenset(),
 ) -> Quality:
     """The measures of one adaptation; ``reference`` is its dish's tree, ``not_food`` the labels
     that are no food (queries/adapt/not_food.sql), ``defaults`` the default ingredients,
-    ``kitchen`` the keys of the kitchen's objects (had without a step)."""
+    ``kitchen`` the keys of the kitchen's objects (had without a step), ``taken_in`` the (label,
+    motion) pairs of the FOON's units (:func:`motion_inputs`)."""
     steps = adaptation.steps
     in_tree = [o for s in steps for o in s.inputs + s.outputs]
     reference_objects = [o for s in reference for o in s.inputs + s.outputs]
@@ -126,9 +156,17 @@ def measure(
         for s in steps
         if any(c.endswith("(dropped)") for c in s.changes) and passes_food_through(s.inputs, s.outputs, not_food)
     )
+    # What a step took in as an addition, it says: "added <the object as described>".
+    added_at_heat = tuple(
+        (given.label, s.motion)
+        for s in steps
+        if s.change != "added" and heats_without_mixing(s.motion)
+        for given in s.inputs
+        if f"added {given.describe()}" in s.changes and (given.label, s.motion) not in taken_in
+    )
     return Quality(
         adaptation.recipe.id, foreign, added_steps, substitutes, adaptation.replays, adaptation.covers, added_last,
-        len(adaptation.brought), empty_handed,
+        len(adaptation.brought), empty_handed, added_at_heat,
     )
 
 

@@ -674,6 +674,37 @@ def test_an_added_ingredient_goes_into_a_mixing_step_else_the_first_of_the_dishs
     assert anchor.motion == where and "milk" in goal.ingredients  # never poured on at the slicing
 
 
+def test_the_dishs_line_follows_food_baked_into_another_in_its_vessel():
+    """Cake batter in the tray is baked into apple cake in the tray, and the cake lists the egg
+    mixture's butter and sugar rather than the egg mixture: no input holds all it holds, nor is it
+    by name. Its line still goes back through the batter, so an added ingredient goes into the
+    batter's mixing, not onto the tray at the baking (as before: baking soda into a baked cake)."""
+    from foonkb.adapt import rewrite
+    from foonkb.loader.model import FoonObject as O
+    from foonkb.plan import Step
+
+    utensils = frozenset({"bowl", "baking tray", "oven", "spoon"})
+    bowl = O("bowl", (), ("egg mixture", "flour"))
+    batter = O("cake batter", (), ("egg mixture", "flour"), "bowl")
+    in_tray = O("cake batter", (), ("egg mixture", "flour"), "baking tray")
+    cake = O("apple cake", ("baked",), ("butter", "sugar", "flour"), "baking tray")
+    steps = [
+        Step(1, "mix", (bowl, O("spoon")), (batter,), 1, None, 2),
+        Step(2, "pour", (batter, O("baking tray", ("empty",))), (in_tray,), 2, None, 2),
+        Step(3, "bake", (O("oven", ("on",)), in_tray), (cake,), 3, None, 2),
+    ]
+    soda = O("baking soda", ("powder",))
+    adapted, goal = rewrite(steps, cake, [], [soda], [], utensils)
+    (anchor,) = [s for s in adapted if f"added {soda.describe()}" in s.changes]
+    assert anchor.motion == "mix"
+    assert "baking soda" in goal.ingredients  # carried on through the pour and the baking
+    # Only when no input carries the output so: the oven in the tray is no food of it.
+    from foonkb.adapt import _carried
+
+    assert _carried(cake, steps[2].inputs, utensils) == [in_tray]
+    assert _carried(in_tray, steps[1].inputs, utensils) == [batter]  # holds all it holds: as before
+
+
 @pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_the_command_says_what_the_cook_brings_and_kitchen_only_turns_it_off(run, kb_path, tmp_path):
     path = write_recipe(

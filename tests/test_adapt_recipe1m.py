@@ -91,7 +91,12 @@ def test_the_quality_the_readme_states(adapted):
     # Each addition in at most 4 added steps (--max-added-steps), and some take all 4.
     assert max(q.longest_addition for q in qualities) == 4
     assert not any(tool for q in qualities for _, _, tool in q.substitutes)
-    assert sum(q.added_last for q in qualities) == 148
+    assert sum(q.added_last for q in qualities) == 114
+    # Added at a step that heats without mixing, as no FOON unit of that motion takes it in: 127,
+    # in 26 trees, before the dish's line followed food through its vessel (baking soda at bake).
+    at_heat = [pair for q in qualities for pair in q.added_at_heat]
+    assert (len(at_heat), sum(bool(q.added_at_heat) for q in qualities)) == (12, 3)
+    assert {motion for _, motion in at_heat} == {"bake"}
     # No step a drop left doing nothing to food (994 such steps, in 475 trees, before they went).
     assert sum(q.empty_handed for q in qualities) == 0
     substitutes = [m for a in results for m in a.mappings if m.how == SUBSTITUTE and m.object is not None]
@@ -161,5 +166,5 @@ def test_the_transfers_the_readme_names(adapted):
     assert not any(c.startswith("puts egg (whole)") and " pour egg " in c for a in results for s in a.steps for c in s.changes)
     # Where the kitchen holds the food in the vessel already (egg (whole) in [bowl]), no step puts it there.
     transfers = [s for a in results for s in a.steps if s.change == "added" and s.changes and s.changes[0].startswith("puts ")]
-    assert len(transfers) == 3482
+    assert len(transfers) == 3457
     assert not any(s.changes[0].startswith("puts egg (whole) into [bowl]") for s in transfers)
