@@ -794,6 +794,11 @@ def appears(mapping: Mapping, steps: Sequence[AdaptedStep]) -> bool:
 # ---- the rewrite ---------------------------------------------------------------------------------
 
 
+def mixes(motion: str) -> bool:
+    """Whether a motion puts ingredients together: it has a word of MIXING_MOTIONS (cook and stir)."""
+    return bool(set(motion.split()) & set(MIXING_MOTIONS))
+
+
 def _carries(output: FoonObject, given: FoonObject, utensils: frozenset[str]) -> bool:
     """Whether a step's output carries one of its inputs on: holds all of its ingredients (a
     mixture poured on), or is the same non-utensil thing in another state (batter, then baked batter)."""
@@ -864,7 +869,7 @@ def rewrite(
     no_food = utensils if not_food is None else not_food
     emptied: set[int] = set()  # id() of the steps the drops left doing nothing to food
     carriers, on_line = line if line is not None else _dish_line(steps, goal, utensils)
-    mixing = [i for i in on_line if set(steps[i].motion.split()) & set(MIXING_MOTIONS)]
+    mixing = [i for i in on_line if mixes(steps[i].motion)]
     anchor = mixing[-1] if mixing else on_line[0] if on_line else len(steps) - 1
     rename: dict[ObjectKey, FoonObject | None] = {}  # what the tree makes, rewritten; None: dropped
     added: dict[ObjectKey, set[str]] = {}  # labels added into a rewritten object
