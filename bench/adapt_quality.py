@@ -73,7 +73,7 @@ def recipe1m(args: argparse.Namespace) -> None:
     at_heat = Counter(pair for q in qualities for pair in q.added_at_heat)
     print(f"ingredients added at a step that heats without mixing, as no FOON unit of that motion takes them: "
           f"{sum(at_heat.values())}, in {share(sum(bool(q.added_at_heat) for q in qualities), n)} trees; by motion: "
-          + ", ".join(f"{motion} {count}" for motion, count in Counter(m for (_, m), c in at_heat.items() for _ in range(c)).most_common()))
+          + ", ".join(f"{motion} {count}" for motion, count in Counter(m for q in qualities for _, m in q.added_at_heat).most_common()))
     pairs = Counter((listed, stand) for q in qualities for listed, stand, _ in q.substitutes)
     utensils = Counter((listed, stand) for q in qualities for listed, stand, tool in q.substitutes if tool)
     print(f"substitute pairs: {len(pairs)} ({sum(pairs.values())} uses); utensils standing in: {sum(utensils.values())} (target 0)")

@@ -17,6 +17,7 @@ folder but the files named as this module names them (``<key>.foonkb-datalog``) 
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
 import os
@@ -74,30 +75,39 @@ def compile_file(path: str | Path) -> CheckedProgram:
     name = program_name(path)
     text = read_text_file(path)
     folder = cache_folder()
-    if folder is None or not _trusted(folder):
-        from .parser import parse_program
-
-        return check_program(parse_program(text, name))
-    key = hashlib.sha256(_compiler_fingerprint() + name.encode() + b"\0" + text.encode()).hexdigest()
-    kept = folder / f"{key}{SUFFIX}"
-    try:
-        with open(kept, "rb") as file:
-            checked = pickle.load(file)
-        if isinstance(checked, CheckedProgram):
-            os.utime(kept)  # recently used
+    kept = None
+    if folder is not None and _trusted(folder):
+        key = hashlib.sha256(_compiler_fingerprint() + name.encode() + b"\0" + text.encode()).hexdigest()
+        kept = folder / f"{key}{SUFFIX}"
+        checked = _read_kept(kept)
+        if checked is not None:
             return checked
-    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError, ValueError):
-        pass  # not kept yet, or unreadable: compile it
     from .parser import parse_program
 
     checked = check_program(parse_program(text, name))
-    _keep(folder, kept, checked)
+    if kept is not None:
+        _keep(kept, checked)
     return checked
 
 
-def _keep(folder: Path, kept: Path, checked: CheckedProgram) -> None:
+def _read_kept(kept: Path) -> CheckedProgram | None:
+    """The program an earlier process kept there, or None (not kept yet, or unreadable)."""
+    try:
+        with open(kept, "rb") as file:
+            checked = pickle.load(file)
+    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError, ValueError):
+        return None
+    if not isinstance(checked, CheckedProgram):
+        return None
+    with contextlib.suppress(OSError):  # a folder it cannot touch still gives the program
+        os.utime(kept)  # recently used
+    return checked
+
+
+def _keep(kept: Path, checked: CheckedProgram) -> None:
     """Write the compiled program whole (a temporary file renamed), then drop the least recently used."""
     try:
+        folder = kept.parent
         descriptor, temporary = tempfile.mkstemp(dir=folder, prefix=".compiling-", suffix=SUFFIX)
         try:
             with os.fdopen(descriptor, "wb") as file:
