@@ -229,6 +229,47 @@ def test_a_program_that_never_ends_stops_at_its_time_limit(tmp_path, one_query):
     assert time.perf_counter() - started < 3
 
 
+@pytest.mark.parametrize("one_query", [True, False])
+def test_the_time_limit_holds_when_an_interrupt_is_lost(tmp_path, one_query):
+    """DuckDB forgets an interrupt that arrives between two queries; the suite once hung on it (the
+    recursive query of a never-ending program began just after the time limit's one interrupt).
+    The first interrupt is dropped here: the next one, 50 ms later, stops the evaluation."""
+    import threading
+
+    from foonkb.datalog import DatalogError, Evaluator, compile_file
+
+    class FirstInterruptLost:
+        def __init__(self, con):
+            self._con, self.interrupts = con, 0
+
+        def interrupt(self):
+            self.interrupts += 1
+            if self.interrupts > 1:
+                self._con.interrupt()
+
+        def __getattr__(self, name):
+            return getattr(self._con, name)
+
+    (tmp_path / "forever.dl").write_text(FOREVER)
+    evaluator = Evaluator(compile_file(tmp_path / "forever.dl"), recursive_query=one_query, time_limit=0.5)
+    real = evaluator.con
+    evaluator.con = lossy = FirstInterruptLost(real)
+    rescue = threading.Timer(10, real.interrupt)  # so that a regression fails the test, not hangs it
+    rescue.start()
+    started = time.perf_counter()
+    try:
+        with pytest.raises(DatalogError, match="stopped at the time limit of 0.5 s"):
+            evaluator.run()
+    finally:
+        rescue.cancel()
+    # one recursive query: only a second interrupt stops it; the loop also looks between statements
+    assert time.perf_counter() - started < 3 and lossy.interrupts >= (2 if one_query else 1)
+    calls = lossy.interrupts
+    time.sleep(0.2)
+    assert lossy.interrupts == calls  # none after run() returned
+    assert real.execute("select 42").fetchall() == [(42,)]  # the connection is usable again
+
+
 @pytest.mark.parametrize("engine", ENGINES)
 def test_datalog_and_derive_take_a_time_limit(run, tmp_path, sample_db, engine):
     (tmp_path / "forever.dl").write_text(FOREVER)

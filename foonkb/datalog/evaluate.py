@@ -50,6 +50,42 @@ class EvaluationStats:
     seconds: float = 0.0
 
 
+
+class _Deadline:
+    """Interrupts a connection's queries once ``seconds`` have passed, until cancelled.
+
+    DuckDB forgets an interrupt that arrives while no query runs (a new query starts
+    uninterrupted), and a statement can begin just after the evaluator last looked at the clock:
+    one interrupt may then be lost, and a program that never ends runs on. So once the time is up
+    it interrupts every ``INTERRUPT_EVERY`` seconds until :meth:`cancel`, which waits for the
+    thread: after it returns, no interrupt reaches the connection."""
+
+    INTERRUPT_EVERY = 0.05
+
+    def __init__(self, con: duckdb.DuckDBPyConnection, seconds: float) -> None:
+        self.con = con
+        self.seconds = seconds
+        self.passed = threading.Event()  # the time is up
+        self._cancelled = threading.Event()
+        self._thread = threading.Thread(target=self._watch, name="foonkb-datalog-time-limit", daemon=True)
+        self._thread.start()
+
+    def _watch(self) -> None:
+        if self._cancelled.wait(self.seconds):
+            return
+        self.passed.set()
+        while True:
+            try:
+                self.con.interrupt()
+            except duckdb.Error:
+                return  # the connection was closed meanwhile
+            if self._cancelled.wait(self.INTERRUPT_EVERY):
+                return
+
+    def cancel(self) -> None:
+        self._cancelled.set()
+        self._thread.join()
+
 class Evaluator:
     """Holds one program's relations in DuckDB; load inputs, :meth:`run`, then read relations.
 
@@ -80,7 +116,7 @@ class Evaluator:
         if problem is not None:
             raise DatalogError("--time-limit", None, problem)
         self.time_limit = time_limit
-        self._stopped = False  # set by the timer when the time limit passes
+        self._deadline: _Deadline | None = None  # the time limit of the running run()
         self._few_threads = False  # run() chose one thread for small inputs
         self.recursive_query = recursive_query
         self.program = checked.program
@@ -152,25 +188,25 @@ class Evaluator:
             threads = 1 if self._few_threads else 0
         if threads:
             self.con.execute(f"set threads = {int(threads)}")
-        timer = threading.Timer(self.time_limit, self._stop) if self.time_limit else None
-        self._stopped = False
-        if timer is not None:
-            timer.daemon = True
-            timer.start()
+        deadline = _Deadline(self.con, self.time_limit) if self.time_limit else None
         try:
             try:
-                self._run_strata(recursive_query)
+                self._run_strata(recursive_query, deadline)
             except RuntimeError as error:  # how DuckDB reports some interrupted queries
                 if str(error) != "Query interrupted":
                     raise
                 raise duckdb.InterruptException(str(error)) from None
+            finally:
+                self._deadline = None
+                if deadline is not None:
+                    deadline.cancel()  # no interrupt reaches the rollback below, nor any later query
         except duckdb.InterruptException:
             try:
                 if not self.in_transaction:
                     self.con.execute("rollback")
             except duckdb.Error:
                 pass
-            if self._stopped:
+            if deadline is not None and deadline.passed.is_set():
                 raise DatalogError(
                     self.program.path,
                     None,
@@ -178,18 +214,12 @@ class Evaluator:
                     "terminate (a rule that keeps making new values), or only needs more time: raise --time-limit",
                 ) from None
             raise KeyboardInterrupt from None  # Ctrl-C reached DuckDB (foonkb.interrupts)
-        finally:
-            if timer is not None:
-                timer.cancel()
         self.con.execute("reset threads")
         self.stats.seconds = time.perf_counter() - started
         return self.stats
 
-    def _stop(self) -> None:
-        self._stopped = True
-        self.con.interrupt()
-
-    def _run_strata(self, recursive_query: bool) -> None:
+    def _run_strata(self, recursive_query: bool, deadline: _Deadline | None = None) -> None:
+        self._deadline = deadline
         if not self.in_transaction:
             self.con.execute("begin transaction")
         for original in self.checked.strata:
@@ -377,7 +407,7 @@ class Evaluator:
         return ";\n".join(statements)
 
     def _execute(self, sql: str, stratum: Stratum) -> duckdb.DuckDBPyConnection:
-        if self._stopped:  # the time limit passed between two statements
+        if self._deadline is not None and self._deadline.passed.is_set():  # between two statements
             raise duckdb.InterruptException("stopped at the time limit")
         try:
             return self.con.execute(sql)
