@@ -471,7 +471,7 @@ def derive(db_path: str, engine: str, jobs: int, time_limit_text: str | None, me
 
     Adds reachable, feasible, depth, unit_depth, required, produces, stood_for, bare_tool,
     blocked and missing to the database, ready for SQL, and the planner's per-strategy choice
-    tables (choice, choice_input). Replaces what an earlier derive stored, in one transaction
+    tables (choice, required_input). Replaces what an earlier derive stored, in one transaction
     (tables an earlier --rules stored that this run does not are dropped).
 
     \b

@@ -65,17 +65,17 @@ from foonkb.validate import Kitchen, kitchen_from_database
 from foonkb.writers import foon_text
 
 # Relations of rules/reachability.dl the plan queries read, and the choice tables derive stores.
-CHOICE_TABLES = ("choice", "choice_input")
-# Below this many units, store_choices fills both choice tables for all six strategies in one
-# statement each: at 1x (2,376 units) 0.065 s against 0.106 s for twelve; at 100x the two ways
-# cost the same (2.1-2.2 s), and at a million units one group over every strategy's rows (7.7 and
-# 20 million) would hold them all at once, which the per-strategy statements never do.
+CHOICE_TABLES = ("choice", "required_input")
+# Below this many units, store_choices fills the choice table for all six strategies in one
+# statement: at 1x (2,376 units) 0.030 s against 0.045 s for six; at a million units one group
+# over every strategy's candidates (7.7 million rows) would hold them all at once, which the
+# per-strategy statements never do.
 CHOICES_AT_ONCE_BELOW = 100_000
 DERIVED_TABLES = ("required", "produces", "reachable", "depth", "unit_depth", "blocked") + CHOICE_TABLES
 
 
 def store_choices(con: duckdb.DuckDBPyConnection) -> None:
-    """Create the ``choice`` and ``choice_input`` tables of every strategy (``queries/plan/choice.sql``).
+    """Create the ``choice`` table of every strategy and ``required_input`` (``queries/plan/choice.sql``).
 
     ``foonkb derive`` calls this, inside its transaction, after storing the rules' outputs: the
     choices depend only on those, and planning one goal then reads them instead of recomputing
@@ -90,8 +90,6 @@ def store_choices(con: duckdb.DuckDBPyConnection) -> None:
     else:
         for strategy in sorted(GREEDY_STRATEGIES):
             con.execute(query_text("plan/choice_of_strategy.sql"), {"strategy": strategy})
-        for strategy in sorted(GREEDY_STRATEGIES):
-            con.execute(query_text("plan/choice_inputs_of_strategy.sql"), {"strategy": strategy})
     con.execute(query_text("plan/choice_end.sql"))
 
 
@@ -228,6 +226,11 @@ class Planner:
         ``fingerprint``: that fingerprint, when the caller has just computed it."""
         tables = table_names(con)
         absent = [t for t in DERIVED_TABLES if t not in tables]
+        if absent and "derivation" in tables:  # derived, but by a foonkb that stored other tables
+            raise FoonkbError(
+                f"{db_name}: an older foonkb derived it (no {', '.join(absent)}, which planning reads); "
+                f"run 'foonkb derive --db {db_name}' again"
+            )
         if absent:
             raise FoonkbError(
                 f"{db_name}: not derived for planning (no {', '.join(absent)}); run 'foonkb derive --db {db_name}'"

@@ -64,7 +64,7 @@ def test_one_name_and_one_type_per_id_across_every_table(sample_derived_db):
         assert {kind for kind in ids.values()} == {"INTEGER"}, ids
         # ingredient_mapping's object is a label (the recipe's word), as the mapping file says
         assert [(t, c) for t, c, kind in columns if c in ("object", "unit", "goal", "input_id") and kind != "VARCHAR"] == []
-        assert ("blocked", "goal_object_id") in ids and ("choice_input", "input_object_id") in ids
+        assert ("blocked", "goal_object_id") in ids and ("required_input", "input_object_id") in ids
         for table in ("reachable", "depth", "bare_tool", "blocked", "missing"):
             assert (table, "object_id") in ids
         for table in ("feasible", "unit_depth", "produces", "required", "stood_for"):
@@ -96,6 +96,34 @@ def test_a_knowledge_base_an_older_foonkb_derived_asks_for_derive_again(run, sam
         f"ids are object_id, unit_id, goal_object_id now); run 'foonkb derive --db {db}' again"
     )
     assert run("derive", "--db", db).exit_code == 0
+    assert run("plan", "tea", "--db", db).exit_code == 0
+
+
+def test_a_knowledge_base_derived_with_choice_input_asks_for_derive_again_which_drops_it(run, sample_derived_db, tmp_path):
+    """Before issue 28's sixth session, derive stored every strategy's chosen edges as
+    choice_input(strategy, object_id, position, input_object_id); it now stores required_input once.
+    Such a file is named as an older foonkb's, and derive again drops the table no foonkb makes now."""
+    db = altered_copy(
+        sample_derived_db, tmp_path,
+        "create table choice_input as select c.strategy, c.object_id, r.position, r.input_object_id "
+        "from choice c join required_input r using (unit_id)",
+        "drop table required_input",
+        "update derivation set relation = 'choice_input' where relation = 'required_input'",
+    )
+    planned = run("plan", "tea", "--db", db)
+    assert planned.exit_code == 1
+    assert planned.output.strip() == (
+        f"foonkb: {db}: an older foonkb derived it (no required_input, which planning reads); "
+        f"run 'foonkb derive --db {db}' again"
+    )
+    assert run("derive", "--db", db).exit_code == 0
+    con = duckdb.connect(str(db), read_only=True)
+    try:
+        tables = {t for (t,) in con.execute("select table_name from duckdb_tables()").fetchall()}
+        listed = {r for (r,) in con.execute("select relation from derivation").fetchall()}
+    finally:
+        con.close()
+    assert "choice_input" not in tables | listed and "required_input" in tables & listed
     assert run("plan", "tea", "--db", db).exit_code == 0
 
 

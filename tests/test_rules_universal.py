@@ -73,7 +73,7 @@ def test_derivation_is_recorded(derived):
     # One engine for the rules' outputs; the planner's choice tables are listed as made by SQL.
     assert scalar(derived, "select count(distinct engine) from derivation where engine <> 'sql'") == 1
     assert derived.execute("select relation from derivation where engine = 'sql' order by 1").fetchall() == [
-        ("choice",), ("choice_input",)
+        ("choice",), ("required_input",)
     ]
     assert scalar(derived, "select count(*) from derivation") == 10 + 2  # every .output, and the choices
 
@@ -116,8 +116,9 @@ def test_both_embedded_strategies_agree_on_the_rules(universal_db, tmp_path):
 
 
 def test_the_choice_tables_are_the_same_filled_at_once_or_one_strategy_at_a_time(universal_derived_db, tmp_path, monkeypatch):
-    """store_choices fills the choice tables in one statement below CHOICES_AT_ONCE_BELOW units and
-    one strategy at a time above: both ways give the same rows, in strategy order."""
+    """store_choices fills the choice table in one statement below CHOICES_AT_ONCE_BELOW units and
+    one strategy at a time above: both ways give the same rows, in strategy order. The edges tree.sql
+    closes over (each choice's required inputs) come from one strategy-free table, required_input."""
     import shutil
 
     import duckdb
@@ -134,12 +135,17 @@ def test_the_choice_tables_are_the_same_filled_at_once_or_one_strategy_at_a_time
             store_choices(con)
             tables[way] = (
                 con.execute("select * from choice").fetchall(),
-                con.execute("select * from choice_input").fetchall(),
+                con.execute(
+                    "select c.strategy, c.object_id, r.position, r.input_object_id from choice c join required_input r using (unit_id)"
+                ).fetchall(),
+                con.execute("select * from required_input").fetchall(),
             )
     at_once, per_strategy = tables["at once"], tables["per strategy"]
-    assert len(at_once[0]) == 18_450 and len(at_once[1]) == 48_639
+    # 48,639 chosen edges over six strategies, from 5,947 required inputs stored once
+    assert len(at_once[0]) == 18_450 and len(at_once[1]) == 48_639 and len(at_once[2]) == 5_947
     assert sorted(at_once[0]) == sorted(per_strategy[0]) and sorted(at_once[1]) == sorted(per_strategy[1])
+    assert at_once[2] == per_strategy[2] == sorted(at_once[2])  # in unit and position order
     # Sorted by strategy either way (a query for one strategy skips the others' row groups).
-    for rows in (*at_once, *per_strategy):
+    for rows in (at_once[0], per_strategy[0]):
         strategies = [row[0] for row in rows]
         assert strategies == sorted(strategies)

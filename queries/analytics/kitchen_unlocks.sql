@@ -5,11 +5,13 @@
 -- `foonkb derive`.
 --   foonkb sql --db foon.duckdb --file queries/analytics/kitchen_unlocks.sql
 with recursive needs(object_id, needed) as (
-    select e.object_id, e.input_object_id from choice_input e where e.strategy = 'idfs'
+    select c.object_id, e.input_object_id
+    from choice c join required_input e using (unit_id) where c.strategy = 'idfs'
     union
     select n.object_id, e.input_object_id
     from needs n
-    join choice_input e on e.strategy = 'idfs' and e.object_id = n.needed
+    join choice c on c.strategy = 'idfs' and c.object_id = n.needed
+    join required_input e on e.unit_id = c.unit_id
 )
 select
     t.text as kitchen_item,

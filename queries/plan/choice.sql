@@ -2,15 +2,16 @@
 -- queries/plan/candidates/*.sql first): the lowest preference, then the lowest unit id (the first
 -- in unit order) among equals. Kitchen items get no choice: a search stops at them.
 --
--- This script creates the empty tables `choice(strategy, object_id, unit_id)` and
--- `choice_input(strategy, object_id, position, input_object_id)` (the required inputs of each object's
--- chosen unit, the edges tree.sql closes over), and what filling them reads; then
--- choice_of_strategy.sql and choice_inputs_of_strategy.sql fill them one strategy at a time, in
--- strategy order, so each table is sorted by strategy (a query for one strategy skips the
--- others' row groups), and no step groups or sorts all six strategies' rows at once (at a million
--- units they are 7.7 and 20 million rows). `foonkb derive` runs them after the rules, so every
--- knowledge base it derived holds them, ready for SQL:
---   foonkb sql --db foon.duckdb "select * from choice where strategy = 'h1' limit 5"
+-- This script creates the empty table `choice(strategy, object_id, unit_id)` and fills
+-- `required_input(unit_id, position, input_object_id)`: every unit's required inputs with their
+-- written positions, whichever strategy chose the unit (the edges tree.sql closes over, from an
+-- object's chosen unit to its inputs: one copy for all six strategies, not one per strategy);
+-- then choice_of_strategy.sql fills `choice` one strategy at a time, in strategy order, so it is
+-- sorted by strategy (a query for one strategy skips the others' row groups), and no step groups
+-- all six strategies' candidates at once (at a million units they are 7.7 million rows).
+-- `foonkb derive` runs them after the rules, so every knowledge base it derived holds them, ready
+-- for SQL:
+--   foonkb sql --db foon.duckdb "select c.object_id, r.position, r.input_object_id from choice c join required_input r using (unit_id) where c.strategy = 'h1' limit 5"
 create or replace temp view all_candidates as
 select 'idfs' as strategy, * from candidates_idfs
 union all select 'h1', * from candidates_h1
@@ -21,10 +22,9 @@ union all select 'paper-h2', * from candidates_paper_h2;
 
 create or replace table choice (strategy varchar, object_id integer, unit_id integer);
 
-create or replace table choice_input (strategy varchar, object_id integer, position integer, input_object_id integer);
-
 -- The required inputs of every unit with their written position: what a chosen unit gives its object.
-create or replace temp table unit_required_inputs as
+create or replace table required_input as
 select r.unit_id, i.position, r.object_id as input_object_id
 from required r
-join unit_inputs i using (unit_id, object_id);
+join unit_inputs i using (unit_id, object_id)
+order by r.unit_id, i.position;

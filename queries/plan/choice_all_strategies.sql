@@ -9,10 +9,3 @@ from all_candidates
 where object_id not in (select k.object_id from kitchen_items k)
 group by strategy, object_id
 order by strategy;
--- The edges of every strategy's choices: each object's chosen unit's required inputs, with their
--- positions (choice_inputs_of_strategy.sql, all strategies at once, sorted by strategy).
-insert into choice_input
-select c.strategy, c.object_id, u.position, u.input_object_id
-from choice c
-join unit_required_inputs u using (unit_id)
-order by c.strategy;

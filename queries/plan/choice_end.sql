@@ -1,3 +1,2 @@
--- What filling the choice tables read (queries/plan/choice.sql), dropped once they are full.
-drop table if exists unit_required_inputs;
+-- What filling the choice table read (queries/plan/choice.sql), dropped once it is full.
 drop view if exists all_candidates;

@@ -6,7 +6,7 @@ with expected(table_name, column_name) as (
     values ('required', 'unit_id'), ('required', 'object_id'), ('produces', 'unit_id'), ('produces', 'object_id'),
            ('reachable', 'object_id'), ('depth', 'object_id'), ('unit_depth', 'unit_id'),
            ('blocked', 'goal_object_id'), ('blocked', 'object_id'), ('choice', 'object_id'), ('choice', 'unit_id'),
-           ('choice_input', 'object_id'), ('choice_input', 'input_object_id')
+           ('required_input', 'unit_id'), ('required_input', 'input_object_id')
 )
 select distinct e.table_name
 from expected e

@@ -1,5 +1,5 @@
 -- The task trees of the goals $goals (a list of object ids) under strategy $strategy, from the
--- tables `choice` and `choice_input` (queries/plan/choice.sql, which `foonkb derive` runs): for
+-- tables `choice` and `required_input` (queries/plan/choice.sql, which `foonkb derive` runs): for
 -- each goal, the closure over "chosen unit of this object, then its required inputs", stopping at
 -- kitchen items (which have no choice).
 --
@@ -22,7 +22,8 @@ with recursive reached(goal_id, object_id, path) using key (goal_id, object_id) 
     select reached.goal_id, e.input_object_id,
            min_by(reached.path || [e.position], [len(reached.path) + 1] || reached.path || [e.position])
     from reached
-    join choice_input e on e.strategy = $strategy and e.object_id = reached.object_id
+    join choice c on c.strategy = $strategy and c.object_id = reached.object_id
+    join required_input e on e.unit_id = c.unit_id
     left join recurring.reached seen on seen.goal_id = reached.goal_id and seen.object_id = e.input_object_id
     where seen.object_id is null
        or [len(seen.path)] || seen.path > [len(reached.path) + 1] || reached.path || [e.position]
