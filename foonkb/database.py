@@ -203,6 +203,34 @@ def memory_limit(con: duckdb.DuckDBPyConnection, limit: str | None) -> Iterator[
     _put_memory_limit_back(con, before)
 
 
+@contextlib.contextmanager
+def threads(con: duckdb.DuckDBPyConnection, count: int | None) -> Iterator[None]:
+    """DuckDB's threads set to ``count`` for the block, then put back to the number they were (a
+    notebook's own setting included); None leaves them alone. A job of many small statements runs
+    faster on one thread than on a pool that must be woken for each."""
+    from foonkb.resources import query_text
+
+    if count is None:
+        yield
+        return
+    ((before,),) = con.execute(query_text("settings/threads.sql")).fetchall()
+    if int(before) == count:
+        yield
+        return
+    con.execute(query_text("settings/set_threads.sql"), [count])
+    try:
+        yield
+    except BaseException:
+        # As memory_limit: after an error inside a transaction DuckDB refuses every statement
+        # until a rollback, and the block's own error is what to report.
+        with contextlib.suppress(duckdb.Error):
+            con.rollback()
+        with contextlib.suppress(duckdb.Error):
+            con.execute(query_text("settings/set_threads.sql"), [int(before)])
+        raise
+    con.execute(query_text("settings/set_threads.sql"), [int(before)])
+
+
 # A memory size DuckDB takes: a number and a unit (3GB, 500 MiB, 2.5gb), or a share of RAM (80%).
 _SIZE = re.compile(r"\s*\d+(\.\d+)?\s*(%|b|bytes|[kmgt]i?b)?\s*", re.IGNORECASE)
 

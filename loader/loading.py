@@ -10,7 +10,7 @@ from pathlib import Path
 import duckdb
 
 from foonkb.database import memory_limit as limit_memory
-from foonkb.database import open_database, reported, transaction
+from foonkb.database import open_database, reported, threads, transaction
 from foonkb.errors import InputError
 from foonkb.resources import query_text
 
@@ -275,6 +275,35 @@ def load(
         return load_into(con, paths, sidecars, skip_bad_blocks, progress, False, str(db_path), memory_limit)
 
 
+# Below this many bytes of input, a fresh load runs on one DuckDB thread: its hundred statements
+# are small, and waking two threads for each costs more than the second one gives. Paired, medians
+# of 5 fresh processes (bench/scaleup.py copies of the universal FOON): 1x (0.5 MB) 0.324 s
+# against 0.354 s with both threads, 10x (5.9 MB) 0.938 against 1.010 s; at 30x (18 MB) two
+# threads win, 2.29 against 2.34 s, and at 100x (60 MB) 4.41 against 7.21 s.
+ONE_THREAD_BELOW = 8_000_000
+
+
+def _input_bytes(paths: Sequence[str | Path], enough: int) -> int:
+    """The size of the files under ``paths`` (folders walked), counted until ``enough``."""
+    total = 0
+    for given in paths:
+        path = Path(given)
+        if path.is_file():
+            total += path.stat().st_size
+        elif path.is_dir():
+            for folder, _, names in os.walk(path):
+                for name in names:
+                    try:
+                        total += os.stat(os.path.join(folder, name)).st_size
+                    except OSError:
+                        continue  # the load reports an unreadable file itself
+                    if total >= enough:
+                        return total
+        if total >= enough:
+            return total
+    return total
+
+
 def load_into(
     con: duckdb.DuckDBPyConnection,
     paths: Sequence[str | Path],
@@ -286,8 +315,10 @@ def load_into(
     memory_limit: str | None = None,
 ) -> LoadResult:
     """:func:`load` on an open connection (the Python API's: a notebook may hold it). The
-    connection keeps nothing of the load but its tables: no temp table, its memory limit as it was."""
-    with limit_memory(con, memory_limit):
+    connection keeps nothing of the load but its tables: no temp table, its memory limit and
+    threads as they were. A fresh load of under ``ONE_THREAD_BELOW`` bytes runs on one thread."""
+    small = not append and _input_bytes(paths, ONE_THREAD_BELOW) < ONE_THREAD_BELOW
+    with limit_memory(con, memory_limit), threads(con, 1 if small else None):
         try:
             # Staging and normalising fill temp tables only, each statement its own transaction, so
             # that what a step drops (each batch of the parser's work tables) is freed at once:

@@ -217,3 +217,40 @@ def test_sql_after_a_load_and_derive_with_a_memory_limit(tmp_path):
         assert kb.sql("select count(*) from reachable").fetchall()[0][0] > 0
         kb.plan("tea")
         assert kb.sql("select count(*) from goals").fetchall() == [(5,)]
+
+
+def test_a_small_load_runs_on_one_thread_and_every_stage_leaves_the_notebooks_threads(tmp_path, monkeypatch):
+    """A fresh load under loader.loading.ONE_THREAD_BELOW bytes runs on one DuckDB thread (its
+    small statements cost more on a pool); load, derive and an evaluation stopped at its time
+    limit all leave the connection's own number of threads as they found it."""
+    import foonkb
+    import foonkb.loader.loading as loading
+    from foonkb.datalog import DatalogError, Evaluator, compile_file
+
+    seen = []
+    writing = loading.write_normalised
+
+    def watched(con, *args, **kwargs):  # type: ignore[no-untyped-def]
+        seen.append(con.execute("select current_setting('threads')").fetchall()[0][0])
+        return writing(con, *args, **kwargs)
+
+    monkeypatch.setattr(loading, "write_normalised", watched)
+    con = duckdb.connect(str(tmp_path / "kb.duckdb"))
+    con.execute("set threads = 3")
+    kb = foonkb.connect(con)
+    kb.load(DATA)
+    assert seen == [1]
+    assert con.execute("select current_setting('threads')").fetchall() == [(3,)]
+    monkeypatch.setattr(loading, "ONE_THREAD_BELOW", 0)  # as a large corpus: the threads it had
+    kb.load(DATA)
+    assert seen == [1, 3]
+    kb.derive()
+    assert con.execute("select current_setting('threads')").fetchall() == [(3,)]
+    forever = tmp_path / "forever.dl"
+    forever.write_text(".decl n(x:number)\nn(0).\nn(x + 1) :- n(x).\n.output n\n")
+    for one_query in (True, False):  # the loop runs on one thread, which it gave back before too
+        with pytest.raises(DatalogError, match="time limit"):
+            Evaluator(compile_file(forever), recursive_query=one_query, con=con, time_limit=0.5).run()
+        assert con.execute("select current_setting('threads')").fetchall() == [(3,)]
+    kb.close()
+    con.close()

@@ -10,6 +10,7 @@ runs as one recursive DuckDB query, the rounds inside DuckDB (:mod:`.recursive_c
 
 from __future__ import annotations
 
+import contextlib
 import re
 import threading
 import time
@@ -20,6 +21,7 @@ from pathlib import Path
 import duckdb
 
 from foonkb.errors import time_limit_problem
+from foonkb.resources import query_text
 
 from . import ast
 from .check import CheckedProgram, Stratum
@@ -118,6 +120,7 @@ class Evaluator:
         self.time_limit = time_limit
         self._deadline: _Deadline | None = None  # the time limit of the running run()
         self._few_threads = False  # run() chose one thread for small inputs
+        self._threads_before = 0  # the connection's threads when run() began
         self.recursive_query = recursive_query
         self.program = checked.program
         # Relations are temporary tables, so a caller's connection (``con``) can host them: its
@@ -186,8 +189,17 @@ class Evaluator:
         self._few_threads = threads is None and tuples < 100_000 and not recursive_query
         if threads is None:
             threads = 1 if self._few_threads else 0
+        # The connection's own number of threads (a notebook's setting), put back however run() ends.
+        ((self._threads_before,),) = self.con.execute(query_text("settings/threads.sql")).fetchall()
         if threads:
-            self.con.execute(f"set threads = {int(threads)}")
+            self.con.execute(query_text("settings/set_threads.sql"), [int(threads)])
+        try:
+            return self._run_timed(recursive_query, started)
+        finally:
+            with contextlib.suppress(duckdb.Error):  # after a failure, as it was before too
+                self.con.execute(query_text("settings/set_threads.sql"), [int(self._threads_before)])
+
+    def _run_timed(self, recursive_query: bool, started: float) -> EvaluationStats:
         deadline = _Deadline(self.con, self.time_limit) if self.time_limit else None
         try:
             try:
@@ -214,7 +226,6 @@ class Evaluator:
                     "terminate (a rule that keeps making new values), or only needs more time: raise --time-limit",
                 ) from None
             raise KeyboardInterrupt from None  # Ctrl-C reached DuckDB (foonkb.interrupts)
-        self.con.execute("reset threads")
         self.stats.seconds = time.perf_counter() - started
         return self.stats
 
@@ -342,7 +353,7 @@ class Evaluator:
             added = self._execute(round_sql[rounds % 2], stratum).fetchall()[0][0]
             rounds += 1
             if self._few_threads and added > MANY_NEW_TUPLES:
-                self.con.execute("reset threads")
+                self.con.execute(query_text("settings/set_threads.sql"), [int(self._threads_before)])
                 self._few_threads = False
             if not added:
                 break
