@@ -223,8 +223,9 @@ def test_a_small_load_runs_on_one_thread_and_every_stage_leaves_the_notebooks_th
     """A fresh load under loader.loading.ONE_THREAD_BELOW bytes runs on one DuckDB thread (its
     small statements cost more on a pool); load, derive and an evaluation stopped at its time
     limit all leave the connection's own number of threads as they found it."""
+    from foonkb.loader import loading
+
     import foonkb
-    import foonkb.loader.loading as loading
     from foonkb.datalog import DatalogError, Evaluator, compile_file
 
     seen = []

@@ -36,9 +36,8 @@ from .recursive_cte import (
     store_statements,
     stratum_query,
 )
-from .wide import split_wide_rules
 from .sql import BodyCompiler, delta_table, semi_naive_variants, table
-
+from .wide import split_wide_rules
 
 RECURSIVE_QUERY_LIMIT = 1_000_000
 MANY_NEW_TUPLES = 100_000  # a round deriving more goes back to all threads (see Evaluator.run)
