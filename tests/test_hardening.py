@@ -229,6 +229,33 @@ def test_a_program_that_never_ends_stops_at_its_time_limit(tmp_path, one_query):
     assert time.perf_counter() - started < 3
 
 
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
+def test_a_never_ending_recursive_query_stops_at_its_time_limit_every_time(tmp_path):
+    """DuckDB 2.0.1, interrupting a recursive query that never ends on two threads, waited for good
+    1 run in 16-40 here (the suite hung on it twice); the evaluator runs such queries on one
+    thread. Forty runs in a child process, which is killed if one of them hangs."""
+    (tmp_path / "forever.dl").write_text(FOREVER)
+    script = (
+        "import sys\n"
+        "from foonkb.datalog import DatalogError, Evaluator, compile_file\n"
+        "for _ in range(40):\n"
+        "    try:\n"
+        "        Evaluator(compile_file(sys.argv[1]), recursive_query=True, time_limit=0.15).run(threads=2)\n"
+        "    except DatalogError:\n"
+        "        pass\n"
+        "    else:\n"
+        "        raise SystemExit('a never-ending program ended')\n"
+        "print('stopped 40 times')\n"
+    )
+    try:
+        done = subprocess.run(
+            [sys.executable, "-c", script, str(tmp_path / "forever.dl")], capture_output=True, text=True, timeout=90
+        )
+    except subprocess.TimeoutExpired:
+        pytest.fail("an evaluation stopped at its time limit hung (DuckDB waiting on a recursive query's tasks)")
+    assert (done.returncode, done.stdout) == (0, "stopped 40 times\n"), done.stderr
+
+
 @pytest.mark.parametrize("one_query", [True, False])
 def test_the_time_limit_holds_when_an_interrupt_is_lost(tmp_path, one_query):
     """DuckDB forgets an interrupt that arrives between two queries; the suite once hung on it (the

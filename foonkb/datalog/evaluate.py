@@ -176,9 +176,9 @@ class Evaluator:
         ``threads`` defaults to 1 for inputs under 100,000 tuples evaluated by the statement loop:
         its many tiny statements then cost about half what they cost with DuckDB's thread pool.
         Chosen so, the loop goes back to all of DuckDB's threads once a round derives more than
-        ``MANY_NEW_TUPLES`` (a program whose small inputs make large outputs). Recursive strata
-        run as one recursive query keep all threads: rules/reachability.dl at 1x evaluates in
-        0.173 s with two against 0.192 s with one (medians of 9, alternately).
+        ``MANY_NEW_TUPLES`` (a program whose small inputs make large outputs). A recursive
+        stratum run as one recursive query runs on one thread whatever ``threads`` says (see
+        :meth:`_run_recursive_query`: DuckDB may not stop such a query on several).
         """
         started = time.perf_counter()
         tuples = self._tuple_count()
@@ -328,7 +328,21 @@ class Evaluator:
             self._execute(";\n".join(statements), stratum)
 
     def _run_recursive_query(self, stratum: Stratum, layout: Layout) -> None:
-        self._execute(stratum_query(stratum, layout, self.compiler), stratum)
+        # On one thread: DuckDB 2.0.1 can wait for good when an interrupt (the time limit, Ctrl-C)
+        # reaches a recursive query that never ends while it runs on several threads (the caller
+        # waits in Executor::CancelTasks for a task that keeps iterating): 1 run in 16-40 here,
+        # none in 210 on one thread. Where this way is chosen (below RECURSIVE_QUERY_LIMIT input
+        # tuples) it costs little: rules/reachability.dl evaluates at 1x in 0.233 s against 0.220 s
+        # on two threads, at 10x in 0.662 against 0.657 s (paired, medians of 7).
+        ((now,),) = self.con.execute(query_text("settings/threads.sql")).fetchall()
+        if int(now) != 1:
+            self.con.execute(query_text("settings/set_threads.sql"), [1])
+        try:
+            self._execute(stratum_query(stratum, layout, self.compiler), stratum)
+        finally:
+            if int(now) != 1:
+                with contextlib.suppress(duckdb.Error):  # refused in an aborted transaction: run() puts it back
+                    self.con.execute(query_text("settings/set_threads.sql"), [int(now)])
         self._execute(";\n".join(store_statements(stratum, layout)), stratum)
         self.stats.rounds[",".join(stratum.relations)] = -1  # inside DuckDB: not counted
 
