@@ -17,14 +17,13 @@ from pathlib import Path
 import duckdb
 
 from foonkb.database import memory_limit as limit_memory
-from foonkb.database import open_database, relations, table_names, transaction
+from foonkb.database import expected_columns, open_database, relations, table_names, transaction
 from foonkb.datalog import Evaluator, choose_engine, compile_file, output_files, run_souffle
 from foonkb.datalog.facts_io import SQL_TYPES, read_outputs
 from foonkb.datalog.sql import table
 from foonkb.errors import FoonkbError
 from foonkb.datalog.check import CheckedProgram
 from foonkb.kb_datalog import OUTPUTS_TABLE, compile_program, evaluate, mark_outputs_stale, write_table
-from foonkb.loader.store import BASE_TABLES
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
 from foonkb.plan import CHOICE_TABLES, base_fingerprint, store_choices
 from foonkb.resources import query_text, rules_dir, rules_text
@@ -201,7 +200,8 @@ def _derive_into(
     missing = {d.relation for d in checked.program.io("input")} - set(FACT_RELATIONS)
     assert not missing, f"rules read relations the loader does not export: {missing}"
     used = choose_engine(engine)
-    reserved = {r.lower() for r in [*BASE_TABLES, *sources_named(checked), *CHOICE_TABLES, "derivation", OUTPUTS_TABLE]}
+    # The base tables as loader/schema.sql declares them (foonkb.loader.store's BASE_TABLES, without importing the loader)
+    reserved = {r.lower() for r in [*expected_columns(), *sources_named(checked), *CHOICE_TABLES, "derivation", OUTPUTS_TABLE]}
     before = _derived_before(con)
     compiled = _compile_user_rules(con, user_rules, reserved, before)
     fingerprint = base_fingerprint(con)

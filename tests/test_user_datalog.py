@@ -198,11 +198,12 @@ def test_derive_rules_are_stored_with_the_derived_tables(run, kb, tmp_path):
 
 def test_derive_rules_may_not_replace_a_derived_or_users_table(run, kb, tmp_path):
     before = rows(kb, "select count(*) from reachable")
-    bad = program(tmp_path, ".decl reachable(o:number)\nreachable(1).\n.output reachable\n")
-    result = run("derive", "--db", kb, "--rules", bad)
-    assert result.exit_code == 1 and result.output.endswith(
-        f"{bad}:3: .output reachable: derive stores a table of that name itself; name the relation otherwise\n"
-    )
+    for name in ("reachable", "sidecars", "required_input"):  # a rule's output, a base table, a choice table
+        bad = program(tmp_path, f".decl {name}(o:number)\n{name}(1).\n.output {name}\n")
+        result = run("derive", "--db", kb, "--rules", bad)
+        assert result.exit_code == 1 and result.output.endswith(
+            f"{bad}:3: .output {name}: derive stores a table of that name itself; name the relation otherwise\n"
+        )
     assert run("sql", "--write", "create table mine(a integer)", "--db", kb).exit_code == 0
     mine = program(tmp_path, ".decl mine(o:number)\nmine(1).\n.output mine\n", "mine.dl")
     result = run("derive", "--db", kb, "--rules", mine)
