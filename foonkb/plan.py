@@ -226,10 +226,10 @@ class Planner:
         ``fingerprint``: that fingerprint, when the caller has just computed it."""
         tables = table_names(con)
         absent = [t for t in DERIVED_TABLES if t not in tables]
-        if absent and "derivation" in tables:  # derived, but by a foonkb that stored other tables
+        if absent and "derivation" in tables:  # derived, but by a foonkb that stored other tables, or dropped since
             raise FoonkbError(
-                f"{db_name}: an older foonkb derived it (no {', '.join(absent)}, which planning reads); "
-                f"run 'foonkb derive --db {db_name}' again"
+                f"{db_name}: its derivation lacks {', '.join(absent)}, which planning reads (an older foonkb "
+                f"derived it, or the table was dropped); run 'foonkb derive --db {db_name}' again"
             )
         if absent:
             raise FoonkbError(

@@ -82,6 +82,15 @@ def test_one_name_and_one_type_per_id_across_every_table(sample_derived_db):
         con.close()
 
 
+def refused_until_derived_again(run, db, why: str) -> None:  # type: ignore[no-untyped-def]
+    """plan refuses ``db`` in one line that says ``why`` and asks for derive, which mends it."""
+    planned = run("plan", "tea", "--db", db)
+    assert planned.exit_code == 1
+    assert planned.output.strip() == f"foonkb: {db}: {why}; run 'foonkb derive --db {db}' again"
+    assert run("derive", "--db", db).exit_code == 0
+    assert run("plan", "tea", "--db", db).exit_code == 0
+
+
 def test_a_knowledge_base_an_older_foonkb_derived_asks_for_derive_again(run, sample_derived_db, tmp_path):
     """Derived tables with the old column names (object, unit, goal) are named, not met by a Binder Error."""
     db = altered_copy(
@@ -89,14 +98,10 @@ def test_a_knowledge_base_an_older_foonkb_derived_asks_for_derive_again(run, sam
         "alter table reachable rename column object_id to object",
         "alter table blocked rename column goal_object_id to goal",
     )
-    planned = run("plan", "tea", "--db", db)
-    assert planned.exit_code == 1
-    assert planned.output.strip() == (
-        f"foonkb: {db}: an older foonkb derived it (blocked, reachable lack the columns planning reads: "
-        f"ids are object_id, unit_id, goal_object_id now); run 'foonkb derive --db {db}' again"
+    refused_until_derived_again(
+        run, db, "an older foonkb derived it (blocked, reachable lack the columns planning reads: "
+        "ids are object_id, unit_id, goal_object_id now)"
     )
-    assert run("derive", "--db", db).exit_code == 0
-    assert run("plan", "tea", "--db", db).exit_code == 0
 
 
 def test_a_knowledge_base_derived_with_choice_input_asks_for_derive_again_which_drops_it(run, sample_derived_db, tmp_path):
@@ -110,13 +115,10 @@ def test_a_knowledge_base_derived_with_choice_input_asks_for_derive_again_which_
         "drop table required_input",
         "update derivation set relation = 'choice_input' where relation = 'required_input'",
     )
-    planned = run("plan", "tea", "--db", db)
-    assert planned.exit_code == 1
-    assert planned.output.strip() == (
-        f"foonkb: {db}: an older foonkb derived it (no required_input, which planning reads); "
-        f"run 'foonkb derive --db {db}' again"
+    refused_until_derived_again(
+        run, db, "its derivation lacks required_input, which planning reads (an older foonkb derived it, "
+        "or the table was dropped)"
     )
-    assert run("derive", "--db", db).exit_code == 0
     con = duckdb.connect(str(db), read_only=True)
     try:
         tables = {t for (t,) in con.execute("select table_name from duckdb_tables()").fetchall()}
@@ -124,7 +126,6 @@ def test_a_knowledge_base_derived_with_choice_input_asks_for_derive_again_which_
     finally:
         con.close()
     assert "choice_input" not in tables | listed and "required_input" in tables & listed
-    assert run("plan", "tea", "--db", db).exit_code == 0
 
 
 @pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')

@@ -51,7 +51,6 @@ class EvaluationStats:
     seconds: float = 0.0
 
 
-
 class _Deadline:
     """Interrupts a connection's queries once ``seconds`` have passed, until cancelled.
 
@@ -86,6 +85,7 @@ class _Deadline:
     def cancel(self) -> None:
         self._cancelled.set()
         self._thread.join()
+
 
 class Evaluator:
     """Holds one program's relations in DuckDB; load inputs, :meth:`run`, then read relations.
@@ -189,14 +189,21 @@ class Evaluator:
         if threads is None:
             threads = 1 if self._few_threads else 0
         # The connection's own number of threads (a notebook's setting), put back however run() ends.
-        ((self._threads_before,),) = self.con.execute(query_text("settings/threads.sql")).fetchall()
+        self._threads_before = self._threads()
         if threads:
-            self.con.execute(query_text("settings/set_threads.sql"), [int(threads)])
+            self._set_threads(int(threads))
         try:
             return self._run_timed(recursive_query, started)
         finally:
             with contextlib.suppress(duckdb.Error):  # after a failure, as it was before too
-                self.con.execute(query_text("settings/set_threads.sql"), [int(self._threads_before)])
+                self._set_threads(self._threads_before)
+
+    def _threads(self) -> int:
+        """DuckDB's number of threads on the connection now."""
+        return int(self.con.execute(query_text("settings/threads.sql")).fetchall()[0][0])
+
+    def _set_threads(self, count: int) -> None:
+        self.con.execute(query_text("settings/set_threads.sql"), [count])
 
     def _run_timed(self, recursive_query: bool, started: float) -> EvaluationStats:
         deadline = _Deadline(self.con, self.time_limit) if self.time_limit else None
@@ -334,15 +341,15 @@ class Evaluator:
         # none in 210 on one thread. Where this way is chosen (below RECURSIVE_QUERY_LIMIT input
         # tuples) it costs little: rules/reachability.dl evaluates at 1x in 0.233 s against 0.220 s
         # on two threads, at 10x in 0.662 against 0.657 s (paired, medians of 7).
-        ((now,),) = self.con.execute(query_text("settings/threads.sql")).fetchall()
-        if int(now) != 1:
-            self.con.execute(query_text("settings/set_threads.sql"), [1])
+        now = self._threads()
+        if now != 1:
+            self._set_threads(1)
         try:
             self._execute(stratum_query(stratum, layout, self.compiler), stratum)
         finally:
-            if int(now) != 1:
+            if now != 1:
                 with contextlib.suppress(duckdb.Error):  # refused in an aborted transaction: run() puts it back
-                    self.con.execute(query_text("settings/set_threads.sql"), [int(now)])
+                    self._set_threads(now)
         self._execute(";\n".join(store_statements(stratum, layout)), stratum)
         self.stats.rounds[",".join(stratum.relations)] = -1  # inside DuckDB: not counted
 
@@ -366,7 +373,7 @@ class Evaluator:
             added = self._execute(round_sql[rounds % 2], stratum).fetchall()[0][0]
             rounds += 1
             if self._few_threads and added > MANY_NEW_TUPLES:
-                self.con.execute(query_text("settings/set_threads.sql"), [int(self._threads_before)])
+                self._set_threads(self._threads_before)
                 self._few_threads = False
             if not added:
                 break
