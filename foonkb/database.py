@@ -203,21 +203,33 @@ def memory_limit(con: duckdb.DuckDBPyConnection, limit: str | None) -> Iterator[
     _put_memory_limit_back(con, before)
 
 
+def current_threads(con: duckdb.DuckDBPyConnection) -> int:
+    """DuckDB's number of threads on the connection now (its default: one per core)."""
+    from foonkb.resources import query_text
+
+    return int(con.execute(query_text("settings/threads.sql")).fetchall()[0][0])
+
+
+def set_threads(con: duckdb.DuckDBPyConnection, count: int) -> None:
+    """Set DuckDB's number of threads on the connection."""
+    from foonkb.resources import query_text
+
+    con.execute(query_text("settings/set_threads.sql"), [count])
+
+
 @contextlib.contextmanager
 def threads(con: duckdb.DuckDBPyConnection, count: int | None) -> Iterator[None]:
     """DuckDB's threads set to ``count`` for the block, then put back to the number they were (a
     notebook's own setting included); None leaves them alone. A job of many small statements runs
     faster on one thread than on a pool that must be woken for each."""
-    from foonkb.resources import query_text
-
     if count is None:
         yield
         return
-    ((before,),) = con.execute(query_text("settings/threads.sql")).fetchall()
-    if int(before) == count:
+    before = current_threads(con)
+    if before == count:
         yield
         return
-    con.execute(query_text("settings/set_threads.sql"), [count])
+    set_threads(con, count)
     try:
         yield
     except BaseException:
@@ -226,9 +238,9 @@ def threads(con: duckdb.DuckDBPyConnection, count: int | None) -> Iterator[None]
         with contextlib.suppress(duckdb.Error):
             con.rollback()
         with contextlib.suppress(duckdb.Error):
-            con.execute(query_text("settings/set_threads.sql"), [int(before)])
+            set_threads(con, before)
         raise
-    con.execute(query_text("settings/set_threads.sql"), [int(before)])
+    set_threads(con, before)
 
 
 # A memory size DuckDB takes: a number and a unit (3GB, 500 MiB, 2.5gb), or a share of RAM (80%).

@@ -18,7 +18,7 @@ from .foon_json import read_object_list
 from .model import FoonObject
 from .normalise import KnowledgeBase, build_knowledge_base
 from .progress import step
-from .read import read_foon_paths, stage_foon_paths
+from .read import expand_paths, read_foon_paths, stage_foon_paths
 from .recipe_tables import (
     DishCategory,
     IngredientMapping,
@@ -283,25 +283,13 @@ def load(
 ONE_THREAD_BELOW = 8_000_000
 
 
-def _input_bytes(paths: Sequence[str | Path], enough: int) -> int:
-    """The size of the files under ``paths`` (folders walked), counted until ``enough``."""
-    total = 0
-    for given in paths:
-        path = Path(given)
-        if path.is_file():
-            total += path.stat().st_size
-        elif path.is_dir():
-            for folder, _, names in os.walk(path):
-                for name in names:
-                    try:
-                        total += os.stat(os.path.join(folder, name)).st_size
-                    except OSError:
-                        continue  # the load reports an unreadable file itself
-                    if total >= enough:
-                        return total
-        if total >= enough:
-            return total
-    return total
+def _input_bytes(paths: Sequence[str | Path]) -> int:
+    """The size of the files :func:`.read.expand_paths` finds in ``paths`` (side files such as
+    kitchen.json counted too); 0 when one is missing (the load itself then says which)."""
+    try:
+        return sum(path.stat().st_size for path in expand_paths(paths))
+    except (InputError, OSError):
+        return 0
 
 
 def load_into(
@@ -317,7 +305,7 @@ def load_into(
     """:func:`load` on an open connection (the Python API's: a notebook may hold it). The
     connection keeps nothing of the load but its tables: no temp table, its memory limit and
     threads as they were. A fresh load of under ``ONE_THREAD_BELOW`` bytes runs on one thread."""
-    small = not append and _input_bytes(paths, ONE_THREAD_BELOW) < ONE_THREAD_BELOW
+    small = not append and _input_bytes(paths) < ONE_THREAD_BELOW
     with limit_memory(con, memory_limit), threads(con, 1 if small else None):
         try:
             # Staging and normalising fill temp tables only, each statement its own transaction, so

@@ -20,8 +20,8 @@ from pathlib import Path
 
 import duckdb
 
+from foonkb.database import current_threads, one_line, scratch_connection, set_threads
 from foonkb.errors import time_limit_problem
-from foonkb.resources import query_text
 
 from . import ast
 from .check import CheckedProgram, Stratum
@@ -125,8 +125,6 @@ class Evaluator:
         # Relations are temporary tables, so a caller's connection (``con``) can host them: its
         # tables are then one query away and nothing is written to its database file.
         if con is None:
-            from foonkb.database import scratch_connection
-
             con = scratch_connection()
         self.con = con
         self._prejoin_tables = 0
@@ -189,27 +187,21 @@ class Evaluator:
         if threads is None:
             threads = 1 if self._few_threads else 0
         # The connection's own number of threads (a notebook's setting), put back however run() ends.
-        self._threads_before = self._threads()
+        self._threads_before = current_threads(self.con)
         if threads:
-            self._set_threads(int(threads))
+            set_threads(self.con, int(threads))
         try:
             return self._run_timed(recursive_query, started)
         finally:
             with contextlib.suppress(duckdb.Error):  # after a failure, as it was before too
-                self._set_threads(self._threads_before)
-
-    def _threads(self) -> int:
-        """DuckDB's number of threads on the connection now."""
-        return int(self.con.execute(query_text("settings/threads.sql")).fetchall()[0][0])
-
-    def _set_threads(self, count: int) -> None:
-        self.con.execute(query_text("settings/set_threads.sql"), [count])
+                set_threads(self.con, self._threads_before)
 
     def _run_timed(self, recursive_query: bool, started: float) -> EvaluationStats:
         deadline = _Deadline(self.con, self.time_limit) if self.time_limit else None
+        self._deadline = deadline
         try:
             try:
-                self._run_strata(recursive_query, deadline)
+                self._run_strata(recursive_query)
             except RuntimeError as error:  # how DuckDB reports some interrupted queries
                 if str(error) != "Query interrupted":
                     raise
@@ -235,8 +227,7 @@ class Evaluator:
         self.stats.seconds = time.perf_counter() - started
         return self.stats
 
-    def _run_strata(self, recursive_query: bool, deadline: _Deadline | None = None) -> None:
-        self._deadline = deadline
+    def _run_strata(self, recursive_query: bool) -> None:
         if not self.in_transaction:
             self.con.execute("begin transaction")
         for original in self.checked.strata:
@@ -341,15 +332,15 @@ class Evaluator:
         # none in 210 on one thread. Where this way is chosen (below RECURSIVE_QUERY_LIMIT input
         # tuples) it costs little: rules/reachability.dl evaluates at 1x in 0.233 s against 0.220 s
         # on two threads, at 10x in 0.662 against 0.657 s (paired, medians of 7).
-        now = self._threads()
+        now = current_threads(self.con)
         if now != 1:
-            self._set_threads(1)
+            set_threads(self.con, 1)
         try:
             self._execute(stratum_query(stratum, layout, self.compiler), stratum)
         finally:
             if now != 1:
                 with contextlib.suppress(duckdb.Error):  # refused in an aborted transaction: run() puts it back
-                    self._set_threads(now)
+                    set_threads(self.con, now)
         self._execute(";\n".join(store_statements(stratum, layout)), stratum)
         self.stats.rounds[",".join(stratum.relations)] = -1  # inside DuckDB: not counted
 
@@ -373,7 +364,7 @@ class Evaluator:
             added = self._execute(round_sql[rounds % 2], stratum).fetchall()[0][0]
             rounds += 1
             if self._few_threads and added > MANY_NEW_TUPLES:
-                self._set_threads(self._threads_before)
+                set_threads(self.con, self._threads_before)
                 self._few_threads = False
             if not added:
                 break
@@ -445,8 +436,6 @@ class Evaluator:
         except duckdb.InterruptException:
             raise  # not a failure of the program: run() reports it (time limit or Ctrl-C)
         except duckdb.Error as error:
-            from foonkb.database import one_line
-
             relations = ", ".join(stratum.relations)
             # The first rule of the stratum names where to look; DuckDB's own advice (SET
             # memory_limit=...) is left out: foonkb's commands take --memory-limit.
