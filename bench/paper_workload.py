@@ -23,7 +23,9 @@ goals, motion rates and utensils are byte for byte those). Its three Python file
 github:ryanstapf/FOONSearch`` leaves (by default ``../.mirror/ryanstapf+FOONSearch/repo`` beside
 the project, when it is there); nothing of it is kept in this repository. foonkb and the tool run
 alternately, each repeat in fresh processes; the ratio is the median of the pairs' ratios.
-Without the tool, the foonkb figures alone are printed, and the line says why.
+Without the tool, the foonkb figures alone are printed, and the line says why. Both run on cached
+bytecode, written before the timing starts (``timing.compile_bytecode``), as a second run of either
+does.
 
     python bench/paper_workload.py --one-process [--repeat 5] [--paper-tool DIR]
 """
@@ -36,7 +38,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from timing import FOONKB, command_arguments, median_wall  # noqa: E402
+from timing import FOONKB, command_arguments, compile_bytecode, median_wall  # noqa: E402
 
 
 ONE_PROCESS = """
@@ -93,6 +95,7 @@ def run_paper_tool(sources: dict[str, bytes], universal: Path) -> dict[str, floa
             (Path(tmp) / name).write_bytes(text)
         for name in PAPER_TOOL_DATA:
             shutil.copyfile(universal / name, Path(tmp) / name)
+        compile_bytecode(Path(tmp))  # its modules on cached bytecode too, as foonkb's are (untimed)
         seconds = {}
         # preprocess.py only defines create_graph (the snapshot ships the FOON.pkl it made): call it.
         for stage, command in (
@@ -147,6 +150,7 @@ def main() -> None:
     parser.add_argument("--paper-tool", type=Path, default=DEFAULT_PAPER_TOOL,
                         help="the paper's tool (ryanstapf/FOONSearch): a checkout or a fetched git directory")
     args = parser.parse_args()
+    compile_bytecode()
     if args.one_process:
         one_process(args)
         return

@@ -17,13 +17,14 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from timing import FOONKB, command_arguments, median_wall  # noqa: E402
+from timing import FOONKB, command_arguments, compile_bytecode, median_wall  # noqa: E402
 
 
 def main() -> None:
     parser = command_arguments(__doc__, 7)
     parser.add_argument("--goal", default="greek salad")
     args = parser.parse_args()
+    compile_bytecode()
     print(f"foonkb --help: median {median_wall([str(FOONKB), '--help'], args.repeat, check=True):.3f} s (target <= 0.15 s)")
     with tempfile.TemporaryDirectory() as tmp:
         db = Path(tmp) / "universal.duckdb"

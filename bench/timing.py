@@ -1,8 +1,14 @@
-"""Timing for the benchmarks: medians of repeated runs, of a function or of a whole command."""
+"""Timing for the benchmarks: medians of repeated runs, of a function or of a whole command.
+
+The processes a benchmark times run on cached bytecode, as a user's do from the second run on:
+``compile_bytecode`` writes it first. These machines set ``PYTHONDONTWRITEBYTECODE``, so a
+module edited since its ``.pyc`` was written would otherwise be compiled again in every timed run.
+"""
 
 from __future__ import annotations
 
 import argparse
+import compileall
 import statistics
 import subprocess
 import sys
@@ -37,3 +43,16 @@ def median_wall(command: list[str], repeat: int, check: bool = False) -> float:
     return median_seconds(
         lambda: subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=check), repeat
     )
+
+
+def compile_bytecode(*folders: Path) -> None:
+    """Write the bytecode of every module under ``folders`` (by default foonkb's own packages:
+    foonkb, foonkb.loader, foonkb.rules), so that no timed run compiles a module from source."""
+    if not folders:
+        import foonkb.loader
+        import foonkb.rules
+
+        folders = tuple(Path(path) for package in (foonkb, foonkb.loader, foonkb.rules) for path in package.__path__)
+    for folder in folders:
+        if not compileall.compile_dir(str(folder), quiet=1):
+            raise SystemExit(f"{folder}: a module does not compile")

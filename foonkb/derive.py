@@ -17,7 +17,7 @@ from pathlib import Path
 import duckdb
 
 from foonkb.database import memory_limit as limit_memory
-from foonkb.database import expected_columns, open_database, relations, table_names, transaction
+from foonkb.database import expected_columns, open_database, relations, transaction
 from foonkb.datalog import Evaluator, choose_engine, compile_file, output_files, run_souffle
 from foonkb.datalog.facts_io import SQL_TYPES, read_outputs
 from foonkb.datalog.sql import table
@@ -108,13 +108,14 @@ def user_rule_files(rules: str | Path | Sequence[str | Path]) -> list[Path]:
 
 
 def _compile_user_rules(
-    con: duckdb.DuckDBPyConnection, files: Sequence[Path], reserved: set[str], before: Sequence[str]
+    files: Sequence[Path], reserved: set[str], before: Sequence[str], present: dict[str, str]
 ) -> list[tuple[Path, CheckedProgram, str]]:
     """Every user program parsed and checked, and its outputs' names checked, before any evaluation.
 
     ``reserved``: names no user rule may output (base tables, rules/ outputs, choice tables).
-    An existing table may be replaced only when an earlier derive stored it (``before``)."""
-    found = {name.lower(): name for name in relations(con)}
+    An existing table (``present``: the main schema's, by name) may be replaced only when an
+    earlier derive stored it (``before``)."""
+    found = {name.lower(): name for name in present}
     earlier = {r.lower() for r in before}
     compiled, outputs = [], {}
     for path in files:
@@ -136,8 +137,8 @@ def _compile_user_rules(
     return compiled
 
 
-def _derived_before(con: duckdb.DuckDBPyConnection) -> list[str]:
-    if relations(con).get("derivation") != "BASE TABLE":
+def _derived_before(con: duckdb.DuckDBPyConnection, present: dict[str, str]) -> list[str]:
+    if present.get("derivation") != "BASE TABLE":
         return []
     return [r for (r,) in con.execute(query_text("catalog/derived_tables.sql")).fetchall()]
 
@@ -193,7 +194,8 @@ def _derive_into(
     progress: Callable[[str], None] | None = None,
 ) -> Derivation:
     say = progress or (lambda _stage: None)
-    if "units" not in table_names(con):
+    present = relations(con)  # the main schema's tables and views, read once: nothing else changes them meanwhile
+    if "units" not in present:
         raise FoonkbError("derive: no FOON is loaded here (no units table); run 'foonkb load' first")
     program = rules_path()
     checked = compile_file(program)
@@ -202,8 +204,8 @@ def _derive_into(
     used = choose_engine(engine)
     # The base tables as loader/schema.sql declares them (foonkb.loader.store's BASE_TABLES, without importing the loader)
     reserved = {r.lower() for r in [*expected_columns(), *sources_named(checked), *CHOICE_TABLES, "derivation", OUTPUTS_TABLE]}
-    before = _derived_before(con)
-    compiled = _compile_user_rules(con, user_rules, reserved, before)
+    before = _derived_before(con, present)
+    compiled = _compile_user_rules(user_rules, reserved, before, present)
     fingerprint = base_fingerprint(con)
     started = time.perf_counter()
     say(f"evaluating {program.name} ({used})")
@@ -219,8 +221,8 @@ def _derive_into(
             names = [a.name for a in checked.program.declarations[relation].attributes]
             types = [_STORED_TYPES[t] for t in checked.column_types[relation]]
             columns = ", ".join(f'c{i}::{t} as "{name}"' for i, (name, t) in enumerate(zip(names, types)))
-            con.execute(f'create or replace table "{relation}" as select {columns} from {source}')
-            counts[relation] = con.execute(f'select count(*) from "{relation}"').fetchall()[0][0]
+            # DuckDB answers a create ... as select with the number of rows it wrote
+            ((counts[relation],),) = con.execute(f'create or replace table "{relation}" as select {columns} from {source}').fetchall()
         say("the planner's choices for every strategy")
         store_choices(con)
         mark_outputs_stale(con)  # a user's `datalog --db` outputs may have read the old tables
@@ -237,7 +239,6 @@ def _derive_into(
                 records.append((relation, run.counts[relation], run.engine, run.seconds, fingerprint))
         # What an earlier derive --rules stored and this one did not: dropped, not left unlisted.
         kept = {r.lower() for r, *_ in records}
-        present = relations(con)
         for relation in before:
             if relation.lower() not in kept and relation in present:
                 con.execute(f'drop table main."{relation}"')

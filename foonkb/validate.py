@@ -100,16 +100,31 @@ def replay(steps: Sequence[UnitOccurrence], kitchen: Kitchen, goal: FoonObject |
 def _run_in_some_order(
     needs: list[list[FoonObject]], makes: list[list[ObjectKey]], available: set[ObjectKey]
 ) -> set[ObjectKey] | None:
-    """Run whatever can run until every step has: what is then available, or None when some never can."""
-    waiting = list(range(len(needs)))
-    while waiting:
-        runnable = [i for i in waiting if all(obj.key in available for obj in needs[i])]
-        if not runnable:
-            return None
-        for i in runnable:
-            available.update(makes[i])
-        waiting = [i for i in waiting if i not in runnable]
-    return available
+    """Run whatever can run until every step has: what is then available, or None when some never can.
+
+    Each step waits on the keys it lacks; a key made wakes the steps waiting on it, so the work is
+    linear in the steps' inputs and outputs (the fixpoint is the same in whatever order they run)."""
+    lacking: list[set[ObjectKey]] = []
+    waiting_on: dict[ObjectKey, list[int]] = {}
+    ready = []
+    for i, need in enumerate(needs):
+        missing = {obj.key for obj in need} - available
+        lacking.append(missing)
+        for key in missing:
+            waiting_on.setdefault(key, []).append(i)
+        if not missing:
+            ready.append(i)
+    ran = 0
+    while ready:
+        ran += 1
+        for key in makes[ready.pop()]:
+            if key not in available:
+                available.add(key)
+                for j in waiting_on.pop(key, ()):
+                    lacking[j].discard(key)
+                    if not lacking[j]:
+                        ready.append(j)
+    return available if ran == len(needs) else None
 
 
 # ---- reading trees and kitchens ------------------------------------------------------------------

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from foonkb.loader.model import FoonObject, UnitOccurrence
 
 from foonkb.validate import Kitchen, replay
@@ -144,3 +147,20 @@ def test_validate_reads_standard_input(run, sample_derived_db):
         assert piped.stdout.splitlines()[0] == "-: all 3 steps run in order from the kitchen"
     broken = runner.invoke(main, ["validate", "-", "--db", str(sample_derived_db)], input='{"steps": [{"input_nodes": []}]}')
     assert broken.exit_code == 1 and broken.output.strip() == "foonkb: -:1: functional unit lacks motion_node, output_nodes"
+
+
+_LABELS = [FoonObject(label, ("s",)) for label in ("a", "b", "c", "d", "e")]
+_STEP = st.tuples(st.lists(st.sampled_from(_LABELS), max_size=3), st.lists(st.sampled_from(_LABELS), max_size=2))
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(_STEP, max_size=5), st.sets(st.sampled_from(_LABELS), max_size=3), st.sampled_from(_LABELS))
+def test_any_order_and_the_goal_agree_with_trying_every_order(steps, kitchen, goal):
+    """A tree that fails in its written order: ``any_order`` is whether some permutation of its steps
+    replays, and the goal is reached exactly when it is available after that permutation."""
+    occurrences = [UnitOccurrence(tuple(ins), "m", tuple(outs), "t", n) for n, (ins, outs) in enumerate(steps, start=1)]
+    result = replay(occurrences, Kitchen(kitchen, []), goal)
+    orders = [replay(list(order), Kitchen(kitchen, []), goal) for order in itertools.permutations(occurrences)]
+    running = [order for order in orders if order.failure is None]
+    assert result.any_order == bool(running)
+    assert result.goal_reached == (bool(running) and running[0].goal_reached)
