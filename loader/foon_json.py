@@ -2,7 +2,9 @@
 
 The standard ``json`` module forgets where values stood, so this module decodes with the
 pure-Python scanner and records the line of each object and array; shape errors then point to
-the line of the offending value.
+the line of the offending value. A kitchen or goals file (a list of objects) is first read item by
+item with json's C scanner, which is ten times faster and gives each item's line; only a file
+with something wrong in it is read again the slow way, for the line of what is wrong.
 
 Shapes (``../shared/foon/``):
 
@@ -16,6 +18,7 @@ from __future__ import annotations
 
 import bisect
 import json
+import re
 import json.decoder
 import json.scanner
 from pathlib import Path
@@ -72,7 +75,10 @@ TOO_DEEP = "JSON nested too deeply (FOON objects are at most a few levels deep)"
 
 def load_json(path: Path) -> Any:
     """Decode a JSON file; errors name the file and line."""
-    text = read_text_file(path)
+    return _decode(path, read_text_file(path))
+
+
+def _decode(path: Path, text: str) -> Any:
     try:
         return _positioned_decoder(text).decode(text)
     except json.JSONDecodeError as error:
@@ -152,9 +158,50 @@ def parse_object_text(text: str, where: str) -> FoonObject:
     return object_from_json(value, Path(where), 1)
 
 
+_BLANK = re.compile(r"[ \t\n\r]*")  # what JSON allows between tokens
+
+
+def _list_items_with_lines(text: str) -> list[tuple[Any, int]] | None:
+    """The items of a JSON list, each with the line it starts on, decoded by json's C scanner;
+    None when the text is not one well-formed list (the positioned decoder then says why)."""
+    decoder = json.JSONDecoder()
+    at = _BLANK.match(text).end()  # type: ignore[union-attr]
+    if text[at:at + 1] != "[":
+        return None
+    at = _BLANK.match(text, at + 1).end()  # type: ignore[union-attr]
+    items = []
+    line, counted = 1, 0  # the line of text[counted]: newlines are counted once, between items
+    if text[at:at + 1] == "]":
+        at += 1
+    else:
+        while True:
+            try:
+                value, end = decoder.raw_decode(text, at)
+            except (ValueError, RecursionError):
+                return None
+            line += text.count("\n", counted, at)
+            counted = at
+            items.append((value, line))
+            at = _BLANK.match(text, end).end()  # type: ignore[union-attr]
+            separator = text[at:at + 1]
+            at = _BLANK.match(text, at + 1).end()  # type: ignore[union-attr]
+            if separator == "]":
+                break
+            if separator != ",":
+                return None
+    return items if _BLANK.match(text, at).end() == len(text) else None  # type: ignore[union-attr]
+
+
 def read_object_list(path: Path, what: str) -> list[tuple[FoonObject, int]]:
     """A kitchen or goals file: a list of objects, each with the line it starts on."""
-    data = load_json(path)
+    text = read_text_file(path)
+    items = _list_items_with_lines(text)
+    if items is not None:
+        try:
+            return [(object_from_json(item, path, line), line) for item, line in items]
+        except InputError:
+            pass  # read again below, where the error names the line of the value at fault
+    data = _decode(path, text)
     if not isinstance(data, list):
         raise InputError(path, _line(data, 1), f"a {what} file must be a JSON list of objects")
     return [(object_from_json(item, path, data.line), _line(item, data.line)) for item in data]

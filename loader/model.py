@@ -14,6 +14,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from foonkb.errors import InputError
+
 ObjectKey = tuple[str, frozenset[str], tuple[str, ...], "str | None"]
 
 
@@ -35,8 +37,6 @@ _UNCARRIABLE = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029\ud800-\udfff]")
 
 def check_name(text: str, what: str, path: str, line: int | None) -> None:
     """An InputError (``FILE:LINE``) when ``text`` holds a character no FOON file can carry."""
-    from foonkb.errors import InputError
-
     found = _UNCARRIABLE.search(text)
     if found:
         char = found.group()

@@ -8,6 +8,8 @@ from pathlib import Path
 
 import pytest
 from conftest import DATA
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 GOOD = "//\nO\tonion\nS\twhole\nO\tknife\nM\tchop\nO\tonion\nS\tchopped\n//\n"
 
@@ -110,6 +112,9 @@ def test_bad_json_subgraph(case, tmp_path, run, loaded_db):
         ('{"label": "knife"}', 1, "file must be a JSON list of objects"),
         ('[\n  {"label": "knife"},\n  "spoon"\n]', 1, "expected an object with a label"),
         ('[\n  {"label": "knife"},\n  {"states": []}\n]', 3, "no \"label\" string"),
+        # an error inside an item names the line of the value at fault, not the item's
+        ('[\n  {"label": "knife",\n   "states":\n     [1]}\n]', 4, "\"states\" must be a list of strings"),
+        ('[\n  {"label": "knife"},\n]', 3, "invalid JSON"),
     ],
 )
 def test_bad_kitchen_or_goals(option, text, line, message, tmp_path, run, loaded_db):
@@ -175,3 +180,30 @@ def test_bad_lookup_tables_of_adapt_are_one_line_and_change_nothing(case, tmp_pa
     before = digest(loaded_db)
     assert_one_line_error(run("load", folder, "--db", loaded_db), f"{folder / name}:{line}: {words}")
     assert digest(loaded_db) == before
+
+
+_ITEM = st.fixed_dictionaries(
+    {"label": st.sampled_from(["knife", "Bowl", " onion "])},
+    optional={"states": st.lists(st.sampled_from(["whole", "chopped"]), max_size=2), "container": st.sampled_from(["bowl", None])},
+)
+_BLANKS = st.text(alphabet=" \t\n\r", max_size=4)
+
+
+@settings(max_examples=200, deadline=None)
+@given(items=st.lists(st.tuples(_BLANKS, _ITEM, _BLANKS), max_size=6), end=_BLANKS, indent=st.booleans())
+def test_each_kitchen_item_is_read_with_the_line_it_starts_on(items, end, indent, tmp_path_factory):
+    """A kitchen or goals file read by json's C scanner item by item: each object with the line its
+    ``{`` is on, however the list is spaced (the lines a load stores and warns with)."""
+    from foonkb.loader.foon_json import read_object_list
+
+    text, lines = "[", []
+    for n, (before, item, after) in enumerate(items):
+        text += ("," if n else "") + before
+        lines.append(text.count("\n") + 1)
+        text += json.dumps(item, indent=1 if indent else None) + after
+    text += "]" + end
+    path = tmp_path_factory.mktemp("kitchen") / "kitchen.json"
+    path.write_text(text, newline="")
+    read = read_object_list(path, "kitchen")
+    assert [line for _, line in read] == lines
+    assert [obj.label for obj, _ in read] == [item["label"].strip().lower() for _, item, _ in items]
