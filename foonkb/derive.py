@@ -8,6 +8,7 @@ Last, the planner's per-strategy ``choice`` tables are computed from them
 
 from __future__ import annotations
 
+import contextlib
 import tempfile
 import time
 from collections.abc import Callable, Sequence
@@ -23,7 +24,7 @@ from foonkb.datalog.facts_io import SQL_TYPES, read_outputs
 from foonkb.datalog.sql import table
 from foonkb.errors import FoonkbError
 from foonkb.datalog.check import CheckedProgram
-from foonkb.kb_datalog import OUTPUTS_TABLE, compile_program, evaluate, mark_outputs_stale, write_table
+from foonkb.kb_datalog import OUTPUTS_TABLE, compile_program, drop_results, evaluate, mark_outputs_stale, write_table
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
 from foonkb.plan import CHOICE_TABLES, base_fingerprint, store_choices
 from foonkb.resources import query_text, rules_dir, rules_text
@@ -57,22 +58,30 @@ def rules_path() -> Path:
     return Path(str(rules_dir().joinpath(RULES_FILE)))
 
 
-def _evaluate_embedded(con, checked, recursive_query: bool | None, time_limit: float | None) -> dict[str, str]:  # type: ignore[no-untyped-def]
-    """Evaluate in the knowledge base's own connection (temporary tables): no data is copied out."""
+def _evaluate_embedded(con, checked, recursive_query: bool | None, time_limit: float | None) -> tuple[dict[str, str], Callable[[], None]]:  # type: ignore[no-untyped-def]
+    """Evaluate in the knowledge base's own connection (temporary tables): no data is copied out.
+    The outputs' tables, and what drops every table of the evaluation once they are stored."""
     evaluator = Evaluator(checked, recursive_query=recursive_query, con=con, time_limit=time_limit)
-    for directive in checked.program.io("input"):
-        evaluator.load_query(directive.relation, fact_query(directive.relation))
-    evaluator.run()
-    return {d.relation: table(d.relation) for d in checked.program.io("output")}
+    try:
+        for directive in checked.program.io("input"):
+            evaluator.load_query(directive.relation, fact_query(directive.relation))
+        evaluator.run()
+    except BaseException:
+        with contextlib.suppress(duckdb.Error):
+            evaluator.drop()
+        raise
+    return {d.relation: table(d.relation) for d in checked.program.io("output")}, evaluator.drop
 
 
-def _evaluate_souffle(con, checked, program: Path, jobs: int, time_limit: float | None) -> dict[str, str]:  # type: ignore[no-untyped-def]
-    """Facts out by DuckDB's COPY (``foonkb facts``), outputs back by its CSV reader, into temp tables."""
+def _evaluate_souffle(con, checked, program: Path, jobs: int, time_limit: float | None) -> tuple[dict[str, str], Callable[[], None]]:  # type: ignore[no-untyped-def]
+    """Facts out by DuckDB's COPY (``foonkb facts``), outputs back by its CSV reader, into temp
+    tables; those tables, and what drops them once they are stored."""
     with tempfile.TemporaryDirectory(prefix="foonkb-souffle-") as tmp:
         facts, out = Path(tmp) / "facts", Path(tmp) / "out"
         export_facts(con, facts)
         run_souffle(program, facts, out, jobs=jobs, time_limit=time_limit, outputs=output_files(checked))
-        return read_outputs(con, checked.program, checked.column_types, out, "_souffle_")
+        tables = read_outputs(con, checked.program, checked.column_types, out, "_souffle_")
+    return tables, lambda: con.execute(";\n".join(f"drop table if exists {name}" for name in tables.values()))
 
 
 def _comment_derived(con: duckdb.DuckDBPyConnection, counts: dict[str, int], user: list[tuple[str, str]]) -> None:
@@ -210,10 +219,24 @@ def _derive_into(
     started = time.perf_counter()
     say(f"evaluating {program.name} ({used})")
     if used == "souffle":
-        sources = _evaluate_souffle(con, checked, program, jobs, time_limit)
+        sources, drop_scratch = _evaluate_souffle(con, checked, program, jobs, time_limit)
     else:
-        sources = _evaluate_embedded(con, checked, recursive_query, time_limit)
-    seconds = time.perf_counter() - started
+        sources, drop_scratch = _evaluate_embedded(con, checked, recursive_query, time_limit)
+    try:
+        return _store(con, checked, used, time.perf_counter() - started, sources, compiled, before, present, fingerprint, jobs, time_limit, say)
+    finally:
+        # The evaluation's temp tables go once their rows are stored, or the store failed: a
+        # notebook's connection would otherwise hold them (all of the evaluation) until it closes.
+        with contextlib.suppress(duckdb.Error):
+            drop_scratch()
+
+
+def _store(  # type: ignore[no-untyped-def]
+    con: duckdb.DuckDBPyConnection, checked, used: str, seconds: float, sources: dict[str, str], compiled, before: list[str],
+    present: dict[str, str], fingerprint: int, jobs: int, time_limit: float | None, say: Callable[[str], None],
+) -> Derivation:
+    """Store the rules' outputs, the choice tables and ``derivation`` in one transaction, after
+    running the user's rules (``compiled``) on them."""
     say("storing the derived tables")
     with transaction(con, "derive"):
         counts = {}
@@ -237,6 +260,7 @@ def _derive_into(
                 write_table(con, run, relation)
                 counts[relation] = run.counts[relation]
                 records.append((relation, run.counts[relation], run.engine, run.seconds, fingerprint))
+            drop_results(con, run)  # stored: the temp tables would stay in a notebook's connection
         # What an earlier derive --rules stored and this one did not: dropped, not left unlisted.
         kept = {r.lower() for r, *_ in records}
         for relation in before:

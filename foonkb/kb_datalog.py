@@ -19,6 +19,7 @@ run here. The stages:
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 import tempfile
 import time
@@ -183,9 +184,14 @@ def evaluate(
         # The statement loop, not the one-query form: a user's program may make far more tuples than
         # its inputs hold (same generation: 11 million from 11,600), where the query form is 4x slower.
         evaluator = Evaluator(checked, recursive_query=False, con=con, time_limit=time_limit, in_transaction=in_transaction)
-        for relation, select in sources.items():
-            evaluator.load_query(relation, select)
-        evaluator.run()
+        try:
+            for relation, select in sources.items():
+                evaluator.load_query(relation, select)
+            evaluator.run()
+        except BaseException:  # stopped or failed: its tables would stay in a notebook's connection
+            with contextlib.suppress(duckdb.Error):
+                evaluator.drop()
+            raise
         results = _keep(con, {d.relation: table(d.relation) for d in checked.program.io("output")})
         evaluator.drop()
     seconds = time.perf_counter() - started
@@ -270,6 +276,11 @@ def write_table(con: duckdb.DuckDBPyConnection, run: DatalogRun, relation: str) 
     """Replace the main-schema table ``relation`` by the run's tuples, with the declared column
     names (the caller checked it may: :func:`writable`, or derive's own check)."""
     con.execute(f'create or replace table main."{relation}" as {run.named_select(relation)}')
+
+
+def drop_results(con: duckdb.DuckDBPyConnection, run: DatalogRun) -> None:
+    """Drop the run's temporary output tables (once what reads them has stored their rows)."""
+    con.execute(";\n".join(f"drop table if exists {name}" for name in run.results.values()))
 
 
 def store_outputs(con: duckdb.DuckDBPyConnection, run: DatalogRun, program: str) -> dict[str, int]:

@@ -255,3 +255,31 @@ def test_a_small_load_runs_on_one_thread_and_every_stage_leaves_the_notebooks_th
         assert con.execute("select current_setting('threads')").fetchall() == [(3,)]
     kb.close()
     con.close()
+
+
+def test_derive_leaves_nothing_of_its_own_in_the_notebooks_connection(tmp_path):
+    """The evaluation's temp tables (every relation, its deltas), the candidates views and a user
+    rule's outputs are dropped once derive stored them, or it stopped at its time limit: a
+    notebook's connection held them all until it closed. The user's own temp table stays."""
+    import foonkb
+    from foonkb.derive import derive_into
+    from foonkb.errors import FoonkbError
+
+    temp = (
+        "select table_name from duckdb_tables() where database_name = 'temp'"
+        " union all select view_name from duckdb_views() where database_name = 'temp' order by all"
+    )
+    rules = tmp_path / "mine.dl"
+    rules.write_text(".decl reachable(o:number)\n.input reachable\n.decl again(o:number)\nagain(o) :- reachable(o).\n.output again\n")
+    with foonkb.connect(tmp_path / "kb.duckdb") as kb:
+        kb.load(DATA)
+        kb.sql("create temp table mine as select 1 as x")
+        kb.derive()
+        assert kb.con.execute(temp).fetchall() == [("mine",)]
+        kb.derive(rules=[rules])
+        assert kb.con.execute(temp).fetchall() == [("mine",)]
+        assert kb.sql("select count(*) = (select count(*) from reachable) from again").fetchall() == [(True,)]
+        with pytest.raises(FoonkbError, match="time limit"):
+            derive_into(kb.con, time_limit=1e-9)
+        assert kb.con.execute(temp).fetchall() == [("mine",)]
+        assert kb.plan("tea").status == "valid"  # the derivation before the stopped one stands
