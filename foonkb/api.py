@@ -100,6 +100,7 @@ class KnowledgeBase:
         self._lock = threading.RLock()
         self._closed = False
         self._warm: tuple[tuple[Any, ...], Planner] | None = None  # the planner of the last call, and what it read
+        self._checkpoint: threading.Thread | None = None  # the checkpoint derive left running, joined by close
 
     # ---- building it -----------------------------------------------------------------------
 
@@ -136,10 +137,16 @@ class KnowledgeBase:
     ):
         """Run ``rules/reachability.dl`` and store the derived tables (``foonkb derive``);
         ``memory_limit`` ('12GB') caps DuckDB's memory while it runs; ``rules``: your own ``.dl``
-        files or folders, run after it and stored with its tables (``derive --rules``)."""
+        files or folders, run after it and stored with its tables (``derive --rules``).
+
+        In a file the knowledge base opened itself, the stored tables are then checkpointed into it
+        in a thread of its own, while the planning that usually follows runs (:meth:`close` waits
+        for it; the tables are committed, in DuckDB's write-ahead log, before this returns)."""
         from foonkb.derive import derive_into
 
-        return derive_into(self.con, engine=engine, jobs=jobs, memory_limit=memory_limit, rules=rules)
+        derived = derive_into(self.con, engine=engine, jobs=jobs, memory_limit=memory_limit, rules=rules)
+        self._checkpoint_in_background()
+        return derived
 
     @_one_call_at_a_time
     def datalog(
@@ -303,9 +310,23 @@ class KnowledgeBase:
         """Close the connection if :func:`connect` opened it (a connection you passed stays open);
         the knowledge base is then closed either way."""
         with self._lock:
+            if self._checkpoint is not None:
+                self._checkpoint.join()
+                self._checkpoint = None
             if self._owns_connection and not self._closed:
                 self.con.close()
             self._closed = True
+
+    def _checkpoint_in_background(self) -> None:
+        """After a large write: checkpoint the file while the caller goes on (a connection you
+        passed is left alone, and an in-memory database has no file)."""
+        from foonkb.database import checkpoint_in_background
+
+        if not self._owns_connection or self.name == ":memory:":
+            return
+        if self._checkpoint is not None:
+            self._checkpoint.join()  # an earlier one, over by now as a rule
+        self._checkpoint = checkpoint_in_background(self.con)
 
     def __enter__(self) -> KnowledgeBase:
         return self

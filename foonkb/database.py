@@ -144,6 +144,31 @@ def close_holding_interrupts(con: duckdb.DuckDBPyConnection) -> list[int]:
     return received
 
 
+def checkpoint_in_background(con: duckdb.DuckDBPyConnection) -> threading.Thread:
+    """Checkpoint the file on a cursor of ``con`` in a thread of its own (``catalog/checkpoint.sql``),
+    while the caller goes on with other queries: join the thread before closing ``con``.
+
+    What it writes is committed already, in the write-ahead log, so a checkpoint that fails (the
+    connection busy, interrupted, closed) loses nothing: closing the file checkpoints it then."""
+    from foonkb.resources import query_text
+
+    cursor = con.cursor()
+    statement = query_text("catalog/checkpoint.sql")
+
+    def run() -> None:
+        try:
+            cursor.execute(statement)
+        except duckdb.Error:
+            pass  # closing the connection checkpoints instead
+        finally:
+            with contextlib.suppress(duckdb.Error):
+                cursor.close()
+
+    thread = threading.Thread(target=run, name="foonkb-checkpoint")
+    thread.start()
+    return thread
+
+
 @contextlib.contextmanager
 def reported(where: str) -> Iterator[None]:
     """A DuckDB error in the block (out of memory, a full disk) as one line, ``WHERE: message``:

@@ -283,3 +283,34 @@ def test_derive_leaves_nothing_of_its_own_in_the_notebooks_connection(tmp_path):
             derive_into(kb.con, time_limit=1e-9)
         assert kb.con.execute(temp).fetchall() == [("mine",)]
         assert kb.plan("tea").status == "valid"  # the derivation before the stopped one stands
+
+
+def test_derive_checkpoints_the_file_while_planning_goes_on(tmp_path):
+    """Issue 28: after derive, a knowledge base that opened its file checkpoints it in a thread of
+    its own (the write-ahead log empties before close, while plans run); close waits for it, and
+    the file then holds everything. A connection you passed is left alone: its log stays."""
+    import time
+
+    import foonkb
+
+    path = tmp_path / "kb.duckdb"
+    log = tmp_path / "kb.duckdb.wal"
+    kb = foonkb.connect(path)
+    kb.load(DATA)
+    assert log.stat().st_size > 0  # the load is committed in the log, not yet in the file
+    kb.derive()
+    answers = [(a.tree.goal.label, a.status, len(a.steps)) for a in kb.plan_many(strategy="h1")]
+    waited = time.monotonic() + 30
+    while log.exists() and log.stat().st_size > 0 and time.monotonic() < waited:
+        time.sleep(0.02)
+    assert not log.exists() or log.stat().st_size == 0  # checkpointed before close
+    kb.close()
+    with foonkb.connect(path, read_only=True) as again:
+        assert [(a.tree.goal.label, a.status, len(a.steps)) for a in again.plan_many(strategy="h1")] == answers
+    con = duckdb.connect(str(tmp_path / "theirs.duckdb"))
+    theirs = foonkb.connect(con)
+    theirs.load(DATA)
+    theirs.derive()
+    time.sleep(0.5)
+    assert (tmp_path / "theirs.duckdb.wal").stat().st_size > 0  # no checkpoint on a connection you passed
+    con.close()
