@@ -447,9 +447,15 @@ class Evaluator:
 
     def drop(self) -> None:
         """Drop the program's tables from the connection (after its outputs were read)."""
+        from foonkb.resources import query_text
+
         relations = self.checked.column_types
         names = [table(r) for r in relations] + [delta_table(r, p) for r in relations for p in (0, 1)] + self._scratch
-        self.con.execute(";\n".join(f"drop table if exists {n}" for n in names))
+        # Only those that exist: DuckDB takes 0.4 ms a drop, whether the table is there or not.
+        present = {name for (name,) in self.con.execute(query_text("catalog/temp_tables.sql")).fetchall()}
+        dropped = [n for n in names if n.strip('"') in present]  # some are quoted, the scratch ones not
+        if dropped:
+            self.con.execute(";\n".join(f"drop table if exists {n}" for n in dropped))
 
     # --- outputs ---------------------------------------------------------------------------
     def rows(self, relation: str) -> list[tuple]:  # type: ignore[type-arg]
