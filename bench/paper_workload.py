@@ -23,6 +23,9 @@ goals, motion rates and utensils are byte for byte those). Its three Python file
 github:ryanstapf/FOONSearch`` leaves (by default ``../.mirror/ryanstapf+FOONSearch/repo`` beside
 the project, when it is there); nothing of it is kept in this repository. foonkb and the tool run
 alternately, each repeat in fresh processes; the ratio is the median of the pairs' ratios.
+Beside them, in fresh processes of the same run, DuckDB's own share (``FLOOR``): start DuckDB,
+create a new file as foonkb does, write the finished knowledge base's tables into it (copied from
+one foonkb made before the timing) and checkpoint it; and what 5x the tool leaves past that.
 Without the tool, the foonkb figures alone are printed, and the line says why. Both run on cached
 bytecode, written before the timing starts (``timing.compile_bytecode``), as a second run of either
 does.
@@ -60,6 +63,47 @@ with tempfile.TemporaryDirectory() as tmp:
 stages["whole process"] = time.perf_counter() - started
 print(json.dumps(stages))
 """
+
+
+# DuckDB's own share of that work, which no change to foonkb's SQL or Python removes: start
+# DuckDB and create a new file as foonkb does (at DuckDB 1.0's storage version, then opened
+# plainly), copy into it the finished knowledge base's tables (sys.argv[1], made by foonkb before
+# the timing: every base, derived and choice table, in one transaction), and checkpoint and close.
+FLOOR = """
+import json, sys, tempfile, time
+from pathlib import Path
+started = time.perf_counter()
+import duckdb
+stages = {}
+with tempfile.TemporaryDirectory() as tmp:
+    path = str(Path(tmp) / "copy.duckdb")
+    duckdb.connect(path, config={"storage_compatibility_version": "v1.0.0"}).close()
+    con = duckdb.connect(path)
+    stages["import and create"] = time.perf_counter() - started
+    at = time.perf_counter()
+    con.execute("attach $1 as finished (read_only)".replace("$1", repr(sys.argv[1])))
+    names = [n for (n,) in con.execute("select table_name from duckdb_tables() where database_name = 'finished'").fetchall()]
+    con.execute("begin")
+    for name in names:
+        con.execute(f'create table "{name}" as select * from finished."{name}"')
+    con.execute("commit")
+    con.execute("detach finished")
+    stages[f"write its {len(names)} tables"] = time.perf_counter() - at
+    at = time.perf_counter(); con.close(); stages["checkpoint and close"] = time.perf_counter() - at
+stages["whole process"] = time.perf_counter() - started
+print(json.dumps(stages))
+"""
+
+
+def finished_knowledge_base(shared: Path, folder: Path) -> Path:
+    """The universal FOON loaded and derived by foonkb (untimed), for FLOOR to copy."""
+    import foonkb
+
+    path = folder / "finished.duckdb"
+    with foonkb.connect(path) as kb:
+        kb.load(shared / "foon" / "universal")
+        kb.derive()
+    return path
 
 
 PAPER_TOOL_FILES = ("FOON_class.py", "preprocess.py", "search_Main.py")
@@ -120,21 +164,32 @@ def one_process(args) -> None:  # type: ignore[no-untyped-def]
     import subprocess
 
     tool = paper_tool_sources(args.paper_tool)
-    runs, tool_runs = [], []
-    for _ in range(args.repeat):
-        runs.append(json.loads(subprocess.run(
-            [sys.executable, "-c", ONE_PROCESS, str(args.shared)], capture_output=True, text=True, check=True
-        ).stdout))
-        if tool is not None:
-            tool_runs.append(run_paper_tool(tool, args.shared / "foon" / "universal"))
+    runs, tool_runs, floors = [], [], []
+    with tempfile.TemporaryDirectory(prefix="paper-workload-") as tmp:
+        finished = finished_knowledge_base(args.shared, Path(tmp))
+        for _ in range(args.repeat):
+            runs.append(json.loads(subprocess.run(
+                [sys.executable, "-c", ONE_PROCESS, str(args.shared)], capture_output=True, text=True, check=True
+            ).stdout))
+            floors.append(json.loads(subprocess.run(
+                [sys.executable, "-c", FLOOR, str(finished)], capture_output=True, text=True, check=True
+            ).stdout))
+            if tool is not None:
+                tool_runs.append(run_paper_tool(tool, args.shared / "foon" / "universal"))
     for stage in runs[0]:
         times = [run[stage] for run in runs]
         print(f"{stage:<26} {statistics.median(times):6.3f} s (median of {len(times)}; {min(times):.3f}-{max(times):.3f})")
+    print("DuckDB's own share (the floor): a new file holding the finished tables, in the same run")
+    for stage in floors[0]:
+        times = [floor[stage] for floor in floors]
+        print(f"  {stage:<24} {statistics.median(times):6.3f} s (median of {len(times)}; {min(times):.3f}-{max(times):.3f})")
     if tool is None:
         print(f"the paper's tool: not run (no copy at {args.paper_tool}; fetch github:ryanstapf/FOONSearch and pass "
               "--paper-tool); issue 28 measured it at 2.1-2.3 s here")
         return
     ratios = [paper["whole"] / run["whole process"] for run, paper in zip(runs, tool_runs)]
+    budgets = [paper["whole"] / 5 - floor["whole process"] for floor, paper in zip(floors, tool_runs)]
+    rest = [run["whole process"] - floor["whole process"] for run, floor in zip(runs, floors)]
     for stage, what in (("preprocess", "FOON.txt -> FOON.pkl"), ("searches", "25 goals x 4 searches"), ("whole", "both")):
         times = [paper[stage] for paper in tool_runs]
         label = f"paper's tool: {stage}"
@@ -142,6 +197,9 @@ def one_process(args) -> None:  # type: ignore[no-untyped-def]
     print(f"{'ratio':<26} {statistics.median(ratios):6.2f}x faster than the paper's tool (median of the {len(ratios)} "
           f"pairs; {min(ratios):.2f}-{max(ratios):.2f}); target at least 5x. Issue 28 measured the tool at 2.1-2.3 s: "
           "5x that is about 0.45 s")
+    print(f"{'5x leaves, past the floor':<26} {statistics.median(budgets):6.3f} s (the tool's fifth less the floor, median of the "
+          f"pairs) for parsing, normalising, the rules, the choices and 75 trees with their replays; foonkb spends "
+          f"{statistics.median(rest):.3f} s on them")
 
 
 def main() -> None:

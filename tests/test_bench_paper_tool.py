@@ -12,7 +12,7 @@ import pytest
 from conftest import FOON, REPO, need_shared
 
 sys.path.insert(0, str(REPO / "bench"))
-from paper_workload import PAPER_TOOL_DATA, paper_tool_sources, run_paper_tool
+from paper_workload import FLOOR, PAPER_TOOL_DATA, paper_tool_sources, run_paper_tool
 
 STAND_IN = {
     "FOON_class.py": "",
@@ -62,3 +62,25 @@ def test_a_run_is_timed_only_when_it_writes_the_hundred_trees(tmp_path):
     assert seconds["whole"] == seconds["preprocess"] + seconds["searches"] > 0
     with pytest.raises(SystemExit, match="wrote 75 task-tree files, not 25 goals x 4 searches = 100"):
         run_paper_tool(paper_tool_sources(stand_in(tmp_path / "short", searches=3)), FOON / "universal")
+
+
+def test_the_floor_writes_every_table_of_the_finished_knowledge_base(tmp_path):
+    """FLOOR, DuckDB's own share of the workload, copies every table of a finished knowledge base
+    (here data/'s, loaded and derived) into a new file and times it in stages."""
+    import json
+
+    import duckdb
+    import foonkb
+    from conftest import DATA
+
+    finished = tmp_path / "finished.duckdb"
+    with foonkb.connect(finished) as kb:
+        kb.load(DATA)
+        kb.derive()
+    con = duckdb.connect(str(finished), read_only=True)
+    tables = con.execute("select count(*) from duckdb_tables()").fetchall()[0][0]
+    con.close()
+    printed = subprocess.run([sys.executable, "-c", FLOOR, str(finished)], capture_output=True, text=True, check=True)
+    stages = json.loads(printed.stdout)
+    assert list(stages) == ["import and create", f"write its {tables} tables", "checkpoint and close", "whole process"]
+    assert tables == 32 and stages["whole process"] >= sum(stages[s] for s in list(stages)[:3])
