@@ -6,6 +6,7 @@ import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import duckdb
 
@@ -16,7 +17,6 @@ from foonkb.resources import query_text
 
 from .foon_json import read_object_list
 from .model import FoonObject
-from .normalise import KnowledgeBase, build_knowledge_base
 from .progress import step
 from .read import expand_paths, read_foon_paths, stage_foon_paths
 from .recipe_tables import (
@@ -26,6 +26,9 @@ from .recipe_tables import (
     read_ingredient_mappings,
 )
 from .sidecars import read_labels, read_motion_rates, read_utensils
+
+if TYPE_CHECKING:  # the Python normaliser is the SQL loader's reference: imported where it runs
+    from .normalise import KnowledgeBase
 from .stage import (
     create_staging,
     drop_staging,
@@ -119,6 +122,8 @@ def read_knowledge_base(
     The reference the SQL loader is tested against (``tests/test_loader_sql.py``): the same
     files give the same tables either way.
     """
+    from .normalise import build_knowledge_base
+
     found = find_sidecars(paths, sidecars)
     sources = read_foon_paths(paths, progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=not_foon_files(paths, found))
     side = _read_side_files(found, {}, NOTHING_STORED)

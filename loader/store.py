@@ -23,6 +23,7 @@ import os
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import duckdb
 
@@ -40,8 +41,10 @@ from foonkb.errors import FoonkbError, InputError
 from foonkb.resources import query_text, schema_sql
 
 from .model import FoonObject
-from .normalise import KnowledgeBase
 from .recipe_tables import DishCategory, IngredientMapping
+
+if TYPE_CHECKING:  # the Python normaliser's tables: imported where they are written
+    from .normalise import KnowledgeBase
 from .stage import insert_columns, transpose
 
 BASE_TABLES = (
