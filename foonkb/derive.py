@@ -24,7 +24,7 @@ from foonkb.datalog.facts_io import SQL_TYPES, read_outputs
 from foonkb.datalog.sql import table
 from foonkb.errors import FoonkbError
 from foonkb.datalog.check import CheckedProgram
-from foonkb.kb_datalog import OUTPUTS_TABLE, compile_program, drop_results, evaluate, mark_outputs_stale, write_table
+from foonkb.kb_datalog import OUTPUTS_TABLE, compile_program, evaluate, mark_outputs_stale, write_table
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
 from foonkb.plan import CHOICE_TABLES, base_fingerprint, store_choices
 from foonkb.resources import query_text, rules_dir, rules_text
@@ -58,30 +58,23 @@ def rules_path() -> Path:
     return Path(str(rules_dir().joinpath(RULES_FILE)))
 
 
-def _evaluate_embedded(con, checked, recursive_query: bool | None, time_limit: float | None) -> tuple[dict[str, str], Callable[[], None]]:  # type: ignore[no-untyped-def]
-    """Evaluate in the knowledge base's own connection (temporary tables): no data is copied out.
-    The outputs' tables, and what drops every table of the evaluation once they are stored."""
+def _evaluate_embedded(con, checked, recursive_query: bool | None, time_limit: float | None) -> dict[str, str]:  # type: ignore[no-untyped-def]
+    """Evaluate in the knowledge base's own database (temporary tables of derive's connection): no
+    data is copied out."""
     evaluator = Evaluator(checked, recursive_query=recursive_query, con=con, time_limit=time_limit)
-    try:
-        for directive in checked.program.io("input"):
-            evaluator.load_query(directive.relation, fact_query(directive.relation))
-        evaluator.run()
-    except BaseException:
-        with contextlib.suppress(duckdb.Error):
-            evaluator.drop()
-        raise
-    return {d.relation: table(d.relation) for d in checked.program.io("output")}, evaluator.drop
+    for directive in checked.program.io("input"):
+        evaluator.load_query(directive.relation, fact_query(directive.relation))
+    evaluator.run()
+    return {d.relation: table(d.relation) for d in checked.program.io("output")}
 
 
-def _evaluate_souffle(con, checked, program: Path, jobs: int, time_limit: float | None) -> tuple[dict[str, str], Callable[[], None]]:  # type: ignore[no-untyped-def]
-    """Facts out by DuckDB's COPY (``foonkb facts``), outputs back by its CSV reader, into temp
-    tables; those tables, and what drops them once they are stored."""
+def _evaluate_souffle(con, checked, program: Path, jobs: int, time_limit: float | None) -> dict[str, str]:  # type: ignore[no-untyped-def]
+    """Facts out by DuckDB's COPY (``foonkb facts``), outputs back by its CSV reader, into temp tables."""
     with tempfile.TemporaryDirectory(prefix="foonkb-souffle-") as tmp:
         facts, out = Path(tmp) / "facts", Path(tmp) / "out"
         export_facts(con, facts)
         run_souffle(program, facts, out, jobs=jobs, time_limit=time_limit, outputs=output_files(checked))
-        tables = read_outputs(con, checked.program, checked.column_types, out, "_souffle_")
-    return tables, lambda: con.execute(";\n".join(f"drop table if exists {name}" for name in tables.values()))
+        return read_outputs(con, checked.program, checked.column_types, out, "_souffle_")
 
 
 def _comment_derived(con: duckdb.DuckDBPyConnection, counts: dict[str, int], user: list[tuple[str, str]]) -> None:
@@ -189,8 +182,16 @@ def derive_into(
     (their ``.input`` relations read as ``foonkb datalog --db`` reads them) and stored with them:
     listed in ``derivation``, replaced by the next derive, dropped by a load. ``progress`` is told
     each stage as it starts (the command line shows them on a terminal)."""
-    with limit_memory(con, memory_limit):
-        return _derive_into(con, engine, jobs, recursive_query, time_limit, user_rule_files(rules) if rules else [], progress)
+    # The evaluation's temp tables live on a connection of their own (a cursor of con: the same
+    # database, settings and memory), so they go with it, all at once, however derive ends; on the
+    # caller's connection they stayed until it closed (a notebook's: the whole evaluation).
+    work = con.cursor()
+    try:
+        with limit_memory(work, memory_limit):
+            return _derive_into(work, engine, jobs, recursive_query, time_limit, user_rule_files(rules) if rules else [], progress)
+    finally:
+        with contextlib.suppress(duckdb.Error):
+            work.close()
 
 
 def _derive_into(
@@ -219,16 +220,10 @@ def _derive_into(
     started = time.perf_counter()
     say(f"evaluating {program.name} ({used})")
     if used == "souffle":
-        sources, drop_scratch = _evaluate_souffle(con, checked, program, jobs, time_limit)
+        sources = _evaluate_souffle(con, checked, program, jobs, time_limit)
     else:
-        sources, drop_scratch = _evaluate_embedded(con, checked, recursive_query, time_limit)
-    try:
-        return _store(con, checked, used, time.perf_counter() - started, sources, compiled, before, present, fingerprint, jobs, time_limit, say)
-    finally:
-        # The evaluation's temp tables go once their rows are stored, or the store failed: a
-        # notebook's connection would otherwise hold them (all of the evaluation) until it closes.
-        with contextlib.suppress(duckdb.Error):
-            drop_scratch()
+        sources = _evaluate_embedded(con, checked, recursive_query, time_limit)
+    return _store(con, checked, used, time.perf_counter() - started, sources, compiled, before, present, fingerprint, jobs, time_limit, say)
 
 
 def _store(  # type: ignore[no-untyped-def]
@@ -260,7 +255,6 @@ def _store(  # type: ignore[no-untyped-def]
                 write_table(con, run, relation)
                 counts[relation] = run.counts[relation]
                 records.append((relation, run.counts[relation], run.engine, run.seconds, fingerprint))
-            drop_results(con, run)  # stored: the temp tables would stay in a notebook's connection
         # What an earlier derive --rules stored and this one did not: dropped, not left unlisted.
         kept = {r.lower() for r, *_ in records}
         for relation in before:

@@ -278,11 +278,6 @@ def write_table(con: duckdb.DuckDBPyConnection, run: DatalogRun, relation: str) 
     con.execute(f'create or replace table main."{relation}" as {run.named_select(relation)}')
 
 
-def drop_results(con: duckdb.DuckDBPyConnection, run: DatalogRun) -> None:
-    """Drop the run's temporary output tables (once what reads them has stored their rows)."""
-    con.execute(";\n".join(f"drop table if exists {name}" for name in run.results.values()))
-
-
 def store_outputs(con: duckdb.DuckDBPyConnection, run: DatalogRun, program: str) -> dict[str, int]:
     """Write every output relation as a table with its declared column names, one transaction."""
     writable(con, run.checked)
