@@ -18,9 +18,9 @@ from __future__ import annotations
 
 import bisect
 import json
-import re
 import json.decoder
 import json.scanner
+import re
 from pathlib import Path
 from typing import Any
 

@@ -70,8 +70,9 @@ def test_the_floor_writes_every_table_of_the_finished_knowledge_base(tmp_path):
     import json
 
     import duckdb
-    import foonkb
     from conftest import DATA
+
+    import foonkb
 
     finished = tmp_path / "finished.duckdb"
     with foonkb.connect(finished) as kb:

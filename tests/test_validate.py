@@ -6,9 +6,9 @@ import itertools
 import json
 
 import pytest
+from foonkb.loader.model import FoonObject, UnitOccurrence
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from foonkb.loader.model import FoonObject, UnitOccurrence
 
 from foonkb.validate import Kitchen, replay
 
