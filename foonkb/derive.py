@@ -223,15 +223,7 @@ def _derive_into(
         sources = _evaluate_souffle(con, checked, program, jobs, time_limit)
     else:
         sources = _evaluate_embedded(con, checked, recursive_query, time_limit)
-    return _store(con, checked, used, time.perf_counter() - started, sources, compiled, before, present, fingerprint, jobs, time_limit, say)
-
-
-def _store(  # type: ignore[no-untyped-def]
-    con: duckdb.DuckDBPyConnection, checked, used: str, seconds: float, sources: dict[str, str], compiled, before: list[str],
-    present: dict[str, str], fingerprint: int, jobs: int, time_limit: float | None, say: Callable[[str], None],
-) -> Derivation:
-    """Store the rules' outputs, the choice tables and ``derivation`` in one transaction, after
-    running the user's rules (``compiled``) on them."""
+    seconds = time.perf_counter() - started
     say("storing the derived tables")
     with transaction(con, "derive"):
         counts = {}

@@ -259,8 +259,9 @@ def test_a_small_load_runs_on_one_thread_and_every_stage_leaves_the_notebooks_th
 
 def test_derive_leaves_nothing_of_its_own_in_the_notebooks_connection(tmp_path):
     """The evaluation's temp tables (every relation, its deltas), the candidates views and a user
-    rule's outputs are dropped once derive stored them, or it stopped at its time limit: a
-    notebook's connection held them all until it closed. The user's own temp table stays."""
+    rule's outputs go with derive's own connection (a cursor) when it ends, stored or stopped at
+    its time limit: a notebook's connection held them all until it closed. The user's own temp
+    table stays."""
     import foonkb
     from foonkb.derive import derive_into
     from foonkb.errors import FoonkbError
