@@ -43,6 +43,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from timing import FOONKB, command_arguments, compile_bytecode, median_wall  # noqa: E402
 
+from foonkb.database import STORAGE_VERSION  # noqa: E402
+
 
 ONE_PROCESS = """
 import json, sys, tempfile, time
@@ -66,9 +68,10 @@ print(json.dumps(stages))
 
 
 # DuckDB's own share of that work, which no change to foonkb's SQL or Python removes: start
-# DuckDB and create a new file as foonkb does (at DuckDB 1.0's storage version, then opened
-# plainly), copy into it the finished knowledge base's tables (sys.argv[1], made by foonkb before
-# the timing: every base, derived and choice table, in one transaction), and checkpoint and close.
+# DuckDB and create a new file as foonkb does (at foonkb's storage version, sys.argv[2], then
+# opened plainly), copy into it the finished knowledge base's tables (sys.argv[1], made by foonkb
+# before the timing: every base, derived and choice table, in one transaction), and checkpoint and
+# close. It imports DuckDB alone, not foonkb.
 FLOOR = """
 import json, sys, tempfile, time
 from pathlib import Path
@@ -77,11 +80,12 @@ import duckdb
 stages = {}
 with tempfile.TemporaryDirectory() as tmp:
     path = str(Path(tmp) / "copy.duckdb")
-    duckdb.connect(path, config={"storage_compatibility_version": "v1.0.0"}).close()
+    duckdb.connect(path, config={"storage_compatibility_version": sys.argv[2]}).close()
     con = duckdb.connect(path)
     stages["import and create"] = time.perf_counter() - started
     at = time.perf_counter()
-    con.execute("attach $1 as finished (read_only)".replace("$1", repr(sys.argv[1])))
+    finished = "'" + sys.argv[1].replace("'", "''") + "'"  # ATTACH takes no parameter: an SQL string
+    con.execute(f"attach {finished} as finished (read_only)")
     names = [n for (n,) in con.execute("select table_name from duckdb_tables() where database_name = 'finished'").fetchall()]
     con.execute("begin")
     for name in names:
@@ -172,7 +176,7 @@ def one_process(args) -> None:  # type: ignore[no-untyped-def]
                 [sys.executable, "-c", ONE_PROCESS, str(args.shared)], capture_output=True, text=True, check=True
             ).stdout))
             floors.append(json.loads(subprocess.run(
-                [sys.executable, "-c", FLOOR, str(finished)], capture_output=True, text=True, check=True
+                [sys.executable, "-c", FLOOR, str(finished), STORAGE_VERSION], capture_output=True, text=True, check=True
             ).stdout))
             if tool is not None:
                 tool_runs.append(run_paper_tool(tool, args.shared / "foon" / "universal"))

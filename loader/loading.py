@@ -26,9 +26,6 @@ from .recipe_tables import (
     read_ingredient_mappings,
 )
 from .sidecars import read_labels, read_motion_rates, read_utensils
-
-if TYPE_CHECKING:  # the Python normaliser is the SQL loader's reference: imported where it runs
-    from .normalise import KnowledgeBase
 from .stage import (
     create_staging,
     drop_staging,
@@ -45,6 +42,9 @@ from .store import (
     stage_stored,
     write_normalised,
 )
+
+if TYPE_CHECKING:  # the Python normaliser is the SQL loader's reference: imported where it runs
+    from .normalise import KnowledgeBase
 
 # Side files recognised by name in a folder given to `load`; they are not FOON files.
 SIDECAR_NAMES = {

@@ -42,10 +42,10 @@ from foonkb.resources import query_text, schema_sql
 
 from .model import FoonObject
 from .recipe_tables import DishCategory, IngredientMapping
+from .stage import insert_columns, transpose
 
 if TYPE_CHECKING:  # the Python normaliser's tables: imported where they are written
     from .normalise import KnowledgeBase
-from .stage import insert_columns, transpose
 
 BASE_TABLES = (
     "sources",

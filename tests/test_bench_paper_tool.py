@@ -81,7 +81,9 @@ def test_the_floor_writes_every_table_of_the_finished_knowledge_base(tmp_path):
     con = duckdb.connect(str(finished), read_only=True)
     tables = con.execute("select count(*) from duckdb_tables()").fetchall()[0][0]
     con.close()
-    printed = subprocess.run([sys.executable, "-c", FLOOR, str(finished)], capture_output=True, text=True, check=True)
+    from foonkb.database import STORAGE_VERSION
+
+    printed = subprocess.run([sys.executable, "-c", FLOOR, str(finished), STORAGE_VERSION], capture_output=True, text=True, check=True)
     stages = json.loads(printed.stdout)
     assert list(stages) == ["import and create", f"write its {tables} tables", "checkpoint and close", "whole process"]
     assert tables == 32 and stages["whole process"] >= sum(stages[s] for s in list(stages)[:3])
