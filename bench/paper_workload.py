@@ -26,6 +26,9 @@ alternately, each repeat in fresh processes; the ratio is the median of the pair
 Beside them, in fresh processes of the same run, DuckDB's own share (``FLOOR``): start DuckDB,
 create a new file as foonkb does, write the finished knowledge base's tables into it (copied from
 one foonkb made before the timing) and checkpoint it; and what 5x the tool leaves past that.
+And foonkb's statements alone (``REPLAY``): every statement the workload ran, noted once before
+the timing with its parameters, run again one after another in a fresh process with no Python of
+foonkb's between them, each stage's share and the whole against a fifth of the tool's time.
 Without the tool, the foonkb figures alone are printed, and the line says why. Both run on cached
 bytecode, written before the timing starts (``timing.compile_bytecode``), as a second run of either
 does.
@@ -35,9 +38,12 @@ does.
 
 from __future__ import annotations
 
+import copy
+import itertools
 import sys
 import tempfile
 from pathlib import Path
+from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
@@ -99,15 +105,141 @@ print(json.dumps(stages))
 """
 
 
-def finished_knowledge_base(shared: Path, folder: Path) -> Path:
-    """The universal FOON loaded and derived by foonkb (untimed), for FLOOR to copy."""
-    import foonkb
+# foonkb's own statements and nothing else: every statement the workload ran (RecordedConnection
+# noted them, with their parameters as they were bound, in a pickle at sys.argv[1]), run again one
+# after another in a fresh process on a new file made as foonkb makes it (at sys.argv[2], the
+# storage version, sys.argv[3]), with no Python of foonkb's between them: no parsing, no
+# normalising in Python, no replays of the trees. Each result is fetched whole, as foonkb fetches
+# what it reads. It imports DuckDB alone, not foonkb. What it takes is what the workload's SQL
+# costs as written; only less work in DuckDB brings foonkb below it.
+REPLAY = """
+import json, pickle, sys, time
+from pathlib import Path
+noted = pickle.loads(Path(sys.argv[1]).read_bytes())
+started = time.perf_counter()
+import duckdb
+stages = {}
+duckdb.connect(sys.argv[2], config={"storage_compatibility_version": sys.argv[3]}).close()
+connections = {0: duckdb.connect(sys.argv[2])}
+stages["import and create"] = time.perf_counter() - started
+# A cursor's statements count in the stage that opened it (derive's checkpoint runs in a thread of
+# its own while the plans go on, so it may have been noted among theirs); the connection's own in
+# the stage under way.
+opened_in, spent, stage, each = {0: None}, {}, None, []
+for kind, on, text, parameters in noted:
+    if kind == "stage":
+        stage = text
+        spent[stage] = [0.0, 0]
+        each.append(0.0)
+        continue
+    at = time.perf_counter()
+    if kind == "cursor":
+        connections[parameters] = connections[on].cursor()
+        opened_in[parameters] = stage
+    elif kind == "close":
+        connections.pop(on).close()
+    elif kind == "view":
+        connections[on].execute(f'create or replace temp view "{text}" as {parameters}')
+    elif kind == "executemany":
+        connections[on].executemany(text, parameters)
+    else:
+        connections[on].execute(text, parameters).fetchall()
+    seconds = time.perf_counter() - at
+    charged = spent[opened_in[on] or stage]
+    charged[0] += seconds
+    charged[1] += kind in ("execute", "executemany", "view")
+    each.append(seconds)
+for stage, (seconds, statements) in spent.items():
+    stages[f"{stage}: {statements} statements" if statements else stage] = seconds
+stages["whole process"] = time.perf_counter() - started
+print(json.dumps(stages))
+print(json.dumps(each))  # each noted entry's seconds, in order (stage marks: 0)
+"""
 
-    path = folder / "finished.duckdb"
-    with foonkb.connect(path) as kb:
-        kb.load(shared / "foon" / "universal")
-        kb.derive()
-    return path
+
+class RecordedConnection:
+    """A DuckDB connection that notes every statement run on it or on its cursors, for REPLAY:
+    (kind, connection number, SQL text, parameters copied as bound), in one list shared with its
+    cursors. Only the calls the workload makes are noted; any other goes to DuckDB unnoted."""
+
+    def __init__(self, con: Any, noted: list[tuple[str, int, str | None, Any]], numbers: Any = None, number: int = 0) -> None:
+        self._con, self._noted, self._number = con, noted, number
+        self._numbers = numbers or itertools.count(1)  # the next cursor's number, shared with the cursors
+
+    def _note(self, kind: str, text: str | None, parameters: Any) -> None:
+        self._noted.append((kind, self._number, text, copy.deepcopy(parameters)))  # lists are reused after the call
+
+    def execute(self, query: str, parameters: Any = None) -> Any:
+        self._note("execute", query, parameters)
+        return self._con.execute(query, parameters)
+
+    def executemany(self, query: str, parameters: Any = None) -> Any:
+        self._note("executemany", query, parameters)
+        return self._con.executemany(query, parameters)
+
+    def sql(self, query: str, params: Any = None, **options: Any) -> Any:
+        self._note("execute", query, params)
+        return self._con.sql(query, params=params, **options)
+
+    def register(self, name: str, relation: Any) -> Any:
+        self._note("view", name, relation.sql_query())  # a relation of the connection's, as a view
+        return self._con.register(name, relation)
+
+    def cursor(self) -> RecordedConnection:
+        number = next(self._numbers)
+        self._noted.append(("cursor", self._number, None, number))
+        return RecordedConnection(self._con.cursor(), self._noted, self._numbers, number)
+
+    def close(self) -> None:
+        self._noted.append(("close", self._number, None, None))
+        self._con.close()
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._con, name)
+
+
+COSTLIEST = 10  # how many of the replayed statements --one-process names
+STATEMENTS = ("execute", "executemany", "view")  # the noted entries that are statements
+
+
+def costliest_statements(noted: list[tuple[str, int, str | None, Any]], each: list[list[float]]) -> list[tuple[float, str, str]]:
+    """The COSTLIEST statements of the replays ``each`` (each entry's seconds, in ``noted``'s order)
+    by their median: (seconds, the stage it ran in, its first line, shortened)."""
+    import statistics
+
+    rows, stage = [], ""
+    for index, (kind, _, text, _) in enumerate(noted):
+        if kind == "stage":
+            stage = text or ""
+        elif kind in STATEMENTS:
+            first = (text or "").strip().splitlines()[0].removeprefix("-- ")
+            first = first if len(first) <= 72 else first[:71] + "…"
+            rows.append((statistics.median(replay[index] for replay in each), stage, first))
+    return sorted(rows, reverse=True)[:COSTLIEST]
+
+
+def record_workload(foon: Path, folder: Path) -> tuple[Path, Path]:
+    """The workload on the FOON folder ``foon`` run once by foonkb (untimed), every statement
+    noted: the finished knowledge base, for FLOOR to copy, and the statements, for REPLAY."""
+    import pickle
+
+    import foonkb
+    from foonkb.strategies import PAPER_STRATEGIES
+
+    path, noted = folder / "finished.duckdb", []
+    kb = foonkb.connect(path)
+    kb.con = RecordedConnection(kb.con, noted)  # type: ignore[assignment]
+    for stage, work in (
+        ("load", lambda: kb.load(foon)),
+        ("derive", kb.derive),
+        ("paper-mode plans", lambda: [answer for s in PAPER_STRATEGIES for answer in kb.plan_many(strategy=s)]),
+        ("close", kb.close),
+    ):
+        noted.append(("stage", 0, stage, None))
+        work()
+    statements = folder / "statements.pickle"
+    statements.write_bytes(pickle.dumps(noted))
+    return path, statements
 
 
 PAPER_TOOL_FILES = ("FOON_class.py", "preprocess.py", "search_Main.py")
@@ -164,22 +296,30 @@ def one_process(args) -> None:  # type: ignore[no-untyped-def]
     """The workload through the API in one process, --repeat fresh interpreters: each stage's median,
     paired with the paper's tool when it is at hand."""
     import json
+    import pickle
     import statistics
     import subprocess
 
     tool = paper_tool_sources(args.paper_tool)
-    runs, tool_runs, floors = [], [], []
+    runs, tool_runs, floors, replays, each = [], [], [], [], []
     with tempfile.TemporaryDirectory(prefix="paper-workload-") as tmp:
-        finished = finished_knowledge_base(args.shared, Path(tmp))
-        for _ in range(args.repeat):
+        finished, statements = record_workload(args.shared / "foon" / "universal", Path(tmp))
+        for repeat in range(args.repeat):
             runs.append(json.loads(subprocess.run(
                 [sys.executable, "-c", ONE_PROCESS, str(args.shared)], capture_output=True, text=True, check=True
             ).stdout))
             floors.append(json.loads(subprocess.run(
                 [sys.executable, "-c", FLOOR, str(finished), STORAGE_VERSION], capture_output=True, text=True, check=True
             ).stdout))
+            replayed = str(Path(tmp) / f"replayed-{repeat}.duckdb")
+            printed = subprocess.run(
+                [sys.executable, "-c", REPLAY, str(statements), replayed, STORAGE_VERSION], capture_output=True, text=True, check=True
+            ).stdout.splitlines()
+            replays.append(json.loads(printed[0]))
+            each.append(json.loads(printed[1]))
             if tool is not None:
                 tool_runs.append(run_paper_tool(tool, args.shared / "foon" / "universal"))
+        noted = pickle.loads(statements.read_bytes())
     for stage in runs[0]:
         times = [run[stage] for run in runs]
         print(f"{stage:<26} {statistics.median(times):6.3f} s (median of {len(times)}; {min(times):.3f}-{max(times):.3f})")
@@ -187,6 +327,14 @@ def one_process(args) -> None:  # type: ignore[no-untyped-def]
     for stage in floors[0]:
         times = [floor[stage] for floor in floors]
         print(f"  {stage:<24} {statistics.median(times):6.3f} s (median of {len(times)}; {min(times):.3f}-{max(times):.3f})")
+    counted = sum(kind in STATEMENTS for kind, *_ in noted)
+    print(f"foonkb's {counted} statements alone: every one the workload ran, replayed one after another in a fresh process")
+    for stage in replays[0]:
+        times = [replay[stage] for replay in replays]
+        print(f"  {stage:<32} {statistics.median(times):6.3f} s (median of {len(times)}; {min(times):.3f}-{max(times):.3f})")
+    print(f"  the {COSTLIEST} costliest (medians), each named by its first line:")
+    for seconds, stage, text in costliest_statements(noted, each):
+        print(f"    {seconds:6.3f} s  {stage:<17} {text}")
     if tool is None:
         print(f"the paper's tool: not run (no copy at {args.paper_tool}; fetch github:ryanstapf/FOONSearch and pass "
               "--paper-tool); issue 28 measured it at 2.1-2.3 s here")
@@ -204,6 +352,15 @@ def one_process(args) -> None:  # type: ignore[no-untyped-def]
     print(f"{'5x leaves, past the floor':<26} {statistics.median(budgets):6.3f} s (the tool's fifth less the floor, median of the "
           f"pairs) for parsing, normalising, the rules, the choices and 75 trees with their replays; foonkb spends "
           f"{statistics.median(rest):.3f} s on them")
+    fifths = [paper["whole"] / 5 for paper in tool_runs]
+    alone = [replay["whole process"] for replay in replays]
+    fifth, sql_alone = statistics.median(fifths), statistics.median(alone)
+    verdict = (
+        "so even with no Python of foonkb's at all the target is missed: only less work in DuckDB reaches it"
+        if sql_alone > fifth else "so the SQL as written leaves room for the target: the rest is foonkb's Python"
+    )
+    print(f"{'5x, and the SQL alone':<26} {fifth:6.3f} s is a fifth of the tool's time (median of the pairs); foonkb's "
+          f"statements alone take {sql_alone:.3f} s ({sql_alone / fifth:.2f} times that), foonkb {statistics.median(r['whole process'] for r in runs):.3f} s: {verdict}")
 
 
 def main() -> None:

@@ -12,7 +12,15 @@ import pytest
 from conftest import FOON, REPO, need_shared
 
 sys.path.insert(0, str(REPO / "bench"))
-from paper_workload import FLOOR, PAPER_TOOL_DATA, paper_tool_sources, run_paper_tool
+from paper_workload import (
+    FLOOR,
+    PAPER_TOOL_DATA,
+    REPLAY,
+    costliest_statements,
+    paper_tool_sources,
+    record_workload,
+    run_paper_tool,
+)
 
 STAND_IN = {
     "FOON_class.py": "",
@@ -87,3 +95,55 @@ def test_the_floor_writes_every_table_of_the_finished_knowledge_base(tmp_path):
     stages = json.loads(printed.stdout)
     assert list(stages) == ["import and create", f"write its {tables} tables", "checkpoint and close", "whole process"]
     assert tables == 32 and stages["whole process"] >= sum(stages[s] for s in list(stages)[:3])
+
+
+def test_the_replay_of_the_noted_statements_does_the_workloads_work(tmp_path):
+    """REPLAY, foonkb's statements alone, runs every statement the workload ran on data/ (noted by
+    record_workload, parameters as bound) in a fresh process that imports DuckDB only, and ends with
+    a file holding exactly what foonkb's own run left: the same tables, row for row. A statement
+    the recording missed, or one replayed with other parameters, would leave a table different."""
+    import datetime
+    import json
+    import pickle
+
+    import duckdb
+    from conftest import DATA
+
+    from foonkb.database import STORAGE_VERSION
+
+    finished, statements = record_workload(DATA, tmp_path)
+    replayed = tmp_path / "replayed.duckdb"
+    printed = subprocess.run(
+        [sys.executable, "-c", REPLAY, str(statements), str(replayed), STORAGE_VERSION], capture_output=True, text=True, check=True
+    )
+    stages, each = map(json.loads, printed.stdout.splitlines())
+
+    def contents(path):
+        con = duckdb.connect(str(path), read_only=True)
+        names = [n for (n,) in con.execute("select table_name from duckdb_tables() order by all").fetchall()]
+        # every value but when derive ran (the derivation table's timestamp: the replay runs later)
+        tables = {
+            name: sorted((tuple(v for v in row if not isinstance(v, datetime.datetime)) for row in
+                          con.execute(f'select * from "{name}"').fetchall()), key=repr)
+            for name in names
+        }
+        con.close()
+        return tables
+
+    made, again = contents(finished), contents(replayed)
+    assert len(made) == 32 and made["units"] and made["depth"] and made["choice"]  # loaded, derived, chosen
+    assert again == made
+    noted = pickle.loads(statements.read_bytes())
+    counted = {kind for kind, *_ in noted}
+    assert counted <= {"stage", "cursor", "close", "execute", "executemany", "view"} and "cursor" in counted
+    keys = list(stages)
+    assert keys[0] == "import and create" and keys[-2:] == ["close", "whole process"]
+    assert [key.split(":")[0] for key in keys[1:4]] == ["load", "derive", "paper-mode plans"]
+    assert sum(int(key.split(": ")[1].split()[0]) for key in keys[1:4]) == sum(
+        kind in ("execute", "executemany", "view") for kind, *_ in noted
+    )
+    assert stages["whole process"] >= sum(stages[key] for key in keys[:-1])
+    assert len(each) == len(noted) and sum(each) <= stages["whole process"]
+    costliest = costliest_statements(noted, [each, each])
+    assert len(costliest) == 10 and [row[0] for row in costliest] == sorted((row[0] for row in costliest), reverse=True)
+    assert {row[1] for row in costliest} <= {"load", "derive", "paper-mode plans", "close"}
