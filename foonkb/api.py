@@ -133,18 +133,26 @@ class KnowledgeBase:
 
     @_one_call_at_a_time
     def derive(  # type: ignore[no-untyped-def]
-        self, engine: str = "auto", jobs: int = 1, memory_limit: str | None = None, rules: str | Path | Sequence[str | Path] = ()
+        self,
+        engine: str = "auto",
+        jobs: int = 1,
+        memory_limit: str | None = None,
+        rules: str | Path | Sequence[str | Path] = (),
+        time_limit: float | None = None,
     ):
         """Run ``rules/reachability.dl`` and store the derived tables (``foonkb derive``);
         ``memory_limit`` ('12GB') caps DuckDB's memory while it runs; ``rules``: your own ``.dl``
-        files or folders, run after it and stored with its tables (``derive --rules``).
+        files or folders, run after it and stored with its tables (``derive --rules``);
+        ``time_limit``: seconds after which the evaluation stops with a :class:`FoonkbError`
+        saying so (``derive --time-limit``: your rules may never end), the derivation before it
+        left as it was.
 
         In a file the knowledge base opened itself, the stored tables are then checkpointed into it
         in a thread of its own, while the planning that usually follows runs (:meth:`close` waits
         for it; the tables are committed, in DuckDB's write-ahead log, before this returns)."""
         from foonkb.derive import derive_into
 
-        derived = derive_into(self.con, engine=engine, jobs=jobs, memory_limit=memory_limit, rules=rules)
+        derived = derive_into(self.con, engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=rules)
         self._checkpoint_in_background()
         return derived
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import duckdb
 import pytest
-from conftest import DATA, FOON, need_shared
+from conftest import DATA, ENGINES, FOON, need_shared
 
 
 @pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
@@ -263,7 +263,6 @@ def test_derive_leaves_nothing_of_its_own_in_the_notebooks_connection(tmp_path):
     its time limit: a notebook's connection held them all until it closed. The user's own temp
     table stays."""
     import foonkb
-    from foonkb.derive import derive_into
     from foonkb.errors import FoonkbError
 
     temp = (
@@ -281,9 +280,39 @@ def test_derive_leaves_nothing_of_its_own_in_the_notebooks_connection(tmp_path):
         assert kb.con.execute(temp).fetchall() == [("mine",)]
         assert kb.sql("select count(*) = (select count(*) from reachable) from again").fetchall() == [(True,)]
         with pytest.raises(FoonkbError, match="time limit"):
-            derive_into(kb.con, time_limit=1e-9)
+            kb.derive(time_limit=1e-9)
         assert kb.con.execute(temp).fetchall() == [("mine",)]
         assert kb.plan("tea").status == "valid"  # the derivation before the stopped one stands
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_a_notebooks_derive_stops_never_ending_rules_at_its_time_limit(tmp_path, engine):
+    """kb.derive(rules=..., time_limit=...) as ``derive --rules --time-limit``: a user's rule that
+    never ends stops there with a FoonkbError in one line, and the knowledge base keeps the
+    derivation it had: the same tables, the user's earlier outputs among them, the same plans."""
+    import time
+
+    import foonkb
+    from foonkb.errors import FoonkbError
+
+    kept = tmp_path / "kept.dl"
+    kept.write_text(".decl reachable(o:number)\n.input reachable\n.decl again(o:number)\nagain(o) :- reachable(o).\n.output again\n")
+    forever = tmp_path / "forever.dl"
+    forever.write_text(".decl n(x:number)\nn(0).\nn(x + 1) :- n(x).\n.output n\n")
+    with foonkb.connect(tmp_path / "kb.duckdb") as kb:
+        kb.load(DATA)
+        kb.derive(rules=[kept], engine=engine)
+        tables = kb.sql("select table_name, estimated_size from duckdb_tables() order by all").fetchall()
+        plans = [(a.tree.goal.label, a.status, a.steps) for a in kb.plan_many(strategy="h1")]
+        started = time.perf_counter()
+        with pytest.raises(FoonkbError, match="stopped at the time limit of 0.5 s") as stopped:
+            kb.derive(rules=[forever], time_limit=0.5, engine=engine)
+        assert time.perf_counter() - started < 10 and "\n" not in str(stopped.value)
+        assert kb.sql("select table_name, estimated_size from duckdb_tables() order by all").fetchall() == tables
+        assert "again" in [name for name, _ in tables] and "n" not in [name for name, _ in tables]
+        assert [(a.tree.goal.label, a.status, a.steps) for a in kb.plan_many(strategy="h1")] == plans
+        with pytest.raises(FoonkbError, match="time-limit"):
+            kb.derive(time_limit=0)  # refused before anything runs, as the command refuses it
 
 
 def test_derive_checkpoints_the_file_while_planning_goes_on(tmp_path):
