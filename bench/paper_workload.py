@@ -39,18 +39,19 @@ does.
 from __future__ import annotations
 
 import copy
+import functools
 import itertools
 import sys
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from timing import FOONKB, command_arguments, compile_bytecode, median_wall  # noqa: E402
+from timing import FOONKB, command_arguments, compile_bytecode, median_wall
 
-from foonkb.database import STORAGE_VERSION  # noqa: E402
-
+from foonkb.database import STORAGE_VERSION
 
 ONE_PROCESS = """
 import json, sys, tempfile, time
@@ -229,12 +230,11 @@ def record_workload(foon: Path, folder: Path) -> tuple[Path, Path]:
     path, noted = folder / "finished.duckdb", []
     kb = foonkb.connect(path)
     kb.con = RecordedConnection(kb.con, noted)  # type: ignore[assignment]
-    for stage, work in (
-        ("load", lambda: kb.load(foon)),
-        ("derive", kb.derive),
-        ("paper-mode plans", lambda: [answer for s in PAPER_STRATEGIES for answer in kb.plan_many(strategy=s)]),
-        ("close", kb.close),
-    ):
+    # A stage per strategy: the first reads what the others reuse (objects, steps, the kitchen),
+    # so its share is about what one `plan --all` command asks of DuckDB.
+    stages: list[tuple[str, Callable[[], Any]]] = [("load", lambda: kb.load(foon)), ("derive", kb.derive)]
+    stages += [(f"plans {strategy}", functools.partial(kb.plan_many, strategy=strategy)) for strategy in PAPER_STRATEGIES]
+    for stage, work in [*stages, ("close", kb.close)]:
         noted.append(("stage", 0, stage, None))
         work()
     statements = folder / "statements.pickle"

@@ -138,12 +138,12 @@ def test_the_replay_of_the_noted_statements_does_the_workloads_work(tmp_path):
     assert counted <= {"stage", "cursor", "close", "execute", "executemany", "view"} and "cursor" in counted
     keys = list(stages)
     assert keys[0] == "import and create" and keys[-2:] == ["close", "whole process"]
-    assert [key.split(":")[0] for key in keys[1:4]] == ["load", "derive", "paper-mode plans"]
-    assert sum(int(key.split(": ")[1].split()[0]) for key in keys[1:4]) == sum(
+    assert [key.split(":")[0] for key in keys[1:6]] == ["load", "derive", "plans paper-idfs", "plans paper-h1", "plans paper-h2"]
+    assert sum(int(key.split(": ")[1].split()[0]) for key in keys[1:6]) == sum(
         kind in ("execute", "executemany", "view") for kind, *_ in noted
     )
     assert stages["whole process"] >= sum(stages[key] for key in keys[:-1])
     assert len(each) == len(noted) and sum(each) <= stages["whole process"]
     costliest = costliest_statements(noted, [each, each])
     assert len(costliest) == 10 and [row[0] for row in costliest] == sorted((row[0] for row in costliest), reverse=True)
-    assert {row[1] for row in costliest} <= {"load", "derive", "paper-mode plans", "close"}
+    assert {row[1] for row in costliest} <= {"load", "derive", "plans paper-idfs", "plans paper-h1", "plans paper-h2", "close"}
