@@ -134,10 +134,13 @@ def close_holding_interrupts(con: duckdb.DuckDBPyConnection) -> list[int]:
     if threading.current_thread() is not threading.main_thread():
         con.close()
         return []
+    from foonkb.interrupts import holding
+
     received: list[int] = []
     previous = {n: signal.signal(n, lambda number, _frame: received.append(number)) for n in (signal.SIGINT, signal.SIGTERM)}
     try:
-        con.close()
+        with holding():  # nor is a checkpoint interrupted, however long it takes
+            con.close()
     finally:
         for number, handler in previous.items():
             signal.signal(number, handler)
@@ -325,12 +328,16 @@ def table_names(con: duckdb.DuckDBPyConnection) -> set[str]:
 
 def private_temp_folder(prefix: str) -> str:
     """A new folder under the system temp directory, removed when the process ends (however a
-    command ends: Ctrl-C and SIGTERM end it through sys.exit, which runs the removal)."""
+    command ends: Ctrl-C and SIGTERM end it through sys.exit, which runs the removal; the exit
+    :mod:`foonkb.interrupts` forces when DuckDB does not stop removes it through :mod:`foonkb.leftovers`)."""
     import atexit
     import shutil
     import tempfile
 
+    from foonkb import leftovers
+
     folder = tempfile.mkdtemp(prefix=prefix)
+    leftovers.note(folder)
     atexit.register(shutil.rmtree, folder, True)
     return folder
 

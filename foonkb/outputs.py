@@ -18,6 +18,7 @@ import tempfile
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
+from foonkb import leftovers
 from foonkb.errors import FoonkbError
 
 
@@ -82,6 +83,7 @@ def write_file(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (),
     with _named(path):
         target.parent.mkdir(parents=True, exist_ok=True)
         descriptor, partial = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".partial")
+    leftovers.note(partial)
     try:
         with _named(path):
             with os.fdopen(descriptor, "wb") as handle:
@@ -91,6 +93,8 @@ def write_file(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (),
     except BaseException:
         Path(partial).unlink(missing_ok=True)
         raise
+    finally:
+        leftovers.forget(partial)
 
 
 class _named:
@@ -137,6 +141,7 @@ class OutputFolder:
         with _named(self.folder):
             parent.mkdir(parents=True, exist_ok=True)
             self.staging = Path(tempfile.mkdtemp(dir=parent, prefix=f".{self.folder.name or 'out'}.", suffix=".partial"))
+        leftovers.note(self.staging)
         return self
 
     def __exit__(self, kind: type[BaseException] | None, error: BaseException | None, _tb: object) -> None:
@@ -146,6 +151,7 @@ class OutputFolder:
                     self._move_in()
         finally:
             shutil.rmtree(self.staging, ignore_errors=True)
+            leftovers.forget(self.staging)
         # A write into the staging folder that failed (a full disk): name the folder the user gave.
         if isinstance(error, OSError) and (error.filename is None or str(self.staging) in str(error.filename)):
             raise OSError(error.errno, error.strerror, str(self.folder)) from None

@@ -204,6 +204,83 @@ def test_ctrl_c_during_a_long_query_is_one_line(sample_db):
     assert took < 1
 
 
+# A command whose DuckDB call does not return when interrupted (DuckDB 2.0.1 can wait for good in
+# a recursive query that never ends, interrupted on two threads): here the main thread blocks the
+# signals and sits in a C call that ignores them, as it sits in Executor::WaitForTask then. It
+# made what a command makes for itself first (a private temp folder, a staged output folder), and
+# with "committed" committed once. "busy": the main thread gets the Ctrl-C and then spends longer
+# than the grace in Python (a slow clean-up), which must be left to finish.
+STUCK = """
+import ctypes, signal, sys, time
+import duckdb
+from foonkb import database, interrupts, termination
+from foonkb.outputs import OutputFolder
+termination.stop_on_sigterm()
+con = interrupts.watch(duckdb.connect())
+folder = database.private_temp_folder("foonkb-stuck-")
+staged = OutputFolder(sys.argv[1]).__enter__().staging
+if sys.argv[2] == "committed":
+    con.execute("create table t (x integer)")
+    con.execute("begin")
+    con.execute("insert into t values (1)")
+    database.commit(con)
+print(folder, staged, flush=True)
+if sys.argv[2] == "busy":
+    try:
+        while True:
+            time.sleep(0.01)
+    except KeyboardInterrupt:
+        ends = time.monotonic() + interrupts.GRACE + 1
+        while time.monotonic() < ends:
+            sum(range(1000))
+        sys.exit(7)
+signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+ctypes.CDLL(None).sleep(60)
+"""
+
+
+@pytest.mark.parametrize(
+    ("mode", "sent", "status", "what", "outcome"),
+    [
+        ("stuck", signal.SIGINT, 130, "interrupted (Ctrl-C)", "nothing was committed"),
+        ("stuck", signal.SIGTERM, 143, "stopped (SIGTERM)", "nothing was committed"),
+        ("committed", signal.SIGINT, 0, "interrupted (Ctrl-C)", "after the commit, which completed: the changes are saved"),
+        ("busy", signal.SIGINT, 7, None, None),
+    ],
+)
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
+def test_a_query_duckdb_does_not_stop_ends_the_process_after_the_grace(tmp_path, mode, sent, status, what, outcome):
+    """When the main thread is still in the call it was in GRACE seconds after the interrupt went,
+    the process ends: one line saying why and what is on disk, the stop's exit status, and nothing
+    left of what the command made for itself. A main thread that runs Python after the interrupt
+    (unwinding, cleaning up) is left to finish, however long it takes."""
+    from foonkb.interrupts import GRACE
+
+    process = subprocess.Popen(
+        [sys.executable, "-c", STUCK, str(tmp_path / "out"), mode], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+    made = [Path(p) for p in process.stdout.readline().split()]
+    assert len(made) == 2 and all(p.is_dir() for p in made)
+    time.sleep(0.2)
+    sent_at = time.perf_counter()
+    process.send_signal(sent)
+    try:
+        _, err = process.communicate(timeout=GRACE + 20)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        process.communicate()
+        raise AssertionError(f"{mode}: the process did not end within {GRACE + 20} s of the signal") from None
+    took = time.perf_counter() - sent_at
+    assert process.returncode == status, err
+    if mode == "busy":
+        assert err == "" and took >= GRACE + 1  # its own clean-up ran to the end
+        return
+    assert err == f"foonkb: {what}, and the work under way did not stop within {GRACE:g} s; the process ends without it: {outcome}\n"
+    assert GRACE <= took < GRACE + 5
+    assert not any(p.exists() for p in made)
+    assert not (tmp_path / "out").exists() and list(tmp_path.iterdir()) == []
+
+
 # ---- 3. a Datalog program that never ends -----------------------------------------------------------
 
 
