@@ -11,12 +11,16 @@ ends through the same clean-up as for Ctrl-C, with a message and exit status of 
 
 If DuckDB does not stop (DuckDB 2.0.1 can wait for good when interrupted in a recursive query
 that never ends, ``Executor::WaitForTask``), the main thread never runs Python again, and no
-clean-up can either (so too for any C code that looks at neither, clingo's solve between models). So once it has sent an interrupt, the watcher looks again after
-:data:`GRACE` seconds: if the main thread is still in the very call it was in (the same frame, at
-the same instruction), it says so in one line, removes what the command made for itself
+clean-up can either (so too in any other C code that looks at no signal and was not handed the
+interrupt: clingo's solve is, through :func:`interrupting`). Python runs a signal's handler in
+the main thread as soon as that thread runs any Python at all, so :func:`watch` puts a marker in
+front of the SIGINT and SIGTERM handlers: the handler ran. Once it has sent an interrupt, the
+watcher looks again after :data:`GRACE` seconds; if no handler has run since, the main thread is
+stuck in C, and the watcher says so in one line, removes what the command made for itself
 (:mod:`foonkb.leftovers`) and ends the process with the exit status of the stop (130, or 143 for
 SIGTERM; 0 when an earlier commit completed, as the command reports it). Nothing uncommitted
-survives a process that ends, and no interrupt is sent while a commit or the closing checkpoint runs.
+survives a process that ends, and no interrupt is sent while a commit or the closing checkpoint
+runs (their own handlers hold the signals meanwhile).
 
 Only the ``foonkb`` command uses this (a notebook's kernel has its own wakeup descriptor, which
 must not be replaced). It must be started from the main thread.
@@ -24,13 +28,15 @@ must not be replaced). It must be started from the main thread.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import select
 import signal
 import sys
 import threading
 import time
-from types import FrameType
+from collections.abc import Iterator
+from typing import Protocol
 
 import duckdb
 
@@ -38,7 +44,13 @@ from foonkb import leftovers, termination
 
 GRACE = 3.0  # seconds DuckDB has to stop an interrupted query before the process ends without it
 
-_connections: list[duckdb.DuckDBPyConnection] = []
+class Interruptible(Protocol):
+    """What a Ctrl-C interrupts: a DuckDB connection, a clingo Control (thread-safe ``interrupt()``)."""
+
+    def interrupt(self) -> object: ...
+
+
+_connections: list[Interruptible] = []
 _lock = threading.Lock()
 _started = False
 _holding = 0  # commits under way: a Ctrl-C then must not interrupt them (foonkb.database.commit)
@@ -59,11 +71,13 @@ class holding:
 
 
 def watch(con: duckdb.DuckDBPyConnection) -> duckdb.DuckDBPyConnection:
-    """Interrupt ``con``'s running query when Ctrl-C arrives; returns ``con``."""
+    """Interrupt ``con``'s running query when Ctrl-C arrives (and start the watcher); returns ``con``."""
     global _started
     with _lock:
         _connections.append(con)
         if not _started and threading.current_thread() is threading.main_thread():
+            for number in (signal.SIGINT, signal.SIGTERM):
+                _mark_when_handled(number)
             read_end, write_end = os.pipe()
             os.set_blocking(write_end, False)
             signal.set_wakeup_fd(write_end, warn_on_full_buffer=False)
@@ -72,13 +86,50 @@ def watch(con: duckdb.DuckDBPyConnection) -> duckdb.DuckDBPyConnection:
     return con
 
 
+_handled = threading.Event()  # the main thread ran a signal's handler since the watcher last looked
+
+
+def _mark_when_handled(number: int) -> None:
+    """Put the marker in front of the signal's Python handler (Python's KeyboardInterrupt for
+    SIGINT, :mod:`foonkb.termination`'s for SIGTERM); an ignored signal, or one Python does not
+    handle, is left as it is."""
+    handler = signal.getsignal(number)
+    if not callable(handler):
+        return
+
+    def marked(signum: int, frame: object) -> object:
+        _handled.set()
+        return handler(signum, frame)
+
+    signal.signal(number, marked)
+
+
+@contextlib.contextmanager
+def interrupting(target: Interruptible) -> Iterator[None]:
+    """While the block runs, a Ctrl-C interrupts ``target`` too, in the ``foonkb`` command (where
+    :func:`watch` started the watcher; elsewhere this does nothing): clingo's solve looks at no
+    signal, so the command waited for its time limit."""
+    with _lock:
+        if not _started:
+            target = None  # type: ignore[assignment]
+        else:
+            _connections.append(target)
+    try:
+        yield
+    finally:
+        if target is not None:
+            with _lock:
+                _connections.remove(target)
+
+
 def _wait_for_signals(read_end: int) -> None:
-    sent: tuple[float, tuple[FrameType, int] | None] | None = None  # when an interrupt went, and where the main thread was
+    sent: float | None = None  # when an interrupt went, unanswered so far
     while True:
-        wait = None if sent is None else max(0.0, sent[0] + GRACE - time.monotonic())
+        wait = None if sent is None else max(0.0, sent + GRACE - time.monotonic())
         if not select.select([read_end], [], [], wait)[0]:  # the grace is over
-            if sent is not None and sent[1] is not None and _main_thread_position() == sent[1]:
-                _end_now()
+            if not _handled.is_set():
+                _end_now()  # the main thread has run no Python since the signal: stuck in C
+            _handled.clear()
             sent = None
             continue
         received = os.read(read_end, 512)
@@ -93,20 +144,12 @@ def _wait_for_signals(read_end: int) -> None:
                 except duckdb.Error:
                     pass  # closed meanwhile
             if targets and sent is None:
-                sent = (time.monotonic(), _main_thread_position())
-
-
-def _main_thread_position() -> tuple[FrameType, int] | None:
-    """The main thread's innermost Python frame and the instruction it is at. While the thread is
-    inside one call into C (a DuckDB query), neither changes; once it runs Python again (the
-    KeyboardInterrupt the signal raises there, unwinding), they do."""
-    frame = sys._current_frames().get(threading.main_thread().ident or 0)
-    return None if frame is None else (frame, frame.f_lasti)
+                sent = time.monotonic()
 
 
 def _end_now() -> None:
-    """End the process: the main thread is still in the call it was in when the interrupt went,
-    GRACE seconds ago (DuckDB did not stop the query)."""
+    """End the process: the main thread has run no Python since the interrupt went, GRACE seconds
+    ago (DuckDB did not stop the query)."""
     database = sys.modules.get("foonkb.database")
     committed = database is not None and database.commit_count() > 0
     what = "stopped (SIGTERM)" if termination.terminated() else "interrupted (Ctrl-C)"

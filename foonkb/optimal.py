@@ -47,14 +47,16 @@ import functools
 import math
 import threading
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
+from typing import Any
 
 import duckdb
 
 from foonkb.errors import FoonkbError, time_limit_problem
+from foonkb.interrupts import interrupting
 from foonkb.resources import query_text, rules_text
 from foonkb.strategies import DEFAULT_TIME_LIMIT, OPTIMAL_STRATEGIES, WITH_HUMAN
 
@@ -304,6 +306,40 @@ def _program_text() -> str:
     return rules_text(PROGRAM)
 
 
+def solve_interruptibly(control: Any, on_model: Callable[[Any], bool] | None = None) -> Any:
+    """``control.solve(on_model=on_model)``, which a Ctrl-C (or SIGTERM) stops cleanly.
+
+    clingo looks at no signal while it solves, and it ends the whole process (``error in
+    SolveEventHandler::on_statistics going to terminate``, exit 1) when one of its Python callbacks
+    raises, as the KeyboardInterrupt of a Ctrl-C did in the next callback. So in the main thread
+    both signals are held while it solves: one that comes interrupts the solve (at once in the
+    ``foonkb`` command, whose watcher is told of the solve; at the next callback, or the deadline,
+    elsewhere) and is delivered again, to the handler it was meant for, once the solve returned.
+    A signal that is ignored stays ignored."""
+    import signal
+
+    if threading.current_thread() is not threading.main_thread():
+        return control.solve(on_model=on_model)
+    received: list[int] = []
+
+    def hold(number: int, _frame: object) -> None:
+        received.append(number)
+        control.interrupt()
+
+    previous = {}
+    for number in (signal.SIGINT, signal.SIGTERM):
+        if signal.getsignal(number) not in (signal.SIG_IGN, None):  # None: a handler not Python's, left alone
+            previous[number] = signal.signal(number, hold)
+    try:
+        with interrupting(control):
+            return control.solve(on_model=on_model)
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+        for number in dict.fromkeys(received):
+            signal.raise_signal(number)  # the KeyboardInterrupt (or SIGTERM's end), now outside clingo
+
+
 class _Solver:
     """The program and one goal's facts, solved under a shared deadline."""
 
@@ -354,7 +390,7 @@ class _Solver:
         timer = threading.Timer(remaining, control.interrupt)
         timer.start()
         try:
-            result = control.solve(on_model=on_model)
+            result = solve_interruptibly(control, on_model)
         except RuntimeError as error:
             raise FoonkbError(f"clingo failed solving rules/{PROGRAM}: {error}") from None
         finally:

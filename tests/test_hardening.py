@@ -281,6 +281,54 @@ def test_a_query_duckdb_does_not_stop_ends_the_process_after_the_grace(tmp_path,
     assert not (tmp_path / "out").exists() and list(tmp_path.iterdir()) == []
 
 
+# clingo's solve looks at no signal, and a KeyboardInterrupt raised in one of its Python callbacks
+# ended the whole process ("error in SolveEventHandler::on_statistics going to terminate", exit
+# 1). Twelve pigeons in eleven holes keep it busy for minutes. "watched": in the command (the
+# watcher started); "deadline": elsewhere, with the deadline's timer foonkb's solver sets.
+PIGEONS = """
+import sys, threading, time
+import clingo, duckdb
+from foonkb import interrupts
+from foonkb.optimal import solve_interruptibly
+control = clingo.Control(["--models=1"])
+control.add("base", [], "p(1..12). h(1..11). 1 { in(P, H) : h(H) } 1 :- p(P). :- in(P1, H), in(P2, H), P1 < P2.")
+control.ground([("base", [])])
+if sys.argv[1] == "watched":
+    interrupts.watch(duckdb.connect())
+else:
+    threading.Timer(2.0, control.interrupt).start()
+print("solving", flush=True)
+try:
+    solve_interruptibly(control, on_model=lambda model: True)
+    time.sleep(5)
+    print("the signal was lost", flush=True)
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+    sys.exit(5)
+"""
+
+
+@pytest.mark.parametrize(("mode", "within"), [("watched", (0, 1)), ("deadline", (1.2, 5))])
+@pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
+def test_ctrl_c_stops_a_clingo_solve_cleanly(mode, within):
+    """A plan with an optimal strategy solves with clingo: a Ctrl-C during the solve now stops it
+    (at once in the command, at the deadline elsewhere) and arrives as a KeyboardInterrupt after
+    it, so the command stops as for any query, instead of clingo ending the process."""
+    process = subprocess.Popen([sys.executable, "-c", PIGEONS, mode], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert process.stdout.readline() == "solving\n"
+    time.sleep(0.5)
+    sent = time.perf_counter()
+    process.send_signal(signal.SIGINT)
+    try:
+        out, err = process.communicate(timeout=20)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        process.communicate()
+        raise AssertionError("the solve did not stop on Ctrl-C") from None
+    assert (process.returncode, out, err) == (5, "interrupted\n", "")
+    assert within[0] <= time.perf_counter() - sent < within[1]
+
+
 # ---- 3. a Datalog program that never ends -----------------------------------------------------------
 
 
