@@ -44,6 +44,7 @@ from foonkb import leftovers, termination
 
 GRACE = 3.0  # seconds DuckDB has to stop an interrupted query before the process ends without it
 
+
 class Interruptible(Protocol):
     """What a Ctrl-C interrupts: a DuckDB connection, a clingo Control (thread-safe ``interrupt()``)."""
 
