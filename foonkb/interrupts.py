@@ -74,6 +74,14 @@ class holding:
 def watch(con: duckdb.DuckDBPyConnection) -> duckdb.DuckDBPyConnection:
     """Interrupt ``con``'s running query when Ctrl-C arrives (and start the watcher); returns ``con``."""
     global _started
+    from foonkb.resources import query_text
+
+    try:  # where DuckDB spills for it: a process that ends at once removes its files there
+        (folder,) = con.execute(query_text("catalog/temp_directory.sql")).fetchone() or ("",)
+    except duckdb.Error:
+        folder = ""
+    if folder:
+        leftovers.note_spill_folder(folder)
     with _lock:
         _connections.append(con)
         if not _started and threading.current_thread() is threading.main_thread():

@@ -211,14 +211,19 @@ def test_ctrl_c_during_a_long_query_is_one_line(sample_db):
 # with "committed" committed once. "busy": the main thread gets the Ctrl-C and then spends longer
 # than the grace in Python (a slow clean-up), which must be left to finish.
 STUCK = """
-import ctypes, signal, sys, time
+import ctypes, os, signal, sys, time
 import duckdb
 from foonkb import database, interrupts, termination
 from foonkb.outputs import OutputFolder
 termination.stop_on_sigterm()
-con = interrupts.watch(duckdb.connect())
+con = interrupts.watch(duckdb.connect(sys.argv[1] + ".duckdb"))
 folder = database.private_temp_folder("foonkb-stuck-")
 staged = OutputFolder(sys.argv[1]).__enter__().staging
+# What DuckDB 2.0.1 spills into DB.tmp, as it names it: this process's files, and (committed)
+# another process's, which stays.
+os.mkdir(sys.argv[1] + ".duckdb.tmp")
+for pid in [os.getpid()] + ([1] if sys.argv[2] == "committed" else []):
+    open(f"{sys.argv[1]}.duckdb.tmp/duckdb_temp_{pid}_0_storage_DEFAULT-0.tmp", "wb").write(b"spilled")
 if sys.argv[2] == "committed":
     con.execute("create table t (x integer)")
     con.execute("begin")
@@ -258,7 +263,7 @@ def test_a_query_duckdb_does_not_stop_ends_the_process_after_the_grace(tmp_path,
 
     process = subprocess.Popen(
         [sys.executable, "-c", STUCK, str(tmp_path / "out"), mode], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
-    )
+    )  # out: the staged output folder; out.duckdb: the database, out.duckdb.tmp: its DB.tmp
     made = [Path(p) for p in process.stdout.readline().split()]
     assert len(made) == 2 and all(p.is_dir() for p in made)
     time.sleep(0.2)
@@ -278,7 +283,18 @@ def test_a_query_duckdb_does_not_stop_ends_the_process_after_the_grace(tmp_path,
     assert err == f"foonkb: {what}, and the work under way did not stop within {GRACE:g} s; the process ends without it: {outcome}\n"
     assert GRACE <= took < GRACE + 5
     assert not any(p.exists() for p in made)
-    assert not (tmp_path / "out").exists() and list(tmp_path.iterdir()) == []
+    assert not (tmp_path / "out").exists()
+    # this process's spill files gone (and DB.tmp, which it made, once empty); another's kept
+    kept = ["out.duckdb.tmp/duckdb_temp_1_0_storage_DEFAULT-0.tmp"] if mode == "committed" else []
+    left = sorted(str(p.relative_to(tmp_path)) for p in tmp_path.rglob("*") if p.is_file() and not p.name.startswith("out.duckdb"))
+    assert left == kept
+    if mode == "committed":  # what it says is saved is there: its log replays on the next open
+        assert sorted(p.name for p in tmp_path.iterdir()) == ["out.duckdb", "out.duckdb.tmp", "out.duckdb.wal"]
+        con = duckdb.connect(str(tmp_path / "out.duckdb"), read_only=True)
+        assert con.execute("select x from t").fetchall() == [(1,)]
+        con.close()
+    else:
+        assert [p.name for p in tmp_path.iterdir()] == ["out.duckdb"]
 
 
 # clingo's solve looks at no signal, and a KeyboardInterrupt raised in one of its Python callbacks
