@@ -44,6 +44,23 @@ ENGINES = [
 ]
 
 
+def signal_and_wait(process: subprocess.Popen[str], number: int, within: float) -> tuple[str, str, float]:
+    """Send ``number`` to ``process`` and wait for it to end: its stdout, its stderr and the
+    seconds it took. One that runs on past ``within`` seconds is killed (it would outlive the
+    test) and fails the test."""
+    import time
+
+    sent = time.perf_counter()
+    process.send_signal(number)
+    try:
+        out, err = process.communicate(timeout=within)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        process.communicate()
+        raise AssertionError(f"{process.args}: did not end within {within} s of signal {number}") from None
+    return out, err, time.perf_counter() - sent
+
+
 @contextlib.contextmanager
 def mounted_tmpfs(mount: Path, options: str) -> Iterator[Path]:
     """A tmpfs mounted at ``mount`` (``size=256k``, ``ro,size=64k``): a real full or read-only

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import duckdb
 import pytest
-from conftest import DATA, ENGINES, FOON, mounted_tmpfs, need_shared
+from conftest import DATA, ENGINES, FOON, mounted_tmpfs, need_shared, signal_and_wait
 
 
 def folder_digest(folder: Path) -> dict[str, str]:
@@ -128,15 +128,8 @@ def interrupt_after(seconds: float, *args: str, cwd: Path | None = None) -> tupl
     """Run foonkb, send it SIGINT after ``seconds``; its exit status, stderr and how long it took to stop."""
     process = subprocess.Popen([str(FOONKB), *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=cwd)
     time.sleep(seconds)
-    sent = time.perf_counter()
-    process.send_signal(signal.SIGINT)
-    try:
-        _, err = process.communicate(timeout=30)
-    except subprocess.TimeoutExpired:  # it ignored Ctrl-C: stop it, or it runs on after the test
-        process.kill()
-        process.communicate()
-        raise AssertionError(f"foonkb {' '.join(args)} did not stop within 30 s of Ctrl-C") from None
-    return process.returncode, err, time.perf_counter() - sent
+    _, err, took = signal_and_wait(process, signal.SIGINT, 30)
+    return process.returncode, err, took
 
 
 FOREVER = "n(0).\nn(x + 1) :- n(x).\n.decl n(x:number)\n.output n\n"
@@ -267,15 +260,7 @@ def test_a_query_duckdb_does_not_stop_ends_the_process_after_the_grace(tmp_path,
     made = [Path(p) for p in process.stdout.readline().split()]
     assert len(made) == 2 and all(p.is_dir() for p in made)
     time.sleep(0.2)
-    sent_at = time.perf_counter()
-    process.send_signal(sent)
-    try:
-        _, err = process.communicate(timeout=GRACE + 20)
-    except subprocess.TimeoutExpired:
-        process.kill()
-        process.communicate()
-        raise AssertionError(f"{mode}: the process did not end within {GRACE + 20} s of the signal") from None
-    took = time.perf_counter() - sent_at
+    _, err, took = signal_and_wait(process, sent, GRACE + 20)
     assert process.returncode == status, err
     if mode == "busy":
         assert err == "" and took >= GRACE + 1  # its own clean-up ran to the end
@@ -333,16 +318,9 @@ def test_ctrl_c_stops_a_clingo_solve_cleanly(mode, within):
     process = subprocess.Popen([sys.executable, "-c", PIGEONS, mode], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     assert process.stdout.readline() == "solving\n"
     time.sleep(0.5)
-    sent = time.perf_counter()
-    process.send_signal(signal.SIGINT)
-    try:
-        out, err = process.communicate(timeout=20)
-    except subprocess.TimeoutExpired:
-        process.kill()
-        process.communicate()
-        raise AssertionError("the solve did not stop on Ctrl-C") from None
+    out, err, took = signal_and_wait(process, signal.SIGINT, 20)
     assert (process.returncode, out, err) == (5, "interrupted\n", "")
-    assert within[0] <= time.perf_counter() - sent < within[1]
+    assert within[0] <= took < within[1]
 
 
 # ---- 3. a Datalog program that never ends -----------------------------------------------------------

@@ -6,7 +6,7 @@ Items not here are still open; the closing note of the session says which.
 from __future__ import annotations
 
 import pytest
-from conftest import ENGINES
+from conftest import ENGINES, signal_and_wait
 
 FOREVER = "n(0).\nn(x + 1) :- n(x).\n.decl n(x:number)\n.output n\n"
 
@@ -198,13 +198,7 @@ def test_sigterm_stops_like_ctrl_c_and_leaves_no_staging_folder_or_spill(tmp_pat
         cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
     )
     time.sleep(2)
-    process.send_signal(signal.SIGTERM)
-    try:
-        _, err = process.communicate(timeout=30)
-    except subprocess.TimeoutExpired:
-        process.kill()
-        process.communicate()
-        raise AssertionError("foonkb did not stop within 30 s of SIGTERM") from None
+    _, err, _ = signal_and_wait(process, signal.SIGTERM, 30)
     assert (process.returncode, err) == (143, "foonkb: stopped (SIGTERM); nothing was committed\n")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["forever.dl"]  # no .out.*.partial, no .tmp
 
