@@ -103,19 +103,12 @@ def commit(con: duckdb.DuckDBPyConnection) -> None:
     """COMMIT with Ctrl-C held until it returns, so the outcome is known: either the commit failed
     (a DuckDB error, nothing changed) or it happened, and a Ctrl-C that came meanwhile is then
     reported as :class:`CommittedDespiteInterrupt` instead of pretending the work was aborted."""
-    from foonkb.interrupts import holding
+    from foonkb.interrupts import holding, signals_held
 
-    received: list[int] = []
-    held = threading.current_thread() is threading.main_thread()
-    previous = signal.signal(signal.SIGINT, lambda number, _frame: received.append(number)) if held else None
     global _commits
-    try:
-        with holding():
-            _execute_commit(con)
-            _commits += 1
-    finally:
-        if held:
-            signal.signal(signal.SIGINT, previous)
+    with signals_held((signal.SIGINT,)) as received, holding():
+        _execute_commit(con)
+        _commits += 1
     if received:
         raise CommittedDespiteInterrupt()
 
@@ -131,19 +124,10 @@ def commit_count() -> int:
 def close_holding_interrupts(con: duckdb.DuckDBPyConnection) -> list[int]:
     """Close ``con`` with Ctrl-C and SIGTERM held until it returns (closing checkpoints the file);
     the signals that came meanwhile."""
-    if threading.current_thread() is not threading.main_thread():
-        con.close()
-        return []
-    from foonkb.interrupts import holding
+    from foonkb.interrupts import holding, signals_held
 
-    received: list[int] = []
-    previous = {n: signal.signal(n, lambda number, _frame: received.append(number)) for n in (signal.SIGINT, signal.SIGTERM)}
-    try:
-        with holding():  # nor is a checkpoint interrupted, however long it takes
-            con.close()
-    finally:
-        for number, handler in previous.items():
-            signal.signal(number, handler)
+    with signals_held() as received, holding():  # nor is a checkpoint interrupted, however long it takes
+        con.close()
     return received
 
 

@@ -35,7 +35,7 @@ import signal
 import sys
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from typing import Protocol
 
 import duckdb
@@ -69,6 +69,37 @@ class holding:
         global _holding
         with _lock:
             _holding -= 1
+
+
+@contextlib.contextmanager
+def signals_held(
+    numbers: tuple[int, ...] = (signal.SIGINT, signal.SIGTERM), on_signal: Callable[[int], object] | None = None
+) -> Iterator[list[int]]:
+    """While the block runs in the main thread, the signals ``numbers`` are noted instead of acted
+    on (``on_signal`` is called with each as it comes); yields the list of those that came, for the
+    caller to act on once its work is done (a commit or a checkpoint that must complete, a solve
+    that must not see a KeyboardInterrupt in its callbacks). In another thread no handler can be
+    set: nothing is held and the list stays empty. A signal that is ignored, or whose handler is
+    not Python's, is left as it is."""
+    received: list[int] = []
+    if threading.current_thread() is not threading.main_thread():
+        yield received
+        return
+
+    def note(number: int, _frame: object) -> None:
+        received.append(number)
+        if on_signal is not None:
+            on_signal(number)
+
+    previous = {}
+    for number in numbers:
+        if signal.getsignal(number) not in (signal.SIG_IGN, None):
+            previous[number] = signal.signal(number, note)
+    try:
+        yield received
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
 
 
 def watch(con: duckdb.DuckDBPyConnection) -> duckdb.DuckDBPyConnection:

@@ -56,7 +56,7 @@ from typing import Any
 import duckdb
 
 from foonkb.errors import FoonkbError, time_limit_problem
-from foonkb.interrupts import interrupting
+from foonkb.interrupts import interrupting, signals_held
 from foonkb.resources import query_text, rules_text
 from foonkb.strategies import DEFAULT_TIME_LIMIT, OPTIMAL_STRATEGIES, WITH_HUMAN
 
@@ -318,24 +318,10 @@ def solve_interruptibly(control: Any, on_model: Callable[[Any], bool] | None = N
     A signal that is ignored stays ignored."""
     import signal
 
-    if threading.current_thread() is not threading.main_thread():
-        return control.solve(on_model=on_model)
-    received: list[int] = []
-
-    def hold(number: int, _frame: object) -> None:
-        received.append(number)
-        control.interrupt()
-
-    previous = {}
-    for number in (signal.SIGINT, signal.SIGTERM):
-        if signal.getsignal(number) not in (signal.SIG_IGN, None):  # None: a handler not Python's, left alone
-            previous[number] = signal.signal(number, hold)
     try:
-        with interrupting(control):
+        with signals_held(on_signal=lambda _number: control.interrupt()) as received, interrupting(control):
             return control.solve(on_model=on_model)
     finally:
-        for number, handler in previous.items():
-            signal.signal(number, handler)
         for number in dict.fromkeys(received):
             signal.raise_signal(number)  # the KeyboardInterrupt (or SIGTERM's end), now outside clingo
 
