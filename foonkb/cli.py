@@ -76,9 +76,10 @@ def reports_errors(command: F) -> F:
         except FoonkbError as error:
             click.echo(f"foonkb: {error}", err=True)
             sys.exit(1)
-        except CommittedDespiteInterrupt:
+        except CommittedDespiteInterrupt as came:
             # The work is on disk: say so, and exit as a command that did its work.
-            click.echo("foonkb: Ctrl-C came during the commit, which completed: the changes are saved", err=True)
+            what = "SIGTERM" if came.terminated else "Ctrl-C"
+            click.echo(f"foonkb: {what} came during the commit, which completed: the changes are saved", err=True)
             sys.exit(0)
         except BrokenPipeError:
             sys.stderr.close()  # the reader went away (`| head`): nothing to report

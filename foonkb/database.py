@@ -100,17 +100,19 @@ def _execute_commit(con: duckdb.DuckDBPyConnection) -> None:
 
 
 def commit(con: duckdb.DuckDBPyConnection) -> None:
-    """COMMIT with Ctrl-C held until it returns, so the outcome is known: either the commit failed
-    (a DuckDB error, nothing changed) or it happened, and a Ctrl-C that came meanwhile is then
-    reported as :class:`CommittedDespiteInterrupt` instead of pretending the work was aborted."""
+    """COMMIT with Ctrl-C and SIGTERM held until it returns, so the outcome is known: either the
+    commit failed (a DuckDB error, nothing changed) or it happened, and a signal that came meanwhile
+    is then reported as :class:`CommittedDespiteInterrupt` instead of pretending the work was aborted."""
     from foonkb.interrupts import holding, signals_held
 
     global _commits
-    with signals_held((signal.SIGINT,)) as received, holding():
+    # SIGTERM too: its handler would raise as the commit returns, before it is counted, and the
+    # command would say nothing was committed.
+    with signals_held() as received, holding():
         _execute_commit(con)
         _commits += 1
     if received:
-        raise CommittedDespiteInterrupt()
+        raise CommittedDespiteInterrupt(terminated=signal.SIGTERM in received)
 
 
 _commits = 0  # commits of this process that completed

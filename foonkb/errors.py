@@ -29,7 +29,12 @@ class InputError(FoonkbError):
 
 
 class CommittedDespiteInterrupt(Exception):
-    """Ctrl-C arrived while a commit was under way; the commit completed (what is on disk is new)."""
+    """Ctrl-C (or SIGTERM: ``terminated``) arrived while a commit was under way; the commit
+    completed (what is on disk is new)."""
+
+    def __init__(self, terminated: bool = False) -> None:
+        super().__init__()
+        self.terminated = terminated
 
 
 # The longest wait Python's timers take (threading.TIMEOUT_MAX, about 292 years): a longer time

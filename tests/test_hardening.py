@@ -175,6 +175,35 @@ def test_ctrl_c_during_the_commit_is_reported_as_committed(run, sample_db, tmp_p
     con.close()
 
 
+# A signal that arrives as the commit returns: its handler runs at the next bytecode, which was
+# before the commit was counted, so SIGTERM there made derive say nothing was committed (exit
+# 143) while the derived tables were on disk.
+SIGNAL_AT_COMMIT = """
+import os, sys
+from foonkb import database
+real = database._execute_commit
+def commit_then_signal(con):
+    real(con)
+    os.kill(os.getpid(), int(sys.argv[2]))
+database._execute_commit = commit_then_signal
+from foonkb.cli import main
+main(["derive", "--db", sys.argv[1]])
+"""
+
+
+@pytest.mark.parametrize(("sent", "what"), [(signal.SIGTERM, "SIGTERM"), (signal.SIGINT, "Ctrl-C")])
+def test_a_signal_as_the_commit_returns_is_reported_as_committed(sample_db, tmp_path, sent, what):
+    db = tmp_path / "kb.duckdb"
+    shutil.copy(sample_db, db)
+    done = subprocess.run([sys.executable, "-c", SIGNAL_AT_COMMIT, str(db), str(int(sent))], capture_output=True, text=True)
+    assert (done.returncode, done.stderr.splitlines()[-1]) == (
+        0, f"foonkb: {what} came during the commit, which completed: the changes are saved"
+    )
+    con = duckdb.connect(str(db), read_only=True)
+    assert con.execute("select count(*) from depth").fetchall()[0][0] > 0  # what it says is on disk
+    con.close()
+
+
 @pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_loading_onto_a_full_disk_is_one_line_and_keeps_the_old_knowledge_base(run, small_disk):
     need_shared()
