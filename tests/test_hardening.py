@@ -195,7 +195,7 @@ main(["derive", "--db", sys.argv[1]])
 def test_a_signal_as_the_commit_returns_is_reported_as_committed(sample_db, tmp_path, sent, what):
     db = tmp_path / "kb.duckdb"
     shutil.copy(sample_db, db)
-    done = subprocess.run([sys.executable, "-c", SIGNAL_AT_COMMIT, str(db), str(int(sent))], capture_output=True, text=True)
+    done = subprocess.run([sys.executable, "-c", SIGNAL_AT_COMMIT, str(db), str(int(sent))], capture_output=True, text=True, check=False)
     assert (done.returncode, done.stderr.splitlines()[-1]) == (
         0, f"foonkb: {what} came during the commit, which completed: the changes are saved"
     )
