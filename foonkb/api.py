@@ -312,6 +312,17 @@ class KnowledgeBase:
         check.check_replayable(steps, goal_obj, kitchen, tree)
         return check.replay(steps, kitchen, goal_obj)
 
+    @_one_call_at_a_time
+    def check(self, tree: str | Path, recipe: str | Path | None = None):  # type: ignore[no-untyped-def]
+        """Every defect of a task tree someone else wrote (``foonkb check``): a
+        :class:`foonkb.check.Check` (``.ok``, ``.defects``, each with its step, object and rule,
+        ``.lines()``). ``recipe``: the recipe it was written for (its ingredients are what the cook
+        brings, and each must reach the dish). The tree's facts and the defects stay as temporary
+        tables for SQL: ``kb.sql("select * from check_defects")``."""
+        from foonkb.check import check_candidates, read_candidate
+
+        return check_candidates(self.con, [read_candidate(tree, recipe)])[0]
+
     # ---- housekeeping ----------------------------------------------------------------------
 
     def close(self) -> None:

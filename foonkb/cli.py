@@ -1116,6 +1116,28 @@ def validate(
     sys.exit(0 if result.ok else 1)
 
 
+@main.command()
+@click.argument("tree", type=click.Path(dir_okay=False))
+@click.option("--recipe", type=click.Path(dir_okay=False),
+              help="The recipe the tree was written for: what the cook brings, and what must reach the dish.")
+@DB_OPTION
+@reports_errors
+def check(tree: str, recipe: str | None, db_path: str) -> None:
+    """Every defect of the task tree TREE (FOON JSON or text), one line each: step, object, rule.
+
+    Rules (rules/check.dl): an object used that no earlier step made and that neither the kitchen
+    holds nor the recipe lists; an ingredient in an output that no input of its step brought; a
+    state change the knowledge base never saw for that food (rules/transitions.dl); a motion it
+    does not know; a listed ingredient that never reaches the dish. Exit status 0: no defect; 1: some.
+    """
+    from foonkb.api import KnowledgeBase
+
+    result = KnowledgeBase(_open(db_path), db_path, owns_connection=False).check(tree, recipe)
+    for line in result.lines():
+        click.echo(line)
+    sys.exit(0 if result.ok else 1)
+
+
 def _read_tree_from_stdin():  # type: ignore[no-untyped-def]
     """validate -: the tree from standard input (JSON when it opens with a brace, else FOON text),
     its errors placed at ``-:LINE``."""

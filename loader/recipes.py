@@ -43,8 +43,9 @@ class Recipe:
         return list(seen.values())
 
 
-def read_recipe(path: str | Path) -> Recipe:
-    """A recipe file; every error is one line naming the file (and line)."""
+def read_recipe(path: str | Path, purpose: str = "adapt") -> Recipe:
+    """A recipe file; every error is one line naming the file (and line). ``purpose``: what the
+    recipe is read for, named when it lists nothing (``adapt``, ``check``)."""
     path = Path(path)
     data = load_json(path)
     if not isinstance(data, dict):
@@ -59,7 +60,7 @@ def read_recipe(path: str | Path) -> Recipe:
     if not isinstance(listed, list):
         raise InputError(path, _line(listed, at), '"ingredients" must be a list of {"object", "state"}')
     if not listed:
-        raise InputError(path, _line(listed, at), "recipe lists no ingredients: there is nothing to adapt")
+        raise InputError(path, _line(listed, at), f"recipe lists no ingredients: there is nothing to {purpose}")
     ingredients = []
     for item in listed:
         where = _line(item, _line(listed, at))

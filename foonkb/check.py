@@ -1,0 +1,262 @@
+"""Check stage: every defect of a task tree someone else wrote, against a knowledge base (issue 43).
+
+``foonkb check TREE [--recipe RECIPE] --db KB`` and ``kb.check(...)``. Where ``validate`` replays
+a tree and stops at the first step that cannot run, ``check`` reports every defect, one line each
+with the step, the object and the rule broken. The tree is read as ``validate`` reads it
+(:func:`foonkb.validate.read_tree`: FOON JSON or FOON text), loaded as facts with provenance
+(which tree, which step, which line) into temporary tables on the knowledge base's connection
+(``queries/check/tables.sql``), and the checks are Datalog rules (``rules/check.dl``) evaluated by
+the embedded engine there, as ``kb.datalog`` evaluates a user's program:
+
+1. ``used-unmade``: a step uses an object that no earlier step made, that the kitchen does not
+   hold (the same object, as ``validate`` decides it) and that the cook does not bring (a single
+   food the recipe lists, in whatever state and container the tree first takes it);
+2. ``not-brought``: an output holds an ingredient that no input of its step brought;
+3. ``unseen-state-change``: a step turns a food from one state into another that no unit of the
+   knowledge base does to a food of that label (the transition model, ``rules/transitions.dl``,
+   evaluated on the knowledge base's units and on the tree's steps alike);
+4. ``unknown-motion``: a motion no unit of the knowledge base does and its motions file does not rate;
+5. ``never-reaches``: a listed ingredient that is neither the dish (what the last step makes) nor in
+   it, however deep in its mixtures.
+
+The tree is reported as written: labels are not normalised (``cherrytomatoes`` is not ``cherry
+tomato``; that is ``consolidate``'s work), but a defect whose label is spelled like a known one but
+for spaces or a plural says "did you mean" (``queries/check/did_you_mean.sql``).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import duckdb
+
+from foonkb.errors import InputError
+from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
+from foonkb.loader.recipes import Recipe, read_recipe
+from foonkb.query import transpose, unnest_select
+from foonkb.resources import query_text, rules_dir
+
+RULES = ("used-unmade", "not-brought", "unseen-state-change", "unknown-motion", "never-reaches")
+OUTPUTS = ("used_unmade", "not_brought", "unseen_change", "unknown_motion", "never_reaches")
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A tree to check: where it was read from, its steps, and the recipe it was written for."""
+
+    path: str
+    steps: tuple[UnitOccurrence, ...]
+    recipe: Recipe | None = None
+
+
+@dataclass(frozen=True)
+class Defect:
+    """One rule a tree breaks: at a step (None: the dish), about an object (None: none)."""
+
+    tree: str
+    step: int | None
+    line: int | None
+    motion: str | None
+    rule: str
+    object: FoonObject | None
+    detail: str | None  # the ingredient (not-brought, never-reaches), the motion, or the state change
+    hint: str | None = None  # a name spelled alike, when the defect's label is likely misspelt
+
+    def text(self) -> str:
+        """The defect as ``foonkb check`` prints it."""
+        if self.step is None:
+            listed = f"{self.detail}: listed in the recipe, never reaches the dish"
+            head = f"{self.tree}: the dish"
+            body = listed
+        else:
+            head = f"{self.tree}:{self.line}: step {self.step} ({self.motion})"
+            body = _body(self)
+        hint = f"; did you mean {self.hint}?" if self.hint else ""
+        return f"{head}: {body}{hint} [{self.rule}]"
+
+
+def _body(defect: Defect) -> str:
+    shown = defect.object.describe() if defect.object is not None else ""
+    if defect.rule == "used-unmade":
+        return f"{shown}: used, but no earlier step makes it, the kitchen does not hold it and the recipe does not list it"
+    if defect.rule == "not-brought":
+        return f"{shown}: holds {defect.detail}, which no input of the step brings"
+    if defect.rule == "unseen-state-change":
+        change = json.loads(defect.detail or "{}")
+        before, after = change.get("from") or "(no state)", change.get("to") or "(no state)"
+        label = defect.object.label if defect.object is not None else ""
+        return f"{shown}: turns {label} from {before} into {after}, which no unit of the knowledge base does to {label}"
+    return f"motion {defect.detail!r}: no unit of the knowledge base does it"
+
+
+@dataclass(frozen=True)
+class Check:
+    """What ``check`` found in one tree: its defects in order (none: the tree passes)."""
+
+    tree: str
+    recipe: str | None
+    steps: int
+    defects: tuple[Defect, ...]
+
+    @property
+    def ok(self) -> bool:
+        return not self.defects
+
+    def lines(self) -> list[str]:
+        """One line per defect, then the verdict."""
+        lines = [d.text() for d in self.defects]
+        counted = f"{len(self.defects)} defect(s)" if self.defects else "no defect"
+        lines.append(f"{self.tree}: {self.steps} step(s), {counted}")
+        return lines
+
+    def summary(self) -> str:
+        return self.lines()[-1]
+
+    __repr__ = summary
+
+
+def read_candidate(tree: str | Path, recipe: str | Path | None = None) -> Candidate:
+    """A tree and its recipe read as ``validate`` and ``adapt`` read them (errors name the file)."""
+    from foonkb.validate import read_tree
+
+    steps, _ = read_tree(Path(tree))
+    if not steps:
+        raise InputError(tree, None, "holds no functional unit: there is nothing to check")
+    return Candidate(str(tree), tuple(steps), None if recipe is None else read_recipe(recipe, purpose="check"))
+
+
+def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate]) -> list[Check]:
+    """Check every candidate in one evaluation of ``rules/check.dl`` on ``con``; the facts and the
+    defects stay in ``con``'s temporary tables ``check_*`` (``queries/check/tables.sql``)."""
+    from foonkb.validate import kitchen_from_database
+
+    names = [c.path for c in candidates]
+    if len(set(names)) != len(names):
+        raise InputError(next(n for n in names if names.count(n) > 1), None, "given twice: check each tree once")
+    objects = _load_facts(con, candidates, kitchen_from_database(con).keys)
+    kb_transitions = _run("transitions.dl", con)  # the knowledge base's own units
+    try:
+        con.execute(f"create or replace temp table check_kb_transition as {kb_transitions.named_select('state_transition')}")
+        tree_changes = _run("transitions.dl", con, unit_input="check_inputs", unit_output="check_outputs",
+                            object="check_objects", object_state="check_object_states")
+    finally:
+        _drop(con, kb_transitions)
+    try:
+        con.execute(f"create or replace temp table check_step_change as {tree_changes.named_select('state_change')}")
+    finally:
+        _drop(con, tree_changes)
+    con.execute(query_text("check/kb_motion.sql"))
+    found = _run(
+        "check.dl", con, step="check_steps", unit_input="check_inputs", unit_output="check_outputs",
+        object="check_objects", object_state="check_object_states", object_ingredient="check_object_ingredients",
+        listed="check_listed", kitchen="check_kitchen", kb_motion="check_kb_motion",
+        kb_transition="check_kb_transition", step_change="check_step_change",
+    )
+    try:
+        for relation in OUTPUTS:
+            con.execute(f"create or replace temp table check_{relation} as {found.named_select(relation)}")
+    finally:
+        _drop(con, found)
+    rows = con.execute(query_text("check/defects.sql")).fetchall()
+    hints = _hints(con, rows, objects)
+    by_tree: dict[str, list[Defect]] = {c.path: [] for c in candidates}
+    for tree, step, line, motion, rule, object_id, detail in rows:
+        obj = objects[object_id] if object_id is not None else None
+        hint = hints.get((tree, rule, obj.label if obj is not None else detail))
+        by_tree[tree].append(Defect(tree, step, line, motion, rule, obj, detail, hint))
+    return [
+        Check(c.path, c.recipe.path if c.recipe else None, len(c.steps), tuple(by_tree[c.path])) for c in candidates
+    ]
+
+
+def _run(program: str, con: duckdb.DuckDBPyConnection, **inputs: str):  # type: ignore[no-untyped-def]
+    """``rules/PROGRAM`` evaluated by the embedded engine on ``con``, its ``.input`` relations read
+    from the tables named in ``inputs`` (else from the knowledge base, as ``kb.datalog`` reads them)."""
+    from foonkb.kb_datalog import compile_program, evaluate
+
+    checked, _ = compile_program(Path(str(rules_dir().joinpath(program))))
+    return evaluate(con, checked, engine="duckdb", inputs=inputs)
+
+
+def _drop(con: duckdb.DuckDBPyConnection, run) -> None:  # type: ignore[no-untyped-def]
+    """The temporary tables an evaluation left its outputs in (copied where they are wanted)."""
+    with contextlib.suppress(duckdb.Error):
+        con.execute(";\n".join(f"drop table if exists {name}" for name in run.results.values()))
+
+
+def _insert(con: duckdb.DuckDBPyConnection, table: str, columns: Sequence[tuple[str, str]], rows: Sequence[Sequence[object]]) -> None:
+    if rows:
+        con.execute(f"insert into {table} select {unnest_select(columns)}", transpose(rows, len(columns)))
+
+
+def _load_facts(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate], kitchen: Iterable[ObjectKey]) -> dict[int, FoonObject]:
+    """Fill the check_* tables with the candidates; the objects by the ids given them."""
+    con.execute(query_text("check/tables.sql"))
+    ids: dict[ObjectKey, int] = {}
+    objects: dict[int, FoonObject] = {}
+    trees, steps, inputs, outputs, listed = [], [], [], [], []
+    unit_id = 0
+
+    def number(obj: FoonObject) -> int:
+        if obj.key not in ids:
+            ids[obj.key] = len(ids) + 1
+            objects[ids[obj.key]] = obj
+        return ids[obj.key]
+
+    for candidate in candidates:
+        recipe = candidate.recipe
+        trees.append((candidate.path, candidate.path, recipe.path if recipe else None))
+        for n, step in enumerate(candidate.steps, start=1):
+            unit_id += 1
+            steps.append((unit_id, candidate.path, n, step.motion, step.line))
+            for side, rows in ((step.inputs, inputs), (step.outputs, outputs)):
+                for position, object_id in enumerate(dict.fromkeys(number(obj) for obj in side)):
+                    rows.append((unit_id, position, object_id))
+        if recipe is not None:
+            listed.extend((candidate.path, i.object, i.state, i.line) for i in recipe.ingredients)
+    held = set(kitchen)
+    _insert(con, "check_trees", [("tree", "VARCHAR"), ("path", "VARCHAR"), ("recipe", "VARCHAR")], trees)
+    _insert(con, "check_steps", [("unit_id", "INTEGER"), ("tree", "VARCHAR"), ("number", "INTEGER"),
+                                 ("motion", "VARCHAR"), ("line", "INTEGER")], steps)
+    for table, rows in (("check_inputs", inputs), ("check_outputs", outputs)):
+        _insert(con, table, [("unit_id", "INTEGER"), ("position", "INTEGER"), ("object_id", "INTEGER")], rows)
+    _insert(con, "check_objects", [("object_id", "INTEGER"), ("label", "VARCHAR"), ("container", "VARCHAR"), ("text", "VARCHAR")],
+            [(i, o.label, o.container or "", o.describe()) for i, o in objects.items()])
+    _insert(con, "check_object_states", [("object_id", "INTEGER"), ("state", "VARCHAR")],
+            [(i, s) for i, o in objects.items() for s in dict.fromkeys(o.states)])
+    _insert(con, "check_object_ingredients", [("object_id", "INTEGER"), ("position", "INTEGER"), ("ingredient", "VARCHAR")],
+            [(i, p, x) for i, o in objects.items() for p, x in enumerate(o.ingredients)])
+    _insert(con, "check_listed", [("tree", "VARCHAR"), ("label", "VARCHAR"), ("state", "VARCHAR"), ("line", "INTEGER")], listed)
+    _insert(con, "check_kitchen", [("object_id", "INTEGER")], [(i,) for i, o in objects.items() if o.key in held])
+    return objects
+
+
+def _hints(con: duckdb.DuckDBPyConnection, rows: Sequence[tuple], objects: dict[int, FoonObject]) -> dict[tuple[str, str, str], str]:  # type: ignore[type-arg]
+    """(tree, rule, label) -> a name spelled alike (queries/check/did_you_mean.sql): for an
+    ingredient that never reaches the dish, one of the tree's names; for a motion, one of the
+    knowledge base's; for an object, one the knowledge base or the recipe has."""
+    asked: dict[tuple[str, str, str], str] = {}
+    for tree, _, _, _, rule, object_id, detail in rows:
+        label = objects[object_id].label if object_id is not None else detail
+        if rule != "not-brought" and label:
+            asked[(tree, rule, label)] = label
+    if not asked:
+        return {}
+    con.execute(query_text("adapt/setup.sql"))
+    found = con.execute(query_text("check/did_you_mean.sql"), {"asked": sorted(set(asked.values()))}).fetchall()
+    hints: dict[tuple[str, str, str], str] = {}
+    for tree, rule, label in asked:
+        names = [(name, source, in_tree) for a, name, source, in_tree in found if a == label]
+        if rule == "never-reaches":
+            wanted = [n for n, source, t in names if source == "tree" and t == tree]
+        elif rule == "unknown-motion":
+            wanted = [n for n, source, _ in names if source == "motion"]
+        else:
+            wanted = [n for n, source, t in names if source == "kb" or (source == "recipe" and t == tree)]
+        if wanted:
+            hints[(tree, rule, label)] = " or ".join(dict.fromkeys(wanted))
+    return hints

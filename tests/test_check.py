@@ -1,0 +1,466 @@
+"""`foonkb check`: every defect of a task tree, by the rules of rules/check.dl (issue 43, item 1).
+
+Each defect kind on a hand-made candidate over a tiny knowledge base; bad input in one line; and,
+on the 68 language-model candidates of ../shared/foon/llm-trees against the universal FOON, the
+figures docs/llm-trees.md states and a comparison with an independent replay written here.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+from pathlib import Path
+
+import pytest
+from conftest import FOON, need_shared
+
+import foonkb
+from foonkb.errors import FoonkbError
+
+FOON_TEXT = """//
+O\ttomato
+S\twhole
+O\tknife
+M\tslice
+O\ttomato
+S\tsliced
+O\tknife
+//
+O\tbowl
+O\ttomato
+S\tsliced
+M\tpick-and-place
+O\tbowl
+S\tcontains\t{tomato}
+O\ttomato
+S\tsliced
+S\tin\t[bowl]
+//
+"""
+KITCHEN = [{"label": "tomato", "states": ["whole"]}, {"label": "knife"}, {"label": "bowl"}]
+
+
+def _object(label, states=(), ingredients=(), container=None):  # type: ignore[no-untyped-def]
+    return {"label": label, "states": list(states), "ingredients": list(ingredients), "container": container}
+
+
+# A candidate with no defect: the tomato sliced, then put into the bowl.
+CLEAN = [
+    {
+        "input_nodes": [_object("tomato", ["whole"]), _object("knife")],
+        "motion_node": "slice",
+        "output_nodes": [_object("tomato", ["sliced"]), _object("knife")],
+    },
+    {
+        "input_nodes": [_object("bowl"), _object("tomato", ["sliced"])],
+        "motion_node": "pick-and-place",
+        "output_nodes": [_object("bowl", [], ["tomato"]), _object("tomato", ["sliced"], [], "bowl")],
+    },
+]
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory) -> Path:  # type: ignore[no-untyped-def]
+    """A knowledge base of two units (slice a whole tomato, put the slices in a bowl), its kitchen
+    a whole tomato, a knife and a bowl."""
+    folder = tmp_path_factory.mktemp("tiny")
+    (folder / "foon.txt").write_text(FOON_TEXT, encoding="utf-8")
+    (folder / "kitchen.json").write_text(json.dumps(KITCHEN), encoding="utf-8")
+    (folder / "utensils.txt").write_text("knife\nbowl\n", encoding="utf-8")
+    return folder
+
+
+@pytest.fixture(scope="module")
+def kb(tiny):  # type: ignore[no-untyped-def]
+    knowledge = foonkb.connect(tiny / "tiny.duckdb")
+    knowledge.load(tiny)
+    yield knowledge
+    knowledge.close()
+
+
+@pytest.fixture
+def db(tiny, tmp_path) -> Path:  # type: ignore[no-untyped-def]
+    """The same knowledge base in a file of its own, for the command (the module's stays open)."""
+    from foonkb.loader import load
+
+    path = tmp_path / "kb.duckdb"
+    load([tiny / "foon.txt"], path, sidecars=_sidecars(tiny))
+    return path
+
+
+def _sidecars(folder: Path):  # type: ignore[no-untyped-def]
+    from foonkb.loader import Sidecars
+
+    return Sidecars(kitchen=folder / "kitchen.json", utensils=folder / "utensils.txt")
+
+
+def _write(tmp_path: Path, name: str, data: object) -> Path:
+    path = tmp_path / name
+    path.write_text(json.dumps(data, indent=1), encoding="utf-8")
+    return path
+
+
+def _recipe(tmp_path: Path, *labels: str) -> Path:
+    return _write(tmp_path, "recipe.json", {"id": "r", "type": "salad", "ingredients": [{"object": x, "state": "whole"} for x in labels]})
+
+
+def _lines(kb, tmp_path: Path, tree: object, *labels: str) -> list[str]:  # type: ignore[no-untyped-def]
+    path = _write(tmp_path, "tree.json", tree)
+    result = kb.check(path, _recipe(tmp_path, *labels) if labels else None)
+    return [line.replace(str(tmp_path) + "/", "") for line in result.lines()]
+
+
+def test_a_clean_candidate_has_no_defect(kb, tmp_path) -> None:
+    assert _lines(kb, tmp_path, CLEAN, "tomato") == ["tree.json: 2 step(s), no defect"]
+
+
+def test_an_object_nothing_made_nor_the_kitchen_holds(kb, tmp_path) -> None:
+    tree = copy.deepcopy(CLEAN)
+    tree[1]["input_nodes"].append(_object("onion", ["sliced"]))
+    assert _lines(kb, tmp_path, tree, "tomato") == [
+        ("tree.json:37: step 2 (pick-and-place): onion (sliced): used, but no earlier step makes it, the kitchen "
+        "does not hold it and the recipe does not list it [used-unmade]"),
+        "tree.json: 2 step(s), 1 defect(s)",
+    ]
+
+
+@pytest.mark.slow  # three checks, 0.3 s each
+def test_the_cook_brings_a_listed_ingredient_in_any_state_but_not_unlisted(kb, tmp_path) -> None:
+    tree = [{
+        "input_nodes": [_object("bowl"), _object("tomato", ["chopped"])],
+        "motion_node": "pick-and-place",
+        "output_nodes": [_object("bowl", [], ["tomato"]), _object("tomato", ["chopped"], [], "bowl")],
+    }]
+    assert _lines(kb, tmp_path, tree, "tomato") == ["tree.json: 1 step(s), no defect"]
+    assert _lines(kb, tmp_path, tree) == [  # without the recipe nobody brings it
+        ("tree.json:2: step 1 (pick-and-place): tomato (chopped): used, but no earlier step makes it, the kitchen "
+        "does not hold it and the recipe does not list it [used-unmade]"),
+        "tree.json: 1 step(s), 1 defect(s)",
+    ]
+    tree[0]["input_nodes"][1]["ingredients"] = ["salt"]  # a mixture is no ingredient the cook brings
+    assert _lines(kb, tmp_path, tree, "tomato")[0].startswith(
+        "tree.json:2: step 1 (pick-and-place): tomato (chopped) containing {salt}: used, but"
+    )
+
+
+def test_a_step_uses_what_only_a_later_step_makes(kb, tmp_path) -> None:
+    tree = [CLEAN[1], CLEAN[0]]
+    lines = _lines(kb, tmp_path, tree)
+    assert lines[0] == (
+        "tree.json:2: step 1 (pick-and-place): tomato (sliced): used, but no earlier step makes it, the kitchen "
+        "does not hold it and the recipe does not list it [used-unmade]"
+    )
+    assert lines[-1] == "tree.json: 2 step(s), 1 defect(s)"
+
+
+def test_a_label_spelled_as_a_known_one_but_for_a_plural_says_did_you_mean(kb, tmp_path) -> None:
+    tree = copy.deepcopy(CLEAN)
+    tree[1]["input_nodes"].append(_object("tomatoes", ["whole"]))
+    assert _lines(kb, tmp_path, tree)[0].endswith("does not list it; did you mean tomato? [used-unmade]")
+
+
+def test_the_utensil_rule_spares_the_utensil_an_ingredient_stands_for(kb, tmp_path) -> None:
+    tree = copy.deepcopy(CLEAN)
+    step = {
+        "input_nodes": [_object("bowl", [], ["tomato"]), _object("tomato", ["sliced"], [], "bowl")],
+        "motion_node": "pick-and-place",
+        "output_nodes": [_object("tomato", ["sliced"], [], "bowl")],
+    }
+    # The bowl holding the tomato is stood for by the tomato in the bowl: not needed, so no defect
+    # even though no step made that bowl in step 3's place; the tomato in the bowl is made by step 2.
+    step["input_nodes"][0] = _object("bowl", [], ["onion"])
+    step["input_nodes"].append(_object("onion", [], [], "bowl"))
+    tree.append(step)
+    lines = _lines(kb, tmp_path, tree)
+    assert [line for line in lines if "step 3" in line] == [
+        ("tree.json:74: step 3 (pick-and-place): onion in [bowl]: used, but no earlier step makes it, the kitchen "
+        "does not hold it and the recipe does not list it [used-unmade]"),
+    ]
+
+
+def test_an_ingredient_no_input_brought(kb, tmp_path) -> None:
+    tree = copy.deepcopy(CLEAN)
+    tree[1]["output_nodes"][0] = _object("bowl", [], ["tomato", "vinegar"])
+    assert _lines(kb, tmp_path, tree) == [
+        ("tree.json:37: step 2 (pick-and-place): bowl containing {tomato, vinegar}: holds vinegar, which no input "
+        "of the step brings [not-brought]"),
+        "tree.json: 2 step(s), 1 defect(s)",
+    ]
+
+
+def test_a_mixture_made_at_the_step_brings_its_name(kb, tmp_path) -> None:
+    tree = copy.deepcopy(CLEAN)
+    tree[1]["output_nodes"] = [_object("bowl", [], ["salsa"]), _object("salsa", ["mixed"], ["tomato"], "bowl")]
+    assert _lines(kb, tmp_path, tree) == ["tree.json: 2 step(s), no defect"]
+
+
+def test_a_state_change_the_knowledge_base_never_saw(kb, tmp_path) -> None:
+    tree = copy.deepcopy(CLEAN)
+    tree[0]["output_nodes"][0] = _object("tomato", ["mashed"])
+    tree[1]["input_nodes"][1] = _object("tomato", ["mashed"])
+    tree[1]["output_nodes"][1] = _object("tomato", ["mashed"], [], "bowl")
+    assert _lines(kb, tmp_path, tree) == [
+        ("tree.json:2: step 1 (slice): tomato (mashed): turns tomato from whole into mashed, which no unit of the "
+        "knowledge base does to tomato [unseen-state-change]"),
+        "tree.json: 2 step(s), 1 defect(s)",
+    ]
+
+
+@pytest.mark.slow  # three checks, 0.3 s each
+def test_a_motion_the_knowledge_base_does_not_know(kb, tmp_path) -> None:
+    tree = copy.deepcopy(CLEAN)
+    tree[0]["motion_node"] = "julienne"
+    assert _lines(kb, tmp_path, tree) == [
+        "tree.json:2: step 1 (julienne): motion 'julienne': no unit of the knowledge base does it [unknown-motion]",
+        "tree.json: 2 step(s), 1 defect(s)",
+    ]
+    tree[0]["motion_node"] = "Slices"
+    assert _lines(kb, tmp_path, tree)[0].endswith("does it; did you mean slice? [unknown-motion]")
+
+
+def test_a_listed_ingredient_that_never_reaches_the_dish(kb, tmp_path) -> None:
+    assert _lines(kb, tmp_path, CLEAN, "tomato", "basil") == [
+        "tree.json: the dish: basil: listed in the recipe, never reaches the dish [never-reaches]",
+        "tree.json: 2 step(s), 1 defect(s)",
+    ]
+
+
+@pytest.mark.slow  # three checks, 0.3 s each
+def test_an_ingredient_reaches_the_dish_through_a_mixture_in_it(kb, tmp_path) -> None:
+    tree = copy.deepcopy(CLEAN)
+    tree[1]["output_nodes"] = [_object("bowl", [], ["salsa"]), _object("salsa", ["mixed"], ["tomato"], "bowl")]
+    tree.append({
+        "input_nodes": [_object("bowl", [], ["salsa"]), _object("salsa", ["mixed"], ["tomato"], "bowl")],
+        "motion_node": "pick-and-place",
+        "output_nodes": [_object("bowl", [], ["salsa"])],
+    })
+    assert _lines(kb, tmp_path, tree, "tomato") == ["tree.json: 3 step(s), no defect"]
+    assert _lines(kb, tmp_path, tree, "tomatoes")[0] == (
+        "tree.json: the dish: tomatoes: listed in the recipe, never reaches the dish; did you mean tomato? [never-reaches]"
+    )
+
+
+def test_the_facts_and_defects_are_relations_sql_can_ask_about(kb, tmp_path) -> None:
+    tree = copy.deepcopy(CLEAN)
+    tree[0]["motion_node"] = "julienne"
+    tree[1]["output_nodes"][0] = _object("bowl", [], ["tomato", "vinegar"])
+    _lines(kb, tmp_path, tree, "tomato", "basil")
+    assert kb.sql("select rule, step, detail from check_defects order by all").fetchall() == [
+        ("never-reaches", None, "basil"), ("not-brought", 2, "vinegar"), ("unknown-motion", 1, "julienne"),
+    ]
+    assert kb.sql("select count(*) from check_steps").fetchall() == [(2,)]
+    assert kb.sql("select label from check_listed order by label").fetchall() == [("basil",), ("tomato",)]
+    assert kb.sql(
+        "select t.label, t.from, t.to from check_kb_transition t order by all"
+    ).fetchall() == [("tomato", "whole", "sliced")]
+
+
+def test_the_command_prints_the_defects_and_exits_1(db, tmp_path, run) -> None:
+    tree = copy.deepcopy(CLEAN)
+    tree[0]["motion_node"] = "julienne"
+    path = _write(tmp_path, "tree.json", tree)
+    result = run("check", path, "--db", db)
+    assert result.exit_code == 1
+    assert result.output.splitlines() == [
+        f"{path}:2: step 1 (julienne): motion 'julienne': no unit of the knowledge base does it [unknown-motion]",
+        f"{path}: 2 step(s), 1 defect(s)",
+    ]
+    clean = _write(tmp_path, "clean.json", CLEAN)
+    result = run("check", clean, "--recipe", _recipe(tmp_path, "tomato"), "--db", db)
+    assert (result.exit_code, result.output) == (0, f"{clean}: 2 step(s), no defect\n")
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [
+        ('{"a": 1}', 'a task tree must be a list of units or an object with "steps"'),
+        ("[1, 2]", "a functional unit must be a JSON object"),
+        ('[{"input_nodes": [], "motion_node": "cut"}]', "functional unit lacks output_nodes"),
+        ('[{"input_nodes": [{"label": "x", "liquid": "water"}], "motion_node": "cut", "output_nodes": []}]',
+         "unknown object field(s): liquid"),
+        ("[]", "holds no functional unit: there is nothing to check"),
+        ("[", "invalid JSON: Expecting value"),
+    ],
+)
+def test_a_tree_that_is_not_foon_json_is_one_line_naming_the_file(kb, db, tmp_path, run, content, message) -> None:
+    path = tmp_path / "bad.json"
+    path.write_text(content, encoding="utf-8")
+    result = run("check", path, "--db", db)
+    assert result.exit_code == 1 and result.stdout == ""
+    (line,) = result.stderr.splitlines()
+    assert line.startswith(f"foonkb: {path}") and line.endswith(message)
+    with pytest.raises(FoonkbError, match=r"^" + str(path)):
+        kb.check(path)
+
+
+@pytest.mark.parametrize(
+    ("recipe", "message"),
+    [
+        ({"id": "r", "type": "salad", "ingredients": []}, "4: recipe lists no ingredients: there is nothing to check"),
+        ({"id": "r", "type": "salad"}, '1: recipe has no "ingredients" list'),
+    ],
+)
+def test_a_recipe_without_ingredients_is_one_line_naming_the_file(db, tmp_path, run, recipe, message) -> None:
+    tree = _write(tmp_path, "tree.json", CLEAN)
+    path = _write(tmp_path, "recipe.json", recipe)
+    result = run("check", tree, "--recipe", path, "--db", db)
+    assert result.exit_code == 1
+    assert result.stderr.splitlines() == [f"foonkb: {path}:{message}"]
+
+
+# ---- the 68 candidates, against the universal FOON --------------------------------------------
+
+LLM = FOON / "llm-trees"
+FIELDS = {"label", "states", "ingredients", "container"}
+
+
+def _recipes() -> dict[str, Path]:
+    return {p.stem: p for p in (FOON / "recipe1m").glob("*/*.json")}
+
+
+def _trees() -> list[Path]:
+    return sorted((LLM / "trees").glob("*/*.json"))
+
+
+@pytest.fixture(scope="module")
+def checked(universal_db):  # type: ignore[no-untyped-def]
+    """check on every candidate that reads as FOON JSON, in one evaluation; the others' errors."""
+    import duckdb
+
+    from foonkb.check import check_candidates, read_candidate
+
+    need_shared()
+    recipes = _recipes()
+    candidates, refused = [], {}
+    for path in _trees():
+        try:
+            candidates.append(read_candidate(path, recipes[path.stem]))
+        except FoonkbError as error:
+            refused[str(path)] = str(error)
+    con = duckdb.connect(str(universal_db), read_only=True)
+    try:
+        yield {c.tree: c for c in check_candidates(con, candidates)}, refused, con
+    finally:
+        con.close()
+
+
+def test_no_candidate_passes_check_against_the_universal_foon(checked) -> None:
+    results, refused, _ = checked
+    assert len(results) + len(refused) == 68
+    assert sorted(Path(p).relative_to(LLM / "trees").as_posix() + ": " + e.split(": ", 1)[1] for p, e in refused.items()) == [
+        "1/1c134d8bda.json: unknown object field(s): blueberry, water",
+        "3/1c134d8bda.json: unknown object field(s): liquid",
+        "5/08f04b3cb4.json: functional unit lacks input_nodes",
+        "5/19d03d9e2b.json: functional unit lacks motion_node, output_nodes",
+    ]
+    assert sum(r.ok for r in results.values()) == 0
+    counts: dict[str, int] = {}
+    trees: dict[str, int] = {}
+    for result in results.values():
+        for rule in {d.rule for d in result.defects}:
+            trees[rule] = trees.get(rule, 0) + 1
+        for defect in result.defects:
+            counts[defect.rule] = counts.get(defect.rule, 0) + 1
+    assert counts == {"used-unmade": 312, "unseen-state-change": 128, "not-brought": 80, "never-reaches": 67, "unknown-motion": 27}
+    assert trees == {"used-unmade": 64, "unseen-state-change": 54, "not-brought": 24, "never-reaches": 36, "unknown-motion": 25}
+    assert min(len(r.defects) for r in results.values()) == 2
+
+
+def test_the_issues_example_cherries_halved_used_at_the_first_step(checked) -> None:
+    results, _, _ = checked
+    result = results[str(LLM / "trees/1/02598df179.json")]
+    assert f"{result.tree}:2: step 1 (pick-and-place): cherries (halved) in [bowl]: used, but no earlier step makes it, " \
+        "the kitchen does not hold it and the recipe does not list it; did you mean cherry? [used-unmade]" in result.lines()
+    vinegar = results[str(LLM / "trees/1/033ad64d65.json")]
+    assert f"{vinegar.tree}:290: step 8 (mix): butterthemixtosauce (liquid, mixture) containing {{butter, vinegar}} in [bowl]: " \
+        "holds vinegar, which no input of the step brings [not-brought]" in vinegar.lines()
+
+
+def _key(obj: dict) -> tuple:  # type: ignore[type-arg]
+    """Identity, as ../shared/docs/reference-semantics.md defines it, from the JSON as written."""
+    def name(text: str) -> str:
+        return text.strip().lower()
+
+    states = frozenset(name(s) for s in obj.get("states") or [] if name(s))
+    ingredients = tuple(sorted(name(i) for i in obj.get("ingredients") or [] if name(i)))
+    container = name(obj["container"]) if obj.get("container") else None
+    return (name(obj["label"]), states, ingredients, container or None)
+
+
+def _replay(tree: list, listed: set[str], kitchen: set, utensils: set[str]) -> set[tuple]:  # type: ignore[type-arg]
+    """The independent replay: (rule, step, object key, ingredient) of every used-before-made,
+    not-brought and never-reaches defect, in plain Python over the JSON."""
+    defects = set()
+    made: set = set()  # type: ignore[type-arg]
+    for number, unit in enumerate(tree, start=1):
+        inputs = [_key(o) for o in unit["input_nodes"]]
+        outputs = [_key(o) for o in unit["output_nodes"]]
+        for label, states, ingredients, container in inputs:
+            key = (label, states, ingredients, container)
+            stood_for = label in utensils and len(ingredients) == 1 and any(
+                other[0] == ingredients[0] and other[3] == label for other in inputs
+            )
+            brought = label in listed and not ingredients
+            if not (stood_for or key in made or key in kitchen or brought):
+                defects.add(("used-unmade", number, key, None))
+        came = {o[0] for o in inputs} | {x for o in inputs for x in o[2]} | {o[0] for o in outputs if o[2]}
+        for key in outputs:
+            for x in key[2]:
+                if x not in came:
+                    defects.add(("not-brought", number, key, x))
+        made |= {o for o in outputs if o[1] or o[2] or o[3]}
+    dish = [o for o in (_key(x) for x in tree[-1]["output_nodes"]) if o[1] or o[2] or o[3]]
+    reached = {o[0] for o in dish} | {x for o in dish for x in o[2]}
+    everything = [_key(o) for unit in tree for o in unit["output_nodes"]]
+    grew = True
+    while grew:
+        more = {x for o in everything if o[0] in reached for x in o[2]} - reached
+        reached |= more
+        grew = bool(more)
+    defects |= {("never-reaches", None, None, x) for x in listed - reached}
+    return defects
+
+
+def test_check_finds_every_defect_an_independent_replay_finds(checked) -> None:
+    results, refused, _ = checked
+    recipes = _recipes()
+    kitchen = {_key(o) for o in json.loads((FOON / "universal/kitchen.json").read_text(encoding="utf-8"))}
+    utensils = {line.strip().lower() for line in (FOON / "universal/utensils.txt").read_text(encoding="utf-8").splitlines() if line.strip()}
+    compared = 0
+    for path in _trees():
+        tree = json.loads(path.read_text(encoding="utf-8"))
+        well_formed = all(
+            set(unit) == {"input_nodes", "motion_node", "output_nodes"}
+            and all(set(o) <= FIELDS for side in ("input_nodes", "output_nodes") for o in unit[side])
+            for unit in tree
+        )
+        assert well_formed == (str(path) not in refused), path
+        if not well_formed:
+            continue
+        listed = {i["object"].strip().lower() for i in json.loads(recipes[path.stem].read_text(encoding="utf-8"))["ingredients"]}
+        independent = _replay(tree, listed, kitchen, utensils)
+        found = {
+            (d.rule, d.step, d.object.key if d.object is not None else None, d.detail if d.rule != "used-unmade" else None)
+            for d in results[str(path)].defects
+            if d.rule in ("used-unmade", "not-brought", "never-reaches")
+        }
+        assert independent <= found, (path, sorted(independent - found, key=str))
+        assert found == independent, (path, sorted(found - independent, key=str))  # and nothing more
+        compared += len(independent)
+    assert compared == 312 + 80 + 67
+
+
+def test_the_transition_model_against_the_labs(checked) -> None:
+    _, _, con = checked
+    ours = set(con.execute("select label, \"from\", \"to\" from check_kb_transition").fetchall())
+    assert (len(ours), len({label for label, _, _ in ours})) == (582, 177)
+    pairs = {(a, b) for _, a, b in ours}
+    both = {(a, b) for a, b in pairs if a and b}
+    assert (len(pairs), len(both)) == (308, 216)
+    lab = json.loads((LLM / "physical_state_transitions.json").read_text(encoding="utf-8"))
+    lab_pairs = {(s[i], s[i + 1]) for s in lab for i in range(len(s) - 1)}
+    assert (len(lab), len(lab_pairs)) == (330, 359)
+    assert len(both & lab_pairs) == len(pairs & lab_pairs) == 135
+    lab_states = {s for sequence in lab for s in sequence}
+    our_states = {s for pair in pairs for s in pair if s}
+    assert (len(lab_states), len(our_states), len(lab_states & our_states)) == (140, 122, 114)
