@@ -12,7 +12,7 @@ import json
 from pathlib import Path
 
 import pytest
-from conftest import FOON, need_shared
+from conftest import FOON, REPO, SHARED, need_shared
 
 import foonkb
 from foonkb.errors import FoonkbError
@@ -364,14 +364,17 @@ def test_no_candidate_passes_check_against_the_universal_foon(checked) -> None:
     assert counts == {"used-unmade": 312, "unseen-state-change": 128, "not-brought": 80, "never-reaches": 67, "unknown-motion": 27}
     assert trees == {"used-unmade": 64, "unseen-state-change": 54, "not-brought": 24, "never-reaches": 36, "unknown-motion": 25}
     assert min(len(r.defects) for r in results.values()) == 2
+    assert sum(1 for r in results.values() for d in r.defects if d.hint) == 86  # "did you mean"
 
 
 def test_the_issues_example_cherries_halved_used_at_the_first_step(checked) -> None:
     results, _, _ = checked
     result = results[str(LLM / "trees/1/02598df179.json")]
+    assert result.lines()[-1] == f"{result.tree}: 9 step(s), 26 defect(s)"
     assert f"{result.tree}:2: step 1 (pick-and-place): cherries (halved) in [bowl]: used, but no earlier step makes it, " \
         "the kitchen does not hold it and the recipe does not list it; did you mean cherry? [used-unmade]" in result.lines()
     vinegar = results[str(LLM / "trees/1/033ad64d65.json")]
+    assert vinegar.lines()[-1] == f"{vinegar.tree}: 14 step(s), 32 defect(s)"  # the README's example
     assert f"{vinegar.tree}:290: step 8 (mix): butterthemixtosauce (liquid, mixture) containing {{butter, vinegar}} in [bowl]: " \
         "holds vinegar, which no input of the step brings [not-brought]" in vinegar.lines()
 
@@ -464,3 +467,36 @@ def test_the_transition_model_against_the_labs(checked) -> None:
     lab_states = {s for sequence in lab for s in sequence}
     our_states = {s for pair in pairs for s in pair if s}
     assert (len(lab_states), len(our_states), len(lab_states & our_states)) == (140, 122, 114)
+    chopped = {label for label, a, b in ours if (a, b) == ("whole", "chopped")}
+    assert len(chopped) == 19 and {"carrot", "onion", "strawberry"} <= chopped and "spinach" not in chopped
+    assert ("whole", "chopped") in lab_pairs
+    # The state changes the 64 candidates' steps make: which each model accepts.
+    changes = set(con.execute("select label, \"from\", \"to\" from check_step_change").fetchall())
+    assert len(changes) == 83
+    assert sum(c in ours for c in changes) == 2
+    assert sum((a, b) in lab_pairs for _, a, b in changes) == 15
+
+
+@pytest.mark.slow  # loads the universal FOON
+def test_the_commands_of_docs_llm_trees_run(tmp_path, run, monkeypatch) -> None:
+    import re
+    import shlex
+
+    need_shared()
+    text = (REPO / "docs" / "llm-trees.md").read_text(encoding="utf-8")
+    commands = [line for block in re.findall(r"^```sh\n(.*?)^```", text, flags=re.DOTALL | re.MULTILINE) for line in block.splitlines() if line.strip()]
+    assert len(commands) == 4
+    (tmp_path / "shared").symlink_to(SHARED)
+    work = tmp_path / "clone"
+    work.mkdir()
+    (work / "rules").symlink_to(REPO / "rules")
+    monkeypatch.chdir(work)
+    outputs = []
+    for command in commands:
+        program, *args = shlex.split(command, comments=True)
+        assert program == ".venv/bin/foonkb"
+        result = run(*args)
+        assert result.exit_code == (1 if "(exit 1)" in command else 0), (command, result.output)
+        outputs.append(result.stdout)
+    assert outputs[1].splitlines()[-1].endswith("02598df179.json: 9 step(s), 26 defect(s)")
+    assert "(17 rows)" in outputs[3]
