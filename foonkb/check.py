@@ -65,13 +65,12 @@ class Defect:
     object: FoonObject | None
     detail: str | None  # the ingredient (not-brought, never-reaches), the motion, or the state change
     hint: str | None = None  # a name spelled alike, when the defect's label is likely misspelt
+    recipe: bool = True  # a recipe came with the tree (what the cook brings)
 
     def text(self) -> str:
         """The defect as ``foonkb check`` prints it."""
         if self.step is None:
-            listed = f"{self.detail}: listed in the recipe, never reaches the dish"
-            head = f"{self.tree}: the dish"
-            body = listed
+            head, body = f"{self.tree}: the dish", f"{self.detail}: listed in the recipe, never reaches the dish"
         else:
             head = f"{self.tree}:{self.line}: step {self.step} ({self.motion})"
             body = _body(self)
@@ -82,6 +81,8 @@ class Defect:
 def _body(defect: Defect) -> str:
     shown = defect.object.describe() if defect.object is not None else ""
     if defect.rule == "used-unmade":
+        if not defect.recipe:
+            return f"{shown}: used, but no earlier step makes it and the kitchen does not hold it (no recipe given)"
         return f"{shown}: used, but no earlier step makes it, the kitchen does not hold it and the recipe does not list it"
     if defect.rule == "not-brought":
         return f"{shown}: holds {defect.detail}, which no input of the step brings"
@@ -164,10 +165,11 @@ def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candid
     rows = con.execute(query_text("check/defects.sql")).fetchall()
     hints = _hints(con, rows, objects)
     by_tree: dict[str, list[Defect]] = {c.path: [] for c in candidates}
+    with_recipe = {c.path for c in candidates if c.recipe is not None}
     for tree, step, line, motion, rule, object_id, detail in rows:
         obj = objects[object_id] if object_id is not None else None
         hint = hints.get((tree, rule, obj.label if obj is not None else detail))
-        by_tree[tree].append(Defect(tree, step, line, motion, rule, obj, detail, hint))
+        by_tree[tree].append(Defect(tree, step, line, motion, rule, obj, detail, hint, tree in with_recipe))
     return [
         Check(c.path, c.recipe.path if c.recipe else None, len(c.steps), tuple(by_tree[c.path])) for c in candidates
     ]

@@ -133,8 +133,8 @@ def test_the_cook_brings_a_listed_ingredient_in_any_state_but_not_unlisted(kb, t
     }]
     assert _lines(kb, tmp_path, tree, "tomato") == ["tree.json: 1 step(s), no defect"]
     assert _lines(kb, tmp_path, tree) == [  # without the recipe nobody brings it
-        ("tree.json:2: step 1 (pick-and-place): tomato (chopped): used, but no earlier step makes it, the kitchen "
-        "does not hold it and the recipe does not list it [used-unmade]"),
+        ("tree.json:2: step 1 (pick-and-place): tomato (chopped): used, but no earlier step makes it and the "
+        "kitchen does not hold it (no recipe given) [used-unmade]"),
         "tree.json: 1 step(s), 1 defect(s)",
     ]
     tree[0]["input_nodes"][1]["ingredients"] = ["salt"]  # a mixture is no ingredient the cook brings
@@ -147,8 +147,8 @@ def test_a_step_uses_what_only_a_later_step_makes(kb, tmp_path) -> None:
     tree = [CLEAN[1], CLEAN[0]]
     lines = _lines(kb, tmp_path, tree)
     assert lines[0] == (
-        "tree.json:2: step 1 (pick-and-place): tomato (sliced): used, but no earlier step makes it, the kitchen "
-        "does not hold it and the recipe does not list it [used-unmade]"
+        "tree.json:2: step 1 (pick-and-place): tomato (sliced): used, but no earlier step makes it and the "
+        "kitchen does not hold it (no recipe given) [used-unmade]"
     )
     assert lines[-1] == "tree.json: 2 step(s), 1 defect(s)"
 
@@ -156,7 +156,7 @@ def test_a_step_uses_what_only_a_later_step_makes(kb, tmp_path) -> None:
 def test_a_label_spelled_as_a_known_one_but_for_a_plural_says_did_you_mean(kb, tmp_path) -> None:
     tree = copy.deepcopy(CLEAN)
     tree[1]["input_nodes"].append(_object("tomatoes", ["whole"]))
-    assert _lines(kb, tmp_path, tree)[0].endswith("does not list it; did you mean tomato? [used-unmade]")
+    assert _lines(kb, tmp_path, tree)[0].endswith("(no recipe given); did you mean tomato? [used-unmade]")
 
 
 def test_the_utensil_rule_spares_the_utensil_an_ingredient_stands_for(kb, tmp_path) -> None:
@@ -173,8 +173,8 @@ def test_the_utensil_rule_spares_the_utensil_an_ingredient_stands_for(kb, tmp_pa
     tree.append(step)
     lines = _lines(kb, tmp_path, tree)
     assert [line for line in lines if "step 3" in line] == [
-        ("tree.json:74: step 3 (pick-and-place): onion in [bowl]: used, but no earlier step makes it, the kitchen "
-        "does not hold it and the recipe does not list it [used-unmade]"),
+        ("tree.json:74: step 3 (pick-and-place): onion in [bowl]: used, but no earlier step makes it and the "
+        "kitchen does not hold it (no recipe given) [used-unmade]"),
     ]
 
 
