@@ -194,6 +194,24 @@ def test_a_mixture_made_at_the_step_brings_its_name(kb, tmp_path) -> None:
     assert _lines(kb, tmp_path, tree) == ["tree.json: 2 step(s), no defect"]
 
 
+@pytest.mark.slow  # two checks
+def test_a_food_mixture_carries_what_it_held_at_an_earlier_step(kb, tmp_path) -> None:
+    tree = copy.deepcopy(CLEAN)
+    tree[1]["output_nodes"] = [_object("bowl", [], ["salsa"]), _object("salsa", ["mixed"], ["tomato"], "bowl")]
+    tree.append({
+        "input_nodes": [_object("bowl", [], ["salsa"]), _object("salsa", ["mixed"], [], "bowl")],
+        "motion_node": "pick-and-place",
+        "output_nodes": [_object("salsa", ["mixed"], ["tomato"], "plate")],
+    })
+    # The salsa in the bowl names no ingredient, but at step 2 the salsa held the tomato.
+    assert [line for line in _lines(kb, tmp_path, tree) if "not-brought" in line] == []
+    tree[1]["output_nodes"][1] = _object("salsa", ["mixed"], [], "bowl")  # now nothing says so
+    assert [line for line in _lines(kb, tmp_path, tree) if "not-brought" in line] == [
+        ("tree.json:74: step 3 (pick-and-place): salsa (mixed) containing {tomato} in [plate]: holds tomato, "
+        "which no input of the step brings [not-brought]"),
+    ]
+
+
 def test_a_state_change_the_knowledge_base_never_saw(kb, tmp_path) -> None:
     tree = copy.deepcopy(CLEAN)
     tree[0]["output_nodes"][0] = _object("tomato", ["mashed"])
@@ -361,7 +379,7 @@ def test_no_candidate_passes_check_against_the_universal_foon(checked) -> None:
             trees[rule] = trees.get(rule, 0) + 1
         for defect in result.defects:
             counts[defect.rule] = counts.get(defect.rule, 0) + 1
-    assert counts == {"used-unmade": 312, "unseen-state-change": 128, "not-brought": 80, "never-reaches": 67, "unknown-motion": 27}
+    assert counts == {"used-unmade": 312, "unseen-state-change": 128, "not-brought": 56, "never-reaches": 67, "unknown-motion": 27}
     assert trees == {"used-unmade": 64, "unseen-state-change": 54, "not-brought": 24, "never-reaches": 36, "unknown-motion": 25}
     assert min(len(r.defects) for r in results.values()) == 2
     assert sum(1 for r in results.values() for d in r.defects if d.hint) == 86  # "did you mean"
@@ -374,7 +392,7 @@ def test_the_issues_example_cherries_halved_used_at_the_first_step(checked) -> N
     assert f"{result.tree}:2: step 1 (pick-and-place): cherries (halved) in [bowl]: used, but no earlier step makes it, " \
         "the kitchen does not hold it and the recipe does not list it; did you mean cherry? [used-unmade]" in result.lines()
     vinegar = results[str(LLM / "trees/1/033ad64d65.json")]
-    assert vinegar.lines()[-1] == f"{vinegar.tree}: 14 step(s), 32 defect(s)"  # the README's example
+    assert vinegar.lines()[-1] == f"{vinegar.tree}: 14 step(s), 29 defect(s)"  # the README's example
     assert f"{vinegar.tree}:290: step 8 (mix): butterthemixtosauce (liquid, mixture) containing {{butter, vinegar}} in [bowl]: " \
         "holds vinegar, which no input of the step brings [not-brought]" in vinegar.lines()
 
@@ -392,9 +410,12 @@ def _key(obj: dict) -> tuple:  # type: ignore[type-arg]
 
 def _replay(tree: list, listed: set[str], kitchen: set, utensils: set[str]) -> set[tuple]:  # type: ignore[type-arg]
     """The independent replay: (rule, step, object key, ingredient) of every used-before-made,
-    not-brought and never-reaches defect, in plain Python over the JSON."""
+    not-brought and never-reaches defect, in plain Python over the JSON. An ingredient is brought
+    when an input is it or holds it, or holds a food mixture that held it at an earlier step, or
+    when the step makes a food of that name."""
     defects = set()
     made: set = set()  # type: ignore[type-arg]
+    known: dict[str, set[str]] = {}  # what each food mixture held at some earlier step
     for number, unit in enumerate(tree, start=1):
         inputs = [_key(o) for o in unit["input_nodes"]]
         outputs = [_key(o) for o in unit["output_nodes"]]
@@ -406,12 +427,21 @@ def _replay(tree: list, listed: set[str], kitchen: set, utensils: set[str]) -> s
             brought = label in listed and not ingredients
             if not (stood_for or key in made or key in kitchen or brought):
                 defects.add(("used-unmade", number, key, None))
-        came = {o[0] for o in inputs} | {x for o in inputs for x in o[2]} | {o[0] for o in outputs if o[2]}
+        came = {o[0] for o in inputs} | {x for o in inputs for x in o[2]}
+        while True:
+            more = {x for m in came for x in known.get(m, ())} - came
+            if not more:
+                break
+            came |= more
+        came |= {o[0] for o in outputs}
         for key in outputs:
             for x in key[2]:
                 if x not in came:
                     defects.add(("not-brought", number, key, x))
         made |= {o for o in outputs if o[1] or o[2] or o[3]}
+        for o in inputs + outputs:
+            if o[0] not in utensils:
+                known.setdefault(o[0], set()).update(o[2])
     dish = [o for o in (_key(x) for x in tree[-1]["output_nodes"]) if o[1] or o[2] or o[3]]
     reached = {o[0] for o in dish} | {x for o in dish for x in o[2]}
     everything = [_key(o) for unit in tree for o in unit["output_nodes"]]
@@ -450,7 +480,7 @@ def test_check_finds_every_defect_an_independent_replay_finds(checked) -> None:
         assert independent <= found, (path, sorted(independent - found, key=str))
         assert found == independent, (path, sorted(found - independent, key=str))  # and nothing more
         compared += len(independent)
-    assert compared == 312 + 80 + 67
+    assert compared == 312 + 56 + 67
 
 
 def test_the_transition_model_against_the_labs(checked) -> None:
@@ -500,3 +530,29 @@ def test_the_commands_of_docs_llm_trees_run(tmp_path, run, monkeypatch) -> None:
         outputs.append(result.stdout)
     assert outputs[1].splitlines()[-1].endswith("02598df179.json: 9 step(s), 26 defect(s)")
     assert "(17 rows)" in outputs[3]
+
+
+def test_the_planners_own_trees_break_only_where_the_foons_units_do(universal_derived_db, tmp_path) -> None:
+    """Every tree the planner makes replays from the kitchen with the knowledge base's own units:
+    check finds nothing used unmade, no unseen state change, no unknown motion. What it does find
+    is in the FOON's units as written: pulp out of a strainer that no input brought."""
+    import duckdb
+
+    from foonkb.check import check_candidates, read_candidate
+
+    kb = foonkb.connect(duckdb.connect(str(universal_derived_db), read_only=True))
+    answers = [a for a in kb.plan_many() if a.status == "valid"]
+    assert len(answers) == 23
+    candidates = []
+    for answer in answers:
+        path = tmp_path / f"{len(candidates)}.json"
+        path.write_text(answer.json_text(), encoding="utf-8")
+        candidates.append(read_candidate(path))
+    defects = [d for result in check_candidates(kb.con, candidates) for d in result.defects]
+    assert {d.rule for d in defects} == {"not-brought"}
+    found = {(d.object.describe(), d.detail) for d in defects}
+    assert (len(defects), len(found)) == (32, 29)
+    assert ("strainer containing {pulp} in [bowl]", "pulp") in found
+    assert (("beef stroganoff containing {beef, onion, cognac, beef stock, mushroom, garlic, thyme, sour cream, "
+            "mustard, thyme, pasta} in [plate]"), "beef") in found
+    kb.con.close()
