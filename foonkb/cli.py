@@ -703,6 +703,10 @@ def plan(
     helpers = _helpers(chosen, success_text, human_rate_text, human_motions, human_steps)
     if not all_goals and output not in (None, "-") and Path(output).is_dir():  # before any planning
         raise click.UsageError(f"-o {output} is a folder: give a file name for one goal's tree (folders are for --all)")
+    if not all_goals and output not in (None, "-"):
+        from foonkb.outputs import refuse_missing_parent
+
+        refuse_missing_parent(Path(output), Path(output), "-o")  # before any planning too
     planner, kitchen = _open_planner(db_path)
     if not all_goals:
         assert goal is not None
@@ -840,6 +844,8 @@ def pddl(goal: str | None, db_path: str, output: str | None, all_goals: bool, co
 
     if all_goals == (goal is not None):
         raise click.UsageError("give either a GOAL or --all")
+    if output == "-":
+        raise click.UsageError("pddl writes domain.pddl and problem.pddl to a folder: give -o FOLDER, not standard output")
     planner = Planner(_open(db_path), db_path)
     folder = Path(output or "pddl")
     if all_goals:

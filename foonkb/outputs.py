@@ -70,7 +70,7 @@ def write_file(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (),
     path = Path(path)
     refuse_inputs(path, inputs, option)
     if path.exists() and not path.is_file():  # /dev/stdout, a pipe: write to it, never rename over it
-        with open(path, "wb") as handle:
+        with _named(path), open(path, "wb") as handle:  # /dev/full: the error names it
             handle.write(data)
         return
     target = path.resolve() if path.is_symlink() else path
@@ -80,8 +80,8 @@ def write_file(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (),
             raise FoonkbError(f"{option} {path}: the file is read-only; it was left as it is (choose another name)")
     else:
         mode = 0o666 & ~_umask()
+    refuse_missing_parent(target, path, option)
     with _named(path):
-        target.parent.mkdir(parents=True, exist_ok=True)
         descriptor, partial = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".partial")
     leftovers.note(partial)
     try:
@@ -95,6 +95,15 @@ def write_file(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (),
         raise
     finally:
         leftovers.forget(partial)
+
+
+def refuse_missing_parent(target: Path, given: Path, option: str) -> None:
+    """A one-line error when the folder ``target`` would be written in does not exist: a
+    mistyped folder is not created (``given``: the name the user gave, for the message)."""
+    parent = target.parent
+    if not parent.is_dir():
+        what = "is a file, not a folder" if parent.exists() else "does not exist (create it first)"
+        raise FoonkbError(f"{option} {given}: {parent} {what}; nothing was written")
 
 
 class _named:
@@ -132,14 +141,16 @@ class OutputFolder:
         self.folder = Path(folder)
         self.inputs = _Inputs(inputs)
         self.option = option
+        if str(folder) == "-":
+            raise FoonkbError(f"{option} -: this command writes a folder of files, not standard output (give a folder name)")
         if self.folder.exists() and not self.folder.is_dir():
             raise FoonkbError(f"{option} {self.folder}: exists and is not a folder")
         self.staging = Path(".")
 
     def __enter__(self) -> OutputFolder:
         parent = self.folder.resolve().parent
+        refuse_missing_parent(self.folder.resolve(), self.folder, self.option)
         with _named(self.folder):
-            parent.mkdir(parents=True, exist_ok=True)
             self.staging = Path(tempfile.mkdtemp(dir=parent, prefix=f".{self.folder.name or 'out'}.", suffix=".partial"))
         leftovers.note(self.staging)
         return self
@@ -163,7 +174,7 @@ class OutputFolder:
         staged = sorted(self.staging.iterdir())
         for path in staged:
             self.inputs.refuse(self.folder / path.name, self.option)
-        self.folder.mkdir(parents=True, exist_ok=True)
+        self.folder.mkdir(exist_ok=True)
         for path in staged:  # a rename within one file system: each file is whole, or still staged
             os.replace(path, self.folder / path.name)
 

@@ -284,6 +284,8 @@ class Planner:
 
     def goal_by_id(self, object_id: int) -> Goal:
         """The object with id ``object_id`` as a goal."""
+        if not -(2**31) <= object_id < 2**31:  # past object_id's INTEGER: no object, not a cast error
+            raise FoonkbError(f"goal: no object has the id {object_id}")
         found = self.objects_if_any([object_id])
         if object_id not in found:
             raise FoonkbError(f"goal: no object has the id {object_id}")
