@@ -26,6 +26,7 @@ from dataclasses import dataclass
 from foonkb.errors import InputError
 
 from .model import (
+    BIDI_CONTROLS,
     FoonObject,
     UnitOccurrence,
     check_name,
@@ -56,7 +57,8 @@ class _Line:
 
 # The characters check_name refuses (loader/model.py) but TAB, which separates a line's fields.
 _DIGITS = re.compile("[0-9]*")
-_UNCARRIABLE_IN_LINE = re.compile("[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029]")
+# The bidirectional controls too (BIDI_CONTROLS), in the same search.
+_UNCARRIABLE_IN_LINE = re.compile("[\x00-\x08\x0a-\x1f\x7f-\x9f\u2028\u2029\u061c\u200e\u200f\u202a-\u202e\u2066-\u2069]")
 
 
 def _tokenize(text: str, path: str) -> Iterator[_Line]:
@@ -83,10 +85,11 @@ def _tokenize(text: str, path: str) -> Iterator[_Line]:
                 found = _UNCARRIABLE_IN_LINE.search(field.strip())
                 if found:
                     what = {"O": "label", "S": "state", "M": "motion"}.get(fields[0].strip()[:1], "line")
-                    raise InputError(
-                        path, number, f"{what} {shown(field.strip())} holds U+{ord(found.group()):04X}, "
-                        "a control or line-separator character"
+                    kind = (
+                        "a bidirectional control, which shows a name in another order than it is written"
+                        if BIDI_CONTROLS.match(found.group()) else "a control or line-separator character"
                     )
+                    raise InputError(path, number, f"{what} {shown(field.strip())} holds U+{ord(found.group()):04X}, {kind}")
         match = _TAG.match(fields[0].strip())
         if match is None:
             raise InputError(path, number, f"unknown line tag {shown(fields[0].strip())} (expected O, S, M, // or #)")
@@ -238,6 +241,12 @@ def parse_foon_text(
     With ``skipped`` given, a block with no motion or two motions is left out and its error
     appended there; without it, such a block is an error like any other.
     """
+    if "\r" in text and "\n" not in text:
+        # Lines that end in CR alone (classic Mac OS) read as one line: say so, not "no unit".
+        raise InputError(
+            path, 1, "its lines end in CR alone (old Mac line endings); FOON text ends them with LF or CRLF "
+            "(convert it: tr '\\r' '\\n')"
+        )
     units: list[UnitOccurrence] = []
     block: _BlockBuilder | None = None
     skipping = False

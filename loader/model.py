@@ -33,6 +33,10 @@ FORBIDDEN_IN = {"ingredient": ","}
 # FOON character by character would cost the loader a third of its time.
 # Control and line-separator characters, and lone surrogates (JSON's "\udc80": no UTF-8 holds one).
 _UNCARRIABLE = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029\ud800-\udfff]")
+# Unicode's bidirectional controls (the Bidi_Control property: U+061C, U+200E, U+200F,
+# U+202A-U+202E, U+2066-U+2069): invisible, they show a name in another order than it is
+# stored (U+202E turns "eci" into what reads "ice"), so a label could pass for another.
+BIDI_CONTROLS = re.compile("[\u061c\u200e\u200f\u202a-\u202e\u2066-\u2069]")
 
 
 def check_name(text: str, what: str, path: str, line: int | None) -> None:
@@ -42,6 +46,12 @@ def check_name(text: str, what: str, path: str, line: int | None) -> None:
         char = found.group()
         kind = "a lone surrogate, which no UTF-8 file can hold" if 0xD800 <= ord(char) <= 0xDFFF else "a control or line-separator character"
         raise InputError(path, line, f"{what} {shown(text)} holds U+{ord(char):04X}, {kind}")
+    found = BIDI_CONTROLS.search(text)
+    if found:
+        raise InputError(
+            path, line, f"{what} {shown(text)} holds U+{ord(found.group()):04X}, a bidirectional control, "
+            "which shows a name in another order than it is written"
+        )
     for char in FORBIDDEN_IN.get(what, ""):
         if char in text:
             raise InputError(path, line, f"{what} {shown(text)} holds {char!r}, which FOON text uses as a delimiter")

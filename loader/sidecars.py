@@ -36,8 +36,14 @@ def read_motion_rates(path: Path) -> dict[str, float]:
         if not line.strip() or line.lstrip().startswith("#"):
             continue
         fields = line.rstrip("\r").split("\t")
+        while len(fields) > 2 and not fields[-1].strip():
+            fields.pop()  # a trailing TAB is not a field
         if len(fields) < 2:
             raise InputError(path, number, "expected 'motion<TAB>success rate'")
+        if len(fields) > 2:  # dropped silently before: a rate meant for another motion, perhaps
+            raise InputError(
+                path, number, f"expected 'motion<TAB>success rate', found {len(fields)} fields (extra: {fields[2].strip()!r})"
+            )
         motion = normalise_name(fields[0])
         try:
             rate = float(fields[1])

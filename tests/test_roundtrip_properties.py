@@ -26,6 +26,10 @@ names = st.text(characters, min_size=1, max_size=6).filter(
 )
 
 
+# Unicode's Bidi_Control characters, written out: refused in every name (issue 45).
+BIDI = set("\u061c\u200e\u200f\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069")
+
+
 def normalised(text: str) -> str:
     return text.strip().lower()
 
@@ -33,7 +37,7 @@ def normalised(text: str) -> str:
 def refused(label: str, state: str, ingredient: str, container: str, motion: str) -> bool:
     """What the reference for identity and FOON text allows, written out independently."""
     def bad(text: str, delimiters: str) -> bool:
-        return any(unicodedata.category(c) in ("Cc", "Zl", "Zp") or c in delimiters for c in normalised(text))
+        return any(unicodedata.category(c) in ("Cc", "Zl", "Zp") or c in BIDI or c in delimiters for c in normalised(text))
 
     text = normalised(state)
     unclosed = text.count("{") > text.count("}") or text.count("[") > text.count("]")
