@@ -33,9 +33,15 @@ def open_database(db_path: str | Path, read_only: bool = True) -> duckdb.DuckDBP
     except duckdb.Error as error:
         held = re.search(r"Conflicting lock is held in (.+?) \(PID (\d+)\)", str(error))
         if held:
+            # Readers share a file: a holder that blocks a reader writes. One that blocks a writer
+            # may only read, which DuckDB tells by offering read-only access.
+            if read_only or "open this database in read-only mode" not in str(error):
+                how = "which holds it for writing"
+            else:
+                how = "which has it open for reading; this command writes, which needs it alone"
             raise FoonkbError(
-                f"{path}: in use by another process ({held.group(1)}, PID {held.group(2)}), which holds it for "
-                "writing: close the database there (a notebook's kb.close()), then run this again"
+                f"{path}: in use by another process ({held.group(1)}, PID {held.group(2)}), {how}: "
+                "close the database there (a notebook's kb.close()), then run this again"
             ) from None
         raise FoonkbError(f"{path}: cannot open as a DuckDB database ({one_line(error)})") from None
     problem = foreign_tables(con)
