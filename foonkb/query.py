@@ -14,6 +14,7 @@ import decimal
 import io
 import json
 import math
+import os
 import re
 import uuid
 from collections.abc import Iterable, Mapping, Sequence
@@ -23,7 +24,7 @@ from typing import Any
 import duckdb
 
 from foonkb.database import one_line
-from foonkb.errors import FoonkbError
+from foonkb.errors import CommittedDespiteInterrupt, FoonkbError
 from foonkb.tables import markdown_table
 
 
@@ -107,10 +108,54 @@ def run_in_transaction(
                 f"{name}: BEGIN, COMMIT, ROLLBACK and ABORT are refused with --write: the whole script "
                 "runs as one transaction, kept only when every statement succeeds"
             )
-    with transaction(con, "commit"):
-        result = run_script(con, scripts, params)
-        _mark_stale_derivation(con)
+    new_files = [path for path in _files_named(con, scripts) if not os.path.lexists(path)]
+    try:
+        with transaction(con, "commit"):
+            result = run_script(con, scripts, params)
+            _mark_stale_derivation(con)
+    except CommittedDespiteInterrupt:
+        raise  # committed: what it wrote stays
+    except BaseException:
+        _remove_new_files(new_files)
+        raise
     return result
+
+
+# A file or folder a statement writes: ATTACH 'x.duckdb' (and its WAL), COPY ... TO 'x.csv' and
+# EXPORT DATABASE 'folder' name it as the first string literal after one of these words.
+_WRITES = (duckdb.StatementType.ATTACH, duckdb.StatementType.COPY, duckdb.StatementType.EXPORT)
+_NAMED_FILE = re.compile(r"\b(?:to|attach|database|exists)\s+'((?:[^']|'')*)'", re.IGNORECASE)
+
+
+def _files_named(con: duckdb.DuckDBPyConnection, scripts: Sequence[tuple[str, str]]) -> list[str]:
+    """The local paths the scripts' ATTACH, COPY ... TO and EXPORT DATABASE statements may create."""
+    paths: list[str] = []
+    for _, text in scripts:
+        for statement in con.extract_statements(text):
+            if statement.type not in _WRITES:
+                continue
+            for literal in _NAMED_FILE.findall(statement.query):
+                path = literal.replace("''", "'")
+                if path and "://" not in path and path != ":memory:" and not path.startswith(":memory:"):
+                    path = os.path.abspath(os.path.expanduser(path))
+                    paths.append(path)
+                    if statement.type == duckdb.StatementType.ATTACH:
+                        paths.append(path + ".wal")
+    return list(dict.fromkeys(paths))
+
+
+def _remove_new_files(paths: Iterable[str]) -> None:
+    """Remove what a failed script created (paths that were not there before it ran)."""
+    import shutil
+
+    for path in paths:
+        if os.path.isdir(path) and not os.path.islink(path):
+            shutil.rmtree(path, ignore_errors=True)
+        elif os.path.lexists(path):
+            try:
+                os.unlink(path)
+            except OSError:
+                pass
 
 
 def _mark_stale_derivation(con: duckdb.DuckDBPyConnection) -> None:
