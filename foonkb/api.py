@@ -195,10 +195,11 @@ class KnowledgeBase:
         While the base tables and the derivation stay as they were, it is the same planner, with
         what it read (objects, steps, the kitchen, blocked objects, fewest additions) kept warm
         from one call to the next."""
-        from foonkb.database import table_names
+        from foonkb.database import refuse_record_table_impostor, table_names
         from foonkb.plan import base_fingerprint
         from foonkb.resources import query_text
 
+        refuse_record_table_impostor(self.con, self.name)
         if "derivation" not in table_names(self.con):
             self._warm = None
             return Planner(self.con, self.name, verify_base=True)  # says what is missing

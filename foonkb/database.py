@@ -59,19 +59,69 @@ def expected_columns() -> dict[str, list[str]]:
     (creating the schema in a scratch database to ask DuckDB costs a twentieth of a second)."""
     from foonkb.resources import schema_sql
 
+    return _declared_columns(schema_sql())
+
+
+def _declared_columns(text: str) -> dict[str, list[str]]:
+    """The columns each ``create table`` of ``text`` declares (one column a line), as DuckDB's
+    catalog names them."""
     tables: dict[str, list[str]] = {}
     current: list[str] | None = None
-    for line in schema_sql().splitlines():
+    for line in text.splitlines():
         code = line.split("--")[0].strip()
-        opened = re.match(r"create table (\w+) \($", code)
+        opened = re.match(r"create (?:or replace )?table (?:if not exists )?(\w+) \($", code)
         if opened:
             current = tables.setdefault(opened.group(1), [])
         elif code.startswith(")"):
             current = None
         elif current is not None and code and not code.startswith("primary key"):
             name, kind = code.rstrip(",").split()[:2]
-            current.append(f"{name} {kind.upper()}")
+            current.append(f"{name.strip(chr(34))} {kind.upper()}")
     return tables
+
+
+# foonkb's record tables: what derive stored, and what `datalog --db` stored (their query files).
+RECORD_TABLES = {
+    "derivation": ("derive/derivation.sql", "its record of what derive stored"),
+    "datalog_outputs": ("datalog/outputs.sql", "its record of what datalog --db stored"),
+}
+
+
+def record_table_problems(con: duckdb.DuckDBPyConnection) -> dict[str, str]:
+    """Why a table or view named like one of foonkb's record tables (``derivation``,
+    ``datalog_outputs``) is not foonkb's (a user's, with other columns), by name: foonkb would
+    read and write it as its own and fail inside a query."""
+    from foonkb.resources import query_text
+
+    kinds = relations(con)
+    named = [name for name in RECORD_TABLES if name in kinds]
+    if not named:
+        return {}
+    columns = dict(con.execute(query_text("catalog/columns.sql")).fetchall())
+    problems = {}
+    for name in named:
+        source, what = RECORD_TABLES[name]
+        expected = _declared_columns(query_text(source))[name]
+        # An older foonkb's record had the first five columns only: still foonkb's own.
+        if kinds[name] != "BASE TABLE" or columns.get(name, [])[:5] != expected[:5]:
+            kind = "view" if kinds[name] == "VIEW" else "table"
+            problems[name] = (
+                f"the {kind} {name!r} (columns {', '.join(columns.get(name, []))}) is not foonkb's, which keeps "
+                f"{what} under that name: rename yours (alter {kind} {name} rename to my_{name})"
+            )
+    return problems
+
+
+def record_table_problem(con: duckdb.DuckDBPyConnection) -> str | None:
+    """The first of :func:`record_table_problems`, or None."""
+    return next(iter(record_table_problems(con).values()), None)
+
+
+def refuse_record_table_impostor(con: duckdb.DuckDBPyConnection, where: str) -> None:
+    """A one-line :class:`FoonkbError` (``WHERE: ...``) for :func:`record_table_problem`."""
+    problem = record_table_problem(con)
+    if problem is not None:
+        raise FoonkbError(f"{where}: {problem}")
 
 
 def _readable_objects(con: duckdb.DuckDBPyConnection) -> None:

@@ -18,7 +18,7 @@ from pathlib import Path
 import duckdb
 
 from foonkb.database import memory_limit as limit_memory
-from foonkb.database import expected_columns, open_database, relations, transaction
+from foonkb.database import expected_columns, open_database, refuse_record_table_impostor, relations, transaction
 from foonkb.datalog import Evaluator, choose_engine, compile_file, output_files, run_souffle
 from foonkb.datalog.facts_io import SQL_TYPES, read_outputs
 from foonkb.datalog.sql import table
@@ -207,6 +207,7 @@ def _derive_into(
     present = relations(con)  # the main schema's tables and views, read once: nothing else changes them meanwhile
     if "units" not in present:
         raise FoonkbError("derive: no FOON is loaded here (no units table); run 'foonkb load' first")
+    refuse_record_table_impostor(con, "derive")
     program = rules_path()
     checked = compile_file(program)
     missing = {d.relation for d in checked.program.io("input")} - set(FACT_RELATIONS)

@@ -36,7 +36,7 @@ from dataclasses import dataclass, field, replace
 import duckdb
 
 from foonkb.additions import Additions, fewest_additions
-from foonkb.database import table_names
+from foonkb.database import refuse_record_table_impostor, table_names
 from foonkb.errors import FoonkbError
 from foonkb.loader.foon_json import parse_object_text
 from foonkb.loader.model import FoonObject
@@ -224,6 +224,7 @@ class Planner:
         derive recorded (a full scan: for connections that may have written anything, such as a
         notebook's); without it, only the stale mark ``foonkb sql --write`` sets is read.
         ``fingerprint``: that fingerprint, when the caller has just computed it."""
+        refuse_record_table_impostor(con, db_name)
         tables = table_names(con)
         absent = [t for t in DERIVED_TABLES if t not in tables]
         if absent and "derivation" in tables:  # derived, but by a foonkb that stored other tables, or dropped since

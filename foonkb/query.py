@@ -23,7 +23,7 @@ from typing import Any
 
 import duckdb
 
-from foonkb.database import one_line
+from foonkb.database import one_line, record_table_problems
 from foonkb.errors import CommittedDespiteInterrupt, FoonkbError
 from foonkb.tables import markdown_table
 
@@ -109,10 +109,11 @@ def run_in_transaction(
                 "runs as one transaction, kept only when every statement succeeds"
             )
     new_files = [path for path in _files_named(con, scripts) if not os.path.lexists(path)]
+    impostors = record_table_problems(con)  # a user's table of a record table's name, before the script
     try:
         with transaction(con, "commit"):
             result = run_script(con, scripts, params)
-            _mark_stale_derivation(con)
+            _mark_stale_derivation(con, impostors)
     except CommittedDespiteInterrupt:
         raise  # committed: what it wrote stays
     except BaseException:
@@ -158,14 +159,20 @@ def _remove_new_files(paths: Iterable[str]) -> None:
                 pass
 
 
-def _mark_stale_derivation(con: duckdb.DuckDBPyConnection) -> None:
+def _mark_stale_derivation(con: duckdb.DuckDBPyConnection, impostors: Mapping[str, str]) -> None:
     """When the script changed the base tables derive read, mark what it stored as stale, in the
-    same transaction, so planning asks for derive again instead of answering from old tables."""
+    same transaction, so planning asks for derive again instead of answering from old tables.
+    A table of the name of foonkb's ``derivation`` or ``datalog_outputs`` that the script made
+    (``impostors``: those there before) is refused: the script is rolled back."""
     from foonkb.database import table_names
     from foonkb.plan import base_fingerprint
     from foonkb.resources import query_text
 
-    if "derivation" not in table_names(con):
+    problems = record_table_problems(con)
+    for name, problem in problems.items():
+        if impostors.get(name) != problem:
+            raise FoonkbError(f"sql --write: {problem}; nothing of the script is kept")
+    if "derivation" not in table_names(con) or "derivation" in problems:
         return
     stored, _ = con.execute(query_text("derive/stored_fingerprint.sql")).fetchall()[0]
     try:

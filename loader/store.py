@@ -34,6 +34,7 @@ from foonkb.database import (
     expected_columns,
     foreign_tables,
     one_line,
+    record_table_problem,
     relations,
     transaction,
 )
@@ -197,6 +198,9 @@ def _is_our_object_text(con: duckdb.DuckDBPyConnection, kind: str) -> bool:
 
 def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
     """foonkb's own tables in the file: the base tables and what derive stored (``derivation``)."""
+    problem = record_table_problem(con)
+    if problem is not None:
+        raise FoonkbError(problem)
     found = relations(con)
     owned = [t for t in BASE_TABLES if t in found]
     if found.get(DERIVATION_TABLE) == "BASE TABLE":
