@@ -10,7 +10,8 @@ tables (``queries/export/units.sql``; no derive needed for the whole FOON):
   (``kind`` object, its label, its readable ``text``) and per unit (``kind`` motion, the motion and
   its success rate), an edge from each input to its unit and from each unit to each output.
 
-Loading a ``foon`` or ``json`` export gives the same units and objects again (tested).
+Loading a ``foon`` or ``json`` export gives the same units and objects again, an object a unit
+lists twice twice again (``unit_written``; tested).
 """
 
 from __future__ import annotations
@@ -36,12 +37,14 @@ class ExportedUnit:
     success_rate: float | None
     inputs: tuple[int, ...]
     outputs: tuple[int, ...]
+    written_inputs: tuple[int, ...]  # as the unit's first occurrence wrote them, repeats included
+    written_outputs: tuple[int, ...]
 
 
 def exported_units(con: duckdb.DuckDBPyConnection, goal: int | None = None) -> tuple[list[ExportedUnit], dict[int, FoonObject]]:
     """The units to write (all, or the backward closure of the object ``goal``) and their objects."""
     rows = con.execute(query_text("export/units.sql"), {"goal": goal}).fetchall()
-    units = [ExportedUnit(u, m, r, tuple(i), tuple(o)) for u, m, r, i, o in rows]
+    units = [ExportedUnit(u, m, r, tuple(i), tuple(o), tuple(wi), tuple(wo)) for u, m, r, i, o, wi, wo in rows]
     from foonkb.plan import read_objects
 
     return units, read_objects(con, sorted({i for unit in units for i in unit.inputs + unit.outputs}))
@@ -50,7 +53,9 @@ def exported_units(con: duckdb.DuckDBPyConnection, goal: int | None = None) -> t
 def export_text(con: duckdb.DuckDBPyConnection, output_format: str, goal: int | None = None) -> str:
     """The export in ``output_format`` (one of :data:`FORMATS`)."""
     units, objects = exported_units(con, goal)
-    triples = [([objects[i] for i in u.inputs], u.motion, [objects[o] for o in u.outputs]) for u in units]
+    # Objects as written (an input listed twice stays twice: a load of the export gives the same
+    # unit_written); the graph has each edge once.
+    triples = [([objects[i] for i in u.written_inputs], u.motion, [objects[o] for o in u.written_outputs]) for u in units]
     if output_format == "foon":
         return foon_text(triples)
     if output_format == "json":
