@@ -185,8 +185,10 @@ MAX_STEM_BYTES = 120
 
 def safe_stem(name: str, fallback: str) -> str:
     """``name`` as a file name stem: characters other than letters, digits, '.', '-' and '_'
-    become '_', and it is cut to :data:`MAX_STEM_BYTES` bytes of UTF-8 (``fallback`` if nothing is left)."""
-    stem = re.sub(r"[^\w.-]+", "_", name, flags=re.UNICODE).strip("_")
+    become '_', it starts with none of '.', '-' and '_' (a hidden file, or one a command reads as
+    an option: ``-rf``), and it is cut to :data:`MAX_STEM_BYTES` bytes of UTF-8 (``fallback`` if
+    nothing is left)."""
+    stem = re.sub(r"[^\w.-]+", "_", name, flags=re.UNICODE).lstrip("._-").rstrip("_")
     stem = stem.encode("utf-8")[:MAX_STEM_BYTES].decode("utf-8", errors="ignore").rstrip("_")
     return stem or fallback
 
