@@ -72,9 +72,10 @@ class DatalogRun:
 
 
 def compile_program(program: str | Path) -> tuple[CheckedProgram, str]:
-    """A program from a ``.dl`` file (a Path, or a string naming an existing file) or from its
-    text; with the text (Soufflé is given it)."""
-    if isinstance(program, Path) or (isinstance(program, str) and "\n" not in program and Path(program).is_file()):
+    """A program from a ``.dl`` file (a Path, or a string naming an existing file, or one that looks
+    like a path: a missing file is said to be missing, not parsed as Datalog) or from its text;
+    with the text (Soufflé is given it)."""
+    if isinstance(program, Path) or (isinstance(program, str) and "\n" not in program and (Path(program).is_file() or _looks_like_path(program))):
         from foonkb.textfile import read_text_file
 
         path = Path(program)
@@ -82,6 +83,12 @@ def compile_program(program: str | Path) -> tuple[CheckedProgram, str]:
     from foonkb.datalog.parser import parse_program
 
     return check_program(parse_program(str(program), "<program>")), str(program)
+
+
+def _looks_like_path(text: str) -> bool:
+    """One line that names a ``.dl`` file, or holds a '/' and no '(' (every rule and fact has one)."""
+    line = text.strip()
+    return line.lower().endswith(".dl") or ("/" in line and "(" not in line)
 
 
 def _columns(con: duckdb.DuckDBPyConnection, name: str) -> list[tuple[str, str]]:

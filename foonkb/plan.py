@@ -330,7 +330,7 @@ class Planner:
                 },
             ).fetchall()
             if not rows:
-                raise FoonkbError(f"goal: no object in the knowledge base is {obj.describe()}")
+                raise FoonkbError(self._no_such_object(obj))
             return Goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
         label = text.strip().lower()
         rows = self.con.execute(query_text("plan/find_goal.sql"), {"label": label}).fetchall()
@@ -346,6 +346,27 @@ class Planner:
                 "give the goal by its object id, or as a JSON object with its states, ingredients and container"
             )
         return Goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
+
+    def _no_such_object(self, obj: FoonObject) -> str:
+        """Why no object is ``obj`` (a JSON goal matched exactly): with the objects of its label
+        listed, as a label that several objects have is answered."""
+        bare = not (obj.states or obj.ingredients or obj.container)
+        wanted = f"bare {obj.label!r} (no states, ingredients or container)" if bare else obj.describe()
+        rows = self.con.execute(
+            query_text("plan/find_at_level.sql"),
+            {"label": obj.label, "states": [], "ingredients": [], "container": None, "level": 1},
+        ).fetchall()
+        if not rows:
+            return f"goal: no object in the knowledge base is {wanted}, nor has its label"
+        ids = sorted(r[0] for r in rows)
+        found = self.objects(ids[:5])
+        choices = "; ".join(f"object {i}: {found[i].describe()}" for i in ids[:5])
+        more = f" and {len(ids) - 5} more" if len(ids) > 5 else ""
+        return (
+            f"goal: no object in the knowledge base is {wanted}; {len(ids)} object(s) are labelled {obj.label!r} "
+            f"({choices}{more}): give the goal by its object id, or as a JSON object with their states, "
+            "ingredients and container"
+        )
 
     # ---- trees ---------------------------------------------------------------------------
 
