@@ -401,13 +401,7 @@ class Adapter:
         # foonkb.quality leaves out of a tree's food).
         self.not_food = frozenset(label for (label,) in self.con.execute(query_text("adapt/not_food.sql")).fetchall())
         # The lookup tables as load --append reads them back (queries/append/).
-        categories = self.con.execute(query_text("append/dish_categories.sql")).fetchall()
-        self._types = {type_text(t) for types, _ in categories for t in types}
-        if not self._types:
-            raise FoonkbError(
-                "the knowledge base has no dish categories (dish_types is empty): load the FOON with its "
-                "recipe_category.json (in the folder, or --dishes FILE)"
-            )
+        self._types = dish_types(self.con)
         self.defaults = frozenset(d for (d,) in self.con.execute(query_text("append/default_ingredients.sql")).fetchall())
         self._fixed = {
             (o, s): (t, ts)
@@ -1097,6 +1091,19 @@ def write_csv(table: tuple[Sequence[str], Sequence[Sequence[object]]], path: Pat
 def type_text(name: str) -> str:
     """A dish type as compared: lower case, ``_`` and ``-`` read as spaces (queries/adapt/setup.sql's label_text)."""
     return re.sub(r"\s+", " ", re.sub(r"[_-]+", " ", name.lower())).strip()
+
+
+def dish_types(con: duckdb.DuckDBPyConnection) -> set[str]:
+    """The dish types the knowledge base's categories name (as :func:`type_text` writes them), or
+    a :class:`FoonkbError` saying how to load them when there are none (before any work)."""
+    categories = con.execute(query_text("append/dish_categories.sql")).fetchall()
+    types = {type_text(t) for types, _ in categories for t in types}
+    if not types:
+        raise FoonkbError(
+            "the knowledge base has no dish categories (dish_types is empty): load the FOON with its "
+            "recipe_category.json (in the folder, or --dishes FILE)"
+        )
+    return types
 
 
 def adapt_recipes(

@@ -191,6 +191,17 @@ def write_report(
     (files or folders of recipes given as ingredient lists) adds a section on adapting them."""
     _pyplot()  # fail before any work when matplotlib is missing
     derived = {*DERIVED_TABLES, "missing"} <= table_names(con)
+    if recipes:  # what --recipes needs, before any section runs
+        from foonkb.adapt import dish_types
+        from foonkb.loader.recipes import recipe_paths
+
+        if not derived:
+            raise FoonkbError(f"report --recipes: run 'foonkb derive --db {db_name}' first")
+        try:
+            dish_types(con)
+        except FoonkbError as error:
+            raise FoonkbError(f"report --recipes: {error}") from None
+        recipes = recipe_paths(recipes)
     out = Path(out_dir)
     with OutputFolder(out, inputs=[db_name]) as staged:
         work = staged.staging
@@ -221,8 +232,6 @@ def write_report(
             progress("Task tree sizes")
             parts.append(_tree_sizes(con, db_name, work))
         if recipes:
-            if not derived:
-                raise FoonkbError(f"report --recipes: run 'foonkb derive --db {db_name}' first")
             progress("Adapted recipes")
             parts.append(_adapted_recipes(con, db_name, work, recipes))
         (work / "report.md").write_text("\n".join(parts), encoding="utf-8")
