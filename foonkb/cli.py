@@ -414,10 +414,27 @@ def datalog(
     if not checked.program.io("output"):
         raise click.UsageError(f"{program} has no .output relation: nothing to store or print")
     con = _open(db_path, read_only=print_outputs)
-    if not print_outputs:
+    scratch = None
+    if print_outputs:  # read-only as `sql` is: a view of yours reaches no file (read_text) either
+        from foonkb.database import private_temp_folder
+        from foonkb.query import sandbox
+
+        scratch = private_temp_folder("foonkb-datalog-")
+        sandbox(con, allowed=scratch, lock=False)  # no SQL of yours runs; the evaluation sets threads
+    else:
         writable(con, checked)
+    import duckdb
+
     with limit_memory(con, memory_limit):
-        result = evaluate(con, checked, engine=engine, jobs=jobs, time_limit=time_limit, source_text=text)
+        try:
+            result = evaluate(con, checked, engine=engine, jobs=jobs, time_limit=time_limit, source_text=text, scratch=scratch)
+        except duckdb.PermissionException as error:  # the sandbox of --print
+            from foonkb.database import one_line
+
+            raise FoonkbError(
+                f"{program}: {one_line(error)}; with --print, datalog reads no file (a view of yours calling "
+                "read_text or read_csv, say): store the outputs without --print to allow it"
+            ) from None
         if print_outputs:
             _print_datalog(con, result, output_format)
         else:

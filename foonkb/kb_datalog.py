@@ -179,14 +179,17 @@ def evaluate(
     inputs: Mapping[str, str] | None = None,
     source_text: str | None = None,
     in_transaction: bool = False,
+    scratch: str | None = None,
 ) -> DatalogRun:
     """Run the program on the knowledge base in ``con``; the outputs stay in temporary tables.
-    ``source_text``: the program's text, which Soufflé is given (:func:`compile_program`)."""
+    ``source_text``: the program's text, which Soufflé is given (:func:`compile_program`).
+    ``scratch``: the folder Soufflé's fact and output files go under (default: the system temp
+    directory), for a connection that may reach that folder alone (:func:`foonkb.query.sandbox`)."""
     used = choose_engine(engine)
     sources = input_sources(con, checked, inputs)
     started = time.perf_counter()
     if used == "souffle":
-        results = _evaluate_souffle(con, checked, sources, jobs, time_limit, source_text)
+        results = _evaluate_souffle(con, checked, sources, jobs, time_limit, source_text, scratch)
     else:
         # The statement loop, not the one-query form: a user's program may make far more tuples than
         # its inputs hold (same generation: 11 million from 11,600), where the query form is 4x slower.
@@ -224,11 +227,12 @@ def _evaluate_souffle(
     jobs: int,
     time_limit: float | None,
     source_text: str | None,
+    scratch: str | None = None,
 ) -> dict[str, str]:
     from foonkb.datalog import run_souffle
 
     program = checked.program
-    with tempfile.TemporaryDirectory(prefix="foonkb-souffle-") as tmp:
+    with tempfile.TemporaryDirectory(prefix="foonkb-souffle-", dir=scratch) as tmp:
         facts, out = Path(tmp) / "facts", Path(tmp) / "out"
         facts.mkdir()
         source_path = Path(str(program.path))

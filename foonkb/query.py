@@ -74,10 +74,14 @@ def parse_param(text: str) -> tuple[str, Any]:
         raise FoonkbError(f"--param {name}: the value is nested too deeply") from None
 
 
-def sandbox(con: duckdb.DuckDBPyConnection) -> None:
+def sandbox(con: duckdb.DuckDBPyConnection, allowed: str | None = None, lock: bool = True) -> None:
     """Lock a read-only connection down (``queries/catalog/sandbox.sql``): no file, network or
     extension access, and no setting can be changed back; DuckDB's own temp directory, which
-    queries could still reach, is first moved to a private folder (``sandbox_temp.sql``)."""
+    queries could still reach, is first moved to a private folder (``sandbox_temp.sql``).
+    ``allowed``: a private folder of foonkb's own that its queries may still read and write
+    (``sandbox_allow.sql``: the Soufflé engine's fact files under ``datalog --print``). ``lock``:
+    lock the configuration too (``sandbox_lock.sql``), before a user's own SQL; DuckDB turns
+    external access back on for nobody either way."""
     from foonkb.resources import query_text
 
     external_access, locked = con.execute(query_text("catalog/sandbox_state.sql")).fetchall()[0]
@@ -88,8 +92,12 @@ def sandbox(con: duckdb.DuckDBPyConnection) -> None:
     from foonkb.database import private_temp_folder
 
     con.execute(query_text("catalog/sandbox_temp.sql"), {"dir": private_temp_folder("foonkb-sql-")})
+    if allowed is not None:
+        con.execute(query_text("catalog/sandbox_allow.sql"), {"dir": os.path.join(allowed, "")})
     for statement in con.extract_statements(query_text("catalog/sandbox.sql")):
         con.execute(statement)
+    if lock:
+        con.execute(query_text("catalog/sandbox_lock.sql"))
 
 
 def run_in_transaction(
