@@ -31,7 +31,7 @@ from typing import Any, TypeVar
 import duckdb
 
 from foonkb.answer import Answer, answer_many
-from foonkb.database import create_database, one_line
+from foonkb.database import create_database, one_line, remove_empty_database
 from foonkb.errors import FoonkbError
 from foonkb.plan import Goal, Planner
 from foonkb.strategies import (
@@ -52,6 +52,8 @@ def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_
     name = os.fspath(database)
     if not isinstance(name, str):
         raise FoonkbError(f"connect: give a file path as text, not {database!r}")
+    if name != ":memory:" and not read_only:
+        remove_empty_database(name)  # a 0-byte file a killed process left: created anew
     if name != ":memory:" and not Path(name).exists():
         if read_only:
             raise FoonkbError(f"{name}: no such database")

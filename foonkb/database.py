@@ -332,6 +332,34 @@ def connect_new(db_path: str | Path) -> duckdb.DuckDBPyConnection:
     return duckdb.connect(str(db_path), config={"storage_compatibility_version": STORAGE_VERSION})
 
 
+def remove_empty_database(db_path: str | Path) -> bool:
+    """Remove ``db_path`` when it is an empty file (0 bytes: what a process killed as it created
+    the database leaves, which DuckDB calls "not a valid DuckDB database file" for good) that no
+    process holds (DuckDB locks a file it has open), with its WAL; whether it did. A file with
+    anything in it is never touched."""
+    import fcntl
+    import os
+
+    path = Path(db_path)
+    try:
+        if not path.is_file() or path.is_symlink() or path.stat().st_size != 0:
+            return False
+        descriptor = os.open(path, os.O_RDWR)
+    except OSError:
+        return False
+    try:
+        fcntl.lockf(descriptor, fcntl.LOCK_EX | fcntl.LOCK_NB)  # as DuckDB's own lock: held elsewhere, it fails
+        if os.fstat(descriptor).st_size != 0:
+            return False
+        path.unlink()
+        Path(f"{path}.wal").unlink(missing_ok=True)
+        return True
+    except OSError:
+        return False
+    finally:
+        os.close(descriptor)
+
+
 def create_database(db_path: str | Path) -> None:
     """Create an empty DuckDB file readable by DuckDB 1.0 and newer (the caller checked it is absent)."""
     try:

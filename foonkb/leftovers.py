@@ -69,3 +69,69 @@ def remove_all() -> None:
                 os.unlink(path)
             except OSError:
                 pass
+
+
+# ---- what a process that ended at once (kill -9) left ------------------------------------------
+
+# A staged output whose name holds no owner (as foonkb named them before the owner's process id
+# was part of the name) is swept once it is this old, in seconds (a day): no command of foonkb's
+# leaves a staging folder untouched that long while it runs.
+STALE_AFTER = 24 * 3600
+
+
+def staging_prefix(name: str) -> str:
+    """The start of a staged output's name for ``name`` (``.NAME.PID.``, then random characters
+    and ``.partial``): hidden, and naming the process that owns it, so a later command can tell a
+    staged output of a process that is gone (:func:`sweep_stale`)."""
+    return f".{name}.{os.getpid()}."
+
+
+def _alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process: alive
+        return True
+    return True
+
+
+def sweep_stale(directory: str | os.PathLike[str], name: str, now: float | None = None) -> list[str]:
+    """Remove the staged outputs for ``name`` in ``directory`` that a process which ended at once
+    (kill -9, a power cut) left: ``.NAME.PID.XXXXXXXX.partial`` whose process is gone, and
+    ``.NAME.XXXXXXXX.partial`` (no owner in the name) older than :data:`STALE_AFTER`. Nothing else
+    is touched: not another name's, not a live process's. Returns the paths removed."""
+    import re
+    import time
+
+    pattern = re.compile(rf"\.{re.escape(name)}\.(?:(\d+)\.)?([A-Za-z0-9_]{{8}})\.partial")
+    now = time.time() if now is None else now
+    removed = []
+    try:
+        entries = list(os.scandir(directory))
+    except OSError:
+        return removed
+    for entry in entries:
+        found = pattern.fullmatch(entry.name)
+        if found is None:
+            continue
+        try:
+            info = entry.stat(follow_symlinks=False)
+        except OSError:
+            continue
+        pid = found.group(1)
+        if pid is not None and (int(pid) == 0 or _alive(int(pid))):
+            continue
+        if pid is None and now - info.st_mtime < STALE_AFTER:
+            continue
+        if entry.is_dir(follow_symlinks=False):
+            shutil.rmtree(entry.path, ignore_errors=True)
+        else:
+            try:
+                os.unlink(entry.path)
+            except OSError:
+                continue
+        removed.append(entry.path)
+    return removed

@@ -82,7 +82,8 @@ def write_file(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (),
         mode = 0o666 & ~_umask()
     refuse_missing_parent(target, path, option)
     with _named(path):
-        descriptor, partial = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".partial")
+        leftovers.sweep_stale(target.parent, target.name)  # what a killed command left for this name
+        descriptor, partial = tempfile.mkstemp(dir=target.parent, prefix=leftovers.staging_prefix(target.name), suffix=".partial")
     leftovers.note(partial)
     try:
         with _named(path):
@@ -151,7 +152,8 @@ class OutputFolder:
         parent = self.folder.resolve().parent
         refuse_missing_parent(self.folder.resolve(), self.folder, self.option)
         with _named(self.folder):
-            self.staging = Path(tempfile.mkdtemp(dir=parent, prefix=f".{self.folder.name or 'out'}.", suffix=".partial"))
+            leftovers.sweep_stale(parent, self.folder.name or "out")  # what a killed command left
+            self.staging = Path(tempfile.mkdtemp(dir=parent, prefix=leftovers.staging_prefix(self.folder.name or "out"), suffix=".partial"))
         leftovers.note(self.staging)
         return self
 

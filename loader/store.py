@@ -36,6 +36,7 @@ from foonkb.database import (
     one_line,
     record_table_problem,
     relations,
+    remove_empty_database,
     transaction,
 )
 from foonkb.errors import FoonkbError, InputError
@@ -307,6 +308,7 @@ def new_or_existing(db_path: str | Path) -> Iterator[duckdb.DuckDBPyConnection]:
     """A connection to ``db_path`` for one load; if the block fails, a file that did not exist
     before is removed again (the load's transaction has undone the work in one that did)."""
     path = Path(db_path)
+    remove_empty_database(path)  # a 0-byte file a killed load left: a new file is made in its place
     existed = path.exists()
     try:
         # A new file is created in DuckDB 1.0's format on this very connection (nothing else has

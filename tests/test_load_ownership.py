@@ -188,7 +188,9 @@ def test_a_file_made_by_plain_duckdb_2_is_what_the_1x_cli_refuses(tmp_path):
     assert out.returncode != 0
 
 
-@pytest.mark.parametrize("bad", ["not a database", ""])
+# A 0-byte file (what a load killed as it made the file leaves) is made anew instead, when no
+# process holds it (issue 45: tests/test_stale_leftovers.py).
+@pytest.mark.parametrize("bad", ["not a database", "\0"])
 def test_loading_into_a_file_that_is_not_duckdb_is_one_line(run, tmp_path, bad):
     db = tmp_path / "kb.duckdb"
     db.write_text(bad)
