@@ -57,3 +57,20 @@ def test_a_json_goal_whose_label_no_object_has_says_so(kb):
     with pytest.raises(FoonkbError) as raised:
         kb.plan({"label": "zzz"})
     assert str(raised.value) == "goal: no object in the knowledge base is bare 'zzz' (no states, ingredients or container), nor has its label"
+
+
+def test_the_first_five_objects_of_the_label_are_listed_and_the_rest_counted(run, tmp_path):
+    import json
+
+    water = {"label": "water", "states": ["cold"], "ingredients": [], "container": None}
+    folder = tmp_path / "kb"
+    folder.mkdir()
+    (folder / "FOON.txt").write_text("".join(f"//\nO\twater\nS\tcold\nM\tfreeze\nO\tice\nS\tkind{n}\n" for n in range(6)) + "//\n")
+    (folder / "kitchen.json").write_text(json.dumps([water]))
+    db = tmp_path / "kb.duckdb"
+    assert run("load", folder, "--db", db).exit_code == 0 and run("derive", "--db", db).exit_code == 0
+    with foonkb.connect(db, read_only=True) as kb, pytest.raises(FoonkbError) as raised:
+        kb.plan({"label": "ice"})
+    message = str(raised.value)
+    assert message.startswith("goal: no object in the knowledge base is bare 'ice' (no states, ingredients or container); 6 object(s) are labelled 'ice' (object ")
+    assert message.count("ice (kind") == 5 and " and 1 more): give the goal by its object id" in message
