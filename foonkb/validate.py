@@ -133,13 +133,16 @@ def _run_in_some_order(
 def read_tree(path: str | Path) -> tuple[list[UnitOccurrence], FoonObject | None]:
     """A task tree file: FOON text (the paper's output format) or JSON; the goal when the file names it."""
     from foonkb.loader.foon_json import parse_task_tree_json
+    from foonkb.loader.foon_text import refuse_cr_only
     from foonkb.loader.read import read_foon_file
     from foonkb.textfile import read_text_file
 
     path = Path(path)
     if path.suffix.lower() == ".json":
         return parse_task_tree_json(path)
-    if not _NODE_LINE.search(read_text_file(path)):  # only // (a goal in the kitchen), # and blank lines
+    text = read_text_file(path)
+    refuse_cr_only(text, str(path))
+    if not _NODE_LINE.search(text):  # only // (a goal in the kitchen), # and blank lines
         return [], None
     return list(read_foon_file(path).units), None
 

@@ -233,6 +233,16 @@ class _BlockBuilder:
         )
 
 
+def refuse_cr_only(text: str, path: str) -> None:
+    """Lines that end in CR alone (classic Mac OS) read as one line: an error saying so, at line
+    1, rather than "holds no functional unit" (every reader of FOON text calls this)."""
+    if "\r" in text and "\n" not in text:
+        raise InputError(
+            path, 1, "its lines end in CR alone (old Mac line endings); FOON text ends them with LF or CRLF "
+            "(convert it: tr '\\r' '\\n')"
+        )
+
+
 def parse_foon_text(
     text: str, path: str, skipped: list[BadBlockError] | None = None
 ) -> list[UnitOccurrence]:
@@ -241,12 +251,7 @@ def parse_foon_text(
     With ``skipped`` given, a block with no motion or two motions is left out and its error
     appended there; without it, such a block is an error like any other.
     """
-    if "\r" in text and "\n" not in text:
-        # Lines that end in CR alone (classic Mac OS) read as one line: say so, not "no unit".
-        raise InputError(
-            path, 1, "its lines end in CR alone (old Mac line endings); FOON text ends them with LF or CRLF "
-            "(convert it: tr '\\r' '\\n')"
-        )
+    refuse_cr_only(text, path)
     units: list[UnitOccurrence] = []
     block: _BlockBuilder | None = None
     skipping = False

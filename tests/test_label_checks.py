@@ -68,3 +68,14 @@ def test_a_file_whose_lines_end_in_cr_alone_says_so(run, tmp_path):
     )
     path.write_bytes(text.replace("\n", "\r\n").encode())  # CRLF reads as before
     assert run("load", path, "--db", tmp_path / "kb.duckdb").exit_code == 0
+
+
+def test_validate_says_so_of_a_tree_whose_lines_end_in_cr_alone(run, sample_db, tmp_path):
+    path = tmp_path / "tree.txt"
+    path.write_bytes((DATA / "recipes" / "tea.txt").read_text().replace("\n", "\r").encode())
+    result = run("validate", path, "--db", sample_db)
+    assert result.exit_code == 1
+    assert result.output == (
+        f"foonkb: {path}:1: its lines end in CR alone (old Mac line endings); FOON text ends them with LF "
+        "or CRLF (convert it: tr '\\r' '\\n')\n"
+    )
