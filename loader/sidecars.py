@@ -7,7 +7,7 @@ from pathlib import Path
 from foonkb.errors import InputError
 from foonkb.textfile import read_text_file
 
-from .model import normalise_name
+from .model import check_name, normalise_name
 
 
 def read_utensils(path: Path) -> list[str]:
@@ -19,10 +19,12 @@ def read_labels(path: Path) -> list[str]:
     """A list of labels, one a line (``utensils.txt``, ``default_ingredients.txt``), each once;
     blank lines and ``#`` comments skipped."""
     labels: list[str] = []
-    for line in read_text_file(path).splitlines():
+    for number, line in enumerate(read_text_file(path).splitlines(), start=1):
         label = normalise_name(line)
-        if label and not label.startswith("#") and label not in labels:
-            labels.append(label)
+        if label and not label.startswith("#"):
+            check_name(label, "label", str(path), number)  # a bidirectional control, say
+            if label not in labels:
+                labels.append(label)
     return labels
 
 

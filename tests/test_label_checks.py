@@ -79,3 +79,14 @@ def test_validate_says_so_of_a_tree_whose_lines_end_in_cr_alone(run, sample_db, 
         f"foonkb: {path}:1: its lines end in CR alone (old Mac line endings); FOON text ends them with LF "
         "or CRLF (convert it: tr '\\r' '\\n')\n"
     )
+
+
+@pytest.mark.parametrize("option", ["--utensils", "--default-ingredients"])
+def test_a_bidirectional_control_in_a_label_list_is_refused_at_its_line(run, tmp_path, option):
+    labels = tmp_path / "labels.txt"
+    labels.write_text("# tools\nknife\nket\u202etle\n", encoding="utf-8")
+    result = run("load", DATA, "--db", tmp_path / "kb.duckdb", option, labels)
+    assert result.exit_code == 1
+    assert result.output == f"foonkb: {labels}:3: label 'ket\\u202etle' holds U+202E, {WHY}\n"
+    labels.write_text("knife\r\nkettle\r\n")  # CRLF, as before
+    assert run("load", DATA, "--db", tmp_path / "kb.duckdb", option, labels).exit_code == 0
