@@ -201,12 +201,15 @@ class KnowledgeBase:
         from foonkb.plan import base_fingerprint
         from foonkb.resources import query_text
 
-        refuse_record_table_impostor(self.con, self.name)
         if "derivation" not in table_names(self.con):
             self._warm = None
             return Planner(self.con, self.name, verify_base=True)  # says what is missing
         fingerprint = base_fingerprint(self.con)
-        key = (fingerprint, *self.con.execute(query_text("api/derivation_key.sql")).fetchall()[0])
+        try:
+            key = (fingerprint, *self.con.execute(query_text("api/derivation_key.sql")).fetchall()[0])
+        except duckdb.Error:  # a table of yours named derivation, say: said in one line
+            refuse_record_table_impostor(self.con, self.name)
+            raise
         if self._warm is None or self._warm[0] != key:
             self._warm = None
             self._warm = (key, Planner(self.con, self.name, verify_base=True, fingerprint=fingerprint))

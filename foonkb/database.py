@@ -97,7 +97,7 @@ def record_table_problems(con: duckdb.DuckDBPyConnection) -> dict[str, str]:
     named = [name for name in RECORD_TABLES if name in kinds]
     if not named:
         return {}
-    columns = dict(con.execute(query_text("catalog/columns.sql")).fetchall())
+    columns = dict(con.execute(query_text("catalog/record_columns.sql"), {"names": named}).fetchall())
     problems = {}
     for name in named:
         source, what = RECORD_TABLES[name]
