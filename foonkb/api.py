@@ -31,7 +31,7 @@ from typing import Any, TypeVar
 import duckdb
 
 from foonkb.answer import Answer, answer_many
-from foonkb.database import create_database, one_line
+from foonkb.database import create_database, one_line, remove_empty_database
 from foonkb.errors import FoonkbError
 from foonkb.plan import Goal, Planner
 from foonkb.strategies import (
@@ -52,6 +52,8 @@ def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_
     name = os.fspath(database)
     if not isinstance(name, str):
         raise FoonkbError(f"connect: give a file path as text, not {database!r}")
+    if name != ":memory:" and not read_only:
+        remove_empty_database(name)  # a 0-byte file a killed process left: created anew
     if name != ":memory:" and not Path(name).exists():
         if read_only:
             raise FoonkbError(f"{name}: no such database")
@@ -195,7 +197,7 @@ class KnowledgeBase:
         While the base tables and the derivation stay as they were, it is the same planner, with
         what it read (objects, steps, the kitchen, blocked objects, fewest additions) kept warm
         from one call to the next."""
-        from foonkb.database import table_names
+        from foonkb.database import refuse_record_table_impostor, table_names
         from foonkb.plan import base_fingerprint
         from foonkb.resources import query_text
 
@@ -203,7 +205,11 @@ class KnowledgeBase:
             self._warm = None
             return Planner(self.con, self.name, verify_base=True)  # says what is missing
         fingerprint = base_fingerprint(self.con)
-        key = (fingerprint, *self.con.execute(query_text("api/derivation_key.sql")).fetchall()[0])
+        try:
+            key = (fingerprint, *self.con.execute(query_text("api/derivation_key.sql")).fetchall()[0])
+        except duckdb.Error:  # a table of yours named derivation, say: said in one line
+            refuse_record_table_impostor(self.con, self.name)
+            raise
         if self._warm is None or self._warm[0] != key:
             self._warm = None
             self._warm = (key, Planner(self.con, self.name, verify_base=True, fingerprint=fingerprint))

@@ -14,6 +14,7 @@ import decimal
 import io
 import json
 import math
+import os
 import re
 import uuid
 from collections.abc import Iterable, Mapping, Sequence
@@ -22,8 +23,8 @@ from typing import Any
 
 import duckdb
 
-from foonkb.database import one_line
-from foonkb.errors import FoonkbError
+from foonkb.database import one_line, record_table_problems
+from foonkb.errors import CommittedDespiteInterrupt, FoonkbError
 from foonkb.tables import markdown_table
 
 
@@ -73,10 +74,14 @@ def parse_param(text: str) -> tuple[str, Any]:
         raise FoonkbError(f"--param {name}: the value is nested too deeply") from None
 
 
-def sandbox(con: duckdb.DuckDBPyConnection) -> None:
+def sandbox(con: duckdb.DuckDBPyConnection, allowed: str | None = None, lock: bool = True) -> None:
     """Lock a read-only connection down (``queries/catalog/sandbox.sql``): no file, network or
     extension access, and no setting can be changed back; DuckDB's own temp directory, which
-    queries could still reach, is first moved to a private folder (``sandbox_temp.sql``)."""
+    queries could still reach, is first moved to a private folder (``sandbox_temp.sql``).
+    ``allowed``: a private folder of foonkb's own that its queries may still read and write
+    (``sandbox_allow.sql``: the Soufflé engine's fact files under ``datalog --print``). ``lock``:
+    lock the configuration too (``sandbox_lock.sql``), before a user's own SQL; DuckDB turns
+    external access back on for nobody either way."""
     from foonkb.resources import query_text
 
     external_access, locked = con.execute(query_text("catalog/sandbox_state.sql")).fetchall()[0]
@@ -87,8 +92,12 @@ def sandbox(con: duckdb.DuckDBPyConnection) -> None:
     from foonkb.database import private_temp_folder
 
     con.execute(query_text("catalog/sandbox_temp.sql"), {"dir": private_temp_folder("foonkb-sql-")})
+    if allowed is not None:
+        con.execute(query_text("catalog/sandbox_allow.sql"), {"dir": os.path.join(allowed, "")})
     for statement in con.extract_statements(query_text("catalog/sandbox.sql")):
         con.execute(statement)
+    if lock:
+        con.execute(query_text("catalog/sandbox_lock.sql"))
 
 
 def run_in_transaction(
@@ -107,20 +116,71 @@ def run_in_transaction(
                 f"{name}: BEGIN, COMMIT, ROLLBACK and ABORT are refused with --write: the whole script "
                 "runs as one transaction, kept only when every statement succeeds"
             )
-    with transaction(con, "commit"):
-        result = run_script(con, scripts, params)
-        _mark_stale_derivation(con)
+    new_files = [path for path in _files_named(con, scripts) if not os.path.lexists(path)]
+    impostors = record_table_problems(con)  # a user's table of a record table's name, before the script
+    try:
+        with transaction(con, "commit"):
+            result = run_script(con, scripts, params)
+            _mark_stale_derivation(con, impostors)
+    except CommittedDespiteInterrupt:
+        raise  # committed: what it wrote stays
+    except BaseException:
+        _remove_new_files(new_files)
+        raise
     return result
 
 
-def _mark_stale_derivation(con: duckdb.DuckDBPyConnection) -> None:
+# A file or folder a statement writes: ATTACH 'x.duckdb' (and its WAL), COPY ... TO 'x.csv' and
+# EXPORT DATABASE 'folder' name it as the first string literal after one of these words.
+_WRITES = (duckdb.StatementType.ATTACH, duckdb.StatementType.COPY, duckdb.StatementType.EXPORT)
+_NAMED_FILE = re.compile(r"\b(?:to|attach|database|exists)\s+'((?:[^']|'')*)'", re.IGNORECASE)
+
+
+def _files_named(con: duckdb.DuckDBPyConnection, scripts: Sequence[tuple[str, str]]) -> list[str]:
+    """The local paths the scripts' ATTACH, COPY ... TO and EXPORT DATABASE statements may create."""
+    paths: list[str] = []
+    for _, text in scripts:
+        for statement in con.extract_statements(text):
+            if statement.type not in _WRITES:
+                continue
+            for literal in _NAMED_FILE.findall(statement.query):
+                path = literal.replace("''", "'")
+                if path and "://" not in path and path != ":memory:" and not path.startswith(":memory:"):
+                    path = os.path.abspath(os.path.expanduser(path))
+                    paths.append(path)
+                    if statement.type == duckdb.StatementType.ATTACH:
+                        paths.append(path + ".wal")
+    return list(dict.fromkeys(paths))
+
+
+def _remove_new_files(paths: Iterable[str]) -> None:
+    """Remove what a failed script created (paths that were not there before it ran)."""
+    import shutil
+
+    for path in paths:
+        if os.path.isdir(path) and not os.path.islink(path):
+            shutil.rmtree(path, ignore_errors=True)
+        elif os.path.lexists(path):
+            try:
+                os.unlink(path)
+            except OSError:
+                pass
+
+
+def _mark_stale_derivation(con: duckdb.DuckDBPyConnection, impostors: Mapping[str, str]) -> None:
     """When the script changed the base tables derive read, mark what it stored as stale, in the
-    same transaction, so planning asks for derive again instead of answering from old tables."""
+    same transaction, so planning asks for derive again instead of answering from old tables.
+    A table of the name of foonkb's ``derivation`` or ``datalog_outputs`` that the script made
+    (``impostors``: those there before) is refused: the script is rolled back."""
     from foonkb.database import table_names
     from foonkb.plan import base_fingerprint
     from foonkb.resources import query_text
 
-    if "derivation" not in table_names(con):
+    problems = record_table_problems(con)
+    for name, problem in problems.items():
+        if impostors.get(name) != problem:
+            raise FoonkbError(f"sql --write: {problem}; nothing of the script is kept")
+    if "derivation" not in table_names(con) or "derivation" in problems:
         return
     stored, _ = con.execute(query_text("derive/stored_fingerprint.sql")).fetchall()[0]
     try:

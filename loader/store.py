@@ -34,7 +34,9 @@ from foonkb.database import (
     expected_columns,
     foreign_tables,
     one_line,
+    record_table_problem,
     relations,
+    remove_empty_database,
     transaction,
 )
 from foonkb.errors import FoonkbError, InputError
@@ -197,6 +199,9 @@ def _is_our_object_text(con: duckdb.DuckDBPyConnection, kind: str) -> bool:
 
 def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
     """foonkb's own tables in the file: the base tables and what derive stored (``derivation``)."""
+    problem = record_table_problem(con)
+    if problem is not None:
+        raise FoonkbError(problem)
     found = relations(con)
     owned = [t for t in BASE_TABLES if t in found]
     if found.get(DERIVATION_TABLE) == "BASE TABLE":
@@ -303,6 +308,7 @@ def new_or_existing(db_path: str | Path) -> Iterator[duckdb.DuckDBPyConnection]:
     """A connection to ``db_path`` for one load; if the block fails, a file that did not exist
     before is removed again (the load's transaction has undone the work in one that did)."""
     path = Path(db_path)
+    remove_empty_database(path)  # a 0-byte file a killed load left: a new file is made in its place
     existed = path.exists()
     try:
         # A new file is created in DuckDB 1.0's format on this very connection (nothing else has
