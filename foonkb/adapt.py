@@ -44,7 +44,7 @@ import json
 import re
 from collections import Counter
 from collections.abc import Collection, Iterable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -66,7 +66,7 @@ from foonkb.strategies import (
     LEVELS,
 )
 from foonkb.validate import Kitchen, Replay, replay, required_inputs
-from foonkb.writers import object_json, unit_lines
+from foonkb.writers import node_json, unit_lines
 
 CANDIDATES = 5  # objects considered for one lacking ingredient (ingredient_nodes.sql), best first
 # Words of motions that put ingredients together: an added ingredient goes into the last step on
@@ -177,6 +177,25 @@ class Adaptation:
     level: int = 1  # FOON's level of detail the ingredients must be matched at to cover (adapt --level)
     brought: tuple[FoonObject, ...] = ()  # listed ingredients the cook brings: the tree assumes the kitchen and these
     kitchen: Kitchen | None = field(default=None, repr=False, compare=False)  # the knowledge base's (for the view)
+    # The knowledge base's object_id of each node the knowledge base holds, by key (Planner.ids_of);
+    # a new object (an ingredient renamed into a step, an adapted dish) has none: null in the JSON.
+    object_ids: dict[ObjectKey, int] = field(default_factory=dict, repr=False, compare=False)
+
+    def nodes(self) -> Iterable[FoonObject]:
+        """Every object the JSON shows: the dish, the goal, what stands for each ingredient, what
+        the cook brings, and each step's inputs and outputs."""
+        if self.dish is not None:
+            yield self.dish.dish
+        if self.goal is not None:
+            yield self.goal
+        yield from (m.object for m in self.mappings if m.object is not None)
+        yield from self.brought
+        for step in self.steps:
+            yield from step.inputs
+            yield from step.outputs
+
+    def _node(self, obj: FoonObject) -> dict[str, object]:
+        return node_json(obj, self.object_ids.get(obj.key))
 
     @property
     def replays(self) -> bool:
@@ -299,14 +318,14 @@ class Adaptation:
             if self.dish is None
             else {
                 "object_id": self.dish.object_id,
-                "object": object_json(self.dish.dish),
+                "object": self._node(self.dish.dish),
                 "matched": self.dish.matched,
                 "matches": list(self.dish.matches),
                 "reachable": self.dish.reachable,
                 "candidates": self.dish.candidates,
                 "other_type": self.dish.other_type,
             },
-            "goal": None if self.goal is None else object_json(self.goal),
+            "goal": None if self.goal is None else self._node(self.goal),
             "ingredients": [
                 {
                     "object": m.ingredient.object,
@@ -315,7 +334,7 @@ class Adaptation:
                     "match": m.match,
                     "score": m.score,
                     "state_listed": m.state_listed,
-                    "stands_for_it": None if m.object is None else object_json(m.object),
+                    "stands_for_it": None if m.object is None else self._node(m.object),
                     "note": m.note,
                     "reason": m.reason,
                     "form": m.form,
@@ -324,16 +343,16 @@ class Adaptation:
             ],
             "dropped": list(self.dropped),
             "kept": list(self.kept),
-            "brought": [object_json(o) for o in self.brought],
+            "brought": [self._node(o) for o in self.brought],
             "reference_steps": self.reference_steps,
             "steps": [
                 {
                     "unit_id": s.unit_id,
                     "change": s.change,
                     "changes": list(s.changes),
-                    "input_nodes": [object_json(o) for o in s.inputs],
+                    "input_nodes": [self._node(o) for o in s.inputs],
                     "motion_node": s.motion,
-                    "output_nodes": [object_json(o) for o in s.outputs],
+                    "output_nodes": [self._node(o) for o in s.outputs],
                 }
                 for s in self.steps
             ],
@@ -475,7 +494,9 @@ class Adapter:
         from tqdm import tqdm  # only a run over many recipes draws a bar
 
         bar = tqdm(work, desc="adapting", unit="recipe", delay=1.0, disable=not progress, leave=False)
-        return [self._finish(w, references, nodes, makeable, objects) for w in bar]
+        adaptations = [self._finish(w, references, nodes, makeable, objects) for w in bar]
+        ids = self.planner.ids_of(obj for a in adaptations for obj in a.nodes())
+        return [replace(a, object_ids=ids) for a in adaptations]
 
     # ---- the stages ----------------------------------------------------------------------
 

@@ -82,15 +82,28 @@ def rename(obj: FoonObject, known: str, new: str) -> FoonObject:
 
 def clone(step: Step, known: str, new: str) -> Step:
     """A derived unit: ``step`` with ``new`` in the place of ``known`` (its unit id is its provenance)."""
+    inputs = tuple(rename(o, known, new) for o in step.inputs)
+    outputs = tuple(rename(o, known, new) for o in step.outputs)
     return Step(
         step.unit_id,
         step.motion,
-        tuple(rename(o, known, new) for o in step.inputs),
-        tuple(rename(o, known, new) for o in step.outputs),
+        inputs,
+        outputs,
         step.depth,
         step.success_rate,
         step.n_inputs,
+        input_ids=_kept_ids(step.inputs, inputs, step.input_ids),
+        output_ids=_kept_ids(step.outputs, outputs, step.output_ids),
     )
+
+
+def _kept_ids(
+    before: tuple[FoonObject, ...], after: tuple[FoonObject, ...], ids: tuple[int | None, ...]
+) -> tuple[int | None, ...]:
+    """The ids of objects a clone kept as they were; None for a renamed one (not in the knowledge base)."""
+    if not ids:
+        return ()
+    return tuple(i if a is b else None for a, b, i in zip(before, after, ids))
 
 
 class Analogies:

@@ -24,7 +24,7 @@ from foonkb.optimal import HumanHelper
 from foonkb.plan import Goal, Planner, Step, TaskTree
 from foonkb.strategies import DEFAULT_TIME_LIMIT, WITH_HUMAN
 from foonkb.validate import Kitchen, Replay, replay
-from foonkb.writers import object_json, unit_json
+from foonkb.writers import node_json, step_json
 
 IN_KITCHEN = "in kitchen"
 VALID = "valid"
@@ -85,7 +85,8 @@ class Answer:
     def to_relation(self, name: str = "steps") -> duckdb.DuckDBPyRelation:
         """The steps as a DuckDB relation on the knowledge base's connection (step, unit_id, motion,
         depth, success_rate of whoever does the step, n_inputs, inputs and outputs, each object
-        described in one line, and by: robot, or human where planned with a human helper), also
+        described in one line, by: robot, or human where planned with a human helper, and
+        input_ids and output_ids: the same objects' object_id, in the same order), also
         registered as the view ``name`` there, so SQL can join them with ``units`` and the rest."""
         if self.connection is None:
             raise FoonkbError("to_relation: this answer has no connection; plan through foonkb.connect(...)")
@@ -108,6 +109,8 @@ class Answer:
                 "inputs": [[o.describe() for o in s.inputs] for s in steps],
                 "outputs": [[o.describe() for o in s.outputs] for s in steps],
                 "by": [s.by for s in steps],
+                "input_ids": [list(s.input_ids) for s in steps],
+                "output_ids": [list(s.output_ids) for s in steps],
             },
         )
 
@@ -270,7 +273,7 @@ class Answer:
     def json_text(self) -> str:
         tree = self.tree
         document: dict[str, object] = {
-            "goal": object_json(tree.goal.obj),
+            "goal": node_json(tree.goal.obj, tree.goal.object_id) | {"goal_id": tree.goal.goal_id},
             "strategy": tree.strategy,
             "status": self.status,
             "reachable": tree.reachable,
@@ -283,7 +286,7 @@ class Answer:
             "total_inputs": tree.total_inputs,
             "steps": [
                 {"step": number, "unit_id": step.unit_id, "depth": step.depth, "success_rate": step.success_rate}
-                | unit_json(step.inputs, step.motion, step.outputs)
+                | step_json(step.inputs, step.motion, step.outputs, step.input_ids, step.output_ids)
                 for number, step in enumerate(tree.steps, start=1)
             ],
         }
@@ -309,8 +312,11 @@ class Answer:
         if self.status == DOES_NOT_REPLAY:
             document["replay_failure"] = self.failure_text()
         if not tree.reachable:
-            document["blocked"] = [object_json(obj) for obj in tree.blocked]
-            document["fewest_additions"] = [[object_json(obj) for obj in group] for group in self.additions]
+            document["blocked"] = [node_json(obj, i) for obj, i in zip(tree.blocked, tree.blocked_ids, strict=True)]
+            sets = self.additions_search.sets if self.additions_search is not None else ()
+            document["fewest_additions"] = [
+                [node_json(obj, i) for obj, i in zip(group, ids, strict=True)] for group, ids in zip(self.additions, sets, strict=True)
+            ]
         return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
 
     def dot_text(self) -> str:

@@ -39,7 +39,7 @@ from foonkb.additions import Additions, fewest_additions
 from foonkb.database import table_names
 from foonkb.errors import FoonkbError
 from foonkb.loader.foon_json import parse_object_text
-from foonkb.loader.model import FoonObject
+from foonkb.loader.model import FoonObject, ObjectKey
 from foonkb.optimal import (
     HUMAN,
     ROBOT,
@@ -95,10 +95,13 @@ def store_choices(con: duckdb.DuckDBPyConnection) -> None:
 
 @dataclass(frozen=True)
 class Goal:
-    """A goal object of the knowledge base."""
+    """A goal object of the knowledge base: ``object_id`` its object (``objects.object_id``),
+    ``goal_id`` the first line of the goals file that names it (``goals.goal_id``), None for an
+    object no goal names."""
 
     object_id: int
     obj: FoonObject
+    goal_id: int | None = None
 
     @property
     def label(self) -> str:
@@ -117,6 +120,10 @@ class Step:
     success_rate: float | None  # the rate of whoever does it (the robot's: motion.txt); None when unrated
     n_inputs: int  # input objects as written
     by: str = ROBOT  # who does it: "robot", or "human" where planned with a human helper
+    # The objects' ids (objects.object_id), side by side with inputs and outputs; None for an
+    # object the knowledge base does not hold (a step cloned for a new ingredient).
+    input_ids: tuple[int | None, ...] = ()
+    output_ids: tuple[int | None, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -135,6 +142,7 @@ class TaskTree:
     depth: int | None
     blocked: tuple[FoonObject, ...] = field(default=())
     optimum: Optimum | None = None  # what the solver proved, for the optimal strategies
+    blocked_ids: tuple[int, ...] = ()  # the blocked objects' ids, side by side with blocked
 
     @functools.cached_property
     def success_probability(self) -> float:
@@ -266,9 +274,33 @@ class Planner:
         """The goals of the goals file, in file order."""
         if self._goals is None:
             rows = self.con.execute(query_text("plan/goals.sql")).fetchall()
-            objects = self.objects(object_id for object_id, _ in rows)
-            self._goals = [Goal(object_id, objects[object_id]) for object_id, _ in rows]
+            objects = self.objects(object_id for object_id, _, _ in rows)
+            self._goals = [Goal(object_id, objects[object_id], goal_id) for object_id, _, goal_id in rows]
         return list(self._goals)
+
+    def goal(self, object_id: int, obj: FoonObject) -> Goal:
+        """``obj`` (object ``object_id``) as a goal, with the goal_id of the goals file's first
+        line naming it, if any."""
+        goal_ids = {goal.object_id: goal.goal_id for goal in self.goals()}
+        return Goal(object_id, obj, goal_ids.get(object_id))
+
+    def ids_of(self, objects: Iterable[FoonObject]) -> dict[ObjectKey, int]:
+        """The object_id of each of ``objects`` the knowledge base holds (the same identity: label,
+        states, ingredients, container), by its key; objects it does not hold are left out."""
+        given = list({obj.key: obj for obj in objects}.values())
+        if not given:
+            return {}
+        rows = self.con.execute(
+            query_text("api/object_ids.sql"),
+            {
+                "n": list(range(len(given))),
+                "label": [o.label for o in given],
+                "states": [list(o.states) for o in given],
+                "ingredients": [list(o.ingredients) for o in given],
+                "container": [o.container for o in given],
+            },
+        ).fetchall()
+        return {given[n].key: object_id for n, object_id in rows}
 
     def kitchen(self) -> Kitchen:
         """The kitchen a replay starts from (:func:`foonkb.validate.kitchen_from_database`)."""
@@ -287,7 +319,7 @@ class Planner:
         found = self.objects_if_any([object_id])
         if object_id not in found:
             raise FoonkbError(f"goal: no object has the id {object_id}")
-        return Goal(object_id, found[object_id])
+        return self.goal(object_id, found[object_id])
 
     def find_goal(self, text: str, level: int = FULL_DETAIL) -> Goal:
         """A goal by label (a goal of the goals file, else a unique FOON object) or as a JSON object.
@@ -314,7 +346,7 @@ class Planner:
             ).fetchall()
             if not rows:
                 raise FoonkbError(f"goal: no object in the knowledge base is {obj.describe()} at level {level} ({LEVELS[level]})")
-            return Goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
+            return self.goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
         if text.lstrip().startswith("{"):
             obj = parse_object_text(text, "goal")
             rows = self.con.execute(
@@ -328,7 +360,10 @@ class Planner:
             ).fetchall()
             if not rows:
                 raise FoonkbError(f"goal: no object in the knowledge base is {obj.describe()}")
-            return Goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
+            given = json.loads(text).get("object_id")
+            if given is not None and given != rows[0][0]:
+                raise FoonkbError(f"goal: {obj.describe()} is object {rows[0][0]}, not object_id {given!r}")
+            return self.goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
         label = text.strip().lower()
         rows = self.con.execute(query_text("plan/find_goal.sql"), {"label": label}).fetchall()
         if not rows:
@@ -342,7 +377,7 @@ class Planner:
                 f"goal: {len(rows)} objects are labelled {label!r} ({choices}{more}); "
                 "give the goal by its object id, or as a JSON object with its states, ingredients and container"
             )
-        return Goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
+        return self.goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
 
     # ---- trees ---------------------------------------------------------------------------
 
@@ -401,13 +436,14 @@ class Planner:
         trees = []
         for goal in goals:
             in_kitchen, reachable, depth = status[goal.object_id]
-            blocked = () if reachable else tuple(self.objects(self.blocked_ids(goal)).values())
+            blocked_ids = () if reachable else tuple(self.blocked_ids(goal))
+            blocked = tuple(self.objects(blocked_ids).values())
             optimum = optima.get(goal.object_id)
             tree_steps = tuple(steps[unit_id] for unit_id in units[goal.object_id])
             if optimum is not None and optimum.helper is not None:
                 tree_steps = tuple(_by_human(step, optimum.helper) if step.unit_id in optimum.human_units else step for step in tree_steps)
             trees.append(
-                TaskTree(goal, strategy, tree_steps, in_kitchen, reachable, depth, blocked, optimum)
+                TaskTree(goal, strategy, tree_steps, in_kitchen, reachable, depth, blocked, optimum, blocked_ids)
             )
         return trees
 
@@ -451,6 +487,8 @@ class Planner:
                 depth,
                 rate,
                 n_inputs,
+                input_ids=tuple(inputs),
+                output_ids=tuple(outputs),
             )
             for unit_id, motion, inputs, outputs, depth, rate, n_inputs in rows
         }

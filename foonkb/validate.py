@@ -177,7 +177,12 @@ def brought_objects(path: str | Path) -> list[FoonObject]:
     """What the cook brings (``validate --bring``): ``foonkb adapt -f json``'s output (its
     ``brought`` list) or a JSON list of objects; errors name the file and line."""
     from foonkb.errors import InputError
-    from foonkb.loader.foon_json import json_kind, load_json, object_from_json
+    from foonkb.loader.foon_json import (
+        ANSWER_IDS,
+        json_kind,
+        load_json,
+        object_from_json,
+    )
 
     path = Path(path)
     data = load_json(path)
@@ -185,7 +190,7 @@ def brought_objects(path: str | Path) -> list[FoonObject]:
         data = data["brought"]
     if not isinstance(data, list):
         raise InputError(path, getattr(data, "line", 1), f"expected adapt's JSON or a list of objects, found {json_kind(data)}")
-    return [object_from_json(item, path, getattr(data, "line", 1)) for item in data]
+    return [object_from_json(item, path, getattr(data, "line", 1), ANSWER_IDS) for item in data]
 
 
 def kitchen_from_database(con: duckdb.DuckDBPyConnection) -> Kitchen:

@@ -59,6 +59,27 @@ def object_json(obj: FoonObject) -> dict[str, object]:
     }
 
 
+def node_json(obj: FoonObject, object_id: int | None) -> dict[str, object]:
+    """An object of an answer: :func:`object_json` with its ``object_id`` (``objects.object_id``;
+    None for an object the knowledge base does not hold, such as an adapted tree's new ingredient)."""
+    return {"object_id": object_id} | object_json(obj)
+
+
+def step_json(
+    inputs: Sequence[FoonObject],
+    motion: str,
+    outputs: Sequence[FoonObject],
+    input_ids: Sequence[int | None],
+    output_ids: Sequence[int | None],
+) -> dict[str, object]:
+    """A step of an answer: :func:`unit_json` with each node's ``object_id``."""
+    return {
+        "input_nodes": [node_json(o, i) for o, i in zip(inputs, input_ids, strict=True)],
+        "motion_node": motion,
+        "output_nodes": [node_json(o, i) for o, i in zip(outputs, output_ids, strict=True)],
+    }
+
+
 def unit_json(inputs: Sequence[FoonObject], motion: str, outputs: Sequence[FoonObject]) -> dict[str, object]:
     """A unit in the JSON subgraph form (``input_nodes``, ``motion_node``, ``output_nodes``)."""
     return {

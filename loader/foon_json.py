@@ -148,14 +148,15 @@ def object_from_json(value: Any, path: Path, line: int, ignored: frozenset[str] 
 
 
 def parse_object_text(text: str, where: str) -> FoonObject:
-    """One object written as JSON on a command line (``where`` names the option in errors)."""
+    """One object written as JSON on a command line (``where`` names the option in errors); the
+    ``object_id`` and ``goal_id`` a plan's JSON gives its goal are read past (the caller checks them)."""
     try:
         value = json.loads(text)
     except json.JSONDecodeError as error:
         raise InputError(where, None, f"invalid JSON object: {error.msg}") from None
     except RecursionError:
         raise InputError(where, None, TOO_DEEP) from None
-    return object_from_json(value, Path(where), 1)
+    return object_from_json(value, Path(where), 1, ANSWER_IDS | {"goal_id"})
 
 
 _BLANK = re.compile(r"[ \t\n\r]*")  # what JSON allows between tokens
@@ -219,7 +220,8 @@ def parse_task_tree_json(path: Path) -> tuple[list[UnitOccurrence], FoonObject |
     """A task tree as ``foonkb plan --format json`` writes it, or a plain JSON subgraph.
 
     The tree form is ``{"goal": object, "steps": [unit, ...], ...}``; each step is a unit as in a
-    subgraph (extra keys such as ``unit_id`` are ignored). Returns the units and the goal, if any.
+    subgraph (extra keys such as ``unit_id`` are ignored, and so are the objects' ``object_id`` and
+    the goal's ``goal_id``). Returns the units and the goal, if any.
     """
     data = load_json(path)
     if isinstance(data, list):
@@ -230,10 +232,15 @@ def parse_task_tree_json(path: Path) -> tuple[list[UnitOccurrence], FoonObject |
     if not isinstance(steps, list):
         raise InputError(path, _line(steps, data.line), '"steps" must be a list of functional units')
     goal = data.get("goal")
-    return _units_from_json(steps, path), None if goal is None else object_from_json(goal, path, data.line)
+    units = _units_from_json(steps, path, ANSWER_IDS)
+    return units, None if goal is None else object_from_json(goal, path, data.line, ANSWER_IDS | {"goal_id"})
 
 
-def _units_from_json(data: list[Any], path: Path) -> list[UnitOccurrence]:
+# The ids an answer's objects carry beside their identity (plan and adapt -f json): read past.
+ANSWER_IDS = frozenset({"object_id"})
+
+
+def _units_from_json(data: list[Any], path: Path, ignored: frozenset[str] = frozenset()) -> list[UnitOccurrence]:
     units = []
     for item in data:
         at = _line(item, _line(data, 1))
@@ -251,6 +258,6 @@ def _units_from_json(data: list[Any], path: Path) -> list[UnitOccurrence]:
             nodes = item[side]
             if not isinstance(nodes, list):
                 raise InputError(path, _line(nodes, at), f"\"{side}\" must be a list of objects")
-            sides.append(tuple(object_from_json(node, path, at) for node in nodes))
+            sides.append(tuple(object_from_json(node, path, at, ignored) for node in nodes))
         units.append(UnitOccurrence(sides[0], motion, sides[1], str(path), at, starred=starred))
     return units

@@ -346,7 +346,7 @@ def test_an_unknown_ingredient_is_brought_by_the_cook_and_prepared_as_its_neares
     alone = replay(occurrences, adapter.kitchen, result.goal)
     assert not alone.ok and alone.failure is not None and alone.failure.motion == "chop"
     assert "# the cook brings (listed, and not to be had from the kitchen): eggplant (whole)" in result.text()
-    assert result.to_json()["brought"] == [{"label": "eggplant", "states": ["whole"], "ingredients": [], "container": None}]
+    assert result.to_json()["brought"] == [{"object_id": None, "label": "eggplant", "states": ["whole"], "ingredients": [], "container": None}]
     # Without a state the cook brings it as the kitchen holds tomato; --kitchen-only: missing.
     whole = adapter.adapt(recipe(("egg", "cracked"), ("eggplant", None)))
     assert [o.describe() for o in whole.brought] == ["eggplant (whole)"] and not [s for s in whole.steps if s.change == "added"]

@@ -49,7 +49,7 @@ def test_a_dish_the_kitchen_cannot_make_is_explained(run, sample_derived_db, tmp
     assert not out.exists()
     document = json.loads(run("plan", "lemonade", "--db", sample_derived_db, "-f", "json").stdout)
     assert document["status"] == "cannot be made" and document["steps"] == []
-    assert document["fewest_additions"][0] == [{"label": "juicer", "states": [], "ingredients": [], "container": None}]
+    assert document["fewest_additions"][0] == [{"object_id": 1, "label": "juicer", "states": [], "ingredients": [], "container": None}]
     assert len(document["fewest_additions"]) == 2
 
 
