@@ -4,9 +4,15 @@ The texts are the comments already written where each table is defined, so there
 
 * base tables: ``loader/schema.sql`` — the ``--`` lines above each ``create table`` describe the
   table (with the ``-- key: ...`` lines inside it), a ``--`` after a column describes the column;
-* derived tables: ``rules/reachability.dl`` — the ``//`` lines above each ``.decl``;
-* catalog tables (``derivation``, ``datalog_outputs``) and the planner's choice tables: the header
-  comment of the ``.sql`` file that creates them.
+  the view ``object_text``: ``queries/load/object_text.sql``, its columns in ``-- column NAME: ...``
+  lines;
+* derived tables: ``rules/reachability.dl`` — the ``//`` lines above each ``.decl``, its columns in
+  ``// column NAME: ...`` lines;
+* catalog tables (``derivation``, ``datalog_outputs``) and the planner's choice tables
+  (``choice``, ``required_input``): the ``--`` lines above the ``create table`` in the ``.sql``
+  file that creates them, and the ``--`` after each column, as in ``schema.sql``.
+
+Each comment says what one row of the table is; how a script is run stays in the script.
 
 DBeaver, ``describe``, ``duckdb_tables()`` and ``duckdb_columns()`` show them; ``docs/schema.md``
 is generated from them (``python -m foonkb.schema_doc``).
@@ -28,8 +34,32 @@ def _joined(lines: Iterable[str]) -> str:
     return " ".join(line.strip() for line in lines if line.strip()).strip()
 
 
-def schema_comments(schema: str) -> list[str]:
-    """``COMMENT ON`` statements for the tables and columns of ``schema.sql``'s text."""
+# A comment line naming a column of the relation defined below it: ``column NAME: what it holds``
+# (the rules' ``//`` blocks, a view's ``--`` block); the other lines describe the relation.
+_COLUMN_LINE = re.compile(r"column (\w+): (.*)$")
+
+
+def _split(block: Iterable[str]) -> tuple[str, list[tuple[str, str]]]:
+    """A comment block as the relation's comment and its ``column NAME: ...`` lines."""
+    lines, columns = [], []
+    for line in block:
+        named = _COLUMN_LINE.match(line.strip())
+        if named:
+            columns.append((named.group(1), named.group(2).strip()))
+        else:
+            lines.append(line)
+    return _joined(lines), columns
+
+
+def _column(relation: str, column: str, text: str) -> str:
+    return f'comment on column "{relation}"."{column}" is {_string(text)}'
+
+
+def schema_comments(schema: str, suffix: str = "") -> list[str]:
+    """``COMMENT ON`` statements for the tables, views and columns a ``.sql`` text creates
+    (``schema.sql``, a script's ``create [or replace] table NAME (`` with a column a line): the
+    ``--`` lines just above each describe it (``suffix`` added), a ``--`` after a column or a
+    ``-- column NAME: ...`` line above a view describes that column."""
     statements: list[str] = []
     block: list[str] = []
     table: str | None = None
@@ -38,11 +68,13 @@ def schema_comments(schema: str) -> list[str]:
         stripped = line.strip()
         view = re.match(r"create or replace view (\w+) as$", stripped)
         if view and table is None:
-            if _joined(block):
-                statements.append(f"comment on view {view.group(1)} is {_string(_joined(block))}")
+            text, columns = _split(block)
+            if text:
+                statements.append(f"comment on view {view.group(1)} is {_string(text + suffix)}")
+            statements.extend(_column(view.group(1), c, note) for c, note in columns)
             block = []
             continue
-        opened = re.match(r"create table (\w+) \($", stripped)
+        opened = re.match(r"create (?:or replace )?table (?:if not exists )?(\w+) \($", stripped)
         if opened:
             table, inside = opened.group(1), []
             continue
@@ -52,22 +84,23 @@ def schema_comments(schema: str) -> list[str]:
         if stripped.startswith(")"):
             text = _joined(block + inside)
             if text:
-                statements.append(f"comment on table {table} is {_string(text)}")
+                statements.append(f"comment on table {table} is {_string(text + suffix)}")
             table, block = None, []
             continue
         if stripped.startswith("--"):
             inside.append(stripped[2:])
             continue
-        column = re.match(r"(\w+)\s+([^-]*?)(?:--\s*(.*))?$", stripped)
+        column = re.match(r"(\"?\w+\"?)\s+([^-]*?)(?:--\s*(.*))?$", stripped)
         if column and column.group(1) != "primary":
             note = (column.group(3) or "").strip() or ("key" if "primary key" in column.group(2) else "")
             if note:
-                statements.append(f"comment on column {table}.{column.group(1)} is {_string(note)}")
+                statements.append(_column(table, column.group(1).strip('"'), note))
     return statements
 
 
-def rules_comments(rules_text: str, tables: Iterable[str]) -> list[str]:
-    """``COMMENT ON TABLE`` for each of ``tables`` that ``rules_text`` declares after ``//`` lines."""
+def rules_comments(rules_text: str, tables: Iterable[str], suffix: str = " (foonkb derive)") -> list[str]:
+    """``COMMENT ON`` each of ``tables`` that ``rules_text`` declares after ``//`` lines, and on
+    its columns, from the block's ``column NAME: ...`` lines."""
     wanted = set(tables)
     statements = []
     block: list[str] = []
@@ -77,8 +110,11 @@ def rules_comments(rules_text: str, tables: Iterable[str]) -> list[str]:
             block.append(stripped[2:])
             continue
         declared = re.match(r"\.decl\s+(\w+)\s*\(", stripped)
-        if declared and declared.group(1) in wanted and _joined(block):
-            statements.append(f'comment on table "{declared.group(1)}" is {_string(_joined(block) + " (foonkb derive)")}')
+        if declared and declared.group(1) in wanted:
+            text, columns = _split(block)
+            if text:
+                statements.append(f'comment on table "{declared.group(1)}" is {_string(text + suffix)}')
+            statements.extend(_column(declared.group(1), c, note) for c, note in columns)
         block = []
     return statements
 

@@ -84,10 +84,8 @@ def _comment_derived(con: duckdb.DuckDBPyConnection, counts: dict[str, int], use
     from foonkb import comments
 
     comments.apply(con, comments.rules_comments(rules_text(RULES_FILE), counts))
-    choice = comments.header_comment(query_text("plan/choice.sql"))
-    for table_name in CHOICE_TABLES:
-        comments.comment_table(con, table_name, f"{choice} (foonkb derive)")
-    comments.comment_table(con, "derivation", comments.header_comment(query_text("derive/derivation.sql")))
+    comments.apply(con, comments.schema_comments(query_text("plan/choice.sql"), " (foonkb derive)"))
+    comments.apply(con, comments.schema_comments(query_text("derive/derivation.sql")))
     for relation, path in user:
         comments.comment_table(con, relation, f"made by foonkb derive --rules from {path}")
 

@@ -30,7 +30,8 @@ from typing import Any
 
 import duckdb
 
-from foonkb.comments import comment_table, header_comment
+from foonkb.comments import apply as apply_comments
+from foonkb.comments import comment_table, schema_comments
 from foonkb.database import one_line, relations, transaction
 from foonkb.datalog import CheckedProgram, DatalogError, Evaluator, check_program, choose_engine, compile_file, output_files
 from foonkb.datalog.facts_io import SQL_TYPES, read_outputs, uncarried_symbol, write_fact_file
@@ -283,7 +284,7 @@ def store_outputs(con: duckdb.DuckDBPyConnection, run: DatalogRun, program: str)
     writable(con, run.checked)
     with transaction(con, "datalog --db"):
         con.execute(query_text("datalog/outputs.sql"))
-        comment_table(con, OUTPUTS_TABLE, header_comment(query_text("datalog/outputs.sql")))
+        apply_comments(con, schema_comments(query_text("datalog/outputs.sql")))
         for relation in run.results:
             write_table(con, run, relation)
             comment_table(con, relation, f"made by foonkb datalog --db from {program}")

@@ -51,8 +51,8 @@ def schema_markdown(con: duckdb.DuckDBPyConnection) -> str:
     views = con.execute(query_text("catalog/view_comments.sql")).fetchall()
     lines += ["", "## Views"]
     for name, comment in views:
-        lines += ["", f"### `{name}`", "", comment or "(no comment)", "", "| column | type |", "| --- | --- |"]
-        lines += [f"| `{c}` | {k} |" for c, k, _ in columns.get(name, [])]
+        lines += ["", f"### `{name}`", "", comment or "(no comment)", "", "| column | type | about |", "| --- | --- | --- |"]
+        lines += [f"| `{c}` | {k} | {_cell(note)} |" for c, k, note in columns.get(name, [])]
     return "\n".join(lines) + "\n"
 
 

@@ -40,7 +40,9 @@ def test_every_table_load_and_derive_write_has_a_comment(sample_derived_db):
     expected = set(BASE_TABLES) | {"reachable", "feasible", "depth", "blocked", "missing", "derivation", *CHOICE_TABLES}
     assert expected <= set(found)
     assert [t for t, text in found.items() if not text] == []
-    assert found["units"] == "Distinct functional units, numbered in order of first appearance."
+    assert found["units"] == (
+        "One row per distinct functional unit (motion, set of inputs, set of outputs), numbered in order of first appearance."
+    )
     assert found["reachable"].startswith("reachable(object_id): the kitchen has it") and found["reachable"].endswith("(foonkb derive)")
     con = duckdb.connect(str(sample_derived_db), read_only=True)
     try:
@@ -141,7 +143,7 @@ def test_user_outputs_say_what_made_them(run, sample_derived_db, tmp_path):
     found = comments(db)
     assert found["mine"] == f"made by foonkb datalog --db from {program}"
     assert found["derived_mine"] == f"made by foonkb derive --rules from {rules}"
-    assert found["datalog_outputs"].startswith("What `foonkb datalog PROGRAM --db KB` stored")
+    assert found["datalog_outputs"].startswith("One row per table `foonkb datalog PROGRAM --db KB` stored")
 
 
 @pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')

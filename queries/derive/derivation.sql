@@ -1,15 +1,12 @@
--- What `foonkb derive` stored: one row per table (the rules' outputs and the planner's choice
--- tables), its row count, the engine that made it ('sql' for the choice tables), the evaluation
--- time, when, and the fingerprint of the base tables it was derived from
--- (queries/derive/fingerprint.sql). A load drops exactly the tables listed here, with the
--- knowledge base they were derived from. `stale` is set when `foonkb sql --write` changed the base
--- tables since (it compares the fingerprint before it commits); planning refuses stale tables.
+-- One row per table `foonkb derive` stored (the rules' outputs and the planner's choice tables):
+-- how many rows, which engine made it, how long it took, when, and from which base tables. A
+-- load drops exactly the tables listed here, with the knowledge base they were derived from.
 create or replace table derivation (
-    relation         varchar,
-    "rows"           bigint,
-    engine           varchar,
-    seconds          double,
-    derived_at       timestamp,
-    base_fingerprint ubigint,
-    stale            boolean default false
+    relation         varchar,               -- the table derive stored
+    "rows"           bigint,                -- its row count
+    engine           varchar,               -- souffle or duckdb for the rules' outputs, 'sql' for the choice tables
+    seconds          double,                -- the evaluation's time
+    derived_at       timestamp,             -- when derive stored it
+    base_fingerprint ubigint,               -- the base tables it was derived from (queries/derive/fingerprint.sql)
+    stale            boolean default false  -- true once `foonkb sql --write` changed the base tables since: planning refuses it
 );

@@ -20,10 +20,25 @@ union all select 'paper-idfs', * from candidates_paper_idfs
 union all select 'paper-h1', * from candidates_paper_h1
 union all select 'paper-h2', * from candidates_paper_h2;
 
-create or replace table choice (strategy varchar, object_id integer, unit_id integer);
+-- One row per greedy strategy and object a unit produces (kitchen items left out): the unit that
+-- strategy plans the object with, the one of its candidates with the lowest preference, then
+-- the lowest unit id.
+create or replace table choice (
+    strategy  varchar,  -- idfs, h1, h2, paper-idfs, paper-h1 or paper-h2
+    object_id integer,  -- -> objects: the object to make
+    unit_id   integer   -- -> units: the unit the strategy makes it with
+);
 
--- The required inputs of every unit with their written position: what a chosen unit gives its object.
-create or replace table required_input as
+-- One row per input a unit requires (the rules' `required`: a utensil its ingredient stands for
+-- is not required), with the input's written position: the edges from a chosen unit to the
+-- objects it needs, which a task tree closes over, shared by every strategy.
+create or replace table required_input (
+    unit_id         integer,  -- -> units
+    position        integer,  -- the input's position in unit_inputs (0-based, as first written)
+    input_object_id integer   -- -> objects: the required input (objects.object_id)
+);
+
+insert into required_input
 select r.unit_id, i.position, r.object_id as input_object_id
 from required r
 join unit_inputs i using (unit_id, object_id)
