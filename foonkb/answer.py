@@ -244,12 +244,27 @@ class Answer:
         return f"step {failure.step} ({failure.motion}) needs {lacking}, which no earlier step makes ({order})"
 
     def explanation_lines(self) -> list[str]:
-        """For a goal that cannot be made: the blocked objects and the fewest kitchen additions."""
+        """For a goal that cannot be made: a first line saying so and, where the search found one,
+        what to add; then the blocked objects and every smallest set of kitchen additions."""
         tree = self.tree
-        lines = [f"{tree.goal.obj.describe()} cannot be made from this kitchen."]
+        lines = [self._headline()]
         lines.append(f"Blocked ({len(tree.blocked)} objects its trees would need, none reachable):")
         lines.extend(f"  {obj.describe()}" for obj in tree.blocked)
         return lines + self.additions_lines()
+
+    def _headline(self) -> str:
+        goal = self.tree.goal.obj.describe()
+        search = self.additions_search
+        if self.additions:
+            first = " + ".join(obj.describe() for obj in self.additions[0])
+            others = len(self.additions) - 1
+            more = {0: "", 1: " (or the other smallest addition listed below)"}.get(
+                others, f" (or any of the {others} other smallest additions listed below)"
+            )
+            return f"{goal} cannot be made from this kitchen; add {first} to the kitchen to make it{more}."
+        if search is not None and search.complete:
+            return f"{goal} cannot be made from this kitchen, and no kitchen addition short of the goal itself makes it."
+        return f"{goal} cannot be made from this kitchen."
 
     def additions_lines(self) -> list[str]:
         """The fewest kitchen additions (every smallest set), or why there are none."""

@@ -253,7 +253,7 @@ def load(
     elapsed = time.perf_counter() - started
     added = f" ({result.files - result.appended_to} added)" if append else ""
     click.echo(
-        f"loaded {result.units} units, {result.objects} objects from {result.files} file(s){added} "
+        f"loaded {result.counted()} from {result.files} file(s){added} "
         f"into {db_path} in {elapsed:.2f} s"
     )
     for role, path in sidecars.__dict__.items():

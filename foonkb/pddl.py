@@ -37,7 +37,10 @@ UNRATED_COST = 1_000_000  # a motion motion.txt does not rate (success 0): only 
 # of independent steps does not matter: stubborn sets prune those orders (a safe partial-order
 # reduction; optimality is kept). Without them, a 46-step goal (beef stroganoff) ran past 200 s.
 SEARCH = "astar(lmcut(), pruning=atom_centric_stubborn_sets())"
-INSTALL_HINT = "Fast Downward is not installed: pip install 'foonkb[planning]' (unified-planning and up-fast-downward)"
+INSTALL_HINT = (
+    "Fast Downward is not installed: from a clone of foonkb, .venv/bin/pip install -e '.[planning]' "
+    "(unified-planning and up-fast-downward)"
+)
 
 
 @dataclass(frozen=True)

@@ -44,6 +44,7 @@ class Section:
     query: str  # under queries/analytics/
     needs_derive: bool = False
     plot: Plot | None = None
+    per_file: bool = False  # a question about each source file: one meaningless row on a merged FOON of one file
 
 
 SECTIONS = (
@@ -54,9 +55,9 @@ SECTIONS = (
     ),
     Section("Object frequency", "object_frequency.sql"),
     Section("State frequency", "state_frequency.sql"),
-    Section("Units per recipe", "units_per_recipe.sql"),
+    Section("Units per recipe", "units_per_recipe.sql", per_file=True),
     Section("Most shared intermediate objects", "shared_intermediates.sql"),
-    Section("Recipes per dish", "recipes_per_dish.sql"),
+    Section("Recipes per dish", "recipes_per_dish.sql", per_file=True),
     Section("Names that look like typos", "label_lint.sql"),
     Section("Goals the kitchen can reach", "goal_reachability.sql", needs_derive=True),
     Section(
@@ -67,6 +68,19 @@ SECTIONS = (
     ),
     Section("Kitchen items the most trees need", "kitchen_unlocks.sql", needs_derive=True),
 )
+
+
+def rerun_command(db_name: str, query: str) -> str:
+    """The command that reruns one analytics query (``foonkb sql --db DB --file ...``)."""
+    import shlex
+
+    return f"foonkb sql --db {shlex.quote(db_name)} --file queries/analytics/{query}"
+
+
+def source_files(con: duckdb.DuckDBPyConnection) -> int:
+    """How many source files the knowledge base was read from."""
+    ((files,),) = con.execute(query_text("catalog/source_files.sql")).fetchall()
+    return files
 
 
 def _pyplot():  # type: ignore[no-untyped-def]
@@ -197,22 +211,28 @@ def write_report(
         stats = run_script(con, [("stats.sql", query_text("stats.sql"))], {})
         parts = [
             f"# foonkb report: {Path(db_name).name}\n",
-            (
-                "Every table comes from a query file under `queries/`; rerun one with\n"
-                f"`foonkb sql --db {db_name} -f queries/analytics/FILE.sql`.\n"
-            ),
+            "Every table comes from a query file under `queries/analytics/`; each section names the command that reruns it.\n",
             "## Overview\n",
             markdown_table(["measure", "value"], [[c.replace("_", " "), v] for c, v in zip(stats.columns, stats.rows[0])]),
         ]
         if not derived:
             parts.append(f"\nReachability sections are left out: run `foonkb derive --db {db_name}` first.\n")
+        one_file = source_files(con) < 2
+        skipped = [s.title for s in SECTIONS if s.per_file and one_file]
+        if skipped:
+            parts.append(
+                f"\n{' and '.join(skipped)} are left out: they count each source file as a recipe, and this knowledge "
+                "base was read from one file (a merged FOON, such as the universal FOON), so they would give one row "
+                "about that file.\n"
+            )
         for section in SECTIONS:
-            if section.needs_derive and not derived:
+            if (section.needs_derive and not derived) or section.title in skipped:
                 continue
             progress(section.title)
             sql = query_text(f"analytics/{section.query}")
             result = run_script(con, [(section.query, sql)], {})
-            parts.append(f"\n## {section.title}\n\n{_header_comment(sql)} (`queries/analytics/{section.query}`)\n")
+            rerun = rerun_command(db_name, section.query)
+            parts.append(f"\n## {section.title}\n\n{_header_comment(sql)} (`queries/analytics/{section.query}`: `{rerun}`)\n")
             if section.plot is not None and result.rows:
                 _bar_chart(work / section.plot.file, section.plot, result.rows)
                 parts.append(f"\n![{section.title.lower()}]({section.plot.file})\n")

@@ -1,9 +1,11 @@
--- What a knowledge base holds: one row of counts.
+-- What a knowledge base holds: one row of counts. objects is count(*) of objects, as `foonkb load`
+-- says it; objects_in_units leaves out the kitchen items, goals and dishes no unit mentions.
 -- duckdb foon.duckdb < queries/stats.sql
 select
     (select count(*) from units)                                   as units,
     (select count(*) from unit_sources)                            as blocks_read,
-    (select count(*) from objects where in_foon)                   as objects,
+    (select count(*) from objects)                                 as objects,
+    (select count(*) from objects where in_foon)                   as objects_in_units,
     (select count(distinct motion) from units)                     as motions,
     (select count(*) from motions where success_rate is not null)  as motions_rated,
     (select count(*) from sources)                                 as recipes,

@@ -132,7 +132,9 @@ def test_a_notebook_sees_one_line_per_result():
     import foonkb
 
     with foonkb.connect(":memory:") as kb:
-        assert repr(kb.load(DATA)) == "<loaded 20 units, 50 objects from 5 file(s); 0 note(s)>"
+        assert repr(kb.load(DATA)) == (
+            "<loaded 20 units, 51 objects (50 in the units, 1 only in the kitchen, goals or dishes) from 5 file(s); 0 note(s)>"
+        )
         derived = repr(kb.derive(engine="duckdb"))  # auto would be souffle where the binary is
         assert derived.startswith("<derived by duckdb in ") and "reachable 46, depth 46" in derived and "\n" not in derived
         assert repr(kb.plan("tea")) == (

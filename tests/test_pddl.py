@@ -126,7 +126,10 @@ def test_without_the_extra_one_line_names_the_install(run, sample_derived_db, mo
     monkeypatch.setitem(sys.modules, "up_fast_downward", None)  # import fails, as where it is not installed
     result = run("plan", "tea", "-s", "pddl", "--db", sample_derived_db)
     assert result.exit_code == 1
-    assert result.stderr == "foonkb: Fast Downward is not installed: pip install 'foonkb[planning]' (unified-planning and up-fast-downward)\n"
+    assert result.stderr == (
+        "foonkb: Fast Downward is not installed: from a clone of foonkb, .venv/bin/pip install -e '.[planning]' "
+        "(unified-planning and up-fast-downward)\n"
+    )
 
 
 @pytest.mark.slow

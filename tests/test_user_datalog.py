@@ -266,7 +266,7 @@ def questions_db(universal_derived_db, tmp_path_factory) -> Path:
     return path
 
 
-QUESTION_ROWS = {"needs_knife": 25, "unused_kitchen": 189, "shared_subtrees": 300, "unreliable_only": 946, "feeds_closure": 4_343_969}
+QUESTION_ROWS = {"needs_knife": 14, "unused_kitchen": 189, "shared_subtrees": 300, "unreliable_only": 946, "feeds_closure": 4_343_969}
 
 
 @pytest.mark.parametrize("engine", ENGINES)

@@ -1,8 +1,9 @@
 -- Recipes per dish type: the dish a recipe makes is the label of the food its last unit puts
 -- somewhere (the first output inside a container, `garlic bread` in [plate], else the first
 -- output that is no bare tool), so three garlic bread recipes count as one dish with three
--- recipes. Meant for corpora of one file per recipe (foon-111, subgraphs); a recipe whose last
--- unit only switches the oven off shows as `oven`.
+-- recipes. Meant for corpora of one file per recipe (foon-111, subgraphs): on a merged FOON read
+-- from one file, such as the universal FOON, it is one meaningless row, and `foonkb report` leaves
+-- it out. A recipe whose last unit only switches the oven off shows as `oven`.
 --   foonkb sql --db foon.duckdb --file queries/analytics/recipes_per_dish.sql
 with last_block as (
     select source_id, max(block) as block from unit_sources group by source_id

@@ -1,5 +1,7 @@
 -- Which goals share a sub-tree? The SQL twin of rules/questions/shared_subtrees.dl: pairs of
--- goals whose backward closures hold a common unit, and how many.
+-- goals whose backward closures hold a common unit, and how many. The closure is every unit that
+-- makes the goal or, again and again, an input of such a unit (every alternative, feasible or
+-- not), not the task tree `foonkb plan` gives.
 --   duckdb foon.duckdb < queries/questions/shared_subtrees.sql
 with recursive goal_unit(goal_object_id, unit_id) as (
     select g.object_id, o.unit_id from goals g join unit_outputs o on o.object_id = g.object_id

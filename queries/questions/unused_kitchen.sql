@@ -1,4 +1,6 @@
--- Which kitchen items does no goal use? The SQL twin of rules/questions/unused_kitchen.dl.
+-- Which kitchen items does no goal use? The SQL twin of rules/questions/unused_kitchen.dl: kitchen
+-- objects no unit of any goal's backward closure takes (every alternative way of making each
+-- input, feasible or not), not the task trees `foonkb plan` gives.
 --   duckdb foon.duckdb < queries/questions/unused_kitchen.sql
 with recursive goal_unit(goal_object_id, unit_id) as (
     select g.object_id, o.unit_id from goals g join unit_outputs o on o.object_id = g.object_id
