@@ -119,6 +119,29 @@ def rules_comments(rules_text: str, tables: Iterable[str], suffix: str = " (foon
     return statements
 
 
+def declared_columns(
+    relation: str, attributes: Iterable[tuple[str, str]], rules_text: str | None, where: str
+) -> list[str]:
+    """``COMMENT ON`` each column of a table your program stored: the program's ``// column NAME:
+    ...`` line above the relation's ``.decl``, else the attribute as declared (its place and type)."""
+    named: dict[str, str] = {}
+    if rules_text is not None:
+        block: list[str] = []
+        for line in rules_text.splitlines():
+            stripped = line.strip()
+            if stripped.startswith("//"):
+                block.append(stripped[2:])
+                continue
+            declared = re.match(r"\.decl\s+(\w+)\s*\(", stripped)
+            if declared and declared.group(1) == relation:
+                named = dict(_split(block)[1])
+            block = []
+    return [
+        _column(relation, name, named.get(name) or f"attribute {n} of {relation} ({kind}), as {where} declares it")
+        for n, (name, kind) in enumerate(attributes, start=1)
+    ]
+
+
 def header_comment(sql_text: str) -> str:
     """The ``--`` lines a ``.sql`` file opens with, as one paragraph (usage lines left out)."""
     lines = []

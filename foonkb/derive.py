@@ -77,17 +77,19 @@ def _evaluate_souffle(con, checked, program: Path, jobs: int, time_limit: float 
         return read_outputs(con, checked.program, checked.column_types, out, "_souffle_")
 
 
-def _comment_derived(con: duckdb.DuckDBPyConnection, counts: dict[str, int], user: list[tuple[str, str]]) -> None:
+def _comment_derived(con: duckdb.DuckDBPyConnection, counts: dict[str, int], user: list[tuple[str, str, CheckedProgram, str]]) -> None:
     """``COMMENT ON`` the tables derive stored: the rules' comments above each ``.decl``, the
     header of the SQL that makes the choice tables and ``derivation``, and for your own rules,
-    the file (:mod:`foonkb.comments`)."""
+    the file and its columns (:mod:`foonkb.comments`)."""
     from foonkb import comments
 
     comments.apply(con, comments.rules_comments(rules_text(RULES_FILE), counts))
     comments.apply(con, comments.schema_comments(query_text("plan/choice.sql"), " (foonkb derive)"))
     comments.apply(con, comments.schema_comments(query_text("derive/derivation.sql")))
-    for relation, path in user:
+    for relation, path, checked, text in user:
         comments.comment_table(con, relation, f"made by foonkb derive --rules from {path}")
+        attributes = [(a.name, a.type) for a in checked.program.declarations[relation].attributes]
+        comments.apply(con, comments.declared_columns(relation, attributes, text, path))
 
 
 def user_rule_files(rules: str | Path | Sequence[str | Path]) -> list[Path]:
@@ -252,5 +254,5 @@ def _derive_into(
                 con.execute(f'drop table main."{relation}"')
         con.execute(query_text("derive/derivation.sql"))
         con.executemany(query_text("derive/record.sql"), records)
-        _comment_derived(con, counts, [(r, str(p)) for p, c, _ in compiled for r in sources_named(c)])
+        _comment_derived(con, counts, [(r, str(p), c, t) for p, c, t in compiled for r in sources_named(c)])
     return Derivation(used, seconds, counts)

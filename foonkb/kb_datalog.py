@@ -31,7 +31,7 @@ from typing import Any
 import duckdb
 
 from foonkb.comments import apply as apply_comments
-from foonkb.comments import comment_table, schema_comments
+from foonkb.comments import comment_table, declared_columns, schema_comments
 from foonkb.database import one_line, relations, transaction
 from foonkb.datalog import CheckedProgram, DatalogError, Evaluator, check_program, choose_engine, compile_file, output_files
 from foonkb.datalog.facts_io import SQL_TYPES, read_outputs, uncarried_symbol, write_fact_file
@@ -279,6 +279,15 @@ def write_table(con: duckdb.DuckDBPyConnection, run: DatalogRun, relation: str) 
     con.execute(f'create or replace table main."{relation}" as {run.named_select(relation)}')
 
 
+def _program_text(program: str) -> str | None:
+    """The text of a program given as a path (its ``// column`` lines name its columns), else None."""
+    path = Path(program)
+    try:
+        return path.read_text(encoding="utf-8") if path.is_file() else None
+    except (OSError, UnicodeDecodeError):
+        return None
+
+
 def store_outputs(con: duckdb.DuckDBPyConnection, run: DatalogRun, program: str) -> dict[str, int]:
     """Write every output relation as a table with its declared column names, one transaction."""
     writable(con, run.checked)
@@ -288,6 +297,8 @@ def store_outputs(con: duckdb.DuckDBPyConnection, run: DatalogRun, program: str)
         for relation in run.results:
             write_table(con, run, relation)
             comment_table(con, relation, f"made by foonkb datalog --db from {program}")
+            attributes = [(a.name, a.type) for a in run.checked.program.declarations[relation].attributes]
+            apply_comments(con, declared_columns(relation, attributes, _program_text(program), program))
             for statement in con.extract_statements(query_text("datalog/record.sql")):
                 wanted = set(statement.named_parameters)
                 values = {"relation": relation, "program": program, "rows": run.counts[relation],

@@ -40,11 +40,8 @@ def test_every_table_view_and_column_has_a_comment(commented):
     assert {"choice", "required_input", "derivation", "datalog_outputs", "blocked", "goals"} <= {t for t, _ in foonkbs}
     assert [t for t, c in tables if not c] == []
     assert [v for v, c in commented.execute(query_text("catalog/view_comments.sql")).fetchall() if not c] == []
-    uncommented = [
-        (t, c) for t, c, _, note in commented.execute(query_text("catalog/column_comments.sql")).fetchall()
-        if not note and t != "unused_kitchen"
-    ]
-    assert uncommented == []
+    columns = commented.execute(query_text("catalog/column_comments.sql")).fetchall()
+    assert [(t, c) for t, c, _, note in columns if not note] == []  # yours too: unused_kitchen's
 
 
 def test_every_column_of_every_derived_table_has_a_comment(commented):
@@ -87,3 +84,36 @@ def test_the_goal_id_columns_say_which_id_they_hold(commented):
     assert "blocked.goal_object_id" in notes[("goals", "object_id")]
     right = "select count(*) from goals g join blocked b on g.object_id = b.goal_object_id"
     assert commented.execute(right).fetchall() == [(3,)]
+
+
+def test_the_columns_of_your_tables_are_commented_too(run, sample_derived_db, tmp_path):
+    """A table your program stored (datalog --db, derive --rules): its `// column NAME:` lines
+    name its columns, else each says where it is declared."""
+    import shutil
+
+    db = tmp_path / "kb.duckdb"
+    shutil.copy(sample_derived_db, db)
+    program = tmp_path / "mine.dl"
+    program.write_text(
+        ".decl goal(object_id:number)\n.input goal\n"
+        "// mine(object_id, tag): the goals, tagged.\n// column object_id: a goal's object (-> objects)\n"
+        '.decl mine(object_id:number, tag:symbol)\nmine(o, "g") :- goal(o).\n.output mine\n'
+    )
+    assert run("datalog", program, "--db", db).exit_code == 0
+    rules = tmp_path / "derived_mine.dl"
+    rules.write_text(program.read_text().replace("mine", "derived_mine"))
+    assert run("derive", "--db", db, "--rules", rules).exit_code == 0
+    con = duckdb.connect(str(db), read_only=True)
+    try:
+        notes = con.execute(
+            "select table_name, column_name, comment from duckdb_columns() "
+            "where table_name in ('mine', 'derived_mine') order by table_name, column_index"
+        ).fetchall()
+    finally:
+        con.close()
+    assert notes == [
+        ("derived_mine", "object_id", "a goal's object (-> objects)"),
+        ("derived_mine", "tag", f"attribute 2 of derived_mine (symbol), as {rules} declares it"),
+        ("mine", "object_id", "a goal's object (-> objects)"),
+        ("mine", "tag", f"attribute 2 of mine (symbol), as {program} declares it"),
+    ]
