@@ -210,3 +210,16 @@ def test_the_readmes_steps_join_is_ordered(sample_derived_db):
         kb.plan("scrambled eggs").to_relation("steps")
         rows = kb.sql(query).fetchall()
     assert [step for step, _ in rows] == [1, 2, 3]
+
+
+def test_the_hints_of_two_refusals_run_once_their_placeholder_is_filled(run, sample_derived_db, tmp_path):
+    """`sql -f FILE` names the --file to give; a missing database names the load that creates it."""
+    refused = run("sql", "--db", sample_derived_db, "-f", "queries/analytics/motion_frequency.sql")
+    assert refused.exit_code == 2
+    (given,) = re.findall(r"give the file with (--file \S+)", refused.output)
+    assert run("sql", "--db", sample_derived_db, *shlex.split(given)).exit_code == 0
+    missing = tmp_path / "new.duckdb"
+    refused = run("plan", "tea", "--db", missing)
+    (hint,) = re.findall(r"create it with '(foonkb load FOON_FILES --db [^']+)'", refused.output)
+    _run_hint(hint.replace("FOON_FILES", str(DATA)), tmp_path)
+    assert missing.exists()
