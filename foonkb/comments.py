@@ -7,7 +7,7 @@ The texts are the comments already written where each table is defined, so there
   the view ``object_text``: ``queries/load/object_text.sql``, its columns in ``-- column NAME: ...``
   lines;
 * derived tables: ``rules/reachability.dl`` — the ``//`` lines above each ``.decl``, its columns in
-  ``// column NAME: ...`` lines;
+  ``// column NAME: ...`` lines (how the rules compute a relation is told below its ``.decl``);
 * catalog tables (``derivation``, ``datalog_outputs``) and the planner's choice tables
   (``choice``, ``required_input``): the ``--`` lines above the ``create table`` in the ``.sql``
   file that creates them, and the ``--`` after each column, as in ``schema.sql``.

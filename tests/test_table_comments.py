@@ -62,7 +62,8 @@ def test_no_two_tables_share_a_comment_and_none_is_a_script_header(commented):
     texts = [c for _, c in tables]
     assert len(set(texts)) == len(texts), [t for t, c in tables if texts.count(c) > 1]
     for table, text in tables:
-        for header in ("run the six", "million rows", "foonkb sql --db", "duckdb foon.duckdb", "This script"):
+        for header in ("run the six", "million rows", "foonkb sql --db", "duckdb foon.duckdb", "This script",
+                       "chain_depth", "Closing backwards"):  # how a script runs or a rule computes: not what a row is
             assert header not in text, (table, text)
     comments = dict(tables)
     assert comments["required_input"].startswith("One row per input a unit requires")
