@@ -183,3 +183,21 @@ def test_a_plans_goal_with_its_ids_plans_again_and_a_wrong_id_is_refused(run, sa
         f"foonkb: goal: scrambled eggs (cooked) in [frying pan] is object {goal['object_id']}, "
         f"not object_id {goal['object_id'] + 1}"
     )
+
+
+def test_every_object_of_the_knowledge_base_is_found_by_its_identity(sample_derived_db):
+    """queries/api/object_ids.sql (what adapt's nodes are given their ids by) finds each object of
+    the knowledge base as itself, and an object it does not hold not at all."""
+    from foonkb.loader.model import FoonObject
+    from foonkb.plan import Planner
+
+    con = duckdb.connect(str(sample_derived_db), read_only=True)
+    try:
+        planner = Planner(con)
+        objects = planner.objects(i for (i,) in con.execute("select object_id from objects").fetchall())
+        reordered = {i: FoonObject(o.label, o.states[::-1], o.ingredients[::-1], o.container) for i, o in objects.items()}
+        found = planner.ids_of([*reordered.values(), FoonObject("egg", ("whole",), (), "salad bowl")])
+    finally:
+        con.close()
+    assert len(objects) == 51
+    assert found == {o.key: i for i, o in reordered.items()}
