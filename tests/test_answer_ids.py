@@ -189,6 +189,7 @@ def test_every_object_of_the_knowledge_base_is_found_by_its_identity(sample_deri
     """queries/api/object_ids.sql (what adapt's nodes are given their ids by) finds each object of
     the knowledge base as itself, and an object it does not hold not at all."""
     from foonkb.loader.model import FoonObject
+
     from foonkb.plan import Planner
 
     con = duckdb.connect(str(sample_derived_db), read_only=True)
