@@ -56,7 +56,7 @@ SECTIONS = (
     Section("Object frequency", "object_frequency.sql"),
     Section("State frequency", "state_frequency.sql"),
     Section("Units per recipe", "units_per_recipe.sql", per_file=True),
-    Section("Most shared intermediate objects", "shared_intermediates.sql"),
+    Section("Most shared intermediate objects", "shared_intermediates.sql", per_file=True),
     Section("Recipes per dish", "recipes_per_dish.sql", per_file=True),
     Section("Names that look like typos", "label_lint.sql"),
     Section("Goals the kitchen can reach", "goal_reachability.sql", needs_derive=True),
@@ -221,9 +221,9 @@ def write_report(
         skipped = [s.title for s in SECTIONS if s.per_file and one_file]
         if skipped:
             parts.append(
-                f"\n{' and '.join(skipped)} are left out: they count each source file as a recipe, and this knowledge "
-                "base was read from one file (a merged FOON, such as the universal FOON), so they would give one row "
-                "about that file.\n"
+                f"\n{', '.join(skipped[:-1])} and {skipped[-1]} are left out: they count each source file as a "
+                "recipe, and this knowledge base was read from one file (a merged FOON, such as the universal FOON), "
+                "so they would tell nothing (one row about that file, or none).\n"
             )
         for section in SECTIONS:
             if (section.needs_derive and not derived) or section.title in skipped:

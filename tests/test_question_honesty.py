@@ -117,11 +117,12 @@ def test_the_report_of_a_one_file_foon_leaves_out_the_per_file_questions(run, tm
     assert run("load", DATA / "recipes" / "scrambled_eggs.txt", "--db", db).exit_code == 0
     assert run("report", "--db", db, "-o", tmp_path / "report").exit_code == 0
     text = (tmp_path / "report" / "report.md").read_text()
-    assert "## Units per recipe" not in text and "## Recipes per dish" not in text
+    for title in ("Units per recipe", "Most shared intermediate objects", "Recipes per dish"):
+        assert f"## {title}" not in text
     assert (
-        "Units per recipe and Recipes per dish are left out: they count each source file as a recipe, and this "
-        "knowledge base was read from one file (a merged FOON, such as the universal FOON), so they would give one "
-        "row about that file."
+        "Units per recipe, Most shared intermediate objects and Recipes per dish are left out: they count each "
+        "source file as a recipe, and this knowledge base was read from one file (a merged FOON, such as the "
+        "universal FOON), so they would tell nothing (one row about that file, or none)."
     ) in text
     hints = [c for c in re.findall(r"`(foonkb [^`]+)`", text) if " --" in c]
     assert f"foonkb derive --db {db}" in hints  # the reachability sections wait for derive
@@ -223,3 +224,13 @@ def test_the_hints_of_two_refusals_run_once_their_placeholder_is_filled(run, sam
     (hint,) = re.findall(r"create it with '(foonkb load FOON_FILES --db [^']+)'", refused.output)
     _run_hint(hint.replace("FOON_FILES", str(DATA)), tmp_path)
     assert missing.exists()
+
+
+@pytest.mark.slow
+def test_the_per_file_questions_tell_nothing_on_the_universal_foon(run, universal_derived_db):
+    """Why the report leaves them out of a one-file FOON: one row about the file, or none."""
+    rows = {
+        name: len(json.loads(run("sql", "--db", universal_derived_db, "--file", f"queries/analytics/{name}.sql", "-f", "json").stdout))
+        for name in ("units_per_recipe", "recipes_per_dish", "shared_intermediates")
+    }
+    assert rows == {"units_per_recipe": 1, "recipes_per_dish": 1, "shared_intermediates": 0}

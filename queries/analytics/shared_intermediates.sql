@@ -1,7 +1,9 @@
 -- The most shared intermediate objects: objects some recipe makes (an output of one of its units,
 -- bare tools excluded) that units of other recipes take as input. One row per object, with the
 -- number of other recipes that use it and of recipes that make it (the first three named). The
--- object is its readable line (the object_text view).
+-- object is its readable line (the object_text view). Meant for corpora of one file per recipe
+-- (foon-111, subgraphs): on a merged FOON read from one file, such as the universal FOON, there
+-- are no other recipes and it gives no row, and `foonkb report` leaves it out.
 --   foonkb sql --db foon.duckdb --file queries/analytics/shared_intermediates.sql
 with made as (
     select distinct p.object_id, us.source_id
