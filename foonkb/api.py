@@ -121,7 +121,7 @@ class KnowledgeBase:
         memory_limit: str | None = None,
     ):  # type: ignore[no-untyped-def]
         """Load FOON files or folders (``foonkb load``); returns a LoadResult (``.units``,
-        ``.objects``, ``.files``, ``.notes``, ``.skipped``, ``.sidecars``). ``memory_limit`` ('3GB')
+        ``.objects``, ``.objects_in_units``, ``.files``, ``.notes``, ``.skipped``, ``.sidecars``). ``memory_limit`` ('3GB')
         caps DuckDB's memory during the load, and is put back after."""
         from foonkb.loader import Sidecars, load_into
 

@@ -135,21 +135,22 @@ class LoadResult:
     """What a load stored, and the side files it took (given or found in the folders)."""
 
     units: int  # distinct functional units
-    objects: int  # distinct objects the FOON's units mention (objects.in_foon)
+    objects: int  # rows of objects (count(*)): the units' objects and those no unit mentions
     files: int  # source files, appended ones included
     notes: int  # load_warnings of kind 'note'
     skipped: tuple[InputError, ...]  # blocks --skip-bad-blocks left out
     sidecars: Sidecars
     appended_to: int = 0  # with append: the source files the knowledge base held before
     ignored: tuple[Path, ...] = ()  # lookup tables of approximate retrieval, left out (RETRIEVAL_TABLES)
-    unmentioned: int = 0  # objects no unit mentions: kitchen items, goals and dishes the FOON lacks
+    objects_in_units: int = 0  # objects the FOON's units mention (objects.in_foon)
 
     def counted(self) -> str:
         """What was stored, as ``load`` says it: ``2376 units, 4306 objects (4305 in the units, 1
         only in the kitchen, goals or dishes)``; the objects are ``count(*)`` of ``objects``."""
-        text = f"{self.units} units, {self.objects + self.unmentioned} objects"
-        if self.unmentioned:
-            text += f" ({self.objects} in the units, {self.unmentioned} only in the kitchen, goals or dishes)"
+        text = f"{self.units} units, {self.objects} objects"
+        if self.objects != self.objects_in_units:
+            others = self.objects - self.objects_in_units
+            text += f" ({self.objects_in_units} in the units, {others} only in the kitchen, goals or dishes)"
         return text
 
     def __repr__(self) -> str:
@@ -252,13 +253,13 @@ def _stage(
 
 def _result(con: duckdb.DuckDBPyConnection, staged: _Staged, paths: Sequence[str | Path]) -> LoadResult:
     """What the load stored, read back from the tables it wrote."""
-    ((units, objects, unmentioned, files, notes),) = con.execute(query_text("load/counts.sql")).fetchall()
+    ((units, objects, in_units, files, notes),) = con.execute(query_text("load/counts.sql")).fetchall()
     skipped = tuple(
         InputError(path, line or None, message)
         for path, line, message in con.execute(query_text("load/skipped_blocks.sql")).fetchall()
     )
     return LoadResult(
-        units, objects, files, notes, skipped, staged.sidecars, staged.appended_to, tuple(retrieval_tables(paths)), unmentioned
+        units, objects, files, notes, skipped, staged.sidecars, staged.appended_to, tuple(retrieval_tables(paths)), in_units
     )
 
 

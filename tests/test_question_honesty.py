@@ -171,6 +171,9 @@ def test_load_counts_the_objects_count_star_gives(run, tmp_path):
         assert con.execute("select count(*) from objects").fetchall() == [(51,)]
     finally:
         con.close()
+    with foonkb.connect(tmp_path / "api.duckdb") as kb:
+        loaded = kb.load(DATA)
+    assert (loaded.objects, loaded.objects_in_units) == (51, 50)
 
 
 def test_the_install_hint_of_plan_s_pddl_is_the_readmes_install():
