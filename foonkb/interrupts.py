@@ -91,15 +91,25 @@ def signals_held(
         if on_signal is not None:
             on_signal(number)
 
-    previous = {}
-    for number in numbers:
-        if signal.getsignal(number) not in (signal.SIG_IGN, None):
-            previous[number] = signal.signal(number, note)
-    try:
+    previous: dict[int, object] = {}
+    try:  # a signal whose handler raises meanwhile (SIGTERM's) puts back those set already
+        for number in numbers:
+            if signal.getsignal(number) not in (signal.SIG_IGN, None):
+                previous[number] = signal.signal(number, note)
         yield received
     finally:
-        for number, handler in previous.items():
-            signal.signal(number, handler)
+        _put_back(list(previous.items()))
+
+
+def _put_back(handlers: list[tuple[int, object]]) -> None:
+    """Set each signal's handler again, every one even when a signal that comes as the first is
+    put back raises (a Ctrl-C: SIGTERM's handler stayed the note, and a later SIGTERM was lost)."""
+    if handlers:
+        (number, handler), rest = handlers[0], handlers[1:]
+        try:
+            signal.signal(number, handler)  # type: ignore[arg-type]
+        finally:
+            _put_back(rest)
 
 
 def watch(con: duckdb.DuckDBPyConnection) -> duckdb.DuckDBPyConnection:

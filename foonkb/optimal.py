@@ -318,6 +318,7 @@ def solve_interruptibly(control: Any, on_model: Callable[[Any], bool] | None = N
     A signal that is ignored stays ignored."""
     import signal
 
+    received: list[int] = []  # a KeyboardInterrupt before the signals are held has nothing to hand on
     try:
         with signals_held(on_signal=lambda _number: control.interrupt()) as received, interrupting(control):
             return control.solve(on_model=on_model)
@@ -373,9 +374,12 @@ class _Solver:
             return _Solve(None, False, None, [])
         # A synchronous solve, interrupted by a timer at the deadline (clingo's async handle costs
         # a quarter of a second per call in its wait loop).
+        # A daemon, started inside the try: a Ctrl-C can come while start() waits for the thread to
+        # run, and a timer left so held the process's exit until the deadline (25 s of --time-limit).
         timer = threading.Timer(remaining, control.interrupt)
-        timer.start()
+        timer.daemon = True
         try:
+            timer.start()
             result = solve_interruptibly(control, on_model)
         except RuntimeError as error:
             raise FoonkbError(f"clingo failed solving rules/{PROGRAM}: {error}") from None
