@@ -322,8 +322,7 @@ def private_temp_folder(prefix: str) -> str:
 
     from foonkb import leftovers
 
-    folder = tempfile.mkdtemp(prefix=prefix)
-    leftovers.note(folder)
+    folder, _ = leftovers.create(tempfile.gettempdir(), prefix, "", folder=True)  # noted before it is made
     atexit.register(shutil.rmtree, folder, True)
     return folder
 

@@ -8,11 +8,18 @@ whatever is still noted then. So too DuckDB's own spill files of this process: D
 them ``duckdb_temp_<pid>_...`` in a connection's temp directory (``DB.tmp`` beside a file) and
 removes them when it closes; a process that ends at once left them there for good (a later
 connection to the file does not remove another process's files).
+
+A staged output is noted *before* it is made (:func:`create`), and what is still noted when the
+process ends by way of ``sys.exit`` (Ctrl-C, SIGTERM, an error) is removed then too: a signal
+that came just as ``mkdtemp`` returned, or between a ``with``'s ``__enter__`` and its block, left
+an empty ``.OUT.xxxxxxxx.partial`` folder that no clean-up knew of (1 ``plan --all`` in 12).
 """
 
 from __future__ import annotations
 
+import atexit
 import os
+import secrets
 import shutil
 import threading
 
@@ -23,8 +30,34 @@ _spill_folders: dict[str, bool] = {}  # a DuckDB temp directory: whether it was 
 
 def note(path: str | os.PathLike[str]) -> None:
     """``path`` (a file or a folder) is the command's own until :func:`forget`."""
+    global _swept_at_exit
     with _lock:
         _paths.add(os.fspath(path))
+        if not _swept_at_exit:
+            atexit.register(remove_noted, os.getpid())
+            _swept_at_exit = True
+
+
+_swept_at_exit = False
+
+
+def create(directory: str | os.PathLike[str], prefix: str, suffix: str, folder: bool = False) -> tuple[str, int]:
+    """A new file, open for writing (its descriptor), or folder (descriptor -1) in ``directory``,
+    named ``prefix``, eight random characters, ``suffix`` as ``tempfile`` names them, and readable
+    by its owner only; noted before it is made, so no moment leaves it unknown to the clean-up."""
+    for _ in range(100):
+        path = os.path.join(os.fspath(directory), f"{prefix}{secrets.token_hex(4)}{suffix}")
+        note(path)
+        try:
+            if folder:
+                os.mkdir(path, 0o700)
+                return path, -1
+            return path, os.open(path, os.O_RDWR | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0), 0o600)
+        except OSError as error:
+            forget(path)  # not made: the name is another's (FileExistsError), or nothing could be
+            if not isinstance(error, FileExistsError):
+                raise
+    raise FileExistsError(f"{directory}: no free name {prefix}XXXXXXXX{suffix} in 100 tries")
 
 
 def forget(path: str | os.PathLike[str]) -> None:
@@ -47,8 +80,6 @@ def remove_all() -> None:
     import glob
 
     with _lock:
-        paths = sorted(_paths)
-        _paths.clear()
         spills = dict(_spill_folders)
     for folder, was_there in spills.items():
         for spilled in glob.glob(os.path.join(glob.escape(folder), f"duckdb_temp_{os.getpid()}_*")):
@@ -61,6 +92,17 @@ def remove_all() -> None:
                 os.rmdir(folder)  # only when empty: another process's files stay
             except OSError:
                 pass
+    remove_noted()
+
+
+def remove_noted(pid: int | None = None) -> None:
+    """Remove every path still noted (as the process ends: ``atexit``), and forget them; given
+    ``pid``, only in that process (a forked child's exit leaves its parent's paths alone)."""
+    if pid is not None and pid != os.getpid():
+        return
+    with _lock:
+        paths = sorted(_paths)
+        _paths.clear()
     for path in paths:
         if os.path.isdir(path) and not os.path.islink(path):
             shutil.rmtree(path, ignore_errors=True)

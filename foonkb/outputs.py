@@ -14,7 +14,6 @@ import os
 import re
 import shutil
 import stat
-import tempfile
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
@@ -82,8 +81,7 @@ def write_file(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (),
         mode = 0o666 & ~_umask()
     with _named(path):
         target.parent.mkdir(parents=True, exist_ok=True)
-        descriptor, partial = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".partial")
-    leftovers.note(partial)
+        partial, descriptor = leftovers.create(target.parent, f".{target.name}.", ".partial")
     try:
         with _named(path):
             with os.fdopen(descriptor, "wb") as handle:
@@ -140,8 +138,8 @@ class OutputFolder:
         parent = self.folder.resolve().parent
         with _named(self.folder):
             parent.mkdir(parents=True, exist_ok=True)
-            self.staging = Path(tempfile.mkdtemp(dir=parent, prefix=f".{self.folder.name or 'out'}.", suffix=".partial"))
-        leftovers.note(self.staging)
+            staging, _ = leftovers.create(parent, f".{self.folder.name or 'out'}.", ".partial", folder=True)
+        self.staging = Path(staging)
         return self
 
     def __exit__(self, kind: type[BaseException] | None, error: BaseException | None, _tb: object) -> None:
