@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import contextlib
 import functools
+import os
 import re
 import signal
 import threading
@@ -272,14 +273,37 @@ def _put_memory_limit_back(con: duckdb.DuckDBPyConnection, before: str) -> None:
 
 
 def connect_new(db_path: str | Path) -> duckdb.DuckDBPyConnection:
-    """A connection to a new DuckDB file, readable by DuckDB 1.0 and newer (the caller checked it is absent)."""
-    return duckdb.connect(str(db_path), config={"storage_compatibility_version": STORAGE_VERSION})
+    """A connection to a new DuckDB file, readable by DuckDB 1.0 and newer (the caller checked it
+    is absent); if DuckDB fails to make it (a full disk), what it made is removed again."""
+    with removed_if_failed(db_path):
+        return duckdb.connect(str(db_path), config={"storage_compatibility_version": STORAGE_VERSION})
+
+
+@contextlib.contextmanager
+def removed_if_failed(db_path: str | Path) -> Iterator[None]:
+    """If the block fails, the database file and its WAL are removed, each only if it was not
+    there before the block: DuckDB, failing to write a new file's header on a full disk, left it
+    with 0 or 4096 bytes, which every later load refused as not a DuckDB file."""
+    made = absent_files(db_path)
+    try:
+        yield
+    except BaseException:
+        for path in made:
+            path.unlink(missing_ok=True)
+        raise
+
+
+def absent_files(db_path: str | Path) -> list[Path]:
+    """The database file and its WAL, those of them that are not there now."""
+    return [p for p in (Path(db_path), Path(f"{db_path}.wal")) if not os.path.lexists(p)]
 
 
 def create_database(db_path: str | Path) -> None:
-    """Create an empty DuckDB file readable by DuckDB 1.0 and newer (the caller checked it is absent)."""
+    """Create an empty DuckDB file readable by DuckDB 1.0 and newer (the caller checked it is
+    absent); one that fails leaves no file."""
     try:
-        connect_new(db_path).close()
+        with removed_if_failed(db_path):
+            connect_new(db_path).close()
     except duckdb.Error as error:
         raise FoonkbError(f"{db_path}: cannot create the database ({one_line(error)})") from None
 

@@ -29,6 +29,7 @@ import duckdb
 
 from foonkb.database import (
     CommittedDespiteInterrupt,
+    absent_files,
     commit_count,
     connect_new,
     expected_columns,
@@ -304,9 +305,11 @@ def new_or_existing(db_path: str | Path) -> Iterator[duckdb.DuckDBPyConnection]:
     before is removed again (the load's transaction has undone the work in one that did)."""
     path = Path(db_path)
     existed = path.exists()
+    made = [] if existed else absent_files(path)  # removed again if the load fails
     try:
         # A new file is created in DuckDB 1.0's format on this very connection (nothing else has
-        # the file open yet, so its configuration cannot clash with another's).
+        # the file open yet, so its configuration cannot clash with another's); one that DuckDB
+        # fails to create (a full disk) is removed there.
         con = duckdb.connect(str(path)) if existed else connect_new(path)
     except duckdb.Error as error:
         raise InputError(path, None, f"cannot open database: {one_line(error)}") from None
@@ -317,12 +320,13 @@ def new_or_existing(db_path: str | Path) -> Iterator[duckdb.DuckDBPyConnection]:
         con.close()
         raise
     except BaseException:
-        con.close()
+        with contextlib.suppress(duckdb.Error):  # the block's own error is what to report
+            con.close()
         # Removed only when nothing was committed to it: a Ctrl-C after the commit leaves the new
         # knowledge base, and the command says it is saved.
-        if not existed and commit_count() == commits:
-            path.unlink(missing_ok=True)
-            Path(str(path) + ".wal").unlink(missing_ok=True)
+        if commit_count() == commits:
+            for made_file in made:
+                made_file.unlink(missing_ok=True)
         raise
     con.close()
 
