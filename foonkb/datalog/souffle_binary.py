@@ -16,6 +16,7 @@ import os
 import re
 import select
 import shutil
+import signal
 import subprocess
 import tempfile
 import threading
@@ -66,12 +67,40 @@ def run_souffle(
             command.append("-c")
         command.append(str(program))
         try:
-            result = subprocess.run(command, capture_output=True, text=True, check=False, timeout=time_limit)
+            returncode, stdout, stderr = _run_in_own_group(command, time_limit)
         except subprocess.TimeoutExpired:
             raise DatalogError(program, None, f"souffle stopped at the time limit of {time_limit:g} s") from None
-        if result.returncode != 0:
-            raise souffle_error(result.stderr or result.stdout, program, result.returncode)
+        if returncode != 0:
+            raise souffle_error(stderr or stdout, program, returncode)
         copies.finish()
+
+
+def _run_in_own_group(command: list[str], time_limit: float | None) -> tuple[int, str, str]:
+    """Run ``command`` in a process group of its own, and wait for it (up to ``time_limit``
+    seconds); its exit status, stdout and stderr. At the time limit, or on Ctrl-C or SIGTERM, the
+    whole group is killed: Soufflé's children too (a compiled program's binary, the C++ compiler),
+    which killing Soufflé alone left running on as orphans, holding our pipes open."""
+    process = subprocess.Popen(
+        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
+    )
+    try:
+        stdout, stderr = process.communicate(timeout=time_limit)
+    except BaseException:
+        _kill_group(process)
+        raise
+    return process.returncode, stdout, stderr
+
+
+def _kill_group(process: subprocess.Popen[str]) -> None:
+    """Kill ``process``'s whole group (it leads one: ``start_new_session``) and reap it."""
+    with contextlib.suppress(ProcessLookupError, PermissionError):
+        os.killpg(process.pid, signal.SIGKILL)
+    with contextlib.suppress(ProcessLookupError):
+        process.kill()  # it left the group itself (setsid): it goes all the same
+    process.wait()
+    for pipe in (process.stdout, process.stderr):
+        if pipe is not None:
+            pipe.close()
 
 
 class _Copies:
