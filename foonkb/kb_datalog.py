@@ -242,7 +242,7 @@ def _evaluate_souffle(
                     "Soufflé fact file cannot carry: run it with --engine duckdb",
                 )
             write_fact_file(con, sources[directive.relation], facts / filename, types, delimiter)
-        run_souffle(source_path, facts, out, jobs=jobs, time_limit=time_limit, outputs=output_files(checked))
+        run_souffle(source_path, facts, out, jobs=jobs, time_limit=time_limit, outputs=output_files(checked), shown_as=program.path)
         return read_outputs(con, program, checked.column_types, out, f"datalog_{next(_runs)}_")
 
 

@@ -46,17 +46,21 @@ def run_souffle(
     compiled: bool = False,
     time_limit: float | None = None,
     outputs: Sequence[str] | None = None,
+    shown_as: str | Path | None = None,
 ) -> None:
     """``souffle -F fact_dir -D out_dir [-j N] [-c] program``; its errors become DatalogError.
 
     ``outputs``: the file names (relative to ``out_dir``) of the program's ``.output`` relations.
     Given, they reach ``out_dir`` through our own checked writes (see the module docs), and a
-    write that fails raises OSError naming the file; None lets Soufflé write into ``out_dir``
-    itself, unchecked.
+    write that fails raises OSError naming the file; one that Soufflé, exiting 0, never wrote is
+    an error too (it writes every output, an empty one included). None lets Soufflé write into
+    ``out_dir`` itself, unchecked. ``shown_as``: the program as errors name it (what the user
+    gave, when ``program`` is a private copy of its text); default ``program``.
     """
     binary = souffle_path()
+    named = program if shown_as is None else shown_as
     if binary is None:
-        raise DatalogError(program, None, NO_SOUFFLE)
+        raise DatalogError(named, None, NO_SOUFFLE)
     problem = time_limit_problem(time_limit) if time_limit is not None else None
     if problem is not None:
         raise DatalogError("--time-limit", None, problem)
@@ -69,10 +73,17 @@ def run_souffle(
         try:
             returncode, stdout, stderr = _run_in_own_group(command, time_limit)
         except subprocess.TimeoutExpired:
-            raise DatalogError(program, None, f"souffle stopped at the time limit of {time_limit:g} s") from None
+            raise DatalogError(named, None, f"souffle stopped at the time limit of {time_limit:g} s") from None
         if returncode != 0:
-            raise souffle_error(stderr or stdout, program, returncode)
+            raise souffle_error(stderr or stdout, Path(named), returncode)
         copies.finish()
+        unwritten = copies.unwritten()
+        if unwritten:
+            raise DatalogError(
+                named, None,
+                f"souffle ({binary}) exited 0 without writing {', '.join(unwritten)}, which the program's "
+                ".output asks for; nothing was written",
+            )  # fmt: skip
 
 
 def _run_in_own_group(command: list[str], time_limit: float | None) -> tuple[int, str, str]:
@@ -109,6 +120,7 @@ class _Copies:
 
     def __init__(self, pipes: Path, out_dir: Path, names: Sequence[str]) -> None:
         self.errors: list[tuple[Path, OSError]] = []
+        self.never_opened: list[str] = []  # outputs whose pipe Soufflé did not open (list.append: thread-safe)
         self.stop = threading.Event()  # Soufflé has ended: a pipe not opened by now never will be
         self.threads = []
         for name in names:
@@ -136,6 +148,7 @@ class _Copies:
                 ended = self.stop.is_set()
                 if not poller.poll(0 if ended else 20):
                     if ended and not opened:
+                        self.never_opened.append(pipe.name)
                         return
                     continue
                 if not opened:
@@ -183,11 +196,19 @@ class _Copies:
             raise OSError(error.errno, error.strerror, str(destination))
 
 
+    def unwritten(self) -> list[str]:
+        """After :meth:`release`: the outputs Soufflé never opened, by name."""
+        return sorted(self.never_opened)
+
+
 class _Unchecked:
     """Soufflé writes into the folder itself: nothing to wait for."""
 
     def finish(self) -> None:
         pass
+
+    def unwritten(self) -> list[str]:
+        return []
 
 
 @contextlib.contextmanager
