@@ -80,7 +80,10 @@ class Answer:
             import pyarrow  # noqa: F401
         except ModuleNotFoundError:
             raise FoonkbError("to_arrow needs pyarrow: pip install -e '.[notebook]' (to_relation needs nothing more)") from None
-        return self._steps_relation(self.connection or duckdb.connect()).to_arrow_table()
+        try:
+            return self._steps_relation(self.connection or duckdb.connect()).to_arrow_table()
+        except duckdb.Error as error:
+            raise _api_error("to_arrow", error) from None
 
     def to_relation(self, name: str = "steps") -> duckdb.DuckDBPyRelation:
         """The steps as a DuckDB relation on the knowledge base's connection (step, unit_id, motion,
@@ -89,8 +92,13 @@ class Answer:
         registered as the view ``name`` there, so SQL can join them with ``units`` and the rest."""
         if self.connection is None:
             raise FoonkbError("to_relation: this answer has no connection; plan through foonkb.connect(...)")
-        self.connection.register(name, self._steps_relation(self.connection))
-        return self.connection.view(name)
+        if not isinstance(name, str) or not name.strip():
+            raise FoonkbError(f"to_relation: give the view's name as text, not {name!r}")
+        try:
+            self.connection.register(name, self._steps_relation(self.connection))
+            return self.connection.view(name)
+        except duckdb.Error as error:
+            raise _api_error("to_relation", error) from None
 
     def _steps_relation(self, con: duckdb.DuckDBPyConnection) -> duckdb.DuckDBPyRelation:
         from foonkb.resources import query_text
@@ -389,3 +397,13 @@ def answer_many(
             groups = tuple(tuple(planner.objects(ids).values()) for ids in search.sets)
         answers.append(Answer(tree, checked, groups, search, kitchen=kitchen))
     return answers
+
+
+def _api_error(method: str, error: duckdb.Error) -> FoonkbError:
+    """A DuckDB error of an answer's method as a FoonkbError in one line; a closed connection
+    (the knowledge base closed since it planned) said so."""
+    from foonkb.database import one_line
+
+    if isinstance(error, duckdb.ConnectionException):
+        return FoonkbError(f"{method}: the connection this answer was planned on is closed (connect again and plan)")
+    return FoonkbError(f"{method}: {one_line(error)}")

@@ -68,6 +68,14 @@ def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_
 F = TypeVar("F", bound=Callable[..., Any])
 
 
+def _path_argument(what: str, value: object) -> str | Path:
+    """``value`` when it is a path (a non-empty str or a PathLike giving one), else a FoonkbError
+    naming ``what`` (a TypeError from deep inside before: ``kb.load(None)``, ``kb.validate(5)``)."""
+    if isinstance(value, (str, os.PathLike)) and isinstance(os.fspath(value), str) and os.fspath(value):
+        return value  # type: ignore[return-value]
+    raise FoonkbError(f"{what}: give a file or folder path (a str or Path), not {value!r}")
+
+
 def _one_call_at_a_time(method: F) -> F:
     """A method of the knowledge base: calls from several threads take turns (one DuckDB
     connection runs one query at a time); after :meth:`KnowledgeBase.close`, or on a DuckDB error
@@ -127,7 +135,13 @@ class KnowledgeBase:
 
         if not paths:
             raise FoonkbError("load: give one or more FOON files or folders")
+        for path in paths:
+            _path_argument("load", path)
         named = (kitchen, goals, utensils, motions, dishes, default_ingredients, ingredient_mapping)
+        options = ("kitchen", "goals", "utensils", "motions", "dishes", "default_ingredients", "ingredient_mapping")
+        for option, value in zip(options, named):
+            if value is not None:
+                _path_argument(f"load: {option}", value)
         given = Sidecars(*(Path(p) if p is not None else None for p in named))
         return load_into(self.con, paths, given, skip_bad_blocks, progress, append, self.name, memory_limit)
 
@@ -152,6 +166,14 @@ class KnowledgeBase:
         for it; the tables are committed, in DuckDB's write-ahead log, before this returns)."""
         from foonkb.derive import derive_into
 
+        if isinstance(rules, (list, tuple)):
+            for one in rules:
+                _path_argument("derive: rules", one)
+        elif isinstance(rules, (str, os.PathLike)):
+            if rules != "":  # no rules of yours, as ()
+                _path_argument("derive: rules", rules)
+        else:
+            raise FoonkbError(f"derive: rules: give a .dl file or folder, or a list of them, not {rules!r}")
         derived = derive_into(self.con, engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=rules)
         self._checkpoint_in_background()
         return derived
@@ -172,6 +194,8 @@ class KnowledgeBase:
         """
         from foonkb.kb_datalog import compile_program, evaluate, registered_inputs, store_outputs, writable
 
+        if not isinstance(program, (str, os.PathLike)):
+            raise FoonkbError(f"datalog: give a .dl file or the program's text, not {program!r}")
         checked, text = compile_program(program)
         if store:
             writable(self.con, checked)
@@ -305,7 +329,9 @@ class KnowledgeBase:
         """Replay a task tree file from this knowledge base's kitchen (``foonkb validate``)."""
         from foonkb import validate as check
 
-        steps, goal_obj = check.read_tree(Path(tree))
+        steps, goal_obj = check.read_tree(Path(_path_argument("validate", tree)))
+        if goal is not None and not isinstance(goal, str):
+            raise FoonkbError(f"validate: goal: give the goal's label or a JSON object as text, not {goal!r}")
         if goal is not None:
             goal_obj = check.goal_from_text(goal, self.con)
         kitchen = check.kitchen_from_database(self.con)
