@@ -89,12 +89,19 @@ class Answer:
         """The steps as a DuckDB relation on the knowledge base's connection (step, unit_id, motion,
         depth, success_rate of whoever does the step, n_inputs, inputs and outputs, each object
         described in one line, and by: robot, or human where planned with a human helper), also
-        registered as the view ``name`` there, so SQL can join them with ``units`` and the rest."""
+        registered as the view ``name`` there, so SQL can join them with ``units`` and the rest
+        (the name of one of foonkb's tables, which the view would hide, is refused)."""
         if self.connection is None:
             raise FoonkbError("to_relation: this answer has no connection; plan through foonkb.connect(...)")
         if not isinstance(name, str) or not name.strip():
             raise FoonkbError(f"to_relation: give the view's name as text, not {name!r}")
         try:
+            if name.lower() in _foonkb_tables(self.connection):
+                # The view would hide foonkb's table on the connection: `select count(*) from
+                # units` gave the tree's steps, and plan called the derivation stale.
+                raise FoonkbError(
+                    f"to_relation: {name!r} names one of foonkb's tables or views, which the view would hide; name it otherwise"
+                )
             self.connection.register(name, self._steps_relation(self.connection))
             return self.connection.view(name)
         except duckdb.Error as error:
@@ -397,6 +404,16 @@ def answer_many(
             groups = tuple(tuple(planner.objects(ids).values()) for ids in search.sets)
         answers.append(Answer(tree, checked, groups, search, kitchen=kitchen))
     return answers
+
+
+def _foonkb_tables(con: duckdb.DuckDBPyConnection) -> set[str]:
+    """The names of foonkb's own tables and views on ``con``, lower-cased: those a load replaces
+    (the base tables, what derive stored; :func:`foonkb.loader.store.owned_tables`), the readable
+    objects' view and ``datalog --db``'s list of outputs."""
+    from foonkb.kb_datalog import OUTPUTS_TABLE
+    from foonkb.loader.store import OBJECT_TEXT, owned_tables
+
+    return {name.lower() for name in owned_tables(con)} | {OBJECT_TEXT, OUTPUTS_TABLE}
 
 
 def _api_error(method: str, error: duckdb.Error) -> FoonkbError:
