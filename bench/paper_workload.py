@@ -34,6 +34,12 @@ bytecode, written before the timing starts (``timing.compile_bytecode``), as a s
 does.
 
     python bench/paper_workload.py --one-process [--repeat 5] [--paper-tool DIR]
+
+``derive`` runs on the embedded engine in every run (``ENGINE``), with Soufflé on PATH or not, and
+the output says so: ``auto`` would pick Soufflé where it is installed, whose evaluation runs in its
+own process and reads a temporary facts folder gone by the time REPLAY runs (replaying such a
+derive's statements failed: ``Cannot open file ".../foonkb-souffle-.../facts/unit.facts"``), and
+the figures would then be another engine's than those of a machine without it.
 """
 
 from __future__ import annotations
@@ -53,6 +59,9 @@ from timing import FOONKB, command_arguments, compile_bytecode, median_wall
 
 from foonkb.database import STORAGE_VERSION
 
+ENGINE = "duckdb"  # derive's engine in every run: the embedded one (see the module docs)
+ENGINE_LINE = f"derive's engine: {ENGINE} (the embedded one, pinned: Soufflé on PATH or not)"
+
 ONE_PROCESS = """
 import json, sys, tempfile, time
 from pathlib import Path
@@ -64,7 +73,7 @@ with tempfile.TemporaryDirectory() as tmp:
     kb = foonkb.connect(Path(tmp) / "universal.duckdb")
     stages["import and connect"] = time.perf_counter() - started
     at = time.perf_counter(); kb.load(Path(sys.argv[1]) / "foon" / "universal"); stages["load"] = time.perf_counter() - at
-    at = time.perf_counter(); kb.derive(); stages["derive"] = time.perf_counter() - at
+    at = time.perf_counter(); kb.derive(engine=sys.argv[2]); stages["derive"] = time.perf_counter() - at
     at = time.perf_counter()
     trees = [a for s in PAPER_STRATEGIES for a in kb.plan_many(strategy=s)]
     stages[f"{len(trees)} paper-mode plans"] = time.perf_counter() - at
@@ -232,7 +241,7 @@ def record_workload(foon: Path, folder: Path) -> tuple[Path, Path]:
     kb.con = RecordedConnection(kb.con, noted)  # type: ignore[assignment]
     # A stage per strategy: the first reads what the others reuse (objects, steps, the kitchen),
     # so its share is about what one `plan --all` command asks of DuckDB.
-    stages: list[tuple[str, Callable[[], Any]]] = [("load", lambda: kb.load(foon)), ("derive", kb.derive)]
+    stages: list[tuple[str, Callable[[], Any]]] = [("load", lambda: kb.load(foon)), ("derive", functools.partial(kb.derive, engine=ENGINE))]
     stages += [(f"plans {strategy}", functools.partial(kb.plan_many, strategy=strategy)) for strategy in PAPER_STRATEGIES]
     for stage, work in [*stages, ("close", kb.close)]:
         noted.append(("stage", 0, stage, None))
@@ -306,7 +315,7 @@ def one_process(args) -> None:  # type: ignore[no-untyped-def]
         finished, statements = record_workload(args.shared / "foon" / "universal", Path(tmp))
         for repeat in range(args.repeat):
             runs.append(json.loads(subprocess.run(
-                [sys.executable, "-c", ONE_PROCESS, str(args.shared)], capture_output=True, text=True, check=True
+                [sys.executable, "-c", ONE_PROCESS, str(args.shared), ENGINE], capture_output=True, text=True, check=True
             ).stdout))
             floors.append(json.loads(subprocess.run(
                 [sys.executable, "-c", FLOOR, str(finished), STORAGE_VERSION], capture_output=True, text=True, check=True
@@ -320,6 +329,7 @@ def one_process(args) -> None:  # type: ignore[no-untyped-def]
             if tool is not None:
                 tool_runs.append(run_paper_tool(tool, args.shared / "foon" / "universal"))
         noted = pickle.loads(statements.read_bytes())
+    print(ENGINE_LINE)
     for stage in runs[0]:
         times = [run[stage] for run in runs]
         print(f"{stage:<26} {statistics.median(times):6.3f} s (median of {len(times)}; {min(times):.3f}-{max(times):.3f})")
@@ -378,13 +388,14 @@ def main() -> None:
         db, plans = Path(tmp) / "universal.duckdb", Path(tmp) / "plans"
         commands = {
             "load": [str(FOONKB), "load", str(args.shared / "foon" / "universal"), "--db", str(db)],
-            "derive": [str(FOONKB), "derive", "--db", str(db)],
+            "derive": [str(FOONKB), "derive", "--db", str(db), "--engine", ENGINE],
         }
         for strategy in ("idfs", "h1", "h2"):
             commands[f"plan --all -s {strategy}"] = [
                 str(FOONKB), "plan", "--all", "--db", str(db), "-s", strategy, "-o", str(plans)
             ]
         total = 0.0
+        print(ENGINE_LINE)
         for name, command in commands.items():
             seconds = median_wall(command, args.repeat)
             total += seconds
