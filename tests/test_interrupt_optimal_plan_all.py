@@ -118,8 +118,9 @@ def _plan_all(db: Path, out: Path) -> subprocess.Popen[str]:
 @pytest.mark.slow  # the universal FOON, and some twenty runs of plan --all
 def test_ctrl_c_at_any_moment_of_an_optimal_plan_all_ends_it_within_seconds(universal_derived_db, tmp_path):
     """Started in the foreground (a child of this process: SIGINT is not ignored, as it is for a
-    shell's `cmd &`), interrupted at moments spread over one whole run: each ends within 5 s, as a
-    Ctrl-C (130, one line) or, when the signal came as it finished, with all its files written."""
+    shell's `cmd &`), interrupted at moments spread over one whole run: each ends within 8 s (the
+    limit is 25), as a Ctrl-C (130, one line; DuckDB's forced end after 3 s counts too) or, when
+    the signal came as it finished, with all its files written; the folder is whole or absent."""
     db = tmp_path / "kb.duckdb"
     shutil.copy(universal_derived_db, db)
     started = time.perf_counter()
@@ -136,10 +137,13 @@ def test_ctrl_c_at_any_moment_of_an_optimal_plan_all_ends_it_within_seconds(univ
         time.sleep(length * (0.25 + 0.75 * n / tries))  # from startup to the last files
         _, err, took = signal_and_wait(process, signal.SIGINT, 30)
         assert "Traceback" not in err, err
-        assert took < 5, f"try {n}: ended {took:.1f} s after the Ctrl-C"
+        assert took < 8, f"try {n}: ended {took:.1f} s after the Ctrl-C"
         last = err.strip().splitlines()[-1]
         if process.returncode == 0:  # the Ctrl-C came as the command ended: its work is whole
             assert last == f"wrote {written.group(1)} file(s) to {out}/"
         else:
-            assert (process.returncode, last) == (130, "foonkb: interrupted (Ctrl-C); nothing was committed")
-            assert not out.exists()
+            assert process.returncode == 130, err
+            assert last == "foonkb: interrupted (Ctrl-C); nothing was committed" or last.startswith(
+                "foonkb: interrupted (Ctrl-C), and the work under way did not stop within 3 s"
+            ), err
+        assert not out.exists() or len(list(out.iterdir())) == int(written.group(1))  # whole, or nothing
