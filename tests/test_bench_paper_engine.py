@@ -21,7 +21,10 @@ from test_bench_paper_tool import (
 )
 
 TRUE = shutil.which("true")
-pytestmark = pytest.mark.skipif(TRUE is None, reason="no `true` program on PATH")
+pytestmark = [
+    pytest.mark.skipif(TRUE is None, reason="no `true` program on PATH"),
+    pytest.mark.slow,  # the sample's whole workload, recorded (1.4-2.5 s here)
+]
 
 
 def test_the_engine_is_the_embedded_one_and_said(tmp_path, monkeypatch):
