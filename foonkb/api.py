@@ -136,6 +136,8 @@ class KnowledgeBase:
         if not paths:
             raise FoonkbError("load: give one or more FOON files or folders")
         for path in paths:
+            if isinstance(path, (list, tuple)):
+                raise FoonkbError(f"load: give each file or folder as an argument of its own (kb.load(*paths)), not a {type(path).__name__} of them")
             _path_argument("load", path)
         named = (kitchen, goals, utensils, motions, dishes, default_ingredients, ingredient_mapping)
         options = ("kitchen", "goals", "utensils", "motions", "dishes", "default_ingredients", "ingredient_mapping")

@@ -25,11 +25,12 @@ def kb(sample_derived_db, tmp_path):
         (lambda kb: kb.load(None), "load: give a file or folder path (a str or Path), not None"),
         (lambda kb: kb.load(5), "load: give a file or folder path (a str or Path), not 5"),
         (lambda kb: kb.load("data", kitchen=5), "load: kitchen: give a file or folder path (a str or Path), not 5"),
+        (lambda kb: kb.load(["data"]), "load: give each file or folder as an argument of its own (kb.load(*paths)), not a list of them"),
         (lambda kb: kb.derive(rules=5), "derive: rules: give a .dl file or folder, or a list of them, not 5"),
         (lambda kb: kb.derive(rules=[None]), "derive: rules: give a file or folder path (a str or Path), not None"),
         (lambda kb: kb.datalog(None), "datalog: give a .dl file or the program's text, not None"),
     ],
-    ids=["validate-None", "validate-5", "load-None", "load-5", "load-kitchen-5", "derive-rules-5", "derive-rules-None", "datalog-None"],
+    ids=["validate-None", "validate-5", "load-None", "load-5", "load-kitchen-5", "load-list", "derive-rules-5", "derive-rules-None", "datalog-None"],
 )
 def test_a_path_of_the_wrong_kind_is_one_line(kb, call, message):
     with pytest.raises(foonkb.FoonkbError) as raised:
