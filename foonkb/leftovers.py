@@ -44,9 +44,10 @@ _swept_at_exit = False
 def create(directory: str | os.PathLike[str], prefix: str, suffix: str, folder: bool = False) -> tuple[str, int]:
     """A new file, open for writing (its descriptor), or folder (descriptor -1) in ``directory``,
     named ``prefix``, eight random characters, ``suffix`` as ``tempfile`` names them, and readable
-    by its owner only; noted before it is made, so no moment leaves it unknown to the clean-up."""
+    by its owner only; its absolute path, noted before it is made, so no moment leaves it unknown
+    to the clean-up."""
     for _ in range(100):
-        path = os.path.join(os.fspath(directory), f"{prefix}{secrets.token_hex(4)}{suffix}")
+        path = os.path.abspath(os.path.join(os.fspath(directory), f"{prefix}{secrets.token_hex(4)}{suffix}"))
         note(path)
         try:
             if folder:
