@@ -195,7 +195,6 @@ class _Copies:
             destination, error = self.errors[0]
             raise OSError(error.errno, error.strerror, str(destination))
 
-
     def unwritten(self) -> list[str]:
         """After :meth:`release`: the outputs Soufflé never opened, by name."""
         return sorted(self.never_opened)
