@@ -105,3 +105,35 @@ def test_a_ctrl_c_kills_souffles_children_too(tmp_path, stand_in):
     out, err, _ = signal_and_wait(process, signal.SIGINT, 30)
     assert (out, err) == ("interrupted\n", "")
     assert gone_within(child, 5), "Soufflé's child runs on after the Ctrl-C"
+
+
+CTRL_C_AS_IT_STARTS = """
+import signal, subprocess, sys, time
+from pathlib import Path
+import foonkb.datalog.souffle_binary as souffle_binary
+folder = Path(sys.argv[1])
+
+class CtrlCAsItStarts(subprocess.Popen):
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        while not (folder / "child.pid").exists() or not (folder / "child.pid").read_text().strip():
+            time.sleep(0.01)
+        signal.raise_signal(signal.SIGINT)  # the Ctrl-C, just as Popen returns
+
+souffle_binary.subprocess.Popen = CtrlCAsItStarts
+try:
+    souffle_binary.run_souffle(folder / "program.dl", folder, folder / "out")
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+"""
+
+
+def test_a_ctrl_c_as_souffle_starts_kills_its_children_too(tmp_path, stand_in):
+    """Popen waits for the exec: a Ctrl-C then came before the process was known to the code that
+    kills its group, and the group ran on. Soufflé now starts with the signals held."""
+    (tmp_path / "program.dl").write_text("")
+    done = subprocess.run(
+        [sys.executable, "-c", CTRL_C_AS_IT_STARTS, str(tmp_path)], capture_output=True, text=True, timeout=60, check=False
+    )
+    assert (done.stdout, done.stderr) == ("interrupted\n", "")
+    assert gone_within(child_of(stand_in), 5), "Soufflé's child runs on after the Ctrl-C"

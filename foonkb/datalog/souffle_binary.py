@@ -91,13 +91,22 @@ def _run_in_own_group(command: list[str], time_limit: float | None) -> tuple[int
     seconds); its exit status, stdout and stderr. At the time limit, or on Ctrl-C or SIGTERM, the
     whole group is killed: Soufflé's children too (a compiled program's binary, the C++ compiler),
     which killing Soufflé alone left running on as orphans, holding our pipes open."""
-    process = subprocess.Popen(
-        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
-    )
+    from foonkb.interrupts import signals_held
+
+    process = None
     try:
+        # Started with the signals held: a Ctrl-C while Popen waits for the exec left the group
+        # running, its process not yet known to be killed. One that came is raised once it is.
+        with signals_held() as received:
+            process = subprocess.Popen(
+                command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
+            )
+        for number in dict.fromkeys(received):
+            signal.raise_signal(number)
         stdout, stderr = process.communicate(timeout=time_limit)
     except BaseException:
-        _kill_group(process)
+        if process is not None:
+            _kill_group(process)
         raise
     return process.returncode, stdout, stderr
 
