@@ -14,7 +14,6 @@ import os
 import re
 import shutil
 import stat
-import tempfile
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
@@ -83,8 +82,7 @@ def write_file(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (),
     refuse_missing_parent(target, path, option)
     with _named(path):
         leftovers.sweep_stale(target.parent, target.name)  # what a killed command left for this name
-        descriptor, partial = tempfile.mkstemp(dir=target.parent, prefix=leftovers.staging_prefix(target.name), suffix=".partial")
-    leftovers.note(partial)
+        partial, descriptor = leftovers.create(target.parent, leftovers.staging_prefix(target.name), ".partial")
     try:
         with _named(path):
             with os.fdopen(descriptor, "wb") as handle:
@@ -153,8 +151,8 @@ class OutputFolder:
         refuse_missing_parent(self.folder.resolve(), self.folder, self.option)
         with _named(self.folder):
             leftovers.sweep_stale(parent, self.folder.name or "out")  # what a killed command left
-            self.staging = Path(tempfile.mkdtemp(dir=parent, prefix=leftovers.staging_prefix(self.folder.name or "out"), suffix=".partial"))
-        leftovers.note(self.staging)
+            staging, _ = leftovers.create(parent, leftovers.staging_prefix(self.folder.name or "out"), ".partial", folder=True)
+        self.staging = Path(staging)
         return self
 
     def __exit__(self, kind: type[BaseException] | None, error: BaseException | None, _tb: object) -> None:
