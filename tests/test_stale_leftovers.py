@@ -76,7 +76,7 @@ def test_a_zero_byte_database_a_killed_load_left_is_made_anew(run, tmp_path):
     db.touch()
     result = run("load", DATA, "--db", db)
     assert result.exit_code == 0, result.output
-    assert result.output.startswith("loaded 20 units, 50 objects")
+    assert result.output.startswith("loaded 20 units, 51 objects")
     notebook = tmp_path / "nb.duckdb"
     notebook.touch()
     with foonkb.connect(notebook) as kb:
