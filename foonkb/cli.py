@@ -142,7 +142,18 @@ MEMORY_LIMIT_OPTION = click.option(
 )
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+class _Commands(click.Group):
+    """The command group: a Ctrl-C or SIGTERM while click parses a command's options (before its
+    own handling begins) is reported as any other stop, not as click's 'Aborted!' with exit 1."""
+
+    def invoke(self, ctx: click.Context) -> Any:
+        try:
+            return super().invoke(ctx)
+        except KeyboardInterrupt:
+            _stopped()
+
+
+@click.group(cls=_Commands, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="foonkb")
 def main() -> None:
     """foonkb: a FOON knowledge base in DuckDB, with Datalog rules and task tree retrieval.
