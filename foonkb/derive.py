@@ -26,6 +26,7 @@ from foonkb.errors import FoonkbError
 from foonkb.datalog.check import CheckedProgram
 from foonkb.kb_datalog import OUTPUTS_TABLE, compile_program, evaluate, mark_outputs_stale, write_table
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
+from foonkb.loader.store import refuse_unowned
 from foonkb.plan import CHOICE_TABLES, base_fingerprint, store_choices
 from foonkb.resources import query_text, rules_dir, rules_text
 
@@ -214,6 +215,8 @@ def _derive_into(
     used = choose_engine(engine)
     # The base tables as loader/schema.sql declares them (foonkb.loader.store's BASE_TABLES, without importing the loader)
     reserved = {r.lower() for r in [*expected_columns(), *sources_named(checked), *CHOICE_TABLES, "derivation", OUTPUTS_TABLE]}
+    # A table or view of yours named like one derive stores (reachable, choice, ...) is refused, never replaced.
+    refuse_unowned(con, [*sources_named(checked), *CHOICE_TABLES], "derive")
     before = _derived_before(con, present)
     compiled = _compile_user_rules(user_rules, reserved, before, present)
     fingerprint = base_fingerprint(con)

@@ -228,6 +228,23 @@ def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
     return owned
 
 
+def refuse_unowned(con: duckdb.DuckDBPyConnection, names: Sequence[str], command: str) -> None:
+    """Refuse, in one line, when the database holds a table or view named like one of ``names``
+    (tables ``command`` is about to create or replace) that foonkb did not make: a user's own
+    table, never dropped (:func:`owned_tables` says what is foonkb's, as it does for a load)."""
+    owned = {t.lower() for t in owned_tables(con)}
+    found = {name.lower(): (name, kind) for name, kind in relations(con).items()}
+    for name in names:
+        if name.lower() in found and name.lower() not in owned:
+            stored, kind = found[name.lower()]
+            columns = dict(con.execute(query_text("catalog/columns.sql")).fetchall())
+            what = (
+                f"a table named {stored!r} that {command} did not store (its columns: {', '.join(columns.get(stored) or [])})"
+                if kind == "BASE TABLE" else f"a view named {stored!r} that {command} did not store"
+            )
+            raise FoonkbError(f"the database has {what}, and {command} stores a table of that name: rename yours")
+
+
 def write_tables(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: dict[str, str] | None = None) -> None:
     """Replace foonkb's tables by ``kb`` (the caller owns the transaction); leave every other one."""
     _replace_schema(con)

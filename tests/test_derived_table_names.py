@@ -1,0 +1,63 @@
+"""derive never drops a table or view of yours that shares a name with one it stores (issue 45, 1)."""
+
+from __future__ import annotations
+
+import shutil
+
+import duckdb
+import pytest
+
+
+@pytest.mark.parametrize("name", ["reachable", "depth", "missing", "choice", "required_input", "Unit_Depth"])
+def test_a_user_table_named_like_a_derived_one_is_refused_and_kept(run, sample_db, tmp_path, name):
+    db = tmp_path / "kb.duckdb"
+    shutil.copy(sample_db, db)
+    made = run("sql", f"create table {name}(note varchar); insert into {name} values ('mine')", "--db", db, "--write")
+    assert made.exit_code == 0, made.output
+    result = run("derive", "--db", db)
+    assert result.exit_code == 1
+    assert result.output.splitlines()[1:] == [
+        (f"foonkb: the database has a table named {name!r} that derive did not store (its columns: note VARCHAR), "
+         "and derive stores a table of that name: rename yours")
+    ]
+    con = duckdb.connect(str(db), read_only=True)
+    try:
+        assert con.execute(f"select note from {name}").fetchall() == [("mine",)]
+        assert con.execute("select count(*) from duckdb_tables() where table_name = 'derivation'").fetchall() == [(0,)]
+    finally:
+        con.close()
+
+
+def test_a_user_view_named_blocked_is_one_line_and_kept(run, sample_db, tmp_path):
+    db = tmp_path / "kb.duckdb"
+    shutil.copy(sample_db, db)
+    assert run("sql", "create view blocked as select 1 as x", "--db", db, "--write").exit_code == 0
+    result = run("derive", "--db", db)
+    assert result.exit_code == 1
+    assert result.output.splitlines()[1:] == [
+        ("foonkb: the database has a view named 'blocked' that derive did not store, "
+         "and derive stores a table of that name: rename yours")
+    ]
+    con = duckdb.connect(str(db), read_only=True)
+    try:
+        assert con.execute("select x from blocked").fetchall() == [(1,)]
+    finally:
+        con.close()
+
+
+def test_the_api_refuses_too_and_a_derive_still_replaces_its_own_tables(sample_db, tmp_path):
+    import foonkb
+    from foonkb.errors import FoonkbError
+
+    db = tmp_path / "kb.duckdb"
+    shutil.copy(sample_db, db)
+    kb = foonkb.connect(db)
+    try:
+        kb.derive()
+        kb.derive()  # what derive stored is its own (listed in derivation): replaced, not refused
+        kb.sql("drop table derivation").fetchall()  # now nothing says the tables are derive's
+        with pytest.raises(FoonkbError, match="^the database has a table named 'bare_tool' that derive did not store"):
+            kb.derive()
+        assert kb.sql("select count(*) from reachable").fetchall()[0][0] > 0
+    finally:
+        kb.close()
