@@ -107,10 +107,24 @@ def run_in_transaction(
                 f"{name}: BEGIN, COMMIT, ROLLBACK and ABORT are refused with --write: the whole script "
                 "runs as one transaction, kept only when every statement succeeds"
             )
+    from foonkb.resources import query_text
+
+    ((home,),) = con.execute(query_text("catalog/current_database.sql")).fetchall()
     with transaction(con, "commit"):
         result = run_script(con, scripts, params)
+        _back_home(con, home)
         _mark_stale_derivation(con)
     return result
+
+
+def _back_home(con: duckdb.DuckDBPyConnection, home: str) -> None:
+    """Make the knowledge base ``home`` current again after a script whose USE (or SET search_path)
+    moved elsewhere, so the staleness check reads its tables, whatever database the script left current."""
+    quoted = home.replace('"', '""')
+    try:
+        con.execute(f'use "{quoted}"')  # an identifier: USE takes no parameter
+    except duckdb.Error:
+        raise FoonkbError(f"the script detached the knowledge base ({home}); nothing was committed") from None
 
 
 def _mark_stale_derivation(con: duckdb.DuckDBPyConnection) -> None:
