@@ -336,6 +336,7 @@ def write_pages(
     """One HTML page per goal in ``folder`` with a view per strategy that gave a tree
     (``plan --all -f html``, ``report``), and ``index.html`` linking each goal and strategy;
     returns the link (``page.html#strategy``) of each (goal, strategy) that has one."""
+    from foonkb.outputs import INDEX_STEM
     from foonkb.view import IndexRow, index_page
 
     rows, links = [], {}
@@ -349,7 +350,7 @@ def write_pages(
             if link is not None:
                 links[(goal.object_id, answer.tree.strategy)] = link
             rows.append(IndexRow(goal.obj.describe(), answer.tree.strategy, answer.status, len(answer.tree.steps), link))
-    (folder / "index.html").write_text(index_page(title, rows), encoding="utf-8")
+    (folder / f"{INDEX_STEM}.html").write_text(index_page(title, rows), encoding="utf-8")
     return links
 
 

@@ -16,7 +16,7 @@ from typing import Any, TypeVar
 import click
 
 from foonkb.errors import CommittedDespiteInterrupt, FoonkbError, InputError
-from foonkb.outputs import OutputFolder, goal_file_names, write_file
+from foonkb.outputs import INDEX_STEM, OutputFolder, goal_file_names, write_file
 from foonkb.strategies import (
     DEFAULT_ADAPT_STRATEGY,
     DEFAULT_MAX_ADDED_STEPS,
@@ -728,7 +728,7 @@ def plan(
     goals = planner.goals()
     if not goals:
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
-    names = goal_file_names(goals)
+    names = goal_file_names(goals, [INDEX_STEM] if output_format == "html" else [])
     failures = short = 0
     pages: dict[int, list] = {goal.object_id: [] for goal in goals}  # type: ignore[type-arg]
     with OutputFolder(folder, inputs=[db_path]) as out:
@@ -1020,11 +1020,11 @@ def _write_adaptations(adaptations, folder: Path, output_format: str, inputs: li
         summary_rows,
         write_csv,
     )
-    from foonkb.outputs import safe_stem, unique_stems
+    from foonkb.outputs import INDEX_STEM, safe_stem, unique_stems
     from foonkb.tables import markdown_table
 
     summary = summarise(adaptations)
-    stems = unique_stems([safe_stem(a.recipe.id, "recipe") for a in adaptations])
+    stems = unique_stems([safe_stem(a.recipe.id, "recipe") for a in adaptations], [INDEX_STEM] if output_format == "html" else [])
     with OutputFolder(folder, inputs=inputs) as out:
         for adaptation, stem in zip(adaptations, stems):
             data = adaptation.written(output_format)
@@ -1037,7 +1037,7 @@ def _write_adaptations(adaptations, folder: Path, output_format: str, inputs: li
                 for a, stem in zip(adaptations, stems)
             ]
             page = index_page(f"foonkb adapted recipes: {folder.name}", rows, ("recipe", "type", "verdict", "steps", "page"))
-            (out.staging / "index.html").write_text(page, encoding="utf-8")
+            (out.staging / f"{INDEX_STEM}.html").write_text(page, encoding="utf-8")
         write_csv(recipe_table(adaptations), out.staging / "recipes.csv")
         write_csv((list(SUMMARY_COLUMNS), summary_rows(summary)), out.staging / "summary.csv")
         written = len(out.names())

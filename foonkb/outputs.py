@@ -180,29 +180,35 @@ def safe_stem(name: str, fallback: str) -> str:
     return stem or fallback
 
 
-def unique_stems(stems: Sequence[str]) -> list[str]:
+def unique_stems(stems: Sequence[str], taken: Iterable[str] = ()) -> list[str]:
     """``stems`` made unique, in order: a stem met again gets -2, -3, ..., never one that is
-    itself among ``stems`` (x, x and x-2 become x, x-3 and x-2), so no file overwrites another's."""
+    itself among ``stems`` (x, x and x-2 become x, x-3 and x-2), so no file overwrites another's.
+    A stem among ``taken`` (the stems of the folder's own files: ``index`` for its index page, in
+    any case) gets a suffix too (index becomes index-2)."""
     reserved = set(stems)
+    own = {stem.casefold() for stem in taken}
     used: set[str] = set()
     unique = []
     for stem in stems:
         chosen, n = stem, 2
-        while chosen in used or (chosen != stem and chosen in reserved):
+        while chosen in used or chosen.casefold() in own or (chosen != stem and chosen in reserved):
             chosen, n = f"{stem}-{n}", n + 1
         used.add(chosen)
         unique.append(chosen)
     return unique
 
 
-def goal_file_names(goals) -> dict[int, str]:  # type: ignore[no-untyped-def]
+INDEX_STEM = "index"  # the index page of a folder of HTML pages (index.html)
+
+
+def goal_file_names(goals, taken: Iterable[str] = ()) -> dict[int, str]:  # type: ignore[no-untyped-def]
     """A file name stem per goal (``plan --all``, ``report``): its label made safe (and short
     enough for any file system); goals whose labels give the same stem get their object id added,
-    and a stem that still meets another (a goal labelled ice_cream-2) a further suffix, so no file
-    overwrites another's."""
+    and a stem that still meets another (a goal labelled ice_cream-2) or one of ``taken`` (the
+    folder's own files: :data:`INDEX_STEM`) a further suffix, so no file overwrites another's."""
     from collections import Counter
 
     stems = {goal.object_id: safe_stem(goal.label, "goal") for goal in goals}
-    taken = Counter(stems.values())
-    wanted = [stem if taken[stem] == 1 else f"{stem}-{object_id}" for object_id, stem in stems.items()]
-    return dict(zip(stems, unique_stems(wanted)))
+    sharing = Counter(stems.values())
+    wanted = [stem if sharing[stem] == 1 else f"{stem}-{object_id}" for object_id, stem in stems.items()]
+    return dict(zip(stems, unique_stems(wanted, taken)))

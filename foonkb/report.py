@@ -234,7 +234,7 @@ TREES = "trees"  # the report's folder of tree pages
 
 def _tree_sizes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path) -> str:
     from foonkb.answer import write_pages
-    from foonkb.outputs import goal_file_names
+    from foonkb.outputs import INDEX_STEM, goal_file_names
     from foonkb.paper_table import (
         all_answers,
         greedy_against_optimal,
@@ -254,7 +254,7 @@ def _tree_sizes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path) -> str
     # Every tree as an interactive page: one per goal with a view per strategy (trees/index.html).
     (work / TREES).mkdir()
     per_goal = {goal.object_id: [column[i] for column in answers.values()] for i, goal in enumerate(goals)}
-    names = goal_file_names(goals)
+    names = goal_file_names(goals, [INDEX_STEM])
     links = write_pages(work / TREES, goals, names, per_goal, f"foonkb task trees: {Path(db_name).name}")
 
     def cell(strategy: str, i: int) -> str:
