@@ -192,9 +192,17 @@ def _asset(name: str) -> str:
     return resources.files("foonkb").joinpath("static", name).read_text(encoding="utf-8")
 
 
+# Characters JSON's strings may hold that HTML reads inside a <script> element: "<" ("</script>",
+# "<!--<script>", which makes the parser swallow the scripts after it), ">" and "&" for good
+# measure, and the line separators older JavaScript took for line ends. JSON gives each as \uXXXX,
+# which only a string can hold, so the data the page parses is the same.
+_SCRIPT_ESCAPES = {ord(c): f"\\u{ord(c):04x}" for c in "<>&\u2028\u2029"}
+
+
 def _script_json(data: object) -> str:
-    """JSON safe inside a <script> element: no "</" can close it."""
-    return json.dumps(data, ensure_ascii=False).replace("</", "<\\/")
+    """JSON safe inside a <script> element: no "<" at all, so nothing in it can end the element or
+    change how HTML reads it."""
+    return json.dumps(data, ensure_ascii=False).translate(_SCRIPT_ESCAPES)
 
 
 @dataclass(frozen=True)
