@@ -27,8 +27,6 @@ CLI calls a tree valid only when that independent replay succeeds.
 
 from __future__ import annotations
 
-import json
-
 import functools
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
@@ -38,7 +36,7 @@ import duckdb
 from foonkb.additions import Additions, fewest_additions
 from foonkb.database import table_names
 from foonkb.errors import FoonkbError
-from foonkb.loader.foon_json import parse_object_text
+from foonkb.loader.foon_json import decode_json, parse_object_text
 from foonkb.loader.model import FoonObject
 from foonkb.optimal import (
     HUMAN,
@@ -196,7 +194,7 @@ def _object_id_of(text: str) -> int | None:
     if not text.lstrip().startswith("{"):
         return None
     try:
-        given = json.loads(text)
+        given = decode_json(text)
     except (ValueError, RecursionError):  # the goal's own reader says what is wrong with it
         return None
     if isinstance(given, dict) and set(given) == {"object_id"}:

@@ -65,8 +65,12 @@ def parse_param(text: str) -> tuple[str, Any]:
     name = name.strip().lstrip("$")
     if not sep or not name.isidentifier():
         raise FoonkbError(f"--param {text[:80]!r}: expected name=value")
+    from foonkb.loader.foon_json import LongIntegerError, decode_json
+
     try:
-        return name, json.loads(value)
+        return name, decode_json(value)
+    except LongIntegerError as error:
+        raise FoonkbError(f"--param {name}: {error.msg}") from None
     except json.JSONDecodeError:
         return name, value
     except RecursionError:

@@ -21,6 +21,7 @@ import json
 import json.decoder
 import json.scanner
 import re
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -45,8 +46,52 @@ class _List(list):  # type: ignore[type-arg]
     line = 0
 
 
+class LongIntegerError(json.JSONDecodeError):
+    """A JSON integer of more digits than Python converts (``sys.get_int_max_str_digits()``,
+    4300): json raised a bare ValueError for it, a traceback in every command that read JSON."""
+
+
+class _LongInteger(ValueError):
+    pass
+
+
+def _whole_number(digits: str) -> int:
+    """json's ``parse_int``: ``int``, with the digit limit's ValueError told apart from others."""
+    try:
+        return int(digits)
+    except ValueError:
+        raise _LongInteger(digits) from None
+
+
+# A JSON string, or a number (the first long integer outside a string is the one json stopped at).
+_STRING_OR_NUMBER = re.compile(r'"(?:[^"\\]|\\.)*"|-?\d+(\.\d+)?([eE][-+]?\d+)?', re.DOTALL)
+
+
+def _long_integer_error(text: str) -> LongIntegerError:
+    limit = sys.get_int_max_str_digits()
+    for found in _STRING_OR_NUMBER.finditer(text):
+        token = found.group()
+        digits = len(token.lstrip("-"))
+        if token[0] != '"' and not found.group(1) and not found.group(2) and digits > limit:
+            return LongIntegerError(f"an integer of {digits} digits (at most {limit} are read)", text, found.start())
+    return LongIntegerError(f"an integer of over {limit} digits", text, 0)  # not met again: no position
+
+
+def decode_json(text: str, decoder: json.JSONDecoder | None = None) -> Any:
+    """``json.loads`` for every JSON text foonkb reads (files, ``--param``, goals): an integer too
+    long for Python is a :class:`LongIntegerError` (a ``JSONDecodeError`` with its line), not a
+    bare ValueError."""
+    try:
+        return (decoder or _DECODER).decode(text)
+    except _LongInteger:
+        raise _long_integer_error(text) from None
+
+
+_DECODER = json.JSONDecoder(parse_int=_whole_number)
+
+
 def _positioned_decoder(text: str) -> json.JSONDecoder:
-    decoder = json.JSONDecoder()
+    decoder = json.JSONDecoder(parse_int=_whole_number)
     newlines = [i for i, char in enumerate(text) if char == "\n"]
 
     def line_at(offset: int) -> int:
@@ -80,7 +125,7 @@ def load_json(path: Path) -> Any:
 
 def _decode(path: Path, text: str) -> Any:
     try:
-        return _positioned_decoder(text).decode(text)
+        return decode_json(text, _positioned_decoder(text))
     except json.JSONDecodeError as error:
         raise InputError(path, error.lineno, f"invalid JSON: {error.msg}") from None
     except RecursionError:
@@ -150,7 +195,7 @@ def object_from_json(value: Any, path: Path, line: int, ignored: frozenset[str] 
 def parse_object_text(text: str, where: str) -> FoonObject:
     """One object written as JSON on a command line (``where`` names the option in errors)."""
     try:
-        value = json.loads(text)
+        value = decode_json(text)
     except json.JSONDecodeError as error:
         raise InputError(where, None, f"invalid JSON object: {error.msg}") from None
     except RecursionError:
@@ -164,7 +209,7 @@ _BLANK = re.compile(r"[ \t\n\r]*")  # what JSON allows between tokens
 def _list_items_with_lines(text: str) -> list[tuple[Any, int]] | None:
     """The items of a JSON list, each with the line it starts on, decoded by json's C scanner;
     None when the text is not one well-formed list (the positioned decoder then says why)."""
-    decoder = json.JSONDecoder()
+    decoder = _DECODER  # a long integer: a ValueError, so None (the positioned decoder names its line)
     at = _BLANK.match(text).end()  # type: ignore[union-attr]
     if text[at:at + 1] != "[":
         return None
