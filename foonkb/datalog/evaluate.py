@@ -111,6 +111,7 @@ class Evaluator:
         # ``in_transaction``: the caller's transaction is open on ``con`` (derive --rules): run
         # inside it, and leave committing or rolling back to the caller.
         self.in_transaction = in_transaction
+        self._began = False  # whether the evaluation's own transaction is open
         # A program may never terminate (``n(x + 1) :- n(x).``): past ``time_limit`` seconds the
         # running query is interrupted and :meth:`run` raises a DatalogError saying so.
         problem = time_limit_problem(time_limit) if time_limit is not None else None
@@ -211,11 +212,7 @@ class Evaluator:
                 if deadline is not None:
                     deadline.cancel()  # no interrupt reaches the rollback below, nor any later query
         except duckdb.InterruptException:
-            try:
-                if not self.in_transaction:
-                    self.con.execute("rollback")
-            except duckdb.Error:
-                pass
+            self._rollback()
             if deadline is not None and deadline.passed.is_set():
                 raise DatalogError(
                     self.program.path,
@@ -224,12 +221,26 @@ class Evaluator:
                     "terminate (a rule that keeps making new values), or only needs more time: raise --time-limit",
                 ) from None
             raise KeyboardInterrupt from None  # Ctrl-C reached DuckDB (foonkb.interrupts)
+        except BaseException:
+            # A failed statement (DuckDB's expression depth limit, an overflow) left the
+            # transaction aborted: without a rollback every later query of the connection (a
+            # notebook's) failed with "Current transaction is aborted".
+            self._rollback()
+            raise
         self.stats.seconds = time.perf_counter() - started
         return self.stats
+
+    def _rollback(self) -> None:
+        """End the evaluation's own transaction (a caller's, derive --rules', is the caller's to end)."""
+        if self._began:
+            self._began = False
+            with contextlib.suppress(duckdb.Error):
+                self.con.execute("rollback")
 
     def _run_strata(self, recursive_query: bool) -> None:
         if not self.in_transaction:
             self.con.execute("begin transaction")
+            self._began = True  # (a transaction of the caller's, which made BEGIN fail, is never rolled back here)
         for original in self.checked.strata:
             if not original.rules and not original.subsumptions:
                 continue
@@ -248,6 +259,7 @@ class Evaluator:
                 self._run_once(stratum)
         if not self.in_transaction:
             self.con.execute("commit")
+            self._began = False
 
     def _run_closure(self, stratum: Stratum, form: ClosureForm) -> bool:
         """A transitive closure on bitsets (:mod:`.closure`); False, having stored only the base

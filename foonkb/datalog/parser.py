@@ -10,7 +10,8 @@ from importlib import resources
 from pathlib import Path
 
 import lark
-from lark import Token, Transformer, v_args
+from lark import Token, v_args
+from lark.visitors import Transformer_NonRecursive
 
 from foonkb.textfile import read_text_file
 
@@ -36,7 +37,7 @@ def _int(token: str) -> int:
 
 
 @v_args(meta=True)
-class _ToAst(Transformer):  # type: ignore[type-arg]
+class _ToAst(Transformer_NonRecursive):  # type: ignore[type-arg]
     def __init__(self, path: str) -> None:
         super().__init__()
         self.program = ast.Program(path)
@@ -131,6 +132,10 @@ class _ToAst(Transformer):  # type: ignore[type-arg]
         operand = children[0]
         if isinstance(operand, ast.Const) and isinstance(operand.value, int):
             return ast.Const(-operand.value)
+        if isinstance(operand, ast.Negate) and isinstance(operand.operand, ast.Negate):
+            # ---x is -x (in two's complement too): 500 minus signs are two deep, not 500 (DuckDB
+            # refuses SQL nested past 1000); --x stays, so a symbol's negation is still refused
+            return operand.operand
         return ast.Negate(operand)
 
     def add(self, meta, children):  # type: ignore[no-untyped-def]
@@ -158,6 +163,50 @@ class _ToAst(Transformer):  # type: ignore[type-arg]
         return only if isinstance(only, tuple) else (only,)
 
 
+# Operators nested deeper than this (1+1+...+1 with more terms, x-(x-(...)) with more brackets)
+# are refused at their rule's line: the later stages walk expressions recursively and
+# would exhaust Python's stack near a thousand. (DuckDB refuses SQL nested past its own limit,
+# a sum of over 500 terms, in one line too.)
+MAX_NESTING = 800
+
+
+def _nesting(node: object) -> int:
+    """How deep the expressions of a rule (or any syntax tree node) nest, found without recursion."""
+    deepest = 0
+    todo = [(node, 0)]
+    while todo:
+        item, depth = todo.pop()
+        deepest = max(deepest, depth)
+        if isinstance(item, ast.BinOp | ast.Comparison):
+            children: tuple[object, ...] = (item.left, item.right)
+        elif isinstance(item, ast.Negate):
+            children = (item.operand,)
+        elif isinstance(item, ast.Functor | ast.Atom):
+            children = item.args
+        elif isinstance(item, ast.Aggregate):
+            children = (item.target, *item.body)
+        elif isinstance(item, ast.Negation):
+            children = (item.atom,)
+        elif isinstance(item, ast.Rule):
+            children = (*item.heads, *item.body)
+        elif isinstance(item, ast.Subsumption):
+            children = (item.dominated, item.dominating, *item.body)
+        else:
+            continue
+        todo.extend((child, depth + 1) for child in children)
+    return deepest
+
+
+def _refuse_deep(program: ast.Program) -> None:
+    for item in [*program.rules, *program.subsumptions]:
+        depth = _nesting(item)
+        if depth > MAX_NESTING:
+            raise DatalogError(
+                program.path, item.line,
+                f"an expression nested {depth} levels deep (at most {MAX_NESTING}): compute it in steps, over several rules",
+            )
+
+
 def parse_program(text: str, path: str = "<program>") -> ast.Program:
     """Parse Soufflé source; raises DatalogError with the line of any syntax error."""
     try:
@@ -174,11 +223,15 @@ def parse_program(text: str, path: str = "<program>") -> ast.Program:
             message = "syntax error: unexpected end of program"
         raise DatalogError(path, line if isinstance(line, int) and line > 0 else None, message) from None
     try:
-        return _ToAst(path).transform(tree)
+        # Not recursive: a sum of 500 terms or 500 minus signs is a tree as deep, which lark's
+        # recursive Transformer could not walk (a RecursionError).
+        program = _ToAst(path).transform(tree)
     except lark.exceptions.VisitError as error:
         if isinstance(error.orig_exc, DatalogError):
             raise error.orig_exc from None
         raise
+    _refuse_deep(program)
+    return program
 
 
 def parse_file(path: str | Path) -> ast.Program:
