@@ -20,10 +20,12 @@ over the same functions.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import json
 import os
 import threading
+import weakref
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, TypeVar
@@ -91,7 +93,11 @@ def _one_call_at_a_time(method: F) -> F:
 class KnowledgeBase:
     """A FOON knowledge base on one DuckDB connection. Make one with :func:`connect`.
 
-    Its methods may be called from several threads: they take turns on the connection."""
+    Its methods may be called from several threads: they take turns. The thread that made the
+    knowledge base works on its connection (``kb.con``); every other thread on a cursor of it of
+    its own (the same database and settings), so that the relations a call returns (``kb.sql``,
+    ``kb.goals``, ``kb.datalog``), which run when they are fetched, after the call, never meet
+    another thread's query on one connection (DuckDB refuses that: "connection is busy")."""
 
     def __init__(self, con: duckdb.DuckDBPyConnection, name: str, owns_connection: bool) -> None:
         self.con = con
@@ -99,8 +105,22 @@ class KnowledgeBase:
         self._owns_connection = owns_connection
         self._lock = threading.RLock()
         self._closed = False
+        self._home = threading.get_ident()  # the thread that works on con itself
+        self._local = threading.local()  # another thread's cursor, and its planner (see planner)
+        self._cursors: weakref.WeakSet[duckdb.DuckDBPyConnection] = weakref.WeakSet()  # closed by close
         self._warm: tuple[tuple[Any, ...], Planner] | None = None  # the planner of the last call, and what it read
         self._checkpoint: threading.Thread | None = None  # the checkpoint derive left running, joined by close
+
+    def _con(self) -> duckdb.DuckDBPyConnection:
+        """The connection of the calling thread: ``con`` in the thread that made the knowledge base,
+        a cursor of it of its own in any other (made at its first call, kept for the next ones)."""
+        if threading.get_ident() == self._home:
+            return self.con
+        cursor = getattr(self._local, "con", None)
+        if cursor is None:
+            cursor = self._local.con = self.con.cursor()
+            self._cursors.add(cursor)
+        return cursor
 
     # ---- building it -----------------------------------------------------------------------
 
@@ -129,7 +149,7 @@ class KnowledgeBase:
             raise FoonkbError("load: give one or more FOON files or folders")
         named = (kitchen, goals, utensils, motions, dishes, default_ingredients, ingredient_mapping)
         given = Sidecars(*(Path(p) if p is not None else None for p in named))
-        return load_into(self.con, paths, given, skip_bad_blocks, progress, append, self.name, memory_limit)
+        return load_into(self._con(), paths, given, skip_bad_blocks, progress, append, self.name, memory_limit)
 
     @_one_call_at_a_time
     def derive(  # type: ignore[no-untyped-def]
@@ -152,7 +172,7 @@ class KnowledgeBase:
         for it; the tables are committed, in DuckDB's write-ahead log, before this returns)."""
         from foonkb.derive import derive_into
 
-        derived = derive_into(self.con, engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=rules)
+        derived = derive_into(self._con(), engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=rules)
         self._checkpoint_in_background()
         return derived
 
@@ -172,18 +192,19 @@ class KnowledgeBase:
         """
         from foonkb.kb_datalog import compile_program, evaluate, registered_inputs, store_outputs, writable
 
+        con = self._con()
         checked, text = compile_program(program)
         if store:
-            writable(self.con, checked)
-        given = registered_inputs(self.con, checked, inputs)
+            writable(con, checked)
+        given = registered_inputs(con, checked, inputs)
         try:
-            run = evaluate(self.con, checked, engine=engine, time_limit=time_limit, inputs=given, source_text=text)
+            run = evaluate(con, checked, engine=engine, time_limit=time_limit, inputs=given, source_text=text)
         finally:
             for name in given.values():
-                self.con.unregister(name)
+                con.unregister(name)
         if store:
-            store_outputs(self.con, run, str(checked.program.path))
-        return {relation: self.con.sql(run.named_select(relation)) for relation in run.results}
+            store_outputs(con, run, str(checked.program.path))
+        return {relation: con.sql(run.named_select(relation)) for relation in run.results}
 
     # ---- asking it -------------------------------------------------------------------------
 
@@ -199,15 +220,23 @@ class KnowledgeBase:
         from foonkb.plan import base_fingerprint
         from foonkb.resources import query_text
 
-        if "derivation" not in table_names(self.con):
-            self._warm = None
-            return Planner(self.con, self.name, verify_base=True)  # says what is missing
-        fingerprint = base_fingerprint(self.con)
-        key = (fingerprint, *self.con.execute(query_text("api/derivation_key.sql")).fetchall()[0])
-        if self._warm is None or self._warm[0] != key:
-            self._warm = None
-            self._warm = (key, Planner(self.con, self.name, verify_base=True, fingerprint=fingerprint))
-        return self._warm[1]
+        con = self._con()
+        home = con is self.con  # another thread's planner is its own, on its own cursor
+        warm = self._warm if home else getattr(self._local, "warm", None)
+        if "derivation" not in table_names(con):
+            warm = None
+            planner = Planner(con, self.name, verify_base=True)  # says what is missing
+        else:
+            fingerprint = base_fingerprint(con)
+            key = (fingerprint, *con.execute(query_text("api/derivation_key.sql")).fetchall()[0])
+            if warm is None or warm[0] != key:
+                warm = (key, Planner(con, self.name, verify_base=True, fingerprint=fingerprint))
+            planner = warm[1]
+        if home:
+            self._warm = warm
+        else:
+            self._local.warm = warm
+        return planner
 
     @_one_call_at_a_time
     def goals(self) -> duckdb.DuckDBPyRelation:
@@ -216,7 +245,7 @@ class KnowledgeBase:
         plans one."""
         from foonkb.resources import query_text
 
-        return self.con.sql(query_text("api/goals.sql"))
+        return self._con().sql(query_text("api/goals.sql"))
 
     @_one_call_at_a_time
     def plan(
@@ -261,7 +290,7 @@ class KnowledgeBase:
             goals = [goals]  # one goal, not a sequence of them (a label's letters)
         chosen = planner.goals() if goals is None else [_goal(planner, g, level) for g in goals]
         answers = answer_many(planner, chosen, strategy, planner.kitchen(), explain, time_limit, assistant)
-        return [answer.on(self.con) for answer in answers]
+        return [answer.on(self._con()) for answer in answers]
 
     @_one_call_at_a_time
     def adapt(
@@ -287,7 +316,7 @@ class KnowledgeBase:
             raise FoonkbError(f"max_added_steps: give a whole number of steps, 0 or more, not {max_added_steps!r}")
         planner = self.planner
         adapter = Adapter(
-            self.con, planner, planner.kitchen(), strategy, threshold, time_limit, max_added_steps,
+            self._con(), planner, planner.kitchen(), strategy, threshold, time_limit, max_added_steps,
             cook_brings=bool(cook_brings), level=level,
         )
         return adapt_recipes(adapter, recipes)
@@ -296,7 +325,7 @@ class KnowledgeBase:
     def sql(self, query: str, **params: Any) -> duckdb.DuckDBPyRelation:
         """A DuckDB relation for ``query``, with its ``$name`` parameters bound from ``params``."""
         try:
-            return self.con.sql(query, params=params or None)
+            return self._con().sql(query, params=params or None)
         except duckdb.Error as error:
             raise FoonkbError(f"sql: {one_line(error)}") from None
 
@@ -307,8 +336,8 @@ class KnowledgeBase:
 
         steps, goal_obj = check.read_tree(Path(tree))
         if goal is not None:
-            goal_obj = check.goal_from_text(goal, self.con)
-        kitchen = check.kitchen_from_database(self.con)
+            goal_obj = check.goal_from_text(goal, self._con())
+        kitchen = check.kitchen_from_database(self._con())
         check.check_replayable(steps, goal_obj, kitchen, tree)
         return check.replay(steps, kitchen, goal_obj)
 
@@ -321,6 +350,9 @@ class KnowledgeBase:
             if self._checkpoint is not None:
                 self._checkpoint.join()
                 self._checkpoint = None
+            for cursor in list(self._cursors):  # other threads' cursors (the relations they made end with them)
+                with contextlib.suppress(duckdb.Error):
+                    cursor.close()
             if self._owns_connection and not self._closed:
                 self.con.close()
             self._closed = True
@@ -351,7 +383,7 @@ class KnowledgeBase:
         from foonkb.tables import markdown_table
 
         try:
-            stats = run_script(self.con, [("stats.sql", query_text("stats.sql"))], {})
+            stats = run_script(self._con(), [("stats.sql", query_text("stats.sql"))], {})
         except FoonkbError:
             return f"**foonkb knowledge base** `{self.name}`: nothing loaded yet"
         rows = [[c.replace("_", " "), v] for c, v in zip(stats.columns, stats.rows[0])]
