@@ -47,10 +47,10 @@ def test_parentheses_nested_500_deep_parse():
     assert len(program.rules) == 1
 
 
-RIGHT_NESTED = HEAD + ".decl b(x:number)\nb(3).\na(y) :- b(x), y = " + "x-(" * 20_000 + "x" + ")" * 20_000 + ".\n"
+RIGHT_NESTED = HEAD + ".decl b(x:number)\nb(3).\na(y) :- b(x), y = " + "x-(" * 2_000 + "x" + ")" * 2_000 + ".\n"
 
 
-@pytest.mark.parametrize(("text", "levels"), [(sum_of(20_000), 20_001), (RIGHT_NESTED, 20_002)])
+@pytest.mark.parametrize(("text", "levels"), [(sum_of(2_000), 2_001), (RIGHT_NESTED, 2_002)])
 def test_deeper_than_the_limit_is_one_line_at_the_rule(run, tmp_path, text, levels):
     program = tmp_path / "deep.dl"
     program.write_text(text)

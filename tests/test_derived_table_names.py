@@ -45,6 +45,7 @@ def test_a_user_view_named_blocked_is_one_line_and_kept(run, sample_db, tmp_path
         con.close()
 
 
+@pytest.mark.slow  # three derives: over 0.7 s
 def test_the_api_refuses_too_and_a_derive_still_replaces_its_own_tables(sample_db, tmp_path):
     import foonkb
     from foonkb.errors import FoonkbError

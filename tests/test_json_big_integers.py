@@ -40,6 +40,7 @@ def one_line(result, where: str) -> None:
     assert "Traceback" not in result.output
 
 
+@pytest.mark.slow  # three loads: over 0.7 s
 def test_load_of_a_kitchen_goals_and_subgraph_with_a_long_integer(run, data, tmp_path):
     kitchen = tmp_path / "kitchen.json"
     kitchen.write_text((data / "kitchen.json").read_text().replace('"container": null', f'"container": {BIG}', 1))

@@ -28,6 +28,7 @@ def stale(db) -> bool:
         con.close()
 
 
+@pytest.mark.slow  # a derive and two plans: over 0.7 s
 @pytest.mark.parametrize("move", ["use o", "set search_path = 'o.main'", "set schema = 'o.main'"])
 def test_a_kitchen_change_then_a_move_to_another_knowledge_base_is_stale(run, kb, move):
     other = kb.parent / "other.duckdb"
