@@ -195,8 +195,12 @@ def _is_our_object_text(con: duckdb.DuckDBPyConnection, kind: str) -> bool:
     return bool(rows) and "' containing {'" in str(rows[0][0])
 
 
-def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
-    """foonkb's own tables in the file: the base tables and what derive stored (``derivation``)."""
+LOAD_ADVICE = "rename it, or load into another file"
+
+
+def owned_tables(con: duckdb.DuckDBPyConnection, advice: str = LOAD_ADVICE) -> list[str]:
+    """foonkb's own tables in the file: the base tables and what derive stored (``derivation``).
+    A relation of one of their names that is not foonkb's is refused, ending with ``advice``."""
     found = relations(con)
     owned = [t for t in BASE_TABLES if t in found]
     if found.get(DERIVATION_TABLE) == "BASE TABLE":
@@ -205,13 +209,13 @@ def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
     if OBJECT_TEXT in found and not _is_our_object_text(con, found[OBJECT_TEXT]):
         raise FoonkbError(
             f"the database has a {'view' if found[OBJECT_TEXT] == 'VIEW' else 'table'} named {OBJECT_TEXT!r} that is not foonkb's view of "
-            "readable objects; rename it, or load into another file"
+            f"readable objects; {advice}"
         )
     for table in owned:
         if found[table] != "BASE TABLE":
             raise FoonkbError(
                 f"the database has a {found[table].lower()} named {table!r}, which foonkb keeps as a table; "
-                "rename it, or load into another file"
+                f"{advice}"
             )
     # A table named like one of foonkb's base tables but with other columns is a user's own table
     # (sources(url, note), goals(quarter, target)): never dropped, refused.
@@ -223,7 +227,7 @@ def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
             if columns.get(table) != expected[table]:
                 raise FoonkbError(
                     f"the database has a table named {table!r} that is not foonkb's (its columns: "
-                    f"{', '.join(columns.get(table) or [])}); rename it, or load into another file"
+                    f"{', '.join(columns.get(table) or [])}); {advice}"
                 )
     return owned
 
@@ -232,7 +236,7 @@ def refuse_unowned(con: duckdb.DuckDBPyConnection, names: Sequence[str], command
     """Refuse, in one line, when the database holds a table or view named like one of ``names``
     (tables ``command`` is about to create or replace) that foonkb did not make: a user's own
     table, never dropped (:func:`owned_tables` says what is foonkb's, as it does for a load)."""
-    owned = {t.lower() for t in owned_tables(con)}
+    owned = {t.lower() for t in owned_tables(con, "rename it")}
     found = {name.lower(): (name, kind) for name, kind in relations(con).items()}
     for name in names:
         if name.lower() in found and name.lower() not in owned:

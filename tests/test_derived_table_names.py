@@ -62,3 +62,13 @@ def test_the_api_refuses_too_and_a_derive_still_replaces_its_own_tables(sample_d
         assert kb.sql("select count(*) from reachable").fetchall()[0][0] > 0
     finally:
         kb.close()
+
+
+def test_a_view_in_place_of_derives_own_table_is_refused_with_derives_advice(run, sample_derived_db, tmp_path):
+    db = tmp_path / "kb.duckdb"
+    shutil.copy(sample_derived_db, db)
+    assert run("sql", "drop table choice; create view choice as select 1 as x", "--db", db, "--write").exit_code == 0
+    result = run("derive", "--db", db)
+    assert result.exit_code == 1
+    # (not a load's "or load into another file")
+    assert result.output.splitlines()[1:] == ["foonkb: the database has a view named 'choice', which foonkb keeps as a table; rename it"]
