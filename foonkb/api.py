@@ -33,7 +33,7 @@ from typing import Any, TypeVar
 import duckdb
 
 from foonkb.answer import Answer, answer_many
-from foonkb.database import create_database, one_line
+from foonkb.database import create_database, one_line, remove_empty_database
 from foonkb.errors import FoonkbError
 from foonkb.plan import Goal, Planner
 from foonkb.strategies import (
@@ -54,6 +54,8 @@ def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_
     name = os.fspath(database)
     if not isinstance(name, str):
         raise FoonkbError(f"connect: give a file path as text, not {database!r}")
+    if name != ":memory:" and not read_only:
+        remove_empty_database(name)  # a 0-byte file a killed process left: created anew
     if name != ":memory:" and not Path(name).exists():
         if read_only:
             raise FoonkbError(f"{name}: no such database")
@@ -216,7 +218,7 @@ class KnowledgeBase:
         While the base tables and the derivation stay as they were, it is the same planner, with
         what it read (objects, steps, the kitchen, blocked objects, fewest additions) kept warm
         from one call to the next."""
-        from foonkb.database import table_names
+        from foonkb.database import refuse_record_table_impostor, table_names
         from foonkb.plan import base_fingerprint
         from foonkb.resources import query_text
 
@@ -228,7 +230,11 @@ class KnowledgeBase:
             planner = Planner(con, self.name, verify_base=True)  # says what is missing
         else:
             fingerprint = base_fingerprint(con)
-            key = (fingerprint, *con.execute(query_text("api/derivation_key.sql")).fetchall()[0])
+            try:
+                key = (fingerprint, *con.execute(query_text("api/derivation_key.sql")).fetchall()[0])
+            except duckdb.Error:  # a table of yours named derivation, say: said in one line
+                refuse_record_table_impostor(con, self.name)
+                raise
             if warm is None or warm[0] != key:
                 warm = (key, Planner(con, self.name, verify_base=True, fingerprint=fingerprint))
             planner = warm[1]
@@ -340,6 +346,17 @@ class KnowledgeBase:
         kitchen = check.kitchen_from_database(self._con())
         check.check_replayable(steps, goal_obj, kitchen, tree)
         return check.replay(steps, kitchen, goal_obj)
+
+    @_one_call_at_a_time
+    def check(self, tree: str | Path, recipe: str | Path | None = None):  # type: ignore[no-untyped-def]
+        """Every defect of a task tree someone else wrote (``foonkb check``): a
+        :class:`foonkb.check.Check` (``.ok``, ``.defects``, each with its step, object and rule,
+        ``.lines()``). ``recipe``: the recipe it was written for (its ingredients are what the cook
+        brings, and each must reach the dish). The tree's facts and the defects stay as temporary
+        tables for SQL: ``kb.sql("select * from check_defects")``."""
+        from foonkb.check import check_candidates, read_candidate
+
+        return check_candidates(self.con, [read_candidate(tree, recipe)])[0]
 
     # ---- housekeeping ----------------------------------------------------------------------
 

@@ -414,10 +414,27 @@ def datalog(
     if not checked.program.io("output"):
         raise click.UsageError(f"{program} has no .output relation: nothing to store or print")
     con = _open(db_path, read_only=print_outputs)
-    if not print_outputs:
+    scratch = None
+    if print_outputs:  # read-only as `sql` is: a view of yours reaches no file (read_text) either
+        from foonkb.database import private_temp_folder
+        from foonkb.query import sandbox
+
+        scratch = private_temp_folder("foonkb-datalog-")
+        sandbox(con, allowed=scratch, lock=False)  # no SQL of yours runs; the evaluation sets threads
+    else:
         writable(con, checked)
+    import duckdb
+
     with limit_memory(con, memory_limit):
-        result = evaluate(con, checked, engine=engine, jobs=jobs, time_limit=time_limit, source_text=text)
+        try:
+            result = evaluate(con, checked, engine=engine, jobs=jobs, time_limit=time_limit, source_text=text, scratch=scratch)
+        except duckdb.PermissionException as error:  # the sandbox of --print
+            from foonkb.database import one_line
+
+            raise FoonkbError(
+                f"{program}: {one_line(error)}; with --print, datalog reads no file (a view of yours calling "
+                "read_text or read_csv, say): store the outputs without --print to allow it"
+            ) from None
         if print_outputs:
             _print_datalog(con, result, output_format)
         else:
@@ -703,6 +720,10 @@ def plan(
     helpers = _helpers(chosen, success_text, human_rate_text, human_motions, human_steps)
     if not all_goals and output not in (None, "-") and Path(output).is_dir():  # before any planning
         raise click.UsageError(f"-o {output} is a folder: give a file name for one goal's tree (folders are for --all)")
+    if not all_goals and output not in (None, "-"):
+        from foonkb.outputs import refuse_missing_parent
+
+        refuse_missing_parent(Path(output), Path(output), "-o")  # before any planning too
     planner, kitchen = _open_planner(db_path)
     if not all_goals:
         assert goal is not None
@@ -840,6 +861,8 @@ def pddl(goal: str | None, db_path: str, output: str | None, all_goals: bool, co
 
     if all_goals == (goal is not None):
         raise click.UsageError("give either a GOAL or --all")
+    if output == "-":
+        raise click.UsageError("pddl writes domain.pddl and problem.pddl to a folder: give -o FOLDER, not standard output")
     planner = Planner(_open(db_path), db_path)
     folder = Path(output or "pddl")
     if all_goals:
@@ -1113,6 +1136,28 @@ def validate(
     else:
         for line in check.report(result, tree):
             click.echo(line)
+    sys.exit(0 if result.ok else 1)
+
+
+@main.command()
+@click.argument("tree", type=click.Path(dir_okay=False))
+@click.option("--recipe", type=click.Path(dir_okay=False),
+              help="The recipe the tree was written for: what the cook brings, and what must reach the dish.")
+@DB_OPTION
+@reports_errors
+def check(tree: str, recipe: str | None, db_path: str) -> None:
+    """Every defect of the task tree TREE (FOON JSON or text), one line each: step, object, rule.
+
+    Rules (rules/check.dl): an object used that no earlier step made and that neither the kitchen
+    holds nor the recipe lists; an ingredient in an output that no input of its step brought; a
+    state change the knowledge base never saw for that food (rules/transitions.dl); a motion it
+    does not know; a listed ingredient that never reaches the dish. Exit status 0: no defect; 1: some.
+    """
+    from foonkb.api import KnowledgeBase
+
+    result = KnowledgeBase(_open(db_path), db_path, owns_connection=False).check(tree, recipe)
+    for line in result.lines():
+        click.echo(line)
     sys.exit(0 if result.ok else 1)
 
 

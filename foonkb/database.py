@@ -33,9 +33,15 @@ def open_database(db_path: str | Path, read_only: bool = True) -> duckdb.DuckDBP
     except duckdb.Error as error:
         held = re.search(r"Conflicting lock is held in (.+?) \(PID (\d+)\)", str(error))
         if held:
+            # Readers share a file: a holder that blocks a reader writes. One that blocks a writer
+            # may only read, which DuckDB tells by offering read-only access.
+            if read_only or "open this database in read-only mode" not in str(error):
+                how = "which holds it for writing"
+            else:
+                how = "which has it open for reading; this command writes, which needs it alone"
             raise FoonkbError(
-                f"{path}: in use by another process ({held.group(1)}, PID {held.group(2)}), which holds it for "
-                "writing: close the database there (a notebook's kb.close()), then run this again"
+                f"{path}: in use by another process ({held.group(1)}, PID {held.group(2)}), {how}: "
+                "close the database there (a notebook's kb.close()), then run this again"
             ) from None
         raise FoonkbError(f"{path}: cannot open as a DuckDB database ({one_line(error)})") from None
     problem = foreign_tables(con)
@@ -53,19 +59,69 @@ def expected_columns() -> dict[str, list[str]]:
     (creating the schema in a scratch database to ask DuckDB costs a twentieth of a second)."""
     from foonkb.resources import schema_sql
 
+    return _declared_columns(schema_sql())
+
+
+def _declared_columns(text: str) -> dict[str, list[str]]:
+    """The columns each ``create table`` of ``text`` declares (one column a line), as DuckDB's
+    catalog names them."""
     tables: dict[str, list[str]] = {}
     current: list[str] | None = None
-    for line in schema_sql().splitlines():
+    for line in text.splitlines():
         code = line.split("--")[0].strip()
-        opened = re.match(r"create table (\w+) \($", code)
+        opened = re.match(r"create (?:or replace )?table (?:if not exists )?(\w+) \($", code)
         if opened:
             current = tables.setdefault(opened.group(1), [])
         elif code.startswith(")"):
             current = None
         elif current is not None and code and not code.startswith("primary key"):
             name, kind = code.rstrip(",").split()[:2]
-            current.append(f"{name} {kind.upper()}")
+            current.append(f"{name.strip(chr(34))} {kind.upper()}")
     return tables
+
+
+# foonkb's record tables: what derive stored, and what `datalog --db` stored (their query files).
+RECORD_TABLES = {
+    "derivation": ("derive/derivation.sql", "its record of what derive stored"),
+    "datalog_outputs": ("datalog/outputs.sql", "its record of what datalog --db stored"),
+}
+
+
+def record_table_problems(con: duckdb.DuckDBPyConnection) -> dict[str, str]:
+    """Why a table or view named like one of foonkb's record tables (``derivation``,
+    ``datalog_outputs``) is not foonkb's (a user's, with other columns), by name: foonkb would
+    read and write it as its own and fail inside a query."""
+    from foonkb.resources import query_text
+
+    kinds = relations(con)
+    named = [name for name in RECORD_TABLES if name in kinds]
+    if not named:
+        return {}
+    columns = dict(con.execute(query_text("catalog/record_columns.sql"), {"names": named}).fetchall())
+    problems = {}
+    for name in named:
+        source, what = RECORD_TABLES[name]
+        expected = _declared_columns(query_text(source))[name]
+        # An older foonkb's record had the first five columns only: still foonkb's own.
+        if kinds[name] != "BASE TABLE" or columns.get(name, [])[:5] != expected[:5]:
+            kind = "view" if kinds[name] == "VIEW" else "table"
+            problems[name] = (
+                f"the {kind} {name!r} (columns {', '.join(columns.get(name, []))}) is not foonkb's, which keeps "
+                f"{what} under that name: rename yours (alter {kind} {name} rename to my_{name})"
+            )
+    return problems
+
+
+def record_table_problem(con: duckdb.DuckDBPyConnection) -> str | None:
+    """The first of :func:`record_table_problems`, or None."""
+    return next(iter(record_table_problems(con).values()), None)
+
+
+def refuse_record_table_impostor(con: duckdb.DuckDBPyConnection, where: str) -> None:
+    """A one-line :class:`FoonkbError` (``WHERE: ...``) for :func:`record_table_problem`."""
+    problem = record_table_problem(con)
+    if problem is not None:
+        raise FoonkbError(f"{where}: {problem}")
 
 
 def _readable_objects(con: duckdb.DuckDBPyConnection) -> None:
@@ -274,6 +330,34 @@ def _put_memory_limit_back(con: duckdb.DuckDBPyConnection, before: str) -> None:
 def connect_new(db_path: str | Path) -> duckdb.DuckDBPyConnection:
     """A connection to a new DuckDB file, readable by DuckDB 1.0 and newer (the caller checked it is absent)."""
     return duckdb.connect(str(db_path), config={"storage_compatibility_version": STORAGE_VERSION})
+
+
+def remove_empty_database(db_path: str | Path) -> bool:
+    """Remove ``db_path`` when it is an empty file (0 bytes: what a process killed as it created
+    the database leaves, which DuckDB calls "not a valid DuckDB database file" for good) that no
+    process holds (DuckDB locks a file it has open), with its WAL; whether it did. A file with
+    anything in it is never touched."""
+    import fcntl
+    import os
+
+    path = Path(db_path)
+    try:
+        if not path.is_file() or path.is_symlink() or path.stat().st_size != 0:
+            return False
+        descriptor = os.open(path, os.O_RDWR)
+    except OSError:
+        return False
+    try:
+        fcntl.lockf(descriptor, fcntl.LOCK_EX | fcntl.LOCK_NB)  # as DuckDB's own lock: held elsewhere, it fails
+        if os.fstat(descriptor).st_size != 0:
+            return False
+        path.unlink()
+        Path(f"{path}.wal").unlink(missing_ok=True)
+        return True
+    except OSError:
+        return False
+    finally:
+        os.close(descriptor)
 
 
 def create_database(db_path: str | Path) -> None:

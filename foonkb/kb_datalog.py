@@ -72,9 +72,10 @@ class DatalogRun:
 
 
 def compile_program(program: str | Path) -> tuple[CheckedProgram, str]:
-    """A program from a ``.dl`` file (a Path, or a string naming an existing file) or from its
-    text; with the text (Soufflé is given it)."""
-    if isinstance(program, Path) or (isinstance(program, str) and "\n" not in program and Path(program).is_file()):
+    """A program from a ``.dl`` file (a Path, or a string naming an existing file, or one that looks
+    like a path: a missing file is said to be missing, not parsed as Datalog) or from its text;
+    with the text (Soufflé is given it)."""
+    if isinstance(program, Path) or (isinstance(program, str) and "\n" not in program and (Path(program).is_file() or _looks_like_path(program))):
         from foonkb.textfile import read_text_file
 
         path = Path(program)
@@ -82,6 +83,12 @@ def compile_program(program: str | Path) -> tuple[CheckedProgram, str]:
     from foonkb.datalog.parser import parse_program
 
     return check_program(parse_program(str(program), "<program>")), str(program)
+
+
+def _looks_like_path(text: str) -> bool:
+    """One line that names a ``.dl`` file, or holds a '/' and no '(' (every rule and fact has one)."""
+    line = text.strip()
+    return line.lower().endswith(".dl") or ("/" in line and "(" not in line)
 
 
 def _columns(con: duckdb.DuckDBPyConnection, name: str) -> list[tuple[str, str]]:
@@ -172,14 +179,17 @@ def evaluate(
     inputs: Mapping[str, str] | None = None,
     source_text: str | None = None,
     in_transaction: bool = False,
+    scratch: str | None = None,
 ) -> DatalogRun:
     """Run the program on the knowledge base in ``con``; the outputs stay in temporary tables.
-    ``source_text``: the program's text, which Soufflé is given (:func:`compile_program`)."""
+    ``source_text``: the program's text, which Soufflé is given (:func:`compile_program`).
+    ``scratch``: the folder Soufflé's fact and output files go under (default: the system temp
+    directory), for a connection that may reach that folder alone (:func:`foonkb.query.sandbox`)."""
     used = choose_engine(engine)
     sources = input_sources(con, checked, inputs)
     started = time.perf_counter()
     if used == "souffle":
-        results = _evaluate_souffle(con, checked, sources, jobs, time_limit, source_text)
+        results = _evaluate_souffle(con, checked, sources, jobs, time_limit, source_text, scratch)
     else:
         # The statement loop, not the one-query form: a user's program may make far more tuples than
         # its inputs hold (same generation: 11 million from 11,600), where the query form is 4x slower.
@@ -217,11 +227,12 @@ def _evaluate_souffle(
     jobs: int,
     time_limit: float | None,
     source_text: str | None,
+    scratch: str | None = None,
 ) -> dict[str, str]:
     from foonkb.datalog import run_souffle
 
     program = checked.program
-    with tempfile.TemporaryDirectory(prefix="foonkb-souffle-") as tmp:
+    with tempfile.TemporaryDirectory(prefix="foonkb-souffle-", dir=scratch) as tmp:
         facts, out = Path(tmp) / "facts", Path(tmp) / "out"
         facts.mkdir()
         source_path = Path(str(program.path))

@@ -34,7 +34,7 @@ from dataclasses import dataclass, field, replace
 import duckdb
 
 from foonkb.additions import Additions, fewest_additions
-from foonkb.database import table_names
+from foonkb.database import refuse_record_table_impostor, table_names
 from foonkb.errors import FoonkbError
 from foonkb.loader.foon_json import decode_json, parse_object_text
 from foonkb.loader.model import FoonObject
@@ -222,6 +222,7 @@ class Planner:
         derive recorded (a full scan: for connections that may have written anything, such as a
         notebook's); without it, only the stale mark ``foonkb sql --write`` sets is read.
         ``fingerprint``: that fingerprint, when the caller has just computed it."""
+        refuse_record_table_impostor(con, db_name)
         tables = table_names(con)
         absent = [t for t in DERIVED_TABLES if t not in tables]
         if absent and "derivation" in tables:  # derived, but by a foonkb that stored other tables, or dropped since
@@ -282,6 +283,8 @@ class Planner:
 
     def goal_by_id(self, object_id: int) -> Goal:
         """The object with id ``object_id`` as a goal."""
+        if not -(2**31) <= object_id < 2**31:  # past object_id's INTEGER: no object, not a cast error
+            raise FoonkbError(f"goal: no object has the id {object_id}")
         found = self.objects_if_any([object_id])
         if object_id not in found:
             raise FoonkbError(f"goal: no object has the id {object_id}")
@@ -325,7 +328,7 @@ class Planner:
                 },
             ).fetchall()
             if not rows:
-                raise FoonkbError(f"goal: no object in the knowledge base is {obj.describe()}")
+                raise FoonkbError(self._no_such_object(obj))
             return Goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
         label = text.strip().lower()
         rows = self.con.execute(query_text("plan/find_goal.sql"), {"label": label}).fetchall()
@@ -341,6 +344,27 @@ class Planner:
                 "give the goal by its object id, or as a JSON object with its states, ingredients and container"
             )
         return Goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
+
+    def _no_such_object(self, obj: FoonObject) -> str:
+        """Why no object is ``obj`` (a JSON goal matched exactly): with the objects of its label
+        listed, as a label that several objects have is answered."""
+        bare = not (obj.states or obj.ingredients or obj.container)
+        wanted = f"bare {obj.label!r} (no states, ingredients or container)" if bare else obj.describe()
+        rows = self.con.execute(
+            query_text("plan/find_at_level.sql"),
+            {"label": obj.label, "states": [], "ingredients": [], "container": None, "level": 1},
+        ).fetchall()
+        if not rows:
+            return f"goal: no object in the knowledge base is {wanted}, nor has its label"
+        ids = sorted(r[0] for r in rows)
+        found = self.objects(ids[:5])
+        choices = "; ".join(f"object {i}: {found[i].describe()}" for i in ids[:5])
+        more = f" and {len(ids) - 5} more" if len(ids) > 5 else ""
+        return (
+            f"goal: no object in the knowledge base is {wanted}; {len(ids)} object(s) are labelled {obj.label!r} "
+            f"({choices}{more}): give the goal by its object id, or as a JSON object with their states, "
+            "ingredients and container"
+        )
 
     # ---- trees ---------------------------------------------------------------------------
 

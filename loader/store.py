@@ -34,7 +34,9 @@ from foonkb.database import (
     expected_columns,
     foreign_tables,
     one_line,
+    record_table_problem,
     relations,
+    remove_empty_database,
     transaction,
 )
 from foonkb.errors import FoonkbError, InputError
@@ -201,6 +203,9 @@ LOAD_ADVICE = "rename it, or load into another file"
 def owned_tables(con: duckdb.DuckDBPyConnection, advice: str = LOAD_ADVICE) -> list[str]:
     """foonkb's own tables in the file: the base tables and what derive stored (``derivation``).
     A relation of one of their names that is not foonkb's is refused, ending with ``advice``."""
+    problem = record_table_problem(con)
+    if problem is not None:
+        raise FoonkbError(problem)
     found = relations(con)
     owned = [t for t in BASE_TABLES if t in found]
     if found.get(DERIVATION_TABLE) == "BASE TABLE":
@@ -235,11 +240,18 @@ def owned_tables(con: duckdb.DuckDBPyConnection, advice: str = LOAD_ADVICE) -> l
 def refuse_unowned(con: duckdb.DuckDBPyConnection, names: Sequence[str], command: str) -> None:
     """Refuse, in one line, when the database holds a table or view named like one of ``names``
     (tables ``command`` is about to create or replace) that foonkb did not make: a user's own
-    table, never dropped (:func:`owned_tables` says what is foonkb's, as it does for a load)."""
+    table, never dropped (:func:`owned_tables` says what is foonkb's, as it does for a load, and
+    the mark the command leaves in a table's comment)."""
     owned = {t.lower() for t in owned_tables(con, "rename it")}
+    # What the command stored carries its mark in the table's comment ("... (foonkb derive)"), which
+    # tells it apart when the record listing it is gone (a derivation table dropped by hand).
+    marked = {
+        table.lower() for table, comment in con.execute(query_text("catalog/table_comments.sql")).fetchall()
+        if (comment or "").endswith(f"(foonkb {command})")
+    }
     found = {name.lower(): (name, kind) for name, kind in relations(con).items()}
     for name in names:
-        if name.lower() in found and name.lower() not in owned:
+        if name.lower() in found and name.lower() not in owned | marked:
             stored, kind = found[name.lower()]
             columns = dict(con.execute(query_text("catalog/columns.sql")).fetchall())
             what = (
@@ -324,6 +336,7 @@ def new_or_existing(db_path: str | Path) -> Iterator[duckdb.DuckDBPyConnection]:
     """A connection to ``db_path`` for one load; if the block fails, a file that did not exist
     before is removed again (the load's transaction has undone the work in one that did)."""
     path = Path(db_path)
+    remove_empty_database(path)  # a 0-byte file a killed load left: a new file is made in its place
     existed = path.exists()
     try:
         # A new file is created in DuckDB 1.0's format on this very connection (nothing else has

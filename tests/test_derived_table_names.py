@@ -56,10 +56,14 @@ def test_the_api_refuses_too_and_a_derive_still_replaces_its_own_tables(sample_d
     try:
         kb.derive()
         kb.derive()  # what derive stored is its own (listed in derivation): replaced, not refused
-        kb.sql("drop table derivation").fetchall()  # now nothing says the tables are derive's
-        with pytest.raises(FoonkbError, match="^the database has a table named 'bare_tool' that derive did not store"):
+        # With the record gone, its tables are still told by the mark in their comments...
+        kb.sql("drop table derivation").fetchall()
+        kb.derive()
+        # ...which a table of yours does not carry.
+        kb.sql("drop table derivation; drop table reachable; create table reachable(note varchar)").fetchall()
+        with pytest.raises(FoonkbError, match="^the database has a table named 'reachable' that derive did not store"):
             kb.derive()
-        assert kb.sql("select count(*) from reachable").fetchall()[0][0] > 0
+        assert kb.sql("select count(*) from reachable").fetchall() == [(0,)]
     finally:
         kb.close()
 
