@@ -24,6 +24,7 @@ import contextlib
 import functools
 import json
 import os
+import sys
 import threading
 import weakref
 from collections.abc import Callable, Sequence
@@ -415,7 +416,12 @@ def _goal(planner: Planner, goal: object, level: int = 3) -> Goal:
     if isinstance(goal, str):
         return planner.find_goal(goal, level)
     if isinstance(goal, dict):
-        return planner.find_goal(json.dumps(goal), level)
+        try:
+            text = json.dumps(goal)
+        except ValueError:  # an int past Python's digit limit, which json cannot write either
+            limit = sys.get_int_max_str_digits()
+            raise FoonkbError(f"plan: goal: an integer of over {limit} digits (at most {limit} are read)") from None
+        return planner.find_goal(text, level)
     if isinstance(goal, int) and not isinstance(goal, bool):
         return planner.goal_by_id(goal)
     raise FoonkbError(f"plan: a goal is a label, a JSON object (text or dict) or an object id, not {goal!r}")

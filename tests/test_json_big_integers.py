@@ -91,3 +91,16 @@ def test_an_adapt_folder_reports_the_file_and_adapts_the_others(run, kb_path, tm
     assert sorted(p.name for p in out.iterdir()) == ["a.txt", "recipes.csv", "summary.csv"]
     single = run("adapt", recipes / "b.json", "--db", kb_path)
     one_line(single, f"{recipes / 'b.json'}:2")
+
+
+def test_the_api_says_so_for_a_goal_given_as_a_dict(sample_derived_db):
+    """json.dumps of a dict goal raised the same bare ValueError."""
+    import foonkb
+    from foonkb.errors import FoonkbError
+
+    with foonkb.connect(sample_derived_db, read_only=True) as kb:
+        for goal in ({"object_id": 10**5000}, {"label": "tea", "container": 10**5000}):
+            with pytest.raises(FoonkbError, match=r"^plan: goal: an integer of over 4300 digits \(at most 4300 are read\)$"):
+                kb.plan(goal)
+        with pytest.raises(FoonkbError, match="^goal: invalid JSON object: an integer of 5000 digits"):
+            kb.plan('{"object_id": ' + BIG + "}")
