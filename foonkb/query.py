@@ -66,8 +66,12 @@ def parse_param(text: str) -> tuple[str, Any]:
     name = name.strip().lstrip("$")
     if not sep or not name.isidentifier():
         raise FoonkbError(f"--param {text[:80]!r}: expected name=value")
+    from foonkb.loader.foon_json import LongIntegerError, decode_json
+
     try:
-        return name, json.loads(value)
+        return name, decode_json(value)
+    except LongIntegerError as error:
+        raise FoonkbError(f"--param {name}: {error.msg}") from None
     except json.JSONDecodeError:
         return name, value
     except RecursionError:
@@ -116,11 +120,15 @@ def run_in_transaction(
                 f"{name}: BEGIN, COMMIT, ROLLBACK and ABORT are refused with --write: the whole script "
                 "runs as one transaction, kept only when every statement succeeds"
             )
+    from foonkb.resources import query_text
+
+    ((home,),) = con.execute(query_text("catalog/current_database.sql")).fetchall()
     new_files = [path for path in _files_named(con, scripts) if not os.path.lexists(path)]
     impostors = record_table_problems(con)  # a user's table of a record table's name, before the script
     try:
         with transaction(con, "commit"):
             result = run_script(con, scripts, params)
+            _back_home(con, home)
             _mark_stale_derivation(con, impostors)
     except CommittedDespiteInterrupt:
         raise  # committed: what it wrote stays
@@ -128,6 +136,16 @@ def run_in_transaction(
         _remove_new_files(new_files)
         raise
     return result
+
+
+def _back_home(con: duckdb.DuckDBPyConnection, home: str) -> None:
+    """Make the knowledge base ``home`` current again after a script whose USE (or SET search_path)
+    moved elsewhere, so the staleness check reads its tables, whatever database the script left current."""
+    quoted = home.replace('"', '""')
+    try:
+        con.execute(f'use "{quoted}"')  # an identifier: USE takes no parameter
+    except duckdb.Error:
+        raise FoonkbError(f"the script detached the knowledge base ({home}); nothing was committed") from None
 
 
 # A file or folder a statement writes: ATTACH 'x.duckdb' (and its WAL), COPY ... TO 'x.csv' and
