@@ -17,6 +17,10 @@ create or replace temp macro label_key(x) as
         else label_text(x)
     end;
 
+-- A label as spelled apart from spaces, '_', '-' and a plural: cherrytomatoes, cherry tomato and
+-- cherry_tomatoes all give 'cherrytomato' (check's "did you mean", consolidate's merges).
+create or replace temp macro squashed_key(x) as replace(label_key(x), ' ', '');
+
 -- How a label matches another, strongest first, from each one's label_text and label_key (the
 -- queries compute those once per distinct label); null when they do not match:
 --   exact    the same text once lower-cased, with '_' and '-' read as spaces;

@@ -3,7 +3,7 @@
 -- cherries: cherry), among the knowledge base's labels and ingredients (source 'kb'), the trees'
 -- (source 'tree', with its tree), the recipes' (source 'recipe') and the
 -- knowledge base's motions (source 'motion'). Needs queries/adapt/setup.sql
--- first (label_key, label_forms). Check reports the tree as written; this only names a likely fix.
+-- first (squashed_key, label_forms). Check reports the tree as written; this only names a likely fix.
 with names as (
     select label as name, 'kb' as source, null::varchar as tree from label_forms
     union
@@ -20,9 +20,9 @@ with names as (
     select motion, 'motion', null from motions
 ),
 squashed as (
-    select name, source, tree, replace(label_key(name), ' ', '') as key from names
+    select name, source, tree, squashed_key(name) as key from names
 )
 select a.asked, n.name, n.source, n.tree
 from (select unnest($asked::varchar[]) as asked) a
-join squashed n on n.key = replace(label_key(a.asked), ' ', '') and n.name <> a.asked
+join squashed n on n.key = squashed_key(a.asked) and n.name <> a.asked
 order by a.asked, n.source, n.name;

@@ -1,0 +1,733 @@
+"""Consolidate stage: one task tree for a recipe from several candidate trees (issue 43, item 2).
+
+``foonkb consolidate RECIPE CANDIDATE... --db KB`` and ``kb.consolidate(...)``. A language model
+writes several candidate trees for a recipe; none holds together alone. This stage:
+
+1. **Loads** the candidates as ``check`` reads them (:func:`foonkb.check.read_candidate`), each
+   step keeping its provenance (which candidate, which step).
+2. **Normalises** their labels (objects, ingredients, containers) to the knowledge base's or the
+   recipe's names where they name the same thing (``queries/consolidate/merges.sql``: exact, then
+   spelling apart from spaces and plurals, then a state word glued to a name), and a utensil said
+   to be ``empty`` to the bare utensil; every merge with its reason, kept as the temporary table
+   ``consolidate_merges``.
+3. **Merges** them into one network: a unit is its motion and the normalised labels of its inputs
+   and outputs, and its agreement is how many candidates have it.
+4. **Retrieves** a tree, greedily (not proven best under any objective): each candidate in turn is
+   the backbone, replayed forward from the kitchen and what the cook brings (a single food the
+   recipe lists, as ``check`` allows); an input nothing made is first sought among the network's
+   units (the one most candidates agree on, then the cheapest motion) whose inputs are at hand, else
+   replaced by the object of its label at hand (a repair); an ingredient no input brings is added
+   as an input when the recipe lists it, else dropped (a repair); a listed ingredient that never
+   reaches the dish is put into it at the last step (a repair). ``check`` then judges the tree; a
+   step whose state change the knowledge base never saw for that food, or whose motion it does not
+   know, is dropped (the cook brings the listed food as it was to come out) or has the change
+   undone, and the tree is rebuilt, until ``check`` passes or nothing more can be repaired. Of the
+   backbones' trees, the one that passes and replays with the fewest repairs, the most steps from
+   the candidates, the most agreement and the cheapest motions is kept.
+
+Bridging a gap with the FOON's own units is not done in this version: a gap no candidate covers is
+repaired as above, and said so.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import duckdb
+
+from foonkb.check import Candidate, Check, check_candidates, read_candidate
+from foonkb.errors import FoonkbError, InputError
+from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
+from foonkb.loader.recipes import Recipe, read_recipe
+from foonkb.resources import query_text
+from foonkb.validate import Kitchen, Replay, kitchen_from_database, replay, required_inputs
+from foonkb.writers import object_json, unit_lines
+
+ROUNDS = 6  # check, repair, rebuild: at most this many times per backbone
+METHOD = "greedy: each candidate as the backbone, repaired forward; not proven best"
+
+
+# ---- what a consolidation is ---------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Merge:
+    """A candidate's label read as a name of the knowledge base or the recipe, and why."""
+
+    label: str  # as a candidate writes it
+    name: str  # the name it is read as
+    state: str | None  # a state word glued to the name (liquidwater: liquid)
+    reason: str  # exact, spelling, state, empty
+
+    def describe(self) -> str:
+        why = {
+            "exact": "the same name",
+            "spelling": "the same spelling apart from spaces and plurals",
+            "state": f"a state word glued to the name (state {self.state})",
+            "empty": "a utensil said to be empty is the bare utensil",
+        }[self.reason]
+        return f"{self.label} -> {self.name}: {why}"
+
+
+@dataclass(frozen=True)
+class Origin:
+    """Where a candidate step comes from: the candidate's number (from 1, as given) and its step."""
+
+    candidate: int
+    step: int
+
+
+@dataclass(frozen=True)
+class NetworkUnit:
+    """A normalised candidate step; ``agreement`` is every candidate step with the same motion and
+    the same labels in and out."""
+
+    origin: Origin
+    motion: str
+    inputs: tuple[FoonObject, ...]
+    outputs: tuple[FoonObject, ...]
+    agreement: tuple[Origin, ...]
+
+    @property
+    def candidates(self) -> tuple[int, ...]:
+        return tuple(sorted({o.candidate for o in self.agreement}))
+
+
+@dataclass(frozen=True)
+class ConsolidatedStep:
+    """One step of the consolidated tree and where it comes from (``source``)."""
+
+    motion: str
+    inputs: tuple[FoonObject, ...]
+    outputs: tuple[FoonObject, ...]
+    origin: Origin | None  # the candidate step it is (None: added)
+    candidates: tuple[int, ...]  # every candidate that has this step
+    change: str  # 'candidates' (as a candidate wrote it, normalised), 'repaired', 'added'
+    changes: tuple[str, ...] = ()
+
+    @property
+    def source(self) -> str:
+        if not self.candidates:
+            return "added"
+        return ("candidate " if len(self.candidates) == 1 else "candidates ") + ", ".join(map(str, self.candidates))
+
+    @property
+    def from_candidates(self) -> bool:
+        return bool(self.candidates)
+
+
+@dataclass(frozen=True)
+class Repair:
+    """What was changed to make the tree hold together, and why (step None: the whole tree)."""
+
+    step: int | None  # the step of the consolidated tree (from 1), or of the backbone when dropped
+    what: str
+    why: str
+
+    def text(self) -> str:
+        return (f"step {self.step}: " if self.step is not None else "") + f"{self.what}: {self.why}"
+
+
+@dataclass(frozen=True)
+class Consolidation:
+    """The consolidated tree of a recipe, how it was made, and the verdict."""
+
+    recipe: Recipe
+    candidates: tuple[str, ...]  # the candidate files, numbered from 1 as given
+    refused: tuple[str, ...]  # candidates that could not be read (folder mode), with the reason
+    merges: tuple[Merge, ...]
+    network: int  # distinct units of the merged network
+    backbone: int | None  # the candidate whose steps the tree follows
+    steps: tuple[ConsolidatedStep, ...]
+    goal: FoonObject | None
+    brought: tuple[FoonObject, ...]
+    repairs: tuple[Repair, ...]
+    replay: Replay | None
+    check: Check | None
+    kitchen: Kitchen | None = field(default=None, repr=False, compare=False)
+    seconds: float = 0.0
+
+    @property
+    def replays(self) -> bool:
+        return self.replay is not None and self.replay.ok and bool(self.steps)
+
+    @property
+    def passes(self) -> bool:
+        """``check`` finds no defect and the tree replays."""
+        return self.replays and self.check is not None and self.check.ok
+
+    @property
+    def from_candidates(self) -> int:
+        return sum(s.from_candidates for s in self.steps)
+
+    @property
+    def share_from_candidates(self) -> float:
+        return self.from_candidates / len(self.steps) if self.steps else 0.0
+
+    @property
+    def lost(self) -> list[str]:
+        """Listed ingredients that do not reach the dish (check's never-reaches)."""
+        if self.check is None:
+            return [i.object for i in self.recipe.distinct]
+        return [d.detail or "" for d in self.check.defects if d.rule == "never-reaches"]
+
+    @property
+    def given(self) -> list[FoonObject]:
+        """Every object the tree takes as given: the kitchen's it uses and what the cook brings."""
+        made: set[ObjectKey] = set()
+        given: dict[ObjectKey, FoonObject] = {}
+        utensils = self.kitchen.utensils if self.kitchen is not None else frozenset()
+        for step in self.steps:
+            for obj in required_inputs(step.inputs, utensils):
+                if obj.key not in made:
+                    given.setdefault(obj.key, obj)
+            made.update(o.key for o in step.outputs if not o.is_bare_tool)
+        return list(given.values())
+
+    @property
+    def verdict(self) -> str:
+        if not self.steps:
+            return "no tree"
+        parts = ["replays" if self.replays else "does not replay"]
+        parts.append("passes check" if self.check is not None and self.check.ok else
+                     f"check finds {len(self.check.defects) if self.check else '?'} defect(s)")
+        parts.append(f"{self.from_candidates} of {len(self.steps)} steps from the candidates")
+        return ", ".join(parts)
+
+    def header_lines(self) -> list[str]:
+        lines = [f"recipe {self.recipe.id} ({self.recipe.type}), consolidated by foonkb from {len(self.candidates)} candidate(s)"]
+        lines.extend(f"candidate {n}: {p}" for n, p in enumerate(self.candidates, start=1))
+        lines.extend(f"refused: {r}" for r in self.refused)
+        lines.append(f"retrieval: {METHOD}")
+        if self.backbone is not None:
+            lines.append(f"backbone: candidate {self.backbone}; merged network: {self.network} unit(s)")
+        lines.extend(f"merge {m.describe()}" for m in self.merges if m.label != m.name or m.state)
+        if self.goal is not None:
+            lines.append(f"dish: {self.goal.describe()}")
+        if self.brought:
+            lines.append("the cook brings: " + ", ".join(o.describe() for o in self.brought))
+        lines.extend(f"repair {r.text()}" for r in self.repairs)
+        if self.check is not None and not self.check.ok:
+            lines.extend(f"defect {d.text()}" for d in self.check.defects)
+        lines.append(f"verdict: {self.verdict}")
+        return lines
+
+    def text(self) -> str:
+        """The tree as a FOON file, explained in # comments (each step's source)."""
+        lines = [f"# {line}" for line in self.header_lines()]
+        lines.append("//")
+        for step in self.steps:
+            lines.append(f"# {step.source}" + (f"; {step.change}: {'; '.join(step.changes)}" if step.changes else ""))
+            lines.extend(unit_lines(step.inputs, step.motion, step.outputs))
+        return "\n".join(lines) + "\n"
+
+    def written(self, output_format: str) -> str:
+        if output_format == "html":
+            return self.html_text()
+        return self.text() if output_format == "foon" else json.dumps(self.to_json(), indent=2, ensure_ascii=False) + "\n"
+
+    def html_text(self) -> str:
+        from foonkb.view import ViewStep, tree_page
+
+        steps = [
+            ViewStep(s.motion, s.inputs, s.outputs, None, change="added" if not s.candidates else
+                     ("adapted" if s.changes else "unchanged"), changes=(s.source, *s.changes))
+            for s in self.steps
+        ]
+        title = f"recipe {self.recipe.id} ({self.recipe.type}) [consolidated]"
+        return tree_page(title, self.header_lines(), steps, self.goal, self.kitchen, self.brought, name="consolidated")
+
+    def to_json(self) -> dict[str, Any]:
+        failure = self.replay.failure if self.replay is not None else None
+        reaching = set(self.lost)
+        return {
+            "recipe": self.recipe.id,
+            "type": self.recipe.type,
+            "path": self.recipe.path,
+            "strategy": "consolidate",
+            "method": METHOD,
+            "optimal": False,
+            "candidates": [{"candidate": n, "path": p} for n, p in enumerate(self.candidates, start=1)],
+            "refused": list(self.refused),
+            "backbone": self.backbone,
+            "network_units": self.network,
+            "merges": [{"label": m.label, "name": m.name, "state": m.state, "reason": m.reason} for m in self.merges],
+            "goal": None if self.goal is None else object_json(self.goal),
+            "ingredients": [
+                {
+                    "object": i.object,
+                    "state": i.state,
+                    "how": "lost" if i.object in reaching else "in tree",
+                    "stands_for_it": _standing(i.object, self.steps),
+                }
+                for i in self.recipe.distinct
+            ],
+            "brought": [object_json(o) for o in self.brought],
+            "kitchen": [object_json(o) for o in self.given],
+            "steps": [
+                {
+                    "step": n,
+                    "unit_id": None,
+                    "source": s.source,
+                    "candidates": list(s.candidates),
+                    "candidate_step": None if s.origin is None else {"candidate": s.origin.candidate, "step": s.origin.step},
+                    "change": s.change,
+                    "changes": list(s.changes),
+                    "input_nodes": [object_json(o) for o in s.inputs],
+                    "motion_node": s.motion,
+                    "output_nodes": [object_json(o) for o in s.outputs],
+                }
+                for n, s in enumerate(self.steps, start=1)
+            ],
+            "repairs": [{"step": r.step, "what": r.what, "why": r.why} for r in self.repairs],
+            "verdict": {
+                "replays": self.replays,
+                "passes_check": self.check is not None and self.check.ok,
+                "defects": [] if self.check is None else [d.text() for d in self.check.defects],
+                "lost": self.lost,
+                "steps_from_candidates": self.from_candidates,
+                "steps": len(self.steps),
+                "first_failing_step": None if failure is None else failure.step,
+            },
+        }
+
+
+def _standing(label: str, steps: Sequence[ConsolidatedStep]) -> dict[str, object] | None:
+    """The first object of the tree that is the ingredient or holds it."""
+    for step in steps:
+        for obj in (*step.inputs, *step.outputs):
+            if obj.label == label:
+                return object_json(obj)
+    for step in steps:
+        for obj in (*step.inputs, *step.outputs):
+            if label in obj.ingredients:
+                return object_json(obj)
+    return None
+
+
+# ---- the consolidator ----------------------------------------------------------------------------
+
+
+@dataclass
+class _Case:
+    """One recipe on its way: its candidates, merges, network and the trees built so far."""
+
+    recipe: Recipe
+    paths: list[str]
+    refused: list[str]
+    candidates: dict[int, Candidate]  # by number
+    merges: dict[str, Merge] = field(default_factory=dict)
+    units: list[NetworkUnit] = field(default_factory=list)
+    started: float = 0.0
+
+
+@dataclass
+class _Build:
+    """A tree built on one backbone, and the repairs the check asked for."""
+
+    case: _Case
+    backbone: int
+    drop: dict[Origin, str] = field(default_factory=dict)  # candidate steps dropped, and why
+    undo: dict[tuple[Origin, ObjectKey], tuple[str, str, str]] = field(default_factory=dict)  # change undone
+    steps: list[ConsolidatedStep] = field(default_factory=list)
+    brought: dict[ObjectKey, FoonObject] = field(default_factory=dict)
+    repairs: list[Repair] = field(default_factory=list)
+    goal: FoonObject | None = None
+    check: Check | None = None
+    replay: Replay | None = None
+
+    @property
+    def name(self) -> str:
+        return f"{self.case.recipe.path}#backbone-{self.backbone}"
+
+
+class Consolidator:
+    """Consolidates candidate trees against one knowledge base (its connection may be read-only)."""
+
+    def __init__(self, con: duckdb.DuckDBPyConnection, motion_cost: str | Path | None = None) -> None:
+        self.con = con
+        self.kitchen = kitchen_from_database(con)
+        self.motions = {m: rate for m, rate in con.execute("select motion, success_rate from motions").fetchall()}
+        self.cost = self._costs(motion_cost)
+        con.execute(query_text("adapt/setup.sql"))
+        con.execute(query_text("consolidate/tables.sql"))
+        self.kitchen_by_label: dict[str, list[FoonObject]] = {}
+        for obj in self.kitchen.objects:
+            self.kitchen_by_label.setdefault(obj.label, []).append(obj)
+
+    def _costs(self, path: str | Path | None) -> dict[str, float]:
+        """A motion's cost: ``motion_cost.json`` when given (the lab's), else 1 - the KB's success rate."""
+        if path is None:
+            return {m: 1.0 - (rate if rate is not None else 0.5) for m, rate in self.motions.items()}
+        from foonkb.loader.foon_json import load_json
+
+        data = load_json(Path(path))
+        if not isinstance(data, dict) or not all(isinstance(v, (int, float)) for v in data.values()):
+            raise InputError(path, 1, "expected an object of motion: cost")
+        return {str(k): float(v) for k, v in data.items()}
+
+    # ---- the whole run ----------------------------------------------------------------------
+
+    def consolidate_many(self, jobs: Sequence[tuple[str | Path, Sequence[str | Path]]], skip_unreadable: bool = False) -> list[Consolidation]:
+        """Each (recipe, candidates) consolidated; the checks of all the trees in one evaluation per round."""
+        cases = [self._read(recipe, paths, skip_unreadable) for recipe, paths in jobs]
+        self._normalise(cases)
+        builds: list[_Build] = [
+            _Build(case, number) for case in cases for number in sorted(case.candidates)
+        ]
+        pending = list(builds)
+        for _ in range(ROUNDS):
+            if not pending:
+                break
+            for build in pending:
+                self._build(build)
+            checks = check_candidates(self.con, [Candidate(b.name, tuple(self._occurrences(b)), b.case.recipe) for b in pending])
+            again = []
+            for build, result in zip(pending, checks):
+                build.check = result
+                if not result.ok and self._ask_repairs(build):
+                    again.append(build)
+            pending = again
+        for build in builds:
+            kitchen = self._kitchen(build)
+            build.replay = replay(self._occurrences(build), kitchen, build.goal) if build.steps else None
+        return [self._choose(case, [b for b in builds if b.case is case]) for case in cases]
+
+    def _read(self, recipe: str | Path, paths: Sequence[str | Path], skip_unreadable: bool) -> _Case:
+        started = time.perf_counter()
+        read = read_recipe(recipe, purpose="consolidate")
+        if not paths:
+            raise InputError(recipe, None, "no candidate tree given: there is nothing to consolidate")
+        candidates: dict[int, Candidate] = {}
+        refused = []
+        for number, path in enumerate(paths, start=1):
+            try:
+                candidates[number] = read_candidate(path, recipe)
+            except FoonkbError as error:
+                if not skip_unreadable:
+                    raise
+                refused.append(str(error))
+        if not candidates and not skip_unreadable:
+            raise InputError(recipe, None, "none of its candidate trees reads as FOON: there is nothing to consolidate")
+        return _Case(read, [str(p) for p in paths], refused, candidates, started=started)
+
+    # ---- normalising and merging ------------------------------------------------------------
+
+    def _normalise(self, cases: Sequence[_Case]) -> None:
+        for case in cases:
+            asked, states = set(), set()
+            for candidate in case.candidates.values():
+                for step in candidate.steps:
+                    for obj in (*step.inputs, *step.outputs):
+                        asked.add(obj.label)
+                        asked.update(obj.ingredients)
+                        if obj.container:
+                            asked.add(obj.container)
+                        states.update(obj.states)
+            listed = sorted({i.object for i in case.recipe.ingredients if i.object})
+            rows = self.con.execute(query_text("consolidate/merges.sql"),
+                                    {"asked": sorted(asked), "listed": listed, "states": sorted(states)}).fetchall()
+            case.merges = {label: Merge(label, name, state, reason) for label, name, state, reason in rows}
+            units: list[tuple[Origin, str, tuple[FoonObject, ...], tuple[FoonObject, ...]]] = []
+            for number, candidate in sorted(case.candidates.items()):
+                for n, step in enumerate(candidate.steps, start=1):
+                    units.append((Origin(number, n), step.motion, self._objects(case, step.inputs), self._objects(case, step.outputs)))
+            agreement: dict[tuple[object, ...], list[Origin]] = {}
+            for origin, motion, inputs, outputs in units:
+                agreement.setdefault(_signature(motion, inputs, outputs), []).append(origin)
+            case.units = [NetworkUnit(o, m, i, out, tuple(agreement[_signature(m, i, out)])) for o, m, i, out in units]
+            self.con.execute("delete from consolidate_merges where recipe = $recipe", {"recipe": case.recipe.path})
+            if case.merges:
+                self.con.executemany(
+                    "insert into consolidate_merges values (?, ?, ?, ?, ?)",
+                    [(case.recipe.path, m.label, m.name, m.state, m.reason) for m in case.merges.values()],
+                )
+
+    def _objects(self, case: _Case, objects: Sequence[FoonObject]) -> tuple[FoonObject, ...]:
+        return tuple(dict.fromkeys(self._object(case, o) for o in objects))
+
+    def _object(self, case: _Case, obj: FoonObject) -> FoonObject:
+        def name(label: str) -> str:
+            merge = case.merges.get(label)
+            return merge.name if merge is not None else label
+
+        merge = case.merges.get(obj.label)
+        states = list(obj.states)
+        if merge is not None and merge.state and merge.state not in states:
+            states.insert(0, merge.state)
+        label = name(obj.label)
+        if label in self.kitchen.utensils and states == ["empty"] and not obj.ingredients and not obj.container:
+            case.merges.setdefault(f"{obj.label} (empty)", Merge(f"{obj.label} (empty)", label, None, "empty"))
+            states = []
+        states = [s for s in states if s != label]  # grinder (grinder)
+        ingredients = tuple(dict.fromkeys(name(x) for x in obj.ingredients))
+        return FoonObject(label, tuple(dict.fromkeys(states)), ingredients, name(obj.container) if obj.container else None)
+
+    # ---- building a tree on a backbone -------------------------------------------------------
+
+    def _build(self, build: _Build) -> None:
+        """The backbone's steps replayed forward and repaired (see the module documentation)."""
+        case = build.case
+        listed = {i.object: i for i in case.recipe.ingredients if i.object}
+        available: set[ObjectKey] = set(self.kitchen.keys)
+        latest: dict[str, FoonObject] = {}  # label -> the last object of it at hand
+        compositions: dict[str, set[str]] = {}  # mixture label -> what it held (check's composition)
+        build.steps, build.brought, build.repairs = [], {}, []
+        utensils = self.kitchen.utensils
+
+        def number() -> int:
+            return len(build.steps) + 1
+
+        def at_hand(obj: FoonObject) -> bool:
+            return obj.key in available
+
+        def bring(obj: FoonObject) -> None:
+            build.brought.setdefault(obj.key, obj)
+            available.add(obj.key)
+            latest.setdefault(obj.label, obj)
+
+        def broughtable(obj: FoonObject) -> bool:
+            return not obj.ingredients and obj.label in listed
+
+        def supply(obj: FoonObject, consumer: Origin) -> FoonObject | None:
+            """What stands for an input: itself (at hand, brought, or made by a unit inserted
+            now), else an object of its label at hand (a repair), else None (dropped)."""
+            if at_hand(obj):
+                return obj
+            if broughtable(obj):
+                bring(obj)
+                return obj
+            unit = self._producer(case, obj, consumer, available, listed, build)
+            if unit is not None:
+                inputs = []
+                for x in unit.inputs:
+                    if not at_hand(x) and broughtable(x):
+                        bring(x)
+                    inputs.append(x)
+                record(ConsolidatedStep(unit.motion, unit.inputs, unit.outputs, unit.origin, unit.candidates, "candidates",
+                                        (f"inserted from candidate {unit.origin.candidate}, step {unit.origin.step}: "
+                                         f"it makes {obj.describe()}",)))
+                return obj
+            stand = latest.get(obj.label) or next(iter(self.kitchen_by_label.get(obj.label, ())), None)
+            if stand is not None and stand.key in available:
+                build.repairs.append(Repair(number(), f"takes {stand.describe()} for {obj.describe()}",
+                                            "no step makes the latter and nothing else has it"))
+                return stand
+            build.repairs.append(Repair(number(), f"drops the input {obj.describe()}",
+                                        "no step makes it, the kitchen does not hold it and the recipe does not list it"))
+            return None
+
+        def brings_of(inputs: Sequence[FoonObject], outputs: Sequence[FoonObject]) -> set[str]:
+            carried = set()
+            for x in inputs:
+                carried.add(x.label)
+                carried.update(x.ingredients)
+            more = True
+            while more:
+                more = False
+                for label in list(carried):
+                    extra = compositions.get(label, set()) - carried
+                    if extra:
+                        carried |= extra
+                        more = True
+            return carried | {o.label for o in outputs}
+
+        def record(step: ConsolidatedStep) -> None:
+            build.steps.append(step)
+            for obj in (*step.inputs, *step.outputs):
+                if obj.label not in utensils and obj.ingredients:
+                    compositions.setdefault(obj.label, set()).update(obj.ingredients)
+            for obj in step.outputs:
+                if not obj.is_bare_tool:
+                    available.add(obj.key)
+                    latest[obj.label] = obj
+
+        for unit in (u for u in case.units if u.origin.candidate == build.backbone):
+            if unit.origin in build.drop:
+                build.repairs.append(Repair(None, f"drops step {unit.origin.step} of candidate {unit.origin.candidate} ({unit.motion})",
+                                            build.drop[unit.origin]))
+                continue
+            changes: list[str] = []
+            inputs: list[FoonObject] = []
+            needed = {o.key for o in required_inputs(unit.inputs, utensils)}
+            for obj in unit.inputs:
+                got = supply(obj, unit.origin) if obj.key in needed else obj
+                if got is not None:
+                    if got is not obj:
+                        changes.append(f"{got.describe()} for {obj.describe()}")
+                    inputs.append(got)
+            for obj in required_inputs(inputs, utensils):  # what substitutes no longer stand for
+                if obj.key not in available:
+                    got = supply(obj, unit.origin)
+                    inputs = [got if x is obj else x for x in inputs if got is not None or x is not obj]
+                    if got is not None and got is not obj:
+                        changes.append(f"{got.describe()} for {obj.describe()}")
+            outputs: list[FoonObject] = []
+            for obj in unit.outputs:
+                undone = build.undo.get((unit.origin, obj.key))
+                if undone is not None:
+                    before, after, why = undone
+                    states = [s for s in obj.states if s != after] + ([before] if before and before not in obj.states else [])
+                    new = replace(obj, states=tuple(dict.fromkeys(states)))
+                    build.repairs.append(Repair(number(), f"makes {new.describe()}, not {obj.describe()}", why))
+                    changes.append(f"{new.describe()} for {obj.describe()}")
+                    obj = new
+                outputs.append(obj)
+            brings = brings_of(inputs, outputs)
+            for k, obj in enumerate(outputs):
+                keep = []
+                for x in obj.ingredients:
+                    if x in brings:
+                        keep.append(x)
+                    elif x in listed:
+                        extra = latest.get(x) if latest.get(x) is not None and latest[x].key in available else None
+                        if extra is None:
+                            extra = FoonObject(x, (listed[x].state,) if listed[x].state else ())
+                            bring(extra)
+                        inputs.append(extra)
+                        brings |= brings_of([extra], [])
+                        keep.append(x)
+                        build.repairs.append(Repair(number(), f"adds {extra.describe()} as an input",
+                                                    f"{obj.describe()} holds {x}, which no input brought"))
+                        changes.append(f"added input {extra.describe()}")
+                    else:
+                        build.repairs.append(Repair(number(), f"drops {x} from {obj.describe()}",
+                                                    "no input of the step brings it and the recipe does not list it"))
+                        changes.append(f"dropped {x}")
+                if len(keep) != len(obj.ingredients):
+                    outputs[k] = replace(obj, ingredients=tuple(keep))
+            inputs = list(dict.fromkeys(inputs))
+            outputs = list(dict.fromkeys(outputs))
+            record(ConsolidatedStep(unit.motion, tuple(inputs), tuple(outputs), unit.origin, unit.candidates,
+                                    "repaired" if changes else "candidates", tuple(changes)))
+        self._reach_dish(build, listed, latest, available, bring)
+
+    def _reach_dish(self, build: _Build, listed, latest, available, bring) -> None:  # type: ignore[no-untyped-def]
+        """Every listed ingredient into the dish: one that never reaches it goes in at the last step."""
+        if not build.steps:
+            build.goal = None
+            return
+        last = build.steps[-1]
+        dishes = [o for o in last.outputs if not o.is_bare_tool]
+        if not dishes:
+            build.goal = None
+            return
+        dish = max(dishes, key=lambda o: len(o.ingredients))
+        reached = {dish.label, *dish.ingredients}
+        made = {o.label: o for s in build.steps for o in s.outputs}
+        grew = True
+        while grew:
+            grew = False
+            for label in list(reached):
+                obj = made.get(label)
+                if obj is not None and not set(obj.ingredients) <= reached:
+                    reached |= set(obj.ingredients)
+                    grew = True
+        lacking = [x for x in listed if x not in reached]
+        if lacking:
+            inputs = list(last.inputs)
+            for x in lacking:
+                obj = latest.get(x) if latest.get(x) is not None and latest[x].key in available else None
+                if obj is None:
+                    obj = FoonObject(x, (listed[x].state,) if listed[x].state else ())
+                    bring(obj)
+                inputs.append(obj)
+            new = replace(dish, ingredients=tuple(dict.fromkeys((*dish.ingredients, *lacking))))
+            outputs = tuple(new if o == dish else o for o in last.outputs)
+            build.steps[-1] = replace(last, inputs=tuple(dict.fromkeys(inputs)), outputs=outputs, change="repaired",
+                                      changes=(*last.changes, f"put {', '.join(lacking)} into the dish"))
+            build.repairs.append(Repair(len(build.steps), f"puts {', '.join(lacking)} into {new.describe()}",
+                                        "listed in the recipe, and no step of the candidate puts it into the dish"))
+            dish = new
+        build.goal = dish
+
+    def _producer(self, case: _Case, obj: FoonObject, consumer: Origin, available: set[ObjectKey],
+                  listed: dict[str, Any], build: _Build) -> NetworkUnit | None:
+        """A unit of the merged network (not the backbone's own) that makes ``obj`` from what is at
+        hand or brought: the one most candidates agree on, then the cheapest motion."""
+        found = []
+        for unit in case.units:
+            if unit.origin.candidate == consumer.candidate or unit.origin in build.drop:
+                continue
+            if obj.key not in {o.key for o in unit.outputs} or unit.motion not in self.motions:
+                continue
+            needed = required_inputs(unit.inputs, self.kitchen.utensils)
+            if all(x.key in available or (not x.ingredients and x.label in listed) for x in needed):
+                found.append(unit)
+        if not found:
+            return None
+        return min(found, key=lambda u: (-len(u.candidates), self.cost.get(u.motion, 1.0), u.origin.candidate, u.origin.step))
+
+    # ---- checking, repairing, choosing ----------------------------------------------------------
+
+    def _occurrences(self, build: _Build) -> list[UnitOccurrence]:
+        return [UnitOccurrence(s.inputs, s.motion, s.outputs, build.name, n) for n, s in enumerate(build.steps, start=1)]
+
+    def _kitchen(self, build: _Build) -> Kitchen:
+        from foonkb.analogy import brought_kitchen
+
+        return brought_kitchen(self.kitchen, build.brought.values())
+
+    def _ask_repairs(self, build: _Build) -> bool:
+        """Directives for the next build from what check found; False when there is none new."""
+        asked = False
+        listed = {i.object for i in build.case.recipe.ingredients}
+        for defect in build.check.defects if build.check else ():
+            if defect.step is None:
+                continue
+            step = build.steps[defect.step - 1]
+            if step.origin is None or step.origin in build.drop:
+                continue
+            if defect.rule == "unknown-motion":
+                build.drop[step.origin] = f"the knowledge base knows no motion {step.motion!r}"
+                asked = True
+            elif defect.rule == "unseen-state-change" and defect.object is not None:
+                change = json.loads(defect.detail or "{}")
+                before, after = change.get("from", ""), change.get("to", "")
+                label = defect.object.label
+                why = (f"the knowledge base has never seen {label} turned from {before or '(no state)'} into "
+                       f"{after or '(no state)'}")
+                foods = [o for o in step.outputs if not o.is_bare_tool and o.label not in self.kitchen.utensils]
+                if all(not o.ingredients and o.label in listed for o in foods):
+                    build.drop[step.origin] = why + f"; the cook brings {label} as the step was to make it"
+                    asked = True
+                elif (step.origin, defect.object.key) not in build.undo:
+                    build.undo[(step.origin, defect.object.key)] = (before, after, why)
+                    asked = True
+        return asked
+
+    def _choose(self, case: _Case, builds: list[_Build]) -> Consolidation:
+        def score(b: _Build) -> tuple[object, ...]:
+            ok = b.replay is not None and b.replay.ok and b.check is not None and b.check.ok
+            share = sum(s.from_candidates for s in b.steps) / len(b.steps) if b.steps else 0.0
+            agreement = sum(len(s.candidates) for s in b.steps)
+            cost = sum(self.cost.get(s.motion, 1.0) for s in b.steps)
+            return (not ok, len(b.check.defects) if b.check else 99, len(b.repairs) + len(b.drop), -share, -agreement, cost, b.backbone)
+
+        merges = tuple(sorted(case.merges.values(), key=lambda m: m.label))
+        network = len({_signature(u.motion, u.inputs, u.outputs) for u in case.units})
+        if not builds:
+            return Consolidation(case.recipe, tuple(case.paths), tuple(case.refused), merges, network, None, (), None,
+                                 (), (), None, None, self.kitchen, time.perf_counter() - case.started)
+        best = min(builds, key=score)
+        return Consolidation(
+            case.recipe, tuple(case.paths), tuple(case.refused), merges, network, best.backbone, tuple(best.steps), best.goal,
+            tuple(best.brought.values()), tuple(best.repairs), best.replay, best.check, self.kitchen,
+            time.perf_counter() - case.started,
+        )
+
+
+def _signature(motion: str, inputs: Sequence[FoonObject], outputs: Sequence[FoonObject]) -> tuple[object, ...]:
+    """A unit as the candidates agree on it: the motion and the labels in and out."""
+    return (motion, tuple(sorted({o.label for o in inputs})), tuple(sorted({o.label for o in outputs})))
+
+
+def consolidate(con: duckdb.DuckDBPyConnection, recipe: str | Path, candidates: Sequence[str | Path],
+                motion_cost: str | Path | None = None) -> Consolidation:
+    """One recipe's candidates consolidated (errors name the file)."""
+    return Consolidator(con, motion_cost).consolidate_many([(recipe, candidates)])[0]

@@ -1,0 +1,49 @@
+-- The merges of `foonkb consolidate`: for each label a candidate writes ($asked: object labels,
+-- ingredients and containers alike), the name of the knowledge base or of the recipe it names,
+-- with the reason, in this order (the first that finds one wins; among names found the same way,
+-- the recipe's before the knowledge base's, then the shortest):
+--   exact     the same text once lower-cased, '_' and '-' read as spaces (Cherry_Tomato: cherry tomato);
+--   spelling  the same apart from spaces and a plural (cuttingboard: cutting board; cherrytomatoes:
+--             cherry tomato; cherries: cherry), queries/adapt/setup.sql's squashed_key, as check's
+--             "did you mean" (queries/check/did_you_mean.sql) compares them;
+--   state     a state word glued before a name (liquidwater: water, state liquid; groundsalt:
+--             salt, state ground): the state is one the knowledge base or the candidates write
+--             ($states), at least three letters, and the rest is a name by `exact` or `spelling`.
+-- A label that names nothing known gives no row and stays as written. Needs
+-- queries/adapt/setup.sql first (label_text, squashed_key, label_forms).
+-- $listed: the recipe's ingredient labels.
+with names as (
+    select label as name, 0 as source from (select unnest($listed::varchar[]) as label) where label <> ''
+    union
+    select label, 1 from label_forms
+    union
+    select label, 1 from utensils
+),
+keyed as (
+    select name, source, label_text(name) as text, squashed_key(name) as key from names
+),
+asked as (
+    select asked, label_text(asked) as text, squashed_key(asked) as key, replace(label_text(asked), ' ', '') as letters
+    from (select distinct unnest($asked::varchar[]) as asked) where asked <> ''
+),
+state_words as (
+    select distinct state, replace(label_text(state), ' ', '') as word
+    from (select state from object_states union select unnest($states::varchar[]))
+    where length(replace(label_text(state), ' ', '')) >= 3
+),
+found as (
+    select a.asked, n.name, null::varchar as state, 'exact' as reason, 1 as strength, n.source
+    from asked a join keyed n on n.text = a.text
+    union all
+    select a.asked, n.name, null, 'spelling', 2, n.source
+    from asked a join keyed n on n.key = a.key and n.text <> a.text
+    union all
+    select a.asked, n.name, s.state, 'state', 3, n.source
+    from asked a
+    join state_words s on starts_with(a.letters, s.word) and length(a.letters) - length(s.word) >= 3
+    join keyed n on n.key = squashed_key(substr(a.letters, length(s.word) + 1))
+)
+select asked, name, state, reason
+from found
+qualify row_number() over (partition by asked order by strength, source, length(name), name, state) = 1
+order by asked;
