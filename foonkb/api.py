@@ -323,6 +323,16 @@ class KnowledgeBase:
 
         return check_candidates(self.con, [read_candidate(tree, recipe)])[0]
 
+    @_one_call_at_a_time
+    def consolidate(self, recipe: str | Path, *candidates: str | Path, motion_cost: str | Path | None = None):  # type: ignore[no-untyped-def]
+        """One task tree for ``recipe`` from candidate trees a language model wrote (``foonkb
+        consolidate``): a :class:`foonkb.consolidate.Consolidation` (``.steps``, each with its
+        ``.source``; ``.merges``, ``.repairs``, ``.passes``, ``.to_json()``). Greedy, not proven
+        best. The merges stay as the temporary table ``consolidate_merges`` for SQL."""
+        from foonkb.consolidate import Consolidator
+
+        return Consolidator(self.con, motion_cost).consolidate_many([(recipe, candidates)])[0]
+
     # ---- housekeeping ----------------------------------------------------------------------
 
     def close(self) -> None:

@@ -45,7 +45,13 @@ from foonkb.errors import FoonkbError, InputError
 from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
 from foonkb.loader.recipes import Recipe, read_recipe
 from foonkb.resources import query_text
-from foonkb.validate import Kitchen, Replay, kitchen_from_database, replay, required_inputs
+from foonkb.validate import (
+    Kitchen,
+    Replay,
+    kitchen_from_database,
+    replay,
+    required_inputs,
+)
 from foonkb.writers import object_json, unit_lines
 
 ROUNDS = 6  # check, repair, rebuild: at most this many times per backbone
@@ -151,6 +157,7 @@ class Consolidation:
     check: Check | None
     kitchen: Kitchen | None = field(default=None, repr=False, compare=False)
     seconds: float = 0.0
+    candidates_passing: int = 0  # candidates that pass check as written (with the recipe)
 
     @property
     def replays(self) -> bool:
@@ -324,6 +331,7 @@ class _Case:
     merges: dict[str, Merge] = field(default_factory=dict)
     units: list[NetworkUnit] = field(default_factory=list)
     started: float = 0.0
+    passing: int = 0
 
 
 @dataclass
@@ -377,6 +385,10 @@ class Consolidator:
         """Each (recipe, candidates) consolidated; the checks of all the trees in one evaluation per round."""
         cases = [self._read(recipe, paths, skip_unreadable) for recipe, paths in jobs]
         self._normalise(cases)
+        raw = [(case, c) for case in cases for c in case.candidates.values()]
+        if raw:
+            for (case, _), result in zip(raw, check_candidates(self.con, [c for _, c in raw])):
+                case.passing += result.ok
         builds: list[_Build] = [
             _Build(case, number) for case in cases for number in sorted(case.candidates)
         ]
@@ -510,8 +522,8 @@ class Consolidator:
                         bring(x)
                     inputs.append(x)
                 record(ConsolidatedStep(unit.motion, unit.inputs, unit.outputs, unit.origin, unit.candidates, "candidates",
-                                        (f"inserted from candidate {unit.origin.candidate}, step {unit.origin.step}: "
-                                         f"it makes {obj.describe()}",)))
+                                        ((f"inserted from candidate {unit.origin.candidate}, step {unit.origin.step}: "
+                                         f"it makes {obj.describe()}"),)))
                 return obj
             stand = latest.get(obj.label) or next(iter(self.kitchen_by_label.get(obj.label, ())), None)
             if stand is not None and stand.key in available:
@@ -713,18 +725,57 @@ class Consolidator:
         network = len({_signature(u.motion, u.inputs, u.outputs) for u in case.units})
         if not builds:
             return Consolidation(case.recipe, tuple(case.paths), tuple(case.refused), merges, network, None, (), None,
-                                 (), (), None, None, self.kitchen, time.perf_counter() - case.started)
+                                 (), (), None, None, self.kitchen, time.perf_counter() - case.started, case.passing)
         best = min(builds, key=score)
         return Consolidation(
             case.recipe, tuple(case.paths), tuple(case.refused), merges, network, best.backbone, tuple(best.steps), best.goal,
             tuple(best.brought.values()), tuple(best.repairs), best.replay, best.check, self.kitchen,
-            time.perf_counter() - case.started,
+            time.perf_counter() - case.started, case.passing,
         )
 
 
 def _signature(motion: str, inputs: Sequence[FoonObject], outputs: Sequence[FoonObject]) -> tuple[object, ...]:
     """A unit as the candidates agree on it: the motion and the labels in and out."""
     return (motion, tuple(sorted({o.label for o in inputs})), tuple(sorted({o.label for o in outputs})))
+
+
+SUMMARY_COLUMNS = ("recipe", "type", "candidates", "readable", "candidates passing check", "consolidated passes",
+                   "steps", "from candidates", "from the FOON", "added", "repairs", "lost")
+
+
+def summary_rows(results: Sequence[Consolidation]) -> list[list[object]]:
+    """One row per recipe: the folder's summary table."""
+    return [
+        [r.recipe.id, r.recipe.type, len(r.candidates), len(r.candidates) - len(r.refused), r.candidates_passing,
+         "yes" if r.passes else "no", len(r.steps), r.from_candidates, 0, len(r.steps) - r.from_candidates,
+         len(r.repairs), ", ".join(r.lost)]
+        for r in results
+    ]
+
+
+def folder_jobs(folder: str | Path, recipes: str | Path) -> tuple[list[tuple[Path, list[Path]]], list[str]]:
+    """A folder laid out as ``K/ID.json`` (candidate K of recipe ID): each recipe (found as
+    ``RECIPES/TYPE/ID.json`` or ``RECIPES/ID.json``) with its candidates in the order of K; the
+    trees whose recipe is not found, as one line each."""
+    folder, recipes = Path(folder), Path(recipes)
+    if not recipes.is_dir():
+        raise FoonkbError(f"--recipes {recipes}: not a folder")
+    trees = sorted(folder.glob("*/*.json"), key=lambda p: (p.stem, _order(p.parent.name)))
+    if not trees:
+        raise FoonkbError(f"{folder}: holds no K/ID.json candidate tree")
+    found = {p.stem: p for p in sorted(recipes.glob("*.json")) + sorted(recipes.glob("*/*.json"))}
+    jobs: dict[str, tuple[Path, list[Path]]] = {}
+    missing = []
+    for tree in trees:
+        if tree.stem not in found:
+            missing.append(f"{tree}: no recipe {tree.stem}.json under {recipes}")
+            continue
+        jobs.setdefault(tree.stem, (found[tree.stem], []))[1].append(tree)
+    return list(jobs.values()), missing
+
+
+def _order(name: str) -> tuple[int, str]:
+    return (int(name), "") if name.isdigit() else (1 << 30, name)
 
 
 def consolidate(con: duckdb.DuckDBPyConnection, recipe: str | Path, candidates: Sequence[str | Path],
