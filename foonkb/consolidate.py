@@ -229,7 +229,7 @@ class Consolidation:
         lines = [f"# {line}" for line in self.header_lines()]
         lines.append("//")
         for step in self.steps:
-            lines.append(f"# {step.source}" + (f"; {step.change}: {'; '.join(step.changes)}" if step.changes else ""))
+            lines.append(f"# {step.source}" + (f" ({'; '.join(step.changes)})" if step.changes else ""))
             lines.extend(unit_lines(step.inputs, step.motion, step.outputs))
         return "\n".join(lines) + "\n"
 

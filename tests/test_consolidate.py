@@ -1,0 +1,257 @@
+"""`foonkb consolidate`: one tree from several candidates (issue 43, item 2).
+
+Hand-made candidates over a tiny knowledge base where only their merge replays; provenance in
+every output format; bad input in one line naming the file; and, on the 18 recipes of
+../shared/foon/llm-trees against the universal FOON, the figures docs/llm-trees.md states.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from conftest import FOON
+
+import foonkb
+from foonkb.errors import FoonkbError
+
+# slice a whole tomato; put the slices in a bowl; mix them with salt into a salad; pour it onto a plate.
+FOON_TEXT = """//
+O\ttomato
+S\twhole
+O\tknife
+M\tslice
+O\ttomato
+S\tsliced
+O\tknife
+//
+O\tbowl
+O\ttomato
+S\tsliced
+M\tpick-and-place
+O\tbowl
+S\tcontains\t{tomato}
+O\ttomato
+S\tsliced
+S\tin\t[bowl]
+//
+O\ttomato
+S\tsliced
+S\tin\t[bowl]
+O\tsalt
+S\tgranulated
+M\tmix
+O\tsalad
+S\tcontains\t{tomato,salt}
+S\tin\t[bowl]
+//
+O\tsalad
+S\tcontains\t{tomato,salt}
+S\tin\t[bowl]
+O\tplate
+M\tpour
+O\tsalad
+S\tcontains\t{tomato,salt}
+S\tin\t[plate]
+//
+"""
+KITCHEN = [{"label": "tomato", "states": ["whole"]}, {"label": "knife"}, {"label": "bowl"},
+           {"label": "salt", "states": ["granulated"]}, {"label": "plate"}]
+
+
+def _object(label, states=(), ingredients=(), container=None):  # type: ignore[no-untyped-def]
+    return {"label": label, "states": list(states), "ingredients": list(ingredients), "container": container}
+
+
+SLICE = {"input_nodes": [_object("tomatoes", ["whole"]), _object("knife")], "motion_node": "slice",
+         "output_nodes": [_object("tomatoes", ["sliced"]), _object("knife")]}
+PLACE = {"input_nodes": [_object("bowl", ["empty"]), _object("tomatoes", ["sliced"])], "motion_node": "pick-and-place",
+         "output_nodes": [_object("bowl", [], ["tomato"]), _object("tomatoes", ["sliced"], [], "bowl")]}
+MIX = {"input_nodes": [_object("tomato", ["sliced"], [], "bowl"), _object("salt", ["granulated"])], "motion_node": "mix",
+       "output_nodes": [_object("salad", [], ["tomato", "salt"], "bowl")]}
+POUR = {"input_nodes": [_object("salad", [], ["tomato", "salt"], "bowl"), _object("plate")], "motion_node": "pour",
+        "output_nodes": [_object("salad", [], ["tomato", "salt"], "plate")]}
+SERVE = {"input_nodes": [_object("salad", [], ["tomato", "salt"], "bowl")], "motion_node": "serve",
+         "output_nodes": [_object("salad", [], ["tomato", "salt"], "bowl")]}
+# Candidate 1 pours a salad it never mixed; candidate 2 mixes it, then serves it (a motion the
+# knowledge base does not know); candidate 3 only slices, as candidate 1 does.
+CANDIDATES = [[SLICE, PLACE, POUR], [MIX, SERVE], [SLICE]]
+RECIPE = {"id": "r", "type": "salad", "ingredients": [{"object": "tomato", "state": "sliced"}, {"object": "salt", "state": None}]}
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory) -> Path:  # type: ignore[no-untyped-def]
+    folder = tmp_path_factory.mktemp("tiny")
+    (folder / "foon.txt").write_text(FOON_TEXT, encoding="utf-8")
+    (folder / "kitchen.json").write_text(json.dumps(KITCHEN), encoding="utf-8")
+    (folder / "utensils.txt").write_text("knife\nbowl\nplate\n", encoding="utf-8")
+    return folder
+
+
+@pytest.fixture(scope="module")
+def kb(tiny):  # type: ignore[no-untyped-def]
+    knowledge = foonkb.connect(tiny / "tiny.duckdb")
+    knowledge.load(tiny)
+    yield knowledge
+    knowledge.close()
+
+
+@pytest.fixture
+def db(tiny, tmp_path) -> Path:  # type: ignore[no-untyped-def]
+    from foonkb.loader import Sidecars, load
+
+    path = tmp_path / "kb.duckdb"
+    load([tiny / "foon.txt"], path, sidecars=Sidecars(kitchen=tiny / "kitchen.json", utensils=tiny / "utensils.txt"))
+    return path
+
+
+def _write(tmp_path: Path, name: str, data: object) -> Path:
+    path = tmp_path / name
+    path.write_text(json.dumps(data, indent=1), encoding="utf-8")
+    return path
+
+
+def _files(tmp_path: Path) -> tuple[Path, list[Path]]:
+    recipe = _write(tmp_path, "recipe.json", RECIPE)
+    return recipe, [_write(tmp_path, f"c{n}.json", c) for n, c in enumerate(CANDIDATES, start=1)]
+
+
+def test_only_the_merge_of_two_candidates_replays(kb, tmp_path) -> None:
+    recipe, candidates = _files(tmp_path)
+    for path in candidates[:2]:  # neither replays, nor passes check, as written
+        assert not kb.validate(path).ok
+        assert not kb.check(path, recipe).ok
+    result = kb.consolidate(recipe, *candidates)
+    assert result.passes and result.replays and result.backbone == 1
+    assert [(s.motion, s.source) for s in result.steps] == [
+        ("slice", "candidates 1, 3"), ("pick-and-place", "candidate 1"), ("mix", "candidate 2"), ("pour", "candidate 1"),
+    ]
+    assert result.goal.describe() == "salad containing {tomato, salt} in [plate]"
+    assert not result.repairs
+    merges = {(m.label, m.name, m.reason) for m in result.merges if m.label != m.name}
+    assert merges == {("tomatoes", "tomato", "spelling"), ("bowl (empty)", "bowl", "empty")}
+    assert kb.sql("select label, name, reason from consolidate_merges where reason <> 'exact' order by label").fetchall() == [
+        ("bowl (empty)", "bowl", "empty"), ("tomatoes", "tomato", "spelling"),
+    ]
+
+
+def test_a_candidate_alone_is_repaired_and_says_so(kb, tmp_path) -> None:
+    recipe, candidates = _files(tmp_path)
+    result = kb.consolidate(recipe, candidates[1])  # mixes, then a motion the knowledge base does not know
+    assert result.passes
+    assert [(s.motion, s.source) for s in result.steps] == [("mix", "candidate 1")]
+    assert [r.text() for r in result.repairs] == [
+        "drops step 2 of candidate 1 (serve): the knowledge base knows no motion 'serve'",
+    ]
+
+
+def test_provenance_in_every_output_format(kb, tmp_path) -> None:
+    recipe, candidates = _files(tmp_path)
+    result = kb.consolidate(recipe, *candidates)
+    text = result.written("foon")
+    assert [line for line in text.splitlines() if line.startswith("# candidate") and ":" not in line.split()[2]] == [
+        "# candidates 1, 3", "# candidate 1",
+        "# candidate 2 (inserted from candidate 2, step 1: it makes salad containing {tomato, salt} in [bowl])",
+        "# candidate 1",
+    ]
+    assert "# merge tomatoes -> tomato: the same spelling apart from spaces and plurals" in text
+    data = json.loads(result.written("json"))
+    for key in ("steps", "ingredients", "brought", "goal", "type", "kitchen", "merges", "repairs", "candidates"):
+        assert key in data
+    assert [s["source"] for s in data["steps"]] == ["candidates 1, 3", "candidate 1", "candidate 2", "candidate 1"]
+    assert data["steps"][2]["candidate_step"] == {"candidate": 2, "step": 1}
+    assert {"input_nodes", "motion_node", "output_nodes"} <= set(data["steps"][0])
+    assert [i["stands_for_it"]["label"] for i in data["ingredients"]] == ["tomato", "salt"]
+    assert data["optimal"] is False and "not proven" in data["method"]
+    assert sorted(o["label"] for o in data["kitchen"]) == ["bowl", "knife", "plate", "salt", "tomato"]
+    page = result.written("html")
+    assert "candidate 2" in page and "candidates 1, 3" in page
+
+
+def test_the_command_writes_the_tree_and_exits_0(db, tmp_path, run) -> None:
+    recipe, candidates = _files(tmp_path)
+    out = tmp_path / "tree.json"
+    result = run("consolidate", recipe, *candidates, "--db", db, "-f", "json", "-o", out)
+    assert result.exit_code == 0, result.output
+    assert result.stderr.splitlines()[0] == "recipe r: replays, passes check, 4 of 4 steps from the candidates"
+    assert json.loads(out.read_text())["verdict"]["passes_check"] is True
+    # the tree written replays from the kitchen and what the cook brings, by validate itself
+    done = run("validate", out, "--db", db, "--bring", out)
+    assert done.exit_code == 0 and done.output.splitlines()[-1] == "replays"
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [
+        ('{"a": 1}', 'a task tree must be a list of units or an object with "steps"'),
+        ('[{"input_nodes": [{"label": "x", "liquid": "water"}], "motion_node": "cut", "output_nodes": []}]',
+         "unknown object field(s): liquid"),
+    ],
+)
+def test_a_candidate_that_is_not_foon_json_is_one_line_naming_the_file(kb, db, tmp_path, run, content, message) -> None:
+    recipe, candidates = _files(tmp_path)
+    bad = tmp_path / "bad.json"
+    bad.write_text(content, encoding="utf-8")
+    out = tmp_path / "out.txt"
+    result = run("consolidate", recipe, candidates[0], bad, "--db", db, "-o", out)
+    assert result.exit_code == 1 and result.stdout == "" and not out.exists()
+    (line,) = result.stderr.splitlines()
+    assert line.startswith(f"foonkb: {bad}") and line.endswith(message)
+    with pytest.raises(FoonkbError, match=r"^" + str(bad)):
+        kb.consolidate(recipe, bad)
+
+
+@pytest.mark.parametrize(
+    ("recipe", "message"),
+    [
+        ({"id": "r", "type": "salad", "ingredients": []}, "4: recipe lists no ingredients: there is nothing to consolidate"),
+        ({"id": "r", "type": "salad"}, '1: recipe has no "ingredients" list'),
+    ],
+)
+def test_a_recipe_without_ingredients_is_one_line_naming_the_file(db, tmp_path, run, recipe, message) -> None:
+    _, candidates = _files(tmp_path)
+    path = _write(tmp_path, "empty.json", recipe)
+    result = run("consolidate", path, *candidates, "--db", db)
+    assert result.exit_code == 1
+    assert result.stderr.splitlines() == [f"foonkb: {path}:{message}"]
+
+
+def test_no_candidate_is_one_line_naming_the_recipe(kb, db, tmp_path, run) -> None:
+    recipe, _ = _files(tmp_path)
+    result = run("consolidate", recipe, "--db", db)
+    assert result.exit_code == 1
+    assert result.stderr.splitlines() == [f"foonkb: {recipe}: no candidate tree given: there is nothing to consolidate"]
+    with pytest.raises(FoonkbError, match="no candidate tree given"):
+        kb.consolidate(recipe)
+
+
+# ---- the 18 recipes of llm-trees, against the universal FOON -------------------------------------
+
+LLM = FOON / "llm-trees"
+
+
+@pytest.mark.slow
+def test_the_18_recipes_as_docs_llm_trees_states(universal_db) -> None:
+    import duckdb
+    from conftest import need_shared
+
+    from foonkb.consolidate import Consolidator, folder_jobs
+
+    need_shared()
+    jobs, missing = folder_jobs(LLM / "trees", FOON / "recipe1m")
+    assert len(jobs) == 18 and not missing
+    con = duckdb.connect(str(universal_db), read_only=True)
+    try:
+        results = Consolidator(con).consolidate_many(jobs, skip_unreadable=True)
+    finally:
+        con.close()
+    passing = [r for r in results if r.passes]
+    assert len(passing) == 17
+    (failing,) = [r for r in results if not r.passes]
+    assert failing.recipe.id == "1c134d8bda" and not failing.steps and len(failing.refused) == 2
+    assert sum(len(r.lost) for r in passing) == 0
+    assert sum(r.candidates_passing for r in results) == 0
+    assert min(r.share_from_candidates for r in passing) == 1.0
+    assert sum(len(r.steps) for r in passing) == 140
+    assert sum(len(r.repairs) for r in passing) == 136
