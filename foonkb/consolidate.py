@@ -173,6 +173,11 @@ class Consolidation:
         return sum(s.from_candidates for s in self.steps)
 
     @property
+    def dropped(self) -> int:
+        """Steps of the backbone candidate left out (an unknown motion, an unseen state change)."""
+        return sum(r.step is None and r.what.startswith("drops step") for r in self.repairs)
+
+    @property
     def share_from_candidates(self) -> float:
         return self.from_candidates / len(self.steps) if self.steps else 0.0
 

@@ -255,3 +255,5 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_db) -> None:
     assert min(r.share_from_candidates for r in passing) == 1.0
     assert sum(len(r.steps) for r in passing) == 140
     assert sum(len(r.repairs) for r in passing) == 136
+    assert sum(s.change == "repaired" for r in passing for s in r.steps) == 46
+    assert sum(r.dropped for r in passing) == 30

@@ -1,0 +1,70 @@
+"""Consolidate benchmark: the 18 recipes of ../shared/foon/llm-trees on the universal FOON.
+
+For each recipe: its candidates (readable), how many pass ``check`` as written, whether the
+consolidated tree passes ``check`` and replays (by :func:`foonkb.validate.replay`, from the
+kitchen and what the cook brings), the listed ingredients it loses, its steps and the share of
+them from the candidates, and its repairs; then the counts and the wall time of consolidating all
+18 in one process (the knowledge base loaded beforehand, not timed). Targets (issue 43): at least
+17 of 18 passing, no listed ingredient lost, at least half of every tree's steps from the
+candidates, all 18 in under 10 s.
+
+    python bench/consolidate_llm_trees.py [--motion-cost ../shared/foon/llm-trees/motion_cost.json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+from pathlib import Path
+
+import duckdb
+
+import foonkb
+from foonkb.consolidate import Consolidator, folder_jobs
+from foonkb.tables import markdown_table
+
+SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--motion-cost", help="the lab's motion_cost.json (default: the KB's success rates)")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        db = Path(tmp) / "universal.duckdb"
+        kb = foonkb.connect(db)
+        kb.load(SHARED / "universal")
+        kb.close()
+        con = duckdb.connect(str(db), read_only=True)
+        started = time.perf_counter()
+        jobs, missing = folder_jobs(SHARED / "llm-trees" / "trees", SHARED / "recipe1m")
+        results = Consolidator(con, args.motion_cost).consolidate_many(jobs, skip_unreadable=True)
+        seconds = time.perf_counter() - started
+        con.close()
+    rows = [
+        [r.recipe.id, len(r.candidates), len(r.candidates) - len(r.refused), r.candidates_passing,
+         "yes" if r.check is not None and r.check.ok else "no", "yes" if r.replays else "no", len(r.lost),
+         len(r.steps), sum(s.change == "repaired" for s in r.steps), r.dropped, f"{r.share_from_candidates:.2f}", len(r.repairs)]
+        for r in results
+    ]
+    print(markdown_table(("recipe", "candidates", "readable", "passing check as written", "consolidated passes check",
+                          "replays", "listed lost", "steps", "repaired", "candidate steps dropped", "share from candidates",
+                          "repairs"), rows), end="")
+    for line in missing:
+        print(f"left out: {line}")
+    passing = [r for r in results if r.passes]
+    print(f"consolidated trees passing check and replaying: {len(passing)} of {len(results)} (target: at least 17)")
+    print(f"listed ingredients lost: {sum(len(r.lost) for r in passing)} in the passing trees, "
+          f"{sum(len(r.lost) for r in results)} in all (target: 0)")
+    shares = [r.share_from_candidates for r in passing]
+    print(f"share of steps from the candidates: lowest {min(shares):.2f} (target: at least 0.5); "
+          f"steps {sum(len(r.steps) for r in passing)} ({sum(s.change == 'repaired' for r in passing for s in r.steps)} "
+          f"repaired), candidate steps dropped {sum(r.dropped for r in passing)}, repairs {sum(len(r.repairs) for r in passing)}")
+    print(f"candidates passing check as written: {sum(r.candidates_passing for r in results)} of "
+          f"{sum(len(r.candidates) for r in results)}")
+    print(f"all {len(results)} in {seconds:.1f} s (target: under 10 s)")
+
+
+if __name__ == "__main__":
+    main()
