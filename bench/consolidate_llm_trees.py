@@ -61,6 +61,9 @@ def main() -> None:
     print(f"share of steps from the candidates: lowest {min(shares):.2f} (target: at least 0.5); "
           f"steps {sum(len(r.steps) for r in passing)} ({sum(s.change == 'repaired' for r in passing for s in r.steps)} "
           f"repaired), candidate steps dropped {sum(r.dropped for r in passing)}, repairs {sum(len(r.repairs) for r in passing)}")
+    unlisted = {r.recipe.id: r.unlisted_foods for r in passing if r.unlisted_foods}
+    print(f"foods the recipe does not list and no step mixes: {sum(map(len, unlisted.values()))} in "
+          f"{len(unlisted)} tree(s): " + "; ".join(f"{k}: {', '.join(v)}" for k, v in unlisted.items()))
     print(f"candidates passing check as written: {sum(r.candidates_passing for r in results)} of "
           f"{sum(len(r.candidates) for r in results)}")
     print(f"all {len(results)} in {seconds:.1f} s (target: under 10 s)")

@@ -189,6 +189,16 @@ class Consolidation:
         return [d.detail or "" for d in self.check.defects if d.rule == "never-reaches"]
 
     @property
+    def unlisted_foods(self) -> list[str]:
+        """Foods of the tree the recipe does not list and no step mixes (a mixture, a dish,
+        any object holding ingredients, is made from the listed ones)."""
+        utensils = self.kitchen.utensils if self.kitchen is not None else frozenset()
+        listed = {i.object for i in self.recipe.ingredients}
+        mixtures = {o.label for s in self.steps for o in (*s.inputs, *s.outputs) if o.ingredients}
+        foods = {label for s in self.steps for o in (*s.inputs, *s.outputs) for label in (o.label, *o.ingredients)}
+        return sorted(foods - utensils - listed - mixtures)
+
+    @property
     def given(self) -> list[FoonObject]:
         """Every object the tree takes as given: the kitchen's it uses and what the cook brings."""
         made: set[ObjectKey] = set()
@@ -530,7 +540,10 @@ class Consolidator:
                                         ((f"inserted from candidate {unit.origin.candidate}, step {unit.origin.step}: "
                                          f"it makes {obj.describe()}"),)))
                 return obj
+            unlisted_food = obj.label not in utensils and not obj.ingredients  # listed ones are brought
             stand = latest.get(obj.label) or next(iter(self.kitchen_by_label.get(obj.label, ())), None)
+            if unlisted_food and stand is not None and stand.key in self.kitchen.keys:
+                stand = None  # a food the recipe does not list is not fetched from the kitchen for it
             if stand is not None and stand.key in available:
                 build.repairs.append(Repair(number(), f"takes {stand.describe()} for {obj.describe()}",
                                             "no step makes the latter and nothing else has it"))

@@ -146,6 +146,30 @@ def test_a_candidate_alone_is_repaired_and_says_so(kb, tmp_path) -> None:
     ]
 
 
+def test_a_state_glued_to_a_listed_name_and_an_unlisted_food_dropped(kb, tmp_path) -> None:
+    recipe, _ = _files(tmp_path)
+    basil = {"input_nodes": [_object("tomato", ["sliced"], [], "bowl"), _object("granulatedsalt"), _object("basil", ["chopped"])],
+             "motion_node": "mix", "output_nodes": [_object("salad", [], ["tomato", "salt", "basil"], "bowl")]}
+    result = kb.consolidate(recipe, _write(tmp_path, "basil.json", [basil]))
+    assert result.passes and result.unlisted_foods == []
+    assert [(m.label, m.name, m.state, m.reason) for m in result.merges if m.label != m.name] == [
+        ("granulatedsalt", "salt", "granulated", "state"),
+    ]
+    assert [r.text() for r in result.repairs] == [
+        "step 1: drops the input basil (chopped): no step makes it, the kitchen does not hold it and the recipe does not list it",
+        "step 1: drops basil from salad containing {tomato, salt, basil} in [bowl]: "
+        "no input of the step brings it and the recipe does not list it",
+    ]
+    assert result.goal.describe() == "salad containing {tomato, salt} in [bowl]"
+    # salt, not listed now, is not fetched from the kitchen (granulated) for the ground salt written
+    only_tomato = _write(tmp_path, "tomato.json", {"id": "t", "type": "salad", "ingredients": [{"object": "tomato", "state": "sliced"}]})
+    salted = {"input_nodes": [_object("tomato", ["sliced"], [], "bowl"), _object("salt", ["ground"])], "motion_node": "mix",
+              "output_nodes": [_object("salad", [], ["tomato", "salt"], "bowl")]}
+    result = kb.consolidate(only_tomato, _write(tmp_path, "salted.json", [salted]))
+    assert result.passes and result.unlisted_foods == []
+    assert result.goal.describe() == "salad containing {tomato} in [bowl]"
+
+
 def test_provenance_in_every_output_format(kb, tmp_path) -> None:
     recipe, candidates = _files(tmp_path)
     result = kb.consolidate(recipe, *candidates)
@@ -254,6 +278,9 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_db) -> None:
     assert sum(r.candidates_passing for r in results) == 0
     assert min(r.share_from_candidates for r in passing) == 1.0
     assert sum(len(r.steps) for r in passing) == 140
-    assert sum(len(r.repairs) for r in passing) == 136
-    assert sum(s.change == "repaired" for r in passing for s in r.steps) == 46
+    assert sum(len(r.repairs) for r in passing) == 147
+    assert sum(s.change == "repaired" for r in passing for s in r.steps) == 47
     assert sum(r.dropped for r in passing) == 30
+    assert {r.recipe.id: r.unlisted_foods for r in passing if r.unlisted_foods} == {
+        "033ad64d65": ["watercress"], "08f04b3cb4": ["seed"],
+    }

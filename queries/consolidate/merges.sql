@@ -1,7 +1,9 @@
 -- The merges of `foonkb consolidate`: for each label a candidate writes ($asked: object labels,
 -- ingredients and containers alike), the name of the knowledge base or of the recipe it names,
--- with the reason, in this order (the first that finds one wins; among names found the same way,
--- the recipe's before the knowledge base's, then the shortest):
+-- with the reason. The recipe's names come first (a candidate's label read as what the recipe
+-- lists reaches the dish: whippedcream is the recipe's cream, whipped, before the knowledge
+-- base's whipped cream), then the knowledge base's; for each, the first of these ways that finds
+-- one wins, then the shortest name:
 --   exact     the same text once lower-cased, '_' and '-' read as spaces (Cherry_Tomato: cherry tomato);
 --   spelling  the same apart from spaces and a plural (cuttingboard: cutting board; cherrytomatoes:
 --             cherry tomato; cherries: cherry), queries/adapt/setup.sql's squashed_key, as check's
@@ -45,5 +47,5 @@ found as (
 )
 select asked, name, state, reason
 from found
-qualify row_number() over (partition by asked order by strength, source, length(name), name, state) = 1
+qualify row_number() over (partition by asked order by source, strength, length(name), name, state) = 1
 order by asked;
