@@ -157,8 +157,8 @@ def test_a_state_glued_to_a_listed_name_and_an_unlisted_food_dropped(kb, tmp_pat
     ]
     assert [r.text() for r in result.repairs] == [
         "step 1: drops the input basil (chopped): no step makes it, the kitchen does not hold it and the recipe does not list it",
-        "step 1: drops basil from salad containing {tomato, salt, basil} in [bowl]: "
-        "no input of the step brings it and the recipe does not list it",
+        ("step 1: drops basil from salad containing {tomato, salt, basil} in [bowl]: "
+        "no input of the step brings it and the recipe does not list it"),
     ]
     assert result.goal.describe() == "salad containing {tomato, salt} in [bowl]"
     # salt, not listed now, is not fetched from the kitchen (granulated) for the ground salt written
