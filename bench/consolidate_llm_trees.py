@@ -4,7 +4,7 @@ For each recipe: its candidates (readable), how many pass ``check`` as written, 
 consolidated tree passes ``check`` and replays (by :func:`foonkb.validate.replay`, from the
 kitchen and what the cook brings), the listed ingredients it loses, its steps and the share of
 them from the candidates, and its repairs; then the counts and the wall time of consolidating all
-18 in one process (the knowledge base loaded beforehand, not timed). Targets (issue 43): at least
+18 in one process (the knowledge base loaded and derived beforehand, not timed). Targets (issue 43): at least
 17 of 18 passing, no listed ingredient lost, at least half of every tree's steps from the
 candidates, all 18 in under 10 s.
 
@@ -35,6 +35,7 @@ def main() -> None:
         db = Path(tmp) / "universal.duckdb"
         kb = foonkb.connect(db)
         kb.load(SHARED / "universal")
+        kb.derive()  # for bridging a gap with the FOON's own units (the planner)
         kb.close()
         con = duckdb.connect(str(db), read_only=True)
         started = time.perf_counter()
@@ -60,7 +61,7 @@ def main() -> None:
     shares = [r.share_from_candidates for r in passing]
     print(f"share of steps from the candidates: lowest {min(shares):.2f} (target: at least 0.5); "
           f"steps {sum(len(r.steps) for r in passing)} ({sum(s.change == 'repaired' for r in passing for s in r.steps)} "
-          f"repaired), candidate steps dropped {sum(r.dropped for r in passing)}, repairs {sum(len(r.repairs) for r in passing)}")
+          f"repaired, {sum(r.from_foon for r in passing)} bridged from the FOON), candidate steps dropped {sum(r.dropped for r in passing)}, repairs {sum(len(r.repairs) for r in passing)}")
     unlisted = {r.recipe.id: r.unlisted_foods for r in passing if r.unlisted_foods}
     print(f"foods the recipe does not list and no step mixes: {sum(map(len, unlisted.values()))} in "
           f"{len(unlisted)} tree(s): " + "; ".join(f"{k}: {', '.join(v)}" for k, v in unlisted.items()))

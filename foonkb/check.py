@@ -130,22 +130,26 @@ def read_candidate(tree: str | Path, recipe: str | Path | None = None) -> Candid
     return Candidate(str(tree), tuple(steps), None if recipe is None else read_recipe(recipe, purpose="check"))
 
 
-def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate]) -> list[Check]:
+def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate], hints: bool = True,
+                     same_kb: bool = False) -> list[Check]:
     """Check every candidate in one evaluation of ``rules/check.dl`` on ``con``; the facts and the
-    defects stay in ``con``'s temporary tables ``check_*`` (``queries/check/tables.sql``)."""
+    defects stay in ``con``'s temporary tables ``check_*`` (``queries/check/tables.sql``).
+    ``hints``: say "did you mean" (False: no hint is looked for). ``same_kb``: the knowledge base
+    has not changed since the last check on ``con``, whose transition model is reused."""
     from foonkb.validate import kitchen_from_database
 
     names = [c.path for c in candidates]
     if len(set(names)) != len(names):
         raise InputError(next(n for n in names if names.count(n) > 1), None, "given twice: check each tree once")
     objects = _load_facts(con, candidates, kitchen_from_database(con).keys)
-    kb_transitions = _run("transitions.dl", con)  # the knowledge base's own units
-    try:
-        con.execute(f"create or replace temp table check_kb_transition as {kb_transitions.named_select('state_transition')}")
-        tree_changes = _run("transitions.dl", con, unit_input="check_inputs", unit_output="check_outputs",
-                            object="check_objects", object_state="check_object_states")
-    finally:
-        _drop(con, kb_transitions)
+    if not same_kb:
+        kb_transitions = _run("transitions.dl", con)  # the knowledge base's own units
+        try:
+            con.execute(f"create or replace temp table check_kb_transition as {kb_transitions.named_select('state_transition')}")
+        finally:
+            _drop(con, kb_transitions)
+    tree_changes = _run("transitions.dl", con, unit_input="check_inputs", unit_output="check_outputs",
+                        object="check_objects", object_state="check_object_states")
     try:
         con.execute(f"create or replace temp table check_step_change as {tree_changes.named_select('state_change')}")
     finally:
@@ -163,7 +167,7 @@ def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candid
     finally:
         _drop(con, found)
     rows = con.execute(query_text("check/defects.sql")).fetchall()
-    hints = _hints(con, rows, objects)
+    hints = _hints(con, rows, objects) if hints else {}
     by_tree: dict[str, list[Defect]] = {c.path: [] for c in candidates}
     with_recipe = {c.path for c in candidates if c.recipe is not None}
     for tree, step, line, motion, rule, object_id, detail in rows:

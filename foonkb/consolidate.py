@@ -40,7 +40,7 @@ from typing import Any
 
 import duckdb
 
-from foonkb.check import Candidate, Check, check_candidates, read_candidate
+from foonkb.check import Candidate, Check, _insert, check_candidates, read_candidate
 from foonkb.errors import FoonkbError, InputError
 from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
 from foonkb.loader.recipes import Recipe, read_recipe
@@ -55,6 +55,8 @@ from foonkb.validate import (
 from foonkb.writers import object_json, unit_lines
 
 ROUNDS = 6  # check, repair, rebuild: at most this many times per backbone
+MAX_BRIDGE_STEPS = 4  # a gap is bridged with the FOON's own units only when its tree has at most this many
+MERGE_COLUMNS = [("recipe", "VARCHAR"), ("label", "VARCHAR"), ("name", "VARCHAR"), ("state", "VARCHAR"), ("reason", "VARCHAR")]
 METHOD = "greedy: each candidate as the backbone, repaired forward; not proven best"
 
 
@@ -113,11 +115,14 @@ class ConsolidatedStep:
     outputs: tuple[FoonObject, ...]
     origin: Origin | None  # the candidate step it is (None: added)
     candidates: tuple[int, ...]  # every candidate that has this step
-    change: str  # 'candidates' (as a candidate wrote it, normalised), 'repaired', 'added'
+    change: str  # 'candidates' (as a candidate wrote it, normalised), 'repaired', 'foon', 'added'
     changes: tuple[str, ...] = ()
+    unit_id: int | None = None  # the FOON unit it is, for a step bridged from the FOON
 
     @property
     def source(self) -> str:
+        if self.unit_id is not None:
+            return f"FOON unit {self.unit_id}"
         if not self.candidates:
             return "added"
         return ("candidate " if len(self.candidates) == 1 else "candidates ") + ", ".join(map(str, self.candidates))
@@ -171,6 +176,10 @@ class Consolidation:
     @property
     def from_candidates(self) -> int:
         return sum(s.from_candidates for s in self.steps)
+
+    @property
+    def from_foon(self) -> int:
+        return sum(s.unit_id is not None for s in self.steps)
 
     @property
     def dropped(self) -> int:
@@ -294,7 +303,7 @@ class Consolidation:
             "steps": [
                 {
                     "step": n,
-                    "unit_id": None,
+                    "unit_id": s.unit_id,
                     "source": s.source,
                     "candidates": list(s.candidates),
                     "candidate_step": None if s.origin is None else {"candidate": s.origin.candidate, "step": s.origin.step},
@@ -372,13 +381,27 @@ class _Build:
 class Consolidator:
     """Consolidates candidate trees against one knowledge base (its connection may be read-only)."""
 
-    def __init__(self, con: duckdb.DuckDBPyConnection, motion_cost: str | Path | None = None) -> None:
+    def __init__(self, con: duckdb.DuckDBPyConnection, motion_cost: str | Path | None = None,
+                 max_bridge_steps: int = MAX_BRIDGE_STEPS) -> None:
+        from foonkb.plan import Planner
+
         self.con = con
+        self.max_bridge_steps = max_bridge_steps
+        try:  # bridging plans with the FOON's units: only on a derived knowledge base
+            self.planner: Planner | None = Planner(con) if max_bridge_steps > 0 else None
+        except FoonkbError:
+            self.planner = None
+        self._bridges: dict[ObjectKey, tuple[Any, ...] | None] = {}
+        self._kb_objects: dict[ObjectKey, int] = {}
+        if self.planner is not None:
+            for object_id, label, states, ingredients, container in con.execute(query_text("consolidate/objects.sql")).fetchall():
+                self._kb_objects.setdefault(FoonObject(label, tuple(states), tuple(ingredients), container).key, object_id)
         self.kitchen = kitchen_from_database(con)
-        self.motions = {m: rate for m, rate in con.execute("select motion, success_rate from motions").fetchall()}
+        self.motions = {m: rate for m, rate in con.execute(query_text("consolidate/motions.sql")).fetchall()}
         self.cost = self._costs(motion_cost)
         con.execute(query_text("adapt/setup.sql"))
         con.execute(query_text("consolidate/tables.sql"))
+        con.execute(query_text("consolidate/names.sql"))
         self.kitchen_by_label: dict[str, list[FoonObject]] = {}
         for obj in self.kitchen.objects:
             self.kitchen_by_label.setdefault(obj.label, []).append(obj)
@@ -401,8 +424,8 @@ class Consolidator:
         cases = [self._read(recipe, paths, skip_unreadable) for recipe, paths in jobs]
         self._normalise(cases)
         raw = [(case, c) for case in cases for c in case.candidates.values()]
-        if raw:
-            for (case, _), result in zip(raw, check_candidates(self.con, [c for _, c in raw])):
+        if raw:  # the first check on the connection: it computes the knowledge base's transition model
+            for (case, _), result in zip(raw, check_candidates(self.con, [c for _, c in raw], hints=False)):
                 case.passing += result.ok
         builds: list[_Build] = [
             _Build(case, number) for case in cases for number in sorted(case.candidates)
@@ -413,7 +436,8 @@ class Consolidator:
                 break
             for build in pending:
                 self._build(build)
-            checks = check_candidates(self.con, [Candidate(b.name, tuple(self._occurrences(b)), b.case.recipe) for b in pending])
+            checks = check_candidates(self.con, [Candidate(b.name, tuple(self._occurrences(b)), b.case.recipe) for b in pending],
+                                      hints=False, same_kb=True)
             again = []
             for build, result in zip(pending, checks):
                 build.check = result
@@ -468,12 +492,9 @@ class Consolidator:
             for origin, motion, inputs, outputs in units:
                 agreement.setdefault(_signature(motion, inputs, outputs), []).append(origin)
             case.units = [NetworkUnit(o, m, i, out, tuple(agreement[_signature(m, i, out)])) for o, m, i, out in units]
-            self.con.execute("delete from consolidate_merges where recipe = $recipe", {"recipe": case.recipe.path})
-            if case.merges:
-                self.con.executemany(
-                    "insert into consolidate_merges values (?, ?, ?, ?, ?)",
-                    [(case.recipe.path, m.label, m.name, m.state, m.reason) for m in case.merges.values()],
-                )
+            self.con.execute(query_text("consolidate/forget.sql"), {"recipe": case.recipe.path})
+            _insert(self.con, "consolidate_merges", MERGE_COLUMNS,
+                    [(case.recipe.path, m.label, m.name, m.state, m.reason) for m in case.merges.values()])
 
     def _objects(self, case: _Case, objects: Sequence[FoonObject]) -> tuple[FoonObject, ...]:
         return tuple(dict.fromkeys(self._object(case, o) for o in objects))
@@ -539,6 +560,12 @@ class Consolidator:
                 record(ConsolidatedStep(unit.motion, unit.inputs, unit.outputs, unit.origin, unit.candidates, "candidates",
                                         ((f"inserted from candidate {unit.origin.candidate}, step {unit.origin.step}: "
                                          f"it makes {obj.describe()}"),)))
+                return obj
+            bridge = self._bridge(obj)
+            if bridge is not None:
+                for step in bridge:
+                    record(ConsolidatedStep(step.motion, step.inputs, step.outputs, None, (), "foon",
+                                            (f"bridged from the FOON: it makes {obj.describe()}",), step.unit_id))
                 return obj
             unlisted_food = obj.label not in utensils and not obj.ingredients  # listed ones are brought
             stand = latest.get(obj.label) or next(iter(self.kitchen_by_label.get(obj.label, ())), None)
@@ -693,6 +720,21 @@ class Consolidator:
             return None
         return min(found, key=lambda u: (-len(u.candidates), self.cost.get(u.motion, 1.0), u.origin.candidate, u.origin.step))
 
+    def _bridge(self, obj: FoonObject) -> tuple[Any, ...] | None:
+        """The FOON's own tree for the very object, from the kitchen, when the knowledge base is
+        derived and the tree has at most ``max_bridge_steps`` steps (planned once per object)."""
+        if self.planner is None or obj.key not in self._kb_objects:
+            return None
+        if obj.key not in self._bridges:
+            from foonkb.plan import Goal
+
+            steps = None
+            tree = self.planner.plan(Goal(self._kb_objects[obj.key], obj), "fewest-units")
+            if tree.reachable and tree.steps and len(tree.steps) <= self.max_bridge_steps:
+                steps = tree.steps
+            self._bridges[obj.key] = steps
+        return self._bridges[obj.key]
+
     # ---- checking, repairing, choosing ----------------------------------------------------------
 
     def _occurrences(self, build: _Build) -> list[UnitOccurrence]:
@@ -765,7 +807,7 @@ def summary_rows(results: Sequence[Consolidation]) -> list[list[object]]:
     """One row per recipe: the folder's summary table."""
     return [
         [r.recipe.id, r.recipe.type, len(r.candidates), len(r.candidates) - len(r.refused), r.candidates_passing,
-         "yes" if r.passes else "no", len(r.steps), r.from_candidates, 0, len(r.steps) - r.from_candidates,
+         "yes" if r.passes else "no", len(r.steps), r.from_candidates, r.from_foon, len(r.steps) - r.from_candidates - r.from_foon,
          len(r.repairs), ", ".join(r.lost)]
         for r in results
     ]

@@ -514,6 +514,7 @@ def test_the_commands_of_docs_llm_trees_run(tmp_path, run, monkeypatch) -> None:
 
     need_shared()
     text = (REPO / "docs" / "llm-trees.md").read_text(encoding="utf-8")
+    text = text.split("\n# One tree from the candidates")[0]  # consolidate's: tests/test_consolidate.py
     commands = [line for block in re.findall(r"^```sh\n(.*?)^```", text, flags=re.DOTALL | re.MULTILINE) for line in block.splitlines() if line.strip()]
     assert len(commands) == 4
     (tmp_path / "shared").symlink_to(SHARED)

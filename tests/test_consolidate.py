@@ -11,7 +11,7 @@ import json
 from pathlib import Path
 
 import pytest
-from conftest import FOON
+from conftest import FOON, REPO, SHARED, need_shared
 
 import foonkb
 from foonkb.errors import FoonkbError
@@ -170,6 +170,36 @@ def test_a_state_glued_to_a_listed_name_and_an_unlisted_food_dropped(kb, tmp_pat
     assert result.goal.describe() == "salad containing {tomato} in [bowl]"
 
 
+@pytest.fixture(scope="module")
+def derived(tiny, tmp_path_factory):  # type: ignore[no-untyped-def]
+    """The same knowledge base, derived: the planner can bridge a gap with its units."""
+    knowledge = foonkb.connect(tmp_path_factory.mktemp("derived") / "derived.duckdb")
+    knowledge.load(tiny)
+    knowledge.derive()
+    yield knowledge
+    knowledge.close()
+
+
+def test_a_gap_no_candidate_covers_is_bridged_with_the_foons_units(kb, derived, tmp_path) -> None:
+    recipe, _ = _files(tmp_path)
+    # the bowl already holding the tomato: no candidate makes it, and it is no food the cook brings
+    mix = {"input_nodes": [_object("bowl", [], ["tomato"]), _object("salt", ["granulated"])],
+           "motion_node": "mix", "output_nodes": [_object("salad", [], ["tomato", "salt"], "bowl")]}
+    path = _write(tmp_path, "mix.json", [mix])
+    result = derived.consolidate(recipe, path)
+    assert result.passes and result.from_foon == 2 and result.from_candidates == 1
+    assert [(s.motion, s.source) for s in result.steps] == [
+        ("slice", "FOON unit 0"), ("pick-and-place", "FOON unit 1"), ("mix", "candidate 1"),
+    ]
+    data = result.to_json()
+    assert [s["unit_id"] for s in data["steps"]] == [0, 1, None]
+    assert "# FOON unit 1 (bridged from the FOON: it makes bowl containing {tomato})" in result.text()
+    # without the derivation there is no planner: the gap is repaired instead, and said so
+    plain = kb.consolidate(recipe, path)
+    assert plain.from_foon == 0
+    assert any("bowl containing {tomato}" in r.what for r in plain.repairs)
+
+
 def test_provenance_in_every_output_format(kb, tmp_path) -> None:
     recipe, candidates = _files(tmp_path)
     result = kb.consolidate(recipe, *candidates)
@@ -256,7 +286,7 @@ LLM = FOON / "llm-trees"
 
 
 @pytest.mark.slow
-def test_the_18_recipes_as_docs_llm_trees_states(universal_db) -> None:
+def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     import duckdb
     from conftest import need_shared
 
@@ -265,7 +295,7 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_db) -> None:
     need_shared()
     jobs, missing = folder_jobs(LLM / "trees", FOON / "recipe1m")
     assert len(jobs) == 18 and not missing
-    con = duckdb.connect(str(universal_db), read_only=True)
+    con = duckdb.connect(str(universal_derived_db), read_only=True)
     try:
         results = Consolidator(con).consolidate_many(jobs, skip_unreadable=True)
     finally:
@@ -276,11 +306,39 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_db) -> None:
     assert failing.recipe.id == "1c134d8bda" and not failing.steps and len(failing.refused) == 2
     assert sum(len(r.lost) for r in passing) == 0
     assert sum(r.candidates_passing for r in results) == 0
-    assert min(r.share_from_candidates for r in passing) == 1.0
-    assert sum(len(r.steps) for r in passing) == 140
-    assert sum(len(r.repairs) for r in passing) == 147
+    assert round(min(r.share_from_candidates for r in passing), 2) == 0.92  # 12 of 13 steps
+    assert sum(len(r.steps) for r in passing) == 141
+    assert {r.recipe.id: r.from_foon for r in passing if r.from_foon} == {"033ad64d65": 1}
+    assert sum(len(r.repairs) for r in passing) == 145
     assert sum(s.change == "repaired" for r in passing for s in r.steps) == 47
     assert sum(r.dropped for r in passing) == 30
     assert {r.recipe.id: r.unlisted_foods for r in passing if r.unlisted_foods} == {
         "033ad64d65": ["watercress"], "08f04b3cb4": ["seed"],
     }
+
+
+@pytest.mark.slow
+def test_the_commands_of_docs_llm_trees_consolidate_section_run(tmp_path, run, monkeypatch) -> None:
+    import re
+    import shlex
+
+    need_shared()
+    text = (REPO / "docs" / "llm-trees.md").read_text(encoding="utf-8").split("\n# One tree from the candidates")[1]
+    commands = [line for block in re.findall(r"^```sh\n(.*?)^```", text, flags=re.DOTALL | re.MULTILINE) for line in block.splitlines() if line.strip()]
+    assert len(commands) == 5
+    (tmp_path / "shared").symlink_to(SHARED)
+    work = tmp_path / "clone"
+    work.mkdir()
+    monkeypatch.chdir(work)
+    outputs = []
+    for command in commands:
+        program, *args = shlex.split(command, comments=True)
+        assert program == ".venv/bin/foonkb"
+        result = run(*args)
+        assert result.exit_code == (1 if "(exit 1)" in command else 0), (command, result.output)
+        outputs.append(result)
+    assert json.loads((work / "salad.json").read_text())["verdict"]["passes_check"] is True
+    assert outputs[3].stdout.splitlines()[-1] == "replays"
+    rows = [line for line in outputs[4].stdout.splitlines() if line.startswith("| ") and "recipe" not in line and "---" not in line]
+    assert len(rows) == 18 and sum(" yes " in row for row in rows) == 17
+    assert (work / "consolidated" / "summary.csv").is_file()

@@ -12,26 +12,24 @@
 --             salt, state ground): the state is one the knowledge base or the candidates write
 --             ($states), at least three letters, and the rest is a name by `exact` or `spelling`.
 -- A label that names nothing known gives no row and stays as written. Needs
--- queries/adapt/setup.sql first (label_text, squashed_key, label_forms).
+-- queries/adapt/setup.sql and queries/consolidate/names.sql first (label_text, squashed_key,
+-- consolidate_names, consolidate_states).
 -- $listed: the recipe's ingredient labels.
-with names as (
-    select label as name, 0 as source from (select unnest($listed::varchar[]) as label) where label <> ''
-    union
-    select label, 1 from label_forms
-    union
-    select label, 1 from utensils
-),
-keyed as (
-    select name, source, label_text(name) as text, squashed_key(name) as key from names
+with keyed as (
+    select name, 0 as source, label_text(name) as text, squashed_key(name) as key
+    from (select unnest($listed::varchar[]) as name) where name <> ''
+    union all
+    select name, 1, text, key from consolidate_names
 ),
 asked as (
     select asked, label_text(asked) as text, squashed_key(asked) as key, replace(label_text(asked), ' ', '') as letters
     from (select distinct unnest($asked::varchar[]) as asked) where asked <> ''
 ),
 state_words as (
-    select distinct state, replace(label_text(state), ' ', '') as word
-    from (select state from object_states union select unnest($states::varchar[]))
-    where length(replace(label_text(state), ' ', '')) >= 3
+    select state, word from consolidate_states
+    union
+    select state, replace(label_text(state), ' ', '')
+    from (select unnest($states::varchar[]) as state) where length(replace(label_text(state), ' ', '')) >= 3
 ),
 found as (
     select a.asked, n.name, null::varchar as state, 'exact' as reason, 1 as strength, n.source
