@@ -324,14 +324,19 @@ class KnowledgeBase:
         return check_candidates(self.con, [read_candidate(tree, recipe)])[0]
 
     @_one_call_at_a_time
-    def consolidate(self, recipe: str | Path, *candidates: str | Path, motion_cost: str | Path | None = None):  # type: ignore[no-untyped-def]
+    def consolidate(self, recipe: str | Path, *candidates: str | Path, motion_cost: str | Path | None = None,
+                    max_bridge_steps: int = DEFAULT_MAX_ADDED_STEPS):  # type: ignore[no-untyped-def]
         """One task tree for ``recipe`` from candidate trees a language model wrote (``foonkb
         consolidate``): a :class:`foonkb.consolidate.Consolidation` (``.steps``, each with its
         ``.source``; ``.merges``, ``.repairs``, ``.passes``, ``.to_json()``). Greedy, not proven
-        best. The merges stay as the temporary table ``consolidate_merges`` for SQL."""
+        best. On a derived knowledge base a gap no candidate covers is bridged with the FOON's own
+        tree for the object when it has at most ``max_bridge_steps`` steps. The merges stay as the
+        temporary table ``consolidate_merges`` for SQL."""
         from foonkb.consolidate import Consolidator
 
-        return Consolidator(self.con, motion_cost).consolidate_many([(recipe, candidates)])[0]
+        if isinstance(max_bridge_steps, bool) or not isinstance(max_bridge_steps, int) or max_bridge_steps < 0:
+            raise FoonkbError(f"max_bridge_steps: give a whole number of steps, 0 or more, not {max_bridge_steps!r}")
+        return Consolidator(self.con, motion_cost, max_bridge_steps).consolidate_many([(recipe, candidates)])[0]
 
     # ---- housekeeping ----------------------------------------------------------------------
 

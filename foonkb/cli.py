@@ -1150,9 +1150,12 @@ def check(tree: str, recipe: str | None, db_path: str) -> None:
               help="With a folder of candidates (K/ID.json): where the recipes are (TYPE/ID.json).")
 @click.option("--motion-cost", type=click.Path(dir_okay=False),
               help="A JSON object of motion: cost (the lab's motion_cost.json); default: 1 - the KB's success rates.")
+@click.option("--max-bridge-steps", type=click.IntRange(min=0), default=DEFAULT_MAX_ADDED_STEPS, show_default=True,
+              help="On a derived KB, a gap no candidate covers is bridged with the FOON's tree for the object "
+              "when it has at most this many steps (0: never).")
 @reports_errors
 def consolidate(recipe: str, candidates: tuple[str, ...], db_path: str, output_format: str, output: str | None,
-                recipes: str | None, motion_cost: str | None) -> None:
+                recipes: str | None, motion_cost: str | None, max_bridge_steps: int) -> None:
     """One task tree for RECIPE from the CANDIDATES a language model wrote for it.
 
     Labels are normalised to the knowledge base's (each merge with its reason), the candidates
@@ -1177,7 +1180,7 @@ def consolidate(recipe: str, candidates: tuple[str, ...], db_path: str, output_f
     if folder and output == "-":
         raise click.UsageError("a folder of candidates is written as a folder of files: give -o FOLDER")
     con = _open(db_path)
-    consolidator = Consolidator(con, motion_cost)
+    consolidator = Consolidator(con, motion_cost, max_bridge_steps)
     if not folder:
         (result,) = consolidator.consolidate_many([(recipe, candidates)])
         click.echo(f"recipe {result.recipe.id}: {result.verdict}", err=True)

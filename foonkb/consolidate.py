@@ -25,8 +25,9 @@ writes several candidate trees for a recipe; none holds together alone. This sta
    backbones' trees, the one that passes and replays with the fewest repairs, the most steps from
    the candidates, the most agreement and the cheapest motions is kept.
 
-Bridging a gap with the FOON's own units is not done in this version: a gap no candidate covers is
-repaired as above, and said so.
+On a derived knowledge base, an input no candidate makes is first bridged with the FOON's own
+units: the planner's tree for that very object from the kitchen, when it has at most
+``max_bridge_steps`` steps (``adapt``'s bound on the steps it adds), each step ``FOON unit N``.
 """
 
 from __future__ import annotations
@@ -45,6 +46,9 @@ from foonkb.errors import FoonkbError, InputError
 from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
 from foonkb.loader.recipes import Recipe, read_recipe
 from foonkb.resources import query_text
+from foonkb.strategies import (
+    DEFAULT_MAX_ADDED_STEPS,  # the bound adapt puts on the steps it adds
+)
 from foonkb.validate import (
     Kitchen,
     Replay,
@@ -55,7 +59,6 @@ from foonkb.validate import (
 from foonkb.writers import object_json, unit_lines
 
 ROUNDS = 6  # check, repair, rebuild: at most this many times per backbone
-MAX_BRIDGE_STEPS = 4  # a gap is bridged with the FOON's own units only when its tree has at most this many
 MERGE_COLUMNS = [("recipe", "VARCHAR"), ("label", "VARCHAR"), ("name", "VARCHAR"), ("state", "VARCHAR"), ("reason", "VARCHAR")]
 METHOD = "greedy: each candidate as the backbone, repaired forward; not proven best"
 
@@ -382,7 +385,7 @@ class Consolidator:
     """Consolidates candidate trees against one knowledge base (its connection may be read-only)."""
 
     def __init__(self, con: duckdb.DuckDBPyConnection, motion_cost: str | Path | None = None,
-                 max_bridge_steps: int = MAX_BRIDGE_STEPS) -> None:
+                 max_bridge_steps: int = DEFAULT_MAX_ADDED_STEPS) -> None:
         from foonkb.plan import Planner
 
         self.con = con

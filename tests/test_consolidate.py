@@ -194,6 +194,11 @@ def test_a_gap_no_candidate_covers_is_bridged_with_the_foons_units(kb, derived, 
     data = result.to_json()
     assert [s["unit_id"] for s in data["steps"]] == [0, 1, None]
     assert "# FOON unit 1 (bridged from the FOON: it makes bowl containing {tomato})" in result.text()
+    # bounded: the FOON's tree of 2 steps is not taken under a bound of 1, nor without the derivation
+    bounded = derived.consolidate(recipe, path, max_bridge_steps=1)
+    assert bounded.from_foon == 0 and any("bowl containing {tomato}" in r.what for r in bounded.repairs)
+    with pytest.raises(FoonkbError, match="max_bridge_steps"):
+        derived.consolidate(recipe, path, max_bridge_steps=-1)
     # without the derivation there is no planner: the gap is repaired instead, and said so
     plain = kb.consolidate(recipe, path)
     assert plain.from_foon == 0
@@ -283,6 +288,25 @@ def test_no_candidate_is_one_line_naming_the_recipe(kb, db, tmp_path, run) -> No
 # ---- the 18 recipes of llm-trees, against the universal FOON -------------------------------------
 
 LLM = FOON / "llm-trees"
+
+
+@pytest.mark.slow
+def test_on_a_kb_not_derived_nothing_is_bridged(universal_db) -> None:
+    import duckdb
+
+    from foonkb.consolidate import Consolidator, folder_jobs
+
+    need_shared()
+    jobs, _ = folder_jobs(LLM / "trees", FOON / "recipe1m")
+    con = duckdb.connect(str(universal_db), read_only=True)
+    try:
+        results = Consolidator(con).consolidate_many(jobs, skip_unreadable=True)
+    finally:
+        con.close()
+    passing = [r for r in results if r.passes]
+    assert len(passing) == 17 and sum(r.from_foon for r in results) == 0
+    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (140, 147)
+    assert sum(len(r.lost) for r in passing) == 0
 
 
 @pytest.mark.slow
