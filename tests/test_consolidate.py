@@ -366,3 +366,40 @@ def test_the_commands_of_docs_llm_trees_consolidate_section_run(tmp_path, run, m
     rows = [line for line in outputs[4].stdout.splitlines() if line.startswith("| ") and "recipe" not in line and "---" not in line]
     assert len(rows) == 18 and sum(" yes " in row for row in rows) == 17
     assert (work / "consolidated" / "summary.csv").is_file()
+
+
+def test_a_folder_of_candidates_writes_a_tree_each_and_a_summary(db, tmp_path, run) -> None:
+    trees, recipes = tmp_path / "trees", tmp_path / "recipes" / "salad"
+    for k, candidate in enumerate(CANDIDATES, start=1):
+        (trees / str(k)).mkdir(parents=True)
+        _write(trees / str(k), "r.json", candidate)
+    (trees / "1" / "lost.json").write_text("[]", encoding="utf-8")  # a tree with no recipe: left out
+    recipes.mkdir(parents=True)
+    _write(recipes, "r.json", RECIPE)
+    out = tmp_path / "out"
+    result = run("consolidate", trees, "--recipes", tmp_path / "recipes", "--db", db, "-f", "json", "-o", out)
+    assert result.exit_code == 1  # one tree left out
+    assert result.stderr.splitlines() == [f"foonkb: {trees / '1' / 'lost.json'}: no recipe lost.json under {tmp_path / 'recipes'} (left out)"]
+    assert sorted(p.name for p in out.iterdir()) == ["r.json", "summary.csv"]
+    assert [s["source"] for s in json.loads((out / "r.json").read_text())["steps"]] == [
+        "candidates 1, 3", "candidate 1", "candidate 2", "candidate 1",
+    ]
+    assert (out / "summary.csv").read_text().splitlines() == [
+        ("recipe,type,candidates,readable,candidates passing check,consolidated passes,steps,from candidates,"
+        "from the FOON,added,repairs,lost"),
+        "r,salad,3,3,0,yes,4,4,0,0,0,\"\"",
+    ]
+    assert "wrote 2 file(s)" in result.stdout
+    refused = run("consolidate", trees, "--db", db)
+    assert refused.exit_code == 2 and "--recipes" in refused.stderr
+
+
+def test_check_without_hints_reusing_the_transition_model_finds_the_same_defects(kb, tmp_path) -> None:
+    from foonkb.check import check_candidates, read_candidate
+
+    recipe, candidates = _files(tmp_path)
+    read = [read_candidate(p, recipe) for p in candidates]
+    first = check_candidates(kb.con, read)
+    again = check_candidates(kb.con, read, hints=False, same_kb=True)
+    assert [[(d.rule, d.step) for d in c.defects] for c in first] == [[(d.rule, d.step) for d in c.defects] for c in again]
+    assert any(d.hint for c in first for d in c.defects) and not any(d.hint for c in again for d in c.defects)
