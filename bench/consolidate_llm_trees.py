@@ -65,6 +65,12 @@ def main() -> None:
     unlisted = {r.recipe.id: r.unlisted_foods for r in passing if r.unlisted_foods}
     print(f"foods the recipe does not list and no step mixes: {sum(map(len, unlisted.values()))} in "
           f"{len(unlisted)} tree(s): " + "; ".join(f"{k}: {', '.join(v)}" for k, v in unlisted.items()))
+    brought = [o for r in passing for o in r.brought]
+    print(f"objects the cook brings: {len(brought)}, {sum(o.container is not None for o in brought)} of them already in a "
+          f"container, {sum(bool(o.states) for o in brought)} in a state")
+    drops = [x.why for r in passing for x in r.repairs if x.step is None]
+    print(f"candidate steps dropped for a motion the KB does not know: {sum('knows no motion' in w for w in drops)}, "
+          f"for a state change it never saw: {sum('never seen' in w for w in drops)}")
     print(f"candidates passing check as written: {sum(r.candidates_passing for r in results)} of "
           f"{sum(len(r.candidates) for r in results)}")
     print(f"all {len(results)} in {seconds:.1f} s (target: under 10 s)")

@@ -378,7 +378,7 @@ class _Build:
 
     @property
     def name(self) -> str:
-        return f"{self.case.recipe.path}#backbone-{self.backbone}"
+        return f"{self.case.recipe.path} (consolidated on candidate {self.backbone})"
 
 
 class Consolidator:
@@ -426,21 +426,25 @@ class Consolidator:
         """Each (recipe, candidates) consolidated; the checks of all the trees in one evaluation per round."""
         cases = [self._read(recipe, paths, skip_unreadable) for recipe, paths in jobs]
         self._normalise(cases)
+        # the candidates as written are checked with the first round's trees, in the same evaluation
         raw = [(case, c) for case in cases for c in case.candidates.values()]
-        if raw:  # the first check on the connection: it computes the knowledge base's transition model
-            for (case, _), result in zip(raw, check_candidates(self.con, [c for _, c in raw], hints=False)):
-                case.passing += result.ok
         builds: list[_Build] = [
             _Build(case, number) for case in cases for number in sorted(case.candidates)
         ]
         pending = list(builds)
-        for _ in range(ROUNDS):
+        for round_number in range(ROUNDS):
             if not pending:
                 break
             for build in pending:
                 self._build(build)
-            checks = check_candidates(self.con, [Candidate(b.name, tuple(self._occurrences(b)), b.case.recipe) for b in pending],
-                                      hints=False, same_kb=True)
+            given = [c for _, c in raw] if round_number == 0 else []
+            checks = check_candidates(
+                self.con, given + [Candidate(b.name, tuple(self._occurrences(b)), b.case.recipe) for b in pending],
+                hints=False, same_kb=round_number > 0,  # the first computes the knowledge base's transition model
+            )
+            for (case, _), result in zip(raw, checks[:len(given)]):
+                case.passing += result.ok
+            checks = checks[len(given):]
             again = []
             for build, result in zip(pending, checks):
                 build.check = result

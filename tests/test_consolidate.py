@@ -336,6 +336,10 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     assert sum(len(r.repairs) for r in passing) == 145
     assert sum(s.change == "repaired" for r in passing for s in r.steps) == 47
     assert sum(r.dropped for r in passing) == 30
+    drops = [x.why for r in passing for x in r.repairs if x.step is None]
+    assert (sum("knows no motion" in w for w in drops), sum("never seen" in w for w in drops)) == (6, 24)
+    brought = [o for r in passing for o in r.brought]
+    assert (len(brought), sum(o.container is not None for o in brought), sum(bool(o.states) for o in brought)) == (78, 48, 77)
     assert {r.recipe.id: r.unlisted_foods for r in passing if r.unlisted_foods} == {
         "033ad64d65": ["watercress"], "08f04b3cb4": ["seed"],
     }
