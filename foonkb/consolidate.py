@@ -823,7 +823,7 @@ def summary_rows(results: Sequence[Consolidation]) -> list[list[object]]:
 def folder_jobs(folder: str | Path, recipes: str | Path) -> tuple[list[tuple[Path, list[Path]]], list[str]]:
     """A folder laid out as ``K/ID.json`` (candidate K of recipe ID): each recipe (found as
     ``RECIPES/TYPE/ID.json`` or ``RECIPES/ID.json``) with its candidates in the order of K; the
-    trees whose recipe is not found, as one line each."""
+    trees whose recipe is not found, and the recipes that cannot be read, as one line each."""
     folder, recipes = Path(folder), Path(recipes)
     if not recipes.is_dir():
         raise FoonkbError(f"--recipes {recipes}: not a folder")
@@ -833,11 +833,20 @@ def folder_jobs(folder: str | Path, recipes: str | Path) -> tuple[list[tuple[Pat
     found = {p.stem: p for p in sorted(recipes.glob("*.json")) + sorted(recipes.glob("*/*.json"))}
     jobs: dict[str, tuple[Path, list[Path]]] = {}
     missing = []
+    unreadable: dict[Path, str] = {}
     for tree in trees:
         if tree.stem not in found:
             missing.append(f"{tree}: no recipe {tree.stem}.json under {recipes}")
             continue
-        jobs.setdefault(tree.stem, (found[tree.stem], []))[1].append(tree)
+        recipe = found[tree.stem]
+        if recipe not in unreadable and tree.stem not in jobs:
+            try:
+                read_recipe(recipe, purpose="consolidate")
+            except InputError as error:  # told once, its candidates left out with it
+                unreadable[recipe] = str(error)
+                missing.append(str(error))
+        if recipe not in unreadable:
+            jobs.setdefault(tree.stem, (recipe, []))[1].append(tree)
     return list(jobs.values()), missing
 
 

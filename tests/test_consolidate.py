@@ -407,3 +407,32 @@ def test_check_without_hints_reusing_the_transition_model_finds_the_same_defects
     again = check_candidates(kb.con, read, hints=False, same_kb=True)
     assert [[(d.rule, d.step) for d in c.defects] for c in first] == [[(d.rule, d.step) for d in c.defects] for c in again]
     assert any(d.hint for c in first for d in c.defects) and not any(d.hint for c in again for d in c.defects)
+
+
+def test_a_folder_tells_a_recipe_without_ingredients_and_goes_on(db, tmp_path, run) -> None:
+    trees, recipes = tmp_path / "trees", tmp_path / "recipes"
+    (trees / "1").mkdir(parents=True)
+    recipes.mkdir()
+    _write(trees / "1", "r.json", [SLICE, PLACE, MIX, POUR])
+    _write(trees / "1", "e.json", [SLICE])
+    _write(recipes, "r.json", RECIPE)
+    empty = _write(recipes, "e.json", {"id": "e", "type": "salad", "ingredients": []})
+    out = tmp_path / "out"
+    result = run("consolidate", trees, "--recipes", recipes, "--db", db, "-o", out)
+    assert result.exit_code == 1
+    assert result.stderr.splitlines() == [f"foonkb: {empty}:4: recipe lists no ingredients: there is nothing to consolidate (left out)"]
+    assert sorted(p.name for p in out.iterdir()) == ["r.txt", "summary.csv"]
+
+
+def test_the_cheaper_motion_is_preferred_among_candidates_that_agree_as_much(kb, tmp_path) -> None:
+    recipe, candidates = _files(tmp_path)
+    pour_it = {**MIX, "motion_node": "pour"}  # makes the same salad, by another motion the KB knows
+    other = _write(tmp_path, "c4.json", [pour_it, SERVE])
+    given = [candidates[0], candidates[1], other]
+    assert kb.consolidate(recipe, *given).steps[2].source == "candidate 2"  # equal costs: the first
+    costs = _write(tmp_path, "costs.json", {"mix": 0.9, "pour": 0.1, "slice": 0.5, "pick-and-place": 0.2})
+    cheaper = kb.consolidate(recipe, *given, motion_cost=costs)
+    assert (cheaper.steps[2].motion, cheaper.steps[2].source) == ("pour", "candidate 3")
+    bad = _write(tmp_path, "bad-costs.json", ["mix"])
+    with pytest.raises(FoonkbError, match=r"bad-costs.json:1: expected an object of motion: cost"):
+        kb.consolidate(recipe, *given, motion_cost=bad)
