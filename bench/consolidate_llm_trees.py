@@ -70,7 +70,8 @@ def main() -> None:
           f"container, {sum(bool(o.states) for o in brought)} in a state")
     drops = [x.why for r in passing for x in r.repairs if x.step is None]
     print(f"candidate steps dropped for a motion the KB does not know: {sum('knows no motion' in w for w in drops)}, "
-          f"for a state change it never saw: {sum('never seen' in w for w in drops)}")
+          f"for a state change it never saw: {sum('never seen' in w for w in drops)}, "
+          f"for nothing it takes in at hand: {sum('nothing it takes in' in w for w in drops)}")
     print(f"candidates passing check as written: {sum(r.candidates_passing for r in results)} of "
           f"{sum(len(r.candidates) for r in results)}")
     print(f"all {len(results)} in {seconds:.1f} s (target: under 10 s)")

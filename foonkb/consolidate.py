@@ -169,7 +169,8 @@ class Consolidation:
 
     @property
     def replays(self) -> bool:
-        return self.replay is not None and self.replay.ok and bool(self.steps)
+        """The steps run in order from the kitchen and what the cook brings, and end with a dish."""
+        return self.replay is not None and self.replay.ok and bool(self.steps) and self.goal is not None
 
     @property
     def passes(self) -> bool:
@@ -631,6 +632,10 @@ class Consolidator:
                     inputs = [got if x is obj else x for x in inputs if got is not None or x is not obj]
                     if got is not None and got is not obj:
                         changes.append(f"{got.describe()} for {obj.describe()}")
+            if not inputs:
+                build.repairs.append(Repair(None, f"drops step {unit.origin.step} of candidate {unit.origin.candidate} ({unit.motion})",
+                                            "nothing it takes in is at hand"))
+                continue
             outputs: list[FoonObject] = []
             for obj in unit.outputs:
                 undone = build.undo.get((unit.origin, obj.key))
@@ -782,7 +787,7 @@ class Consolidator:
 
     def _choose(self, case: _Case, builds: list[_Build]) -> Consolidation:
         def score(b: _Build) -> tuple[object, ...]:
-            ok = b.replay is not None and b.replay.ok and b.check is not None and b.check.ok
+            ok = b.replay is not None and b.replay.ok and b.goal is not None and b.check is not None and b.check.ok
             share = sum(s.from_candidates for s in b.steps) / len(b.steps) if b.steps else 0.0
             agreement = sum(len(s.candidates) for s in b.steps)
             cost = sum(self.cost.get(s.motion, 1.0) for s in b.steps)

@@ -305,7 +305,7 @@ def test_on_a_kb_not_derived_nothing_is_bridged(universal_db) -> None:
         con.close()
     passing = [r for r in results if r.passes]
     assert len(passing) == 17 and sum(r.from_foon for r in results) == 0
-    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (140, 147)
+    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (139, 148)
     assert sum(len(r.lost) for r in passing) == 0
 
 
@@ -331,13 +331,14 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     assert sum(len(r.lost) for r in passing) == 0
     assert sum(r.candidates_passing for r in results) == 0
     assert round(min(r.share_from_candidates for r in passing), 2) == 0.92  # 12 of 13 steps
-    assert sum(len(r.steps) for r in passing) == 141
+    assert (sum(len(r.steps) for r in passing), sum(r.from_candidates for r in passing)) == (140, 139)
     assert {r.recipe.id: r.from_foon for r in passing if r.from_foon} == {"033ad64d65": 1}
-    assert sum(len(r.repairs) for r in passing) == 145
+    assert sum(len(r.repairs) for r in passing) == 146
     assert sum(s.change == "repaired" for r in passing for s in r.steps) == 47
-    assert sum(r.dropped for r in passing) == 30
+    assert sum(r.dropped for r in passing) == 31
     drops = [x.why for r in passing for x in r.repairs if x.step is None]
-    assert (sum("knows no motion" in w for w in drops), sum("never seen" in w for w in drops)) == (6, 24)
+    assert (sum("knows no motion" in w for w in drops), sum("never seen" in w for w in drops),
+            sum("nothing it takes in" in w for w in drops)) == (6, 24, 1)
     brought = [o for r in passing for o in r.brought]
     assert (len(brought), sum(o.container is not None for o in brought), sum(bool(o.states) for o in brought)) == (78, 48, 77)
     assert {r.recipe.id: r.unlisted_foods for r in passing if r.unlisted_foods} == {
@@ -436,3 +437,15 @@ def test_the_cheaper_motion_is_preferred_among_candidates_that_agree_as_much(kb,
     bad = _write(tmp_path, "bad-costs.json", ["mix"])
     with pytest.raises(FoonkbError, match=r"bad-costs.json:1: expected an object of motion: cost"):
         kb.consolidate(recipe, *given, motion_cost=bad)
+
+
+def test_a_step_left_with_nothing_to_take_in_is_dropped_and_no_dish_is_no_tree(kb, tmp_path) -> None:
+    recipe, _ = _files(tmp_path)
+    odd = [{"input_nodes": [_object("xyz")], "motion_node": "slice", "output_nodes": [_object("abc")]}]
+    result = kb.consolidate(recipe, _write(tmp_path, "odd.json", odd))
+    assert not result.steps and not result.replays and not result.passes and result.verdict == "no tree"
+    assert [r.text() for r in result.repairs] == [
+        "step 1: drops the input xyz: no step makes it, the kitchen does not hold it and the recipe does not list it",
+        "drops step 1 of candidate 1 (slice): nothing it takes in is at hand",
+    ]
+    assert result.lost == ["tomato", "salt"]
