@@ -333,6 +333,12 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     assert round(min(r.share_from_candidates for r in passing), 2) == 0.92  # 12 of 13 steps
     assert (sum(len(r.steps) for r in passing), sum(r.from_candidates for r in passing)) == (140, 139)
     assert {r.recipe.id: r.from_foon for r in passing if r.from_foon} == {"033ad64d65": 1}
+    smoothie = next(r for r in passing if r.recipe.id == "00a9331933")
+    assert {"banana (peeled)", "mango (blended, mashed) in [blender]"} <= {o.describe() for o in smoothie.brought}
+    lowest = min(passing, key=lambda r: r.share_from_candidates)
+    assert (lowest.recipe.id, lowest.from_candidates, len(lowest.steps)) == ("033ad64d65", 12, 13)
+    (bridge,) = [s for s in lowest.steps if s.unit_id is not None]
+    assert (bridge.source, bridge.outputs[0].describe()) == ("FOON unit 1296", "bowl containing {salt}")
     assert sum(len(r.repairs) for r in passing) == 146
     assert sum(s.change == "repaired" for r in passing for s in r.steps) == 47
     assert sum(r.dropped for r in passing) == 31
