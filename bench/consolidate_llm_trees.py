@@ -72,6 +72,8 @@ def main() -> None:
     print(f"candidate steps dropped for a motion the KB does not know: {sum('knows no motion' in w for w in drops)}, "
           f"for a state change it never saw: {sum('never seen' in w for w in drops)}, "
           f"for nothing it takes in at hand: {sum('nothing it takes in' in w for w in drops)}")
+    kept, crossed = (sum(r.order[k] for r in passing) for k in (0, 1))
+    print(f"pairs of steps a candidate also has both of: {kept} in the candidate's order, {crossed} the other way round")
     print(f"candidates passing check as written: {sum(r.candidates_passing for r in results)} of "
           f"{sum(len(r.candidates) for r in results)}")
     print(f"all {len(results)} in {seconds:.1f} s (target: under 10 s)")

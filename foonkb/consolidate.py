@@ -121,6 +121,7 @@ class ConsolidatedStep:
     change: str  # 'candidates' (as a candidate wrote it, normalised), 'repaired', 'foon', 'added'
     changes: tuple[str, ...] = ()
     unit_id: int | None = None  # the FOON unit it is, for a step bridged from the FOON
+    agreement: tuple[Origin, ...] = ()  # every candidate step it is (candidate, step)
 
     @property
     def source(self) -> str:
@@ -180,6 +181,22 @@ class Consolidation:
     @property
     def from_candidates(self) -> int:
         return sum(s.from_candidates for s in self.steps)
+
+    @property
+    def order(self) -> tuple[int, int]:
+        """Pairs of the tree's steps that a candidate also has both of: how many it has in the
+        tree's order, and how many the other way round (each pair counted once per candidate)."""
+        kept = crossed = 0
+        for i, first in enumerate(self.steps):
+            for second in self.steps[i + 1:]:
+                for candidate in set(first.candidates) & set(second.candidates):
+                    a = min(o.step for o in first.agreement if o.candidate == candidate)
+                    b = min(o.step for o in second.agreement if o.candidate == candidate)
+                    if a < b:
+                        kept += 1
+                    elif a > b:
+                        crossed += 1
+        return kept, crossed
 
     @property
     def from_foon(self) -> int:
@@ -565,9 +582,9 @@ class Consolidator:
                     if not at_hand(x) and broughtable(x):
                         bring(x)
                     inputs.append(x)
+                inserted = (f"inserted from candidate {unit.origin.candidate}, step {unit.origin.step}: it makes {obj.describe()}",)
                 record(ConsolidatedStep(unit.motion, unit.inputs, unit.outputs, unit.origin, unit.candidates, "candidates",
-                                        ((f"inserted from candidate {unit.origin.candidate}, step {unit.origin.step}: "
-                                         f"it makes {obj.describe()}"),)))
+                                        inserted, agreement=unit.agreement))
                 return obj
             bridge = self._bridge(obj)
             if bridge is not None:
@@ -673,7 +690,7 @@ class Consolidator:
             inputs = list(dict.fromkeys(inputs))
             outputs = list(dict.fromkeys(outputs))
             record(ConsolidatedStep(unit.motion, tuple(inputs), tuple(outputs), unit.origin, unit.candidates,
-                                    "repaired" if changes else "candidates", tuple(changes)))
+                                    "repaired" if changes else "candidates", tuple(changes), agreement=unit.agreement))
         self._reach_dish(build, listed, latest, available, bring)
 
     def _reach_dish(self, build: _Build, listed, latest, available, bring) -> None:  # type: ignore[no-untyped-def]

@@ -129,6 +129,7 @@ def test_only_the_merge_of_two_candidates_replays(kb, tmp_path) -> None:
     ]
     assert result.goal.describe() == "salad containing {tomato, salt} in [plate]"
     assert not result.repairs
+    assert result.order == (3, 0)  # candidate 1's three steps, in its order
     merges = {(m.label, m.name, m.reason) for m in result.merges if m.label != m.name}
     assert merges == {("tomatoes", "tomato", "spelling"), ("bowl (empty)", "bowl", "empty")}
     assert kb.sql("select label, name, reason from consolidate_merges where reason <> 'exact' order by label").fetchall() == [
@@ -333,6 +334,7 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     assert round(min(r.share_from_candidates for r in passing), 2) == 0.92  # 12 of 13 steps
     assert (sum(len(r.steps) for r in passing), sum(r.from_candidates for r in passing)) == (140, 139)
     assert {r.recipe.id: r.from_foon for r in passing if r.from_foon} == {"033ad64d65": 1}
+    assert (sum(r.order[0] for r in passing), sum(r.order[1] for r in passing)) == (502, 16)
     smoothie = next(r for r in passing if r.recipe.id == "00a9331933")
     assert {"banana (peeled)", "mango (blended, mashed) in [blender]"} <= {o.describe() for o in smoothie.brought}
     lowest = min(passing, key=lambda r: r.share_from_candidates)
