@@ -328,6 +328,7 @@ class Consolidation:
                     "source": s.source,
                     "candidates": list(s.candidates),
                     "candidate_step": None if s.origin is None else {"candidate": s.origin.candidate, "step": s.origin.step},
+                    "agreement": [{"candidate": o.candidate, "step": o.step} for o in s.agreement],
                     "change": s.change,
                     "changes": list(s.changes),
                     "input_nodes": [object_json(o) for o in s.inputs],

@@ -221,6 +221,7 @@ def test_provenance_in_every_output_format(kb, tmp_path) -> None:
         assert key in data
     assert [s["source"] for s in data["steps"]] == ["candidates 1, 3", "candidate 1", "candidate 2", "candidate 1"]
     assert data["steps"][2]["candidate_step"] == {"candidate": 2, "step": 1}
+    assert data["steps"][0]["agreement"] == [{"candidate": 1, "step": 1}, {"candidate": 3, "step": 1}]
     assert {"input_nodes", "motion_node", "output_nodes"} <= set(data["steps"][0])
     assert [i["stands_for_it"]["label"] for i in data["ingredients"]] == ["tomato", "salt"]
     assert data["optimal"] is False and "not proven" in data["method"]
