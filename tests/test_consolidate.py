@@ -307,7 +307,7 @@ def test_on_a_kb_not_derived_nothing_is_bridged(universal_db) -> None:
         con.close()
     passing = [r for r in results if r.passes]
     assert len(passing) == 17 and sum(r.from_foon for r in results) == 0
-    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (139, 148)
+    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (139, 146)
     assert sum(len(r.lost) for r in passing) == 0
 
 
@@ -342,17 +342,17 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     assert (lowest.recipe.id, lowest.from_candidates, len(lowest.steps)) == ("033ad64d65", 12, 13)
     (bridge,) = [s for s in lowest.steps if s.unit_id is not None]
     assert (bridge.source, bridge.outputs[0].describe()) == ("FOON unit 1296", "bowl containing {salt}")
-    assert sum(len(r.repairs) for r in passing) == 146
+    assert sum(len(r.repairs) for r in passing) == 144
     assert sum(s.change == "repaired" for r in passing for s in r.steps) == 47
     assert sum(r.dropped for r in passing) == 31
     drops = [x.why for r in passing for x in r.repairs if x.step is None]
     assert (sum("knows no motion" in w for w in drops), sum("never seen" in w for w in drops),
             sum("nothing it takes in" in w for w in drops)) == (6, 24, 1)
     brought = [o for r in passing for o in r.brought]
-    assert (len(brought), sum(o.container is not None for o in brought), sum(bool(o.states) for o in brought)) == (78, 48, 77)
-    assert {r.recipe.id: r.unlisted_foods for r in passing if r.unlisted_foods} == {
-        "033ad64d65": ["watercress"], "08f04b3cb4": ["seed"],
-    }
+    assert (len(brought), sum(o.container is not None for o in brought), sum(bool(o.states) for o in brought)) == (78, 49, 77)
+    assert {r.recipe.id: r.unlisted_foods for r in passing if r.unlisted_foods} == {"08f04b3cb4": ["seed"]}
+    salad = next(r for r in passing if r.recipe.id == "033ad64d65")
+    assert ("watercress", "watercres", "spelling") in {(m.label, m.name, m.reason) for m in salad.merges}
 
 
 @pytest.mark.slow

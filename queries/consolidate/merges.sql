@@ -7,7 +7,8 @@
 --   exact     the same text once lower-cased, '_' and '-' read as spaces (Cherry_Tomato: cherry tomato);
 --   spelling  the same apart from spaces and a plural (cuttingboard: cutting board; cherrytomatoes:
 --             cherry tomato; cherries: cherry), queries/adapt/setup.sql's squashed_key, as check's
---             "did you mean" (queries/check/did_you_mean.sql) compares them;
+--             "did you mean" (queries/check/did_you_mean.sql) compares them, or but for a last
+--             's' (watercress: Recipe1M's watercres, as adapt's match_kind reads a plural);
 --   state     a state word glued before a name (liquidwater: water, state liquid; groundsalt:
 --             salt, state ground): the state is one the knowledge base or the candidates write
 --             ($states), at least three letters, and the rest is a name by `exact` or `spelling`.
@@ -36,7 +37,9 @@ found as (
     from asked a join keyed n on n.text = a.text
     union all
     select a.asked, n.name, null, 'spelling', 2, n.source
-    from asked a join keyed n on n.key = a.key and n.text <> a.text
+    from asked a join keyed n
+        on (n.key = a.key or replace(n.text, ' ', '') || 's' = a.letters or a.letters || 's' = replace(n.text, ' ', ''))
+        and n.text <> a.text
     union all
     select a.asked, n.name, s.state, 'state', 3, n.source
     from asked a
