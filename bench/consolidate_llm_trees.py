@@ -14,6 +14,7 @@ candidates, all 18 in under 10 s.
 from __future__ import annotations
 
 import argparse
+import json
 import tempfile
 import time
 from pathlib import Path
@@ -25,6 +26,39 @@ from foonkb.consolidate import Consolidator, folder_jobs
 from foonkb.tables import markdown_table
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
+
+
+def _key(obj: dict) -> tuple:  # type: ignore[type-arg]
+    """An object's identity from its JSON (../shared/docs/reference-semantics.md), read here alone."""
+    return (obj["label"], frozenset(obj.get("states") or ()), tuple(sorted(obj.get("ingredients") or ())), obj.get("container"))
+
+
+def independent_replay(tree: dict, kitchen: set, utensils: set[str]) -> list[str]:  # type: ignore[type-arg]
+    """What is wrong with a consolidated tree's JSON, by a replay written here over the JSON alone
+    (none of foonkb's readers): a step needing what neither the kitchen, what the cook brings
+    (``brought``) nor an earlier step gives; a last step not making ``goal``; a listed ingredient
+    not in the goal, however deep in the mixtures the tree makes."""
+    problems = []
+    have = set(kitchen) | {_key(o) for o in tree["brought"]}
+    for step in tree["steps"]:
+        inputs = [_key(o) for o in step["input_nodes"]]
+        for key in inputs:
+            label, _, ingredients, _ = key
+            stood_for = label in utensils and len(ingredients) == 1 and any(o[0] == ingredients[0] and o[3] == label for o in inputs)
+            if key not in have and not stood_for:
+                problems.append(f"step {step['step']}: {label} not at hand")
+        have |= {k for k in (_key(o) for o in step["output_nodes"]) if k[1] or k[2] or k[3]}
+    if tree["goal"] is None or _key(tree["goal"]) not in {_key(o) for o in tree["steps"][-1]["output_nodes"]}:
+        return [*problems, "the last step does not make the goal"]
+    reached = {tree["goal"]["label"], *tree["goal"]["ingredients"]}
+    made = [_key(o) for step in tree["steps"] for o in step["output_nodes"]]
+    while True:
+        more = {x for k in made if k[0] in reached for x in k[2]} - reached
+        if not more:
+            break
+        reached |= more
+    problems.extend(f"{i['object']} does not reach the dish" for i in tree["ingredients"] if i["object"] not in reached)
+    return problems
 
 
 def main() -> None:
@@ -55,6 +89,15 @@ def main() -> None:
     for line in missing:
         print(f"left out: {line}")
     passing = [r for r in results if r.passes]
+    kitchen = {_key(o) for o in json.loads((SHARED / "universal" / "kitchen.json").read_text(encoding="utf-8"))}
+    utensils = set((SHARED / "universal" / "utensils.txt").read_text(encoding="utf-8").split("\n")) - {""}
+    replayed = {r.recipe.id: independent_replay(r.to_json(), kitchen, utensils) for r in results if r.steps}
+    agree = sum((not replayed.get(r.recipe.id, ["no tree"])) == r.passes for r in results)
+    print(f"the bench's own replay (JSON, the kitchen and utensils files only): {sum(not p for p in replayed.values())} "
+          f"of {len(results)} replay and bring every listed ingredient to the dish; it agrees with foonkb on {agree} of {len(results)}")
+    for recipe_id, problems in replayed.items():
+        for problem in problems[:3]:
+            print(f"  {recipe_id}: {problem}")
     print(f"consolidated trees passing check and replaying: {len(passing)} of {len(results)} (target: at least 17)")
     print(f"listed ingredients lost: {sum(len(r.lost) for r in passing)} in the passing trees, "
           f"{sum(len(r.lost) for r in results)} in all (target: 0)")
