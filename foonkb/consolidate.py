@@ -167,6 +167,8 @@ class Consolidation:
     kitchen: Kitchen | None = field(default=None, repr=False, compare=False)
     seconds: float = 0.0
     candidates_passing: int = 0  # candidates that pass check as written (with the recipe)
+    dropped_foods: tuple[str, ...] = ()  # foods of the candidates the recipe does not list, dropped
+    backbone_steps: int = 0  # steps of the backbone candidate as written
 
     @property
     def replays(self) -> bool:
@@ -294,6 +296,27 @@ class Consolidation:
         title = f"recipe {self.recipe.id} ({self.recipe.type}) [consolidated]"
         return tree_page(title, self.header_lines(), steps, self.goal, self.kitchen, self.brought, name="consolidated")
 
+    def _ingredient_json(self, ingredient: Any, lost: bool) -> dict[str, Any]:
+        """A listed ingredient as ``adapt -f json`` has it: how the tree has it, the object that
+        stands for it, and the merges that read a candidate's label as its name."""
+        standing = _standing(ingredient.object, self.steps)
+        merges = [m for m in self.merges if m.name == ingredient.object and m.label != m.name]
+        brought = any(o.label == ingredient.object for o in self.brought)
+        return {
+            "object": ingredient.object,
+            "state": ingredient.state,
+            "how": "lost" if lost else ("brought by the cook" if brought else "in tree"),
+            "match": merges[0].reason if merges else ("exact" if standing is not None else None),
+            "score": None,
+            "state_listed": ingredient.state is None or any(
+                ingredient.state in o.states for s in self.steps for o in (*s.inputs, *s.outputs) if o.label == ingredient.object
+            ),
+            "stands_for_it": standing,
+            "note": "",
+            "reason": "; ".join(m.describe() for m in merges),
+            "form": "",
+        }
+
     def to_json(self) -> dict[str, Any]:
         failure = self.replay.failure if self.replay is not None else None
         reaching = set(self.lost)
@@ -310,15 +333,11 @@ class Consolidation:
             "network_units": self.network,
             "merges": [{"label": m.label, "name": m.name, "state": m.state, "reason": m.reason} for m in self.merges],
             "goal": None if self.goal is None else object_json(self.goal),
-            "ingredients": [
-                {
-                    "object": i.object,
-                    "state": i.state,
-                    "how": "lost" if i.object in reaching else "in tree",
-                    "stands_for_it": _standing(i.object, self.steps),
-                }
-                for i in self.recipe.distinct
-            ],
+            "dish": None,  # no reference dish: the candidates' own
+            "ingredients": [self._ingredient_json(i, i.object in reaching) for i in self.recipe.distinct],
+            "dropped": list(self.dropped_foods),
+            "kept": [],
+            "reference_steps": self.backbone_steps,
             "brought": [object_json(o) for o in self.brought],
             "kitchen": [object_json(o) for o in self.given],
             "steps": [
@@ -338,6 +357,7 @@ class Consolidation:
                 for n, s in enumerate(self.steps, start=1)
             ],
             "repairs": [{"step": r.step, "what": r.what, "why": r.why} for r in self.repairs],
+            "problem": "" if self.steps else "; ".join(self.refused) or "no step is left to consolidate",
             "verdict": {
                 "replays": self.replays,
                 "passes_check": self.check is not None and self.check.ok,
@@ -389,6 +409,7 @@ class _Build:
     drop: dict[Origin, str] = field(default_factory=dict)  # candidate steps dropped, and why
     undo: dict[tuple[Origin, ObjectKey], tuple[str, str, str]] = field(default_factory=dict)  # change undone
     steps: list[ConsolidatedStep] = field(default_factory=list)
+    dropped: list[str] = field(default_factory=list)  # unlisted foods dropped
     brought: dict[ObjectKey, FoonObject] = field(default_factory=dict)
     repairs: list[Repair] = field(default_factory=list)
     goal: FoonObject | None = None
@@ -551,7 +572,7 @@ class Consolidator:
         available: set[ObjectKey] = set(self.kitchen.keys)
         latest: dict[str, FoonObject] = {}  # label -> the last object of it at hand
         compositions: dict[str, set[str]] = {}  # mixture label -> what it held (check's composition)
-        build.steps, build.brought, build.repairs = [], {}, []
+        build.steps, build.brought, build.repairs, build.dropped = [], {}, [], []
         utensils = self.kitchen.utensils
 
         def number() -> int:
@@ -603,6 +624,8 @@ class Consolidator:
                 return stand
             build.repairs.append(Repair(number(), f"drops the input {obj.describe()}",
                                         "no step makes it, the kitchen does not hold it and the recipe does not list it"))
+            if obj.label not in utensils:
+                build.dropped.append(obj.label)
             return None
 
         def brings_of(inputs: Sequence[FoonObject], outputs: Sequence[FoonObject]) -> set[str]:
@@ -686,6 +709,7 @@ class Consolidator:
                         build.repairs.append(Repair(number(), f"drops {x} from {obj.describe()}",
                                                     "no input of the step brings it and the recipe does not list it"))
                         changes.append(f"dropped {x}")
+                        build.dropped.append(x)
                 if len(keep) != len(obj.ingredients):
                     outputs[k] = replace(obj, ingredients=tuple(keep))
             inputs = list(dict.fromkeys(inputs))
@@ -820,7 +844,8 @@ class Consolidator:
         return Consolidation(
             case.recipe, tuple(case.paths), tuple(case.refused), merges, network, best.backbone, tuple(best.steps), best.goal,
             tuple(best.brought.values()), tuple(best.repairs), best.replay, best.check, self.kitchen,
-            time.perf_counter() - case.started, case.passing,
+            time.perf_counter() - case.started, case.passing, tuple(dict.fromkeys(best.dropped)),
+            len(case.candidates[best.backbone].steps),
         )
 
 

@@ -162,6 +162,7 @@ def test_a_state_glued_to_a_listed_name_and_an_unlisted_food_dropped(kb, tmp_pat
         "no input of the step brings it and the recipe does not list it"),
     ]
     assert result.goal.describe() == "salad containing {tomato, salt} in [bowl]"
+    assert result.to_json()["dropped"] == ["basil"]
     # salt, not listed now, is not fetched from the kitchen (granulated) for the ground salt written
     only_tomato = _write(tmp_path, "tomato.json", {"id": "t", "type": "salad", "ingredients": [{"object": "tomato", "state": "sliced"}]})
     salted = {"input_nodes": [_object("tomato", ["sliced"], [], "bowl"), _object("salt", ["ground"])], "motion_node": "mix",
@@ -225,6 +226,15 @@ def test_provenance_in_every_output_format(kb, tmp_path) -> None:
     assert {"input_nodes", "motion_node", "output_nodes"} <= set(data["steps"][0])
     assert [i["stands_for_it"]["label"] for i in data["ingredients"]] == ["tomato", "salt"]
     assert data["optimal"] is False and "not proven" in data["method"]
+    # every key adapt -f json has (foonkb/adapt.py's Adaptation.to_json), and each ingredient's
+    adapt_keys = {"recipe", "type", "path", "strategy", "dish", "goal", "ingredients", "dropped", "kept", "brought",
+                  "reference_steps", "steps", "verdict", "problem"}
+    assert adapt_keys <= set(data)
+    assert {"object", "state", "how", "match", "score", "state_listed", "stands_for_it", "note", "reason", "form"} <= set(data["ingredients"][0])
+    assert [(i["object"], i["how"], i["match"], i["state_listed"]) for i in data["ingredients"]] == [
+        ("tomato", "in tree", "spelling", True), ("salt", "in tree", "exact", True),
+    ]
+    assert data["reference_steps"] == 3 and data["dropped"] == [] and data["problem"] == ""
     assert sorted(o["label"] for o in data["kitchen"]) == ["bowl", "knife", "plate", "salt", "tomato"]
     page = result.written("html")
     assert "candidate 2" in page and "candidates 1, 3" in page
