@@ -599,11 +599,9 @@ class Consolidator:
                 return obj
             unit = self._producer(case, obj, consumer, available, listed, build)
             if unit is not None:
-                inputs = []
-                for x in unit.inputs:
-                    if not at_hand(x) and broughtable(x):
-                        bring(x)
-                    inputs.append(x)
+                for x in required_inputs(unit.inputs, utensils):
+                    if not at_hand(x):
+                        bring(x)  # _producer took only units whose other inputs the cook brings
                 inserted = (f"inserted from candidate {unit.origin.candidate}, step {unit.origin.step}: it makes {obj.describe()}",)
                 record(ConsolidatedStep(unit.motion, unit.inputs, unit.outputs, unit.origin, unit.candidates, "candidates",
                                         inserted, agreement=unit.agreement))
