@@ -1,12 +1,16 @@
 """Adapt quality benchmark: are the adapted trees ones a cook would accept, not only replayable?
 
-On the 960 Recipe1M recipes of ../shared/foon/recipe1m/ and the universal FOON 2022, measured by
+On the 960 Recipe1M recipes of ../shared/foon/recipe1m/ and the universal FOON 2022, first a
+cook's measures (foonkb.adapt_measures: rules/cook.dl over the trees, with the classes of
+rules/cook_term.facts): raw food served, cut ingredients arriving whole, uncracked eggs, unlisted
+food, listed ingredients not reaching the dish, food on a non-vessel, substitutes by pair, replay
+and the wall time; then, measured by
 foonkb.quality from the trees themselves (see that module): the share of trees with no foreign
 food, with no added ingredient needing 5 or more added steps, the substitute pairs (listed ->
 standing in, and how many are utensils), coverage and replay, what the cook brings (and the
 trees with a step cloned by analogy), and the wall time of all 960.
 
-    python bench/adapt_quality.py [--pairs 20] [--strategy fewest-units]
+    python bench/adapt_quality.py [--pairs 20] [--strategy fewest-units] [--recipe1m-only]
 """
 
 from __future__ import annotations
@@ -22,12 +26,22 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+from foonkb.loader.recipes import read_recipe, recipe_paths
+
 import foonkb
 from foonkb.adapt import Adapter
-from foonkb.loader.recipes import read_recipe, recipe_paths
-from foonkb.plan import Planner
+from foonkb.adapt_measures import measure_trees, report_lines
 from foonkb.errors import FoonkbError
-from foonkb.quality import DETOUR_STEPS, covered_share, held_out, ingredient_recall, measure_all, motion_ceiling, motion_jaccard
+from foonkb.plan import Planner
+from foonkb.quality import (
+    DETOUR_STEPS,
+    covered_share,
+    held_out,
+    ingredient_recall,
+    measure_all,
+    motion_ceiling,
+    motion_jaccard,
+)
 from foonkb.validate import kitchen_from_database, read_tree
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
@@ -43,11 +57,13 @@ def main() -> None:
     parser.add_argument("--pairs", type=int, default=20, help="how many substitute pairs to print")
     parser.add_argument("--strategy", default="fewest-units")
     parser.add_argument("--leave-one-out-only", action="store_true", help="only the lab recipes held out, one by one")
+    parser.add_argument("--recipe1m-only", action="store_true", help="only the 960 Recipe1M recipes")
     parser.add_argument("--limit", type=int, help="hold out only the first N lab recipes")
     args = parser.parse_args()
     if not args.leave_one_out_only:
         recipe1m(args)
-    leave_one_out(args.strategy, args.limit)
+    if not args.recipe1m_only:
+        leave_one_out(args.strategy, args.limit)
 
 
 def recipe1m(args: argparse.Namespace) -> None:
@@ -61,9 +77,16 @@ def recipe1m(args: argparse.Namespace) -> None:
         adapter = Adapter(con, Planner(con), kitchen, args.strategy)
         results = adapter.adapt_many(recipes)
         seconds = time.perf_counter() - started
+        started = time.perf_counter()
+        cook = measure_trees(results, adapter.not_food)
+        measuring = time.perf_counter() - started
         qualities = measure_all(adapter, results)
     n = len(qualities)
-    print(f"{n} recipes, strategy {args.strategy}, adapted in {seconds:.2f} s (target: under 60 s)")
+    print(f"{n} recipes, strategy {args.strategy}, adapted in {seconds:.2f} s (target: under 60 s); "
+          f"the cook's measures (rules/cook.dl) in {measuring:.2f} s")
+    for line in report_lines(cook, args.pairs):
+        print(line)
+    print("issue 21's measures (foonkb/quality.py):")
     print(f"no foreign food: {share(sum(not q.foreign for q in qualities), n)} (target 95%)")
     print(f"3 or more foreign foods: {share(sum(len(q.foreign) >= 3 for q in qualities), n)}")
     print(f"no addition of {DETOUR_STEPS} or more added steps: {share(sum(not q.has_detour for q in qualities), n)} (target 95%)")

@@ -1,0 +1,200 @@
+"""The cook's measures of adapted trees (foonkb.adapt_measures, rules/cook.dl): each counts a
+known defect of a hand-made tree exactly, and nothing in a tree a cook would serve."""
+
+from __future__ import annotations
+
+import pytest
+from conftest import FOON, need_shared
+from foonkb.loader.model import FoonObject as O
+from foonkb.loader.recipes import Ingredient, Recipe, read_recipe, recipe_paths
+
+import foonkb
+from foonkb.adapt import (
+    ADDED,
+    IN_TREE,
+    SUBSTITUTE,
+    Adaptation,
+    AdaptedStep,
+    Adapter,
+    Mapping,
+)
+from foonkb.adapt_measures import cook_terms, measure_trees, report_lines, summarise
+from foonkb.plan import Planner
+from foonkb.validate import Replay, kitchen_from_database
+
+NOT_FOOD = frozenset({"pot", "bowl", "stove", "knife", "pan", "plate", "spoon"})
+
+
+def tree(kind: str, listed: list[tuple[str, str | None, O | None, str]], steps: list[tuple[str, list[O], list[O]]], goal: O) -> Adaptation:
+    """An adaptation of a recipe of type ``kind`` listing ``listed`` (label, state, the object
+    standing for it, how), with ``steps`` (motion, inputs, outputs) making ``goal``."""
+    ingredients = tuple(Ingredient(label, state, n) for n, (label, state, _, _) in enumerate(listed, 1))
+    mappings = tuple(
+        Mapping(i, how, obj, "exact" if how != SUBSTITUTE else "kind", None, True, reason="both kinds of x" if how == SUBSTITUTE else "")
+        for i, (_, _, obj, how) in zip(ingredients, listed)
+    )
+    adapted = tuple(AdaptedStep(1, m, tuple(i), tuple(o), "unchanged") for m, i, o in steps)
+    return Adaptation(
+        Recipe(kind, kind, ingredients, "r.json"), "fewest-units", None, len(adapted), adapted, goal, mappings, (),
+        Replay(len(adapted), None, True, goal, True),
+    )
+
+
+CARROT = O("carrot", ("chopped",))
+SOUP = O("soup", ("mixed",), ("carrot", "water"), "pot")
+
+
+def good_soup() -> Adaptation:
+    """Carrot chopped, simmered in water in a pot on the stove: nothing wrong."""
+    return tree("soup", [("carrot", "chopped", CARROT, IN_TREE), ("water", None, O("water"), IN_TREE)], [
+        ("chop", [O("carrot", ("whole",)), O("knife")], [CARROT]),
+        ("pour", [O("water"), O("pot", (), (), "stove")], [O("pot", (), ("water",), "stove"), O("water", (), (), "pot")]),
+        ("stir", [CARROT, O("water", (), (), "pot")], [O("soup", (), ("carrot", "water"), "pot")]),
+        ("simmer", [O("soup", (), ("carrot", "water"), "pot")], [SOUP]),
+    ], SOUP)
+
+
+def test_a_dish_a_cook_serves_has_no_defect():
+    (m,) = measure_trees([good_soup()], NOT_FOOD)
+    assert (m.raw_entries, m.no_heat, m.whole, m.uncracked, m.unlisted, m.not_reaching, m.non_vessel) == ((), False, (), (), (), (), ())
+    assert not m.raw_served and m.replays and m.substitutes == ()
+
+
+def test_a_soup_with_no_heat_is_raw_food_served():
+    cold = O("soup", ("mixed",), ("carrot", "water"), "bowl")
+    soup = tree("soup", [("carrot", "chopped", CARROT, IN_TREE), ("water", None, O("water"), IN_TREE)], [
+        ("chop", [O("carrot", ("whole",)), O("knife")], [CARROT]),
+        ("stir", [CARROT, O("water"), O("bowl")], [cold]),
+    ], cold)
+    salad = tree("salad", [("carrot", "chopped", CARROT, IN_TREE)], [
+        ("chop", [O("carrot", ("whole",)), O("knife")], [CARROT]),
+    ], CARROT)
+    soup_measures, salad_measures = measure_trees([soup, salad], NOT_FOOD)
+    assert soup_measures.no_heat and soup_measures.raw_served and soup_measures.raw_entries == ()
+    assert not salad_measures.no_heat and not salad_measures.raw_served  # a salad needs no heat
+
+
+def test_must_cook_food_after_the_last_heat_is_served_raw():
+    """Raw chicken stirred in after the simmer; cooked rice after it is no defect."""
+    chicken = O("chicken", ("raw",))
+    rice = O("rice", ("cooked",))
+    served = O("soup", ("mixed",), ("carrot", "water", "chicken", "rice"), "pot")
+    a = tree("soup", [("carrot", "chopped", CARROT, IN_TREE), ("water", None, O("water"), IN_TREE),
+                      ("chicken", None, chicken, IN_TREE), ("rice", None, rice, IN_TREE)],
+             [
+        ("chop", [O("carrot", ("whole",)), O("knife")], [CARROT]),
+        ("stir", [CARROT, O("water", (), (), "pot")], [O("soup", (), ("carrot", "water"), "pot")]),
+        ("simmer", [O("soup", (), ("carrot", "water"), "pot")], [SOUP]),
+        ("stir", [SOUP, chicken, rice], [served]),
+    ], served)
+    (m,) = measure_trees([a], NOT_FOOD)
+    assert m.raw_entries == ((3, "chicken"),) and not m.no_heat and m.raw_served
+
+
+def test_a_whole_tomato_where_chopped_is_listed():
+    tomato = O("tomato", ("whole",))
+    salad = O("salad", (), ("tomato", "carrot"), "bowl")
+    a = tree("salad", [("tomato", "chopped", tomato, IN_TREE), ("carrot", "chopped", CARROT, IN_TREE)], [
+        ("chop", [O("carrot", ("whole",)), O("knife")], [CARROT]),
+        ("toss", [tomato, CARROT, O("bowl")], [salad]),
+    ], salad)
+    (m,) = measure_trees([a], NOT_FOOD)
+    assert m.whole == ((1, "tomato"),)  # the carrot is chopped first
+
+
+def test_an_uncracked_egg_into_a_mixture():
+    whole, cracked = O("egg", ("whole",)), O("egg", ("cracked",), (), "bowl")
+    batter = O("batter", ("mixed",), ("egg", "flour"), "bowl")
+    bad = tree("cake", [("egg", None, whole, IN_TREE), ("flour", None, O("flour"), IN_TREE)], [
+        ("mix", [whole, O("flour"), O("bowl")], [batter]),
+        ("bake", [batter], [O("cake", ("baked",), ("egg", "flour"), "pan")]),
+    ], O("cake", ("baked",), ("egg", "flour"), "pan"))
+    good = tree("cake", [("egg", None, whole, IN_TREE), ("flour", None, O("flour"), IN_TREE)], [
+        ("crack", [whole, O("bowl")], [cracked]),
+        ("mix", [cracked, O("flour")], [batter]),
+        ("bake", [batter], [O("cake", ("baked",), ("egg", "flour"), "pan")]),
+    ], O("cake", ("baked",), ("egg", "flour"), "pan"))
+    bad_measures, good_measures = measure_trees([bad, good], NOT_FOOD)
+    assert bad_measures.uncracked == ((0, "egg"),) and good_measures.uncracked == ()
+    assert bad_measures.raw_entries == good_measures.raw_entries == ()  # baked after
+
+
+def test_a_lost_ingredient_and_unlisted_food():
+    """The banana goes onto a spoon of instant coffee and never reaches the drink; the instant
+    coffee is the reference's, not the recipe's; water is the pantry's."""
+    drink = O("coffee", ("mixed",), ("instant coffee", "milk", "water"), "glass")
+    a = tree("drinks", [("banana", None, O("banana", ("whole",)), ADDED), ("milk", None, O("milk"), IN_TREE),
+                        ("vanilla", None, O("vanilla extract"), SUBSTITUTE)], [
+        ("scoop", [O("instant coffee", ("powder",), (), "jar"), O("banana", ("whole",)), O("spoon")],
+         [O("spoon", (), ("instant coffee", "banana")), O("instant coffee", ("powder",), (), "spoon")]),
+        ("stir", [O("instant coffee", ("powder",), (), "spoon"), O("milk"), O("water"), O("vanilla extract")], [drink]),
+    ], drink)
+    (m,) = measure_trees([a], NOT_FOOD)
+    assert m.not_reaching == ("banana", "vanilla extract")
+    assert m.unlisted == ("instant coffee",)
+    assert m.substitutes == (("vanilla", "vanilla extract", "both kinds of x"),)
+
+
+def test_nested_mixtures_and_a_food_changed_reach_the_dish():
+    """Oil in a dressing in the salad, and the egg cracked into "egg white and yolk", reach it."""
+    dressing = O("dressing", ("mixed",), ("oil", "vinegar"), "bowl")
+    salad = O("salad", (), ("dressing", "egg white and yolk", "lettuce"), "plate")
+    a = tree("salad", [("oil", None, O("oil"), IN_TREE), ("vinegar", None, O("vinegar"), IN_TREE),
+                       ("egg", None, O("egg", ("uncracked",)), IN_TREE), ("lettuce", None, O("lettuce"), IN_TREE)], [
+        ("whisk", [O("oil"), O("vinegar"), O("bowl")], [dressing]),
+        ("crack", [O("egg", ("uncracked",)), O("bowl")], [O("bowl", (), ("egg white and yolk",)), O("egg white and yolk", (), (), "bowl")]),
+        ("toss", [dressing, O("egg white and yolk", (), (), "bowl"), O("lettuce"), O("plate")], [salad]),
+    ], salad)
+    (m,) = measure_trees([a], NOT_FOOD)
+    assert m.not_reaching == () and m.unlisted == () and m.uncracked == ()
+    # "egg white and yolk" is the egg seen in its bowl: no unlisted food, no raw-food defect (a salad)
+    assert m.raw_entries == ((1, "egg"),)  # an uncooked egg in a salad with no heat is served raw
+
+
+def test_food_into_the_stove():
+    onion = O("onion", ("chopped",))
+    on_stove = O("onion", ("chopped",), (), "stove")
+    fried = O("onion", ("fried",), (), "pan")
+    a = tree("soup", [("onion", "chopped", onion, IN_TREE)], [
+        ("pour", [onion, O("stove")], [on_stove]),
+        ("fry", [on_stove, O("pan", (), (), "stove")], [fried, O("pan", (), ("onion",), "stove")]),
+    ], fried)
+    (m,) = measure_trees([a], NOT_FOOD)
+    assert m.non_vessel == ((0, "onion", "stove"),)  # the pan on the stove is no defect
+
+
+def test_the_summary_counts_trees_and_the_classes_are_data():
+    trees = measure_trees([good_soup(), good_soup()], NOT_FOOD)
+    summary = summarise(trees)
+    assert (summary.trees, summary.raw_served, summary.replaying) == (2, 0, 2)
+    lines = report_lines(trees)
+    assert lines[0].startswith("raw food served: 0 of 2 (0.0%)") and lines[-1] == "replaying: 2 of 2 (100.0%) (target 100%)"
+    terms = cook_terms()
+    assert ("place", "stove", "non-vessel") in terms and ("dish type", "soup", "must be cooked") in terms
+    assert {c for k, _, c in terms if k == "motion"} == {"heating", "mixing", "cutting", "transfer"}
+
+
+# ---- the 960 Recipe1M recipes on the universal FOON 2022: the figures docs/benchmarks.md and the
+# README state (bench/adapt_quality.py prints them) ----------------------------------------------
+
+TYPES = ("bread", "cake", "drinks", "noodle", "omelette", "rice", "salad", "soup")
+
+
+@pytest.mark.slow
+def test_the_cook_measures_of_the_960_recipes(tmp_path):
+    need_shared()
+    recipes = [read_recipe(p) for p in recipe_paths(FOON / "recipe1m" / t for t in TYPES)]
+    with foonkb.connect(tmp_path / "u22.duckdb") as kb:
+        kb.load(FOON / "universal-2022")
+        kb.derive()
+        adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con))
+        measures = measure_trees(adapter.adapt_many(recipes), adapter.not_food)
+    s = summarise(measures)
+    assert (s.trees, s.replaying) == (960, 960)
+    assert (s.raw_served, s.raw_entries, s.no_heat) == (314, 300, 157)
+    assert (s.whole, s.whole_ingredients) == (365, 483)
+    assert s.uncracked == 105
+    assert (s.unlisted, s.unlisted_foods) == (649, 1082)
+    assert (s.not_reaching, s.not_reaching_ingredients) == (143, 305)
+    assert (s.non_vessel, s.non_vessel_steps) == (135, 753)
+    assert (s.substituting, s.substitute_uses) == (629, 1058)
