@@ -34,7 +34,8 @@ query or a plain function:
    (a FOON unit unchanged, brought in to make an added ingredient, or a transfer step).
 5. **Verdict**: the steps are replayed by :func:`foonkb.validate.replay` from the kitchen
    (``replays``); ``covers`` says every listed ingredient appears in the tree in the listed state
-   or as a named substitute; ``missing`` lists what could not be had.
+   or as a named substitute, and reaches the dish (:func:`dish_holds`; ``unreached`` names what
+   does not); ``missing`` lists what could not be had.
 """
 
 from __future__ import annotations
@@ -177,6 +178,8 @@ class Adaptation:
     level: int = 1  # FOON's level of detail the ingredients must be matched at to cover (adapt --level)
     brought: tuple[FoonObject, ...] = ()  # listed ingredients the cook brings: the tree assumes the kitchen and these
     kitchen: Kitchen | None = field(default=None, repr=False, compare=False)  # the knowledge base's (for the view)
+    # Labels standing for listed ingredients that never reach the dish (adapt.dish_holds): the tree does not cover.
+    unreached: tuple[str, ...] = ()
 
     @property
     def replays(self) -> bool:
@@ -199,12 +202,14 @@ class Adaptation:
         """FOON's most detailed level at which every listed ingredient appears in the tree (0: not
         at any): 1 by its label or a justified substitute, in some state; 2 in the listed state
         too; 3 as itself (its own label, or brought by the cook), in the listed state, an object
-        of its own rather than only inside another."""
+        of its own rather than only inside another. An ingredient that never reaches the dish
+        (``unreached``) covers at no level."""
         if (
             self.replay is None
             or self.missing
             or any(m.how == UNNAMED for m in self.mappings)
             or not all(appears(m, self.steps) for m in self.mappings)
+            or self.unreached
         ):
             return 0
         wanted = [m for m in self.mappings if m.how not in LEFT_OUT]
@@ -234,6 +239,7 @@ class Adaptation:
         return ", ".join(
             ["replays" if self.replays else "does not replay", coverage]
             + ([f"missing {len(self.missing)}"] if self.missing else [])
+            + ([f"not reaching the dish: {', '.join(self.unreached)}"] if self.unreached else [])
         )
 
     # ---- output -------------------------------------------------------------------------
@@ -344,6 +350,7 @@ class Adaptation:
                 "level": self.detail,
                 "level_asked": self.level,
                 "missing": [m.ingredient.object + (f" ({m.ingredient.state})" if m.ingredient.state else "") for m in self.missing],
+                "not_reaching_the_dish": list(self.unreached),
                 "first_failing_step": None if failure is None else failure.step,
             },
             "problem": self.problem,
@@ -645,8 +652,31 @@ class Adapter:
             reference, dish.dish, prepared, additions, accepted, utensils, line, self._transfers, kitchen.keys, self.not_food
         )
         result = self._replay(steps, goal, recipe, kitchen)
-        # A drop must not take a listed ingredient with it (egg white and yolk made from the egg).
+        # What the tree has of a listed ingredient, where it never reaches the dish (the faucet's
+        # water that washed the celery, not the soup's), is added too, as the tree has it.
+        reaching = _reaching(mappings, steps, goal, self.not_food)
+        # The food goes in as the tree last prepared it, never an egg in its shell (rules/cook_term.facts).
+        stray = [
+            form for form in dict.fromkeys(
+                _prepared(steps, m.object, self.not_food) for m in mappings
+                if m.how in (IN_TREE, SUBSTITUTE) and m.object is not None and m.named in ("", m.object.label)
+                and m.object.label not in reaching and m.object.key not in to_add
+            )
+            if not in_shell(form)
+        ]
+        if stray:
+            trial = rewrite(
+                reference, dish.dish, prepared, additions + stray, accepted, utensils, line, self._transfers, kitchen.keys,
+                self.not_food,
+            )
+            trial_result = self._replay(*trial, recipe, kitchen)
+            if trial_result.ok and len(_reaching(mappings, *trial, self.not_food)) > len(reaching):
+                additions += stray
+                (steps, goal), result = trial, trial_result
+        # A drop must not take a listed ingredient with it (egg white and yolk made from the egg),
+        # out of the tree or out of the dish.
         present = [m for m in mappings if appears(m, steps)]
+        reaching = _reaching(mappings, steps, goal, self.not_food)
         for label in dropped:
             trial = rewrite(
                 reference, dish.dish, prepared, additions, accepted + [label], utensils, line, self._transfers,
@@ -657,18 +687,24 @@ class Adapter:
                 trial_result.ok
                 and all(step.inputs for step in trial[0])
                 and all(appears(m, trial[0]) for m in present)
+                and reaching <= _reaching(mappings, *trial, self.not_food)
             ):
                 accepted.append(label)
                 (steps, goal), result = trial, trial_result
                 present = [m for m in mappings if appears(m, steps)]
+                reaching = _reaching(mappings, steps, goal, self.not_food)
         kept = tuple(label for label in dropped if label not in accepted)
+        unreached = tuple(dict.fromkeys(
+            label for m in mappings
+            if m.how not in LEFT_OUT + (MISSING,) and (label := m.standing_label) is not None and label not in reaching
+        ))
         order = {id(i): n for n, i in enumerate(listed)}
         mappings.sort(key=lambda m: order[id(m.ingredient)])
         return Adaptation(
             recipe, self.strategy, dish, len(reference), steps, goal, tuple(mappings), tuple(accepted), result, kept=kept,
             level=self.level,
             brought=tuple(dict.fromkeys(o for o in brought if o.key not in self.kitchen.keys)),
-            kitchen=self.kitchen,
+            kitchen=self.kitchen, unreached=unreached,
         )
 
     def _form(
@@ -740,6 +776,48 @@ class Adapter:
         for w, s, *rest in rows:
             found.setdefault((w, s), []).append(dict(zip(names, rest)))
         return found
+
+
+@functools.cache
+def cook_terms() -> tuple[tuple[str, str, str], ...]:
+    """The hand-listed kitchen knowledge of rules/cook_term.facts: (kind, term, class) rows
+    (rules/cook.dl says what each kind means)."""
+    from foonkb.resources import rules_dir
+
+    text = rules_dir().joinpath("cook_term.facts").read_text(encoding="utf-8")
+    return tuple(tuple(line.split("\t")) for line in text.splitlines() if line.strip())  # type: ignore[misc]
+
+
+def in_shell(obj: FoonObject) -> bool:
+    """Whether ``obj`` is food in its shell, still whole (an uncracked egg): a food of the role
+    ``in shell`` by its label or last word, in an ``intact`` state (rules/cook_term.facts)."""
+    terms = cook_terms()
+    shelled = {t for kind, t, c in terms if kind == "food" and c == "in shell"}
+    intact = {t for kind, t, c in terms if kind == "state" and c == "intact"}
+    words = obj.label.split()
+    return bool(words) and (obj.label in shelled or words[-1] in shelled) and bool(intact & set(obj.states))
+
+
+def _prepared(steps: Sequence[AdaptedStep], obj: FoonObject, not_food: Collection[str]) -> FoonObject:
+    """The last form the tree gives ``obj``'s food: the last output of its label, or of what it
+    becomes at a step taking it alone in and giving one food out (an egg cracked into "egg white
+    and yolk in [bowl]"); ``obj`` when the tree makes none."""
+    names, last = {obj.label}, obj
+    for step in steps:
+        food_in = [o for o in step.inputs if o.label not in not_food]
+        food_out = [o for o in step.outputs if o.label not in not_food]
+        if len(food_in) == 1 and food_in[0].label in names and len(food_out) == 1:
+            names.add(food_out[0].label)
+        for out in food_out:
+            if out.label in names:
+                last = out
+    return last
+
+
+def _reaching(mappings: Iterable[Mapping], steps: Sequence[AdaptedStep], goal: FoonObject, not_food: Collection[str]) -> set[str]:
+    """The labels standing for listed ingredients that the dish holds (:func:`dish_holds`)."""
+    holds = dish_holds(steps, goal, not_food)
+    return {label for m in mappings if (label := m.standing_label) is not None and label in holds}
 
 
 def _cloned(unit_id: int, known: str, new: str) -> tuple[str, ...]:
@@ -843,6 +921,44 @@ def _dish_line(steps: Sequence[Step], goal: FoonObject, utensils: frozenset[str]
     return carriers, sorted(set(on_line))
 
 
+def dish_holds(steps: Sequence[AdaptedStep], goal: FoonObject, not_food: Collection[str]) -> set[str]:
+    """The food names the dish holds, end to end: its label and ingredient lists, followed through
+    the ingredient lists of what the tree makes, through what a food becomes at a step taking one
+    food in and giving one out (an egg cracked into "egg white and yolk"), through a mixture a
+    step takes in whose every ingredient one of its outputs holds (a broth of chicken broth and
+    flour stirred into the soup), and through the two
+    names a step gives one food in a vessel (``bowl containing {egg white and yolk}`` beside
+    ``egg (cracked) in [bowl]``). As ``in_dish`` of rules/cook.dl, which the bench measures by."""
+    made: dict[str, set[str]] = {}
+    links: dict[str, set[str]] = {}  # name -> the labels it is the same food as, earlier
+    for step in steps:
+        for out in step.outputs:
+            made.setdefault(out.label, set()).update(out.ingredients)
+        food_in = [o for o in step.inputs if o.label not in not_food]
+        food_out = [o for o in step.outputs if o.label not in not_food]
+        if len(food_in) == 1 and len(food_out) == 1 and food_in[0].label != food_out[0].label:
+            links.setdefault(food_out[0].label, set()).add(food_in[0].label)
+        for given in step.inputs:  # a mixture poured in: an output holds all it holds
+            if given.ingredients and given.label not in not_food:
+                for out in step.outputs:
+                    if out.label != given.label and set(given.ingredients) <= set(out.ingredients):
+                        links.setdefault(out.label, set()).add(given.label)
+        for held in step.outputs:
+            if held.label in not_food and len(set(held.ingredients)) == 1:
+                inside = [o for o in food_out if o.container == held.label]
+                if len(inside) == 1 and inside[0].label != held.ingredients[0]:
+                    links.setdefault(held.ingredients[0], set()).add(inside[0].label)
+    holds = {goal.label, *goal.ingredients}
+    todo = list(holds)
+    while todo:
+        name = todo.pop()
+        for found in made.get(name, set()) | links.get(name, set()):
+            if found not in holds:
+                holds.add(found)
+                todo.append(found)
+    return holds
+
+
 def rewrite(
     steps: Sequence[Step],
     goal: FoonObject,
@@ -895,18 +1011,23 @@ def rewrite(
         # A utensil that only stood for the one ingredient inside it (validate.required_inputs) is
         # not taken in when that ingredient is no longer: it may never have been made at all.
         # Removing one may leave another without the ingredient that stood for it: to a fixpoint.
+        # One that holds an addition now was made by the step that added it, and carries it on.
         stood_for = {o.key for o in step.inputs} - {o.key for o in required_inputs(step.inputs, utensils)}
         while True:
             still = {o.key for o in required_inputs([now for _, now in pairs], utensils)}
-            kept = [(given, now) for given, now in pairs if not (given.key in stood_for and now.key in still)]
+            kept = [
+                (given, now) for given, now in pairs
+                if not (given.key in stood_for and now.key in still and now.key not in added)
+            ]
             if len(kept) == len(pairs):
                 break
             pairs = kept
         inputs = [now for _, now in pairs]
         new_labels: set[str] = set()
         if index == anchor:
-            # The vessel the mixing step works in: where what it makes for the dish is held.
-            vessels = [o.container for o in step.outputs if o.key in carriers and o.container]
+            # The vessel the mixing step works in: where what it makes for the dish is held; a
+            # vessel among its outputs holding that food is it (the pot on the stove, never the stove).
+            vessels = [vessel for o in step.outputs if o.key in carriers and (vessel := _vessel(o, no_food))]
             for obj in additions:
                 move = (transfers or {}).get((obj.label, tuple(sorted(obj.states))))
                 inside = FoonObject(obj.label, obj.states, obj.ingredients, vessels[0]) if vessels else None
@@ -969,6 +1090,12 @@ def rewrite(
         result.append(adapted)
     final_goal = rename.get(goal.key, goal) or goal
     return _prune(result, final_goal, emptied, kitchen), final_goal
+
+
+def _vessel(obj: FoonObject, not_food: Collection[str]) -> str | None:
+    """The vessel ``obj`` holds its food in: itself when it is a vessel holding food (a pot
+    containing the soup, itself on the stove), else the container it is in."""
+    return obj.label if obj.ingredients and obj.label in not_food else obj.container
 
 
 def _output_changes(before: Sequence[FoonObject], after: Sequence[FoonObject]) -> list[str]:

@@ -27,13 +27,12 @@ from dataclasses import dataclass
 
 import duckdb
 
-from foonkb.adapt import LEFT_OUT, MISSING, SUBSTITUTE, Adaptation
+from foonkb.adapt import LEFT_OUT, MISSING, SUBSTITUTE, Adaptation, cook_terms
 from foonkb.datalog import Evaluator, compile_file
 from foonkb.loader.model import ObjectKey
 from foonkb.resources import rules_dir
 
 RULES_FILE = "cook.dl"
-TERMS_FILE = "cook_term.facts"
 
 
 @dataclass(frozen=True)
@@ -56,12 +55,6 @@ class CookMeasures:
     @property
     def raw_served(self) -> bool:
         return bool(self.raw_entries) or self.no_heat
-
-
-def cook_terms() -> list[tuple[str, str, str]]:
-    """The rows of rules/cook_term.facts (kind, term, class)."""
-    text = rules_dir().joinpath(TERMS_FILE).read_text(encoding="utf-8")
-    return [tuple(line.split("\t")) for line in text.splitlines() if line.strip()]  # type: ignore[misc]
 
 
 def _words(text: str) -> list[str]:
@@ -113,7 +106,7 @@ def measure_trees(
     try:
         evaluator = Evaluator(compile_file(str(rules_dir().joinpath(RULES_FILE))), con=con)
         for relation, rows in (
-            ("cook_term", cook_terms()),
+            ("cook_term", list(cook_terms())),
             ("word", [(x, w) for x in sorted(texts) for w in _words(x)]),
             ("head", [(x, _words(x)[-1]) for x in sorted(texts) if _words(x)]),
             ("not_food", [(label,) for label in sorted(not_food)]),

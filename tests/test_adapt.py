@@ -442,7 +442,7 @@ def test_json_output_explains_the_choice_the_mapping_and_the_verdict(run, kb_pat
     assert data["ingredients"][0]["how"] == IN_TREE and data["dropped"] == ["salt"]
     assert data["verdict"] == {
         "replays": True, "covers": True, "covers_as_listed": True, "level": 3, "level_asked": 1, "missing": [],
-        "first_failing_step": None,
+        "not_reaching_the_dish": [], "first_failing_step": None,
     }
     assert [s["change"] for s in data["steps"]][-1] == "adapted"
 

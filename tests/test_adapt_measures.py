@@ -191,10 +191,12 @@ def test_the_cook_measures_of_the_960_recipes(tmp_path):
         measures = measure_trees(adapter.adapt_many(recipes), adapter.not_food)
     s = summarise(measures)
     assert (s.trees, s.replaying) == (960, 960)
+    # Before issue 44's fixes (docs/benchmarks.md): 314 raw; 365 whole (483 ingredients); 105
+    # uncracked; 649 unlisted (1,082 foods); 128 not reaching (289); 135 on the stove (753 steps).
     assert (s.raw_served, s.raw_entries, s.no_heat) == (314, 300, 157)
-    assert (s.whole, s.whole_ingredients) == (365, 483)
+    assert (s.whole, s.whole_ingredients) == (365, 484)
     assert s.uncracked == 105
-    assert (s.unlisted, s.unlisted_foods) == (649, 1082)
-    assert (s.not_reaching, s.not_reaching_ingredients) == (143, 305)
-    assert (s.non_vessel, s.non_vessel_steps) == (135, 753)
+    assert (s.unlisted, s.unlisted_foods) == (586, 977)
+    assert (s.not_reaching, s.not_reaching_ingredients) == (13, 13)
+    assert (s.non_vessel, s.non_vessel_steps) == (0, 0)
     assert (s.substituting, s.substitute_uses) == (629, 1058)

@@ -10,7 +10,7 @@ from conftest import FOON, need_shared
 from foonkb.loader.recipes import read_recipe, recipe_paths
 
 import foonkb
-from foonkb.adapt import MISSING, SUBSTITUTE, Adapter, summarise
+from foonkb.adapt import MISSING, SUBSTITUTE, Adapter, dish_holds, summarise
 from foonkb.analogy import brought_kitchen
 from foonkb.plan import Planner
 from foonkb.validate import kitchen_from_database, read_tree, replay
@@ -38,15 +38,17 @@ def test_the_summary_the_readme_states(adapted):
     rows = {row.type: row for row in summarise(results)}
     everything = rows["all"]
     assert (everything.recipes, everything.trees, everything.replaying) == (960, 960, 960)
-    # The three recipes listing an ingredient with no name (two salads, an omelette) do not cover.
-    assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (868, 868, 1)
+    # The three recipes listing an ingredient with no name (two salads, an omelette) do not cover,
+    # nor the 13 where what stands for a listed ingredient never reaches the dish (issue 44).
+    assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (857, 857, 1)
+    assert sum(1 for a in results if a.unreached) == 13
     assert everything.median_steps == 16
     assert {t: rows[t].median_steps for t in TYPES} == {
-        "bread": 13, "cake": 18, "drinks": 11, "noodle": 19, "omelette": 15, "rice": 17, "salad": 15.5, "soup": 22,
+        "bread": 13, "cake": 18, "drinks": 12, "noodle": 18, "omelette": 15, "rice": 17, "salad": 16, "soup": 22,
     }
     assert [(t, rows[t].recipes, rows[t].covering) for t in TYPES] == [
-        ("bread", 120, 113), ("cake", 120, 113), ("drinks", 120, 109), ("noodle", 120, 103),
-        ("omelette", 120, 106), ("rice", 120, 111), ("salad", 120, 103), ("soup", 120, 110),
+        ("bread", 120, 113), ("cake", 120, 113), ("drinks", 120, 108), ("noodle", 120, 95),
+        ("omelette", 120, 106), ("rice", 120, 111), ("salad", 120, 101), ("soup", 120, 110),
     ]
     unmatched = [a for a in results if any(m.how == MISSING and m.note.startswith("no object") for m in a.mappings)]
     assert len(unmatched) == 89
@@ -55,12 +57,12 @@ def test_the_summary_the_readme_states(adapted):
 
 def test_what_the_cook_brings_is_listed_and_nothing_else(adapted):
     """365 trees assume the cook brings something (479 ingredients); each object brought is a
-    listed ingredient, under its own label, taken in by a step; 538 trees cover with the cook
+    listed ingredient, under its own label, taken in by a step; 529 trees cover with the cook
     bringing nothing."""
     _, results = adapted
     assert sum(1 for a in results if a.brought) == 365
     assert sum(1 for a in results for m in a.mappings if m.match == "brought") == 479
-    assert sum(1 for a in results if a.replays and a.covers and not a.brought) == 538
+    assert sum(1 for a in results if a.replays and a.covers and not a.brought) == 529
     for adaptation in results:
         listed = {i.object for i in adaptation.recipe.ingredients}
         brought = [m for m in adaptation.mappings if m.match == "brought"]
@@ -75,7 +77,7 @@ def test_what_the_cook_brings_is_listed_and_nothing_else(adapted):
 def test_the_levels_of_detail_the_trees_cover_at(adapted):
     """Recipe1M's states are noisy: nearly every covering tree covers at level 1 only."""
     _, results = adapted
-    assert Counter(a.detail for a in results) == {3: 5, 2: 1, 1: 862, 0: 92}
+    assert Counter(a.detail for a in results) == {3: 5, 2: 1, 1: 851, 0: 103}
 
 
 def test_the_quality_the_readme_states(adapted):
@@ -133,9 +135,11 @@ def test_every_tree_called_replaying_replays_from_its_foon_text(adapted, tmp_pat
 
 
 def test_coverage_is_what_the_tree_shows(adapted):
-    """A recipe said to cover has each listed ingredient's object in some step; one that does
-    not cover has a missing ingredient, or one whose object no step holds."""
-    _, results = adapted
+    """A recipe said to cover has each listed ingredient's object in some step, and in the dish;
+    one that does not cover has a missing ingredient, one whose object no step holds, or one
+    that never reaches the dish (foonkb.adapt.dish_holds, as rules/cook.dl measures it)."""
+    kb, results = adapted
+    not_food = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con)).not_food
     for adaptation in results:
         objects = {(o.label, frozenset(o.states)) for s in adaptation.steps for o in s.inputs + s.outputs}
         shown = [
@@ -144,7 +148,10 @@ def test_coverage_is_what_the_tree_shows(adapted):
             if m.how not in ("utensil", "unnamed")
         ]
         unnamed = any(m.how == "unnamed" for m in adaptation.mappings)
-        assert adaptation.covers == (all(shown) and not unnamed)
+        reaches = {m.standing_label for m in adaptation.mappings if m.how not in ("utensil", "unnamed", "missing")} <= (
+            dish_holds(adaptation.steps, adaptation.goal, not_food) if adaptation.goal else set()
+        )
+        assert adaptation.covers == (all(shown) and not unnamed and reaches)
 
 
 def test_the_transfers_the_readme_names(adapted):
@@ -166,5 +173,7 @@ def test_the_transfers_the_readme_names(adapted):
     assert not any(c.startswith("puts egg (whole)") and " pour egg " in c for a in results for s in a.steps for c in s.changes)
     # Where the kitchen holds the food in the vessel already (egg (whole) in [bowl]), no step puts it there.
     transfers = [s for a in results for s in a.steps if s.change == "added" and s.changes and s.changes[0].startswith("puts ")]
-    assert len(transfers) == 3457
+    # 3,457 before an addition went into the pot on the stove rather than onto the stove, and a
+    # listed ingredient the tree has off the dish into the dish (issue 44).
+    assert len(transfers) == 3613
     assert not any(s.changes[0].startswith("puts egg (whole) into [bowl]") for s in transfers)
