@@ -199,3 +199,21 @@ def test_a_listed_ingredient_the_tree_has_off_the_dish_goes_into_the_dish(adapte
     (m,) = measure_trees([adapted], adapter.not_food)
     assert m.not_reaching == () and m.non_vessel == ()
     assert adapted.to_json()["verdict"]["not_reaching_the_dish"] == []
+
+
+def test_the_adapter_and_the_bench_agree_on_what_reaches_the_dish():
+    """adapt.dish_holds (the verdict) and rules/cook.dl's in_dish (the bench) on one tree: each
+    listed label not held is the one not reaching."""
+    from foonkb.adapt import Adaptation, AdaptedStep, Mapping
+
+    utensils = frozenset({"jar", "spoon", "glass", "carton", "bowl"})
+    steps, drink = coffee_tree()
+    steps.append(Step(4, "pour", (O("water"), O("bowl")), (O("bowl", (), ("water",)),), 1, None, 2))
+    adapted = [AdaptedStep(s.unit_id, s.motion, s.inputs, s.outputs, "unchanged") for s in steps]
+    labels = ["coffee", "milk", "water", "banana"]
+    listed = tuple(Ingredient(label, None, n) for n, label in enumerate(labels, 1))
+    mappings = tuple(Mapping(i, IN_TREE, O(i.object), "exact", None, True) for i in listed)
+    a = Adaptation(Recipe("r", "drinks", listed, "r.json"), "fewest-units", None, 4, tuple(adapted), drink, mappings, (), None)
+    (m,) = measure_trees([a], utensils)
+    held = dish_holds(adapted, drink, utensils)
+    assert m.not_reaching == tuple(sorted(label for label in labels if label not in held)) == ("banana", "water")
