@@ -30,7 +30,7 @@ from foonkb.loader.recipes import read_recipe, recipe_paths
 
 import foonkb
 from foonkb.adapt import Adapter
-from foonkb.adapt_measures import measure_trees, report_lines
+from foonkb.adapt_measures import as_adaptation, measure_trees, report_lines
 from foonkb.errors import FoonkbError
 from foonkb.plan import Planner
 from foonkb.quality import (
@@ -136,6 +136,7 @@ def leave_one_out(strategy: str, limit: int | None) -> None:
     motions = {path: [s.motion for s in read_tree(path)[0]] for path in files}
     typed = [(path, h) for path, h in held if h is not None][:limit]
     rows = []
+    adapted_trees, true_trees, not_food = [], [], set()  # for the cook's order of heat and additions
     started = time.perf_counter()
     for path, h in typed:
         with tempfile.TemporaryDirectory() as tmp, foonkb.connect(Path(tmp) / "kb.duckdb") as kb:
@@ -152,6 +153,9 @@ def leave_one_out(strategy: str, limit: int | None) -> None:
             except FoonkbError:  # no dish of its type left once it is held out
                 rows.append(None)
                 continue
+            adapted_trees.append(adapted)
+            true_trees.append(as_adaptation(h.recipe, h.steps, h.dish))
+            not_food |= adapter.not_food
             reference = (adapter.trees([adapted.dish.object_id])[adapted.dish.object_id] or ()) if adapted.dish else ()
             labels = [i.object for i in h.recipe.ingredients]
             true_motions = [s.motion for s in h.steps]
@@ -187,6 +191,12 @@ def leave_one_out(strategy: str, limit: int | None) -> None:
     print(f"  steps: adapted median {statistics.median(r['steps'] for r in done)}, reference median "
           f"{statistics.median(r['base_steps'] for r in done)}, true median {statistics.median(r['true_steps'] for r in done)}; "
           f"mean |adapted - true| {statistics.mean(abs(r['steps'] - r['true_steps']) for r in done):.1f}")
+    # The order of heating against additions, as rules/cook.dl reads it (foonkb.adapt_measures).
+    cooked = [(a, m) for a, m in zip(adapted_trees, measure_trees(adapted_trees, not_food)) if a.steps]
+    truth = measure_trees(true_trees, not_food)
+    print(f"  must-cook food entering after the last heating step (or with no heating step): adapted "
+          f"{sum(bool(m.raw_entries) for _, m in cooked)} of {len(cooked)} trees, the true trees "
+          f"{sum(bool(m.raw_entries) for m in truth)} of {len(truth)} (target 0)")
     print("  targets: motion Jaccard >= 0.40, ingredient recall >= 0.90")
 
 

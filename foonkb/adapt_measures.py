@@ -27,9 +27,19 @@ from dataclasses import dataclass
 
 import duckdb
 
-from foonkb.adapt import LEFT_OUT, MISSING, SUBSTITUTE, Adaptation, cook_terms
+from foonkb.adapt import (
+    IN_TREE,
+    LEFT_OUT,
+    MISSING,
+    SUBSTITUTE,
+    Adaptation,
+    AdaptedStep,
+    Mapping,
+    cook_terms,
+)
 from foonkb.datalog import Evaluator, compile_file
-from foonkb.loader.model import ObjectKey
+from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
+from foonkb.loader.recipes import Recipe
 from foonkb.resources import rules_dir
 
 RULES_FILE = "cook.dl"
@@ -55,6 +65,14 @@ class CookMeasures:
     @property
     def raw_served(self) -> bool:
         return bool(self.raw_entries) or self.no_heat
+
+
+def as_adaptation(recipe: Recipe, steps: Sequence[UnitOccurrence], goal: FoonObject) -> Adaptation:
+    """A tree written by hand (a lab recipe's true tree) as an adaptation the measures read: its
+    steps unchanged, each listed ingredient standing for itself."""
+    mappings = tuple(Mapping(i, IN_TREE, FoonObject(i.object), "exact", None, True) for i in recipe.ingredients)
+    adapted = tuple(AdaptedStep(0, s.motion, tuple(s.inputs), tuple(s.outputs), "unchanged") for s in steps)
+    return Adaptation(recipe, "as written", None, len(adapted), adapted, goal, mappings, (), None)
 
 
 def _words(text: str) -> list[str]:

@@ -200,3 +200,18 @@ def test_the_cook_measures_of_the_960_recipes(tmp_path):
     assert (s.not_reaching, s.not_reaching_ingredients) == (13, 13)
     assert (s.non_vessel, s.non_vessel_steps) == (0, 0)
     assert (s.substituting, s.substitute_uses) == (629, 1058)
+
+
+def test_a_tree_written_by_hand_is_measured_as_it_is():
+    """A lab recipe's true tree (foonkb.quality.held_out gives steps as UnitOccurrence): a batter
+    of raw flour and egg, never baked, takes must-cook food in with no heating step."""
+    from foonkb.loader.model import UnitOccurrence
+
+    from foonkb.adapt_measures import as_adaptation
+
+    batter = O("batter", ("mixed",), ("egg", "flour"), "bowl")
+    steps = [UnitOccurrence((O("egg", ("cracked",), (), "bowl"), O("flour", ("powder",))), "mix", (batter,), "t.txt", 1)]
+    recipe = Recipe("batter", "cake", (Ingredient("egg", "cracked", 1), Ingredient("flour", "powder", 2)), "t.txt")
+    (m,) = measure_trees([as_adaptation(recipe, steps, batter)], NOT_FOOD)
+    assert m.raw_entries == ((0, "egg"), (0, "flour")) and m.no_heat  # a cake must be baked
+    assert m.not_reaching == () and m.unlisted == () and m.uncracked == ()
