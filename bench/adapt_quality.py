@@ -1,12 +1,16 @@
 """Adapt quality benchmark: are the adapted trees ones a cook would accept, not only replayable?
 
-On the 960 Recipe1M recipes of ../shared/foon/recipe1m/ and the universal FOON 2022, measured by
+On the 960 Recipe1M recipes of ../shared/foon/recipe1m/ and the universal FOON 2022, first a
+cook's measures (foonkb.adapt_measures: rules/cook.dl over the trees, with the classes of
+rules/cook_term.facts): raw food served, cut ingredients arriving whole, uncracked eggs, unlisted
+food, listed ingredients not reaching the dish, food on a non-vessel, substitutes by pair, replay
+and the wall time; then, measured by
 foonkb.quality from the trees themselves (see that module): the share of trees with no foreign
 food, with no added ingredient needing 5 or more added steps, the substitute pairs (listed ->
 standing in, and how many are utensils), coverage and replay, what the cook brings (and the
 trees with a step cloned by analogy), and the wall time of all 960.
 
-    python bench/adapt_quality.py [--pairs 20] [--strategy fewest-units]
+    python bench/adapt_quality.py [--pairs 20] [--strategy fewest-units] [--recipe1m-only]
 """
 
 from __future__ import annotations
@@ -22,12 +26,22 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+from foonkb.loader.recipes import read_recipe, recipe_paths
+
 import foonkb
 from foonkb.adapt import Adapter
-from foonkb.loader.recipes import read_recipe, recipe_paths
-from foonkb.plan import Planner
+from foonkb.adapt_measures import as_adaptation, measure_trees, report_lines
 from foonkb.errors import FoonkbError
-from foonkb.quality import DETOUR_STEPS, covered_share, held_out, ingredient_recall, measure_all, motion_ceiling, motion_jaccard
+from foonkb.plan import Planner
+from foonkb.quality import (
+    DETOUR_STEPS,
+    covered_share,
+    held_out,
+    ingredient_recall,
+    measure_all,
+    motion_ceiling,
+    motion_jaccard,
+)
 from foonkb.validate import kitchen_from_database, read_tree
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
@@ -43,11 +57,13 @@ def main() -> None:
     parser.add_argument("--pairs", type=int, default=20, help="how many substitute pairs to print")
     parser.add_argument("--strategy", default="fewest-units")
     parser.add_argument("--leave-one-out-only", action="store_true", help="only the lab recipes held out, one by one")
+    parser.add_argument("--recipe1m-only", action="store_true", help="only the 960 Recipe1M recipes")
     parser.add_argument("--limit", type=int, help="hold out only the first N lab recipes")
     args = parser.parse_args()
     if not args.leave_one_out_only:
         recipe1m(args)
-    leave_one_out(args.strategy, args.limit)
+    if not args.recipe1m_only:
+        leave_one_out(args.strategy, args.limit)
 
 
 def recipe1m(args: argparse.Namespace) -> None:
@@ -61,9 +77,16 @@ def recipe1m(args: argparse.Namespace) -> None:
         adapter = Adapter(con, Planner(con), kitchen, args.strategy)
         results = adapter.adapt_many(recipes)
         seconds = time.perf_counter() - started
+        started = time.perf_counter()
+        cook = measure_trees(results, adapter.not_food)
+        measuring = time.perf_counter() - started
         qualities = measure_all(adapter, results)
     n = len(qualities)
-    print(f"{n} recipes, strategy {args.strategy}, adapted in {seconds:.2f} s (target: under 60 s)")
+    print(f"{n} recipes, strategy {args.strategy}, adapted in {seconds:.2f} s (target: under 60 s); "
+          f"the cook's measures (rules/cook.dl) in {measuring:.2f} s")
+    for line in report_lines(cook, args.pairs):
+        print(line)
+    print("issue 21's measures (foonkb/quality.py):")
     print(f"no foreign food: {share(sum(not q.foreign for q in qualities), n)} (target 95%)")
     print(f"3 or more foreign foods: {share(sum(len(q.foreign) >= 3 for q in qualities), n)}")
     print(f"no addition of {DETOUR_STEPS} or more added steps: {share(sum(not q.has_detour for q in qualities), n)} (target 95%)")
@@ -113,6 +136,7 @@ def leave_one_out(strategy: str, limit: int | None) -> None:
     motions = {path: [s.motion for s in read_tree(path)[0]] for path in files}
     typed = [(path, h) for path, h in held if h is not None][:limit]
     rows = []
+    adapted_trees, true_trees, not_food = [], [], set()  # for the cook's order of heat and additions
     started = time.perf_counter()
     for path, h in typed:
         with tempfile.TemporaryDirectory() as tmp, foonkb.connect(Path(tmp) / "kb.duckdb") as kb:
@@ -129,6 +153,9 @@ def leave_one_out(strategy: str, limit: int | None) -> None:
             except FoonkbError:  # no dish of its type left once it is held out
                 rows.append(None)
                 continue
+            adapted_trees.append(adapted)
+            true_trees.append(as_adaptation(h.recipe, h.steps, h.dish))
+            not_food |= adapter.not_food
             reference = (adapter.trees([adapted.dish.object_id])[adapted.dish.object_id] or ()) if adapted.dish else ()
             labels = [i.object for i in h.recipe.ingredients]
             true_motions = [s.motion for s in h.steps]
@@ -164,6 +191,12 @@ def leave_one_out(strategy: str, limit: int | None) -> None:
     print(f"  steps: adapted median {statistics.median(r['steps'] for r in done)}, reference median "
           f"{statistics.median(r['base_steps'] for r in done)}, true median {statistics.median(r['true_steps'] for r in done)}; "
           f"mean |adapted - true| {statistics.mean(abs(r['steps'] - r['true_steps']) for r in done):.1f}")
+    # The order of heating against additions, as rules/cook.dl reads it (foonkb.adapt_measures).
+    cooked = [(a, m) for a, m in zip(adapted_trees, measure_trees(adapted_trees, not_food)) if a.steps]
+    truth = measure_trees(true_trees, not_food)
+    print(f"  must-cook food entering after the last heating step (or with no heating step): adapted "
+          f"{sum(bool(m.raw_entries) for _, m in cooked)} of {len(cooked)} trees, the true trees "
+          f"{sum(bool(m.raw_entries) for m in truth)} of {len(truth)} (target 0)")
     print("  targets: motion Jaccard >= 0.40, ingredient recall >= 0.90")
 
 
