@@ -4,7 +4,9 @@ For each recipe: its candidates (readable), how many pass ``check`` as written, 
 consolidated tree passes ``check`` and replays (by :func:`foonkb.validate.replay`, from the
 kitchen and what the cook brings), the listed ingredients it loses, its steps and the share of
 them from the candidates, and its repairs; then the counts and the wall time of consolidating all
-18 in one process (the knowledge base loaded and derived beforehand, not timed). Targets (issue 43): at least
+18 in one process (the knowledge base loaded and derived beforehand, not timed). Per recipe, too:
+the best single candidate (fewest ``check`` defects) and the lab's own merge rule as a baseline
+(``lab_baseline.py``), each judged by ``check`` and by the independent replay below. Targets (issue 43): at least
 17 of 18 passing, no listed ingredient lost, at least half of every tree's steps from the
 candidates, all 18 in under 10 s.
 
@@ -17,12 +19,15 @@ import argparse
 import json
 import tempfile
 import time
+from collections import Counter
 from pathlib import Path
 
 import duckdb
+from lab_baseline import as_replayable, baseline_files
 
 import foonkb
-from foonkb.consolidate import Consolidator, folder_jobs
+from foonkb.check import Candidate, check_candidates, read_candidate
+from foonkb.consolidate import Consolidation, Consolidator, folder_jobs
 from foonkb.tables import markdown_table
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
@@ -61,6 +66,65 @@ def independent_replay(tree: dict, kitchen: set, utensils: set[str]) -> list[str
     return problems
 
 
+def per_recipe(con: duckdb.DuckDBPyConnection, motion_cost: str | None = None) -> tuple[list[Consolidation], list[dict], list[str], float]:  # type: ignore[type-arg]
+    """Consolidate the 18 recipes on ``con`` (the universal FOON, derived) and judge, per recipe,
+    the candidates as written, the best of them (fewest ``check`` defects, the first on a tie), the
+    consolidated tree and the lab's merge rule (``lab_baseline.py``), each by ``check`` and by the
+    independent replay above. Gives the consolidations, one row per recipe, what was left out and
+    the seconds consolidating took."""
+    started = time.perf_counter()
+    jobs, missing = folder_jobs(SHARED / "llm-trees" / "trees", SHARED / "recipe1m")
+    results = Consolidator(con, motion_cost).consolidate_many(jobs, skip_unreadable=True)
+    seconds = time.perf_counter() - started
+    kitchen = {_key(o) for o in json.loads((SHARED / "universal" / "kitchen.json").read_text(encoding="utf-8"))}
+    utensils = set((SHARED / "universal" / "utensils.txt").read_text(encoding="utf-8").split("\n")) - {""}
+    sequences = json.loads((SHARED / "llm-trees" / "physical_state_transitions.json").read_text(encoding="utf-8"))
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        judged: list[Candidate] = []
+        plain: dict[str, list] = {}  # type: ignore[type-arg]
+        for (recipe, paths), result in zip(jobs, results):
+            tree = baseline_files(paths, sequences, utensils)
+            path = Path(tmp) / f"{result.recipe.id}.lab.json"
+            path.write_text(json.dumps(tree), encoding="utf-8")
+            plain[str(path)] = tree
+            readable = [p for p in paths if not any(str(p) in r for r in result.refused)]
+            for p in readable:
+                plain[str(p)] = json.loads(Path(p).read_text(encoding="utf-8"))
+            judged.extend(read_candidate(p, recipe) for p in readable)
+            if tree:
+                judged.append(read_candidate(path, recipe))
+        checks = {c.tree: c for c in check_candidates(con, judged, hints=False, same_kb=True)}
+        for (recipe, paths), result in zip(jobs, results):
+            listed = [i.object for i in result.recipe.ingredients]
+            replays = {p: not independent_replay(as_replayable(plain[p], listed), kitchen, utensils)
+                       for p in map(str, paths) if p in checks}
+            mine = [checks[p] for p in map(str, paths) if p in checks]
+            best = min(mine, key=lambda c: len(c.defects)) if mine else None
+            lab = str(Path(tmp) / f"{result.recipe.id}.lab.json")
+            lab_replays = bool(plain[lab]) and not independent_replay(as_replayable(plain[lab], listed), kitchen, utensils)
+            own = independent_replay(result.to_json(), kitchen, utensils) if result.steps else ["no tree"]
+            rows.append({
+                "recipe": result.recipe.id, "candidates": len(paths), "readable": len(mine),
+                "candidates passing check": sum(c.ok for c in mine), "candidates replaying": sum(replays.values()),
+                "best candidate": best.tree.split("/")[-2] if best else None,
+                "best candidate defects": len(best.defects) if best else None,
+                "best passes check": bool(best and best.ok), "best replays": bool(best and replays[best.tree]),
+                "consolidated passes check": bool(result.check is not None and result.check.ok),
+                "consolidated replays": result.replays, "consolidated bench replay": not own,
+                "share from candidates": result.share_from_candidates, "steps": len(result.steps),
+                "lab steps": len(plain[lab]), "lab defects": len(checks[lab].defects) if lab in checks else None,
+                "lab passes check": bool(lab in checks and checks[lab].ok), "lab replays": lab_replays,
+                "lab rules": Counter(d.rule for d in checks[lab].defects) if lab in checks else Counter(),
+                "consolidated problems": own,
+            })
+    return results, rows, missing, seconds
+
+
+def _yes(flag: bool) -> str:
+    return "yes" if flag else "no"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--motion-cost", help="the lab's motion_cost.json (default: the KB's success rates)")
@@ -72,32 +136,37 @@ def main() -> None:
         kb.derive()  # for bridging a gap with the FOON's own units (the planner)
         kb.close()
         con = duckdb.connect(str(db), read_only=True)
-        started = time.perf_counter()
-        jobs, missing = folder_jobs(SHARED / "llm-trees" / "trees", SHARED / "recipe1m")
-        results = Consolidator(con, args.motion_cost).consolidate_many(jobs, skip_unreadable=True)
-        seconds = time.perf_counter() - started
+        results, table, missing, seconds = per_recipe(con, args.motion_cost)
         con.close()
-    rows = [
-        [r.recipe.id, len(r.candidates), len(r.candidates) - len(r.refused), r.candidates_passing,
-         "yes" if r.check is not None and r.check.ok else "no", "yes" if r.replays else "no", len(r.lost),
-         len(r.steps), sum(s.change == "repaired" for s in r.steps), r.dropped, f"{r.share_from_candidates:.2f}", len(r.repairs)]
-        for r in results
-    ]
-    print(markdown_table(("recipe", "candidates", "readable", "passing check as written", "consolidated passes check",
-                          "replays", "listed lost", "steps", "repaired", "candidate steps dropped", "share from candidates",
-                          "repairs"), rows), end="")
+    print(markdown_table(
+        ("recipe", "readable / candidates", "candidates passing check / replaying", "best candidate (defects)",
+         "best passes check / replays", "consolidated passes check / replays / bench replay", "share from candidates",
+         "lab baseline steps (defects)", "lab passes check / replays"),
+        [[r["recipe"], f"{r['readable']} / {r['candidates']}", f"{r['candidates passing check']} / {r['candidates replaying']}",
+          f"{r['best candidate']} ({r['best candidate defects']})" if r["best candidate"] else "none",
+          f"{_yes(r['best passes check'])} / {_yes(r['best replays'])}",
+          f"{_yes(r['consolidated passes check'])} / {_yes(r['consolidated replays'])} / {_yes(r['consolidated bench replay'])}",
+          f"{r['share from candidates']:.2f}", f"{r['lab steps']} ({r['lab defects'] if r['lab defects'] is not None else '-'})",
+          f"{_yes(r['lab passes check'])} / {_yes(r['lab replays'])}"] for r in table]), end="")
+    for key, name in (("best", "best single candidate"), ("consolidated", "consolidated tree"), ("lab", "lab baseline")):
+        by_check = sum(r[f"{key} passes check"] for r in table)
+        by_replay = sum(r["consolidated bench replay" if key == "consolidated" else f"{key} replays"] for r in table)
+        print(f"{name}: passes check in {by_check} of {len(table)}, the bench's replay in {by_replay} of {len(table)}")
+    print(f"lab baseline: {sum(bool(r['lab steps']) for r in table)} of {len(table)} recipes give a tree, "
+          f"{sum(r['lab steps'] for r in table)} steps, {sum(r['lab defects'] or 0 for r in table)} check defects ("
+          + ", ".join(f"{rule} {n}" for rule, n in sorted(sum((r["lab rules"] for r in table), Counter()).items())) + ")")
+    print(f"candidates: {sum(r['readable'] for r in table)} readable of {sum(r['candidates'] for r in table)}, "
+          f"{sum(r['candidates passing check'] for r in table)} pass check, "
+          f"{sum(r['candidates replaying'] for r in table)} the bench's replay")
     for line in missing:
         print(f"left out: {line}")
     passing = [r for r in results if r.passes]
-    kitchen = {_key(o) for o in json.loads((SHARED / "universal" / "kitchen.json").read_text(encoding="utf-8"))}
-    utensils = set((SHARED / "universal" / "utensils.txt").read_text(encoding="utf-8").split("\n")) - {""}
-    replayed = {r.recipe.id: independent_replay(r.to_json(), kitchen, utensils) for r in results if r.steps}
-    agree = sum((not replayed.get(r.recipe.id, ["no tree"])) == r.passes for r in results)
-    print(f"the bench's own replay (JSON, the kitchen and utensils files only): {sum(not p for p in replayed.values())} "
-          f"of {len(results)} replay and bring every listed ingredient to the dish; it agrees with foonkb on {agree} of {len(results)}")
-    for recipe_id, problems in replayed.items():
-        for problem in problems[:3]:
-            print(f"  {recipe_id}: {problem}")
+    agree = sum(r["consolidated bench replay"] == c.passes for r, c in zip(table, results))
+    print(f"the bench's own replay (JSON, the kitchen and utensils files only): {sum(r['consolidated bench replay'] for r in table)} "
+          f"of {len(results)} consolidated trees replay and bring every listed ingredient to the dish; it agrees with foonkb on {agree} of {len(results)}")
+    for r in table:
+        for problem in r["consolidated problems"][:3] if r["consolidated problems"] != ["no tree"] else ():
+            print(f"  {r['recipe']}: {problem}")
     print(f"consolidated trees passing check and replaying: {len(passing)} of {len(results)} (target: at least 17)")
     print(f"listed ingredients lost: {sum(len(r.lost) for r in passing)} in the passing trees, "
           f"{sum(len(r.lost) for r in results)} in all (target: 0)")
