@@ -23,7 +23,7 @@ from collections import Counter
 from pathlib import Path
 
 import duckdb
-from lab_baseline import as_replayable, baseline_files
+from lab_baseline import as_replayable, baseline, consecutive_pairs, merge, read_files
 
 import foonkb
 from foonkb.check import Candidate, check_candidates, read_candidate
@@ -83,8 +83,12 @@ def per_recipe(con: duckdb.DuckDBPyConnection, motion_cost: str | None = None) -
     with tempfile.TemporaryDirectory() as tmp:
         judged: list[Candidate] = []
         plain: dict[str, list] = {}  # type: ignore[type-arg]
+        units: dict[str, tuple[int, int]] = {}  # the candidates' units, and those the lab's merge keeps (once each)
         for (recipe, paths), result in zip(jobs, results):
-            tree = baseline_files(paths, sequences, utensils)
+            trees = read_files(paths)
+            tree = baseline(trees, sequences, utensils)
+            units[result.recipe.id] = (sum(len(t) for t in trees if isinstance(t, list)),
+                                       len(merge(trees, consecutive_pairs(sequences), utensils)))
             path = Path(tmp) / f"{result.recipe.id}.lab.json"
             path.write_text(json.dumps(tree), encoding="utf-8")
             plain[str(path)] = tree
@@ -113,6 +117,7 @@ def per_recipe(con: duckdb.DuckDBPyConnection, motion_cost: str | None = None) -
                 "consolidated passes check": bool(result.check is not None and result.check.ok),
                 "consolidated replays": result.replays, "consolidated bench replay": not own,
                 "share from candidates": result.share_from_candidates, "steps": len(result.steps),
+                "candidate units": units[result.recipe.id][0], "lab units kept": units[result.recipe.id][1],
                 "lab steps": len(plain[lab]), "lab defects": len(checks[lab].defects) if lab in checks else None,
                 "lab passes check": bool(lab in checks and checks[lab].ok), "lab replays": lab_replays,
                 "lab rules": Counter(d.rule for d in checks[lab].defects) if lab in checks else Counter(),
@@ -152,6 +157,8 @@ def main() -> None:
         by_check = sum(r[f"{key} passes check"] for r in table)
         by_replay = sum(r["consolidated bench replay" if key == "consolidated" else f"{key} replays"] for r in table)
         print(f"{name}: passes check in {by_check} of {len(table)}, the bench's replay in {by_replay} of {len(table)}")
+    print(f"lab baseline's merge: keeps {sum(r['lab units kept'] for r in table)} distinct units of the candidates' "
+          f"{sum(r['candidate units'] for r in table)} (its transition model, physical_state_transitions.json)")
     print(f"lab baseline: {sum(bool(r['lab steps']) for r in table)} of {len(table)} recipes give a tree, "
           f"{sum(r['lab steps'] for r in table)} steps, {sum(r['lab defects'] or 0 for r in table)} check defects ("
           + ", ".join(f"{rule} {n}" for rule, n in sorted(sum((r["lab rules"] for r in table), Counter()).items())) + ")")

@@ -134,15 +134,15 @@ def baseline(candidates: Sequence[Any], sequences: Sequence[Sequence[str]], uten
     return []
 
 
-def baseline_files(paths: Sequence[Path], sequences: Sequence[Sequence[str]], utensils: set[str]) -> list[Unit]:
-    """:func:`baseline` over candidate files; a file that is not JSON gives no unit, as it would the lab."""
+def read_files(paths: Sequence[Path]) -> list[Any]:
+    """The candidate files as parsed JSON; a file that is not JSON is an empty tree, as it would be to the lab."""
     trees = []
     for path in paths:
         try:
             trees.append(json.loads(Path(path).read_text(encoding="utf-8")))
         except ValueError:
             trees.append([])
-    return baseline(trees, sequences, utensils)
+    return trees
 
 
 def as_replayable(tree: Sequence[Unit], listed: Sequence[str]) -> dict[str, Any]:

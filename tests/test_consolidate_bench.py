@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from collections import Counter
 from pathlib import Path
 
 import duckdb
@@ -86,7 +87,12 @@ def test_the_bench_totals_are_what_docs_llm_trees_states(universal_derived_db) -
         "lab steps": sum(r["lab steps"] for r in rows),
         "lab passes check": sum(r["lab passes check"] for r in rows),
         "lab replays": sum(r["lab replays"] for r in rows),
-        "lowest share": min(r["share from candidates"] for r in rows if r["consolidated passes check"]),
+        "lowest share": round(min(r["share from candidates"] for r in rows if r["consolidated passes check"]), 2),
+        "candidate units": sum(r["candidate units"] for r in rows),
+        "lab units kept": sum(r["lab units kept"] for r in rows),
+        "lab defects": sum(r["lab defects"] for r in rows),
+        "lab fewest defects": min(r["lab defects"] for r in rows),
+        "lab rules": dict(sum((r["lab rules"] for r in rows), Counter())),
     }
     assert totals == TOTALS
     doc = (REPO / "docs" / "llm-trees.md").read_text(encoding="utf-8")
@@ -94,5 +100,21 @@ def test_the_bench_totals_are_what_docs_llm_trees_states(universal_derived_db) -
         assert line in doc
 
 
-TOTALS: dict[str, object] = {}
-DOC_LINES: list[str] = []
+TOTALS: dict[str, object] = {
+    "readable": 64, "candidates passing check": 0, "candidates replaying": 0,
+    "best passes check": 0, "best replays": 0, "consolidated passes check": 17, "consolidated bench replay": 17,
+    "lab trees": 18, "lab steps": 121, "lab passes check": 0, "lab replays": 0, "lowest share": 0.92,
+    "candidate units": 633, "lab units kept": 537, "lab defects": 106, "lab fewest defects": 1,
+    "lab rules": {"used-unmade": 64, "never-reaches": 23, "unseen-state-change": 10, "unknown-motion": 5, "not-brought": 4},
+}
+DOC_LINES = [
+    "| best single candidate | 0 | 0 |",
+    "| consolidated tree | 17 | 17 |",
+    "| the lab's merge rule | 0 | 0 |",
+    "64 readable of 68; none passes `check` and none the bench's replay.",
+    "The lab's merge keeps 537 distinct units of the candidates' 633 units",
+    "tree for all 18 recipes",
+    ("121 steps, with 106 `check` defects (`used-unmade` 64, `never-reaches` 23,\n  `unseen-state-change` 10, "
+    "`unknown-motion` 5, `not-brought` 4). The fewest a tree of it has is 1."),
+    "so 17 of its\ntrees pass where none of the baseline's does",
+]
