@@ -28,6 +28,7 @@ from lab_baseline import as_replayable, baseline, consecutive_pairs, merge, read
 import foonkb
 from foonkb.check import Candidate, check_candidates, read_candidate
 from foonkb.consolidate import Consolidation, Consolidator, folder_jobs
+from foonkb.errors import FoonkbError
 from foonkb.tables import markdown_table
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
@@ -92,10 +93,12 @@ def per_recipe(con: duckdb.DuckDBPyConnection, motion_cost: str | None = None) -
             path = Path(tmp) / f"{result.recipe.id}.lab.json"
             path.write_text(json.dumps(tree), encoding="utf-8")
             plain[str(path)] = tree
-            readable = [p for p in paths if not any(str(p) in r for r in result.refused)]
-            for p in readable:
+            for p in paths:
+                try:
+                    judged.append(read_candidate(p, recipe))
+                except FoonkbError:
+                    continue  # not FOON JSON: refused by consolidate too
                 plain[str(p)] = json.loads(Path(p).read_text(encoding="utf-8"))
-            judged.extend(read_candidate(p, recipe) for p in readable)
             if tree:
                 judged.append(read_candidate(path, recipe))
         checks = {c.tree: c for c in check_candidates(con, judged, hints=False, same_kb=True)}
@@ -144,7 +147,7 @@ def main() -> None:
         results, table, missing, seconds = per_recipe(con, args.motion_cost)
         con.close()
     print(markdown_table(
-        ("recipe", "readable / candidates", "candidates passing check / replaying", "best candidate (defects)",
+        ("recipe", "readable / candidates", "candidates passing check / replaying", "best candidate: trees/K (defects)",
          "best passes check / replays", "consolidated passes check / replays / bench replay", "share from candidates",
          "lab baseline steps (defects)", "lab passes check / replays"),
         [[r["recipe"], f"{r['readable']} / {r['candidates']}", f"{r['candidates passing check']} / {r['candidates replaying']}",
