@@ -147,17 +147,14 @@ def read_files(paths: Sequence[Path]) -> list[Any]:
 
 def as_replayable(tree: Sequence[Unit], listed: Sequence[str]) -> dict[str, Any]:
     """A plain tree (a list of units) in the form the bench's independent replay reads: its steps,
-    its goal (the dish), the recipe's ingredients, and what the cook brings, as ``check`` allows:
-    a single food (no ingredients) the recipe lists, in the form the tree first takes it."""
+    its goal (the dish), the recipe's ingredients, and what the cook brings, as ``check`` allows
+    (``brought`` in ``rules/check.dl``): every single food (no ingredients) a step takes in whose
+    label the recipe lists, in whatever state and container the step takes it."""
     brought: list[dict[str, Any]] = []
-    labels = set()
-    made: set[Key] = set()
     for unit in tree:
         for obj in unit["input_nodes"]:
-            if not obj.get("ingredients") and obj["label"] in listed and obj["label"] not in labels and key(obj) not in made:
-                labels.add(obj["label"])
+            if not obj.get("ingredients") and obj["label"] in listed and obj not in brought:
                 brought.append(obj)
-        made |= {key(o) for o in unit["output_nodes"]}
     steps = [{"step": n, **unit} for n, unit in enumerate(tree, start=1)]
     return {"steps": steps, "goal": dish(tree) if tree else None, "brought": brought,
             "ingredients": [{"object": label} for label in listed]}

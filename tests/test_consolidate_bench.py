@@ -55,8 +55,9 @@ def test_the_lab_keeps_what_is_left_of_the_first_candidates_dish() -> None:
     assert tree == [SLICED_TO_BOWL]  # the first candidate's dish is made, by a step whose input nothing makes
     replayable = as_replayable(tree, ["tomato"])
     assert replayable["goal"] == _o("tomato", ["sliced"], "bowl")
-    # as check allows, the cook brings a listed single food as the tree first takes it: sliced, on the board
+    # as check allows, the cook brings a listed single food in whatever form a step takes it in
     assert replayable["brought"] == [SLICED]
+    assert as_replayable([PLACE, CHOP], ["tomato"])["brought"] == [WHOLE, ON_BOARD]
     kitchen = {("bowl", frozenset(), (), None)}
     assert independent_replay(replayable, kitchen, UTENSILS) == []
     assert independent_replay(replayable, set(), UTENSILS) == ["step 1: bowl not at hand"]
