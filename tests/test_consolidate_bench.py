@@ -117,5 +117,5 @@ DOC_LINES = [
     "tree for all 18 recipes",
     ("121 steps, with 106 `check` defects (`used-unmade` 64, `never-reaches` 23,\n  `unseen-state-change` 10, "
     "`unknown-motion` 5, `not-brought` 4). The fewest a tree of it has is 1."),
-    "so 17 of its\ntrees pass where none of the baseline's does",
+    "so 17 of its trees pass where none of the baseline's does",
 ]
