@@ -361,7 +361,7 @@ class Planner:
             ).fetchall()
             if not rows:
                 raise FoonkbError(self._no_such_object(obj))
-            given = json.loads(text).get("object_id")
+            given = decode_json(text).get("object_id")
             if given is not None and given != rows[0][0]:
                 raise FoonkbError(f"goal: {obj.describe()} is object {rows[0][0]}, not object_id {given!r}")
             return self.goal(rows[0][0], self.objects([rows[0][0]])[rows[0][0]])
