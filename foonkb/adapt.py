@@ -158,6 +158,7 @@ class AdaptedStep:
     outputs: tuple[FoonObject, ...]
     change: str  # 'unchanged', 'adapted', or 'added' (a FOON unit brought in for an ingredient)
     changes: tuple[str, ...] = ()  # what was changed, for 'adapted'
+    prepares: str = ""  # the label of the food this added step prepares before it enters (an egg cracked)
 
 
 @dataclass(frozen=True)
@@ -344,6 +345,8 @@ class Adaptation:
                     "note": m.note,
                     "reason": m.reason,
                     "form": m.form,
+                    # The steps (1-based) that prepare it before it enters: the egg cracked.
+                    "preparation": [n for n, s in enumerate(self.steps, 1) if s.prepares and s.prepares == m.standing_label],
                 }
                 for m in self.mappings
             ],
@@ -416,6 +419,8 @@ class Adapter:
     _trees: dict[int, tuple[Step, ...] | None] = field(default_factory=dict)
     _analogies: Analogies | None = field(default=None, repr=False)
     _transfers: dict[tuple[str, tuple[str, ...]], Transfer] = field(default_factory=dict, repr=False)  # (label, sorted states)
+    # The FOON's unit that prepares a food before it enters a mixture (an egg cracked), by (label, sorted states).
+    _preparations: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         if self.level not in LEVELS or isinstance(self.level, bool):
@@ -492,6 +497,9 @@ class Adapter:
                 query_text("adapt/transfers.sql"), {"objects": [{"label": label, "states": list(states)} for label, states in addable]}
             ).fetchall()
         }
+        # How the FOON cracks each egg in its shell that may be added (queries/adapt/preparations.sql).
+        shelled = sorted({(o.label, tuple(sorted(o.states))) for o in objects.values() if in_shell(o)})
+        self._preparations = self._preparing(shelled, "cracking")
         from tqdm import tqdm  # only a run over many recipes draws a bar
 
         bar = tqdm(work, desc="adapting", unit="recipe", delay=1.0, disable=not progress, leave=False)
@@ -652,6 +660,13 @@ class Adapter:
                 to_add[obj.key] = obj
                 prepared.extend(AdaptedStep(s.unit_id, s.motion, s.inputs, s.outputs, "added") for s in made_by)
 
+        # An egg in its shell is cracked before it enters (item 1 of issue 44): the entry step takes
+        # the cracked egg the FOON's own cracking unit gives.
+        for key, obj in list(to_add.items()):
+            cracking = self._cracked(obj)
+            if cracking is not None:
+                prepared.append(cracking[0])
+                to_add[key] = cracking[1]
         keep = {m.object.label for m in mappings if m.object is not None} | self.defaults | set(utensils)
         keep |= {found[0] for found in w.in_tree.values()} - replaced
         dropped = [x for x in dict.fromkeys(dish.dish.ingredients) if x not in keep and x != dish.dish.label]
@@ -762,6 +777,46 @@ class Adapter:
             else:
                 return (node, obj, made_by), refusals
         return None, refusals
+
+    def _preparing(
+        self, wanted: Sequence[tuple[str, tuple[str, ...]]], motion_class: str
+    ) -> dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]]:
+        """The FOON's units that prepare each (label, sorted states) of ``wanted`` by a motion of
+        ``motion_class`` (rules/cook_term.facts), with the food each gives, best first,
+        as queries/adapt/preparations.sql finds them."""
+        motions = sorted(term for kind, term, c in cook_terms() if kind == "motion" and c == motion_class)
+        if not wanted or not motions:
+            return {}
+        rows = self.con.execute(
+            query_text("adapt/preparations.sql"),
+            {"objects": [{"label": label, "states": list(states)} for label, states in wanted], "motions": motions},
+        ).fetchall()
+        steps = self.planner.steps(row[2] for row in rows)
+        found: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = {}
+        for label, states, unit_id, made_label, made, _ in rows:
+            step = steps.get(unit_id)
+            out = None if step is None else next((o for o in step.outputs if o.label == made_label and o.states == tuple(made)), None)
+            if out is not None and out.label not in self.not_food:
+                found.setdefault((label, tuple(states)), []).append((step, out))
+        return found
+
+    def _cracked(self, obj: FoonObject) -> tuple[AdaptedStep, FoonObject] | None:
+        """The step that cracks ``obj``, an egg in its shell, before it enters (the FOON's own unit,
+        its other inputs from the kitchen: an empty bowl), and the cracked egg it gives (``egg
+        (cracked)``, ``egg white and yolk``); None when ``obj`` needs no cracking or the FOON has no
+        such unit the kitchen can run."""
+        if not in_shell(obj):
+            return None
+        for unit, out in self._preparations.get((obj.label, tuple(sorted(obj.states))), []):
+            if in_shell(out) or obj.key not in {i.key for i in unit.inputs}:
+                continue
+            if any(i.key not in self.kitchen.keys for i in unit.inputs if i.key != obj.key):
+                continue
+            if sum(o.label not in self.not_food for o in unit.outputs) != 1:
+                continue  # the white and the yolk apart: the recipe's egg is one food
+            why = f"cracks {obj.describe()} before it enters, as unit {unit.unit_id} of the FOON does"
+            return AdaptedStep(unit.unit_id, unit.motion, unit.inputs, unit.outputs, "added", (why,), obj.label), out
+        return None
 
     def _refusal(self, obj: FoonObject, made_by: Sequence[Step], allowed: set[str]) -> str | None:
         """Why ``obj`` made by ``made_by`` is no acceptable addition (None: it is): too many steps,

@@ -171,7 +171,7 @@ def test_the_summary_counts_trees_and_the_classes_are_data():
     assert lines[0].startswith("raw food served: 0 of 2 (0.0%)") and lines[-1] == "replaying: 2 of 2 (100.0%) (target 100%)"
     terms = cook_terms()
     assert ("place", "stove", "non-vessel") in terms and ("dish type", "soup", "must be cooked") in terms
-    assert {c for k, _, c in terms if k == "motion"} == {"heating", "mixing", "cutting", "transfer"}
+    assert {c for k, _, c in terms if k == "motion"} == {"heating", "mixing", "cutting", "transfer", "cracking"}
 
 
 # ---- the 960 Recipe1M recipes on the universal FOON 2022: the figures docs/benchmarks.md and the
@@ -193,9 +193,11 @@ def test_the_cook_measures_of_the_960_recipes(tmp_path):
     assert (s.trees, s.replaying) == (960, 960)
     # Before issue 44's fixes (docs/benchmarks.md): 314 raw; 365 whole (483 ingredients); 105
     # uncracked; 649 unlisted (1,082 foods); 128 not reaching (289); 135 on the stove (753 steps).
-    assert (s.raw_served, s.raw_entries, s.no_heat) == (314, 300, 157)
-    assert (s.whole, s.whole_ingredients) == (365, 484)
-    assert s.uncracked == 105
+    # An egg in its shell cracked before it enters (issue 44, item 1): 105 uncracked before, the 12
+    # left are the reference's own (raman, egg noodle); raw served 314 (300 after the heat) before.
+    assert (s.raw_served, s.raw_entries, s.no_heat) == (309, 295, 157)
+    assert (s.whole, s.whole_ingredients) == (364, 483)
+    assert s.uncracked == 12
     assert (s.unlisted, s.unlisted_foods) == (586, 977)
     assert (s.not_reaching, s.not_reaching_ingredients) == (13, 13)
     assert (s.non_vessel, s.non_vessel_steps) == (0, 0)

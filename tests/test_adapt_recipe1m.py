@@ -174,6 +174,7 @@ def test_the_transfers_the_readme_names(adapted):
     # Where the kitchen holds the food in the vessel already (egg (whole) in [bowl]), no step puts it there.
     transfers = [s for a in results for s in a.steps if s.change == "added" and s.changes and s.changes[0].startswith("puts ")]
     # 3,457 before an addition went into the pot on the stove rather than onto the stove, and a
-    # listed ingredient the tree has off the dish into the dish (issue 44).
-    assert len(transfers) == 3613
+    # listed ingredient the tree has off the dish into the dish (issue 44); 3,613 before an egg in
+    # its shell was cracked before it enters (a crack step, not a move, puts it into its bowl).
+    assert len(transfers) == 3556
     assert not any(s.changes[0].startswith("puts egg (whole) into [bowl]") for s in transfers)
