@@ -421,6 +421,7 @@ class Adapter:
     _transfers: dict[tuple[str, tuple[str, ...]], Transfer] = field(default_factory=dict, repr=False)  # (label, sorted states)
     # The FOON's unit that prepares a food before it enters a mixture (an egg cracked), by (label, sorted states).
     _preparations: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict, repr=False)
+    _cuts: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         if self.level not in LEVELS or isinstance(self.level, bool):
@@ -500,6 +501,10 @@ class Adapter:
         # How the FOON cracks each egg in its shell that may be added (queries/adapt/preparations.sql).
         shelled = sorted({(o.label, tuple(sorted(o.states))) for o in objects.values() if in_shell(o)})
         self._preparations = self._preparing(shelled, "cracking")
+        # How the FOON cuts each food not cut yet that may be added (the same query, cutting motions).
+        cut = cook_states("cut") | cook_states("reduced")
+        whole = sorted({(o.label, tuple(sorted(o.states))) for o in objects.values() if not cut & set(o.states) and not in_shell(o)})
+        self._cuts = self._preparing(whole, "cutting")
         from tqdm import tqdm  # only a run over many recipes draws a bar
 
         bar = tqdm(work, desc="adapting", unit="recipe", delay=1.0, disable=not progress, leave=False)
@@ -664,6 +669,9 @@ class Adapter:
         # the cracked egg the FOON's own cracking unit gives.
         for key, obj in list(to_add.items()):
             cracking = self._cracked(obj)
+            if cracking is None:  # listed cut, had whole: cut as listed, else a near cut (said so)
+                listed_cuts = [m.ingredient.state for m in mappings if m.object is not None and m.object.key == key and m.ingredient.state]
+                cracking = next((c for state in listed_cuts if (c := self._cut(obj, state)) is not None), None)
             if cracking is not None:
                 prepared.append(cracking[0])
                 to_add[key] = cracking[1]
@@ -818,6 +826,31 @@ class Adapter:
             return AdaptedStep(unit.unit_id, unit.motion, unit.inputs, unit.outputs, "added", (why,), obj.label), out
         return None
 
+    def _cut(self, obj: FoonObject, listed: str) -> tuple[AdaptedStep, FoonObject] | None:
+        """The step that cuts ``obj`` as ``listed`` (a cut state of rules/cook_term.facts) before it
+        enters, by the FOON's own unit for that food (its other inputs, the knife and the board, from
+        the kitchen), else into a near cut a cook accepts (``near cut``, in the order written: diced
+        for chopped), said so in the step's reason; None when it needs no cutting or none is had."""
+        cut = cook_states("cut")
+        if listed not in cut or (cut | cook_states("reduced")) & set(obj.states):
+            return None
+        near = [c for kind, term, c in cook_terms() if kind == "near cut" and term == listed]
+        units = self._cuts.get((obj.label, tuple(sorted(obj.states))), [])
+        for wanted in [listed, *near]:
+            for unit, out in units:
+                if out.label != obj.label or wanted not in out.states:
+                    continue
+                # The food as the unit takes it: the added object, or the kitchen's own in its place
+                # (tomato (whole) in [cutting board]); its other inputs from the kitchen.
+                if any(i.key != obj.key and i.key not in self.kitchen.keys for i in unit.inputs):
+                    continue
+                given = next((i for i in unit.inputs if i.label == obj.label and set(i.states) == set(obj.states)), obj)
+                why = f"cuts {given.describe()} into {out.describe()} before it enters, as unit {unit.unit_id} of the FOON does"
+                if wanted != listed:
+                    why += f" ({wanted} for the listed {listed}, a near cut: no unit of the FOON makes it {listed})"
+                return AdaptedStep(unit.unit_id, unit.motion, unit.inputs, unit.outputs, "added", (why,), obj.label), out
+        return None
+
     def _refusal(self, obj: FoonObject, made_by: Sequence[Step], allowed: set[str]) -> str | None:
         """Why ``obj`` made by ``made_by`` is no acceptable addition (None: it is): too many steps,
         or food besides ``allowed`` and the object itself, in the steps or in the object (the
@@ -856,6 +889,11 @@ def cook_terms() -> tuple[tuple[str, str, str], ...]:
 
     text = rules_dir().joinpath("cook_term.facts").read_text(encoding="utf-8")
     return tuple(tuple(line.split("\t")) for line in text.splitlines() if line.strip())  # type: ignore[misc]
+
+
+def cook_states(kind: str) -> set[str]:
+    """The states of one class of rules/cook_term.facts (cut, reduced, cooked, intact)."""
+    return {t for k, t, c in cook_terms() if k == "state" and c == kind}
 
 
 def in_shell(obj: FoonObject) -> bool:

@@ -194,9 +194,10 @@ def test_the_cook_measures_of_the_960_recipes(tmp_path):
     # Before issue 44's fixes (docs/benchmarks.md): 314 raw; 365 whole (483 ingredients); 105
     # uncracked; 649 unlisted (1,082 foods); 128 not reaching (289); 135 on the stove (753 steps).
     # An egg in its shell cracked before it enters (issue 44, item 1): 105 uncracked before, the 12
-    # left are the reference's own (raman, egg noodle); raw served 314 (300 after the heat) before.
+    # left are the reference's own (raman, egg noodle); raw served 314 (300 after the heat) before;
+    # a listed cut food added whole is cut before it enters: 364 whole (483) before that.
     assert (s.raw_served, s.raw_entries, s.no_heat) == (309, 295, 157)
-    assert (s.whole, s.whole_ingredients) == (364, 483)
+    assert (s.whole, s.whole_ingredients) == (345, 454)
     assert s.uncracked == 12
     assert (s.unlisted, s.unlisted_foods) == (586, 977)
     assert (s.not_reaching, s.not_reaching_ingredients) == (13, 13)

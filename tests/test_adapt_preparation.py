@@ -108,3 +108,108 @@ def test_an_egg_is_cracked_before_it_enters(cake_adapter):
     assert m.uncracked == () and m.not_reaching == ()
     ingredients = {i["object"]: i for i in adapted.to_json()["ingredients"]}
     assert ingredients["egg"]["preparation"] == [1] and ingredients["flour"]["preparation"] == []
+
+
+SALAD_FOON = """//
+O\tlettuce
+S\twhole
+S\tin\t[cutting board]
+O\tknife
+M\tchop
+O\tlettuce
+S\tchopped
+S\tin\t[cutting board]
+//
+O\ttomato
+S\twhole
+S\tin\t[cutting board]
+O\tknife
+M\tchop
+O\ttomato
+S\tchopped
+S\tin\t[cutting board]
+//
+O\tonion
+S\twhole
+S\tin\t[cutting board]
+O\tknife
+M\tdice
+O\tonion
+S\tdiced
+S\tin\t[cutting board]
+//
+O\tlettuce
+S\tchopped
+S\tin\t[cutting board]
+O\tbowl
+S\tempty
+O\tspoon
+M\ttoss
+O\tsalad
+S\tmixed
+S\tcontains\t{lettuce}
+S\tin\t[bowl]
+//
+"""
+SALAD_KITCHEN = [
+    {"label": "lettuce", "states": ["whole"], "ingredients": [], "container": "cutting board"},
+    {"label": "tomato", "states": ["whole"], "ingredients": [], "container": None},
+    {"label": "tomato", "states": ["whole"], "ingredients": [], "container": "cutting board"},
+    {"label": "onion", "states": ["whole"], "ingredients": [], "container": None},
+    {"label": "onion", "states": ["whole"], "ingredients": [], "container": "cutting board"},
+    {"label": "knife", "states": [], "ingredients": [], "container": None},
+    {"label": "bowl", "states": ["empty"], "ingredients": [], "container": None},
+    {"label": "spoon", "states": [], "ingredients": [], "container": None},
+]
+SALAD = {"label": "salad", "states": ["mixed"], "ingredients": ["lettuce"], "container": "bowl"}
+
+
+@pytest.fixture(scope="module")
+def salad_adapter(tmp_path_factory):
+    """No added ingredient may take a step of its own (max_added_steps 0): the kitchen's whole
+    tomato and onion are added, and their cutting is the preparation under test."""
+    kb, adapter = _adapter(
+        tmp_path_factory.mktemp("salad"), SALAD_FOON, SALAD_KITCHEN, "bowl\nknife\nspoon\ncutting board\n", {"salad": [SALAD]}
+    )
+    adapter.max_added_steps = 0
+    yield adapter
+    kb.close()
+
+
+@pytest.mark.slow  # loads and derives a knowledge base
+def test_a_tomato_listed_chopped_gets_its_chop_step(salad_adapter):
+    recipe = Recipe("r", "salad", (Ingredient("lettuce", "chopped", 1), Ingredient("tomato", "chopped", 2)), "r.json")
+    adapted = salad_adapter.adapt(recipe)
+    assert adapted.replays and adapted.covers
+    chop = adapted.steps[0]
+    assert (chop.motion, chop.change, chop.outputs) == ("chop", "added", (O("tomato", ("chopped",), (), "cutting board"),))
+    assert chop.changes == (
+        "cuts tomato (whole) in [cutting board] into tomato (chopped) in [cutting board] before it enters, as unit 1 of the FOON does",
+    )
+    (toss,) = [s for s in adapted.steps if s.motion == "toss"]
+    assert O("tomato", ("chopped",), (), "cutting board") in toss.inputs
+    (m,) = measure_trees([adapted], salad_adapter.not_food)
+    assert m.whole == () and m.not_reaching == ()
+    ingredients = {i["object"]: i for i in adapted.to_json()["ingredients"]}
+    assert ingredients["tomato"]["preparation"] == [1]
+
+
+@pytest.mark.slow  # loads and derives a knowledge base
+def test_a_near_cut_is_said_so(salad_adapter):
+    """The FOON only dices an onion: an onion listed chopped is diced, and the step says why."""
+    recipe = Recipe("r", "salad", (Ingredient("lettuce", "chopped", 1), Ingredient("onion", "chopped", 2)), "r.json")
+    adapted = salad_adapter.adapt(recipe)
+    assert adapted.replays and adapted.covers
+    (dice,) = [s for s in adapted.steps if s.motion == "dice"]
+    assert dice.change == "added" and dice.outputs == (O("onion", ("diced",), (), "cutting board"),)
+    assert dice.changes == ((
+        "cuts onion (whole) in [cutting board] into onion (diced) in [cutting board] before it enters, as unit 2 of the FOON "
+        "does (diced for the listed chopped, a near cut: no unit of the FOON makes it chopped)"
+    ),)
+    (m,) = measure_trees([adapted], salad_adapter.not_food)
+    assert m.whole == ()
+
+
+def test_the_near_cuts_are_data():
+    near = [(t, c) for kind, t, c in cook_terms() if kind == "near cut"]
+    assert near[0] == ("chopped", "diced") and ("grated", "shredded") in near
