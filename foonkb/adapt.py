@@ -801,7 +801,7 @@ class Adapter:
         ).fetchall()
         steps = self.planner.steps(row[2] for row in rows)
         found: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = {}
-        for label, states, unit_id, made_label, made, _ in rows:
+        for label, states, unit_id, made_label, made, _, _ in rows:
             step = steps.get(unit_id)
             out = None if step is None else next((o for o in step.outputs if o.label == made_label and o.states == tuple(made)), None)
             if out is not None and out.label not in self.not_food:

@@ -53,6 +53,12 @@ S\tbaked
 S\tcontains\t{flour}
 S\tin\t[mixing bowl]
 //
+O\tegg
+S\tuncracked
+M\tcrack
+O\tegg
+S\tcracked
+//
 """
 CAKE_KITCHEN = [
     {"label": "egg", "states": ["uncracked"], "ingredients": [], "container": None},
@@ -93,7 +99,8 @@ def test_the_motions_that_crack_are_data():
 @pytest.mark.slow  # loads and derives a knowledge base
 def test_an_egg_is_cracked_before_it_enters(cake_adapter):
     """The cake's tree has no egg: the kitchen's egg (uncracked) is added, and the FOON's crack
-    unit runs first; the stir takes the cracked egg in [bowl], never the egg in its shell."""
+    unit runs first; the stir takes the cracked egg in [bowl], never the egg in its shell. Of the
+    two crack units, the one cracking it into a bowl, not the one leaving it loose."""
     recipe = Recipe("r", "cake", (Ingredient("flour", None, 1), Ingredient("egg", None, 2)), "r.json")
     adapted = cake_adapter.adapt(recipe)
     assert adapted.replays and adapted.covers

@@ -4,8 +4,9 @@
 -- rules/cook_term.facts' motion class the caller names), into the same label in other states or
 -- into a food of another label holding nothing (an egg into "egg white and yolk"), taking in besides it only objects holding no food (an empty bowl, a knife): an egg (whole)
 -- cracked into an empty bowl, never into a bowl of flour (that would be the mixture itself).
--- Each such unit with each such output's label and states (the cut it makes), fewest inputs
--- first, then the lowest id. adapt (foonkb/adapt.py) puts the first that gives what it wants (any
+-- Each such unit with each such output's label and states (the cut it makes): first those giving
+-- the food into a container (an egg cracked into a bowl, not loose), then the fewest inputs, then
+-- the lowest id. adapt (foonkb/adapt.py) puts the first that gives what it wants (any
 -- cracked egg; the listed cut, else a near cut) before the step the food enters, which takes the
 -- unit's output instead.
 -- Parameters: $objects (list of {label, states}), $motions (list of motion words).
@@ -14,14 +15,15 @@ with wanted as (
     from (select unnest($objects::struct(label varchar, states varchar[])[]) as w)
 ),
 state_sets as (
-    select o.object_id, o.label,
+    select o.object_id, o.label, o.container,
            coalesce(list_sort(list(s.state) filter (where s.state is not null)), []::varchar[]) as states
     from objects o
     left join object_states s using (object_id)
-    group by o.object_id, o.label
+    group by o.object_id, o.label, o.container
 ),
 changed as (
-    select w.label, w.states, u.unit_id, u.n_inputs, o_out.label as made_label, o_out.states as made
+    select w.label, w.states, u.unit_id, u.n_inputs, o_out.label as made_label, o_out.states as made,
+           o_out.container is null as loose
     from wanted w
     join state_sets o_in on o_in.label = w.label and o_in.states = w.states
     join unit_inputs i on i.object_id = o_in.object_id
@@ -37,6 +39,6 @@ changed as (
           where other.unit_id = u.unit_id and other.object_id <> o_in.object_id
       )
 )
-select distinct label, states, unit_id, made_label, made, n_inputs
+select distinct label, states, unit_id, made_label, made, n_inputs, loose
 from changed
-order by label, states, n_inputs, unit_id, made_label, made;
+order by label, states, loose, n_inputs, unit_id, made_label, made;
