@@ -158,6 +158,7 @@ class AdaptedStep:
     outputs: tuple[FoonObject, ...]
     change: str  # 'unchanged', 'adapted', or 'added' (a FOON unit brought in for an ingredient)
     changes: tuple[str, ...] = ()  # what was changed, for 'adapted'
+    prepares: str = ""  # the label of the food this added step prepares before it enters (an egg cracked)
 
 
 @dataclass(frozen=True)
@@ -344,6 +345,8 @@ class Adaptation:
                     "note": m.note,
                     "reason": m.reason,
                     "form": m.form,
+                    # The steps (1-based) that prepare it before it enters: the egg cracked.
+                    "preparation": [n for n, s in enumerate(self.steps, 1) if s.prepares and s.prepares == m.standing_label],
                 }
                 for m in self.mappings
             ],
@@ -416,6 +419,9 @@ class Adapter:
     _trees: dict[int, tuple[Step, ...] | None] = field(default_factory=dict)
     _analogies: Analogies | None = field(default=None, repr=False)
     _transfers: dict[tuple[str, tuple[str, ...]], Transfer] = field(default_factory=dict, repr=False)  # (label, sorted states)
+    # The FOON's unit that prepares a food before it enters a mixture (an egg cracked), by (label, sorted states).
+    _preparations: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict, repr=False)
+    _cuts: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         if self.level not in LEVELS or isinstance(self.level, bool):
@@ -492,6 +498,13 @@ class Adapter:
                 query_text("adapt/transfers.sql"), {"objects": [{"label": label, "states": list(states)} for label, states in addable]}
             ).fetchall()
         }
+        # How the FOON cracks each egg in its shell that may be added (queries/adapt/preparations.sql).
+        shelled = sorted({(o.label, tuple(sorted(o.states))) for o in objects.values() if in_shell(o)})
+        self._preparations = self._preparing(shelled, "cracking")
+        # How the FOON cuts each food not cut yet that may be added (the same query, cutting motions).
+        cut = cook_states("cut") | cook_states("reduced")
+        whole = sorted({(o.label, tuple(sorted(o.states))) for o in objects.values() if not cut & set(o.states) and not in_shell(o)})
+        self._cuts = self._preparing(whole, "cutting")
         from tqdm import tqdm  # only a run over many recipes draws a bar
 
         bar = tqdm(work, desc="adapting", unit="recipe", delay=1.0, disable=not progress, leave=False)
@@ -652,6 +665,16 @@ class Adapter:
                 to_add[obj.key] = obj
                 prepared.extend(AdaptedStep(s.unit_id, s.motion, s.inputs, s.outputs, "added") for s in made_by)
 
+        # An egg in its shell is cracked before it enters (item 1 of issue 44): the entry step takes
+        # the cracked egg the FOON's own cracking unit gives.
+        for key, obj in list(to_add.items()):
+            cracking = self._cracked(obj)
+            if cracking is None:  # listed cut, had whole: cut as listed, else a near cut (said so)
+                listed_cuts = [m.ingredient.state for m in mappings if m.object is not None and m.object.key == key and m.ingredient.state]
+                cracking = next((c for state in listed_cuts if (c := self._cut(obj, state)) is not None), None)
+            if cracking is not None:
+                prepared.append(cracking[0])
+                to_add[key] = cracking[1]
         keep = {m.object.label for m in mappings if m.object is not None} | self.defaults | set(utensils)
         keep |= {found[0] for found in w.in_tree.values()} - replaced
         dropped = [x for x in dict.fromkeys(dish.dish.ingredients) if x not in keep and x != dish.dish.label]
@@ -763,6 +786,71 @@ class Adapter:
                 return (node, obj, made_by), refusals
         return None, refusals
 
+    def _preparing(
+        self, wanted: Sequence[tuple[str, tuple[str, ...]]], motion_class: str
+    ) -> dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]]:
+        """The FOON's units that prepare each (label, sorted states) of ``wanted`` by a motion of
+        ``motion_class`` (rules/cook_term.facts), with the food each gives, best first,
+        as queries/adapt/preparations.sql finds them."""
+        motions = sorted(term for kind, term, c in cook_terms() if kind == "motion" and c == motion_class)
+        if not wanted or not motions:
+            return {}
+        rows = self.con.execute(
+            query_text("adapt/preparations.sql"),
+            {"objects": [{"label": label, "states": list(states)} for label, states in wanted], "motions": motions},
+        ).fetchall()
+        steps = self.planner.steps(row[2] for row in rows)
+        found: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = {}
+        for label, states, unit_id, made_label, made, _, _ in rows:
+            step = steps.get(unit_id)
+            out = None if step is None else next((o for o in step.outputs if o.label == made_label and o.states == tuple(made)), None)
+            if out is not None and out.label not in self.not_food:
+                found.setdefault((label, tuple(states)), []).append((step, out))
+        return found
+
+    def _cracked(self, obj: FoonObject) -> tuple[AdaptedStep, FoonObject] | None:
+        """The step that cracks ``obj``, an egg in its shell, before it enters (the FOON's own unit,
+        its other inputs from the kitchen: an empty bowl), and the cracked egg it gives (``egg
+        (cracked)``, ``egg white and yolk``); None when ``obj`` needs no cracking or the FOON has no
+        such unit the kitchen can run."""
+        if not in_shell(obj):
+            return None
+        for unit, out in self._preparations.get((obj.label, tuple(sorted(obj.states))), []):
+            if in_shell(out) or obj.key not in {i.key for i in unit.inputs}:
+                continue
+            if any(i.key not in self.kitchen.keys for i in unit.inputs if i.key != obj.key):
+                continue
+            if sum(o.label not in self.not_food for o in unit.outputs) != 1:
+                continue  # the white and the yolk apart: the recipe's egg is one food
+            why = f"cracks {obj.describe()} before it enters, as unit {unit.unit_id} of the FOON does"
+            return AdaptedStep(unit.unit_id, unit.motion, unit.inputs, unit.outputs, "added", (why,), obj.label), out
+        return None
+
+    def _cut(self, obj: FoonObject, listed: str) -> tuple[AdaptedStep, FoonObject] | None:
+        """The step that cuts ``obj`` as ``listed`` (a cut state of rules/cook_term.facts) before it
+        enters, by the FOON's own unit for that food (its other inputs, the knife and the board, from
+        the kitchen), else into a near cut a cook accepts (``near cut``, in the order written: diced
+        for chopped), said so in the step's reason; None when it needs no cutting or none is had."""
+        cut = cook_states("cut")
+        if listed not in cut or (cut | cook_states("reduced")) & set(obj.states):
+            return None
+        near = [c for kind, term, c in cook_terms() if kind == "near cut" and term == listed]
+        units = self._cuts.get((obj.label, tuple(sorted(obj.states))), [])
+        for wanted in [listed, *near]:
+            for unit, out in units:
+                if out.label != obj.label or wanted not in out.states:
+                    continue
+                # The food as the unit takes it: the added object, or the kitchen's own in its place
+                # (tomato (whole) in [cutting board]); its other inputs from the kitchen.
+                if any(i.key != obj.key and i.key not in self.kitchen.keys for i in unit.inputs):
+                    continue
+                given = next((i for i in unit.inputs if i.label == obj.label and set(i.states) == set(obj.states)), obj)
+                why = f"cuts {given.describe()} into {out.describe()} before it enters, as unit {unit.unit_id} of the FOON does"
+                if wanted != listed:
+                    why += f" ({wanted} for the listed {listed}, a near cut: no unit of the FOON makes it {listed})"
+                return AdaptedStep(unit.unit_id, unit.motion, unit.inputs, unit.outputs, "added", (why,), obj.label), out
+        return None
+
     def _refusal(self, obj: FoonObject, made_by: Sequence[Step], allowed: set[str]) -> str | None:
         """Why ``obj`` made by ``made_by`` is no acceptable addition (None: it is): too many steps,
         or food besides ``allowed`` and the object itself, in the steps or in the object (the
@@ -801,6 +889,11 @@ def cook_terms() -> tuple[tuple[str, str, str], ...]:
 
     text = rules_dir().joinpath("cook_term.facts").read_text(encoding="utf-8")
     return tuple(tuple(line.split("\t")) for line in text.splitlines() if line.strip())  # type: ignore[misc]
+
+
+def cook_states(kind: str) -> set[str]:
+    """The states of one class of rules/cook_term.facts (cut, reduced, cooked, intact)."""
+    return {t for k, t, c in cook_terms() if k == "state" and c == kind}
 
 
 def in_shell(obj: FoonObject) -> bool:
