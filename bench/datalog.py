@@ -27,14 +27,14 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from timing import command_arguments  # noqa: E402
+from foonkb.loader import load
+from foonkb.loader.facts import export_facts
+from timing import command_arguments
 
-from foonkb.database import open_database  # noqa: E402
-from foonkb.datalog import souffle_path  # noqa: E402
-from foonkb.derive import derive  # noqa: E402
-from foonkb.kb_datalog import compile_program, evaluate, store_outputs  # noqa: E402
-from foonkb.loader import load  # noqa: E402
-from foonkb.loader.facts import export_facts  # noqa: E402
+from foonkb.database import open_database
+from foonkb.datalog import souffle_path
+from foonkb.derive import derive
+from foonkb.kb_datalog import compile_program, evaluate, store_outputs
 
 REPO = Path(__file__).resolve().parents[1]
 PROGRAMS = {

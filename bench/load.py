@@ -21,10 +21,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from foonkb.loader import load  # noqa: E402
-from foonkb.loader.loading import Sidecars, read_knowledge_base  # noqa: E402
-from foonkb.loader.store import load_database  # noqa: E402
-from scaleup import write_scaled_foon  # noqa: E402
+from foonkb.loader import load
+from foonkb.loader.loading import Sidecars, read_knowledge_base
+from foonkb.loader.store import load_database
+from scaleup import write_scaled_foon
 
 SAMPLE = Path(__file__).resolve().parents[1] / "data"
 

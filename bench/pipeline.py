@@ -23,7 +23,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from scaleup import write_scaled_foon  # noqa: E402
+from scaleup import write_scaled_foon
 
 FOONKB = Path(sys.executable).parent / "foonkb"
 UNITS_1X = 2376

@@ -17,7 +17,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from timing import FOONKB, command_arguments, compile_bytecode, median_wall  # noqa: E402
+from timing import FOONKB, command_arguments, compile_bytecode, median_wall
 
 
 def main() -> None:

@@ -25,7 +25,7 @@ from __future__ import annotations
 from typing import Any
 
 __version__ = "0.1.0"
-__all__ = ["Answer", "FoonkbError", "KnowledgeBase", "STRATEGIES", "connect"]
+__all__ = ["STRATEGIES", "Answer", "FoonkbError", "KnowledgeBase", "connect"]
 
 
 def __getattr__(name: str) -> Any:

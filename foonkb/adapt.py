@@ -1146,8 +1146,8 @@ def rewrite(
                     result.append(
                         AdaptedStep(
                             move.unit_id, move.motion, (obj,), (moved,), "added",
-                            (f"puts {obj.describe()} into [{vessels[0]}], as {move.units} unit(s) of the FOON "
-                             f"{move.motion} {obj.label} into a container (unit {move.unit_id}: into [{move.destination}])",),
+                            ((f"puts {obj.describe()} into [{vessels[0]}], as {move.units} unit(s) of the FOON "
+                             f"{move.motion} {obj.label} into a container (unit {move.unit_id}: into [{move.destination}])"),),
                         )
                     )
                     obj = moved

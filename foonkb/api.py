@@ -29,7 +29,7 @@ import threading
 import weakref
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import duckdb
 
@@ -43,6 +43,9 @@ from foonkb.strategies import (
     DEFAULT_THRESHOLD,
     DEFAULT_TIME_LIMIT,
 )
+
+if TYPE_CHECKING:  # Self is typing's from Python 3.11; only the annotations name it
+    from typing_extensions import Self
 
 
 def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_only: bool = False) -> KnowledgeBase:
@@ -217,7 +220,13 @@ class KnowledgeBase:
             kb.datalog("needs_knife.dl")["needs_knife"].df()
             kb.datalog(text, goal=[(841,)])
         """
-        from foonkb.kb_datalog import compile_program, evaluate, registered_inputs, store_outputs, writable
+        from foonkb.kb_datalog import (
+            compile_program,
+            evaluate,
+            registered_inputs,
+            store_outputs,
+            writable,
+        )
 
         if not isinstance(program, (str, os.PathLike)):
             raise FoonkbError(f"datalog: give a .dl file or the program's text, not {program!r}")
@@ -429,7 +438,7 @@ class KnowledgeBase:
             self._checkpoint.join()  # an earlier one, over by now as a rule
         self._checkpoint = checkpoint_in_background(self.con)
 
-    def __enter__(self) -> KnowledgeBase:
+    def __enter__(self) -> Self:
         return self
 
     def __exit__(self, *_: object) -> None:

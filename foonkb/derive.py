@@ -17,14 +17,32 @@ from pathlib import Path
 
 import duckdb
 
+from foonkb.database import (
+    expected_columns,
+    open_database,
+    refuse_record_table_impostor,
+    relations,
+    transaction,
+)
 from foonkb.database import memory_limit as limit_memory
-from foonkb.database import expected_columns, open_database, refuse_record_table_impostor, relations, transaction
-from foonkb.datalog import Evaluator, choose_engine, compile_file, output_files, run_souffle
+from foonkb.datalog import (
+    Evaluator,
+    choose_engine,
+    compile_file,
+    output_files,
+    run_souffle,
+)
+from foonkb.datalog.check import CheckedProgram
 from foonkb.datalog.facts_io import SQL_TYPES, read_outputs
 from foonkb.datalog.sql import table
 from foonkb.errors import FoonkbError
-from foonkb.datalog.check import CheckedProgram
-from foonkb.kb_datalog import OUTPUTS_TABLE, compile_program, evaluate, mark_outputs_stale, write_table
+from foonkb.kb_datalog import (
+    OUTPUTS_TABLE,
+    compile_program,
+    evaluate,
+    mark_outputs_stale,
+    write_table,
+)
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
 from foonkb.loader.store import refuse_unowned
 from foonkb.plan import CHOICE_TABLES, base_fingerprint, store_choices

@@ -33,8 +33,21 @@ import duckdb
 from foonkb.comments import apply as apply_comments
 from foonkb.comments import comment_table, declared_columns, schema_comments
 from foonkb.database import one_line, relations, transaction
-from foonkb.datalog import CheckedProgram, DatalogError, Evaluator, check_program, choose_engine, compile_file, output_files
-from foonkb.datalog.facts_io import SQL_TYPES, read_outputs, uncarried_symbol, write_fact_file
+from foonkb.datalog import (
+    CheckedProgram,
+    DatalogError,
+    Evaluator,
+    check_program,
+    choose_engine,
+    compile_file,
+    output_files,
+)
+from foonkb.datalog.facts_io import (
+    SQL_TYPES,
+    read_outputs,
+    uncarried_symbol,
+    write_fact_file,
+)
 from foonkb.datalog.sql import table
 from foonkb.errors import FoonkbError
 from foonkb.loader.facts import FACT_RELATIONS, fact_query

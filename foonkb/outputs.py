@@ -16,9 +16,13 @@ import shutil
 import stat
 from collections.abc import Iterable, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from foonkb import leftovers
 from foonkb.errors import FoonkbError
+
+if TYPE_CHECKING:  # Self is typing's from Python 3.11; only the annotations name it
+    from typing_extensions import Self
 
 
 class _Inputs:
@@ -146,7 +150,7 @@ class OutputFolder:
             raise FoonkbError(f"{option} {self.folder}: exists and is not a folder")
         self.staging = Path(".")
 
-    def __enter__(self) -> OutputFolder:
+    def __enter__(self) -> Self:
         parent = self.folder.resolve().parent
         refuse_missing_parent(self.folder.resolve(), self.folder, self.option)
         with _named(self.folder):

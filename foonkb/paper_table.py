@@ -19,7 +19,12 @@ from fractions import Fraction
 from foonkb.answer import CANNOT_BE_MADE, IN_KITCHEN, VALID, Answer, answer_many
 from foonkb.optimal import HumanHelper, exact_rate
 from foonkb.plan import Goal, Planner, TaskTree
-from foonkb.strategies import DEFAULT_STRATEGIES, OPTIMAL_STRATEGIES, PAPER_STRATEGIES, WITH_HUMAN
+from foonkb.strategies import (
+    DEFAULT_STRATEGIES,
+    OPTIMAL_STRATEGIES,
+    PAPER_STRATEGIES,
+    WITH_HUMAN,
+)
 from foonkb.tables import markdown_table
 from foonkb.validate import Kitchen
 
@@ -108,7 +113,7 @@ def measure(answer: Answer, what: str) -> float | int | None:
     return tree.total_inputs
 
 
-def _cell(value: float | int | None) -> str | int | None:
+def _cell(value: float | None) -> str | int | None:
     return f"{value:.3g}" if isinstance(value, float) else value
 
 

@@ -39,7 +39,17 @@ from pathlib import Path
 
 import duckdb
 
-from foonkb.adapt import ADDED, LEFT_OUT, SUBSTITUTE, Adaptation, Adapter, appears, foods, mixes, passes_food_through
+from foonkb.adapt import (
+    ADDED,
+    LEFT_OUT,
+    SUBSTITUTE,
+    Adaptation,
+    Adapter,
+    appears,
+    foods,
+    mixes,
+    passes_food_through,
+)
 from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
 from foonkb.loader.recipes import Recipe
 from foonkb.plan import Step
@@ -208,7 +218,7 @@ def held_out(
         return None
     dish = max(ends, key=lambda e: (e[0], e[1]))[2]
     last_word = dish.label.split()[-1]
-    words = {dish.label, last_word, last_word[:-1] if last_word.endswith("s") else last_word}
+    words = {dish.label, last_word, last_word.removesuffix("s")}
     kind = next((names[0] for names, labels in categories if dish.label in labels), None)
     kind = kind or next((names[0] for names, _ in categories if words & set(names)), None)
     if kind is None:

@@ -251,7 +251,7 @@ def run_script(
 
 def _where(name: str, error: duckdb.Error) -> str:
     """``NAME:LINE`` when DuckDB's parser says which line of the script it stopped at."""
-    found = re.search(r"^LINE (\d+):", str(error), flags=re.M)
+    found = re.search(r"^LINE (\d+):", str(error), flags=re.MULTILINE)
     return f"{name}:{found.group(1)}" if found else name
 
 

@@ -148,7 +148,7 @@ def read_tree(path: str | Path) -> tuple[list[UnitOccurrence], FoonObject | None
 
 
 # A line of a FOON text that is neither a separator, a comment nor blank: the tree holds something.
-_NODE_LINE = re.compile(r"^(?!//|#)[^\S\n]*\S", re.M)
+_NODE_LINE = re.compile(r"^(?!//|#)[^\S\n]*\S", re.MULTILINE)
 
 
 def check_replayable(steps: Sequence[UnitOccurrence], goal: FoonObject | None, kitchen: Kitchen, path: str | Path) -> None:

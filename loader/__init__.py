@@ -41,7 +41,7 @@ _PUBLIC = {
     "read_knowledge_base": "loading",
 }
 
-__all__ = sorted(_PUBLIC)
+__all__ = sorted(_PUBLIC)  # noqa: PLE0605 -- a list, made from the lazy names above
 
 
 def __getattr__(name: str) -> Any:

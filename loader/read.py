@@ -9,7 +9,8 @@ is tested against, and what tools that want records (``bench/scaleup.py``) use.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence, Set
+from collections.abc import Iterable, Sequence
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -38,7 +39,7 @@ class SourceFile:
     notes: tuple[InputError, ...] = ()  # kept, but worth knowing (load_warnings, kind 'note')
 
 
-def expand_paths(paths: Iterable[str | Path], exclude: Set[Path] = frozenset()) -> list[Path]:
+def expand_paths(paths: Iterable[str | Path], exclude: AbstractSet[Path] = frozenset()) -> list[Path]:
     """Files as given; folders as their FOON files (``.txt``, ``.foon``, ``.json``), sorted.
 
     Files in ``exclude`` (resolved paths of side files such as ``kitchen.json``) are skipped.
@@ -110,7 +111,7 @@ def read_foon_paths(
     paths: Sequence[str | Path],
     progress: bool = False,
     skip_bad_blocks: bool = False,
-    exclude: Set[Path] = frozenset(),
+    exclude: AbstractSet[Path] = frozenset(),
 ) -> list[SourceFile]:
     """Parse every FOON file under ``paths``; a progress bar appears when it takes over a second."""
     files = expand_paths(paths, exclude)
@@ -132,7 +133,7 @@ def stage_foon_paths(
     first_source_id: int = 0,
     progress: bool = False,
     skip_bad_blocks: bool = False,
-    exclude: Set[Path] = frozenset(),
+    exclude: AbstractSet[Path] = frozenset(),
 ) -> None:
     """Parse every FOON file under ``paths`` into the staging tables, numbered from
     ``first_source_id`` in path order.

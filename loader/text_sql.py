@@ -170,7 +170,7 @@ def _read_ahead(items: Iterator, depth: int) -> Iterator:  # type: ignore[type-a
                 if not put(item):
                     return
             put(_END)
-        except BaseException as error:  # handed to the consumer, which raises it
+        except BaseException as error:  # noqa: BLE001 -- handed to the consumer, which raises it
             put(error)
         finally:
             close = getattr(items, "close", None)  # a generator's: its open file is closed

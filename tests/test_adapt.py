@@ -8,11 +8,11 @@ import json
 from pathlib import Path
 
 import pytest
+from foonkb.loader.model import FoonObject, UnitOccurrence
 from foonkb.loader.recipes import Recipe, read_recipe
 
 import foonkb
 from foonkb.adapt import ADDED, IN_TREE, MISSING, SUBSTITUTE, Adapter
-from foonkb.loader.model import FoonObject, UnitOccurrence
 from foonkb.plan import Planner
 from foonkb.validate import kitchen_from_database, read_tree, replay
 
@@ -222,8 +222,8 @@ def test_a_plural_matches_and_an_added_ingredient_comes_in_the_listed_state_when
     assert [s.motion for s in result.steps] == ["chop", "crack", "heat", "pick-and-place", "mix", "cook"]
     assert [s.change for s in result.steps] == ["added", "unchanged", "unchanged", "added", "adapted", "adapted"]
     assert result.steps[3].changes == (
-        "puts tomato (chopped) into [bowl], as 1 unit(s) of the FOON pick-and-place tomato into a container "
-        "(unit 12: into [salad bowl])",
+        ("puts tomato (chopped) into [bowl], as 1 unit(s) of the FOON pick-and-place tomato into a container "
+        "(unit 12: into [salad bowl])"),
     )
     assert (result.steps[3].inputs, result.steps[3].outputs) == (
         (FoonObject("tomato", ("chopped",)),), (FoonObject("tomato", ("chopped",), (), "bowl"),)
@@ -386,7 +386,7 @@ def test_a_fixed_mapping_of_the_knowledge_base_names_the_foons_ingredient(adapte
 def test_a_mutated_rewrite_is_caught_by_the_replay(adapter, monkeypatch):
     """The verdict is the validator's: a rewrite that forgets to make an added ingredient (its
     steps left out) gives a tree that does not replay, and the verdict says so."""
-    import foonkb.adapt as adapt
+    from foonkb import adapt
 
     real = adapt.rewrite
     monkeypatch.setattr(adapt, "rewrite", lambda steps, goal, prepared, *rest: real(steps, goal, [], *rest))
@@ -655,8 +655,9 @@ def test_the_bound_on_added_steps_is_a_whole_number_of_steps(run, kb_path, tmp_p
     [("cook and stir", "cook and stir"), ("beat", "beat"), ("cook", "pour")],  # no mixing word: the first step
 )
 def test_an_added_ingredient_goes_into_a_mixing_step_else_the_first_of_the_dishs_line(middle, where):
-    from foonkb.adapt import rewrite
     from foonkb.loader.model import FoonObject as O
+
+    from foonkb.adapt import rewrite
     from foonkb.plan import Step
 
     bowl, egg, pan = O("bowl", ("empty",)), O("egg", ("cracked",)), O("pan", ("hot",))
@@ -679,8 +680,9 @@ def test_the_dishs_line_follows_food_baked_into_another_in_its_vessel():
     mixture's butter and sugar rather than the egg mixture: no input holds all it holds, nor is it
     by name. Its line still goes back through the batter, so an added ingredient goes into the
     batter's mixing, not onto the tray at the baking (as before: baking soda into a baked cake)."""
-    from foonkb.adapt import rewrite
     from foonkb.loader.model import FoonObject as O
+
+    from foonkb.adapt import rewrite
     from foonkb.plan import Step
 
     utensils = frozenset({"bowl", "baking tray", "oven", "spoon"})
@@ -856,8 +858,9 @@ def test_a_step_the_drops_leave_with_no_food_goes_unless_the_kitchen_lacks_what_
     """Garlic bread without its garlic: the step that moved the garlic off the board into the
     processor bowl moves nothing (an empty bowl, an empty board); it goes when the kitchen has
     the empty board the bread is then put on, and stays when only that step gives it."""
-    from foonkb.adapt import rewrite
     from foonkb.loader.model import FoonObject as O
+
+    from foonkb.adapt import rewrite
     from foonkb.plan import Step
 
     utensils = frozenset({"cutting board", "processor bowl", "knife", "tray"})
@@ -889,8 +892,9 @@ def test_a_step_the_drops_leave_with_no_food_goes_unless_the_kitchen_lacks_what_
 def test_no_step_puts_an_addition_where_the_kitchen_already_has_it(in_kitchen):
     """Milk is poured into the mixing bowl as the FOON pours it, unless the kitchen already holds
     milk in a bowl: that milk goes in as it is, with no transfer step."""
-    from foonkb.adapt import Transfer, rewrite
     from foonkb.loader.model import FoonObject as O
+
+    from foonkb.adapt import Transfer, rewrite
     from foonkb.plan import Step
 
     utensils = frozenset({"bowl", "pan"})
@@ -920,8 +924,9 @@ def test_a_step_the_drops_leave_passing_the_pot_through_goes():
     """Soup without its garlic: the step that poured the garlic from a spoon into the pot now gives
     back the pot as it took it in, and an empty spoon: it does nothing to food, so it goes, and
     the pot comes from the step before."""
-    from foonkb.adapt import rewrite
     from foonkb.loader.model import FoonObject as O
+
+    from foonkb.adapt import rewrite
     from foonkb.plan import Step
 
     utensils = frozenset({"pot", "spoon", "ladle", "bowl"})

@@ -7,7 +7,6 @@ import shutil
 
 import duckdb
 import pytest
-
 from conftest import REPO
 
 
@@ -34,6 +33,7 @@ def comments(db) -> dict[str, str | None]:
 
 def test_every_table_load_and_derive_write_has_a_comment(sample_derived_db):
     from foonkb.loader.store import BASE_TABLES
+
     from foonkb.plan import CHOICE_TABLES
 
     found = comments(sample_derived_db)

@@ -20,7 +20,14 @@ import duckdb
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from test_optimal_properties import BASE, INTERMEDIATES, RATES, derived_knowledge_base, units, valid_tree
+from test_optimal_properties import (
+    BASE,
+    INTERMEDIATES,
+    RATES,
+    derived_knowledge_base,
+    units,
+    valid_tree,
+)
 from test_plan_properties import distinct_units
 
 from foonkb.answer import BELOW_THRESHOLD, CANNOT_BE_MADE, NO_PLAN, VALID, answer_many

@@ -4,7 +4,6 @@ install hint, and a lint for labels that look like typos."""
 from __future__ import annotations
 
 import json
-
 import subprocess
 import sys
 import time

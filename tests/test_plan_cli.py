@@ -7,10 +7,9 @@ import re
 
 import duckdb
 import pytest
-
-import foonkb
 from foonkb.loader import load
 
+import foonkb
 from foonkb.derive import derive
 
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 
 from foonkb.loader.model import FoonObject
+
 from foonkb.quality import held_out, ingredient_recall, motion_jaccard
 
 

@@ -31,7 +31,7 @@ INSTALL = re.compile(r"^python3 -m venv \.venv && \.venv/bin/pip install -q -e (
 
 def blocks(language: str) -> list[str]:
     text = (REPO / "README.md").read_text(encoding="utf-8")
-    return re.findall(rf"^```{language}\n(.*?)^```", text, flags=re.S | re.M)
+    return re.findall(rf"^```{language}\n(.*?)^```", text, flags=re.DOTALL | re.MULTILINE)
 
 
 def shell_commands() -> list[str]:

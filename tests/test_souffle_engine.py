@@ -56,7 +56,7 @@ def test_a_relation_written_while_the_copy_was_held_up_still_arrives(tmp_path, m
     up on it, and the file was lost (a real Soufflé run lost reachable.csv so, exit 0)."""
     import select as real_select
 
-    import foonkb.datalog.souffle_binary as souffle_binary
+    from foonkb.datalog import souffle_binary
 
     held = {}
 

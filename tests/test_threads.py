@@ -36,7 +36,7 @@ def in_threads(count: int, work) -> list[BaseException]:  # type: ignore[no-unty
         start.wait()
         try:
             work(i)
-        except BaseException as error:  # noqa: BLE001 (every failure is the test's finding)
+        except BaseException as error:
             failures.append(error)
 
     threads = [threading.Thread(target=run, args=(i,)) for i in range(count)]

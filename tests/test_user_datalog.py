@@ -15,7 +15,6 @@ from pathlib import Path
 
 import duckdb
 import pytest
-
 from conftest import DATA, ENGINES, REPO, VECTORS
 
 QUESTIONS = REPO / "rules" / "questions"
@@ -238,9 +237,8 @@ def test_the_api_returns_relations_and_takes_inputs(kb, tmp_path):
 def test_soufflés_recorded_outputs_read_back_through_duckdb():
     """What a real Soufflé wrote (symbols with spaces, commas, empty symbols) reads back, through
     DuckDB's CSV reader, to exactly what the embedded engine computes."""
-    from foonkb.datalog import compile_file
+    from foonkb.datalog import Evaluator, compile_file
     from foonkb.datalog.facts_io import read_fact_rows
-    from foonkb.datalog import Evaluator
 
     for case in ("symbols", "tc", "agg"):
         folder = VECTORS / case

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Union
 
 
 @dataclass(frozen=True)
@@ -48,7 +47,7 @@ class Aggregate:
     line: int
 
 
-Expr = Union[Var, Wildcard, Const, BinOp, Negate, Functor, Aggregate]
+Expr = Var | Wildcard | Const | BinOp | Negate | Functor | Aggregate
 
 
 @dataclass(frozen=True)
@@ -77,7 +76,7 @@ class BoolLiteral:
     value: bool
 
 
-Literal = Union[Atom, Negation, Comparison, BoolLiteral]
+Literal = Atom | Negation | Comparison | BoolLiteral
 
 
 @dataclass(frozen=True)

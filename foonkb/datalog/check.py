@@ -254,11 +254,10 @@ def _check_types(program: ast.Program, rule: ast.Rule, column_types: dict[str, l
     for literal in rule.body:
         if isinstance(literal, ast.Atom):
             for arg, kind in zip(literal.args, column_types[literal.relation]):
-                if isinstance(arg, ast.Var):
-                    if variables.setdefault(arg.name, kind) != kind:
-                        raise DatalogError(
-                            program.path, rule.line, f"type error: variable {arg.name} is bound to both a number and a symbol"
-                        )
+                if isinstance(arg, ast.Var) and variables.setdefault(arg.name, kind) != kind:
+                    raise DatalogError(
+                        program.path, rule.line, f"type error: variable {arg.name} is bound to both a number and a symbol"
+                    )
     atoms = [literal for literal in rule.body if isinstance(literal, ast.Atom)]
     atoms += [literal.atom for literal in rule.body if isinstance(literal, ast.Negation)]
     for atom in atoms + list(rule.heads):

@@ -100,10 +100,10 @@ def closure_statements(form: ClosureForm, relation_table: str, edges_table: str)
     setup = ";\n".join([
         f"create or replace temp table _tc_seed as {seed}",
         f"create or replace temp table _tc_edges as select distinct c0, c1 from ({edges})",
-        "create or replace temp table _tc_nodes as select v, (row_number() over (order by v)) - 1 as id "
-        "from (select c0 as v from _tc_edges union select c1 from _tc_edges)",
-        "create or replace temp table _tc_eid as select a.id as a, b.id as b from _tc_edges "
-        "join _tc_nodes a on a.v = _tc_edges.c0 join _tc_nodes b on b.v = _tc_edges.c1",
+        ("create or replace temp table _tc_nodes as select v, (row_number() over (order by v)) - 1 as id "
+        "from (select c0 as v from _tc_edges union select c1 from _tc_edges)"),
+        ("create or replace temp table _tc_eid as select a.id as a, b.id as b from _tc_edges "
+        "join _tc_nodes a on a.v = _tc_edges.c0 join _tc_nodes b on b.v = _tc_edges.c1"),
     ])
     size = "select (select count(*) from _tc_nodes), (select count(distinct c0) from _tc_seed)"
     start = "create or replace temp table _tc_p as select a, bitstring_agg(b, 0, {last}) as bits from _tc_eid group by a"
@@ -115,10 +115,10 @@ def closure_statements(form: ClosureForm, relation_table: str, edges_table: str)
     out = "select t.c0, nodes.v as c1 from _tc_t t, range({n}) r(i), _tc_nodes nodes where get_bit(t.bits, r.i::integer) = 1 and nodes.id = r.i"
     back = "c1 as c0, c0 as c1" if swap else "c0, c1"  # the transposed form turned back
     finish = ";\n".join([
-        "create or replace temp table _tc_t as select s.c0, bit_or(p.bits) as bits from _tc_seed s "
-        "join _tc_nodes n on n.v = s.c1 join _tc_p p on p.a = n.id group by s.c0",
-        f"create or replace temp table {relation_table} as select distinct * from ("
-        f"select {back} from ({out}) union all select {back} from _tc_seed)",
+        ("create or replace temp table _tc_t as select s.c0, bit_or(p.bits) as bits from _tc_seed s "
+        "join _tc_nodes n on n.v = s.c1 join _tc_p p on p.a = n.id group by s.c0"),
+        (f"create or replace temp table {relation_table} as select distinct * from ("
+        f"select {back} from ({out}) union all select {back} from _tc_seed)"),
     ])
     cleanup = ";\n".join(f"drop table if exists {t}" for t in ("_tc_seed", "_tc_edges", "_tc_nodes", "_tc_eid", "_tc_p", "_tc_t"))
     return {"setup": setup, "size": size, "start": start, "total": total, "round": round_sql, "finish": finish, "cleanup": cleanup}

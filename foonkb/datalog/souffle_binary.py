@@ -163,7 +163,7 @@ class _Copies:
                 if not opened:
                     opened = True
                     try:
-                        target = open(destination, "wb")
+                        target = open(destination, "wb")  # noqa: SIM115 -- written as Soufflé writes, closed when its pipe ends
                     except OSError as error:
                         self.errors.append((destination, error))
                         failed = True
