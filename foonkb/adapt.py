@@ -667,7 +667,8 @@ class Adapter:
 
         # An egg in its shell is cracked before it enters (item 1 of issue 44): the entry step takes
         # the cracked egg the FOON's own cracking unit gives.
-        for key, obj in list(to_add.items()):
+        # Each is one more step for its ingredient: none where no step may be added (max_added_steps 0).
+        for key, obj in list(to_add.items()) if self.max_added_steps > 0 else ():
             cracking = self._cracked(obj)
             if cracking is None:  # listed cut, had whole: cut as listed, else a near cut (said so)
                 listed_cuts = [m.ingredient.state for m in mappings if m.object is not None and m.object.key == key and m.ingredient.state]

@@ -93,5 +93,8 @@ def test_ctrl_c_and_sigterm_at_any_moment_of_plan_all_leave_no_staging(universal
         time.sleep(length * (0.1 + 0.9 * n / tries))
         number = (signal.SIGINT, signal.SIGTERM)[n % 2]
         _, err, _ = signal_and_wait(process, number, 30)
-        assert process.returncode in (0, 130, 143), err
+        # Ended by the signal itself (-2, -15) only as Python finalises, when it has put the
+        # default handlers back: after the command's last line, its files written.
+        ended_by_it = process.returncode == -number and err.rstrip().rsplit("\n", 1)[-1].startswith("wrote ")
+        assert process.returncode in (0, 130, 143) or ended_by_it, (process.returncode, err[-1500:])
         assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == [], f"try {n}, signal {number}"
