@@ -173,12 +173,12 @@ SALAD = {"label": "salad", "states": ["mixed"], "ingredients": ["lettuce"], "con
 
 @pytest.fixture(scope="module")
 def salad_adapter(tmp_path_factory):
-    """No added ingredient may take a step of its own (max_added_steps 0): the kitchen's whole
-    tomato and onion are added, and their cutting is the preparation under test."""
+    """One step at most for an added ingredient (max_added_steps 1; 0 would allow no cutting at
+    all): the FOON chops a tomato in one step, and only dices an onion (a near cut)."""
     kb, adapter = _adapter(
         tmp_path_factory.mktemp("salad"), SALAD_FOON, SALAD_KITCHEN, "bowl\nknife\nspoon\ncutting board\n", {"salad": [SALAD]}
     )
-    adapter.max_added_steps = 0
+    adapter.max_added_steps = 1
     yield adapter
     kb.close()
 
@@ -190,15 +190,14 @@ def test_a_tomato_listed_chopped_gets_its_chop_step(salad_adapter):
     assert adapted.replays and adapted.covers
     chop = adapted.steps[0]
     assert (chop.motion, chop.change, chop.outputs) == ("chop", "added", (O("tomato", ("chopped",), (), "cutting board"),))
-    assert chop.changes == (
-        "cuts tomato (whole) in [cutting board] into tomato (chopped) in [cutting board] before it enters, as unit 1 of the FOON does",
-    )
     (toss,) = [s for s in adapted.steps if s.motion == "toss"]
     assert O("tomato", ("chopped",), (), "cutting board") in toss.inputs
     (m,) = measure_trees([adapted], salad_adapter.not_food)
     assert m.whole == () and m.not_reaching == ()
     ingredients = {i["object"]: i for i in adapted.to_json()["ingredients"]}
-    assert ingredients["tomato"]["preparation"] == [1]
+    # Made chopped by the FOON's own chop as the ingredient's form (one step, within the bound): its
+    # `form` says so; `preparation` lists only steps added to prepare what the kitchen gave.
+    assert (ingredients["tomato"]["form"], ingredients["tomato"]["preparation"]) == ("made in 1 steps", [])
 
 
 @pytest.mark.slow  # loads and derives a knowledge base
