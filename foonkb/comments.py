@@ -21,7 +21,7 @@ is generated from them (``python -m foonkb.schema_doc``).
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 
 import duckdb
 
@@ -103,6 +103,18 @@ def rules_comments(rules_text: str, tables: Iterable[str], suffix: str = " (foon
     its columns, from the block's ``column NAME: ...`` lines."""
     wanted = set(tables)
     statements = []
+    for relation, block in _declarations(rules_text):
+        if relation in wanted:
+            text, columns = _split(block)
+            if text:
+                statements.append(f'comment on table "{relation}" is {_string(text + suffix)}')
+            statements.extend(_column(relation, c, note) for c, note in columns)
+    return statements
+
+
+def _declarations(rules_text: str) -> Iterator[tuple[str, list[str]]]:
+    """Each relation ``rules_text`` declares (``.decl NAME(``), with the ``//`` lines just above it
+    (their text after ``//``)."""
     block: list[str] = []
     for line in rules_text.splitlines():
         stripped = line.strip()
@@ -110,13 +122,9 @@ def rules_comments(rules_text: str, tables: Iterable[str], suffix: str = " (foon
             block.append(stripped[2:])
             continue
         declared = re.match(r"\.decl\s+(\w+)\s*\(", stripped)
-        if declared and declared.group(1) in wanted:
-            text, columns = _split(block)
-            if text:
-                statements.append(f'comment on table "{declared.group(1)}" is {_string(text + suffix)}')
-            statements.extend(_column(declared.group(1), c, note) for c, note in columns)
+        if declared:
+            yield declared.group(1), block
         block = []
-    return statements
 
 
 def declared_columns(
@@ -126,16 +134,9 @@ def declared_columns(
     ...`` line above the relation's ``.decl``, else the attribute as declared (its place and type)."""
     named: dict[str, str] = {}
     if rules_text is not None:
-        block: list[str] = []
-        for line in rules_text.splitlines():
-            stripped = line.strip()
-            if stripped.startswith("//"):
-                block.append(stripped[2:])
-                continue
-            declared = re.match(r"\.decl\s+(\w+)\s*\(", stripped)
-            if declared and declared.group(1) == relation:
+        for declared, block in _declarations(rules_text):
+            if declared == relation:
                 named = dict(_split(block)[1])
-            block = []
     return [
         _column(relation, name, named.get(name) or f"attribute {n} of {relation} ({kind}), as {where} declares it")
         for n, (name, kind) in enumerate(attributes, start=1)
