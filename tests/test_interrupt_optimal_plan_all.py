@@ -143,7 +143,9 @@ def test_ctrl_c_at_any_moment_of_an_optimal_plan_all_ends_it_within_seconds(univ
         assert "Traceback" not in noise.sub("", err), err
         assert took < 8, f"try {n}: ended {took:.1f} s after the Ctrl-C"
         last = err.strip().splitlines()[-1]
-        if process.returncode == 0:  # the Ctrl-C came as the command ended: its work is whole
+        # 0, or -2 (the Ctrl-C ended it as Python finalised, its default handler back): it came
+        # as the command ended, and its work is whole.
+        if process.returncode in (0, -signal.SIGINT):
             assert last == f"wrote {written.group(1)} file(s) to {out}/"
         else:
             assert process.returncode == 130, err
