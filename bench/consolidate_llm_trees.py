@@ -196,6 +196,9 @@ def main() -> None:
           f"for nothing it takes in at hand: {sum('nothing it takes in' in w for w in drops)}")
     kept, crossed = (sum(r.order[k] for r in passing) for k in (0, 1))
     print(f"pairs of steps a candidate also has both of: {kept} in the candidate's order, {crossed} the other way round")
+    print(f"pairs of steps against the recipe's instructions (each step matched to a line): "
+          f"{sum(r.out_of_order_before for r in passing)} as built, {sum(r.out_of_order for r in passing)} in the tree; "
+          f"steps matched to a line: {sum(s.instruction is not None for r in passing for s in r.steps)}")
     print(f"candidates passing check as written: {sum(r.candidates_passing for r in results)} of "
           f"{sum(len(r.candidates) for r in results)}")
     print(f"all {len(results)} in {seconds:.1f} s (target: under 10 s)")

@@ -42,6 +42,13 @@ from typing import Any
 import duckdb
 
 from foonkb.check import Candidate, Check, _insert, check_candidates, read_candidate
+from foonkb.consolidate_order import (
+    Instructions,
+    best_line,
+    find_instructions,
+    in_instruction_order,
+    step_words,
+)
 from foonkb.errors import FoonkbError, InputError
 from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
 from foonkb.loader.recipes import Recipe, read_recipe
@@ -122,6 +129,7 @@ class ConsolidatedStep:
     changes: tuple[str, ...] = ()
     unit_id: int | None = None  # the FOON unit it is, for a step bridged from the FOON
     agreement: tuple[Origin, ...] = ()  # every candidate step it is (candidate, step)
+    instruction: int | None = None  # the line of the recipe's instructions it carries out (from 1)
 
     @property
     def source(self) -> str:
@@ -169,6 +177,19 @@ class Consolidation:
     candidates_passing: int = 0  # candidates that pass check as written (with the recipe)
     dropped_foods: tuple[str, ...] = ()  # foods of the candidates the recipe does not list, dropped
     backbone_steps: int = 0  # steps of the backbone candidate as written
+    instructions: Instructions | None = None  # the recipe's instructions, which order the steps
+    out_of_order_before: int = 0  # pairs of steps against the instructions' order before ordering
+
+    @property
+    def out_of_order(self) -> int:
+        """Pairs of the tree's steps (each with an instruction line) where the later step carries
+        out an earlier line: what the tree's needs forbid reordering."""
+        return _out_of_order([s.instruction for s in self.steps])
+
+    def _instruction_text(self, line: int | None) -> str | None:
+        if line is None or self.instructions is None:
+            return None
+        return self.instructions.lines[line - 1]
 
     @property
     def replays(self) -> bool:
@@ -258,6 +279,8 @@ class Consolidation:
         lines.extend(f"candidate {n}: {p}" for n, p in enumerate(self.candidates, start=1))
         lines.extend(f"refused: {r}" for r in self.refused)
         lines.append(f"retrieval: {METHOD}")
+        if self.instructions is not None:
+            lines.append(f"order: the recipe's instructions ({self.instructions.path}), where the steps allow")
         if self.backbone is not None:
             lines.append(f"backbone: candidate {self.backbone}; merged network: {self.network} unit(s)")
         lines.extend(f"merge {m.describe()}" for m in self.merges if m.label != m.name or m.state)
@@ -276,7 +299,8 @@ class Consolidation:
         lines = [f"# {line}" for line in self.header_lines()]
         lines.append("//")
         for step in self.steps:
-            lines.append(f"# {step.source}" + (f" ({'; '.join(step.changes)})" if step.changes else ""))
+            said = f"; instruction {step.instruction}" if step.instruction is not None else ""
+            lines.append(f"# {step.source}{said}" + (f" ({'; '.join(step.changes)})" if step.changes else ""))
             lines.extend(unit_lines(step.inputs, step.motion, step.outputs))
         return "\n".join(lines) + "\n"
 
@@ -329,6 +353,7 @@ class Consolidation:
             "optimal": False,
             "candidates": [{"candidate": n, "path": p} for n, p in enumerate(self.candidates, start=1)],
             "refused": list(self.refused),
+            "instructions": None if self.instructions is None else self.instructions.path,
             "backbone": self.backbone,
             "network_units": self.network,
             "merges": [{"label": m.label, "name": m.name, "state": m.state, "reason": m.reason} for m in self.merges],
@@ -350,6 +375,8 @@ class Consolidation:
                     "agreement": [{"candidate": o.candidate, "step": o.step} for o in s.agreement],
                     "change": s.change,
                     "changes": list(s.changes),
+                    "instruction": s.instruction,
+                    "instruction_text": self._instruction_text(s.instruction),
                     "input_nodes": [object_json(o) for o in s.inputs],
                     "motion_node": s.motion,
                     "output_nodes": [object_json(o) for o in s.outputs],
@@ -398,6 +425,8 @@ class _Case:
     units: list[NetworkUnit] = field(default_factory=list)
     started: float = 0.0
     passing: int = 0
+    instructions: Instructions | None = None
+    lines: dict[Origin, int] = field(default_factory=dict)  # each candidate step's instruction line
 
 
 @dataclass
@@ -415,6 +444,7 @@ class _Build:
     goal: FoonObject | None = None
     check: Check | None = None
     replay: Replay | None = None
+    out_of_order_before: int = 0  # pairs of steps against the instructions' order, as built
 
     @property
     def name(self) -> str:
@@ -512,7 +542,8 @@ class Consolidator:
                 refused.append(str(error))
         if not candidates and not skip_unreadable:
             raise InputError(recipe, None, "none of its candidate trees reads as FOON: there is nothing to consolidate")
-        return _Case(read, [str(p) for p in paths], refused, candidates, started=started)
+        return _Case(read, [str(p) for p in paths], refused, candidates, started=started,
+                     instructions=find_instructions(read.id, paths))
 
     # ---- normalising and merging ------------------------------------------------------------
 
@@ -539,6 +570,16 @@ class Consolidator:
             for origin, motion, inputs, outputs in units:
                 agreement.setdefault(_signature(motion, inputs, outputs), []).append(origin)
             case.units = [NetworkUnit(o, m, i, out, tuple(agreement[_signature(m, i, out)])) for o, m, i, out in units]
+            if case.instructions is not None:  # each candidate step's line: the candidates follow the lines
+                lines = case.instructions.words()
+                previous: dict[int, int | None] = {}
+                for unit in case.units:
+                    line = best_line(step_words(unit.motion, unit.inputs, unit.outputs), lines,
+                                     previous.get(unit.origin.candidate))
+                    line = line if line is not None else previous.get(unit.origin.candidate)
+                    previous[unit.origin.candidate] = line
+                    if line is not None:
+                        case.lines[unit.origin] = line
             self.con.execute(query_text("consolidate/forget.sql"), {"recipe": case.recipe.path})
             _insert(self.con, "consolidate_merges", MERGE_COLUMNS,
                     [(case.recipe.path, m.label, m.name, m.state, m.reason) for m in case.merges.values()])
@@ -658,6 +699,7 @@ class Consolidator:
                 continue
             changes: list[str] = []
             inputs: list[FoonObject] = []
+            mark = len(build.repairs)  # the repairs of this step (a step inserted for it comes before it)
             needed = {o.key for o in required_inputs(unit.inputs, utensils)}
             for obj in unit.inputs:
                 got = supply(obj, unit.origin) if obj.key in needed else obj
@@ -714,7 +756,32 @@ class Consolidator:
             outputs = list(dict.fromkeys(outputs))
             record(ConsolidatedStep(unit.motion, tuple(inputs), tuple(outputs), unit.origin, unit.candidates,
                                     "repaired" if changes else "candidates", tuple(changes), agreement=unit.agreement))
+            build.repairs[mark:] = [replace(r, step=len(build.steps)) if r.step is not None else r for r in build.repairs[mark:]]
         self._reach_dish(build, listed, latest, available, bring)
+        self._order(build)
+
+    def _order(self, build: _Build) -> None:
+        """The steps in a topological order of the tree that prefers the lowest instruction line
+        (``foonkb/consolidate_order.py``), each step given its line; the dish's step stays last,
+        and the repairs' step numbers follow their steps."""
+        case, steps = build.case, build.steps
+        if case.instructions is None or not steps:
+            return
+        lines = case.instructions.words()
+        numbered = [case.lines.get(s.origin) if s.origin is not None else
+                    best_line(step_words(s.motion, s.inputs, s.outputs), lines, None) for s in steps]
+        made = [{o.key for o in s.outputs if not o.is_bare_tool} for s in steps]
+        used = [{o.key for o in s.inputs} for s in steps]
+
+        def needs(j: int, i: int) -> bool:  # j takes in an object i makes (availability only grows)
+            return bool(used[j] & made[i])
+
+        order = in_instruction_order(numbered, needs, len(steps) - 1 if build.goal is not None else -1)
+        build.out_of_order_before = _out_of_order(numbered)
+        position = {old: new for new, old in enumerate(order)}
+        build.steps = [replace(steps[i], instruction=numbered[i]) for i in order]
+        build.repairs = [replace(r, step=position[r.step - 1] + 1) if r.step is not None and r.step - 1 in position else r
+                         for r in build.repairs]
 
     def _reach_dish(self, build: _Build, listed, latest, available, bring) -> None:  # type: ignore[no-untyped-def]
         """Every listed ingredient into the dish: one that never reaches it goes in at the last step."""
@@ -843,8 +910,14 @@ class Consolidator:
             case.recipe, tuple(case.paths), tuple(case.refused), merges, network, best.backbone, tuple(best.steps), best.goal,
             tuple(best.brought.values()), tuple(best.repairs), best.replay, best.check, self.kitchen,
             time.perf_counter() - case.started, case.passing, tuple(dict.fromkeys(best.dropped)),
-            len(case.candidates[best.backbone].steps),
+            len(case.candidates[best.backbone].steps), case.instructions, best.out_of_order_before,
         )
+
+
+def _out_of_order(lines: Sequence[int | None]) -> int:
+    """Pairs of steps (each with a line) where the later step carries out an earlier line."""
+    known = [x for x in lines if x is not None]
+    return sum(a > b for i, a in enumerate(known) for b in known[i + 1:])
 
 
 def _signature(motion: str, inputs: Sequence[FoonObject], outputs: Sequence[FoonObject]) -> tuple[object, ...]:
