@@ -2,8 +2,8 @@
 
 A recipe's instructions (``llm-trees/instructions/ID.txt``: one numbered line each) say in what
 order a cook does things; a candidate's steps follow them. Each step is matched to the line it
-carries out by its words (its motion and its objects' labels against the line's words, as stems:
-``sliced`` and ``slices`` are ``slice``), and the steps are then emitted in a topological order
+carries out by its words (its motion, counted twice, and its objects' labels against the line's
+words, as stems: ``sliced`` and ``slices`` are ``slic``), and the steps are then emitted in a topological order
 of the tree that prefers the lowest line: a step comes after every step it needs, and, among the
 steps whose needs are met, the one with the lowest line (then the one found first) comes next.
 """
@@ -85,27 +85,29 @@ def words(text: str) -> set[str]:
     return {stem(w) for w in re.findall(r"[a-z]+", text.lower()) if w not in STOP}
 
 
-def step_words(motion: str, inputs: Sequence[FoonObject], outputs: Sequence[FoonObject]) -> set[str]:
-    """What a step says: its motion (and the verbs recipes use for it), its objects' labels and
-    containers, and the ingredients it puts into something (in an output, in no input)."""
-    said = words(motion.replace("-", " ")) | {stem(w) for w in MOTION_WORDS.get(motion, ())}
+def step_words(motion: str, inputs: Sequence[FoonObject], outputs: Sequence[FoonObject]) -> dict[str, int]:
+    """What a step says, each word with its weight: its motion and the verbs recipes use for it
+    (2: the action a line names), its objects' labels and containers, and the ingredients it puts
+    into something (in an output, in no input) (1)."""
+    said: dict[str, int] = {}
     for obj in (*inputs, *outputs):
-        said |= words(obj.label)
-        if obj.container:
-            said |= words(obj.container)
+        for w in words(obj.label) | (words(obj.container) if obj.container else set()):
+            said[w] = 1
     had = {x for obj in inputs for x in obj.ingredients}
     for obj in outputs:
         for x in obj.ingredients:
             if x not in had:
-                said |= words(x)
+                said.update(dict.fromkeys(words(x), 1))
+    for w in words(motion.replace("-", " ")) | {stem(w) for w in MOTION_WORDS.get(motion, ())}:
+        said[w] = 2
     return said
 
 
-def best_line(said: set[str], lines: Sequence[set[str]], after: int | None) -> int | None:
-    """The line (from 1) sharing the most words with the step; on a tie the first at or after
+def best_line(said: dict[str, int], lines: Sequence[set[str]], after: int | None) -> int | None:
+    """The line (from 1) sharing the most words with the step (by weight); on a tie the first at or after
     ``after`` (the line of the candidate's previous step), else the last before it; None when no
     line shares a word."""
-    scores = [len(said & line) for line in lines]
+    scores = [sum(weight for w, weight in said.items() if w in line) for line in lines]
     top = max(scores, default=0)
     if top == 0:
         return None

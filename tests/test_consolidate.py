@@ -346,7 +346,7 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     assert (sum(len(r.steps) for r in passing), sum(r.from_candidates for r in passing)) == (140, 139)
     assert {r.recipe.id: r.from_foon for r in passing if r.from_foon} == {"033ad64d65": 1}
     assert (sum(r.order[0] for r in passing), sum(r.order[1] for r in passing)) == (500, 18)
-    assert (sum(r.out_of_order_before for r in passing), sum(r.out_of_order for r in passing)) == (59, 53)
+    assert (sum(r.out_of_order_before for r in passing), sum(r.out_of_order for r in passing)) == (49, 43)
     smoothie = next(r for r in passing if r.recipe.id == "00a9331933")
     assert {"banana (peeled)", "mango (blended, mashed) in [blender]"} <= {o.describe() for o in smoothie.brought}
     lowest = min(passing, key=lambda r: r.share_from_candidates)

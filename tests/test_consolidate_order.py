@@ -11,6 +11,7 @@ import json
 from pathlib import Path
 
 import pytest
+from foonkb.loader.model import FoonObject
 
 import foonkb
 from foonkb.consolidate_order import (
@@ -18,6 +19,7 @@ from foonkb.consolidate_order import (
     in_instruction_order,
     read_instructions,
     stem,
+    step_words,
     words,
 )
 
@@ -138,9 +140,14 @@ def test_words_stems_and_the_lowest_line_first() -> None:
         "slic", "slic", "slic", "chop", "chop", "berry", "tomato"]
     assert words("Slice the tomatoes, and add them") == {"slic", "tomato", "add"}
     lines = [words("Slice the cucumber."), words("Slice the tomato."), words("Slice the tomato again.")]
-    assert best_line(words("slice tomato"), lines, None) == 2
-    assert best_line(words("slice tomato"), lines, 3) == 3  # a tie: at or after the previous step's line
-    assert best_line(words("pour milk"), lines, None) is None
+    said = step_words("slice", [FoonObject("tomato", ("whole",))], [FoonObject("tomato", ("sliced",))])
+    assert said == {"slic": 2, "tomato": 1}
+    assert best_line(said, lines, None) == 2
+    assert best_line(said, lines, 3) == 3  # a tie: at or after the previous step's line
+    assert best_line({"pour": 2, "milk": 1}, lines, None) is None
+    # the motion counts twice: sprinkling almonds is line 2, not the line with the glass and the drink
+    said = step_words("sprinkle", [FoonObject("drink", (), (), "glass"), FoonObject("almond")], [FoonObject("drink", (), ("almond",), "glass")])
+    assert best_line(said, [words("Pour the drink into a glass."), words("Sprinkle some almonds on top.")], 1) == 2
     # 0 and 1 free; 2 needs 0; 3 (the dish) last: 1 has the lowest line, and 2 takes it from nothing
     assert in_instruction_order([2, 1, None, 3], lambda j, i: (j, i) == (2, 0), 3) == [1, 0, 2, 3]
 
