@@ -28,9 +28,10 @@ from __future__ import annotations
 
 import contextlib
 import json
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import duckdb
 
@@ -39,6 +40,9 @@ from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
 from foonkb.loader.recipes import Recipe, read_recipe
 from foonkb.query import transpose, unnest_select
 from foonkb.resources import query_text, rules_dir
+
+if TYPE_CHECKING:
+    from foonkb.validate import Kitchen
 
 RULES = ("used-unmade", "not-brought", "unseen-state-change", "unknown-motion", "never-reaches")
 OUTPUTS = ("used_unmade", "not_brought", "unseen_change", "unknown_motion", "never_reaches")
@@ -83,6 +87,10 @@ def _body(defect: Defect) -> str:
     if defect.rule == "used-unmade":
         if not defect.recipe:
             return f"{shown}: used, but no earlier step makes it and the kitchen does not hold it (no recipe given)"
+        if defect.detail == "listed":
+            return (f"{shown}: used, but no earlier step makes it and the kitchen does not hold it; the recipe lists "
+                    f"{defect.object.label if defect.object else ''}, and the cook brings it only as listed "
+                    "(no processed state the recipe does not name, in no container)")
         return f"{shown}: used, but no earlier step makes it, the kitchen does not hold it and the recipe does not list it"
     if defect.rule == "not-brought":
         return f"{shown}: holds {defect.detail}, which no input of the step brings"
@@ -141,13 +149,9 @@ def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candid
     names = [c.path for c in candidates]
     if len(set(names)) != len(names):
         raise InputError(next(n for n in names if names.count(n) > 1), None, "given twice: check each tree once")
-    objects = _load_facts(con, candidates, kitchen_from_database(con).keys)
+    objects = _load_facts(con, candidates, kitchen_from_database(con))
     if not same_kb:
-        kb_transitions = _run("transitions.dl", con)  # the knowledge base's own units
-        try:
-            con.execute(f"create or replace temp table check_kb_transition as {kb_transitions.named_select('state_transition')}")
-        finally:
-            _drop(con, kb_transitions)
+        kb_transition_model(con)
     tree_changes = _run("transitions.dl", con, unit_input="check_inputs", unit_output="check_outputs",
                         object="check_objects", object_state="check_object_states")
     try:
@@ -158,7 +162,8 @@ def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candid
     found = _run(
         "check.dl", con, step="check_steps", unit_input="check_inputs", unit_output="check_outputs",
         object="check_objects", object_state="check_object_states", object_ingredient="check_object_ingredients",
-        listed="check_listed", kitchen="check_kitchen", kb_motion="check_kb_motion",
+        listed="check_listed", listed_state="check_listed", kitchen="check_kitchen", kitchen_form="check_kitchen_forms",
+        kb_motion="check_kb_motion",
         kb_transition="check_kb_transition", step_change="check_step_change",
     )
     try:
@@ -170,13 +175,59 @@ def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candid
     hints = _hints(con, rows, objects) if hints else {}
     by_tree: dict[str, list[Defect]] = {c.path: [] for c in candidates}
     with_recipe = {c.path for c in candidates if c.recipe is not None}
+    listed = {c.path: {i.object for i in c.recipe.ingredients} for c in candidates if c.recipe is not None}
     for tree, step, line, motion, rule, object_id, detail in rows:
         obj = objects[object_id] if object_id is not None else None
+        if rule == "used-unmade" and obj is not None and obj.label in listed.get(tree, ()):
+            detail = "listed"  # the cook would bring it, were it raw and as listed
         hint = hints.get((tree, rule, obj.label if obj is not None else detail))
         by_tree[tree].append(Defect(tree, step, line, motion, rule, obj, detail, hint, tree in with_recipe))
     return [
         Check(c.path, c.recipe.path if c.recipe else None, len(c.steps), tuple(by_tree[c.path])) for c in candidates
     ]
+
+
+def kb_transition_model(con: duckdb.DuckDBPyConnection) -> None:
+    """The knowledge base's own transition model (``rules/transitions.dl`` on its units), kept as
+    the temporary table ``check_kb_transition(label, from, to)``."""
+    kb_transitions = _run("transitions.dl", con)
+    try:
+        con.execute(f"create or replace temp table check_kb_transition as {kb_transitions.named_select('state_transition')}")
+    finally:
+        _drop(con, kb_transitions)
+
+
+@dataclass(frozen=True)
+class CookBrings:
+    """What the cook brings to a recipe, as ``rules/check.dl``'s ``brought`` has it: a raw listed
+    ingredient as the recipe lists it (a single food whose label the recipe lists, in no container,
+    in no processed state the recipe does not name for it and the kitchen does not hold it in)."""
+
+    listed: dict[str, frozenset[str]]  # label -> the states the recipe lists it in
+    processed: frozenset[str]  # states some unit of the knowledge base makes from another state
+    forms: frozenset[tuple[str, str]]  # (label, state): the kitchen holds the single food so
+
+    @classmethod
+    def of(cls, con: duckdb.DuckDBPyConnection, recipe: Recipe, kitchen: Kitchen) -> CookBrings:
+        """From the transition model on ``con`` (:func:`kb_transition_model` made it)."""
+        listed: dict[str, set[str]] = {}
+        for i in recipe.ingredients:
+            listed.setdefault(i.object, set()).update([i.state] if i.state else [])
+        processed = frozenset(r[0] for r in con.execute(query_text("check/processed.sql")).fetchall())
+        return cls({k: frozenset(v) for k, v in listed.items()}, processed, kitchen_forms(kitchen))
+
+    def raw_state(self, label: str, state: str) -> bool:
+        return state in self.listed.get(label, ()) or state not in self.processed or (label, state) in self.forms
+
+    def brings(self, obj: FoonObject) -> bool:
+        return (obj.label in self.listed and not obj.ingredients and obj.container is None
+                and all(self.raw_state(obj.label, s) for s in obj.states))
+
+
+def kitchen_forms(kitchen: Kitchen) -> frozenset[tuple[str, str]]:
+    """(label, state): the kitchen holds a single food ``label`` (no ingredients) in that state."""
+    return frozenset((o.label, s) for o in kitchen.objects if not o.ingredients and o.label not in kitchen.utensils
+                     for s in o.states)
 
 
 def _run(program: str, con: duckdb.DuckDBPyConnection, **inputs: str):  # type: ignore[no-untyped-def]
@@ -199,7 +250,7 @@ def _insert(con: duckdb.DuckDBPyConnection, table: str, columns: Sequence[tuple[
         con.execute(f"insert into {table} select {unnest_select(columns)}", transpose(rows, len(columns)))
 
 
-def _load_facts(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate], kitchen: Iterable[ObjectKey]) -> dict[int, FoonObject]:
+def _load_facts(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate], kitchen: Kitchen) -> dict[int, FoonObject]:
     """Fill the check_* tables with the candidates; the objects by the ids given them."""
     con.execute(query_text("check/tables.sql"))
     ids: dict[ObjectKey, int] = {}
@@ -223,8 +274,9 @@ def _load_facts(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate],
                 for position, object_id in enumerate(dict.fromkeys(number(obj) for obj in side)):
                     rows.append((unit_id, position, object_id))
         if recipe is not None:
-            listed.extend((candidate.path, i.object, i.state, i.line) for i in recipe.ingredients)
-    held = set(kitchen)
+            listed.extend((candidate.path, i.object, i.state or "", i.line) for i in recipe.ingredients)
+    held = set(kitchen.keys)
+    forms = sorted(kitchen_forms(kitchen))
     _insert(con, "check_trees", [("tree", "VARCHAR"), ("path", "VARCHAR"), ("recipe", "VARCHAR")], trees)
     _insert(con, "check_steps", [("unit_id", "INTEGER"), ("tree", "VARCHAR"), ("number", "INTEGER"),
                                  ("motion", "VARCHAR"), ("line", "INTEGER")], steps)
@@ -238,6 +290,7 @@ def _load_facts(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate],
             [(i, p, x) for i, o in objects.items() for p, x in enumerate(o.ingredients)])
     _insert(con, "check_listed", [("tree", "VARCHAR"), ("label", "VARCHAR"), ("state", "VARCHAR"), ("line", "INTEGER")], listed)
     _insert(con, "check_kitchen", [("object_id", "INTEGER")], [(i,) for i, o in objects.items() if o.key in held])
+    _insert(con, "check_kitchen_forms", [("label", "VARCHAR"), ("state", "VARCHAR")], forms)
     return objects
 
 

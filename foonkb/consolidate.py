@@ -41,7 +41,15 @@ from typing import Any
 
 import duckdb
 
-from foonkb.check import Candidate, Check, _insert, check_candidates, read_candidate
+from foonkb.check import (
+    Candidate,
+    Check,
+    CookBrings,
+    _insert,
+    check_candidates,
+    kb_transition_model,
+    read_candidate,
+)
 from foonkb.consolidate_order import (
     Instructions,
     best_line,
@@ -472,6 +480,7 @@ class Consolidator:
         self.kitchen = kitchen_from_database(con)
         self.motions = {m: rate for m, rate in con.execute(query_text("consolidate/motions.sql")).fetchall()}
         self.cost = self._costs(motion_cost)
+        kb_transition_model(con)  # what the cook brings, and check's unseen state changes
         con.execute(query_text("adapt/setup.sql"))
         con.execute(query_text("consolidate/tables.sql"))
         con.execute(query_text("consolidate/names.sql"))
@@ -510,7 +519,7 @@ class Consolidator:
             given = [c for _, c in raw] if round_number == 0 else []
             checks = check_candidates(
                 self.con, given + [Candidate(b.name, tuple(self._occurrences(b)), b.case.recipe) for b in pending],
-                hints=False, same_kb=round_number > 0,  # the first computes the knowledge base's transition model
+                hints=False, same_kb=True,  # the knowledge base's transition model, made when the consolidator was
             )
             for (case, _), result in zip(raw, checks[:len(given)]):
                 case.passing += result.ok
@@ -627,8 +636,10 @@ class Consolidator:
             available.add(obj.key)
             latest.setdefault(obj.label, obj)
 
+        cook = CookBrings.of(self.con, case.recipe, self.kitchen)
+
         def broughtable(obj: FoonObject) -> bool:
-            return not obj.ingredients and obj.label in listed
+            return cook.brings(obj)
 
         def supply(obj: FoonObject, consumer: Origin) -> FoonObject | None:
             """What stands for an input: itself (at hand, brought, or made by a unit inserted
@@ -638,7 +649,7 @@ class Consolidator:
             if broughtable(obj):
                 bring(obj)
                 return obj
-            unit = self._producer(case, obj, consumer, available, listed, build)
+            unit = self._producer(case, obj, consumer, available, cook, build)
             if unit is not None:
                 for x in required_inputs(unit.inputs, utensils):
                     if not at_hand(x):
@@ -653,7 +664,17 @@ class Consolidator:
                     record(ConsolidatedStep(step.motion, step.inputs, step.outputs, None, (), "foon",
                                             (f"bridged from the FOON: it makes {obj.describe()}",), step.unit_id))
                 return obj
-            unlisted_food = obj.label not in utensils and not obj.ingredients  # listed ones are brought
+            if obj.label in listed and not obj.ingredients:  # a listed food nothing makes so: as the cook brings it
+                raw = replace(obj, states=tuple(s for s in obj.states if cook.raw_state(obj.label, s)) or
+                              ((listed[obj.label].state,) if listed[obj.label].state else ()), container=None)
+                if cook.brings(raw):
+                    if not at_hand(raw):
+                        bring(raw)
+                    build.repairs.append(Repair(number(), f"takes {raw.describe()} for {obj.describe()}",
+                                                "no step makes the latter, and the cook brings a listed food only raw, "
+                                                "as the recipe lists it, in no container"))
+                    return raw
+            unlisted_food = obj.label not in utensils and not obj.ingredients
             stand = latest.get(obj.label) or next(iter(self.kitchen_by_label.get(obj.label, ())), None)
             if unlisted_food and stand is not None and stand.key in self.kitchen.keys:
                 stand = None  # a food the recipe does not list is not fetched from the kitchen for it
@@ -823,7 +844,7 @@ class Consolidator:
         build.goal = dish
 
     def _producer(self, case: _Case, obj: FoonObject, consumer: Origin, available: set[ObjectKey],
-                  listed: dict[str, Any], build: _Build) -> NetworkUnit | None:
+                  cook: CookBrings, build: _Build) -> NetworkUnit | None:
         """A unit of the merged network (not the backbone's own) that makes ``obj`` from what is at
         hand or brought: the one most candidates agree on, then the cheapest motion."""
         found = []
@@ -833,7 +854,7 @@ class Consolidator:
             if obj.key not in {o.key for o in unit.outputs} or unit.motion not in self.motions:
                 continue
             needed = required_inputs(unit.inputs, self.kitchen.utensils)
-            if all(x.key in available or (not x.ingredients and x.label in listed) for x in needed):
+            if all(x.key in available or cook.brings(x) for x in needed):
                 found.append(unit)
         if not found:
             return None
@@ -885,7 +906,7 @@ class Consolidator:
                        f"{after or '(no state)'}")
                 foods = [o for o in step.outputs if not o.is_bare_tool and o.label not in self.kitchen.utensils]
                 if all(not o.ingredients and o.label in listed for o in foods):
-                    build.drop[step.origin] = why + f"; the cook brings {label} as the step was to make it"
+                    build.drop[step.origin] = why + f"; what it makes of {label} is taken as the cook brings it"
                     asked = True
                 elif (step.origin, defect.object.key) not in build.undo:
                     build.undo[(step.origin, defect.object.key)] = (before, after, why)

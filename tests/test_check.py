@@ -379,20 +379,22 @@ def test_no_candidate_passes_check_against_the_universal_foon(checked) -> None:
             trees[rule] = trees.get(rule, 0) + 1
         for defect in result.defects:
             counts[defect.rule] = counts.get(defect.rule, 0) + 1
-    assert counts == {"used-unmade": 312, "unseen-state-change": 128, "not-brought": 56, "never-reaches": 67, "unknown-motion": 27}
+    assert counts == {"used-unmade": 534, "unseen-state-change": 128, "not-brought": 56, "never-reaches": 67, "unknown-motion": 27}
     assert trees == {"used-unmade": 64, "unseen-state-change": 54, "not-brought": 24, "never-reaches": 36, "unknown-motion": 25}
-    assert min(len(r.defects) for r in results.values()) == 2
+    assert min(len(r.defects) for r in results.values()) == 4
+    # 222 of the used-unmade: a listed food the cook does not bring so (processed, or in a container)
+    assert sum(d.detail == "listed" for r in results.values() for d in r.defects if d.rule == "used-unmade") == 222
     assert sum(1 for r in results.values() for d in r.defects if d.hint) == 86  # "did you mean"
 
 
 def test_the_issues_example_cherries_halved_used_at_the_first_step(checked) -> None:
     results, _, _ = checked
     result = results[str(LLM / "trees/1/02598df179.json")]
-    assert result.lines()[-1] == f"{result.tree}: 9 step(s), 26 defect(s)"
+    assert result.lines()[-1] == f"{result.tree}: 9 step(s), 40 defect(s)"
     assert f"{result.tree}:2: step 1 (pick-and-place): cherries (halved) in [bowl]: used, but no earlier step makes it, " \
         "the kitchen does not hold it and the recipe does not list it; did you mean cherry? [used-unmade]" in result.lines()
     vinegar = results[str(LLM / "trees/1/033ad64d65.json")]
-    assert vinegar.lines()[-1] == f"{vinegar.tree}: 14 step(s), 29 defect(s)"  # the README's example
+    assert vinegar.lines()[-1] == f"{vinegar.tree}: 14 step(s), 33 defect(s)"  # the README's example
     assert f"{vinegar.tree}:290: step 8 (mix): butterthemixtosauce (liquid, mixture) containing {{butter, vinegar}} in [bowl]: " \
         "holds vinegar, which no input of the step brings [not-brought]" in vinegar.lines()
 
@@ -408,11 +410,14 @@ def _key(obj: dict) -> tuple:  # type: ignore[type-arg]
     return (name(obj["label"]), states, ingredients, container or None)
 
 
-def _replay(tree: list, listed: set[str], kitchen: set, utensils: set[str]) -> set[tuple]:  # type: ignore[type-arg]
+def _replay(tree: list, listed: dict[str, set[str]], kitchen: set, utensils: set[str], processed: set[str]) -> set[tuple]:  # type: ignore[type-arg]
     """The independent replay: (rule, step, object key, ingredient) of every used-before-made,
-    not-brought and never-reaches defect, in plain Python over the JSON. An ingredient is brought
-    when an input is it or holds it, or holds a food mixture that held it at an earlier step, or
-    when the step makes a food of that name."""
+    not-brought and never-reaches defect, in plain Python over the JSON. The cook brings a single
+    food the recipe lists (``listed``: label -> the states it lists), in no container, each of its
+    states one the recipe lists for it, or no ``processed`` state, or one the kitchen holds the food
+    in. An ingredient is brought when an input is it or holds it, or holds a food mixture that held
+    it at an earlier step, or when the step makes a food of that name."""
+    forms = {(label, s) for label, states, ingredients, _ in kitchen if not ingredients and label not in utensils for s in states}
     defects = set()
     made: set = set()  # type: ignore[type-arg]
     known: dict[str, set[str]] = {}  # what each food mixture held at some earlier step
@@ -424,7 +429,8 @@ def _replay(tree: list, listed: set[str], kitchen: set, utensils: set[str]) -> s
             stood_for = label in utensils and len(ingredients) == 1 and any(
                 other[0] == ingredients[0] and other[3] == label for other in inputs
             )
-            brought = label in listed and not ingredients
+            brought = label in listed and not ingredients and container is None and all(
+                s in listed[label] or s not in processed or (label, s) in forms for s in states)
             if not (stood_for or key in made or key in kitchen or brought):
                 defects.add(("used-unmade", number, key, None))
         came = {o[0] for o in inputs} | {x for o in inputs for x in o[2]}
@@ -450,13 +456,14 @@ def _replay(tree: list, listed: set[str], kitchen: set, utensils: set[str]) -> s
         more = {x for o in everything if o[0] in reached for x in o[2]} - reached
         reached |= more
         grew = bool(more)
-    defects |= {("never-reaches", None, None, x) for x in listed - reached}
+    defects |= {("never-reaches", None, None, x) for x in set(listed) - reached}
     return defects
 
 
 def test_check_finds_every_defect_an_independent_replay_finds(checked) -> None:
-    results, refused, _ = checked
+    results, refused, con = checked
     recipes = _recipes()
+    processed = {s for (s,) in con.execute("select distinct \"to\" from check_kb_transition where \"from\" <> ''").fetchall()}
     kitchen = {_key(o) for o in json.loads((FOON / "universal/kitchen.json").read_text(encoding="utf-8"))}
     utensils = {line.strip().lower() for line in (FOON / "universal/utensils.txt").read_text(encoding="utf-8").splitlines() if line.strip()}
     compared = 0
@@ -470,8 +477,10 @@ def test_check_finds_every_defect_an_independent_replay_finds(checked) -> None:
         assert well_formed == (str(path) not in refused), path
         if not well_formed:
             continue
-        listed = {i["object"].strip().lower() for i in json.loads(recipes[path.stem].read_text(encoding="utf-8"))["ingredients"]}
-        independent = _replay(tree, listed, kitchen, utensils)
+        listed: dict[str, set[str]] = {}
+        for i in json.loads(recipes[path.stem].read_text(encoding="utf-8"))["ingredients"]:
+            listed.setdefault(i["object"].strip().lower(), set()).update([i["state"].strip().lower()] if i.get("state") else [])
+        independent = _replay(tree, listed, kitchen, utensils, processed)
         found = {
             (d.rule, d.step, d.object.key if d.object is not None else None, d.detail if d.rule != "used-unmade" else None)
             for d in results[str(path)].defects
@@ -480,7 +489,7 @@ def test_check_finds_every_defect_an_independent_replay_finds(checked) -> None:
         assert independent <= found, (path, sorted(independent - found, key=str))
         assert found == independent, (path, sorted(found - independent, key=str))  # and nothing more
         compared += len(independent)
-    assert compared == 312 + 56 + 67
+    assert compared == 534 + 56 + 67
 
 
 def test_the_transition_model_against_the_labs(checked) -> None:
@@ -529,7 +538,7 @@ def test_the_commands_of_docs_llm_trees_run(tmp_path, run, monkeypatch) -> None:
         result = run(*args)
         assert result.exit_code == (1 if "(exit 1)" in command else 0), (command, result.output)
         outputs.append(result.stdout)
-    assert outputs[1].splitlines()[-1].endswith("02598df179.json: 9 step(s), 26 defect(s)")
+    assert outputs[1].splitlines()[-1].endswith("02598df179.json: 9 step(s), 40 defect(s)")
     assert "(17 rows)" in outputs[3]
 
 

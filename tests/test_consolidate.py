@@ -143,6 +143,8 @@ def test_a_candidate_alone_is_repaired_and_says_so(kb, tmp_path) -> None:
     assert result.passes
     assert [(s.motion, s.source) for s in result.steps] == [("mix", "candidate 1")]
     assert [r.text() for r in result.repairs] == [
+        ("step 1: takes tomato (sliced) for tomato (sliced) in [bowl]: no step makes the latter, and the cook brings "
+         "a listed food only raw, as the recipe lists it, in no container"),  # not already in the bowl
         "drops step 2 of candidate 1 (serve): the knowledge base knows no motion 'serve'",
     ]
 
@@ -157,6 +159,8 @@ def test_a_state_glued_to_a_listed_name_and_an_unlisted_food_dropped(kb, tmp_pat
         ("granulatedsalt", "salt", "granulated", "state"),
     ]
     assert [r.text() for r in result.repairs] == [
+        ("step 1: takes tomato (sliced) for tomato (sliced) in [bowl]: no step makes the latter, and the cook brings "
+         "a listed food only raw, as the recipe lists it, in no container"),  # not already in the bowl
         "step 1: drops the input basil (chopped): no step makes it, the kitchen does not hold it and the recipe does not list it",
         ("step 1: drops basil from salad containing {tomato, salt, basil} in [bowl]: "
         "no input of the step brings it and the recipe does not list it"),
@@ -317,7 +321,7 @@ def test_on_a_kb_not_derived_nothing_is_bridged(universal_db) -> None:
         con.close()
     passing = [r for r in results if r.passes]
     assert len(passing) == 17 and sum(r.from_foon for r in results) == 0
-    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (139, 146)
+    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (115, 239)
     assert sum(len(r.lost) for r in passing) == 0
 
 
@@ -342,27 +346,35 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     assert failing.recipe.id == "1c134d8bda" and not failing.steps and len(failing.refused) == 2
     assert sum(len(r.lost) for r in passing) == 0
     assert sum(r.candidates_passing for r in results) == 0
-    assert round(min(r.share_from_candidates for r in passing), 2) == 0.92  # 12 of 13 steps
-    assert (sum(len(r.steps) for r in passing), sum(r.from_candidates for r in passing)) == (140, 139)
-    assert {r.recipe.id: r.from_foon for r in passing if r.from_foon} == {"033ad64d65": 1}
-    assert (sum(r.order[0] for r in passing), sum(r.order[1] for r in passing)) == (500, 18)
-    assert (sum(r.out_of_order_before for r in passing), sum(r.out_of_order for r in passing)) == (49, 43)
+    assert round(min(r.share_from_candidates for r in passing), 2) == 0.75  # 9 of 12 steps
+    assert (sum(len(r.steps) for r in passing), sum(r.from_candidates for r in passing)) == (128, 118)
+    assert {r.recipe.id: r.from_foon for r in passing if r.from_foon} == {
+        "00a9331933": 3, "02598df179": 1, "033ad64d65": 1, "08f04b3cb4": 1, "19d03d9e2b": 1, "2645678af9": 1,
+        "346fbbbeb1": 1, "388ab3ba8c": 1}
+    assert (sum(r.order[0] for r in passing), sum(r.order[1] for r in passing)) == (361, 13)
+    assert (sum(r.out_of_order_before for r in passing), sum(r.out_of_order for r in passing)) == (45, 41)
     smoothie = next(r for r in passing if r.recipe.id == "00a9331933")
-    assert {"banana (peeled)", "mango (blended, mashed) in [blender]"} <= {o.describe() for o in smoothie.brought}
+    # the cook brings only raw listed foods: the banana is peeled and sliced by the FOON's units
+    assert [o.describe() for o in smoothie.brought] == ["yogurt (creamy)", "blueberry (berries)", "mango (halved)"]
+    assert [(s.source, s.outputs[0].describe()) for s in smoothie.steps if s.unit_id is not None] == [
+        ("FOON unit 340", "banana (peeled, whole)"), ("FOON unit 341", "cutting board containing {banana}"),
+        ("FOON unit 342", "banana (sliced) in [cutting board]"),
+    ]
     lowest = min(passing, key=lambda r: r.share_from_candidates)
-    assert (lowest.recipe.id, lowest.from_candidates, len(lowest.steps)) == ("033ad64d65", 12, 13)
-    (bridge,) = [s for s in lowest.steps if s.unit_id is not None]
+    assert (lowest.recipe.id, lowest.from_candidates, len(lowest.steps)) == ("00a9331933", 9, 12)
+    salad = next(r for r in passing if r.recipe.id == "033ad64d65")
+    (bridge,) = [s for s in salad.steps if s.unit_id is not None]
     assert (bridge.source, bridge.outputs[0].describe()) == ("FOON unit 1296", "bowl containing {salt}")
-    assert sum(len(r.repairs) for r in passing) == 144
-    assert sum(s.change == "repaired" for r in passing for s in r.steps) == 47
-    assert sum(r.dropped for r in passing) == 31
+    assert sum(len(r.repairs) for r in passing) == 215
+    assert sum("only raw" in x.why for r in passing for x in r.repairs) == 53
+    assert sum(s.change == "repaired" for r in passing for s in r.steps) == 76
+    assert sum(r.dropped for r in passing) == 36
     drops = [x.why for r in passing for x in r.repairs if x.step is None]
     assert (sum("knows no motion" in w for w in drops), sum("never seen" in w for w in drops),
-            sum("nothing it takes in" in w for w in drops)) == (6, 24, 1)
+            sum("nothing it takes in" in w for w in drops)) == (4, 30, 2)
     brought = [o for r in passing for o in r.brought]
-    assert (len(brought), sum(o.container is not None for o in brought), sum(bool(o.states) for o in brought)) == (78, 49, 77)
-    assert {r.recipe.id: r.unlisted_foods for r in passing if r.unlisted_foods} == {"08f04b3cb4": ["seed"]}
-    salad = next(r for r in passing if r.recipe.id == "033ad64d65")
+    assert (len(brought), sum(o.container is not None for o in brought), sum(bool(o.states) for o in brought)) == (64, 0, 64)
+    assert {r.recipe.id: r.unlisted_foods for r in passing if r.unlisted_foods} == {"00a9331933": ["salt"]}
     assert ("watercress", "watercres", "spelling") in {(m.label, m.name, m.reason) for m in salad.merges}
 
 

@@ -17,7 +17,11 @@ create or replace temp table check_objects (object_id integer, label varchar, co
 create or replace temp table check_object_states (object_id integer, state varchar);
 -- check_object_ingredients(object_id, position, ingredient): the object's ingredients, in order.
 create or replace temp table check_object_ingredients (object_id integer, position integer, ingredient varchar);
--- check_listed(tree, label, state, line): the ingredients the tree's recipe lists (its line in the recipe).
+-- check_listed(tree, label, state, line): the ingredients the tree's recipe lists, in the state it
+-- lists them in ('' for none), and the ingredient's line in the recipe.
 create or replace temp table check_listed (tree varchar, label varchar, state varchar, line integer);
+-- check_kitchen_forms(label, state): the knowledge base's kitchen holds a single food `label`
+-- (no ingredients) in that state: a form the cook may bring the food in.
+create or replace temp table check_kitchen_forms (label varchar, state varchar);
 -- check_kitchen(object_id): the knowledge base's kitchen holds the object (foonkb validate's identity).
 create or replace temp table check_kitchen (object_id integer);
