@@ -35,6 +35,7 @@ from typing import TYPE_CHECKING
 
 import duckdb
 
+from foonkb import comments
 from foonkb.errors import InputError
 from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
 from foonkb.loader.recipes import Recipe, read_recipe
@@ -158,7 +159,10 @@ def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candid
         con.execute(f"create or replace temp table check_step_change as {tree_changes.named_select('state_change')}")
     finally:
         _drop(con, tree_changes)
+    comments.apply(con, comments.rules_comments(_rules("transitions.dl"), ["state_change"], " (foonkb check: on the checked trees' steps)",
+                                                {"state_change": "check_step_change"}))
     con.execute(query_text("check/kb_motion.sql"))
+    comments.apply(con, comments.schema_comments(query_text("check/kb_motion.sql")))
     found = _run(
         "check.dl", con, step="check_steps", unit_input="check_inputs", unit_output="check_outputs",
         object="check_objects", object_state="check_object_states", object_ingredient="check_object_ingredients",
@@ -171,15 +175,14 @@ def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candid
             con.execute(f"create or replace temp table check_{relation} as {found.named_select(relation)}")
     finally:
         _drop(con, found)
+    comments.apply(con, comments.rules_comments(_rules("check.dl"), OUTPUTS, " (foonkb check)", {r: f"check_{r}" for r in OUTPUTS}))
     rows = con.execute(query_text("check/defects.sql")).fetchall()
+    comments.apply(con, comments.schema_comments(query_text("check/defects.sql")))
     hints = _hints(con, rows, objects) if hints else {}
     by_tree: dict[str, list[Defect]] = {c.path: [] for c in candidates}
     with_recipe = {c.path for c in candidates if c.recipe is not None}
-    listed = {c.path: {i.object for i in c.recipe.ingredients} for c in candidates if c.recipe is not None}
     for tree, step, line, motion, rule, object_id, detail in rows:
         obj = objects[object_id] if object_id is not None else None
-        if rule == "used-unmade" and obj is not None and obj.label in listed.get(tree, ()):
-            detail = "listed"  # the cook would bring it, were it raw and as listed
         hint = hints.get((tree, rule, obj.label if obj is not None else detail))
         by_tree[tree].append(Defect(tree, step, line, motion, rule, obj, detail, hint, tree in with_recipe))
     return [
@@ -195,6 +198,8 @@ def kb_transition_model(con: duckdb.DuckDBPyConnection) -> None:
         con.execute(f"create or replace temp table check_kb_transition as {kb_transitions.named_select('state_transition')}")
     finally:
         _drop(con, kb_transitions)
+    comments.apply(con, comments.rules_comments(_rules("transitions.dl"), ["state_transition"], " (foonkb check: on the knowledge base's units)",
+                                                {"state_transition": "check_kb_transition"}))
 
 
 @dataclass(frozen=True)
@@ -230,6 +235,18 @@ def kitchen_forms(kitchen: Kitchen) -> frozenset[tuple[str, str]]:
                      for s in o.states)
 
 
+def _rules(program: str) -> str:
+    return rules_dir().joinpath(program).read_text(encoding="utf-8")
+
+
+def kb_object_ids(con: duckdb.DuckDBPyConnection) -> dict[ObjectKey, int]:
+    """Every object of the knowledge base by its identity (label, states, ingredients, container)."""
+    ids: dict[ObjectKey, int] = {}
+    for object_id, label, states, ingredients, container in con.execute(query_text("consolidate/objects.sql")).fetchall():
+        ids.setdefault(FoonObject(label, tuple(states), tuple(ingredients), container).key, object_id)
+    return ids
+
+
 def _run(program: str, con: duckdb.DuckDBPyConnection, **inputs: str):  # type: ignore[no-untyped-def]
     """``rules/PROGRAM`` evaluated by the embedded engine on ``con``, its ``.input`` relations read
     from the tables named in ``inputs`` (else from the knowledge base, as ``kb.datalog`` reads them)."""
@@ -253,6 +270,8 @@ def _insert(con: duckdb.DuckDBPyConnection, table: str, columns: Sequence[tuple[
 def _load_facts(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate], kitchen: Kitchen) -> dict[int, FoonObject]:
     """Fill the check_* tables with the candidates; the objects by the ids given them."""
     con.execute(query_text("check/tables.sql"))
+    comments.apply(con, comments.schema_comments(query_text("check/tables.sql")))
+    kb_ids = kb_object_ids(con)
     ids: dict[ObjectKey, int] = {}
     objects: dict[int, FoonObject] = {}
     trees, steps, inputs, outputs, listed = [], [], [], [], []
@@ -282,8 +301,9 @@ def _load_facts(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate],
                                  ("motion", "VARCHAR"), ("line", "INTEGER")], steps)
     for table, rows in (("check_inputs", inputs), ("check_outputs", outputs)):
         _insert(con, table, [("unit_id", "INTEGER"), ("position", "INTEGER"), ("object_id", "INTEGER")], rows)
-    _insert(con, "check_objects", [("object_id", "INTEGER"), ("label", "VARCHAR"), ("container", "VARCHAR"), ("text", "VARCHAR")],
-            [(i, o.label, o.container or "", o.describe()) for i, o in objects.items()])
+    _insert(con, "check_objects", [("object_id", "INTEGER"), ("label", "VARCHAR"), ("container", "VARCHAR"), ("text", "VARCHAR"),
+                                   ("kb_object_id", "INTEGER")],
+            [(i, o.label, o.container or "", o.describe(), kb_ids.get(o.key)) for i, o in objects.items()])
     _insert(con, "check_object_states", [("object_id", "INTEGER"), ("state", "VARCHAR")],
             [(i, s) for i, o in objects.items() for s in dict.fromkeys(o.states)])
     _insert(con, "check_object_ingredients", [("object_id", "INTEGER"), ("position", "INTEGER"), ("ingredient", "VARCHAR")],

@@ -21,7 +21,7 @@ is generated from them (``python -m foonkb.schema_doc``).
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Mapping
 
 import duckdb
 
@@ -66,15 +66,16 @@ def schema_comments(schema: str, suffix: str = "") -> list[str]:
     inside: list[str] = []
     for line in schema.splitlines():
         stripped = line.strip()
-        view = re.match(r"create or replace view (\w+) as$", stripped)
+        view = re.match(r"create or replace (view|temp table) (\w+) as$", stripped)
         if view and table is None:
             text, columns = _split(block)
+            kind = "table" if view.group(1) == "temp table" else "view"
             if text:
-                statements.append(f"comment on view {view.group(1)} is {_string(text + suffix)}")
-            statements.extend(_column(view.group(1), c, note) for c, note in columns)
+                statements.append(f"comment on {kind} {view.group(2)} is {_string(text + suffix)}")
+            statements.extend(_column(view.group(2), c, note) for c, note in columns)
             block = []
             continue
-        opened = re.match(r"create (?:or replace )?table (?:if not exists )?(\w+) \($", stripped)
+        opened = re.match(r"create (?:or replace )?(?:temp )?table (?:if not exists )?(\w+) \($", stripped)
         if opened:
             table, inside = opened.group(1), []
             continue
@@ -98,17 +99,21 @@ def schema_comments(schema: str, suffix: str = "") -> list[str]:
     return statements
 
 
-def rules_comments(rules_text: str, tables: Iterable[str], suffix: str = " (foonkb derive)") -> list[str]:
+def rules_comments(rules_text: str, tables: Iterable[str], suffix: str = " (foonkb derive)",
+                   stored_as: Mapping[str, str] | None = None) -> list[str]:
     """``COMMENT ON`` each of ``tables`` that ``rules_text`` declares after ``//`` lines, and on
-    its columns, from the block's ``column NAME: ...`` lines."""
+    its columns, from the block's ``column NAME: ...`` lines; ``stored_as``: relation -> the table
+    it is stored as, when that is not its name (``check_used_unmade``)."""
     wanted = set(tables)
+    renamed = dict(stored_as or {})
     statements = []
     for relation, block in _declarations(rules_text):
         if relation in wanted:
+            table = renamed.get(relation, relation)
             text, columns = _split(block)
             if text:
-                statements.append(f'comment on table "{relation}" is {_string(text + suffix)}')
-            statements.extend(_column(relation, c, note) for c, note in columns)
+                statements.append(f'comment on table "{table}" is {_string(text + suffix)}')
+            statements.extend(_column(table, c, note) for c, note in columns)
     return statements
 
 

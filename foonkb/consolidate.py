@@ -41,12 +41,14 @@ from typing import Any
 
 import duckdb
 
+from foonkb import comments
 from foonkb.check import (
     Candidate,
     Check,
     CookBrings,
     _insert,
     check_candidates,
+    kb_object_ids,
     kb_transition_model,
     read_candidate,
 )
@@ -475,15 +477,16 @@ class Consolidator:
         self._bridges: dict[ObjectKey, tuple[Any, ...] | None] = {}
         self._kb_objects: dict[ObjectKey, int] = {}
         if self.planner is not None:
-            for object_id, label, states, ingredients, container in con.execute(query_text("consolidate/objects.sql")).fetchall():
-                self._kb_objects.setdefault(FoonObject(label, tuple(states), tuple(ingredients), container).key, object_id)
+            self._kb_objects = kb_object_ids(con)
         self.kitchen = kitchen_from_database(con)
         self.motions = {m: rate for m, rate in con.execute(query_text("consolidate/motions.sql")).fetchall()}
         self.cost = self._costs(motion_cost)
         kb_transition_model(con)  # what the cook brings, and check's unseen state changes
         con.execute(query_text("adapt/setup.sql"))
         con.execute(query_text("consolidate/tables.sql"))
+        comments.apply(con, comments.schema_comments(query_text("consolidate/tables.sql")))
         con.execute(query_text("consolidate/names.sql"))
+        comments.apply(con, comments.schema_comments(query_text("consolidate/names.sql")))
         self.kitchen_by_label: dict[str, list[FoonObject]] = {}
         for obj in self.kitchen.objects:
             self.kitchen_by_label.setdefault(obj.label, []).append(obj)

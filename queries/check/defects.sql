@@ -1,7 +1,16 @@
 -- Every defect rules/check.dl found, one row each, in the order `foonkb check` prints them: by
 -- tree, step (the dish last), rule and the object's position in the step. Reads the check_*
--- temporary tables foonkb/check.py made; keeps the rows as check_defects for SQL to ask about:
---   tree, step (null: the dish), line, motion, rule, object_id (null: none), detail
+-- temporary tables foonkb/check.py made; keeps the rows as check_defects for SQL to ask about.
+
+-- One row per defect `foonkb check` found in a tree, in the order it prints them.
+-- column tree: the tree (-> check_trees.tree)
+-- column step: the step's number in the tree, from 1 (null: the dish)
+-- column line: the line of the tree's file the step opens on (null: the dish)
+-- column motion: the step's motion (null: the dish)
+-- column rule: the rule broken: used-unmade, not-brought, unseen-state-change, unknown-motion or never-reaches
+-- column tree_object_id: the object, numbered for this check (-> check_objects.object_id; not objects.object_id; null: none)
+-- column object_id: the knowledge base's object that is the same object (-> objects.object_id; null: it has none, or no object)
+-- column detail: the ingredient (not-brought, never-reaches), the motion (unknown-motion), the change as JSON (unseen-state-change), 'listed' (used-unmade: the recipe lists the food)
 create or replace temp table check_defects as
 with rows as (
     select s.tree, s."number" as step, s.line, s.motion, 'used-unmade' as rule, 1 as rank,
@@ -25,6 +34,10 @@ with rows as (
     from check_never_reaches d
     join (select tree, label, min(line) as first_line from check_listed group by all) l using (tree, label)
 )
-select tree, step, line, motion, rule, object_id, detail from rows
-order by tree, step nulls last, rank, position, detail;
-select * from check_defects;
+select r.tree, r.step, r.line, r.motion, r.rule, r.object_id as tree_object_id, o.kb_object_id as object_id,
+       case when r.rule = 'used-unmade' and exists (
+           select 1 from check_listed l join check_objects x on x.label = l.label
+           where l.tree = r.tree and x.object_id = r.object_id) then 'listed' else r.detail end as detail
+from rows r left join check_objects o on o.object_id = r.object_id
+order by r.tree, r.step nulls last, r.rank, r.position, r.detail;
+select tree, step, line, motion, rule, tree_object_id, detail from check_defects;
