@@ -193,7 +193,13 @@ def main() -> None:
     drops = [x.why for r in passing for x in r.repairs if x.step is None]
     print(f"candidate steps dropped for a motion the KB does not know: {sum('knows no motion' in w for w in drops)}, "
           f"for a state change it never saw: {sum('never seen' in w for w in drops)}, "
-          f"for nothing it takes in at hand: {sum('nothing it takes in' in w for w in drops)}")
+          f"for nothing it takes in at hand: {sum('nothing it takes in' in w for w in drops)}, "
+          f"repeating an earlier step: {sum('it repeats step' in w for w in drops)}")
+    served = [x for r in passing for x in r.repairs if x.what.startswith("serves ")]
+    print(f"dishes served into the vessel a candidate's dish is in and the instructions name: {len(served)}"
+          + "".join(f"; {x.what.split(': ')[0]}" for x in served))
+    splits = [m for r in results for m in r.merges if m.reason == "split"]
+    print(f"glued labels split into known words: {len(splits)}: " + ", ".join(f"{m.label} -> {m.name}" for m in splits))
     kept, crossed = (sum(r.order[k] for r in passing) for k in (0, 1))
     print(f"pairs of steps a candidate also has both of: {kept} in the candidate's order, {crossed} the other way round")
     print(f"pairs of steps against the recipe's instructions (each step matched to a line): "

@@ -33,6 +33,7 @@ units: the planner's tree for that very object from the kitchen, when it has at 
 from __future__ import annotations
 
 import json
+import re
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
@@ -58,6 +59,7 @@ from foonkb.consolidate_order import (
     find_instructions,
     in_instruction_order,
     step_words,
+    words,
 )
 from foonkb.errors import FoonkbError, InputError
 from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
@@ -90,13 +92,15 @@ class Merge:
     label: str  # as a candidate writes it
     name: str  # the name it is read as
     state: str | None  # a state word glued to the name (liquidwater: liquid)
-    reason: str  # exact, spelling, state, empty
+    reason: str  # exact, spelling, state, split, empty
+    words: str | None = None  # split: the known words the label is glued from
 
     def describe(self) -> str:
         why = {
             "exact": "the same name",
             "spelling": "the same spelling apart from spaces and plurals",
             "state": f"a state word glued to the name (state {self.state})",
+            "split": f"the words '{self.words}' glued together, whose last word(s) name {self.name}",
             "empty": "a utensil said to be empty is the bare utensil",
         }[self.reason]
         return f"{self.label} -> {self.name}: {why}"
@@ -366,7 +370,8 @@ class Consolidation:
             "instructions": None if self.instructions is None else self.instructions.path,
             "backbone": self.backbone,
             "network_units": self.network,
-            "merges": [{"label": m.label, "name": m.name, "state": m.state, "reason": m.reason} for m in self.merges],
+            "merges": [{"label": m.label, "name": m.name, "state": m.state, "reason": m.reason, "words": m.words}
+                       for m in self.merges],
             "goal": None if self.goal is None else object_json(self.goal),
             "dish": None,  # no reference dish: the candidates' own
             "ingredients": [self._ingredient_json(i, i.object in reaching) for i in self.recipe.distinct],
@@ -475,6 +480,7 @@ class Consolidator:
         except FoonkbError:
             self.planner = None
         self._bridges: dict[ObjectKey, tuple[Any, ...] | None] = {}
+        self._known_words: frozenset[str] | None = None  # the words a glued label may be split into
         self._kb_objects: dict[ObjectKey, int] = {}
         if self.planner is not None:
             self._kb_objects = kb_object_ids(con)
@@ -490,6 +496,8 @@ class Consolidator:
         self.kitchen_by_label: dict[str, list[FoonObject]] = {}
         for obj in self.kitchen.objects:
             self.kitchen_by_label.setdefault(obj.label, []).append(obj)
+        for found in self.kitchen_by_label.values():  # the plainest first: a bare container, not one holding salt
+            found.sort(key=lambda o: (len(o.ingredients), o.container is not None, len(o.states)))
 
     def _costs(self, path: str | Path | None) -> dict[str, float]:
         """A motion's cost: ``motion_cost.json`` when given (the lab's), else 1 - the KB's success rate."""
@@ -574,6 +582,8 @@ class Consolidator:
             rows = self.con.execute(query_text("consolidate/merges.sql"),
                                     {"asked": sorted(asked), "listed": listed, "states": sorted(states)}).fetchall()
             case.merges = {label: Merge(label, name, state, reason) for label, name, state, reason in rows}
+            for label, merge in self._split_merges(sorted(asked - set(case.merges)), listed).items():
+                case.merges[label] = merge
             units: list[tuple[Origin, str, tuple[FoonObject, ...], tuple[FoonObject, ...]]] = []
             for number, candidate in sorted(case.candidates.items()):
                 for n, step in enumerate(candidate.steps, start=1):
@@ -595,6 +605,41 @@ class Consolidator:
             self.con.execute(query_text("consolidate/forget.sql"), {"recipe": case.recipe.path})
             _insert(self.con, "consolidate_merges", MERGE_COLUMNS,
                     [(case.recipe.path, m.label, m.name, m.state, m.reason) for m in case.merges.values()])
+
+    def _split_merges(self, labels: Sequence[str], listed: Sequence[str]) -> dict[str, Merge]:
+        """Glued labels no other way reads (``butterthemixtosauce``): split into the fewest known
+        words (a noun of the lexicon, a word of a knowledge base's name, or a short word such as
+        ``the``, ``to``; ``queries/consolidate/known_words.sql``), and read as the name that the
+        longest run of words ending with the last spells, the head of the compound
+        (``queries/consolidate/split_names.sql``: the recipe's names first): ``butter the mix to
+        sauce`` is ``sauce``; ``strawberry milkshake``, whose last word names nothing known, stays."""
+        glued = [label for label in labels if GLUED.fullmatch(label)]
+        if not glued:
+            return {}
+        if self._known_words is None:  # read once per run
+            from foonkb.lexicon import wordnet_folder
+
+            found = self.con.execute(query_text("consolidate/known_words.sql"), {"folder": str(wordnet_folder())}).fetchall()
+            self._known_words = frozenset(w for (w,) in found) | frozenset(SHORT_WORDS)
+        known = self._known_words
+        splits = {g: words for g in glued if len(words := _split_words(g, known)) > 1}
+        runs = sorted({" ".join(w[i:j]) for w in splits.values() for i in range(len(w)) for j in range(i + 1, len(w) + 1)})
+        if not runs:
+            return {}
+        names = {run: (name, source) for run, name, source in
+                 self.con.execute(query_text("consolidate/split_names.sql"), {"runs": runs, "listed": list(listed)}).fetchall()}
+        merges = {}
+        for label, words in splits.items():
+            best: tuple[tuple[int, int, int], str] | None = None
+            for i in range(len(words)):  # the runs ending with the last word: the head of the compound
+                named = names.get(" ".join(words[i:]))
+                if named is not None and words[i] not in SHORT_WORDS:
+                    rank = (len(words) - i, -named[1], 0)
+                    if best is None or rank > best[0]:
+                        best = (rank, named[0])
+            if best is not None:
+                merges[label] = Merge(label, best[1], None, "split", " ".join(words))
+        return merges
 
     def _objects(self, case: _Case, objects: Sequence[FoonObject]) -> tuple[FoonObject, ...]:
         return tuple(dict.fromkeys(self._object(case, o) for o in objects))
@@ -716,7 +761,9 @@ class Consolidator:
                     available.add(obj.key)
                     latest[obj.label] = obj
 
-        for unit in (u for u in case.units if u.origin.candidate == build.backbone):
+        backbone = [u for u in case.units if u.origin.candidate == build.backbone]
+        last = backbone[-1] if backbone else None
+        for unit in backbone:
             if unit.origin in build.drop:
                 build.repairs.append(Repair(None, f"drops step {unit.origin.step} of candidate {unit.origin.candidate} ({unit.motion})",
                                             build.drop[unit.origin]))
@@ -778,11 +825,59 @@ class Consolidator:
                     outputs[k] = replace(obj, ingredients=tuple(keep))
             inputs = list(dict.fromkeys(inputs))
             outputs = list(dict.fromkeys(outputs))
+            made = {o.key for o in outputs if not o.is_bare_tool}
+            repeated = next((n for n, s in enumerate(build.steps, start=1) if s.motion == unit.motion and made and
+                             made == {o.key for o in s.outputs if not o.is_bare_tool}), None)
+            if repeated is not None and (unit is not last or repeated == len(build.steps)):
+                del build.repairs[mark:]  # what was done for it is undone with it (steps inserted for it stay)
+                build.repairs.append(Repair(None, f"drops step {unit.origin.step} of candidate {unit.origin.candidate} ({unit.motion})",
+                                            f"it repeats step {repeated}: the same motion making the same objects"))
+                continue
             record(ConsolidatedStep(unit.motion, tuple(inputs), tuple(outputs), unit.origin, unit.candidates,
                                     "repaired" if changes else "candidates", tuple(changes), agreement=unit.agreement))
             build.repairs[mark:] = [replace(r, step=len(build.steps)) if r.step is not None else r for r in build.repairs[mark:]]
         self._reach_dish(build, listed, latest, available, bring)
+        self._serve(build)
         self._order(build)
+
+    def _serve(self, build: _Build) -> None:
+        """The dish into the vessel it is served in, when a candidate's dish is in it and the
+        recipe's instructions name it in a later line than the dish's own vessel (a smoothie
+        poured from the blender into a glass): a last step, by that
+        candidate's last motion, from the dish to it. The vessel is taken in when the kitchen
+        holds it; when it does not, the step takes none in, and the repair says so."""
+        case, goal, utensils = build.case, build.goal, self.kitchen.utensils
+        if case.instructions is None or goal is None or not build.steps:
+            return
+        lines = case.instructions.words()
+        here = goal.label if goal.label in utensils and goal.ingredients else goal.container
+        offered: dict[str, list[NetworkUnit]] = {}
+        for number in sorted(case.candidates):
+            units = [u for u in case.units if u.origin.candidate == number]
+            for obj in (units[-1].outputs if units else ()):
+                vessel = obj.label if obj.label in utensils and obj.ingredients else obj.container
+                if vessel and vessel != here and vessel in utensils:
+                    offered.setdefault(vessel, []).append(units[-1])
+        def last_line(vessel: str | None) -> int:  # the last instruction naming the vessel (0: none)
+            return max((n for n, line in enumerate(lines, start=1) if vessel and words(vessel) <= line), default=0)
+
+        named = {v: last_line(v) for v in offered}
+        named = {v: n for v, n in named.items() if n > last_line(here)}  # named after the dish's own vessel
+        if not named:
+            return
+        vessel = max(named, key=lambda v: (named[v], len(offered[v]), v))
+        unit = offered[vessel][0]
+        bare = FoonObject(vessel)
+        held = bare.key in self.kitchen.keys
+        served = FoonObject(vessel, (), goal.ingredients) if goal.label in utensils else replace(goal, container=vessel)
+        who = ", ".join(str(u.origin.candidate) for u in offered[vessel])
+        said = f"the dish of candidate(s) {who} is in {vessel}, and instruction {named[vessel]} says so"
+        why = said + ("" if held else f"; the knowledge base's kitchen holds no {vessel}, so the step takes none in")
+        build.steps.append(ConsolidatedStep(unit.motion, (goal, bare) if held else (goal,), (served,), None,
+                                            tuple(sorted({u.origin.candidate for u in offered[vessel]})), "added",
+                                            (f"serves the dish into {vessel}",), agreement=tuple(u.origin for u in offered[vessel])))
+        build.repairs.append(Repair(len(build.steps), f"serves {goal.describe()} into {vessel}: {served.describe()}", why))
+        build.goal = served
 
     def _order(self, build: _Build) -> None:
         """The steps in a topological order of the tree that prefers the lowest instruction line
@@ -936,6 +1031,23 @@ class Consolidator:
             time.perf_counter() - case.started, case.passing, tuple(dict.fromkeys(best.dropped)),
             len(case.candidates[best.backbone].steps), case.instructions, best.out_of_order_before,
         )
+
+
+GLUED = re.compile(r"[a-z]{7,}")  # a label that may be words glued together
+SHORT_WORDS = ("the", "to", "of", "in", "and", "with", "into", "on", "for", "a")
+
+
+def _split_words(label: str, known: set[str]) -> list[str]:
+    """``label`` as the fewest known words, glued (the longer last word on a tie); [] if none."""
+    n = len(label)
+    best: list[list[str] | None] = [None] * (n + 1)
+    best[n] = []
+    for i in range(n - 1, -1, -1):
+        for j in range(n, i, -1):  # the longer word first
+            rest = best[j]
+            if rest is not None and label[i:j] in known and (best[i] is None or len(rest) + 1 < len(best[i] or [])):
+                best[i] = [label[i:j], *rest]
+    return best[0] or []
 
 
 def _out_of_order(lines: Sequence[int | None]) -> int:
