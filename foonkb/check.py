@@ -140,17 +140,18 @@ def read_candidate(tree: str | Path, recipe: str | Path | None = None) -> Candid
 
 
 def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate], hints: bool = True,
-                     same_kb: bool = False) -> list[Check]:
+                     same_kb: bool = False, kb_ids: dict[ObjectKey, int] | None = None) -> list[Check]:
     """Check every candidate in one evaluation of ``rules/check.dl`` on ``con``; the facts and the
     defects stay in ``con``'s temporary tables ``check_*`` (``queries/check/tables.sql``).
     ``hints``: say "did you mean" (False: no hint is looked for). ``same_kb``: the knowledge base
-    has not changed since the last check on ``con``, whose transition model is reused."""
+    has not changed since the last check on ``con``, whose transition model is reused. ``kb_ids``:
+    :func:`kb_object_ids` of ``con``, when the caller has it."""
     from foonkb.validate import kitchen_from_database
 
     names = [c.path for c in candidates]
     if len(set(names)) != len(names):
         raise InputError(next(n for n in names if names.count(n) > 1), None, "given twice: check each tree once")
-    objects = _load_facts(con, candidates, kitchen_from_database(con))
+    objects = _load_facts(con, candidates, kitchen_from_database(con), kb_object_ids(con) if kb_ids is None else kb_ids)
     if not same_kb:
         kb_transition_model(con)
     tree_changes = _run("transitions.dl", con, unit_input="check_inputs", unit_output="check_outputs",
@@ -215,11 +216,14 @@ class CookBrings:
     @classmethod
     def of(cls, con: duckdb.DuckDBPyConnection, recipe: Recipe, kitchen: Kitchen) -> CookBrings:
         """From the transition model on ``con`` (:func:`kb_transition_model` made it)."""
+        return cls.for_recipe(recipe, processed_states(con), kitchen_forms(kitchen))
+
+    @classmethod
+    def for_recipe(cls, recipe: Recipe, processed: frozenset[str], forms: frozenset[tuple[str, str]]) -> CookBrings:
         listed: dict[str, set[str]] = {}
         for i in recipe.ingredients:
             listed.setdefault(i.object, set()).update([i.state] if i.state else [])
-        processed = frozenset(r[0] for r in con.execute(query_text("check/processed.sql")).fetchall())
-        return cls({k: frozenset(v) for k, v in listed.items()}, processed, kitchen_forms(kitchen))
+        return cls({k: frozenset(v) for k, v in listed.items()}, processed, forms)
 
     def raw_state(self, label: str, state: str) -> bool:
         return state in self.listed.get(label, ()) or state not in self.processed or (label, state) in self.forms
@@ -227,6 +231,11 @@ class CookBrings:
     def brings(self, obj: FoonObject) -> bool:
         return (obj.label in self.listed and not obj.ingredients and obj.container is None
                 and all(self.raw_state(obj.label, s) for s in obj.states))
+
+
+def processed_states(con: duckdb.DuckDBPyConnection) -> frozenset[str]:
+    """rules/check.dl's ``processed``: the states some unit of the knowledge base makes from another."""
+    return frozenset(r[0] for r in con.execute(query_text("check/processed.sql")).fetchall())
 
 
 def kitchen_forms(kitchen: Kitchen) -> frozenset[tuple[str, str]]:
@@ -267,11 +276,11 @@ def _insert(con: duckdb.DuckDBPyConnection, table: str, columns: Sequence[tuple[
         con.execute(f"insert into {table} select {unnest_select(columns)}", transpose(rows, len(columns)))
 
 
-def _load_facts(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate], kitchen: Kitchen) -> dict[int, FoonObject]:
+def _load_facts(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate], kitchen: Kitchen,
+                kb_ids: dict[ObjectKey, int]) -> dict[int, FoonObject]:
     """Fill the check_* tables with the candidates; the objects by the ids given them."""
     con.execute(query_text("check/tables.sql"))
     comments.apply(con, comments.schema_comments(query_text("check/tables.sql")))
-    kb_ids = kb_object_ids(con)
     ids: dict[ObjectKey, int] = {}
     objects: dict[int, FoonObject] = {}
     trees, steps, inputs, outputs, listed = [], [], [], [], []

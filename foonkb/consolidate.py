@@ -51,6 +51,8 @@ from foonkb.check import (
     check_candidates,
     kb_object_ids,
     kb_transition_model,
+    kitchen_forms,
+    processed_states,
     read_candidate,
 )
 from foonkb.consolidate_order import (
@@ -482,12 +484,14 @@ class Consolidator:
         self._bridges: dict[ObjectKey, tuple[Any, ...] | None] = {}
         self._known_words: frozenset[str] | None = None  # the words a glued label may be split into
         self._kb_objects: dict[ObjectKey, int] = {}
+        self._kb_ids = kb_object_ids(con)  # for check's facts, and the objects a bridge may be planned for
         if self.planner is not None:
-            self._kb_objects = kb_object_ids(con)
+            self._kb_objects = self._kb_ids
         self.kitchen = kitchen_from_database(con)
         self.motions = {m: rate for m, rate in con.execute(query_text("consolidate/motions.sql")).fetchall()}
         self.cost = self._costs(motion_cost)
         kb_transition_model(con)  # what the cook brings, and check's unseen state changes
+        self._processed, self._forms = processed_states(con), kitchen_forms(self.kitchen)
         con.execute(query_text("adapt/setup.sql"))
         con.execute(query_text("consolidate/tables.sql"))
         comments.apply(con, comments.schema_comments(query_text("consolidate/tables.sql")))
@@ -530,7 +534,7 @@ class Consolidator:
             given = [c for _, c in raw] if round_number == 0 else []
             checks = check_candidates(
                 self.con, given + [Candidate(b.name, tuple(self._occurrences(b)), b.case.recipe) for b in pending],
-                hints=False, same_kb=True,  # the knowledge base's transition model, made when the consolidator was
+                hints=False, same_kb=True, kb_ids=self._kb_ids,  # the knowledge base's transition model, made when the consolidator was
             )
             for (case, _), result in zip(raw, checks[:len(given)]):
                 case.passing += result.ok
@@ -684,7 +688,7 @@ class Consolidator:
             available.add(obj.key)
             latest.setdefault(obj.label, obj)
 
-        cook = CookBrings.of(self.con, case.recipe, self.kitchen)
+        cook = CookBrings.for_recipe(case.recipe, self._processed, self._forms)
 
         def broughtable(obj: FoonObject) -> bool:
             return cook.brings(obj)
