@@ -45,6 +45,7 @@ from __future__ import annotations
 
 import functools
 import math
+import signal
 import threading
 import time
 from collections.abc import Callable, Mapping, Sequence
@@ -316,8 +317,6 @@ def solve_interruptibly(control: Any, on_model: Callable[[Any], bool] | None = N
     ``foonkb`` command, whose watcher is told of the solve; at the next callback, or the deadline,
     elsewhere) and is delivered again, to the handler it was meant for, once the solve returned.
     A signal that is ignored stays ignored."""
-    import signal
-
     received: list[int] = []  # a KeyboardInterrupt before the signals are held has nothing to hand on
     try:
         with signals_held(on_signal=lambda _number: control.interrupt()) as received, interrupting(control):
@@ -340,14 +339,36 @@ class _Solver:
         return time.perf_counter() >= self.deadline
 
     def run(self, parts: Sequence[tuple[str, Sequence[int]]], extra: str = "", enumerate_counts: bool = False) -> _Solve:
-        clingo = _clingo()
+        """Ground and solve ``parts``; the clingo ``Control`` is freed with the signals held.
+
+        A Ctrl-C that lands while Python frees a Control (its ``__del__``) is printed as
+        "Exception ignored in: <function Control.__del__>" with a traceback and is lost, so the
+        last reference to it goes inside :func:`signals_held`, and a signal that came meanwhile
+        is raised again once it is freed."""
         arguments = ["--opt-mode=ignore", "--models=0", "--project=project"] if enumerate_counts else ["--opt-mode=opt"]
         messages: list[str] = []  # clingo's own messages, kept off stderr and put into the error
 
         def logger(_code, message: str) -> None:  # type: ignore[no-untyped-def]
             messages.append(" ".join(message.split()))
 
-        control = clingo.Control(arguments + ["--warn=none"], logger=logger)
+        held = [_clingo().Control(arguments + ["--warn=none"], logger=logger)]
+        try:
+            return self._solved(held[0], parts, extra, enumerate_counts, messages)
+        finally:
+            with signals_held() as received:
+                held.clear()  # the Control's __del__ runs here, where a signal is only noted
+            for number in dict.fromkeys(received):
+                signal.raise_signal(number)
+
+    def _solved(
+        self,
+        control: Any,
+        parts: Sequence[tuple[str, Sequence[int]]],
+        extra: str,
+        enumerate_counts: bool,
+        messages: list[str],
+    ) -> _Solve:
+        clingo = _clingo()
         try:
             control.add("base", [], _program_text())
             # The facts go in a block of their own: after the program's last #program line they
@@ -385,6 +406,8 @@ class _Solver:
             raise FoonkbError(f"clingo failed solving rules/{PROGRAM}: {error}") from None
         finally:
             timer.cancel()
+            if timer.is_alive():  # it holds control.interrupt: let it end, so run() frees the Control
+                timer.join()
         finished = not result.interrupted
         exhausted = bool(finished and result.exhausted)
         if not exhausted:

@@ -136,11 +136,9 @@ def test_ctrl_c_at_any_moment_of_an_optimal_plan_all_ends_it_within_seconds(univ
         process = _plan_all(db, out)
         time.sleep(length * (0.25 + 0.75 * n / tries))  # from startup to the last files
         _, err, took = signal_and_wait(process, signal.SIGINT, 30)
-        # Known, left for later: a Ctrl-C that lands while Python frees a clingo Control (its
-        # __del__) is printed by Python as "Exception ignored in: <function Control.__del__ ...>"
-        # with its traceback; the command still ends as below. Any other traceback fails.
-        noise = re.compile(r"Exception ignored in: <function Control\.__del__.*?\nKeyboardInterrupt: ?\n", re.DOTALL)
-        assert "Traceback" not in noise.sub("", err), err
+        # No traceback, nor Python's "Exception ignored in: <function Control.__del__>" of a
+        # Ctrl-C landing as a clingo Control was freed (it is freed with the signals held).
+        assert "Traceback" not in err and "Exception ignored" not in err, err
         assert took < 8, f"try {n}: ended {took:.1f} s after the Ctrl-C"
         last = err.strip().splitlines()[-1]
         # 0, or -2 (the Ctrl-C ended it as Python finalised, its default handler back): it came
