@@ -129,6 +129,14 @@ def staging_prefix(name: str) -> str:
     return f".{name}.{os.getpid()}."
 
 
+def staging(directory: str | os.PathLike[str], name: str, folder: bool = False) -> tuple[str, int]:
+    """A staged output for ``name`` in ``directory`` (:func:`create`, named by
+    :func:`staging_prefix`, ending ``.partial``), after sweeping what a killed command left for
+    that name (:func:`sweep_stale`): what :mod:`foonkb.outputs` writes a file or a folder into."""
+    sweep_stale(directory, name)
+    return create(directory, staging_prefix(name), ".partial", folder=folder)
+
+
 def _alive(pid: int) -> bool:
     if pid == os.getpid():
         return True

@@ -85,8 +85,7 @@ def write_file(path: str | Path, data: bytes, inputs: Iterable[str | Path] = (),
         mode = 0o666 & ~_umask()
     refuse_missing_parent(target, path, option)
     with _named(path):
-        leftovers.sweep_stale(target.parent, target.name)  # what a killed command left for this name
-        partial, descriptor = leftovers.create(target.parent, leftovers.staging_prefix(target.name), ".partial")
+        partial, descriptor = leftovers.staging(target.parent, target.name)
     try:
         with _named(path):
             with os.fdopen(descriptor, "wb") as handle:
@@ -154,8 +153,7 @@ class OutputFolder:
         parent = self.folder.resolve().parent
         refuse_missing_parent(self.folder.resolve(), self.folder, self.option)
         with _named(self.folder):
-            leftovers.sweep_stale(parent, self.folder.name or "out")  # what a killed command left
-            staging, _ = leftovers.create(parent, leftovers.staging_prefix(self.folder.name or "out"), ".partial", folder=True)
+            staging, _ = leftovers.staging(parent, self.folder.name or "out", folder=True)
         self.staging = Path(staging)
         return self
 
