@@ -392,7 +392,7 @@ def test_the_issues_example_cherries_halved_used_at_the_first_step(checked) -> N
     assert f"{result.tree}:2: step 1 (pick-and-place): cherries (halved) in [bowl]: used, but no earlier step makes it, " \
         "the kitchen does not hold it and the recipe does not list it; did you mean cherry? [used-unmade]" in result.lines()
     vinegar = results[str(LLM / "trees/1/033ad64d65.json")]
-    assert vinegar.lines()[-1] == f"{vinegar.tree}: 14 step(s), 29 defect(s)"  # the README's example
+    assert vinegar.lines()[-1] == f"{vinegar.tree}: 14 step(s), 29 defect(s)"  # docs/llm-trees.md's example, "in brief"
     assert f"{vinegar.tree}:290: step 8 (mix): butterthemixtosauce (liquid, mixture) containing {{butter, vinegar}} in [bowl]: " \
         "holds vinegar, which no input of the step brings [not-brought]" in vinegar.lines()
 
@@ -516,7 +516,7 @@ def test_the_commands_of_docs_llm_trees_run(tmp_path, run, monkeypatch) -> None:
     text = (REPO / "docs" / "llm-trees.md").read_text(encoding="utf-8")
     text = text.split("\n# One tree from the candidates")[0]  # consolidate's: tests/test_consolidate.py
     commands = [line for block in re.findall(r"^```sh\n(.*?)^```", text, flags=re.DOTALL | re.MULTILINE) for line in block.splitlines() if line.strip()]
-    assert len(commands) == 4
+    assert len(commands) == 5  # the last: the example of "check and consolidate in brief"
     (tmp_path / "shared").symlink_to(SHARED)
     work = tmp_path / "clone"
     work.mkdir()
@@ -531,6 +531,7 @@ def test_the_commands_of_docs_llm_trees_run(tmp_path, run, monkeypatch) -> None:
         outputs.append(result.stdout)
     assert outputs[1].splitlines()[-1].endswith("02598df179.json: 9 step(s), 26 defect(s)")
     assert "(17 rows)" in outputs[3]
+    assert outputs[4].splitlines()[-1].endswith("033ad64d65.json: 14 step(s), 29 defect(s)")
 
 
 def test_the_planners_own_trees_break_only_where_the_foons_units_do(universal_derived_db, tmp_path) -> None:

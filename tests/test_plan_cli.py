@@ -197,13 +197,13 @@ def test_stats_as_json_and_csv_for_pipes(run, sample_derived_db):
     assert [line.split()[-1] for line in table.splitlines()] == [str(v) for v in as_json[0].values()]
 
 
-def test_the_readme_lists_every_key_of_plans_json(run, sample_derived_db):
-    """The README's list of plan -f json's keys is complete and holds nothing plan does not
+def test_docs_planning_lists_every_key_of_plans_json(run, sample_derived_db):
+    """docs/planning.md's list of plan -f json's keys is complete and holds nothing plan does not
     write: a tree, a dish that cannot be made, a plan with a human helper (and the bound of an
     optimum not proven, written where answer.py names it)."""
     from conftest import REPO
 
-    text = (REPO / "README.md").read_text(encoding="utf-8")
+    text = (REPO / "docs" / "planning.md").read_text(encoding="utf-8")
     listed = text[text.index("`json` (`{\"goal\""):text.index("so `validate` reads it back")]
     documented = set(re.findall(r'"([a-z_]+)"', listed))
     seen: set[str] = set()

@@ -67,7 +67,7 @@ def test_needs_knife_counts_the_trees_plan_gives_on_the_universal_foon(run, univ
     assert "whipped cream" not in planned and "fried rice" not in planned  # no tree: the kitchen cannot make them
     con = duckdb.connect(str(universal_derived_db), read_only=True)
     try:
-        assert con.execute(CLOSURE_KNIFE).fetchall() == [(25,)]  # what the closure says, the README's other figure
+        assert con.execute(CLOSURE_KNIFE).fetchall() == [(25,)]  # what the closure says, docs/datalog.md's other figure
     finally:
         con.close()
 
@@ -176,15 +176,15 @@ def test_load_counts_the_objects_count_star_gives(run, tmp_path):
     assert (loaded.objects, loaded.objects_in_units) == (51, 50)
 
 
-def test_the_install_hint_of_plan_s_pddl_is_the_readmes_install():
+def test_the_install_hint_of_plan_s_pddl_is_docs_plannings_install():
     from foonkb.pddl import INSTALL_HINT
 
-    readme = (REPO / "README.md").read_text()
+    readme = (REPO / "docs" / "planning.md").read_text()
     assert "pip install -e\n'.[planning]'" in readme or "pip install -e '.[planning]'" in readme
     assert ".venv/bin/pip install -e '.[planning]'" in INSTALL_HINT and "foonkb[planning]" not in INSTALL_HINT
 
 
-# ---- explanations and the README's examples -------------------------------------------------
+# ---- explanations and the examples of docs/api.md and docs/planning.md ----------------------
 
 
 def test_an_explanations_first_line_says_what_to_add(sample_derived_db):
@@ -207,8 +207,8 @@ def test_whipped_creams_explanation_names_an_addition(universal_derived_db):
     )
 
 
-def test_the_readmes_steps_join_is_ordered(sample_derived_db):
-    readme = (REPO / "README.md").read_text()
+def test_the_api_pages_steps_join_is_ordered(sample_derived_db):
+    readme = (REPO / "docs" / "api.md").read_text()
     (query,) = re.findall(r'kb\.sql\("(select s\.step, u\.motion from steps s join units u using \(unit_id\)[^"]*)"\)', readme)
     with foonkb.connect(sample_derived_db, read_only=True) as kb:
         kb.plan("scrambled eggs").to_relation("steps")
