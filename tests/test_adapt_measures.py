@@ -174,8 +174,8 @@ def test_the_summary_counts_trees_and_the_classes_are_data():
     assert {c for k, _, c in terms if k == "motion"} == {"heating", "mixing", "cutting", "transfer", "cracking"}
 
 
-# ---- the 960 Recipe1M recipes on the universal FOON 2022: the figures docs/benchmarks.md and the
-# README state (bench/adapt_quality.py prints them) ----------------------------------------------
+# ---- the 960 Recipe1M recipes on the universal FOON 2022: the figures docs/benchmarks.md and
+# docs/adapt.md state (bench/adapt_quality.py prints them) ----------------------------------------------
 
 TYPES = ("bread", "cake", "drinks", "noodle", "omelette", "rice", "salad", "soup")
 

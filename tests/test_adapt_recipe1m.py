@@ -1,4 +1,4 @@
-"""foonkb adapt on the 960 Recipe1M recipes and the universal FOON 2022: the figures the README
+"""foonkb adapt on the 960 Recipe1M recipes and the universal FOON 2022: the figures docs/adapt.md
 states, and every tree called `replays` replayed again from its FOON text by the validator."""
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ def adapted(tmp_path_factory):
     kb.close()
 
 
-def test_the_summary_the_readme_states(adapted):
+def test_the_summary_docs_adapt_states(adapted):
     _, results = adapted
     rows = {row.type: row for row in summarise(results)}
     everything = rows["all"]
@@ -80,7 +80,7 @@ def test_the_levels_of_detail_the_trees_cover_at(adapted):
     assert Counter(a.detail for a in results) == {3: 5, 2: 1, 1: 851, 0: 103}
 
 
-def test_the_quality_the_readme_states(adapted):
+def test_the_quality_docs_adapt_states(adapted):
     """Issue 21's measures, from the trees: no food from nowhere, no detour, no utensil standing
     in, every substitute with its WordNet reason."""
     kb, results = adapted
@@ -105,7 +105,7 @@ def test_the_quality_the_readme_states(adapted):
     assert substitutes and all(m.reason or m.match in ("exact", "plural", "fixed", "compound") for m in substitutes)
     pairs = {(m.ingredient.object, m.standing_label) for m in substitutes}
     # What the string measures took, and a cook would not: none of it is left. (WordNet does call
-    # sour cream a kind of cream, the README names it among the limits; but the kitchen has cream
+    # sour cream a kind of cream, docs/adapt.md names it among the limits; but the kitchen has cream
     # itself, and another kind stands in only when the ingredient itself cannot be had.)
     assert not pairs & {("vanilla", "vanilla wafer"), ("chicken", "chicken stock"), ("olive", "olive oil"),
                         ("buttermilk", "butter"), ("salsa", "salad"), ("chickpea", "chicken"), ("chili", "chili sauce")}
@@ -154,9 +154,9 @@ def test_coverage_is_what_the_tree_shows(adapted):
         assert adaptation.covers == (all(shown) and not unnamed and reaches)
 
 
-def test_the_transfers_the_readme_names(adapted):
+def test_the_transfers_docs_adapt_names(adapted):
     """How the universal FOON 2022 moves a food, in given states, into a container unchanged
-    (queries/adapt/transfers.sql), as the README quotes it, and the step adapt writes from it."""
+    (queries/adapt/transfers.sql), as docs/adapt.md quotes it, and the step adapt writes from it."""
     kb, results = adapted
     from foonkb.resources import query_text
 

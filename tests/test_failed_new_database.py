@@ -2,7 +2,7 @@
 
 On a full disk DuckDB fails to write a new file's header and left the file behind, empty or of
 4096 bytes; every later load refused it as "not a valid DuckDB database file" until it was deleted
-by hand, though the README says a new file is not created. A real, small tmpfs is the full disk.
+by hand, though docs/loader.md says a new file is not created. A real, small tmpfs is the full disk.
 (A file that was there, the knowledge base a load replaces, stays as it was:
 tests/test_hardening.py, test_loading_onto_a_full_disk_is_one_line_and_keeps_the_old_knowledge_base.)
 """

@@ -85,7 +85,7 @@ def test_every_reachable_goal_meets_each_threshold_exactly_with_no_more_human_st
             if answer.tree.human_steps < baseline:
                 fewer[(threshold, goal)] = (answer.tree.human_steps, baseline)
     # Choosing the tree with the allocation beats handing over steps of the most reliable tree:
-    # macaroni and cheese at both thresholds, macaroni at 0.9 (the README's figures).
+    # macaroni and cheese at both thresholds, macaroni at 0.9 (docs/planning.md's figures).
     assert fewer == {
         (Fraction(1, 2), "macaroni and cheese"): (13, 14),
         (Fraction(9, 10), "macaroni and cheese"): (18, 19),

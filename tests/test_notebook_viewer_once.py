@@ -34,7 +34,7 @@ def test_the_viewer_comes_with_the_first_answer_and_again_when_its_cell_is_rerun
         monkeypatch.setattr(view, "_kernel_cell", lambda cell=cell: (True, cell))
         shown.append(view.notebook_html("t", [view.View("tree", ("x",), data)]).count('type="application/x-foonkb-viewer"'))
     assert shown == [1, 0, 1, 0]
-    assert round(len(view.viewer_element()) / 1e6, 1) == 0.2  # MB, as the README says
+    assert round(len(view.viewer_element()) / 1e6, 1) == 0.2  # MB, as docs/views.md says
     # Outside a kernel: the self-contained page, scripts inline.
     monkeypatch.setattr(view, "_kernel_cell", lambda: (False, None))
     alone = view.notebook_html("t", [view.View("tree", ("x",), data)])

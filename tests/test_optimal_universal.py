@@ -71,7 +71,7 @@ def test_no_greedy_tree_is_smaller_more_reliable_or_leaner(answers):
         assert all(answers["fewest-inputs"][goal].tree.total_inputs <= t.total_inputs for t in trees), goal
 
 
-def test_the_figures_the_readme_states(answers):
+def test_the_figures_docs_planning_states(answers):
     def units(strategy, goal):
         return len(answers[strategy][goal].tree.steps)
 

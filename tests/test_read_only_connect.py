@@ -1,4 +1,4 @@
-"""`foonkb.connect(path, read_only=True)` as the README documents it: reads work, writes are
+"""`foonkb.connect(path, read_only=True)` as docs/api.md documents it: reads work, writes are
 refused with FoonkbError, a missing file is not created, and other processes may read the file
 at the same time while a writer is refused."""
 

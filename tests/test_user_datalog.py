@@ -2,7 +2,7 @@
 
 Inputs come from the knowledge base's tables (matched by name, else by position, types checked at
 the declaration's line); outputs go back as tables, replacing only what an earlier `datalog --db`
-made, marked stale by a later load or derive. The README's five questions give the same rows as
+made, marked stale by a later load or derive. docs/datalog.md's five questions give the same rows as
 their SQL twins, on both engines.
 """
 
@@ -251,7 +251,7 @@ def test_soufflés_recorded_outputs_read_back_through_duckdb():
             assert sorted(recorded) == evaluator.rows(directive.relation), (case, directive.relation)
 
 
-# ---- the README's five questions, on the universal FOON ----------------------------------------
+# ---- docs/datalog.md's five questions, on the universal FOON -----------------------------------
 
 
 @pytest.fixture(scope="module")

@@ -387,8 +387,8 @@ def test_clicking_an_object_shows_it_whole_with_the_steps_around_it(browser, gre
         assert "kind: goal" in text and f"made by step {len(answer.steps)}" in text and "used by step none" in text
 
 
-def test_the_greek_salad_drawing_has_the_size_the_readme_states(greek_salad, tmp_path):
-    """README: the 30-unit tree draws 4595x2421 px (with Debian's Graphviz, as .ci/run installs it)."""
+def test_the_greek_salad_drawing_has_the_size_docs_views_states(greek_salad, tmp_path):
+    """docs/views.md: the 30-unit tree draws 4595x2421 px (with Debian's Graphviz, as .ci/run installs it)."""
     if shutil.which("dot") is None:
         pytest.skip("Graphviz's dot is not installed (apt-get install graphviz; .ci/run installs it)")
     from PIL import Image
