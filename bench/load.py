@@ -3,7 +3,7 @@
 Prints the median wall time of ``repeat`` loads at each scale (copies whose intermediate objects
 are distinct per copy, bench/scaleup.py), the growth ratios 10x/1x and 100x/10x (linear growth:
 10), and the targets of issue 12: 100x in at most 4 s, each ratio at most 11. For comparison it
-also times the Python reference loader (``read_knowledge_base`` + ``load_database``, what
+also times the Python reference loader (``tests/oracle/store.py``'s ``read_knowledge_base`` + ``load_database``, what
 ``foonkb load`` ran before the SQL loader) once at 1x and 10x, and ``load --append`` of the
 bundled sample (``data/``) onto each stored scale: the stored sources are staged again in SQL.
 
@@ -20,10 +20,11 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))  # the reference loader: tests/oracle/
 
 from foonkb.loader import load
-from foonkb.loader.loading import Sidecars, read_knowledge_base
-from foonkb.loader.store import load_database
+from foonkb.loader.loading import Sidecars
+from oracle.store import load_database, read_knowledge_base
 from scaleup import write_scaled_foon
 
 SAMPLE = Path(__file__).resolve().parents[1] / "data"

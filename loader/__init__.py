@@ -12,11 +12,12 @@ Installed as ``foonkb.loader``. Modules, in pipeline order:
 * :mod:`.sidecars` — utensils and motion success rates;
 * :mod:`.recipe_tables` — the lookup tables of recipe adaptation (dish categories, ...);
 * :mod:`.recipes` — recipes given as ingredient lists, the inputs of ``foonkb adapt``;
-* :mod:`.normalise` — identity, deduplication and provenance in Python (the reference;
-  ``queries/load/normalise.sql`` does it for a load);
 * :mod:`.store` — the DuckDB schema (``schema.sql``) and one-transaction writes;
 * :mod:`.facts` — Soufflé ``.facts`` export of the base relations;
 * :mod:`.loading` — the whole load, as ``foonkb load`` runs it.
+
+The Python normaliser and writer the SQL loader is tested against are the test oracle, in
+``tests/oracle/``.
 """
 
 from __future__ import annotations
@@ -29,16 +30,12 @@ from typing import Any
 _PUBLIC = {
     "BASE_TABLES": "store",
     "FACT_RELATIONS": "facts",
-    "KnowledgeBase": "normalise",
     "LoadResult": "loading",
     "Sidecars": "loading",
-    "build_knowledge_base": "normalise",
     "export_facts": "facts",
     "load": "loading",
     "load_into": "loading",
-    "load_database": "store",
     "read_foon_paths": "read",
-    "read_knowledge_base": "loading",
 }
 
 __all__ = sorted(_PUBLIC)  # noqa: PLE0605 -- a list, made from the lazy names above

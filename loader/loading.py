@@ -6,7 +6,6 @@ import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import duckdb
 
@@ -18,7 +17,7 @@ from foonkb.resources import query_text
 from .foon_json import read_object_list
 from .model import FoonObject
 from .progress import step
-from .read import expand_paths, read_foon_paths, stage_foon_paths
+from .read import expand_paths, stage_foon_paths
 from .recipe_tables import (
     DishCategory,
     IngredientMapping,
@@ -42,9 +41,6 @@ from .store import (
     stage_stored,
     write_normalised,
 )
-
-if TYPE_CHECKING:  # the Python normaliser is the SQL loader's reference: imported where it runs
-    from .normalise import KnowledgeBase
 
 # Side files recognised by name in a folder given to `load`; they are not FOON files.
 SIDECAR_NAMES = {
@@ -114,22 +110,6 @@ def not_foon_files(paths: Sequence[str | Path], sidecars: Sidecars) -> set[Path]
     return sidecar_files(sidecars) | {(Path(p) / name).resolve() for p in paths for name in names}
 
 
-def read_knowledge_base(
-    paths: Sequence[str | Path], sidecars: Sidecars, skip_bad_blocks: bool = False, progress: bool = False
-) -> KnowledgeBase:
-    """Parse and normalise everything in Python; touches no database.
-
-    The reference the SQL loader is tested against (``tests/test_loader_sql.py``): the same
-    files give the same tables either way.
-    """
-    from .normalise import build_knowledge_base
-
-    found = find_sidecars(paths, sidecars)
-    sources = read_foon_paths(paths, progress=progress, skip_bad_blocks=skip_bad_blocks, exclude=not_foon_files(paths, found))
-    side = _read_side_files(found, {}, NOTHING_STORED)
-    return build_knowledge_base(sources, **side.__dict__)
-
-
 @dataclass(frozen=True)
 class LoadResult:
     """What a load stored, and the side files it took (given or found in the folders)."""
@@ -166,7 +146,7 @@ def _sidecar_paths(sidecars: Sidecars) -> dict[str, str]:
 
 @dataclass(frozen=True)
 class _SideFiles:
-    """What the side files hold, as build_knowledge_base takes it."""
+    """What the side files hold (the test oracle's normaliser takes them as they are)."""
 
     kitchen: list[tuple[FoonObject, int]]
     goals: list[tuple[FoonObject, int]]

@@ -2,8 +2,8 @@
 
 The database is created from ``schema.sql``. A load fills it from the staging tables in SQL
 (:func:`normalise_staged`, ``queries/load/normalise.sql``, then :func:`write_normalised`,
-``fill.sql``); the Python reference
-(:func:`write_tables`) from a :class:`KnowledgeBase`'s columns, through Arrow.
+``fill.sql``); the Python reference, the test oracle, from its own records
+(``tests/oracle/store.py``).
 A load replaces foonkb's own tables and nothing else: the base tables of ``schema.sql`` and the
 tables ``foonkb derive`` stored (it lists them in ``derivation``), which describe the old
 knowledge base and so go with it. Every other table and view in the file is left alone. If
@@ -23,7 +23,6 @@ import os
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import duckdb
 
@@ -38,7 +37,6 @@ from foonkb.database import (
     record_table_problem,
     relations,
     remove_empty_database,
-    transaction,
 )
 from foonkb.errors import FoonkbError, InputError
 from foonkb.resources import query_text, schema_sql
@@ -46,9 +44,6 @@ from foonkb.resources import query_text, schema_sql
 from .model import FoonObject
 from .recipe_tables import DishCategory, IngredientMapping
 from .stage import insert_columns, transpose
-
-if TYPE_CHECKING:  # the Python normaliser's tables: imported where they are written
-    from .normalise import KnowledgeBase
 
 BASE_TABLES = (
     "sources",
@@ -72,95 +67,6 @@ BASE_TABLES = (
     "sidecars",
 )
 DERIVATION_TABLE = "derivation"  # foonkb derive lists every table it stored here
-
-
-def _columns(kb: KnowledgeBase, sidecars: dict[str, str]) -> dict[str, dict[str, list]]:  # type: ignore[type-arg]
-    """Every base table as a dict of columns, in schema order."""
-    objects = kb.objects
-    in_foon = [i < kb.foon_object_count for i in range(len(objects))]
-    used_motions = {unit.motion for unit in kb.units}
-    motions = sorted(used_motions | set(kb.motion_rates))
-
-    def side(attribute: str, flags: str) -> dict[str, list]:  # type: ignore[type-arg]
-        rows = [
-            (u, p, o, None if f is None else bool(f))
-            for u, unit in enumerate(kb.units)
-            for p, (o, f) in enumerate(zip(getattr(unit, attribute), getattr(unit, flags)))
-        ]
-        return transpose(rows, ("unit_id", "position", "object_id", "in_motion"))
-
-    return {
-        "sources": transpose(
-            [(i, os.path.abspath(s.path), s.form, s.recipe, list(s.urls)) for i, s in enumerate(kb.sources)],
-            ("source_id", "path", "form", "recipe", "urls"),
-        ),
-        "objects": {
-            "object_id": list(range(len(objects))),
-            "label": [o.label for o in objects],
-            "container": [o.container for o in objects],
-            "is_bare_tool": [o.is_bare_tool for o in objects],
-            "in_foon": in_foon,
-        },
-        "object_states": transpose(
-            [(i, p, s) for i, o in enumerate(objects) for p, s in enumerate(o.states)],
-            ("object_id", "position", "state"),
-        ),
-        "object_ingredients": transpose(
-            [(i, p, s) for i, o in enumerate(objects) for p, s in enumerate(o.ingredients)],
-            ("object_id", "position", "ingredient"),
-        ),
-        "motions": {"motion": motions, "success_rate": [kb.motion_rates.get(m) for m in motions]},
-        "units": transpose(
-            [(i, u.motion, len(u.inputs), len(u.outputs)) for i, u in enumerate(kb.units)],
-            ("unit_id", "motion", "n_inputs", "n_outputs"),
-        ),
-        "unit_inputs": side("inputs", "input_flags"),
-        "unit_outputs": side("outputs", "output_flags"),
-        "unit_written": transpose(
-            [
-                (u, side, p, o, None if f is None else bool(f))
-                for u, unit in enumerate(kb.units)
-                for side, objects, flags in (
-                    ("input", unit.written_inputs, unit.written_input_flags),
-                    ("output", unit.written_outputs, unit.written_output_flags),
-                )
-                for p, (o, f) in enumerate(zip(objects, flags))
-            ],
-            ("unit_id", "side", "position", "object_id", "in_motion"),
-        ),
-        "unit_sources": transpose(
-            [
-                (o.unit_id, o.source_id, o.line, o.block, o.motion_tag, o.motion_times, o.starred)
-                for o in kb.occurrences
-            ],
-            ("unit_id", "source_id", "line", "block", "motion_tag", "motion_times", "starred"),
-        ),
-        "kitchen_items": transpose(
-            [(i, k.object_id, in_foon[k.object_id], k.line, k.source) for i, k in enumerate(kb.kitchen)],
-            ("item_id", "object_id", "in_foon", "line", "source"),
-        ),
-        "goals": transpose(
-            [
-                (i, g.object_id, objects[g.object_id].label, in_foon[g.object_id], g.line, g.source)
-                for i, g in enumerate(kb.goals)
-            ],
-            ("goal_id", "object_id", "label", "in_foon", "line", "source"),
-        ),
-        "load_warnings": transpose(
-            [(os.path.abspath(e.path), e.line or 0, "skipped block", e.message) for s in kb.sources for e in s.skipped]
-            + [(os.path.abspath(e.path), e.line or 0, "note", e.message) for s in kb.sources for e in s.notes],
-            ("path", "line", "kind", "message"),
-        ),
-        "dishes": transpose(
-            [
-                (c, p, d.object_id, in_foon[d.object_id], d.line, d.source)
-                for c, (_, dishes) in enumerate(kb.dish_categories)
-                for p, d in enumerate(dishes)
-            ],
-            ("category_id", "position", "object_id", "in_foon", "line", "source"),
-        ),
-        **side_columns(kb.utensils, kb.dish_categories, kb.default_ingredients, kb.ingredient_mappings, sidecars),
-    }
 
 
 def side_columns(
@@ -262,12 +168,6 @@ def refuse_unowned(con: duckdb.DuckDBPyConnection, names: Sequence[str], command
             raise FoonkbError(f"the database has {what}, and {command} stores a table of that name: rename yours")
 
 
-def write_tables(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: dict[str, str] | None = None) -> None:
-    """Replace foonkb's tables by ``kb`` (the caller owns the transaction); leave every other one."""
-    _replace_schema(con)
-    _insert_columns(con, _columns(kb, sidecars or {}))
-
-
 def normalise_staged(con: duckdb.DuckDBPyConnection) -> None:
     """Identity, deduplication and provenance of the staged load (:mod:`.stage`) in SQL
     (``queries/load/normalise.sql``), into temp tables only: it needs no transaction, and run
@@ -318,18 +218,6 @@ def _replace_schema(con: duckdb.DuckDBPyConnection) -> None:
 def _insert_columns(con: duckdb.DuckDBPyConnection, tables: dict[str, dict[str, list]]) -> None:  # type: ignore[type-arg]
     for table, values in tables.items():
         insert_columns(con, table, values)
-
-
-def store(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: dict[str, str], where: str) -> None:
-    """Replace foonkb's tables in the connection's database by ``kb``, all or nothing."""
-    with transaction(con, where):
-        write_tables(con, kb, sidecars)
-
-
-def load_database(kb: KnowledgeBase, db_path: str | Path, sidecars: dict[str, str] | None = None) -> None:
-    """Replace the knowledge base held in ``db_path`` by ``kb``, all or nothing."""
-    with new_or_existing(db_path) as con:
-        store(con, kb, sidecars or {}, str(db_path))
 
 
 @contextlib.contextmanager

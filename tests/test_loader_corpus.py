@@ -7,7 +7,8 @@ import json
 import duckdb
 import pytest
 from conftest import FOON, VECTORS, need_shared
-from foonkb.loader import build_knowledge_base, read_foon_paths
+from foonkb.loader import read_foon_paths
+from oracle.normalise import build_knowledge_base
 
 pytestmark = pytest.mark.slow
 

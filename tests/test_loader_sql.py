@@ -2,7 +2,7 @@
 
 ``foonkb load`` parses FOON text in DuckDB (``queries/load/text_parse.sql``) and normalises in
 DuckDB (``queries/load/normalise.sql``); the Python parser and normaliser (``loader/foon_text.py``,
-``loader/normalise.py``) are the reference. Checked here:
+``tests/oracle/normalise.py``) are the reference. Checked here:
 
 * every folder of the shared corpus gives the same base tables, row for row, both ways;
 * the SQL parser really reads the corpus (it hands back only the files with a bad block, which
@@ -19,18 +19,13 @@ import duckdb
 import pytest
 from conftest import FOON, need_shared
 from foonkb.loader import BASE_TABLES, load
-from foonkb.loader.loading import (
-    Sidecars,
-    find_sidecars,
-    not_foon_files,
-    read_knowledge_base,
-)
+from foonkb.loader.loading import Sidecars, find_sidecars, not_foon_files
 from foonkb.loader.read import expand_paths, read_foon_file
 from foonkb.loader.stage import create_staging, drop_staging, stage_sources
-from foonkb.loader.store import load_database
 from foonkb.loader.text_sql import TextFile, sql_readable, stage_text_files
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from oracle.store import load_database, read_knowledge_base
 
 from foonkb.errors import InputError
 

@@ -1,4 +1,7 @@
-"""Normalisation: identity, deduplication and provenance.
+"""The reference normaliser: identity, deduplication and provenance in Python.
+
+The test oracle of ``queries/load/normalise.sql`` (``tests/test_loader_sql.py``, which loads every
+corpus both ways): ``foonkb load`` does not use it.
 
 Objects are the same when label, state set, ingredient set and container are equal; units are the
 same when motion, input set and output set are equal (``../shared/docs/reference-semantics.md``).
@@ -12,9 +15,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from .model import FoonObject, ObjectKey
-from .read import SourceFile
-from .recipe_tables import DishCategory, IngredientMapping
+from foonkb.loader.model import FoonObject, ObjectKey
+from foonkb.loader.read import SourceFile
+from foonkb.loader.recipe_tables import DishCategory, IngredientMapping
 
 
 @dataclass(frozen=True, slots=True)
@@ -59,7 +62,7 @@ class Listed:
 
 @dataclass
 class KnowledgeBase:
-    """Everything the loader knows, ready for :func:`foonkb.loader.store.load_database`."""
+    """Everything the loader knows, ready for :func:`oracle.store.load_database`."""
 
     objects: list[FoonObject] = field(default_factory=list)
     foon_object_count: int = 0

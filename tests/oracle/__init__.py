@@ -1,0 +1,1 @@
+"""The test oracles: the Python loader and normaliser the SQL loader is checked against."""
