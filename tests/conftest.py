@@ -4,13 +4,18 @@ from __future__ import annotations
 
 import atexit
 import contextlib
+import json
 import os
 import shutil
+import signal
 import subprocess
+import sys
 import tempfile
+import time
 from collections.abc import Iterator
 from pathlib import Path
 
+import duckdb
 import pytest
 from click.testing import CliRunner
 
@@ -143,6 +148,48 @@ def universal_con(universal_derived_db):
     connection = duckdb.connect(str(universal_derived_db), read_only=True)
     yield connection
     connection.close()
+
+
+# ---- the misuse tests' helpers (test_faults_and_signals.py, test_time_limits.py, test_output_safety.py, ...)
+
+FOONKB = Path(sys.executable).parent / "foonkb"
+FOREVER = "n(0).\nn(x + 1) :- n(x).\n.decl n(x:number)\n.output n\n"
+
+
+def interrupt_after(seconds: float, *args: str, cwd: Path | None = None) -> tuple[int, str, float]:
+    """Run foonkb, send it SIGINT after ``seconds``; its exit status, stderr and how long it took to stop."""
+    process = subprocess.Popen([str(FOONKB), *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=cwd)
+    time.sleep(seconds)
+    _, err, took = signal_and_wait(process, signal.SIGINT, 30)
+    return process.returncode, err, took
+
+
+@pytest.fixture
+def small_disk(tmp_path):
+    """A 256 KiB tmpfs: a real full disk."""
+    with mounted_tmpfs(tmp_path / "disk", "size=256k") as mount:
+        yield mount
+
+
+@pytest.fixture
+def kb_folder(tmp_path, sample_derived_db) -> Path:
+    """A folder holding a derived knowledge base and another database beside it."""
+    shutil.copy(sample_derived_db, tmp_path / "kb.duckdb")
+    con = duckdb.connect(str(tmp_path / "other.duckdb"))
+    con.execute("create table precious as select 42 as answer")
+    con.close()
+    return tmp_path
+
+
+def kitchen_folder(tmp_path: Path, foon: str | None = None, kitchen: list | None = None) -> Path:
+    """A folder with a one-unit FOON.txt and a kitchen.json of ``kitchen`` (one item a line, from line 2)."""
+    folder = tmp_path / "kb"
+    folder.mkdir(exist_ok=True)
+    (folder / "FOON.txt").write_text(foon or "//\nO\twater\nS\tcold\nM\tboil\nO\twater\nS\thot\n//\n")
+    water = {"label": "water", "states": ["cold"], "ingredients": [], "container": None}
+    items = kitchen if kitchen is not None else [water]
+    (folder / "kitchen.json").write_text("[\n" + ",\n".join(json.dumps(item) for item in items) + "\n]\n")  # line 2, 3, ...
+    return folder
 
 
 # What makes a test slow here (pytest -m "not slow" leaves them out): the universal FOON loaded

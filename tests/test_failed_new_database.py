@@ -4,7 +4,7 @@ On a full disk DuckDB fails to write a new file's header and left the file behin
 4096 bytes; every later load refused it as "not a valid DuckDB database file" until it was deleted
 by hand, though docs/loader.md says a new file is not created. A real, small tmpfs is the full disk.
 (A file that was there, the knowledge base a load replaces, stays as it was:
-tests/test_hardening.py, test_loading_onto_a_full_disk_is_one_line_and_keeps_the_old_knowledge_base.)
+tests/test_faults_and_signals.py, test_loading_onto_a_full_disk_is_one_line_and_keeps_the_old_knowledge_base.)
 """
 
 from __future__ import annotations

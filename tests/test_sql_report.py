@@ -77,7 +77,7 @@ def test_every_analytics_script_says_what_it_answers_and_runs(run, sample_derive
     assert header.startswith("-- ") and ":" in header
     records = json.loads(sql(run, sample_derived_db, "--file", path, "--format", "json"))
     if path.name == "label_lint.sql":  # the sample's names are clean: no typo found is the answer
-        assert records == []           # (tests/test_newcomer.py checks its 11 rows on the universal FOON)
+        assert records == []           # (tests/test_label_lint.py checks its 11 rows on the universal FOON)
     else:
         assert records, path.name
 
