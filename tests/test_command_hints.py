@@ -119,8 +119,8 @@ def test_load_counts_the_objects_count_star_gives(run, tmp_path):
 def test_the_install_hint_of_plan_s_pddl_is_docs_plannings_install():
     from foonkb.pddl import INSTALL_HINT
 
-    readme = (REPO / "docs" / "planning.md").read_text()
-    assert "pip install -e\n'.[planning]'" in readme or "pip install -e '.[planning]'" in readme
+    page = (REPO / "docs" / "planning.md").read_text()
+    assert "pip install -e\n'.[planning]'" in page or "pip install -e '.[planning]'" in page
     assert ".venv/bin/pip install -e '.[planning]'" in INSTALL_HINT and "foonkb[planning]" not in INSTALL_HINT
 
 

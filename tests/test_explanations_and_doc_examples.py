@@ -34,8 +34,8 @@ def test_whipped_creams_explanation_names_an_addition(universal_derived_db):
 
 
 def test_the_api_pages_steps_join_is_ordered(sample_derived_db):
-    readme = (REPO / "docs" / "api.md").read_text()
-    (query,) = re.findall(r'kb\.sql\("(select s\.step, u\.motion from steps s join units u using \(unit_id\)[^"]*)"\)', readme)
+    page = (REPO / "docs" / "api.md").read_text()
+    (query,) = re.findall(r'kb\.sql\("(select s\.step, u\.motion from steps s join units u using \(unit_id\)[^"]*)"\)', page)
     with foonkb.connect(sample_derived_db, read_only=True) as kb:
         kb.plan("scrambled eggs").to_relation("steps")
         rows = kb.sql(query).fetchall()
