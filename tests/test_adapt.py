@@ -209,6 +209,7 @@ def test_exact_ingredients_keep_the_dishs_tree_unchanged(adapter):
     assert result.goal is not None and result.goal.ingredients == ("egg", "salt")
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_plural_matches_and_an_added_ingredient_comes_in_the_listed_state_when_cheap(adapter):
     # A chopped tomato is one step from the kitchen's, with nothing but the tomato: it is chopped.
     result = adapter.adapt(recipe(("eggs", "cracked"), ("tomatoes", "chopped")))
@@ -233,6 +234,7 @@ def test_a_plural_matches_and_an_added_ingredient_comes_in_the_listed_state_when
     assert result.replays and result.covers and result.covers_as_listed
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_the_kitchens_own_object_stands_in_when_the_listed_state_is_not_cheap(adapter):
     # Nothing makes a pureed tomato; and with no step allowed, not even a chopped one: the
     # kitchen's whole tomato is added as it is (the recipe's state is a preference).
@@ -277,6 +279,7 @@ def test_an_ingredient_needing_more_steps_than_the_bound_is_missing(adapter):
     assert (sauce.how, sauce.note) == (MISSING, "tomato sauce (blended) takes at least 2 steps (more than 1)")
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_substitute_is_the_same_kind_of_food_with_its_reason(adapter):
     result = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("cheddar cheese", "grated")))
     cheddar = next(m for m in result.mappings if m.ingredient.object == "cheddar cheese")
@@ -289,6 +292,7 @@ def test_a_substitute_is_the_same_kind_of_food_with_its_reason(adapter):
     assert result.to_json()["ingredients"][2]["reason"] == cheddar.reason
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_label_only_spelled_alike_is_no_substitute(adapter, kitchen_only):
     # vanilla wafer is a cookie, not vanilla: the old string measures took it.
     result = kitchen_only.adapt(recipe(("egg", "cracked"), ("vanilla", "liquid")))
@@ -323,6 +327,7 @@ def test_an_ingredient_nothing_makes_is_reported_missing_never_assumed(kitchen_o
     assert [m.ingredient.object for m in result.missing] == ["truffle", "saffron"]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_an_unknown_ingredient_is_brought_by_the_cook_and_prepared_as_its_nearest_kind(adapter, kitchen_only):
     """Eggplant is no label of the FOON; WordNet's nearest food the FOON has is tomato (both
     solanaceous vegetables): the cook brings eggplant as the kitchen holds tomato, and the FOON's
@@ -383,6 +388,7 @@ def test_a_fixed_mapping_of_the_knowledge_base_names_the_foons_ingredient(adapte
     assert hows(result)["hen egg"] == (IN_TREE, "fixed", True)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_mutated_rewrite_is_caught_by_the_replay(adapter, monkeypatch):
     """The verdict is the validator's: a rewrite that forgets to make an added ingredient (its
     steps left out) gives a tree that does not replay, and the verdict says so."""
@@ -478,6 +484,7 @@ def test_recipe_ids_that_meet_as_file_names_get_files_of_their_own(run, kb_path,
     assert len(trees) == 3 and "x-2.txt" in trees and "x.txt" in trees
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize(
     ("data", "message"),
     [
@@ -759,6 +766,7 @@ def test_the_command_takes_the_level_asked(run, kb_path, tmp_path):
     assert (strict["covers"], strict["level"], strict["level_asked"]) == (False, 1, 2)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_type_whose_dishes_the_kitchen_cannot_make_takes_the_nearest_dish_of_any_type(adapter):
     result = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), kind="souffle"))
     assert result.dish is not None and result.dish.other_type and result.dish.dish.label == "omelette"
@@ -791,6 +799,7 @@ def test_validate_replays_an_adapted_tree_with_what_the_cook_brings(run, kb_path
     assert refused.exit_code != 0 and f"{bad}:3:" in refused.output and "Traceback" not in refused.output
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_word_wordnet_knows_no_food_by_takes_a_label_it_is_the_last_word_of(adapter):
     """'nut' is a plant's part to WordNet, with no food sense: a pine nut is a kind of nut (English
     names the kind last). vanilla has a food sense of its own, so vanilla wafer never stands for it."""

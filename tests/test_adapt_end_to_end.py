@@ -18,6 +18,7 @@ from foonkb.plan import Planner, Step
 from foonkb.validate import kitchen_from_database
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_an_addition_goes_into_the_pot_on_the_stove_not_onto_the_stove():
     """The mixing step works in a pot on the stove (what it makes for the dish is the pot holding
     the onion, in [stove]): soy sauce is poured into [pot]; it was poured into [stove]."""

@@ -74,6 +74,7 @@ def test_a_soup_with_no_heat_is_raw_food_served():
     assert not salad_measures.no_heat and not salad_measures.raw_served  # a salad needs no heat
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_must_cook_food_after_the_last_heat_is_served_raw():
     """Raw chicken stirred in after the simmer; cooked rice after it is no defect."""
     chicken = O("chicken", ("raw",))
@@ -102,6 +103,7 @@ def test_a_whole_tomato_where_chopped_is_listed():
     assert m.whole == ((1, "tomato"),)  # the carrot is chopped first
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_an_uncracked_egg_into_a_mixture():
     whole, cracked = O("egg", ("whole",)), O("egg", ("cracked",), (), "bowl")
     batter = O("batter", ("mixed",), ("egg", "flour"), "bowl")
@@ -135,6 +137,7 @@ def test_a_lost_ingredient_and_unlisted_food():
     assert m.substitutes == (("vanilla", "vanilla extract", "both kinds of x"),)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_nested_mixtures_and_a_food_changed_reach_the_dish():
     """Oil in a dressing in the salad, and the egg cracked into "egg white and yolk", reach it."""
     dressing = O("dressing", ("mixed",), ("oil", "vinegar"), "bowl")
@@ -151,6 +154,7 @@ def test_nested_mixtures_and_a_food_changed_reach_the_dish():
     assert m.raw_entries == ((1, "egg"),)  # an uncooked egg in a salad with no heat is served raw
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_food_into_the_stove():
     onion = O("onion", ("chopped",))
     on_stove = O("onion", ("chopped",), (), "stove")
@@ -163,6 +167,7 @@ def test_food_into_the_stove():
     assert m.non_vessel == ((0, "onion", "stove"),)  # the pan on the stove is no defect
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_the_summary_counts_trees_and_the_classes_are_data():
     trees = measure_trees([good_soup(), good_soup()], NOT_FOOD)
     summary = summarise(trees)
@@ -205,6 +210,7 @@ def test_the_cook_measures_of_the_960_recipes(tmp_path):
     assert (s.substituting, s.substitute_uses) == (629, 1058)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_tree_written_by_hand_is_measured_as_it_is():
     """A lab recipe's true tree (foonkb.quality.held_out gives steps as UnitOccurrence): a batter
     of raw flour and egg, never baked, takes must-cook food in with no heating step."""

@@ -173,6 +173,7 @@ def test_blocked_joins_goals_on_the_goals_object(universal_con):
     ).fetchone() == (35,)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_plans_goal_with_its_ids_plans_again_and_a_wrong_id_is_refused(run, sample_derived_db):
     goal = _plan_json(run, sample_derived_db, "scrambled eggs")["goal"]
     again = _plan_json(run, sample_derived_db, json.dumps(goal))

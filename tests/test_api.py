@@ -206,6 +206,7 @@ def test_the_planner_stays_warm_while_nothing_changes_and_not_after(tmp_path):
         assert any(o.label == "juicer" for o in kb.planner.kitchen().objects)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_sql_after_a_load_and_derive_with_a_memory_limit(tmp_path):
     """DuckDB 2's fetchone() leaves its result open, and the next relation on the connection then
     fails ('unfinished result from execute()'): the memory limit's check did that, so kb.sql broke
@@ -221,6 +222,7 @@ def test_sql_after_a_load_and_derive_with_a_memory_limit(tmp_path):
         assert kb.sql("select count(*) from goals").fetchall() == [(5,)]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_small_load_runs_on_one_thread_and_every_stage_leaves_the_notebooks_threads(tmp_path, monkeypatch):
     """A fresh load under loader.loading.ONE_THREAD_BELOW bytes runs on one DuckDB thread (its
     small statements cost more on a pool); load, derive and an evaluation stopped at its time
@@ -259,6 +261,7 @@ def test_a_small_load_runs_on_one_thread_and_every_stage_leaves_the_notebooks_th
     con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_derive_leaves_nothing_of_its_own_in_the_notebooks_connection(tmp_path):
     """The evaluation's temp tables (every relation, its deltas), the candidates views and a user
     rule's outputs go with derive's own connection (a cursor) when it ends, stored or stopped at
@@ -287,6 +290,7 @@ def test_derive_leaves_nothing_of_its_own_in_the_notebooks_connection(tmp_path):
         assert kb.plan("tea").status == "valid"  # the derivation before the stopped one stands
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("engine", ENGINES)
 def test_a_notebooks_derive_stops_never_ending_rules_at_its_time_limit(tmp_path, engine):
     """kb.derive(rules=..., time_limit=...) as ``derive --rules --time-limit``: a user's rule that
@@ -317,6 +321,7 @@ def test_a_notebooks_derive_stops_never_ending_rules_at_its_time_limit(tmp_path,
             kb.derive(time_limit=0)  # refused before anything runs, as the command refuses it
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_derive_checkpoints_the_file_while_planning_goes_on(tmp_path):
     """Issue 28: after derive, a knowledge base that opened its file checkpoints it in a thread of
     its own (the write-ahead log empties before close, while plans run); close waits for it, and

@@ -59,6 +59,7 @@ def test_a_json_goal_whose_label_no_object_has_says_so(kb):
     assert str(raised.value) == "goal: no object in the knowledge base is bare 'zzz' (no states, ingredients or container), nor has its label"
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_the_first_five_objects_of_the_label_are_listed_and_the_rest_counted(run, tmp_path):
     import json
 

@@ -72,6 +72,7 @@ def test_a_run_is_timed_only_when_it_writes_the_hundred_trees(tmp_path):
         run_paper_tool(paper_tool_sources(stand_in(tmp_path / "short", searches=3)), FOON / "universal")
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_the_floor_writes_every_table_of_the_finished_knowledge_base(tmp_path):
     """FLOOR, DuckDB's own share of the workload, copies every table of a finished knowledge base
     (here data/'s, loaded and derived) into a new file and times it in stages."""
@@ -97,6 +98,7 @@ def test_the_floor_writes_every_table_of_the_finished_knowledge_base(tmp_path):
     assert tables == 32 and stages["whole process"] >= sum(stages[s] for s in list(stages)[:3])
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_the_replay_of_the_noted_statements_does_the_workloads_work(tmp_path):
     """REPLAY, foonkb's statements alone, runs every statement the workload ran on data/ (noted by
     record_workload, parameters as bound) in a fresh process that imports DuckDB only, and ends with

@@ -43,6 +43,7 @@ def _planned_with_a_knife(db) -> tuple[list[str], int]:
     return knife, sum(1 for a in answers if a.steps)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_needs_knife_counts_the_trees_plan_gives_on_the_sample(run, sample_derived_db):
     planned, with_tree = _planned_with_a_knife(sample_derived_db)
     assert _knife_dishes(run, sample_derived_db) == planned

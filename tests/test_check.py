@@ -110,10 +110,12 @@ def _lines(kb, tmp_path: Path, tree: object, *labels: str) -> list[str]:  # type
     return [line.replace(str(tmp_path) + "/", "") for line in result.lines()]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_clean_candidate_has_no_defect(kb, tmp_path) -> None:
     assert _lines(kb, tmp_path, CLEAN, "tomato") == ["tree.json: 2 step(s), no defect"]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_an_object_nothing_made_nor_the_kitchen_holds(kb, tmp_path) -> None:
     tree = copy.deepcopy(CLEAN)
     tree[1]["input_nodes"].append(_object("onion", ["sliced"]))
@@ -143,6 +145,7 @@ def test_the_cook_brings_a_listed_ingredient_in_any_state_but_not_unlisted(kb, t
     )
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_step_uses_what_only_a_later_step_makes(kb, tmp_path) -> None:
     tree = [CLEAN[1], CLEAN[0]]
     lines = _lines(kb, tmp_path, tree)
@@ -153,6 +156,7 @@ def test_a_step_uses_what_only_a_later_step_makes(kb, tmp_path) -> None:
     assert lines[-1] == "tree.json: 2 step(s), 1 defect(s)"
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_label_spelled_as_a_known_one_but_for_a_plural_says_did_you_mean(kb, tmp_path) -> None:
     tree = copy.deepcopy(CLEAN)
     tree[1]["input_nodes"].append(_object("tomatoes", ["whole"]))
@@ -188,6 +192,7 @@ def test_an_ingredient_no_input_brought(kb, tmp_path) -> None:
     ]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_mixture_made_at_the_step_brings_its_name(kb, tmp_path) -> None:
     tree = copy.deepcopy(CLEAN)
     tree[1]["output_nodes"] = [_object("bowl", [], ["salsa"]), _object("salsa", ["mixed"], ["tomato"], "bowl")]
@@ -212,6 +217,7 @@ def test_a_food_mixture_carries_what_it_held_at_an_earlier_step(kb, tmp_path) ->
     ]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_state_change_the_knowledge_base_never_saw(kb, tmp_path) -> None:
     tree = copy.deepcopy(CLEAN)
     tree[0]["output_nodes"][0] = _object("tomato", ["mashed"])
@@ -236,6 +242,7 @@ def test_a_motion_the_knowledge_base_does_not_know(kb, tmp_path) -> None:
     assert _lines(kb, tmp_path, tree)[0].endswith("does it; did you mean slice? [unknown-motion]")
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_listed_ingredient_that_never_reaches_the_dish(kb, tmp_path) -> None:
     assert _lines(kb, tmp_path, CLEAN, "tomato", "basil") == [
         "tree.json: the dish: basil: listed in the recipe, never reaches the dish [never-reaches]",
@@ -258,6 +265,7 @@ def test_an_ingredient_reaches_the_dish_through_a_mixture_in_it(kb, tmp_path) ->
     )
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_the_facts_and_defects_are_relations_sql_can_ask_about(kb, tmp_path) -> None:
     tree = copy.deepcopy(CLEAN)
     tree[0]["motion_node"] = "julienne"
@@ -273,6 +281,7 @@ def test_the_facts_and_defects_are_relations_sql_can_ask_about(kb, tmp_path) -> 
     ).fetchall() == [("tomato", "whole", "sliced")]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_the_command_prints_the_defects_and_exits_1(db, tmp_path, run) -> None:
     tree = copy.deepcopy(CLEAN)
     tree[0]["motion_node"] = "julienne"
@@ -288,6 +297,7 @@ def test_the_command_prints_the_defects_and_exits_1(db, tmp_path, run) -> None:
     assert (result.exit_code, result.output) == (0, f"{clean}: 2 step(s), no defect\n")
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize(
     ("content", "message"),
     [
@@ -311,6 +321,7 @@ def test_a_tree_that_is_not_foon_json_is_one_line_naming_the_file(kb, db, tmp_pa
         kb.check(path)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize(
     ("recipe", "message"),
     [

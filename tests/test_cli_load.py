@@ -8,6 +8,7 @@ from conftest import DATA, FOON, VECTORS, need_shared
 from foonkb.loader import FACT_RELATIONS
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_sample_corpus_loads_all_forms(run, tmp_path):
     db = tmp_path / "sample.duckdb"
     result = run("load", DATA, "--db", db)
@@ -29,6 +30,7 @@ def test_sample_corpus_loads_all_forms(run, tmp_path):
     assert con.execute("select count(*) from goals where in_foon").fetchall()[0][0] == 5
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_every_file_path_is_stored_absolute_whichever_folder_the_load_ran_in(run, tmp_path, monkeypatch):
     """Issue 25: sources.path (and the side files' paths) mean the file from anywhere, not only
     from where the load ran; an append from another folder keeps them so."""
@@ -104,6 +106,7 @@ def test_every_command_has_help(run):
         assert len(result.output.splitlines()) > 4, command  # a description, not only the usage line
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_derive_on_the_sample(run, sample_db, tmp_path):
     import shutil
 
@@ -155,6 +158,7 @@ def test_a_step_of_the_load_that_reports_nothing_is_shown_once_it_runs_long(prog
     assert ("normalising: 00:00" in shown) is progress, shown
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("progress", [True, False])
 def test_the_parsing_bar_appears_before_the_first_batch_is_parsed(progress, capsys, monkeypatch, tmp_path):
     """Issue 25: a 200x load showed its first bar at 7 s, when the SQL parser's first 64 MB batch

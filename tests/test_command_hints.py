@@ -72,6 +72,7 @@ def test_the_report_of_a_one_file_foon_leaves_out_the_per_file_questions(run, tm
     assert "## Goals the kitchen can reach" in (tmp_path / "again" / "report.md").read_text()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_the_derive_hint_of_plan_runs_and_then_plan_does(run, tmp_path):
     db = tmp_path / "kb.duckdb"
     assert run("load", DATA, "--db", db).exit_code == 0
@@ -102,6 +103,7 @@ def test_the_notes_hint_of_load_runs_and_finds_the_notes_it_counts(run, tmp_path
     assert (stats[0]["objects"], stats[0]["objects_in_units"]) == (4306, 4305)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_load_counts_the_objects_count_star_gives(run, tmp_path):
     db = tmp_path / "kb.duckdb"
     result = run("load", DATA, "--db", db)
@@ -126,6 +128,7 @@ def test_the_install_hint_of_plan_s_pddl_is_docs_plannings_install():
 
 # ---- explanations and the examples of docs/api.md and docs/planning.md ----------------------
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_the_hints_of_two_refusals_run_once_their_placeholder_is_filled(run, sample_derived_db, tmp_path):
     """`sql -f FILE` names the --file to give; a missing database names the load that creates it."""
     refused = run("sql", "--db", sample_derived_db, "-f", "queries/analytics/motion_frequency.sql")

@@ -93,6 +93,7 @@ def refused_until_derived_again(run, db, why: str) -> None:  # type: ignore[no-u
     assert run("plan", "tea", "--db", db).exit_code == 0
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_knowledge_base_an_older_foonkb_derived_asks_for_derive_again(run, sample_derived_db, tmp_path):
     """Derived tables with the old column names (object, unit, goal) are named, not met by a Binder Error."""
     db = altered_copy(
@@ -106,6 +107,7 @@ def test_a_knowledge_base_an_older_foonkb_derived_asks_for_derive_again(run, sam
     )
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_knowledge_base_derived_with_choice_input_asks_for_derive_again_which_drops_it(run, sample_derived_db, tmp_path):
     """Before issue 28's sixth session, derive stored every strategy's chosen edges as
     choice_input(strategy, object_id, position, input_object_id); it now stores required_input once.
@@ -196,6 +198,7 @@ def test_a_users_own_object_text_is_never_replaced(run, sample_db, tmp_path):
         con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_knowledge_base_from_before_object_text_gets_it_when_opened(run, sample_derived_db, tmp_path):
     import hashlib
 

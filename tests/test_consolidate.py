@@ -117,6 +117,7 @@ def _files(tmp_path: Path) -> tuple[Path, list[Path]]:
     return recipe, [_write(tmp_path, f"c{n}.json", c) for n, c in enumerate(CANDIDATES, start=1)]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_only_the_merge_of_two_candidates_replays(kb, tmp_path) -> None:
     recipe, candidates = _files(tmp_path)
     for path in candidates[:2]:  # neither replays, nor passes check, as written
@@ -137,6 +138,7 @@ def test_only_the_merge_of_two_candidates_replays(kb, tmp_path) -> None:
     ]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_candidate_alone_is_repaired_and_says_so(kb, tmp_path) -> None:
     recipe, candidates = _files(tmp_path)
     result = kb.consolidate(recipe, candidates[1])  # mixes, then a motion the knowledge base does not know
@@ -147,6 +149,7 @@ def test_a_candidate_alone_is_repaired_and_says_so(kb, tmp_path) -> None:
     ]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_state_glued_to_a_listed_name_and_an_unlisted_food_dropped(kb, tmp_path) -> None:
     recipe, _ = _files(tmp_path)
     basil = {"input_nodes": [_object("tomato", ["sliced"], [], "bowl"), _object("granulatedsalt"), _object("basil", ["chopped"])],
@@ -182,6 +185,7 @@ def derived(tiny, tmp_path_factory):  # type: ignore[no-untyped-def]
     knowledge.close()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_gap_no_candidate_covers_is_bridged_with_the_foons_units(kb, derived, tmp_path) -> None:
     recipe, _ = _files(tmp_path)
     # the bowl already holding the tomato: no candidate makes it, and it is no food the cook brings
@@ -207,6 +211,7 @@ def test_a_gap_no_candidate_covers_is_bridged_with_the_foons_units(kb, derived, 
     assert any("bowl containing {tomato}" in r.what for r in plain.repairs)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_provenance_in_every_output_format(kb, tmp_path) -> None:
     recipe, candidates = _files(tmp_path)
     result = kb.consolidate(recipe, *candidates)
@@ -240,6 +245,7 @@ def test_provenance_in_every_output_format(kb, tmp_path) -> None:
     assert "candidate 2" in page and "candidates 1, 3" in page
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_the_command_writes_the_tree_and_exits_0(db, tmp_path, run) -> None:
     recipe, candidates = _files(tmp_path)
     out = tmp_path / "tree.json"
@@ -252,6 +258,7 @@ def test_the_command_writes_the_tree_and_exits_0(db, tmp_path, run) -> None:
     assert done.exit_code == 0 and done.output.splitlines()[-1] == "replays"
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize(
     ("content", "message"),
     [
@@ -273,6 +280,7 @@ def test_a_candidate_that_is_not_foon_json_is_one_line_naming_the_file(kb, db, t
         kb.consolidate(recipe, bad)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize(
     ("recipe", "message"),
     [
@@ -288,6 +296,7 @@ def test_a_recipe_without_ingredients_is_one_line_naming_the_file(db, tmp_path, 
     assert result.stderr.splitlines() == [f"foonkb: {path}:{message}"]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_no_candidate_is_one_line_naming_the_recipe(kb, db, tmp_path, run) -> None:
     recipe, _ = _files(tmp_path)
     result = run("consolidate", recipe, "--db", db)
@@ -392,6 +401,7 @@ def test_the_commands_of_docs_llm_trees_consolidate_section_run(tmp_path, run, m
     assert (work / "consolidated" / "summary.csv").is_file()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_folder_of_candidates_writes_a_tree_each_and_a_summary(db, tmp_path, run) -> None:
     trees, recipes = tmp_path / "trees", tmp_path / "recipes" / "salad"
     for k, candidate in enumerate(CANDIDATES, start=1):
@@ -418,6 +428,7 @@ def test_a_folder_of_candidates_writes_a_tree_each_and_a_summary(db, tmp_path, r
     assert refused.exit_code == 2 and "--recipes" in refused.stderr
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_check_without_hints_reusing_the_transition_model_finds_the_same_defects(kb, tmp_path) -> None:
     from foonkb.check import check_candidates, read_candidate
 
@@ -429,6 +440,7 @@ def test_check_without_hints_reusing_the_transition_model_finds_the_same_defects
     assert any(d.hint for c in first for d in c.defects) and not any(d.hint for c in again for d in c.defects)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_folder_tells_a_recipe_without_ingredients_and_goes_on(db, tmp_path, run) -> None:
     trees, recipes = tmp_path / "trees", tmp_path / "recipes"
     (trees / "1").mkdir(parents=True)
@@ -444,6 +456,7 @@ def test_a_folder_tells_a_recipe_without_ingredients_and_goes_on(db, tmp_path, r
     assert sorted(p.name for p in out.iterdir()) == ["r.txt", "summary.csv"]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_the_cheaper_motion_is_preferred_among_candidates_that_agree_as_much(kb, tmp_path) -> None:
     recipe, candidates = _files(tmp_path)
     pour_it = {**MIX, "motion_node": "pour"}  # makes the same salad, by another motion the KB knows
@@ -458,6 +471,7 @@ def test_the_cheaper_motion_is_preferred_among_candidates_that_agree_as_much(kb,
         kb.consolidate(recipe, *given, motion_cost=bad)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_step_left_with_nothing_to_take_in_is_dropped_and_no_dish_is_no_tree(kb, tmp_path) -> None:
     recipe, _ = _files(tmp_path)
     odd = [{"input_nodes": [_object("xyz")], "motion_node": "slice", "output_nodes": [_object("abc")]}]

@@ -113,6 +113,7 @@ def test_an_existing_out_folder_is_refused(clones, tmp_path):
     assert list(out.iterdir()) == []
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_clone_of_another_commit_is_named(clones, tmp_path):
     other = tmp_path / "clones"
     shutil.copytree(clones, other, symlinks=True)

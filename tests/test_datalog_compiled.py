@@ -54,6 +54,7 @@ def test_a_kept_program_is_what_the_parser_makes_and_is_not_parsed_again(cache, 
     assert again == first and again.strata == first.strata and again.column_types == first.column_types
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_program_kept_by_another_process_is_read_without_loading_the_parser(cache):
     compile_file(rules_path())
     script = (

@@ -25,6 +25,7 @@ def minus_signs(count: int) -> str:
     return HEAD + ".decl b(x:number)\nb(3).\na(" + "-" * count + "1).\na(y) :- b(x), y = " + "-" * count + "x.\n"
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_the_cli_runs_a_sum_of_500_terms_and_500_minus_signs(run, tmp_path):
     for name, text, rows in (("sum", sum_of(500), ["500"]), ("even", minus_signs(500), ["1", "3"]), ("odd", minus_signs(501), ["-1", "-3"])):
         program = tmp_path / f"{name}.dl"
@@ -50,6 +51,7 @@ def test_parentheses_nested_500_deep_parse():
 RIGHT_NESTED = HEAD + ".decl b(x:number)\nb(3).\na(y) :- b(x), y = " + "x-(" * 2_000 + "x" + ")" * 2_000 + ".\n"
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize(("text", "levels"), [(sum_of(2_000), 2_001), (RIGHT_NESTED, 2_002)])
 def test_deeper_than_the_limit_is_one_line_at_the_rule(run, tmp_path, text, levels):
     program = tmp_path / "deep.dl"

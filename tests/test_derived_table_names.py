@@ -8,6 +8,7 @@ import duckdb
 import pytest
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("name", ["reachable", "depth", "missing", "choice", "required_input", "Unit_Depth"])
 def test_a_user_table_named_like_a_derived_one_is_refused_and_kept(run, sample_db, tmp_path, name):
     db = tmp_path / "kb.duckdb"
@@ -28,6 +29,7 @@ def test_a_user_table_named_like_a_derived_one_is_refused_and_kept(run, sample_d
         con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_user_view_named_blocked_is_one_line_and_kept(run, sample_db, tmp_path):
     db = tmp_path / "kb.duckdb"
     shutil.copy(sample_db, db)

@@ -21,6 +21,7 @@ def test_an_empty_foon_file_is_an_error(run, tmp_path):
     assert result.output == f"foonkb: {folder / 'FOON.txt'}: holds no functional unit; an empty FOON file is not a knowledge base\n"
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_unit_with_no_inputs_is_a_bad_block(run, tmp_path):
     folder = kitchen_folder(tmp_path, foon="//\nO\twater\nS\tcold\nM\tboil\nO\twater\nS\thot\n//\nM\tconjure\nO\tgold\nS\tshiny\n//\n")
     db = tmp_path / "kb.duckdb"
@@ -57,6 +58,7 @@ def test_an_empty_tree_does_not_replay(run, sample_db, tmp_path):
 
 # ---- 9. degenerate answers ----------------------------------------------------------------------------
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_what_plan_writes_for_a_goal_in_the_kitchen_replays(run, sample_derived_db, tmp_path):
     sugar = '{"label": "sugar", "states": ["granulated"], "container": "bowl"}'
     for form in ("foon", "json"):

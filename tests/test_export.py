@@ -29,6 +29,7 @@ def counts(db) -> tuple[int, int]:
         con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("output_format", ["foon", "json"])
 def test_an_export_loads_back_into_the_same_foon(run, sample_db, tmp_path, output_format):
     out = tmp_path / f"merged.{'txt' if output_format == 'foon' else 'json'}"
@@ -69,6 +70,7 @@ def test_graphml_opens_in_networkx_with_every_unit_and_object(run, sample_db, tm
     assert graph.nodes["o0"]["text"]  # the readable line
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_goals_sub_network_is_its_backward_closure(run, sample_derived_db, tmp_path):
     con = duckdb.connect(str(sample_derived_db), read_only=True)
     (goal,) = con.execute("select object_id from goals where label = 'scrambled eggs'").fetchone()
@@ -100,6 +102,7 @@ def exported_kitchen(db) -> str:
         con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_export_writes_to_standard_output_and_checks_its_goal(run, sample_db, sample_derived_db):
     result = run("export", "--db", sample_db)
     assert result.exit_code == 0 and result.output.startswith("//\n") and result.output == exported(sample_db, "foon")

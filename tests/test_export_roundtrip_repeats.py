@@ -20,6 +20,7 @@ def written(db) -> list[tuple]:
         con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize(("output_format", "suffix"), [("foon", ".txt"), ("json", ".json")])
 def test_an_input_written_twice_is_exported_twice(run, tmp_path, output_format, suffix):
     source = tmp_path / "twice.txt"

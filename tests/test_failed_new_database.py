@@ -32,6 +32,7 @@ def fill(disk: Path, leave: int) -> None:
 
 # 0: the file cannot be written at all (it was left with 0 bytes); 4096: its header is cut short
 # (4096 bytes were left); 16384: the commit fails (removed before too).
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("leave", [0, 4096, 16384])
 def test_a_load_that_fails_on_a_full_disk_leaves_no_new_file(run, small_disk, leave):
     fill(small_disk, leave)

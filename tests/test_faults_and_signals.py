@@ -28,6 +28,7 @@ from conftest import (
 
 # ---- 2. faults at commit --------------------------------------------------------------------------
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_failing_commit_is_one_line_and_leaves_the_old_knowledge_base(run, sample_db, tmp_path, monkeypatch):
     from foonkb import database
 
@@ -45,6 +46,7 @@ def test_a_failing_commit_is_one_line_and_leaves_the_old_knowledge_base(run, sam
     assert db.read_bytes() == before
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_ctrl_c_during_the_commit_is_reported_as_committed(run, sample_db, tmp_path, monkeypatch):
     from foonkb import database
 
@@ -81,6 +83,7 @@ main(["derive", "--db", sys.argv[1]])
 """
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize(("sent", "what"), [(signal.SIGTERM, "SIGTERM"), (signal.SIGINT, "Ctrl-C")])
 def test_a_signal_as_the_commit_returns_is_reported_as_committed(sample_db, tmp_path, sent, what):
     db = tmp_path / "kb.duckdb"
@@ -267,6 +270,7 @@ def test_sigterm_stops_like_ctrl_c_and_leaves_no_staging_folder_or_spill(tmp_pat
 
 # ---- 4. what Ctrl-C says after a commit -------------------------------------------------------------
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_ctrl_c_right_after_a_loads_commit_says_the_changes_are_saved(run, tmp_path, monkeypatch):
     import duckdb
     from conftest import DATA
@@ -290,6 +294,7 @@ def test_ctrl_c_right_after_a_loads_commit_says_the_changes_are_saved(run, tmp_p
     con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_ctrl_c_while_the_database_closes_after_a_commit_is_no_aborted(run, sample_db, tmp_path, monkeypatch):
     import os
     import shutil

@@ -91,6 +91,7 @@ print(duckdb.connect().sql("select 42").fetchall())
 """
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_ctrl_c_as_duckdb_is_imported_waits_for_its_native_module():
     def run(mode: str) -> str:
         done = subprocess.run([sys.executable, "-c", CTRL_C_IN_DUCKDB_IMPORT, mode], capture_output=True, text=True, timeout=60, check=True)

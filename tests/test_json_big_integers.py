@@ -56,6 +56,7 @@ def test_load_of_a_kitchen_goals_and_subgraph_with_a_long_integer(run, data, tmp
     assert not list(tmp_path.glob("*.duckdb"))  # nothing created
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_plan_validate_and_sql_param_with_a_long_integer(run, sample_derived_db, tmp_path):
     for goal in (f'{{"object_id": {BIG}}}', f'{{"label": "tea", "container": {BIG}}}'):
         result = run("plan", goal, "--db", sample_derived_db)

@@ -45,6 +45,7 @@ def test_a_bidirectional_control_in_a_motion_is_refused(run, tmp_path):
     assert result.output == f"foonkb: {path}:3: motion 'fre\\u2066eze' holds U+2066, {WHY}\n"
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_an_extra_field_on_a_motion_line_is_refused_at_its_line(run, tmp_path):
     motions = tmp_path / "motion.txt"
     motions.write_text("mix\t0.5\nstir\t0.3\t0.9\n")
@@ -56,6 +57,7 @@ def test_an_extra_field_on_a_motion_line_is_refused_at_its_line(run, tmp_path):
     assert run("load", DATA, "--db", tmp_path / "kb.duckdb", "--motions", motions).exit_code == 0
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_file_whose_lines_end_in_cr_alone_says_so(run, tmp_path):
     text = (DATA / "recipes" / "tea.txt").read_text()
     path = tmp_path / "tea.txt"
@@ -81,6 +83,7 @@ def test_validate_says_so_of_a_tree_whose_lines_end_in_cr_alone(run, sample_db, 
     )
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("option", ["--utensils", "--default-ingredients"])
 def test_a_bidirectional_control_in_a_label_list_is_refused_at_its_line(run, tmp_path, option):
     labels = tmp_path / "labels.txt"

@@ -72,6 +72,7 @@ def test_a_motion_rated_twice_with_two_rates_is_an_error_at_the_second_line(run,
 
 # ---- 5. big programs --------------------------------------------------------------------------------
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize(
     "line, message",
     [

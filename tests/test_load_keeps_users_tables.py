@@ -10,6 +10,7 @@ import pytest
 
 # ---- 3. a user's tables ----------------------------------------------------------------------------
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("table,columns", [("sources", "url varchar, note varchar"), ("goals", "quarter integer, target varchar")])
 def test_load_refuses_to_drop_a_users_table_that_shares_a_name_with_one_of_foonkbs(run, tmp_path, table, columns):
     import duckdb
@@ -30,6 +31,7 @@ def test_load_refuses_to_drop_a_users_table_that_shares_a_name_with_one_of_foonk
     con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_knowledge_base_loaded_again_is_still_replaced(run, tmp_path):
     from conftest import DATA
 

@@ -45,6 +45,7 @@ def test_a_reload_keeps_user_tables_and_views(run, tmp_path):
     assert planned.exit_code == 1 and "run 'foonkb derive" in planned.output
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_user_view_named_like_a_foonkb_table_is_one_line_and_changes_nothing(run, tmp_path):
     db = tmp_path / "kb.duckdb"
     assert run("load", DATA, "--db", db).exit_code == 0

@@ -52,6 +52,7 @@ def assert_one_line_error(result, expected: str) -> None:
     assert "Traceback" not in result.output + result.stderr
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("case", sorted(BAD_TEXT))
 def test_bad_foon_text(case, tmp_path, run, loaded_db):
     text, line, message = BAD_TEXT[case]
@@ -63,6 +64,7 @@ def test_bad_foon_text(case, tmp_path, run, loaded_db):
     assert digest(loaded_db) == before
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_non_utf8_file(tmp_path, run, loaded_db):
     bad = tmp_path / "latin1.txt"
     bad.write_bytes(GOOD.encode() + "O\tcr\xe8me\n".encode("latin-1"))
@@ -95,6 +97,7 @@ BAD_JSON = {
 }
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("case", sorted(BAD_JSON))
 def test_bad_json_subgraph(case, tmp_path, run, loaded_db):
     text, line, message = BAD_JSON[case]
@@ -105,6 +108,7 @@ def test_bad_json_subgraph(case, tmp_path, run, loaded_db):
     assert digest(loaded_db) == before
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("option", ["--kitchen", "--goals"])
 @pytest.mark.parametrize(
     "text,line,message",
@@ -126,6 +130,7 @@ def test_bad_kitchen_or_goals(option, text, line, message, tmp_path, run, loaded
     assert digest(loaded_db) == before
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_bad_motion_rate(tmp_path, run, loaded_db):
     rates = tmp_path / "motion.txt"
     rates.write_text("chop\t0.1\npour\tfast\n")
@@ -134,6 +139,7 @@ def test_bad_motion_rate(tmp_path, run, loaded_db):
     )
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_skip_bad_blocks_records_what_it_skipped(tmp_path, run):
     mixed = tmp_path / "mixed.txt"
     mixed.write_text(GOOD + BAD_TEXT["no motion"][0].removeprefix("//\n") + GOOD.removeprefix("//\n"))
@@ -168,6 +174,7 @@ BAD_LOOKUP_TABLES = {
 }
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("case", sorted(BAD_LOOKUP_TABLES))
 def test_bad_lookup_tables_of_adapt_are_one_line_and_change_nothing(case, tmp_path, run, loaded_db):
     """The lookup tables a folder load stores for `foonkb adapt` are input like any other: one

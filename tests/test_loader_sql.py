@@ -251,6 +251,7 @@ VALID = {
 }
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("case", sorted(VALID))
 def test_well_formed_text_is_read_by_sql_as_by_python(case, tmp_path):
     assert assert_read_alike(tmp_path / "unit.txt", VALID[case]), "the SQL parser handed a well-formed file back"
@@ -379,6 +380,7 @@ def test_the_generated_texts_are_mostly_read_by_sql(tmp_path):
     assert sum(read) >= len(read) // 2
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_load_leaves_no_temp_table_on_the_connection(tmp_path):
     """A notebook's connection keeps nothing of a load, whether it stored or failed."""
     from foonkb import connect
@@ -433,6 +435,7 @@ def test_objects_sharing_an_identity_hash_stop_the_load(tmp_path, monkeypatch):
     assert not (tmp_path / "kb.duckdb").exists()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_memory_limit_holds_for_the_load_only(tmp_path, run):
     """--memory-limit caps DuckDB during the load and is put back; a bad size is one line."""
     from foonkb import FoonkbError, connect
@@ -452,6 +455,7 @@ def test_a_memory_limit_holds_for_the_load_only(tmp_path, run):
     assert not (tmp_path / "cli.duckdb").exists()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_listed_objects_the_foon_lacks_are_kept_as_first_listed(tmp_path):
     """A kitchen item and a goal the FOON lacks, the same object with its states in other orders:
     one new object, numbered after the FOON's, with the kitchen's order (the first listing)."""

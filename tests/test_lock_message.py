@@ -7,6 +7,8 @@ import shutil
 import subprocess
 import sys
 
+import pytest
+
 
 def _held(db, read_only: bool) -> subprocess.Popen[str]:
     holder = subprocess.Popen(
@@ -18,6 +20,7 @@ def _held(db, read_only: bool) -> subprocess.Popen[str]:
     return holder
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_reader_that_blocks_a_writer_is_said_to_read(run, sample_db, tmp_path):
     db = tmp_path / "held.duckdb"
     shutil.copy(sample_db, db)

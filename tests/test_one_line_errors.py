@@ -33,6 +33,7 @@ def test_loading_a_device_is_one_line(run, tmp_path):
     assert result.output == "foonkb: /dev/zero: not a regular file (a device or a pipe); give a file\n"
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize(
     "setup, problem",
     [
@@ -69,6 +70,7 @@ def test_line_numbers_count_newlines_only(run, tmp_path, separator):
     assert f"holds U+{ord(separator):04X}" in result.output
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_huge_bad_line_is_not_echoed_whole(run, tmp_path):
     foon = "//\nO\twater\nS\tcold\nM\tboil\nO\twater\nS\thot\n//\n" + "Q" * 10_000_000 + "\n"
     folder = kitchen_folder(tmp_path, foon=foon)
@@ -105,6 +107,7 @@ def test_special_files_and_link_loops_are_one_line_for_every_command(run, sample
     assert not (tmp_path / "kb.duckdb").exists() and not (tmp_path / "out").exists()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_json_names_what_it_found_in_json_words(run, tmp_path):
     folder = tmp_path / "kb"
     folder.mkdir()

@@ -19,6 +19,7 @@ def test_a_stem_starts_with_no_dot_or_dash(name, stem):
     assert safe_stem(name, "goal") == stem
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_plan_all_writes_no_hidden_or_dash_led_file(run, tmp_path):
     water = {"label": "water", "states": ["cold"], "ingredients": [], "container": None}
     labels = [".hidden", "-rf", "..", "hidden"]
@@ -39,6 +40,7 @@ def test_plan_all_writes_no_hidden_or_dash_led_file(run, tmp_path):
     assert "rf.idfs.txt" in files and "goal.idfs.txt" in files
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_adapt_writes_no_hidden_or_dash_led_file(run, tmp_path):
     from test_adapt import FOON_TEXT, KITCHEN, OMELETTE, SOUFFLE
 

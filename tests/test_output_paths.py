@@ -42,6 +42,7 @@ def test_a_folder_output_is_made_but_not_its_missing_parents(run, sample_derived
     assert result.exit_code == 0 and len(list((tmp_path / "plans").iterdir())) == 4  # lemonade cannot be made
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_folder_output_given_as_dash_is_refused_and_no_folder_named_dash_is_made(run, sample_derived_db, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     result = run("pddl", "tea", "--db", sample_derived_db, "-o", "-")

@@ -92,6 +92,7 @@ def test_a_full_disk_leaves_no_partial_output(run, universal_derived_db, small_d
 
 # ---- 7. outputs -----------------------------------------------------------------------------------------
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_single_file_output_gets_the_mode_an_ordinary_write_gives(run, sample_derived_db, tmp_path):
     import stat
 
@@ -109,6 +110,7 @@ def test_a_single_file_output_gets_the_mode_an_ordinary_write_gives(run, sample_
         os.umask(previous)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_read_only_destination_is_refused_and_a_link_is_written_through(run, sample_derived_db, tmp_path):
     locked = tmp_path / "locked.txt"
     locked.write_text("mine\n")
@@ -125,6 +127,7 @@ def test_a_read_only_destination_is_refused_and_a_link_is_written_through(run, s
     assert sorted(p.name for p in tmp_path.iterdir()) == ["link.txt", "locked.txt", "real.txt"]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_plan_all_and_adapt_folders_never_overwrite_one_file_with_another(run, tmp_path):
     import json
 

@@ -49,6 +49,7 @@ def atoms(formula) -> list:  # type: ignore[no-untyped-def,type-arg]
     return list(getattr(formula, "operands", [formula]))
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_the_domain_is_the_goals_closure_and_parses(run, sample_derived_db, tmp_path):
     pddl = pytest.importorskip("pddl", reason="the pddl parser is not installed (pip install -e '.[test]')")
     out = tmp_path / "tea"
@@ -100,6 +101,7 @@ def test_costs_are_stated_and_parse_with_unified_planning(run, sample_derived_db
         assert metric.get_action_cost(action).constant_value() == round(1000 * -math.log(rate)), action.name
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_fast_downwards_translator_reads_the_files(run, sample_derived_db, tmp_path):
     driver = fast_downward()
     out = tmp_path / "eggs"
@@ -112,6 +114,7 @@ def test_fast_downwards_translator_reads_the_files(run, sample_derived_db, tmp_p
     assert (tmp_path / "output.sas").read_text().startswith("begin_version")
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_plan_s_pddl_replays_and_validate_agrees(run, sample_derived_db, tmp_path):
     fast_downward()
     tree = tmp_path / "eggs.json"

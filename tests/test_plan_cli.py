@@ -27,6 +27,7 @@ def test_plan_prints_a_tree_that_replays(run, sample_derived_db, tmp_path):
     assert checked.exit_code == 0, checked.output
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_h1_and_h2_choose_differently_on_the_sample(run, sample_derived_db):
     h1 = motions_of(run("plan", "scrambled eggs", "--db", sample_derived_db, "-s", "h1").stdout)
     h2 = motions_of(run("plan", "scrambled eggs", "--db", sample_derived_db, "-s", "h2").stdout)
@@ -64,6 +65,7 @@ def test_dot_draws_numbered_steps_and_the_goal_and_kitchen_items_marked(run, sam
     assert "shape=circle" not in dot and " -> s1;" in dot and "s1 -> " in dot
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_all_writes_one_file_per_goal_and_strategy(run, sample_derived_db, tmp_path):
     result = run("plan", "--all", "--db", sample_derived_db, "-o", tmp_path / "plans")
     assert result.exit_code == 0, result.output
@@ -77,6 +79,7 @@ def test_all_writes_one_file_per_goal_and_strategy(run, sample_derived_db, tmp_p
     assert not any(name.endswith(".partial") for name in files)
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_goal_errors_are_one_line(run, sample_derived_db):
     unknown = run("plan", "pancakes", "--db", sample_derived_db)
     assert unknown.exit_code == 1
@@ -101,6 +104,7 @@ def test_goal_errors_are_one_line(run, sample_derived_db):
     assert bad_json.exit_code == 1 and "invalid JSON" in bad_json.output
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_paper_table_on_the_sample(run, sample_derived_db):
     result = run("paper-table", "--db", sample_derived_db)
     assert result.exit_code == 0
@@ -137,6 +141,7 @@ def odd_db(tmp_path_factory):
     return db
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("label", ODD_LABELS)
 def test_odd_goal_labels_plan_by_label_and_by_json(run, odd_db, label):
     result = run("plan", label, "--db", odd_db)
@@ -154,6 +159,7 @@ def test_the_units_table_survives_the_sql_in_a_label(run, odd_db):
     assert "units" in result.output and result.exit_code == 0
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_dash_is_standard_output(run, sample_derived_db, tmp_path, monkeypatch):
     """-o - writes to standard output, never a file named '-' (plan, view, adapt); a folder's
     outputs cannot go there."""
@@ -197,6 +203,7 @@ def test_stats_as_json_and_csv_for_pipes(run, sample_derived_db):
     assert [line.split()[-1] for line in table.splitlines()] == [str(v) for v in as_json[0].values()]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_docs_planning_lists_every_key_of_plans_json(run, sample_derived_db):
     """docs/planning.md's list of plan -f json's keys is complete and holds nothing plan does not
     write: a tree, a dish that cannot be made, a plan with a human helper (and the bound of an

@@ -38,6 +38,7 @@ def test_sql_write_refuses_a_script_that_makes_one_and_keeps_nothing_of_it(run, 
     con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_every_command_refuses_one_made_by_another_client_in_one_line(run, kb, tmp_path):
     con = duckdb.connect(str(kb))
     con.execute("drop table derivation")
@@ -57,6 +58,7 @@ def test_every_command_refuses_one_made_by_another_client_in_one_line(run, kb, t
     assert run("plan", "tea", "--db", kb).exit_code == 0
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_view_named_datalog_outputs_is_refused_by_datalog_and_load(run, kb, tmp_path):
     from conftest import DATA
 

@@ -63,6 +63,7 @@ def corpus_db(tmp_path_factory):
     return db
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("table", sorted(EXPECTED_MARKED))
 def test_a_marked_key_is_unique(corpus_db, table):
     columns = ", ".join(EXPECTED_MARKED[table])

@@ -93,6 +93,7 @@ except KeyboardInterrupt:
 """
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_ctrl_c_kills_souffles_children_too(tmp_path, stand_in):
     """A signal sent to foonkb alone (``kill -INT``; before, a terminal's Ctrl-C reached Soufflé's
     group too, which it no longer does in a group of its own): foonkb kills the group."""

@@ -100,6 +100,7 @@ def test_analytics_figures_agree_with_the_base_tables(run, sample_derived_db):
     con.close()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_shared_intermediates_on_the_lab_recipes(run, tmp_path):
     from conftest import FOON, need_shared
 
@@ -131,6 +132,7 @@ def test_report_writes_markdown_and_plots(run, sample_derived_db, tmp_path):
     assert "| lemonade" in report and "cannot be made" in report
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_report_before_derive_says_what_it_left_out(run, sample_db, tmp_path):
     result = run("report", "--db", sample_db, "-o", tmp_path / "r")
     assert result.exit_code == 0, result.output
@@ -138,6 +140,7 @@ def test_report_before_derive_says_what_it_left_out(run, sample_db, tmp_path):
     assert "run `foonkb derive" in report and "## Task tree sizes" not in report
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_dot_renders_to_svg_and_png_or_says_how_to_install(run, sample_derived_db, tmp_path, monkeypatch):
     if dot_program() is None:
         pytest.skip("Graphviz's dot is not installed here (apt-get install graphviz)")

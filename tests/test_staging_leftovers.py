@@ -45,6 +45,7 @@ main(sys.argv[3:])
 """
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize(("name", "status"), [("SIGINT", 130), ("SIGTERM", 143)])
 @pytest.mark.parametrize(
     ("call", "args"),

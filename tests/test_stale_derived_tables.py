@@ -31,6 +31,7 @@ def test_plan_refuses_derived_tables_made_from_other_base_tables(run, sample_der
     assert "stale" not in run("plan", "tea", "--db", db).output
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_default_tree_that_does_not_replay_exits_1(run, sample_derived_db, tmp_path, monkeypatch):
     """Were the planner ever to write a default-family tree that fails its replay, plan says so and
     exits 1 (simulated: the replay is told the kitchen is empty)."""

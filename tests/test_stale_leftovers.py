@@ -67,6 +67,7 @@ def test_a_staging_name_names_its_process(tmp_path):
     assert staging_prefix("out") == f".out.{os.getpid()}."
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_zero_byte_database_a_killed_load_left_is_made_anew(run, tmp_path):
     from conftest import DATA
 

@@ -87,6 +87,7 @@ def test_the_goal_id_columns_say_which_id_they_hold(commented):
     assert commented.execute(right).fetchall() == [(3,)]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_the_columns_of_your_tables_are_commented_too(run, sample_derived_db, tmp_path):
     """A table your program stored (datalog --db, derive --rules): its `// column NAME:` lines
     name its columns, else each says where it is declared."""

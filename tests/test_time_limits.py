@@ -64,6 +64,7 @@ def test_a_never_ending_recursive_query_stops_at_its_time_limit_every_time(tmp_p
     assert (done.returncode, done.stdout) == (0, "stopped 40 times\n"), done.stderr
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("one_query", [True, False])
 def test_the_time_limit_holds_when_an_interrupt_is_lost(tmp_path, one_query):
     """DuckDB forgets an interrupt that arrives between two queries; the suite once hung on it (the

@@ -62,6 +62,7 @@ def program(tmp_path: Path, text: str, name: str = "p.dl") -> Path:
     return path
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("engine", ENGINES)
 def test_outputs_are_stored_as_tables_with_the_declared_names_and_recorded(run, kb, tmp_path, engine):
     result = run("datalog", program(tmp_path, NAMED), "--db", kb, "--engine", engine)
@@ -122,6 +123,7 @@ def test_a_users_own_table_or_view_is_never_replaced(run, kb, tmp_path):
     assert rows(kb, "select * from mine") == [(7,)]
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_print_writes_nothing_and_formats(run, kb, tmp_path):
     before = hashlib.sha256(kb.read_bytes()).hexdigest()
     path = program(tmp_path, NAMED)
@@ -195,6 +197,7 @@ def test_derive_rules_are_stored_with_the_derived_tables(run, kb, tmp_path):
     assert "reachable_goal" not in {r for (r,) in rows(kb, "select table_name from information_schema.tables")}
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_derive_rules_may_not_replace_a_derived_or_users_table(run, kb, tmp_path):
     before = rows(kb, "select count(*) from reachable")
     for name in ("reachable", "sidecars", "required_input"):  # a rule's output, a base table, a choice table
@@ -234,6 +237,7 @@ def test_the_api_returns_relations_and_takes_inputs(kb, tmp_path):
         knowledge.close()
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_soufflés_recorded_outputs_read_back_through_duckdb():
     """What a real Soufflé wrote (symbols with spaces, commas, empty symbols) reads back, through
     DuckDB's CSV reader, to exactly what the embedded engine computes."""

@@ -115,6 +115,7 @@ def test_bad_tree_files_are_one_line_errors(run, tmp_path, kitchen_file):
     assert label_goal.exit_code == 1 and "give the goal as a JSON object" in label_goal.output
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_validate_as_json_says_where_and_what_is_lacking(run, sample_derived_db, tmp_path):
     """validate -f json: the same replay as the text, for pipes (a paper tree that does not replay)."""
     tree = tmp_path / "lemonade.txt"
@@ -133,6 +134,7 @@ def test_validate_as_json_says_where_and_what_is_lacking(run, sample_derived_db,
     assert fine["replays"] is True and fine["failure"] is None and fine["goal"]["label"] == "tea"
 
 
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_validate_reads_standard_input(run, sample_derived_db):
     """plan ... | validate - : the tree from a pipe, JSON or FOON text; an error is placed at -:LINE."""
     from click.testing import CliRunner
