@@ -135,15 +135,16 @@ class Answer:
 
     def _repr_html_(self) -> str:
         """The notebook's display: the summary, the interactive view of the tree (a
-        self-contained page in an iframe), then the steps as a table."""
-        from foonkb.view import embedded, html_table
+        page in an iframe; in a kernel the viewer comes once, with the first answer it displays:
+        :func:`foonkb.view.notebook_html`), then the steps as a table."""
+        from foonkb.view import html_table, notebook_html
 
         parts = [f"<p><strong>{html.escape(self.summary())}</strong></p>"]
         if self.status == CANNOT_BE_MADE:
             items = "".join(f"<li>{html.escape(line.strip())}</li>" for line in self.explanation_lines()[1:])
             return parts[0] + f"<ul>{items}</ul>"
         if self.tree.steps:
-            parts.append(embedded(self.html_text()))
+            parts.append(notebook_html(page_title([self]), [self.view()]))
         return "\n".join(parts + [html_table(*self._table())])
 
     def draw(self) -> str:
@@ -325,9 +326,13 @@ def page_of(answers: Sequence[Answer]) -> str:
     """One HTML page showing the trees of ``answers`` (one goal's, under several strategies)."""
     from foonkb.view import page
 
+    return page(page_title(answers), [answer.view() for answer in answers])
+
+
+def page_title(answers: Sequence[Answer]) -> str:
+    """The title of the page of ``answers``: the goal, and its strategy where there is one."""
     goal = answers[0].tree.goal
-    title = goal.label if len(answers) > 1 else f"{goal.label} [{answers[0].tree.strategy}]"
-    return page(title, [answer.view() for answer in answers])
+    return goal.label if len(answers) > 1 else f"{goal.label} [{answers[0].tree.strategy}]"
 
 
 def write_pages(

@@ -207,12 +207,11 @@ class View:
     data: dict[str, object]
 
 
-def page(title: str, views: Sequence[View]) -> str:
-    """A whole HTML page: ``title`` and one graph per view (a selector switches between them; the
-    address's ``#name`` opens that one)."""
+def _bundle(views: Sequence[View]) -> dict[str, object]:
+    """The JSON a page's view.js reads: each view with its legend, and the kinds."""
     if not views:
         raise ValueError("a page shows at least one view")
-    bundle = {
+    return {
         "views": [
             {"name": v.name, "summary": list(v.summary), "legend": [[kind, step] for kind, step, _ in legend_rows(v.data)]}
             | v.data
@@ -221,24 +220,16 @@ def page(title: str, views: Sequence[View]) -> str:
         "kinds": [{"kind": k, "css": f"object-{k}", "text": t} for k, t in KINDS]
         + [{"kind": k, "css": f"step-{k}", "text": t, "step": True} for k, t in STEP_KINDS],
     }
+
+
+def _body(title: str, views: Sequence[View]) -> str:
+    """The page's markup: the graph, and the panel beside it."""
     selector = (
         '<label for="view-select">Strategy</label> <select id="view-select">'
         + "".join(f'<option value="{i}">{html.escape(v.name)}</option>' for i, v in enumerate(views))
         + "</select>"
     )
-    return f"""<!DOCTYPE html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<meta name="viewport" content="width=device-width, initial-scale=1">
-<meta name="generator" content="foonkb">
-<title>{html.escape(title)}</title>
-<style>
-{_asset("view.css")}
-</style>
-</head>
-<body>
-<main id="foonkb-view">
+    return f"""<main id="foonkb-view">
 <div id="graph" aria-label="task tree"></div>
 <aside id="panel">
 <h1>{html.escape(title)}</h1>
@@ -259,12 +250,122 @@ def page(title: str, views: Sequence[View]) -> str:
 <section id="details"><h2>Details</h2><div id="details-body"></div></section>
 </aside>
 <div id="tooltip" hidden></div>
-</main>
+</main>"""
+
+
+def _head(title: str) -> str:
+    return f"""<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<meta name="generator" content="foonkb">
+<title>{html.escape(title)}</title>"""
+
+
+def page(title: str, views: Sequence[View]) -> str:
+    """A whole HTML page: ``title`` and one graph per view (a selector switches between them; the
+    address's ``#name`` opens that one)."""
+    bundle = _bundle(views)
+    return f"""{_head(title)}
+<style>
+{_asset("view.css")}
+</style>
+</head>
+<body>
+{_body(title, views)}
 <script type="application/json" id="foonkb-data">{_script_json(bundle)}</script>
 <script>{_asset("cytoscape.min.js")}</script>
 <script>{_asset("cytoscape-dagre.min.js")}</script>
 <script>
 {_asset("view.js")}
+</script>
+</body>
+</html>
+"""
+
+
+# ---- in a notebook: the viewer once per page, each answer its data -------------------------------
+
+# The viewer's files, in the order a frame runs them (the style sheet first).
+VIEWER_FILES = ("view.css", "cytoscape.min.js", "cytoscape-dagre.min.js", "view.js")
+
+
+def _packed(text: str) -> str:
+    """``text`` gzipped and in base64: no character a <script> element or an attribute must escape."""
+    import base64
+    import gzip
+
+    return base64.b64encode(gzip.compress(text.encode("utf-8"), mtime=0)).decode("ascii")
+
+
+def viewer_id() -> str:
+    """The id of the element holding the viewer on a notebook's page: named for its files' hash, so
+    frames find the viewer of their own version of foonkb."""
+    import hashlib
+
+    digest = hashlib.sha256("\0".join(_asset(name) for name in VIEWER_FILES).encode("utf-8")).hexdigest()
+    return f"foonkb-viewer-{digest[:16]}"
+
+
+def viewer_element() -> str:
+    """The viewer (view.css, Cytoscape.js, cytoscape-dagre, view.js) as one inert element of a
+    notebook's page: JSON of the four files, gzipped, in base64 (about 0.2 MB). It runs nothing
+    itself; each answer's frame reads it and runs it in its own document."""
+    files = json.dumps([_asset(name) for name in VIEWER_FILES], ensure_ascii=False)
+    return f'<script type="application/x-foonkb-viewer" id="{viewer_id()}">{_packed(files)}</script>'
+
+
+# A frame's loader: find the viewer in the page holding the frame, unpack it and the frame's data,
+# and run the viewer on them; without the viewer, say where it comes from.
+FRAME_LOADER = """(function () {
+  "use strict";
+  function unpack(text) {
+    const bytes = Uint8Array.from(atob(text.trim()), function (c) { return c.charCodeAt(0); });
+    return new Response(new Blob([bytes]).stream().pipeThrough(new DecompressionStream("gzip"))).text();
+  }
+  function say(text) {
+    const graph = document.getElementById("graph");
+    graph.textContent = text;
+    graph.className = "missing-viewer";
+  }
+  let store = null;
+  try { store = window.parent.document.getElementById(VIEWER_ID); } catch (e) { store = null; }
+  if (!store) {
+    say("The viewer is not on this page: it comes with the first answer a kernel displays. " +
+        "Run the notebook's cells again from the top (or open answer.html_text() as a page).");
+    return;
+  }
+  Promise.all([unpack(store.textContent), unpack(document.getElementById("foonkb-packed").textContent)]).then(function (unpacked) {
+    const files = JSON.parse(unpacked[0]);
+    const style = document.createElement("style");
+    style.textContent = files[0];
+    document.head.appendChild(style);
+    const data = document.createElement("script");
+    data.type = "application/json";
+    data.id = "foonkb-data";
+    data.textContent = unpacked[1];
+    document.body.appendChild(data);
+    files.slice(1).forEach(function (code) {
+      const script = document.createElement("script");
+      script.textContent = code;
+      document.body.appendChild(script);
+    });
+  }).catch(function (error) { say("The viewer could not be unpacked: " + error); });
+})();"""
+
+
+def frame_page(title: str, views: Sequence[View]) -> str:
+    """The page inside a notebook answer's frame: its data (gzipped, base64) and a loader that runs
+    the viewer the notebook's page holds once (:func:`viewer_element`)."""
+    bundle = _bundle(views)
+    return f"""{_head(title)}
+</head>
+<body>
+{_body(title, views)}
+<script type="application/x-foonkb-data" id="foonkb-packed">{_packed(json.dumps(bundle, ensure_ascii=False))}</script>
+<script>
+{FRAME_LOADER.replace("VIEWER_ID", json.dumps(viewer_id()))}
 </script>
 </body>
 </html>
@@ -373,6 +474,39 @@ def embedded(page_html: str, height: int = 640) -> str:
         f'<iframe class="foonkb-view" srcdoc="{html.escape(page_html, quote=True)}" '
         f'style="width: 100%; height: {height}px; border: 1px solid #ddd;" title="foonkb task tree"></iframe>'
     )
+
+
+# Whether this process (a notebook's kernel) has displayed the viewer, and in which cell (where
+# the front end says: JupyterLab and Notebook 7 send the cell's id with each execution).
+_viewer_shown: dict[str, object] = {"shown": False, "cell": None}
+
+
+def _kernel_cell() -> tuple[bool, str | None]:
+    """(running in a notebook's kernel?, the id of the cell being run, where the front end sent it)."""
+    try:
+        from IPython import get_ipython
+    except ImportError:
+        return False, None
+    shell = get_ipython()
+    if shell is None or getattr(shell, "kernel", None) is None:
+        return False, None
+    header = getattr(shell, "parent_header", None) or {}
+    cell = (header.get("metadata") or {}).get("cellId")
+    return True, cell if isinstance(cell, str) else None
+
+
+def notebook_html(title: str, views: Sequence[View], height: int = 640) -> str:
+    """An answer's view in a notebook: a frame holding the tree's data, and, with the first answer
+    a kernel displays (or when that answer's cell is run again), the viewer, once, beside it
+    (:func:`viewer_element`). Every frame runs the viewer it finds on the notebook's page, so ten
+    answers carry it once. Outside a kernel, a self-contained page in a frame."""
+    in_kernel, cell = _kernel_cell()
+    if not in_kernel:
+        return embedded(page(title, views), height)
+    carry = not _viewer_shown["shown"] or (cell is not None and cell == _viewer_shown["cell"])
+    if carry:
+        _viewer_shown.update(shown=True, cell=cell)
+    return (viewer_element() if carry else "") + embedded(frame_page(title, views), height)
 
 
 def object_page(planner: Planner, focus: Goal, kitchen: Kitchen | None, limit: int = NEIGHBOURHOOD_LIMIT) -> tuple[str, int, int]:
