@@ -67,23 +67,26 @@ class ViewStep:
     changes: tuple[str, ...] = ()  # adapt: what was changed
 
 
-def _short(obj: FoonObject) -> str:
-    """A node's label: the object's label and states, and its first ingredients (``{feta, olive,
-    +8}``), cut to :data:`LABEL_LIMIT` characters."""
+def _short(obj: FoonObject, container: bool = False) -> str:
+    """A node's label: the object's label and states, its first ingredients (``{feta, olive,
+    +8}``) and, with ``container``, where it is (``in frying pan``), cut to :data:`LABEL_LIMIT`
+    characters."""
     text = obj.label if not obj.states else f"{obj.label} ({', '.join(obj.states)})"
-    if len(text) > LABEL_LIMIT:
-        return text[: LABEL_LIMIT - 1] + "…"
+    where = f" in {obj.container}" if container and obj.container else ""
+    limit = LABEL_LIMIT
+    if len(text) > limit:
+        return text[: max(limit - 1, 1)] + "…" + where
     if obj.ingredients:
         shown: list[str] = []
         for number, name in enumerate(obj.ingredients):
             rest = len(obj.ingredients) - number - 1
             tail = f", +{rest}}}" if rest else "}"
-            if len(text) + len(" {" + ", ".join(shown + [name])) + len(tail) > LABEL_LIMIT and shown:
+            if len(text) + len(" {" + ", ".join(shown + [name])) + len(tail) > limit and shown:
                 shown.append(f"+{len(obj.ingredients) - number}")
                 break
             shown.append(name)
         text += " {" + ", ".join(shown) + "}"
-    return text if len(text) <= LABEL_LIMIT else text[: LABEL_LIMIT - 1] + "…"
+    return (text if len(text) <= limit else text[: max(limit - 1, 1)] + "…") + where
 
 
 def _object_entry(node_id: str, obj: FoonObject, kind: str) -> dict[str, object]:
@@ -177,6 +180,17 @@ def tree_data(
                 entry["makes"].append(o["id"])  # type: ignore[attr-defined]
                 depth_of_object.setdefault(obj.key, depth)
         step_entries.append(entry)
+    # Two objects that would read the same are named with their containers, and where that is not
+    # enough, in full.
+    keyed = {obj.key: obj for step in steps for obj in (*step.inputs, *step.outputs)}
+    for name in (lambda obj: _short(obj, container=True), FoonObject.describe):
+        by_short: dict[str, list[object]] = {}
+        for key, node_id in ids.items():
+            by_short.setdefault(str(objects[int(node_id[1:]) - 1]["short"]), []).append(key)
+        for same in by_short.values():
+            if len(same) > 1:
+                for key in same:
+                    objects[int(ids[key][1:]) - 1]["short"] = name(keyed[key])
     start = [o["id"] for o in objects if o["kind"] in ("kitchen", "utensil", "brought")]
     return {
         "objects": objects,
@@ -232,12 +246,12 @@ def _body(title: str, views: Sequence[View]) -> str:
     return f"""<main id="foonkb-view">
 <div id="graph" aria-label="task tree"></div>
 <aside id="panel">
-<h1>{html.escape(title)}</h1>
+<h1 title="{html.escape(title, quote=True)}">{html.escape(title)}</h1>
 <div id="choose"{"" if len(views) > 1 else " hidden"}>{selector}</div>
 <div id="summary"></div>
 <section id="legend"><h2>Legend</h2><ul id="legend-list"></ul>
-<p class="hint">Scroll to zoom, drag to pan; click a node for its details; double-click a step to collapse or expand what feeds it.</p>
-<button id="fit">Fit to the window</button></section>
+<p class="hint">Scroll to zoom, drag to pan; where labels are too small to read, a click zooms in there; click a node for its details; double-click a step to collapse or expand what feeds it. A step lists the kitchen's items and utensils it takes.</p>
+<button id="fit">Fit to the window</button> <button id="raw">Show the kitchen's items</button></section>
 <section id="search"><h2>Find an object</h2>
 <input id="search-box" type="search" placeholder="label, state or ingredient"><p id="search-status"></p></section>
 <section id="replay"><h2>Replay</h2>

@@ -11,16 +11,22 @@
   let replayAt = null;  // the replay's step, null before the replay is used
   let hiddenBy = null;  // collapsed step id -> the nodes it hides
   let hideCount = null; // node id -> how many collapses hide it
+  let showRaw = false;  // the kitchen's items drawn as nodes of their own (the button)
 
   // Labels wrapped at word boundaries; node boxes sized to them.
   const LINE = 18;
   const FONT_SIZE = 11;
   const MIN_FONT_SIZE = 5; // px on the screen: smaller labels are not drawn
-  function wrap(text) {
+  const READABLE = 10;     // px on the screen: a label this high reads; below, a click zooms in
+  const ZOOM_TO = 12 / FONT_SIZE; // the zoom a click gives: labels 12 px high
+  const WITH_LINE = 30;    // characters a line of what a step takes from the kitchen
+  const WITH_LINES = 3;    // lines of it at most (all of it in the step's details)
+  function wrap(text, width) {
+    width = width || LINE;
     const lines = [];
     let line = "";
     text.split(/\s+/).forEach(function (word) {
-      if (line && (line + " " + word).length > LINE) { lines.push(line); line = word; }
+      if (line && (line + " " + word).length > width) { lines.push(line); line = word; }
       else { line = line ? line + " " + word : word; }
     });
     if (line) { lines.push(line); }
@@ -36,7 +42,20 @@
     const lines = wrap((data.replay ? s.number + ". " : "unit " + s.unit_id + ": ") + s.motion);
     const info = [rateText(s.success_rate), s.by === "human" ? "human" : ""].filter(Boolean).join(" · ");
     if (info) { lines.push(info); }
+    // The kitchen's items and utensils it takes, folded into it (see folds below).
+    const taken = s.inputs.filter(function (o) { return folded.has(o); }).map(function (o) { return entries.get(o).short; });
+    if (taken.length) {
+      const more = wrap("with " + taken.join(", "), WITH_LINE);
+      if (more.length > WITH_LINES) { more.length = WITH_LINES; more[WITH_LINES - 1] += " …"; }
+      lines.push.apply(lines, more);
+    }
     return lines;
+  }
+  // Objects no step makes, from the kitchen, its utensils or the cook (raw items): each is folded
+  // into the steps that use it (their labels list it) and drawn only on "Show the kitchen's items".
+  let folded = new Set();
+  function folds(o) {
+    return !o.made_by.length && o.used_by.length > 0 && (o.kind === "kitchen" || o.kind === "utensil" || o.kind === "brought");
   }
 
   // Shelf packing: the tallest pieces first, rows about as wide as the pieces' area is square.
@@ -65,15 +84,15 @@
     hiddenBy = new Map();
     hideCount = new Map();
     if (cy !== null) { cy.destroy(); }
+    folded = new Set(data.objects.filter(folds).map(function (o) { return o.id; }));
     const elements = [];
     // Set aside from the layout (see below): utensils, and outputs no step uses.
     const aside = new Set();
     data.objects.forEach(function (o) {
-      const left = !o.used_by.length && o.made_by.length && o.kind !== "goal" && o.kind !== "focus";
-      if (o.kind === "utensil" || left) { aside.add(o.id); }
+      if (o.kind === "utensil") { aside.add(o.id); }
       const size = sized(wrap(o.short));
       elements.push({ group: "nodes", data: { id: o.id, node: "object", kind: o.kind, label: size.label, w: size.w, h: size.h,
-        aside: aside.has(o.id) } });
+        aside: aside.has(o.id) || folded.has(o.id) }, classes: folded.has(o.id) && !showRaw ? "folded" : "" });
     });
     data.steps.forEach(function (s) {
       const size = sized(stepLines(s));
@@ -82,7 +101,8 @@
     });
     data.edges.forEach(function (e, i) {
       elements.push({ group: "edges", data: { id: "e" + i, source: e.source, target: e.target, utensil: e.utensil,
-        aside: aside.has(e.source) || aside.has(e.target) } });
+        aside: aside.has(e.source) || aside.has(e.target) || folded.has(e.source) },
+        classes: folded.has(e.source) && !showRaw ? "folded" : "" });
     });
 
     const big = elements.length > 600;
@@ -114,6 +134,8 @@
           "target-arrow-color": "#888", "arrow-scale": 0.8 } },
         { selector: "edge[?utensil]", style: { "line-style": "dashed", "line-color": "#c8c8c8", "target-arrow-color": "#c8c8c8" } },
         { selector: "node:selected", style: { "overlay-color": "#1565c0", "overlay-opacity": 0.25, "overlay-padding": 5 } },
+        { selector: ".folded", style: { "display": "none" } },
+        { selector: ".uses-match", style: { "border-width": 4, "border-color": "#1565c0", "border-style": "dotted", "opacity": 1 } },
         { selector: ".collapsed", style: { "border-width": 4, "border-style": "double", "border-color": "#000000" } },
         { selector: ".faded", style: { "opacity": 0.2 } },
         { selector: ".match", style: { "border-width": 4, "border-color": "#1565c0", "opacity": 1 } },
@@ -130,7 +152,7 @@
     // the step that needs it), without the nodes that would pull the picture out of shape: a
     // utensil used by ten steps sits beside the first, its other uses drawn dashed; an output no
     // step uses (a bowl left empty) sits beside the step that makes it, not down at the goal.
-    const DAGRE = { name: "dagre", rankDir: "TB", ranker: "longest-path", nodeSep: 16, rankSep: 34, edgeSep: 6, animate: false, fit: false };
+    const DAGRE = { name: "dagre", rankDir: "TB", ranker: "network-simplex", nodeSep: 16, rankSep: 34, edgeSep: 6, animate: false, fit: false };
     const parts = cy.elements("[!aside]").components();
     if (parts.length === 1) {
       parts[0].layout(DAGRE).run();
@@ -151,13 +173,14 @@
       const x = p.x + side * (step.width() / 2 + node.width() / 2 + 14);
       node.position({ x: x, y: p.y - step.height() / 2 + node.height() / 2 + count * (node.height() + 6) });
     }
+    folded.forEach(function (id) { aside.add(id); });
     aside.forEach(function (id) {
       const o = entries.get(id);
       const node = cy.getElementById(id);
       if (o.used_by.length) { besideOf(node, Math.min.apply(null, o.used_by), -1); }
       else if (o.made_by.length) { besideOf(node, Math.min.apply(null, o.made_by), 1); }
     });
-    cy.fit(undefined, 30);
+    startView();
     // Labels are drawn from the zoom at which their text is readable (the style's
     // min-zoomed-font-size): a 100-unit tree fitted to the window starts without them, and
     // measuring 300 labels it would not draw is a third of its loading time.
@@ -173,11 +196,18 @@
     if (!labelled) { cy.on("zoom", labels); }
     cy.on("mouseover", "node", hover);
     cy.on("mouseout", "node", function () { tooltip.hidden = true; });
-    cy.on("tap", "node", function (event) { select(event.target.id()); });
+    // Fitted too small to read, a click zooms in where it is (labels 12 px high): every step is
+    // one click from readable; a click on a node brings it into the window, readable, and selects it.
+    cy.on("tap", function (event) {
+      const onNode = event.target !== cy && event.target.isNode();
+      if (onNode) { goTo(event.target.id()); }
+      else if (cy.zoom() * FONT_SIZE < READABLE) { cy.zoom({ level: ZOOM_TO, renderedPosition: event.renderedPosition }); }
+    });
     cy.on("dbltap", 'node[node = "step"]', function (event) { toggleCollapse(event.target); showDetails(event.target.id()); });
     showPanel();
     const placed = performance.now();
-    const shown = { cy: cy, data: data, view: index, replayTo: replayTo, select: select, show: show,
+    const shown = { cy: cy, data: data, view: index, replayTo: replayTo, select: select, show: show, goTo: goTo, readable: READABLE,
+      fontSize: FONT_SIZE, zoomTo: ZOOM_TO, folded: [...folded],
       toggleCollapse: function (id) { toggleCollapse(cy.getElementById(id)); }, ready: false };
     window.foonkbView = shown;
     // Ready once the first frame is drawn on the canvas.
@@ -189,15 +219,47 @@
       shown.ready = true;
     });
   }
-  document.getElementById("fit").addEventListener("click", function () { cy.fit(cy.nodes(":visible"), 30); });
+  function fitShown() { cy.fit(cy.elements(":visible"), 24); }
+  // The first view: the whole tree where its labels read fitted to the window; else labels 12 px
+  // high, step 1 (where the replay starts) in the window's upper middle.
+  function startView() {
+    fitShown();
+    if (cy.zoom() * FONT_SIZE >= READABLE) { return; }
+    cy.zoom(ZOOM_TO);
+    const z = cy.zoom();
+    const box = cy.elements(":visible").boundingBox();
+    const first = cy.getElementById("s1");
+    const at = first.length ? first.position() : { x: box.x1, y: box.y1 };
+    function within(low, high, wanted) { return Math.min(low, Math.max(high, wanted)); }
+    cy.pan({ x: within(24 - box.x1 * z, cy.width() - 24 - box.x2 * z, cy.width() / 2 - at.x * z),
+      y: within(24 - box.y1 * z, cy.height() - 24 - box.y2 * z, cy.height() / 4 - at.y * z) });
+  }
+  // A step (or object) in the middle of the window, its label readable, and its details shown.
+  function goTo(id) {
+    const node = cy.getElementById(id);
+    if (cy.zoom() * FONT_SIZE < READABLE) { cy.zoom(ZOOM_TO); cy.center(node); }
+    else {
+      const b = node.renderedBoundingBox({ includeLabels: false });
+      if (b.x1 < 0 || b.y1 < 0 || b.x2 > cy.width() || b.y2 > cy.height()) { cy.center(node); }
+    }
+    select(id);
+  }
+  document.getElementById("fit").addEventListener("click", fitShown);
+  const rawButton = document.getElementById("raw");
+  rawButton.addEventListener("click", function () {
+    showRaw = !showRaw;
+    rawButton.textContent = showRaw ? "Fold the kitchen's items into their steps" : "Show the kitchen's items";
+    cy.elements().filter(function (e) { return folded.has(e.isNode() ? e.id() : e.source().id()); })
+      .forEach(function (e) { if (showRaw) { e.removeClass("folded"); } else { e.addClass("folded"); } });
+  });
 
   // ---- the panel of a view: summary, legend, cleared search, replay and details ----
   function showPanel() {
     const summary = document.getElementById("summary");
     summary.replaceChildren();
     // A long account (an adapted recipe's ingredients) folds after its first lines.
-    const SHOWN = 3;
-    data.summary.slice(0, SHOWN).forEach(function (line) { summary.appendChild(element("p", line)); });
+    const SHOWN = 1;
+    data.summary.slice(0, SHOWN).forEach(function (line) { const p = element("p", line); p.title = line; summary.appendChild(p); });
     if (data.summary.length > SHOWN) {
       const more = element("details");
       more.appendChild(element("summary", (data.summary.length - SHOWN) + " more lines"));
@@ -226,7 +288,25 @@
     status.textContent = "Step through the tree with the buttons or the slider.";
     delete status.dataset.goalAvailable;
     delete status.dataset.step;
-    details.replaceChildren(element("p", "Click a step or an object.", "hint"));
+    showSteps();
+  }
+  // Details before a click: every step, each a link that brings it into the window, readable.
+  function showSteps() {
+    details.replaceChildren(element("p", "Click a step or an object, or a step here to go to it.", "hint"));
+    const list = element("ol");
+    list.id = "step-list";
+    data.steps.forEach(function (s) {
+      const item = element("li");
+      item.value = data.replay ? s.number : s.unit_id;
+      const made = s.outputs.filter(function (o) { return entries.get(o).kind !== "utensil"; }).map(function (o) { return entries.get(o).short; });
+      const link = element("a", s.motion + (made.length ? ": " + made[0] : ""));
+      link.href = "#";
+      link.dataset.step = s.id;
+      link.addEventListener("click", function (e) { e.preventDefault(); goTo(s.id); });
+      item.appendChild(link);
+      list.appendChild(item);
+    });
+    details.appendChild(list);
   }
 
   // ---- hover: the whole object ----
@@ -268,6 +348,10 @@
   function showDetails(id) {
     const entry = entries.get(id);
     details.replaceChildren();
+    const back = element("a", "All the steps");
+    back.href = "#";
+    back.className = "back";
+    back.addEventListener("click", function (e) { e.preventDefault(); cy.elements().unselect(); showSteps(); });
     if (entry.node === "step") {
       details.appendChild(element("p", (data.replay ? "Step " + entry.number : "Unit " + entry.unit_id) + ": " + entry.motion, "title"));
       if (entry.unit_id !== null) { details.appendChild(element("p", "FOON unit " + entry.unit_id + ", depth " + entry.depth)); }
@@ -293,6 +377,7 @@
       details.appendChild(element("p", "made by step " + stepNumbers(entry.made_by)));
       details.appendChild(element("p", "used by step " + stepNumbers(entry.used_by)));
     }
+    details.appendChild(element("p")).appendChild(back);
   }
   function select(id) {
     cy.elements().unselect();
@@ -312,7 +397,7 @@
       hiddenBy.get(id).forEach(function (n) {
         const left = hideCount.get(n.id()) - 1;
         hideCount.set(n.id(), left);
-        if (left === 0) { n.style("display", "element"); }
+        if (left === 0) { n.removeStyle("display"); }
       });
       hiddenBy.delete(id);
       step.removeClass("collapsed");
@@ -356,17 +441,21 @@
   const searchStatus = document.getElementById("search-status");
   function search() {
     const query = searchBox.value.trim().toLowerCase();
-    cy.nodes().removeClass("match faded");
+    cy.nodes().removeClass("match faded uses-match");
     if (!query) { searchStatus.textContent = ""; return cy.collection(); }
     const matches = cy.nodes('[node = "object"]').filter(function (n) { return entries.get(n.id()).text.toLowerCase().includes(query); });
     cy.nodes().not(matches).addClass("faded");
     matches.addClass("match");
+    // A match folded into its steps: the steps are marked.
+    matches.filter(function (n) { return n.hasClass("folded"); }).forEach(function (n) {
+      entries.get(n.id()).used_by.forEach(function (k) { cy.getElementById("s" + k).removeClass("faded").addClass("uses-match"); });
+    });
     searchStatus.textContent = matches.length === 1 ? "1 object matches" : matches.length + " objects match";
     return matches;
   }
   searchBox.addEventListener("input", search);
   searchBox.addEventListener("keydown", function (e) {
-    if (e.key === "Enter") { const m = search(); if (m.length) { cy.fit(m, 80); } }
+    if (e.key === "Enter") { search(); const m = cy.nodes(".match:visible, .uses-match"); if (m.length) { cy.fit(m, 80); } }
   });
 
   // ---- replay: what is available after each step ----
