@@ -153,5 +153,5 @@ def test_the_header_is_compact(browser, run, universal_derived_db, tmp_path):  #
             "(() => { const h = document.querySelector('#panel h1').getBoundingClientRect();"
             " const s = document.getElementById('summary').getBoundingClientRect(); return s.bottom - h.top; })()"
         )
-        assert height < 64, height  # one line of title, two of summary
+        assert height < 80, height  # one line of title (with its margins), two of summary
         assert opened.js("window.foonkbView.cy.zoom() * 11") >= READABLE
