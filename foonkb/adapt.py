@@ -34,7 +34,8 @@ query or a plain function:
    (a FOON unit unchanged, brought in to make an added ingredient, or a transfer step).
 5. **Verdict**: the steps are replayed by :func:`foonkb.validate.replay` from the kitchen
    (``replays``); ``covers`` says every listed ingredient appears in the tree in the listed state
-   or as a named substitute; ``missing`` lists what could not be had.
+   or as a named substitute, and reaches the dish (:func:`dish_holds`; ``unreached`` names what
+   does not); ``missing`` lists what could not be had.
 """
 
 from __future__ import annotations
@@ -44,7 +45,7 @@ import json
 import re
 from collections import Counter
 from collections.abc import Collection, Iterable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -66,7 +67,7 @@ from foonkb.strategies import (
     LEVELS,
 )
 from foonkb.validate import Kitchen, Replay, replay, required_inputs
-from foonkb.writers import object_json, unit_lines
+from foonkb.writers import node_json, unit_lines
 
 CANDIDATES = 5  # objects considered for one lacking ingredient (ingredient_nodes.sql), best first
 # Words of motions that put ingredients together: an added ingredient goes into the last step on
@@ -157,6 +158,7 @@ class AdaptedStep:
     outputs: tuple[FoonObject, ...]
     change: str  # 'unchanged', 'adapted', or 'added' (a FOON unit brought in for an ingredient)
     changes: tuple[str, ...] = ()  # what was changed, for 'adapted'
+    prepares: str = ""  # the label of the food this added step prepares before it enters (an egg cracked)
 
 
 @dataclass(frozen=True)
@@ -177,6 +179,27 @@ class Adaptation:
     level: int = 1  # FOON's level of detail the ingredients must be matched at to cover (adapt --level)
     brought: tuple[FoonObject, ...] = ()  # listed ingredients the cook brings: the tree assumes the kitchen and these
     kitchen: Kitchen | None = field(default=None, repr=False, compare=False)  # the knowledge base's (for the view)
+    # The knowledge base's object_id of each node the knowledge base holds, by key (Planner.ids_of);
+    # a new object (an ingredient renamed into a step, an adapted dish) has none: null in the JSON.
+    object_ids: dict[ObjectKey, int] = field(default_factory=dict, repr=False, compare=False)
+    # Labels standing for listed ingredients that never reach the dish (adapt.dish_holds): the tree does not cover.
+    unreached: tuple[str, ...] = ()
+
+    def nodes(self) -> Iterable[FoonObject]:
+        """Every object the JSON shows: the dish, the goal, what stands for each ingredient, what
+        the cook brings, and each step's inputs and outputs."""
+        if self.dish is not None:
+            yield self.dish.dish
+        if self.goal is not None:
+            yield self.goal
+        yield from (m.object for m in self.mappings if m.object is not None)
+        yield from self.brought
+        for step in self.steps:
+            yield from step.inputs
+            yield from step.outputs
+
+    def _node(self, obj: FoonObject) -> dict[str, object]:
+        return node_json(obj, self.object_ids.get(obj.key))
 
     @property
     def replays(self) -> bool:
@@ -199,12 +222,14 @@ class Adaptation:
         """FOON's most detailed level at which every listed ingredient appears in the tree (0: not
         at any): 1 by its label or a justified substitute, in some state; 2 in the listed state
         too; 3 as itself (its own label, or brought by the cook), in the listed state, an object
-        of its own rather than only inside another."""
+        of its own rather than only inside another. An ingredient that never reaches the dish
+        (``unreached``) covers at no level."""
         if (
             self.replay is None
             or self.missing
             or any(m.how == UNNAMED for m in self.mappings)
             or not all(appears(m, self.steps) for m in self.mappings)
+            or self.unreached
         ):
             return 0
         wanted = [m for m in self.mappings if m.how not in LEFT_OUT]
@@ -234,6 +259,7 @@ class Adaptation:
         return ", ".join(
             ["replays" if self.replays else "does not replay", coverage]
             + ([f"missing {len(self.missing)}"] if self.missing else [])
+            + ([f"not reaching the dish: {', '.join(self.unreached)}"] if self.unreached else [])
         )
 
     # ---- output -------------------------------------------------------------------------
@@ -299,14 +325,14 @@ class Adaptation:
             if self.dish is None
             else {
                 "object_id": self.dish.object_id,
-                "object": object_json(self.dish.dish),
+                "object": self._node(self.dish.dish),
                 "matched": self.dish.matched,
                 "matches": list(self.dish.matches),
                 "reachable": self.dish.reachable,
                 "candidates": self.dish.candidates,
                 "other_type": self.dish.other_type,
             },
-            "goal": None if self.goal is None else object_json(self.goal),
+            "goal": None if self.goal is None else self._node(self.goal),
             "ingredients": [
                 {
                     "object": m.ingredient.object,
@@ -315,25 +341,27 @@ class Adaptation:
                     "match": m.match,
                     "score": m.score,
                     "state_listed": m.state_listed,
-                    "stands_for_it": None if m.object is None else object_json(m.object),
+                    "stands_for_it": None if m.object is None else self._node(m.object),
                     "note": m.note,
                     "reason": m.reason,
                     "form": m.form,
+                    # The steps (1-based) that prepare it before it enters: the egg cracked.
+                    "preparation": [n for n, s in enumerate(self.steps, 1) if s.prepares and s.prepares == m.standing_label],
                 }
                 for m in self.mappings
             ],
             "dropped": list(self.dropped),
             "kept": list(self.kept),
-            "brought": [object_json(o) for o in self.brought],
+            "brought": [self._node(o) for o in self.brought],
             "reference_steps": self.reference_steps,
             "steps": [
                 {
                     "unit_id": s.unit_id,
                     "change": s.change,
                     "changes": list(s.changes),
-                    "input_nodes": [object_json(o) for o in s.inputs],
+                    "input_nodes": [self._node(o) for o in s.inputs],
                     "motion_node": s.motion,
-                    "output_nodes": [object_json(o) for o in s.outputs],
+                    "output_nodes": [self._node(o) for o in s.outputs],
                 }
                 for s in self.steps
             ],
@@ -344,6 +372,7 @@ class Adaptation:
                 "level": self.detail,
                 "level_asked": self.level,
                 "missing": [m.ingredient.object + (f" ({m.ingredient.state})" if m.ingredient.state else "") for m in self.missing],
+                "not_reaching_the_dish": list(self.unreached),
                 "first_failing_step": None if failure is None else failure.step,
             },
             "problem": self.problem,
@@ -390,6 +419,9 @@ class Adapter:
     _trees: dict[int, tuple[Step, ...] | None] = field(default_factory=dict)
     _analogies: Analogies | None = field(default=None, repr=False)
     _transfers: dict[tuple[str, tuple[str, ...]], Transfer] = field(default_factory=dict, repr=False)  # (label, sorted states)
+    # The FOON's unit that prepares a food before it enters a mixture (an egg cracked), by (label, sorted states).
+    _preparations: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict, repr=False)
+    _cuts: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         if self.level not in LEVELS or isinstance(self.level, bool):
@@ -466,10 +498,19 @@ class Adapter:
                 query_text("adapt/transfers.sql"), {"objects": [{"label": label, "states": list(states)} for label, states in addable]}
             ).fetchall()
         }
+        # How the FOON cracks each egg in its shell that may be added (queries/adapt/preparations.sql).
+        shelled = sorted({(o.label, tuple(sorted(o.states))) for o in objects.values() if in_shell(o)})
+        self._preparations = self._preparing(shelled, "cracking")
+        # How the FOON cuts each food not cut yet that may be added (the same query, cutting motions).
+        cut = cook_states("cut") | cook_states("reduced")
+        whole = sorted({(o.label, tuple(sorted(o.states))) for o in objects.values() if not cut & set(o.states) and not in_shell(o)})
+        self._cuts = self._preparing(whole, "cutting")
         from tqdm import tqdm  # only a run over many recipes draws a bar
 
         bar = tqdm(work, desc="adapting", unit="recipe", delay=1.0, disable=not progress, leave=False)
-        return [self._finish(w, references, nodes, makeable, objects) for w in bar]
+        adaptations = [self._finish(w, references, nodes, makeable, objects) for w in bar]
+        ids = self.planner.ids_of(obj for a in adaptations for obj in a.nodes())
+        return [replace(a, object_ids=ids) for a in adaptations]
 
     # ---- the stages ----------------------------------------------------------------------
 
@@ -624,6 +665,17 @@ class Adapter:
                 to_add[obj.key] = obj
                 prepared.extend(AdaptedStep(s.unit_id, s.motion, s.inputs, s.outputs, "added") for s in made_by)
 
+        # An egg in its shell is cracked before it enters (item 1 of issue 44): the entry step takes
+        # the cracked egg the FOON's own cracking unit gives.
+        # Each is one more step for its ingredient: none where no step may be added (max_added_steps 0).
+        for key, obj in list(to_add.items()) if self.max_added_steps > 0 else ():
+            cracking = self._cracked(obj)
+            if cracking is None:  # listed cut, had whole: cut as listed, else a near cut (said so)
+                listed_cuts = [m.ingredient.state for m in mappings if m.object is not None and m.object.key == key and m.ingredient.state]
+                cracking = next((c for state in listed_cuts if (c := self._cut(obj, state)) is not None), None)
+            if cracking is not None:
+                prepared.append(cracking[0])
+                to_add[key] = cracking[1]
         keep = {m.object.label for m in mappings if m.object is not None} | self.defaults | set(utensils)
         keep |= {found[0] for found in w.in_tree.values()} - replaced
         dropped = [x for x in dict.fromkeys(dish.dish.ingredients) if x not in keep and x != dish.dish.label]
@@ -639,8 +691,31 @@ class Adapter:
             reference, dish.dish, prepared, additions, accepted, utensils, line, self._transfers, kitchen.keys, self.not_food
         )
         result = self._replay(steps, goal, recipe, kitchen)
-        # A drop must not take a listed ingredient with it (egg white and yolk made from the egg).
+        # What the tree has of a listed ingredient, where it never reaches the dish (the faucet's
+        # water that washed the celery, not the soup's), is added too, as the tree has it.
+        reaching = _reaching(mappings, steps, goal, self.not_food)
+        # The food goes in as the tree last prepared it, never an egg in its shell (rules/cook_term.facts).
+        stray = [
+            form for form in dict.fromkeys(
+                _prepared(steps, m.object, self.not_food) for m in mappings
+                if m.how in (IN_TREE, SUBSTITUTE) and m.object is not None and m.named in ("", m.object.label)
+                and m.object.label not in reaching and m.object.key not in to_add
+            )
+            if not in_shell(form)
+        ]
+        if stray:
+            trial = rewrite(
+                reference, dish.dish, prepared, additions + stray, accepted, utensils, line, self._transfers, kitchen.keys,
+                self.not_food,
+            )
+            trial_result = self._replay(*trial, recipe, kitchen)
+            if trial_result.ok and len(_reaching(mappings, *trial, self.not_food)) > len(reaching):
+                additions += stray
+                (steps, goal), result = trial, trial_result
+        # A drop must not take a listed ingredient with it (egg white and yolk made from the egg),
+        # out of the tree or out of the dish.
         present = [m for m in mappings if appears(m, steps)]
+        reaching = _reaching(mappings, steps, goal, self.not_food)
         for label in dropped:
             trial = rewrite(
                 reference, dish.dish, prepared, additions, accepted + [label], utensils, line, self._transfers,
@@ -651,18 +726,24 @@ class Adapter:
                 trial_result.ok
                 and all(step.inputs for step in trial[0])
                 and all(appears(m, trial[0]) for m in present)
+                and reaching <= _reaching(mappings, *trial, self.not_food)
             ):
                 accepted.append(label)
                 (steps, goal), result = trial, trial_result
                 present = [m for m in mappings if appears(m, steps)]
+                reaching = _reaching(mappings, steps, goal, self.not_food)
         kept = tuple(label for label in dropped if label not in accepted)
+        unreached = tuple(dict.fromkeys(
+            label for m in mappings
+            if m.how not in LEFT_OUT + (MISSING,) and (label := m.standing_label) is not None and label not in reaching
+        ))
         order = {id(i): n for n, i in enumerate(listed)}
         mappings.sort(key=lambda m: order[id(m.ingredient)])
         return Adaptation(
             recipe, self.strategy, dish, len(reference), steps, goal, tuple(mappings), tuple(accepted), result, kept=kept,
             level=self.level,
             brought=tuple(dict.fromkeys(o for o in brought if o.key not in self.kitchen.keys)),
-            kitchen=self.kitchen,
+            kitchen=self.kitchen, unreached=unreached,
         )
 
     def _form(
@@ -706,6 +787,71 @@ class Adapter:
                 return (node, obj, made_by), refusals
         return None, refusals
 
+    def _preparing(
+        self, wanted: Sequence[tuple[str, tuple[str, ...]]], motion_class: str
+    ) -> dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]]:
+        """The FOON's units that prepare each (label, sorted states) of ``wanted`` by a motion of
+        ``motion_class`` (rules/cook_term.facts), with the food each gives, best first,
+        as queries/adapt/preparations.sql finds them."""
+        motions = sorted(term for kind, term, c in cook_terms() if kind == "motion" and c == motion_class)
+        if not wanted or not motions:
+            return {}
+        rows = self.con.execute(
+            query_text("adapt/preparations.sql"),
+            {"objects": [{"label": label, "states": list(states)} for label, states in wanted], "motions": motions},
+        ).fetchall()
+        steps = self.planner.steps(row[2] for row in rows)
+        found: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = {}
+        for label, states, unit_id, made_label, made, _, _ in rows:
+            step = steps.get(unit_id)
+            out = None if step is None else next((o for o in step.outputs if o.label == made_label and o.states == tuple(made)), None)
+            if out is not None and out.label not in self.not_food:
+                found.setdefault((label, tuple(states)), []).append((step, out))
+        return found
+
+    def _cracked(self, obj: FoonObject) -> tuple[AdaptedStep, FoonObject] | None:
+        """The step that cracks ``obj``, an egg in its shell, before it enters (the FOON's own unit,
+        its other inputs from the kitchen: an empty bowl), and the cracked egg it gives (``egg
+        (cracked)``, ``egg white and yolk``); None when ``obj`` needs no cracking or the FOON has no
+        such unit the kitchen can run."""
+        if not in_shell(obj):
+            return None
+        for unit, out in self._preparations.get((obj.label, tuple(sorted(obj.states))), []):
+            if in_shell(out) or obj.key not in {i.key for i in unit.inputs}:
+                continue
+            if any(i.key not in self.kitchen.keys for i in unit.inputs if i.key != obj.key):
+                continue
+            if sum(o.label not in self.not_food for o in unit.outputs) != 1:
+                continue  # the white and the yolk apart: the recipe's egg is one food
+            why = f"cracks {obj.describe()} before it enters, as unit {unit.unit_id} of the FOON does"
+            return AdaptedStep(unit.unit_id, unit.motion, unit.inputs, unit.outputs, "added", (why,), obj.label), out
+        return None
+
+    def _cut(self, obj: FoonObject, listed: str) -> tuple[AdaptedStep, FoonObject] | None:
+        """The step that cuts ``obj`` as ``listed`` (a cut state of rules/cook_term.facts) before it
+        enters, by the FOON's own unit for that food (its other inputs, the knife and the board, from
+        the kitchen), else into a near cut a cook accepts (``near cut``, in the order written: diced
+        for chopped), said so in the step's reason; None when it needs no cutting or none is had."""
+        cut = cook_states("cut")
+        if listed not in cut or (cut | cook_states("reduced")) & set(obj.states):
+            return None
+        near = [c for kind, term, c in cook_terms() if kind == "near cut" and term == listed]
+        units = self._cuts.get((obj.label, tuple(sorted(obj.states))), [])
+        for wanted in [listed, *near]:
+            for unit, out in units:
+                if out.label != obj.label or wanted not in out.states:
+                    continue
+                # The food as the unit takes it: the added object, or the kitchen's own in its place
+                # (tomato (whole) in [cutting board]); its other inputs from the kitchen.
+                if any(i.key != obj.key and i.key not in self.kitchen.keys for i in unit.inputs):
+                    continue
+                given = next((i for i in unit.inputs if i.label == obj.label and set(i.states) == set(obj.states)), obj)
+                why = f"cuts {given.describe()} into {out.describe()} before it enters, as unit {unit.unit_id} of the FOON does"
+                if wanted != listed:
+                    why += f" ({wanted} for the listed {listed}, a near cut: no unit of the FOON makes it {listed})"
+                return AdaptedStep(unit.unit_id, unit.motion, unit.inputs, unit.outputs, "added", (why,), obj.label), out
+        return None
+
     def _refusal(self, obj: FoonObject, made_by: Sequence[Step], allowed: set[str]) -> str | None:
         """Why ``obj`` made by ``made_by`` is no acceptable addition (None: it is): too many steps,
         or food besides ``allowed`` and the object itself, in the steps or in the object (the
@@ -734,6 +880,53 @@ class Adapter:
         for w, s, *rest in rows:
             found.setdefault((w, s), []).append(dict(zip(names, rest)))
         return found
+
+
+@functools.cache
+def cook_terms() -> tuple[tuple[str, str, str], ...]:
+    """The hand-listed kitchen knowledge of rules/cook_term.facts: (kind, term, class) rows
+    (rules/cook.dl says what each kind means)."""
+    from foonkb.resources import rules_dir
+
+    text = rules_dir().joinpath("cook_term.facts").read_text(encoding="utf-8")
+    return tuple(tuple(line.split("\t")) for line in text.splitlines() if line.strip())  # type: ignore[misc]
+
+
+def cook_states(kind: str) -> set[str]:
+    """The states of one class of rules/cook_term.facts (cut, reduced, cooked, intact)."""
+    return {t for k, t, c in cook_terms() if k == "state" and c == kind}
+
+
+def in_shell(obj: FoonObject) -> bool:
+    """Whether ``obj`` is food in its shell, still whole (an uncracked egg): a food of the role
+    ``in shell`` by its label or last word, in an ``intact`` state (rules/cook_term.facts)."""
+    terms = cook_terms()
+    shelled = {t for kind, t, c in terms if kind == "food" and c == "in shell"}
+    intact = {t for kind, t, c in terms if kind == "state" and c == "intact"}
+    words = obj.label.split()
+    return bool(words) and (obj.label in shelled or words[-1] in shelled) and bool(intact & set(obj.states))
+
+
+def _prepared(steps: Sequence[AdaptedStep], obj: FoonObject, not_food: Collection[str]) -> FoonObject:
+    """The last form the tree gives ``obj``'s food: the last output of its label, or of what it
+    becomes at a step taking it alone in and giving one food out (an egg cracked into "egg white
+    and yolk in [bowl]"); ``obj`` when the tree makes none."""
+    names, last = {obj.label}, obj
+    for step in steps:
+        food_in = [o for o in step.inputs if o.label not in not_food]
+        food_out = [o for o in step.outputs if o.label not in not_food]
+        if len(food_in) == 1 and food_in[0].label in names and len(food_out) == 1:
+            names.add(food_out[0].label)
+        for out in food_out:
+            if out.label in names:
+                last = out
+    return last
+
+
+def _reaching(mappings: Iterable[Mapping], steps: Sequence[AdaptedStep], goal: FoonObject, not_food: Collection[str]) -> set[str]:
+    """The labels standing for listed ingredients that the dish holds (:func:`dish_holds`)."""
+    holds = dish_holds(steps, goal, not_food)
+    return {label for m in mappings if (label := m.standing_label) is not None and label in holds}
 
 
 def _cloned(unit_id: int, known: str, new: str) -> tuple[str, ...]:
@@ -837,6 +1030,44 @@ def _dish_line(steps: Sequence[Step], goal: FoonObject, utensils: frozenset[str]
     return carriers, sorted(set(on_line))
 
 
+def dish_holds(steps: Sequence[AdaptedStep], goal: FoonObject, not_food: Collection[str]) -> set[str]:
+    """The food names the dish holds, end to end: its label and ingredient lists, followed through
+    the ingredient lists of what the tree makes, through what a food becomes at a step taking one
+    food in and giving one out (an egg cracked into "egg white and yolk"), through a mixture a
+    step takes in whose every ingredient one of its outputs holds (a broth of chicken broth and
+    flour stirred into the soup), and through the two
+    names a step gives one food in a vessel (``bowl containing {egg white and yolk}`` beside
+    ``egg (cracked) in [bowl]``). As ``in_dish`` of rules/cook.dl, which the bench measures by."""
+    made: dict[str, set[str]] = {}
+    links: dict[str, set[str]] = {}  # name -> the labels it is the same food as, earlier
+    for step in steps:
+        for out in step.outputs:
+            made.setdefault(out.label, set()).update(out.ingredients)
+        food_in = [o for o in step.inputs if o.label not in not_food]
+        food_out = [o for o in step.outputs if o.label not in not_food]
+        if len(food_in) == 1 and len(food_out) == 1 and food_in[0].label != food_out[0].label:
+            links.setdefault(food_out[0].label, set()).add(food_in[0].label)
+        for given in step.inputs:  # a mixture poured in: an output holds all it holds
+            if given.ingredients and given.label not in not_food:
+                for out in step.outputs:
+                    if out.label != given.label and set(given.ingredients) <= set(out.ingredients):
+                        links.setdefault(out.label, set()).add(given.label)
+        for held in step.outputs:
+            if held.label in not_food and len(set(held.ingredients)) == 1:
+                inside = [o for o in food_out if o.container == held.label]
+                if len(inside) == 1 and inside[0].label != held.ingredients[0]:
+                    links.setdefault(held.ingredients[0], set()).add(inside[0].label)
+    holds = {goal.label, *goal.ingredients}
+    todo = list(holds)
+    while todo:
+        name = todo.pop()
+        for found in made.get(name, set()) | links.get(name, set()):
+            if found not in holds:
+                holds.add(found)
+                todo.append(found)
+    return holds
+
+
 def rewrite(
     steps: Sequence[Step],
     goal: FoonObject,
@@ -889,18 +1120,23 @@ def rewrite(
         # A utensil that only stood for the one ingredient inside it (validate.required_inputs) is
         # not taken in when that ingredient is no longer: it may never have been made at all.
         # Removing one may leave another without the ingredient that stood for it: to a fixpoint.
+        # One that holds an addition now was made by the step that added it, and carries it on.
         stood_for = {o.key for o in step.inputs} - {o.key for o in required_inputs(step.inputs, utensils)}
         while True:
             still = {o.key for o in required_inputs([now for _, now in pairs], utensils)}
-            kept = [(given, now) for given, now in pairs if not (given.key in stood_for and now.key in still)]
+            kept = [
+                (given, now) for given, now in pairs
+                if not (given.key in stood_for and now.key in still and now.key not in added)
+            ]
             if len(kept) == len(pairs):
                 break
             pairs = kept
         inputs = [now for _, now in pairs]
         new_labels: set[str] = set()
         if index == anchor:
-            # The vessel the mixing step works in: where what it makes for the dish is held.
-            vessels = [o.container for o in step.outputs if o.key in carriers and o.container]
+            # The vessel the mixing step works in: where what it makes for the dish is held; a
+            # vessel among its outputs holding that food is it (the pot on the stove, never the stove).
+            vessels = [vessel for o in step.outputs if o.key in carriers and (vessel := _vessel(o, no_food))]
             for obj in additions:
                 move = (transfers or {}).get((obj.label, tuple(sorted(obj.states))))
                 inside = FoonObject(obj.label, obj.states, obj.ingredients, vessels[0]) if vessels else None
@@ -911,8 +1147,8 @@ def rewrite(
                     result.append(
                         AdaptedStep(
                             move.unit_id, move.motion, (obj,), (moved,), "added",
-                            (f"puts {obj.describe()} into [{vessels[0]}], as {move.units} unit(s) of the FOON "
-                             f"{move.motion} {obj.label} into a container (unit {move.unit_id}: into [{move.destination}])",),
+                            ((f"puts {obj.describe()} into [{vessels[0]}], as {move.units} unit(s) of the FOON "
+                             f"{move.motion} {obj.label} into a container (unit {move.unit_id}: into [{move.destination}])"),),
                         )
                     )
                     obj = moved
@@ -963,6 +1199,12 @@ def rewrite(
         result.append(adapted)
     final_goal = rename.get(goal.key, goal) or goal
     return _prune(result, final_goal, emptied, kitchen), final_goal
+
+
+def _vessel(obj: FoonObject, not_food: Collection[str]) -> str | None:
+    """The vessel ``obj`` holds its food in: itself when it is a vessel holding food (a pot
+    containing the soup, itself on the stove), else the container it is in."""
+    return obj.label if obj.ingredients and obj.label in not_food else obj.container
 
 
 def _output_changes(before: Sequence[FoonObject], after: Sequence[FoonObject]) -> list[str]:

@@ -24,7 +24,7 @@ from foonkb.optimal import HumanHelper
 from foonkb.plan import Goal, Planner, Step, TaskTree
 from foonkb.strategies import DEFAULT_TIME_LIMIT, WITH_HUMAN
 from foonkb.validate import Kitchen, Replay, replay
-from foonkb.writers import object_json, unit_json
+from foonkb.writers import node_json, step_json
 
 IN_KITCHEN = "in kitchen"
 VALID = "valid"
@@ -80,17 +80,33 @@ class Answer:
             import pyarrow  # noqa: F401
         except ModuleNotFoundError:
             raise FoonkbError("to_arrow needs pyarrow: pip install -e '.[notebook]' (to_relation needs nothing more)") from None
-        return self._steps_relation(self.connection or duckdb.connect()).to_arrow_table()
+        try:
+            return self._steps_relation(self.connection or duckdb.connect()).to_arrow_table()
+        except duckdb.Error as error:
+            raise _api_error("to_arrow", error) from None
 
     def to_relation(self, name: str = "steps") -> duckdb.DuckDBPyRelation:
         """The steps as a DuckDB relation on the knowledge base's connection (step, unit_id, motion,
         depth, success_rate of whoever does the step, n_inputs, inputs and outputs, each object
-        described in one line, and by: robot, or human where planned with a human helper), also
-        registered as the view ``name`` there, so SQL can join them with ``units`` and the rest."""
+        described in one line, by: robot, or human where planned with a human helper, and
+        input_ids and output_ids: the same objects' object_id, in the same order), also
+        registered as the view ``name`` there, so SQL can join them with ``units`` and the rest
+        (the name of one of foonkb's tables, which the view would hide, is refused)."""
         if self.connection is None:
             raise FoonkbError("to_relation: this answer has no connection; plan through foonkb.connect(...)")
-        self.connection.register(name, self._steps_relation(self.connection))
-        return self.connection.view(name)
+        if not isinstance(name, str) or not name.strip():
+            raise FoonkbError(f"to_relation: give the view's name as text, not {name!r}")
+        try:
+            if name.lower() in _foonkb_tables(self.connection):
+                # The view would hide foonkb's table on the connection: `select count(*) from
+                # units` gave the tree's steps, and plan called the derivation stale.
+                raise FoonkbError(
+                    f"to_relation: {name!r} names one of foonkb's tables or views, which the view would hide; name it otherwise"
+                )
+            self.connection.register(name, self._steps_relation(self.connection))
+            return self.connection.view(name)
+        except duckdb.Error as error:
+            raise _api_error("to_relation", error) from None
 
     def _steps_relation(self, con: duckdb.DuckDBPyConnection) -> duckdb.DuckDBPyRelation:
         from foonkb.resources import query_text
@@ -108,6 +124,8 @@ class Answer:
                 "inputs": [[o.describe() for o in s.inputs] for s in steps],
                 "outputs": [[o.describe() for o in s.outputs] for s in steps],
                 "by": [s.by for s in steps],
+                "input_ids": [list(s.input_ids) for s in steps],
+                "output_ids": [list(s.output_ids) for s in steps],
             },
         )
 
@@ -242,12 +260,27 @@ class Answer:
         return f"step {failure.step} ({failure.motion}) needs {lacking}, which no earlier step makes ({order})"
 
     def explanation_lines(self) -> list[str]:
-        """For a goal that cannot be made: the blocked objects and the fewest kitchen additions."""
+        """For a goal that cannot be made: a first line saying so and, where the search found one,
+        what to add; then the blocked objects and every smallest set of kitchen additions."""
         tree = self.tree
-        lines = [f"{tree.goal.obj.describe()} cannot be made from this kitchen."]
+        lines = [self._headline()]
         lines.append(f"Blocked ({len(tree.blocked)} objects its trees would need, none reachable):")
         lines.extend(f"  {obj.describe()}" for obj in tree.blocked)
         return lines + self.additions_lines()
+
+    def _headline(self) -> str:
+        goal = self.tree.goal.obj.describe()
+        search = self.additions_search
+        if self.additions:
+            first = " + ".join(obj.describe() for obj in self.additions[0])
+            others = len(self.additions) - 1
+            more = {0: "", 1: " (or the other smallest addition listed below)"}.get(
+                others, f" (or any of the {others} other smallest additions listed below)"
+            )
+            return f"{goal} cannot be made from this kitchen; add {first} to the kitchen to make it{more}."
+        if search is not None and search.complete:
+            return f"{goal} cannot be made from this kitchen, and no kitchen addition short of the goal itself makes it."
+        return f"{goal} cannot be made from this kitchen."
 
     def additions_lines(self) -> list[str]:
         """The fewest kitchen additions (every smallest set), or why there are none."""
@@ -271,7 +304,7 @@ class Answer:
     def json_text(self) -> str:
         tree = self.tree
         document: dict[str, object] = {
-            "goal": object_json(tree.goal.obj),
+            "goal": node_json(tree.goal.obj, tree.goal.object_id) | {"goal_id": tree.goal.goal_id},
             "strategy": tree.strategy,
             "status": self.status,
             "reachable": tree.reachable,
@@ -284,7 +317,7 @@ class Answer:
             "total_inputs": tree.total_inputs,
             "steps": [
                 {"step": number, "unit_id": step.unit_id, "depth": step.depth, "success_rate": step.success_rate}
-                | unit_json(step.inputs, step.motion, step.outputs)
+                | step_json(step.inputs, step.motion, step.outputs, step.input_ids, step.output_ids)
                 for number, step in enumerate(tree.steps, start=1)
             ],
         }
@@ -310,8 +343,11 @@ class Answer:
         if self.status == DOES_NOT_REPLAY:
             document["replay_failure"] = self.failure_text()
         if not tree.reachable:
-            document["blocked"] = [object_json(obj) for obj in tree.blocked]
-            document["fewest_additions"] = [[object_json(obj) for obj in group] for group in self.additions]
+            document["blocked"] = [node_json(obj, i) for obj, i in zip(tree.blocked, tree.blocked_ids, strict=True)]
+            sets = self.additions_search.sets if self.additions_search is not None else ()
+            document["fewest_additions"] = [
+                [node_json(obj, i) for obj, i in zip(group, ids, strict=True)] for group, ids in zip(self.additions, sets, strict=True)
+            ]
         return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
 
     def dot_text(self) -> str:
@@ -341,6 +377,7 @@ def write_pages(
     """One HTML page per goal in ``folder`` with a view per strategy that gave a tree
     (``plan --all -f html``, ``report``), and ``index.html`` linking each goal and strategy;
     returns the link (``page.html#strategy``) of each (goal, strategy) that has one."""
+    from foonkb.outputs import INDEX_STEM
     from foonkb.view import IndexRow, index_page
 
     rows, links = [], {}
@@ -354,7 +391,7 @@ def write_pages(
             if link is not None:
                 links[(goal.object_id, answer.tree.strategy)] = link
             rows.append(IndexRow(goal.obj.describe(), answer.tree.strategy, answer.status, len(answer.tree.steps), link))
-    (folder / "index.html").write_text(index_page(title, rows), encoding="utf-8")
+    (folder / f"{INDEX_STEM}.html").write_text(index_page(title, rows), encoding="utf-8")
     return links
 
 
@@ -394,3 +431,23 @@ def answer_many(
             groups = tuple(tuple(planner.objects(ids).values()) for ids in search.sets)
         answers.append(Answer(tree, checked, groups, search, kitchen=kitchen))
     return answers
+
+
+def _foonkb_tables(con: duckdb.DuckDBPyConnection) -> set[str]:
+    """The names of foonkb's own tables and views on ``con``, lower-cased: those a load replaces
+    (the base tables, what derive stored; :func:`foonkb.loader.store.owned_tables`), the readable
+    objects' view and ``datalog --db``'s list of outputs."""
+    from foonkb.kb_datalog import OUTPUTS_TABLE
+    from foonkb.loader.store import OBJECT_TEXT, owned_tables
+
+    return {name.lower() for name in owned_tables(con)} | {OBJECT_TEXT, OUTPUTS_TABLE}
+
+
+def _api_error(method: str, error: duckdb.Error) -> FoonkbError:
+    """A DuckDB error of an answer's method as a FoonkbError in one line; a closed connection
+    (the knowledge base closed since it planned) said so."""
+    from foonkb.database import one_line
+
+    if isinstance(error, duckdb.ConnectionException):
+        return FoonkbError(f"{method}: the connection this answer was planned on is closed (connect again and plan)")
+    return FoonkbError(f"{method}: {one_line(error)}")

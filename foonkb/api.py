@@ -20,13 +20,16 @@ over the same functions.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import json
 import os
+import sys
 import threading
+import weakref
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import duckdb
 
@@ -40,6 +43,9 @@ from foonkb.strategies import (
     DEFAULT_THRESHOLD,
     DEFAULT_TIME_LIMIT,
 )
+
+if TYPE_CHECKING:  # Self is typing's from Python 3.11; only the annotations name it
+    from typing_extensions import Self
 
 
 def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_only: bool = False) -> KnowledgeBase:
@@ -70,6 +76,14 @@ def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_
 F = TypeVar("F", bound=Callable[..., Any])
 
 
+def _path_argument(what: str, value: object) -> str | Path:
+    """``value`` when it is a path (a non-empty str or a PathLike giving one), else a FoonkbError
+    naming ``what`` (a TypeError from deep inside before: ``kb.load(None)``, ``kb.validate(5)``)."""
+    if isinstance(value, (str, os.PathLike)) and isinstance(os.fspath(value), str) and os.fspath(value):
+        return value  # type: ignore[return-value]
+    raise FoonkbError(f"{what}: give a file or folder path (a str or Path), not {value!r}")
+
+
 def _one_call_at_a_time(method: F) -> F:
     """A method of the knowledge base: calls from several threads take turns (one DuckDB
     connection runs one query at a time); after :meth:`KnowledgeBase.close`, or on a DuckDB error
@@ -93,7 +107,11 @@ def _one_call_at_a_time(method: F) -> F:
 class KnowledgeBase:
     """A FOON knowledge base on one DuckDB connection. Make one with :func:`connect`.
 
-    Its methods may be called from several threads: they take turns on the connection."""
+    Its methods may be called from several threads: they take turns. The thread that made the
+    knowledge base works on its connection (``kb.con``); every other thread on a cursor of it of
+    its own (the same database and settings), so that the relations a call returns (``kb.sql``,
+    ``kb.goals``, ``kb.datalog``), which run when they are fetched, after the call, never meet
+    another thread's query on one connection (DuckDB refuses that: "connection is busy")."""
 
     def __init__(self, con: duckdb.DuckDBPyConnection, name: str, owns_connection: bool) -> None:
         self.con = con
@@ -101,8 +119,22 @@ class KnowledgeBase:
         self._owns_connection = owns_connection
         self._lock = threading.RLock()
         self._closed = False
+        self._home = threading.get_ident()  # the thread that works on con itself
+        self._local = threading.local()  # another thread's cursor, and its planner (see planner)
+        self._cursors: weakref.WeakSet[duckdb.DuckDBPyConnection] = weakref.WeakSet()  # closed by close
         self._warm: tuple[tuple[Any, ...], Planner] | None = None  # the planner of the last call, and what it read
         self._checkpoint: threading.Thread | None = None  # the checkpoint derive left running, joined by close
+
+    def _con(self) -> duckdb.DuckDBPyConnection:
+        """The connection of the calling thread: ``con`` in the thread that made the knowledge base,
+        a cursor of it of its own in any other (made at its first call, kept for the next ones)."""
+        if threading.get_ident() == self._home:
+            return self.con
+        cursor = getattr(self._local, "con", None)
+        if cursor is None:
+            cursor = self._local.con = self.con.cursor()
+            self._cursors.add(cursor)
+        return cursor
 
     # ---- building it -----------------------------------------------------------------------
 
@@ -123,15 +155,23 @@ class KnowledgeBase:
         memory_limit: str | None = None,
     ):  # type: ignore[no-untyped-def]
         """Load FOON files or folders (``foonkb load``); returns a LoadResult (``.units``,
-        ``.objects``, ``.files``, ``.notes``, ``.skipped``, ``.sidecars``). ``memory_limit`` ('3GB')
+        ``.objects``, ``.objects_in_units``, ``.files``, ``.notes``, ``.skipped``, ``.sidecars``). ``memory_limit`` ('3GB')
         caps DuckDB's memory during the load, and is put back after."""
         from foonkb.loader import Sidecars, load_into
 
         if not paths:
             raise FoonkbError("load: give one or more FOON files or folders")
+        for path in paths:
+            if isinstance(path, (list, tuple)):
+                raise FoonkbError(f"load: give each file or folder as an argument of its own (kb.load(*paths)), not a {type(path).__name__} of them")
+            _path_argument("load", path)
         named = (kitchen, goals, utensils, motions, dishes, default_ingredients, ingredient_mapping)
+        options = ("kitchen", "goals", "utensils", "motions", "dishes", "default_ingredients", "ingredient_mapping")
+        for option, value in zip(options, named):
+            if value is not None:
+                _path_argument(f"load: {option}", value)
         given = Sidecars(*(Path(p) if p is not None else None for p in named))
-        return load_into(self.con, paths, given, skip_bad_blocks, progress, append, self.name, memory_limit)
+        return load_into(self._con(), paths, given, skip_bad_blocks, progress, append, self.name, memory_limit)
 
     @_one_call_at_a_time
     def derive(  # type: ignore[no-untyped-def]
@@ -154,7 +194,15 @@ class KnowledgeBase:
         for it; the tables are committed, in DuckDB's write-ahead log, before this returns)."""
         from foonkb.derive import derive_into
 
-        derived = derive_into(self.con, engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=rules)
+        if isinstance(rules, (list, tuple)):
+            for one in rules:
+                _path_argument("derive: rules", one)
+        elif isinstance(rules, (str, os.PathLike)):
+            if rules != "":  # no rules of yours, as ()
+                _path_argument("derive: rules", rules)
+        else:
+            raise FoonkbError(f"derive: rules: give a .dl file or folder, or a list of them, not {rules!r}")
+        derived = derive_into(self._con(), engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=rules)
         self._checkpoint_in_background()
         return derived
 
@@ -172,20 +220,29 @@ class KnowledgeBase:
             kb.datalog("needs_knife.dl")["needs_knife"].df()
             kb.datalog(text, goal=[(841,)])
         """
-        from foonkb.kb_datalog import compile_program, evaluate, registered_inputs, store_outputs, writable
+        from foonkb.kb_datalog import (
+            compile_program,
+            evaluate,
+            registered_inputs,
+            store_outputs,
+            writable,
+        )
 
+        if not isinstance(program, (str, os.PathLike)):
+            raise FoonkbError(f"datalog: give a .dl file or the program's text, not {program!r}")
+        con = self._con()
         checked, text = compile_program(program)
         if store:
-            writable(self.con, checked)
-        given = registered_inputs(self.con, checked, inputs)
+            writable(con, checked)
+        given = registered_inputs(con, checked, inputs)
         try:
-            run = evaluate(self.con, checked, engine=engine, time_limit=time_limit, inputs=given, source_text=text)
+            run = evaluate(con, checked, engine=engine, time_limit=time_limit, inputs=given, source_text=text)
         finally:
             for name in given.values():
-                self.con.unregister(name)
+                con.unregister(name)
         if store:
-            store_outputs(self.con, run, str(checked.program.path))
-        return {relation: self.con.sql(run.named_select(relation)) for relation in run.results}
+            store_outputs(con, run, str(checked.program.path))
+        return {relation: con.sql(run.named_select(relation)) for relation in run.results}
 
     # ---- asking it -------------------------------------------------------------------------
 
@@ -201,19 +258,27 @@ class KnowledgeBase:
         from foonkb.plan import base_fingerprint
         from foonkb.resources import query_text
 
-        if "derivation" not in table_names(self.con):
-            self._warm = None
-            return Planner(self.con, self.name, verify_base=True)  # says what is missing
-        fingerprint = base_fingerprint(self.con)
-        try:
-            key = (fingerprint, *self.con.execute(query_text("api/derivation_key.sql")).fetchall()[0])
-        except duckdb.Error:  # a table of yours named derivation, say: said in one line
-            refuse_record_table_impostor(self.con, self.name)
-            raise
-        if self._warm is None or self._warm[0] != key:
-            self._warm = None
-            self._warm = (key, Planner(self.con, self.name, verify_base=True, fingerprint=fingerprint))
-        return self._warm[1]
+        con = self._con()
+        home = con is self.con  # another thread's planner is its own, on its own cursor
+        warm = self._warm if home else getattr(self._local, "warm", None)
+        if "derivation" not in table_names(con):
+            warm = None
+            planner = Planner(con, self.name, verify_base=True)  # says what is missing
+        else:
+            fingerprint = base_fingerprint(con)
+            try:
+                key = (fingerprint, *con.execute(query_text("api/derivation_key.sql")).fetchall()[0])
+            except duckdb.Error:  # a table of yours named derivation, say: said in one line
+                refuse_record_table_impostor(con, self.name)
+                raise
+            if warm is None or warm[0] != key:
+                warm = (key, Planner(con, self.name, verify_base=True, fingerprint=fingerprint))
+            planner = warm[1]
+        if home:
+            self._warm = warm
+        else:
+            self._local.warm = warm
+        return planner
 
     @_one_call_at_a_time
     def goals(self) -> duckdb.DuckDBPyRelation:
@@ -222,7 +287,7 @@ class KnowledgeBase:
         plans one."""
         from foonkb.resources import query_text
 
-        return self.con.sql(query_text("api/goals.sql"))
+        return self._con().sql(query_text("api/goals.sql"))
 
     @_one_call_at_a_time
     def plan(
@@ -267,7 +332,7 @@ class KnowledgeBase:
             goals = [goals]  # one goal, not a sequence of them (a label's letters)
         chosen = planner.goals() if goals is None else [_goal(planner, g, level) for g in goals]
         answers = answer_many(planner, chosen, strategy, planner.kitchen(), explain, time_limit, assistant)
-        return [answer.on(self.con) for answer in answers]
+        return [answer.on(self._con()) for answer in answers]
 
     @_one_call_at_a_time
     def adapt(
@@ -293,7 +358,7 @@ class KnowledgeBase:
             raise FoonkbError(f"max_added_steps: give a whole number of steps, 0 or more, not {max_added_steps!r}")
         planner = self.planner
         adapter = Adapter(
-            self.con, planner, planner.kitchen(), strategy, threshold, time_limit, max_added_steps,
+            self._con(), planner, planner.kitchen(), strategy, threshold, time_limit, max_added_steps,
             cook_brings=bool(cook_brings), level=level,
         )
         return adapt_recipes(adapter, recipes)
@@ -302,7 +367,7 @@ class KnowledgeBase:
     def sql(self, query: str, **params: Any) -> duckdb.DuckDBPyRelation:
         """A DuckDB relation for ``query``, with its ``$name`` parameters bound from ``params``."""
         try:
-            return self.con.sql(query, params=params or None)
+            return self._con().sql(query, params=params or None)
         except duckdb.Error as error:
             raise FoonkbError(f"sql: {one_line(error)}") from None
 
@@ -311,10 +376,12 @@ class KnowledgeBase:
         """Replay a task tree file from this knowledge base's kitchen (``foonkb validate``)."""
         from foonkb import validate as check
 
-        steps, goal_obj = check.read_tree(Path(tree))
+        steps, goal_obj = check.read_tree(Path(_path_argument("validate", tree)))
+        if goal is not None and not isinstance(goal, str):
+            raise FoonkbError(f"validate: goal: give the goal's label or a JSON object as text, not {goal!r}")
         if goal is not None:
-            goal_obj = check.goal_from_text(goal, self.con)
-        kitchen = check.kitchen_from_database(self.con)
+            goal_obj = check.goal_from_text(goal, self._con())
+        kitchen = check.kitchen_from_database(self._con())
         check.check_replayable(steps, goal_obj, kitchen, tree)
         return check.replay(steps, kitchen, goal_obj)
 
@@ -327,7 +394,22 @@ class KnowledgeBase:
         tables for SQL: ``kb.sql("select * from check_defects")``."""
         from foonkb.check import check_candidates, read_candidate
 
-        return check_candidates(self.con, [read_candidate(tree, recipe)])[0]
+        return check_candidates(self._con(), [read_candidate(tree, recipe)])[0]
+
+    @_one_call_at_a_time
+    def consolidate(self, recipe: str | Path, *candidates: str | Path, motion_cost: str | Path | None = None,
+                    max_bridge_steps: int = DEFAULT_MAX_ADDED_STEPS):  # type: ignore[no-untyped-def]
+        """One task tree for ``recipe`` from candidate trees a language model wrote (``foonkb
+        consolidate``): a :class:`foonkb.consolidate.Consolidation` (``.steps``, each with its
+        ``.source``; ``.merges``, ``.repairs``, ``.passes``, ``.to_json()``). Greedy, not proven
+        best. On a derived knowledge base a gap no candidate covers is bridged with the FOON's own
+        tree for the object when it has at most ``max_bridge_steps`` steps. The merges stay as the
+        temporary table ``consolidate_merges`` for SQL."""
+        from foonkb.consolidate import Consolidator
+
+        if isinstance(max_bridge_steps, bool) or not isinstance(max_bridge_steps, int) or max_bridge_steps < 0:
+            raise FoonkbError(f"max_bridge_steps: give a whole number of steps, 0 or more, not {max_bridge_steps!r}")
+        return Consolidator(self.con, motion_cost, max_bridge_steps).consolidate_many([(recipe, candidates)])[0]
 
     # ---- housekeeping ----------------------------------------------------------------------
 
@@ -338,6 +420,9 @@ class KnowledgeBase:
             if self._checkpoint is not None:
                 self._checkpoint.join()
                 self._checkpoint = None
+            for cursor in list(self._cursors):  # other threads' cursors (the relations they made end with them)
+                with contextlib.suppress(duckdb.Error):
+                    cursor.close()
             if self._owns_connection and not self._closed:
                 self.con.close()
             self._closed = True
@@ -353,7 +438,7 @@ class KnowledgeBase:
             self._checkpoint.join()  # an earlier one, over by now as a rule
         self._checkpoint = checkpoint_in_background(self.con)
 
-    def __enter__(self) -> KnowledgeBase:
+    def __enter__(self) -> Self:
         return self
 
     def __exit__(self, *_: object) -> None:
@@ -368,7 +453,7 @@ class KnowledgeBase:
         from foonkb.tables import markdown_table
 
         try:
-            stats = run_script(self.con, [("stats.sql", query_text("stats.sql"))], {})
+            stats = run_script(self._con(), [("stats.sql", query_text("stats.sql"))], {})
         except FoonkbError:
             return f"**foonkb knowledge base** `{self.name}`: nothing loaded yet"
         rows = [[c.replace("_", " "), v] for c, v in zip(stats.columns, stats.rows[0])]
@@ -383,7 +468,12 @@ def _goal(planner: Planner, goal: object, level: int = 3) -> Goal:
     if isinstance(goal, str):
         return planner.find_goal(goal, level)
     if isinstance(goal, dict):
-        return planner.find_goal(json.dumps(goal), level)
+        try:
+            text = json.dumps(goal)
+        except ValueError:  # an int past Python's digit limit, which json cannot write either
+            limit = sys.get_int_max_str_digits()
+            raise FoonkbError(f"plan: goal: an integer of over {limit} digits (at most {limit} are read)") from None
+        return planner.find_goal(text, level)
     if isinstance(goal, int) and not isinstance(goal, bool):
         return planner.goal_by_id(goal)
     raise FoonkbError(f"plan: a goal is a label, a JSON object (text or dict) or an object id, not {goal!r}")

@@ -16,7 +16,7 @@ from typing import Any, TypeVar
 import click
 
 from foonkb.errors import CommittedDespiteInterrupt, FoonkbError, InputError
-from foonkb.outputs import OutputFolder, goal_file_names, write_file
+from foonkb.outputs import INDEX_STEM, OutputFolder, goal_file_names, write_file
 from foonkb.strategies import (
     DEFAULT_ADAPT_STRATEGY,
     DEFAULT_MAX_ADDED_STEPS,
@@ -142,7 +142,18 @@ MEMORY_LIMIT_OPTION = click.option(
 )
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+class _Commands(click.Group):
+    """The command group: a Ctrl-C or SIGTERM while click parses a command's options (before its
+    own handling begins) is reported as any other stop, not as click's 'Aborted!' with exit 1."""
+
+    def invoke(self, ctx: click.Context) -> Any:
+        try:
+            return super().invoke(ctx)
+        except KeyboardInterrupt:
+            _stopped()
+
+
+@click.group(cls=_Commands, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="foonkb")
 def main() -> None:
     """foonkb: a FOON knowledge base in DuckDB, with Datalog rules and task tree retrieval.
@@ -253,7 +264,7 @@ def load(
     elapsed = time.perf_counter() - started
     added = f" ({result.files - result.appended_to} added)" if append else ""
     click.echo(
-        f"loaded {result.units} units, {result.objects} objects from {result.files} file(s){added} "
+        f"loaded {result.counted()} from {result.files} file(s){added} "
         f"into {db_path} in {elapsed:.2f} s"
     )
     for role, path in sidecars.__dict__.items():
@@ -749,7 +760,7 @@ def plan(
     goals = planner.goals()
     if not goals:
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
-    names = goal_file_names(goals)
+    names = goal_file_names(goals, [INDEX_STEM] if output_format == "html" else [])
     failures = short = 0
     pages: dict[int, list] = {goal.object_id: [] for goal in goals}  # type: ignore[type-arg]
     with OutputFolder(folder, inputs=[db_path]) as out:
@@ -1043,11 +1054,11 @@ def _write_adaptations(adaptations, folder: Path, output_format: str, inputs: li
         summary_rows,
         write_csv,
     )
-    from foonkb.outputs import safe_stem, unique_stems
+    from foonkb.outputs import INDEX_STEM, safe_stem, unique_stems
     from foonkb.tables import markdown_table
 
     summary = summarise(adaptations)
-    stems = unique_stems([safe_stem(a.recipe.id, "recipe") for a in adaptations])
+    stems = unique_stems([safe_stem(a.recipe.id, "recipe") for a in adaptations], [INDEX_STEM] if output_format == "html" else [])
     with OutputFolder(folder, inputs=inputs) as out:
         for adaptation, stem in zip(adaptations, stems):
             data = adaptation.written(output_format)
@@ -1060,7 +1071,7 @@ def _write_adaptations(adaptations, folder: Path, output_format: str, inputs: li
                 for a, stem in zip(adaptations, stems)
             ]
             page = index_page(f"foonkb adapted recipes: {folder.name}", rows, ("recipe", "type", "verdict", "steps", "page"))
-            (out.staging / "index.html").write_text(page, encoding="utf-8")
+            (out.staging / f"{INDEX_STEM}.html").write_text(page, encoding="utf-8")
         write_csv(recipe_table(adaptations), out.staging / "recipes.csv")
         write_csv((list(SUMMARY_COLUMNS), summary_rows(summary)), out.staging / "summary.csv")
         written = len(out.names())
@@ -1159,6 +1170,77 @@ def check(tree: str, recipe: str | None, db_path: str) -> None:
     for line in result.lines():
         click.echo(line)
     sys.exit(0 if result.ok else 1)
+
+
+@main.command()
+@click.argument("recipe", type=click.Path())
+@click.argument("candidates", nargs=-1, type=click.Path(dir_okay=False))
+@DB_OPTION
+@click.option("-f", "--format", "output_format", type=click.Choice(list(ADAPT_FORMATS)), default="foon", show_default=True,
+              help="foon: the tree as a FOON file, each step's source in a # line; json: adapt -f json's keys, "
+              "kitchen and provenance; html: the interactive page.")
+@click.option("-o", "--output", help="Write here (a folder for a folder of candidates); default: standard output.")
+@click.option("--recipes", type=click.Path(file_okay=False),
+              help="With a folder of candidates (K/ID.json): where the recipes are (TYPE/ID.json).")
+@click.option("--motion-cost", type=click.Path(dir_okay=False),
+              help="A JSON object of motion: cost (the lab's motion_cost.json); default: 1 - the KB's success rates.")
+@click.option("--max-bridge-steps", type=click.IntRange(min=0), default=DEFAULT_MAX_ADDED_STEPS, show_default=True,
+              help="On a derived KB, a gap no candidate covers is bridged with the FOON's tree for the object "
+              "when it has at most this many steps (0: never).")
+@reports_errors
+def consolidate(recipe: str, candidates: tuple[str, ...], db_path: str, output_format: str, output: str | None,
+                recipes: str | None, motion_cost: str | None, max_bridge_steps: int) -> None:
+    """One task tree for RECIPE from the CANDIDATES a language model wrote for it.
+
+    Labels are normalised to the knowledge base's (each merge with its reason), the candidates
+    merged by motion and labels, and each candidate in turn repaired forward from the kitchen and
+    what the cook brings until check passes; the tree that passes and replays with the fewest
+    repairs is written, each step saying which candidates have it and every repair said. Greedy,
+    not proven best. Given a folder laid out as K/ID.json (and --recipes), every recipe in it,
+    one tree each and a summary table. Exit status 1 when a tree does not pass check and replay.
+    """
+    from foonkb.consolidate import (
+        SUMMARY_COLUMNS,
+        Consolidator,
+        folder_jobs,
+        summary_rows,
+    )
+
+    folder = Path(recipe).is_dir()
+    if folder and candidates:
+        raise click.UsageError("give a folder of candidates alone, or a recipe and its candidate trees")
+    if folder and recipes is None:
+        raise click.UsageError("a folder of candidates needs --recipes FOLDER (where TYPE/ID.json are)")
+    if folder and output == "-":
+        raise click.UsageError("a folder of candidates is written as a folder of files: give -o FOLDER")
+    con = _open(db_path)
+    consolidator = Consolidator(con, motion_cost, max_bridge_steps)
+    if not folder:
+        (result,) = consolidator.consolidate_many([(recipe, candidates)])
+        click.echo(f"recipe {result.recipe.id}: {result.verdict}", err=True)
+        for repair in result.repairs:
+            click.echo(f"  repair {repair.text()}", err=True)
+        _write_or_print(None if output == "-" else output, result.written(output_format).encode(), [db_path, recipe, *candidates])
+        sys.exit(0 if result.passes else 1)
+    from foonkb.adapt import write_csv
+    from foonkb.tables import markdown_table
+
+    jobs, missing = folder_jobs(recipe, recipes or "")
+    for line in missing:
+        click.echo(f"foonkb: {line} (left out)", err=True)
+    results = consolidator.consolidate_many(jobs, skip_unreadable=True)
+    for result in results:
+        for refused in result.refused:
+            click.echo(f"foonkb: {refused} (left out)", err=True)
+    destination = Path(output or "consolidated")
+    with OutputFolder(destination, inputs=[db_path]) as out:
+        for result in results:
+            (out.staging / f"{result.recipe.id}{ADAPT_FORMATS[output_format]}").write_text(result.written(output_format), encoding="utf-8")
+        write_csv((list(SUMMARY_COLUMNS), summary_rows(results)), out.staging / "summary.csv")
+        written = len(out.names())
+    click.echo(markdown_table(SUMMARY_COLUMNS, summary_rows(results)), nl=False)
+    click.echo(f"wrote {written} file(s) to {destination}/")
+    sys.exit(0 if all(r.passes for r in results) and not missing else 1)
 
 
 def _read_tree_from_stdin():  # type: ignore[no-untyped-def]

@@ -29,6 +29,7 @@ import duckdb
 
 from foonkb.database import (
     CommittedDespiteInterrupt,
+    absent_files,
     commit_count,
     connect_new,
     expected_columns,
@@ -197,8 +198,12 @@ def _is_our_object_text(con: duckdb.DuckDBPyConnection, kind: str) -> bool:
     return bool(rows) and "' containing {'" in str(rows[0][0])
 
 
-def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
-    """foonkb's own tables in the file: the base tables and what derive stored (``derivation``)."""
+LOAD_ADVICE = "rename it, or load into another file"
+
+
+def owned_tables(con: duckdb.DuckDBPyConnection, advice: str = LOAD_ADVICE) -> list[str]:
+    """foonkb's own tables in the file: the base tables and what derive stored (``derivation``).
+    A relation of one of their names that is not foonkb's is refused, ending with ``advice``."""
     problem = record_table_problem(con)
     if problem is not None:
         raise FoonkbError(problem)
@@ -210,13 +215,13 @@ def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
     if OBJECT_TEXT in found and not _is_our_object_text(con, found[OBJECT_TEXT]):
         raise FoonkbError(
             f"the database has a {'view' if found[OBJECT_TEXT] == 'VIEW' else 'table'} named {OBJECT_TEXT!r} that is not foonkb's view of "
-            "readable objects; rename it, or load into another file"
+            f"readable objects; {advice}"
         )
     for table in owned:
         if found[table] != "BASE TABLE":
             raise FoonkbError(
                 f"the database has a {found[table].lower()} named {table!r}, which foonkb keeps as a table; "
-                "rename it, or load into another file"
+                f"{advice}"
             )
     # A table named like one of foonkb's base tables but with other columns is a user's own table
     # (sources(url, note), goals(quarter, target)): never dropped, refused.
@@ -228,9 +233,33 @@ def owned_tables(con: duckdb.DuckDBPyConnection) -> list[str]:
             if columns.get(table) != expected[table]:
                 raise FoonkbError(
                     f"the database has a table named {table!r} that is not foonkb's (its columns: "
-                    f"{', '.join(columns.get(table) or [])}); rename it, or load into another file"
+                    f"{', '.join(columns.get(table) or [])}); {advice}"
                 )
     return owned
+
+
+def refuse_unowned(con: duckdb.DuckDBPyConnection, names: Sequence[str], command: str) -> None:
+    """Refuse, in one line, when the database holds a table or view named like one of ``names``
+    (tables ``command`` is about to create or replace) that foonkb did not make: a user's own
+    table, never dropped (:func:`owned_tables` says what is foonkb's, as it does for a load, and
+    the mark the command leaves in a table's comment)."""
+    owned = {t.lower() for t in owned_tables(con, "rename it")}
+    # What the command stored carries its mark in the table's comment ("... (foonkb derive)"), which
+    # tells it apart when the record listing it is gone (a derivation table dropped by hand).
+    marked = {
+        table.lower() for table, comment in con.execute(query_text("catalog/table_comments.sql")).fetchall()
+        if (comment or "").endswith(f"(foonkb {command})")
+    }
+    found = {name.lower(): (name, kind) for name, kind in relations(con).items()}
+    for name in names:
+        if name.lower() in found and name.lower() not in owned | marked:
+            stored, kind = found[name.lower()]
+            columns = dict(con.execute(query_text("catalog/columns.sql")).fetchall())
+            what = (
+                f"a table named {stored!r} that {command} did not store (its columns: {', '.join(columns.get(stored) or [])})"
+                if kind == "BASE TABLE" else f"a view named {stored!r} that {command} did not store"
+            )
+            raise FoonkbError(f"the database has {what}, and {command} stores a table of that name: rename yours")
 
 
 def write_tables(con: duckdb.DuckDBPyConnection, kb: KnowledgeBase, sidecars: dict[str, str] | None = None) -> None:
@@ -310,9 +339,11 @@ def new_or_existing(db_path: str | Path) -> Iterator[duckdb.DuckDBPyConnection]:
     path = Path(db_path)
     remove_empty_database(path)  # a 0-byte file a killed load left: a new file is made in its place
     existed = path.exists()
+    made = [] if existed else absent_files(path)  # removed again if the load fails
     try:
         # A new file is created in DuckDB 1.0's format on this very connection (nothing else has
-        # the file open yet, so its configuration cannot clash with another's).
+        # the file open yet, so its configuration cannot clash with another's); one that DuckDB
+        # fails to create (a full disk) is removed there.
         con = duckdb.connect(str(path)) if existed else connect_new(path)
     except duckdb.Error as error:
         raise InputError(path, None, f"cannot open database: {one_line(error)}") from None
@@ -323,12 +354,13 @@ def new_or_existing(db_path: str | Path) -> Iterator[duckdb.DuckDBPyConnection]:
         con.close()
         raise
     except BaseException:
-        con.close()
+        with contextlib.suppress(duckdb.Error):  # the block's own error is what to report
+            con.close()
         # Removed only when nothing was committed to it: a Ctrl-C after the commit leaves the new
         # knowledge base, and the command says it is saved.
-        if not existed and commit_count() == commits:
-            path.unlink(missing_ok=True)
-            Path(str(path) + ".wal").unlink(missing_ok=True)
+        if commit_count() == commits:
+            for made_file in made:
+                made_file.unlink(missing_ok=True)
         raise
     con.close()
 
