@@ -68,7 +68,9 @@ def check_every_step_reads(frame, page, steps: int, every: bool = True, clicks: 
     viewport = frame.evaluate("(() => { const cy = window.foonkbView.cy; return { zoom: cy.zoom(), pan: cy.pan() }; })()")
     outside = [s["id"] for s in first if not s["inside"]]
     for step in outside if every else outside[:1] + outside[len(outside) // 2 : len(outside) // 2 + 1] + outside[-1:]:
-        frame.evaluate("(v) => window.foonkbView.cy.viewport(v)", viewport)
+        # In braces: cy.viewport returns the graph, and Playwright would copy all of it back here
+        # (40 s and 3 GB of the renderer's heap for a 30-unit tree: what crashed Chromium).
+        frame.evaluate("(v) => { window.foonkbView.cy.viewport(v); }", viewport)
         if frame.locator("#step-list").count() == 0:
             frame.click("#details-body a.back")
         frame.click(f'#step-list a[data-step="{step}"]')  # the one click
@@ -92,8 +94,7 @@ def test_every_step_of_the_largest_trees_reads_in_the_page_and_in_a_notebook_fra
     for goal, (_, path, notebook) in largest.items():
         with Opened(browser, path) as opened:
             assert [c for c in opened.console if c[0] in ("error", "pageerror", "warning")] == []
-            # The clicks on the greek salad: over five trees this many clicks have crashed Chromium's renderer here.
-            check_every_step_reads(opened.page, opened.page, LARGEST[goal], clicks=goal == "greek salad")
+            check_every_step_reads(opened.page, opened.page, LARGEST[goal])
         page = browser.new_page(viewport={"width": 1000, "height": 800})
         try:
             page.goto(notebook.as_uri())
@@ -101,7 +102,7 @@ def test_every_step_of_the_largest_trees_reads_in_the_page_and_in_a_notebook_fra
             frame.locator("#graph canvas").first.wait_for(timeout=30_000)
             assert page.locator("iframe.foonkb-view").bounding_box()["height"] == 642  # 640 px and its border
             # Three of those outside, in a frame.
-            check_every_step_reads(page.frames[1], page, LARGEST[goal], every=False, clicks=goal == "greek salad")
+            check_every_step_reads(page.frames[1], page, LARGEST[goal], every=False)
         finally:
             page.close()
 
