@@ -12,62 +12,76 @@ from collections import Counter
 import pytest
 from test_view import Opened, browser  # noqa: F401 (the browser fixture)
 
-from foonkb.view import embedded
+from foonkb.answer import page_title
+from foonkb.view import embedded, frame_page, viewer_element
 
 READABLE = 10  # px: the least height of a step's label
 # The universal FOON's five largest plans (the default strategy), and their sizes.
 LARGEST = {"beef stroganoff": 49, "shrimp mango salad": 43, "raman": 37, "french toast": 34, "greek salad": 30}
 
-# Every step of the view: its label's height on the screen, whether the label is drawn, and
-# whether the step lies inside the graph's window.
-STEPS = """() => {
-  const cy = window.foonkbView.cy, w = cy.width(), h = cy.height();
-  return cy.nodes('[node = "step"]').map(n => {
+# A step on the screen: its label's height (Cytoscape's zoom times the label's font size, and
+# the label's box as drawn, per line), whether the label is drawn, and whether the step lies
+# inside the graph's window.
+MEASURE = """const cy = window.foonkbView.cy, w = cy.width(), h = cy.height();
+  function measure(n) {
     const b = n.renderedBoundingBox({ includeLabels: false });
-    return { id: n.id(), px: cy.zoom() * parseFloat(n.style("font-size")), drawn: n.style("label") !== "",
-      inside: b.x1 >= 0 && b.y1 >= 0 && b.x2 <= w && b.y2 <= h };
-  });
-}"""
-ONE = "(id) => { const cy = window.foonkbView.cy, w = cy.width(), h = cy.height(), n = cy.getElementById(id);" \
-    " const b = n.renderedBoundingBox({ includeLabels: false });" \
-    " return { px: cy.zoom() * parseFloat(n.style('font-size')), inside: b.x1 >= 0 && b.y1 >= 0 && b.x2 <= w && b.y2 <= h }; }"
+    const label = n.renderedBoundingBox({ includeNodes: false, includeEdges: false, includeLabels: true, includeOverlays: false });
+    return { id: n.id(), px: cy.zoom() * parseFloat(n.style("font-size")), line: label.h / n.data("label").split("\\n").length,
+      drawn: n.style("label") !== "" && n.visible(), inside: b.x1 >= 0 && b.y1 >= 0 && b.x2 <= w && b.y2 <= h };
+  }"""
+STEPS = "() => { " + MEASURE + " return cy.nodes('[node = \"step\"]').map(measure); }"
+ONE = "(id) => { " + MEASURE + " return measure(cy.getElementById(id)); }"
+
+
+def reads(measured: dict) -> bool:
+    return measured["drawn"] and measured["px"] >= READABLE and measured["line"] >= READABLE
 
 
 @pytest.fixture(scope="module")
-def largest(universal_derived_db, tmp_path_factory):
-    """The five largest trees, each as a page and as a notebook's frame (900 px wide, 640 high)."""
+def planned(universal_derived_db):
+    """Every listed goal of the universal FOON planned (the default strategy): goal -> (answer,
+    its view's data), for the goals with a tree to look at."""
     import foonkb
 
+    with foonkb.connect(universal_derived_db, read_only=True) as kb:
+        goals = [g for (g,) in kb.sql("select distinct label from goals order by 1").fetchall()]
+        answers = {goal: kb.plan(goal) for goal in goals}
+        return {goal: (a, a.view()) for goal, a in answers.items() if a.has_view and a.steps}
+
+
+@pytest.fixture(scope="module")
+def largest(planned, tmp_path_factory):
+    """The five largest trees, each as a page and as a notebook shows it in a kernel: the viewer
+    once on the notebook's page, the answer's frame (640 px high) in a 900 px wide cell."""
+    sizes = sorted(((len(a.steps), goal) for goal, (a, _) in planned.items()), reverse=True)
+    assert {goal: units for units, goal in sizes[:5]} == LARGEST
     folder = tmp_path_factory.mktemp("readable")
     pages = {}
-    with foonkb.connect(universal_derived_db, read_only=True) as kb:
-        for goal, units in LARGEST.items():
-            answer = kb.plan(goal)
-            assert len(answer.steps) == units
-            name = goal.replace(" ", "_")
-            (folder / f"{name}.html").write_text(answer.html_text(), encoding="utf-8")
-            (folder / f"{name}_notebook.html").write_text(
-                f'<!DOCTYPE html><html><body style="width: 900px">{embedded(answer.html_text())}</body></html>', encoding="utf-8"
-            )
-            pages[goal] = (answer, folder / f"{name}.html", folder / f"{name}_notebook.html")
+    for goal in LARGEST:
+        answer, view = planned[goal]
+        name = goal.replace(" ", "_")
+        (folder / f"{name}.html").write_text(answer.html_text(), encoding="utf-8")
+        frame = embedded(frame_page(page_title([answer]), [view]))
+        (folder / f"{name}_notebook.html").write_text(
+            f'<!DOCTYPE html><html><body style="width: 900px">{viewer_element()}{frame}</body></html>', encoding="utf-8"
+        )
+        pages[goal] = (answer, folder / f"{name}.html", folder / f"{name}_notebook.html")
     return pages
 
 
-def check_every_step_reads(frame, page, steps: int, every: bool = True, clicks: bool = True) -> tuple[int, int]:
-    """Every step readable at the default zoom; those outside the window (``every``: each, else the
-    first, middle and last of them) one click on their entry in the panel's list away, from the
-    default view each time (without ``clicks``, the first view alone). Returns (steps in the window
-    at first, steps outside)."""
-    frame.wait_for_function("window.foonkbView && window.foonkbView.ready", timeout=30_000)
+def check_every_step_reads(frame, page, steps: int) -> tuple[int, int]:
+    """Every step's label at least 10 px high at the default zoom; each step outside the window
+    one click on its entry in the panel's list away (from the default view each time); fitted to
+    the window, the first and last steps one click on them away. Returns (steps in the window at
+    first, steps outside)."""
+    frame.wait_for_function("window.foonkbView && window.foonkbView.ready", timeout=60_000)
     first = frame.evaluate(STEPS)
     assert len(first) == steps
-    small = [(s["id"], round(s["px"], 1)) for s in first if s["px"] < READABLE or not s["drawn"]]
+    small = [(s["id"], round(s["px"], 1), round(s["line"], 1)) for s in first if not reads(s)]
     assert small == []
-    if not clicks:
-        return len(first), 0
     viewport = frame.evaluate("(() => { const cy = window.foonkbView.cy; return { zoom: cy.zoom(), pan: cy.pan() }; })()")
     outside = [s["id"] for s in first if not s["inside"]]
-    for step in outside if every else outside[:1] + outside[len(outside) // 2 : len(outside) // 2 + 1] + outside[-1:]:
+    for step in outside:
         # In braces: cy.viewport returns the graph, and Playwright would copy all of it back here
         # (40 s and 3 GB of the renderer's heap for a 30-unit tree: what crashed Chromium).
         frame.evaluate("(v) => { window.foonkbView.cy.viewport(v); }", viewport)
@@ -75,7 +89,7 @@ def check_every_step_reads(frame, page, steps: int, every: bool = True, clicks: 
             frame.click("#details-body a.back")
         frame.click(f'#step-list a[data-step="{step}"]')  # the one click
         reached = frame.evaluate(ONE, step)
-        assert reached["inside"] and reached["px"] >= READABLE, (step, reached)
+        assert reached["inside"] and reads(reached), (step, reached)
         assert frame.locator("#details-body p.title").inner_text().startswith(f"Step {step[1:]}:")
     # Fitted to the window (the button), a click on a step too small to read zooms in on it.
     frame.click("#fit")
@@ -86,7 +100,7 @@ def check_every_step_reads(frame, page, steps: int, every: bool = True, clicks: 
             where = frame.evaluate(f"window.foonkbView.cy.getElementById('{step}').renderedPosition()")
             page.mouse.click(box["x"] + where["x"], box["y"] + where["y"])
             reached = frame.evaluate(ONE, step)
-            assert reached["inside"] and reached["px"] >= READABLE, (step, reached)
+            assert reached["inside"] and reads(reached), (step, reached)
     return len(first) - len(outside), len(outside)
 
 
@@ -101,8 +115,7 @@ def test_every_step_of_the_largest_trees_reads_in_the_page_and_in_a_notebook_fra
             frame = page.frame_locator("iframe.foonkb-view")
             frame.locator("#graph canvas").first.wait_for(timeout=30_000)
             assert page.locator("iframe.foonkb-view").bounding_box()["height"] == 642  # 640 px and its border
-            # Three of those outside, in a frame.
-            check_every_step_reads(page.frames[1], page, LARGEST[goal], every=False)
+            check_every_step_reads(page.frames[1], page, LARGEST[goal])
         finally:
             page.close()
 
@@ -128,16 +141,8 @@ def test_the_kitchens_items_are_folded_into_their_steps_and_shown_on_a_click(bro
         assert opened.visible() == shown
 
 
-def test_no_two_objects_of_a_universal_tree_read_the_same(universal_derived_db):
-    import foonkb
-
-    with foonkb.connect(universal_derived_db, read_only=True) as kb:
-        goals = [g for (g,) in kb.sql("select distinct label from goals order by 1").fetchall()]
-        shorts = {}
-        for goal in goals:
-            answer = kb.plan(goal)
-            if answer.has_view and answer.steps:
-                shorts[goal] = [o["short"] for o in answer.view().data["objects"]]
+def test_no_two_objects_of_a_universal_tree_read_the_same(planned):
+    shorts = {goal: [o["short"] for o in view.data["objects"]] for goal, (_, view) in planned.items()}
     assert len(shorts) == 23
     assert {goal: [s for s, n in Counter(names).items() if n > 1] for goal, names in shorts.items()} == {g: [] for g in shorts}
     # The two butters of french toast's pan and bowl, raman's waters, by their containers.
