@@ -69,11 +69,11 @@ def largest(planned, tmp_path_factory):
     return pages
 
 
-def check_every_step_reads(frame, page, steps: int) -> tuple[int, int]:
+def check_every_step_reads(frame, page, steps: int) -> list[str]:
     """Every step's label at least 10 px high at the default zoom; each step outside the window
     one click on its entry in the panel's list away (from the default view each time); fitted to
-    the window, the first and last steps one click on them away. Returns (steps in the window at
-    first, steps outside)."""
+    the window, the first and last steps one click on them away. Returns the steps in the window
+    at first."""
     frame.wait_for_function("window.foonkbView && window.foonkbView.ready", timeout=60_000)
     first = frame.evaluate(STEPS)
     assert len(first) == steps
@@ -101,21 +101,25 @@ def check_every_step_reads(frame, page, steps: int) -> tuple[int, int]:
             page.mouse.click(box["x"] + where["x"], box["y"] + where["y"])
             reached = frame.evaluate(ONE, step)
             assert reached["inside"] and reads(reached), (step, reached)
-    return len(first) - len(outside), len(outside)
+    return [s["id"] for s in first if s["inside"]]
 
 
 def test_every_step_of_the_largest_trees_reads_in_the_page_and_in_a_notebook_frame(browser, largest):  # noqa: F811
     for goal, (_, path, notebook) in largest.items():
         with Opened(browser, path) as opened:
             assert [c for c in opened.console if c[0] in ("error", "pageerror", "warning")] == []
-            check_every_step_reads(opened.page, opened.page, LARGEST[goal])
+            first = check_every_step_reads(opened.page, opened.page, LARGEST[goal])
+            if goal == "greek salad":  # as the README says: step 1 and the steps below it
+                assert first == ["s1", "s9", "s10", "s11", "s17"]
         page = browser.new_page(viewport={"width": 1000, "height": 800})
         try:
             page.goto(notebook.as_uri())
             frame = page.frame_locator("iframe.foonkb-view")
             frame.locator("#graph canvas").first.wait_for(timeout=30_000)
             assert page.locator("iframe.foonkb-view").bounding_box()["height"] == 642  # 640 px and its border
-            check_every_step_reads(page.frames[1], page, LARGEST[goal])
+            first = check_every_step_reads(page.frames[1], page, LARGEST[goal])
+            if goal == "greek salad":
+                assert first == ["s1", "s10", "s11", "s17"]
         finally:
             page.close()
 

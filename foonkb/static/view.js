@@ -86,7 +86,7 @@
     if (cy !== null) { cy.destroy(); }
     folded = new Set(data.objects.filter(folds).map(function (o) { return o.id; }));
     const elements = [];
-    // Set aside from the layout (see below): utensils, and outputs no step uses.
+    // Set aside from the layout (see below): utensils, and the kitchen's items folded into their steps.
     const aside = new Set();
     data.objects.forEach(function (o) {
       if (o.kind === "utensil") { aside.add(o.id); }
@@ -148,10 +148,11 @@
     });
 
     const created = performance.now();
-    // Layers by dagre (the longest-path ranker: the fastest, and it puts each object just above
-    // the step that needs it), without the nodes that would pull the picture out of shape: a
-    // utensil used by ten steps sits beside the first, its other uses drawn dashed; an output no
-    // step uses (a bowl left empty) sits beside the step that makes it, not down at the goal.
+    // Layers by dagre's network-simplex ranker (it keeps edges short: an output no step uses, a
+    // bowl left empty, sits just under the step that makes it, not down at the goal), without the
+    // nodes that would pull the picture out of shape: a utensil used by ten steps sits beside the
+    // first, its other uses drawn dashed, and so does a folded item (drawn on "Show the kitchen's
+    // items").
     const DAGRE = { name: "dagre", rankDir: "TB", ranker: "network-simplex", nodeSep: 16, rankSep: 34, edgeSep: 6, animate: false, fit: false };
     const parts = cy.elements("[!aside]").components();
     if (parts.length === 1) {
