@@ -145,6 +145,25 @@ def test_the_kitchens_items_are_folded_into_their_steps_and_shown_on_a_click(bro
         assert opened.visible() == shown
 
 
+# The pairs of nodes drawn over each other (their boxes, labels aside, within 1 px).
+OVERLAPS = """() => {
+  const shown = window.foonkbView.cy.nodes(':visible').map(n => [n.id(), n.boundingBox({ includeLabels: false })]);
+  const pairs = [];
+  shown.forEach(([a, p], i) => shown.slice(i + 1).forEach(([b, q]) => {
+    if (p.x1 + 1 < q.x2 && q.x1 + 1 < p.x2 && p.y1 + 1 < q.y2 && q.y1 + 1 < p.y2) { pairs.push([a, b]); }
+  }));
+  return pairs;
+}"""
+
+
+def test_no_node_is_drawn_over_another_with_the_kitchens_items_folded_or_shown(browser, largest):  # noqa: F811
+    for goal, (_, path, _) in largest.items():
+        with Opened(browser, path) as opened:
+            assert (goal, opened.js(OVERLAPS)) == (goal, [])
+            opened.page.click("#raw")
+            assert (goal, opened.js(OVERLAPS)) == (goal, [])
+
+
 def test_no_two_objects_of_a_universal_tree_read_the_same(planned):
     shorts = {goal: [o["short"] for o in view.data["objects"]] for goal, (_, view) in planned.items()}
     assert len(shorts) == 23

@@ -164,18 +164,33 @@
       packInRows(parts);
     }
     const laidOut = performance.now();
-    const stacked = new Map();
+    // A node set aside goes beside its step, in the first free place: down the step's side, then
+    // a column further out; never over a node laid out or placed before it. Those drawn at first
+    // (utensils a step makes) are placed before the folded items, so they sit nearest.
+    const GAP = 6;
+    const taken = cy.nodes("[!aside]").map(function (n) { return n.boundingBox({ includeLabels: false }); });
+    function free(box) {
+      return taken.every(function (o) { return box.x2 + GAP <= o.x1 || o.x2 + GAP <= box.x1 || box.y2 + GAP <= o.y1 || o.y2 + GAP <= box.y1; });
+    }
     function besideOf(node, stepNumber, side) {
       const step = cy.getElementById("s" + stepNumber);
-      const key = stepNumber * side;
-      const count = stacked.get(key) || 0;
-      stacked.set(key, count + 1);
       const p = step.position();
-      const x = p.x + side * (step.width() / 2 + node.width() / 2 + 14);
-      node.position({ x: x, y: p.y - step.height() / 2 + node.height() / 2 + count * (node.height() + 6) });
+      const w = node.width() / 2, h = node.height() / 2;
+      let at = null;
+      for (let column = 0; column < 12 && at === null; column++) {
+        const x = p.x + side * (step.width() / 2 + w + 14 + column * (2 * w + 14));
+        for (let row = 0; row < 12; row++) {
+          const y = p.y - step.height() / 2 + h + row * (2 * h + GAP);
+          if (free({ x1: x - w, x2: x + w, y1: y - h, y2: y + h })) { at = { x: x, y: y }; break; }
+        }
+      }
+      // Nowhere free near the step (a crowded layer): the first place, as before.
+      if (at === null) { at = { x: p.x + side * (step.width() / 2 + w + 14), y: p.y - step.height() / 2 + h }; }
+      node.position(at);
+      taken.push({ x1: at.x - w, x2: at.x + w, y1: at.y - h, y2: at.y + h });
     }
     folded.forEach(function (id) { aside.add(id); });
-    aside.forEach(function (id) {
+    [...aside].sort(function (a, b) { return folded.has(a) - folded.has(b); }).forEach(function (id) {
       const o = entries.get(id);
       const node = cy.getElementById(id);
       if (o.used_by.length) { besideOf(node, Math.min.apply(null, o.used_by), -1); }
