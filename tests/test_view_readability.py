@@ -112,6 +112,9 @@ def test_every_step_of_the_largest_trees_reads_in_the_page_and_in_a_notebook_fra
             if goal == "greek salad":  # as the README says: step 1 and the steps below it
                 assert first == ["s1", "s9", "s10", "s11", "s17"]
         page = browser.new_page(viewport={"width": 1000, "height": 800})
+        console: list[tuple[str, str]] = []
+        page.on("console", lambda m, console=console: console.append((m.type, m.text)))
+        page.on("pageerror", lambda e, console=console: console.append(("pageerror", str(e))))
         try:
             page.goto(notebook.as_uri())
             frame = page.frame_locator("iframe.foonkb-view")
@@ -120,6 +123,7 @@ def test_every_step_of_the_largest_trees_reads_in_the_page_and_in_a_notebook_fra
             first = check_every_step_reads(page.frames[1], page, LARGEST[goal])
             if goal == "greek salad":
                 assert first == ["s1", "s10", "s11", "s17"]
+            assert [c for c in console if c[0] in ("error", "pageerror", "warning")] == []
         finally:
             page.close()
 
