@@ -188,3 +188,20 @@ def test_the_header_is_compact(browser, run, universal_derived_db, tmp_path):  #
         )
         assert height < 80, height  # one line of title (with its margins), two of summary
         assert opened.js("window.foonkbView.cy.zoom() * 11") >= READABLE
+
+
+def test_a_neighbourhood_opens_on_the_object_asked_about(browser, run, universal_derived_db, tmp_path):  # noqa: F811
+    """``foonkb view`` of water in a bowl (object 129): 60 units, too many to read fitted; the page
+    opens with labels 12 px high and the object asked about in the middle of the window."""
+    path = tmp_path / "water.html"
+    done = run("view", "129", "--db", universal_derived_db, "-o", path)
+    assert done.exit_code == 0 and "60 of " in done.output
+    with Opened(browser, path) as opened:
+        steps = opened.js(STEPS)
+        assert len(steps) == 60 and [s["id"] for s in steps if not reads(s)] == []
+        focus = opened.js(
+            "(() => { const cy = window.foonkbView.cy, n = cy.nodes('[kind = \"focus\"]'), p = n.renderedPosition();"
+            " return [n.data('label'), Math.round(p.x - cy.width() / 2), Math.round(p.y - cy.height() / 2)]; })()"
+        )
+        assert focus == ["water in bowl", 0, 0]
+        assert opened.js(OVERLAPS) == []

@@ -237,18 +237,20 @@
   }
   function fitShown() { cy.fit(cy.elements(":visible"), 24); }
   // The first view: the whole tree where its labels read fitted to the window; else labels 12 px
-  // high, step 1 (where the replay starts) in the window's upper middle.
+  // high, step 1 (where the replay starts) in the window's upper middle; a neighbourhood (no
+  // replay: foonkb view), the object asked about in the middle.
   function startView() {
     fitShown();
     if (cy.zoom() * FONT_SIZE >= READABLE) { return; }
     cy.zoom(ZOOM_TO);
     const z = cy.zoom();
     const box = cy.elements(":visible").boundingBox();
-    const first = cy.getElementById("s1");
+    const first = data.replay ? cy.getElementById("s1") : cy.nodes('[kind = "focus"]');
     const at = first.length ? first.position() : { x: box.x1, y: box.y1 };
+    const share = data.replay ? 4 : 2; // of the window's height above it
     function within(low, high, wanted) { return Math.min(low, Math.max(high, wanted)); }
     cy.pan({ x: within(24 - box.x1 * z, cy.width() - 24 - box.x2 * z, cy.width() / 2 - at.x * z),
-      y: within(24 - box.y1 * z, cy.height() - 24 - box.y2 * z, cy.height() / 4 - at.y * z) });
+      y: within(24 - box.y1 * z, cy.height() - 24 - box.y2 * z, cy.height() / share - at.y * z) });
   }
   // A step (or object) in the middle of the window, its label readable, and its details shown.
   function goTo(id) {
