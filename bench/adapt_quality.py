@@ -10,7 +10,7 @@ food, with no added ingredient needing 5 or more added steps, the substitute pai
 standing in, and how many are utensils), coverage and replay, what the cook brings (and the
 trees with a step cloned by analogy), and the wall time of all 960.
 
-    python bench/adapt_quality.py [--pairs 20] [--strategy fewest-units] [--recipe1m-only]
+    python bench/adapt_quality.py [--pairs 20] [--strategy fewest-units] [--design edit|skeleton] [--recipe1m-only]
 """
 
 from __future__ import annotations
@@ -56,6 +56,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--pairs", type=int, default=20, help="how many substitute pairs to print")
     parser.add_argument("--strategy", default="fewest-units")
+    parser.add_argument("--design", default="edit", choices=("edit", "skeleton"), help="how adapt makes a tree (adapt --design)")
     parser.add_argument("--leave-one-out-only", action="store_true", help="only the lab recipes held out, one by one")
     parser.add_argument("--recipe1m-only", action="store_true", help="only the 960 Recipe1M recipes")
     parser.add_argument("--limit", type=int, help="hold out only the first N lab recipes")
@@ -74,7 +75,7 @@ def recipe1m(args: argparse.Namespace) -> None:
         con = kb.con
         kitchen = kitchen_from_database(con)
         started = time.perf_counter()
-        adapter = Adapter(con, Planner(con), kitchen, args.strategy)
+        adapter = Adapter(con, Planner(con), kitchen, args.strategy, design=args.design)
         results = adapter.adapt_many(recipes)
         seconds = time.perf_counter() - started
         started = time.perf_counter()

@@ -60,6 +60,8 @@ from foonkb.plan import Goal, Planner, Step
 from foonkb.query import run_script
 from foonkb.resources import query_text
 from foonkb.strategies import (
+    ADAPT_DESIGNS,
+    DEFAULT_ADAPT_DESIGN,
     DEFAULT_ADAPT_STRATEGY,
     DEFAULT_MAX_ADDED_STEPS,
     DEFAULT_THRESHOLD,
@@ -159,6 +161,7 @@ class AdaptedStep:
     change: str  # 'unchanged', 'adapted', or 'added' (a FOON unit brought in for an ingredient)
     changes: tuple[str, ...] = ()  # what was changed, for 'adapted'
     prepares: str = ""  # the label of the food this added step prepares before it enters (an egg cracked)
+    enters: str = ""  # the label of the listed ingredient this step puts onto the dish's line (--design skeleton)
 
 
 @dataclass(frozen=True)
@@ -184,6 +187,9 @@ class Adaptation:
     object_ids: dict[ObjectKey, int] = field(default_factory=dict, repr=False, compare=False)
     # Labels standing for listed ingredients that never reach the dish (adapt.dish_holds): the tree does not cover.
     unreached: tuple[str, ...] = ()
+    design: str = "edit"  # how the tree was made: the reference's tree edited forward, or composed (foonkb.compose)
+    skeleton: tuple[dict[str, Any], ...] = ()  # composed: the vessel line's steps (combine, heat), and where each came from
+    pantry: tuple[str, ...] = ()  # composed: the pantry food (rules/cook_term.facts) the tree uses
 
     def nodes(self) -> Iterable[FoonObject]:
         """Every object the JSON shows: the dish, the goal, what stands for each ingredient, what
@@ -347,6 +353,8 @@ class Adaptation:
                     "form": m.form,
                     # The steps (1-based) that prepare it before it enters: the egg cracked.
                     "preparation": [n for n, s in enumerate(self.steps, 1) if s.prepares and s.prepares == m.standing_label],
+                    # The step (1-based) that puts it onto the dish's line (composed trees; null otherwise).
+                    "entry": next((n for n, s in enumerate(self.steps, 1) if s.enters and s.enters == m.standing_label), None),
                 }
                 for m in self.mappings
             ],
@@ -376,6 +384,9 @@ class Adaptation:
                 "first_failing_step": None if failure is None else failure.step,
             },
             "problem": self.problem,
+            "design": self.design,
+            "skeleton": list(self.skeleton),
+            "pantry": list(self.pantry),
         }
 
 
@@ -416,6 +427,9 @@ class Adapter:
     cook_brings: bool = True
     # FOON's level of detail a listed ingredient must be matched at for the tree to cover (LEVELS).
     level: int = 1
+    # How a tree is made (foonkb.compose.DESIGNS): "edit", the reference dish's tree edited forward;
+    # "skeleton", composed of the recipe's own ingredients on the reference dish's vessel line.
+    design: str = DEFAULT_ADAPT_DESIGN
     _trees: dict[int, tuple[Step, ...] | None] = field(default_factory=dict)
     _analogies: Analogies | None = field(default=None, repr=False)
     _transfers: dict[tuple[str, tuple[str, ...]], Transfer] = field(default_factory=dict, repr=False)  # (label, sorted states)
@@ -426,6 +440,8 @@ class Adapter:
     def __post_init__(self) -> None:
         if self.level not in LEVELS or isinstance(self.level, bool):
             raise FoonkbError(f"level: one of {', '.join(map(str, LEVELS))} (FOON's levels of detail), not {self.level!r}")
+        if self.design not in ADAPT_DESIGNS:
+            raise FoonkbError(f"design: one of {', '.join(ADAPT_DESIGNS)}, not {self.design!r}")
         ensure_lexicon(self.con)
         self.con.execute(query_text("adapt/setup.sql"))
         # Labels that are no food (utensils, containers WordNet knows no food by) and the default
@@ -479,6 +495,10 @@ class Adapter:
         self._choose_dishes(work)
         references = self.trees(w.dish.object_id for w in work if w.dish is not None)
         self._find_in_trees(work, references)
+        if self.design == "skeleton":
+            from foonkb import compose
+
+            compose.own_ingredients(work)
         nodes = self._nodes(sorted({(label, state) for w in work for _, label, state in w.lacking}, key=str))
         candidates = [c for found in nodes.values() for c in found]
         # A tree is at least as long as its object is deep: deeper ones are not planned at all.
@@ -491,13 +511,7 @@ class Adapter:
         lacking = sorted({w.named[id(i)][0] for w in work for i, _, _ in w.lacking}) if self.cook_brings else []
         self._analogies = Analogies(self.con, self.planner, self.kitchen, lacking, self.not_food, self.defaults)
         # How the FOON moves each object that may be added into a container, as it is (queries/adapt/transfers.sql).
-        addable = sorted({(o.label, tuple(sorted(o.states))) for o in objects.values()})
-        self._transfers = {
-            (label, tuple(states)): Transfer(motion, units, unit_id, destination)
-            for label, states, motion, units, unit_id, destination in self.con.execute(
-                query_text("adapt/transfers.sql"), {"objects": [{"label": label, "states": list(states)} for label, states in addable]}
-            ).fetchall()
-        }
+        self._transfers = self._transfers_of(sorted({(o.label, tuple(sorted(o.states))) for o in objects.values()}))
         # How the FOON cracks each egg in its shell that may be added (queries/adapt/preparations.sql).
         shelled = sorted({(o.label, tuple(sorted(o.states))) for o in objects.values() if in_shell(o)})
         self._preparations = self._preparing(shelled, "cracking")
@@ -508,9 +522,32 @@ class Adapter:
         from tqdm import tqdm  # only a run over many recipes draws a bar
 
         bar = tqdm(work, desc="adapting", unit="recipe", delay=1.0, disable=not progress, leave=False)
-        adaptations = [self._finish(w, references, nodes, makeable, objects) for w in bar]
+        if self.design == "skeleton":
+            from foonkb import compose
+
+            # How the FOON moves what enters the line, as it is once cracked or cut, too.
+            made = sorted({
+                (o.label, tuple(sorted(o.states)))
+                for found in (*self._preparations.values(), *self._cuts.values()) for _, o in found
+            } - set(self._transfers))
+            self._transfers.update(self._transfers_of(made))
+            finish = compose.Composer.of(self).finish
+        else:
+            finish = self._finish
+        adaptations = [finish(w, references, nodes, makeable, objects) for w in bar]
         ids = self.planner.ids_of(obj for a in adaptations for obj in a.nodes())
         return [replace(a, object_ids=ids) for a in adaptations]
+
+    def _transfers_of(self, wanted: Sequence[tuple[str, tuple[str, ...]]]) -> dict[tuple[str, tuple[str, ...]], Transfer]:
+        """How the FOON moves each (label, sorted states) into a container as it is (queries/adapt/transfers.sql)."""
+        if not wanted:
+            return {}
+        return {
+            (label, tuple(states)): Transfer(motion, units, unit_id, destination)
+            for label, states, motion, units, unit_id, destination in self.con.execute(
+                query_text("adapt/transfers.sql"), {"objects": [{"label": label, "states": list(states)} for label, states in wanted]}
+            ).fetchall()
+        }
 
     # ---- the stages ----------------------------------------------------------------------
 
@@ -602,6 +639,89 @@ class Adapter:
             for i in listed
             if not i.object or i.object in utensils
         ] + list(w.mappings)
+        to_add, prepared, brought, replaced = self._additions(w, nodes, makeable, objects, mappings)
+        keep = {m.object.label for m in mappings if m.object is not None} | self.defaults | set(utensils)
+        keep |= {found[0] for found in w.in_tree.values()} - replaced
+        dropped = [x for x in dict.fromkeys(dish.dish.ingredients) if x not in keep and x != dish.dish.label]
+        if not to_add and len(dropped) == len(set(dish.dish.ingredients)):
+            dropped = []  # dropping them all, adding nothing, would leave no dish to make
+        additions = list(to_add.values())
+        kitchen = brought_kitchen(self.kitchen, brought)
+        # Each unlisted ingredient is dropped only if the tree still replays without it (dropping
+        # bread from garlic bread can leave the baking with nothing to bake): the rest are kept.
+        accepted: list[str] = []
+        line = _dish_line(reference, dish.dish, utensils)
+        steps, goal = rewrite(
+            reference, dish.dish, prepared, additions, accepted, utensils, line, self._transfers, kitchen.keys, self.not_food
+        )
+        result = self._replay(steps, goal, recipe, kitchen)
+        # What the tree has of a listed ingredient, where it never reaches the dish (the faucet's
+        # water that washed the celery, not the soup's), is added too, as the tree has it.
+        reaching = _reaching(mappings, steps, goal, self.not_food)
+        # The food goes in as the tree last prepared it, never an egg in its shell (rules/cook_term.facts).
+        stray = [
+            form for form in dict.fromkeys(
+                _prepared(steps, m.object, self.not_food) for m in mappings
+                if m.how in (IN_TREE, SUBSTITUTE) and m.object is not None and m.named in ("", m.object.label)
+                and m.object.label not in reaching and m.object.key not in to_add
+            )
+            if not in_shell(form)
+        ]
+        if stray:
+            trial = rewrite(
+                reference, dish.dish, prepared, additions + stray, accepted, utensils, line, self._transfers, kitchen.keys,
+                self.not_food,
+            )
+            trial_result = self._replay(*trial, recipe, kitchen)
+            if trial_result.ok and len(_reaching(mappings, *trial, self.not_food)) > len(reaching):
+                additions += stray
+                (steps, goal), result = trial, trial_result
+        # A drop must not take a listed ingredient with it (egg white and yolk made from the egg),
+        # out of the tree or out of the dish.
+        present = [m for m in mappings if appears(m, steps)]
+        reaching = _reaching(mappings, steps, goal, self.not_food)
+        for label in dropped:
+            trial = rewrite(
+                reference, dish.dish, prepared, additions, accepted + [label], utensils, line, self._transfers,
+                kitchen.keys, self.not_food,
+            )
+            trial_result = self._replay(*trial, recipe, kitchen)
+            if (
+                trial_result.ok
+                and all(step.inputs for step in trial[0])
+                and all(appears(m, trial[0]) for m in present)
+                and reaching <= _reaching(mappings, *trial, self.not_food)
+            ):
+                accepted.append(label)
+                (steps, goal), result = trial, trial_result
+                present = [m for m in mappings if appears(m, steps)]
+                reaching = _reaching(mappings, steps, goal, self.not_food)
+        kept = tuple(label for label in dropped if label not in accepted)
+        unreached = tuple(dict.fromkeys(
+            label for m in mappings
+            if m.how not in LEFT_OUT + (MISSING,) and (label := m.standing_label) is not None and label not in reaching
+        ))
+        order = {id(i): n for n, i in enumerate(listed)}
+        mappings.sort(key=lambda m: order[id(m.ingredient)])
+        return Adaptation(
+            recipe, self.strategy, dish, len(reference), steps, goal, tuple(mappings), tuple(accepted), result, kept=kept,
+            level=self.level,
+            brought=tuple(dict.fromkeys(o for o in brought if o.key not in self.kitchen.keys)),
+            kitchen=self.kitchen, unreached=unreached,
+        )
+
+    def _additions(
+        self,
+        w: _Work,
+        nodes: dict[tuple[str, str | None], Any],
+        makeable: dict[int, tuple[Step, ...] | None],
+        objects: dict[int, FoonObject],
+        mappings: list[Mapping],
+    ) -> tuple[dict[ObjectKey, FoonObject], list[AdaptedStep], list[FoonObject], set[str]]:
+        """What each lacking ingredient of ``w`` is had as (appended to ``mappings``): the objects to
+        add, by key, as they enter (an egg cracked, a food cut as listed); the steps that make and
+        prepare them, in order; what the cook brings; the tree's labels of another kind the
+        ingredient itself replaces."""
         to_add: dict[ObjectKey, FoonObject] = {}  # objects to add to the dish, by key
         prepared: list[AdaptedStep] = []  # the steps that make them, in order
         brought: list[FoonObject] = []  # what the cook brings for ingredients the kitchen cannot have
@@ -676,75 +796,7 @@ class Adapter:
             if cracking is not None:
                 prepared.append(cracking[0])
                 to_add[key] = cracking[1]
-        keep = {m.object.label for m in mappings if m.object is not None} | self.defaults | set(utensils)
-        keep |= {found[0] for found in w.in_tree.values()} - replaced
-        dropped = [x for x in dict.fromkeys(dish.dish.ingredients) if x not in keep and x != dish.dish.label]
-        if not to_add and len(dropped) == len(set(dish.dish.ingredients)):
-            dropped = []  # dropping them all, adding nothing, would leave no dish to make
-        additions = list(to_add.values())
-        kitchen = brought_kitchen(self.kitchen, brought)
-        # Each unlisted ingredient is dropped only if the tree still replays without it (dropping
-        # bread from garlic bread can leave the baking with nothing to bake): the rest are kept.
-        accepted: list[str] = []
-        line = _dish_line(reference, dish.dish, utensils)
-        steps, goal = rewrite(
-            reference, dish.dish, prepared, additions, accepted, utensils, line, self._transfers, kitchen.keys, self.not_food
-        )
-        result = self._replay(steps, goal, recipe, kitchen)
-        # What the tree has of a listed ingredient, where it never reaches the dish (the faucet's
-        # water that washed the celery, not the soup's), is added too, as the tree has it.
-        reaching = _reaching(mappings, steps, goal, self.not_food)
-        # The food goes in as the tree last prepared it, never an egg in its shell (rules/cook_term.facts).
-        stray = [
-            form for form in dict.fromkeys(
-                _prepared(steps, m.object, self.not_food) for m in mappings
-                if m.how in (IN_TREE, SUBSTITUTE) and m.object is not None and m.named in ("", m.object.label)
-                and m.object.label not in reaching and m.object.key not in to_add
-            )
-            if not in_shell(form)
-        ]
-        if stray:
-            trial = rewrite(
-                reference, dish.dish, prepared, additions + stray, accepted, utensils, line, self._transfers, kitchen.keys,
-                self.not_food,
-            )
-            trial_result = self._replay(*trial, recipe, kitchen)
-            if trial_result.ok and len(_reaching(mappings, *trial, self.not_food)) > len(reaching):
-                additions += stray
-                (steps, goal), result = trial, trial_result
-        # A drop must not take a listed ingredient with it (egg white and yolk made from the egg),
-        # out of the tree or out of the dish.
-        present = [m for m in mappings if appears(m, steps)]
-        reaching = _reaching(mappings, steps, goal, self.not_food)
-        for label in dropped:
-            trial = rewrite(
-                reference, dish.dish, prepared, additions, accepted + [label], utensils, line, self._transfers,
-                kitchen.keys, self.not_food,
-            )
-            trial_result = self._replay(*trial, recipe, kitchen)
-            if (
-                trial_result.ok
-                and all(step.inputs for step in trial[0])
-                and all(appears(m, trial[0]) for m in present)
-                and reaching <= _reaching(mappings, *trial, self.not_food)
-            ):
-                accepted.append(label)
-                (steps, goal), result = trial, trial_result
-                present = [m for m in mappings if appears(m, steps)]
-                reaching = _reaching(mappings, steps, goal, self.not_food)
-        kept = tuple(label for label in dropped if label not in accepted)
-        unreached = tuple(dict.fromkeys(
-            label for m in mappings
-            if m.how not in LEFT_OUT + (MISSING,) and (label := m.standing_label) is not None and label not in reaching
-        ))
-        order = {id(i): n for n, i in enumerate(listed)}
-        mappings.sort(key=lambda m: order[id(m.ingredient)])
-        return Adaptation(
-            recipe, self.strategy, dish, len(reference), steps, goal, tuple(mappings), tuple(accepted), result, kept=kept,
-            level=self.level,
-            brought=tuple(dict.fromkeys(o for o in brought if o.key not in self.kitchen.keys)),
-            kitchen=self.kitchen, unreached=unreached,
-        )
+        return to_add, prepared, brought, replaced
 
     def _form(
         self,

@@ -38,6 +38,7 @@ from foonkb.database import create_database, one_line, remove_empty_database
 from foonkb.errors import FoonkbError
 from foonkb.plan import Goal, Planner
 from foonkb.strategies import (
+    DEFAULT_ADAPT_DESIGN,
     DEFAULT_ADAPT_STRATEGY,
     DEFAULT_MAX_ADDED_STEPS,
     DEFAULT_THRESHOLD,
@@ -344,6 +345,7 @@ class KnowledgeBase:
         max_added_steps: int = DEFAULT_MAX_ADDED_STEPS,
         cook_brings: bool = True,
         level: int = 1,
+        design: str = DEFAULT_ADAPT_DESIGN,
     ):  # type: ignore[no-untyped-def]
         """Adapted task trees for recipe files or folders (``foonkb adapt``): a list of
         :class:`foonkb.adapt.Adaptation` (``.steps``, ``.mappings`` with each substitute's
@@ -351,7 +353,9 @@ class KnowledgeBase:
         the per-type table, :func:`foonkb.quality.measure` says whether a cook would accept a tree.
         ``cook_brings=False`` (``--kitchen-only``): an ingredient the kitchen cannot have is missing,
         never brought by the cook (``.brought``). ``level`` (1, 2, 3): FOON's level of detail an
-        ingredient must be matched at for a tree to cover (``.detail`` is the level reached)."""
+        ingredient must be matched at for a tree to cover (``.detail`` is the level reached).
+        ``design`` (``--design``): ``"edit"``, the reference dish's tree edited forward, or
+        ``"skeleton"``, the recipe's own ingredients on a dish skeleton (:mod:`foonkb.compose`)."""
         from foonkb.adapt import Adapter, adapt_recipes
 
         if isinstance(max_added_steps, bool) or not isinstance(max_added_steps, int) or max_added_steps < 0:
@@ -359,7 +363,7 @@ class KnowledgeBase:
         planner = self.planner
         adapter = Adapter(
             self._con(), planner, planner.kitchen(), strategy, threshold, time_limit, max_added_steps,
-            cook_brings=bool(cook_brings), level=level,
+            cook_brings=bool(cook_brings), level=level, design=design,
         )
         return adapt_recipes(adapter, recipes)
 

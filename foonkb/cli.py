@@ -18,6 +18,8 @@ import click
 from foonkb.errors import CommittedDespiteInterrupt, FoonkbError, InputError
 from foonkb.outputs import INDEX_STEM, OutputFolder, goal_file_names, write_file
 from foonkb.strategies import (
+    ADAPT_DESIGNS,
+    DEFAULT_ADAPT_DESIGN,
     DEFAULT_ADAPT_STRATEGY,
     DEFAULT_MAX_ADDED_STEPS,
     DEFAULT_THRESHOLD,
@@ -944,6 +946,11 @@ ADAPT_FORMATS = {"foon": ".txt", "json": ".json", "html": ".html"}
     "--time-limit", "time_limit_text", default=str(DEFAULT_TIME_LIMIT), show_default=True, metavar="SECONDS",
     help="Optimal strategies: seconds per tree planned.",
 )
+@click.option(
+    "--design", type=click.Choice(ADAPT_DESIGNS), default=DEFAULT_ADAPT_DESIGN, show_default=True,
+    help="edit: the reference dish's tree edited forward; skeleton: the recipe's own ingredients, "
+    "prepared, joined on the reference's vessel line (combine, heat) by role (foonkb/compose.py).",
+)
 @reports_errors
 def adapt(
     recipes: tuple[str, ...],
@@ -956,6 +963,7 @@ def adapt(
     kitchen_only: bool,
     level: str,
     time_limit_text: str,
+    design: str,
 ) -> None:
     """Adapt task trees to RECIPES the FOON has never seen, given as ingredient lists.
 
@@ -985,7 +993,7 @@ def adapt(
     planner, kitchen = _open_planner(db_path)
     adapter = Adapter(
         planner.con, planner, kitchen, strategy, similarity, time_limit, max_added_steps,
-        cook_brings=not kitchen_only, level=int(level),
+        cook_brings=not kitchen_only, level=int(level), design=design,
     )
     problems: list[InputError] | None = [] if many else None
     adaptations = adapt_recipes(adapter, files, progress=many and sys.stderr.isatty(), problems=problems)

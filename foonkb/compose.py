@@ -1,0 +1,387 @@
+"""The composed design of ``adapt`` (``--design skeleton``, issue 44): a tree made of the recipe's
+own ingredients on a dish skeleton, instead of another dish's tree edited forward.
+
+1. **Preparations.** Each listed ingredient is had as :meth:`foonkb.adapt.Adapter._additions`
+   has a lacking one (``queries/adapt/ingredient_nodes.sql``: the kitchen's object, or one made
+   from it alone in at most ``max_added_steps`` steps; else what the cook brings, prepared by
+   analogy), then prepared to its listed state: an egg in its shell cracked, a food listed cut cut
+   (the FOON's unit for that food, else a near cut, else a generic clone of a FOON cutting unit
+   with the food in its place, ``queries/adapt/cut_units.sql``; each step's reason says which).
+2. **Skeleton.** The vessel line of the reference dish (the steps on its line,
+   :func:`foonkb.adapt._dish_line`): the vessel and motion of its first mixing step (combine) and
+   of its first heating step with food in it (heat), stripped of the reference's own food. Where
+   the dish type must be cooked (``dish type`` in rules/cook_term.facts), or a listed ingredient
+   must be cooked (``must cook``, ``raising agent``), and the line has no heating step in a
+   vessel, the FOON's most frequent heating unit for the vessel (``queries/adapt/skeleton_units.sql``;
+   the pot on the stove, never the stove) is the heat.
+3. **Joins by role.** Each prepared ingredient enters the vessel by the FOON's motion for moving
+   that food (``queries/adapt/transfers.sql``), else the vessel's most frequent transfer motion:
+   for a dish that must be cooked, everything but the garnish (``garnish`` role) before the heat,
+   must-cook food first and liquids last; for another dish, only what must be cooked goes in
+   before the heat, the rest after it. The garnish enters after the last heat. Each step's output
+   holds the ingredients entered so far, so every one reaches the dish.
+4. **Nothing unlisted.** No food of the reference enters: only the listed ingredients, what stands
+   for them (with its reason) and what their preparations take (the ingredient itself, default
+   ingredients); ``pantry`` names the pantry food (rules/cook_term.facts) the tree uses.
+
+Every step is a FOON unit's motion with its objects, marked ``added`` with where it came from, and
+the tree is replayed by :func:`foonkb.validate.replay` from the kitchen and what the cook brings.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
+
+from foonkb.adapt import (
+    LEFT_OUT,
+    MISSING,
+    NOT_AN_INGREDIENT,
+    UNNAMED,
+    Adaptation,
+    AdaptedStep,
+    Mapping,
+    _dish_line,
+    _prune,
+    _reaching,
+    _vessel,
+    cook_states,
+    cook_terms,
+    foods,
+    in_shell,
+)
+from foonkb.analogy import brought_kitchen
+from foonkb.loader.model import FoonObject
+from foonkb.plan import Step
+from foonkb.resources import query_text
+
+if TYPE_CHECKING:
+    from foonkb.adapt import Adapter, _Work
+
+CUT_UNITS_PER_STATE = 5  # FOON cutting units tried per cut when cloning one for a food (cut_units.sql)
+
+
+def _terms(kind: str, cls: str) -> set[str]:
+    return {t for k, t, c in cook_terms() if k == kind and c == cls}
+
+
+def motion_classes(motion: str) -> set[str]:
+    """The classes of a motion by its words (rules/cook_term.facts' ``motion``), as cook.dl's motion_class."""
+    words = set(motion.split())
+    return {c for k, t, c in cook_terms() if k == "motion" and t in words}
+
+
+def food_roles(label: str) -> set[str]:
+    """A food's roles by its whole label, else by its last word, as cook.dl's food_role."""
+    roles = {c for k, t, c in cook_terms() if k == "food" and t == label}
+    words = label.split()
+    if not roles and words:
+        roles = {c for k, t, c in cook_terms() if k == "food" and t == words[-1]}
+    return roles
+
+
+def must_cook(obj: FoonObject) -> bool:
+    """Food not eaten raw (cook.dl's must_cook), in no cooked state."""
+    return bool(food_roles(obj.label) & {"must cook", "raising agent"}) and not cook_states("cooked") & set(obj.states)
+
+
+def is_vessel(container: str | None) -> bool:
+    return container is not None and container in _terms("place", "vessel")
+
+
+@dataclass(frozen=True)
+class SkeletonUnit:
+    """The FOON's most frequent unit of a motion class for food in one vessel (skeleton_units.sql)."""
+
+    motion: str
+    units: int
+    unit_id: int
+    states: tuple[str, ...]
+
+
+@dataclass
+class Composer:
+    """What composing needs of the knowledge base, asked once per run of :meth:`Adapter.adapt_many`."""
+
+    adapter: Adapter
+    units: dict[tuple[str, str], SkeletonUnit]  # (class, vessel) -> unit
+    cut_units: dict[str, list[Step]]  # cut state -> the FOON's cutting units that make it, best first
+
+    @classmethod
+    def of(cls, adapter: Adapter) -> Composer:
+        con = adapter.con
+        classes = [{"word": t, "class": c} for k, t, c in cook_terms() if k == "motion"]
+        vessels = sorted(_terms("place", "vessel"))
+        units = {
+            (c, vessel): SkeletonUnit(motion, n, unit_id, tuple(states))
+            for c, vessel, motion, n, unit_id, states in con.execute(
+                query_text("adapt/skeleton_units.sql"), {"classes": classes, "vessels": vessels}
+            ).fetchall()
+        }
+        rows = con.execute(
+            query_text("adapt/cut_units.sql"),
+            {"states": sorted(cook_states("cut")), "motions": sorted(_terms("motion", "cutting")), "per": CUT_UNITS_PER_STATE},
+        ).fetchall()
+        steps = adapter.planner.steps(unit_id for _, unit_id, _ in rows)
+        cut_units: dict[str, list[Step]] = {}
+        for state, unit_id, label in rows:
+            if unit_id in steps:
+                cut_units.setdefault(state, []).append(steps[unit_id])
+        return cls(adapter, units, cut_units)
+
+    # ---- preparations ------------------------------------------------------------------------
+
+    def clone_cut(self, obj: FoonObject, listed: str) -> tuple[AdaptedStep, FoonObject] | None:
+        """A FOON cutting unit that makes ``listed`` (else a near cut) of another food, cloned with
+        ``obj`` in that food's place; its other inputs (the knife, the board) from the kitchen."""
+        near = [c for k, t, c in cook_terms() if k == "near cut" and t == listed]
+        kitchen = self.adapter.kitchen.keys
+        not_food = self.adapter.not_food
+        for wanted in [listed, *near]:
+            for unit in self.cut_units.get(wanted, []):
+                made = next((o for o in unit.outputs if wanted in o.states and o.label not in not_food), None)
+                if made is None:
+                    continue
+                other = made.label
+                given = [i for i in unit.inputs if i.label == other]
+                rest = [i for i in unit.inputs if i.label != other]
+                if len(given) != 1 or any(foods([i], not_food) or (i.key not in kitchen and not i.is_bare_tool) for i in rest):
+                    continue
+                out = FoonObject(obj.label, (wanted,), obj.ingredients, made.container)
+                outputs = [out] + [
+                    FoonObject(o.label, o.states, tuple(obj.label if x == other else x for x in o.ingredients), o.container)
+                    for o in unit.outputs
+                    if o is not made and o.label != other
+                ]
+                why = (f"cuts {obj.describe()} into {out.describe()} before it enters: cloned from unit {unit.unit_id} "
+                       f"of the FOON, {obj.label} in the place of {other} (no unit of the FOON cuts {obj.label} so)")
+                if wanted != listed:
+                    why += f"; {wanted} for the listed {listed}, a near cut"
+                step = AdaptedStep(unit.unit_id, unit.motion, (obj, *rest), tuple(outputs), "added", (why,), obj.label)
+                return step, out
+        return None
+
+    # ---- the skeleton ------------------------------------------------------------------------
+
+    def unit(self, cls: str, vessel: str) -> SkeletonUnit | None:
+        return self.units.get((cls, vessel))
+
+    def tools(self, unit_id: int) -> tuple[FoonObject, ...]:
+        """The bare tools of a FOON unit (a spoon) the kitchen has: they go with its clone."""
+        step = self.adapter.planner.steps([unit_id]).get(unit_id)
+        if step is None:
+            return ()
+        return tuple(i for i in step.inputs if i.is_bare_tool and i.key in self.adapter.kitchen.keys)
+
+    def finish(
+        self,
+        w: _Work,
+        references: dict[int, tuple[Step, ...] | None],
+        nodes: dict[tuple[str, str | None], Any],
+        makeable: dict[int, tuple[Step, ...] | None],
+        objects: dict[int, FoonObject],
+    ) -> Adaptation:
+        a = self.adapter
+        recipe, dish = w.recipe, w.dish
+        assert dish is not None
+        utensils, not_food = a.kitchen.utensils, a.not_food
+        mappings = [
+            Mapping(i, NOT_AN_INGREDIENT if i.object else UNNAMED, None, None, None, False, "left out")
+            for i in recipe.distinct
+            if not i.object or i.object in utensils
+        ]
+        to_add, prepared, brought, _ = a._additions(w, nodes, makeable, objects, mappings)
+        # A food listed cut, still whole, and no unit of the FOON for it: a cutting unit cloned.
+        cut = cook_states("cut") | cook_states("reduced")
+        for m in mappings:
+            if m.object is None or m.how in LEFT_OUT + (MISSING,) or m.object.key not in to_add:
+                continue
+            now = to_add[m.object.key]
+            state = m.ingredient.state or ""
+            if state in cook_states("cut") and not cut & set(now.states) and not in_shell(now) and a.max_added_steps > 0:
+                clone = self.clone_cut(now, state)
+                if clone is not None:
+                    prepared.append(clone[0])
+                    to_add[m.object.key] = clone[1]
+        # Which ingredient each preparation step is for: the label it makes (the JSON's preparation).
+        entering = {key: obj for key, obj in to_add.items()}
+        labels = {m.object.key: m.object.label for m in mappings if m.object is not None}
+        prepared = [
+            s if s.prepares else replace(s, prepares=next((labels[k] for k, o in entering.items() if o in s.outputs), ""))
+            for s in prepared
+        ]
+
+        # One food enters once: two listed forms of one label (garlic minced, garlic ground) enter
+        # as the one prepared furthest (cut, else as had), and both reach the dish by it.
+        by_label: dict[str, FoonObject] = {}
+        for obj in entering.values():
+            had = by_label.get(obj.label)
+            if had is None or (cut & set(obj.states) and not cut & set(had.states)):
+                by_label[obj.label] = obj
+        for n, m in enumerate(mappings):
+            now = entering.get(m.object.key) if m.object is not None else None
+            if now is not None and by_label[now.label] is not now:
+                one = by_label[now.label]
+                mappings[n] = replace(
+                    m, object=one, state_listed=(m.ingredient.state or "") in one.states,
+                    note="; ".join(x for x in (m.note, f"one food with {one.describe()}, which enters once") if x),
+                )
+        reference = references.get(dish.object_id) or ()
+        plan = self._skeleton(reference, dish.dish, recipe.type, list(by_label.values()))
+        # The dish is named by its type (a soup), or "bread dish" where a listed food has that name.
+        kind = recipe.type.replace("_", " ")
+        if kind in by_label or kind in {m.ingredient.object for m in mappings}:
+            kind += " dish"
+        steps: list[AdaptedStep] = list(prepared)
+        skeleton: list[dict[str, Any]] = []
+        current: FoonObject | None = None
+        names: list[str] = []
+
+        def enter(obj: FoonObject, vessel: str) -> None:
+            nonlocal current
+            names.append(obj.label)
+            made = FoonObject(kind, current.states if current is not None else (), tuple(names), vessel)
+            move = a._transfers.get((obj.label, tuple(sorted(obj.states))))
+            if move is not None:
+                motion, unit_id, why = move.motion, move.unit_id, (
+                    f"puts {obj.describe()} into [{vessel}], as {move.units} unit(s) of the FOON {move.motion} "
+                    f"{obj.label} into a container (unit {move.unit_id})")
+            else:
+                fallback = self.unit("transfer", vessel) or self.unit("transfer", "bowl")
+                assert fallback is not None
+                motion, unit_id, why = fallback.motion, fallback.unit_id, (
+                    f"puts {obj.describe()} into [{vessel}], as {fallback.units} unit(s) of the FOON {fallback.motion} "
+                    f"food into [{vessel}] (unit {fallback.unit_id}; none moves {obj.label} itself)")
+            inputs = (obj,) + ((current,) if current is not None else ())
+            steps.append(AdaptedStep(unit_id, motion, inputs, (made,), "added", (why,), enters=labels_of.get(obj.key, obj.label)))
+            current = made
+
+        labels_of = {obj.key: labels[k] for k, obj in entering.items() if k in labels}
+
+        def skeleton_step(
+            role: str, spec: tuple[str, int, str, tuple[str, ...], str], tools: Sequence[FoonObject], vessel: str | None = None
+        ) -> None:
+            nonlocal current
+            assert current is not None
+            motion, unit_id, own_vessel, states, source = spec
+            vessel = vessel or own_vessel
+            made = FoonObject(kind, states, current.ingredients, vessel)
+            why = f"{role}: {motion} in [{vessel}], as unit {unit_id} of {source}, with the recipe's food"
+            steps.append(AdaptedStep(unit_id, motion, (current, *tools), (made,), "added", (why,)))
+            skeleton.append({"step": len(steps), "role": role, "motion": motion, "unit_id": unit_id, "vessel": vessel, "from": source})
+            current = made
+
+        for obj in plan.before:
+            enter(obj, plan.mix_vessel)
+        # A heating motion that mixes (cook and stir) combines as it heats: no step of its own.
+        if plan.mix is not None and len(plan.before) > 1 and (plan.heat is None or "mixing" not in motion_classes(plan.heat[0])):
+            skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.mix_vessel)
+        if plan.heat is not None and current is not None:
+            skeleton_step("heat", plan.heat, self.tools(plan.heat[1]))
+        for obj in plan.after:
+            enter(obj, current.container if current is not None and current.container else plan.mix_vessel)
+        goal = current
+        if goal is None:  # nothing could be had: no tree
+            problem = "no listed ingredient can be had from the kitchen or brought by the cook"
+            return Adaptation(
+                recipe, a.strategy, dish, len(reference), (), None, tuple(self._ordered(recipe, mappings)), (), None, problem,
+                level=a.level, kitchen=a.kitchen, design="skeleton",
+            )
+        result_steps = _prune(steps, goal)
+        kitchen = brought_kitchen(a.kitchen, brought)
+        result = a._replay(result_steps, goal, recipe, kitchen)
+        reaching = _reaching(mappings, result_steps, goal, not_food)
+        unreached = tuple(dict.fromkeys(
+            label for m in mappings
+            if m.how not in LEFT_OUT + (MISSING,) and (label := m.standing_label) is not None and label not in reaching
+        ))
+        pantry = _terms("pantry", "pantry")
+        used = sorted({x for s in result_steps for o in s.inputs for x in (o.label, *o.ingredients) if x in pantry})
+        return Adaptation(
+            recipe, a.strategy, dish, len(reference), result_steps, goal, tuple(self._ordered(recipe, mappings)), (), result,
+            level=a.level, brought=tuple(dict.fromkeys(o for o in brought if o.key not in a.kitchen.keys)),
+            kitchen=a.kitchen, unreached=unreached, design="skeleton", skeleton=tuple(skeleton), pantry=tuple(used),
+        )
+
+    @staticmethod
+    def _ordered(recipe: Any, mappings: list[Mapping]) -> list[Mapping]:
+        order = {id(i): n for n, i in enumerate(recipe.distinct)}
+        return sorted(mappings, key=lambda m: order[id(m.ingredient)])
+
+    def _skeleton(self, reference: Sequence[Step], dish: FoonObject, dish_type: str, entering: list[FoonObject]) -> _Plan:
+        """The vessel line: where the food is combined and heated, and which food enters before the
+        heat and which after (see the module documentation)."""
+        a = self.adapter
+        not_food = a.not_food
+        mix: tuple[str, int, str, tuple[str, ...], str] | None = None
+        heat: tuple[str, int, str, tuple[str, ...], str] | None = None
+        if reference:
+            carriers, on_line = _dish_line(reference, dish, a.kitchen.utensils)
+            for i in on_line:
+                step = reference[i]
+                classes = motion_classes(step.motion)
+                vessels = [v for o in step.outputs if o.key in carriers and is_vessel(v := _vessel(o, not_food))]
+                if not vessels or not foods(step.inputs, not_food):
+                    continue
+                states = next((o.states for o in step.outputs if o.key in carriers and o.label not in not_food), ())
+                source = f"the reference dish's line ({dish.label})"
+                if "mixing" in classes and mix is None:
+                    mix = (step.motion, step.unit_id, vessels[0], ("mixed",), source)
+                if "heating" in classes and heat is None:
+                    cooked = tuple(s for s in states if s in cook_states("cooked")) or ("cooked",)
+                    heat = (step.motion, step.unit_id, vessels[0], cooked, source)
+        cooked_type = dish_type.replace("_", " ") in _terms("dish type", "must be cooked")
+        needs_heat = cooked_type or any(must_cook(o) for o in entering)
+        mix_vessel = mix[2] if mix is not None else (
+            dish.container if is_vessel(dish.container) else heat[2] if heat is not None else "bowl"
+        )
+        if needs_heat and heat is None:
+            for vessel in (mix_vessel, "pot"):
+                found = self.unit("heating", vessel)
+                if found is not None:
+                    cooked = tuple(s for s in found.states if s in cook_states("cooked")) or ("cooked",)
+                    heat = (found.motion, found.unit_id, vessel, cooked, f"the FOON's most frequent heating unit in [{vessel}]")
+                    break
+        if not needs_heat:
+            heat = None
+        if mix is None:
+            found = self.unit("mixing", mix_vessel)
+            if found is not None:
+                mix = (found.motion, found.unit_id, mix_vessel, ("mixed",), f"the FOON's most frequent mixing unit in [{mix_vessel}]")
+        if heat is not None and not cooked_type:
+            mix_vessel = heat[2]  # what must be cooked goes into the heating vessel; the rest after
+        garnish = [o for o in entering if "garnish" in food_roles(o.label) and not must_cook(o)]
+        rest = [o for o in entering if o not in garnish]
+        if heat is None:
+            before, after = rest + garnish, []
+        elif cooked_type:
+            before, after = rest, garnish
+        else:
+            before = [o for o in rest if must_cook(o)]
+            after = [o for o in rest if not must_cook(o)] + garnish
+        if heat is not None and not before:  # nothing to heat: heat what enters first
+            before, after = after[:1], after[1:]
+        # Must-cook food first, liquids last before the heat.
+        before.sort(key=lambda o: (not must_cook(o), "liquid" in food_roles(o.label)))
+        return _Plan(mix_vessel, mix, heat, before, after)
+
+
+@dataclass
+class _Plan:
+    mix_vessel: str
+    mix: tuple[str, int, str, tuple[str, ...], str] | None  # motion, unit id, vessel, states, where from
+    heat: tuple[str, int, str, tuple[str, ...], str] | None
+    before: list[FoonObject]
+    after: list[FoonObject]
+
+
+def own_ingredients(work: Sequence[_Work]) -> None:
+    """Every listed ingredient is had on its own (composed from the kitchen), not from the
+    reference dish's tree: each is lacking, nothing stands in from the tree."""
+    for w in work:
+        w.lacking = [(i, *w.named[id(i)]) for i in w.wanted]
+        w.mappings = []
+        w.fallback = {}
+        w.in_tree = {}
+
