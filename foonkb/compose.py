@@ -207,10 +207,12 @@ class Composer:
         # Which ingredient each preparation step is for: the label it makes (the JSON's preparation).
         entering = {key: obj for key, obj in to_add.items()}
         labels = {m.object.key: m.object.label for m in mappings if m.object is not None}
-        prepared = [
-            s if s.prepares else replace(s, prepares=next((labels[k] for k, o in entering.items() if o in s.outputs), ""))
-            for s in prepared
-        ]
+        for n, s in enumerate(prepared):
+            if not s.prepares:
+                made = next((o for o in entering.values() if o in s.outputs), None)
+                label = next((labels[k] for k, o in entering.items() if o is made), "")
+                why = s.changes or ((f"makes {made.describe()} before it enters, as unit {s.unit_id} of the FOON does",) if made else ())
+                prepared[n] = replace(s, prepares=label, changes=why)
 
         # One food enters once: two listed forms of one label (garlic minced, garlic ground) enter
         # as the one prepared furthest (cut, else as had), and both reach the dish by it.

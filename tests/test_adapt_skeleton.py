@@ -1,0 +1,202 @@
+"""Issue 44, items 1, 4, 5 and 6: ``adapt --design skeleton`` composes a tree of the recipe's own
+ingredients on a dish skeleton (foonkb/compose.py). On a hand-made knowledge base: a soup whose
+reference tree has no heating step; a tomato the FOON cuts and an onion it never cuts; an egg in
+its shell; raw chicken that must be cooked and parsley, a garnish; the reference's own butter and
+garlic, which the recipe does not list."""
+
+from __future__ import annotations
+
+import itertools
+import json
+from pathlib import Path
+
+import pytest
+from foonkb.loader.model import FoonObject as O
+from foonkb.loader.recipes import Ingredient, Recipe
+
+import foonkb
+from foonkb.adapt import Adapter, dish_holds, foods, passes_food_through
+from foonkb.adapt_measures import measure_trees
+from foonkb.compose import motion_classes
+from foonkb.errors import FoonkbError
+from foonkb.plan import Planner
+from foonkb.validate import kitchen_from_database
+
+
+def _unit(inputs: list[str], motion: str, outputs: list[str]) -> str:
+    return "\n".join([*inputs, f"M\t{motion}", *outputs, "//"])
+
+
+SOUP_FOON = "//\n" + "\n".join([
+    # The reference soup: butter and garlic stirred in the pot, never heated.
+    _unit(["O\tpot\nS\tempty", "O\tbutter\nS\tsolid", "O\tgarlic\nS\tminced", "O\tspoon"], "stir",
+          ["O\tsoup\nS\tmixed\nS\tcontains\t{butter,garlic}\nS\tin\t[pot]"]),
+    # The FOON heats water in a pot: the skeleton's heat where the reference has none.
+    _unit(["O\twater\nS\tliquid\nS\tin\t[pot]", "O\tstove\nS\ton"], "boil", ["O\twater\nS\tboiling\nS\tin\t[pot]"]),
+    # The FOON chops tomatoes, and never onions.
+    _unit(["O\ttomato\nS\twhole\nS\tin\t[cutting board]", "O\tknife"], "chop", ["O\ttomato\nS\tchopped\nS\tin\t[cutting board]"]),
+    # It cracks eggs into a bowl.
+    _unit(["O\tbowl\nS\tempty", "O\tegg\nS\tuncracked"], "crack",
+          ["O\tbowl\nS\tcontains\t{egg white and yolk}", "O\tegg\nS\tcracked\nS\tin\t[bowl]"]),
+    # And moves food into containers as it is.
+    _unit(["O\tchicken\nS\traw"], "pick-and-place", ["O\tchicken\nS\traw\nS\tin\t[bowl]"]),
+    _unit(["O\tparsley\nS\tchopped\nS\tin\t[cutting board]"], "sprinkle", ["O\tparsley\nS\tchopped\nS\tin\t[bowl]"]),
+    _unit(["O\tonion\nS\twhole\nS\tin\t[cutting board]"], "pick-and-place", ["O\tonion\nS\twhole\nS\tin\t[bowl]"]),
+    _unit(["O\tsalt\nS\tgranulated"], "sprinkle", ["O\tsalt\nS\tgranulated\nS\tin\t[bowl]"]),
+]) + "\n"
+
+
+def _obj(label: str, states: list[str], container: str | None = None) -> dict:
+    return {"label": label, "states": states, "ingredients": [], "container": container}
+
+
+SOUP_KITCHEN = [
+    _obj("pot", ["empty"]), _obj("butter", ["solid"]), _obj("garlic", ["minced"]), _obj("spoon", []),
+    _obj("water", ["liquid"], "pot"), _obj("stove", ["on"]), _obj("tomato", ["whole"], "cutting board"),
+    _obj("knife", []), _obj("bowl", ["empty"]), _obj("egg", ["uncracked"]), _obj("chicken", ["raw"]),
+    _obj("parsley", ["chopped"], "cutting board"), _obj("onion", ["whole"], "cutting board"), _obj("salt", ["granulated"]),
+]
+SOUP = {"label": "soup", "states": ["mixed"], "ingredients": ["butter", "garlic"], "container": "pot"}
+RECIPE = Recipe(
+    "r", "soup",
+    (
+        Ingredient("chicken", "raw", 1), Ingredient("tomato", "chopped", 2), Ingredient("onion", "chopped", 3),
+        Ingredient("egg", None, 4), Ingredient("parsley", "chopped", 5), Ingredient("water", None, 6),
+        Ingredient("salt", None, 7),
+    ),
+    "r.json",
+)
+
+
+@pytest.fixture(scope="module")
+def soup_kb(tmp_path_factory):
+    folder: Path = tmp_path_factory.mktemp("soup")
+    (folder / "recipe.txt").write_text(SOUP_FOON)
+    (folder / "kitchen.json").write_text(json.dumps(SOUP_KITCHEN))
+    (folder / "utensils.txt").write_text("pot\nspoon\nstove\nknife\nbowl\ncutting board\n")
+    (folder / "recipe_category.json").write_text(json.dumps({"soup": [SOUP]}))
+    (folder / "default_ingredients.txt").write_text("")
+    kb = foonkb.connect(folder / "kb.duckdb")
+    kb.load(folder)
+    kb.derive()
+    yield kb
+    kb.close()
+
+
+def _adapt(kb, design: str):
+    adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design=design)
+    return adapter, adapter.adapt(RECIPE)
+
+
+@pytest.fixture(scope="module")
+def composed(soup_kb):
+    return _adapt(soup_kb, "skeleton")
+
+
+def _entry(adapted, label: str) -> int:
+    """The index of the step that puts ``label`` onto the dish's line."""
+    return next(n for n, s in enumerate(adapted.steps) if s.enters == label)
+
+
+def _heat(adapted) -> int:
+    return next(n for n, s in enumerate(adapted.steps) if "heating" in motion_classes(s.motion))
+
+
+@pytest.mark.slow  # loads and derives a knowledge base
+def test_the_edit_design_serves_this_soup_raw_and_the_composed_one_does_not(soup_kb, composed):
+    adapter, edited = _adapt(soup_kb, "edit")
+    (before,) = measure_trees([edited], adapter.not_food)
+    assert before.no_heat and before.raw_served  # the reference's tree never heats
+    adapter, adapted = composed
+    assert adapted.design == "skeleton" and adapted.replays and adapted.covers
+    (m,) = measure_trees([adapted], adapter.not_food)
+    assert (m.raw_served, m.whole, m.uncracked, m.unlisted, m.not_reaching, m.non_vessel) == (False, (), (), (), (), ())
+
+
+@pytest.mark.slow
+def test_a_soup_whose_reference_lacks_heat_gets_the_foons_heating_unit_for_its_pot(composed):
+    _, adapted = composed
+    heat = adapted.steps[_heat(adapted)]
+    assert (heat.unit_id, heat.motion) == (1, "boil")
+    assert heat.outputs[0].container == "pot" and "boiling" in heat.outputs[0].states
+    assert adapted.goal == heat.outputs[0] or _heat(adapted) < len(adapted.steps) - 1
+    (skeleton,) = [s for s in adapted.skeleton if s["role"] == "heat"]
+    assert skeleton["from"] == "the FOON's most frequent heating unit in [pot]" and skeleton["vessel"] == "pot"
+    assert not any(o.container == "stove" for s in adapted.steps for o in s.outputs)
+
+
+@pytest.mark.slow
+def test_a_cut_ingredient_is_cut_before_it_enters(composed):
+    """The tomato by the FOON's own chop unit; the onion, which no unit cuts, by that unit cloned,
+    said so in the step's reason."""
+    _, adapted = composed
+    for label, why in (
+        ("tomato", "makes tomato (chopped) in [cutting board] before it enters, as unit 2 of the FOON does"),
+        ("onion", ("cuts onion (whole) in [cutting board] into onion (chopped) in [cutting board] before it enters: "
+                  "cloned from unit 2 of the FOON, onion in the place of tomato (no unit of the FOON cuts onion so)")),
+    ):
+        cut = next(n for n, s in enumerate(adapted.steps) if s.prepares == label and s.motion == "chop")
+        assert adapted.steps[cut].changes == (why,)
+        entry = _entry(adapted, label)
+        assert cut < entry and O(label, ("chopped",), (), "cutting board") in adapted.steps[entry].inputs
+
+
+@pytest.mark.slow
+def test_an_egg_is_cracked_before_it_enters(composed):
+    _, adapted = composed
+    crack = next(n for n, s in enumerate(adapted.steps) if s.motion == "crack")
+    entry = _entry(adapted, "egg")
+    assert crack < entry and O("egg", ("cracked",), (), "bowl") in adapted.steps[entry].inputs
+    assert O("egg", ("uncracked",)) not in adapted.steps[entry].inputs
+
+
+@pytest.mark.slow
+def test_must_cook_food_enters_before_the_heat_and_the_garnish_after(composed):
+    _, adapted = composed
+    heat = _heat(adapted)
+    assert _entry(adapted, "chicken") < heat and _entry(adapted, "egg") < heat and _entry(adapted, "water") < heat
+    assert _entry(adapted, "parsley") > heat
+    ingredients = {i["object"]: i for i in adapted.to_json()["ingredients"]}
+    assert ingredients["parsley"]["entry"] == _entry(adapted, "parsley") + 1  # 1-based, as the JSON numbers steps
+    assert ingredients["tomato"]["preparation"] == [n + 1 for n, s in enumerate(adapted.steps) if s.prepares == "tomato"]
+
+
+@pytest.mark.slow
+def test_every_ingredient_reaches_the_dish_through_the_nested_mixtures(composed):
+    """Each step's output holds what entered before: the dish holds every listed ingredient."""
+    adapter, adapted = composed
+    holds = dish_holds(adapted.steps, adapted.goal, adapter.not_food)
+    assert {m.standing_label for m in adapted.mappings} <= holds
+    assert adapted.unreached == ()
+    line = [s for s in adapted.steps if s.enters or s.unit_id in {x["unit_id"] for x in adapted.skeleton}]
+    for before, after in itertools.pairwise(line):
+        assert set(before.outputs[0].ingredients) <= set(after.outputs[0].ingredients)
+
+
+@pytest.mark.slow
+def test_no_step_does_nothing_and_the_references_food_never_enters(composed):
+    """The reference's butter and garlic are not listed: nothing moves them, no step is left
+    passing food through (the drops of the edit design, and the steps they emptied, never arise)."""
+    adapter, adapted = composed
+    in_tree = foods((o for s in adapted.steps for o in s.inputs + s.outputs), adapter.not_food)
+    assert not {"butter", "garlic"} & in_tree
+    assert not any(passes_food_through(s.inputs, s.outputs, adapter.not_food) for s in adapted.steps)
+
+
+@pytest.mark.slow
+def test_nothing_unlisted_but_the_pantry_and_it_is_printed(composed):
+    adapter, adapted = composed
+    in_tree = foods((o for s in adapted.steps for o in s.inputs + s.outputs), adapter.not_food)
+    listed = {i.object for i in RECIPE.ingredients} | {"egg white and yolk", adapted.goal.label}
+    assert in_tree <= listed
+    data = adapted.to_json()
+    assert data["pantry"] == ["salt", "water"] and data["design"] == "skeleton"
+    assert {"steps", "ingredients", "brought", "goal", "type", "skeleton"} <= set(data)
+    assert {"object", "state", "stands_for_it", "reason", "preparation", "entry"} <= set(data["ingredients"][0])
+
+
+def test_a_design_no_one_knows_is_refused():
+    adapter = Adapter.__new__(Adapter)  # refused before the knowledge base is touched
+    adapter.level, adapter.design = 1, "graft"
+    with pytest.raises(FoonkbError, match="design: one of edit, skeleton, not 'graft'"):
+        Adapter.__post_init__(adapter)
