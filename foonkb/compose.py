@@ -269,7 +269,7 @@ class Composer:
             motion, unit_id, own_vessel, states, source = spec
             vessel = vessel or own_vessel
             made = FoonObject(kind, states, current.ingredients, vessel)
-            why = f"{role}: {motion} in [{vessel}], as unit {unit_id} of {source}, with the recipe's food"
+            why = f"{role}: {motion} the recipe's food in [{vessel}] (unit {unit_id}: {source})"
             steps.append(AdaptedStep(unit_id, motion, (current, *tools), (made,), "added", (why,)))
             skeleton.append({"step": len(steps), "role": role, "motion": motion, "unit_id": unit_id, "vessel": vessel, "from": source})
             current = made
@@ -280,6 +280,11 @@ class Composer:
         if plan.mix is not None and len(plan.before) > 1 and (plan.heat is None or "mixing" not in motion_classes(plan.heat[0])):
             skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.mix_vessel)
         if plan.heat is not None and current is not None:
+            if current.container != plan.heat[2]:  # the batter poured into the baking pan, then baked
+                move = self.unit("transfer", plan.heat[2]) or self.unit("transfer", "bowl")
+                assert move is not None
+                source = f"the FOON's most frequent transfer unit into [{plan.heat[2]}]"
+                skeleton_step("transfer", (move.motion, move.unit_id, plan.heat[2], current.states, source), ())
             skeleton_step("heat", plan.heat, self.tools(plan.heat[1]))
         for obj in plan.after:
             enter(obj, current.container if current is not None and current.container else plan.mix_vessel)
