@@ -52,6 +52,7 @@ from foonkb.adapt import (
     in_shell,
 )
 from foonkb.analogy import brought_kitchen
+from foonkb.errors import FoonkbError
 from foonkb.loader.model import FoonObject
 from foonkb.plan import Step
 from foonkb.resources import query_text
@@ -167,6 +168,20 @@ class Composer:
     def unit(self, cls: str, vessel: str) -> SkeletonUnit | None:
         return self.units.get((cls, vessel))
 
+    def entry_unit(self, vessel: str) -> tuple[str, SkeletonUnit]:
+        """The FOON unit whose motion puts a food no unit moves itself into ``vessel``: the vessel's
+        most frequent transfer, else a bowl's, else the most frequent transfer, mixing or heating
+        unit of any vessel (a knowledge base with few units), with the vessel it works in."""
+        for key in (("transfer", vessel), ("transfer", "bowl")):
+            if key in self.units:
+                return key[1], self.units[key]
+        for cls in ("transfer", "mixing", "heating"):
+            found = [(u.units, -u.unit_id, v, u) for (c, v), u in self.units.items() if c == cls]
+            if found:
+                _, _, v, u = max(found)
+                return v, u
+        raise FoonkbError("the knowledge base has no unit that moves, mixes or heats food in a vessel: nothing to compose a tree of")
+
     def tools(self, unit_id: int) -> tuple[FoonObject, ...]:
         """The bare tools of a FOON unit (a spoon) the kitchen has: they go with its clone."""
         step = self.adapter.planner.steps([unit_id]).get(unit_id)
@@ -250,11 +265,10 @@ class Composer:
                     f"puts {obj.describe()} into [{vessel}], as {move.units} unit(s) of the FOON {move.motion} "
                     f"{obj.label} into a container (unit {move.unit_id})")
             else:
-                fallback = self.unit("transfer", vessel) or self.unit("transfer", "bowl")
-                assert fallback is not None
+                into, fallback = self.entry_unit(vessel)
                 motion, unit_id, why = fallback.motion, fallback.unit_id, (
                     f"puts {obj.describe()} into [{vessel}], as {fallback.units} unit(s) of the FOON {fallback.motion} "
-                    f"food into [{vessel}] (unit {fallback.unit_id}; none moves {obj.label} itself)")
+                    f"food into [{into}] (unit {fallback.unit_id}; none moves {obj.label} itself)")
             inputs = (obj,) + ((current,) if current is not None else ())
             steps.append(AdaptedStep(unit_id, motion, inputs, (made,), "added", (why,), enters=labels_of.get(obj.key, obj.label)))
             current = made
@@ -281,9 +295,8 @@ class Composer:
             skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.mix_vessel)
         if plan.heat is not None and current is not None:
             if current.container != plan.heat[2]:  # the batter poured into the baking pan, then baked
-                move = self.unit("transfer", plan.heat[2]) or self.unit("transfer", "bowl")
-                assert move is not None
-                source = f"the FOON's most frequent transfer unit into [{plan.heat[2]}]"
+                into, move = self.entry_unit(plan.heat[2])
+                source = f"the FOON's most frequent {move.motion} into [{into}]"
                 skeleton_step("transfer", (move.motion, move.unit_id, plan.heat[2], current.states, source), ())
             skeleton_step("heat", plan.heat, self.tools(plan.heat[1]))
         for obj in plan.after:
