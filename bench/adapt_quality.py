@@ -64,7 +64,7 @@ def main() -> None:
     if not args.leave_one_out_only:
         recipe1m(args)
     if not args.recipe1m_only:
-        leave_one_out(args.strategy, args.limit)
+        leave_one_out(args.strategy, args.limit, args.design)
 
 
 def recipe1m(args: argparse.Namespace) -> None:
@@ -121,7 +121,7 @@ def recipe1m(args: argparse.Namespace) -> None:
     print("most frequent foreign foods (trees): " + ", ".join(f"{f} {c}" for f, c in foreign.most_common(12)))
 
 
-def leave_one_out(strategy: str, limit: int | None) -> None:
+def leave_one_out(strategy: str, limit: int | None, design: str = "edit") -> None:
     """Each lab recipe of subgraphs/json held out: the others loaded (with universal-2022's
     kitchen, utensils, categories and default ingredients), the recipe adapted back from its raw
     ingredients and dish type, and compared with its true tree; the reference dish's own tree,
@@ -148,7 +148,7 @@ def leave_one_out(strategy: str, limit: int | None) -> None:
                 ingredient_mapping=sidecars / "default_ingredient_mapping.json",
             )
             kb.derive()
-            adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), strategy)
+            adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), strategy, design=design)
             try:
                 adapted = adapter.adapt(h.recipe)
             except FoonkbError:  # no dish of its type left once it is held out

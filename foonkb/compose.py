@@ -214,7 +214,8 @@ class Composer:
                 continue
             now = to_add[m.object.key]
             state = m.ingredient.state or ""
-            if state in cook_states("cut") and not cut & set(now.states) and not in_shell(now) and a.max_added_steps > 0:
+            pourable = "liquid" in food_roles(now.label) or now.label in _terms("pantry", "pantry")  # no knife for oil
+            if state in cook_states("cut") and not cut & set(now.states) and not in_shell(now) and not pourable and a.max_added_steps > 0:
                 clone = self.clone_cut(now, state)
                 if clone is not None:
                     prepared.append(clone[0])
