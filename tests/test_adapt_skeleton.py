@@ -200,3 +200,45 @@ def test_a_design_no_one_knows_is_refused():
     adapter.level, adapter.design = 1, "graft"
     with pytest.raises(FoonkbError, match="design: one of edit, skeleton, not 'graft'"):
         Adapter.__post_init__(adapter)
+
+
+# ---- the 960 Recipe1M recipes on the universal FOON 2022: the figures the README states for
+# --design skeleton (bench/adapt_quality.py --design skeleton prints them) ----------------------
+
+TYPES = ("bread", "cake", "drinks", "noodle", "omelette", "rice", "salad", "soup")
+
+
+@pytest.mark.slow
+def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
+    from conftest import FOON, need_shared
+    from foonkb.loader.recipes import read_recipe, recipe_paths
+
+    from foonkb.adapt import summarise as summarise_types
+    from foonkb.adapt_measures import summarise
+    from foonkb.analogy import brought_kitchen
+    from foonkb.validate import read_tree, replay
+
+    need_shared()
+    recipes = [read_recipe(p) for p in recipe_paths(FOON / "recipe1m" / t for t in TYPES)]
+    with foonkb.connect(tmp_path / "u22.duckdb") as kb:
+        kb.load(FOON / "universal-2022")
+        kb.derive()
+        kitchen = kitchen_from_database(kb.con)
+        adapter = Adapter(kb.con, Planner(kb.con), kitchen, design="skeleton")
+        results = adapter.adapt_many(recipes)
+        measures = measure_trees(results, adapter.not_food)
+    s = summarise(measures)
+    assert (s.trees, s.replaying) == (960, 960)
+    assert (s.raw_served, s.raw_entries, s.no_heat) == (0, 0, 0)
+    # Recipe1M lists a cut of what no knife cuts (oil halved, water chopped): poured as it is.
+    assert (s.whole, s.whole_ingredients) == (13, 13)
+    assert {label for m in measures for _, label in m.whole} == {"oil", "water", "vegetable oil", "broth"}
+    assert (s.uncracked, s.unlisted, s.not_reaching, s.non_vessel) == (0, 0, 0, 0)
+    everything = summarise_types(results)[-1]
+    assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 11)
+    # Every tree replays again from its FOON text, from the kitchen and what the cook brings.
+    for adaptation in results:
+        path = tmp_path / "tree.txt"
+        path.write_text(adaptation.text(), encoding="utf-8")
+        steps, _ = read_tree(path)
+        assert replay(steps, brought_kitchen(kitchen, adaptation.brought), adaptation.goal).ok, adaptation.recipe.path
