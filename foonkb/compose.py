@@ -300,8 +300,14 @@ class Composer:
                 source = f"the FOON's most frequent {move.motion} into [{into}]"
                 skeleton_step("transfer", (move.motion, move.unit_id, plan.heat[2], current.states, source), ())
             skeleton_step("heat", plan.heat, self.tools(plan.heat[1]))
+        if plan.finish is not None and current is not None:  # cooked, then on into the salad bowl
+            into, move = self.entry_unit(plan.finish)
+            skeleton_step("transfer", (move.motion, move.unit_id, plan.finish, current.states,
+                                       f"the FOON's most frequent {move.motion} into [{into}]"), ())
         for obj in plan.after:
             enter(obj, current.container if current is not None and current.container else plan.mix_vessel)
+        if plan.finish is not None and plan.mix is not None and len(plan.after) > 1:
+            skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.finish)
         goal = current
         if goal is None:  # nothing could be had: no tree
             problem = "no listed ingredient can be had from the kitchen or brought by the cook"
@@ -370,8 +376,10 @@ class Composer:
             found = self.unit("mixing", mix_vessel)
             if found is not None:
                 mix = (found.motion, found.unit_id, mix_vessel, ("mixed",), f"the FOON's most frequent mixing unit in [{mix_vessel}]")
+        finish = None
         if heat is not None and not cooked_type:
-            mix_vessel = heat[2]  # what must be cooked goes into the heating vessel; the rest after
+            finish = mix_vessel  # the rest joins what was cooked there (potatoes boiled, then dressed in the bowl)
+            mix_vessel = heat[2]  # what must be cooked goes into the heating vessel
         garnish = [o for o in entering if "garnish" in food_roles(o.label) and not must_cook(o)]
         rest = [o for o in entering if o not in garnish]
         if heat is None:
@@ -385,7 +393,7 @@ class Composer:
             before, after = after[:1], after[1:]
         # Must-cook food first, liquids last before the heat.
         before.sort(key=lambda o: (not must_cook(o), "liquid" in food_roles(o.label)))
-        return _Plan(mix_vessel, mix, heat, before, after)
+        return _Plan(mix_vessel, mix, heat, before, after, finish if after and finish != mix_vessel else None)
 
 
 @dataclass
@@ -395,6 +403,7 @@ class _Plan:
     heat: tuple[str, int, str, tuple[str, ...], str] | None
     before: list[FoonObject]
     after: list[FoonObject]
+    finish: str | None = None  # a dish not cooked as a whole: the vessel what was cooked goes on into
 
 
 def own_ingredients(work: Sequence[_Work]) -> None:
