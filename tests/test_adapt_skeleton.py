@@ -236,6 +236,19 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert (s.uncracked, s.unlisted, s.not_reaching, s.non_vessel) == (0, 0, 0, 0)
     everything = summarise_types(results)[-1]
     assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 11)
+    # The three trees the README reads as a cook would: a soup, a cake, a salad.
+    by_id = {a.recipe.id: a for a in results}
+    assert [s.motion for s in by_id["04745dea7e"].steps] == ["chop"] + ["pour"] * 6 + ["cook and stir", "pour"]
+    assert by_id["04745dea7e"].steps[0].changes[0].endswith(
+        "cloned from unit 200 of the FOON, chive in the place of onion (no unit of the FOON cuts chive so)")
+    assert [(x["role"], x["unit_id"]) for x in by_id["04745dea7e"].skeleton] == [("heat", 53)]
+    assert [s.motion for s in by_id["0087d4702e"].steps] == [
+        "crack", "pour", "pour", "pick-and-place", "pour", "pour", "mix", "pick-and-place", "bake"]
+    assert [(x["role"], x["vessel"]) for x in by_id["0087d4702e"].skeleton] == [
+        ("combine", "bowl"), ("transfer", "muffin pan"), ("heat", "muffin pan")]
+    assert [s.motion for s in by_id["029b20f1ec"].steps] == [
+        "chop", "pour", "cook and stir", "pour", "scoop and pour", "pour", "pour", "pour", "sprinkle", "pour",
+        "pick-and-place", "mix and mash"]
     # Every tree replays again from its FOON text, from the kitchen and what the cook brings.
     for adaptation in results:
         path = tmp_path / "tree.txt"
