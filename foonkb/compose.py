@@ -291,8 +291,11 @@ class Composer:
 
         for obj in plan.before:
             enter(obj, plan.mix_vessel)
-        # A heating motion that mixes (cook and stir) combines as it heats: no step of its own.
-        if plan.mix is not None and len(plan.before) > 1 and (plan.heat is None or "mixing" not in motion_classes(plan.heat[0])):
+        # A motion that heats and mixes (cook and stir) combines as it heats: no combine of its own
+        # before a heat, and none that would heat twice.
+        if plan.mix is not None and len(plan.before) > 1 and (
+            plan.heat is None or ("mixing" not in motion_classes(plan.heat[0]) and "heating" not in motion_classes(plan.mix[0]))
+        ):
             skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.mix_vessel)
         if plan.heat is not None and current is not None:
             if current.container != plan.heat[2]:  # the batter poured into the baking pan, then baked
