@@ -182,6 +182,12 @@ class Composer:
                 return v, u
         raise FoonkbError("the knowledge base has no unit that moves, mixes or heats food in a vessel: nothing to compose a tree of")
 
+    def mixture_unit(self, vessel: str) -> tuple[str, SkeletonUnit]:
+        """The FOON unit that moves a mixture into ``vessel``: its most frequent motion giving a
+        mixture there (batter poured into the pan), else :meth:`entry_unit`'s."""
+        found = self.units.get(("transfer mixture", vessel))
+        return (vessel, found) if found is not None else self.entry_unit(vessel)
+
     def tools(self, unit_id: int) -> tuple[FoonObject, ...]:
         """The bare tools of a FOON unit (a spoon) the kitchen has: they go with its clone."""
         step = self.adapter.planner.steps([unit_id]).get(unit_id)
@@ -299,14 +305,14 @@ class Composer:
             skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.mix_vessel)
         if plan.heat is not None and current is not None:
             if current.container != plan.heat[2]:  # the batter poured into the baking pan, then baked
-                into, move = self.entry_unit(plan.heat[2])
-                source = f"the FOON's most frequent {move.motion} into [{into}]"
+                into, move = self.mixture_unit(plan.heat[2])
+                source = f"the FOON's most frequent {move.motion} of a mixture into [{into}]"
                 skeleton_step("transfer", (move.motion, move.unit_id, plan.heat[2], current.states, source), ())
             skeleton_step("heat", plan.heat, self.tools(plan.heat[1]))
         if plan.finish is not None and current is not None:  # cooked, then on into the salad bowl
-            into, move = self.entry_unit(plan.finish)
+            into, move = self.mixture_unit(plan.finish)
             skeleton_step("transfer", (move.motion, move.unit_id, plan.finish, current.states,
-                                       f"the FOON's most frequent {move.motion} into [{into}]"), ())
+                                       f"the FOON's most frequent {move.motion} of a mixture into [{into}]"), ())
         for obj in plan.after:
             enter(obj, current.container if current is not None and current.container else plan.mix_vessel)
         if plan.finish is not None and plan.mix is not None and len(plan.after) > 1:

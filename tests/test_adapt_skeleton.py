@@ -243,7 +243,7 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
         "cloned from unit 200 of the FOON, chive in the place of onion (no unit of the FOON cuts chive so)")
     assert [(x["role"], x["unit_id"]) for x in by_id["04745dea7e"].skeleton] == [("heat", 53)]
     assert [s.motion for s in by_id["0087d4702e"].steps] == [
-        "crack", "pour", "pour", "pick-and-place", "pour", "pour", "mix", "pick-and-place", "bake"]
+        "crack", "pour", "pour", "pick-and-place", "pour", "pour", "mix", "pour", "bake"]
     assert [(x["role"], x["vessel"]) for x in by_id["0087d4702e"].skeleton] == [
         ("combine", "bowl"), ("transfer", "muffin pan"), ("heat", "muffin pan")]
     assert [s.motion for s in by_id["029b20f1ec"].steps] == [

@@ -14,16 +14,17 @@ with classes as (
 ),
 food_out as (
     select uo.unit_id, o.object_id, o.container,
-           coalesce(list_sort(list(s.state) filter (where s.state is not null)), []::varchar[]) as states
+           coalesce(list_sort(list(s.state) filter (where s.state is not null)), []::varchar[]) as states,
+           o.object_id in (select object_id from object_ingredients) as mixture
     from unit_outputs uo
     join objects o on o.object_id = uo.object_id
     left join object_states s on s.object_id = o.object_id
     where o.container in (select unnest($vessels::varchar[]))
-      and o.object_id not in (select object_id from object_ingredients)
     group by uo.unit_id, o.object_id, o.container
 ),
 classed as (
-    select distinct c.class, f.container as vessel, u.motion, u.unit_id
+    select distinct case when f.mixture then c.class || ' mixture' else c.class end as class,
+           f.container as vessel, u.motion, u.unit_id
     from units u
     join food_out f on f.unit_id = u.unit_id
     join classes c on list_contains(string_split(u.motion, ' '), c.word)
@@ -39,6 +40,7 @@ best as (
 )
 select b.class, b.vessel, b.motion, b.units, b.unit_id,
        coalesce((select arg_min(f.states, f.object_id) from food_out f
-                 where f.unit_id = b.unit_id and f.container = b.vessel), []::varchar[]) as states
+                 where f.unit_id = b.unit_id and f.container = b.vessel
+                   and f.mixture = b.class like '% mixture'), []::varchar[]) as states
 from best b
 order by b.class, b.vessel;
