@@ -291,6 +291,12 @@ class Adaptation:
                 + ", ".join(o.describe() for o in self.brought)
             )
             lines.append("the tree assumes the knowledge base's kitchen and what the cook brings")
+        if self.skeleton:
+            lines.append("composed on a dish skeleton (--design skeleton): " + "; ".join(
+                f"step {x['step']} {x['role']}, {x['motion']} in [{x['vessel']}] ({x['from']})" for x in self.skeleton
+            ))
+        if self.pantry:
+            lines.append(f"pantry food in the tree (rules/cook_term.facts): {', '.join(self.pantry)}")
         lines.append(f"verdict: {self.verdict}" + (f" ({self.problem})" if self.problem else ""))
         return lines
 

@@ -191,6 +191,7 @@ def test_nothing_unlisted_but_the_pantry_and_it_is_printed(composed):
     assert in_tree <= listed
     data = adapted.to_json()
     assert data["pantry"] == ["salt", "water"] and data["design"] == "skeleton"
+    assert "# pantry food in the tree (rules/cook_term.facts): salt, water" in adapted.text().splitlines()
     assert {"steps", "ingredients", "brought", "goal", "type", "skeleton"} <= set(data)
     assert {"object", "state", "stands_for_it", "reason", "preparation", "entry"} <= set(data["ingredients"][0])
 
