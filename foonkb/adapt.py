@@ -862,7 +862,7 @@ class Adapter:
         found: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = {}
         for label, states, unit_id, made_label, made, _, _ in rows:
             step = steps.get(unit_id)
-            out = None if step is None else next((o for o in step.outputs if o.label == made_label and o.states == tuple(made)), None)
+            out = None if step is None else next((o for o in step.outputs if o.label == made_label and sorted(o.states) == sorted(made)), None)
             if out is not None and out.label not in self.not_food:
                 found.setdefault((label, tuple(states)), []).append((step, out))
         return found

@@ -108,6 +108,7 @@ class Composer:
     adapter: Adapter
     units: dict[tuple[str, str], SkeletonUnit]  # (class, vessel) -> unit
     cut_units: dict[str, list[Step]]  # cut state -> the FOON's cutting units that make it, best first
+    peel_units: list[Step]  # the FOON's peeling units (a food's peel off), best first, for foods with none of their own
 
     @classmethod
     def of(cls, adapter: Adapter) -> Composer:
@@ -129,9 +130,43 @@ class Composer:
         for state, unit_id, label in rows:
             if unit_id in steps:
                 cut_units.setdefault(state, []).append(steps[unit_id])
-        return cls(adapter, units, cut_units)
+        peeled = con.execute(
+            query_text("adapt/cut_units.sql"),
+            {"states": sorted(cook_states("peeled")), "motions": sorted(_terms("motion", "peeling")), "per": CUT_UNITS_PER_STATE},
+        ).fetchall()
+        peel_steps = adapter.planner.steps(unit_id for _, unit_id, _ in peeled)
+        return cls(adapter, units, cut_units, [peel_steps[u] for _, u, _ in peeled if u in peel_steps])
 
     # ---- preparations ------------------------------------------------------------------------
+
+    def peel(self, obj: FoonObject, own: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]]) -> tuple[AdaptedStep, FoonObject] | None:
+        """The step that peels ``obj``, in its peel (``in peel`` in rules/cook_term.facts: unpeeled),
+        before it enters: the FOON's own unit for that food (``own``, queries/adapt/preparations.sql),
+        else a FOON peeling unit of another food cloned with ``obj`` in its place; its other inputs
+        (the peeler) from the kitchen. None when none is had."""
+        in_peel = cook_states("in peel")
+        kitchen, not_food = self.adapter.kitchen.keys, self.adapter.not_food
+        for unit, out in own.get((obj.label, tuple(sorted(obj.states))), []):
+            if in_peel & set(out.states) or obj.key not in {i.key for i in unit.inputs}:
+                continue
+            if any(i.key not in kitchen and not i.is_bare_tool for i in unit.inputs if i.key != obj.key):
+                continue
+            why = f"peels {obj.describe()} before it enters, as unit {unit.unit_id} of the FOON does"
+            return AdaptedStep(unit.unit_id, unit.motion, unit.inputs, unit.outputs, "added", (why,), obj.label), out
+        for unit in self.peel_units:
+            made = next((o for o in unit.outputs if cook_states("peeled") & set(o.states) and o.label not in not_food), None)
+            if made is None:
+                continue
+            given = [i for i in unit.inputs if i.label == made.label]
+            rest = [i for i in unit.inputs if i.label != made.label]
+            if len(given) != 1 or any(foods([i], not_food) or (i.key not in kitchen and not i.is_bare_tool) for i in rest):
+                continue
+            out = FoonObject(obj.label, made.states, obj.ingredients, made.container)
+            why = (f"peels {obj.describe()} before it enters: cloned from unit {unit.unit_id} of the FOON, {obj.label} "
+                   f"in the place of {made.label} (no unit of the FOON peels {obj.label})")
+            outputs = (out, *(o for o in unit.outputs if o is not made and o.label != made.label))
+            return AdaptedStep(unit.unit_id, unit.motion, (obj, *rest), outputs, "added", (why,), obj.label), out
+        return None
 
     def clone_cut(self, obj: FoonObject, listed: str) -> tuple[AdaptedStep, FoonObject] | None:
         """A FOON cutting unit that makes ``listed`` (else a near cut) of another food, cloned with
@@ -213,12 +248,20 @@ class Composer:
             if not i.object or i.object in utensils
         ]
         to_add, prepared, brought, _ = a._additions(w, nodes, makeable, objects, mappings)
-        # A food listed cut, still whole, and no unit of the FOON for it: a cutting unit cloned.
+        # A food in its peel is peeled; a food listed cut, still whole, and no unit of the FOON for
+        # it: a cutting unit cloned.
+        in_peel = cook_states("in peel")
+        peels = a._preparing(sorted({(o.label, tuple(sorted(o.states))) for o in to_add.values() if in_peel & set(o.states)}), "peeling")
         cut = cook_states("cut") | cook_states("reduced")
         for m in mappings:
             if m.object is None or m.how in LEFT_OUT + (MISSING,) or m.object.key not in to_add:
                 continue
             now = to_add[m.object.key]
+            if cook_states("in peel") & set(now.states) and a.max_added_steps > 0:  # a banana peeled before the blender
+                peeling = self.peel(now, peels)
+                if peeling is not None:
+                    prepared.append(peeling[0])
+                    now = to_add[m.object.key] = peeling[1]
             state = m.ingredient.state or ""
             pourable = "liquid" in food_roles(now.label) or now.label in _terms("pantry", "pantry")  # no knife for oil
             if state in cook_states("cut") and not cut & set(now.states) and not in_shell(now) and not pourable and a.max_added_steps > 0:

@@ -43,6 +43,9 @@ SOUP_FOON = "//\n" + "\n".join([
     _unit(["O\tparsley\nS\tchopped\nS\tin\t[cutting board]"], "sprinkle", ["O\tparsley\nS\tchopped\nS\tin\t[bowl]"]),
     _unit(["O\tonion\nS\twhole\nS\tin\t[cutting board]"], "pick-and-place", ["O\tonion\nS\twhole\nS\tin\t[bowl]"]),
     _unit(["O\tsalt\nS\tgranulated"], "sprinkle", ["O\tsalt\nS\tgranulated\nS\tin\t[bowl]"]),
+    # It peels carrots, and never avocados.
+    _unit(["O\tcarrot\nS\twhole\nS\tunpeeled", "O\tpeeler"], "peel", ["O\tcarrot\nS\twhole\nS\tpeeled"]),
+    _unit(["O\tavocado\nS\twhole\nS\tunpeeled"], "pick-and-place", ["O\tavocado\nS\twhole\nS\tunpeeled\nS\tin\t[bowl]"]),
 ]) + "\n"
 
 
@@ -55,6 +58,7 @@ SOUP_KITCHEN = [
     _obj("water", ["liquid"], "pot"), _obj("stove", ["on"]), _obj("tomato", ["whole"], "cutting board"),
     _obj("knife", []), _obj("bowl", ["empty"]), _obj("egg", ["uncracked"]), _obj("chicken", ["raw"]),
     _obj("parsley", ["chopped"], "cutting board"), _obj("onion", ["whole"], "cutting board"), _obj("salt", ["granulated"]),
+    _obj("carrot", ["whole", "unpeeled"]), _obj("peeler", []), _obj("avocado", ["whole", "unpeeled"]),
 ]
 SOUP = {"label": "soup", "states": ["mixed"], "ingredients": ["butter", "garlic"], "container": "pot"}
 RECIPE = Recipe(
@@ -62,7 +66,7 @@ RECIPE = Recipe(
     (
         Ingredient("chicken", "raw", 1), Ingredient("tomato", "chopped", 2), Ingredient("onion", "chopped", 3),
         Ingredient("egg", None, 4), Ingredient("parsley", "chopped", 5), Ingredient("water", None, 6),
-        Ingredient("salt", None, 7),
+        Ingredient("salt", None, 7), Ingredient("carrot", None, 8), Ingredient("avocado", None, 9),
     ),
     "r.json",
 )
@@ -73,7 +77,7 @@ def soup_kb(tmp_path_factory):
     folder: Path = tmp_path_factory.mktemp("soup")
     (folder / "recipe.txt").write_text(SOUP_FOON)
     (folder / "kitchen.json").write_text(json.dumps(SOUP_KITCHEN))
-    (folder / "utensils.txt").write_text("pot\nspoon\nstove\nknife\nbowl\ncutting board\n")
+    (folder / "utensils.txt").write_text("pot\nspoon\nstove\nknife\nbowl\ncutting board\npeeler\n")
     (folder / "recipe_category.json").write_text(json.dumps({"soup": [SOUP]}))
     (folder / "default_ingredients.txt").write_text("")
     kb = foonkb.connect(folder / "kb.duckdb")
@@ -148,6 +152,21 @@ def test_an_egg_is_cracked_before_it_enters(composed):
     entry = _entry(adapted, "egg")
     assert crack < entry and O("egg", ("cracked",), (), "bowl") in adapted.steps[entry].inputs
     assert O("egg", ("uncracked",)) not in adapted.steps[entry].inputs
+
+
+@pytest.mark.slow
+def test_a_food_in_its_peel_is_peeled_before_it_enters(composed):
+    """The carrot by the FOON's own peel unit, the avocado, which no unit peels, by it cloned."""
+    _, adapted = composed
+    for label, why in (
+        ("carrot", "peels carrot (whole, unpeeled) before it enters, as unit 8 of the FOON does"),
+        ("avocado", ("peels avocado (whole, unpeeled) before it enters: cloned from unit 8 of the FOON, avocado in the "
+                     "place of carrot (no unit of the FOON peels avocado)")),
+    ):
+        peel = next(n for n, s in enumerate(adapted.steps) if s.prepares == label and s.motion == "peel")
+        assert adapted.steps[peel].changes == (why,)
+        entry = _entry(adapted, label)
+        assert peel < entry and O(label, ("whole", "peeled")) in adapted.steps[entry].inputs
 
 
 @pytest.mark.slow
