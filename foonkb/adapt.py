@@ -537,7 +537,7 @@ class Adapter:
                 for found in (*self._preparations.values(), *self._cuts.values()) for _, o in found
             } - set(self._transfers))
             self._transfers.update(self._transfers_of(made))
-            finish = compose.Composer.of(self).finish
+            finish = compose.Composer.of(self, objects.values()).finish
         else:
             finish = self._finish
         adaptations = [finish(w, references, nodes, makeable, objects) for w in bar]

@@ -30,8 +30,8 @@ the tree is replayed by :func:`foonkb.validate.replay` from the kitchen and what
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
 from foonkb.adapt import (
@@ -109,9 +109,11 @@ class Composer:
     units: dict[tuple[str, str], SkeletonUnit]  # (class, vessel) -> unit
     cut_units: dict[str, list[Step]]  # cut state -> the FOON's cutting units that make it, best first
     peel_units: list[Step]  # the FOON's peeling units (a food's peel off), best first, for foods with none of their own
+    # Each food's own peeling units (preparations.sql), by (label, sorted states), asked once per run.
+    peels: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict)
 
     @classmethod
-    def of(cls, adapter: Adapter) -> Composer:
+    def of(cls, adapter: Adapter, objects: Iterable[FoonObject] = ()) -> Composer:
         con = adapter.con
         classes = [{"word": t, "class": c} for k, t, c in cook_terms() if k == "motion"]
         vessels = sorted(_terms("place", "vessel"))
@@ -135,7 +137,18 @@ class Composer:
             {"states": sorted(cook_states("peeled")), "motions": sorted(_terms("motion", "peeling")), "per": CUT_UNITS_PER_STATE},
         ).fetchall()
         peel_steps = adapter.planner.steps(unit_id for _, unit_id, _ in peeled)
-        return cls(adapter, units, cut_units, [peel_steps[u] for _, u, _ in peeled if u in peel_steps])
+        composer = cls(adapter, units, cut_units, [peel_steps[u] for _, u, _ in peeled if u in peel_steps])
+        composer.peeling(objects)
+        return composer
+
+    def peeling(self, objects: Iterable[FoonObject]) -> dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]]:
+        """The FOON's own peeling units of each object in its peel among ``objects`` (cached)."""
+        in_peel = cook_states("in peel")
+        wanted = sorted({(o.label, tuple(sorted(o.states))) for o in objects if in_peel & set(o.states)} - set(self.peels))
+        if wanted:
+            found = self.adapter._preparing(wanted, "peeling")
+            self.peels.update({key: found.get(key, []) for key in wanted})
+        return self.peels
 
     # ---- preparations ------------------------------------------------------------------------
 
@@ -250,8 +263,7 @@ class Composer:
         to_add, prepared, brought, _ = a._additions(w, nodes, makeable, objects, mappings)
         # A food in its peel is peeled; a food listed cut, still whole, and no unit of the FOON for
         # it: a cutting unit cloned.
-        in_peel = cook_states("in peel")
-        peels = a._preparing(sorted({(o.label, tuple(sorted(o.states))) for o in to_add.values() if in_peel & set(o.states)}), "peeling")
+        peels = self.peeling(to_add.values())
         cut = cook_states("cut") | cook_states("reduced")
         for m in mappings:
             if m.object is None or m.how in LEFT_OUT + (MISSING,) or m.object.key not in to_add:
