@@ -4,7 +4,8 @@ own ingredients on a dish skeleton, instead of another dish's tree edited forwar
 1. **Preparations.** Each listed ingredient is had as :meth:`foonkb.adapt.Adapter._additions`
    has a lacking one (``queries/adapt/ingredient_nodes.sql``: the kitchen's object, or one made
    from it alone in at most ``max_added_steps`` steps; else what the cook brings, prepared by
-   analogy), then prepared to its listed state: an egg in its shell cracked, a food listed cut cut
+   analogy), then prepared to its listed state: an egg in its shell cracked, a food in its peel
+   peeled (the FOON's unit for it, else a peeling unit cloned), a food listed cut cut
    (the FOON's unit for that food, else a near cut, else a generic clone of a FOON cutting unit
    with the food in its place, ``queries/adapt/cut_units.sql``; each step's reason says which).
 2. **Skeleton.** The vessel line of the reference dish (the steps on its line,
@@ -13,12 +14,13 @@ own ingredients on a dish skeleton, instead of another dish's tree edited forwar
    the dish type must be cooked (``dish type`` in rules/cook_term.facts), or a listed ingredient
    must be cooked (``must cook``, ``raising agent``), and the line has no heating step in a
    vessel, the FOON's most frequent heating unit for the vessel (``queries/adapt/skeleton_units.sql``;
-   the pot on the stove, never the stove) is the heat.
+   the pot on the stove, never the stove) is the heat. A mixture moves into a heating vessel other
+   than its own by the FOON's most frequent motion giving a mixture there (batter poured).
 3. **Joins by role.** Each prepared ingredient enters the vessel by the FOON's motion for moving
    that food (``queries/adapt/transfers.sql``), else the vessel's most frequent transfer motion:
    for a dish that must be cooked, everything but the garnish (``garnish`` role) before the heat,
    must-cook food first and liquids last; for another dish, only what must be cooked goes in
-   before the heat, the rest after it. The garnish enters after the last heat. Each step's output
+   before the heat, then on into the dish's mixing vessel, where the rest joins it. The garnish enters after the last heat. Each step's output
    holds the ingredients entered so far, so every one reaches the dish.
 4. **Nothing unlisted.** No food of the reference enters: only the listed ingredients, what stands
    for them (with its reason) and what their preparations take (the ingredient itself, default
