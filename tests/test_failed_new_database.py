@@ -2,9 +2,9 @@
 
 On a full disk DuckDB fails to write a new file's header and left the file behind, empty or of
 4096 bytes; every later load refused it as "not a valid DuckDB database file" until it was deleted
-by hand, though the README says a new file is not created. A real, small tmpfs is the full disk.
+by hand, though docs/loader.md says a new file is not created. A real, small tmpfs is the full disk.
 (A file that was there, the knowledge base a load replaces, stays as it was:
-tests/test_hardening.py, test_loading_onto_a_full_disk_is_one_line_and_keeps_the_old_knowledge_base.)
+tests/test_faults_and_signals.py, test_loading_onto_a_full_disk_is_one_line_and_keeps_the_old_knowledge_base.)
 """
 
 from __future__ import annotations
@@ -32,6 +32,7 @@ def fill(disk: Path, leave: int) -> None:
 
 # 0: the file cannot be written at all (it was left with 0 bytes); 4096: its header is cut short
 # (4096 bytes were left); 16384: the commit fails (removed before too).
+@pytest.mark.slow  # over 0.7 s here (setup and call)
 @pytest.mark.parametrize("leave", [0, 4096, 16384])
 def test_a_load_that_fails_on_a_full_disk_leaves_no_new_file(run, small_disk, leave):
     fill(small_disk, leave)
