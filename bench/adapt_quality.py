@@ -10,7 +10,7 @@ food, with no added ingredient needing 5 or more added steps, the substitute pai
 standing in, and how many are utensils), coverage and replay, what the cook brings (and the
 trees with a step cloned by analogy), and the wall time of all 960.
 
-    python bench/adapt_quality.py [--pairs 20] [--strategy fewest-units] [--recipe1m-only]
+    python bench/adapt_quality.py [--pairs 20] [--strategy fewest-units] [--design edit|skeleton] [--recipe1m-only]
 """
 
 from __future__ import annotations
@@ -56,6 +56,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--pairs", type=int, default=20, help="how many substitute pairs to print")
     parser.add_argument("--strategy", default="fewest-units")
+    parser.add_argument("--design", default="edit", choices=("edit", "skeleton"), help="how adapt makes a tree (adapt --design)")
     parser.add_argument("--leave-one-out-only", action="store_true", help="only the lab recipes held out, one by one")
     parser.add_argument("--recipe1m-only", action="store_true", help="only the 960 Recipe1M recipes")
     parser.add_argument("--limit", type=int, help="hold out only the first N lab recipes")
@@ -63,7 +64,7 @@ def main() -> None:
     if not args.leave_one_out_only:
         recipe1m(args)
     if not args.recipe1m_only:
-        leave_one_out(args.strategy, args.limit)
+        leave_one_out(args.strategy, args.limit, args.design)
 
 
 def recipe1m(args: argparse.Namespace) -> None:
@@ -74,7 +75,7 @@ def recipe1m(args: argparse.Namespace) -> None:
         con = kb.con
         kitchen = kitchen_from_database(con)
         started = time.perf_counter()
-        adapter = Adapter(con, Planner(con), kitchen, args.strategy)
+        adapter = Adapter(con, Planner(con), kitchen, args.strategy, design=args.design)
         results = adapter.adapt_many(recipes)
         seconds = time.perf_counter() - started
         started = time.perf_counter()
@@ -120,7 +121,7 @@ def recipe1m(args: argparse.Namespace) -> None:
     print("most frequent foreign foods (trees): " + ", ".join(f"{f} {c}" for f, c in foreign.most_common(12)))
 
 
-def leave_one_out(strategy: str, limit: int | None) -> None:
+def leave_one_out(strategy: str, limit: int | None, design: str = "edit") -> None:
     """Each lab recipe of subgraphs/json held out: the others loaded (with universal-2022's
     kitchen, utensils, categories and default ingredients), the recipe adapted back from its raw
     ingredients and dish type, and compared with its true tree; the reference dish's own tree,
@@ -147,7 +148,7 @@ def leave_one_out(strategy: str, limit: int | None) -> None:
                 ingredient_mapping=sidecars / "default_ingredient_mapping.json",
             )
             kb.derive()
-            adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), strategy)
+            adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), strategy, design=design)
             try:
                 adapted = adapter.adapt(h.recipe)
             except FoonkbError:  # no dish of its type left once it is held out
