@@ -205,8 +205,12 @@ class Composer:
                     for o in unit.outputs
                     if o is not made and o.label != other
                 ]
-                why = (f"cuts {obj.describe()} into {out.describe()} before it enters: cloned from unit {unit.unit_id} "
-                       f"of the FOON, {obj.label} in the place of {other} (no unit of the FOON cuts {obj.label} so)")
+                if other == obj.label:  # the FOON cuts this food so, but from another form than the kitchen's
+                    why = (f"cuts {obj.describe()} into {out.describe()} before it enters: by unit {unit.unit_id} of the "
+                           f"FOON, which cuts {other} so from another form, on the kitchen's")
+                else:
+                    why = (f"cuts {obj.describe()} into {out.describe()} before it enters: cloned from unit {unit.unit_id} "
+                           f"of the FOON, {obj.label} in the place of {other} (no unit of the FOON cuts {obj.label} so)")
                 if wanted != listed:
                     why += f"; {wanted} for the listed {listed}, a near cut"
                 step = AdaptedStep(unit.unit_id, unit.motion, (obj, *rest), tuple(outputs), "added", (why,), obj.label)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -254,6 +255,10 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert (s.whole, s.whole_ingredients) == (13, 13)
     assert {label for m in measures for _, label in m.whole} == {"oil", "water", "vegetable oil", "broth"}
     assert (s.uncracked, s.unlisted, s.not_reaching, s.non_vessel) == (0, 0, 0, 0)
+    # A cut by the FOON's unit for the food itself is no clone: never "garlic in the place of garlic".
+    reasons = [c for a in results for step in a.steps for c in step.changes]
+    assert not [c for c in reasons if re.search(r"\b(\w[\w ]*) in the place of \1 \(", c)]
+    assert any("which cuts garlic so from another form, on the kitchen's" in c for c in reasons)
     everything = summarise_types(results)[-1]
     assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 11)
     # The three trees the README reads as a cook would: a soup, a cake, a salad.
