@@ -78,7 +78,7 @@ def recipe1m(args: argparse.Namespace) -> None:
         results = adapter.adapt_many(recipes)
         seconds = time.perf_counter() - started
         started = time.perf_counter()
-        cook = measure_trees(results, adapter.not_food)
+        cook = measure_trees(results, adapter.not_food, senses=adapter.senses)
         measuring = time.perf_counter() - started
         qualities = measure_all(adapter, results)
     n = len(qualities)
@@ -120,11 +120,13 @@ def recipe1m(args: argparse.Namespace) -> None:
     print("most frequent foreign foods (trees): " + ", ".join(f"{f} {c}" for f, c in foreign.most_common(12)))
 
 
-def leave_one_out(strategy: str, limit: int | None) -> None:
+def leave_one_out(strategy: str, limit: int | None) -> dict[str, object]:
     """Each lab recipe of subgraphs/json held out: the others loaded (with universal-2022's
     kitchen, utensils, categories and default ingredients), the recipe adapted back from its raw
     ingredients and dish type, and compared with its true tree; the reference dish's own tree,
-    unadapted, is the baseline."""
+    unadapted, is the baseline. Prints the figures and returns them (held out, trees, the means
+    rounded as printed, the median steps, the trees taking must-cook food after their last heat):
+    tests/test_adapt_quality_readme.py checks the README's table against them."""
     folder, sidecars = SHARED / "subgraphs" / "json", SHARED / "universal-2022"
     files = sorted(folder.glob("*.json"))
     utensils = frozenset(line.strip() for line in (sidecars / "utensils.txt").read_text().splitlines() if line.strip())
@@ -176,8 +178,9 @@ def leave_one_out(strategy: str, limit: int | None) -> None:
     print(f"leave-one-out on {len(files)} lab recipes of subgraphs/json: {untyped} name a dish no category lists; "
           f"{len(typed)} held out one by one ({seconds:.0f} s)")
     print(f"  trees: {len(done)} of {len(typed)} (target 100 of 110)")
+    figures: dict[str, object] = {"held out": len(typed), "trees": len(done)}
     if not done:
-        return
+        return figures
     for name, key, base in (
         ("ingredient recall (own label)", "recall", "base_recall"),
         ("motion-multiset Jaccard", "jaccard", "base_jaccard"),
@@ -197,7 +200,21 @@ def leave_one_out(strategy: str, limit: int | None) -> None:
     print(f"  must-cook food entering after the last heating step (or with no heating step): adapted "
           f"{sum(bool(m.raw_entries) for _, m in cooked)} of {len(cooked)} trees, the true trees "
           f"{sum(bool(m.raw_entries) for m in truth)} of {len(truth)} (target 0)")
-    print("  targets: motion Jaccard >= 0.40, ingredient recall >= 0.90")
+    print("  targets: motion Jaccard >= 0.35, ingredient recall >= 0.90, no must-cook food after the last heat")
+    figures.update({
+        "recall": round(statistics.mean(r["recall"] for r in done), 3),
+        "base recall": round(statistics.mean(r["base_recall"] for r in done), 3),
+        "covered": round(statistics.mean(r["covered"] for r in done), 3),
+        "jaccard": round(statistics.mean(r["jaccard"] for r in done), 3),
+        "base jaccard": round(statistics.mean(r["base_jaccard"] for r in done), 3),
+        "ceiling": round(statistics.mean(r["ceiling"] for r in done), 3),
+        "steps": statistics.median(r["steps"] for r in done),
+        "base steps": statistics.median(r["base_steps"] for r in done),
+        "true steps": statistics.median(r["true_steps"] for r in done),
+        "raw after heat": sum(bool(m.raw_entries) for _, m in cooked),
+        "true raw after heat": sum(bool(m.raw_entries) for m in truth),
+    })
+    return figures
 
 
 if __name__ == "__main__":

@@ -70,11 +70,6 @@ from foonkb.validate import Kitchen, Replay, replay, required_inputs
 from foonkb.writers import node_json, unit_lines
 
 CANDIDATES = 5  # objects considered for one lacking ingredient (ingredient_nodes.sql), best first
-# Words of motions that put ingredients together: an added ingredient goes into the last step on
-# the dish's line whose motion has one (the reference method's choice, ``mix``, widened to its
-# synonyms in the FOON: ``cook and stir``, ``pour and mix``, ``beat`` too); on a line with none,
-# into its first step, never into the last one (milk poured on at ``slice``).
-MIXING_MOTIONS = ("mix", "stir", "whisk", "combine", "fold", "blend", "toss", "beat", "knead", "mash")
 
 # How a recipe ingredient is had in the adapted tree.
 IN_TREE = "in tree"  # the dish's tree has it in the listed state
@@ -87,8 +82,12 @@ LEFT_OUT = (NOT_AN_INGREDIENT, UNNAMED)  # listed, but not ingredients coverage 
 BROUGHT = "brought by the cook"  # the form of an ingredient the kitchen cannot have (foonkb.analogy)
 # Label matches that find the ingredient under its own name (queries/adapt/setup.sql), not a
 # substitute: the same text, its plural, object and state read as one label (fish, sauce: fish
-# sauce), or a fixed mapping of the knowledge base's ingredient_mapping.
-OWN_NAME = ("exact", "plural", "compound", "fixed")
+# sauce), a fixed mapping of the knowledge base's ingredient_mapping, or one food by the
+# hand-listed pairs of rules/cook_term.facts (same food: green onion, scallion).
+OWN_NAME = ("exact", "plural", "compound", "fixed", "same")
+# A label of the ingredient's own name and a form word (cocoa powder for cocoa; kinship.sql): a
+# substitute, still preferred to the reference tree's food of another kind.
+NAMED = "named"
 
 
 # ---- what an adaptation is -----------------------------------------------------------------------
@@ -422,6 +421,12 @@ class Adapter:
     # The FOON's unit that prepares a food before it enters a mixture (an egg cracked), by (label, sorted states).
     _preparations: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict, repr=False)
     _cuts: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict, repr=False)
+    # The WordNet senses each (wanted, known) kinship goes through where the wanted label has another
+    # food sense (queries/adapt/substitute_senses.sql): what rules/cook.dl judges by dish type.
+    senses: dict[tuple[str, str], tuple[str, ...]] = field(default_factory=dict, repr=False)
+    # The candidates a cook rejects (rules/cook.dl rejected_substitute), by (dish type, listed
+    # label, listed state, object id), with why.
+    _rejected: dict[tuple[str, str, str | None, int], tuple[str, ...]] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         if self.level not in LEVELS or isinstance(self.level, bool):
@@ -475,7 +480,18 @@ class Adapter:
             named = {id(i): self._fixed.get((i.object, i.state or ""), (i.object, i.state)) for i in wanted}
             work.append(_Work(recipe, wanted, named))
         labels = sorted({w.named[id(i)][0] for w in work for i in w.wanted})
-        run_script(self.con, [("queries/adapt/kinship.sql", query_text("adapt/kinship.sql"))], {"wanted": labels})
+        terms = cook_terms()
+        run_script(self.con, [("queries/adapt/kinship.sql", query_text("adapt/kinship.sql"))], {
+            "wanted": labels,
+            "same": [{"a": a, "b": b} for kind, a, b in terms if kind == "same food"],
+            "forms": sorted(t for kind, t, _ in terms if kind == "form word"),
+        })
+        found_senses: dict[tuple[str, str], list[str]] = {}
+        for wanted, known, sense in self.con.execute(
+            query_text("adapt/substitute_senses.sql"), {"senses": sorted({t for kind, t, _ in terms if kind == "sense"})}
+        ).fetchall():
+            found_senses.setdefault((wanted, known), []).append(sense)
+        self.senses.update({pair: tuple(found) for pair, found in found_senses.items()})
         self._choose_dishes(work)
         references = self.trees(w.dish.object_id for w in work if w.dish is not None)
         self._find_in_trees(work, references)
@@ -487,6 +503,7 @@ class Adapter:
             if c["reachable"] and not c["in_kitchen"] and c["rounds"] <= self.max_added_steps
         )
         objects = self.planner.objects(c["object_id"] for c in candidates)
+        self._reject(work, nodes, objects)
         # What the kitchen may lack for good: the cook brings it, prepared as its sibling is.
         lacking = sorted({w.named[id(i)][0] for w in work for i, _, _ in w.lacking}) if self.cook_brings else []
         self._analogies = Analogies(self.con, self.planner, self.kitchen, lacking, self.not_food, self.defaults)
@@ -552,8 +569,27 @@ class Adapter:
             labels = sorted({o.label for o in w.tree_objects} | {x for o in w.tree_objects for x in o.ingredients})
             asked.append({"recipe": n, "wanted": [w.named[id(i)][0] for i in w.wanted], "known": labels})
         rows = self.con.execute(query_text("adapt/label_matches.sql"), {"pairs": asked}).fetchall()
+        # A label of another food the tree has stands for nothing a cook rejects it for (rules/cook.dl).
+        states = {}
+        for n, wanted, known, kind, _, _ in rows:
+            if kind not in OWN_NAME and wanted != known:
+                for i in work[n].wanted:
+                    label, state = work[n].named[id(i)]
+                    if label == wanted:
+                        obj = _in_state(work[n].tree_objects, known, None)
+                        states[(n, wanted, state)] = (known, obj.states if obj is not None and obj.label == known else ())
+        keys = list(states)
+        from foonkb.adapt_measures import substitute_rejections
+
+        refused = substitute_rejections(
+            [(work[n].recipe.type, wanted, state, *states[(n, wanted, state)], self.senses.get((wanted, states[(n, wanted, state)][0]), ()))
+             for n, wanted, state in keys],
+            self.con,
+        )
+        refused_pairs = {(keys[t][0], keys[t][1]) for t in refused}
         for n, wanted, known, kind, score, reason in rows:
-            work[n].in_tree[wanted] = (known, kind, score, reason or "")
+            if (n, wanted) not in refused_pairs:
+                work[n].in_tree[wanted] = (known, kind, score, reason or "")
         for w in work:
             for ingredient in w.wanted:
                 label, state = w.named[id(ingredient)]
@@ -575,7 +611,7 @@ class Adapter:
                 if stands is None:  # in the tree, not in the listed state
                     w.lacking.append((ingredient, tree_label, state))
                     continue
-                how = IN_TREE if kind in ("exact", "plural") or fixed else SUBSTITUTE
+                how = IN_TREE if kind in ("exact", "plural", "same") or fixed else SUBSTITUTE
                 w.mappings.append(Mapping(ingredient, how, stands, "fixed" if fixed else kind, score, True, reason=reason))
 
     def _finish(
@@ -611,9 +647,17 @@ class Adapter:
         replaced: set[str] = set()  # the tree's labels of another kind the ingredient itself replaces
         for ingredient, label, state in w.lacking:
             found = w.in_tree.get(w.named[id(ingredient)][0])
-            chosen, refusals = self._form(nodes.get((label, state), []), objects, makeable, own_food)
-            own = chosen is not None and chosen[0]["kind"] in OWN_NAME
+            offered = nodes.get((label, state), [])
+            rejected = [(n, self._rejected[(recipe.type, label, state, n["object_id"])]) for n in offered
+                        if (recipe.type, label, state, n["object_id"]) in self._rejected]
+            chosen, refusals = self._form([n for n in offered if all(n is not r for r, _ in rejected)], objects, makeable, own_food)
+            refusals = [f"a cook rejects {objects[n['object_id']].describe()} for {label}: {', '.join(why)} (rules/cook.dl)"
+                        for n, why in rejected] + refusals
             fallback = w.fallback.get(id(ingredient))
+            own = chosen is not None and (
+                chosen[0]["kind"] in OWN_NAME
+                or (chosen[0]["kind"] == NAMED and (fallback is None or fallback.match not in OWN_NAME + (NAMED,)))
+            )
             if found is not None and found[1] not in OWN_NAME and own:
                 replaced.add(found[0])  # the ingredient itself is had: the tree's other kind goes
             elif fallback is not None:  # the tree's other kind, in the listed state
@@ -868,6 +912,25 @@ class Adapter:
         occurrences = [UnitOccurrence(s.inputs, s.motion, s.outputs, recipe.path, n) for n, s in enumerate(steps, 1)]
         return replay(occurrences, kitchen, goal)
 
+    def _reject(
+        self, work: Sequence[_Work], nodes: dict[tuple[str, str | None], list[dict[str, Any]]], objects: dict[int, FoonObject]
+    ) -> None:
+        """Which objects of the knowledge base a cook rejects as substitutes for each lacking
+        ingredient, in its recipe's dish type (rules/cook.dl's rejected_substitute), into ``_rejected``."""
+        from foonkb.adapt_measures import substitute_rejections
+
+        keys = sorted({
+            (w.recipe.type, label, state, node["object_id"])
+            for w in work for _, label, state in w.lacking for node in nodes.get((label, state), [])
+            if node["kind"] not in OWN_NAME and objects[node["object_id"]].label != label
+        }, key=str)
+        refused = substitute_rejections(
+            [(kind, label, state, objects[i].label, objects[i].states, self.senses.get((label, objects[i].label), ()))
+             for kind, label, state, i in keys],
+            self.con,
+        )
+        self._rejected.update({keys[t]: why for t, why in refused.items()})
+
     def _nodes(self, wanted: list[tuple[str, str | None]]) -> dict[tuple[str, str | None], list[dict[str, Any]]]:
         if not wanted:
             return {}
@@ -981,9 +1044,20 @@ def appears(mapping: Mapping, steps: Sequence[AdaptedStep]) -> bool:
 # ---- the rewrite ---------------------------------------------------------------------------------
 
 
+@functools.cache
+def motion_words(motion_class: str) -> frozenset[str]:
+    """The words of motions of one class of rules/cook_term.facts (heating, mixing, cutting,
+    transfer, cracking): a motion is of the class when a word of it is (rules/cook.dl's motion_class)."""
+    return frozenset(t for kind, t, c in cook_terms() if kind == "motion" and c == motion_class)
+
+
 def mixes(motion: str) -> bool:
-    """Whether a motion puts ingredients together: it has a word of MIXING_MOTIONS (cook and stir)."""
-    return bool(set(motion.split()) & set(MIXING_MOTIONS))
+    """Whether a motion puts ingredients together: a word of it is a ``mixing`` motion of
+    rules/cook_term.facts (cook and stir, pour and mix). An added ingredient goes into the last step
+    on the dish's line whose motion mixes (the reference method's choice, ``mix``, widened to its
+    synonyms in the FOON); on a line with none, into its first step, never into the last one (milk
+    poured on at ``slice``)."""
+    return bool(set(motion.split()) & motion_words("mixing"))
 
 
 def _carries(output: FoonObject, given: FoonObject, utensils: frozenset[str]) -> bool:

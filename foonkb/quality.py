@@ -19,7 +19,7 @@ dish's own tree beside it, and use nothing of how the adapter chose:
   give back taken in as it is (pouring an empty bowl into an empty processor, or from the pot into
   a spoon of nothing): a cook skips them;
 * **added at the heat**: ingredients added at a step that heats without mixing (its motion has a
-  word of :data:`HEATING_WORDS` and it does not mix (:func:`foonkb.adapt.mixes`): ``bake``, ``boil``, ``fry``,
+  ``heating`` word of rules/cook_term.facts (:func:`foonkb.adapt.motion_words`) and it does not mix (:func:`foonkb.adapt.mixes`): ``bake``, ``boil``, ``fry``,
   not ``cook and stir``) that no unit of the FOON with that motion takes in
   (``queries/adapt/motion_inputs.sql``): raw flour and yeast put onto the baking tray at
   ``bake``, where the FOON's recipes put in only what was made before;
@@ -48,6 +48,7 @@ from foonkb.adapt import (
     appears,
     foods,
     mixes,
+    motion_words,
     passes_food_through,
 )
 from foonkb.loader.model import FoonObject, ObjectKey, UnitOccurrence
@@ -56,10 +57,6 @@ from foonkb.plan import Step
 from foonkb.resources import query_text
 
 DETOUR_STEPS = 5  # an addition needing this many added steps or more is a detour
-# Words of motions that heat (the FOON's own: bake, boil, cook, fry, heat, toast, ...); a step
-# whose motion has one and does not mix (adapt.mixes) heats without mixing.
-HEATING_WORDS = ("bake", "boil", "broil", "cook", "fry", "grill", "heat", "melt", "microwave", "poach", "roast",
-                 "saute", "sear", "simmer", "steam", "toast")
 
 
 @dataclass(frozen=True)
@@ -106,7 +103,7 @@ def motion_inputs(con: duckdb.DuckDBPyConnection) -> frozenset[tuple[str, str]]:
 
 def heats_without_mixing(motion: str) -> bool:
     """Whether a step of ``motion`` heats (bake, boil, fry, ...) and mixes nothing (not cook and stir)."""
-    return bool(set(motion.split()) & set(HEATING_WORDS)) and not mixes(motion)
+    return bool(set(motion.split()) & motion_words("heating")) and not mixes(motion)
 
 
 def measure(

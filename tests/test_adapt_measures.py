@@ -188,7 +188,7 @@ def test_the_cook_measures_of_the_960_recipes(tmp_path):
         kb.load(FOON / "universal-2022")
         kb.derive()
         adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con))
-        measures = measure_trees(adapter.adapt_many(recipes), adapter.not_food)
+        measures = measure_trees(adapter.adapt_many(recipes), adapter.not_food, senses=adapter.senses)
     s = summarise(measures)
     assert (s.trees, s.replaying) == (960, 960)
     # Before issue 44's fixes (docs/benchmarks.md): 314 raw; 365 whole (483 ingredients); 105
@@ -197,12 +197,16 @@ def test_the_cook_measures_of_the_960_recipes(tmp_path):
     # left are the reference's own (raman, egg noodle); raw served 314 (300 after the heat) before;
     # a listed cut food added whole is cut before it enters: 364 whole (483) before that.
     assert (s.raw_served, s.raw_entries, s.no_heat) == (309, 295, 157)
-    assert (s.whole, s.whole_ingredients) == (345, 454)
+    # Substitutes by sense and role (item 3): 124 trees held 140 rejected substitutes (almond ->
+    # peanut 18, seasoning -> cinnamon 20, cocoa -> chocolate 20); refused, 0. Whole 345 (454),
+    # unlisted 586 (977), substitutes 629 (1,058) before.
+    assert (s.whole, s.whole_ingredients) == (334, 440)
     assert s.uncracked == 12
-    assert (s.unlisted, s.unlisted_foods) == (586, 977)
+    assert (s.unlisted, s.unlisted_foods) == (586, 967)
     assert (s.not_reaching, s.not_reaching_ingredients) == (13, 13)
     assert (s.non_vessel, s.non_vessel_steps) == (0, 0)
-    assert (s.substituting, s.substitute_uses) == (629, 1058)
+    assert (s.substituting, s.substitute_uses) == (618, 1008)
+    assert (s.rejected, s.rejected_uses) == (0, 0)
 
 
 def test_a_tree_written_by_hand_is_measured_as_it_is():

@@ -56,13 +56,14 @@ def test_the_summary_the_readme_states(adapted):
 
 
 def test_what_the_cook_brings_is_listed_and_nothing_else(adapted):
-    """365 trees assume the cook brings something (479 ingredients); each object brought is a
-    listed ingredient, under its own label, taken in by a step; 529 trees cover with the cook
-    bringing nothing."""
+    """395 trees assume the cook brings something (530 ingredients); each object brought is a
+    listed ingredient, under its own label, taken in by a step; 498 trees cover with the cook
+    bringing nothing. (365, 479 and 529 before a cook's rejected substitutes were refused, issue 44
+    item 3: an almond the kitchen lacks is brought, not had as its peanut.)"""
     _, results = adapted
-    assert sum(1 for a in results if a.brought) == 365
-    assert sum(1 for a in results for m in a.mappings if m.match == "brought") == 479
-    assert sum(1 for a in results if a.replays and a.covers and not a.brought) == 529
+    assert sum(1 for a in results if a.brought) == 395
+    assert sum(1 for a in results for m in a.mappings if m.match == "brought") == 530
+    assert sum(1 for a in results if a.replays and a.covers and not a.brought) == 498
     for adaptation in results:
         listed = {i.object for i in adaptation.recipe.ingredients}
         brought = [m for m in adaptation.mappings if m.match == "brought"]
@@ -77,7 +78,7 @@ def test_what_the_cook_brings_is_listed_and_nothing_else(adapted):
 def test_the_levels_of_detail_the_trees_cover_at(adapted):
     """Recipe1M's states are noisy: nearly every covering tree covers at level 1 only."""
     _, results = adapted
-    assert Counter(a.detail for a in results) == {3: 5, 2: 1, 1: 851, 0: 103}
+    assert Counter(a.detail for a in results) == {3: 6, 2: 1, 1: 850, 0: 103}
 
 
 def test_the_quality_the_readme_states(adapted):
@@ -112,8 +113,10 @@ def test_the_quality_the_readme_states(adapted):
     assert sum(1 for m in substitutes if (m.ingredient.object, m.standing_label) == ("cream", "sour cream")) == 0
     # A word WordNet knows no food sense of takes a label it is the last word of, and only those.
     headed = Counter((m.ingredient.object, m.standing_label) for m in substitutes if "the last word of its name" in m.reason)
-    assert headed == {("extract", "vanilla extract"): 52, ("seed", "sesame seed"): 50, ("nut", "pine nut"): 21,
-                      ("extract", "lemon extract"): 18}
+    # (Vanilla extract 52 and lemon extract 18 before a sweet food stopped standing in, in a
+    # savoury dish, for an ingredient that is not sweet: issue 44, item 3.)
+    assert headed == {("extract", "vanilla extract"): 48, ("seed", "sesame seed"): 50, ("nut", "pine nut"): 21,
+                      ("extract", "lemon extract"): 22}
 
 
 def test_every_tree_called_replaying_replays_from_its_foon_text(adapted, tmp_path):
@@ -175,6 +178,8 @@ def test_the_transfers_the_readme_names(adapted):
     transfers = [s for a in results for s in a.steps if s.change == "added" and s.changes and s.changes[0].startswith("puts ")]
     # 3,457 before an addition went into the pot on the stove rather than onto the stove, and a
     # listed ingredient the tree has off the dish into the dish (issue 44); 3,613 before an egg in
-    # its shell was cracked before it enters (a crack step, not a move, puts it into its bowl).
-    assert len(transfers) == 3556
+    # its shell was cracked before it enters (a crack step, not a move, puts it into its bowl);
+    # 3,556 before a cook's rejected substitutes were refused (issue 44, item 3: the ingredients
+    # had otherwise, brought or added, 51 more brought, are put into the vessel where the FOON moves them).
+    assert len(transfers) == 3568
     assert not any(s.changes[0].startswith("puts egg (whole) into [bowl]") for s in transfers)

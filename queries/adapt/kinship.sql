@@ -1,9 +1,15 @@
 -- Which known labels are the same kind of food as a wanted one, by WordNet (issue 21): what a
 -- substitute must be; string similarity alone never makes one. Needs queries/adapt/setup.sql
 -- (label_forms, label_text, label_key) and the lexicon tables (queries/lexicon/wordnet.sql, or
--- stored by `foonkb lexicon`). Parameter: $wanted, the wanted labels (a list of text).
--- Output: temp table kinship(wanted, known, relation, through, reason), the strongest relation of
--- each wanted label to each label of the knowledge base (label_forms) that has one:
+-- stored by `foonkb lexicon`). Parameters: $wanted, the wanted labels (a list of text); $same,
+-- the pairs of labels of one food (rules/cook_term.facts' `same food`: {a, b}); $forms, the words
+-- naming a form of the food before them (`form word`: powder, paste, juice).
+-- Output: temp table kinship(wanted, known, relation, through, reason, through_id), the strongest
+-- relation of each wanted label to each label of the knowledge base (label_forms) that has one
+-- (through_id: the WordNet synset it goes through, or null):
+--   same     one food by the hand-listed pairs (green onion, scallion): no substitute at all;
+--   named    the known label is the wanted one's own name and a form word (cocoa powder for
+--            cocoa, garlic paste for garlic): the food itself, preferred to any synonym;
 --   synonym  a food sense in common (vanilla, vanilla extract; cheddar, cheddar cheese);
 --   kind     one is a kind of the other, at most two is-a steps apart (olive oil is a kind of oil;
 --            wheat flour of flour), or of what the other's last word names when WordNet does not
@@ -92,16 +98,30 @@ related as (
     where a.synset_id in (select synset_id from interchangeable)
     union all
     select wanted, known, 'kind', null, 2, 'head' from headed_by
+    union all
+    select w.wanted, b.label, 'same', null, 5, 'one food'
+    from wanted w join labels a on a.label = w.wanted
+    join (select p.a, p.b from (select unnest($same::struct(a varchar, b varchar)[]) as p)
+          union all select p.b, p.a from (select unnest($same::struct(a varchar, b varchar)[]) as p)) s
+      on label_text(s.a) in (a.text, a.key)
+    join labels b on label_text(s.b) in (b.text, b.key)
+    union all
+    select w.wanted, b.label, 'named', null, 4, 'named'
+    from wanted w join labels a on a.label = w.wanted
+    join (select unnest($forms::varchar[]) as word) f on true
+    join labels b on b.key = a.key || ' ' || f.word or b.text = a.text || ' ' || f.word
 )
 select r.wanted, r.known, r.relation, coalesce(s.name, r.wanted) as through,
        case r.how
            when 'same' then r.known || ' for ' || r.wanted || ': the same food (' || s.name || ': ' || s.gloss || ')'
            when 'narrower' then r.known || ' for ' || r.wanted || ': ' || r.known || ' is a kind of ' || r.wanted
            when 'broader' then r.known || ' for ' || r.wanted || ': ' || r.wanted || ' is a kind of ' || r.known
+           when 'one food' then r.known || ' for ' || r.wanted || ': one food (rules/cook_term.facts: same food)'
+           when 'named' then r.known || ' for ' || r.wanted || ': ' || r.wanted || ' itself, as the form its name says'
            when 'head' then r.known || ' for ' || r.wanted || ': ' || r.known || ' is a kind of ' || r.wanted
                 || ' (the last word of its name; WordNet knows no food sense of ' || r.wanted || ')'
            else r.known || ' for ' || r.wanted || ': both kinds of ' || s.name
-       end as reason
+       end as reason, r.through as through_id
 from related r left join lexicon_synsets s on s.synset_id = r.through
 where r.wanted <> r.known
 qualify row_number() over (partition by r.wanted, r.known order by r.strength desc, s.synset_id nulls last) = 1;

@@ -51,10 +51,12 @@ create or replace temp macro own_name_kind(a_text, a_key, b_text, b_key) as
 
 -- A kind as a number to sort by (7: exact ... 1: sibling, 0: no match); 'compound' is an object
 -- and state read together as one label (fish, sauce: fish sauce), which ingredient_nodes.sql
--- finds; synonym, kind and sibling are WordNet's (kinship.sql); word and similar are match_kind's
--- string measures, which dish_candidates.sql scores dishes by.
+-- finds; same (one food, hand-listed), named (its own name and a form word: cocoa powder),
+-- synonym, kind and sibling are kinship.sql's; word and similar are match_kind's string measures,
+-- which dish_candidates.sql scores dishes by.
 create or replace temp macro match_rank(kind) as
-    case kind when 'exact' then 7 when 'compound' then 6 when 'plural' then 5 when 'synonym' then 4
+    case kind when 'exact' then 7 when 'compound' then 6 when 'plural' then 5 when 'same' then 5
+              when 'named' then 4.5 when 'synonym' then 4
               when 'kind' then 3 when 'word' then 2 when 'sibling' then 1 when 'similar' then 1 else 0 end;
 
 -- Every label and ingredient name of the knowledge base with its text and key, computed once.
