@@ -199,13 +199,14 @@ def test_the_cook_measures_of_the_960_recipes(tmp_path):
     assert (s.raw_served, s.raw_entries, s.no_heat) == (309, 295, 157)
     # Substitutes by sense and role (item 3): 124 trees held 140 rejected substitutes (almond ->
     # peanut 18, seasoning -> cinnamon 20, cocoa -> chocolate 20); refused, 0. Whole 345 (454),
-    # unlisted 586 (977), substitutes 629 (1,058) before.
+    # unlisted 586 (977), substitutes 629 (1,058) before; 1,008 uses before an object and a state
+    # were read as one label in either order (sprout, bean: bean sprout, never brussel sprout).
     assert (s.whole, s.whole_ingredients) == (334, 440)
     assert s.uncracked == 12
     assert (s.unlisted, s.unlisted_foods) == (586, 967)
     assert (s.not_reaching, s.not_reaching_ingredients) == (13, 13)
     assert (s.non_vessel, s.non_vessel_steps) == (0, 0)
-    assert (s.substituting, s.substitute_uses) == (618, 1008)
+    assert (s.substituting, s.substitute_uses) == (618, 993)
     assert (s.rejected, s.rejected_uses) == (0, 0)
 
 

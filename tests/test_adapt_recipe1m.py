@@ -180,6 +180,7 @@ def test_the_transfers_the_readme_names(adapted):
     # listed ingredient the tree has off the dish into the dish (issue 44); 3,613 before an egg in
     # its shell was cracked before it enters (a crack step, not a move, puts it into its bowl);
     # 3,556 before a cook's rejected substitutes were refused (issue 44, item 3: the ingredients
-    # had otherwise, brought or added, 51 more brought, are put into the vessel where the FOON moves them).
-    assert len(transfers) == 3568
+    # had otherwise, brought or added, 51 more brought, are put into the vessel where the FOON moves
+    # them), 3,568 before an object and its state were read as one label in either order.
+    assert len(transfers) == 3567
     assert not any(s.changes[0].startswith("puts egg (whole) into [bowl]") for s in transfers)

@@ -198,3 +198,12 @@ def test_green_onion_is_the_kitchens_scallion_itself(adapter):
     assert adapted.covers_as_listed  # one food: as listed, no substitute
     (measured,) = measure_trees([adapted], adapter.not_food)
     assert measured.substitutes == ()
+
+
+@pytest.mark.slow  # loads and derives a knowledge base
+def test_an_object_and_state_read_in_either_order_are_one_label(adapter):
+    """Recipe1M splits "bean sprouts" into sprout (bean): the two read as one label, either way round,
+    find the kitchen's own food (here: "cocoa powder" from powder (cocoa)), no substitute."""
+    recipe = Recipe("r", "cake", (Ingredient("flour", "powder", 1), Ingredient("powder", "cocoa", 2)), "r.json")
+    m = _mapping(adapter.adapt(recipe), "powder")
+    assert (m.how, m.match, m.standing_label) == (ADDED, "compound", "cocoa powder")

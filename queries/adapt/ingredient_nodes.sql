@@ -13,10 +13,11 @@ with wanted as (
            label_text(w.state) as state_text
     from (select unnest($ingredients::struct(object varchar, state varchar)[]) as w)
 ), label_match as (
-    -- The label's match, or where the recipe split a name into object and state (fish, sauce),
-    -- the two read together (fish sauce) as one label: a 'compound' match, second only to exact.
+    -- The label's match, or where the recipe split a name into object and state (fish, sauce;
+    -- sprout, bean), the two read together in either order (fish sauce, bean sprout) as one
+    -- label: a 'compound' match, second only to exact.
     select w.object, w.state, w.state_text, f.label,
-           case when f.text = w.text || ' ' || w.state_text then 'compound'
+           case when f.text = w.text || ' ' || w.state_text or f.text = w.state_text || ' ' || w.text then 'compound'
                 else coalesce(own_name_kind(w.text, w.key, f.text, f.key), r.relation) end as kind,
            round(jaro_winkler_similarity(w.key, f.key), 3) as score, r.reason
     from wanted w cross join label_forms f
