@@ -17,7 +17,9 @@ query or a plain function:
    FOON's own units, or by those of its nearest kind of food in WordNet, cloned by
    ``rules/analogy.dl``), and the tree assumes the kitchen plus what the cook brings (``brought``);
    else (nothing says how to handle it, or ``cook_brings`` is off) it is *missing*, with the
-   reason, never assumed.
+   reason, never assumed. A substitute a cook rejects (``rejected_substitute`` of
+   ``rules/cook.dl``: another nut, sweet for savoury, a WordNet sense the dish type does not fit)
+   is refused, and the refusal is among the reasons given.
 4. **Adaptation as data**: the dish's tree is rewritten forward, one object at a time, so that the
    result still replays: an added ingredient is an input of the last mixing step on the dish's
    line (the steps whose outputs end up in the dish, followed back through what a step makes
