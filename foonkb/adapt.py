@@ -1053,6 +1053,13 @@ def motion_words(motion_class: str) -> frozenset[str]:
     return frozenset(t for kind, t, c in cook_terms() if kind == "motion" and c == motion_class)
 
 
+@functools.cache
+def places(place_class: str) -> frozenset[str]:
+    """The containers of one class of rules/cook_term.facts: ``vessel`` (bowl, pot, pan) or
+    ``non-vessel`` (the stove: the pot on it is meant)."""
+    return frozenset(t for kind, t, c in cook_terms() if kind == "place" and c == place_class)
+
+
 def mixes(motion: str) -> bool:
     """Whether a motion puts ingredients together: a word of it is a ``mixing`` motion of
     rules/cook_term.facts (cook and stir, pour and mix). An added ingredient goes into the last step
@@ -1212,7 +1219,11 @@ def rewrite(
         if index == anchor:
             # The vessel the mixing step works in: where what it makes for the dish is held; a
             # vessel among its outputs holding that food is it (the pot on the stove, never the stove).
-            vessels = [vessel for o in step.outputs if o.key in carriers and (vessel := _vessel(o, no_food))]
+            # A non-vessel place of rules/cook_term.facts (the stove) never is.
+            vessels = [
+                vessel for o in step.outputs
+                if o.key in carriers and (vessel := _vessel(o, no_food)) and vessel not in places("non-vessel")
+            ]
             for obj in additions:
                 move = (transfers or {}).get((obj.label, tuple(sorted(obj.states))))
                 inside = FoonObject(obj.label, obj.states, obj.ingredients, vessels[0]) if vessels else None

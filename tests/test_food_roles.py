@@ -102,3 +102,28 @@ def test_motion_classes_and_food_roles_by_the_rules(engine, tmp_path: Path):
     assert roles == {("sweet potato", "must cook"), ("rice vinegar", "liquid")}  # by the last word; a carrot has none
     # The salad has no heat: the raw sweet potato is served raw.
     assert rows("raw_entry") == {("0", "1", "sweet potato")}
+
+
+# ---- the vessel a food goes into ---------------------------------------------------------------
+
+
+def test_an_addition_never_goes_onto_a_non_vessel():
+    """The reference tree writes its stir-fry "in [stove]" (a FOON slip: the pan on it is meant).
+    The salt added at that stir is handed over as it is, never sprinkled "into [stove]": the stove
+    is a non-vessel of rules/cook_term.facts."""
+    from foonkb.loader.model import FoonObject as O
+
+    from foonkb.adapt import Transfer, rewrite
+    from foonkb.plan import Step
+
+    assert ("place", "stove", "non-vessel") in cook_terms()
+    fried = O("onion", ("fried",), ("onion", "oil"), "stove")
+    stir = Step(1, "stir", (O("onion", ("chopped",)), O("oil", (), (), "pan")), (fried,), 1, None, 2)
+    salt = O("salt", ("granulated",))
+    steps, goal = rewrite(
+        [stir], fried, [], [salt], [], frozenset({"pan", "stove"}),
+        transfers={("salt", ("granulated",)): Transfer("sprinkle", 21, 149, "bowl")},
+    )
+    assert [s.motion for s in steps] == ["stir"]  # no sprinkle into [stove]
+    assert salt in steps[0].inputs and "salt" in goal.ingredients
+    assert not any(o.container == "stove" and o.label == "salt" for s in steps for o in s.outputs)
