@@ -776,8 +776,8 @@ class Adapter:
         for ingredient, label, state in w.lacking:
             found = w.in_tree.get(w.named[id(ingredient)][0])
             offered = nodes.get((label, state), [])
-            rejected = [(n, self._rejected[(recipe.type, label, state, n["object_id"])]) for n in offered
-                        if (recipe.type, label, state, n["object_id"]) in self._rejected]
+            rejected = [(n, self._rejected[(w.recipe.type, label, state, n["object_id"])]) for n in offered
+                        if (w.recipe.type, label, state, n["object_id"]) in self._rejected]
             chosen, refusals = self._form([n for n in offered if all(n is not r for r, _ in rejected)], objects, makeable, own_food)
             refusals = [f"a cook rejects {objects[n['object_id']].describe()} for {label}: {', '.join(why)} (rules/cook.dl)"
                         for n, why in rejected] + refusals
