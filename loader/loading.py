@@ -17,7 +17,7 @@ from foonkb.resources import query_text
 from .foon_json import read_object_list
 from .model import FoonObject
 from .progress import step
-from .read import expand_paths, stage_foon_paths
+from .read import expand_paths
 from .recipe_tables import (
     DishCategory,
     IngredientMapping,
@@ -28,6 +28,7 @@ from .sidecars import read_labels, read_motion_rates, read_utensils
 from .stage import (
     create_staging,
     drop_staging,
+    stage_foon_paths,
     stage_listed,
     stage_motion_rates,
 )

@@ -1,10 +1,10 @@
 """Find and parse FOON files: files or folders in, unit occurrences and their sources out.
 
-:func:`stage_foon_paths` is the loader's way: each text file that DuckDB reads as the Python parser
-does goes to the SQL parser (:mod:`.text_sql`), every other file (JSON, text beyond ASCII, text
-the SQL finds a problem in) to the Python parsers, and both write the same staging tables
-(:mod:`.stage`). :func:`read_foon_paths` parses everything in Python: the reference the SQL path
-is tested against, and what tools that want records (``bench/scaleup.py``) use.
+:func:`foonkb.loader.stage.stage_foon_paths` is the loader's way: each text file that DuckDB reads
+as the Python parser does goes to the SQL parser (:mod:`.text_sql`), every other file (JSON, text
+beyond ASCII, text the SQL finds a problem in) to the Python parsers here, and both write the same
+staging tables (:mod:`.stage`). :func:`read_foon_paths` parses everything in Python: the reference
+the SQL path is tested against, and what tools that want records (``bench/scaleup.py``) use.
 """
 
 from __future__ import annotations
@@ -13,8 +13,6 @@ from collections.abc import Iterable, Sequence
 from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 from pathlib import Path
-
-import duckdb
 
 from foonkb.errors import InputError
 from foonkb.textfile import read_text_file
@@ -125,42 +123,3 @@ def read_foon_paths(
             parsed.append(read_foon_file(path, skip_bad_blocks))
             bar.update(1)
     return parsed
-
-
-def stage_foon_paths(
-    con: duckdb.DuckDBPyConnection,
-    paths: Sequence[str | Path],
-    first_source_id: int = 0,
-    progress: bool = False,
-    skip_bad_blocks: bool = False,
-    exclude: AbstractSet[Path] = frozenset(),
-) -> None:
-    """Parse every FOON file under ``paths`` into the staging tables, numbered from
-    ``first_source_id`` in path order.
-
-    Errors are the Python parser's, and the first bad file in path order is the one reported.
-    A progress bar (in bytes) appears when reading takes over a second.
-    """
-    from .progress import progress_bar, ticking
-    from .stage import stage_sources
-    from .text_sql import TextFile, stage_text_files
-
-    files = expand_paths(paths, exclude)
-    if not files:
-        raise InputError(", ".join(map(str, paths)), None, "no FOON files found (.txt, .foon or .json)")
-    sizes = {path: path.stat().st_size if path.is_file() else 0 for path in files}
-    texts = [
-        TextFile(source_id, path, path.stem)
-        for source_id, path in enumerate(files, start=first_source_id)
-        if path.suffix.lower() != ".json"
-    ]
-    with ticking(progress_bar(progress, total=sum(sizes.values()), desc="parsing", unit="B", unit_scale=True)) as bar:
-        handed_back = stage_text_files(con, texts, progress=bar.update) if texts else set()
-        sent = {file.source_id for file in texts}  # their bytes are counted as the SQL reads them
-        by_python = []
-        for source_id, path in enumerate(files, start=first_source_id):
-            if source_id not in sent or source_id in handed_back:
-                by_python.append((source_id, read_foon_file(path, skip_bad_blocks)))
-                if source_id not in sent:
-                    bar.update(sizes[path])
-    stage_sources(con, by_python)

@@ -2,21 +2,25 @@
 
 The SQL parser (:mod:`.text_sql`) writes its rows there itself; this module writes the records
 of the Python parsers (JSON subgraphs, text files the SQL leaves to Python, the sources of a
-knowledge base appended to) and the kitchen, goals and dishes. ``queries/load/normalise.sql``
+knowledge base appended to) and the kitchen, goals and dishes; :func:`stage_foon_paths` sends
+each FOON file to one parser or the other. ``queries/load/normalise.sql``
 then gives objects and units their identity, and ``queries/load/fill.sql`` the base tables.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from collections.abc import Set as AbstractSet
+from pathlib import Path
 
 import duckdb
 
+from foonkb.errors import InputError
 from foonkb.query import unnest_select
 from foonkb.resources import query_text
 
 from .model import FoonObject
-from .read import SourceFile
+from .read import SourceFile, expand_paths, read_foon_file
 from .recipe_tables import DishCategory
 
 
@@ -135,3 +139,41 @@ def stage_listed(
 def stage_motion_rates(con: duckdb.DuckDBPyConnection, rates: dict[str, float]) -> None:
     """Stage the motion success rates (motions rated but never used are kept too)."""
     insert_rows(con, "staged_motion_rates", rates.items())
+
+
+def stage_foon_paths(
+    con: duckdb.DuckDBPyConnection,
+    paths: Sequence[str | Path],
+    first_source_id: int = 0,
+    progress: bool = False,
+    skip_bad_blocks: bool = False,
+    exclude: AbstractSet[Path] = frozenset(),
+) -> None:
+    """Parse every FOON file under ``paths`` into the staging tables, numbered from
+    ``first_source_id`` in path order.
+
+    Errors are the Python parser's, and the first bad file in path order is the one reported.
+    A progress bar (in bytes) appears when reading takes over a second.
+    """
+    from .progress import progress_bar, ticking
+    from .text_sql import TextFile, stage_text_files
+
+    files = expand_paths(paths, exclude)
+    if not files:
+        raise InputError(", ".join(map(str, paths)), None, "no FOON files found (.txt, .foon or .json)")
+    sizes = {path: path.stat().st_size if path.is_file() else 0 for path in files}
+    texts = [
+        TextFile(source_id, path, path.stem)
+        for source_id, path in enumerate(files, start=first_source_id)
+        if path.suffix.lower() != ".json"
+    ]
+    with ticking(progress_bar(progress, total=sum(sizes.values()), desc="parsing", unit="B", unit_scale=True)) as bar:
+        handed_back = stage_text_files(con, texts, progress=bar.update) if texts else set()
+        sent = {file.source_id for file in texts}  # their bytes are counted as the SQL reads them
+        by_python = []
+        for source_id, path in enumerate(files, start=first_source_id):
+            if source_id not in sent or source_id in handed_back:
+                by_python.append((source_id, read_foon_file(path, skip_bad_blocks)))
+                if source_id not in sent:
+                    bar.update(sizes[path])
+    stage_sources(con, by_python)

@@ -167,8 +167,8 @@ def test_the_parsing_bar_appears_before_the_first_batch_is_parsed(progress, caps
 
     import duckdb as db
     from foonkb.loader import progress as stages
-    from foonkb.loader import read, text_sql
-    from foonkb.loader.stage import create_staging
+    from foonkb.loader import text_sql
+    from foonkb.loader.stage import create_staging, stage_foon_paths
 
     parse = text_sql.stage_text_files
 
@@ -180,7 +180,7 @@ def test_the_parsing_bar_appears_before_the_first_batch_is_parsed(progress, caps
     monkeypatch.setattr(text_sql, "stage_text_files", slow_first_batch)
     con = db.connect()
     create_staging(con)
-    read.stage_foon_paths(con, [DATA / "recipes" / "tea.txt"], progress=progress)
+    stage_foon_paths(con, [DATA / "recipes" / "tea.txt"], progress=progress)
     shown = capsys.readouterr().err
     assert ("parsing:   0%" in shown) is progress, shown
     assert con.execute("select count(*) from staged_units").fetchone()[0] > 0
