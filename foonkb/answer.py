@@ -437,7 +437,7 @@ def _foonkb_tables(con: duckdb.DuckDBPyConnection) -> set[str]:
     """The names of foonkb's own tables and views on ``con``, lower-cased: those a load replaces
     (the base tables, what derive stored; :func:`foonkb.loader.store.owned_tables`), the readable
     objects' view and ``datalog --db``'s list of outputs."""
-    from foonkb.kb_datalog import OUTPUTS_TABLE
+    from foonkb.freshness import OUTPUTS_TABLE
     from foonkb.loader.store import OBJECT_TEXT, owned_tables
 
     return {name.lower() for name in owned_tables(con)} | {OBJECT_TEXT, OUTPUTS_TABLE}

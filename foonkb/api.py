@@ -255,7 +255,7 @@ class KnowledgeBase:
         what it read (objects, steps, the kitchen, blocked objects, fewest additions) kept warm
         from one call to the next."""
         from foonkb.database import refuse_record_table_impostor, table_names
-        from foonkb.plan import base_fingerprint
+        from foonkb.freshness import base_fingerprint
         from foonkb.resources import query_text
 
         con = self._con()

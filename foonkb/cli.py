@@ -886,7 +886,7 @@ def pddl(goal: str | None, db_path: str, output: str | None, all_goals: bool, co
     names = goal_file_names(goals)
     with OutputFolder(folder, inputs=[db_path]) as out:
         for found in goals:
-            problem = pddl_problems.goal_problem(planner, found, costs)
+            problem = pddl_problems.goal_problem(planner.con, found, costs)
             where = out.staging / names[found.object_id] if all_goals else out.staging
             where.mkdir(exist_ok=True)
             problem.write(where)

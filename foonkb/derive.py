@@ -36,16 +36,15 @@ from foonkb.datalog.check import CheckedProgram
 from foonkb.datalog.facts_io import SQL_TYPES, read_outputs
 from foonkb.datalog.sql import table
 from foonkb.errors import FoonkbError
+from foonkb.freshness import OUTPUTS_TABLE, base_fingerprint, mark_outputs_stale
 from foonkb.kb_datalog import (
-    OUTPUTS_TABLE,
     compile_program,
     evaluate,
-    mark_outputs_stale,
     write_table,
 )
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
 from foonkb.loader.store import refuse_unowned
-from foonkb.plan import CHOICE_TABLES, base_fingerprint, store_choices
+from foonkb.plan import CHOICE_TABLES, store_choices
 from foonkb.resources import query_text, rules_dir, rules_text
 
 RULES_FILE = "reachability.dl"

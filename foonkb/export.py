@@ -45,7 +45,7 @@ def exported_units(con: duckdb.DuckDBPyConnection, goal: int | None = None) -> t
     """The units to write (all, or the backward closure of the object ``goal``) and their objects."""
     rows = con.execute(query_text("export/units.sql"), {"goal": goal}).fetchall()
     units = [ExportedUnit(u, m, r, tuple(i), tuple(o), tuple(wi), tuple(wo)) for u, m, r, i, o, wi, wo in rows]
-    from foonkb.plan import read_objects
+    from foonkb.trees import read_objects
 
     return units, read_objects(con, sorted({i for unit in units for i in unit.inputs + unit.outputs}))
 

@@ -50,10 +50,10 @@ from foonkb.datalog.facts_io import (
 )
 from foonkb.datalog.sql import table
 from foonkb.errors import FoonkbError
+from foonkb.freshness import OUTPUTS_TABLE
 from foonkb.loader.facts import FACT_RELATIONS, fact_query
 from foonkb.resources import query_text
 
-OUTPUTS_TABLE = "datalog_outputs"
 NUMBER_COLUMNS = {"TINYINT", "SMALLINT", "INTEGER", "BIGINT", "UTINYINT", "USMALLINT", "UINTEGER"}
 SYMBOL_COLUMNS = {"VARCHAR"}
 _runs = itertools.count(1)
@@ -329,12 +329,6 @@ def store_outputs(con: duckdb.DuckDBPyConnection, run: DatalogRun, program: str)
                           "engine": run.engine, "seconds": run.seconds}
                 con.execute(statement, {k: v for k, v in values.items() if k in wanted})
     return dict(run.counts)
-
-
-def mark_outputs_stale(con: duckdb.DuckDBPyConnection) -> None:
-    """A load or derive changed what a ``datalog --db`` program may have read (inside its transaction)."""
-    if OUTPUTS_TABLE in relations(con):
-        con.execute(query_text("datalog/mark_stale.sql"))
 
 
 def registered_inputs(con: duckdb.DuckDBPyConnection, checked: CheckedProgram, given: Mapping[str, Any]) -> dict[str, str]:

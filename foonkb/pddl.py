@@ -26,10 +26,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+import duckdb
+
 from foonkb.errors import FoonkbError
 from foonkb.loader.model import FoonObject
-from foonkb.plan import Goal, Planner
 from foonkb.resources import query_text
+from foonkb.trees import Goal, read_objects
 
 COST_SCALE = 1000  # action cost = round(COST_SCALE * -ln(success rate))
 UNRATED_COST = 1_000_000  # a motion motion.txt does not rate (success 0): only when nothing else will do
@@ -129,13 +131,13 @@ class Problem:
         (folder / "problem.pddl").write_text(self.problem_text(), encoding="utf-8")
 
 
-def goal_problem(planner: Planner, goal: Goal, costs: bool = False) -> Problem:
+def goal_problem(con: duckdb.DuckDBPyConnection, goal: Goal, costs: bool = False) -> Problem:
     """The planning problem of ``goal`` (see the module documentation)."""
-    rows = planner.con.execute(query_text("pddl/closure.sql"), {"goal": goal.object_id}).fetchall()
+    rows = con.execute(query_text("pddl/closure.sql"), {"goal": goal.object_id}).fetchall()
     actions = tuple(Action(u, motion, rate, tuple(req or ()), tuple(made or ())) for u, motion, rate, req, made in rows)
     mentioned = {goal.object_id} | {o for a in actions for o in a.requires + a.makes}
-    initial = tuple(o for (o,) in planner.con.execute(query_text("pddl/kitchen.sql"), {"objects": sorted(mentioned)}).fetchall())
-    return Problem(_pddl_name(goal.label), goal.object_id, actions, initial, planner.objects(sorted(mentioned)), costs)
+    initial = tuple(o for (o,) in con.execute(query_text("pddl/kitchen.sql"), {"objects": sorted(mentioned)}).fetchall())
+    return Problem(_pddl_name(goal.label), goal.object_id, actions, initial, read_objects(con, sorted(mentioned)), costs)
 
 
 def _pddl_name(text: str) -> str:
@@ -202,11 +204,11 @@ def _read_plan(text: str, seconds: float) -> Solution:
     return Solution(tuple(units), True, cost, seconds)
 
 
-def solve_many(planner: Planner, goals: Sequence[Goal], costs: bool, time_limit: float) -> dict[int, tuple[Problem, Solution]]:
+def solve_many(con: duckdb.DuckDBPyConnection, goals: Sequence[Goal], costs: bool, time_limit: float) -> dict[int, tuple[Problem, Solution]]:
     """Each goal's problem and Fast Downward's answer, by goal object id."""
     downward_driver()  # one line naming the install, before any work
     answers = {}
     for goal in goals:
-        problem = goal_problem(planner, goal, costs)
+        problem = goal_problem(con, goal, costs)
         answers[goal.object_id] = (problem, solve(problem, time_limit))
     return answers

@@ -27,40 +27,31 @@ CLI calls a tree valid only when that independent replay succeeds.
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
 import duckdb
 
 from foonkb.additions import Additions, fewest_additions
 from foonkb.database import refuse_record_table_impostor, table_names
+from foonkb.dispatch import tree_units
 from foonkb.errors import FoonkbError
+from foonkb.freshness import derivation_stale
 from foonkb.loader.foon_json import decode_json, parse_object_text
 from foonkb.loader.model import FoonObject, ObjectKey
-from foonkb.optimal import (
-    HUMAN,
-    ROBOT,
-    HumanHelper,
-    Optimum,
-    exact_probability,
-    solve_many,
-)
+from foonkb.optimal import HUMAN, HumanHelper
 from foonkb.resources import query_text
 from foonkb.strategies import (
     DEFAULT_TIME_LIMIT,
     FULL_DETAIL,
     GREEDY_STRATEGIES,
     LEVELS,
-    OPTIMAL_STRATEGIES,
     PAPER_STRATEGIES,
-    PDDL_COSTS,
-    PDDL_STRATEGIES,
     STRATEGIES,
     WITH_HUMAN,
 )
+from foonkb.trees import Goal, Step, TaskTree, read_objects
 from foonkb.validate import Kitchen, kitchen_from_database
-from foonkb.writers import foon_text
 
 # Relations of rules/reachability.dl the plan queries read, and the choice tables derive stores.
 CHOICE_TABLES = ("choice", "required_input")
@@ -89,112 +80,6 @@ def store_choices(con: duckdb.DuckDBPyConnection) -> None:
         for strategy in sorted(GREEDY_STRATEGIES):
             con.execute(query_text("plan/choice_of_strategy.sql"), {"strategy": strategy})
     con.execute(query_text("plan/choice_end.sql"))
-
-
-@dataclass(frozen=True)
-class Goal:
-    """A goal object of the knowledge base: ``object_id`` its object (``objects.object_id``),
-    ``goal_id`` the first line of the goals file that names it (``goals.goal_id``), None for an
-    object no goal names."""
-
-    object_id: int
-    obj: FoonObject
-    goal_id: int | None = None
-
-    @property
-    def label(self) -> str:
-        return self.obj.label
-
-
-@dataclass(frozen=True)
-class Step:
-    """One functional unit of a task tree."""
-
-    unit_id: int
-    motion: str
-    inputs: tuple[FoonObject, ...]
-    outputs: tuple[FoonObject, ...]
-    depth: int | None  # the round it can run in at the earliest; None when not feasible
-    success_rate: float | None  # the rate of whoever does it (the robot's: motion.txt); None when unrated
-    n_inputs: int  # input objects as written
-    by: str = ROBOT  # who does it: "robot", or "human" where planned with a human helper
-    # The objects' ids (objects.object_id), side by side with inputs and outputs; None for an
-    # object the knowledge base does not hold (a step cloned for a new ingredient).
-    input_ids: tuple[int | None, ...] = ()
-    output_ids: tuple[int | None, ...] = ()
-
-
-@dataclass(frozen=True)
-class TaskTree:
-    """What a strategy answers for a goal: the steps in the order written, and where the goal stands.
-
-    ``steps`` is empty when the goal is in the kitchen, and under the default family when the goal
-    is unreachable (``reachable`` false); paper strategies return their tree regardless.
-    """
-
-    goal: Goal
-    strategy: str
-    steps: tuple[Step, ...]
-    in_kitchen: bool
-    reachable: bool
-    depth: int | None
-    blocked: tuple[FoonObject, ...] = field(default=())
-    optimum: Optimum | None = None  # what the solver proved, for the optimal strategies
-    blocked_ids: tuple[int, ...] = ()  # the blocked objects' ids, side by side with blocked
-
-    @functools.cached_property
-    def success_probability(self) -> float:
-        """The product of the steps' motion success rates (an unrated motion counts 0; no steps: 1),
-        computed exactly and rounded once, so equal sets of steps give equal figures in any order."""
-        return float(exact_probability([step.success_rate for step in self.steps]))
-
-    @property
-    def human_steps(self) -> int:
-        """Steps the human helper does (0 without one)."""
-        return sum(step.by == HUMAN for step in self.steps)
-
-    @property
-    def total_inputs(self) -> int:
-        """Input objects over all steps, as written (the global form of H2's measure)."""
-        return sum(step.n_inputs for step in self.steps)
-
-    @functools.cached_property
-    def lines(self) -> int:
-        """Lines of the paper's output file for this tree (Table 1)."""
-        return len(self.text().splitlines())
-
-    @property
-    def helper(self) -> HumanHelper | None:
-        """The human helper the tree was planned with (None: the robot alone)."""
-        return self.optimum.helper if self.optimum is not None else None
-
-    def text(self) -> str:
-        """The tree in the paper's output file format; planned with a helper, each step opens with
-        a ``#`` line saying who does it."""
-        notes = None
-        if self.helper is not None:
-            notes = [
-                f"step {n}: by the {step.by} (success rate {_rate_text(step.success_rate)})"
-                for n, step in enumerate(self.steps, start=1)
-            ]
-        return foon_text(((step.inputs, step.motion, step.outputs) for step in self.steps), notes)
-
-
-def _rate_text(rate: float | None) -> str:
-    return "none" if rate is None else f"{rate:g}"
-
-
-def base_fingerprint(con: duckdb.DuckDBPyConnection) -> int:
-    """The fingerprint of the base tables derive and the planner read (queries/derive/fingerprint.sql)."""
-    return con.execute(query_text("derive/fingerprint.sql")).fetchall()[0][0]
-
-
-def read_objects(con: duckdb.DuckDBPyConnection, ids: Sequence[int]) -> dict[int, FoonObject]:
-    """The objects of ``ids`` that exist, by id, from the base tables (``queries/plan/objects.sql``)."""
-    return {
-        object_id: FoonObject(label, tuple(states), tuple(ingredients), container)
-        for object_id, label, states, ingredients, container in con.execute(query_text("plan/objects.sql"), {"objects": list(ids)}).fetchall()
-    }
 
 
 def _object_id_of(text: str) -> int | None:
@@ -248,11 +133,7 @@ class Planner:
                 f"{db_name}: an older foonkb derived it ({', '.join(outdated)} lack the columns planning reads: "
                 f"ids are object_id, unit_id, goal_object_id now); run 'foonkb derive --db {db_name}' again"
             )
-        stored, stale = (
-            con.execute(query_text("derive/stored_fingerprint.sql")).fetchall()[0] if "derivation" in tables else (None, None)
-        )
-        current = (fingerprint if fingerprint is not None else base_fingerprint(con)) if verify_base else stored
-        if stored is None or stale or stored != current:
+        if "derivation" not in tables or derivation_stale(con, verify_base, fingerprint):
             raise FoonkbError(
                 f"{db_name}: the derived tables are stale (the base tables changed after 'foonkb derive', "
                 f"or it did not record what it ran on); run 'foonkb derive --db {db_name}' again"
@@ -437,23 +318,10 @@ class Planner:
             ).fetchall()
         }
         paper = strategy in PAPER_STRATEGIES
-        wanted = [i for i in dict.fromkeys(ids) if not status[i][0] and (status[i][1] or paper)]
-        units: dict[int, list[int]] = {i: [] for i in ids}
-        optima: dict[int, Optimum | None] = {}
-        if wanted and (strategy in OPTIMAL_STRATEGIES or strategy == WITH_HUMAN):
-            optima = solve_many(self.con, wanted, strategy, time_limit, helper)
-            for goal_id, optimum in optima.items():
-                units[goal_id] = list(optimum.unit_ids) if optimum is not None else []
-        elif wanted and strategy in PDDL_STRATEGIES:
-            optima = self._pddl_optima([g for g in goals if g.object_id in wanted], strategy, time_limit)
-            for goal_id, optimum in optima.items():
-                units[goal_id] = list(optimum.unit_ids)
-        elif wanted:
-            rows = self.con.execute(
-                query_text("plan/tree.sql"), {"goals": wanted, "strategy": strategy, "search_order": paper}
-            ).fetchall()
-            for goal_id, unit_id, _, _ in rows:
-                units[goal_id].append(unit_id)
+        wanted = {i for i in ids if not status[i][0] and (status[i][1] or paper)}
+        needing = list({g.object_id: g for g in goals if g.object_id in wanted}.values())
+        found, optima = tree_units(self.con, needing, strategy, time_limit, helper)
+        units: dict[int, list[int]] = {i: found.get(i, []) for i in ids}
         steps = self.steps([unit for tree in units.values() for unit in tree])
         trees = []
         for goal in goals:
@@ -468,18 +336,6 @@ class Planner:
                 TaskTree(goal, strategy, tree_steps, in_kitchen, reachable, depth, blocked, optimum, blocked_ids)
             )
         return trees
-
-    def _pddl_optima(self, goals: Sequence[Goal], strategy: str, time_limit: float) -> dict[int, Optimum]:
-        """Fast Downward's optimal plans (foonkb.pddl), as the solver's answers: the plan's order runs."""
-        from foonkb import pddl
-
-        optima = {}
-        unique = list({g.object_id: g for g in goals}.values())
-        for goal_id, (problem, solution) in pddl.solve_many(self, unique, strategy == PDDL_COSTS, time_limit).items():
-            optima[goal_id] = Optimum(
-                strategy, solution.unit_ids, solution.solvable is not None, None, len(problem.actions), solution.seconds
-            )
-        return optima
 
     def blocked_ids(self, goal: Goal) -> list[int]:
         if goal.object_id not in self._blocked:

@@ -191,8 +191,7 @@ def _mark_stale_derivation(con: duckdb.DuckDBPyConnection, impostors: Mapping[st
     A table of the name of foonkb's ``derivation`` or ``datalog_outputs`` that the script made
     (``impostors``: those there before) is refused: the script is rolled back."""
     from foonkb.database import table_names
-    from foonkb.plan import base_fingerprint
-    from foonkb.resources import query_text
+    from foonkb.freshness import mark_derivation_stale
 
     problems = record_table_problems(con)
     for name, problem in problems.items():
@@ -200,13 +199,7 @@ def _mark_stale_derivation(con: duckdb.DuckDBPyConnection, impostors: Mapping[st
             raise FoonkbError(f"sql --write: {problem}; nothing of the script is kept")
     if "derivation" not in table_names(con) or "derivation" in problems:
         return
-    stored, _ = con.execute(query_text("derive/stored_fingerprint.sql")).fetchall()[0]
-    try:
-        current = base_fingerprint(con)
-    except duckdb.Error:  # a base table is gone: certainly stale
-        current = None
-    if stored is not None and stored != current:
-        con.execute(query_text("derive/mark_stale.sql"))
+    mark_derivation_stale(con)
 
 
 def run_script(

@@ -204,7 +204,7 @@ def _absolute_source_paths(con: duckdb.DuckDBPyConnection) -> None:
 def _replace_schema(con: duckdb.DuckDBPyConnection) -> None:
     from foonkb.comments import apply as apply_comments
     from foonkb.comments import schema_comments
-    from foonkb.kb_datalog import mark_outputs_stale
+    from foonkb.freshness import mark_outputs_stale
 
     for table in owned_tables(con):
         con.execute(f'drop table "{table}"')

@@ -156,6 +156,6 @@ def test_fast_downward_agrees_with_clingo_on_every_goal_of_the_universal_foon(un
         slack = (len(best.steps) + len(found.steps)) * 0.5 / 1000
         assert best.success_probability * math.exp(-slack) <= found.success_probability <= best.success_probability * (1 + 1e-12), goals[i].label
     for i in set(range(len(goals))) - set(reachable):
-        solution = solve(goal_problem(planner, goals[i]), 60)
+        solution = solve(goal_problem(con, goals[i]), 60)
         assert solution.solvable is False and solution.unit_ids == (), goals[i].label
     con.close()
