@@ -14,8 +14,9 @@ import os
 import re
 import signal
 import threading
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
+from typing import Any
 
 import duckdb
 
@@ -439,3 +440,23 @@ def scratch_connection() -> duckdb.DuckDBPyConnection:
     """An in-memory DuckDB whose spill files go to a private folder under the system temp directory
     (DuckDB's own default is ``.tmp`` in the current directory, left behind when a process is killed)."""
     return duckdb.connect(config={"temp_directory": private_temp_folder("foonkb-duckdb-")})
+
+
+def unnest_select(columns: Sequence[tuple[str, str | None]]) -> str:
+    """The select list of columns bound as one list each, unnested side by side (how foonkb hands
+    DuckDB rows from Python, with no pyarrow): ``unnest($1::TYPE[]) as "name", ...`` for
+    ``(name, TYPE)`` pairs in order, positional parameters from 1; a type of None is DuckDB's
+    reading of the values. Only names and types, never values, are written into the text."""
+    return ", ".join(
+        f'unnest(${n}{f"::{kind}[]" if kind else ""}) as "{name.replace(chr(34), chr(34) * 2)}"'
+        for n, (name, kind) in enumerate(columns, 1)
+    )
+
+
+def transpose(rows: Iterable[Sequence[Any]], width: int) -> list[list[Any]]:
+    """Rows as ``width`` columns of values, for :func:`unnest_select`'s parameters."""
+    columns: list[list[Any]] = [[] for _ in range(width)]
+    for row in rows:
+        for column, value in zip(columns, row):
+            column.append(value)
+    return columns

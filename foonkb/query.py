@@ -23,7 +23,7 @@ from typing import Any
 
 import duckdb
 
-from foonkb.database import one_line, record_table_problems
+from foonkb.database import one_line, record_table_problems, transpose, unnest_select
 from foonkb.errors import CommittedDespiteInterrupt, FoonkbError
 from foonkb.tables import markdown_table
 
@@ -32,26 +32,6 @@ from foonkb.tables import markdown_table
 class QueryResult:
     columns: list[str]
     rows: list[tuple[Any, ...]]
-
-
-def unnest_select(columns: Sequence[tuple[str, str | None]]) -> str:
-    """The select list of columns bound as one list each, unnested side by side (how foonkb hands
-    DuckDB rows from Python, with no pyarrow): ``unnest($1::TYPE[]) as "name", ...`` for
-    ``(name, TYPE)`` pairs in order, positional parameters from 1; a type of None is DuckDB's
-    reading of the values. Only names and types, never values, are written into the text."""
-    return ", ".join(
-        f'unnest(${n}{f"::{kind}[]" if kind else ""}) as "{name.replace(chr(34), chr(34) * 2)}"'
-        for n, (name, kind) in enumerate(columns, 1)
-    )
-
-
-def transpose(rows: Iterable[Sequence[Any]], width: int) -> list[list[Any]]:
-    """Rows as ``width`` columns of values, for :func:`unnest_select`'s parameters."""
-    columns: list[list[Any]] = [[] for _ in range(width)]
-    for row in rows:
-        for column, value in zip(columns, row):
-            column.append(value)
-    return columns
 
 
 def rows_relation(con: duckdb.DuckDBPyConnection, columns: Sequence[str], rows: Sequence[Sequence[Any]]) -> duckdb.DuckDBPyRelation:

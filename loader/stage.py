@@ -15,8 +15,8 @@ from pathlib import Path
 
 import duckdb
 
+from foonkb.database import unnest_select
 from foonkb.errors import InputError
-from foonkb.query import unnest_select
 from foonkb.resources import query_text
 
 from .model import FoonObject
@@ -52,7 +52,7 @@ def _column_types(con: duckdb.DuckDBPyConnection, table: str) -> dict[str, str]:
 
 
 def _insert(con: duckdb.DuckDBPyConnection, table: str, columns: dict[str, list], types: dict[str, str]) -> None:  # type: ignore[type-arg]
-    # Each column goes to DuckDB as one bound list (foonkb.query.unnest_select: no pyarrow, which
+    # Each column goes to DuckDB as one bound list (foonkb.database.unnest_select: no pyarrow, which
     # a load that stages a few side-file rows should not pay for importing). Only the table's own
     # name and column types, from its catalog, are written into the statement.
     names = ", ".join(f'"{name}"' for name in columns)

@@ -65,6 +65,28 @@ def test_no_module_imports_a_module_that_imports_it_back():
     assert circles == []
 
 
+def _stage(name: str, modules: dict[str, Path]) -> str:
+    """A module's stage: its package (foonkb.loader, foonkb.datalog, ...), or the module itself
+    where it sits in foonkb/ directly."""
+    package = name if modules[name].name == "__init__.py" else name.rpartition(".")[0]
+    return name if package == "foonkb" else package
+
+
+def test_no_stage_imports_a_stage_that_imports_it_back():
+    """Stages (packages) are floors too: the loader used query.py's unnest_select while query.py
+    read the loader's JSON decoder, so no floor had the loader under it."""
+    modules = _modules()
+    graph = nx.DiGraph()
+    for name, path in modules.items():
+        graph.add_edges_from(
+            (_stage(name, modules), _stage(target, modules))
+            for target in _imports(name, path, modules)
+            if _stage(target, modules) != _stage(name, modules)
+        )
+    circles = sorted(" -> ".join(cycle) for cycle in nx.simple_cycles(graph))
+    assert circles == []
+
+
 def test_the_fingerprint_and_every_stale_mark_have_one_home():
     """Before issue 42 the loader marked outputs stale through kb_datalog, query.py marked the
     derivation stale and plan.py computed the fingerprint; now one module does all four."""

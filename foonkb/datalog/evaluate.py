@@ -524,11 +524,11 @@ def rows_select(
     rows: Sequence[Sequence[object]], types: Sequence[str], names: Sequence[str] | None = None
 ) -> tuple[str, list[object]]:
     """A SELECT of ``rows`` (tuples of a relation of ``types``) and its parameters, cast to the
-    relation's types (:func:`foonkb.query.unnest_select`; a value that does not fit is DuckDB's
+    relation's types (:func:`foonkb.database.unnest_select`; a value that does not fit is DuckDB's
     conversion error). Columns are named ``names`` (default ``c0, c1, ...``); a nullary relation is
     one boolean column ``c0``, one row when ``rows`` has any. A tuple of the wrong length is a
     ValueError."""
-    from foonkb.query import transpose, unnest_select
+    from foonkb.database import transpose, unnest_select
 
     if not types:
         return 'select true as "c0" limit $1', [1 if rows else 0]
