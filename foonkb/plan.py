@@ -21,8 +21,10 @@ who does each step together; each step then says who does it (``Step.by``).
 goal down to kitchen items. A goal the kitchen cannot reach gets no tree under the
 default family: :func:`foonkb.additions.fewest_additions` explains it instead.
 
-This module only assembles; it never checks its own trees. :mod:`foonkb.validate` does, and the
-CLI calls a tree valid only when that independent replay succeeds.
+Which solver answers a strategy is :mod:`foonkb.dispatch`'s choice; the records (goal, step,
+tree) are :mod:`foonkb.trees`. This module only assembles; it never checks its own trees.
+:mod:`foonkb.validate` does, and the CLI calls a tree valid only when that independent replay
+succeeds.
 """
 
 from __future__ import annotations
