@@ -23,7 +23,7 @@ from typing import Any
 
 import duckdb
 
-from foonkb.database import one_line, record_table_problems
+from foonkb.database import one_line, record_table_problems, transpose, unnest_select
 from foonkb.errors import CommittedDespiteInterrupt, FoonkbError
 from foonkb.tables import markdown_table
 
@@ -32,26 +32,6 @@ from foonkb.tables import markdown_table
 class QueryResult:
     columns: list[str]
     rows: list[tuple[Any, ...]]
-
-
-def unnest_select(columns: Sequence[tuple[str, str | None]]) -> str:
-    """The select list of columns bound as one list each, unnested side by side (how foonkb hands
-    DuckDB rows from Python, with no pyarrow): ``unnest($1::TYPE[]) as "name", ...`` for
-    ``(name, TYPE)`` pairs in order, positional parameters from 1; a type of None is DuckDB's
-    reading of the values. Only names and types, never values, are written into the text."""
-    return ", ".join(
-        f'unnest(${n}{f"::{kind}[]" if kind else ""}) as "{name.replace(chr(34), chr(34) * 2)}"'
-        for n, (name, kind) in enumerate(columns, 1)
-    )
-
-
-def transpose(rows: Iterable[Sequence[Any]], width: int) -> list[list[Any]]:
-    """Rows as ``width`` columns of values, for :func:`unnest_select`'s parameters."""
-    columns: list[list[Any]] = [[] for _ in range(width)]
-    for row in rows:
-        for column, value in zip(columns, row):
-            column.append(value)
-    return columns
 
 
 def rows_relation(con: duckdb.DuckDBPyConnection, columns: Sequence[str], rows: Sequence[Sequence[Any]]) -> duckdb.DuckDBPyRelation:
@@ -191,8 +171,7 @@ def _mark_stale_derivation(con: duckdb.DuckDBPyConnection, impostors: Mapping[st
     A table of the name of foonkb's ``derivation`` or ``datalog_outputs`` that the script made
     (``impostors``: those there before) is refused: the script is rolled back."""
     from foonkb.database import table_names
-    from foonkb.plan import base_fingerprint
-    from foonkb.resources import query_text
+    from foonkb.freshness import mark_derivation_stale
 
     problems = record_table_problems(con)
     for name, problem in problems.items():
@@ -200,13 +179,7 @@ def _mark_stale_derivation(con: duckdb.DuckDBPyConnection, impostors: Mapping[st
             raise FoonkbError(f"sql --write: {problem}; nothing of the script is kept")
     if "derivation" not in table_names(con) or "derivation" in problems:
         return
-    stored, _ = con.execute(query_text("derive/stored_fingerprint.sql")).fetchall()[0]
-    try:
-        current = base_fingerprint(con)
-    except duckdb.Error:  # a base table is gone: certainly stale
-        current = None
-    if stored is not None and stored != current:
-        con.execute(query_text("derive/mark_stale.sql"))
+    mark_derivation_stale(con)
 
 
 def run_script(
