@@ -17,7 +17,10 @@ the embedded engine there, as ``kb.datalog`` evaluates a user's program:
    evaluated on the knowledge base's units and on the tree's steps alike);
 4. ``unknown-motion``: a motion no unit of the knowledge base does and its motions file does not rate;
 5. ``never-reaches``: a listed ingredient that is neither the dish (what the last step makes) nor in
-   it, however deep in its mixtures.
+   it, however deep in its mixtures;
+6. ``from-nothing``: a step outputs a single food that no input of the step carries (by its label,
+   its ingredients, or what it held earlier) nor anything a unit of the knowledge base turns into it
+   (``rules/transitions.dl``'s ``label_becomes``: egg into egg white).
 
 The tree is reported as written: labels are not normalised (``cherrytomatoes`` is not ``cherry
 tomato``; that is ``consolidate``'s work), but a defect whose label is spelled like a known one but
@@ -45,8 +48,8 @@ from foonkb.resources import query_text, rules_dir
 if TYPE_CHECKING:
     from foonkb.validate import Kitchen
 
-RULES = ("used-unmade", "not-brought", "unseen-state-change", "unknown-motion", "never-reaches")
-OUTPUTS = ("used_unmade", "not_brought", "unseen_change", "unknown_motion", "never_reaches")
+RULES = ("used-unmade", "not-brought", "unseen-state-change", "unknown-motion", "never-reaches", "from-nothing")
+OUTPUTS = ("used_unmade", "not_brought", "unseen_change", "unknown_motion", "never_reaches", "from_nothing")
 
 
 @dataclass(frozen=True)
@@ -95,6 +98,10 @@ def _body(defect: Defect) -> str:
         return f"{shown}: used, but no earlier step makes it, the kitchen does not hold it and the recipe does not list it"
     if defect.rule == "not-brought":
         return f"{shown}: holds {defect.detail}, which no input of the step brings"
+    if defect.rule == "from-nothing":
+        label = defect.object.label if defect.object is not None else ""
+        return (f"{shown}: made, but no input of the step carries {label} "
+                "nor anything a unit of the knowledge base turns into it")
     if defect.rule == "unseen-state-change":
         change = json.loads(defect.detail or "{}")
         before, after = change.get("from") or "(no state)", change.get("to") or "(no state)"
@@ -169,7 +176,7 @@ def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candid
         object="check_objects", object_state="check_object_states", object_ingredient="check_object_ingredients",
         listed="check_listed", listed_state="check_listed", kitchen="check_kitchen", kitchen_form="check_kitchen_forms",
         kb_motion="check_kb_motion",
-        kb_transition="check_kb_transition", step_change="check_step_change",
+        kb_transition="check_kb_transition", kb_becomes="check_kb_becomes", step_change="check_step_change",
     )
     try:
         for relation in OUTPUTS:
@@ -193,14 +200,16 @@ def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candid
 
 def kb_transition_model(con: duckdb.DuckDBPyConnection) -> None:
     """The knowledge base's own transition model (``rules/transitions.dl`` on its units), kept as
-    the temporary table ``check_kb_transition(label, from, to)``."""
+    the temporary tables ``check_kb_transition(label, from, to)`` and ``check_kb_becomes(from, to)``."""
     kb_transitions = _run("transitions.dl", con)
     try:
         con.execute(f"create or replace temp table check_kb_transition as {kb_transitions.named_select('state_transition')}")
+        con.execute(f"create or replace temp table check_kb_becomes as {kb_transitions.named_select('label_becomes')}")
     finally:
         _drop(con, kb_transitions)
-    comments.apply(con, comments.rules_comments(_rules("transitions.dl"), ["state_transition"], " (foonkb check: on the knowledge base's units)",
-                                                {"state_transition": "check_kb_transition"}))
+    comments.apply(con, comments.rules_comments(_rules("transitions.dl"), ["state_transition", "label_becomes"],
+                                                " (foonkb check: on the knowledge base's units)",
+                                                {"state_transition": "check_kb_transition", "label_becomes": "check_kb_becomes"}))
 
 
 @dataclass(frozen=True)
@@ -330,7 +339,7 @@ def _hints(con: duckdb.DuckDBPyConnection, rows: Sequence[tuple], objects: dict[
     asked: dict[tuple[str, str, str], str] = {}
     for tree, _, _, _, rule, object_id, detail in rows:
         label = objects[object_id].label if object_id is not None else detail
-        if rule != "not-brought" and label:
+        if rule not in ("not-brought", "from-nothing") and label:
             asked[(tree, rule, label)] = label
     if not asked:
         return {}

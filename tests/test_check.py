@@ -390,8 +390,10 @@ def test_no_candidate_passes_check_against_the_universal_foon(checked) -> None:
             trees[rule] = trees.get(rule, 0) + 1
         for defect in result.defects:
             counts[defect.rule] = counts.get(defect.rule, 0) + 1
-    assert counts == {"used-unmade": 534, "unseen-state-change": 128, "not-brought": 56, "never-reaches": 67, "unknown-motion": 27}
-    assert trees == {"used-unmade": 64, "unseen-state-change": 54, "not-brought": 24, "never-reaches": 36, "unknown-motion": 25}
+    assert counts == {"used-unmade": 534, "unseen-state-change": 128, "not-brought": 56, "never-reaches": 67, "unknown-motion": 27,
+                      "from-nothing": 6}
+    assert trees == {"used-unmade": 64, "unseen-state-change": 54, "not-brought": 24, "never-reaches": 36, "unknown-motion": 25,
+                     "from-nothing": 5}
     assert min(len(r.defects) for r in results.values()) == 4
     # 222 of the used-unmade: a listed food the cook does not bring so (processed, or in a container)
     assert sum(d.detail == "listed" for r in results.values() for d in r.defects if d.rule == "used-unmade") == 222
