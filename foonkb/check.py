@@ -247,6 +247,14 @@ def processed_states(con: duckdb.DuckDBPyConnection) -> frozenset[str]:
     return frozenset(r[0] for r in con.execute(query_text("check/processed.sql")).fetchall())
 
 
+def kb_becomes(con: duckdb.DuckDBPyConnection) -> dict[str, frozenset[str]]:
+    """rules/check.dl's ``kb_becomes``: from -> the foods some unit of the knowledge base turns it into."""
+    found: dict[str, set[str]] = {}
+    for a, b in con.execute(query_text("check/becomes.sql")).fetchall():
+        found.setdefault(a, set()).add(b)
+    return {a: frozenset(b) for a, b in found.items()}
+
+
 def kitchen_forms(kitchen: Kitchen) -> frozenset[tuple[str, str]]:
     """(label, state): the kitchen holds a single food ``label`` (no ingredients) in that state."""
     return frozenset((o.label, s) for o in kitchen.objects if not o.ingredients and o.label not in kitchen.utensils

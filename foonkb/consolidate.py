@@ -49,6 +49,7 @@ from foonkb.check import (
     CookBrings,
     _insert,
     check_candidates,
+    kb_becomes,
     kb_object_ids,
     kb_transition_model,
     kitchen_forms,
@@ -492,6 +493,7 @@ class Consolidator:
         self.cost = self._costs(motion_cost)
         kb_transition_model(con)  # what the cook brings, and check's unseen state changes
         self._processed, self._forms = processed_states(con), kitchen_forms(self.kitchen)
+        self._becomes = kb_becomes(con)
         con.execute(query_text("adapt/setup.sql"))
         con.execute(query_text("consolidate/tables.sql"))
         comments.apply(con, comments.schema_comments(query_text("consolidate/tables.sql")))
@@ -803,6 +805,29 @@ class Consolidator:
                     changes.append(f"{new.describe()} for {obj.describe()}")
                     obj = new
                 outputs.append(obj)
+            carried = brings_of(inputs, [])
+            for k, obj in enumerate(outputs):  # check's from-nothing: a food no input carries nor becomes
+                if obj.label in utensils or obj.ingredients or obj.label in carried or any(
+                        obj.label in self._becomes.get(a, ()) for a in carried):
+                    continue
+                if obj.label in listed:
+                    extra = latest.get(obj.label) if latest.get(obj.label) is not None and latest[obj.label].key in available else None
+                    if extra is None:
+                        extra = FoonObject(obj.label, (listed[obj.label].state,) if listed[obj.label].state else ())
+                        bring(extra)
+                    inputs.append(extra)
+                    carried |= brings_of([extra], [])
+                    build.repairs.append(Repair(number(), f"adds {extra.describe()} as an input",
+                                                f"the step makes {obj.describe()}, and no input carries {obj.label}"))
+                    changes.append(f"added input {extra.describe()}")
+                else:
+                    build.repairs.append(Repair(number(), f"drops the output {obj.describe()}",
+                                                f"no input of the step carries {obj.label} nor anything the knowledge base "
+                                                "turns into it, and the recipe does not list it"))
+                    changes.append(f"dropped output {obj.describe()}")
+                    build.dropped.append(obj.label)
+                    outputs[k] = None  # type: ignore[call-overload]
+            outputs = [o for o in outputs if o is not None]
             brings = brings_of(inputs, outputs)
             for k, obj in enumerate(outputs):
                 keep = []

@@ -119,3 +119,27 @@ def test_what_a_unit_of_the_knowledge_base_turns_a_food_into_is_no_defect(kb, tm
         ("tree.json:2: step 1 (crack): egg yolk in [bowl]: made, but no input of the step carries egg yolk "
          "nor anything a unit of the knowledge base turns into it [from-nothing]"),
     ]
+
+
+@pytest.mark.slow  # a consolidation
+def test_consolidate_takes_the_food_in_or_drops_it(kb, tmp_path) -> None:
+    """The listed ginger the step makes out of nothing is added as an input (the cook brings it);
+    the unlisted basil is dropped from the outputs, and from the bowl its name brought it into."""
+    tree = copy.deepcopy(CLEAN)
+    tree[1]["output_nodes"] = [_object("bowl", [], ["tomato", "ginger", "basil"]), _object("tomato", ["sliced"], [], "bowl"),
+                               _object("ginger", ["whole"], [], "bowl"), _object("basil", ["chopped"], [], "bowl")]
+    (tmp_path / "tree.json").write_text(json.dumps(tree, indent=1), encoding="utf-8")
+    (tmp_path / "recipe.json").write_text(json.dumps({"id": "r", "type": "salad", "ingredients": [
+        {"object": "tomato", "state": "whole"}, {"object": "ginger", "state": "whole"}]}), encoding="utf-8")
+    result = kb.consolidate(tmp_path / "recipe.json", tmp_path / "tree.json")
+    assert result.passes
+    assert [r.text() for r in result.repairs if "ginger" in r.what or "basil" in r.what] == [
+        "step 2: adds ginger (whole) as an input: the step makes ginger (whole) in [bowl], and no input carries ginger",
+        ("step 2: drops the output basil (chopped) in [bowl]: no input of the step carries basil nor anything the "
+         "knowledge base turns into it, and the recipe does not list it"),
+        "step 2: drops basil from bowl containing {tomato, ginger, basil}: no input of the step brings it and the recipe does not list it",
+    ]
+    last = result.steps[-1]
+    assert [o.describe() for o in last.inputs] == ["bowl", "tomato (sliced)", "ginger (whole)"]
+    assert [o.describe() for o in last.outputs] == ["bowl containing {tomato, ginger}", "tomato (sliced) in [bowl]",
+                                                    "ginger (whole) in [bowl]"]

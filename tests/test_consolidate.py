@@ -330,7 +330,7 @@ def test_on_a_kb_not_derived_nothing_is_bridged(universal_db) -> None:
         con.close()
     passing = [r for r in results if r.passes]
     assert len(passing) == 17 and sum(r.from_foon for r in results) == 0
-    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (108, 202)
+    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (107, 203)
     assert sum(len(r.lost) for r in passing) == 0
 
 
@@ -356,11 +356,11 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     assert sum(len(r.lost) for r in passing) == 0
     assert sum(r.candidates_passing for r in results) == 0
     assert round(min(r.share_from_candidates for r in passing), 2) == 0.75  # 9 of 12 steps
-    assert (sum(len(r.steps) for r in passing), sum(r.from_candidates for r in passing)) == (122, 112)
+    assert (sum(len(r.steps) for r in passing), sum(r.from_candidates for r in passing)) == (121, 111)
     assert {r.recipe.id: r.from_foon for r in passing if r.from_foon} == {
         "00a9331933": 3, "02598df179": 1, "033ad64d65": 1, "08f04b3cb4": 1, "19d03d9e2b": 1, "2645678af9": 1,
         "346fbbbeb1": 1, "388ab3ba8c": 1}
-    assert (sum(r.order[0] for r in passing), sum(r.order[1] for r in passing)) == (323, 12)
+    assert (sum(r.order[0] for r in passing), sum(r.order[1] for r in passing)) == (313, 11)
     assert (sum(r.out_of_order_before for r in passing), sum(r.out_of_order for r in passing)) == (39, 35)
     smoothie = next(r for r in passing if r.recipe.id == "00a9331933")
     # the cook brings only raw listed foods: the banana is peeled and sliced by the FOON's units
@@ -374,15 +374,15 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     salad = next(r for r in passing if r.recipe.id == "033ad64d65")
     (bridge,) = [s for s in salad.steps if s.unit_id is not None]
     assert (bridge.source, bridge.outputs[0].describe()) == ("FOON unit 1296", "bowl containing {salt}")
-    assert sum(len(r.repairs) for r in passing) == 185
+    assert sum(len(r.repairs) for r in passing) == 186
     assert sum("only raw" in x.why for r in passing for x in r.repairs) == 40
-    assert sum(s.change == "repaired" for r in passing for s in r.steps) == 68
-    assert sum(r.dropped for r in passing) == 44
+    assert sum(s.change == "repaired" for r in passing for s in r.steps) == 67
+    assert sum(r.dropped for r in passing) == 45
     drops = [x.why for r in passing for x in r.repairs if x.step is None]
     assert (sum("knows no motion" in w for w in drops), sum("never seen" in w for w in drops),
-            sum("nothing it takes in" in w for w in drops), sum("it repeats step" in w for w in drops)) == (4, 30, 2, 8)
+            sum("nothing it takes in" in w for w in drops), sum("it repeats step" in w for w in drops)) == (4, 31, 2, 8)
     brought = [o for r in passing for o in r.brought]
-    assert (len(brought), sum(o.container is not None for o in brought), sum(bool(o.states) for o in brought)) == (64, 0, 64)
+    assert (len(brought), sum(o.container is not None for o in brought), sum(bool(o.states) for o in brought)) == (65, 0, 65)
     assert {r.recipe.id: r.unlisted_foods for r in passing if r.unlisted_foods} == {}
     # the smoothie served into the glass candidate 1 pours it into, which the universal kitchen lacks
     assert smoothie.goal.describe() == "glass containing {banana, yogurt, blueberry, milk, mango}"
