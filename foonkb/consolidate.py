@@ -899,8 +899,21 @@ class Consolidator:
         bare = FoonObject(vessel)
         held = bare.key in self.kitchen.keys
         served = FoonObject(vessel, (), goal.ingredients) if goal.label in utensils else replace(goal, container=vessel)
-        who = ", ".join(str(u.origin.candidate) for u in offered[vessel])
+        who = ", ".join(dict.fromkeys(str(u.origin.candidate) for u in offered[vessel]))
         said = f"the dish of candidate(s) {who} is in {vessel}, and instruction {named[vessel]} says so"
+        already = [n for n, s in enumerate(build.steps) if served.key in {o.key for o in s.outputs}]
+        if already:  # a step already serves the dish so: it is made the last step, and none is added
+            k = already[-1]
+            if any(served.key in {o.key for o in s.inputs} for s in build.steps[k + 1:]):
+                return  # a later step takes the served dish in: the tree goes on from it
+            if k != len(build.steps) - 1:
+                build.steps.append(build.steps.pop(k))
+                moved = {k + 1: len(build.steps)} | {n: n - 1 for n in range(k + 2, len(build.steps) + 1)}
+                build.repairs = [replace(r, step=moved.get(r.step, r.step)) if r.step is not None else r for r in build.repairs]
+                build.repairs.append(Repair(len(build.steps), f"makes the step serving {served.describe()} the last",
+                                            f"{said}; the step already serves the dish into {vessel}, so none is added"))
+            build.goal = served
+            return
         why = said + ("" if held else f"; the knowledge base's kitchen holds no {vessel}, so the step takes none in")
         build.steps.append(ConsolidatedStep(unit.motion, (goal, bare) if held else (goal,), (served,), None,
                                             tuple(sorted({u.origin.candidate for u in offered[vessel]})), "added",

@@ -330,7 +330,7 @@ def test_on_a_kb_not_derived_nothing_is_bridged(universal_db) -> None:
         con.close()
     passing = [r for r in results if r.passes]
     assert len(passing) == 17 and sum(r.from_foon for r in results) == 0
-    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (107, 203)
+    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (106, 203)
     assert sum(len(r.lost) for r in passing) == 0
 
 
@@ -356,12 +356,12 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     assert sum(len(r.lost) for r in passing) == 0
     assert sum(r.candidates_passing for r in results) == 0
     assert round(min(r.share_from_candidates for r in passing), 2) == 0.75  # 9 of 12 steps
-    assert (sum(len(r.steps) for r in passing), sum(r.from_candidates for r in passing)) == (121, 111)
+    assert (sum(len(r.steps) for r in passing), sum(r.from_candidates for r in passing)) == (120, 110)
     assert {r.recipe.id: r.from_foon for r in passing if r.from_foon} == {
         "00a9331933": 3, "02598df179": 1, "033ad64d65": 1, "08f04b3cb4": 1, "19d03d9e2b": 1, "2645678af9": 1,
         "346fbbbeb1": 1, "388ab3ba8c": 1}
-    assert (sum(r.order[0] for r in passing), sum(r.order[1] for r in passing)) == (313, 11)
-    assert (sum(r.out_of_order_before for r in passing), sum(r.out_of_order for r in passing)) == (39, 35)
+    assert (sum(r.order[0] for r in passing), sum(r.order[1] for r in passing)) == (313, 10)
+    assert (sum(r.out_of_order_before for r in passing), sum(r.out_of_order for r in passing)) == (34, 30)
     smoothie = next(r for r in passing if r.recipe.id == "00a9331933")
     # the cook brings only raw listed foods: the banana is peeled and sliced by the FOON's units
     assert [o.describe() for o in smoothie.brought] == ["yogurt (creamy)", "blueberry (berries)", "mango (halved)"]
@@ -387,7 +387,7 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     # the smoothie served into the glass candidate 1 pours it into, which the universal kitchen lacks
     assert smoothie.goal.describe() == "glass containing {banana, yogurt, blueberry, milk, mango}"
     served = [(r.recipe.id, x.why) for r in passing for x in r.repairs if x.what.startswith("serves ")]
-    assert [i for i, _ in served] == ["00a9331933", "38f48cbd66"]
+    assert [i for i, _ in served] == ["00a9331933"]  # 38f48cbd66: a candidate step already serves it
     assert all(w.endswith("the knowledge base's kitchen holds no glass, so the step takes none in") for _, w in served)
     assert sum(r.goal.container == "glass" or r.goal.label == "glass" for r in passing) == 13  # of the 14 drinks
     splits = sorted((m.label, m.name) for r in results for m in r.merges if m.reason == "split")
