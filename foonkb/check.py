@@ -20,7 +20,10 @@ the embedded engine there, as ``kb.datalog`` evaluates a user's program:
    it, however deep in its mixtures;
 6. ``from-nothing``: a step outputs a single food that no input of the step carries (by its label,
    its ingredients, or what it held earlier) nor anything a unit of the knowledge base turns into it
-   (``rules/transitions.dl``'s ``label_becomes``: egg into egg white).
+   (``rules/transitions.dl``'s ``label_becomes``: egg into egg white);
+7. ``unknown-state``: a step takes in an object no earlier step made and the kitchen does not hold,
+   in a state that no object of the knowledge base's units or kitchen is in and the recipe does not
+   list for its food (``smallpieces``); such an object is not one the cook brings.
 
 The tree is reported as written: labels are not normalised (``cherrytomatoes`` is not ``cherry
 tomato``; that is ``consolidate``'s work), but a defect whose label is spelled like a known one but
@@ -48,8 +51,8 @@ from foonkb.resources import query_text, rules_dir
 if TYPE_CHECKING:
     from foonkb.validate import Kitchen
 
-RULES = ("used-unmade", "not-brought", "unseen-state-change", "unknown-motion", "never-reaches", "from-nothing")
-OUTPUTS = ("used_unmade", "not_brought", "unseen_change", "unknown_motion", "never_reaches", "from_nothing")
+RULES = ("used-unmade", "not-brought", "unseen-state-change", "unknown-motion", "never-reaches", "from-nothing", "unknown-state")
+OUTPUTS = ("used_unmade", "not_brought", "unseen_change", "unknown_motion", "never_reaches", "from_nothing", "unknown_state")
 
 
 @dataclass(frozen=True)
@@ -98,6 +101,10 @@ def _body(defect: Defect) -> str:
         return f"{shown}: used, but no earlier step makes it, the kitchen does not hold it and the recipe does not list it"
     if defect.rule == "not-brought":
         return f"{shown}: holds {defect.detail}, which no input of the step brings"
+    if defect.rule == "unknown-state":
+        label = defect.object.label if defect.object is not None else ""
+        return (f"{shown}: in state {defect.detail!r}, which no object of the knowledge base is in and the recipe "
+                f"does not list for {label}")
     if defect.rule == "from-nothing":
         label = defect.object.label if defect.object is not None else ""
         return (f"{shown}: made, but no input of the step carries {label} "
@@ -175,7 +182,7 @@ def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candid
         "check.dl", con, step="check_steps", unit_input="check_inputs", unit_output="check_outputs",
         object="check_objects", object_state="check_object_states", object_ingredient="check_object_ingredients",
         listed="check_listed", listed_state="check_listed", kitchen="check_kitchen", kitchen_form="check_kitchen_forms",
-        kb_motion="check_kb_motion",
+        kb_motion="check_kb_motion", kb_state="check_kb_states",
         kb_transition="check_kb_transition", kb_becomes="check_kb_becomes", step_change="check_step_change",
     )
     try:
@@ -221,21 +228,24 @@ class CookBrings:
     listed: dict[str, frozenset[str]]  # label -> the states the recipe lists it in
     processed: frozenset[str]  # states some unit of the knowledge base makes from another state
     forms: frozenset[tuple[str, str]]  # (label, state): the kitchen holds the single food so
+    known: frozenset[str] | None = None  # the states the knowledge base has (None: every state)
 
     @classmethod
     def of(cls, con: duckdb.DuckDBPyConnection, recipe: Recipe, kitchen: Kitchen) -> CookBrings:
         """From the transition model on ``con`` (:func:`kb_transition_model` made it)."""
-        return cls.for_recipe(recipe, processed_states(con), kitchen_forms(kitchen))
+        return cls.for_recipe(recipe, processed_states(con), kitchen_forms(kitchen), known_states(con, kitchen))
 
     @classmethod
-    def for_recipe(cls, recipe: Recipe, processed: frozenset[str], forms: frozenset[tuple[str, str]]) -> CookBrings:
+    def for_recipe(cls, recipe: Recipe, processed: frozenset[str], forms: frozenset[tuple[str, str]],
+                   known: frozenset[str] | None = None) -> CookBrings:
         listed: dict[str, set[str]] = {}
         for i in recipe.ingredients:
             listed.setdefault(i.object, set()).update([i.state] if i.state else [])
-        return cls({k: frozenset(v) for k, v in listed.items()}, processed, forms)
+        return cls({k: frozenset(v) for k, v in listed.items()}, processed, forms, known)
 
     def raw_state(self, label: str, state: str) -> bool:
-        return state in self.listed.get(label, ()) or state not in self.processed or (label, state) in self.forms
+        return (state in self.listed.get(label, ()) or (label, state) in self.forms
+                or (state not in self.processed and (self.known is None or state in self.known)))
 
     def brings(self, obj: FoonObject) -> bool:
         return (obj.label in self.listed and not obj.ingredients and obj.container is None
@@ -245,6 +255,12 @@ class CookBrings:
 def processed_states(con: duckdb.DuckDBPyConnection) -> frozenset[str]:
     """rules/check.dl's ``processed``: the states some unit of the knowledge base makes from another."""
     return frozenset(r[0] for r in con.execute(query_text("check/processed.sql")).fetchall())
+
+
+def known_states(con: duckdb.DuckDBPyConnection, kitchen: Kitchen) -> frozenset[str]:
+    """rules/check.dl's ``kb_state``: every state an object of the knowledge base's units or kitchen is in."""
+    return frozenset(r[0] for r in con.execute(query_text("check/kb_states.sql")).fetchall()) | frozenset(
+        s for o in kitchen.objects for s in o.states)
 
 
 def kb_becomes(con: duckdb.DuckDBPyConnection) -> dict[str, frozenset[str]]:
@@ -337,6 +353,7 @@ def _load_facts(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate],
     _insert(con, "check_listed", [("tree", "VARCHAR"), ("label", "VARCHAR"), ("state", "VARCHAR"), ("line", "INTEGER")], listed)
     _insert(con, "check_kitchen", [("object_id", "INTEGER")], [(i,) for i, o in objects.items() if o.key in held])
     _insert(con, "check_kitchen_forms", [("label", "VARCHAR"), ("state", "VARCHAR")], forms)
+    _insert(con, "check_kb_states", [("state", "VARCHAR")], [(x,) for x in sorted(known_states(con, kitchen))])
     return objects
 
 
@@ -347,7 +364,7 @@ def _hints(con: duckdb.DuckDBPyConnection, rows: Sequence[tuple], objects: dict[
     asked: dict[tuple[str, str, str], str] = {}
     for tree, _, _, _, rule, object_id, detail in rows:
         label = objects[object_id].label if object_id is not None else detail
-        if rule not in ("not-brought", "from-nothing") and label:
+        if rule not in ("not-brought", "from-nothing", "unknown-state") and label:
             asked[(tree, rule, label)] = label
     if not asked:
         return {}

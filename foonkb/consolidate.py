@@ -53,6 +53,7 @@ from foonkb.check import (
     kb_object_ids,
     kb_transition_model,
     kitchen_forms,
+    known_states,
     processed_states,
     read_candidate,
 )
@@ -95,7 +96,7 @@ class Merge:
     label: str  # as a candidate writes it
     name: str  # the name it is read as
     state: str | None  # a state word glued to the name (liquidwater: liquid)
-    reason: str  # exact, spelling, state, split, empty
+    reason: str  # exact, spelling, state, split, empty, known state, unknown state ("(state)" labels)
     words: str | None = None  # split: the known words the label is glued from
 
     def describe(self) -> str:
@@ -105,6 +106,9 @@ class Merge:
             "state": f"a state word glued to the name (state {self.state})",
             "split": f"the words '{self.words}' glued together, whose last word(s) name {self.name}",
             "empty": "a utensil said to be empty is the bare utensil",
+            "known state": "a state the knowledge base does not have, read as the known state it spells or ends with",
+            "unknown state": ("a state no object of the knowledge base is in and the recipe does not list, "
+                              "read as no state"),
         }[self.reason]
         return f"{self.label} -> {self.name}: {why}"
 
@@ -494,6 +498,7 @@ class Consolidator:
         kb_transition_model(con)  # what the cook brings, and check's unseen state changes
         self._processed, self._forms = processed_states(con), kitchen_forms(self.kitchen)
         self._becomes = kb_becomes(con)
+        self._known = known_states(con, self.kitchen)
         con.execute(query_text("adapt/setup.sql"))
         con.execute(query_text("consolidate/tables.sql"))
         comments.apply(con, comments.schema_comments(query_text("consolidate/tables.sql")))
@@ -664,8 +669,24 @@ class Consolidator:
             case.merges.setdefault(f"{obj.label} (empty)", Merge(f"{obj.label} (empty)", label, None, "empty"))
             states = []
         states = [s for s in states if s != label]  # grinder (grinder)
+        states = [t for t in (self._state(case, label, x) for x in states) if t]
         ingredients = tuple(dict.fromkeys(name(x) for x in obj.ingredients))
         return FoonObject(label, tuple(dict.fromkeys(states)), ingredients, name(obj.container) if obj.container else None)
+
+    def _state(self, case: _Case, label: str, state: str) -> str | None:
+        """A state the knowledge base has, as written; an unknown one (check's ``unknown-state``)
+        read as the known state it spells but for case and spaces (``Liquid``) or ends with
+        (``roughlychopped``: chopped), else as no state; each reading a merge ``(state)``."""
+        listed = {i.state for i in case.recipe.ingredients if i.object == label and i.state}
+        if state in self._known or state in listed:
+            return state
+        squashed = state.lower().replace(" ", "")
+        found = sorted((k for k in self._known if k.replace(" ", "") == squashed), key=len) or sorted(
+            (k for k in self._known if len(k) >= 4 and squashed.endswith(k.replace(" ", ""))), key=lambda k: (-len(k), k))
+        name = found[0] if found else None
+        reason = "known state" if name else "unknown state"
+        case.merges.setdefault(f"({state})", Merge(f"({state})", f"({name})" if name else "(no state)", None, reason))
+        return name
 
     # ---- building a tree on a backbone -------------------------------------------------------
 
@@ -690,7 +711,7 @@ class Consolidator:
             available.add(obj.key)
             latest.setdefault(obj.label, obj)
 
-        cook = CookBrings.for_recipe(case.recipe, self._processed, self._forms)
+        cook = CookBrings.for_recipe(case.recipe, self._processed, self._forms, self._known)
 
         def broughtable(obj: FoonObject) -> bool:
             return cook.brings(obj)

@@ -127,21 +127,23 @@ def test_an_object_nothing_made_nor_the_kitchen_holds(kb, tmp_path) -> None:
 
 
 @pytest.mark.slow  # three checks, 0.3 s each
-def test_the_cook_brings_a_listed_ingredient_in_any_state_but_not_unlisted(kb, tmp_path) -> None:
+def test_the_cook_brings_a_listed_ingredient_in_a_known_state_but_not_unlisted(kb, tmp_path) -> None:
+    # (a state no object of the knowledge base is in, such as chopped here, is unknown:
+    # tests/test_check_unknown_state.py)
     tree = [{
-        "input_nodes": [_object("bowl"), _object("tomato", ["chopped"])],
+        "input_nodes": [_object("bowl"), _object("onion", ["whole"])],
         "motion_node": "pick-and-place",
-        "output_nodes": [_object("bowl", [], ["tomato"]), _object("tomato", ["chopped"], [], "bowl")],
+        "output_nodes": [_object("bowl", [], ["onion"]), _object("onion", ["whole"], [], "bowl")],
     }]
-    assert _lines(kb, tmp_path, tree, "tomato") == ["tree.json: 1 step(s), no defect"]
+    assert _lines(kb, tmp_path, tree, "onion") == ["tree.json: 1 step(s), no defect"]
     assert _lines(kb, tmp_path, tree) == [  # without the recipe nobody brings it
-        ("tree.json:2: step 1 (pick-and-place): tomato (chopped): used, but no earlier step makes it and the "
+        ("tree.json:2: step 1 (pick-and-place): onion (whole): used, but no earlier step makes it and the "
         "kitchen does not hold it (no recipe given) [used-unmade]"),
         "tree.json: 1 step(s), 1 defect(s)",
     ]
     tree[0]["input_nodes"][1]["ingredients"] = ["salt"]  # a mixture is no ingredient the cook brings
-    assert _lines(kb, tmp_path, tree, "tomato")[0].startswith(
-        "tree.json:2: step 1 (pick-and-place): tomato (chopped) containing {salt}: used, but"
+    assert _lines(kb, tmp_path, tree, "onion")[0].startswith(
+        "tree.json:2: step 1 (pick-and-place): onion (whole) containing {salt}: used, but"
     )
 
 
@@ -390,14 +392,16 @@ def test_no_candidate_passes_check_against_the_universal_foon(checked) -> None:
             trees[rule] = trees.get(rule, 0) + 1
         for defect in result.defects:
             counts[defect.rule] = counts.get(defect.rule, 0) + 1
-    assert counts == {"used-unmade": 534, "unseen-state-change": 128, "not-brought": 56, "never-reaches": 67, "unknown-motion": 27,
-                      "from-nothing": 6}
+    assert counts == {"used-unmade": 546, "unseen-state-change": 128, "not-brought": 56, "never-reaches": 67, "unknown-motion": 27,
+                      "from-nothing": 6, "unknown-state": 68}
     assert trees == {"used-unmade": 64, "unseen-state-change": 54, "not-brought": 24, "never-reaches": 36, "unknown-motion": 25,
-                     "from-nothing": 5}
+                     "from-nothing": 5, "unknown-state": 36}
     assert min(len(r.defects) for r in results.values()) == 4
-    # 222 of the used-unmade: a listed food the cook does not bring so (processed, or in a container)
-    assert sum(d.detail == "listed" for r in results.values() for d in r.defects if d.rule == "used-unmade") == 222
+    # 234 of the used-unmade: a listed food the cook does not bring so (processed, or in a container)
+    assert sum(d.detail == "listed" for r in results.values() for d in r.defects if d.rule == "used-unmade") == 234
     assert sum(1 for r in results.values() for d in r.defects if d.hint) == 86  # "did you mean"
+    unknown = [d.detail for r in results.values() for d in r.defects if d.rule == "unknown-state"]
+    assert (len(set(unknown)), unknown.count("ripe")) == (24, 24)
 
 
 def test_the_issues_example_cherries_halved_used_at_the_first_step(checked) -> None:
@@ -407,7 +411,7 @@ def test_the_issues_example_cherries_halved_used_at_the_first_step(checked) -> N
     assert f"{result.tree}:2: step 1 (pick-and-place): cherries (halved) in [bowl]: used, but no earlier step makes it, " \
         "the kitchen does not hold it and the recipe does not list it; did you mean cherry? [used-unmade]" in result.lines()
     vinegar = results[str(LLM / "trees/1/033ad64d65.json")]
-    assert vinegar.lines()[-1] == f"{vinegar.tree}: 14 step(s), 33 defect(s)"  # docs/llm-trees.md's example, "in brief"
+    assert vinegar.lines()[-1] == f"{vinegar.tree}: 14 step(s), 34 defect(s)"  # docs/llm-trees.md's example, "in brief"
     assert f"{vinegar.tree}:290: step 8 (mix): butterthemixtosauce (liquid, mixture) containing {{butter, vinegar}} in [bowl]: " \
         "holds vinegar, which no input of the step brings [not-brought]" in vinegar.lines()
 
@@ -423,14 +427,16 @@ def _key(obj: dict) -> tuple:  # type: ignore[type-arg]
     return (name(obj["label"]), states, ingredients, container or None)
 
 
-def _replay(tree: list, listed: dict[str, set[str]], kitchen: set, utensils: set[str], processed: set[str]) -> set[tuple]:  # type: ignore[type-arg]
+def _replay(tree: list, listed: dict[str, set[str]], kitchen: set, utensils: set[str], processed: set[str],  # type: ignore[type-arg]
+            kb_states: set[str]) -> set[tuple]:  # type: ignore[type-arg]
     """The independent replay: (rule, step, object key, ingredient) of every used-before-made,
     not-brought and never-reaches defect, in plain Python over the JSON. The cook brings a single
     food the recipe lists (``listed``: label -> the states it lists), in no container, each of its
-    states one the recipe lists for it, or no ``processed`` state, or one the kitchen holds the food
-    in. An ingredient is brought when an input is it or holds it, or holds a food mixture that held
+    states one the recipe lists for it, or one of the knowledge base's ``kb_states`` that is no
+    ``processed`` state, or one the kitchen holds the food in. An ingredient is brought when an input is it or holds it, or holds a food mixture that held
     it at an earlier step, or when the step makes a food of that name."""
     forms = {(label, s) for label, states, ingredients, _ in kitchen if not ingredients and label not in utensils for s in states}
+    known_states = kb_states | {s for _, held, _, _ in kitchen for s in held}
     defects = set()
     made: set = set()  # type: ignore[type-arg]
     known: dict[str, set[str]] = {}  # what each food mixture held at some earlier step
@@ -443,7 +449,7 @@ def _replay(tree: list, listed: dict[str, set[str]], kitchen: set, utensils: set
                 other[0] == ingredients[0] and other[3] == label for other in inputs
             )
             brought = label in listed and not ingredients and container is None and all(
-                s in listed[label] or s not in processed or (label, s) in forms for s in states)
+                s in listed[label] or (s not in processed and s in known_states) or (label, s) in forms for s in states)
             if not (stood_for or key in made or key in kitchen or brought):
                 defects.add(("used-unmade", number, key, None))
         came = {o[0] for o in inputs} | {x for o in inputs for x in o[2]}
@@ -477,6 +483,7 @@ def test_check_finds_every_defect_an_independent_replay_finds(checked) -> None:
     results, refused, con = checked
     recipes = _recipes()
     processed = {s for (s,) in con.execute("select distinct \"to\" from check_kb_transition where \"from\" <> ''").fetchall()}
+    states = {s for (s,) in con.execute("select distinct state from object_states").fetchall()}  # the units' objects
     kitchen = {_key(o) for o in json.loads((FOON / "universal/kitchen.json").read_text(encoding="utf-8"))}
     utensils = {line.strip().lower() for line in (FOON / "universal/utensils.txt").read_text(encoding="utf-8").splitlines() if line.strip()}
     compared = 0
@@ -493,7 +500,7 @@ def test_check_finds_every_defect_an_independent_replay_finds(checked) -> None:
         listed: dict[str, set[str]] = {}
         for i in json.loads(recipes[path.stem].read_text(encoding="utf-8"))["ingredients"]:
             listed.setdefault(i["object"].strip().lower(), set()).update([i["state"].strip().lower()] if i.get("state") else [])
-        independent = _replay(tree, listed, kitchen, utensils, processed)
+        independent = _replay(tree, listed, kitchen, utensils, processed, states)
         found = {
             (d.rule, d.step, d.object.key if d.object is not None else None, d.detail if d.rule != "used-unmade" else None)
             for d in results[str(path)].defects
@@ -502,7 +509,7 @@ def test_check_finds_every_defect_an_independent_replay_finds(checked) -> None:
         assert independent <= found, (path, sorted(independent - found, key=str))
         assert found == independent, (path, sorted(found - independent, key=str))  # and nothing more
         compared += len(independent)
-    assert compared == 534 + 56 + 67
+    assert compared == 546 + 56 + 67
 
 
 def test_the_transition_model_against_the_labs(checked) -> None:
@@ -553,7 +560,7 @@ def test_the_commands_of_docs_llm_trees_run(tmp_path, run, monkeypatch) -> None:
         outputs.append(result.stdout)
     assert outputs[1].splitlines()[-1].endswith("02598df179.json: 9 step(s), 40 defect(s)")
     assert "(17 rows)" in outputs[3]
-    assert outputs[4].splitlines()[-1].endswith("033ad64d65.json: 14 step(s), 33 defect(s)")
+    assert outputs[4].splitlines()[-1].endswith("033ad64d65.json: 14 step(s), 34 defect(s)")
 
 
 def test_the_planners_own_trees_break_only_where_the_foons_units_do(universal_derived_db, tmp_path) -> None:

@@ -127,7 +127,7 @@ def test_consolidate_takes_the_food_in_or_drops_it(kb, tmp_path) -> None:
     the unlisted basil is dropped from the outputs, and from the bowl its name brought it into."""
     tree = copy.deepcopy(CLEAN)
     tree[1]["output_nodes"] = [_object("bowl", [], ["tomato", "ginger", "basil"]), _object("tomato", ["sliced"], [], "bowl"),
-                               _object("ginger", ["whole"], [], "bowl"), _object("basil", ["chopped"], [], "bowl")]
+                               _object("ginger", ["whole"], [], "bowl"), _object("basil", ["sliced"], [], "bowl")]
     (tmp_path / "tree.json").write_text(json.dumps(tree, indent=1), encoding="utf-8")
     (tmp_path / "recipe.json").write_text(json.dumps({"id": "r", "type": "salad", "ingredients": [
         {"object": "tomato", "state": "whole"}, {"object": "ginger", "state": "whole"}]}), encoding="utf-8")
@@ -135,7 +135,7 @@ def test_consolidate_takes_the_food_in_or_drops_it(kb, tmp_path) -> None:
     assert result.passes
     assert [r.text() for r in result.repairs if "ginger" in r.what or "basil" in r.what] == [
         "step 2: adds ginger (whole) as an input: the step makes ginger (whole) in [bowl], and no input carries ginger",
-        ("step 2: drops the output basil (chopped) in [bowl]: no input of the step carries basil nor anything the "
+        ("step 2: drops the output basil (sliced) in [bowl]: no input of the step carries basil nor anything the "
          "knowledge base turns into it, and the recipe does not list it"),
         "step 2: drops basil from bowl containing {tomato, ginger, basil}: no input of the step brings it and the recipe does not list it",
     ]

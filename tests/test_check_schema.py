@@ -63,7 +63,7 @@ def test_every_check_and_consolidate_table_and_column_has_a_comment(kb, checked)
         "check_trees", "check_steps", "check_inputs", "check_outputs", "check_objects", "check_object_states",
         "check_object_ingredients", "check_listed", "check_kitchen", "check_kitchen_forms", "check_kb_transition",
         "check_step_change", "check_used_unmade", "check_not_brought", "check_unseen_change", "check_unknown_motion",
-        "check_never_reaches", "check_from_nothing", "check_kb_becomes", "check_defects", "check_kb_motion", "consolidate_merges", "consolidate_names", "consolidate_states",
+        "check_never_reaches", "check_from_nothing", "check_kb_becomes", "check_unknown_state", "check_kb_states", "check_defects", "check_kb_motion", "consolidate_merges", "consolidate_names", "consolidate_states",
     }
     assert [t for t, c in tables.items() if not c] == []
     texts = list(tables.values())
@@ -72,7 +72,7 @@ def test_every_check_and_consolidate_table_and_column_has_a_comment(kb, checked)
         "select table_name, column_name, comment from duckdb_columns() where not internal "
         "and (table_name like 'check\\_%' escape '\\' or table_name like 'consolidate\\_%' escape '\\')"
     ).fetchall()
-    assert len(columns) == 77
+    assert len(columns) == 81
     assert [(t, c) for t, c, note in columns if not note] == []
     assert tables["check_defects"].startswith("One row per defect `foonkb check` found in a tree")
     assert tables["check_used_unmade"].startswith("used_unmade(unit_id, object_id): the step needs the object")

@@ -154,7 +154,7 @@ def test_a_candidate_alone_is_repaired_and_says_so(kb, tmp_path) -> None:
 @pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_state_glued_to_a_listed_name_and_an_unlisted_food_dropped(kb, tmp_path) -> None:
     recipe, _ = _files(tmp_path)
-    basil = {"input_nodes": [_object("tomato", ["sliced"], [], "bowl"), _object("granulatedsalt"), _object("basil", ["chopped"])],
+    basil = {"input_nodes": [_object("tomato", ["sliced"], [], "bowl"), _object("granulatedsalt"), _object("basil", ["sliced"])],
              "motion_node": "mix", "output_nodes": [_object("salad", [], ["tomato", "salt", "basil"], "bowl")]}
     result = kb.consolidate(recipe, _write(tmp_path, "basil.json", [basil]))
     assert result.passes and result.unlisted_foods == []
@@ -164,7 +164,7 @@ def test_a_state_glued_to_a_listed_name_and_an_unlisted_food_dropped(kb, tmp_pat
     assert [r.text() for r in result.repairs] == [
         ("step 1: takes tomato (sliced) for tomato (sliced) in [bowl]: no step makes the latter, and the cook brings "
          "a listed food only raw, as the recipe lists it, in no container"),  # not already in the bowl
-        "step 1: drops the input basil (chopped): no step makes it, the kitchen does not hold it and the recipe does not list it",
+        "step 1: drops the input basil (sliced): no step makes it, the kitchen does not hold it and the recipe does not list it",
         ("step 1: drops basil from salad containing {tomato, salt, basil} in [bowl]: "
         "no input of the step brings it and the recipe does not list it"),
     ]
@@ -330,7 +330,7 @@ def test_on_a_kb_not_derived_nothing_is_bridged(universal_db) -> None:
         con.close()
     passing = [r for r in results if r.passes]
     assert len(passing) == 17 and sum(r.from_foon for r in results) == 0
-    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (106, 203)
+    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (108, 208)
     assert sum(len(r.lost) for r in passing) == 0
 
 
@@ -356,12 +356,12 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     assert sum(len(r.lost) for r in passing) == 0
     assert sum(r.candidates_passing for r in results) == 0
     assert round(min(r.share_from_candidates for r in passing), 2) == 0.75  # 9 of 12 steps
-    assert (sum(len(r.steps) for r in passing), sum(r.from_candidates for r in passing)) == (120, 110)
+    assert (sum(len(r.steps) for r in passing), sum(r.from_candidates for r in passing)) == (122, 112)
     assert {r.recipe.id: r.from_foon for r in passing if r.from_foon} == {
         "00a9331933": 3, "02598df179": 1, "033ad64d65": 1, "08f04b3cb4": 1, "19d03d9e2b": 1, "2645678af9": 1,
         "346fbbbeb1": 1, "388ab3ba8c": 1}
-    assert (sum(r.order[0] for r in passing), sum(r.order[1] for r in passing)) == (313, 10)
-    assert (sum(r.out_of_order_before for r in passing), sum(r.out_of_order for r in passing)) == (34, 30)
+    assert (sum(r.order[0] for r in passing), sum(r.order[1] for r in passing)) == (335, 10)
+    assert (sum(r.out_of_order_before for r in passing), sum(r.out_of_order for r in passing)) == (33, 29)
     smoothie = next(r for r in passing if r.recipe.id == "00a9331933")
     # the cook brings only raw listed foods: the banana is peeled and sliced by the FOON's units
     assert [o.describe() for o in smoothie.brought] == ["yogurt (creamy)", "blueberry (berries)", "mango (halved)"]
@@ -374,15 +374,15 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     salad = next(r for r in passing if r.recipe.id == "033ad64d65")
     (bridge,) = [s for s in salad.steps if s.unit_id is not None]
     assert (bridge.source, bridge.outputs[0].describe()) == ("FOON unit 1296", "bowl containing {salt}")
-    assert sum(len(r.repairs) for r in passing) == 186
-    assert sum("only raw" in x.why for r in passing for x in r.repairs) == 40
-    assert sum(s.change == "repaired" for r in passing for s in r.steps) == 67
+    assert sum(len(r.repairs) for r in passing) == 191
+    assert sum("only raw" in x.why for r in passing for x in r.repairs) == 45
+    assert sum(s.change == "repaired" for r in passing for s in r.steps) == 66
     assert sum(r.dropped for r in passing) == 45
     drops = [x.why for r in passing for x in r.repairs if x.step is None]
     assert (sum("knows no motion" in w for w in drops), sum("never seen" in w for w in drops),
             sum("nothing it takes in" in w for w in drops), sum("it repeats step" in w for w in drops)) == (4, 31, 2, 8)
     brought = [o for r in passing for o in r.brought]
-    assert (len(brought), sum(o.container is not None for o in brought), sum(bool(o.states) for o in brought)) == (65, 0, 65)
+    assert (len(brought), sum(o.container is not None for o in brought), sum(bool(o.states) for o in brought)) == (63, 0, 63)
     assert {r.recipe.id: r.unlisted_foods for r in passing if r.unlisted_foods} == {}
     # the smoothie served into the glass candidate 1 pours it into, which the universal kitchen lacks
     assert smoothie.goal.describe() == "glass containing {banana, yogurt, blueberry, milk, mango}"
@@ -392,6 +392,10 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     assert sum(r.goal.container == "glass" or r.goal.label == "glass" for r in passing) == 13  # of the 14 drinks
     splits = sorted((m.label, m.name) for r in results for m in r.merges if m.reason == "split")
     assert len(splits) == 9 and ("butterthemixtosauce", "sauce") in splits
+    states = {(m.label, m.name) for r in results for m in r.merges if m.reason in ("known state", "unknown state")}
+    assert (len(states), sorted((a, b) for a, b in states if b != "(no state)")) == (47, [
+        ("(milkywhite)", "(white)"), ("(roughlychopped)", "(chopped)"), ("(smallpieces)", "(pieces)"),
+        ("(sugarpowder)", "(powder)"), ("(thickliquid)", "(thick liquid)"), ("(wholeleaf)", "(leaf)")])
     assert ("watercress", "watercres", "spelling") in {(m.label, m.name, m.reason) for m in salad.merges}
 
 

@@ -105,9 +105,9 @@ TOTALS: dict[str, object] = {
     "readable": 64, "candidates passing check": 0, "candidates replaying": 0,
     "best passes check": 0, "best replays": 0, "consolidated passes check": 17, "consolidated bench replay": 17,
     "lab trees": 18, "lab steps": 121, "lab passes check": 0, "lab replays": 0, "lowest share": 0.75,
-    "candidate units": 633, "lab units kept": 537, "lab defects": 167, "lab fewest defects": 2,
-    "lab rules": {"used-unmade": 122, "never-reaches": 23, "unseen-state-change": 10, "unknown-motion": 5, "not-brought": 4,
-                  "from-nothing": 3},
+    "candidate units": 633, "lab units kept": 537, "lab defects": 177, "lab fewest defects": 2,
+    "lab rules": {"used-unmade": 123, "never-reaches": 23, "unseen-state-change": 10, "unknown-motion": 5, "not-brought": 4,
+                  "from-nothing": 3, "unknown-state": 9},
 }
 DOC_LINES = [
     "| best single candidate | 0 | 0 |",
@@ -116,7 +116,7 @@ DOC_LINES = [
     "64 readable of 68; none passes `check` and none the bench's replay.",
     "The lab's merge keeps 537 distinct units of the candidates' 633 units",
     "tree for all 18 recipes",
-    ("121 steps, with 167 `check` defects (`used-unmade` 122, `never-reaches` 23,\n  `unseen-state-change` 10, "
-    "`unknown-motion` 5, `not-brought` 4, `from-nothing` 3). The fewest a tree of it has is 2."),
+    ("121 steps, with 177 `check` defects (`used-unmade` 123, `never-reaches` 23,\n  `unseen-state-change` 10, "
+    "`unknown-motion` 5, `unknown-state` 9, `not-brought` 4, `from-nothing` 3). The fewest a tree of it has is 2."),
     "so 17 of its trees pass where none of the baseline's does",
 ]

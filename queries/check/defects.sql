@@ -7,10 +7,10 @@
 -- column step: the step's number in the tree, from 1 (null: the dish)
 -- column line: the line of the tree's file the step opens on (null: the dish)
 -- column motion: the step's motion (null: the dish)
--- column rule: the rule broken: used-unmade, not-brought, unseen-state-change, unknown-motion, never-reaches or from-nothing
+-- column rule: the rule broken: used-unmade, not-brought, unseen-state-change, unknown-motion, never-reaches, from-nothing or unknown-state
 -- column tree_object_id: the object, numbered for this check (-> check_objects.object_id; not objects.object_id; null: none)
 -- column object_id: the knowledge base's object that is the same object (-> objects.object_id; null: it has none, or no object)
--- column detail: the ingredient (not-brought, never-reaches), the motion (unknown-motion), the change as JSON (unseen-state-change), 'listed' (used-unmade: the recipe lists the food)
+-- column detail: the ingredient (not-brought, never-reaches), the motion (unknown-motion), the change as JSON (unseen-state-change), the state (unknown-state), 'listed' (used-unmade: the recipe lists the food)
 create or replace temp table check_defects as
 with rows as (
     select s.tree, s."number" as step, s.line, s.motion, 'used-unmade' as rule, 1 as rank,
@@ -33,6 +33,11 @@ with rows as (
     select s.tree, s."number", s.line, s.motion, 'from-nothing', 6, d.object_id, o.position, null
     from check_from_nothing d join check_steps s using (unit_id)
     join check_outputs o on o.unit_id = d.unit_id and o.object_id = d.object_id
+    union all
+    select s.tree, s."number", s.line, s.motion, 'unknown-state', 7, d.object_id,
+           i.position, d.state
+    from check_unknown_state d join check_steps s using (unit_id)
+    join check_inputs i on i.unit_id = d.unit_id and i.object_id = d.object_id
     union all
     select d.tree, null, null, null, 'never-reaches', 5, null, l.first_line, d.label
     from check_never_reaches d

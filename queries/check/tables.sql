@@ -68,3 +68,7 @@ create or replace temp table check_kitchen_forms (
     label varchar, -- the food (no ingredients, no utensil)
     state varchar -- a state the kitchen holds it in
 );
+-- One row per state the knowledge base has (foonkb check): some object of its units or of its kitchen is in it; any other state is unknown.
+create or replace temp table check_kb_states (
+    state varchar -- the state
+);
