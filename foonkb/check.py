@@ -17,7 +17,13 @@ the embedded engine there, as ``kb.datalog`` evaluates a user's program:
    evaluated on the knowledge base's units and on the tree's steps alike);
 4. ``unknown-motion``: a motion no unit of the knowledge base does and its motions file does not rate;
 5. ``never-reaches``: a listed ingredient that is neither the dish (what the last step makes) nor in
-   it, however deep in its mixtures.
+   it, however deep in its mixtures;
+6. ``from-nothing``: a step outputs a single food that no input of the step carries (by its label,
+   its ingredients, or what it held earlier) nor anything a unit of the knowledge base turns into it
+   (``rules/transitions.dl``'s ``label_becomes``: egg into egg white);
+7. ``unknown-state``: a step takes in an object no earlier step made and the kitchen does not hold,
+   in a state that no object of the knowledge base's units or kitchen is in and the recipe does not
+   list for its food (``smallpieces``); such an object is not one the cook brings.
 
 The tree is reported as written: labels are not normalised (``cherrytomatoes`` is not ``cherry
 tomato``; that is ``consolidate``'s work), but a defect whose label is spelled like a known one but
@@ -45,8 +51,8 @@ from foonkb.resources import query_text, rules_dir
 if TYPE_CHECKING:
     from foonkb.validate import Kitchen
 
-RULES = ("used-unmade", "not-brought", "unseen-state-change", "unknown-motion", "never-reaches")
-OUTPUTS = ("used_unmade", "not_brought", "unseen_change", "unknown_motion", "never_reaches")
+RULES = ("used-unmade", "not-brought", "unseen-state-change", "unknown-motion", "never-reaches", "from-nothing", "unknown-state")
+OUTPUTS = ("used_unmade", "not_brought", "unseen_change", "unknown_motion", "never_reaches", "from_nothing", "unknown_state")
 
 
 @dataclass(frozen=True)
@@ -95,6 +101,14 @@ def _body(defect: Defect) -> str:
         return f"{shown}: used, but no earlier step makes it, the kitchen does not hold it and the recipe does not list it"
     if defect.rule == "not-brought":
         return f"{shown}: holds {defect.detail}, which no input of the step brings"
+    if defect.rule == "unknown-state":
+        label = defect.object.label if defect.object is not None else ""
+        return (f"{shown}: in state {defect.detail!r}, which no object of the knowledge base is in and the recipe "
+                f"does not list for {label}")
+    if defect.rule == "from-nothing":
+        label = defect.object.label if defect.object is not None else ""
+        return (f"{shown}: made, but no input of the step carries {label} "
+                "nor anything a unit of the knowledge base turns into it")
     if defect.rule == "unseen-state-change":
         change = json.loads(defect.detail or "{}")
         before, after = change.get("from") or "(no state)", change.get("to") or "(no state)"
@@ -168,8 +182,8 @@ def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candid
         "check.dl", con, step="check_steps", unit_input="check_inputs", unit_output="check_outputs",
         object="check_objects", object_state="check_object_states", object_ingredient="check_object_ingredients",
         listed="check_listed", listed_state="check_listed", kitchen="check_kitchen", kitchen_form="check_kitchen_forms",
-        kb_motion="check_kb_motion",
-        kb_transition="check_kb_transition", step_change="check_step_change",
+        kb_motion="check_kb_motion", kb_state="check_kb_states",
+        kb_transition="check_kb_transition", kb_becomes="check_kb_becomes", step_change="check_step_change",
     )
     try:
         for relation in OUTPUTS:
@@ -193,14 +207,16 @@ def check_candidates(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candid
 
 def kb_transition_model(con: duckdb.DuckDBPyConnection) -> None:
     """The knowledge base's own transition model (``rules/transitions.dl`` on its units), kept as
-    the temporary table ``check_kb_transition(label, from, to)``."""
+    the temporary tables ``check_kb_transition(label, from, to)`` and ``check_kb_becomes(from, to)``."""
     kb_transitions = _run("transitions.dl", con)
     try:
         con.execute(f"create or replace temp table check_kb_transition as {kb_transitions.named_select('state_transition')}")
+        con.execute(f"create or replace temp table check_kb_becomes as {kb_transitions.named_select('label_becomes')}")
     finally:
         _drop(con, kb_transitions)
-    comments.apply(con, comments.rules_comments(_rules("transitions.dl"), ["state_transition"], " (foonkb check: on the knowledge base's units)",
-                                                {"state_transition": "check_kb_transition"}))
+    comments.apply(con, comments.rules_comments(_rules("transitions.dl"), ["state_transition", "label_becomes"],
+                                                " (foonkb check: on the knowledge base's units)",
+                                                {"state_transition": "check_kb_transition", "label_becomes": "check_kb_becomes"}))
 
 
 @dataclass(frozen=True)
@@ -212,21 +228,24 @@ class CookBrings:
     listed: dict[str, frozenset[str]]  # label -> the states the recipe lists it in
     processed: frozenset[str]  # states some unit of the knowledge base makes from another state
     forms: frozenset[tuple[str, str]]  # (label, state): the kitchen holds the single food so
+    known: frozenset[str] | None = None  # the states the knowledge base has (None: every state)
 
     @classmethod
     def of(cls, con: duckdb.DuckDBPyConnection, recipe: Recipe, kitchen: Kitchen) -> CookBrings:
         """From the transition model on ``con`` (:func:`kb_transition_model` made it)."""
-        return cls.for_recipe(recipe, processed_states(con), kitchen_forms(kitchen))
+        return cls.for_recipe(recipe, processed_states(con), kitchen_forms(kitchen), known_states(con, kitchen))
 
     @classmethod
-    def for_recipe(cls, recipe: Recipe, processed: frozenset[str], forms: frozenset[tuple[str, str]]) -> CookBrings:
+    def for_recipe(cls, recipe: Recipe, processed: frozenset[str], forms: frozenset[tuple[str, str]],
+                   known: frozenset[str] | None = None) -> CookBrings:
         listed: dict[str, set[str]] = {}
         for i in recipe.ingredients:
             listed.setdefault(i.object, set()).update([i.state] if i.state else [])
-        return cls({k: frozenset(v) for k, v in listed.items()}, processed, forms)
+        return cls({k: frozenset(v) for k, v in listed.items()}, processed, forms, known)
 
     def raw_state(self, label: str, state: str) -> bool:
-        return state in self.listed.get(label, ()) or state not in self.processed or (label, state) in self.forms
+        return (state in self.listed.get(label, ()) or (label, state) in self.forms
+                or (state not in self.processed and (self.known is None or state in self.known)))
 
     def brings(self, obj: FoonObject) -> bool:
         return (obj.label in self.listed and not obj.ingredients and obj.container is None
@@ -236,6 +255,20 @@ class CookBrings:
 def processed_states(con: duckdb.DuckDBPyConnection) -> frozenset[str]:
     """rules/check.dl's ``processed``: the states some unit of the knowledge base makes from another."""
     return frozenset(r[0] for r in con.execute(query_text("check/processed.sql")).fetchall())
+
+
+def known_states(con: duckdb.DuckDBPyConnection, kitchen: Kitchen) -> frozenset[str]:
+    """rules/check.dl's ``kb_state``: every state an object of the knowledge base's units or kitchen is in."""
+    return frozenset(r[0] for r in con.execute(query_text("check/kb_states.sql")).fetchall()) | frozenset(
+        s for o in kitchen.objects for s in o.states)
+
+
+def kb_becomes(con: duckdb.DuckDBPyConnection) -> dict[str, frozenset[str]]:
+    """rules/check.dl's ``kb_becomes``: from -> the foods some unit of the knowledge base turns it into."""
+    found: dict[str, set[str]] = {}
+    for a, b in con.execute(query_text("check/becomes.sql")).fetchall():
+        found.setdefault(a, set()).add(b)
+    return {a: frozenset(b) for a, b in found.items()}
 
 
 def kitchen_forms(kitchen: Kitchen) -> frozenset[tuple[str, str]]:
@@ -320,6 +353,7 @@ def _load_facts(con: duckdb.DuckDBPyConnection, candidates: Sequence[Candidate],
     _insert(con, "check_listed", [("tree", "VARCHAR"), ("label", "VARCHAR"), ("state", "VARCHAR"), ("line", "INTEGER")], listed)
     _insert(con, "check_kitchen", [("object_id", "INTEGER")], [(i,) for i, o in objects.items() if o.key in held])
     _insert(con, "check_kitchen_forms", [("label", "VARCHAR"), ("state", "VARCHAR")], forms)
+    _insert(con, "check_kb_states", [("state", "VARCHAR")], [(x,) for x in sorted(known_states(con, kitchen))])
     return objects
 
 
@@ -330,7 +364,7 @@ def _hints(con: duckdb.DuckDBPyConnection, rows: Sequence[tuple], objects: dict[
     asked: dict[tuple[str, str, str], str] = {}
     for tree, _, _, _, rule, object_id, detail in rows:
         label = objects[object_id].label if object_id is not None else detail
-        if rule != "not-brought" and label:
+        if rule not in ("not-brought", "from-nothing", "unknown-state") and label:
             asked[(tree, rule, label)] = label
     if not asked:
         return {}

@@ -49,9 +49,11 @@ from foonkb.check import (
     CookBrings,
     _insert,
     check_candidates,
+    kb_becomes,
     kb_object_ids,
     kb_transition_model,
     kitchen_forms,
+    known_states,
     processed_states,
     read_candidate,
 )
@@ -94,7 +96,7 @@ class Merge:
     label: str  # as a candidate writes it
     name: str  # the name it is read as
     state: str | None  # a state word glued to the name (liquidwater: liquid)
-    reason: str  # exact, spelling, state, split, empty
+    reason: str  # exact, spelling, state, split, empty, known state, unknown state ("(state)" labels)
     words: str | None = None  # split: the known words the label is glued from
 
     def describe(self) -> str:
@@ -104,6 +106,9 @@ class Merge:
             "state": f"a state word glued to the name (state {self.state})",
             "split": f"the words '{self.words}' glued together, whose last word(s) name {self.name}",
             "empty": "a utensil said to be empty is the bare utensil",
+            "known state": "a state the knowledge base does not have, read as the known state it spells or ends with",
+            "unknown state": ("a state no object of the knowledge base is in and the recipe does not list, "
+                              "read as no state"),
         }[self.reason]
         return f"{self.label} -> {self.name}: {why}"
 
@@ -492,6 +497,8 @@ class Consolidator:
         self.cost = self._costs(motion_cost)
         kb_transition_model(con)  # what the cook brings, and check's unseen state changes
         self._processed, self._forms = processed_states(con), kitchen_forms(self.kitchen)
+        self._becomes = kb_becomes(con)
+        self._known = known_states(con, self.kitchen)
         con.execute(query_text("adapt/setup.sql"))
         con.execute(query_text("consolidate/tables.sql"))
         comments.apply(con, comments.schema_comments(query_text("consolidate/tables.sql")))
@@ -662,8 +669,24 @@ class Consolidator:
             case.merges.setdefault(f"{obj.label} (empty)", Merge(f"{obj.label} (empty)", label, None, "empty"))
             states = []
         states = [s for s in states if s != label]  # grinder (grinder)
+        states = [t for t in (self._state(case, label, x) for x in states) if t]
         ingredients = tuple(dict.fromkeys(name(x) for x in obj.ingredients))
         return FoonObject(label, tuple(dict.fromkeys(states)), ingredients, name(obj.container) if obj.container else None)
+
+    def _state(self, case: _Case, label: str, state: str) -> str | None:
+        """A state the knowledge base has, as written; an unknown one (check's ``unknown-state``)
+        read as the known state it spells but for case and spaces (``Liquid``) or ends with
+        (``roughlychopped``: chopped), else as no state; each reading a merge ``(state)``."""
+        listed = {i.state for i in case.recipe.ingredients if i.object == label and i.state}
+        if state in self._known or state in listed:
+            return state
+        squashed = state.lower().replace(" ", "")
+        found = sorted((k for k in self._known if k.replace(" ", "") == squashed), key=len) or sorted(
+            (k for k in self._known if len(k) >= 4 and squashed.endswith(k.replace(" ", ""))), key=lambda k: (-len(k), k))
+        name = found[0] if found else None
+        reason = "known state" if name else "unknown state"
+        case.merges.setdefault(f"({state})", Merge(f"({state})", f"({name})" if name else "(no state)", None, reason))
+        return name
 
     # ---- building a tree on a backbone -------------------------------------------------------
 
@@ -688,7 +711,7 @@ class Consolidator:
             available.add(obj.key)
             latest.setdefault(obj.label, obj)
 
-        cook = CookBrings.for_recipe(case.recipe, self._processed, self._forms)
+        cook = CookBrings.for_recipe(case.recipe, self._processed, self._forms, self._known)
 
         def broughtable(obj: FoonObject) -> bool:
             return cook.brings(obj)
@@ -803,6 +826,29 @@ class Consolidator:
                     changes.append(f"{new.describe()} for {obj.describe()}")
                     obj = new
                 outputs.append(obj)
+            carried = brings_of(inputs, [])
+            for k, obj in enumerate(outputs):  # check's from-nothing: a food no input carries nor becomes
+                if obj.label in utensils or obj.ingredients or obj.label in carried or any(
+                        obj.label in self._becomes.get(a, ()) for a in carried):
+                    continue
+                if obj.label in listed:
+                    extra = latest.get(obj.label) if latest.get(obj.label) is not None and latest[obj.label].key in available else None
+                    if extra is None:
+                        extra = FoonObject(obj.label, (listed[obj.label].state,) if listed[obj.label].state else ())
+                        bring(extra)
+                    inputs.append(extra)
+                    carried |= brings_of([extra], [])
+                    build.repairs.append(Repair(number(), f"adds {extra.describe()} as an input",
+                                                f"the step makes {obj.describe()}, and no input carries {obj.label}"))
+                    changes.append(f"added input {extra.describe()}")
+                else:
+                    build.repairs.append(Repair(number(), f"drops the output {obj.describe()}",
+                                                f"no input of the step carries {obj.label} nor anything the knowledge base "
+                                                "turns into it, and the recipe does not list it"))
+                    changes.append(f"dropped output {obj.describe()}")
+                    build.dropped.append(obj.label)
+                    outputs[k] = None  # type: ignore[call-overload]
+            outputs = [o for o in outputs if o is not None]
             brings = brings_of(inputs, outputs)
             for k, obj in enumerate(outputs):
                 keep = []
@@ -874,8 +920,21 @@ class Consolidator:
         bare = FoonObject(vessel)
         held = bare.key in self.kitchen.keys
         served = FoonObject(vessel, (), goal.ingredients) if goal.label in utensils else replace(goal, container=vessel)
-        who = ", ".join(str(u.origin.candidate) for u in offered[vessel])
+        who = ", ".join(dict.fromkeys(str(u.origin.candidate) for u in offered[vessel]))
         said = f"the dish of candidate(s) {who} is in {vessel}, and instruction {named[vessel]} says so"
+        already = [n for n, s in enumerate(build.steps) if served.key in {o.key for o in s.outputs}]
+        if already:  # a step already serves the dish so: it is made the last step, and none is added
+            k = already[-1]
+            if any(served.key in {o.key for o in s.inputs} for s in build.steps[k + 1:]):
+                return  # a later step takes the served dish in: the tree goes on from it
+            if k != len(build.steps) - 1:
+                build.steps.append(build.steps.pop(k))
+                moved = {k + 1: len(build.steps)} | {n: n - 1 for n in range(k + 2, len(build.steps) + 1)}
+                build.repairs = [replace(r, step=moved.get(r.step, r.step)) if r.step is not None else r for r in build.repairs]
+                build.repairs.append(Repair(len(build.steps), f"makes the step serving {served.describe()} the last",
+                                            f"{said}; the step already serves the dish into {vessel}, so none is added"))
+            build.goal = served
+            return
         why = said + ("" if held else f"; the knowledge base's kitchen holds no {vessel}, so the step takes none in")
         build.steps.append(ConsolidatedStep(unit.motion, (goal, bare) if held else (goal,), (served,), None,
                                             tuple(sorted({u.origin.candidate for u in offered[vessel]})), "added",
