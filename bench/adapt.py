@@ -5,7 +5,7 @@ many recipes name an ingredient no label of the knowledge base matches (the ceil
 without a word-vector model), and the median wall time of adapting all 960 in one process, trees
 planned afresh each run (target: under 60 s; at least 90% of recipes replaying and covering).
 
-    python bench/adapt.py [--repeat 3] [--strategy fewest-units]
+    python bench/adapt.py [--repeat 3] [--strategy fewest-units] [--design skeleton|edit]
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ from timing import median_seconds
 import foonkb
 from foonkb.adapt import MISSING, SUMMARY_COLUMNS, Adapter, summarise, summary_rows
 from foonkb.plan import Planner
+from foonkb.strategies import ADAPT_DESIGNS, DEFAULT_ADAPT_DESIGN
 from foonkb.tables import markdown_table
 from foonkb.validate import kitchen_from_database
 
@@ -34,6 +35,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--strategy", default="fewest-units")
+    parser.add_argument(
+        "--design", default=DEFAULT_ADAPT_DESIGN, choices=ADAPT_DESIGNS, help="how adapt makes a tree (adapt --design)"
+    )
     args = parser.parse_args()
     recipes = [read_recipe(p) for p in recipe_paths(SHARED / "recipe1m" / t for t in TYPES)]
     with tempfile.TemporaryDirectory() as tmp:
@@ -45,12 +49,12 @@ def main() -> None:
             results = []
 
             def run() -> None:
-                adapter = Adapter(con, Planner(con), kitchen_from_database(con), args.strategy)
+                adapter = Adapter(con, Planner(con), kitchen_from_database(con), args.strategy, design=args.design)
                 results[:] = adapter.adapt_many(recipes)
 
             seconds = median_seconds(run, args.repeat)
             labels = con.execute("select count(distinct label) from objects").fetchall()[0][0]
-    print(f"{len(recipes)} recipes, strategy {args.strategy}")
+    print(f"{len(recipes)} recipes, strategy {args.strategy}, design {args.design}")
     print(markdown_table(SUMMARY_COLUMNS, summary_rows(summarise(results))), end="")
     unmatched = sum(
         1 for a in results if any(m.how == MISSING and m.note.startswith("no object") for m in a.mappings)

@@ -10,7 +10,7 @@ food, with no added ingredient needing 5 or more added steps, the substitute pai
 standing in, and how many are utensils), coverage and replay, what the cook brings (and the
 trees with a step cloned by analogy), and the wall time of all 960.
 
-    python bench/adapt_quality.py [--pairs 20] [--strategy fewest-units] [--design edit|skeleton] [--recipe1m-only]
+    python bench/adapt_quality.py [--pairs 20] [--strategy fewest-units] [--design skeleton|edit] [--recipe1m-only]
 """
 
 from __future__ import annotations
@@ -42,6 +42,7 @@ from foonkb.quality import (
     motion_ceiling,
     motion_jaccard,
 )
+from foonkb.strategies import ADAPT_DESIGNS, DEFAULT_ADAPT_DESIGN
 from foonkb.validate import kitchen_from_database, read_tree
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
@@ -56,7 +57,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--pairs", type=int, default=20, help="how many substitute pairs to print")
     parser.add_argument("--strategy", default="fewest-units")
-    parser.add_argument("--design", default="edit", choices=("edit", "skeleton"), help="how adapt makes a tree (adapt --design)")
+    parser.add_argument(
+        "--design", default=DEFAULT_ADAPT_DESIGN, choices=ADAPT_DESIGNS, help="how adapt makes a tree (adapt --design)"
+    )
     parser.add_argument("--leave-one-out-only", action="store_true", help="only the lab recipes held out, one by one")
     parser.add_argument("--recipe1m-only", action="store_true", help="only the 960 Recipe1M recipes")
     parser.add_argument("--limit", type=int, help="hold out only the first N lab recipes")
@@ -83,7 +86,7 @@ def recipe1m(args: argparse.Namespace) -> None:
         measuring = time.perf_counter() - started
         qualities = measure_all(adapter, results)
     n = len(qualities)
-    print(f"{n} recipes, strategy {args.strategy}, adapted in {seconds:.2f} s (target: under 60 s); "
+    print(f"{n} recipes, strategy {args.strategy}, design {args.design}, adapted in {seconds:.2f} s (target: under 60 s); "
           f"the cook's measures (rules/cook.dl) in {measuring:.2f} s")
     for line in report_lines(cook, args.pairs):
         print(line)
@@ -121,7 +124,7 @@ def recipe1m(args: argparse.Namespace) -> None:
     print("most frequent foreign foods (trees): " + ", ".join(f"{f} {c}" for f, c in foreign.most_common(12)))
 
 
-def leave_one_out(strategy: str, limit: int | None, design: str = "edit") -> None:
+def leave_one_out(strategy: str, limit: int | None, design: str = DEFAULT_ADAPT_DESIGN) -> None:
     """Each lab recipe of subgraphs/json held out: the others loaded (with universal-2022's
     kitchen, utensils, categories and default ingredients), the recipe adapted back from its raw
     ingredients and dish type, and compared with its true tree; the reference dish's own tree,

@@ -354,8 +354,8 @@ class KnowledgeBase:
         ``cook_brings=False`` (``--kitchen-only``): an ingredient the kitchen cannot have is missing,
         never brought by the cook (``.brought``). ``level`` (1, 2, 3): FOON's level of detail an
         ingredient must be matched at for a tree to cover (``.detail`` is the level reached).
-        ``design`` (``--design``): ``"edit"``, the reference dish's tree edited forward, or
-        ``"skeleton"``, the recipe's own ingredients on a dish skeleton (:mod:`foonkb.compose`)."""
+        ``design`` (``--design``): ``"skeleton"`` (the default), the recipe's own ingredients on a
+        dish skeleton (:mod:`foonkb.compose`), or ``"edit"``, the reference dish's tree edited forward."""
         from foonkb.adapt import Adapter, adapt_recipes
 
         if isinstance(max_added_steps, bool) or not isinstance(max_added_steps, int) or max_added_steps < 0:

@@ -948,8 +948,9 @@ ADAPT_FORMATS = {"foon": ".txt", "json": ".json", "html": ".html"}
 )
 @click.option(
     "--design", type=click.Choice(ADAPT_DESIGNS), default=DEFAULT_ADAPT_DESIGN, show_default=True,
-    help="edit: the reference dish's tree edited forward; skeleton: the recipe's own ingredients, "
-    "prepared, joined on the reference's vessel line (combine, heat) by role (foonkb/compose.py).",
+    help="skeleton (the default): the recipe's own ingredients, prepared, joined on the reference's vessel "
+    "line (combine, heat) by role (foonkb/compose.py); edit (the default before): the reference dish's tree "
+    "edited forward.",
 )
 @reports_errors
 def adapt(
@@ -969,11 +970,12 @@ def adapt(
 
     A recipe is a JSON file {"id", "type", "ingredients": [{"object", "state"}]}; a folder is
     searched for them. For each, the dish of its type whose ingredients match the recipe's best is
-    the reference; its tree is planned, the recipe's ingredients are mapped onto it (in the tree,
-    a substitute of the same kind of food with its reason, added from the kitchen or with the few
-    steps that make it, else brought by the cook and prepared by analogy, or missing), ingredients
-    the recipe does not list are dropped, and the adapted tree is replayed from the kitchen and
-    what the cook brings (listed in the output). Needs a knowledge
+    the reference. By default (--design skeleton) the tree is composed of the recipe's own
+    ingredients (each from the kitchen, a substitute of the same kind of food with its reason, or
+    brought by the cook), each prepared to its listed state and joined by its role on the
+    reference's vessel line (combine, heat); with --design edit the reference's tree is planned,
+    the ingredients are mapped onto it and the food it does not list is dropped. Either tree is
+    replayed from the kitchen and what the cook brings (listed in the output). Needs a knowledge
     base loaded with its dish categories (recipe_category.json) and derived. Exit status: 0 when
     every adapted tree replays from the kitchen, 1 otherwise (the trees are written all the same).
     """

@@ -26,10 +26,10 @@ DEFAULT_TIME_LIMIT = 10.0  # seconds per goal for the optimal strategies
 # foonkb adapt: the strategy that plans the reference dish and the added ingredients, and the
 # Jaro-Winkler similarity at which two labels that differ are taken as the same thing.
 DEFAULT_ADAPT_STRATEGY = "fewest-units"
-# How adapt makes a tree (adapt --design, foonkb.compose): "edit", the reference dish's tree edited
-# forward; "skeleton", the recipe's own ingredients prepared and joined on a dish skeleton.
+# How adapt makes a tree (adapt --design, foonkb.compose): "skeleton" (the default), the recipe's own
+# ingredients prepared and joined on a dish skeleton; "edit", the reference dish's tree edited forward.
 ADAPT_DESIGNS = ("edit", "skeleton")
-DEFAULT_ADAPT_DESIGN = "edit"
+DEFAULT_ADAPT_DESIGN = "skeleton"
 DEFAULT_THRESHOLD = 0.9
 # At most this many steps make an ingredient added to an adapted dish (adapt --max-added-steps):
 # 5 or more is a detour no cook takes for one ingredient (issue 21).

@@ -180,14 +180,14 @@ def adapter(kb_path):
 
     con = duckdb.connect(str(kb_path), read_only=True)
     planner = Planner(con)
-    yield Adapter(con, planner, kitchen_from_database(con))
+    yield Adapter(con, planner, kitchen_from_database(con), design="edit")
     con.close()
 
 
 @pytest.fixture(scope="module")
 def kitchen_only(adapter):
     """An adapter that never assumes the cook brings anything (``adapt --kitchen-only``)."""
-    return Adapter(adapter.con, adapter.planner, adapter.kitchen, cook_brings=False)
+    return Adapter(adapter.con, adapter.planner, adapter.kitchen, cook_brings=False, design="edit")
 
 
 def recipe(*ingredients: tuple[str, str | None], kind: str = "omelette") -> Recipe:
@@ -239,7 +239,7 @@ def test_the_kitchens_own_object_stands_in_when_the_listed_state_is_not_cheap(ad
     # Nothing makes a pureed tomato; and with no step allowed, not even a chopped one: the
     # kitchen's whole tomato is added as it is (the recipe's state is a preference).
     for state, bound in (("pureed", 4), ("chopped", 0)):
-        bounded = Adapter(adapter.con, adapter.planner, adapter.kitchen, max_added_steps=bound)
+        bounded = Adapter(adapter.con, adapter.planner, adapter.kitchen, max_added_steps=bound, design="edit")
         result = bounded.adapt(recipe(("egg", "cracked"), ("tomato", state)))
         tomato = next(m for m in result.mappings if m.ingredient.object == "tomato")
         assert (tomato.how, tomato.state_listed, tomato.form) == (ADDED, False, "kitchen")
@@ -272,7 +272,7 @@ def test_an_ingredient_the_kitchen_lacks_is_made_only_from_the_recipes_own_food(
 
 
 def test_an_ingredient_needing_more_steps_than_the_bound_is_missing(adapter):
-    bounded = Adapter(adapter.con, adapter.planner, adapter.kitchen, max_added_steps=1, cook_brings=False)
+    bounded = Adapter(adapter.con, adapter.planner, adapter.kitchen, max_added_steps=1, cook_brings=False, design="edit")
     result = bounded.adapt(recipe(("egg", "cracked"), ("tomato", "whole"), ("tomato sauce", "blended")))
     sauce = next(m for m in result.mappings if m.ingredient.object == "tomato sauce")
     # (a tree is at least as long as its object is deep: a deeper one is not even planned)
@@ -431,7 +431,9 @@ def test_adapt_writes_a_tree_that_load_append_learns_and_plan_then_plans(run, kb
     # Learnt: appended, derived again, and planned as a goal of its own.
     assert run("load", "--append", tree, "--db", db).exit_code == 0
     assert run("derive", "--db", db).exit_code == 0
-    goal = json.dumps({"label": "omelette", "states": ["cooked"], "ingredients": ["egg", "tomato"], "container": "pan"})
+    # The composed dish, named by the recipe's type: the cooked egg moved into the bowl, where the
+    # tomato joins it (omelet is no type rules/cook_term.facts says must be cooked).
+    goal = json.dumps({"label": "omelet", "states": ["cooked"], "ingredients": ["egg", "tomato"], "container": "bowl"})
     planned = run("plan", goal, "--db", db, "-s", "fewest-units")
     assert planned.exit_code == 0, planned.output
     assert "6 units" in planned.output and "replays from the kitchen" in planned.output
@@ -445,12 +447,17 @@ def test_json_output_explains_the_choice_the_mapping_and_the_verdict(run, kb_pat
     assert result.exit_code == 0
     data = json.loads(result.stdout)
     assert data["dish"]["matches"] == [{"ingredient": "eggs", "dish_ingredient": "egg", "kind": "plural", "score": 1.0}]
-    assert data["ingredients"][0]["how"] == IN_TREE and data["dropped"] == ["salt"]
+    # The default design composes the tree of the recipe's own food: the egg is added, and the
+    # reference's salt never enters, so nothing is dropped (--design edit: in tree, salt dropped).
+    assert data["ingredients"][0]["how"] == ADDED and data["dropped"] == []
     assert data["verdict"] == {
         "replays": True, "covers": True, "covers_as_listed": True, "level": 3, "level_asked": 1, "missing": [],
         "not_reaching_the_dish": [], "first_failing_step": None,
     }
-    assert [s["change"] for s in data["steps"]][-1] == "adapted"
+    assert [s["change"] for s in data["steps"]] == ["added"] * 3
+    edited = json.loads(run("adapt", path, "--db", kb_path, "-f", "json", "--design", "edit").stdout)
+    assert edited["ingredients"][0]["how"] == IN_TREE and edited["dropped"] == ["salt"]
+    assert [s["change"] for s in edited["steps"]][-1] == "adapted"
 
 
 @pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
@@ -461,11 +468,17 @@ def test_a_folder_writes_one_file_per_recipe_and_the_summary(run, kb_path, tmp_p
     write_recipe(recipes, "b.json", {"id": "b", "type": "omelette", "ingredients": [{"object": "quinoa", "state": "cooked"}]})
     out = tmp_path / "out"
     result = run("adapt", recipes, "--db", kb_path, "-o", out)
-    assert result.exit_code == 0, result.output
+    # Quinoa, b's only ingredient, cannot be had: the composed design makes no tree of nothing
+    # (b.txt says so), and the exit status is 1 (--design edit: the reference's tree, exit 0).
+    assert result.exit_code == 1, result.output
     assert sorted(p.name for p in out.iterdir()) == ["a.txt", "b.txt", "recipes.csv", "summary.csv"]
+    assert "# verdict: no tree" in (out / "b.txt").read_text()
     import duckdb
 
     rows = duckdb.sql(f"select type, recipes, trees, replaying, covering from read_csv('{out / 'summary.csv'}')").fetchall()
+    assert rows == [("omelette", 2, 1, 1, 1), ("all", 2, 1, 1, 1)]
+    assert run("adapt", recipes, "--db", kb_path, "-o", tmp_path / "edited", "--design", "edit").exit_code == 0
+    rows = duckdb.sql(f"select type, recipes, trees, replaying, covering from read_csv('{tmp_path / 'edited' / 'summary.csv'}')").fetchall()
     assert rows == [("omelette", 2, 2, 2, 1), ("all", 2, 2, 2, 1)]
 
 
@@ -563,7 +576,10 @@ def test_the_api_adapts_like_the_command(kb_path, tmp_path):
     path = write_recipe(tmp_path, "r.json", {"id": "r", "type": "omelette", "ingredients": [{"object": "egg", "state": "cracked"}]})
     with foonkb.connect(kb_path, read_only=True) as kb:
         (adaptation,) = kb.adapt(path)
-    assert adaptation.replays and adaptation.dish.dish.label == "omelette" and adaptation.dropped == ("salt",)
+        (edited,) = kb.adapt(path, design="edit")
+    # The default design never takes the reference's salt in; the edit design drops it.
+    assert adaptation.replays and adaptation.dish.dish.label == "omelette" and adaptation.dropped == ()
+    assert adaptation.design == "skeleton" and edited.design == "edit" and edited.dropped == ("salt",)
 
 
 @pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
@@ -578,7 +594,8 @@ def test_report_gets_a_section_on_adapted_recipes(run, kb_path, tmp_path):
     assert result.exit_code == 0, result.output
     text = (out / "report.md").read_text()
     section = text[text.index("## Adapted recipes"):]
-    assert "| omelette |       2 |     2 |         2 |        1 |" in section
+    # The default design: no tree for b, whose only ingredient (quinoa) cannot be had.
+    assert "| omelette |       2 |     1 |         1 |        1 |" in section
     assert (out / "adapted_recipes.png").stat().st_size > 0
 
 
@@ -744,14 +761,14 @@ def test_coverage_is_judged_at_foons_levels_of_detail(adapter):
     state = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("tomato", "pureed")))
     assert [a.detail for a in (exact, kind, state)] == [3, 2, 1]
     assert kind.verdict == "replays, covers at level 2 (the label and states)"
-    strict = Adapter(adapter.con, adapter.planner, adapter.kitchen, level=3)
+    strict = Adapter(adapter.con, adapter.planner, adapter.kitchen, level=3, design="edit")
     judged = [strict.adapt(a.recipe) for a in (exact, kind, state)]
     assert [a.covers for a in judged] == [True, False, False]
     assert judged[1].verdict == "replays, does not cover at level 3 (covers at level 2)"
     assert judged[1].steps == kind.steps  # the level judges the tree; it does not change it
-    assert Adapter(adapter.con, adapter.planner, adapter.kitchen, level=2).adapt(state.recipe).covers is False
+    assert Adapter(adapter.con, adapter.planner, adapter.kitchen, level=2, design="edit").adapt(state.recipe).covers is False
     with pytest.raises(foonkb.FoonkbError, match="level: one of 1, 2, 3"):
-        Adapter(adapter.con, adapter.planner, adapter.kitchen, level=4)
+        Adapter(adapter.con, adapter.planner, adapter.kitchen, level=4, design="edit")
 
 
 @pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
@@ -787,9 +804,11 @@ def test_validate_replays_an_adapted_tree_with_what_the_cook_brings(run, kb_path
     assert run("adapt", path, "--db", kb_path, "-o", tree).exit_code == 0
     assert run("adapt", path, "--db", kb_path, "-f", "json", "-o", answer).exit_code == 0
     alone = run("validate", tree, "--db", kb_path)
-    assert alone.exit_code == 1 and "step 1 of 5 (chop) cannot run" in alone.output and "eggplant (whole)" in alone.output
+    # The composed tree (the default design): the egg cracked, the eggplant chopped, each put into
+    # the bowl, mixed, moved to the pan and cooked (--design edit: 5 steps, chop first).
+    assert alone.exit_code == 1 and "step 2 of 7 (chop) cannot run" in alone.output and "eggplant (whole)" in alone.output
     brought = run("validate", tree, "--db", kb_path, "--bring", answer)
-    assert brought.exit_code == 0 and "all 5 steps run in order from the kitchen" in brought.output
+    assert brought.exit_code == 0 and "all 7 steps run in order from the kitchen" in brought.output
     objects = tmp_path / "objects.json"
     objects.write_text(json.dumps([{"label": "eggplant", "states": ["whole"]}]))
     assert run("validate", tree, "--db", kb_path, "--bring", objects).exit_code == 0
@@ -837,7 +856,7 @@ def test_another_kind_in_the_tree_stands_in_only_when_the_ingredient_itself_cann
     assert [s.motion for s in result.steps] == ["crush", "crack", "heat", "mix", "cook"]
     assert result.goal is not None and result.goal.ingredients == ("egg", "sea salt")
     assert result.replays and result.covers and result.covers_as_listed
-    bounded = Adapter(adapter.con, adapter.planner, adapter.kitchen, max_added_steps=0)
+    bounded = Adapter(adapter.con, adapter.planner, adapter.kitchen, max_added_steps=0, design="edit")
     for state in ("granulated", "flaked"):  # flaked: a state nothing has, of salt or sea salt
         other = bounded.adapt(recipe(("egg", "cracked"), ("sea salt", state)))
         sea = next(m for m in other.mappings if m.ingredient.object == "sea salt")

@@ -180,7 +180,7 @@ def adapter(tmp_path_factory):
     kb = foonkb.connect(path)
     kb.load(folder)
     kb.derive()
-    yield Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con))
+    yield Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="edit")
     kb.close()
 
 

@@ -192,7 +192,7 @@ def test_the_cook_measures_of_the_960_recipes(tmp_path):
     with foonkb.connect(tmp_path / "u22.duckdb") as kb:
         kb.load(FOON / "universal-2022")
         kb.derive()
-        adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con))
+        adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="edit")
         measures = measure_trees(adapter.adapt_many(recipes), adapter.not_food)
     s = summarise(measures)
     assert (s.trees, s.replaying) == (960, 960)

@@ -80,7 +80,7 @@ def _adapter(folder: Path, foon: str, kitchen: list[dict], utensils: str, catego
     kb = foonkb.connect(folder / "kb.duckdb")
     kb.load(folder)
     kb.derive()
-    return kb, Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con))
+    return kb, Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="edit")
 
 
 @pytest.fixture(scope="module")

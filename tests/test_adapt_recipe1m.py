@@ -28,7 +28,7 @@ def adapted(tmp_path_factory):
     kb.load(FOON / "universal-2022")
     kb.derive()
     recipes = [read_recipe(p) for p in recipe_paths(FOON / "recipe1m" / t for t in TYPES)]
-    adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con))
+    adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="edit")
     yield kb, adapter.adapt_many(recipes)
     kb.close()
 
@@ -86,7 +86,7 @@ def test_the_quality_docs_adapt_states(adapted):
     kb, results = adapted
     from foonkb.quality import measure_all
 
-    qualities = measure_all(Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con)), results)
+    qualities = measure_all(Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="edit"), results)
     assert sum(not q.foreign for q in qualities) == 960
     assert sum(len(q.foreign) >= 3 for q in qualities) == 0
     assert sum(not q.has_detour for q in qualities) == 960
@@ -139,7 +139,7 @@ def test_coverage_is_what_the_tree_shows(adapted):
     one that does not cover has a missing ingredient, one whose object no step holds, or one
     that never reaches the dish (foonkb.adapt.dish_holds, as rules/cook.dl measures it)."""
     kb, results = adapted
-    not_food = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con)).not_food
+    not_food = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="edit").not_food
     for adaptation in results:
         objects = {(o.label, frozenset(o.states)) for s in adaptation.steps for o in s.inputs + s.outputs}
         shown = [

@@ -135,32 +135,51 @@ def test_an_adapted_tree_gives_the_kbs_ids_and_null_for_new_objects(run, tmp_pat
     db = tmp_path / "u22.duckdb"
     assert run("load", str(FOON / "universal-2022"), "--db", str(db)).exit_code == 0
     assert run("derive", "--db", str(db)).exit_code == 0
-    out = tmp_path / "salad.json"
-    result = run("adapt", str(FOON / "recipe1m" / "test" / "00a7b36a48.json"), "--db", str(db), "-f", "json", "-o", str(out))
-    assert result.exit_code == 0, result.output
-    document = json.loads(out.read_text())
-    con = duckdb.connect(str(db), read_only=True)
-    try:
-        nodes = _nodes(document) + [document["goal"], document["dish"]["object"]]
-        nodes += [m["stands_for_it"] for m in document["ingredients"] if m["stands_for_it"]] + document["brought"]
-        new = [n for n in nodes if n["object_id"] is None]
-        held = [n for n in nodes if n["object_id"] is not None]
-        assert all(_text_of(con, n["object_id"]) == _describe(n) for n in held)
-        # null: the knowledge base holds no such object (the ingredients put in the salad bowl, the adapted salad)
-        texts = {t for (t,) in con.execute("select text from object_text").fetchall()}
-        assert new and all(_describe(n) not in texts for n in new)
-        assert document["goal"]["object_id"] is None
-        assert document["dish"]["object"]["object_id"] == document["dish"]["object_id"] == 4194
-        assert sorted({_describe(n) for n in new}) == [
+    # null: the knowledge base holds no such object. The default design composes the salad of the
+    # recipe's own food: the noodle boiled in a pot, then each ingredient joining it in the salad
+    # bowl, each step making a mixture the knowledge base does not hold. The edit design (--design
+    # edit): the ingredients put in the reference's salad bowl, and the adapted salad.
+    expected = {
+        "skeleton": [
+            "salad (boiling) containing {noodle, salad dressing, corn, green bean, cheddar, cilantro} in [salad bowl]",
+            "salad (boiling) containing {noodle, salad dressing, corn, green bean, cheddar} in [salad bowl]",
+            "salad (boiling) containing {noodle, salad dressing, corn, green bean} in [salad bowl]",
+            "salad (boiling) containing {noodle, salad dressing, corn} in [salad bowl]",
+            "salad (boiling) containing {noodle, salad dressing} in [salad bowl]",
+            "salad (boiling) containing {noodle} in [pot]",
+            "salad (boiling) containing {noodle} in [salad bowl]",
+            "salad (mixed) containing {noodle, salad dressing, corn, green bean, cheddar, cilantro} in [salad bowl]",
+            "salad containing {noodle} in [pot]",
+        ],
+        "edit": [
             "cheddar (grated) in [salad bowl]",
             "cilantro (chopped) in [salad bowl]",
             "corn (whole) in [salad bowl]",
             "green bean (whole) in [salad bowl]",
             "noodle (uncooked) in [salad bowl]",
             "salad (mixed) containing {cheddar, cilantro, corn, green bean, noodle, salad dressing} in [salad bowl]",
-        ]
-    finally:
-        con.close()
+        ],
+    }
+    for design, new_objects in expected.items():
+        out = tmp_path / f"salad-{design}.json"
+        recipe = str(FOON / "recipe1m" / "test" / "00a7b36a48.json")
+        result = run("adapt", recipe, "--db", str(db), "-f", "json", "-o", str(out), "--design", design)
+        assert result.exit_code == 0, result.output
+        document = json.loads(out.read_text())
+        con = duckdb.connect(str(db), read_only=True)
+        try:
+            nodes = _nodes(document) + [document["goal"], document["dish"]["object"]]
+            nodes += [m["stands_for_it"] for m in document["ingredients"] if m["stands_for_it"]] + document["brought"]
+            new = [n for n in nodes if n["object_id"] is None]
+            held = [n for n in nodes if n["object_id"] is not None]
+            assert all(_text_of(con, n["object_id"]) == _describe(n) for n in held)
+            texts = {t for (t,) in con.execute("select text from object_text").fetchall()}
+            assert new and all(_describe(n) not in texts for n in new)
+            assert document["goal"]["object_id"] is None
+            assert document["dish"]["object"]["object_id"] == document["dish"]["object_id"] == 4194
+            assert sorted({_describe(n) for n in new}) == new_objects, design
+        finally:
+            con.close()
 
 
 @pytest.mark.slow
