@@ -256,6 +256,9 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert (s.uncracked, s.unlisted, s.not_reaching, s.non_vessel) == (0, 0, 0, 0)
     everything = summarise_types(results)[-1]
     assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 11)
+    # docs/adapt.md: 89 recipes name an ingredient neither the FOON nor WordNet's food nouns know
+    # (the same 89 as the edit design's, tests/test_adapt_recipe1m.py).
+    assert sum(1 for a in results if a.missing) == 89
     # The three trees the README reads as a cook would: a soup, a cake, a salad.
     by_id = {a.recipe.id: a for a in results}
     assert [s.motion for s in by_id["04745dea7e"].steps] == ["chop"] + ["pour"] * 6 + ["cook and stir", "pour"]
