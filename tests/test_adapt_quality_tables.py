@@ -53,7 +53,7 @@ def test_the_cook_measures_table_is_the_benchmarks(tmp_path):
     with foonkb.connect(tmp_path / "u22.duckdb") as kb:
         kb.load(FOON / "universal-2022")
         kb.derive()
-        adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con))
+        adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="edit")
         s = summarise(measure_trees(adapter.adapt_many(recipes), adapter.not_food, senses=adapter.senses))
     now = {name: _number(cells[1]) for name, cells in _table("measure (960 Recipe1M trees").items()}
     assert now == {
@@ -76,7 +76,7 @@ def test_the_leave_one_out_table_is_the_benchmarks():
     assert spec is not None and spec.loader is not None
     bench = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(bench)
-    f = bench.leave_one_out("fewest-units", None)
+    f = bench.leave_one_out("fewest-units", None, design="edit")
     table = _table("measure (107 recipes held out)")
     assert f["held out"] == 107
     stated = {
