@@ -1,7 +1,7 @@
 """A cook's measures of adapted task trees (issue 44, item 7): rules/cook.dl over the trees.
 
 Replay proves a tree runs; these say whether a cook would serve what it makes. Each tree of an
-:class:`foonkb.adapt.Adaptation` becomes facts (its steps, their objects, the recipe's listed
+:class:`foonkb.adapt_model.Adaptation` becomes facts (its steps, their objects, the recipe's listed
 ingredients and what stands for each), and ``rules/cook.dl``, evaluated by the embedded Datalog
 engine, derives the defects from the hand-listed classes of ``rules/cook_term.facts`` (motion
 classes, food roles, cut and cooked states, vessels and non-vessels, the pantry):
@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import duckdb
 
-from foonkb.adapt import (
+from foonkb.adapt_model import (
     IN_TREE,
     LEFT_OUT,
     MISSING,

@@ -348,7 +348,7 @@ class KnowledgeBase:
         design: str = DEFAULT_ADAPT_DESIGN,
     ):  # type: ignore[no-untyped-def]
         """Adapted task trees for recipe files or folders (``foonkb adapt``): a list of
-        :class:`foonkb.adapt.Adaptation` (``.steps``, ``.mappings`` with each substitute's
+        :class:`foonkb.adapt_model.Adaptation` (``.steps``, ``.mappings`` with each substitute's
         ``.reason``, ``.replays``, ``.covers``, ``.text()``); :func:`foonkb.adapt.summarise` makes
         the per-type table, :func:`foonkb.quality.measure` says whether a cook would accept a tree.
         ``cook_brings=False`` (``--kitchen-only``): an ingredient the kitchen cannot have is missing,

@@ -9,7 +9,7 @@ own ingredients on a dish skeleton, instead of another dish's tree edited forwar
    (the FOON's unit for that food, else a near cut, else a generic clone of a FOON cutting unit
    with the food in its place, ``queries/adapt/cut_units.sql``; each step's reason says which).
 2. **Skeleton.** The vessel line of the reference dish (the steps on its line,
-   :func:`foonkb.adapt._dish_line`): the vessel and motion of its first mixing step (combine) and
+   :func:`foonkb.adapt_model.dish_line`): the vessel and motion of its first mixing step (combine) and
    of its first heating step with food in it (heat), stripped of the reference's own food. Where
    the dish type must be cooked (``dish type`` in rules/cook_term.facts), or a listed ingredient
    must be cooked (``must cook``, ``raising agent``), and the line has no heating step in a
@@ -34,33 +34,32 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
-from foonkb.adapt import (
+from foonkb.adapt_model import (
     LEFT_OUT,
     MISSING,
     NOT_AN_INGREDIENT,
     UNNAMED,
     Adaptation,
     AdaptedStep,
+    AdapterLike,
     Mapping,
-    _dish_line,
-    _prune,
-    _reaching,
-    _vessel,
+    Work,
     cook_states,
     cook_terms,
+    dish_line,
     foods,
     in_shell,
+    prune,
+    reaching_labels,
+    vessel_of,
 )
 from foonkb.analogy import brought_kitchen
 from foonkb.errors import FoonkbError
 from foonkb.loader.model import FoonObject
 from foonkb.plan import Step
 from foonkb.resources import query_text
-
-if TYPE_CHECKING:
-    from foonkb.adapt import Adapter, _Work
 
 CUT_UNITS_PER_STATE = 5  # FOON cutting units tried per cut when cloning one for a food (cut_units.sql)
 
@@ -107,7 +106,7 @@ class SkeletonUnit:
 class Composer:
     """What composing needs of the knowledge base, asked once per run of :meth:`Adapter.adapt_many`."""
 
-    adapter: Adapter
+    adapter: AdapterLike
     units: dict[tuple[str, str], SkeletonUnit]  # (class, vessel) -> unit
     cut_units: dict[str, list[Step]]  # cut state -> the FOON's cutting units that make it, best first
     peel_units: list[Step]  # the FOON's peeling units (a food's peel off), best first, for foods with none of their own
@@ -115,7 +114,7 @@ class Composer:
     peels: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict)
 
     @classmethod
-    def of(cls, adapter: Adapter, objects: Iterable[FoonObject] = ()) -> Composer:
+    def of(cls, adapter: AdapterLike, objects: Iterable[FoonObject] = ()) -> Composer:
         con = adapter.con
         classes = [{"word": t, "class": c} for k, t, c in cook_terms() if k == "motion"]
         vessels = sorted(_terms("place", "vessel"))
@@ -148,7 +147,7 @@ class Composer:
         in_peel = cook_states("in peel")
         wanted = sorted({(o.label, tuple(sorted(o.states))) for o in objects if in_peel & set(o.states)} - set(self.peels))
         if wanted:
-            found = self.adapter._preparing(wanted, "peeling")
+            found = self.adapter.preparing(wanted, "peeling")
             self.peels.update({key: found.get(key, []) for key in wanted})
         return self.peels
 
@@ -251,7 +250,7 @@ class Composer:
 
     def finish(
         self,
-        w: _Work,
+        w: Work,
         references: dict[int, tuple[Step, ...] | None],
         nodes: dict[tuple[str, str | None], Any],
         makeable: dict[int, tuple[Step, ...] | None],
@@ -385,10 +384,10 @@ class Composer:
                 recipe, a.strategy, dish, len(reference), (), None, tuple(self._ordered(recipe, mappings)), (), None, problem,
                 level=a.level, kitchen=a.kitchen, design="skeleton",
             )
-        result_steps = _prune(steps, goal)
+        result_steps = prune(steps, goal)
         kitchen = brought_kitchen(a.kitchen, brought)
         result = a._replay(result_steps, goal, recipe, kitchen)
-        reaching = _reaching(mappings, result_steps, goal, not_food)
+        reaching = reaching_labels(mappings, result_steps, goal, not_food)
         unreached = tuple(dict.fromkeys(
             label for m in mappings
             if m.how not in LEFT_OUT + (MISSING,) and (label := m.standing_label) is not None and label not in reaching
@@ -414,11 +413,11 @@ class Composer:
         mix: tuple[str, int, str, tuple[str, ...], str] | None = None
         heat: tuple[str, int, str, tuple[str, ...], str] | None = None
         if reference:
-            carriers, on_line = _dish_line(reference, dish, a.kitchen.utensils)
+            carriers, on_line = dish_line(reference, dish, a.kitchen.utensils)
             for i in on_line:
                 step = reference[i]
                 classes = motion_classes(step.motion)
-                vessels = [v for o in step.outputs if o.key in carriers and is_vessel(v := _vessel(o, not_food))]
+                vessels = [v for o in step.outputs if o.key in carriers and is_vessel(v := vessel_of(o, not_food))]
                 if not vessels or not foods(step.inputs, not_food):
                     continue
                 states = next((o.states for o in step.outputs if o.key in carriers and o.label not in not_food), ())
@@ -476,7 +475,7 @@ class _Plan:
     finish: str | None = None  # a dish not cooked as a whole: the vessel what was cooked goes on into
 
 
-def own_ingredients(work: Sequence[_Work]) -> None:
+def own_ingredients(work: Sequence[Work]) -> None:
     """Every listed ingredient is had on its own (composed from the kitchen), not from the
     reference dish's tree: each is lacking, nothing stands in from the tree."""
     for w in work:

@@ -1,7 +1,7 @@
 """Quality of adapted task trees, measured from the trees themselves (issue 21).
 
 Replay says a tree runs; it does not say a cook would accept it. These measures read an
-:class:`foonkb.adapt.Adaptation` the way a reviewer reads the file it writes, with the reference
+:class:`foonkb.adapt_model.Adaptation` the way a reviewer reads the file it writes, with the reference
 dish's own tree beside it, and use nothing of how the adapter chose:
 
 * **foreign food**: food in the tree (an object's label, or a name in its ingredients; utensils
@@ -19,7 +19,7 @@ dish's own tree beside it, and use nothing of how the adapter chose:
   give back taken in as it is (pouring an empty bowl into an empty processor, or from the pot into
   a spoon of nothing): a cook skips them;
 * **added at the heat**: ingredients added at a step that heats without mixing (its motion has a
-  ``heating`` word of rules/cook_term.facts (:func:`foonkb.adapt.motion_words`) and it does not mix (:func:`foonkb.adapt.mixes`): ``bake``, ``boil``, ``fry``,
+  ``heating`` word of rules/cook_term.facts (:func:`foonkb.adapt_model.motion_words`) and it does not mix (:func:`foonkb.adapt_model.mixes`): ``bake``, ``boil``, ``fry``,
   not ``cook and stir``) that no unit of the FOON with that motion takes in
   (``queries/adapt/motion_inputs.sql``): raw flour and yeast put onto the baking tray at
   ``bake``, where the FOON's recipes put in only what was made before;
@@ -39,12 +39,12 @@ from pathlib import Path
 
 import duckdb
 
-from foonkb.adapt import (
+from foonkb.adapt import Adapter
+from foonkb.adapt_model import (
     ADDED,
     LEFT_OUT,
     SUBSTITUTE,
     Adaptation,
-    Adapter,
     appears,
     foods,
     mixes,

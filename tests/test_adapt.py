@@ -12,7 +12,8 @@ from foonkb.loader.model import FoonObject, UnitOccurrence
 from foonkb.loader.recipes import Recipe, read_recipe
 
 import foonkb
-from foonkb.adapt import ADDED, IN_TREE, MISSING, SUBSTITUTE, Adapter
+from foonkb.adapt import Adapter
+from foonkb.adapt_model import ADDED, IN_TREE, MISSING, SUBSTITUTE
 from foonkb.plan import Planner
 from foonkb.validate import kitchen_from_database, read_tree, replay
 
@@ -708,10 +709,10 @@ def test_the_dishs_line_follows_food_baked_into_another_in_its_vessel():
     assert anchor.motion == "mix"
     assert "baking soda" in goal.ingredients  # carried on through the pour and the baking
     # Only when no input carries the output so: the oven in the tray is no food of it.
-    from foonkb.adapt import _carried
+    from foonkb.adapt_model import carried_inputs
 
-    assert _carried(cake, steps[2].inputs, utensils) == [in_tray]
-    assert _carried(in_tray, steps[1].inputs, utensils) == [batter]  # holds all it holds: as before
+    assert carried_inputs(cake, steps[2].inputs, utensils) == [in_tray]
+    assert carried_inputs(in_tray, steps[1].inputs, utensils) == [batter]  # holds all it holds: as before
 
 
 @pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
@@ -903,7 +904,8 @@ def test_no_step_puts_an_addition_where_the_kitchen_already_has_it(in_kitchen):
     milk in a bowl: that milk goes in as it is, with no transfer step."""
     from foonkb.loader.model import FoonObject as O
 
-    from foonkb.adapt import Transfer, rewrite
+    from foonkb.adapt import rewrite
+    from foonkb.adapt_model import Transfer
     from foonkb.plan import Step
 
     utensils = frozenset({"bowl", "pan"})

@@ -12,8 +12,9 @@ from foonkb.loader.model import FoonObject as O
 from foonkb.loader.recipes import Ingredient, Recipe
 
 import foonkb
-from foonkb.adapt import IN_TREE, Adapter, Transfer, dish_holds, rewrite
+from foonkb.adapt import Adapter, rewrite
 from foonkb.adapt_measures import measure_trees
+from foonkb.adapt_model import IN_TREE, Transfer, dish_holds
 from foonkb.plan import Planner, Step
 from foonkb.validate import kitchen_from_database
 
@@ -44,7 +45,7 @@ def test_an_addition_goes_into_the_pot_on_the_stove_not_onto_the_stove():
 
 
 def _adaptation(steps, goal):
-    from foonkb.adapt import Adaptation
+    from foonkb.adapt_model import Adaptation
 
     return Adaptation(Recipe("r", "soup", (), "r.json"), "fewest-units", None, len(steps), tuple(steps), goal, (), (), None)
 
@@ -93,7 +94,7 @@ def test_what_the_dish_holds_end_to_end():
         (("toast", (O("bread"),), (O("toast"),))),
         (("stir", (broth, dressing, O("egg", ("cracked",), (), "bowl"), O("pot")), (soup,))),
     ]
-    from foonkb.adapt import AdaptedStep
+    from foonkb.adapt_model import AdaptedStep
 
     adapted = [AdaptedStep(1, m, i, o, "unchanged") for m, i, o in steps]
     holds = dish_holds(adapted, soup, nothing)
@@ -205,7 +206,7 @@ def test_a_listed_ingredient_the_tree_has_off_the_dish_goes_into_the_dish(adapte
 def test_the_adapter_and_the_bench_agree_on_what_reaches_the_dish():
     """adapt.dish_holds (the verdict) and rules/cook.dl's in_dish (the bench) on one tree: each
     listed label not held is the one not reaching."""
-    from foonkb.adapt import Adaptation, AdaptedStep, Mapping
+    from foonkb.adapt_model import Adaptation, AdaptedStep, Mapping
 
     utensils = frozenset({"jar", "spoon", "glass", "carton", "bowl"})
     steps, drink = coffee_tree()

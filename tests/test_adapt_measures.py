@@ -9,16 +9,16 @@ from foonkb.loader.model import FoonObject as O
 from foonkb.loader.recipes import Ingredient, Recipe, read_recipe, recipe_paths
 
 import foonkb
-from foonkb.adapt import (
+from foonkb.adapt import Adapter
+from foonkb.adapt_measures import cook_terms, measure_trees, report_lines, summarise
+from foonkb.adapt_model import (
     ADDED,
     IN_TREE,
     SUBSTITUTE,
     Adaptation,
     AdaptedStep,
-    Adapter,
     Mapping,
 )
-from foonkb.adapt_measures import cook_terms, measure_trees, report_lines, summarise
 from foonkb.plan import Planner
 from foonkb.validate import Replay, kitchen_from_database
 

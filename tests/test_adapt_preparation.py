@@ -13,8 +13,9 @@ from foonkb.loader.model import FoonObject as O
 from foonkb.loader.recipes import Ingredient, Recipe
 
 import foonkb
-from foonkb.adapt import Adapter, cook_terms
+from foonkb.adapt import Adapter
 from foonkb.adapt_measures import measure_trees
+from foonkb.adapt_model import cook_terms
 from foonkb.plan import Planner
 from foonkb.validate import kitchen_from_database
 

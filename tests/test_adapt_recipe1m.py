@@ -10,7 +10,8 @@ from conftest import FOON, need_shared
 from foonkb.loader.recipes import read_recipe, recipe_paths
 
 import foonkb
-from foonkb.adapt import MISSING, SUBSTITUTE, Adapter, dish_holds, summarise
+from foonkb.adapt import Adapter, summarise
+from foonkb.adapt_model import MISSING, SUBSTITUTE, dish_holds
 from foonkb.analogy import brought_kitchen
 from foonkb.plan import Planner
 from foonkb.validate import kitchen_from_database, read_tree, replay
@@ -140,7 +141,7 @@ def test_every_tree_called_replaying_replays_from_its_foon_text(adapted, tmp_pat
 def test_coverage_is_what_the_tree_shows(adapted):
     """A recipe said to cover has each listed ingredient's object in some step, and in the dish;
     one that does not cover has a missing ingredient, one whose object no step holds, or one
-    that never reaches the dish (foonkb.adapt.dish_holds, as rules/cook.dl measures it)."""
+    that never reaches the dish (foonkb.adapt_model.dish_holds, as rules/cook.dl measures it)."""
     kb, results = adapted
     not_food = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con)).not_food
     for adaptation in results:

@@ -16,8 +16,9 @@ from foonkb.loader.model import FoonObject as O
 from foonkb.loader.recipes import Ingredient, Recipe
 
 import foonkb
-from foonkb.adapt import Adapter, dish_holds, foods, passes_food_through
+from foonkb.adapt import Adapter
 from foonkb.adapt_measures import measure_trees
+from foonkb.adapt_model import dish_holds, foods, passes_food_through
 from foonkb.compose import motion_classes
 from foonkb.errors import FoonkbError
 from foonkb.plan import Planner

@@ -12,8 +12,8 @@ from pathlib import Path
 import pytest
 from conftest import ENGINES
 
-from foonkb import adapt
-from foonkb.adapt import cook_terms, mixes, motion_words
+from foonkb import adapt, adapt_model
+from foonkb.adapt_model import cook_terms, mixes, motion_words
 from foonkb.datalog import compile_file, run
 from foonkb.quality import heats_without_mixing
 from foonkb.resources import rules_dir
@@ -24,7 +24,7 @@ def extra_terms(monkeypatch):
     """rules/cook_term.facts with two more rows: muddle mixes, sous-vide heats."""
     rows = cook_terms() + (("motion", "muddle", "mixing"), ("motion", "sous-vide", "heating"))
     motion_words.cache_clear()
-    monkeypatch.setattr(adapt, "cook_terms", lambda: rows)
+    monkeypatch.setattr(adapt_model, "cook_terms", lambda: rows)
     yield
     motion_words.cache_clear()
 
@@ -46,7 +46,7 @@ def test_the_adapter_mixes_and_heats_by_the_facts(extra_terms):
 def test_no_python_list_of_motion_words_is_left():
     from foonkb import quality
 
-    assert not hasattr(adapt, "MIXING_MOTIONS") and not hasattr(quality, "HEATING_WORDS")
+    assert not hasattr(adapt, "MIXING_MOTIONS") and not hasattr(adapt_model, "MIXING_MOTIONS") and not hasattr(quality, "HEATING_WORDS")
 
 
 # ---- rules/cook.dl's classes, on both engines ---------------------------------------------------
@@ -113,7 +113,8 @@ def test_an_addition_never_goes_onto_a_non_vessel():
     is a non-vessel of rules/cook_term.facts."""
     from foonkb.loader.model import FoonObject as O
 
-    from foonkb.adapt import Transfer, rewrite
+    from foonkb.adapt import rewrite
+    from foonkb.adapt_model import Transfer
     from foonkb.plan import Step
 
     assert ("place", "stove", "non-vessel") in cook_terms()

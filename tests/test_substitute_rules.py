@@ -15,20 +15,20 @@ from foonkb.loader.model import FoonObject as O
 from foonkb.loader.recipes import Ingredient, Recipe
 
 import foonkb
-from foonkb.adapt import (
-    ADDED,
-    SUBSTITUTE,
-    Adaptation,
-    AdaptedStep,
-    Adapter,
-    Mapping,
-    cook_terms,
-)
+from foonkb.adapt import Adapter
 from foonkb.adapt_measures import (
     measure_trees,
     report_lines,
     substitute_rejections,
     summarise,
+)
+from foonkb.adapt_model import (
+    ADDED,
+    SUBSTITUTE,
+    Adaptation,
+    AdaptedStep,
+    Mapping,
+    cook_terms,
 )
 from foonkb.plan import Planner
 from foonkb.validate import Replay, kitchen_from_database
