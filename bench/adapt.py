@@ -21,7 +21,8 @@ from foonkb.loader.recipes import read_recipe, recipe_paths
 from timing import median_seconds
 
 import foonkb
-from foonkb.adapt import SUMMARY_COLUMNS, Adapter, summarise, summary_rows
+from foonkb.adapt import Adapter
+from foonkb.adapt_batch import SUMMARY_COLUMNS, summarise, summary_rows
 from foonkb.adapt_model import MISSING
 from foonkb.plan import Planner
 from foonkb.tables import markdown_table

@@ -349,7 +349,7 @@ class KnowledgeBase:
     ):  # type: ignore[no-untyped-def]
         """Adapted task trees for recipe files or folders (``foonkb adapt``): a list of
         :class:`foonkb.adapt_model.Adaptation` (``.steps``, ``.mappings`` with each substitute's
-        ``.reason``, ``.replays``, ``.covers``, ``.text()``); :func:`foonkb.adapt.summarise` makes
+        ``.reason``, ``.replays``, ``.covers``, ``.text()``); :func:`foonkb.adapt_batch.summarise` makes
         the per-type table, :func:`foonkb.quality.measure` says whether a cook would accept a tree.
         ``cook_brings=False`` (``--kitchen-only``): an ingredient the kitchen cannot have is missing,
         never brought by the cook (``.brought``). ``level`` (1, 2, 3): FOON's level of detail an

@@ -1055,7 +1055,7 @@ def _adaptation_lines(adaptation) -> list[str]:  # type: ignore[no-untyped-def]
 
 
 def _write_adaptations(adaptations, folder: Path, output_format: str, inputs: list) -> None:  # type: ignore[no-untyped-def]
-    from foonkb.adapt import (
+    from foonkb.adapt_batch import (
         SUMMARY_COLUMNS,
         recipe_table,
         summarise,
@@ -1230,7 +1230,7 @@ def consolidate(recipe: str, candidates: tuple[str, ...], db_path: str, output_f
             click.echo(f"  repair {repair.text()}", err=True)
         _write_or_print(None if output == "-" else output, result.written(output_format).encode(), [db_path, recipe, *candidates])
         sys.exit(0 if result.passes else 1)
-    from foonkb.adapt import write_csv
+    from foonkb.adapt_batch import write_csv
     from foonkb.tables import markdown_table
 
     jobs, missing = folder_jobs(recipe, recipes or "")

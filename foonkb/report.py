@@ -317,13 +317,8 @@ def _tree_sizes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path) -> str
 
 
 def _adapted_recipes(con: duckdb.DuckDBPyConnection, db_name: str, work: Path, recipes: Sequence[str | Path]) -> str:
-    from foonkb.adapt import (
-        SUMMARY_COLUMNS,
-        Adapter,
-        adapt_recipes,
-        summarise,
-        summary_rows,
-    )
+    from foonkb.adapt import Adapter, adapt_recipes
+    from foonkb.adapt_batch import SUMMARY_COLUMNS, summarise, summary_rows
     from foonkb.plan import Planner
 
     planner = Planner(con, db_name)

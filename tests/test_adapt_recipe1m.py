@@ -10,7 +10,8 @@ from conftest import FOON, need_shared
 from foonkb.loader.recipes import read_recipe, recipe_paths
 
 import foonkb
-from foonkb.adapt import Adapter, summarise
+from foonkb.adapt import Adapter
+from foonkb.adapt_batch import summarise
 from foonkb.adapt_model import MISSING, SUBSTITUTE, dish_holds
 from foonkb.analogy import brought_kitchen
 from foonkb.plan import Planner

@@ -235,7 +235,7 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     from conftest import FOON, need_shared
     from foonkb.loader.recipes import read_recipe, recipe_paths
 
-    from foonkb.adapt import summarise as summarise_types
+    from foonkb.adapt_batch import summarise as summarise_types
     from foonkb.adapt_measures import summarise
     from foonkb.analogy import brought_kitchen
     from foonkb.validate import read_tree, replay
