@@ -21,13 +21,13 @@ from foonkb.loader.recipes import read_recipe, recipe_paths
 from timing import median_seconds
 
 import foonkb
-from foonkb.adapt import Adapter
-from foonkb.adapt_batch import SUMMARY_COLUMNS, summarise, summary_rows
-from foonkb.adapt_model import MISSING
-from foonkb.plan import Planner
-from foonkb.strategies import ADAPT_DESIGNS, DEFAULT_ADAPT_DESIGN
-from foonkb.tables import markdown_table
-from foonkb.validate import kitchen_from_database
+from foonkb.adapt.adapt import Adapter
+from foonkb.adapt.batch import SUMMARY_COLUMNS, summarise, summary_rows
+from foonkb.adapt.model import MISSING
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database
+from foonkb.plan.strategies import ADAPT_DESIGNS, DEFAULT_ADAPT_DESIGN
+from foonkb.render.tables import markdown_table
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
 TYPES = ("bread", "cake", "drinks", "noodle", "omelette", "rice", "salad", "soup")

@@ -1,11 +1,11 @@
 """Adapt quality benchmark: are the adapted trees ones a cook would accept, not only replayable?
 
 On the 960 Recipe1M recipes of ../shared/foon/recipe1m/ and the universal FOON 2022, first a
-cook's measures (foonkb.adapt_measures: rules/cook.dl over the trees, with the classes of
+cook's measures (foonkb.adapt.measures: rules/cook.dl over the trees, with the classes of
 rules/cook_term.facts): raw food served, cut ingredients arriving whole, uncracked eggs, unlisted
 food, listed ingredients not reaching the dish, food on a non-vessel, substitutes by pair, replay
 and the wall time; then, measured by
-foonkb.quality from the trees themselves (see that module): the share of trees with no foreign
+foonkb.adapt.quality from the trees themselves (see that module): the share of trees with no foreign
 food, with no added ingredient needing 5 or more added steps, the substitute pairs (listed ->
 standing in, and how many are utensils), coverage and replay, what the cook brings (and the
 trees with a step cloned by analogy), and the wall time of all 960.
@@ -29,11 +29,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from foonkb.loader.recipes import read_recipe, recipe_paths
 
 import foonkb
-from foonkb.adapt import Adapter
-from foonkb.adapt_measures import as_adaptation, measure_trees, report_lines
-from foonkb.errors import FoonkbError
-from foonkb.plan import Planner
-from foonkb.quality import (
+from foonkb.adapt.adapt import Adapter
+from foonkb.adapt.measures import as_adaptation, measure_trees, report_lines
+from foonkb.adapt.quality import (
     DETOUR_STEPS,
     covered_share,
     held_out,
@@ -42,8 +40,10 @@ from foonkb.quality import (
     motion_ceiling,
     motion_jaccard,
 )
-from foonkb.strategies import ADAPT_DESIGNS, DEFAULT_ADAPT_DESIGN
-from foonkb.validate import kitchen_from_database, read_tree
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database, read_tree
+from foonkb.plan.strategies import ADAPT_DESIGNS, DEFAULT_ADAPT_DESIGN
+from foonkb.runtime.errors import FoonkbError
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
 TYPES = ("bread", "cake", "drinks", "noodle", "omelette", "rice", "salad", "soup")
@@ -90,7 +90,7 @@ def recipe1m(args: argparse.Namespace) -> None:
           f"the cook's measures (rules/cook.dl) in {measuring:.2f} s")
     for line in report_lines(cook, args.pairs):
         print(line)
-    print("issue 21's measures (foonkb/quality.py):")
+    print("issue 21's measures (foonkb/adapt/quality.py):")
     print(f"no foreign food: {share(sum(not q.foreign for q in qualities), n)} (target 95%)")
     print(f"3 or more foreign foods: {share(sum(len(q.foreign) >= 3 for q in qualities), n)}")
     print(f"no addition of {DETOUR_STEPS} or more added steps: {share(sum(not q.has_detour for q in qualities), n)} (target 95%)")
@@ -198,7 +198,7 @@ def leave_one_out(strategy: str, limit: int | None, design: str = DEFAULT_ADAPT_
     print(f"  steps: adapted median {statistics.median(r['steps'] for r in done)}, reference median "
           f"{statistics.median(r['base_steps'] for r in done)}, true median {statistics.median(r['true_steps'] for r in done)}; "
           f"mean |adapted - true| {statistics.mean(abs(r['steps'] - r['true_steps']) for r in done):.1f}")
-    # The order of heating against additions, as rules/cook.dl reads it (foonkb.adapt_measures).
+    # The order of heating against additions, as rules/cook.dl reads it (foonkb.adapt.measures).
     cooked = [(a, m) for a, m in zip(adapted_trees, measure_trees(adapted_trees, not_food)) if a.steps]
     truth = measure_trees(true_trees, not_food)
     print(f"  must-cook food entering after the last heating step (or with no heating step): adapted "

@@ -1,7 +1,7 @@
 """Consolidate benchmark: the 18 recipes of ../shared/foon/llm-trees on the universal FOON.
 
 For each recipe: its candidates (readable), how many pass ``check`` as written, whether the
-consolidated tree passes ``check`` and replays (by :func:`foonkb.validate.replay`, from the
+consolidated tree passes ``check`` and replays (by :func:`foonkb.plan.replay.replay`, from the
 kitchen and what the cook brings), the listed ingredients it loses, its steps and the share of
 them from the candidates, and its repairs; then the counts and the wall time of consolidating all
 18 in one process (the knowledge base loaded and derived beforehand, not timed). Per recipe, too:
@@ -26,10 +26,10 @@ import duckdb
 from lab_baseline import as_replayable, baseline, consecutive_pairs, merge, read_files
 
 import foonkb
-from foonkb.check import Candidate, check_candidates, read_candidate
-from foonkb.consolidate import Consolidation, Consolidator, folder_jobs
-from foonkb.errors import FoonkbError
-from foonkb.tables import markdown_table
+from foonkb.llm.check import Candidate, check_candidates, read_candidate
+from foonkb.llm.consolidate import Consolidation, Consolidator, folder_jobs
+from foonkb.render.tables import markdown_table
+from foonkb.runtime.errors import FoonkbError
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
 

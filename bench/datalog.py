@@ -31,10 +31,10 @@ from foonkb.loader import load
 from foonkb.loader.facts import export_facts
 from timing import command_arguments
 
-from foonkb.database import open_database
 from foonkb.datalog import souffle_path
-from foonkb.derive import derive
-from foonkb.kb_datalog import compile_program, evaluate, store_outputs
+from foonkb.derive.derive import derive
+from foonkb.derive.kb_datalog import compile_program, evaluate, store_outputs
+from foonkb.runtime.database import open_database
 
 REPO = Path(__file__).resolve().parents[1]
 PROGRAMS = {

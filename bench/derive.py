@@ -27,7 +27,7 @@ from foonkb.loader import load
 from scaleup import write_scaled_foon
 
 from foonkb.datalog import souffle_path
-from foonkb.derive import derive
+from foonkb.derive.derive import derive
 
 # (label, engine, recursive_query)
 RUNS = [("duckdb/query", "duckdb", True), ("duckdb/loop", "duckdb", False), ("duckdb/auto", "duckdb", None)]

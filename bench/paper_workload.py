@@ -57,7 +57,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from timing import FOONKB, command_arguments, compile_bytecode, median_wall
 
-from foonkb.database import STORAGE_VERSION
+from foonkb.runtime.database import STORAGE_VERSION
 
 ENGINE = "duckdb"  # derive's engine in every run: the embedded one (see the module docs)
 ENGINE_LINE = f"derive's engine: {ENGINE} (the embedded one, pinned: Soufflé on PATH or not)"
@@ -67,7 +67,7 @@ import json, sys, tempfile, time
 from pathlib import Path
 started = time.perf_counter()
 import foonkb
-from foonkb.strategies import PAPER_STRATEGIES
+from foonkb.plan.strategies import PAPER_STRATEGIES
 stages = {}
 with tempfile.TemporaryDirectory() as tmp:
     kb = foonkb.connect(Path(tmp) / "universal.duckdb")
@@ -234,7 +234,7 @@ def record_workload(foon: Path, folder: Path) -> tuple[Path, Path]:
     import pickle
 
     import foonkb
-    from foonkb.strategies import PAPER_STRATEGIES
+    from foonkb.plan.strategies import PAPER_STRATEGIES
 
     path, noted = folder / "finished.duckdb", []
     kb = foonkb.connect(path)

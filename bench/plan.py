@@ -30,13 +30,13 @@ from foonkb.loader import load
 from scaleup import write_scaled_foon
 from timing import median_seconds
 
-from foonkb.answer import answer_many
-from foonkb.database import open_database
-from foonkb.derive import derive
-from foonkb.optimal import HumanHelper
-from foonkb.plan import Planner
-from foonkb.strategies import GREEDY_STRATEGIES, OPTIMAL_STRATEGIES, WITH_HUMAN
-from foonkb.validate import kitchen_from_database
+from foonkb.derive.derive import derive
+from foonkb.plan.optimal import HumanHelper
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database
+from foonkb.plan.strategies import GREEDY_STRATEGIES, OPTIMAL_STRATEGIES, WITH_HUMAN
+from foonkb.render.answer import answer_many
+from foonkb.runtime.database import open_database
 
 
 def plan_everything(db: Path, explain: bool) -> int:
@@ -89,7 +89,7 @@ def plan_one(db: Path, goal: str, strategy: str) -> int:
 def solvers_side_by_side(db: Path) -> None:
     """clingo's and Fast Downward's optima for every reachable goal, with each solver's time."""
     try:
-        from foonkb.pddl import downward_driver
+        from foonkb.plan.pddl import downward_driver
 
         downward_driver()
     except Exception as error:  # noqa: BLE001 (the extra is optional: say why and go on)

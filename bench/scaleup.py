@@ -14,11 +14,11 @@ import shutil
 import sys
 from pathlib import Path
 
-from foonkb.loader.foon_json import read_object_list
-from foonkb.loader.model import FoonObject
 from foonkb.loader.read import read_foon_paths
 
-from foonkb.writers import foon_text
+from foonkb.foon.json_form import read_object_list
+from foonkb.foon.model import FoonObject
+from foonkb.foon.writers import foon_text
 
 
 def write_scaled_foon(universal_dir: Path, copies: int, out_dir: Path) -> Path:

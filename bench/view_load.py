@@ -19,10 +19,9 @@ import sys
 import tempfile
 from pathlib import Path
 
-from foonkb.loader.model import FoonObject
-
-from foonkb.validate import Kitchen
-from foonkb.view import ViewStep, tree_page
+from foonkb.foon.model import FoonObject
+from foonkb.plan.replay import Kitchen
+from foonkb.render.view import ViewStep, tree_page
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "foon"
 

@@ -13,10 +13,10 @@ The pipeline, one stage per module:
   reference identity rules, store them as relational facts in a DuckDB file;
 * ``foonkb.datalog`` — run the Soufflé programs in ``rules/`` on the real ``souffle`` binary or on
   the embedded DuckDB engine;
-* ``foonkb.derive`` — run ``rules/`` over a loaded knowledge base and store the derived relations;
-* ``foonkb.plan``, ``foonkb.optimal`` — task trees by SQL (greedy) and by clingo (optimal);
-* ``foonkb.validate`` — the independent replay of any tree from the kitchen;
-* ``foonkb.answer`` — one goal's answer: tree, replay, and why not;
+* ``foonkb.derive.derive`` — run ``rules/`` over a loaded knowledge base and store the derived relations;
+* ``foonkb.plan.planner``, ``foonkb.plan.optimal`` — task trees by SQL (greedy) and by clingo (optimal);
+* ``foonkb.plan.replay`` — the independent replay of any tree from the kitchen;
+* ``foonkb.render.answer`` — one goal's answer: tree, replay, and why not;
 * ``foonkb.cli`` — the ``foonkb`` command.
 """
 
@@ -35,15 +35,15 @@ def __getattr__(name: str) -> Any:
 
         return getattr(api, name)
     if name == "Answer":
-        from foonkb.answer import Answer
+        from foonkb.render.answer import Answer
 
         return Answer
     if name == "STRATEGIES":
-        from foonkb.strategies import STRATEGIES
+        from foonkb.plan.strategies import STRATEGIES
 
         return STRATEGIES
     if name == "FoonkbError":
-        from foonkb.errors import FoonkbError
+        from foonkb.runtime.errors import FoonkbError
 
         return FoonkbError
     raise AttributeError(f"module 'foonkb' has no attribute {name!r}")

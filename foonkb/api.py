@@ -33,17 +33,17 @@ from typing import TYPE_CHECKING, Any, TypeVar
 
 import duckdb
 
-from foonkb.answer import Answer, answer_many
-from foonkb.database import create_database, one_line, remove_empty_database
-from foonkb.errors import FoonkbError
-from foonkb.plan import Goal, Planner
-from foonkb.strategies import (
+from foonkb.plan.planner import Goal, Planner
+from foonkb.plan.strategies import (
     DEFAULT_ADAPT_DESIGN,
     DEFAULT_ADAPT_STRATEGY,
     DEFAULT_MAX_ADDED_STEPS,
     DEFAULT_THRESHOLD,
     DEFAULT_TIME_LIMIT,
 )
+from foonkb.render.answer import Answer, answer_many
+from foonkb.runtime.database import create_database, one_line, remove_empty_database
+from foonkb.runtime.errors import FoonkbError
 
 if TYPE_CHECKING:  # Self is typing's from Python 3.11; only the annotations name it
     from typing_extensions import Self
@@ -193,7 +193,7 @@ class KnowledgeBase:
         In a file the knowledge base opened itself, the stored tables are then checkpointed into it
         in a thread of its own, while the planning that usually follows runs (:meth:`close` waits
         for it; the tables are committed, in DuckDB's write-ahead log, before this returns)."""
-        from foonkb.derive import derive_into
+        from foonkb.derive.derive import derive_into
 
         if isinstance(rules, (list, tuple)):
             for one in rules:
@@ -221,7 +221,7 @@ class KnowledgeBase:
             kb.datalog("needs_knife.dl")["needs_knife"].df()
             kb.datalog(text, goal=[(841,)])
         """
-        from foonkb.kb_datalog import (
+        from foonkb.derive.kb_datalog import (
             compile_program,
             evaluate,
             registered_inputs,
@@ -255,9 +255,9 @@ class KnowledgeBase:
         While the base tables and the derivation stay as they were, it is the same planner, with
         what it read (objects, steps, the kitchen, blocked objects, fewest additions) kept warm
         from one call to the next."""
-        from foonkb.database import refuse_record_table_impostor, table_names
-        from foonkb.freshness import base_fingerprint
-        from foonkb.resources import query_text
+        from foonkb.runtime.database import refuse_record_table_impostor, table_names
+        from foonkb.runtime.freshness import base_fingerprint
+        from foonkb.runtime.resources import query_text
 
         con = self._con()
         home = con is self.con  # another thread's planner is its own, on its own cursor
@@ -286,7 +286,7 @@ class KnowledgeBase:
         """The goals of the goals file, in file order, as a DuckDB relation (``queries/api/goals.sql``:
         goal_id, object_id, label, states, ingredients, container, in_foon); ``kb.plan(object_id)``
         plans one."""
-        from foonkb.resources import query_text
+        from foonkb.runtime.resources import query_text
 
         return self._con().sql(query_text("api/goals.sql"))
 
@@ -322,7 +322,7 @@ class KnowledgeBase:
         **helper: Any,
     ) -> list[Answer]:
         """Answers for several goals (default: every goal of the goals file); ``helper`` as for :meth:`plan`."""
-        from foonkb.optimal import human_helper
+        from foonkb.plan.optimal import human_helper
 
         unknown = set(helper) - {"success", "human_rate", "human_motions", "human_steps"}
         if unknown:
@@ -348,15 +348,15 @@ class KnowledgeBase:
         design: str = DEFAULT_ADAPT_DESIGN,
     ):  # type: ignore[no-untyped-def]
         """Adapted task trees for recipe files or folders (``foonkb adapt``): a list of
-        :class:`foonkb.adapt_model.Adaptation` (``.steps``, ``.mappings`` with each substitute's
-        ``.reason``, ``.replays``, ``.covers``, ``.text()``); :func:`foonkb.adapt_batch.summarise` makes
-        the per-type table, :func:`foonkb.quality.measure` says whether a cook would accept a tree.
+        :class:`foonkb.adapt.model.Adaptation` (``.steps``, ``.mappings`` with each substitute's
+        ``.reason``, ``.replays``, ``.covers``, ``.text()``); :func:`foonkb.adapt.batch.summarise` makes
+        the per-type table, :func:`foonkb.adapt.quality.measure` says whether a cook would accept a tree.
         ``cook_brings=False`` (``--kitchen-only``): an ingredient the kitchen cannot have is missing,
         never brought by the cook (``.brought``). ``level`` (1, 2, 3): FOON's level of detail an
         ingredient must be matched at for a tree to cover (``.detail`` is the level reached).
         ``design`` (``--design``): ``"skeleton"`` (the default), the recipe's own ingredients on a
-        dish skeleton (:mod:`foonkb.compose`), or ``"edit"``, the reference dish's tree edited forward."""
-        from foonkb.adapt import Adapter, adapt_recipes
+        dish skeleton (:mod:`foonkb.adapt.compose`), or ``"edit"``, the reference dish's tree edited forward."""
+        from foonkb.adapt.adapt import Adapter, adapt_recipes
 
         if isinstance(max_added_steps, bool) or not isinstance(max_added_steps, int) or max_added_steps < 0:
             raise FoonkbError(f"max_added_steps: give a whole number of steps, 0 or more, not {max_added_steps!r}")
@@ -378,7 +378,7 @@ class KnowledgeBase:
     @_one_call_at_a_time
     def validate(self, tree: str | Path, goal: str | None = None):  # type: ignore[no-untyped-def]
         """Replay a task tree file from this knowledge base's kitchen (``foonkb validate``)."""
-        from foonkb import validate as check
+        from foonkb.plan import replay as check
 
         steps, goal_obj = check.read_tree(Path(_path_argument("validate", tree)))
         if goal is not None and not isinstance(goal, str):
@@ -392,11 +392,11 @@ class KnowledgeBase:
     @_one_call_at_a_time
     def check(self, tree: str | Path, recipe: str | Path | None = None):  # type: ignore[no-untyped-def]
         """Every defect of a task tree someone else wrote (``foonkb check``): a
-        :class:`foonkb.check.Check` (``.ok``, ``.defects``, each with its step, object and rule,
+        :class:`foonkb.llm.check.Check` (``.ok``, ``.defects``, each with its step, object and rule,
         ``.lines()``). ``recipe``: the recipe it was written for (its ingredients are what the cook
         brings, and each must reach the dish). The tree's facts and the defects stay as temporary
         tables for SQL: ``kb.sql("select * from check_defects")``."""
-        from foonkb.check import check_candidates, read_candidate
+        from foonkb.llm.check import check_candidates, read_candidate
 
         return check_candidates(self._con(), [read_candidate(tree, recipe)])[0]
 
@@ -404,12 +404,12 @@ class KnowledgeBase:
     def consolidate(self, recipe: str | Path, *candidates: str | Path, motion_cost: str | Path | None = None,
                     max_bridge_steps: int = DEFAULT_MAX_ADDED_STEPS):  # type: ignore[no-untyped-def]
         """One task tree for ``recipe`` from candidate trees a language model wrote (``foonkb
-        consolidate``): a :class:`foonkb.consolidate.Consolidation` (``.steps``, each with its
+        consolidate``): a :class:`foonkb.llm.consolidate.Consolidation` (``.steps``, each with its
         ``.source``; ``.merges``, ``.repairs``, ``.passes``, ``.to_json()``). Greedy, not proven
         best. On a derived knowledge base a gap no candidate covers is bridged with the FOON's own
         tree for the object when it has at most ``max_bridge_steps`` steps. The merges stay as the
         temporary table ``consolidate_merges`` for SQL."""
-        from foonkb.consolidate import Consolidator
+        from foonkb.llm.consolidate import Consolidator
 
         if isinstance(max_bridge_steps, bool) or not isinstance(max_bridge_steps, int) or max_bridge_steps < 0:
             raise FoonkbError(f"max_bridge_steps: give a whole number of steps, 0 or more, not {max_bridge_steps!r}")
@@ -434,7 +434,7 @@ class KnowledgeBase:
     def _checkpoint_in_background(self) -> None:
         """After a large write: checkpoint the file while the caller goes on (a connection you
         passed is left alone, and an in-memory database has no file)."""
-        from foonkb.database import checkpoint_in_background
+        from foonkb.runtime.database import checkpoint_in_background
 
         if not self._owns_connection or self.name == ":memory:":
             return
@@ -453,8 +453,8 @@ class KnowledgeBase:
 
     def _repr_markdown_(self) -> str:
         from foonkb.query import run_script
-        from foonkb.resources import query_text
-        from foonkb.tables import markdown_table
+        from foonkb.render.tables import markdown_table
+        from foonkb.runtime.resources import query_text
 
         try:
             stats = run_script(self._con(), [("stats.sql", query_text("stats.sql"))], {})

@@ -7,7 +7,7 @@ middle of its native module's start left it half registered, and the next ``impo
 the clean-up ended the process with SIGABRT ("Critical nanobind error: refusing to add duplicate
 key"). A signal that came meanwhile is delivered once the import is done.
 
-Imports nothing but :mod:`foonkb.termination` (itself light) before the CLI."""
+Imports nothing but :mod:`foonkb.runtime.termination` (itself light) before the CLI."""
 
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ import signal
 import sys
 from types import ModuleType
 
-from foonkb.termination import stop_on_sigterm, terminated
+from foonkb.runtime.termination import stop_on_sigterm, terminated
 
 HELD = {signal.SIGINT, signal.SIGTERM}
 

@@ -23,9 +23,14 @@ from typing import Any
 
 import duckdb
 
-from foonkb.database import one_line, record_table_problems, transpose, unnest_select
-from foonkb.errors import CommittedDespiteInterrupt, FoonkbError
-from foonkb.tables import markdown_table
+from foonkb.render.tables import markdown_table
+from foonkb.runtime.database import (
+    one_line,
+    record_table_problems,
+    transpose,
+    unnest_select,
+)
+from foonkb.runtime.errors import CommittedDespiteInterrupt, FoonkbError
 
 
 @dataclass(frozen=True)
@@ -46,7 +51,7 @@ def parse_param(text: str) -> tuple[str, Any]:
     name = name.strip().lstrip("$")
     if not sep or not name.isidentifier():
         raise FoonkbError(f"--param {text[:80]!r}: expected name=value")
-    from foonkb.loader.foon_json import LongIntegerError, decode_json
+    from foonkb.foon.json_form import LongIntegerError, decode_json
 
     try:
         return name, decode_json(value)
@@ -66,14 +71,14 @@ def sandbox(con: duckdb.DuckDBPyConnection, allowed: str | None = None, lock: bo
     (``sandbox_allow.sql``: the Soufflé engine's fact files under ``datalog --print``). ``lock``:
     lock the configuration too (``sandbox_lock.sql``), before a user's own SQL; DuckDB turns
     external access back on for nobody either way."""
-    from foonkb.resources import query_text
+    from foonkb.runtime.resources import query_text
 
     external_access, locked = con.execute(query_text("catalog/sandbox_state.sql")).fetchall()[0]
     if locked:
         if external_access:  # somebody locked it open: refuse rather than run unconfined
             raise FoonkbError("the database's configuration is locked with external access on; cannot sandbox the query")
         return  # already locked down (an earlier query in this process)
-    from foonkb.database import private_temp_folder
+    from foonkb.runtime.database import private_temp_folder
 
     con.execute(query_text("catalog/sandbox_temp.sql"), {"dir": private_temp_folder("foonkb-sql-")})
     if allowed is not None:
@@ -88,7 +93,7 @@ def run_in_transaction(
     con: duckdb.DuckDBPyConnection, scripts: Sequence[tuple[str, str]], params: Mapping[str, Any]
 ) -> QueryResult:
     """:func:`run_script` as one transaction: a script that fails half way leaves nothing of itself."""
-    from foonkb.database import transaction
+    from foonkb.runtime.database import transaction
 
     for name, text in scripts:  # before anything runs: the script is one transaction already
         try:
@@ -100,7 +105,7 @@ def run_in_transaction(
                 f"{name}: BEGIN, COMMIT, ROLLBACK and ABORT are refused with --write: the whole script "
                 "runs as one transaction, kept only when every statement succeeds"
             )
-    from foonkb.resources import query_text
+    from foonkb.runtime.resources import query_text
 
     ((home,),) = con.execute(query_text("catalog/current_database.sql")).fetchall()
     new_files = [path for path in _files_named(con, scripts) if not os.path.lexists(path)]
@@ -170,8 +175,8 @@ def _mark_stale_derivation(con: duckdb.DuckDBPyConnection, impostors: Mapping[st
     same transaction, so planning asks for derive again instead of answering from old tables.
     A table of the name of foonkb's ``derivation`` or ``datalog_outputs`` that the script made
     (``impostors``: those there before) is refused: the script is rolled back."""
-    from foonkb.database import table_names
-    from foonkb.freshness import mark_derivation_stale
+    from foonkb.runtime.database import table_names
+    from foonkb.runtime.freshness import mark_derivation_stale
 
     problems = record_table_problems(con)
     for name, problem in problems.items():

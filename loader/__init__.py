@@ -2,14 +2,14 @@
 
 Installed as ``foonkb.loader``. Modules, in pipeline order:
 
-* :mod:`.model` — the object and unit records the Python parsers produce;
+* :mod:`foonkb.foon.model` — the object and unit records the Python parsers produce;
 * :mod:`.text_sql` — FOON text parsed in DuckDB (``queries/load/text_parse.sql``), the fast path;
-* :mod:`.foon_text` — the FOON text forms (simple, numbered, lab) in Python: files the SQL hands
+* :mod:`foonkb.foon.text_form` — the FOON text forms (simple, numbered, lab) in Python: files the SQL hands
   back, and the reference the SQL is tested against;
-* :mod:`.foon_json` — JSON subgraphs, kitchen and goal files (with line numbers for errors);
+* :mod:`foonkb.foon.json_form` — JSON subgraphs, kitchen and goal files (with line numbers for errors);
 * :mod:`.read` — which file goes to which parser;
 * :mod:`.stage` — the staging tables both parsers write;
-* :mod:`.sidecars` — utensils and motion success rates;
+* :mod:`foonkb.foon.sidecars` — utensils and motion success rates;
 * :mod:`.recipe_tables` — the lookup tables of recipe adaptation (dish categories, ...);
 * :mod:`.recipes` — recipes given as ingredient lists, the inputs of ``foonkb adapt``;
 * :mod:`.store` — the DuckDB schema (``schema.sql``) and one-transaction writes;
@@ -26,7 +26,7 @@ import importlib
 from typing import Any
 
 # Where each public name lives. They are imported on first use, so that a command that needs only
-# the records (``foonkb plan`` reads foonkb.loader.model) does not import the whole loader.
+# the records (``foonkb plan`` reads foonkb.foon.model) does not import the whole loader.
 _PUBLIC = {
     "BASE_TABLES": "store",
     "FACT_RELATIONS": "facts",

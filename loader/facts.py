@@ -10,7 +10,7 @@ from pathlib import Path
 
 import duckdb
 
-from foonkb.resources import query_path
+from foonkb.runtime.resources import query_path
 
 FACT_RELATIONS = (
     "unit",
@@ -35,8 +35,8 @@ def export_facts(con: duckdb.DuckDBPyConnection, out_dir: str | Path) -> dict[st
     returns the counts. A label holding a TAB or line break, which the file cannot carry, is an
     error before any file is written."""
     from foonkb.datalog.facts_io import uncarried_symbol, write_fact_file
-    from foonkb.errors import FoonkbError
-    from foonkb.resources import rules_dir
+    from foonkb.runtime.errors import FoonkbError
+    from foonkb.runtime.resources import rules_dir
 
     types = _fact_types(rules_dir())
     out = Path(out_dir)

@@ -9,14 +9,15 @@ from pathlib import Path
 
 import duckdb
 
-from foonkb.database import memory_limit as limit_memory
-from foonkb.database import open_database, reported, threads, transaction
-from foonkb.errors import InputError
-from foonkb.resources import query_text
+from foonkb.foon.json_form import read_object_list
+from foonkb.foon.model import FoonObject
+from foonkb.foon.sidecars import read_labels, read_motion_rates, read_utensils
+from foonkb.runtime.database import memory_limit as limit_memory
+from foonkb.runtime.database import open_database, reported, threads, transaction
+from foonkb.runtime.errors import InputError
+from foonkb.runtime.progress import step
+from foonkb.runtime.resources import query_text
 
-from .foon_json import read_object_list
-from .model import FoonObject
-from .progress import step
 from .read import expand_paths
 from .recipe_tables import (
     DishCategory,
@@ -24,7 +25,6 @@ from .recipe_tables import (
     read_dish_categories,
     read_ingredient_mappings,
 )
-from .sidecars import read_labels, read_motion_rates, read_utensils
 from .stage import (
     create_staging,
     drop_staging,

@@ -14,12 +14,11 @@ from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 from pathlib import Path
 
-from foonkb.errors import InputError
-from foonkb.textfile import read_text_file
-
-from .foon_json import parse_foon_json
-from .foon_text import BadBlockError, parse_foon_text, source_comments
-from .model import UnitOccurrence
+from foonkb.foon.json_form import parse_foon_json
+from foonkb.foon.model import UnitOccurrence
+from foonkb.foon.text_form import BadBlockError, parse_foon_text, source_comments
+from foonkb.runtime.errors import InputError
+from foonkb.runtime.textfile import read_text_file
 
 FOON_SUFFIXES = (".txt", ".foon", ".json")
 
@@ -115,7 +114,7 @@ def read_foon_paths(
     files = expand_paths(paths, exclude)
     if not files:
         raise InputError(", ".join(map(str, paths)), None, "no FOON files found (.txt, .foon or .json)")
-    from .progress import progress_bar, ticking
+    from foonkb.runtime.progress import progress_bar, ticking
 
     with ticking(progress_bar(progress, total=len(files), desc="parsing", unit="file")) as bar:
         parsed = []

@@ -18,10 +18,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from foonkb.errors import InputError
-
-from .foon_json import _line, load_json, object_from_json
-from .model import FoonObject, normalise_name
+from foonkb.foon.json_form import _line, load_json, object_from_json
+from foonkb.foon.model import FoonObject, normalise_name
+from foonkb.runtime.errors import InputError
 
 # A dish may carry the object number of the tool that wrote the file; foonkb finds the object by
 # its identity (label, states, ingredients, container) instead.

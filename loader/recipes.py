@@ -9,10 +9,9 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-from foonkb.errors import InputError
-
-from .foon_json import _line, load_json
-from .model import check_name, normalise_name
+from foonkb.foon.json_form import _line, load_json
+from foonkb.foon.model import check_name, normalise_name
+from foonkb.runtime.errors import InputError
 
 
 @dataclass(frozen=True)

@@ -15,11 +15,11 @@ from pathlib import Path
 
 import duckdb
 
-from foonkb.database import unnest_select
-from foonkb.errors import InputError
-from foonkb.resources import query_text
+from foonkb.foon.model import FoonObject
+from foonkb.runtime.database import unnest_select
+from foonkb.runtime.errors import InputError
+from foonkb.runtime.resources import query_text
 
-from .model import FoonObject
 from .read import SourceFile, expand_paths, read_foon_file
 from .recipe_tables import DishCategory
 
@@ -52,7 +52,7 @@ def _column_types(con: duckdb.DuckDBPyConnection, table: str) -> dict[str, str]:
 
 
 def _insert(con: duckdb.DuckDBPyConnection, table: str, columns: dict[str, list], types: dict[str, str]) -> None:  # type: ignore[type-arg]
-    # Each column goes to DuckDB as one bound list (foonkb.database.unnest_select: no pyarrow, which
+    # Each column goes to DuckDB as one bound list (foonkb.runtime.database.unnest_select: no pyarrow, which
     # a load that stages a few side-file rows should not pay for importing). Only the table's own
     # name and column types, from its catalog, are written into the statement.
     names = ", ".join(f'"{name}"' for name in columns)
@@ -155,7 +155,8 @@ def stage_foon_paths(
     Errors are the Python parser's, and the first bad file in path order is the one reported.
     A progress bar (in bytes) appears when reading takes over a second.
     """
-    from .progress import progress_bar, ticking
+    from foonkb.runtime.progress import progress_bar, ticking
+
     from .text_sql import TextFile, stage_text_files
 
     files = expand_paths(paths, exclude)

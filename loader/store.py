@@ -9,7 +9,7 @@ tables ``foonkb derive`` stored (it lists them in ``derivation``), which describ
 knowledge base and so go with it. Every other table and view in the file is left alone. If
 anything fails, the transaction rolls back and the file is left exactly as it was (a file that did
 not exist before is removed again). A new file is created in DuckDB 1.0's storage format
-(:func:`foonkb.database.create_database`), so DuckDB 1.x clients open it.
+(:func:`foonkb.runtime.database.create_database`), so DuckDB 1.x clients open it.
 
 :func:`stage_stored` stages the sources of a stored knowledge base in SQL and :func:`read_back`
 reads its kitchen, goals and side files, so that ``load --append`` normalises old and new files
@@ -26,7 +26,8 @@ from pathlib import Path
 
 import duckdb
 
-from foonkb.database import (
+from foonkb.foon.model import FoonObject
+from foonkb.runtime.database import (
     CommittedDespiteInterrupt,
     absent_files,
     commit_count,
@@ -38,10 +39,9 @@ from foonkb.database import (
     relations,
     remove_empty_database,
 )
-from foonkb.errors import FoonkbError, InputError
-from foonkb.resources import query_text, schema_sql
+from foonkb.runtime.errors import FoonkbError, InputError
+from foonkb.runtime.resources import query_text, schema_sql
 
-from .model import FoonObject
 from .recipe_tables import DishCategory, IngredientMapping
 from .stage import insert_columns, transpose
 
@@ -202,15 +202,15 @@ def _absolute_source_paths(con: duckdb.DuckDBPyConnection) -> None:
 
 
 def _replace_schema(con: duckdb.DuckDBPyConnection) -> None:
-    from foonkb.comments import apply as apply_comments
-    from foonkb.comments import schema_comments
-    from foonkb.freshness import mark_outputs_stale
+    from foonkb.runtime.comments import apply as apply_comments
+    from foonkb.runtime.comments import schema_comments
+    from foonkb.runtime.freshness import mark_outputs_stale
 
     for table in owned_tables(con):
         con.execute(f'drop table "{table}"')
     con.execute(schema_sql())
     con.execute(query_text("load/object_text.sql"))
-    # The schema inside the file (foonkb.comments): the tables' comments and the view's.
+    # The schema inside the file (foonkb.runtime.comments): the tables' comments and the view's.
     apply_comments(con, schema_comments(schema_sql()) + schema_comments(query_text("load/object_text.sql")))
     mark_outputs_stale(con)  # what a user's `datalog --db` computed came from the old tables
 

@@ -3,7 +3,7 @@
 Files whose bytes are printable ASCII, TABs and line ends (LF or CRLF) — every text file of
 ``../shared/foon/`` — are cut into chunks of whole lines and parsed by one SQL script,
 ``queries/load/text_parse.sql``, into the staging tables (``queries/load/staging.sql``) that the
-Python parser's records also go to. The script reads exactly what :mod:`.foon_text` reads. It
+Python parser's records also go to. The script reads exactly what :mod:`foonkb.foon.text_form` reads. It
 does not word errors: a file in which it finds any line or block that is not a well-formed unit
 is handed back, and the Python parser reads it again and names the first problem as
 ``FILE:LINE`` (or skips the bad block, with ``--skip-bad-blocks``). Any other file (UTF-8 beyond
@@ -23,7 +23,7 @@ from typing import BinaryIO
 
 import duckdb
 
-from foonkb.resources import query_text
+from foonkb.runtime.resources import query_text
 
 # What the SQL reads as the Python parser does: printable ASCII and TAB, lines ending in LF or
 # CRLF. A CR anywhere else, any other control character or any byte beyond ASCII sends the file to

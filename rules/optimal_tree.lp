@@ -7,7 +7,7 @@
 % the human, and the tree and that allocation are chosen together, not one after the other.
 % foonkb plan -s fewest-units (most-reliable, fewest-inputs, with-human) runs it in-process; by hand:
 %   python -m clingo rules/optimal_tree.lp FACTS.lp
-% where FACTS.lp is what foonkb.optimal.facts_text() writes for one goal.
+% where FACTS.lp is what foonkb.plan.optimal.facts_text() writes for one goal.
 %
 % Facts (foonkb writes them from queries/plan/optimal_candidates.sql, for one goal):
 %   goal(G)          the goal object G (not a kitchen item, and reachable).
@@ -80,7 +80,7 @@ zero :- by(U, A), unrated(U, A).
 % (steps the human does). A step shared by two branches is one atom use(U), so it counts once.
 % with_human is the first solve of the with-human strategy, under within(k) below: the fewest
 % human steps of any plan whose rounded weight could meet the success threshold (no plan with fewer
-% meets it exactly), then the most reliable of those; foonkb.optimal re-checks it exactly, and
+% meets it exactly), then the most reliable of those; foonkb.plan.optimal re-checks it exactly, and
 % only when it falls short of the threshold goes on with most_reliable and cap_humans(k + 1), ...
 priority(fewest_units, units, 4).  priority(fewest_units, zero, 3).  priority(fewest_units, log, 2).
 priority(most_reliable, zero, 4).  priority(most_reliable, log, 3).  priority(most_reliable, units, 2).

@@ -120,7 +120,7 @@ def sample_db(tmp_path_factory) -> Path:
 def _derived_copy(source: Path, tmp_path_factory, name: str) -> Path:
     import shutil
 
-    from foonkb.derive import derive
+    from foonkb.derive.derive import derive
 
     path = tmp_path_factory.mktemp(name) / source.name
     shutil.copy(source, path)

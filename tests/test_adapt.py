@@ -8,14 +8,14 @@ import json
 from pathlib import Path
 
 import pytest
-from foonkb.loader.model import FoonObject, UnitOccurrence
 from foonkb.loader.recipes import Recipe, read_recipe
 
 import foonkb
-from foonkb.adapt import Adapter
-from foonkb.adapt_model import ADDED, IN_TREE, MISSING, SUBSTITUTE
-from foonkb.plan import Planner
-from foonkb.validate import kitchen_from_database, read_tree, replay
+from foonkb.adapt.adapt import Adapter
+from foonkb.adapt.model import ADDED, IN_TREE, MISSING, SUBSTITUTE
+from foonkb.foon.model import FoonObject, UnitOccurrence
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database, read_tree, replay
 
 FOON_TEXT = """//
 O	bowl
@@ -393,7 +393,7 @@ def test_a_fixed_mapping_of_the_knowledge_base_names_the_foons_ingredient(adapte
 def test_a_mutated_rewrite_is_caught_by_the_replay(adapter, monkeypatch):
     """The verdict is the validator's: a rewrite that forgets to make an added ingredient (its
     steps left out) gives a tree that does not replay, and the verdict says so."""
-    from foonkb import adapt
+    from foonkb.adapt import adapt
 
     real = adapt.rewrite
     monkeypatch.setattr(adapt, "rewrite", lambda steps, goal, prepared, *rest: real(steps, goal, [], *rest))
@@ -543,7 +543,7 @@ def test_json_trees_are_not_written_into_a_recipe_folder(run, kb_path, tmp_path)
 def test_a_knowledge_base_without_dish_categories_is_told_how_to_get_them(run, sample_db, tmp_path):
     import shutil
 
-    from foonkb.derive import derive
+    from foonkb.derive.derive import derive
 
     db = tmp_path / "sample.duckdb"
     shutil.copy(sample_db, db)
@@ -623,7 +623,7 @@ def test_a_type_is_matched_whatever_its_case_dashes_and_underscores(adapter):
     for written in ("OMELETTE", "Omelette"):
         result = adapter.adapt(recipe(("egg", "cracked"), kind=written))
         assert result.dish is not None and result.dish.dish.label == "omelette"
-    from foonkb.adapt import type_text
+    from foonkb.adapt.adapt import type_text
 
     assert type_text("Stir-Fry") == type_text("stir_fry") == "stir fry"
 
@@ -657,7 +657,7 @@ def test_the_lexicon_is_stored_for_sql_and_read_back_by_adapt(run, kb_path, tmp_
                "--db", db, "--format", "csv")
     assert rows.output.splitlines() == ["name", "sweetening"]
     with foonkb.connect(db, read_only=True) as kb:
-        from foonkb.lexicon import stored
+        from foonkb.adapt.lexicon import stored
 
         assert stored(kb.con)
         (adapted,) = kb.adapt(write_recipe(tmp_path, "r.json", {"id": "r", "type": "omelette", "ingredients": [
@@ -680,10 +680,9 @@ def test_the_bound_on_added_steps_is_a_whole_number_of_steps(run, kb_path, tmp_p
     [("cook and stir", "cook and stir"), ("beat", "beat"), ("cook", "pour")],  # no mixing word: the first step
 )
 def test_an_added_ingredient_goes_into_a_mixing_step_else_the_first_of_the_dishs_line(middle, where):
-    from foonkb.loader.model import FoonObject as O
-
-    from foonkb.adapt import rewrite
-    from foonkb.plan import Step
+    from foonkb.adapt.adapt import rewrite
+    from foonkb.foon.model import FoonObject as O
+    from foonkb.plan.planner import Step
 
     bowl, egg, pan = O("bowl", ("empty",)), O("egg", ("cracked",)), O("pan", ("hot",))
     mixture = O("bowl", (), ("egg",))
@@ -705,10 +704,9 @@ def test_the_dishs_line_follows_food_baked_into_another_in_its_vessel():
     mixture's butter and sugar rather than the egg mixture: no input holds all it holds, nor is it
     by name. Its line still goes back through the batter, so an added ingredient goes into the
     batter's mixing, not onto the tray at the baking (as before: baking soda into a baked cake)."""
-    from foonkb.loader.model import FoonObject as O
-
-    from foonkb.adapt import rewrite
-    from foonkb.plan import Step
+    from foonkb.adapt.adapt import rewrite
+    from foonkb.foon.model import FoonObject as O
+    from foonkb.plan.planner import Step
 
     utensils = frozenset({"bowl", "baking tray", "oven", "spoon"})
     bowl = O("bowl", (), ("egg mixture", "flour"))
@@ -726,7 +724,7 @@ def test_the_dishs_line_follows_food_baked_into_another_in_its_vessel():
     assert anchor.motion == "mix"
     assert "baking soda" in goal.ingredients  # carried on through the pour and the baking
     # Only when no input carries the output so: the oven in the tray is no food of it.
-    from foonkb.adapt_model import carried_inputs
+    from foonkb.adapt.model import carried_inputs
 
     assert carried_inputs(cake, steps[2].inputs, utensils) == [in_tray]
     assert carried_inputs(in_tray, steps[1].inputs, utensils) == [batter]  # holds all it holds: as before
@@ -887,10 +885,9 @@ def test_a_step_the_drops_leave_with_no_food_goes_unless_the_kitchen_lacks_what_
     """Garlic bread without its garlic: the step that moved the garlic off the board into the
     processor bowl moves nothing (an empty bowl, an empty board); it goes when the kitchen has
     the empty board the bread is then put on, and stays when only that step gives it."""
-    from foonkb.loader.model import FoonObject as O
-
-    from foonkb.adapt import rewrite
-    from foonkb.plan import Step
+    from foonkb.adapt.adapt import rewrite
+    from foonkb.foon.model import FoonObject as O
+    from foonkb.plan.planner import Step
 
     utensils = frozenset({"cutting board", "processor bowl", "knife", "tray"})
     garlic = O("garlic", ("chopped",), (), "cutting board")
@@ -921,11 +918,10 @@ def test_a_step_the_drops_leave_with_no_food_goes_unless_the_kitchen_lacks_what_
 def test_no_step_puts_an_addition_where_the_kitchen_already_has_it(in_kitchen):
     """Milk is poured into the mixing bowl as the FOON pours it, unless the kitchen already holds
     milk in a bowl: that milk goes in as it is, with no transfer step."""
-    from foonkb.loader.model import FoonObject as O
-
-    from foonkb.adapt import rewrite
-    from foonkb.adapt_model import Transfer
-    from foonkb.plan import Step
+    from foonkb.adapt.adapt import rewrite
+    from foonkb.adapt.model import Transfer
+    from foonkb.foon.model import FoonObject as O
+    from foonkb.plan.planner import Step
 
     utensils = frozenset({"bowl", "pan"})
     egg, empty = O("egg", ("cracked",)), O("bowl", ("empty",))
@@ -954,10 +950,9 @@ def test_a_step_the_drops_leave_passing_the_pot_through_goes():
     """Soup without its garlic: the step that poured the garlic from a spoon into the pot now gives
     back the pot as it took it in, and an empty spoon: it does nothing to food, so it goes, and
     the pot comes from the step before."""
-    from foonkb.loader.model import FoonObject as O
-
-    from foonkb.adapt import rewrite
-    from foonkb.plan import Step
+    from foonkb.adapt.adapt import rewrite
+    from foonkb.foon.model import FoonObject as O
+    from foonkb.plan.planner import Step
 
     utensils = frozenset({"pot", "spoon", "ladle", "bowl"})
     onion = O("onion", ("chopped",))

@@ -8,15 +8,15 @@ import json
 from pathlib import Path
 
 import pytest
-from foonkb.loader.model import FoonObject as O
 from foonkb.loader.recipes import Ingredient, Recipe
 
 import foonkb
-from foonkb.adapt import Adapter, rewrite
-from foonkb.adapt_measures import measure_trees
-from foonkb.adapt_model import IN_TREE, Transfer, dish_holds
-from foonkb.plan import Planner, Step
-from foonkb.validate import kitchen_from_database
+from foonkb.adapt.adapt import Adapter, rewrite
+from foonkb.adapt.measures import measure_trees
+from foonkb.adapt.model import IN_TREE, Transfer, dish_holds
+from foonkb.foon.model import FoonObject as O
+from foonkb.plan.planner import Planner, Step
+from foonkb.plan.replay import kitchen_from_database
 
 
 @pytest.mark.slow  # over 0.7 s here (setup and call)
@@ -45,7 +45,7 @@ def test_an_addition_goes_into_the_pot_on_the_stove_not_onto_the_stove():
 
 
 def _adaptation(steps, goal):
-    from foonkb.adapt_model import Adaptation
+    from foonkb.adapt.model import Adaptation
 
     return Adaptation(Recipe("r", "soup", (), "r.json"), "fewest-units", None, len(steps), tuple(steps), goal, (), (), None)
 
@@ -94,7 +94,7 @@ def test_what_the_dish_holds_end_to_end():
         (("toast", (O("bread"),), (O("toast"),))),
         (("stir", (broth, dressing, O("egg", ("cracked",), (), "bowl"), O("pot")), (soup,))),
     ]
-    from foonkb.adapt_model import AdaptedStep
+    from foonkb.adapt.model import AdaptedStep
 
     adapted = [AdaptedStep(1, m, i, o, "unchanged") for m, i, o in steps]
     holds = dish_holds(adapted, soup, nothing)
@@ -206,7 +206,7 @@ def test_a_listed_ingredient_the_tree_has_off_the_dish_goes_into_the_dish(adapte
 def test_the_adapter_and_the_bench_agree_on_what_reaches_the_dish():
     """adapt.dish_holds (the verdict) and rules/cook.dl's in_dish (the bench) on one tree: each
     listed label not held is the one not reaching."""
-    from foonkb.adapt_model import Adaptation, AdaptedStep, Mapping
+    from foonkb.adapt.model import Adaptation, AdaptedStep, Mapping
 
     utensils = frozenset({"jar", "spoon", "glass", "carton", "bowl"})
     steps, drink = coffee_tree()

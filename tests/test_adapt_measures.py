@@ -1,17 +1,16 @@
-"""The cook's measures of adapted trees (foonkb.adapt_measures, rules/cook.dl): each counts a
+"""The cook's measures of adapted trees (foonkb.adapt.measures, rules/cook.dl): each counts a
 known defect of a hand-made tree exactly, and nothing in a tree a cook would serve."""
 
 from __future__ import annotations
 
 import pytest
 from conftest import FOON, need_shared
-from foonkb.loader.model import FoonObject as O
 from foonkb.loader.recipes import Ingredient, Recipe, read_recipe, recipe_paths
 
 import foonkb
-from foonkb.adapt import Adapter
-from foonkb.adapt_measures import cook_terms, measure_trees, report_lines, summarise
-from foonkb.adapt_model import (
+from foonkb.adapt.adapt import Adapter
+from foonkb.adapt.measures import cook_terms, measure_trees, report_lines, summarise
+from foonkb.adapt.model import (
     ADDED,
     IN_TREE,
     SUBSTITUTE,
@@ -19,8 +18,9 @@ from foonkb.adapt_model import (
     AdaptedStep,
     Mapping,
 )
-from foonkb.plan import Planner
-from foonkb.validate import Replay, kitchen_from_database
+from foonkb.foon.model import FoonObject as O
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import Replay, kitchen_from_database
 
 NOT_FOOD = frozenset({"pot", "bowl", "stove", "knife", "pan", "plate", "spoon"})
 
@@ -217,11 +217,10 @@ def test_the_cook_measures_of_the_960_recipes(tmp_path):
 
 @pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_tree_written_by_hand_is_measured_as_it_is():
-    """A lab recipe's true tree (foonkb.quality.held_out gives steps as UnitOccurrence): a batter
+    """A lab recipe's true tree (foonkb.adapt.quality.held_out gives steps as UnitOccurrence): a batter
     of raw flour and egg, never baked, takes must-cook food in with no heating step."""
-    from foonkb.loader.model import UnitOccurrence
-
-    from foonkb.adapt_measures import as_adaptation
+    from foonkb.adapt.measures import as_adaptation
+    from foonkb.foon.model import UnitOccurrence
 
     batter = O("batter", ("mixed",), ("egg", "flour"), "bowl")
     steps = [UnitOccurrence((O("egg", ("cracked",), (), "bowl"), O("flour", ("powder",))), "mix", (batter,), "t.txt", 1)]

@@ -9,15 +9,15 @@ import json
 from pathlib import Path
 
 import pytest
-from foonkb.loader.model import FoonObject as O
 from foonkb.loader.recipes import Ingredient, Recipe
 
 import foonkb
-from foonkb.adapt import Adapter
-from foonkb.adapt_measures import measure_trees
-from foonkb.adapt_model import cook_terms
-from foonkb.plan import Planner
-from foonkb.validate import kitchen_from_database
+from foonkb.adapt.adapt import Adapter
+from foonkb.adapt.measures import measure_trees
+from foonkb.adapt.model import cook_terms
+from foonkb.foon.model import FoonObject as O
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database
 
 CAKE_FOON = """//
 O\tbowl

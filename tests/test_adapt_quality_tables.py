@@ -13,10 +13,10 @@ from conftest import FOON, REPO, need_shared
 from foonkb.loader.recipes import read_recipe, recipe_paths
 
 import foonkb
-from foonkb.adapt import Adapter
-from foonkb.adapt_measures import measure_trees, summarise
-from foonkb.plan import Planner
-from foonkb.validate import kitchen_from_database
+from foonkb.adapt.adapt import Adapter
+from foonkb.adapt.measures import measure_trees, summarise
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database
 
 TYPES = ("bread", "cake", "drinks", "noodle", "omelette", "rice", "salad", "soup")
 

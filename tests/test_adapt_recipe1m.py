@@ -10,12 +10,12 @@ from conftest import FOON, need_shared
 from foonkb.loader.recipes import read_recipe, recipe_paths
 
 import foonkb
-from foonkb.adapt import Adapter
-from foonkb.adapt_batch import summarise
-from foonkb.adapt_model import MISSING, SUBSTITUTE, dish_holds
-from foonkb.analogy import brought_kitchen
-from foonkb.plan import Planner
-from foonkb.validate import kitchen_from_database, read_tree, replay
+from foonkb.adapt.adapt import Adapter
+from foonkb.adapt.analogy import brought_kitchen
+from foonkb.adapt.batch import summarise
+from foonkb.adapt.model import MISSING, SUBSTITUTE, dish_holds
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database, read_tree, replay
 
 pytestmark = pytest.mark.slow  # the 960 Recipe1M recipes on the universal FOON 2022
 
@@ -87,7 +87,7 @@ def test_the_quality_docs_adapt_states(adapted):
     """Issue 21's measures, from the trees: no food from nowhere, no detour, no utensil standing
     in, every substitute with its WordNet reason."""
     kb, results = adapted
-    from foonkb.quality import measure_all
+    from foonkb.adapt.quality import measure_all
 
     qualities = measure_all(Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="edit"), results)
     assert sum(not q.foreign for q in qualities) == 960
@@ -142,7 +142,7 @@ def test_every_tree_called_replaying_replays_from_its_foon_text(adapted, tmp_pat
 def test_coverage_is_what_the_tree_shows(adapted):
     """A recipe said to cover has each listed ingredient's object in some step, and in the dish;
     one that does not cover has a missing ingredient, one whose object no step holds, or one
-    that never reaches the dish (foonkb.adapt_model.dish_holds, as rules/cook.dl measures it)."""
+    that never reaches the dish (foonkb.adapt.model.dish_holds, as rules/cook.dl measures it)."""
     kb, results = adapted
     not_food = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="edit").not_food
     for adaptation in results:
@@ -163,7 +163,7 @@ def test_the_transfers_docs_adapt_names(adapted):
     """How the universal FOON 2022 moves a food, in given states, into a container unchanged
     (queries/adapt/transfers.sql), as docs/adapt.md quotes it, and the step adapt writes from it."""
     kb, results = adapted
-    from foonkb.resources import query_text
+    from foonkb.runtime.resources import query_text
 
     objects = [{"label": "salt", "states": ["granulated"]}, {"label": "olive oil", "states": []},
                {"label": "egg", "states": ["whole"]}, {"label": "chive", "states": ["whole", "leaf"]}]

@@ -1,5 +1,5 @@
 """Issue 44, items 1, 4, 5 and 6: ``adapt --design skeleton`` composes a tree of the recipe's own
-ingredients on a dish skeleton (foonkb/compose.py). On a hand-made knowledge base: a soup whose
+ingredients on a dish skeleton (foonkb/adapt/compose.py). On a hand-made knowledge base: a soup whose
 reference tree has no heating step; a tomato the FOON cuts and an onion it never cuts; an egg in
 its shell; raw chicken that must be cooked and parsley, a garnish; the reference's own butter and
 garlic, which the recipe does not list."""
@@ -12,17 +12,17 @@ import re
 from pathlib import Path
 
 import pytest
-from foonkb.loader.model import FoonObject as O
 from foonkb.loader.recipes import Ingredient, Recipe
 
 import foonkb
-from foonkb.adapt import Adapter
-from foonkb.adapt_measures import measure_trees
-from foonkb.adapt_model import dish_holds, foods, passes_food_through
-from foonkb.compose import motion_classes
-from foonkb.errors import FoonkbError
-from foonkb.plan import Planner
-from foonkb.validate import kitchen_from_database
+from foonkb.adapt.adapt import Adapter
+from foonkb.adapt.compose import motion_classes
+from foonkb.adapt.measures import measure_trees
+from foonkb.adapt.model import dish_holds, foods, passes_food_through
+from foonkb.foon.model import FoonObject as O
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database
+from foonkb.runtime.errors import FoonkbError
 
 
 def _unit(inputs: list[str], motion: str, outputs: list[str]) -> str:
@@ -235,10 +235,10 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     from conftest import FOON, need_shared
     from foonkb.loader.recipes import read_recipe, recipe_paths
 
-    from foonkb.adapt_batch import summarise as summarise_types
-    from foonkb.adapt_measures import summarise
-    from foonkb.analogy import brought_kitchen
-    from foonkb.validate import read_tree, replay
+    from foonkb.adapt.analogy import brought_kitchen
+    from foonkb.adapt.batch import summarise as summarise_types
+    from foonkb.adapt.measures import summarise
+    from foonkb.plan.replay import read_tree, replay
 
     need_shared()
     recipes = [read_recipe(p) for p in recipe_paths(FOON / "recipe1m" / t for t in TYPES)]

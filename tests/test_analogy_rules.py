@@ -1,6 +1,6 @@
 """rules/analogy.dl on a small example, by both engines: which units of a known sibling are its
 own preparations (and are cloned for the unknown ingredient), the forms the cook may bring it
-in, and the units with no food at all; and WordNet's tables (foonkb.lexicon) under a Datalog
+in, and the units with no food at all; and WordNet's tables (foonkb.adapt.lexicon) under a Datalog
 program, as under SQL. The Soufflé cases skip, saying so, without the binary."""
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import pytest
 from conftest import ENGINES
 
 from foonkb.datalog import run
-from foonkb.resources import rules_dir
+from foonkb.runtime.resources import rules_dir
 
 # A kitchen with a whole onion, a knife, a bowl holding onion, garlic, salt and a stove.
 FACTS = {
@@ -75,11 +75,11 @@ ancestor(l, n) :- lemma(l, s, 1), above(s, p), synset(p, n).
 @pytest.mark.parametrize("engine", ENGINES)
 @pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_the_lexicon_facts_answer_datalog_as_they_answer_sql(engine, tmp_path: Path):
-    """WordNet's tables (foonkb.lexicon), written out by DuckDB's own COPY, give a Datalog program
+    """WordNet's tables (foonkb.adapt.lexicon), written out by DuckDB's own COPY, give a Datalog program
     the same is-a ancestors as a recursive query over the tables themselves."""
     import duckdb
 
-    from foonkb.lexicon import ensure_lexicon
+    from foonkb.adapt.lexicon import ensure_lexicon
 
     con = duckdb.connect()
     ensure_lexicon(con)

@@ -31,7 +31,7 @@ def _text_of(con: duckdb.DuckDBPyConnection, object_id: int) -> str:
 
 
 def _describe(node: dict) -> str:
-    from foonkb.loader.model import FoonObject
+    from foonkb.foon.model import FoonObject
 
     return FoonObject(node["label"], tuple(node["states"]), tuple(node["ingredients"]), node["container"]).describe()
 
@@ -208,9 +208,8 @@ def test_a_plans_goal_with_its_ids_plans_again_and_a_wrong_id_is_refused(run, sa
 def test_every_object_of_the_knowledge_base_is_found_by_its_identity(sample_derived_db):
     """queries/api/object_ids.sql (what adapt's nodes are given their ids by) finds each object of
     the knowledge base as itself, and an object it does not hold not at all."""
-    from foonkb.loader.model import FoonObject
-
-    from foonkb.plan import Planner
+    from foonkb.foon.model import FoonObject
+    from foonkb.plan.planner import Planner
 
     con = duckdb.connect(str(sample_derived_db), read_only=True)
     try:

@@ -268,7 +268,7 @@ def test_derive_leaves_nothing_of_its_own_in_the_notebooks_connection(tmp_path):
     its time limit: a notebook's connection held them all until it closed. The user's own temp
     table stays."""
     import foonkb
-    from foonkb.errors import FoonkbError
+    from foonkb.runtime.errors import FoonkbError
 
     temp = (
         "select table_name from duckdb_tables() where database_name = 'temp'"
@@ -299,7 +299,7 @@ def test_a_notebooks_derive_stops_never_ending_rules_at_its_time_limit(tmp_path,
     import time
 
     import foonkb
-    from foonkb.errors import FoonkbError
+    from foonkb.runtime.errors import FoonkbError
 
     kept = tmp_path / "kept.dl"
     kept.write_text(".decl reachable(o:number)\n.input reachable\n.decl again(o:number)\nagain(o) :- reachable(o).\n.output again\n")

@@ -7,7 +7,7 @@ from __future__ import annotations
 import pytest
 
 import foonkb
-from foonkb.errors import FoonkbError
+from foonkb.runtime.errors import FoonkbError
 
 WATERS = (
     "object 4: water (cold) in [pitcher]; object 42: water (cold) in [faucet]; object 44: water (cold) in [kettle]; "

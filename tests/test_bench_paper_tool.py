@@ -90,7 +90,7 @@ def test_the_floor_writes_every_table_of_the_finished_knowledge_base(tmp_path):
     con = duckdb.connect(str(finished), read_only=True)
     tables = con.execute("select count(*) from duckdb_tables()").fetchall()[0][0]
     con.close()
-    from foonkb.database import STORAGE_VERSION
+    from foonkb.runtime.database import STORAGE_VERSION
 
     printed = subprocess.run([sys.executable, "-c", FLOOR, str(finished), STORAGE_VERSION], capture_output=True, text=True, check=True)
     stages = json.loads(printed.stdout)
@@ -111,7 +111,7 @@ def test_the_replay_of_the_noted_statements_does_the_workloads_work(tmp_path):
     import duckdb
     from conftest import DATA
 
-    from foonkb.database import STORAGE_VERSION
+    from foonkb.runtime.database import STORAGE_VERSION
 
     finished, statements = record_workload(DATA, tmp_path)
     replayed = tmp_path / "replayed.duckdb"

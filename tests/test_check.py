@@ -15,7 +15,7 @@ import pytest
 from conftest import FOON, REPO, SHARED, need_shared
 
 import foonkb
-from foonkb.errors import FoonkbError
+from foonkb.runtime.errors import FoonkbError
 
 FOON_TEXT = """//
 O\ttomato
@@ -358,7 +358,7 @@ def checked(universal_db):  # type: ignore[no-untyped-def]
     """check on every candidate that reads as FOON JSON, in one evaluation; the others' errors."""
     import duckdb
 
-    from foonkb.check import check_candidates, read_candidate
+    from foonkb.llm.check import check_candidates, read_candidate
 
     need_shared()
     recipes = _recipes()
@@ -569,7 +569,7 @@ def test_the_planners_own_trees_break_only_where_the_foons_units_do(universal_de
     is in the FOON's units as written: pulp out of a strainer that no input brought."""
     import duckdb
 
-    from foonkb.check import check_candidates, read_candidate
+    from foonkb.llm.check import check_candidates, read_candidate
 
     kb = foonkb.connect(duckdb.connect(str(universal_derived_db), read_only=True))
     answers = [a for a in kb.plan_many() if a.status == "valid"]

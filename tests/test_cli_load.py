@@ -149,7 +149,7 @@ def test_a_step_of_the_load_that_reports_nothing_is_shown_once_it_runs_long(prog
     and elapsed time) must still appear once the step passes the delay, and only with progress."""
     import time
 
-    from foonkb.loader import progress as stages
+    from foonkb.runtime import progress as stages
 
     monkeypatch.setattr(stages, "STEP_DELAY", 0.05)
     with stages.step("normalising", progress):
@@ -166,9 +166,10 @@ def test_the_parsing_bar_appears_before_the_first_batch_is_parsed(progress, caps
     import time
 
     import duckdb as db
-    from foonkb.loader import progress as stages
     from foonkb.loader import text_sql
     from foonkb.loader.stage import create_staging, stage_foon_paths
+
+    from foonkb.runtime import progress as stages
 
     parse = text_sql.stage_text_files
 

@@ -40,8 +40,8 @@ def test_the_report_hint_names_an_install_that_works_from_a_clone(run):
 def test_derive_tells_each_stage_and_the_whole_time(run, sample_db, tmp_path):
     import shutil
 
-    from foonkb.database import open_database
-    from foonkb.derive import derive_into
+    from foonkb.derive.derive import derive_into
+    from foonkb.runtime.database import open_database
 
     db = tmp_path / "kb.duckdb"
     shutil.copy(sample_db, db)

@@ -12,12 +12,12 @@ import signal
 import pytest
 
 import foonkb
-import foonkb.optimal
+import foonkb.plan.optimal
 
 
 @pytest.mark.slow
 def test_every_control_an_optimal_plan_makes_is_freed_with_the_signals_held(sample_derived_db, monkeypatch):
-    clingo = foonkb.optimal._clingo()
+    clingo = foonkb.plan.optimal._clingo()
     default = signal.getsignal(signal.SIGINT)
     seen: list[tuple[object, object]] = []  # (SIGINT's handler, SIGTERM's) as each Control is freed
 

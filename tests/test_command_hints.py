@@ -119,7 +119,7 @@ def test_load_counts_the_objects_count_star_gives(run, tmp_path):
 
 
 def test_the_install_hint_of_plan_s_pddl_is_docs_plannings_install():
-    from foonkb.pddl import INSTALL_HINT
+    from foonkb.plan.pddl import INSTALL_HINT
 
     page = (REPO / "docs" / "planning.md").read_text()
     assert "pip install -e\n'.[planning]'" in page or "pip install -e '.[planning]'" in page

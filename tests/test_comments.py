@@ -34,7 +34,7 @@ def comments(db) -> dict[str, str | None]:
 def test_every_table_load_and_derive_write_has_a_comment(sample_derived_db):
     from foonkb.loader.store import BASE_TABLES
 
-    from foonkb.plan import CHOICE_TABLES
+    from foonkb.plan.planner import CHOICE_TABLES
 
     found = comments(sample_derived_db)
     expected = set(BASE_TABLES) | {"reachable", "feasible", "depth", "blocked", "missing", "derivation", *CHOICE_TABLES}
@@ -150,16 +150,16 @@ def test_user_outputs_say_what_made_them(run, sample_derived_db, tmp_path):
 
 @pytest.mark.slow  # over 0.7 s here: left out of the quick loop (pytest -m 'not slow')
 def test_docs_schema_md_is_what_the_comments_generate():
-    from foonkb.schema_doc import generated
+    from foonkb.render.schema_doc import generated
 
     assert (REPO / "docs" / "schema.md").read_text(encoding="utf-8") == generated(), (
-        "docs/schema.md is out of date: .venv/bin/python -m foonkb.schema_doc > docs/schema.md"
+        "docs/schema.md is out of date: .venv/bin/python -m foonkb.render.schema_doc > docs/schema.md"
     )
 
 
 def object_texts_match_describe(db) -> int:
     """object_text against FoonObject.describe() for every object; returns how many."""
-    from foonkb.plan import Planner
+    from foonkb.plan.planner import Planner
 
     con = duckdb.connect(str(db), read_only=True)
     try:

@@ -14,7 +14,7 @@ import pytest
 from conftest import FOON, REPO, SHARED, need_shared
 
 import foonkb
-from foonkb.errors import FoonkbError
+from foonkb.runtime.errors import FoonkbError
 
 # slice a whole tomato; put the slices in a bowl; mix them with salt into a salad; pour it onto a plate.
 FOON_TEXT = """//
@@ -235,7 +235,7 @@ def test_provenance_in_every_output_format(kb, tmp_path) -> None:
     assert {"input_nodes", "motion_node", "output_nodes"} <= set(data["steps"][0])
     assert [i["stands_for_it"]["label"] for i in data["ingredients"]] == ["tomato", "salt"]
     assert data["optimal"] is False and "not proven" in data["method"]
-    # every key adapt -f json has (foonkb/adapt.py's Adaptation.to_json), and each ingredient's
+    # every key adapt -f json has (foonkb/adapt/adapt.py's Adaptation.to_json), and each ingredient's
     adapt_keys = {"recipe", "type", "path", "strategy", "dish", "goal", "ingredients", "dropped", "kept", "brought",
                   "reference_steps", "steps", "verdict", "problem"}
     assert adapt_keys <= set(data)
@@ -319,7 +319,7 @@ LLM = FOON / "llm-trees"
 def test_on_a_kb_not_derived_nothing_is_bridged(universal_db) -> None:
     import duckdb
 
-    from foonkb.consolidate import Consolidator, folder_jobs
+    from foonkb.llm.consolidate import Consolidator, folder_jobs
 
     need_shared()
     jobs, _ = folder_jobs(LLM / "trees", FOON / "recipe1m")
@@ -339,7 +339,7 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     import duckdb
     from conftest import need_shared
 
-    from foonkb.consolidate import Consolidator, folder_jobs
+    from foonkb.llm.consolidate import Consolidator, folder_jobs
 
     need_shared()
     jobs, missing = folder_jobs(LLM / "trees", FOON / "recipe1m")
@@ -455,7 +455,7 @@ def test_a_folder_of_candidates_writes_a_tree_each_and_a_summary(db, tmp_path, r
 
 @pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_check_without_hints_reusing_the_transition_model_finds_the_same_defects(kb, tmp_path) -> None:
-    from foonkb.check import check_candidates, read_candidate
+    from foonkb.llm.check import check_candidates, read_candidate
 
     recipe, candidates = _files(tmp_path)
     read = [read_candidate(p, recipe) for p in candidates]

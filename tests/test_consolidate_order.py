@@ -11,10 +11,10 @@ import json
 from pathlib import Path
 
 import pytest
-from foonkb.loader.model import FoonObject
 
 import foonkb
-from foonkb.consolidate_order import (
+from foonkb.foon.model import FoonObject
+from foonkb.llm.order import (
     best_line,
     in_instruction_order,
     read_instructions,

@@ -1,7 +1,7 @@
 """What the cook brings: only raw listed ingredients, as the recipe lists them (issue 43).
 
 The same rule in `check` (rules/check.dl's `brought`) and `consolidate`
-(foonkb.check.CookBrings): a single food the recipe lists, in no container, in no processed
+(foonkb.llm.check.CookBrings): a single food the recipe lists, in no container, in no processed
 state (one some unit of the knowledge base makes from another state) that the recipe does not
 name for it and the kitchen does not hold it in. Everything else a step must make.
 """
@@ -12,12 +12,12 @@ import json
 from pathlib import Path
 
 import pytest
-from foonkb.loader.model import FoonObject
 from foonkb.loader.recipes import read_recipe
 
 import foonkb
-from foonkb.check import CookBrings
-from foonkb.validate import kitchen_from_database
+from foonkb.foon.model import FoonObject
+from foonkb.llm.check import CookBrings
+from foonkb.plan.replay import kitchen_from_database
 
 # slice a whole tomato; put the slices in a bowl; mix them with salt; chop an onion.
 FOON_TEXT = """//

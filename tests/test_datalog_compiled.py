@@ -13,7 +13,7 @@ import pytest
 import foonkb.datalog.parser
 from foonkb.datalog import DatalogError, compile_file
 from foonkb.datalog.compiled import KEPT
-from foonkb.derive import rules_path
+from foonkb.derive.derive import rules_path
 
 PROGRAM = """
 .decl edge(a: number, b: number)
@@ -58,7 +58,7 @@ def test_a_kept_program_is_what_the_parser_makes_and_is_not_parsed_again(cache, 
 def test_a_program_kept_by_another_process_is_read_without_loading_the_parser(cache):
     compile_file(rules_path())
     script = (
-        "import sys; from foonkb.datalog import compile_file; from foonkb.derive import rules_path; "
+        "import sys; from foonkb.datalog import compile_file; from foonkb.derive.derive import rules_path; "
         "checked = compile_file(rules_path()); print('lark' in sys.modules, len(checked.strata))"
     )
     shown = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True, env=os.environ.copy())

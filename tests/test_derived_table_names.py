@@ -50,7 +50,7 @@ def test_a_user_view_named_blocked_is_one_line_and_kept(run, sample_db, tmp_path
 @pytest.mark.slow  # three derives: over 0.7 s
 def test_the_api_refuses_too_and_a_derive_still_replaces_its_own_tables(sample_db, tmp_path):
     import foonkb
-    from foonkb.errors import FoonkbError
+    from foonkb.runtime.errors import FoonkbError
 
     db = tmp_path / "kb.duckdb"
     shutil.copy(sample_db, db)

@@ -77,15 +77,15 @@ def test_what_plan_writes_for_a_goal_in_the_kitchen_replays(run, sample_derived_
 
 @pytest.mark.slow
 def test_an_unreachable_object_that_is_no_goal_is_explained(universal_con):
-    from foonkb.plan import Planner
+    from foonkb.plan.planner import Planner
 
     planner = Planner(universal_con)
     # blocked_objects.sql, taken for any object, is the rules' blocked relation for every goal.
     for goal in planner.goals():
         stored = [o for (o,) in universal_con.execute("select object_id from blocked where goal_object_id = ? order by 1", [goal.object_id]).fetchall()]
         assert planner.blocked_ids(goal) == stored, goal.label
-    from foonkb.answer import answer_many
-    from foonkb.validate import kitchen_from_database
+    from foonkb.plan.replay import kitchen_from_database
+    from foonkb.render.answer import answer_many
 
     pudding_mix = next(
         planner.goal_by_id(o)

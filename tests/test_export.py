@@ -10,7 +10,7 @@ import duckdb
 import networkx
 import pytest
 
-from foonkb.export import export_text
+from foonkb.render.export import export_text
 
 
 def exported(db, output_format: str, goal: int | None = None) -> str:
@@ -90,12 +90,12 @@ def test_a_goals_sub_network_is_its_backward_closure(run, sample_derived_db, tmp
 
 
 def exported_kitchen(db) -> str:
-    from foonkb.plan import Planner
+    from foonkb.plan.planner import Planner
 
     con = duckdb.connect(str(db), read_only=True)
     try:
         ids = [i for (i,) in con.execute("select object_id from kitchen_items").fetchall()]
-        from foonkb.writers import object_json
+        from foonkb.foon.writers import object_json
 
         return json.dumps([object_json(o) for o in Planner(con, str(db)).objects(ids).values()])
     finally:

@@ -30,7 +30,7 @@ from conftest import (
 
 @pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_failing_commit_is_one_line_and_leaves_the_old_knowledge_base(run, sample_db, tmp_path, monkeypatch):
-    from foonkb import database
+    from foonkb.runtime import database
 
     db = tmp_path / "kb.duckdb"
     shutil.copy(sample_db, db)
@@ -48,7 +48,7 @@ def test_a_failing_commit_is_one_line_and_leaves_the_old_knowledge_base(run, sam
 
 @pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_ctrl_c_during_the_commit_is_reported_as_committed(run, sample_db, tmp_path, monkeypatch):
-    from foonkb import database
+    from foonkb.runtime import database
 
     db = tmp_path / "kb.duckdb"
     shutil.copy(sample_db, db)
@@ -72,7 +72,7 @@ def test_ctrl_c_during_the_commit_is_reported_as_committed(run, sample_db, tmp_p
 # 143) while the derived tables were on disk.
 SIGNAL_AT_COMMIT = """
 import os, sys
-from foonkb import database
+from foonkb.runtime import database
 real = database._execute_commit
 def commit_then_signal(con):
     real(con)
@@ -128,8 +128,8 @@ def test_ctrl_c_during_a_long_query_is_one_line(sample_db):
 STUCK = """
 import ctypes, os, signal, sys, time
 import duckdb
-from foonkb import database, interrupts, termination
-from foonkb.outputs import OutputFolder
+from foonkb.runtime import database, interrupts, termination
+from foonkb.render.outputs import OutputFolder
 termination.stop_on_sigterm()
 con = interrupts.watch(duckdb.connect(sys.argv[1] + ".duckdb"))
 folder = database.private_temp_folder("foonkb-stuck-")
@@ -174,7 +174,7 @@ def test_a_query_duckdb_does_not_stop_ends_the_process_after_the_grace(tmp_path,
     the process ends: one line saying why and what is on disk, the stop's exit status, and nothing
     left of what the command made for itself. A main thread that runs Python after the interrupt
     (unwinding, cleaning up) is left to finish, however long it takes."""
-    from foonkb.interrupts import GRACE
+    from foonkb.runtime.interrupts import GRACE
 
     process = subprocess.Popen(
         [sys.executable, "-c", STUCK, str(tmp_path / "out"), mode], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
@@ -211,8 +211,8 @@ def test_a_query_duckdb_does_not_stop_ends_the_process_after_the_grace(tmp_path,
 PIGEONS = """
 import sys, threading, time
 import clingo, duckdb
-from foonkb import interrupts
-from foonkb.optimal import solve_interruptibly
+from foonkb.runtime import interrupts
+from foonkb.plan.optimal import solve_interruptibly
 control = clingo.Control(["--models=1"])
 control.add("base", [], "p(1..12). h(1..11). 1 { in(P, H) : h(H) } 1 :- p(P). :- in(P1, H), in(P2, H), P1 < P2.")
 control.ground([("base", [])])
@@ -275,7 +275,7 @@ def test_ctrl_c_right_after_a_loads_commit_says_the_changes_are_saved(run, tmp_p
     import duckdb
     from conftest import DATA
 
-    from foonkb import database
+    from foonkb.runtime import database
 
     real = database.commit
 
@@ -300,7 +300,7 @@ def test_ctrl_c_while_the_database_closes_after_a_commit_is_no_aborted(run, samp
     import shutil
     import signal
 
-    from foonkb import database
+    from foonkb.runtime import database
 
     db = tmp_path / "kb.duckdb"
     shutil.copy(sample_db, db)

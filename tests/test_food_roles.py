@@ -12,11 +12,12 @@ from pathlib import Path
 import pytest
 from conftest import ENGINES
 
-from foonkb import adapt, adapt_model
-from foonkb.adapt_model import cook_terms, mixes, motion_words
+from foonkb.adapt import adapt
+from foonkb.adapt import model as adapt_model
+from foonkb.adapt.model import cook_terms, mixes, motion_words
+from foonkb.adapt.quality import heats_without_mixing
 from foonkb.datalog import compile_file, run
-from foonkb.quality import heats_without_mixing
-from foonkb.resources import rules_dir
+from foonkb.runtime.resources import rules_dir
 
 
 @pytest.fixture
@@ -44,7 +45,7 @@ def test_the_adapter_mixes_and_heats_by_the_facts(extra_terms):
 
 
 def test_no_python_list_of_motion_words_is_left():
-    from foonkb import quality
+    from foonkb.adapt import quality
 
     assert not hasattr(adapt, "MIXING_MOTIONS") and not hasattr(adapt_model, "MIXING_MOTIONS") and not hasattr(quality, "HEATING_WORDS")
 
@@ -111,11 +112,10 @@ def test_an_addition_never_goes_onto_a_non_vessel():
     """The reference tree writes its stir-fry "in [stove]" (a FOON slip: the pan on it is meant).
     The salt added at that stir is handed over as it is, never sprinkled "into [stove]": the stove
     is a non-vessel of rules/cook_term.facts."""
-    from foonkb.loader.model import FoonObject as O
-
-    from foonkb.adapt import rewrite
-    from foonkb.adapt_model import Transfer
-    from foonkb.plan import Step
+    from foonkb.adapt.adapt import rewrite
+    from foonkb.adapt.model import Transfer
+    from foonkb.foon.model import FoonObject as O
+    from foonkb.plan.planner import Step
 
     assert ("place", "stove", "non-vessel") in cook_terms()
     fried = O("onion", ("fried",), ("onion", "oil"), "stove")

@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import re
 
-from foonkb.loader.model import FoonObject
 from test_view import Opened, browser, page_data  # noqa: F401 (the browser fixture: skips without chromium)
 
-from foonkb.validate import Kitchen
-from foonkb.view import ViewStep, tree_page
+from foonkb.foon.model import FoonObject
+from foonkb.plan.replay import Kitchen
+from foonkb.render.view import ViewStep, tree_page
 
 HOSTILE = [
     "<!--<script>",

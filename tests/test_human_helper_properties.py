@@ -30,10 +30,16 @@ from test_optimal_properties import (
 )
 from test_plan_properties import distinct_units
 
-from foonkb.answer import BELOW_THRESHOLD, CANNOT_BE_MADE, NO_PLAN, VALID, answer_many
-from foonkb.optimal import HumanHelper
-from foonkb.plan import Planner
-from foonkb.validate import kitchen_from_database
+from foonkb.plan.optimal import HumanHelper
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database
+from foonkb.render.answer import (
+    BELOW_THRESHOLD,
+    CANNOT_BE_MADE,
+    NO_PLAN,
+    VALID,
+    answer_many,
+)
 
 MOTIONS = sorted(RATES) + ["stir"]
 # The human's rates: below the robot's for some motions, 0 (never the human's) for one, and a rate
@@ -114,7 +120,7 @@ def test_a_mutant_that_picks_the_tree_first_fails_the_brute_force_check(tmp_path
     """Tree first (the fewest units), then the fewest human steps for it: the lab's retrieval.
     One step at 0.25 makes the cake, or two at 0.9 (0.81): for P = 0.5 the single step needs the
     human, the two steps do not. The check above must catch this mutant, and pass the solver."""
-    from foonkb import optimal
+    from foonkb.plan import optimal
 
     egg, beaten, cake = ("egg", "raw", (), None), ("egg", "beaten", (), None), ("cake", "baked", (), None)
     foon = [([egg], "pour", [cake]), ([egg], "beat", [beaten]), ([beaten], "beat", [cake])]

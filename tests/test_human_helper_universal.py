@@ -3,7 +3,7 @@ worse than the lab's tree-first baseline; and how they are written (FOON text, J
 
 The products are recomputed here from motion.txt's own text, in exact fractions, and the greedy
 baseline (the most reliable tree, then its least reliable steps to the human until P is met) is
-computed here too, independently of foonkb.paper_table's.
+computed here too, independently of foonkb.report.paper_table's.
 """
 
 from __future__ import annotations
@@ -16,10 +16,10 @@ import pytest
 from conftest import FOON
 
 import foonkb
-from foonkb.answer import BELOW_THRESHOLD, CANNOT_BE_MADE, VALID, answer_many
-from foonkb.optimal import HumanHelper
-from foonkb.plan import Planner
-from foonkb.validate import kitchen_from_database
+from foonkb.plan.optimal import HumanHelper
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database
+from foonkb.render.answer import BELOW_THRESHOLD, CANNOT_BE_MADE, VALID, answer_many
 
 pytestmark = pytest.mark.slow
 
@@ -216,7 +216,7 @@ def test_plan_all_with_a_helper_writes_a_file_per_goal(run, universal_derived_db
 def test_a_search_stopped_early_says_it_is_not_proven(run, universal_derived_db):
     from unittest import mock
 
-    from foonkb import optimal
+    from foonkb.plan import optimal
 
     # Stop at the first plan found: it is written, labelled as not proven.
     with mock.patch.object(optimal._Solver, "out_of_time", lambda self: True):

@@ -9,7 +9,7 @@ import pytest
 from conftest import DATA
 from test_adapt import kb_path, kitchen_folder, write_recipe  # noqa: F401 (fixtures)
 
-from foonkb.outputs import goal_file_names, unique_stems
+from foonkb.render.outputs import goal_file_names, unique_stems
 
 
 def test_index_and_its_cases_are_given_a_suffix():

@@ -69,8 +69,8 @@ def _pigeons():  # type: ignore[no-untyped-def]
 def test_a_ctrl_c_before_the_solve_holds_the_signals_is_a_keyboard_interrupt(monkeypatch):
     """A Ctrl-C that came before the signals were held: a KeyboardInterrupt, not an
     UnboundLocalError of the hand-on that followed."""
-    from foonkb import interrupts
-    from foonkb.optimal import solve_interruptibly
+    from foonkb.plan.optimal import solve_interruptibly
+    from foonkb.runtime import interrupts
 
     getsignal = interrupts.signal.getsignal
 
@@ -87,8 +87,8 @@ def test_a_ctrl_c_before_the_solve_holds_the_signals_is_a_keyboard_interrupt(mon
 def test_a_sigterm_while_the_handlers_are_set_puts_ctrl_c_back(monkeypatch):
     """SIGTERM's handler raising between setting SIGINT's note and SIGTERM's left SIGINT noted for
     good (a later Ctrl-C did nothing); now every handler set is put back."""
-    from foonkb import interrupts
-    from foonkb.termination import Terminated
+    from foonkb.runtime import interrupts
+    from foonkb.runtime.termination import Terminated
 
     original_int = signal.getsignal(signal.SIGINT)
     original_term = signal.getsignal(signal.SIGTERM)

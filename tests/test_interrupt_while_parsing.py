@@ -11,9 +11,9 @@ import pytest
 
 
 def test_a_ctrl_c_while_a_command_is_parsed_is_an_interrupt(run, monkeypatch):
-    import foonkb.database
+    import foonkb.runtime.database
 
-    monkeypatch.setattr(foonkb.database, "commit_count", lambda: 0)  # earlier tests' commits, in-process
+    monkeypatch.setattr(foonkb.runtime.database, "commit_count", lambda: 0)  # earlier tests' commits, in-process
     made = click.Command.make_context
     calls = []
 

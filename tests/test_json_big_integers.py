@@ -2,7 +2,7 @@
 
 json raised a bare ValueError for it ("Exceeds the limit (4300 digits) for integer string
 conversion"), a traceback in every command that read JSON. Every JSON text foonkb reads now goes
-through foonkb.loader.foon_json.decode_json, which turns it into a JSONDecodeError at its line."""
+through foonkb.foon.json_form.decode_json, which turns it into a JSONDecodeError at its line."""
 
 from __future__ import annotations
 
@@ -11,8 +11,9 @@ import shutil
 
 import pytest
 from conftest import DATA
-from foonkb.loader.foon_json import LongIntegerError, decode_json
 from test_adapt import kb_path, kitchen_folder, write_recipe  # noqa: F401 (fixtures)
+
+from foonkb.foon.json_form import LongIntegerError, decode_json
 
 BIG = "1" * 5000
 TOO_LONG = "an integer of 5000 digits (at most 4300 are read)"
@@ -97,7 +98,7 @@ def test_an_adapt_folder_reports_the_file_and_adapts_the_others(run, kb_path, tm
 def test_the_api_says_so_for_a_goal_given_as_a_dict(sample_derived_db):
     """json.dumps of a dict goal raised the same bare ValueError."""
     import foonkb
-    from foonkb.errors import FoonkbError
+    from foonkb.runtime.errors import FoonkbError
 
     with foonkb.connect(sample_derived_db, read_only=True) as kb:
         for goal in ({"object_id": 10**5000}, {"label": "tea", "container": 10**5000}):

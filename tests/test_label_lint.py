@@ -8,7 +8,7 @@ import duckdb
 
 
 def test_label_lint_finds_the_cut_off_glass_and_no_plural(universal_con):
-    from foonkb.resources import query_text
+    from foonkb.runtime.resources import query_text
 
     rows = universal_con.execute(query_text("analytics/label_lint.sql")).fetchall()
     assert ("drinking glas", 12, "drinking glass", 15) in rows
@@ -19,7 +19,7 @@ def test_label_lint_finds_the_cut_off_glass_and_no_plural(universal_con):
 
 
 def test_label_lint_on_a_small_table():
-    from foonkb.resources import query_text
+    from foonkb.runtime.resources import query_text
 
     con = duckdb.connect()
     con.execute("create table objects (object_id integer, label varchar, container varchar)")

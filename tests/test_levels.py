@@ -10,8 +10,8 @@ import json
 import pytest
 
 import foonkb
-from foonkb.errors import FoonkbError
-from foonkb.plan import Planner
+from foonkb.plan.planner import Planner
+from foonkb.runtime.errors import FoonkbError
 
 
 def best_by_hand(con, ids: list[int]) -> int:

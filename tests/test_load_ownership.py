@@ -12,7 +12,7 @@ import pytest
 from conftest import DATA, FOON, need_shared
 from foonkb.loader import BASE_TABLES
 
-from foonkb.database import STORAGE_VERSION
+from foonkb.runtime.database import STORAGE_VERSION
 
 
 def tables_of(db: Path) -> dict[str, list[tuple]]:
@@ -173,7 +173,7 @@ def test_the_duckdb_1x_cli_reads_a_derived_knowledge_base(run, tmp_path):
     assert out.stdout.splitlines()[0] == "label,rounds"
     assert "tea,3" in out.stdout.splitlines()
     con = duckdb.connect(str(db), read_only=True)
-    from foonkb.database import storage_version
+    from foonkb.runtime.database import storage_version
 
     assert storage_version(con) == STORAGE_VERSION + "+"
     con.close()

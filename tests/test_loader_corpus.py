@@ -60,7 +60,7 @@ def test_all_lab_files_load_and_merge():
 
 
 def test_lab_file_without_skip_fails_on_the_motionless_block():
-    from foonkb.errors import InputError
+    from foonkb.runtime.errors import InputError
 
     with pytest.raises(InputError, match=r"0083-pastel-fried_savory_pastry.txt:517: block has no motion"):
         kb_of(FOON / "foon-111")

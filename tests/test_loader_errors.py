@@ -201,7 +201,7 @@ _BLANKS = st.text(alphabet=" \t\n\r", max_size=4)
 def test_each_kitchen_item_is_read_with_the_line_it_starts_on(items, end, indent, tmp_path_factory):
     """A kitchen or goals file read by json's C scanner item by item: each object with the line its
     ``{`` is on, however the list is spaced (the lines a load stores and warns with)."""
-    from foonkb.loader.foon_json import read_object_list
+    from foonkb.foon.json_form import read_object_list
 
     text, lines = "[", []
     for n, (before, item, after) in enumerate(items):

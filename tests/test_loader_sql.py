@@ -1,7 +1,7 @@
 """The SQL loader against the Python reference: the same tables from every file of ../shared/foon.
 
 ``foonkb load`` parses FOON text in DuckDB (``queries/load/text_parse.sql``) and normalises in
-DuckDB (``queries/load/normalise.sql``); the Python parser and normaliser (``loader/foon_text.py``,
+DuckDB (``queries/load/normalise.sql``); the Python parser and normaliser (``foonkb/foon/text_form.py``,
 ``tests/oracle/normalise.py``) are the reference. Checked here:
 
 * every folder of the shared corpus gives the same base tables, row for row, both ways;
@@ -27,7 +27,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from oracle.store import load_database, read_knowledge_base
 
-from foonkb.errors import InputError
+from foonkb.runtime.errors import InputError
 
 STAGED = ("staged_sources", "staged_units", "staged_objects", "staged_warnings")
 

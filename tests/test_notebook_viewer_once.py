@@ -9,7 +9,7 @@ from __future__ import annotations
 import pytest
 from test_view import browser  # noqa: F401 (the browser fixture)
 
-from foonkb import view
+from foonkb.render import view
 
 # The universal FOON's goals with the largest plans (the default strategy), and their sizes.
 LARGEST = {

@@ -23,12 +23,12 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from test_plan_properties import distinct_units
 
-from foonkb import optimal
-from foonkb.answer import CANNOT_BE_MADE, VALID, answer_many
-from foonkb.derive import derive
-from foonkb.plan import Planner
-from foonkb.strategies import OPTIMAL_STRATEGIES
-from foonkb.validate import kitchen_from_database
+from foonkb.derive.derive import derive
+from foonkb.plan import optimal
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database
+from foonkb.plan.strategies import OPTIMAL_STRATEGIES
+from foonkb.render.answer import CANNOT_BE_MADE, VALID, answer_many
 
 # (label, state, ingredients, container); "bowl" is a utensil, "knife" a bare tool. The base
 # objects are always in the kitchen; units make intermediates from anything, so most goals have

@@ -7,11 +7,15 @@ from unittest import mock
 
 import pytest
 
-from foonkb import optimal
-from foonkb.answer import CANNOT_BE_MADE, VALID, answer_many
-from foonkb.plan import Planner
-from foonkb.strategies import DEFAULT_STRATEGIES, OPTIMAL_STRATEGIES, PAPER_STRATEGIES
-from foonkb.validate import kitchen_from_database
+from foonkb.plan import optimal
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database
+from foonkb.plan.strategies import (
+    DEFAULT_STRATEGIES,
+    OPTIMAL_STRATEGIES,
+    PAPER_STRATEGIES,
+)
+from foonkb.render.answer import CANNOT_BE_MADE, VALID, answer_many
 
 pytestmark = pytest.mark.slow
 

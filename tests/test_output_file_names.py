@@ -8,7 +8,7 @@ import json
 
 import pytest
 
-from foonkb.outputs import safe_stem
+from foonkb.render.outputs import safe_stem
 
 
 @pytest.mark.parametrize(("name", "stem"), [

@@ -64,7 +64,7 @@ def test_an_object_id_past_every_object_is_no_object_not_a_cast_error(run, sampl
 
 def test_the_api_says_the_same_of_an_object_id_too_large(sample_derived_db):
     import foonkb
-    from foonkb.errors import FoonkbError
+    from foonkb.runtime.errors import FoonkbError
 
     with foonkb.connect(sample_derived_db, read_only=True) as kb, pytest.raises(FoonkbError) as raised:
         kb.plan(10**30)

@@ -72,7 +72,7 @@ def test_plan_all_names_files_uniquely_and_counts_what_is_on_disk(run, tmp_path)
     ],
 )
 def test_a_full_disk_leaves_no_partial_output(run, universal_derived_db, small_disk, tmp_path, command):
-    from foonkb.derive import rules_path
+    from foonkb.derive.derive import rules_path
 
     facts = tmp_path / "facts"
     assert run("facts", "--db", universal_derived_db, "--out", facts).exit_code == 0
@@ -131,7 +131,7 @@ def test_a_read_only_destination_is_refused_and_a_link_is_written_through(run, s
 def test_plan_all_and_adapt_folders_never_overwrite_one_file_with_another(run, tmp_path):
     import json
 
-    from foonkb.outputs import unique_stems
+    from foonkb.render.outputs import unique_stems
 
     assert unique_stems(["x", "x", "x-2"]) == ["x", "x-3", "x-2"]
     # Goals "ice cream" (twice: object ids added) and one labelled ice_cream-2, and a label of

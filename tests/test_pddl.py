@@ -22,7 +22,7 @@ NO_PLANNER = "Fast Downward is not installed (pip install -e '.[planning]'; the 
 
 def fast_downward() -> Path:
     try:
-        from foonkb.pddl import downward_driver
+        from foonkb.plan.pddl import downward_driver
 
         return downward_driver()
     except foonkb.FoonkbError:
@@ -141,8 +141,8 @@ def test_fast_downward_agrees_with_clingo_on_every_goal_of_the_universal_foon(un
     most-reliable's probability up to the rounding of costs (each action's cost is off by at most
     0.5/1000 in -ln p); the goals the kitchen cannot reach are unsolvable for Fast Downward too."""
     fast_downward()
-    from foonkb.pddl import goal_problem, solve
-    from foonkb.plan import Planner
+    from foonkb.plan.pddl import goal_problem, solve
+    from foonkb.plan.planner import Planner
 
     con = duckdb.connect(str(universal_derived_db), read_only=True)
     planner = Planner(con)

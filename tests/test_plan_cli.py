@@ -10,7 +10,7 @@ import pytest
 from foonkb.loader import load
 
 import foonkb
-from foonkb.derive import derive
+from foonkb.derive.derive import derive
 
 
 def motions_of(foon_text: str) -> list[str]:
@@ -218,4 +218,4 @@ def test_docs_planning_lists_every_key_of_plans_json(run, sample_derived_db):
         document = json.loads(run("plan", *args, "--db", sample_derived_db, "-f", "json").stdout)
         seen |= set(document) | {key for step in document["steps"] for key in step}
     assert seen <= documented and documented - seen == {"bound"}
-    assert 'document["bound"]' in (REPO / "foonkb" / "answer.py").read_text()
+    assert 'document["bound"]' in (REPO / "foonkb" / "render" / "answer.py").read_text()

@@ -17,11 +17,11 @@ from foonkb.loader import load
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from foonkb.answer import VALID, answer_many
-from foonkb.derive import derive
-from foonkb.plan import Planner
-from foonkb.strategies import DEFAULT_STRATEGIES, PAPER_STRATEGIES
-from foonkb.validate import kitchen_from_database
+from foonkb.derive.derive import derive
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database
+from foonkb.plan.strategies import DEFAULT_STRATEGIES, PAPER_STRATEGIES
+from foonkb.render.answer import VALID, answer_many
 
 LABELS = ["dough", "egg", "flour", "milk", "batter", "pan", "cake"]
 MOTIONS = {"mix": 0.9, "pour": 0.5, "bake": 0.7, "beat": 0.5}

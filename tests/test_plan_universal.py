@@ -9,10 +9,10 @@ import duckdb
 import pytest
 from conftest import FOON
 
-from foonkb.answer import CANNOT_BE_MADE, DOES_NOT_REPLAY, VALID, answer_many
-from foonkb.plan import Planner
-from foonkb.strategies import DEFAULT_STRATEGIES, PAPER_STRATEGIES
-from foonkb.validate import kitchen_from_database
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database
+from foonkb.plan.strategies import DEFAULT_STRATEGIES, PAPER_STRATEGIES
+from foonkb.render.answer import CANNOT_BE_MADE, DOES_NOT_REPLAY, VALID, answer_many
 
 pytestmark = pytest.mark.slow
 
@@ -109,7 +109,7 @@ def test_the_addition_really_makes_whipped_cream_reachable(tmp_path):
     """Independent of the search: load the FOON again with the addition in the kitchen, derive."""
     from foonkb.loader import Sidecars, load
 
-    from foonkb.derive import derive
+    from foonkb.derive.derive import derive
 
     kitchen = json.loads((FOON / "universal" / "kitchen.json").read_text())
     kitchen.append({"label": "mixing bowl", "states": [], "ingredients": ["pudding"], "container": "mixer"})

@@ -1,4 +1,4 @@
-"""The leave-one-out measures of issue 21 (foonkb.quality): a lab subgraph read as the recipe it
+"""The leave-one-out measures of issue 21 (foonkb.adapt.quality): a lab subgraph read as the recipe it
 is (dish, type, raw ingredients), the motion-multiset Jaccard and the ingredient recall, on small
 hand-made cases whose answers are counted by hand."""
 
@@ -6,9 +6,8 @@ from __future__ import annotations
 
 import json
 
-from foonkb.loader.model import FoonObject
-
-from foonkb.quality import held_out, ingredient_recall, motion_jaccard
+from foonkb.adapt.quality import held_out, ingredient_recall, motion_jaccard
+from foonkb.foon.model import FoonObject
 
 
 def node(label, states=(), ingredients=(), container=None):

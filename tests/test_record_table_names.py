@@ -75,7 +75,7 @@ def test_a_view_named_datalog_outputs_is_refused_by_datalog_and_load(run, kb, tm
 
 def test_the_api_refuses_it_as_a_foonkb_error(kb):
     import foonkb
-    from foonkb.errors import FoonkbError
+    from foonkb.runtime.errors import FoonkbError
 
     with foonkb.connect(kb) as notebook:
         notebook.con.execute("drop table derivation")

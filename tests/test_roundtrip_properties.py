@@ -17,7 +17,7 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from foonkb.datalog.facts_io import read_fact_rows as read_facts
-from foonkb.errors import InputError
+from foonkb.runtime.errors import InputError
 
 # Any character, and often one of those FOON text uses as delimiters or separators.
 characters = st.one_of(st.characters(exclude_categories=("Cs",)), st.sampled_from(list(",{}[]\t\n\r#/* \u2028\x85")))
@@ -90,7 +90,7 @@ def test_names_survive_load_facts_plan_and_validate_or_are_refused(run, tmp_path
 
 def test_the_reference_refuses_what_the_loader_refuses():
     """The independent rule above agrees with the loader on the delimiters it names."""
-    from foonkb.loader.model import check_name
+    from foonkb.foon.model import check_name
 
     for what, text in (("ingredient", "a,b"), ("state", "a{b"), ("state", "x [y"), ("label", "a\tb"), ("motion", "a\u2028")):
         try:

@@ -82,9 +82,9 @@ def test_derivation_is_recorded(derived):
 def test_souffle_and_embedded_agree_on_the_rules(universal_db, tmp_path):
     from foonkb.loader import export_facts
 
-    from foonkb.database import open_database
     from foonkb.datalog import run
-    from foonkb.derive import rules_path
+    from foonkb.derive.derive import rules_path
+    from foonkb.runtime.database import open_database
 
     export_facts(open_database(universal_db), tmp_path / "facts")
     for engine in ("souffle", "duckdb"):
@@ -97,9 +97,9 @@ def test_both_embedded_strategies_agree_on_the_rules(universal_db, tmp_path):
     """The one-query form (used at this size) and the statement loop (used at 100x) give the same relations."""
     from foonkb.loader.facts import fact_query
 
-    from foonkb.database import open_database
     from foonkb.datalog import Evaluator, compile_file
-    from foonkb.derive import rules_path
+    from foonkb.derive.derive import rules_path
+    from foonkb.runtime.database import open_database
 
     checked = compile_file(rules_path())
     outputs = {}
@@ -123,14 +123,14 @@ def test_the_choice_tables_are_the_same_filled_at_once_or_one_strategy_at_a_time
 
     import duckdb
 
-    import foonkb.plan
-    from foonkb.plan import store_choices
+    import foonkb.plan.planner
+    from foonkb.plan.planner import store_choices
 
     tables = {}
     for way, below in (("at once", 10**9), ("per strategy", 0)):
         copy = tmp_path / f"{way}.duckdb"
         shutil.copy(universal_derived_db, copy)
-        monkeypatch.setattr(foonkb.plan, "CHOICES_AT_ONCE_BELOW", below)
+        monkeypatch.setattr(foonkb.plan.planner, "CHOICES_AT_ONCE_BELOW", below)
         with duckdb.connect(str(copy)) as con:
             store_choices(con)
             tables[way] = (

@@ -14,7 +14,7 @@ import pytest
 from conftest import DATA, FOON, need_shared
 from foonkb.loader import load
 
-from foonkb.resources import schema_sql
+from foonkb.runtime.resources import schema_sql
 
 
 def marked_keys() -> dict[str, list[str]]:

@@ -19,8 +19,8 @@ from conftest import ENGINES, NO_SOUFFLE, mounted_tmpfs
 
 from foonkb.datalog import souffle_path
 from foonkb.datalog.souffle_binary import _checked_outputs
-from foonkb.derive import derive
-from foonkb.plan import DERIVED_TABLES
+from foonkb.derive.derive import derive
+from foonkb.plan.planner import DERIVED_TABLES
 
 
 def write_as_souffle_would(folder: Path, name: str, data: bytes) -> threading.Thread:
@@ -130,7 +130,7 @@ def test_derive_with_a_full_temporary_folder_is_one_line_or_done(run, sample_db,
     in one line and the knowledge base is as it was. The embedded engine needs no temporary file
     for the sample, and derives."""
     from foonkb.datalog import compile_file
-    from foonkb.derive import rules_path
+    from foonkb.derive.derive import rules_path
 
     # The Datalog parser (lark) keeps its tables in the temporary folder on first use: build it
     # first, so that what the folder holds afterwards is derive's doing alone.

@@ -70,7 +70,7 @@ def test_db_mode_names_the_program_not_a_temp_path(run, tmp_path, sample_derived
 
 
 def test_derive_says_so_and_keeps_the_derivation(run, tmp_path, sample_derived_db):
-    from foonkb.derive import rules_path
+    from foonkb.derive.derive import rules_path
 
     db = tmp_path / "kb.duckdb"
     shutil.copy(sample_derived_db, db)

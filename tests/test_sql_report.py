@@ -10,7 +10,7 @@ import duckdb
 import pytest
 from conftest import REPO
 
-from foonkb.render import dot_program
+from foonkb.render.graphviz import dot_program
 
 ANALYTICS = sorted((REPO / "queries" / "analytics").glob("*.sql"))
 

@@ -3,7 +3,7 @@
 ``plan --all`` left an empty ``.OUT.xxxxxxxx.partial`` folder in about 1 try in 12: a signal that
 came just after ``mkdtemp`` made the folder, before it was noted and before the ``with`` block that
 removes it was under way, left a folder no clean-up knew of. Now each staged file or folder is
-noted before it is made (:func:`foonkb.leftovers.create`), and what is still noted when the
+noted before it is made (:func:`foonkb.runtime.leftovers.create`), and what is still noted when the
 process ends is removed. The first tests put the signal at that moment; the last sends real ones.
 """
 
@@ -22,11 +22,11 @@ from conftest import signal_and_wait
 FOONKB = Path(sys.executable).parent / "foonkb"
 
 # The signal's handler raising just as the staging file or folder is made (os.mkdir for a folder,
-# os.open for a file: what tempfile used, and what foonkb.leftovers.create uses).
+# os.open for a file: what tempfile used, and what foonkb.runtime.leftovers.create uses).
 AT_THE_MOMENT = r"""
 import os, sys
 from foonkb.cli import main
-from foonkb.termination import Terminated, note_sigterm
+from foonkb.runtime.termination import Terminated, note_sigterm
 
 call, sigterm = sys.argv[1], sys.argv[2] == "SIGTERM"
 real = getattr(os, call)
@@ -66,7 +66,7 @@ def test_a_signal_as_the_staging_is_made_leaves_nothing(sample_derived_db, tmp_p
 def test_a_staging_name_taken_already_is_skipped_and_left_alone(tmp_path, monkeypatch):
     """The name is noted before it is made: one that proves taken (another's) is forgotten again,
     so nothing sweeps it away, and another name is chosen."""
-    from foonkb import leftovers
+    from foonkb.runtime import leftovers
 
     names = iter(["aaaaaaaa", "bbbbbbbb"])
     monkeypatch.setattr(leftovers.secrets, "token_hex", lambda _n: next(names))

@@ -35,8 +35,8 @@ def test_plan_refuses_derived_tables_made_from_other_base_tables(run, sample_der
 def test_a_default_tree_that_does_not_replay_exits_1(run, sample_derived_db, tmp_path, monkeypatch):
     """Were the planner ever to write a default-family tree that fails its replay, plan says so and
     exits 1 (simulated: the replay is told the kitchen is empty)."""
-    from foonkb import answer as answer_module
-    from foonkb.validate import Kitchen
+    from foonkb.plan.replay import Kitchen
+    from foonkb.render import answer as answer_module
 
     real_replay = answer_module.replay
 

@@ -48,7 +48,7 @@ def test_a_single_file_output_sweeps_its_names_stale_staging_files_only(run, sam
 def test_a_folder_output_sweeps_the_staging_folder_of_a_process_killed_at_once(run, sample_derived_db, tmp_path):
     plans = tmp_path / "plans"
     script = (
-        "import os, signal\nfrom foonkb.outputs import OutputFolder\n"
+        "import os, signal\nfrom foonkb.render.outputs import OutputFolder\n"
         f"with OutputFolder({str(plans)!r}) as out:\n    (out.staging / 'tea.idfs.txt').write_text('half')\n"
         "    os.kill(os.getpid(), signal.SIGKILL)\n"
     )
@@ -62,7 +62,7 @@ def test_a_folder_output_sweeps_the_staging_folder_of_a_process_killed_at_once(r
 
 
 def test_a_staging_name_names_its_process(tmp_path):
-    from foonkb.leftovers import staging_prefix
+    from foonkb.runtime.leftovers import staging_prefix
 
     assert staging_prefix("out") == f".out.{os.getpid()}."
 
@@ -102,7 +102,7 @@ def test_a_database_file_with_anything_in_it_or_held_by_a_process_is_left_alone(
     holder = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
     try:
         assert holder.stdout is not None and holder.stdout.readline() == "held\n"
-        from foonkb.database import remove_empty_database
+        from foonkb.runtime.database import remove_empty_database
 
         assert remove_empty_database(held) is False and held.exists()
     finally:

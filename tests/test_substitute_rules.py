@@ -11,18 +11,17 @@ import json
 from pathlib import Path
 
 import pytest
-from foonkb.loader.model import FoonObject as O
 from foonkb.loader.recipes import Ingredient, Recipe
 
 import foonkb
-from foonkb.adapt import Adapter
-from foonkb.adapt_measures import (
+from foonkb.adapt.adapt import Adapter
+from foonkb.adapt.measures import (
     measure_trees,
     report_lines,
     substitute_rejections,
     summarise,
 )
-from foonkb.adapt_model import (
+from foonkb.adapt.model import (
     ADDED,
     SUBSTITUTE,
     Adaptation,
@@ -30,8 +29,9 @@ from foonkb.adapt_model import (
     Mapping,
     cook_terms,
 )
-from foonkb.plan import Planner
-from foonkb.validate import Replay, kitchen_from_database
+from foonkb.foon.model import FoonObject as O
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import Replay, kitchen_from_database
 
 
 def test_the_classes_are_data():

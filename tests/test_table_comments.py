@@ -27,13 +27,13 @@ def commented(sample_derived_db, tmp_path_factory):
 
 
 def _tables(con) -> list[tuple[str, str | None]]:
-    from foonkb.resources import query_text
+    from foonkb.runtime.resources import query_text
 
     return con.execute(query_text("catalog/table_comments.sql")).fetchall()
 
 
 def test_every_table_view_and_column_has_a_comment(commented):
-    from foonkb.resources import query_text
+    from foonkb.runtime.resources import query_text
 
     tables = _tables(commented)
     foonkbs = [(t, c) for t, c in tables if t != "unused_kitchen"]  # yours: "made by foonkb datalog --db from ..."
@@ -45,7 +45,7 @@ def test_every_table_view_and_column_has_a_comment(commented):
 
 
 def test_every_column_of_every_derived_table_has_a_comment(commented):
-    from foonkb.resources import query_text
+    from foonkb.runtime.resources import query_text
 
     derived = {r for (r,) in commented.execute(query_text("catalog/derived_tables.sql")).fetchall()}
     assert derived == {

@@ -13,7 +13,7 @@ import threading
 import pytest
 
 import foonkb
-from foonkb.errors import FoonkbError
+from foonkb.runtime.errors import FoonkbError
 
 PROGRAM = ".decl a(x:number)\n.output a\na(1).\na(2).\n"
 

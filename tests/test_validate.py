@@ -6,11 +6,11 @@ import itertools
 import json
 
 import pytest
-from foonkb.loader.model import FoonObject, UnitOccurrence
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from foonkb.validate import Kitchen, replay
+from foonkb.foon.model import FoonObject, UnitOccurrence
+from foonkb.plan.replay import Kitchen, replay
 
 KITCHEN = [
     {"label": "knife"},

@@ -1,4 +1,4 @@
-"""The HTML view of task trees (foonkb.view), in a real Chromium driven by Playwright.
+"""The HTML view of task trees (foonkb.render.view), in a real Chromium driven by Playwright.
 
 The browser tests need Debian's chromium (``.ci/run`` installs it) and the playwright package (the
 test extra); where either is missing they skip, saying so. The data tests run everywhere.
@@ -16,11 +16,11 @@ from pathlib import Path
 
 import duckdb
 import pytest
-from foonkb.loader.model import FoonObject
 from test_adapt import kb_path, kitchen_folder, write_recipe  # noqa: F401 (the omelette knowledge base's fixtures)
 
-from foonkb.validate import Kitchen
-from foonkb.view import ViewStep, dot_text, tree_data, tree_page
+from foonkb.foon.model import FoonObject
+from foonkb.plan.replay import Kitchen
+from foonkb.render.view import ViewStep, dot_text, tree_data, tree_page
 
 REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "data"
@@ -393,7 +393,7 @@ def test_the_greek_salad_drawing_has_the_size_docs_views_states(greek_salad, tmp
         pytest.skip("Graphviz's dot is not installed (apt-get install graphviz; .ci/run installs it)")
     from PIL import Image
 
-    from foonkb.render import render_dot
+    from foonkb.render.graphviz import render_dot
 
     answer, _ = greek_salad
     shot = tmp_path / "greek.png"

@@ -12,8 +12,8 @@ from collections import Counter
 import pytest
 from test_view import Opened, browser  # noqa: F401 (the browser fixture)
 
-from foonkb.answer import page_title
-from foonkb.view import embedded, frame_page, viewer_element
+from foonkb.render.answer import page_title
+from foonkb.render.view import embedded, frame_page, viewer_element
 
 READABLE = 10  # px: the least height of a step's label
 # The universal FOON's five largest plans (the default strategy), and their sizes.

@@ -22,7 +22,7 @@ SCRIPT = BLOCK + r'''
 import json, shutil
 from pathlib import Path
 import foonkb
-from foonkb.errors import FoonkbError
+from foonkb.runtime.errors import FoonkbError
 from foonkb.cli import main
 
 work = Path(sys.argv[1])

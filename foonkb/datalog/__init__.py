@@ -92,7 +92,7 @@ def run(
             outputs = None  # beyond the embedded engine's subset: Soufflé alone judges it
         run_souffle(Path(program), Path(fact_dir), Path(out_dir), jobs, compiled, time_limit, outputs)
         return used
-    # The statement loop (see foonkb.kb_datalog.evaluate): outputs may dwarf the inputs.
+    # The statement loop (see foonkb.derive.kb_datalog.evaluate): outputs may dwarf the inputs.
     from .evaluate import Evaluator
 
     evaluator = Evaluator(compile_file(program), recursive_query=False, con=con, time_limit=time_limit)

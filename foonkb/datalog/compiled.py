@@ -26,7 +26,7 @@ import re
 import tempfile
 from pathlib import Path
 
-from foonkb.textfile import read_text_file
+from foonkb.runtime.textfile import read_text_file
 
 from .check import CheckedProgram
 from .errors import program_name

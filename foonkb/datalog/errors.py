@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from foonkb.errors import InputError
+from foonkb.runtime.errors import InputError
 
 
 class DatalogError(InputError):

@@ -20,8 +20,13 @@ from pathlib import Path
 
 import duckdb
 
-from foonkb.database import current_threads, one_line, scratch_connection, set_threads
-from foonkb.errors import time_limit_problem
+from foonkb.runtime.database import (
+    current_threads,
+    one_line,
+    scratch_connection,
+    set_threads,
+)
+from foonkb.runtime.errors import time_limit_problem
 
 from . import ast
 from .check import CheckedProgram, Stratum
@@ -220,7 +225,7 @@ class Evaluator:
                     f"evaluation stopped at the time limit of {self.time_limit:g} s: the program may never "
                     "terminate (a rule that keeps making new values), or only needs more time: raise --time-limit",
                 ) from None
-            raise KeyboardInterrupt from None  # Ctrl-C reached DuckDB (foonkb.interrupts)
+            raise KeyboardInterrupt from None  # Ctrl-C reached DuckDB (foonkb.runtime.interrupts)
         except BaseException:
             # A failed statement (DuckDB's expression depth limit, an overflow) left the
             # transaction aborted: without a rollback every later query of the connection (a
@@ -459,7 +464,7 @@ class Evaluator:
 
     def drop(self) -> None:
         """Drop the program's tables from the connection (after its outputs were read)."""
-        from foonkb.resources import query_text
+        from foonkb.runtime.resources import query_text
 
         relations = self.checked.column_types
         names = [table(r) for r in relations] + [delta_table(r, p) for r in relations for p in (0, 1)] + self._scratch
@@ -524,11 +529,11 @@ def rows_select(
     rows: Sequence[Sequence[object]], types: Sequence[str], names: Sequence[str] | None = None
 ) -> tuple[str, list[object]]:
     """A SELECT of ``rows`` (tuples of a relation of ``types``) and its parameters, cast to the
-    relation's types (:func:`foonkb.database.unnest_select`; a value that does not fit is DuckDB's
+    relation's types (:func:`foonkb.runtime.database.unnest_select`; a value that does not fit is DuckDB's
     conversion error). Columns are named ``names`` (default ``c0, c1, ...``); a nullary relation is
     one boolean column ``c0``, one row when ``rows`` has any. A tuple of the wrong length is a
     ValueError."""
-    from foonkb.database import transpose, unnest_select
+    from foonkb.runtime.database import transpose, unnest_select
 
     if not types:
         return 'select true as "c0" limit $1', [1 if rows else 0]

@@ -52,7 +52,7 @@ def _csv_problem(error: duckdb.Error, path: Path) -> DatalogError:
     elif converted:
         what = f"{converted.group(1)!r} is not a number"
     else:
-        from foonkb.database import one_line
+        from foonkb.runtime.database import one_line
 
         what = one_line(error)
     return DatalogError(path, line, what)

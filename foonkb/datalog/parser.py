@@ -13,7 +13,7 @@ import lark
 from lark import Token, v_args
 from lark.visitors import Transformer_NonRecursive
 
-from foonkb.textfile import read_text_file
+from foonkb.runtime.textfile import read_text_file
 
 from . import ast
 from .errors import DatalogError, program_name

@@ -23,7 +23,7 @@ import threading
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 
-from foonkb.errors import time_limit_problem
+from foonkb.runtime.errors import time_limit_problem
 
 from .errors import DatalogError
 
@@ -91,7 +91,7 @@ def _run_in_own_group(command: list[str], time_limit: float | None) -> tuple[int
     seconds); its exit status, stdout and stderr. At the time limit, or on Ctrl-C or SIGTERM, the
     whole group is killed: Soufflé's children too (a compiled program's binary, the C++ compiler),
     which killing Soufflé alone left running on as orphans, holding our pipes open."""
-    from foonkb.interrupts import signals_held
+    from foonkb.runtime.interrupts import signals_held
 
     process = None
     try:

@@ -1,5 +1,5 @@
 -- The FOON's cutting units by the cut they make, for a food that has none of its own (adapt
--- --design skeleton, foonkb/compose.py): for each state of $states (a cut of rules/cook_term.facts:
+-- --design skeleton, foonkb/adapt/compose.py): for each state of $states (a cut of rules/cook_term.facts:
 -- chopped, diced, ...), the units of a motion of $motions (a word of it is a cutting motion) that
 -- give a food of some label in that state from the same label in another state, the food's label,
 -- fewest inputs first, then the lowest id, at most $per units per state. compose.py clones the

@@ -4,7 +4,7 @@
 -- ingredients matched, then the stronger matches, then the fewest dish ingredients the recipe
 -- lacks, then the lowest id. Needs queries/adapt/setup.sql and `foonkb derive` (reachable).
 -- Parameters: $recipes (list of {recipe: a number, type, ingredients: labels}), $threshold, and
--- $any_type: score the dishes of every category instead (foonkb.adapt asks, for a recipe none of
+-- $any_type: score the dishes of every category instead (foonkb.adapt.adapt asks, for a recipe none of
 -- whose type's dishes the kitchen can make).
 -- One row per recipe: its choice, and how many dishes were scored.
 with recipe as (

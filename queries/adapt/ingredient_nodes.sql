@@ -5,7 +5,7 @@
 -- in the kitchen, then one in the listed state, else the closest state (Jaro-Winkler), then the fewest ingredients,
 -- then no container, then the fewest rounds, then the lowest id. An ingredient no label matches
 -- has no row; `reachable` false means no matching object can be made. The adapter takes the first
--- in an acceptable form (foonkb/adapt.py). Needs queries/adapt/setup.sql, queries/adapt/kinship.sql
+-- in an acceptable form (foonkb/adapt/adapt.py). Needs queries/adapt/setup.sql, queries/adapt/kinship.sql
 -- and `foonkb derive`. Parameters: $ingredients (list of {object, state}; state may be null),
 -- $candidates.
 with wanted as (

@@ -1,5 +1,5 @@
 -- Every (label, motion) the FOON's units have: a unit of that motion takes an object of that label
--- in. What foonkb.quality reads to tell an ingredient added at a heating step a cook never adds
+-- in. What foonkb.adapt.quality reads to tell an ingredient added at a heating step a cook never adds
 -- it at (flour put onto the baking tray at `bake`) from one the FOON's own recipes add so.
 -- No parameters.
 --   duckdb foon.duckdb < queries/adapt/motion_inputs.sql

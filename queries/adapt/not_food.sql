@@ -1,6 +1,6 @@
 -- Labels that are no food: the utensils, and labels some object is held in (a container) that
--- WordNet knows no food by (bread holds butter, a cup holds nothing eaten). What foonkb.quality
--- leaves out when it looks for food in a tree. Needs the lexicon tables (foonkb/lexicon.py) and
+-- WordNet knows no food by (bread holds butter, a cup holds nothing eaten). What foonkb.adapt.quality
+-- leaves out when it looks for food in a tree. Needs the lexicon tables (foonkb/adapt/lexicon.py) and
 -- queries/adapt/setup.sql (label_text, label_key). No parameters.
 with containers as (
     select distinct container as label, label_text(container) as text, label_key(container) as key

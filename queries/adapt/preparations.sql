@@ -6,7 +6,7 @@
 -- cracked into an empty bowl, never into a bowl of flour (that would be the mixture itself).
 -- Each such unit with each such output's label and states (the cut it makes): first those giving
 -- the food into a container (an egg cracked into a bowl, not loose), then the fewest inputs, then
--- the lowest id. adapt (foonkb/adapt.py) puts the first that gives what it wants (any
+-- the lowest id. adapt (foonkb/adapt/adapt.py) puts the first that gives what it wants (any
 -- cracked egg; the listed cut, else a near cut) before the step the food enters, which takes the
 -- unit's output instead.
 -- Parameters: $objects (list of {label, states}), $motions (list of motion words).

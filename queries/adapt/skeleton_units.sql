@@ -1,5 +1,5 @@
 -- The FOON's own units a composed tree's vessel line is made of (adapt --design skeleton,
--- foonkb/compose.py): for each class of motion of $classes (a motion word and its class, from
+-- foonkb/adapt/compose.py): for each class of motion of $classes (a motion word and its class, from
 -- rules/cook_term.facts: heating, mixing, transfer) and each vessel of $vessels (cook_term's
 -- `place ... vessel`: pot, bowl, baking tray, ...), the motion most units of that class use on
 -- food they give in that vessel (a food object of the output whose container it is: "rice in

@@ -3,7 +3,7 @@
 -- in exactly those states, into another container without changing it (the same label and
 -- states in and out, only the container changed: salt sprinkled into a bowl, olive oil poured
 -- into a pan, bacon picked and placed), the number of such units, and the lowest unit id among
--- them with its destination. adapt (foonkb/adapt.py) puts an added ingredient into the dish's
+-- them with its destination. adapt (foonkb/adapt/adapt.py) puts an added ingredient into the dish's
 -- vessel with this motion, as the FOON does, instead of handing it to the mixing step straight
 -- from where the kitchen keeps it; an object with no row (a whole egg, which the FOON cracks
 -- rather than moves) is handed over as before. Parameters: $objects (list of {label, states}).

@@ -1,4 +1,4 @@
--- The steps of one answer as a table (foonkb.answer.Answer.to_relation and to_arrow): one bound
+-- The steps of one answer as a table (foonkb.render.answer.Answer.to_relation and to_arrow): one bound
 -- list per column, unnested side by side. Each object of a step is described in one line
 -- (`egg (cracked) in [bowl]`); `by` is robot, or human where planned with a human helper;
 -- input_ids and output_ids are the same objects' object_id, in the same order (join objects).

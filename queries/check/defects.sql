@@ -1,6 +1,6 @@
 -- Every defect rules/check.dl found, one row each, in the order `foonkb check` prints them: by
 -- tree, step (the dish last), rule and the object's position in the step. Reads the check_*
--- temporary tables foonkb/check.py made; keeps the rows as check_defects for SQL to ask about.
+-- temporary tables foonkb/llm/check.py made; keeps the rows as check_defects for SQL to ask about.
 
 -- One row per defect `foonkb check` found in a tree, in the order it prints them.
 -- column tree: the tree (-> check_trees.tree)

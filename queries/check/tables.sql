@@ -1,4 +1,4 @@
--- The trees `foonkb check` reads, as facts with their provenance (foonkb/check.py fills them; the
+-- The trees `foonkb check` reads, as facts with their provenance (foonkb/llm/check.py fills them; the
 -- rules, rules/check.dl, read them under the names rules/reachability.dl gives its base relations).
 -- Temporary tables on the knowledge base's connection: after a check, SQL can ask about them
 -- (kb.sql("select * from check_defects")); the next check replaces them. Every id here is the

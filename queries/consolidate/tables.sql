@@ -1,4 +1,4 @@
--- The merges `foonkb consolidate` made (foonkb/consolidate.py fills it, from
+-- The merges `foonkb consolidate` made (foonkb/llm/consolidate.py fills it, from
 -- queries/consolidate/merges.sql): a temporary table on the knowledge base's connection, for SQL
 -- to ask about (kb.sql("select * from consolidate_merges")).
 

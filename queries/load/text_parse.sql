@@ -9,7 +9,7 @@
 -- S lines are read as a list, in the object's row. No table has a row per line: grouping millions
 -- of lines back into objects cost more than all the rest. The loader sends only files whose bytes
 -- are printable ASCII, TAB and line ends (LF or CRLF); any other file is read by the Python parser
--- (loader/foon_text.py), which this script reads exactly as: same lines, blocks, objects, states,
+-- (foonkb/foon/text_form.py), which this script reads exactly as: same lines, blocks, objects, states,
 -- ingredients, containers, flags, motions and times.
 -- Output, temp tables:
 --   text_pieces    one row per block (what lies between separator lines): its text, its node

@@ -15,9 +15,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from foonkb.loader.model import FoonObject, ObjectKey
 from foonkb.loader.read import SourceFile
 from foonkb.loader.recipe_tables import DishCategory, IngredientMapping
+
+from foonkb.foon.model import FoonObject, ObjectKey
 
 
 @dataclass(frozen=True, slots=True)

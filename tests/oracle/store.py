@@ -23,7 +23,7 @@ from foonkb.loader.store import (
     side_columns,
 )
 
-from foonkb.database import transaction
+from foonkb.runtime.database import transaction
 
 from .normalise import KnowledgeBase, build_knowledge_base
 

@@ -1,0 +1,486 @@
+"""The composed design of ``adapt`` (``--design skeleton``, issue 44): a tree made of the recipe's
+own ingredients on a dish skeleton, instead of another dish's tree edited forward.
+
+1. **Preparations.** Each listed ingredient is had as :meth:`foonkb.adapt.adapt.Adapter._additions`
+   has a lacking one (``queries/adapt/ingredient_nodes.sql``: the kitchen's object, or one made
+   from it alone in at most ``max_added_steps`` steps; else what the cook brings, prepared by
+   analogy), then prepared to its listed state: an egg in its shell cracked, a food in its peel
+   peeled (the FOON's unit for it, else a peeling unit cloned), a food listed cut cut
+   (the FOON's unit for that food, else a near cut, else a generic clone of a FOON cutting unit
+   with the food in its place, ``queries/adapt/cut_units.sql``; each step's reason says which).
+2. **Skeleton.** The vessel line of the reference dish (the steps on its line,
+   :func:`foonkb.adapt.model.dish_line`): the vessel and motion of its first mixing step (combine) and
+   of its first heating step with food in it (heat), stripped of the reference's own food. Where
+   the dish type must be cooked (``dish type`` in rules/cook_term.facts), or a listed ingredient
+   must be cooked (``must cook``, ``raising agent``), and the line has no heating step in a
+   vessel, the FOON's most frequent heating unit for the vessel (``queries/adapt/skeleton_units.sql``;
+   the pot on the stove, never the stove) is the heat. A mixture moves into a heating vessel other
+   than its own by the FOON's most frequent motion giving a mixture there (batter poured).
+3. **Joins by role.** Each prepared ingredient enters the vessel by the FOON's motion for moving
+   that food (``queries/adapt/transfers.sql``), else the vessel's most frequent transfer motion:
+   for a dish that must be cooked, everything but the garnish (``garnish`` role) before the heat,
+   must-cook food first and liquids last; for another dish, only what must be cooked goes in
+   before the heat, then on into the dish's mixing vessel, where the rest joins it. The garnish enters after the last heat. Each step's output
+   holds the ingredients entered so far, so every one reaches the dish.
+4. **Nothing unlisted.** No food of the reference enters: only the listed ingredients, what stands
+   for them (with its reason) and what their preparations take (the ingredient itself, default
+   ingredients); ``pantry`` names the pantry food (rules/cook_term.facts) the tree uses.
+
+Every step is a FOON unit's motion with its objects, marked ``added`` with where it came from, and
+the tree is replayed by :func:`foonkb.plan.replay.replay` from the kitchen and what the cook brings.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+from foonkb.adapt.analogy import brought_kitchen
+from foonkb.adapt.model import (
+    LEFT_OUT,
+    MISSING,
+    NOT_AN_INGREDIENT,
+    UNNAMED,
+    Adaptation,
+    AdaptedStep,
+    AdapterLike,
+    Mapping,
+    Work,
+    cook_states,
+    cook_terms,
+    dish_line,
+    foods,
+    in_shell,
+    prune,
+    reaching_labels,
+    vessel_of,
+)
+from foonkb.foon.model import FoonObject
+from foonkb.plan.planner import Step
+from foonkb.runtime.errors import FoonkbError
+from foonkb.runtime.resources import query_text
+
+CUT_UNITS_PER_STATE = 5  # FOON cutting units tried per cut when cloning one for a food (cut_units.sql)
+
+
+def _terms(kind: str, cls: str) -> set[str]:
+    return {t for k, t, c in cook_terms() if k == kind and c == cls}
+
+
+def motion_classes(motion: str) -> set[str]:
+    """The classes of a motion by its words (rules/cook_term.facts' ``motion``), as cook.dl's motion_class."""
+    words = set(motion.split())
+    return {c for k, t, c in cook_terms() if k == "motion" and t in words}
+
+
+def food_roles(label: str) -> set[str]:
+    """A food's roles by its whole label, else by its last word, as cook.dl's food_role."""
+    roles = {c for k, t, c in cook_terms() if k == "food" and t == label}
+    words = label.split()
+    if not roles and words:
+        roles = {c for k, t, c in cook_terms() if k == "food" and t == words[-1]}
+    return roles
+
+
+def must_cook(obj: FoonObject) -> bool:
+    """Food not eaten raw (cook.dl's must_cook), in no cooked state."""
+    return bool(food_roles(obj.label) & {"must cook", "raising agent"}) and not cook_states("cooked") & set(obj.states)
+
+
+def is_vessel(container: str | None) -> bool:
+    return container is not None and container in _terms("place", "vessel")
+
+
+@dataclass(frozen=True)
+class SkeletonUnit:
+    """The FOON's most frequent unit of a motion class for food in one vessel (skeleton_units.sql)."""
+
+    motion: str
+    units: int
+    unit_id: int
+    states: tuple[str, ...]
+
+
+@dataclass
+class Composer:
+    """What composing needs of the knowledge base, asked once per run of :meth:`Adapter.adapt_many`."""
+
+    adapter: AdapterLike
+    units: dict[tuple[str, str], SkeletonUnit]  # (class, vessel) -> unit
+    cut_units: dict[str, list[Step]]  # cut state -> the FOON's cutting units that make it, best first
+    peel_units: list[Step]  # the FOON's peeling units (a food's peel off), best first, for foods with none of their own
+    # Each food's own peeling units (preparations.sql), by (label, sorted states), asked once per run.
+    peels: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict)
+
+    @classmethod
+    def of(cls, adapter: AdapterLike, objects: Iterable[FoonObject] = ()) -> Composer:
+        con = adapter.con
+        classes = [{"word": t, "class": c} for k, t, c in cook_terms() if k == "motion"]
+        vessels = sorted(_terms("place", "vessel"))
+        units = {
+            (c, vessel): SkeletonUnit(motion, n, unit_id, tuple(states))
+            for c, vessel, motion, n, unit_id, states in con.execute(
+                query_text("adapt/skeleton_units.sql"), {"classes": classes, "vessels": vessels}
+            ).fetchall()
+        }
+        rows = con.execute(
+            query_text("adapt/cut_units.sql"),
+            {"states": sorted(cook_states("cut")), "motions": sorted(_terms("motion", "cutting")), "per": CUT_UNITS_PER_STATE},
+        ).fetchall()
+        steps = adapter.planner.steps(unit_id for _, unit_id, _ in rows)
+        cut_units: dict[str, list[Step]] = {}
+        for state, unit_id, label in rows:
+            if unit_id in steps:
+                cut_units.setdefault(state, []).append(steps[unit_id])
+        peeled = con.execute(
+            query_text("adapt/cut_units.sql"),
+            {"states": sorted(cook_states("peeled")), "motions": sorted(_terms("motion", "peeling")), "per": CUT_UNITS_PER_STATE},
+        ).fetchall()
+        peel_steps = adapter.planner.steps(unit_id for _, unit_id, _ in peeled)
+        composer = cls(adapter, units, cut_units, [peel_steps[u] for _, u, _ in peeled if u in peel_steps])
+        composer.peeling(objects)
+        return composer
+
+    def peeling(self, objects: Iterable[FoonObject]) -> dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]]:
+        """The FOON's own peeling units of each object in its peel among ``objects`` (cached)."""
+        in_peel = cook_states("in peel")
+        wanted = sorted({(o.label, tuple(sorted(o.states))) for o in objects if in_peel & set(o.states)} - set(self.peels))
+        if wanted:
+            found = self.adapter.preparing(wanted, "peeling")
+            self.peels.update({key: found.get(key, []) for key in wanted})
+        return self.peels
+
+    # ---- preparations ------------------------------------------------------------------------
+
+    def peel(self, obj: FoonObject, own: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]]) -> tuple[AdaptedStep, FoonObject] | None:
+        """The step that peels ``obj``, in its peel (``in peel`` in rules/cook_term.facts: unpeeled),
+        before it enters: the FOON's own unit for that food (``own``, queries/adapt/preparations.sql),
+        else a FOON peeling unit of another food cloned with ``obj`` in its place; its other inputs
+        (the peeler) from the kitchen. None when none is had."""
+        in_peel = cook_states("in peel")
+        kitchen, not_food = self.adapter.kitchen.keys, self.adapter.not_food
+        for unit, out in own.get((obj.label, tuple(sorted(obj.states))), []):
+            if in_peel & set(out.states) or obj.key not in {i.key for i in unit.inputs}:
+                continue
+            if any(i.key not in kitchen and not i.is_bare_tool for i in unit.inputs if i.key != obj.key):
+                continue
+            why = f"peels {obj.describe()} before it enters, as unit {unit.unit_id} of the FOON does"
+            return AdaptedStep(unit.unit_id, unit.motion, unit.inputs, unit.outputs, "added", (why,), obj.label), out
+        for unit in self.peel_units:
+            made = next((o for o in unit.outputs if cook_states("peeled") & set(o.states) and o.label not in not_food), None)
+            if made is None:
+                continue
+            given = [i for i in unit.inputs if i.label == made.label]
+            rest = [i for i in unit.inputs if i.label != made.label]
+            if len(given) != 1 or any(foods([i], not_food) or (i.key not in kitchen and not i.is_bare_tool) for i in rest):
+                continue
+            out = FoonObject(obj.label, made.states, obj.ingredients, made.container)
+            why = (f"peels {obj.describe()} before it enters: cloned from unit {unit.unit_id} of the FOON, {obj.label} "
+                   f"in the place of {made.label} (no unit of the FOON peels {obj.label})")
+            outputs = (out, *(o for o in unit.outputs if o is not made and o.label != made.label))
+            return AdaptedStep(unit.unit_id, unit.motion, (obj, *rest), outputs, "added", (why,), obj.label), out
+        return None
+
+    def clone_cut(self, obj: FoonObject, listed: str) -> tuple[AdaptedStep, FoonObject] | None:
+        """A FOON cutting unit that makes ``listed`` (else a near cut) of another food, cloned with
+        ``obj`` in that food's place; its other inputs (the knife, the board) from the kitchen."""
+        near = [c for k, t, c in cook_terms() if k == "near cut" and t == listed]
+        kitchen = self.adapter.kitchen.keys
+        not_food = self.adapter.not_food
+        for wanted in [listed, *near]:
+            for unit in self.cut_units.get(wanted, []):
+                made = next((o for o in unit.outputs if wanted in o.states and o.label not in not_food), None)
+                if made is None:
+                    continue
+                other = made.label
+                given = [i for i in unit.inputs if i.label == other]
+                rest = [i for i in unit.inputs if i.label != other]
+                if len(given) != 1 or any(foods([i], not_food) or (i.key not in kitchen and not i.is_bare_tool) for i in rest):
+                    continue
+                out = FoonObject(obj.label, (wanted,), obj.ingredients, made.container)
+                outputs = [out] + [
+                    FoonObject(o.label, o.states, tuple(obj.label if x == other else x for x in o.ingredients), o.container)
+                    for o in unit.outputs
+                    if o is not made and o.label != other
+                ]
+                if other == obj.label:  # the FOON cuts this food so, but from another form than the kitchen's
+                    why = (f"cuts {obj.describe()} into {out.describe()} before it enters: by unit {unit.unit_id} of the "
+                           f"FOON, which cuts {other} so from another form, on the kitchen's")
+                else:
+                    why = (f"cuts {obj.describe()} into {out.describe()} before it enters: cloned from unit {unit.unit_id} "
+                           f"of the FOON, {obj.label} in the place of {other} (no unit of the FOON cuts {obj.label} so)")
+                if wanted != listed:
+                    why += f"; {wanted} for the listed {listed}, a near cut"
+                step = AdaptedStep(unit.unit_id, unit.motion, (obj, *rest), tuple(outputs), "added", (why,), obj.label)
+                return step, out
+        return None
+
+    # ---- the skeleton ------------------------------------------------------------------------
+
+    def unit(self, cls: str, vessel: str) -> SkeletonUnit | None:
+        return self.units.get((cls, vessel))
+
+    def entry_unit(self, vessel: str) -> tuple[str, SkeletonUnit]:
+        """The FOON unit whose motion puts a food no unit moves itself into ``vessel``: the vessel's
+        most frequent transfer, else a bowl's, else the most frequent transfer, mixing or heating
+        unit of any vessel (a knowledge base with few units), with the vessel it works in."""
+        for key in (("transfer", vessel), ("transfer", "bowl")):
+            if key in self.units:
+                return key[1], self.units[key]
+        for cls in ("transfer", "mixing", "heating"):
+            found = [(u.units, -u.unit_id, v, u) for (c, v), u in self.units.items() if c == cls]
+            if found:
+                _, _, v, u = max(found)
+                return v, u
+        raise FoonkbError("the knowledge base has no unit that moves, mixes or heats food in a vessel: nothing to compose a tree of")
+
+    def mixture_unit(self, vessel: str) -> tuple[str, SkeletonUnit]:
+        """The FOON unit that moves a mixture into ``vessel``: its most frequent motion giving a
+        mixture there (batter poured into the pan), else :meth:`entry_unit`'s."""
+        found = self.units.get(("transfer mixture", vessel))
+        return (vessel, found) if found is not None else self.entry_unit(vessel)
+
+    def tools(self, unit_id: int) -> tuple[FoonObject, ...]:
+        """The bare tools of a FOON unit (a spoon) the kitchen has: they go with its clone."""
+        step = self.adapter.planner.steps([unit_id]).get(unit_id)
+        if step is None:
+            return ()
+        return tuple(i for i in step.inputs if i.is_bare_tool and i.key in self.adapter.kitchen.keys)
+
+    def finish(
+        self,
+        w: Work,
+        references: dict[int, tuple[Step, ...] | None],
+        nodes: dict[tuple[str, str | None], Any],
+        makeable: dict[int, tuple[Step, ...] | None],
+        objects: dict[int, FoonObject],
+    ) -> Adaptation:
+        a = self.adapter
+        recipe, dish = w.recipe, w.dish
+        assert dish is not None
+        utensils, not_food = a.kitchen.utensils, a.not_food
+        mappings = [
+            Mapping(i, NOT_AN_INGREDIENT if i.object else UNNAMED, None, None, None, False, "left out")
+            for i in recipe.distinct
+            if not i.object or i.object in utensils
+        ]
+        to_add, prepared, brought, _ = a._additions(w, nodes, makeable, objects, mappings)
+        # A food in its peel is peeled; a food listed cut, still whole, and no unit of the FOON for
+        # it: a cutting unit cloned.
+        peels = self.peeling(to_add.values())
+        cut = cook_states("cut") | cook_states("reduced")
+        for m in mappings:
+            if m.object is None or m.how in LEFT_OUT + (MISSING,) or m.object.key not in to_add:
+                continue
+            now = to_add[m.object.key]
+            if cook_states("in peel") & set(now.states) and a.max_added_steps > 0:  # a banana peeled before the blender
+                peeling = self.peel(now, peels)
+                if peeling is not None:
+                    prepared.append(peeling[0])
+                    now = to_add[m.object.key] = peeling[1]
+            state = m.ingredient.state or ""
+            pourable = "liquid" in food_roles(now.label) or now.label in _terms("pantry", "pantry")  # no knife for oil
+            if state in cook_states("cut") and not cut & set(now.states) and not in_shell(now) and not pourable and a.max_added_steps > 0:
+                clone = self.clone_cut(now, state)
+                if clone is not None:
+                    prepared.append(clone[0])
+                    to_add[m.object.key] = clone[1]
+        # Which ingredient each preparation step is for: the label it makes (the JSON's preparation).
+        entering = {key: obj for key, obj in to_add.items()}
+        labels = {m.object.key: m.object.label for m in mappings if m.object is not None}
+        for n, s in enumerate(prepared):
+            if not s.prepares:
+                made = next((o for o in entering.values() if o in s.outputs), None)
+                label = next((labels[k] for k, o in entering.items() if o is made), "")
+                why = s.changes or ((f"makes {made.describe()} before it enters, as unit {s.unit_id} of the FOON does",) if made else ())
+                prepared[n] = replace(s, prepares=label, changes=why)
+
+        # One food enters once: two listed forms of one label (garlic minced, garlic ground) enter
+        # as the one prepared furthest (cut, else as had), and both reach the dish by it.
+        by_label: dict[str, FoonObject] = {}
+        for obj in entering.values():
+            had = by_label.get(obj.label)
+            if had is None or (cut & set(obj.states) and not cut & set(had.states)):
+                by_label[obj.label] = obj
+        for n, m in enumerate(mappings):
+            now = entering.get(m.object.key) if m.object is not None else None
+            if now is not None and by_label[now.label] is not now:
+                one = by_label[now.label]
+                mappings[n] = replace(
+                    m, object=one, state_listed=(m.ingredient.state or "") in one.states,
+                    note="; ".join(x for x in (m.note, f"one food with {one.describe()}, which enters once") if x),
+                )
+        reference = references.get(dish.object_id) or ()
+        plan = self._skeleton(reference, dish.dish, recipe.type, list(by_label.values()))
+        # The dish is named by its type (a soup), or "bread dish" where a listed food has that name.
+        kind = recipe.type.replace("_", " ")
+        if kind in by_label or kind in {m.ingredient.object for m in mappings}:
+            kind += " dish"
+        steps: list[AdaptedStep] = list(prepared)
+        skeleton: list[dict[str, Any]] = []
+        current: FoonObject | None = None
+        names: list[str] = []
+
+        def enter(obj: FoonObject, vessel: str) -> None:
+            nonlocal current
+            names.append(obj.label)
+            made = FoonObject(kind, current.states if current is not None else (), tuple(names), vessel)
+            move = a._transfers.get((obj.label, tuple(sorted(obj.states))))
+            if move is not None:
+                motion, unit_id, why = move.motion, move.unit_id, (
+                    f"puts {obj.describe()} into [{vessel}], as {move.units} unit(s) of the FOON {move.motion} "
+                    f"{obj.label} into a container (unit {move.unit_id})")
+            else:
+                into, fallback = self.entry_unit(vessel)
+                motion, unit_id, why = fallback.motion, fallback.unit_id, (
+                    f"puts {obj.describe()} into [{vessel}], as {fallback.units} unit(s) of the FOON {fallback.motion} "
+                    f"food into [{into}] (unit {fallback.unit_id}; none moves {obj.label} itself)")
+            inputs = (obj,) + ((current,) if current is not None else ())
+            steps.append(AdaptedStep(unit_id, motion, inputs, (made,), "added", (why,), enters=labels_of.get(obj.key, obj.label)))
+            current = made
+
+        labels_of = {obj.key: labels[k] for k, obj in entering.items() if k in labels}
+
+        def skeleton_step(
+            role: str, spec: tuple[str, int, str, tuple[str, ...], str], tools: Sequence[FoonObject], vessel: str | None = None
+        ) -> None:
+            nonlocal current
+            assert current is not None
+            motion, unit_id, own_vessel, states, source = spec
+            vessel = vessel or own_vessel
+            made = FoonObject(kind, states, current.ingredients, vessel)
+            why = f"{role}: {motion} the recipe's food in [{vessel}] (unit {unit_id}: {source})"
+            steps.append(AdaptedStep(unit_id, motion, (current, *tools), (made,), "added", (why,)))
+            skeleton.append({"step": len(steps), "role": role, "motion": motion, "unit_id": unit_id, "vessel": vessel, "from": source})
+            current = made
+
+        for obj in plan.before:
+            enter(obj, plan.mix_vessel)
+        # A motion that heats and mixes (cook and stir) combines as it heats: no combine of its own
+        # before a heat, and none that would heat twice.
+        if plan.mix is not None and len(plan.before) > 1 and (
+            plan.heat is None or ("mixing" not in motion_classes(plan.heat[0]) and "heating" not in motion_classes(plan.mix[0]))
+        ):
+            skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.mix_vessel)
+        if plan.heat is not None and current is not None:
+            if current.container != plan.heat[2]:  # the batter poured into the baking pan, then baked
+                into, move = self.mixture_unit(plan.heat[2])
+                source = f"the FOON's most frequent {move.motion} of a mixture into [{into}]"
+                skeleton_step("transfer", (move.motion, move.unit_id, plan.heat[2], current.states, source), ())
+            skeleton_step("heat", plan.heat, self.tools(plan.heat[1]))
+        if plan.finish is not None and current is not None:  # cooked, then on into the salad bowl
+            into, move = self.mixture_unit(plan.finish)
+            skeleton_step("transfer", (move.motion, move.unit_id, plan.finish, current.states,
+                                       f"the FOON's most frequent {move.motion} of a mixture into [{into}]"), ())
+        for obj in plan.after:
+            enter(obj, current.container if current is not None and current.container else plan.mix_vessel)
+        if plan.finish is not None and plan.mix is not None and len(plan.after) > 1:
+            skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.finish)
+        goal = current
+        if goal is None:  # nothing could be had: no tree
+            problem = "no listed ingredient can be had from the kitchen or brought by the cook"
+            return Adaptation(
+                recipe, a.strategy, dish, len(reference), (), None, tuple(self._ordered(recipe, mappings)), (), None, problem,
+                level=a.level, kitchen=a.kitchen, design="skeleton",
+            )
+        result_steps = prune(steps, goal)
+        kitchen = brought_kitchen(a.kitchen, brought)
+        result = a._replay(result_steps, goal, recipe, kitchen)
+        reaching = reaching_labels(mappings, result_steps, goal, not_food)
+        unreached = tuple(dict.fromkeys(
+            label for m in mappings
+            if m.how not in LEFT_OUT + (MISSING,) and (label := m.standing_label) is not None and label not in reaching
+        ))
+        pantry = _terms("pantry", "pantry")
+        used = sorted({x for s in result_steps for o in s.inputs for x in (o.label, *o.ingredients) if x in pantry})
+        return Adaptation(
+            recipe, a.strategy, dish, len(reference), result_steps, goal, tuple(self._ordered(recipe, mappings)), (), result,
+            level=a.level, brought=tuple(dict.fromkeys(o for o in brought if o.key not in a.kitchen.keys)),
+            kitchen=a.kitchen, unreached=unreached, design="skeleton", skeleton=tuple(skeleton), pantry=tuple(used),
+        )
+
+    @staticmethod
+    def _ordered(recipe: Any, mappings: list[Mapping]) -> list[Mapping]:
+        order = {id(i): n for n, i in enumerate(recipe.distinct)}
+        return sorted(mappings, key=lambda m: order[id(m.ingredient)])
+
+    def _skeleton(self, reference: Sequence[Step], dish: FoonObject, dish_type: str, entering: list[FoonObject]) -> _Plan:
+        """The vessel line: where the food is combined and heated, and which food enters before the
+        heat and which after (see the module documentation)."""
+        a = self.adapter
+        not_food = a.not_food
+        mix: tuple[str, int, str, tuple[str, ...], str] | None = None
+        heat: tuple[str, int, str, tuple[str, ...], str] | None = None
+        if reference:
+            carriers, on_line = dish_line(reference, dish, a.kitchen.utensils)
+            for i in on_line:
+                step = reference[i]
+                classes = motion_classes(step.motion)
+                vessels = [v for o in step.outputs if o.key in carriers and is_vessel(v := vessel_of(o, not_food))]
+                if not vessels or not foods(step.inputs, not_food):
+                    continue
+                states = next((o.states for o in step.outputs if o.key in carriers and o.label not in not_food), ())
+                source = f"the reference dish's line ({dish.label})"
+                if "mixing" in classes and mix is None:
+                    mix = (step.motion, step.unit_id, vessels[0], ("mixed",), source)
+                if "heating" in classes and heat is None:
+                    cooked = tuple(s for s in states if s in cook_states("cooked")) or ("cooked",)
+                    heat = (step.motion, step.unit_id, vessels[0], cooked, source)
+        cooked_type = dish_type.replace("_", " ") in _terms("dish type", "must be cooked")
+        needs_heat = cooked_type or any(must_cook(o) for o in entering)
+        mix_vessel = mix[2] if mix is not None else (
+            dish.container if is_vessel(dish.container) else heat[2] if heat is not None else "bowl"
+        )
+        if needs_heat and heat is None:
+            for vessel in (mix_vessel, "pot"):
+                found = self.unit("heating", vessel)
+                if found is not None:
+                    cooked = tuple(s for s in found.states if s in cook_states("cooked")) or ("cooked",)
+                    heat = (found.motion, found.unit_id, vessel, cooked, f"the FOON's most frequent heating unit in [{vessel}]")
+                    break
+        if not needs_heat:
+            heat = None
+        if mix is None:
+            found = self.unit("mixing", mix_vessel)
+            if found is not None:
+                mix = (found.motion, found.unit_id, mix_vessel, ("mixed",), f"the FOON's most frequent mixing unit in [{mix_vessel}]")
+        finish = None
+        if heat is not None and not cooked_type:
+            finish = mix_vessel  # the rest joins what was cooked there (potatoes boiled, then dressed in the bowl)
+            mix_vessel = heat[2]  # what must be cooked goes into the heating vessel
+        garnish = [o for o in entering if "garnish" in food_roles(o.label) and not must_cook(o)]
+        rest = [o for o in entering if o not in garnish]
+        if heat is None:
+            before, after = rest + garnish, []
+        elif cooked_type:
+            before, after = rest, garnish
+        else:
+            before = [o for o in rest if must_cook(o)]
+            after = [o for o in rest if not must_cook(o)] + garnish
+        if heat is not None and not before:  # nothing to heat: heat what enters first
+            before, after = after[:1], after[1:]
+        # Must-cook food first, liquids last before the heat.
+        before.sort(key=lambda o: (not must_cook(o), "liquid" in food_roles(o.label)))
+        return _Plan(mix_vessel, mix, heat, before, after, finish if after and finish != mix_vessel else None)
+
+
+@dataclass
+class _Plan:
+    mix_vessel: str
+    mix: tuple[str, int, str, tuple[str, ...], str] | None  # motion, unit id, vessel, states, where from
+    heat: tuple[str, int, str, tuple[str, ...], str] | None
+    before: list[FoonObject]
+    after: list[FoonObject]
+    finish: str | None = None  # a dish not cooked as a whole: the vessel what was cooked goes on into
+
+
+def own_ingredients(work: Sequence[Work]) -> None:
+    """Every listed ingredient is had on its own (composed from the kitchen), not from the
+    reference dish's tree: each is lacking, nothing stands in from the tree."""
+    for w in work:
+        w.lacking = [(i, *w.named[id(i)]) for i in w.wanted]
+        w.mappings = []
+        w.fallback = {}
+        w.in_tree = {}
+
