@@ -252,8 +252,9 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     s = summarise(measures)
     assert (s.trees, s.replaying) == (960, 960)
     assert (s.raw_served, s.raw_entries, s.no_heat) == (0, 0, 0)
-    # Recipe1M lists a cut of what no knife cuts (oil halved, water chopped): poured as it is.
-    assert (s.whole, s.whole_ingredients) == (13, 13)
+    # Recipe1M lists a cut of what no knife cuts (oil halved, water chopped): poured as it is (an
+    # oil heated first in the empty pot, tests/test_adapt_staging.py, joins no mixture: not counted).
+    assert (s.whole, s.whole_ingredients) == (8, 8)
     assert {label for m in measures for _, label in m.whole} == {"oil", "water", "vegetable oil", "broth"}
     assert (s.uncracked, s.unlisted, s.not_reaching, s.non_vessel) == (0, 0, 0, 0)
     # A cut by the FOON's unit for the food itself is no clone: never "garlic in the place of garlic".
@@ -261,7 +262,7 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert not [c for c in reasons if re.search(r"\b(\w[\w ]*) in the place of \1 \(", c)]
     assert any("which cuts garlic so from another form, on the kitchen's" in c for c in reasons)
     everything = summarise_types(results)[-1]
-    assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 11)
+    assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 12)
     # docs/adapt.md: 89 recipes name an ingredient neither the FOON nor WordNet's food nouns know
     # (the same 89 as the edit design's, tests/test_adapt_recipe1m.py).
     assert sum(1 for a in results if a.missing) == 89

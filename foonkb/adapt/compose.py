@@ -20,7 +20,11 @@ own ingredients on a dish skeleton, instead of another dish's tree edited forwar
    that food (``queries/adapt/transfers.sql``), else the vessel's most frequent transfer motion:
    for a dish that must be cooked, everything but the garnish (``garnish`` role) before the heat,
    must-cook food first and liquids last; for another dish, only what must be cooked goes in
-   before the heat, then on into the dish's mixing vessel, where the rest joins it. The garnish enters after the last heat. Each step's output
+   before the heat, then on into the dish's mixing vessel, where the rest joins it. The garnish enters after the last heat.
+   A heat on the stove (``stove vessel``) with a fat entering before it is staged: the fat
+   (``fat``), then the aromatics (``aromatic``), into that vessel, heated by the FOON's most
+   frequent heating unit there (role ``first heat``), before the rest joins them, or its mixture
+   (an omelette's egg mix) is poured onto them. Each step's output
    holds the ingredients entered so far, so every one reaches the dish.
 4. **Nothing unlisted.** No food of the reference enters: only the listed ingredients, what stands
    for them (with its reason) and what their preparations take (the ingredient itself, default
@@ -86,6 +90,13 @@ def food_roles(label: str) -> set[str]:
 def must_cook(obj: FoonObject) -> bool:
     """Food not eaten raw (cook.dl's must_cook), in no cooked state."""
     return bool(food_roles(obj.label) & {"must cook", "raising agent"}) and not cook_states("cooked") & set(obj.states)
+
+
+def is_fat(obj: FoonObject) -> bool:
+    """A fat a cook heats in the pan first (``fat`` in rules/cook_term.facts): by its whole label, or
+    an oil by its last word (olive oil); never a food named after one (peanut butter)."""
+    words = obj.label.split()
+    return obj.label in _terms("food", "fat") or (bool(words) and words[-1] == "oil" and "fat" in food_roles("oil"))
 
 
 def is_vessel(container: str | None) -> bool:
@@ -320,12 +331,11 @@ class Composer:
         steps: list[AdaptedStep] = list(prepared)
         skeleton: list[dict[str, Any]] = []
         current: FoonObject | None = None
-        names: list[str] = []
 
         def enter(obj: FoonObject, vessel: str) -> None:
             nonlocal current
-            names.append(obj.label)
-            made = FoonObject(kind, current.states if current is not None else (), tuple(names), vessel)
+            names = (*current.ingredients, obj.label) if current is not None else (obj.label,)
+            made = FoonObject(kind, current.states if current is not None else (), names, vessel)
             move = a._transfers.get((obj.label, tuple(sorted(obj.states))))
             if move is not None:
                 motion, unit_id, why = move.motion, move.unit_id, (
@@ -343,18 +353,29 @@ class Composer:
         labels_of = {obj.key: labels[k] for k, obj in entering.items() if k in labels}
 
         def skeleton_step(
-            role: str, spec: tuple[str, int, str, tuple[str, ...], str], tools: Sequence[FoonObject], vessel: str | None = None
+            role: str, spec: tuple[str, int, str, tuple[str, ...], str], tools: Sequence[FoonObject], vessel: str | None = None,
+            joins: FoonObject | None = None,
         ) -> None:
             nonlocal current
             assert current is not None
             motion, unit_id, own_vessel, states, source = spec
             vessel = vessel or own_vessel
-            made = FoonObject(kind, states, current.ingredients, vessel)
+            held = (*joins.ingredients, *current.ingredients) if joins is not None else current.ingredients
+            made = FoonObject(kind, states, held, vessel)
             why = f"{role}: {motion} the recipe's food in [{vessel}] (unit {unit_id}: {source})"
-            steps.append(AdaptedStep(unit_id, motion, (current, *tools), (made,), "added", (why,)))
+            steps.append(AdaptedStep(unit_id, motion, (current, *((joins,) if joins is not None else ()), *tools), (made,), "added", (why,)))
             skeleton.append({"step": len(steps), "role": role, "motion": motion, "unit_id": unit_id, "vessel": vessel, "from": source})
             current = made
 
+        # Staged on the stove: the fat, then the aromatics, into the heating vessel and heated first
+        # (onion sweated in the oil); the rest joins them there, or their mixture is poured onto them.
+        staged: FoonObject | None = None
+        if plan.stage and plan.heat is not None and plan.first_heat is not None:
+            for obj in plan.stage:
+                enter(obj, plan.heat[2])
+            skeleton_step("first heat", plan.first_heat, self.tools(plan.first_heat[1]), plan.heat[2])
+            if plan.mix_vessel != plan.heat[2]:  # the egg mix beaten in the bowl, poured onto the hot butter
+                staged, current = current, None
         for obj in plan.before:
             enter(obj, plan.mix_vessel)
         # A motion that heats and mixes (cook and stir) combines as it heats: no combine of its own
@@ -367,7 +388,7 @@ class Composer:
             if current.container != plan.heat[2]:  # the batter poured into the baking pan, then baked
                 into, move = self.mixture_unit(plan.heat[2])
                 source = f"the FOON's most frequent {move.motion} of a mixture into [{into}]"
-                skeleton_step("transfer", (move.motion, move.unit_id, plan.heat[2], current.states, source), ())
+                skeleton_step("transfer", (move.motion, move.unit_id, plan.heat[2], current.states, source), (), joins=staged)
             skeleton_step("heat", plan.heat, self.tools(plan.heat[1]))
         if plan.finish is not None and current is not None:  # cooked, then on into the salad bowl
             into, move = self.mixture_unit(plan.finish)
@@ -462,7 +483,24 @@ class Composer:
             before, after = after[:1], after[1:]
         # Must-cook food first, liquids last before the heat.
         before.sort(key=lambda o: (not must_cook(o), "liquid" in food_roles(o.label)))
-        return _Plan(mix_vessel, mix, heat, before, after, finish if after and finish != mix_vessel else None)
+        # A heat on the stove (the pot, the pan) with a fat entering before it: the fat and the
+        # aromatics go into that vessel first and are heated by the FOON's most frequent heating
+        # unit there, before the rest joins; never the fat into the egg mix.
+        stage: list[FoonObject] = []
+        first_heat = None
+        if heat is not None and heat[2] in _terms("place", "stove vessel") and "heating" in motion_classes(heat[0]):
+            fats = [o for o in before if is_fat(o)]
+            aromatics = [o for o in before if o not in fats and "aromatic" in food_roles(o.label) and not must_cook(o)]
+            others = [o for o in before if o not in fats and o not in aromatics]
+            if fats and others:
+                found = self.unit("heating", heat[2])
+                if found is not None:
+                    cooked = tuple(s for s in found.states if s in cook_states("cooked")) or ("cooked",)
+                    first_heat = (found.motion, found.unit_id, heat[2], cooked, f"the FOON's most frequent heating unit in [{heat[2]}]")
+                else:
+                    first_heat = heat
+                stage, before = fats + aromatics, others
+        return _Plan(mix_vessel, mix, heat, before, after, finish if after and finish != mix_vessel else None, stage, first_heat)
 
 
 @dataclass
@@ -473,6 +511,8 @@ class _Plan:
     before: list[FoonObject]
     after: list[FoonObject]
     finish: str | None = None  # a dish not cooked as a whole: the vessel what was cooked goes on into
+    stage: list[FoonObject] = field(default_factory=list)  # the fat and the aromatics, heated first on the stove
+    first_heat: tuple[str, int, str, tuple[str, ...], str] | None = None  # the heat that cooks them
 
 
 def own_ingredients(work: Sequence[Work]) -> None:
