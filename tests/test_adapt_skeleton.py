@@ -100,8 +100,9 @@ def composed(soup_kb):
 
 
 def _entry(adapted, label: str) -> int:
-    """The index of the step that puts ``label`` onto the dish's line."""
-    return next(n for n, s in enumerate(adapted.steps) if s.enters == label)
+    """The index of the step that puts ``label`` onto the dish's line (or takes it in, in the
+    dish's vessel already: the kitchen's water in the pot)."""
+    return next(n for n, s in enumerate(adapted.steps) if label in (s.enters, *s.takes))
 
 
 def _heat(adapted) -> int:
@@ -267,17 +268,20 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert sum(1 for a in results if a.missing) == 89
     # The three trees the README reads as a cook would: a soup, a cake, a salad.
     by_id = {a.recipe.id: a for a in results}
-    assert [s.motion for s in by_id["04745dea7e"].steps] == ["chop"] + ["pour"] * 6 + ["cook and stir", "pour"]
+    assert [s.motion for s in by_id["04745dea7e"].steps] == ["chop", "pour", "pour", "pick-and-place", "pour", "pour", "cook and stir", "pour"]
     assert by_id["04745dea7e"].steps[0].changes[0].endswith(
         "cloned from unit 200 of the FOON, chive in the place of onion (no unit of the FOON cuts chive so)")
     assert [(x["role"], x["unit_id"]) for x in by_id["04745dea7e"].skeleton] == [("heat", 53)]
     assert [s.motion for s in by_id["0087d4702e"].steps] == [
-        "crack", "pour", "pour", "pick-and-place", "pour", "pour", "mix", "pour", "bake"]
+        "crack", "pour", "pour", "pour", "mix", "pour", "bake"]
     assert [(x["role"], x["vessel"]) for x in by_id["0087d4702e"].skeleton] == [
         ("combine", "bowl"), ("transfer", "muffin pan"), ("heat", "muffin pan")]
     assert [s.motion for s in by_id["029b20f1ec"].steps] == [
-        "chop", "pour", "cook and stir", "pour", "scoop and pour", "pour", "pour", "pour", "sprinkle", "pour",
-        "pick-and-place", "mix and mash"]
+        "chop", "pick-and-place", "cook and stir", "pour", "scoop and pour", "pour", "pour", "pour", "sprinkle",
+        "pick-and-place", "pick-and-place", "mix and mash"]
+    # In the vessel already (the chopped onion in the pot, the cracked egg in the bowl): taken in by
+    # the next step, no step pours it from the vessel into itself.
+    assert by_id["04745dea7e"].steps[3].takes == ("onion",) and by_id["0087d4702e"].steps[2].takes == ("egg", "butter")
     # Every tree replays again from its FOON text, from the kitchen and what the cook brings.
     for adaptation in results:
         path = tmp_path / "tree.txt"

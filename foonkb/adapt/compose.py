@@ -7,7 +7,8 @@ own ingredients on a dish skeleton, instead of another dish's tree edited forwar
    analogy), then prepared to its listed state: an egg in its shell cracked, a food in its peel
    peeled (the FOON's unit for it, else a peeling unit cloned), a food listed cut cut
    (the FOON's unit for that food, else a near cut, else a generic clone of a FOON cutting unit
-   with the food in its place, ``queries/adapt/cut_units.sql``; each step's reason says which).
+   with the food in its place, ``queries/adapt/cut_units.sql``; each step's reason says which);
+   a vegetable listed whole (``food cut ... before cooking``) for a cooked mixture chopped so.
 2. **Skeleton.** The vessel line of the reference dish (the steps on its line,
    :func:`foonkb.adapt.model.dish_line`): the vessel and motion of its first mixing step (combine) and
    of its first heating step with food in it (heat), stripped of the reference's own food. Where
@@ -17,7 +18,9 @@ own ingredients on a dish skeleton, instead of another dish's tree edited forwar
    the pot on the stove, never the stove) is the heat. A mixture moves into a heating vessel other
    than its own by the FOON's most frequent motion giving a mixture there (batter poured).
 3. **Joins by role.** Each prepared ingredient enters the vessel by the FOON's motion for moving
-   that food (``queries/adapt/transfers.sql``), else the vessel's most frequent transfer motion:
+   that food (``queries/adapt/transfers.sql``), else the vessel's most frequent transfer motion
+   (a liquid by a ``pouring`` unit, never picked and placed; a solid by a ``placing`` unit, never
+   poured; a food in the vessel already taken in by the next step, no entry of its own):
    for a dish that must be cooked, everything but the garnish (``garnish`` role) before the heat,
    must-cook food first and liquids last; for another dish, only what must be cooked goes in
    before the heat, then on into the dish's mixing vessel, where the rest joins it. The garnish enters after the last heat. Each step's output
@@ -83,9 +86,25 @@ def food_roles(label: str) -> set[str]:
     return roles
 
 
+def cut_before_cooking(label: str) -> bool:
+    """A food a cook cuts before it goes into a cooked mixture (``food cut ... before cooking`` in
+    rules/cook_term.facts), by its whole label or its last word (a red onion is an onion)."""
+    foods_cut = _terms("food cut", "before cooking")
+    return label in foods_cut or (bool(label.split()) and label.split()[-1] in foods_cut)
+
+
 def must_cook(obj: FoonObject) -> bool:
     """Food not eaten raw (cook.dl's must_cook), in no cooked state."""
     return bool(food_roles(obj.label) & {"must cook", "raising agent"}) and not cook_states("cooked") & set(obj.states)
+
+
+def is_liquid(obj: FoonObject) -> bool:
+    """Food a cook pours: of the ``liquid`` role, in a liquid state (rules/cook_term.facts' ``state
+    ... liquid``: melted, beaten, cracked), or a mixture holding a liquid."""
+    return bool(
+        "liquid" in food_roles(obj.label) or cook_states("liquid") & set(obj.states)
+        or any("liquid" in food_roles(x) for x in obj.ingredients)
+    )
 
 
 def is_vessel(container: str | None) -> bool:
@@ -235,6 +254,14 @@ class Composer:
                 return v, u
         raise FoonkbError("the knowledge base has no unit that moves, mixes or heats food in a vessel: nothing to compose a tree of")
 
+    def moving(self, vessel: str, cls: str, mixture: bool) -> tuple[str, SkeletonUnit] | None:
+        """The FOON's most frequent unit of a moving class (``pouring``, ``placing`` in
+        rules/cook_term.facts) that gives food (a mixture) in ``vessel``, else in a bowl."""
+        for key in ((f"{cls} mixture" if mixture else cls, vessel), (cls, vessel), (cls, "bowl")):
+            if key in self.units:
+                return key[1], self.units[key]
+        return None
+
     def mixture_unit(self, vessel: str) -> tuple[str, SkeletonUnit]:
         """The FOON unit that moves a mixture into ``vessel``: its most frequent motion giving a
         mixture there (batter poured into the pan), else :meth:`entry_unit`'s."""
@@ -270,6 +297,7 @@ class Composer:
         # it: a cutting unit cloned.
         peels = self.peeling(to_add.values())
         cut = cook_states("cut") | cook_states("reduced")
+        whole_cut = _terms("dish type", "cuts whole vegetables")
         for m in mappings:
             if m.object is None or m.how in LEFT_OUT + (MISSING,) or m.object.key not in to_add:
                 continue
@@ -286,6 +314,15 @@ class Composer:
                 if clone is not None:
                     prepared.append(clone[0])
                     to_add[m.object.key] = clone[1]
+            elif (state in cook_states("listed whole") and recipe.type.replace("_", " ") in whole_cut
+                  and cut_before_cooking(now.label) and not cut & set(now.states)
+                  and not in_shell(now) and not pourable and a.max_added_steps > 0):
+                # A whole carrot into the soup: a cook chops it, as a listed cut (rules/cook_term.facts).
+                chop = a._cut(now, "chopped") or self.clone_cut(now, "chopped")
+                if chop is not None:
+                    why = f"chopped: a cook cuts a whole {now.label} before it goes into the {recipe.type.replace('_', ' ')}"
+                    prepared.append(replace(chop[0], changes=(*chop[0].changes, why)))
+                    to_add[m.object.key] = chop[1]
         # Which ingredient each preparation step is for: the label it makes (the JSON's preparation).
         entering = {key: obj for key, obj in to_add.items()}
         labels = {m.object.key: m.object.label for m in mappings if m.object is not None}
@@ -321,23 +358,38 @@ class Composer:
         skeleton: list[dict[str, Any]] = []
         current: FoonObject | None = None
         names: list[str] = []
+        waiting: list[FoonObject] = []  # in the dish's vessel already (water kept in the pot): no entry step
 
         def enter(obj: FoonObject, vessel: str) -> None:
             nonlocal current
             names.append(obj.label)
             made = FoonObject(kind, current.states if current is not None else (), tuple(names), vessel)
+            if current is not None and obj.container == vessel:  # in the vessel already: the next step takes it in
+                waiting.append(obj)
+                return
             move = a._transfers.get((obj.label, tuple(sorted(obj.states))))
-            if move is not None:
+            liquid = is_liquid(obj)
+            poured = self.moving(vessel, "pouring", bool(obj.ingredients)) if liquid else None
+            if move is not None and not (liquid and "pouring" not in motion_classes(move.motion) and poured):
                 motion, unit_id, why = move.motion, move.unit_id, (
                     f"puts {obj.describe()} into [{vessel}], as {move.units} unit(s) of the FOON {move.motion} "
                     f"{obj.label} into a container (unit {move.unit_id})")
+            elif move is not None and poured is not None:
+                into, pour = poured
+                motion, unit_id, why = pour.motion, pour.unit_id, (
+                    f"puts {obj.describe()} into [{vessel}] by pouring, a liquid, as {pour.units} unit(s) of the FOON "
+                    f"{pour.motion} food into [{into}] (unit {pour.unit_id}; the FOON's {move.motion} of {obj.label} "
+                    "is no way to move a liquid)")
             else:
-                into, fallback = self.entry_unit(vessel)
+                into, fallback = poured or (None if liquid else self.moving(vessel, "placing", False)) or self.entry_unit(vessel)
                 motion, unit_id, why = fallback.motion, fallback.unit_id, (
                     f"puts {obj.describe()} into [{vessel}], as {fallback.units} unit(s) of the FOON {fallback.motion} "
                     f"food into [{into}] (unit {fallback.unit_id}; none moves {obj.label} itself)")
-            inputs = (obj,) + ((current,) if current is not None else ())
-            steps.append(AdaptedStep(unit_id, motion, inputs, (made,), "added", (why,), enters=labels_of.get(obj.key, obj.label)))
+            inputs = (obj,) + ((current,) if current is not None else ()) + tuple(waiting)
+            takes = tuple(labels_of.get(o.key, o.label) for o in waiting)
+            waiting.clear()
+            steps.append(AdaptedStep(unit_id, motion, inputs, (made,), "added", (why,), enters=labels_of.get(obj.key, obj.label),
+                                     takes=takes))
             current = made
 
         labels_of = {obj.key: labels[k] for k, obj in entering.items() if k in labels}
@@ -349,9 +401,14 @@ class Composer:
             assert current is not None
             motion, unit_id, own_vessel, states, source = spec
             vessel = vessel or own_vessel
-            made = FoonObject(kind, states, current.ingredients, vessel)
+            held = tuple(dict.fromkeys((*current.ingredients, *(o.label for o in waiting))))
+            made = FoonObject(kind, states, held, vessel)
             why = f"{role}: {motion} the recipe's food in [{vessel}] (unit {unit_id}: {source})"
-            steps.append(AdaptedStep(unit_id, motion, (current, *tools), (made,), "added", (why,)))
+            if waiting:
+                why += f", with {', '.join(o.describe() for o in waiting)} there already"
+            takes = tuple(labels_of.get(o.key, o.label) for o in waiting)
+            steps.append(AdaptedStep(unit_id, motion, (current, *waiting, *tools), (made,), "added", (why,), takes=takes))
+            waiting.clear()
             skeleton.append({"step": len(steps), "role": role, "motion": motion, "unit_id": unit_id, "vessel": vessel, "from": source})
             current = made
 
@@ -377,6 +434,23 @@ class Composer:
             enter(obj, current.container if current is not None and current.container else plan.mix_vessel)
         if plan.finish is not None and plan.mix is not None and len(plan.after) > 1:
             skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.finish)
+        if waiting and current is not None:  # nothing followed to take it in: stirred in where it is
+            vessel = current.container or plan.mix_vessel
+            found = self.unit("mixing", vessel)
+            if found is not None:
+                source = f"the FOON's most frequent mixing unit in [{vessel}]"
+                skeleton_step("combine", (found.motion, found.unit_id, vessel, current.states, source), self.tools(found.unit_id))
+            else:  # no mixing unit there: it enters as any other food
+                late, names[:] = list(waiting), [n for n in names if n not in {o.label for o in waiting}]
+                waiting.clear()
+                for obj in late:
+                    move_in = self.entry_unit(vessel)[1]
+                    names.append(obj.label)
+                    made = FoonObject(kind, current.states, tuple(names), vessel)
+                    why = f"puts {obj.describe()} into what is in [{vessel}] (unit {move_in.unit_id})"
+                    steps.append(AdaptedStep(move_in.unit_id, move_in.motion, (obj, current), (made,), "added", (why,),
+                                             enters=labels_of.get(obj.key, obj.label)))
+                    current = made
         goal = current
         if goal is None:  # nothing could be had: no tree
             problem = "no listed ingredient can be had from the kitchen or brought by the cook"

@@ -115,6 +115,7 @@ class AdaptedStep:
     changes: tuple[str, ...] = ()  # what was changed, for 'adapted'
     prepares: str = ""  # the label of the food this added step prepares before it enters (an egg cracked)
     enters: str = ""  # the label of the listed ingredient this step puts onto the dish's line (--design skeleton)
+    takes: tuple[str, ...] = ()  # listed ingredients in the dish's vessel already that this step takes in (water in the pot)
 
 
 @dataclass(frozen=True)
@@ -313,7 +314,8 @@ class Adaptation:
                     # The steps (1-based) that prepare it before it enters: the egg cracked.
                     "preparation": [n for n, s in enumerate(self.steps, 1) if s.prepares and s.prepares == m.standing_label],
                     # The step (1-based) that puts it onto the dish's line (composed trees; null otherwise).
-                    "entry": next((n for n, s in enumerate(self.steps, 1) if s.enters and s.enters == m.standing_label), None),
+                    "entry": next((n for n, s in enumerate(self.steps, 1)
+                                   if m.standing_label and m.standing_label in (s.enters, *s.takes)), None),
                 }
                 for m in self.mappings
             ],
