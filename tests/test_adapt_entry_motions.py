@@ -43,7 +43,7 @@ def _obj(label: str, states: list[str], container: str | None = None) -> dict:
 KITCHEN = [
     _obj("pot", ["empty"]), _obj("butter", ["solid"]), _obj("spoon", []), _obj("water", ["liquid"], "pot"),
     _obj("stove", ["on"]), _obj("milk", ["liquid"]), _obj("broth", ["liquid"]), _obj("oil", ["liquid"]),
-    _obj("salt", ["granulated"]), _obj("chicken", ["raw"]),
+    _obj("salt", ["granulated"]), _obj("chicken", ["raw"]), _obj("parsley", ["chopped"], "pot"),
 ]
 SOUP = {"label": "soup", "states": ["mixed"], "ingredients": ["butter"], "container": "pot"}
 RECIPE = Recipe(
@@ -51,6 +51,8 @@ RECIPE = Recipe(
     (Ingredient("chicken", "raw", 1), Ingredient("milk", None, 2), Ingredient("water", None, 3)),
     "r.json",
 )
+# Parsley, a garnish, kept in the pot: it joins after the heat, and no step follows to take it in.
+GARNISHED = Recipe("g", "soup", (Ingredient("chicken", "raw", 1), Ingredient("parsley", "chopped", 2)), "g.json")
 
 
 @pytest.fixture(scope="module")
@@ -65,7 +67,7 @@ def composed(tmp_path_factory):
     kb.load(folder)
     kb.derive()
     adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="skeleton")
-    yield adapter.adapt(RECIPE)
+    yield {a.recipe.id: a for a in adapter.adapt_many([RECIPE, GARNISHED])}
     kb.close()
 
 
@@ -75,6 +77,7 @@ def _entry(adapted, label: str):
 
 @pytest.mark.slow  # loads and derives a knowledge base
 def test_a_liquid_the_foon_picks_and_places_is_poured(composed):
+    composed = composed["r"]
     assert composed.replays and composed.covers
     milk = _entry(composed, "milk")
     assert "pouring" in motion_classes(milk.motion) and milk.motion == "pour"
@@ -84,6 +87,7 @@ def test_a_liquid_the_foon_picks_and_places_is_poured(composed):
 
 @pytest.mark.slow
 def test_a_solid_the_foon_never_moves_is_placed_not_poured(composed):
+    composed = composed["r"]
     chicken = _entry(composed, "chicken")
     assert chicken.motion == "pick-and-place"
     assert chicken.changes == (("puts chicken (raw) into [pot], as 1 unit(s) of the FOON pick-and-place food into [pot] "
@@ -92,6 +96,7 @@ def test_a_solid_the_foon_never_moves_is_placed_not_poured(composed):
 
 @pytest.mark.slow
 def test_no_liquid_is_picked_and_placed_and_none_enters_from_its_own_vessel(composed):
+    composed = composed["r"]
     for step in composed.steps:
         if step.enters:
             assert not ("pick-and-place" == step.motion and step.enters in {"milk", "water"})
@@ -100,3 +105,14 @@ def test_no_liquid_is_picked_and_placed_and_none_enters_from_its_own_vessel(comp
     assert not any(s.enters == "water" for s in composed.steps)
     holder = next(s for s in composed.steps if any(o.label == "water" and o.container == "pot" for o in s.inputs))
     assert "water" in holder.outputs[0].ingredients
+
+
+@pytest.mark.slow
+def test_food_in_the_vessel_that_no_step_takes_in_is_stirred_in(composed):
+    garnished = composed["g"]
+    assert garnished.replays and garnished.covers
+    last = garnished.steps[-1]
+    assert (last.motion, last.unit_id, last.takes) == ("stir", 0, ("parsley",))
+    assert last.changes == (("combine: stir the recipe's food in [pot] (unit 0: the FOON's most frequent mixing unit in [pot]), "
+                            "with parsley (chopped) in [pot] there already"),)
+    assert garnished.to_json()["ingredients"][1]["entry"] == len(garnished.steps)

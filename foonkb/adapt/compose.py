@@ -360,11 +360,11 @@ class Composer:
         names: list[str] = []
         waiting: list[FoonObject] = []  # in the dish's vessel already (water kept in the pot): no entry step
 
-        def enter(obj: FoonObject, vessel: str) -> None:
+        def enter(obj: FoonObject, vessel: str, here: bool = False) -> None:
             nonlocal current
             names.append(obj.label)
             made = FoonObject(kind, current.states if current is not None else (), tuple(names), vessel)
-            if current is not None and obj.container == vessel:  # in the vessel already: the next step takes it in
+            if current is not None and obj.container == vessel and not here:  # in the vessel already: the next step takes it in
                 waiting.append(obj)
                 return
             move = a._transfers.get((obj.label, tuple(sorted(obj.states))))
@@ -436,7 +436,7 @@ class Composer:
             skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.finish)
         if waiting and current is not None:  # nothing followed to take it in: stirred in where it is
             vessel = current.container or plan.mix_vessel
-            found = self.unit("mixing", vessel)
+            found = self.unit("mixing mixture", vessel) or self.unit("mixing", vessel)
             if found is not None:
                 source = f"the FOON's most frequent mixing unit in [{vessel}]"
                 skeleton_step("combine", (found.motion, found.unit_id, vessel, current.states, source), self.tools(found.unit_id))
@@ -444,13 +444,7 @@ class Composer:
                 late, names[:] = list(waiting), [n for n in names if n not in {o.label for o in waiting}]
                 waiting.clear()
                 for obj in late:
-                    move_in = self.entry_unit(vessel)[1]
-                    names.append(obj.label)
-                    made = FoonObject(kind, current.states, tuple(names), vessel)
-                    why = f"puts {obj.describe()} into what is in [{vessel}] (unit {move_in.unit_id})"
-                    steps.append(AdaptedStep(move_in.unit_id, move_in.motion, (obj, current), (made,), "added", (why,),
-                                             enters=labels_of.get(obj.key, obj.label)))
-                    current = made
+                    enter(obj, vessel, here=True)
         goal = current
         if goal is None:  # nothing could be had: no tree
             problem = "no listed ingredient can be had from the kitchen or brought by the cook"
