@@ -155,7 +155,9 @@ def adapter(tmp_path_factory):
     kb = foonkb.connect(folder / "kb.duckdb")
     kb.load(folder)
     kb.derive()
-    yield Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con))
+    # Substitutes are chosen before either design builds its tree; this one-unit knowledge base
+    # has no vessel line for the skeleton design (it refuses: no unit that moves food in a vessel).
+    yield Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="edit")
     kb.close()
 
 
