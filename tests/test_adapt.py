@@ -432,12 +432,12 @@ def test_adapt_writes_a_tree_that_load_append_learns_and_plan_then_plans(run, kb
     # Learnt: appended, derived again, and planned as a goal of its own.
     assert run("load", "--append", tree, "--db", db).exit_code == 0
     assert run("derive", "--db", db).exit_code == 0
-    # The composed dish, named by the recipe's type: the cooked egg moved into the bowl, where the
-    # tomato joins it (omelet is no type rules/cook_term.facts says must be cooked).
-    goal = json.dumps({"label": "omelet", "states": ["cooked"], "ingredients": ["egg", "tomato"], "container": "bowl"})
+    # The composed dish, named by the recipe's type: omelet is a type rules/cook_term.facts says
+    # must be cooked, so the chopped tomato joins the egg before the heat, in the pan.
+    goal = json.dumps({"label": "omelet", "states": ["cooked"], "ingredients": ["egg", "tomato"], "container": "pan"})
     planned = run("plan", goal, "--db", db, "-s", "fewest-units")
     assert planned.exit_code == 0, planned.output
-    assert "6 units" in planned.output and "replays from the kitchen" in planned.output
+    assert "7 units" in planned.output and "replays from the kitchen" in planned.output
     assert "M\tchop" in planned.stdout
 
 
