@@ -249,7 +249,7 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
         kitchen = kitchen_from_database(kb.con)
         adapter = Adapter(kb.con, Planner(kb.con), kitchen, design="skeleton")
         results = adapter.adapt_many(recipes)
-        measures = measure_trees(results, adapter.not_food)
+        measures = measure_trees(results, adapter.not_food, senses=adapter.senses)
     s = summarise(measures)
     assert (s.trees, s.replaying) == (960, 960)
     assert (s.raw_served, s.raw_entries, s.no_heat) == (0, 0, 0)
@@ -258,6 +258,9 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert (s.whole, s.whole_ingredients) == (8, 8)
     assert {label for m in measures for _, label in m.whole} == {"oil", "water", "vegetable oil", "broth"}
     assert (s.uncracked, s.unlisted, s.not_reaching, s.non_vessel) == (0, 0, 0, 0)
+    # One substitute a cook rejects is not refused by the composed design yet (docs/adapt.md).
+    assert (s.rejected, s.rejected_uses) == (1, 1)
+    assert {(a, b) for m in measures for a, b, _ in m.rejected} == {("melon", "watermelon")}
     # A cut by the FOON's unit for the food itself is no clone: never "garlic in the place of garlic".
     reasons = [c for a in results for step in a.steps for c in step.changes]
     assert not [c for c in reasons if re.search(r"\b(\w[\w ]*) in the place of \1 \(", c)]
