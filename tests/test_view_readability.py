@@ -7,6 +7,7 @@ the page's header is compact.
 
 from __future__ import annotations
 
+import contextlib
 from collections import Counter
 
 import pytest
@@ -143,10 +144,18 @@ def test_the_kitchens_items_are_folded_into_their_steps_and_shown_on_a_click(bro
         assert first.splitlines()[-1] == "with " + ", ".join(taken) == "with lemon (whole), knife"
         shown = opened.visible()
         opened.page.click("#raw")
-        assert opened.visible() == shown + len(raw)
+        _wait_for_visible(opened, shown + len(raw))
         assert opened.page.locator("#raw").inner_text() == "Fold the kitchen's items into their steps"
         opened.page.click("#raw")
-        assert opened.visible() == shown
+        _wait_for_visible(opened, shown)
+
+
+def _wait_for_visible(opened, count: int) -> None:  # type: ignore[no-untyped-def]
+    """Until ``count`` nodes are visible (the button's click reached the page: under load it can
+    come a moment after Playwright's click returns); else the assertion shows the count seen."""
+    with contextlib.suppress(Exception):  # Playwright's TimeoutError: the assertion says what was seen
+        opened.page.wait_for_function("n => window.foonkbView.cy.nodes(':visible').length === n", arg=count, timeout=15_000)
+    assert opened.visible() == count
 
 
 # The pairs of nodes drawn over each other (their boxes, labels aside, within 1 px).
