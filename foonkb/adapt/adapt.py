@@ -56,6 +56,7 @@ from typing import Any
 
 import duckdb
 
+from foonkb.adapt import compose
 from foonkb.adapt.analogy import Analogies, brought_kitchen
 from foonkb.adapt.batch import (
     SUMMARY_COLUMNS,
@@ -66,6 +67,7 @@ from foonkb.adapt.batch import (
     write_csv,
 )
 from foonkb.adapt.lexicon import ensure_lexicon
+from foonkb.adapt.measures import substitute_rejections
 from foonkb.adapt.model import (
     ADDED,
     BROUGHT,
@@ -253,8 +255,6 @@ class Adapter:
         references = self.trees(w.dish.object_id for w in work if w.dish is not None)
         self._find_in_trees(work, references)
         if self.design == "skeleton":
-            from foonkb.adapt import compose
-
             compose.own_ingredients(work)
         nodes = self._nodes(sorted({(label, state) for w in work for _, label, state in w.lacking}, key=str))
         candidates = [c for found in nodes.values() for c in found]
@@ -281,8 +281,6 @@ class Adapter:
 
         bar = tqdm(work, desc="adapting", unit="recipe", delay=1.0, disable=not progress, leave=False)
         if self.design == "skeleton":
-            from foonkb.adapt import compose
-
             # How the FOON moves what enters the line, as it is once cracked or cut, too.
             made = sorted({
                 (o.label, tuple(sorted(o.states)))
@@ -357,8 +355,6 @@ class Adapter:
                         obj = _in_state(work[n].tree_objects, known, None)
                         states[(n, wanted, state)] = (known, obj.states if obj is not None and obj.label == known else ())
         keys = list(states)
-        from foonkb.adapt.measures import substitute_rejections
-
         refused = substitute_rejections(
             [(work[n].recipe.type, wanted, state, *states[(n, wanted, state)], self.senses.get((wanted, states[(n, wanted, state)][0]), ()))
              for n, wanted, state in keys],
@@ -710,8 +706,6 @@ class Adapter:
     ) -> None:
         """Which objects of the knowledge base a cook rejects as substitutes for each lacking
         ingredient, in its recipe's dish type (rules/cook.dl's rejected_substitute), into ``_rejected``."""
-        from foonkb.adapt.measures import substitute_rejections
-
         keys = sorted({
             (w.recipe.type, label, state, node["object_id"])
             for w in work for _, label, state in w.lacking for node in nodes.get((label, state), [])
