@@ -63,7 +63,7 @@ def test_the_rules_reject_what_a_cook_rejects():
         0: ("another nut",),
         1: ("another nut",),
         2: ("sweet for savoury", "sweet in a savoury dish"),
-        3: ("savoury for sweet",),
+        3: ("savoury for sweet", "savoury in a sweet dish"),
         4: ("sweet in a savoury dish",),
         5: ("sense not of the dish",),
         7: ("reduced for cut",),

@@ -507,6 +507,11 @@ class Adapter:
             offered = nodes.get((label, state), [])
             rejected = [(n, self._rejected[(w.recipe.type, label, state, n["object_id"])]) for n in offered
                         if (w.recipe.type, label, state, n["object_id"]) in self._rejected]
+            # A form of the ingredient's own label whose state does not fit the listed one is refused
+            # only where one of its own label that fits is offered (the whole watermelon, then diced,
+            # before the kitchen's watermelon juice); else it is had as it is.
+            own_fits = any(n["kind"] in OWN_NAME and n["reachable"] and all(n is not r for r, _ in rejected) for n in offered)
+            rejected = [(n, why) for n, why in rejected if n["kind"] not in OWN_NAME or own_fits]
             chosen, refusals = self._form([n for n in offered if all(n is not r for r, _ in rejected)], objects, makeable, own_food)
             refusals = [f"a cook rejects {objects[n['object_id']].describe()} for {label}: {', '.join(why)} (rules/cook.dl)"
                         for n, why in rejected] + refusals
@@ -706,10 +711,11 @@ class Adapter:
     ) -> None:
         """Which objects of the knowledge base a cook rejects as substitutes for each lacking
         ingredient, in its recipe's dish type (rules/cook.dl's rejected_substitute), into ``_rejected``."""
+        # The ingredient's own label is judged too: only by its state (a juice for a listed cut,
+        # a cooked form for a listed uncooked one), and refused only where a form that fits is offered.
         keys = sorted({
             (w.recipe.type, label, state, node["object_id"])
             for w in work for _, label, state in w.lacking for node in nodes.get((label, state), [])
-            if node["kind"] not in OWN_NAME and objects[node["object_id"]].label != label
         }, key=str)
         refused = substitute_rejections(
             [(kind, label, state, objects[i].label, objects[i].states, self.senses.get((label, objects[i].label), ()))
