@@ -140,7 +140,8 @@ def test_a_cut_ingredient_is_cut_before_it_enters(composed):
     for label, why in (
         ("tomato", "makes tomato (chopped) in [cutting board] before it enters, as unit 2 of the FOON does"),
         ("onion", ("cuts onion (whole) in [cutting board] into onion (chopped) in [cutting board] before it enters: "
-                  "cloned from unit 2 of the FOON, onion in the place of tomato (no unit of the FOON cuts onion so)")),
+                  "cloned from unit 2 of the FOON, onion in the place of tomato (no unit of the FOON cuts onion so; both kinds of "
+                  "vegetable in WordNet, and chop makes it chopped)")),
     ):
         cut = next(n for n, s in enumerate(adapted.steps) if s.prepares == label and s.motion == "chop")
         assert adapted.steps[cut].changes == (why,)

@@ -22,7 +22,8 @@ from foonkb.loader.recipes import Ingredient, Recipe
 
 import foonkb
 from foonkb.adapt.adapt import Adapter
-from foonkb.adapt.measures import measure_trees, substitute_rejections
+from foonkb.adapt.compose import Composer
+from foonkb.adapt.measures import clone_sources, measure_trees, substitute_rejections
 from foonkb.adapt.model import Mapping
 from foonkb.foon.model import FoonObject as O
 from foonkb.plan.planner import Planner
@@ -175,3 +176,114 @@ def test_diced_watermelon_is_not_the_kitchens_juice_where_a_whole_one_is_had(sub
     assert drink.replays and drink.covers
     (measured,) = measure_trees([drink], adapter.not_food, senses=adapter.senses)
     assert measured.rejected == ()
+
+
+# ---- 2. cuts cloned from another food's unit ------------------------------------------------------
+
+CUT_FOON = "//\n" + "\n".join([
+    _unit(["O\tbowl\nS\tempty", "O\tcarrot\nS\tgrated", "O\tspoon"], "toss",
+          ["O\tsalad\nS\tmixed\nS\tcontains\t{carrot}\nS\tin\t[bowl]"]),
+    # Unit 1 grates gruyere, unit 2 a carrot: lettuce, a vegetable, is grated as the carrot is.
+    _unit(["O\tgruyere\nS\tblock", "O\tgrater"], "grate", ["O\tgruyere\nS\tgrated\nS\tin\t[cutting board]"]),
+    _unit(["O\tcarrot\nS\twhole", "O\tgrater", "O\tcutting board"], "grate", ["O\tcarrot\nS\tgrated\nS\tin\t[cutting board]"]),
+    # Unit 3 "chops" an onion into slices (no motion that slices), unit 4 slices a mushroom.
+    _unit(["O\tonion\nS\twhole", "O\tknife"], "chop", ["O\tonion\nS\tsliced\nS\tin\t[cutting board]"]),
+    _unit(["O\tmushroom\nS\twhole", "O\tknife", "O\tcutting board"], "slice",
+          ["O\tmushroom\nS\tsliced\nS\tin\t[cutting board]"]),
+    # Unit 5 minces raw garlic.
+    _unit(["O\tgarlic\nS\tpeeled", "O\tknife"], "mince", ["O\tgarlic\nS\tminced\nS\tin\t[cutting board]"]),
+    _unit(["O\tcarrot\nS\twhole"], "pick-and-place", ["O\tcarrot\nS\twhole\nS\tin\t[bowl]"]),
+    *(_unit([f"O\t{label}\nS\t{state}"], "pick-and-place", [f"O\t{label}\nS\t{state}\nS\tin\t[plate]"])
+      for label, state in (("lettuce", "whole"), ("scallion", "whole"), ("ginger", "peeled"), ("cheddar", "block"),
+                           ("garlic", "clove"))),
+]) + "\n"
+CUT_KITCHEN = [
+    _obj("bowl", ["empty"]), _obj("spoon", []), _obj("grater", []), _obj("knife", []), _obj("cutting board", []),
+    _obj("gruyere", ["block"]), _obj("carrot", ["whole"]), _obj("onion", ["whole"]), _obj("mushroom", ["whole"]),
+    _obj("garlic", ["peeled"]), _obj("lettuce", ["whole"]), _obj("scallion", ["whole"]), _obj("ginger", ["peeled"]),
+    _obj("cheddar", ["block"]), _obj("garlic", ["clove"]),
+]
+CUT_CATEGORIES = {"salad": [{"label": "salad", "states": ["mixed"], "ingredients": ["carrot"], "container": "bowl"}]}
+SALAD = Recipe("salad", "salad", (
+    Ingredient("lettuce", "shredded", 1), Ingredient("scallion", "sliced", 2), Ingredient("ginger", "minced", 3),
+    Ingredient("cheddar", "grated", 4),
+), "salad.json")
+
+
+@pytest.fixture(scope="module")
+def cut_kb(tmp_path_factory):
+    kb = _kb(tmp_path_factory.mktemp("cuts"), CUT_FOON, CUT_KITCHEN, "bowl\nspoon\ngrater\nknife\ncutting board\n", CUT_CATEGORIES)
+    adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="skeleton")
+    yield adapter, adapter.adapt(SALAD)
+    kb.close()
+
+
+def _cut(adapted, label: str):
+    (step,) = [s for s in adapted.steps if s.prepares == label]
+    return step
+
+
+@pytest.mark.slow  # loads and derives a knowledge base
+def test_lettuce_is_shredded_as_a_carrot_is_grated_not_as_gruyere(cut_kb):
+    _, adapted = cut_kb
+    step = _cut(adapted, "lettuce")
+    assert (step.unit_id, step.motion) == (2, "grate")
+    assert step.changes == ((
+        "cuts lettuce (whole) into lettuce (grated) in [cutting board] before it enters: cloned from unit 2 of the FOON, "
+        "lettuce in the place of carrot (no unit of the FOON cuts lettuce so; both kinds of vegetable in WordNet, and "
+        "grate makes it grated); grated for the listed shredded, a near cut"),)
+
+
+@pytest.mark.slow
+def test_cheddar_is_grated_as_gruyere_a_cheese(cut_kb):
+    _, adapted = cut_kb
+    step = _cut(adapted, "cheddar")
+    assert (step.unit_id, step.motion) == (1, "grate")
+    assert step.changes[0].endswith("cheddar in the place of gruyere (no unit of the FOON cuts cheddar so; both kinds of "
+                                    "cheese in WordNet, and grate makes it grated)")
+
+
+@pytest.mark.slow
+def test_a_scallion_is_sliced_by_a_unit_that_slices_not_one_that_chops(cut_kb):
+    _, adapted = cut_kb
+    step = _cut(adapted, "scallion")
+    assert (step.unit_id, step.motion) == (4, "slice")
+    assert step.changes[0].endswith("scallion in the place of mushroom (no unit of the FOON cuts scallion so; both kinds "
+                                    "of vegetable in WordNet, and slice makes it sliced)")
+
+
+@pytest.mark.slow
+def test_ginger_is_minced_as_garlic_both_flavorers(cut_kb):
+    adapter, adapted = cut_kb
+    step = _cut(adapted, "ginger")
+    assert (step.unit_id, step.motion) == (5, "mince")
+    assert step.changes[0].endswith("ginger in the place of garlic (no unit of the FOON cuts ginger so; both kinds of "
+                                    "flavorer in WordNet, and mince makes it minced)")
+    assert adapted.replays and adapted.covers
+    (m,) = measure_trees([adapted], adapter.not_food)
+    assert m.whole == ()
+
+
+@pytest.mark.slow
+def test_the_clone_source_is_a_rule_over_the_units_and_wordnet(cut_kb):
+    _adapter, _ = cut_kb
+    units = [("grated", 1, "gruyere", "grate"), ("grated", 2, "carrot", "grate"),
+             ("sliced", 3, "onion", "chop"), ("sliced", 4, "mushroom", "slice")]
+    kinds = [("lettuce", "vegetable", 3), ("carrot", "vegetable", 2), ("gruyere", "cheese", 2),
+             ("onion", "vegetable", 1), ("mushroom", "vegetable", 1)]
+    assert clone_sources(["lettuce"], units, kinds) == {
+        ("lettuce", "grated"): [(2, "carrot", "vegetable", 5)],
+        ("lettuce", "sliced"): [(4, "mushroom", "vegetable", 4)],
+    }
+
+
+@pytest.mark.slow
+def test_a_cooked_food_is_never_cut_by_a_unit_that_cuts_it_raw(cut_kb):
+    """Fried garlic is not minced as raw garlic is (unit 5); raw garlic from another form is."""
+    adapter, _ = cut_kb
+    composer = Composer.of(adapter, [])
+    assert composer.clone_cut(O("garlic", ("fried",), (), "pan"), "minced") is None
+    step, made = composer.clone_cut(O("garlic", ("clove",)), "minced")
+    assert (step.unit_id, made) == (5, O("garlic", ("minced",), (), "cutting board"))
+    assert step.changes == (("cuts garlic (clove) into garlic (minced) in [cutting board] before it enters: by unit 5 of "
+                            "the FOON, which cuts garlic so from another form, on the kitchen's"),)

@@ -81,7 +81,8 @@ def test_a_whole_vegetable_is_chopped_before_it_goes_into_the_soup(adapted):
                    "of the FOON does; "
                    "chopped: a cook cuts a whole tomato before it goes into the soup")),
         ("carrot", ("cuts carrot (whole) in [cutting board] into carrot (chopped) in [cutting board] before it enters: "
-                   "cloned from unit 3 of the FOON, carrot in the place of tomato (no unit of the FOON cuts carrot so); "
+                   "cloned from unit 3 of the FOON, carrot in the place of tomato (no unit of the FOON cuts carrot so; both kinds of "
+                   "vegetable in WordNet, and chop makes it chopped); "
                    "chopped: a cook cuts a whole carrot before it goes into the soup")),
     ):
         cut = next(n for n, s in enumerate(soup.steps) if s.prepares == label and s.motion == "chop")

@@ -44,6 +44,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 from foonkb.adapt.analogy import brought_kitchen
+from foonkb.adapt.measures import clone_sources
 from foonkb.adapt.model import (
     LEFT_OUT,
     MISSING,
@@ -68,7 +69,10 @@ from foonkb.plan.planner import Step
 from foonkb.runtime.errors import FoonkbError
 from foonkb.runtime.resources import query_text
 
-CUT_UNITS_PER_STATE = 5  # FOON cutting units tried per cut when cloning one for a food (cut_units.sql)
+CUT_UNITS_PER_STATE = 5  # FOON peeling units tried per state when cloning one for a food (cut_units.sql)
+# FOON cutting units a clone may come from per cut (cut_units.sql): all of them, so that a food of
+# the same kind is among them (rules/cook.dl clone_source chooses).
+CLONE_UNITS_PER_STATE = 1000
 
 
 def _terms(kind: str, cls: str) -> set[str]:
@@ -142,6 +146,11 @@ class Composer:
     peel_units: list[Step]  # the FOON's peeling units (a food's peel off), best first, for foods with none of their own
     # Each food's own peeling units (preparations.sql), by (label, sorted states), asked once per run.
     peels: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict)
+    # The cutting units (cut, unit id, the food it cuts, motion) a clone may come from, and by (food,
+    # cut) the ones rules/cook.dl's clone_source allows (unit id, food, kind shared, distance), asked per label once.
+    cut_rows: list[tuple[str, int, str, str]] = field(default_factory=list)
+    sources: dict[tuple[str, str], list[tuple[int, str, str, int]]] = field(default_factory=dict)
+    sourced: set[str] = field(default_factory=set)
 
     @classmethod
     def of(cls, adapter: AdapterLike, objects: Iterable[FoonObject] = ()) -> Composer:
@@ -156,21 +165,35 @@ class Composer:
         }
         rows = con.execute(
             query_text("adapt/cut_units.sql"),
-            {"states": sorted(cook_states("cut")), "motions": sorted(_terms("motion", "cutting")), "per": CUT_UNITS_PER_STATE},
+            {"states": sorted(cook_states("cut")), "motions": sorted(_terms("motion", "cutting")), "per": CLONE_UNITS_PER_STATE},
         ).fetchall()
-        steps = adapter.planner.steps(unit_id for _, unit_id, _ in rows)
+        steps = adapter.planner.steps(unit_id for _, unit_id, _, _ in rows)
         cut_units: dict[str, list[Step]] = {}
-        for state, unit_id, label in rows:
-            if unit_id in steps:
+        for state, unit_id, _, _ in rows:
+            if unit_id in steps and steps[unit_id] not in cut_units.get(state, []):
                 cut_units.setdefault(state, []).append(steps[unit_id])
         peeled = con.execute(
             query_text("adapt/cut_units.sql"),
             {"states": sorted(cook_states("peeled")), "motions": sorted(_terms("motion", "peeling")), "per": CUT_UNITS_PER_STATE},
         ).fetchall()
-        peel_steps = adapter.planner.steps(unit_id for _, unit_id, _ in peeled)
-        composer = cls(adapter, units, cut_units, [peel_steps[u] for _, u, _ in peeled if u in peel_steps])
+        peel_steps = adapter.planner.steps(unit_id for _, unit_id, _, _ in peeled)
+        composer = cls(adapter, units, cut_units, [peel_steps[u] for _, u, _, _ in peeled if u in peel_steps],
+                       cut_rows=[tuple(r) for r in rows if r[1] in steps])
         composer.peeling(objects)
+        composer.clone_sources(o.label for o in objects)
         return composer
+
+    def clone_sources(self, labels: Iterable[str]) -> dict[tuple[str, str], list[tuple[int, str, str, int]]]:
+        """For each food of ``labels``, the FOON cutting units a clone for it may come from, by
+        (label, cut): rules/cook.dl's clone_source over the WordNet food kinds of
+        queries/adapt/food_kinds.sql (cached; asked once per label)."""
+        wanted = sorted(set(labels) - self.sourced - self.adapter.not_food)
+        if wanted and self.cut_rows:
+            named = sorted(set(wanted) | {label for _, _, label, _ in self.cut_rows})
+            kinds = self.adapter.con.execute(query_text("adapt/food_kinds.sql"), {"labels": named}).fetchall()
+            self.sources.update(clone_sources(wanted, self.cut_rows, [tuple(k) for k in kinds], self.adapter.con))
+        self.sourced.update(wanted)
+        return self.sources
 
     def peeling(self, objects: Iterable[FoonObject]) -> dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]]:
         """The FOON's own peeling units of each object in its peel among ``objects`` (cached)."""
@@ -214,19 +237,29 @@ class Composer:
 
     def clone_cut(self, obj: FoonObject, listed: str) -> tuple[AdaptedStep, FoonObject] | None:
         """A FOON cutting unit that makes ``listed`` (else a near cut) of another food, cloned with
-        ``obj`` in that food's place; its other inputs (the knife, the board) from the kitchen."""
+        ``obj`` in that food's place; its other inputs (the knife, the board) from the kitchen. Only
+        a unit rules/cook.dl's clone_source allows: the other food of the same kind as ``obj`` (by
+        WordNet, the nearest kind first), its motion one that makes that cut (slice for sliced); a
+        unit that cuts its food raw never cuts a cooked ``obj`` (fried garlic is not minced)."""
         near = [c for k, t, c in cook_terms() if k == "near cut" and t == listed]
         kitchen = self.adapter.kitchen.keys
         not_food = self.adapter.not_food
+        sources = self.clone_sources([obj.label])
+        by_id = {u.unit_id: u for units in self.cut_units.values() for u in units}
+        cooked = cook_states("cooked")
         for wanted in [listed, *near]:
-            for unit in self.cut_units.get(wanted, []):
-                made = next((o for o in unit.outputs if wanted in o.states and o.label not in not_food), None)
+            for unit_id, other, kind, distance in sources.get((obj.label, wanted), []):
+                unit = by_id[unit_id]
+                made = next((o for o in unit.outputs if wanted in o.states and o.label == other), None)
                 if made is None:
                     continue
-                other = made.label
                 given = [i for i in unit.inputs if i.label == other]
-                rest = [i for i in unit.inputs if i.label != other]
+                # The board holding the other food (cutting board containing {dark chocolate}) is
+                # the kitchen's empty one, where it has one: the food goes onto it as it is cut.
+                rest = [self._emptied(i, other) for i in unit.inputs if i.label != other]
                 if len(given) != 1 or any(foods([i], not_food) or (i.key not in kitchen and not i.is_bare_tool) for i in rest):
+                    continue
+                if cooked & set(obj.states) and not cooked & set(given[0].states):
                     continue
                 out = FoonObject(obj.label, (wanted,), obj.ingredients, made.container)
                 outputs = [out] + [
@@ -238,13 +271,25 @@ class Composer:
                     why = (f"cuts {obj.describe()} into {out.describe()} before it enters: by unit {unit.unit_id} of the "
                            f"FOON, which cuts {other} so from another form, on the kitchen's")
                 else:
+                    kin = ("one food (rules/cook_term.facts)" if kind == "the same food"
+                           else f"one food in WordNet ({kind})" if distance == 0 else f"both kinds of {kind} in WordNet")
                     why = (f"cuts {obj.describe()} into {out.describe()} before it enters: cloned from unit {unit.unit_id} "
-                           f"of the FOON, {obj.label} in the place of {other} (no unit of the FOON cuts {obj.label} so)")
+                           f"of the FOON, {obj.label} in the place of {other} (no unit of the FOON cuts {obj.label} so; "
+                           f"{kin}, and {unit.motion} makes it {wanted})")
                 if wanted != listed:
                     why += f"; {wanted} for the listed {listed}, a near cut"
                 step = AdaptedStep(unit.unit_id, unit.motion, (obj, *rest), tuple(outputs), "added", (why,), obj.label)
                 return step, out
         return None
+
+    def _emptied(self, obj: FoonObject, food: str) -> FoonObject:
+        """``obj``, a utensil holding only ``food``, as the kitchen's own of that label holding
+        nothing (the same states and container first); else ``obj`` itself."""
+        if obj.ingredients != (food,) or obj.label not in self.adapter.not_food:
+            return obj
+        empty = [o for o in self.adapter.kitchen.objects if o.label == obj.label and not o.ingredients]
+        empty.sort(key=lambda o: (o.states != obj.states, o.container != obj.container))
+        return empty[0] if empty else obj
 
     # ---- the skeleton ------------------------------------------------------------------------
 

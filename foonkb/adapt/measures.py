@@ -143,6 +143,27 @@ def substitute_rejections(
     return {t: tuple(whys) for t, whys in found.items()}
 
 
+def clone_sources(
+    foods: Collection[str], cut_units: Sequence[tuple[str, int, str, str]], kinds: Sequence[tuple[str, str, int]],
+    con: duckdb.DuckDBPyConnection | None = None,
+) -> dict[tuple[str, str], list[tuple[int, str, str, int]]]:
+    """Which of the FOON's cutting units (cut, unit id, the food it cuts, its motion) may be cloned
+    to cut each of ``foods``, by rules/cook.dl's ``clone_source``, over the WordNet food kinds
+    (label, kind, steps: queries/adapt/food_kinds.sql): by (food, cut), each (unit id, the food it
+    cuts, the kind they share, distance), the nearest kind first, then in ``cut_units``' order."""
+    if not foods or not cut_units:
+        return {}
+    relations = {"clone_food": [(f,) for f in sorted(foods)], "cut_unit": list(cut_units), "food_kind": list(kinds)}
+    order = {(c, u): n for n, (c, u, _, _) in enumerate(cut_units)}
+    found: dict[tuple[str, str], list[tuple[int, str, str, int]]] = {}
+    rows = _evaluate(relations, {m for _, _, _, m in cut_units}, (), con, ["clone_source"])["clone_source"]
+    for f, c, u, source, kind, d in sorted(rows, key=lambda r: (r[5], order[(r[1], r[2])], r[4])):
+        best = found.setdefault((f, c), [])
+        if all(u != x for x, _, _, _ in best):
+            best.append((u, source, kind, d))
+    return found
+
+
 def measure_trees(
     adaptations: Sequence[Adaptation], not_food: Collection[str], con: duckdb.DuckDBPyConnection | None = None,
     senses: Senses | None = None,
