@@ -201,17 +201,21 @@ def test_the_cook_measures_of_the_960_recipes(tmp_path):
     # An egg in its shell cracked before it enters (issue 44, item 1): 105 uncracked before, the 12
     # left are the reference's own (raman, egg noodle); raw served 314 (300 after the heat) before;
     # a listed cut food added whole is cut before it enters: 364 whole (483) before that.
-    assert (s.raw_served, s.raw_entries, s.no_heat) == (309, 295, 157)
+    # 309 and 295 before a cooked form stopped standing for a listed uncooked one (the kitchen's
+    # cooked pasta for uncooked spaghetti: now the uncooked form goes in, after the tree's heat).
+    assert (s.raw_served, s.raw_entries, s.no_heat) == (310, 298, 157)
     # Substitutes by sense and role (item 3): 124 trees held 140 rejected substitutes (almond ->
     # peanut 18, seasoning -> cinnamon 20, cocoa -> chocolate 20); refused, 0. Whole 345 (454),
     # unlisted 586 (977), substitutes 629 (1,058) before; 1,008 uses before an object and a state
     # were read as one label in either order (sprout, bean: bean sprout, never brussel sprout).
-    assert (s.whole, s.whole_ingredients) == (334, 440)
+    # 334 (440) and 618 (993) before chocolate chip stopped standing for a salad's chip, relish for
+    # a cake's flavoring, and a juice for its own food listed cut (issue 44).
+    assert (s.whole, s.whole_ingredients) == (333, 437)
     assert s.uncracked == 12
     assert (s.unlisted, s.unlisted_foods) == (586, 967)
     assert (s.not_reaching, s.not_reaching_ingredients) == (13, 13)
     assert (s.non_vessel, s.non_vessel_steps) == (0, 0)
-    assert (s.substituting, s.substitute_uses) == (618, 993)
+    assert (s.substituting, s.substitute_uses) == (617, 996)
     assert (s.rejected, s.rejected_uses) == (0, 0)
 
 

@@ -58,14 +58,15 @@ def test_the_summary_docs_adapt_states(adapted):
 
 
 def test_what_the_cook_brings_is_listed_and_nothing_else(adapted):
-    """395 trees assume the cook brings something (530 ingredients); each object brought is a
-    listed ingredient, under its own label, taken in by a step; 498 trees cover with the cook
+    """396 trees assume the cook brings something (533 ingredients); each object brought is a
+    listed ingredient, under its own label, taken in by a step; 497 trees cover with the cook
     bringing nothing. (365, 479 and 529 before a cook's rejected substitutes were refused, issue 44
-    item 3: an almond the kitchen lacks is brought, not had as its peanut.)"""
+    item 3: an almond the kitchen lacks is brought, not had as its peanut; 395, 530 and 498 before
+    chocolate chip stopped standing for a salad's chip and relish for a cake's flavoring.)"""
     _, results = adapted
-    assert sum(1 for a in results if a.brought) == 395
-    assert sum(1 for a in results for m in a.mappings if m.match == "brought") == 530
-    assert sum(1 for a in results if a.replays and a.covers and not a.brought) == 498
+    assert sum(1 for a in results if a.brought) == 396
+    assert sum(1 for a in results for m in a.mappings if m.match == "brought") == 533
+    assert sum(1 for a in results if a.replays and a.covers and not a.brought) == 497
     for adaptation in results:
         listed = {i.object for i in adaptation.recipe.ingredients}
         brought = [m for m in adaptation.mappings if m.match == "brought"]
@@ -183,6 +184,7 @@ def test_the_transfers_docs_adapt_names(adapted):
     # its shell was cracked before it enters (a crack step, not a move, puts it into its bowl);
     # 3,556 before a cook's rejected substitutes were refused (issue 44, item 3: the ingredients
     # had otherwise, brought or added, 51 more brought, are put into the vessel where the FOON moves
-    # them), 3,568 before an object and its state were read as one label in either order.
-    assert len(transfers) == 3567
+    # them), 3,568 before an object and its state were read as one label in either order, 3,567
+    # before chocolate chip stopped standing for a salad's chip and relish for a cake's flavoring.
+    assert len(transfers) == 3566
     assert not any(s.changes[0].startswith("puts egg (whole) into [bowl]") for s in transfers)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import itertools
 import json
+from collections import Counter
 import re
 from pathlib import Path
 
@@ -255,13 +256,21 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert (s.trees, s.replaying) == (960, 960)
     assert (s.raw_served, s.raw_entries, s.no_heat) == (0, 0, 0)
     # Recipe1M lists a cut of what no knife cuts (oil halved, water chopped): poured as it is (an
-    # oil heated first in the empty pot, tests/test_adapt_staging.py, joins no mixture: not counted).
-    assert (s.whole, s.whole_ingredients) == (8, 8)
-    assert {label for m in measures for _, label in m.whole} == {"oil", "water", "vegetable oil", "broth"}
+    # oil heated first in the empty pot, tests/test_adapt_staging.py, joins no mixture: not counted);
+    # and foods no unit of a food of their kind cuts arrive as they are (8 before a clone had to come
+    # from a food of the same kind: the pine nut was chopped as an onion, docs/adapt.md).
+    assert (s.whole, s.whole_ingredients) == (29, 30)
+    assert Counter(label for m in measures for _, label in m.whole) == {
+        "pine nut": 14, "water": 4, "noodle": 2, "chicken": 2, "oil": 2, "vegetable oil": 1, "flour": 1, "butter": 1,
+        "broth": 1, "peanut": 1, "ginger": 1}
     assert (s.uncracked, s.unlisted, s.not_reaching, s.non_vessel) == (0, 0, 0, 0)
-    # One substitute a cook rejects is not refused by the composed design yet (docs/adapt.md).
-    assert (s.rejected, s.rejected_uses) == (1, 1)
-    assert {(a, b) for m in measures for a, b, _ in m.rejected} == {("melon", "watermelon")}
+    # No substitute a cook rejects (melon -> watermelon, the kitchen's juice for a listed diced,
+    # before a form of the food's own label was judged by its state).
+    assert (s.rejected, s.rejected_uses) == (0, 0)
+    # No chocolate chip in a salad, no relish in a cake (tests/test_adapt_substitutes_cuts.py).
+    uses = Counter((a.recipe.type, m.ingredient.object, m.standing_label) for a in results for m in a.mappings)
+    assert uses[("salad", "chip", "chocolate chip")] == 0 and uses[("cake", "flavoring", "relish")] == 0
+    assert uses[("cake", "chip", "chocolate chip")] == 9
     # A cut by the FOON's unit for the food itself is no clone: never "garlic in the place of garlic".
     reasons = [c for a in results for step in a.steps for c in step.changes]
     assert not [c for c in reasons if re.search(r"\b(\w[\w ]*) in the place of \1 \(", c)]
@@ -276,8 +285,9 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     # The three trees the README reads as a cook would: a soup, a cake, a salad.
     by_id = {a.recipe.id: a for a in results}
     assert [s.motion for s in by_id["04745dea7e"].steps] == ["chop", "pour", "pour", "pick-and-place", "pour", "pour", "cook and stir", "pour"]
-    assert by_id["04745dea7e"].steps[0].changes[0].endswith(
-        "cloned from unit 200 of the FOON, chive in the place of onion (no unit of the FOON cuts chive so)")
+    assert by_id["04745dea7e"].steps[0].changes == (
+        "cuts chive (leaf, whole) into chive (chopped) in [cutting board] before it enters: by unit 1104 of the FOON, "
+        "which cuts chive so from another form, on the kitchen's",)
     assert [(x["role"], x["unit_id"]) for x in by_id["04745dea7e"].skeleton] == [("heat", 53)]
     assert [s.motion for s in by_id["0087d4702e"].steps] == [
         "crack", "pour", "pour", "pour", "mix", "pour", "bake"]

@@ -69,6 +69,7 @@ def test_the_rules_reject_a_sweet_chip_in_a_salad_relish_in_a_cake_and_cooked_fo
         ("noodle", "spaghetti", "uncooked", "penne", ("uncooked",), ()),  # 6: as listed
         ("salad", "garlic", "sliced", "garlic", ("fried",), ()),  # 7: cooked for cut (its own label)
         ("drinks", "watermelon", "diced", "watermelon", ("juice",), ()),  # 8: reduced for cut (its own label)
+        ("bread", "nut", "dried", "pine nut", ("toasted",), ()),  # 9: a nut need not be cooked
     ]
     assert substitute_rejections(candidates) == {
         0: ("sweet in a savoury dish",),
