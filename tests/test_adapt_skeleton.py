@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import itertools
 import json
-from collections import Counter
 import re
+from collections import Counter
 from pathlib import Path
 
 import pytest
@@ -286,8 +286,8 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     by_id = {a.recipe.id: a for a in results}
     assert [s.motion for s in by_id["04745dea7e"].steps] == ["chop", "pour", "pour", "pick-and-place", "pour", "pour", "cook and stir", "pour"]
     assert by_id["04745dea7e"].steps[0].changes == (
-        "cuts chive (leaf, whole) into chive (chopped) in [cutting board] before it enters: by unit 1104 of the FOON, "
-        "which cuts chive so from another form, on the kitchen's",)
+        ("cuts chive (leaf, whole) into chive (chopped) in [cutting board] before it enters: by unit 1104 of the FOON, "
+        "which cuts chive so from another form, on the kitchen's"),)
     assert [(x["role"], x["unit_id"]) for x in by_id["04745dea7e"].skeleton] == [("heat", 53)]
     assert [s.motion for s in by_id["0087d4702e"].steps] == [
         "crack", "pour", "pour", "pour", "mix", "pour", "bake"]
