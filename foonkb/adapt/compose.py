@@ -6,8 +6,10 @@ own ingredients on a dish skeleton, instead of another dish's tree edited forwar
    from it alone in at most ``max_added_steps`` steps; else what the cook brings, prepared by
    analogy), then prepared to its listed state: an egg in its shell cracked, a food in its peel
    peeled (the FOON's unit for it, else a peeling unit cloned), a food listed cut cut
-   (the FOON's unit for that food, else a near cut, else a generic clone of a FOON cutting unit
-   with the food in its place, ``queries/adapt/cut_units.sql``; each step's reason says which);
+   (the FOON's unit for that food, else a near cut, else a clone of a FOON cutting unit of a food of
+   the same kind whose motion makes that cut, with the food in its place: rules/cook.dl's
+   ``clone_source`` over ``queries/adapt/cut_units.sql`` and ``queries/adapt/food_kinds.sql``;
+   each step's reason says which, and why);
    a vegetable listed whole (``food cut ... before cooking``) for a cooked mixture chopped so.
 2. **Skeleton.** The vessel line of the reference dish (the steps on its line,
    :func:`foonkb.adapt.model.dish_line`): the vessel and motion of its first mixing step (combine) and
