@@ -1,0 +1,5 @@
+"""``python -m foonkb.cli``: the ``foonkb`` command."""
+
+from foonkb.cli import main
+
+main()

@@ -1,0 +1,225 @@
+"""adapt: task trees for recipes the FOON has never seen."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import click
+
+from foonkb.cli.common import (
+    DB_OPTION,
+    open_planner,
+    parse_seconds,
+    reports_errors,
+    write_or_print,
+)
+from foonkb.plan.strategies import (
+    ADAPT_DESIGNS,
+    DEFAULT_ADAPT_DESIGN,
+    DEFAULT_ADAPT_STRATEGY,
+    DEFAULT_MAX_ADDED_STEPS,
+    DEFAULT_THRESHOLD,
+    DEFAULT_TIME_LIMIT,
+    PDDL_STRATEGIES,
+    STRATEGIES,
+)
+from foonkb.render.outputs import OutputFolder
+from foonkb.runtime.errors import FoonkbError, InputError
+
+ADAPT_FORMATS = {"foon": ".txt", "json": ".json", "html": ".html"}
+
+
+@click.command()
+@click.argument("recipes", nargs=-1, required=True, type=click.Path())
+@DB_OPTION
+@click.option(
+    "-s", "--strategy", type=click.Choice([s for s in STRATEGIES if not s.startswith("paper-") and s not in PDDL_STRATEGIES]),
+    default=DEFAULT_ADAPT_STRATEGY, show_default=True,
+    help="How the trees of the reference dish and of added ingredients are planned.",
+)
+@click.option(
+    "-f", "--format", "output_format", type=click.Choice(list(ADAPT_FORMATS)), default="foon", show_default=True,
+    help="foon: the adapted tree as a FOON file ('load --append' reads it), explained in # comments; "
+    "json: tree, reference dish, ingredient mapping and verdict; html: an interactive page of the tree "
+    "(a folder gets index.html too).",
+)
+@click.option(
+    "-o", "--output", type=click.Path(),
+    help="One recipe: write to this file ('-' or none: standard output). Several, or a folder: write one "
+    "file per recipe, recipes.csv and summary.csv to this folder (default adapted/).",
+)
+@click.option(
+    "--threshold", default=str(DEFAULT_THRESHOLD), show_default=True, metavar="SIMILARITY",
+    help="Jaro-Winkler similarity (0-1] at which labels that differ count as matching when the reference "
+    "dish is chosen (substitutes are judged by WordNet, never by spelling).",
+)
+@click.option(
+    "--max-added-steps", type=click.IntRange(0, 1000), default=DEFAULT_MAX_ADDED_STEPS, show_default=True,
+    help="An ingredient the kitchen lacks is added only if at most this many steps make it, from itself, "
+    "the recipe's own and the default ingredients.",
+)
+@click.option(
+    "--kitchen-only", is_flag=True,
+    help="Never assume the cook brings a listed ingredient the kitchen cannot have: it is missing. "
+    "By default the cook brings it, prepared as the FOON prepares it or its nearest kind of food.",
+)
+@click.option(
+    "--level", type=click.Choice(["1", "2", "3"]), default="1", show_default=True,
+    help="FOON's level of detail an ingredient must be matched at for a tree to cover the recipe: 1 its "
+    "label (or a substitute of its kind) in any state; 2 in the listed state too; 3 as itself, in the "
+    "listed state. The verdict says the most detailed level each tree reaches.",
+)
+@click.option(
+    "--time-limit", "time_limit_text", default=str(DEFAULT_TIME_LIMIT), show_default=True, metavar="SECONDS",
+    help="Optimal strategies: seconds per tree planned.",
+)
+@click.option(
+    "--design", type=click.Choice(ADAPT_DESIGNS), default=DEFAULT_ADAPT_DESIGN, show_default=True,
+    help="skeleton (the default): the recipe's own ingredients, prepared, joined on the reference's vessel "
+    "line (combine, heat) by role (foonkb/adapt/compose.py); edit (the default before): the reference dish's tree "
+    "edited forward.",
+)
+@reports_errors
+def adapt(
+    recipes: tuple[str, ...],
+    db_path: str,
+    strategy: str,
+    output_format: str,
+    output: str | None,
+    threshold: str,
+    max_added_steps: int,
+    kitchen_only: bool,
+    level: str,
+    time_limit_text: str,
+    design: str,
+) -> None:
+    """Adapt task trees to RECIPES the FOON has never seen, given as ingredient lists.
+
+    A recipe is a JSON file {"id", "type", "ingredients": [{"object", "state"}]}; a folder is
+    searched for them. For each, the dish of its type whose ingredients match the recipe's best is
+    the reference. By default (--design skeleton) the tree is composed of the recipe's own
+    ingredients (each from the kitchen, a substitute of the same kind of food with its reason, or
+    brought by the cook), each prepared to its listed state and joined by its role on the
+    reference's vessel line (combine, heat); with --design edit the reference's tree is planned,
+    the ingredients are mapped onto it and the food it does not list is dropped. Either tree is
+    replayed from the kitchen and what the cook brings (listed in the output). Needs a knowledge
+    base loaded with its dish categories (recipe_category.json) and derived. Exit status: 0 when
+    every adapted tree replays from the kitchen, 1 otherwise (the trees are written all the same).
+    """
+    from foonkb.adapt.adapt import Adapter, adapt_recipes
+    from foonkb.loader.recipes import recipe_paths
+
+    similarity = _similarity(threshold)
+    time_limit = parse_seconds(time_limit_text, "--time-limit")
+    files = recipe_paths(recipes)
+    many = len(files) > 1 or any(Path(r).is_dir() for r in recipes)
+    if many and output == "-":
+        raise click.UsageError("several recipes are written as a folder of files: give -o FOLDER, not standard output")
+    if output == "-":
+        output = None
+    if output_format == "json":
+        _refuse_json_among_recipes(Path(output or "adapted") if many else (Path(output) if output else None), recipes, many)
+    planner, kitchen = open_planner(db_path)
+    adapter = Adapter(
+        planner.con, planner, kitchen, strategy, similarity, time_limit, max_added_steps,
+        cook_brings=not kitchen_only, level=int(level), design=design,
+    )
+    problems: list[InputError] | None = [] if many else None
+    adaptations = adapt_recipes(adapter, files, progress=many and sys.stderr.isatty(), problems=problems)
+    for problem in problems or []:
+        click.echo(f"foonkb: {problem} (left out)", err=True)
+    if not many:
+        (adaptation,) = adaptations
+        for line in _adaptation_lines(adaptation):
+            click.echo(line, err=True)
+        write_or_print(output, adaptation.written(output_format).encode(), [db_path, *files])
+        if not adaptation.replays:
+            sys.exit(1)
+        return
+    _write_adaptations(adaptations, Path(output or "adapted"), output_format, inputs=[db_path, *files])
+    if problems:
+        click.echo(f"foonkb: {len(problems)} recipe file(s) left out (above); the others are written", err=True)
+        sys.exit(1)
+
+
+def _refuse_json_among_recipes(destination: Path | None, recipes: tuple[str, ...], folder: bool) -> None:
+    """JSON trees written inside a recipe folder would be read as recipes by the next run there."""
+    if destination is None:
+        return
+    where = destination.resolve() if folder else destination.resolve().parent
+    for given in recipes:
+        source = Path(given).resolve()
+        if source.is_dir() and (where == source or source in where.parents):
+            raise FoonkbError(
+                f"-o {destination}: inside the recipe folder {given}, whose *.json files are read as recipes: "
+                "the next run would adapt these trees too (write them elsewhere)"
+            )
+
+
+def _similarity(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise FoonkbError(f"--threshold: {text!r} is not a number") from None
+    if not 0 < value <= 1:
+        raise FoonkbError(f"--threshold: give a similarity above 0 and at most 1, not {text}")
+    return value
+
+
+def _adaptation_lines(adaptation) -> list[str]:  # type: ignore[no-untyped-def]
+    dish = adaptation.dish
+    lines = [
+        f"recipe {adaptation.recipe.id} ({adaptation.recipe.type}): "
+        + (f"reference dish {dish.dish.describe()}, {dish.matched} ingredient(s) matched" if dish else "no dish")
+        + f"; {len(adaptation.steps)} step(s) ({adaptation.reference_steps} before adapting); {adaptation.verdict}"
+    ]
+    lines.extend(f"  {m.describe()}" for m in adaptation.mappings)
+    if adaptation.dropped:
+        lines.append(f"  dropped (not in the recipe): {', '.join(adaptation.dropped)}")
+    if adaptation.kept:
+        lines.append(f"  kept though not in the recipe (the tree does not replay without): {', '.join(adaptation.kept)}")
+    if adaptation.brought:
+        lines.append(f"  the cook brings (the tree assumes the kitchen and these): {', '.join(o.describe() for o in adaptation.brought)}")
+    return lines
+
+
+def _write_adaptations(adaptations, folder: Path, output_format: str, inputs: list) -> None:  # type: ignore[no-untyped-def]
+    from foonkb.adapt.batch import (
+        SUMMARY_COLUMNS,
+        recipe_table,
+        summarise,
+        summary_rows,
+        write_csv,
+    )
+    from foonkb.render.outputs import INDEX_STEM, safe_stem, unique_stems
+    from foonkb.render.tables import markdown_table
+
+    summary = summarise(adaptations)
+    stems = unique_stems([safe_stem(a.recipe.id, "recipe") for a in adaptations], [INDEX_STEM] if output_format == "html" else [])
+    with OutputFolder(folder, inputs=inputs) as out:
+        for adaptation, stem in zip(adaptations, stems):
+            data = adaptation.written(output_format)
+            (out.staging / f"{stem}{ADAPT_FORMATS[output_format]}").write_text(data, encoding="utf-8")
+        if output_format == "html":
+            from foonkb.render.view import IndexRow, index_page
+
+            rows = [
+                IndexRow(a.recipe.id, a.recipe.type, a.verdict, len(a.steps), f"{stem}.html")
+                for a, stem in zip(adaptations, stems)
+            ]
+            page = index_page(f"foonkb adapted recipes: {folder.name}", rows, ("recipe", "type", "verdict", "steps", "page"))
+            (out.staging / f"{INDEX_STEM}.html").write_text(page, encoding="utf-8")
+        write_csv(recipe_table(adaptations), out.staging / "recipes.csv")
+        write_csv((list(SUMMARY_COLUMNS), summary_rows(summary)), out.staging / "summary.csv")
+        written = len(out.names())
+    click.echo(markdown_table(SUMMARY_COLUMNS, summary_rows(summary)), nl=False)
+    click.echo(f"wrote {written} file(s) to {folder}/")
+    failing = [a for a in adaptations if not a.replays]
+    if failing:
+        click.echo(
+            f"foonkb: {len(failing)} of {len(adaptations)} adapted tree(s) do not replay from the kitchen "
+            "(see recipes.csv)",
+            err=True,
+        )
+        sys.exit(1)  # after the trees are written; recipes left out are told by the caller too
