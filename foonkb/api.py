@@ -22,9 +22,7 @@ from __future__ import annotations
 
 import contextlib
 import functools
-import json
 import os
-import sys
 import threading
 import weakref
 from collections.abc import Callable, Sequence
@@ -322,6 +320,7 @@ class KnowledgeBase:
         **helper: Any,
     ) -> list[Answer]:
         """Answers for several goals (default: every goal of the goals file); ``helper`` as for :meth:`plan`."""
+        from foonkb.plan.goals import parse_goal
         from foonkb.plan.optimal import human_helper
 
         unknown = set(helper) - {"success", "human_rate", "human_motions", "human_steps"}
@@ -331,7 +330,7 @@ class KnowledgeBase:
         planner = self.planner
         if isinstance(goals, (str, dict, int, Goal)):
             goals = [goals]  # one goal, not a sequence of them (a label's letters)
-        chosen = planner.goals() if goals is None else [_goal(planner, g, level) for g in goals]
+        chosen = planner.goals() if goals is None else [parse_goal(planner, g, level) for g in goals]
         answers = answer_many(planner, chosen, strategy, planner.kitchen(), explain, time_limit, assistant)
         return [answer.on(self._con()) for answer in answers]
 
@@ -356,16 +355,50 @@ class KnowledgeBase:
         ingredient must be matched at for a tree to cover (``.detail`` is the level reached).
         ``design`` (``--design``): ``"skeleton"`` (the default), the recipe's own ingredients on a
         dish skeleton (:mod:`foonkb.adapt.compose`), or ``"edit"``, the reference dish's tree edited forward."""
-        from foonkb.adapt.adapt import Adapter, adapt_recipes
+        from foonkb.adapt.adapt import adapt_recipes
+        from foonkb.adapt.options import AdaptOptions
 
-        if isinstance(max_added_steps, bool) or not isinstance(max_added_steps, int) or max_added_steps < 0:
-            raise FoonkbError(f"max_added_steps: give a whole number of steps, 0 or more, not {max_added_steps!r}")
-        planner = self.planner
-        adapter = Adapter(
-            self._con(), planner, planner.kitchen(), strategy, threshold, time_limit, max_added_steps,
-            cook_brings=bool(cook_brings), level=level, design=design,
-        )
-        return adapt_recipes(adapter, recipes)
+        options = AdaptOptions(strategy, threshold, time_limit, max_added_steps, cook_brings, level, design)
+        return adapt_recipes(options.adapter(self._con(), self.planner), recipes)
+
+    @_one_call_at_a_time
+    def write_adapted(self, *recipes: str | Path, folder: str | Path = "adapted", format: str = "foon", **options: Any):  # type: ignore[no-untyped-def]
+        """Adapt recipe files or folders and write the folder ``foonkb adapt ... -o FOLDER`` writes:
+        a tree per recipe (``format``: foon, json or html), recipes.csv and summary.csv. ``options``
+        as for :meth:`adapt`. Returns a :class:`foonkb.adapt.folder.AdaptedFolder` (``.written``,
+        ``.summary_table()``, ``.failing``, ``.left_out``: recipe files it could not adapt)."""
+        from foonkb.adapt.adapt import adapt_recipes
+        from foonkb.adapt.folder import refuse_json_among_recipes, write_adapted_folder
+        from foonkb.adapt.options import AdaptOptions
+        from foonkb.loader.recipes import recipe_paths
+
+        files = recipe_paths([_path_argument("write_adapted", r) for r in recipes])
+        if format == "json":
+            refuse_json_among_recipes(Path(folder), recipes, True)
+        adapter = AdaptOptions.of("write_adapted", options).adapter(self._con(), self.planner)
+        problems: list[Any] = []
+        adaptations = adapt_recipes(adapter, files, problems=problems)
+        return write_adapted_folder(adaptations, folder, format, [*self._files(), *files], problems)
+
+    @_one_call_at_a_time
+    def write_plans(self, folder: str | Path = "plans", strategies: Sequence[str] | None = None, format: str = "foon",
+                    time_limit: float = DEFAULT_TIME_LIMIT, on_answer: Callable[[Answer], None] | None = None,
+                    **helper: Any):  # type: ignore[no-untyped-def]
+        """Plan every goal of the goals file and write the folder ``foonkb plan --all -o FOLDER``
+        writes: a file per goal and strategy (default: every tree strategy; ``format`` as ``-f``).
+        ``helper`` as for :meth:`plan`; ``on_answer`` is called with each answer as it comes.
+        Returns a :class:`foonkb.render.plan_folder.PlanFolder` (``.written``, ``.answers``, ``.ok``)."""
+        from foonkb.plan.strategies import TREE_STRATEGIES
+        from foonkb.render.plan_folder import strategy_helpers, write_plan_folder
+
+        chosen = tuple(TREE_STRATEGIES if strategies is None else [strategies] if isinstance(strategies, str) else strategies)
+        helpers = strategy_helpers(chosen, **helper)
+        return write_plan_folder(self.planner, self.name, folder, chosen, format, time_limit, helpers,
+                                 inputs=self._files(), on_answer=on_answer)
+
+    def _files(self) -> list[str]:
+        """The database file, which no folder written may replace (none in memory or passed in)."""
+        return [self.name] if self._owns_connection and self.name != ":memory:" else []
 
     @_one_call_at_a_time
     def sql(self, query: str, **params: Any) -> duckdb.DuckDBPyRelation:
@@ -463,21 +496,3 @@ class KnowledgeBase:
         rows = [[c.replace("_", " "), v] for c, v in zip(stats.columns, stats.rows[0])]
         return f"**foonkb knowledge base** `{self.name}`\n\n" + markdown_table(["measure", "value"], rows)
 
-
-def _goal(planner: Planner, goal: object, level: int = 3) -> Goal:
-    """A goal as the API takes it: a :class:`Goal`, a label, a JSON object as text or as a dict,
-    or an object id."""
-    if isinstance(goal, Goal):
-        return goal
-    if isinstance(goal, str):
-        return planner.find_goal(goal, level)
-    if isinstance(goal, dict):
-        try:
-            text = json.dumps(goal)
-        except ValueError:  # an int past Python's digit limit, which json cannot write either
-            limit = sys.get_int_max_str_digits()
-            raise FoonkbError(f"plan: goal: an integer of over {limit} digits (at most {limit} are read)") from None
-        return planner.find_goal(text, level)
-    if isinstance(goal, int) and not isinstance(goal, bool):
-        return planner.goal_by_id(goal)
-    raise FoonkbError(f"plan: a goal is a label, a JSON object (text or dict) or an object id, not {goal!r}")

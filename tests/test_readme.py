@@ -152,7 +152,7 @@ def test_every_shell_command_of_the_readme_and_docs_runs(workdir):
 
 
 def test_the_python_block_of_the_api_page_runs(workdir):
-    (code,) = blocks("python", "docs/api.md")
+    code = blocks("python", "docs/api.md")[0]  # the folders' block: tests/test_api_folders.py
     done = subprocess.run([sys.executable, "-c", code], cwd=workdir, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr[-2000:]
     lines = done.stdout.splitlines()

@@ -7,6 +7,11 @@ from pathlib import Path
 
 import click
 
+from foonkb.adapt.folder import (
+    ADAPT_FORMATS,
+    refuse_json_among_recipes,
+    write_adapted_folder,
+)
 from foonkb.cli.common import (
     DB_OPTION,
     open_planner,
@@ -24,10 +29,7 @@ from foonkb.plan.strategies import (
     PDDL_STRATEGIES,
     STRATEGIES,
 )
-from foonkb.render.outputs import OutputFolder
 from foonkb.runtime.errors import FoonkbError, InputError
-
-ADAPT_FORMATS = {"foon": ".txt", "json": ".json", "html": ".html"}
 
 
 @click.command()
@@ -107,7 +109,8 @@ def adapt(
     base loaded with its dish categories (recipe_category.json) and derived. Exit status: 0 when
     every adapted tree replays from the kitchen, 1 otherwise (the trees are written all the same).
     """
-    from foonkb.adapt.adapt import Adapter, adapt_recipes
+    from foonkb.adapt.adapt import adapt_recipes
+    from foonkb.adapt.options import AdaptOptions
     from foonkb.loader.recipes import recipe_paths
 
     similarity = _similarity(threshold)
@@ -119,12 +122,10 @@ def adapt(
     if output == "-":
         output = None
     if output_format == "json":
-        _refuse_json_among_recipes(Path(output or "adapted") if many else (Path(output) if output else None), recipes, many)
-    planner, kitchen = open_planner(db_path)
-    adapter = Adapter(
-        planner.con, planner, kitchen, strategy, similarity, time_limit, max_added_steps,
-        cook_brings=not kitchen_only, level=int(level), design=design,
-    )
+        refuse_json_among_recipes(Path(output or "adapted") if many else (Path(output) if output else None), recipes, many)
+    planner, _ = open_planner(db_path)
+    options = AdaptOptions(strategy, similarity, time_limit, max_added_steps, not kitchen_only, int(level), design)
+    adapter = options.adapter(planner.con, planner)
     problems: list[InputError] | None = [] if many else None
     adaptations = adapt_recipes(adapter, files, progress=many and sys.stderr.isatty(), problems=problems)
     for problem in problems or []:
@@ -137,24 +138,19 @@ def adapt(
         if not adaptation.replays:
             sys.exit(1)
         return
-    _write_adaptations(adaptations, Path(output or "adapted"), output_format, inputs=[db_path, *files])
+    written = write_adapted_folder(adaptations, output or "adapted", output_format, [db_path, *files], problems or [])
+    click.echo(written.summary_table(), nl=False)
+    click.echo(f"wrote {written.written} file(s) to {written.folder}/")
+    if written.failing:
+        click.echo(
+            f"foonkb: {len(written.failing)} of {len(adaptations)} adapted tree(s) do not replay from the kitchen "
+            "(see recipes.csv)",
+            err=True,
+        )
+        sys.exit(1)  # after the trees are written; recipes left out are told above
     if problems:
         click.echo(f"foonkb: {len(problems)} recipe file(s) left out (above); the others are written", err=True)
         sys.exit(1)
-
-
-def _refuse_json_among_recipes(destination: Path | None, recipes: tuple[str, ...], folder: bool) -> None:
-    """JSON trees written inside a recipe folder would be read as recipes by the next run there."""
-    if destination is None:
-        return
-    where = destination.resolve() if folder else destination.resolve().parent
-    for given in recipes:
-        source = Path(given).resolve()
-        if source.is_dir() and (where == source or source in where.parents):
-            raise FoonkbError(
-                f"-o {destination}: inside the recipe folder {given}, whose *.json files are read as recipes: "
-                "the next run would adapt these trees too (write them elsewhere)"
-            )
 
 
 def _similarity(text: str) -> float:
@@ -182,44 +178,3 @@ def _adaptation_lines(adaptation) -> list[str]:  # type: ignore[no-untyped-def]
     if adaptation.brought:
         lines.append(f"  the cook brings (the tree assumes the kitchen and these): {', '.join(o.describe() for o in adaptation.brought)}")
     return lines
-
-
-def _write_adaptations(adaptations, folder: Path, output_format: str, inputs: list) -> None:  # type: ignore[no-untyped-def]
-    from foonkb.adapt.batch import (
-        SUMMARY_COLUMNS,
-        recipe_table,
-        summarise,
-        summary_rows,
-        write_csv,
-    )
-    from foonkb.render.outputs import INDEX_STEM, safe_stem, unique_stems
-    from foonkb.render.tables import markdown_table
-
-    summary = summarise(adaptations)
-    stems = unique_stems([safe_stem(a.recipe.id, "recipe") for a in adaptations], [INDEX_STEM] if output_format == "html" else [])
-    with OutputFolder(folder, inputs=inputs) as out:
-        for adaptation, stem in zip(adaptations, stems):
-            data = adaptation.written(output_format)
-            (out.staging / f"{stem}{ADAPT_FORMATS[output_format]}").write_text(data, encoding="utf-8")
-        if output_format == "html":
-            from foonkb.render.view import IndexRow, index_page
-
-            rows = [
-                IndexRow(a.recipe.id, a.recipe.type, a.verdict, len(a.steps), f"{stem}.html")
-                for a, stem in zip(adaptations, stems)
-            ]
-            page = index_page(f"foonkb adapted recipes: {folder.name}", rows, ("recipe", "type", "verdict", "steps", "page"))
-            (out.staging / f"{INDEX_STEM}.html").write_text(page, encoding="utf-8")
-        write_csv(recipe_table(adaptations), out.staging / "recipes.csv")
-        write_csv((list(SUMMARY_COLUMNS), summary_rows(summary)), out.staging / "summary.csv")
-        written = len(out.names())
-    click.echo(markdown_table(SUMMARY_COLUMNS, summary_rows(summary)), nl=False)
-    click.echo(f"wrote {written} file(s) to {folder}/")
-    failing = [a for a in adaptations if not a.replays]
-    if failing:
-        click.echo(
-            f"foonkb: {len(failing)} of {len(adaptations)} adapted tree(s) do not replay from the kitchen "
-            "(see recipes.csv)",
-            err=True,
-        )
-        sys.exit(1)  # after the trees are written; recipes left out are told by the caller too

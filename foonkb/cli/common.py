@@ -131,8 +131,10 @@ def open_planner(db_path: str):  # type: ignore[no-untyped-def]
 
 
 def goal_of(planner, text: str, level: int = 3):  # type: ignore[no-untyped-def]
-    """GOAL as plan, pddl and view take it: an object id (digits), else a label or JSON object."""
-    return planner.goal_by_id(int(text)) if text.strip().isdigit() else planner.find_goal(text, level)
+    """GOAL as plan, pddl, view and export take it: an object id (digits), else a label or JSON object."""
+    from foonkb.plan.goals import parse_goal
+
+    return parse_goal(planner, text, level)
 
 
 def write_or_print(output: str | None, data: bytes, inputs: list) -> None:  # type: ignore[type-arg]

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import click
 
-from foonkb.cli.adapt import ADAPT_FORMATS
+from foonkb.adapt.folder import ADAPT_FORMATS
 from foonkb.cli.common import (
     DB_OPTION,
     open_kb,

@@ -26,32 +26,15 @@ from foonkb.plan.strategies import (
     TREE_STRATEGIES,
     WITH_HUMAN,
 )
-from foonkb.render.outputs import INDEX_STEM, OutputFolder, goal_file_names
+from foonkb.render.outputs import OutputFolder, goal_file_names
+from foonkb.render.plan_folder import (
+    PLAN_FORMATS,
+    answer_bytes,
+    should_replay_but_does_not,
+    strategy_helpers,
+    write_plan_folder,
+)
 from foonkb.runtime.errors import FoonkbError
-
-FORMATS = {"foon": ".txt", "json": ".json", "dot": ".dot", "svg": ".svg", "png": ".png", "html": ".html"}
-
-
-def _answer_bytes(answer, output_format: str) -> bytes:  # type: ignore[no-untyped-def]
-    if output_format in ("svg", "png"):
-        from foonkb.render.graphviz import render_dot
-
-        return render_dot(answer.dot_text(), output_format)
-    if output_format == "json":
-        return answer.json_text().encode("utf-8")
-    if output_format == "dot":
-        return answer.dot_text().encode("utf-8")
-    if output_format == "html":
-        return answer.html_text().encode("utf-8")
-    return answer.foon_text().encode("utf-8")
-
-
-def _should_replay_but_does_not(answer) -> bool:  # type: ignore[no-untyped-def]
-    """A tree of the default or optimal strategies that fails its replay: never right (paper trees may)."""
-    from foonkb.plan.strategies import PAPER_STRATEGIES
-    from foonkb.render.answer import DOES_NOT_REPLAY
-
-    return answer.status == DOES_NOT_REPLAY and answer.tree.strategy not in PAPER_STRATEGIES
 
 
 @click.command()
@@ -90,7 +73,7 @@ def _should_replay_but_does_not(answer) -> bool:  # type: ignore[no-untyped-def]
     help="most-reliable: the most reliable plan with at most N steps by a human helper.",
 )
 @click.option(
-    "-f", "--format", "output_format", type=click.Choice(list(FORMATS)), default="foon", show_default=True,
+    "-f", "--format", "output_format", type=click.Choice(list(PLAN_FORMATS)), default="foon", show_default=True,
     help="foon: the paper's output file format; json: steps, status and explanation; dot: Graphviz; "
     "svg, png: drawn by Graphviz's dot program; html: an interactive page that needs no network "
     "(with --all: one page per goal with every strategy, and index.html).",
@@ -195,44 +178,26 @@ def plan(
             sys.exit(1)
         if output_format in ("png", "html") and output in (None, "-") and sys.stdout.isatty():
             raise click.UsageError(f"a {output_format.upper()} file is not for the terminal: give -o FILE.{output_format}")
-        write_or_print(output, _answer_bytes(answer, output_format), [db_path])
-        if answer.status in (CANNOT_BE_MADE, BELOW_THRESHOLD) or _should_replay_but_does_not(answer):
+        write_or_print(output, answer_bytes(answer, output_format), [db_path])
+        if answer.status in (CANNOT_BE_MADE, BELOW_THRESHOLD) or should_replay_but_does_not(answer):
             sys.exit(1)
         return
     if output == "-":
         raise click.UsageError("plan --all writes a folder of files: give -o FOLDER, not standard output")
     folder = Path(output or "plans")
-    goals = planner.goals()
-    if not goals:
-        raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
-    names = goal_file_names(goals, [INDEX_STEM] if output_format == "html" else [])
-    failures = short = 0
-    pages: dict[int, list] = {goal.object_id: [] for goal in goals}  # type: ignore[type-arg]
-    with OutputFolder(folder, inputs=[db_path]) as out:
-        for strategy in chosen:
-            for answer in answer_many(planner, goals, strategy, kitchen, time_limit=time_limit, helper=helpers.get(strategy)):
-                if not quiet:
-                    click.echo(answer.summary(), err=True)
-                pages[answer.tree.goal.object_id].append(answer)
-                if answer.status in (NOT_FOUND_IN_TIME, NO_PLAN):
-                    short += answer.status == NO_PLAN
-                    continue
-                if answer.status == CANNOT_BE_MADE and output_format != "json":
-                    for line in answer.additions_lines() if not quiet else []:
-                        click.echo(f"    {line}", err=True)
-                    continue
-                if output_format != "html":
-                    name = f"{names[answer.tree.goal.object_id]}.{strategy}{FORMATS[output_format]}"
-                    (out.staging / name).write_bytes(_answer_bytes(answer, output_format))
-                if _should_replay_but_does_not(answer):
-                    failures += 1
-                short += answer.status == BELOW_THRESHOLD
-        if output_format == "html":
-            from foonkb.render.answer import write_pages
 
-            write_pages(out.staging, goals, names, pages, f"foonkb task trees: {Path(db_path).name}")
-        written = len(out.names())
-    click.echo(f"wrote {written} file(s) to {folder}/", err=True)
+    def said(answer) -> None:  # type: ignore[no-untyped-def]
+        if not quiet:
+            click.echo(answer.summary(), err=True)
+            if answer.status == CANNOT_BE_MADE and output_format != "json":
+                for line in answer.additions_lines():
+                    click.echo(f"    {line}", err=True)
+
+    written = write_plan_folder(
+        planner, db_path, folder, chosen, output_format, time_limit, helpers, inputs=[db_path], on_answer=said
+    )
+    failures, short = written.failures, written.short
+    click.echo(f"wrote {written.written} file(s) to {folder}/", err=True)
     if failures:
         click.echo(f"foonkb: {failures} tree(s) of strategies whose trees must replay do not (see above)", err=True)
     if short:
@@ -250,8 +215,6 @@ def _helpers(
 ) -> dict:  # type: ignore[type-arg]
     """The human helper of each strategy that plans with one (with-human; most-reliable with
     --human-steps), from the options; an option no chosen strategy uses is an error."""
-    from foonkb.plan.optimal import human_helper
-
     if success_text is not None and WITH_HUMAN not in strategies:
         raise click.UsageError(f"--success is for -s {WITH_HUMAN}")
     if human_steps is not None and "most-reliable" not in strategies:
@@ -259,12 +222,7 @@ def _helpers(
     uses = WITH_HUMAN in strategies or human_steps is not None
     if (human_rate_text is not None or human_motions is not None) and not uses:
         raise click.UsageError(f"--human-rate and --human-motions are for -s {WITH_HUMAN} or -s most-reliable --human-steps N")
-    helpers = {}
-    if WITH_HUMAN in strategies:
-        helpers[WITH_HUMAN] = human_helper(WITH_HUMAN, success_text, human_rate_text, human_motions)
-    if human_steps is not None:
-        helpers["most-reliable"] = human_helper("most-reliable", None, human_rate_text, human_motions, human_steps)
-    return helpers
+    return strategy_helpers(strategies, success_text, human_rate_text, human_motions, human_steps)
 
 
 @click.command()
