@@ -6,23 +6,29 @@ exit status 1 (``FILE:LINE: message`` where a file is at fault); no tracebacks.
 
 from __future__ import annotations
 
+import sys
 from typing import Any
 
 import click
 
 from foonkb.cli import adapt, derive, explore, llm, load, plan
 from foonkb.cli.common import stopped
+from foonkb.runtime.errors import FoonkbError
 
 
 class _Commands(click.Group):
     """The command group: a Ctrl-C or SIGTERM while click parses a command's options (before its
-    own handling begins) is reported as any other stop, not as click's 'Aborted!' with exit 1."""
+    own handling begins) is reported as any other stop, not as click's 'Aborted!' with exit 1; an
+    option's value its type refuses, as one line with exit 1, as the commands' own errors."""
 
     def invoke(self, ctx: click.Context) -> Any:
         try:
             return super().invoke(ctx)
         except KeyboardInterrupt:
             stopped()
+        except FoonkbError as error:  # an option's value its click type refused (--time-limit abc)
+            click.echo(f"foonkb: {error}", err=True)
+            sys.exit(1)
 
 
 @click.group(cls=_Commands, context_settings={"help_option_names": ["-h", "--help"]})

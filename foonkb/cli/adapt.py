@@ -14,9 +14,11 @@ from foonkb.adapt.folder import (
 )
 from foonkb.cli.common import (
     DB_OPTION,
+    Level,
+    Similarity,
     open_planner,
-    parse_seconds,
     reports_errors,
+    time_limit_option,
     write_or_print,
 )
 from foonkb.plan.strategies import (
@@ -29,7 +31,7 @@ from foonkb.plan.strategies import (
     PDDL_STRATEGIES,
     STRATEGIES,
 )
-from foonkb.runtime.errors import FoonkbError, InputError
+from foonkb.runtime.errors import InputError
 
 
 @click.command()
@@ -52,7 +54,7 @@ from foonkb.runtime.errors import FoonkbError, InputError
     "file per recipe, recipes.csv and summary.csv to this folder (default adapted/).",
 )
 @click.option(
-    "--threshold", default=str(DEFAULT_THRESHOLD), show_default=True, metavar="SIMILARITY",
+    "--threshold", type=Similarity(), default=str(DEFAULT_THRESHOLD), show_default=True, metavar="SIMILARITY",
     help="Jaro-Winkler similarity (0-1] at which labels that differ count as matching when the reference "
     "dish is chosen (substitutes are judged by WordNet, never by spelling).",
 )
@@ -67,15 +69,12 @@ from foonkb.runtime.errors import FoonkbError, InputError
     "By default the cook brings it, prepared as the FOON prepares it or its nearest kind of food.",
 )
 @click.option(
-    "--level", type=click.Choice(["1", "2", "3"]), default="1", show_default=True,
+    "--level", type=Level(), default="1", show_default=True,
     help="FOON's level of detail an ingredient must be matched at for a tree to cover the recipe: 1 its "
     "label (or a substitute of its kind) in any state; 2 in the listed state too; 3 as itself, in the "
     "listed state. The verdict says the most detailed level each tree reaches.",
 )
-@click.option(
-    "--time-limit", "time_limit_text", default=str(DEFAULT_TIME_LIMIT), show_default=True, metavar="SECONDS",
-    help="Optimal strategies: seconds per tree planned.",
-)
+@time_limit_option("Optimal strategies: seconds per tree planned.", DEFAULT_TIME_LIMIT)
 @click.option(
     "--design", type=click.Choice(ADAPT_DESIGNS), default=DEFAULT_ADAPT_DESIGN, show_default=True,
     help="skeleton (the default): the recipe's own ingredients, prepared, joined on the reference's vessel "
@@ -89,11 +88,11 @@ def adapt(
     strategy: str,
     output_format: str,
     output: str | None,
-    threshold: str,
+    threshold: float,
     max_added_steps: int,
     kitchen_only: bool,
-    level: str,
-    time_limit_text: str,
+    level: int,
+    time_limit: float,
     design: str,
 ) -> None:
     """Adapt task trees to RECIPES the FOON has never seen, given as ingredient lists.
@@ -113,8 +112,6 @@ def adapt(
     from foonkb.adapt.options import AdaptOptions
     from foonkb.loader.recipes import recipe_paths
 
-    similarity = _similarity(threshold)
-    time_limit = parse_seconds(time_limit_text, "--time-limit")
     files = recipe_paths(recipes)
     many = len(files) > 1 or any(Path(r).is_dir() for r in recipes)
     if many and output == "-":
@@ -124,7 +121,7 @@ def adapt(
     if output_format == "json":
         refuse_json_among_recipes(Path(output or "adapted") if many else (Path(output) if output else None), recipes, many)
     planner, _ = open_planner(db_path)
-    options = AdaptOptions(strategy, similarity, time_limit, max_added_steps, not kitchen_only, int(level), design)
+    options = AdaptOptions(strategy, threshold, time_limit, max_added_steps, not kitchen_only, level, design)
     adapter = options.adapter(planner.con, planner)
     problems: list[InputError] | None = [] if many else None
     adaptations = adapt_recipes(adapter, files, progress=many and sys.stderr.isatty(), problems=problems)
@@ -151,16 +148,6 @@ def adapt(
     if problems:
         click.echo(f"foonkb: {len(problems)} recipe file(s) left out (above); the others are written", err=True)
         sys.exit(1)
-
-
-def _similarity(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise FoonkbError(f"--threshold: {text!r} is not a number") from None
-    if not 0 < value <= 1:
-        raise FoonkbError(f"--threshold: give a similarity above 0 and at most 1, not {text}")
-    return value
 
 
 def _adaptation_lines(adaptation) -> list[str]:  # type: ignore[no-untyped-def]

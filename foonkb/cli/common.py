@@ -163,3 +163,51 @@ def parse_seconds(text: str, option: str) -> float:
     if problem is not None:
         raise FoonkbError(f"{option}: {problem}")
     return seconds
+
+
+class Seconds(click.ParamType):
+    """A positive, finite number of seconds (``--time-limit``); a bad one is the one-line error
+    :func:`parse_seconds` gives (exit status 1, as every FoonkbError; the group prints it)."""
+
+    name = "seconds"
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> float:
+        if isinstance(value, float):
+            return value
+        return parse_seconds(str(value), param.opts[0] if param is not None else "seconds")
+
+
+class Similarity(click.ParamType):
+    """A similarity above 0 and at most 1 (adapt's ``--threshold``), or a one-line error."""
+
+    name = "similarity"
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> float:
+        if isinstance(value, float):
+            return value
+        try:
+            similarity = float(value)
+        except ValueError:
+            raise FoonkbError(f"--threshold: {value!r} is not a number") from None
+        if not 0 < similarity <= 1:
+            raise FoonkbError(f"--threshold: give a similarity above 0 and at most 1, not {value}")
+        return similarity
+
+
+class Level(click.Choice):
+    """FOON's level of detail (1, 2, 3), shown as a choice and given to the command as an int."""
+
+    def __init__(self) -> None:
+        super().__init__(["1", "2", "3"])
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> int:
+        return value if isinstance(value, int) else int(super().convert(value, param, ctx))
+
+
+def time_limit_option(help: str, default: float | None = None) -> Callable[[F], F]:
+    """``--time-limit SECONDS``, declared once for plan, adapt, derive and datalog (``time_limit``:
+    a float, or None when the option has no default and is not given)."""
+    return click.option(
+        "--time-limit", "time_limit", type=Seconds(), metavar="SECONDS", help=help,
+        default=None if default is None else str(default), show_default=default is not None,
+    )

@@ -12,8 +12,8 @@ from foonkb.cli.common import (
     DB_OPTION,
     MEMORY_LIMIT_OPTION,
     open_kb,
-    parse_seconds,
     reports_errors,
+    time_limit_option,
 )
 from foonkb.render.outputs import OutputFolder
 from foonkb.runtime.errors import FoonkbError
@@ -27,8 +27,7 @@ ENGINE_OPTION = click.option(
     "auto: souffle when present, else duckdb.",
 )
 JOBS_OPTION = click.option("-j", "--jobs", type=click.IntRange(1), default=1, show_default=True, help="Soufflé threads.")
-DATALOG_TIME_LIMIT = click.option(
-    "--time-limit", "time_limit_text", metavar="SECONDS",
+DATALOG_TIME_LIMIT = time_limit_option(
     help="Stop the evaluation after this long, with an error, in case the program never terminates "
     "(default: no limit; Ctrl-C stops it too).",
 )
@@ -54,7 +53,7 @@ DATALOG_TIME_LIMIT = click.option(
 @reports_errors
 def datalog(
     program: str, fact_dir: str | None, out_dir: str | None, db_path: str | None, print_outputs: bool, output_format: str,
-    engine: str, jobs: int, compiled: bool, time_limit_text: str | None, memory_limit: str | None,
+    engine: str, jobs: int, compiled: bool, time_limit: float | None, memory_limit: str | None,
 ) -> None:
     """Run a Soufflé program like `souffle -F FACTS -D OUT PROGRAM`, or on a knowledge base.
 
@@ -73,7 +72,6 @@ def datalog(
     """
     from foonkb.runtime.interrupts import watch
 
-    time_limit = parse_seconds(time_limit_text, "--time-limit") if time_limit_text is not None else None
     started = time.perf_counter()
     if db_path is None:
         if print_outputs or output_format != "table":
@@ -178,7 +176,7 @@ def _print_datalog(con, result, output_format: str) -> None:  # type: ignore[no-
     "`datalog --db`. Repeatable.",
 )
 @reports_errors
-def derive(db_path: str, engine: str, jobs: int, time_limit_text: str | None, memory_limit: str | None, user_rules: tuple[str, ...]) -> None:
+def derive(db_path: str, engine: str, jobs: int, time_limit: float | None, memory_limit: str | None, user_rules: tuple[str, ...]) -> None:
     """Run rules/ on the knowledge base and store the derived relations as tables.
 
     Adds reachable, feasible, depth, unit_depth, required, produces, stood_for, bare_tool,
@@ -191,7 +189,6 @@ def derive(db_path: str, engine: str, jobs: int, time_limit_text: str | None, me
     """
     from foonkb.derive.derive import derive_into
 
-    time_limit = parse_seconds(time_limit_text, "--time-limit") if time_limit_text is not None else None
     started = time.perf_counter()
     con = open_kb(db_path, read_only=False)
     click.echo(f"deriving {db_path} ...", err=True)

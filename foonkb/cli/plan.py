@@ -9,11 +9,12 @@ import click
 
 from foonkb.cli.common import (
     DB_OPTION,
+    Level,
     goal_of,
     open_kb,
     open_planner,
-    parse_seconds,
     reports_errors,
+    time_limit_option,
     write_or_print,
 )
 from foonkb.plan.strategies import (
@@ -89,14 +90,14 @@ from foonkb.runtime.errors import FoonkbError
 )
 @click.option("-q", "--quiet", is_flag=True, help="With --all: no line per goal, only problems and the count of files.")
 @click.option(
-    "--level", type=click.Choice(["1", "2", "3"]), default="3", show_default=True,
+    "--level", type=Level(), default="3", show_default=True,
     help="FOON's level of detail GOAL is matched at: 3 the whole object; 2 its label and states; 1 its "
     "label. Below 3 the best matching object is planned (the kitchen's or a reachable one, the shallowest).",
 )
-@click.option(
-    "--time-limit", "time_limit_text", default=str(DEFAULT_TIME_LIMIT), show_default=True, metavar="SECONDS",
-    help="Optimal strategies: seconds per goal; past it, the best tree found is written, labelled "
+@time_limit_option(
+    "Optimal strategies: seconds per goal; past it, the best tree found is written, labelled "
     "'best found, not proven optimal', with the solver's bound (pddl: none is written).",
+    DEFAULT_TIME_LIMIT,
 )
 @reports_errors
 def plan(
@@ -108,8 +109,8 @@ def plan(
     output_format: str,
     output: str | None,
     all_goals: bool,
-    level: str,
-    time_limit_text: str,
+    level: int,
+    time_limit: float,
     success_text: str | None,
     human_rate_text: str | None,
     human_motions: str | None,
@@ -141,13 +142,11 @@ def plan(
         answer_many,
     )
 
-    time_limit = parse_seconds(time_limit_text, "--time-limit")
-
     if all_goals == (goal is not None):
         raise click.UsageError("give either a GOAL or --all")
     if quiet and not all_goals:
         raise click.UsageError("--quiet is for --all (one goal prints one line)")
-    if all_goals and level != "3":
+    if all_goals and level != 3:
         raise click.UsageError("--level matches one GOAL; --all plans the goals file's objects as they are")
     if not all_goals and len(strategies) > 1:
         raise click.UsageError("give one --strategy for one goal (several only with --all)")
@@ -166,9 +165,9 @@ def plan(
     planner, kitchen = open_planner(db_path)
     if not all_goals:
         assert goal is not None
-        found = goal_of(planner, goal, int(level))
-        if level != "3":
-            click.echo(f"goal at level {level} ({LEVELS[int(level)]}): {found.obj.describe()} (object {found.object_id})", err=True)
+        found = goal_of(planner, goal, level)
+        if level != 3:
+            click.echo(f"goal at level {level} ({LEVELS[level]}): {found.obj.describe()} (object {found.object_id})", err=True)
         (answer,) = answer_many(planner, [found], chosen[0], kitchen, time_limit=time_limit, helper=helpers.get(chosen[0]))
         click.echo(answer.summary(), err=True)
         if answer.status in (NOT_FOUND_IN_TIME, NO_PLAN):
