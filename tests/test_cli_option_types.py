@@ -3,10 +3,10 @@ in each command; ``--time-limit`` declared once; one goal parser for the CLI and
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 
 import pytest
+from test_api_folders import plans_db  # noqa: F401  (the fixture: data/ loaded and derived)
 
 import foonkb
 from foonkb.cli import main
@@ -66,24 +66,9 @@ def test_a_level_out_of_range_is_clicks_usage_error(run, tmp_path):
     assert done.exit_code == 2 and "Invalid value for '--level': '4' is not one of '1', '2', '3'." in done.stderr
 
 
-@pytest.fixture(scope="module")
-def kb_path(tmp_path_factory) -> Path:
-    """data/'s FOON files and side files (not its recipe folders), loaded and derived."""
-    root = tmp_path_factory.mktemp("goals")
-    corpus = root / "data"
-    corpus.mkdir()
-    for name in ("goal_nodes.json", "kitchen.json", "motion.txt", "utensils.txt"):
-        shutil.copy(REPO / "data" / name, corpus / name)
-    shutil.copytree(REPO / "data" / "recipes", corpus / "recipes")
-    path = root / "kb.duckdb"
-    with foonkb.connect(path) as kb:
-        kb.load(corpus)
-        kb.derive()
-    return path
-
-
 @pytest.mark.slow  # loads and derives data/ (over 0.7 s with the first test)
-def test_the_cli_and_the_api_read_a_goal_alike(run, kb_path):
+def test_the_cli_and_the_api_read_a_goal_alike(run, plans_db):  # noqa: F811 (the fixture imported)
+    kb_path = plans_db
     with foonkb.connect(kb_path, read_only=True) as kb:
         tea = kb.plan("tea")
         number = tea.tree.goal.object_id

@@ -20,7 +20,6 @@ from foonkb.cli.common import (
 from foonkb.plan.strategies import (
     DEFAULT_TIME_LIMIT,
     LEVELS,
-    NEIGHBOURHOOD_LIMIT,
     PDDL,
     PDDL_COSTS,
     STRATEGIES,
@@ -222,33 +221,6 @@ def _helpers(
     if (human_rate_text is not None or human_motions is not None) and not uses:
         raise click.UsageError(f"--human-rate and --human-motions are for -s {WITH_HUMAN} or -s most-reliable --human-steps N")
     return strategy_helpers(strategies, success_text, human_rate_text, human_motions, human_steps)
-
-
-@click.command()
-@click.argument("object_text", metavar="OBJECT")
-@DB_OPTION
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write the page to this file ('-' or none: standard output).")
-@click.option(
-    "--limit", type=click.IntRange(1), default=NEIGHBOURHOOD_LIMIT, show_default=True,
-    help="At most this many units on the page, nearest first (the page says how many there are).",
-)
-@reports_errors
-def view(object_text: str, db_path: str, output: str | None, limit: int) -> None:
-    """Look at the corpus around OBJECT: an interactive HTML page of the units that make it and
-    use it, and the units that make their inputs and use their outputs (two levels out).
-
-    OBJECT is a label (of a goal, else of a unique FOON object), a JSON object as plan takes it,
-    or an object id. The page needs no network. Needs 'foonkb derive' to have run.
-    """
-    from foonkb.render.view import object_page
-
-    if output in (None, "-") and sys.stdout.isatty():
-        raise click.UsageError("an HTML page is not for the terminal: give -o FILE.html")
-    planner, kitchen = open_planner(db_path)
-    focus = goal_of(planner, object_text)
-    page, shown, total = object_page(planner, focus, kitchen, limit)
-    click.echo(f"{focus.obj.describe()} (object {focus.object_id}): {shown} of {total} unit(s) around it", err=True)
-    write_or_print(output, page.encode("utf-8"), [db_path])
 
 
 @click.command()
