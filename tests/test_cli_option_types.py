@@ -79,3 +79,16 @@ def test_the_cli_and_the_api_read_a_goal_alike(run, plans_db):  # noqa: F811 (th
     by_label = run("plan", "tea", "--db", kb_path)
     by_id = run("plan", str(number), "--db", kb_path)
     assert by_label.exit_code == by_id.exit_code == 0 and by_label.stdout == by_id.stdout == tea.foon_text()
+
+
+@pytest.mark.slow  # shares the derived data/ fixture
+@pytest.mark.parametrize("command", ["plan", "view", "pddl", "export"])
+def test_an_object_id_past_pythons_digit_limit_is_one_line(run, plans_db, tmp_path, command):  # noqa: F811
+    # It was a ValueError's traceback (int() refuses over 4300 digits) in every command taking GOAL.
+    digits = "9" * 5000
+    given = ["--goal", digits] if command == "export" else [digits]
+    done = run(command, *given, "--db", plans_db, "-o", tmp_path / "out")
+    assert (done.exit_code, done.stderr) == (1, "foonkb: goal: no object has an id of over 4300 digits (5000 given)\n")
+    assert list(tmp_path.iterdir()) == []
+    with foonkb.connect(plans_db, read_only=True) as kb, pytest.raises(foonkb.FoonkbError, match="^goal: no object has an id of over 4300 digits"):
+        kb.plan(digits)

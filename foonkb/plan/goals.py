@@ -16,7 +16,14 @@ def parse_goal(planner: Planner, goal: object, level: int = 3) -> Goal:
     if isinstance(goal, Goal):
         return goal
     if isinstance(goal, str):
-        return planner.goal_by_id(int(goal)) if goal.strip().isdigit() else planner.find_goal(goal, level)
+        if not goal.strip().isdigit():
+            return planner.find_goal(goal, level)
+        try:
+            number = int(goal)
+        except ValueError:  # past Python's digit limit: no object has such an id
+            limit = sys.get_int_max_str_digits()
+            raise FoonkbError(f"goal: no object has an id of over {limit} digits ({len(goal.strip())} given)") from None
+        return planner.goal_by_id(number)
     if isinstance(goal, dict):
         try:
             text = json.dumps(goal)
