@@ -8,18 +8,13 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from foonkb.adapt.batch import (
-    SUMMARY_COLUMNS,
-    TypeSummary,
-    recipe_table,
-    summarise,
-    summary_rows,
-    write_csv,
-)
-from foonkb.adapt.model import Adaptation
-from foonkb.render.outputs import INDEX_STEM, OutputFolder, safe_stem, unique_stems
 from foonkb.runtime.errors import FoonkbError, InputError
+
+if TYPE_CHECKING:  # they import DuckDB: the CLI's options need only the formats
+    from foonkb.adapt.batch import TypeSummary
+    from foonkb.adapt.model import Adaptation
 
 # Each output format of an adapted tree and the suffix of its file.
 ADAPT_FORMATS = {"foon": ".txt", "json": ".json", "html": ".html"}
@@ -44,6 +39,7 @@ class AdaptedFolder:
 
     def summary_table(self) -> str:
         """summary.csv as a Markdown table (what ``foonkb adapt`` prints)."""
+        from foonkb.adapt.batch import SUMMARY_COLUMNS, summary_rows
         from foonkb.render.tables import markdown_table
 
         return markdown_table(SUMMARY_COLUMNS, summary_rows(self.summary))
@@ -74,6 +70,15 @@ def write_adapted_folder(
     named by its recipe's id, with recipes.csv and summary.csv (html: and index.html).
     ``inputs``: files the folder must not replace; ``left_out``: the recipe files the run left out,
     kept in the result."""
+    from foonkb.adapt.batch import (
+        SUMMARY_COLUMNS,
+        recipe_table,
+        summarise,
+        summary_rows,
+        write_csv,
+    )
+    from foonkb.render.outputs import INDEX_STEM, OutputFolder, safe_stem, unique_stems
+
     if output_format not in ADAPT_FORMATS:
         raise FoonkbError(f"format: give one of {', '.join(ADAPT_FORMATS)}, not {output_format!r}")
     folder = Path(folder)

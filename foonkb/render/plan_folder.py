@@ -10,22 +10,14 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from foonkb.plan.planner import Goal, Planner
 from foonkb.plan.strategies import PAPER_STRATEGIES
-from foonkb.render.answer import (
-    BELOW_THRESHOLD,
-    CANNOT_BE_MADE,
-    DOES_NOT_REPLAY,
-    NO_PLAN,
-    NOT_FOUND_IN_TIME,
-    Answer,
-    answer_many,
-    write_pages,
-)
-from foonkb.render.outputs import INDEX_STEM, OutputFolder, goal_file_names
 from foonkb.runtime.errors import FoonkbError
+
+if TYPE_CHECKING:  # the planner and the answers import DuckDB: the CLI's options need only the formats
+    from foonkb.plan.planner import Goal, Planner
+    from foonkb.render.answer import Answer
 
 # Each output format of a task tree and the suffix of its file.
 PLAN_FORMATS = {"foon": ".txt", "json": ".json", "dot": ".dot", "svg": ".svg", "png": ".png", "html": ".html"}
@@ -51,6 +43,8 @@ def answer_bytes(answer: Answer, output_format: str) -> bytes:
 
 def should_replay_but_does_not(answer: Answer) -> bool:
     """A tree of the default or optimal strategies that fails its replay: never right (paper trees may)."""
+    from foonkb.render.answer import DOES_NOT_REPLAY
+
     return answer.status == DOES_NOT_REPLAY and answer.tree.strategy not in PAPER_STRATEGIES
 
 
@@ -90,6 +84,15 @@ def write_plan_folder(
     helper of a strategy that plans with one; ``inputs``: files the folder must not replace;
     ``on_answer``: called with each answer as it comes (``foonkb plan --all`` prints a line for it)."""
     from foonkb.plan.strategies import DEFAULT_TIME_LIMIT
+    from foonkb.render.answer import (
+        BELOW_THRESHOLD,
+        CANNOT_BE_MADE,
+        NO_PLAN,
+        NOT_FOUND_IN_TIME,
+        answer_many,
+        write_pages,
+    )
+    from foonkb.render.outputs import INDEX_STEM, OutputFolder, goal_file_names
 
     if output_format not in PLAN_FORMATS:
         raise FoonkbError(f"format: give one of {', '.join(PLAN_FORMATS)}, not {output_format!r}")
