@@ -1,4 +1,4 @@
-"""Recipes given as ingredient lists: ``{"id", "type", "ingredients": [{"object", "state"}]}``,
+"""Recipes given as ingredient lists: ``{"id", "type", "title"?, "ingredients": [{"object", "state"}]}``,
 the inputs of ``foonkb adapt`` (the evaluation inputs of approximate task tree retrieval, Sakib et
 al. 2022). Every error is one line naming the file and line, like every other input.
 """
@@ -32,6 +32,9 @@ class Recipe:
     ingredients: tuple[Ingredient, ...]
     path: str
     line: int | None = None  # where the recipe object opens in its file
+    # The dish's name as written ("Pancakes"; Recipe1M has titles), or None: its words choose the
+    # reference dish first (queries/adapt/dish_candidates.sql), before the ingredients.
+    title: str | None = None
 
     @property
     def distinct(self) -> list[Ingredient]:
@@ -55,6 +58,10 @@ def read_recipe(path: str | Path, purpose: str = "adapt") -> Recipe:
     kind = data.get("type")
     if not isinstance(kind, str) or not kind.strip():
         raise InputError(path, at, 'recipe has no "type" string (a dish type, such as "salad")')
+    title = data.get("title")
+    if title is not None and not isinstance(title, str):
+        raise InputError(path, _line(title, at), '"title" must be a string (the dish\'s name, such as "Pancakes") or null')
+    title = " ".join(title.split()) or None if title is not None else None
     listed = data["ingredients"]
     if not isinstance(listed, list):
         raise InputError(path, _line(listed, at), '"ingredients" must be a list of {"object", "state"}')
@@ -74,7 +81,7 @@ def read_recipe(path: str | Path, purpose: str = "adapt") -> Recipe:
             check_name(state, "state", str(path), where)
         ingredients.append(Ingredient(name, state, where))
     recipe_id = data.get("id", path.stem)
-    return Recipe(str(recipe_id), normalise_name(kind), tuple(ingredients), str(path), at)
+    return Recipe(str(recipe_id), normalise_name(kind), tuple(ingredients), str(path), at, title)
 
 
 def recipe_paths(paths: Iterable[str | Path]) -> list[Path]:

@@ -308,31 +308,59 @@ class Adapter:
     # ---- the stages ----------------------------------------------------------------------
 
     def _choose_dishes(self, work: list[Work]) -> None:
-        def scored(numbers: Iterable[int], any_type: bool) -> list[tuple[Any, ...]]:
+        """Each recipe's reference dish (queries/adapt/dish_candidates.sql): of its type's dishes,
+        one the kitchen can make, the one its title names best, then the most ingredients matched;
+        in the skeleton design, the next where the vessel-line rules refuse one (:meth:`_refusals`)."""
+
+        def scored(numbers: Iterable[int], any_type: bool) -> dict[int, list[tuple[Any, ...]]]:
             recipes = [
-                {"recipe": n, "type": work[n].recipe.type, "ingredients": [work[n].named[id(i)][0] for i in work[n].wanted]}
+                {"recipe": n, "type": work[n].recipe.type, "title": work[n].recipe.title,
+                 "ingredients": [work[n].named[id(i)][0] for i in work[n].wanted]}
                 for n in numbers
             ]
-            if not recipes:
-                return []
-            return self.con.execute(
-                query_text("adapt/dish_candidates.sql"),
-                {"recipes": recipes, "threshold": self.threshold, "any_type": any_type},
-            ).fetchall()
+            ranked: dict[int, list[tuple[Any, ...]]] = {}
+            if recipes:
+                for row in self.con.execute(
+                    query_text("adapt/dish_candidates.sql"),
+                    {"recipes": recipes, "threshold": self.threshold, "any_type": any_type},
+                ).fetchall():
+                    ranked.setdefault(row[0], []).append(row)
+            return ranked
 
-        rows = scored(range(len(work)), False)
+        ranked = scored(range(len(work)), False)
         # A type none of whose dishes the kitchen can make: the dish of any type it can make that
-        # matches the most ingredients (one at least) is the reference, and the output says so.
-        wider = {row[0]: row for row in scored([row[0] for row in rows if not row[4]], True) if row[4] and row[2] > 0}
-        dishes = self.planner.objects([row[1] for row in rows] + [row[1] for row in wider.values()])
-        for row in rows:
-            n, object_id, matched, matches, reachable, _, candidates = wider.get(row[0], row)
+        # matches the most ingredients (one at least) or that the title names is the reference,
+        # and the output says so.
+        wider = {
+            n: rows for n, rows in scored([n for n, rows in ranked.items() if not rows[0][4]], True).items()
+            if rows[0][4] and (rows[0][2] > 0 or rows[0][7] is not None)
+        }
+        offered = {n: wider.get(n, rows) for n, rows in ranked.items()}
+        refusals = self._refusals(work, offered) if self.design == "skeleton" else {}
+        dishes = self.planner.objects(row[1] for rows in offered.values() for row in rows)
+        for n, rows in offered.items():
+            refused: list[str] = []
+            chosen = rows[0]
+            for row in rows:
+                why = refusals.get((n, row[1]))
+                if why is None:
+                    chosen = row
+                    break
+                refused.append(f"{dishes[row[1]].describe()} (object {row[1]}): {why}")
+            else:
+                refused.append(f"every dish is refused: the first, object {chosen[1]}, is kept")
+            _, object_id, matched, matches, reachable, _, candidates, title_kind, _ = chosen
             work[n].dish = DishChoice(
-                object_id, dishes[object_id], matched, tuple(matches), reachable, candidates, other_type=row[0] in wider
+                object_id, dishes[object_id], matched, tuple(matches), reachable, candidates,
+                other_type=n in wider, title_match=title_kind, refused=tuple(refused),
             )
         for w in work:
             if w.dish is None:
                 raise InputError(w.recipe.path, None, f"type {w.recipe.type!r} has no dishes in the knowledge base")
+
+    def _refusals(self, work: list[Work], offered: dict[int, list[tuple[Any, ...]]]) -> dict[tuple[int, int], str]:
+        """Why a dish is refused as a recipe's reference, by (recipe number, object id): none yet."""
+        return {}
 
     def _find_in_trees(self, work: list[Work], references: dict[int, tuple[Step, ...] | None]) -> None:
         """Each recipe ingredient's match among the labels of its dish's tree; what the tree lacks."""

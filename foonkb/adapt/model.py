@@ -70,6 +70,10 @@ class DishChoice:
     reachable: bool
     candidates: int  # dishes of the type that were scored
     other_type: bool = False  # none of the type's dishes can be made: the best of any type
+    title_match: str | None = None  # how the recipe's title names the dish (exact, plural, word), None: it does not
+    # The better-ranked dishes refused as references, each "label (object N): why" (rules/cook_term.facts'
+    # vessel classes, queries/adapt/reference_refusals.sql).
+    refused: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -229,7 +233,10 @@ class Adaptation:
         dropped or kept, what the cook brings, the verdict (the FOON file's # header)."""
         lines = [f"recipe {self.recipe.id} ({self.recipe.type}), adapted by foonkb ({self.strategy})"]
         if self.dish is not None:
-            lines.append(f"reference dish: {self.dish.dish.describe()} (object {self.dish.object_id})")
+            named = (f"; the title {self.recipe.title!r} names it ({self.dish.title_match})"
+                     if self.recipe.title and self.dish.title_match else "")
+            lines.append(f"reference dish: {self.dish.dish.describe()} (object {self.dish.object_id}{named})")
+            lines.extend(f"refused as the reference: {why}" for why in self.dish.refused)
             if self.dish.other_type:
                 lines.append(f"(the kitchen can make no dish of type {self.recipe.type}: the dish of any type matching the most ingredients)")
         if self.goal is not None:
@@ -285,6 +292,7 @@ class Adaptation:
         return {
             "recipe": self.recipe.id,
             "type": self.recipe.type,
+            "title": self.recipe.title,
             "path": self.recipe.path,
             "strategy": self.strategy,
             "dish": None
@@ -297,6 +305,8 @@ class Adaptation:
                 "reachable": self.dish.reachable,
                 "candidates": self.dish.candidates,
                 "other_type": self.dish.other_type,
+                "title_match": self.dish.title_match,
+                "refused": list(self.dish.refused),
             },
             "goal": None if self.goal is None else self._node(self.goal),
             "ingredients": [

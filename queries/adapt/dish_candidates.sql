@@ -1,19 +1,23 @@
 -- Reference dishes for a recipe: the dishes of its type (recipe_category.json, loaded into
 -- dish_types and dishes), scored by how many of the recipe's ingredients match one of the dish's.
--- The first row is the choice: a dish the kitchen can make (when there is one), then the most
--- ingredients matched, then the stronger matches, then the fewest dish ingredients the recipe
--- lacks, then the lowest id. Needs queries/adapt/setup.sql and `foonkb derive` (reachable).
--- Parameters: $recipes (list of {recipe: a number, type, ingredients: labels}), $threshold, and
+-- The first row is the choice: a dish the kitchen can make (when there is one), then the one the
+-- recipe's title names best (setup.sql's title_match: exact, plural, word; a recipe without a
+-- title leaves every dish equal here), then the most ingredients matched, then the stronger
+-- matches, then the fewest dish ingredients the recipe lacks, then the lowest id. Needs
+-- queries/adapt/setup.sql and `foonkb derive` (reachable).
+-- Parameters: $recipes (list of {recipe: a number, type, title (or null), ingredients: labels}), $threshold, and
 -- $any_type: score the dishes of every category instead (foonkb.adapt.adapt asks, for a recipe none of
 -- whose type's dishes the kitchen can make).
--- One row per recipe: its choice, and how many dishes were scored.
+-- One row per recipe and dish scored, best first (`rank` 1 is the choice; foonkb.adapt.adapt
+-- takes the next where the choice is refused), with how many dishes were scored and how the
+-- title names the dish (`title_kind`).
 with recipe as (
-    select r.recipe, r.type, r.ingredients
-    from (select unnest($recipes::struct(recipe integer, type varchar, ingredients varchar[])[]) as r)
+    select r.recipe, r.type, r.title, r.ingredients
+    from (select unnest($recipes::struct(recipe integer, type varchar, title varchar, ingredients varchar[])[]) as r)
 ), dish as (
-    select distinct recipe.recipe, d.object_id
+    select distinct recipe.recipe, d.object_id, title_match(recipe.title, o.label) as title_kind
     from recipe join dish_types t on $any_type or label_text(t.type) = label_text(recipe.type)
-    join dishes d using (category_id)
+    join dishes d using (category_id) join objects o using (object_id)
 ), wanted as (
     select recipe, name as ingredient, label_text(name) as text, label_key(name) as key
     from (select distinct recipe, unnest(ingredients) as name from recipe)
@@ -32,7 +36,7 @@ with recipe as (
         partition by dish.recipe, dish.object_id, w.ingredient order by match_rank(kind) desc, score desc, di.ingredient
     ) = 1
 ), scored as (
-    select dish.recipe, dish.object_id,
+    select dish.recipe, dish.object_id, any_value(dish.title_kind) as title_kind,
            count(pair.wanted) as matched,
            coalesce(sum(match_rank(pair.kind)), 0) as strength,
            list({'ingredient': pair.wanted, 'dish_ingredient': pair.known, 'kind': pair.kind, 'score': pair.score}
@@ -48,9 +52,11 @@ select s.recipe,
        coalesce(s.matches, []) as matches,
        r.object_id is not null as reachable,
        coalesce(size.n_ingredients, 0) - s.matched as unlisted,
-       count(*) over (partition by s.recipe) as candidates
+       count(*) over (partition by s.recipe) as candidates,
+       s.title_kind,
+       row_number() over (
+           partition by s.recipe
+           order by reachable desc, match_rank(s.title_kind) desc, s.matched desc, s.strength desc, unlisted, s.object_id
+       ) as rank
 from scored s left join reachable r on r.object_id = s.object_id left join size on size.object_id = s.object_id
-qualify row_number() over (
-    partition by s.recipe order by reachable desc, s.matched desc, s.strength desc, unlisted, s.object_id
-) = 1
-order by s.recipe;
+order by s.recipe, rank;

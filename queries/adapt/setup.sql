@@ -40,6 +40,19 @@ create or replace temp macro match_kind(a_text, a_key, b_text, b_key, threshold)
 create or replace temp macro label_match(a, b, threshold) as
     match_kind(label_text(a), label_key(a), label_text(b), label_key(b), threshold);
 
+-- A dish's name as compared (a recipe's title, "Spinach and cheese omelettes"): label_text with
+-- every word made singular by label_key's rules, so a plural inside a name counts as its singular.
+create or replace temp macro words_key(x) as
+    array_to_string(list_transform(string_split(label_text(x), ' '), lambda w: label_key(w)), ' ');
+
+-- How a recipe's title names a dish's label, as labels are matched but never by similarity alone:
+-- exact, plural (pancakes, pancake) or word (one is whole words of the other: banana smoothie,
+-- smoothie; pancakes, pancake batter); null for no title or no match. dish_candidates.sql
+-- chooses the reference by it first, then by the ingredients.
+create or replace temp macro title_match(title, label) as
+    case when nullif(label_text(coalesce(title, '')), '') is not null
+         then match_kind(label_text(title), words_key(title), label_text(label), words_key(label), 2.0) end;
+
 -- The matches that find an ingredient under its own name: exact or plural (match_kind's first
 -- two); null for any other. A substitute is a label of the same kind of food by WordNet
 -- (queries/adapt/kinship.sql), never one only spelled alike.

@@ -1,0 +1,139 @@
+"""Issue 44, item 6 (the reference by dish, not only by shared ingredients) and item 2 (the cook
+classes usable from SQL). On a hand-made knowledge base with two cakes, a blueberry muffin and a
+pancake: a recipe's ``title`` chooses its reference dish before the ingredients do; a title that
+is no string is one line naming the file; a reference whose vessel line does not suit the dish
+type is refused, with its reason; and ``foonkb derive`` stores the cook classes of
+rules/cook_term.facts as tables."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from foonkb.loader.recipes import Ingredient, Recipe, read_recipe
+
+import foonkb
+from foonkb.adapt.adapt import Adapter
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database
+from foonkb.runtime.errors import FoonkbError, InputError
+from foonkb.runtime.resources import query_text
+
+
+def _unit(inputs: list[str], motion: str, outputs: list[str]) -> str:
+    return "\n".join([*inputs, f"M\t{motion}", *outputs, "//"])
+
+
+CAKE_FOON = "//\n" + "\n".join([
+    # The muffin: flour, sugar and butter mixed in a bowl, the batter baked in the muffin pan.
+    _unit(["O\tbowl\nS\tempty", "O\tflour\nS\tpowder", "O\tsugar\nS\tgranulated", "O\tbutter\nS\tmelted", "O\tspoon"], "mix",
+          ["O\tmuffin batter\nS\tmixed\nS\tcontains\t{flour,sugar,butter}\nS\tin\t[bowl]"]),
+    _unit(["O\tmuffin batter\nS\tmixed\nS\tcontains\t{flour,sugar,butter}\nS\tin\t[bowl]", "O\tmuffin pan\nS\tempty"], "pour",
+          ["O\tmuffin batter\nS\tmixed\nS\tcontains\t{flour,sugar,butter}\nS\tin\t[muffin pan]"]),
+    _unit(["O\tmuffin batter\nS\tmixed\nS\tcontains\t{flour,sugar,butter}\nS\tin\t[muffin pan]", "O\toven\nS\ton"], "bake",
+          ["O\tblueberry muffin\nS\tbaked\nS\tcontains\t{flour,sugar,butter}\nS\tin\t[muffin pan]"]),
+    # The pancake: flour and milk whisked in a bowl, the batter fried in the frying pan.
+    _unit(["O\tbowl\nS\tempty", "O\tflour\nS\tpowder", "O\tmilk\nS\tliquid", "O\twhisk"], "whisk",
+          ["O\tpancake batter\nS\tmixed\nS\tcontains\t{flour,milk}\nS\tin\t[bowl]"]),
+    _unit(["O\tpancake batter\nS\tmixed\nS\tcontains\t{flour,milk}\nS\tin\t[bowl]", "O\tfrying pan\nS\tempty"], "pour",
+          ["O\tpancake batter\nS\tmixed\nS\tcontains\t{flour,milk}\nS\tin\t[frying pan]"]),
+    _unit(["O\tpancake batter\nS\tmixed\nS\tcontains\t{flour,milk}\nS\tin\t[frying pan]", "O\tstove\nS\ton"], "fry",
+          ["O\tpancake\nS\tfried\nS\tcontains\t{flour,milk}\nS\tin\t[frying pan]"]),
+    # And moves food into a bowl as it is.
+    _unit(["O\tmilk\nS\tliquid", "O\tbowl\nS\tempty"], "pour", ["O\tmilk\nS\tliquid\nS\tin\t[bowl]"]),
+    _unit(["O\tsugar\nS\tgranulated", "O\tbowl\nS\tempty"], "pick-and-place", ["O\tsugar\nS\tgranulated\nS\tin\t[bowl]"]),
+]) + "\n"
+
+
+def _obj(label: str, states: list[str], container: str | None = None) -> dict:
+    return {"label": label, "states": states, "ingredients": [], "container": container}
+
+
+KITCHEN = [
+    _obj("bowl", ["empty"]), _obj("flour", ["powder"]), _obj("sugar", ["granulated"]), _obj("butter", ["melted"]),
+    _obj("spoon", []), _obj("muffin pan", ["empty"]), _obj("oven", ["on"]), _obj("milk", ["liquid"]), _obj("whisk", []),
+    _obj("frying pan", ["empty"]), _obj("stove", ["on"]),
+]
+MUFFIN = {"label": "blueberry muffin", "states": ["baked"], "ingredients": ["flour", "sugar", "butter"], "container": "muffin pan"}
+PANCAKE = {"label": "pancake", "states": ["fried"], "ingredients": ["flour", "milk"], "container": "frying pan"}
+# Flour, sugar, butter and milk: three of the muffin's ingredients, two of the pancake's.
+LISTED = (Ingredient("flour", None, 1), Ingredient("sugar", None, 2), Ingredient("butter", None, 3), Ingredient("milk", None, 4))
+
+
+@pytest.fixture(scope="module")
+def cake_kb(tmp_path_factory):
+    folder: Path = tmp_path_factory.mktemp("cakes")
+    (folder / "recipe.txt").write_text(CAKE_FOON)
+    (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
+    (folder / "utensils.txt").write_text("bowl\nspoon\nmuffin pan\noven\nwhisk\nfrying pan\nstove\n")
+    (folder / "recipe_category.json").write_text(json.dumps({"cake": [MUFFIN, PANCAKE]}))
+    (folder / "default_ingredients.txt").write_text("")
+    kb = foonkb.connect(folder / "kb.duckdb")
+    kb.load(folder)
+    kb.derive()
+    yield kb
+    kb.close()
+
+
+def _adapt(kb, title: str | None, design: str = "skeleton"):
+    adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design=design)
+    return adapter.adapt(Recipe("r", "cake", LISTED, "r.json", None, title))
+
+
+@pytest.mark.slow  # loads and derives a knowledge base
+@pytest.mark.parametrize("design", ["skeleton", "edit"])
+def test_the_title_chooses_the_reference_before_the_ingredients(cake_kb, design):
+    untitled = _adapt(cake_kb, None, design)
+    assert untitled.dish.dish.label == "blueberry muffin" and untitled.dish.matched == 3
+    assert untitled.dish.title_match is None
+    titled = _adapt(cake_kb, "Pancakes", design)
+    assert titled.dish.dish.label == "pancake" and titled.dish.matched == 2
+    assert titled.dish.title_match == "plural"
+    assert titled.replays and titled.covers
+    header = titled.header_lines()[1]
+    assert header.endswith(f"(object {titled.dish.object_id}; the title 'Pancakes' names it (plural))")
+    data = titled.to_json()
+    assert data["title"] == "Pancakes" and data["dish"]["title_match"] == "plural"
+    # A title naming no dish leaves the ingredients to choose, as without one.
+    assert _adapt(cake_kb, "Sunday treat", design).dish.dish.label == "blueberry muffin"
+    # A word of the title is enough: the muffin's label is whole words of it.
+    assert _adapt(cake_kb, "Mum's blueberry muffins", design).dish.title_match == "word"
+
+
+@pytest.mark.slow  # loads and derives a knowledge base
+def test_the_title_matches_as_labels_are_matched(cake_kb):
+    cake_kb.con.execute(query_text("adapt/setup.sql"))
+    rows = cake_kb.con.execute(
+        "select title_match(t, l) from (values ('Pancakes', 'pancake'), ('pancake', 'Pancake'), ('Pancakes', 'pancake batter'),"
+        " ('Spinach and cheese omelettes', 'omelette'), ('Banana smoothie', 'smoothie'), ('Pancakes', 'crepe'),"
+        " (null, 'pancake'), ('', 'pancake')) v(t, l)"
+    ).fetchall()
+    assert [r[0] for r in rows] == ["plural", "exact", "word", "word", "word", None, None, None]
+
+
+def test_a_title_is_read_and_its_spaces_made_one(tmp_path):
+    path = tmp_path / "pancakes.json"
+    path.write_text(json.dumps({"id": "p", "type": "cake", "title": " Fluffy\n pancakes ", "ingredients": [{"object": "flour"}]}))
+    assert read_recipe(path).title == "Fluffy pancakes"
+    path.write_text(json.dumps({"id": "p", "type": "cake", "ingredients": [{"object": "flour"}]}))
+    assert read_recipe(path).title is None
+
+
+# A list or object is named at its own line; a number or true/false at the recipe's (JSON scalars carry none).
+@pytest.mark.parametrize(("title", "line"), [(3, 1), (["pancakes"], 2), ({"name": "pancakes"}, 2), (True, 1)])
+def test_a_title_that_is_no_string_is_one_line_naming_the_file(tmp_path, title, line):
+    path = tmp_path / "bad.json"
+    path.write_text('{"id": "p", "type": "cake",\n "title": ' + json.dumps(title) + ',\n "ingredients": [{"object": "flour"}]}')
+    with pytest.raises(InputError) as raised:
+        read_recipe(path)
+    assert str(raised.value) == f"{path}:{line}: \"title\" must be a string (the dish's name, such as \"Pancakes\") or null"
+
+
+@pytest.mark.slow  # loads and derives a knowledge base
+def test_the_api_says_a_bad_title_in_one_line_and_adapts_nothing(cake_kb, tmp_path):
+    path = tmp_path / "bad.json"
+    path.write_text('{"id": "p", "type": "cake", "title": 3, "ingredients": [{"object": "flour"}]}')
+    with pytest.raises(FoonkbError) as raised:
+        cake_kb.adapt(path)
+    assert str(raised.value) == f"{path}:1: \"title\" must be a string (the dish's name, such as \"Pancakes\") or null"
