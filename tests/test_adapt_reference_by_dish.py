@@ -15,6 +15,8 @@ from foonkb.loader.recipes import Ingredient, Recipe, read_recipe
 
 import foonkb
 from foonkb.adapt.adapt import Adapter
+from foonkb.adapt.compose import food_roles, motion_classes
+from foonkb.adapt.model import cook_terms
 from foonkb.plan.planner import Planner
 from foonkb.plan.replay import kitchen_from_database
 from foonkb.runtime.errors import FoonkbError, InputError
@@ -137,3 +139,45 @@ def test_the_api_says_a_bad_title_in_one_line_and_adapts_nothing(cake_kb, tmp_pa
     with pytest.raises(FoonkbError) as raised:
         cake_kb.adapt(path)
     assert str(raised.value) == f"{path}:1: \"title\" must be a string (the dish's name, such as \"Pancakes\") or null"
+
+
+# ---- the cook's classes as tables (issue 44, item 2) ---------------------------------------------
+
+
+@pytest.mark.slow  # loads and derives a knowledge base
+def test_derive_stores_the_cook_classes_as_the_facts_give_them(cake_kb):
+    con = cake_kb.con
+    assert sorted(con.execute("select kind, term, class from cook_term").fetchall()) == sorted(cook_terms())
+    motions = [m for (m,) in con.execute("select distinct motion from units order by motion").fetchall()]
+    assert motions == ["bake", "fry", "mix", "pick-and-place", "pour", "whisk"]
+    assert sorted(con.execute("select motion, class from motion_class").fetchall()) == sorted(
+        (m, c) for m in motions for c in motion_classes(m)
+    )
+    assert sorted(con.execute("select motion, class from motion_class").fetchall()) == [
+        ("bake", "heating"), ("fry", "heating"), ("mix", "mixing"), ("pick-and-place", "placing"),
+        ("pick-and-place", "transfer"), ("pour", "pouring"), ("pour", "transfer"), ("whisk", "mixing"),
+    ]
+    labels = [x for (x,) in con.execute(
+        "select label from objects union select ingredient from object_ingredients order by 1"
+    ).fetchall()]
+    assert sorted(con.execute("select label, role from food_role").fetchall()) == sorted(
+        (x, r) for x in labels for r in food_roles(x)
+    )
+    assert con.execute("select label from food_role where role = 'must cook' order by label").fetchall() == [("flour",)]
+    assert con.execute("select label, role from food_role where role <> 'must cook' order by 1, 2").fetchall() == [
+        ("butter", "fat"), ("milk", "liquid"),
+    ]
+    assert con.execute("select place, class from place_class order by 1, 2").fetchall() == [
+        ("bowl", "vessel"), ("frying pan", "stove vessel"), ("frying pan", "vessel"), ("muffin pan", "vessel"),
+        ("stove", "non-vessel"),
+    ]
+    # Each is commented, its columns too, and listed in derivation: a load drops them with the rest.
+    comments = dict(con.execute("select table_name, comment from duckdb_tables() where schema_name = 'main'").fetchall())
+    for table in ("cook_term", "motion_class", "food_role", "place_class"):
+        assert comments[table].startswith("One row per ") and comments[table].endswith("(foonkb derive)")
+        assert con.execute(
+            "select count(*) from duckdb_columns() where table_name = $t and comment is null", {"t": table}
+        ).fetchall() == [(0,)]
+    assert {r for (r,) in con.execute("select relation from derivation").fetchall()} >= {
+        "cook_term", "motion_class", "food_role", "place_class"
+    }

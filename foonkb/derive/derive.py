@@ -35,6 +35,7 @@ from foonkb.derive.kb_datalog import (
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
 from foonkb.loader.store import refuse_unowned
 from foonkb.plan.planner import CHOICE_TABLES, store_choices
+from foonkb.query import run_script
 from foonkb.runtime.database import (
     expected_columns,
     open_database,
@@ -48,6 +49,9 @@ from foonkb.runtime.freshness import OUTPUTS_TABLE, base_fingerprint, mark_outpu
 from foonkb.runtime.resources import query_text, rules_dir, rules_text
 
 RULES_FILE = "reachability.dl"
+# The cook's classes of rules/cook_term.facts over the knowledge base's motions, food and places
+# (queries/derive/cook_classes.sql), stored after the rules: issue 44's classes, usable from SQL.
+COOK_TABLES = ("cook_term", "motion_class", "food_role", "place_class")
 # The rules' numbers are ids and round counts, stored as the base tables' ids are (INTEGER), so
 # `join ... using (object_id)` joins derived and base tables alike; Soufflé's number is 32-bit too.
 _STORED_TYPES = {**SQL_TYPES, "number": "integer"}
@@ -104,6 +108,7 @@ def _comment_derived(con: duckdb.DuckDBPyConnection, counts: dict[str, int], use
     comments.apply(con, comments.rules_comments(rules_text(RULES_FILE), counts))
     comments.apply(con, comments.schema_comments(query_text("plan/choice.sql"), " (foonkb derive)"))
     comments.apply(con, comments.schema_comments(query_text("derive/derivation.sql")))
+    comments.apply(con, comments.schema_comments(query_text("derive/cook_classes.sql"), " (foonkb derive)"))
     for relation, path, checked, text in user:
         comments.comment_table(con, relation, f"made by foonkb derive --rules from {path}")
         attributes = [(a.name, a.type) for a in checked.program.declarations[relation].attributes]
@@ -232,9 +237,10 @@ def _derive_into(
     assert not missing, f"rules read relations the loader does not export: {missing}"
     used = choose_engine(engine)
     # The base tables as loader/schema.sql declares them (foonkb.loader.store's BASE_TABLES, without importing the loader)
-    reserved = {r.lower() for r in [*expected_columns(), *sources_named(checked), *CHOICE_TABLES, "derivation", OUTPUTS_TABLE]}
+    reserved = {r.lower() for r in [*expected_columns(), *sources_named(checked), *CHOICE_TABLES, *COOK_TABLES, "derivation",
+                                    OUTPUTS_TABLE]}
     # A table or view of yours named like one derive stores (reachable, choice, ...) is refused, never replaced.
-    refuse_unowned(con, [*sources_named(checked), *CHOICE_TABLES], "derive")
+    refuse_unowned(con, [*sources_named(checked), *CHOICE_TABLES, *COOK_TABLES], "derive")
     before = _derived_before(con, present)
     compiled = _compile_user_rules(user_rules, reserved, before, present)
     fingerprint = base_fingerprint(con)
@@ -256,9 +262,12 @@ def _derive_into(
             ((counts[relation],),) = con.execute(f'create or replace table "{relation}" as select {columns} from {source}').fetchall()
         say("the planner's choices for every strategy")
         store_choices(con)
+        say("the cook's classes (rules/cook_term.facts)")
+        run_script(con, [("queries/derive/cook_classes.sql", query_text("derive/cook_classes.sql"))],
+                   {"facts": str(rules_dir().joinpath("cook_term.facts"))})
         mark_outputs_stale(con)  # a user's `datalog --db` outputs may have read the old tables
         # Every table derive stored, the choice tables included: a load drops exactly these.
-        choices = {t: con.execute(f'select count(*) from "{t}"').fetchall()[0][0] for t in CHOICE_TABLES}
+        choices = {t: con.execute(f'select count(*) from "{t}"').fetchall()[0][0] for t in (*CHOICE_TABLES, *COOK_TABLES)}
         records = [(r, n, used, seconds, fingerprint) for r, n in counts.items()]
         records += [(t, n, "sql", None, fingerprint) for t, n in choices.items()]
         for path, user_checked, text in compiled:  # a later file reads what an earlier one stored
