@@ -69,7 +69,7 @@ def cake_kb(tmp_path_factory):
     (folder / "recipe.txt").write_text(CAKE_FOON)
     (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
     (folder / "utensils.txt").write_text("bowl\nspoon\nmuffin pan\noven\nwhisk\nfrying pan\nstove\n")
-    (folder / "recipe_category.json").write_text(json.dumps({"cake": [MUFFIN, PANCAKE]}))
+    (folder / "recipe_category.json").write_text(json.dumps({"cake": [MUFFIN, PANCAKE], "flapjack": [PANCAKE]}))
     (folder / "default_ingredients.txt").write_text("")
     kb = foonkb.connect(folder / "kb.duckdb")
     kb.load(folder)
@@ -101,6 +101,10 @@ def test_the_title_chooses_the_reference_before_the_ingredients(cake_kb, design)
     assert _adapt(cake_kb, "Sunday treat", design).dish.dish.label == "blueberry muffin"
     # A word of the title is enough: the muffin's label is whole words of it.
     assert _adapt(cake_kb, "Mum's blueberry muffins", design).dish.title_match == "word"
+    # A title ending with another category's name makes its dishes candidates, ranked first.
+    flapjack = _adapt(cake_kb, "Mum's flapjacks", design)
+    assert (flapjack.dish.dish.label, flapjack.dish.title_match) == ("pancake", "dish type")
+    assert flapjack.header_lines()[1].endswith("the title \"Mum's flapjacks\" names its category (dish type))")
 
 
 @pytest.mark.slow  # loads and derives a knowledge base
@@ -181,3 +185,108 @@ def test_derive_stores_the_cook_classes_as_the_facts_give_them(cake_kb):
     assert {r for (r,) in con.execute("select relation from derivation").fetchall()} >= {
         "cook_term", "motion_class", "food_role", "place_class"
     }
+
+
+# ---- references refused by their vessel line (issue 44, item 6) -----------------------------------
+
+NOODLE_FOON = "//\n" + "\n".join([
+    # Plain noodles: boiled in the pot, then put on a plate with salt, cheese and broth (no mixing step:
+    # the food is gathered on the plate, where it is served).
+    _unit(["O\tnoodle\nS\tuncooked\nS\tin\t[pot]", "O\tstove\nS\ton"], "boil", ["O\tnoodle\nS\tcooked\nS\tin\t[pot]"]),
+    _unit(["O\tnoodle\nS\tcooked\nS\tin\t[pot]", "O\tsalt\nS\tgranulated", "O\tcheese\nS\tgrated", "O\tbroth\nS\tliquid",
+           "O\tplate\nS\tempty"], "pour",
+          ["O\tnoodle\nS\tcooked\nS\tcontains\t{noodle,salt,cheese,broth}\nS\tin\t[plate]"]),
+    # A noodle bake: mixed in a bowl, baked in a baking dish (no stove vessel).
+    _unit(["O\tbowl\nS\tempty", "O\tnoodle\nS\tcooked\nS\tin\t[pot]", "O\tcheese\nS\tgrated", "O\tbroth\nS\tliquid", "O\tspoon"],
+          "mix", ["O\tnoodle mix\nS\tmixed\nS\tcontains\t{noodle,cheese,broth}\nS\tin\t[bowl]"]),
+    _unit(["O\tnoodle mix\nS\tmixed\nS\tcontains\t{noodle,cheese,broth}\nS\tin\t[bowl]", "O\tbaking dish\nS\tempty"], "pour",
+          ["O\tnoodle mix\nS\tmixed\nS\tcontains\t{noodle,cheese,broth}\nS\tin\t[baking dish]"]),
+    _unit(["O\tnoodle mix\nS\tmixed\nS\tcontains\t{noodle,cheese,broth}\nS\tin\t[baking dish]", "O\toven\nS\ton"], "bake",
+          ["O\tnoodle bake\nS\tbaked\nS\tcontains\t{noodle,cheese,broth}\nS\tin\t[baking dish]"]),
+    # A noodle soup: stirred and cooked in the pot.
+    _unit(["O\tpot\nS\tempty", "O\tnoodle\nS\tuncooked", "O\tbroth\nS\tliquid", "O\tspoon"], "stir",
+          ["O\tnoodle soup\nS\tmixed\nS\tcontains\t{noodle,broth}\nS\tin\t[pot]"]),
+    _unit(["O\tnoodle soup\nS\tmixed\nS\tcontains\t{noodle,broth}\nS\tin\t[pot]", "O\tstove\nS\ton"], "cook",
+          ["O\tnoodle soup\nS\tcooked\nS\tcontains\t{noodle,broth}\nS\tin\t[pot]"]),
+    # And moves food into a pot as it is.
+    _unit(["O\tsalt\nS\tgranulated", "O\tpot\nS\tempty"], "sprinkle", ["O\tsalt\nS\tgranulated\nS\tin\t[pot]"]),
+    _unit(["O\tcheese\nS\tgrated", "O\tpot\nS\tempty"], "pick-and-place", ["O\tcheese\nS\tgrated\nS\tin\t[pot]"]),
+    _unit(["O\tbroth\nS\tliquid", "O\tpot\nS\tempty"], "pour", ["O\tbroth\nS\tliquid\nS\tin\t[pot]"]),
+]) + "\n"
+NOODLE_KITCHEN = [
+    _obj("noodle", ["uncooked"], "pot"), _obj("noodle", ["uncooked"]), _obj("stove", ["on"]), _obj("salt", ["granulated"]),
+    _obj("cheese", ["grated"]), _obj("broth", ["liquid"]), _obj("plate", ["empty"]), _obj("bowl", ["empty"]),
+    _obj("spoon", []), _obj("baking dish", ["empty"]), _obj("oven", ["on"]), _obj("pot", ["empty"]),
+]
+PLAIN = {"label": "noodle", "states": ["cooked"], "ingredients": ["noodle", "salt", "cheese", "broth"], "container": "plate"}
+BAKE = {"label": "noodle bake", "states": ["baked"], "ingredients": ["noodle", "cheese", "broth"], "container": "baking dish"}
+SOUP = {"label": "noodle soup", "states": ["cooked"], "ingredients": ["noodle", "broth"], "container": "pot"}
+NOODLES = (Ingredient("noodle", "uncooked", 1), Ingredient("salt", None, 2), Ingredient("cheese", "grated", 3),
+           Ingredient("broth", None, 4))
+
+
+@pytest.fixture(scope="module")
+def noodle_kb(tmp_path_factory):
+    folder: Path = tmp_path_factory.mktemp("noodles")
+    (folder / "recipe.txt").write_text(NOODLE_FOON)
+    (folder / "kitchen.json").write_text(json.dumps(NOODLE_KITCHEN))
+    (folder / "utensils.txt").write_text("stove\nplate\nbowl\nspoon\nbaking dish\noven\npot\n")
+    (folder / "recipe_category.json").write_text(json.dumps({"noodle": [PLAIN, BAKE, SOUP]}))
+    (folder / "default_ingredients.txt").write_text("")
+    kb = foonkb.connect(folder / "kb.duckdb")
+    kb.load(folder)
+    kb.derive()
+    yield kb
+    kb.close()
+
+
+def _noodles(kb, title: str | None = None, design: str = "skeleton"):
+    adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design=design)
+    return adapter.adapt(Recipe("n", "noodle", NOODLES, "n.json", None, title))
+
+
+PLAIN_REFUSED = (
+    "noodle (cooked) containing {noodle, salt, cheese, broth} in [plate] (object {}): gathers the food in [plate], where "
+    "food is served, not cooked (place plate serving), and a noodle dish must be cooked"
+)
+BAKE_REFUSED = (
+    "noodle bake (baked) containing {noodle, cheese, broth} in [baking dish] (object {}): heats the food in [baking dish], "
+    "and a noodle dish is cooked in a stove vessel (cooked in noodle)"
+)
+
+
+def _ids(kb) -> dict[str, int]:
+    return dict(kb.con.execute("select o.label, d.object_id from dishes d join objects o using (object_id)").fetchall())
+
+
+@pytest.mark.slow  # loads and derives a knowledge base
+def test_a_reference_whose_vessel_line_does_not_suit_the_type_is_refused_with_why(noodle_kb):
+    ids = _ids(noodle_kb)
+    adapted = _noodles(noodle_kb)
+    # By the ingredients, the plain noodles (4 matched) and the bake (3) come before the soup (2).
+    assert adapted.dish.dish.label == "noodle soup" and adapted.dish.matched == 2
+    assert adapted.dish.refused == (
+        PLAIN_REFUSED.replace("{}", str(ids["noodle"]), 1), BAKE_REFUSED.replace("{}", str(ids["noodle bake"]), 1),
+    )
+    assert adapted.replays and adapted.covers
+    assert [x["vessel"] for x in adapted.skeleton if x["role"] == "heat"] == ["pot"]
+    assert [f"refused as the reference: {why}" for why in adapted.dish.refused] == adapted.header_lines()[2:4]
+    assert adapted.to_json()["dish"]["refused"] == list(adapted.dish.refused)
+    # The title ranks the bake first; it is refused all the same.
+    titled = _noodles(noodle_kb, "Noodle bake")
+    assert titled.dish.dish.label == "noodle soup" and titled.dish.refused[0].startswith("noodle bake (baked)")
+    # The edit design does not follow the vessel line: it refuses nothing.
+    edited = _noodles(noodle_kb, design="edit")
+    assert edited.dish.dish.label == "noodle" and edited.dish.refused == ()
+
+
+@pytest.mark.slow  # loads and derives a knowledge base
+def test_every_dish_refused_keeps_the_first_and_says_so(noodle_kb, tmp_path):
+    ids = _ids(noodle_kb)
+    noodle_kb.con.execute("delete from reachable where object_id = $id", {"id": ids["noodle soup"]})
+    try:
+        adapted = _noodles(noodle_kb)
+    finally:
+        noodle_kb.con.execute("insert into reachable values ($id)", {"id": ids["noodle soup"]})
+    assert adapted.dish.dish.label == "noodle"
+    assert adapted.dish.refused[-1] == f"every dish the kitchen can make is refused: the first, object {ids['noodle']}, is kept"

@@ -268,7 +268,8 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     everything = summarise_types(results)[-1]
     assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 11)
     # Staged on the stove (docs/adapt.md): the fat and aromatics heated first.
-    assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 376
+    # (376 before a reference whose vessel line does not suit the type was refused, issue 44 item 6.)
+    assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 381
     # docs/adapt.md: 89 recipes name an ingredient neither the FOON nor WordNet's food nouns know
     # (the same 89 as the edit design's, tests/test_adapt_recipe1m.py).
     assert sum(1 for a in results if a.missing) == 89

@@ -115,7 +115,7 @@ from foonkb.plan.strategies import (
 )
 from foonkb.query import run_script
 from foonkb.runtime.errors import FoonkbError, InputError
-from foonkb.runtime.resources import query_text
+from foonkb.runtime.resources import query_text, rules_dir
 
 __all__ = [  # this module's own, the records and constants users read, and the summaries
     "ADDED",
@@ -339,16 +339,18 @@ class Adapter:
         refusals = self._refusals(work, offered) if self.design == "skeleton" else {}
         dishes = self.planner.objects(row[1] for rows in offered.values() for row in rows)
         for n, rows in offered.items():
+            # The first dish not refused among those the kitchen can make (or the first of all,
+            # where it can make none); where every one is refused, the first is kept, said so.
             refused: list[str] = []
             chosen = rows[0]
-            for row in rows:
+            for row in [r for r in rows if r[4]] or rows[:1]:
                 why = refusals.get((n, row[1]))
                 if why is None:
                     chosen = row
                     break
                 refused.append(f"{dishes[row[1]].describe()} (object {row[1]}): {why}")
             else:
-                refused.append(f"every dish is refused: the first, object {chosen[1]}, is kept")
+                refused.append(f"every dish the kitchen can make is refused: the first, object {chosen[1]}, is kept")
             _, object_id, matched, matches, reachable, _, candidates, title_kind, _ = chosen
             work[n].dish = DishChoice(
                 object_id, dishes[object_id], matched, tuple(matches), reachable, candidates,
@@ -359,8 +361,36 @@ class Adapter:
                 raise InputError(w.recipe.path, None, f"type {w.recipe.type!r} has no dishes in the knowledge base")
 
     def _refusals(self, work: list[Work], offered: dict[int, list[tuple[Any, ...]]]) -> dict[tuple[int, int], str]:
-        """Why a dish is refused as a recipe's reference, by (recipe number, object id): none yet."""
-        return {}
+        """Why a dish the kitchen can make is refused as a recipe's reference, by (recipe number,
+        object id): its vessel line (:func:`foonkb.adapt.compose.line_vessels`) does not suit the
+        recipe's dish type (queries/adapt/reference_refusals.sql over rules/cook_term.facts). Each
+        recipe's candidates are judged in rank order, up to the first one not refused; only those
+        dishes' trees are planned."""
+        refused: dict[tuple[int, int], str] = {}
+        facts = str(rules_dir().joinpath("cook_term.facts"))
+        pending = {n: 0 for n, rows in offered.items() if rows[0][4]}
+        while pending:
+            asked = {n: offered[n][i] for n, i in pending.items()}
+            trees = self.trees(row[1] for row in asked.values())
+            dishes = self.planner.objects(row[1] for row in asked.values())
+            lines = []
+            for n, row in asked.items():
+                dish = dishes[row[1]]
+                mix, heat = compose.line_vessels(trees[row[1]] or (), dish, self.kitchen.utensils, self.not_food)
+                lines.append({"recipe": n, "object_id": row[1], "type": work[n].recipe.type,
+                              "gather": compose.gather_vessel(mix, heat, dish), "heat": heat[2] if heat is not None else None})
+            found = {
+                (n, object_id): why
+                for n, object_id, why in self.con.execute(
+                    query_text("adapt/reference_refusals.sql"), {"lines": lines, "facts": facts}
+                ).fetchall()
+            }
+            refused.update(found)
+            pending = {
+                n: i + 1 for n, i in pending.items()
+                if (n, asked[n][1]) in found and i + 1 < len(offered[n]) and offered[n][i + 1][4]
+            }
+        return refused
 
     def _find_in_trees(self, work: list[Work], references: dict[int, tuple[Step, ...] | None]) -> None:
         """Each recipe ingredient's match among the labels of its dish's tree; what the tree lacks."""

@@ -39,7 +39,7 @@ the tree is replayed by :func:`foonkb.plan.replay.replay` from the kitchen and w
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Collection, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -500,29 +500,10 @@ class Composer:
         """The vessel line: where the food is combined and heated, and which food enters before the
         heat and which after (see the module documentation)."""
         a = self.adapter
-        not_food = a.not_food
-        mix: tuple[str, int, str, tuple[str, ...], str] | None = None
-        heat: tuple[str, int, str, tuple[str, ...], str] | None = None
-        if reference:
-            carriers, on_line = dish_line(reference, dish, a.kitchen.utensils)
-            for i in on_line:
-                step = reference[i]
-                classes = motion_classes(step.motion)
-                vessels = [v for o in step.outputs if o.key in carriers and is_vessel(v := vessel_of(o, not_food))]
-                if not vessels or not foods(step.inputs, not_food):
-                    continue
-                states = next((o.states for o in step.outputs if o.key in carriers and o.label not in not_food), ())
-                source = f"the reference dish's line ({dish.label})"
-                if "mixing" in classes and mix is None:
-                    mix = (step.motion, step.unit_id, vessels[0], ("mixed",), source)
-                if "heating" in classes and heat is None:
-                    cooked = tuple(s for s in states if s in cook_states("cooked")) or ("cooked",)
-                    heat = (step.motion, step.unit_id, vessels[0], cooked, source)
+        mix, heat = line_vessels(reference, dish, a.kitchen.utensils, a.not_food)
         cooked_type = dish_type.replace("_", " ") in _terms("dish type", "must be cooked")
         needs_heat = cooked_type or any(must_cook(o) for o in entering)
-        mix_vessel = mix[2] if mix is not None else (
-            dish.container if is_vessel(dish.container) else heat[2] if heat is not None else "bowl"
-        )
+        mix_vessel = gather_vessel(mix, heat, dish)
         if needs_heat and heat is None:
             for vessel in (mix_vessel, "pot"):
                 found = self.unit("heating", vessel)
@@ -571,6 +552,43 @@ class Composer:
                     first_heat = heat
                 stage, before = fats + aromatics, others
         return _Plan(mix_vessel, mix, heat, before, after, finish if after and finish != mix_vessel else None, stage, first_heat)
+
+
+LineStep = tuple[str, int, str, tuple[str, ...], str]  # motion, unit id, vessel, states, where from
+
+
+def line_vessels(
+    reference: Sequence[Step], dish: FoonObject, utensils: frozenset[str], not_food: Collection[str]
+) -> tuple[LineStep | None, LineStep | None]:
+    """The reference dish's first mixing step (combine) and first heating step (heat) on its line
+    that have food among their inputs and give it in a vessel: what the skeleton takes of it
+    (:meth:`Composer._skeleton`), and what ``adapt`` judges a reference by (queries/adapt/reference_refusals.sql)."""
+    mix: LineStep | None = None
+    heat: LineStep | None = None
+    if reference:
+        carriers, on_line = dish_line(reference, dish, utensils)
+        for i in on_line:
+            step = reference[i]
+            classes = motion_classes(step.motion)
+            vessels = [v for o in step.outputs if o.key in carriers and is_vessel(v := vessel_of(o, not_food))]
+            if not vessels or not foods(step.inputs, not_food):
+                continue
+            states = next((o.states for o in step.outputs if o.key in carriers and o.label not in not_food), ())
+            source = f"the reference dish's line ({dish.label})"
+            if "mixing" in classes and mix is None:
+                mix = (step.motion, step.unit_id, vessels[0], ("mixed",), source)
+            if "heating" in classes and heat is None:
+                cooked = tuple(s for s in states if s in cook_states("cooked")) or ("cooked",)
+                heat = (step.motion, step.unit_id, vessels[0], cooked, source)
+    return mix, heat
+
+
+def gather_vessel(mix: LineStep | None, heat: LineStep | None, dish: FoonObject) -> str:
+    """Where the skeleton gathers the recipe's food: the line's combine vessel, else the dish's own
+    vessel, else the line's heating vessel, else a bowl."""
+    if mix is not None:
+        return mix[2]
+    return dish.container if is_vessel(dish.container) else heat[2] if heat is not None else "bowl"  # type: ignore[return-value]
 
 
 @dataclass

@@ -233,7 +233,8 @@ class Adaptation:
         dropped or kept, what the cook brings, the verdict (the FOON file's # header)."""
         lines = [f"recipe {self.recipe.id} ({self.recipe.type}), adapted by foonkb ({self.strategy})"]
         if self.dish is not None:
-            named = (f"; the title {self.recipe.title!r} names it ({self.dish.title_match})"
+            named = (f"; the title {self.recipe.title!r} names "
+                     f"{'its category' if self.dish.title_match == 'dish type' else 'it'} ({self.dish.title_match})"
                      if self.recipe.title and self.dish.title_match else "")
             lines.append(f"reference dish: {self.dish.dish.describe()} (object {self.dish.object_id}{named})")
             lines.extend(f"refused as the reference: {why}" for why in self.dish.refused)

@@ -1,8 +1,9 @@
 -- Reference dishes for a recipe: the dishes of its type (recipe_category.json, loaded into
 -- dish_types and dishes), scored by how many of the recipe's ingredients match one of the dish's.
 -- The first row is the choice: a dish the kitchen can make (when there is one), then the one the
--- recipe's title names best (setup.sql's title_match: exact, plural, word; a recipe without a
--- title leaves every dish equal here), then the most ingredients matched, then the stronger
+-- recipe's title names best (setup.sql's title_match: exact, plural, word; then a dish of a
+-- category the title ends with, title_kind 'dish type'; a recipe without a title leaves every
+-- dish equal here), then the most ingredients matched, then the stronger
 -- matches, then the fewest dish ingredients the recipe lacks, then the lowest id. Needs
 -- queries/adapt/setup.sql and `foonkb derive` (reachable).
 -- Parameters: $recipes (list of {recipe: a number, type, title (or null), ingredients: labels}), $threshold, and
@@ -15,9 +16,16 @@ with recipe as (
     select r.recipe, r.type, r.title, r.ingredients
     from (select unnest($recipes::struct(recipe integer, type varchar, title varchar, ingredients varchar[])[]) as r)
 ), dish as (
-    select distinct recipe.recipe, d.object_id, title_match(recipe.title, o.label) as title_kind
-    from recipe join dish_types t on $any_type or label_text(t.type) = label_text(recipe.type)
+    -- The type's dishes, and those of a category the title ends with (setup.sql's
+    -- title_names_type: "Chicken stir-fry" names stir_fry's stir-fried rice for a recipe of type rice).
+    select recipe.recipe, d.object_id,
+           coalesce(any_value(title_match(recipe.title, o.label)),
+                    case when bool_or(title_names_type(recipe.title, t.type) and label_text(t.type) <> label_text(recipe.type))
+                         then 'dish type' end) as title_kind
+    from recipe join dish_types t
+        on $any_type or label_text(t.type) = label_text(recipe.type) or title_names_type(recipe.title, t.type)
     join dishes d using (category_id) join objects o using (object_id)
+    group by recipe.recipe, d.object_id
 ), wanted as (
     select recipe, name as ingredient, label_text(name) as text, label_key(name) as key
     from (select distinct recipe, unnest(ingredients) as name from recipe)
@@ -56,7 +64,8 @@ select s.recipe,
        s.title_kind,
        row_number() over (
            partition by s.recipe
-           order by reachable desc, match_rank(s.title_kind) desc, s.matched desc, s.strength desc, unlisted, s.object_id
+           order by reachable desc, match_rank(s.title_kind) desc, s.title_kind is not null desc, s.matched desc,
+                    s.strength desc, unlisted, s.object_id
        ) as rank
 from scored s left join reachable r on r.object_id = s.object_id left join size on size.object_id = s.object_id
 order by s.recipe, rank;

@@ -53,6 +53,13 @@ create or replace temp macro title_match(title, label) as
     case when nullif(label_text(coalesce(title, '')), '') is not null
          then match_kind(label_text(title), words_key(title), label_text(label), words_key(label), 2.0) end;
 
+-- Whether a recipe's title ends with a dish category's type, word for word ("Chicken stir-fry"
+-- ends with stir_fry, "Egg fried rice" with rice; English names the kind last), so that
+-- category's dishes are candidates too (dish_candidates.sql).
+create or replace temp macro title_names_type(title, type) as
+    coalesce(nullif(words_key(coalesce(title, '')), '') is not null
+             and (words_key(title) = words_key(type) or ends_with(' ' || words_key(title), ' ' || words_key(type))), false);
+
 -- The matches that find an ingredient under its own name: exact or plural (match_kind's first
 -- two); null for any other. A substitute is a label of the same kind of food by WordNet
 -- (queries/adapt/kinship.sql), never one only spelled alike.
