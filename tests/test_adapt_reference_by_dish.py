@@ -290,3 +290,12 @@ def test_every_dish_refused_keeps_the_first_and_says_so(noodle_kb, tmp_path):
         noodle_kb.con.execute("insert into reachable values ($id)", {"id": ids["noodle soup"]})
     assert adapted.dish.dish.label == "noodle"
     assert adapted.dish.refused[-1] == f"every dish the kitchen can make is refused: the first, object {ids['noodle']}, is kept"
+
+
+@pytest.mark.slow  # loads and derives a knowledge base
+def test_one_recipe_under_two_titles_is_adapted_under_each(cake_kb, tmp_path):
+    listed = [{"object": i.object} for i in LISTED]
+    for name, title in (("a.json", "Pancakes"), ("b.json", None), ("c.json", None)):
+        (tmp_path / name).write_text(json.dumps({"id": "r", "type": "cake", "title": title, "ingredients": listed}))
+    adapted = cake_kb.adapt(tmp_path)
+    assert [(a.recipe.title, a.dish.dish.label) for a in adapted] == [("Pancakes", "pancake"), (None, "blueberry muffin")]

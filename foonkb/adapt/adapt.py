@@ -998,9 +998,9 @@ def adapt_recipes(
     """Read every recipe first, then adapt them all. Without ``problems``, a bad file stops the
     run before any work; with it, each bad recipe (unreadable, or of a type no category names) is
     appended there and left out, and the others are adapted. A recipe read twice (the same id,
-    type and ingredients, in two files) is adapted once."""
+    type, title and ingredients, in two files) is adapted once."""
     recipes: list[Recipe] = []
-    seen: set[tuple[str, str, tuple[tuple[str, str | None], ...]]] = set()
+    seen: set[tuple[str, str, str | None, tuple[tuple[str, str | None], ...]]] = set()
     for path in recipe_paths(paths):
         try:
             recipe = read_recipe(path)
@@ -1010,7 +1010,7 @@ def adapt_recipes(
                 raise
             problems.append(error)
             continue
-        key = (recipe.id, recipe.type, tuple((i.object, i.state) for i in recipe.ingredients))
+        key = (recipe.id, recipe.type, recipe.title, tuple((i.object, i.state) for i in recipe.ingredients))
         if key not in seen:
             seen.add(key)
             recipes.append(recipe)
