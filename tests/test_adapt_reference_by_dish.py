@@ -97,6 +97,9 @@ def test_the_title_chooses_the_reference_before_the_ingredients(cake_kb, design)
     assert header.endswith(f"(object {titled.dish.object_id}; the title 'Pancakes' names it (plural))")
     data = titled.to_json()
     assert data["title"] == "Pancakes" and data["dish"]["title_match"] == "plural"
+    # The same last word, the kind English names last: "Lemon muffins" names the blueberry muffin (head).
+    lemon = _adapt(cake_kb, "Lemon muffins", design)
+    assert (lemon.dish.dish.label, lemon.dish.title_match) == ("blueberry muffin", "head")
     # A title naming no dish leaves the ingredients to choose, as without one.
     assert _adapt(cake_kb, "Sunday treat", design).dish.dish.label == "blueberry muffin"
     # A word of the title is enough: the muffin's label is whole words of it.
@@ -113,9 +116,9 @@ def test_the_title_matches_as_labels_are_matched(cake_kb):
     rows = cake_kb.con.execute(
         "select title_match(t, l) from (values ('Pancakes', 'pancake'), ('pancake', 'Pancake'), ('Pancakes', 'pancake batter'),"
         " ('Spinach and cheese omelettes', 'omelette'), ('Banana smoothie', 'smoothie'), ('Pancakes', 'crepe'),"
-        " (null, 'pancake'), ('', 'pancake')) v(t, l)"
+        " (null, 'pancake'), ('', 'pancake'), ('Bread pudding', 'banana pudding'), ('Egg fried rice', 'garlic rice')) v(t, l)"
     ).fetchall()
-    assert [r[0] for r in rows] == ["plural", "exact", "word", "word", "word", None, None, None]
+    assert [r[0] for r in rows] == ["plural", "exact", "word", "word", "word", None, None, None, "head", "head"]
 
 
 def test_a_title_is_read_and_its_spaces_made_one(tmp_path):

@@ -47,11 +47,14 @@ create or replace temp macro words_key(x) as
 
 -- How a recipe's title names a dish's label, as labels are matched but never by similarity alone:
 -- exact, plural (pancakes, pancake) or word (one is whole words of the other: banana smoothie,
--- smoothie; pancakes, pancake batter); null for no title or no match. dish_candidates.sql
+-- smoothie; pancakes, pancake batter); else head, the same last word, the kind English names
+-- last (bread pudding, banana pudding); null for no title or no match. dish_candidates.sql
 -- chooses the reference by it first, then by the ingredients.
 create or replace temp macro title_match(title, label) as
     case when nullif(label_text(coalesce(title, '')), '') is not null
-         then match_kind(label_text(title), words_key(title), label_text(label), words_key(label), 2.0) end;
+         then coalesce(match_kind(label_text(title), words_key(title), label_text(label), words_key(label), 2.0),
+                       case when string_split(words_key(title), ' ')[-1] = string_split(words_key(label), ' ')[-1]
+                            then 'head' end) end;
 
 -- Whether a recipe's title ends with a dish category's type, word for word ("Chicken stir-fry"
 -- ends with stir_fry, "Egg fried rice" with rice; English names the kind last), so that
@@ -69,7 +72,7 @@ create or replace temp macro own_name_kind(a_text, a_key, b_text, b_key) as
         when a_key = b_key or a_text || 's' = b_text or b_text || 's' = a_text then 'plural'
     end;
 
--- A kind as a number to sort by (7: exact ... 1: sibling, 0: no match); 'compound' is an object
+-- A kind as a number to sort by (7: exact ... 1: sibling, 0: no match); 'head' is title_match's; 'compound' is an object
 -- and state read together as one label (fish, sauce: fish sauce), which ingredient_nodes.sql
 -- finds; same (one food, hand-listed), named (its own name and a form word: cocoa powder),
 -- synonym, kind and sibling are kinship.sql's; word and similar are match_kind's string measures,
@@ -77,7 +80,7 @@ create or replace temp macro own_name_kind(a_text, a_key, b_text, b_key) as
 create or replace temp macro match_rank(kind) as
     case kind when 'exact' then 7 when 'compound' then 6 when 'plural' then 5 when 'same' then 5
               when 'named' then 4.5 when 'synonym' then 4
-              when 'kind' then 3 when 'word' then 2 when 'sibling' then 1 when 'similar' then 1 else 0 end;
+              when 'kind' then 3 when 'word' then 2 when 'head' then 1.5 when 'sibling' then 1 when 'similar' then 1 else 0 end;
 
 -- Every label and ingredient name of the knowledge base with its text and key, computed once.
 create or replace temp table label_forms as
