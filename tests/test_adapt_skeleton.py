@@ -9,6 +9,7 @@ from __future__ import annotations
 import itertools
 import json
 import re
+from collections import Counter
 from pathlib import Path
 
 import pytest
@@ -270,6 +271,11 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     # Staged on the stove (docs/adapt.md): the fat and aromatics heated first.
     # (376 before a reference whose vessel line does not suit the type was refused, issue 44 item 6.)
     assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 381
+    # docs/adapt.md, item 1: the 48 references refused for their vessel line, by (the choice before, now).
+    changed = Counter(
+        (int(re.search(r"\(object (\d+)\)", a.dish.refused[0]).group(1)), a.dish.object_id) for a in results if a.dish.refused
+    )
+    assert changed == {(326, 2137): 20, (1562, 1765): 17, (2019, 2137): 5, (2628, 291): 3, (1086, 3427): 2, (2615, 2088): 1}
     # docs/adapt.md: 89 recipes name an ingredient neither the FOON nor WordNet's food nouns know
     # (the same 89 as the edit design's, tests/test_adapt_recipe1m.py).
     assert sum(1 for a in results if a.missing) == 89
