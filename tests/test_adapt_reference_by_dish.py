@@ -302,3 +302,43 @@ def test_one_recipe_under_two_titles_is_adapted_under_each(cake_kb, tmp_path):
         (tmp_path / name).write_text(json.dumps({"id": "r", "type": "cake", "title": title, "ingredients": listed}))
     adapted = cake_kb.adapt(tmp_path)
     assert [(a.recipe.title, a.dish.dish.label) for a in adapted] == [("Pancakes", "pancake"), (None, "blueberry muffin")]
+
+
+# ---- the ten new recipes on the universal FOON 2022 (docs/adapt.md, item 1) -----------------------
+
+
+@pytest.mark.slow  # loads the universal FOON
+def test_the_new_recipes_references_by_title_on_the_universal_foon(tmp_path):
+    from conftest import FOON, REPO, need_shared
+    from foonkb.loader.recipes import recipe_paths
+
+    need_shared()
+    recipes = [read_recipe(p) for p in recipe_paths([REPO / "data" / "new-recipes"])]
+    pudding = tmp_path / "00656fecaf.json"
+    given = json.loads((FOON / "recipe1m" / "bread" / "00656fecaf.json").read_text())
+    pudding.write_text(json.dumps({**given, "title": "Bread pudding"}))
+    with foonkb.connect(tmp_path / "u22.duckdb") as kb:
+        kb.load(FOON / "universal-2022")
+        kb.derive()
+        adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con))
+        results = {a.recipe.id: a for a in adapter.adapt_many([*recipes, read_recipe(pudding)])}
+    chosen = {r: (a.dish.dish.label, a.dish.title_match) for r, a in results.items()}
+    assert chosen == {
+        "banana_smoothie": ("smoothie", "word"),
+        "chicken_stirfry": ("stir-fried rice", "dish type"),
+        "chocolate_cake": ("chocolate cake", "exact"),
+        "egg_fried_rice": ("garlic rice", "head"),
+        "garlic_bread": ("garlic bread", "exact"),
+        "greek_salad": ("greek salad", "exact"),
+        "pancakes": ("pancake batter", "word"),
+        "spaghetti_bolognese": ("raman", None),
+        "spinach_cheese_omelette": ("omelette", "word"),
+        "tomato_soup": ("tomato soup", "exact"),
+        "00656fecaf": ("buckeye candy", "dish type"),
+    }
+    assert [why.split(": ", 1)[0] for why in results["spaghetti_bolognese"].dish.refused] == [
+        "noodle (cooked) containing {salt, olive oil} in [plate] (object 2019)",
+        "egg noodle (uncooked) containing {egg, salt, milk, flour} in [cutting board] (object 326)",
+    ]
+    assert results["pancakes"].dish.refused[0].startswith("cranberry-walnut pancake containing")
+    assert all(a.replays and a.covers for a in results.values())
