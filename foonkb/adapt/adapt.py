@@ -368,17 +368,21 @@ class Adapter:
         dishes' trees are planned."""
         refused: dict[tuple[int, int], str] = {}
         facts = str(rules_dir().joinpath("cook_term.facts"))
+        vessels: dict[int, tuple[str, str | None]] = {}  # object id -> (gather, heat): many recipes share a dish
         pending = {n: 0 for n, rows in offered.items() if rows[0][4]}
         while pending:
             asked = {n: offered[n][i] for n, i in pending.items()}
-            trees = self.trees(row[1] for row in asked.values())
-            dishes = self.planner.objects(row[1] for row in asked.values())
-            lines = []
-            for n, row in asked.items():
-                dish = dishes[row[1]]
-                mix, heat = compose.line_vessels(trees[row[1]] or (), dish, self.kitchen.utensils, self.not_food)
-                lines.append({"recipe": n, "object_id": row[1], "type": work[n].recipe.type,
-                              "gather": compose.gather_vessel(mix, heat, dish), "heat": heat[2] if heat is not None else None})
+            new = sorted({row[1] for row in asked.values()} - set(vessels))
+            trees = self.trees(new)
+            dishes = self.planner.objects(new)
+            for object_id in new:
+                mix, heat = compose.line_vessels(trees[object_id] or (), dishes[object_id], self.kitchen.utensils, self.not_food)
+                vessels[object_id] = (compose.gather_vessel(mix, heat, dishes[object_id]), heat[2] if heat is not None else None)
+            lines = [
+                {"recipe": n, "object_id": row[1], "type": work[n].recipe.type,
+                 "gather": vessels[row[1]][0], "heat": vessels[row[1]][1]}
+                for n, row in asked.items()
+            ]
             found = {
                 (n, object_id): why
                 for n, object_id, why in self.con.execute(
