@@ -5,10 +5,14 @@ task tree retrieval, Sakib et al. 2022), read by :mod:`foonkb.loader.recipes`. T
 query or a plain function:
 
 1. **Reference dish** (``queries/adapt/dish_candidates.sql``): among the dishes of the recipe's
-   type (``dishes``, from ``recipe_category.json``), the one whose ingredients match the most
-   recipe ingredients; labels match exactly, as plurals, by last words (flour, wheat flour) or by
+   type (``dishes``, from ``recipe_category.json``), the one the recipe's title names (exact,
+   plural, word, head: ``title_match``), then the one whose ingredients match the most recipe
+   ingredients; labels match exactly, as plurals, by last words (flour, wheat flour) or by
    Jaro-Winkler similarity (``queries/adapt/setup.sql``). Every match is reported. When the
    kitchen can make none of the type's dishes, the best dish of any type it can make (``other_type``).
+   The skeleton design passes over a dish whose vessel line does not suit the dish type
+   (``queries/adapt/reference_refusals.sql``: a cooked dish gathered on a plate, a noodle dish
+   heated in no stove vessel), with why (``DishChoice.refused``).
 2. **Its tree**: planned like any goal (:mod:`foonkb.plan.planner`, by default ``fewest-units``).
 3. **Mapping**: each recipe ingredient is found in the tree (``label_matches.sql``), in the listed
    state or not; else the object of the knowledge base that stands for it
