@@ -35,7 +35,6 @@ from foonkb.derive.kb_datalog import (
 from foonkb.loader.facts import FACT_RELATIONS, export_facts, fact_query
 from foonkb.loader.store import refuse_unowned
 from foonkb.plan.planner import CHOICE_TABLES, store_choices
-from foonkb.query import run_script
 from foonkb.runtime.database import (
     expected_columns,
     open_database,
@@ -263,8 +262,9 @@ def _derive_into(
         say("the planner's choices for every strategy")
         store_choices(con)
         say("the cook's classes (rules/cook_term.facts)")
-        run_script(con, [("queries/derive/cook_classes.sql", query_text("derive/cook_classes.sql"))],
-                   {"facts": str(rules_dir().joinpath("cook_term.facts"))})
+        facts = {"facts": str(rules_dir().joinpath("cook_term.facts"))}
+        for statement in con.extract_statements(query_text("derive/cook_classes.sql")):
+            con.execute(statement, {k: v for k, v in facts.items() if k in statement.named_parameters})
         mark_outputs_stale(con)  # a user's `datalog --db` outputs may have read the old tables
         # Every table derive stored, the choice tables included: a load drops exactly these.
         choices = {t: con.execute(f'select count(*) from "{t}"').fetchall()[0][0] for t in (*CHOICE_TABLES, *COOK_TABLES)}
