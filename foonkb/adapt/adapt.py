@@ -5,10 +5,14 @@ task tree retrieval, Sakib et al. 2022), read by :mod:`foonkb.loader.recipes`. T
 query or a plain function:
 
 1. **Reference dish** (``queries/adapt/dish_candidates.sql``): among the dishes of the recipe's
-   type (``dishes``, from ``recipe_category.json``), the one whose ingredients match the most
-   recipe ingredients; labels match exactly, as plurals, by last words (flour, wheat flour) or by
+   type (``dishes``, from ``recipe_category.json``), the one the recipe's title names (exact,
+   plural, word, head: ``title_match``), then the one whose ingredients match the most recipe
+   ingredients; labels match exactly, as plurals, by last words (flour, wheat flour) or by
    Jaro-Winkler similarity (``queries/adapt/setup.sql``). Every match is reported. When the
    kitchen can make none of the type's dishes, the best dish of any type it can make (``other_type``).
+   The skeleton design passes over a dish whose vessel line does not suit the dish type
+   (``queries/adapt/reference_refusals.sql``: a cooked dish gathered on a plate, a noodle dish
+   heated in no stove vessel), with why (``DishChoice.refused``).
 2. **Its tree**: planned like any goal (:mod:`foonkb.plan.planner`, by default ``fewest-units``).
 3. **Mapping**: each recipe ingredient is found in the tree (``label_matches.sql``), in the listed
    state or not; else the object of the knowledge base that stands for it
@@ -115,7 +119,7 @@ from foonkb.plan.strategies import (
 )
 from foonkb.query import run_script
 from foonkb.runtime.errors import FoonkbError, InputError
-from foonkb.runtime.resources import query_text
+from foonkb.runtime.resources import query_text, rules_dir
 
 __all__ = [  # this module's own, the records and constants users read, and the summaries
     "ADDED",
@@ -308,31 +312,93 @@ class Adapter:
     # ---- the stages ----------------------------------------------------------------------
 
     def _choose_dishes(self, work: list[Work]) -> None:
-        def scored(numbers: Iterable[int], any_type: bool) -> list[tuple[Any, ...]]:
+        """Each recipe's reference dish (queries/adapt/dish_candidates.sql): of its type's dishes,
+        one the kitchen can make, the one its title names best, then the most ingredients matched;
+        in the skeleton design, the next where the vessel-line rules refuse one (:meth:`_refusals`)."""
+
+        def scored(numbers: Iterable[int], any_type: bool) -> dict[int, list[tuple[Any, ...]]]:
             recipes = [
-                {"recipe": n, "type": work[n].recipe.type, "ingredients": [work[n].named[id(i)][0] for i in work[n].wanted]}
+                {"recipe": n, "type": work[n].recipe.type, "title": work[n].recipe.title,
+                 "ingredients": [work[n].named[id(i)][0] for i in work[n].wanted]}
                 for n in numbers
             ]
-            if not recipes:
-                return []
-            return self.con.execute(
-                query_text("adapt/dish_candidates.sql"),
-                {"recipes": recipes, "threshold": self.threshold, "any_type": any_type},
-            ).fetchall()
+            ranked: dict[int, list[tuple[Any, ...]]] = {}
+            if recipes:
+                for row in self.con.execute(
+                    query_text("adapt/dish_candidates.sql"),
+                    {"recipes": recipes, "threshold": self.threshold, "any_type": any_type},
+                ).fetchall():
+                    ranked.setdefault(row[0], []).append(row)
+            return ranked
 
-        rows = scored(range(len(work)), False)
+        ranked = scored(range(len(work)), False)
         # A type none of whose dishes the kitchen can make: the dish of any type it can make that
-        # matches the most ingredients (one at least) is the reference, and the output says so.
-        wider = {row[0]: row for row in scored([row[0] for row in rows if not row[4]], True) if row[4] and row[2] > 0}
-        dishes = self.planner.objects([row[1] for row in rows] + [row[1] for row in wider.values()])
-        for row in rows:
-            n, object_id, matched, matches, reachable, _, candidates = wider.get(row[0], row)
+        # matches the most ingredients (one at least) or that the title names is the reference,
+        # and the output says so.
+        wider = {
+            n: rows for n, rows in scored([n for n, rows in ranked.items() if not rows[0][4]], True).items()
+            if rows[0][4] and (rows[0][2] > 0 or rows[0][7] is not None)
+        }
+        offered = {n: wider.get(n, rows) for n, rows in ranked.items()}
+        refusals = self._refusals(work, offered) if self.design == "skeleton" else {}
+        dishes = self.planner.objects(row[1] for rows in offered.values() for row in rows)
+        for n, rows in offered.items():
+            # The first dish not refused among those the kitchen can make (or the first of all,
+            # where it can make none); where every one is refused, the first is kept, said so.
+            refused: list[str] = []
+            chosen = rows[0]
+            for row in [r for r in rows if r[4]] or rows[:1]:
+                why = refusals.get((n, row[1]))
+                if why is None:
+                    chosen = row
+                    break
+                refused.append(f"{dishes[row[1]].describe()} (object {row[1]}): {why}")
+            else:
+                refused.append(f"every dish the kitchen can make is refused: the first, object {chosen[1]}, is kept")
+            _, object_id, matched, matches, reachable, _, candidates, title_kind, _ = chosen
             work[n].dish = DishChoice(
-                object_id, dishes[object_id], matched, tuple(matches), reachable, candidates, other_type=row[0] in wider
+                object_id, dishes[object_id], matched, tuple(matches), reachable, candidates,
+                other_type=n in wider, title_match=title_kind, refused=tuple(refused),
             )
         for w in work:
             if w.dish is None:
                 raise InputError(w.recipe.path, None, f"type {w.recipe.type!r} has no dishes in the knowledge base")
+
+    def _refusals(self, work: list[Work], offered: dict[int, list[tuple[Any, ...]]]) -> dict[tuple[int, int], str]:
+        """Why a dish the kitchen can make is refused as a recipe's reference, by (recipe number,
+        object id): its vessel line (:func:`foonkb.adapt.compose.line_vessels`) does not suit the
+        recipe's dish type (queries/adapt/reference_refusals.sql over rules/cook_term.facts). Each
+        recipe's candidates are judged in rank order, up to the first one not refused; only those
+        dishes' trees are planned."""
+        refused: dict[tuple[int, int], str] = {}
+        facts = str(rules_dir().joinpath("cook_term.facts"))
+        vessels: dict[int, tuple[str, str | None]] = {}  # object id -> (gather, heat): many recipes share a dish
+        pending = {n: 0 for n, rows in offered.items() if rows[0][4]}
+        while pending:
+            asked = {n: offered[n][i] for n, i in pending.items()}
+            new = sorted({row[1] for row in asked.values()} - set(vessels))
+            trees = self.trees(new)
+            dishes = self.planner.objects(new)
+            for object_id in new:
+                mix, heat = compose.line_vessels(trees[object_id] or (), dishes[object_id], self.kitchen.utensils, self.not_food)
+                vessels[object_id] = (compose.gather_vessel(mix, heat, dishes[object_id]), heat[2] if heat is not None else None)
+            lines = [
+                {"recipe": n, "object_id": row[1], "type": work[n].recipe.type,
+                 "gather": vessels[row[1]][0], "heat": vessels[row[1]][1]}
+                for n, row in asked.items()
+            ]
+            found = {
+                (n, object_id): why
+                for n, object_id, why in self.con.execute(
+                    query_text("adapt/reference_refusals.sql"), {"lines": lines, "facts": facts}
+                ).fetchall()
+            }
+            refused.update(found)
+            pending = {
+                n: i + 1 for n, i in pending.items()
+                if (n, asked[n][1]) in found and i + 1 < len(offered[n]) and offered[n][i + 1][4]
+            }
+        return refused
 
     def _find_in_trees(self, work: list[Work], references: dict[int, tuple[Step, ...] | None]) -> None:
         """Each recipe ingredient's match among the labels of its dish's tree; what the tree lacks."""
@@ -946,9 +1012,9 @@ def adapt_recipes(
     """Read every recipe first, then adapt them all. Without ``problems``, a bad file stops the
     run before any work; with it, each bad recipe (unreadable, or of a type no category names) is
     appended there and left out, and the others are adapted. A recipe read twice (the same id,
-    type and ingredients, in two files) is adapted once."""
+    type, title and ingredients, in two files) is adapted once."""
     recipes: list[Recipe] = []
-    seen: set[tuple[str, str, tuple[tuple[str, str | None], ...]]] = set()
+    seen: set[tuple[str, str, str | None, tuple[tuple[str, str | None], ...]]] = set()
     for path in recipe_paths(paths):
         try:
             recipe = read_recipe(path)
@@ -958,7 +1024,7 @@ def adapt_recipes(
                 raise
             problems.append(error)
             continue
-        key = (recipe.id, recipe.type, tuple((i.object, i.state) for i in recipe.ingredients))
+        key = (recipe.id, recipe.type, recipe.title, tuple((i.object, i.state) for i in recipe.ingredients))
         if key not in seen:
             seen.add(key)
             recipes.append(recipe)
