@@ -313,7 +313,7 @@ def test_the_new_recipes_references_by_title_on_the_universal_foon(tmp_path):
     from foonkb.loader.recipes import recipe_paths
 
     need_shared()
-    recipes = [read_recipe(p) for p in recipe_paths([REPO / "data" / "new-recipes"])]
+    recipes = [read_recipe(p) for p in recipe_paths([REPO / "bench" / "new-recipes"])]
     pudding = tmp_path / "00656fecaf.json"
     given = json.loads((FOON / "recipe1m" / "bread" / "00656fecaf.json").read_text())
     pudding.write_text(json.dumps({**given, "title": "Bread pudding"}))
