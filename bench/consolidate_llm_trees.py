@@ -194,7 +194,14 @@ def main() -> None:
     print(f"candidate steps dropped for a motion the KB does not know: {sum('knows no motion' in w for w in drops)}, "
           f"for a state change it never saw: {sum('never seen' in w for w in drops)}, "
           f"for nothing it takes in at hand: {sum('nothing it takes in' in w for w in drops)}, "
-          f"repeating an earlier step: {sum('it repeats step' in w for w in drops)}")
+          f"repeating an earlier step: {sum('it repeats step' in w for w in drops)}, "
+          f"changing nothing: {sum('it changes nothing' in w for w in drops)}")
+    proven = [r for r in results if r.optimal]
+    left = [x for r in passing for x in r.repairs if x.what.startswith("leaves out step")]
+    chose = [x for r in passing for x in r.repairs if x.what.startswith("chooses ")]
+    print(f"proven optimal (rules/consolidate_optimal.lp): {len(proven)} of {len(results)}; the solver's tree differs "
+          f"from the greedy one in {sum(any(x.what.startswith(('leaves out', 'chooses ')) for x in r.repairs) for r in passing)}: "
+          f"{len(chose)} step(s) chosen from other trees, {len(left)} greedy step(s) left out")
     served = [x for r in passing for x in r.repairs if x.what.startswith("serves ")]
     print(f"dishes served into the vessel a candidate's dish is in and the instructions name: {len(served)}"
           + "".join(f"; {x.what.split(': ')[0]}" for x in served))

@@ -405,8 +405,8 @@ class KnowledgeBase:
                     max_bridge_steps: int = DEFAULT_MAX_ADDED_STEPS):  # type: ignore[no-untyped-def]
         """One task tree for ``recipe`` from candidate trees a language model wrote (``foonkb
         consolidate``): a :class:`foonkb.llm.consolidate.Consolidation` (``.steps``, each with its
-        ``.source``; ``.merges``, ``.repairs``, ``.passes``, ``.to_json()``). Greedy, not proven
-        best. On a derived knowledge base a gap no candidate covers is bridged with the FOON's own
+        ``.source``; ``.merges``, ``.repairs``, ``.passes``, ``.optimal``, ``.to_json()``). Built
+        greedily, then each needed object's producer chosen and proven best by clingo. On a derived knowledge base a gap no candidate covers is bridged with the FOON's own
         tree for the object when it has at most ``max_bridge_steps`` steps. The merges stay as the
         temporary table ``consolidate_merges`` for SQL."""
         from foonkb.llm.consolidate import Consolidator

@@ -4,7 +4,8 @@ tree already serves the dish into that vessel.
 `38f48cbd66`'s candidate 1 pours the smoothie into a glass, then pours milk into the blender once
 more; its dish is in the blender, and the other candidates' dish is in a glass. Consolidate used
 to add a last step pouring the blender into a glass a second time; the step that already did it
-is now made the last step instead.
+is now made the last step instead. Here candidate 1's pour once more changes nothing (it takes in
+what it makes), so it is dropped as a no-op and the serving step is the last already.
 """
 
 from __future__ import annotations
@@ -104,14 +105,13 @@ def test_the_dish_already_poured_into_the_glass_is_not_poured_again(kb, tmp_path
     result = kb.consolidate(recipe, *paths)
     assert result.passes
     assert result.backbone == 1
+    # candidate 1's last pour changes nothing (it makes what it takes in): it is dropped, and
+    # the step that serves the dish into the glass is the last already
     assert [(s.motion, [o.describe() for o in s.outputs]) for s in result.steps] == [
         ("slice", ["tomato (sliced)", "knife"]),
         ("pick-and-place", ["bowl containing {tomato}", "tomato (sliced) in [bowl]"]),
-        ("pour", ["bowl containing {tomato}", "tomato (sliced) in [bowl]"]),
         ("pour", ["glass containing {tomato}", "tomato (sliced) in [glass]"]),
     ]
     assert result.goal.describe() == "glass containing {tomato}"
-    assert [r.text() for r in result.repairs if "serv" in r.what] == [
-        ("step 4: makes the step serving glass containing {tomato} the last: the dish of candidate(s) 2 is in glass, "
-         "and instruction 3 says so; the step already serves the dish into glass, so none is added"),
-    ]
+    assert [r.text() for r in result.repairs] == [
+        "drops step 4 of candidate 1 (pour): it changes nothing: it makes what it takes in"]

@@ -12,7 +12,7 @@ writes several candidate trees for a recipe; none holds together alone. This sta
    ``consolidate_merges``.
 3. **Merges** them into one network: a unit is its motion and the normalised labels of its inputs
    and outputs, and its agreement is how many candidates have it.
-4. **Retrieves** a tree, greedily (not proven best under any objective): each candidate in turn is
+4. **Retrieves** a tree, greedily: each candidate in turn is
    the backbone, replayed forward from the kitchen and what the cook brings (a single food the
    recipe lists, as ``check`` allows); an input nothing made is first sought among the network's
    units (the one most candidates agree on, then the cheapest motion) whose inputs are at hand, else
@@ -24,6 +24,11 @@ writes several candidate trees for a recipe; none holds together alone. This sta
    undone, and the tree is rebuilt, until ``check`` passes or nothing more can be repaired. Of the
    backbones' trees, the one that passes and replays with the fewest repairs, the most steps from
    the candidates, the most agreement and the cheapest motions is kept.
+
+5. **Proves** the choice (:mod:`foonkb.llm.optimise`, ``rules/consolidate_optimal.lp``): of the
+   steps of every tree built that check found no defect in, the solver chooses the one that makes
+   each object the greedy tree needs, best under :data:`foonkb.llm.optimise.OBJECTIVE`, and says
+   whether it proved it (``optimal``).
 
 On a derived knowledge base, an input no candidate makes is first bridged with the FOON's own
 units: the planner's tree for that very object from the kitchen, when it has at most
@@ -58,6 +63,13 @@ from foonkb.llm.check import (
     processed_states,
     read_candidate,
 )
+from foonkb.llm.optimise import (
+    DEFAULT_TIME_LIMIT,
+    OBJECTIVE,
+    PoolStep,
+    choose,
+    facts_text,
+)
 from foonkb.llm.order import (
     Instructions,
     best_line,
@@ -83,7 +95,8 @@ from foonkb.runtime.resources import query_text
 
 ROUNDS = 6  # check, repair, rebuild: at most this many times per backbone
 MERGE_COLUMNS = [("recipe", "VARCHAR"), ("label", "VARCHAR"), ("name", "VARCHAR"), ("state", "VARCHAR"), ("reason", "VARCHAR")]
-METHOD = "greedy: each candidate as the backbone, repaired forward; not proven best"
+METHOD = ("greedy: each candidate as the backbone, repaired forward; then the solver chooses, of every step the "
+          "trees built have without a defect, the one that makes each needed object (rules/consolidate_optimal.lp)")
 
 
 # ---- what a consolidation is ---------------------------------------------------------------------
@@ -200,6 +213,8 @@ class Consolidation:
     backbone_steps: int = 0  # steps of the backbone candidate as written
     instructions: Instructions | None = None  # the recipe's instructions, which order the steps
     out_of_order_before: int = 0  # pairs of steps against the instructions' order before ordering
+    optimal: bool = False  # the solver proved the tree best under OBJECTIVE
+    proof: str = ""  # what the solver did: proven optimal, out of time, or why the greedy tree is kept
 
     @property
     def out_of_order(self) -> int:
@@ -300,6 +315,8 @@ class Consolidation:
         lines.extend(f"candidate {n}: {p}" for n, p in enumerate(self.candidates, start=1))
         lines.extend(f"refused: {r}" for r in self.refused)
         lines.append(f"retrieval: {METHOD}")
+        lines.append(f"objective: {OBJECTIVE}")
+        lines.append(f"optimal: {'yes' if self.optimal else 'no'}: {self.proof}")
         if self.instructions is not None:
             lines.append(f"order: the recipe's instructions ({self.instructions.path}), where the steps allow")
         if self.backbone is not None:
@@ -371,7 +388,9 @@ class Consolidation:
             "path": self.recipe.path,
             "strategy": "consolidate",
             "method": METHOD,
-            "optimal": False,
+            "optimal": self.optimal,
+            "objective": OBJECTIVE,
+            "proof": self.proof,
             "candidates": [{"candidate": n, "path": p} for n, p in enumerate(self.candidates, start=1)],
             "refused": list(self.refused),
             "instructions": None if self.instructions is None else self.instructions.path,
@@ -477,10 +496,11 @@ class Consolidator:
     """Consolidates candidate trees against one knowledge base (its connection may be read-only)."""
 
     def __init__(self, con: duckdb.DuckDBPyConnection, motion_cost: str | Path | None = None,
-                 max_bridge_steps: int = DEFAULT_MAX_ADDED_STEPS) -> None:
+                 max_bridge_steps: int = DEFAULT_MAX_ADDED_STEPS, time_limit: float = DEFAULT_TIME_LIMIT) -> None:
         from foonkb.plan.planner import Planner
 
         self.con = con
+        self.time_limit = time_limit  # seconds the solver may take per recipe
         self.max_bridge_steps = max_bridge_steps
         try:  # bridging plans with the FOON's units: only on a derived knowledge base
             self.planner: Planner | None = Planner(con) if max_bridge_steps > 0 else None
@@ -555,7 +575,30 @@ class Consolidator:
         for build in builds:
             kitchen = self._kitchen(build)
             build.replay = replay(self._occurrences(build), kitchen, build.goal) if build.steps else None
-        return [self._choose(case, [b for b in builds if b.case is case]) for case in cases]
+        bests = {id(case): self._best([b for b in builds if b.case is case]) for case in cases}
+        proofs: dict[int, tuple[_Build | None, bool, str]] = {}
+        trials: list[tuple[_Case, _Build, bool, str]] = []
+        for case in cases:
+            best = bests[id(case)]
+            if best is None or not _passes(best):
+                proofs[id(case)] = (best, False, "no tree built passes check and replays: there is nothing to prove")
+                continue
+            tried, proven, note = self._optimise(case, best, [b for b in builds if b.case is case])
+            if tried is None:
+                proofs[id(case)] = (best, proven, note)
+            else:
+                trials.append((case, tried, proven, note))
+        checks = check_candidates(self.con, [Candidate(b.name, tuple(self._occurrences(b)), b.case.recipe) for _, b, _, _ in trials],
+                                  hints=False, same_kb=True, kb_ids=self._kb_ids) if trials else []
+        for (case, tried, proven, note), result in zip(trials, checks):
+            tried.check = result
+            tried.replay = replay(self._occurrences(tried), self._kitchen(tried), tried.goal)
+            if _passes(tried):
+                proofs[id(case)] = (tried, proven, note)
+            else:  # the solver's tree does not hold together where the rules above see more: the greedy one stays
+                proofs[id(case)] = (bests[id(case)], False, (f"the solver's tree does not pass check ({len(result.defects)} "
+                                    "defect(s)), so the greedy tree is kept, not proven best"))
+        return [self._choose(case, *proofs[id(case)]) for case in cases]
 
     def _read(self, recipe: str | Path, paths: Sequence[str | Path], skip_unreadable: bool) -> _Case:
         started = time.perf_counter()
@@ -876,6 +919,12 @@ class Consolidator:
             inputs = list(dict.fromkeys(inputs))
             outputs = list(dict.fromkeys(outputs))
             made = {o.key for o in outputs if not o.is_bare_tool}
+            # a no-op (out what went in) by a motion the knowledge base knows (else check drops it for its motion)
+            if made and made == {o.key for o in inputs if not o.is_bare_tool} and unit.motion in self.motions:
+                del build.repairs[mark:]
+                build.repairs.append(Repair(None, f"drops step {unit.origin.step} of candidate {unit.origin.candidate} ({unit.motion})",
+                                            "it changes nothing: it makes what it takes in"))
+                continue
             repeated = next((n for n, s in enumerate(build.steps, start=1) if s.motion == unit.motion and made and
                              made == {o.key for o in s.outputs if not o.is_bare_tool}), None)
             if repeated is not None and (unit is not last or repeated == len(build.steps)):
@@ -1074,26 +1123,113 @@ class Consolidator:
                     asked = True
         return asked
 
-    def _choose(self, case: _Case, builds: list[_Build]) -> Consolidation:
+    def _best(self, builds: list[_Build]) -> _Build | None:
+        """The greedy choice among the backbones' trees (see the module documentation)."""
         def score(b: _Build) -> tuple[object, ...]:
-            ok = b.replay is not None and b.replay.ok and b.goal is not None and b.check is not None and b.check.ok
             share = sum(s.from_candidates for s in b.steps) / len(b.steps) if b.steps else 0.0
             agreement = sum(len(s.candidates) for s in b.steps)
             cost = sum(self.cost.get(s.motion, 1.0) for s in b.steps)
-            return (not ok, len(b.check.defects) if b.check else 99, len(b.repairs) + len(b.drop), -share, -agreement, cost, b.backbone)
+            return (not _passes(b), len(b.check.defects) if b.check else 99, len(b.repairs) + len(b.drop), -share, -agreement,
+                    cost, b.backbone)
 
+        return min(builds, key=score) if builds else None
+
+    def _optimise(self, case: _Case, best: _Build, builds: list[_Build]) -> tuple[_Build | None, bool, str]:
+        """The solver's choice (``foonkb/llm/optimise.py``): of the pool (the greedy tree's steps,
+        then every step of the other trees built that check found no defect in), the step that
+        makes each object the tree needs. Gives the new tree (None: the greedy tree is the
+        solver's too), whether it is proven best, and what the solver said."""
+        pool: list[PoolStep] = []
+        where: list[tuple[_Build, int]] = []
+        seen: set[tuple[object, ...]] = set()
+        for build in [best, *(b for b in builds if b is not best and b.check is not None)]:
+            flawed = {d.step for d in build.check.defects} if build.check is not None else set()
+            for i, step in enumerate(build.steps):
+                key = (step.motion, tuple(o.key for o in step.inputs), tuple(o.key for o in step.outputs))
+                if key in seen or (i + 1) in flawed:
+                    continue
+                seen.add(key)
+                pool.append(PoolStep(step.motion, step.inputs, step.outputs, step.candidates, build is best))
+                where.append((build, i))
+        cook = CookBrings.for_recipe(case.recipe, self._processed, self._forms, self._known)
+        brought = {k for b in builds for k in b.brought}
+
+        def given(obj: FoonObject) -> bool:
+            return obj.key in self.kitchen.keys or obj.key in brought or cook.brings(obj)
+
+        assert best.goal is not None
+        listed = [i.object for i in case.recipe.ingredients if i.object]
+        facts = facts_text(pool, best.goal, listed, given, self.kitchen.utensils, self.cost)
+        choice = choose(facts, self.time_limit)
+        if choice.steps is None:
+            return None, False, f"{choice.note}: the greedy tree is kept, not proven best"
+        if set(choice.steps) == {n for n, (b, _) in enumerate(where) if b is best}:
+            return None, choice.proven, choice.note
+        chosen = [(pool[n], *where[n]) for n in choice.steps]
+        return self._rebuilt(case, best, chosen, choice.steps.index(choice.last)), choice.proven, choice.note
+
+    def _rebuilt(self, case: _Case, best: _Build, chosen: list[tuple[PoolStep, _Build, int]], dish: int) -> _Build:
+        """The tree of the solver's steps: in an order that runs (the greedy tree's steps first,
+        the dish's step last), each step with the repairs its own build made for it, and a repair
+        for every step the solver chose in place of the greedy tree's."""
+        goal = best.goal
+        made_by = {n: {o.key for o in p.outputs if not o.is_bare_tool} for n, (p, _, _) in enumerate(chosen)}
+        needs = {n: {o.key for o in required_inputs(p.inputs, self.kitchen.utensils)} for n, (p, _, _) in enumerate(chosen)}
+        rank = {n: (b is not best, b.backbone, i) for n, (_, b, i) in enumerate(chosen)}
+        order: list[int] = []
+        waiting = sorted(set(rank) - {dish}, key=rank.__getitem__)
+        while waiting:  # the first (by rank) whose inputs no waiting step makes
+            ready = next((n for n in waiting if not any(needs[n] & made_by[m] for m in waiting if m != n)), waiting[0])
+            order.append(ready)
+            waiting.remove(ready)
+        order.append(dish)
+        new = _Build(case, best.backbone, dict(best.drop), dict(best.undo), dropped=list(best.dropped), goal=goal)
+        new.repairs = [r for r in best.repairs if r.step is None]
+        kept = {i for _, b, i in chosen if b is best}
+        for n, step in enumerate(best.steps):
+            if n not in kept:
+                new.repairs.append(Repair(None, f"leaves out step {n + 1} of the greedy tree ({step.motion}, {step.source})",
+                                          "the solver's steps make what it made, better under the objective"))
+        for position, n in enumerate(order, start=1):
+            _, build, i = chosen[n]
+            step = build.steps[i]
+            new.repairs.extend(replace(r, step=position) for r in build.repairs if r.step == i + 1)
+            if build is not best:
+                made = ", ".join(o.describe() for o in step.outputs if not o.is_bare_tool)
+                new.repairs.append(Repair(position, f"chooses {step.motion} ({step.source}) to make {made}",
+                                          f"a step of the tree built on candidate {build.backbone}; better under the objective "
+                                          "than the greedy tree's choice"))
+                step = replace(step, changes=(*step.changes, (f"chosen by the solver, from the tree built on candidate "
+                                              f"{build.backbone}")))
+            new.steps.append(step)
+        made: set[ObjectKey] = set()
+        for step in new.steps:
+            for obj in required_inputs(step.inputs, self.kitchen.utensils):
+                if obj.key not in made and obj.key not in self.kitchen.keys:
+                    new.brought.setdefault(obj.key, obj)
+            made.update(o.key for o in step.outputs if not o.is_bare_tool)
+        self._order(new)
+        return new
+
+    def _choose(self, case: _Case, best: _Build | None, optimal: bool, proof: str) -> Consolidation:
         merges = tuple(sorted(case.merges.values(), key=lambda m: m.label))
         network = len({_signature(u.motion, u.inputs, u.outputs) for u in case.units})
-        if not builds:
+        if best is None:
             return Consolidation(case.recipe, tuple(case.paths), tuple(case.refused), merges, network, None, (), None,
-                                 (), (), None, None, self.kitchen, time.perf_counter() - case.started, case.passing)
-        best = min(builds, key=score)
+                                 (), (), None, None, self.kitchen, time.perf_counter() - case.started, case.passing,
+                                 proof="no tree: nothing to prove")
         return Consolidation(
             case.recipe, tuple(case.paths), tuple(case.refused), merges, network, best.backbone, tuple(best.steps), best.goal,
             tuple(best.brought.values()), tuple(best.repairs), best.replay, best.check, self.kitchen,
             time.perf_counter() - case.started, case.passing, tuple(dict.fromkeys(best.dropped)),
-            len(case.candidates[best.backbone].steps), case.instructions, best.out_of_order_before,
+            len(case.candidates[best.backbone].steps), case.instructions, best.out_of_order_before, optimal, proof,
         )
+
+
+def _passes(build: _Build) -> bool:
+    """The tree built replays, makes a dish, and check finds no defect in it."""
+    return (build.replay is not None and build.replay.ok and build.goal is not None and build.check is not None
+            and build.check.ok)
 
 
 GLUED = re.compile(r"[a-z]{7,}")  # a label that may be words glued together

@@ -1,0 +1,85 @@
+"""`foonkb consolidate`'s proven choice (issue 43): rules/consolidate_optimal.lp, by clingo.
+
+Hand-made candidates over the tiny knowledge base of tests/test_consolidate.py: two producers of
+the same objects, where the greedy tree (the backbone with the fewest repairs) takes the one a
+single candidate has, and the solver, maximising candidate agreement, the one two candidates have.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from test_consolidate import FOON_TEXT, KITCHEN, MIX, POUR, RECIPE, SLICE, _object
+
+import foonkb
+
+PLACE = {"input_nodes": [_object("bowl", ["empty"]), _object("tomatoes", ["sliced"])], "motion_node": "pick-and-place",
+         "output_nodes": [_object("bowl", [], ["tomato"]), _object("tomatoes", ["sliced"], [], "bowl")]}
+# the same objects made otherwise: the knife comes along (another unit of the network)
+PLACE_WITH_KNIFE = {"input_nodes": [_object("bowl"), _object("tomato", ["sliced"]), _object("knife")],
+                    "motion_node": "pick-and-place",
+                    "output_nodes": [_object("bowl", [], ["tomato"]), _object("tomato", ["sliced"], [], "bowl")]}
+# a mix that forgets to take the salt in: the salt is added as an input (a repair)
+MIX_WITHOUT_SALT = {"input_nodes": [_object("tomato", ["sliced"], [], "bowl")], "motion_node": "mix",
+                    "output_nodes": [_object("salad", [], ["tomato", "salt"], "bowl")]}
+# candidate 1 holds together alone; candidates 2 and 3 agree on the other pick-and-place, and each
+# needs a repair, so the greedy choice is candidate 1's tree
+CANDIDATES = [[SLICE, PLACE, MIX, POUR], [SLICE, PLACE_WITH_KNIFE, MIX_WITHOUT_SALT, POUR],
+              [SLICE, PLACE_WITH_KNIFE, MIX_WITHOUT_SALT, POUR]]
+
+
+@pytest.fixture(scope="module")
+def kb(tmp_path_factory):  # type: ignore[no-untyped-def]
+    folder = tmp_path_factory.mktemp("tiny-optimal")
+    (folder / "foon.txt").write_text(FOON_TEXT, encoding="utf-8")
+    (folder / "kitchen.json").write_text(json.dumps(KITCHEN), encoding="utf-8")
+    (folder / "utensils.txt").write_text("knife\nbowl\nplate\n", encoding="utf-8")
+    knowledge = foonkb.connect(folder / "tiny.duckdb")
+    knowledge.load(folder)
+    yield knowledge
+    knowledge.close()
+
+
+def _files(tmp_path: Path) -> tuple[Path, list[Path]]:
+    recipe = tmp_path / "recipe.json"
+    recipe.write_text(json.dumps(RECIPE), encoding="utf-8")
+    paths = []
+    for n, candidate in enumerate(CANDIDATES, start=1):
+        paths.append(tmp_path / f"c{n}.json")
+        paths[-1].write_text(json.dumps(candidate), encoding="utf-8")
+    return recipe, paths
+
+
+@pytest.mark.slow  # over 0.7 s here (setup and call)
+def test_the_proven_choice_of_a_producer_differs_from_the_first_found(kb, tmp_path) -> None:
+    recipe, paths = _files(tmp_path)
+    result = kb.consolidate(recipe, *paths)
+    assert result.passes and result.backbone == 1  # the greedy tree: candidate 1's, no repair
+    assert (result.optimal, result.proof) == (True, "proven optimal")
+    placing = [s for s in result.steps if s.motion == "pick-and-place"]
+    assert [(s.source, [o.describe() for o in s.inputs]) for s in placing] == [
+        ("candidates 2, 3", ["bowl", "tomato (sliced)", "knife"])]
+    assert [s.source for s in result.steps] == ["candidates 1, 2, 3", "candidates 2, 3", "candidates 2, 3", "candidates 1, 2, 3"]
+    said = [r.text() for r in result.repairs]
+    assert "leaves out step 2 of the greedy tree (pick-and-place, candidate 1): the solver's steps make what it made, " \
+           "better under the objective" in said
+    assert any(t.startswith("step 2: chooses pick-and-place (candidates 2, 3) to make bowl containing {tomato}, "
+                            "tomato (sliced) in [bowl]: a step of the tree built on candidate 2") for t in said)
+    data = result.to_json()
+    assert data["optimal"] is True and data["proof"] == "proven optimal"
+    assert data["objective"].startswith("every needed object made and every listed ingredient in the dish")
+    assert "# optimal: yes: proven optimal" in result.text()
+    assert result.replays and result.check.ok  # the solver's tree, checked and replayed again
+
+
+@pytest.mark.slow  # over 0.7 s here (setup and call)
+def test_no_time_for_the_solver_is_said_and_the_greedy_tree_kept(kb, tmp_path) -> None:
+    from foonkb.llm.consolidate import Consolidator
+
+    recipe, paths = _files(tmp_path)
+    (result,) = Consolidator(kb.con, time_limit=0.0).consolidate_many([(recipe, paths)])
+    assert result.passes and result.optimal is False and "not proven" in result.proof
+    assert result.to_json()["optimal"] is False
+    assert "# optimal: no: " in result.text()
