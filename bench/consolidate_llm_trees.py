@@ -207,6 +207,9 @@ def main() -> None:
           + "".join(f"; {x.what.split(': ')[0]}" for x in served))
     splits = [m for r in results for m in r.merges if m.reason == "split"]
     print(f"glued labels split into known words: {len(splits)}: " + ", ".join(f"{m.label} -> {m.name}" for m in splits))
+    refused = [m for r in results for m in r.merges if m.reason == "no split"]
+    print(f"glued labels whose split is refused: {len(refused)}: " + ", ".join(
+        f"{m.label} ({m.words}{'; ' + m.other + ' is listed too' if m.other else ''})" for m in refused))
     kept, crossed = (sum(r.order[k] for r in passing) for k in (0, 1))
     print(f"pairs of steps a candidate also has both of: {kept} in the candidate's order, {crossed} the other way round")
     print(f"pairs of steps against the recipe's instructions (each step matched to a line): "

@@ -396,7 +396,9 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     assert all(w.endswith("the knowledge base's kitchen holds no glass, so the step takes none in") for _, w in served)
     assert sum(r.goal.container == "glass" or r.goal.label == "glass" for r in passing) == 13  # of the 14 drinks
     splits = sorted((m.label, m.name) for r in results for m in r.merges if m.reason == "split")
-    assert len(splits) == 9 and ("butterthemixtosauce", "sauce") in splits
+    assert len(splits) == 8 and ("butterthemixtosauce", "sauce") in splits
+    refused = sorted((m.label, m.other) for r in results for m in r.merges if m.reason == "no split")
+    assert len(refused) == 10 and ("avocadomilk", "avocado") in refused and sum(o is not None for _, o in refused) == 1
     states = {(m.label, m.name) for r in results for m in r.merges if m.reason in ("known state", "unknown state")}
     assert (len(states), sorted((a, b) for a, b in states if b != "(no state)")) == (47, [
         ("(milkywhite)", "(white)"), ("(roughlychopped)", "(chopped)"), ("(smallpieces)", "(pieces)"),

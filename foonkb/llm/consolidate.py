@@ -109,8 +109,9 @@ class Merge:
     label: str  # as a candidate writes it
     name: str  # the name it is read as
     state: str | None  # a state word glued to the name (liquidwater: liquid)
-    reason: str  # exact, spelling, state, split, empty, known state, unknown state ("(state)" labels)
+    reason: str  # exact, spelling, state, split, no split, empty, known state, unknown state ("(state)" labels)
     words: str | None = None  # split: the known words the label is glued from
+    other: str | None = None  # no split: the other listed food the words name
 
     def describe(self) -> str:
         why = {
@@ -118,6 +119,10 @@ class Merge:
             "spelling": "the same spelling apart from spaces and plurals",
             "state": f"a state word glued to the name (state {self.state})",
             "split": f"the words '{self.words}' glued together, whose last word(s) name {self.name}",
+            "no split": (f"the words '{self.words}' glued together, but {self.other} names another food the recipe "
+                         "lists, so reading it as the last one would lose that food: left as written" if self.other else
+                         f"the words '{self.words}' glued together, but no run of them ending with the last is a name "
+                         "of the recipe or the knowledge base: left as written"),
             "empty": "a utensil said to be empty is the bare utensil",
             "known state": "a state the knowledge base does not have, read as the known state it spells or ends with",
             "unknown state": ("a state no object of the knowledge base is in and the recipe does not list, "
@@ -321,7 +326,7 @@ class Consolidation:
             lines.append(f"order: the recipe's instructions ({self.instructions.path}), where the steps allow")
         if self.backbone is not None:
             lines.append(f"backbone: candidate {self.backbone}; merged network: {self.network} unit(s)")
-        lines.extend(f"merge {m.describe()}" for m in self.merges if m.label != m.name or m.state)
+        lines.extend(f"merge {m.describe()}" for m in self.merges if m.label != m.name or m.state or m.reason == "no split")
         if self.goal is not None:
             lines.append(f"dish: {self.goal.describe()}")
         if self.brought:
@@ -691,8 +696,19 @@ class Consolidator:
                     rank = (len(words) - i, -named[1], 0)
                     if best is None or rank > best[0]:
                         best = (rank, named[0])
-            if best is not None:
-                merges[label] = Merge(label, best[1], None, "split", " ".join(words))
+            if best is None:
+                merges[label] = Merge(label, label, None, "no split", " ".join(words))
+                continue
+            head = best[1]
+            # the words before the head naming a listed food too (avocado milk beside milk): two foods
+            # glued, not a kind of the head, so the split is refused and the merge says why
+            before = words[:len(words) - best[0][0]]
+            other = next((" ".join(before[i:j]) for i in range(len(before)) for j in range(len(before), i, -1)
+                          if " ".join(before[i:j]) in listed and " ".join(before[i:j]) != head), None)
+            if other is not None and head in listed:
+                merges[label] = Merge(label, label, None, "no split", " ".join(words), other)
+            else:
+                merges[label] = Merge(label, head, None, "split", " ".join(words))
         return merges
 
     def _objects(self, case: _Case, objects: Sequence[FoonObject]) -> tuple[FoonObject, ...]:

@@ -71,7 +71,8 @@ def stem(word: str) -> str:
         w = w[:-3] + "y"
     else:
         for suffix in ("ing", "ed", "es", "s"):
-            if w.endswith(suffix) and len(w) - len(suffix) >= 3:
+            # what is left keeps a vowel: shred is not shr + ed (shredded is shred)
+            if w.endswith(suffix) and len(w) - len(suffix) >= 3 and re.search("[aeiouy]", w[: -len(suffix)]):
                 w = w[: -len(suffix)]
                 if len(w) > 2 and w[-1] == w[-2] and w[-1] not in "s":  # chopped: chop
                     w = w[:-1]

@@ -8,5 +8,5 @@ create temp table if not exists consolidate_merges (
     label varchar, -- the label as a candidate writes it (an object's, an ingredient's or a container's)
     name varchar, -- the name of the knowledge base or the recipe it is read as
     state varchar, -- a state word glued before the name (liquidwater: liquid), or null
-    reason varchar -- why: exact, spelling, state, split or empty (docs/llm-trees.md)
+    reason varchar -- why: exact, spelling, state, split, no split (a split refused) or empty (docs/llm-trees.md)
 );
