@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 import foonkb
-from foonkb.llm.consolidate import SHORT_WORDS, _split_words
+from foonkb.llm.merging import SHORT_WORDS, _split_words
 
 FOON_TEXT = """//
 O\ttomato
