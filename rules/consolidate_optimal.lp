@@ -5,7 +5,8 @@
 % the steps of every tree built for the recipe that check found no defect in (the pool) are the
 % facts here. The solver does not choose whether to keep a step: every object the greedy tree
 % makes must still be made, and it chooses, for each object that is needed, which step of the pool
-% makes it. So no needed step can be dropped to win the objective: the hard constraints below are
+% makes it; a greedy step is left out only when a step the greedy tree lacks makes one of its
+% objects instead. So no needed step can be dropped to win the objective: the hard constraints are
 % that the tree replays (every step's inputs made by an earlier step, or given) and that every
 % listed ingredient reaches the dish. Among the trees meeting them, lexicographically:
 %   1. the fewest steps not from the candidates (bridged from the FOON, or added);
@@ -28,7 +29,6 @@
 %                    kitchen holds it nor the cook brings it (a raw listed food, as listed).
 %   kept(O)          the greedy tree makes O and O is not given: some step must still make it.
 %   given(O)         a step of the pool makes O, and O is given all the same.
-%   must(S)          S is a greedy step that makes nothing that is not given: it stays.
 %   goal(O)          the dish: the object the greedy tree's last step makes.
 %   dish(L)          L is the dish's label or one of its ingredients.
 %   holds(S, M, L)   an object of step S (in or out) labelled M holds the ingredient L.
@@ -43,10 +43,13 @@ needed(O) :- use(S), needs(S, O).
 % produce(O, S): S is the step chosen to make the needed object O, exactly one for each.
 1 { produce(O, S) : makes(S, O) } 1 :- needed(O).
 
-% use(S): S is a step of the tree: the chosen maker of some needed object, or a greedy step that
-% makes nothing else needed (must).
+% use(S): S is a step of the tree: the chosen maker of some needed object, or a step of the greedy
+% tree that no step outside it replaces. A greedy step is left out only when a step the greedy
+% tree does not have makes one of its objects (replaced): the solver swaps producers, it does not
+% drop a step because other greedy steps happen to make the same objects.
 use(S) :- produce(_, S).
-use(S) :- must(S).
+use(S) :- greedy(S), not replaced(S).
+replaced(S) :- greedy(S), makes(S, O), kept(O), use(T), not greedy(T), makes(T, O).
 
 % ok(S): S can run: every object it needs is made by a step that can run. The condition is
 % positive, so an object is made only by a finite sequence of steps from what is given: steps

@@ -330,7 +330,7 @@ def test_on_a_kb_not_derived_nothing_is_bridged(universal_db) -> None:
         con.close()
     passing = [r for r in results if r.passes]
     assert len(passing) == 17 and sum(r.from_foon for r in results) == 0
-    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (104, 224)
+    assert (sum(len(r.steps) for r in passing), sum(len(r.repairs) for r in passing)) == (108, 223)
     assert sum(len(r.lost) for r in passing) == 0
 
 
@@ -355,13 +355,13 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
     assert failing.recipe.id == "1c134d8bda" and not failing.steps and len(failing.refused) == 2
     assert sum(len(r.lost) for r in passing) == 0
     assert sum(r.candidates_passing for r in results) == 0
-    assert round(min(r.share_from_candidates for r in passing), 2) == 0.67  # 6 of 9 steps
-    assert (sum(len(r.steps) for r in passing), sum(r.from_candidates for r in passing)) == (116, 107)
+    assert round(min(r.share_from_candidates for r in passing), 2) == 0.75  # 9 of 12 steps
+    assert (sum(len(r.steps) for r in passing), sum(r.from_candidates for r in passing)) == (126, 117)
     assert {r.recipe.id: r.from_foon for r in passing if r.from_foon} == {
         "00a9331933": 3, "02598df179": 1, "033ad64d65": 1, "08f04b3cb4": 1, "19d03d9e2b": 1, "2645678af9": 1,
         "346fbbbeb1": 1}
-    assert (sum(r.order[0] for r in passing), sum(r.order[1] for r in passing)) == (272, 5)
-    assert (sum(r.out_of_order_before for r in passing), sum(r.out_of_order for r in passing)) == (29, 20)
+    assert (sum(r.order[0] for r in passing), sum(r.order[1] for r in passing)) == (337, 6)
+    assert (sum(r.out_of_order_before for r in passing), sum(r.out_of_order for r in passing)) == (45, 33)
     smoothie = next(r for r in passing if r.recipe.id == "00a9331933")
     # the cook brings only raw listed foods: the banana is peeled and sliced by the FOON's units
     assert [o.describe() for o in smoothie.brought] == ["yogurt (creamy)", "blueberry (berries)", "mango (halved)"]
@@ -370,24 +370,24 @@ def test_the_18_recipes_as_docs_llm_trees_states(universal_derived_db) -> None:
         ("FOON unit 342", "banana (sliced) in [cutting board]"),
     ]
     lowest = min(passing, key=lambda r: r.share_from_candidates)
-    assert (lowest.recipe.id, lowest.from_candidates, len(lowest.steps)) == ("00a9331933", 6, 9)
+    assert (lowest.recipe.id, lowest.from_candidates, len(lowest.steps)) == ("00a9331933", 9, 12)
     salad = next(r for r in passing if r.recipe.id == "033ad64d65")
     (bridge,) = [s for s in salad.steps if s.unit_id is not None]
     assert (bridge.source, bridge.outputs[0].describe()) == ("FOON unit 1296", "bowl containing {salt}")
     assert sum(len(r.repairs) for r in passing) == 212
-    assert sum("only raw" in x.why for r in passing for x in r.repairs) == 47
-    assert sum(s.change == "repaired" for r in passing for s in r.steps) == 65
+    assert sum("only raw" in x.why for r in passing for x in r.repairs) == 50
+    assert sum(s.change == "repaired" for r in passing for s in r.steps) == 71
     assert sum(r.dropped for r in passing) == 47
-    # rules/consolidate_optimal.lp proves all 17 best; 9 differ from the greedy tree
+    # rules/consolidate_optimal.lp proves all 17 best; 5 differ from the greedy tree
     assert sum(r.optimal for r in results) == 17 and {r.proof for r in passing} == {"proven optimal"}
     assert (sum(x.what.startswith("chooses ") for r in passing for x in r.repairs),
-            sum(x.what.startswith("leaves out step") for r in passing for x in r.repairs)) == (10, 13)
+            sum(x.what.startswith("leaves out step") for r in passing for x in r.repairs)) == (10, 3)
     drops = [x.why for r in passing for x in r.repairs if x.step is None]
     assert (sum("knows no motion" in w for w in drops), sum("never seen" in w for w in drops),
             sum("nothing it takes in" in w for w in drops), sum("it repeats step" in w for w in drops),
             sum("it changes nothing" in w for w in drops)) == (5, 28, 2, 5, 7)
     brought = [o for r in passing for o in r.brought]
-    assert (len(brought), sum(o.container is not None for o in brought), sum(bool(o.states) for o in brought)) == (65, 0, 64)
+    assert (len(brought), sum(o.container is not None for o in brought), sum(bool(o.states) for o in brought)) == (65, 0, 65)
     assert {r.recipe.id: r.unlisted_foods for r in passing if r.unlisted_foods} == {}
     # the smoothie served into the glass candidate 1 pours it into, which the universal kitchen lacks
     assert smoothie.goal.describe() == "glass containing {banana, yogurt, blueberry, milk, mango}"

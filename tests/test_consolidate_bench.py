@@ -104,7 +104,7 @@ def test_the_bench_totals_are_what_docs_llm_trees_states(universal_derived_db) -
 TOTALS: dict[str, object] = {
     "readable": 64, "candidates passing check": 0, "candidates replaying": 0,
     "best passes check": 0, "best replays": 0, "consolidated passes check": 17, "consolidated bench replay": 17,
-    "lab trees": 18, "lab steps": 121, "lab passes check": 0, "lab replays": 0, "lowest share": 0.67,
+    "lab trees": 18, "lab steps": 121, "lab passes check": 0, "lab replays": 0, "lowest share": 0.75,
     "candidate units": 633, "lab units kept": 537, "lab defects": 177, "lab fewest defects": 2,
     "lab rules": {"used-unmade": 123, "never-reaches": 23, "unseen-state-change": 10, "unknown-motion": 5, "not-brought": 4,
                   "from-nothing": 3, "unknown-state": 9},

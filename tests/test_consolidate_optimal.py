@@ -63,8 +63,8 @@ def test_the_proven_choice_of_a_producer_differs_from_the_first_found(kb, tmp_pa
         ("candidates 2, 3", ["bowl", "tomato (sliced)", "knife"])]
     assert [s.source for s in result.steps] == ["candidates 1, 2, 3", "candidates 2, 3", "candidates 2, 3", "candidates 1, 2, 3"]
     said = [r.text() for r in result.repairs]
-    assert "leaves out step 2 of the greedy tree (pick-and-place, candidate 1): the solver's steps make what it made, " \
-           "better under the objective" in said
+    assert "leaves out step 2 of the greedy tree (pick-and-place, candidate 1): what it made is made by pick-and-place " \
+           "(candidates 2, 3), better under the objective" in said
     assert any(t.startswith("step 2: chooses pick-and-place (candidates 2, 3) to make bowl containing {tomato}, "
                             "tomato (sliced) in [bowl]: a step of the tree built on candidate 2") for t in said)
     data = result.to_json()
@@ -83,3 +83,20 @@ def test_no_time_for_the_solver_is_said_and_the_greedy_tree_kept(kb, tmp_path) -
     assert result.passes and result.optimal is False and "not proven" in result.proof
     assert result.to_json()["optimal"] is False
     assert "# optimal: no: " in result.text()
+
+
+# the slices put in the bowl a second time, by another motion: the same objects as PLACE makes
+POUR_IN = {**PLACE, "motion_node": "pour"}
+
+
+@pytest.mark.slow  # over 0.7 s here (setup and call)
+def test_the_solver_swaps_producers_but_drops_no_step_of_the_greedy_tree(kb, tmp_path) -> None:
+    # candidate 1's pour makes nothing its pick-and-place has not made; a lower cost would drop it,
+    # but a greedy step is left out only for a step the greedy tree lacks
+    recipe, paths = _files(tmp_path)
+    paths[0].write_text(json.dumps([SLICE, PLACE, POUR_IN, MIX, POUR]), encoding="utf-8")
+    paths = paths[:1]
+    result = kb.consolidate(recipe, *paths)
+    assert result.passes and (result.optimal, result.proof) == (True, "proven optimal")
+    assert [s.motion for s in result.steps] == ["slice", "pick-and-place", "pour", "mix", "pour"]
+    assert not [r for r in result.repairs if r.what.startswith(("leaves out", "chooses "))]

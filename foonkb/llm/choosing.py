@@ -129,8 +129,12 @@ class _Choosing:
         kept = {i for _, b, i in chosen if b is best}
         for n, step in enumerate(best.steps):
             if n not in kept:
+                makes = {o.key for o in step.outputs if not o.is_bare_tool}
+                makers = ", ".join(dict.fromkeys(f"{b.steps[i].motion} ({b.steps[i].source})" for _, b, i in chosen
+                                                 if makes & {o.key for o in b.steps[i].outputs}))
                 new.repairs.append(Repair(None, f"leaves out step {n + 1} of the greedy tree ({step.motion}, {step.source})",
-                                          "the solver's steps make what it made, better under the objective"))
+                                          f"what it made is made by {makers or 'no step, as nothing needs it'}, better "
+                                          "under the objective"))
         for position, n in enumerate(order, start=1):
             _, build, i = chosen[n]
             step = build.steps[i]

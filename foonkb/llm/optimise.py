@@ -90,10 +90,7 @@ def facts_text(pool: Sequence[PoolStep], goal: FoonObject, listed: Sequence[str]
             lines.extend(f"holds({s},{_quote(obj.label)},{_quote(x)})." for x in obj.ingredients)
         if step.greedy:
             lines.append(f"greedy({s}).")
-            wanted = [o for o in made if not given(o)]
-            kept.update(oid(o) for o in wanted)
-            if not wanted:
-                lines.append(f"must({s}).")
+            kept.update(oid(o) for o in made if not given(o))
     lines.extend(f"kept({o})." for o in sorted(kept))
     return "\n".join(lines) + "\n"
 
