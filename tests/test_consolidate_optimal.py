@@ -100,3 +100,34 @@ def test_the_solver_swaps_producers_but_drops_no_step_of_the_greedy_tree(kb, tmp
     assert result.passes and (result.optimal, result.proof) == (True, "proven optimal")
     assert [s.motion for s in result.steps] == ["slice", "pick-and-place", "pour", "mix", "pour"]
     assert not [r for r in result.repairs if r.what.startswith(("leaves out", "chooses "))]
+
+
+@pytest.mark.slow  # a process of its own
+def test_without_clingo_the_greedy_tree_is_kept_and_said_so(tmp_path) -> None:
+    import subprocess
+    import sys
+
+    recipe, paths = _files(tmp_path)
+    script = f"""
+import json, sys
+sys.modules["clingo"] = None  # as if clingo were not installed: importing it fails
+sys.path.insert(0, {str(Path(__file__).parent)!r})
+from pathlib import Path
+import foonkb
+from test_consolidate import FOON_TEXT, KITCHEN
+folder = Path({str(tmp_path)!r}) / "kb"
+folder.mkdir()
+(folder / "foon.txt").write_text(FOON_TEXT)
+(folder / "kitchen.json").write_text(json.dumps(KITCHEN))
+(folder / "utensils.txt").write_text("knife\\nbowl\\nplate\\n")
+kb = foonkb.connect(folder / "kb.duckdb")
+kb.load(folder)
+result = kb.consolidate({str(recipe)!r}, *{[str(p) for p in paths]!r})
+print(json.dumps([result.passes, result.backbone, result.optimal, result.proof]))
+"""
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    passes, backbone, optimal, proof = json.loads(done.stdout.splitlines()[-1])
+    assert (passes, backbone, optimal) == (True, 1, False)
+    assert proof == ("the optimal strategies need the clingo solver: pip install clingo (it is a dependency of foonkb): "
+                     "the greedy tree is kept, not proven best")

@@ -23,6 +23,7 @@ from foonkb.plan.replay import (
     Kitchen,
     required_inputs,
 )
+from foonkb.runtime.errors import FoonkbError
 
 
 class _Choosing:
@@ -101,7 +102,10 @@ class _Choosing:
         assert best.goal is not None
         listed = [i.object for i in case.recipe.ingredients if i.object]
         facts = facts_text(pool, best.goal, listed, given, self.kitchen.utensils, self.cost)
-        choice = choose(facts, self.time_limit)
+        try:
+            choice = choose(facts, self.time_limit)
+        except FoonkbError as error:  # clingo missing, or failing on the program: said, and the greedy tree kept
+            return None, False, f"{error}: the greedy tree is kept, not proven best"
         if choice.steps is None:
             return None, False, f"{choice.note}: the greedy tree is kept, not proven best"
         if set(choice.steps) == {n for n, (b, _) in enumerate(where) if b is best}:
