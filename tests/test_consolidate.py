@@ -452,8 +452,8 @@ def test_a_folder_of_candidates_writes_a_tree_each_and_a_summary(db, tmp_path, r
     ]
     assert (out / "summary.csv").read_text().splitlines() == [
         ("recipe,type,candidates,readable,candidates passing check,consolidated passes,steps,from candidates,"
-        "from the FOON,added,repairs,lost"),
-        "r,salad,3,3,0,yes,4,4,0,0,0,\"\"",
+        "from the FOON,added,repairs,lost,proven optimal"),
+        "r,salad,3,3,0,yes,4,4,0,0,0,\"\",yes",
     ]
     assert "wrote 2 file(s)" in result.stdout
     refused = run("consolidate", trees, "--db", db)

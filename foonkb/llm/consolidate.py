@@ -206,7 +206,7 @@ class Consolidator(_Normalising, _Building, _Choosing):
                      instructions=find_instructions(read.id, paths))
 
 SUMMARY_COLUMNS = ("recipe", "type", "candidates", "readable", "candidates passing check", "consolidated passes",
-                   "steps", "from candidates", "from the FOON", "added", "repairs", "lost")
+                   "steps", "from candidates", "from the FOON", "added", "repairs", "lost", "proven optimal")
 
 
 def summary_rows(results: Sequence[Consolidation]) -> list[list[object]]:
@@ -214,7 +214,7 @@ def summary_rows(results: Sequence[Consolidation]) -> list[list[object]]:
     return [
         [r.recipe.id, r.recipe.type, len(r.candidates), len(r.candidates) - len(r.refused), r.candidates_passing,
          "yes" if r.passes else "no", len(r.steps), r.from_candidates, r.from_foon, len(r.steps) - r.from_candidates - r.from_foon,
-         len(r.repairs), ", ".join(r.lost)]
+         len(r.repairs), ", ".join(r.lost), "yes" if r.optimal else "no"]
         for r in results
     ]
 
