@@ -51,9 +51,10 @@ def test_every_column_of_every_derived_table_has_a_comment(commented):
     assert derived == {
         "bare_tool", "blocked", "choice", "depth", "feasible", "missing", "produces", "reachable",
         "required", "required_input", "stood_for", "unit_depth",
+        "cook_term", "food_role", "motion_class", "place_class",  # the cook's classes (issue 44)
     }
     columns = [row for row in commented.execute(query_text("catalog/column_comments.sql")).fetchall() if row[0] in derived]
-    assert len(columns) == 23
+    assert len(columns) == 32  # 23, and the cook classes: cook_term 3, motion_class 2, food_role 2, place_class 2
     assert [(t, c) for t, c, _, note in columns if not note] == []
 
 
