@@ -176,7 +176,8 @@ def test_the_summary_counts_trees_and_the_classes_are_data():
     assert lines[0].startswith("raw food served: 0 of 2 (0.0%)") and lines[-1] == "replaying: 2 of 2 (100.0%) (target 100%)"
     terms = cook_terms()
     assert ("place", "stove", "non-vessel") in terms and ("dish type", "soup", "must be cooked") in terms
-    assert {c for k, _, c in terms if k == "motion"} == {"heating", "mixing", "cutting", "transfer", "cracking", "peeling", "pouring", "placing"}
+    assert {c for k, _, c in terms if k == "motion"} == {
+        "heating", "mixing", "cutting", "transfer", "cracking", "peeling", "pouring", "placing", "frying"}
 
 
 # ---- the 960 Recipe1M recipes on the universal FOON 2022: the figures docs/benchmarks.md and

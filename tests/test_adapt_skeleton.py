@@ -266,15 +266,26 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert not [c for c in reasons if re.search(r"\b(\w[\w ]*) in the place of \1 \(", c)]
     assert any("which cuts garlic so from another form, on the kitchen's" in c for c in reasons)
     everything = summarise_types(results)[-1]
-    assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 11)
-    # Staged on the stove (docs/adapt.md): the fat and aromatics heated first.
-    assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 376
+    assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 12)
+    # Staged on the stove (docs/adapt.md): the fat heated first, the aromatics and raw meat browned in it.
+    assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 485
+    assert sum(any(x["role"] == "browning" for x in a.skeleton) for a in results) == 343
+    # The pantry's oil where a fried dish lists no fat; an uncooked staple boiled in its own pot; no
+    # cooked dish of one vessel (soup, noodle, rice) mixed apart and poured into its pot
+    # (tests/test_adapt_cooking_process.py).
+    reasons_of = [[c for step in a.steps for c in step.changes] for a in results]
+    assert sum(any(c.endswith("the pantry's oil (rules/cook_term.facts)") for c in r) for r in reasons_of) == 92
+    assert sum(any("an uncooked staple (rules/cook_term.facts)" in c for c in r) for r in reasons_of) == 247
+    assert not [a.recipe.id for a in results if a.recipe.type in ("soup", "noodle", "rice") and any(
+        x["role"] == "transfer" and x["vessel"] in ("pot", "pan", "cooking pan", "frying pan", "skillet", "saucepan", "wok")
+        for x in a.skeleton)]
     # docs/adapt.md: 89 recipes name an ingredient neither the FOON nor WordNet's food nouns know
     # (the same 89 as the edit design's, tests/test_adapt_recipe1m.py).
     assert sum(1 for a in results if a.missing) == 89
     # The three trees the README reads as a cook would: a soup, a cake, a salad.
     by_id = {a.recipe.id: a for a in results}
-    assert [s.motion for s in by_id["04745dea7e"].steps] == ["chop", "pour", "pour", "pick-and-place", "pour", "pour", "cook and stir", "pour"]
+    assert [s.motion for s in by_id["04745dea7e"].steps] == [
+        "chop", "simmer", "pour", "pick-and-place", "pour", "pour", "pick-and-place", "cook and stir", "pour"]
     assert by_id["04745dea7e"].steps[0].changes[0].endswith(
         "cloned from unit 200 of the FOON, chive in the place of onion (no unit of the FOON cuts chive so)")
     assert [(x["role"], x["unit_id"]) for x in by_id["04745dea7e"].skeleton] == [("heat", 53)]

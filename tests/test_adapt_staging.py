@@ -1,7 +1,7 @@
 """Issue 44: a composed tree (``adapt --design skeleton``, foonkb/adapt/compose.py) stages a dish
 heated on the stove as a cook does. On a hand-made knowledge base: a tomato soup's oil goes into
-the pot first, the onion and garlic (aromatics) after it, and a first heating step cooks them
-before the tomato and the broth join; an omelette's butter goes into the frying pan and is heated
+the pot first and is heated, the onion and garlic (aromatics) go into the hot oil, and a heating
+step cooks them before the tomato and the broth join; an omelette's butter goes into the frying pan and is heated
 there, and the egg mix is poured onto it, never the butter into the egg mix."""
 
 from __future__ import annotations
@@ -98,14 +98,16 @@ def _sound(adapter, adapted) -> None:
 def test_the_oil_and_the_aromatics_are_heated_in_the_pot_before_the_liquid_enters(adapter):
     adapted = adapter.adapt(TOMATO_SOUP)
     _sound(adapter, adapted)
-    first, last = _heats(adapted)
+    hot, first, last = _heats(adapted)
     oil, onion, garlic = (_entry(adapted, x) for x in ("oil", "onion", "garlic"))
-    assert oil < onion < first and oil < garlic < first  # the fat first, then the aromatics
+    # The fat first and heated, then the aromatics into the hot fat (tests/test_adapt_cooking_process.py).
+    assert oil < hot < onion < first and hot < garlic < first
+    assert adapted.steps[hot].inputs[0].ingredients == ("oil",)
     assert first < _entry(adapted, "tomato") < _entry(adapted, "broth") < last
     sweat = adapted.steps[first]
     assert (sweat.unit_id, sweat.motion, sweat.outputs[0].container) == (1, "boil", "pot")
     assert set(sweat.inputs[0].ingredients) == {"oil", "onion", "garlic"}
-    assert [(x["role"], x["vessel"]) for x in adapted.skeleton] == [("first heat", "pot"), ("heat", "pot")]
+    assert [(x["role"], x["vessel"]) for x in adapted.skeleton] == [("first heat", "pot"), ("browning", "pot"), ("heat", "pot")]
     assert adapted.skeleton[0]["from"] == "the FOON's most frequent heating unit in [pot]"
     assert all(o.container == "pot" for n in (oil, onion, garlic) for o in adapted.steps[n].outputs)
 

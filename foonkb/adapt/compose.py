@@ -8,7 +8,9 @@ own ingredients on a dish skeleton, instead of another dish's tree edited forwar
    peeled (the FOON's unit for it, else a peeling unit cloned), a food listed cut cut
    (the FOON's unit for that food, else a near cut, else a generic clone of a FOON cutting unit
    with the food in its place, ``queries/adapt/cut_units.sql``; each step's reason says which);
-   a vegetable listed whole (``food cut ... before cooking``) for a cooked mixture chopped so.
+   a vegetable listed whole (``food cut ... before cooking``) for a cooked mixture chopped so; an
+   uncooked staple (``staple``: rice, pasta) cooked in water in its own pot by the FOON's unit for
+   it (``queries/adapt/staple_units.sql``), a line of its own that joins the dish cooked.
 2. **Skeleton.** The vessel line of the reference dish (the steps on its line,
    :func:`foonkb.adapt.model.dish_line`): the vessel and motion of its first mixing step (combine) and
    of its first heating step with food in it (heat), stripped of the reference's own food. Where
@@ -16,7 +18,9 @@ own ingredients on a dish skeleton, instead of another dish's tree edited forwar
    must be cooked (``must cook``, ``raising agent``), and the line has no heating step in a
    vessel, the FOON's most frequent heating unit for the vessel (``queries/adapt/skeleton_units.sql``;
    the pot on the stove, never the stove) is the heat. A mixture moves into a heating vessel other
-   than its own by the FOON's most frequent motion giving a mixture there (batter poured).
+   than its own by the FOON's most frequent motion giving a mixture there (batter poured); only a
+   batter or egg mix (``dish type ... mixed apart``) is: another cooked type heated on the stove
+   has its food go straight into the pot, never mixed cold in a bowl or collected on a plate.
 3. **Joins by role.** Each prepared ingredient enters the vessel by the FOON's motion for moving
    that food (``queries/adapt/transfers.sql``), else the vessel's most frequent transfer motion
    (a liquid by a ``pouring`` unit, never picked and placed; a solid by a ``placing`` unit, never
@@ -25,9 +29,11 @@ own ingredients on a dish skeleton, instead of another dish's tree edited forwar
    must-cook food first and liquids last; for another dish, only what must be cooked goes in
    before the heat, then on into the dish's mixing vessel, where the rest joins it. The garnish enters after the last heat.
    A heat on the stove (``stove vessel``) with a fat entering before it is staged: the fat
-   (``fat``), then the aromatics (``aromatic``), into that vessel, heated by the FOON's most
-   frequent heating unit there (role ``first heat``), before the rest joins them, or its mixture
-   (an omelette's egg mix) is poured onto them. Each step's output
+   (``fat``; the pantry's oil where a fried dish lists none) into that vessel, heated by the
+   FOON's most frequent heating unit there (role ``first heat``), then the aromatics
+   (``aromatic``) and raw meat (``browned``) into the hot fat, cooked by that unit (role
+   ``browning``), before the rest joins them (a cooked staple last), or its mixture (an
+   omelette's egg mix) is poured onto them. Each step's output
    holds the ingredients entered so far, so every one reaches the dish.
 4. **Nothing unlisted.** No food of the reference enters: only the listed ingredients, what stands
    for them (with its reason) and what their preparations take (the ingredient itself, default
@@ -142,6 +148,8 @@ class Composer:
     peel_units: list[Step]  # the FOON's peeling units (a food's peel off), best first, for foods with none of their own
     # Each food's own peeling units (preparations.sql), by (label, sorted states), asked once per run.
     peels: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict)
+    # Each staple's FOON unit that cooks it in a pot (staple_units.sql), by label: the unit as a SkeletonUnit, its vessel.
+    staples: dict[str, tuple[SkeletonUnit, str]] = field(default_factory=dict)
 
     @classmethod
     def of(cls, adapter: AdapterLike, objects: Iterable[FoonObject] = ()) -> Composer:
@@ -169,6 +177,13 @@ class Composer:
         ).fetchall()
         peel_steps = adapter.planner.steps(unit_id for _, unit_id, _ in peeled)
         composer = cls(adapter, units, cut_units, [peel_steps[u] for _, u, _ in peeled if u in peel_steps])
+        composer.staples = {
+            label: (SkeletonUnit(motion, n, unit_id, tuple(states)), vessel)
+            for label, motion, n, unit_id, vessel, states in con.execute(query_text("adapt/staple_units.sql"), {
+                "staples": sorted(_terms("food", "staple")), "motions": sorted(_terms("motion", "heating")),
+                "cooked": sorted(cook_states("cooked")), "done": sorted(cook_states("in water")),
+            }).fetchall()
+        }
         composer.peeling(objects)
         return composer
 
@@ -245,6 +260,34 @@ class Composer:
                 step = AdaptedStep(unit.unit_id, unit.motion, (obj, *rest), tuple(outputs), "added", (why,), obj.label)
                 return step, out
         return None
+
+    def staple_line(self, obj: FoonObject) -> tuple[AdaptedStep, FoonObject] | None:
+        """An uncooked staple (``staple`` in rules/cook_term.facts: rice, pasta, noodle) cooked in
+        water in its own pot, a line of its own before it joins the dish: by the FOON's unit that
+        cooks that food in a vessel (staple_units.sql), else the one of its last word's food, else
+        the staple's the FOON cooks so most; the water is the kitchen's (pantry) water."""
+        if "staple" not in food_roles(obj.label) or not must_cook(obj) or obj.ingredients or not self.staples:
+            return None
+        words = obj.label.split()
+        found = self.staples.get(obj.label) or (self.staples.get(words[-1]) if words else None)
+        other = None
+        if found is None:
+            other, found = max(self.staples.items(), key=lambda kv: (kv[1][0].units, -kv[1][0].unit_id))
+        unit, vessel = found
+        waters = [o for o in self.adapter.kitchen.objects if o.label in _terms("pantry", "pantry") and "liquid" in food_roles(o.label)
+                  and not o.ingredients]
+        if not waters:
+            return None
+        water = min(waters, key=lambda o: (o.container != vessel, o.container is not None, len(o.states)))
+        states = tuple(s for s in unit.states if s in cook_states("in water")) or ("cooked",)
+        cut = tuple(s for s in obj.states if s in cook_states("cut") | cook_states("reduced"))  # broken noodles stay broken
+        out = FoonObject(obj.label, (*cut, *states), (), vessel)
+        why = (f"cooks {obj.describe()} in water in its own [{vessel}] before it joins the dish, an uncooked staple "
+               f"(rules/cook_term.facts): {unit.motion}, as unit {unit.unit_id} of the FOON cooks "
+               + (f"{other} (no unit of the FOON cooks {obj.label} so)" if other else obj.label)
+               + f"; the pantry's {water.label}")
+        tools = self.tools(unit.unit_id)
+        return AdaptedStep(unit.unit_id, unit.motion, (obj, water, *tools), (out,), "added", (why,), obj.label), out
 
     # ---- the skeleton ------------------------------------------------------------------------
 
@@ -359,6 +402,15 @@ class Composer:
                     m, object=one, state_listed=(m.ingredient.state or "") in one.states,
                     note="; ".join(x for x in (m.note, f"one food with {one.describe()}, which enters once") if x),
                 )
+        # An uncooked staple (rice, pasta) is cooked in water in its own pot first, then joins the
+        # dish's line cooked, from that pot (never raw rice into a stir-fry without liquid).
+        boiled: list[FoonObject] = []
+        for label, obj in list(by_label.items()):
+            line = self.staple_line(obj) if a.max_added_steps > 0 else None
+            if line is not None:
+                prepared.append(line[0])
+                by_label[label] = line[1]
+                boiled.append(line[1])
         reference = references.get(dish.object_id) or ()
         plan = self._skeleton(reference, dish.dish, recipe.type, list(by_label.values()))
         # The dish is named by its type (a soup), or "bread dish" where a listed food has that name.
@@ -370,7 +422,7 @@ class Composer:
         current: FoonObject | None = None
         waiting: list[FoonObject] = []  # in the dish's vessel already (water kept in the pot): no entry step
 
-        def enter(obj: FoonObject, vessel: str, here: bool = False) -> None:
+        def enter(obj: FoonObject, vessel: str, here: bool = False, note: str = "") -> None:
             nonlocal current
             if current is not None and obj.container == vessel and not here:  # in the vessel already: the next step takes it in
                 waiting.append(obj)
@@ -396,6 +448,8 @@ class Composer:
                 motion, unit_id, why = fallback.motion, fallback.unit_id, (
                     f"puts {obj.describe()} into [{vessel}], as {fallback.units} unit(s) of the FOON {fallback.motion} "
                     f"food into [{into}] (unit {fallback.unit_id}; none moves {obj.label} itself)")
+            if note:
+                why += f"; {note}"
             inputs = (obj,) + ((current,) if current is not None else ()) + tuple(waiting)
             takes = tuple(labels_of.get(o.key, o.label) for o in waiting)
             waiting.clear()
@@ -407,7 +461,7 @@ class Composer:
 
         def skeleton_step(
             role: str, spec: tuple[str, int, str, tuple[str, ...], str], tools: Sequence[FoonObject], vessel: str | None = None,
-            joins: FoonObject | None = None,
+            joins: FoonObject | None = None, note: str = "",
         ) -> None:
             nonlocal current
             assert current is not None
@@ -419,6 +473,8 @@ class Composer:
             why = f"{role}: {motion} the recipe's food in [{vessel}] (unit {unit_id}: {source})"
             if waiting:
                 why += f", with {', '.join(o.describe() for o in waiting)} there already"
+            if note:
+                why += f"; {note}"
             takes = tuple(labels_of.get(o.key, o.label) for o in waiting)
             inputs = (current, *((joins,) if joins is not None else ()), *waiting, *tools)
             steps.append(AdaptedStep(unit_id, motion, inputs, (made,), "added", (why,), takes=takes))
@@ -426,17 +482,30 @@ class Composer:
             skeleton.append({"step": len(steps), "role": role, "motion": motion, "unit_id": unit_id, "vessel": vessel, "from": source})
             current = made
 
-        # Staged on the stove: the fat, then the aromatics, into the heating vessel and heated first
-        # (onion sweated in the oil); the rest joins them there, or their mixture is poured onto them.
+        # Staged on the stove: the fat into the heating vessel and heated first; then the aromatics
+        # and the raw meat go into the hot fat and are browned (onion sweated, beef browned); the rest
+        # joins them there, or their mixture is poured onto them.
         staged: FoonObject | None = None
         if plan.stage and plan.heat is not None and plan.first_heat is not None:
-            for obj in plan.stage:
+            fats = [o for o in plan.stage if o is plan.pantry_fat or is_fat(o)]
+            for obj in fats:
+                note = "the recipe lists no fat and the dish is fried: the pantry's oil (rules/cook_term.facts)" \
+                    if obj is plan.pantry_fat else ""
+                enter(obj, plan.heat[2], note=note)
+            browned = [o for o in plan.stage if not any(o is f for f in fats)]
+            skeleton_step("first heat", plan.first_heat, self.tools(plan.first_heat[1]), plan.heat[2],
+                          note="the fat heated before the food goes in" if browned else "")
+            for obj in browned:
                 enter(obj, plan.heat[2])
-            skeleton_step("first heat", plan.first_heat, self.tools(plan.first_heat[1]), plan.heat[2])
+            if browned:
+                skeleton_step("browning", plan.first_heat, self.tools(plan.first_heat[1]), plan.heat[2],
+                              note=f"{', '.join(o.label for o in browned)} cooked in the hot fat before the rest goes in")
             if plan.mix_vessel != plan.heat[2]:  # the egg mix beaten in the bowl, poured onto the hot butter
                 staged, current = current, None
+        own_pot = "from its own pot, where it was cooked"
         for obj in plan.before:
-            enter(obj, plan.mix_vessel)
+            boil = any(obj is b for b in boiled)
+            enter(obj, plan.mix_vessel, here=boil, note=own_pot if boil else "")
         # A motion that heats and mixes (cook and stir) combines as it heats: no combine of its own
         # before a heat, and none that would heat twice.
         if plan.mix is not None and len(plan.before) > 1 and (
@@ -454,7 +523,9 @@ class Composer:
             skeleton_step("transfer", (move.motion, move.unit_id, plan.finish, current.states,
                                        f"the FOON's most frequent {move.motion} of a mixture into [{into}]"), ())
         for obj in plan.after:
-            enter(obj, current.container if current is not None and current.container else plan.mix_vessel)
+            boil = any(obj is b for b in boiled)
+            enter(obj, current.container if current is not None and current.container else plan.mix_vessel,
+                  here=boil, note=own_pot if boil else "")
         if plan.finish is not None and plan.mix is not None and len(plan.after) > 1:
             skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.finish)
         if waiting and current is not None:  # nothing followed to take it in: stirred in where it is
@@ -496,7 +567,9 @@ class Composer:
         order = {id(i): n for n, i in enumerate(recipe.distinct)}
         return sorted(mappings, key=lambda m: order[id(m.ingredient)])
 
-    def _skeleton(self, reference: Sequence[Step], dish: FoonObject, dish_type: str, entering: list[FoonObject]) -> _Plan:
+    def _skeleton(
+        self, reference: Sequence[Step], dish: FoonObject, dish_type: str, entering: list[FoonObject],
+    ) -> _Plan:
         """The vessel line: where the food is combined and heated, and which food enters before the
         heat and which after (see the module documentation)."""
         a = self.adapter
@@ -518,13 +591,20 @@ class Composer:
                 if "heating" in classes and heat is None:
                     cooked = tuple(s for s in states if s in cook_states("cooked")) or ("cooked",)
                     heat = (step.motion, step.unit_id, vessels[0], cooked, source)
-        cooked_type = dish_type.replace("_", " ") in _terms("dish type", "must be cooked")
+        kind = dish_type.replace("_", " ")
+        cooked_type = kind in _terms("dish type", "must be cooked")
         needs_heat = cooked_type or any(must_cook(o) for o in entering)
         mix_vessel = mix[2] if mix is not None else (
             dish.container if is_vessel(dish.container) else heat[2] if heat is not None else "bowl"
         )
+        stove = _terms("place", "stove vessel")
+        # A cooked dish that is no batter or egg mix (`dish type ... mixed apart`) is cooked in one
+        # vessel: its food goes straight into the pot, never mixed cold in a bowl (or collected on a
+        # plate) and poured in.
+        one_vessel = cooked_type and kind not in _terms("dish type", "mixed apart")
         if needs_heat and heat is None:
-            for vessel in (mix_vessel, "pot"):
+            vessels = (mix_vessel, "pot") if not one_vessel or mix_vessel in stove else ("pot", mix_vessel)
+            for vessel in vessels:
                 found = self.unit("heating", vessel)
                 if found is not None:
                     cooked = tuple(s for s in found.states if s in cook_states("cooked")) or ("cooked",)
@@ -532,6 +612,16 @@ class Composer:
                     break
         if not needs_heat:
             heat = None
+        if one_vessel and heat is not None and heat[2] in stove and mix_vessel != heat[2]:
+            mix_vessel = heat[2]  # the soup's food straight into the pot on the stove
+            found = self.unit("mixing", mix_vessel)
+            mix = (found.motion, found.unit_id, mix_vessel, ("mixed",), f"the FOON's most frequent mixing unit in [{mix_vessel}]") \
+                if found is not None else None
+        elif heat is not None and mix_vessel != heat[2] and mix_vessel in _terms("place", "serving"):
+            mix_vessel = "bowl"  # a batter is mixed in a bowl, never collected on a plate to be poured into the pan
+            found = self.unit("mixing", mix_vessel)
+            mix = (found.motion, found.unit_id, mix_vessel, ("mixed",), f"the FOON's most frequent mixing unit in [{mix_vessel}]") \
+                if found is not None else None
         if mix is None:
             found = self.unit("mixing", mix_vessel)
             if found is not None:
@@ -551,18 +641,30 @@ class Composer:
             after = [o for o in rest if not must_cook(o)] + garnish
         if heat is not None and not before:  # nothing to heat: heat what enters first
             before, after = after[:1], after[1:]
-        # Must-cook food first, liquids last before the heat.
-        before.sort(key=lambda o: (not must_cook(o), "liquid" in food_roles(o.label)))
+        # Must-cook food first, liquids last before the heat, and a cooked staple (boiled in its own
+        # pot, or had cooked) after them: the pasta joins the sauce.
+        before.sort(key=lambda o: (
+            "staple" in food_roles(o.label) and bool(cook_states("cooked") & set(o.states)), not must_cook(o),
+            "liquid" in food_roles(o.label)))
         # A heat on the stove (the pot, the pan) with a fat entering before it: the fat and the
         # aromatics go into that vessel first and are heated by the FOON's most frequent heating
         # unit there, before the rest joins; never the fat into the egg mix.
+        # In a dish cooked in that one vessel, the raw meat and fish (`browned`) go into the hot fat
+        # with the aromatics and are browned before the liquids go in; where the recipe lists no fat
+        # and the dish is fried (meat to brown, or a `frying` heat), the pantry's oil is the fat.
         stage: list[FoonObject] = []
         first_heat = None
-        if heat is not None and heat[2] in _terms("place", "stove vessel") and "heating" in motion_classes(heat[0]):
+        pantry_fat = None
+        if heat is not None and heat[2] in stove and "heating" in motion_classes(heat[0]):
             fats = [o for o in before if is_fat(o)]
             aromatics = [o for o in before if o not in fats and "aromatic" in food_roles(o.label) and not must_cook(o)]
+            browned = [o for o in before if "browned" in food_roles(o.label) and must_cook(o)] if mix_vessel == heat[2] else []
+            if not fats and (browned or (aromatics and "frying" in motion_classes(heat[0]))):
+                pantry_fat = self.pantry_fat()
+                fats = [pantry_fat] if pantry_fat is not None else []
+            aromatics += browned
             others = [o for o in before if o not in fats and o not in aromatics]
-            if fats and others:
+            if fats and (others or browned):
                 found = self.unit("heating", heat[2])
                 if found is not None:
                     cooked = tuple(s for s in found.states if s in cook_states("cooked")) or ("cooked",)
@@ -570,7 +672,18 @@ class Composer:
                 else:
                     first_heat = heat
                 stage, before = fats + aromatics, others
-        return _Plan(mix_vessel, mix, heat, before, after, finish if after and finish != mix_vessel else None, stage, first_heat)
+            else:
+                pantry_fat = None
+        return _Plan(mix_vessel, mix, heat, before, after, finish if after and finish != mix_vessel else None, stage, first_heat,
+                     pantry_fat)
+
+    def pantry_fat(self) -> FoonObject | None:
+        """The kitchen's pantry oil (a ``pantry`` food of rules/cook_term.facts that is a ``fat``), in
+        the order the pantry lists them, for a fried dish whose recipe lists no fat."""
+        order = [t for k, t, c in cook_terms() if k == "pantry" and c == "pantry"]
+        have = [o for o in self.adapter.kitchen.objects if not o.ingredients and o.label in order and is_fat(o)]
+        have.sort(key=lambda o: (order.index(o.label), "liquid" not in o.states))
+        return have[0] if have else None
 
 
 @dataclass
@@ -583,6 +696,7 @@ class _Plan:
     finish: str | None = None  # a dish not cooked as a whole: the vessel what was cooked goes on into
     stage: list[FoonObject] = field(default_factory=list)  # the fat and the aromatics, heated first on the stove
     first_heat: tuple[str, int, str, tuple[str, ...], str] | None = None  # the heat that cooks them
+    pantry_fat: FoonObject | None = None  # the pantry's oil, staged where the recipe lists no fat
 
 
 def own_ingredients(work: Sequence[Work]) -> None:
