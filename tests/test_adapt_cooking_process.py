@@ -5,7 +5,8 @@ foonkb/adapt/compose.py), on a hand-made knowledge base.
    with the aromatics and is cooked before the liquids go in; a fried dish whose recipe lists no
    fat takes the pantry's oil, and says so.
 2. One vessel: a soup's food goes straight into the pot, never mixed cold in a bowl and poured in;
-   a noodle dish's food is never collected on a plate to be poured into the pot.
+   a noodle dish's food is never collected on a plate to be poured into the pot; an omelette's egg
+   mix is still beaten in a bowl, and the egg cracked into that bowl is never poured into it.
 3. A staple cooked on its own: uncooked spaghetti and rice (``food ... staple``) are cooked in water
    in their own pot by the FOON's unit that boils a staple (queries/adapt/staple_units.sql), then
    join the dish's line cooked; raw rice never goes into the wok."""
@@ -47,6 +48,15 @@ FOON = "//\n" + "\n".join([
     _unit(["O\trice\nS\tcooked\nS\tin\t[bowl]", "O\twok\nS\tempty"], "pour", ["O\trice\nS\tcooked\nS\tin\t[wok]"]),
     _unit(["O\trice\nS\tcooked\nS\tin\t[wok]", "O\tegg\nS\tbeaten", "O\tspoon"], "fry",
           ["O\tfried rice\nS\tfried\nS\tcontains\t{rice,egg}\nS\tin\t[wok]"]),
+    # The reference omelette: eggs cracked into a bowl, whisked, poured into the frying pan, fried.
+    _unit(["O\tbowl\nS\tempty", "O\tegg\nS\tuncracked"], "crack",
+          ["O\tbowl\nS\tcontains\t{egg white and yolk}", "O\tegg\nS\tcracked\nS\tin\t[bowl]"]),
+    _unit(["O\tbowl\nS\tempty", "O\tegg\nS\tcracked\nS\tin\t[bowl]", "O\twhisk"], "whisk",
+          ["O\tomelette mixture\nS\tmixed\nS\tcontains\t{egg}\nS\tin\t[bowl]"]),
+    _unit(["O\tomelette mixture\nS\tmixed\nS\tcontains\t{egg}\nS\tin\t[bowl]", "O\tfrying pan\nS\tempty"], "pour",
+          ["O\tomelette mixture\nS\tmixed\nS\tcontains\t{egg}\nS\tin\t[frying pan]"]),
+    _unit(["O\tomelette mixture\nS\tmixed\nS\tcontains\t{egg}\nS\tin\t[frying pan]", "O\tstove\nS\ton"], "fry",
+          ["O\tomelette\nS\tfried\nS\tcontains\t{egg}\nS\tin\t[frying pan]"]),
 ]) + "\n" + "\n".join(
     # The kitchen's food, each moved into a bowl by a unit of its own (so the FOON knows it).
     _unit([f"O\t{label}\nS\t{state}" + (f"\nS\tin\t[{at}]" if at else "")], motion, [f"O\t{label}\nS\t{state}\nS\tin\t[bowl]"])
@@ -55,7 +65,7 @@ FOON = "//\n" + "\n".join([
         ("garlic", "minced", "", "scrape"), ("ground beef", "raw", "packet", "pick-and-place"),
         ("chicken breast", "diced", "", "pick-and-place"), ("spaghetti", "uncooked", "packet", "pick-and-place"),
         ("rice", "uncooked", "packet", "pour"), ("tomato sauce", "liquid", "", "pour"), ("soy sauce", "liquid", "bottle", "pour"),
-        ("broth", "liquid", "", "pour"),
+        ("broth", "liquid", "", "pour"), ("milk", "liquid", "", "pour"), ("butter", "solid", "", "pick-and-place"),
     ]
 ) + "\n"
 
@@ -72,10 +82,12 @@ KITCHEN = [
     _obj("chicken breast", ["diced"]), _obj("spaghetti", ["uncooked"], "packet"), _obj("rice", ["uncooked"], "packet"),
     _obj("tomato sauce", ["liquid"]), _obj("soy sauce", ["liquid"], "bottle"), _obj("sauce", ["liquid"]),
     _obj("rice", ["cooked"], "bowl"), _obj("egg", ["beaten"]), _obj("noodle", ["uncooked"], "pot"),
+    _obj("frying pan", ["empty"]), _obj("whisk", []), _obj("egg", ["uncracked"]), _obj("milk", ["liquid"]), _obj("butter", ["solid"]),
 ]
 SOUP = {"label": "soup", "states": ["mixed"], "ingredients": ["tomato"], "container": "bowl"}
 NOODLE = {"label": "noodle dish", "states": ["mixed"], "ingredients": ["noodle", "sauce"], "container": "plate"}
 FRIED_RICE = {"label": "fried rice", "states": ["fried"], "ingredients": ["rice", "egg"], "container": "wok"}
+OMELETTE = {"label": "omelette", "states": ["fried"], "ingredients": ["egg"], "container": "frying pan"}
 
 TOMATO_SOUP = Recipe("s", "soup", (Ingredient("tomato", "chopped", 1), Ingredient("broth", None, 2)), "s.json")
 BOLOGNESE = Recipe("b", "noodle", (
@@ -86,6 +98,7 @@ STIR_FRY = Recipe("f", "rice", (
     Ingredient("chicken breast", "diced", 1), Ingredient("garlic", "minced", 2), Ingredient("rice", "uncooked", 3),
     Ingredient("soy sauce", None, 4),
 ), "f.json")
+EGGS = Recipe("o", "omelette", (Ingredient("egg", "uncracked", 1), Ingredient("milk", None, 2), Ingredient("butter", None, 3)), "o.json")
 
 
 @pytest.fixture(scope="module")
@@ -93,8 +106,9 @@ def adapter(tmp_path_factory):
     folder: Path = tmp_path_factory.mktemp("cooking")
     (folder / "recipe.txt").write_text(FOON)
     (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
-    (folder / "utensils.txt").write_text("pot\nspoon\nstove\nbowl\nplate\nwok\n")
-    (folder / "recipe_category.json").write_text(json.dumps({"soup": [SOUP], "noodle": [NOODLE], "rice": [FRIED_RICE]}))
+    (folder / "utensils.txt").write_text("pot\nspoon\nstove\nbowl\nplate\nwok\nfrying pan\nwhisk\n")
+    (folder / "recipe_category.json").write_text(json.dumps(
+        {"soup": [SOUP], "noodle": [NOODLE], "rice": [FRIED_RICE], "omelette": [OMELETTE]}))
     (folder / "default_ingredients.txt").write_text("")
     kb = foonkb.connect(folder / "kb.duckdb")
     kb.load(folder)
@@ -168,6 +182,17 @@ def test_nothing_is_collected_on_a_plate_to_be_poured_into_the_pot(adapter):
     adapted = adapter.adapt(BOLOGNESE)
     assert "plate" not in _line_vessels(adapted) and _line_vessels(adapted) == {"pot"}
     assert not any(x["role"] == "transfer" for x in adapted.skeleton)
+
+
+@pytest.mark.slow
+def test_the_omelettes_egg_mix_is_still_beaten_in_the_bowl_and_the_cracked_egg_never_poured_into_its_own_bowl(adapter):
+    adapted = adapter.adapt(EGGS)
+    _sound(adapter, adapted)
+    assert [(x["role"], x["vessel"]) for x in adapted.skeleton] == [
+        ("first heat", "frying pan"), ("combine", "bowl"), ("transfer", "frying pan"), ("heat", "frying pan")]
+    milk = adapted.steps[_entry(adapted, "milk")]  # the first food into the bowl takes in the egg cracked there
+    assert milk.takes == ("egg",) and milk.outputs[0].container == "bowl"
+    assert not [s for s in adapted.steps if s.enters and s.inputs[0].container == s.outputs[0].container]
 
 
 # ---- 3. a staple cooked in water in its own pot --------------------------------------------------

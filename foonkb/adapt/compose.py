@@ -424,7 +424,7 @@ class Composer:
 
         def enter(obj: FoonObject, vessel: str, here: bool = False, note: str = "") -> None:
             nonlocal current
-            if current is not None and obj.container == vessel and not here:  # in the vessel already: the next step takes it in
+            if obj.container == vessel and not here:  # in the vessel already: the next step takes it in
                 waiting.append(obj)
                 return
             # What the step makes holds what it takes in: the line so far, what waited there, the food.
@@ -459,11 +459,19 @@ class Composer:
 
         labels_of = {obj.key: labels[k] for k, obj in entering.items() if k in labels}
 
+        def settle() -> None:
+            # A line that food in its vessel already would begin (the cracked egg in the bowl) begins
+            # with the next food that enters; where none does, that food enters by a step of its own.
+            if current is None and waiting:
+                first = waiting.pop(0)
+                enter(first, first.container or plan.mix_vessel, here=True)
+
         def skeleton_step(
             role: str, spec: tuple[str, int, str, tuple[str, ...], str], tools: Sequence[FoonObject], vessel: str | None = None,
             joins: FoonObject | None = None, note: str = "",
         ) -> None:
             nonlocal current
+            settle()
             assert current is not None
             motion, unit_id, own_vessel, states, source = spec
             vessel = vessel or own_vessel
@@ -508,6 +516,7 @@ class Composer:
             enter(obj, plan.mix_vessel, here=boil, note=own_pot if boil else "")
         # A motion that heats and mixes (cook and stir) combines as it heats: no combine of its own
         # before a heat, and none that would heat twice.
+        settle()
         if plan.mix is not None and len(plan.before) > 1 and (
             plan.heat is None or ("mixing" not in motion_classes(plan.heat[0]) and "heating" not in motion_classes(plan.mix[0]))
         ):
@@ -522,6 +531,7 @@ class Composer:
             into, move = self.mixture_unit(plan.finish)
             skeleton_step("transfer", (move.motion, move.unit_id, plan.finish, current.states,
                                        f"the FOON's most frequent {move.motion} of a mixture into [{into}]"), ())
+        settle()
         for obj in plan.after:
             boil = any(obj is b for b in boiled)
             enter(obj, current.container if current is not None and current.container else plan.mix_vessel,
@@ -539,6 +549,7 @@ class Composer:
                 waiting.clear()
                 for obj in late:
                     enter(obj, vessel, here=True)
+        settle()
         goal = current
         if goal is None:  # nothing could be had: no tree
             problem = "no listed ingredient can be had from the kitchen or brought by the cook"
