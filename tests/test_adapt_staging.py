@@ -81,7 +81,8 @@ def adapter(tmp_path_factory):
 
 
 def _entry(adapted, label: str) -> int:
-    return next(n for n, s in enumerate(adapted.steps) if s.enters == label)
+    """The step that puts the food onto the line, or takes it in where it is (the cracked egg in the bowl)."""
+    return next(n for n, s in enumerate(adapted.steps) if s.enters == label or label in s.takes)
 
 
 def _heats(adapted) -> list[int]:
