@@ -6,7 +6,8 @@ foonkb/adapt/compose.py), on a hand-made knowledge base.
    fat takes the pantry's oil, and says so.
 2. One vessel: a soup's food goes straight into the pot, never mixed cold in a bowl and poured in;
    a noodle dish's food is never collected on a plate to be poured into the pot; an omelette's egg
-   mix is still beaten in a bowl, and the egg cracked into that bowl is never poured into it.
+   mix is still beaten in a bowl, and the egg cracked into that bowl is never poured into it; a
+   bread (``dish type ... baked``) whose reference never heats is baked in the oven's tray.
 3. A staple cooked on its own: uncooked spaghetti and rice (``food ... staple``) are cooked in water
    in their own pot by the FOON's unit that boils a staple (queries/adapt/staple_units.sql), then
    join the dish's line cooked; raw rice never goes into the wok."""
@@ -48,6 +49,14 @@ FOON = "//\n" + "\n".join([
     _unit(["O\trice\nS\tcooked\nS\tin\t[bowl]", "O\twok\nS\tempty"], "pour", ["O\trice\nS\tcooked\nS\tin\t[wok]"]),
     _unit(["O\trice\nS\tcooked\nS\tin\t[wok]", "O\tegg\nS\tbeaten", "O\tspoon"], "fry",
           ["O\tfried rice\nS\tfried\nS\tcontains\t{rice,egg}\nS\tin\t[wok]"]),
+    # The reference bread: flour and milk mixed in a bowl, never baked; the FOON pours a batter into
+    # a baking tray and bakes it there.
+    _unit(["O\tbowl\nS\tempty", "O\tflour\nS\tpowder", "O\tmilk\nS\tliquid", "O\tspoon"], "mix",
+          ["O\tdough\nS\tmixed\nS\tcontains\t{flour,milk}\nS\tin\t[bowl]"]),
+    _unit(["O\tbatter\nS\tmixed\nS\tcontains\t{flour}\nS\tin\t[bowl]", "O\tbaking tray\nS\tempty"], "pour",
+          ["O\tbatter\nS\tmixed\nS\tcontains\t{flour}\nS\tin\t[baking tray]"]),
+    _unit(["O\tbatter\nS\tmixed\nS\tcontains\t{flour}\nS\tin\t[baking tray]", "O\toven\nS\ton"], "bake",
+          ["O\tcake\nS\tbaked\nS\tcontains\t{flour}\nS\tin\t[baking tray]"]),
     # The reference omelette: eggs cracked into a bowl, whisked, poured into the frying pan, fried.
     _unit(["O\tbowl\nS\tempty", "O\tegg\nS\tuncracked"], "crack",
           ["O\tbowl\nS\tcontains\t{egg white and yolk}", "O\tegg\nS\tcracked\nS\tin\t[bowl]"]),
@@ -82,11 +91,13 @@ KITCHEN = [
     _obj("chicken breast", ["diced"]), _obj("spaghetti", ["uncooked"], "packet"), _obj("rice", ["uncooked"], "packet"),
     _obj("tomato sauce", ["liquid"]), _obj("soy sauce", ["liquid"], "bottle"), _obj("sauce", ["liquid"]),
     _obj("rice", ["cooked"], "bowl"), _obj("egg", ["beaten"]), _obj("noodle", ["uncooked"], "pot"),
+    _obj("baking tray", ["empty"]), _obj("oven", ["on"]), _obj("flour", ["powder"]),
     _obj("frying pan", ["empty"]), _obj("whisk", []), _obj("egg", ["uncracked"]), _obj("milk", ["liquid"]), _obj("butter", ["solid"]),
 ]
 SOUP = {"label": "soup", "states": ["mixed"], "ingredients": ["tomato"], "container": "bowl"}
 NOODLE = {"label": "noodle dish", "states": ["mixed"], "ingredients": ["noodle", "sauce"], "container": "plate"}
 FRIED_RICE = {"label": "fried rice", "states": ["fried"], "ingredients": ["rice", "egg"], "container": "wok"}
+BREAD = {"label": "dough", "states": ["mixed"], "ingredients": ["flour", "milk"], "container": "bowl"}
 OMELETTE = {"label": "omelette", "states": ["fried"], "ingredients": ["egg"], "container": "frying pan"}
 
 TOMATO_SOUP = Recipe("s", "soup", (Ingredient("tomato", "chopped", 1), Ingredient("broth", None, 2)), "s.json")
@@ -98,6 +109,7 @@ STIR_FRY = Recipe("f", "rice", (
     Ingredient("chicken breast", "diced", 1), Ingredient("garlic", "minced", 2), Ingredient("rice", "uncooked", 3),
     Ingredient("soy sauce", None, 4),
 ), "f.json")
+LOAF = Recipe("l", "bread", (Ingredient("flour", "powder", 1), Ingredient("milk", None, 2)), "l.json")
 EGGS = Recipe("o", "omelette", (Ingredient("egg", "uncracked", 1), Ingredient("milk", None, 2), Ingredient("butter", None, 3)), "o.json")
 
 
@@ -106,9 +118,9 @@ def adapter(tmp_path_factory):
     folder: Path = tmp_path_factory.mktemp("cooking")
     (folder / "recipe.txt").write_text(FOON)
     (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
-    (folder / "utensils.txt").write_text("pot\nspoon\nstove\nbowl\nplate\nwok\nfrying pan\nwhisk\n")
+    (folder / "utensils.txt").write_text("pot\nspoon\nstove\nbowl\nplate\nwok\nfrying pan\nwhisk\nbaking tray\noven\n")
     (folder / "recipe_category.json").write_text(json.dumps(
-        {"soup": [SOUP], "noodle": [NOODLE], "rice": [FRIED_RICE], "omelette": [OMELETTE]}))
+        {"soup": [SOUP], "noodle": [NOODLE], "rice": [FRIED_RICE], "omelette": [OMELETTE], "bread": [BREAD]}))
     (folder / "default_ingredients.txt").write_text("")
     kb = foonkb.connect(folder / "kb.duckdb")
     kb.load(folder)
@@ -193,6 +205,15 @@ def test_the_omelettes_egg_mix_is_still_beaten_in_the_bowl_and_the_cracked_egg_n
     milk = adapted.steps[_entry(adapted, "milk")]  # the first food into the bowl takes in the egg cracked there
     assert milk.takes == ("egg",) and milk.outputs[0].container == "bowl"
     assert not [s for s in adapted.steps if s.enters and s.inputs[0].container == s.outputs[0].container]
+
+
+@pytest.mark.slow
+def test_a_bread_whose_reference_never_bakes_is_baked_in_the_ovens_tray_not_heated_in_a_pot(adapter):
+    adapted = adapter.adapt(LOAF)
+    _sound(adapter, adapted)
+    assert [(x["role"], x["motion"], x["vessel"]) for x in adapted.skeleton] == [
+        ("combine", "mix", "bowl"), ("transfer", "pour", "baking tray"), ("heat", "bake", "baking tray")]
+    assert adapted.skeleton[-1]["from"] == "the FOON's most frequent heating unit in [baking tray]"
 
 
 # ---- 3. a staple cooked in water in its own pot --------------------------------------------------

@@ -268,8 +268,8 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     everything = summarise_types(results)[-1]
     assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 12)
     # Staged on the stove (docs/adapt.md): the fat heated first, the aromatics and raw meat browned in it.
-    assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 485
-    assert sum(any(x["role"] == "browning" for x in a.skeleton) for a in results) == 343
+    assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 473
+    assert sum(any(x["role"] == "browning" for x in a.skeleton) for a in results) == 336
     # The pantry's oil where a fried dish lists no fat; an uncooked staple boiled in its own pot; no
     # cooked dish of one vessel (soup, noodle, rice) mixed apart and poured into its pot
     # (tests/test_adapt_cooking_process.py).
@@ -279,6 +279,9 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert not [a.recipe.id for a in results if a.recipe.type in ("soup", "noodle", "rice") and any(
         x["role"] == "transfer" and x["vessel"] in ("pot", "pan", "cooking pan", "frying pan", "skillet", "saucepan", "wok")
         for x in a.skeleton)]
+    # A bread or cake whose line never heats is baked in the oven's tray, never heated in a bowl or a pot.
+    assert not [a.recipe.id for a in results if a.recipe.type in ("bread", "cake") and any(
+        x["role"] == "heat" and x["vessel"] in ("bowl", "pot") for x in a.skeleton)]
     # docs/adapt.md: 89 recipes name an ingredient neither the FOON nor WordNet's food nouns know
     # (the same 89 as the edit design's, tests/test_adapt_recipe1m.py).
     assert sum(1 for a in results if a.missing) == 89

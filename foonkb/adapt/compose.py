@@ -614,9 +614,16 @@ class Composer:
         # plate) and poured in.
         one_vessel = cooked_type and kind not in _terms("dish type", "mixed apart")
         if needs_heat and heat is None:
-            vessels = (mix_vessel, "pot") if not one_vessel or mix_vessel in stove else ("pot", mix_vessel)
+            vessels: tuple[str, ...] = (mix_vessel, "pot") if not one_vessel or mix_vessel in stove else ("pot", mix_vessel)
+            ovens: list[str] = []
+            if kind in _terms("dish type", "baked") and mix_vessel not in stove:
+                # A bread or cake is baked in the oven's vessel (a batter baked there will do), never
+                # heated in its bowl or a pot (`place ... oven vessel`, in the order listed); toast
+                # in a pan stays in the pan.
+                ovens = [t for k, t, c in cook_terms() if k == "place" and c == "oven vessel"]
+                vessels = (*ovens, *vessels)
             for vessel in vessels:
-                found = self.unit("heating", vessel)
+                found = self.unit("heating", vessel) or (self.unit("heating mixture", vessel) if vessel in ovens else None)
                 if found is not None:
                     cooked = tuple(s for s in found.states if s in cook_states("cooked")) or ("cooked",)
                     heat = (found.motion, found.unit_id, vessel, cooked, f"the FOON's most frequent heating unit in [{vessel}]")
