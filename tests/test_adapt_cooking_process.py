@@ -109,6 +109,7 @@ STIR_FRY = Recipe("f", "rice", (
     Ingredient("chicken breast", "diced", 1), Ingredient("garlic", "minced", 2), Ingredient("rice", "uncooked", 3),
     Ingredient("soy sauce", None, 4),
 ), "f.json")
+RICE_IN_WATER = Recipe("w", "rice", (*STIR_FRY.ingredients, Ingredient("water", None, 5)), "w.json")
 LOAF = Recipe("l", "bread", (Ingredient("flour", "powder", 1), Ingredient("milk", None, 2)), "l.json")
 EGGS = Recipe("o", "omelette", (Ingredient("egg", "uncracked", 1), Ingredient("milk", None, 2), Ingredient("butter", None, 3)), "o.json")
 
@@ -244,3 +245,14 @@ def test_raw_rice_never_goes_into_the_wok_it_is_cooked_in_water_first(adapter):
     assert into_wok and all(o.states == ("cooked",) for o in into_wok)
     _, brown, last = _heats(adapted)
     assert brown < _entry(adapted, "rice") < last
+
+
+@pytest.mark.slow
+def test_a_rice_dishs_own_water_cooks_its_rice_and_is_not_poured_into_the_wok(adapter):
+    adapted = adapter.adapt(RICE_IN_WATER)
+    _sound(adapter, adapted)
+    (cook,) = [s for s in adapted.steps if s.prepares == "rice"]
+    assert cook.takes == ("water",) and cook.changes[0].endswith("; the recipe's water")
+    assert [(o.label, o.ingredients) for o in cook.outputs] == [("rice", ("water",))]
+    assert not [s for s in adapted.steps if s.enters == "water"]  # no water into the wok
+    assert next(m for m in adapted.mappings if m.ingredient.object == "water").standing_label == "water"

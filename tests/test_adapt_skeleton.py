@@ -255,7 +255,7 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert (s.raw_served, s.raw_entries, s.no_heat) == (0, 0, 0)
     # Recipe1M lists a cut of what no knife cuts (oil halved, water chopped): poured as it is (an
     # oil heated first in the empty pot, tests/test_adapt_staging.py, joins no mixture: not counted).
-    assert (s.whole, s.whole_ingredients) == (8, 8)
+    assert (s.whole, s.whole_ingredients) == (6, 6)
     assert {label for m in measures for _, label in m.whole} == {"oil", "water", "vegetable oil", "broth"}
     assert (s.uncracked, s.unlisted, s.not_reaching, s.non_vessel) == (0, 0, 0, 0)
     # One substitute a cook rejects is not refused by the composed design yet (docs/adapt.md).
@@ -276,6 +276,7 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     reasons_of = [[c for step in a.steps for c in step.changes] for a in results]
     assert sum(any(c.endswith("the pantry's oil (rules/cook_term.facts)") for c in r) for r in reasons_of) == 92
     assert sum(any("an uncooked staple (rules/cook_term.facts)" in c for c in r) for r in reasons_of) == 247
+    assert sum(any(c.endswith("; the recipe's water") for c in r) for r in reasons_of) == 68
     assert not [a.recipe.id for a in results if a.recipe.type in ("soup", "noodle", "rice") and any(
         x["role"] == "transfer" and x["vessel"] in ("pot", "pan", "cooking pan", "frying pan", "skillet", "saucepan", "wok")
         for x in a.skeleton)]

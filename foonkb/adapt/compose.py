@@ -10,7 +10,8 @@ own ingredients on a dish skeleton, instead of another dish's tree edited forwar
    with the food in its place, ``queries/adapt/cut_units.sql``; each step's reason says which);
    a vegetable listed whole (``food cut ... before cooking``) for a cooked mixture chopped so; an
    uncooked staple (``staple``: rice, pasta) cooked in water in its own pot by the FOON's unit for
-   it (``queries/adapt/staple_units.sql``), a line of its own that joins the dish cooked.
+   it (``queries/adapt/staple_units.sql``), a line of its own that joins the dish cooked (the
+   pantry's water, or the recipe's own in a dish of the staple's type: a rice recipe's water).
 2. **Skeleton.** The vessel line of the reference dish (the steps on its line,
    :func:`foonkb.adapt.model.dish_line`): the vessel and motion of its first mixing step (combine) and
    of its first heating step with food in it (heat), stripped of the reference's own food. Where
@@ -261,11 +262,12 @@ class Composer:
                 return step, out
         return None
 
-    def staple_line(self, obj: FoonObject) -> tuple[AdaptedStep, FoonObject] | None:
+    def staple_line(self, obj: FoonObject, listed: FoonObject | None = None) -> tuple[AdaptedStep, FoonObject] | None:
         """An uncooked staple (``staple`` in rules/cook_term.facts: rice, pasta, noodle) cooked in
         water in its own pot, a line of its own before it joins the dish: by the FOON's unit that
         cooks that food in a vessel (staple_units.sql), else the one of its last word's food, else
-        the staple's the FOON cooks so most; the water is the kitchen's (pantry) water."""
+        the staple's the FOON cooks so most; the water is the kitchen's (pantry) water, or ``listed``,
+        the recipe's own water for it, which the cooked staple then holds (it reaches the dish so)."""
         if "staple" not in food_roles(obj.label) or not must_cook(obj) or obj.ingredients or not self.staples:
             return None
         words = obj.label.split()
@@ -276,18 +278,20 @@ class Composer:
         unit, vessel = found
         waters = [o for o in self.adapter.kitchen.objects if o.label in _terms("pantry", "pantry") and "liquid" in food_roles(o.label)
                   and not o.ingredients]
-        if not waters:
+        if not waters and listed is None:
             return None
-        water = min(waters, key=lambda o: (o.container != vessel, o.container is not None, len(o.states)))
+        water = listed or min(waters, key=lambda o: (o.container != vessel, o.container is not None, len(o.states)))
         states = tuple(s for s in unit.states if s in cook_states("in water")) or ("cooked",)
         cut = tuple(s for s in obj.states if s in cook_states("cut") | cook_states("reduced"))  # broken noodles stay broken
-        out = FoonObject(obj.label, (*cut, *states), (), vessel)
+        out = FoonObject(obj.label, (*cut, *states), (water.label,) if listed is not None else (), vessel)
         why = (f"cooks {obj.describe()} in water in its own [{vessel}] before it joins the dish, an uncooked staple "
                f"(rules/cook_term.facts): {unit.motion}, as unit {unit.unit_id} of the FOON cooks "
                + (f"{other} (no unit of the FOON cooks {obj.label} so)" if other else obj.label)
-               + f"; the pantry's {water.label}")
+               + (f"; the recipe's {water.label}" if listed is not None else f"; the pantry's {water.label}"))
         tools = self.tools(unit.unit_id)
-        return AdaptedStep(unit.unit_id, unit.motion, (obj, water, *tools), (out,), "added", (why,), obj.label), out
+        step = AdaptedStep(unit.unit_id, unit.motion, (obj, water, *tools), (out,), "added", (why,), obj.label,
+                           takes=(water.label,) if listed is not None else ())
+        return step, out
 
     # ---- the skeleton ------------------------------------------------------------------------
 
@@ -404,13 +408,20 @@ class Composer:
                 )
         # An uncooked staple (rice, pasta) is cooked in water in its own pot first, then joins the
         # dish's line cooked, from that pot (never raw rice into a stir-fry without liquid).
+        # In a dish named for its staple (rice, noodle), the recipe's own water is the staple's.
         boiled: list[FoonObject] = []
+        kind = recipe.type.replace("_", " ")
         for label, obj in list(by_label.items()):
-            line = self.staple_line(obj) if a.max_added_steps > 0 else None
+            words = label.split()
+            water = next((o for x, o in by_label.items() if x in _terms("pantry", "pantry") and "liquid" in food_roles(x)
+                          and not o.ingredients), None) if kind in (label, words[-1] if words else label) else None
+            line = self.staple_line(obj, water) if a.max_added_steps > 0 else None
             if line is not None:
                 prepared.append(line[0])
                 by_label[label] = line[1]
                 boiled.append(line[1])
+                if water is not None:
+                    del by_label[water.label]
         reference = references.get(dish.object_id) or ()
         plan = self._skeleton(reference, dish.dish, recipe.type, list(by_label.values()))
         # The dish is named by its type (a soup), or "bread dish" where a listed food has that name.
