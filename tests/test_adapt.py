@@ -433,11 +433,13 @@ def test_adapt_writes_a_tree_that_load_append_learns_and_plan_then_plans(run, kb
     assert run("load", "--append", tree, "--db", db).exit_code == 0
     assert run("derive", "--db", db).exit_code == 0
     # The composed dish, named by the recipe's type: omelet is a type rules/cook_term.facts says
-    # must be cooked, so the chopped tomato joins the egg before the heat, in the pan.
+    # must be cooked, so the chopped tomato joins the egg before the heat, in the pan. The egg
+    # cracked into the bowl is taken in by the tomato's step there, never poured into its own bowl
+    # (tests/test_adapt_cooking_process.py): 6 units, 7 before.
     goal = json.dumps({"label": "omelet", "states": ["cooked"], "ingredients": ["egg", "tomato"], "container": "pan"})
     planned = run("plan", goal, "--db", db, "-s", "fewest-units")
     assert planned.exit_code == 0, planned.output
-    assert "7 units" in planned.output and "replays from the kitchen" in planned.output
+    assert "6 units" in planned.output and "replays from the kitchen" in planned.output
     assert "M\tchop" in planned.stdout
 
 
@@ -803,11 +805,12 @@ def test_validate_replays_an_adapted_tree_with_what_the_cook_brings(run, kb_path
     assert run("adapt", path, "--db", kb_path, "-o", tree).exit_code == 0
     assert run("adapt", path, "--db", kb_path, "-f", "json", "-o", answer).exit_code == 0
     alone = run("validate", tree, "--db", kb_path)
-    # The composed tree (the default design): the egg cracked, the eggplant chopped, each put into
-    # the bowl, mixed, moved to the pan and cooked (--design edit: 5 steps, chop first).
-    assert alone.exit_code == 1 and "step 2 of 7 (chop) cannot run" in alone.output and "eggplant (whole)" in alone.output
+    # The composed tree (the default design): the egg cracked, the eggplant chopped and put into
+    # the bowl, which takes in the egg cracked there, mixed, moved to the pan and cooked (--design
+    # edit: 5 steps, chop first; 7 before the cracked egg stopped being poured into its own bowl).
+    assert alone.exit_code == 1 and "step 2 of 6 (chop) cannot run" in alone.output and "eggplant (whole)" in alone.output
     brought = run("validate", tree, "--db", kb_path, "--bring", answer)
-    assert brought.exit_code == 0 and "all 7 steps run in order from the kitchen" in brought.output
+    assert brought.exit_code == 0 and "all 6 steps run in order from the kitchen" in brought.output
     objects = tmp_path / "objects.json"
     objects.write_text(json.dumps([{"label": "eggplant", "states": ["whole"]}]))
     assert run("validate", tree, "--db", kb_path, "--bring", objects).exit_code == 0
