@@ -136,20 +136,19 @@ def test_an_adapted_tree_gives_the_kbs_ids_and_null_for_new_objects(run, tmp_pat
     assert run("load", str(FOON / "universal-2022"), "--db", str(db)).exit_code == 0
     assert run("derive", "--db", str(db)).exit_code == 0
     # null: the knowledge base holds no such object. The default design composes the salad of the
-    # recipe's own food: the noodle boiled in a pot, then each ingredient joining it in the salad
-    # bowl, each step making a mixture the knowledge base does not hold. The edit design (--design
-    # edit): the ingredients put in the reference's salad bowl, and the adapted salad.
+    # recipe's own food: the uncooked noodle boiled in its own pot (noodle (cooked) in [pot], an
+    # object the knowledge base holds: unit 1027's), each ingredient joining the salad bowl and the
+    # cooked noodle last, each step making a mixture the knowledge base does not hold. The edit
+    # design (--design edit): the ingredients put in the reference's salad bowl, and the adapted salad.
     expected = {
         "skeleton": [
-            "salad (boiling) containing {noodle, salad dressing, corn, green bean, cheddar, cilantro} in [salad bowl]",
-            "salad (boiling) containing {noodle, salad dressing, corn, green bean, cheddar} in [salad bowl]",
-            "salad (boiling) containing {noodle, salad dressing, corn, green bean} in [salad bowl]",
-            "salad (boiling) containing {noodle, salad dressing, corn} in [salad bowl]",
-            "salad (boiling) containing {noodle, salad dressing} in [salad bowl]",
-            "salad (boiling) containing {noodle} in [pot]",
-            "salad (boiling) containing {noodle} in [salad bowl]",
-            "salad (mixed) containing {noodle, salad dressing, corn, green bean, cheddar, cilantro} in [salad bowl]",
-            "salad containing {noodle} in [pot]",
+            "salad (mixed) containing {salad dressing, corn, green bean, cheddar, cilantro, noodle} in [salad bowl]",
+            "salad containing {salad dressing, corn, green bean, cheddar, cilantro, noodle} in [salad bowl]",
+            "salad containing {salad dressing, corn, green bean, cheddar, cilantro} in [salad bowl]",
+            "salad containing {salad dressing, corn, green bean, cheddar} in [salad bowl]",
+            "salad containing {salad dressing, corn, green bean} in [salad bowl]",
+            "salad containing {salad dressing, corn} in [salad bowl]",
+            "salad containing {salad dressing} in [salad bowl]",
         ],
         "edit": [
             "cheddar (grated) in [salad bowl]",
