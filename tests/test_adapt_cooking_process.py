@@ -24,6 +24,7 @@ import foonkb
 from foonkb.adapt.adapt import Adapter
 from foonkb.adapt.compose import motion_classes
 from foonkb.adapt.measures import measure_trees
+from foonkb.adapt.quality import measure
 from foonkb.plan.planner import Planner
 from foonkb.plan.replay import kitchen_from_database
 
@@ -177,6 +178,8 @@ def test_a_fried_dish_with_no_fat_listed_takes_the_pantry_oil_and_says_so(adapte
     assert step.inputs[0].label == "vegetable oil" and step.outputs[0].container == "wok"
     assert step.changes[0].endswith("; the recipe lists no fat and the dish is fried: the pantry's oil (rules/cook_term.facts)")
     assert adapted.pantry == ("vegetable oil", "water")
+    # Declared pantry food is no foreign food to issue 21's measure either (bench/adapt_quality.py).
+    assert measure(adapted, (), adapter.not_food, ()).foreign == ()
 
 
 # ---- 2. one vessel: no cold bowl mix, nothing collected on a plate --------------------------------

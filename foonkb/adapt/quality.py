@@ -7,7 +7,9 @@ dish's own tree beside it, and use nothing of how the adapter chose:
 * **foreign food**: food in the tree (an object's label, or a name in its ingredients; utensils
   and containers are not food) that is neither a listed ingredient, nor what stands for one, nor
   in the reference dish's tree, nor a default ingredient of the knowledge base, nor the dish,
-  nor what a step preparing a listed ingredient makes of it (an egg cracked into ``egg white and yolk``);
+  nor what a step preparing a listed ingredient makes of it (an egg cracked into ``egg white and yolk``),
+  nor the pantry food the tree declares (``Adaptation.pantry``, issue 44: the pantry's oil a
+  composed fried dish takes, the water a staple boils in);
 * **added steps**: for each object brought in for an ingredient, the steps of the tree marked
   ``added`` that it needs (its backward closure among them, each object from the first step
   that makes it): a detour is one of 5 or more;
@@ -128,6 +130,7 @@ def measure(
             allowed.add(m.object.label)
     if adaptation.goal is not None:
         allowed.add(adaptation.goal.label)
+    allowed |= set(adaptation.pantry)  # declared with the tree (rules/cook_term.facts' pantry)
     for step in steps:  # what a listed ingredient's preparation makes of it: the egg cracked
         if step.prepares:
             allowed |= foods(step.outputs, not_food)
