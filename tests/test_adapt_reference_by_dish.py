@@ -161,7 +161,7 @@ def test_derive_stores_the_cook_classes_as_the_facts_give_them(cake_kb):
         (m, c) for m in motions for c in motion_classes(m)
     )
     assert sorted(con.execute("select motion, class from motion_class").fetchall()) == [
-        ("bake", "heating"), ("fry", "heating"), ("mix", "mixing"), ("pick-and-place", "placing"),
+        ("bake", "heating"), ("fry", "frying"), ("fry", "heating"), ("mix", "mixing"), ("pick-and-place", "placing"),
         ("pick-and-place", "transfer"), ("pour", "pouring"), ("pour", "transfer"), ("whisk", "mixing"),
     ]
     labels = [x for (x,) in con.execute(

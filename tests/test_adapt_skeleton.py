@@ -257,11 +257,12 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert (s.raw_served, s.raw_entries, s.no_heat) == (0, 0, 0)
     # Recipe1M lists a cut of what no knife cuts (oil halved, water chopped): poured as it is (an
     # oil heated first in the empty pot, tests/test_adapt_staging.py, joins no mixture: not counted);
-    # and foods no unit of a food of their kind cuts arrive as they are (8 before a clone had to come
-    # from a food of the same kind: the pine nut was chopped as an onion, docs/adapt.md).
+    # and foods no unit of a food of their kind cuts arrive as they are (6 before a clone had to come
+    # from a food of the same kind: the pine nut was chopped as an onion, docs/adapt.md; a rice
+    # dish's listed water, `water (chopped)`, now cooks its rice).
     assert (s.whole, s.whole_ingredients) == (29, 30)
     assert Counter(label for m in measures for _, label in m.whole) == {
-        "pine nut": 14, "water": 4, "noodle": 2, "chicken": 2, "oil": 2, "vegetable oil": 1, "flour": 1, "butter": 1,
+        "pine nut": 14, "chicken": 4, "water": 2, "noodle": 2, "oil": 2, "vegetable oil": 1, "flour": 1, "butter": 1,
         "broth": 1, "peanut": 1, "ginger": 1}
     assert (s.uncracked, s.unlisted, s.not_reaching, s.non_vessel) == (0, 0, 0, 0)
     # No substitute a cook rejects (melon -> watermelon, the kitchen's juice for a listed diced,
@@ -276,21 +277,37 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert not [c for c in reasons if re.search(r"\b(\w[\w ]*) in the place of \1 \(", c)]
     assert any("which cuts garlic so from another form, on the kitchen's" in c for c in reasons)
     everything = summarise_types(results)[-1]
-    assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 11)
-    # Staged on the stove (docs/adapt.md): the fat and aromatics heated first.
-    # (376 before a reference whose vessel line does not suit the type was refused, issue 44 item 6.)
-    assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 381
+    assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 12)
+    # Staged on the stove (docs/adapt.md): the fat heated first, the aromatics and raw meat browned in it.
+    # (376 before the fat and aromatics were heated first wherever the dish is cooked on the stove, and
+    # 381 when a reference whose vessel line does not suit the type was refused, issue 44 item 6.)
+    assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 474
+    assert sum(any(x["role"] == "browning" for x in a.skeleton) for a in results) == 337
     # docs/adapt.md, item 1: the 48 references refused for their vessel line, by (the choice before, now).
     changed = Counter(
         (int(re.search(r"\(object (\d+)\)", a.dish.refused[0]).group(1)), a.dish.object_id) for a in results if a.dish.refused
     )
     assert changed == {(326, 2137): 20, (1562, 1765): 17, (2019, 2137): 5, (2628, 291): 3, (1086, 3427): 2, (2615, 2088): 1}
+    # The pantry's oil where a fried dish lists no fat; an uncooked staple boiled in its own pot; no
+    # cooked dish of one vessel (soup, noodle, rice) mixed apart and poured into its pot
+    # (tests/test_adapt_cooking_process.py).
+    reasons_of = [[c for step in a.steps for c in step.changes] for a in results]
+    assert sum(any(c.endswith("the pantry's oil (rules/cook_term.facts)") for c in r) for r in reasons_of) == 93
+    assert sum(any("an uncooked staple (rules/cook_term.facts)" in c for c in r) for r in reasons_of) == 253
+    assert sum(any(c.endswith("; the recipe's water") for c in r) for r in reasons_of) == 68
+    assert not [a.recipe.id for a in results if a.recipe.type in ("soup", "noodle", "rice") and any(
+        x["role"] == "transfer" and x["vessel"] in ("pot", "pan", "cooking pan", "frying pan", "skillet", "saucepan", "wok")
+        for x in a.skeleton)]
+    # A bread or cake whose line never heats is baked in the oven's tray, never heated in a bowl or a pot.
+    assert not [a.recipe.id for a in results if a.recipe.type in ("bread", "cake") and any(
+        x["role"] == "heat" and x["vessel"] in ("bowl", "pot") for x in a.skeleton)]
     # docs/adapt.md: 89 recipes name an ingredient neither the FOON nor WordNet's food nouns know
     # (the same 89 as the edit design's, tests/test_adapt_recipe1m.py).
     assert sum(1 for a in results if a.missing) == 89
     # The three trees the README reads as a cook would: a soup, a cake, a salad.
     by_id = {a.recipe.id: a for a in results}
-    assert [s.motion for s in by_id["04745dea7e"].steps] == ["chop", "pour", "pour", "pick-and-place", "pour", "pour", "cook and stir", "pour"]
+    assert [s.motion for s in by_id["04745dea7e"].steps] == [
+        "chop", "simmer", "pour", "pick-and-place", "pour", "pour", "pick-and-place", "cook and stir", "pour"]
     assert by_id["04745dea7e"].steps[0].changes == (
         ("cuts chive (leaf, whole) into chive (chopped) in [cutting board] before it enters: by unit 1104 of the FOON, "
         "which cuts chive so from another form, on the kitchen's"),)
