@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import duckdb
 
-from foonkb.runtime.resources import query_text
+from foonkb.runtime.resources import define_backward_closure, query_text
 
 
 @dataclass(frozen=True)
@@ -33,6 +33,7 @@ class Additions:
 
 def fewest_additions(con: duckdb.DuckDBPyConnection, goal: int, limit: int = 200_000) -> Additions:
     """Search the smallest sets of objects to add to the kitchen so that ``goal`` becomes reachable."""
+    define_backward_closure(con)
     blocked = [o for (o,) in con.execute(query_text("plan/blocked_objects.sql"), {"goal": goal}).fetchall()]
     units = [
         (frozenset(needs), frozenset(makes))

@@ -59,7 +59,7 @@ import duckdb
 from foonkb.plan.strategies import DEFAULT_TIME_LIMIT, OPTIMAL_STRATEGIES, WITH_HUMAN
 from foonkb.runtime.errors import FoonkbError, time_limit_problem
 from foonkb.runtime.interrupts import interrupting, signals_held
-from foonkb.runtime.resources import query_text, rules_text
+from foonkb.runtime.resources import define_backward_closure, query_text, rules_text
 
 # The objective of each optimal strategy, as the program names it (objective(fewest_units)).
 OBJECTIVES = {strategy: strategy.replace("-", "_") for strategy in OPTIMAL_STRATEGIES}
@@ -214,6 +214,7 @@ def candidates(
     """The candidate steps of each goal (``queries/plan/optimal_candidates.sql``, one query for all),
     with the helper's rate at each (when there is a helper)."""
     found: dict[int, list[Candidate]] = {goal: [] for goal in goals}
+    define_backward_closure(con)
     rows = con.execute(query_text("plan/optimal_candidates.sql"), {"goals": list(found)}).fetchall()
     for goal_id, unit_id, rate, n_inputs, makes, needs, motion in rows:
         human = helper.rate_for(motion) if helper is not None else None

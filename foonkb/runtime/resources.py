@@ -10,6 +10,10 @@ from __future__ import annotations
 import functools
 from importlib import resources
 from importlib.abc import Traversable
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import duckdb
 
 
 def rules_dir() -> Traversable:
@@ -29,6 +33,13 @@ def query_path(name: str) -> Traversable:
 def query_text(name: str) -> str:
     """The SQL text of a query file under ``queries/``."""
     return query_path(name).read_text(encoding="utf-8")
+
+
+def define_backward_closure(con: duckdb.DuckDBPyConnection) -> None:
+    """Define the temporary macro ``backward_closure`` (``queries/macros/backward_closure.sql``) on
+    ``con``, for the queries that read it; again on every call (cheap), since a rolled-back
+    transaction takes a temporary macro with it."""
+    con.execute(query_text("macros/backward_closure.sql"))
 
 
 @functools.cache

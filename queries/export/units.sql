@@ -1,23 +1,19 @@
 -- The units `foonkb export` writes, in unit order: every unit, or with $goal (an object id) the
--- goal's backward closure: the units that make it, the units that make their inputs, and so on,
--- stopping at kitchen items. Per unit its motion, the motion's success rate (null: unrated) and
+-- goal's backward closure (queries/macros/backward_closure.sql, over the base tables' outputs and
+-- inputs): the units that make it, the units that make their inputs, and so on, stopping at
+-- kitchen items. Per unit its motion, the motion's success rate (null: unrated) and
 -- its input and output object ids in position order (each once, for the graph), and as its first
 -- occurrence wrote them, repeats included (unit_written: what FOON text and JSON write, so a round
 -- trip keeps them). Reads the base tables only.
---   foonkb sql --db foon.duckdb --file queries/export/units.sql --param goal=null
-with recursive wanted(object_id) as (
-    select $goal::integer where $goal is not null
-    union
-    select i.object_id
-    from wanted w
-    join unit_outputs o on o.object_id = w.object_id
-    join unit_inputs i on i.unit_id = o.unit_id
-    anti join kitchen_items k on k.object_id = i.object_id
-),
-chosen as (
+--   foonkb sql --db foon.duckdb --file queries/macros/backward_closure.sql \
+--       --file queries/export/units.sql --param goal=null
+with chosen as (
     select unit_id from units where $goal is null
     union
-    select o.unit_id from unit_outputs o semi join wanted w on w.object_id = o.object_id
+    select o.unit_id
+    from unit_outputs o
+    semi join backward_closure([$goal::integer], 'unit_outputs', 'unit_inputs', 'units', 'kitchen_items') w
+        on w.object_id = o.object_id
 )
 select u.unit_id, u.motion, m.success_rate,
     coalesce((select list(i.object_id order by i.position) from unit_inputs i where i.unit_id = u.unit_id), []) as inputs,
