@@ -479,5 +479,5 @@ def _goal(planner: Planner, goal: object, level: int = 3) -> Goal:
             raise FoonkbError(f"plan: goal: an integer of over {limit} digits (at most {limit} are read)") from None
         return planner.find_goal(text, level)
     if isinstance(goal, int) and not isinstance(goal, bool):
-        return planner.goal_by_id(goal)
+        return planner.goal_by_object_id(goal)
     raise FoonkbError(f"plan: a goal is a label, a JSON object (text or dict) or an object id, not {goal!r}")

@@ -577,7 +577,7 @@ def _answer_bytes(answer, output_format: str) -> bytes:  # type: ignore[no-untyp
 
 def _goal_of(planner, text: str, level: int = 3):  # type: ignore[no-untyped-def]
     """GOAL as plan, pddl and view take it: an object id (digits), else a label or JSON object."""
-    return planner.goal_by_id(int(text)) if text.strip().isdigit() else planner.find_goal(text, level)
+    return planner.goal_by_object_id(int(text)) if text.strip().isdigit() else planner.find_goal(text, level)
 
 
 def _write_or_print(output: str | None, data: bytes, inputs: list) -> None:  # type: ignore[type-arg]

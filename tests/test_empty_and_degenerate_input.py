@@ -88,7 +88,7 @@ def test_an_unreachable_object_that_is_no_goal_is_explained(universal_con):
     from foonkb.render.answer import answer_many
 
     pudding_mix = next(
-        planner.goal_by_id(o)
+        planner.goal_by_object_id(o)
         for (o,) in universal_con.execute(
             "select o.object_id from objects o anti join reachable r using (object_id) "
             "where o.label = 'pudding mix' order by 1"

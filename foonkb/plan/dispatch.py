@@ -44,18 +44,18 @@ def tree_units(
         return units, optima
     if strategy in OPTIMAL_STRATEGIES or strategy == WITH_HUMAN:
         optima = optimal.solve_many(con, wanted, strategy, time_limit, helper)
-        for goal_id, optimum in optima.items():
-            units[goal_id] = list(optimum.unit_ids) if optimum is not None else []
+        for object_id, optimum in optima.items():
+            units[object_id] = list(optimum.unit_ids) if optimum is not None else []
     elif strategy in PDDL_STRATEGIES:
-        for goal_id, (problem, solution) in pddl.solve_many(con, goals, strategy == PDDL_COSTS, time_limit).items():
-            optima[goal_id] = Optimum(
+        for object_id, (problem, solution) in pddl.solve_many(con, goals, strategy == PDDL_COSTS, time_limit).items():
+            optima[object_id] = Optimum(
                 strategy, solution.unit_ids, solution.solvable is not None, None, len(problem.actions), solution.seconds
             )
-            units[goal_id] = list(solution.unit_ids)
+            units[object_id] = list(solution.unit_ids)
     else:
         rows = con.execute(
             query_text("plan/tree.sql"), {"goals": wanted, "strategy": strategy, "search_order": strategy in PAPER_STRATEGIES}
         ).fetchall()
-        for goal_id, unit_id, _, _ in rows:
-            units[goal_id].append(unit_id)
+        for object_id, unit_id, _, _ in rows:
+            units[object_id].append(unit_id)
     return units, optima

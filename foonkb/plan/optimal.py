@@ -216,9 +216,9 @@ def candidates(
     found: dict[int, list[Candidate]] = {goal: [] for goal in goals}
     define_backward_closure(con)
     rows = con.execute(query_text("plan/optimal_candidates.sql"), {"goals": list(found)}).fetchall()
-    for goal_id, unit_id, rate, n_inputs, makes, needs, motion in rows:
+    for object_id, unit_id, rate, n_inputs, makes, needs, motion in rows:
         human = helper.rate_for(motion) if helper is not None else None
-        found[goal_id].append(
+        found[object_id].append(
             Candidate(unit_id, exact_rate(rate), n_inputs, tuple(makes), tuple(needs), motion, human)
         )
     return found

@@ -196,7 +196,7 @@ class Planner:
             self._additions[object_id] = fewest_additions(self.con, object_id)
         return self._additions[object_id]
 
-    def goal_by_id(self, object_id: int) -> Goal:
+    def goal_by_object_id(self, object_id: int) -> Goal:
         """The object with id ``object_id`` as a goal."""
         if not -(2**31) <= object_id < 2**31:  # past object_id's INTEGER: no object, not a cast error
             raise FoonkbError(f"goal: no object has the id {object_id}")
@@ -215,7 +215,7 @@ class Planner:
             raise FoonkbError(f"level: one of {', '.join(map(str, LEVELS))} (FOON's levels of detail), not {level!r}")
         by_id = _object_id_of(text)
         if by_id is not None:  # {"object_id": 841}: the object with that id, as ``plan 841``
-            return self.goal_by_id(by_id)
+            return self.goal_by_object_id(by_id)
         if level < FULL_DETAIL and (level == 1 or text.lstrip().startswith("{")):
             obj = parse_object_text(text, "goal") if text.lstrip().startswith("{") else FoonObject(text.strip().lower())
             rows = self.con.execute(
@@ -314,8 +314,8 @@ class Planner:
             )
         ids = [goal.object_id for goal in goals]
         status = {
-            goal_id: (in_kitchen, reachable, depth)
-            for goal_id, in_kitchen, reachable, depth in self.con.execute(
+            object_id: (in_kitchen, reachable, depth)
+            for object_id, in_kitchen, reachable, depth in self.con.execute(
                 query_text("plan/goal_status.sql"), {"goals": ids}
             ).fetchall()
         }
