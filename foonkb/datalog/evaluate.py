@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import contextlib
 import re
-import threading
 import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -31,6 +30,7 @@ from foonkb.runtime.errors import time_limit_problem
 from . import ast
 from .check import CheckedProgram, Stratum
 from .closure import ClosureForm, closure_form, closure_statements, fits
+from .deadline import Deadline
 from .errors import DatalogError
 from .facts_io import SQL_TYPES, load_fact_file, uncarried_symbol, write_fact_file
 from .prejoin import prejoin
@@ -41,6 +41,7 @@ from .recursive_cte import (
     store_statements,
     stratum_query,
 )
+from .rows import count_sum_sql, rows_select
 from .sql import BodyCompiler, delta_table, semi_naive_variants, table
 from .wide import split_wide_rules
 
@@ -54,42 +55,6 @@ class EvaluationStats:
 
     rounds: dict[str, int] = field(default_factory=dict)
     seconds: float = 0.0
-
-
-class _Deadline:
-    """Interrupts a connection's queries once ``seconds`` have passed, until cancelled.
-
-    DuckDB forgets an interrupt that arrives while no query runs (a new query starts
-    uninterrupted), and a statement can begin just after the evaluator last looked at the clock:
-    one interrupt may then be lost, and a program that never ends runs on. So once the time is up
-    it interrupts every ``INTERRUPT_EVERY`` seconds until :meth:`cancel`, which waits for the
-    thread: after it returns, no interrupt reaches the connection."""
-
-    INTERRUPT_EVERY = 0.05
-
-    def __init__(self, con: duckdb.DuckDBPyConnection, seconds: float) -> None:
-        self.con = con
-        self.seconds = seconds
-        self.passed = threading.Event()  # the time is up
-        self._cancelled = threading.Event()
-        self._thread = threading.Thread(target=self._watch, name="foonkb-datalog-time-limit", daemon=True)
-        self._thread.start()
-
-    def _watch(self) -> None:
-        if self._cancelled.wait(self.seconds):
-            return
-        self.passed.set()
-        while True:
-            try:
-                self.con.interrupt()
-            except duckdb.Error:
-                return  # the connection was closed meanwhile
-            if self._cancelled.wait(self.INTERRUPT_EVERY):
-                return
-
-    def cancel(self) -> None:
-        self._cancelled.set()
-        self._thread.join()
 
 
 class Evaluator:
@@ -123,7 +88,7 @@ class Evaluator:
         if problem is not None:
             raise DatalogError("--time-limit", None, problem)
         self.time_limit = time_limit
-        self._deadline: _Deadline | None = None  # the time limit of the running run()
+        self._deadline: Deadline | None = None  # the time limit of the running run()
         self._few_threads = False  # run() chose one thread for small inputs
         self._threads_before = 0  # the connection's threads when run() began
         self.recursive_query = recursive_query
@@ -203,7 +168,7 @@ class Evaluator:
                 set_threads(self.con, self._threads_before)
 
     def _run_timed(self, recursive_query: bool, started: float) -> EvaluationStats:
-        deadline = _Deadline(self.con, self.time_limit) if self.time_limit else None
+        deadline = Deadline(self.con, self.time_limit) if self.time_limit else None
         self._deadline = deadline
         try:
             try:
@@ -500,46 +465,3 @@ class Evaluator:
             filename = str(directive.options.get("filename", f"{directive.relation}.csv"))
             counts[directive.relation] = write_fact_file(self.con, f"select * from {table(directive.relation)}", out / filename, types)
         return counts
-
-
-# Tables counted in one query; larger sets are summed in parts through a temp table, so that no
-# statement nests deeper than DuckDB allows (1000: a sum of 2,000 counts would).
-COUNTS_PER_SUM = 200
-
-
-def count_sum_sql(tables: Sequence[str]) -> str:
-    """SQL whose last statement gives the total number of rows of ``tables``.
-
-    One ``count(*)`` per table under ``union all``: a sum of scalar subqueries
-    (``(select count(*) from a) + ...``) costs DuckDB about 5 ms per table to plan, which made
-    counting derive's nine inputs 44 ms; this takes 2.5 ms."""
-    def part(chunk: Sequence[str]) -> str:
-        counts = "\nunion all\n".join(f"select count(*) as n from {t}" for t in chunk)
-        return f"coalesce((select sum(n) from ({counts})), 0)::bigint" if chunk else "0"
-
-    if len(tables) <= COUNTS_PER_SUM:
-        return f"select {part(tables)}"
-    chunks = [tables[i : i + COUNTS_PER_SUM] for i in range(0, len(tables), COUNTS_PER_SUM)]
-    statements = ["create or replace temp table _counts (n bigint)"]
-    statements += [f"insert into _counts select {part(chunk)}" for chunk in chunks]
-    return ";\n".join(statements + ["select sum(n) from _counts"])
-
-
-def rows_select(
-    rows: Sequence[Sequence[object]], types: Sequence[str], names: Sequence[str] | None = None
-) -> tuple[str, list[object]]:
-    """A SELECT of ``rows`` (tuples of a relation of ``types``) and its parameters, cast to the
-    relation's types (:func:`foonkb.runtime.database.unnest_select`; a value that does not fit is DuckDB's
-    conversion error). Columns are named ``names`` (default ``c0, c1, ...``); a nullary relation is
-    one boolean column ``c0``, one row when ``rows`` has any. A tuple of the wrong length is a
-    ValueError."""
-    from foonkb.runtime.database import transpose, unnest_select
-
-    if not types:
-        return 'select true as "c0" limit $1', [1 if rows else 0]
-    for row in rows:
-        if len(row) != len(types):
-            raise ValueError(f"a tuple of {len(row)} value(s), arity {len(types)}: {tuple(row)!r}")
-    names = list(names) if names else [f"c{i}" for i in range(len(types))]
-    select = unnest_select([(name, SQL_TYPES[t]) for name, t in zip(names, types)])
-    return f"select {select}", list(transpose(rows, len(types)))

@@ -334,7 +334,7 @@ def store_outputs(con: duckdb.DuckDBPyConnection, run: DatalogRun, program: str)
 def registered_inputs(con: duckdb.DuckDBPyConnection, checked: CheckedProgram, given: Mapping[str, Any]) -> dict[str, str]:
     """The API's keyword inputs registered on ``con``: rows (tuples), a DuckDB relation, or
     anything ``con.register`` takes (pandas, polars, Arrow); relation -> registered name."""
-    from foonkb.datalog.evaluate import rows_select
+    from foonkb.datalog.rows import rows_select
 
     names = {}
     for relation, value in given.items():
