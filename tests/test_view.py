@@ -20,7 +20,9 @@ from test_adapt import kb_path, kitchen_folder, write_recipe  # noqa: F401 (the 
 
 from foonkb.foon.model import FoonObject
 from foonkb.plan.replay import Kitchen
-from foonkb.render.view import ViewStep, dot_text, tree_data, tree_page
+from foonkb.render.view import tree_page
+from foonkb.render.view_data import ViewStep, tree_data
+from foonkb.render.view_dot import dot_text
 
 REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "data"

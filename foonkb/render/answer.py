@@ -178,7 +178,8 @@ class Answer:
 
     def view(self):  # type: ignore[no-untyped-def]
         """The tree as one view of a page (:class:`foonkb.render.view.View`), named by its strategy."""
-        from foonkb.render.view import View, ViewStep, tree_data
+        from foonkb.render.view import View
+        from foonkb.render.view_data import ViewStep, tree_data
 
         tree = self.tree
         steps = [
@@ -351,9 +352,9 @@ class Answer:
         return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
 
     def dot_text(self) -> str:
-        """The static drawing's Graphviz DOT (:func:`foonkb.render.view.dot_text`): the page's kinds,
+        """The static drawing's Graphviz DOT (:func:`foonkb.render.view_dot.dot_text`): the page's kinds,
         step numbers and depths, drawn by ``dot``."""
-        from foonkb.render.view import dot_text
+        from foonkb.render.view_dot import dot_text
 
         return dot_text(self.view().data, f"{self.tree.goal.label} [{self.tree.strategy}]: {self.status}")
 

@@ -15,7 +15,9 @@ inputs and outputs; a step's sub-tree collapses and expands; a search box finds 
 control steps through execution, marking what is available after each step, from the same
 needed-and-made sets :func:`foonkb.plan.replay.replay` uses.
 
-:func:`tree_page` draws a tree, :func:`neighbourhood_page` the units around one object of the
+The page's data, one set of kinds for the page and the static drawing, is built in
+:mod:`foonkb.render.view_data`; the drawing's DOT in :mod:`foonkb.render.view_dot`. :func:`tree_page`
+draws a tree, :func:`neighbourhood_page` the units around one object of the
 corpus (``foonkb view``), :func:`index_page` links a folder of pages (``plan --all -f html``).
 """
 
@@ -29,178 +31,20 @@ from importlib import resources
 
 from foonkb.foon.model import FoonObject
 from foonkb.plan.planner import Goal, Planner
-from foonkb.plan.replay import Kitchen, required_inputs
+from foonkb.plan.replay import Kitchen
 from foonkb.plan.strategies import NEIGHBOURHOOD_LIMIT
+from foonkb.render.view_data import (
+    KINDS,
+    STEP_KINDS,
+    ViewStep,
+    legend_rows,
+    neighbourhood_data,
+    tree_data,
+)
 from foonkb.runtime.resources import query_text
 
-# The kinds of object node, in the legend's order: (kind, legend text).
-KINDS = (
-    ("goal", "goal"),
-    ("kitchen", "kitchen item"),
-    ("utensil", "utensil"),
-    ("brought", "brought by the cook"),
-    ("intermediate", "made by a step"),
-    ("lacking", "needed, but not available"),
-    ("focus", "the object asked about"),
-    ("other", "other object"),
-)
-STEP_KINDS = (
-    ("robot", "step (the robot's)"),
-    ("human", "step (the human helper's)"),
-    ("adapted", "step adapted from the dish's tree"),
-    ("added", "step added for an ingredient"),
-)
-LABEL_LIMIT = 40  # characters of an object's label on its node; the full object is on hover
-
-
-@dataclass(frozen=True)
-class ViewStep:
-    """One step as a page draws it."""
-
-    motion: str
-    inputs: tuple[FoonObject, ...]
-    outputs: tuple[FoonObject, ...]
-    unit_id: int | None = None  # the FOON unit it is (or was adapted from)
-    success_rate: float | None = None  # of whoever does it
-    by: str | None = None  # "robot" or "human", where planned with a human helper
-    change: str | None = None  # adapt: "unchanged", "adapted" or "added"
-    changes: tuple[str, ...] = ()  # adapt: what was changed
-
-
-def _short(obj: FoonObject, container: bool = False) -> str:
-    """A node's label: the object's label and states, its first ingredients (``{feta, olive,
-    +8}``) and, with ``container``, where it is (``in frying pan``), cut to :data:`LABEL_LIMIT`
-    characters."""
-    text = obj.label if not obj.states else f"{obj.label} ({', '.join(obj.states)})"
-    where = f" in {obj.container}" if container and obj.container else ""
-    limit = LABEL_LIMIT
-    if len(text) > limit:
-        return text[: max(limit - 1, 1)] + "…" + where
-    if obj.ingredients:
-        shown: list[str] = []
-        for number, name in enumerate(obj.ingredients):
-            rest = len(obj.ingredients) - number - 1
-            tail = f", +{rest}}}" if rest else "}"
-            if len(text) + len(" {" + ", ".join(shown + [name])) + len(tail) > limit and shown:
-                shown.append(f"+{len(obj.ingredients) - number}")
-                break
-            shown.append(name)
-        text += " {" + ", ".join(shown) + "}"
-    return (text if len(text) <= limit else text[: max(limit - 1, 1)] + "…") + where
-
-
-def _object_entry(node_id: str, obj: FoonObject, kind: str) -> dict[str, object]:
-    return {
-        "id": node_id,
-        "node": "object",
-        "kind": kind,
-        "short": _short(obj),
-        "text": obj.describe(),
-        "label": obj.label,
-        "states": list(obj.states),
-        "ingredients": list(obj.ingredients),
-        "container": obj.container,
-        "made_by": [],
-        "used_by": [],
-    }
-
-
-def tree_data(
-    steps: Sequence[ViewStep],
-    goal: FoonObject | None,
-    kitchen: Kitchen | None,
-    brought: Iterable[FoonObject] = (),
-) -> dict[str, object]:
-    """The page's data: objects, steps and edges, each object's kind, each step's depth (1 + the
-    deepest step making one of its inputs) and the replay's needed and made objects per step.
-    Without ``kitchen`` an object no step makes counts as a kitchen item."""
-    brought_keys = {obj.key for obj in brought}
-    utensils = kitchen.utensils if kitchen is not None else frozenset()
-    made_keys = {obj.key for step in steps for obj in step.outputs}
-    needed_keys = {obj.key for step in steps for obj in required_inputs(step.inputs, utensils)}
-    ids: dict[object, str] = {}
-    objects: list[dict[str, object]] = []
-
-    def kind_of(obj: FoonObject) -> str:
-        if goal is not None and obj.key == goal.key:
-            return "goal"
-        if obj.label in utensils and not obj.ingredients:
-            return "utensil"
-        if kitchen is not None and obj.key in kitchen.keys:
-            return "kitchen"
-        if obj.key in brought_keys:
-            return "brought"
-        if obj.key in made_keys:
-            return "intermediate"
-        if obj.label in utensils and obj.key not in needed_keys:
-            return "utensil"  # a utensil holding an ingredient of the same step: the replay does not need it
-        return "kitchen" if kitchen is None else "lacking"
-
-    def node(obj: FoonObject) -> dict[str, object]:
-        if obj.key not in ids:
-            ids[obj.key] = f"o{len(ids) + 1}"
-            objects.append(_object_entry(ids[obj.key], obj, kind_of(obj)))
-        return objects[int(ids[obj.key][1:]) - 1]
-
-    depth_of_object: dict[object, int] = {}
-    step_entries: list[dict[str, object]] = []
-    edges: list[dict[str, object]] = []
-    for number, step in enumerate(steps, start=1):
-        step_id = f"s{number}"
-        depth = 1 + max((depth_of_object.get(obj.key, 0) for obj in step.inputs), default=0)
-        needed = required_inputs(step.inputs, utensils)
-        entry: dict[str, object] = {
-            "id": step_id,
-            "node": "step",
-            "number": number,
-            "motion": step.motion,
-            "unit_id": step.unit_id,
-            "success_rate": step.success_rate,
-            "by": step.by,
-            "change": step.change,
-            "changes": list(step.changes),
-            "depth": depth,
-            "inputs": [],
-            "outputs": [],
-            "needs": [],
-            "makes": [],
-        }
-        for obj in step.inputs:
-            o = node(obj)
-            entry["inputs"].append(o["id"])  # type: ignore[attr-defined]
-            o["used_by"].append(number)  # type: ignore[attr-defined]
-            edges.append({"source": o["id"], "target": step_id, "utensil": o["kind"] == "utensil"})
-        entry["needs"] = [ids[obj.key] for obj in needed]
-        for obj in step.outputs:
-            o = node(obj)
-            entry["outputs"].append(o["id"])  # type: ignore[attr-defined]
-            o["made_by"].append(number)  # type: ignore[attr-defined]
-            edges.append({"source": step_id, "target": o["id"], "utensil": False})
-            if not obj.is_bare_tool:
-                entry["makes"].append(o["id"])  # type: ignore[attr-defined]
-                depth_of_object.setdefault(obj.key, depth)
-        step_entries.append(entry)
-    # Two objects that would read the same are named with their containers, and where that is not
-    # enough, in full.
-    keyed = {obj.key: obj for step in steps for obj in (*step.inputs, *step.outputs)}
-    for name in (lambda obj: _short(obj, container=True), FoonObject.describe):
-        by_short: dict[str, list[object]] = {}
-        for key, node_id in ids.items():
-            by_short.setdefault(str(objects[int(node_id[1:]) - 1]["short"]), []).append(key)
-        for same in by_short.values():
-            if len(same) > 1:
-                for key in same:
-                    objects[int(ids[key][1:]) - 1]["short"] = name(keyed[key])
-    start = [o["id"] for o in objects if o["kind"] in ("kitchen", "utensil", "brought")]
-    return {
-        "objects": objects,
-        "steps": step_entries,
-        "edges": edges,
-        "goal": ids.get(goal.key) if goal is not None else None,
-        "start": start,
-        "replay": True,
-    }
-
+# ViewStep and tree_data are read from here too (adapt, consolidate, notebooks).
+__all__ = ["View", "ViewStep", "index_page", "neighbourhood_page", "object_page", "page", "tree_data", "tree_page"]
 
 def _asset(name: str) -> str:
     return resources.files("foonkb.render").joinpath("static", name).read_text(encoding="utf-8")
@@ -407,24 +251,6 @@ def tree_page(
     return page(title, [View(name, tuple(summary), tree_data(steps, goal, kitchen, brought))])
 
 
-# tree_data's kinds as a neighbourhood names them: the object asked about, and objects that are
-# neither the kitchen's nor utensils (made, or needed and not made: no tree runs here).
-NEIGHBOURHOOD_KINDS = {"goal": "focus", "intermediate": "other", "lacking": "other", "brought": "other"}
-
-
-def neighbourhood_data(
-    focus: FoonObject, units: Sequence[ViewStep], kitchen: Kitchen | None
-) -> dict[str, object]:
-    """The data of :func:`neighbourhood_page`: the units as steps (numbered in the order given,
-    not an execution order, so no replay), the object asked about marked."""
-    data = tree_data(units, focus, kitchen)
-    for o in data["objects"]:  # type: ignore[attr-defined]
-        o["kind"] = NEIGHBOURHOOD_KINDS.get(o["kind"], o["kind"])
-    data["start"] = []
-    data["replay"] = False
-    return data
-
-
 def neighbourhood_page(
     title: str, summary: Sequence[str], focus: FoonObject, units: Sequence[ViewStep], kitchen: Kitchen | None
 ) -> str:
@@ -559,101 +385,3 @@ def object_page(planner: Planner, focus: Goal, kitchen: Kitchen | None, limit: i
 # ---- the static drawing (plan -f dot|svg|png): Graphviz DOT from the same data ----------------
 
 # Each kind as Graphviz draws it, in the page's colours (view.css, view.js).
-DOT_OBJECT_STYLES = {
-    "goal": 'style="rounded,filled,bold", fillcolor="#ffd54f", color="#8d6e00", penwidth=2, peripheries=2',
-    "focus": 'style="rounded,filled,bold", fillcolor="#ffd54f", color="#8d6e00", penwidth=2, peripheries=2',
-    "kitchen": 'style="rounded,filled", fillcolor="#c6e5b1"',
-    "utensil": 'style="filled", fillcolor="#e0e0e0", color="#888888"',
-    "brought": 'style="rounded,filled", fillcolor="#d1c4e9"',
-    "intermediate": 'style="rounded,filled", fillcolor="#ffffff"',
-    "other": 'style="rounded,filled", fillcolor="#ffffff"',
-    "lacking": 'style="rounded,filled,dashed", fillcolor="#ffcdd2", color="#c62828"',
-}
-DOT_STEP_FILL = {"robot": "#f4b6b6", "human": "#9ecae1"}
-DOT_STEP_CHANGE = {"adapted": ', color="#7b1fa2", penwidth=3', "added": ', color="#ef6c00", penwidth=3, style="filled,dashed"'}
-DOT_WIDTH = 26  # characters per line of a node's label
-
-
-def _dot_step_style(actor: str, change: str) -> str:
-    """A step box's Graphviz style: filled by who does it, edged by what adapt changed."""
-    edge = DOT_STEP_CHANGE.get(change, "")
-    return f'fillcolor="{DOT_STEP_FILL[actor]}"' + ("" if "style=" in edge else ', style="filled"') + edge
-DOT_LINES = 4  # lines of an object's label at most
-
-
-def _dot_quote(text: str) -> str:
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
-
-
-def _dot_label(text: str, most: int = DOT_LINES) -> str:
-    import textwrap
-
-    lines = textwrap.wrap(text, DOT_WIDTH, break_long_words=True) or [""]
-    if len(lines) > most:
-        lines = lines[: most - 1] + [lines[most - 1][: DOT_WIDTH - 1] + "…"]
-    return "\n".join(lines)
-
-
-def dot_text(data: dict[str, object], title: str) -> str:
-    """Graphviz DOT of a page's data: objects as boxes with wrapped labels, by kind (the goal
-    double-bordered in gold, kitchen items green, utensils grey, what the cook brings lavender),
-    steps numbered in execution order with their success rate (and who does each, with a helper),
-    steps of one depth on one rank, and each utensil drawn beside each step that uses it (one
-    shared knife would pull edges across the picture), and a legend of the kinds drawn."""
-    objects: list[dict] = data["objects"]  # type: ignore[assignment,type-arg]
-    steps: list[dict] = data["steps"]  # type: ignore[assignment,type-arg]
-    kinds = {o["id"]: o["kind"] for o in objects}
-    texts = {o["id"]: o["text"] for o in objects}
-    lines = [
-        f"digraph {_dot_quote(title)} {{",
-        "    rankdir=TB; newrank=true; nodesep=0.2; ranksep=0.35;",
-        f"    label={_dot_quote(title)}; labelloc=t; fontname=\"Helvetica\";",
-        '    node [shape=box, fontname="Helvetica", fontsize=10, margin="0.08,0.04"];',
-        '    edge [color="#666666", arrowsize=0.6];',
-    ]
-    for o in objects:
-        if o["kind"] != "utensil":
-            lines.append(f"    {o['id']} [label={_dot_quote(_dot_label(o['text']))}, {DOT_OBJECT_STYLES[o['kind']]}];")
-    for s in steps:
-        head = f"{s['number']}. {s['motion']}" if data.get("replay") else f"unit {s['unit_id']}: {s['motion']}"
-        info = " ".join(x for x in (f"{s['success_rate']:.2f}" if s["success_rate"] is not None else "", s["by"] or "") if x)
-        label = _dot_label(head, 2) + (f"\n{info}" if info else "")
-        style = _dot_step_style(s["by"] or "robot", s["change"] or "")
-        lines.append(f"    {s['id']} [label={_dot_quote(label)}, fontname=\"Helvetica-Bold\", {style}];")
-        for o in s["inputs"]:
-            if kinds[o] == "utensil":
-                copy = f"{o}_{s['id']}"
-                lines.append(f"    {copy} [label={_dot_quote(_dot_label(texts[o]))}, {DOT_OBJECT_STYLES['utensil']}];")
-                lines.append(f'    {copy} -> {s["id"]} [style=dashed, color="#aaaaaa"];')
-            else:
-                lines.append(f"    {o} -> {s['id']};")
-        lines.extend(f"    {s['id']} -> {o};" for o in s["outputs"] if kinds[o] != "utensil")
-    by_depth: dict[int, list[str]] = {}
-    for s in steps:
-        by_depth.setdefault(s["depth"], []).append(s["id"])
-    lines.extend(f"    {{ rank=same; {'; '.join(ids)}; }}" for _, ids in sorted(by_depth.items()) if len(ids) > 1)
-    used = legend_rows(data)
-    if used:
-        lines.append('    subgraph cluster_legend { label="legend"; fontsize=10; color="#cccccc";')
-        for number, (kind, step, text) in enumerate(used):
-            if not step:
-                style = DOT_OBJECT_STYLES[kind]
-            elif kind in DOT_STEP_FILL:
-                style = _dot_step_style(kind, "")
-            else:
-                style = _dot_step_style("robot", kind)
-            lines.append(f"        legend{number} [label={_dot_quote(text)}, {style}];")
-        lines.append("    }")
-    lines.append("}")
-    return "\n".join(lines) + "\n"
-
-
-def legend_rows(data: dict[str, object]) -> list[tuple[str, bool, str]]:
-    """The kinds a view's data uses, in the legend's order: (kind, a kind of step?, text). The
-    page's legend (view.js) and the drawing's are both these rows."""
-    objects: list[dict] = data["objects"]  # type: ignore[assignment,type-arg]
-    steps: list[dict] = data["steps"]  # type: ignore[assignment,type-arg]
-    used_objects = {o["kind"] for o in objects}
-    used_steps = {s["by"] or "robot" for s in steps} | {s["change"] for s in steps if s["change"] in ("adapted", "added")}
-    rows = [(kind, False, text) for kind, text in KINDS if kind in used_objects]
-    return rows + [(kind, True, text) for kind, text in STEP_KINDS if kind in used_steps]
