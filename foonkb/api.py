@@ -322,7 +322,7 @@ class KnowledgeBase:
         **helper: Any,
     ) -> list[Answer]:
         """Answers for several goals (default: every goal of the goals file); ``helper`` as for :meth:`plan`."""
-        from foonkb.plan.optimal import human_helper
+        from foonkb.plan.human_helper import human_helper
 
         unknown = set(helper) - {"success", "human_rate", "human_motions", "human_steps"}
         if unknown:

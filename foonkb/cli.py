@@ -812,7 +812,7 @@ def _helpers(
 ) -> dict:  # type: ignore[type-arg]
     """The human helper of each strategy that plans with one (with-human; most-reliable with
     --human-steps), from the options; an option no chosen strategy uses is an error."""
-    from foonkb.plan.optimal import human_helper
+    from foonkb.plan.human_helper import human_helper
 
     if success_text is not None and WITH_HUMAN not in strategies:
         raise click.UsageError(f"--success is for -s {WITH_HUMAN}")

@@ -24,7 +24,7 @@ from hypothesis import strategies as st
 from test_plan_properties import distinct_units
 
 from foonkb.derive.derive import derive
-from foonkb.plan import optimal
+from foonkb.plan import exact
 from foonkb.plan.planner import Planner
 from foonkb.plan.replay import kitchen_from_database
 from foonkb.plan.strategies import OPTIMAL_STRATEGIES
@@ -143,11 +143,11 @@ def best_tree(foon: list, trees: list[tuple[int, ...]], strategy: str) -> tuple[
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
-@given(units, st.sets(st.sampled_from(INTERMEDIATES), max_size=2), st.sampled_from([optimal.SCALE, 3]))
+@given(units, st.sets(st.sampled_from(INTERMEDIATES), max_size=2), st.sampled_from([exact.SCALE, 3]))
 def test_optimal_strategies_match_brute_force(tmp_path_factory, foon, extra, scale):
     """``scale`` 3 rounds the log weights so coarsely (0.9 and 1.0 both weigh 0, 0.5 weighs 2 and
     0.25 weighs 4) that only the exact re-check of the probabilities can give the optimum."""
-    with mock.patch.object(optimal, "SCALE", scale):
+    with mock.patch.object(exact, "SCALE", scale):
         check_against_brute_force(tmp_path_factory, foon, set(BASE) | set(extra))
 
 
@@ -229,7 +229,7 @@ def test_rounding_cannot_change_the_reported_optimum(tmp_path):
     db = tmp_path / "rounding.duckdb"
     load([tmp_path], db)
     derive(db, engine="duckdb")
-    assert 2 * optimal.log_weight(Fraction("0.70710679")) > optimal.log_weight(Fraction("0.5"))
+    assert 2 * exact.log_weight(Fraction("0.70710679")) > exact.log_weight(Fraction("0.5"))
     assert Fraction("0.70710679") ** 2 > Fraction("0.5")
     con = duckdb.connect(str(db), read_only=True)
     planner = Planner(con)

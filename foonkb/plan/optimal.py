@@ -28,6 +28,10 @@ chooses the tree and the allocation together:
   returned, marked as short of P.
 * ``most-reliable`` with ``max_human_steps`` N: the most reliable plan with at most N human steps.
 
+The candidate steps and the program's facts are written in :mod:`foonkb.plan.optimal_facts`; the
+human helper and its options are :mod:`foonkb.plan.human_helper`; the exact arithmetic of rates and
+their rounded weights, :mod:`foonkb.plan.exact`.
+
 Probabilities enter the solver as integer weights ``round(-ln(p) * SCALE)``. Rounding moves a
 tree's weight by at most half a unit per step, so a tree ``T`` whose exact probability is at least
 that of the solver's answer ``A`` has a weight at most ``w(A) + (|A| + |T|) / 2``. The exact
@@ -49,111 +53,36 @@ import signal
 import threading
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from fractions import Fraction
-from pathlib import Path
 from typing import Any
 
 import duckdb
 
+from foonkb.plan import exact
+from foonkb.plan.exact import (
+    class_counts,
+    log_weight,
+    rounding_margin,
+    solver_bound,
+    unbeatable_by_rounding,
+)
+from foonkb.plan.human_helper import HUMAN, ROBOT, HumanHelper
+from foonkb.plan.optimal_facts import (
+    Candidate,
+    candidates,
+    facts_text,
+    order_steps,
+    rate_classes,
+)
 from foonkb.plan.strategies import DEFAULT_TIME_LIMIT, OPTIMAL_STRATEGIES, WITH_HUMAN
 from foonkb.runtime.errors import FoonkbError, time_limit_problem
 from foonkb.runtime.interrupts import interrupting, signals_held
-from foonkb.runtime.resources import define_backward_closure, query_text, rules_text
+from foonkb.runtime.resources import rules_text
 
 # The objective of each optimal strategy, as the program names it (objective(fewest_units)).
 OBJECTIVES = {strategy: strategy.replace("-", "_") for strategy in OPTIMAL_STRATEGIES}
-SCALE = 1_000_000  # log weights: round(-ln(p) * SCALE)
 PROGRAM = "optimal_tree.lp"
-ROBOT, HUMAN = "robot", "human"
-DEFAULT_SUCCESS = Fraction(1, 2)  # with-human: the success threshold P
-
-
-@dataclass(frozen=True)
-class HumanHelper:
-    """A human assistant who may do any step the robot would (the weighted FOON).
-
-    ``rate``: the human's success rate at every motion (``--human-rate``); ``motions``: rates per
-    motion that replace it (``--human-motions``, motion.txt's format); a rate of 0 means the human
-    cannot do that motion. ``success``: the threshold P of ``with-human``; ``max_steps``: the cap N
-    of ``most-reliable --human-steps N``.
-    """
-
-    rate: Fraction = Fraction(1)
-    motions: Mapping[str, Fraction] = field(default_factory=dict)
-    success: Fraction = DEFAULT_SUCCESS
-    max_steps: int | None = None
-
-    def rate_for(self, motion: str) -> Fraction | None:
-        """The human's rate at ``motion``; None when the human cannot do it (rate 0)."""
-        rate = self.motions.get(motion, self.rate)
-        return rate if rate > 0 else None
-
-
-def human_helper(
-    strategy: str,
-    success: str | float | Fraction | None = None,
-    human_rate: str | float | Fraction | None = None,
-    human_motions: str | Path | Mapping[str, str | float | Fraction] | None = None,
-    human_steps: int | None = None,
-) -> HumanHelper | None:
-    """The helper ``strategy`` plans with, from the options the command line and the API share
-    (None: the robot alone). Numbers are taken exactly as written (0.9 is 9/10); ``human_motions``
-    is a file in motion.txt's format or a mapping of motion to rate."""
-    if success is not None and strategy != WITH_HUMAN:
-        raise FoonkbError(f"success: a threshold is for the {WITH_HUMAN} strategy, not {strategy}")
-    if human_steps is not None and strategy != "most-reliable":
-        raise FoonkbError(f"human steps: a cap on the human's steps is for most-reliable, not {strategy}")
-    if strategy != WITH_HUMAN and human_steps is None:
-        if human_rate is not None or human_motions is not None:
-            raise FoonkbError(f"human rates are for {WITH_HUMAN}, or most-reliable with a number of human steps")
-        return None
-    if human_steps is not None and (isinstance(human_steps, bool) or not isinstance(human_steps, int) or human_steps < 0):
-        raise FoonkbError(f"human steps: give a whole number from 0, not {human_steps!r}")
-    rate = probability(human_rate, "the human's rate (--human-rate)", zero=True) if human_rate is not None else Fraction(1)
-    motions: dict[str, Fraction] = {}
-    if isinstance(human_motions, Mapping):
-        motions = {str(m): probability(r, f"the human's rate at {m}", zero=True) for m, r in human_motions.items()}
-    elif human_motions is not None:
-        from foonkb.foon.sidecars import read_motion_rates
-
-        motions = {m: Fraction(repr(r)) for m, r in read_motion_rates(Path(human_motions)).items()}
-    threshold = probability(success, "the success threshold (--success)", zero=False) if success is not None else DEFAULT_SUCCESS
-    return HumanHelper(rate, motions, threshold, human_steps)
-
-
-def probability(value: str | float | Fraction, what: str, zero: bool) -> Fraction:
-    """A probability exactly as written (a decimal, or a fraction such as 9/10); 0 only with ``zero``."""
-    try:
-        exact = Fraction(repr(value) if isinstance(value, float) else str(value).strip())
-    except (ValueError, ZeroDivisionError):
-        raise FoonkbError(f"{what}: {value!r} is not a number") from None
-    if not ((exact >= 0 if zero else exact > 0) and exact <= 1):
-        bounds = "from 0 to 1" if zero else "above 0 and at most 1"
-        raise FoonkbError(f"{what}: give a probability {bounds}, not {value}")
-    return exact
-
-
-@dataclass(frozen=True)
-class Candidate:
-    """A candidate step: a feasible unit in the goal's backward closure."""
-
-    unit_id: int
-    rate: Fraction | None  # the motion's success rate, exactly as written; None when unrated
-    n_inputs: int
-    makes: tuple[int, ...]
-    needs: tuple[int, ...]  # required objects the kitchen does not have
-    motion: str = ""
-    human_rate: Fraction | None = None  # with a helper: the human's rate at it (None: cannot)
-
-    def actors(self, helper: bool) -> list[tuple[str, Fraction | None]]:
-        """Who may do this step, each with their rate (None: unrated, probability 0)."""
-        if not helper:
-            return [(ROBOT, self.rate)]
-        return [(actor, rate) for actor, rate in ((ROBOT, self.rate), (HUMAN, self.human_rate)) if rate is not None]
-
-    def rate_of(self, actor: str) -> Fraction | None:
-        return self.human_rate if actor == HUMAN else self.rate
 
 
 @dataclass(frozen=True)
@@ -206,89 +135,6 @@ def _clingo():  # type: ignore[no-untyped-def]
             "the optimal strategies need the clingo solver: pip install clingo (it is a dependency of foonkb)"
         ) from None
     return clingo
-
-
-def candidates(
-    con: duckdb.DuckDBPyConnection, goals: Sequence[int], helper: HumanHelper | None = None
-) -> dict[int, list[Candidate]]:
-    """The candidate steps of each goal (``queries/plan/optimal_candidates.sql``, one query for all),
-    with the helper's rate at each (when there is a helper)."""
-    found: dict[int, list[Candidate]] = {goal: [] for goal in goals}
-    define_backward_closure(con)
-    rows = con.execute(query_text("plan/optimal_candidates.sql"), {"goals": list(found)}).fetchall()
-    for object_id, unit_id, rate, n_inputs, makes, needs, motion in rows:
-        human = helper.rate_for(motion) if helper is not None else None
-        found[object_id].append(
-            Candidate(unit_id, exact_rate(rate), n_inputs, tuple(makes), tuple(needs), motion, human)
-        )
-    return found
-
-
-def exact_rate(rate: float | None) -> Fraction | None:
-    """The rate as the decimal motion.txt wrote (the shortest decimal that reads back as the double);
-    None for no rate or 0."""
-    if rate is None or rate <= 0:
-        return None
-    return Fraction(repr(rate))
-
-
-def exact_probability(rates: Sequence[float | None]) -> Fraction:
-    """The product of success rates, exactly: an unrated motion (None or 0) makes it 0."""
-    product = Fraction(1)
-    for rate in rates:
-        exact = exact_rate(rate)
-        if exact is None:
-            return Fraction(0)
-        product *= exact
-    return product
-
-
-def log_weight(rate: Fraction) -> int:
-    return round(-math.log(rate) * SCALE)
-
-
-def rate_classes(steps: Sequence[Candidate], helper: bool = False) -> list[Fraction]:
-    """The distinct rates of the candidates' actors, lowest first: class C of
-    ``rated(U, A, W, C)`` is the C-th."""
-    return sorted({rate for s in steps for _, rate in s.actors(helper) if rate is not None})
-
-
-def facts_text(goal: int, steps: Sequence[Candidate], objective: str, helper: bool = False) -> str:
-    """The facts of ``rules/optimal_tree.lp`` for one goal (see the program's header); ``objective``
-    is a strategy name or ``with-human``; ``helper``: the human may do steps too."""
-    classes = {rate: index for index, rate in enumerate(rate_classes(steps, helper))}
-    lines = [f"goal({goal}).", f"objective({objective.replace('-', '_')}).", f"candidates({len(steps)})."]
-    for rank, step in enumerate(sorted(steps, key=lambda s: s.unit_id), start=1):
-        u = step.unit_id
-        lines.append(f"unit({u}). rank({u},{rank}). inputs({u},{step.n_inputs}).")
-        lines.extend(f"makes({u},{o})." for o in step.makes)
-        lines.extend(f"needs({u},{o})." for o in step.needs)
-        for actor, rate in step.actors(helper):
-            if rate is None:
-                lines.append(f"unrated({u},{actor}).")
-            else:
-                lines.append(f"rated({u},{actor},{log_weight(rate)},{classes[rate]}).")
-    if helper:
-        lines.append("helper.")
-        lines.extend(_swap_facts(steps))
-    return "\n".join(lines) + "\n"
-
-
-def _swap_facts(steps: Sequence[Candidate]) -> list[str]:
-    """``profile``, ``swap_gains`` and ``swap_ties`` (see the program): exact comparisons of rate pairs."""
-    pairs = sorted({(s.rate, s.human_rate) for s in steps if s.rate is not None and s.human_rate is not None})
-    index = {pair: n for n, pair in enumerate(pairs)}
-    lines = [
-        f"profile({s.unit_id},{index[(s.rate, s.human_rate)]})."
-        for s in steps
-        if s.rate is not None and s.human_rate is not None
-    ]
-    for p in pairs:
-        for q in pairs:
-            kept, swapped = p[1] * q[0], p[0] * q[1]  # human at P and robot at Q; the other way round
-            if swapped >= kept:
-                lines.append(f"swap_{'gains' if swapped > kept else 'ties'}({index[p]},{index[q]}).")
-    return lines
 
 
 @dataclass
@@ -434,24 +280,6 @@ class _Solver:
         return _Solve(units, exhausted, bound, vectors, human)
 
 
-def _bound(objective: str, lower: tuple[int, ...] | None, steps: Sequence[Candidate]) -> float | None:
-    """The solver's lower bound on its first cost levels, in the objective's terms.
-
-    The cost vector holds the priority levels that occur in the ground program, highest first:
-    units or inputs always lead; under most-reliable the zero level leads when a candidate is
-    unrated, then the log weight, which bounds the probability from above (rounding aside).
-    """
-    if not lower:
-        return None
-    if objective != "most-reliable":
-        return float(lower[0]) if lower[0] > 0 else None  # 0 bounds nothing
-    if any(s.rate is None for s in steps):
-        if lower[0] > 0:
-            return 0.0
-        lower = lower[1:]
-    return math.exp(-lower[0] / SCALE) if lower and lower[0] > 0 else None  # 1 bounds nothing
-
-
 def solve_many(
     con: duckdb.DuckDBPyConnection,
     goals: Sequence[int],
@@ -562,9 +390,9 @@ def _solve(
         if first.exhausted:
             return None  # no tree at all (the rules' reachability says otherwise only for a bad input)
         # Nothing found in time: an answer with no steps, not proven.
-        return Optimum(objective, (), False, _bound(objective, first.bound, steps), len(steps), time.perf_counter() - started)
+        return Optimum(objective, (), False, solver_bound(objective, first.bound, steps), len(steps), time.perf_counter() - started)
     more = {"helper": helper, "robot_alone": _robot_alone(goal, steps, started + time_limit)} if with_helper else {}
-    return _optimum(objective, found, steps, solver, _bound(objective, first.bound, steps), started, **more)
+    return _optimum(objective, found, steps, solver, solver_bound(objective, first.bound, steps), started, **more)
 
 
 def _robot_alone(goal: int, steps: list[Candidate], deadline: float) -> Fraction | None:
@@ -584,7 +412,7 @@ def _solve_with_human(goal: int, steps: list[Candidate], helper: HumanHelper, ti
     deadline = started + time_limit
     threshold = helper.success
     by_id = {s.unit_id: s for s in steps}
-    weight_bound = math.floor(-math.log(threshold) * SCALE + len(steps) / 2) + 1
+    weight_bound = math.floor(-math.log(threshold) * exact.SCALE + len(steps) / 2) + 1
     lower = _Solver(facts_text(goal, steps, WITH_HUMAN, helper=True), deadline)
     reliable = _Solver(facts_text(goal, steps, "most-reliable", helper=True), deadline)
     first = lower.run([("within", [weight_bound])])
@@ -653,99 +481,9 @@ def _exact_recheck(
     product = {v: math.prod((rates[c] ** n for c, n in v), start=Fraction(1)) for v in vectors}
     best = max(product.values())
     best_vectors = sorted(v for v in vectors if product[v] == best)
-    own = tuple(sorted(_class_counts(own_rates, rates)))
+    own = tuple(sorted(class_counts(own_rates, rates)))
     if best_vectors == [own]:
         return chosen
     allowed = "\n".join(f"allowed({i},{c},{n})." for i, v in enumerate(best_vectors) for c, n in v)
     again = solver.run(fixed + [("counts", []), ("exact", [])], extra=allowed + "\n")
     return _Plan(again.units, again.human_units) if again.units is not None else chosen
-
-
-MOST_ROUNDED = 8  # unbeatable_by_rounding: the rounded steps past which it does not try
-
-
-def unbeatable_by_rounding(
-    own: Sequence[Fraction], weight: int, margin: int, rates: Sequence[Fraction], budget: int = 2_000
-) -> bool:
-    """True when no tree can beat the answer once products are exact, by arithmetic alone.
-
-    A tree T that beats the answer A weighs w(A) <= w(T) <= w(A) + margin (the first as w(A) is
-    the least, the second by :func:`rounding_margin`) and either succeeds more often, or as often
-    with another weight (its order against A was then the rounding's, not the tie-breaks'). Steps
-    at rate 1 weigh 0 and change neither, so only the counts of the other rates matter. Every count
-    vector of those weights in that window is enumerated (at most ``budget`` partial vectors;
-    False when there are more): none such beats A, then A's product is the exact optimum. With
-    more than ``MOST_ROUNDED`` rounded steps the window holds too many vectors to rule out: False
-    at once (on the universal FOON, answers of up to 6 such steps are ruled on, none of 9 or more).
-    """
-    if sum(1 for rate in own if rate != 1) > MOST_ROUNDED:
-        return False
-    classes = sorted((rate for rate in rates if rate != 1), key=log_weight, reverse=True)
-    weights = [log_weight(rate) for rate in classes]
-    if any(w <= 0 for w in weights):
-        return False  # a rate so close to 1 that it weighs 0: the window bounds no count
-    mine = math.prod(own, start=Fraction(1))
-    own_counts = tuple(sum(1 for rate in own if rate == c) for c in classes)
-    top = weight + margin
-    visited = 0
-
-    def beats(counts: tuple[int, ...], total: int) -> bool:
-        if counts == own_counts:
-            return False
-        product = math.prod((c**n for c, n in zip(classes, counts)), start=Fraction(1))
-        return product > mine or (product == mine and total != weight)
-
-    def search(index: int, counts: tuple[int, ...], total: int) -> bool | None:
-        """True: some vector beats A; None: out of budget."""
-        nonlocal visited
-        visited += 1
-        if visited > budget:
-            return None
-        if index == len(classes):
-            return total >= weight and beats(counts, total)
-        for n in range((top - total) // weights[index] + 1):
-            found = search(index + 1, counts + (n,), total + n * weights[index])
-            if found is not False:
-                return found
-        return False
-
-    return search(0, (), 0) is False
-
-
-def rounding_margin(own: Sequence[Fraction], weight: int, rates: Sequence[Fraction], n_candidates: int) -> int:
-    """How much more than ``weight`` (the answer's rounded weight) a tree at least as probable as
-    the answer can weigh. Only a step whose rate is not 1 is rounded (ln 1 = 0 exactly), by at most
-    a half: with m(A), m(T) such steps, w(T) <= w(A) + (m(A) + m(T)) / 2. Each such step weighs at
-    least w_min (the lightest rate below 1), so m(T) * w_min <= w(T), which bounds m(T) by
-    (w(A) + m(A) / 2) / (w_min - 1/2); and m(T) is at most the number of candidates."""
-    rounded = [rate for rate in own if rate != 1]
-    lightest = min((log_weight(rate) for rate in rates if rate != 1), default=0)
-    most = n_candidates
-    if lightest >= 1:
-        most = min(most, math.floor((weight + len(rounded) / 2) / (lightest - 0.5)))
-    return math.ceil((len(rounded) + most) / 2)
-
-
-def _class_counts(chosen: list[Fraction], rates: list[Fraction]) -> list[tuple[int, int]]:
-    index = {rate: i for i, rate in enumerate(rates)}
-    counts = {i: 0 for i in range(len(rates))}
-    for rate in chosen:
-        counts[index[rate]] += 1
-    return list(counts.items())
-
-
-def order_steps(steps: Sequence[Candidate]) -> list[Candidate]:
-    """The steps in rounds within the tree (a step runs one round after what it needs is made),
-    then by unit id: an order that replays, whatever depth the rules gave each unit elsewhere."""
-    made: set[int] = set()
-    waiting = sorted(steps, key=lambda s: s.unit_id)
-    ordered: list[Candidate] = []
-    while waiting:
-        ready = [s for s in waiting if all(o in made for o in s.needs)]
-        if not ready:  # cannot happen for a model of the program; keep what is left in id order
-            return ordered + waiting
-        ordered.extend(ready)
-        for step in ready:
-            made.update(step.makes)
-        waiting = [s for s in waiting if s not in ready]
-    return ordered

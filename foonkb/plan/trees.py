@@ -15,7 +15,8 @@ import duckdb
 
 from foonkb.foon.model import FoonObject
 from foonkb.foon.writers import foon_text
-from foonkb.plan.optimal import HUMAN, ROBOT, HumanHelper, Optimum, exact_probability
+from foonkb.plan.exact import exact_probability
+from foonkb.plan.optimal import HUMAN, ROBOT, HumanHelper, Optimum
 from foonkb.runtime.resources import query_text
 
 

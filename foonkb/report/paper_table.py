@@ -16,7 +16,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from fractions import Fraction
 
-from foonkb.plan.optimal import HumanHelper, exact_rate
+from foonkb.plan.exact import exact_rate
+from foonkb.plan.optimal import HumanHelper
 from foonkb.plan.planner import Goal, Planner, TaskTree
 from foonkb.plan.replay import Kitchen
 from foonkb.plan.strategies import (
