@@ -39,9 +39,9 @@ def synthetic_tree(units: int) -> tuple[list[ViewStep], FoonObject, Kitchen]:
         made = made[:-2] if i % 3 else made
         out = FoonObject(f"mixture {i}", ("mixed",), tuple(f"ingredient {j}" for j in range(max(0, i - 3), i + 1)), "bowl")
         made.append(out)
-        steps.append(ViewStep("mix", tuple(inputs), (out,), i, 0.9))
+        steps.append(ViewStep(i, "mix", tuple(inputs), (out,), 0.9))
     goal = FoonObject("dish", ("served",), tuple(m.label for m in made), "plate")
-    steps.append(ViewStep("serve", tuple(made), (goal,), units - 1, 0.9))
+    steps.append(ViewStep(units - 1, "serve", tuple(made), (goal,), 0.9))
     return steps, goal, Kitchen(kitchen, ["knife"])
 
 

@@ -30,9 +30,9 @@ def hostile_page() -> tuple[str, list[FoonObject], FoonObject]:
     made = [FoonObject(label, (label,), (label,), label) for label in HOSTILE]
     goal = FoonObject("<!--<script> goal", ("<!--",), (), "<script>")
     knife = FoonObject("knife", (), (), None)
-    steps = [ViewStep("<!--<script>mix", (made[0], knife), (made[1],), 1, 0.5)]
-    steps += [ViewStep(f"step {i}", (made[i],), (made[i + 1],), i + 1, 0.5) for i in range(1, len(made) - 1)]
-    steps.append(ViewStep("finish", (made[-1],), (goal,), len(made), 0.5))
+    steps = [ViewStep(1, "<!--<script>mix", (made[0], knife), (made[1],), 0.5)]
+    steps += [ViewStep(i + 1, f"step {i}", (made[i],), (made[i + 1],), 0.5) for i in range(1, len(made) - 1)]
+    steps.append(ViewStep(len(made), "finish", (made[-1],), (goal,), 0.5))
     kitchen = Kitchen([made[0], knife], ["knife"])
     return tree_page("<!--<script> tree", ["<!--<script> summary"], steps, goal, kitchen), made, goal
 

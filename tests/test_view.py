@@ -110,8 +110,8 @@ BOWL = FoonObject("bowl", (), (), None)
 
 def test_objects_are_told_apart_by_kind_and_steps_layered_by_depth():
     steps = [
-        ViewStep("slice", (TOMATO, KNIFE), (SLICED,), 1, 0.8),
-        ViewStep("mix", (SLICED, BASIL, BOWL), (SALAD,), 2, 0.9),
+        ViewStep(1, "slice", (TOMATO, KNIFE), (SLICED,), 0.8),
+        ViewStep(2, "mix", (SLICED, BASIL, BOWL), (SALAD,), 0.9),
     ]
     kitchen = Kitchen([TOMATO, KNIFE, BOWL], ["knife", "bowl"])
     data = tree_data(steps, SALAD, kitchen, brought=[BASIL])
@@ -137,9 +137,9 @@ def test_objects_are_told_apart_by_kind_and_steps_layered_by_depth():
 
 def test_the_static_drawing_numbers_steps_ranks_them_and_draws_utensils_at_each_use():
     steps = [
-        ViewStep("slice", (TOMATO, KNIFE), (SLICED,), 1, 0.8),
-        ViewStep("chop", (BASIL, KNIFE), (FoonObject("basil", ("chopped",), (), None),), 2, 0.7),
-        ViewStep("mix", (SLICED, FoonObject("basil", ("chopped",), (), None), BOWL), (SALAD,), 3, 0.9),
+        ViewStep(1, "slice", (TOMATO, KNIFE), (SLICED,), 0.8),
+        ViewStep(2, "chop", (BASIL, KNIFE), (FoonObject("basil", ("chopped",), (), None),), 0.7),
+        ViewStep(3, "mix", (SLICED, FoonObject("basil", ("chopped",), (), None), BOWL), (SALAD,), 0.9),
     ]
     dot = dot_text(tree_data(steps, SALAD, Kitchen([TOMATO, KNIFE, BOWL, BASIL], ["knife", "bowl"])), "salad")
     step_labels = re.findall(r'^    s\d+ \[label="([^"]*)"', dot, re.MULTILINE)
@@ -152,7 +152,7 @@ def test_the_static_drawing_numbers_steps_ranks_them_and_draws_utensils_at_each_
 
 def test_a_label_cannot_break_out_of_the_page(tmp_path):
     evil = FoonObject("</script><script>alert(1)</script>", ("<b>raw</b>",), (), None)
-    page = tree_page("t", ["x"], [ViewStep("mix", (evil,), (SALAD,), 1, 0.5)], SALAD, None)
+    page = tree_page("t", ["x"], [ViewStep(1, "mix", (evil,), (SALAD,), 0.5)], SALAD, None)
     assert page.count("</script>") == 4  # the data and the three scripts close, nothing else
     assert page_data(page)["views"][0]["objects"][0]["label"] == evil.label
 

@@ -20,7 +20,7 @@ from typing import Any, Protocol
 
 import duckdb
 
-from foonkb.foon.model import FoonObject, ObjectKey
+from foonkb.foon.model import FoonObject, ObjectKey, TreeStep
 from foonkb.foon.writers import node_json, unit_lines
 from foonkb.loader.recipes import Ingredient, Recipe
 from foonkb.plan.planner import Planner, Step
@@ -104,13 +104,10 @@ class Mapping:
 
 
 @dataclass(frozen=True)
-class AdaptedStep:
-    """One step of an adapted tree: a FOON unit, unchanged or with its objects rewritten."""
+class AdaptedStep(TreeStep):
+    """One step of an adapted tree (a :class:`TreeStep`): a FOON unit, unchanged or with its objects rewritten."""
 
     unit_id: int  # the FOON unit it is, or was adapted from
-    motion: str
-    inputs: tuple[FoonObject, ...]
-    outputs: tuple[FoonObject, ...]
     change: str  # 'unchanged', 'adapted', or 'added' (a FOON unit brought in for an ingredient)
     changes: tuple[str, ...] = ()  # what was changed, for 'adapted'
     prepares: str = ""  # the label of the food this added step prepares before it enters (an egg cracked)
@@ -276,7 +273,7 @@ class Adaptation:
         marked, with what was changed; what the cook brings told apart from the kitchen's."""
         from foonkb.render.view import ViewStep, tree_page
 
-        steps = [ViewStep(s.motion, s.inputs, s.outputs, s.unit_id, change=s.change, changes=s.changes) for s in self.steps]
+        steps = [ViewStep(s.unit_id, s.motion, s.inputs, s.outputs, change=s.change, changes=s.changes) for s in self.steps]
         title = f"recipe {self.recipe.id} ({self.recipe.type}) [{self.strategy}]"
         return tree_page(title, self.header_lines(), steps, self.goal, self.kitchen, self.brought, name=self.strategy)
 

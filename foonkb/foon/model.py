@@ -133,6 +133,24 @@ class FoonObject:
         return not self.states and not self.ingredients and self.container is None
 
 
+@dataclass(frozen=True)
+class TreeStep:
+    """One step of a task tree: a functional unit's motion, inputs and outputs, and the FOON unit it
+    is or was made from (``units.unit_id``; None for a step no unit of the knowledge base is behind).
+
+    The one step type the planner, adapt and the view share; each adds what is its own:
+    :class:`foonkb.plan.trees.Step` (a planned unit: its depth, its success rate, who does it, the
+    objects' ids), :class:`foonkb.adapt.model.AdaptedStep` (what adapt changed, what the step
+    prepares or puts onto the dish's line) and :class:`foonkb.render.view_data.ViewStep` (what a
+    page draws of either). A unit as a file writes it, before it is a step of any tree, is a
+    :class:`UnitOccurrence` (its source and line, no unit id)."""
+
+    unit_id: int | None
+    motion: str
+    inputs: tuple[FoonObject, ...]
+    outputs: tuple[FoonObject, ...]
+
+
 @dataclass(frozen=True, slots=True)
 class UnitOccurrence:
     """One functional unit as it stands in one file, before deduplication."""

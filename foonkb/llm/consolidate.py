@@ -334,7 +334,7 @@ class Consolidation:
         from foonkb.render.view import ViewStep, tree_page
 
         steps = [
-            ViewStep(s.motion, s.inputs, s.outputs, None, change="added" if not s.candidates else
+            ViewStep(None, s.motion, s.inputs, s.outputs, change="added" if not s.candidates else
                      ("adapted" if s.changes else "unchanged"), changes=(s.source, *s.changes))
             for s in self.steps
         ]

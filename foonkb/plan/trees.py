@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import duckdb
 
-from foonkb.foon.model import FoonObject
+from foonkb.foon.model import FoonObject, TreeStep
 from foonkb.foon.writers import foon_text
 from foonkb.plan.exact import exact_probability
 from foonkb.plan.optimal import HUMAN, ROBOT, HumanHelper, Optimum
@@ -36,13 +36,10 @@ class Goal:
 
 
 @dataclass(frozen=True)
-class Step:
-    """One functional unit of a task tree."""
+class Step(TreeStep):
+    """One functional unit of a task tree, as the planner gives it (a :class:`TreeStep`)."""
 
     unit_id: int
-    motion: str
-    inputs: tuple[FoonObject, ...]
-    outputs: tuple[FoonObject, ...]
     depth: int | None  # the round it can run in at the earliest; None when not feasible
     success_rate: float | None  # the rate of whoever does it (the robot's: motion.txt); None when unrated
     n_inputs: int  # input objects as written

@@ -183,7 +183,7 @@ class Answer:
 
         tree = self.tree
         steps = [
-            ViewStep(s.motion, s.inputs, s.outputs, s.unit_id, s.success_rate, s.by if tree.helper is not None else None)
+            ViewStep(s.unit_id, s.motion, s.inputs, s.outputs, s.success_rate, s.by if tree.helper is not None else None)
             for s in tree.steps
         ]
         summary = [self.summary()]

@@ -366,7 +366,7 @@ def object_page(planner: Planner, focus: Goal, kitchen: Kitchen | None, limit: i
     rows.sort(key=lambda r: (order[(r[2], r[1])], r[0]))
     steps = planner.steps(r[0] for r in rows)
     units = [
-        ViewStep(steps[u].motion, steps[u].inputs, steps[u].outputs, u, steps[u].success_rate) for u, *_ in rows
+        ViewStep(u, steps[u].motion, steps[u].inputs, steps[u].outputs, steps[u].success_rate) for u, *_ in rows
     ]
     made = sum(1 for _, level, role, _ in rows if level == 1 and role == "makes")
     used = sum(1 for _, level, role, _ in rows if level == 1 and role == "uses")

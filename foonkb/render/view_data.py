@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from foonkb.foon.model import FoonObject
+from foonkb.foon.model import FoonObject, TreeStep
 from foonkb.plan.replay import Kitchen, required_inputs
 
 # The kinds of object node, in the legend's order: (kind, legend text).
@@ -33,13 +33,10 @@ LABEL_LIMIT = 40  # characters of an object's label on its node; the full object
 
 
 @dataclass(frozen=True)
-class ViewStep:
-    """One step as a page draws it."""
+class ViewStep(TreeStep):
+    """One step as a page draws it (a :class:`TreeStep`; ``unit_id``: the FOON unit it is, or was
+    adapted from), with what the page shows of a plan's step or an adapted one."""
 
-    motion: str
-    inputs: tuple[FoonObject, ...]
-    outputs: tuple[FoonObject, ...]
-    unit_id: int | None = None  # the FOON unit it is (or was adapted from)
     success_rate: float | None = None  # of whoever does it
     by: str | None = None  # "robot" or "human", where planned with a human helper
     change: str | None = None  # adapt: "unchanged", "adapted" or "added"
