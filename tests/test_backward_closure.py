@@ -46,7 +46,7 @@ def closure_objects(con: duckdb.DuckDBPyConnection, goal: int, *tables: str) -> 
     return {o for _, o in rows}
 
 
-@pytest.mark.slow  # 207 pairs of queries: over 3 s here
+@pytest.mark.slow  # 206 pairs of queries: over 3 s here
 def test_every_query_gives_what_its_own_closure_gave_on_data(sample_derived_db):
     with duckdb.connect(str(sample_derived_db), read_only=True) as con:
         objects = [o for (o,) in con.execute("select object_id from objects order by 1").fetchall()]
