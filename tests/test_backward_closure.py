@@ -10,7 +10,7 @@ from pathlib import Path
 import duckdb
 import pytest
 
-from foonkb.runtime.resources import define_backward_closure, query_text
+from foonkb.runtime.resources import closure_rows, query_text
 
 FORMER = Path(__file__).resolve().parent / "oracle" / "former_closures"
 # (query under queries/, the former one, its parameter, how the parameter is given)
@@ -25,22 +25,27 @@ QUERIES = [
 def former_and_now(con: duckdb.DuckDBPyConnection, objects: list[int]) -> list[tuple[str, object, list, list]]:
     """For each query and object (and, for the list query, all of them at once): the former
     query's rows and today's."""
-    define_backward_closure(con)
     results = []
     for name, former, param, kind in QUERIES:
-        old, new = (FORMER / former).read_text(encoding="utf-8"), query_text(name)
+        old = (FORMER / former).read_text(encoding="utf-8")
         values = [[o] for o in objects] + [objects] if kind == "list" else list(objects)
         if name == "export/units.sql":
             values.append(None)  # every unit
         for value in values:
             results.append(
-                (name, value, con.execute(old, {param: value}).fetchall(), con.execute(new, {param: value}).fetchall())
+                (name, value, con.execute(old, {param: value}).fetchall(), closure_rows(con, name, {param: value}))
             )
     return results
 
 
+def temp_macros(con: duckdb.DuckDBPyConnection) -> int:
+    return con.execute(
+        "select count(*) from duckdb_functions() where database_name = 'temp' and function_type like '%macro%'"
+    ).fetchone()[0]
+
+
 def closure_objects(con: duckdb.DuckDBPyConnection, goal: int, *tables: str) -> set[int]:
-    define_backward_closure(con)
+    con.execute(query_text("macros/backward_closure.sql"))
     rows = con.execute("select goal_object_id, object_id from backward_closure([?], ?, ?, ?, ?)", [goal, *tables]).fetchall()
     assert {g for g, _ in rows} <= {goal}
     return {o for _, o in rows}
@@ -81,5 +86,25 @@ def test_the_closure_stops_where_it_is_told(sample_derived_db):
         kitchen = {o for (o,) in con.execute("select object_id from kitchen_items").fetchall()}
         assert goal in everything and feasible <= everything
         assert not (everything - {goal}) & kitchen
-        define_backward_closure(con)
         assert con.execute("select count(*) from backward_closure([null], 'produces', 'required', 'units', 'kitchen_items')").fetchone() == (0,)
+
+
+def test_a_connection_keeps_nothing_of_the_macro(sample_derived_db):
+    """The planner, pddl and export define the macro for their query and drop it after, so a
+    notebook's connection is left as it was."""
+    from foonkb.plan.additions import fewest_additions
+    from foonkb.plan.pddl import goal_problem
+    from foonkb.plan.planner import Planner
+    from foonkb.render.export import exported_units
+
+    with duckdb.connect(str(sample_derived_db), read_only=True) as con:
+        planner = Planner(con)
+        lemonade = planner.find_goal("lemonade")  # the sample's goal the kitchen cannot make
+        assert len(planner.blocked_ids(lemonade)) == 3 and temp_macros(con) == 0
+        assert fewest_additions(con, lemonade.object_id).sets and temp_macros(con) == 0
+        assert goal_problem(con, lemonade).actions and temp_macros(con) == 0
+        assert exported_units(con, lemonade.object_id)[0] and temp_macros(con) == 0
+        assert any(tree.steps for tree in planner.plan_many(planner.goals(), "fewest-units"))
+        assert temp_macros(con) == 0
+        with pytest.raises(duckdb.Error):  # not left behind for a later query either
+            con.execute("select * from backward_closure([1], 'produces', 'required', 'units', 'kitchen_items')")

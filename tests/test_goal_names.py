@@ -10,7 +10,7 @@ from pathlib import Path
 import duckdb
 
 from foonkb.plan.planner import Planner
-from foonkb.runtime.resources import define_backward_closure, query_text
+from foonkb.runtime.resources import query_text
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -19,7 +19,7 @@ def test_the_planner_queries_name_the_goals_object_goal_object_id(sample_derived
     with duckdb.connect(str(sample_derived_db), read_only=True) as con:
         goals = dict(con.execute("select object_id, goal_id from goals").fetchall())
         wanted = sorted(goals)
-        define_backward_closure(con)
+        con.execute(query_text("macros/backward_closure.sql"))
         for name, params in [
             ("plan/tree.sql", {"goals": wanted, "strategy": "idfs", "search_order": False}),
             ("plan/goal_status.sql", {"goals": wanted}),

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import duckdb
 
-from foonkb.runtime.resources import define_backward_closure, query_text
+from foonkb.runtime.resources import closure_rows, query_text
 
 
 @dataclass(frozen=True)
@@ -33,8 +33,7 @@ class Additions:
 
 def fewest_additions(con: duckdb.DuckDBPyConnection, goal: int, limit: int = 200_000) -> Additions:
     """Search the smallest sets of objects to add to the kitchen so that ``goal`` becomes reachable."""
-    define_backward_closure(con)
-    blocked = [o for (o,) in con.execute(query_text("plan/blocked_objects.sql"), {"goal": goal}).fetchall()]
+    blocked = [o for (o,) in closure_rows(con, "plan/blocked_objects.sql", {"goal": goal})]
     units = [
         (frozenset(needs), frozenset(makes))
         for _, makes, needs in con.execute(query_text("plan/blocked.sql"), {"blocked": blocked}).fetchall()

@@ -13,7 +13,7 @@ import duckdb
 
 from foonkb.plan.exact import exact_rate, log_weight
 from foonkb.plan.human_helper import HUMAN, ROBOT, HumanHelper
-from foonkb.runtime.resources import define_backward_closure, query_text
+from foonkb.runtime.resources import closure_rows
 
 
 @dataclass(frozen=True)
@@ -44,8 +44,7 @@ def candidates(
     """The candidate steps of each goal (``queries/plan/optimal_candidates.sql``, one query for all),
     with the helper's rate at each (when there is a helper)."""
     found: dict[int, list[Candidate]] = {goal: [] for goal in goals}
-    define_backward_closure(con)
-    rows = con.execute(query_text("plan/optimal_candidates.sql"), {"goals": list(found)}).fetchall()
+    rows = closure_rows(con, "plan/optimal_candidates.sql", {"goals": list(found)})
     for object_id, unit_id, rate, n_inputs, makes, needs, motion in rows:
         human = helper.rate_for(motion) if helper is not None else None
         found[object_id].append(

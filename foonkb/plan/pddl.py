@@ -31,7 +31,7 @@ import duckdb
 from foonkb.foon.model import FoonObject
 from foonkb.plan.trees import Goal, read_objects
 from foonkb.runtime.errors import FoonkbError
-from foonkb.runtime.resources import define_backward_closure, query_text
+from foonkb.runtime.resources import closure_rows, query_text
 
 COST_SCALE = 1000  # action cost = round(COST_SCALE * -ln(success rate))
 UNRATED_COST = 1_000_000  # a motion motion.txt does not rate (success 0): only when nothing else will do
@@ -133,8 +133,7 @@ class Problem:
 
 def goal_problem(con: duckdb.DuckDBPyConnection, goal: Goal, costs: bool = False) -> Problem:
     """The planning problem of ``goal`` (see the module documentation)."""
-    define_backward_closure(con)
-    rows = con.execute(query_text("pddl/closure.sql"), {"goal": goal.object_id}).fetchall()
+    rows = closure_rows(con, "pddl/closure.sql", {"goal": goal.object_id})
     actions = tuple(Action(u, motion, rate, tuple(req or ()), tuple(made or ())) for u, motion, rate, req, made in rows)
     mentioned = {goal.object_id} | {o for a in actions for o in a.requires + a.makes}
     initial = tuple(o for (o,) in con.execute(query_text("pddl/kitchen.sql"), {"objects": sorted(mentioned)}).fetchall())

@@ -53,7 +53,7 @@ from foonkb.plan.trees import Goal, Step, TaskTree, read_objects
 from foonkb.runtime.database import refuse_record_table_impostor, table_names
 from foonkb.runtime.errors import FoonkbError
 from foonkb.runtime.freshness import derivation_stale
-from foonkb.runtime.resources import define_backward_closure, query_text
+from foonkb.runtime.resources import closure_rows, query_text
 
 # Relations of rules/reachability.dl the plan queries read, and the choice tables derive stores.
 CHOICE_TABLES = ("choice", "required_input")
@@ -341,8 +341,7 @@ class Planner:
 
     def blocked_ids(self, goal: Goal) -> list[int]:
         if goal.object_id not in self._blocked:
-            define_backward_closure(self.con)
-            rows = self.con.execute(query_text("plan/blocked_objects.sql"), {"goal": goal.object_id}).fetchall()
+            rows = closure_rows(self.con, "plan/blocked_objects.sql", {"goal": goal.object_id})
             self._blocked[goal.object_id] = [object_id for (object_id,) in rows]
         return list(self._blocked[goal.object_id])
 

@@ -24,7 +24,7 @@ import duckdb
 
 from foonkb.foon.model import FoonObject
 from foonkb.foon.writers import foon_text, unit_json
-from foonkb.runtime.resources import define_backward_closure, query_text
+from foonkb.runtime.resources import closure_rows
 
 FORMATS = ("foon", "json", "graphml")
 GRAPHML = "http://graphml.graphdrawing.org/xmlns"
@@ -43,8 +43,7 @@ class ExportedUnit:
 
 def exported_units(con: duckdb.DuckDBPyConnection, goal: int | None = None) -> tuple[list[ExportedUnit], dict[int, FoonObject]]:
     """The units to write (all, or the backward closure of the object ``goal``) and their objects."""
-    define_backward_closure(con)
-    rows = con.execute(query_text("export/units.sql"), {"goal": goal}).fetchall()
+    rows = closure_rows(con, "export/units.sql", {"goal": goal})
     units = [ExportedUnit(u, m, r, tuple(i), tuple(o), tuple(wi), tuple(wo)) for u, m, r, i, o, wi, wo in rows]
     from foonkb.plan.trees import read_objects
 

@@ -7,10 +7,12 @@ asks for the same few queries on every call.
 
 from __future__ import annotations
 
+import contextlib
 import functools
+from collections.abc import Mapping
 from importlib import resources
 from importlib.abc import Traversable
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     import duckdb
@@ -35,11 +37,18 @@ def query_text(name: str) -> str:
     return query_path(name).read_text(encoding="utf-8")
 
 
-def define_backward_closure(con: duckdb.DuckDBPyConnection) -> None:
-    """Define the temporary macro ``backward_closure`` (``queries/macros/backward_closure.sql``) on
-    ``con``, for the queries that read it; again on every call (cheap), since a rolled-back
-    transaction takes a temporary macro with it."""
+def closure_rows(con: duckdb.DuckDBPyConnection, name: str, params: Mapping[str, Any]) -> list[tuple[Any, ...]]:
+    """The rows of the query file ``name``, which reads the temporary macro ``backward_closure``
+    (``queries/macros/backward_closure.sql``): defined on ``con`` for the query and dropped after it
+    (``macros/drop_backward_closure.sql``), so that a notebook's connection keeps nothing of it."""
+    import duckdb
+
     con.execute(query_text("macros/backward_closure.sql"))
+    try:
+        return con.execute(query_text(name), dict(params)).fetchall()
+    finally:
+        with contextlib.suppress(duckdb.Error):  # an aborted transaction takes the macro with it
+            con.execute(query_text("macros/drop_backward_closure.sql"))
 
 
 @functools.cache

@@ -11,7 +11,8 @@
 --   through    the units followed: 'units' (all, feasible or not) or 'unit_depth' (the feasible)
 --   stop       where it stops: 'kitchen_items', or 'reachable' (the blocked part of a goal)
 -- A NULL goal is dropped, so [NULL] gives an empty closure. A temporary macro: foonkb defines it
--- on the connection before a query that uses it; with `foonkb sql`, give this file first:
+-- on the connection for a query that uses it and drops it after (drop_backward_closure.sql;
+-- runtime/resources.py, closure_rows); with `foonkb sql`, give this file first:
 --   foonkb sql --db foon.duckdb --file queries/macros/backward_closure.sql \
 --       "select * from backward_closure([42], 'produces', 'required', 'units', 'kitchen_items')"
 create or replace temp macro backward_closure(goals, producers, inputs, through, stop) as table
