@@ -6,8 +6,10 @@ own ingredients on a dish skeleton, instead of another dish's tree edited forwar
    from it alone in at most ``max_added_steps`` steps; else what the cook brings, prepared by
    analogy), then prepared to its listed state: an egg in its shell cracked, a food in its peel
    peeled (the FOON's unit for it, else a peeling unit cloned), a food listed cut cut
-   (the FOON's unit for that food, else a near cut, else a generic clone of a FOON cutting unit
-   with the food in its place, ``queries/adapt/cut_units.sql``; each step's reason says which);
+   (the FOON's unit for that food, else a near cut, else a clone of a FOON cutting unit of a food of
+   the same kind whose motion makes that cut, with the food in its place: rules/cook.dl's
+   ``clone_source`` over ``queries/adapt/cut_units.sql`` and ``queries/adapt/food_kinds.sql``;
+   each step's reason says which, and why);
    a vegetable listed whole (``food cut ... before cooking``) for a cooked mixture chopped so.
 2. **Skeleton.** The vessel line of the reference dish (the steps on its line,
    :func:`foonkb.adapt.model.dish_line`): the vessel and motion of its first mixing step (combine) and
@@ -39,11 +41,12 @@ the tree is replayed by :func:`foonkb.plan.replay.replay` from the kitchen and w
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Collection, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
 from foonkb.adapt.analogy import brought_kitchen
+from foonkb.adapt.measures import clone_sources
 from foonkb.adapt.model import (
     LEFT_OUT,
     MISSING,
@@ -68,7 +71,10 @@ from foonkb.plan.planner import Step
 from foonkb.runtime.errors import FoonkbError
 from foonkb.runtime.resources import query_text
 
-CUT_UNITS_PER_STATE = 5  # FOON cutting units tried per cut when cloning one for a food (cut_units.sql)
+CUT_UNITS_PER_STATE = 5  # FOON peeling units tried per state when cloning one for a food (cut_units.sql)
+# FOON cutting units a clone may come from per cut (cut_units.sql): all of them, so that a food of
+# the same kind is among them (rules/cook.dl clone_source chooses).
+CLONE_UNITS_PER_STATE = 1000
 
 
 def _terms(kind: str, cls: str) -> set[str]:
@@ -142,6 +148,11 @@ class Composer:
     peel_units: list[Step]  # the FOON's peeling units (a food's peel off), best first, for foods with none of their own
     # Each food's own peeling units (preparations.sql), by (label, sorted states), asked once per run.
     peels: dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]] = field(default_factory=dict)
+    # The cutting units (cut, unit id, the food it cuts, motion) a clone may come from, and by (food,
+    # cut) the ones rules/cook.dl's clone_source allows (unit id, food, kind shared, distance), asked per label once.
+    cut_rows: list[tuple[str, int, str, str]] = field(default_factory=list)
+    sources: dict[tuple[str, str], list[tuple[int, str, str, int]]] = field(default_factory=dict)
+    sourced: set[str] = field(default_factory=set)
 
     @classmethod
     def of(cls, adapter: AdapterLike, objects: Iterable[FoonObject] = ()) -> Composer:
@@ -156,21 +167,35 @@ class Composer:
         }
         rows = con.execute(
             query_text("adapt/cut_units.sql"),
-            {"states": sorted(cook_states("cut")), "motions": sorted(_terms("motion", "cutting")), "per": CUT_UNITS_PER_STATE},
+            {"states": sorted(cook_states("cut")), "motions": sorted(_terms("motion", "cutting")), "per": CLONE_UNITS_PER_STATE},
         ).fetchall()
-        steps = adapter.planner.steps(unit_id for _, unit_id, _ in rows)
+        steps = adapter.planner.steps(unit_id for _, unit_id, _, _ in rows)
         cut_units: dict[str, list[Step]] = {}
-        for state, unit_id, label in rows:
-            if unit_id in steps:
+        for state, unit_id, _, _ in rows:
+            if unit_id in steps and steps[unit_id] not in cut_units.get(state, []):
                 cut_units.setdefault(state, []).append(steps[unit_id])
         peeled = con.execute(
             query_text("adapt/cut_units.sql"),
             {"states": sorted(cook_states("peeled")), "motions": sorted(_terms("motion", "peeling")), "per": CUT_UNITS_PER_STATE},
         ).fetchall()
-        peel_steps = adapter.planner.steps(unit_id for _, unit_id, _ in peeled)
-        composer = cls(adapter, units, cut_units, [peel_steps[u] for _, u, _ in peeled if u in peel_steps])
+        peel_steps = adapter.planner.steps(unit_id for _, unit_id, _, _ in peeled)
+        composer = cls(adapter, units, cut_units, [peel_steps[u] for _, u, _, _ in peeled if u in peel_steps],
+                       cut_rows=[tuple(r) for r in rows if r[1] in steps])
         composer.peeling(objects)
+        composer.clone_sources(o.label for o in objects)
         return composer
+
+    def clone_sources(self, labels: Iterable[str]) -> dict[tuple[str, str], list[tuple[int, str, str, int]]]:
+        """For each food of ``labels``, the FOON cutting units a clone for it may come from, by
+        (label, cut): rules/cook.dl's clone_source over the WordNet food kinds of
+        queries/adapt/food_kinds.sql (cached; asked once per label)."""
+        wanted = sorted(set(labels) - self.sourced - self.adapter.not_food)
+        if wanted and self.cut_rows:
+            named = sorted(set(wanted) | {label for _, _, label, _ in self.cut_rows})
+            kinds = self.adapter.con.execute(query_text("adapt/food_kinds.sql"), {"labels": named}).fetchall()
+            self.sources.update(clone_sources(wanted, self.cut_rows, [tuple(k) for k in kinds], self.adapter.con))
+        self.sourced.update(wanted)
+        return self.sources
 
     def peeling(self, objects: Iterable[FoonObject]) -> dict[tuple[str, tuple[str, ...]], list[tuple[Step, FoonObject]]]:
         """The FOON's own peeling units of each object in its peel among ``objects`` (cached)."""
@@ -214,19 +239,29 @@ class Composer:
 
     def clone_cut(self, obj: FoonObject, listed: str) -> tuple[AdaptedStep, FoonObject] | None:
         """A FOON cutting unit that makes ``listed`` (else a near cut) of another food, cloned with
-        ``obj`` in that food's place; its other inputs (the knife, the board) from the kitchen."""
+        ``obj`` in that food's place; its other inputs (the knife, the board) from the kitchen. Only
+        a unit rules/cook.dl's clone_source allows: the other food of the same kind as ``obj`` (by
+        WordNet, the nearest kind first), its motion one that makes that cut (slice for sliced); a
+        unit that cuts its food raw never cuts a cooked ``obj`` (fried garlic is not minced)."""
         near = [c for k, t, c in cook_terms() if k == "near cut" and t == listed]
         kitchen = self.adapter.kitchen.keys
         not_food = self.adapter.not_food
+        sources = self.clone_sources([obj.label])
+        by_id = {u.unit_id: u for units in self.cut_units.values() for u in units}
+        cooked = cook_states("cooked")
         for wanted in [listed, *near]:
-            for unit in self.cut_units.get(wanted, []):
-                made = next((o for o in unit.outputs if wanted in o.states and o.label not in not_food), None)
+            for unit_id, other, kind, distance in sources.get((obj.label, wanted), []):
+                unit = by_id[unit_id]
+                made = next((o for o in unit.outputs if wanted in o.states and o.label == other), None)
                 if made is None:
                     continue
-                other = made.label
                 given = [i for i in unit.inputs if i.label == other]
-                rest = [i for i in unit.inputs if i.label != other]
+                # The board holding the other food (cutting board containing {dark chocolate}) is
+                # the kitchen's empty one, where it has one: the food goes onto it as it is cut.
+                rest = [self._emptied(i, other) for i in unit.inputs if i.label != other]
                 if len(given) != 1 or any(foods([i], not_food) or (i.key not in kitchen and not i.is_bare_tool) for i in rest):
+                    continue
+                if cooked & set(obj.states) and not cooked & set(given[0].states):
                     continue
                 out = FoonObject(obj.label, (wanted,), obj.ingredients, made.container)
                 outputs = [out] + [
@@ -238,13 +273,25 @@ class Composer:
                     why = (f"cuts {obj.describe()} into {out.describe()} before it enters: by unit {unit.unit_id} of the "
                            f"FOON, which cuts {other} so from another form, on the kitchen's")
                 else:
+                    kin = ("one food (rules/cook_term.facts)" if kind == "the same food"
+                           else f"one food in WordNet ({kind})" if distance == 0 else f"both kinds of {kind} in WordNet")
                     why = (f"cuts {obj.describe()} into {out.describe()} before it enters: cloned from unit {unit.unit_id} "
-                           f"of the FOON, {obj.label} in the place of {other} (no unit of the FOON cuts {obj.label} so)")
+                           f"of the FOON, {obj.label} in the place of {other} (no unit of the FOON cuts {obj.label} so; "
+                           f"{kin}, and {unit.motion} makes it {wanted})")
                 if wanted != listed:
                     why += f"; {wanted} for the listed {listed}, a near cut"
                 step = AdaptedStep(unit.unit_id, unit.motion, (obj, *rest), tuple(outputs), "added", (why,), obj.label)
                 return step, out
         return None
+
+    def _emptied(self, obj: FoonObject, food: str) -> FoonObject:
+        """``obj``, a utensil holding only ``food``, as the kitchen's own of that label holding
+        nothing (the same states and container first); else ``obj`` itself."""
+        if obj.ingredients != (food,) or obj.label not in self.adapter.not_food:
+            return obj
+        empty = [o for o in self.adapter.kitchen.objects if o.label == obj.label and not o.ingredients]
+        empty.sort(key=lambda o: (o.states != obj.states, o.container != obj.container))
+        return empty[0] if empty else obj
 
     # ---- the skeleton ------------------------------------------------------------------------
 
@@ -500,29 +547,10 @@ class Composer:
         """The vessel line: where the food is combined and heated, and which food enters before the
         heat and which after (see the module documentation)."""
         a = self.adapter
-        not_food = a.not_food
-        mix: tuple[str, int, str, tuple[str, ...], str] | None = None
-        heat: tuple[str, int, str, tuple[str, ...], str] | None = None
-        if reference:
-            carriers, on_line = dish_line(reference, dish, a.kitchen.utensils)
-            for i in on_line:
-                step = reference[i]
-                classes = motion_classes(step.motion)
-                vessels = [v for o in step.outputs if o.key in carriers and is_vessel(v := vessel_of(o, not_food))]
-                if not vessels or not foods(step.inputs, not_food):
-                    continue
-                states = next((o.states for o in step.outputs if o.key in carriers and o.label not in not_food), ())
-                source = f"the reference dish's line ({dish.label})"
-                if "mixing" in classes and mix is None:
-                    mix = (step.motion, step.unit_id, vessels[0], ("mixed",), source)
-                if "heating" in classes and heat is None:
-                    cooked = tuple(s for s in states if s in cook_states("cooked")) or ("cooked",)
-                    heat = (step.motion, step.unit_id, vessels[0], cooked, source)
+        mix, heat = line_vessels(reference, dish, a.kitchen.utensils, a.not_food)
         cooked_type = dish_type.replace("_", " ") in _terms("dish type", "must be cooked")
         needs_heat = cooked_type or any(must_cook(o) for o in entering)
-        mix_vessel = mix[2] if mix is not None else (
-            dish.container if is_vessel(dish.container) else heat[2] if heat is not None else "bowl"
-        )
+        mix_vessel = gather_vessel(mix, heat, dish)
         if needs_heat and heat is None:
             for vessel in (mix_vessel, "pot"):
                 found = self.unit("heating", vessel)
@@ -571,6 +599,43 @@ class Composer:
                     first_heat = heat
                 stage, before = fats + aromatics, others
         return _Plan(mix_vessel, mix, heat, before, after, finish if after and finish != mix_vessel else None, stage, first_heat)
+
+
+LineStep = tuple[str, int, str, tuple[str, ...], str]  # motion, unit id, vessel, states, where from
+
+
+def line_vessels(
+    reference: Sequence[Step], dish: FoonObject, utensils: frozenset[str], not_food: Collection[str]
+) -> tuple[LineStep | None, LineStep | None]:
+    """The reference dish's first mixing step (combine) and first heating step (heat) on its line
+    that have food among their inputs and give it in a vessel: what the skeleton takes of it
+    (:meth:`Composer._skeleton`), and what ``adapt`` judges a reference by (queries/adapt/reference_refusals.sql)."""
+    mix: LineStep | None = None
+    heat: LineStep | None = None
+    if reference:
+        carriers, on_line = dish_line(reference, dish, utensils)
+        for i in on_line:
+            step = reference[i]
+            classes = motion_classes(step.motion)
+            vessels = [v for o in step.outputs if o.key in carriers and is_vessel(v := vessel_of(o, not_food))]
+            if not vessels or not foods(step.inputs, not_food):
+                continue
+            states = next((o.states for o in step.outputs if o.key in carriers and o.label not in not_food), ())
+            source = f"the reference dish's line ({dish.label})"
+            if "mixing" in classes and mix is None:
+                mix = (step.motion, step.unit_id, vessels[0], ("mixed",), source)
+            if "heating" in classes and heat is None:
+                cooked = tuple(s for s in states if s in cook_states("cooked")) or ("cooked",)
+                heat = (step.motion, step.unit_id, vessels[0], cooked, source)
+    return mix, heat
+
+
+def gather_vessel(mix: LineStep | None, heat: LineStep | None, dish: FoonObject) -> str:
+    """Where the skeleton gathers the recipe's food: the line's combine vessel, else the dish's own
+    vessel, else the line's heating vessel, else a bowl."""
+    if mix is not None:
+        return mix[2]
+    return dish.container if is_vessel(dish.container) else heat[2] if heat is not None else "bowl"  # type: ignore[return-value]
 
 
 @dataclass
