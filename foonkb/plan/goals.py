@@ -23,7 +23,7 @@ def parse_goal(planner: Planner, goal: object, level: int = 3) -> Goal:
         except ValueError:  # past Python's digit limit: no object has such an id
             limit = sys.get_int_max_str_digits()
             raise FoonkbError(f"goal: no object has an id of over {limit} digits ({len(goal.strip())} given)") from None
-        return planner.goal_by_id(number)
+        return planner.goal_by_object_id(number)
     if isinstance(goal, dict):
         try:
             text = json.dumps(goal)
@@ -32,5 +32,5 @@ def parse_goal(planner: Planner, goal: object, level: int = 3) -> Goal:
             raise FoonkbError(f"plan: goal: an integer of over {limit} digits (at most {limit} are read)") from None
         return planner.find_goal(text, level)
     if isinstance(goal, int) and not isinstance(goal, bool):
-        return planner.goal_by_id(goal)
+        return planner.goal_by_object_id(goal)
     raise FoonkbError(f"plan: a goal is a label, a JSON object (text or dict) or an object id, not {goal!r}")

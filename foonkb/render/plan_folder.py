@@ -137,8 +137,8 @@ def strategy_helpers(
     human_steps: int | None = None,
 ) -> dict[str, Any]:
     """The human helper of each strategy that plans with one: with-human, and most-reliable given
-    ``human_steps`` (:func:`foonkb.plan.optimal.human_helper` reads the numbers and the file)."""
-    from foonkb.plan.optimal import human_helper
+    ``human_steps`` (:func:`foonkb.plan.human_helper.human_helper` reads the numbers and the file)."""
+    from foonkb.plan.human_helper import human_helper
     from foonkb.plan.strategies import WITH_HUMAN
 
     if success is not None and WITH_HUMAN not in strategies:
