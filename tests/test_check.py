@@ -13,6 +13,7 @@ from pathlib import Path
 
 import pytest
 from conftest import FOON, REPO, SHARED, need_shared
+from tiny_kb import foon_object as _object
 
 import foonkb
 from foonkb.runtime.errors import FoonkbError
@@ -40,8 +41,6 @@ S\tin\t[bowl]
 KITCHEN = [{"label": "tomato", "states": ["whole"]}, {"label": "knife"}, {"label": "bowl"}]
 
 
-def _object(label, states=(), ingredients=(), container=None):  # type: ignore[no-untyped-def]
-    return {"label": label, "states": list(states), "ingredients": list(ingredients), "container": container}
 
 
 # A candidate with no defect: the tomato sliced, then put into the bowl.

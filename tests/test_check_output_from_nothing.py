@@ -14,8 +14,8 @@ import json
 from pathlib import Path
 
 import pytest
-
-import foonkb
+from tiny_kb import foon_object as _object
+from tiny_kb import loaded_kb
 
 # slice a whole tomato; put the slices in a bowl; crack an egg into egg white and egg yolk.
 FOON_TEXT = """//
@@ -50,8 +50,6 @@ S\tin\t[bowl]
 KITCHEN = [{"label": "tomato", "states": ["whole"]}, {"label": "knife"}, {"label": "bowl"}, {"label": "egg", "states": ["whole"]}]
 
 
-def _object(label, states=(), ingredients=(), container=None):  # type: ignore[no-untyped-def]
-    return {"label": label, "states": list(states), "ingredients": list(ingredients), "container": container}
 
 
 CLEAN = [
@@ -70,14 +68,8 @@ CLEAN = [
 
 @pytest.fixture(scope="module")
 def kb(tmp_path_factory):  # type: ignore[no-untyped-def]
-    folder = tmp_path_factory.mktemp("from-nothing")
-    (folder / "foon.txt").write_text(FOON_TEXT, encoding="utf-8")
-    (folder / "kitchen.json").write_text(json.dumps(KITCHEN), encoding="utf-8")
-    (folder / "utensils.txt").write_text("knife\nbowl\n", encoding="utf-8")
-    knowledge = foonkb.connect(folder / "kb.duckdb")
-    knowledge.load(folder)
-    yield knowledge
-    knowledge.close()
+    with loaded_kb(tmp_path_factory.mktemp("from-nothing"), FOON_TEXT, KITCHEN, utensils=('knife', 'bowl')) as knowledge:
+        yield knowledge
 
 
 def _lines(kb, tmp_path: Path, tree: object) -> list[str]:  # type: ignore[no-untyped-def]

@@ -7,8 +7,8 @@ from __future__ import annotations
 import json
 
 import pytest
-
-import foonkb
+from tiny_kb import foon_object as _object
+from tiny_kb import loaded_kb
 
 FOON_TEXT = """//
 O\ttomato
@@ -23,20 +23,12 @@ O\tknife
 KITCHEN = [{"label": "tomato", "states": ["whole"]}, {"label": "knife"}]
 
 
-def _object(label, states=(), ingredients=(), container=None):  # type: ignore[no-untyped-def]
-    return {"label": label, "states": list(states), "ingredients": list(ingredients), "container": container}
 
 
 @pytest.fixture(scope="module")
 def kb(tmp_path_factory):  # type: ignore[no-untyped-def]
-    folder = tmp_path_factory.mktemp("schema")
-    (folder / "foon.txt").write_text(FOON_TEXT, encoding="utf-8")
-    (folder / "kitchen.json").write_text(json.dumps(KITCHEN), encoding="utf-8")
-    (folder / "utensils.txt").write_text("knife\n", encoding="utf-8")
-    knowledge = foonkb.connect(folder / "kb.duckdb")
-    knowledge.load(folder)
-    yield knowledge
-    knowledge.close()
+    with loaded_kb(tmp_path_factory.mktemp("schema"), FOON_TEXT, KITCHEN, utensils=('knife',)) as knowledge:
+        yield knowledge
 
 
 @pytest.fixture(scope="module")

@@ -13,8 +13,8 @@ import json
 from pathlib import Path
 
 import pytest
-
-import foonkb
+from tiny_kb import foon_object as _object
+from tiny_kb import loaded_kb
 
 # slice a whole tomato; put the slices in a bowl.
 FOON_TEXT = """//
@@ -40,8 +40,6 @@ S\tin\t[bowl]
 KITCHEN = [{"label": "tomato", "states": ["whole"]}, {"label": "knife"}, {"label": "bowl"}]
 
 
-def _object(label, states=(), ingredients=(), container=None):  # type: ignore[no-untyped-def]
-    return {"label": label, "states": list(states), "ingredients": list(ingredients), "container": container}
 
 
 def _place(state: str) -> dict:  # type: ignore[type-arg]
@@ -51,14 +49,8 @@ def _place(state: str) -> dict:  # type: ignore[type-arg]
 
 @pytest.fixture(scope="module")
 def kb(tmp_path_factory):  # type: ignore[no-untyped-def]
-    folder = tmp_path_factory.mktemp("unknown-state")
-    (folder / "foon.txt").write_text(FOON_TEXT, encoding="utf-8")
-    (folder / "kitchen.json").write_text(json.dumps(KITCHEN), encoding="utf-8")
-    (folder / "utensils.txt").write_text("knife\nbowl\n", encoding="utf-8")
-    knowledge = foonkb.connect(folder / "kb.duckdb")
-    knowledge.load(folder)
-    yield knowledge
-    knowledge.close()
+    with loaded_kb(tmp_path_factory.mktemp("unknown-state"), FOON_TEXT, KITCHEN, utensils=('knife', 'bowl')) as knowledge:
+        yield knowledge
 
 
 def _files(tmp_path: Path, tree: object) -> tuple[Path, Path]:

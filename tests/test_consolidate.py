@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pytest
 from conftest import FOON, REPO, SHARED, need_shared
+from tiny_kb import foon_object as _object
 
 import foonkb
 from foonkb.runtime.errors import FoonkbError
@@ -60,8 +61,6 @@ KITCHEN = [{"label": "tomato", "states": ["whole"]}, {"label": "knife"}, {"label
            {"label": "salt", "states": ["granulated"]}, {"label": "plate"}]
 
 
-def _object(label, states=(), ingredients=(), container=None):  # type: ignore[no-untyped-def]
-    return {"label": label, "states": list(states), "ingredients": list(ingredients), "container": container}
 
 
 SLICE = {"input_nodes": [_object("tomatoes", ["whole"]), _object("knife")], "motion_node": "slice",

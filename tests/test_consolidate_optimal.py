@@ -12,8 +12,7 @@ from pathlib import Path
 
 import pytest
 from test_consolidate import FOON_TEXT, KITCHEN, MIX, POUR, RECIPE, SLICE, _object
-
-import foonkb
+from tiny_kb import loaded_kb
 
 PLACE = {"input_nodes": [_object("bowl", ["empty"]), _object("tomatoes", ["sliced"])], "motion_node": "pick-and-place",
          "output_nodes": [_object("bowl", [], ["tomato"]), _object("tomatoes", ["sliced"], [], "bowl")]}
@@ -32,14 +31,8 @@ CANDIDATES = [[SLICE, PLACE, MIX, POUR], [SLICE, PLACE_WITH_KNIFE, MIX_WITHOUT_S
 
 @pytest.fixture(scope="module")
 def kb(tmp_path_factory):  # type: ignore[no-untyped-def]
-    folder = tmp_path_factory.mktemp("tiny-optimal")
-    (folder / "foon.txt").write_text(FOON_TEXT, encoding="utf-8")
-    (folder / "kitchen.json").write_text(json.dumps(KITCHEN), encoding="utf-8")
-    (folder / "utensils.txt").write_text("knife\nbowl\nplate\n", encoding="utf-8")
-    knowledge = foonkb.connect(folder / "tiny.duckdb")
-    knowledge.load(folder)
-    yield knowledge
-    knowledge.close()
+    with loaded_kb(tmp_path_factory.mktemp("tiny-optimal"), FOON_TEXT, KITCHEN, utensils=('knife', 'bowl', 'plate'), name="tiny.duckdb") as knowledge:
+        yield knowledge
 
 
 def _files(tmp_path: Path) -> tuple[Path, list[Path]]:
@@ -115,6 +108,7 @@ sys.path.insert(0, {str(Path(__file__).parent)!r})
 from pathlib import Path
 import foonkb
 from test_consolidate import FOON_TEXT, KITCHEN
+from tiny_kb import loaded_kb
 folder = Path({str(tmp_path)!r}) / "kb"
 folder.mkdir()
 (folder / "foon.txt").write_text(FOON_TEXT)

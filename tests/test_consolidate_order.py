@@ -11,6 +11,8 @@ import json
 from pathlib import Path
 
 import pytest
+from tiny_kb import foon_object as _object
+from tiny_kb import loaded_kb
 
 import foonkb
 from foonkb.foon.model import FoonObject
@@ -55,8 +57,6 @@ KITCHEN = [{"label": "tomato", "states": ["whole"]}, {"label": "cucumber", "stat
            {"label": "knife"}, {"label": "bowl"}]
 
 
-def _object(label, states=(), ingredients=(), container=None):  # type: ignore[no-untyped-def]
-    return {"label": label, "states": list(states), "ingredients": list(ingredients), "container": container}
 
 
 def _slice(food: str) -> dict:  # type: ignore[type-arg]
@@ -73,14 +73,8 @@ INSTRUCTIONS = "1. Slice the cucumbers thinly.\n2. Slice the tomatoes.\n\n3. Mix
 
 @pytest.fixture(scope="module")
 def kb(tmp_path_factory):  # type: ignore[no-untyped-def]
-    folder = tmp_path_factory.mktemp("order")
-    (folder / "foon.txt").write_text(FOON_TEXT, encoding="utf-8")
-    (folder / "kitchen.json").write_text(json.dumps(KITCHEN), encoding="utf-8")
-    (folder / "utensils.txt").write_text("knife\nbowl\n", encoding="utf-8")
-    knowledge = foonkb.connect(folder / "kb.duckdb")
-    knowledge.load(folder)
-    yield knowledge
-    knowledge.close()
+    with loaded_kb(tmp_path_factory.mktemp("order"), FOON_TEXT, KITCHEN, utensils=('knife', 'bowl')) as knowledge:
+        yield knowledge
 
 
 def _layout(tmp_path: Path, instructions: str | None) -> tuple[Path, Path]:

@@ -14,8 +14,8 @@ import json
 from pathlib import Path
 
 import pytest
-
-import foonkb
+from tiny_kb import foon_object as _object
+from tiny_kb import loaded_kb
 
 # slice a whole tomato; put the slices in a bowl; pour them into a glass.
 FOON_TEXT = """//
@@ -54,8 +54,6 @@ S\tin\t[glass]
 KITCHEN = [{"label": "tomato", "states": ["whole"]}, {"label": "knife"}, {"label": "bowl"}, {"label": "glass"}]
 
 
-def _object(label, states=(), ingredients=(), container=None):  # type: ignore[no-untyped-def]
-    return {"label": label, "states": list(states), "ingredients": list(ingredients), "container": container}
 
 
 SLICE = {"input_nodes": [_object("tomato", ["whole"]), _object("knife")], "motion_node": "slice",
@@ -75,14 +73,8 @@ INSTRUCTIONS = "1. Slice the tomato.\n2. Put the slices in a bowl.\n3. Pour them
 
 @pytest.fixture(scope="module")
 def kb(tmp_path_factory):  # type: ignore[no-untyped-def]
-    folder = tmp_path_factory.mktemp("serve")
-    (folder / "foon.txt").write_text(FOON_TEXT, encoding="utf-8")
-    (folder / "kitchen.json").write_text(json.dumps(KITCHEN), encoding="utf-8")
-    (folder / "utensils.txt").write_text("knife\nbowl\nglass\n", encoding="utf-8")
-    knowledge = foonkb.connect(folder / "kb.duckdb")
-    knowledge.load(folder)
-    yield knowledge
-    knowledge.close()
+    with loaded_kb(tmp_path_factory.mktemp("serve"), FOON_TEXT, KITCHEN, utensils=('knife', 'bowl', 'glass')) as knowledge:
+        yield knowledge
 
 
 def _files(tmp_path: Path) -> tuple[Path, list[Path]]:

@@ -13,8 +13,9 @@ from pathlib import Path
 
 import pytest
 from foonkb.loader.recipes import read_recipe
+from tiny_kb import foon_object as _object
+from tiny_kb import loaded_kb
 
-import foonkb
 from foonkb.foon.model import FoonObject
 from foonkb.llm.check import CookBrings
 from foonkb.plan.replay import kitchen_from_database
@@ -62,8 +63,6 @@ KITCHEN = [{"label": "tomato", "states": ["whole"]}, {"label": "knife"}, {"label
            {"label": "salt", "states": ["granulated"]}, {"label": "onion", "states": ["chopped"], "container": "bowl"}]
 
 
-def _object(label, states=(), ingredients=(), container=None):  # type: ignore[no-untyped-def]
-    return {"label": label, "states": list(states), "ingredients": list(ingredients), "container": container}
 
 
 SLICE = {"input_nodes": [_object("tomato", ["whole"]), _object("knife")], "motion_node": "slice",
@@ -76,14 +75,8 @@ MIX = {"input_nodes": [_object("tomato", ["sliced"], [], "bowl"), _object("salt"
 
 @pytest.fixture(scope="module")
 def kb(tmp_path_factory):  # type: ignore[no-untyped-def]
-    folder = tmp_path_factory.mktemp("brings")
-    (folder / "foon.txt").write_text(FOON_TEXT, encoding="utf-8")
-    (folder / "kitchen.json").write_text(json.dumps(KITCHEN), encoding="utf-8")
-    (folder / "utensils.txt").write_text("knife\nbowl\n", encoding="utf-8")
-    knowledge = foonkb.connect(folder / "kb.duckdb")
-    knowledge.load(folder)
-    yield knowledge
-    knowledge.close()
+    with loaded_kb(tmp_path_factory.mktemp("brings"), FOON_TEXT, KITCHEN, utensils=('knife', 'bowl')) as knowledge:
+        yield knowledge
 
 
 def _write(tmp_path: Path, name: str, data: object) -> Path:

@@ -9,6 +9,7 @@ import json
 from pathlib import Path
 
 import pytest
+from tiny_kb import foon_object as _object
 
 import foonkb
 from foonkb.llm.merging import SHORT_WORDS, _split_words
@@ -43,8 +44,6 @@ S\tin\t[glass]
 KITCHEN = [{"label": "tomato", "states": ["whole"]}, {"label": "knife"}, {"label": "blender"}]
 
 
-def _object(label, states=(), ingredients=(), container=None):  # type: ignore[no-untyped-def]
-    return {"label": label, "states": list(states), "ingredients": list(ingredients), "container": container}
 
 
 SLICE = {"input_nodes": [_object("tomatoes", ["whole"]), _object("knife")], "motion_node": "slice",
