@@ -379,6 +379,29 @@ class Composer:
             return ()
         return tuple(i for i in step.inputs if i.is_bare_tool and i.key in self.adapter.kitchen.keys)
 
+    def serving_unit(self, dish_type: str, dish: FoonObject | None) -> tuple[str, SkeletonUnit] | None:
+        """Where the dish is served and the FOON's unit that moves a mixture there: the first vessel
+        ``serve`` in rules/cook_term.facts lists for the dish type (a soup into a bowl, drinks into a
+        glass), else for any dish (``dish``: a plate), that the kitchen has empty and the FOON moves
+        a mixture into (its most frequent motion doing so, skeleton_units.sql). None where the dish
+        is in that vessel already, or the kitchen or the FOON has none."""
+        if dish is None:
+            return None
+        kind = dish_type.replace("_", " ")
+        listed = [t for k, t, c in cook_terms() if k == "serve" and c == kind]
+        if not listed:
+            listed = [t for k, t, c in cook_terms() if k == "serve" and c == "dish"]
+        have = {o.label for o in self.adapter.kitchen.objects if not o.ingredients}
+        for vessel in listed:
+            if vessel not in have:
+                continue
+            if dish.container == vessel:
+                return None
+            found = self.units.get(("transfer mixture", vessel))
+            if found is not None:
+                return vessel, found
+        return None
+
     def finish(
         self,
         w: Work,
@@ -607,6 +630,13 @@ class Composer:
                 for obj in late:
                     enter(obj, vessel, here=True)
         settle()
+        served = self.serving_unit(recipe.type, current)
+        if served is not None and current is not None:  # the soup ladled into a bowl, the rest onto a plate
+            vessel, move = served
+            skeleton_step("serve", (move.motion, move.unit_id, vessel, current.states,
+                                    f"the FOON's most frequent {move.motion} of a mixture into [{vessel}]"), (),
+                          note=f"the dish served into [{vessel}], where a cook serves a {recipe.type.replace('_', ' ')} "
+                               "(rules/cook_term.facts' serve)")
         goal = current
         if goal is None:  # nothing could be had: no tree
             problem = "no listed ingredient can be had from the kitchen or brought by the cook"

@@ -1,0 +1,121 @@
+"""Issue 44: a composed tree (``adapt --design skeleton``, foonkb/adapt/compose.py) orders its food
+as a cook does and ends as a cook does. On a hand-made knowledge base: every tree ends by serving
+the dish into the vessel rules/cook_term.facts' ``serve`` lists for its type (a soup into a bowl,
+the rest onto a plate) by the FOON's own unit moving a mixture there."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from foonkb.loader.recipes import Ingredient, Recipe
+
+import foonkb
+from foonkb.adapt.adapt import Adapter
+from foonkb.adapt.compose import motion_classes
+from foonkb.adapt.measures import measure_trees
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database
+
+
+def _unit(inputs: list[str], motion: str, outputs: list[str]) -> str:
+    return "\n".join([*inputs, f"M\t{motion}", *outputs, "//"])
+
+
+FOON = "//\n" + "\n".join([
+    # The reference soup: tomato stirred in the pot, never heated; ladled into a bowl.
+    _unit(["O\tpot\nS\tempty", "O\ttomato\nS\tchopped", "O\tspoon"], "stir",
+          ["O\tsoup\nS\tmixed\nS\tcontains\t{tomato}\nS\tin\t[pot]"]),
+    _unit(["O\tsoup\nS\tmixed\nS\tcontains\t{tomato}\nS\tin\t[pot]", "O\tladle", "O\tbowl\nS\tempty"], "scoop and pour",
+          ["O\tsoup\nS\tmixed\nS\tcontains\t{tomato}\nS\tin\t[bowl]"]),
+    # The FOON heats water in a pot: the pot's heating unit.
+    _unit(["O\twater\nS\tliquid\nS\tin\t[pot]", "O\tstove\nS\ton"], "boil", ["O\twater\nS\tboiling\nS\tin\t[pot]"]),
+    # The reference omelette: eggs whisked in a bowl, poured into the frying pan, fried, onto a plate.
+    _unit(["O\tbowl\nS\tempty", "O\tegg\nS\tcracked\nS\tin\t[bowl]", "O\twhisk"], "whisk",
+          ["O\tomelette mixture\nS\tmixed\nS\tcontains\t{egg}\nS\tin\t[bowl]"]),
+    _unit(["O\tomelette mixture\nS\tmixed\nS\tcontains\t{egg}\nS\tin\t[bowl]", "O\tfrying pan\nS\tempty"], "pour",
+          ["O\tomelette mixture\nS\tmixed\nS\tcontains\t{egg}\nS\tin\t[frying pan]"]),
+    _unit(["O\tomelette mixture\nS\tmixed\nS\tcontains\t{egg}\nS\tin\t[frying pan]", "O\tstove\nS\ton"], "fry",
+          ["O\tomelette\nS\tfried\nS\tcontains\t{egg}\nS\tin\t[frying pan]"]),
+    _unit(["O\tomelette\nS\tfried\nS\tcontains\t{egg}\nS\tin\t[frying pan]", "O\tplate\nS\tempty"], "pick-and-place",
+          ["O\tomelette\nS\tfried\nS\tcontains\t{egg}\nS\tin\t[plate]"]),
+    _unit(["O\tbowl\nS\tempty", "O\tegg\nS\tuncracked"], "crack",
+          ["O\tbowl\nS\tcontains\t{egg white and yolk}", "O\tegg\nS\tcracked\nS\tin\t[bowl]"]),
+    _unit(["O\ttomato\nS\twhole\nS\tin\t[cutting board]", "O\tknife"], "chop", ["O\ttomato\nS\tchopped\nS\tin\t[cutting board]"]),
+    _unit(["O\tbroth\nS\tliquid"], "pour", ["O\tbroth\nS\tliquid\nS\tin\t[bowl]"]),
+    _unit(["O\tonion\nS\twhole\nS\tin\t[cutting board]"], "pick-and-place", ["O\tonion\nS\twhole\nS\tin\t[bowl]"]),
+]) + "\n"
+
+
+def _obj(label: str, states: list[str], container: str | None = None) -> dict:
+    return {"label": label, "states": states, "ingredients": [], "container": container}
+
+
+KITCHEN = [
+    _obj("pot", ["empty"]), _obj("bowl", ["empty"]), _obj("frying pan", ["empty"]), _obj("stove", ["on"]),
+    _obj("plate", ["empty"]), _obj("ladle", []),
+    _obj("spoon", []), _obj("whisk", []), _obj("knife", []), _obj("water", ["liquid"], "pot"),
+    _obj("oil", ["liquid"]), _obj("onion", ["whole"], "cutting board"), _obj("garlic", ["minced"]),
+    _obj("tomato", ["whole"], "cutting board"), _obj("broth", ["liquid"]), _obj("egg", ["uncracked"]),
+    _obj("milk", ["liquid"]), _obj("butter", ["solid"]),
+]
+SOUP = {"label": "soup", "states": ["mixed"], "ingredients": ["tomato"], "container": "bowl"}
+OMELETTE = {"label": "omelette", "states": ["fried"], "ingredients": ["egg"], "container": "plate"}
+TOMATO_SOUP = Recipe("s", "soup", (
+    Ingredient("oil", None, 1), Ingredient("onion", "chopped", 2), Ingredient("garlic", "minced", 3),
+    Ingredient("tomato", "chopped", 4), Ingredient("broth", None, 5),
+), "s.json")
+EGGS = Recipe("o", "omelette", (Ingredient("egg", None, 1), Ingredient("milk", None, 2), Ingredient("butter", None, 3)), "o.json")
+
+
+@pytest.fixture(scope="module")
+def adapter(tmp_path_factory):
+    folder: Path = tmp_path_factory.mktemp("order")
+    (folder / "recipe.txt").write_text(FOON)
+    (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
+    (folder / "utensils.txt").write_text("pot\nspoon\nstove\nknife\nbowl\ncutting board\nwhisk\nfrying pan\nplate\nladle\n")
+    (folder / "recipe_category.json").write_text(json.dumps({"soup": [SOUP], "omelette": [OMELETTE]}))
+    (folder / "default_ingredients.txt").write_text("")
+    kb = foonkb.connect(folder / "kb.duckdb")
+    kb.load(folder)
+    kb.derive()
+    yield Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="skeleton")
+    kb.close()
+
+
+def _entry(adapted, label: str) -> int:
+    return next(n for n, s in enumerate(adapted.steps) if s.enters == label or label in s.takes)
+
+
+def _heats(adapted) -> list[int]:
+    return [n for n, s in enumerate(adapted.steps) if "heating" in motion_classes(s.motion)]
+
+
+def _sound(adapter, adapted) -> None:
+    assert adapted.replays and adapted.covers and adapted.unreached == ()
+    (m,) = measure_trees([adapted], adapter.not_food)
+    assert (m.raw_served, m.whole, m.uncracked, m.unlisted, m.not_reaching, m.non_vessel) == (False, (), (), (), (), ())
+
+
+@pytest.mark.slow  # loads and derives a knowledge base
+def test_a_soup_is_served_into_a_bowl_by_the_foons_own_unit(adapter):
+    adapted = adapter.adapt(TOMATO_SOUP)
+    _sound(adapter, adapted)
+    last = adapted.steps[-1]
+    assert (last.unit_id, last.motion) == (1, "scoop and pour")
+    assert _heats(adapted)[-1] == len(adapted.steps) - 2
+    assert adapted.goal.container == "bowl" and adapted.goal.label == "soup"
+    assert set(adapted.goal.ingredients) == {"oil", "onion", "garlic", "tomato", "broth"}
+    assert adapted.skeleton[-1] == {"step": len(adapted.steps), "role": "serve", "motion": "scoop and pour", "unit_id": 1,
+                                    "vessel": "bowl", "from": "the FOON's most frequent scoop and pour of a mixture into [bowl]"}
+
+
+@pytest.mark.slow
+def test_an_omelette_is_served_onto_a_plate(adapter):
+    adapted = adapter.adapt(EGGS)
+    _sound(adapter, adapted)
+    last = adapted.steps[-1]
+    assert (last.unit_id, last.motion, last.outputs[0].container) == (6, "pick-and-place", "plate")
+    assert last.inputs[0].container == "frying pan"
+    assert [x["role"] for x in adapted.skeleton][-2:] == ["heat", "serve"]
