@@ -1,7 +1,9 @@
 """Issue 44: a composed tree (``adapt --design skeleton``, foonkb/adapt/compose.py) orders its food
 as a cook does and ends as a cook does. On a hand-made knowledge base: every tree ends by serving
 the dish into the vessel rules/cook_term.facts' ``serve`` lists for its type (a soup into a bowl,
-the rest onto a plate) by the FOON's own unit moving a mixture there."""
+the rest onto a plate) by the FOON's own unit moving a mixture there; garlic goes into the hot fat
+after the meat browned (the onion with the meat); a soup's cream goes in after the simmer and is
+only warmed."""
 
 from __future__ import annotations
 
@@ -58,7 +60,7 @@ KITCHEN = [
     _obj("spoon", []), _obj("whisk", []), _obj("knife", []), _obj("water", ["liquid"], "pot"),
     _obj("oil", ["liquid"]), _obj("onion", ["whole"], "cutting board"), _obj("garlic", ["minced"]),
     _obj("tomato", ["whole"], "cutting board"), _obj("broth", ["liquid"]), _obj("egg", ["uncracked"]),
-    _obj("milk", ["liquid"]), _obj("butter", ["solid"]),
+    _obj("milk", ["liquid"]), _obj("butter", ["solid"]), _obj("beef", ["raw"]), _obj("cream", ["liquid"]),
 ]
 SOUP = {"label": "soup", "states": ["mixed"], "ingredients": ["tomato"], "container": "bowl"}
 OMELETTE = {"label": "omelette", "states": ["fried"], "ingredients": ["egg"], "container": "plate"}
@@ -66,6 +68,10 @@ TOMATO_SOUP = Recipe("s", "soup", (
     Ingredient("oil", None, 1), Ingredient("onion", "chopped", 2), Ingredient("garlic", "minced", 3),
     Ingredient("tomato", "chopped", 4), Ingredient("broth", None, 5),
 ), "s.json")
+BEEF_SOUP = Recipe("b", "soup", (
+    Ingredient("oil", None, 1), Ingredient("garlic", "minced", 2), Ingredient("onion", "chopped", 3),
+    Ingredient("beef", "raw", 4), Ingredient("broth", None, 5), Ingredient("cream", None, 6),
+), "b.json")
 EGGS = Recipe("o", "omelette", (Ingredient("egg", None, 1), Ingredient("milk", None, 2), Ingredient("butter", None, 3)), "o.json")
 
 
@@ -119,3 +125,17 @@ def test_an_omelette_is_served_onto_a_plate(adapter):
     assert (last.unit_id, last.motion, last.outputs[0].container) == (6, "pick-and-place", "plate")
     assert last.inputs[0].container == "frying pan"
     assert [x["role"] for x in adapted.skeleton][-2:] == ["heat", "serve"]
+
+
+@pytest.mark.slow
+def test_garlic_after_the_browning_and_the_cream_after_the_simmer(adapter):
+    adapted = adapter.adapt(BEEF_SOUP)
+    _sound(adapter, adapted)
+    hot, browning, simmer, warm = _heats(adapted)
+    oil, garlic, onion, beef, broth, cream = (_entry(adapted, x) for x in ("oil", "garlic", "onion", "beef", "broth", "cream"))
+    assert oil < hot < onion < beef < browning < garlic < broth < simmer < cream < warm == len(adapted.steps) - 2
+    assert set(adapted.steps[browning].inputs[0].ingredients) == {"oil", "onion", "beef"}
+    assert "cream" not in adapted.steps[simmer].inputs[0].ingredients
+    assert [x["role"] for x in adapted.skeleton] == ["first heat", "browning", "heat", "warm", "serve"]
+    assert adapted.steps[warm].changes[0].endswith("; cream in after the heat, only warmed (rules/cook_term.facts' finish)")
+    assert adapted.goal.container == "bowl" and set(adapted.goal.ingredients) == {"oil", "garlic", "onion", "beef", "broth", "cream"}

@@ -612,10 +612,13 @@ class Composer:
             skeleton_step("transfer", (move.motion, move.unit_id, plan.finish, current.states,
                                        f"the FOON's most frequent {move.motion} of a mixture into [{into}]"), ())
         settle()
-        for obj in plan.after:
+        for n, obj in enumerate(plan.after):
             boil = any(obj is b for b in boiled)
             enter(obj, current.container if current is not None and current.container else plan.mix_vessel,
                   here=boil, note=own_pot if boil else "")
+            if plan.heat is not None and current is not None and n == len(plan.warmed) - 1:  # the cream in, warmed
+                skeleton_step("warm", plan.heat, self.tools(plan.heat[1]), note=(
+                    f"{', '.join(o.label for o in plan.warmed)} in after the heat, only warmed (rules/cook_term.facts' finish)"))
         if plan.finish is not None and plan.mix is not None and len(plan.after) > 1:
             skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.finish)
         if waiting and current is not None:  # nothing followed to take it in: stirred in where it is
@@ -721,7 +724,10 @@ class Composer:
         if heat is None:
             before, after = rest + garnish, []
         elif cooked_type:
-            before, after = rest, garnish
+            # Cream or milk in a soup (`food ... finish` for a `dish type ... finished`) goes in
+            # after the simmer and is only warmed (finish()'s `warm` step), never boiled with it.
+            late = [o for o in rest if "finish" in food_roles(o.label) and kind in _terms("dish type", "finished")]
+            before, after = [o for o in rest if o not in late], late + garnish
         else:
             before = [o for o in rest if must_cook(o)]
             after = [o for o in rest if not must_cook(o)] + garnish
@@ -748,8 +754,11 @@ class Composer:
             if not fats and (browned or (aromatics and "frying" in motion_classes(heat[0]))):
                 pantry_fat = self.pantry_fat()
                 fats = [pantry_fat] if pantry_fat is not None else []
-            aromatics += browned
-            others = [o for o in before if o not in fats and o not in aromatics]
+            # Garlic and ginger (`food ... after browning`) go in after the meat browned, never
+            # through the browning (the onion may go with the meat).
+            after_browning = [o for o in aromatics if "after browning" in food_roles(o.label)] if browned else []
+            aromatics = [o for o in aromatics if o not in after_browning] + browned
+            others = [o for o in before if o not in fats and o not in aromatics and o not in after_browning]
             if fats and (others or browned):
                 found = self.unit("heating", heat[2])
                 if found is not None:
@@ -757,11 +766,13 @@ class Composer:
                     first_heat = (found.motion, found.unit_id, heat[2], cooked, f"the FOON's most frequent heating unit in [{heat[2]}]")
                 else:
                     first_heat = heat
-                stage, before = fats + aromatics, others
+                stage, before = fats + aromatics, after_browning + others
             else:
                 pantry_fat = None
+        warmed = [o for o in after if "finish" in food_roles(o.label) and kind in _terms("dish type", "finished")] \
+            if cooked_type and heat is not None else []
         return _Plan(mix_vessel, mix, heat, before, after, finish if after and finish != mix_vessel else None, stage, first_heat,
-                     pantry_fat)
+                     pantry_fat, warmed)
 
     def pantry_fat(self) -> FoonObject | None:
         """The kitchen's pantry oil (a ``pantry`` food of rules/cook_term.facts that is a ``fat``), in
@@ -820,6 +831,7 @@ class _Plan:
     stage: list[FoonObject] = field(default_factory=list)  # the fat and the aromatics, heated first on the stove
     first_heat: tuple[str, int, str, tuple[str, ...], str] | None = None  # the heat that cooks them
     pantry_fat: FoonObject | None = None  # the pantry's oil, staged where the recipe lists no fat
+    warmed: list[FoonObject] = field(default_factory=list)  # cream in a soup: in after the heat, then only warmed
 
 
 def own_ingredients(work: Sequence[Work]) -> None:
