@@ -3,7 +3,7 @@ as a cook does and ends as a cook does. On a hand-made knowledge base: every tre
 the dish into the vessel rules/cook_term.facts' ``serve`` lists for its type (a soup into a bowl,
 the rest onto a plate) by the FOON's own unit moving a mixture there; garlic goes into the hot fat
 after the meat browned (the onion with the meat); a soup's cream goes in after the simmer and is
-only warmed."""
+only warmed; the honey for pancakes goes over them once served, never into the batter."""
 
 from __future__ import annotations
 
@@ -47,6 +47,13 @@ FOON = "//\n" + "\n".join([
     _unit(["O\ttomato\nS\twhole\nS\tin\t[cutting board]", "O\tknife"], "chop", ["O\ttomato\nS\tchopped\nS\tin\t[cutting board]"]),
     _unit(["O\tbroth\nS\tliquid"], "pour", ["O\tbroth\nS\tliquid\nS\tin\t[bowl]"]),
     _unit(["O\tonion\nS\twhole\nS\tin\t[cutting board]"], "pick-and-place", ["O\tonion\nS\twhole\nS\tin\t[bowl]"]),
+    # The reference pancake: a batter whisked in a bowl, poured into the frying pan, fried.
+    _unit(["O\tbowl\nS\tempty", "O\tflour\nS\tpowder\nS\tin\t[bowl]", "O\twhisk"], "whisk",
+          ["O\tpancake batter\nS\tmixed\nS\tcontains\t{flour}\nS\tin\t[bowl]"]),
+    _unit(["O\tpancake batter\nS\tmixed\nS\tcontains\t{flour}\nS\tin\t[bowl]", "O\tfrying pan\nS\tempty"], "pour",
+          ["O\tpancake batter\nS\tmixed\nS\tcontains\t{flour}\nS\tin\t[frying pan]"]),
+    _unit(["O\tpancake batter\nS\tmixed\nS\tcontains\t{flour}\nS\tin\t[frying pan]", "O\tstove\nS\ton"], "fry",
+          ["O\tpancake\nS\tfried\nS\tcontains\t{flour}\nS\tin\t[frying pan]"]),
 ]) + "\n"
 
 
@@ -61,8 +68,10 @@ KITCHEN = [
     _obj("oil", ["liquid"]), _obj("onion", ["whole"], "cutting board"), _obj("garlic", ["minced"]),
     _obj("tomato", ["whole"], "cutting board"), _obj("broth", ["liquid"]), _obj("egg", ["uncracked"]),
     _obj("milk", ["liquid"]), _obj("butter", ["solid"]), _obj("beef", ["raw"]), _obj("cream", ["liquid"]),
+    _obj("flour", ["powder"]), _obj("honey", ["liquid"]),
 ]
 SOUP = {"label": "soup", "states": ["mixed"], "ingredients": ["tomato"], "container": "bowl"}
+PANCAKE = {"label": "pancake", "states": ["fried"], "ingredients": ["flour"], "container": "frying pan"}
 OMELETTE = {"label": "omelette", "states": ["fried"], "ingredients": ["egg"], "container": "plate"}
 TOMATO_SOUP = Recipe("s", "soup", (
     Ingredient("oil", None, 1), Ingredient("onion", "chopped", 2), Ingredient("garlic", "minced", 3),
@@ -72,6 +81,9 @@ BEEF_SOUP = Recipe("b", "soup", (
     Ingredient("oil", None, 1), Ingredient("garlic", "minced", 2), Ingredient("onion", "chopped", 3),
     Ingredient("beef", "raw", 4), Ingredient("broth", None, 5), Ingredient("cream", None, 6),
 ), "b.json")
+PANCAKES = Recipe("p", "cake", (
+    Ingredient("flour", None, 1), Ingredient("egg", None, 2), Ingredient("milk", None, 3), Ingredient("honey", None, 4),
+), "p.json", title="Pancakes")
 EGGS = Recipe("o", "omelette", (Ingredient("egg", None, 1), Ingredient("milk", None, 2), Ingredient("butter", None, 3)), "o.json")
 
 
@@ -81,7 +93,7 @@ def adapter(tmp_path_factory):
     (folder / "recipe.txt").write_text(FOON)
     (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
     (folder / "utensils.txt").write_text("pot\nspoon\nstove\nknife\nbowl\ncutting board\nwhisk\nfrying pan\nplate\nladle\n")
-    (folder / "recipe_category.json").write_text(json.dumps({"soup": [SOUP], "omelette": [OMELETTE]}))
+    (folder / "recipe_category.json").write_text(json.dumps({"soup": [SOUP], "omelette": [OMELETTE], "cake": [PANCAKE]}))
     (folder / "default_ingredients.txt").write_text("")
     kb = foonkb.connect(folder / "kb.duckdb")
     kb.load(folder)
@@ -139,3 +151,18 @@ def test_garlic_after_the_browning_and_the_cream_after_the_simmer(adapter):
     assert [x["role"] for x in adapted.skeleton] == ["first heat", "browning", "heat", "warm", "serve"]
     assert adapted.steps[warm].changes[0].endswith("; cream in after the heat, only warmed (rules/cook_term.facts' finish)")
     assert adapted.goal.container == "bowl" and set(adapted.goal.ingredients) == {"oil", "garlic", "onion", "beef", "broth", "cream"}
+
+
+@pytest.mark.slow
+def test_the_honey_goes_over_the_pancakes_served(adapter):
+    adapted = adapter.adapt(PANCAKES)
+    _sound(adapter, adapted)
+    (heat,) = _heats(adapted)
+    honey = adapted.steps[-1]
+    assert honey.enters == "honey" and honey.outputs[0].container == "plate"
+    assert honey.inputs[1].container == "plate" and "honey" not in honey.inputs[1].ingredients
+    assert honey.changes[0].endswith("; a topping over the cake served, never in it before the heat (rules/cook_term.facts' topping)")
+    assert adapted.steps[-2].motion == "pick-and-place" and adapted.steps[-2].outputs[0].container == "plate"
+    assert "honey" not in adapted.steps[heat].outputs[0].ingredients
+    assert [x["role"] for x in adapted.skeleton][-2:] == ["heat", "serve"]
+    assert adapted.goal.container == "plate" and set(adapted.goal.ingredients) == {"flour", "egg", "milk", "honey"}

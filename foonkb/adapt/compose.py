@@ -492,7 +492,12 @@ class Composer:
                 if water is not None:
                     del by_label[water.label]
         reference = references.get(dish.object_id) or ()
-        plan = self._skeleton(reference, dish.dish, recipe.type, list(by_label.values()))
+        # A syrup on pancakes (`topping` of rules/cook_term.facts, by a word of the recipe's title)
+        # goes over the served dish, never into the batter.
+        title = set((recipe.title or "").lower().split())
+        toppings = [o for label, o in by_label.items()
+                    if {c for k, t, c in cook_terms() if k == "topping" and t in (label, label.split()[-1] if label else label)} & title]
+        plan = self._skeleton(reference, dish.dish, recipe.type, [o for o in by_label.values() if o not in toppings])
         # The dish is named by its type (a soup), or "bread dish" where a listed food has that name.
         kind = recipe.type.replace("_", " ")
         if kind in by_label or kind in {m.ingredient.object for m in mappings}:
@@ -640,6 +645,11 @@ class Composer:
                                     f"the FOON's most frequent {move.motion} of a mixture into [{vessel}]"), (),
                           note=f"the dish served into [{vessel}], where a cook serves a {recipe.type.replace('_', ' ')} "
                                "(rules/cook_term.facts' serve)")
+        for obj in toppings:  # the maple syrup poured over the pancakes served
+            if current is not None:
+                enter(obj, current.container or plan.mix_vessel,
+                      note=f"a topping over the {recipe.type.replace('_', ' ')} served, never in it before the heat "
+                           "(rules/cook_term.facts' topping)")
         goal = current
         if goal is None:  # nothing could be had: no tree
             problem = "no listed ingredient can be had from the kitchen or brought by the cook"
