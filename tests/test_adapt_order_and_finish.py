@@ -3,7 +3,8 @@ as a cook does and ends as a cook does. On a hand-made knowledge base: every tre
 the dish into the vessel rules/cook_term.facts' ``serve`` lists for its type (a soup into a bowl,
 the rest onto a plate) by the FOON's own unit moving a mixture there; garlic goes into the hot fat
 after the meat browned (the onion with the meat); a soup's cream goes in after the simmer and is
-only warmed; the honey for pancakes goes over them once served, never into the batter."""
+only warmed; the honey for pancakes goes over them once served, never into the batter; a fried rice's
+egg is scrambled in the hot fat first, and the carrot cooked before the sauce and the rice."""
 
 from __future__ import annotations
 
@@ -47,6 +48,9 @@ FOON = "//\n" + "\n".join([
     _unit(["O\ttomato\nS\twhole\nS\tin\t[cutting board]", "O\tknife"], "chop", ["O\ttomato\nS\tchopped\nS\tin\t[cutting board]"]),
     _unit(["O\tbroth\nS\tliquid"], "pour", ["O\tbroth\nS\tliquid\nS\tin\t[bowl]"]),
     _unit(["O\tonion\nS\twhole\nS\tin\t[cutting board]"], "pick-and-place", ["O\tonion\nS\twhole\nS\tin\t[bowl]"]),
+    # The reference fried rice: cooked rice stirred in the frying pan.
+    _unit(["O\tfrying pan\nS\tempty", "O\trice\nS\tcooked\nS\tin\t[bowl]", "O\tspoon"], "stir",
+          ["O\tfried rice\nS\tmixed\nS\tcontains\t{rice}\nS\tin\t[frying pan]"]),
     # The reference pancake: a batter whisked in a bowl, poured into the frying pan, fried.
     _unit(["O\tbowl\nS\tempty", "O\tflour\nS\tpowder\nS\tin\t[bowl]", "O\twhisk"], "whisk",
           ["O\tpancake batter\nS\tmixed\nS\tcontains\t{flour}\nS\tin\t[bowl]"]),
@@ -69,9 +73,11 @@ KITCHEN = [
     _obj("tomato", ["whole"], "cutting board"), _obj("broth", ["liquid"]), _obj("egg", ["uncracked"]),
     _obj("milk", ["liquid"]), _obj("butter", ["solid"]), _obj("beef", ["raw"]), _obj("cream", ["liquid"]),
     _obj("flour", ["powder"]), _obj("honey", ["liquid"]),
+    _obj("rice", ["cooked"], "bowl"), _obj("carrot", ["diced"]), _obj("soy sauce", ["liquid"]),
 ]
 SOUP = {"label": "soup", "states": ["mixed"], "ingredients": ["tomato"], "container": "bowl"}
 PANCAKE = {"label": "pancake", "states": ["fried"], "ingredients": ["flour"], "container": "frying pan"}
+FRIED_RICE = {"label": "fried rice", "states": ["mixed"], "ingredients": ["rice"], "container": "frying pan"}
 OMELETTE = {"label": "omelette", "states": ["fried"], "ingredients": ["egg"], "container": "plate"}
 TOMATO_SOUP = Recipe("s", "soup", (
     Ingredient("oil", None, 1), Ingredient("onion", "chopped", 2), Ingredient("garlic", "minced", 3),
@@ -84,6 +90,10 @@ BEEF_SOUP = Recipe("b", "soup", (
 PANCAKES = Recipe("p", "cake", (
     Ingredient("flour", None, 1), Ingredient("egg", None, 2), Ingredient("milk", None, 3), Ingredient("honey", None, 4),
 ), "p.json", title="Pancakes")
+EGG_RICE = Recipe("r", "rice", (
+    Ingredient("rice", "cooked", 1), Ingredient("egg", None, 2), Ingredient("carrot", "diced", 3),
+    Ingredient("soy sauce", None, 4), Ingredient("oil", None, 5),
+), "r.json")
 EGGS = Recipe("o", "omelette", (Ingredient("egg", None, 1), Ingredient("milk", None, 2), Ingredient("butter", None, 3)), "o.json")
 
 
@@ -93,7 +103,7 @@ def adapter(tmp_path_factory):
     (folder / "recipe.txt").write_text(FOON)
     (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
     (folder / "utensils.txt").write_text("pot\nspoon\nstove\nknife\nbowl\ncutting board\nwhisk\nfrying pan\nplate\nladle\n")
-    (folder / "recipe_category.json").write_text(json.dumps({"soup": [SOUP], "omelette": [OMELETTE], "cake": [PANCAKE]}))
+    (folder / "recipe_category.json").write_text(json.dumps({"soup": [SOUP], "omelette": [OMELETTE], "cake": [PANCAKE], "rice": [FRIED_RICE]}))
     (folder / "default_ingredients.txt").write_text("")
     kb = foonkb.connect(folder / "kb.duckdb")
     kb.load(folder)
@@ -166,3 +176,18 @@ def test_the_honey_goes_over_the_pancakes_served(adapter):
     assert "honey" not in adapted.steps[heat].outputs[0].ingredients
     assert [x["role"] for x in adapted.skeleton][-2:] == ["heat", "serve"]
     assert adapted.goal.container == "plate" and set(adapted.goal.ingredients) == {"flour", "egg", "milk", "honey"}
+
+
+@pytest.mark.slow
+def test_the_egg_scrambled_first_and_the_carrot_cooked_before_the_sauce_and_the_rice(adapter):
+    adapted = adapter.adapt(EGG_RICE)
+    _sound(adapter, adapted)
+    hot, scramble, fry, heat = _heats(adapted)
+    oil, egg, carrot, soy, rice = (_entry(adapted, x) for x in ("oil", "egg", "carrot", "soy sauce", "rice"))
+    assert oil < hot < egg < scramble < carrot < fry < soy < rice < heat
+    assert adapted.steps[scramble].inputs[0].ingredients == ("oil", "egg")
+    assert adapted.steps[fry].inputs[0].ingredients == ("oil", "egg", "carrot")
+    assert [x["role"] for x in adapted.skeleton] == ["first heat", "scramble", "vegetables", "heat", "serve"]
+    assert adapted.steps[scramble].changes[0].endswith(
+        "; egg scrambled in the hot fat before the rest goes in (rules/cook_term.facts)")
+    assert adapted.steps[fry].changes[0].endswith("; carrot cooked before the sauces and the staple go in (rules/cook_term.facts)")

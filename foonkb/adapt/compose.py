@@ -599,6 +599,12 @@ class Composer:
         for obj in plan.before:
             boil = any(obj is b for b in boiled)
             enter(obj, plan.mix_vessel, here=boil, note=own_pot if boil else "")
+            # The fried rice's egg scrambled in the hot fat, the carrot fried, before the rest joins.
+            for role, group, why in (("scramble", plan.scrambled, "scrambled in the hot fat before the rest goes in"),
+                                     ("vegetables", plan.hard, "cooked before the sauces and the staple go in")):
+                if group and obj is group[-1] and plan.first_heat is not None:
+                    skeleton_step(role, plan.first_heat, self.tools(plan.first_heat[1]), plan.mix_vessel,
+                                  note=f"{', '.join(o.label for o in group)} {why} (rules/cook_term.facts)")
         # A motion that heats and mixes (cook and stir) combines as it heats: no combine of its own
         # before a heat, and none that would heat twice.
         settle()
@@ -755,6 +761,8 @@ class Composer:
         # with the aromatics and are browned before the liquids go in; where the recipe lists no fat
         # and the dish is fried (meat to brown, or a `frying` heat), the pantry's oil is the fat.
         stage: list[FoonObject] = []
+        scrambled: list[FoonObject] = []
+        hard: list[FoonObject] = []
         first_heat = None
         pantry_fat = None
         if heat is not None and heat[2] in stove and "heating" in motion_classes(heat[0]):
@@ -769,6 +777,16 @@ class Composer:
             after_browning = [o for o in aromatics if "after browning" in food_roles(o.label)] if browned else []
             aromatics = [o for o in aromatics if o not in after_browning] + browned
             others = [o for o in before if o not in fats and o not in aromatics and o not in after_browning]
+            # In a fried rice or stir-fry (`dish type ... scrambles egg`) the egg (`scrambled first`)
+            # is scrambled in the hot fat before anything else goes in; hard vegetables (carrot,
+            # broccoli: `hard vegetable`) are cooked there before the sauces and the cooked staple.
+            if mix_vessel == heat[2]:
+                scrambled = [o for o in others if "scrambled first" in food_roles(o.label)
+                             and kind in _terms("dish type", "scrambles egg")]
+                hard = [o for o in others if "hard vegetable" in food_roles(o.label) and o not in scrambled]
+                rest_after = [o for o in others if o not in scrambled and o not in hard]
+                others = scrambled + hard + rest_after
+                hard = hard if rest_after else []
             if fats and (others or browned):
                 found = self.unit("heating", heat[2])
                 if found is not None:
@@ -779,10 +797,11 @@ class Composer:
                 stage, before = fats + aromatics, after_browning + others
             else:
                 pantry_fat = None
+                scrambled, hard = [], []
         warmed = [o for o in after if "finish" in food_roles(o.label) and kind in _terms("dish type", "finished")] \
             if cooked_type and heat is not None else []
         return _Plan(mix_vessel, mix, heat, before, after, finish if after and finish != mix_vessel else None, stage, first_heat,
-                     pantry_fat, warmed)
+                     pantry_fat, warmed, scrambled, hard)
 
     def pantry_fat(self) -> FoonObject | None:
         """The kitchen's pantry oil (a ``pantry`` food of rules/cook_term.facts that is a ``fat``), in
@@ -842,6 +861,8 @@ class _Plan:
     first_heat: tuple[str, int, str, tuple[str, ...], str] | None = None  # the heat that cooks them
     pantry_fat: FoonObject | None = None  # the pantry's oil, staged where the recipe lists no fat
     warmed: list[FoonObject] = field(default_factory=list)  # cream in a soup: in after the heat, then only warmed
+    scrambled: list[FoonObject] = field(default_factory=list)  # a fried rice's egg: scrambled in the hot fat first
+    hard: list[FoonObject] = field(default_factory=list)  # carrot, broccoli: cooked before the sauces and the staple
 
 
 def own_ingredients(work: Sequence[Work]) -> None:
