@@ -172,8 +172,8 @@ def test_a_fried_dish_with_no_fat_listed_takes_the_pantry_oil_and_says_so(adapte
     _sound(adapter, adapted)
     hot, brown, last = _heats(adapted)
     oil = _entry(adapted, "vegetable oil")
-    assert oil < hot < _entry(adapted, "chicken breast") < brown and hot < _entry(adapted, "garlic") < brown
-    assert brown < _entry(adapted, "soy sauce") < last
+    # The garlic goes in after the chicken browned (`after browning`, tests/test_adapt_order_and_finish.py).
+    assert oil < hot < _entry(adapted, "chicken breast") < brown < _entry(adapted, "garlic") < _entry(adapted, "soy sauce") < last
     step = adapted.steps[oil]
     assert step.inputs[0].label == "vegetable oil" and step.outputs[0].container == "wok"
     assert step.changes[0].endswith("; the recipe lists no fat and the dish is fried: the pantry's oil (rules/cook_term.facts)")
