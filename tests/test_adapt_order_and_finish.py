@@ -3,7 +3,8 @@ as a cook does and ends as a cook does. On a hand-made knowledge base: every tre
 the dish into the vessel rules/cook_term.facts' ``serve`` lists for its type (a soup into a bowl,
 the rest onto a plate) by the FOON's own unit moving a mixture there; garlic goes into the hot fat
 after the meat browned (the onion with the meat); a soup's cream goes in after the simmer and is
-only warmed; the honey for pancakes goes over them once served, never into the batter; a fried rice's
+only warmed; the dish's defining finish follows its heat where the FOON has a unit for it (an
+omelette folded, a soup simmered); the honey for pancakes goes over them once served, never into the batter; a fried rice's
 egg is scrambled in the hot fat first, and the carrot cooked before the sauce and the rice."""
 
 from __future__ import annotations
@@ -51,6 +52,11 @@ FOON = "//\n" + "\n".join([
     # The reference fried rice: cooked rice stirred in the frying pan.
     _unit(["O\tfrying pan\nS\tempty", "O\trice\nS\tcooked\nS\tin\t[bowl]", "O\tspoon"], "stir",
           ["O\tfried rice\nS\tmixed\nS\tcontains\t{rice}\nS\tin\t[frying pan]"]),
+    # The FOON folds an omelette in its pan and simmers a soup in its pot: the defining finishes.
+    _unit(["O\tomelette\nS\tfried\nS\tcontains\t{egg}\nS\tin\t[frying pan]", "O\tspatula"], "fold",
+          ["O\tomelette\nS\tfolded\nS\tcontains\t{egg}\nS\tin\t[frying pan]"]),
+    _unit(["O\tsoup\nS\tmixed\nS\tcontains\t{tomato}\nS\tin\t[pot]", "O\tstove\nS\ton"], "simmer",
+          ["O\tsoup\nS\tsimmered\nS\tcontains\t{tomato}\nS\tin\t[pot]"]),
     # The reference pancake: a batter whisked in a bowl, poured into the frying pan, fried.
     _unit(["O\tbowl\nS\tempty", "O\tflour\nS\tpowder\nS\tin\t[bowl]", "O\twhisk"], "whisk",
           ["O\tpancake batter\nS\tmixed\nS\tcontains\t{flour}\nS\tin\t[bowl]"]),
@@ -67,7 +73,7 @@ def _obj(label: str, states: list[str], container: str | None = None) -> dict:
 
 KITCHEN = [
     _obj("pot", ["empty"]), _obj("bowl", ["empty"]), _obj("frying pan", ["empty"]), _obj("stove", ["on"]),
-    _obj("plate", ["empty"]), _obj("ladle", []),
+    _obj("plate", ["empty"]), _obj("ladle", []), _obj("spatula", []),
     _obj("spoon", []), _obj("whisk", []), _obj("knife", []), _obj("water", ["liquid"], "pot"),
     _obj("oil", ["liquid"]), _obj("onion", ["whole"], "cutting board"), _obj("garlic", ["minced"]),
     _obj("tomato", ["whole"], "cutting board"), _obj("broth", ["liquid"]), _obj("egg", ["uncracked"]),
@@ -102,7 +108,7 @@ def adapter(tmp_path_factory):
     folder: Path = tmp_path_factory.mktemp("order")
     (folder / "recipe.txt").write_text(FOON)
     (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
-    (folder / "utensils.txt").write_text("pot\nspoon\nstove\nknife\nbowl\ncutting board\nwhisk\nfrying pan\nplate\nladle\n")
+    (folder / "utensils.txt").write_text("pot\nspoon\nstove\nknife\nbowl\ncutting board\nwhisk\nfrying pan\nplate\nladle\nspatula\n")
     (folder / "recipe_category.json").write_text(json.dumps({"soup": [SOUP], "omelette": [OMELETTE], "cake": [PANCAKE], "rice": [FRIED_RICE]}))
     (folder / "default_ingredients.txt").write_text("")
     kb = foonkb.connect(folder / "kb.duckdb")
@@ -145,20 +151,21 @@ def test_an_omelette_is_served_onto_a_plate(adapter):
     _sound(adapter, adapted)
     last = adapted.steps[-1]
     assert (last.unit_id, last.motion, last.outputs[0].container) == (6, "pick-and-place", "plate")
-    assert last.inputs[0].container == "frying pan"
-    assert [x["role"] for x in adapted.skeleton][-2:] == ["heat", "serve"]
+    assert last.inputs[0].container == "frying pan" and last.inputs[0].states == ("folded",)
+    assert [x["role"] for x in adapted.skeleton][-3:] == ["heat", "finish", "serve"]
 
 
 @pytest.mark.slow
 def test_garlic_after_the_browning_and_the_cream_after_the_simmer(adapter):
     adapted = adapter.adapt(BEEF_SOUP)
     _sound(adapter, adapted)
-    hot, browning, simmer, warm = _heats(adapted)
+    hot, browning, heat, simmer, warm = _heats(adapted)
+    assert heat + 1 == simmer and adapted.steps[simmer].motion == "simmer"
     oil, garlic, onion, beef, broth, cream = (_entry(adapted, x) for x in ("oil", "garlic", "onion", "beef", "broth", "cream"))
     assert oil < hot < onion < beef < browning < garlic < broth < simmer < cream < warm == len(adapted.steps) - 2
     assert set(adapted.steps[browning].inputs[0].ingredients) == {"oil", "onion", "beef"}
     assert "cream" not in adapted.steps[simmer].inputs[0].ingredients
-    assert [x["role"] for x in adapted.skeleton] == ["first heat", "browning", "heat", "warm", "serve"]
+    assert [x["role"] for x in adapted.skeleton] == ["first heat", "browning", "heat", "finish", "warm", "serve"]
     assert adapted.steps[warm].changes[0].endswith("; cream in after the heat, only warmed (rules/cook_term.facts' finish)")
     assert adapted.goal.container == "bowl" and set(adapted.goal.ingredients) == {"oil", "garlic", "onion", "beef", "broth", "cream"}
 
@@ -174,7 +181,7 @@ def test_the_honey_goes_over_the_pancakes_served(adapter):
     assert honey.changes[0].endswith("; a topping over the cake served, never in it before the heat (rules/cook_term.facts' topping)")
     assert adapted.steps[-2].motion == "pick-and-place" and adapted.steps[-2].outputs[0].container == "plate"
     assert "honey" not in adapted.steps[heat].outputs[0].ingredients
-    assert [x["role"] for x in adapted.skeleton][-2:] == ["heat", "serve"]
+    assert [x["role"] for x in adapted.skeleton][-2:] == ["heat", "serve"]  # no flip in this FOON
     assert adapted.goal.container == "plate" and set(adapted.goal.ingredients) == {"flour", "egg", "milk", "honey"}
 
 
@@ -191,3 +198,18 @@ def test_the_egg_scrambled_first_and_the_carrot_cooked_before_the_sauce_and_the_
     assert adapted.steps[scramble].changes[0].endswith(
         "; egg scrambled in the hot fat before the rest goes in (rules/cook_term.facts)")
     assert adapted.steps[fry].changes[0].endswith("; carrot cooked before the sauces and the staple go in (rules/cook_term.facts)")
+
+
+@pytest.mark.slow
+def test_the_omelette_is_folded_and_the_soup_simmered_after_the_heat(adapter):
+    adapted = adapter.adapt(EGGS)
+    heat = _heats(adapted)[-1]
+    fold = adapted.steps[heat + 1]
+    assert (fold.unit_id, fold.motion, fold.outputs[0].container, fold.outputs[0].states) == (12, "fold", "frying pan", ("folded",))
+    assert [i.label for i in fold.inputs] == ["omelette", "spatula"]
+    assert adapted.skeleton[-2]["from"] == "the FOON's fold of omelette in [frying pan]: the dish's defining finish (rules/cook_term.facts)"
+    soup = adapter.adapt(TOMATO_SOUP)
+    _sound(adapter, soup)
+    simmer = soup.steps[-2]
+    assert (simmer.unit_id, simmer.motion, simmer.outputs[0].states) == (13, "simmer", ("simmered",))
+    assert soup.steps[-3].motion == "boil" and [x["role"] for x in soup.skeleton][-3:] == ["heat", "finish", "serve"]

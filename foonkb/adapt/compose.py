@@ -162,6 +162,8 @@ class Composer:
     sourced: set[str] = field(default_factory=set)
     # Each staple's FOON unit that cooks it in a pot (staple_units.sql), by label: the unit as a SkeletonUnit, its vessel.
     staples: dict[str, tuple[SkeletonUnit, str]] = field(default_factory=dict)
+    # The FOON's units of a dish's defining finish (finish_units.sql): motion, unit id, food label, vessel, states.
+    finishes: list[tuple[str, int, str, str, tuple[str, ...]]] = field(default_factory=list)
 
     @classmethod
     def of(cls, adapter: AdapterLike, objects: Iterable[FoonObject] = ()) -> Composer:
@@ -197,6 +199,12 @@ class Composer:
                 "cooked": sorted(cook_states("cooked")), "done": sorted(cook_states("in water")),
             }).fetchall()
         }
+        composer.finishes = [
+            (motion, unit_id, label, vessel, tuple(states))
+            for motion, unit_id, label, vessel, states in con.execute(
+                query_text("adapt/finish_units.sql"), {"motions": sorted({t for k, t, _ in cook_terms() if k == "finish"})}
+            ).fetchall()
+        ]
         composer.peeling(objects)
         composer.clone_sources(o.label for o in objects)
         return composer
@@ -400,6 +408,28 @@ class Composer:
             found = self.units.get(("transfer mixture", vessel))
             if found is not None:
                 return vessel, found
+        return None
+
+    def defining_finish(self, recipe: Any, vessel: str | None) -> tuple[str, int, str, tuple[str, ...], str] | None:
+        """The dish's defining finish after its heat (``finish`` in rules/cook_term.facts: an omelette
+        folded, pancakes flipped, a soup simmered), where the recipe's type or a word of its title
+        is the dish the fact names (or its plural): the FOON's first unit of that motion giving that
+        food (by its label or last word) in ``vessel``, else in a vessel of the same ``place`` class
+        (a pan for a frying pan), as a skeleton step in ``vessel``; None where the FOON has none."""
+        if vessel is None:
+            return None
+        words = {recipe.type.replace("_", " "), *(recipe.title or "").lower().split()}
+        places = {c for k, t, c in cook_terms() if k == "place" and t == vessel} - {"vessel"}
+        for k, motion, food in cook_terms():
+            if k != "finish" or not ({food, food + "s"} & words):
+                continue
+            found = [(container != vessel, unit_id, container, states) for m, unit_id, label, container, states in self.finishes
+                     if m == motion and food in (label, label.split()[-1])
+                     and (container == vessel or places & {c for k2, t, c in cook_terms() if k2 == "place" and t == container})]
+            if found:
+                _, unit_id, container, states = min(found)
+                return (motion, unit_id, vessel, states or ("cooked",),
+                        f"the FOON's {motion} of {food} in [{container}]: the dish's defining finish (rules/cook_term.facts)")
         return None
 
     def finish(
@@ -618,6 +648,9 @@ class Composer:
                 source = f"the FOON's most frequent {move.motion} of a mixture into [{into}]"
                 skeleton_step("transfer", (move.motion, move.unit_id, plan.heat[2], current.states, source), (), joins=staged)
             skeleton_step("heat", plan.heat, self.tools(plan.heat[1]))
+            defining = self.defining_finish(recipe, current.container if current is not None else None)
+            if defining is not None:  # the omelette folded, the soup simmered
+                skeleton_step("finish", defining, self.tools(defining[1]))
         if plan.finish is not None and current is not None:  # cooked, then on into the salad bowl
             into, move = self.mixture_unit(plan.finish)
             skeleton_step("transfer", (move.motion, move.unit_id, plan.finish, current.states,
