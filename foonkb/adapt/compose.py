@@ -36,9 +36,17 @@ own ingredients on a dish skeleton, instead of another dish's tree edited forwar
    FOON's most frequent heating unit there (role ``first heat``), then the aromatics
    (``aromatic``) and raw meat (``browned``) into the hot fat, cooked by that unit (role
    ``browning``), before the rest joins them (a cooked staple last), or its mixture (an
-   omelette's egg mix) is poured onto them. Each step's output
+   omelette's egg mix) is poured onto them. Garlic and ginger (``after browning``) enter after the
+   meat browned; a fried rice's egg (``scrambled first``) is scrambled there next (role
+   ``scramble``), then hard vegetables (``hard vegetable``) cooked (role ``vegetables``) before the
+   sauces and the staple; a soup's cream (``finish``) enters after the heat, only warmed (role
+   ``warm``); a pancake's syrup (``topping``) goes over the dish served. Each step's output
    holds the ingredients entered so far, so every one reaches the dish.
-4. **Nothing unlisted.** No food of the reference enters: only the listed ingredients, what stands
+4. **Finish and serving.** After the heat, the dish's defining finish (``finish``: an omelette
+   folded, a soup simmered) by the FOON's unit for that food (``queries/adapt/finish_units.sql``);
+   last, the dish served into its vessel (``serve``: a soup into a bowl, the rest onto a plate) by
+   the FOON's most frequent unit moving a mixture there.
+5. **Nothing unlisted.** No food of the reference enters: only the listed ingredients, what stands
    for them (with its reason) and what their preparations take (the ingredient itself, default
    ingredients); ``pantry`` names the pantry food (rules/cook_term.facts) the tree uses.
 
