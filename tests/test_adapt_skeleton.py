@@ -277,7 +277,15 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert not [c for c in reasons if re.search(r"\b(\w[\w ]*) in the place of \1 \(", c)]
     assert any("which cuts garlic so from another form, on the kitchen's" in c for c in reasons)
     everything = summarise_types(results)[-1]
-    assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 12)
+    # 12 before every tree ended by serving the dish, an omelette folded, a soup simmered (docs/adapt.md).
+    assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 13)
+    # Finish and serving (tests/test_adapt_order_and_finish.py): every tree served, into a bowl, a cup, a plate.
+    assert Counter(x["vessel"] for a in results for x in a.skeleton if x["role"] == "serve") == {
+        "plate": 720, "cup": 120, "bowl": 120}
+    assert Counter((a.recipe.type, x["motion"]) for a in results for x in a.skeleton if x["role"] == "finish") == {
+        ("omelette", "fold"): 120, ("soup", "simmer"): 120}
+    assert [sum(any(x["role"] == r for x in a.skeleton) for a in results) for r in ("scramble", "vegetables", "warm")] == [
+        10, 126, 33]
     # Staged on the stove (docs/adapt.md): the fat heated first, the aromatics and raw meat browned in it.
     # (376 before the fat and aromatics were heated first wherever the dish is cooked on the stove, and
     # 381 when a reference whose vessel line does not suit the type was refused, issue 44 item 6.)
@@ -307,18 +315,19 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     # The three trees the README reads as a cook would: a soup, a cake, a salad.
     by_id = {a.recipe.id: a for a in results}
     assert [s.motion for s in by_id["04745dea7e"].steps] == [
-        "chop", "simmer", "pour", "pick-and-place", "pour", "pour", "pick-and-place", "cook and stir", "pour"]
+        "chop", "simmer", "pour", "pick-and-place", "pour", "pick-and-place", "cook and stir", "simmer", "pour", "cook and stir",
+        "pour", "scoop and pour"]
     assert by_id["04745dea7e"].steps[0].changes == (
         ("cuts chive (leaf, whole) into chive (chopped) in [cutting board] before it enters: by unit 1104 of the FOON, "
         "which cuts chive so from another form, on the kitchen's"),)
-    assert [(x["role"], x["unit_id"]) for x in by_id["04745dea7e"].skeleton] == [("heat", 53)]
+    assert [(x["role"], x["unit_id"]) for x in by_id["04745dea7e"].skeleton] == [("heat", 53), ("finish", 517), ("warm", 53), ("serve", 307)]
     assert [s.motion for s in by_id["0087d4702e"].steps] == [
-        "crack", "pour", "pour", "pour", "mix", "pour", "bake"]
+        "crack", "pour", "pour", "pour", "mix", "pour", "bake", "pick-and-place"]
     assert [(x["role"], x["vessel"]) for x in by_id["0087d4702e"].skeleton] == [
-        ("combine", "bowl"), ("transfer", "muffin pan"), ("heat", "muffin pan")]
+        ("combine", "bowl"), ("transfer", "muffin pan"), ("heat", "muffin pan"), ("serve", "plate")]
     assert [s.motion for s in by_id["029b20f1ec"].steps] == [
         "chop", "pick-and-place", "cook and stir", "pour", "scoop and pour", "pour", "pour", "pour", "sprinkle",
-        "pick-and-place", "pick-and-place", "mix and mash"]
+        "pick-and-place", "pick-and-place", "mix and mash", "pick-and-place"]
     # In the vessel already (the chopped onion in the pot, the cracked egg in the bowl): taken in by
     # the next step, no step pours it from the vessel into itself.
     assert by_id["04745dea7e"].steps[3].takes == ("onion",) and by_id["0087d4702e"].steps[2].takes == ("egg", "butter")
