@@ -138,10 +138,12 @@ def test_an_adapted_tree_gives_the_kbs_ids_and_null_for_new_objects(run, tmp_pat
     # null: the knowledge base holds no such object. The default design composes the salad of the
     # recipe's own food: the uncooked noodle boiled in its own pot (noodle (cooked) in [pot], an
     # object the knowledge base holds: unit 1027's), each ingredient joining the salad bowl and the
-    # cooked noodle last, each step making a mixture the knowledge base does not hold. The edit
+    # cooked noodle last, each step making a mixture the knowledge base does not hold, then served
+    # onto a plate. The edit
     # design (--design edit): the ingredients put in the reference's salad bowl, and the adapted salad.
     expected = {
-        "skeleton": [
+        "skeleton": [  # served onto a plate last (tests/test_adapt_order_and_finish.py)
+            "salad (mixed) containing {salad dressing, corn, green bean, cheddar, cilantro, noodle} in [plate]",
             "salad (mixed) containing {salad dressing, corn, green bean, cheddar, cilantro, noodle} in [salad bowl]",
             "salad containing {salad dressing, corn, green bean, cheddar, cilantro, noodle} in [salad bowl]",
             "salad containing {salad dressing, corn, green bean, cheddar, cilantro} in [salad bowl]",
