@@ -36,9 +36,17 @@ own ingredients on a dish skeleton, instead of another dish's tree edited forwar
    FOON's most frequent heating unit there (role ``first heat``), then the aromatics
    (``aromatic``) and raw meat (``browned``) into the hot fat, cooked by that unit (role
    ``browning``), before the rest joins them (a cooked staple last), or its mixture (an
-   omelette's egg mix) is poured onto them. Each step's output
+   omelette's egg mix) is poured onto them. Garlic and ginger (``after browning``) enter after the
+   meat browned; a fried rice's egg (``scrambled first``) is scrambled there next (role
+   ``scramble``), then hard vegetables (``hard vegetable``) cooked (role ``vegetables``) before the
+   sauces and the staple; a soup's cream (``finish``) enters after the heat, only warmed (role
+   ``warm``); a pancake's syrup (``topping``) goes over the dish served. Each step's output
    holds the ingredients entered so far, so every one reaches the dish.
-4. **Nothing unlisted.** No food of the reference enters: only the listed ingredients, what stands
+4. **Finish and serving.** After the heat, the dish's defining finish (``finish``: an omelette
+   folded, a soup simmered) by the FOON's unit for that food (``queries/adapt/finish_units.sql``);
+   last, the dish served into its vessel (``serve``: a soup into a bowl, the rest onto a plate) by
+   the FOON's most frequent unit moving a mixture there.
+5. **Nothing unlisted.** No food of the reference enters: only the listed ingredients, what stands
    for them (with its reason) and what their preparations take (the ingredient itself, default
    ingredients); ``pantry`` names the pantry food (rules/cook_term.facts) the tree uses.
 
@@ -162,6 +170,8 @@ class Composer:
     sourced: set[str] = field(default_factory=set)
     # Each staple's FOON unit that cooks it in a pot (staple_units.sql), by label: the unit as a SkeletonUnit, its vessel.
     staples: dict[str, tuple[SkeletonUnit, str]] = field(default_factory=dict)
+    # The FOON's units of a dish's defining finish (finish_units.sql): motion, unit id, food label, vessel, states.
+    finishes: list[tuple[str, int, str, str, tuple[str, ...]]] = field(default_factory=list)
 
     @classmethod
     def of(cls, adapter: AdapterLike, objects: Iterable[FoonObject] = ()) -> Composer:
@@ -197,6 +207,12 @@ class Composer:
                 "cooked": sorted(cook_states("cooked")), "done": sorted(cook_states("in water")),
             }).fetchall()
         }
+        composer.finishes = [
+            (motion, unit_id, label, vessel, tuple(states))
+            for motion, unit_id, label, vessel, states in con.execute(
+                query_text("adapt/finish_units.sql"), {"motions": sorted({t for k, t, _ in cook_terms() if k == "finish"})}
+            ).fetchall()
+        ]
         composer.peeling(objects)
         composer.clone_sources(o.label for o in objects)
         return composer
@@ -379,6 +395,51 @@ class Composer:
             return ()
         return tuple(i for i in step.inputs if i.is_bare_tool and i.key in self.adapter.kitchen.keys)
 
+    def serving_unit(self, dish_type: str, dish: FoonObject | None) -> tuple[str, SkeletonUnit] | None:
+        """Where the dish is served and the FOON's unit that moves a mixture there: the first vessel
+        ``serve`` in rules/cook_term.facts lists for the dish type (a soup into a bowl, drinks into a
+        glass), else for any dish (``dish``: a plate), that the kitchen has empty and the FOON moves
+        a mixture into (its most frequent motion doing so, skeleton_units.sql). None where the dish
+        is in that vessel already, or the kitchen or the FOON has none."""
+        if dish is None:
+            return None
+        kind = dish_type.replace("_", " ")
+        listed = [t for k, t, c in cook_terms() if k == "serve" and c == kind]
+        if not listed:
+            listed = [t for k, t, c in cook_terms() if k == "serve" and c == "dish"]
+        have = {o.label for o in self.adapter.kitchen.objects if not o.ingredients}
+        for vessel in listed:
+            if vessel not in have:
+                continue
+            if dish.container == vessel:
+                return None
+            found = self.units.get(("transfer mixture", vessel))
+            if found is not None:
+                return vessel, found
+        return None
+
+    def defining_finish(self, recipe: Any, vessel: str | None) -> tuple[str, int, str, tuple[str, ...], str] | None:
+        """The dish's defining finish after its heat (``finish`` in rules/cook_term.facts: an omelette
+        folded, pancakes flipped, a soup simmered), where the recipe's type or a word of its title
+        is the dish the fact names (or its plural): the FOON's first unit of that motion giving that
+        food (by its label or last word) in ``vessel``, else in a vessel of the same ``place`` class
+        (a pan for a frying pan), as a skeleton step in ``vessel``; None where the FOON has none."""
+        if vessel is None:
+            return None
+        words = {recipe.type.replace("_", " "), *(recipe.title or "").lower().split()}
+        places = {c for k, t, c in cook_terms() if k == "place" and t == vessel} - {"vessel"}
+        for k, motion, food in cook_terms():
+            if k != "finish" or not ({food, food + "s"} & words):
+                continue
+            found = [(container != vessel, unit_id, container, states) for m, unit_id, label, container, states in self.finishes
+                     if m == motion and food in (label, label.split()[-1])
+                     and (container == vessel or places & {c for k2, t, c in cook_terms() if k2 == "place" and t == container})]
+            if found:
+                _, unit_id, container, states = min(found)
+                return (motion, unit_id, vessel, states or ("cooked",),
+                        f"the FOON's {motion} of {food} in [{container}]: the dish's defining finish (rules/cook_term.facts)")
+        return None
+
     def finish(
         self,
         w: Work,
@@ -469,7 +530,12 @@ class Composer:
                 if water is not None:
                     del by_label[water.label]
         reference = references.get(dish.object_id) or ()
-        plan = self._skeleton(reference, dish.dish, recipe.type, list(by_label.values()))
+        # A syrup on pancakes (`topping` of rules/cook_term.facts, by a word of the recipe's title)
+        # goes over the served dish, never into the batter.
+        title = set((recipe.title or "").lower().split())
+        toppings = [o for label, o in by_label.items()
+                    if {c for k, t, c in cook_terms() if k == "topping" and t in (label, label.split()[-1] if label else label)} & title]
+        plan = self._skeleton(reference, dish.dish, recipe.type, [o for o in by_label.values() if o not in toppings])
         # The dish is named by its type (a soup), or "bread dish" where a listed food has that name.
         kind = recipe.type.replace("_", " ")
         if kind in by_label or kind in {m.ingredient.object for m in mappings}:
@@ -571,6 +637,12 @@ class Composer:
         for obj in plan.before:
             boil = any(obj is b for b in boiled)
             enter(obj, plan.mix_vessel, here=boil, note=own_pot if boil else "")
+            # The fried rice's egg scrambled in the hot fat, the carrot fried, before the rest joins.
+            for role, group, why in (("scramble", plan.scrambled, "scrambled in the hot fat before the rest goes in"),
+                                     ("vegetables", plan.hard, "cooked before the sauces and the staple go in")):
+                if group and obj is group[-1] and plan.first_heat is not None:
+                    skeleton_step(role, plan.first_heat, self.tools(plan.first_heat[1]), plan.mix_vessel,
+                                  note=f"{', '.join(o.label for o in group)} {why} (rules/cook_term.facts)")
         # A motion that heats and mixes (cook and stir) combines as it heats: no combine of its own
         # before a heat, and none that would heat twice.
         settle()
@@ -584,15 +656,21 @@ class Composer:
                 source = f"the FOON's most frequent {move.motion} of a mixture into [{into}]"
                 skeleton_step("transfer", (move.motion, move.unit_id, plan.heat[2], current.states, source), (), joins=staged)
             skeleton_step("heat", plan.heat, self.tools(plan.heat[1]))
+            defining = self.defining_finish(recipe, current.container if current is not None else None)
+            if defining is not None:  # the omelette folded, the soup simmered
+                skeleton_step("finish", defining, self.tools(defining[1]))
         if plan.finish is not None and current is not None:  # cooked, then on into the salad bowl
             into, move = self.mixture_unit(plan.finish)
             skeleton_step("transfer", (move.motion, move.unit_id, plan.finish, current.states,
                                        f"the FOON's most frequent {move.motion} of a mixture into [{into}]"), ())
         settle()
-        for obj in plan.after:
+        for n, obj in enumerate(plan.after):
             boil = any(obj is b for b in boiled)
             enter(obj, current.container if current is not None and current.container else plan.mix_vessel,
                   here=boil, note=own_pot if boil else "")
+            if plan.heat is not None and current is not None and n == len(plan.warmed) - 1:  # the cream in, warmed
+                skeleton_step("warm", plan.heat, self.tools(plan.heat[1]), note=(
+                    f"{', '.join(o.label for o in plan.warmed)} in after the heat, only warmed (rules/cook_term.facts' finish)"))
         if plan.finish is not None and plan.mix is not None and len(plan.after) > 1:
             skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.finish)
         if waiting and current is not None:  # nothing followed to take it in: stirred in where it is
@@ -607,6 +685,18 @@ class Composer:
                 for obj in late:
                     enter(obj, vessel, here=True)
         settle()
+        served = self.serving_unit(recipe.type, current)
+        if served is not None and current is not None:  # the soup ladled into a bowl, the rest onto a plate
+            vessel, move = served
+            skeleton_step("serve", (move.motion, move.unit_id, vessel, current.states,
+                                    f"the FOON's most frequent {move.motion} of a mixture into [{vessel}]"), (),
+                          note=f"the dish served into [{vessel}], where a cook serves a {recipe.type.replace('_', ' ')} "
+                               "(rules/cook_term.facts' serve)")
+        for obj in toppings:  # the maple syrup poured over the pancakes served
+            if current is not None:
+                enter(obj, current.container or plan.mix_vessel,
+                      note=f"a topping over the {recipe.type.replace('_', ' ')} served, never in it before the heat "
+                           "(rules/cook_term.facts' topping)")
         goal = current
         if goal is None:  # nothing could be had: no tree
             problem = "no listed ingredient can be had from the kitchen or brought by the cook"
@@ -691,7 +781,10 @@ class Composer:
         if heat is None:
             before, after = rest + garnish, []
         elif cooked_type:
-            before, after = rest, garnish
+            # Cream or milk in a soup (`food ... finish` for a `dish type ... finished`) goes in
+            # after the simmer and is only warmed (finish()'s `warm` step), never boiled with it.
+            late = [o for o in rest if "finish" in food_roles(o.label) and kind in _terms("dish type", "finished")]
+            before, after = [o for o in rest if o not in late], late + garnish
         else:
             before = [o for o in rest if must_cook(o)]
             after = [o for o in rest if not must_cook(o)] + garnish
@@ -709,6 +802,8 @@ class Composer:
         # with the aromatics and are browned before the liquids go in; where the recipe lists no fat
         # and the dish is fried (meat to brown, or a `frying` heat), the pantry's oil is the fat.
         stage: list[FoonObject] = []
+        scrambled: list[FoonObject] = []
+        hard: list[FoonObject] = []
         first_heat = None
         pantry_fat = None
         if heat is not None and heat[2] in stove and "heating" in motion_classes(heat[0]):
@@ -718,8 +813,21 @@ class Composer:
             if not fats and (browned or (aromatics and "frying" in motion_classes(heat[0]))):
                 pantry_fat = self.pantry_fat()
                 fats = [pantry_fat] if pantry_fat is not None else []
-            aromatics += browned
-            others = [o for o in before if o not in fats and o not in aromatics]
+            # Garlic and ginger (`food ... after browning`) go in after the meat browned, never
+            # through the browning (the onion may go with the meat).
+            after_browning = [o for o in aromatics if "after browning" in food_roles(o.label)] if browned else []
+            aromatics = [o for o in aromatics if o not in after_browning] + browned
+            others = [o for o in before if o not in fats and o not in aromatics and o not in after_browning]
+            # In a fried rice or stir-fry (`dish type ... scrambles egg`) the egg (`scrambled first`)
+            # is scrambled in the hot fat before anything else goes in; hard vegetables (carrot,
+            # broccoli: `hard vegetable`) are cooked there before the sauces and the cooked staple.
+            if mix_vessel == heat[2]:
+                scrambled = [o for o in others if "scrambled first" in food_roles(o.label)
+                             and kind in _terms("dish type", "scrambles egg")]
+                hard = [o for o in others if "hard vegetable" in food_roles(o.label) and o not in scrambled]
+                rest_after = [o for o in others if o not in scrambled and o not in hard]
+                others = scrambled + hard + rest_after
+                hard = hard if rest_after else []
             if fats and (others or browned):
                 found = self.unit("heating", heat[2])
                 if found is not None:
@@ -727,11 +835,14 @@ class Composer:
                     first_heat = (found.motion, found.unit_id, heat[2], cooked, f"the FOON's most frequent heating unit in [{heat[2]}]")
                 else:
                     first_heat = heat
-                stage, before = fats + aromatics, others
+                stage, before = fats + aromatics, after_browning + others
             else:
                 pantry_fat = None
+                scrambled, hard = [], []
+        warmed = [o for o in after if "finish" in food_roles(o.label) and kind in _terms("dish type", "finished")] \
+            if cooked_type and heat is not None else []
         return _Plan(mix_vessel, mix, heat, before, after, finish if after and finish != mix_vessel else None, stage, first_heat,
-                     pantry_fat)
+                     pantry_fat, warmed, scrambled, hard)
 
     def pantry_fat(self) -> FoonObject | None:
         """The kitchen's pantry oil (a ``pantry`` food of rules/cook_term.facts that is a ``fat``), in
@@ -790,6 +901,9 @@ class _Plan:
     stage: list[FoonObject] = field(default_factory=list)  # the fat and the aromatics, heated first on the stove
     first_heat: tuple[str, int, str, tuple[str, ...], str] | None = None  # the heat that cooks them
     pantry_fat: FoonObject | None = None  # the pantry's oil, staged where the recipe lists no fat
+    warmed: list[FoonObject] = field(default_factory=list)  # cream in a soup: in after the heat, then only warmed
+    scrambled: list[FoonObject] = field(default_factory=list)  # a fried rice's egg: scrambled in the hot fat first
+    hard: list[FoonObject] = field(default_factory=list)  # carrot, broccoli: cooked before the sauces and the staple
 
 
 def own_ingredients(work: Sequence[Work]) -> None:
