@@ -210,8 +210,10 @@ def test_the_cook_measures_of_the_960_recipes(tmp_path):
     # unlisted 586 (977), substitutes 629 (1,058) before; 1,008 uses before an object and a state
     # were read as one label in either order (sprout, bean: bean sprout, never brussel sprout).
     # 334 (440) and 618 (993) before chocolate chip stopped standing for a salad's chip, relish for
-    # a cake's flavoring, and a juice for its own food listed cut (issue 44).
-    assert (s.whole, s.whole_ingredients) == (333, 437)
+    # a cake's flavoring, and a juice for its own food listed cut (issue 44). 333 (437) before food
+    # no knife cuts (water chopped, oil halved, melted butter listed cubed) stopped counting as a cut
+    # ingredient arriving whole: a listing error, rules/cook.dl's listed_uncut.
+    assert (s.whole, s.whole_ingredients) == (325, 422)
     assert s.uncracked == 12
     assert (s.unlisted, s.unlisted_foods) == (586, 967)
     assert (s.not_reaching, s.not_reaching_ingredients) == (13, 13)

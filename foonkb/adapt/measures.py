@@ -10,7 +10,8 @@ classes, food roles, cut and cooked states, vessels and non-vessels, the pantry)
   flour, raising agents, raw potato) enters after the tree's last heating step, or the dish type
   must be cooked (soup, bread, cake, noodle, rice, omelette) and no step heats food;
 * **cut ingredients arriving whole**: an ingredient listed cut (chopped, sliced, ...) goes into a
-  mixture in no cut state;
+  mixture in no cut state; one no knife cuts (a liquid, a powder, a food poured: water chopped,
+  oil halved) is a listing error, counted apart (``uncut_listed``);
 * **uncracked eggs**: an egg in its shell (whole, uncracked) goes into a mixture;
 * **unlisted food**: food that enters the tree or is named in its objects, neither listed, nor
   what stands for a listed one (a justified substitute, what the cook brings), nor the pantry;
@@ -67,6 +68,9 @@ class CookMeasures:
     replays: bool
     steps: int
     rejected: tuple[tuple[str, str, str], ...] = ()  # (listed, standing in, why): substitutes a cook rejects
+    # Labels standing for ingredients listed cut that no knife cuts (water chopped, oil halved),
+    # or that go in poured or as a powder: a listing error, left out of ``whole``.
+    uncut_listed: tuple[str, ...] = ()
 
     @property
     def raw_served(self) -> bool:
@@ -220,7 +224,7 @@ def measure_trees(
     }
     found = _evaluate(relations, texts, not_food, con, [
         "raw_entry", "no_heat", "whole_into_mixture", "uncracked_into_mixture", "unlisted", "not_reaching", "on_non_vessel",
-        "rejected_substitute",
+        "rejected_substitute", "listed_uncut",
     ])
     by_tree: dict[str, dict[int, list[tuple]]] = {name: {} for name in found}  # type: ignore[type-arg]
     for name, rows in found.items():
@@ -245,6 +249,7 @@ def measure_trees(
             a.replays,
             len(a.steps),
             tuple(sorted({(listed, standing, why) for _, listed, standing, why in of("rejected_substitute")})),
+            tuple(sorted({label for _, label in of("listed_uncut")})),
         ))
     return result
 
@@ -271,6 +276,8 @@ class CookSummary:
     replaying: int
     rejected: int = 0  # trees with a substitute a cook rejects
     rejected_uses: int = 0
+    uncut_listed: int = 0  # trees with an ingredient listed cut that no knife cuts (left out of ``whole``)
+    uncut_listed_ingredients: int = 0
 
 
 def summarise(measures: Sequence[CookMeasures]) -> CookSummary:
@@ -294,6 +301,8 @@ def summarise(measures: Sequence[CookMeasures]) -> CookSummary:
         sum(m.replays for m in measures),
         sum(bool(m.rejected) for m in measures),
         sum(len({(a, b) for a, b, _ in m.rejected}) for m in measures),
+        sum(bool(m.uncut_listed) for m in measures),
+        sum(len(m.uncut_listed) for m in measures),
     )
 
 
@@ -313,6 +322,7 @@ def report_lines(measures: Sequence[CookMeasures], top: int = 12) -> list[str]:
     raw = Counter(label for m in measures for label in {label for _, label in m.raw_entries})
     no_heat = Counter(m.type for m in measures if m.no_heat)
     whole = Counter(label for m in measures for label in {label for _, label in m.whole})
+    uncut = Counter(label for m in measures for label in m.uncut_listed)
     unlisted = Counter(label for m in measures for label in m.unlisted)
     lost = Counter(label for m in measures for label in m.not_reaching)
     stove = Counter(label for m in measures for label in {label for _, label, _ in m.non_vessel})
@@ -324,6 +334,8 @@ def report_lines(measures: Sequence[CookMeasures], top: int = 12) -> list[str]:
         f"({most(Counter(no_heat))})"),
         (f"cut ingredients arriving whole into a mixture: {share(s.whole)}, {s.whole_ingredients} ingredients "
         f"(target 1%): {most(whole)}"),
+        (f"listed cut but no knife cuts them (a liquid, a powder, or poured; left out of the line above): "
+        f"{share(s.uncut_listed)}, {s.uncut_listed_ingredients} ingredients: {most(uncut)}"),
         f"uncracked eggs into a mixture: {share(s.uncracked)} (target 0)",
         (f"unlisted food (not listed, no justified substitute or analogy, not the pantry water, salt, pepper, oil): "
         f"{share(s.unlisted)}, {s.unlisted_foods} foods (target 2%): {most(unlisted)}"),
