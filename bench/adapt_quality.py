@@ -82,7 +82,7 @@ def recipe1m(args: argparse.Namespace) -> None:
         results = adapter.adapt_many(recipes)
         seconds = time.perf_counter() - started
         started = time.perf_counter()
-        cook = measure_trees(results, adapter.not_food, senses=adapter.senses)
+        cook = measure_trees(results, adapter.not_food, senses=adapter.senses, kinship=adapter.kinship)
         measuring = time.perf_counter() - started
         qualities = measure_all(adapter, results)
     n = len(qualities)

@@ -194,7 +194,7 @@ def test_the_cook_measures_of_the_960_recipes(tmp_path):
         kb.load(FOON / "universal-2022")
         kb.derive()
         adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="edit")
-        measures = measure_trees(adapter.adapt_many(recipes), adapter.not_food, senses=adapter.senses)
+        measures = measure_trees(adapter.adapt_many(recipes), adapter.not_food, senses=adapter.senses, kinship=adapter.kinship)
     s = summarise(measures)
     assert (s.trees, s.replaying) == (960, 960)
     # Before issue 44's fixes (docs/benchmarks.md): 314 raw; 365 whole (483 ingredients); 105

@@ -251,7 +251,7 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
         kitchen = kitchen_from_database(kb.con)
         adapter = Adapter(kb.con, Planner(kb.con), kitchen, design="skeleton")
         results = adapter.adapt_many(recipes)
-        measures = measure_trees(results, adapter.not_food, senses=adapter.senses)
+        measures = measure_trees(results, adapter.not_food, senses=adapter.senses, kinship=adapter.kinship)
     s = summarise(measures)
     assert (s.trees, s.replaying) == (960, 960)
     assert (s.raw_served, s.raw_entries, s.no_heat) == (0, 0, 0)
@@ -260,10 +260,16 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     # and foods no unit of a food of their kind cuts arrive as they are (6 before a clone had to come
     # from a food of the same kind: the pine nut was chopped as an onion, docs/adapt.md; a rice
     # dish's listed water, `water (chopped)`, now cooks its rice).
-    assert (s.whole, s.whole_ingredients) == (29, 30)
-    assert Counter(label for m in measures for _, label in m.whole) == {
-        "pine nut": 14, "chicken": 4, "water": 2, "noodle": 2, "oil": 2, "vegetable oil": 1, "flour": 1, "butter": 1,
-        "broth": 1, "peanut": 1, "ginger": 1}
+    # 29 (30) before what no knife cuts stopped counting (water 2, oil 2, vegetable oil 1, flour 1,
+    # broth 1): 17 trees list such a food cut (rules/cook.dl listed_uncut), a listing error; 23 (23)
+    # before a generic knife cut (chop, slice, dice) was cloned from any solid food where no food
+    # of the kind has one (pine nut 14, noodle 2, butter 1, peanut 1 now cut). Left: chicken
+    # listed shredded (a grater's cut, never cloned across kinds) or cooked, and ginger shredded.
+    assert (s.whole, s.whole_ingredients) == (5, 5)
+    assert Counter(label for m in measures for _, label in m.whole) == {"chicken": 4, "ginger": 1}
+    assert (s.uncut_listed, s.uncut_listed_ingredients) == (17, 17)
+    assert Counter(label for m in measures for label in m.uncut_listed) == {
+        "oil": 7, "water": 4, "flour": 2, "salt": 2, "vegetable oil": 1, "broth": 1}
     assert (s.uncracked, s.unlisted, s.not_reaching, s.non_vessel) == (0, 0, 0, 0)
     # No substitute a cook rejects (melon -> watermelon, the kitchen's juice for a listed diced,
     # before a form of the food's own label was judged by its state).

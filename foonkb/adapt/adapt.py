@@ -185,9 +185,12 @@ class Adapter:
     # The WordNet senses each (wanted, known) kinship goes through where the wanted label has another
     # food sense (queries/adapt/substitute_senses.sql): what rules/cook.dl judges by dish type.
     senses: dict[tuple[str, str], tuple[str, ...]] = field(default_factory=dict, repr=False)
+    # Which way each (wanted, known) pair is kin (queries/adapt/substitute_kin.sql: sibling, narrower,
+    # broader, ...): rules/cook.dl rejects a broader one, and a sibling for the dish's named ingredient.
+    kinship: dict[tuple[str, str], str] = field(default_factory=dict, repr=False)
     # The candidates a cook rejects (rules/cook.dl rejected_substitute), by (dish type, listed
-    # label, listed state, object id), with why.
-    _rejected: dict[tuple[str, str, str | None, int], tuple[str, ...]] = field(default_factory=dict, repr=False)
+    # label, listed state, object id, title), with why.
+    _rejected: dict[tuple[str, str, str | None, int, str | None], tuple[str, ...]] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         if self.level not in LEVELS or isinstance(self.level, bool):
@@ -255,6 +258,7 @@ class Adapter:
         ).fetchall():
             found_senses.setdefault((wanted, known), []).append(sense)
         self.senses.update({pair: tuple(found) for pair, found in found_senses.items()})
+        self.kinship.update({(wanted, known): how for wanted, known, how in self.con.execute(query_text("adapt/substitute_kin.sql")).fetchall()})
         self._choose_dishes(work)
         references = self.trees(w.dish.object_id for w in work if w.dish is not None)
         self._find_in_trees(work, references)
@@ -422,7 +426,8 @@ class Adapter:
                         states[(n, wanted, state)] = (known, obj.states if obj is not None and obj.label == known else ())
         keys = list(states)
         refused = substitute_rejections(
-            [(work[n].recipe.type, wanted, state, *states[(n, wanted, state)], self.senses.get((wanted, states[(n, wanted, state)][0]), ()))
+            [(work[n].recipe.type, wanted, state, *states[(n, wanted, state)], self.senses.get((wanted, states[(n, wanted, state)][0]), ()),
+              self.kinship.get((wanted, states[(n, wanted, state)][0])), work[n].recipe.title)
              for n, wanted, state in keys],
             self.con,
         )
@@ -571,8 +576,8 @@ class Adapter:
         for ingredient, label, state in w.lacking:
             found = w.in_tree.get(w.named[id(ingredient)][0])
             offered = nodes.get((label, state), [])
-            rejected = [(n, self._rejected[(w.recipe.type, label, state, n["object_id"])]) for n in offered
-                        if (w.recipe.type, label, state, n["object_id"]) in self._rejected]
+            rejected = [(n, self._rejected[(w.recipe.type, label, state, n["object_id"], w.recipe.title)]) for n in offered
+                        if (w.recipe.type, label, state, n["object_id"], w.recipe.title) in self._rejected]
             # A form of the ingredient's own label whose state does not fit the listed one is refused
             # only where one of its own label that fits is offered (the whole watermelon, then diced,
             # before the kitchen's watermelon juice); else it is had as it is.
@@ -780,14 +785,16 @@ class Adapter:
         # The ingredient's own label is judged too: only by its state (a juice for a listed cut,
         # a cooked form for a listed uncooked one), and refused only where a form that fits is offered.
         keys = sorted({
-            (w.recipe.type, label, state, node["object_id"])
+            (w.recipe.type, label, state, node["object_id"], w.recipe.title)
             for w in work for _, label, state in w.lacking for node in nodes.get((label, state), [])
         }, key=str)
         refused = substitute_rejections(
-            [(kind, label, state, objects[i].label, objects[i].states, self.senses.get((label, objects[i].label), ()))
-             for kind, label, state, i in keys],
+            [(kind, label, state, objects[i].label, objects[i].states, self.senses.get((label, objects[i].label), ()),
+              self.kinship.get((label, objects[i].label)), title)
+             for kind, label, state, i, title in keys],
             self.con,
         )
+        # A candidate refused in one recipe's title is refused only there: the key takes the title.
         self._rejected.update({keys[t]: why for t, why in refused.items()})
 
     def _nodes(self, wanted: list[tuple[str, str | None]]) -> dict[tuple[str, str | None], list[dict[str, Any]]]:

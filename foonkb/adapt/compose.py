@@ -78,6 +78,8 @@ from foonkb.plan.planner import Step
 from foonkb.runtime.errors import FoonkbError
 from foonkb.runtime.resources import query_text
 
+# rules/cook.dl's clone_source kind for a generic knife cut cloned from any solid food's unit.
+ANY_SOLID = "any solid food"
 CUT_UNITS_PER_STATE = 5  # FOON peeling units tried per state when cloning one for a food (cut_units.sql)
 # FOON cutting units a clone may come from per cut (cut_units.sql): all of them, so that a food of
 # the same kind is among them (rules/cook.dl clone_source chooses).
@@ -290,6 +292,8 @@ class Composer:
                            f"FOON, which cuts {other} so from another form, on the kitchen's")
                 else:
                     kin = ("one food (rules/cook_term.facts)" if kind == "the same food"
+                           else f"no food of its kind in WordNet has a unit that cuts it so, and a knife cuts {obj.label} "
+                                f"as it cuts {other}, both solid foods" if kind == ANY_SOLID
                            else f"one food in WordNet ({kind})" if distance == 0 else f"both kinds of {kind} in WordNet")
                     why = (f"cuts {obj.describe()} into {out.describe()} before it enters: cloned from unit {unit.unit_id} "
                            f"of the FOON, {obj.label} in the place of {other} (no unit of the FOON cuts {obj.label} so; "

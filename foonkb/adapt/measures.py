@@ -27,6 +27,7 @@ classes, food roles, cut and cooked states, vessels and non-vessels, the pantry)
 
 from __future__ import annotations
 
+import re
 from collections.abc import Collection, Sequence
 from collections.abc import Mapping as Mapping_
 from dataclasses import dataclass
@@ -124,20 +125,40 @@ def _evaluate(relations: dict[str, list[tuple]], texts: set[str], not_food: Coll
     return found
 
 
+def title_words(title: str | None) -> list[str]:
+    """The words of a recipe's title, lower case, each also without a plural ending (pancakes:
+    pancake): what rules/cook.dl's ``title_word`` reads, so the dish's named ingredient is known."""
+    found: list[str] = []
+    for w in re.findall(r"[a-z]+", (title or "").lower()):
+        found.append(w)
+        if w.endswith(("ches", "shes", "xes", "sses", "oes")):
+            found.append(w[:-2])  # tomatoes, peaches
+        elif w.endswith("s") and not w.endswith("ss") and len(w) > 3:
+            found.append(w[:-1])  # pancakes, noodles
+    return list(dict.fromkeys(found))
+
+
 def substitute_rejections(
-    candidates: Sequence[tuple[str, str, str | None, str, Sequence[str], Collection[str]]],
+    candidates: Sequence[tuple[str, str, str | None, str, Sequence[str], Collection[str]]
+                         | tuple[str, str, str | None, str, Sequence[str], Collection[str], str | None, str | None]],
     con: duckdb.DuckDBPyConnection | None = None,
 ) -> dict[int, tuple[str, ...]]:
     """Which candidate substitutes a cook rejects, by rules/cook.dl's ``rejected_substitute``:
     each candidate (dish type, listed label, listed state, standing label, its states, the senses
-    of queries/adapt/substitute_senses.sql it is kin by) by its index, with why."""
-    relations: dict[str, list[tuple]] = {"tree": [], "substitute": [], "standing_state": [], "substitute_sense": []}  # type: ignore[type-arg]
+    of queries/adapt/substitute_senses.sql it is kin by, and optionally which way the two are kin,
+    queries/adapt/substitute_kin.sql, and the recipe's title) by its index, with why."""
+    relations: dict[str, list[tuple]] = {  # type: ignore[type-arg]
+        "tree": [], "substitute": [], "standing_state": [], "substitute_sense": [], "substitute_kin": [], "title_word": []}
     texts: set[str] = set()
-    for t, (kind, listed, state, standing, states, senses) in enumerate(candidates):
+    for t, (kind, listed, state, standing, states, senses, *rest) in enumerate(candidates):
+        how, title = (rest + [None, None])[:2]
         relations["tree"].append((t, kind))
         relations["substitute"].append((t, 0, listed, state or "", standing))
         relations["standing_state"].extend((t, 0, st) for st in states)
         relations["substitute_sense"].extend((t, 0, sense) for sense in senses)
+        if how:
+            relations["substitute_kin"].append((t, 0, how))
+        relations["title_word"].extend((t, w) for w in title_words(title))
         texts.update((listed, standing))
     if not candidates:
         return {}
@@ -160,7 +181,8 @@ def clone_sources(
     relations = {"clone_food": [(f,) for f in sorted(foods)], "cut_unit": list(cut_units), "food_kind": list(kinds)}
     order = {(c, u): n for n, (c, u, _, _) in enumerate(cut_units)}
     found: dict[tuple[str, str], list[tuple[int, str, str, int]]] = {}
-    rows = _evaluate(relations, {m for _, _, _, m in cut_units}, (), con, ["clone_source"])["clone_source"]
+    texts = {m for _, _, _, m in cut_units} | set(foods) | {s for _, _, s, _ in cut_units}  # words and heads: knifeless
+    rows = _evaluate(relations, texts, (), con, ["clone_source"])["clone_source"]
     for f, c, u, source, kind, d in sorted(rows, key=lambda r: (r[5], order[(r[1], r[2])], r[4])):
         best = found.setdefault((f, c), [])
         if all(u != x for x, _, _, _ in best):
@@ -170,15 +192,16 @@ def clone_sources(
 
 def measure_trees(
     adaptations: Sequence[Adaptation], not_food: Collection[str], con: duckdb.DuckDBPyConnection | None = None,
-    senses: Senses | None = None,
+    senses: Senses | None = None, kinship: Mapping_[tuple[str, str], str] | None = None,
 ) -> list[CookMeasures]:
     """The cook's measures of each adaptation, by rules/cook.dl on the embedded engine (in
     ``con``'s session as temporary tables, else in a connection of its own). ``senses``: the
-    WordNet senses each (listed, standing) substitute is kin by (``Adapter.senses``)."""
+    WordNet senses each (listed, standing) substitute is kin by (``Adapter.senses``); ``kinship``:
+    which way they are kin (``Adapter.kinship``; without it a substitute matched as a sibling is one)."""
     ids: dict[ObjectKey, int] = {}
     objects, states, ingredients = [], [], []
     trees, steps, inputs, outputs, goals, listed, stands = [], [], [], [], [], [], []
-    substitutes, standing_states, substitute_senses = [], [], []
+    substitutes, standing_states, substitute_senses, substitute_kin, title_word = [], [], [], [], []
     texts: set[str] = set()
 
     def object_id(obj) -> int:  # type: ignore[no-untyped-def]
@@ -197,6 +220,7 @@ def measure_trees(
         if not a.steps:
             continue
         trees.append((t, a.recipe.type))
+        title_word.extend((t, w) for w in title_words(a.recipe.title))
         for s, step in enumerate(a.steps):
             steps.append((t, s, step.motion))
             texts.add(step.motion)
@@ -215,12 +239,16 @@ def measure_trees(
                 substitutes.append((t, i, m.ingredient.object, m.ingredient.state or "", m.standing_label))
                 standing_states.extend((t, i, st) for st in m.object.states)  # type: ignore[union-attr]
                 substitute_senses.extend((t, i, sense) for sense in (senses or {}).get((m.ingredient.object, m.standing_label), ()))
+                how = (kinship or {}).get((m.ingredient.object, m.standing_label)) or ("sibling" if m.kind == "sibling" else None)
+                if how:
+                    substitute_kin.append((t, i, how))
                 texts.add(m.ingredient.object)
     relations = {
         "tree": trees, "step": steps, "step_input": inputs, "step_output": outputs,
         "object": objects, "object_state": states, "object_ingredient": ingredients,
         "goal": goals, "listed": listed, "stands": stands,
         "substitute": substitutes, "standing_state": standing_states, "substitute_sense": substitute_senses,
+        "substitute_kin": substitute_kin, "title_word": title_word,
     }
     found = _evaluate(relations, texts, not_food, con, [
         "raw_entry", "no_heat", "whole_into_mixture", "uncracked_into_mixture", "unlisted", "not_reaching", "on_non_vessel",

@@ -4,7 +4,7 @@
 -- stored by `foonkb lexicon`). Parameters: $wanted, the wanted labels (a list of text); $same,
 -- the pairs of labels of one food (rules/cook_term.facts' `same food`: {a, b}); $forms, the words
 -- naming a form of the food before them (`form word`: powder, paste, juice).
--- Output: temp table kinship(wanted, known, relation, through, reason, through_id), the strongest
+-- Output: temp table kinship(wanted, known, relation, through, reason, through_id, how), the strongest
 -- relation of each wanted label to each label of the knowledge base (label_forms) that has one
 -- (through_id: the WordNet synset it goes through, or null):
 --   same     one food by the hand-listed pairs (green onion, scallion): no substitute at all;
@@ -47,6 +47,13 @@ headed as (
     select distinct b.label, f.synset_id
     from labels b join food_senses f on f.lemma = regexp_extract(b.key, '(\S+)$', 1)
     where contains(b.text, ' ') and b.label not in (select label from own)
+),
+general as (
+    -- A label one of whose own senses has kinds of its own below it (salad green: lettuce, ...;
+    -- sugar: brown sugar, ...): as a sibling it leaves the robot to pick any of them.
+    select distinct o.label from own o join lexicon_hypernyms h on h.hypernym_id = o.synset_id
+    join lexicon_synsets s on s.synset_id = h.synset_id
+    where s.lexical_file = 'noun.food'
 ),
 parents as (
     select o.label, h.hypernym_id as synset_id from own o join lexicon_hypernyms h using (synset_id)
@@ -121,7 +128,14 @@ select r.wanted, r.known, r.relation, coalesce(s.name, r.wanted) as through,
            when 'head' then r.known || ' for ' || r.wanted || ': ' || r.known || ' is a kind of ' || r.wanted
                 || ' (the last word of its name; WordNet knows no food sense of ' || r.wanted || ')'
            else r.known || ' for ' || r.wanted || ': both kinds of ' || s.name
-       end as reason, r.through as through_id
+       end as reason, r.through as through_id,
+       -- which way the two are kin: same, one food, named, synonym, sibling, general sibling (a
+       -- sibling that has kinds of its own: salad green for spinach), narrower (the known label is a
+       -- kind of the wanted one, head too) or broader (the wanted is a kind of the known: a vaguer
+       -- label); rules/cook.dl's substitute_kin.
+       case when r.how = 'head' then 'narrower'
+            when r.how = 'sibling' and r.known in (select label from general) then 'general sibling'
+            else r.how end as how
 from related r left join lexicon_synsets s on s.synset_id = r.through
 where r.wanted <> r.known
 qualify row_number() over (partition by r.wanted, r.known order by r.strength desc, s.synset_id nulls last) = 1;
