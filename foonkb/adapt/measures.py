@@ -239,7 +239,7 @@ def measure_trees(
                 substitutes.append((t, i, m.ingredient.object, m.ingredient.state or "", m.standing_label))
                 standing_states.extend((t, i, st) for st in m.object.states)  # type: ignore[union-attr]
                 substitute_senses.extend((t, i, sense) for sense in (senses or {}).get((m.ingredient.object, m.standing_label), ()))
-                how = (kinship or {}).get((m.ingredient.object, m.standing_label)) or ("sibling" if m.kind == "sibling" else None)
+                how = (kinship or {}).get((m.ingredient.object, m.standing_label)) or ("sibling" if m.match == "sibling" else None)
                 if how:
                     substitute_kin.append((t, i, how))
                 texts.add(m.ingredient.object)
