@@ -212,13 +212,16 @@ def test_the_cook_measures_of_the_960_recipes(tmp_path):
     # 334 (440) and 618 (993) before chocolate chip stopped standing for a salad's chip, relish for
     # a cake's flavoring, and a juice for its own food listed cut (issue 44). 333 (437) before food
     # no knife cuts (water chopped, oil halved, melted butter listed cubed) stopped counting as a cut
-    # ingredient arriving whole: a listing error, rules/cook.dl's listed_uncut.
-    assert (s.whole, s.whole_ingredients) == (325, 422)
+    # ingredient arriving whole: a listing error, rules/cook.dl's listed_uncut; 325 (422) before no
+    # vaguer kind and no sibling of many kinds stood in (the cook brings those, cut as listed).
+    assert (s.whole, s.whole_ingredients) == (311, 404)
     assert s.uncracked == 12
-    assert (s.unlisted, s.unlisted_foods) == (586, 967)
+    # 586 (967) and 617 (996) before a vaguer kind (honey -> sweetener), a sibling of many kinds
+    # (spinach -> salad green) and a sibling for the dish's named food were refused (issue 44).
+    assert (s.unlisted, s.unlisted_foods) == (591, 969)
     assert (s.not_reaching, s.not_reaching_ingredients) == (13, 13)
     assert (s.non_vessel, s.non_vessel_steps) == (0, 0)
-    assert (s.substituting, s.substitute_uses) == (617, 996)
+    assert (s.substituting, s.substitute_uses) == (506, 718)
     assert (s.rejected, s.rejected_uses) == (0, 0)
 
 

@@ -263,10 +263,12 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     # 29 (30) before what no knife cuts stopped counting (water 2, oil 2, vegetable oil 1, flour 1,
     # broth 1): 17 trees list such a food cut (rules/cook.dl listed_uncut), a listing error; 23 (23)
     # before a generic knife cut (chop, slice, dice) was cloned from any solid food where no food
-    # of the kind has one (pine nut 14, noodle 2, butter 1, peanut 1 now cut). Left: chicken
-    # listed shredded (a grater's cut, never cloned across kinds) or cooked, and ginger shredded.
-    assert (s.whole, s.whole_ingredients) == (5, 5)
-    assert Counter(label for m in measures for _, label in m.whole) == {"chicken": 4, "ginger": 1}
+    # of the kind has one (pine nut 11, noodle 2, butter 1, peanut 1 now cut; never from a unit
+    # cutting raw meat: 5 while a pine nut could be chopped as bacon). Left: chicken listed
+    # shredded (a grater's cut, never cloned across kinds) or cooked, 3 toasted pine nuts, and
+    # ginger shredded.
+    assert (s.whole, s.whole_ingredients) == (8, 8)
+    assert Counter(label for m in measures for _, label in m.whole) == {"chicken": 4, "pine nut": 3, "ginger": 1}
     assert (s.uncut_listed, s.uncut_listed_ingredients) == (17, 17)
     assert Counter(label for m in measures for label in m.uncut_listed) == {
         "oil": 7, "water": 4, "flour": 2, "salt": 2, "vegetable oil": 1, "broth": 1}
@@ -287,8 +289,10 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     # Staged on the stove (docs/adapt.md): the fat heated first, the aromatics and raw meat browned in it.
     # (376 before the fat and aromatics were heated first wherever the dish is cooked on the stove, and
     # 381 when a reference whose vessel line does not suit the type was refused, issue 44 item 6.)
-    assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 474
-    assert sum(any(x["role"] == "browning" for x in a.skeleton) for a in results) == 337
+    # (474 and 337 before no vaguer kind and no sibling of many kinds stood in, issue 44: the cook
+    # brings the food as listed, shallot for onion, and its role is the listed food's.)
+    assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 471
+    assert sum(any(x["role"] == "browning" for x in a.skeleton) for a in results) == 335
     # docs/adapt.md, item 1: the 48 references refused for their vessel line, by (the choice before, now).
     changed = Counter(
         (int(re.search(r"\(object (\d+)\)", a.dish.refused[0]).group(1)), a.dish.object_id) for a in results if a.dish.refused
@@ -298,8 +302,9 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     # cooked dish of one vessel (soup, noodle, rice) mixed apart and poured into its pot
     # (tests/test_adapt_cooking_process.py).
     reasons_of = [[c for step in a.steps for c in step.changes] for a in results]
-    assert sum(any(c.endswith("the pantry's oil (rules/cook_term.facts)") for c in r) for r in reasons_of) == 93
-    assert sum(any("an uncooked staple (rules/cook_term.facts)" in c for c in r) for r in reasons_of) == 253
+    # 93 and 253 before no vaguer kind stood in (spaghetti, brought as listed, is a staple; pasta too).
+    assert sum(any(c.endswith("the pantry's oil (rules/cook_term.facts)") for c in r) for r in reasons_of) == 92
+    assert sum(any("an uncooked staple (rules/cook_term.facts)" in c for c in r) for r in reasons_of) == 254
     assert sum(any(c.endswith("; the recipe's water") for c in r) for r in reasons_of) == 68
     assert not [a.recipe.id for a in results if a.recipe.type in ("soup", "noodle", "rice") and any(
         x["role"] == "transfer" and x["vessel"] in ("pot", "pan", "cooking pan", "frying pan", "skillet", "saucepan", "wok")

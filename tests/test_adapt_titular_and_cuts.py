@@ -130,10 +130,11 @@ def test_spaghetti_named_in_the_title_is_never_penne(pasta):
 def test_a_knife_cut_is_cloned_from_any_solid_food_only_where_no_food_of_the_kind_has_one():
     from foonkb.adapt.measures import clone_sources
 
-    units = [("chopped", 1, "onion", "chop"), ("chopped", 2, "water", "chop"), ("shredded", 3, "cheddar", "shred"),
-             ("sliced", 4, "mushroom", "slice")]
+    units = [("chopped", 0, "bacon", "chop"), ("chopped", 1, "onion", "chop"), ("chopped", 2, "water", "chop"),
+             ("shredded", 3, "cheddar", "shred"), ("sliced", 4, "mushroom", "slice")]
     # No food of the pine nut's kind has a unit: the onion's chop (a knife cut of a solid food) is
-    # cloned; never the water's (no knife cuts it), never the cheddar's shred (no knife cut); and
+    # cloned; never the raw bacon's (eaten only cooked), never the water's (no knife cuts it), never
+    # the cheddar's shred (no knife cut); and
     # no knife cuts oil, whatever unit there is.
     assert clone_sources(["pine nut", "vegetable oil"], units, []) == {
         ("pine nut", "chopped"): [(1, "onion", "any solid food", 99)],
