@@ -153,14 +153,19 @@ def test_no_relish_flavours_a_cake(substituted):
 
 @pytest.mark.slow
 def test_uncooked_spaghetti_is_never_the_kitchens_cooked_pasta(substituted):
-    """The kitchen's cooked pasta is refused; its uncooked noodle, another pasta, stands in as listed."""
+    """The kitchen's cooked pasta is refused, and so is its uncooked noodle: a sibling that has
+    kinds of its own (issue 44: any noodle would do, ramen too), so the cook brings the spaghetti
+    (before that rule the noodle stood in, `noodle for spaghetti: both kinds of pasta`)."""
     adapter, trees = substituted
     m = _mapping(trees["spaghetti"], "spaghetti")
-    assert m.object == O("noodle", ("uncooked",))
-    assert m.reason == "noodle for spaghetti: both kinds of pasta"
+    assert (m.how, m.match, m.object) == ("added", "brought", O("spaghetti", ("uncooked",)))
     pasta = adapter.planner.ids_of([O("pasta", ("cooked",), (), "bowl"), O("pasta", ("cooked",), (), "plate")])
-    refused = {i: why for (kind, label, state, i), why in adapter._rejected.items() if (kind, label, state) == ("noodle", "spaghetti", "uncooked")}
-    assert refused == {i: ("cooked for uncooked",) for i in pasta.values()} and len(pasta) == 2
+    noodle = adapter.planner.ids_of([O("noodle", ("uncooked",))])
+    refused = {i: why for (kind, label, state, i, _title), why in adapter._rejected.items() if (kind, label, state) == ("noodle", "spaghetti", "uncooked")}
+    assert refused == {
+        **{i: ("a vaguer kind (the listed food is a kind of it)", "cooked for uncooked") for i in pasta.values()},
+        **{i: ("a sibling that is a kind of many",) for i in noodle.values()},
+    } and len(pasta) == 2
 
 
 @pytest.mark.slow
