@@ -282,14 +282,19 @@ def test_an_ingredient_needing_more_steps_than_the_bound_is_missing(adapter):
 
 @pytest.mark.slow  # over 0.7 s here (setup and call)
 def test_a_substitute_is_the_same_kind_of_food_with_its_reason(adapter):
+    # The kitchen's cheese is a vaguer kind than cheddar cheese (issue 44: a cook reads "cheese" as
+    # any cheese): refused, said so, and the cook brings the cheddar, grated as the FOON grates cheese.
+    # (Before, `cheese for cheddar cheese: cheddar cheese is a kind of cheese` stood in.)
     result = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("cheddar cheese", "grated")))
     cheddar = next(m for m in result.mappings if m.ingredient.object == "cheddar cheese")
-    assert (cheddar.how, cheddar.match, cheddar.state_listed) == (SUBSTITUTE, "kind", True)
-    assert cheddar.object is not None and cheddar.object.describe() == "cheese (grated)"  # grated from the kitchen's block
-    assert cheddar.reason == "cheese for cheddar cheese: cheddar cheese is a kind of cheese"
+    assert (cheddar.how, cheddar.match, cheddar.state_listed) == ("added", "brought", True)
+    assert cheddar.object is not None and cheddar.object.describe() == "cheddar cheese (grated)"
+    assert cheddar.reason == "cheddar cheese handled as cheese: both kinds of cheese in WordNet"
+    assert ("a cook rejects cheese (block) for cheddar cheese: a vaguer kind (the listed food is a kind of it) "
+            "(rules/cook.dl)") in cheddar.note
     assert [s.motion for s in result.steps if s.change == "added"] == ["grate"]
     assert result.replays and result.covers and not result.covers_as_listed
-    assert "cheddar cheese is a kind of cheese" in result.text()
+    assert "a vaguer kind (the listed food is a kind of it)" in result.text()
     assert result.to_json()["ingredients"][2]["reason"] == cheddar.reason
 
 
@@ -664,7 +669,8 @@ def test_the_lexicon_is_stored_for_sql_and_read_back_by_adapt(run, kb_path, tmp_
         assert stored(kb.con)
         (adapted,) = kb.adapt(write_recipe(tmp_path, "r.json", {"id": "r", "type": "omelette", "ingredients": [
             {"object": "egg", "state": "cracked"}, {"object": "cheddar cheese", "state": "grated"}]}))
-        assert adapted.mappings[1].reason == "cheese for cheddar cheese: cheddar cheese is a kind of cheese"
+        # (the kitchen's cheese, a vaguer kind, is refused: the cook brings cheddar cheese, issue 44)
+        assert adapted.mappings[1].reason == "cheddar cheese handled as cheese: both kinds of cheese in WordNet"
 
 
 def test_the_bound_on_added_steps_is_a_whole_number_of_steps(run, kb_path, tmp_path):
