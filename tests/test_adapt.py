@@ -764,7 +764,9 @@ def test_coverage_is_judged_at_foons_levels_of_detail(adapter):
     of its kind allowed; 1: its label or kind in any state. The verdict names the level reached;
     a tree covers only at or above the level asked (adapt --level)."""
     exact = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated")))
-    kind = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("cheddar cheese", "grated")))
+    # (a nut had as the kitchen's whole pine nut, a kind of nut; cheddar cheese had as the kitchen's
+    # cheese was the example before issue 44, where a vaguer kind stopped standing in)
+    kind = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("nut", "whole")))
     state = adapter.adapt(recipe(("egg", "cracked"), ("salt", "granulated"), ("tomato", "pureed")))
     assert [a.detail for a in (exact, kind, state)] == [3, 2, 1]
     assert kind.verdict == "replays, covers at level 2 (the label and states)"
