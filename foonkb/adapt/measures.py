@@ -10,7 +10,8 @@ classes, food roles, cut and cooked states, vessels and non-vessels, the pantry)
   flour, raising agents, raw potato) enters after the tree's last heating step, or the dish type
   must be cooked (soup, bread, cake, noodle, rice, omelette) and no step heats food;
 * **cut ingredients arriving whole**: an ingredient listed cut (chopped, sliced, ...) goes into a
-  mixture in no cut state;
+  mixture in no cut state; one no knife cuts (a liquid, a powder, a food poured: water chopped,
+  oil halved) is a listing error, counted apart (``uncut_listed``);
 * **uncracked eggs**: an egg in its shell (whole, uncracked) goes into a mixture;
 * **unlisted food**: food that enters the tree or is named in its objects, neither listed, nor
   what stands for a listed one (a justified substitute, what the cook brings), nor the pantry;
@@ -26,6 +27,7 @@ classes, food roles, cut and cooked states, vessels and non-vessels, the pantry)
 
 from __future__ import annotations
 
+import re
 from collections.abc import Collection, Sequence
 from collections.abc import Mapping as Mapping_
 from dataclasses import dataclass
@@ -67,6 +69,9 @@ class CookMeasures:
     replays: bool
     steps: int
     rejected: tuple[tuple[str, str, str], ...] = ()  # (listed, standing in, why): substitutes a cook rejects
+    # Labels standing for ingredients listed cut that no knife cuts (water chopped, oil halved),
+    # or that go in poured or as a powder: a listing error, left out of ``whole``.
+    uncut_listed: tuple[str, ...] = ()
 
     @property
     def raw_served(self) -> bool:
@@ -120,20 +125,40 @@ def _evaluate(relations: dict[str, list[tuple]], texts: set[str], not_food: Coll
     return found
 
 
+def title_words(title: str | None) -> list[str]:
+    """The words of a recipe's title, lower case, each also without a plural ending (pancakes:
+    pancake): what rules/cook.dl's ``title_word`` reads, so the dish's named ingredient is known."""
+    found: list[str] = []
+    for w in re.findall(r"[a-z]+", (title or "").lower()):
+        found.append(w)
+        if w.endswith(("ches", "shes", "xes", "sses", "oes")):
+            found.append(w[:-2])  # tomatoes, peaches
+        elif w.endswith("s") and not w.endswith("ss") and len(w) > 3:
+            found.append(w[:-1])  # pancakes, noodles
+    return list(dict.fromkeys(found))
+
+
 def substitute_rejections(
-    candidates: Sequence[tuple[str, str, str | None, str, Sequence[str], Collection[str]]],
+    candidates: Sequence[tuple[str, str, str | None, str, Sequence[str], Collection[str]]
+                         | tuple[str, str, str | None, str, Sequence[str], Collection[str], str | None, str | None]],
     con: duckdb.DuckDBPyConnection | None = None,
 ) -> dict[int, tuple[str, ...]]:
     """Which candidate substitutes a cook rejects, by rules/cook.dl's ``rejected_substitute``:
     each candidate (dish type, listed label, listed state, standing label, its states, the senses
-    of queries/adapt/substitute_senses.sql it is kin by) by its index, with why."""
-    relations: dict[str, list[tuple]] = {"tree": [], "substitute": [], "standing_state": [], "substitute_sense": []}  # type: ignore[type-arg]
+    of queries/adapt/substitute_senses.sql it is kin by, and optionally which way the two are kin,
+    queries/adapt/substitute_kin.sql, and the recipe's title) by its index, with why."""
+    relations: dict[str, list[tuple]] = {  # type: ignore[type-arg]
+        "tree": [], "substitute": [], "standing_state": [], "substitute_sense": [], "substitute_kin": [], "title_word": []}
     texts: set[str] = set()
-    for t, (kind, listed, state, standing, states, senses) in enumerate(candidates):
+    for t, (kind, listed, state, standing, states, senses, *rest) in enumerate(candidates):
+        how, title = (rest + [None, None])[:2]
         relations["tree"].append((t, kind))
         relations["substitute"].append((t, 0, listed, state or "", standing))
         relations["standing_state"].extend((t, 0, st) for st in states)
         relations["substitute_sense"].extend((t, 0, sense) for sense in senses)
+        if how:
+            relations["substitute_kin"].append((t, 0, how))
+        relations["title_word"].extend((t, w) for w in title_words(title))
         texts.update((listed, standing))
     if not candidates:
         return {}
@@ -156,7 +181,8 @@ def clone_sources(
     relations = {"clone_food": [(f,) for f in sorted(foods)], "cut_unit": list(cut_units), "food_kind": list(kinds)}
     order = {(c, u): n for n, (c, u, _, _) in enumerate(cut_units)}
     found: dict[tuple[str, str], list[tuple[int, str, str, int]]] = {}
-    rows = _evaluate(relations, {m for _, _, _, m in cut_units}, (), con, ["clone_source"])["clone_source"]
+    texts = {m for _, _, _, m in cut_units} | set(foods) | {s for _, _, s, _ in cut_units}  # words and heads: knifeless
+    rows = _evaluate(relations, texts, (), con, ["clone_source"])["clone_source"]
     for f, c, u, source, kind, d in sorted(rows, key=lambda r: (r[5], order[(r[1], r[2])], r[4])):
         best = found.setdefault((f, c), [])
         if all(u != x for x, _, _, _ in best):
@@ -166,15 +192,16 @@ def clone_sources(
 
 def measure_trees(
     adaptations: Sequence[Adaptation], not_food: Collection[str], con: duckdb.DuckDBPyConnection | None = None,
-    senses: Senses | None = None,
+    senses: Senses | None = None, kinship: Mapping_[tuple[str, str], str] | None = None,
 ) -> list[CookMeasures]:
     """The cook's measures of each adaptation, by rules/cook.dl on the embedded engine (in
     ``con``'s session as temporary tables, else in a connection of its own). ``senses``: the
-    WordNet senses each (listed, standing) substitute is kin by (``Adapter.senses``)."""
+    WordNet senses each (listed, standing) substitute is kin by (``Adapter.senses``); ``kinship``:
+    which way they are kin (``Adapter.kinship``; without it a substitute matched as a sibling is one)."""
     ids: dict[ObjectKey, int] = {}
     objects, states, ingredients = [], [], []
     trees, steps, inputs, outputs, goals, listed, stands = [], [], [], [], [], [], []
-    substitutes, standing_states, substitute_senses = [], [], []
+    substitutes, standing_states, substitute_senses, substitute_kin, title_word = [], [], [], [], []
     texts: set[str] = set()
 
     def object_id(obj) -> int:  # type: ignore[no-untyped-def]
@@ -193,6 +220,7 @@ def measure_trees(
         if not a.steps:
             continue
         trees.append((t, a.recipe.type))
+        title_word.extend((t, w) for w in title_words(a.recipe.title))
         for s, step in enumerate(a.steps):
             steps.append((t, s, step.motion))
             texts.add(step.motion)
@@ -211,16 +239,20 @@ def measure_trees(
                 substitutes.append((t, i, m.ingredient.object, m.ingredient.state or "", m.standing_label))
                 standing_states.extend((t, i, st) for st in m.object.states)  # type: ignore[union-attr]
                 substitute_senses.extend((t, i, sense) for sense in (senses or {}).get((m.ingredient.object, m.standing_label), ()))
+                how = (kinship or {}).get((m.ingredient.object, m.standing_label)) or ("sibling" if m.match == "sibling" else None)
+                if how:
+                    substitute_kin.append((t, i, how))
                 texts.add(m.ingredient.object)
     relations = {
         "tree": trees, "step": steps, "step_input": inputs, "step_output": outputs,
         "object": objects, "object_state": states, "object_ingredient": ingredients,
         "goal": goals, "listed": listed, "stands": stands,
         "substitute": substitutes, "standing_state": standing_states, "substitute_sense": substitute_senses,
+        "substitute_kin": substitute_kin, "title_word": title_word,
     }
     found = _evaluate(relations, texts, not_food, con, [
         "raw_entry", "no_heat", "whole_into_mixture", "uncracked_into_mixture", "unlisted", "not_reaching", "on_non_vessel",
-        "rejected_substitute",
+        "rejected_substitute", "listed_uncut",
     ])
     by_tree: dict[str, dict[int, list[tuple]]] = {name: {} for name in found}  # type: ignore[type-arg]
     for name, rows in found.items():
@@ -245,6 +277,7 @@ def measure_trees(
             a.replays,
             len(a.steps),
             tuple(sorted({(listed, standing, why) for _, listed, standing, why in of("rejected_substitute")})),
+            tuple(sorted({label for _, label in of("listed_uncut")})),
         ))
     return result
 
@@ -271,6 +304,8 @@ class CookSummary:
     replaying: int
     rejected: int = 0  # trees with a substitute a cook rejects
     rejected_uses: int = 0
+    uncut_listed: int = 0  # trees with an ingredient listed cut that no knife cuts (left out of ``whole``)
+    uncut_listed_ingredients: int = 0
 
 
 def summarise(measures: Sequence[CookMeasures]) -> CookSummary:
@@ -294,6 +329,8 @@ def summarise(measures: Sequence[CookMeasures]) -> CookSummary:
         sum(m.replays for m in measures),
         sum(bool(m.rejected) for m in measures),
         sum(len({(a, b) for a, b, _ in m.rejected}) for m in measures),
+        sum(bool(m.uncut_listed) for m in measures),
+        sum(len(m.uncut_listed) for m in measures),
     )
 
 
@@ -313,6 +350,7 @@ def report_lines(measures: Sequence[CookMeasures], top: int = 12) -> list[str]:
     raw = Counter(label for m in measures for label in {label for _, label in m.raw_entries})
     no_heat = Counter(m.type for m in measures if m.no_heat)
     whole = Counter(label for m in measures for label in {label for _, label in m.whole})
+    uncut = Counter(label for m in measures for label in m.uncut_listed)
     unlisted = Counter(label for m in measures for label in m.unlisted)
     lost = Counter(label for m in measures for label in m.not_reaching)
     stove = Counter(label for m in measures for label in {label for _, label, _ in m.non_vessel})
@@ -324,6 +362,8 @@ def report_lines(measures: Sequence[CookMeasures], top: int = 12) -> list[str]:
         f"({most(Counter(no_heat))})"),
         (f"cut ingredients arriving whole into a mixture: {share(s.whole)}, {s.whole_ingredients} ingredients "
         f"(target 1%): {most(whole)}"),
+        (f"listed cut but no knife cuts them (a liquid, a powder, or poured; left out of the line above): "
+        f"{share(s.uncut_listed)}, {s.uncut_listed_ingredients} ingredients: {most(uncut)}"),
         f"uncracked eggs into a mixture: {share(s.uncracked)} (target 0)",
         (f"unlisted food (not listed, no justified substitute or analogy, not the pantry water, salt, pepper, oil): "
         f"{share(s.unlisted)}, {s.unlisted_foods} foods (target 2%): {most(unlisted)}"),
