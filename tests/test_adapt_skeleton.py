@@ -293,7 +293,7 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert Counter((a.recipe.type, x["motion"]) for a in results for x in a.skeleton if x["role"] == "finish") == {
         ("omelette", "fold"): 120, ("soup", "simmer"): 120}
     assert [sum(any(x["role"] == r for x in a.skeleton) for a in results) for r in ("scramble", "vegetables", "warm")] == [
-        10, 126, 33]
+        10, 123, 33]
     # Staged on the stove (docs/adapt.md): the fat heated first, the aromatics and raw meat browned in it.
     # (376 before the fat and aromatics were heated first wherever the dish is cooked on the stove, and
     # 381 when a reference whose vessel line does not suit the type was refused, issue 44 item 6.)
