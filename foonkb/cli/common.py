@@ -194,6 +194,27 @@ class Similarity(click.ParamType):
         return similarity
 
 
+class Probability(click.ParamType):
+    """A probability exactly as written, a decimal or a fraction such as 9/10 (plan's ``--success``,
+    above 0; ``--human-rate``, from 0): a :class:`fractions.Fraction`, or the one-line error of
+    :func:`foonkb.plan.human_helper.probability` (exit status 1; the group prints it)."""
+
+    name = "probability"
+
+    def __init__(self, what: str, zero: bool) -> None:
+        self.what = what
+        self.zero = zero
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
+        from fractions import Fraction
+
+        from foonkb.plan.human_helper import probability
+
+        if isinstance(value, Fraction):
+            return value
+        return probability(value, self.what, self.zero)
+
+
 class Level(click.Choice):
     """FOON's level of detail (1, 2, 3), shown as a choice and given to the command as an int."""
 

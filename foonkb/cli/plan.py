@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from fractions import Fraction
 from pathlib import Path
 
 import click
@@ -10,6 +11,7 @@ import click
 from foonkb.cli.common import (
     DB_OPTION,
     Level,
+    Probability,
     goal_of,
     open_kb,
     open_planner,
@@ -56,12 +58,12 @@ from foonkb.runtime.errors import FoonkbError
 )
 @click.option("--costs", is_flag=True, help="With -s pddl: plan with action costs (the same as -s pddl-costs).")
 @click.option(
-    "--success", "success_text", metavar="P",
+    "--success", "success", metavar="P", type=Probability("the success threshold (--success)", zero=False),
     help="with-human: the probability the whole plan must succeed with, 0 < P <= 1 (default 0.5); "
     "a plan whose success is exactly P meets it.",
 )
 @click.option(
-    "--human-rate", "human_rate_text", metavar="H",
+    "--human-rate", "human_rate", metavar="H", type=Probability("the human's rate (--human-rate)", zero=True),
     help="with-human, most-reliable --human-steps: the human's success rate at every motion, 0..1 (default 1).",
 )
 @click.option(
@@ -110,8 +112,8 @@ def plan(
     all_goals: bool,
     level: int,
     time_limit: float,
-    success_text: str | None,
-    human_rate_text: str | None,
+    success: Fraction | None,
+    human_rate: Fraction | None,
     human_motions: str | None,
     human_steps: int | None,
 ) -> None:
@@ -154,7 +156,7 @@ def plan(
             raise click.UsageError("--costs is for -s pddl")
         strategies = tuple(PDDL_COSTS if s == PDDL else s for s in strategies)
     chosen = strategies or (("idfs",) if not all_goals else TREE_STRATEGIES)
-    helpers = _helpers(chosen, success_text, human_rate_text, human_motions, human_steps)
+    helpers = _helpers(chosen, success, human_rate, human_motions, human_steps)
     if not all_goals and output not in (None, "-") and Path(output).is_dir():  # before any planning
         raise click.UsageError(f"-o {output} is a folder: give a file name for one goal's tree (folders are for --all)")
     if not all_goals and output not in (None, "-"):
@@ -206,21 +208,21 @@ def plan(
 
 def _helpers(
     strategies: tuple[str, ...],
-    success_text: str | None,
-    human_rate_text: str | None,
+    success: Fraction | None,
+    human_rate: Fraction | None,
     human_motions: str | None,
     human_steps: int | None,
 ) -> dict:  # type: ignore[type-arg]
     """The human helper of each strategy that plans with one (with-human; most-reliable with
     --human-steps), from the options; an option no chosen strategy uses is an error."""
-    if success_text is not None and WITH_HUMAN not in strategies:
+    if success is not None and WITH_HUMAN not in strategies:
         raise click.UsageError(f"--success is for -s {WITH_HUMAN}")
     if human_steps is not None and "most-reliable" not in strategies:
         raise click.UsageError("--human-steps is for -s most-reliable")
     uses = WITH_HUMAN in strategies or human_steps is not None
-    if (human_rate_text is not None or human_motions is not None) and not uses:
+    if (human_rate is not None or human_motions is not None) and not uses:
         raise click.UsageError(f"--human-rate and --human-motions are for -s {WITH_HUMAN} or -s most-reliable --human-steps N")
-    return strategy_helpers(strategies, success_text, human_rate_text, human_motions, human_steps)
+    return strategy_helpers(strategies, success, human_rate, human_motions, human_steps)
 
 
 @click.command()

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+from fractions import Fraction
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -131,8 +132,8 @@ def write_plan_folder(
 
 def strategy_helpers(
     strategies: Sequence[str],
-    success: str | float | None = None,
-    human_rate: str | float | None = None,
+    success: str | float | Fraction | None = None,
+    human_rate: str | float | Fraction | None = None,
     human_motions: str | Path | Mapping[str, Any] | None = None,
     human_steps: int | None = None,
 ) -> dict[str, Any]:
