@@ -21,13 +21,12 @@ over the same functions.
 from __future__ import annotations
 
 import contextlib
-import functools
 import os
 import threading
 import weakref
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import TYPE_CHECKING, Any
 
 import duckdb
 
@@ -40,8 +39,11 @@ from foonkb.plan.strategies import (
     DEFAULT_TIME_LIMIT,
 )
 from foonkb.render.answer import Answer, answer_many
+from foonkb.runtime.calls import one_call_at_a_time as _one_call_at_a_time
+from foonkb.runtime.calls import path_argument as _path_argument
 from foonkb.runtime.database import create_database, one_line, remove_empty_database
 from foonkb.runtime.errors import FoonkbError
+from foonkb.validation import replay_tree  # validate's steps, for the CLI too
 
 if TYPE_CHECKING:  # Self is typing's from Python 3.11; only the annotations name it
     from typing_extensions import Self
@@ -72,37 +74,6 @@ def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_
     return KnowledgeBase(con, name, owns_connection=True)
 
 
-F = TypeVar("F", bound=Callable[..., Any])
-
-
-def _path_argument(what: str, value: object) -> str | Path:
-    """``value`` when it is a path (a non-empty str or a PathLike giving one), else a FoonkbError
-    naming ``what`` (a TypeError from deep inside before: ``kb.load(None)``, ``kb.validate(5)``)."""
-    if isinstance(value, (str, os.PathLike)) and isinstance(os.fspath(value), str) and os.fspath(value):
-        return value  # type: ignore[return-value]
-    raise FoonkbError(f"{what}: give a file or folder path (a str or Path), not {value!r}")
-
-
-def _one_call_at_a_time(method: F) -> F:
-    """A method of the knowledge base: calls from several threads take turns (one DuckDB
-    connection runs one query at a time); after :meth:`KnowledgeBase.close`, or on a DuckDB error
-    (a table of foonkb's dropped by hand, say), a :class:`FoonkbError` in one line."""
-
-    @functools.wraps(method)
-    def wrapper(self: KnowledgeBase, *args: Any, **kwargs: Any) -> Any:
-        with self._lock:
-            if self._closed:
-                raise FoonkbError(f"{self.name}: this knowledge base is closed (connect again)")
-            try:
-                return method(self, *args, **kwargs)
-            except duckdb.Error as error:
-                if isinstance(error, duckdb.InterruptException):
-                    raise
-                raise FoonkbError(f"{method.__name__}: {self.name}: {one_line(error)}") from None
-
-    return wrapper  # type: ignore[return-value]
-
-
 class KnowledgeBase:
     """A FOON knowledge base on one DuckDB connection. Make one with :func:`connect`.
 
@@ -112,8 +83,12 @@ class KnowledgeBase:
     ``kb.goals``, ``kb.datalog``), which run when they are fetched, after the call, never meet
     another thread's query on one connection (DuckDB refuses that: "connection is busy")."""
 
-    def __init__(self, con: duckdb.DuckDBPyConnection, name: str, owns_connection: bool) -> None:
+    def __init__(self, con: duckdb.DuckDBPyConnection, name: str, owns_connection: bool, trust_stale_mark: bool = False) -> None:
+        """``trust_stale_mark``: the planner reads only the stale mark ``foonkb sql --write`` sets,
+        not the fingerprint of the base tables (a full scan), and is made once: for a connection
+        only foonkb writes, such as one command's (the ``foonkb`` command's knowledge base)."""
         self.con = con
+        self._trusts_mark = trust_stale_mark
         self.name = name
         self._owns_connection = owns_connection
         self._lock = threading.RLock()
@@ -169,7 +144,7 @@ class KnowledgeBase:
         for option, value in zip(options, named):
             if value is not None:
                 _path_argument(f"load: {option}", value)
-        given = Sidecars(*(Path(p) if p is not None else None for p in named))
+        given = Sidecars.named(**dict(zip(options, named)))
         return load_into(self._con(), paths, given, skip_bad_blocks, progress, append, self.name, memory_limit)
 
     @_one_call_at_a_time
@@ -258,6 +233,10 @@ class KnowledgeBase:
         from foonkb.runtime.resources import query_text
 
         con = self._con()
+        if self._trusts_mark:
+            if self._warm is None:
+                self._warm = ((), Planner(con, self.name))
+            return self._warm[1]
         home = con is self.con  # another thread's planner is its own, on its own cursor
         warm = self._warm if home else getattr(self._local, "warm", None)
         if "derivation" not in table_names(con):
@@ -287,6 +266,15 @@ class KnowledgeBase:
         from foonkb.runtime.resources import query_text
 
         return self._con().sql(query_text("api/goals.sql"))
+
+    @_one_call_at_a_time
+    def goal(self, goal: str | Goal, level: int = 3) -> Goal:
+        """The goal ``goal`` names as :meth:`plan` reads it (an object id, a label of the goals file
+        or of a unique object, or a JSON object), matched at ``level`` (3, 2, 1): a :class:`Goal`
+        (``.object_id``, ``.obj``) to plan, or a one-line :class:`FoonkbError` saying why not."""
+        from foonkb.plan.goals import parse_goal
+
+        return parse_goal(self.planner, goal, level)
 
     @_one_call_at_a_time
     def plan(
@@ -397,8 +385,9 @@ class KnowledgeBase:
                                  inputs=self._files(), on_answer=on_answer)
 
     def _files(self) -> list[str]:
-        """The database file, which no folder written may replace (none in memory or passed in)."""
-        return [self.name] if self._owns_connection and self.name != ":memory:" else []
+        """The database file, which no folder written may replace (none in memory or passed in,
+        but for the command's own: ``trust_stale_mark``)."""
+        return [self.name] if (self._owns_connection or self._trusts_mark) and self.name != ":memory:" else []
 
     @_one_call_at_a_time
     def sql(self, query: str, **params: Any) -> duckdb.DuckDBPyRelation:
@@ -409,18 +398,15 @@ class KnowledgeBase:
             raise FoonkbError(f"sql: {one_line(error)}") from None
 
     @_one_call_at_a_time
-    def validate(self, tree: str | Path, goal: str | None = None):  # type: ignore[no-untyped-def]
-        """Replay a task tree file from this knowledge base's kitchen (``foonkb validate``)."""
-        from foonkb.plan import replay as check
-
-        steps, goal_obj = check.read_tree(Path(_path_argument("validate", tree)))
-        if goal is not None and not isinstance(goal, str):
-            raise FoonkbError(f"validate: goal: give the goal's label or a JSON object as text, not {goal!r}")
-        if goal is not None:
-            goal_obj = check.goal_from_text(goal, self._con())
-        kitchen = check.kitchen_from_database(self._con())
-        check.check_replayable(steps, goal_obj, kitchen, tree)
-        return check.replay(steps, kitchen, goal_obj)
+    def validate(self, tree: str | Path, goal: str | None = None, bring: str | Path | None = None):  # type: ignore[no-untyped-def]
+        """Replay a task tree file from this knowledge base's kitchen (``foonkb validate``): a
+        :class:`foonkb.plan.replay.Replay` (``.ok``, ``.failure``). ``goal``: the goal to check for
+        at the end (a goal label or a JSON object as text; default: the one the file names);
+        ``bring``: objects the cook brings, added to the kitchen (``--bring``: ``foonkb adapt -f
+        json`` output or a JSON list of objects)."""
+        if bring is not None:
+            _path_argument("validate: bring", bring)
+        return replay_tree(_path_argument("validate", tree), con=self._con(), goal=goal, bring=bring)
 
     @_one_call_at_a_time
     def check(self, tree: str | Path, recipe: str | Path | None = None):  # type: ignore[no-untyped-def]

@@ -82,6 +82,12 @@ class Sidecars:
     default_ingredients: Path | None = None
     ingredient_mapping: Path | None = None
 
+    @classmethod
+    def named(cls, **paths: str | os.PathLike[str] | None) -> Sidecars:
+        """The side files a load's options name (``kitchen=``, ``goals=``, ...: the CLI's and the
+        API's alike), as paths; an option not given (None or empty) is left to the folders."""
+        return cls(**{role: Path(path) if path else None for role, path in paths.items()})
+
 
 def find_sidecars(paths: Sequence[str | Path], given: Sidecars) -> Sidecars:
     """Fill the side files not given explicitly from the folders among ``paths``."""

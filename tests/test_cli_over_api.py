@@ -5,11 +5,15 @@ module reaches the stages through :class:`foonkb.api.KnowledgeBase` and the API'
 from __future__ import annotations
 
 from fractions import Fraction
+from pathlib import Path
 
 import pytest
+from test_api_folders import plans_db  # noqa: F401  (the fixture: data/ loaded and derived)
 
 from foonkb.cli import main
 from foonkb.cli.common import Probability
+
+REPO = Path(__file__).resolve().parent.parent
 
 
 def option(command: str, name: str):  # type: ignore[no-untyped-def]
@@ -38,3 +42,38 @@ def test_a_bad_probability_is_refused_as_the_options_are_read(run, tmp_path, arg
     done = run("plan", "tea", "--db", tmp_path / "absent.duckdb", "-s", "with-human", *args)
     assert (done.exit_code, done.stdout, done.stderr) == (1, "", f"foonkb: {message}\n")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_the_side_files_of_a_load_are_one_record_built_once():
+    from foonkb.loader import Sidecars
+
+    given = Sidecars.named(kitchen="k.json", goals=None, utensils="", motions=None, dishes=None,
+                           default_ingredients=None, ingredient_mapping="m.json")
+    assert given == Sidecars(kitchen=Path("k.json"), ingredient_mapping=Path("m.json"))
+    sources = {p.name: p.read_text(encoding="utf-8") for p in (REPO / "foonkb").rglob("*.py")}
+    assert [name for name, text in sources.items() if "Sidecars(" in text] == []  # only Sidecars.named
+
+
+def test_validate_is_one_function_for_the_cli_and_the_api():
+    # foonkb.validation.replay_tree takes each step once; the API's method and the command call it.
+    one = (REPO / "foonkb" / "validation.py").read_text(encoding="utf-8")
+    faces = [(REPO / "foonkb" / "api.py").read_text(encoding="utf-8"), (REPO / "foonkb" / "cli" / "plan.py").read_text(encoding="utf-8")]
+    for step in ("check_replayable", "kitchen_from_database", "kitchen_from_file", "goal_from_text", "brought_kitchen"):
+        assert one.count(f"{step}(") == 1, step
+        assert all(step not in face for face in faces), step
+    assert all("replay_tree(" in face for face in faces)
+
+
+@pytest.mark.slow  # loads and derives data/
+def test_validate_through_the_api_is_what_the_command_prints(run, plans_db, tmp_path):  # noqa: F811
+    import foonkb
+
+    tree = tmp_path / "tea.txt"
+    assert run("plan", "tea", "--db", plans_db, "-o", tree).exit_code == 0
+    done = run("validate", tree, "--db", plans_db, "--goal", "scrambled eggs")
+    with foonkb.connect(plans_db, read_only=True) as kb:
+        result = kb.validate(tree, "scrambled eggs")
+    from foonkb.plan.replay import report
+
+    assert done.exit_code == 1 and not result.ok
+    assert done.stdout == "".join(f"{line}\n" for line in report(result, str(tree)))

@@ -100,6 +100,15 @@ def open_kb(db_path: str, read_only: bool = True):  # type: ignore[no-untyped-de
     return con
 
 
+def open_knowledge_base(db_path: str, read_only: bool = True):  # type: ignore[no-untyped-def]
+    """The command's knowledge base (:class:`foonkb.api.KnowledgeBase`) on :func:`open_kb`'s
+    connection: its planner reads the stale mark, not the fingerprint (only foonkb writes to it
+    during the command), as the commands did before they went through the API."""
+    from foonkb.api import KnowledgeBase
+
+    return KnowledgeBase(open_kb(db_path, read_only), db_path, owns_connection=False, trust_stale_mark=True)
+
+
 def _close(con) -> None:  # type: ignore[no-untyped-def]
     """Close the command's connection with Ctrl-C held (it checkpoints the file): a Ctrl-C that came
     meanwhile is reported by what is on disk, not as click's 'Aborted!'."""

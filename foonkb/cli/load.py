@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import sys
 import time
-from pathlib import Path
 
 import click
 
@@ -82,8 +81,10 @@ def load(
     from foonkb.loader import load as load_files
 
     started = time.perf_counter()
-    named = (kitchen, goals, utensils, motions, dishes, default_ingredients, ingredient_mapping)
-    given = Sidecars(*(Path(p) if p else None for p in named))
+    given = Sidecars.named(
+        kitchen=kitchen, goals=goals, utensils=utensils, motions=motions, dishes=dishes,
+        default_ingredients=default_ingredients, ingredient_mapping=ingredient_mapping,
+    )
     # Progress bars on a terminal only: in a log or a pipe they are noise.
     progress = sys.stderr.isatty()
     result = load_files(

@@ -14,7 +14,7 @@ from foonkb.cli.common import (
     Probability,
     goal_of,
     open_kb,
-    open_planner,
+    open_knowledge_base,
     reports_errors,
     time_limit_option,
     write_or_print,
@@ -34,7 +34,6 @@ from foonkb.render.plan_folder import (
     answer_bytes,
     should_replay_but_does_not,
     strategy_helpers,
-    write_plan_folder,
 )
 from foonkb.runtime.errors import FoonkbError
 
@@ -140,7 +139,6 @@ def plan(
         CANNOT_BE_MADE,
         NO_PLAN,
         NOT_FOUND_IN_TIME,
-        answer_many,
     )
 
     if all_goals == (goal is not None):
@@ -163,13 +161,15 @@ def plan(
         from foonkb.render.outputs import refuse_missing_parent
 
         refuse_missing_parent(Path(output), Path(output), "-o")  # before any planning too
-    planner, kitchen = open_planner(db_path)
+    options = {name: value for name, value in (("success", success), ("human_rate", human_rate),
+               ("human_motions", human_motions), ("human_steps", human_steps)) if value is not None}
+    kb = open_knowledge_base(db_path)
     if not all_goals:
         assert goal is not None
-        found = goal_of(planner, goal, level)
+        found = kb.goal(goal, level)
         if level != 3:
             click.echo(f"goal at level {level} ({LEVELS[level]}): {found.obj.describe()} (object {found.object_id})", err=True)
-        (answer,) = answer_many(planner, [found], chosen[0], kitchen, time_limit=time_limit, helper=helpers.get(chosen[0]))
+        answer = kb.plan(found, chosen[0], time_limit, **(options if chosen[0] in helpers else {}))
         click.echo(answer.summary(), err=True)
         if answer.status in (NOT_FOUND_IN_TIME, NO_PLAN):
             sys.exit(1)
@@ -193,9 +193,7 @@ def plan(
                 for line in answer.additions_lines():
                     click.echo(f"    {line}", err=True)
 
-    written = write_plan_folder(
-        planner, db_path, folder, chosen, output_format, time_limit, helpers, inputs=[db_path], on_answer=said
-    )
+    written = kb.write_plans(folder, chosen, output_format, time_limit, on_answer=said, **options)
     failures, short = written.failures, written.short
     click.echo(f"wrote {written.written} file(s) to {folder}/", err=True)
     if failures:
@@ -309,23 +307,14 @@ def validate(
 
     if (db_path is None) == (kitchen is None):
         raise click.UsageError("give either --db or --kitchen")
-    steps, goal_obj = _read_tree_from_stdin() if tree == "-" else check.read_tree(Path(tree))
-    if db_path is not None:
-        con = open_kb(db_path)
-        start = check.kitchen_from_database(con)
-        if goal is not None:
-            goal_obj = check.goal_from_text(goal, con)
-    else:
-        assert kitchen is not None
-        start = check.kitchen_from_file(Path(kitchen), Path(utensils) if utensils else None)
-        if goal is not None:
-            goal_obj = check.goal_from_text(goal, None)
-    if bring is not None:
-        from foonkb.adapt.analogy import brought_kitchen
+    from foonkb.api import replay_tree
 
-        start = brought_kitchen(start, check.brought_objects(Path(bring)))
-    check.check_replayable(steps, goal_obj, start, tree)
-    result = check.replay(steps, start, goal_obj)
+    read = _read_tree_from_stdin() if tree == "-" else None
+    if db_path is not None:
+        result = open_knowledge_base(db_path).validate(tree, goal, bring) if read is None else \
+            replay_tree(tree, open_kb(db_path), goal=goal, bring=bring, read=read)
+    else:
+        result = replay_tree(tree, kitchen=kitchen, utensils=utensils, goal=goal, bring=bring, read=read)
     if output_format == "json":
         import json
 
