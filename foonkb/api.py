@@ -83,12 +83,14 @@ class KnowledgeBase:
     ``kb.goals``, ``kb.datalog``), which run when they are fetched, after the call, never meet
     another thread's query on one connection (DuckDB refuses that: "connection is busy")."""
 
-    def __init__(self, con: duckdb.DuckDBPyConnection, name: str, owns_connection: bool, trust_stale_mark: bool = False) -> None:
-        """``trust_stale_mark``: the planner reads only the stale mark ``foonkb sql --write`` sets,
-        not the fingerprint of the base tables (a full scan), and is made once: for a connection
-        only foonkb writes, such as one command's (the ``foonkb`` command's knowledge base)."""
+    def __init__(self, con: duckdb.DuckDBPyConnection, name: str, owns_connection: bool, command: bool = False) -> None:
+        """``command``: the ``foonkb`` command's own knowledge base, on a connection only foonkb
+        writes to while it runs: its planner is made once and reads the stale mark ``foonkb sql
+        --write`` sets, not the fingerprint of the base tables (a full scan); DuckDB's errors are
+        left to the command, which says them in its own one line; the file is an input of every
+        folder written (none may replace it)."""
         self.con = con
-        self._trusts_mark = trust_stale_mark
+        self._command = command
         self.name = name
         self._owns_connection = owns_connection
         self._lock = threading.RLock()
@@ -155,13 +157,14 @@ class KnowledgeBase:
         memory_limit: str | None = None,
         rules: str | Path | Sequence[str | Path] = (),
         time_limit: float | None = None,
+        progress: Callable[[str], None] | None = None,
     ):
         """Run ``rules/reachability.dl`` and store the derived tables (``foonkb derive``);
         ``memory_limit`` ('12GB') caps DuckDB's memory while it runs; ``rules``: your own ``.dl``
         files or folders, run after it and stored with its tables (``derive --rules``);
         ``time_limit``: seconds after which the evaluation stops with a :class:`FoonkbError`
         saying so (``derive --time-limit``: your rules may never end), the derivation before it
-        left as it was.
+        left as it was. ``progress``: called with the name of each stage as it begins.
 
         In a file the knowledge base opened itself, the stored tables are then checkpointed into it
         in a thread of its own, while the planning that usually follows runs (:meth:`close` waits
@@ -176,7 +179,8 @@ class KnowledgeBase:
                 _path_argument("derive: rules", rules)
         else:
             raise FoonkbError(f"derive: rules: give a .dl file or folder, or a list of them, not {rules!r}")
-        derived = derive_into(self._con(), engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=rules)
+        derived = derive_into(self._con(), engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=rules,
+                              progress=progress)
         self._checkpoint_in_background()
         return derived
 
@@ -233,7 +237,7 @@ class KnowledgeBase:
         from foonkb.runtime.resources import query_text
 
         con = self._con()
-        if self._trusts_mark:
+        if self._command:
             if self._warm is None:
                 self._warm = ((), Planner(con, self.name))
             return self._warm[1]
@@ -347,7 +351,15 @@ class KnowledgeBase:
         from foonkb.adapt.options import AdaptOptions
 
         options = AdaptOptions(strategy, threshold, time_limit, max_added_steps, cook_brings, level, design)
-        return adapt_recipes(options.adapter(self._con(), self.planner), recipes)
+        return adapt_recipes(self.adapter(options), recipes)
+
+    def adapter(self, options: Any = None):  # type: ignore[no-untyped-def]
+        """The adapter :meth:`adapt` and :meth:`write_adapted` run, for an
+        :class:`foonkb.adapt.options.AdaptOptions` (default: the defaults), over this knowledge
+        base's planner: ``.adapt(recipe)`` gives one :class:`foonkb.adapt.model.Adaptation`."""
+        from foonkb.adapt.options import AdaptOptions
+
+        return (options or AdaptOptions()).adapter(self._con(), self.planner)
 
     @_one_call_at_a_time
     def write_adapted(self, *recipes: str | Path, folder: str | Path = "adapted", format: str = "foon", **options: Any):  # type: ignore[no-untyped-def]
@@ -363,7 +375,7 @@ class KnowledgeBase:
         files = recipe_paths([_path_argument("write_adapted", r) for r in recipes])
         if format == "json":
             refuse_json_among_recipes(Path(folder), recipes, True)
-        adapter = AdaptOptions.of("write_adapted", options).adapter(self._con(), self.planner)
+        adapter = self.adapter(AdaptOptions.of("write_adapted", options))
         problems: list[Any] = []
         adaptations = adapt_recipes(adapter, files, problems=problems)
         return write_adapted_folder(adaptations, folder, format, [*self._files(), *files], problems)
@@ -386,8 +398,8 @@ class KnowledgeBase:
 
     def _files(self) -> list[str]:
         """The database file, which no folder written may replace (none in memory or passed in,
-        but for the command's own: ``trust_stale_mark``)."""
-        return [self.name] if (self._owns_connection or self._trusts_mark) and self.name != ":memory:" else []
+        but for the command's own)."""
+        return [self.name] if (self._owns_connection or self._command) and self.name != ":memory:" else []
 
     @_one_call_at_a_time
     def sql(self, query: str, **params: Any) -> duckdb.DuckDBPyRelation:

@@ -77,3 +77,41 @@ def test_validate_through_the_api_is_what_the_command_prints(run, plans_db, tmp_
 
     assert done.exit_code == 1 and not result.ok
     assert done.stdout == "".join(f"{line}\n" for line in report(result, str(tree)))
+
+
+# What only the API does now: the commands call KnowledgeBase (kb.goal, kb.plan, kb.write_plans,
+# kb.derive, kb.adapter, kb.validate) instead of building planners, goals and adapters themselves.
+BUILT_BY_THE_API = (
+    "Planner(", "parse_goal", "answer_many", "write_plan_folder", "derive_into", "options.adapter(",
+    "kitchen_from_database", "check_replayable", "goal_from_text", "Sidecars(", "open_planner", "goal_of(",
+)
+
+
+@pytest.mark.parametrize("module", sorted(p.name for p in (REPO / "foonkb" / "cli").glob("*.py")))
+def test_no_command_builds_what_the_api_builds(module):
+    text = (REPO / "foonkb" / "cli" / module).read_text(encoding="utf-8")
+    assert [name for name in BUILT_BY_THE_API if name in text] == []
+
+
+def test_the_commands_knowledge_base_reads_the_stale_mark_not_the_fingerprint(tmp_path, monkeypatch):
+    import foonkb
+    from foonkb.runtime import freshness
+
+    db = tmp_path / "d.duckdb"
+    with foonkb.connect(db) as kb:
+        kb.load(REPO / "data")
+        kb.derive()
+    scans = []
+    real = freshness.base_fingerprint
+    monkeypatch.setattr(freshness, "base_fingerprint", lambda con: scans.append(1) or real(con))
+    from foonkb.api import KnowledgeBase
+    from foonkb.runtime.database import open_database
+
+    con = open_database(db)
+    command = KnowledgeBase(con, str(db), owns_connection=False, command=True)
+    assert command.plan("tea").status == "valid" and command.planner is command.planner
+    assert scans == []  # no full scan for the command
+    notebook = KnowledgeBase(con, str(db), owns_connection=False)
+    assert notebook.plan("tea").steps == command.plan("tea").steps
+    assert scans  # the notebook's knowledge base checks the fingerprint
+    con.close()

@@ -16,7 +16,7 @@ from foonkb.cli.common import (
     DB_OPTION,
     Level,
     Similarity,
-    open_planner,
+    open_knowledge_base,
     reports_errors,
     time_limit_option,
     write_or_print,
@@ -120,9 +120,9 @@ def adapt(
         output = None
     if output_format == "json":
         refuse_json_among_recipes(Path(output or "adapted") if many else (Path(output) if output else None), recipes, many)
-    planner, _ = open_planner(db_path)
+    kb = open_knowledge_base(db_path)
     options = AdaptOptions(strategy, threshold, time_limit, max_added_steps, not kitchen_only, level, design)
-    adapter = options.adapter(planner.con, planner)
+    adapter = kb.adapter(options)
     problems: list[InputError] | None = [] if many else None
     adaptations = adapt_recipes(adapter, files, progress=many and sys.stderr.isatty(), problems=problems)
     for problem in problems or []:

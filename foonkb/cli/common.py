@@ -1,5 +1,6 @@
 """What every command shares: one-line errors and the exit status of a stop, the
-knowledge base opened for one command, the options many take, a goal as commands take it."""
+knowledge base opened for one command (a :class:`foonkb.api.KnowledgeBase`), the options many
+take and their click types."""
 
 from __future__ import annotations
 
@@ -106,7 +107,7 @@ def open_knowledge_base(db_path: str, read_only: bool = True):  # type: ignore[n
     during the command), as the commands did before they went through the API."""
     from foonkb.api import KnowledgeBase
 
-    return KnowledgeBase(open_kb(db_path, read_only), db_path, owns_connection=False, trust_stale_mark=True)
+    return KnowledgeBase(open_kb(db_path, read_only), db_path, owns_connection=False, command=True)
 
 
 def _close(con) -> None:  # type: ignore[no-untyped-def]
@@ -130,20 +131,6 @@ MEMORY_LIMIT_OPTION = click.option(
     help="Cap DuckDB's memory for this command (e.g. 3GB); past it DuckDB spills to DB.tmp beside the "
     "database instead of growing. Default: DuckDB's own limit, 80% of RAM.",
 )
-
-
-def open_planner(db_path: str):  # type: ignore[no-untyped-def]
-    from foonkb.plan.planner import Planner
-
-    planner = Planner(open_kb(db_path), db_path)
-    return planner, planner.kitchen()
-
-
-def goal_of(planner, text: str, level: int = 3):  # type: ignore[no-untyped-def]
-    """GOAL as plan, pddl, view and export take it: an object id (digits), else a label or JSON object."""
-    from foonkb.plan.goals import parse_goal
-
-    return parse_goal(planner, text, level)
 
 
 def write_or_print(output: str | None, data: bytes, inputs: list) -> None:  # type: ignore[type-arg]

@@ -12,6 +12,7 @@ from foonkb.cli.common import (
     DB_OPTION,
     MEMORY_LIMIT_OPTION,
     open_kb,
+    open_knowledge_base,
     reports_errors,
     time_limit_option,
 )
@@ -187,16 +188,12 @@ def derive(db_path: str, engine: str, jobs: int, time_limit: float | None, memor
     \b
         foonkb derive --db foon.duckdb --rules my_rules/
     """
-    from foonkb.derive.derive import derive_into
-
     started = time.perf_counter()
-    con = open_kb(db_path, read_only=False)
+    kb = open_knowledge_base(db_path, read_only=False)
     click.echo(f"deriving {db_path} ...", err=True)
     # Stages on a terminal only (the progress policy: nothing is drawn into a redirected file).
     stages = (lambda stage: click.echo(f"  {stage} ...", err=True)) if sys.stderr.isatty() else None
-    result = derive_into(
-        con, engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=user_rules, progress=stages
-    )
+    result = kb.derive(engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=user_rules, progress=stages)
     click.echo(f"engine: {result.engine}; evaluated in {result.seconds:.2f} s; {time.perf_counter() - started:.2f} s in all")
     for relation, count in result.counts.items():
         click.echo(f"  {relation:<12} {count}")

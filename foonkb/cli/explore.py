@@ -10,9 +10,8 @@ import click
 
 from foonkb.cli.common import (
     DB_OPTION,
-    goal_of,
     open_kb,
-    open_planner,
+    open_knowledge_base,
     reports_errors,
     write_or_print,
 )
@@ -42,12 +41,9 @@ def export(db_path: str, output_format: str, output: str | None, goal: str | Non
     """
     from foonkb.render.export import export_text
 
-    con = open_kb(db_path)
-    object_id = None
-    if goal is not None:
-        planner, _ = open_planner(db_path)
-        object_id = goal_of(planner, goal).object_id
-    text = export_text(con, output_format, object_id)
+    kb = open_knowledge_base(db_path)
+    object_id = None if goal is None else kb.goal(goal).object_id
+    text = export_text(kb.con, output_format, object_id)
     write_or_print(output, text.encode("utf-8"), [db_path])
 
 
@@ -71,9 +67,9 @@ def view(object_text: str, db_path: str, output: str | None, limit: int) -> None
 
     if output in (None, "-") and sys.stdout.isatty():
         raise click.UsageError("an HTML page is not for the terminal: give -o FILE.html")
-    planner, kitchen = open_planner(db_path)
-    focus = goal_of(planner, object_text)
-    page, shown, total = object_page(planner, focus, kitchen, limit)
+    kb = open_knowledge_base(db_path)
+    focus = kb.goal(object_text)
+    page, shown, total = object_page(kb.planner, focus, kb.planner.kitchen(), limit)
     click.echo(f"{focus.obj.describe()} (object {focus.object_id}): {shown} of {total} unit(s) around it", err=True)
     write_or_print(output, page.encode("utf-8"), [db_path])
 
@@ -97,7 +93,8 @@ def paper_table(db_path: str, limit: int | None, output_format: str) -> None:
     from foonkb.query import QueryResult, format_result
     from foonkb.report.paper_table import TABLE_COLUMNS, paper_table_rows, paper_tables
 
-    planner, kitchen = open_planner(db_path)
+    planner = open_knowledge_base(db_path).planner
+    kitchen = planner.kitchen()
     goals = planner.goals()[:limit]
     if not goals:
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")

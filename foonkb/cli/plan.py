@@ -12,7 +12,6 @@ from foonkb.cli.common import (
     DB_OPTION,
     Level,
     Probability,
-    goal_of,
     open_kb,
     open_knowledge_base,
     reports_errors,
@@ -242,19 +241,19 @@ def pddl(goal: str | None, db_path: str, output: str | None, all_goals: bool, co
     Comments name every unit and object. GOAL is given as plan takes it. Needs 'foonkb derive'.
     """
     from foonkb.plan import pddl as pddl_problems
-    from foonkb.plan.planner import Planner
 
     if all_goals == (goal is not None):
         raise click.UsageError("give either a GOAL or --all")
     if output == "-":
         raise click.UsageError("pddl writes domain.pddl and problem.pddl to a folder: give -o FOLDER, not standard output")
-    planner = Planner(open_kb(db_path), db_path)
+    kb = open_knowledge_base(db_path)
+    planner = kb.planner
     folder = Path(output or "pddl")
     if all_goals:
         goals = planner.goals()
     else:
         assert goal is not None
-        goals = [goal_of(planner, goal)]
+        goals = [kb.goal(goal)]
     if not goals:
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
     names = goal_file_names(goals)

@@ -27,7 +27,8 @@ def path_argument(what: str, value: object) -> str | Path:
 def one_call_at_a_time(method: F) -> F:
     """A method of the knowledge base: calls from several threads take turns (one DuckDB
     connection runs one query at a time); after :meth:`KnowledgeBase.close`, or on a DuckDB error
-    (a table of foonkb's dropped by hand, say), a :class:`FoonkbError` in one line."""
+    (a table of foonkb's dropped by hand, say), a :class:`FoonkbError` in one line (but for the
+    command's knowledge base, whose command reports it)."""
 
     @functools.wraps(method)
     def wrapper(self: Any, *args: Any, **kwargs: Any) -> Any:
@@ -37,8 +38,8 @@ def one_call_at_a_time(method: F) -> F:
             try:
                 return method(self, *args, **kwargs)
             except duckdb.Error as error:
-                if isinstance(error, duckdb.InterruptException):
-                    raise
+                if isinstance(error, duckdb.InterruptException) or self._command:
+                    raise  # Ctrl-C; the command's knowledge base: the command says it
                 raise FoonkbError(f"{method.__name__}: {self.name}: {one_line(error)}") from None
 
     return wrapper  # type: ignore[return-value]
