@@ -93,14 +93,19 @@ def test_no_command_builds_what_the_api_builds(module):
     assert [name for name in BUILT_BY_THE_API if name in text] == []
 
 
+@pytest.mark.slow  # loads and derives data/
 def test_the_commands_knowledge_base_reads_the_stale_mark_not_the_fingerprint(tmp_path, monkeypatch):
     import foonkb
     from foonkb.runtime import freshness
 
     db = tmp_path / "d.duckdb"
+    stages: list[str] = []
     with foonkb.connect(db) as kb:
         kb.load(REPO / "data")
-        kb.derive()
+        kb.derive(engine="duckdb", progress=stages.append)  # derive's stage lines, as the command's
+        goal = kb.goal("tea")
+        assert (goal.obj.label, goal.object_id) == ("tea", kb.goal(str(goal.object_id)).object_id)
+    assert stages[:2] == ["evaluating reachability.dl (duckdb)", "storing the derived tables"]
     scans = []
     real = freshness.base_fingerprint
     monkeypatch.setattr(freshness, "base_fingerprint", lambda con: scans.append(1) or real(con))
