@@ -84,11 +84,9 @@ class KnowledgeBase:
     another thread's query on one connection (DuckDB refuses that: "connection is busy")."""
 
     def __init__(self, con: duckdb.DuckDBPyConnection, name: str, owns_connection: bool, command: bool = False) -> None:
-        """``command``: the ``foonkb`` command's own knowledge base, on a connection only foonkb
-        writes to while it runs: its planner is made once and reads the stale mark ``foonkb sql
-        --write`` sets, not the fingerprint of the base tables (a full scan); DuckDB's errors are
-        left to the command, which says them in its own one line; the file is an input of every
-        folder written (none may replace it)."""
+        """``command``: the ``foonkb`` command's (only foonkb writes while it runs): its planner, made once, reads
+        the stale mark, not the base tables' fingerprint (a scan); DuckDB's errors are left to the
+        command; no folder written may replace the file."""
         self.con = con
         self._command = command
         self.name = name
@@ -446,6 +444,14 @@ class KnowledgeBase:
             raise FoonkbError(f"max_bridge_steps: give a whole number of steps, 0 or more, not {max_bridge_steps!r}")
         return Consolidator(self.con, motion_cost, max_bridge_steps).consolidate_many([(recipe, candidates)])[0]
 
+    @_one_call_at_a_time
+    def stats(self) -> dict[str, Any]:
+        """What ``foonkb stats`` prints: each measure of ``queries/stats.sql`` (units, objects, ...), in order."""
+        from foonkb.runtime.resources import query_text
+
+        result = self._con().execute(query_text("stats.sql"))
+        return dict(zip([column[0] for column in result.description], result.fetchall()[0]))
+
     # ---- housekeeping ----------------------------------------------------------------------
 
     def close(self) -> None:
@@ -483,14 +489,11 @@ class KnowledgeBase:
         return f"<foonkb knowledge base {self.name}>"
 
     def _repr_markdown_(self) -> str:
-        from foonkb.query import run_script
         from foonkb.render.tables import markdown_table
-        from foonkb.runtime.resources import query_text
 
         try:
-            stats = run_script(self._con(), [("stats.sql", query_text("stats.sql"))], {})
+            stats = self.stats()
         except FoonkbError:
             return f"**foonkb knowledge base** `{self.name}`: nothing loaded yet"
-        rows = [[c.replace("_", " "), v] for c, v in zip(stats.columns, stats.rows[0])]
+        rows = [[c.replace("_", " "), v] for c, v in stats.items()]
         return f"**foonkb knowledge base** `{self.name}`\n\n" + markdown_table(["measure", "value"], rows)
-

@@ -120,3 +120,17 @@ def test_the_commands_knowledge_base_reads_the_stale_mark_not_the_fingerprint(tm
     assert notebook.plan("tea").steps == command.plan("tea").steps
     assert scans  # the notebook's knowledge base checks the fingerprint
     con.close()
+
+
+@pytest.mark.slow  # loads and derives data/
+def test_stats_prints_what_kb_stats_gives(run, plans_db):  # noqa: F811
+    import json
+
+    import foonkb
+
+    with foonkb.connect(plans_db, read_only=True) as kb:
+        stats = kb.stats()
+        markdown = kb._repr_markdown_()
+    done = run("stats", "--db", plans_db, "-f", "json")
+    assert done.exit_code == 0 and json.loads(done.stdout) == [stats]
+    assert list(stats)[:1] == ["units"] and markdown.splitlines()[4].split("|")[1].strip() == "units"

@@ -11,6 +11,7 @@ from foonkb.cli.common import (
     DB_OPTION,
     MEMORY_LIMIT_OPTION,
     open_kb,
+    open_knowledge_base,
     reports_errors,
 )
 from foonkb.render.outputs import OutputFolder
@@ -141,12 +142,9 @@ def facts(db_path: str, out_dir: str) -> None:
 def stats(db_path: str, output_format: str) -> None:
     """Counts of units, objects, motions, recipes and kitchen coverage."""
     from foonkb.query import QueryResult, format_result
-    from foonkb.runtime.resources import query_text
 
-    con = open_kb(db_path)
-    result = con.execute(query_text("stats.sql"))
-    names = [column[0] for column in result.description]
-    row = result.fetchall()[0]
+    stats = open_knowledge_base(db_path).stats()
+    names, row = list(stats), tuple(stats.values())
     if output_format != "table":
         click.echo(format_result(QueryResult(names, [row]), output_format), nl=False)
         return
