@@ -21,13 +21,12 @@ over the same functions.
 from __future__ import annotations
 
 import contextlib
-import functools
 import os
 import threading
 import weakref
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import TYPE_CHECKING, Any
 
 import duckdb
 
@@ -40,8 +39,11 @@ from foonkb.plan.strategies import (
     DEFAULT_TIME_LIMIT,
 )
 from foonkb.render.answer import Answer, answer_many
+from foonkb.runtime.calls import one_call_at_a_time as _one_call_at_a_time
+from foonkb.runtime.calls import path_argument as _path_argument
 from foonkb.runtime.database import create_database, one_line, remove_empty_database
 from foonkb.runtime.errors import FoonkbError
+from foonkb.validation import replay_tree  # validate's steps, for the CLI too
 
 if TYPE_CHECKING:  # Self is typing's from Python 3.11; only the annotations name it
     from typing_extensions import Self
@@ -72,37 +74,6 @@ def connect(database: str | Path | duckdb.DuckDBPyConnection = ":memory:", read_
     return KnowledgeBase(con, name, owns_connection=True)
 
 
-F = TypeVar("F", bound=Callable[..., Any])
-
-
-def _path_argument(what: str, value: object) -> str | Path:
-    """``value`` when it is a path (a non-empty str or a PathLike giving one), else a FoonkbError
-    naming ``what`` (a TypeError from deep inside before: ``kb.load(None)``, ``kb.validate(5)``)."""
-    if isinstance(value, (str, os.PathLike)) and isinstance(os.fspath(value), str) and os.fspath(value):
-        return value  # type: ignore[return-value]
-    raise FoonkbError(f"{what}: give a file or folder path (a str or Path), not {value!r}")
-
-
-def _one_call_at_a_time(method: F) -> F:
-    """A method of the knowledge base: calls from several threads take turns (one DuckDB
-    connection runs one query at a time); after :meth:`KnowledgeBase.close`, or on a DuckDB error
-    (a table of foonkb's dropped by hand, say), a :class:`FoonkbError` in one line."""
-
-    @functools.wraps(method)
-    def wrapper(self: KnowledgeBase, *args: Any, **kwargs: Any) -> Any:
-        with self._lock:
-            if self._closed:
-                raise FoonkbError(f"{self.name}: this knowledge base is closed (connect again)")
-            try:
-                return method(self, *args, **kwargs)
-            except duckdb.Error as error:
-                if isinstance(error, duckdb.InterruptException):
-                    raise
-                raise FoonkbError(f"{method.__name__}: {self.name}: {one_line(error)}") from None
-
-    return wrapper  # type: ignore[return-value]
-
-
 class KnowledgeBase:
     """A FOON knowledge base on one DuckDB connection. Make one with :func:`connect`.
 
@@ -112,8 +83,12 @@ class KnowledgeBase:
     ``kb.goals``, ``kb.datalog``), which run when they are fetched, after the call, never meet
     another thread's query on one connection (DuckDB refuses that: "connection is busy")."""
 
-    def __init__(self, con: duckdb.DuckDBPyConnection, name: str, owns_connection: bool) -> None:
+    def __init__(self, con: duckdb.DuckDBPyConnection, name: str, owns_connection: bool, command: bool = False) -> None:
+        """``command``: the ``foonkb`` command's (only foonkb writes while it runs): its planner, made once, reads
+        the stale mark, not the base tables' fingerprint (a scan); DuckDB's errors are left to the
+        command; no folder written may replace the file."""
         self.con = con
+        self._command = command
         self.name = name
         self._owns_connection = owns_connection
         self._lock = threading.RLock()
@@ -169,7 +144,7 @@ class KnowledgeBase:
         for option, value in zip(options, named):
             if value is not None:
                 _path_argument(f"load: {option}", value)
-        given = Sidecars(*(Path(p) if p is not None else None for p in named))
+        given = Sidecars.named(**dict(zip(options, named)))
         return load_into(self._con(), paths, given, skip_bad_blocks, progress, append, self.name, memory_limit)
 
     @_one_call_at_a_time
@@ -180,13 +155,14 @@ class KnowledgeBase:
         memory_limit: str | None = None,
         rules: str | Path | Sequence[str | Path] = (),
         time_limit: float | None = None,
+        progress: Callable[[str], None] | None = None,
     ):
         """Run ``rules/reachability.dl`` and store the derived tables (``foonkb derive``);
         ``memory_limit`` ('12GB') caps DuckDB's memory while it runs; ``rules``: your own ``.dl``
         files or folders, run after it and stored with its tables (``derive --rules``);
         ``time_limit``: seconds after which the evaluation stops with a :class:`FoonkbError`
         saying so (``derive --time-limit``: your rules may never end), the derivation before it
-        left as it was.
+        left as it was. ``progress``: called with the name of each stage as it begins.
 
         In a file the knowledge base opened itself, the stored tables are then checkpointed into it
         in a thread of its own, while the planning that usually follows runs (:meth:`close` waits
@@ -201,7 +177,8 @@ class KnowledgeBase:
                 _path_argument("derive: rules", rules)
         else:
             raise FoonkbError(f"derive: rules: give a .dl file or folder, or a list of them, not {rules!r}")
-        derived = derive_into(self._con(), engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=rules)
+        derived = derive_into(self._con(), engine=engine, jobs=jobs, time_limit=time_limit, memory_limit=memory_limit, rules=rules,
+                              progress=progress)
         self._checkpoint_in_background()
         return derived
 
@@ -258,6 +235,10 @@ class KnowledgeBase:
         from foonkb.runtime.resources import query_text
 
         con = self._con()
+        if self._command:
+            if self._warm is None:
+                self._warm = ((), Planner(con, self.name))
+            return self._warm[1]
         home = con is self.con  # another thread's planner is its own, on its own cursor
         warm = self._warm if home else getattr(self._local, "warm", None)
         if "derivation" not in table_names(con):
@@ -287,6 +268,15 @@ class KnowledgeBase:
         from foonkb.runtime.resources import query_text
 
         return self._con().sql(query_text("api/goals.sql"))
+
+    @_one_call_at_a_time
+    def goal(self, goal: str | Goal, level: int = 3) -> Goal:
+        """The goal ``goal`` names as :meth:`plan` reads it (an object id, a label of the goals file
+        or of a unique object, or a JSON object), matched at ``level`` (3, 2, 1): a :class:`Goal`
+        (``.object_id``, ``.obj``) to plan, or a one-line :class:`FoonkbError` saying why not."""
+        from foonkb.plan.goals import parse_goal
+
+        return parse_goal(self.planner, goal, level)
 
     @_one_call_at_a_time
     def plan(
@@ -359,7 +349,15 @@ class KnowledgeBase:
         from foonkb.adapt.options import AdaptOptions
 
         options = AdaptOptions(strategy, threshold, time_limit, max_added_steps, cook_brings, level, design)
-        return adapt_recipes(options.adapter(self._con(), self.planner), recipes)
+        return adapt_recipes(self.adapter(options), recipes)
+
+    def adapter(self, options: Any = None):  # type: ignore[no-untyped-def]
+        """The adapter :meth:`adapt` and :meth:`write_adapted` run, for an
+        :class:`foonkb.adapt.options.AdaptOptions` (default: the defaults), over this knowledge
+        base's planner: ``.adapt(recipe)`` gives one :class:`foonkb.adapt.model.Adaptation`."""
+        from foonkb.adapt.options import AdaptOptions
+
+        return (options or AdaptOptions()).adapter(self._con(), self.planner)
 
     @_one_call_at_a_time
     def write_adapted(self, *recipes: str | Path, folder: str | Path = "adapted", format: str = "foon", **options: Any):  # type: ignore[no-untyped-def]
@@ -375,7 +373,7 @@ class KnowledgeBase:
         files = recipe_paths([_path_argument("write_adapted", r) for r in recipes])
         if format == "json":
             refuse_json_among_recipes(Path(folder), recipes, True)
-        adapter = AdaptOptions.of("write_adapted", options).adapter(self._con(), self.planner)
+        adapter = self.adapter(AdaptOptions.of("write_adapted", options))
         problems: list[Any] = []
         adaptations = adapt_recipes(adapter, files, problems=problems)
         return write_adapted_folder(adaptations, folder, format, [*self._files(), *files], problems)
@@ -397,8 +395,9 @@ class KnowledgeBase:
                                  inputs=self._files(), on_answer=on_answer)
 
     def _files(self) -> list[str]:
-        """The database file, which no folder written may replace (none in memory or passed in)."""
-        return [self.name] if self._owns_connection and self.name != ":memory:" else []
+        """The database file, which no folder written may replace (none in memory or passed in,
+        but for the command's own)."""
+        return [self.name] if (self._owns_connection or self._command) and self.name != ":memory:" else []
 
     @_one_call_at_a_time
     def sql(self, query: str, **params: Any) -> duckdb.DuckDBPyRelation:
@@ -409,18 +408,15 @@ class KnowledgeBase:
             raise FoonkbError(f"sql: {one_line(error)}") from None
 
     @_one_call_at_a_time
-    def validate(self, tree: str | Path, goal: str | None = None):  # type: ignore[no-untyped-def]
-        """Replay a task tree file from this knowledge base's kitchen (``foonkb validate``)."""
-        from foonkb.plan import replay as check
-
-        steps, goal_obj = check.read_tree(Path(_path_argument("validate", tree)))
-        if goal is not None and not isinstance(goal, str):
-            raise FoonkbError(f"validate: goal: give the goal's label or a JSON object as text, not {goal!r}")
-        if goal is not None:
-            goal_obj = check.goal_from_text(goal, self._con())
-        kitchen = check.kitchen_from_database(self._con())
-        check.check_replayable(steps, goal_obj, kitchen, tree)
-        return check.replay(steps, kitchen, goal_obj)
+    def validate(self, tree: str | Path, goal: str | None = None, bring: str | Path | None = None):  # type: ignore[no-untyped-def]
+        """Replay a task tree file from this knowledge base's kitchen (``foonkb validate``): a
+        :class:`foonkb.plan.replay.Replay` (``.ok``, ``.failure``). ``goal``: the goal to check for
+        at the end (a goal label or a JSON object as text; default: the one the file names);
+        ``bring``: objects the cook brings, added to the kitchen (``--bring``: ``foonkb adapt -f
+        json`` output or a JSON list of objects)."""
+        if bring is not None:
+            _path_argument("validate: bring", bring)
+        return replay_tree(_path_argument("validate", tree), con=self._con(), goal=goal, bring=bring)
 
     @_one_call_at_a_time
     def check(self, tree: str | Path, recipe: str | Path | None = None):  # type: ignore[no-untyped-def]
@@ -447,6 +443,14 @@ class KnowledgeBase:
         if isinstance(max_bridge_steps, bool) or not isinstance(max_bridge_steps, int) or max_bridge_steps < 0:
             raise FoonkbError(f"max_bridge_steps: give a whole number of steps, 0 or more, not {max_bridge_steps!r}")
         return Consolidator(self.con, motion_cost, max_bridge_steps).consolidate_many([(recipe, candidates)])[0]
+
+    @_one_call_at_a_time
+    def stats(self) -> dict[str, Any]:
+        """What ``foonkb stats`` prints: each measure of ``queries/stats.sql`` (units, objects, ...), in order."""
+        from foonkb.runtime.resources import query_text
+
+        result = self._con().execute(query_text("stats.sql"))
+        return dict(zip([column[0] for column in result.description], result.fetchall()[0]))
 
     # ---- housekeeping ----------------------------------------------------------------------
 
@@ -485,14 +489,11 @@ class KnowledgeBase:
         return f"<foonkb knowledge base {self.name}>"
 
     def _repr_markdown_(self) -> str:
-        from foonkb.query import run_script
         from foonkb.render.tables import markdown_table
-        from foonkb.runtime.resources import query_text
 
         try:
-            stats = run_script(self._con(), [("stats.sql", query_text("stats.sql"))], {})
+            stats = self.stats()
         except FoonkbError:
             return f"**foonkb knowledge base** `{self.name}`: nothing loaded yet"
-        rows = [[c.replace("_", " "), v] for c, v in zip(stats.columns, stats.rows[0])]
+        rows = [[c.replace("_", " "), v] for c, v in stats.items()]
         return f"**foonkb knowledge base** `{self.name}`\n\n" + markdown_table(["measure", "value"], rows)
-

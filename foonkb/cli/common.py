@@ -1,5 +1,6 @@
 """What every command shares: one-line errors and the exit status of a stop, the
-knowledge base opened for one command, the options many take, a goal as commands take it."""
+knowledge base opened for one command (a :class:`foonkb.api.KnowledgeBase`), the options many
+take and their click types."""
 
 from __future__ import annotations
 
@@ -100,6 +101,15 @@ def open_kb(db_path: str, read_only: bool = True):  # type: ignore[no-untyped-de
     return con
 
 
+def open_knowledge_base(db_path: str, read_only: bool = True):  # type: ignore[no-untyped-def]
+    """The command's knowledge base (:class:`foonkb.api.KnowledgeBase`) on :func:`open_kb`'s
+    connection: its planner reads the stale mark, not the fingerprint (only foonkb writes to it
+    during the command), as the commands did before they went through the API."""
+    from foonkb.api import KnowledgeBase
+
+    return KnowledgeBase(open_kb(db_path, read_only), db_path, owns_connection=False, command=True)
+
+
 def _close(con) -> None:  # type: ignore[no-untyped-def]
     """Close the command's connection with Ctrl-C held (it checkpoints the file): a Ctrl-C that came
     meanwhile is reported by what is on disk, not as click's 'Aborted!'."""
@@ -121,20 +131,6 @@ MEMORY_LIMIT_OPTION = click.option(
     help="Cap DuckDB's memory for this command (e.g. 3GB); past it DuckDB spills to DB.tmp beside the "
     "database instead of growing. Default: DuckDB's own limit, 80% of RAM.",
 )
-
-
-def open_planner(db_path: str):  # type: ignore[no-untyped-def]
-    from foonkb.plan.planner import Planner
-
-    planner = Planner(open_kb(db_path), db_path)
-    return planner, planner.kitchen()
-
-
-def goal_of(planner, text: str, level: int = 3):  # type: ignore[no-untyped-def]
-    """GOAL as plan, pddl, view and export take it: an object id (digits), else a label or JSON object."""
-    from foonkb.plan.goals import parse_goal
-
-    return parse_goal(planner, text, level)
 
 
 def write_or_print(output: str | None, data: bytes, inputs: list) -> None:  # type: ignore[type-arg]
@@ -192,6 +188,27 @@ class Similarity(click.ParamType):
         if not 0 < similarity <= 1:
             raise FoonkbError(f"--threshold: give a similarity above 0 and at most 1, not {value}")
         return similarity
+
+
+class Probability(click.ParamType):
+    """A probability exactly as written, a decimal or a fraction such as 9/10 (plan's ``--success``,
+    above 0; ``--human-rate``, from 0): a :class:`fractions.Fraction`, or the one-line error of
+    :func:`foonkb.plan.human_helper.probability` (exit status 1; the group prints it)."""
+
+    name = "probability"
+
+    def __init__(self, what: str, zero: bool) -> None:
+        self.what = what
+        self.zero = zero
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
+        from fractions import Fraction
+
+        from foonkb.plan.human_helper import probability
+
+        if isinstance(value, Fraction):
+            return value
+        return probability(value, self.what, self.zero)
 
 
 class Level(click.Choice):

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import sys
 import time
-from pathlib import Path
 
 import click
 
@@ -12,6 +11,7 @@ from foonkb.cli.common import (
     DB_OPTION,
     MEMORY_LIMIT_OPTION,
     open_kb,
+    open_knowledge_base,
     reports_errors,
 )
 from foonkb.render.outputs import OutputFolder
@@ -82,8 +82,10 @@ def load(
     from foonkb.loader import load as load_files
 
     started = time.perf_counter()
-    named = (kitchen, goals, utensils, motions, dishes, default_ingredients, ingredient_mapping)
-    given = Sidecars(*(Path(p) if p else None for p in named))
+    given = Sidecars.named(
+        kitchen=kitchen, goals=goals, utensils=utensils, motions=motions, dishes=dishes,
+        default_ingredients=default_ingredients, ingredient_mapping=ingredient_mapping,
+    )
     # Progress bars on a terminal only: in a log or a pipe they are noise.
     progress = sys.stderr.isatty()
     result = load_files(
@@ -140,12 +142,9 @@ def facts(db_path: str, out_dir: str) -> None:
 def stats(db_path: str, output_format: str) -> None:
     """Counts of units, objects, motions, recipes and kitchen coverage."""
     from foonkb.query import QueryResult, format_result
-    from foonkb.runtime.resources import query_text
 
-    con = open_kb(db_path)
-    result = con.execute(query_text("stats.sql"))
-    names = [column[0] for column in result.description]
-    row = result.fetchall()[0]
+    stats = open_knowledge_base(db_path).stats()
+    names, row = list(stats), tuple(stats.values())
     if output_format != "table":
         click.echo(format_result(QueryResult(names, [row]), output_format), nl=False)
         return

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from fractions import Fraction
 from pathlib import Path
 
 import click
@@ -10,9 +11,9 @@ import click
 from foonkb.cli.common import (
     DB_OPTION,
     Level,
-    goal_of,
+    Probability,
     open_kb,
-    open_planner,
+    open_knowledge_base,
     reports_errors,
     time_limit_option,
     write_or_print,
@@ -32,7 +33,6 @@ from foonkb.render.plan_folder import (
     answer_bytes,
     should_replay_but_does_not,
     strategy_helpers,
-    write_plan_folder,
 )
 from foonkb.runtime.errors import FoonkbError
 
@@ -56,12 +56,12 @@ from foonkb.runtime.errors import FoonkbError
 )
 @click.option("--costs", is_flag=True, help="With -s pddl: plan with action costs (the same as -s pddl-costs).")
 @click.option(
-    "--success", "success_text", metavar="P",
+    "--success", "success", metavar="P", type=Probability("the success threshold (--success)", zero=False),
     help="with-human: the probability the whole plan must succeed with, 0 < P <= 1 (default 0.5); "
     "a plan whose success is exactly P meets it.",
 )
 @click.option(
-    "--human-rate", "human_rate_text", metavar="H",
+    "--human-rate", "human_rate", metavar="H", type=Probability("the human's rate (--human-rate)", zero=True),
     help="with-human, most-reliable --human-steps: the human's success rate at every motion, 0..1 (default 1).",
 )
 @click.option(
@@ -110,8 +110,8 @@ def plan(
     all_goals: bool,
     level: int,
     time_limit: float,
-    success_text: str | None,
-    human_rate_text: str | None,
+    success: Fraction | None,
+    human_rate: Fraction | None,
     human_motions: str | None,
     human_steps: int | None,
 ) -> None:
@@ -138,7 +138,6 @@ def plan(
         CANNOT_BE_MADE,
         NO_PLAN,
         NOT_FOUND_IN_TIME,
-        answer_many,
     )
 
     if all_goals == (goal is not None):
@@ -154,20 +153,22 @@ def plan(
             raise click.UsageError("--costs is for -s pddl")
         strategies = tuple(PDDL_COSTS if s == PDDL else s for s in strategies)
     chosen = strategies or (("idfs",) if not all_goals else TREE_STRATEGIES)
-    helpers = _helpers(chosen, success_text, human_rate_text, human_motions, human_steps)
+    helpers = _helpers(chosen, success, human_rate, human_motions, human_steps)
     if not all_goals and output not in (None, "-") and Path(output).is_dir():  # before any planning
         raise click.UsageError(f"-o {output} is a folder: give a file name for one goal's tree (folders are for --all)")
     if not all_goals and output not in (None, "-"):
         from foonkb.render.outputs import refuse_missing_parent
 
         refuse_missing_parent(Path(output), Path(output), "-o")  # before any planning too
-    planner, kitchen = open_planner(db_path)
+    options = {name: value for name, value in (("success", success), ("human_rate", human_rate),
+               ("human_motions", human_motions), ("human_steps", human_steps)) if value is not None}
+    kb = open_knowledge_base(db_path)
     if not all_goals:
         assert goal is not None
-        found = goal_of(planner, goal, level)
+        found = kb.goal(goal, level)
         if level != 3:
             click.echo(f"goal at level {level} ({LEVELS[level]}): {found.obj.describe()} (object {found.object_id})", err=True)
-        (answer,) = answer_many(planner, [found], chosen[0], kitchen, time_limit=time_limit, helper=helpers.get(chosen[0]))
+        answer = kb.plan(found, chosen[0], time_limit, **(options if chosen[0] in helpers else {}))
         click.echo(answer.summary(), err=True)
         if answer.status in (NOT_FOUND_IN_TIME, NO_PLAN):
             sys.exit(1)
@@ -191,9 +192,7 @@ def plan(
                 for line in answer.additions_lines():
                     click.echo(f"    {line}", err=True)
 
-    written = write_plan_folder(
-        planner, db_path, folder, chosen, output_format, time_limit, helpers, inputs=[db_path], on_answer=said
-    )
+    written = kb.write_plans(folder, chosen, output_format, time_limit, on_answer=said, **options)
     failures, short = written.failures, written.short
     click.echo(f"wrote {written.written} file(s) to {folder}/", err=True)
     if failures:
@@ -206,21 +205,21 @@ def plan(
 
 def _helpers(
     strategies: tuple[str, ...],
-    success_text: str | None,
-    human_rate_text: str | None,
+    success: Fraction | None,
+    human_rate: Fraction | None,
     human_motions: str | None,
     human_steps: int | None,
 ) -> dict:  # type: ignore[type-arg]
     """The human helper of each strategy that plans with one (with-human; most-reliable with
     --human-steps), from the options; an option no chosen strategy uses is an error."""
-    if success_text is not None and WITH_HUMAN not in strategies:
+    if success is not None and WITH_HUMAN not in strategies:
         raise click.UsageError(f"--success is for -s {WITH_HUMAN}")
     if human_steps is not None and "most-reliable" not in strategies:
         raise click.UsageError("--human-steps is for -s most-reliable")
     uses = WITH_HUMAN in strategies or human_steps is not None
-    if (human_rate_text is not None or human_motions is not None) and not uses:
+    if (human_rate is not None or human_motions is not None) and not uses:
         raise click.UsageError(f"--human-rate and --human-motions are for -s {WITH_HUMAN} or -s most-reliable --human-steps N")
-    return strategy_helpers(strategies, success_text, human_rate_text, human_motions, human_steps)
+    return strategy_helpers(strategies, success, human_rate, human_motions, human_steps)
 
 
 @click.command()
@@ -242,19 +241,19 @@ def pddl(goal: str | None, db_path: str, output: str | None, all_goals: bool, co
     Comments name every unit and object. GOAL is given as plan takes it. Needs 'foonkb derive'.
     """
     from foonkb.plan import pddl as pddl_problems
-    from foonkb.plan.planner import Planner
 
     if all_goals == (goal is not None):
         raise click.UsageError("give either a GOAL or --all")
     if output == "-":
         raise click.UsageError("pddl writes domain.pddl and problem.pddl to a folder: give -o FOLDER, not standard output")
-    planner = Planner(open_kb(db_path), db_path)
+    kb = open_knowledge_base(db_path)
+    planner = kb.planner
     folder = Path(output or "pddl")
     if all_goals:
         goals = planner.goals()
     else:
         assert goal is not None
-        goals = [goal_of(planner, goal)]
+        goals = [kb.goal(goal)]
     if not goals:
         raise FoonkbError(f"{db_path}: the knowledge base has no goals (load a goals file with --goals)")
     names = goal_file_names(goals)
@@ -307,23 +306,14 @@ def validate(
 
     if (db_path is None) == (kitchen is None):
         raise click.UsageError("give either --db or --kitchen")
-    steps, goal_obj = _read_tree_from_stdin() if tree == "-" else check.read_tree(Path(tree))
-    if db_path is not None:
-        con = open_kb(db_path)
-        start = check.kitchen_from_database(con)
-        if goal is not None:
-            goal_obj = check.goal_from_text(goal, con)
-    else:
-        assert kitchen is not None
-        start = check.kitchen_from_file(Path(kitchen), Path(utensils) if utensils else None)
-        if goal is not None:
-            goal_obj = check.goal_from_text(goal, None)
-    if bring is not None:
-        from foonkb.adapt.analogy import brought_kitchen
+    from foonkb.api import replay_tree
 
-        start = brought_kitchen(start, check.brought_objects(Path(bring)))
-    check.check_replayable(steps, goal_obj, start, tree)
-    result = check.replay(steps, start, goal_obj)
+    read = _read_tree_from_stdin() if tree == "-" else None
+    if db_path is not None:
+        result = open_knowledge_base(db_path).validate(tree, goal, bring) if read is None else \
+            replay_tree(tree, open_kb(db_path), goal=goal, bring=bring, read=read)
+    else:
+        result = replay_tree(tree, kitchen=kitchen, utensils=utensils, goal=goal, bring=bring, read=read)
     if output_format == "json":
         import json
 
