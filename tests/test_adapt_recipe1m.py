@@ -45,8 +45,10 @@ def test_the_summary_docs_adapt_states(adapted):
     assert (everything.covering, everything.replaying_and_covering, everything.as_listed) == (857, 857, 1)
     assert sum(1 for a in results if a.unreached) == 13
     assert everything.median_steps == 16
+    # (drinks 12, omelette 15, salad 16 before a vaguer kind and a sibling of many kinds stopped
+    # standing in, issue 44: the cook brings the listed food, which needs no steps to be made)
     assert {t: rows[t].median_steps for t in TYPES} == {
-        "bread": 13, "cake": 18, "drinks": 12, "noodle": 18, "omelette": 15, "rice": 17, "salad": 16, "soup": 22,
+        "bread": 13, "cake": 18, "drinks": 11, "noodle": 18, "omelette": 14.5, "rice": 17, "salad": 15, "soup": 22,
     }
     assert [(t, rows[t].recipes, rows[t].covering) for t in TYPES] == [
         ("bread", 120, 113), ("cake", 120, 113), ("drinks", 120, 108), ("noodle", 120, 95),
@@ -58,15 +60,18 @@ def test_the_summary_docs_adapt_states(adapted):
 
 
 def test_what_the_cook_brings_is_listed_and_nothing_else(adapted):
-    """396 trees assume the cook brings something (533 ingredients); each object brought is a
-    listed ingredient, under its own label, taken in by a step; 497 trees cover with the cook
+    """536 trees assume the cook brings something (811 ingredients); each object brought is a
+    listed ingredient, under its own label, taken in by a step; 379 trees cover with the cook
     bringing nothing. (365, 479 and 529 before a cook's rejected substitutes were refused, issue 44
     item 3: an almond the kitchen lacks is brought, not had as its peanut; 395, 530 and 498 before
     chocolate chip stopped standing for a salad's chip and relish for a cake's flavoring.)"""
     _, results = adapted
-    assert sum(1 for a in results if a.brought) == 396
-    assert sum(1 for a in results for m in a.mappings if m.match == "brought") == 533
-    assert sum(1 for a in results if a.replays and a.covers and not a.brought) == 497
+    # 396, 533 and 497 before a vaguer kind (honey -> sweetener, cheddar cheese -> cheese), a
+    # sibling of many kinds (spinach -> salad green) and a sibling for the dish's named food were
+    # refused (issue 44): the cook brings the listed food.
+    assert sum(1 for a in results if a.brought) == 536
+    assert sum(1 for a in results for m in a.mappings if m.match == "brought") == 811
+    assert sum(1 for a in results if a.replays and a.covers and not a.brought) == 379
     for adaptation in results:
         listed = {i.object for i in adaptation.recipe.ingredients}
         brought = [m for m in adaptation.mappings if m.match == "brought"]
@@ -75,13 +80,16 @@ def test_what_the_cook_brings_is_listed_and_nothing_else(adapted):
         in_steps = {o.key for s in adaptation.steps for o in s.inputs}
         assert all(o.key in in_steps for o in adaptation.brought), adaptation.recipe.path
     cloned = [a for a in results if any(s.changes and s.changes[0].startswith("cloned from unit") for s in a.steps)]
-    assert len(cloned) == 29
+    # 29 before a vaguer kind and a sibling of many kinds stopped standing in (issue 44): more foods
+    # are brought, prepared by a clone of their nearest kind's units (rules/analogy.dl).
+    assert len(cloned) == 41
 
 
 def test_the_levels_of_detail_the_trees_cover_at(adapted):
     """Recipe1M's states are noisy: nearly every covering tree covers at level 1 only."""
     _, results = adapted
-    assert Counter(a.detail for a in results) == {3: 6, 2: 1, 1: 850, 0: 103}
+    # {3: 6, 2: 1, 1: 850} before a vaguer kind stopped standing in (issue 44): brought as listed.
+    assert Counter(a.detail for a in results) == {3: 8, 1: 849, 0: 103}
 
 
 def test_the_quality_docs_adapt_states(adapted):
@@ -186,5 +194,7 @@ def test_the_transfers_docs_adapt_names(adapted):
     # had otherwise, brought or added, 51 more brought, are put into the vessel where the FOON moves
     # them), 3,568 before an object and its state were read as one label in either order, 3,567
     # before chocolate chip stopped standing for a salad's chip and relish for a cake's flavoring.
-    assert len(transfers) == 3566
+    # 3,566 before a vaguer kind and a sibling of many kinds stopped standing in (issue 44): the
+    # cook brings the listed food, moved as its analogy is, or already where it goes.
+    assert len(transfers) == 3410
     assert not any(s.changes[0].startswith("puts egg (whole) into [bowl]") for s in transfers)
