@@ -55,7 +55,7 @@ def test_derive_tells_each_stage_and_the_whole_time(run, sample_db, tmp_path):
         con.close()
     assert stages == [
         "evaluating reachability.dl (duckdb)", "storing the derived tables",
-        "the planner's choices for every strategy", f"your rules: {rules}",
+        "the planner's choices for every strategy", "the cook's classes (rules/cook_term.facts)", f"your rules: {rules}",
     ]
     result = run("derive", "--db", db, "--engine", "duckdb")
     first = result.output.splitlines()[1]  # (no stage lines: the test's stderr is not a terminal)
