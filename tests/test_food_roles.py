@@ -100,7 +100,8 @@ def test_motion_classes_and_food_roles_by_the_rules(engine, tmp_path: Path):
 
     assert rows("motion_class") == {("julienne", "cutting"), ("stir", "mixing")}
     roles = {r for r in rows("food_role") if r[0] in ("carrot", "sweet potato", "rice vinegar")}
-    assert roles == {("sweet potato", "must cook"), ("rice vinegar", "liquid")}  # by the last word; a carrot has none
+    # sweet potato and rice vinegar by the last word; a carrot by its label, a hard vegetable (issue 44)
+    assert roles == {("sweet potato", "must cook"), ("rice vinegar", "liquid"), ("carrot", "hard vegetable")}
     # The salad has no heat: the raw sweet potato is served raw.
     assert rows("raw_entry") == {("0", "1", "sweet potato")}
 
