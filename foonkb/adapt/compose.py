@@ -112,7 +112,7 @@ def cut_before_cooking(label: str) -> bool:
 
 def must_cook(obj: FoonObject) -> bool:
     """Food not eaten raw (cook.dl's must_cook), in no cooked state."""
-    return bool(food_roles(obj.label) & {"must cook", "raising agent"}) and not cook_states("cooked") & set(obj.states)
+    return bool(food_roles(obj.label) & {"must cook", "raising agent", "staple"}) and not cook_states("cooked") & set(obj.states)
 
 
 def is_fat(obj: FoonObject) -> bool:
@@ -711,7 +711,9 @@ class Composer:
         stage: list[FoonObject] = []
         first_heat = None
         pantry_fat = None
-        if heat is not None and heat[2] in stove and "heating" in motion_classes(heat[0]):
+        # Never a batter baked (`dish type ... baked`: a cake, a bread): its melted butter goes into
+        # the batter, not heated in the cake pan on the stove.
+        if heat is not None and heat[2] in stove and "heating" in motion_classes(heat[0]) and kind not in _terms("dish type", "baked"):
             fats = [o for o in before if is_fat(o)]
             aromatics = [o for o in before if o not in fats and "aromatic" in food_roles(o.label) and not must_cook(o)]
             browned = [o for o in before if "browned" in food_roles(o.label) and must_cook(o)] if mix_vessel == heat[2] else []

@@ -1,0 +1,111 @@
+"""Issue 44, the cook's round 1, defect 1: a composed tree (``adapt --design skeleton``,
+foonkb/adapt/compose.py) cooks the dish by its own method and in its own vessel, not by the FOON's
+most frequent heating unit for some vessel. On a hand-made knowledge base:
+
+- a cake's melted butter goes into the batter, never heated first in the cake pan on the stove
+  (staging is for a dish cooked on the stove, never a batter baked: ``dish type ... baked``);
+- penne, a staple (``food penne staple``), is cooked in water in its own pot before it joins the
+  sauce, never poured raw into the sauce;
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from foonkb.loader.recipes import Ingredient, Recipe
+
+import foonkb
+from foonkb.adapt.adapt import Adapter
+from foonkb.plan.planner import Planner
+from foonkb.plan.replay import kitchen_from_database
+
+
+def _unit(inputs: list[str], motion: str, outputs: list[str]) -> str:
+    return "\n".join([*inputs, f"M\t{motion}", *outputs, "//"])
+
+
+FOON = "//\n" + "\n".join([
+    # The reference cake: flour and egg mixed in a bowl, poured into the pan, baked there.
+    _unit(["O\tbowl\nS\tempty", "O\tflour\nS\tpowder", "O\twhisk"], "mix",
+          ["O\tcake batter\nS\tmixed\nS\tcontains\t{flour}\nS\tin\t[bowl]"]),
+    _unit(["O\tcake batter\nS\tmixed\nS\tcontains\t{flour}\nS\tin\t[bowl]", "O\tpan\nS\tempty"], "pour",
+          ["O\tcake batter\nS\tmixed\nS\tcontains\t{flour}\nS\tin\t[pan]"]),
+    _unit(["O\tcake batter\nS\tmixed\nS\tcontains\t{flour}\nS\tin\t[pan]", "O\toven\nS\ton"], "bake",
+          ["O\tchocolate cake\nS\tbaked\nS\tcontains\t{flour}\nS\tin\t[pan]"]),
+    # The FOON heats oil in a pan on the stove: the pan's heating unit.
+    _unit(["O\toil\nS\tliquid\nS\tin\t[pan]", "O\tstove\nS\ton"], "heat", ["O\toil\nS\thot\nS\tin\t[pan]"]),
+    # The reference noodle dish: tomato sauce stirred in the pot and cooked there.
+    _unit(["O\tpot\nS\tempty", "O\ttomato sauce\nS\tliquid", "O\tspoon"], "stir",
+          ["O\tsauce\nS\tmixed\nS\tcontains\t{tomato sauce}\nS\tin\t[pot]"]),
+    _unit(["O\tsauce\nS\tmixed\nS\tcontains\t{tomato sauce}\nS\tin\t[pot]", "O\tstove\nS\ton"], "cook",
+          ["O\tpasta sauce\nS\tcooked\nS\tcontains\t{tomato sauce}\nS\tin\t[pot]"]),
+    # The FOON boils noodles in a pot of water: a staple's unit.
+    _unit(["O\tnoodle\nS\tuncooked\nS\tin\t[pot]", "O\twater\nS\tliquid\nS\tin\t[pot]", "O\tstove\nS\ton"], "boil",
+          ["O\tnoodle\nS\tboiled\nS\tin\t[pot]"]),
+    _unit(["O\tegg\nS\tuncracked", "O\tbowl\nS\tempty"], "crack",
+          ["O\tbowl\nS\tcontains\t{egg white and yolk}", "O\tegg\nS\tcracked\nS\tin\t[bowl]"]),
+]) + "\n"
+
+
+def _obj(label: str, states: list[str], container: str | None = None) -> dict:
+    return {"label": label, "states": states, "ingredients": [], "container": container}
+
+
+KITCHEN = [
+    _obj("pot", ["empty"]), _obj("bowl", ["empty"]), _obj("pan", ["empty"]), _obj("stove", ["on"]),
+    _obj("oven", ["on"]), _obj("spoon", []), _obj("whisk", []), _obj("water", ["liquid"], "pot"),
+    _obj("flour", ["powder"]), _obj("egg", ["uncracked"]), _obj("milk", ["liquid"]),
+    _obj("butter", ["melted"]), _obj("oil", ["liquid"]), _obj("tomato sauce", ["liquid"]),
+    _obj("penne", ["uncooked"], "box"),
+]
+CAKE = {"label": "chocolate cake", "states": ["baked"], "ingredients": ["flour"], "container": "pan"}
+SAUCE = {"label": "pasta sauce", "states": ["cooked"], "ingredients": ["tomato sauce"], "container": "pot"}
+CHOCOLATE_CAKE = Recipe("c", "cake", (
+    Ingredient("flour", None, 1), Ingredient("egg", None, 2), Ingredient("butter", "melted", 3), Ingredient("milk", None, 4),
+), "c.json", None, "Chocolate cake")
+PASTA = Recipe("p", "noodle", (Ingredient("penne", "uncooked", 1), Ingredient("tomato sauce", None, 2)), "p.json", None,
+               "Penne in tomato sauce")
+
+
+@pytest.fixture(scope="module")
+def adapter(tmp_path_factory):
+    folder: Path = tmp_path_factory.mktemp("dish_method")
+    (folder / "recipe.txt").write_text(FOON)
+    (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
+    (folder / "utensils.txt").write_text("pot\nspoon\nstove\noven\nbowl\nwhisk\npan\n")
+    (folder / "recipe_category.json").write_text(json.dumps({"cake": [CAKE], "noodle": [SAUCE]}))
+    (folder / "default_ingredients.txt").write_text("")
+    kb = foonkb.connect(folder / "kb.duckdb")
+    kb.load(folder)
+    kb.derive()
+    yield Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="skeleton")
+    kb.close()
+
+
+def _entry(adapted, label: str):
+    return next(s for s in adapted.steps if s.enters == label or label in s.takes)
+
+
+@pytest.mark.slow  # loads and derives a knowledge base
+def test_a_cakes_melted_butter_goes_into_the_batter_not_heated_in_the_pan(adapter):
+    adapted = adapter.adapt(CHOCOLATE_CAKE)
+    assert adapted.replays and adapted.covers and adapted.unreached == ()
+    assert [(x["role"], x["vessel"]) for x in adapted.skeleton] == [("combine", "bowl"), ("transfer", "pan"), ("heat", "pan")]
+    butter = _entry(adapted, "butter").outputs[0]
+    assert butter.container == "bowl" and "butter" in butter.ingredients
+    assert [s.motion for s in adapted.steps][-3:] == ["mix", "pour", "bake"]
+
+
+@pytest.mark.slow
+def test_penne_a_staple_is_boiled_in_its_own_pot_before_it_joins_the_sauce(adapter):
+    adapted = adapter.adapt(PASTA)
+    assert adapted.replays and adapted.covers and adapted.unreached == ()
+    boil = next(s for s in adapted.steps if s.prepares == "penne")
+    assert (boil.unit_id, boil.motion) == (6, "boil")
+    assert [(o.label, o.states, o.container) for o in boil.outputs] == [("penne", ("boiled",), "pot")]
+    assert {i.label for i in boil.inputs} >= {"penne", "water"}
+    joins = _entry(adapted, "penne")
+    assert joins.inputs[0].states == ("boiled",)
+    assert "from its own pot, where it was cooked" in joins.changes[0]
