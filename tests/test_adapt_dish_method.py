@@ -6,6 +6,8 @@ most frequent heating unit for some vessel. On a hand-made knowledge base:
   (staging is for a dish cooked on the stove, never a batter baked: ``dish type ... baked``);
 - penne, a staple (``food penne staple``), is cooked in water in its own pot before it joins the
   sauce, never poured raw into the sauce;
+- egg fried rice (a title word ``fried``) is fried in the kitchen's frying pan (``place ... frying
+  vessel``), never in the reference's pot.
 """
 
 from __future__ import annotations
@@ -44,6 +46,12 @@ FOON = "//\n" + "\n".join([
     # The FOON boils noodles in a pot of water: a staple's unit.
     _unit(["O\tnoodle\nS\tuncooked\nS\tin\t[pot]", "O\twater\nS\tliquid\nS\tin\t[pot]", "O\tstove\nS\ton"], "boil",
           ["O\tnoodle\nS\tboiled\nS\tin\t[pot]"]),
+    # The reference rice dish: cooked rice stirred and cooked in a pot.
+    _unit(["O\tpot\nS\tempty", "O\trice\nS\tcooked", "O\tspoon"], "cook and stir",
+          ["O\tgarlic rice\nS\tcooked\nS\tcontains\t{rice}\nS\tin\t[pot]"]),
+    # The FOON fries an egg in a frying pan: the frying pan's heating unit.
+    _unit(["O\tegg\nS\tcracked\nS\tin\t[frying pan]", "O\tstove\nS\ton"], "fry",
+          ["O\tegg\nS\tfried\nS\tin\t[frying pan]"]),
     _unit(["O\tegg\nS\tuncracked", "O\tbowl\nS\tempty"], "crack",
           ["O\tbowl\nS\tcontains\t{egg white and yolk}", "O\tegg\nS\tcracked\nS\tin\t[bowl]"]),
 ]) + "\n"
@@ -58,13 +66,16 @@ KITCHEN = [
     _obj("oven", ["on"]), _obj("spoon", []), _obj("whisk", []), _obj("water", ["liquid"], "pot"),
     _obj("flour", ["powder"]), _obj("egg", ["uncracked"]), _obj("milk", ["liquid"]),
     _obj("butter", ["melted"]), _obj("oil", ["liquid"]), _obj("tomato sauce", ["liquid"]),
-    _obj("penne", ["uncooked"], "box"),
+    _obj("penne", ["uncooked"], "box"), _obj("frying pan", ["empty"]), _obj("rice", ["cooked"]),
 ]
 CAKE = {"label": "chocolate cake", "states": ["baked"], "ingredients": ["flour"], "container": "pan"}
+RICE = {"label": "garlic rice", "states": ["cooked"], "ingredients": ["rice"], "container": "pot"}
 SAUCE = {"label": "pasta sauce", "states": ["cooked"], "ingredients": ["tomato sauce"], "container": "pot"}
 CHOCOLATE_CAKE = Recipe("c", "cake", (
     Ingredient("flour", None, 1), Ingredient("egg", None, 2), Ingredient("butter", "melted", 3), Ingredient("milk", None, 4),
 ), "c.json", None, "Chocolate cake")
+FRIED_RICE = Recipe("r", "rice", (Ingredient("rice", "cooked", 1), Ingredient("egg", None, 2), Ingredient("oil", None, 3)),
+                    "r.json", None, "Egg fried rice")
 PASTA = Recipe("p", "noodle", (Ingredient("penne", "uncooked", 1), Ingredient("tomato sauce", None, 2)), "p.json", None,
                "Penne in tomato sauce")
 
@@ -74,8 +85,8 @@ def adapter(tmp_path_factory):
     folder: Path = tmp_path_factory.mktemp("dish_method")
     (folder / "recipe.txt").write_text(FOON)
     (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
-    (folder / "utensils.txt").write_text("pot\nspoon\nstove\noven\nbowl\nwhisk\npan\n")
-    (folder / "recipe_category.json").write_text(json.dumps({"cake": [CAKE], "noodle": [SAUCE]}))
+    (folder / "utensils.txt").write_text("pot\nspoon\nstove\noven\nbowl\nwhisk\npan\nfrying pan\n")
+    (folder / "recipe_category.json").write_text(json.dumps({"cake": [CAKE], "noodle": [SAUCE], "rice": [RICE]}))
     (folder / "default_ingredients.txt").write_text("")
     kb = foonkb.connect(folder / "kb.duckdb")
     kb.load(folder)
@@ -109,3 +120,15 @@ def test_penne_a_staple_is_boiled_in_its_own_pot_before_it_joins_the_sauce(adapt
     joins = _entry(adapted, "penne")
     assert joins.inputs[0].states == ("boiled",)
     assert "from its own pot, where it was cooked" in joins.changes[0]
+
+
+@pytest.mark.slow
+def test_a_fried_rice_is_fried_in_the_frying_pan_not_the_references_pot(adapter):
+    adapted = adapter.adapt(FRIED_RICE)
+    assert adapted.replays and adapted.covers and adapted.unreached == ()
+    assert [(x["role"], x["motion"], x["vessel"]) for x in adapted.skeleton] == [
+        ("first heat", "fry", "frying pan"), ("heat", "fry", "frying pan")]
+    assert adapted.skeleton[-1]["from"] == (
+        "the FOON's most frequent heating unit in [frying pan], a fried dish in a frying vessel, not [pot]")
+    assert {s.outputs[0].container for s in adapted.steps if s.enters} == {"frying pan"}
+    assert adapted.goal.container == "frying pan"

@@ -469,7 +469,7 @@ class Composer:
                 if water is not None:
                     del by_label[water.label]
         reference = references.get(dish.object_id) or ()
-        plan = self._skeleton(reference, dish.dish, recipe.type, list(by_label.values()))
+        plan = self._skeleton(reference, dish.dish, recipe.type, list(by_label.values()), recipe.title)
         # The dish is named by its type (a soup), or "bread dish" where a listed food has that name.
         kind = recipe.type.replace("_", " ")
         if kind in by_label or kind in {m.ingredient.object for m in mappings}:
@@ -637,6 +637,7 @@ class Composer:
 
     def _skeleton(
         self, reference: Sequence[Step], dish: FoonObject, dish_type: str, entering: list[FoonObject],
+        title: str | None = None,
     ) -> _Plan:
         """The vessel line: where the food is combined and heated, and which food enters before the
         heat and which after (see the module documentation)."""
@@ -668,6 +669,8 @@ class Composer:
                     break
         if not needs_heat:
             heat = None
+        if heat is not None and heat[2] in stove and self.fried(title, heat[0]):
+            heat = self.frying_heat(heat)
         if one_vessel and heat is not None and heat[2] in stove and mix_vessel != heat[2]:
             mix_vessel = heat[2]  # the soup's food straight into the pot on the stove
             found = self.unit("mixing", mix_vessel)
@@ -734,6 +737,31 @@ class Composer:
                 pantry_fat = None
         return _Plan(mix_vessel, mix, heat, before, after, finish if after and finish != mix_vessel else None, stage, first_heat,
                      pantry_fat)
+
+    @staticmethod
+    def fried(title: str | None, motion: str) -> bool:
+        """A fried dish: its title says so (``title word ... fried`` in rules/cook_term.facts: fried,
+        stir-fry), or its heat is a ``frying`` motion."""
+        words = _terms("title word", "fried")
+        text = (title or "").lower()
+        said = set(text.replace(",", " ").split()) & words or any(" " in w and w in text for w in words)
+        return bool(said) or "frying" in motion_classes(motion)
+
+    def frying_heat(self, heat: LineStep) -> LineStep:
+        """A fried dish's heat in a frying vessel (``place ... frying vessel``: wok, frying pan,
+        skillet, in the order listed) the kitchen has, by the FOON's most frequent heating unit
+        there; ``heat`` itself where it is in one already, or the kitchen has none with such a unit."""
+        order = [t for k, t, c in cook_terms() if k == "place" and c == "frying vessel"]
+        if heat[2] in order:
+            return heat
+        have = {o.label for o in self.adapter.kitchen.objects}
+        for vessel in order:
+            found = self.unit("heating", vessel)
+            if vessel in have and found is not None:
+                cooked = tuple(s for s in found.states if s in cook_states("cooked")) or heat[3]
+                return (found.motion, found.unit_id, vessel, cooked,
+                        f"the FOON's most frequent heating unit in [{vessel}], a fried dish in a frying vessel, not [{heat[2]}]")
+        return heat
 
     def pantry_fat(self) -> FoonObject | None:
         """The kitchen's pantry oil (a ``pantry`` food of rules/cook_term.facts that is a ``fat``), in
