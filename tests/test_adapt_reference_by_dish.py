@@ -175,7 +175,8 @@ def test_derive_stores_the_cook_classes_as_the_facts_give_them(cake_kb):
         ("butter", "fat"), ("milk", "liquid"),
     ]
     assert con.execute("select place, class from place_class order by 1, 2").fetchall() == [
-        ("bowl", "vessel"), ("frying pan", "stove vessel"), ("frying pan", "vessel"), ("muffin pan", "vessel"),
+        ("bowl", "vessel"), ("frying pan", "frying vessel"), ("frying pan", "stove vessel"), ("frying pan", "vessel"),
+        ("muffin pan", "oven vessel"), ("muffin pan", "vessel"),
         ("stove", "non-vessel"),
     ]
     # Each is commented, its columns too, and listed in derivation: a load drops them with the rest.

@@ -259,10 +259,12 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     # oil heated first in the empty pot, tests/test_adapt_staging.py, joins no mixture: not counted);
     # and foods no unit of a food of their kind cuts arrive as they are (6 before a clone had to come
     # from a food of the same kind: the pine nut was chopped as an onion, docs/adapt.md; a rice
-    # dish's listed water, `water (chopped)`, now cooks its rice).
+    # dish's listed water, `water (chopped)`, now cooks its rice). A bread's butter (pieces) no longer
+    # staged first into the empty pan joins the batter as it is (butter 2); the flour (halved) that
+    # entered the staged butter now enters the empty pan first, into no mixture (flour 0).
     assert (s.whole, s.whole_ingredients) == (29, 30)
     assert Counter(label for m in measures for _, label in m.whole) == {
-        "pine nut": 14, "chicken": 4, "water": 2, "noodle": 2, "oil": 2, "vegetable oil": 1, "flour": 1, "butter": 1,
+        "pine nut": 14, "chicken": 4, "water": 2, "noodle": 2, "oil": 2, "vegetable oil": 1, "butter": 2,
         "broth": 1, "peanut": 1, "ginger": 1}
     assert (s.uncracked, s.unlisted, s.not_reaching, s.non_vessel) == (0, 0, 0, 0)
     # No substitute a cook rejects (melon -> watermelon, the kitchen's juice for a listed diced,
@@ -280,9 +282,11 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert (everything.type, everything.covering, everything.median_steps) == ("all", 868, 12)
     # Staged on the stove (docs/adapt.md): the fat heated first, the aromatics and raw meat browned in it.
     # (376 before the fat and aromatics were heated first wherever the dish is cooked on the stove, and
-    # 381 when a reference whose vessel line does not suit the type was refused, issue 44 item 6.)
-    assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 474
-    assert sum(any(x["role"] == "browning" for x in a.skeleton) for a in results) == 337
+    # 381 when a reference whose vessel line does not suit the type was refused, issue 44 item 6;
+    # 474 and 337 before a baked type, a batter, was left unstaged: 63 breads and 10 cakes,
+    # tests/test_adapt_dish_method.py.)
+    assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 401
+    assert sum(any(x["role"] == "browning" for x in a.skeleton) for a in results) == 329
     # docs/adapt.md, item 1: the 48 references refused for their vessel line, by (the choice before, now).
     changed = Counter(
         (int(re.search(r"\(object (\d+)\)", a.dish.refused[0]).group(1)), a.dish.object_id) for a in results if a.dish.refused
@@ -292,8 +296,8 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     # cooked dish of one vessel (soup, noodle, rice) mixed apart and poured into its pot
     # (tests/test_adapt_cooking_process.py).
     reasons_of = [[c for step in a.steps for c in step.changes] for a in results]
-    assert sum(any(c.endswith("the pantry's oil (rules/cook_term.facts)") for c in r) for r in reasons_of) == 93
-    assert sum(any("an uncooked staple (rules/cook_term.facts)" in c for c in r) for r in reasons_of) == 253
+    assert sum(any(c.endswith("the pantry's oil (rules/cook_term.facts)") for c in r) for r in reasons_of) == 92
+    assert sum(any("an uncooked staple (rules/cook_term.facts)" in c for c in r) for r in reasons_of) == 256  # 253 before penne's staple role made it must-cook
     assert sum(any(c.endswith("; the recipe's water") for c in r) for r in reasons_of) == 68
     assert not [a.recipe.id for a in results if a.recipe.type in ("soup", "noodle", "rice") and any(
         x["role"] == "transfer" and x["vessel"] in ("pot", "pan", "cooking pan", "frying pan", "skillet", "saucepan", "wok")
