@@ -6,6 +6,9 @@ most frequent heating unit for some vessel. On a hand-made knowledge base:
   (staging is for a dish cooked on the stove, never a batter baked: ``dish type ... baked``);
 - penne, a staple (``food penne staple``), is cooked in water in its own pot before it joins the
   sauce, never poured raw into the sauce;
+- pancakes, whose reference is the FOON's pancake batter (no heat), are poured into the pan, flipped
+  and cooked there by the FOON's own units that go on from that batter
+  (queries/adapt/forward_dish.sql), never baked in a tray by its most frequent heating unit;
 - egg fried rice (a title word ``fried``) is fried in the kitchen's frying pan (``place ... frying
   vessel``), never in the reference's pot.
 """
@@ -46,6 +49,18 @@ FOON = "//\n" + "\n".join([
     # The FOON boils noodles in a pot of water: a staple's unit.
     _unit(["O\tnoodle\nS\tuncooked\nS\tin\t[pot]", "O\twater\nS\tliquid\nS\tin\t[pot]", "O\tstove\nS\ton"], "boil",
           ["O\tnoodle\nS\tboiled\nS\tin\t[pot]"]),
+    # The reference pancakes: a batter mixed in a bowl, which the FOON goes on to pour into the pan,
+    # flip and cook there; and the FOON bakes a muffin batter in a baking tray (its only oven unit).
+    _unit(["O\tbowl\nS\tempty", "O\tflour\nS\tpowder", "O\tmilk\nS\tliquid", "O\twhisk"], "whisk",
+          ["O\tpancake batter\nS\tmixed\nS\tcontains\t{flour,milk}\nS\tin\t[bowl]"]),
+    _unit(["O\tpancake batter\nS\tmixed\nS\tcontains\t{flour,milk}\nS\tin\t[bowl]", "O\tpan\nS\tempty"], "pour",
+          ["O\tpancake batter\nS\tcontains\t{flour,milk}\nS\tin\t[pan]"]),
+    _unit(["O\tpancake batter\nS\tcontains\t{flour,milk}\nS\tin\t[pan]", "O\tturner"], "flip",
+          ["O\tpancake\nS\tpartly cooked\nS\tcontains\t{flour,milk}\nS\tin\t[pan]"]),
+    _unit(["O\tpancake\nS\tpartly cooked\nS\tcontains\t{flour,milk}\nS\tin\t[pan]", "O\tstove\nS\ton"], "cook",
+          ["O\tpancake\nS\tcooked\nS\tcontains\t{flour,milk}\nS\tin\t[pan]"]),
+    _unit(["O\tmuffin batter\nS\tmixed\nS\tin\t[baking tray]", "O\toven\nS\ton"], "bake",
+          ["O\tmuffin\nS\tbaked\nS\tin\t[baking tray]"]),
     # The reference rice dish: cooked rice stirred and cooked in a pot.
     _unit(["O\tpot\nS\tempty", "O\trice\nS\tcooked", "O\tspoon"], "cook and stir",
           ["O\tgarlic rice\nS\tcooked\nS\tcontains\t{rice}\nS\tin\t[pot]"]),
@@ -67,13 +82,18 @@ KITCHEN = [
     _obj("flour", ["powder"]), _obj("egg", ["uncracked"]), _obj("milk", ["liquid"]),
     _obj("butter", ["melted"]), _obj("oil", ["liquid"]), _obj("tomato sauce", ["liquid"]),
     _obj("penne", ["uncooked"], "box"), _obj("frying pan", ["empty"]), _obj("rice", ["cooked"]),
+    _obj("turner", []), _obj("baking tray", ["empty"]),
 ]
 CAKE = {"label": "chocolate cake", "states": ["baked"], "ingredients": ["flour"], "container": "pan"}
+BATTER = {"label": "pancake batter", "states": ["mixed"], "ingredients": ["flour", "milk"], "container": "bowl"}
 RICE = {"label": "garlic rice", "states": ["cooked"], "ingredients": ["rice"], "container": "pot"}
 SAUCE = {"label": "pasta sauce", "states": ["cooked"], "ingredients": ["tomato sauce"], "container": "pot"}
 CHOCOLATE_CAKE = Recipe("c", "cake", (
     Ingredient("flour", None, 1), Ingredient("egg", None, 2), Ingredient("butter", "melted", 3), Ingredient("milk", None, 4),
 ), "c.json", None, "Chocolate cake")
+PANCAKES = Recipe("k", "cake", (
+    Ingredient("flour", None, 1), Ingredient("milk", None, 2), Ingredient("egg", None, 3), Ingredient("butter", "melted", 4),
+), "k.json", None, "Pancakes")
 FRIED_RICE = Recipe("r", "rice", (Ingredient("rice", "cooked", 1), Ingredient("egg", None, 2), Ingredient("oil", None, 3)),
                     "r.json", None, "Egg fried rice")
 PASTA = Recipe("p", "noodle", (Ingredient("penne", "uncooked", 1), Ingredient("tomato sauce", None, 2)), "p.json", None,
@@ -85,8 +105,8 @@ def adapter(tmp_path_factory):
     folder: Path = tmp_path_factory.mktemp("dish_method")
     (folder / "recipe.txt").write_text(FOON)
     (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
-    (folder / "utensils.txt").write_text("pot\nspoon\nstove\noven\nbowl\nwhisk\npan\nfrying pan\n")
-    (folder / "recipe_category.json").write_text(json.dumps({"cake": [CAKE], "noodle": [SAUCE], "rice": [RICE]}))
+    (folder / "utensils.txt").write_text("pot\nspoon\nstove\noven\nbowl\nwhisk\npan\nfrying pan\nturner\nbaking tray\n")
+    (folder / "recipe_category.json").write_text(json.dumps({"cake": [CAKE, BATTER], "noodle": [SAUCE], "rice": [RICE]}))
     (folder / "default_ingredients.txt").write_text("")
     kb = foonkb.connect(folder / "kb.duckdb")
     kb.load(folder)
@@ -132,3 +152,22 @@ def test_a_fried_rice_is_fried_in_the_frying_pan_not_the_references_pot(adapter)
         "the FOON's most frequent heating unit in [frying pan], a fried dish in a frying vessel, not [pot]")
     assert {s.outputs[0].container for s in adapted.steps if s.enters} == {"frying pan"}
     assert adapted.goal.container == "frying pan"
+
+
+@pytest.mark.slow
+def test_pancakes_are_poured_flipped_and_cooked_in_the_pan_as_the_foon_goes_on_from_the_batter(adapter):
+    adapted = adapter.adapt(PANCAKES)
+    assert adapted.replays and adapted.covers and adapted.unreached == ()
+    assert adapted.dish.dish.label == "pancake batter"
+    assert [(x["role"], x["motion"], x["unit_id"], x["vessel"]) for x in adapted.skeleton] == [
+        ("combine", "whisk", 7, "bowl"), ("transfer", "pour", 8, "pan"), ("heat", "flip", 9, "pan"), ("heat", "cook", 10, "pan")]
+    assert [x["from"] for x in adapted.skeleton[1:]] == [
+        "the FOON's own way on from pancake batter: into [pan]",
+        "the FOON's own way on from pancake batter: pancake (partly cooked) in [pan]",
+        "the FOON's own way on from pancake batter: pancake (cooked) in [pan]"]
+    flip = adapted.steps[adapted.skeleton[2]["step"] - 1]
+    assert [i.label for i in flip.inputs][1:] == ["turner"]
+    assert [(o.states, o.container) for o in flip.outputs] == [(("partly cooked",), "pan")]
+    assert (adapted.goal.states, adapted.goal.container) == (("cooked",), "pan")
+    assert set(adapted.goal.ingredients) == {"flour", "milk", "egg", "butter"}
+    assert not any(o.container == "baking tray" for s in adapted.steps for o in s.outputs)

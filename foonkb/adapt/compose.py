@@ -162,6 +162,8 @@ class Composer:
     sourced: set[str] = field(default_factory=set)
     # Each staple's FOON unit that cooks it in a pot (staple_units.sql), by label: the unit as a SkeletonUnit, its vessel.
     staples: dict[str, tuple[SkeletonUnit, str]] = field(default_factory=dict)
+    # The FOON's own way on from a reference dish that is an intermediate (forward_dish.sql), by label.
+    forwards: dict[str, list[tuple[int, int, str, str, str, tuple[str, ...]]]] = field(default_factory=dict)
 
     @classmethod
     def of(cls, adapter: AdapterLike, objects: Iterable[FoonObject] = ()) -> Composer:
@@ -579,11 +581,15 @@ class Composer:
         ):
             skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.mix_vessel)
         if plan.heat is not None and current is not None:
-            if current.container != plan.heat[2]:  # the batter poured into the baking pan, then baked
+            if current.container != plan.heat[2] and plan.into is not None:  # the FOON's own: batter poured into the pan
+                motion, unit_id, vessel, _, source = plan.into
+                skeleton_step("transfer", (motion, unit_id, vessel, current.states, source), self.tools(unit_id), joins=staged)
+            elif current.container != plan.heat[2]:  # the batter poured into the baking pan, then baked
                 into, move = self.mixture_unit(plan.heat[2])
                 source = f"the FOON's most frequent {move.motion} of a mixture into [{into}]"
                 skeleton_step("transfer", (move.motion, move.unit_id, plan.heat[2], current.states, source), (), joins=staged)
-            skeleton_step("heat", plan.heat, self.tools(plan.heat[1]))
+            for spec in plan.chain or [plan.heat]:  # flipped, then cooked: each of the FOON's own units
+                skeleton_step("heat", spec, self.tools(spec[1]))
         if plan.finish is not None and current is not None:  # cooked, then on into the salad bowl
             into, move = self.mixture_unit(plan.finish)
             skeleton_step("transfer", (move.motion, move.unit_id, plan.finish, current.states,
@@ -652,6 +658,17 @@ class Composer:
         # vessel: its food goes straight into the pot, never mixed cold in a bowl (or collected on a
         # plate) and poured in.
         one_vessel = cooked_type and kind not in _terms("dish type", "mixed apart")
+        into: LineStep | None = None
+        chain: list[LineStep] = []
+        forward = self.forward(dish.label) if needs_heat and heat is None else []
+        if forward:
+            # The reference is an intermediate the FOON goes on to cook (pancake batter poured into
+            # the pan, flipped, cooked): its own units are the move and the heat.
+            unit_id, _, motion, vessel, made, _ = forward[0]
+            into = (motion, unit_id, vessel, (), f"the FOON's own way on from {dish.label}: into [{vessel}]")
+            chain = [(m, u, v, states or ("cooked",), f"the FOON's own way on from {dish.label}: {x} ({', '.join(states)}) in [{v}]")
+                     for u, _, m, v, x, states in forward[1:]]
+            heat = chain[-1]
         if needs_heat and heat is None:
             vessels: tuple[str, ...] = (mix_vessel, "pot") if not one_vessel or mix_vessel in stove else ("pot", mix_vessel)
             ovens: list[str] = []
@@ -669,6 +686,7 @@ class Composer:
                     break
         if not needs_heat:
             heat = None
+            into, chain = None, []
         if heat is not None and heat[2] in stove and self.fried(title, heat[0]):
             heat = self.frying_heat(heat)
         if one_vessel and heat is not None and heat[2] in stove and mix_vessel != heat[2]:
@@ -736,7 +754,7 @@ class Composer:
             else:
                 pantry_fat = None
         return _Plan(mix_vessel, mix, heat, before, after, finish if after and finish != mix_vessel else None, stage, first_heat,
-                     pantry_fat)
+                     pantry_fat, into, chain)
 
     @staticmethod
     def fried(title: str | None, motion: str) -> bool:
@@ -762,6 +780,18 @@ class Composer:
                 return (found.motion, found.unit_id, vessel, cooked,
                         f"the FOON's most frequent heating unit in [{vessel}], a fried dish in a frying vessel, not [{heat[2]}]")
         return heat
+
+    def forward(self, label: str) -> list[tuple[int, int, str, str, str, tuple[str, ...]]]:
+        """The FOON's own chain on from food of ``label`` (queries/adapt/forward_dish.sql: pancake
+        batter poured into [pan], flipped, cooked): rows of (unit id, position, motion, vessel,
+        label, states), the move first; empty where the FOON goes on from it to no cooked food."""
+        if label not in self.forwards:
+            rows = self.adapter.con.execute(query_text("adapt/forward_dish.sql"), {
+                "label": label, "vessels": sorted(_terms("place", "vessel")), "cooked": sorted(cook_states("cooked")),
+            }).fetchall()
+            self.forwards[label] = [(unit_id, pos, motion, vessel, made, tuple(states))
+                                    for _, pos, unit_id, motion, vessel, made, states in rows]
+        return self.forwards[label]
 
     def pantry_fat(self) -> FoonObject | None:
         """The kitchen's pantry oil (a ``pantry`` food of rules/cook_term.facts that is a ``fat``), in
@@ -820,6 +850,8 @@ class _Plan:
     stage: list[FoonObject] = field(default_factory=list)  # the fat and the aromatics, heated first on the stove
     first_heat: tuple[str, int, str, tuple[str, ...], str] | None = None  # the heat that cooks them
     pantry_fat: FoonObject | None = None  # the pantry's oil, staged where the recipe lists no fat
+    into: tuple[str, int, str, tuple[str, ...], str] | None = None  # the FOON's own move into the heat's vessel (forward_dish.sql)
+    chain: list[tuple[str, int, str, tuple[str, ...], str]] = field(default_factory=list)  # its own heating units, in order
 
 
 def own_ingredients(work: Sequence[Work]) -> None:
