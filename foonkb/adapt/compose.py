@@ -664,7 +664,7 @@ class Composer:
         if forward:
             # The reference is an intermediate the FOON goes on to cook (pancake batter poured into
             # the pan, flipped, cooked): its own units are the move and the heat.
-            unit_id, _, motion, vessel, made, _ = forward[0]
+            unit_id, _, motion, vessel, _, _ = forward[0]
             into = (motion, unit_id, vessel, (), f"the FOON's own way on from {dish.label}: into [{vessel}]")
             chain = [(m, u, v, states or ("cooked",), f"the FOON's own way on from {dish.label}: {x} ({', '.join(states)}) in [{v}]")
                      for u, _, m, v, x, states in forward[1:]]
