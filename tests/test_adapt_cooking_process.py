@@ -231,8 +231,9 @@ def test_uncooked_spaghetti_is_boiled_in_water_in_its_own_pot_then_joins_the_sau
     assert [(o.label, o.states, o.container) for o in boil.outputs] == [("spaghetti", ("cooked",), "pot")]
     assert boil.changes == ((
         "cooks spaghetti (uncooked) in [packet] in water in its own [pot] before it joins the dish, an uncooked staple "
-        "(rules/cook_term.facts): boil, as unit 3 of the FOON cooks noodle (no unit of the FOON cooks spaghetti so); "
-        "the pantry's water"),)
+        "(rules/cook_term.facts): boil, as unit 3 of the FOON cooks noodle (no unit of the FOON cooks spaghetti so; "
+        "both kinds of pasta in WordNet); not drained: no unit of the FOON drains spaghetti or a food of its kind; "
+        "the pantry's water"),)  # tests/test_adapt_dish_method.py: the kind and the drain
     _, brown, last = _heats(adapted)
     joins = adapted.steps[_entry(adapted, "spaghetti")]
     assert brown < _entry(adapted, "tomato sauce") < _entry(adapted, "spaghetti") < last  # the pasta joins the sauce

@@ -5,7 +5,8 @@ most frequent heating unit for some vessel. On a hand-made knowledge base:
 - a cake's melted butter goes into the batter, never heated first in the cake pan on the stove
   (staging is for a dish cooked on the stove, never a batter baked: ``dish type ... baked``);
 - penne, a staple (``food penne staple``), is cooked in water in its own pot before it joins the
-  sauce, never poured raw into the sauce;
+  sauce, never poured raw into the sauce, and drained by the FOON's unit that drains it (a
+  strainer), else said not to be;
 - pancakes, whose reference is the FOON's pancake batter (no heat), are poured into the pan, flipped
   and cooked there by the FOON's own units that go on from that batter
   (queries/adapt/forward_dish.sql), never baked in a tray by its most frequent heating unit;
@@ -67,6 +68,8 @@ FOON = "//\n" + "\n".join([
     # The FOON fries an egg in a frying pan: the frying pan's heating unit.
     _unit(["O\tegg\nS\tcracked\nS\tin\t[frying pan]", "O\tstove\nS\ton"], "fry",
           ["O\tegg\nS\tfried\nS\tin\t[frying pan]"]),
+    # The FOON drains boiled noodles into a strainer (unit 14).
+    _unit(["O\tnoodle\nS\tboiled\nS\tin\t[pot]", "O\tstrainer"], "pour", ["O\tnoodle\nS\tboiled\nS\tin\t[strainer]"]),
     _unit(["O\tegg\nS\tuncracked", "O\tbowl\nS\tempty"], "crack",
           ["O\tbowl\nS\tcontains\t{egg white and yolk}", "O\tegg\nS\tcracked\nS\tin\t[bowl]"]),
 ]) + "\n"
@@ -82,7 +85,7 @@ KITCHEN = [
     _obj("flour", ["powder"]), _obj("egg", ["uncracked"]), _obj("milk", ["liquid"]),
     _obj("butter", ["melted"]), _obj("oil", ["liquid"]), _obj("tomato sauce", ["liquid"]),
     _obj("penne", ["uncooked"], "box"), _obj("frying pan", ["empty"]), _obj("rice", ["cooked"]),
-    _obj("turner", []), _obj("baking tray", ["empty"]),
+    _obj("turner", []), _obj("strainer", []), _obj("noodle", ["uncooked"], "packet"), _obj("baking tray", ["empty"]),
 ]
 CAKE = {"label": "chocolate cake", "states": ["baked"], "ingredients": ["flour"], "container": "pan"}
 BATTER = {"label": "pancake batter", "states": ["mixed"], "ingredients": ["flour", "milk"], "container": "bowl"}
@@ -94,6 +97,8 @@ CHOCOLATE_CAKE = Recipe("c", "cake", (
 PANCAKES = Recipe("k", "cake", (
     Ingredient("flour", None, 1), Ingredient("milk", None, 2), Ingredient("egg", None, 3), Ingredient("butter", "melted", 4),
 ), "k.json", None, "Pancakes")
+NOODLES = Recipe("n", "noodle", (Ingredient("noodle", "uncooked", 1), Ingredient("tomato sauce", None, 2)), "n.json", None,
+                 "Noodles in tomato sauce")
 FRIED_RICE = Recipe("r", "rice", (Ingredient("rice", "cooked", 1), Ingredient("egg", None, 2), Ingredient("oil", None, 3)),
                     "r.json", None, "Egg fried rice")
 PASTA = Recipe("p", "noodle", (Ingredient("penne", "uncooked", 1), Ingredient("tomato sauce", None, 2)), "p.json", None,
@@ -105,7 +110,7 @@ def adapter(tmp_path_factory):
     folder: Path = tmp_path_factory.mktemp("dish_method")
     (folder / "recipe.txt").write_text(FOON)
     (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
-    (folder / "utensils.txt").write_text("pot\nspoon\nstove\noven\nbowl\nwhisk\npan\nfrying pan\nturner\nbaking tray\n")
+    (folder / "utensils.txt").write_text("pot\nspoon\nstove\noven\nbowl\nwhisk\npan\nfrying pan\nturner\nbaking tray\nstrainer\n")
     (folder / "recipe_category.json").write_text(json.dumps({"cake": [CAKE, BATTER], "noodle": [SAUCE], "rice": [RICE]}))
     (folder / "default_ingredients.txt").write_text("")
     kb = foonkb.connect(folder / "kb.duckdb")
@@ -140,6 +145,28 @@ def test_penne_a_staple_is_boiled_in_its_own_pot_before_it_joins_the_sauce(adapt
     joins = _entry(adapted, "penne")
     assert joins.inputs[0].states == ("boiled",)
     assert "from its own pot, where it was cooked" in joins.changes[0]
+    # Penne is cooked and drained as noodles are: both kinds of pasta in WordNet (food_kinds.sql).
+    boiled, drained = (s for s in adapted.steps if s.prepares == "penne")
+    assert boiled.changes == (
+        "cooks penne (uncooked) in [box] in water in its own [pot] before it joins the dish, an uncooked staple "
+        "(rules/cook_term.facts): boil, as unit 6 of the FOON cooks noodle (no unit of the FOON cooks penne so; "
+        "both kinds of pasta in WordNet); the pantry's water",)
+    assert drained.changes == ("drains penne (boiled) in [pot] into [strainer] before it joins the dish: pour, "
+                               "as unit 14 of the FOON drains noodle (a food of its kind)",)
+    assert joins.inputs[0].container == "strainer"
+
+
+@pytest.mark.slow
+def test_boiled_noodles_are_drained_into_the_strainer_before_they_join_the_sauce(adapter):
+    adapted = adapter.adapt(NOODLES)
+    assert adapted.replays and adapted.covers and adapted.unreached == ()
+    boil, drain = (s for s in adapted.steps if s.prepares == "noodle")
+    assert (boil.unit_id, boil.motion, drain.unit_id, drain.motion) == (6, "boil", 14, "pour")
+    assert [i.label for i in drain.inputs] == ["noodle", "strainer"]
+    assert [(o.label, o.states, o.container) for o in drain.outputs] == [("noodle", ("boiled",), "strainer")]
+    assert drain.changes == ("drains noodle (boiled) in [pot] into [strainer] before it joins the dish: pour, "
+                             "as unit 14 of the FOON drains noodle",)
+    assert _entry(adapted, "noodle").inputs[0].container == "strainer"
 
 
 @pytest.mark.slow

@@ -162,6 +162,8 @@ class Composer:
     sourced: set[str] = field(default_factory=set)
     # Each staple's FOON unit that cooks it in a pot (staple_units.sql), by label: the unit as a SkeletonUnit, its vessel.
     staples: dict[str, tuple[SkeletonUnit, str]] = field(default_factory=dict)
+    # Each staple's FOON unit that drains it cooked (drain_units.sql), by label: motion, unit id, drainer, states.
+    drains: dict[str, tuple[str, int, str, tuple[str, ...]]] = field(default_factory=dict)
     # The FOON's own way on from a reference dish that is an intermediate (forward_dish.sql), by label.
     forwards: dict[str, list[tuple[int, int, str, str, str, tuple[str, ...]]]] = field(default_factory=dict)
 
@@ -197,6 +199,13 @@ class Composer:
             for label, motion, n, unit_id, vessel, states in con.execute(query_text("adapt/staple_units.sql"), {
                 "staples": sorted(_terms("food", "staple")), "motions": sorted(_terms("motion", "heating")),
                 "cooked": sorted(cook_states("cooked")), "done": sorted(cook_states("in water")),
+            }).fetchall()
+        }
+        composer.drains = {
+            label: (motion, unit_id, drainer, tuple(states))
+            for label, motion, unit_id, drainer, states in con.execute(query_text("adapt/drain_units.sql"), {
+                "staples": sorted(_terms("food", "staple")), "cooked": sorted(cook_states("cooked")),
+                "drainers": sorted(_terms("place", "drainer")),
             }).fetchall()
         }
         composer.peeling(objects)
@@ -321,6 +330,9 @@ class Composer:
         words = obj.label.split()
         found = self.staples.get(obj.label) or (self.staples.get(words[-1]) if words else None)
         other = None
+        kin = self.kin_of(obj.label, self.staples) if found is None else None
+        if kin is not None:  # penne cooked as linguine is: both kinds of pasta
+            other, found = kin[0], self.staples[kin[0]]
         if found is None:
             other, found = max(self.staples.items(), key=lambda kv: (kv[1][0].units, -kv[1][0].unit_id))
         unit, vessel = found
@@ -332,14 +344,46 @@ class Composer:
         states = tuple(s for s in unit.states if s in cook_states("in water")) or ("cooked",)
         cut = tuple(s for s in obj.states if s in cook_states("cut") | cook_states("reduced"))  # broken noodles stay broken
         out = FoonObject(obj.label, (*cut, *states), (water.label,) if listed is not None else (), vessel)
+        # Drained where the FOON drains it or a food of its kind (linguine poured into the strainer),
+        # unless the recipe's own water cooks it (rice absorbs it).
+        drain = None
+        if listed is None:
+            drain = self.drains.get(obj.label) or (self.drains.get(words[-1]) if words else None)
+            drained_as = None
+            if drain is None and (near := self.kin_of(obj.label, self.drains)) is not None:
+                drained_as, drain = near[0], self.drains[near[0]]
+            drainer = next((o for o in self.adapter.kitchen.objects if drain is not None and o.label == drain[2]), None)
+            if drainer is None:
+                drain = None
         why = (f"cooks {obj.describe()} in water in its own [{vessel}] before it joins the dish, an uncooked staple "
                f"(rules/cook_term.facts): {unit.motion}, as unit {unit.unit_id} of the FOON cooks "
-               + (f"{other} (no unit of the FOON cooks {obj.label} so)" if other else obj.label)
+               + (f"{other} (no unit of the FOON cooks {obj.label} so" + (f"; both kinds of {kin[1]} in WordNet)" if kin else ")")
+                  if other else obj.label)
+               + ("" if listed is not None or drain is not None else
+                  f"; not drained: no unit of the FOON drains {obj.label} or a food of its kind")
                + (f"; the recipe's {water.label}" if listed is not None else f"; the pantry's {water.label}"))
         tools = self.tools(unit.unit_id)
         step = AdaptedStep(unit.unit_id, unit.motion, (obj, water, *tools), (out,), "added", (why,), obj.label,
                            takes=(water.label,) if listed is not None else ())
-        return step, out
+        if drain is None:
+            return (step,), out
+        motion, unit_id, place, _ = drain
+        drained = FoonObject(obj.label, out.states, out.ingredients, place)
+        how = f"as unit {unit_id} of the FOON drains " + (f"{drained_as} (a food of its kind)" if drained_as else obj.label)
+        drains = AdaptedStep(unit_id, motion, (out, drainer), (drained,), "added",
+                             (f"drains {out.describe()} into [{place}] before it joins the dish: {motion}, {how}",), obj.label)
+        return (step, drains), drained
+
+    def kin_of(self, label: str, candidates: Iterable[str]) -> tuple[str, str] | None:
+        """The candidate sharing the nearest WordNet food kind with ``label``
+        (queries/adapt/food_kinds.sql: penne and linguine, both pasta), with that kind; None where none does."""
+        others = sorted(set(candidates) - {label})
+        if not others:
+            return None
+        rows = self.adapter.con.execute(query_text("adapt/food_kinds.sql"), {"labels": sorted({label, *others})}).fetchall()
+        mine = {kind: steps for x, kind, steps in rows if x == label}
+        near = sorted((mine[kind] + steps, x, kind) for x, kind, steps in rows if x != label and kind in mine)
+        return (near[0][1], near[0][2]) if near else None
 
     # ---- the skeleton ------------------------------------------------------------------------
 
@@ -465,7 +509,7 @@ class Composer:
                           and not o.ingredients), None) if kind in (label, words[-1] if words else label) else None
             line = self.staple_line(obj, water) if a.max_added_steps > 0 else None
             if line is not None:
-                prepared.append(line[0])
+                prepared.extend(line[0])
                 by_label[label] = line[1]
                 boiled.append(line[1])
                 if water is not None:
