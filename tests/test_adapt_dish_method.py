@@ -147,12 +147,12 @@ def test_penne_a_staple_is_boiled_in_its_own_pot_before_it_joins_the_sauce(adapt
     assert "from its own pot, where it was cooked" in joins.changes[0]
     # Penne is cooked and drained as noodles are: both kinds of pasta in WordNet (food_kinds.sql).
     boiled, drained = (s for s in adapted.steps if s.prepares == "penne")
-    assert boiled.changes == (
+    assert boiled.changes == ((
         "cooks penne (uncooked) in [box] in water in its own [pot] before it joins the dish, an uncooked staple "
         "(rules/cook_term.facts): boil, as unit 6 of the FOON cooks noodle (no unit of the FOON cooks penne so; "
-        "both kinds of pasta in WordNet); the pantry's water",)
-    assert drained.changes == ("drains penne (boiled) in [pot] into [strainer] before it joins the dish: pour, "
-                               "as unit 14 of the FOON drains noodle (a food of its kind)",)
+        "both kinds of pasta in WordNet); the pantry's water"),)
+    assert drained.changes == (("drains penne (boiled) in [pot] into [strainer] before it joins the dish: pour, "
+                                "as unit 14 of the FOON drains noodle (a food of its kind)"),)
     assert joins.inputs[0].container == "strainer"
 
 
@@ -164,8 +164,8 @@ def test_boiled_noodles_are_drained_into_the_strainer_before_they_join_the_sauce
     assert (boil.unit_id, boil.motion, drain.unit_id, drain.motion) == (6, "boil", 14, "pour")
     assert [i.label for i in drain.inputs] == ["noodle", "strainer"]
     assert [(o.label, o.states, o.container) for o in drain.outputs] == [("noodle", ("boiled",), "strainer")]
-    assert drain.changes == ("drains noodle (boiled) in [pot] into [strainer] before it joins the dish: pour, "
-                             "as unit 14 of the FOON drains noodle",)
+    assert drain.changes == (("drains noodle (boiled) in [pot] into [strainer] before it joins the dish: pour, "
+                              "as unit 14 of the FOON drains noodle"),)
     assert _entry(adapted, "noodle").inputs[0].container == "strainer"
 
 
