@@ -293,14 +293,15 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     assert Counter((a.recipe.type, x["motion"]) for a in results for x in a.skeleton if x["role"] == "finish") == {
         ("omelette", "fold"): 120, ("soup", "simmer"): 120}
     assert [sum(any(x["role"] == r for x in a.skeleton) for a in results) for r in ("scramble", "vegetables", "warm")] == [
-        10, 123, 33]
+        10, 121, 33]
     # Staged on the stove (docs/adapt.md): the fat heated first, the aromatics and raw meat browned in it.
     # (376 before the fat and aromatics were heated first wherever the dish is cooked on the stove, and
-    # 381 when a reference whose vessel line does not suit the type was refused, issue 44 item 6.)
-    # (474 and 337 before no vaguer kind and no sibling of many kinds stood in, issue 44: the cook
-    # brings the food as listed, shallot for onion, and its role is the listed food's.)
-    assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 471
-    assert sum(any(x["role"] == "browning" for x in a.skeleton) for a in results) == 335
+    # 381 when a reference whose vessel line does not suit the type was refused, issue 44 item 6;
+    # 474 and 337 before no vaguer kind and no sibling of many kinds stood in, issue 44: the cook
+    # brings the food as listed, shallot for onion, and its role is the listed food's; and before a
+    # baked type, a batter, was left unstaged, tests/test_adapt_dish_method.py.)
+    assert sum(any(x["role"] == "first heat" for x in a.skeleton) for a in results) == 399
+    assert sum(any(x["role"] == "browning" for x in a.skeleton) for a in results) == 327
     # docs/adapt.md, item 1: the 48 references refused for their vessel line, by (the choice before, now).
     changed = Counter(
         (int(re.search(r"\(object (\d+)\)", a.dish.refused[0]).group(1)), a.dish.object_id) for a in results if a.dish.refused
@@ -310,9 +311,10 @@ def test_the_cook_measures_of_the_960_composed_trees(tmp_path):
     # cooked dish of one vessel (soup, noodle, rice) mixed apart and poured into its pot
     # (tests/test_adapt_cooking_process.py).
     reasons_of = [[c for step in a.steps for c in step.changes] for a in results]
-    # 93 and 253 before no vaguer kind stood in (spaghetti, brought as listed, is a staple; pasta too).
-    assert sum(any(c.endswith("the pantry's oil (rules/cook_term.facts)") for c in r) for r in reasons_of) == 92
-    assert sum(any("an uncooked staple (rules/cook_term.facts)" in c for c in r) for r in reasons_of) == 254
+    # 93 and 253 before no vaguer kind stood in (spaghetti, brought as listed, is a staple; pasta
+    # too) and before penne's staple role made it must-cook.
+    assert sum(any(c.endswith("the pantry's oil (rules/cook_term.facts)") for c in r) for r in reasons_of) == 91
+    assert sum(any("an uncooked staple (rules/cook_term.facts)" in c for c in r) for r in reasons_of) == 258
     assert sum(any(c.endswith("; the recipe's water") for c in r) for r in reasons_of) == 68
     assert not [a.recipe.id for a in results if a.recipe.type in ("soup", "noodle", "rice") and any(
         x["role"] == "transfer" and x["vessel"] in ("pot", "pan", "cooking pan", "frying pan", "skillet", "saucepan", "wok")

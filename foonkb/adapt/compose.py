@@ -122,7 +122,7 @@ def cut_before_cooking(label: str) -> bool:
 
 def must_cook(obj: FoonObject) -> bool:
     """Food not eaten raw (cook.dl's must_cook), in no cooked state."""
-    return bool(food_roles(obj.label) & {"must cook", "raising agent"}) and not cook_states("cooked") & set(obj.states)
+    return bool(food_roles(obj.label) & {"must cook", "raising agent", "staple"}) and not cook_states("cooked") & set(obj.states)
 
 
 def is_fat(obj: FoonObject) -> bool:
@@ -174,6 +174,10 @@ class Composer:
     staples: dict[str, tuple[SkeletonUnit, str]] = field(default_factory=dict)
     # The FOON's units of a dish's defining finish (finish_units.sql): motion, unit id, food label, vessel, states.
     finishes: list[tuple[str, int, str, str, tuple[str, ...]]] = field(default_factory=list)
+    # Each staple's FOON unit that drains it cooked (drain_units.sql), by label: motion, unit id, drainer, states.
+    drains: dict[str, tuple[str, int, str, tuple[str, ...]]] = field(default_factory=dict)
+    # The FOON's own way on from a reference dish that is an intermediate (forward_dish.sql), by label.
+    forwards: dict[str, list[tuple[int, int, str, str, str, tuple[str, ...]]]] = field(default_factory=dict)
 
     @classmethod
     def of(cls, adapter: AdapterLike, objects: Iterable[FoonObject] = ()) -> Composer:
@@ -215,6 +219,13 @@ class Composer:
                 query_text("adapt/finish_units.sql"), {"motions": sorted({t for k, t, _ in cook_terms() if k == "finish"})}
             ).fetchall()
         ]
+        composer.drains = {
+            label: (motion, unit_id, drainer, tuple(states))
+            for label, motion, unit_id, drainer, states in con.execute(query_text("adapt/drain_units.sql"), {
+                "staples": sorted(_terms("food", "staple")), "cooked": sorted(cook_states("cooked")),
+                "drainers": sorted(_terms("place", "drainer")),
+            }).fetchall()
+        }
         composer.peeling(objects)
         composer.clone_sources(o.label for o in objects)
         return composer
@@ -339,6 +350,9 @@ class Composer:
         words = obj.label.split()
         found = self.staples.get(obj.label) or (self.staples.get(words[-1]) if words else None)
         other = None
+        kin = self.kin_of(obj.label, self.staples) if found is None else None
+        if kin is not None:  # penne cooked as linguine is: both kinds of pasta
+            other, found = kin[0], self.staples[kin[0]]
         if found is None:
             other, found = max(self.staples.items(), key=lambda kv: (kv[1][0].units, -kv[1][0].unit_id))
         unit, vessel = found
@@ -350,14 +364,46 @@ class Composer:
         states = tuple(s for s in unit.states if s in cook_states("in water")) or ("cooked",)
         cut = tuple(s for s in obj.states if s in cook_states("cut") | cook_states("reduced"))  # broken noodles stay broken
         out = FoonObject(obj.label, (*cut, *states), (water.label,) if listed is not None else (), vessel)
+        # Drained where the FOON drains it or a food of its kind (linguine poured into the strainer),
+        # unless the recipe's own water cooks it (rice absorbs it).
+        drain = None
+        if listed is None:
+            drain = self.drains.get(obj.label) or (self.drains.get(words[-1]) if words else None)
+            drained_as = None
+            if drain is None and (near := self.kin_of(obj.label, self.drains)) is not None:
+                drained_as, drain = near[0], self.drains[near[0]]
+            drainer = next((o for o in self.adapter.kitchen.objects if drain is not None and o.label == drain[2]), None)
+            if drainer is None:
+                drain = None
         why = (f"cooks {obj.describe()} in water in its own [{vessel}] before it joins the dish, an uncooked staple "
                f"(rules/cook_term.facts): {unit.motion}, as unit {unit.unit_id} of the FOON cooks "
-               + (f"{other} (no unit of the FOON cooks {obj.label} so)" if other else obj.label)
+               + (f"{other} (no unit of the FOON cooks {obj.label} so" + (f"; both kinds of {kin[1]} in WordNet)" if kin else ")")
+                  if other else obj.label)
+               + ("" if listed is not None or drain is not None else
+                  f"; not drained: no unit of the FOON drains {obj.label} or a food of its kind")
                + (f"; the recipe's {water.label}" if listed is not None else f"; the pantry's {water.label}"))
         tools = self.tools(unit.unit_id)
         step = AdaptedStep(unit.unit_id, unit.motion, (obj, water, *tools), (out,), "added", (why,), obj.label,
                            takes=(water.label,) if listed is not None else ())
-        return step, out
+        if drain is None:
+            return (step,), out
+        motion, unit_id, place, _ = drain
+        drained = FoonObject(obj.label, out.states, out.ingredients, place)
+        how = f"as unit {unit_id} of the FOON drains " + (f"{drained_as} (a food of its kind)" if drained_as else obj.label)
+        drains = AdaptedStep(unit_id, motion, (out, drainer), (drained,), "added",
+                             (f"drains {out.describe()} into [{place}] before it joins the dish: {motion}, {how}",), obj.label)
+        return (step, drains), drained
+
+    def kin_of(self, label: str, candidates: Iterable[str]) -> tuple[str, str] | None:
+        """The candidate sharing the nearest WordNet food kind with ``label``
+        (queries/adapt/food_kinds.sql: penne and linguine, both pasta), with that kind; None where none does."""
+        others = sorted(set(candidates) - {label})
+        if not others:
+            return None
+        rows = self.adapter.con.execute(query_text("adapt/food_kinds.sql"), {"labels": sorted({label, *others})}).fetchall()
+        mine = {kind: steps for x, kind, steps in rows if x == label}
+        near = sorted((mine[kind] + steps, x, kind) for x, kind, steps in rows if x != label and kind in mine)
+        return (near[0][1], near[0][2]) if near else None
 
     # ---- the skeleton ------------------------------------------------------------------------
 
@@ -528,7 +574,7 @@ class Composer:
                           and not o.ingredients), None) if kind in (label, words[-1] if words else label) else None
             line = self.staple_line(obj, water) if a.max_added_steps > 0 else None
             if line is not None:
-                prepared.append(line[0])
+                prepared.extend(line[0])
                 by_label[label] = line[1]
                 boiled.append(line[1])
                 if water is not None:
@@ -539,7 +585,8 @@ class Composer:
         title = set((recipe.title or "").lower().split())
         toppings = [o for label, o in by_label.items()
                     if {c for k, t, c in cook_terms() if k == "topping" and t in (label, label.split()[-1] if label else label)} & title]
-        plan = self._skeleton(reference, dish.dish, recipe.type, [o for o in by_label.values() if o not in toppings])
+        plan = self._skeleton(reference, dish.dish, recipe.type, [o for o in by_label.values() if o not in toppings],
+                                   recipe.title)
         # The dish is named by its type (a soup), or "bread dish" where a listed food has that name.
         kind = recipe.type.replace("_", " ")
         if kind in by_label or kind in {m.ingredient.object for m in mappings}:
@@ -655,13 +702,18 @@ class Composer:
         ):
             skeleton_step("combine", plan.mix, self.tools(plan.mix[1]), plan.mix_vessel)
         if plan.heat is not None and current is not None:
-            if current.container != plan.heat[2]:  # the batter poured into the baking pan, then baked
+            if current.container != plan.heat[2] and plan.into is not None:  # the FOON's own: batter poured into the pan
+                motion, unit_id, vessel, _, source = plan.into
+                skeleton_step("transfer", (motion, unit_id, vessel, current.states, source), self.tools(unit_id), joins=staged)
+            elif current.container != plan.heat[2]:  # the batter poured into the baking pan, then baked
                 into, move = self.mixture_unit(plan.heat[2])
                 source = f"the FOON's most frequent {move.motion} of a mixture into [{into}]"
                 skeleton_step("transfer", (move.motion, move.unit_id, plan.heat[2], current.states, source), (), joins=staged)
-            skeleton_step("heat", plan.heat, self.tools(plan.heat[1]))
+            chain = plan.chain or [plan.heat]
+            for spec in chain:  # flipped, then cooked: each of the FOON's own units
+                skeleton_step("heat", spec, self.tools(spec[1]))
             defining = self.defining_finish(recipe, current.container if current is not None else None)
-            if defining is not None:  # the omelette folded, the soup simmered
+            if defining is not None and defining[0] not in {spec[0] for spec in chain}:  # the omelette folded, the soup simmered
                 skeleton_step("finish", defining, self.tools(defining[1]))
         if plan.finish is not None and current is not None:  # cooked, then on into the salad bowl
             into, move = self.mixture_unit(plan.finish)
@@ -731,6 +783,7 @@ class Composer:
 
     def _skeleton(
         self, reference: Sequence[Step], dish: FoonObject, dish_type: str, entering: list[FoonObject],
+        title: str | None = None,
     ) -> _Plan:
         """The vessel line: where the food is combined and heated, and which food enters before the
         heat and which after (see the module documentation)."""
@@ -745,6 +798,17 @@ class Composer:
         # vessel: its food goes straight into the pot, never mixed cold in a bowl (or collected on a
         # plate) and poured in.
         one_vessel = cooked_type and kind not in _terms("dish type", "mixed apart")
+        into: LineStep | None = None
+        chain: list[LineStep] = []
+        forward = self.forward(dish.label) if needs_heat and heat is None else []
+        if forward:
+            # The reference is an intermediate the FOON goes on to cook (pancake batter poured into
+            # the pan, flipped, cooked): its own units are the move and the heat.
+            unit_id, _, motion, vessel, _, _ = forward[0]
+            into = (motion, unit_id, vessel, (), f"the FOON's own way on from {dish.label}: into [{vessel}]")
+            chain = [(m, u, v, states or ("cooked",), f"the FOON's own way on from {dish.label}: {x} ({', '.join(states)}) in [{v}]")
+                     for u, _, m, v, x, states in forward[1:]]
+            heat = chain[-1]
         if needs_heat and heat is None:
             vessels: tuple[str, ...] = (mix_vessel, "pot") if not one_vessel or mix_vessel in stove else ("pot", mix_vessel)
             ovens: list[str] = []
@@ -762,6 +826,9 @@ class Composer:
                     break
         if not needs_heat:
             heat = None
+            into, chain = None, []
+        if heat is not None and heat[2] in stove and self.fried(title, heat[0]):
+            heat = self.frying_heat(heat)
         if one_vessel and heat is not None and heat[2] in stove and mix_vessel != heat[2]:
             mix_vessel = heat[2]  # the soup's food straight into the pot on the stove
             found = self.unit("mixing", mix_vessel)
@@ -810,7 +877,9 @@ class Composer:
         hard: list[FoonObject] = []
         first_heat = None
         pantry_fat = None
-        if heat is not None and heat[2] in stove and "heating" in motion_classes(heat[0]):
+        # Never a batter baked (`dish type ... baked`: a cake, a bread): its melted butter goes into
+        # the batter, not heated in the cake pan on the stove.
+        if heat is not None and heat[2] in stove and "heating" in motion_classes(heat[0]) and kind not in _terms("dish type", "baked"):
             fats = [o for o in before if is_fat(o)]
             aromatics = [o for o in before if o not in fats and "aromatic" in food_roles(o.label) and not must_cook(o)]
             browned = [o for o in before if "browned" in food_roles(o.label) and must_cook(o)] if mix_vessel == heat[2] else []
@@ -846,7 +915,44 @@ class Composer:
         warmed = [o for o in after if "finish" in food_roles(o.label) and kind in _terms("dish type", "finished")] \
             if cooked_type and heat is not None else []
         return _Plan(mix_vessel, mix, heat, before, after, finish if after and finish != mix_vessel else None, stage, first_heat,
-                     pantry_fat, warmed, scrambled, hard)
+                     pantry_fat, warmed, scrambled, hard, into, chain)
+
+    @staticmethod
+    def fried(title: str | None, motion: str) -> bool:
+        """A fried dish: its title says so (``title word ... fried`` in rules/cook_term.facts: fried,
+        stir-fry), or its heat is a ``frying`` motion."""
+        words = _terms("title word", "fried")
+        text = (title or "").lower()
+        said = set(text.replace(",", " ").split()) & words or any(" " in w and w in text for w in words)
+        return bool(said) or "frying" in motion_classes(motion)
+
+    def frying_heat(self, heat: LineStep) -> LineStep:
+        """A fried dish's heat in a frying vessel (``place ... frying vessel``: wok, frying pan,
+        skillet, in the order listed) the kitchen has, by the FOON's most frequent heating unit
+        there; ``heat`` itself where it is in one already, or the kitchen has none with such a unit."""
+        order = [t for k, t, c in cook_terms() if k == "place" and c == "frying vessel"]
+        if heat[2] in order:
+            return heat
+        have = {o.label for o in self.adapter.kitchen.objects}
+        for vessel in order:
+            found = self.unit("heating", vessel)
+            if vessel in have and found is not None:
+                cooked = tuple(s for s in found.states if s in cook_states("cooked")) or heat[3]
+                return (found.motion, found.unit_id, vessel, cooked,
+                        f"the FOON's most frequent heating unit in [{vessel}], a fried dish in a frying vessel, not [{heat[2]}]")
+        return heat
+
+    def forward(self, label: str) -> list[tuple[int, int, str, str, str, tuple[str, ...]]]:
+        """The FOON's own chain on from food of ``label`` (queries/adapt/forward_dish.sql: pancake
+        batter poured into [pan], flipped, cooked): rows of (unit id, position, motion, vessel,
+        label, states), the move first; empty where the FOON goes on from it to no cooked food."""
+        if label not in self.forwards:
+            rows = self.adapter.con.execute(query_text("adapt/forward_dish.sql"), {
+                "label": label, "vessels": sorted(_terms("place", "vessel")), "cooked": sorted(cook_states("cooked")),
+            }).fetchall()
+            self.forwards[label] = [(unit_id, pos, motion, vessel, made, tuple(states))
+                                    for _, pos, unit_id, motion, vessel, made, states in rows]
+        return self.forwards[label]
 
     def pantry_fat(self) -> FoonObject | None:
         """The kitchen's pantry oil (a ``pantry`` food of rules/cook_term.facts that is a ``fat``), in
@@ -908,6 +1014,8 @@ class _Plan:
     warmed: list[FoonObject] = field(default_factory=list)  # cream in a soup: in after the heat, then only warmed
     scrambled: list[FoonObject] = field(default_factory=list)  # a fried rice's egg: scrambled in the hot fat first
     hard: list[FoonObject] = field(default_factory=list)  # carrot, broccoli: cooked before the sauces and the staple
+    into: tuple[str, int, str, tuple[str, ...], str] | None = None  # the FOON's own move into the heat's vessel (forward_dish.sql)
+    chain: list[tuple[str, int, str, tuple[str, ...], str]] = field(default_factory=list)  # its own heating units, in order
 
 
 def own_ingredients(work: Sequence[Work]) -> None:
