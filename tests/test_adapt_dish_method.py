@@ -174,7 +174,7 @@ def test_a_fried_rice_is_fried_in_the_frying_pan_not_the_references_pot(adapter)
     adapted = adapter.adapt(FRIED_RICE)
     assert adapted.replays and adapted.covers and adapted.unreached == ()
     assert [(x["role"], x["motion"], x["vessel"]) for x in adapted.skeleton] == [
-        ("first heat", "fry", "frying pan"), ("heat", "fry", "frying pan")]
+        ("first heat", "fry", "frying pan"), ("scramble", "fry", "frying pan"), ("heat", "fry", "frying pan")]
     assert adapted.skeleton[-1]["from"] == (
         "the FOON's most frequent heating unit in [frying pan], a fried dish in a frying vessel, not [pot]")
     assert {s.outputs[0].container for s in adapted.steps if s.enters} == {"frying pan"}

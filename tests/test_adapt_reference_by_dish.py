@@ -172,7 +172,7 @@ def test_derive_stores_the_cook_classes_as_the_facts_give_them(cake_kb):
     )
     assert con.execute("select label from food_role where role = 'must cook' order by label").fetchall() == [("flour",)]
     assert con.execute("select label, role from food_role where role <> 'must cook' order by 1, 2").fetchall() == [
-        ("butter", "fat"), ("milk", "liquid"),
+        ("butter", "fat"), ("milk", "finish"), ("milk", "liquid"),  # finish: in a soup after the simmer
     ]
     assert con.execute("select place, class from place_class order by 1, 2").fetchall() == [
         ("bowl", "vessel"), ("frying pan", "frying vessel"), ("frying pan", "stove vessel"), ("frying pan", "vessel"),

@@ -138,27 +138,28 @@ def test_an_adapted_tree_gives_the_kbs_ids_and_null_for_new_objects(run, tmp_pat
     # null: the knowledge base holds no such object. The default design composes the salad of the
     # recipe's own food: the uncooked noodle boiled in its own pot (noodle (cooked) in [pot], an
     # object the knowledge base holds: unit 1027's), each ingredient joining the salad bowl and the
-    # cooked noodle last, each step making a mixture the knowledge base does not hold, then served
-    # onto a plate. The edit
+    # cooked noodle last, drained into the strainer (an object it does not hold), each step making a
+    # mixture the knowledge base does not hold, then served onto a plate. The edit
     # design (--design edit): the ingredients put in the reference's salad bowl, and the adapted salad.
     expected = {
-        "skeleton": [  # served onto a plate last (tests/test_adapt_order_and_finish.py)
-            "salad (mixed) containing {salad dressing, corn, green bean, cheddar, cilantro, noodle} in [plate]",
-            "salad (mixed) containing {salad dressing, corn, green bean, cheddar, cilantro, noodle} in [salad bowl]",
-            "salad containing {salad dressing, corn, green bean, cheddar, cilantro, noodle} in [salad bowl]",
-            "salad containing {salad dressing, corn, green bean, cheddar, cilantro} in [salad bowl]",
-            "salad containing {salad dressing, corn, green bean, cheddar} in [salad bowl]",
-            "salad containing {salad dressing, corn, green bean} in [salad bowl]",
-            "salad containing {salad dressing, corn} in [salad bowl]",
-            "salad containing {salad dressing} in [salad bowl]",
+        "skeleton": [  # drained into the strainer, then served onto a plate last (tests/test_adapt_order_and_finish.py)
+            "noodle (cooked) in [strainer]",
+            "salad (mixed) containing {ranch dressing, corn, green bean, cheddar, cilantro, noodle} in [plate]",
+            "salad (mixed) containing {ranch dressing, corn, green bean, cheddar, cilantro, noodle} in [salad bowl]",
+            "salad containing {ranch dressing, corn, green bean, cheddar, cilantro, noodle} in [salad bowl]",
+            "salad containing {ranch dressing, corn, green bean, cheddar, cilantro} in [salad bowl]",
+            "salad containing {ranch dressing, corn, green bean, cheddar} in [salad bowl]",
+            "salad containing {ranch dressing, corn, green bean} in [salad bowl]",
+            "salad containing {ranch dressing, corn} in [salad bowl]",
+            "salad containing {ranch dressing} in [salad bowl]",
         ],
-        "edit": [
+        "edit": [  # the kitchen's ranch dressing, a kind of the listed salad dressing (no vaguer kind stands in)
             "cheddar (grated) in [salad bowl]",
             "cilantro (chopped) in [salad bowl]",
             "corn (whole) in [salad bowl]",
             "green bean (whole) in [salad bowl]",
             "noodle (uncooked) in [salad bowl]",
-            "salad (mixed) containing {cheddar, cilantro, corn, green bean, noodle, salad dressing} in [salad bowl]",
+            "salad (mixed) containing {cheddar, cilantro, corn, green bean, noodle, ranch dressing} in [salad bowl]",
         ],
     }
     for design, new_objects in expected.items():
