@@ -14,24 +14,18 @@ foonkb/adapt/compose.py), on a hand-made knowledge base.
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
-
 import pytest
+from adapt_kb import assert_sound as _sound
+from adapt_kb import composed_kb
+from adapt_kb import foon_unit as _unit
+from adapt_kb import kitchen_item as _obj
 from foonkb.loader.recipes import Ingredient, Recipe
 
-import foonkb
 from foonkb.adapt.adapt import Adapter
 from foonkb.adapt.compose import motion_classes
-from foonkb.adapt.measures import measure_trees
 from foonkb.adapt.quality import measure
 from foonkb.plan.planner import Planner
 from foonkb.plan.replay import kitchen_from_database
-
-
-def _unit(inputs: list[str], motion: str, outputs: list[str]) -> str:
-    return "\n".join([*inputs, f"M\t{motion}", *outputs, "//"])
-
 
 FOON = "//\n" + "\n".join([
     # The reference soup: tomato mixed in a bowl, never heated; the FOON boils water in a pot and
@@ -80,10 +74,6 @@ FOON = "//\n" + "\n".join([
 ) + "\n"
 
 
-def _obj(label: str, states: list[str], container: str | None = None) -> dict:
-    return {"label": label, "states": states, "ingredients": [], "container": container}
-
-
 KITCHEN = [
     _obj("pot", ["empty"]), _obj("bowl", ["empty"]), _obj("plate", ["empty"]), _obj("wok", ["empty"]),
     _obj("stove", ["on"]), _obj("spoon", []), _obj("water", ["liquid"]), _obj("vegetable oil", ["liquid"], "bottle"),
@@ -117,18 +107,10 @@ EGGS = Recipe("o", "omelette", (Ingredient("egg", "uncracked", 1), Ingredient("m
 
 @pytest.fixture(scope="module")
 def adapter(tmp_path_factory):
-    folder: Path = tmp_path_factory.mktemp("cooking")
-    (folder / "recipe.txt").write_text(FOON)
-    (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
-    (folder / "utensils.txt").write_text("pot\nspoon\nstove\nbowl\nplate\nwok\nfrying pan\nwhisk\nbaking tray\noven\n")
-    (folder / "recipe_category.json").write_text(json.dumps(
-        {"soup": [SOUP], "noodle": [NOODLE], "rice": [FRIED_RICE], "omelette": [OMELETTE], "bread": [BREAD]}))
-    (folder / "default_ingredients.txt").write_text("")
-    kb = foonkb.connect(folder / "kb.duckdb")
-    kb.load(folder)
-    kb.derive()
-    yield Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="skeleton")
-    kb.close()
+    with composed_kb(tmp_path_factory.mktemp("cooking"), FOON, KITCHEN, ['pot', 'spoon', 'stove', 'bowl', 'plate', 'wok', 'frying pan', 'whisk', 'baking tray', 'oven'],
+                     
+        {"soup": [SOUP], "noodle": [NOODLE], "rice": [FRIED_RICE], "omelette": [OMELETTE], "bread": [BREAD]}) as kb:
+        yield Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="skeleton")
 
 
 def _entry(adapted, label: str) -> int:
@@ -137,12 +119,6 @@ def _entry(adapted, label: str) -> int:
 
 def _heats(adapted) -> list[int]:
     return [n for n, s in enumerate(adapted.steps) if "heating" in motion_classes(s.motion) and not s.prepares]
-
-
-def _sound(adapter, adapted) -> None:
-    assert adapted.replays and adapted.covers and adapted.unreached == ()
-    (m,) = measure_trees([adapted], adapter.not_food)
-    assert (m.raw_served, m.whole, m.uncracked, m.unlisted, m.not_reaching, m.non_vessel) == (False, (), (), (), (), ())
 
 
 def _line_vessels(adapted) -> set[str | None]:

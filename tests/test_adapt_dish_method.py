@@ -16,21 +16,15 @@ most frequent heating unit for some vessel. On a hand-made knowledge base:
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
-
 import pytest
+from adapt_kb import composed_kb
+from adapt_kb import foon_unit as _unit
+from adapt_kb import kitchen_item as _obj
 from foonkb.loader.recipes import Ingredient, Recipe
 
-import foonkb
 from foonkb.adapt.adapt import Adapter
 from foonkb.plan.planner import Planner
 from foonkb.plan.replay import kitchen_from_database
-
-
-def _unit(inputs: list[str], motion: str, outputs: list[str]) -> str:
-    return "\n".join([*inputs, f"M\t{motion}", *outputs, "//"])
-
 
 FOON = "//\n" + "\n".join([
     # The reference cake: flour and egg mixed in a bowl, poured into the pan, baked there.
@@ -75,10 +69,6 @@ FOON = "//\n" + "\n".join([
 ]) + "\n"
 
 
-def _obj(label: str, states: list[str], container: str | None = None) -> dict:
-    return {"label": label, "states": states, "ingredients": [], "container": container}
-
-
 KITCHEN = [
     _obj("pot", ["empty"]), _obj("bowl", ["empty"]), _obj("pan", ["empty"]), _obj("stove", ["on"]),
     _obj("oven", ["on"]), _obj("spoon", []), _obj("whisk", []), _obj("water", ["liquid"], "pot"),
@@ -107,17 +97,9 @@ PASTA = Recipe("p", "noodle", (Ingredient("penne", "uncooked", 1), Ingredient("t
 
 @pytest.fixture(scope="module")
 def adapter(tmp_path_factory):
-    folder: Path = tmp_path_factory.mktemp("dish_method")
-    (folder / "recipe.txt").write_text(FOON)
-    (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
-    (folder / "utensils.txt").write_text("pot\nspoon\nstove\noven\nbowl\nwhisk\npan\nfrying pan\nturner\nbaking tray\nstrainer\n")
-    (folder / "recipe_category.json").write_text(json.dumps({"cake": [CAKE, BATTER], "noodle": [SAUCE], "rice": [RICE]}))
-    (folder / "default_ingredients.txt").write_text("")
-    kb = foonkb.connect(folder / "kb.duckdb")
-    kb.load(folder)
-    kb.derive()
-    yield Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="skeleton")
-    kb.close()
+    with composed_kb(tmp_path_factory.mktemp("dish_method"), FOON, KITCHEN, ['pot', 'spoon', 'stove', 'oven', 'bowl', 'whisk', 'pan', 'frying pan', 'turner', 'baking tray', 'strainer'],
+                     {"cake": [CAKE, BATTER], "noodle": [SAUCE], "rice": [RICE]}) as kb:
+        yield Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="skeleton")
 
 
 def _entry(adapted, label: str):

@@ -5,22 +5,16 @@ step of its own. On a hand-made knowledge base."""
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
-
 import pytest
+from adapt_kb import composed_kb
+from adapt_kb import foon_unit as _unit
+from adapt_kb import kitchen_item as _obj
 from foonkb.loader.recipes import Ingredient, Recipe
 
-import foonkb
 from foonkb.adapt.adapt import Adapter
 from foonkb.adapt.compose import motion_classes
 from foonkb.plan.planner import Planner
 from foonkb.plan.replay import kitchen_from_database
-
-
-def _unit(inputs: list[str], motion: str, outputs: list[str]) -> str:
-    return "\n".join([*inputs, f"M\t{motion}", *outputs, "//"])
-
 
 FOON = "//\n" + "\n".join([
     # The reference soup: stirred in the pot.
@@ -34,10 +28,6 @@ FOON = "//\n" + "\n".join([
     _unit(["O\toil\nS\tliquid"], "pour", ["O\toil\nS\tliquid\nS\tin\t[pot]"]),
     _unit(["O\tsalt\nS\tgranulated"], "pick-and-place", ["O\tsalt\nS\tgranulated\nS\tin\t[pot]"]),
 ]) + "\n"
-
-
-def _obj(label: str, states: list[str], container: str | None = None) -> dict:
-    return {"label": label, "states": states, "ingredients": [], "container": container}
 
 
 KITCHEN = [
@@ -57,18 +47,10 @@ GARNISHED = Recipe("g", "soup", (Ingredient("chicken", "raw", 1), Ingredient("pa
 
 @pytest.fixture(scope="module")
 def composed(tmp_path_factory):
-    folder: Path = tmp_path_factory.mktemp("entry")
-    (folder / "recipe.txt").write_text(FOON)
-    (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
-    (folder / "utensils.txt").write_text("pot\nspoon\nstove\nplate\n")
-    (folder / "recipe_category.json").write_text(json.dumps({"soup": [SOUP]}))
-    (folder / "default_ingredients.txt").write_text("")
-    kb = foonkb.connect(folder / "kb.duckdb")
-    kb.load(folder)
-    kb.derive()
-    adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="skeleton")
-    yield {a.recipe.id: a for a in adapter.adapt_many([RECIPE, GARNISHED])}
-    kb.close()
+    with composed_kb(tmp_path_factory.mktemp("entry"), FOON, KITCHEN, ['pot', 'spoon', 'stove', 'plate'],
+                     {"soup": [SOUP]}) as kb:
+        adapter = Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="skeleton")
+        yield {a.recipe.id: a for a in adapter.adapt_many([RECIPE, GARNISHED])}
 
 
 def _entry(adapted, label: str):

@@ -8,9 +8,11 @@ rules/cook_term.facts as tables."""
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import pytest
+from adapt_kb import composed_kb
+from adapt_kb import foon_unit as _unit
+from adapt_kb import kitchen_item as _obj
 from foonkb.loader.recipes import Ingredient, Recipe, read_recipe
 
 import foonkb
@@ -21,11 +23,6 @@ from foonkb.plan.planner import Planner
 from foonkb.plan.replay import kitchen_from_database
 from foonkb.runtime.errors import FoonkbError, InputError
 from foonkb.runtime.resources import query_text
-
-
-def _unit(inputs: list[str], motion: str, outputs: list[str]) -> str:
-    return "\n".join([*inputs, f"M\t{motion}", *outputs, "//"])
-
 
 CAKE_FOON = "//\n" + "\n".join([
     # The muffin: flour, sugar and butter mixed in a bowl, the batter baked in the muffin pan.
@@ -48,10 +45,6 @@ CAKE_FOON = "//\n" + "\n".join([
 ]) + "\n"
 
 
-def _obj(label: str, states: list[str], container: str | None = None) -> dict:
-    return {"label": label, "states": states, "ingredients": [], "container": container}
-
-
 KITCHEN = [
     _obj("bowl", ["empty"]), _obj("flour", ["powder"]), _obj("sugar", ["granulated"]), _obj("butter", ["melted"]),
     _obj("spoon", []), _obj("muffin pan", ["empty"]), _obj("oven", ["on"]), _obj("milk", ["liquid"]), _obj("whisk", []),
@@ -65,17 +58,9 @@ LISTED = (Ingredient("flour", None, 1), Ingredient("sugar", None, 2), Ingredient
 
 @pytest.fixture(scope="module")
 def cake_kb(tmp_path_factory):
-    folder: Path = tmp_path_factory.mktemp("cakes")
-    (folder / "recipe.txt").write_text(CAKE_FOON)
-    (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
-    (folder / "utensils.txt").write_text("bowl\nspoon\nmuffin pan\noven\nwhisk\nfrying pan\nstove\n")
-    (folder / "recipe_category.json").write_text(json.dumps({"cake": [MUFFIN, PANCAKE], "flapjack": [PANCAKE]}))
-    (folder / "default_ingredients.txt").write_text("")
-    kb = foonkb.connect(folder / "kb.duckdb")
-    kb.load(folder)
-    kb.derive()
-    yield kb
-    kb.close()
+    with composed_kb(tmp_path_factory.mktemp("cakes"), CAKE_FOON, KITCHEN, ['bowl', 'spoon', 'muffin pan', 'oven', 'whisk', 'frying pan', 'stove'],
+                     {"cake": [MUFFIN, PANCAKE], "flapjack": [PANCAKE]}) as kb:
+        yield kb
 
 
 def _adapt(kb, title: str | None, design: str = "skeleton"):
@@ -231,17 +216,9 @@ NOODLES = (Ingredient("noodle", "uncooked", 1), Ingredient("salt", None, 2), Ing
 
 @pytest.fixture(scope="module")
 def noodle_kb(tmp_path_factory):
-    folder: Path = tmp_path_factory.mktemp("noodles")
-    (folder / "recipe.txt").write_text(NOODLE_FOON)
-    (folder / "kitchen.json").write_text(json.dumps(NOODLE_KITCHEN))
-    (folder / "utensils.txt").write_text("stove\nplate\nbowl\nspoon\nbaking dish\noven\npot\n")
-    (folder / "recipe_category.json").write_text(json.dumps({"noodle": [PLAIN, BAKE, SOUP]}))
-    (folder / "default_ingredients.txt").write_text("")
-    kb = foonkb.connect(folder / "kb.duckdb")
-    kb.load(folder)
-    kb.derive()
-    yield kb
-    kb.close()
+    with composed_kb(tmp_path_factory.mktemp("noodles"), NOODLE_FOON, NOODLE_KITCHEN, ['stove', 'plate', 'bowl', 'spoon', 'baking dish', 'oven', 'pot'],
+                     {"noodle": [PLAIN, BAKE, SOUP]}) as kb:
+        yield kb
 
 
 def _noodles(kb, title: str | None = None, design: str = "skeleton"):

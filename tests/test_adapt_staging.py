@@ -6,23 +6,17 @@ there, and the egg mix is poured onto it, never the butter into the egg mix."""
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
-
 import pytest
+from adapt_kb import assert_sound as _sound
+from adapt_kb import composed_kb
+from adapt_kb import foon_unit as _unit
+from adapt_kb import kitchen_item as _obj
 from foonkb.loader.recipes import Ingredient, Recipe
 
-import foonkb
 from foonkb.adapt.adapt import Adapter
 from foonkb.adapt.compose import motion_classes
-from foonkb.adapt.measures import measure_trees
 from foonkb.plan.planner import Planner
 from foonkb.plan.replay import kitchen_from_database
-
-
-def _unit(inputs: list[str], motion: str, outputs: list[str]) -> str:
-    return "\n".join([*inputs, f"M\t{motion}", *outputs, "//"])
-
 
 FOON = "//\n" + "\n".join([
     # The reference soup: tomato stirred in the pot, never heated.
@@ -45,10 +39,6 @@ FOON = "//\n" + "\n".join([
 ]) + "\n"
 
 
-def _obj(label: str, states: list[str], container: str | None = None) -> dict:
-    return {"label": label, "states": states, "ingredients": [], "container": container}
-
-
 KITCHEN = [
     _obj("pot", ["empty"]), _obj("bowl", ["empty"]), _obj("frying pan", ["empty"]), _obj("stove", ["on"]),
     _obj("spoon", []), _obj("whisk", []), _obj("knife", []), _obj("water", ["liquid"], "pot"),
@@ -67,17 +57,9 @@ EGGS = Recipe("o", "omelette", (Ingredient("egg", None, 1), Ingredient("milk", N
 
 @pytest.fixture(scope="module")
 def adapter(tmp_path_factory):
-    folder: Path = tmp_path_factory.mktemp("staging")
-    (folder / "recipe.txt").write_text(FOON)
-    (folder / "kitchen.json").write_text(json.dumps(KITCHEN))
-    (folder / "utensils.txt").write_text("pot\nspoon\nstove\nknife\nbowl\ncutting board\nwhisk\nfrying pan\n")
-    (folder / "recipe_category.json").write_text(json.dumps({"soup": [SOUP], "omelette": [OMELETTE]}))
-    (folder / "default_ingredients.txt").write_text("")
-    kb = foonkb.connect(folder / "kb.duckdb")
-    kb.load(folder)
-    kb.derive()
-    yield Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="skeleton")
-    kb.close()
+    with composed_kb(tmp_path_factory.mktemp("staging"), FOON, KITCHEN, ['pot', 'spoon', 'stove', 'knife', 'bowl', 'cutting board', 'whisk', 'frying pan'],
+                     {"soup": [SOUP], "omelette": [OMELETTE]}) as kb:
+        yield Adapter(kb.con, Planner(kb.con), kitchen_from_database(kb.con), design="skeleton")
 
 
 def _entry(adapted, label: str) -> int:
@@ -87,12 +69,6 @@ def _entry(adapted, label: str) -> int:
 
 def _heats(adapted) -> list[int]:
     return [n for n, s in enumerate(adapted.steps) if "heating" in motion_classes(s.motion)]
-
-
-def _sound(adapter, adapted) -> None:
-    assert adapted.replays and adapted.covers and adapted.unreached == ()
-    (m,) = measure_trees([adapted], adapter.not_food)
-    assert (m.raw_served, m.whole, m.uncracked, m.unlisted, m.not_reaching, m.non_vessel) == (False, (), (), (), (), ())
 
 
 @pytest.mark.slow  # loads and derives a knowledge base
