@@ -179,8 +179,9 @@ class RecordedConnection:
     def _note(self, kind: str, text: str | None, parameters: Any) -> None:
         self._noted.append((kind, self._number, text, copy.deepcopy(parameters)))  # lists are reused after the call
 
-    def execute(self, query: str, parameters: Any = None) -> Any:
-        self._note("execute", query, parameters)
+    def execute(self, query: Any, parameters: Any = None) -> Any:
+        # A statement of extract_statements (derive's cook classes) is noted as its SQL text.
+        self._note("execute", query if isinstance(query, str) else query.query, parameters)
         return self._con.execute(query, parameters)
 
     def executemany(self, query: str, parameters: Any = None) -> Any:

@@ -95,7 +95,7 @@ def test_the_floor_writes_every_table_of_the_finished_knowledge_base(tmp_path):
     printed = subprocess.run([sys.executable, "-c", FLOOR, str(finished), STORAGE_VERSION], capture_output=True, text=True, check=True)
     stages = json.loads(printed.stdout)
     assert list(stages) == ["import and create", f"write its {tables} tables", "checkpoint and close", "whole process"]
-    assert tables == 32 and stages["whole process"] >= sum(stages[s] for s in list(stages)[:3])
+    assert tables == 36 and stages["whole process"] >= sum(stages[s] for s in list(stages)[:3])
 
 
 @pytest.mark.slow  # over 0.7 s here (setup and call)
@@ -133,7 +133,7 @@ def test_the_replay_of_the_noted_statements_does_the_workloads_work(tmp_path):
         return tables
 
     made, again = contents(finished), contents(replayed)
-    assert len(made) == 32 and made["units"] and made["depth"] and made["choice"]  # loaded, derived, chosen
+    assert len(made) == 36 and made["units"] and made["depth"] and made["choice"]  # loaded, derived, chosen
     assert again == made
     noted = pickle.loads(statements.read_bytes())
     counted = {kind for kind, *_ in noted}
