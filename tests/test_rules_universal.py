@@ -70,12 +70,13 @@ def test_only_two_goals_unreachable(derived):
 
 
 def test_derivation_is_recorded(derived):
-    # One engine for the rules' outputs; the planner's choice tables are listed as made by SQL.
+    # One engine for the rules' outputs; the planner's choice tables and the cook's classes
+    # (queries/derive/cook_classes.sql) are listed as made by SQL.
     assert scalar(derived, "select count(distinct engine) from derivation where engine <> 'sql'") == 1
     assert derived.execute("select relation from derivation where engine = 'sql' order by 1").fetchall() == [
-        ("choice",), ("required_input",)
+        ("choice",), ("cook_term",), ("food_role",), ("motion_class",), ("place_class",), ("required_input",)
     ]
-    assert scalar(derived, "select count(*) from derivation") == 10 + 2  # every .output, and the choices
+    assert scalar(derived, "select count(*) from derivation") == 10 + 2 + 4  # every .output, the choices, the classes
 
 
 @pytest.mark.skipif(souffle_path() is None, reason="the souffle binary is not installed here (not on PATH, FOONKB_SOUFFLE unset)")
